@@ -1,0 +1,54 @@
+# HRP-4-like humanoid: every robot-specific number of stairkit lives here.
+# Paper: Cipriano et al., "Humanoid motion generation in a world of stairs" (RAS 2023).
+# Units: metres, seconds, radians, kilograms.
+format: stairkit.robot/1
+name: hrp4
+description: HRP-4-like humanoid (about 1.51 m, 39 kg) built from primitive geometry
+urdf: hrp4.urdf
+
+feet:
+  # sole rectangle (length along the foot's x, width along its y); HRP-4's published figure
+  size: [0.25, 0.13]
+  left_frame: l_sole           # URDF frame at the sole centre, z up, x forward
+  right_frame: r_sole
+camera:
+  frame: head_camera           # optical frame on the head (x forward, z up convention of the URDF)
+
+planner:                       # paper §3.2.4 unless noted
+  criterion: steps             # steps | height | clearance (or a weighted combination, see docs)
+  budget: 5.0                  # [s]
+  seed: 0
+  k_mu: 1.0
+  k_gamma: 0.0
+  h_min: 0.02                  # swing apex range [m]
+  h_max: 0.24
+  dh: 0.02
+  dx_minus: 0.08               # R2, eq. (1)-(3)
+  dx_plus: 0.24
+  dy_minus: 0.07
+  dy_plus: 0.07
+  dz_minus: 0.16
+  dz_plus: 0.16
+  # The paper states 0.3 rad but its own catalogue turns by 0.4 rad, and it says the
+  # catalogue satisfies R2 by construction: we keep the catalogue and widen the bound.
+  dtheta_minus: 0.4
+  dtheta_plus: 0.4
+  ell: 0.25                    # nominal lateral distance between the feet [m]
+  z_b: 0.3                     # body cylinder B: vertical offset, height, radius [m]
+  h_b: 1.2
+  r_b: 0.25
+  footprint_margin: 0.01       # R1 enlarged footprint: added on every side of the sole [m]
+  primitives:                  # catalogue U: every combination, for right support (mirrored for left)
+    x: [-0.08, 0.00, 0.08, 0.16, 0.20]
+    y: [0.20, 0.30]
+    theta: [0.00, 0.40]
+
+gait:                          # paper §3.5
+  eta: 3.6                     # [1/s]; g/eta^2 = 0.757 m CoM height above the ZMP
+  gravity: 9.81
+  single_support: 0.6          # T_ss [s]
+  double_support: 0.4          # T_ds [s]
+  box_size: [0.05, 0.05, 0.05] # moving box d~ [m]
+  beta: 1000.0
+  horizon: 100                 # C
+  delta: 0.01                  # [s]

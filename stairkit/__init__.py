@@ -1,0 +1,11 @@
+"""stairkit: humanoid motion generation in a world of stairs.
+
+Pipeline (one package per stage, imports flow one way)::
+
+    world -> robot -> maps -> scene -> planner -> gait -> control -> sim -> export -> cli
+"""
+
+from stairkit.errors import StairkitError
+
+__all__ = ["StairkitError", "__version__"]
+__version__ = "0.1.0"

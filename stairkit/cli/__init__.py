@@ -1,0 +1,3 @@
+"""Command line interface: ``stairkit <command>``; one module per command."""
+
+__all__: list[str] = []
