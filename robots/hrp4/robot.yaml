@@ -52,3 +52,27 @@ gait:                          # paper §3.5
   beta: 1000.0
   horizon: 100                 # C
   delta: 0.01                  # [s]
+
+control:                       # kinematic controller, actuators and simulation (docs/simulation.md)
+  rate: 100.0                  # controller rate [Hz]
+  physics_timestep: 0.002      # MuJoCo step [s] (500 Hz)
+  # Nominal walking posture (knees bent): CoM g/eta^2 = 0.757 m above the soles.
+  # Names without side apply to l_ and r_; roll/yaw values are mirrored for r_.
+  nominal_posture:
+    hip_p: -0.44
+    knee: 0.88
+    ankle_p: -0.44
+    shoulder_p: 0.0
+    shoulder_r: 0.12
+    elbow_p: -0.35
+  actuators:                   # position servos: gain kp [N m/rad], damping kv [N m s/rad],
+    # rotor armature [kg m^2]; the first pattern matching a joint name (fnmatch) wins
+    - {joints: "*_hip_*", kp: 1500.0, kv: 30.0, armature: 0.1}
+    - {joints: "*_knee", kp: 1500.0, kv: 30.0, armature: 0.1}
+    - {joints: "*_ankle_*", kp: 1000.0, kv: 20.0, armature: 0.1}
+    - {joints: "waist_*", kp: 800.0, kv: 20.0, armature: 0.1}
+    - {joints: "*", kp: 200.0, kv: 5.0, armature: 0.02}
+  contact:                     # sole-terrain contact
+    friction: 1.0
+    solref: [0.008, 1.0]       # time constant [s], damping ratio
+    solimp: [0.95, 0.99, 0.001]
