@@ -1,0 +1,106 @@
+"""Top-view pictures of maps (``elevation.png``): heights, clearance, start feet, goal."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+import numpy as np
+
+from stairkit.scene.colors import HEIGHT_COLORMAP, height_range
+
+__all__ = ["MAX_PLOT_CELLS", "downsample_for_plot", "plot_elevation_png"]
+
+#: Longest side of a plotted grid [cells]; larger maps are strided down to it.
+MAX_PLOT_CELLS = 1600
+
+
+def downsample_for_plot(grid: np.ndarray) -> tuple[np.ndarray, int]:
+    """Stride a grid down to at most :data:`MAX_PLOT_CELLS` per side.
+
+    Args:
+        grid: 2-D array (ny, nx).
+
+    Returns:
+        ``(strided view, stride)``.
+    """
+    stride = max(1, math.ceil(max(grid.shape) / MAX_PLOT_CELLS))
+    return grid[::stride, ::stride], stride
+
+
+def _draw_foot(ax: object, pose: Sequence[float], size: tuple[float, float], filled: bool,
+               colour: str) -> None:
+    from matplotlib.patches import Polygon
+
+    x, y, yaw = float(pose[0]), float(pose[1]), float(pose[-1])
+    hx, hy = 0.5 * size[0], 0.5 * size[1]
+    c, s = math.cos(yaw), math.sin(yaw)
+    corners = [(x + c * px - s * py, y + s * px + c * py)
+               for px, py in ((hx, hy), (-hx, hy), (-hx, -hy), (hx, -hy))]
+    ax.add_patch(Polygon(corners, closed=True, fill=filled, facecolor=colour,  # type: ignore[attr-defined]
+                         edgecolor=colour, linewidth=1.2, alpha=0.9))
+    ax.plot([x, x + c * hx], [y, y + s * hx], color="black", linewidth=0.8)  # type: ignore[attr-defined]
+
+
+def plot_elevation_png(
+    path: Path | str,
+    heights: np.ndarray,
+    origin: Sequence[float],
+    resolution: float,
+    clearance: np.ndarray | None = None,
+    feet: Mapping[str, Sequence[float]] | None = None,
+    support: str | None = None,
+    foot_size: tuple[float, float] = (0.25, 0.13),
+    goal: tuple[Sequence[float], float] | None = None,
+    title: str = "",
+) -> None:
+    """Write the top view of an elevation map, with clearance in a second panel.
+
+    Args:
+        path: Output PNG file.
+        heights: Elevation grid (ny, nx), row iy is y [m]; holes ``-inf``, unknown ``NaN``.
+        origin: ``(xmin, ymin)`` [m].
+        resolution: Cell size [m].
+        clearance: Clearance grid (ny, nx) [m], or ``None`` for one panel.
+        feet: ``{"left": (x, y, ..., yaw), "right": ...}`` start soles, or ``None``.
+        support: Initial support foot (drawn filled).
+        foot_size: Sole length and width [m].
+        goal: ``((x, y), radius)`` of the goal region, or ``None``.
+        title: Figure title (the world's name).
+    """
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+    from matplotlib.patches import Circle
+
+    ny, nx = heights.shape
+    extent = (origin[0], origin[0] + nx * resolution, origin[1], origin[1] + ny * resolution)
+    panels = 2 if clearance is not None else 1
+    fig = Figure(figsize=(6.2 * panels, 5.6), dpi=130, layout="constrained")
+    FigureCanvasAgg(fig)
+    axes = fig.subplots(1, panels, squeeze=False)[0]
+    zmin, zmax = height_range(heights)
+    shown, _ = downsample_for_plot(heights)
+    cmap = __import__("matplotlib").colormaps[HEIGHT_COLORMAP].with_extremes(bad="white")
+    image = axes[0].imshow(np.ma.masked_invalid(shown), origin="lower", extent=extent,
+                           cmap=cmap, vmin=zmin, vmax=zmax, interpolation="nearest")
+    fig.colorbar(image, ax=axes[0], label="height [m] (white: hole)", shrink=0.85)
+    axes[0].set_title(f"{title} elevation" if title else "elevation")
+    if clearance is not None:
+        shown_c, _ = downsample_for_plot(clearance)
+        image_c = axes[1].imshow(shown_c, origin="lower", extent=extent, cmap="magma",
+                                 interpolation="nearest")
+        fig.colorbar(image_c, ax=axes[1], label="clearance [m]", shrink=0.85)
+        axes[1].set_title("clearance")
+    for ax in axes:
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("y [m]")
+        ax.set_aspect("equal")
+        if goal is not None:
+            (gx, gy), radius = goal
+            ax.add_patch(Circle((gx, gy), radius, fill=False, edgecolor="gold", linewidth=2.0))
+            ax.plot([gx], [gy], marker="+", color="gold")
+        for side, colour in (("left", "tab:blue"), ("right", "tab:red")):
+            if feet is not None and side in feet:
+                _draw_foot(ax, feet[side], foot_size, side == support, colour)
+    fig.savefig(str(path), format="png")

@@ -1,0 +1,24 @@
+"""MJCF scene building (no physics): terrain boxes, floor, cameras, robot at its start."""
+
+from stairkit.scene.boxes import Boxes, cell_cover_count, decompose_boxes
+from stairkit.scene.colors import HEIGHT_COLORMAP, height_range, height_rgba
+from stairkit.scene.mjcf import HOLE_DEPTH, TERRAIN_GROUP, Scene, build_scene, build_scene_spec
+from stairkit.scene.start import START_KEY, StanceFeet, feet_on_map, height_at
+
+__all__ = [
+    "Boxes",
+    "cell_cover_count",
+    "decompose_boxes",
+    "HEIGHT_COLORMAP",
+    "height_range",
+    "height_rgba",
+    "HOLE_DEPTH",
+    "TERRAIN_GROUP",
+    "START_KEY",
+    "Scene",
+    "StanceFeet",
+    "build_scene",
+    "build_scene_spec",
+    "feet_on_map",
+    "height_at",
+]

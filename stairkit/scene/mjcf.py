@@ -1,0 +1,231 @@
+"""The MJCF scene: terrain boxes, floor, light, cameras and the robot at its start stance.
+
+Scene building is kept apart from physics (as in dm_control's ``mjcf``): this module only
+describes the world with :class:`mujoco.MjSpec` and returns self-contained XML text. The
+robot's own spec is the base of the scene, so its options, defaults and assets are kept,
+and its floating base stays the model's first joint (the terrain has no joints).
+
+Terrain geoms are boxes in geom group :data:`TERRAIN_GROUP`, each reaching from its top
+down to the floor at ``floor_z = min(0, lowest finite height) - HOLE_DEPTH``; a plane at
+``floor_z`` closes holes and the outside of the extent, deeper than any step can reach.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Protocol
+
+import mujoco
+import numpy as np
+
+from stairkit.errors import SceneError
+from stairkit.scene.boxes import Boxes, decompose_boxes
+from stairkit.scene.colors import height_range, height_rgba
+from stairkit.scene.start import START_KEY, StanceFeet, feet_on_map, mount_robot_spec
+
+__all__ = [
+    "TERRAIN_GROUP",
+    "HOLE_DEPTH",
+    "START_KEY",
+    "Scene",
+    "build_scene_spec",
+    "build_scene",
+]
+
+#: Geom group of every terrain geom (boxes and floor); robot geoms use other groups.
+TERRAIN_GROUP = 2
+#: Depth of the floor below ``min(0, lowest finite height)`` [m]; no step reaches it.
+HOLE_DEPTH = 6.0
+
+
+class HeightGrid(Protocol):
+    """What the scene needs of an elevation map."""
+
+    heights: np.ndarray
+    origin: Any
+    resolution: float
+
+
+@dataclass(frozen=True)
+class Scene:
+    """A built scene.
+
+    Attributes:
+        xml: Self-contained MJCF text (loads with :func:`mujoco.MjModel.from_xml_string`).
+        n_boxes: Number of terrain boxes.
+        floor_z: Height of the common floor under every box and of the hole floor [m].
+        top_z: Highest terrain height [m] (``floor_z`` if no cell is finite).
+        levels: The distinct finite heights of the map, sorted [m].
+        start_qpos: Start stance (nq,), also the keyframe :data:`START_KEY`; ``None``
+            without a robot.
+        root_body: Name of the robot's floating-base body; ``None`` without a robot.
+        feet: Start feet poses ``(x, y, z, yaw)`` on the map; ``None`` without a start.
+    """
+
+    xml: str
+    n_boxes: int
+    floor_z: float
+    top_z: float
+    levels: np.ndarray
+    start_qpos: np.ndarray | None = None
+    root_body: str | None = None
+    feet: StanceFeet | None = None
+
+    def model(self) -> mujoco.MjModel:
+        """Compile :attr:`xml` into a MuJoCo model."""
+        return mujoco.MjModel.from_xml_string(self.xml)
+
+
+def _look_at_quat(eye: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """Quaternion (w, x, y, z) of a camera at ``eye`` looking at ``target`` (x right, z back)."""
+    back = eye - target
+    back /= np.linalg.norm(back)
+    right = np.cross(np.array([0.0, 0.0, 1.0]), back)
+    if np.linalg.norm(right) < 1e-9:
+        right = np.array([1.0, 0.0, 0.0])
+    right /= np.linalg.norm(right)
+    up = np.cross(back, right)
+    mat = np.stack([right, up, back], axis=1)
+    quat = np.zeros(4)
+    mujoco.mju_mat2Quat(quat, mat.reshape(-1))
+    return quat
+
+
+def _add_visuals(spec: mujoco.MjSpec) -> None:
+    """Skybox, floor material, light and offscreen size."""
+    spec.add_texture(
+        name="stairkit_sky", type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
+        builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT,
+        rgb1=[0.55, 0.7, 0.9], rgb2=[0.05, 0.08, 0.15], width=512, height=3072,
+    )
+    spec.add_texture(
+        name="stairkit_grid", type=mujoco.mjtTexture.mjTEXTURE_2D,
+        builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER,
+        rgb1=[0.25, 0.27, 0.3], rgb2=[0.18, 0.2, 0.22], width=300, height=300,
+    )
+    spec.add_material(
+        name="stairkit_floor", textures=["", "stairkit_grid"], texrepeat=[1.0, 1.0],
+        texuniform=True, reflectance=0.05,
+    )
+    spec.visual.global_.offwidth = max(spec.visual.global_.offwidth, 1280)
+    spec.visual.global_.offheight = max(spec.visual.global_.offheight, 720)
+
+
+def _add_terrain(
+    spec: mujoco.MjSpec, boxes: Boxes, origin: tuple[float, float], resolution: float,
+    floor_z: float, zrange: tuple[float, float],
+) -> None:
+    """Add one box geom per rectangle, from its top down to ``floor_z``, and the floor."""
+    world = spec.worldbody
+    world.add_geom(
+        name="terrain_floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0.0, 0.0, 1.0],
+        pos=[0.0, 0.0, floor_z], material="stairkit_floor", group=TERRAIN_GROUP,
+    )
+    xy_min, xy_max = boxes.bounds_world(origin, resolution)
+    centre = 0.5 * (xy_min + xy_max)
+    half = 0.5 * (xy_max - xy_min)
+    z_centre = 0.5 * (boxes.top + floor_z)
+    z_half = 0.5 * (boxes.top - floor_z)
+    rgba = height_rgba(boxes.top, *zrange)
+    for k in range(len(boxes)):
+        world.add_geom(
+            name=f"terrain_box{k}", type=mujoco.mjtGeom.mjGEOM_BOX,
+            size=[half[k, 0], half[k, 1], z_half[k]],
+            pos=[centre[k, 0], centre[k, 1], z_centre[k]],
+            rgba=rgba[k], group=TERRAIN_GROUP,
+        )
+
+
+def _add_overview_camera(
+    spec: mujoco.MjSpec, origin: tuple[float, float], size_xy: tuple[float, float], top_z: float
+) -> None:
+    """A fixed camera looking at the whole extent from the south, 55 degrees up."""
+    target = np.array([origin[0] + 0.5 * size_xy[0], origin[1] + 0.5 * size_xy[1], top_z])
+    span = max(size_xy[0], size_xy[1], 1.0)
+    distance = 1.1 * span
+    elevation = np.deg2rad(55.0)
+    eye = target + distance * np.array([0.0, -np.cos(elevation), np.sin(elevation)])
+    spec.worldbody.add_camera(name="overview", pos=eye, quat=_look_at_quat(eye, target))
+    spec.worldbody.add_light(
+        name="sun", pos=[target[0], target[1], top_z + span + 5.0], dir=[0.3, 0.4, -1.0],
+        type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL, castshadow=True,
+        diffuse=[0.8, 0.8, 0.8], ambient=[0.25, 0.25, 0.25],
+    )
+
+
+def build_scene_spec(
+    emap: HeightGrid, robot: Any | None = None, start: Any | None = None, name: str = "stairkit"
+) -> tuple[mujoco.MjSpec, Boxes, float, StanceFeet | None]:
+    """Describe the scene as an :class:`mujoco.MjSpec` (nothing compiled yet).
+
+    Args:
+        emap: Elevation map (``heights`` (ny, nx), ``origin`` (xmin, ymin), ``resolution``).
+        robot: A :class:`~stairkit.robot.Robot`, or ``None`` for the terrain alone.
+        start: The world's ``start`` (``left``/``right`` = (x, y, yaw)), or ``None``.
+        name: Model name.
+
+    Returns:
+        ``(spec, boxes, floor_z, feet)``.
+
+    Raises:
+        SceneError: If a start foot is not on finite ground or the robot spec is unusable.
+    """
+    heights = np.asarray(emap.heights)
+    origin = (float(emap.origin[0]), float(emap.origin[1]))
+    resolution = float(emap.resolution)
+    boxes = decompose_boxes(heights)
+    zrange = height_range(heights)
+    lowest = float(boxes.top.min()) if len(boxes) else 0.0
+    top_z = float(boxes.top.max()) if len(boxes) else 0.0
+    floor_z = min(0.0, lowest) - HOLE_DEPTH
+    feet = feet_on_map(emap, start) if start is not None else None
+    if robot is not None:
+        spec = mount_robot_spec(robot, feet)
+    else:
+        spec = mujoco.MjSpec()
+    spec.modelname = name
+    _add_visuals(spec)
+    _add_terrain(spec, boxes, origin, resolution, floor_z, zrange)
+    ny, nx = heights.shape
+    _add_overview_camera(spec, origin, (nx * resolution, ny * resolution), top_z)
+    return spec, boxes, floor_z, feet
+
+
+def build_scene(
+    emap: HeightGrid, robot: Any | None = None, start: Any | None = None, name: str = "stairkit"
+) -> Scene:
+    """Build the self-contained MJCF scene of a world.
+
+    Args:
+        emap: Elevation map (``heights``, ``origin``, ``resolution``).
+        robot: A :class:`~stairkit.robot.Robot` (placed at its start stance), or ``None``.
+        start: The world's ``start``; required with a robot.
+        name: Model name (the world's name).
+
+    Returns:
+        The :class:`Scene`.
+
+    Raises:
+        SceneError: If the scene cannot be built or the XML does not load back in MuJoCo.
+    """
+    if robot is not None and start is None:
+        raise SceneError("build_scene: a robot needs a start stance")
+    spec, boxes, floor_z, feet = build_scene_spec(emap, robot, start, name)
+    try:
+        spec.compile()
+        xml = spec.to_xml()
+        model = mujoco.MjModel.from_xml_string(xml)
+    except (ValueError, mujoco.FatalError) as exc:
+        raise SceneError(f"scene {name!r}: MuJoCo rejected the scene: {exc}") from exc
+    start_qpos = None
+    root_body = None
+    if robot is not None:
+        key = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, START_KEY)
+        start_qpos = np.array(model.key_qpos[key], dtype=np.float64)
+        root_body = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, int(model.jnt_bodyid[0]))
+    top_z = float(boxes.top.max()) if len(boxes) else floor_z
+    return Scene(
+        xml=xml, n_boxes=len(boxes), floor_z=floor_z, top_z=top_z,
+        levels=np.unique(boxes.top),
+        start_qpos=start_qpos, root_body=root_body, feet=feet,
+    )
