@@ -52,6 +52,8 @@ gait:                          # paper §3.5
   beta: 1000.0
   horizon: 100                 # C
   delta: 0.01                  # [s]
+  initial_rest: 0.6            # standing still before the first slide of the box [s] (docs/gait.md)
+  rest: 2.0                    # standing still after the last step [s]
 
 control:                       # kinematic controller, actuators and simulation (docs/simulation.md)
   rate: 100.0                  # controller rate [Hz]
