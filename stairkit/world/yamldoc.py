@@ -1,0 +1,164 @@
+"""Safe YAML reading that remembers the line of every value.
+
+The text is composed into a node tree with :class:`yaml.SafeLoader` (never a non-safe
+loader) and converted to plain Python values here, so that each value's line is known.
+Only the plain YAML types are accepted (mapping, sequence, string, integer, float, boolean,
+null); explicit application tags (``!foo``, ``!!python/...``), merge keys (``<<``),
+aliases (``*name``), duplicate keys and non-text keys are rejected with a line number.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import yaml
+
+__all__ = ["Doc", "KeyPath", "YamlProblem", "compose_document", "format_path"]
+
+#: A key path into the document: mapping keys (str) and sequence indices (int).
+KeyPath = tuple[str | int, ...]
+
+_TAG = "tag:yaml.org,2002:"
+_SCALAR_TAGS = {_TAG + t for t in ("str", "int", "float", "bool", "null")}
+
+
+class YamlProblem(Exception):
+    """A document that is not acceptable YAML; ``line`` is 1-based."""
+
+    def __init__(self, line: int, message: str) -> None:
+        super().__init__(message)
+        self.line = line
+        self.message = message
+
+
+@dataclass
+class Doc:
+    """A parsed document: plain values plus the line of every node.
+
+    Attributes:
+        data: The document as dicts, lists and scalars.
+        lines: Line (1-based) of the value at each key path.
+        key_lines: Line of the mapping key at each key path.
+    """
+
+    data: Any
+    lines: dict[KeyPath, int] = field(default_factory=dict)
+    key_lines: dict[KeyPath, int] = field(default_factory=dict)
+
+    def line(self, path: KeyPath) -> int:
+        """Line of ``path``'s key if any, else of its value, else of the nearest ancestor."""
+        for end in range(len(path), -1, -1):
+            sub = path[:end]
+            if sub in self.key_lines:
+                return self.key_lines[sub]
+            if sub in self.lines:
+                return self.lines[sub]
+        return 1
+
+
+def format_path(path: KeyPath) -> str:
+    """Human form of a key path: ``patches[3].rect.size`` (``(document)`` for the root)."""
+    out = ""
+    for part in path:
+        if isinstance(part, int):
+            out += f"[{part}]"
+        else:
+            out += f".{part}" if out else str(part)
+    return out or "(document)"
+
+
+def _error_line(exc: yaml.YAMLError, text: str) -> int:
+    mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
+    if mark is not None:
+        return int(mark.line) + 1
+    position = getattr(exc, "position", None)
+    if isinstance(position, int):
+        return text.count("\n", 0, position) + 1
+    return 1
+
+
+class _Converter:
+    """Node tree to plain values, recording lines and rejecting non-plain YAML."""
+
+    def __init__(self) -> None:
+        self.doc = Doc(data=None)
+        self._seen: set[int] = set()
+        self._constructor = yaml.SafeLoader("")
+
+    def convert(self, node: yaml.Node, path: KeyPath) -> Any:
+        line = node.start_mark.line + 1
+        if id(node) in self._seen:
+            raise YamlProblem(line, "anchors and aliases (&name, *name) are not supported; "
+                              "write the value out")
+        self._seen.add(id(node))
+        self.doc.lines[path] = line
+        if isinstance(node, yaml.MappingNode):
+            return self._mapping(node, path, line)
+        if isinstance(node, yaml.SequenceNode):
+            if node.tag != _TAG + "seq":
+                raise YamlProblem(line, f"tag {node.tag!r} is not supported; use a plain list")
+            return [self.convert(item, path + (i,)) for i, item in enumerate(node.value)]
+        return self._scalar(node, line)
+
+    def _mapping(self, node: yaml.MappingNode, path: KeyPath, line: int) -> dict[str, Any]:
+        if node.tag != _TAG + "map":
+            raise YamlProblem(line, f"tag {node.tag!r} is not supported; use a plain mapping")
+        out: dict[str, Any] = {}
+        for key_node, value_node in node.value:
+            key_line = key_node.start_mark.line + 1
+            if not isinstance(key_node, yaml.ScalarNode) or key_node.tag == _TAG + "merge":
+                raise YamlProblem(key_line, "mapping keys must be plain names (no '<<' merge "
+                                  "keys, no lists or mappings as keys)")
+            key = self._scalar(key_node, key_line)
+            if not isinstance(key, str):
+                raise YamlProblem(key_line, f"mapping keys must be names, got {key!r}")
+            if key in out:
+                first = self.doc.key_lines[path + (key,)]
+                raise YamlProblem(key_line, f"duplicate key {key!r} (first given on line {first})")
+            self.doc.key_lines[path + (key,)] = key_line
+            out[key] = self.convert(value_node, path + (key,))
+        return out
+
+    def _scalar(self, node: yaml.Node, line: int) -> Any:
+        if not isinstance(node, yaml.ScalarNode):
+            raise YamlProblem(line, "expected a plain value")
+        if node.tag == _TAG + "timestamp":
+            return str(node.value)
+        if node.tag not in _SCALAR_TAGS:
+            raise YamlProblem(line, f"tag {node.tag!r} is not supported; only plain strings, "
+                              "numbers, booleans and null")
+        try:
+            return self._constructor.construct_object(node)
+        except (ValueError, TypeError, OverflowError, yaml.YAMLError) as exc:
+            raise YamlProblem(line, f"cannot read value {node.value!r}") from exc
+
+
+def compose_document(text: str) -> Doc:
+    """Parse one YAML document into plain values with line numbers.
+
+    Args:
+        text: The document text.
+
+    Returns:
+        The :class:`Doc`.
+
+    Raises:
+        YamlProblem: On a YAML syntax error, several documents, an empty document, or a
+            construct listed in the module docstring.
+    """
+    try:
+        root = yaml.compose(text, Loader=yaml.SafeLoader)
+    except yaml.YAMLError as exc:
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise YamlProblem(_error_line(exc, text), f"expected valid YAML ({problem})") from exc
+    except RecursionError as exc:
+        raise YamlProblem(1, "expected valid YAML (nesting too deep)") from exc
+    if root is None:
+        raise YamlProblem(1, "expected a mapping of world keys, got an empty document")
+    converter = _Converter()
+    try:
+        converter.doc.data = converter.convert(root, ())
+    except RecursionError as exc:
+        raise YamlProblem(1, "expected valid YAML (nesting too deep)") from exc
+    return converter.doc
