@@ -1,0 +1,186 @@
+"""A footstep planning problem: map arrays, robot numbers and task, validated once.
+
+:func:`build_problem` turns the inputs of :func:`~stairkit.planner.plan_footsteps` into a
+:class:`PlanningProblem` whose ``vector`` packs every number the compiled kernels read
+(indices ``P_*`` below), so that tests can inspect a problem apart from solving it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from stairkit.errors import PlannerError
+from stairkit.planner.requirements import LEFT, RIGHT, r1_footstep_ok_reference
+from stairkit.robot.params import PlannerParams
+from stairkit.world.criterion import CRITERIA, format_criterion, parse_criterion
+
+__all__ = [
+    "PlanningProblem",
+    "build_problem",
+    "criterion_weights",
+    "foot_code",
+    "FOOT_NAMES",
+]
+
+FOOT_NAMES = ("left", "right")
+
+# Indices of PlanningProblem.vector.
+P_HALF_LENGTH, P_HALF_WIDTH = 0, 1
+P_H_MIN, P_H_MAX, P_DH = 2, 3, 4
+P_R2 = 5  # nine entries: dx-, dx+, dy-, dy+, dz-, dz+, dtheta-, dtheta+, ell
+P_Z_B, P_R_B = 14, 15
+P_K_MU, P_K_GAMMA, P_R_NEIGH = 16, 17, 18
+P_W_STEPS, P_W_HEIGHT, P_W_CLEARANCE = 19, 20, 21
+P_GOAL_X, P_GOAL_Y, P_GOAL_R = 22, 23, 24
+P_XMIN, P_YMIN, P_XMAX, P_YMAX = 25, 26, 27, 28
+P_SWING_SAMPLES = 29
+P_SIZE = 30
+
+
+def foot_code(name: str) -> int:
+    """0 for ``left``, 1 for ``right``."""
+    if name not in FOOT_NAMES:
+        raise PlannerError(f"support foot {name!r}: expected 'left' or 'right'")
+    return LEFT if name == "left" else RIGHT
+
+
+def criterion_weights(criterion: str) -> np.ndarray:
+    """Weights (steps, height, clearance) of the edge costs l1, l2, l3 for a criterion.
+
+    Args:
+        criterion: ``steps``, ``height``, ``clearance`` or a weighted sum such as
+            ``steps+0.5*clearance`` (grammar of :func:`stairkit.world.parse_criterion`).
+    """
+    terms = dict(parse_criterion(criterion))
+    return np.array([terms.get(name, 0.0) for name in CRITERIA], dtype=np.float64)
+
+
+@dataclass(frozen=True)
+class PlanningProblem:
+    """Everything one planner run reads.
+
+    Attributes:
+        heights: Elevation map (ny, nx) float32 [m] (-inf hole, NaN unknown).
+        origin: Grid corner (xmin, ymin) [m].
+        resolution: Cell side [m].
+        clearance: Clearance map (ny, nx) float32 [m].
+        params: The robot's planner parameters.
+        foot_size: Sole (length, width) [m].
+        criterion: Canonical criterion text.
+        weights: Weights of (l1, l2, l3).
+        start_swing: Initial swing footstep (x, y, z, yaw).
+        start_support: Initial support footstep (x, y, z, yaw).
+        support_foot: Foot of the initial support (0 left, 1 right).
+        goal_center: Goal disc centre (x, y) [m].
+        goal_radius: Goal disc radius [m].
+        vector: Packed numbers for the kernels (indices ``P_*``).
+        prim_right: Catalogue for right support (n, 3) (dx, dy, dtheta).
+        prim_left: Catalogue for left support (n, 3).
+    """
+
+    heights: np.ndarray
+    origin: tuple[float, float]
+    resolution: float
+    clearance: np.ndarray
+    params: PlannerParams
+    foot_size: tuple[float, float]
+    criterion: str
+    weights: np.ndarray
+    start_swing: np.ndarray
+    start_support: np.ndarray
+    support_foot: int
+    goal_center: tuple[float, float]
+    goal_radius: float
+    vector: np.ndarray
+    prim_right: np.ndarray
+    prim_left: np.ndarray
+
+    @property
+    def extent(self) -> tuple[float, float, float, float]:
+        """(xmin, ymin, xmax, ymax) of the map [m]."""
+        ny, nx = self.heights.shape
+        x0, y0 = self.origin
+        return (x0, y0, x0 + nx * self.resolution, y0 + ny * self.resolution)
+
+    @property
+    def r2_bounds(self) -> np.ndarray:
+        """R2 bounds (dx-, dx+, dy-, dy+, dz-, dz+, dtheta-, dtheta+, ell)."""
+        return self.vector[P_R2:P_R2 + 9]
+
+    @property
+    def half_footprint(self) -> tuple[float, float]:
+        """Half length and half width of the enlarged footprint of R1 [m]."""
+        return float(self.vector[P_HALF_LENGTH]), float(self.vector[P_HALF_WIDTH])
+
+
+def _pose(name: str, value: tuple[float, ...]) -> np.ndarray:
+    pose = np.asarray(value, dtype=np.float64).reshape(-1)
+    if pose.shape != (4,) or not np.isfinite(pose[[0, 1, 3]]).all():
+        raise PlannerError(f"{name}: expected a finite footstep (x, y, z, yaw), got {value!r}")
+    return pose
+
+
+def build_problem(heights: np.ndarray, origin: tuple[float, float], resolution: float,
+                  clearance: np.ndarray | None, start_swing: tuple[float, ...],
+                  start_support: tuple[float, ...], support_foot: str,
+                  goal_center: tuple[float, float], goal_radius: float, params: PlannerParams,
+                  foot_size: tuple[float, float], criterion: str = "steps",
+                  swing_samples: int = 41) -> PlanningProblem:
+    """Validate the inputs of a planner run and pack them.
+
+    Raises:
+        PlannerError: If the start stance violates R1 or the goal is not a disc.
+        InputError: On an unknown criterion (the message lists the valid ones).
+    """
+    heights = np.ascontiguousarray(heights, dtype=np.float32)
+    if heights.ndim != 2 or min(heights.shape) < 1:
+        raise PlannerError(f"elevation map: expected a 2-D array, got shape {heights.shape}")
+    if clearance is None:
+        clearance = np.full(heights.shape, np.inf, dtype=np.float32)
+    clearance = np.ascontiguousarray(clearance, dtype=np.float32)
+    if clearance.shape != heights.shape:
+        raise PlannerError(f"clearance map shape {clearance.shape} differs from the "
+                           f"elevation map's {heights.shape}")
+    if not (goal_radius > 0 and math.isfinite(goal_radius)):
+        raise PlannerError(f"goal radius: expected a positive number, got {goal_radius!r}")
+    weights = criterion_weights(criterion)
+    swing = _pose("start swing footstep", start_swing)
+    support = _pose("start support footstep", start_support)
+    foot = foot_code(support_foot)
+    x0, y0 = float(origin[0]), float(origin[1])
+    half_length = 0.5 * foot_size[0] + params.footprint_margin
+    half_width = 0.5 * foot_size[1] + params.footprint_margin
+    for name, pose in (("swing", swing), ("support", support)):
+        if not r1_footstep_ok_reference(heights, x0, y0, resolution, pose[0], pose[1], pose[2],
+                                        pose[3], half_length, half_width):
+            raise PlannerError(
+                f"start {name} footstep at ({pose[0]:.3f}, {pose[1]:.3f}) violates R1: its "
+                f"enlarged footprint does not lie on one patch of height {pose[2]:.3f} m"
+            )
+    ny, nx = heights.shape
+    vector = np.zeros(P_SIZE)
+    vector[P_HALF_LENGTH], vector[P_HALF_WIDTH] = half_length, half_width
+    vector[P_H_MIN], vector[P_H_MAX], vector[P_DH] = params.h_min, params.h_max, params.dh
+    vector[P_R2:P_R2 + 9] = (params.dx_minus, params.dx_plus, params.dy_minus, params.dy_plus,
+                             params.dz_minus, params.dz_plus, params.dtheta_minus,
+                             params.dtheta_plus, params.ell)
+    vector[P_Z_B], vector[P_R_B] = params.z_b, params.r_b
+    vector[P_K_MU], vector[P_K_GAMMA], vector[P_R_NEIGH] = (params.k_mu, params.k_gamma,
+                                                           params.r_neigh)
+    vector[P_W_STEPS:P_W_CLEARANCE + 1] = weights
+    vector[P_GOAL_X], vector[P_GOAL_Y], vector[P_GOAL_R] = goal_center[0], goal_center[1], goal_radius
+    vector[P_XMIN:P_YMAX + 1] = (x0, y0, x0 + nx * resolution, y0 + ny * resolution)
+    vector[P_SWING_SAMPLES] = swing_samples
+    return PlanningProblem(
+        heights=heights, origin=(x0, y0), resolution=float(resolution), clearance=clearance,
+        params=params, foot_size=(float(foot_size[0]), float(foot_size[1])),
+        criterion=format_criterion(parse_criterion(criterion)), weights=weights,
+        start_swing=swing, start_support=support, support_foot=foot,
+        goal_center=(float(goal_center[0]), float(goal_center[1])),
+        goal_radius=float(goal_radius), vector=vector,
+        prim_right=np.ascontiguousarray(params.primitives_right_support, dtype=np.float64),
+        prim_left=np.ascontiguousarray(params.primitives_left_support, dtype=np.float64),
+    )

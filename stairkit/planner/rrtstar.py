@@ -1,0 +1,171 @@
+"""Off-line RRT* footstep planner driver (paper §3.2, Algorithm 1).
+
+:func:`run_rrtstar` roots the tree at the initial stance, calls the compiled loop of
+:mod:`~stairkit.planner.rrtstar_kernel` in chunks until the budget is spent (wall time)
+or exactly N iterations ran (deterministic), and retrieves the best plan by eq. (8).
+:func:`warm_up` compiles (or loads from the numba cache) every kernel on a tiny map, so
+that compilation never eats into a timed budget.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from stairkit.errors import PlannerError
+from stairkit.planner.problem import PlanningProblem, build_problem
+from stairkit.planner.rrtstar_kernel import expand_tree
+from stairkit.planner.spatial import make_grid_geometry
+from stairkit.planner.tree import GRID_CELL, TreeArrays, allocate_tree, grow_tree
+from stairkit.robot.params import PlannerParams
+
+__all__ = [
+    "TreeSearch", "run_rrtstar", "warm_up", "compile_time", "seed_state", "goal_vertices",
+    "new_tree",
+]
+
+_CHUNK_MIN, _CHUNK_MAX = 64, 65536
+_WARM: dict[str, float] = {}
+
+
+@dataclass
+class TreeSearch:
+    """Result of a tree search, before it is turned into a footstep plan.
+
+    Attributes:
+        tree: The final tree.
+        best: Vertex v* of eq. (8), or -1 when no vertex reached the goal.
+        iterations: Iterations run.
+        time_s: Wall time of the search [s] (compilation excluded).
+        closest_goal_distance: Smallest planar distance from a support footstep to the goal
+            centre [m].
+    """
+
+    tree: TreeArrays
+    best: int
+    iterations: int
+    time_s: float
+    closest_goal_distance: float
+
+
+def seed_state(seed: int) -> np.ndarray:
+    """xorshift64* state for ``seed``: one splitmix64 step, never zero."""
+    z = (int(seed) + 0x9E3779B97F4A7C15) & 0xFFFFFFFFFFFFFFFF
+    z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & 0xFFFFFFFFFFFFFFFF
+    z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) & 0xFFFFFFFFFFFFFFFF
+    z ^= z >> 31
+    return np.array([z or 1], dtype=np.uint64)
+
+
+def _call(problem: PlanningProblem, tree: TreeArrays, rng: np.ndarray, n_iter: int) -> int:
+    return int(expand_tree(
+        n_iter, problem.heights, problem.origin[0], problem.origin[1], problem.resolution,
+        problem.clearance, problem.vector, problem.prim_right, problem.prim_left, rng,
+        tree.swg, tree.sup, tree.mid, tree.sup_foot, tree.parent, tree.first_child,
+        tree.next_sibling, tree.cost, tree.apex, tree.alive, tree.sup_head, tree.sup_next,
+        tree.sup_cell, tree.mid_head, tree.mid_next, tree.mid_cell, tree.geo, tree.buf_index,
+        tree.buf_value, tree.buf_child, tree.stack, tree.counts,
+    ))
+
+
+def goal_vertices(problem: PlanningProblem, tree: TreeArrays) -> tuple[np.ndarray, np.ndarray]:
+    """Alive vertices whose support point lies in the goal disc, and all distances.
+
+    Returns:
+        (indices of V_goal, planar distance of every used slot's support to the goal centre).
+    """
+    n = tree.n
+    gx, gy = problem.goal_center
+    dist = np.hypot(tree.sup[:n, 0] - gx, tree.sup[:n, 1] - gy)
+    dist[tree.alive[:n] == 0] = np.inf
+    return np.flatnonzero(dist <= problem.goal_radius), dist
+
+
+def new_tree(problem: PlanningProblem, capacity: int = 4096) -> TreeArrays:
+    """A tree rooted at the problem's initial stance."""
+    x0, y0, x1, y1 = problem.extent
+    geo = make_grid_geometry(x0, y0, x1, y1, GRID_CELL)
+    return allocate_tree(problem.start_swing, problem.start_support, problem.support_foot,
+                         geo, capacity)
+
+
+def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
+                iterations: int | None = None, seed: int = 0,
+                tree: TreeArrays | None = None) -> TreeSearch:
+    """Expand the tree for a wall-time ``budget`` [s] or exactly ``iterations``.
+
+    Args:
+        problem: The planning problem.
+        budget: Wall-time budget [s] (ignored when ``iterations`` is given).
+        iterations: Exact number of iterations: the run is then deterministic.
+        seed: Random seed.
+        tree: A tree to keep expanding (default: a new one rooted at the start stance).
+
+    Raises:
+        PlannerError: If neither a positive budget nor a positive iteration count is given.
+    """
+    if iterations is None and (budget is None or not budget > 0):
+        raise PlannerError(f"budget: expected a positive number of seconds, got {budget!r}")
+    if iterations is not None and iterations < 0:
+        raise PlannerError(f"iterations: expected a non-negative integer, got {iterations}")
+    warm_up(problem.params, problem.foot_size)
+    tree = tree if tree is not None else new_tree(problem)
+    rng = seed_state(seed)
+    done = 0
+    start = time.perf_counter()
+    chunk = _CHUNK_MIN
+    while True:
+        if iterations is not None:
+            todo = min(iterations - done, _CHUNK_MAX)
+            if todo <= 0:
+                break
+        else:
+            left = budget - (time.perf_counter() - start)  # type: ignore[operator]
+            if left <= 0:
+                break
+            todo = chunk
+        t0 = time.perf_counter()
+        ran = _call(problem, tree, rng, todo)
+        done += ran
+        if ran < todo:
+            grow_tree(tree)
+        if iterations is None and ran > 0:
+            # Aim at chunks of about 1/50 of the budget or 20 ms, whichever is smaller.
+            per_iter = (time.perf_counter() - t0) / ran
+            target = min(0.02, budget / 50.0)  # type: ignore[operator]
+            left = budget - (time.perf_counter() - start)  # type: ignore[operator]
+            chunk = int(min(max(min(target, left) / max(per_iter, 1e-9), _CHUNK_MIN), _CHUNK_MAX))
+    elapsed = time.perf_counter() - start
+    goal, dist = goal_vertices(problem, tree)
+    best = int(goal[np.argmin(tree.cost[goal])]) if goal.size else -1
+    closest = float(dist.min()) if dist.size else float("inf")
+    return TreeSearch(tree=tree, best=best, iterations=done, time_s=elapsed,
+                      closest_goal_distance=closest)
+
+
+def warm_up(params: PlannerParams, foot_size: tuple[float, float]) -> float:
+    """Compile or load every kernel once (on a 0.8 m flat map); return the time it took [s].
+
+    Later calls return 0 immediately.
+    """
+    if "rrtstar" in _WARM:
+        return 0.0
+    start = time.perf_counter()
+    heights = np.zeros((40, 40), dtype=np.float32)
+    problem = build_problem(heights, (0.0, 0.0), 0.02, np.ones_like(heights),
+                            (0.4, 0.525, 0.0, 0.0), (0.4, 0.275, 0.0, 0.0), "right",
+                            (0.6, 0.4), 0.1, params, foot_size, "steps+height+clearance")
+    tree = new_tree(problem, capacity=8)
+    rng = seed_state(0)
+    for _ in range(3):
+        if _call(problem, tree, rng, 50) < 50:
+            grow_tree(tree)
+    _WARM["rrtstar"] = time.perf_counter() - start
+    return _WARM["rrtstar"]
+
+
+def compile_time() -> float:
+    """Time the first :func:`warm_up` took in this process [s] (0 before it ran)."""
+    return _WARM.get("rrtstar", 0.0)

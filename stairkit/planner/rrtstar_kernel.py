@@ -1,0 +1,350 @@
+"""Compiled RRT* iteration loop (paper §3.2.3, Procedure 1) over :class:`TreeArrays`.
+
+One call runs up to ``n_iter`` iterations of: sample a point, nearest vertex by mu,
+candidate footstep from the catalogue, R1-R3, choose parent, add vertex, rewire
+(with swing regeneration of the children and removal of the subtrees whose swing
+fails, footnote 8). It stops early, before touching anything, when the tree is full, so
+the driver can grow the arrays and call again: results never depend on how a run is cut
+into calls. Randomness comes from a xorshift64* state in ``rng`` only.
+
+Neighbourhoods (docs/planner.md, "r_neigh"): eq. (4) with the footstep the new stance
+is relocated to. Choose-parent examines N(v_near), the stances of the same identity whose
+support lies within ``r_neigh`` of f_sup^near; rewire examines the children of N(v_new).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from stairkit.planner.grid_cells import wrap_angle
+from stairkit.planner.problem import (
+    P_DH,
+    P_H_MAX,
+    P_H_MIN,
+    P_HALF_LENGTH,
+    P_HALF_WIDTH,
+    P_K_GAMMA,
+    P_K_MU,
+    P_R2,
+    P_R_B,
+    P_R_NEIGH,
+    P_SWING_SAMPLES,
+    P_W_CLEARANCE,
+    P_W_HEIGHT,
+    P_W_STEPS,
+    P_XMAX,
+    P_XMIN,
+    P_YMAX,
+    P_YMIN,
+    P_Z_B,
+)
+from stairkit.planner.requirements import apply_primitive, body_clear, r1_footstep_ok, r2_stance_ok
+from stairkit.planner.spatial import grid_collect, grid_insert, grid_remove, nearest_by_mu
+from stairkit.planner.swing import swing_min_apex
+
+__all__ = ["expand_tree", "edge_cost", "random_unit", "step_apex"]
+
+_COST_TOL = 1e-9
+
+
+@njit(cache=True)
+def random_unit(rng: np.ndarray) -> float:
+    """Next number in [0, 1) of the xorshift64* generator held in ``rng[0]`` (uint64)."""
+    x = rng[0]
+    x ^= x >> np.uint64(12)
+    x ^= x << np.uint64(25)
+    x ^= x >> np.uint64(27)
+    rng[0] = x
+    out = x * np.uint64(0x2545F4914F6CDD1D)
+    return float(out >> np.uint64(11)) * (1.0 / 9007199254740992.0)
+
+
+@njit(cache=True)
+def edge_cost(P: np.ndarray, clearance: np.ndarray, x0: float, y0: float, res: float,
+              swing_z: float, x: float, y: float, z: float) -> float:
+    """Weighted edge cost w1*l1 + w2*l2 + w3*l3, eqs. (5)-(7).
+
+    ``swing_z`` is the height the swing foot leaves; (x, y, z) the footstep it lands on,
+    the new support, whose clearance sigma gives l3 = 1/sigma.
+    """
+    cost = P[P_W_STEPS] + P[P_W_HEIGHT] * abs(z - swing_z)
+    if P[P_W_CLEARANCE] > 0.0:
+        ix = min(max(int(math.floor((x - x0) / res)), 0), clearance.shape[1] - 1)
+        iy = min(max(int(math.floor((y - y0) / res)), 0), clearance.shape[0] - 1)
+        sigma = clearance[iy, ix]
+        if sigma < res:
+            sigma = res
+        if math.isfinite(sigma):
+            cost += P[P_W_CLEARANCE] / sigma
+    return cost
+
+
+@njit(cache=True)
+def step_apex(heights: np.ndarray, x0: float, y0: float, res: float, P: np.ndarray,
+              swg: np.ndarray, sup: np.ndarray, support_foot: int, target: np.ndarray) -> float:
+    """R2 and R3 of the step from stance (swg, sup) to ``target``; its swing apex or -1.
+
+    R1 of ``target`` is the caller's (it does not depend on the stance).
+    """
+    if not r2_stance_ok(support_foot, sup[0], sup[1], sup[2], sup[3], target[0], target[1],
+                        target[2], target[3], P[P_R2:P_R2 + 9]):
+        return -1.0
+    if not body_clear(heights, x0, y0, res, sup[0], sup[1], sup[2], target[0], target[1],
+                      target[2], P[P_Z_B], P[P_R_B]):
+        return -1.0
+    return swing_min_apex(heights, x0, y0, res, swg[0], swg[1], swg[2], swg[3], target[0],
+                          target[1], target[2], target[3], P[P_HALF_LENGTH], P[P_HALF_WIDTH],
+                          P[P_H_MIN], P[P_H_MAX], P[P_DH], int(P[P_SWING_SAMPLES]))
+
+
+@njit(cache=True)
+def _gamma(a: np.ndarray, b: np.ndarray, k_gamma: float) -> float:
+    """Footstep-to-footstep metric gamma, eq. (4) [m]."""
+    d = math.sqrt((a[0] - b[0]) ** 2 + (a[1] - b[1]) ** 2 + (a[2] - b[2]) ** 2)
+    return d + k_gamma * abs(wrap_angle(a[3] - b[3]))
+
+
+@njit(cache=True)
+def _set_mid(mid: np.ndarray, v: int, swg: np.ndarray, sup: np.ndarray) -> None:
+    mid[v, 0] = 0.5 * (swg[v, 0] + sup[v, 0])
+    mid[v, 1] = 0.5 * (swg[v, 1] + sup[v, 1])
+    mid[v, 2] = wrap_angle(swg[v, 3] + 0.5 * wrap_angle(sup[v, 3] - swg[v, 3]))
+
+
+@njit(cache=True)
+def _attach(parent: np.ndarray, first_child: np.ndarray, next_sibling: np.ndarray, v: int,
+            p: int) -> None:
+    parent[v] = p
+    next_sibling[v] = first_child[p]
+    first_child[p] = v
+
+
+@njit(cache=True)
+def _detach(parent: np.ndarray, first_child: np.ndarray, next_sibling: np.ndarray,
+            v: int) -> None:
+    p = parent[v]
+    prev = -1
+    cur = first_child[p]
+    while cur != -1:
+        if cur == v:
+            if prev == -1:
+                first_child[p] = next_sibling[cur]
+            else:
+                next_sibling[prev] = next_sibling[cur]
+            break
+        prev = cur
+        cur = next_sibling[cur]
+    parent[v] = -1
+    next_sibling[v] = -1
+
+
+@njit(cache=True)
+def _is_ancestor(parent: np.ndarray, a: int, v: int) -> bool:
+    """Whether ``a`` is ``v`` or one of its ancestors."""
+    cur = v
+    while cur != -1:
+        if cur == a:
+            return True
+        cur = parent[cur]
+    return False
+
+
+@njit(cache=True)
+def expand_tree(n_iter: int, heights: np.ndarray, x0: float, y0: float, res: float,
+                clearance: np.ndarray, P: np.ndarray, prim_right: np.ndarray,
+                prim_left: np.ndarray, rng: np.ndarray, swg: np.ndarray, sup: np.ndarray,
+                mid: np.ndarray, sup_foot: np.ndarray, parent: np.ndarray,
+                first_child: np.ndarray, next_sibling: np.ndarray, cost: np.ndarray,
+                apex: np.ndarray, alive: np.ndarray, sup_head: np.ndarray, sup_next: np.ndarray,
+                sup_cell: np.ndarray, mid_head: np.ndarray, mid_next: np.ndarray,
+                mid_cell: np.ndarray, geo: np.ndarray, buf_index: np.ndarray,
+                buf_value: np.ndarray, buf_child: np.ndarray, stack: np.ndarray,
+                counts: np.ndarray) -> int:
+    """Run up to ``n_iter`` RRT* iterations; return how many ran (fewer only when full)."""
+    capacity = cost.shape[0]
+    r_neigh = P[P_R_NEIGH]
+    k_gamma = P[P_K_GAMMA]
+    cand = np.empty(4)
+    for it in range(n_iter):
+        if counts[0] >= capacity:
+            return it
+        # Selecting a vertex for expansion.
+        px = P[P_XMIN] + random_unit(rng) * (P[P_XMAX] - P[P_XMIN])
+        py = P[P_YMIN] + random_unit(rng) * (P[P_YMAX] - P[P_YMIN])
+        u_prim = random_unit(rng)
+        near = nearest_by_mu(mid_head, mid_next, geo, mid, px, py, P[P_K_MU])
+        # Generating a candidate vertex.
+        foot = sup_foot[near]
+        prims = prim_right if foot == 1 else prim_left
+        k = min(int(u_prim * prims.shape[0]), prims.shape[0] - 1)
+        cx, cy, cz, cyaw = apply_primitive(heights, x0, y0, res, sup[near, 0], sup[near, 1],
+                                           sup[near, 3], prims[k, 0], prims[k, 1], prims[k, 2])
+        cand[0] = cx
+        cand[1] = cy
+        cand[2] = cz
+        cand[3] = cyaw
+        if not r1_footstep_ok(heights, x0, y0, res, cx, cy, cz, cyaw, P[P_HALF_LENGTH],
+                              P[P_HALF_WIDTH]):
+            continue
+        h_best = step_apex(heights, x0, y0, res, P, swg[near], sup[near], foot, cand)
+        if h_best < 0.0:
+            continue
+        # Choosing a parent among N(v_near), cheapest first.
+        best = near
+        c_best = cost[near] + edge_cost(P, clearance, x0, y0, res, swg[near, 2], cx, cy, cz)
+        m = grid_collect(sup_head, sup_next, geo, sup[near, 0], sup[near, 1], r_neigh, buf_index)
+        q = 0
+        for j in range(m):
+            v = buf_index[j]
+            if v == near or alive[v] == 0 or sup_foot[v] != foot:
+                continue
+            if _gamma(sup[near], sup[v], k_gamma) > r_neigh:
+                continue
+            c = cost[v] + edge_cost(P, clearance, x0, y0, res, swg[v, 2], cx, cy, cz)
+            if c >= c_best - _COST_TOL:
+                continue
+            # Insertion sort by (cost, index): deterministic order.
+            pos = q
+            while pos > 0 and (buf_value[pos - 1] > c or (buf_value[pos - 1] == c
+                                                          and buf_index[pos - 1] > v)):
+                buf_value[pos] = buf_value[pos - 1]
+                buf_index[pos] = buf_index[pos - 1]
+                pos -= 1
+            buf_value[pos] = c
+            buf_index[pos] = v
+            q += 1
+        for j in range(q):
+            v = buf_index[j]
+            h = step_apex(heights, x0, y0, res, P, swg[v], sup[v], foot, cand)
+            if h >= 0.0:
+                best = v
+                c_best = buf_value[j]
+                h_best = h
+                break
+        # Adding v_new = (f_sup^min, f_sup^cand) as a child of v_min.
+        new = counts[0]
+        counts[0] += 1
+        counts[1] += 1
+        for d in range(4):
+            swg[new, d] = sup[best, d]
+            sup[new, d] = cand[d]
+        sup_foot[new] = 1 - foot
+        first_child[new] = -1
+        _attach(parent, first_child, next_sibling, new, best)
+        cost[new] = c_best
+        apex[new] = h_best
+        alive[new] = 1
+        _set_mid(mid, new, swg, sup)
+        grid_insert(sup_head, sup_next, sup_cell, geo, new, cx, cy)
+        grid_insert(mid_head, mid_next, mid_cell, geo, new, mid[new, 0], mid[new, 1])
+        _rewire(new, heights, x0, y0, res, clearance, P, swg, sup, mid, sup_foot, parent,
+                first_child, next_sibling, cost, apex, alive, sup_head, sup_next, sup_cell,
+                mid_head, mid_next, mid_cell, geo, buf_index, buf_child, stack, counts)
+    return n_iter
+
+
+@njit(cache=True)
+def _rewire(new: int, heights: np.ndarray, x0: float, y0: float, res: float,
+            clearance: np.ndarray, P: np.ndarray, swg: np.ndarray, sup: np.ndarray,
+            mid: np.ndarray, sup_foot: np.ndarray, parent: np.ndarray, first_child: np.ndarray,
+            next_sibling: np.ndarray, cost: np.ndarray, apex: np.ndarray, alive: np.ndarray,
+            sup_head: np.ndarray, sup_next: np.ndarray, sup_cell: np.ndarray,
+            mid_head: np.ndarray, mid_next: np.ndarray, mid_cell: np.ndarray, geo: np.ndarray,
+            buf_index: np.ndarray, buf_child: np.ndarray, stack: np.ndarray,
+            counts: np.ndarray) -> None:
+    """Rewire the children v' of N(v_new) through v_new when that lowers c(v')."""
+    r_neigh = P[P_R_NEIGH]
+    foot = sup_foot[new]
+    m = grid_collect(sup_head, sup_next, geo, sup[new, 0], sup[new, 1], r_neigh, buf_index)
+    q = 0
+    for j in range(m):
+        p = buf_index[j]
+        if p == new or alive[p] == 0 or sup_foot[p] != foot:
+            continue
+        if _gamma(sup[new], sup[p], P[P_K_GAMMA]) > r_neigh:
+            continue
+        child = first_child[p]
+        while child != -1:
+            buf_child[q] = child
+            q += 1
+            child = next_sibling[child]
+    for j in range(q):
+        v = buf_child[j]
+        if alive[v] == 0:
+            continue
+        c = cost[new] + edge_cost(P, clearance, x0, y0, res, swg[new, 2], sup[v, 0], sup[v, 1],
+                                  sup[v, 2])
+        if c >= cost[v] - _COST_TOL or _is_ancestor(parent, v, new):
+            continue
+        h = step_apex(heights, x0, y0, res, P, swg[new], sup[new], foot, sup[v])
+        if h < 0.0:
+            continue
+        # Relocate the swing footstep of v' to f_sup^new and hang v' under v_new.
+        _detach(parent, first_child, next_sibling, v)
+        _attach(parent, first_child, next_sibling, v, new)
+        for d in range(4):
+            swg[v, d] = sup[new, d]
+        apex[v] = h
+        grid_remove(mid_head, mid_next, mid_cell, v)
+        _set_mid(mid, v, swg, sup)
+        grid_insert(mid_head, mid_next, mid_cell, geo, v, mid[v, 0], mid[v, 1])
+        counts[2] += 1
+        # Regenerate the swings of the children of v' (their lift-off point moved).
+        child = first_child[v]
+        while child != -1:
+            following = next_sibling[child]
+            hc = swing_min_apex(heights, x0, y0, res, swg[v, 0], swg[v, 1], swg[v, 2],
+                                swg[v, 3], sup[child, 0], sup[child, 1], sup[child, 2],
+                                sup[child, 3], P[P_HALF_LENGTH], P[P_HALF_WIDTH], P[P_H_MIN],
+                                P[P_H_MAX], P[P_DH], int(P[P_SWING_SAMPLES]))
+            if hc < 0.0:
+                _remove_subtree(child, parent, first_child, next_sibling, alive, sup_head,
+                                sup_next, sup_cell, mid_head, mid_next, mid_cell, stack, counts)
+            else:
+                apex[child] = hc
+            child = following
+        # c(v') and every cost below it.
+        cost[v] = c
+        top = 0
+        stack[top] = v
+        top += 1
+        while top > 0:
+            top -= 1
+            u = stack[top]
+            child = first_child[u]
+            while child != -1:
+                cost[child] = cost[u] + edge_cost(P, clearance, x0, y0, res, swg[u, 2],
+                                                  sup[child, 0], sup[child, 1], sup[child, 2])
+                stack[top] = child
+                top += 1
+                child = next_sibling[child]
+
+
+@njit(cache=True)
+def _remove_subtree(root: int, parent: np.ndarray, first_child: np.ndarray,
+                    next_sibling: np.ndarray, alive: np.ndarray, sup_head: np.ndarray,
+                    sup_next: np.ndarray, sup_cell: np.ndarray, mid_head: np.ndarray,
+                    mid_next: np.ndarray, mid_cell: np.ndarray, stack: np.ndarray,
+                    counts: np.ndarray) -> None:
+    """Remove the subtree rooted at ``root`` (root included) from the tree (footnote 8)."""
+    _detach(parent, first_child, next_sibling, root)
+    top = 0
+    stack[top] = root
+    top += 1
+    while top > 0:
+        top -= 1
+        u = stack[top]
+        alive[u] = 0
+        grid_remove(sup_head, sup_next, sup_cell, u)
+        grid_remove(mid_head, mid_next, mid_cell, u)
+        counts[1] -= 1
+        counts[3] += 1
+        child = first_child[u]
+        while child != -1:
+            stack[top] = child
+            top += 1
+            child = next_sibling[child]
+        first_child[u] = -1

@@ -1,0 +1,157 @@
+"""Uniform grid hash over planar points, updated incrementally (numba).
+
+The tree keeps two of these: one over support-foot positions (for the neighbourhoods of
+eq. (4); support footsteps never move) and one over stance midpoints (for the nearest
+vertex under mu; a midpoint moves when rewiring relocates the swing foot). Each grid is
+a singly linked list per cell: ``head[cell]`` is the first vertex, ``nxt[v]`` the next
+one, ``cell_of[v]`` the cell holding ``v`` (-1: none).
+
+``geo`` is ``(x0, y0, cell, nx, ny)`` as float64: grid corner [m], cell side [m], counts.
+Points outside the grid are clamped into the border cells, which keeps queries exact
+because they only use the cells as buckets and compare true distances.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from stairkit.planner.grid_cells import wrap_angle
+
+__all__ = [
+    "make_grid_geometry",
+    "grid_cell",
+    "grid_insert",
+    "grid_remove",
+    "grid_collect",
+    "nearest_by_mu",
+    "mu_metric",
+]
+
+
+def make_grid_geometry(xmin: float, ymin: float, xmax: float, ymax: float,
+                       cell: float) -> np.ndarray:
+    """``geo`` array of a grid covering [xmin, xmax] x [ymin, ymax] with square cells."""
+    nx = max(1, int(math.ceil((xmax - xmin) / cell)))
+    ny = max(1, int(math.ceil((ymax - ymin) / cell)))
+    return np.array([xmin, ymin, cell, nx, ny], dtype=np.float64)
+
+
+@njit(cache=True)
+def _cell_xy(geo: np.ndarray, x: float, y: float) -> tuple[int, int]:
+    nx = int(geo[3])
+    ny = int(geo[4])
+    ix = min(max(int(math.floor((x - geo[0]) / geo[2])), 0), nx - 1)
+    iy = min(max(int(math.floor((y - geo[1]) / geo[2])), 0), ny - 1)
+    return ix, iy
+
+
+@njit(cache=True)
+def grid_cell(geo: np.ndarray, x: float, y: float) -> int:
+    """Flat index of the (clamped) cell containing (x, y)."""
+    ix, iy = _cell_xy(geo, x, y)
+    return iy * int(geo[3]) + ix
+
+
+@njit(cache=True)
+def grid_insert(head: np.ndarray, nxt: np.ndarray, cell_of: np.ndarray, geo: np.ndarray,
+                v: int, x: float, y: float) -> None:
+    """Insert vertex ``v`` at (x, y) at the front of its cell's list."""
+    cell = grid_cell(geo, x, y)
+    nxt[v] = head[cell]
+    head[cell] = v
+    cell_of[v] = cell
+
+
+@njit(cache=True)
+def grid_remove(head: np.ndarray, nxt: np.ndarray, cell_of: np.ndarray, v: int) -> None:
+    """Unlink vertex ``v`` from its cell's list (no-op if it is in none)."""
+    cell = cell_of[v]
+    if cell < 0:
+        return
+    prev = -1
+    cur = head[cell]
+    while cur != -1:
+        if cur == v:
+            if prev == -1:
+                head[cell] = nxt[cur]
+            else:
+                nxt[prev] = nxt[cur]
+            break
+        prev = cur
+        cur = nxt[cur]
+    nxt[v] = -1
+    cell_of[v] = -1
+
+
+@njit(cache=True)
+def grid_collect(head: np.ndarray, nxt: np.ndarray, geo: np.ndarray, x: float, y: float,
+                 radius: float, out: np.ndarray) -> int:
+    """Write into ``out`` every vertex of the cells meeting the square of half side ``radius``.
+
+    The caller filters by the true metric. Returns the number written.
+    """
+    ix_lo, iy_lo = _cell_xy(geo, x - radius, y - radius)
+    ix_hi, iy_hi = _cell_xy(geo, x + radius, y + radius)
+    nx = int(geo[3])
+    count = 0
+    for iy in range(iy_lo, iy_hi + 1):
+        for ix in range(ix_lo, ix_hi + 1):
+            v = head[iy * nx + ix]
+            while v != -1:
+                if count < out.shape[0]:
+                    out[count] = v
+                    count += 1
+                v = nxt[v]
+    return count
+
+
+@njit(cache=True)
+def mu_metric(mx: float, my: float, myaw: float, px: float, py: float, k_mu: float) -> float:
+    """Vertex-to-point metric mu: distance plus k_mu times the heading error [m]."""
+    dx = px - mx
+    dy = py - my
+    dist = math.sqrt(dx * dx + dy * dy)
+    if dist == 0.0:
+        return 0.0
+    return dist + k_mu * abs(wrap_angle(math.atan2(dy, dx) - myaw))
+
+
+@njit(cache=True)
+def nearest_by_mu(head: np.ndarray, nxt: np.ndarray, geo: np.ndarray, mid: np.ndarray,
+                  px: float, py: float, k_mu: float) -> int:
+    """Vertex minimizing mu(v, p), searching rings of cells outwards (exact).
+
+    ``mid[v] = (x, y, yaw)`` of the stance midpoint and sagittal axis. Rings stop once
+    their distance lower bound exceeds the best mu found (mu >= planar distance).
+    Ties go to the lower vertex index. Returns -1 for an empty grid.
+    """
+    nx = int(geo[3])
+    ny = int(geo[4])
+    cx, cy = _cell_xy(geo, px, py)
+    best = -1
+    best_mu = np.inf
+    max_ring = max(nx, ny)
+    for ring in range(max_ring + 1):
+        if best != -1 and (ring - 1) * geo[2] > best_mu:
+            break
+        for iy in range(cy - ring, cy + ring + 1):
+            if iy < 0 or iy >= ny:
+                continue
+            step = 1 if (iy == cy - ring or iy == cy + ring) else 2 * ring
+            ix = cx - ring
+            while ix <= cx + ring:
+                if 0 <= ix < nx:
+                    v = head[iy * nx + ix]
+                    while v != -1:
+                        mu = mu_metric(mid[v, 0], mid[v, 1], mid[v, 2], px, py, k_mu)
+                        if mu < best_mu or (mu == best_mu and v < best):
+                            best_mu = mu
+                            best = v
+                        v = nxt[v]
+                if step == 0:
+                    break
+                ix += step
+    return best
