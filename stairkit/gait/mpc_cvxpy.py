@@ -13,10 +13,9 @@ from dataclasses import dataclass
 import cvxpy as cp
 import numpy as np
 
-from stairkit.errors import GaitError
 from stairkit.gait.schedule import MpcSchedule, TickData
 
-__all__ = ["CvxpyMpc", "build_mpc", "solve_mpc", "SOLVER_OPTIONS"]
+__all__ = ["CvxpyMpc", "build_mpc", "solve_mpc", "stability_rhs", "SOLVER_OPTIONS"]
 
 #: Clarabel settings: tight tolerances so that both solve paths agree to 1e-6.
 SOLVER_OPTIONS: dict[str, float] = {
@@ -125,16 +124,7 @@ def solve_mpc(mpc: CvxpyMpc, schedule: MpcSchedule, k: int, com: np.ndarray,
     try:
         mpc.problem.solve(solver=cp.CLARABEL, warm_start=True, **SOLVER_OPTIONS)
     except cp.error.SolverError as exc:
-        raise _gait_error(schedule, k, f"Clarabel failed: {exc}") from exc
+        raise schedule.gait_error(k, f"Clarabel failed: {exc}") from exc
     if mpc.problem.status not in (cp.OPTIMAL, cp.OPTIMAL_INACCURATE) or mpc.zmp_vel.value is None:
-        raise _gait_error(schedule, k, f"QP {mpc.problem.status}")
+        raise schedule.gait_error(k, f"QP {mpc.problem.status}")
     return np.asarray(mpc.zmp_vel.value, dtype=np.float64)
-
-
-def _gait_error(schedule: MpcSchedule, k: int, what: str) -> GaitError:
-    t = k * schedule.delta
-    step = schedule.timeline.step_at(t)
-    where = "initial double support" if step < 0 else f"step {step}"
-    return GaitError(f"{where} at t = {t:.2f} s: IS-MPC {what} (no ZMP trajectory satisfies "
-                     f"(14), (16) and (19))")
-

@@ -130,6 +130,14 @@ class MpcSchedule:
     def _tail_at(self, m: int) -> np.ndarray:
         return self.tail_sums[min(m, len(self.tail_sums) - 1)]
 
+    def gait_error(self, k: int, what: str) -> GaitError:
+        """A :class:`GaitError` for tick ``k`` that names the step and the time."""
+        t = k * self.delta
+        step = self.timeline.step_at(t)
+        where = "initial double support" if step < 0 else f"step {step}"
+        return GaitError(f"{where} at t = {t:.2f} s: IS-MPC {what} (no ZMP trajectory "
+                         "satisfies (14), (16) and (19))")
+
     def initial_state(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Static equilibrium at the box centre of t = 0: (com, com_vel, zmp) [m, m/s, m]."""
         zmp = self.box_center[0].copy()
