@@ -52,8 +52,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return int(args.run(args))
     except StairkitError as exc:
-        message = " ".join(str(exc).split("\n")[0].split()) or type(exc).__name__
-        print(f"stairkit {args.command}: {message}", file=sys.stderr)
+        # One line per error (a world file may have several); never a traceback.
+        lines = [" ".join(line.split()) for line in str(exc).splitlines() if line.strip()]
+        for line in lines or [type(exc).__name__]:
+            print(f"stairkit {args.command}: {line}", file=sys.stderr)
         return exc.exit_code
     except KeyboardInterrupt:
         print(f"stairkit {args.command}: interrupted", file=sys.stderr)
