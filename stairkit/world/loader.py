@@ -16,7 +16,7 @@ from stairkit.world.checker import Checker, WorldValidationError
 from stairkit.world.patches import read_events, read_patches
 from stairkit.world.schema import MapSpec, Patch, PlannerOverrides, World, paint_patches
 from stairkit.world.sections import read_expect, read_goal, read_map, read_planner, read_start
-from stairkit.world.yamldoc import YamlProblem, compose_document
+from stairkit.world.yamldoc import YamlProblem, compose_document, format_path
 
 __all__ = ["DEFAULT_MAX_CELLS", "FORMAT_VERSION", "NAME_PATTERN", "max_cells_limit",
            "load_world", "parse_world"]
@@ -112,7 +112,8 @@ def _build(text: str, raw: bytes, source: str, path: Path | None, base_dir: Path
     try:
         doc = compose_document(text)
     except YamlProblem as problem:
-        raise WorldValidationError([f"{source}:{problem.line}: (document): {problem.message}"]) \
+        where = format_path(problem.path)
+        raise WorldValidationError([f"{source}:{problem.line}: {where}: {problem.message}"]) \
             from problem
     ck = Checker(doc, source)
     data = ck.mapping((), doc.data, _REQUIRED, _OPTIONAL)

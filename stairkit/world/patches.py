@@ -149,8 +149,8 @@ def read_patch(ck: Checker, path: KeyPath, value: Any) -> Patch | None:
     height: float | None = None
     if shapes and shapes[0] == "stairs":
         if "height" in data:
-            ck.error(path + ("height",), "a stairs patch has no height (tread k has height "
-                     "from + k*rise)")
+            ck.error(path + ("height",), "expected no height on a stairs patch (tread k has "
+                     "height from + k*rise)")
     elif "height" not in data:
         ck.error(path + ("height",), "missing (expected a number or 'hole')", ck.doc.line(path))
     else:

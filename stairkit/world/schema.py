@@ -17,6 +17,7 @@ from stairkit.world.geometry import Shape, StairsShape
 
 __all__ = [
     "HOLE",
+    "CELL_INDEX_TOLERANCE",
     "MapSpec",
     "Patch",
     "Pose2D",
@@ -37,6 +38,9 @@ __all__ = [
 
 #: Height of a hole [m].
 HOLE = -math.inf
+#: A point within this fraction of a cell below a cell edge belongs to the upper cell, so
+#: that coordinates computed as ``xmin + k*r`` land in cell k despite rounding.
+CELL_INDEX_TOLERANCE = 1e-9
 
 Pose2D = tuple[float, float, float]
 FootName = Literal["left", "right"]
@@ -84,8 +88,9 @@ class MapSpec:
     def cell_center(self, x: float, y: float) -> tuple[float, float]:
         """Centre [m] of the cell holding (x, y) (which must lie in the extent)."""
         r = self.resolution
-        ix = min(int(math.floor((x - self.extent[0]) / r)), self.nx - 1)
-        iy = min(int(math.floor((y - self.extent[1]) / r)), self.ny - 1)
+        ix = math.floor((x - self.extent[0]) / r + CELL_INDEX_TOLERANCE)
+        iy = math.floor((y - self.extent[1]) / r + CELL_INDEX_TOLERANCE)
+        ix, iy = min(max(ix, 0), self.nx - 1), min(max(iy, 0), self.ny - 1)
         return (self.extent[0] + (ix + 0.5) * r, self.extent[1] + (iy + 0.5) * r)
 
 

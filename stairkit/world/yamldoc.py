@@ -24,12 +24,13 @@ _SCALAR_TAGS = {_TAG + t for t in ("str", "int", "float", "bool", "null")}
 
 
 class YamlProblem(Exception):
-    """A document that is not acceptable YAML; ``line`` is 1-based."""
+    """A document that is not acceptable YAML; ``line`` is 1-based, ``path`` where it is."""
 
-    def __init__(self, line: int, message: str) -> None:
+    def __init__(self, line: int, message: str, path: KeyPath = ()) -> None:
         super().__init__(message)
         self.line = line
         self.message = message
+        self.path = path
 
 
 @dataclass
@@ -86,52 +87,57 @@ class _Converter:
         self._seen: set[int] = set()
         self._constructor = yaml.SafeLoader("")
 
-    def convert(self, node: yaml.Node, path: KeyPath) -> Any:
+    def convert(self, node: yaml.Node, path: KeyPath, used_at: int | None = None) -> Any:
+        """Plain value of ``node``; ``used_at`` is the line where it is referenced."""
         line = node.start_mark.line + 1
         if id(node) in self._seen:
-            raise YamlProblem(line, "anchors and aliases (&name, *name) are not supported; "
-                              "write the value out")
+            line = line if used_at is None else used_at
+            raise YamlProblem(line, "expected no anchors or aliases (&name, *name); "
+                              "write the value out", path)
         self._seen.add(id(node))
         self.doc.lines[path] = line
         if isinstance(node, yaml.MappingNode):
             return self._mapping(node, path, line)
         if isinstance(node, yaml.SequenceNode):
             if node.tag != _TAG + "seq":
-                raise YamlProblem(line, f"tag {node.tag!r} is not supported; use a plain list")
+                raise YamlProblem(line, f"expected a plain list, the tag {node.tag!r} is not "
+                                  "supported", path)
             return [self.convert(item, path + (i,)) for i, item in enumerate(node.value)]
-        return self._scalar(node, line)
+        return self._scalar(node, line, path)
 
     def _mapping(self, node: yaml.MappingNode, path: KeyPath, line: int) -> dict[str, Any]:
         if node.tag != _TAG + "map":
-            raise YamlProblem(line, f"tag {node.tag!r} is not supported; use a plain mapping")
+            raise YamlProblem(line, f"expected a plain mapping, the tag {node.tag!r} is not "
+                              "supported", path)
         out: dict[str, Any] = {}
         for key_node, value_node in node.value:
             key_line = key_node.start_mark.line + 1
             if not isinstance(key_node, yaml.ScalarNode) or key_node.tag == _TAG + "merge":
-                raise YamlProblem(key_line, "mapping keys must be plain names (no '<<' merge "
-                                  "keys, no lists or mappings as keys)")
-            key = self._scalar(key_node, key_line)
+                raise YamlProblem(key_line, "expected a plain key (no '<<' merge keys, no lists "
+                                  "or mappings as keys)", path)
+            key = self._scalar(key_node, key_line, path)
             if not isinstance(key, str):
-                raise YamlProblem(key_line, f"mapping keys must be names, got {key!r}")
+                raise YamlProblem(key_line, f"expected keys that are names, got {key!r}", path)
             if key in out:
                 first = self.doc.key_lines[path + (key,)]
-                raise YamlProblem(key_line, f"duplicate key {key!r} (first given on line {first})")
+                raise YamlProblem(key_line, f"expected each key once, {key!r} is already given "
+                                  f"on line {first}", path + (key,))
             self.doc.key_lines[path + (key,)] = key_line
-            out[key] = self.convert(value_node, path + (key,))
+            out[key] = self.convert(value_node, path + (key,), key_line)
         return out
 
-    def _scalar(self, node: yaml.Node, line: int) -> Any:
+    def _scalar(self, node: yaml.Node, line: int, path: KeyPath) -> Any:
         if not isinstance(node, yaml.ScalarNode):
-            raise YamlProblem(line, "expected a plain value")
+            raise YamlProblem(line, "expected a plain value", path)
         if node.tag == _TAG + "timestamp":
             return str(node.value)
         if node.tag not in _SCALAR_TAGS:
-            raise YamlProblem(line, f"tag {node.tag!r} is not supported; only plain strings, "
-                              "numbers, booleans and null")
+            raise YamlProblem(line, f"expected a plain string, number, boolean or null; the "
+                              f"tag {node.tag!r} is not supported", path)
         try:
             return self._constructor.construct_object(node)
         except (ValueError, TypeError, OverflowError, yaml.YAMLError) as exc:
-            raise YamlProblem(line, f"cannot read value {node.value!r}") from exc
+            raise YamlProblem(line, f"cannot read the value {node.value!r}", path) from exc
 
 
 def compose_document(text: str) -> Doc:
