@@ -8,7 +8,7 @@ import numpy as np
 
 from stairkit.planner.footsteps import Footstep, FootstepPlan, Swing
 
-__all__ = ["make_plan", "straight_walk", "turning_walk", "stair_walk", "standing"]
+__all__ = ["make_plan", "straight_walk", "turning_walk", "stair_walk", "standing", "wide_walk"]
 
 STEP_DURATION = 1.0  # T_ss + T_ds of the hrp4 robot file [s]
 
@@ -79,3 +79,10 @@ def stair_walk(rise: float = 0.08, tread: float = 0.22, n_up: int = 3,
         x = tread * (k + 1)
         centers += [(x, 0.0, z, 0.0), (x, 0.0, z, 0.0)]
     return make_plan(_pairs(centers), apex=0.05)
+
+
+def wide_walk(n_steps: int = 6, length: float = 0.22, half_width: float = 0.15) -> FootstepPlan:
+    """Long, wide steps: the moving box constraints become active."""
+    centers = [(0.0, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.0)]
+    centers += [(length * (k + 1), 0.0, 0.0, 0.0) for k in range(n_steps)]
+    return make_plan(_pairs(centers, half_width=half_width))
