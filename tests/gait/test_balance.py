@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from plans import stair_walk, standing, straight_walk, turning_walk, wide_walk
 
-from stairkit.gait.balance import (check_balance, cone_margin, pyramid_margins, sole_corners)
+from stairkit.gait.balance import check_balance, cone_margin, pyramid_margins, sole_corners
 from stairkit.gait.gait import generate_gait
 
 PLANS = {
@@ -20,7 +20,7 @@ PLANS = {
 def test_cone_margin_of_a_pyramid():
     corners = sole_corners(np.zeros(3), 0.0, (0.2, 0.1))
     apex = np.array([0.0, 0.0, 1.0])
-    inside = np.array([[0.0, 0.0, 0.0], [0.09, 0.0, 0.0], [0.0, 0.0, 0.5], [0.2, 0.0, -1.0]])
+    inside = np.array([[0.0, 0.0, 0.0], [0.09, 0.0, 0.0], [0.0, 0.0, 0.5], [0.19, 0.0, -1.0]])
     outside = np.array([[0.11, 0.0, 0.0], [0.06, 0.0, 0.5], [0.0, 0.0, 1.5]])
     assert np.all(cone_margin(apex, corners, inside) > 0)
     assert np.all(cone_margin(apex, corners, outside) < 0)
