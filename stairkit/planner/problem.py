@@ -23,9 +23,14 @@ __all__ = [
     "criterion_weights",
     "foot_code",
     "FOOT_NAMES",
+    "NEIGHBOURHOODS",
+    "neighbourhood_mode",
+    "reach_radius",
 ]
 
 FOOT_NAMES = ("left", "right")
+#: Neighbourhood modes of choose-parent and rewire (docs/planner.md, "Neighbourhoods").
+NEIGHBOURHOODS = ("reach", "relocation")
 
 # Indices of PlanningProblem.vector.
 P_HALF_LENGTH, P_HALF_WIDTH = 0, 1
@@ -37,7 +42,8 @@ P_W_STEPS, P_W_HEIGHT, P_W_CLEARANCE = 19, 20, 21
 P_GOAL_X, P_GOAL_Y, P_GOAL_R = 22, 23, 24
 P_XMIN, P_YMIN, P_XMAX, P_YMAX = 25, 26, 27, 28
 P_SWING_SAMPLES = 29
-P_SIZE = 30
+P_NEIGH_MODE = 30
+P_SIZE = 31
 
 
 def foot_code(name: str) -> int:
@@ -116,6 +122,32 @@ class PlanningProblem:
         return float(self.vector[P_HALF_LENGTH]), float(self.vector[P_HALF_WIDTH])
 
 
+def neighbourhood_mode(params: PlannerParams) -> str:
+    """``reach`` (default) or ``relocation``: the ``neighbourhood`` key of the planner block.
+
+    Raises:
+        PlannerError: On another value.
+    """
+    mode = params.extra.get("neighbourhood", "reach")
+    if mode not in NEIGHBOURHOODS:
+        raise PlannerError(f"planner.neighbourhood: expected one of {', '.join(NEIGHBOURHOODS)},"
+                           f" got {mode!r}")
+    return str(mode)
+
+
+def reach_radius(params: PlannerParams) -> float:
+    """Largest gamma, eq. (4), between two footsteps of a stance that R2 admits [m].
+
+    Any vertex farther than this from a footstep can be neither its parent's support nor
+    its child's, so it is the neighbourhood radius of the ``reach`` mode.
+    """
+    forward = max(params.dx_minus, params.dx_plus)
+    lateral = params.ell + max(params.dy_minus, params.dy_plus)
+    vertical = max(params.dz_minus, params.dz_plus)
+    turn = max(params.dtheta_minus, params.dtheta_plus)
+    return math.sqrt(forward**2 + lateral**2 + vertical**2) + params.k_gamma * turn + 1e-9
+
+
 def _pose(name: str, value: tuple[float, ...]) -> np.ndarray:
     pose = np.asarray(value, dtype=np.float64).reshape(-1)
     if pose.shape != (4,) or not np.isfinite(pose[[0, 1, 3]]).all():
@@ -168,8 +200,10 @@ def build_problem(heights: np.ndarray, origin: tuple[float, float], resolution: 
                              params.dz_minus, params.dz_plus, params.dtheta_minus,
                              params.dtheta_plus, params.ell)
     vector[P_Z_B], vector[P_R_B] = params.z_b, params.r_b
-    vector[P_K_MU], vector[P_K_GAMMA], vector[P_R_NEIGH] = (params.k_mu, params.k_gamma,
-                                                           params.r_neigh)
+    mode = neighbourhood_mode(params)
+    vector[P_K_MU], vector[P_K_GAMMA] = params.k_mu, params.k_gamma
+    vector[P_R_NEIGH] = reach_radius(params) if mode == "reach" else params.r_neigh
+    vector[P_NEIGH_MODE] = 1.0 if mode == "reach" else 0.0
     vector[P_W_STEPS:P_W_CLEARANCE + 1] = weights
     vector[P_GOAL_X], vector[P_GOAL_Y], vector[P_GOAL_R] = goal_center[0], goal_center[1], goal_radius
     vector[P_XMIN:P_YMAX + 1] = (x0, y0, x0 + nx * resolution, y0 + ny * resolution)

@@ -7,9 +7,12 @@ fails, footnote 8). It stops early, before touching anything, when the tree is f
 the driver can grow the arrays and call again: results never depend on how a run is cut
 into calls. Randomness comes from a xorshift64* state in ``rng`` only.
 
-Neighbourhoods (docs/planner.md, "r_neigh"): eq. (4) with the footstep the new stance
-is relocated to. Choose-parent examines N(v_near), the stances of the same identity whose
-support lies within ``r_neigh`` of f_sup^near; rewire examines the children of N(v_new).
+Neighbourhoods (docs/planner.md): in the default ``reach`` mode (``P[P_NEIGH_MODE] = 1``)
+choose-parent examines N(v_cand) of eq. (4), the vertices whose support lies within the
+R2 reach of f_sup^cand and whose identity matches v_near's, and rewire examines N(v_new)
+likewise. In the ``relocation`` mode (0), choose-parent examines N(v_near) and rewire the
+children of the vertices of N(v_new), with a small radius: the stances whose relocated
+swing footstep moves by at most ``r_neigh``.
 """
 
 from __future__ import annotations
@@ -28,6 +31,7 @@ from stairkit.planner.problem import (
     P_HALF_WIDTH,
     P_K_GAMMA,
     P_K_MU,
+    P_NEIGH_MODE,
     P_R2,
     P_R_B,
     P_R_NEIGH,
@@ -195,13 +199,15 @@ def expand_tree(n_iter: int, heights: np.ndarray, x0: float, y0: float, res: flo
         # Choosing a parent among N(v_near), cheapest first.
         best = near
         c_best = cost[near] + edge_cost(P, clearance, x0, y0, res, swg[near, 2], cx, cy, cz)
-        m = grid_collect(sup_head, sup_next, geo, sup[near, 0], sup[near, 1], r_neigh, buf_index)
+        reach = P[P_NEIGH_MODE] > 0.0
+        centre = cand if reach else sup[near]
+        m = grid_collect(sup_head, sup_next, geo, centre[0], centre[1], r_neigh, buf_index)
         q = 0
         for j in range(m):
             v = buf_index[j]
             if v == near or alive[v] == 0 or sup_foot[v] != foot:
                 continue
-            if _gamma(sup[near], sup[v], k_gamma) > r_neigh:
+            if _gamma(centre, sup[v], k_gamma) > r_neigh:
                 continue
             c = cost[v] + edge_cost(P, clearance, x0, y0, res, swg[v, 2], cx, cy, cz)
             if c >= c_best - _COST_TOL:
@@ -260,11 +266,19 @@ def _rewire(new: int, heights: np.ndarray, x0: float, y0: float, res: float,
     foot = sup_foot[new]
     m = grid_collect(sup_head, sup_next, geo, sup[new, 0], sup[new, 1], r_neigh, buf_index)
     q = 0
+    reach = P[P_NEIGH_MODE] > 0.0
     for j in range(m):
         p = buf_index[j]
-        if p == new or alive[p] == 0 or sup_foot[p] != foot:
+        if p == new or alive[p] == 0:
             continue
         if _gamma(sup[new], sup[p], P[P_K_GAMMA]) > r_neigh:
+            continue
+        if reach:
+            if sup_foot[p] != foot and parent[p] != -1:
+                buf_child[q] = p
+                q += 1
+            continue
+        if sup_foot[p] != foot:
             continue
         child = first_child[p]
         while child != -1:

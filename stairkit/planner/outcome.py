@@ -1,0 +1,125 @@
+"""Planner outcomes: the retrieved branch turned into a :class:`FootstepPlan` (eq. (8)).
+
+Footstep ``k`` of a plan is lifted at ``t = k * (T_ss + T_ds)``; swing ``j`` is sampled at
+:data:`~stairkit.planner.swing.SWING_SAMPLES` equally spaced times of its single support
+phase, both ends included, with the apex the planner found for that edge.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from stairkit.planner.footsteps import Footstep, FootstepPlan, Swing
+from stairkit.planner.problem import FOOT_NAMES, PlanningProblem
+from stairkit.planner.swing import SWING_SAMPLES, swing_points
+from stairkit.planner.tree import TreeArrays
+
+__all__ = ["TreeDrawing", "PlanOutcome", "build_plan", "tree_drawing"]
+
+
+@dataclass(frozen=True)
+class TreeDrawing:
+    """Tree edges for drawing: support-foot positions of every vertex and its parent.
+
+    Attributes:
+        support: (n, 3) support footstep positions of the alive vertices [m].
+        parent_support: (n, 3) the parent's support position (the root: itself) [m].
+        foot: (n,) foot of each support (0 left, 1 right).
+    """
+
+    support: np.ndarray
+    parent_support: np.ndarray
+    foot: np.ndarray
+
+
+@dataclass(frozen=True)
+class PlanOutcome:
+    """What a planner run produced.
+
+    Attributes:
+        success: Whether a plan reaches the goal.
+        plan: The plan (None without success).
+        cost: Cost of the plan (``inf`` without success).
+        iterations: Iterations (RRT*) or expansions (A*) run.
+        tree_size: Vertices in the tree (RRT*) or states generated (A*).
+        closest_goal_distance: Smallest planar distance of a support footstep to the goal
+            centre [m].
+        time_s: Wall time of the search, compilation excluded [s].
+        compile_s: Time spent compiling or loading kernels in this call [s].
+        tree: Edges for drawing.
+        planner: Planner name (``rrtstar`` or ``astar``).
+        search_tree: The raw tree arrays (RRT* only), for inspection and tests.
+    """
+
+    success: bool
+    plan: FootstepPlan | None
+    cost: float
+    iterations: int
+    tree_size: int
+    closest_goal_distance: float
+    time_s: float
+    compile_s: float
+    tree: TreeDrawing
+    planner: str = "rrtstar"
+    search_tree: TreeArrays | None = field(default=None, repr=False)
+
+    @property
+    def n_steps(self) -> int:
+        """Number of steps of the plan (0 without one)."""
+        return self.plan.n_steps if self.plan is not None else 0
+
+    def summary(self) -> str:
+        """One line: success, cost, steps, iterations, tree size, time."""
+        head = (f"{'success' if self.success else 'no plan'}: cost {self.cost:.3f}, "
+                f"{self.n_steps} steps, " if self.success else "no plan: ")
+        tail = (f"{self.iterations} iterations, tree size {self.tree_size}, "
+                f"time {self.time_s:.3f} s")
+        if not self.success:
+            tail += f", closest distance to the goal centre {self.closest_goal_distance:.3f} m"
+        return head + tail
+
+
+def tree_drawing(tree: TreeArrays) -> TreeDrawing:
+    """Edges of the alive vertices of a tree."""
+    n = tree.n
+    alive = np.flatnonzero(tree.alive[:n])
+    parent = tree.parent[alive]
+    parent_support = tree.sup[np.where(parent >= 0, parent, alive), :3]
+    return TreeDrawing(support=tree.sup[alive, :3].copy(), parent_support=parent_support.copy(),
+                       foot=tree.sup_foot[alive].astype(np.int8))
+
+
+def build_plan(problem: PlanningProblem, poses: list[np.ndarray], first_foot: int,
+               apexes: list[float], timing: tuple[float, float], meta: dict[str, Any],
+               result: dict[str, Any]) -> FootstepPlan:
+    """Assemble a footstep plan.
+
+    Args:
+        problem: The problem that was solved.
+        poses: Footsteps (x, y, z, yaw) in order, the initial swing and support first.
+        first_foot: Foot of ``poses[0]`` (0 left, 1 right); feet alternate.
+        apexes: Apex of swing j (from ``poses[j]`` to ``poses[j + 2]``).
+        timing: (T_ss, T_ds) [s].
+        meta: ``world``, ``world_sha256``, ``robot`` and ``planner`` entries.
+        result: The ``result`` block (success, cost, iterations, ...).
+    """
+    t_ss, t_ds = float(timing[0]), float(timing[1])
+    steps = tuple(
+        Footstep(FOOT_NAMES[(first_foot + k) % 2], float(p[0]), float(p[1]), float(p[2]),
+                 float(p[3]), k * (t_ss + t_ds))
+        for k, p in enumerate(poses)
+    )
+    swings = []
+    for j, h in enumerate(apexes):
+        points, _ = swing_points(poses[j], poses[j + 2], h, SWING_SAMPLES)
+        swings.append(Swing(j, j + 2, float(h), points))
+    return FootstepPlan(
+        world=str(meta.get("world", "")), world_sha256=str(meta.get("world_sha256", "")),
+        robot=str(meta.get("robot", "")), planner=dict(meta.get("planner", {})),
+        result=dict(result), timing={"single_support_s": t_ss, "double_support_s": t_ds},
+        footsteps=steps, swings=tuple(swings),
+        extra={"goal": {"center": list(problem.goal_center), "radius": problem.goal_radius}},
+    )
