@@ -1,0 +1,99 @@
+"""``gait.png``: CoM and ZMP against time with the moving-box bounds, and a top view.
+
+Left: x, y and z of the CoM and the ZMP against time, with the world-axis extent of the
+moving box (its rotated footprint projected on the axis) shaded. Right: top view of the
+soles, the ZMP and the CoM paths. Measured signals (a simulation) may be overlaid.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.patches import Polygon  # noqa: E402
+
+from stairkit.errors import ExportError  # noqa: E402
+from stairkit.gait.balance import sole_corners  # noqa: E402
+from stairkit.gait.gait import Gait  # noqa: E402
+
+__all__ = ["box_axis_extent", "draw_gait"]
+
+_COM, _ZMP, _BOX = "#1f5fd6", "#d62728", "#f2c14e"
+_FEET = {"left": "#1f5fd6", "right": "#d62728"}
+
+
+def box_axis_extent(box_yaw: np.ndarray, box_size: np.ndarray) -> np.ndarray:
+    """(T, 3) half extent of the rotated moving box along the world x, y, z axes [m]."""
+    hx, hy, hz = np.asarray(box_size, dtype=np.float64) / 2.0
+    cos, sin = np.abs(np.cos(box_yaw)), np.abs(np.sin(box_yaw))
+    return np.column_stack([cos * hx + sin * hy, sin * hx + cos * hy,
+                            np.full(len(box_yaw), hz)])
+
+
+def draw_gait(path: Path | str, gait: Gait, foot_size: tuple[float, float], title: str = "",
+              measured: dict[str, np.ndarray] | None = None) -> None:
+    """Write ``gait.png``.
+
+    Args:
+        path: PNG path.
+        gait: The generated gait.
+        foot_size: Sole (length, width) [m].
+        title: Figure title.
+        measured: Optional ``time`` (T',), ``com`` and ``zmp`` (T', 3) of a simulation,
+            drawn dashed over the references.
+
+    Raises:
+        ExportError: If the file cannot be written.
+    """
+    fig = plt.figure(figsize=(13, 7.5), constrained_layout=True)
+    grid = fig.add_gridspec(3, 2, width_ratios=[1.5, 1.0])
+    extent = box_axis_extent(gait.box_yaw, gait.box_size)
+    t = gait.time
+    for axis in range(3):
+        ax = fig.add_subplot(grid[axis, 0])
+        lo = gait.box_center[:, axis] - extent[:, axis]
+        hi = gait.box_center[:, axis] + extent[:, axis]
+        ax.fill_between(t, lo, hi, color=_BOX, alpha=0.6, lw=0, label="moving box")
+        ax.plot(t, gait.zmp[:, axis], color=_ZMP, lw=1.2, label="ZMP")
+        ax.plot(t, gait.com[:, axis], color=_COM, lw=1.2, label="CoM")
+        if measured is not None:
+            ax.plot(measured["time"], measured["zmp"][:, axis], color=_ZMP, lw=0.8, ls="--",
+                    label="ZMP (measured)")
+            ax.plot(measured["time"], measured["com"][:, axis], color=_COM, lw=0.8, ls="--",
+                    label="CoM (measured)")
+        ax.set_ylabel(f"{'xyz'[axis]} [m]")
+        ax.grid(alpha=0.3)
+        if axis == 0:
+            ax.legend(loc="upper left", fontsize=8, ncol=3)
+        if axis == 2:
+            ax.set_xlabel("time [s]")
+    top = fig.add_subplot(grid[:, 1])
+    timeline = gait.timeline
+    for pose, foot in zip(timeline.poses, timeline.plan.feet()):
+        corners = sole_corners(pose[:3], float(pose[3]), foot_size)[:, :2]
+        top.add_patch(Polygon(corners, closed=True, fill=False, ec=_FEET[foot], lw=1.0))
+    top.plot(gait.com[:, 0], gait.com[:, 1], color=_COM, lw=1.0, label="CoM")
+    top.plot(gait.zmp[:, 0], gait.zmp[:, 1], color=_ZMP, lw=1.0, label="ZMP")
+    top.plot(gait.box_center[:, 0], gait.box_center[:, 1], color=_BOX, lw=2.5, alpha=0.7,
+             label="box centre", zorder=0)
+    if measured is not None:
+        top.plot(measured["zmp"][:, 0], measured["zmp"][:, 1], color=_ZMP, lw=0.8, ls="--")
+    top.set_aspect("equal", adjustable="datalim")
+    top.set_xlabel("x [m]")
+    top.set_ylabel("y [m]")
+    top.grid(alpha=0.3)
+    top.legend(loc="best", fontsize=8)
+    top.set_title("top view (soles: left blue, right red)", fontsize=9)
+    solve_ms = 1e3 * np.median(gait.qp_solve_s)
+    fig.suptitle(f"{title}  IS-MPC ({gait.method}): {t[-1]:.1f} s, median tick {solve_ms:.3f} ms,"
+                 f" v_max {gait.v_max:.2f} m/s".strip())
+    try:
+        fig.savefig(path, dpi=110, format="png")
+    except OSError as exc:
+        raise ExportError(f"{path}: cannot write gait picture: {exc.strerror}") from exc
+    finally:
+        plt.close(fig)
