@@ -5,8 +5,15 @@ from __future__ import annotations
 import argparse
 import time
 
-from stairkit.cli.common import (RawFormatter, add_output_option, add_plan_options,
-                                 existing_file, output_dir)
+import numpy as np
+
+from stairkit.cli.common import (
+    RawFormatter,
+    add_output_option,
+    add_plan_options,
+    existing_file,
+    output_dir,
+)
 
 __all__ = ["add_parser", "run"]
 
@@ -77,7 +84,7 @@ def run(args: argparse.Namespace) -> int:
     duration = float(gait.time[-1])
     print(
         f"{world.name}: {plan.n_steps} steps, {duration:.2f} s walk, {len(gait.time)} ticks "
-        f"({args.method}: median {1e3 * float(sorted(gait.qp_solve_s)[len(gait.time) // 2]):.3f}"
+        f"({args.method}: median {1e3 * float(np.median(gait.qp_solve_s)):.3f}"
         f" ms per tick, {elapsed:.2f} s in all); ZMP box excess {report.box_excess:+.4f} m, "
         f"pyramid margin {report.pyramid_margin:.3f} -> {folder}/"
     )
