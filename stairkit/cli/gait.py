@@ -5,8 +5,6 @@ from __future__ import annotations
 import argparse
 import time
 
-import numpy as np
-
 from stairkit.cli.common import (
     RawFormatter,
     add_output_option,
@@ -55,6 +53,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
 
 def run(args: argparse.Namespace) -> int:
     """Plan (unless ``--footsteps``), run IS-MPC and write the files; return the exit code."""
+    import numpy as np
+
     from stairkit.cli.pipeline import plan_prepared, prepare_world
     from stairkit.errors import PlanNotFoundError
     from stairkit.export.atomic import AtomicOutput
