@@ -45,7 +45,11 @@ def test_malformed_world_names_line_and_key(case_id: str, text: str, line: int, 
     assert key in first["key"], lines[0]
 
 
-@pytest.mark.parametrize(("case_id", "text", "line", "key"), CASES[::7], ids=[c[0] for c in CASES[::7]])
+SOME_CASES = CASES[::7]
+
+
+@pytest.mark.parametrize(("case_id", "text", "line", "key"), SOME_CASES,
+                         ids=[c[0] for c in SOME_CASES])
 def test_load_world_reports_the_file_path(tmp_path: Path, case_id: str, text: str, line: int,
                                           key: str) -> None:
     path = tmp_path / "world.yaml"
