@@ -61,19 +61,36 @@ control:                       # kinematic controller, actuators and simulation 
   # Nominal walking posture (knees bent): CoM g/eta^2 = 0.757 m above the soles.
   # Names without side apply to l_ and r_; roll/yaw values are mirrored for r_.
   nominal_posture:
-    hip_p: -0.44
-    knee: 0.88
-    ankle_p: -0.44
+    hip_p: -0.52
+    knee: 1.04
+    ankle_p: -0.52
     shoulder_p: 0.0
     shoulder_r: 0.12
     elbow_p: -0.35
   actuators:                   # position servos: gain kp [N m/rad], damping kv [N m s/rad],
     # rotor armature [kg m^2]; the first pattern matching a joint name (fnmatch) wins
-    - {joints: "*_hip_*", kp: 1500.0, kv: 30.0, armature: 0.1}
-    - {joints: "*_knee", kp: 1500.0, kv: 30.0, armature: 0.1}
-    - {joints: "*_ankle_*", kp: 1000.0, kv: 20.0, armature: 0.1}
+    - {joints: "*_hip_*", kp: 5000.0, kv: 100.0, armature: 0.1}
+    - {joints: "*_knee", kp: 5000.0, kv: 100.0, armature: 0.1}
+    - {joints: "*_ankle_*", kp: 3000.0, kv: 60.0, armature: 0.1}
     - {joints: "waist_*", kp: 800.0, kv: 20.0, armature: 0.1}
     - {joints: "*", kp: 200.0, kv: 5.0, armature: 0.02}
+  weights:                     # kinematic controller: task weights, DLS damping, gain [1/s]
+    com: 10.0
+    feet: 10.0
+    torso: 1.0
+    head: 0.1
+    posture: 0.001
+    damping: 0.0001
+    gain: 20.0
+  feedback:                    # closed loop on the measured robot (docs/simulation.md)
+    zmp_gain: 5.0              # stabilizer: ZMP error -> CoM velocity [1/s]
+    com_gain: 0.0              # weight of the measured CoM error
+    swing_gain: 1.0            # weight of the measured swing-sole error (servo lag)
+    head_pitch: 0.35           # head camera looks down ahead [rad]
+  fall:
+    base_drop: 0.25            # base this much below its reference height [m]
+    max_tilt: 0.8              # torso tilt from vertical [rad]
+    landing_tolerance: 0.06    # landed sole farther than this from its footstep [m]
   contact:                     # sole-terrain contact
     friction: 1.0
     solref: [0.008, 1.0]       # time constant [s], damping ratio

@@ -18,6 +18,7 @@ __all__ = [
     "ActuatorGroup",
     "ContactParams",
     "TaskWeights",
+    "FeedbackParams",
     "FallParams",
     "ControlParams",
     "load_control_params",
@@ -74,6 +75,23 @@ class TaskWeights:
 
 
 @dataclass(frozen=True)
+class FeedbackParams:
+    """Closed-loop gains of the kinematic controller (see ``stairkit.control``).
+
+    Attributes:
+        zmp_gain: Measured ZMP error to CoM velocity [1/s] (stabilizer).
+        com_gain: Weight of the measured CoM error, 0..1.
+        swing_gain: Weight of the measured swing sole error, 0..1.
+        head_pitch: Downward pitch of the head camera [rad].
+    """
+
+    zmp_gain: float
+    com_gain: float
+    swing_gain: float
+    head_pitch: float
+
+
+@dataclass(frozen=True)
 class FallParams:
     """Fall detector thresholds.
 
@@ -101,6 +119,7 @@ class ControlParams:
         actuators: Servo groups, the first match wins.
         contact: Sole contact parameters.
         weights: Controller task weights and gains.
+        feedback: Closed-loop gains of the controller.
         fall: Fall detector thresholds.
     """
 
@@ -110,6 +129,7 @@ class ControlParams:
     actuators: tuple[ActuatorGroup, ...]
     contact: ContactParams
     weights: TaskWeights
+    feedback: FeedbackParams
     fall: FallParams
 
     @property
@@ -140,6 +160,7 @@ _UNSIDED = ("l_", "r_", "waist", "neck")  # names used as they are (not expanded
 
 _DEFAULT_WEIGHTS = {"com": 10.0, "feet": 10.0, "torso": 1.0, "head": 0.1, "posture": 1e-3,
                     "damping": 1e-4, "gain": 20.0}
+_DEFAULT_FEEDBACK = {"zmp_gain": 5.0, "com_gain": 0.0, "swing_gain": 1.0, "head_pitch": 0.35}
 _DEFAULT_FALL = {"base_drop": 0.25, "max_tilt": 0.8, "landing_tolerance": 0.06}
 
 
@@ -229,7 +250,11 @@ def load_control_params(robot: Robot) -> ControlParams:
     )
     w = {**_DEFAULT_WEIGHTS, **_mapping(source, "weights", data.get("weights", {}))}
     weights = TaskWeights(**{k: _num(source, f"weights.{k}", w[k]) for k in _DEFAULT_WEIGHTS})
+    b = {**_DEFAULT_FEEDBACK, **_mapping(source, "feedback", data.get("feedback", {}))}
+    feedback = FeedbackParams(**{k: _num(source, f"feedback.{k}", b[k], positive=False)
+                                 for k in _DEFAULT_FEEDBACK})
     f = {**_DEFAULT_FALL, **_mapping(source, "fall", data.get("fall", {}))}
     fall = FallParams(**{k: _num(source, f"fall.{k}", f[k]) for k in _DEFAULT_FALL})
     return ControlParams(rate=rate, physics_timestep=timestep, nominal_posture=posture,
-                         actuators=tuple(groups), contact=contact, weights=weights, fall=fall)
+                         actuators=tuple(groups), contact=contact, weights=weights,
+                         feedback=feedback, fall=fall)

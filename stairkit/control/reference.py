@@ -1,0 +1,119 @@
+"""The walk reference of the kinematic controller, sampled once at the control rate.
+
+Fig. 2 of the paper: IS-MPC gives the CoM reference ``p_c^r`` (and the ZMP), the footstep
+plan gives the swing foot reference ``phi^r`` sampled from its swing trajectory, the
+support foot stays on its footstep. Everything is sampled here once for the whole walk, so
+the control loop only reads rows.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from stairkit.errors import ControlError
+
+__all__ = ["SUPPORT_DOUBLE", "SUPPORT_LEFT", "SUPPORT_RIGHT", "WalkReference",
+           "reference_from_timeline"]
+
+#: Support codes of :attr:`WalkReference.support`.
+SUPPORT_DOUBLE, SUPPORT_LEFT, SUPPORT_RIGHT = 0, 1, 2
+
+
+@dataclass(frozen=True)
+class WalkReference:
+    """Reference signals at the control rate (row k at ``time[k]``).
+
+    Attributes:
+        time: (T,) sample times, equally spaced by the control period [s].
+        com: (T, 3) CoM reference in the world [m].
+        com_vel: (T, 3) CoM velocity reference [m/s].
+        zmp: (T, 3) ZMP reference [m].
+        left: (T, 4) left sole reference (x, y, z, yaw) [m, rad].
+        right: (T, 4) right sole reference (x, y, z, yaw).
+        support: (T,) int8: :data:`SUPPORT_DOUBLE`, :data:`SUPPORT_LEFT` (right foot
+            swinging) or :data:`SUPPORT_RIGHT`.
+        step: (T,) int: index of the step in progress or last finished (-1 before the
+            first).
+    """
+
+    time: np.ndarray
+    com: np.ndarray
+    com_vel: np.ndarray
+    zmp: np.ndarray
+    left: np.ndarray
+    right: np.ndarray
+    support: np.ndarray
+    step: np.ndarray
+
+    def __post_init__(self) -> None:
+        n = len(self.time)
+        for name in ("com", "com_vel", "zmp", "left", "right", "support", "step"):
+            if len(getattr(self, name)) != n:
+                raise ControlError(f"walk reference: {name} has {len(getattr(self, name))} "
+                                   f"samples, time has {n}")
+        if n < 2:
+            raise ControlError("walk reference: expected at least two samples")
+
+    @property
+    def period(self) -> float:
+        """Sampling period [s]."""
+        return float(self.time[1] - self.time[0])
+
+    @property
+    def duration(self) -> float:
+        """Time of the last sample [s]."""
+        return float(self.time[-1])
+
+    def __len__(self) -> int:
+        return len(self.time)
+
+
+def _resample(t_src: np.ndarray, values: np.ndarray, t_dst: np.ndarray) -> np.ndarray:
+    return np.stack([np.interp(t_dst, t_src, values[:, i]) for i in range(values.shape[1])],
+                    axis=1)
+
+
+def reference_from_timeline(timeline: object, gait_time: np.ndarray, com: np.ndarray,
+                            com_vel: np.ndarray, zmp: np.ndarray,
+                            period: float) -> WalkReference:
+    """Sample the gait and the plan's feet at the control rate.
+
+    Args:
+        timeline: A :class:`stairkit.gait.timeline.Timeline` (phases and foot poses).
+        gait_time: (N,) times of the gait samples [s].
+        com: (N, 3) CoM of the gait [m].
+        com_vel: (N, 3) CoM velocity [m/s].
+        zmp: (N, 3) ZMP [m].
+        period: Control period [s].
+
+    Returns:
+        The reference from 0 to the end of the gait.
+    """
+    end = float(gait_time[-1])
+    time = np.arange(0.0, end + 0.5 * period, period)
+    time = time[time <= end + 1e-9]
+    left = np.empty((len(time), 4))
+    right = np.empty((len(time), 4))
+    support = np.empty(len(time), dtype=np.int8)
+    step = np.empty(len(time), dtype=np.int64)
+    for k, t in enumerate(time):
+        poses = timeline.foot_poses(float(t))  # type: ignore[attr-defined]
+        contact = timeline.contact(float(t))  # type: ignore[attr-defined]
+        for arr, foot in ((left, "left"), (right, "right")):
+            position, yaw = poses[foot]
+            arr[k, :3] = position
+            arr[k, 3] = yaw
+        if contact["left"] and contact["right"]:
+            support[k] = SUPPORT_DOUBLE
+        else:
+            support[k] = SUPPORT_LEFT if contact["left"] else SUPPORT_RIGHT
+        step[k] = timeline.step_at(float(t))  # type: ignore[attr-defined]
+    return WalkReference(
+        time=time,
+        com=_resample(gait_time, com, time),
+        com_vel=_resample(gait_time, com_vel, time),
+        zmp=_resample(gait_time, zmp, time),
+        left=left, right=right, support=support, step=step,
+    )
