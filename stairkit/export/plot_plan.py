@@ -91,7 +91,8 @@ def draw_plan(path: Path | str, heights: np.ndarray, origin: tuple[float, float]
             apex = np.array([s.apex for s in plan.swings])
             dots = ax.scatter(tops[:, 0], tops[:, 1], c=apex, s=10, cmap="viridis", zorder=6,
                               vmin=0.0, vmax=max(float(apex.max()), 1e-3))
-            fig.colorbar(dots, ax=ax, fraction=0.035, pad=0.08, label="swing apex h [m]")
+            fig.colorbar(dots, ax=ax, location="bottom", fraction=0.04, pad=0.08,
+                         label="swing apex h [m]")
     ax.plot([], [], "s", color=_LEFT_COLOUR, label="left")
     ax.plot([], [], "s", color=_RIGHT_COLOUR, label="right")
     ax.legend(loc="upper right", fontsize=8)

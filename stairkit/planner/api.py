@@ -14,7 +14,7 @@ import numpy as np
 from stairkit.errors import PlannerError
 from stairkit.planner.astar import run_astar
 from stairkit.planner.checker import map_arrays
-from stairkit.planner.outcome import PlanOutcome, TreeDrawing, build_plan, tree_drawing
+from stairkit.planner.outcome import PlanOutcome, build_plan, tree_drawing
 from stairkit.planner.problem import PlanningProblem, build_problem
 from stairkit.planner.rrtstar import compile_time, run_rrtstar, warm_up
 from stairkit.planner.tree import branch_to_root
@@ -91,8 +91,7 @@ def solve_problem(problem: PlanningProblem, budget: float | None = None,
     return PlanOutcome(
         success=plan is not None, plan=plan, cost=cost, iterations=int(iters),
         tree_size=int(size), closest_goal_distance=float(closest), time_s=float(elapsed),
-        compile_s=float(compile_s), tree=drawing if drawing is not None else TreeDrawing(
-            np.zeros((0, 3)), np.zeros((0, 3)), np.zeros(0, np.int8)),
+        compile_s=float(compile_s), tree=drawing,
         planner=planner, search_tree=raw_tree,
     )
 

@@ -113,9 +113,7 @@ def run_astar(problem: PlanningProblem, budget: float | None = None,
     elapsed = time.perf_counter() - start
     support = np.array([s[:3] for s in sup])
     parents = np.array(parent)
-    drawing = TreeDrawing(support=support,
-                          parent_support=support[np.where(parents >= 0, parents, 0)],
-                          foot=np.array(foot, dtype=np.int8))
+    drawing = TreeDrawing(support=support, parent=parents, foot=np.array(foot, dtype=np.int8))
     if found < 0:
         return AStarResult(None, [], math.inf, done, len(g), elapsed, closest, drawing)
     chain = [found]

@@ -22,17 +22,23 @@ __all__ = ["TreeDrawing", "PlanOutcome", "build_plan", "tree_drawing"]
 
 @dataclass(frozen=True)
 class TreeDrawing:
-    """Tree edges for drawing: support-foot positions of every vertex and its parent.
+    """Tree edges for drawing: support-foot positions of the vertices and their parents.
 
     Attributes:
-        support: (n, 3) support footstep positions of the alive vertices [m].
-        parent_support: (n, 3) the parent's support position (the root: itself) [m].
+        support: (n, 3) support footstep positions [m].
+        parent: (n,) index of each vertex's parent in these arrays (-1: the root).
         foot: (n,) foot of each support (0 left, 1 right).
     """
 
     support: np.ndarray
-    parent_support: np.ndarray
+    parent: np.ndarray
     foot: np.ndarray
+
+    @property
+    def parent_support(self) -> np.ndarray:
+        """(n, 3) position of each vertex's parent support (the root: its own)."""
+        index = np.where(self.parent >= 0, self.parent, np.arange(len(self.parent)))
+        return self.support[index] if len(self.support) else self.support
 
 
 @dataclass(frozen=True)
@@ -86,9 +92,11 @@ def tree_drawing(tree: TreeArrays) -> TreeDrawing:
     """Edges of the alive vertices of a tree."""
     n = tree.n
     alive = np.flatnonzero(tree.alive[:n])
+    position = np.full(n, -1, dtype=np.int64)
+    position[alive] = np.arange(alive.size)
     parent = tree.parent[alive]
-    parent_support = tree.sup[np.where(parent >= 0, parent, alive), :3]
-    return TreeDrawing(support=tree.sup[alive, :3].copy(), parent_support=parent_support.copy(),
+    parent_index = np.where(parent >= 0, position[np.maximum(parent, 0)], -1)
+    return TreeDrawing(support=tree.sup[alive, :3].copy(), parent=parent_index,
                        foot=tree.sup_foot[alive].astype(np.int8))
 
 

@@ -89,19 +89,23 @@ def edge_cost(P: np.ndarray, clearance: np.ndarray, x0: float, y0: float, res: f
 @njit(cache=True)
 def step_apex(heights: np.ndarray, x0: float, y0: float, res: float, P: np.ndarray,
               swg: np.ndarray, sup: np.ndarray, support_foot: int, target: np.ndarray) -> float:
-    """R2 and R3 of the step from stance (swg, sup) to ``target``; its swing apex or -1.
+    """R2 and R3 of the step from stance (swg, sup) to ``target``: its swing apex if feasible.
 
     R1 of ``target`` is the caller's (it does not depend on the stance).
+
+    Returns:
+        The apex h >= 0 [m], or -1 (R2 fails), -2 (body cylinder collides), -3 (no swing).
     """
     if not r2_stance_ok(support_foot, sup[0], sup[1], sup[2], sup[3], target[0], target[1],
                         target[2], target[3], P[P_R2:P_R2 + 9]):
         return -1.0
     if not body_clear(heights, x0, y0, res, sup[0], sup[1], sup[2], target[0], target[1],
                       target[2], P[P_Z_B], P[P_R_B]):
-        return -1.0
-    return swing_min_apex(heights, x0, y0, res, swg[0], swg[1], swg[2], swg[3], target[0],
+        return -2.0
+    h = swing_min_apex(heights, x0, y0, res, swg[0], swg[1], swg[2], swg[3], target[0],
                           target[1], target[2], target[3], P[P_HALF_LENGTH], P[P_HALF_WIDTH],
                           P[P_H_MIN], P[P_H_MAX], P[P_DH], int(P[P_SWING_SAMPLES]))
+    return h if h >= 0.0 else -3.0
 
 
 @njit(cache=True)
@@ -192,9 +196,11 @@ def expand_tree(n_iter: int, heights: np.ndarray, x0: float, y0: float, res: flo
         cand[3] = cyaw
         if not r1_footstep_ok(heights, x0, y0, res, cx, cy, cz, cyaw, P[P_HALF_LENGTH],
                               P[P_HALF_WIDTH]):
+            counts[4] += 1
             continue
         h_best = step_apex(heights, x0, y0, res, P, swg[near], sup[near], foot, cand)
         if h_best < 0.0:
+            counts[4 - int(h_best)] += 1
             continue
         # Choosing a parent among N(v_near), cheapest first.
         best = near
