@@ -183,7 +183,8 @@ def solve_group(hinv: np.ndarray, g: np.ndarray, m: np.ndarray, a: np.ndarray,
                     t = lam[r1] / r[n_axes + r1]
                     if t < t_dual:
                         t_dual, drop = t, r1
-            full = curvature > 1e-14
+            full = curvature > 1e-12 * _normal_dot(kp, ip, jp, sp, kp, ip, jp, sp, dirs, hinv,
+                                                   g, m)
             t_full = viol / curvature if full else np.inf
             if not full and drop < 0:
                 return u, STATUS_INFEASIBLE, it

@@ -1,8 +1,10 @@
 """Incremental IS-MPC: one QP per tick from a (measured or predicted) state.
 
-The simulator runs it closed loop: at each tick it passes the measured CoM (and the
-ZMP reference of the previous tick), gets the first ZMP velocity of the optimal plan and
-the state that model (10) predicts after delta.
+The simulator runs it closed loop: at each tick it passes the measured CoM position and
+velocity (and, typically, the ZMP of the previous tick's prediction rather than a noisy
+measured one), gets the first ZMP velocity of the optimal plan and the state that model
+(10) predicts after delta. Feet come from :attr:`IsMpc.timeline` (``foot_poses``,
+``contact``) at the same time ``tick * delta``.
 """
 
 from __future__ import annotations
@@ -39,6 +41,10 @@ class MpcState:
     com: np.ndarray
     com_vel: np.ndarray
     zmp: np.ndarray
+
+    def com_acc(self, eta: float, gravity: float) -> np.ndarray:
+        """CoM acceleration of (10), ``eta^2 (c - p_z) - g`` [m/s^2]."""
+        return eta**2 * (self.com - self.zmp) - np.array([0.0, 0.0, gravity])
 
 
 @dataclass(frozen=True)

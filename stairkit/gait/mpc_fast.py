@@ -114,11 +114,14 @@ class FastMpc:
         sched = self.schedule
         data = sched.tick(k)
         rhs = stability_rhs(sched, data, com, com_vel)
-        u, status, iterations = _solve_tick(
-            self._hinv, self._g, self._m, self._a, self._h_a, self._g_a, self._a_h_a,
-            self._a0, sched.beta, np.asarray(zmp, dtype=np.float64), rhs,
-            np.ascontiguousarray(data.box_center), np.ascontiguousarray(data.box_yaw),
-            self._half, sched.v_max, sched.delta, TOLERANCE, self.max_iter)
+        try:
+            u, status, iterations = _solve_tick(
+                self._hinv, self._g, self._m, self._a, self._h_a, self._g_a, self._a_h_a,
+                self._a0, sched.beta, np.asarray(zmp, dtype=np.float64), rhs,
+                np.ascontiguousarray(data.box_center), np.ascontiguousarray(data.box_yaw),
+                self._half, sched.v_max, sched.delta, TOLERANCE, self.max_iter)
+        except np.linalg.LinAlgError as exc:
+            raise sched.gait_error(k, f"active set degenerate ({exc})") from exc
         self.last_iterations = iterations
         if status != STATUS_OPTIMAL:
             what = "QP infeasible" if status == STATUS_INFEASIBLE else "active set did not converge"

@@ -16,7 +16,8 @@ def setup(robot):
 
 
 def test_condensed_matrices_reproduce_lifted_cost(setup):
-    sched, _, _ = setup
+    sched, _, mpc = setup
+    assert mpc.problem.is_dpp()  # compiled once, parameters only change
     mats = condensed_matrices(sched)
     rng = np.random.default_rng(1)
     u, p, z0 = rng.normal(size=sched.horizon), rng.normal(size=sched.horizon), 0.3
