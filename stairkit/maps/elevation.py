@@ -128,6 +128,14 @@ class ElevationMap:
         rows = slice(max(iy0, 0), min(iy1 + 1, self.ny))
         return rows, cols, leaves
 
+    def _centre_offsets(self, rows: slice, cols: slice, cx: float,
+                        cy: float) -> tuple[np.ndarray, np.ndarray]:
+        """Cell centres of a window minus (cx, cy): dx (1, w) and dy (h, 1) [m]."""
+        r = self.resolution
+        dx = self.origin[0] + (np.arange(cols.start, cols.stop) + 0.5) * r - cx
+        dy = self.origin[1] + (np.arange(rows.start, rows.stop) + 0.5) * r - cy
+        return dx[None, :], dy[:, None]
+
     def rect_mask(self, center_xy: tuple[float, float] | np.ndarray, yaw: float,
                   size: tuple[float, float] | np.ndarray) -> tuple[np.ndarray, np.ndarray, bool]:
         """Cells whose squares overlap a yawed rectangle (separating axis test).
@@ -146,13 +154,11 @@ class ElevationMap:
         hx, hy, half = 0.5 * float(size[0]), 0.5 * float(size[1]), 0.5 * self.resolution
         reach_x, reach_y = hx * c + hy * s, hx * s + hy * c
         rows, cols, leaves = self._window(cx - reach_x, cy - reach_y, cx + reach_x, cy + reach_y)
-        xs, ys = self.cell_centers()
-        dx = xs[cols][None, :] - cx
-        dy = ys[rows][:, None] - cy
+        dx, dy = self._centre_offsets(rows, cols, cx, cy)
         tol = OVERLAP_TOLERANCE
         cos_yaw, sin_yaw = math.cos(yaw), math.sin(yaw)
-        overlap = np.abs(dx) < half + reach_x - tol
-        overlap &= np.abs(dy) < half + reach_y - tol
+        # Separating axes: world x, world y, then the rectangle's own two axes.
+        overlap = (np.abs(dx) < half + reach_x - tol) & (np.abs(dy) < half + reach_y - tol)
         overlap &= np.abs(dx * cos_yaw + dy * sin_yaw) < hx + half * (c + s) - tol
         overlap &= np.abs(dy * cos_yaw - dx * sin_yaw) < hy + half * (c + s) - tol
         iy, ix = np.nonzero(overlap)
@@ -177,11 +183,11 @@ class ElevationMap:
         """Cells whose squares overlap a disc, and whether the disc leaves the extent."""
         cx, cy, radius = float(center_xy[0]), float(center_xy[1]), float(radius)
         rows, cols, leaves = self._window(cx - radius, cy - radius, cx + radius, cy + radius)
-        xs, ys = self.cell_centers()
+        dx, dy = self._centre_offsets(rows, cols, cx, cy)
         half = 0.5 * self.resolution
         # Distance from the disc centre to the nearest point of each cell square.
-        gap_x = np.maximum(np.abs(xs[cols] - cx) - half, 0.0)[None, :]
-        gap_y = np.maximum(np.abs(ys[rows] - cy) - half, 0.0)[:, None]
+        gap_x = np.maximum(np.abs(dx) - half, 0.0)
+        gap_y = np.maximum(np.abs(dy) - half, 0.0)
         reach = max(radius - OVERLAP_TOLERANCE, 0.0)
         overlap = gap_x**2 + gap_y**2 < reach**2
         iy, ix = np.nonzero(overlap)

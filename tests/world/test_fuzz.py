@@ -11,7 +11,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from stairkit.errors import WorldError
-from stairkit.world import World, parse_world
+from stairkit.world import World, WorldValidationError, parse_world
 
 SMALL_TEXT = (Path(__file__).parent / "data" / "small.yaml").read_text(encoding="utf-8")
 VALID = yaml.safe_load(SMALL_TEXT)
@@ -63,6 +63,7 @@ def _loads_or_world_error(text: str) -> None:
     try:
         world = parse_world(text, source="fuzz.yaml")
     except WorldError as error:
+        assert isinstance(error, WorldValidationError)
         assert error.errors and all(line.startswith("fuzz.yaml") for line in error.errors)
         assert str(error) == "\n".join(error.errors)
     else:

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from stairkit.world import CircleShape, PolygonShape, RectShape, StairsShape
+from stairkit.world import CircleShape, PolygonShape, RectShape, Shape, StairsShape
 from stairkit.world.geometry import polygon_defect
 
 
@@ -76,8 +76,9 @@ def test_stairs_treads_agree_with_heights_at() -> None:
 
 
 def test_translated_shapes() -> None:
-    shapes = [RectShape((0.0, 0.0), (1.0, 1.0), 0.3), PolygonShape(((0, 0), (1, 0), (0, 1))),
-              CircleShape((0.0, 0.0), 1.0), StairsShape((0, 0), 0.0, 1.0, 0.2, 0.1, 2, 0.0)]
+    shapes: list[Shape] = [
+        RectShape((0.0, 0.0), (1.0, 1.0), 0.3), PolygonShape(((0, 0), (1, 0), (0, 1))),
+        CircleShape((0.0, 0.0), 1.0), StairsShape((0, 0), 0.0, 1.0, 0.2, 0.1, 2, 0.0)]
     for shape in shapes:
         moved = shape.translated(2.0, -1.0)
         b0, b1 = shape.bounds(), moved.bounds()

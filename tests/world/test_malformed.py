@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from stairkit.errors import InputError, WorldError
-from stairkit.world import load_world, parse_world
+from stairkit.world import WorldValidationError, load_world, parse_world
 
 from .malformed_cases import BASE, CASES, insert_after, replace_lines
 
@@ -31,7 +31,7 @@ def test_malformed_world_names_line_and_key(case_id: str, text: str, line: int, 
     with pytest.raises(WorldError) as info:
         parse_world(text, source="bad.yaml")
     error = info.value
-    assert error.exit_code == 2
+    assert isinstance(error, WorldValidationError) and error.exit_code == 2
     lines = str(error).splitlines()
     assert lines == error.errors and lines
     for entry in lines:
@@ -66,6 +66,7 @@ def test_every_error_of_a_file_is_reported_in_line_order() -> None:
     text = text.replace("[3.5, 2.5]", "[3.5]") + "colour: red\n"
     with pytest.raises(WorldError) as info:
         parse_world(text, source="w.yaml")
+    assert isinstance(info.value, WorldValidationError)
     errors = info.value.errors
     assert [int(e.split(":")[1]) for e in errors] == [4, 9, 14, 16, 17]
     assert [e.split(": ")[1] for e in errors] == [
