@@ -29,8 +29,9 @@ def write_footsteps_json(path: Path | str, plan: FootstepPlan) -> None:
         raise ExportError(f"{path}: cannot write footsteps: {exc.strerror}") from exc
 
 
-def write_plan_png(path: Path | str, outcome: PlanOutcome, emap: Any, foot_size: tuple[float, float],
-                   goal_center: tuple[float, float], goal_radius: float,
+def write_plan_png(path: Path | str, outcome: PlanOutcome, emap: Any,
+                   foot_size: tuple[float, float], goal_center: tuple[float, float],
+                   goal_radius: float,
                    start: list[tuple[str, float, float, float]], title: str = "") -> None:
     """Write ``plan.png``: the plan (or the tree alone) over the elevation map.
 

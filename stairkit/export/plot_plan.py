@@ -73,7 +73,7 @@ def draw_plan(path: Path | str, heights: np.ndarray, origin: tuple[float, float]
     fig.colorbar(shown, ax=ax, fraction=0.035, pad=0.02, label="height [m] (black: hole)")
     if tree is not None and len(tree.support):
         segments = np.stack([tree.parent_support[:, :2], tree.support[:, :2]], axis=1)
-        ax.add_collection(LineCollection(segments, colors="#2ca02c", linewidths=0.3,
+        ax.add_collection(LineCollection(list(segments), colors="#2ca02c", linewidths=0.3,
                                          alpha=0.25, zorder=2))
     ax.add_patch(Circle(goal_center, goal_radius, facecolor="#ffd700", edgecolor="#8a7400",
                         alpha=0.55, zorder=3))

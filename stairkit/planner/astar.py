@@ -19,10 +19,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from stairkit.errors import PlannerError
+from stairkit.planner.costs import edge_cost
 from stairkit.planner.outcome import TreeDrawing
 from stairkit.planner.problem import P_HALF_LENGTH, P_HALF_WIDTH, PlanningProblem
 from stairkit.planner.requirements import apply_primitive, r1_footstep_ok
-from stairkit.planner.rrtstar_kernel import edge_cost, step_apex
+from stairkit.planner.rrtstar_kernel import step_apex
 
 __all__ = ["ASTAR_WEIGHT", "AStarResult", "run_astar"]
 

@@ -205,7 +205,8 @@ def build_problem(heights: np.ndarray, origin: tuple[float, float], resolution: 
     vector[P_R_NEIGH] = reach_radius(params) if mode == "reach" else params.r_neigh
     vector[P_NEIGH_MODE] = 1.0 if mode == "reach" else 0.0
     vector[P_W_STEPS:P_W_CLEARANCE + 1] = weights
-    vector[P_GOAL_X], vector[P_GOAL_Y], vector[P_GOAL_R] = goal_center[0], goal_center[1], goal_radius
+    vector[P_GOAL_X], vector[P_GOAL_Y] = goal_center[0], goal_center[1]
+    vector[P_GOAL_R] = goal_radius
     vector[P_XMIN:P_YMAX + 1] = (x0, y0, x0 + nx * resolution, y0 + ny * resolution)
     vector[P_SWING_SAMPLES] = swing_samples
     return PlanningProblem(

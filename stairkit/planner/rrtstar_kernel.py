@@ -22,6 +22,7 @@ import math
 import numpy as np
 from numba import njit
 
+from stairkit.planner.costs import edge_cost
 from stairkit.planner.grid_cells import wrap_angle
 from stairkit.planner.problem import (
     P_DH,
@@ -36,9 +37,6 @@ from stairkit.planner.problem import (
     P_R_B,
     P_R_NEIGH,
     P_SWING_SAMPLES,
-    P_W_CLEARANCE,
-    P_W_HEIGHT,
-    P_W_STEPS,
     P_XMAX,
     P_XMIN,
     P_YMAX,
@@ -49,7 +47,7 @@ from stairkit.planner.requirements import apply_primitive, body_clear, r1_footst
 from stairkit.planner.spatial import grid_collect, grid_insert, grid_remove, nearest_by_mu
 from stairkit.planner.swing import swing_min_apex
 
-__all__ = ["expand_tree", "edge_cost", "random_unit", "step_apex"]
+__all__ = ["expand_tree", "random_unit", "step_apex"]
 
 _COST_TOL = 1e-9
 
@@ -64,26 +62,6 @@ def random_unit(rng: np.ndarray) -> float:
     rng[0] = x
     out = x * np.uint64(0x2545F4914F6CDD1D)
     return float(out >> np.uint64(11)) * (1.0 / 9007199254740992.0)
-
-
-@njit(cache=True)
-def edge_cost(P: np.ndarray, clearance: np.ndarray, x0: float, y0: float, res: float,
-              swing_z: float, x: float, y: float, z: float) -> float:
-    """Weighted edge cost w1*l1 + w2*l2 + w3*l3, eqs. (5)-(7).
-
-    ``swing_z`` is the height the swing foot leaves; (x, y, z) the footstep it lands on,
-    the new support, whose clearance sigma gives l3 = 1/sigma.
-    """
-    cost = P[P_W_STEPS] + P[P_W_HEIGHT] * abs(z - swing_z)
-    if P[P_W_CLEARANCE] > 0.0:
-        ix = min(max(int(math.floor((x - x0) / res)), 0), clearance.shape[1] - 1)
-        iy = min(max(int(math.floor((y - y0) / res)), 0), clearance.shape[0] - 1)
-        sigma = clearance[iy, ix]
-        if sigma < res:
-            sigma = res
-        if math.isfinite(sigma):
-            cost += P[P_W_CLEARANCE] / sigma
-    return cost
 
 
 @njit(cache=True)

@@ -19,8 +19,6 @@ The engine tries ``h = h_min + k * dh`` for k = 0, 1, ... while ``h <= h_max``.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from numba import njit
 
