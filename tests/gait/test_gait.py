@@ -9,10 +9,21 @@ from stairkit.gait.gait import generate_gait
 from stairkit.gait.ismpc import IsMpc, MpcState
 
 
-@pytest.mark.parametrize("make", [lambda: straight_walk(n_steps=3), lambda: wide_walk(3)],
-                         ids=["straight", "wide-active-box"])
-def test_fast_and_cvxpy_paths_agree_over_a_whole_plan(robot, make):
-    plan = make()
+def _with_gait(robot, **changes):
+    return dataclasses.replace(robot, gait=dataclasses.replace(robot.gait, **changes))
+
+
+@pytest.mark.parametrize("beta", [None, 10.0], ids=["paper-beta", "beta10-active-box"])
+def test_fast_and_cvxpy_paths_agree_over_a_whole_plan(robot, beta):
+    plan = straight_walk(n_steps=3) if beta is None else wide_walk(3)
+    if beta is not None:  # a small beta lets the ZMP reach the box edges: (19) active
+        robot = _with_gait(robot, beta=beta)
+        mpc, active = IsMpc(plan, robot), 0
+        state = mpc.initial_state()
+        for _ in range(mpc.n_ticks + 1):
+            state = mpc.step(state).next_state
+            active += mpc._fast.last_iterations > 0
+        assert active > 100
     fast = generate_gait(plan, robot, method="fast")
     ref = generate_gait(plan, robot, method="cvxpy")
     assert fast.time.shape == ref.time.shape
@@ -46,8 +57,7 @@ def test_step_too_long_for_v_max_names_the_step(robot):
 
 
 def test_infeasible_start_names_time(robot):
-    gait = dataclasses.replace(robot.gait, extra={**robot.gait.extra, "initial_rest": 0.0})
-    hurried = dataclasses.replace(robot, gait=gait)
+    hurried = _with_gait(robot, extra={**robot.gait.extra, "initial_rest": 0.0})
     with pytest.raises(GaitError, match=r"initial double support at t = 0\.00 s: IS-MPC QP "
                        "infeasible"):
         generate_gait(straight_walk(), hurried)
