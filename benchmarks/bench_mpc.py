@@ -7,13 +7,15 @@ Without ``--footsteps`` the plan is a built-in staircase walk (3 treads of 8 cm 
 down, both feet on each tread, 12 steps). Both paths run the whole walk open loop from
 rest; per tick the wall time of the whole MPC call (data update plus solve, the
 ``qp_solve_s`` of gait.npz) is recorded. The first tick of each path (numba load / cvxpy
-canonicalization) is reported apart. Goals (issue 4): fast median <= 0.35 ms, cvxpy
-median <= 10 ms. Writes ``benchmarks/results/bench_mpc.json``.
+canonicalization) is reported apart. Two cases: the paper's parameters, and beta = 10
+(the ZMP then reaches the box edges: the active set is exercised). Goals (issue 4): fast
+median <= 0.35 ms, cvxpy median <= 10 ms. Writes ``benchmarks/results/bench_mpc.json``.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import os
 import platform
@@ -69,46 +71,56 @@ def main() -> None:
     parser.add_argument("--footsteps", type=Path, default=None)
     parser.add_argument("--repeat", type=int, default=3, help="runs of the fast path")
     args = parser.parse_args()
-    robot = load_robot("hrp4")
+    paper = load_robot("hrp4")
     plan = load_plan(args.footsteps) if args.footsteps else staircase_plan()
-    results: dict[str, dict[str, float]] = {}
-    gaits = {}
-    for method, repeat in (("fast", max(1, args.repeat)), ("cvxpy", 1)):
-        best = None
-        for _ in range(repeat):
-            start = time.perf_counter()
-            gait = generate_gait(plan, robot, method=method)
-            wall = time.perf_counter() - start
-            if best is None or wall < best[0]:
-                best = (wall, gait)
-        assert best is not None
-        wall, gait = best
-        gaits[method] = gait
-        duration = float(gait.time[-1])
-        results[method] = {**stats(gait.qp_solve_s), "ticks": len(gait.time),
-                           "gait_wall_s": wall, "walk_s": duration,
-                           "wall_over_walk": wall / duration}
-    agree = float(np.max(np.abs(gaits["fast"].zmp_vel - gaits["cvxpy"].zmp_vel)))
-    ratio = results["cvxpy"]["median_ms"] / results["fast"]["median_ms"]
-    print(f"plan: {plan.world}, {plan.n_steps} steps, {results['fast']['ticks']} ticks, "
-          f"walk {results['fast']['walk_s']:.1f} s")
-    print(f"{'path':<8}{'median ms':>11}{'p95 ms':>9}{'max ms':>9}{'first ms':>10}"
-          f"{'gait s':>9}{'gait/walk':>11}")
-    for method, r in results.items():
-        print(f"{method:<8}{r['median_ms']:>11.4f}{r['p95_ms']:>9.4f}{r['max_ms']:>9.3f}"
-              f"{r['first_ms']:>10.1f}{r['gait_wall_s']:>9.2f}{r['wall_over_walk']:>11.4f}")
-    print(f"cvxpy / fast median ratio: {ratio:.0f}x; max |u_fast - u_cvxpy| = {agree:.2e} m/s")
-    goals = {"fast_median_le_0.35ms": results["fast"]["median_ms"] <= 0.35,
-             "cvxpy_median_le_10ms": results["cvxpy"]["median_ms"] <= 10.0}
+    # Paper parameters: no inequality is active on this plan. beta = 10 lets the ZMP reach
+    # the box edges, so the active-set iterations are exercised too.
+    scenarios = {"paper": paper,
+                 "beta10": dataclasses.replace(paper, gait=dataclasses.replace(paper.gait,
+                                                                              beta=10.0))}
+    doc: dict[str, object] = {"benchmark": "bench_mpc", "plan": plan.world,
+                              "steps": plan.n_steps, "cpu_count": os.cpu_count(),
+                              "machine_shared": True, "python": platform.python_version(),
+                              "date": time.strftime("%Y-%m-%dT%H:%M:%S")}
+    print(f"plan: {plan.world}, {plan.n_steps} steps")
+    print(f"{'case':<8}{'path':<7}{'median ms':>11}{'p95 ms':>9}{'max ms':>9}{'first ms':>10}"
+          f"{'gait s':>9}{'gait/walk':>11}{'cvxpy/fast':>12}{'max du':>10}")
+    goals = {}
+    for case, robot in scenarios.items():
+        results, gaits = {}, {}
+        for method, repeat in (("fast", max(1, args.repeat)), ("cvxpy", 1)):
+            best = None
+            for _ in range(repeat):
+                start = time.perf_counter()
+                gait = generate_gait(plan, robot, method=method)
+                wall = time.perf_counter() - start
+                if best is None or wall < best[0]:
+                    best = (wall, gait)
+            assert best is not None
+            wall, gait = best
+            gaits[method] = gait
+            duration = float(gait.time[-1])
+            results[method] = {**stats(gait.qp_solve_s), "ticks": len(gait.time),
+                               "gait_wall_s": wall, "walk_s": duration,
+                               "wall_over_walk": wall / duration}
+        agree = float(np.max(np.abs(gaits["fast"].zmp_vel - gaits["cvxpy"].zmp_vel)))
+        ratio = results["cvxpy"]["median_ms"] / results["fast"]["median_ms"]
+        for method, r in results.items():
+            tail = f"{ratio:>11.0f}x{agree:>10.1e}" if method == "cvxpy" else ""
+            print(f"{case:<8}{method:<7}{r['median_ms']:>11.4f}{r['p95_ms']:>9.4f}"
+                  f"{r['max_ms']:>9.3f}{r['first_ms']:>10.1f}{r['gait_wall_s']:>9.2f}"
+                  f"{r['wall_over_walk']:>11.4f}{tail}")
+        doc[case] = {"results": results, "cvxpy_over_fast": ratio,
+                     "max_input_difference": agree}
+        goals[f"{case}_fast_median_le_0.35ms"] = results["fast"]["median_ms"] <= 0.35
+        goals[f"{case}_cvxpy_median_le_10ms"] = results["cvxpy"]["median_ms"] <= 10.0
+    doc["goals"] = goals
+    print(f"walk {results['fast']['walk_s']:.1f} s, {results['fast']['ticks']} ticks; "
+          "times: wall time of the whole tick (data update + solve), first tick apart")
     print("goals:", ", ".join(f"{k}: {'met' if v else 'MISSED'}" for k, v in goals.items()))
     print(f"machine: {os.cpu_count()} cores shared with other engineers; "
           f"{platform.processor() or platform.machine()}")
     RESULTS.mkdir(parents=True, exist_ok=True)
-    doc = {"benchmark": "bench_mpc", "plan": plan.world, "steps": plan.n_steps,
-           "results": results, "cvxpy_over_fast": ratio, "max_input_difference": agree,
-           "goals": goals, "cpu_count": os.cpu_count(), "machine_shared": True,
-           "python": platform.python_version(),
-           "date": time.strftime("%Y-%m-%dT%H:%M:%S")}
     (RESULTS / "bench_mpc.json").write_text(json.dumps(doc, indent=1))
     print(f"-> {RESULTS / 'bench_mpc.json'}")
 
