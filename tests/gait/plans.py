@@ -8,7 +8,8 @@ import numpy as np
 
 from stairkit.planner.footsteps import Footstep, FootstepPlan, Swing
 
-__all__ = ["make_plan", "straight_walk", "turning_walk", "stair_walk", "standing", "wide_walk"]
+__all__ = ["make_plan", "straight_walk", "turning_walk", "stair_walk", "standing", "wide_walk",
+           "catalogue_walk"]
 
 STEP_DURATION = 1.0  # T_ss + T_ds of the hrp4 robot file [s]
 
@@ -86,3 +87,19 @@ def wide_walk(n_steps: int = 6, length: float = 0.22, half_width: float = 0.15) 
     centers = [(0.0, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.0)]
     centers += [(length * (k + 1), 0.0, 0.0, 0.0) for k in range(n_steps)]
     return make_plan(_pairs(centers, half_width=half_width))
+
+
+def catalogue_walk(robot, rng: np.random.Generator, n_steps: int = 5) -> FootstepPlan:
+    """Random steps from the robot's primitive catalogue, each up or down by 0, 8 or 16 cm."""
+    params = robot.planner
+    poses = [(0.0, -0.125, 0.0, 0.0), (0.0, 0.125, 0.0, 0.0)]  # right swing, left support
+    support_left = True
+    for _ in range(n_steps):
+        sx, sy, sz, syaw = poses[-1]
+        prim = params.primitives_left_support if support_left else params.primitives_right_support
+        dx, dy, dth = prim[rng.integers(len(prim))]
+        dz = float(rng.choice([-0.16, -0.08, 0.0, 0.08, 0.16]))
+        c, s = math.cos(syaw), math.sin(syaw)
+        poses.append((sx + c * dx - s * dy, sy + s * dx + c * dy, sz + dz, syaw + dth))
+        support_left = not support_left
+    return make_plan(poses, first_foot="right")

@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from plans import stair_walk, standing, straight_walk, turning_walk, wide_walk
+from plans import catalogue_walk, stair_walk, standing, straight_walk, turning_walk, wide_walk
 
 from stairkit.gait.balance import check_balance, cone_margin, pyramid_margins, sole_corners
 from stairkit.gait.gait import generate_gait
@@ -40,3 +40,12 @@ def test_balance_theory_holds_on_hand_written_plans(robot, name):
     single = np.array([gait.timeline.phase(t).kind == "single" for t in gait.time])
     if single.any():
         assert pyramid_margins(gait, robot.foot_size, with_box=True)[single].min() > 0.0
+
+
+def test_balance_theory_holds_on_random_catalogue_plans(robot):
+    rng = np.random.default_rng(7)
+    for _ in range(6):
+        gait = generate_gait(catalogue_walk(robot, rng), robot)
+        report = check_balance(gait, robot.foot_size)
+        assert report.box_excess <= 1e-9 and report.bound_excess <= 0.0
+        assert report.pyramid_margin > 0.0 and report.final_com_error < 1e-3
