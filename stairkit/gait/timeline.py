@@ -205,7 +205,8 @@ class Timeline:
         return self._segments[self._segment_index(t)].step
 
     def _segment_index(self, t: float) -> int:
-        i = int(np.searchsorted(self._starts, t, side="right")) - 1
+        # Times within 1e-9 s of a phase start belong to that phase (sample times k * delta).
+        i = int(np.searchsorted(self._starts, t + 1e-9, side="right")) - 1
         return min(max(i, 0), len(self._segments) - 1)
 
     def phase(self, t: float) -> Phase:
