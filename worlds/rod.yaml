@@ -14,8 +14,8 @@ patches:
     stairs: {start: [0.9, 0.0], yaw: 0.0, width: 3.6, tread: 0.5, rise: 0.08, steps: 2, from: 0.0}
   - name: stairs-down
     stairs: {start: [1.9, 0.0], yaw: 0.0, width: 3.6, tread: 0.5, rise: -0.08, steps: 1, from: 0.16}
-  - {name: crate-1, rect: {min: [0.0, -1.6], max: [0.5, -1.1]}, height: 0.6}
-  - {name: crate-2, rect: {min: [0.5, -1.3], max: [1.0, -0.8]}, height: 0.6}
+  - {name: crate-1, rect: {min: [-0.4, -1.6], max: [0.0, -1.2]}, height: 0.6}
+  - {name: crate-2, rect: {min: [0.0, -1.4], max: [0.4, -1.0]}, height: 0.6}
   - {name: block, rect: {min: [2.8, 0.8], max: [3.1, 1.1]}, height: 0.8}
   - {name: crate-3, rect: {min: [3.7, 1.2], max: [4.1, 1.6]}, height: 0.6}
   - {name: crate-4, rect: {min: [3.6, -1.5], max: [4.1, -1.0]}, height: 0.6}

@@ -13,7 +13,7 @@ import numpy as np
 from stairkit.export.atomic import AtomicOutput
 from stairkit.export.plot_map import plot_elevation_png
 from stairkit.export.ply import write_point_cloud_ply
-from stairkit.scene import Scene, height_range, height_rgba
+from stairkit.scene import HeightColors, Scene
 
 __all__ = ["BUILD_FILES", "BuildSummary", "terrain_points", "write_build_files"]
 
@@ -42,7 +42,7 @@ class BuildSummary:
 
 def terrain_points(
     heights: np.ndarray, origin: tuple[float, float], resolution: float,
-    levels: np.ndarray | None = None,
+    levels: HeightColors | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """One point per finite cell at (centre x, centre y, height), with its height colour.
 
@@ -50,7 +50,7 @@ def terrain_points(
         heights: Elevation grid (ny, nx), row iy is y [m].
         origin: ``(xmin, ymin)`` [m].
         resolution: Cell size [m].
-        levels: The distinct finite heights, sorted (computed if ``None``).
+        levels: The map's colour scale (from the distinct finite heights if ``None``).
 
     Returns:
         ``(points float32 (n, 3) [m], colours uint8 (n, 3))`` in row-major cell order.
@@ -62,13 +62,11 @@ def terrain_points(
     points[:, 1] = origin[1] + (iy + 0.5) * resolution
     points[:, 2] = z
     del iy, ix
-    zmin, zmax = height_range(heights)
     # Colour the few distinct heights, then gather: no colormap call per point.
-    if levels is None:
-        levels = np.unique(z)
-    levels = np.asarray(levels, dtype=z.dtype)
-    palette = np.round(height_rgba(levels, zmin, zmax)[:, :3] * 255.0).astype(np.uint8)
-    index = np.clip(np.searchsorted(levels, z), 0, max(levels.size - 1, 0))
+    colours = HeightColors(np.unique(z).astype(np.float64)) if levels is None else levels
+    palette = colours.rgb_uint8(colours.levels)
+    index = np.clip(np.searchsorted(colours.levels.astype(z.dtype), z), 0,
+                    max(colours.levels.size - 1, 0))
     return points, palette[index]
 
 
@@ -94,6 +92,7 @@ def write_build_files(
     emap.save_npz(out.path("elevation.npz"))
     clearance.save_npz(out.path("clearance.npz"))
     out.path("scene.xml").write_text(scene.xml, encoding="utf-8")
+    levels = HeightColors(np.asarray(scene.levels, dtype=np.float64))
     feet = None
     support = None
     if scene.feet is not None:
@@ -107,11 +106,11 @@ def write_build_files(
         clearance=np.asarray(clearance.clearance), feet=feet, support=support,
         foot_size=tuple(robot.foot_size) if robot is not None else (0.25, 0.13),
         goal=(tuple(world.goal.center), float(world.goal.radius)), title=str(world.name),
+        levels=levels,
     )
-    levels = np.asarray(scene.levels, dtype=heights.dtype)
     points, colours = terrain_points(heights, origin, resolution, levels)
     write_point_cloud_ply(out.path("terrain.ply"), points, colours)
     return BuildSummary(
         nx=heights.shape[1], ny=heights.shape[0], n_finite=int(points.shape[0]),
-        n_heights=int(levels.size), n_boxes=scene.n_boxes,
+        n_heights=int(levels.levels.size), n_boxes=scene.n_boxes,
     )

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from stairkit.scene.colors import HEIGHT_COLORMAP, height_range
+from stairkit.scene.colors import HeightColors
 
 __all__ = ["MAX_PLOT_CELLS", "downsample_for_plot", "plot_elevation_png"]
 
@@ -54,6 +54,7 @@ def plot_elevation_png(
     foot_size: tuple[float, float] = (0.25, 0.13),
     goal: tuple[Sequence[float], float] | None = None,
     title: str = "",
+    levels: HeightColors | None = None,
 ) -> None:
     """Write the top view of an elevation map, with clearance in a second panel.
 
@@ -68,6 +69,7 @@ def plot_elevation_png(
         foot_size: Sole length and width [m].
         goal: ``((x, y), radius)`` of the goal region, or ``None``.
         title: Figure title (the world's name).
+        levels: The map's colour scale (computed from ``heights`` if ``None``).
     """
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -76,21 +78,27 @@ def plot_elevation_png(
     ny, nx = heights.shape
     extent = (origin[0], origin[0] + nx * resolution, origin[1], origin[1] + ny * resolution)
     panels = 2 if clearance is not None else 1
-    fig = Figure(figsize=(6.2 * panels, 5.6), dpi=130, layout="constrained")
+    aspect = min(max(ny / max(nx, 1), 0.4), 2.5)
+    panel_w = 4.6 / max(aspect, 1.0) ** 0.5 + 1.3
+    fig = Figure(figsize=(panel_w * panels, 4.6 * min(aspect, 1.0) ** 0.3 + 0.6), dpi=130,
+                 layout="constrained")
     FigureCanvasAgg(fig)
     axes = fig.subplots(1, panels, squeeze=False)[0]
-    zmin, zmax = height_range(heights)
+    colours = levels if levels is not None else HeightColors.from_heights(heights)
+    cmap, norm, ticks = colours.matplotlib_scale()
     shown, _ = downsample_for_plot(heights)
-    cmap = __import__("matplotlib").colormaps[HEIGHT_COLORMAP].with_extremes(bad="white")
     image = axes[0].imshow(np.ma.masked_invalid(shown), origin="lower", extent=extent,
-                           cmap=cmap, vmin=zmin, vmax=zmax, interpolation="nearest")
-    fig.colorbar(image, ax=axes[0], label="height [m] (white: hole)", shrink=0.85)
+                           cmap=cmap, norm=norm, interpolation="nearest")
+    bar = fig.colorbar(image, ax=axes[0], label="height [m] (white: hole)", shrink=0.9)
+    if ticks is not None:
+        bar.set_ticks([float(t) for t in ticks])
+        bar.set_ticklabels([f"{t:g}" for t in ticks])
     axes[0].set_title(f"{title} elevation" if title else "elevation")
     if clearance is not None:
         shown_c, _ = downsample_for_plot(clearance)
         image_c = axes[1].imshow(shown_c, origin="lower", extent=extent, cmap="magma",
                                  interpolation="nearest")
-        fig.colorbar(image_c, ax=axes[1], label="clearance [m]", shrink=0.85)
+        fig.colorbar(image_c, ax=axes[1], label="clearance [m]", shrink=0.9)
         axes[1].set_title("clearance")
     for ax in axes:
         ax.set_xlabel("x [m]")

@@ -1,8 +1,9 @@
 """MJCF scene building (no physics): terrain boxes, floor, cameras, robot at its start."""
 
 from stairkit.scene.boxes import Boxes, cell_cover_count, decompose_boxes
-from stairkit.scene.colors import HEIGHT_COLORMAP, height_range, height_rgba
+from stairkit.scene.colors import HEIGHT_COLORMAP, MAX_DISCRETE_LEVELS, HeightColors
 from stairkit.scene.mjcf import HOLE_DEPTH, TERRAIN_GROUP, Scene, build_scene, build_scene_spec
+from stairkit.scene.raycast import cast_terrain_heights
 from stairkit.scene.start import START_KEY, StanceFeet, feet_on_map, height_at
 
 __all__ = [
@@ -10,8 +11,8 @@ __all__ = [
     "cell_cover_count",
     "decompose_boxes",
     "HEIGHT_COLORMAP",
-    "height_range",
-    "height_rgba",
+    "MAX_DISCRETE_LEVELS",
+    "HeightColors",
     "HOLE_DEPTH",
     "TERRAIN_GROUP",
     "START_KEY",
@@ -19,6 +20,7 @@ __all__ = [
     "StanceFeet",
     "build_scene",
     "build_scene_spec",
+    "cast_terrain_heights",
     "feet_on_map",
     "height_at",
 ]

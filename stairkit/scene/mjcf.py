@@ -20,7 +20,7 @@ import numpy as np
 
 from stairkit.errors import SceneError
 from stairkit.scene.boxes import Boxes, decompose_boxes
-from stairkit.scene.colors import height_range, height_rgba
+from stairkit.scene.colors import HeightColors
 from stairkit.scene.start import START_KEY, StanceFeet, feet_on_map, mount_robot_spec
 
 __all__ = [
@@ -113,7 +113,7 @@ def _add_visuals(spec: mujoco.MjSpec) -> None:
 
 def _add_terrain(
     spec: mujoco.MjSpec, boxes: Boxes, origin: tuple[float, float], resolution: float,
-    floor_z: float, zrange: tuple[float, float],
+    floor_z: float,
 ) -> None:
     """Add one box geom per rectangle, from its top down to ``floor_z``, and the floor."""
     world = spec.worldbody
@@ -126,7 +126,7 @@ def _add_terrain(
     half = 0.5 * (xy_max - xy_min)
     z_centre = 0.5 * (boxes.top + floor_z)
     z_half = 0.5 * (boxes.top - floor_z)
-    rgba = height_rgba(boxes.top, *zrange)
+    rgba = HeightColors(np.unique(boxes.top)).rgba(boxes.top)
     for k in range(len(boxes)):
         world.add_geom(
             name=f"terrain_box{k}", type=mujoco.mjtGeom.mjGEOM_BOX,
@@ -174,7 +174,6 @@ def build_scene_spec(
     origin = (float(emap.origin[0]), float(emap.origin[1]))
     resolution = float(emap.resolution)
     boxes = decompose_boxes(heights)
-    zrange = height_range(heights)
     lowest = float(boxes.top.min()) if len(boxes) else 0.0
     top_z = float(boxes.top.max()) if len(boxes) else 0.0
     floor_z = min(0.0, lowest) - HOLE_DEPTH
@@ -185,7 +184,7 @@ def build_scene_spec(
         spec = mujoco.MjSpec()
     spec.modelname = name
     _add_visuals(spec)
-    _add_terrain(spec, boxes, origin, resolution, floor_z, zrange)
+    _add_terrain(spec, boxes, origin, resolution, floor_z)
     ny, nx = heights.shape
     _add_overview_camera(spec, origin, (nx * resolution, ny * resolution), top_z)
     return spec, boxes, floor_z, feet

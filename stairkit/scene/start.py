@@ -99,7 +99,8 @@ def mount_robot_spec(robot: Any, feet: StanceFeet | None) -> mujoco.MjSpec:
     joints = list(spec.joints)
     if not joints or joints[0].type != mujoco.mjtJoint.mjJNT_FREE:
         raise SceneError(f"robot {robot.name!r}: its MuJoCo spec must start with a free joint")
-    qpos = np.asarray(stance_qpos(robot, np.asarray(feet.left), np.asarray(feet.right)), dtype=np.float64).reshape(-1)
+    qpos = stance_qpos(robot, np.asarray(feet.left), np.asarray(feet.right))
+    qpos = np.asarray(qpos, dtype=np.float64).reshape(-1)
     root = joints[0].parent
     root.pos = qpos[0:3]
     root.quat = qpos[3:7]
