@@ -58,7 +58,7 @@ def test_box_yaw_and_swing_pose_on_a_turn(robot):
     for j in range(len(poses) - 2):
         ts = tl.step_start(j)
         start = tl.swing_foot_pose(ts)
-        end = tl.swing_foot_pose(ts + robot.gait.single_support - 1e-9)
+        end = tl.swing_foot_pose(ts + robot.gait.single_support - 1e-7)
         np.testing.assert_allclose(start[0], poses[j, :3], atol=1e-12)
         np.testing.assert_allclose(end[0], poses[j + 2, :3], atol=1e-6)
         assert start[1] == pytest.approx(poses[j, 3])
