@@ -1,0 +1,54 @@
+"""Grid hash: nearest vertex under mu and radius collection against brute force."""
+
+from __future__ import annotations
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from stairkit.planner.spatial import (
+    grid_collect,
+    grid_insert,
+    grid_remove,
+    make_grid_geometry,
+    mu_metric,
+    nearest_by_mu,
+)
+
+
+def build(points: np.ndarray) -> tuple:
+    geo = make_grid_geometry(0.0, 0.0, 4.0, 3.0, 0.2)
+    head = np.full(int(geo[3] * geo[4]), -1, np.int32)
+    nxt = np.full(len(points), -1, np.int32)
+    cell = np.full(len(points), -1, np.int32)
+    for v, (x, y, _) in enumerate(points):
+        grid_insert(head, nxt, cell, geo, v, x, y)
+    return geo, head, nxt, cell
+
+
+@settings(max_examples=100, deadline=None)
+@given(seed=st.integers(0, 10_000), n=st.integers(1, 60), k_mu=st.sampled_from([0.0, 1.0]))
+def test_nearest_by_mu_is_exact(seed, n, k_mu) -> None:
+    rng = np.random.default_rng(seed)
+    mid = np.column_stack([rng.uniform(0, 4, n), rng.uniform(0, 3, n), rng.uniform(-3, 3, n)])
+    geo, head, nxt, cell = build(mid)
+    removed = rng.random(n) < 0.3
+    removed[0] = False
+    for v in np.flatnonzero(removed):
+        grid_remove(head, nxt, cell, int(v))
+    for _ in range(10):
+        px, py = rng.uniform(0, 4), rng.uniform(0, 3)
+        found = nearest_by_mu(head, nxt, geo, mid, px, py, k_mu)
+        mus = [np.inf if removed[v] else mu_metric(*mid[v], px, py, k_mu) for v in range(n)]
+        assert found == int(np.argmin(mus))
+
+
+def test_collect_returns_every_point_in_the_square() -> None:
+    rng = np.random.default_rng(3)
+    pts = np.column_stack([rng.uniform(0, 4, 300), rng.uniform(0, 3, 300), np.zeros(300)])
+    geo, head, nxt, _ = build(pts)
+    out = np.zeros(300, np.int32)
+    count = grid_collect(head, nxt, geo, 2.0, 1.5, 0.45, out)
+    got = set(out[:count].tolist())
+    near = np.flatnonzero(np.max(np.abs(pts[:, :2] - [2.0, 1.5]), axis=1) <= 0.45)
+    assert set(near.tolist()) <= got
