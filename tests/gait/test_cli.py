@@ -47,8 +47,8 @@ def test_bad_footsteps_file_exits_2(tmp_path, capsys):
 
 @pytest.mark.parametrize("method", ["fast"])
 def test_gait_plans_the_world_itself(tmp_path, method):
-    out = tmp_path / "rod"
-    code = main(["gait", str(WORLDS / "rod.yaml"), "--iterations", "4000", "--seed", "0",
+    out = tmp_path / "spacious"
+    code = main(["gait", str(WORLDS / "spacious.yaml"), "--iterations", "20000", "--seed", "0",
                  "--method", method, "-o", str(out)])
     assert code == 0
     data = read_gait_npz(out / "gait.npz")
