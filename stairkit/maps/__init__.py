@@ -6,9 +6,10 @@ Example:
     >>> cmap = compute_clearance(emap, robot.planner.clearance_threshold)  # doctest: +SKIP
 """
 
-from stairkit.maps.clearance import HEIGHT_TOLERANCE, ClearanceMap, compute_clearance, height_levels
+from stairkit.maps.clearance import HEIGHT_TOLERANCE, ClearanceMap, compute_clearance
 from stairkit.maps.elevation import OVERLAP_TOLERANCE, ElevationMap
 from stairkit.maps.rasterize import patch_cell_window, rasterize, rasterize_patches
+from stairkit.maps.regions import height_groups, height_levels
 
 __all__ = [
     "HEIGHT_TOLERANCE",
@@ -16,6 +17,7 @@ __all__ = [
     "ClearanceMap",
     "ElevationMap",
     "compute_clearance",
+    "height_groups",
     "height_levels",
     "patch_cell_window",
     "rasterize",

@@ -30,19 +30,18 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from scipy import ndimage
 
 from stairkit.maps.edt import distance_to_obstacles
 from stairkit.maps.elevation import ElevationMap
 from stairkit.maps.npzfile import npz_error, read_grid_frame, read_npz, write_npz
+from stairkit.maps.regions import height_groups
 
-__all__ = ["HEIGHT_TOLERANCE", "ClearanceMap", "compute_clearance", "height_levels"]
+__all__ = ["HEIGHT_TOLERANCE", "ClearanceMap", "compute_clearance"]
 
 #: Added to the threshold when comparing heights [m].
 HEIGHT_TOLERANCE = 1e-6
 _FIRST_MARGIN = 32  # cells added around a height's bounding box at first
 _GROWTH = 4
-_MAX_GROUPS = 256  # beyond this many regions of one height, one window for them all
 
 
 @dataclass(frozen=True, eq=False)
@@ -106,44 +105,6 @@ class ClearanceMap:
         return cls(clearance, threshold, origin, resolution)
 
 
-def height_levels(heights: np.ndarray) -> list[tuple[float, tuple[slice, slice], int]]:
-    """Distinct non-NaN heights of a grid, each with the bounding box and count of its cells.
-
-    Uses the runs of equal values along rows, so the cost is one pass over the grid plus
-    a sort of the run values (few for maps made of patches).
-
-    Returns:
-        ``[(height, (rows, cols), n_cells), ...]`` sorted by height (``-inf`` first).
-    """
-    ny, nx = heights.shape
-    starts_here = np.ones((ny, nx), dtype=bool)
-    left, right = heights[:, :-1], heights[:, 1:]
-    starts_here[:, 1:] = (left != right) & ~(np.isnan(left) & np.isnan(right))
-    flat_starts = np.flatnonzero(starts_here)
-    del starts_here
-    values = heights.reshape(-1)[flat_starts]
-    keep = ~np.isnan(values)
-    ends = np.append(flat_starts[1:], ny * nx) - 1  # a row's last run ends at its last cell
-    flat_starts, ends, values = flat_starts[keep], ends[keep], values[keep]
-    if values.size == 0:
-        return []
-    rows, first_col, last_col = flat_starts // nx, flat_starts % nx, ends % nx
-    levels, which = np.unique(values, return_inverse=True)
-    count = levels.size
-    row_lo = np.full(count, ny, dtype=np.int64)
-    row_hi = np.full(count, -1, dtype=np.int64)
-    col_lo = np.full(count, nx, dtype=np.int64)
-    col_hi = np.full(count, -1, dtype=np.int64)
-    np.minimum.at(row_lo, which, rows)
-    np.maximum.at(row_hi, which, rows)
-    np.minimum.at(col_lo, which, first_col)
-    np.maximum.at(col_hi, which, last_col)
-    n_cells = np.bincount(which, weights=last_col - first_col + 1, minlength=count)
-    return [(float(levels[k]), (slice(int(row_lo[k]), int(row_hi[k]) + 1),
-                                slice(int(col_lo[k]), int(col_hi[k]) + 1)), int(n_cells[k]))
-            for k in range(count)]
-
-
 def _free_cells(window: np.ndarray, level: float, threshold: float) -> np.ndarray:
     """Cells of ``window`` that are not obstacles for cells of height ``level``."""
     if level == -math.inf:
@@ -205,26 +166,6 @@ def _exact(dist: np.ndarray, mine: np.ndarray, rows: slice, cols: slice,
     return bool(np.all((dist <= reach) | ~mine))
 
 
-def _level_groups(heights: np.ndarray, level: float, box: tuple[slice, slice],
-                  n_cells: int) -> list[tuple[tuple[slice, slice], np.ndarray]]:
-    """Connected regions of one height as (region, mask); one group if splitting won't pay."""
-    mine = heights[box] == np.float32(level)
-    if n_cells * 4 > heights.size:
-        return [(box, mine)]  # its windows would cover most of the map anyway
-    labels, count = ndimage.label(mine)
-    if count > _MAX_GROUPS:
-        return [(box, mine)]
-    rows, cols = box
-    groups = []
-    for k, obj in enumerate(ndimage.find_objects(labels), start=1):
-        if obj is None:
-            continue
-        region = (slice(rows.start + obj[0].start, rows.start + obj[0].stop),
-                  slice(cols.start + obj[1].start, cols.start + obj[1].stop))
-        groups.append((region, labels[obj] == k))
-    return groups
-
-
 def compute_clearance(emap: ElevationMap, threshold: float) -> ClearanceMap:
     """Clearance of every cell of an elevation map (rules in the module docstring).
 
@@ -242,8 +183,7 @@ def compute_clearance(emap: ElevationMap, threshold: float) -> ClearanceMap:
         raise ValueError(f"threshold must be a non-negative number, got {threshold}")
     heights = emap.heights
     out = np.zeros(heights.shape, dtype=np.float32)  # NaN cells keep 0
-    for level, box, n_cells in height_levels(heights):
-        for region, mine in _level_groups(heights, level, box, n_cells):
-            _group_clearance(heights, level, region, mine, threshold, emap.resolution, out)
+    for level, region, mine in height_groups(heights):
+        _group_clearance(heights, level, region, mine, threshold, emap.resolution, out)
     return ClearanceMap(clearance=out, threshold=threshold, origin=emap.origin,
                         resolution=emap.resolution)

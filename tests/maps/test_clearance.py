@@ -9,7 +9,13 @@ import pytest
 from scipy import ndimage
 
 from stairkit.errors import ExportError
-from stairkit.maps import ClearanceMap, ElevationMap, compute_clearance, height_levels
+from stairkit.maps import (
+    ClearanceMap,
+    ElevationMap,
+    compute_clearance,
+    height_groups,
+    height_levels,
+)
 from stairkit.maps.edt import distance_to_obstacles, distance_to_obstacles_reference
 
 THRESHOLD = 0.16
@@ -120,6 +126,17 @@ def test_height_levels_boxes_and_counts() -> None:
     assert levels[0][1:] == ((slice(4, 5), slice(1, 2)), 1)
     assert levels[1][2] == 42 - 1 - 7 - 1
     assert levels[2][1:] == ((slice(1, 6), slice(2, 7)), 7)
+
+
+def test_height_groups_partition_the_cells_by_height() -> None:
+    rng = np.random.default_rng(8)
+    heights = rng.choice(np.array([0.0, 0.0, 0.0, 0.2, -np.inf, np.nan], np.float32), (30, 40))
+    seen = np.zeros(heights.shape, np.int64)
+    for level, region, mask in height_groups(heights):
+        assert mask.shape == heights[region].shape and mask.any()
+        assert (heights[region][mask] == np.float32(level)).all()
+        seen[region] += mask
+    assert (seen == ~np.isnan(heights)).all()
 
 
 def test_numba_transform_matches_its_scipy_twin() -> None:
