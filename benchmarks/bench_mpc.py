@@ -4,12 +4,15 @@ Usage:
     python benchmarks/bench_mpc.py [--footsteps FILE] [--repeat N]
 
 Without ``--footsteps`` the plan is a built-in staircase walk (3 treads of 8 cm up, 3
-down, both feet on each tread, 12 steps). Both paths run the whole walk open loop from
+down, both feet on each tread, 12 steps). Each path runs the whole walk open loop from
 rest; per tick the wall time of the whole MPC call (data update plus solve, the
 ``qp_solve_s`` of gait.npz) is recorded. The first tick of each path (numba load / cvxpy
-canonicalization) is reported apart. Two cases: the paper's parameters, and beta = 10
-(the ZMP then reaches the box edges: the active set is exercised). Goals (issue 4): fast
-median <= 0.35 ms, cvxpy median <= 10 ms. Writes ``benchmarks/results/bench_mpc.json``.
+canonicalization) is reported apart. A third row, ``osqp``, is the reference the issue
+measured: the lifted sparse form by OSQP warm-started (eps 1e-7, ``osqp_lifted.py``), run
+on its own trajectory; ``max du`` is each path's largest input difference from fast.
+Two cases: the paper's parameters, and beta = 10 (the ZMP then reaches the box edges, so
+the active set is exercised). Goals (issue 4): fast median <= 0.35 ms, cvxpy median
+<= 10 ms. Writes ``benchmarks/results/bench_mpc.json``.
 """
 
 from __future__ import annotations
@@ -24,9 +27,9 @@ from pathlib import Path
 
 import numpy as np
 
-from stairkit.gait import generate_gait
+from stairkit.gait import MpcSchedule, generate_gait
 from stairkit.planner.footsteps import Footstep, FootstepPlan, Swing, load_plan
-from stairkit.robot.params import load_robot
+from stairkit.robot.params import Robot, load_robot
 
 RESULTS = Path(__file__).resolve().parent / "results"
 
@@ -58,6 +61,24 @@ def staircase_plan(rise: float = 0.08, tread: float = 0.22, treads: int = 3,
     return FootstepPlan("bench-staircase", "", "hrp4", {}, {}, {}, steps, tuple(swings))
 
 
+def run_osqp(plan: FootstepPlan, robot: Robot) -> tuple[np.ndarray, np.ndarray, float]:
+    """Reference: OSQP warm-started on the lifted sparse form; (times [s], inputs, wall)."""
+    from osqp_lifted import OsqpLifted
+
+    start = time.perf_counter()
+    sched = MpcSchedule.from_plan(plan, robot)
+    solver = OsqpLifted(sched)
+    com, vel, zmp = sched.initial_state()
+    times, inputs = [], []
+    for k in range(sched.n_ticks + 1):
+        t0 = time.perf_counter()
+        u = solver.solve(k, com, vel, zmp)[0]
+        times.append(time.perf_counter() - t0)
+        inputs.append(u)
+        com, vel, zmp = sched.model.integrate(com, vel, zmp, u)
+    return np.array(times), np.array(inputs), time.perf_counter() - start
+
+
 def stats(samples: np.ndarray) -> dict[str, float]:
     """Median, p95 and max [ms] of per-tick times [s], first tick excluded."""
     body = samples[1:] * 1e3
@@ -84,7 +105,7 @@ def main() -> None:
                               "date": time.strftime("%Y-%m-%dT%H:%M:%S")}
     print(f"plan: {plan.world}, {plan.n_steps} steps")
     print(f"{'case':<8}{'path':<7}{'median ms':>11}{'p95 ms':>9}{'max ms':>9}{'first ms':>10}"
-          f"{'gait s':>9}{'gait/walk':>11}{'cvxpy/fast':>12}{'max du':>10}")
+          f"{'gait s':>9}{'gait/walk':>11}{'vs fast':>12}{'max du':>10}")
     goals = {}
     for case, robot in scenarios.items():
         results, gaits = {}, {}
@@ -103,15 +124,26 @@ def main() -> None:
             results[method] = {**stats(gait.qp_solve_s), "ticks": len(gait.time),
                                "gait_wall_s": wall, "walk_s": duration,
                                "wall_over_walk": wall / duration}
+        osqp_times, osqp_u, osqp_wall = run_osqp(plan, robot)
+        walk = results["fast"]["walk_s"]
+        results["osqp"] = {**stats(osqp_times), "ticks": len(osqp_times),
+                           "gait_wall_s": osqp_wall, "walk_s": walk,
+                           "wall_over_walk": osqp_wall / walk}
+        osqp_agree = float(np.max(np.abs(osqp_u - gaits["fast"].zmp_vel)))
         agree = float(np.max(np.abs(gaits["fast"].zmp_vel - gaits["cvxpy"].zmp_vel)))
         ratio = results["cvxpy"]["median_ms"] / results["fast"]["median_ms"]
         for method, r in results.items():
-            tail = f"{ratio:>11.0f}x{agree:>10.1e}" if method == "cvxpy" else ""
+            if method == "fast":
+                tail = ""
+            else:
+                rel = r["median_ms"] / results["fast"]["median_ms"]
+                diff = agree if method == "cvxpy" else osqp_agree
+                tail = f"{rel:>11.0f}x{diff:>10.1e}"
             print(f"{case:<8}{method:<7}{r['median_ms']:>11.4f}{r['p95_ms']:>9.4f}"
                   f"{r['max_ms']:>9.3f}{r['first_ms']:>10.1f}{r['gait_wall_s']:>9.2f}"
                   f"{r['wall_over_walk']:>11.4f}{tail}")
         doc[case] = {"results": results, "cvxpy_over_fast": ratio,
-                     "max_input_difference": agree}
+                     "max_input_difference": agree, "osqp_max_input_difference": osqp_agree}
         goals[f"{case}_fast_median_le_0.35ms"] = results["fast"]["median_ms"] <= 0.35
         goals[f"{case}_cvxpy_median_le_10ms"] = results["cvxpy"]["median_ms"] <= 10.0
     doc["goals"] = goals
