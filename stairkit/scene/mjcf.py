@@ -5,6 +5,9 @@ describes the world with :class:`mujoco.MjSpec` and returns self-contained XML t
 robot's own spec is the base of the scene, so its options, defaults and assets are kept,
 and its floating base stays the model's first joint (the terrain has no joints).
 
+Cameras: ``overview`` (fixed, the whole extent from the south) and, with a robot,
+``track`` (follows the robot's centre of mass from behind its start heading).
+
 Terrain geoms are boxes in geom group :data:`TERRAIN_GROUP`, each reaching from its top
 down to the floor at ``floor_z = min(0, lowest finite height) - HOLE_DEPTH``; a plane at
 ``floor_z`` closes holes and the outside of the extent, deeper than any step can reach.
@@ -12,6 +15,7 @@ down to the floor at ``floor_z = min(0, lowest finite height) - HOLE_DEPTH``; a 
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any, Protocol
 
@@ -96,7 +100,7 @@ def _add_visuals(spec: mujoco.MjSpec) -> None:
     spec.add_texture(
         name="stairkit_sky", type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
         builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT,
-        rgb1=[0.55, 0.7, 0.9], rgb2=[0.05, 0.08, 0.15], width=512, height=3072,
+        rgb1=[0.45, 0.62, 0.85], rgb2=[0.9, 0.93, 0.97], width=512, height=3072,
     )
     spec.add_texture(
         name="stairkit_grid", type=mujoco.mjtTexture.mjTEXTURE_2D,
@@ -142,7 +146,7 @@ def _add_overview_camera(
     """A fixed camera looking at the whole extent from the south, 55 degrees up."""
     target = np.array([origin[0] + 0.5 * size_xy[0], origin[1] + 0.5 * size_xy[1], top_z])
     span = max(size_xy[0], size_xy[1], 1.0)
-    distance = 1.1 * span
+    distance = 1.5 * span  # the default 45 degree field of view holds the whole extent
     elevation = np.deg2rad(55.0)
     eye = target + distance * np.array([0.0, -np.cos(elevation), np.sin(elevation)])
     spec.worldbody.add_camera(name="overview", pos=eye, quat=_look_at_quat(eye, target))
@@ -150,6 +154,23 @@ def _add_overview_camera(
         name="sun", pos=[target[0], target[1], top_z + span + 5.0], dir=[0.3, 0.4, -1.0],
         type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL, castshadow=True,
         diffuse=[0.8, 0.8, 0.8], ambient=[0.25, 0.25, 0.25],
+    )
+
+
+def _add_tracking_camera(spec: mujoco.MjSpec, feet: StanceFeet) -> None:
+    """A camera behind, left of and above the start stance that follows the robot's CoM.
+
+    High enough (2.5 m above the feet) to look over the bundled worlds' 1.2 m walls.
+    """
+    (lx, ly, lz, lyaw), (rx, ry, rz, ryaw) = feet.left, feet.right
+    centre = np.array([0.5 * (lx + rx), 0.5 * (ly + ry), 0.5 * (lz + rz) + 0.8])
+    yaw = math.atan2(math.sin(lyaw) + math.sin(ryaw), math.cos(lyaw) + math.cos(ryaw))
+    c, s = math.cos(yaw), math.sin(yaw)
+    back, side, up = -1.9, 1.0, 1.7
+    eye = centre + np.array([c * back - s * side, s * back + c * side, up])
+    spec.worldbody.add_camera(
+        name="track", pos=eye, quat=_look_at_quat(eye, centre),
+        mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM,
     )
 
 
@@ -187,6 +208,8 @@ def build_scene_spec(
     _add_terrain(spec, boxes, origin, resolution, floor_z)
     ny, nx = heights.shape
     _add_overview_camera(spec, origin, (nx * resolution, ny * resolution), top_z)
+    if robot is not None and feet is not None:
+        _add_tracking_camera(spec, feet)
     return spec, boxes, floor_z, feet
 
 

@@ -108,6 +108,7 @@ def test_robot_free_joint_is_first_and_start_key_is_the_stance(stairs_scene, hrp
     np.testing.assert_allclose(model.key_qpos[key], scene.start_qpos)
     # qpos0 already places the floating base at the stance
     np.testing.assert_allclose(model.qpos0[:7], scene.start_qpos[:7], atol=1e-9)
+    assert mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, "track") >= 0
     robot_geoms = model.geom_bodyid > 0
     assert TERRAIN_GROUP not in set(model.geom_group[robot_geoms])
 
