@@ -5,12 +5,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from stairkit.planner import check_plan, solve_problem
+from stairkit.planner import solve_problem
 from stairkit.planner.costs import edge_cost_reference
 from stairkit.planner.rrtstar import new_tree, run_rrtstar
 from stairkit.planner.swing import swing_min_apex_reference
 from stairkit.planner.tree import TreeArrays
 from tests.planner.maps import FOOT, HALF_LENGTH, HALF_WIDTH, PARAMS, RES, flat, problem, with_band
+from tests.planner.validate import assert_valid_plan
 
 #: 3 x 2 m: a 10 cm platform, then a 1.2 m wall with a 0.6 m gap.
 OBSTACLES = with_band(with_band(flat(), 1.0, 1.6, 0.1), 2.0, 2.1, 1.2, 0.0, 0.7)
@@ -87,9 +88,8 @@ def test_plans_satisfy_the_checker_and_start_at_the_start_stance() -> None:
     outcome = solve_problem(pb, iterations=3000, seed=1)
     assert outcome.success
     plan = outcome.plan
-    report = check_plan(plan, (pb.heights, pb.origin, RES), PARAMS, pb.goal_center,
-                        pb.goal_radius, FOOT)
-    assert report.ok, report.message
+    assert_valid_plan(plan, (pb.heights, pb.origin, RES), PARAMS, pb.goal_center,
+                      pb.goal_radius, FOOT)
     np.testing.assert_array_equal(plan.poses()[0], pb.start_swing)
     np.testing.assert_array_equal(plan.poses()[1], pb.start_support)
     assert plan.footsteps[0].foot == "left" and plan.footsteps[1].foot == "right"
@@ -105,6 +105,8 @@ def test_minimizing_height_keeps_to_the_flat_route() -> None:
     assert outcome.success
     assert outcome.cost == 0.0
     assert np.all(outcome.plan.poses()[:, 2] == 0.0)
+    assert_valid_plan(outcome.plan, (heights, pb.origin, RES), PARAMS, pb.goal_center,
+                      pb.goal_radius, FOOT)
 
 
 def test_no_plan_reports_the_closest_distance() -> None:
