@@ -21,14 +21,14 @@
     <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.08 0.08 0.08"/></geometry></collision>
   </link>
   <link name="l_thigh">
-    <inertial><origin xyz="0 0 -0.15" rpy="0 0 0"/><mass value="2.2"/><inertia ixx="0.0142267" ixy="0" ixz="0" iyy="0.0142267" iyz="0" izz="0.00366667"/></inertial>
-    <visual><origin xyz="0 0 -0.15" rpy="0 0 0"/><geometry><box size="0.1 0.1 0.26"/></geometry><material name="l_thigh_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
-    <collision><origin xyz="0 0 -0.15" rpy="0 0 0"/><geometry><box size="0.1 0.1 0.26"/></geometry></collision>
+    <inertial><origin xyz="0 0 -0.16" rpy="0 0 0"/><mass value="2.2"/><inertia ixx="0.0162067" ixy="0" ixz="0" iyy="0.0162067" iyz="0" izz="0.00366667"/></inertial>
+    <visual><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><box size="0.1 0.1 0.28"/></geometry><material name="l_thigh_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><box size="0.1 0.1 0.28"/></geometry></collision>
   </link>
   <link name="l_shank">
-    <inertial><origin xyz="0 0 -0.15" rpy="0 0 0"/><mass value="1.4"/><inertia ixx="0.00883167" ixy="0" ixz="0" iyy="0.00883167" iyz="0" izz="0.00189"/></inertial>
-    <visual><origin xyz="0 0 -0.15" rpy="0 0 0"/><geometry><box size="0.09 0.09 0.26"/></geometry><material name="l_shank_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
-    <collision><origin xyz="0 0 -0.15" rpy="0 0 0"/><geometry><box size="0.09 0.09 0.26"/></geometry></collision>
+    <inertial><origin xyz="0 0 -0.16" rpy="0 0 0"/><mass value="1.4"/><inertia ixx="0.0100917" ixy="0" ixz="0" iyy="0.0100917" iyz="0" izz="0.00189"/></inertial>
+    <visual><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><box size="0.09 0.09 0.28"/></geometry><material name="l_shank_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><box size="0.09 0.09 0.28"/></geometry></collision>
   </link>
   <link name="l_ankle_p_link">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.2"/><inertia ixx="8.79167e-05" ixy="0" ixz="0" iyy="8.79167e-05" iyz="0" izz="0.0001225"/></inertial>
@@ -51,14 +51,14 @@
     <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.08 0.08 0.08"/></geometry></collision>
   </link>
   <link name="r_thigh">
-    <inertial><origin xyz="0 0 -0.15" rpy="0 0 0"/><mass value="2.2"/><inertia ixx="0.0142267" ixy="0" ixz="0" iyy="0.0142267" iyz="0" izz="0.00366667"/></inertial>
-    <visual><origin xyz="0 0 -0.15" rpy="0 0 0"/><geometry><box size="0.1 0.1 0.26"/></geometry><material name="r_thigh_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
-    <collision><origin xyz="0 0 -0.15" rpy="0 0 0"/><geometry><box size="0.1 0.1 0.26"/></geometry></collision>
+    <inertial><origin xyz="0 0 -0.16" rpy="0 0 0"/><mass value="2.2"/><inertia ixx="0.0162067" ixy="0" ixz="0" iyy="0.0162067" iyz="0" izz="0.00366667"/></inertial>
+    <visual><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><box size="0.1 0.1 0.28"/></geometry><material name="r_thigh_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><box size="0.1 0.1 0.28"/></geometry></collision>
   </link>
   <link name="r_shank">
-    <inertial><origin xyz="0 0 -0.15" rpy="0 0 0"/><mass value="1.4"/><inertia ixx="0.00883167" ixy="0" ixz="0" iyy="0.00883167" iyz="0" izz="0.00189"/></inertial>
-    <visual><origin xyz="0 0 -0.15" rpy="0 0 0"/><geometry><box size="0.09 0.09 0.26"/></geometry><material name="r_shank_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
-    <collision><origin xyz="0 0 -0.15" rpy="0 0 0"/><geometry><box size="0.09 0.09 0.26"/></geometry></collision>
+    <inertial><origin xyz="0 0 -0.16" rpy="0 0 0"/><mass value="1.4"/><inertia ixx="0.0100917" ixy="0" ixz="0" iyy="0.0100917" iyz="0" izz="0.00189"/></inertial>
+    <visual><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><box size="0.09 0.09 0.28"/></geometry><material name="r_shank_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><box size="0.09 0.09 0.28"/></geometry></collision>
   </link>
   <link name="r_ankle_p_link">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.2"/><inertia ixx="8.79167e-05" ixy="0" ixz="0" iyy="8.79167e-05" iyz="0" izz="0.0001225"/></inertial>
@@ -126,9 +126,9 @@
     <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><cylinder radius="0.03" length="0.05"/></geometry></collision>
   </link>
   <link name="head">
-    <inertial><origin xyz="0 0 0.12" rpy="0 0 0"/><mass value="1.8"/><inertia ixx="0.007938" ixy="0" ixz="0" iyy="0.007938" iyz="0" izz="0.007938"/></inertial>
-    <visual><origin xyz="0 0 0.12" rpy="0 0 0"/><geometry><sphere radius="0.105"/></geometry><material name="head_mat"><color rgba="0.75 0.75 0.78 1"/></material></visual>
-    <collision><origin xyz="0 0 0.12" rpy="0 0 0"/><geometry><sphere radius="0.105"/></geometry></collision>
+    <inertial><origin xyz="0 0 0.11" rpy="0 0 0"/><mass value="1.8"/><inertia ixx="0.007938" ixy="0" ixz="0" iyy="0.007938" iyz="0" izz="0.007938"/></inertial>
+    <visual><origin xyz="0 0 0.11" rpy="0 0 0"/><geometry><sphere radius="0.105"/></geometry><material name="head_mat"><color rgba="0.75 0.75 0.78 1"/></material></visual>
+    <collision><origin xyz="0 0 0.11" rpy="0 0 0"/><geometry><sphere radius="0.105"/></geometry></collision>
   </link>
   <link name="l_sole"/>
   <link name="r_sole"/>
@@ -150,12 +150,12 @@
   </joint>
   <joint name="l_knee" type="revolute">
     <parent link="l_thigh"/><child link="l_shank"/>
-    <origin xyz="0 0 -0.3" rpy="0 0 0"/><axis xyz="0 1 0"/>
+    <origin xyz="0 0 -0.32" rpy="0 0 0"/><axis xyz="0 1 0"/>
     <limit lower="0" upper="2.4" effort="200" velocity="6"/>
   </joint>
   <joint name="l_ankle_p" type="revolute">
     <parent link="l_shank"/><child link="l_ankle_p_link"/>
-    <origin xyz="0 0 -0.3" rpy="0 0 0"/><axis xyz="0 1 0"/>
+    <origin xyz="0 0 -0.32" rpy="0 0 0"/><axis xyz="0 1 0"/>
     <limit lower="-1.2" upper="1" effort="150" velocity="6"/>
   </joint>
   <joint name="l_ankle_r" type="revolute">
@@ -180,12 +180,12 @@
   </joint>
   <joint name="r_knee" type="revolute">
     <parent link="r_thigh"/><child link="r_shank"/>
-    <origin xyz="0 0 -0.3" rpy="0 0 0"/><axis xyz="0 1 0"/>
+    <origin xyz="0 0 -0.32" rpy="0 0 0"/><axis xyz="0 1 0"/>
     <limit lower="0" upper="2.4" effort="200" velocity="6"/>
   </joint>
   <joint name="r_ankle_p" type="revolute">
     <parent link="r_shank"/><child link="r_ankle_p_link"/>
-    <origin xyz="0 0 -0.3" rpy="0 0 0"/><axis xyz="0 1 0"/>
+    <origin xyz="0 0 -0.32" rpy="0 0 0"/><axis xyz="0 1 0"/>
     <limit lower="-1.2" upper="1" effort="150" velocity="6"/>
   </joint>
   <joint name="r_ankle_r" type="revolute">
@@ -245,7 +245,7 @@
   </joint>
   <joint name="neck_y" type="revolute">
     <parent link="torso"/><child link="neck_y_link"/>
-    <origin xyz="0 0 0.36" rpy="0 0 0"/><axis xyz="0 0 1"/>
+    <origin xyz="0 0 0.34" rpy="0 0 0"/><axis xyz="0 0 1"/>
     <limit lower="-1.2" upper="1.2" effort="10" velocity="4"/>
   </joint>
   <joint name="neck_p" type="revolute">

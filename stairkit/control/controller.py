@@ -58,6 +58,8 @@ class ControllerOptions:
             position error: makes up for the servo lag of the swing leg.
         com_feedback: Weight of the measured CoM error (makes up for servo compliance).
         zmp_feedback: Gain from the measured ZMP error to the CoM velocity [1/s].
+        zmp_filter: Time constant of the low-pass filter on the ZMP error [s].
+        swing_clearance: Extra apex added to every swing (servo lag margin) [m].
     """
 
     feedback: bool = True
@@ -67,19 +69,27 @@ class ControllerOptions:
     swing_feedback: float = 1.0
     com_feedback: float = 0.0
     zmp_feedback: float = 5.0
+    zmp_filter: float = 0.05
+    swing_clearance: float = 0.0
 
     @classmethod
     def from_control(cls, control: ControlParams, feedback: bool = True) -> ControllerOptions:
         """Options with the gains of the robot's ``control.feedback`` section."""
         f = control.feedback
         return cls(feedback=feedback, head_pitch=f.head_pitch, swing_feedback=f.swing_gain,
-                   com_feedback=f.com_gain, zmp_feedback=f.zmp_gain)
+                   com_feedback=f.com_gain, zmp_feedback=f.zmp_gain,
+                   zmp_filter=f.zmp_filter, swing_clearance=f.swing_clearance)
 
 
 def _smoothstep(s: float) -> float:
     """Quintic smoothstep 10 s^3 - 15 s^4 + 6 s^5 on [0, 1]."""
     s = min(max(s, 0.0), 1.0)
     return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s)
+
+
+def _bump(s: float) -> float:
+    """Apex profile 16 s^2 (1 - s)^2 of the swing engine (1 at mid-swing, 0 at the ends)."""
+    return 16.0 * s * s * (1.0 - s) * (1.0 - s)
 
 
 def _swing_progress(support: np.ndarray) -> np.ndarray:
@@ -129,6 +139,7 @@ class KinematicController:
         self._measured_soles: np.ndarray | None = None
         self._measured_com: np.ndarray | None = None
         self._measured_zmp: np.ndarray | None = None
+        self._zmp_error = np.zeros(2)
         margin = self.options.limit_margin
         self._lower = rmodel.lower + margin
         self._upper = rmodel.upper - margin
@@ -176,7 +187,39 @@ class KinematicController:
             offset = self._swing_offset[foot]
             now += offset * (1.0 - _smoothstep(self._progress[k]))
             nxt += offset * (1.0 - _smoothstep(self._progress[k1]))
+            lift = self.options.swing_clearance
+            now[2] += lift * _bump(self._progress[k])
+            nxt[2] += lift * _bump(self._progress[k1]) if not self._in_contact[k1, foot] else 0.0
+            hold = self._descent_hold(k, foot, offset)
+            if hold > now[2]:
+                now[2] = nxt[2] = hold
         return now, nxt
+
+    def _descent_hold(self, k: int, foot: int, offset: np.ndarray) -> float:
+        """Lowest safe swing height for the sole's *measured* horizontal progress [m].
+
+        After the apex, a sole that lags horizontally behind its timed reference must not
+        descend yet: it is held at the planned height of the farthest-back sample not
+        yet passed (the planned swing clears the terrain there), so a late foot does not
+        land on the edge it was meant to clear.
+        """
+        ref = self.reference
+        step = int(ref.step[k])
+        if self._measured_soles is None or not (0 <= step < len(ref.swings)):
+            return -np.inf
+        points = ref.swings[step]
+        apex = int(np.argmax(points[:, 2]))
+        if self._progress[k] * (len(points) - 1) < apex:
+            return -np.inf
+        span = points[-1, :2] - points[0, :2]
+        length2 = float(span @ span)
+        if length2 < 1e-6:
+            return -np.inf
+        fraction = (points[:, :2] - points[0, :2]) @ span / length2
+        start = points[0, :2] + offset[:2]
+        measured = float((self._measured_soles[foot, :2] - start) @ span / length2)
+        ahead = fraction[apex:] >= measured
+        return float(points[apex:, 2][ahead].max()) if ahead.any() else -np.inf
 
     def tasks(self, k: int, q: np.ndarray) -> list[Task]:
         """The tasks of tick ``k`` at configuration ``q`` (kinematics updated here).
@@ -199,8 +242,11 @@ class KinematicController:
             o = self.options
             com.error[:2] += o.com_feedback * a * (data.com[0][:2] - self._measured_com[:2])
             if self._measured_zmp is not None:
-                com.error[:2] += o.zmp_feedback * self.dt * (
-                    self._measured_zmp[:2] - ref.zmp[k, :2])
+                # First-order low-pass: the centre of pressure jumps at each touchdown.
+                blend = min(1.0, self.dt / max(o.zmp_filter, 1e-9))
+                self._zmp_error += blend * (self._measured_zmp[:2] - ref.zmp[k, :2]
+                                            - self._zmp_error)
+                com.error[:2] += o.zmp_feedback * self.dt * self._zmp_error
         tasks = [com]
         for foot, frame in enumerate((self.rmodel.left_sole, self.rmodel.right_sole)):
             pose_now, pose_next = self._foot_target(k, foot)

@@ -15,7 +15,7 @@ import numpy as np
 from stairkit.errors import ControlError
 
 __all__ = ["SUPPORT_DOUBLE", "SUPPORT_LEFT", "SUPPORT_RIGHT", "WalkReference",
-           "reference_from_timeline"]
+           "reference_from_timeline", "reference_from_gait"]
 
 #: Support codes of :attr:`WalkReference.support`.
 SUPPORT_DOUBLE, SUPPORT_LEFT, SUPPORT_RIGHT = 0, 1, 2
@@ -36,6 +36,8 @@ class WalkReference:
             swinging) or :data:`SUPPORT_RIGHT`.
         step: (T,) int: index of the step in progress or last finished (-1 before the
             first).
+        swings: Swing sole positions of every step, (K, 3) each, equally spaced in time
+            over its single support (the plan's ``swings[j].points``).
     """
 
     time: np.ndarray
@@ -46,6 +48,7 @@ class WalkReference:
     right: np.ndarray
     support: np.ndarray
     step: np.ndarray
+    swings: tuple[np.ndarray, ...] = ()
 
     def __post_init__(self) -> None:
         n = len(self.time)
@@ -116,4 +119,18 @@ def reference_from_timeline(timeline: object, gait_time: np.ndarray, com: np.nda
         com_vel=_resample(gait_time, com_vel, time),
         zmp=_resample(gait_time, zmp, time),
         left=left, right=right, support=support, step=step,
+        swings=tuple(np.asarray(sw.points, dtype=np.float64)
+                     for sw in timeline.plan.swings),  # type: ignore[attr-defined]
     )
+
+
+def reference_from_gait(gait: object, period: float) -> WalkReference:
+    """Sample a :class:`stairkit.gait.Gait` (which carries its timeline) for the controller.
+
+    Args:
+        gait: The IS-MPC gait (``time``, ``com``, ``com_vel``, ``zmp``, ``timeline``).
+        period: Control period [s].
+    """
+    return reference_from_timeline(
+        gait.timeline, gait.time, gait.com, gait.com_vel, gait.zmp,  # type: ignore[attr-defined]
+        period)

@@ -33,6 +33,8 @@ __all__ = [
     "pinocchio_link_masses",
     "mujoco_link_masses",
     "apply_physics_options",
+    "sole_link",
+    "sole_geom_name",
 ]
 
 #: Name of the MuJoCo free joint of the floating base (the model's first joint).
@@ -198,16 +200,24 @@ def _urdf_colours(urdf_path: Path) -> dict[str, list[float]]:
     return colours
 
 
-def apply_physics_options(spec: mujoco.MjSpec, control: ControlParams) -> None:
-    """Set the simulation options the robot's servos were tuned for on a (scene) spec.
+def apply_physics_options(target: mujoco.MjSpec | mujoco.MjModel, control: ControlParams) -> None:
+    """Set the simulation options the robot's servos were tuned for.
+
+    Time step ``control.physics_timestep``, the implicit-fast integrator (the servo
+    damping is integrated implicitly) and elliptic friction cones.
 
     Args:
-        spec: The spec to configure (the scene's, after attaching the robot).
-        control: The robot's control parameters (time step).
+        target: A spec (the scene's, after attaching the robot) or a compiled model.
+        control: The robot's control parameters.
     """
-    spec.option.timestep = control.physics_timestep
-    spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
-    spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
+    if isinstance(target, mujoco.MjModel):
+        target.opt.timestep = control.physics_timestep
+        target.opt.integrator = int(mujoco.mjtIntegrator.mjINT_IMPLICITFAST)
+        target.opt.cone = int(mujoco.mjtCone.mjCONE_ELLIPTIC)
+        return
+    target.option.timestep = control.physics_timestep
+    target.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+    target.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
 
 
 def robot_mjspec(robot: Robot) -> mujoco.MjSpec:
@@ -259,7 +269,7 @@ def robot_mjspec(robot: Robot) -> mujoco.MjSpec:
     base = spec.body(rmodel.base_link)
     base.add_freejoint(name=FREEJOINT_NAME)
     colours = _urdf_colours(robot.urdf_path)
-    sole_links = {_parent_link(rmodel, rmodel.left_sole), _parent_link(rmodel, rmodel.right_sole)}
+    sole_links = {sole_link(rmodel, rmodel.left_sole), sole_link(rmodel, rmodel.right_sole)}
     for body in spec.bodies:
         for geom in body.geoms:
             geom.contype = 1
@@ -293,8 +303,11 @@ def robot_mjspec(robot: Robot) -> mujoco.MjSpec:
     return spec
 
 
-def _parent_link(rmodel: RobotModel, frame_id: int) -> str:
-    """URDF link carrying a fixed frame (the body frame of the frame's parent joint)."""
+def sole_link(rmodel: RobotModel, frame_id: int) -> str:
+    """URDF link carrying a fixed frame (the body frame of the frame's parent joint).
+
+    The sole geom of :func:`robot_mjspec` is named ``<that link>_sole_geom``.
+    """
     model = rmodel.model
     parent = model.frames[frame_id].parentJoint
     for frame in model.frames:
@@ -302,3 +315,8 @@ def _parent_link(rmodel: RobotModel, frame_id: int) -> str:
                 and model.frames[frame.parentFrame].type == pin.FrameType.JOINT:
             return str(frame.name)
     raise RobotError(f"no link carries frame {model.frames[frame_id].name!r}")
+
+
+def sole_geom_name(rmodel: RobotModel, foot: str) -> str:
+    """Name of the sole collision geom of the ``left`` or ``right`` foot in the MJCF."""
+    return f"{sole_link(rmodel, rmodel.sole_frame(foot))}_sole_geom"

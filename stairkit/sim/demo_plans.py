@@ -9,12 +9,17 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 
+import mujoco
 import numpy as np
 
 from stairkit.planner.footsteps import Footstep, FootstepPlan, Swing
 from stairkit.planner.swing import SWING_SAMPLES, swing_min_apex, swing_points
+from stairkit.robot.control_params import load_control_params
+from stairkit.robot.model import apply_physics_options, robot_mjspec
+from stairkit.robot.params import Robot
 
-__all__ = ["min_apex", "plan_from_poses", "straight_plan", "stairs_height"]
+__all__ = ["min_apex", "plan_from_poses", "straight_plan", "stairs_height", "stairs_plan",
+           "profile_scene"]
 
 
 def _grid(height: Callable[[float], float], poses: np.ndarray,
@@ -128,3 +133,66 @@ def straight_plan(n_steps: int, stride: float = 0.2, width: float = 0.25,
     poses = np.array([[x, width / 2 if f == "left" else -width / 2, heights(x), 0.0]
                       for f, x in zip(feet, xs)])
     return plan_from_poses(feet, poses, apex=apex, height=height)
+
+
+#: Stairs of :func:`stairs_plan`: 3 treads of 0.35 m up by 0.08 m from x = 0.6, a 0.7 m
+#: platform, 3 treads down.
+STAIRS = {"x0": 0.6, "tread": 0.35, "rise": 0.08, "steps": 3, "platform": 2}
+
+
+def stairs_plan() -> tuple[FootstepPlan, Callable[[float], float]]:
+    """A walk up and down :data:`STAIRS`, both feet on every tread, and its height profile.
+
+    The leading foot steps onto the next tread centre, the trailing foot joins it (the
+    usual stair gait of position-controlled humanoids).
+
+    Returns:
+        (plan, height profile along x).
+    """
+    height = stairs_height(**STAIRS)  # type: ignore[arg-type]
+    x0, tread = STAIRS["x0"], STAIRS["tread"]
+    centres = [0.35] + [x0 + tread * (i + 0.5) for i in range(7)] + [x0 + tread * 7.5]
+    xs = [0.0, 0.0] + [c for c in centres for _ in range(2)]
+    feet = ["right" if i % 2 == 0 else "left" for i in range(len(xs))]
+    poses = np.array([[x, 0.125 if f == "left" else -0.125, height(x), 0.0]
+                      for f, x in zip(feet, xs)])
+    return plan_from_poses(feet, poses, apex=0.04, height=height, name="stairs"), height
+
+
+def profile_scene(robot: Robot, height: Callable[[float], float], x_range: tuple[float, float],
+                  width: float = 2.0, resolution: float = 0.01) -> mujoco.MjSpec:
+    """A scene spec with the robot and terrain boxes following a height profile along x.
+
+    For tests and benchmarks that do not go through a world file (the real scenes come
+    from :func:`stairkit.scene.build_scene`). Terrain geoms are static boxes reaching
+    from their top down to 1 m below zero, plus a floor plane.
+
+    Args:
+        robot: The robot (attached without prefix, its free joint first).
+        height: Height profile along x [m].
+        x_range: (x_min, x_max) of the terrain [m].
+        width: Extent along y, centred on y = 0 [m].
+        resolution: Sampling step of the profile [m].
+
+    Returns:
+        The spec, physics options set; set ``qpos`` from the stance yourself.
+    """
+    spec = robot_mjspec(robot)
+    apply_physics_options(spec, load_control_params(robot))
+    floor = spec.worldbody.add_geom(name="terrain_floor", type=mujoco.mjtGeom.mjGEOM_PLANE,
+                                    size=[0.0, 0.0, 1.0], pos=[0.0, 0.0, -1.0])
+    floor.conaffinity = 1
+    xs = np.arange(x_range[0], x_range[1], resolution)
+    tops = np.array([height(x + resolution / 2) for x in xs])
+    start = 0
+    for i in range(1, len(xs) + 1):
+        if i == len(xs) or tops[i] != tops[start]:
+            x0, x1, top = xs[start], xs[i - 1] + resolution, tops[start]
+            geom = spec.worldbody.add_geom(
+                name=f"terrain_box{start}", type=mujoco.mjtGeom.mjGEOM_BOX,
+                size=[(x1 - x0) / 2, width / 2, (top + 1.0) / 2],
+                pos=[(x0 + x1) / 2, 0.0, (top - 1.0) / 2],
+                rgba=[0.55, 0.6 + top, 0.65, 1.0])
+            geom.conaffinity = 1
+            start = i
+    return spec

@@ -1,0 +1,213 @@
+"""Replay files: ``replay.npz`` (contract §3), ``trajectory.ply`` and offscreen video.
+
+``replay.npz`` holds the full scene MJCF so that it stands alone: replaying compiles it
+and sets ``qpos`` frame by frame. Videos are rendered with MuJoCo's offscreen renderer
+(``MUJOCO_GL=egl`` on headless machines, or ``osmesa``) and encoded to H.264 by the
+``ffmpeg`` executable, fed raw RGB frames on its standard input.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import shutil
+import subprocess
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from stairkit.errors import ExportError
+from stairkit.export.ply import write_point_cloud_ply
+
+__all__ = [
+    "REPLAY_FORMAT",
+    "Replay",
+    "write_replay_npz",
+    "read_replay_npz",
+    "write_trajectory_ply",
+    "render_video",
+    "TRAJECTORY_COLOURS",
+]
+
+REPLAY_FORMAT = "stairkit.replay/1"
+
+#: Colour of each path in ``trajectory.ply`` (RGB in [0, 1]).
+TRAJECTORY_COLOURS = {
+    "com": (0.9, 0.1, 0.1),
+    "zmp": (0.1, 0.7, 0.1),
+    "left_sole": (0.1, 0.3, 0.9),
+    "right_sole": (0.95, 0.75, 0.1),
+}
+
+
+@dataclass(frozen=True)
+class Replay:
+    """A replay file's content.
+
+    Attributes:
+        mjcf: Full scene XML.
+        mode: ``physics`` or ``kinematic``.
+        time: (T,) [s].
+        qpos: (T, nq).
+        com: (T, 3) [m].
+        zmp: (T, 3) [m].
+        com_ref: (T, 3) [m].
+        zmp_ref: (T, 3) [m].
+        extra: Every other array of the file (``soles``, ``force``, ``metrics`` ...).
+    """
+
+    mjcf: str
+    mode: str
+    time: np.ndarray
+    qpos: np.ndarray
+    com: np.ndarray
+    zmp: np.ndarray
+    com_ref: np.ndarray
+    zmp_ref: np.ndarray
+    extra: dict[str, Any]
+
+
+def write_replay_npz(path: Path | str, mjcf: str, result: Any,
+                     metrics: dict[str, Any] | None = None) -> None:
+    """Write ``replay.npz`` from a :class:`stairkit.sim.metrics.SimulationResult`.
+
+    Args:
+        path: Output path (a staging path of ``AtomicOutput``).
+        mjcf: The scene XML the walk ran in.
+        result: The recorded walk.
+        metrics: Summary numbers, stored as JSON text under ``metrics``.
+    """
+    np.savez_compressed(
+        path, format=np.array(REPLAY_FORMAT), mjcf=np.array(mjcf), mode=np.array(result.mode),
+        time=result.time, qpos=result.qpos, com=result.com, zmp=result.zmp,
+        com_ref=result.com_ref, zmp_ref=result.zmp_ref, soles=result.soles,
+        force=result.force, landing_errors=result.landing_errors,
+        metrics=np.array(json.dumps(metrics or {}, allow_nan=True)),
+    )
+
+
+def read_replay_npz(path: Path | str) -> Replay:
+    """Read and check a replay file.
+
+    Raises:
+        ExportError: If the file is missing, not a replay, or its arrays disagree.
+    """
+    path = Path(path)
+    try:
+        with np.load(path, allow_pickle=False) as npz:
+            arrays = {k: npz[k] for k in npz.files}
+    except (OSError, ValueError) as exc:
+        raise ExportError(f"{path}: cannot read replay: {exc}") from exc
+    fmt = str(arrays.get("format", ""))
+    if fmt != REPLAY_FORMAT:
+        raise ExportError(f"{path}: format: expected {REPLAY_FORMAT!r}, got {fmt!r}")
+    for key in ("mjcf", "mode", "time", "qpos", "com", "zmp", "com_ref", "zmp_ref"):
+        if key not in arrays:
+            raise ExportError(f"{path}: missing array {key!r}")
+    n = len(arrays["time"])
+    if arrays["qpos"].ndim != 2 or len(arrays["qpos"]) != n:
+        raise ExportError(f"{path}: qpos: expected ({n}, nq), got {arrays['qpos'].shape}")
+    known = {"format", "mjcf", "mode", "time", "qpos", "com", "zmp", "com_ref", "zmp_ref"}
+    return Replay(
+        mjcf=str(arrays["mjcf"]), mode=str(arrays["mode"]), time=arrays["time"],
+        qpos=arrays["qpos"], com=arrays["com"], zmp=arrays["zmp"], com_ref=arrays["com_ref"],
+        zmp_ref=arrays["zmp_ref"], extra={k: v for k, v in arrays.items() if k not in known},
+    )
+
+
+def write_trajectory_ply(path: Path | str, result: Any) -> None:
+    """CoM, ZMP and both soles' paths as coloured points (see :data:`TRAJECTORY_COLOURS`)."""
+    paths = {
+        "com": result.com, "zmp": result.zmp,
+        "left_sole": result.soles[:, 0, :3], "right_sole": result.soles[:, 1, :3],
+    }
+    points, colours = [], []
+    for name, xyz in paths.items():
+        xyz = np.asarray(xyz, dtype=np.float64)
+        xyz = xyz[np.all(np.isfinite(xyz), axis=1)]
+        points.append(xyz)
+        colours.append(np.tile(TRAJECTORY_COLOURS[name], (len(xyz), 1)))
+    write_point_cloud_ply(path, np.concatenate(points), np.concatenate(colours))
+
+
+def render_video(path: Path | str, replay: Replay, fps: int = 30, width: int = 640,
+                 height: int = 360, camera: str | None = None, max_seconds: float | None = None,
+                 progress: Callable[[int, int], None] | None = None) -> int:
+    """Render a replay offscreen and encode it as an H.264 MP4 with ``ffmpeg``.
+
+    The default camera tracks the robot's base from behind and above.
+
+    Args:
+        path: Output ``.mp4`` path.
+        replay: The replay.
+        fps: Frames per second of the video (frames are picked from the replay's samples).
+        width: Image width [px].
+        height: Image height [px].
+        camera: A named camera of the scene (for example ``head_camera``), or ``None``.
+        max_seconds: Render only the first seconds of the walk.
+        progress: Called as ``progress(frame, n_frames)``.
+
+    Returns:
+        The number of frames written.
+
+    Raises:
+        ExportError: If ffmpeg is missing, MuJoCo cannot render, or encoding fails.
+    """
+    import mujoco
+
+    ffmpeg = shutil.which("ffmpeg")
+    if ffmpeg is None:
+        raise ExportError("video: the ffmpeg executable is not installed (apt-get install ffmpeg)")
+    os.environ.setdefault("MUJOCO_GL", "egl")
+    try:
+        model = mujoco.MjModel.from_xml_string(replay.mjcf)
+    except ValueError as exc:
+        raise ExportError(f"video: the replay's MJCF does not load: {exc}") from exc
+    if replay.qpos.shape[1] != model.nq:
+        raise ExportError(f"video: qpos has {replay.qpos.shape[1]} columns, the model nq = "
+                          f"{model.nq}")
+    model.vis.global_.offwidth = max(model.vis.global_.offwidth, width)
+    model.vis.global_.offheight = max(model.vis.global_.offheight, height)
+    data = mujoco.MjData(model)
+    end = replay.time[-1] if max_seconds is None else min(replay.time[-1], max_seconds)
+    n_frames = max(1, int(math.floor(end * fps)) + 1)
+    samples = np.searchsorted(replay.time, np.arange(n_frames) / fps, side="left")
+    samples = np.clip(samples, 0, len(replay.time) - 1)
+    try:
+        renderer = mujoco.Renderer(model, height=height, width=width)
+    except Exception as exc:  # MuJoCo raises plain exceptions for GL context failures
+        raise ExportError(f"video: MuJoCo cannot render offscreen (MUJOCO_GL="
+                          f"{os.environ.get('MUJOCO_GL')}): {exc}") from exc
+    tracking = mujoco.MjvCamera()
+    tracking.type = mujoco.mjtCamera.mjCAMERA_TRACKING
+    tracking.trackbodyid = 1
+    tracking.distance, tracking.elevation, tracking.azimuth = 3.0, -20.0, 135.0
+    command = [ffmpeg, "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgb24",
+               "-s", f"{width}x{height}", "-r", str(fps), "-i", "-", "-an", "-c:v", "libx264",
+               "-pix_fmt", "yuv420p", "-f", "mp4", str(path)]
+    proc = subprocess.Popen(command, stdin=subprocess.PIPE, stderr=subprocess.PIPE)
+    assert proc.stdin is not None
+    try:
+        for i, k in enumerate(samples):
+            data.qpos[:] = replay.qpos[k]
+            mujoco.mj_forward(model, data)
+            renderer.update_scene(data, camera=camera if camera is not None else tracking)
+            proc.stdin.write(renderer.render().tobytes())
+            if progress is not None:
+                progress(i + 1, n_frames)
+        proc.stdin.close()
+        err = proc.stderr.read().decode(errors="replace") if proc.stderr else ""
+        if proc.wait() != 0:
+            raise ExportError(f"video: ffmpeg failed: {err.strip().splitlines()[-1:] or err}")
+    except BrokenPipeError as exc:
+        proc.wait()
+        raise ExportError("video: ffmpeg stopped reading frames") from exc
+    finally:
+        renderer.close()
+        if proc.poll() is None:
+            proc.kill()
+    return n_frames
