@@ -180,7 +180,7 @@ def solve_group(hinv: np.ndarray, g: np.ndarray, m: np.ndarray, a: np.ndarray,
             drop = -1
             for r1 in range(n_act):
                 if r[n_axes + r1] > 1e-12:
-                    t = lam[r1] / r[n_axes + r1]
+                    t = max(lam[r1], 0.0) / r[n_axes + r1]
                     if t < t_dual:
                         t_dual, drop = t, r1
             full = curvature > 1e-12 * _normal_dot(kp, ip, jp, sp, kp, ip, jp, sp, dirs, hinv,
