@@ -21,6 +21,25 @@ KeyPath = tuple[str | int, ...]
 
 _TAG = "tag:yaml.org,2002:"
 _SCALAR_TAGS = {_TAG + t for t in ("str", "int", "float", "bool", "null")}
+_ALIAS_TAG = "!stairkit/alias"  # marks an alias; no document can produce this node itself
+
+
+class _AliasMarkingLoader(yaml.SafeLoader):
+    """SafeLoader whose composer turns each alias into a marker node with its own mark.
+
+    PyYAML's composer returns the anchored node again for an alias, losing where the alias
+    was written; the marker keeps that line so the alias is reported exactly, and no node
+    is ever shared (no exponential expansion, no cycles). Only composition is changed:
+    nothing is ever constructed by this loader.
+    """
+
+    def compose_node(self, parent: yaml.Node | None, index: Any) -> yaml.Node | None:
+        if self.check_event(yaml.AliasEvent):
+            event = self.get_event()
+            return yaml.ScalarNode(_ALIAS_TAG, str(event.anchor), event.start_mark,
+                                   event.end_mark)
+        node: yaml.Node | None = super().compose_node(parent, index)  # type: ignore[no-untyped-call]
+        return node
 
 
 class YamlProblem(Exception):
@@ -84,17 +103,14 @@ class _Converter:
 
     def __init__(self) -> None:
         self.doc = Doc(data=None)
-        self._seen: set[int] = set()
         self._constructor = yaml.SafeLoader("")
 
-    def convert(self, node: yaml.Node, path: KeyPath, used_at: int | None = None) -> Any:
-        """Plain value of ``node``; ``used_at`` is the line where it is referenced."""
+    def convert(self, node: yaml.Node, path: KeyPath) -> Any:
+        """Plain value of ``node`` at key path ``path``, recording its line."""
         line = node.start_mark.line + 1
-        if id(node) in self._seen:
-            line = line if used_at is None else used_at
+        if node.tag == _ALIAS_TAG:
             raise YamlProblem(line, "expected no anchors or aliases (&name, *name); "
                               "write the value out", path)
-        self._seen.add(id(node))
         self.doc.lines[path] = line
         if isinstance(node, yaml.MappingNode):
             return self._mapping(node, path, line)
@@ -123,7 +139,7 @@ class _Converter:
                 raise YamlProblem(key_line, f"expected each key once, {key!r} is already given "
                                   f"on line {first}", path + (key,))
             self.doc.key_lines[path + (key,)] = key_line
-            out[key] = self.convert(value_node, path + (key,), key_line)
+            out[key] = self.convert(value_node, path + (key,))
         return out
 
     def _scalar(self, node: yaml.Node, line: int, path: KeyPath) -> Any:
@@ -131,6 +147,9 @@ class _Converter:
             raise YamlProblem(line, "expected a plain value", path)
         if node.tag == _TAG + "timestamp":
             return str(node.value)
+        if node.tag == _ALIAS_TAG:
+            raise YamlProblem(line, "expected no anchors or aliases (&name, *name); "
+                              "write the value out", path)
         if node.tag not in _SCALAR_TAGS:
             raise YamlProblem(line, f"expected a plain string, number, boolean or null; the "
                               f"tag {node.tag!r} is not supported", path)
@@ -154,7 +173,7 @@ def compose_document(text: str) -> Doc:
             construct listed in the module docstring.
     """
     try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
+        root = yaml.compose(text, Loader=_AliasMarkingLoader)
     except yaml.YAMLError as exc:
         problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
         raise YamlProblem(_error_line(exc, text), f"expected valid YAML ({problem})") from exc
