@@ -12,8 +12,9 @@ import math
 
 import numpy as np
 
+from stairkit.errors import MapError
 from stairkit.maps.elevation import ElevationMap
-from stairkit.world import BOUNDARY_TOLERANCE, MapSpec, Patch, World
+from stairkit.world import BOUNDARY_TOLERANCE, MapSpec, Patch, World, max_cells_limit
 
 __all__ = ["BLOCK_CELLS", "rasterize", "rasterize_patches", "patch_cell_window"]
 
@@ -38,16 +39,26 @@ def patch_cell_window(spec: MapSpec, patch: Patch) -> tuple[slice, slice] | None
     return slice(iy0, iy1 + 1), slice(ix0, ix1 + 1)
 
 
-def rasterize_patches(spec: MapSpec, patches: tuple[Patch, ...]) -> ElevationMap:
+def rasterize_patches(spec: MapSpec, patches: tuple[Patch, ...],
+                      max_cells: int | None = None) -> ElevationMap:
     """Paint ``patches`` in order onto a grid filled with ``spec.base``.
 
     Args:
         spec: Grid (resolution, extent, base).
         patches: Patches in painting order.
+        max_cells: Memory guard (default ``$STAIRKIT_MAX_CELLS`` or 100 M cells); worlds
+            from :func:`stairkit.world.load_world` already passed it.
 
     Returns:
         The elevation map (float32 heights, holes ``-inf``).
+
+    Raises:
+        MapError: If the grid has more cells than the memory guard allows.
     """
+    limit = max_cells_limit(max_cells)
+    if spec.n_cells > limit:
+        raise MapError(f"map of {spec.nx} x {spec.ny} = {spec.n_cells} cells exceeds the limit "
+                       f"of {limit} cells (raise it with STAIRKIT_MAX_CELLS)")
     heights = np.full((spec.ny, spec.nx), spec.base, dtype=np.float32)
     r = spec.resolution
     xs = spec.origin[0] + (np.arange(spec.nx) + 0.5) * r

@@ -8,6 +8,7 @@ import math
 import numpy as np
 import pytest
 
+from stairkit.errors import MapError
 from stairkit.maps import rasterize, rasterize_patches
 from stairkit.world import (
     HOLE,
@@ -94,6 +95,12 @@ def test_overlap_order_last_patch_wins_and_holes() -> None:
     assert _grid(big, pit, top)[1, 1] == 2.0
     hole_base = MapSpec(0.25, (0.0, 0.0, 1.0, 1.0), base=HOLE)
     assert np.isneginf(_grid(big, spec=hole_base)[0, 0])
+
+
+def test_memory_guard_refuses_oversized_grids() -> None:
+    with pytest.raises(MapError, match="exceeds the limit of 15 cells"):
+        rasterize_patches(SPEC, (), max_cells=15)
+    assert rasterize_patches(SPEC, (), max_cells=16).shape == (4, 4)
 
 
 def test_patches_beyond_the_extent_are_clipped_or_skipped() -> None:
