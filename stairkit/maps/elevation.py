@@ -108,11 +108,21 @@ class ElevationMap:
         Returns:
             float32 array of the broadcast shape of x and y.
         """
+        if isinstance(x, (int, float)) and isinstance(y, (int, float)):
+            return np.asarray(self._height_at_point(float(x), float(y)))
         iy, ix = self.cell_index(x, y)
         inside = self.in_grid(iy, ix)
         out = np.full(iy.shape, -np.inf, dtype=np.float32)
         out[inside] = self.heights[iy[inside], ix[inside]]
         return out
+
+    def _height_at_point(self, x: float, y: float) -> np.float32:
+        """Scalar fast path of :meth:`height_at` (same rule)."""
+        fx = (x - float(self.origin[0])) / self.resolution + CELL_INDEX_TOLERANCE
+        fy = (y - float(self.origin[1])) / self.resolution + CELL_INDEX_TOLERANCE
+        if not (0.0 <= fx < self.nx and 0.0 <= fy < self.ny):
+            return np.float32(-np.inf)
+        return self.heights[int(fy), int(fx)]
 
     # -- footprint queries --------------------------------------------------------------
     def _window(self, xmin: float, ymin: float, xmax: float,

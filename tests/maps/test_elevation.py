@@ -42,6 +42,11 @@ def test_height_at_and_outside_is_a_hole() -> None:
     assert got.tolist()[:2] == [0.0, 34.0]
     assert np.isneginf(got[2:4]).all() and got[4] == 22.0
     assert emap.height_at(0.3, 2.6).shape == ()
+    xs = [-1.0, -0.5 - 1e-13, 1.4999, 1.5, -1.01, 0.26, float("nan")]
+    ys = [2.0, 2.5, 3.999, 3.0, 3.0, 2.76, 3.0]
+    vector = emap.height_at(np.array(xs), np.array(ys))
+    scalar = [float(emap.height_at(x, y)) for x, y in zip(xs, ys, strict=True)]
+    assert scalar == vector.tolist()
 
 
 def test_rect_exactly_on_cell_edges_does_not_take_touching_neighbours() -> None:
