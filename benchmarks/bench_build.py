@@ -99,6 +99,8 @@ def child(n_million: float) -> dict[str, float]:
         with AtomicOutput(Path(tmp) / "out") as out:
             summary = write_build_files(out, world, robot, emap, clearance, scene)
         stages["write"] = time.perf_counter() - t
+        for name, seconds in summary.seconds.items():
+            stages[f"write {name}"] = seconds
         stages["total"] = time.perf_counter() - t_start
     stages["cells"] = float(summary.nx * summary.ny)
     stages["boxes"] = float(summary.n_boxes)
@@ -125,6 +127,9 @@ def main() -> None:
             print(f"{size} M cells: failed\n{done.stderr}", file=sys.stderr)
             continue
         rows.append(json.loads(done.stdout.strip().splitlines()[-1]))
+        writes = {k[6:]: v for k, v in rows[-1].items() if k.startswith("write ")}
+        print(f"{size:g} M cells, write stage: "
+              + ", ".join(f"{k} {v:.2f} s" for k, v in writes.items()))
     cols = ("load", "rasterize", "clearance", "scene", "write", "total")
     print(f"{'cells':>11} {'patches':>7} {'boxes':>6} " + " ".join(f"{c:>9}" for c in cols)
           + f" {'s/Mcell':>8} {'peak GB':>8}")

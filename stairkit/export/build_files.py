@@ -5,17 +5,21 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from stairkit.export.atomic import AtomicOutput
 from stairkit.export.plot_map import plot_elevation_png
-from stairkit.export.ply import write_point_cloud_ply
+from stairkit.export.ply import PlyStream
 from stairkit.scene import HeightColors, Scene
 
-__all__ = ["BUILD_FILES", "BuildSummary", "terrain_points", "write_build_files"]
+__all__ = [
+    "BUILD_FILES", "BuildSummary", "terrain_points", "write_terrain_ply", "write_build_files",
+]
 
 #: Files written by ``stairkit build``, in writing order.
 BUILD_FILES = ("elevation.npz", "clearance.npz", "scene.xml", "elevation.png", "terrain.ply")
@@ -31,6 +35,7 @@ class BuildSummary:
         n_finite: Finite cells (PLY points).
         n_heights: Distinct finite heights.
         n_boxes: Terrain boxes of the scene.
+        seconds: Wall time spent writing each file [s], by file name.
     """
 
     nx: int
@@ -38,6 +43,11 @@ class BuildSummary:
     n_finite: int
     n_heights: int
     n_boxes: int
+    seconds: dict[str, float] = field(default_factory=dict)
+
+
+def _cell_palette(levels: HeightColors) -> tuple[np.ndarray, np.ndarray]:
+    return levels.levels, levels.rgb_uint8(levels.levels)
 
 
 def terrain_points(
@@ -61,13 +71,40 @@ def terrain_points(
     points[:, 0] = origin[0] + (ix + 0.5) * resolution
     points[:, 1] = origin[1] + (iy + 0.5) * resolution
     points[:, 2] = z
-    del iy, ix
-    # Colour the few distinct heights, then gather: no colormap call per point.
     colours = HeightColors(np.unique(z).astype(np.float64)) if levels is None else levels
-    palette = colours.rgb_uint8(colours.levels)
-    index = np.clip(np.searchsorted(colours.levels.astype(z.dtype), z), 0,
-                    max(colours.levels.size - 1, 0))
+    values, palette = _cell_palette(colours)
+    # Colour the few distinct heights, then gather: no colormap call per point.
+    index = np.clip(np.searchsorted(values.astype(z.dtype), z), 0, max(values.size - 1, 0))
     return points, palette[index]
+
+
+def write_terrain_ply(
+    path: Path | str, heights: np.ndarray, origin: tuple[float, float], resolution: float,
+    levels: HeightColors, rows_per_chunk: int = 256,
+) -> int:
+    """Stream ``terrain.ply``: the points of :func:`terrain_points`, a block of rows at a time.
+
+    Memory stays at one block of rows whatever the map size.
+
+    Returns:
+        The number of points written (finite cells).
+    """
+    heights = np.asarray(heights)
+    n_points = int(np.count_nonzero(np.isfinite(heights)))
+    values, palette = _cell_palette(levels)
+    with PlyStream(path, n_points, np.float32, True) as ply:
+        for start in range(0, heights.shape[0], rows_per_chunk):
+            block = heights[start:start + rows_per_chunk]
+            iy, ix = np.nonzero(np.isfinite(block))
+            z = block[iy, ix]
+            points = np.empty((iy.size, 3), dtype=np.float32)
+            points[:, 0] = origin[0] + (ix + 0.5) * resolution
+            points[:, 1] = origin[1] + (iy + start + 0.5) * resolution
+            points[:, 2] = z
+            index = np.clip(np.searchsorted(values.astype(z.dtype), z), 0,
+                            max(values.size - 1, 0))
+            ply.write(points, palette[index])
+    return n_points
 
 
 def write_build_files(
@@ -89,9 +126,21 @@ def write_build_files(
     heights = np.asarray(emap.heights)
     origin = (float(emap.origin[0]), float(emap.origin[1]))
     resolution = float(emap.resolution)
+    seconds: dict[str, float] = {}
+    clock = time.perf_counter()
+
+    def lap(name: str) -> None:
+        nonlocal clock
+        now = time.perf_counter()
+        seconds[name] = now - clock
+        clock = now
+
     emap.save_npz(out.path("elevation.npz"))
+    lap("elevation.npz")
     clearance.save_npz(out.path("clearance.npz"))
+    lap("clearance.npz")
     out.path("scene.xml").write_text(scene.xml, encoding="utf-8")
+    lap("scene.xml")
     levels = HeightColors(np.asarray(scene.levels, dtype=np.float64))
     feet = None
     support = None
@@ -108,9 +157,10 @@ def write_build_files(
         goal=(tuple(world.goal.center), float(world.goal.radius)), title=str(world.name),
         levels=levels,
     )
-    points, colours = terrain_points(heights, origin, resolution, levels)
-    write_point_cloud_ply(out.path("terrain.ply"), points, colours)
+    lap("elevation.png")
+    n_points = write_terrain_ply(out.path("terrain.ply"), heights, origin, resolution, levels)
+    lap("terrain.ply")
     return BuildSummary(
-        nx=heights.shape[1], ny=heights.shape[0], n_finite=int(points.shape[0]),
-        n_heights=int(levels.levels.size), n_boxes=scene.n_boxes,
+        nx=heights.shape[1], ny=heights.shape[0], n_finite=n_points,
+        n_heights=int(levels.levels.size), n_boxes=scene.n_boxes, seconds=seconds,
     )

@@ -13,7 +13,7 @@ from stairkit.scene.colors import HeightColors
 __all__ = ["MAX_PLOT_CELLS", "downsample_for_plot", "plot_elevation_png"]
 
 #: Longest side of a plotted grid [cells]; larger maps are strided down to it.
-MAX_PLOT_CELLS = 1600
+MAX_PLOT_CELLS = 1200
 
 
 def downsample_for_plot(grid: np.ndarray) -> tuple[np.ndarray, int]:

@@ -155,7 +155,7 @@ def test_failure_while_writing_leaves_nothing(tmp_path, monkeypatch, capsys) -> 
     def fail(*args, **kwargs):
         raise ExportError("disk full (simulated)")
 
-    monkeypatch.setattr(build_files, "write_point_cloud_ply", fail)
+    monkeypatch.setattr(build_files, "write_terrain_ply", fail)
     out = tmp_path / "out"
     assert main(["build", str(SMALL), "-o", str(out), "--no-robot"]) == 2
     assert "disk full" in capsys.readouterr().err
