@@ -26,6 +26,7 @@ import pinocchio as pin
 
 from stairkit.control.reference import SUPPORT_DOUBLE, SUPPORT_LEFT, SUPPORT_RIGHT, WalkReference
 from stairkit.errors import ControlError
+from stairkit.robot.control_params import ControlParams
 from stairkit.robot.kinematics import (
     Task,
     clamp_joints,
@@ -37,7 +38,6 @@ from stairkit.robot.kinematics import (
     solve_dls,
     yaw_rotation,
 )
-from stairkit.robot.control_params import ControlParams
 from stairkit.robot.model import RobotModel
 from stairkit.robot.stance import mean_yaw
 

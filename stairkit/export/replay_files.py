@@ -136,7 +136,7 @@ def write_trajectory_ply(path: Path | str, result: Any) -> None:
 
 def render_video(path: Path | str, replay: Replay, fps: int = 30, width: int = 640,
                  height: int = 360, camera: str | None = None, max_seconds: float | None = None,
-                 progress: Callable[[int, int], None] | None = None) -> int:
+                 progress: Callable[[int, int], None] | None = None, fast: bool = False) -> int:
     """Render a replay offscreen and encode it as an H.264 MP4 with ``ffmpeg``.
 
     The default camera tracks the robot's base from behind and above.
@@ -150,6 +150,8 @@ def render_video(path: Path | str, replay: Replay, fps: int = 30, width: int = 6
         camera: A named camera of the scene (for example ``head_camera``), or ``None``.
         max_seconds: Render only the first seconds of the walk.
         progress: Called as ``progress(frame, n_frames)``.
+        fast: Skip shadows, reflections and the skybox (software GL renders several
+            times faster).
 
     Returns:
         The number of frames written.
@@ -157,12 +159,12 @@ def render_video(path: Path | str, replay: Replay, fps: int = 30, width: int = 6
     Raises:
         ExportError: If ffmpeg is missing, MuJoCo cannot render, or encoding fails.
     """
-    import mujoco
-
     ffmpeg = shutil.which("ffmpeg")
     if ffmpeg is None:
         raise ExportError("video: the ffmpeg executable is not installed (apt-get install ffmpeg)")
+    # MuJoCo picks its GL backend when first imported: headless EGL unless told otherwise.
     os.environ.setdefault("MUJOCO_GL", "egl")
+    import mujoco
     try:
         model = mujoco.MjModel.from_xml_string(replay.mjcf)
     except ValueError as exc:
@@ -196,6 +198,10 @@ def render_video(path: Path | str, replay: Replay, fps: int = 30, width: int = 6
             data.qpos[:] = replay.qpos[k]
             mujoco.mj_forward(model, data)
             renderer.update_scene(data, camera=camera if camera is not None else tracking)
+            if fast:
+                for flag in (mujoco.mjtRndFlag.mjRND_SHADOW, mujoco.mjtRndFlag.mjRND_REFLECTION,
+                             mujoco.mjtRndFlag.mjRND_SKYBOX):
+                    renderer.scene.flags[flag] = 0
             proc.stdin.write(renderer.render().tobytes())
             if progress is not None:
                 progress(i + 1, n_frames)

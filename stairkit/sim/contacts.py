@@ -31,7 +31,8 @@ class ContactModel:
     sole_of_geom: np.ndarray
 
     @classmethod
-    def build(cls, model: mujoco.MjModel, root_body: str, sole_geoms: tuple[str, str]) -> ContactModel:
+    def build(cls, model: mujoco.MjModel, root_body: str,
+              sole_geoms: tuple[str, str]) -> ContactModel:
         """Classify the geoms of ``model``.
 
         Args:

@@ -70,7 +70,7 @@ def plan_from_poses(feet: Sequence[str], poses: np.ndarray, apex: float = 0.04,
     """
     poses = np.asarray(poses, dtype=np.float64)
     step = single_support + double_support
-    steps = tuple(Footstep(f, *map(float, p), t=step * max(i, 0))
+    steps = tuple(Footstep(f, float(p[0]), float(p[1]), float(p[2]), float(p[3]), step * i)
                   for i, (f, p) in enumerate(zip(feet, poses)))
     apexes = [apex if height is None else max(apex, min_apex(poses, j, height))
               for j in range(len(poses) - 2)]

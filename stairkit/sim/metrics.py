@@ -76,7 +76,8 @@ class SimulationResult:
         return self.sim_time / self.wall_time if self.wall_time > 0 else float("inf")
 
 
-def _landing_errors(plan_poses: np.ndarray, in_contact: np.ndarray, soles: np.ndarray) -> np.ndarray:
+def _landing_errors(plan_poses: np.ndarray, in_contact: np.ndarray,
+                    soles: np.ndarray) -> np.ndarray:
     errors = np.full(max(len(plan_poses) - 2, 0), np.nan)
     for i in range(2, len(plan_poses)):
         for foot in range(2):

@@ -140,7 +140,8 @@ def simulate_walk(model: mujoco.MjModel, qpos_start: np.ndarray, rmodel: RobotMo
         for foot, frame in enumerate((rmodel.left_sole, rmodel.right_sole)):
             placement = pdata.oMf[frame]
             rec["soles"][k, foot, :3] = placement.translation
-            rec["soles"][k, foot, 3] = np.arctan2(placement.rotation[1, 0], placement.rotation[0, 0])
+            rot = placement.rotation
+            rec["soles"][k, foot, 3] = np.arctan2(rot[1, 0], rot[0, 0])
         if not physics:
             rec["zmp"][k] = reference.zmp[k]
             ctl.step(k)

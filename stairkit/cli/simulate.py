@@ -1,0 +1,189 @@
+"""``stairkit simulate WORLD.yaml``: plan, gait, whole-body control and MuJoCo physics."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from typing import Any
+
+from stairkit.cli.common import (
+    RawFormatter,
+    add_output_option,
+    add_plan_options,
+    existing_file,
+    output_dir,
+)
+
+__all__ = ["add_parser", "run"]
+
+DESCRIPTION = """\
+Walk a world end to end: build its scene, plan footsteps (or read --footsteps), generate
+the 3D IS-MPC gait, and track it with the kinematic controller (Pinocchio, 100 Hz) on the
+robot simulated by MuJoCo (500 Hz, position servos); or, with --mode kinematic, record
+the controller's motion without physics.
+
+  replay.npz       format, mjcf, mode, time, qpos (T, nq), com, zmp, com_ref, zmp_ref
+                   (contract §3), and soles, force, landing_errors, metrics
+  trajectory.ply   CoM (red), ZMP (green), left sole (blue), right sole (yellow) paths
+  gait.png         the IS-MPC CoM/ZMP plot
+
+Exit 3 if no plan is found, the robot falls (time and cause named; the files of the walk
+up to the fall are written) or it ends without a support foot in the goal.
+Details: docs/simulation.md. Watch the result with `stairkit replay DIR/replay.npz`.
+
+example:
+  stairkit simulate worlds/rod.yaml --iterations 3000
+  stairkit simulate worlds/rod.yaml --footsteps build/rod/footsteps.json --mode kinematic
+"""
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    """Register ``simulate`` on the command's subparsers."""
+    parser = sub.add_parser(
+        "simulate", help="plan, gait, control and MuJoCo physics of a whole walk",
+        description=DESCRIPTION, formatter_class=RawFormatter,
+    )
+    parser.add_argument("world", metavar="WORLD.yaml", help="world file (see docs/worlds.md)")
+    parser.add_argument("--footsteps", metavar="FILE", default=None,
+                        help="footsteps.json to walk instead of planning")
+    parser.add_argument("--mode", choices=("physics", "kinematic"), default="physics",
+                        help="physics: MuJoCo simulation; kinematic: controller only")
+    parser.add_argument("--online", action="store_true",
+                        help="the on-line case of §4 (not supported by simulate)")
+    parser.add_argument("--base-noise", type=float, default=0.0, metavar="STD",
+                        help="noise on the measured base pose (localization error) [m, rad]")
+    add_plan_options(parser)
+    add_output_option(parser)
+    parser.set_defaults(run=run)
+
+
+class _Progress:
+    """A one-line progress bar on stderr, drawn only when stderr is a terminal."""
+
+    def __init__(self, label: str) -> None:
+        self.label = label
+        self.enabled = sys.stderr.isatty()
+
+    def __call__(self, t: float, duration: float) -> None:
+        if not self.enabled:
+            return
+        frac = min(max(t / duration, 0.0), 1.0) if duration > 0 else 1.0
+        bar = "#" * int(30 * frac)
+        sys.stderr.write(f"\r{self.label} [{bar:<30}] {t:6.1f}/{duration:.1f} s")
+        sys.stderr.flush()
+
+    def close(self) -> None:
+        if self.enabled:
+            sys.stderr.write("\n")
+
+
+def _load_plan(args: argparse.Namespace, prepared: Any) -> Any:
+    from stairkit.errors import PlanNotFoundError
+    from stairkit.planner.footsteps import load_plan
+
+    if args.footsteps is not None:
+        return load_plan(existing_file(args.footsteps, "footsteps file"))
+    from stairkit.cli.pipeline import plan_prepared
+
+    outcome = plan_prepared(prepared, criterion=args.criterion, budget=args.budget,
+                            iterations=args.iterations, seed=args.seed, planner=args.planner)
+    if not outcome.success or outcome.plan is None:
+        raise PlanNotFoundError(f"{prepared.world.name}: {outcome.summary()}")
+    return outcome.plan
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run the walk and write its files; return the exit code."""
+    import numpy as np
+
+    from stairkit.cli.pipeline import prepare_world
+    from stairkit.errors import InputError, SimulationError
+    from stairkit.export.atomic import AtomicOutput
+    from stairkit.export.plot_gait import draw_gait
+    from stairkit.export.replay_files import write_replay_npz, write_trajectory_ply
+    from stairkit.gait import generate_gait
+    from stairkit.sim.metrics import reached_goal
+    from stairkit.sim.scene_walk import prepare_walk, start_mismatch
+    from stairkit.sim.simulate import SimOptions, WalkFall, simulate_walk
+
+    if args.online:
+        raise InputError("--online: the on-line case (paper §4) is not supported by simulate; "
+                         "supported: off-line walks of a plan, --mode physics or kinematic")
+    if args.base_noise < 0:
+        raise InputError(f"--base-noise: expected a non-negative number, got {args.base_noise}")
+    timings: dict[str, float] = {}
+    clock = time.perf_counter()
+    prepared = prepare_world(args.world)
+    world, robot = prepared.world, prepared.robot
+    timings["build"] = time.perf_counter() - clock
+    clock = time.perf_counter()
+    plan = _load_plan(args, prepared)
+    timings["plan"] = time.perf_counter() - clock
+    clock = time.perf_counter()
+    gait = generate_gait(plan, robot)
+    timings["gait"] = time.perf_counter() - clock
+    clock = time.perf_counter()
+    walk = prepare_walk(prepared.emap, robot, world, gait)
+    mismatch = start_mismatch(walk.reference, walk.start_feet)
+    if mismatch > 0.01:
+        raise InputError(f"{args.footsteps or 'plan'}: its first stance is {mismatch:.3f} m "
+                         f"from the start stance of {world.name} (expected the same feet)")
+    timings["scene"] = time.perf_counter() - clock
+    progress = _Progress(f"{world.name} ({args.mode})")
+    fall: WalkFall | None = None
+    try:
+        result = simulate_walk(walk.model, walk.qpos_start, walk.rmodel, walk.reference,
+                               gait.timeline, walk.root_body,
+                               SimOptions(mode=args.mode, base_noise=args.base_noise),
+                               progress=progress)
+    except WalkFall as exc:
+        fall, result = exc, exc.result
+    finally:
+        progress.close()
+    timings["simulate"] = result.wall_time
+    goal = np.asarray(world.goal.center, dtype=np.float64)
+    reached = fall is None and reached_goal(result, goal, world.goal.radius)
+    metrics = _metrics(result, plan, timings, reached, fall)
+    folder = output_dir(args, world.name)
+    with AtomicOutput(folder) as out:
+        write_replay_npz(out.path("replay.npz"), walk.mjcf, result, metrics)
+        write_trajectory_ply(out.path("trajectory.ply"), result)
+        draw_gait(out.path("gait.png"), gait, robot.foot_size, title=world.name)
+    print(_summary(world.name, result, metrics, folder))
+    if fall is not None:
+        raise fall
+    if not reached:
+        raise SimulationError(f"{world.name}: the walk ended without a support foot in the "
+                              f"goal (centre {tuple(goal.round(3))}, radius {world.goal.radius})")
+    return 0
+
+
+def _metrics(result: Any, plan: Any, timings: dict[str, float], reached: bool,
+             fall: Exception | None) -> dict[str, Any]:
+    import numpy as np
+
+    landing = result.landing_errors
+    return {
+        "mode": result.mode, "steps": int(plan.n_steps), "steps_done": result.steps_done,
+        "distance_m": result.distance, "sim_time_s": result.sim_time,
+        "wall_time_s": result.wall_time, "real_time_factor": result.real_time_factor,
+        "zmp_error_max_m": result.zmp_error_max, "zmp_error_rms_m": result.zmp_error_rms,
+        "com_error_max_m": result.com_error_max,
+        "force_ratio_peak": result.force_ratio_peak,
+        "landing_error_max_m": float(np.nanmax(landing)) if np.isfinite(landing).any() else None,
+        "landing_error_mean_m": float(np.nanmean(landing)) if np.isfinite(landing).any() else None,
+        "reached_goal": reached, "fall": str(fall) if fall is not None else None,
+        "stage_time_s": timings,
+    }
+
+
+def _summary(name: str, result: Any, m: dict[str, Any], folder: Any) -> str:
+    ratio = "n/a" if m["mode"] == "kinematic" else f"{m['force_ratio_peak']:.3f}"
+    landing = "n/a" if m["landing_error_max_m"] is None else f"{m['landing_error_max_m']:.3f} m"
+    status = "fell" if m["fall"] else ("goal reached" if m["reached_goal"] else "goal missed")
+    return (f"{name}: {m['steps_done']}/{m['steps']} steps, {m['distance_m']:.2f} m, "
+            f"{m['sim_time_s']:.1f} s simulated in {m['wall_time_s']:.2f} s "
+            f"({m['real_time_factor']:.1f}x real time, {m['mode']}); max ZMP error "
+            f"{m['zmp_error_max_m']:.3f} m (rms {m['zmp_error_rms_m']:.3f}), peak force ratio "
+            f"{ratio}, max landing error {landing}; {status} -> {folder}/")
