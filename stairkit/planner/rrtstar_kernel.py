@@ -98,6 +98,8 @@ def _set_mid(mid: np.ndarray, v: int, swg: np.ndarray, sup: np.ndarray) -> None:
     mid[v, 0] = 0.5 * (swg[v, 0] + sup[v, 0])
     mid[v, 1] = 0.5 * (swg[v, 1] + sup[v, 1])
     mid[v, 2] = wrap_angle(swg[v, 3] + 0.5 * wrap_angle(sup[v, 3] - swg[v, 3]))
+    mid[v, 3] = math.cos(mid[v, 2])
+    mid[v, 4] = math.sin(mid[v, 2])
 
 
 @njit(cache=True)
@@ -196,6 +198,9 @@ def expand_tree(n_iter: int, heights: np.ndarray, x0: float, y0: float, res: flo
             c = cost[v] + edge_cost(P, clearance, x0, y0, res, swg[v, 2], cx, cy, cz)
             if c >= c_best - _COST_TOL:
                 continue
+            if not r2_stance_ok(foot, sup[v, 0], sup[v, 1], sup[v, 2], sup[v, 3], cx, cy, cz,
+                                cyaw, P[P_R2:P_R2 + 9]):
+                continue
             # Insertion sort by (cost, index): deterministic order.
             pos = q
             while pos > 0 and (buf_value[pos - 1] > c or (buf_value[pos - 1] == c
@@ -275,7 +280,12 @@ def _rewire(new: int, heights: np.ndarray, x0: float, y0: float, res: float,
             continue
         c = cost[new] + edge_cost(P, clearance, x0, y0, res, swg[new, 2], sup[v, 0], sup[v, 1],
                                   sup[v, 2])
-        if c >= cost[v] - _COST_TOL or _is_ancestor(parent, v, new):
+        if c >= cost[v] - _COST_TOL:
+            continue
+        if not r2_stance_ok(foot, sup[new, 0], sup[new, 1], sup[new, 2], sup[new, 3], sup[v, 0],
+                            sup[v, 1], sup[v, 2], sup[v, 3], P[P_R2:P_R2 + 9]):
+            continue
+        if _is_ancestor(parent, v, new):
             continue
         h = step_apex(heights, x0, y0, res, P, swg[new], sup[new], foot, sup[v])
         if h < 0.0:

@@ -124,34 +124,45 @@ def nearest_by_mu(head: np.ndarray, nxt: np.ndarray, geo: np.ndarray, mid: np.nd
                   px: float, py: float, k_mu: float) -> int:
     """Vertex minimizing mu(v, p), searching rings of cells outwards (exact).
 
-    ``mid[v] = (x, y, yaw)`` of the stance midpoint and sagittal axis. Rings stop once
-    their distance lower bound exceeds the best mu found (mu >= planar distance).
+    ``mid[v] = (x, y, yaw, cos yaw, sin yaw)`` of the stance midpoint and sagittal axis;
+    the heading error is ``atan2(h x d, h . d)`` for the axis h and the direction d to p,
+    the same angle as in :func:`mu_metric`. Since mu is at
+    least the planar distance, a ring stops the search, a cell is skipped and a vertex's
+    heading term is not computed as soon as their distance exceeds the best mu found.
     Ties go to the lower vertex index. Returns -1 for an empty grid.
     """
     nx = int(geo[3])
     ny = int(geo[4])
+    cell = geo[2]
     cx, cy = _cell_xy(geo, px, py)
     best = -1
     best_mu = np.inf
-    max_ring = max(nx, ny)
-    for ring in range(max_ring + 1):
-        if best != -1 and (ring - 1) * geo[2] > best_mu:
+    for ring in range(max(nx, ny) + 1):
+        if best != -1 and (ring - 1) * cell > best_mu:
             break
         for iy in range(cy - ring, cy + ring + 1):
             if iy < 0 or iy >= ny:
                 continue
             step = 1 if (iy == cy - ring or iy == cy + ring) else 2 * ring
+            gy = max(geo[1] + iy * cell - py, py - (geo[1] + (iy + 1) * cell), 0.0)
             ix = cx - ring
             while ix <= cx + ring:
                 if 0 <= ix < nx:
-                    v = head[iy * nx + ix]
-                    while v != -1:
-                        mu = mu_metric(mid[v, 0], mid[v, 1], mid[v, 2], px, py, k_mu)
-                        if mu < best_mu or (mu == best_mu and v < best):
-                            best_mu = mu
-                            best = v
-                        v = nxt[v]
-                if step == 0:
-                    break
+                    gx = max(geo[0] + ix * cell - px, px - (geo[0] + (ix + 1) * cell), 0.0)
+                    if gx * gx + gy * gy <= best_mu * best_mu:
+                        v = head[iy * nx + ix]
+                        while v != -1:
+                            dx = px - mid[v, 0]
+                            dy = py - mid[v, 1]
+                            dist = math.sqrt(dx * dx + dy * dy)
+                            if dist <= best_mu:
+                                hx = mid[v, 3]
+                                hy = mid[v, 4]
+                                mu = dist + k_mu * abs(math.atan2(hx * dy - hy * dx,
+                                                                  hx * dx + hy * dy))
+                                if mu < best_mu or (mu == best_mu and v < best):
+                                    best_mu = mu
+                                    best = v
+                            v = nxt[v]
                 ix += step
     return best

@@ -5,7 +5,7 @@ A vertex ``v = (f_swg, f_sup)`` is a stance (paper §3.2). Arrays, indexed by ve
 * ``swg``, ``sup`` (N, 4): swing and support footsteps (x, y, z, yaw) [m, rad];
 * ``sup_foot`` (N,) int8: foot of ``f_sup`` (0 left, 1 right); the identity id(v) of
   §3.2.2 is the other foot;
-* ``mid`` (N, 3): stance midpoint and sagittal yaw, for the metric mu;
+* ``mid`` (N, 5): stance midpoint, sagittal yaw and its cosine and sine, for mu;
 * ``parent``, ``first_child``, ``next_sibling`` (N,) int32: the tree, children as a
   singly linked list (-1: none);
 * ``cost`` (N,): c(v); ``apex`` (N,): apex h of the swing of the edge parent -> v;
@@ -85,7 +85,7 @@ class TreeArrays:
 def _empty(capacity: int, n_cells: int) -> dict[str, np.ndarray]:
     return {
         "swg": np.zeros((capacity, 4)), "sup": np.zeros((capacity, 4)),
-        "mid": np.zeros((capacity, 3)), "sup_foot": np.zeros(capacity, np.int8),
+        "mid": np.zeros((capacity, 5)), "sup_foot": np.zeros(capacity, np.int8),
         "parent": np.full(capacity, -1, np.int32),
         "first_child": np.full(capacity, -1, np.int32),
         "next_sibling": np.full(capacity, -1, np.int32),
@@ -117,8 +117,9 @@ def allocate_tree(root_swing: np.ndarray, root_support: np.ndarray, support_foot
     tree.sup[0] = root_support
     tree.sup_foot[0] = support_foot
     dyaw = (root_support[3] - root_swing[3] + np.pi) % (2 * np.pi) - np.pi
+    yaw = root_swing[3] + 0.5 * dyaw
     tree.mid[0] = (0.5 * (root_swing[0] + root_support[0]),
-                   0.5 * (root_swing[1] + root_support[1]), root_swing[3] + 0.5 * dyaw)
+                   0.5 * (root_swing[1] + root_support[1]), yaw, np.cos(yaw), np.sin(yaw))
     tree.alive[0] = 1
     grid_insert(tree.sup_head, tree.sup_next, tree.sup_cell, tree.geo, 0,
                 root_support[0], root_support[1])

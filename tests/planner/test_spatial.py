@@ -21,7 +21,7 @@ def build(points: np.ndarray) -> tuple:
     head = np.full(int(geo[3] * geo[4]), -1, np.int32)
     nxt = np.full(len(points), -1, np.int32)
     cell = np.full(len(points), -1, np.int32)
-    for v, (x, y, _) in enumerate(points):
+    for v, (x, y) in enumerate(points[:, :2]):
         grid_insert(head, nxt, cell, geo, v, x, y)
     return geo, head, nxt, cell
 
@@ -30,7 +30,9 @@ def build(points: np.ndarray) -> tuple:
 @given(seed=st.integers(0, 10_000), n=st.integers(1, 60), k_mu=st.sampled_from([0.0, 1.0]))
 def test_nearest_by_mu_is_exact(seed, n, k_mu) -> None:
     rng = np.random.default_rng(seed)
-    mid = np.column_stack([rng.uniform(0, 4, n), rng.uniform(0, 3, n), rng.uniform(-3, 3, n)])
+    yaw = rng.uniform(-3, 3, n)
+    mid = np.column_stack([rng.uniform(0, 4, n), rng.uniform(0, 3, n), yaw, np.cos(yaw),
+                           np.sin(yaw)])
     geo, head, nxt, cell = build(mid)
     removed = rng.random(n) < 0.3
     removed[0] = False
@@ -39,7 +41,7 @@ def test_nearest_by_mu_is_exact(seed, n, k_mu) -> None:
     for _ in range(10):
         px, py = rng.uniform(0, 4), rng.uniform(0, 3)
         found = nearest_by_mu(head, nxt, geo, mid, px, py, k_mu)
-        mus = [np.inf if removed[v] else mu_metric(*mid[v], px, py, k_mu) for v in range(n)]
+        mus = [np.inf if removed[v] else mu_metric(*mid[v, :3], px, py, k_mu) for v in range(n)]
         assert found == int(np.argmin(mus))
 
 
