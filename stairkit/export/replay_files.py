@@ -179,11 +179,7 @@ def render_video(path: Path | str, replay: Replay, fps: int = 30, width: int = 6
     n_frames = max(1, int(math.floor(end * fps)) + 1)
     samples = np.searchsorted(replay.time, np.arange(n_frames) / fps, side="left")
     samples = np.clip(samples, 0, len(replay.time) - 1)
-    try:
-        renderer = mujoco.Renderer(model, height=height, width=width)
-    except Exception as exc:  # MuJoCo raises plain exceptions for GL context failures
-        raise ExportError(f"video: MuJoCo cannot render offscreen (MUJOCO_GL="
-                          f"{os.environ.get('MUJOCO_GL')}): {exc}") from exc
+    renderer = _OffscreenRenderer(model, width, height)
     tracking = mujoco.MjvCamera()
     tracking.type = mujoco.mjtCamera.mjCAMERA_TRACKING
     tracking.trackbodyid = 1
@@ -197,12 +193,8 @@ def render_video(path: Path | str, replay: Replay, fps: int = 30, width: int = 6
         for i, k in enumerate(samples):
             data.qpos[:] = replay.qpos[k]
             mujoco.mj_forward(model, data)
-            renderer.update_scene(data, camera=camera if camera is not None else tracking)
-            if fast:
-                for flag in (mujoco.mjtRndFlag.mjRND_SHADOW, mujoco.mjtRndFlag.mjRND_REFLECTION,
-                             mujoco.mjtRndFlag.mjRND_SKYBOX):
-                    renderer.scene.flags[flag] = 0
-            proc.stdin.write(renderer.render().tobytes())
+            proc.stdin.write(renderer.render(data, camera if camera is not None else tracking,
+                                             fast).tobytes())
             if progress is not None:
                 progress(i + 1, n_frames)
         proc.stdin.close()
@@ -217,3 +209,59 @@ def render_video(path: Path | str, replay: Replay, fps: int = 30, width: int = 6
         if proc.poll() is None:
             proc.kill()
     return n_frames
+
+
+class _OffscreenRenderer:
+    """MuJoCo offscreen rendering on an explicitly created EGL or OSMesa context.
+
+    ``mujoco.Renderer`` picks its GL backend when ``mujoco`` is first imported; creating
+    the context here honours ``MUJOCO_GL`` (``egl`` by default) whatever was imported before.
+    """
+
+    def __init__(self, model: Any, width: int, height: int) -> None:
+        import mujoco
+
+        backend = os.environ.get("MUJOCO_GL", "egl").lower() or "egl"
+        try:
+            if backend == "osmesa":
+                from mujoco.osmesa import GLContext
+            else:
+                from mujoco.egl import GLContext
+            self._gl = GLContext(width, height)
+            self._gl.make_current()
+            self._context = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_100)
+        except Exception as exc:  # GL failures surface as assorted exception types
+            raise ExportError(f"video: MuJoCo cannot render offscreen (MUJOCO_GL={backend}): "
+                              f"{exc}") from exc
+        mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, self._context)
+        self._model = model
+        self._scene = mujoco.MjvScene(model, maxgeom=10000)
+        self._option = mujoco.MjvOption()
+        self._viewport = mujoco.MjrRect(0, 0, width, height)
+        self._pixels = np.empty((height, width, 3), dtype=np.uint8)
+
+    def render(self, data: Any, camera: Any, fast: bool) -> np.ndarray:
+        """One RGB frame (height, width, 3), top row first."""
+        import mujoco
+
+        if isinstance(camera, str):
+            cam = mujoco.MjvCamera()
+            cam.type = mujoco.mjtCamera.mjCAMERA_FIXED
+            cam.fixedcamid = mujoco.mj_name2id(self._model, mujoco.mjtObj.mjOBJ_CAMERA, camera)
+            if cam.fixedcamid < 0:
+                raise ExportError(f"video: no camera named {camera!r} in the scene")
+            camera = cam
+        mujoco.mjv_updateScene(self._model, data, self._option, None, camera,
+                               mujoco.mjtCatBit.mjCAT_ALL, self._scene)
+        if fast:
+            for flag in (mujoco.mjtRndFlag.mjRND_SHADOW, mujoco.mjtRndFlag.mjRND_REFLECTION,
+                         mujoco.mjtRndFlag.mjRND_SKYBOX):
+                self._scene.flags[flag] = 0
+        mujoco.mjr_render(self._viewport, self._scene, self._context)
+        mujoco.mjr_readPixels(self._pixels, None, self._viewport, self._context)
+        return np.flipud(self._pixels)
+
+    def close(self) -> None:
+        """Free the GL context."""
+        self._context.free()
+        self._gl.free()

@@ -1,0 +1,105 @@
+"""The kinematic controller tracks CoM and feet references within the joint limits."""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from stairkit.control.controller import ControllerOptions, KinematicController
+from stairkit.control.reference import SUPPORT_DOUBLE, WalkReference, reference_from_gait
+from stairkit.gait import generate_gait
+from stairkit.robot import load_robot
+from stairkit.robot.joint_map import JointMap
+from stairkit.robot.model import load_robot_model
+from stairkit.robot.stance import stance_configuration
+from stairkit.sim.demo_plans import profile_scene, straight_plan
+
+LEFT = np.array([0.0, 0.125, 0.0, 0.3])
+RIGHT = np.array([0.05, -0.12, 0.0, 0.3])
+
+
+@pytest.fixture(scope="module")
+def rmodel():
+    return load_robot_model(load_robot("hrp4"))
+
+
+def weight_shift(rmodel, duration=3.0, amplitude=0.06):
+    """Both feet down, the CoM swaying laterally over the feet (a test reference)."""
+    q0 = stance_configuration(rmodel, LEFT, RIGHT)
+    com0 = pin.centerOfMass(rmodel.model, rmodel.model.createData(), q0)
+    t = np.arange(0.0, duration, 0.01)
+    w = 2 * np.pi / duration
+    com = np.tile(com0, (len(t), 1))
+    com[:, 1] += amplitude * np.sin(w * t)
+    vel = np.zeros_like(com)
+    vel[:, 1] = amplitude * w * np.cos(w * t)
+    n = len(t)
+    ref = WalkReference(t, com, vel, com.copy(), np.tile(LEFT, (n, 1)), np.tile(RIGHT, (n, 1)),
+                        np.full(n, SUPPORT_DOUBLE, dtype=np.int8), np.full(n, -1))
+    return ref, q0
+
+
+def test_open_loop_tracks_com_and_keeps_feet(rmodel):
+    ref, q0 = weight_shift(rmodel)
+    ctl = KinematicController(rmodel, ref, q0, ControllerOptions(feedback=False))
+    data = rmodel.model.createData()
+    torso = rmodel.model.getFrameId(rmodel.torso_link)
+    for k in range(len(ref)):
+        q = ctl.step(k)
+        joints = q[rmodel.q_index]
+        assert np.all(joints >= rmodel.lower) and np.all(joints <= rmodel.upper)
+        pin.framesForwardKinematics(rmodel.model, data, q)
+        com = pin.centerOfMass(rmodel.model, data, q)
+        k1 = min(k + 1, len(ref) - 1)
+        assert np.linalg.norm(com - ref.com[k1]) < 2e-3
+        for fid, pose in ((rmodel.left_sole, LEFT), (rmodel.right_sole, RIGHT)):
+            assert np.linalg.norm(data.oMf[fid].translation - pose[:3]) < 1e-3
+        # Torso upright, facing the feet's mean yaw.
+        z_axis = data.oMf[torso].rotation[:, 2]
+        assert z_axis[2] > np.cos(0.02)
+        x_axis = data.oMf[torso].rotation[:, 0]
+        assert np.arctan2(x_axis[1], x_axis[0]) == pytest.approx(0.3, abs=0.02)
+    # The head camera looks ahead, pitched down by head_pitch.
+    cam = data.oMf[rmodel.camera].rotation[:, 0]
+    assert -np.arcsin(cam[2]) == pytest.approx(ctl.options.head_pitch, abs=0.05)
+
+
+def test_closed_loop_weight_shift_in_physics(rmodel):
+    robot = rmodel.robot
+    ref, q0 = weight_shift(rmodel)
+    model = profile_scene(robot, lambda x: 0.0, (-1.0, 1.0)).compile()
+    data = mujoco.MjData(model)
+    jmap = JointMap.build(model, rmodel)
+    jmap.to_mujoco(q0, data.qpos)
+    mujoco.mj_forward(model, data)
+    ctl = KinematicController(rmodel, ref, q0)
+    data.ctrl[jmap.actuator_index] = q0[rmodel.q_index]
+    pdata = rmodel.model.createData()
+    errors = []
+    for k in range(len(ref)):
+        q_meas = jmap.from_mujoco(data.qpos, rmodel.model.nq)
+        errors.append(np.linalg.norm(pin.centerOfMass(rmodel.model, pdata, q_meas) - ref.com[k]))
+        ctl.step(k, q_meas)
+        data.ctrl[jmap.actuator_index] = ctl.joint_command()
+        for _ in range(rmodel.control.substeps):
+            mujoco.mj_step(model, data)
+    assert max(errors) < 0.03
+    assert np.mean(errors) < 0.015
+
+
+def test_reference_from_gait_follows_plan(rmodel):
+    plan = straight_plan(3)
+    gait = generate_gait(plan, rmodel.robot)
+    ref = reference_from_gait(gait, 0.01)
+    assert ref.period == pytest.approx(0.01)
+    assert ref.duration == pytest.approx(gait.time[-1], abs=0.01)
+    np.testing.assert_allclose(ref.left[0], plan.poses()[1])
+    np.testing.assert_allclose(ref.right[0], plan.poses()[0])
+    # Step 0 swings the right foot, from footstep 0 to footstep 2.
+    t_mid = gait.timeline.step_start(0) + 0.3
+    k = int(round(t_mid / 0.01))
+    assert ref.support[k] == 1  # left support
+    assert ref.right[k, 2] > 0.02
+    assert len(ref.swings) == plan.n_steps
