@@ -1,0 +1,134 @@
+"""Planner speed and success benchmark on the bundled worlds (issue 3, goal 3).
+
+For each world and budget, runs the RRT* planner ``--runs`` times (seeds 0..runs-1)
+minimizing steps and reports successes, iterations per second, tree size and costs; the
+best plan length is compared with the paper's minimal step counts. Compilation is timed
+apart: once from an empty numba cache (a fresh process with ``NUMBA_CACHE_DIR`` set to an
+empty folder) and once loading the cache, both outside any budget.
+
+    python benchmarks/bench_planner.py --budgets 1 5 --runs 20
+
+Prints a table and writes ``benchmarks/results/bench_planner.json``. The numbers depend
+on the machine and on what else runs on it: say so when you quote them.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+from planner_tables import PAPER_MIN_STEPS, PAPER_RRTSTAR  # noqa: E402
+
+_COMPILE_SNIPPET = (
+    "import time; t = time.perf_counter();"
+    "from stairkit.planner.rrtstar import warm_up; from stairkit.robot import load_robot;"
+    "r = load_robot('hrp4'); warm_up(r.planner, r.foot_size);"
+    "print(time.perf_counter() - t)"
+)
+
+
+def compile_seconds(empty_cache: bool) -> float:
+    """Import plus first warm-up of the kernels in a fresh process [s]."""
+    env = dict(os.environ)
+    with tempfile.TemporaryDirectory() as cache:
+        if empty_cache:
+            env["NUMBA_CACHE_DIR"] = cache
+        done = subprocess.run([sys.executable, "-c", _COMPILE_SNIPPET], env=env, cwd=ROOT,
+                              capture_output=True, text=True, check=True)
+    return float(done.stdout.strip().splitlines()[-1])
+
+
+def bench_world(path: Path, budget: float, runs: int, criterion: str) -> dict:
+    from stairkit.cli.pipeline import prepare_world
+    from stairkit.planner import check_plan, plan_world
+
+    prepared = prepare_world(path)
+    world, robot = prepared.world, prepared.robot
+    rows = []
+    for seed in range(runs):
+        outcome = plan_world(world, robot, prepared.emap, prepared.clearance,
+                             criterion=criterion, budget=budget, seed=seed)
+        feasible = None
+        if outcome.success:
+            feasible = check_plan(outcome.plan, prepared.emap, robot.planner,
+                                  tuple(world.goal.center), float(world.goal.radius),
+                                  robot.foot_size).ok
+        rows.append({"seed": seed, "success": outcome.success, "cost": outcome.cost
+                     if outcome.success else None, "steps": outcome.n_steps,
+                     "iterations": outcome.iterations, "tree_size": outcome.tree_size,
+                     "time_s": outcome.time_s, "checked": feasible,
+                     "closest_goal_distance": outcome.closest_goal_distance})
+    costs = [r["cost"] for r in rows if r["success"]]
+    rates = [r["iterations"] / r["time_s"] for r in rows]
+    return {
+        "world": world.name, "budget_s": budget, "criterion": criterion, "runs": runs,
+        "successes": len(costs), "all_checked": all(r["checked"] for r in rows if r["success"]),
+        "iterations_per_s": float(np.mean(rates)), "iterations": float(np.mean(
+            [r["iterations"] for r in rows])), "tree_size": float(np.mean(
+                [r["tree_size"] for r in rows])),
+        "time_s_max": float(max(r["time_s"] for r in rows)),
+        "cost_avg": float(np.mean(costs)) if costs else None,
+        "cost_min": float(min(costs)) if costs else None,
+        "cost_max": float(max(costs)) if costs else None, "rows": rows,
+    }
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--budgets", type=float, nargs="+", default=[1.0, 5.0])
+    parser.add_argument("--runs", type=int, default=20, help="runs (seeds) per world and budget")
+    parser.add_argument("--criterion", default="steps")
+    parser.add_argument("--worlds", nargs="*", default=None, help="world names (default: all)")
+    parser.add_argument("--output", type=Path, default=ROOT / "benchmarks" / "results" /
+                        "bench_planner.json")
+    args = parser.parse_args()
+    paths = sorted((ROOT / "worlds").glob("*.yaml"))
+    if args.worlds:
+        paths = [p for p in paths if p.stem in args.worlds]
+    cold = compile_seconds(empty_cache=True)
+    warm = compile_seconds(empty_cache=False)
+    print(f"kernel compile, empty numba cache: {cold:.2f} s; loading the cache: {warm:.2f} s "
+          "(import included, outside every budget)")
+    results = []
+    header = (f"{'world':<9} {'budget':>6} {'succ':>7} {'it/s':>8} {'iters':>8} {'tree':>7} "
+              f"{'avg':>7} {'min':>5} {'max':>5} {'paper min':>9} {'paper succ':>10} {'max t':>6}")
+    print(header)
+    for path in paths:
+        for budget in args.budgets:
+            res = bench_world(path, budget, args.runs, args.criterion)
+            results.append(res)
+            paper = PAPER_RRTSTAR.get(args.criterion, {}).get(res["world"], {}).get(budget)
+            fmt = (lambda v: "-" if v is None else f"{v:.1f}")  # noqa: E731
+            paper_min = PAPER_MIN_STEPS.get(res["world"], "-") if args.criterion == "steps" else "-"
+            print(f"{res['world']:<9} {budget:>6g} {res['successes']:>3}/{args.runs:<3} "
+                  f"{res['iterations_per_s']:>8.0f} {res['iterations']:>8.0f} "
+                  f"{res['tree_size']:>7.0f} {fmt(res['cost_avg']):>7} {fmt(res['cost_min']):>5} "
+                  f"{fmt(res['cost_max']):>5} "
+                  f"{paper_min:>9} "
+                  f"{(str(paper[5]) + '/100') if paper else '-':>10} {res['time_s_max']:>6.3f}",
+                  flush=True)
+    doc = {"machine": {"platform": platform.platform(), "cpus": os.cpu_count(),
+                       "python": platform.python_version(),
+                       "note": "shared machine: other processes ran at the same time"},
+           "date": time.strftime("%Y-%m-%d %H:%M:%S"), "compile_s_empty_cache": cold,
+           "compile_s_cached": warm, "criterion": args.criterion, "results": results}
+    args.output.parent.mkdir(parents=True, exist_ok=True)
+    args.output.write_text(json.dumps(doc, indent=1))
+    print(f"-> {args.output}")
+
+
+if __name__ == "__main__":
+    main()
