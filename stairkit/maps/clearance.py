@@ -114,13 +114,26 @@ def _free_cells(window: np.ndarray, level: float, threshold: float) -> np.ndarra
 
 
 def _group_clearance(heights: np.ndarray, level: float, region: tuple[slice, slice],
-                     mine: np.ndarray, threshold: float, resolution: float,
-                     out: np.ndarray) -> None:
-    """Exact clearance of the cells of ``region`` where ``mine`` (all of height ``level``)."""
+                     mine: np.ndarray, threshold: float, resolution: float, out: np.ndarray,
+                     margin: int) -> int:
+    """Exact clearance of the cells of ``region`` where ``mine`` (all of height ``level``).
+
+    Args:
+        heights: The elevation grid [m].
+        level: The height of the group [m].
+        region: Rows and columns of the group's bounding box.
+        mine: Mask of the group's cells within ``region``.
+        threshold: Obstacle height difference [m].
+        resolution: Cell side [m].
+        out: Clearance grid written in place [m].
+        margin: First window margin tried around the region [cells].
+
+    Returns:
+        The margin that gave the exact result (a good first guess for similar regions).
+    """
     ny, nx = heights.shape
     rows, cols = region
     hole_level = level == -math.inf
-    margin = _FIRST_MARGIN
     while True:
         r0, r1 = max(rows.start - margin, 0), min(rows.stop + margin, ny)
         c0, c1 = max(cols.start - margin, 0), min(cols.stop + margin, nx)
@@ -136,11 +149,11 @@ def _group_clearance(heights: np.ndarray, level: float, region: tuple[slice, sli
             top, left = pad[0][0], pad[1][0]
         rs = slice(rows.start - r0 + top, rows.stop - r0 + top)
         cs = slice(cols.start - c0 + left, cols.stop - c0 + left)
-        dist = distance_to_obstacles(free, resolution)[rs, cs]
+        dist = distance_to_obstacles(free, resolution, rs, cs)
         del free
         if _exact(dist, mine, rows, cols, (r0, r1, c0, c1), heights.shape, resolution):
             np.copyto(out[region], dist, where=mine, casting="unsafe")
-            return
+            return margin
         margin *= _GROWTH
 
 
@@ -183,7 +196,10 @@ def compute_clearance(emap: ElevationMap, threshold: float) -> ClearanceMap:
         raise ValueError(f"threshold must be a non-negative number, got {threshold}")
     heights = emap.heights
     out = np.zeros(heights.shape, dtype=np.float32)  # NaN cells keep 0
+    margins: dict[float, int] = {}  # last margin that sufficed, per height
     for level, region, mine in height_groups(heights):
-        _group_clearance(heights, level, region, mine, threshold, emap.resolution, out)
+        margins[level] = _group_clearance(heights, level, region, mine, threshold,
+                                          emap.resolution, out,
+                                          margins.get(level, _FIRST_MARGIN))
     return ClearanceMap(clearance=out, threshold=threshold, origin=emap.origin,
                         resolution=emap.resolution)

@@ -16,9 +16,13 @@ import numba
 import numpy as np
 from scipy import ndimage
 
-__all__ = ["distance_to_obstacles", "distance_to_obstacles_reference"]
+__all__ = ["PARALLEL_MIN_CELLS", "distance_to_obstacles", "distance_to_obstacles_reference"]
 
 _COLUMN_CHUNK = 512
+#: Grids smaller than this run on one thread: starting a parallel region costs more than it
+#: saves there, and on a busy machine it waits for a free core (measured 9-30 ms a call on
+#: 2 shared cores, against 0.16 ms on one thread for 8000 cells).
+PARALLEL_MIN_CELLS = 1 << 20
 
 
 @numba.njit(cache=True, parallel=True)
@@ -47,14 +51,15 @@ def _column_distances(free: np.ndarray) -> np.ndarray:  # pragma: no cover - num
 
 
 @numba.njit(cache=True, parallel=True)
-def _row_envelopes(g: np.ndarray, resolution: float) -> np.ndarray:  # pragma: no cover
-    """Distance [m] per cell from the column distances, by lower envelopes along rows."""
-    ny, nx = g.shape
-    out = np.empty((ny, nx), dtype=np.float32)
-    for y in numba.prange(ny):
+def _row_envelopes(g: np.ndarray, resolution: float, row0: int, row1: int, col0: int,
+                   col1: int) -> np.ndarray:  # pragma: no cover - numba
+    """Distance [m] of cells [row0:row1, col0:col1] by lower envelopes of parabolas."""
+    nx = g.shape[1]
+    out = np.empty((row1 - row0, col1 - col0), dtype=np.float32)
+    for y in numba.prange(row0, row1):
         f = g[y]
-        v = np.empty(nx, dtype=np.int64)
-        z = np.empty(nx + 1, dtype=np.float64)
+        v = np.empty(nx, dtype=np.int64)  # parabola apexes of the envelope
+        z = np.empty(nx + 1, dtype=np.float64)  # their boundaries
         k = -1
         for q in range(nx):
             if f[q] == np.inf:
@@ -74,36 +79,53 @@ def _row_envelopes(g: np.ndarray, resolution: float) -> np.ndarray:  # pragma: n
             z[k] = s
             z[k + 1] = np.inf
         if k < 0:
-            for q in range(nx):
-                out[y, q] = np.inf
+            for q in range(col0, col1):
+                out[y - row0, q - col0] = np.inf
             continue
         k = 0
-        for q in range(nx):
+        for q in range(col0, col1):
             while z[k + 1] < q:
                 k += 1
             dq = q - v[k]
-            out[y, q] = math.sqrt(dq * dq + f[v[k]]) * resolution
+            out[y - row0, q - col0] = math.sqrt(dq * dq + f[v[k]]) * resolution
     return out
 
 
-def distance_to_obstacles(free: np.ndarray, resolution: float) -> np.ndarray:
+def distance_to_obstacles(free: np.ndarray, resolution: float, rows: slice | None = None,
+                          cols: slice | None = None) -> np.ndarray:
     """Distance [m] from each cell centre to the nearest obstacle (``free`` False) centre.
 
     Args:
         free: Boolean grid (ny, nx); False marks obstacles.
         resolution: Cell side [m].
+        rows: Rows of the result wanted (default all); obstacles anywhere in ``free`` count.
+        cols: Columns of the result wanted (default all).
 
     Returns:
-        float32 (ny, nx); 0 on obstacles, ``+inf`` everywhere if there is no obstacle.
+        float32 ``[rows, cols]`` block; 0 on obstacles, ``+inf`` if there is no obstacle.
     """
     grid = np.ascontiguousarray(free, dtype=np.bool_)
-    return _row_envelopes(_column_distances(grid), float(resolution))
+    row0, row1, _ = (rows or slice(None)).indices(grid.shape[0])
+    col0, col1, _ = (cols or slice(None)).indices(grid.shape[1])
+    threads = numba.get_num_threads()
+    if grid.size < PARALLEL_MIN_CELLS:
+        numba.set_num_threads(1)
+    try:
+        g = _column_distances(grid)
+        return _row_envelopes(g, float(resolution), row0, max(row1, row0), col0,
+                              max(col1, col0))
+    finally:
+        numba.set_num_threads(threads)
 
 
-def distance_to_obstacles_reference(free: np.ndarray, resolution: float) -> np.ndarray:
+def distance_to_obstacles_reference(free: np.ndarray, resolution: float,
+                                    rows: slice | None = None,
+                                    cols: slice | None = None) -> np.ndarray:
     """Readable twin of :func:`distance_to_obstacles` using scipy's exact transform."""
     grid = np.asarray(free, dtype=bool)
     if grid.all():
-        return np.full(grid.shape, np.inf, dtype=np.float32)
-    distances = ndimage.distance_transform_edt(grid, sampling=resolution)
-    return np.asarray(distances, dtype=np.float32)
+        distances = np.full(grid.shape, np.inf)
+    else:
+        distances = ndimage.distance_transform_edt(grid, sampling=resolution)
+    block = distances[rows or slice(None), cols or slice(None)]
+    return np.asarray(block, dtype=np.float32)
