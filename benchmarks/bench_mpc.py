@@ -8,7 +8,7 @@ down, both feet on each tread, 12 steps). Each path runs the whole walk open loo
 rest; per tick the wall time of the whole MPC call (data update plus solve, the
 ``qp_solve_s`` of gait.npz) is recorded. The first tick of each path (numba load / cvxpy
 canonicalization) is reported apart. A third row, ``osqp``, is the reference the issue
-measured: the lifted sparse form by OSQP warm-started (eps 1e-7, ``osqp_lifted.py``), run
+measured: the lifted sparse form by OSQP warm-started (eps 1e-6, ``osqp_lifted.py``), run
 on its own trajectory; ``max du`` is each path's largest input difference from fast.
 Two cases: the paper's parameters, and beta = 10 (the ZMP then reaches the box edges, so
 the active set is exercised). Goals (issue 4): fast median <= 0.35 ms, cvxpy median

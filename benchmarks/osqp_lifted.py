@@ -18,7 +18,7 @@ from stairkit.gait.schedule import MpcSchedule
 class OsqpLifted:
     """OSQP on the lifted form (the issue's 'OSQP warm start ~0.8 ms' baseline)."""
 
-    def __init__(self, sched: MpcSchedule, eps: float = 1e-7) -> None:
+    def __init__(self, sched: MpcSchedule, eps: float = 1e-6) -> None:
         c, d = sched.horizon, sched.delta
         self.sched, self.c = sched, c
         nu = 3 * c
@@ -82,7 +82,7 @@ class OsqpLifted:
         self.solver = osqp.OSQP()
         self.solver.setup(sp.diags(p_diag, format="csc"), np.zeros(2 * nu), a_mat, self.l,
                           self.u, warm_starting=True, eps_abs=eps, eps_rel=eps, verbose=False,
-                          polishing=False, max_iter=20000)
+                          polishing=False, max_iter=4000)
 
     def solve(self, k: int, com: np.ndarray, com_vel: np.ndarray, zmp: np.ndarray) -> np.ndarray:
         """(C, 3) ZMP velocities of tick ``k``."""

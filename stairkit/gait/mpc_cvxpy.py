@@ -1,9 +1,9 @@
 """The IS-MPC QP of §3.3.5 written in cvxpy, as it reads in the paper.
 
-Decision variables: the ZMP velocities ``u_i = p_z_dot^{k+i}``, i = 0..C-1, and, in the
-lifted form, the ZMP positions ``p_z^{k+i}``, i = 0..C, tied by ``p_z^{k+i+1} = p_z^{k+i} +
-delta u_i`` (the input is constant over delta). Everything that changes from tick to tick
-is a cvxpy :class:`~cvxpy.Parameter`, so the problem is canonicalized once (DPP).
+Decision variables: the ZMP positions ``p_z^{k+i}``, i = 1..C (``p_z^k`` is fixed by the
+previous input); the ZMP velocities ``u_i = (p_z^{k+i+1} - p_z^{k+i}) / delta`` are the
+input of model (10), constant over delta. Everything that changes from tick to tick is a
+cvxpy :class:`~cvxpy.Parameter`, so the problem is canonicalized once (DPP).
 """
 
 from __future__ import annotations
@@ -17,7 +17,9 @@ from stairkit.gait.schedule import MpcSchedule, TickData
 
 __all__ = ["CvxpyMpc", "build_mpc", "solve_mpc", "stability_rhs", "SOLVER_OPTIONS"]
 
-#: Clarabel settings: tight tolerances so that both solve paths agree to 1e-6.
+#: Clarabel settings: tolerances tighter than its defaults (1e-8), without which the two
+#: solve paths differ by up to 7e-6 m/s where box constraints are active; with these they
+#: agree to about 1e-9 (at the cost of one or two more interior-point iterations).
 SOLVER_OPTIONS: dict[str, float] = {
     "tol_gap_abs": 1e-11, "tol_gap_rel": 1e-11, "tol_feas": 1e-11, "tol_ktratio": 1e-9,
 }
@@ -29,8 +31,10 @@ class CvxpyMpc:
 
     Attributes:
         problem: The cvxpy problem.
-        zmp_vel: Variable (C, 3), the inputs u_i [m/s].
-        zmp: Variable (C + 1, 3), the ZMP positions p_z^{k+i} [m].
+        zmp_next: Variable (C, 3), the decision variables p_z^{k+1} .. p_z^{k+C} [m].
+        zmp_vel: Expression (C, 3), the inputs ``u_i = (p_z^{k+i+1} - p_z^{k+i}) / delta``
+            [m/s].
+        zmp: Expression (C + 1, 3), the ZMP positions p_z^{k+i}, i = 0..C [m].
         zmp_now: Parameter (3,), the current ZMP p_z^k [m].
         box_center: Parameter (C, 3), p_mc at samples k+1..k+C [m].
         box_center_in_box_frame: Parameter (C, 2), ``R^T p_mc`` (x and y rows) [m].
@@ -40,8 +44,9 @@ class CvxpyMpc:
     """
 
     problem: cp.Problem
-    zmp_vel: cp.Variable
-    zmp: cp.Variable
+    zmp_next: cp.Variable
+    zmp_vel: cp.Expression
+    zmp: cp.Expression
     zmp_now: cp.Parameter
     box_center: cp.Parameter
     box_center_in_box_frame: cp.Parameter
@@ -59,29 +64,29 @@ def build_mpc(schedule: MpcSchedule) -> CvxpyMpc:
     """
     c, delta = schedule.horizon, schedule.delta
     half = schedule.box_size / 2.0
-    u = cp.Variable((c, 3), name="zmp_vel")
-    p = cp.Variable((c + 1, 3), name="zmp")
-    p_now = cp.Parameter(3, name="zmp_now")
+    p_next = cp.Variable((c, 3), name="zmp")              # p_z^{k+1} .. p_z^{k+C}
+    p_now = cp.Parameter(3, name="zmp_now")                # p_z^k, fixed by the last input
     center = cp.Parameter((c, 3), name="box_center")
     cos = cp.Parameter(c, name="box_cos")
     sin = cp.Parameter(c, name="box_sin")
     rhs = cp.Parameter(3, name="stability_rhs")
     center_box = cp.Parameter((c, 2), name="box_center_in_box_frame")  # R^T p_mc, x and y
+    p = cp.vstack([cp.reshape(p_now, (1, 3), order="C"), p_next])  # p_z^k .. p_z^{k+C}
+    u = (p[1:] - p[:-1]) / delta                           # model (10): input held over delta
+    # (19) in the box frame: R^T (p_z - p_mc) = R^T p_z - R^T p_mc (x and y rows), and z.
+    box_x = cp.multiply(cos, p_next[:, 0]) + cp.multiply(sin, p_next[:, 1]) - center_box[:, 0]
+    box_y = -cp.multiply(sin, p_next[:, 0]) + cp.multiply(cos, p_next[:, 1]) - center_box[:, 1]
+    box_z = p_next[:, 2] - center[:, 2]
     constraints = [
-        p[0] == p_now,
-        p[1:] == p[:-1] + delta * u,                           # model (10), input held over delta
         schedule.stability_row @ p == rhs,                     # stability constraint (14)
-        cp.abs(u) <= schedule.v_max,                           # ZMP velocity constraint (16)
-        # (19) in the box frame: R^T (p_z - p_mc) = R^T p_z - R^T p_mc, x and y rows
-        cp.abs(cp.multiply(cos, p[1:, 0]) + cp.multiply(sin, p[1:, 1]) - center_box[:, 0])
-        <= half[0],
-        cp.abs(-cp.multiply(sin, p[1:, 0]) + cp.multiply(cos, p[1:, 1]) - center_box[:, 1])
-        <= half[1],
-        cp.abs(p[1:, 2] - center[:, 2]) <= half[2],                       # (19), box z axis
+        u <= schedule.v_max, u >= -schedule.v_max,             # ZMP velocity constraint (16)
+        box_x <= half[0], box_x >= -half[0],                   # ZMP position constraint (19)
+        box_y <= half[1], box_y >= -half[1],
+        box_z <= half[2], box_z >= -half[2],
     ]
-    cost = cp.sum_squares(u) + schedule.beta * cp.sum_squares(p[1:] - center)
+    cost = cp.sum_squares(u) + schedule.beta * cp.sum_squares(p_next - center)
     problem = cp.Problem(cp.Minimize(cost), constraints)
-    return CvxpyMpc(problem, u, p, p_now, center, center_box, cos, sin, rhs)
+    return CvxpyMpc(problem, p_next, u, p, p_now, center, center_box, cos, sin, rhs)
 
 
 def stability_rhs(schedule: MpcSchedule, data: TickData, com: np.ndarray,
