@@ -66,8 +66,7 @@ def draw_plan(path: Path | str, heights: np.ndarray, origin: tuple[float, float]
     extent = (origin[0], origin[0] + nx * resolution, origin[1], origin[1] + ny * resolution)
     aspect = (extent[3] - extent[2]) / max(extent[1] - extent[0], 1e-9)
     fig, ax = plt.subplots(figsize=(9.0, max(3.0, min(12.0, 9.0 * aspect)) + 0.6))
-    cmap = matplotlib.colormaps["Greys"].copy()
-    cmap.set_bad("#202020")
+    cmap = matplotlib.colormaps["Greys"].with_extremes(bad="#202020")
     shown = ax.imshow(_terrain_image(heights), origin="lower", extent=extent, cmap=cmap,
                       interpolation="nearest", alpha=0.8)
     fig.colorbar(shown, ax=ax, fraction=0.035, pad=0.02, label="height [m] (black: hole)")
