@@ -29,7 +29,7 @@ Exit 3 if the MPC cannot realize the plan (an infeasible QP, a step too long for
 the message names the step and the time. Equations and timing: docs/gait.md.
 
 example:
-  stairkit gait worlds/rod.yaml --iterations 3000
+  stairkit gait worlds/rod.yaml --iterations 20000
   stairkit plan worlds/rod.yaml -o /tmp/rod && \\
     stairkit gait worlds/rod.yaml --footsteps /tmp/rod/footsteps.json -o /tmp/rod
 """
