@@ -7,6 +7,7 @@ world's ``planner`` block, then the robot file.
 from __future__ import annotations
 
 import time
+from dataclasses import fields, replace
 from typing import Any
 
 import numpy as np
@@ -20,7 +21,7 @@ from stairkit.planner.rrtstar import compile_time, run_rrtstar, warm_up
 from stairkit.planner.tree import branch_to_root
 from stairkit.robot.params import PlannerParams
 
-__all__ = ["PLANNERS", "plan_footsteps", "plan_world", "solve_problem"]
+__all__ = ["PLANNERS", "plan_footsteps", "plan_world", "solve_problem", "world_params"]
 
 #: Planner names accepted by ``--planner``.
 PLANNERS = ("rrtstar", "astar")
@@ -92,7 +93,7 @@ def solve_problem(problem: PlanningProblem, budget: float | None = None,
         success=plan is not None, plan=plan, cost=cost, iterations=int(iters),
         tree_size=int(size), closest_goal_distance=float(closest), time_s=float(elapsed),
         compile_s=float(compile_s), tree=drawing,
-        planner=planner, search_tree=raw_tree,
+        planner=planner, criterion=problem.criterion, seed=seed, search_tree=raw_tree,
     )
 
 
@@ -134,6 +135,21 @@ def plan_footsteps(emap: Any, clearance: Any, start_swing: tuple[float, float, f
                          timing=timing, planner=planner, meta=meta)
 
 
+def world_params(params: PlannerParams, extra: dict[str, Any]) -> PlannerParams:
+    """The robot's planner parameters with a world's numeric overrides applied.
+
+    Keys naming a :class:`PlannerParams` number (``r_b``, ``k_mu``, ...) replace it;
+    ``iterations`` is a budget, not a parameter, and is left out; other keys go to
+    ``params.extra``.
+    """
+    numbers = {f.name for f in fields(PlannerParams) if f.type in ("float", float)}
+    replaced = {k: float(v) for k, v in extra.items() if k in numbers}
+    others = {k: v for k, v in extra.items() if k not in numbers and k != "iterations"}
+    if not replaced and not others:
+        return params
+    return replace(params, extra={**params.extra, **others}, **replaced)
+
+
 def _pose3(emap: Any, pose: tuple[float, float, float]) -> tuple[float, float, float, float]:
     heights, x0, y0, res = map_arrays(emap)
     ix, iy = int(np.floor((pose[0] - x0) / res)), int(np.floor((pose[1] - y0) / res))
@@ -160,11 +176,15 @@ def plan_world(world: Any, robot: Any, emap: Any, clearance: Any, criterion: str
         planner: ``rrtstar`` or ``astar``.
     """
     overrides = getattr(world, "planner", None)
-    params: PlannerParams = robot.planner
+    params = world_params(robot.planner, getattr(overrides, "extra", None) or {})
     if criterion is None:
         criterion = getattr(overrides, "criterion", None) or params.criterion
     if budget is None and iterations is None:
-        budget = getattr(overrides, "budget", None) or params.budget
+        world_iterations = (getattr(overrides, "extra", None) or {}).get("iterations")
+        if world_iterations is not None:
+            iterations = int(world_iterations)
+        else:
+            budget = getattr(overrides, "budget", None) or params.budget
     if seed is None:
         world_seed = getattr(overrides, "seed", None)
         seed = world_seed if world_seed is not None else params.seed

@@ -57,6 +57,8 @@ class PlanOutcome:
         compile_s: Time spent compiling or loading kernels in this call [s].
         tree: Edges for drawing.
         planner: Planner name (``rrtstar`` or ``astar``).
+        criterion: Canonical criterion text.
+        seed: Random seed of the run.
         search_tree: The raw tree arrays (RRT* only), for inspection and tests.
     """
 
@@ -70,6 +72,8 @@ class PlanOutcome:
     compile_s: float
     tree: TreeDrawing
     planner: str = "rrtstar"
+    criterion: str = "steps"
+    seed: int = 0
     search_tree: TreeArrays | None = field(default=None, repr=False)
 
     @property

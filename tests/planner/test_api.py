@@ -1,0 +1,34 @@
+"""plan_world defaults: explicit argument, then the world's planner block, then the robot."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import yaml
+
+from stairkit.cli.pipeline import prepare_world
+from stairkit.planner import plan_world
+from stairkit.planner.api import world_params
+from tests.planner.maps import PARAMS
+
+SPACIOUS = Path(__file__).resolve().parents[2] / "worlds" / "spacious.yaml"
+
+
+def test_world_block_overrides_the_robot_and_arguments_override_both(tmp_path) -> None:
+    doc = yaml.safe_load(SPACIOUS.read_text())
+    doc["planner"] = {"criterion": "height", "iterations": 300, "seed": 4}
+    path = tmp_path / "spacious.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    world = prepare_world(path)
+    outcome = plan_world(world.world, world.robot, world.emap, world.clearance)
+    assert (outcome.iterations, outcome.criterion, outcome.seed) == (300, "height", 4)
+    again = plan_world(world.world, world.robot, world.emap, world.clearance, iterations=200,
+                       criterion="steps", seed=1)
+    assert (again.iterations, again.criterion, again.seed) == (200, "steps", 1)
+
+
+def test_numeric_overrides_replace_robot_numbers() -> None:
+    params = world_params(PARAMS, {"r_b": 0.3, "iterations": 10, "neighbourhood": "relocation"})
+    assert params.r_b == 0.3 and params.k_mu == PARAMS.k_mu
+    assert params.extra["neighbourhood"] == "relocation" and "iterations" not in params.extra
+    assert world_params(PARAMS, {}) is PARAMS
