@@ -89,28 +89,35 @@ class PolygonShape:
         """Whether the points (x, y) [m] lie in the polygon (boundary included).
 
         Even-odd ray casting towards +x, plus a distance test to every edge so that points
-        on the boundary are inside whatever the rounding.
+        on the boundary are inside whatever the rounding. When ``x`` is a row (1, w) and
+        ``y`` a column (h, 1), as for a block of grid cells, each edge only touches the
+        rows it spans.
         """
         px = np.asarray(x, dtype=np.float64)
         py = np.asarray(y, dtype=np.float64)
-        px, py = np.broadcast_arrays(px, py)
-        inside = np.zeros(px.shape, dtype=bool)
-        on_edge = np.zeros(px.shape, dtype=bool)
+        grid = px.ndim == 2 and py.ndim == 2 and px.shape[0] == 1 and py.shape[1] == 1
+        if not grid:
+            px, py = np.broadcast_arrays(px, py)
+        shape = np.broadcast_shapes(px.shape, py.shape)
+        inside = np.zeros(shape, dtype=bool)
+        on_edge = np.zeros(shape, dtype=bool)
         verts = self.vertices
+        tol = BOUNDARY_TOLERANCE
+        column = py[:, 0] if grid else None
         for i in range(len(verts)):
             (ax, ay), (bx, by) = verts[i], verts[(i + 1) % len(verts)]
-            # Half-open rule on y so that a vertex is crossed once.
-            straddles = (ay > py) != (by > py)
-            with np.errstate(divide="ignore", invalid="ignore"):
-                x_cross = ax + (py - ay) * (bx - ax) / (by - ay)
-            inside ^= straddles & (px < x_cross)
-            ex, ey = bx - ax, by - ay
-            length_sq = ex * ex + ey * ey
-            t = np.clip(((px - ax) * ex + (py - ay) * ey) / length_sq, 0.0, 1.0)
-            dist_sq = (px - ax - t * ex) ** 2 + (py - ay - t * ey) ** 2
-            on_edge |= dist_sq <= BOUNDARY_TOLERANCE**2
-        result: np.ndarray = inside | on_edge
-        return result
+            if column is not None:
+                # Rows whose y lies within the edge's span (widened by the tolerance).
+                lo, hi = min(ay, by) - tol, max(ay, by) + tol
+                rows = np.flatnonzero((column >= lo) & (column <= hi))
+                if rows.size == 0:
+                    continue
+                sel = (slice(int(rows[0]), int(rows[-1]) + 1), slice(None))
+                _edge_update(inside[sel], on_edge[sel], px, py[sel], ax, ay, bx, by)
+            else:
+                _edge_update(inside, on_edge, px, py, ax, ay, bx, by)
+        inside |= on_edge
+        return inside
 
     def bounds(self) -> Bounds:
         """Axis-aligned bounding box (xmin, ymin, xmax, ymax) [m]."""
@@ -127,6 +134,20 @@ class PolygonShape:
     def translated(self, dx: float, dy: float) -> PolygonShape:
         """The same polygon moved by (dx, dy) [m]."""
         return PolygonShape(tuple((vx + dx, vy + dy) for vx, vy in self.vertices))
+
+
+def _edge_update(inside: np.ndarray, on_edge: np.ndarray, px: np.ndarray, py: np.ndarray,
+                 ax: float, ay: float, bx: float, by: float) -> None:
+    """Apply polygon edge (a, b): flip ``inside`` where the +x ray crosses it, set ``on_edge``."""
+    # Half-open rule on y so that a vertex is crossed once.
+    straddles = (ay > py) != (by > py)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x_cross = ax + (py - ay) * (bx - ax) / (by - ay)
+    inside ^= straddles & (px < x_cross)
+    ex, ey = bx - ax, by - ay
+    t = np.clip(((px - ax) * ex + (py - ay) * ey) / (ex * ex + ey * ey), 0.0, 1.0)
+    dist_sq = (px - ax - t * ex) ** 2 + (py - ay - t * ey) ** 2
+    on_edge |= dist_sq <= BOUNDARY_TOLERANCE**2
 
 
 @dataclass(frozen=True)

@@ -42,6 +42,28 @@ def test_polygon_vertices_count_as_inside() -> None:
     assert tri.contains(np.array([0.5]), np.array([0.5])).all()  # on the hypotenuse
 
 
+def test_point_on_an_early_edge_stays_inside_after_later_crossings() -> None:
+    # Edge 0 is the left side; the ray from (0, 0.5) towards +x crosses edge 2 later.
+    square = PolygonShape(((0.0, 1.0), (0.0, 0.0), (1.0, 0.0), (1.0, 1.0)))
+    assert square.contains(np.array([0.0, -1e-6]), np.array([0.5, 0.5])).tolist() == [
+        True, False]
+    grid = square.contains(np.array([[0.0, 0.5, 1.0, 1.1]]), np.array([[0.5], [1.0], [1.2]]))
+    assert grid.tolist() == [[True, True, True, False], [True, True, True, False],
+                             [False, False, False, False]]
+
+
+def test_grid_fast_path_matches_the_generic_path() -> None:
+    rng = np.random.default_rng(11)
+    x, y = np.linspace(-1.0, 3.0, 81)[None, :], np.linspace(-1.0, 3.0, 77)[:, None]
+    for _ in range(10):
+        angles = np.sort(rng.uniform(0, 2 * np.pi, 12))
+        radii = rng.uniform(0.3, 1.5, 12)
+        polygon = PolygonShape(tuple(zip(1 + radii * np.cos(angles), 1 + radii * np.sin(angles),
+                                         strict=True)))
+        xx, yy = np.broadcast_arrays(x, y)
+        np.testing.assert_array_equal(polygon.contains(x, y), polygon.contains(xx, yy))
+
+
 def test_circle_boundary() -> None:
     disc = CircleShape((1.0, -1.0), 0.5)
     assert disc.contains(np.array([1.5, 1.0, 1.5 + 1e-6]),
