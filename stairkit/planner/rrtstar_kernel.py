@@ -182,7 +182,7 @@ def expand_tree(n_iter: int, heights: np.ndarray, x0: float, y0: float, res: flo
         if h_best < 0.0:
             counts[4 - int(h_best)] += 1
             continue
-        # Choosing a parent among N(v_near), cheapest first.
+        # Choosing a parent, cheapest first, among N(v_cand) (reach) or N(v_near).
         best = near
         c_best = cost[near] + edge_cost(P, clearance, x0, y0, res, swg[near, 2], cx, cy, cz)
         reach = P[P_NEIGH_MODE] > 0.0
@@ -201,7 +201,8 @@ def expand_tree(n_iter: int, heights: np.ndarray, x0: float, y0: float, res: flo
             if not r2_stance_ok(foot, sup[v, 0], sup[v, 1], sup[v, 2], sup[v, 3], cx, cy, cz,
                                 cyaw, P[P_R2:P_R2 + 9]):
                 continue
-            # Insertion sort by (cost, index): deterministic order.
+            # Insertion sort by (cost, index) into buf_index[:q]; q <= j, so the entries
+            # still to be read (after j) are never overwritten.
             pos = q
             while pos > 0 and (buf_value[pos - 1] > c or (buf_value[pos - 1] == c
                                                           and buf_index[pos - 1] > v)):
@@ -250,7 +251,11 @@ def _rewire(new: int, heights: np.ndarray, x0: float, y0: float, res: float,
             mid_head: np.ndarray, mid_next: np.ndarray, mid_cell: np.ndarray, geo: np.ndarray,
             buf_index: np.ndarray, buf_child: np.ndarray, stack: np.ndarray,
             counts: np.ndarray) -> None:
-    """Rewire the children v' of N(v_new) through v_new when that lowers c(v')."""
+    """Hang v' under v_new when that lowers c(v') and the step is feasible.
+
+    The candidates v' are N(v_new) in the ``reach`` mode, the children of the vertices of
+    N(v_new) in the ``relocation`` mode.
+    """
     r_neigh = P[P_R_NEIGH]
     foot = sup_foot[new]
     m = grid_collect(sup_head, sup_next, geo, sup[new, 0], sup[new, 1], r_neigh, buf_index)
