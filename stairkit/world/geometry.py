@@ -312,9 +312,15 @@ def polygon_defect(vertices: tuple[Point, ...]) -> str | None:
         a, b, c = vertices[i - 1], vertices[i], vertices[(i + 1) % n]
         if _orientation(a, b, c) == 0 and (_on_segment(a, b, c) or _on_segment(b, c, a)):
             return f"a simple polygon (the edges at vertex {i} fold back on each other)"
+    start = np.asarray(vertices, dtype=np.float64)
+    end = np.roll(start, -1, axis=0)
+    lo, hi = np.minimum(start, end), np.maximum(start, end)
     for i in range(n):
+        # Only edges whose bounding boxes meet edge i's can touch it.
+        near = (lo[:, 0] <= hi[i, 0]) & (hi[:, 0] >= lo[i, 0])
+        near &= (lo[:, 1] <= hi[i, 1]) & (hi[:, 1] >= lo[i, 1])
         a, b = vertices[i], vertices[(i + 1) % n]
-        for j in range(i + 2, n):
+        for j in np.flatnonzero(near[i + 2:]) + i + 2:
             if i == 0 and j == n - 1:
                 continue  # adjacent through the closing edge
             c, d = vertices[j], vertices[(j + 1) % n]
