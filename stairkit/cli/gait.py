@@ -86,6 +86,7 @@ def run(args: argparse.Namespace) -> int:
         f"{world.name}: {plan.n_steps} steps, {duration:.2f} s walk, {len(gait.time)} ticks "
         f"({args.method}: median {1e3 * float(np.median(gait.qp_solve_s)):.3f}"
         f" ms per tick, {elapsed:.2f} s in all); ZMP box excess {report.box_excess:+.4f} m, "
-        f"pyramid margin {report.pyramid_margin:.3f} -> {folder}/"
+        f"pyramid margin {report.pyramid_margin:.3f}, friction ratio "
+        f"{report.friction_ratio:.3f} -> {folder}/"
     )
     return 0

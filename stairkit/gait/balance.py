@@ -4,6 +4,8 @@
 * :func:`com_zmp_bound_violation`: the CoM-ZMP displacement satisfies (13).
 * :func:`pyramid_margins`: the 3D balance condition of §3.3.4, the ZMP inside the pyramid
   with apex at the CoM over the convex hull of the contact surfaces (Fig. 10).
+* :func:`friction_ratio`: assumption A4 (§3.5): the horizontal over vertical ratio of the
+  ground reaction force, which (10) directs along ``p_c - p_z``.
 
 The pyramid is the cone from the CoM through the soles in contact (the contact force
 resultant acts along the line from the ZMP to the CoM, so it must cross the support
@@ -22,8 +24,8 @@ from scipy.spatial import ConvexHull
 
 from stairkit.gait.gait import Gait
 
-__all__ = ["BalanceReport", "box_violation", "com_zmp_bound_violation", "sole_corners",
-           "cone_margin", "pyramid_margins", "check_balance"]
+__all__ = ["BalanceReport", "box_violation", "com_zmp_bound_violation", "friction_ratio",
+           "sole_corners", "cone_margin", "pyramid_margins", "check_balance"]
 
 
 def box_violation(gait: Gait) -> np.ndarray:
@@ -39,6 +41,12 @@ def com_zmp_bound_violation(gait: Gait) -> np.ndarray:
     """(T,) largest excess of ``|p_c - p_z - g / eta^2|`` over ``v_max / eta``, bound (13) [m]."""
     offset = np.array([0.0, 0.0, gait.gravity / gait.eta**2])
     return np.max(np.abs(gait.com - gait.zmp - offset), axis=1) - gait.v_max / gait.eta
+
+
+def friction_ratio(gait: Gait) -> np.ndarray:
+    """(T,) ``|f_xy| / f_z`` of the ground reaction force ``f = m eta^2 (p_c - p_z)`` of (10)."""
+    d = gait.com - gait.zmp
+    return np.hypot(d[:, 0], d[:, 1]) / d[:, 2]
 
 
 def sole_corners(position: np.ndarray, yaw: float, foot_size: tuple[float, float]) -> np.ndarray:
@@ -116,6 +124,7 @@ class BalanceReport:
         pyramid_margin: Smallest ZMP margin in the pyramid (>= 0 holds).
         final_com_error: Distance of the final CoM from rest over the last stance [m].
         final_com_speed: Final CoM speed [m/s].
+        friction_ratio: Largest horizontal over vertical ground reaction force (A4).
     """
 
     box_excess: float
@@ -123,6 +132,7 @@ class BalanceReport:
     pyramid_margin: float
     final_com_error: float
     final_com_speed: float
+    friction_ratio: float
 
 
 def check_balance(gait: Gait, foot_size: tuple[float, float]) -> BalanceReport:
@@ -134,4 +144,5 @@ def check_balance(gait: Gait, foot_size: tuple[float, float]) -> BalanceReport:
         pyramid_margin=float(pyramid_margins(gait, foot_size).min()),
         final_com_error=float(np.linalg.norm(gait.com[-1] - rest)),
         final_com_speed=float(np.linalg.norm(gait.com_vel[-1])),
+        friction_ratio=float(friction_ratio(gait).max()),
     )

@@ -36,6 +36,7 @@ def test_balance_theory_holds_on_hand_written_plans(robot, name):
     assert report.pyramid_margin > 0.0        # 3D balance: ZMP in the pyramid Z
     assert report.final_com_error < 1e-3      # at rest over the last stance
     assert report.final_com_speed < 1e-3
+    assert report.friction_ratio < 0.2        # A4: the paper reports peaks around 0.1
     # Proposition 2: the whole moving box lies in the pyramid in single support.
     single = np.array([gait.timeline.phase(t).kind == "single" for t in gait.time])
     if single.any():

@@ -25,5 +25,6 @@ def test_balance_theory_on_planned_world(world):
     assert report.bound_excess <= 0.0
     assert report.pyramid_margin > 0.0
     assert report.final_com_error < 1e-3 and report.final_com_speed < 1e-3
+    assert report.friction_ratio < 0.2
     single = np.array([gait.timeline.phase(t).kind == "single" for t in gait.time])
     assert pyramid_margins(gait, robot.foot_size, with_box=True)[single].min() > 0.0
