@@ -228,15 +228,17 @@ def build_scene(
         The :class:`Scene`.
 
     Raises:
-        SceneError: If the scene cannot be built or the XML does not load back in MuJoCo.
+        SceneError: If the scene cannot be built or MuJoCo rejects it.
     """
     if robot is not None and start is None:
         raise SceneError("build_scene: a robot needs a start stance")
     spec, boxes, floor_z, feet = build_scene_spec(emap, robot, start, name)
     try:
-        spec.compile()
+        # The XML is a faithful dump of the compiled spec (no attached prefixes, builtin
+        # textures only); tests reload it for every bundled world. Parsing it again here
+        # would triple the time on large maps.
+        model = spec.compile()
         xml = spec.to_xml()
-        model = mujoco.MjModel.from_xml_string(xml)
     except (ValueError, mujoco.FatalError) as exc:
         raise SceneError(f"scene {name!r}: MuJoCo rejected the scene: {exc}") from exc
     start_qpos = None
