@@ -101,8 +101,9 @@ def _error_line(exc: yaml.YAMLError, text: str) -> int:
 class _Converter:
     """Node tree to plain values, recording lines and rejecting non-plain YAML."""
 
-    def __init__(self) -> None:
+    def __init__(self, detect_shared: bool = False) -> None:
         self.doc = Doc(data=None)
+        self._seen: set[int] | None = set() if detect_shared else None
         self._constructor = yaml.SafeLoader("")
 
     def convert(self, node: yaml.Node, path: KeyPath) -> Any:
@@ -111,6 +112,10 @@ class _Converter:
         if node.tag == _ALIAS_TAG:
             raise YamlProblem(line, "expected no anchors or aliases (&name, *name); "
                               "write the value out", path)
+        if self._seen is not None:
+            if id(node) in self._seen:
+                raise _SharedNode
+            self._seen.add(id(node))
         self.doc.lines[path] = line
         if isinstance(node, yaml.MappingNode):
             return self._mapping(node, path, line)
@@ -162,6 +167,10 @@ class _Converter:
 def compose_document(text: str) -> Doc:
     """Parse one YAML document into plain values with line numbers.
 
+    The fast path composes with libyaml (``yaml.CSafeLoader``) when PyYAML has it. A
+    document that fails there, or that shares a node (an alias), is composed again with
+    the pure-Python :class:`_AliasMarkingLoader`, whose messages and alias lines are exact.
+
     Args:
         text: The document text.
 
@@ -172,6 +181,14 @@ def compose_document(text: str) -> Doc:
         YamlProblem: On a YAML syntax error, several documents, an empty document, or a
             construct listed in the module docstring.
     """
+    fast_loader = getattr(yaml, "CSafeLoader", None)
+    if fast_loader is not None:
+        try:
+            return _convert_root(yaml.compose(text, Loader=fast_loader), shared_ok=False)
+        except YamlProblem:
+            raise
+        except Exception:  # noqa: BLE001 - any libyaml failure: the Python loader decides
+            pass
     try:
         root = yaml.compose(text, Loader=_AliasMarkingLoader)
     except yaml.YAMLError as exc:
@@ -179,11 +196,21 @@ def compose_document(text: str) -> Doc:
         raise YamlProblem(_error_line(exc, text), f"expected valid YAML ({problem})") from exc
     except RecursionError as exc:
         raise YamlProblem(1, "expected valid YAML (nesting too deep)") from exc
+    return _convert_root(root, shared_ok=True)
+
+
+class _SharedNode(Exception):
+    """A node reached twice: the document uses an alias."""
+
+
+def _convert_root(root: yaml.Node | None, shared_ok: bool) -> Doc:
     if root is None:
         raise YamlProblem(1, "expected a mapping of world keys, got an empty document")
-    converter = _Converter()
+    converter = _Converter(detect_shared=not shared_ok)
     try:
         converter.doc.data = converter.convert(root, ())
     except RecursionError as exc:
+        if not shared_ok:
+            raise _SharedNode from exc
         raise YamlProblem(1, "expected valid YAML (nesting too deep)") from exc
     return converter.doc

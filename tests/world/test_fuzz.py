@@ -90,7 +90,7 @@ def test_mutated_documents_load_or_raise_world_error(
 
 
 @FUZZ
-@given(text=st.text(max_size=200))
+@given(text=st.text(st.characters(exclude_categories=()), max_size=200))  # surrogates too
 def test_random_text_loads_or_raises_world_error(text: str) -> None:
     _loads_or_world_error(text)
 
