@@ -60,8 +60,8 @@ class Scene:
         floor_z: Height of the common floor under every box and of the hole floor [m].
         top_z: Highest terrain height [m] (``floor_z`` if no cell is finite).
         levels: The distinct finite heights of the map, sorted [m].
-        start_qpos: Start stance (nq,), also the keyframe :data:`START_KEY`; ``None``
-            without a robot.
+        start_qpos: Start stance (nq,), also the keyframe :data:`START_KEY` (which the
+            XML text holds to about 6 significant digits); ``None`` without a robot.
         root_body: Name of the robot's floating-base body; ``None`` without a robot.
         feet: Start feet poses ``(x, y, z, yaw)`` on the map; ``None`` without a start.
     """

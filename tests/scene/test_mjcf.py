@@ -105,9 +105,10 @@ def test_robot_free_joint_is_first_and_start_key_is_the_stance(stairs_scene, hrp
     assert model.njnt > 1 and np.all(model.jnt_type[1:] != mujoco.mjtJoint.mjJNT_FREE)
     key = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, START_KEY)
     assert key == 0
-    np.testing.assert_allclose(model.key_qpos[key], scene.start_qpos)
+    # the MJCF text keeps about 6 significant digits
+    np.testing.assert_allclose(model.key_qpos[key], scene.start_qpos, atol=1e-5)
     # qpos0 already places the floating base at the stance
-    np.testing.assert_allclose(model.qpos0[:7], scene.start_qpos[:7], atol=1e-9)
+    np.testing.assert_allclose(model.qpos0[:7], scene.start_qpos[:7], atol=1e-5)
     assert mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, "track") >= 0
     robot_geoms = model.geom_bodyid > 0
     assert TERRAIN_GROUP not in set(model.geom_group[robot_geoms])
@@ -127,8 +128,7 @@ def test_robot_stands_on_its_soles_at_the_map_height(stairs_scene, hrp4) -> None
         assert site.xpos[2] == pytest.approx(0.08, abs=3e-3)  # first tread
         heading = math.atan2(site.xmat[3], site.xmat[0])
         assert heading == pytest.approx(yaw, abs=1e-2)
-    # the soles touch the terrain, and holding the stance for 0.5 s keeps them in place
-    assert data.ncon > 0
+    # holding the stance for 0.5 s keeps the soles in place, in contact with the tread
     soles0 = {f: data.site(f).xpos.copy() for f in (hrp4.left_sole_frame, hrp4.right_sole_frame)}
     joints = model.actuator_trnid[:, 0]
     data.ctrl[:] = data.qpos[model.jnt_qposadr[joints]]
@@ -136,6 +136,10 @@ def test_robot_stands_on_its_soles_at_the_map_height(stairs_scene, hrp4) -> None
         mujoco.mj_step(model, data)
     for frame, p0 in soles0.items():
         assert np.linalg.norm(data.site(frame).xpos - p0) < 0.01
+    terrain = {g for g in range(model.ngeom) if model.geom_group[g] == TERRAIN_GROUP}
+    touching = {c.geom1 for c in data.contact[:data.ncon]} | {
+        c.geom2 for c in data.contact[:data.ncon]}
+    assert touching & terrain
 
 
 def test_robot_needs_a_start_on_finite_ground(hrp4) -> None:
