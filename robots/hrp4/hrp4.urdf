@@ -21,14 +21,14 @@
     <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.08 0.08 0.08"/></geometry></collision>
   </link>
   <link name="l_thigh">
-    <inertial><origin xyz="0 0 -0.16" rpy="0 0 0"/><mass value="2.2"/><inertia ixx="0.0162067" ixy="0" ixz="0" iyy="0.0162067" iyz="0" izz="0.00366667"/></inertial>
-    <visual><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><box size="0.1 0.1 0.28"/></geometry><material name="l_thigh_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
-    <collision><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><box size="0.1 0.1 0.28"/></geometry></collision>
+    <inertial><origin xyz="0 0 -0.16" rpy="0 0 0"/><mass value="2.2"/><inertia ixx="0.0154871" ixy="0" ixz="0" iyy="0.0154871" iyz="0" izz="0.0022275"/></inertial>
+    <visual><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.28"/></geometry><material name="l_thigh_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.28"/></geometry></collision>
   </link>
   <link name="l_shank">
-    <inertial><origin xyz="0 0 -0.16" rpy="0 0 0"/><mass value="1.4"/><inertia ixx="0.0100917" ixy="0" ixz="0" iyy="0.0100917" iyz="0" izz="0.00189"/></inertial>
-    <visual><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><box size="0.09 0.09 0.28"/></geometry><material name="l_shank_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
-    <collision><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><box size="0.09 0.09 0.28"/></geometry></collision>
+    <inertial><origin xyz="0 0 -0.16" rpy="0 0 0"/><mass value="1.4"/><inertia ixx="0.00970667" ixy="0" ixz="0" iyy="0.00970667" iyz="0" izz="0.00112"/></inertial>
+    <visual><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><cylinder radius="0.04" length="0.28"/></geometry><material name="l_shank_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><cylinder radius="0.04" length="0.28"/></geometry></collision>
   </link>
   <link name="l_ankle_p_link">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.2"/><inertia ixx="8.79167e-05" ixy="0" ixz="0" iyy="8.79167e-05" iyz="0" izz="0.0001225"/></inertial>
@@ -51,14 +51,14 @@
     <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.08 0.08 0.08"/></geometry></collision>
   </link>
   <link name="r_thigh">
-    <inertial><origin xyz="0 0 -0.16" rpy="0 0 0"/><mass value="2.2"/><inertia ixx="0.0162067" ixy="0" ixz="0" iyy="0.0162067" iyz="0" izz="0.00366667"/></inertial>
-    <visual><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><box size="0.1 0.1 0.28"/></geometry><material name="r_thigh_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
-    <collision><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><box size="0.1 0.1 0.28"/></geometry></collision>
+    <inertial><origin xyz="0 0 -0.16" rpy="0 0 0"/><mass value="2.2"/><inertia ixx="0.0154871" ixy="0" ixz="0" iyy="0.0154871" iyz="0" izz="0.0022275"/></inertial>
+    <visual><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.28"/></geometry><material name="r_thigh_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.28"/></geometry></collision>
   </link>
   <link name="r_shank">
-    <inertial><origin xyz="0 0 -0.16" rpy="0 0 0"/><mass value="1.4"/><inertia ixx="0.0100917" ixy="0" ixz="0" iyy="0.0100917" iyz="0" izz="0.00189"/></inertial>
-    <visual><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><box size="0.09 0.09 0.28"/></geometry><material name="r_shank_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
-    <collision><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><box size="0.09 0.09 0.28"/></geometry></collision>
+    <inertial><origin xyz="0 0 -0.16" rpy="0 0 0"/><mass value="1.4"/><inertia ixx="0.00970667" ixy="0" ixz="0" iyy="0.00970667" iyz="0" izz="0.00112"/></inertial>
+    <visual><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><cylinder radius="0.04" length="0.28"/></geometry><material name="r_shank_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><cylinder radius="0.04" length="0.28"/></geometry></collision>
   </link>
   <link name="r_ankle_p_link">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.2"/><inertia ixx="8.79167e-05" ixy="0" ixz="0" iyy="8.79167e-05" iyz="0" izz="0.0001225"/></inertial>
@@ -76,49 +76,49 @@
     <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><cylinder radius="0.05" length="0.04"/></geometry></collision>
   </link>
   <link name="torso">
-    <inertial><origin xyz="0 0 0.18" rpy="0 0 0"/><mass value="11.5"/><inertia ixx="0.184383" ixy="0" ixz="0" iyy="0.129183" iyz="0" izz="0.1173"/></inertial>
-    <visual><origin xyz="0 0 0.18" rpy="0 0 0"/><geometry><box size="0.18 0.3 0.32"/></geometry><material name="torso_mat"><color rgba="0.75 0.75 0.78 1"/></material></visual>
-    <collision><origin xyz="0 0 0.18" rpy="0 0 0"/><geometry><box size="0.18 0.3 0.32"/></geometry></collision>
+    <inertial><origin xyz="0 0 0.18" rpy="0 0 0"/><mass value="11.5"/><inertia ixx="0.153333" ixy="0" ixz="0" iyy="0.129183" iyz="0" izz="0.08625"/></inertial>
+    <visual><origin xyz="0 0 0.18" rpy="0 0 0"/><geometry><box size="0.18 0.24 0.32"/></geometry><material name="torso_mat"><color rgba="0.75 0.75 0.78 1"/></material></visual>
+    <collision><origin xyz="0 0 0.18" rpy="0 0 0"/><geometry><box size="0.18 0.24 0.32"/></geometry></collision>
   </link>
   <link name="l_shoulder_p_link">
-    <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.3"/><inertia ixx="0.000243" ixy="0" ixz="0" iyy="0.000243" iyz="0" izz="0.000243"/></inertial>
-    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.045"/></geometry><material name="l_shoulder_p_link_mat"><color rgba="0.25 0.27 0.3 1"/></material></visual>
-    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.045"/></geometry></collision>
+    <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.3"/><inertia ixx="0.000108" ixy="0" ixz="0" iyy="0.000108" iyz="0" izz="0.000108"/></inertial>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.03"/></geometry><material name="l_shoulder_p_link_mat"><color rgba="0.25 0.27 0.3 1"/></material></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.03"/></geometry></collision>
   </link>
   <link name="l_shoulder_r_link">
-    <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.3"/><inertia ixx="0.000192" ixy="0" ixz="0" iyy="0.000192" iyz="0" izz="0.000192"/></inertial>
-    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.04"/></geometry><material name="l_shoulder_r_link_mat"><color rgba="0.25 0.27 0.3 1"/></material></visual>
-    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.04"/></geometry></collision>
+    <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.3"/><inertia ixx="0.000108" ixy="0" ixz="0" iyy="0.000108" iyz="0" izz="0.000108"/></inertial>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.03"/></geometry><material name="l_shoulder_r_link_mat"><color rgba="0.25 0.27 0.3 1"/></material></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.03"/></geometry></collision>
   </link>
   <link name="l_upper_arm">
-    <inertial><origin xyz="0 0 -0.12" rpy="0 0 0"/><mass value="1.2"/><inertia ixx="0.00533" ixy="0" ixz="0" iyy="0.00533" iyz="0" izz="0.00098"/></inertial>
-    <visual><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><box size="0.07 0.07 0.22"/></geometry><material name="l_upper_arm_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
-    <collision><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><box size="0.07 0.07 0.22"/></geometry></collision>
+    <inertial><origin xyz="0 0 -0.12" rpy="0 0 0"/><mass value="1.2"/><inertia ixx="0.0052" ixy="0" ixz="0" iyy="0.0052" iyz="0" izz="0.00072"/></inertial>
+    <visual><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><box size="0.06 0.06 0.22"/></geometry><material name="l_upper_arm_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><box size="0.06 0.06 0.22"/></geometry></collision>
   </link>
   <link name="l_forearm">
-    <inertial><origin xyz="0 0 -0.13" rpy="0 0 0"/><mass value="0.8"/><inertia ixx="0.00402" ixy="0" ixz="0" iyy="0.00402" iyz="0" izz="0.00036"/></inertial>
-    <visual><origin xyz="0 0 -0.13" rpy="0 0 0"/><geometry><cylinder radius="0.03" length="0.24"/></geometry><material name="l_forearm_mat"><color rgba="0.75 0.75 0.78 1"/></material></visual>
-    <collision><origin xyz="0 0 -0.13" rpy="0 0 0"/><geometry><cylinder radius="0.03" length="0.24"/></geometry></collision>
+    <inertial><origin xyz="0 0 -0.13" rpy="0 0 0"/><mass value="0.8"/><inertia ixx="0.003965" ixy="0" ixz="0" iyy="0.003965" iyz="0" izz="0.00025"/></inertial>
+    <visual><origin xyz="0 0 -0.13" rpy="0 0 0"/><geometry><cylinder radius="0.025" length="0.24"/></geometry><material name="l_forearm_mat"><color rgba="0.75 0.75 0.78 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.13" rpy="0 0 0"/><geometry><cylinder radius="0.025" length="0.24"/></geometry></collision>
   </link>
   <link name="r_shoulder_p_link">
-    <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.3"/><inertia ixx="0.000243" ixy="0" ixz="0" iyy="0.000243" iyz="0" izz="0.000243"/></inertial>
-    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.045"/></geometry><material name="r_shoulder_p_link_mat"><color rgba="0.25 0.27 0.3 1"/></material></visual>
-    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.045"/></geometry></collision>
+    <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.3"/><inertia ixx="0.000108" ixy="0" ixz="0" iyy="0.000108" iyz="0" izz="0.000108"/></inertial>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.03"/></geometry><material name="r_shoulder_p_link_mat"><color rgba="0.25 0.27 0.3 1"/></material></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.03"/></geometry></collision>
   </link>
   <link name="r_shoulder_r_link">
-    <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.3"/><inertia ixx="0.000192" ixy="0" ixz="0" iyy="0.000192" iyz="0" izz="0.000192"/></inertial>
-    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.04"/></geometry><material name="r_shoulder_r_link_mat"><color rgba="0.25 0.27 0.3 1"/></material></visual>
-    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.04"/></geometry></collision>
+    <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.3"/><inertia ixx="0.000108" ixy="0" ixz="0" iyy="0.000108" iyz="0" izz="0.000108"/></inertial>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.03"/></geometry><material name="r_shoulder_r_link_mat"><color rgba="0.25 0.27 0.3 1"/></material></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.03"/></geometry></collision>
   </link>
   <link name="r_upper_arm">
-    <inertial><origin xyz="0 0 -0.12" rpy="0 0 0"/><mass value="1.2"/><inertia ixx="0.00533" ixy="0" ixz="0" iyy="0.00533" iyz="0" izz="0.00098"/></inertial>
-    <visual><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><box size="0.07 0.07 0.22"/></geometry><material name="r_upper_arm_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
-    <collision><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><box size="0.07 0.07 0.22"/></geometry></collision>
+    <inertial><origin xyz="0 0 -0.12" rpy="0 0 0"/><mass value="1.2"/><inertia ixx="0.0052" ixy="0" ixz="0" iyy="0.0052" iyz="0" izz="0.00072"/></inertial>
+    <visual><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><box size="0.06 0.06 0.22"/></geometry><material name="r_upper_arm_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><box size="0.06 0.06 0.22"/></geometry></collision>
   </link>
   <link name="r_forearm">
-    <inertial><origin xyz="0 0 -0.13" rpy="0 0 0"/><mass value="0.8"/><inertia ixx="0.00402" ixy="0" ixz="0" iyy="0.00402" iyz="0" izz="0.00036"/></inertial>
-    <visual><origin xyz="0 0 -0.13" rpy="0 0 0"/><geometry><cylinder radius="0.03" length="0.24"/></geometry><material name="r_forearm_mat"><color rgba="0.75 0.75 0.78 1"/></material></visual>
-    <collision><origin xyz="0 0 -0.13" rpy="0 0 0"/><geometry><cylinder radius="0.03" length="0.24"/></geometry></collision>
+    <inertial><origin xyz="0 0 -0.13" rpy="0 0 0"/><mass value="0.8"/><inertia ixx="0.003965" ixy="0" ixz="0" iyy="0.003965" iyz="0" izz="0.00025"/></inertial>
+    <visual><origin xyz="0 0 -0.13" rpy="0 0 0"/><geometry><cylinder radius="0.025" length="0.24"/></geometry><material name="r_forearm_mat"><color rgba="0.75 0.75 0.78 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.13" rpy="0 0 0"/><geometry><cylinder radius="0.025" length="0.24"/></geometry></collision>
   </link>
   <link name="neck_y_link">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.3"/><inertia ixx="0.00013" ixy="0" ixz="0" iyy="0.00013" iyz="0" izz="0.000135"/></inertial>
@@ -205,7 +205,7 @@
   </joint>
   <joint name="l_shoulder_p" type="revolute">
     <parent link="torso"/><child link="l_shoulder_p_link"/>
-    <origin xyz="0 0.195 0.28" rpy="0 0 0"/><axis xyz="0 1 0"/>
+    <origin xyz="0 0.16 0.28" rpy="0 0 0"/><axis xyz="0 1 0"/>
     <limit lower="-2.5" upper="2.5" effort="40" velocity="6"/>
   </joint>
   <joint name="l_shoulder_r" type="revolute">
@@ -225,7 +225,7 @@
   </joint>
   <joint name="r_shoulder_p" type="revolute">
     <parent link="torso"/><child link="r_shoulder_p_link"/>
-    <origin xyz="0 -0.195 0.28" rpy="0 0 0"/><axis xyz="0 1 0"/>
+    <origin xyz="0 -0.16 0.28" rpy="0 0 0"/><axis xyz="0 1 0"/>
     <limit lower="-2.5" upper="2.5" effort="40" velocity="6"/>
   </joint>
   <joint name="r_shoulder_r" type="revolute">

@@ -64,9 +64,9 @@ control:                       # kinematic controller, actuators and simulation 
     hip_p: -0.61
     knee: 1.22
     ankle_p: -0.61
-    shoulder_p: 0.0
-    shoulder_r: 0.12
-    elbow_p: -0.35
+    shoulder_p: 0.1
+    shoulder_r: 0.0
+    elbow_p: -0.6
   actuators:                   # position servos: gain kp [N m/rad], damping kv [N m s/rad],
     # rotor armature [kg m^2]; the first pattern matching a joint name (fnmatch) wins
     - {joints: "*_hip_*", kp: 5000.0, kv: 100.0, armature: 0.1}
@@ -80,6 +80,7 @@ control:                       # kinematic controller, actuators and simulation 
     torso: 1.0
     head: 0.1
     posture: 0.001
+    posture_arms: 1.0          # arm joints (shoulders, elbows) hold the nominal posture
     damping: 0.0001
     gain: 20.0
   feedback:                    # closed loop on the measured robot (docs/simulation.md)
@@ -93,6 +94,7 @@ control:                       # kinematic controller, actuators and simulation 
     base_drop: 0.25            # base this much below its reference height [m]
     max_tilt: 0.8              # torso tilt from vertical [rad]
     landing_tolerance: 0.06    # landed sole farther than this from its footstep [m]
+    contact_force: 40.0        # a non-sole geom bearing on the terrain harder than this [N]
   contact:                     # sole-terrain contact
     friction: 1.0
     solref: [0.008, 1.0]       # time constant [s], damping ratio

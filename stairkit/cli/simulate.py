@@ -173,6 +173,8 @@ def _metrics(result: Any, plan: Any, timings: dict[str, float], reached: bool,
         "force_ratio_peak": result.force_ratio_peak,
         "landing_error_max_m": float(np.nanmax(landing)) if np.isfinite(landing).any() else None,
         "landing_error_mean_m": float(np.nanmean(landing)) if np.isfinite(landing).any() else None,
+        "brush_time_s": result.brush_time, "brush_force_n": result.brush_force,
+        "brush_first": result.brush_first,
         "reached_goal": reached, "fall": str(fall) if fall is not None else None,
         "stage_time_s": timings,
     }

@@ -81,6 +81,9 @@ class ControllerOptions:
                    zmp_filter=f.zmp_filter, swing_clearance=f.swing_clearance)
 
 
+_ARM_PREFIXES = ("shoulder", "elbow")
+
+
 def _smoothstep(s: float) -> float:
     """Quintic smoothstep 10 s^3 - 15 s^4 + 6 s^5 on [0, 1]."""
     s = min(max(s, 0.0), 1.0)
@@ -131,6 +134,9 @@ class KinematicController:
         self._alpha = min(1.0, w.gain * self.dt)  # error fraction corrected per tick
         self._torso = self.model.getFrameId(rmodel.torso_link)
         self._pelvis = self.model.getFrameId(rmodel.base_link)
+        self._arm_rows = np.array([name.startswith(_ARM_PREFIXES) or "_shoulder" in name
+                                   or "_elbow" in name for name in rmodel.joint_names])
+        self._arm_scale = float(np.sqrt(w.posture_arms / w.posture))
         self._closed_loop = self.options.feedback
         self._in_contact = np.stack([reference.support != SUPPORT_RIGHT,
                                      reference.support != SUPPORT_LEFT], axis=1)
@@ -270,8 +276,11 @@ class KinematicController:
         c, s = np.cos(pitch), np.sin(pitch)
         look = upright @ np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
         tasks.append(orientation_task(model, data, self.rmodel.camera, look, w.head, gain=a))
-        tasks.append(posture_task(q, self.rmodel.q_nominal, self.rmodel.q_index,
-                                  self.rmodel.v_index, model.nv, w.posture, gain=a))
+        posture = posture_task(q, self.rmodel.q_nominal, self.rmodel.q_index,
+                               self.rmodel.v_index, model.nv, w.posture, gain=a)
+        posture.jacobian[self._arm_rows] *= self._arm_scale
+        posture.error[self._arm_rows] *= self._arm_scale
+        tasks.append(posture)
         return tasks
 
     def _latch_swing_offsets(self, k: int, q_measured: np.ndarray) -> None:

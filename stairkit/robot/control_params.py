@@ -61,6 +61,8 @@ class TaskWeights:
         torso: Torso orientation task weight (upright, yaw of the feet).
         head: Head camera orientation task weight.
         posture: Regularization toward the nominal posture.
+        posture_arms: Same, for the arm joints (shoulders, elbows): keeps the arms still
+            and close to the body instead of using them to move the CoM.
         damping: Levenberg-Marquardt damping of the least squares.
         gain: Task error feedback gain [1/s].
     """
@@ -70,6 +72,7 @@ class TaskWeights:
     torso: float
     head: float
     posture: float
+    posture_arms: float
     damping: float
     gain: float
 
@@ -104,11 +107,15 @@ class FallParams:
         max_tilt: Fall when the torso tilts more than this from vertical [rad].
         landing_tolerance: Fall when a landed sole's centre is farther than this from its
             planned footstep (the sole is on the wrong patch) [m].
+        contact_force: Fall when a robot geom other than a sole bears on the terrain with
+            more than this force [N]; lighter touches (an arm brushing a wall) are counted
+            in the metrics, not as falls.
     """
 
     base_drop: float
     max_tilt: float
     landing_tolerance: float
+    contact_force: float
 
 
 @dataclass(frozen=True)
@@ -163,10 +170,11 @@ _MIRRORED = ("_r", "_y")  # roll and yaw joints flip sign on the right side
 _UNSIDED = ("l_", "r_", "waist", "neck")  # names used as they are (not expanded to l_/r_)
 
 _DEFAULT_WEIGHTS = {"com": 10.0, "feet": 10.0, "torso": 1.0, "head": 0.1, "posture": 1e-3,
-                    "damping": 1e-4, "gain": 20.0}
+                    "posture_arms": 1.0, "damping": 1e-4, "gain": 20.0}
 _DEFAULT_FEEDBACK = {"zmp_gain": 5.0, "zmp_filter": 0.05, "com_gain": 0.0, "swing_gain": 1.0,
                      "head_pitch": 0.35, "swing_clearance": 0.03}
-_DEFAULT_FALL = {"base_drop": 0.25, "max_tilt": 0.8, "landing_tolerance": 0.06}
+_DEFAULT_FALL = {"base_drop": 0.25, "max_tilt": 0.8, "landing_tolerance": 0.06,
+                 "contact_force": 40.0}
 
 
 def _finite(source: str, key: str, value: Any) -> float:

@@ -271,7 +271,9 @@ def robot_mjspec(robot: Robot) -> mujoco.MjSpec:
     colours = _urdf_colours(robot.urdf_path)
     sole_links = {sole_link(rmodel, rmodel.left_sole), sole_link(rmodel, rmodel.right_sole)}
     for body in spec.bodies:
-        for geom in body.geoms:
+        for index, geom in enumerate(body.geoms):
+            if not geom.name:
+                geom.name = f"{body.name}_geom{index if index else ''}"
             geom.contype = 1
             geom.conaffinity = 0
             if body.name in colours:

@@ -67,6 +67,8 @@ class GroundForces:
             the contact points) [m]; NaN without sole contact.
         other_contact: Name-free flag: a non-sole robot geom touches the terrain.
         other_geom: Id of such a robot geom (-1 if none).
+        other_terrain: Id of the terrain geom it touches (-1 if none).
+        other_force: Largest force magnitude of such a contact [N].
     """
 
     force: np.ndarray
@@ -74,6 +76,8 @@ class GroundForces:
     cop: np.ndarray
     other_contact: bool
     other_geom: int
+    other_terrain: int = -1
+    other_force: float = 0.0
 
 
 def ground_forces(model: mujoco.MjModel, data: mujoco.MjData,
@@ -92,7 +96,8 @@ def ground_forces(model: mujoco.MjModel, data: mujoco.MjData,
     feet = np.zeros((2, 3))
     moment_sum = np.zeros(3)
     normal_sum = 0.0
-    other = -1
+    other = terrain = -1
+    other_force = 0.0
     robot, sole = contacts.robot_geom, contacts.sole_of_geom
     for i in range(data.ncon):
         con = data.contact[i]
@@ -107,7 +112,9 @@ def ground_forces(model: mujoco.MjModel, data: mujoco.MjData,
         force = sign * (con.frame.reshape(3, 3).T @ wrench[:3])
         foot = sole[geom]
         if foot < 0:
-            other = int(geom)
+            magnitude = float(np.linalg.norm(force))
+            if magnitude >= other_force:
+                other, terrain, other_force = int(geom), int(g2 if r1 else g1), magnitude
             continue
         feet[foot] += force
         normal = abs(force[2])
@@ -115,4 +122,5 @@ def ground_forces(model: mujoco.MjModel, data: mujoco.MjData,
         normal_sum += normal
     cop = moment_sum / normal_sum if normal_sum > 1e-9 else np.full(3, np.nan)
     return GroundForces(force=feet.sum(axis=0), foot_force=feet, cop=cop,
-                        other_contact=other >= 0, other_geom=other)
+                        other_contact=other >= 0, other_geom=other, other_terrain=terrain,
+                        other_force=other_force)

@@ -45,6 +45,10 @@ class SimulationResult:
         steps_done: Steps whose landing was reached.
         distance: Horizontal path length of the CoM [m].
         wall_time: Wall time of the loop [s].
+        brush_time: Time during which a robot geom other than a sole touched the terrain
+            lightly (below the fall threshold ``fall.contact_force``) [s].
+        brush_force: Largest force of such a light contact [N].
+        brush_first: The first such contact (geoms and time), or ``None``.
     """
 
     mode: str
@@ -64,6 +68,9 @@ class SimulationResult:
     steps_done: int
     distance: float
     wall_time: float
+    brush_time: float = 0.0
+    brush_force: float = 0.0
+    brush_first: str | None = None
 
     @property
     def sim_time(self) -> float:
@@ -90,7 +97,9 @@ def _landing_errors(plan_poses: np.ndarray, in_contact: np.ndarray,
 
 def finish_result(mode: str, reference: WalkReference, plan_poses: np.ndarray,
                   in_contact: np.ndarray, rec: dict[str, np.ndarray], n: int,
-                  wall_time: float) -> SimulationResult:
+                  wall_time: float,
+                  brushes: tuple[float, float, str | None] = (0.0, 0.0, None)
+                  ) -> SimulationResult:
     """Cut the recording to the ``n`` ticks done and compute the metrics."""
     com, zmp, force = rec["com"][:n], rec["zmp"][:n], rec["force"][:n]
     com_ref, zmp_ref = reference.com[:n], reference.zmp[:n]
@@ -112,7 +121,8 @@ def finish_result(mode: str, reference: WalkReference, plan_poses: np.ndarray,
         zmp_error_rms=float(np.sqrt(np.mean(zmp_err**2))) if len(zmp_err) else 0.0,
         com_error_max=float(np.linalg.norm(com - com_ref, axis=1).max()) if n else 0.0,
         steps_done=int(np.count_nonzero(np.isfinite(landing))), distance=float(path),
-        wall_time=wall_time,
+        wall_time=wall_time, brush_time=brushes[0], brush_force=brushes[1],
+        brush_first=brushes[2],
     )
 
 

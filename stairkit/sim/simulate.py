@@ -127,6 +127,7 @@ def simulate_walk(model: mujoco.MjModel, qpos_start: np.ndarray, rmodel: RobotMo
         "force": np.zeros((n, 3)), "soles": np.zeros((n, 2, 4)),
     }
     since_touchdown = np.zeros(2, dtype=np.int64)
+    brush_ticks, brush_peak, brush_first = 0, 0.0, None
     wall_start = _time.perf_counter()
     fall: FallError | None = None
     k = 0
@@ -158,8 +159,15 @@ def simulate_walk(model: mujoco.MjModel, qpos_start: np.ndarray, rmodel: RobotMo
                 (("left", "right")[f], rec["soles"][k, f, :3], plan_poses[in_contact[k, f], :3],
                  int(in_contact[k, f]))
                 for f in range(2) if in_contact[k, f] >= 0 and since_touchdown[f] > _SETTLE_TICKS)
-            other = (mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, forces.other_geom)
-                     or f"robot geom {forces.other_geom}") if forces.other_contact else None
+            bearing = forces.other_contact and forces.other_force > control.fall.contact_force
+            if forces.other_contact:
+                brush_ticks += 1
+                brush_peak = max(brush_peak, forces.other_force)
+                if brush_first is None:
+                    brush_first = f"{_geom_pair(model, forces.other_geom, forces.other_terrain)}" \
+                        f" at t = {t:.2f} s"
+            other = _geom_pair(model, forces.other_geom, forces.other_terrain) \
+                if bearing else None
             check = FallCheck(t, com, reference.com[k], pdata.oMf[torso].rotation[:, 2], other,
                               landed)
             try:
@@ -190,7 +198,19 @@ def simulate_walk(model: mujoco.MjModel, qpos_start: np.ndarray, rmodel: RobotMo
             progress(t, reference.duration)
     wall = _time.perf_counter() - wall_start
     last = k if fall is not None else n
-    result = finish_result(opts.mode, reference, plan_poses, in_contact, rec, last, wall)
+    result = finish_result(opts.mode, reference, plan_poses, in_contact, rec, last, wall,
+                           brushes=(brush_ticks * reference.period, brush_peak, brush_first))
     if fall is not None:
         raise WalkFall(str(fall), result)
     return result
+
+
+def _geom_pair(model: mujoco.MjModel, robot_geom: int, terrain_geom: int) -> str:
+    """``<robot geom> (on <terrain geom>)`` for fall messages."""
+    def name(i: int) -> str:
+        return mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, i) or f"geom {i}"
+
+    if terrain_geom < 0:
+        return name(robot_geom)
+    top = float(model.geom_pos[terrain_geom][2] + model.geom_size[terrain_geom][2])
+    return f"{name(robot_geom)} ({name(terrain_geom)}, top at z = {top:.2f} m)"

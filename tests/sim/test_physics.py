@@ -14,8 +14,8 @@ from stairkit.robot.control_params import FallParams
 from stairkit.robot.model import load_robot_model, sole_geom_name
 from stairkit.robot.stance import stance_qpos
 from stairkit.sim.contacts import ContactModel, ground_forces
-from stairkit.sim.falls import FallCheck, check_fall
 from stairkit.sim.demo_plans import profile_scene, straight_plan
+from stairkit.sim.falls import FallCheck, check_fall
 from stairkit.sim.simulate import SimOptions, WalkFall, simulate_walk
 
 
@@ -55,7 +55,7 @@ def test_standing_ground_reaction_carries_the_weight(rmodel, flat_walk):
 
 
 def test_fall_checks_name_time_and_cause():
-    params = FallParams(base_drop=0.25, max_tilt=0.8, landing_tolerance=0.06)
+    params = FallParams(base_drop=0.25, max_tilt=0.8, landing_tolerance=0.06, contact_force=40.0)
     up = np.array([0.0, 0.0, 1.0])
     ok = FallCheck(1.0, np.array([0, 0, 0.75]), np.array([0, 0, 0.757]), up, None, ())
     check_fall(ok, params)
