@@ -1,7 +1,9 @@
 """Safe YAML reading that remembers the line of every value.
 
-The text is composed into a node tree with :class:`yaml.SafeLoader` (never a non-safe
-loader) and converted to plain Python values here, so that each value's line is known.
+The text is composed into a node tree by a safe loader only (libyaml's
+``yaml.CSafeLoader`` when available, else :class:`yaml.SafeLoader`; nothing is ever
+constructed by PyYAML beyond plain scalars) and converted to plain Python values here, so
+that each value's line is known.
 Only the plain YAML types are accepted (mapping, sequence, string, integer, float, boolean,
 null); explicit application tags (``!foo``, ``!!python/...``), merge keys (``<<``),
 aliases (``*name``), duplicate keys and non-text keys are rejected with a line number.
