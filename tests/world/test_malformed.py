@@ -109,3 +109,14 @@ def test_event_may_name_a_patch_added_earlier_but_not_later() -> None:
     early = insert_after(16, "events:\n" + add + "\n  - {at: 1, move: crate, by: [0.1, 0]}")
     with pytest.raises(WorldError, match=r":19: events\[1\]\.move: .*t=1 s"):
         parse_world(early)
+
+
+def test_crlf_line_endings_and_byte_order_mark_keep_line_numbers(tmp_path: Path) -> None:
+    path = tmp_path / "windows.yaml"
+    text = BASE.replace("resolution: 0.1", "resoltion: 0.1")
+    path.write_bytes(b"\xef\xbb\xbf" + text.replace("\n", "\r\n").encode("utf-8"))
+    with pytest.raises(WorldError) as info:
+        load_world(path)
+    assert str(info.value).startswith(f"{path}:4: map.resoltion: unknown key")
+    path.write_bytes(b"\xef\xbb\xbf" + BASE.replace("\n", "\r\n").encode("utf-8"))
+    assert load_world(path).name == "bad"
