@@ -42,7 +42,7 @@ from stairkit.world.schema import (
     apply_events,
     paint_patches,
 )
-from stairkit.world.sections import DEFAULT_RESOLUTION, PLANNER_NUMBER_KEYS
+from stairkit.world.sections import DEFAULT_RESOLUTION, PLANNER_CHOICE_KEYS, PLANNER_NUMBER_KEYS
 
 __all__ = [
     "BOUNDARY_TOLERANCE",
@@ -52,6 +52,7 @@ __all__ = [
     "FORMAT_VERSION",
     "HOLE",
     "HOLE_WORD",
+    "PLANNER_CHOICE_KEYS",
     "PLANNER_NUMBER_KEYS",
     "AddEvent",
     "CircleShape",

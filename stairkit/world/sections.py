@@ -19,7 +19,8 @@ from stairkit.world.schema import (
 )
 from stairkit.world.yamldoc import KeyPath
 
-__all__ = ["DEFAULT_RESOLUTION", "GRID_TOLERANCE", "PLANNER_NUMBER_KEYS", "read_map",
+__all__ = ["DEFAULT_RESOLUTION", "GRID_TOLERANCE", "PLANNER_NUMBER_KEYS", "PLANNER_CHOICE_KEYS",
+           "read_map",
            "read_start", "read_goal", "read_planner", "read_expect", "read_criterion"]
 
 #: Default cell size [m].
@@ -32,6 +33,9 @@ PLANNER_NUMBER_KEYS = (
     "dz_minus", "dz_plus", "dtheta_minus", "dtheta_plus", "ell", "z_b", "h_b", "r_b",
     "footprint_margin", "r_neigh",
 )
+#: Planner parameters a world may set to one of a few words (names as in robot.yaml; the
+#: choices are those of docs/planner.md).
+PLANNER_CHOICE_KEYS = {"neighbourhood": ("reach", "relocation")}
 _POSE = "[x, y, yaw]"
 
 
@@ -117,10 +121,11 @@ def read_criterion(ck: Checker, path: KeyPath, value: Any) -> str | None:
 
 
 def read_planner(ck: Checker, path: KeyPath, value: Any) -> PlannerOverrides | None:
-    """Validate ``planner``: criterion, budget, seed, iterations, numeric parameters."""
+    """Validate ``planner``: criterion, budget, seed, iterations, parameter overrides."""
     optional = {"criterion": "a criterion", "budget": "seconds", "seed": "an integer",
                 "iterations": "a positive integer"}
     optional.update({key: "a number" for key in PLANNER_NUMBER_KEYS})
+    optional.update({key: " or ".join(words) for key, words in PLANNER_CHOICE_KEYS.items()})
     data = ck.mapping(path, value, {}, optional)
     if data is None:
         return None
@@ -136,6 +141,9 @@ def read_planner(ck: Checker, path: KeyPath, value: Any) -> PlannerOverrides | N
     for key in PLANNER_NUMBER_KEYS:
         if key in data:
             extra[key] = ck.number(path + (key,), data[key], non_negative=True)
+    for key, words in PLANNER_CHOICE_KEYS.items():
+        if key in data:
+            extra[key] = ck.choice(path + (key,), data[key], words)
     if ck.count > errors_before:
         return None
     return PlannerOverrides(criterion=criterion, budget=budget, seed=seed, extra=extra)

@@ -105,9 +105,13 @@ def test_extent_span_rounding_is_tolerated_but_half_cells_are_not() -> None:
 
 def test_planner_overrides_and_robot_path() -> None:
     world = parse_world(BASE + "robot: ../robots/hrp4\nplanner:\n  criterion: 2*height + steps\n"
-                        "  iterations: 500\n  k_gamma: 0.5\n", base_dir=Path("/tmp"))
+                        "  iterations: 500\n  k_gamma: 0.5\n  neighbourhood: relocation\n",
+                        base_dir=Path("/tmp"))
     assert world.robot == "../robots/hrp4" and world.base_dir == Path("/tmp")
-    assert world.planner.extra == {"iterations": 500, "k_gamma": 0.5}
+    assert world.planner.extra == {"iterations": 500, "k_gamma": 0.5,
+                                   "neighbourhood": "relocation"}
+    with pytest.raises(WorldError, match=r"planner\.neighbourhood: expected one of reach, "):
+        parse_world(BASE + "planner:\n  neighbourhood: everywhere\n")
 
 
 def test_start_feet_are_checked_at_their_cell_centre() -> None:
