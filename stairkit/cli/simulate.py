@@ -142,6 +142,8 @@ def run(args: argparse.Namespace) -> int:
     finally:
         progress.close()
     timings["simulate"] = result.wall_time
+    timings["simulate_control"] = result.control_time
+    timings["simulate_physics"] = result.physics_time
     goal = np.asarray(world.goal.center, dtype=np.float64)
     reached = fall is None and reached_goal(result, goal, world.goal.radius)
     metrics = _metrics(result, plan, timings, reached, fall)

@@ -49,6 +49,9 @@ class SimulationResult:
             lightly (below the fall threshold ``fall.contact_force``) [s].
         brush_force: Largest force of such a light contact [N].
         brush_first: The first such contact (geoms and time), or ``None``.
+        control_time: Wall time spent in the controller [s].
+        physics_time: Wall time spent stepping MuJoCo [s] (the rest of ``wall_time`` is
+            state read-out, contact forces and fall checks).
     """
 
     mode: str
@@ -71,6 +74,8 @@ class SimulationResult:
     brush_time: float = 0.0
     brush_force: float = 0.0
     brush_first: str | None = None
+    control_time: float = 0.0
+    physics_time: float = 0.0
 
     @property
     def sim_time(self) -> float:
@@ -98,8 +103,8 @@ def _landing_errors(plan_poses: np.ndarray, in_contact: np.ndarray,
 def finish_result(mode: str, reference: WalkReference, plan_poses: np.ndarray,
                   in_contact: np.ndarray, rec: dict[str, np.ndarray], n: int,
                   wall_time: float,
-                  brushes: tuple[float, float, str | None] = (0.0, 0.0, None)
-                  ) -> SimulationResult:
+                  brushes: tuple[float, float, str | None] = (0.0, 0.0, None),
+                  split: tuple[float, float] = (0.0, 0.0)) -> SimulationResult:
     """Cut the recording to the ``n`` ticks done and compute the metrics."""
     com, zmp, force = rec["com"][:n], rec["zmp"][:n], rec["force"][:n]
     com_ref, zmp_ref = reference.com[:n], reference.zmp[:n]
@@ -122,7 +127,7 @@ def finish_result(mode: str, reference: WalkReference, plan_poses: np.ndarray,
         com_error_max=float(np.linalg.norm(com - com_ref, axis=1).max()) if n else 0.0,
         steps_done=int(np.count_nonzero(np.isfinite(landing))), distance=float(path),
         wall_time=wall_time, brush_time=brushes[0], brush_force=brushes[1],
-        brush_first=brushes[2],
+        brush_first=brushes[2], control_time=split[0], physics_time=split[1],
     )
 
 

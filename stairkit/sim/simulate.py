@@ -128,6 +128,7 @@ def simulate_walk(model: mujoco.MjModel, qpos_start: np.ndarray, rmodel: RobotMo
     }
     since_touchdown = np.zeros(2, dtype=np.int64)
     brush_ticks, brush_peak, brush_first = 0, 0.0, None
+    control_time = physics_time = 0.0
     wall_start = _time.perf_counter()
     fall: FallError | None = None
     k = 0
@@ -145,7 +146,9 @@ def simulate_walk(model: mujoco.MjModel, qpos_start: np.ndarray, rmodel: RobotMo
             rec["soles"][k, foot, 3] = np.arctan2(rot[1, 0], rot[0, 0])
         if not physics:
             rec["zmp"][k] = reference.zmp[k]
+            tick = _time.perf_counter()
             ctl.step(k)
+            control_time += _time.perf_counter() - tick
             q_next = ctl.q_cmd
             jmap.to_mujoco(q_next, data.qpos)
             mujoco.mj_kinematics(model, data)
@@ -183,8 +186,11 @@ def simulate_walk(model: mujoco.MjModel, qpos_start: np.ndarray, rmodel: RobotMo
             q_meas[3:7] = pin.Quaternion(rot).coeffs()
         zmp_meas = forces.cop if np.all(np.isfinite(forces.cop)) else None
         previous = data.ctrl[jmap.actuator_index].copy()
+        tick = _time.perf_counter()
         ctl.step(k, q_meas, zmp_meas)
         target = ctl.joint_command()
+        tock = _time.perf_counter()
+        control_time += tock - tick
         push = opts.push
         for s in range(substeps):
             data.ctrl[jmap.actuator_index] = previous + (target - previous) * (s + 1) / substeps
@@ -192,6 +198,7 @@ def simulate_walk(model: mujoco.MjModel, qpos_start: np.ndarray, rmodel: RobotMo
                 active = push[0] <= data.time < push[0] + push[1]
                 data.xfrc_applied[base_body, :3] = push[2:] if active else 0.0
             mujoco.mj_step(model, data)
+        physics_time += _time.perf_counter() - tock
         if not np.all(np.isfinite(data.qpos)):
             raise SimulationError(f"t = {t:.2f} s: the physics diverged (non-finite state)")
         if progress is not None and k % int(round(1.0 / reference.period)) == 0:
@@ -199,7 +206,8 @@ def simulate_walk(model: mujoco.MjModel, qpos_start: np.ndarray, rmodel: RobotMo
     wall = _time.perf_counter() - wall_start
     last = k if fall is not None else n
     result = finish_result(opts.mode, reference, plan_poses, in_contact, rec, last, wall,
-                           brushes=(brush_ticks * reference.period, brush_peak, brush_first))
+                           brushes=(brush_ticks * reference.period, brush_peak, brush_first),
+                           split=(control_time, physics_time))
     if fall is not None:
         raise WalkFall(str(fall), result)
     return result

@@ -1,0 +1,123 @@
+"""Real-time factor of whole simulated walks, and the wall time of each stage.
+
+Usage:
+    python benchmarks/bench_simulate.py [WORLD.yaml ...] [--iterations N] [--mode M]
+
+Default walks: the staircase test world ``tests/sim/data/stairs_walk.yaml`` with its
+hand-written plan (3 steps of 8 cm up, a platform, 3 down; 18 steps), then every bundled
+world under ``worlds/`` planned with ``--iterations`` RRT* iterations (seed 0; a world
+without a plan is reported and skipped). Stages: build (world load, rasterization,
+clearance), plan, gait (IS-MPC fast path), scene (MJCF, compile, reference), simulate
+(the control loop: controller at 100 Hz, MuJoCo at 500 Hz; split into control, physics
+and the rest: state read-out, contact forces, fall checks). Goal (issue 5): at least 5x
+real time for the whole walk. Prints a table and writes
+``benchmarks/results/bench_simulate.json``. The machine is shared: numbers vary.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import time
+from pathlib import Path
+
+import numpy as np
+
+from stairkit.cli.pipeline import plan_prepared, prepare_world
+from stairkit.errors import StairkitError
+from stairkit.gait import generate_gait
+from stairkit.sim.demo_plans import stairs_plan
+from stairkit.sim.scene_walk import prepare_walk
+from stairkit.sim.simulate import SimOptions, WalkFall, simulate_walk
+
+ROOT = Path(__file__).resolve().parents[1]
+RESULTS = ROOT / "benchmarks" / "results"
+STAIRS_WORLD = ROOT / "tests" / "sim" / "data" / "stairs_walk.yaml"
+
+
+def run_walk(world_path: Path, iterations: int, mode: str) -> dict:
+    """One walk, timed per stage."""
+    row: dict = {"world": world_path.stem, "mode": mode}
+    t0 = time.perf_counter()
+    prepared = prepare_world(world_path)
+    row["build_s"] = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    if world_path == STAIRS_WORLD:
+        plan = stairs_plan()[0]
+    else:
+        outcome = plan_prepared(prepared, iterations=iterations, seed=0)
+        if not outcome.success or outcome.plan is None:
+            row["error"] = f"no plan in {iterations} iterations"
+            return row
+        plan = outcome.plan
+    row["plan_s"] = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    gait = generate_gait(plan, prepared.robot)
+    row["gait_s"] = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    walk = prepare_walk(prepared.emap, prepared.robot, prepared.world, gait)
+    row["scene_s"] = time.perf_counter() - t0
+    try:
+        result = simulate_walk(walk.model, walk.qpos_start, walk.rmodel, walk.reference,
+                               gait.timeline, walk.root_body, SimOptions(mode=mode))
+        row["fall"] = None
+    except WalkFall as exc:
+        result, row["fall"] = exc.result, str(exc)
+    row.update({
+        "steps": plan.n_steps, "steps_done": result.steps_done,
+        "sim_time_s": result.sim_time, "simulate_s": result.wall_time,
+        "control_s": result.control_time, "physics_s": result.physics_time,
+        "force_ratio_peak": result.force_ratio_peak, "zmp_error_max_m": result.zmp_error_max,
+        "zmp_error_rms_m": result.zmp_error_rms,
+        "landing_error_max_m": float(np.nanmax(result.landing_errors))
+        if np.isfinite(result.landing_errors).any() else None,
+    })
+    stages = ("build_s", "plan_s", "gait_s", "scene_s", "simulate_s")
+    row["total_s"] = sum(row[k] for k in stages)
+    row["rtf_simulate"] = result.sim_time / result.wall_time
+    row["rtf_total"] = result.sim_time / row["total_s"]
+    return row
+
+
+def main() -> None:
+    """Run the walks, print the table, write the JSON."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("worlds", nargs="*", type=Path)
+    parser.add_argument("--iterations", type=int, default=40000)
+    parser.add_argument("--mode", choices=("physics", "kinematic"), default="physics")
+    args = parser.parse_args()
+    worlds = args.worlds or [STAIRS_WORLD, *sorted((ROOT / "worlds").glob("*.yaml"))]
+    rows = []
+    header = (f"{'world':<12} {'steps':>7} {'sim s':>6} {'build':>6} {'plan':>6} {'gait':>6} "
+              f"{'scene':>6} {'sim':>6} {'ctrl':>6} {'phys':>6} {'RTF sim':>8} {'RTF all':>8} "
+              f"{'ratio':>6} {'land':>6}  result")
+    print(header)
+    for world in worlds:
+        try:
+            row = run_walk(world.resolve(), args.iterations, args.mode)
+        except StairkitError as exc:
+            row = {"world": world.stem, "error": str(exc)}
+        rows.append(row)
+        if "error" in row:
+            print(f"{row['world']:<12} {row['error']}")
+            continue
+        status = "fell: " + row["fall"] if row["fall"] else "ok"
+        land = row["landing_error_max_m"]
+        print(f"{row['world']:<12} {row['steps_done']:>3}/{row['steps']:<3} "
+              f"{row['sim_time_s']:>6.1f} {row['build_s']:>6.2f} {row['plan_s']:>6.2f} "
+              f"{row['gait_s']:>6.2f} {row['scene_s']:>6.2f} {row['simulate_s']:>6.2f} "
+              f"{row['control_s']:>6.2f} {row['physics_s']:>6.2f} {row['rtf_simulate']:>8.1f} "
+              f"{row['rtf_total']:>8.1f} {row['force_ratio_peak']:>6.3f} "
+              f"{(land if land is not None else float('nan')):>6.3f}  {status}")
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    out = {"machine": {"platform": platform.platform(), "cpus": os.cpu_count(),
+                       "note": "shared 2-core machine"},
+           "iterations": args.iterations, "rows": rows}
+    (RESULTS / "bench_simulate.json").write_text(json.dumps(out, indent=1))
+    print(f"-> {RESULTS / 'bench_simulate.json'}")
+
+
+if __name__ == "__main__":
+    main()
