@@ -143,7 +143,7 @@ def world_params(params: PlannerParams, extra: dict[str, Any]) -> PlannerParams:
     ``params.extra``.
     """
     numbers = {f.name for f in fields(PlannerParams) if f.type in ("float", float)}
-    replaced = {k: float(v) for k, v in extra.items() if k in numbers}
+    replaced: dict[str, Any] = {k: float(v) for k, v in extra.items() if k in numbers}
     others = {k: v for k, v in extra.items() if k not in numbers and k != "iterations"}
     if not replaced and not others:
         return params

@@ -116,6 +116,7 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
     done = 0
     start = time.perf_counter()
     chunk = _CHUNK_MIN
+    per_iter = 0.0
     while True:
         if iterations is not None:
             todo = min(iterations - done, _CHUNK_MAX)
@@ -132,11 +133,12 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
         if ran < todo:
             grow_tree(tree)
         if iterations is None and ran > 0:
-            # Aim at chunks of about 1/50 of the budget or 20 ms, whichever is smaller.
-            per_iter = (time.perf_counter() - t0) / ran
-            target = min(0.02, budget / 50.0)  # type: ignore[operator]
+            # Chunks of at most 10 ms, 1/100 of the budget and half the time left, sized
+            # from the slowest iteration rate seen (iterations get dearer as the tree grows).
+            per_iter = max(per_iter, (time.perf_counter() - t0) / ran)
             left = budget - (time.perf_counter() - start)  # type: ignore[operator]
-            chunk = int(min(max(min(target, left) / max(per_iter, 1e-9), _CHUNK_MIN), _CHUNK_MAX))
+            target = min(0.01, budget / 100.0, 0.5 * left)  # type: ignore[operator]
+            chunk = int(min(max(target / max(per_iter, 1e-9), 1), _CHUNK_MAX))
     elapsed = time.perf_counter() - start
     goal, dist = goal_vertices(problem, tree)
     best = int(goal[np.argmin(tree.cost[goal])]) if goal.size else -1
