@@ -173,6 +173,8 @@ def _metrics(result: Any, plan: Any, timings: dict[str, float], reached: bool,
         "zmp_error_max_m": result.zmp_error_max, "zmp_error_rms_m": result.zmp_error_rms,
         "com_error_max_m": result.com_error_max,
         "force_ratio_peak": result.force_ratio_peak,
+        "force_ratio_p99": result.force_ratio_p99,
+        "force_ratio_ref_peak": result.force_ratio_ref_peak,
         "landing_error_max_m": float(np.nanmax(landing)) if np.isfinite(landing).any() else None,
         "landing_error_mean_m": float(np.nanmean(landing)) if np.isfinite(landing).any() else None,
         "brush_time_s": result.brush_time, "brush_force_n": result.brush_force,
@@ -183,7 +185,9 @@ def _metrics(result: Any, plan: Any, timings: dict[str, float], reached: bool,
 
 
 def _summary(name: str, result: Any, m: dict[str, Any], folder: Any) -> str:
-    ratio = "n/a" if m["mode"] == "kinematic" else f"{m['force_ratio_peak']:.3f}"
+    ratio = f"{m['force_ratio_ref_peak']:.3f} in the gait" if m["mode"] == "kinematic" else (
+        f"{m['force_ratio_peak']:.3f} (p99 {m['force_ratio_p99']:.3f}, gait "
+        f"{m['force_ratio_ref_peak']:.3f})")
     landing = "n/a" if m["landing_error_max_m"] is None else f"{m['landing_error_max_m']:.3f} m"
     status = "fell" if m["fall"] else ("goal reached" if m["reached_goal"] else "goal missed")
     return (f"{name}: {m['steps_done']}/{m['steps']} steps, {m['distance_m']:.2f} m, "

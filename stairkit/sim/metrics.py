@@ -19,6 +19,7 @@ from stairkit.control.reference import WalkReference
 
 __all__ = ["SimulationResult", "finish_result", "reached_goal"]
 
+_GRAVITY = 9.81  # [m/s^2], for the reference force ratio
 _MIN_LOAD = 0.5  # fraction of the weight the vertical force must carry for the ratio
 
 
@@ -38,7 +39,11 @@ class SimulationResult:
         soles: (T, 2, 4) left and right sole (x, y, z, yaw) [m, rad].
         force: (T, 3) total ground reaction force [N] (zero in kinematic mode).
         landing_errors: (n - 2,) landing error of footsteps 2..n-1 [m] (NaN: not reached).
-        force_ratio_peak: Peak |F_xy| / F_z [-] (NaN in kinematic mode).
+        force_ratio_peak: Peak |F_xy| / F_z of the simulated contacts [-] (NaN in
+            kinematic mode).
+        force_ratio_p99: 99th percentile of the same samples [-] (impacts excluded).
+        force_ratio_ref_peak: Peak ratio of the reference gait, from the IS-MPC CoM
+            acceleration ``F = m (c_ddot + g)`` (what the paper's §3.5 reports) [-].
         zmp_error_max: Max ZMP tracking error [m].
         zmp_error_rms: RMS ZMP tracking error [m].
         com_error_max: Max CoM tracking error (3D) [m].
@@ -65,6 +70,8 @@ class SimulationResult:
     force: np.ndarray
     landing_errors: np.ndarray
     force_ratio_peak: float
+    force_ratio_p99: float
+    force_ratio_ref_peak: float
     zmp_error_max: float
     zmp_error_rms: float
     com_error_max: float
@@ -114,15 +121,19 @@ def finish_result(mode: str, reference: WalkReference, plan_poses: np.ndarray,
         loaded = force[:, 2] > _MIN_LOAD * max(float(np.median(force[:, 2])), 1e-9)
         ratio = np.hypot(force[loaded, 0], force[loaded, 1]) / force[loaded, 2]
         peak = float(ratio.max()) if len(ratio) else float("nan")
+        p99 = float(np.percentile(ratio, 99)) if len(ratio) else float("nan")
     else:
-        peak = float("nan")
+        peak = p99 = float("nan")
+    acc = np.gradient(reference.com_vel, reference.period, axis=0)
+    ratio_ref = np.hypot(acc[:, 0], acc[:, 1]) / (acc[:, 2] + _GRAVITY)
     landing = _landing_errors(plan_poses, in_contact, rec["soles"][:n])
     path = np.hypot(*np.diff(com[:, :2], axis=0).T).sum() if n > 1 else 0.0
     return SimulationResult(
         mode=mode, time=reference.time[:n].copy(), qpos=rec["qpos"][:n].copy(), com=com.copy(),
         zmp=zmp.copy(), com_ref=com_ref.copy(), zmp_ref=zmp_ref.copy(),
         soles=rec["soles"][:n].copy(), force=force.copy(), landing_errors=landing,
-        force_ratio_peak=peak, zmp_error_max=float(zmp_err.max()) if len(zmp_err) else 0.0,
+        force_ratio_peak=peak, force_ratio_p99=p99,
+        force_ratio_ref_peak=float(ratio_ref.max()), zmp_error_max=float(zmp_err.max()) if len(zmp_err) else 0.0,
         zmp_error_rms=float(np.sqrt(np.mean(zmp_err**2))) if len(zmp_err) else 0.0,
         com_error_max=float(np.linalg.norm(com - com_ref, axis=1).max()) if n else 0.0,
         steps_done=int(np.count_nonzero(np.isfinite(landing))), distance=float(path),
