@@ -70,7 +70,8 @@ def run_walk(world_path: Path, iterations: int, mode: str) -> dict:
         "sim_time_s": result.sim_time, "simulate_s": result.wall_time,
         "control_s": result.control_time, "physics_s": result.physics_time,
         "force_ratio_peak": result.force_ratio_peak, "force_ratio_p99": result.force_ratio_p99,
-        "force_ratio_ref_peak": result.force_ratio_ref_peak, "zmp_error_max_m": result.zmp_error_max,
+        "force_ratio_ref_peak": result.force_ratio_ref_peak,
+        "zmp_error_max_m": result.zmp_error_max,
         "zmp_error_rms_m": result.zmp_error_rms,
         "landing_error_max_m": float(np.nanmax(result.landing_errors))
         if np.isfinite(result.landing_errors).any() else None,
