@@ -1,7 +1,7 @@
 stairkit: 1
 name: rod
 description: >
-  Paper Fig. 7, "Rod": a thin straight rod (2 cm wide, 10 cm high) across the whole
+  Paper Fig. 7, "Rod": a thin straight rod (2 cm wide, 5 cm high) across the whole
   platform, too narrow to step on, must be stepped over before ascending and descending a
   staircase (8 cm steps) to reach the goal, next to a tall block. The robot starts heading
   diagonally across the rod, as the paper's plan crosses it. Crates stand aside.
@@ -10,7 +10,7 @@ map:
   extent: [-0.8, -1.8, 4.2, 1.8]
   base: 0.0
 patches:
-  - {name: rod, rect: {min: [0.50, -1.8], max: [0.52, 1.8]}, height: 0.10}
+  - {name: rod, rect: {min: [0.50, -1.8], max: [0.52, 1.8]}, height: 0.05}
   - name: stairs-up
     stairs: {start: [0.9, 0.0], yaw: 0.0, width: 3.6, tread: 0.5, rise: 0.08, steps: 2, from: 0.0}
   - name: stairs-down

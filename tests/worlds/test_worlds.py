@@ -109,7 +109,7 @@ def test_rod_is_too_thin_to_step_on_but_can_be_stepped_over(robot) -> None:
     rod = patch_mask(world, "rod")
     width = rod.any(axis=0).sum() * world.map.resolution
     assert 0 < width < robot.foot_size[1]
-    assert np.all(heights[rod] == pytest.approx(0.10)) and 0.10 < robot.planner.h_max
+    assert np.all(heights[rod] == pytest.approx(0.05)) and 0.05 < robot.planner.h_max
     # the rod spans the platform: the goal is beyond it on every line
     assert rod.all(axis=0).any()
 
