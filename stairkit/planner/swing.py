@@ -19,6 +19,8 @@ The engine tries ``h = h_min + k * dh`` for k = 0, 1, ... while ``h <= h_max``.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numba import njit
 
@@ -85,6 +87,32 @@ def swing_points(a: np.ndarray, b: np.ndarray, apex: float,
 
 
 @njit(cache=True)
+def _sweep_max_height(heights: np.ndarray, x0: float, y0: float, res: float, ax: float,
+                      ay: float, bx: float, by: float, half_length: float,
+                      half_width: float) -> float:
+    """Highest cell whose centre lies in the box holding every sole position from a to b.
+
+    The box contains every cell that a sole rectangle centred on segment ab overlaps, at any
+    yaw (its half extent is the sole's half diagonal plus half a cell). Cells outside the
+    grid are holes; a NaN cell gives ``+inf``.
+    """
+    ext = math.sqrt(half_length * half_length + half_width * half_width) + 0.5 * res
+    ix_lo = max(int(math.floor((min(ax, bx) - ext - x0) / res)), 0)
+    ix_hi = min(int(math.floor((max(ax, bx) + ext - x0) / res)), heights.shape[1] - 1)
+    iy_lo = max(int(math.floor((min(ay, by) - ext - y0) / res)), 0)
+    iy_hi = min(int(math.floor((max(ay, by) + ext - y0) / res)), heights.shape[0] - 1)
+    highest = -np.inf
+    for iy in range(iy_lo, iy_hi + 1):
+        for ix in range(ix_lo, ix_hi + 1):
+            h = heights[iy, ix]
+            if math.isnan(h):
+                return np.inf
+            if h > highest:
+                highest = h
+    return highest
+
+
+@njit(cache=True)
 def swing_min_apex(heights: np.ndarray, x0: float, y0: float, res: float, ax: float,
                    ay: float, az: float, ayaw: float, bx: float, by: float, bz: float,
                    byaw: float, half_length: float, half_width: float, h_min: float,
@@ -92,11 +120,16 @@ def swing_min_apex(heights: np.ndarray, x0: float, y0: float, res: float, ax: fl
     """Smallest apex h in {h_min + k dh} <= h_max giving a collision-free swing.
 
     The terrain under the sole is read once per sample; each candidate h is then tested
-    against those heights, exactly as the loop of Procedure 2.
+    against those heights, exactly as the loop of Procedure 2. Shortcut with the same
+    result: when no cell of the box swept by the sole (any yaw) is higher than the lower
+    end, z(s) exceeds every cell for every h, so h_min is returned at once.
 
     Returns:
         The apex h [m], or :data:`NO_SWING`.
     """
+    if _sweep_max_height(heights, x0, y0, res, ax, ay, bx, by, half_length,
+                         half_width) <= min(az, bz):
+        return h_min
     dyaw = wrap_angle(byaw - ayaw)
     m = n_samples - 2
     base = np.empty(m)
