@@ -170,3 +170,14 @@ def test_help_explains_the_command(capsys) -> None:
     for name in BUILD_FILES:
         assert name in text
     assert "-o" in text and "exit 2" in text
+
+
+def test_unknown_robot_exits_2_listing_the_bundled_robots(tmp_path, capsys) -> None:
+    text = (REPO / "tests" / "data" / "flat_small.yaml").read_text(encoding="utf-8")
+    world = tmp_path / "robotless.yaml"
+    world.write_text(text + "robot: no-such-robot\n", encoding="utf-8")
+    out = tmp_path / "out"
+    assert main(["build", str(world), "-o", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "no-such-robot" in err and "hrp4" in err and "Traceback" not in err
+    assert not out.exists() or not any(out.iterdir())
