@@ -2,7 +2,14 @@
 
 from stairkit.scene.boxes import Boxes, cell_cover_count, decompose_boxes
 from stairkit.scene.colors import HEIGHT_COLORMAP, MAX_DISCRETE_LEVELS, HeightColors
-from stairkit.scene.mjcf import HOLE_DEPTH, TERRAIN_GROUP, Scene, build_scene, build_scene_spec
+from stairkit.scene.mjcf import (
+    HOLE_DEPTH,
+    TERRAIN_CHUNK,
+    TERRAIN_GROUP,
+    Scene,
+    build_scene,
+    build_scene_spec,
+)
 from stairkit.scene.raycast import cast_terrain_heights
 from stairkit.scene.start import START_KEY, StanceFeet, feet_on_map, height_at
 
@@ -14,6 +21,7 @@ __all__ = [
     "MAX_DISCRETE_LEVELS",
     "HeightColors",
     "HOLE_DEPTH",
+    "TERRAIN_CHUNK",
     "TERRAIN_GROUP",
     "START_KEY",
     "Scene",

@@ -8,7 +8,8 @@ and its floating base stays the model's first joint (the terrain has no joints).
 Cameras: ``overview`` (fixed, the whole extent from the south) and, with a robot,
 ``track`` (follows the robot's centre of mass from behind its start heading).
 
-Terrain geoms are boxes in geom group :data:`TERRAIN_GROUP`, each reaching from its top
+Terrain geoms (``terrain_floor``, ``terrain{j}/box{k}``) are boxes in geom group
+:data:`TERRAIN_GROUP`, each reaching from its top
 down to the floor at ``floor_z = min(0, lowest finite height) - HOLE_DEPTH``; a plane at
 ``floor_z`` closes holes and the outside of the extent, deeper than any step can reach.
 """
@@ -38,6 +39,8 @@ __all__ = [
 
 #: Geom group of every terrain geom (boxes and floor); robot geoms use other groups.
 TERRAIN_GROUP = 2
+#: Terrain boxes per attached chunk spec (see :func:`_add_terrain`).
+TERRAIN_CHUNK = 1000
 #: Depth of the floor below ``min(0, lowest finite height)`` [m]; no step reaches it.
 HOLE_DEPTH = 6.0
 
@@ -119,9 +122,15 @@ def _add_terrain(
     spec: mujoco.MjSpec, boxes: Boxes, origin: tuple[float, float], resolution: float,
     floor_z: float,
 ) -> None:
-    """Add one box geom per rectangle, from its top down to ``floor_z``, and the floor."""
-    world = spec.worldbody
-    world.add_geom(
+    """Add one box geom per rectangle, from its top down to ``floor_z``, and the floor.
+
+    Boxes are added to small specs of :data:`TERRAIN_CHUNK` geoms each, then attached to
+    the world body: :meth:`mujoco.MjsBody.add_geom` slows down with the number of
+    elements already in a spec (MuJoCo 4.0.1), so 35 000 boxes take 1.4 s this way
+    instead of 4 s. Chunk ``j`` holds geoms ``terrain{j}/box{k}`` (``k`` counts all
+    boxes); the empty default class each attach brings is deleted.
+    """
+    spec.worldbody.add_geom(
         name="terrain_floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0.0, 0.0, 1.0],
         pos=[0.0, 0.0, floor_z], material="stairkit_floor", group=TERRAIN_GROUP,
     )
@@ -131,13 +140,18 @@ def _add_terrain(
     z_centre = 0.5 * (boxes.top + floor_z)
     z_half = 0.5 * (boxes.top - floor_z)
     rgba = HeightColors(np.unique(boxes.top)).rgba(boxes.top)
-    for k in range(len(boxes)):
-        world.add_geom(
-            name=f"terrain_box{k}", type=mujoco.mjtGeom.mjGEOM_BOX,
-            size=[half[k, 0], half[k, 1], z_half[k]],
-            pos=[centre[k, 0], centre[k, 1], z_centre[k]],
-            rgba=rgba[k], group=TERRAIN_GROUP,
-        )
+    for j, first in enumerate(range(0, len(boxes), TERRAIN_CHUNK)):
+        chunk = mujoco.MjSpec()
+        for k in range(first, min(first + TERRAIN_CHUNK, len(boxes))):
+            chunk.worldbody.add_geom(
+                name=f"box{k}", type=mujoco.mjtGeom.mjGEOM_BOX,
+                size=[half[k, 0], half[k, 1], z_half[k]],
+                pos=[centre[k, 0], centre[k, 1], z_centre[k]],
+                rgba=rgba[k], group=TERRAIN_GROUP,
+            )
+        prefix = f"terrain{j}/"
+        spec.attach(chunk, frame=spec.worldbody.add_frame(), prefix=prefix)
+        spec.delete(spec.find_default(f"{prefix}main"))
 
 
 def _add_overview_camera(

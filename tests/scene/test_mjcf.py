@@ -16,6 +16,7 @@ from stairkit.robot import load_robot
 from stairkit.scene import (
     HOLE_DEPTH,
     START_KEY,
+    TERRAIN_CHUNK,
     TERRAIN_GROUP,
     build_scene,
     cast_terrain_heights,
@@ -57,6 +58,20 @@ def test_terrain_only_scene_with_holes_and_steps() -> None:
     assert scene.n_boxes < 12
     assert_rays_match(scene, emap)
     assert "file=" not in scene.xml  # self-contained: no external assets
+
+
+def test_many_boxes_are_attached_in_chunks() -> None:
+    heights = np.zeros((40, 60), dtype=np.float32)
+    heights[(np.indices(heights.shape).sum(axis=0) % 2) == 1] = 0.08  # one box per cell
+    emap = grid(heights)
+    scene = build_scene(emap, None, None)
+    assert scene.n_boxes == heights.size > 2 * TERRAIN_CHUNK
+    model = scene.model()
+    names = [model.geom(g).name for g in range(model.ngeom)]
+    assert len(set(names)) == len(names) == heights.size + 1
+    assert "terrain2/box2399" in names and "terrain_floor" in names
+    assert "<default" not in scene.xml
+    assert_rays_match(scene, emap)
 
 
 def test_floor_is_deeper_than_five_metres_even_for_high_maps() -> None:
