@@ -61,22 +61,27 @@ def staircase_plan(rise: float = 0.08, tread: float = 0.22, treads: int = 3,
     return FootstepPlan("bench-staircase", "", "hrp4", {}, {}, {}, steps, tuple(swings))
 
 
-def run_osqp(plan: FootstepPlan, robot: Robot) -> tuple[np.ndarray, np.ndarray, float]:
-    """Reference: OSQP warm-started on the lifted sparse form; (times [s], inputs, wall)."""
+def run_osqp(plan: FootstepPlan, robot: Robot) -> tuple[np.ndarray, np.ndarray, float, int]:
+    """Reference: OSQP warm-started on the lifted sparse form.
+
+    Returns:
+        Per-tick times [s], first inputs, whole wall time [s], ticks not ``solved``.
+    """
     from osqp_lifted import OsqpLifted
 
     start = time.perf_counter()
     sched = MpcSchedule.from_plan(plan, robot)
     solver = OsqpLifted(sched)
     com, vel, zmp = sched.initial_state()
-    times, inputs = [], []
+    times, inputs, unsolved = [], [], 0
     for k in range(sched.n_ticks + 1):
         t0 = time.perf_counter()
         u = solver.solve(k, com, vel, zmp)[0]
         times.append(time.perf_counter() - t0)
+        unsolved += solver.last_status != "solved"
         inputs.append(u)
         com, vel, zmp = sched.model.integrate(com, vel, zmp, u)
-    return np.array(times), np.array(inputs), time.perf_counter() - start
+    return np.array(times), np.array(inputs), time.perf_counter() - start, unsolved
 
 
 def stats(samples: np.ndarray) -> dict[str, float]:
@@ -124,11 +129,11 @@ def main() -> None:
             results[method] = {**stats(gait.qp_solve_s), "ticks": len(gait.time),
                                "gait_wall_s": wall, "walk_s": duration,
                                "wall_over_walk": wall / duration}
-        osqp_times, osqp_u, osqp_wall = run_osqp(plan, robot)
+        osqp_times, osqp_u, osqp_wall, osqp_unsolved = run_osqp(plan, robot)
         walk = results["fast"]["walk_s"]
         results["osqp"] = {**stats(osqp_times), "ticks": len(osqp_times),
                            "gait_wall_s": osqp_wall, "walk_s": walk,
-                           "wall_over_walk": osqp_wall / walk}
+                           "wall_over_walk": osqp_wall / walk, "ticks_not_solved": osqp_unsolved}
         osqp_agree = float(np.max(np.abs(osqp_u - gaits["fast"].zmp_vel)))
         agree = float(np.max(np.abs(gaits["fast"].zmp_vel - gaits["cvxpy"].zmp_vel)))
         ratio = results["cvxpy"]["median_ms"] / results["fast"]["median_ms"]
@@ -142,6 +147,8 @@ def main() -> None:
             print(f"{case:<8}{method:<7}{r['median_ms']:>11.4f}{r['p95_ms']:>9.4f}"
                   f"{r['max_ms']:>9.3f}{r['first_ms']:>10.1f}{r['gait_wall_s']:>9.2f}"
                   f"{r['wall_over_walk']:>11.4f}{tail}")
+        print(f"{case:<8}osqp: {osqp_unsolved} of {len(osqp_times)} ticks not 'solved' "
+              "(iteration limit 4000 or inaccurate)")
         doc[case] = {"results": results, "cvxpy_over_fast": ratio,
                      "max_input_difference": agree, "osqp_max_input_difference": osqp_agree}
         goals[f"{case}_fast_median_le_0.35ms"] = results["fast"]["median_ms"] <= 0.35

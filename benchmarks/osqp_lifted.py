@@ -79,6 +79,7 @@ class OsqpLifted:
         p_diag = np.concatenate([np.full(nu, 2.0), np.full(nu, 2.0 * sched.beta)])
         self.l, self.u = np.zeros(r), np.zeros(r)
         self.l[self.r_vel:], self.u[self.r_vel:] = -sched.v_max, sched.v_max
+        self.last_status = ""
         self.solver = osqp.OSQP()
         self.solver.setup(sp.diags(p_diag, format="csc"), np.zeros(2 * nu), a_mat, self.l,
                           self.u, warm_starting=True, eps_abs=eps, eps_rel=eps, verbose=False,
@@ -108,4 +109,5 @@ class OsqpLifted:
         hi[self.r_box:self.r_vel] = (local + half).ravel()
         self.solver.update(q=q, l=lo, u=hi, Ax=ax)
         res = self.solver.solve()
+        self.last_status = str(res.info.status)
         return np.asarray(res.x[:3 * c]).reshape(c, 3)
