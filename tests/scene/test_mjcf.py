@@ -102,6 +102,18 @@ def test_rays_hit_every_cell_height_on_bundled_worlds(path: Path, hrp4) -> None:
     emap = rasterize(world)
     scene = build_scene(emap, hrp4, world.start, name=world.name)
     assert_rays_match(scene, emap)
+    # the robot starts standing on its soles, at the map height under each foot
+    model = scene.model()
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, 0)
+    mujoco.mj_kinematics(model, data)
+    for side, frame in (("left", hrp4.left_sole_frame), ("right", hrp4.right_sole_frame)):
+        x, y, _ = getattr(world.start, side)
+        r = world.map.resolution
+        iy = int((y - world.map.extent[1]) // r)
+        ix = int((x - world.map.extent[0]) // r)
+        np.testing.assert_allclose(data.site(frame).xpos, [x, y, emap.heights[iy, ix]],
+                                   atol=3e-3)
 
 
 @pytest.fixture(scope="module")
