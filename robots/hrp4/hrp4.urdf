@@ -6,7 +6,7 @@
      head_camera: x forward (optical axis), z up. -->
 <robot name="hrp4">
   <link name="base_link">
-    <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="8.5"/><inertia ixx="0.051" ixy="0" ixz="0" iyy="0.0283333" iyz="0" izz="0.0589333"/></inertial>
+    <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="10.5"/><inertia ixx="0.063" ixy="0" ixz="0" iyy="0.035" iyz="0" izz="0.0728"/></inertial>
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.16 0.24 0.12"/></geometry><material name="base_link_mat"><color rgba="0.25 0.27 0.3 1"/></material></visual>
     <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.16 0.24 0.12"/></geometry></collision>
   </link>
@@ -16,19 +16,19 @@
     <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><cylinder radius="0.04" length="0.05"/></geometry></collision>
   </link>
   <link name="l_hip_r_link">
-    <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.6"/><inertia ixx="0.00064" ixy="0" ixz="0" iyy="0.00064" iyz="0" izz="0.00064"/></inertial>
-    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.08 0.08 0.08"/></geometry><material name="l_hip_r_link_mat"><color rgba="0.75 0.75 0.78 1"/></material></visual>
-    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.08 0.08 0.08"/></geometry></collision>
+    <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.6"/><inertia ixx="0.000294" ixy="0" ixz="0" iyy="0.000294" iyz="0" izz="0.000294"/></inertial>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.035"/></geometry><material name="l_hip_r_link_mat"><color rgba="0.75 0.75 0.78 1"/></material></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.035"/></geometry></collision>
   </link>
   <link name="l_thigh">
-    <inertial><origin xyz="0 0 -0.16" rpy="0 0 0"/><mass value="2.2"/><inertia ixx="0.0154871" ixy="0" ixz="0" iyy="0.0154871" iyz="0" izz="0.0022275"/></inertial>
-    <visual><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.28"/></geometry><material name="l_thigh_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
-    <collision><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.28"/></geometry></collision>
+    <inertial><origin xyz="0 0 -0.16" rpy="0 0 0"/><mass value="2.2"/><inertia ixx="0.0151675" ixy="0" ixz="0" iyy="0.0151675" iyz="0" izz="0.0015884"/></inertial>
+    <visual><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><cylinder radius="0.038" length="0.28"/></geometry><material name="l_thigh_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><cylinder radius="0.038" length="0.28"/></geometry></collision>
   </link>
   <link name="l_shank">
-    <inertial><origin xyz="0 0 -0.16" rpy="0 0 0"/><mass value="1.4"/><inertia ixx="0.00970667" ixy="0" ixz="0" iyy="0.00970667" iyz="0" izz="0.00112"/></inertial>
-    <visual><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><cylinder radius="0.04" length="0.28"/></geometry><material name="l_shank_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
-    <collision><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><cylinder radius="0.04" length="0.28"/></geometry></collision>
+    <inertial><origin xyz="0 0 -0.16" rpy="0 0 0"/><mass value="1.4"/><inertia ixx="0.00957542" ixy="0" ixz="0" iyy="0.00957542" iyz="0" izz="0.0008575"/></inertial>
+    <visual><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><cylinder radius="0.035" length="0.28"/></geometry><material name="l_shank_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><cylinder radius="0.035" length="0.28"/></geometry></collision>
   </link>
   <link name="l_ankle_p_link">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.2"/><inertia ixx="8.79167e-05" ixy="0" ixz="0" iyy="8.79167e-05" iyz="0" izz="0.0001225"/></inertial>
@@ -36,9 +36,9 @@
     <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><cylinder radius="0.035" length="0.04"/></geometry></collision>
   </link>
   <link name="l_foot">
-    <inertial><origin xyz="0 0 -0.07" rpy="0 0 0"/><mass value="0.8"/><inertia ixx="0.00118667" ixy="0" ixz="0" iyy="0.00422667" iyz="0" izz="0.00529333"/></inertial>
-    <visual><origin xyz="0 0 -0.07" rpy="0 0 0"/><geometry><box size="0.25 0.13 0.03"/></geometry><material name="l_foot_mat"><color rgba="0.15 0.15 0.15 1"/></material></visual>
-    <collision><origin xyz="0 0 -0.07" rpy="0 0 0"/><geometry><box size="0.25 0.13 0.03"/></geometry></collision>
+    <inertial><origin xyz="0.04 0 -0.07" rpy="0 0 0"/><mass value="0.8"/><inertia ixx="0.00118667" ixy="0" ixz="0" iyy="0.00422667" iyz="0" izz="0.00529333"/></inertial>
+    <visual><origin xyz="0.04 0 -0.07" rpy="0 0 0"/><geometry><box size="0.25 0.13 0.03"/></geometry><material name="l_foot_mat"><color rgba="0.15 0.15 0.15 1"/></material></visual>
+    <collision><origin xyz="0.04 0 -0.07" rpy="0 0 0"/><geometry><box size="0.25 0.13 0.03"/></geometry></collision>
   </link>
   <link name="r_hip_y_link">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.4"/><inertia ixx="0.000243333" ixy="0" ixz="0" iyy="0.000243333" iyz="0" izz="0.00032"/></inertial>
@@ -46,19 +46,19 @@
     <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><cylinder radius="0.04" length="0.05"/></geometry></collision>
   </link>
   <link name="r_hip_r_link">
-    <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.6"/><inertia ixx="0.00064" ixy="0" ixz="0" iyy="0.00064" iyz="0" izz="0.00064"/></inertial>
-    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.08 0.08 0.08"/></geometry><material name="r_hip_r_link_mat"><color rgba="0.75 0.75 0.78 1"/></material></visual>
-    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.08 0.08 0.08"/></geometry></collision>
+    <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.6"/><inertia ixx="0.000294" ixy="0" ixz="0" iyy="0.000294" iyz="0" izz="0.000294"/></inertial>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.035"/></geometry><material name="r_hip_r_link_mat"><color rgba="0.75 0.75 0.78 1"/></material></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.035"/></geometry></collision>
   </link>
   <link name="r_thigh">
-    <inertial><origin xyz="0 0 -0.16" rpy="0 0 0"/><mass value="2.2"/><inertia ixx="0.0154871" ixy="0" ixz="0" iyy="0.0154871" iyz="0" izz="0.0022275"/></inertial>
-    <visual><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.28"/></geometry><material name="r_thigh_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
-    <collision><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.28"/></geometry></collision>
+    <inertial><origin xyz="0 0 -0.16" rpy="0 0 0"/><mass value="2.2"/><inertia ixx="0.0151675" ixy="0" ixz="0" iyy="0.0151675" iyz="0" izz="0.0015884"/></inertial>
+    <visual><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><cylinder radius="0.038" length="0.28"/></geometry><material name="r_thigh_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><cylinder radius="0.038" length="0.28"/></geometry></collision>
   </link>
   <link name="r_shank">
-    <inertial><origin xyz="0 0 -0.16" rpy="0 0 0"/><mass value="1.4"/><inertia ixx="0.00970667" ixy="0" ixz="0" iyy="0.00970667" iyz="0" izz="0.00112"/></inertial>
-    <visual><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><cylinder radius="0.04" length="0.28"/></geometry><material name="r_shank_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
-    <collision><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><cylinder radius="0.04" length="0.28"/></geometry></collision>
+    <inertial><origin xyz="0 0 -0.16" rpy="0 0 0"/><mass value="1.4"/><inertia ixx="0.00957542" ixy="0" ixz="0" iyy="0.00957542" iyz="0" izz="0.0008575"/></inertial>
+    <visual><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><cylinder radius="0.035" length="0.28"/></geometry><material name="r_shank_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.16" rpy="0 0 0"/><geometry><cylinder radius="0.035" length="0.28"/></geometry></collision>
   </link>
   <link name="r_ankle_p_link">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.2"/><inertia ixx="8.79167e-05" ixy="0" ixz="0" iyy="8.79167e-05" iyz="0" izz="0.0001225"/></inertial>
@@ -66,9 +66,9 @@
     <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><cylinder radius="0.035" length="0.04"/></geometry></collision>
   </link>
   <link name="r_foot">
-    <inertial><origin xyz="0 0 -0.07" rpy="0 0 0"/><mass value="0.8"/><inertia ixx="0.00118667" ixy="0" ixz="0" iyy="0.00422667" iyz="0" izz="0.00529333"/></inertial>
-    <visual><origin xyz="0 0 -0.07" rpy="0 0 0"/><geometry><box size="0.25 0.13 0.03"/></geometry><material name="r_foot_mat"><color rgba="0.15 0.15 0.15 1"/></material></visual>
-    <collision><origin xyz="0 0 -0.07" rpy="0 0 0"/><geometry><box size="0.25 0.13 0.03"/></geometry></collision>
+    <inertial><origin xyz="0.04 0 -0.07" rpy="0 0 0"/><mass value="0.8"/><inertia ixx="0.00118667" ixy="0" ixz="0" iyy="0.00422667" iyz="0" izz="0.00529333"/></inertial>
+    <visual><origin xyz="0.04 0 -0.07" rpy="0 0 0"/><geometry><box size="0.25 0.13 0.03"/></geometry><material name="r_foot_mat"><color rgba="0.15 0.15 0.15 1"/></material></visual>
+    <collision><origin xyz="0.04 0 -0.07" rpy="0 0 0"/><geometry><box size="0.25 0.13 0.03"/></geometry></collision>
   </link>
   <link name="waist_y_link">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.5"/><inertia ixx="0.000379167" ixy="0" ixz="0" iyy="0.000379167" iyz="0" izz="0.000625"/></inertial>
@@ -76,9 +76,9 @@
     <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><cylinder radius="0.05" length="0.04"/></geometry></collision>
   </link>
   <link name="torso">
-    <inertial><origin xyz="0 0 0.18" rpy="0 0 0"/><mass value="11.5"/><inertia ixx="0.153333" ixy="0" ixz="0" iyy="0.129183" iyz="0" izz="0.08625"/></inertial>
-    <visual><origin xyz="0 0 0.18" rpy="0 0 0"/><geometry><box size="0.18 0.24 0.32"/></geometry><material name="torso_mat"><color rgba="0.75 0.75 0.78 1"/></material></visual>
-    <collision><origin xyz="0 0 0.18" rpy="0 0 0"/><geometry><box size="0.18 0.24 0.32"/></geometry></collision>
+    <inertial><origin xyz="0 0 0.18" rpy="0 0 0"/><mass value="9.5"/><inertia ixx="0.101333" ixy="0" ixz="0" iyy="0.112733" iyz="0" izz="0.0519333"/></inertial>
+    <visual><origin xyz="0 0 0.18" rpy="0 0 0"/><geometry><box size="0.2 0.16 0.32"/></geometry><material name="torso_mat"><color rgba="0.75 0.75 0.78 1"/></material></visual>
+    <collision><origin xyz="0 0 0.18" rpy="0 0 0"/><geometry><box size="0.2 0.16 0.32"/></geometry></collision>
   </link>
   <link name="l_shoulder_p_link">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.3"/><inertia ixx="0.000108" ixy="0" ixz="0" iyy="0.000108" iyz="0" izz="0.000108"/></inertial>
@@ -91,9 +91,9 @@
     <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.03"/></geometry></collision>
   </link>
   <link name="l_upper_arm">
-    <inertial><origin xyz="0 0 -0.12" rpy="0 0 0"/><mass value="1.2"/><inertia ixx="0.0052" ixy="0" ixz="0" iyy="0.0052" iyz="0" izz="0.00072"/></inertial>
-    <visual><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><box size="0.06 0.06 0.22"/></geometry><material name="l_upper_arm_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
-    <collision><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><box size="0.06 0.06 0.22"/></geometry></collision>
+    <inertial><origin xyz="0 0 -0.12" rpy="0 0 0"/><mass value="1.2"/><inertia ixx="0.00509" ixy="0" ixz="0" iyy="0.00509" iyz="0" izz="0.0005"/></inertial>
+    <visual><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><box size="0.05 0.05 0.22"/></geometry><material name="l_upper_arm_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><box size="0.05 0.05 0.22"/></geometry></collision>
   </link>
   <link name="l_forearm">
     <inertial><origin xyz="0 0 -0.13" rpy="0 0 0"/><mass value="0.8"/><inertia ixx="0.003965" ixy="0" ixz="0" iyy="0.003965" iyz="0" izz="0.00025"/></inertial>
@@ -111,9 +111,9 @@
     <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.03"/></geometry></collision>
   </link>
   <link name="r_upper_arm">
-    <inertial><origin xyz="0 0 -0.12" rpy="0 0 0"/><mass value="1.2"/><inertia ixx="0.0052" ixy="0" ixz="0" iyy="0.0052" iyz="0" izz="0.00072"/></inertial>
-    <visual><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><box size="0.06 0.06 0.22"/></geometry><material name="r_upper_arm_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
-    <collision><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><box size="0.06 0.06 0.22"/></geometry></collision>
+    <inertial><origin xyz="0 0 -0.12" rpy="0 0 0"/><mass value="1.2"/><inertia ixx="0.00509" ixy="0" ixz="0" iyy="0.00509" iyz="0" izz="0.0005"/></inertial>
+    <visual><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><box size="0.05 0.05 0.22"/></geometry><material name="r_upper_arm_mat"><color rgba="0.2 0.35 0.7 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><box size="0.05 0.05 0.22"/></geometry></collision>
   </link>
   <link name="r_forearm">
     <inertial><origin xyz="0 0 -0.13" rpy="0 0 0"/><mass value="0.8"/><inertia ixx="0.003965" ixy="0" ixz="0" iyy="0.003965" iyz="0" izz="0.00025"/></inertial>
@@ -205,7 +205,7 @@
   </joint>
   <joint name="l_shoulder_p" type="revolute">
     <parent link="torso"/><child link="l_shoulder_p_link"/>
-    <origin xyz="0 0.16 0.28" rpy="0 0 0"/><axis xyz="0 1 0"/>
+    <origin xyz="0 0.12 0.28" rpy="0 0 0"/><axis xyz="0 1 0"/>
     <limit lower="-2.5" upper="2.5" effort="40" velocity="6"/>
   </joint>
   <joint name="l_shoulder_r" type="revolute">
@@ -225,7 +225,7 @@
   </joint>
   <joint name="r_shoulder_p" type="revolute">
     <parent link="torso"/><child link="r_shoulder_p_link"/>
-    <origin xyz="0 -0.16 0.28" rpy="0 0 0"/><axis xyz="0 1 0"/>
+    <origin xyz="0 -0.12 0.28" rpy="0 0 0"/><axis xyz="0 1 0"/>
     <limit lower="-2.5" upper="2.5" effort="40" velocity="6"/>
   </joint>
   <joint name="r_shoulder_r" type="revolute">
@@ -255,11 +255,11 @@
   </joint>
   <joint name="l_sole_fixed" type="fixed">
     <parent link="l_foot"/><child link="l_sole"/>
-    <origin xyz="0 0 -0.085" rpy="0 0 0"/>
+    <origin xyz="0.04 0 -0.085" rpy="0 0 0"/>
   </joint>
   <joint name="r_sole_fixed" type="fixed">
     <parent link="r_foot"/><child link="r_sole"/>
-    <origin xyz="0 0 -0.085" rpy="0 0 0"/>
+    <origin xyz="0.04 0 -0.085" rpy="0 0 0"/>
   </joint>
   <joint name="head_camera_fixed" type="fixed">
     <parent link="head"/><child link="head_camera"/>

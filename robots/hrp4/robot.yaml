@@ -61,9 +61,9 @@ control:                       # kinematic controller, actuators and simulation 
   # Nominal walking posture (knees bent): CoM g/eta^2 = 0.757 m above the soles.
   # Names without side apply to l_ and r_; roll/yaw values are mirrored for r_.
   nominal_posture:
-    hip_p: -0.61
-    knee: 1.22
-    ankle_p: -0.61
+    hip_p: -0.57
+    knee: 1.14
+    ankle_p: -0.57
     shoulder_p: 0.1
     shoulder_r: 0.0
     elbow_p: -0.6
