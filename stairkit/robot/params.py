@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import itertools
 import math
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -223,7 +223,9 @@ def _number(source: str, section: str, data: dict[str, Any], key: str, positive:
     if positive and value <= 0:
         raise RobotError(f"{source}: {section}.{key}: expected a positive number, got {value!r}")
     if not positive and value < 0:
-        raise RobotError(f"{source}: {section}.{key}: expected a non-negative number, got {value!r}")
+        raise RobotError(
+            f"{source}: {section}.{key}: expected a non-negative number, got {value!r}"
+        )
     return float(value)
 
 
@@ -264,7 +266,9 @@ CRITERIA = ("steps", "height", "clearance")
 def _planner_params(source: str, data: Any) -> PlannerParams:
     if not isinstance(data, dict):
         raise RobotError(f"{source}: planner: expected a mapping")
-    values: dict[str, Any] = {k: _number(source, "planner", data, k, pos) for k, pos in _PLANNER_NUMBERS}
+    values: dict[str, Any] = {
+        k: _number(source, "planner", data, k, pos) for k, pos in _PLANNER_NUMBERS
+    }
     criterion = data.get("criterion", "steps")
     if criterion not in CRITERIA:
         raise RobotError(
@@ -286,7 +290,8 @@ def _planner_params(source: str, data: Any) -> PlannerParams:
     left = right * np.array([1.0, -1.0, -1.0])
     # Default neighbourhood radius: see docs/planner.md (a few primitive spacings).
     r_neigh = float(data.get("r_neigh", 0.15))
-    known = {k for k, _ in _PLANNER_NUMBERS} | {"criterion", "budget", "seed", "primitives", "r_neigh"}
+    known = {k for k, _ in _PLANNER_NUMBERS}
+    known |= {"criterion", "budget", "seed", "primitives", "r_neigh"}
     extra = {k: v for k, v in data.items() if k not in known}
     return PlannerParams(
         criterion=criterion,
@@ -352,7 +357,9 @@ def load_robot(name_or_path: str | Path = "hrp4", relative_to: Path | None = Non
         foot_size=(size[0], size[1]),
         left_sole_frame=str(feet.get("left_frame", "l_sole")),
         right_sole_frame=str(feet.get("right_frame", "r_sole")),
-        camera_frame=str(camera.get("frame", "head_camera")) if isinstance(camera, dict) else "head_camera",
+        camera_frame=(
+            str(camera.get("frame", "head_camera")) if isinstance(camera, dict) else "head_camera"
+        ),
         planner=_planner_params(source, raw.get("planner")),
         gait=_gait_params(source, raw.get("gait")),
         raw=raw,
