@@ -47,9 +47,13 @@ def run_walk(world_path: Path, iterations: int, mode: str) -> dict:
     if world_path == STAIRS_WORLD:
         plan = stairs_plan()[0]
     else:
-        outcome = plan_prepared(prepared, iterations=iterations, seed=0)
-        if not outcome.success or outcome.plan is None:
-            row["error"] = f"no plan in {iterations} iterations"
+        for attempt in range(3):  # double the iterations when no plan was found
+            row["plan_iterations"] = iterations * 2**attempt
+            outcome = plan_prepared(prepared, iterations=row["plan_iterations"], seed=0)
+            if outcome.success and outcome.plan is not None:
+                break
+        else:
+            row["error"] = f"no plan in {row['plan_iterations']} iterations"
             return row
         plan = outcome.plan
     row["plan_s"] = time.perf_counter() - t0
