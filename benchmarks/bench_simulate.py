@@ -27,17 +27,15 @@ import numpy as np
 
 from stairkit.cli.pipeline import plan_prepared, prepare_world
 from stairkit.errors import StairkitError
-from stairkit.gait import generate_gait
+from stairkit.sim import run_walk
 from stairkit.sim.demo_plans import stairs_plan
-from stairkit.sim.scene_walk import prepare_walk
-from stairkit.sim.simulate import SimOptions, WalkFall, simulate_walk
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "benchmarks" / "results"
 STAIRS_WORLD = ROOT / "tests" / "sim" / "data" / "stairs_walk.yaml"
 
 
-def run_walk(world_path: Path, iterations: int, mode: str) -> dict:
+def timed_walk(world_path: Path, iterations: int, mode: str) -> dict:
     """One walk, timed per stage."""
     row: dict = {"world": world_path.stem, "mode": mode}
     t0 = time.perf_counter()
@@ -57,18 +55,12 @@ def run_walk(world_path: Path, iterations: int, mode: str) -> dict:
             return row
         plan = outcome.plan
     row["plan_s"] = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    gait = generate_gait(plan, prepared.robot)
-    row["gait_s"] = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    walk = prepare_walk(prepared.emap, prepared.robot, prepared.world, gait)
-    row["scene_s"] = time.perf_counter() - t0
-    try:
-        result = simulate_walk(walk.model, walk.qpos_start, walk.rmodel, walk.reference,
-                               gait.timeline, walk.root_body, SimOptions(mode=mode))
-        row["fall"] = None
-    except WalkFall as exc:
-        result, row["fall"] = exc.result, str(exc)
+    outcome = run_walk(prepared, plan, mode=mode)
+    result = outcome.result
+    row["fall"] = outcome.fall
+    row["reached_goal"] = outcome.reached_goal
+    row["gait_s"] = outcome.stage_time["gait"]
+    row["scene_s"] = outcome.stage_time["scene"]
     row.update({
         "steps": plan.n_steps, "steps_done": result.steps_done,
         "sim_time_s": result.sim_time, "simulate_s": result.wall_time,
@@ -102,14 +94,15 @@ def main() -> None:
     print(header)
     for world in worlds:
         try:
-            row = run_walk(world.resolve(), args.iterations, args.mode)
+            row = timed_walk(world.resolve(), args.iterations, args.mode)
         except StairkitError as exc:
             row = {"world": world.stem, "error": str(exc)}
         rows.append(row)
         if "error" in row:
             print(f"{row['world']:<12} {row['error']}")
             continue
-        status = "fell: " + row["fall"] if row["fall"] else "ok"
+        status = "fell: " + row["fall"] if row["fall"] else (
+            "ok" if row["reached_goal"] else "goal missed")
         land = row["landing_error_max_m"]
         print(f"{row['world']:<12} {row['steps_done']:>3}/{row['steps']:<3} "
               f"{row['sim_time_s']:>6.1f} {row['build_s']:>6.2f} {row['plan_s']:>6.2f} "

@@ -102,10 +102,7 @@ def run(args: argparse.Namespace) -> int:
     from stairkit.export.atomic import AtomicOutput
     from stairkit.export.plot_gait import draw_gait
     from stairkit.export.replay_files import write_replay_npz, write_trajectory_ply
-    from stairkit.gait import generate_gait
-    from stairkit.sim.metrics import reached_goal
-    from stairkit.sim.scene_walk import prepare_walk, start_mismatch
-    from stairkit.sim.simulate import SimOptions, WalkFall, simulate_walk
+    from stairkit.sim import run_walk
 
     if args.online:
         raise InputError("--online: the on-line case (paper §4) is not supported by simulate; "
@@ -120,42 +117,25 @@ def run(args: argparse.Namespace) -> int:
     clock = time.perf_counter()
     plan = _load_plan(args, prepared)
     timings["plan"] = time.perf_counter() - clock
-    clock = time.perf_counter()
-    gait = generate_gait(plan, robot)
-    timings["gait"] = time.perf_counter() - clock
-    clock = time.perf_counter()
-    walk = prepare_walk(prepared.emap, robot, world, gait)
-    mismatch = start_mismatch(walk.reference, walk.start_feet)
-    if mismatch > 0.01:
-        raise InputError(f"{args.footsteps or 'plan'}: its first stance is {mismatch:.3f} m "
-                         f"from the start stance of {world.name} (expected the same feet)")
-    timings["scene"] = time.perf_counter() - clock
     progress = _Progress(f"{world.name} ({args.mode})")
-    fall: WalkFall | None = None
     try:
-        result = simulate_walk(walk.model, walk.qpos_start, walk.rmodel, walk.reference,
-                               gait.timeline, walk.root_body,
-                               SimOptions(mode=args.mode, base_noise=args.base_noise),
-                               progress=progress)
-    except WalkFall as exc:
-        fall, result = exc, exc.result
+        outcome = run_walk(prepared, plan, mode=args.mode, base_noise=args.base_noise,
+                           progress=progress)
     finally:
         progress.close()
-    timings["simulate"] = result.wall_time
-    timings["simulate_control"] = result.control_time
-    timings["simulate_physics"] = result.physics_time
+    timings.update(outcome.stage_time)
+    result, gait = outcome.result, outcome.gait
     goal = np.asarray(world.goal.center, dtype=np.float64)
-    reached = fall is None and reached_goal(result, goal, world.goal.radius)
-    metrics = _metrics(result, plan, timings, reached, fall)
+    metrics = _metrics(result, plan, timings, outcome.reached_goal, outcome.error)
     folder = output_dir(args, world.name)
     with AtomicOutput(folder) as out:
-        write_replay_npz(out.path("replay.npz"), walk.mjcf, result, metrics)
+        write_replay_npz(out.path("replay.npz"), outcome.walk.mjcf, result, metrics)
         write_trajectory_ply(out.path("trajectory.ply"), result)
         draw_gait(out.path("gait.png"), gait, robot.foot_size, title=world.name)
     print(_summary(world.name, result, metrics, folder))
-    if fall is not None:
-        raise fall
-    if not reached:
+    if outcome.error is not None:
+        raise outcome.error
+    if not outcome.reached_goal:
         raise SimulationError(f"{world.name}: the walk ended without a support foot in the "
                               f"goal (centre {tuple(goal.round(3))}, radius {world.goal.radius})")
     return 0
