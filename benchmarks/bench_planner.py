@@ -23,6 +23,7 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -50,18 +51,18 @@ def compile_seconds(empty_cache: bool) -> float:
     return float(done.stdout.strip().splitlines()[-1])
 
 
-def bench_world(path: Path, budget: float, runs: int, criterion: str) -> dict:
+def bench_world(path: Path, budget: float, runs: int, criterion: str) -> dict[str, Any]:
     from stairkit.cli.pipeline import prepare_world
     from stairkit.planner import check_plan, plan_world
 
     prepared = prepare_world(path)
     world, robot = prepared.world, prepared.robot
-    rows = []
+    rows: list[dict[str, Any]] = []
     for seed in range(runs):
         outcome = plan_world(world, robot, prepared.emap, prepared.clearance,
                              criterion=criterion, budget=budget, seed=seed)
         feasible = None
-        if outcome.success:
+        if outcome.plan is not None:
             feasible = check_plan(outcome.plan, prepared.emap, robot.planner,
                                   tuple(world.goal.center), float(world.goal.radius),
                                   robot.foot_size).ok

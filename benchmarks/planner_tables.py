@@ -220,8 +220,9 @@ def markdown(cells: list[dict], runs: int, astar: list[dict]) -> str:
                   "| world | budget [s] | cost (ours) | expansions | states | cost (paper) | "
                   "iters (paper) | tree (paper) |", "|---|---|---|---|---|---|---|---|"]
         for c in astar:
-            paper = PAPER_ASTAR.get(c["world"])
-            ref = (f"{_num(paper[0], 1)} | {paper[1]} | {paper[2]}" if paper else "- | - | -")
+            ref_astar = PAPER_ASTAR.get(c["world"])
+            ref = (f"{_num(ref_astar[0], 1)} | {ref_astar[1]} | {ref_astar[2]}" if ref_astar
+                   else "- | - | -")
             lines.append(f"| {c['world']} | {c['budget_s']:g} | {_num(c['cost_min'], 1)} | "
                          f"{c['iterations']:.0f} | {c['tree_size']:.0f} | {ref} |")
         lines.append("")
