@@ -96,3 +96,11 @@ def test_kinematic_mode_follows_the_plan(rmodel, flat_walk):
     assert np.nanmax(result.landing_errors) < 1e-3
     assert result.com_error_max < 0.01
     assert np.isnan(result.force_ratio_peak)
+
+
+def test_walk_with_localization_noise(rmodel, flat_walk):
+    model, qpos, ref, gait = flat_walk
+    noisy = simulate_walk(model, qpos, rmodel, ref, gait.timeline, rmodel.base_link,
+                          SimOptions(base_noise=0.002, seed=1))
+    assert noisy.steps_done == 3
+    assert np.nanmax(noisy.landing_errors) < 0.03
