@@ -1,8 +1,10 @@
 """The recorded walk and its metrics (force ratio, landing errors, ZMP tracking).
 
 * Peak force ratio: the largest ``|F_xy| / F_z`` of the total ground reaction force over
-  the samples where ``F_z`` carries at least half the robot's weight (the paper's
-  no-slipping check of Assumption A4, §3.5, which peaks near 0.1).
+  the samples where ``F_z`` is at least half its median, after the first 0.1 s (contacts
+  settling on the start stance). The paper's no-slipping check of Assumption A4 (§3.5)
+  reports about 0.1 for its *generated* trajectories: ``force_ratio_ref_peak`` here.
+  Measured peaks are single samples at touchdown impacts; ``force_ratio_p99`` is robust.
 * Landing error of footstep ``i`` (``i >= 2``): horizontal distance between the sole
   centre and the planned footstep, measured at the last tick the foot stands there.
 * ZMP tracking error: horizontal distance between the measured centre of pressure and
@@ -20,6 +22,7 @@ from stairkit.control.reference import WalkReference
 __all__ = ["SimulationResult", "finish_result", "reached_goal"]
 
 _GRAVITY = 9.81  # [m/s^2], for the reference force ratio
+_SETTLE = 0.1  # [s] contacts settle after the robot is placed on its start stance
 _MIN_LOAD = 0.5  # fraction of the weight the vertical force must carry for the ratio
 
 
@@ -119,6 +122,7 @@ def finish_result(mode: str, reference: WalkReference, plan_poses: np.ndarray,
     zmp_err = np.hypot(*(zmp[ok, :2] - zmp_ref[ok, :2]).T) if ok.any() else np.zeros(1)
     if mode == "physics" and n:
         loaded = force[:, 2] > _MIN_LOAD * max(float(np.median(force[:, 2])), 1e-9)
+        loaded[: int(round(_SETTLE / reference.period))] = False
         ratio = np.hypot(force[loaded, 0], force[loaded, 1]) / force[loaded, 2]
         peak = float(ratio.max()) if len(ratio) else float("nan")
         p99 = float(np.percentile(ratio, 99)) if len(ratio) else float("nan")
