@@ -11,10 +11,12 @@ Each tick solves one weighted damped least squares problem on the Pinocchio mode
 
 and integrates the step into the commanded configuration, clipped to the joint limits.
 
-Feedback: the task errors are evaluated on the commanded joints placed at the *measured*
-base pose (the localization estimate of §3.4; ground truth in simulation, optional noise
-added by the caller), blended with the measured joints by ``joint_feedback``. With
-``feedback`` off the controller is open loop (pure kinematic preview).
+Feedback (``docs/simulation.md``): the task errors are evaluated on the commanded joints
+placed at the *measured* base pose (the localization estimate of §3.4; ground truth in
+simulation, optional noise added by the caller), shifted so the soles in contact sit where
+they are measured; swing soles correct their measured lag; the measured centre of pressure
+moves the CoM (stabilizer). With ``feedback`` off the controller is open loop (pure
+kinematic preview).
 """
 
 from __future__ import annotations
@@ -24,7 +26,8 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from stairkit.control.reference import SUPPORT_DOUBLE, SUPPORT_LEFT, SUPPORT_RIGHT, WalkReference
+from stairkit.control.reference import SUPPORT_LEFT, SUPPORT_RIGHT, WalkReference
+from stairkit.control.swing import bump, descent_hold, smoothstep, swing_progress
 from stairkit.errors import ControlError
 from stairkit.robot.control_params import ControlParams
 from stairkit.robot.kinematics import (
@@ -84,32 +87,6 @@ class ControllerOptions:
 _ARM_PREFIXES = ("shoulder", "elbow")
 
 
-def _smoothstep(s: float) -> float:
-    """Quintic smoothstep 10 s^3 - 15 s^4 + 6 s^5 on [0, 1]."""
-    s = min(max(s, 0.0), 1.0)
-    return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s)
-
-
-def _bump(s: float) -> float:
-    """Apex profile 16 s^2 (1 - s)^2 of the swing engine (1 at mid-swing, 0 at the ends)."""
-    return 16.0 * s * s * (1.0 - s) * (1.0 - s)
-
-
-def _swing_progress(support: np.ndarray) -> np.ndarray:
-    """Fraction (0..1) of the current single support phase elapsed at every tick."""
-    progress = np.zeros(len(support))
-    k = 0
-    while k < len(support):
-        end = k
-        while end + 1 < len(support) and support[end + 1] == support[k]:
-            end += 1
-        if support[k] != SUPPORT_DOUBLE:
-            n = end - k + 1
-            progress[k:end + 1] = (np.arange(n) + 1) / n
-        k = end + 1
-    return progress
-
-
 class KinematicController:
     """Tracks a :class:`WalkReference` with the whole body.
 
@@ -140,7 +117,7 @@ class KinematicController:
         self._closed_loop = self.options.feedback
         self._in_contact = np.stack([reference.support != SUPPORT_RIGHT,
                                      reference.support != SUPPORT_LEFT], axis=1)
-        self._progress = _swing_progress(reference.support)
+        self._progress = swing_progress(reference.support)
         self._swing_offset = np.zeros((2, 4))
         self._measured_soles: np.ndarray | None = None
         self._measured_com: np.ndarray | None = None
@@ -191,41 +168,23 @@ class KinematicController:
         now, nxt = poses[k].copy(), poses[k1].copy()
         if not self._in_contact[k, foot]:
             offset = self._swing_offset[foot]
-            now += offset * (1.0 - _smoothstep(self._progress[k]))
-            nxt += offset * (1.0 - _smoothstep(self._progress[k1]))
+            now += offset * (1.0 - smoothstep(self._progress[k]))
+            nxt += offset * (1.0 - smoothstep(self._progress[k1]))
             lift = self.options.swing_clearance
-            now[2] += lift * _bump(self._progress[k])
-            nxt[2] += lift * _bump(self._progress[k1]) if not self._in_contact[k1, foot] else 0.0
+            now[2] += lift * bump(self._progress[k])
+            nxt[2] += lift * bump(self._progress[k1]) if not self._in_contact[k1, foot] else 0.0
             hold = self._descent_hold(k, foot, offset)
             if hold > now[2]:
                 now[2] = nxt[2] = hold
         return now, nxt
 
     def _descent_hold(self, k: int, foot: int, offset: np.ndarray) -> float:
-        """Lowest safe swing height for the sole's *measured* horizontal progress [m].
-
-        After the apex, a sole that lags horizontally behind its timed reference must not
-        descend yet: it is held at the planned height of the farthest-back sample not
-        yet passed (the planned swing clears the terrain there), so a late foot does not
-        land on the edge it was meant to clear.
-        """
-        ref = self.reference
-        step = int(ref.step[k])
-        if self._measured_soles is None or not (0 <= step < len(ref.swings)):
+        """:func:`~stairkit.control.swing.descent_hold` of the sole swinging at tick ``k``."""
+        step = int(self.reference.step[k])
+        if self._measured_soles is None or not (0 <= step < len(self.reference.swings)):
             return -np.inf
-        points = ref.swings[step]
-        apex = int(np.argmax(points[:, 2]))
-        if self._progress[k] * (len(points) - 1) < apex:
-            return -np.inf
-        span = points[-1, :2] - points[0, :2]
-        length2 = float(span @ span)
-        if length2 < 1e-6:
-            return -np.inf
-        fraction = (points[:, :2] - points[0, :2]) @ span / length2
-        start = points[0, :2] + offset[:2]
-        measured = float((self._measured_soles[foot, :2] - start) @ span / length2)
-        ahead = fraction[apex:] >= measured
-        return float(points[apex:, 2][ahead].max()) if ahead.any() else -np.inf
+        return descent_hold(self.reference.swings[step], float(self._progress[k]),
+                            self._measured_soles[foot, :2], offset[:2])
 
     def tasks(self, k: int, q: np.ndarray) -> list[Task]:
         """The tasks of tick ``k`` at configuration ``q`` (kinematics updated here).

@@ -1,0 +1,73 @@
+"""Swing-foot helpers of the controller: timing profiles, progress, the descent hold."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from stairkit.control.reference import SUPPORT_DOUBLE
+
+__all__ = ["smoothstep", "bump", "swing_progress", "descent_hold"]
+
+
+def smoothstep(s: float) -> float:
+    """Quintic smoothstep ``10 s^3 - 15 s^4 + 6 s^5``, clipped to [0, 1]."""
+    s = min(max(s, 0.0), 1.0)
+    return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s)
+
+
+def bump(s: float) -> float:
+    """Apex profile ``16 s^2 (1 - s)^2`` of the swing engine: 1 at mid-swing, 0 at the ends."""
+    return 16.0 * s * s * (1.0 - s) * (1.0 - s)
+
+
+def swing_progress(support: np.ndarray) -> np.ndarray:
+    """Elapsed fraction of the current single support phase at every tick.
+
+    Args:
+        support: (T,) support codes of a :class:`~stairkit.control.reference.WalkReference`.
+
+    Returns:
+        (T,) in (0, 1] during single support (1 at its last tick), 0 in double support.
+    """
+    progress = np.zeros(len(support))
+    k = 0
+    while k < len(support):
+        end = k
+        while end + 1 < len(support) and support[end + 1] == support[k]:
+            end += 1
+        if support[k] != SUPPORT_DOUBLE:
+            n = end - k + 1
+            progress[k:end + 1] = (np.arange(n) + 1) / n
+        k = end + 1
+    return progress
+
+
+def descent_hold(points: np.ndarray, progress: float, measured_xy: np.ndarray,
+                 offset_xy: np.ndarray) -> float:
+    """Lowest safe height of a swing sole given its *measured* horizontal progress [m].
+
+    After the apex, a sole that lags horizontally behind its timed reference must not
+    descend yet: it is held at the highest planned height among the samples it has not
+    passed horizontally (the planned swing clears the terrain there), so a late foot does
+    not land on the edge it was meant to clear.
+
+    Args:
+        points: (K, 3) planned swing sole positions, equally spaced in time [m].
+        progress: Elapsed fraction of the swing, 0..1.
+        measured_xy: Measured sole position (x, y) [m].
+        offset_xy: Lift-off offset of the real foot from the plan (x, y) [m].
+
+    Returns:
+        The height, or ``-inf`` before the apex or for an in-place step.
+    """
+    apex = int(np.argmax(points[:, 2]))
+    if progress * (len(points) - 1) < apex:
+        return -np.inf
+    span = points[-1, :2] - points[0, :2]
+    length2 = float(span @ span)
+    if length2 < 1e-6:
+        return -np.inf
+    fraction = (points[:, :2] - points[0, :2]) @ span / length2
+    measured = float((measured_xy - (points[0, :2] + offset_xy)) @ span / length2)
+    ahead = fraction[apex:] >= measured
+    return float(points[apex:, 2][ahead].max()) if ahead.any() else -np.inf
