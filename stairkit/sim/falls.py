@@ -7,7 +7,8 @@ A fall is declared when (checked at every control tick):
 * the torso tilts more than ``fall.max_tilt`` from the vertical,
 * a robot geom other than a sole touches the terrain,
 * a foot that has landed rests farther than ``fall.landing_tolerance`` from its planned
-  footstep, or at another height (it stands on the wrong patch).
+  footstep, or its lowest sole corner is 2 cm off the footstep's height (it stands on the
+  wrong patch; a lifting heel or toe keeps a corner down and does not count).
 """
 
 from __future__ import annotations
@@ -35,7 +36,8 @@ class FallCheck:
         torso_z_axis: World z axis of the torso frame (unit vector).
         other_contact: Name of a non-sole robot geom touching the terrain, or ``None``.
         landed: For each foot settled on the ground: (foot name, measured sole position
-            (3,), planned footstep position (3,), footstep index).
+            (3,), planned footstep position (3,), footstep index, height of the sole's
+            lowest corner [m]).
     """
 
     time: float
@@ -43,7 +45,7 @@ class FallCheck:
     com_ref: np.ndarray
     torso_z_axis: np.ndarray
     other_contact: str | None
-    landed: tuple[tuple[str, np.ndarray, np.ndarray, int], ...]
+    landed: tuple[tuple[str, np.ndarray, np.ndarray, int, float], ...]
 
 
 def check_fall(check: FallCheck, params: FallParams) -> None:
@@ -64,11 +66,12 @@ def check_fall(check: FallCheck, params: FallParams) -> None:
     if check.other_contact is not None:
         raise FallError(f"robot fell at t = {t:.2f} s: {check.other_contact} touched the "
                         "terrain (only the soles may)")
-    for foot, measured, planned, index in check.landed:
+    for foot, measured, planned, index, lowest in check.landed:
         off = float(np.hypot(*(measured[:2] - planned[:2])))
-        dz = float(measured[2] - planned[2])
+        # The lowest sole corner: a heel or toe lifting is not another patch.
+        dz = float(lowest - planned[2])
         if off > params.landing_tolerance or abs(dz) > _WRONG_PATCH_DZ:
             raise FallError(
                 f"robot fell at t = {t:.2f} s: {foot} sole on the wrong patch, {off:.3f} m "
-                f"from footstep {index} and {dz:+.3f} m off its height (limits "
+                f"from footstep {index}, its lowest corner {dz:+.3f} m off its height (limits "
                 f"{params.landing_tolerance:.3f} m, {_WRONG_PATCH_DZ:.3f} m)")

@@ -129,6 +129,8 @@ def simulate_walk(model: mujoco.MjModel, qpos_start: np.ndarray, rmodel: RobotMo
     since_touchdown = np.zeros(2, dtype=np.int64)
     brush_ticks, brush_peak, brush_first = 0, 0.0, None
     control_time = physics_time = 0.0
+    lowest = np.zeros(2)
+    half_sole = 0.5 * np.asarray(rmodel.robot.foot_size, dtype=np.float64)
     wall_start = _time.perf_counter()
     fall: FallError | None = None
     k = 0
@@ -141,6 +143,9 @@ def simulate_walk(model: mujoco.MjModel, qpos_start: np.ndarray, rmodel: RobotMo
         rec["com"][k] = com
         for foot, frame in enumerate((rmodel.left_sole, rmodel.right_sole)):
             placement = pdata.oMf[frame]
+            tilt = placement.rotation[2]
+            lowest[foot] = placement.translation[2] - abs(tilt[0]) * half_sole[0] \
+                - abs(tilt[1]) * half_sole[1]
             rec["soles"][k, foot, :3] = placement.translation
             rot = placement.rotation
             rec["soles"][k, foot, 3] = np.arctan2(rot[1, 0], rot[0, 0])
@@ -160,7 +165,7 @@ def simulate_walk(model: mujoco.MjModel, qpos_start: np.ndarray, rmodel: RobotMo
         if opts.detect_falls:
             landed = tuple(
                 (("left", "right")[f], rec["soles"][k, f, :3], plan_poses[in_contact[k, f], :3],
-                 int(in_contact[k, f]))
+                 int(in_contact[k, f]), lowest[f])
                 for f in range(2) if in_contact[k, f] >= 0 and since_touchdown[f] > _SETTLE_TICKS)
             bearing = forces.other_contact and forces.other_force > control.fall.contact_force
             if forces.other_contact:

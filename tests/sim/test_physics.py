@@ -59,6 +59,9 @@ def test_fall_checks_name_time_and_cause():
     up = np.array([0.0, 0.0, 1.0])
     ok = FallCheck(1.0, np.array([0, 0, 0.75]), np.array([0, 0, 0.757]), up, None, ())
     check_fall(ok, params)
+    heel_off = FallCheck(1.0, np.array([0, 0, 0.75]), np.array([0, 0, 0.757]), up, None,
+                         (("left", np.array([0.0, 0.0, 0.03]), np.zeros(3), 4, 0.001),))
+    check_fall(heel_off, params)
     cases = [
         (FallCheck(2.5, np.array([0, 0, 0.4]), np.array([0, 0, 0.757]), up, None, ()), "CoM"),
         (FallCheck(2.5, np.zeros(3) + [0, 0, 0.75], np.array([0, 0, 0.757]),
@@ -66,7 +69,11 @@ def test_fall_checks_name_time_and_cause():
         (FallCheck(2.5, np.array([0, 0, 0.75]), np.array([0, 0, 0.757]), up, "l_thigh", ()),
          "l_thigh"),
         (FallCheck(2.5, np.array([0, 0, 0.75]), np.array([0, 0, 0.757]), up, None,
-                   (("left", np.array([0.1, 0.0, 0.08]), np.zeros(3), 4),)), "wrong patch"),
+                   (("left", np.array([0.1, 0.0, 0.08]), np.zeros(3), 4, 0.08),)),
+         "wrong patch"),
+        (FallCheck(2.5, np.array([0, 0, 0.75]), np.array([0, 0, 0.757]), up, None,
+                   (("left", np.array([0.0, 0.0, 0.1]), np.zeros(3), 4, 0.05),)),
+         "wrong patch"),
     ]
     for check, cause in cases:
         with pytest.raises(FallError, match=rf"t = 2\.50 s.*{cause}"):
