@@ -99,3 +99,24 @@ control:                       # kinematic controller, actuators and simulation 
     friction: 1.0
     solref: [0.008, 1.0]       # time constant [s], damping ratio
     solimp: [0.95, 0.99, 0.001]
+
+online:                        # sensor-based planner, mapping and camera of §4 (docs/online.md)
+  known_ratio: 0.9             # n-bar: a footstep's z is known when more of its cells are known
+  height_tolerance: 0.02       # z-bar: R1 holds when every known height is this close to z [m]
+  max_depth: 5                 # kappa-bar: depth bound of the updating traversal
+  k_gamma: 1.0                 # k_gamma of eq. (4) inside the stance metric zeta, eq. (23)
+  swing_tolerance: 0.005       # swing and body tests clear cells by their height less this [m] (map noise)
+  fallback_repeats: 2          # fallbacks in a row before the robot stops at its subgoal
+  standstill_budget: 30.0      # longest unlimited-budget search while standing still [s]
+  known_radius: 0.6            # exogenous knowledge: map known this far around the start feet [m]
+  camera:
+    width: 160                 # depth image [px]
+    height: 120
+    far: 8.0                   # farthest depth kept [m]
+    noise: [0.0012, 0.0019, 0.4]   # depth noise sigma = a + b (d - c)^2 [m] (Kinect-like)
+    period: 0.25               # one depth image every this many seconds of walk [s]
+  mapping:
+    top_band: 0.03             # points this far below a cell's highest point count as its top [m]
+    normal_min_z: 0.9          # keep points whose surface normal is this close to vertical
+    fuse_tolerance: 0.02       # a new cell estimate this close to the stored one is averaged in [m]
+    fuse_count: 20             # at most this many observations in a cell's running mean

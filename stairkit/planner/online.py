@@ -1,0 +1,437 @@
+"""Sensor-based anytime footstep planner (paper §4.3, §4.5).
+
+Each :meth:`OnlinePlanner.replan` call is one invocation j: given the stance the robot
+will reach at t_s^{j+1}, a map snapshot M_z^j and a time budget, it
+
+1. *initializes* the tree from the previous one: the vertex closest to the stance by
+   zeta, eq. (23) (gamma of eq. (4) with ``k_gamma = 1`` on both feet), is the new root,
+   its subtree is kept (compacted, pre-order) and the root relocated onto the stance;
+2. *updates* it: the pre-order traversal of :func:`~stairkit.planner.online_kernel.
+   update_vertices` with depth bound kappa, z from the known-cell rule and the on-line R1,
+   R2 and R3 with the reused kernels, removing violating subtrees;
+3. *expands* it with the remaining budget (:func:`~stairkit.planner.online_kernel.
+   expand_online`);
+4. *retrieves* the plan: the cheapest goal vertex, eq. (8); else the frontier vertex
+   minimizing c(v) + g(v), eq. (24), with g = w_steps * distance to the goal disc / the
+   longest catalogue step; else (§4.5) the part of the previous plan still valid.
+
+Swing and body tests read the snapshot with unknown cells free and known cells lowered
+by ``swing_tolerance`` (map noise); footstep heights read the raw snapshot.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from stairkit.errors import PlannerError
+from stairkit.maps.elevation import ElevationMap
+from stairkit.planner.footsteps import FootstepPlan
+from stairkit.planner.online_kernel import (
+    FLAG_UNKNOWN,
+    expand_online,
+    preorder,
+    rebuild_index,
+    update_vertices,
+)
+from stairkit.planner.outcome import build_plan
+from stairkit.planner.problem import PlanningProblem, build_problem, neighbourhood_mode
+from stairkit.planner.rrtstar import seed_state
+from stairkit.planner.spatial import make_grid_geometry
+from stairkit.planner.tree import GRID_CELL, TreeArrays, allocate_tree, branch_to_root, grow_tree
+from stairkit.robot.params import PlannerParams
+
+__all__ = ["OnlineParams", "Stance", "OnlinePlan", "OnlinePlanner", "PLAN_KINDS"]
+
+#: What a plan leads to: the goal, the map frontier, the valid part of the previous
+#: plan (fallback of §4.5), or nothing beyond the stance.
+PLAN_KINDS = ("goal", "frontier", "fallback", "stance")
+_CHUNK_MIN, _CHUNK_MAX = 32, 65536
+
+
+@dataclass(frozen=True)
+class OnlineParams:
+    """Numbers of the sensor-based planner (``online`` block of ``robot.yaml``).
+
+    Attributes:
+        known_ratio: n-bar, known-cell ratio above which a footstep's z is known.
+        height_tolerance: z-bar, largest deviation of a known height from z for R1 [m].
+        max_depth: kappa-bar, depth bound of the updating traversal.
+        k_gamma: k_gamma of eq. (4) used inside zeta, eq. (23) [m/rad].
+        swing_tolerance: Known heights are lowered by this for the swing and body tests [m].
+        fallback_repeats: Fallbacks in a row after which the robot stops at its subgoal.
+        standstill_budget: Longest search while standing still [s].
+    """
+
+    known_ratio: float = 0.9
+    height_tolerance: float = 0.02
+    max_depth: int = 5
+    k_gamma: float = 1.0
+    swing_tolerance: float = 0.005
+    fallback_repeats: int = 2
+    standstill_budget: float = 30.0
+
+    @classmethod
+    def from_section(cls, section: dict[str, Any]) -> OnlineParams:
+        """Read the ``online`` block (other keys ignored); missing keys take the defaults.
+
+        Raises:
+            PlannerError: On a value out of range (key and expectation named).
+        """
+        values: dict[str, Any] = {}
+        for name, kind in (("known_ratio", float), ("height_tolerance", float),
+                           ("max_depth", int), ("k_gamma", float), ("swing_tolerance", float),
+                           ("fallback_repeats", int), ("standstill_budget", float)):
+            if name in section:
+                try:
+                    values[name] = kind(section[name])
+                except (TypeError, ValueError) as exc:
+                    raise PlannerError(f"online.{name}: expected a number, got "
+                                       f"{section[name]!r}") from exc
+        params = cls(**values)
+        if not 0.0 <= params.known_ratio < 1.0:
+            raise PlannerError(f"online.known_ratio: expected a value in [0, 1), got "
+                               f"{params.known_ratio}")
+        for name in ("height_tolerance", "swing_tolerance", "k_gamma"):
+            if not getattr(params, name) >= 0.0:
+                raise PlannerError(f"online.{name}: expected a non-negative number")
+        if params.max_depth < 1 or params.fallback_repeats < 1:
+            raise PlannerError("online.max_depth and online.fallback_repeats: expected >= 1")
+        if not params.standstill_budget > 0.0:
+            raise PlannerError("online.standstill_budget: expected a positive number [s]")
+        return params
+
+
+@dataclass(frozen=True)
+class Stance:
+    """A double-support stance: vertex v = (f_swg, f_sup).
+
+    Attributes:
+        swing: Footstep (x, y, z, yaw) the next step lifts.
+        support: Footstep (x, y, z, yaw) of the support foot.
+        support_foot: Foot of ``support`` (0 left, 1 right).
+    """
+
+    swing: np.ndarray
+    support: np.ndarray
+    support_foot: int
+
+
+@dataclass(frozen=True)
+class OnlinePlan:
+    """Result of one invocation: the branch from the root to v*.
+
+    Attributes:
+        poses: (n, 4) footsteps, the root's swing and support first [m, rad].
+        first_foot: Foot of ``poses[0]`` (0 left, 1 right); feet alternate.
+        apexes: (n - 2,) swing apex of each step [m].
+        kind: One of :data:`PLAN_KINDS`.
+        cost: c(v*) (0 for a bare stance).
+        time_s: Wall time of the invocation [s].
+        iterations: Expansion iterations run.
+        tree_size: Vertices in the tree after the invocation.
+        reused: Vertices kept from the previous tree (after updating).
+        removed: Vertices removed while updating.
+        frontier: Number of frontier vertices V_fron.
+    """
+
+    poses: np.ndarray
+    first_foot: int
+    apexes: np.ndarray
+    kind: str
+    cost: float
+    time_s: float
+    iterations: int
+    tree_size: int
+    reused: int
+    removed: int
+    frontier: int
+
+    @property
+    def n_steps(self) -> int:
+        """Steps of the plan."""
+        return len(self.poses) - 2
+
+    @property
+    def subgoal(self) -> np.ndarray:
+        """The last footstep f^{j+n|j} (x, y, z, yaw)."""
+        return self.poses[-1].copy()
+
+
+def _zeta(tree: TreeArrays, stance: Stance, k_gamma: float) -> np.ndarray:
+    """Stance-to-stance metric zeta, eq. (23), from every slot to ``stance`` (dead: inf)."""
+    n = tree.n
+
+    def gamma(poses: np.ndarray, target: np.ndarray) -> np.ndarray:
+        dyaw = (poses[:, 3] - target[3] + np.pi) % (2.0 * np.pi) - np.pi
+        return np.linalg.norm(poses[:, :3] - target[:3], axis=1) + k_gamma * np.abs(dyaw)
+
+    zeta = gamma(tree.swg[:n], stance.swing) + gamma(tree.sup[:n], stance.support)
+    bad = (tree.alive[:n] == 0) | (tree.sup_foot[:n] != stance.support_foot)
+    zeta[bad] = np.inf
+    return zeta
+
+
+_WARM: dict[str, float] = {}
+
+
+def _warm_up(params: PlannerParams, online: OnlineParams, foot_size: tuple[float, float]) -> float:
+    """Compile or load the on-line kernels once, on a 0.8 m map half unknown [s]."""
+    if "online" in _WARM:
+        return 0.0
+    clock = time.perf_counter()
+    heights = np.zeros((40, 40), dtype=np.float32)
+    heights[:, 28:] = np.nan
+    snapshot = ElevationMap(heights, (0.0, 0.0), 0.02)
+    _WARM["online"] = 0.0  # the constructor below must not warm up again
+    planner = OnlinePlanner(params, online, foot_size, (0.0, 0.0), heights.shape, 0.02,
+                            (0.6, 0.4), 0.1)
+    stance = Stance(np.array([0.3, 0.525, 0.0, 0.0]), np.array([0.3, 0.275, 0.0, 0.0]), 1)
+    planner.replan(stance, None, snapshot, iterations=200)
+    planner.replan(stance, None, snapshot, iterations=50)
+    planner.replan(stance, 1e-3, snapshot)
+    _WARM["online"] = time.perf_counter() - clock
+    return _WARM["online"]
+
+
+class OnlinePlanner:
+    """The sensor-based planner, keeping its tree across invocations.
+
+    Args:
+        params: Robot planner parameters (``reach`` neighbourhoods only).
+        online: On-line parameters.
+        foot_size: Sole (length, width) [m].
+        origin: Map grid corner (xmin, ymin) [m].
+        shape: Map shape (ny, nx).
+        resolution: Cell side [m].
+        goal_center: Goal disc centre (x, y) [m].
+        goal_radius: Goal disc radius [m].
+        criterion: Optimality criterion (``steps``, ``height`` or a sum of them; the
+            clearance term needs a full map and counts 0 on-line).
+        seed: Random seed.
+
+    Raises:
+        PlannerError: On the ``relocation`` neighbourhood or a map too small for a foot.
+    """
+
+    def __init__(self, params: PlannerParams, online: OnlineParams,
+                 foot_size: tuple[float, float], origin: tuple[float, float],
+                 shape: tuple[int, int], resolution: float, goal_center: tuple[float, float],
+                 goal_radius: float, criterion: str = "steps", seed: int = 0) -> None:
+        if neighbourhood_mode(params) != "reach":
+            raise PlannerError("online planner: planner.neighbourhood must be 'reach' (unknown "
+                               "stances are kept out of the neighbourhood grids)")
+        ny, nx = int(shape[0]), int(shape[1])
+        centre = (origin[0] + 0.5 * nx * resolution, origin[1] + 0.5 * ny * resolution)
+        # Only the packed numbers are used: the flat template map makes the start check moot.
+        pose = (centre[0], centre[1], 0.0, 0.0)
+        self.problem: PlanningProblem = build_problem(
+            np.zeros((ny, nx), dtype=np.float32), origin, resolution, None, pose, pose,
+            "right", goal_center, goal_radius, params, foot_size, criterion)
+        self.online = online
+        self.clearance = np.full((ny, nx), np.inf, dtype=np.float32)
+        self.geo = make_grid_geometry(*self.problem.extent, GRID_CELL)
+        self.rng = seed_state(seed)
+        self.tree: TreeArrays | None = None
+        self.fallbacks = 0
+        self._plan: list[int] = []
+        _warm_up(params, online, foot_size)
+
+    @property
+    def goal(self) -> tuple[tuple[float, float], float]:
+        """Goal disc (centre, radius)."""
+        return self.problem.goal_center, self.problem.goal_radius
+
+    # -------------------------------------------------------------- invocation
+    def replan(self, stance: Stance, budget: float | None, snapshot: Any,
+               iterations: int | None = None) -> OnlinePlan:
+        """One invocation of the planner (Initializing, Updating, Expanding, retrieval).
+
+        Args:
+            stance: The stance the robot reaches at the end of the step in progress.
+            budget: Wall-time budget [s]; ``None``: search while standing still, until a
+                goal or frontier vertex exists or ``standstill_budget`` ran out.
+            snapshot: Map snapshot M_z^j (``heights``, ``origin``, ``resolution``) on the
+                planner's grid.
+            iterations: Exact number of expansion iterations (deterministic; overrides
+                the budget).
+
+        Raises:
+            PlannerError: If the snapshot's grid differs from the planner's.
+        """
+        start = time.perf_counter()
+        heights = np.ascontiguousarray(snapshot.heights, dtype=np.float32)
+        if heights.shape != self.clearance.shape:
+            raise PlannerError(f"map snapshot shape {heights.shape} differs from the planner's "
+                               f"{self.clearance.shape}")
+        collision = np.where(np.isnan(heights), -np.inf,
+                             heights - self.online.swing_tolerance).astype(np.float32)
+        previous = self._plan
+        reused, removed, previous = self._initialize(stance, heights, collision, previous)
+        tree = self.tree
+        assert tree is not None
+        standstill = budget is None and iterations is None
+        limit = self.online.standstill_budget if standstill else budget
+        done = self._expand(heights, collision, limit, iterations, standstill, start)
+        kind, best, n_frontier = self._select(tree)
+        if kind == "stance":
+            best = previous[-1] if previous else 0
+            kind = "fallback" if best != 0 else "stance"
+        self.fallbacks = self.fallbacks + 1 if kind in ("fallback", "stance") else 0
+        branch = branch_to_root(tree.parent, best)
+        self._plan = branch
+        poses = np.array([tree.swg[0]] + [tree.sup[v] for v in branch])
+        return OnlinePlan(
+            poses=poses, first_foot=1 - int(tree.sup_foot[0]),
+            apexes=np.array([tree.apex[v] for v in branch[1:]], dtype=np.float64),
+            kind=kind, cost=float(tree.cost[best]), time_s=time.perf_counter() - start,
+            iterations=done, tree_size=tree.size, reused=reused, removed=removed,
+            frontier=n_frontier)
+
+    def _initialize(self, stance: Stance, heights: np.ndarray, collision: np.ndarray,
+                    previous: list[int]) -> tuple[int, int, list[int]]:
+        """Root the tree at ``stance`` (reusing the closest vertex's subtree) and update it.
+
+        Returns:
+            (vertices kept, vertices removed, the previous plan's surviving prefix as new ids).
+        """
+        swing = np.asarray(stance.swing, dtype=np.float64)
+        support = np.asarray(stance.support, dtype=np.float64)
+        old = self.tree
+        if old is None or old.size == 0:
+            self.tree = allocate_tree(swing, support, int(stance.support_foot), self.geo)
+            return 0, 0, []
+        zeta = _zeta(old, stance, self.online.k_gamma)
+        root = int(np.argmin(zeta))
+        # Identical stances are common (a primitive drawn twice): prefer the plan's own.
+        if len(previous) > 1 and zeta[previous[1]] <= zeta[root] + 1e-9:
+            root = previous[1]
+        if not math.isfinite(zeta[root]):
+            self.tree = allocate_tree(swing, support, int(stance.support_foot), self.geo)
+            return 0, 0, []
+        order = np.empty(old.n, dtype=np.int32)
+        depth = np.zeros(old.capacity, dtype=np.int32)
+        m = int(preorder(old.first_child, old.next_sibling, old.alive, root, order,
+                         depth, old.stack))
+        order = order[:m]
+        capacity = 4096
+        while capacity < 2 * m:
+            capacity *= 2
+        tree = allocate_tree(swing, support, int(stance.support_foot), self.geo, capacity)
+        inverse = np.full(old.capacity, -1, dtype=np.int32)
+        inverse[order] = np.arange(m, dtype=np.int32)
+        for name in ("swg", "sup", "sup_foot", "cost", "apex", "flags"):
+            getattr(tree, name)[:m] = getattr(old, name)[order]
+        tree.parent[:m] = inverse[np.maximum(old.parent[order], 0)]
+        tree.parent[0] = -1
+        tree.alive[:m] = 1
+        tree.swg[0], tree.sup[0] = swing, support
+        tree.sup_foot[0], tree.flags[0] = int(stance.support_foot), 0
+        new_depth = depth[order]
+        p = self.problem
+        x0, y0 = p.origin
+        removed = int(update_vertices(
+            m, heights, collision, x0, y0, p.resolution, self.clearance, p.vector,
+            self.online.known_ratio, self.online.height_tolerance, self.online.max_depth,
+            tree.swg, tree.sup, tree.sup_foot, tree.parent, tree.cost, tree.apex, tree.alive,
+            tree.flags, new_depth))
+        alive = int(rebuild_index(m, tree.parent, tree.alive, tree.flags, tree.first_child,
+                                  tree.next_sibling, tree.swg, tree.sup, tree.mid,
+                                  tree.sup_head, tree.sup_next, tree.sup_cell, tree.mid_head,
+                                  tree.mid_next, tree.mid_cell, tree.geo))
+        tree.counts[:] = 0
+        tree.counts[0], tree.counts[1] = m, alive
+        self.tree = tree
+        survived: list[int] = []
+        for v in previous:
+            new = int(inverse[v]) if 0 <= v < old.capacity else -1
+            if new < 0:
+                continue
+            if not survived and new != 0:
+                continue
+            if new != 0 and (tree.alive[new] == 0 or tree.parent[new] != survived[-1]
+                             or tree.flags[new] & FLAG_UNKNOWN):
+                break
+            survived.append(new)
+        return alive, removed, survived
+
+    def _expand(self, heights: np.ndarray, collision: np.ndarray, budget: float | None,
+                iterations: int | None, standstill: bool, start: float) -> int:
+        """Grow the tree for the rest of ``budget`` (from ``start``) or ``iterations``."""
+        tree = self.tree
+        assert tree is not None
+        p = self.problem
+        done = 0
+        chunk = _CHUNK_MIN
+        per_iter = 0.0
+        while True:
+            if iterations is not None:
+                todo = min(iterations - done, _CHUNK_MAX)
+                if todo <= 0:
+                    break
+            else:
+                left = float(budget) - (time.perf_counter() - start)  # type: ignore[arg-type]
+                if left <= 0:
+                    break
+                if standstill and done > 0 and self._select(tree)[0] != "stance":
+                    break
+                todo = chunk
+            t0 = time.perf_counter()
+            ran = int(expand_online(
+                todo, heights, collision, p.origin[0], p.origin[1], p.resolution,
+                self.clearance, p.vector, self.online.known_ratio,
+                self.online.height_tolerance, p.prim_right, p.prim_left, self.rng, tree.swg,
+                tree.sup, tree.mid, tree.sup_foot, tree.parent, tree.first_child,
+                tree.next_sibling, tree.cost, tree.apex, tree.alive, tree.flags,
+                tree.sup_head, tree.sup_next, tree.sup_cell, tree.mid_head, tree.mid_next,
+                tree.mid_cell, tree.geo, tree.buf_index, tree.buf_value, tree.buf_child,
+                tree.stack, tree.counts))
+            done += ran
+            if ran < todo:
+                grow_tree(tree)
+            if iterations is None and ran > 0:
+                per_iter = max(per_iter, (time.perf_counter() - t0) / ran)
+                left = float(budget) - (time.perf_counter() - start)  # type: ignore[arg-type]
+                target = min(0.01, 0.5 * max(left, 0.0))
+                chunk = int(min(max(target / max(per_iter, 1e-9), 1), _CHUNK_MAX))
+        return done
+
+    def _select(self, tree: TreeArrays) -> tuple[str, int, int]:
+        """Retrieval: (kind, v*, |V_fron|): goal by eq. (8), else frontier by eq. (24)."""
+        n = tree.n
+        alive = tree.alive[:n] != 0
+        unknown = (tree.flags[:n] & FLAG_UNKNOWN) != 0
+        known = alive & ~unknown
+        (gx, gy), radius = self.goal
+        dist = np.hypot(tree.sup[:n, 0] - gx, tree.sup[:n, 1] - gy)
+        goal = np.flatnonzero(known & (dist <= radius))
+        if goal.size:
+            return "goal", int(goal[np.argmin(tree.cost[goal])]), 0
+        frontier = np.unique(tree.parent[:n][alive & unknown])
+        frontier = frontier[frontier >= 0]
+        if frontier.size == 0:
+            return "stance", 0, 0
+        step = max(self.problem.params.longest_step, 1e-6)
+        weight = float(self.problem.weights[0]) if self.problem.weights[0] > 0 else 1.0
+        to_go = weight * np.maximum(dist[frontier] - radius, 0.0) / step
+        total = tree.cost[frontier] + to_go
+        return "frontier", int(frontier[np.argmin(total)]), int(frontier.size)
+
+    # ------------------------------------------------------------------ output
+    def footstep_plan(self, plan: OnlinePlan, timing: tuple[float, float],
+                      meta: dict[str, Any] | None = None,
+                      result: dict[str, Any] | None = None) -> FootstepPlan:
+        """``plan`` as a :class:`FootstepPlan` (swings sampled with the planner's engine)."""
+        meta = dict(meta or {})
+        meta.setdefault("planner", {"name": "online", "criterion": self.problem.criterion})
+        info = {"success": plan.kind == "goal", "cost": plan.cost, "kind": plan.kind,
+                "iterations": plan.iterations, "tree_size": plan.tree_size,
+                "time_s": plan.time_s, "steps": plan.n_steps}
+        info.update(result or {})
+        poses = [np.asarray(p, dtype=np.float64) for p in plan.poses]
+        return build_plan(self.problem, poses, plan.first_foot, [float(h) for h in plan.apexes],
+                          timing, meta, info)

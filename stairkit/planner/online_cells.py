@@ -1,0 +1,138 @@
+"""Footstep height on a partially known map (paper §4.3, "Updating").
+
+The cells overlapping the enlarged footprint at ``f_sup`` (the overlap rule of
+:mod:`stairkit.planner.grid_cells`) are split into ``n_k`` known and ``n_u`` unknown
+(``NaN``) ones. When ``n_k / (n_k + n_u) > n_bar`` the footstep's z is the mean of the
+known heights; otherwise z is *unspecified* and conjectured equal to the swing foot's z.
+R1 then holds when every known height lies within ``z_bar`` of z. Holes (``-inf``, and
+cells outside the grid) are known heights that can never satisfy R1.
+
+:func:`footstep_height` is the numba kernel, :func:`footstep_height_reference` its numpy
+twin (built on :func:`~stairkit.planner.grid_cells.rect_height_range_reference`'s overlap
+rule, written out with masks).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+__all__ = [
+    "Z_KNOWN", "Z_UNKNOWN", "Z_VIOLATED", "footstep_height", "footstep_height_reference",
+]
+
+#: Status codes returned with the footstep height.
+Z_KNOWN, Z_UNKNOWN, Z_VIOLATED = 0, 1, 2
+
+
+@njit(cache=True)
+def footstep_height(heights: np.ndarray, x0: float, y0: float, res: float, x: float,
+                    y: float, yaw: float, half_length: float, half_width: float,
+                    n_bar: float, z_bar: float, z_conjecture: float) -> tuple[float, int]:
+    """Height and R1 status of a footstep on a map with unknown cells.
+
+    Args:
+        heights: Elevation map snapshot (ny, nx) [m] (-inf hole, NaN unknown).
+        x0: Grid corner x [m].
+        y0: Grid corner y [m].
+        res: Cell side [m].
+        x: Sole centre x [m].
+        y: Sole centre y [m].
+        yaw: Sole yaw [rad].
+        half_length: Half length of the enlarged footprint [m].
+        half_width: Half width of the enlarged footprint [m].
+        n_bar: Known-cell ratio threshold.
+        z_bar: Largest deviation of a known height from z for R1 [m].
+        z_conjecture: z used when it is unspecified (the swing foot's z) [m].
+
+    Returns:
+        (z [m], status): :data:`Z_KNOWN` (R1 holds, z the mean of the known heights),
+        :data:`Z_UNKNOWN` (R1 holds with z = ``z_conjecture``) or :data:`Z_VIOLATED`.
+    """
+    c = math.cos(yaw)
+    s = math.sin(yaw)
+    ac = abs(c)
+    as_ = abs(s)
+    half = 0.5 * res
+    ext_x = half_length * ac + half_width * as_ + half
+    ext_y = half_length * as_ + half_width * ac + half
+    lim_u = half_length + half * (ac + as_)
+    lim_v = half_width + half * (ac + as_)
+    ix_lo = int(math.floor((x - ext_x - x0) / res))
+    ix_hi = int(math.floor((x + ext_x - x0) / res))
+    iy_lo = int(math.floor((y - ext_y - y0) / res))
+    iy_hi = int(math.floor((y + ext_y - y0) / res))
+    ny = heights.shape[0]
+    nx = heights.shape[1]
+    n_known = 0
+    n_unknown = 0
+    total = 0.0
+    lowest = np.inf
+    highest = -np.inf
+    for iy in range(iy_lo, iy_hi + 1):
+        dy = y0 + (iy + 0.5) * res - y
+        if abs(dy) >= ext_y:
+            continue
+        for ix in range(ix_lo, ix_hi + 1):
+            dx = x0 + (ix + 0.5) * res - x
+            if abs(dx) >= ext_x:
+                continue
+            if abs(dx * c + dy * s) >= lim_u or abs(-dx * s + dy * c) >= lim_v:
+                continue
+            if iy < 0 or ix < 0 or iy >= ny or ix >= nx:
+                return -np.inf, Z_VIOLATED
+            h = heights[iy, ix]
+            if math.isnan(h):
+                n_unknown += 1
+                continue
+            if not math.isfinite(h):
+                return -np.inf, Z_VIOLATED
+            n_known += 1
+            total += h
+            lowest = min(lowest, h)
+            highest = max(highest, h)
+    status = Z_UNKNOWN
+    z = z_conjecture
+    if n_known + n_unknown > 0 and n_known > n_bar * (n_known + n_unknown):
+        z = total / n_known
+        status = Z_KNOWN
+    if n_known > 0 and (highest - z > z_bar or z - lowest > z_bar):
+        return z, Z_VIOLATED
+    return z, status
+
+
+def footstep_height_reference(heights: np.ndarray, x0: float, y0: float, res: float,
+                              x: float, y: float, yaw: float, half_length: float,
+                              half_width: float, n_bar: float, z_bar: float,
+                              z_conjecture: float) -> tuple[float, int]:
+    """Numpy twin of :func:`footstep_height` (same arguments and result)."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    half = 0.5 * res
+    ext_x = half_length * abs(c) + half_width * abs(s) + half
+    ext_y = half_length * abs(s) + half_width * abs(c) + half
+    ix = np.arange(math.floor((x - ext_x - x0) / res), math.floor((x + ext_x - x0) / res) + 1)
+    iy = np.arange(math.floor((y - ext_y - y0) / res), math.floor((y + ext_y - y0) / res) + 1)
+    iy, ix = np.meshgrid(iy, ix, indexing="ij")
+    dx = x0 + (ix + 0.5) * res - x
+    dy = y0 + (iy + 0.5) * res - y
+    slack = half * (abs(c) + abs(s))
+    overlap = ((np.abs(dx) < ext_x) & (np.abs(dy) < ext_y)
+               & (np.abs(dx * c + dy * s) < half_length + slack)
+               & (np.abs(-dx * s + dy * c) < half_width + slack))
+    iy, ix = iy[overlap], ix[overlap]
+    inside = (iy >= 0) & (ix >= 0) & (iy < heights.shape[0]) & (ix < heights.shape[1])
+    if not inside.all():
+        return -math.inf, Z_VIOLATED
+    values = heights[iy, ix].astype(np.float64)
+    known = values[~np.isnan(values)]
+    if np.isinf(known).any():
+        return -math.inf, Z_VIOLATED
+    if values.size and known.size > n_bar * values.size:
+        z, status = float(known.mean()), Z_KNOWN
+    else:
+        z, status = float(z_conjecture), Z_UNKNOWN
+    if known.size and (known.max() - z > z_bar or z - known.min() > z_bar):
+        return z, Z_VIOLATED
+    return z, status
