@@ -73,10 +73,16 @@ def run(args: argparse.Namespace) -> int:
 
 def _view(replay: object, speed: float) -> int:
     """Loop the replay in the passive MuJoCo viewer until it is closed."""
-    import mujoco
-    import mujoco.viewer
+    import os
 
     from stairkit.errors import ExportError
+
+    if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY")
+                                                 or os.environ.get("WAYLAND_DISPLAY")):
+        raise ExportError("replay: no display for the MuJoCo viewer (DISPLAY is not set); "
+                          "render a video with --video OUT.mp4 instead")
+    import mujoco
+    import mujoco.viewer
 
     try:
         model = mujoco.MjModel.from_xml_string(replay.mjcf)  # type: ignore[attr-defined]

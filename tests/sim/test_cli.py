@@ -90,3 +90,10 @@ def test_bad_replay_file_is_exit_2(tmp_path, capsys):
     np.savez(bad, format=np.array("something/else"))
     assert main(["replay", str(bad), "--video", str(tmp_path / "x.mp4")]) == 2
     assert "format" in capsys.readouterr().err
+
+
+def test_viewer_without_display_is_exit_2(physics_run, monkeypatch, capsys):
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    assert main(["replay", str(physics_run / "replay.npz")]) == 2
+    assert "--video" in capsys.readouterr().err
