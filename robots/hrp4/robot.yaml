@@ -85,11 +85,11 @@ control:                       # kinematic controller, actuators and simulation 
     gain: 20.0
   feedback:                    # closed loop on the measured robot (docs/simulation.md)
     zmp_gain: 5.0              # stabilizer: ZMP error -> CoM velocity [1/s]
-    zmp_filter: 0.1           # low-pass time constant of the ZMP error [s]
+    zmp_filter: 0.1            # low-pass time constant of the ZMP error [s]
     com_gain: 0.0              # weight of the measured CoM error
     swing_gain: 1.0            # weight of the measured swing-sole error (servo lag)
     head_pitch: 0.35           # head camera looks down ahead [rad]
-    swing_clearance: 0.03        # extra swing apex: margin for the servo lag [m]
+    swing_clearance: 0.03      # extra swing apex: margin for the servo lag [m]
   fall:
     base_drop: 0.25            # base this much below its reference height [m]
     max_tilt: 0.8              # torso tilt from vertical [rad]

@@ -72,7 +72,7 @@ class ControllerOptions:
     swing_feedback: float = 1.0
     com_feedback: float = 0.0
     zmp_feedback: float = 5.0
-    zmp_filter: float = 0.05
+    zmp_filter: float = 0.1
     swing_clearance: float = 0.0
 
     @classmethod

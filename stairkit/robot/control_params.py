@@ -171,7 +171,7 @@ _UNSIDED = ("l_", "r_", "waist", "neck")  # names used as they are (not expanded
 
 _DEFAULT_WEIGHTS = {"com": 10.0, "feet": 10.0, "torso": 1.0, "head": 0.1, "posture": 1e-3,
                     "posture_arms": 1.0, "damping": 1e-4, "gain": 20.0}
-_DEFAULT_FEEDBACK = {"zmp_gain": 5.0, "zmp_filter": 0.05, "com_gain": 0.0, "swing_gain": 1.0,
+_DEFAULT_FEEDBACK = {"zmp_gain": 5.0, "zmp_filter": 0.1, "com_gain": 0.0, "swing_gain": 1.0,
                      "head_pitch": 0.35, "swing_clearance": 0.03}
 _DEFAULT_FALL = {"base_drop": 0.25, "max_tilt": 0.8, "landing_tolerance": 0.06,
                  "contact_force": 40.0}
