@@ -1,0 +1,150 @@
+"""Incremental elevation mapping from world-frame point clouds (paper §4.2).
+
+:class:`ElevationMapper` keeps a global :class:`ElevationMap` on the world's grid. It
+starts unknown (``NaN``) except for the "limited exogenous knowledge" the caller seeds
+with :meth:`ElevationMapper.seed` (the ground around the start feet). Each
+:meth:`ElevationMapper.integrate` call is one depth image:
+
+1. points are binned into cells (vectorized: ``np.maximum.at`` and ``np.bincount``);
+2. a cell's estimate is the mean of its points lying within ``top_band`` of its highest
+   point: the top surface of a tread wins over the points of the riser below its edge;
+3. points below ``hole_z`` (the scene's deep floor, seen through a hole or past the
+   extent) mark their cell as a hole (``-inf``);
+4. fusion with the stored height: an estimate within ``fuse_tolerance`` of it is averaged
+   in (running mean over at most ``fuse_count`` observations, which filters sensor
+   noise); any other estimate *replaces* it. A moved, added or removed obstacle is thus
+   mapped as soon as one image sees the cell again, higher or lower. Cells not seen by
+   the image (occluded) keep their last value.
+
+:meth:`ElevationMapper.snapshot` returns the immutable copy M_z^j given to the planner.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from stairkit.errors import MapError
+from stairkit.maps.elevation import ElevationMap
+
+__all__ = ["MappingParams", "ElevationMapper"]
+
+
+@dataclass(frozen=True)
+class MappingParams:
+    """Numbers of the mapper (``online.mapping`` of ``robot.yaml``).
+
+    Attributes:
+        top_band: Points this far below a cell's highest point are its top surface [m].
+        fuse_tolerance: An estimate this close to the stored height is averaged in [m].
+        fuse_count: Largest number of observations in a cell's running mean.
+        hole_z: Points below this height mark their cell as a hole [m].
+    """
+
+    top_band: float = 0.03
+    fuse_tolerance: float = 0.02
+    fuse_count: int = 20
+    hole_z: float = -1.0
+
+    @classmethod
+    def from_section(cls, section: dict[str, Any], hole_z: float = -1.0) -> MappingParams:
+        """Read ``online.mapping``; ``hole_z`` comes from the scene (its floor plus 1 m).
+
+        Raises:
+            MapError: On a negative band or tolerance or a count below 1.
+        """
+        try:
+            params = cls(top_band=float(section.get("top_band", 0.03)),
+                         fuse_tolerance=float(section.get("fuse_tolerance", 0.02)),
+                         fuse_count=int(section.get("fuse_count", 20)), hole_z=float(hole_z))
+        except (TypeError, ValueError) as exc:
+            raise MapError(f"online.mapping: expected numbers ({exc})") from exc
+        if params.top_band < 0 or params.fuse_tolerance < 0 or params.fuse_count < 1:
+            raise MapError("online.mapping: expected top_band, fuse_tolerance >= 0 and "
+                           "fuse_count >= 1")
+        return params
+
+
+class ElevationMapper:
+    """Global elevation map built from point clouds.
+
+    Args:
+        origin: Grid corner (xmin, ymin) [m].
+        shape: Grid shape (ny, nx).
+        resolution: Cell side [m].
+        params: Mapper parameters.
+    """
+
+    def __init__(self, origin: tuple[float, float], shape: tuple[int, int], resolution: float,
+                 params: MappingParams | None = None) -> None:
+        self.origin = np.asarray(origin, dtype=np.float64).reshape(2)
+        self.resolution = float(resolution)
+        self.params = params or MappingParams()
+        self.heights = np.full(shape, np.nan, dtype=np.float32)
+        self.counts = np.zeros(shape, dtype=np.int32)
+        self.updates = 0
+
+    @property
+    def known_fraction(self) -> float:
+        """Fraction of cells whose height is known (finite or hole)."""
+        return float(np.mean(~np.isnan(self.heights)))
+
+    def seed(self, truth: ElevationMap, centres: np.ndarray, radius: float) -> None:
+        """Copy ``truth`` into the cells within ``radius`` of any of ``centres`` (x, y).
+
+        Raises:
+            MapError: If ``truth`` is on another grid.
+        """
+        if truth.heights.shape != self.heights.shape:
+            raise MapError(f"seed map shape {truth.heights.shape} differs from the mapper's "
+                           f"{self.heights.shape}")
+        xs, ys = truth.cell_centers()
+        near = np.zeros(self.heights.shape, dtype=bool)
+        for cx, cy in np.asarray(centres, dtype=np.float64).reshape(-1, 2):
+            near |= (xs[None, :] - cx) ** 2 + (ys[:, None] - cy) ** 2 <= radius**2
+        self.heights[near] = truth.heights[near]
+        self.counts[near] = self.params.fuse_count
+
+    def integrate(self, points_world: np.ndarray) -> int:
+        """Fuse one cloud of world-frame points (N, 3) [m]; return the cells updated."""
+        pts = np.asarray(points_world, dtype=np.float64).reshape(-1, 3)
+        pts = pts[np.isfinite(pts).all(axis=1)]
+        ny, nx = self.heights.shape
+        ix = np.floor((pts[:, 0] - self.origin[0]) / self.resolution).astype(np.int64)
+        iy = np.floor((pts[:, 1] - self.origin[1]) / self.resolution).astype(np.int64)
+        inside = (ix >= 0) & (iy >= 0) & (ix < nx) & (iy < ny)
+        flat, z = iy[inside] * nx + ix[inside], pts[inside, 2]
+        hole = z < self.params.hole_z
+        size = ny * nx
+        hole_cells = np.unique(flat[hole])
+        flat, z = flat[~hole], z[~hole]
+        top = np.full(size, -np.inf)
+        np.maximum.at(top, flat, z)
+        band = z >= top[flat] - self.params.top_band
+        total = np.bincount(flat[band], weights=z[band], minlength=size)
+        number = np.bincount(flat[band], minlength=size)
+        seen = np.flatnonzero(number)
+        estimate = total[seen] / number[seen]
+        # Holes seen through: only where no surface was seen in this image.
+        hole_cells = hole_cells[number[hole_cells] == 0]
+        heights = self.heights.reshape(-1)
+        counts = self.counts.reshape(-1)
+        stored = heights[seen].astype(np.float64)
+        same = np.isfinite(stored) & (np.abs(estimate - stored) <= self.params.fuse_tolerance)
+        n_old = np.minimum(counts[seen], self.params.fuse_count - 1)
+        fused = np.where(same, (stored * n_old + estimate) / (n_old + 1), estimate)
+        heights[seen] = fused.astype(np.float32)
+        counts[seen] = np.where(same, n_old + 1, 1)
+        heights[hole_cells] = -np.inf
+        counts[hole_cells] = 1
+        self.updates += 1
+        return int(seen.size + hole_cells.size)
+
+    def snapshot(self) -> ElevationMap:
+        """Immutable copy M_z^j of the current map (its array is read-only)."""
+        heights = self.heights.copy()
+        heights.setflags(write=False)
+        return ElevationMap(heights=heights, origin=self.origin.copy(),
+                            resolution=self.resolution)
