@@ -115,6 +115,7 @@ online:                        # sensor-based planner, mapping and camera of §4
     far: 8.0                   # farthest depth kept [m]
     noise: [0.0012, 0.0019, 0.4]   # depth noise sigma = a + b (d - c)^2 [m] (Kinect-like)
     period: 0.25               # one depth image every this many seconds of walk [s]
+    backend: auto              # auto | renderer (OpenGL, needs MUJOCO_GL=egl headless) | raycast (CPU)
   mapping:
     top_band: 0.03             # points this far below a cell's highest point count as its top [m]
     normal_min_z: 0.9          # keep points whose surface normal is this close to vertical

@@ -186,7 +186,7 @@ def _warm_up(params: PlannerParams, online: OnlineParams, foot_size: tuple[float
     clock = time.perf_counter()
     heights = np.zeros((40, 40), dtype=np.float32)
     heights[:, 28:] = np.nan
-    snapshot = ElevationMap(heights, (0.0, 0.0), 0.02)
+    snapshot = ElevationMap(heights, np.zeros(2), 0.02)
     _WARM["online"] = 0.0  # the constructor below must not warm up again
     planner = OnlinePlanner(params, online, foot_size, (0.0, 0.0), heights.shape, 0.02,
                             (0.6, 0.4), 0.1)

@@ -114,18 +114,18 @@ def footstep_height_reference(heights: np.ndarray, x0: float, y0: float, res: fl
     ext_y = half_length * abs(s) + half_width * abs(c) + half
     ix = np.arange(math.floor((x - ext_x - x0) / res), math.floor((x + ext_x - x0) / res) + 1)
     iy = np.arange(math.floor((y - ext_y - y0) / res), math.floor((y + ext_y - y0) / res) + 1)
-    iy, ix = np.meshgrid(iy, ix, indexing="ij")
-    dx = x0 + (ix + 0.5) * res - x
-    dy = y0 + (iy + 0.5) * res - y
+    rows, cols = np.meshgrid(iy, ix, indexing="ij")
+    dx = x0 + (cols + 0.5) * res - x
+    dy = y0 + (rows + 0.5) * res - y
     slack = half * (abs(c) + abs(s))
     overlap = ((np.abs(dx) < ext_x) & (np.abs(dy) < ext_y)
                & (np.abs(dx * c + dy * s) < half_length + slack)
                & (np.abs(-dx * s + dy * c) < half_width + slack))
-    iy, ix = iy[overlap], ix[overlap]
-    inside = (iy >= 0) & (ix >= 0) & (iy < heights.shape[0]) & (ix < heights.shape[1])
+    rows, cols = rows[overlap], cols[overlap]
+    inside = (rows >= 0) & (cols >= 0) & (rows < heights.shape[0]) & (cols < heights.shape[1])
     if not inside.all():
         return -math.inf, Z_VIOLATED
-    values = heights[iy, ix].astype(np.float64)
+    values = heights[rows, cols].astype(np.float64)
     known = values[~np.isnan(values)]
     if np.isinf(known).any():
         return -math.inf, Z_VIOLATED

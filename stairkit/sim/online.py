@@ -22,7 +22,7 @@ import numpy as np
 
 from stairkit.control.controller import ControllerOptions
 from stairkit.control.reference import SUPPORT_DOUBLE, SUPPORT_LEFT, SUPPORT_RIGHT, WalkReference
-from stairkit.errors import InputError
+from stairkit.errors import InputError, SceneError
 from stairkit.gait.ismpc import IsMpc, MpcState
 from stairkit.maps.elevation import ElevationMap
 from stairkit.maps.mapping import ElevationMapper, MappingParams
@@ -33,6 +33,7 @@ from stairkit.planner.outcome import build_plan
 from stairkit.robot.joint_map import JointMap
 from stairkit.robot.model import apply_physics_options, load_robot_model
 from stairkit.scene import build_scene
+from stairkit.scene.start import StanceFeet
 from stairkit.sim.gaze import GazeController
 from stairkit.sim.rgbd import CameraParams, DepthCamera
 
@@ -79,14 +80,17 @@ class _Scene:
     def __init__(self, world: Any, robot: Any, rmodel: Any, at: float,
                  camera: CameraParams, seed: int) -> None:
         self.truth = rasterize(world, at=at)
-        scene = build_scene(self.truth, robot, world.start, name=world.name)
+        grid: Any = self.truth  # build_scene's HeightGrid protocol wants settable fields
+        scene = build_scene(grid, robot, world.start, name=world.name)
+        if scene.feet is None or scene.start_qpos is None:
+            raise SceneError(f"scene {world.name!r}: no robot at a start stance")
         spec = mujoco.MjSpec.from_string(scene.xml)
         apply_physics_options(spec, rmodel.control)
         self.model = spec.compile()
         self.xml = spec.to_xml()
         self.data = mujoco.MjData(self.model)
         self.start_qpos = np.asarray(scene.start_qpos)
-        self.feet = scene.feet
+        self.feet: StanceFeet = scene.feet
         self.floor_z = scene.floor_z
         self.jmap = JointMap.build(self.model, rmodel)
         self.camera = DepthCamera(self.model, robot.camera_frame, camera, seed)

@@ -1,9 +1,19 @@
 """Head-mounted depth camera (paper §4.2): MuJoCo depth images to world-frame points.
 
 :class:`DepthCamera` renders the scene's ``head_camera`` (the camera the robot's spec puts
-at its camera frame, :func:`stairkit.robot.model.robot_mjspec`) with
-:class:`mujoco.Renderer` in depth mode, drawing only the terrain's geom group
-(:data:`stairkit.scene.TERRAIN_GROUP`), so the robot never sees itself. The depth image
+at its camera frame, :func:`stairkit.robot.model.robot_mjspec`) and sees only the terrain's
+geom group (:data:`stairkit.scene.TERRAIN_GROUP`), so the robot never sees itself. Two
+backends give the same depth image:
+
+* ``renderer``: :class:`mujoco.Renderer` in depth mode (OpenGL; MuJoCo picks its GL
+  backend when it is first imported, so ``MUJOCO_GL=egl`` or ``osmesa`` must be set
+  before that on machines without a display);
+* ``raycast``: one :func:`mujoco.mj_multiRay` per image through the pixel centres (CPU,
+  no OpenGL, about 25 ms for 160 x 120 rays in the maze world);
+* ``auto`` (default): the renderer if an OpenGL context can be made (``MUJOCO_GL`` or a
+  display is set), else raycast.
+
+The depth image
 (distance along the optical axis [m]) is back-projected with the pinhole model of the
 camera's ``fovy`` and placed in the world by the camera pose of ``MjData``
 (``cam_xpos``, ``cam_xmat``; MuJoCo cameras look along -z with y up). Optional noise:
@@ -17,6 +27,7 @@ Set ``MUJOCO_GL=egl`` (or ``osmesa``) on machines without a display.
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass
 from typing import Any
 
@@ -26,7 +37,11 @@ import numpy as np
 from stairkit.errors import SimulationError
 from stairkit.scene import TERRAIN_GROUP
 
-__all__ = ["CameraParams", "DepthCamera", "depth_to_points", "to_open3d"]
+__all__ = ["BACKENDS", "CameraParams", "DepthCamera", "depth_to_points", "pixel_rays",
+           "to_open3d"]
+
+#: Depth image backends.
+BACKENDS = ("auto", "renderer", "raycast")
 
 
 @dataclass(frozen=True)
@@ -39,6 +54,7 @@ class CameraParams:
         far: Depths beyond this are dropped [m].
         noise: (a, b, c) of ``sigma(d) = a + b (d - c)^2`` [m, 1/m, m]; None: no noise.
         normal_min_z: Keep points whose unit normal has ``|n_z|`` at least this (0: all).
+        backend: ``auto``, ``renderer`` or ``raycast``.
     """
 
     width: int = 160
@@ -46,6 +62,7 @@ class CameraParams:
     far: float = 8.0
     noise: tuple[float, float, float] | None = (0.0012, 0.0019, 0.4)
     normal_min_z: float = 0.9
+    backend: str = "auto"
 
     @classmethod
     def from_sections(cls, camera: dict[str, Any], mapping: dict[str, Any]) -> CameraParams:
@@ -56,16 +73,35 @@ class CameraParams:
         """
         try:
             noise = camera.get("noise", cls.noise)
+            if noise is not None and len(noise) != 3:
+                raise ValueError(f"noise: expected [a, b, c], got {noise!r}")
             params = cls(width=int(camera.get("width", 160)),
                          height=int(camera.get("height", 120)),
                          far=float(camera.get("far", 8.0)),
-                         noise=None if noise is None else tuple(float(v) for v in noise),
-                         normal_min_z=float(mapping.get("normal_min_z", 0.9)))
+                         noise=None if noise is None else (float(noise[0]), float(noise[1]),
+                                                           float(noise[2])),
+                         normal_min_z=float(mapping.get("normal_min_z", 0.9)),
+                         backend=str(camera.get("backend", "auto")))
         except (TypeError, ValueError) as exc:
             raise SimulationError(f"online.camera: expected numbers ({exc})") from exc
         if params.width < 2 or params.height < 2 or not params.far > 0:
             raise SimulationError("online.camera: expected width, height >= 2 and far > 0")
+        if params.backend not in BACKENDS:
+            raise SimulationError(f"online.camera.backend: expected one of "
+                                  f"{', '.join(BACKENDS)}, got {params.backend!r}")
         return params
+
+
+def pixel_rays(width: int, height: int, fovy_deg: float) -> np.ndarray:
+    """(H, W, 3) ray of each pixel centre in the camera frame, with unit depth (z = -1)."""
+    f = 0.5 * height / math.tan(0.5 * math.radians(fovy_deg))
+    u = (np.arange(width) + 0.5 - 0.5 * width) / f
+    v = (np.arange(height) + 0.5 - 0.5 * height) / f
+    rays = np.empty((height, width, 3))
+    rays[..., 0] = u[None, :]
+    rays[..., 1] = -v[:, None]
+    rays[..., 2] = -1.0
+    return rays
 
 
 def depth_to_points(depth: np.ndarray, fovy_deg: float, cam_pos: np.ndarray,
@@ -82,12 +118,7 @@ def depth_to_points(depth: np.ndarray, fovy_deg: float, cam_pos: np.ndarray,
         (H, W, 3) world points [m] (NaN where the depth is NaN).
     """
     h, w = depth.shape
-    f = 0.5 * h / math.tan(0.5 * math.radians(fovy_deg))
-    u = (np.arange(w) + 0.5 - 0.5 * w) / f
-    v = (np.arange(h) + 0.5 - 0.5 * h) / f
-    x_cam = u[None, :] * depth
-    y_cam = -v[:, None] * depth
-    local = np.stack([x_cam, y_cam, -depth], axis=-1)
+    local = pixel_rays(w, h, fovy_deg) * depth[..., None]
     return local @ np.asarray(cam_mat).T + np.asarray(cam_pos)
 
 
@@ -124,22 +155,50 @@ class DepthCamera:
         if self.camera_id < 0:
             raise SimulationError(f"scene: no camera named {camera!r}")
         self.fovy = float(model.cam_fovy[self.camera_id])
-        try:
-            self.renderer = mujoco.Renderer(model, self.params.height, self.params.width)
-        except Exception as exc:  # mujoco raises plain RuntimeError/FatalError subclasses
-            raise SimulationError(f"depth camera: cannot render offscreen ({exc}); set "
-                                  "MUJOCO_GL=egl or MUJOCO_GL=osmesa") from exc
-        self.renderer.enable_depth_rendering()
+        self.model = model
         self.option = mujoco.MjvOption()
         self.option.geomgroup[:] = 0
         self.option.geomgroup[TERRAIN_GROUP] = 1
         self.rng = np.random.default_rng(seed)
+        self.renderer: mujoco.Renderer | None = None
+        backend = self.params.backend
+        if backend == "auto" and not (os.environ.get("MUJOCO_GL") or os.environ.get("DISPLAY")):
+            backend = "raycast"  # MuJoCo would try GLFW, which needs a display
+        if backend in ("auto", "renderer"):
+            try:
+                self.renderer = mujoco.Renderer(model, self.params.height, self.params.width)
+                self.renderer.enable_depth_rendering()
+            except Exception as exc:  # GL failures surface as assorted exception types
+                if self.params.backend == "renderer":
+                    raise SimulationError(f"depth camera: cannot render offscreen ({exc}); "
+                                          "set MUJOCO_GL=egl or osmesa before importing "
+                                          "mujoco, or use the raycast backend") from exc
+        self.backend = "renderer" if self.renderer is not None else "raycast"
+        rays = pixel_rays(self.params.width, self.params.height, self.fovy).reshape(-1, 3)
+        self._ray_norm = np.linalg.norm(rays, axis=1)
+        self._rays_unit = rays / self._ray_norm[:, None]
+        self._geomgroup = np.asarray(self.option.geomgroup, dtype=np.uint8)
+
+    def _raycast_depth(self, data: mujoco.MjData) -> np.ndarray:
+        """Depth along the optical axis by one ray per pixel centre [m] (NaN: no hit)."""
+        n = self._rays_unit.shape[0]
+        directions = self._rays_unit @ data.cam_xmat[self.camera_id].reshape(3, 3).T
+        geom = np.zeros(n, dtype=np.int32)
+        dist = np.zeros(n)
+        mujoco.mj_multiRay(self.model, data, data.cam_xpos[self.camera_id].copy(),
+                           directions.reshape(-1), self._geomgroup, 1, -1, geom, dist, None,
+                           n, self.params.far * float(self._ray_norm.max()))
+        depth = np.where(geom >= 0, dist / self._ray_norm, np.nan)
+        return depth.reshape(self.params.height, self.params.width)
 
     def depth(self, data: mujoco.MjData) -> np.ndarray:
         """Depth image (H, W) [m] at the current ``data`` (NaN beyond ``far``), noise added."""
-        self.renderer.update_scene(data, camera=self.camera_id, scene_option=self.option)
-        depth = np.array(self.renderer.render(), dtype=np.float64)
-        depth[(depth >= self.params.far) | (depth <= 0)] = np.nan
+        if self.renderer is not None:
+            self.renderer.update_scene(data, camera=self.camera_id, scene_option=self.option)
+            depth = np.array(self.renderer.render(), dtype=np.float64)
+        else:
+            depth = self._raycast_depth(data)
+        depth[~(depth < self.params.far) | (depth <= 0)] = np.nan
         noise = self.params.noise
         if noise is not None:
             a, b, c = noise
@@ -159,8 +218,9 @@ class DepthCamera:
         return grid[keep]
 
     def close(self) -> None:
-        """Free the OpenGL context."""
-        self.renderer.close()
+        """Free the OpenGL context (renderer backend)."""
+        if self.renderer is not None:
+            self.renderer.close()
 
 
 def to_open3d(points: np.ndarray) -> Any:
