@@ -110,14 +110,14 @@ online:                        # sensor-based planner, mapping and camera of §4
   standstill_budget: 30.0      # longest unlimited-budget search while standing still [s]
   known_radius: 0.6            # exogenous knowledge: map known this far around the start feet [m]
   camera:
-    width: 160                 # depth image [px]
-    height: 120
+    width: 240                 # depth image [px]
+    height: 180
     far: 8.0                   # farthest depth kept [m]
     noise: [0.0012, 0.0019, 0.4]   # depth noise sigma = a + b (d - c)^2 [m] (Kinect-like)
     period: 0.25               # one depth image every this many seconds of walk [s]
     backend: auto              # auto | renderer (OpenGL, needs MUJOCO_GL=egl headless) | raycast (CPU)
   mapping:
-    top_band: 0.03             # points this far below a cell's highest point count as its top [m]
     normal_min_z: 0.9          # keep points whose surface normal is this close to vertical
     fuse_tolerance: 0.02       # a new cell estimate this close to the stored one is averaged in [m]
     fuse_count: 20             # at most this many observations in a cell's running mean
+    min_points: 2              # fewest points of one image that update a cell

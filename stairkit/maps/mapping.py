@@ -5,9 +5,12 @@ starts unknown (``NaN``) except for the "limited exogenous knowledge" the caller
 with :meth:`ElevationMapper.seed` (the ground around the start feet). Each
 :meth:`ElevationMapper.integrate` call is one depth image:
 
-1. points are binned into cells (vectorized: ``np.maximum.at`` and ``np.bincount``);
-2. a cell's estimate is the mean of its points lying within ``top_band`` of its highest
-   point: the top surface of a tread wins over the points of the riser below its edge;
+1. points are binned into cells and sorted by (cell, z) in one ``np.lexsort``;
+2. a cell's estimate is the median of its points (``np.bincount`` gives the counts): a
+   cell holding the edge of a tread gets the height of the surface covering most of it,
+   which is the rasterization rule's "surface at the cell centre" up to half a cell,
+   and a few points spilled across the edge by depth noise do not move it (the camera
+   already drops the points of vertical risers and walls by their normals);
 3. points below ``hole_z`` (the scene's deep floor, seen through a hole or past the
    extent) mark their cell as a hole (``-inf``);
 4. fusion with the stored height: an estimate within ``fuse_tolerance`` of it is averaged
@@ -37,15 +40,15 @@ class MappingParams:
     """Numbers of the mapper (``online.mapping`` of ``robot.yaml``).
 
     Attributes:
-        top_band: Points this far below a cell's highest point are its top surface [m].
         fuse_tolerance: An estimate this close to the stored height is averaged in [m].
         fuse_count: Largest number of observations in a cell's running mean.
+        min_points: Fewest points of one image that update a cell.
         hole_z: Points below this height mark their cell as a hole [m].
     """
 
-    top_band: float = 0.03
     fuse_tolerance: float = 0.02
     fuse_count: int = 20
+    min_points: int = 2
     hole_z: float = -1.0
 
     @classmethod
@@ -53,17 +56,17 @@ class MappingParams:
         """Read ``online.mapping``; ``hole_z`` comes from the scene (its floor plus 1 m).
 
         Raises:
-            MapError: On a negative band or tolerance or a count below 1.
+            MapError: On a negative tolerance or a count below 1.
         """
         try:
-            params = cls(top_band=float(section.get("top_band", 0.03)),
-                         fuse_tolerance=float(section.get("fuse_tolerance", 0.02)),
-                         fuse_count=int(section.get("fuse_count", 20)), hole_z=float(hole_z))
+            params = cls(fuse_tolerance=float(section.get("fuse_tolerance", 0.02)),
+                         fuse_count=int(section.get("fuse_count", 20)),
+                         min_points=int(section.get("min_points", 2)), hole_z=float(hole_z))
         except (TypeError, ValueError) as exc:
             raise MapError(f"online.mapping: expected numbers ({exc})") from exc
-        if params.top_band < 0 or params.fuse_tolerance < 0 or params.fuse_count < 1:
-            raise MapError("online.mapping: expected top_band, fuse_tolerance >= 0 and "
-                           "fuse_count >= 1")
+        if params.fuse_tolerance < 0 or params.fuse_count < 1 or params.min_points < 1:
+            raise MapError("online.mapping: expected fuse_tolerance >= 0, fuse_count >= 1 and "
+                           "min_points >= 1")
         return params
 
 
@@ -120,13 +123,16 @@ class ElevationMapper:
         size = ny * nx
         hole_cells = np.unique(flat[hole])
         flat, z = flat[~hole], z[~hole]
-        top = np.full(size, -np.inf)
-        np.maximum.at(top, flat, z)
-        band = z >= top[flat] - self.params.top_band
-        total = np.bincount(flat[band], weights=z[band], minlength=size)
-        number = np.bincount(flat[band], minlength=size)
-        seen = np.flatnonzero(number)
-        estimate = total[seen] / number[seen]
+        order = np.lexsort((z, flat))
+        flat, z = flat[order], z[order]
+        number = np.bincount(flat, minlength=size)
+        present = np.flatnonzero(number)
+        first = np.concatenate(([0], np.cumsum(number[present])[:-1])).astype(np.int64)
+        low = first + (number[present] - 1) // 2
+        high = first + number[present] // 2
+        enough = number[present] >= self.params.min_points
+        seen = present[enough]
+        estimate = 0.5 * (z[low] + z[high])[enough]
         # Holes seen through: only where no surface was seen in this image.
         hole_cells = hole_cells[number[hole_cells] == 0]
         heights = self.heights.reshape(-1)

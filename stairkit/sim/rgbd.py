@@ -57,8 +57,8 @@ class CameraParams:
         backend: ``auto``, ``renderer`` or ``raycast``.
     """
 
-    width: int = 160
-    height: int = 120
+    width: int = 240
+    height: int = 180
     far: float = 8.0
     noise: tuple[float, float, float] | None = (0.0012, 0.0019, 0.4)
     normal_min_z: float = 0.9
@@ -75,8 +75,8 @@ class CameraParams:
             noise = camera.get("noise", cls.noise)
             if noise is not None and len(noise) != 3:
                 raise ValueError(f"noise: expected [a, b, c], got {noise!r}")
-            params = cls(width=int(camera.get("width", 160)),
-                         height=int(camera.get("height", 120)),
+            params = cls(width=int(camera.get("width", 240)),
+                         height=int(camera.get("height", 180)),
                          far=float(camera.get("far", 8.0)),
                          noise=None if noise is None else (float(noise[0]), float(noise[1]),
                                                            float(noise[2])),
@@ -122,16 +122,21 @@ def depth_to_points(depth: np.ndarray, fovy_deg: float, cam_pos: np.ndarray,
     return local @ np.asarray(cam_mat).T + np.asarray(cam_pos)
 
 
-def _horizontal(points: np.ndarray, min_z: float) -> np.ndarray:
-    """(H, W) mask of pixels whose surface normal (image neighbours) is near vertical."""
-    du = points[:-1, 1:] - points[:-1, :-1]
-    dv = points[1:, :-1] - points[:-1, :-1]
+def _horizontal(points: np.ndarray, min_z: float, step: int = 2) -> np.ndarray:
+    """(H, W) mask of pixels whose surface normal is near vertical.
+
+    The normal of a pixel is the cross product of the differences between its neighbours
+    ``step`` pixels away on each side (a baseline of ``2 step`` pixels, so that depth noise
+    hardly tilts the normal of a vertical riser into the horizontal ones).
+    """
+    du = points[step:-step, 2 * step:] - points[step:-step, :-2 * step]
+    dv = points[2 * step:, step:-step] - points[:-2 * step, step:-step]
     normal = np.cross(du, dv)
     norm = np.linalg.norm(normal, axis=-1)
-    with np.errstate(invalid="ignore", divide="ignore"):
+    with np.errstate(invalid="ignore"):
         ok = np.abs(normal[..., 2]) >= min_z * norm
     mask = np.zeros(points.shape[:2], dtype=bool)
-    mask[:-1, :-1] = ok & (norm > 0)
+    mask[step:-step, step:-step] = ok & (norm > 0)
     return mask
 
 
