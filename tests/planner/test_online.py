@@ -1,0 +1,198 @@
+"""Sensor-based planner of §4.3: on-line z/R1 twin, tree reuse, update, retrieval, fallback."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from stairkit.errors import PlannerError
+from stairkit.maps import ElevationMap
+from stairkit.planner.checker import check_plan
+from stairkit.planner.online import OnlineParams, OnlinePlanner, Stance
+from stairkit.planner.online_cells import (
+    Z_KNOWN,
+    Z_UNKNOWN,
+    Z_VIOLATED,
+    footstep_height,
+    footstep_height_reference,
+)
+from stairkit.planner.online_kernel import FLAG_UNKNOWN, preorder
+from tests.planner.maps import FOOT, HALF_LENGTH, HALF_WIDTH, PARAMS, RES, ROBOT, flat, with_band
+
+ONLINE = OnlineParams.from_section(ROBOT.section("online"))
+START = Stance(np.array([0.4, 1.125, 0.0, 0.0]), np.array([0.4, 0.875, 0.0, 0.0]), 1)
+GOAL = ((2.4, 1.0), 0.3)
+
+
+def planner(heights: np.ndarray, online: OnlineParams = ONLINE) -> OnlinePlanner:
+    return OnlinePlanner(PARAMS, online, FOOT, (0.0, 0.0), heights.shape, RES, GOAL[0],
+                         GOAL[1], seed=0)
+
+
+def snapshot(heights: np.ndarray) -> ElevationMap:
+    return ElevationMap(heights, np.zeros(2), RES)
+
+
+def unknown_beyond(heights: np.ndarray, x: float) -> np.ndarray:
+    out = heights.copy()
+    out[:, round(x / RES):] = np.nan
+    return out
+
+
+def next_stance(plan) -> Stance:  # type: ignore[no-untyped-def]
+    return Stance(plan.poses[1], plan.poses[2], plan.first_foot)
+
+
+def _random_map(rng: np.random.Generator) -> tuple[np.ndarray, float]:
+    """A 0.6 m map at one level with up to three rectangles of unknown, holes or steps."""
+    base = float(rng.choice([0.0, 0.08]))
+    heights = np.full((30, 30), base, dtype=np.float32)
+    for _ in range(rng.integers(0, 4)):
+        iy, ix = rng.integers(0, 30, size=2)
+        dy, dx = rng.integers(1, 15, size=2)
+        heights[iy:iy + dy, ix:ix + dx] = rng.choice([np.nan, np.nan, 0.08, 0.01, -np.inf])
+    if rng.random() < 0.3:
+        heights += rng.uniform(-0.005, 0.005, heights.shape).astype(np.float32)
+    return heights, base
+
+
+def test_footstep_height_matches_its_twin_on_random_maps() -> None:
+    rng = np.random.default_rng(3)
+    seen = set()
+    for _ in range(400):
+        heights, base = _random_map(rng)
+        x, y = rng.uniform(0.2, 0.4, size=2)
+        yaw = rng.uniform(-np.pi, np.pi)
+        args = (heights, 0.0, 0.0, RES, x, y, yaw, HALF_LENGTH, HALF_WIDTH, 0.9, 0.02, base)
+        fast, slow = footstep_height(*args), footstep_height_reference(*args)
+        assert fast[1] == slow[1]
+        seen.add(fast[1])
+        if fast[1] != Z_VIOLATED:
+            assert fast[0] == pytest.approx(slow[0], abs=1e-6)
+    assert seen == {Z_KNOWN, Z_UNKNOWN, Z_VIOLATED}
+
+
+def test_footstep_height_rules() -> None:
+    heights = flat(1.0, 1.0)
+    args = (0.0, 0.0, RES, 0.5, 0.5, 0.0, HALF_LENGTH, HALF_WIDTH, 0.9, 0.02)
+    assert footstep_height(heights, *args, 0.3) == (0.0, Z_KNOWN)
+    noisy = heights + np.float32(0.015) * (np.arange(heights.size) % 2).reshape(heights.shape)
+    z, status = footstep_height(noisy.astype(np.float32), *args, 0.3)
+    assert status == Z_KNOWN and 0.0 < z < 0.015
+    half = unknown_beyond(heights, 0.5)
+    assert footstep_height(half, *args, 0.0) == (0.0, Z_UNKNOWN)
+    assert footstep_height(half, *args, 0.05)[1] == Z_VIOLATED  # known cells at 0, z = 0.05
+    hole = heights.copy()
+    hole[25, 25] = -np.inf
+    assert footstep_height(hole, *args, 0.0)[1] == Z_VIOLATED
+
+
+def test_preorder_puts_parents_first_with_depths() -> None:
+    p = planner(flat())
+    p.replan(START, None, snapshot(flat()), iterations=2000)
+    tree = p.tree
+    assert tree is not None
+    order = np.empty(tree.n, dtype=np.int32)
+    depth = np.zeros(tree.capacity, dtype=np.int32)
+    m = preorder(tree.first_child, tree.next_sibling, tree.alive, 0, order, depth,
+                 tree.stack.copy())
+    assert m == tree.size
+    position = np.full(tree.n, -1)
+    position[order[:m]] = np.arange(m)
+    for v in order[1:m]:
+        assert position[tree.parent[v]] < position[v]
+        assert depth[v] == depth[tree.parent[v]] + 1
+
+
+def test_known_map_plan_reaches_goal_and_passes_the_checker() -> None:
+    heights = with_band(flat(), 1.2, 1.4, 0.5, 0.0, 1.5)  # a wall with a gap at y > 1.5
+    p = planner(heights)
+    plan = p.replan(START, None, snapshot(heights), iterations=6000)
+    assert plan.kind == "goal"
+    report = check_plan(p.footstep_plan(plan, (0.6, 0.4)), snapshot(heights), PARAMS,
+                        GOAL[0], GOAL[1], FOOT)
+    assert report.ok, report.message
+
+
+def test_partial_map_gives_a_frontier_plan_on_known_ground() -> None:
+    heights = unknown_beyond(flat(), 1.0)
+    p = planner(heights)
+    plan = p.replan(START, None, snapshot(heights), iterations=3000)
+    assert plan.kind == "frontier" and plan.n_steps >= 1 and plan.frontier > 0
+    for pose in plan.poses[2:]:
+        z, status = footstep_height(heights, 0.0, 0.0, RES, pose[0], pose[1], pose[3],
+                                    HALF_LENGTH, HALF_WIDTH, 0.9, 0.02, 0.0)
+        assert status == Z_KNOWN and z == 0.0
+    tree = p.tree
+    assert tree is not None
+    n = tree.n
+    unknown = np.flatnonzero((tree.alive[:n] == 1) & (tree.flags[:n] & FLAG_UNKNOWN != 0))
+    assert unknown.size > 0
+    assert (tree.first_child[unknown] == -1).all()  # never parents
+    assert (tree.sup_cell[unknown] == -1).all() and (tree.mid_cell[unknown] == -1).all()
+    # The subgoal is the parent of an unknown stance.
+    assert np.isin(p._plan[-1], tree.parent[unknown])
+
+
+def test_replan_reuses_the_subtree_and_keeps_costs_consistent() -> None:
+    heights = flat()
+    p = planner(heights)
+    plan = p.replan(START, None, snapshot(heights), iterations=3000)
+    size = plan.tree_size
+    again = p.replan(next_stance(plan), None, snapshot(heights), iterations=0)
+    assert 1 < again.reused < size and again.removed == 0
+    assert again.kind == "goal" and again.n_steps == plan.n_steps - 1
+    np.testing.assert_allclose(again.poses[:2], plan.poses[1:3])
+    tree = p.tree
+    assert tree is not None
+    alive = np.flatnonzero(tree.alive[:tree.n])[1:]
+    np.testing.assert_allclose(tree.cost[alive], tree.cost[tree.parent[alive]] + 1.0)
+    np.testing.assert_array_equal(tree.swg[alive], tree.sup[tree.parent[alive]])
+
+
+def test_update_removes_vertices_blocked_by_a_new_obstacle() -> None:
+    heights = flat()
+    p = planner(heights)
+    plan = p.replan(START, None, snapshot(heights), iterations=3000)
+    assert plan.kind == "goal"
+    blocked = with_band(heights, 0.9, 1.1, 0.5, 0.6, 1.4)
+    again = p.replan(next_stance(plan), None, snapshot(blocked), iterations=4000)
+    assert again.removed > 0 and again.kind == "goal"
+    report = check_plan(p.footstep_plan(again, (0.6, 0.4)), snapshot(blocked), PARAMS,
+                        GOAL[0], GOAL[1], FOOT)
+    assert report.ok, report.message
+
+
+def test_fallback_keeps_the_valid_part_of_the_plan() -> None:
+    heights = flat()
+    # Update the whole tree (a depth bound would leave deep goal stances unchecked).
+    p = planner(heights, OnlineParams.from_section({"max_depth": 100}))
+    plan = p.replan(START, None, snapshot(heights), iterations=3000)
+    assert plan.kind == "goal" and plan.n_steps >= 5
+    # The goal is now walled off by holes and nothing is unknown: no goal, no frontier;
+    # a block on footstep 5 cuts the plan.
+    walled = with_band(heights, 2.0, 3.0, -np.inf)
+    third = plan.poses[5]
+    cut = with_band(walled, third[0] - 0.02, third[0] + 0.02, 0.5, third[1] - 0.02,
+                    third[1] + 0.02)
+    again = p.replan(next_stance(plan), None, snapshot(cut), iterations=0)
+    assert again.kind == "fallback" and p.fallbacks == 1
+    assert 1 <= again.n_steps < plan.n_steps - 1
+    np.testing.assert_allclose(again.poses, plan.poses[1:again.poses.shape[0] + 1])
+
+
+def test_standstill_search_stops_at_the_first_subgoal() -> None:
+    heights = unknown_beyond(flat(), 1.0)
+    p = planner(heights)
+    plan = p.replan(START, None, snapshot(heights))
+    assert plan.kind == "frontier" and plan.time_s < ONLINE.standstill_budget
+
+
+def test_bad_online_parameters_are_rejected() -> None:
+    with pytest.raises(PlannerError, match="known_ratio"):
+        OnlineParams.from_section({"known_ratio": 1.5})
+    with pytest.raises(PlannerError, match="max_depth"):
+        OnlineParams.from_section({"max_depth": 0})
+    p = planner(flat())
+    with pytest.raises(PlannerError, match="shape"):
+        p.replan(START, 0.01, snapshot(flat(1.0, 1.0)))
