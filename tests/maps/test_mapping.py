@@ -1,0 +1,104 @@
+"""Elevation mapper (§4.2): seeding, per-cell median, fusion, moving obstacles, holes."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from stairkit.errors import MapError
+from stairkit.maps import ElevationMap
+from stairkit.maps.mapping import ElevationMapper, MappingParams
+
+RES = 0.02
+
+
+def mapper(**params: float) -> ElevationMapper:
+    return ElevationMapper((0.0, 0.0), (50, 50), RES, MappingParams(**params))  # type: ignore[arg-type]
+
+
+def cell_points(ix: int, iy: int, z: list[float], rng: np.random.Generator) -> np.ndarray:
+    """Points at heights ``z`` scattered inside cell (iy, ix)."""
+    heights = np.asarray(z, dtype=np.float64)
+    xy = (np.array([ix, iy]) + rng.uniform(0.05, 0.95, size=(heights.size, 2))) * RES
+    return np.column_stack([xy, heights])
+
+
+def test_starts_unknown_and_seed_copies_the_truth_around_the_feet() -> None:
+    m = mapper()
+    assert np.isnan(m.heights).all() and m.known_fraction == 0.0
+    truth = ElevationMap(np.full((50, 50), 0.3, dtype=np.float32), np.zeros(2), RES)
+    m.seed(truth, np.array([[0.5, 0.5]]), radius=0.2)
+    xs, ys = truth.cell_centers()
+    inside = (xs[None, :] - 0.5) ** 2 + (ys[:, None] - 0.5) ** 2 <= 0.2**2
+    assert (m.heights[inside] == np.float32(0.3)).all()
+    assert np.isnan(m.heights[~inside]).all()
+    with pytest.raises(MapError, match="shape"):
+        m.seed(ElevationMap(np.zeros((3, 3)), np.zeros(2), RES), np.zeros((1, 2)), 0.1)
+
+
+def test_cell_height_is_the_median_of_its_points() -> None:
+    rng = np.random.default_rng(0)
+    m = mapper()
+    # A tread cell with a few points spilled from the ground below its edge.
+    points = cell_points(10, 10, [0.16] * 7 + [0.0] * 3, rng)
+    points = np.vstack([points, cell_points(11, 10, [0.0] * 6 + [0.16] * 2, rng)])
+    assert m.integrate(points) == 2
+    assert m.heights[10, 10] == pytest.approx(0.16)
+    assert m.heights[10, 11] == pytest.approx(0.0)
+    assert np.isnan(m.heights[10, 12])
+
+
+def test_cells_with_too_few_points_are_not_updated() -> None:
+    rng = np.random.default_rng(1)
+    m = mapper(min_points=3)
+    m.integrate(np.vstack([cell_points(5, 5, [0.1, 0.1], rng), cell_points(6, 5, [0.2] * 3, rng)]))
+    assert np.isnan(m.heights[5, 5]) and m.heights[5, 6] == pytest.approx(0.2)
+
+
+def test_close_observations_are_averaged_and_far_ones_replace() -> None:
+    rng = np.random.default_rng(2)
+    m = mapper(fuse_tolerance=0.02, fuse_count=4)
+    values = [0.100, 0.104, 0.096, 0.102]
+    for v in values:
+        m.integrate(cell_points(3, 3, [v] * 5, rng))
+    assert m.heights[3, 3] == pytest.approx(np.mean(values), abs=1e-6)
+    assert m.counts[3, 3] == 4
+    # An obstacle appears (higher), then is removed (lower): each image replaces.
+    m.integrate(cell_points(3, 3, [0.5] * 5, rng))
+    assert m.heights[3, 3] == pytest.approx(0.5) and m.counts[3, 3] == 1
+    m.integrate(cell_points(3, 3, [0.1] * 5, rng))
+    assert m.heights[3, 3] == pytest.approx(0.1)
+
+
+def test_deep_floor_points_mark_holes_unless_a_surface_is_seen() -> None:
+    rng = np.random.default_rng(3)
+    m = mapper(hole_z=-1.0)
+    deep = np.vstack([cell_points(7, 7, [-6.0] * 3, rng), cell_points(8, 7, [-6.0] * 3, rng),
+                      cell_points(8, 7, [0.0] * 3, rng)])
+    m.integrate(deep)
+    assert m.heights[7, 7] == -np.inf
+    assert m.heights[7, 8] == pytest.approx(0.0)
+
+
+def test_points_outside_the_grid_or_not_finite_are_ignored() -> None:
+    m = mapper()
+    assert m.integrate(np.array([[-0.5, 0.1, 0.0], [0.1, 5.0, 0.0], [np.nan, 0.1, 0.0]])) == 0
+    assert np.isnan(m.heights).all()
+
+
+def test_snapshot_is_an_immutable_copy() -> None:
+    rng = np.random.default_rng(4)
+    m = mapper()
+    m.integrate(cell_points(1, 1, [0.2] * 3, rng))
+    snap = m.snapshot()
+    with pytest.raises(ValueError):
+        snap.heights[1, 1] = 0.0
+    m.integrate(cell_points(1, 1, [0.6] * 3, rng))
+    assert snap.heights[1, 1] == pytest.approx(0.2) and m.heights[1, 1] == pytest.approx(0.6)
+
+
+def test_bad_mapping_parameters_are_rejected() -> None:
+    with pytest.raises(MapError, match="min_points"):
+        MappingParams.from_section({"min_points": 0})
+    with pytest.raises(MapError, match="numbers"):
+        MappingParams.from_section({"fuse_count": "many"})
