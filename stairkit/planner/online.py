@@ -15,8 +15,10 @@ will reach at t_s^{j+1}, a map snapshot M_z^j and a time budget, it
    minimizing c(v) + g(v), eq. (24), with g = w_steps * distance to the goal disc / the
    longest catalogue step; else (§4.5) the part of the previous plan still valid.
 
-Swing and body tests read the snapshot with unknown cells free and known cells lowered
-by ``swing_tolerance`` (map noise); footstep heights read the raw snapshot.
+Swing and body tests read the snapshot with known cells lowered by ``swing_tolerance``
+(map noise); unknown cells are obstacles for stances whose z is known and free for those
+whose z is unspecified (:mod:`~stairkit.planner.online_kernel`). Footstep heights read the
+raw snapshot.
 """
 
 from __future__ import annotations
@@ -268,15 +270,16 @@ class OnlinePlanner:
         if heights.shape != self.clearance.shape:
             raise PlannerError(f"map snapshot shape {heights.shape} differs from the planner's "
                                f"{self.clearance.shape}")
-        collision = np.where(np.isnan(heights), -np.inf,
-                             heights - self.online.swing_tolerance).astype(np.float32)
+        strict = (heights - np.float32(self.online.swing_tolerance)).astype(np.float32)
+        optimistic = np.where(np.isnan(strict), np.float32(-np.inf), strict)
+        maps = (heights, strict, optimistic)
         previous = self._plan
-        reused, removed, previous = self._initialize(stance, heights, collision, previous)
+        reused, removed, previous = self._initialize(stance, maps, previous)
         tree = self.tree
         assert tree is not None
         standstill = budget is None and iterations is None
         limit = self.online.standstill_budget if standstill else budget
-        done = self._expand(heights, collision, limit, iterations, standstill, start)
+        done = self._expand(maps, limit, iterations, standstill, start)
         kind, best, n_frontier = self._select(tree)
         if kind == "stance":
             best = previous[-1] if previous else 0
@@ -292,7 +295,7 @@ class OnlinePlanner:
             iterations=done, tree_size=tree.size, reused=reused, removed=removed,
             frontier=n_frontier)
 
-    def _initialize(self, stance: Stance, heights: np.ndarray, collision: np.ndarray,
+    def _initialize(self, stance: Stance, maps: tuple[np.ndarray, np.ndarray, np.ndarray],
                     previous: list[int]) -> tuple[int, int, list[int]]:
         """Root the tree at ``stance`` (reusing the closest vertex's subtree) and update it.
 
@@ -335,7 +338,7 @@ class OnlinePlanner:
         p = self.problem
         x0, y0 = p.origin
         removed = int(update_vertices(
-            m, heights, collision, x0, y0, p.resolution, self.clearance, p.vector,
+            m, *maps, x0, y0, p.resolution, self.clearance, p.vector,
             self.online.known_ratio, self.online.height_tolerance, self.online.max_depth,
             tree.swg, tree.sup, tree.sup_foot, tree.parent, tree.cost, tree.apex, tree.alive,
             tree.flags, new_depth))
@@ -359,7 +362,7 @@ class OnlinePlanner:
             survived.append(new)
         return alive, removed, survived
 
-    def _expand(self, heights: np.ndarray, collision: np.ndarray, budget: float | None,
+    def _expand(self, maps: tuple[np.ndarray, np.ndarray, np.ndarray], budget: float | None,
                 iterations: int | None, standstill: bool, start: float) -> int:
         """Grow the tree for the rest of ``budget`` (from ``start``) or ``iterations``."""
         tree = self.tree
@@ -382,7 +385,7 @@ class OnlinePlanner:
                 todo = chunk
             t0 = time.perf_counter()
             ran = int(expand_online(
-                todo, heights, collision, p.origin[0], p.origin[1], p.resolution,
+                todo, *maps, p.origin[0], p.origin[1], p.resolution,
                 self.clearance, p.vector, self.online.known_ratio,
                 self.online.height_tolerance, p.prim_right, p.prim_left, self.rng, tree.swg,
                 tree.sup, tree.mid, tree.sup_foot, tree.parent, tree.first_child,

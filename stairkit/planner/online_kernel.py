@@ -16,10 +16,13 @@
   :func:`~stairkit.planner.rrtstar_kernel.expand_tree` with the on-line z and R1 of the
   candidate; a candidate with unspecified z is added as a leaf under ``v_near``.
 
-``heights`` is the raw snapshot M_z^j (NaN unknown) for footstep heights, ``collision``
-the map the swing and body tests read: unknown cells as ``-inf`` (free), known cells
-lowered by the swing tolerance (map noise). Vertices with unspecified z carry
-:data:`FLAG_UNKNOWN` in ``flags``.
+``heights`` is the raw snapshot M_z^j (NaN unknown) for footstep heights. The swing and
+body tests read known cells lowered by the swing tolerance (map noise) and unknown cells
+as follows: for a candidate whose z is known, ``strict`` (unknown cells stay NaN, which
+the reused kernels count as obstacles: a stance that can be executed never swings or
+stands over unseen ground); for a candidate whose z is unspecified, ``optimistic``
+(unknown cells free, ``-inf``: its footprint is partly unseen by definition). Vertices
+with unspecified z carry :data:`FLAG_UNKNOWN` in ``flags``.
 """
 
 from __future__ import annotations
@@ -95,9 +98,9 @@ def preorder(first_child: np.ndarray, next_sibling: np.ndarray, alive: np.ndarra
 
 
 @njit(cache=True)
-def update_vertices(m: int, heights: np.ndarray, collision: np.ndarray, x0: float, y0: float,
-                    res: float, clearance: np.ndarray, P: np.ndarray, n_bar: float,
-                    z_bar: float, kappa: int, swg: np.ndarray, sup: np.ndarray,
+def update_vertices(m: int, heights: np.ndarray, strict: np.ndarray, optimistic: np.ndarray,
+                    x0: float, y0: float, res: float, clearance: np.ndarray, P: np.ndarray,
+                    n_bar: float, z_bar: float, kappa: int, swg: np.ndarray, sup: np.ndarray,
                     sup_foot: np.ndarray, parent: np.ndarray, cost: np.ndarray,
                     apex: np.ndarray, alive: np.ndarray, flags: np.ndarray,
                     depth: np.ndarray) -> int:
@@ -124,6 +127,7 @@ def update_vertices(m: int, heights: np.ndarray, collision: np.ndarray, x0: floa
                 removed += 1
                 continue
             sup[v, 2] = z
+            collision = optimistic if status == Z_UNKNOWN else strict
             h = step_apex(collision, x0, y0, res, P, swg[p], sup[p], sup_foot[p], sup[v])
             if h < 0.0:
                 alive[v] = 0
@@ -167,10 +171,11 @@ def rebuild_index(m: int, parent: np.ndarray, alive: np.ndarray, flags: np.ndarr
 
 
 @njit(cache=True)
-def expand_online(n_iter: int, heights: np.ndarray, collision: np.ndarray, x0: float,
-                  y0: float, res: float, clearance: np.ndarray, P: np.ndarray, n_bar: float,
-                  z_bar: float, prim_right: np.ndarray, prim_left: np.ndarray,
-                  rng: np.ndarray, swg: np.ndarray, sup: np.ndarray, mid: np.ndarray,
+def expand_online(n_iter: int, heights: np.ndarray, strict: np.ndarray,
+                  optimistic: np.ndarray, x0: float, y0: float, res: float,
+                  clearance: np.ndarray, P: np.ndarray, n_bar: float, z_bar: float,
+                  prim_right: np.ndarray, prim_left: np.ndarray, rng: np.ndarray,
+                  swg: np.ndarray, sup: np.ndarray, mid: np.ndarray,
                   sup_foot: np.ndarray, parent: np.ndarray, first_child: np.ndarray,
                   next_sibling: np.ndarray, cost: np.ndarray, apex: np.ndarray,
                   alive: np.ndarray, flags: np.ndarray, sup_head: np.ndarray,
@@ -207,11 +212,12 @@ def expand_online(n_iter: int, heights: np.ndarray, collision: np.ndarray, x0: f
         cand[1] = cy
         cand[2] = cz
         cand[3] = cyaw
+        unknown = status == Z_UNKNOWN
+        collision = optimistic if unknown else strict
         h_best = step_apex(collision, x0, y0, res, P, swg[near], sup[near], foot, cand)
         if h_best < 0.0:
             counts[4 - int(h_best)] += 1
             continue
-        unknown = status == Z_UNKNOWN
         best = near
         c_best = cost[near] + edge_cost(P, clearance, x0, y0, res, swg[near, 2], cx, cy, cz)
         if not unknown:
@@ -243,7 +249,7 @@ def expand_online(n_iter: int, heights: np.ndarray, collision: np.ndarray, x0: f
                 q += 1
             for j in range(q):
                 v = buf_index[j]
-                h = step_apex(collision, x0, y0, res, P, swg[v], sup[v], foot, cand)
+                h = step_apex(strict, x0, y0, res, P, swg[v], sup[v], foot, cand)
                 if h >= 0.0:
                     best = v
                     c_best = buf_value[j]
@@ -270,7 +276,7 @@ def expand_online(n_iter: int, heights: np.ndarray, collision: np.ndarray, x0: f
         flags[new] = 0
         grid_insert(sup_head, sup_next, sup_cell, geo, new, cx, cy)
         grid_insert(mid_head, mid_next, mid_cell, geo, new, mid[new, 0], mid[new, 1])
-        _rewire(new, collision, x0, y0, res, clearance, P, swg, sup, mid, sup_foot, parent,
+        _rewire(new, strict, x0, y0, res, clearance, P, swg, sup, mid, sup_foot, parent,
                 first_child, next_sibling, cost, apex, alive, sup_head, sup_next, sup_cell,
                 mid_head, mid_next, mid_cell, geo, buf_index, buf_child, stack, counts)
     return n_iter

@@ -1,0 +1,127 @@
+"""On-line walk of §4: depth camera, and whole walks on small worlds (kinematic mode)."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+
+from stairkit.cli.pipeline import prepare_world
+from stairkit.errors import InputError
+from stairkit.maps import rasterize
+from stairkit.planner.checker import check_plan
+from stairkit.planner.footsteps import FootstepPlan, Swing
+from stairkit.planner.swing import swing_points
+from stairkit.scene import build_scene
+from stairkit.sim.online import run_online_walk
+from stairkit.sim.rgbd import CameraParams, DepthCamera, depth_to_points
+
+DATA = Path(__file__).resolve().parents[1] / "data"
+ITERATIONS = 2000  # per planner invocation: deterministic walks
+
+
+def scene_data(world: str) -> tuple[mujoco.MjModel, mujoco.MjData, object]:
+    prepared = prepare_world(DATA / world)
+    scene = build_scene(prepared.emap, prepared.robot, prepared.world.start, name="t")
+    model = scene.model()
+    data = mujoco.MjData(model)
+    data.qpos[:] = scene.start_qpos
+    mujoco.mj_forward(model, data)
+    return model, data, prepared
+
+
+def on_truth(plan: FootstepPlan, truth: object) -> FootstepPlan:
+    """``plan`` with z (and swings) from the true map: the footsteps as the world has them."""
+    poses = plan.poses().copy()
+    iy, ix = truth.cell_index(poses[:, 0], poses[:, 1])  # type: ignore[attr-defined]
+    poses[:, 2] = truth.heights[iy, ix]  # type: ignore[attr-defined]
+    steps = tuple(replace(f, z=float(z)) for f, z in zip(plan.footsteps, poses[:, 2]))
+    swings = tuple(Swing(s.from_index, s.to_index, s.apex,
+                         swing_points(poses[s.from_index], poses[s.to_index], s.apex)[0])
+                   for s in plan.swings)
+    return replace(plan, footsteps=steps, swings=swings)
+
+
+def test_depth_to_points_of_a_camera_looking_down() -> None:
+    depth = np.full((4, 6), 2.0)
+    points = depth_to_points(depth, 90.0, np.array([1.0, 2.0, 2.0]), np.eye(3))
+    np.testing.assert_allclose(points[..., 2], 0.0, atol=1e-12)
+    # 90 degrees vertical field of view: the image spans +-2 m at 2 m in y.
+    assert points[0, 0, 1] == pytest.approx(2.0 + 2.0 * (2 - 0.5) / 2, abs=1e-9)
+    assert points[..., 0].mean() == pytest.approx(1.0)
+    assert points[..., 1].mean() == pytest.approx(2.0)
+
+
+def test_raycast_camera_sees_only_the_terrain_levels() -> None:
+    model, data, prepared = scene_data("stairs_small.yaml")
+    camera = DepthCamera(model, "head_camera", CameraParams(noise=None, backend="raycast",
+                                                            normal_min_z=0.0))
+    points = camera.points(data)
+    assert len(points) > 1000
+    levels = np.array([0.0, 0.08, 0.16, 0.24])
+    # Every point lies on a tread or on a riser between two levels: never on the robot.
+    assert points[:, 2].min() > -1e-6 and points[:, 2].max() < 0.24 + 1e-6
+    horizontal = DepthCamera(model, "head_camera", CameraParams(noise=None, backend="raycast"))
+    tops = horizontal.points(data)
+    assert np.abs(tops[:, 2, None] - levels).min(axis=1).max() < 1e-6
+    assert 0 < len(tops) < len(points)
+
+
+def test_renderer_and_raycast_give_the_same_depth() -> None:
+    model, data, _ = scene_data("stairs_small.yaml")
+    raycast = DepthCamera(model, "head_camera", CameraParams(noise=None, backend="raycast"))
+    try:
+        renderer = DepthCamera(model, "head_camera",
+                               CameraParams(noise=None, backend="renderer"))
+    except Exception as exc:  # no OpenGL here: only the raycast backend can be compared
+        pytest.skip(f"no offscreen OpenGL ({exc})")
+    a, b = raycast.depth(data), renderer.depth(data)
+    assert (np.isfinite(a) == np.isfinite(b)).mean() > 0.99
+    both = np.isfinite(a) & np.isfinite(b)
+    assert np.abs(a - b)[both].max() < 1e-3
+
+
+def test_walk_on_flat_ground_reaches_the_goal_with_feasible_steps() -> None:
+    prepared = prepare_world(DATA / "flat_small.yaml")
+    walk = run_online_walk(prepared, prepared.robot, iterations=ITERATIONS)
+    world, robot = prepared.world, prepared.robot
+    assert walk.reached_goal and walk.executed.n_steps >= 4
+    assert walk.replans >= walk.executed.n_steps
+    assert len(walk.replan_time_s) == walk.replans and walk.plan_kinds[0] == "frontier"
+    report = check_plan(on_truth(walk.executed, prepared.emap), prepared.emap, robot.planner,
+                        tuple(world.goal.center), world.goal.radius, robot.foot_size)
+    assert report.ok, report.message
+    np.testing.assert_allclose(walk.executed.poses()[:, 2], 0.0, atol=0.01)
+    assert walk.qpos.shape == (len(walk.time), mujoco.MjModel.from_xml_string(walk.mjcf).nq)
+    known = np.isfinite(walk.final_map.heights)
+    assert known.mean() > 0.5
+    assert np.abs(walk.final_map.heights[known]).max() < 0.02
+
+
+def test_walk_around_a_block_that_appears_in_front_of_the_robot() -> None:
+    prepared = prepare_world(DATA / "online_block.yaml")
+    walk = run_online_walk(prepared, prepared.robot, iterations=ITERATIONS)
+    world, robot = prepared.world, prepared.robot
+    assert walk.reached_goal
+    after = rasterize(world, at=1e9)
+    report = check_plan(on_truth(walk.executed, after), after, robot.planner,
+                        tuple(world.goal.center), world.goal.radius, robot.foot_size)
+    assert report.ok, report.message
+    # The straight line is blocked: the robot went around the block's ends (|y| > 0.6).
+    assert np.abs(walk.executed.poses()[:, 1]).max() > 0.6
+    # The block is in the map.
+    heights = walk.final_map.heights
+    xs, ys = walk.final_map.cell_centers()
+    block = (xs[None, :] > 1.02) & (xs[None, :] < 1.38) & (np.abs(ys[:, None]) < 0.58)
+    seen = block & np.isfinite(heights)
+    assert seen.sum() > 0.5 * block.sum()
+    np.testing.assert_allclose(heights[seen], 0.5, atol=0.02)
+
+
+def test_unknown_mode_is_rejected() -> None:
+    prepared = prepare_world(DATA / "flat_small.yaml")
+    with pytest.raises(InputError, match="kinematic"):
+        run_online_walk(prepared, prepared.robot, mode="physics")
