@@ -19,6 +19,7 @@ from typing import Any
 
 import mujoco
 import numpy as np
+import pinocchio as pin
 
 from stairkit.control.controller import ControllerOptions
 from stairkit.control.reference import SUPPORT_DOUBLE, SUPPORT_LEFT, SUPPORT_RIGHT, WalkReference
@@ -55,7 +56,18 @@ class OnlineWalk:
         final_map: The reconstructed map.
         mjcf: Scene XML at the start (replay.npz).
         mode: ``kinematic``.
-        time: (T,) sample times [s]; qpos (T, nq); com, zmp, com_ref, zmp_ref (T, 3).
+        time: (T,) sample times [s]; qpos (T, nq) MuJoCo configurations.
+        com: (T, 3) CoM of the robot's configuration [m].
+        zmp: (T, 3) ZMP (the IS-MPC one: kinematic mode) [m].
+        com_ref: (T, 3) IS-MPC CoM [m].
+        zmp_ref: (T, 3) IS-MPC ZMP [m].
+        soles: (T, 2, 4) left and right sole (x, y, z, yaw) of the configuration [m, rad].
+        force: (T, 3) ground reaction force: zero (kinematic mode, as
+            :class:`stairkit.sim.metrics.SimulationResult`).
+        landing_errors: (steps,) distance from each landed sole to its footstep [m].
+
+    ``write_replay_npz`` and ``write_trajectory_ply`` of :mod:`stairkit.export.replay_files`
+    accept it in place of a :class:`~stairkit.sim.metrics.SimulationResult`.
     """
 
     executed: FootstepPlan
@@ -72,6 +84,9 @@ class OnlineWalk:
     zmp: np.ndarray
     com_ref: np.ndarray
     zmp_ref: np.ndarray
+    soles: np.ndarray
+    force: np.ndarray
+    landing_errors: np.ndarray
 
 
 class _Scene:
@@ -153,7 +168,9 @@ class _Walker:
         self.events = sorted(float(e.at) for e in world.events)
         self.t = 0.0
         self.next_shot = 0.0
-        self.rec: dict[str, list[np.ndarray]] = {"qpos": [], "com": [], "zmp": []}
+        self.rec: dict[str, list[np.ndarray]] = {k: [] for k in ("qpos", "com", "com_ref",
+                                                                  "zmp", "soles")}
+        self._pdata = self.rmodel.model.createData()
         self.look()
 
     def look(self) -> None:
@@ -169,8 +186,16 @@ class _Walker:
             self.look()
             self.next_shot += self.period
         self.rec["qpos"].append(self.scene.data.qpos.copy())
-        self.rec["com"].append(np.asarray(com, dtype=np.float64))
+        self.rec["com_ref"].append(np.asarray(com, dtype=np.float64))
         self.rec["zmp"].append(np.asarray(zmp, dtype=np.float64))
+        self.rec["com"].append(pin.centerOfMass(self.rmodel.model, self._pdata, self.q).copy())
+        pin.framesForwardKinematics(self.rmodel.model, self._pdata, self.q)
+        soles = np.empty((2, 4))
+        for i, frame in enumerate((self.rmodel.left_sole, self.rmodel.right_sole)):
+            placement = self._pdata.oMf[frame]
+            soles[i, :3] = placement.translation
+            soles[i, 3] = np.arctan2(placement.rotation[1, 0], placement.rotation[0, 0])
+        self.rec["soles"].append(soles)
         self.t += dt
 
     def walk(self, reference: WalkReference, target: np.ndarray) -> None:
@@ -185,7 +210,7 @@ class _Walker:
     def hold(self, duration: float) -> None:
         """Stand still for ``duration`` [s] (looking, mapping, applying events)."""
         dt = self.rmodel.control.control_period
-        com = self.rec["com"][-1] if self.rec["com"] else np.full(3, np.nan)
+        com = self.rec["com_ref"][-1] if self.rec["com_ref"] else np.full(3, np.nan)
         zmp = self.rec["zmp"][-1] if self.rec["zmp"] else np.full(3, np.nan)
         for _ in range(max(1, round(duration / dt))):
             self._tick(dt, com, zmp)
@@ -238,7 +263,7 @@ def run_online_walk(prepared: Any, robot: Any, mode: str = "kinematic",
     support = 0 if feet.support == "left" else 1
     poses = {0: np.array(feet.left), 1: np.array(feet.right)}
     stance = Stance(poses[1 - support], poses[support], support)
-    walked, apexes = [stance.swing, stance.support], []
+    walked, apexes, landing = [stance.swing, stance.support], [], []
     goal = (np.asarray(world.goal.center, dtype=np.float64), float(world.goal.radius))
     plan = planner.replan(stance, budget, walker.mapper.snapshot(), iterations)
     replan_s, kinds = [plan.time_s], [plan.kind]
@@ -280,6 +305,8 @@ def run_online_walk(prepared: Any, robot: Any, mode: str = "kinematic",
             states.append(state)
             state = mpc.step(state, k).next_state
         walker.walk(_reference(mpc, fplan, range(k0, k1), states, delta), plan.subgoal[:3])
+        landed = walker.rec["soles"][-1][plan.first_foot]
+        landing.append(float(np.linalg.norm(landed[:3] - plan.poses[2, :3])))
         walked.append(plan.poses[2].copy())
         apexes.append(float(plan.apexes[0]))
         stance, plan, at_rest = next_stance, new_plan, stopping
@@ -292,12 +319,12 @@ def run_online_walk(prepared: Any, robot: Any, mode: str = "kinematic",
     result = {"success": reached, "cost": float(len(apexes)), "replans": len(replan_s),
               "time_s": float(np.sum(replan_s)), "steps": len(apexes)}
     executed = build_plan(planner.problem, walked, 1 - support, apexes, timing, meta, result)
-    rec = walker.rec
-    qpos = np.array(rec["qpos"])
-    com, zmp = np.array(rec["com"]), np.array(rec["zmp"])
+    rec = {k: np.array(v) for k, v in walker.rec.items()}
+    n = len(rec["qpos"])
     return OnlineWalk(
         executed=executed, reached_goal=reached, replans=len(replan_s),
         replan_time_s=np.array(replan_s), plan_kinds=tuple(kinds),
         final_map=walker.mapper.snapshot(), mjcf=walker.mjcf, mode=mode,
-        time=np.arange(len(qpos)) * walker.rmodel.control.control_period, qpos=qpos,
-        com=com, zmp=zmp, com_ref=com.copy(), zmp_ref=zmp.copy())
+        time=np.arange(n) * walker.rmodel.control.control_period, qpos=rec["qpos"],
+        com=rec["com"], zmp=rec["zmp"], com_ref=rec["com_ref"], zmp_ref=rec["zmp"].copy(),
+        soles=rec["soles"], force=np.zeros((n, 3)), landing_errors=np.array(landing))

@@ -11,6 +11,7 @@ import pytest
 
 from stairkit.cli.pipeline import prepare_world
 from stairkit.errors import InputError
+from stairkit.export.replay_files import read_replay_npz, write_replay_npz
 from stairkit.maps import rasterize
 from stairkit.planner.checker import check_plan
 from stairkit.planner.footsteps import FootstepPlan, Swing
@@ -84,7 +85,7 @@ def test_renderer_and_raycast_give_the_same_depth() -> None:
     assert np.abs(a - b)[both].max() < 1e-3
 
 
-def test_walk_on_flat_ground_reaches_the_goal_with_feasible_steps() -> None:
+def test_walk_on_flat_ground_reaches_the_goal_with_feasible_steps(tmp_path: Path) -> None:
     prepared = prepare_world(DATA / "flat_small.yaml")
     walk = run_online_walk(prepared, prepared.robot, iterations=ITERATIONS)
     world, robot = prepared.world, prepared.robot
@@ -99,6 +100,13 @@ def test_walk_on_flat_ground_reaches_the_goal_with_feasible_steps() -> None:
     known = np.isfinite(walk.final_map.heights)
     assert known.mean() > 0.5
     assert np.abs(walk.final_map.heights[known]).max() < 0.02
+    # Kinematic mode: the soles land on the footsteps; the CoM follows IS-MPC.
+    assert walk.landing_errors.shape == (walk.executed.n_steps,)
+    assert walk.landing_errors.max() < 0.01
+    assert np.abs(walk.com - walk.com_ref).max() < 0.03
+    write_replay_npz(tmp_path / "replay.npz", walk.mjcf, walk)
+    replay = read_replay_npz(tmp_path / "replay.npz")
+    assert replay.mode == "kinematic" and replay.qpos.shape == walk.qpos.shape
 
 
 def test_walk_around_a_block_that_appears_in_front_of_the_robot() -> None:
