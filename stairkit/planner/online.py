@@ -53,6 +53,8 @@ __all__ = ["OnlineParams", "Stance", "OnlinePlan", "OnlinePlanner", "PLAN_KINDS"
 #: plan (fallback of §4.5), or nothing beyond the stance.
 PLAN_KINDS = ("goal", "frontier", "fallback", "stance")
 _CHUNK_MIN, _CHUNK_MAX = 32, 65536
+#: Time kept from the budget for the retrieval after the expansion [s].
+_RESERVE_S = 0.01
 
 
 @dataclass(frozen=True)
@@ -279,6 +281,8 @@ class OnlinePlanner:
         assert tree is not None
         standstill = budget is None and iterations is None
         limit = self.online.standstill_budget if standstill else budget
+        if limit is not None:
+            limit -= min(_RESERVE_S, 0.05 * limit)  # retrieval after the expansion
         done = self._expand(maps, limit, iterations, standstill, start)
         kind, best, n_frontier = self._select(tree)
         if kind == "stance":

@@ -53,6 +53,8 @@ class OnlineWalk:
         replans: Planner invocations.
         replan_time_s: (replans,) wall time of each invocation [s].
         plan_kinds: Kind of each invocation's plan (goal, frontier, fallback, stance).
+        standstill: Whether each invocation searched standing still (no time limit but
+            ``standstill_budget``) rather than within one step.
         final_map: The reconstructed map.
         mjcf: Scene XML at the start (replay.npz).
         mode: ``kinematic``.
@@ -75,6 +77,7 @@ class OnlineWalk:
     replans: int
     replan_time_s: np.ndarray
     plan_kinds: tuple[str, ...]
+    standstill: tuple[bool, ...]
     final_map: ElevationMap
     mjcf: str
     mode: str
@@ -266,7 +269,7 @@ def run_online_walk(prepared: Any, robot: Any, mode: str = "kinematic",
     walked, apexes, landing = [stance.swing, stance.support], [], []
     goal = (np.asarray(world.goal.center, dtype=np.float64), float(world.goal.radius))
     plan = planner.replan(stance, budget, walker.mapper.snapshot(), iterations)
-    replan_s, kinds = [plan.time_s], [plan.kind]
+    replan_s, kinds, still = [plan.time_s], [plan.kind], [False]
     state: MpcState | None = None
     at_rest, reached = True, False
     for _ in range(max_steps):
@@ -278,6 +281,7 @@ def run_online_walk(prepared: Any, robot: Any, mode: str = "kinematic",
                                   walker.mapper.snapshot(), iterations)
             replan_s.append(plan.time_s)
             kinds.append(plan.kind)
+            still.append(standstill)
             walker.hold(max(plan.time_s, sum(timing)))
             if plan.n_steps == 0 and standstill:
                 break
@@ -292,6 +296,7 @@ def run_online_walk(prepared: Any, robot: Any, mode: str = "kinematic",
                                       iterations)
             replan_s.append(new_plan.time_s)
             kinds.append(new_plan.kind)
+            still.append(False)
         fplan = _gait_plan(planner, plan, new_plan, timing)
         step_gait = gait if at_rest else replace(gait, extra={**gait.extra, "initial_rest": 0.0})
         mpc = IsMpc(fplan, replace(robot, gait=step_gait))
@@ -323,7 +328,7 @@ def run_online_walk(prepared: Any, robot: Any, mode: str = "kinematic",
     n = len(rec["qpos"])
     return OnlineWalk(
         executed=executed, reached_goal=reached, replans=len(replan_s),
-        replan_time_s=np.array(replan_s), plan_kinds=tuple(kinds),
+        replan_time_s=np.array(replan_s), plan_kinds=tuple(kinds), standstill=tuple(still),
         final_map=walker.mapper.snapshot(), mjcf=walker.mjcf, mode=mode,
         time=np.arange(n) * walker.rmodel.control.control_period, qpos=rec["qpos"],
         com=rec["com"], zmp=rec["zmp"], com_ref=rec["com_ref"], zmp_ref=rec["zmp"].copy(),
