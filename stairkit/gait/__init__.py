@@ -12,10 +12,10 @@ from stairkit.gait.model import LipModel, max_zmp_velocity
 from stairkit.gait.mpc_cvxpy import CvxpyMpc, build_mpc, solve_mpc
 from stairkit.gait.mpc_fast import FastMpc
 from stairkit.gait.schedule import MpcSchedule, TickData
-from stairkit.gait.timeline import DEFAULT_INITIAL_REST, DEFAULT_REST, Phase, Timeline, anglin
+from stairkit.gait.timeline import Phase, Timeline, anglin
 
 __all__ = [
-    "BalanceReport", "CvxpyMpc", "DEFAULT_INITIAL_REST", "DEFAULT_REST", "FastMpc", "Gait",
+    "BalanceReport", "CvxpyMpc", "FastMpc", "Gait",
     "IsMpc", "LipModel", "METHODS", "MpcInput", "MpcSchedule", "MpcState", "Phase", "TickData",
     "Timeline", "anglin", "build_mpc", "check_balance", "generate_gait", "max_zmp_velocity",
     "pyramid_margins", "solve_mpc",

@@ -30,13 +30,8 @@ from stairkit.errors import GaitError
 from stairkit.planner.footsteps import FootstepPlan
 from stairkit.robot.params import GaitParams
 
-__all__ = ["Phase", "Timeline", "anglin", "DEFAULT_REST", "DEFAULT_INITIAL_REST"]
+__all__ = ["Phase", "Timeline", "anglin"]
 
-#: Default rest tail after the last double support [s] (``gait.rest`` overrides it).
-DEFAULT_REST = 2.0
-#: Default rest before the box starts sliding towards the first support foot [s]
-#: (``gait.initial_rest`` overrides it).
-DEFAULT_INITIAL_REST = 0.6
 
 _SINGLE, _DOUBLE = "single", "double"
 
@@ -146,19 +141,13 @@ class Timeline:
     def from_plan(cls, plan: FootstepPlan, gait: GaitParams) -> Timeline:
         """Timeline of ``plan`` with the durations of ``gait``.
 
-        ``gait.extra`` may hold ``initial_rest`` and ``rest`` [s] (defaults
-        :data:`DEFAULT_INITIAL_REST`, :data:`DEFAULT_REST`).
+        The rests before the first and after the last step are ``gait.initial_rest`` and
+        ``gait.rest`` [s].
 
         Raises:
             GaitError: On a non-positive duration or a plan whose swings do not match.
         """
-        extra = gait.extra
-        try:
-            rest = float(extra.get("rest", DEFAULT_REST))
-            initial = float(extra.get("initial_rest", DEFAULT_INITIAL_REST))
-        except (TypeError, ValueError) as exc:
-            raise GaitError(f"gait.rest / gait.initial_rest: expected numbers ({exc})") from exc
-        return cls(plan, gait.single_support, gait.double_support, initial, rest)
+        return cls(plan, gait.single_support, gait.double_support, gait.initial_rest, gait.rest)
 
     # ------------------------------------------------------------------ phases
     def _build_segments(self) -> list[_Segment]:

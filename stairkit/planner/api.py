@@ -35,7 +35,7 @@ def _clearance_array(clearance: Any) -> np.ndarray | None:
 
 def solve_problem(problem: PlanningProblem, budget: float | None = None,
                   iterations: int | None = None, seed: int = 0,
-                  timing: tuple[float, float] = (0.6, 0.4), planner: str = "rrtstar",
+                  timing: tuple[float, ...] = (0.6, 0.4, 1.0), planner: str = "rrtstar",
                   meta: dict[str, Any] | None = None) -> PlanOutcome:
     """Solve a built problem with RRT* (paper §3.2) or the weighted A* of §5.
 
@@ -44,7 +44,8 @@ def solve_problem(problem: PlanningProblem, budget: float | None = None,
         budget: Wall-time budget [s] (used when ``iterations`` is None).
         iterations: Exact iteration (RRT*) or expansion (A*) count: deterministic.
         seed: Random seed (RRT* only).
-        timing: (T_ss, T_ds) of the gait [s], for the footstep times.
+        timing: (T_ss, T_ds, T_first) of the gait [s], for the footstep times (see
+            :func:`~stairkit.planner.outcome.build_plan`).
         planner: ``rrtstar`` or ``astar``.
         meta: ``world``, ``world_sha256``, ``robot`` written into the plan.
 
@@ -102,7 +103,7 @@ def plan_footsteps(emap: Any, clearance: Any, start_swing: tuple[float, float, f
                    goal_center: tuple[float, float], goal_radius: float,
                    params: PlannerParams, criterion: str = "steps",
                    budget: float | None = None, iterations: int | None = None, seed: int = 0,
-                   timing: tuple[float, float] = (0.6, 0.4), *,
+                   timing: tuple[float, ...] = (0.6, 0.4, 1.0), *,
                    foot_size: tuple[float, float], planner: str = "rrtstar",
                    meta: dict[str, Any] | None = None) -> PlanOutcome:
     """Plan footsteps from an initial stance to a goal disc.
@@ -120,7 +121,7 @@ def plan_footsteps(emap: Any, clearance: Any, start_swing: tuple[float, float, f
         budget: Wall-time budget [s] (default ``params.budget`` when iterations is None).
         iterations: Exact iteration count (deterministic run).
         seed: Random seed.
-        timing: (T_ss, T_ds) of the gait [s].
+        timing: (T_ss, T_ds, T_first) of the gait [s].
         foot_size: Sole (length, width) [m].
         planner: ``rrtstar`` or ``astar``.
         meta: ``world``, ``world_sha256``, ``robot`` written into the plan.
@@ -197,6 +198,7 @@ def plan_world(world: Any, robot: Any, emap: Any, clearance: Any, criterion: str
     return plan_footsteps(
         emap, clearance, swing_pose, support_pose, support, tuple(world.goal.center),
         float(world.goal.radius), params, criterion, budget, iterations, int(seed),
-        (robot.gait.single_support, robot.gait.double_support), foot_size=robot.foot_size,
+        (robot.gait.single_support, robot.gait.double_support, robot.gait.first_lift),
+        foot_size=robot.foot_size,
         planner=planner, meta=meta,
     )

@@ -1,8 +1,9 @@
 """Planner outcomes: the retrieved branch turned into a :class:`FootstepPlan` (eq. (8)).
 
-Footstep ``k`` of a plan is lifted at ``t = k * (T_ss + T_ds)``; swing ``j`` is sampled at
-:data:`~stairkit.planner.swing.SWING_SAMPLES` equally spaced times of its single support
-phase, both ends included, with the apex the planner found for that edge.
+Footstep ``k`` of a plan is lifted at ``t = T_first + k * (T_ss + T_ds)``, where
+``T_first`` is the gait's initial rest plus one double support (docs/gait.md); swing ``j``
+is sampled at :data:`~stairkit.planner.swing.SWING_SAMPLES` equally spaced times of its
+single support phase, both ends included, with the apex the planner found for that edge.
 """
 
 from __future__ import annotations
@@ -105,7 +106,7 @@ def tree_drawing(tree: TreeArrays) -> TreeDrawing:
 
 
 def build_plan(problem: PlanningProblem, poses: list[np.ndarray], first_foot: int,
-               apexes: list[float], timing: tuple[float, float], meta: dict[str, Any],
+               apexes: list[float], timing: tuple[float, ...], meta: dict[str, Any],
                result: dict[str, Any]) -> FootstepPlan:
     """Assemble a footstep plan.
 
@@ -114,14 +115,17 @@ def build_plan(problem: PlanningProblem, poses: list[np.ndarray], first_foot: in
         poses: Footsteps (x, y, z, yaw) in order, the initial swing and support first.
         first_foot: Foot of ``poses[0]`` (0 left, 1 right); feet alternate.
         apexes: Apex of swing j (from ``poses[j]`` to ``poses[j + 2]``).
-        timing: (T_ss, T_ds) [s].
+        timing: (T_ss, T_ds, T_first) [s]: single and double support durations and the
+            time the first swing foot lifts (the gait's initial rest plus one double
+            support; 0 if omitted). Footstep ``k`` is lifted at ``T_first + k (T_ss + T_ds)``.
         meta: ``world``, ``world_sha256``, ``robot`` and ``planner`` entries.
         result: The ``result`` block (success, cost, iterations, ...).
     """
     t_ss, t_ds = float(timing[0]), float(timing[1])
+    t_first = float(timing[2]) if len(timing) > 2 else 0.0
     steps = tuple(
         Footstep(FOOT_NAMES[(first_foot + k) % 2], float(p[0]), float(p[1]), float(p[2]),
-                 float(p[3]), k * (t_ss + t_ds))
+                 float(p[3]), t_first + k * (t_ss + t_ds))
         for k, p in enumerate(poses)
     )
     swings = []
@@ -131,7 +135,8 @@ def build_plan(problem: PlanningProblem, poses: list[np.ndarray], first_foot: in
     return FootstepPlan(
         world=str(meta.get("world", "")), world_sha256=str(meta.get("world_sha256", "")),
         robot=str(meta.get("robot", "")), planner=dict(meta.get("planner", {})),
-        result=dict(result), timing={"single_support_s": t_ss, "double_support_s": t_ds},
+        result=dict(result),
+        timing={"single_support_s": t_ss, "double_support_s": t_ds, "first_lift_s": t_first},
         footsteps=steps, swings=tuple(swings),
         extra={"goal": {"center": list(problem.goal_center), "radius": problem.goal_radius}},
     )

@@ -115,6 +115,8 @@ class GaitParams:
         beta: Weight of the ZMP-to-box-centre term of the cost.
         horizon: Control horizon C [samples].
         delta: Sampling time delta [s].
+        initial_rest: Standing still at the start, before the moving box first slides [s].
+        rest: Standing still after the last step [s].
         extra: Any further keys of the gait block, untouched.
     """
 
@@ -126,6 +128,8 @@ class GaitParams:
     beta: float
     horizon: int
     delta: float
+    initial_rest: float = 0.6
+    rest: float = 2.0
     extra: dict[str, Any] = field(default_factory=dict)
 
     @property
@@ -137,6 +141,15 @@ class GaitParams:
     def step_duration(self) -> float:
         """Duration of one step T_s = T_ss + T_ds [s]."""
         return self.single_support + self.double_support
+
+    @property
+    def first_lift(self) -> float:
+        """Time the first swing foot lifts: initial rest plus the first double support [s]."""
+        return self.initial_rest + self.double_support
+
+    def lift_time(self, k: int) -> float:
+        """Start time [s] of the step that lifts footstep ``k`` (``footsteps[k].t``)."""
+        return self.first_lift + k * self.step_duration
 
 
 @dataclass(frozen=True)
@@ -310,6 +323,8 @@ def _gait_params(source: str, data: Any) -> GaitParams:
         raise RobotError(f"{source}: gait: expected a mapping")
     nums = {k: _number(source, "gait", data, k, True) for k in
             ("eta", "gravity", "single_support", "double_support", "beta", "delta")}
+    for key, default in (("initial_rest", 0.6), ("rest", 2.0)):
+        nums[key] = _number(source, "gait", {key: data.get(key, default)}, key, False)
     box = _number_list(source, "gait.box_size", data.get("box_size"), 3)
     if min(box) <= 0:
         raise RobotError(f"{source}: gait.box_size: expected positive sizes, got {box}")

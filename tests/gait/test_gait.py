@@ -57,7 +57,7 @@ def test_step_too_long_for_v_max_names_the_step(robot):
 
 
 def test_infeasible_start_names_time(robot):
-    hurried = _with_gait(robot, extra={**robot.gait.extra, "initial_rest": 0.0})
+    hurried = _with_gait(robot, initial_rest=0.0)
     with pytest.raises(GaitError, match=r"initial double support at t = 0\.00 s: IS-MPC QP "
                        "infeasible"):
         generate_gait(straight_walk(), hurried)

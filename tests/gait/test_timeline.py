@@ -20,11 +20,11 @@ def test_phase_sequence_and_durations(robot):
     plan = straight_walk(n_steps=4)
     tl = Timeline.from_plan(plan, robot.gait)
     g = robot.gait
-    t0 = g.extra["initial_rest"]
+    t0 = g.initial_rest
     n_steps = len(plan.footsteps) - 2
     assert tl.duration == pytest.approx(t0 + g.double_support
                                         + n_steps * (g.single_support + g.double_support)
-                                        + g.extra["rest"])
+                                        + g.rest)
     kinds = [(p.kind, p.step) for p in tl.phases()]
     assert kinds[:3] == [("double", -1), ("double", -1), ("single", 0)]
     assert kinds[-1] == ("double", n_steps - 1)

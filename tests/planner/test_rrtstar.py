@@ -94,7 +94,7 @@ def test_plans_satisfy_the_checker_and_start_at_the_start_stance() -> None:
     np.testing.assert_array_equal(plan.poses()[1], pb.start_support)
     assert plan.footsteps[0].foot == "left" and plan.footsteps[1].foot == "right"
     assert outcome.cost == plan.n_steps
-    assert [f.t for f in plan.footsteps[:3]] == [0.0, 1.0, 2.0]
+    assert [f.t for f in plan.footsteps[:3]] == [1.0, 2.0, 3.0]  # T_first + k T_s
 
 
 def test_minimizing_height_keeps_to_the_flat_route() -> None:
