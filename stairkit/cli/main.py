@@ -40,12 +40,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
     for name in COMMANDS:
-        try:
-            module = importlib.import_module(f"stairkit.cli.{name}")
-        except ModuleNotFoundError as exc:
-            if exc.name != f"stairkit.cli.{name}":
-                raise
-            continue
+        module = importlib.import_module(f"stairkit.cli.{name}")
         module.add_parser(sub)
     return parser
 
