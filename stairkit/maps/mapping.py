@@ -19,6 +19,12 @@ with :meth:`ElevationMapper.seed` (the ground around the start feet). Each
    mapped as soon as one image sees the cell again, higher or lower. Cells not seen by
    the image (occluded) keep their last value.
 
+Before the points, :meth:`ElevationMapper.integrate_scan` carves the free space of the
+image's rays (:mod:`~stairkit.maps.free_space`): cells under a ray get a *ceiling* (an
+upper bound of their height, which lets the planner use unseen cells in the occlusion
+shadow behind a step down), and a stored height a ray passed below is forgotten (the
+surface is gone: a moved or removed obstacle, even where it is no longer seen).
+
 :meth:`ElevationMapper.snapshot` returns the immutable copy M_z^j given to the planner.
 """
 
@@ -31,8 +37,21 @@ import numpy as np
 
 from stairkit.errors import MapError
 from stairkit.maps.elevation import ElevationMap
+from stairkit.maps.free_space import carve_rays
 
-__all__ = ["MappingParams", "ElevationMapper"]
+__all__ = ["MappingParams", "ElevationMapper", "MapSnapshot"]
+
+
+@dataclass(frozen=True, eq=False)
+class MapSnapshot(ElevationMap):
+    """An immutable map M_z^j with the free-space ceilings of its cells.
+
+    Attributes:
+        ceiling: (ny, nx) float32 upper bound of each cell's height from the free space
+            along camera rays [m] (``inf``: no ray passed over the cell).
+    """
+
+    ceiling: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -87,7 +106,9 @@ class ElevationMapper:
         self.params = params or MappingParams()
         self.heights = np.full(shape, np.nan, dtype=np.float32)
         self.counts = np.zeros(shape, dtype=np.int32)
+        self.ceiling = np.full(shape, np.inf, dtype=np.float32)
         self.updates = 0
+        self.forgotten = 0
 
     @property
     def known_fraction(self) -> float:
@@ -109,6 +130,25 @@ class ElevationMapper:
             near |= (xs[None, :] - cx) ** 2 + (ys[:, None] - cy) ** 2 <= radius**2
         self.heights[near] = truth.heights[near]
         self.counts[near] = self.params.fuse_count
+
+    def carve(self, origin: np.ndarray, ray_ends: np.ndarray, ray_lengths: np.ndarray) -> int:
+        """Free space along rays (:func:`~stairkit.maps.free_space.carve_rays`).
+
+        Returns:
+            The number of stored heights forgotten (a ray passed below them).
+        """
+        forgotten = int(carve_rays(
+            self.ceiling, self.heights, float(self.origin[0]), float(self.origin[1]),
+            self.resolution, np.asarray(origin, dtype=np.float64),
+            np.ascontiguousarray(ray_ends, dtype=np.float64),
+            np.ascontiguousarray(ray_lengths, dtype=np.float64), self.params.fuse_tolerance))
+        self.forgotten += forgotten
+        return forgotten
+
+    def integrate_scan(self, scan: Any) -> int:
+        """Carve a camera scan's free space, then fuse its points; return cells updated."""
+        self.carve(scan.origin, scan.ray_ends, scan.ray_lengths)
+        return self.integrate(scan.points)
 
     def integrate(self, points_world: np.ndarray) -> int:
         """Fuse one cloud of world-frame points (N, 3) [m]; return the cells updated."""
@@ -148,9 +188,11 @@ class ElevationMapper:
         self.updates += 1
         return int(seen.size + hole_cells.size)
 
-    def snapshot(self) -> ElevationMap:
-        """Immutable copy M_z^j of the current map (its array is read-only)."""
+    def snapshot(self) -> MapSnapshot:
+        """Immutable copy M_z^j of the current map (its arrays are read-only)."""
         heights = self.heights.copy()
         heights.setflags(write=False)
-        return ElevationMap(heights=heights, origin=self.origin.copy(),
-                            resolution=self.resolution)
+        ceiling = self.ceiling.copy()
+        ceiling.setflags(write=False)
+        return MapSnapshot(heights=heights, origin=self.origin.copy(),
+                           resolution=self.resolution, ceiling=ceiling)

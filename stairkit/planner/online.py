@@ -16,9 +16,10 @@ will reach at t_s^{j+1}, a map snapshot M_z^j and a time budget, it
    longest catalogue step; else (§4.5) the part of the previous plan still valid.
 
 Swing and body tests read the snapshot with known cells lowered by ``swing_tolerance``
-(map noise); unknown cells are obstacles for stances whose z is known and free for those
-whose z is unspecified (:mod:`~stairkit.planner.online_kernel`). Footstep heights read the
-raw snapshot.
+(map noise) and unknown cells at their free-space ceiling when the snapshot has one
+(:class:`~stairkit.maps.mapping.MapSnapshot`); other unknown cells are obstacles for
+stances whose z is known and free for those whose z is unspecified
+(:mod:`~stairkit.planner.online_kernel`). Footstep heights read the raw snapshot.
 """
 
 from __future__ import annotations
@@ -272,8 +273,15 @@ class OnlinePlanner:
         if heights.shape != self.clearance.shape:
             raise PlannerError(f"map snapshot shape {heights.shape} differs from the planner's "
                                f"{self.clearance.shape}")
-        strict = (heights - np.float32(self.online.swing_tolerance)).astype(np.float32)
-        optimistic = np.where(np.isnan(strict), np.float32(-np.inf), strict)
+        lowered = (heights - np.float32(self.online.swing_tolerance)).astype(np.float32)
+        optimistic = np.where(np.isnan(lowered), np.float32(-np.inf), lowered)
+        strict = lowered
+        ceiling = getattr(snapshot, "ceiling", None)
+        if ceiling is not None:
+            # Unseen cells under free-space rays: their ceiling bounds their height.
+            unseen = np.isnan(lowered) & np.isfinite(ceiling)
+            strict = lowered.copy()
+            strict[unseen] = np.asarray(ceiling, dtype=np.float32)[unseen]
         maps = (heights, strict, optimistic)
         previous = self._plan
         reused, removed, previous = self._initialize(stance, maps, previous)

@@ -23,7 +23,7 @@ import pinocchio as pin
 
 from stairkit.control.controller import ControllerOptions
 from stairkit.control.reference import SUPPORT_DOUBLE, SUPPORT_LEFT, SUPPORT_RIGHT, WalkReference
-from stairkit.errors import InputError, SceneError
+from stairkit.errors import GaitError, InputError, SceneError
 from stairkit.gait.ismpc import IsMpc, MpcState
 from stairkit.maps.elevation import ElevationMap
 from stairkit.maps.mapping import ElevationMapper, MappingParams
@@ -178,7 +178,7 @@ class _Walker:
 
     def look(self) -> None:
         """Fuse one depth image of the current scene into the map."""
-        self.mapper.integrate(self.scene.camera.points(self.scene.data))
+        self.mapper.integrate_scan(self.scene.camera.scan(self.scene.data))
 
     def _tick(self, dt: float, com: np.ndarray, zmp: np.ndarray) -> None:
         while self.events and self.events[0] <= self.t:
@@ -227,6 +227,49 @@ def _gait_plan(planner: OnlinePlanner, plan: OnlinePlan, following: OnlinePlan,
     return build_plan(planner.problem, poses, plan.first_foot, apexes, timing, {}, {})
 
 
+def _bare_stance(plan: OnlinePlan) -> OnlinePlan:
+    """A plan of no step standing on the stance after ``plan``'s first step."""
+    return OnlinePlan(plan.poses[1:3].copy(), plan.first_foot ^ 1, np.zeros(0), "stance",
+                      0.0, 0.0, 0, 0, 0, 0, 0)
+
+
+def _no_initial_rest(gait: Any) -> Any:
+    """The gait parameters with no rest before the first step.
+
+    ``initial_rest`` is a field of :class:`~stairkit.robot.params.GaitParams` (older
+    parameter files kept it in ``gait.extra``: both are handled).
+    """
+    if hasattr(gait, "initial_rest"):
+        return replace(gait, initial_rest=0.0)
+    return replace(gait, extra={**gait.extra, "initial_rest": 0.0})
+
+
+def _step_gait(fplan: FootstepPlan, robot: Any, at_rest: bool, state: MpcState | None,
+               stopping: bool) -> tuple[FootstepPlan, IsMpc, int, int, list[MpcState],
+                                        MpcState]:
+    """IS-MPC over step 0 of ``fplan`` (and the rest tail when ``stopping``).
+
+    From rest the walk starts with the robot's initial rest; otherwise at the lift-off of
+    step 0 (its initial double support was the previous step's) from ``state``.
+
+    Returns:
+        (plan, mpc, first tick, end tick, states of the ticks, state after the last).
+
+    Raises:
+        GaitError: If a QP is infeasible.
+    """
+    mpc = IsMpc(fplan, robot if at_rest else replace(robot, gait=_no_initial_rest(robot.gait)))
+    delta = mpc.schedule.delta
+    k0 = 0 if at_rest else round(robot.gait.double_support / delta)
+    k1 = mpc.n_ticks + 1 if stopping else round(mpc.timeline.step_start(1) / delta)
+    current = mpc.initial_state() if at_rest or state is None else state
+    states = []
+    for k in range(k0, k1):
+        states.append(current)
+        current = mpc.step(current, k).next_state
+    return fplan, mpc, k0, k1, states, current
+
+
 def run_online_walk(prepared: Any, robot: Any, mode: str = "kinematic",
                     budget: float | None = None, iterations: int | None = None,
                     seed: int = 0, max_steps: int = 200) -> OnlineWalk:
@@ -271,7 +314,7 @@ def run_online_walk(prepared: Any, robot: Any, mode: str = "kinematic",
     plan = planner.replan(stance, budget, walker.mapper.snapshot(), iterations)
     replan_s, kinds, still = [plan.time_s], [plan.kind], [False]
     state: MpcState | None = None
-    at_rest, reached = True, False
+    at_rest, reached, gait_stops = True, False, 0
     for _ in range(max_steps):
         if plan.n_steps == 0:
             # No step: look once more, and after repeated fallbacks search without limit.
@@ -289,26 +332,28 @@ def run_online_walk(prepared: Any, robot: Any, mode: str = "kinematic",
         # Invocation j on the snapshot of the step start (run before the step here).
         next_stance = _stance(plan)
         if np.hypot(*(next_stance.support[:2] - goal[0])) <= goal[1]:
-            new_plan = OnlinePlan(plan.poses[1:3].copy(), plan.first_foot ^ 1, np.zeros(0),
-                                  "goal", 0.0, 0.0, 0, 0, 0, 0, 0)
+            new_plan = _bare_stance(plan)
         else:
             new_plan = planner.replan(next_stance, budget, walker.mapper.snapshot(),
                                       iterations)
             replan_s.append(new_plan.time_s)
             kinds.append(new_plan.kind)
             still.append(False)
-        fplan = _gait_plan(planner, plan, new_plan, timing)
-        step_gait = gait if at_rest else replace(gait, extra={**gait.extra, "initial_rest": 0.0})
-        mpc = IsMpc(fplan, replace(robot, gait=step_gait))
-        delta = mpc.schedule.delta
-        k0 = 0 if at_rest else round(gait.double_support / delta)
         stopping = new_plan.n_steps == 0
-        k1 = mpc.n_ticks + 1 if stopping else round(mpc.timeline.step_start(1) / delta)
-        state = mpc.initial_state() if at_rest or state is None else state
-        states = []
-        for k in range(k0, k1):
-            states.append(state)
-            state = mpc.step(state, k).next_state
+        try:
+            step = _step_gait(_gait_plan(planner, plan, new_plan, timing), robot, at_rest,
+                              state, stopping)
+        except GaitError:
+            if stopping:
+                raise
+            # IS-MPC cannot realize the preview: walk this step and stop on it; the new
+            # plan starts from rest at the next step.
+            stopping = True
+            gait_stops += 1
+            step = _step_gait(_gait_plan(planner, plan, _bare_stance(plan), timing), robot,
+                              at_rest, state, stopping)
+        fplan, mpc, k0, k1, states, state = step
+        delta = mpc.schedule.delta
         walker.walk(_reference(mpc, fplan, range(k0, k1), states, delta), plan.subgoal[:3])
         landed = walker.rec["soles"][-1][plan.first_foot]
         landing.append(float(np.linalg.norm(landed[:3] - plan.poses[2, :3])))
@@ -322,7 +367,8 @@ def run_online_walk(prepared: Any, robot: Any, mode: str = "kinematic",
             "planner": {"name": "online", "criterion": planner.problem.criterion,
                         "budget_s": budget, "seed": seed}}
     result = {"success": reached, "cost": float(len(apexes)), "replans": len(replan_s),
-              "time_s": float(np.sum(replan_s)), "steps": len(apexes)}
+              "time_s": float(np.sum(replan_s)), "steps": len(apexes),
+              "gait_stops": gait_stops}
     executed = build_plan(planner.problem, walked, 1 - support, apexes, timing, meta, result)
     rec = {k: np.array(v) for k, v in walker.rec.items()}
     n = len(rec["qpos"])

@@ -37,11 +37,15 @@ import numpy as np
 from stairkit.errors import SimulationError
 from stairkit.scene import TERRAIN_GROUP
 
-__all__ = ["BACKENDS", "CameraParams", "DepthCamera", "depth_to_points", "pixel_rays",
-           "to_open3d"]
+__all__ = ["BACKENDS", "CameraParams", "DepthCamera", "Scan", "depth_to_points",
+           "pixel_rays", "to_open3d"]
 
 #: Depth image backends.
 BACKENDS = ("auto", "renderer", "raycast")
+#: Free-space rays are taken on every RAY_STRIDE-th pixel of rows and columns.
+RAY_STRIDE = 2
+#: Free length kept short of a hit, besides 3 noise sigmas, along the optical axis [m].
+RAY_MARGIN = 0.04
 
 
 @dataclass(frozen=True)
@@ -140,6 +144,23 @@ def _horizontal(points: np.ndarray, min_z: float, step: int = 2) -> np.ndarray:
     return mask
 
 
+@dataclass(frozen=True)
+class Scan:
+    """What one depth image says about the terrain (world frame).
+
+    Attributes:
+        points: (N, 3) points on horizontal surfaces [m].
+        origin: (3,) camera position [m].
+        ray_ends: (M, 3) a point on each free-space ray [m].
+        ray_lengths: (M,) free length of each ray from ``origin`` [m].
+    """
+
+    points: np.ndarray
+    origin: np.ndarray
+    ray_ends: np.ndarray
+    ray_lengths: np.ndarray
+
+
 class DepthCamera:
     """Depth images of the terrain from a named camera of a MuJoCo model.
 
@@ -204,23 +225,45 @@ class DepthCamera:
         else:
             depth = self._raycast_depth(data)
         depth[~(depth < self.params.far) | (depth <= 0)] = np.nan
-        noise = self.params.noise
-        if noise is not None:
-            a, b, c = noise
-            sigma = a + b * (depth - c) ** 2
-            depth = depth + sigma * self.rng.standard_normal(depth.shape)
+        if self.params.noise is not None:
+            depth = depth + self.sigma(depth) * self.rng.standard_normal(depth.shape)
         return depth
 
     def points(self, data: mujoco.MjData) -> np.ndarray:
         """World-frame points (N, 3) [m] of the terrain seen now (horizontal surfaces)."""
+        return self.scan(data).points
+
+    def sigma(self, depth: np.ndarray) -> np.ndarray:
+        """Standard deviation of the depth noise at ``depth`` [m] (0 without noise)."""
+        if self.params.noise is None:
+            return np.zeros_like(depth)
+        a, b, c = self.params.noise
+        return a + b * (depth - c) ** 2
+
+    def scan(self, data: mujoco.MjData) -> Scan:
+        """One depth image as surface points and free-space rays (world frame)."""
         depth = self.depth(data)
-        cam_pos = data.cam_xpos[self.camera_id]
+        cam_pos = np.array(data.cam_xpos[self.camera_id], dtype=np.float64)
         cam_mat = data.cam_xmat[self.camera_id].reshape(3, 3)
         grid = depth_to_points(depth, self.fovy, cam_pos, cam_mat)
-        keep = np.isfinite(depth)
+        hit = np.isfinite(depth)
+        keep = hit.copy()
         if self.params.normal_min_z > 0:
             keep &= _horizontal(grid, self.params.normal_min_z)
-        return grid[keep]
+        # Free-space rays on every other pixel: up to the hit less 3 sigma and 4 cm along
+        # the ray, or up to the far range when nothing was hit.
+        s = RAY_STRIDE
+        sub_depth = depth[::s, ::s]
+        norm = np.linalg.norm(pixel_rays(self.params.width, self.params.height,
+                                         self.fovy)[::s, ::s], axis=-1)
+        reach = np.where(np.isfinite(sub_depth), sub_depth, self.params.far)
+        far_points = depth_to_points(np.full_like(sub_depth, self.params.far), self.fovy,
+                                     cam_pos, cam_mat)
+        ends = np.where(np.isfinite(sub_depth)[..., None], grid[::s, ::s], far_points)
+        margin = np.where(np.isfinite(sub_depth), 3.0 * self.sigma(reach) + RAY_MARGIN, 0.0)
+        lengths = reach * norm - margin * norm
+        return Scan(points=grid[keep], origin=cam_pos, ray_ends=ends.reshape(-1, 3),
+                    ray_lengths=np.maximum(lengths, 0.0).reshape(-1))
 
     def close(self) -> None:
         """Free the OpenGL context (renderer backend)."""
