@@ -38,6 +38,11 @@ planner:                       # paper §3.2.4 unless noted
   h_b: 1.2
   r_b: 0.25
   footprint_margin: 0.01       # R1 enlarged footprint: added on every side of the sole [m]
+  # Refinements of the paper's sampling and selection (docs/planner.md, "Sampling and
+  # selection"); goal_bias: 0, sampling: extent, retire_after: 0 give the paper's planner.
+  goal_bias: 0.05              # probability of sampling p_rand in the goal disc
+  sampling: extent             # extent (uniform over the map) | walkable (footstep cells)
+  retire_after: 15             # failed expansions after which a vertex is no longer selected
   primitives:                  # catalogue U: every combination, for right support (mirrored for left)
     x: [-0.08, 0.00, 0.08, 0.16, 0.20]
     y: [0.20, 0.30]

@@ -24,13 +24,19 @@ __all__ = [
     "foot_code",
     "FOOT_NAMES",
     "NEIGHBOURHOODS",
+    "SAMPLINGS",
     "neighbourhood_mode",
     "reach_radius",
+    "retire_after",
+    "sampling_options",
+    "walkable_cells",
 ]
 
 FOOT_NAMES = ("left", "right")
 #: Neighbourhood modes of choose-parent and rewire (docs/planner.md, "Neighbourhoods").
 NEIGHBOURHOODS = ("reach", "relocation")
+#: Regions the sample point is drawn from (docs/planner.md, "Sampling").
+SAMPLINGS = ("extent", "walkable")
 
 # Indices of PlanningProblem.vector.
 P_HALF_LENGTH, P_HALF_WIDTH = 0, 1
@@ -43,7 +49,9 @@ P_GOAL_X, P_GOAL_Y, P_GOAL_R = 22, 23, 24
 P_XMIN, P_YMIN, P_XMAX, P_YMAX = 25, 26, 27, 28
 P_SWING_SAMPLES = 29
 P_NEIGH_MODE = 30
-P_SIZE = 31
+P_GOAL_BIAS = 31
+P_RETIRE = 32
+P_SIZE = 33
 
 
 def foot_code(name: str) -> int:
@@ -85,6 +93,8 @@ class PlanningProblem:
         vector: Packed numbers for the kernels (indices ``P_*``).
         prim_right: Catalogue for right support (n, 3) (dx, dy, dtheta).
         prim_left: Catalogue for left support (n, 3).
+        sample_cells: Flat indices (row-major) of the cells the sample point is drawn
+            from (:func:`walkable_cells`); empty: uniformly over the map extent.
     """
 
     heights: np.ndarray
@@ -103,6 +113,7 @@ class PlanningProblem:
     vector: np.ndarray
     prim_right: np.ndarray
     prim_left: np.ndarray
+    sample_cells: np.ndarray
 
     @property
     def extent(self) -> tuple[float, float, float, float]:
@@ -133,6 +144,56 @@ def neighbourhood_mode(params: PlannerParams) -> str:
         raise PlannerError(f"planner.neighbourhood: expected one of {', '.join(NEIGHBOURHOODS)},"
                            f" got {mode!r}")
     return str(mode)
+
+
+def retire_after(params: PlannerParams) -> int:
+    """``retire_after`` of the planner block: failed expansions that retire a vertex.
+
+    Missing or 0: never (the paper's selection).
+
+    Raises:
+        PlannerError: If it is not a non-negative whole number.
+    """
+    value = params.extra.get("retire_after", 0)
+    if (isinstance(value, bool) or not isinstance(value, (int, float)) or value < 0
+            or not float(value).is_integer()):
+        raise PlannerError(f"planner.retire_after: expected a non-negative integer, got {value!r}")
+    return int(value)
+
+
+def sampling_options(params: PlannerParams) -> tuple[float, str]:
+    """``goal_bias`` and ``sampling`` of the planner block (docs/planner.md, "Sampling").
+
+    Missing keys mean the paper's sampling: no goal bias, uniform over the map extent.
+
+    Raises:
+        PlannerError: If ``goal_bias`` is not in [0, 1) or ``sampling`` is not one of
+            :data:`SAMPLINGS`.
+    """
+    bias = params.extra.get("goal_bias", 0.0)
+    if isinstance(bias, bool) or not isinstance(bias, (int, float)) or not 0.0 <= bias < 1.0:
+        raise PlannerError(f"planner.goal_bias: expected a probability in [0, 1), got {bias!r}")
+    mode = params.extra.get("sampling", "extent")
+    if mode not in SAMPLINGS:
+        raise PlannerError(f"planner.sampling: expected one of {', '.join(SAMPLINGS)}, "
+                           f"got {mode!r}")
+    return float(bias), str(mode)
+
+
+def walkable_cells(heights: np.ndarray, clearance: np.ndarray, half_width: float) -> np.ndarray:
+    """Flat indices of the cells a footstep could be centred on.
+
+    A cell qualifies when its height is finite (not a hole, not unknown) and its clearance
+    is at least ``half_width``: the enlarged footprint contains the disc of that radius
+    around its centre, so nearer a cell of a too different height R1 fails at every yaw.
+
+    Args:
+        heights: Elevation map (ny, nx) [m].
+        clearance: Clearance map (ny, nx) [m].
+        half_width: Half width of the enlarged footprint [m].
+    """
+    ok = np.isfinite(heights) & (clearance >= half_width)
+    return np.flatnonzero(ok.reshape(-1)).astype(np.int64)
 
 
 def reach_radius(params: PlannerParams) -> float:
@@ -209,6 +270,11 @@ def build_problem(heights: np.ndarray, origin: tuple[float, float], resolution: 
     vector[P_GOAL_R] = goal_radius
     vector[P_XMIN:P_YMAX + 1] = (x0, y0, x0 + nx * resolution, y0 + ny * resolution)
     vector[P_SWING_SAMPLES] = swing_samples
+    goal_bias, sampling = sampling_options(params)
+    vector[P_GOAL_BIAS] = goal_bias
+    vector[P_RETIRE] = retire_after(params)
+    cells = (walkable_cells(heights, clearance, half_width) if sampling == "walkable"
+             else np.zeros(0, np.int64))
     return PlanningProblem(
         heights=heights, origin=(x0, y0), resolution=float(resolution), clearance=clearance,
         params=params, foot_size=(float(foot_size[0]), float(foot_size[1])),
@@ -218,4 +284,5 @@ def build_problem(heights: np.ndarray, origin: tuple[float, float], resolution: 
         goal_radius=float(goal_radius), vector=vector,
         prim_right=np.ascontiguousarray(params.primitives_right_support, dtype=np.float64),
         prim_left=np.ascontiguousarray(params.primitives_left_support, dtype=np.float64),
+        sample_cells=cells,
     )

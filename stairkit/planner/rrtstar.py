@@ -62,11 +62,12 @@ def seed_state(seed: int) -> np.ndarray:
 def _call(problem: PlanningProblem, tree: TreeArrays, rng: np.ndarray, n_iter: int) -> int:
     return int(expand_tree(
         n_iter, problem.heights, problem.origin[0], problem.origin[1], problem.resolution,
-        problem.clearance, problem.vector, problem.prim_right, problem.prim_left, rng,
-        tree.swg, tree.sup, tree.mid, tree.sup_foot, tree.parent, tree.first_child,
-        tree.next_sibling, tree.cost, tree.apex, tree.alive, tree.sup_head, tree.sup_next,
-        tree.sup_cell, tree.mid_head, tree.mid_next, tree.mid_cell, tree.geo, tree.buf_index,
-        tree.buf_value, tree.buf_child, tree.stack, tree.counts,
+        problem.clearance, problem.vector, problem.prim_right, problem.prim_left,
+        problem.sample_cells, rng, tree.swg, tree.sup, tree.mid, tree.sup_foot, tree.parent,
+        tree.first_child, tree.next_sibling, tree.cost, tree.apex, tree.alive, tree.fails,
+        tree.sup_head, tree.sup_next, tree.sup_cell, tree.mid_head, tree.mid_next,
+        tree.mid_cell, tree.geo, tree.buf_index, tree.buf_value, tree.buf_child, tree.stack,
+        tree.counts,
     ))
 
 

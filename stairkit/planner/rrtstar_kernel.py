@@ -36,32 +36,19 @@ from stairkit.planner.problem import (
     P_R2,
     P_R_B,
     P_R_NEIGH,
+    P_RETIRE,
     P_SWING_SAMPLES,
-    P_XMAX,
-    P_XMIN,
-    P_YMAX,
-    P_YMIN,
+    P_W_STEPS,
     P_Z_B,
 )
 from stairkit.planner.requirements import apply_primitive, body_clear, r1_footstep_ok, r2_stance_ok
-from stairkit.planner.spatial import grid_collect, grid_insert, grid_remove, nearest_by_mu
+from stairkit.planner.sampling import random_unit, sample_point
+from stairkit.planner.spatial import grid_collect_disc, grid_insert, grid_remove, nearest_by_mu
 from stairkit.planner.swing import swing_min_apex
 
 __all__ = ["expand_tree", "random_unit", "step_apex"]
 
 _COST_TOL = 1e-9
-
-
-@njit(cache=True)
-def random_unit(rng: np.ndarray) -> float:
-    """Next number in [0, 1) of the xorshift64* generator held in ``rng[0]`` (uint64)."""
-    x = rng[0]
-    x ^= x >> np.uint64(12)
-    x ^= x << np.uint64(25)
-    x ^= x >> np.uint64(27)
-    rng[0] = x
-    out = x * np.uint64(0x2545F4914F6CDD1D)
-    return float(out >> np.uint64(11)) * (1.0 / 9007199254740992.0)
 
 
 @njit(cache=True)
@@ -84,6 +71,19 @@ def step_apex(heights: np.ndarray, x0: float, y0: float, res: float, P: np.ndarr
                           target[1], target[2], target[3], P[P_HALF_LENGTH], P[P_HALF_WIDTH],
                           P[P_H_MIN], P[P_H_MAX], P[P_DH], int(P[P_SWING_SAMPLES]))
     return h if h >= 0.0 else -3.0
+
+
+@njit(cache=True)
+def _failed(v: int, retire_after: float, fails: np.ndarray, mid_head: np.ndarray,
+            mid_next: np.ndarray, mid_cell: np.ndarray) -> None:
+    """Count a failed expansion of ``v``; retire it from selection at ``retire_after`` failures.
+
+    A retired vertex leaves the midpoint grid (it stays in the tree and in the support grid,
+    so it can still be a parent or be rewired). The root is never retired; 0 disables it.
+    """
+    fails[v] += 1
+    if retire_after > 0.0 and v != 0 and fails[v] >= retire_after:
+        grid_remove(mid_head, mid_next, mid_cell, v)
 
 
 @njit(cache=True)
@@ -143,25 +143,26 @@ def _is_ancestor(parent: np.ndarray, a: int, v: int) -> bool:
 @njit(cache=True)
 def expand_tree(n_iter: int, heights: np.ndarray, x0: float, y0: float, res: float,
                 clearance: np.ndarray, P: np.ndarray, prim_right: np.ndarray,
-                prim_left: np.ndarray, rng: np.ndarray, swg: np.ndarray, sup: np.ndarray,
-                mid: np.ndarray, sup_foot: np.ndarray, parent: np.ndarray,
-                first_child: np.ndarray, next_sibling: np.ndarray, cost: np.ndarray,
-                apex: np.ndarray, alive: np.ndarray, sup_head: np.ndarray, sup_next: np.ndarray,
-                sup_cell: np.ndarray, mid_head: np.ndarray, mid_next: np.ndarray,
-                mid_cell: np.ndarray, geo: np.ndarray, buf_index: np.ndarray,
-                buf_value: np.ndarray, buf_child: np.ndarray, stack: np.ndarray,
-                counts: np.ndarray) -> int:
+                prim_left: np.ndarray, sample_cells: np.ndarray, rng: np.ndarray,
+                swg: np.ndarray, sup: np.ndarray, mid: np.ndarray, sup_foot: np.ndarray,
+                parent: np.ndarray, first_child: np.ndarray, next_sibling: np.ndarray,
+                cost: np.ndarray, apex: np.ndarray, alive: np.ndarray, fails: np.ndarray,
+                sup_head: np.ndarray, sup_next: np.ndarray, sup_cell: np.ndarray,
+                mid_head: np.ndarray, mid_next: np.ndarray, mid_cell: np.ndarray,
+                geo: np.ndarray, buf_index: np.ndarray, buf_value: np.ndarray,
+                buf_child: np.ndarray, stack: np.ndarray, counts: np.ndarray) -> int:
     """Run up to ``n_iter`` RRT* iterations; return how many ran (fewer only when full)."""
     capacity = cost.shape[0]
     r_neigh = P[P_R_NEIGH]
     k_gamma = P[P_K_GAMMA]
+    w_steps = P[P_W_STEPS]
     cand = np.empty(4)
+    nx_map = heights.shape[1]
     for it in range(n_iter):
         if counts[0] >= capacity:
             return it
         # Selecting a vertex for expansion.
-        px = P[P_XMIN] + random_unit(rng) * (P[P_XMAX] - P[P_XMIN])
-        py = P[P_YMIN] + random_unit(rng) * (P[P_YMAX] - P[P_YMIN])
+        px, py = sample_point(rng, P, sample_cells, nx_map, x0, y0, res)
         u_prim = random_unit(rng)
         near = nearest_by_mu(mid_head, mid_next, geo, mid, px, py, P[P_K_MU])
         # Generating a candidate vertex.
@@ -177,21 +178,28 @@ def expand_tree(n_iter: int, heights: np.ndarray, x0: float, y0: float, res: flo
         if not r1_footstep_ok(heights, x0, y0, res, cx, cy, cz, cyaw, P[P_HALF_LENGTH],
                               P[P_HALF_WIDTH]):
             counts[4] += 1
+            _failed(near, P[P_RETIRE], fails, mid_head, mid_next, mid_cell)
             continue
         h_best = step_apex(heights, x0, y0, res, P, swg[near], sup[near], foot, cand)
         if h_best < 0.0:
             counts[4 - int(h_best)] += 1
+            _failed(near, P[P_RETIRE], fails, mid_head, mid_next, mid_cell)
             continue
         # Choosing a parent, cheapest first, among N(v_cand) (reach) or N(v_near).
         best = near
         c_best = cost[near] + edge_cost(P, clearance, x0, y0, res, swg[near, 2], cx, cy, cz)
         reach = P[P_NEIGH_MODE] > 0.0
         centre = cand if reach else sup[near]
-        m = grid_collect(sup_head, sup_next, geo, centre[0], centre[1], r_neigh, buf_index)
+        m = grid_collect_disc(sup_head, sup_next, geo, centre[0], centre[1], r_neigh,
+                              buf_index)
         q = 0
         for j in range(m):
             v = buf_index[j]
-            if v == near or alive[v] == 0 or sup_foot[v] != foot:
+            if v == near or sup_foot[v] != foot or alive[v] == 0:
+                continue
+            # Every edge cost is at least w_steps (and rounding is monotone): a cheap exact
+            # bound that skips most of a dense neighbourhood before gamma.
+            if cost[v] + w_steps >= c_best - _COST_TOL:
                 continue
             if _gamma(centre, sup[v], k_gamma) > r_neigh:
                 continue
@@ -229,6 +237,7 @@ def expand_tree(n_iter: int, heights: np.ndarray, x0: float, y0: float, res: flo
             sup[new, d] = cand[d]
         sup_foot[new] = 1 - foot
         first_child[new] = -1
+        fails[new] = 0
         _attach(parent, first_child, next_sibling, new, best)
         cost[new] = c_best
         apex[new] = h_best
@@ -237,7 +246,7 @@ def expand_tree(n_iter: int, heights: np.ndarray, x0: float, y0: float, res: flo
         grid_insert(sup_head, sup_next, sup_cell, geo, new, cx, cy)
         grid_insert(mid_head, mid_next, mid_cell, geo, new, mid[new, 0], mid[new, 1])
         _rewire(new, heights, x0, y0, res, clearance, P, swg, sup, mid, sup_foot, parent,
-                first_child, next_sibling, cost, apex, alive, sup_head, sup_next, sup_cell,
+                first_child, next_sibling, cost, apex, alive, fails, sup_head, sup_next, sup_cell,
                 mid_head, mid_next, mid_cell, geo, buf_index, buf_child, stack, counts)
     return n_iter
 
@@ -247,7 +256,7 @@ def _rewire(new: int, heights: np.ndarray, x0: float, y0: float, res: float,
             clearance: np.ndarray, P: np.ndarray, swg: np.ndarray, sup: np.ndarray,
             mid: np.ndarray, sup_foot: np.ndarray, parent: np.ndarray, first_child: np.ndarray,
             next_sibling: np.ndarray, cost: np.ndarray, apex: np.ndarray, alive: np.ndarray,
-            sup_head: np.ndarray, sup_next: np.ndarray, sup_cell: np.ndarray,
+            fails: np.ndarray, sup_head: np.ndarray, sup_next: np.ndarray, sup_cell: np.ndarray,
             mid_head: np.ndarray, mid_next: np.ndarray, mid_cell: np.ndarray, geo: np.ndarray,
             buf_index: np.ndarray, buf_child: np.ndarray, stack: np.ndarray,
             counts: np.ndarray) -> None:
@@ -258,19 +267,21 @@ def _rewire(new: int, heights: np.ndarray, x0: float, y0: float, res: float,
     """
     r_neigh = P[P_R_NEIGH]
     foot = sup_foot[new]
-    m = grid_collect(sup_head, sup_next, geo, sup[new, 0], sup[new, 1], r_neigh, buf_index)
+    m = grid_collect_disc(sup_head, sup_next, geo, sup[new, 0], sup[new, 1], r_neigh,
+                          buf_index)
     q = 0
     reach = P[P_NEIGH_MODE] > 0.0
     for j in range(m):
         p = buf_index[j]
         if p == new or alive[p] == 0:
             continue
-        if _gamma(sup[new], sup[p], P[P_K_GAMMA]) > r_neigh:
-            continue
         if reach:
-            if sup_foot[p] != foot and parent[p] != -1:
+            if (sup_foot[p] != foot and parent[p] != -1
+                    and _gamma(sup[new], sup[p], P[P_K_GAMMA]) <= r_neigh):
                 buf_child[q] = p
                 q += 1
+            continue
+        if _gamma(sup[new], sup[p], P[P_K_GAMMA]) > r_neigh:
             continue
         if sup_foot[p] != foot:
             continue
@@ -281,7 +292,8 @@ def _rewire(new: int, heights: np.ndarray, x0: float, y0: float, res: float,
             child = next_sibling[child]
     for j in range(q):
         v = buf_child[j]
-        if alive[v] == 0:
+        # Every edge costs at least w_steps and rounding is monotone: an exact early skip.
+        if alive[v] == 0 or cost[new] + P[P_W_STEPS] >= cost[v] - _COST_TOL:
             continue
         c = cost[new] + edge_cost(P, clearance, x0, y0, res, swg[new, 2], sup[v, 0], sup[v, 1],
                                   sup[v, 2])
@@ -301,9 +313,11 @@ def _rewire(new: int, heights: np.ndarray, x0: float, y0: float, res: float,
         for d in range(4):
             swg[v, d] = sup[new, d]
         apex[v] = h
+        retired = mid_cell[v] < 0
         grid_remove(mid_head, mid_next, mid_cell, v)
         _set_mid(mid, v, swg, sup)
-        grid_insert(mid_head, mid_next, mid_cell, geo, v, mid[v, 0], mid[v, 1])
+        if not retired:
+            grid_insert(mid_head, mid_next, mid_cell, geo, v, mid[v, 0], mid[v, 1])
         counts[2] += 1
         # Regenerate the swings of the children of v' (their lift-off point moved).
         child = first_child[v]

@@ -26,6 +26,8 @@ __all__ = [
     "grid_insert",
     "grid_remove",
     "grid_collect",
+    "grid_collect_disc",
+    "grid_collect_disc_reference",
     "nearest_by_mu",
     "mu_metric",
 ]
@@ -106,6 +108,66 @@ def grid_collect(head: np.ndarray, nxt: np.ndarray, geo: np.ndarray, x: float, y
                     count += 1
                 v = nxt[v]
     return count
+
+
+@njit(cache=True)
+def _axis_gap(lo_edge: float, hi_edge: float, first: bool, last: bool, t: float) -> float:
+    """Distance from ``t`` to the cell interval [lo_edge, hi_edge] along one axis [m].
+
+    A border cell (``first``/``last``) extends to infinity outwards, since points outside
+    the grid are clamped into it.
+    """
+    if t < lo_edge and not first:
+        return lo_edge - t
+    if t > hi_edge and not last:
+        return t - hi_edge
+    return 0.0
+
+
+@njit(cache=True)
+def grid_collect_disc(head: np.ndarray, nxt: np.ndarray, geo: np.ndarray, x: float, y: float,
+                      radius: float, out: np.ndarray) -> int:
+    """Like :func:`grid_collect`, but only from the cells meeting the disc of ``radius``.
+
+    Every vertex within planar distance ``radius`` of (x, y) is written, in the order
+    :func:`grid_collect` writes it (the corner cells of its square are skipped).
+    Returns the number written.
+    """
+    ix_lo, iy_lo = _cell_xy(geo, x - radius, y - radius)
+    ix_hi, iy_hi = _cell_xy(geo, x + radius, y + radius)
+    nx = int(geo[3])
+    ny = int(geo[4])
+    cell = geo[2]
+    r2 = radius * radius
+    count = 0
+    for iy in range(iy_lo, iy_hi + 1):
+        gy = _axis_gap(geo[1] + iy * cell, geo[1] + (iy + 1) * cell, iy == 0, iy == ny - 1, y)
+        for ix in range(ix_lo, ix_hi + 1):
+            gx = _axis_gap(geo[0] + ix * cell, geo[0] + (ix + 1) * cell, ix == 0,
+                           ix == nx - 1, x)
+            if gx * gx + gy * gy > r2:
+                continue
+            v = head[iy * nx + ix]
+            while v != -1:
+                if count < out.shape[0]:
+                    out[count] = v
+                    count += 1
+                v = nxt[v]
+    return count
+
+
+def grid_collect_disc_reference(points: np.ndarray, x: float, y: float,
+                                radius: float) -> set[int]:
+    """Twin of :func:`grid_collect_disc`'s guarantee: the points within ``radius`` [m].
+
+    Args:
+        points: (n, 2) planar points, indexed by vertex.
+        x: Query x [m].
+        y: Query y [m].
+        radius: Disc radius [m].
+    """
+    dist = np.hypot(points[:, 0] - x, points[:, 1] - y)
+    return {int(v) for v in np.flatnonzero(dist <= radius)}
 
 
 @njit(cache=True)

@@ -10,6 +10,8 @@ A vertex ``v = (f_swg, f_sup)`` is a stance (paper §3.2). Arrays, indexed by ve
   singly linked list (-1: none);
 * ``cost`` (N,): c(v); ``apex`` (N,): apex h of the swing of the edge parent -> v;
 * ``alive`` (N,) uint8: 0 once a subtree was removed (footnote 8); slots are not reused;
+* ``fails`` (N,) int32: failed expansions of the vertex (``retire_after``,
+  docs/planner.md); a retired vertex leaves the midpoint grid, so it is no longer selected;
 * ``flags`` (N,) uint8: free bits for the sensor-based planner of §4.3 (frontier marks);
 * two :mod:`~stairkit.planner.spatial` grids (supports and midpoints) and scratch buffers.
 
@@ -32,8 +34,8 @@ __all__ = ["TreeArrays", "allocate_tree", "grow_tree", "branch_to_root", "GRID_C
 GRID_CELL = 0.2
 
 _PER_VERTEX = ("swg", "sup", "mid", "sup_foot", "parent", "first_child", "next_sibling",
-               "cost", "apex", "alive", "flags", "sup_next", "sup_cell", "mid_next", "mid_cell",
-               "buf_index", "buf_value", "buf_child", "stack")
+               "cost", "apex", "alive", "fails", "flags", "sup_next", "sup_cell", "mid_next",
+               "mid_cell", "buf_index", "buf_value", "buf_child", "stack")
 
 
 @dataclass
@@ -50,6 +52,7 @@ class TreeArrays:
     cost: np.ndarray
     apex: np.ndarray
     alive: np.ndarray
+    fails: np.ndarray
     flags: np.ndarray
     sup_head: np.ndarray
     sup_next: np.ndarray
@@ -90,7 +93,8 @@ def _empty(capacity: int, n_cells: int) -> dict[str, np.ndarray]:
         "first_child": np.full(capacity, -1, np.int32),
         "next_sibling": np.full(capacity, -1, np.int32),
         "cost": np.zeros(capacity), "apex": np.zeros(capacity),
-        "alive": np.zeros(capacity, np.uint8), "flags": np.zeros(capacity, np.uint8),
+        "alive": np.zeros(capacity, np.uint8), "fails": np.zeros(capacity, np.int32),
+        "flags": np.zeros(capacity, np.uint8),
         "sup_head": np.full(n_cells, -1, np.int32), "sup_next": np.full(capacity, -1, np.int32),
         "sup_cell": np.full(capacity, -1, np.int32),
         "mid_head": np.full(n_cells, -1, np.int32), "mid_next": np.full(capacity, -1, np.int32),

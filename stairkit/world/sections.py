@@ -31,11 +31,12 @@ GRID_TOLERANCE = 1e-9
 PLANNER_NUMBER_KEYS = (
     "k_mu", "k_gamma", "h_min", "h_max", "dh", "dx_minus", "dx_plus", "dy_minus", "dy_plus",
     "dz_minus", "dz_plus", "dtheta_minus", "dtheta_plus", "ell", "z_b", "h_b", "r_b",
-    "footprint_margin", "r_neigh",
+    "footprint_margin", "r_neigh", "goal_bias", "retire_after",
 )
 #: Planner parameters a world may set to one of a few words (names as in robot.yaml; the
 #: choices are those of docs/planner.md).
-PLANNER_CHOICE_KEYS = {"neighbourhood": ("reach", "relocation")}
+PLANNER_CHOICE_KEYS = {"neighbourhood": ("reach", "relocation"),
+                       "sampling": ("extent", "walkable")}
 _POSE = "[x, y, yaw]"
 
 

@@ -8,6 +8,8 @@ from hypothesis import strategies as st
 
 from stairkit.planner.spatial import (
     grid_collect,
+    grid_collect_disc,
+    grid_collect_disc_reference,
     grid_insert,
     grid_remove,
     make_grid_geometry,
@@ -54,3 +56,21 @@ def test_collect_returns_every_point_in_the_square() -> None:
     got = set(out[:count].tolist())
     near = np.flatnonzero(np.max(np.abs(pts[:, :2] - [2.0, 1.5]), axis=1) <= 0.45)
     assert set(near.tolist()) <= got
+
+
+@settings(max_examples=60, deadline=None)
+@given(seed=st.integers(0, 10_000), radius=st.sampled_from([0.1, 0.25, 0.431, 0.9]))
+def test_collect_disc_keeps_every_point_of_the_disc_in_grid_collect_order(seed, radius) -> None:
+    rng = np.random.default_rng(seed)
+    # Some points outside the grid: they are clamped into the border cells.
+    pts = np.column_stack([rng.uniform(-0.3, 4.3, 200), rng.uniform(-0.3, 3.3, 200)])
+    geo, head, nxt, _ = build(pts)
+    square, disc = np.zeros(200, np.int32), np.zeros(200, np.int32)
+    for _ in range(5):
+        x, y = rng.uniform(-0.2, 4.2), rng.uniform(-0.2, 3.2)
+        m = grid_collect(head, nxt, geo, x, y, radius, square)
+        k = grid_collect_disc(head, nxt, geo, x, y, radius, disc)
+        got = disc[:k].tolist()
+        assert grid_collect_disc_reference(pts, x, y, radius) <= set(got)
+        kept = set(got)
+        assert got == [v for v in square[:m].tolist() if v in kept]  # same order, a subset
