@@ -8,8 +8,12 @@ empty folder) and once loading the cache, both outside any budget.
 
     python benchmarks/bench_planner.py --budgets 1 5 --runs 20
 
-Prints a table and writes ``benchmarks/results/bench_planner.json``. The numbers depend
-on the machine and on what else runs on it: say so when you quote them.
+``--iterations N`` runs a fixed iteration count instead of the budgets (success counts
+that do not depend on the machine's load), and ``--param KEY=VALUE`` overrides a key of
+the robot's ``planner`` block (e.g. ``--param goal_bias=0 --param retire_after=0`` for
+the paper's sampling and selection). Prints a table and writes
+``benchmarks/results/bench_planner.json`` (``--output`` elsewhere). The numbers depend on
+the machine and on what else runs on it: say so when you quote them.
 """
 
 from __future__ import annotations
@@ -26,6 +30,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "benchmarks"))
@@ -51,16 +56,24 @@ def compile_seconds(empty_cache: bool) -> float:
     return float(done.stdout.strip().splitlines()[-1])
 
 
-def bench_world(path: Path, budget: float, runs: int, criterion: str) -> dict[str, Any]:
+def bench_world(path: Path, budget: float | None, runs: int, criterion: str,
+                iterations: int | None = None,
+                params: dict[str, Any] | None = None) -> dict[str, Any]:
+    from dataclasses import replace
+
     from stairkit.cli.pipeline import prepare_world
     from stairkit.planner import check_plan, plan_world
+    from stairkit.planner.api import world_params
 
     prepared = prepare_world(path)
     world, robot = prepared.world, prepared.robot
+    if params:
+        robot = replace(robot, planner=world_params(robot.planner, params))
     rows: list[dict[str, Any]] = []
     for seed in range(runs):
         outcome = plan_world(world, robot, prepared.emap, prepared.clearance,
-                             criterion=criterion, budget=budget, seed=seed)
+                             criterion=criterion, budget=budget, iterations=iterations,
+                             seed=seed)
         feasible = None
         if outcome.plan is not None:
             feasible = check_plan(outcome.plan, prepared.emap, robot.planner,
@@ -74,7 +87,8 @@ def bench_world(path: Path, budget: float, runs: int, criterion: str) -> dict[st
     costs = [r["cost"] for r in rows if r["success"]]
     rates = [r["iterations"] / r["time_s"] for r in rows]
     return {
-        "world": world.name, "budget_s": budget, "criterion": criterion, "runs": runs,
+        "world": world.name, "budget_s": budget, "iterations_fixed": iterations,
+        "params": params or {}, "criterion": criterion, "runs": runs,
         "successes": len(costs), "all_checked": all(r["checked"] for r in rows if r["success"]),
         "iterations_per_s": float(np.mean(rates)), "iterations": float(np.mean(
             [r["iterations"] for r in rows])), "tree_size": float(np.mean(
@@ -92,10 +106,21 @@ def main() -> None:
     parser.add_argument("--budgets", type=float, nargs="+", default=[1.0, 5.0])
     parser.add_argument("--runs", type=int, default=20, help="runs (seeds) per world and budget")
     parser.add_argument("--criterion", default="steps")
+    parser.add_argument("--iterations", type=int, default=None,
+                        help="fixed iteration count per run instead of the budgets")
+    parser.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",
+                        help="override a key of the robot's planner block (repeatable)")
     parser.add_argument("--worlds", nargs="*", default=None, help="world names (default: all)")
     parser.add_argument("--output", type=Path, default=ROOT / "benchmarks" / "results" /
                         "bench_planner.json")
     args = parser.parse_args()
+    params = {}
+    for item in args.param:
+        key, sep, value = item.partition("=")
+        if not sep:
+            parser.error(f"--param {item!r}: expected KEY=VALUE")
+        params[key] = yaml.safe_load(value)
+    budgets: list[float | None] = [None] if args.iterations else list(args.budgets)
     paths = sorted((ROOT / "worlds").glob("*.yaml"))
     if args.worlds:
         paths = [p for p in paths if p.stem in args.worlds]
@@ -108,13 +133,15 @@ def main() -> None:
               f"{'avg':>7} {'min':>5} {'max':>5} {'paper min':>9} {'paper succ':>10} {'max t':>6}")
     print(header)
     for path in paths:
-        for budget in args.budgets:
-            res = bench_world(path, budget, args.runs, args.criterion)
+        for budget in budgets:
+            res = bench_world(path, budget, args.runs, args.criterion, args.iterations, params)
             results.append(res)
-            paper = PAPER_RRTSTAR.get(args.criterion, {}).get(res["world"], {}).get(budget)
+            paper = PAPER_RRTSTAR.get(args.criterion, {}).get(res["world"], {}).get(budget) \
+                if budget is not None else None
+            label = f"{budget:g}" if budget is not None else f"{args.iterations}it"
             fmt = (lambda v: "-" if v is None else f"{v:.1f}")  # noqa: E731
             paper_min = PAPER_MIN_STEPS.get(res["world"], "-") if args.criterion == "steps" else "-"
-            print(f"{res['world']:<9} {budget:>6g} {res['successes']:>3}/{args.runs:<3} "
+            print(f"{res['world']:<9} {label:>6} {res['successes']:>3}/{args.runs:<3} "
                   f"{res['iterations_per_s']:>8.0f} {res['iterations']:>8.0f} "
                   f"{res['tree_size']:>7.0f} {fmt(res['cost_avg']):>7} {fmt(res['cost_min']):>5} "
                   f"{fmt(res['cost_max']):>5} "
@@ -125,7 +152,8 @@ def main() -> None:
                        "python": platform.python_version(),
                        "note": "shared machine: other processes ran at the same time"},
            "date": time.strftime("%Y-%m-%d %H:%M:%S"), "compile_s_empty_cache": cold,
-           "compile_s_cached": warm, "criterion": args.criterion, "results": results}
+           "compile_s_cached": warm, "criterion": args.criterion, "params": params,
+           "iterations": args.iterations, "results": results}
     args.output.parent.mkdir(parents=True, exist_ok=True)
     args.output.write_text(json.dumps(doc, indent=1))
     print(f"-> {args.output}")

@@ -32,3 +32,23 @@ def test_numeric_overrides_replace_robot_numbers() -> None:
     assert params.r_b == 0.3 and params.k_mu == PARAMS.k_mu
     assert params.extra["neighbourhood"] == "relocation" and "iterations" not in params.extra
     assert world_params(PARAMS, {}) is PARAMS
+
+
+def test_world_block_sets_the_sampling_and_selection_keys(tmp_path) -> None:
+    from stairkit.planner.api import _pose3
+    from stairkit.planner.problem import P_GOAL_BIAS, P_RETIRE, build_problem
+
+    doc = yaml.safe_load(SPACIOUS.read_text())
+    doc["planner"] = {"goal_bias": 0.2, "retire_after": 7, "sampling": "walkable"}
+    path = tmp_path / "spacious.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    world = prepare_world(path)
+    params = world_params(world.robot.planner, world.world.planner.extra)
+    emap, start = world.emap, world.world.start
+    swing = "right" if start.support == "left" else "left"
+    pb = build_problem(emap.heights, emap.origin, emap.resolution, world.clearance.clearance,
+                       _pose3(emap, getattr(start, swing)),
+                       _pose3(emap, getattr(start, start.support)), start.support,
+                       (3.0, 3.0), 0.5, params, world.robot.foot_size)
+    assert (pb.vector[P_GOAL_BIAS], pb.vector[P_RETIRE]) == (0.2, 7.0)
+    assert 0 < pb.sample_cells.size < emap.heights.size
