@@ -13,7 +13,8 @@ will reach at t_s^{j+1}, a map snapshot M_z^j and a time budget, it
    expand_online`);
 4. *retrieves* the plan: the cheapest goal vertex, eq. (8); else the frontier vertex
    minimizing c(v) + g(v), eq. (24), with g = w_steps * distance to the goal disc / the
-   longest catalogue step; else (§4.5) the part of the previous plan still valid.
+   longest catalogue step (the root itself is not a candidate: its plan would have no
+   step); else (§4.5) the part of the previous plan still valid.
 
 Swing and body tests read the snapshot with known cells lowered by ``swing_tolerance``
 (map noise) and unknown cells at their free-space ceiling when the snapshot has one
@@ -427,7 +428,8 @@ class OnlinePlanner:
         if goal.size:
             return "goal", int(goal[np.argmin(tree.cost[goal])]), 0
         frontier = np.unique(tree.parent[:n][alive & unknown])
-        frontier = frontier[frontier >= 0]
+        # The root is left out: a plan ending there has no step and explores nothing.
+        frontier = frontier[frontier > 0]
         if frontier.size == 0:
             return "stance", 0, 0
         step = max(self.problem.params.longest_step, 1e-6)
