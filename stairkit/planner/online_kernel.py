@@ -46,14 +46,8 @@ from stairkit.planner.problem import (
     P_YMIN,
 )
 from stairkit.planner.requirements import apply_primitive, r2_stance_ok
-from stairkit.planner.rrtstar_kernel import (
-    _attach,
-    _gamma,
-    _rewire,
-    _set_mid,
-    random_unit,
-    step_apex,
-)
+from stairkit.planner.rrtstar_kernel import _attach, _gamma, _rewire, _set_mid, step_apex
+from stairkit.planner.sampling import random_unit
 from stairkit.planner.spatial import grid_collect, grid_insert, nearest_by_mu
 
 __all__ = ["FLAG_UNKNOWN", "preorder", "update_vertices", "rebuild_index", "expand_online"]
@@ -178,11 +172,11 @@ def expand_online(n_iter: int, heights: np.ndarray, strict: np.ndarray,
                   swg: np.ndarray, sup: np.ndarray, mid: np.ndarray,
                   sup_foot: np.ndarray, parent: np.ndarray, first_child: np.ndarray,
                   next_sibling: np.ndarray, cost: np.ndarray, apex: np.ndarray,
-                  alive: np.ndarray, flags: np.ndarray, sup_head: np.ndarray,
-                  sup_next: np.ndarray, sup_cell: np.ndarray, mid_head: np.ndarray,
-                  mid_next: np.ndarray, mid_cell: np.ndarray, geo: np.ndarray,
-                  buf_index: np.ndarray, buf_value: np.ndarray, buf_child: np.ndarray,
-                  stack: np.ndarray, counts: np.ndarray) -> int:
+                  alive: np.ndarray, fails: np.ndarray, flags: np.ndarray,
+                  sup_head: np.ndarray, sup_next: np.ndarray, sup_cell: np.ndarray,
+                  mid_head: np.ndarray, mid_next: np.ndarray, mid_cell: np.ndarray,
+                  geo: np.ndarray, buf_index: np.ndarray, buf_value: np.ndarray,
+                  buf_child: np.ndarray, stack: np.ndarray, counts: np.ndarray) -> int:
     """Run up to ``n_iter`` on-line RRT* iterations; return how many ran (fewer when full)."""
     capacity = cost.shape[0]
     r_neigh = P[P_R_NEIGH]
@@ -276,7 +270,9 @@ def expand_online(n_iter: int, heights: np.ndarray, strict: np.ndarray,
         flags[new] = 0
         grid_insert(sup_head, sup_next, sup_cell, geo, new, cx, cy)
         grid_insert(mid_head, mid_next, mid_cell, geo, new, mid[new, 0], mid[new, 1])
+        fails[new] = 0
         _rewire(new, strict, x0, y0, res, clearance, P, swg, sup, mid, sup_foot, parent,
-                first_child, next_sibling, cost, apex, alive, sup_head, sup_next, sup_cell,
-                mid_head, mid_next, mid_cell, geo, buf_index, buf_child, stack, counts)
+                first_child, next_sibling, cost, apex, alive, fails, sup_head, sup_next,
+                sup_cell, mid_head, mid_next, mid_cell, geo, buf_index, buf_child, stack,
+                counts)
     return n_iter
