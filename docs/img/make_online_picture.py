@@ -56,7 +56,7 @@ def main() -> None:
             known = np.mean(~np.isnan(walk.final_map.heights))
             ax.set_title(f"{world.name}: {label}" + (f" ({steps} steps walked, "
                                                     f"{known:.0%} known; grey unknown)"
-                                                    if col == 1 else ""))
+                                                    if col == 1 else ""), fontsize=9)
             ax.set_xlabel("x [m]")
             ax.set_ylabel("y [m]")
             ax.set_aspect("equal")

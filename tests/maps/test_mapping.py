@@ -7,6 +7,7 @@ import pytest
 
 from stairkit.errors import MapError
 from stairkit.maps import ElevationMap
+from stairkit.maps.free_space import carve_rays, carve_rays_reference
 from stairkit.maps.mapping import ElevationMapper, MappingParams
 
 RES = 0.02
@@ -102,3 +103,36 @@ def test_bad_mapping_parameters_are_rejected() -> None:
         MappingParams.from_section({"min_points": 0})
     with pytest.raises(MapError, match="numbers"):
         MappingParams.from_section({"fuse_count": "many"})
+
+
+def test_carve_rays_matches_its_twin() -> None:
+    rng = np.random.default_rng(5)
+    for _ in range(20):
+        heights = rng.choice(np.array([0.0, 0.3, np.nan, -np.inf], dtype=np.float32),
+                             size=(50, 50))
+        ceiling = np.full((50, 50), np.inf, dtype=np.float32)
+        origin = np.array([rng.uniform(0, 1), rng.uniform(0, 1), 1.4])
+        ends = np.column_stack([rng.uniform(-0.2, 1.2, (30, 2)), rng.uniform(-0.5, 0.5, 30)])
+        lengths = rng.uniform(0.0, 2.0, 30)
+        h2, c2 = heights.copy(), ceiling.copy()
+        a = carve_rays(ceiling, heights, 0.0, 0.0, RES, origin, ends, lengths, 0.02)
+        b = carve_rays_reference(c2, h2, 0.0, 0.0, RES, origin, ends, lengths, 0.02)
+        assert a == b
+        np.testing.assert_array_equal(ceiling, c2)
+        np.testing.assert_array_equal(heights, h2)
+
+
+def test_free_rays_bound_unseen_cells_and_forget_removed_obstacles() -> None:
+    m = mapper(fuse_tolerance=0.02)
+    m.heights[:, :] = 0.0
+    m.heights[10, 20] = np.nan  # unseen
+    m.heights[10, 30] = 0.5  # an obstacle that is gone
+    origin = np.array([0.01, 0.21, 0.4])
+    end = np.array([0.99, 0.21, 0.0])  # a ray descending along row 10
+    m.carve(origin, end[None, :], np.array([0.9 * np.linalg.norm(end - origin)]))
+    ray_z = 0.4 - 0.4 * (0.41 - 0.01) / 0.98  # at the centre of cell (10, 20)
+    assert m.ceiling[10, 20] == pytest.approx(ray_z, abs=0.01)
+    assert np.isnan(m.heights[10, 30]) and m.forgotten == 1
+    assert (m.heights[10, :20] == 0.0).all()  # ground under the ray is kept
+    snap = m.snapshot()
+    assert snap.ceiling is not None and snap.ceiling[10, 20] == m.ceiling[10, 20]
