@@ -32,9 +32,15 @@ Exit 3 if no plan is found, the robot falls (time and cause named; the files of 
 up to the fall are written) or it ends without a support foot in the goal.
 Details: docs/simulation.md. Watch the result with `stairkit replay DIR/replay.npz`.
 
+With --online (paper §4, kinematic mode) the robot knows only the ground around its feet:
+its head depth camera builds the map, the sensor-based planner replans every step, world
+events move obstacles; it also writes footsteps.json (executed), map.npz and map.ply.
+Details: docs/online.md.
+
 example:
   stairkit simulate worlds/rod.yaml --iterations 3000
   stairkit simulate worlds/rod.yaml --footsteps build/rod/footsteps.json --mode kinematic
+  stairkit simulate tests/data/online_block.yaml --online
 """
 
 
@@ -47,10 +53,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
     parser.add_argument("world", metavar="WORLD.yaml", help="world file (see docs/worlds.md)")
     parser.add_argument("--footsteps", metavar="FILE", default=None,
                         help="footsteps.json to walk instead of planning")
-    parser.add_argument("--mode", choices=("physics", "kinematic"), default="physics",
-                        help="physics: MuJoCo simulation; kinematic: controller only")
+    parser.add_argument("--mode", choices=("physics", "kinematic"), default=None,
+                        help="physics: MuJoCo simulation; kinematic: controller only "
+                        "(default: physics; kinematic with --online)")
     parser.add_argument("--online", action="store_true",
-                        help="the on-line case of §4 (not supported by simulate)")
+                        help="the on-line case of §4: map with the head depth camera and "
+                        "replan every step (kinematic mode; docs/online.md)")
     parser.add_argument("--base-noise", type=float, default=0.0, metavar="STD",
                         help="noise on the measured base pose (localization error) [m, rad]")
     add_plan_options(parser)
@@ -104,14 +112,16 @@ def run(args: argparse.Namespace) -> int:
     from stairkit.export.replay_files import write_replay_npz, write_trajectory_ply
     from stairkit.sim import run_walk
 
-    if args.online:
-        raise InputError("--online: the on-line case (paper §4) is not supported by simulate; "
-                         "supported: off-line walks of a plan, --mode physics or kinematic")
     if args.base_noise < 0:
         raise InputError(f"--base-noise: expected a non-negative number, got {args.base_noise}")
     timings: dict[str, float] = {}
     clock = time.perf_counter()
     prepared = prepare_world(args.world)
+    if args.online:
+        from stairkit.cli.online import run_online
+
+        return run_online(args, prepared)
+    args.mode = args.mode or "physics"
     world, robot = prepared.world, prepared.robot
     timings["build"] = time.perf_counter() - clock
     clock = time.perf_counter()
