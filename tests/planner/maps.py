@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from stairkit.planner.problem import PlanningProblem, build_problem
@@ -35,7 +37,7 @@ def with_band(heights: np.ndarray, x_from: float, x_to: float, height: float,
 
 def problem(heights: np.ndarray, goal: tuple[float, float], radius: float = 0.3,
             start_x: float = 0.4, start_y: float = 1.0, criterion: str = "steps",
-            clearance: np.ndarray | None = None, **overrides: object) -> PlanningProblem:
+            clearance: np.ndarray | None = None, **overrides: Any) -> PlanningProblem:
     """A problem on ``heights`` (origin 0, 0) starting facing +x, right foot in support."""
     import dataclasses
 

@@ -43,7 +43,8 @@ def test_nearest_by_mu_is_exact(seed, n, k_mu) -> None:
     for _ in range(10):
         px, py = rng.uniform(0, 4), rng.uniform(0, 3)
         found = nearest_by_mu(head, nxt, geo, mid, px, py, k_mu)
-        mus = [np.inf if removed[v] else mu_metric(*mid[v, :3], px, py, k_mu) for v in range(n)]
+        mus = [np.inf if removed[v] else mu_metric(mid[v, 0], mid[v, 1], mid[v, 2], px, py, k_mu)
+               for v in range(n)]
         assert found == int(np.argmin(mus))
 
 
