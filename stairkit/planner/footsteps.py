@@ -154,8 +154,8 @@ class FootstepPlan:
                 if k != "z" and not math.isfinite(v):
                     raise fail(f"footsteps[{i}].{k}", "expected a finite number")
                 vals[k] = float(v)
-            t = item.get("t", 0.0)
-            steps.append(Footstep(item["foot"], vals["x"], vals["y"], vals["z"], vals["yaw"], float(t)))
+            t = float(item.get("t", 0.0))
+            steps.append(Footstep(item["foot"], vals["x"], vals["y"], vals["z"], vals["yaw"], t))
         if len(steps) < 2:
             raise fail("footsteps", "expected at least the two footsteps of the initial stance")
         swings: list[Swing] = []
