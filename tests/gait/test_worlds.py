@@ -9,15 +9,14 @@ from stairkit.cli.pipeline import plan_prepared, prepare_world
 from stairkit.gait import check_balance, generate_gait, pyramid_margins
 
 WORLDS = sorted((Path(__file__).resolve().parents[2] / "worlds").glob("*.yaml"))
-ITERATIONS = 20000  # deterministic planner run
+ITERATIONS = 40000  # deterministic planner run: every bundled world gets a plan (seed 0)
 
 
 @pytest.mark.parametrize("world", WORLDS, ids=[w.stem for w in WORLDS])
 def test_balance_theory_on_planned_world(world):
     prepared = prepare_world(world)
     outcome = plan_prepared(prepared, iterations=ITERATIONS, seed=0)
-    if not outcome.success:
-        pytest.skip(f"{world.stem}: the planner found no plan in {ITERATIONS} iterations")
+    assert outcome.success, f"{world.stem}: no plan in {ITERATIONS} iterations"
     robot = prepared.robot
     gait = generate_gait(outcome.plan, robot)  # GaitError on any infeasible QP
     report = check_balance(gait, robot.foot_size)

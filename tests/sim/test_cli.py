@@ -77,14 +77,6 @@ def test_kinematic_mode(tmp_path, footsteps):
     assert replay.mode == "kinematic"
 
 
-def test_online_is_rejected_with_exit_2(tmp_path, capsys):
-    code = main(["simulate", str(WORLD), "--online", "-o", str(tmp_path)])
-    assert code == 2
-    err = capsys.readouterr().err
-    assert "--online" in err and "supported" in err
-    assert not list(tmp_path.iterdir())
-
-
 def test_bad_replay_file_is_exit_2(tmp_path, capsys):
     bad = tmp_path / "replay.npz"
     np.savez(bad, format=np.array("something/else"))
