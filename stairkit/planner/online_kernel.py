@@ -35,20 +35,23 @@ from stairkit.planner.online_cells import Z_UNKNOWN, Z_VIOLATED, footstep_height
 from stairkit.planner.problem import (
     P_HALF_LENGTH,
     P_HALF_WIDTH,
-    P_K_GAMMA,
     P_K_MU,
-    P_NEIGH_MODE,
-    P_R2,
-    P_R_NEIGH,
     P_XMAX,
     P_XMIN,
     P_YMAX,
     P_YMIN,
 )
-from stairkit.planner.requirements import apply_primitive, r2_stance_ok
-from stairkit.planner.rrtstar_kernel import _attach, _gamma, _rewire, _set_mid, step_apex
+from stairkit.planner.requirements import apply_primitive
+from stairkit.planner.rrtstar_kernel import (
+    _attach,
+    _rewire,
+    _set_mid,
+    add_vertex,
+    choose_parent,
+    step_apex,
+)
 from stairkit.planner.sampling import random_unit
-from stairkit.planner.spatial import grid_collect, grid_insert, nearest_by_mu
+from stairkit.planner.spatial import grid_insert, nearest_by_mu
 
 __all__ = ["FLAG_UNKNOWN", "preorder", "update_vertices", "rebuild_index", "expand_online"]
 
@@ -179,9 +182,6 @@ def expand_online(n_iter: int, heights: np.ndarray, strict: np.ndarray,
                   buf_child: np.ndarray, stack: np.ndarray, counts: np.ndarray) -> int:
     """Run up to ``n_iter`` on-line RRT* iterations; return how many ran (fewer when full)."""
     capacity = cost.shape[0]
-    r_neigh = P[P_R_NEIGH]
-    k_gamma = P[P_K_GAMMA]
-    reach = P[P_NEIGH_MODE] > 0.0
     cand = np.empty(4)
     for it in range(n_iter):
         if counts[0] >= capacity:
@@ -212,56 +212,18 @@ def expand_online(n_iter: int, heights: np.ndarray, strict: np.ndarray,
         if h_best < 0.0:
             counts[4 - int(h_best)] += 1
             continue
-        best = near
-        c_best = cost[near] + edge_cost(P, clearance, x0, y0, res, swg[near, 2], cx, cy, cz)
-        if not unknown:
+        if unknown:
+            best = near
+            c_best = cost[near] + edge_cost(P, clearance, x0, y0, res, swg[near, 2], cx, cy,
+                                            cz)
+        else:
             # Choose-parent among known stances (the grids hold no others), cheapest first.
-            centre = cand if reach else sup[near]
-            m = grid_collect(sup_head, sup_next, geo, centre[0], centre[1], r_neigh,
-                             buf_index)
-            q = 0
-            for j in range(m):
-                v = buf_index[j]
-                if v == near or alive[v] == 0 or sup_foot[v] != foot:
-                    continue
-                if _gamma(centre, sup[v], k_gamma) > r_neigh:
-                    continue
-                c = cost[v] + edge_cost(P, clearance, x0, y0, res, swg[v, 2], cx, cy, cz)
-                if c >= c_best - _COST_TOL:
-                    continue
-                if not r2_stance_ok(foot, sup[v, 0], sup[v, 1], sup[v, 2], sup[v, 3], cx, cy,
-                                    cz, cyaw, P[P_R2:P_R2 + 9]):
-                    continue
-                pos = q
-                while pos > 0 and (buf_value[pos - 1] > c or (buf_value[pos - 1] == c
-                                                              and buf_index[pos - 1] > v)):
-                    buf_value[pos] = buf_value[pos - 1]
-                    buf_index[pos] = buf_index[pos - 1]
-                    pos -= 1
-                buf_value[pos] = c
-                buf_index[pos] = v
-                q += 1
-            for j in range(q):
-                v = buf_index[j]
-                h = step_apex(strict, x0, y0, res, P, swg[v], sup[v], foot, cand)
-                if h >= 0.0:
-                    best = v
-                    c_best = buf_value[j]
-                    h_best = h
-                    break
-        new = counts[0]
-        counts[0] += 1
-        counts[1] += 1
-        for d in range(4):
-            swg[new, d] = sup[best, d]
-            sup[new, d] = cand[d]
-        sup_foot[new] = 1 - foot
-        first_child[new] = -1
-        _attach(parent, first_child, next_sibling, new, best)
-        cost[new] = c_best
-        apex[new] = h_best
-        alive[new] = 1
-        _set_mid(mid, new, swg, sup)
+            best, c_best, h_best = choose_parent(near, foot, cand, h_best, strict, x0, y0, res,
+                                                 clearance, P, swg, sup, sup_foot, cost, alive,
+                                                 sup_head, sup_next, geo, buf_index,
+                                                 buf_value)
+        new = add_vertex(best, cand, foot, c_best, h_best, swg, sup, sup_foot, parent,
+                         first_child, next_sibling, cost, apex, alive, fails, mid, counts)
         if unknown:
             flags[new] = FLAG_UNKNOWN
             sup_cell[new] = -1
@@ -270,7 +232,6 @@ def expand_online(n_iter: int, heights: np.ndarray, strict: np.ndarray,
         flags[new] = 0
         grid_insert(sup_head, sup_next, sup_cell, geo, new, cx, cy)
         grid_insert(mid_head, mid_next, mid_cell, geo, new, mid[new, 0], mid[new, 1])
-        fails[new] = 0
         _rewire(new, strict, x0, y0, res, clearance, P, swg, sup, mid, sup_foot, parent,
                 first_child, next_sibling, cost, apex, alive, fails, sup_head, sup_next,
                 sup_cell, mid_head, mid_next, mid_cell, geo, buf_index, buf_child, stack,

@@ -46,7 +46,7 @@ from stairkit.planner.sampling import random_unit, sample_point
 from stairkit.planner.spatial import grid_collect_disc, grid_insert, grid_remove, nearest_by_mu
 from stairkit.planner.swing import swing_min_apex
 
-__all__ = ["expand_tree", "random_unit", "step_apex"]
+__all__ = ["add_vertex", "choose_parent", "expand_tree", "random_unit", "step_apex"]
 
 _COST_TOL = 1e-9
 
@@ -109,6 +109,118 @@ def _attach(parent: np.ndarray, first_child: np.ndarray, next_sibling: np.ndarra
     next_sibling[v] = first_child[p]
     first_child[p] = v
 
+@njit(cache=True)
+def choose_parent(near: int, foot: int, cand: np.ndarray, h_near: float,
+                  collision: np.ndarray, x0: float, y0: float, res: float,
+                  clearance: np.ndarray, P: np.ndarray, swg: np.ndarray, sup: np.ndarray,
+                  sup_foot: np.ndarray, cost: np.ndarray, alive: np.ndarray,
+                  sup_head: np.ndarray, sup_next: np.ndarray, geo: np.ndarray,
+                  buf_index: np.ndarray, buf_value: np.ndarray) -> tuple[int, float, float]:
+    """Procedure 3 (ChooseParent): the cheapest feasible parent of ``cand``.
+
+    The neighbours (support foot of the same foot as ``near``'s, within r_neigh by gamma of
+    the candidate (reach mode) or of ``near``) that would lower the cost and satisfy R2 are
+    sorted by (cost, index); the first whose swing is collision-free against ``collision``
+    wins, so the swing engine runs only until a parent is found.
+
+    Args:
+        near: v_near, the default parent.
+        foot: Foot of ``near``'s support (0 left, 1 right).
+        cand: Candidate support footstep (x, y, z, yaw) [m, rad].
+        h_near: Swing apex of the edge from ``near`` [m].
+        collision: Heights the swings are tested against [m].
+        x0: Map origin x [m].
+        y0: Map origin y [m].
+        res: Map resolution [m].
+        clearance: Clearance map (for l3) [m].
+        P: Packed planner parameters (:mod:`stairkit.planner.problem`).
+        swg: Swing footsteps of the tree (capacity, 4).
+        sup: Support footsteps of the tree (capacity, 4).
+        sup_foot: Foot of each support (0 left, 1 right).
+        cost: Vertex costs.
+        alive: 1 for a vertex in the tree.
+        sup_head: Grid heads of the support-foot index.
+        sup_next: Grid links of the support-foot index.
+        geo: Grid geometry.
+        buf_index: Scratch buffer of vertex indices.
+        buf_value: Scratch buffer of costs.
+
+    Returns:
+        (v_min, its cost through the new edge, the swing apex of that edge [m]).
+    """
+    r_neigh = P[P_R_NEIGH]
+    k_gamma = P[P_K_GAMMA]
+    w_steps = P[P_W_STEPS]
+    cx, cy, cz, cyaw = cand[0], cand[1], cand[2], cand[3]
+    best = near
+    h_best = h_near
+    c_best = cost[near] + edge_cost(P, clearance, x0, y0, res, swg[near, 2], cx, cy, cz)
+    centre = cand if P[P_NEIGH_MODE] > 0.0 else sup[near]
+    m = grid_collect_disc(sup_head, sup_next, geo, centre[0], centre[1], r_neigh, buf_index)
+    q = 0
+    for j in range(m):
+        v = buf_index[j]
+        if v == near or sup_foot[v] != foot or alive[v] == 0:
+            continue
+        # Every edge cost is at least w_steps (and rounding is monotone): a cheap exact
+        # bound that skips most of a dense neighbourhood before gamma.
+        if cost[v] + w_steps >= c_best - _COST_TOL:
+            continue
+        if _gamma(centre, sup[v], k_gamma) > r_neigh:
+            continue
+        c = cost[v] + edge_cost(P, clearance, x0, y0, res, swg[v, 2], cx, cy, cz)
+        if c >= c_best - _COST_TOL:
+            continue
+        if not r2_stance_ok(foot, sup[v, 0], sup[v, 1], sup[v, 2], sup[v, 3], cx, cy, cz,
+                            cyaw, P[P_R2:P_R2 + 9]):
+            continue
+        # Insertion sort by (cost, index) into buf_index[:q]; q <= j, so the entries
+        # still to be read (after j) are never overwritten.
+        pos = q
+        while pos > 0 and (buf_value[pos - 1] > c or (buf_value[pos - 1] == c
+                                                      and buf_index[pos - 1] > v)):
+            buf_value[pos] = buf_value[pos - 1]
+            buf_index[pos] = buf_index[pos - 1]
+            pos -= 1
+        buf_value[pos] = c
+        buf_index[pos] = v
+        q += 1
+    for j in range(q):
+        v = buf_index[j]
+        h = step_apex(collision, x0, y0, res, P, swg[v], sup[v], foot, cand)
+        if h >= 0.0:
+            return v, buf_value[j], h
+    return best, c_best, h_best
+
+
+@njit(cache=True)
+def add_vertex(parent_v: int, cand: np.ndarray, foot: int, c: float, h: float,
+               swg: np.ndarray, sup: np.ndarray, sup_foot: np.ndarray, parent: np.ndarray,
+               first_child: np.ndarray, next_sibling: np.ndarray, cost: np.ndarray,
+               apex: np.ndarray, alive: np.ndarray, fails: np.ndarray, mid: np.ndarray,
+               counts: np.ndarray) -> int:
+    """Add v_new = (f_sup of ``parent_v``, ``cand``) as a child of ``parent_v``.
+
+    Returns:
+        The new vertex's index (the spatial grids are the caller's to update).
+    """
+    new = counts[0]
+    counts[0] += 1
+    counts[1] += 1
+    for d in range(4):
+        swg[new, d] = sup[parent_v, d]
+        sup[new, d] = cand[d]
+    sup_foot[new] = 1 - foot
+    first_child[new] = -1
+    fails[new] = 0
+    _attach(parent, first_child, next_sibling, new, parent_v)
+    cost[new] = c
+    apex[new] = h
+    alive[new] = 1
+    _set_mid(mid, new, swg, sup)
+    return new
+
+
 
 @njit(cache=True)
 def _detach(parent: np.ndarray, first_child: np.ndarray, next_sibling: np.ndarray,
@@ -153,9 +265,6 @@ def expand_tree(n_iter: int, heights: np.ndarray, x0: float, y0: float, res: flo
                 buf_child: np.ndarray, stack: np.ndarray, counts: np.ndarray) -> int:
     """Run up to ``n_iter`` RRT* iterations; return how many ran (fewer only when full)."""
     capacity = cost.shape[0]
-    r_neigh = P[P_R_NEIGH]
-    k_gamma = P[P_K_GAMMA]
-    w_steps = P[P_W_STEPS]
     cand = np.empty(4)
     nx_map = heights.shape[1]
     for it in range(n_iter):
@@ -186,63 +295,12 @@ def expand_tree(n_iter: int, heights: np.ndarray, x0: float, y0: float, res: flo
             _failed(near, P[P_RETIRE], fails, mid_head, mid_next, mid_cell)
             continue
         # Choosing a parent, cheapest first, among N(v_cand) (reach) or N(v_near).
-        best = near
-        c_best = cost[near] + edge_cost(P, clearance, x0, y0, res, swg[near, 2], cx, cy, cz)
-        reach = P[P_NEIGH_MODE] > 0.0
-        centre = cand if reach else sup[near]
-        m = grid_collect_disc(sup_head, sup_next, geo, centre[0], centre[1], r_neigh,
-                              buf_index)
-        q = 0
-        for j in range(m):
-            v = buf_index[j]
-            if v == near or sup_foot[v] != foot or alive[v] == 0:
-                continue
-            # Every edge cost is at least w_steps (and rounding is monotone): a cheap exact
-            # bound that skips most of a dense neighbourhood before gamma.
-            if cost[v] + w_steps >= c_best - _COST_TOL:
-                continue
-            if _gamma(centre, sup[v], k_gamma) > r_neigh:
-                continue
-            c = cost[v] + edge_cost(P, clearance, x0, y0, res, swg[v, 2], cx, cy, cz)
-            if c >= c_best - _COST_TOL:
-                continue
-            if not r2_stance_ok(foot, sup[v, 0], sup[v, 1], sup[v, 2], sup[v, 3], cx, cy, cz,
-                                cyaw, P[P_R2:P_R2 + 9]):
-                continue
-            # Insertion sort by (cost, index) into buf_index[:q]; q <= j, so the entries
-            # still to be read (after j) are never overwritten.
-            pos = q
-            while pos > 0 and (buf_value[pos - 1] > c or (buf_value[pos - 1] == c
-                                                          and buf_index[pos - 1] > v)):
-                buf_value[pos] = buf_value[pos - 1]
-                buf_index[pos] = buf_index[pos - 1]
-                pos -= 1
-            buf_value[pos] = c
-            buf_index[pos] = v
-            q += 1
-        for j in range(q):
-            v = buf_index[j]
-            h = step_apex(heights, x0, y0, res, P, swg[v], sup[v], foot, cand)
-            if h >= 0.0:
-                best = v
-                c_best = buf_value[j]
-                h_best = h
-                break
+        best, c_best, h_best = choose_parent(near, foot, cand, h_best, heights, x0, y0, res,
+                                             clearance, P, swg, sup, sup_foot, cost, alive,
+                                             sup_head, sup_next, geo, buf_index, buf_value)
         # Adding v_new = (f_sup^min, f_sup^cand) as a child of v_min.
-        new = counts[0]
-        counts[0] += 1
-        counts[1] += 1
-        for d in range(4):
-            swg[new, d] = sup[best, d]
-            sup[new, d] = cand[d]
-        sup_foot[new] = 1 - foot
-        first_child[new] = -1
-        fails[new] = 0
-        _attach(parent, first_child, next_sibling, new, best)
-        cost[new] = c_best
-        apex[new] = h_best
-        alive[new] = 1
-        _set_mid(mid, new, swg, sup)
+        new = add_vertex(best, cand, foot, c_best, h_best, swg, sup, sup_foot, parent,
+                         first_child, next_sibling, cost, apex, alive, fails, mid, counts)
         grid_insert(sup_head, sup_next, sup_cell, geo, new, cx, cy)
         grid_insert(mid_head, mid_next, mid_cell, geo, new, mid[new, 0], mid[new, 1])
         _rewire(new, heights, x0, y0, res, clearance, P, swg, sup, mid, sup_foot, parent,
