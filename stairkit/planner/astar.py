@@ -23,7 +23,7 @@ from stairkit.planner.costs import edge_cost
 from stairkit.planner.outcome import TreeDrawing
 from stairkit.planner.problem import P_HALF_LENGTH, P_HALF_WIDTH, PlanningProblem
 from stairkit.planner.requirements import apply_primitive, r1_footstep_ok
-from stairkit.planner.rrtstar_kernel import step_apex
+from stairkit.planner.tree_edit import step_apex
 
 __all__ = ["ASTAR_WEIGHT", "AStarResult", "run_astar"]
 

@@ -42,16 +42,10 @@ from stairkit.planner.problem import (
     P_YMIN,
 )
 from stairkit.planner.requirements import apply_primitive
-from stairkit.planner.rrtstar_kernel import (
-    _attach,
-    _rewire,
-    _set_mid,
-    add_vertex,
-    choose_parent,
-    step_apex,
-)
+from stairkit.planner.rrtstar_kernel import rewire
 from stairkit.planner.sampling import random_unit
 from stairkit.planner.spatial import grid_insert, nearest_by_mu
+from stairkit.planner.tree_edit import add_vertex, attach, choose_parent, set_mid, step_apex
 
 __all__ = ["FLAG_UNKNOWN", "preorder", "update_vertices", "rebuild_index", "expand_online"]
 
@@ -158,9 +152,9 @@ def rebuild_index(m: int, parent: np.ndarray, alive: np.ndarray, flags: np.ndarr
         if alive[v] == 0:
             continue
         count += 1
-        _set_mid(mid, v, swg, sup)
+        set_mid(mid, v, swg, sup)
         if v > 0:
-            _attach(parent, first_child, next_sibling, v, parent[v])
+            attach(parent, first_child, next_sibling, v, parent[v])
         if (flags[v] & FLAG_UNKNOWN) == 0:
             grid_insert(sup_head, sup_next, sup_cell, geo, v, sup[v, 0], sup[v, 1])
             grid_insert(mid_head, mid_next, mid_cell, geo, v, mid[v, 0], mid[v, 1])
@@ -232,7 +226,7 @@ def expand_online(n_iter: int, heights: np.ndarray, strict: np.ndarray,
         flags[new] = 0
         grid_insert(sup_head, sup_next, sup_cell, geo, new, cx, cy)
         grid_insert(mid_head, mid_next, mid_cell, geo, new, mid[new, 0], mid[new, 1])
-        _rewire(new, strict, x0, y0, res, clearance, P, swg, sup, mid, sup_foot, parent,
+        rewire(new, strict, x0, y0, res, clearance, P, swg, sup, mid, sup_foot, parent,
                 first_child, next_sibling, cost, apex, alive, fails, sup_head, sup_next,
                 sup_cell, mid_head, mid_next, mid_cell, geo, buf_index, buf_child, stack,
                 counts)
