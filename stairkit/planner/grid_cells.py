@@ -18,6 +18,7 @@ import numpy as np
 from numba import njit
 
 __all__ = [
+    "rect_scan",
     "wrap_angle",
     "height_at_point",
     "rect_height_range",
@@ -25,6 +26,36 @@ __all__ = [
     "disc_max_height",
     "disc_max_height_reference",
 ]
+
+
+@njit(cache=True)
+def rect_scan(x: float, y: float, yaw: float, half_length: float, half_width: float,
+              x0: float, y0: float, res: float) -> tuple[float, float, float, float, float,
+                                                         float, int, int, int, int]:
+    """Scan bounds of the cells overlapping a yawed rectangle (separating axes).
+
+    A cell whose centre is at (dx, dy) from the rectangle's centre overlaps it when
+    ``|dx| < ext_x``, ``|dy| < ext_y``, ``|dx c + dy s| < lim_u`` and ``|-dx s + dy c| < lim_v``
+    (the cell square against the rectangle's two axes and the grid's two axes).
+
+    Returns:
+        (c, s, ext_x, ext_y, lim_u, lim_v, ix_lo, ix_hi, iy_lo, iy_hi): cos and sin of
+        the yaw, the four half extents [m], and the inclusive index ranges to scan.
+    """
+    c = math.cos(yaw)
+    s = math.sin(yaw)
+    ac = abs(c)
+    as_ = abs(s)
+    half = 0.5 * res
+    ext_x = half_length * ac + half_width * as_ + half
+    ext_y = half_length * as_ + half_width * ac + half
+    lim_u = half_length + half * (ac + as_)
+    lim_v = half_width + half * (ac + as_)
+    ix_lo = int(math.floor((x - ext_x - x0) / res))
+    ix_hi = int(math.floor((x + ext_x - x0) / res))
+    iy_lo = int(math.floor((y - ext_y - y0) / res))
+    iy_hi = int(math.floor((y + ext_y - y0) / res))
+    return c, s, ext_x, ext_y, lim_u, lim_v, ix_lo, ix_hi, iy_lo, iy_hi
 
 
 @njit(cache=True)
@@ -65,19 +96,8 @@ def rect_height_range(heights: np.ndarray, x0: float, y0: float, res: float,
         (lowest, highest) [m]: ``-inf`` counts for cells outside the grid, NaN cells
         make lowest ``-inf`` and highest ``+inf``.
     """
-    c = math.cos(yaw)
-    s = math.sin(yaw)
-    ac = abs(c)
-    as_ = abs(s)
-    half = 0.5 * res
-    ext_x = half_length * ac + half_width * as_ + half
-    ext_y = half_length * as_ + half_width * ac + half
-    lim_u = half_length + half * (ac + as_)
-    lim_v = half_width + half * (ac + as_)
-    ix_lo = int(math.floor((x - ext_x - x0) / res))
-    ix_hi = int(math.floor((x + ext_x - x0) / res))
-    iy_lo = int(math.floor((y - ext_y - y0) / res))
-    iy_hi = int(math.floor((y + ext_y - y0) / res))
+    c, s, ext_x, ext_y, lim_u, lim_v, ix_lo, ix_hi, iy_lo, iy_hi = rect_scan(
+        x, y, yaw, half_length, half_width, x0, y0, res)
     ny = heights.shape[0]
     nx = heights.shape[1]
     lowest = np.inf

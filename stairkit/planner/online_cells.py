@@ -19,6 +19,8 @@ import math
 import numpy as np
 from numba import njit
 
+from stairkit.planner.grid_cells import rect_scan
+
 __all__ = [
     "Z_KNOWN", "Z_UNKNOWN", "Z_VIOLATED", "footstep_height", "footstep_height_reference",
 ]
@@ -51,19 +53,8 @@ def footstep_height(heights: np.ndarray, x0: float, y0: float, res: float, x: fl
         (z [m], status): :data:`Z_KNOWN` (R1 holds, z the mean of the known heights),
         :data:`Z_UNKNOWN` (R1 holds with z = ``z_conjecture``) or :data:`Z_VIOLATED`.
     """
-    c = math.cos(yaw)
-    s = math.sin(yaw)
-    ac = abs(c)
-    as_ = abs(s)
-    half = 0.5 * res
-    ext_x = half_length * ac + half_width * as_ + half
-    ext_y = half_length * as_ + half_width * ac + half
-    lim_u = half_length + half * (ac + as_)
-    lim_v = half_width + half * (ac + as_)
-    ix_lo = int(math.floor((x - ext_x - x0) / res))
-    ix_hi = int(math.floor((x + ext_x - x0) / res))
-    iy_lo = int(math.floor((y - ext_y - y0) / res))
-    iy_hi = int(math.floor((y + ext_y - y0) / res))
+    c, s, ext_x, ext_y, lim_u, lim_v, ix_lo, ix_hi, iy_lo, iy_hi = rect_scan(
+        x, y, yaw, half_length, half_width, x0, y0, res)
     ny = heights.shape[0]
     nx = heights.shape[1]
     n_known = 0
