@@ -33,6 +33,7 @@ import numpy as np
 
 from stairkit.errors import PlannerError
 from stairkit.maps.elevation import ElevationMap
+from stairkit.planner.budget import IterationChunks
 from stairkit.planner.footsteps import FootstepPlan
 from stairkit.planner.online_kernel import (
     FLAG_UNKNOWN,
@@ -51,7 +52,7 @@ from stairkit.robot.params import PlannerParams
 
 __all__ = ["OnlineParams", "Stance", "OnlinePlan", "OnlinePlanner", "PLAN_KINDS"]
 
-_CHUNK_MIN, _CHUNK_MAX = 32, 65536
+_CHUNK_FIRST = 32  # iterations of the first call of a budgeted expansion
 #: Time kept from the budget for the retrieval after the expansion [s].
 _RESERVE_S = 0.01
 
@@ -269,21 +270,11 @@ class OnlinePlanner:
         tree = self.tree
         assert tree is not None
         p = self.problem
-        done = 0
-        chunk = _CHUNK_MIN
-        per_iter = 0.0
-        while True:
-            if iterations is not None:
-                todo = min(iterations - done, _CHUNK_MAX)
-                if todo <= 0:
-                    break
-            else:
-                left = float(budget) - (time.perf_counter() - start)  # type: ignore[arg-type]
-                if left <= 0:
-                    break
-                if standstill and done > 0 and self._select(tree)[0] != "stance":
-                    break
-                todo = chunk
+        chunks = IterationChunks(budget, iterations, start, _CHUNK_FIRST)
+        while (todo := chunks.next_size()) > 0:
+            if (iterations is None and standstill and chunks.done > 0
+                    and self._select(tree)[0] != "stance"):
+                break
             t0 = time.perf_counter()
             ran = int(expand_online(
                 todo, *maps, p.origin[0], p.origin[1], p.resolution,
@@ -294,15 +285,10 @@ class OnlinePlanner:
                 tree.sup_head, tree.sup_next, tree.sup_cell, tree.mid_head, tree.mid_next,
                 tree.mid_cell, tree.geo, tree.buf_index, tree.buf_value, tree.buf_child,
                 tree.stack, tree.counts))
-            done += ran
             if ran < todo:
                 grow_tree(tree)
-            if iterations is None and ran > 0:
-                per_iter = max(per_iter, (time.perf_counter() - t0) / ran)
-                left = float(budget) - (time.perf_counter() - start)  # type: ignore[arg-type]
-                target = min(0.01, 0.5 * max(left, 0.0))
-                chunk = int(min(max(target / max(per_iter, 1e-9), 1), _CHUNK_MAX))
-        return done
+            chunks.record(ran, time.perf_counter() - t0)
+        return chunks.done
 
     def _select(self, tree: TreeArrays) -> tuple[str, int, int]:
         """Retrieval: (kind, v*, |V_fron|): goal by eq. (8), else frontier by eq. (24)."""

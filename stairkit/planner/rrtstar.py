@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from stairkit.errors import PlannerError
+from stairkit.planner.budget import IterationChunks
 from stairkit.planner.problem import PlanningProblem, build_problem
 from stairkit.planner.rrtstar_kernel import expand_tree
 from stairkit.planner.spatial import make_grid_geometry
@@ -26,7 +27,7 @@ __all__ = [
     "new_tree",
 ]
 
-_CHUNK_MIN, _CHUNK_MAX = 64, 65536
+_CHUNK_FIRST = 64  # iterations of the first call of a budgeted run
 _WARM: dict[str, float] = {}
 
 
@@ -114,32 +115,15 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
     warm_up(problem.params, problem.foot_size)
     tree = tree if tree is not None else new_tree(problem)
     rng = seed_state(seed)
-    done = 0
     start = time.perf_counter()
-    chunk = _CHUNK_MIN
-    per_iter = 0.0
-    while True:
-        if iterations is not None:
-            todo = min(iterations - done, _CHUNK_MAX)
-            if todo <= 0:
-                break
-        else:
-            left = budget - (time.perf_counter() - start)  # type: ignore[operator]
-            if left <= 0:
-                break
-            todo = chunk
+    chunks = IterationChunks(budget, iterations, start, _CHUNK_FIRST, budget_fraction=0.01)
+    while (todo := chunks.next_size()) > 0:
         t0 = time.perf_counter()
         ran = _call(problem, tree, rng, todo)
-        done += ran
         if ran < todo:
             grow_tree(tree)
-        if iterations is None and ran > 0:
-            # Chunks of at most 10 ms, 1/100 of the budget and half the time left, sized
-            # from the slowest iteration rate seen (iterations get dearer as the tree grows).
-            per_iter = max(per_iter, (time.perf_counter() - t0) / ran)
-            left = budget - (time.perf_counter() - start)  # type: ignore[operator]
-            target = min(0.01, budget / 100.0, 0.5 * left)  # type: ignore[operator]
-            chunk = int(min(max(target / max(per_iter, 1e-9), 1), _CHUNK_MAX))
+        chunks.record(ran, time.perf_counter() - t0)
+    done = chunks.done
     elapsed = time.perf_counter() - start
     goal, dist = goal_vertices(problem, tree)
     best = int(goal[np.argmin(tree.cost[goal])]) if goal.size else -1
