@@ -39,7 +39,7 @@ from planner_tables import PAPER_MIN_STEPS, PAPER_RRTSTAR  # noqa: E402
 
 _COMPILE_SNIPPET = (
     "import time; t = time.perf_counter();"
-    "from stairkit.planner.rrtstar import warm_up; from stairkit.robot import load_robot;"
+    "from stairkit.planner.offline.rrtstar import warm_up; from stairkit.robot import load_robot;"
     "r = load_robot('hrp4'); warm_up(r.planner, r.foot_size);"
     "print(time.perf_counter() - t)"
 )
@@ -62,7 +62,7 @@ def bench_world(path: Path, budget: float | None, runs: int, criterion: str,
     from dataclasses import replace
 
     from stairkit.cli.pipeline import prepare_world
-    from stairkit.planner import check_plan, plan_world
+    from stairkit.planner import PlanOptions, check_plan, plan_world
     from stairkit.planner.api import world_params
 
     prepared = prepare_world(path)
@@ -72,8 +72,8 @@ def bench_world(path: Path, budget: float | None, runs: int, criterion: str,
     rows: list[dict[str, Any]] = []
     for seed in range(runs):
         outcome = plan_world(world, robot, prepared.emap, prepared.clearance,
-                             criterion=criterion, budget=budget, iterations=iterations,
-                             seed=seed)
+                             PlanOptions(criterion=criterion, budget=budget,
+                                         iterations=iterations, seed=seed))
         feasible = None
         if outcome.plan is not None:
             feasible = check_plan(outcome.plan, prepared.emap, robot.planner,

@@ -143,13 +143,14 @@ TITLES = {"steps": "Table 1: minimizing the number of steps",
 
 
 def run_cell(prepared, criterion: str, budget: float, runs: int, planner: str) -> dict:
-    from stairkit.planner import plan_world
+    from stairkit.planner import PlanOptions, plan_world
 
     world, robot = prepared.world, prepared.robot
     costs, iters, sizes = [], [], []
     for seed in range(runs):
         outcome = plan_world(world, robot, prepared.emap, prepared.clearance,
-                             criterion=criterion, budget=budget, seed=seed, planner=planner)
+                             PlanOptions(criterion=criterion, budget=budget, seed=seed,
+                                         planner=planner))
         iters.append(outcome.iterations)
         sizes.append(outcome.tree_size)
         if outcome.success:

@@ -10,12 +10,20 @@ import pytest
 ORDER = ["errors", "world", "robot", "maps", "scene", "planner", "gait", "control", "sim",
          "export", "cli"]
 PACKAGE = Path(__file__).resolve().parents[1] / "stairkit"
+#: Layers inside stairkit/planner (docs/architecture.md): the compiled kernels; the plans,
+#: problem, checker and outcome at the top of the folder; the off-line planners; the
+#: on-line planner (which may use the off-line budget); the public API.
+PLANNER_LAYERS = ["kernels", "plans", "offline", "online", "api"]
+#: Longest module (docs/architecture.md: split by concept beyond it) [lines].
+MAX_LINES = 400
 
 
 def _stage(module: str) -> str | None:
     parts = module.split(".")
     if parts[0] != "stairkit" or len(parts) < 2:
         return None
+    if (PACKAGE / f"{parts[1]}.py").is_file() and parts[1] != "__main__":
+        return "errors"  # top-level modules (errors, resources) come before every stage
     return parts[1]
 
 
@@ -38,7 +46,7 @@ def _modules() -> list[Path]:
 def test_imports_flow_one_way(path: Path) -> None:
     rel = path.relative_to(PACKAGE)
     own = rel.parts[0] if len(rel.parts) > 1 else None
-    if own is None:  # stairkit/__init__.py, __main__.py, errors.py
+    if own is None:  # stairkit/__init__.py, __main__.py, errors.py, resources.py
         own = "cli" if rel.name == "__main__.py" else "errors"
     assert own in ORDER, f"stairkit/{rel}: package {own!r} is not in the pipeline order"
     for line, module in _imports(path):
@@ -49,6 +57,44 @@ def test_imports_flow_one_way(path: Path) -> None:
         assert ORDER.index(stage) < ORDER.index(own), (
             f"stairkit/{rel}:{line}: {own} imports {module}, a later stage of the pipeline"
         )
+
+
+def _planner_layer(parts: tuple[str, ...]) -> str:
+    """Layer of a module below stairkit/planner, from its path parts after ``planner``."""
+    if not parts or parts[0] in ("__init__", "__init__.py", "api", "api.py"):
+        return "api"
+    if parts[0] in ("kernels", "offline", "online"):
+        return parts[0]
+    return "plans"
+
+
+_PLANNER_MODULES = [p for p in _modules() if p.relative_to(PACKAGE).parts[0] == "planner"]
+
+
+@pytest.mark.parametrize("path", _PLANNER_MODULES, ids=lambda p: str(p.relative_to(PACKAGE)))
+def test_planner_layers_import_downwards(path: Path) -> None:
+    own = _planner_layer(path.relative_to(PACKAGE).parts[1:])
+    for line, module in _imports(path):
+        parts = module.split(".")
+        if parts[:2] != ["stairkit", "planner"]:
+            continue
+        layer = _planner_layer(tuple(parts[2:]))
+        assert PLANNER_LAYERS.index(layer) <= PLANNER_LAYERS.index(own), (
+            f"stairkit/{path.relative_to(PACKAGE)}:{line}: the {own} layer imports {module}, "
+            f"of the later {layer} layer"
+        )
+
+
+def test_planner_layers_cover_the_folder() -> None:
+    folders = {p.name for p in (PACKAGE / "planner").iterdir()
+               if p.is_dir() and p.name != "__pycache__"}
+    assert folders == {"kernels", "offline", "online"}
+
+
+def test_planner_modules_stay_short() -> None:
+    long = [f"{p.relative_to(PACKAGE)} ({n} lines)" for p in _PLANNER_MODULES
+            if (n := len(p.read_text(encoding="utf-8").splitlines())) > MAX_LINES]
+    assert not long, f"modules over {MAX_LINES} lines (split them by concept): {long}"
 
 
 def test_every_module_declares_all() -> None:

@@ -49,7 +49,7 @@ def run(args: argparse.Namespace) -> int:
     if plan.world_sha256 and plan.world_sha256 != world.sha256:
         print(f"stairkit check: note: {plan_path} was planned for world {plan.world!r} with "
               "another file content (world_sha256 differs)", file=sys.stderr)
-    report = check_plan(plan, prepared.emap, robot.planner, tuple(world.goal.center),
+    report = check_plan(plan, prepared.emap, robot.planner, world.goal.center,
                         float(world.goal.radius), robot.foot_size)
     if not report.ok:
         raise PlanInvalidError(f"{plan_path}: {report.message}")

@@ -1,50 +1,38 @@
-"""Stages shared by several commands: load a world with its robot and maps, plan it.
+"""Stages shared by several commands: a prepared world, planned with the command's options.
 
 Commands call these so that every command resolves defaults (command line, then the world's
-``planner`` block, then the robot file) and builds maps the same way.
+``planner`` block, then the robot file) and builds maps the same way. Loading lives in
+:mod:`stairkit.maps.prepared` (the planner, the simulator and the tests use it too); this
+module hands it to the commands and imports it only when used, so that ``stairkit --help``
+stays fast.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from stairkit.errors import InputError
+if TYPE_CHECKING:
+    from stairkit.maps.prepared import Prepared
+    from stairkit.planner import PlanOutcome
 
 __all__ = ["Prepared", "prepare_world", "plan_prepared"]
 
 
-@dataclass(frozen=True)
-class Prepared:
-    """A loaded world with its robot, elevation map and clearance map."""
+def __getattr__(name: str) -> Any:
+    """``Prepared``, imported on first use."""
+    if name == "Prepared":
+        from stairkit.maps.prepared import Prepared
 
-    world: Any
-    robot: Any
-    emap: Any
-    clearance: Any
+        return Prepared
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def prepare_world(path: str | Path) -> Prepared:
-    """Load and validate a world file, its robot, and rasterize its maps.
+    """:func:`stairkit.maps.prepared.prepare_world` (a file or a bundled world's name)."""
+    from stairkit.maps.prepared import prepare_world as prepare
 
-    Raises:
-        InputError: If the file does not exist.
-        WorldError: If the world is invalid.
-        RobotError: If its robot cannot be loaded.
-    """
-    from stairkit.maps import compute_clearance, rasterize
-    from stairkit.robot import load_robot
-    from stairkit.world import load_world
-
-    path = Path(path)
-    if not path.is_file():
-        raise InputError(f"{path}: world file not found")
-    world = load_world(path)
-    robot = load_robot(world.robot, relative_to=path.resolve().parent)
-    emap = rasterize(world)
-    clearance = compute_clearance(emap, robot.planner.clearance_threshold)
-    return Prepared(world=world, robot=robot, emap=emap, clearance=clearance)
+    return prepare(path)
 
 
 def plan_prepared(
@@ -54,18 +42,11 @@ def plan_prepared(
     iterations: int | None = None,
     seed: int | None = None,
     planner: str = "rrtstar",
-) -> Any:
+) -> PlanOutcome:
     """Plan footsteps on a prepared world (defaults: world ``planner`` block, then robot)."""
-    from stairkit.planner import plan_world
+    from stairkit.planner import PlanOptions, plan_world
 
-    return plan_world(
-        prepared.world,
-        prepared.robot,
-        prepared.emap,
-        prepared.clearance,
-        criterion=criterion,
-        budget=budget,
-        iterations=iterations,
-        seed=seed,
-        planner=planner,
-    )
+    options = PlanOptions(criterion=criterion, budget=budget, iterations=iterations, seed=seed,
+                          planner=planner)
+    return plan_world(prepared.world, prepared.robot, prepared.emap, prepared.clearance,
+                      options)

@@ -75,7 +75,7 @@ def run(args: argparse.Namespace) -> int:
     with AtomicOutput(folder) as out:
         write_footsteps_json(out.path("footsteps.json"), outcome.plan)
         write_plan_png(out.path("plan.png"), outcome, prepared.emap, prepared.robot.foot_size,
-                       tuple(world.goal.center), float(world.goal.radius), start,
+                       world.goal.center, float(world.goal.radius), start,
                        title=summary)
         if args.tree_ply:
             write_tree_ply(out.path("tree.ply"), outcome.tree)

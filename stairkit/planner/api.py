@@ -1,43 +1,73 @@
 """Public entry points: :func:`plan_footsteps` (arrays in, plan out) and :func:`plan_world`.
 
-``plan_world`` applies the defaults in the contract's order: explicit argument, then the
-world's ``planner`` block, then the robot file.
+``plan_world`` applies the defaults in the contract's order: explicit option, then the
+world's ``planner`` block, then the robot file. Every planner returns a
+:class:`~stairkit.planner.search.SearchResult`, which :func:`solve_problem` turns into a
+:class:`~stairkit.planner.outcome.PlanOutcome` the same way for all of them.
 """
 
 from __future__ import annotations
 
 import time
-from dataclasses import fields, replace
+from collections.abc import Callable
+from dataclasses import dataclass, fields, replace
 from typing import Any
 
 import numpy as np
 
 from stairkit.errors import PlannerError
-from stairkit.planner.astar import run_astar
+from stairkit.maps.clearance import ClearanceMap
+from stairkit.maps.elevation import ElevationMap
 from stairkit.planner.checker import map_arrays
-from stairkit.planner.outcome import PlanOutcome, build_plan, tree_drawing
+from stairkit.planner.offline.astar import run_astar
+from stairkit.planner.offline.rrtstar import compile_time, run_rrtstar, warm_up
+from stairkit.planner.outcome import PlanOutcome, build_plan
 from stairkit.planner.problem import PlanningProblem, build_problem
-from stairkit.planner.rrtstar import compile_time, run_rrtstar, warm_up
-from stairkit.planner.tree import branch_to_root
-from stairkit.robot.params import PlannerParams
+from stairkit.planner.search import SearchResult
+from stairkit.robot.params import PlannerParams, Robot
+from stairkit.world import World
 
-__all__ = ["PLANNERS", "plan_footsteps", "plan_world", "solve_problem", "world_params"]
+__all__ = ["PLANNERS", "PlanOptions", "SEARCHES", "plan_footsteps", "plan_world",
+           "resolve_options", "solve_problem", "world_params"]
 
+#: A search: (problem, budget [s] or None, exact iteration count or None, seed) -> result.
+Search = Callable[[PlanningProblem, float | None, int | None, int], SearchResult]
+
+#: The searches behind ``--planner``, by name.
+SEARCHES: dict[str, Search] = {
+    "rrtstar": lambda problem, budget, iterations, seed: run_rrtstar(
+        problem, budget=budget, iterations=iterations, seed=seed),
+    "astar": lambda problem, budget, iterations, seed: run_astar(
+        problem, budget=budget, expansions=iterations),
+}
 #: Planner names accepted by ``--planner``.
-PLANNERS = ("rrtstar", "astar")
+PLANNERS = tuple(SEARCHES)
 
 
-def _clearance_array(clearance: Any) -> np.ndarray | None:
-    if clearance is None:
-        return None
-    return np.asarray(getattr(clearance, "clearance", clearance), dtype=np.float32)
+@dataclass(frozen=True)
+class PlanOptions:
+    """How to plan a world; None fields come from the world's planner block, then the robot.
+
+    Attributes:
+        criterion: Optimality criterion (``steps``, ``height``, ``clearance`` or a sum).
+        budget: Wall-time budget [s].
+        iterations: Exact iteration count (deterministic; overrides the budget).
+        seed: Random seed.
+        planner: One of :data:`PLANNERS`.
+    """
+
+    criterion: str | None = None
+    budget: float | None = None
+    iterations: int | None = None
+    seed: int | None = None
+    planner: str = "rrtstar"
 
 
 def solve_problem(problem: PlanningProblem, budget: float | None = None,
                   iterations: int | None = None, seed: int = 0,
                   timing: tuple[float, ...] = (0.6, 0.4, 1.0), planner: str = "rrtstar",
                   meta: dict[str, Any] | None = None) -> PlanOutcome:
-    """Solve a built problem with RRT* (paper §3.2) or the weighted A* of §5.
+    """Solve a built problem with one of :data:`SEARCHES`.
 
     Args:
         problem: See :func:`~stairkit.planner.problem.build_problem`.
@@ -46,13 +76,13 @@ def solve_problem(problem: PlanningProblem, budget: float | None = None,
         seed: Random seed (RRT* only).
         timing: (T_ss, T_ds, T_first) of the gait [s], for the footstep times (see
             :func:`~stairkit.planner.outcome.build_plan`).
-        planner: ``rrtstar`` or ``astar``.
+        planner: One of :data:`PLANNERS`.
         meta: ``world``, ``world_sha256``, ``robot`` written into the plan.
 
     Raises:
         PlannerError: On an unknown planner name or a bad budget.
     """
-    if planner not in PLANNERS:
+    if planner not in SEARCHES:
         raise PlannerError(f"planner {planner!r}: expected one of {', '.join(PLANNERS)}")
     meta = dict(meta or {})
     meta["planner"] = {"name": planner, "criterion": problem.criterion,
@@ -63,42 +93,37 @@ def solve_problem(problem: PlanningProblem, budget: float | None = None,
     first_compile = compile_time() == 0.0
     warm_up(problem.params, problem.foot_size)
     compile_s = time.perf_counter() - t0 if first_compile else 0.0
-    if planner == "astar":
-        found = run_astar(problem, budget=budget, expansions=iterations)
-        poses, apexes, cost = found.poses, found.apexes, found.cost
-        iters, size, elapsed, closest = (found.expansions, found.generated, found.time_s,
-                                         found.closest_goal_distance)
-        drawing, raw_tree = found.drawing, None
-    else:
-        search = run_rrtstar(problem, budget=budget, iterations=iterations, seed=seed)
-        tree = search.tree
-        iters, size, elapsed = search.iterations, tree.size, search.time_s
-        closest, drawing, raw_tree = search.closest_goal_distance, tree_drawing(tree), tree
-        poses, apexes, cost = None, [], float("inf")
-        if search.best >= 0:
-            branch = branch_to_root(tree.parent, search.best)
-            poses = [tree.swg[0].copy()] + [tree.sup[v].copy() for v in branch]
-            apexes = [float(tree.apex[v]) for v in branch[1:]]
-            cost = float(tree.cost[search.best])
+    found = SEARCHES[planner](problem, budget, iterations, seed)
     result: dict[str, Any] = {
-        "success": poses is not None, "cost": cost if poses is not None else None,
-        "iterations": int(iters), "tree_size": int(size), "time_s": float(elapsed),
-        "steps": len(apexes), "closest_goal_distance": float(closest),
+        "success": found.success, "cost": found.cost if found.success else None,
+        "iterations": int(found.iterations), "tree_size": int(found.tree_size),
+        "time_s": float(found.time_s), "steps": len(found.apexes),
+        "closest_goal_distance": float(found.closest_goal_distance),
         "compile_s": float(compile_s),
     }
     plan = None
-    if poses is not None:
-        first_foot = 1 - problem.support_foot
-        plan = build_plan(problem, poses, first_foot, apexes, timing, meta, result)
+    if found.poses is not None:
+        plan = build_plan(problem, found.poses, 1 - problem.support_foot, found.apexes, timing,
+                          meta, result)
     return PlanOutcome(
-        success=plan is not None, plan=plan, cost=cost, iterations=int(iters),
-        tree_size=int(size), closest_goal_distance=float(closest), time_s=float(elapsed),
-        compile_s=float(compile_s), tree=drawing,
-        planner=planner, criterion=problem.criterion, seed=seed, search_tree=raw_tree,
+        success=plan is not None, plan=plan, cost=float(found.cost),
+        iterations=int(found.iterations), tree_size=int(found.tree_size),
+        closest_goal_distance=float(found.closest_goal_distance), time_s=float(found.time_s),
+        compile_s=float(compile_s), tree=found.drawing, planner=planner,
+        criterion=problem.criterion, seed=seed, search_tree=found.tree, search=found,
     )
 
 
-def plan_footsteps(emap: Any, clearance: Any, start_swing: tuple[float, float, float, float],
+def _clearance_array(clearance: ClearanceMap | np.ndarray | None) -> np.ndarray | None:
+    if clearance is None:
+        return None
+    if isinstance(clearance, ClearanceMap):
+        return np.asarray(clearance.clearance, dtype=np.float32)
+    return np.asarray(clearance, dtype=np.float32)
+
+
+def plan_footsteps(emap: Any, clearance: ClearanceMap | np.ndarray | None,
+                   start_swing: tuple[float, float, float, float],
                    start_support: tuple[float, float, float, float], support_foot: str,
                    goal_center: tuple[float, float], goal_radius: float,
                    params: PlannerParams, criterion: str = "steps",
@@ -110,7 +135,7 @@ def plan_footsteps(emap: Any, clearance: Any, start_swing: tuple[float, float, f
 
     Args:
         emap: ElevationMap (``.heights``, ``.origin``, ``.resolution``) or a tuple of those.
-        clearance: ClearanceMap (``.clearance``), a plain array, or None (no l3).
+        clearance: ClearanceMap, a plain array, or None (no l3).
         start_swing: Initial swing footstep (x, y, z, yaw) [m, rad].
         start_support: Initial support footstep (x, y, z, yaw).
         support_foot: ``left`` or ``right``: the foot of ``start_support``.
@@ -123,7 +148,7 @@ def plan_footsteps(emap: Any, clearance: Any, start_swing: tuple[float, float, f
         seed: Random seed.
         timing: (T_ss, T_ds, T_first) of the gait [s].
         foot_size: Sole (length, width) [m].
-        planner: ``rrtstar`` or ``astar``.
+        planner: One of :data:`PLANNERS`.
         meta: ``world``, ``world_sha256``, ``robot`` written into the plan.
     """
     heights, x0, y0, res = map_arrays(emap)
@@ -151,7 +176,29 @@ def world_params(params: PlannerParams, extra: dict[str, Any]) -> PlannerParams:
     return replace(params, extra={**params.extra, **others}, **replaced)
 
 
-def _pose3(emap: Any, pose: tuple[float, float, float]) -> tuple[float, float, float, float]:
+def resolve_options(world: World, params: PlannerParams, options: PlanOptions) -> PlanOptions:
+    """``options`` with every None filled from the world's planner block, then the robot.
+
+    A world's ``iterations`` key counts as a budget: it applies when neither a budget nor
+    an iteration count was given.
+    """
+    block = world.planner
+    criterion = options.criterion or block.criterion or params.criterion
+    budget, iterations = options.budget, options.iterations
+    if budget is None and iterations is None:
+        world_iterations = block.extra.get("iterations")
+        if world_iterations is not None:
+            iterations = int(world_iterations)
+        else:
+            budget = block.budget or params.budget
+    seed = options.seed
+    if seed is None:
+        seed = block.seed if block.seed is not None else params.seed
+    return replace(options, criterion=criterion, budget=budget, iterations=iterations,
+                   seed=int(seed))
+
+
+def _pose3(emap: ElevationMap, pose: tuple[float, float, float]) -> tuple[float, ...]:
     heights, x0, y0, res = map_arrays(emap)
     ix, iy = int(np.floor((pose[0] - x0) / res)), int(np.floor((pose[1] - y0) / res))
     if not (0 <= iy < heights.shape[0] and 0 <= ix < heights.shape[1]):
@@ -159,46 +206,31 @@ def _pose3(emap: Any, pose: tuple[float, float, float]) -> tuple[float, float, f
     return (float(pose[0]), float(pose[1]), float(heights[iy, ix]), float(pose[2]))
 
 
-def plan_world(world: Any, robot: Any, emap: Any, clearance: Any, criterion: str | None = None,
-               budget: float | None = None, iterations: int | None = None,
-               seed: int | None = None, planner: str = "rrtstar") -> PlanOutcome:
-    """Plan in a loaded world; each None argument comes from the world, then the robot.
+def plan_world(world: World, robot: Robot, emap: ElevationMap,
+               clearance: ClearanceMap | None, options: PlanOptions | None = None,
+               ) -> PlanOutcome:
+    """Plan in a loaded world; each None option comes from the world, then the robot.
 
     Args:
-        world: A :class:`stairkit.world.World` (``start``, ``goal``, ``planner``, ``name``,
-            ``sha256``).
-        robot: A :class:`stairkit.robot.Robot`.
+        world: The world (start stance, goal, planner block).
+        robot: Its robot.
         emap: Its elevation map.
-        clearance: Its clearance map.
-        criterion: Optimality criterion.
-        budget: Wall-time budget [s].
-        iterations: Exact iteration count (deterministic; overrides the budget).
-        seed: Random seed.
-        planner: ``rrtstar`` or ``astar``.
+        clearance: Its clearance map (None: no l3).
+        options: Criterion, budget or iteration count, seed and planner.
     """
-    overrides = getattr(world, "planner", None)
-    params = world_params(robot.planner, getattr(overrides, "extra", None) or {})
-    if criterion is None:
-        criterion = getattr(overrides, "criterion", None) or params.criterion
-    if budget is None and iterations is None:
-        world_iterations = (getattr(overrides, "extra", None) or {}).get("iterations")
-        if world_iterations is not None:
-            iterations = int(world_iterations)
-        else:
-            budget = getattr(overrides, "budget", None) or params.budget
-    if seed is None:
-        world_seed = getattr(overrides, "seed", None)
-        seed = world_seed if world_seed is not None else params.seed
+    params = world_params(robot.planner, world.planner.extra)
+    chosen = resolve_options(world, params, options or PlanOptions())
     start = world.start
     support = start.support
-    swing_name = "right" if support == "left" else "left"
-    swing_pose = _pose3(emap, getattr(start, swing_name))
-    support_pose = _pose3(emap, getattr(start, support))
+    swing_pose = _pose3(emap, start.right if support == "left" else start.left)
+    support_pose = _pose3(emap, start.left if support == "left" else start.right)
+    heights, x0, y0, res = map_arrays(emap)
+    problem = build_problem(heights, (x0, y0), res, _clearance_array(clearance), swing_pose,
+                            support_pose, support, world.goal.center,
+                            float(world.goal.radius), params, robot.foot_size,
+                            chosen.criterion or params.criterion)
+    timing = (robot.gait.single_support, robot.gait.double_support, robot.gait.first_lift)
     meta = {"world": world.name, "world_sha256": world.sha256, "robot": robot.name}
-    return plan_footsteps(
-        emap, clearance, swing_pose, support_pose, support, tuple(world.goal.center),
-        float(world.goal.radius), params, criterion, budget, iterations, int(seed),
-        (robot.gait.single_support, robot.gait.double_support, robot.gait.first_lift),
-        foot_size=robot.foot_size,
-        planner=planner, meta=meta,
-    )
+    return solve_problem(problem, budget=chosen.budget, iterations=chosen.iterations,
+                         seed=int(chosen.seed or 0), timing=timing, planner=chosen.planner,
+                         meta=meta)

@@ -22,15 +22,15 @@ from typing import Any
 import numpy as np
 
 from stairkit.planner.footsteps import FootstepPlan
-from stairkit.planner.grid_cells import rect_height_range_reference
-from stairkit.planner.requirements import (
+from stairkit.planner.kernels.grid_cells import rect_height_range_reference
+from stairkit.planner.kernels.requirements import (
     HEIGHT_TOL,
     body_clear_reference,
     height_at_point_reference,
     r1_footstep_ok_reference,
     r2_violation_reference,
 )
-from stairkit.planner.swing import swing_timing
+from stairkit.planner.kernels.swing import swing_timing
 from stairkit.robot.params import PlannerParams
 
 __all__ = ["CheckReport", "check_plan", "map_arrays"]

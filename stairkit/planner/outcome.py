@@ -2,8 +2,9 @@
 
 Footstep ``k`` of a plan is lifted at ``t = T_first + k * (T_ss + T_ds)``, where
 ``T_first`` is the gait's initial rest plus one double support (docs/gait.md); swing ``j``
-is sampled at :data:`~stairkit.planner.swing.SWING_SAMPLES` equally spaced times of its
-single support phase, both ends included, with the apex the planner found for that edge.
+is sampled at :data:`~stairkit.planner.kernels.swing.SWING_SAMPLES` equally spaced times of
+its single support phase, both ends included, with the apex the planner found for that
+edge.
 """
 
 from __future__ import annotations
@@ -14,32 +15,12 @@ from typing import Any
 import numpy as np
 
 from stairkit.planner.footsteps import Footstep, FootstepPlan, Swing
+from stairkit.planner.kernels.swing import SWING_SAMPLES, swing_points
+from stairkit.planner.kernels.tree import TreeArrays
 from stairkit.planner.problem import FOOT_NAMES, PlanningProblem
-from stairkit.planner.swing import SWING_SAMPLES, swing_points
-from stairkit.planner.tree import TreeArrays
+from stairkit.planner.search import SearchResult, TreeDrawing
 
-__all__ = ["TreeDrawing", "PlanOutcome", "build_plan", "tree_drawing"]
-
-
-@dataclass(frozen=True)
-class TreeDrawing:
-    """Tree edges for drawing: support-foot positions of the vertices and their parents.
-
-    Attributes:
-        support: (n, 3) support footstep positions [m].
-        parent: (n,) index of each vertex's parent in these arrays (-1: the root).
-        foot: (n,) foot of each support (0 left, 1 right).
-    """
-
-    support: np.ndarray
-    parent: np.ndarray
-    foot: np.ndarray
-
-    @property
-    def parent_support(self) -> np.ndarray:
-        """(n, 3) position of each vertex's parent support (the root: its own)."""
-        index = np.where(self.parent >= 0, self.parent, np.arange(len(self.parent)))
-        return self.support[index] if len(self.support) else self.support
+__all__ = ["TreeDrawing", "PlanOutcome", "build_plan"]
 
 
 @dataclass(frozen=True)
@@ -61,6 +42,8 @@ class PlanOutcome:
         criterion: Canonical criterion text.
         seed: Random seed of the run.
         search_tree: The raw tree arrays (RRT* only), for inspection and tests.
+        search: The search result itself (closest stance, rejections, proof of
+            infeasibility).
     """
 
     success: bool
@@ -76,6 +59,7 @@ class PlanOutcome:
     criterion: str = "steps"
     seed: int = 0
     search_tree: TreeArrays | None = field(default=None, repr=False)
+    search: SearchResult | None = field(default=None, repr=False)
 
     @property
     def n_steps(self) -> int:
@@ -91,18 +75,6 @@ class PlanOutcome:
         if not self.success:
             tail += f", closest distance to the goal centre {self.closest_goal_distance:.3f} m"
         return head + tail
-
-
-def tree_drawing(tree: TreeArrays) -> TreeDrawing:
-    """Edges of the alive vertices of a tree."""
-    n = tree.n
-    alive = np.flatnonzero(tree.alive[:n])
-    position = np.full(n, -1, dtype=np.int64)
-    position[alive] = np.arange(alive.size)
-    parent = tree.parent[alive]
-    parent_index = np.where(parent >= 0, position[np.maximum(parent, 0)], -1)
-    return TreeDrawing(support=tree.sup[alive, :3].copy(), parent=parent_index,
-                       foot=tree.sup_foot[alive].astype(np.int8))
 
 
 def build_plan(problem: PlanningProblem, poses: list[np.ndarray], first_foot: int,

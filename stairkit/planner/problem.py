@@ -1,8 +1,10 @@
 """A footstep planning problem: map arrays, robot numbers and task, validated once.
 
 :func:`build_problem` turns the inputs of :func:`~stairkit.planner.plan_footsteps` into a
-:class:`PlanningProblem` whose ``vector`` packs every number the compiled kernels read
-(indices ``P_*`` below), so that tests can inspect a problem apart from solving it.
+:class:`PlanningProblem` whose ``search`` holds every number the compiled kernels read
+(a :class:`~stairkit.planner.kernels.params.SearchParams`) and whose :meth:`terrain
+<PlanningProblem.terrain>` holds the map arrays, so that tests can inspect a problem apart
+from solving it.
 """
 
 from __future__ import annotations
@@ -13,7 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from stairkit.errors import PlannerError
-from stairkit.planner.requirements import LEFT, RIGHT, r1_footstep_ok_reference
+from stairkit.planner.kernels.params import SearchParams, Terrain, offline_terrain
+from stairkit.planner.kernels.requirements import LEFT, RIGHT, r1_footstep_ok_reference
 from stairkit.robot.params import PlannerParams
 from stairkit.world.criterion import CRITERIA, format_criterion, parse_criterion
 
@@ -37,22 +40,6 @@ FOOT_NAMES = ("left", "right")
 NEIGHBOURHOODS = ("reach", "relocation")
 #: Regions the sample point is drawn from (docs/planner.md, "Sampling").
 SAMPLINGS = ("extent", "walkable")
-
-# Indices of PlanningProblem.vector.
-P_HALF_LENGTH, P_HALF_WIDTH = 0, 1
-P_H_MIN, P_H_MAX, P_DH = 2, 3, 4
-P_R2 = 5  # nine entries: dx-, dx+, dy-, dy+, dz-, dz+, dtheta-, dtheta+, ell
-P_Z_B, P_R_B = 14, 15
-P_K_MU, P_K_GAMMA, P_R_NEIGH = 16, 17, 18
-P_W_STEPS, P_W_HEIGHT, P_W_CLEARANCE = 19, 20, 21
-P_GOAL_X, P_GOAL_Y, P_GOAL_R = 22, 23, 24
-P_XMIN, P_YMIN, P_XMAX, P_YMAX = 25, 26, 27, 28
-P_SWING_SAMPLES = 29
-P_NEIGH_MODE = 30
-P_GOAL_BIAS = 31
-P_RETIRE = 32
-P_SIZE = 33
-
 
 def foot_code(name: str) -> int:
     """0 for ``left``, 1 for ``right``."""
@@ -90,7 +77,7 @@ class PlanningProblem:
         support_foot: Foot of the initial support (0 left, 1 right).
         goal_center: Goal disc centre (x, y) [m].
         goal_radius: Goal disc radius [m].
-        vector: Packed numbers for the kernels (indices ``P_*``).
+        search: The numbers the kernels read.
         prim_right: Catalogue for right support (n, 3) (dx, dy, dtheta).
         prim_left: Catalogue for left support (n, 3).
         sample_cells: Flat indices (row-major) of the cells the sample point is drawn
@@ -110,7 +97,7 @@ class PlanningProblem:
     support_foot: int
     goal_center: tuple[float, float]
     goal_radius: float
-    vector: np.ndarray
+    search: SearchParams
     prim_right: np.ndarray
     prim_left: np.ndarray
     sample_cells: np.ndarray
@@ -125,12 +112,17 @@ class PlanningProblem:
     @property
     def r2_bounds(self) -> np.ndarray:
         """R2 bounds (dx-, dx+, dy-, dy+, dz-, dz+, dtheta-, dtheta+, ell)."""
-        return self.vector[P_R2:P_R2 + 9]
+        return self.search.r2
 
     @property
     def half_footprint(self) -> tuple[float, float]:
         """Half length and half width of the enlarged footprint of R1 [m]."""
-        return float(self.vector[P_HALF_LENGTH]), float(self.vector[P_HALF_WIDTH])
+        return self.search.half_length, self.search.half_width
+
+    def terrain(self) -> Terrain:
+        """The map arrays of an off-line search on this problem."""
+        return offline_terrain(self.heights, self.clearance, self.sample_cells, self.origin,
+                               self.resolution)
 
 
 def neighbourhood_mode(params: PlannerParams) -> str:
@@ -254,25 +246,24 @@ def build_problem(heights: np.ndarray, origin: tuple[float, float], resolution: 
                 f"enlarged footprint does not lie on one patch of height {pose[2]:.3f} m"
             )
     ny, nx = heights.shape
-    vector = np.zeros(P_SIZE)
-    vector[P_HALF_LENGTH], vector[P_HALF_WIDTH] = half_length, half_width
-    vector[P_H_MIN], vector[P_H_MAX], vector[P_DH] = params.h_min, params.h_max, params.dh
-    vector[P_R2:P_R2 + 9] = (params.dx_minus, params.dx_plus, params.dy_minus, params.dy_plus,
-                             params.dz_minus, params.dz_plus, params.dtheta_minus,
-                             params.dtheta_plus, params.ell)
-    vector[P_Z_B], vector[P_R_B] = params.z_b, params.r_b
     mode = neighbourhood_mode(params)
-    vector[P_K_MU], vector[P_K_GAMMA] = params.k_mu, params.k_gamma
-    vector[P_R_NEIGH] = reach_radius(params) if mode == "reach" else params.r_neigh
-    vector[P_NEIGH_MODE] = 1.0 if mode == "reach" else 0.0
-    vector[P_W_STEPS:P_W_CLEARANCE + 1] = weights
-    vector[P_GOAL_X], vector[P_GOAL_Y] = goal_center[0], goal_center[1]
-    vector[P_GOAL_R] = goal_radius
-    vector[P_XMIN:P_YMAX + 1] = (x0, y0, x0 + nx * resolution, y0 + ny * resolution)
-    vector[P_SWING_SAMPLES] = swing_samples
     goal_bias, sampling = sampling_options(params)
-    vector[P_GOAL_BIAS] = goal_bias
-    vector[P_RETIRE] = retire_after(params)
+    search = SearchParams(
+        half_length=float(half_length), half_width=float(half_width),
+        h_min=float(params.h_min), h_max=float(params.h_max), dh=float(params.dh),
+        swing_samples=int(swing_samples),
+        r2=np.array([params.dx_minus, params.dx_plus, params.dy_minus, params.dy_plus,
+                     params.dz_minus, params.dz_plus, params.dtheta_minus, params.dtheta_plus,
+                     params.ell], dtype=np.float64),
+        z_b=float(params.z_b), r_b=float(params.r_b), k_mu=float(params.k_mu),
+        k_gamma=float(params.k_gamma),
+        r_neigh=float(reach_radius(params) if mode == "reach" else params.r_neigh),
+        reach=mode == "reach", w_steps=float(weights[0]), w_height=float(weights[1]),
+        w_clearance=float(weights[2]), goal_x=float(goal_center[0]),
+        goal_y=float(goal_center[1]), goal_r=float(goal_radius), xmin=x0, ymin=y0,
+        xmax=float(x0 + nx * resolution), ymax=float(y0 + ny * resolution),
+        goal_bias=float(goal_bias),
+        retire_after=float(retire_after(params)), known_ratio=0.0, height_tolerance=0.0)
     cells = (walkable_cells(heights, clearance, half_width) if sampling == "walkable"
              else np.zeros(0, np.int64))
     return PlanningProblem(
@@ -281,7 +272,7 @@ def build_problem(heights: np.ndarray, origin: tuple[float, float], resolution: 
         criterion=format_criterion(parse_criterion(criterion)), weights=weights,
         start_swing=swing, start_support=support, support_foot=foot,
         goal_center=(float(goal_center[0]), float(goal_center[1])),
-        goal_radius=float(goal_radius), vector=vector,
+        goal_radius=float(goal_radius), search=search,
         prim_right=np.ascontiguousarray(params.primitives_right_support, dtype=np.float64),
         prim_left=np.ascontiguousarray(params.primitives_left_support, dtype=np.float64),
         sample_cells=cells,

@@ -16,6 +16,7 @@ import numpy as np
 import yaml
 
 from stairkit.errors import RobotError
+from stairkit.resources import bundled_dir
 
 __all__ = [
     "PlannerParams",
@@ -27,8 +28,8 @@ __all__ = [
     "available_robots",
 ]
 
-#: Folder holding the bundled robots (``<repo>/robots``).
-ROBOTS_DIR = Path(__file__).resolve().parents[2] / "robots"
+#: Folder holding the bundled robots (``<repo>/robots``, or the installed package data).
+ROBOTS_DIR = bundled_dir("robots")
 
 
 @dataclass(frozen=True)

@@ -46,11 +46,19 @@ HOLE_DEPTH = 6.0
 
 
 class HeightGrid(Protocol):
-    """What the scene needs of an elevation map."""
+    """What the scene needs of an elevation map (read-only attributes)."""
 
-    heights: np.ndarray
-    origin: Any
-    resolution: float
+    @property
+    def heights(self) -> np.ndarray:
+        """Elevation map (ny, nx) [m]."""
+
+    @property
+    def origin(self) -> Any:
+        """Grid corner (xmin, ymin) [m]."""
+
+    @property
+    def resolution(self) -> float:
+        """Cell side [m]."""
 
 
 @dataclass(frozen=True)

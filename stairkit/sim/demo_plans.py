@@ -1,7 +1,7 @@
 """Hand-written footstep plans for tests, benchmarks and demos (no planner involved).
 
 A plan here is a list of footstep poses with feet alternating; swings come from the
-planner's own swing engine (:func:`stairkit.planner.swing.swing_points`) so that they
+planner's own swing engine (:func:`stairkit.planner.kernels.swing.swing_points`) so that they
 follow the same timing law as planned swings.
 """
 
@@ -13,7 +13,7 @@ import mujoco
 import numpy as np
 
 from stairkit.planner.footsteps import Footstep, FootstepPlan, Swing
-from stairkit.planner.swing import SWING_SAMPLES, swing_min_apex, swing_points
+from stairkit.planner.kernels.swing import SWING_SAMPLES, swing_min_apex, swing_points
 from stairkit.robot.control_params import load_control_params
 from stairkit.robot.model import apply_physics_options, robot_mjspec
 from stairkit.robot.params import Robot
@@ -37,7 +37,7 @@ def min_apex(poses: np.ndarray, j: int, height: Callable[[float], float],
              h_min: float = 0.02, h_max: float = 0.24, dh: float = 0.02) -> float:
     """Smallest collision-free apex of step ``j`` over a height profile along x [m].
 
-    Uses the planner's swing engine (:func:`stairkit.planner.swing.swing_min_apex`).
+    Uses the planner's swing engine (:func:`stairkit.planner.kernels.swing.swing_min_apex`).
     """
     res = 0.01
     grid, x0, y0 = _grid(height, poses, res)

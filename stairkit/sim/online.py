@@ -29,7 +29,7 @@ from stairkit.maps.elevation import ElevationMap
 from stairkit.maps.mapping import ElevationMapper, MappingParams
 from stairkit.maps.rasterize import rasterize
 from stairkit.planner.footsteps import FootstepPlan
-from stairkit.planner.online import OnlineParams, OnlinePlan, OnlinePlanner, Stance
+from stairkit.planner.online.planner import OnlineParams, OnlinePlan, OnlinePlanner, Stance
 from stairkit.planner.outcome import build_plan
 from stairkit.robot.joint_map import JointMap
 from stairkit.robot.model import apply_physics_options, load_robot_model

@@ -48,7 +48,7 @@ def run_walk(prepared: Any, plan: Any, mode: str = "physics", base_noise: float 
     """Generate the gait of ``plan`` and walk it in the world's scene.
 
     Args:
-        prepared: A :class:`stairkit.cli.pipeline.Prepared`-like object (``world``,
+        prepared: A :class:`stairkit.maps.prepared.Prepared`-like object (``world``,
             ``robot``, ``emap``).
         plan: The footstep plan; its first stance must be the world's start stance.
         mode: ``physics`` or ``kinematic``.

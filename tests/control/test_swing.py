@@ -7,7 +7,7 @@ import pytest
 
 from stairkit.control.reference import SUPPORT_DOUBLE, SUPPORT_LEFT, SUPPORT_RIGHT
 from stairkit.control.swing import bump, descent_hold, smoothstep, swing_progress
-from stairkit.planner.swing import swing_points
+from stairkit.planner.kernels.swing import swing_points
 
 
 def test_profiles():

@@ -6,8 +6,8 @@ from pathlib import Path
 
 import yaml
 
-from stairkit.cli.pipeline import prepare_world
-from stairkit.planner import plan_world
+from stairkit.maps.prepared import prepare_world
+from stairkit.planner import PlanOptions, plan_world
 from stairkit.planner.api import world_params
 from tests.planner.maps import PARAMS
 
@@ -22,8 +22,8 @@ def test_world_block_overrides_the_robot_and_arguments_override_both(tmp_path) -
     world = prepare_world(path)
     outcome = plan_world(world.world, world.robot, world.emap, world.clearance)
     assert (outcome.iterations, outcome.criterion, outcome.seed) == (300, "height", 4)
-    again = plan_world(world.world, world.robot, world.emap, world.clearance, iterations=200,
-                       criterion="steps", seed=1)
+    again = plan_world(world.world, world.robot, world.emap, world.clearance,
+                       PlanOptions(iterations=200, criterion="steps", seed=1))
     assert (again.iterations, again.criterion, again.seed) == (200, "steps", 1)
 
 
@@ -36,7 +36,7 @@ def test_numeric_overrides_replace_robot_numbers() -> None:
 
 def test_world_block_sets_the_sampling_and_selection_keys(tmp_path) -> None:
     from stairkit.planner.api import _pose3
-    from stairkit.planner.problem import P_GOAL_BIAS, P_RETIRE, build_problem
+    from stairkit.planner.problem import build_problem
 
     doc = yaml.safe_load(SPACIOUS.read_text())
     doc["planner"] = {"goal_bias": 0.2, "retire_after": 7, "sampling": "walkable"}
@@ -45,10 +45,10 @@ def test_world_block_sets_the_sampling_and_selection_keys(tmp_path) -> None:
     world = prepare_world(path)
     params = world_params(world.robot.planner, world.world.planner.extra)
     emap, start = world.emap, world.world.start
-    swing = "right" if start.support == "left" else "left"
+    swing, support = (start.right, start.left) if start.support == "left" else (start.left,
+                                                                                 start.right)
     pb = build_problem(emap.heights, emap.origin, emap.resolution, world.clearance.clearance,
-                       _pose3(emap, getattr(start, swing)),
-                       _pose3(emap, getattr(start, start.support)), start.support,
+                       _pose3(emap, swing), _pose3(emap, support), start.support,
                        (3.0, 3.0), 0.5, params, world.robot.foot_size)
-    assert (pb.vector[P_GOAL_BIAS], pb.vector[P_RETIRE]) == (0.2, 7.0)
+    assert (pb.search.goal_bias, pb.search.retire_after) == (0.2, 7.0)
     assert 0 < pb.sample_cells.size < emap.heights.size

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import time
 
-from stairkit.planner.budget import CHUNK_MAX, IterationChunks
+from stairkit.planner.offline.budget import CHUNK_MAX, IterationChunks
 
 
 def test_iteration_mode_adds_up_to_the_count_exactly() -> None:

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from stairkit.planner import Footstep, FootstepPlan, Swing, check_plan, solve_problem
-from stairkit.planner.swing import swing_points
+from stairkit.planner.kernels.swing import swing_points
 from tests.planner.maps import FOOT, PARAMS, RES, flat, problem, with_band
 
 HEIGHTS = with_band(flat(3.0, 2.0), 1.6, 3.0, 0.08)  # an 8 cm step up at x = 1.6

@@ -8,7 +8,7 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from stairkit.planner.grid_cells import (
+from stairkit.planner.kernels.grid_cells import (
     disc_max_height,
     disc_max_height_reference,
     rect_height_range,

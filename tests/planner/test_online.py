@@ -8,15 +8,16 @@ import pytest
 from stairkit.errors import PlannerError
 from stairkit.maps import ElevationMap
 from stairkit.planner.checker import check_plan
-from stairkit.planner.online import OnlineParams, OnlinePlanner, Stance
-from stairkit.planner.online_cells import (
+from stairkit.planner.kernels.expand import FLAG_UNKNOWN
+from stairkit.planner.kernels.known_cells import (
     Z_KNOWN,
     Z_UNKNOWN,
     Z_VIOLATED,
     footstep_height,
     footstep_height_reference,
 )
-from stairkit.planner.online_kernel import FLAG_UNKNOWN, preorder
+from stairkit.planner.online.kernel import preorder
+from stairkit.planner.online.planner import OnlineParams, OnlinePlanner, Stance
 from tests.planner.maps import FOOT, HALF_LENGTH, HALF_WIDTH, PARAMS, RES, ROBOT, flat, with_band
 
 ONLINE = OnlineParams.from_section(ROBOT.section("online"))

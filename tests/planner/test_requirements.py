@@ -9,7 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from stairkit.planner.requirements import (
+from stairkit.planner.kernels.requirements import (
     LEFT,
     RIGHT,
     body_clear,

@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 
 from stairkit.planner import solve_problem
-from stairkit.planner.costs import edge_cost_reference
-from stairkit.planner.rrtstar import new_tree, run_rrtstar
-from stairkit.planner.swing import swing_min_apex_reference
-from stairkit.planner.tree import TreeArrays
+from stairkit.planner.kernels.costs import edge_cost_reference
+from stairkit.planner.kernels.swing import swing_min_apex_reference
+from stairkit.planner.kernels.tree import TreeArrays
+from stairkit.planner.offline.rrtstar import new_tree, run_rrtstar
 from tests.planner.maps import FOOT, HALF_LENGTH, HALF_WIDTH, PARAMS, RES, flat, problem, with_band
 from tests.planner.validate import assert_valid_plan
 

@@ -6,14 +6,14 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from stairkit.planner.spatial import (
+from stairkit.planner.kernels.metrics import mu_metric
+from stairkit.planner.kernels.spatial import (
     grid_collect,
     grid_collect_disc,
     grid_collect_disc_reference,
     grid_insert,
     grid_remove,
     make_grid_geometry,
-    mu_metric,
     nearest_by_mu,
 )
 

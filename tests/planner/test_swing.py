@@ -8,8 +8,8 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from stairkit.planner.grid_cells import rect_height_range_reference
-from stairkit.planner.swing import (
+from stairkit.planner.kernels.grid_cells import rect_height_range_reference
+from stairkit.planner.kernels.swing import (
     NO_SWING,
     SWING_SAMPLES,
     swing_min_apex,

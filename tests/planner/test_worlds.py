@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from stairkit.cli.pipeline import Prepared, prepare_world
-from stairkit.planner import PlanOutcome, plan_world
+from stairkit.maps.prepared import Prepared, prepare_world
+from stairkit.planner import PlanOptions, PlanOutcome, plan_world
 from tests.planner.validate import assert_valid_plan
 
 WORLDS = sorted((Path(__file__).resolve().parents[2] / "worlds").glob("*.yaml"))
@@ -25,7 +25,7 @@ def first_plan(world: Prepared, criterion: str = "steps") -> PlanOutcome:
     outcome = None
     for seed in range(SEEDS):
         outcome = plan_world(world.world, world.robot, world.emap, world.clearance,
-                             criterion=criterion, iterations=ITERATIONS, seed=seed)
+                             PlanOptions(criterion=criterion, iterations=ITERATIONS, seed=seed))
         if outcome.success:
             break
     assert outcome is not None

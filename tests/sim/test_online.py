@@ -15,7 +15,7 @@ from stairkit.export.replay_files import read_replay_npz, write_replay_npz
 from stairkit.maps import rasterize
 from stairkit.planner.checker import check_plan
 from stairkit.planner.footsteps import FootstepPlan, Swing
-from stairkit.planner.swing import swing_points
+from stairkit.planner.kernels.swing import swing_points
 from stairkit.scene import build_scene
 from stairkit.sim.online import run_online_walk
 from stairkit.sim.rgbd import CameraParams, DepthCamera, depth_to_points

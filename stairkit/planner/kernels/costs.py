@@ -14,36 +14,35 @@ import math
 import numpy as np
 from numba import njit
 
-from stairkit.planner.problem import P_W_CLEARANCE, P_W_HEIGHT, P_W_STEPS
+from stairkit.planner.kernels.params import SearchParams, Terrain
 
 __all__ = ["edge_cost", "edge_cost_reference"]
 
 
 @njit(cache=True)
-def edge_cost(P: np.ndarray, clearance: np.ndarray, x0: float, y0: float, res: float,
-              swing_z: float, x: float, y: float, z: float) -> float:
+def edge_cost(params: SearchParams, terrain: Terrain, swing_z: float, x: float, y: float,
+              z: float) -> float:
     """Weighted edge cost w1*l1 + w2*l2 + w3*l3 of a step.
 
     Args:
-        P: Problem vector (weights at ``P_W_*``).
-        clearance: Clearance map (ny, nx) [m].
-        x0: Grid corner x [m].
-        y0: Grid corner y [m].
-        res: Cell side [m].
+        params: Search numbers (weights ``w_steps``, ``w_height``, ``w_clearance``).
+        terrain: Map arrays (``clearance`` and its grid).
         swing_z: Height the swing foot leaves [m].
         x: Landing footstep x [m] (the new support).
         y: Landing footstep y [m].
         z: Landing footstep z [m].
     """
-    cost = P[P_W_STEPS] + P[P_W_HEIGHT] * abs(z - swing_z)
-    if P[P_W_CLEARANCE] > 0.0:
-        ix = min(max(int(math.floor((x - x0) / res)), 0), clearance.shape[1] - 1)
-        iy = min(max(int(math.floor((y - y0) / res)), 0), clearance.shape[0] - 1)
+    cost = params.w_steps + params.w_height * abs(z - swing_z)
+    if params.w_clearance > 0.0:
+        clearance = terrain.clearance
+        res = terrain.res
+        ix = min(max(int(math.floor((x - terrain.x0) / res)), 0), clearance.shape[1] - 1)
+        iy = min(max(int(math.floor((y - terrain.y0) / res)), 0), clearance.shape[0] - 1)
         sigma = clearance[iy, ix]
         if sigma < res:
             sigma = res
         if math.isfinite(sigma):
-            cost += P[P_W_CLEARANCE] / sigma
+            cost += params.w_clearance / sigma
     return cost
 
 

@@ -1,14 +1,14 @@
 """Footstep height on a partially known map (paper §4.3, "Updating").
 
 The cells overlapping the enlarged footprint at ``f_sup`` (the overlap rule of
-:mod:`stairkit.planner.grid_cells`) are split into ``n_k`` known and ``n_u`` unknown
+:mod:`stairkit.planner.kernels.grid_cells`) are split into ``n_k`` known and ``n_u`` unknown
 (``NaN``) ones. When ``n_k / (n_k + n_u) > n_bar`` the footstep's z is the mean of the
 known heights; otherwise z is *unspecified* and conjectured equal to the swing foot's z.
 R1 then holds when every known height lies within ``z_bar`` of z. Holes (``-inf``, and
 cells outside the grid) are known heights that can never satisfy R1.
 
 :func:`footstep_height` is the numba kernel, :func:`footstep_height_reference` its numpy
-twin (built on :func:`~stairkit.planner.grid_cells.rect_height_range_reference`'s overlap
+twin (built on :func:`~stairkit.planner.kernels.grid_cells.rect_height_range_reference`'s overlap
 rule, written out with masks).
 """
 
@@ -19,7 +19,7 @@ import math
 import numpy as np
 from numba import njit
 
-from stairkit.planner.grid_cells import rect_scan
+from stairkit.planner.kernels.grid_cells import rect_scan
 
 __all__ = [
     "Z_KNOWN", "Z_UNKNOWN", "Z_VIOLATED", "footstep_height", "footstep_height_reference",

@@ -17,7 +17,7 @@ import math
 import numpy as np
 from numba import njit
 
-from stairkit.planner.grid_cells import (
+from stairkit.planner.kernels.grid_cells import (
     disc_max_height,
     disc_max_height_reference,
     height_at_point,
@@ -204,7 +204,7 @@ def apply_primitive(heights: np.ndarray, x0: float, y0: float, res: float, sx: f
 
 def height_at_point_reference(heights: np.ndarray, x0: float, y0: float, res: float,
                               x: float, y: float) -> float:
-    """Numpy twin of :func:`~stairkit.planner.grid_cells.height_at_point`."""
+    """Numpy twin of :func:`~stairkit.planner.kernels.grid_cells.height_at_point`."""
     ix, iy = math.floor((x - x0) / res), math.floor((y - y0) / res)
     if 0 <= iy < heights.shape[0] and 0 <= ix < heights.shape[1]:
         return float(heights[iy, ix])

@@ -4,8 +4,8 @@ The paper draws p_rand uniformly over the map (§3.2.3). Two refinements are pla
 parameters (docs/planner.md, "Sampling and selection"): a goal bias, the probability of
 drawing p_rand uniformly over the goal disc instead, and sampling uniformly over the cells
 a footstep could be centred on (:func:`~stairkit.planner.problem.walkable_cells`) instead of
-the whole extent. All randomness comes from one xorshift64* state, so runs of a given
-iteration count stay deterministic.
+the whole extent. All randomness comes from the generator of
+:mod:`~stairkit.planner.kernels.rng`, so runs of a given iteration count stay deterministic.
 """
 
 from __future__ import annotations
@@ -16,55 +16,36 @@ from collections.abc import Callable
 import numpy as np
 from numba import njit
 
-from stairkit.planner.problem import (
-    P_GOAL_BIAS,
-    P_GOAL_R,
-    P_GOAL_X,
-    P_GOAL_Y,
-    P_XMAX,
-    P_XMIN,
-    P_YMAX,
-    P_YMIN,
-)
+from stairkit.planner.kernels.params import SearchParams, Terrain
+from stairkit.planner.kernels.rng import random_unit
 
-__all__ = ["random_unit", "sample_point", "sample_point_reference"]
+__all__ = ["sample_point", "sample_point_reference"]
 
 
 @njit(cache=True)
-def random_unit(rng: np.ndarray) -> float:
-    """Next number in [0, 1) of the xorshift64* generator held in ``rng[0]`` (uint64)."""
-    x = rng[0]
-    x ^= x >> np.uint64(12)
-    x ^= x << np.uint64(25)
-    x ^= x >> np.uint64(27)
-    rng[0] = x
-    out = x * np.uint64(0x2545F4914F6CDD1D)
-    return float(out >> np.uint64(11)) * (1.0 / 9007199254740992.0)
-
-
-@njit(cache=True)
-def sample_point(rng: np.ndarray, P: np.ndarray, cells: np.ndarray, nx: int, x0: float,
-                 y0: float, res: float) -> tuple[float, float]:
+def sample_point(rng: np.ndarray, params: SearchParams, terrain: Terrain) -> tuple[float, float]:
     """Sample point p_rand of one iteration (docs/planner.md, "Sampling").
 
-    With probability ``P[P_GOAL_BIAS]`` a point uniform over the goal disc; otherwise a
-    point uniform over the cells ``cells`` (flat indices into a map ``nx`` cells wide), or
-    over the map extent when ``cells`` is empty. The goal-bias draw is skipped when the
-    bias is 0, so the paper's sampling (bias 0, no cells) draws exactly two numbers.
+    With probability ``params.goal_bias`` a point uniform over the goal disc; otherwise a
+    point uniform over the cells ``terrain.cells`` (flat indices into the map), or over the
+    map extent when there are none. The goal-bias draw is skipped when the bias is 0, so
+    the paper's sampling (bias 0, no cells) draws exactly two numbers.
     """
-    if P[P_GOAL_BIAS] > 0.0 and random_unit(rng) < P[P_GOAL_BIAS]:
-        r = P[P_GOAL_R] * math.sqrt(random_unit(rng))
+    if params.goal_bias > 0.0 and random_unit(rng) < params.goal_bias:
+        r = params.goal_r * math.sqrt(random_unit(rng))
         a = 2.0 * math.pi * random_unit(rng)
-        return P[P_GOAL_X] + r * math.cos(a), P[P_GOAL_Y] + r * math.sin(a)
+        return params.goal_x + r * math.cos(a), params.goal_y + r * math.sin(a)
+    cells = terrain.cells
     if cells.shape[0] == 0:
-        px = P[P_XMIN] + random_unit(rng) * (P[P_XMAX] - P[P_XMIN])
-        py = P[P_YMIN] + random_unit(rng) * (P[P_YMAX] - P[P_YMIN])
+        px = params.xmin + random_unit(rng) * (params.xmax - params.xmin)
+        py = params.ymin + random_unit(rng) * (params.ymax - params.ymin)
         return px, py
+    nx = terrain.heights.shape[1]
     k = min(int(random_unit(rng) * cells.shape[0]), cells.shape[0] - 1)
     iy = cells[k] // nx
     ix = cells[k] - iy * nx
-    px = x0 + (ix + random_unit(rng)) * res
-    py = y0 + (iy + random_unit(rng)) * res
+    px = terrain.x0 + (ix + random_unit(rng)) * terrain.res
+    py = terrain.y0 + (iy + random_unit(rng)) * terrain.res
     return px, py
 
 

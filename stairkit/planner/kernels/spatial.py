@@ -18,8 +18,6 @@ import math
 import numpy as np
 from numba import njit
 
-from stairkit.planner.grid_cells import wrap_angle
-
 __all__ = [
     "make_grid_geometry",
     "grid_cell",
@@ -29,7 +27,6 @@ __all__ = [
     "grid_collect_disc",
     "grid_collect_disc_reference",
     "nearest_by_mu",
-    "mu_metric",
 ]
 
 
@@ -171,24 +168,13 @@ def grid_collect_disc_reference(points: np.ndarray, x: float, y: float,
 
 
 @njit(cache=True)
-def mu_metric(mx: float, my: float, myaw: float, px: float, py: float, k_mu: float) -> float:
-    """Vertex-to-point metric mu: distance plus k_mu times the heading error [m]."""
-    dx = px - mx
-    dy = py - my
-    dist = math.sqrt(dx * dx + dy * dy)
-    if dist == 0.0:
-        return 0.0
-    return dist + k_mu * abs(wrap_angle(math.atan2(dy, dx) - myaw))
-
-
-@njit(cache=True)
 def nearest_by_mu(head: np.ndarray, nxt: np.ndarray, geo: np.ndarray, mid: np.ndarray,
                   px: float, py: float, k_mu: float) -> int:
     """Vertex minimizing mu(v, p), searching rings of cells outwards (exact).
 
     ``mid[v] = (x, y, yaw, cos yaw, sin yaw)`` of the stance midpoint and sagittal axis;
     the heading error is ``atan2(h x d, h . d)`` for the axis h and the direction d to p,
-    the same angle as in :func:`mu_metric`. Since mu is at
+    the same angle as in :func:`~stairkit.planner.kernels.metrics.mu_metric`. Since mu is at
     least the planar distance, a ring stops the search, a cell is skipped and a vertex's
     heading term is not computed as soon as their distance exceeds the best mu found.
     Ties go to the lower vertex index. Returns -1 for an empty grid.

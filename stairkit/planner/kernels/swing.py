@@ -24,7 +24,11 @@ import math
 import numpy as np
 from numba import njit
 
-from stairkit.planner.grid_cells import rect_height_range, rect_height_range_reference, wrap_angle
+from stairkit.planner.kernels.grid_cells import (
+    rect_height_range,
+    rect_height_range_reference,
+    wrap_angle,
+)
 
 __all__ = [
     "SWING_SAMPLES",

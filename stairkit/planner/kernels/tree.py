@@ -13,7 +13,7 @@ A vertex ``v = (f_swg, f_sup)`` is a stance (paper §3.2). Arrays, indexed by ve
 * ``fails`` (N,) int32: failed expansions of the vertex (``retire_after``,
   docs/planner.md); a retired vertex leaves the midpoint grid, so it is no longer selected;
 * ``flags`` (N,) uint8: free bits for the sensor-based planner of §4.3 (frontier marks);
-* two :mod:`~stairkit.planner.spatial` grids (supports and midpoints) and scratch buffers.
+* two :mod:`~stairkit.planner.kernels.spatial` grids (supports and midpoints) and scratch buffers.
 
 The same arrays can be kept across planner calls (tree reuse of §4.3): nothing in them
 depends on the map except the apex and feasibility already checked.
@@ -22,13 +22,14 @@ depends on the map except the apex and feasibility already checked.
 from __future__ import annotations
 
 from dataclasses import dataclass, fields
+from typing import NamedTuple
 
 import numpy as np
 
 from stairkit.errors import PlannerError
-from stairkit.planner.spatial import grid_insert
+from stairkit.planner.kernels.spatial import grid_insert
 
-__all__ = ["TreeArrays", "allocate_tree", "grow_tree", "branch_to_root", "GRID_CELL"]
+__all__ = ["TreeArrays", "TreeView", "allocate_tree", "grow_tree", "branch_to_root", "GRID_CELL"]
 
 #: Side of the spatial-grid cells [m]: about the neighbourhood radius and a step length.
 GRID_CELL = 0.2
@@ -36,6 +37,35 @@ GRID_CELL = 0.2
 _PER_VERTEX = ("swg", "sup", "mid", "sup_foot", "parent", "first_child", "next_sibling",
                "cost", "apex", "alive", "fails", "flags", "sup_next", "sup_cell", "mid_next",
                "mid_cell", "buf_index", "buf_value", "buf_child", "stack")
+
+
+class TreeView(NamedTuple):
+    """The arrays of a :class:`TreeArrays`, as the compiled kernels take them (same fields)."""
+
+    swg: np.ndarray
+    sup: np.ndarray
+    mid: np.ndarray
+    sup_foot: np.ndarray
+    parent: np.ndarray
+    first_child: np.ndarray
+    next_sibling: np.ndarray
+    cost: np.ndarray
+    apex: np.ndarray
+    alive: np.ndarray
+    fails: np.ndarray
+    flags: np.ndarray
+    sup_head: np.ndarray
+    sup_next: np.ndarray
+    sup_cell: np.ndarray
+    mid_head: np.ndarray
+    mid_next: np.ndarray
+    mid_cell: np.ndarray
+    geo: np.ndarray
+    buf_index: np.ndarray
+    buf_value: np.ndarray
+    buf_child: np.ndarray
+    stack: np.ndarray
+    counts: np.ndarray
 
 
 @dataclass
@@ -68,6 +98,10 @@ class TreeArrays:
     #: counts: [0] used slots n, [1] alive vertices, [2] rewirings, [3] removed vertices,
     #: candidates rejected by [4] R1, [5] R2, [6] the body cylinder, [7] the swing engine.
     counts: np.ndarray
+
+    def view(self) -> TreeView:
+        """The current arrays as a :class:`TreeView` (valid until :func:`grow_tree`)."""
+        return TreeView(*(getattr(self, name) for name in TreeView._fields))
 
     @property
     def capacity(self) -> int:
@@ -112,7 +146,8 @@ def allocate_tree(root_swing: np.ndarray, root_support: np.ndarray, support_foot
         root_swing: Initial swing footstep (x, y, z, yaw).
         root_support: Initial support footstep (x, y, z, yaw).
         support_foot: Foot of the initial support (0 left, 1 right).
-        geo: Spatial-grid geometry (see :func:`~stairkit.planner.spatial.make_grid_geometry`).
+        geo: Spatial-grid geometry
+            (:func:`~stairkit.planner.kernels.spatial.make_grid_geometry`).
         capacity: Initial number of vertex slots (grown on demand).
     """
     arrays = _empty(capacity, int(geo[3]) * int(geo[4]))

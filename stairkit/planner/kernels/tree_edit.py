@@ -1,10 +1,15 @@
 """Tree edits shared by the off-line and on-line RRT* kernels (paper §3.2.3, §4.3).
 
 :func:`step_apex` tests R2 and R3 of one step, :func:`choose_parent` is Procedure 3,
-:func:`add_vertex` links v_new under its parent; :func:`gamma` is eq. (4). All are numba
-kernels over the arrays of :class:`~stairkit.planner.tree.TreeArrays`; their readable
-twins are the numpy requirements in :mod:`stairkit.planner.requirements` and the checks of
-``tests/planner/test_rrtstar.py`` on whole trees.
+:func:`add_vertex` links v_new under its parent, :func:`rewire` is the rewiring of
+Procedure 1 (with the swing regeneration of the children) and :func:`remove_subtree` the
+removal of a subtree whose swing fails (footnote 8). All are numba kernels over a
+:class:`~stairkit.planner.kernels.tree.TreeView`, with the search numbers in a
+:class:`~stairkit.planner.kernels.params.SearchParams` and the map in a
+:class:`~stairkit.planner.kernels.params.Terrain`; ``collision`` is the height map the
+swing and body tests read (``terrain.strict`` or ``terrain.optimistic``). Their readable
+twins are the numpy requirements in :mod:`stairkit.planner.kernels.requirements` and the
+checks of ``tests/planner/test_rrtstar.py`` on whole trees.
 """
 
 from __future__ import annotations
@@ -14,36 +19,34 @@ import math
 import numpy as np
 from numba import njit
 
-from stairkit.planner.costs import edge_cost
-from stairkit.planner.grid_cells import wrap_angle
-from stairkit.planner.problem import (
-    P_DH,
-    P_H_MAX,
-    P_H_MIN,
-    P_HALF_LENGTH,
-    P_HALF_WIDTH,
-    P_K_GAMMA,
-    P_NEIGH_MODE,
-    P_R2,
-    P_R_B,
-    P_R_NEIGH,
-    P_SWING_SAMPLES,
-    P_W_STEPS,
-    P_Z_B,
-)
-from stairkit.planner.requirements import body_clear, r2_stance_ok
-from stairkit.planner.spatial import grid_collect_disc
-from stairkit.planner.swing import swing_min_apex
+from stairkit.planner.kernels.costs import edge_cost
+from stairkit.planner.kernels.grid_cells import wrap_angle
+from stairkit.planner.kernels.metrics import gamma
+from stairkit.planner.kernels.params import SearchParams, Terrain
+from stairkit.planner.kernels.requirements import body_clear, r2_stance_ok
+from stairkit.planner.kernels.spatial import grid_collect_disc, grid_insert, grid_remove
+from stairkit.planner.kernels.swing import swing_min_apex
+from stairkit.planner.kernels.tree import TreeView
 
-__all__ = ["COST_TOL", "add_vertex", "attach", "choose_parent", "gamma", "set_mid", "step_apex"]
+__all__ = [
+    "COST_TOL",
+    "add_vertex",
+    "attach",
+    "choose_parent",
+    "count_failure",
+    "remove_subtree",
+    "rewire",
+    "set_mid",
+    "step_apex",
+]
 
 #: Tolerance of cost comparisons (a parent must lower the cost by more than this).
 COST_TOL = 1e-9
 
 
 @njit(cache=True)
-def step_apex(heights: np.ndarray, x0: float, y0: float, res: float, P: np.ndarray,
-              swg: np.ndarray, sup: np.ndarray, support_foot: int, target: np.ndarray) -> float:
+def step_apex(collision: np.ndarray, terrain: Terrain, params: SearchParams, swg: np.ndarray,
+              sup: np.ndarray, support_foot: int, target: np.ndarray) -> float:
     """R2 and R3 of the step from stance (swg, sup) to ``target``: its swing apex if feasible.
 
     R1 of ``target`` is the caller's (it does not depend on the stance).
@@ -51,23 +54,17 @@ def step_apex(heights: np.ndarray, x0: float, y0: float, res: float, P: np.ndarr
     Returns:
         The apex h >= 0 [m], or -1 (R2 fails), -2 (body cylinder collides), -3 (no swing).
     """
+    x0, y0, res = terrain.x0, terrain.y0, terrain.res
     if not r2_stance_ok(support_foot, sup[0], sup[1], sup[2], sup[3], target[0], target[1],
-                        target[2], target[3], P[P_R2:P_R2 + 9]):
+                        target[2], target[3], params.r2):
         return -1.0
-    if not body_clear(heights, x0, y0, res, sup[0], sup[1], sup[2], target[0], target[1],
-                      target[2], P[P_Z_B], P[P_R_B]):
+    if not body_clear(collision, x0, y0, res, sup[0], sup[1], sup[2], target[0], target[1],
+                      target[2], params.z_b, params.r_b):
         return -2.0
-    h = swing_min_apex(heights, x0, y0, res, swg[0], swg[1], swg[2], swg[3], target[0],
-                          target[1], target[2], target[3], P[P_HALF_LENGTH], P[P_HALF_WIDTH],
-                          P[P_H_MIN], P[P_H_MAX], P[P_DH], int(P[P_SWING_SAMPLES]))
+    h = swing_min_apex(collision, x0, y0, res, swg[0], swg[1], swg[2], swg[3], target[0],
+                       target[1], target[2], target[3], params.half_length, params.half_width,
+                       params.h_min, params.h_max, params.dh, params.swing_samples)
     return h if h >= 0.0 else -3.0
-
-
-@njit(cache=True)
-def gamma(a: np.ndarray, b: np.ndarray, k_gamma: float) -> float:
-    """Footstep-to-footstep metric gamma, eq. (4) [m]."""
-    d = math.sqrt((a[0] - b[0]) ** 2 + (a[1] - b[1]) ** 2 + (a[2] - b[2]) ** 2)
-    return d + k_gamma * abs(wrap_angle(a[3] - b[3]))
 
 
 @njit(cache=True)
@@ -81,20 +78,59 @@ def set_mid(mid: np.ndarray, v: int, swg: np.ndarray, sup: np.ndarray) -> None:
 
 
 @njit(cache=True)
-def attach(parent: np.ndarray, first_child: np.ndarray, next_sibling: np.ndarray, v: int,
-           p: int) -> None:
+def attach(tree: TreeView, v: int, p: int) -> None:
     """Make ``v`` the first child of ``p`` (children are linked lists)."""
-    parent[v] = p
-    next_sibling[v] = first_child[p]
-    first_child[p] = v
+    tree.parent[v] = p
+    tree.next_sibling[v] = tree.first_child[p]
+    tree.first_child[p] = v
+
+
+@njit(cache=True)
+def _detach(tree: TreeView, v: int) -> None:
+    """Unlink ``v`` from its parent's child list."""
+    p = tree.parent[v]
+    prev = -1
+    cur = tree.first_child[p]
+    while cur != -1:
+        if cur == v:
+            if prev == -1:
+                tree.first_child[p] = tree.next_sibling[cur]
+            else:
+                tree.next_sibling[prev] = tree.next_sibling[cur]
+            break
+        prev = cur
+        cur = tree.next_sibling[cur]
+    tree.parent[v] = -1
+    tree.next_sibling[v] = -1
+
+
+@njit(cache=True)
+def _is_ancestor(parent: np.ndarray, a: int, v: int) -> bool:
+    """Whether ``a`` is ``v`` or one of its ancestors."""
+    cur = v
+    while cur != -1:
+        if cur == a:
+            return True
+        cur = parent[cur]
+    return False
+
+
+@njit(cache=True)
+def count_failure(tree: TreeView, v: int, retire_after: float) -> None:
+    """Count a failed expansion of ``v``; retire it from selection at ``retire_after`` failures.
+
+    A retired vertex leaves the midpoint grid (it stays in the tree and in the support grid,
+    so it can still be a parent or be rewired). The root is never retired; 0 disables it.
+    """
+    tree.fails[v] += 1
+    if retire_after > 0.0 and v != 0 and tree.fails[v] >= retire_after:
+        grid_remove(tree.mid_head, tree.mid_next, tree.mid_cell, v)
+
 
 @njit(cache=True)
 def choose_parent(near: int, foot: int, cand: np.ndarray, h_near: float,
-                  collision: np.ndarray, x0: float, y0: float, res: float,
-                  clearance: np.ndarray, P: np.ndarray, swg: np.ndarray, sup: np.ndarray,
-                  sup_foot: np.ndarray, cost: np.ndarray, alive: np.ndarray,
-                  sup_head: np.ndarray, sup_next: np.ndarray, geo: np.ndarray,
-                  buf_index: np.ndarray, buf_value: np.ndarray) -> tuple[int, float, float]:
+                  collision: np.ndarray, terrain: Terrain, params: SearchParams,
+                  tree: TreeView) -> tuple[int, float, float]:
     """Procedure 3 (ChooseParent): the cheapest feasible parent of ``cand``.
 
     The neighbours (support foot of the same foot as ``near``'s, within r_neigh by gamma of
@@ -108,50 +144,39 @@ def choose_parent(near: int, foot: int, cand: np.ndarray, h_near: float,
         cand: Candidate support footstep (x, y, z, yaw) [m, rad].
         h_near: Swing apex of the edge from ``near`` [m].
         collision: Heights the swings are tested against [m].
-        x0: Map origin x [m].
-        y0: Map origin y [m].
-        res: Map resolution [m].
-        clearance: Clearance map (for l3) [m].
-        P: Packed planner parameters (:mod:`stairkit.planner.problem`).
-        swg: Swing footsteps of the tree (capacity, 4).
-        sup: Support footsteps of the tree (capacity, 4).
-        sup_foot: Foot of each support (0 left, 1 right).
-        cost: Vertex costs.
-        alive: 1 for a vertex in the tree.
-        sup_head: Grid heads of the support-foot index.
-        sup_next: Grid links of the support-foot index.
-        geo: Grid geometry.
-        buf_index: Scratch buffer of vertex indices.
-        buf_value: Scratch buffer of costs.
+        terrain: Map arrays (clearance for l3).
+        params: Search numbers.
+        tree: The tree (its ``buf_index`` and ``buf_value`` are scratch).
 
     Returns:
         (v_min, its cost through the new edge, the swing apex of that edge [m]).
     """
-    r_neigh = P[P_R_NEIGH]
-    k_gamma = P[P_K_GAMMA]
-    w_steps = P[P_W_STEPS]
+    r_neigh = params.r_neigh
+    swg, sup, cost = tree.swg, tree.sup, tree.cost
+    buf_index, buf_value = tree.buf_index, tree.buf_value
     cx, cy, cz, cyaw = cand[0], cand[1], cand[2], cand[3]
     best = near
     h_best = h_near
-    c_best = cost[near] + edge_cost(P, clearance, x0, y0, res, swg[near, 2], cx, cy, cz)
-    centre = cand if P[P_NEIGH_MODE] > 0.0 else sup[near]
-    m = grid_collect_disc(sup_head, sup_next, geo, centre[0], centre[1], r_neigh, buf_index)
+    c_best = cost[near] + edge_cost(params, terrain, swg[near, 2], cx, cy, cz)
+    centre = cand if params.reach else sup[near]
+    m = grid_collect_disc(tree.sup_head, tree.sup_next, tree.geo, centre[0], centre[1],
+                          r_neigh, buf_index)
     q = 0
     for j in range(m):
         v = buf_index[j]
-        if v == near or sup_foot[v] != foot or alive[v] == 0:
+        if v == near or tree.sup_foot[v] != foot or tree.alive[v] == 0:
             continue
         # Every edge cost is at least w_steps (and rounding is monotone): a cheap exact
         # bound that skips most of a dense neighbourhood before gamma.
-        if cost[v] + w_steps >= c_best - COST_TOL:
+        if cost[v] + params.w_steps >= c_best - COST_TOL:
             continue
-        if gamma(centre, sup[v], k_gamma) > r_neigh:
+        if gamma(centre, sup[v], params.k_gamma) > r_neigh:
             continue
-        c = cost[v] + edge_cost(P, clearance, x0, y0, res, swg[v, 2], cx, cy, cz)
+        c = cost[v] + edge_cost(params, terrain, swg[v, 2], cx, cy, cz)
         if c >= c_best - COST_TOL:
             continue
         if not r2_stance_ok(foot, sup[v, 0], sup[v, 1], sup[v, 2], sup[v, 3], cx, cy, cz,
-                            cyaw, P[P_R2:P_R2 + 9]):
+                            cyaw, params.r2):
             continue
         # Insertion sort by (cost, index) into buf_index[:q]; q <= j, so the entries
         # still to be read (after j) are never overwritten.
@@ -166,35 +191,163 @@ def choose_parent(near: int, foot: int, cand: np.ndarray, h_near: float,
         q += 1
     for j in range(q):
         v = buf_index[j]
-        h = step_apex(collision, x0, y0, res, P, swg[v], sup[v], foot, cand)
+        h = step_apex(collision, terrain, params, swg[v], sup[v], foot, cand)
         if h >= 0.0:
             return v, buf_value[j], h
     return best, c_best, h_best
 
 
 @njit(cache=True)
-def add_vertex(parent_v: int, cand: np.ndarray, foot: int, c: float, h: float,
-               swg: np.ndarray, sup: np.ndarray, sup_foot: np.ndarray, parent: np.ndarray,
-               first_child: np.ndarray, next_sibling: np.ndarray, cost: np.ndarray,
-               apex: np.ndarray, alive: np.ndarray, fails: np.ndarray, mid: np.ndarray,
-               counts: np.ndarray) -> int:
+def add_vertex(tree: TreeView, parent_v: int, cand: np.ndarray, foot: int, c: float,
+               h: float) -> int:
     """Add v_new = (f_sup of ``parent_v``, ``cand``) as a child of ``parent_v``.
 
     Returns:
         The new vertex's index (the spatial grids are the caller's to update).
     """
-    new = counts[0]
-    counts[0] += 1
-    counts[1] += 1
+    new = tree.counts[0]
+    tree.counts[0] += 1
+    tree.counts[1] += 1
     for d in range(4):
-        swg[new, d] = sup[parent_v, d]
-        sup[new, d] = cand[d]
-    sup_foot[new] = 1 - foot
-    first_child[new] = -1
-    fails[new] = 0
-    attach(parent, first_child, next_sibling, new, parent_v)
-    cost[new] = c
-    apex[new] = h
-    alive[new] = 1
-    set_mid(mid, new, swg, sup)
+        tree.swg[new, d] = tree.sup[parent_v, d]
+        tree.sup[new, d] = cand[d]
+    tree.sup_foot[new] = 1 - foot
+    tree.first_child[new] = -1
+    tree.fails[new] = 0
+    attach(tree, new, parent_v)
+    tree.cost[new] = c
+    tree.apex[new] = h
+    tree.alive[new] = 1
+    set_mid(tree.mid, new, tree.swg, tree.sup)
     return new
+
+
+@njit(cache=True)
+def remove_subtree(tree: TreeView, root: int) -> None:
+    """Remove the subtree rooted at ``root`` (root included) from the tree (footnote 8)."""
+    _detach(tree, root)
+    stack = tree.stack
+    top = 0
+    stack[top] = root
+    top += 1
+    while top > 0:
+        top -= 1
+        u = stack[top]
+        tree.alive[u] = 0
+        grid_remove(tree.sup_head, tree.sup_next, tree.sup_cell, u)
+        grid_remove(tree.mid_head, tree.mid_next, tree.mid_cell, u)
+        tree.counts[1] -= 1
+        tree.counts[3] += 1
+        child = tree.first_child[u]
+        while child != -1:
+            stack[top] = child
+            top += 1
+            child = tree.next_sibling[child]
+        tree.first_child[u] = -1
+
+
+@njit(cache=True)
+def _rewire_candidates(tree: TreeView, params: SearchParams, new: int) -> int:
+    """Write the vertices v' that rewiring tries under ``new`` into ``buf_child``.
+
+    N(v_new) in the ``reach`` mode, the children of the vertices of N(v_new) in the
+    ``relocation`` mode. Returns their number.
+    """
+    r_neigh = params.r_neigh
+    sup, buf_index, buf_child = tree.sup, tree.buf_index, tree.buf_child
+    foot = tree.sup_foot[new]
+    m = grid_collect_disc(tree.sup_head, tree.sup_next, tree.geo, sup[new, 0], sup[new, 1],
+                          r_neigh, buf_index)
+    q = 0
+    for j in range(m):
+        p = buf_index[j]
+        if p == new or tree.alive[p] == 0:
+            continue
+        if params.reach:
+            if (tree.sup_foot[p] != foot and tree.parent[p] != -1
+                    and gamma(sup[new], sup[p], params.k_gamma) <= r_neigh):
+                buf_child[q] = p
+                q += 1
+            continue
+        if gamma(sup[new], sup[p], params.k_gamma) > r_neigh:
+            continue
+        if tree.sup_foot[p] != foot:
+            continue
+        child = tree.first_child[p]
+        while child != -1:
+            buf_child[q] = child
+            q += 1
+            child = tree.next_sibling[child]
+    return q
+
+
+@njit(cache=True)
+def rewire(new: int, collision: np.ndarray, terrain: Terrain, params: SearchParams,
+           tree: TreeView) -> None:
+    """Hang v' under v_new when that lowers c(v') and the step is feasible.
+
+    The swing footstep of v' moves to the support of v_new, so the swings of its children
+    are regenerated; a child whose swing fails loses its subtree (footnote 8).
+    """
+    swg, sup, cost, first_child = tree.swg, tree.sup, tree.cost, tree.first_child
+    foot = tree.sup_foot[new]
+    q = _rewire_candidates(tree, params, new)
+    for j in range(q):
+        v = tree.buf_child[j]
+        # Every edge costs at least w_steps and rounding is monotone: an exact early skip.
+        if tree.alive[v] == 0 or cost[new] + params.w_steps >= cost[v] - COST_TOL:
+            continue
+        c = cost[new] + edge_cost(params, terrain, swg[new, 2], sup[v, 0], sup[v, 1], sup[v, 2])
+        if c >= cost[v] - COST_TOL:
+            continue
+        if not r2_stance_ok(foot, sup[new, 0], sup[new, 1], sup[new, 2], sup[new, 3], sup[v, 0],
+                            sup[v, 1], sup[v, 2], sup[v, 3], params.r2):
+            continue
+        if _is_ancestor(tree.parent, v, new):
+            continue
+        h = step_apex(collision, terrain, params, swg[new], sup[new], foot, sup[v])
+        if h < 0.0:
+            continue
+        # Relocate the swing footstep of v' to f_sup^new and hang v' under v_new.
+        _detach(tree, v)
+        attach(tree, v, new)
+        for d in range(4):
+            swg[v, d] = sup[new, d]
+        tree.apex[v] = h
+        retired = tree.mid_cell[v] < 0
+        grid_remove(tree.mid_head, tree.mid_next, tree.mid_cell, v)
+        set_mid(tree.mid, v, swg, sup)
+        if not retired:
+            grid_insert(tree.mid_head, tree.mid_next, tree.mid_cell, tree.geo, v,
+                        tree.mid[v, 0], tree.mid[v, 1])
+        tree.counts[2] += 1
+        # Regenerate the swings of the children of v' (their lift-off point moved).
+        child = first_child[v]
+        while child != -1:
+            following = tree.next_sibling[child]
+            hc = swing_min_apex(collision, terrain.x0, terrain.y0, terrain.res, swg[v, 0],
+                                swg[v, 1], swg[v, 2], swg[v, 3], sup[child, 0], sup[child, 1],
+                                sup[child, 2], sup[child, 3], params.half_length,
+                                params.half_width, params.h_min, params.h_max, params.dh,
+                                params.swing_samples)
+            if hc < 0.0:
+                remove_subtree(tree, child)
+            else:
+                tree.apex[child] = hc
+            child = following
+        # c(v') and every cost below it.
+        cost[v] = c
+        stack = tree.stack
+        top = 0
+        stack[top] = v
+        top += 1
+        while top > 0:
+            top -= 1
+            u = stack[top]
+            child = first_child[u]
+            while child != -1:
+                cost[child] = cost[u] + edge_cost(params, terrain, swg[u, 2], sup[child, 0],
+                                                  sup[child, 1], sup[child, 2])
+                stack[top] = child
+                top += 1
+                child = tree.next_sibling[child]

@@ -14,36 +14,57 @@ from __future__ import annotations
 import heapq
 import math
 import time
-from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from stairkit.errors import PlannerError
-from stairkit.planner.costs import edge_cost
-from stairkit.planner.outcome import TreeDrawing
-from stairkit.planner.problem import P_HALF_LENGTH, P_HALF_WIDTH, PlanningProblem
-from stairkit.planner.requirements import apply_primitive, r1_footstep_ok
-from stairkit.planner.tree_edit import step_apex
+from stairkit.planner.kernels.costs import edge_cost
+from stairkit.planner.kernels.params import SearchParams, Terrain
+from stairkit.planner.kernels.requirements import apply_primitive, r1_footstep_ok
+from stairkit.planner.kernels.tree_edit import step_apex
+from stairkit.planner.problem import PlanningProblem
+from stairkit.planner.search import SearchResult, TreeDrawing, rejection_counts
 
-__all__ = ["ASTAR_WEIGHT", "AStarResult", "run_astar"]
+__all__ = ["ASTAR_WEIGHT", "run_astar", "successors"]
 
 #: Heuristic weight w of the paper's Table 4.
 ASTAR_WEIGHT = 5.0
 _KEY_SCALE = 1e4
 
 
-@dataclass(frozen=True)
-class AStarResult:
-    """Outcome of :func:`run_astar` (poses None when the goal was not reached)."""
+@njit(cache=True)
+def successors(terrain: Terrain, params: SearchParams, swg: np.ndarray, sup: np.ndarray,
+               foot: int, prims: np.ndarray, out: np.ndarray, rejected: np.ndarray) -> int:
+    """The feasible successors of stance (swg, sup), in catalogue order.
 
-    poses: list[np.ndarray] | None
-    apexes: list[float]
-    cost: float
-    expansions: int
-    generated: int
-    time_s: float
-    closest_goal_distance: float
-    drawing: TreeDrawing
+    Each row of ``out`` receives (x, y, z, yaw, apex, edge cost) of a landing footstep
+    that satisfies R1-R3 (the kernels of RRT*); ``rejected`` counts the others by R1, R2,
+    body cylinder and swing. Returns the number of rows written.
+    """
+    n = 0
+    cand = np.empty(4)
+    for k in range(prims.shape[0]):
+        cx, cy, cz, cyaw = apply_primitive(terrain.heights, terrain.x0, terrain.y0,
+                                           terrain.res, sup[0], sup[1], sup[3], prims[k, 0],
+                                           prims[k, 1], prims[k, 2])
+        if not r1_footstep_ok(terrain.heights, terrain.x0, terrain.y0, terrain.res, cx, cy,
+                              cz, cyaw, params.half_length, params.half_width):
+            rejected[0] += 1
+            continue
+        cand[0] = cx
+        cand[1] = cy
+        cand[2] = cz
+        cand[3] = cyaw
+        h = step_apex(terrain.strict, terrain, params, swg, sup, foot, cand)
+        if h < 0.0:
+            rejected[-int(h)] += 1
+            continue
+        out[n, :4] = cand
+        out[n, 4] = h
+        out[n, 5] = edge_cost(params, terrain, swg[2], cx, cy, cz)
+        n += 1
+    return n
 
 
 def _key(swg: np.ndarray, sup: np.ndarray) -> tuple[int, ...]:
@@ -51,12 +72,11 @@ def _key(swg: np.ndarray, sup: np.ndarray) -> tuple[int, ...]:
 
 
 def run_astar(problem: PlanningProblem, budget: float | None = None,
-              expansions: int | None = None, weight: float = ASTAR_WEIGHT) -> AStarResult:
+              expansions: int | None = None, weight: float = ASTAR_WEIGHT) -> SearchResult:
     """Search until the goal, an empty queue, the budget [s] or ``expansions`` run out."""
     if expansions is None and (budget is None or not budget > 0):
         raise PlannerError(f"budget: expected a positive number of seconds, got {budget!r}")
-    h_arr, (x0, y0), res = problem.heights, problem.origin, problem.resolution
-    P, clear = problem.vector, problem.clearance
+    terrain, params = problem.terrain(), problem.search
     gx, gy = problem.goal_center
     step = max(problem.params.longest_step, 1e-6)
 
@@ -74,8 +94,12 @@ def run_astar(problem: PlanningProblem, budget: float | None = None,
     queue = [(heuristic(sup[0]), 0, 0)]
     closest = distance(sup[0])
     done, found = 0, -1
+    out = np.empty((max(len(problem.prim_right), len(problem.prim_left)), 6))
+    # Compile or load the successor kernel before the clock starts.
+    rejected = np.zeros(4, np.int64)
+    successors(terrain, params, swg[0], sup[0], foot[0], problem.prim_left, out, rejected)
+    rejected[:] = 0
     start = time.perf_counter()
-    cand = np.empty(4)
     while queue:
         if expansions is not None and done >= expansions:
             break
@@ -89,16 +113,10 @@ def run_astar(problem: PlanningProblem, budget: float | None = None,
             break
         done += 1
         prims = problem.prim_right if foot[v] == 1 else problem.prim_left
-        for dx, dy, dth in prims:
-            cand[:] = apply_primitive(h_arr, x0, y0, res, sup[v][0], sup[v][1], sup[v][3],
-                                      dx, dy, dth)
-            if not r1_footstep_ok(h_arr, x0, y0, res, cand[0], cand[1], cand[2], cand[3],
-                                  P[P_HALF_LENGTH], P[P_HALF_WIDTH]):
-                continue
-            h = step_apex(h_arr, x0, y0, res, P, swg[v], sup[v], foot[v], cand)
-            if h < 0.0:
-                continue
-            cost = g[v] + edge_cost(P, clear, x0, y0, res, swg[v][2], cand[0], cand[1], cand[2])
+        count = successors(terrain, params, swg[v], sup[v], foot[v], prims, out, rejected)
+        for row in out[:count]:
+            cand, h = row[:4], float(row[4])
+            cost = g[v] + float(row[5])
             key = _key(sup[v], cand)
             if cost >= best_g.get(key, math.inf):
                 continue
@@ -115,12 +133,21 @@ def run_astar(problem: PlanningProblem, budget: float | None = None,
     support = np.array([s[:3] for s in sup])
     parents = np.array(parent)
     drawing = TreeDrawing(support=support, parent=parents, foot=np.array(foot, dtype=np.int8))
-    if found < 0:
-        return AStarResult(None, [], math.inf, done, len(g), elapsed, closest, drawing)
-    chain = [found]
-    while parent[chain[-1]] != -1:
-        chain.append(parent[chain[-1]])
-    chain.reverse()
-    poses = [swg[0].copy()] + [sup[v].copy() for v in chain]
-    return AStarResult(poses, [apex[v] for v in chain[1:]], g[found], done, len(g), elapsed,
-                       closest, drawing)
+    poses, apexes, cost = None, [], math.inf
+    if found >= 0:
+        chain = [found]
+        while parent[chain[-1]] != -1:
+            chain.append(parent[chain[-1]])
+        chain.reverse()
+        poses = [swg[0].copy()] + [sup[v].copy() for v in chain]
+        apexes, cost = [apex[v] for v in chain[1:]], g[found]
+    exhausted = found < 0 and not queue
+    reason = ("" if found >= 0 else "every stance reachable on the catalogue lattice was expanded"
+              if exhausted else "the budget ran out before a stance reached the goal disc")
+    nearest = int(np.argmin([distance(pose) for pose in sup]))
+    return SearchResult(
+        planner="astar", poses=poses, apexes=apexes, cost=cost, iterations=done,
+        tree_size=len(g), time_s=elapsed, closest_goal_distance=closest,
+        closest_stance=np.stack([swg[nearest], sup[nearest]]),
+        rejections=rejection_counts(rejected), drawing=drawing, infeasible=exhausted,
+        reason=reason)

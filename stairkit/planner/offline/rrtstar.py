@@ -1,8 +1,9 @@
 """Off-line RRT* footstep planner driver (paper §3.2, Algorithm 1).
 
-:func:`run_rrtstar` roots the tree at the initial stance, calls the compiled loop of
-:mod:`~stairkit.planner.rrtstar_kernel` in chunks until the budget is spent (wall time)
-or exactly N iterations ran (deterministic), and retrieves the best plan by eq. (8).
+:func:`run_rrtstar` roots the tree at the initial stance, calls the compiled loop
+:func:`~stairkit.planner.kernels.expand.expand_tree` in chunks until the budget is spent
+(wall time) or exactly N iterations ran (deterministic), and retrieves the best plan by
+eq. (8) into a :class:`~stairkit.planner.search.SearchResult`.
 :func:`warm_up` compiles (or loads from the numba cache) every kernel on a tiny map, so
 that compilation never eats into a timed budget.
 """
@@ -10,66 +11,30 @@ that compilation never eats into a timed budget.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
 
 import numpy as np
 
 from stairkit.errors import PlannerError
-from stairkit.planner.budget import IterationChunks
+from stairkit.planner.kernels.expand import expand_tree
+from stairkit.planner.kernels.rng import seed_state
+from stairkit.planner.kernels.spatial import make_grid_geometry
+from stairkit.planner.kernels.tree import GRID_CELL, TreeArrays, allocate_tree, grow_tree
+from stairkit.planner.offline.budget import IterationChunks
 from stairkit.planner.problem import PlanningProblem, build_problem
-from stairkit.planner.rrtstar_kernel import expand_tree
-from stairkit.planner.spatial import make_grid_geometry
-from stairkit.planner.tree import GRID_CELL, TreeArrays, allocate_tree, grow_tree
+from stairkit.planner.search import SearchResult, rejection_counts, tree_branch, tree_drawing
 from stairkit.robot.params import PlannerParams
 
 __all__ = [
-    "TreeSearch", "run_rrtstar", "warm_up", "compile_time", "seed_state", "goal_vertices",
-    "new_tree",
+    "run_rrtstar", "warm_up", "compile_time", "goal_vertices", "new_tree",
 ]
 
 _CHUNK_FIRST = 64  # iterations of the first call of a budgeted run
 _WARM: dict[str, float] = {}
 
 
-@dataclass
-class TreeSearch:
-    """Result of a tree search, before it is turned into a footstep plan.
-
-    Attributes:
-        tree: The final tree.
-        best: Vertex v* of eq. (8), or -1 when no vertex reached the goal.
-        iterations: Iterations run.
-        time_s: Wall time of the search [s] (compilation excluded).
-        closest_goal_distance: Smallest planar distance from a support footstep to the goal
-            centre [m].
-    """
-
-    tree: TreeArrays
-    best: int
-    iterations: int
-    time_s: float
-    closest_goal_distance: float
-
-
-def seed_state(seed: int) -> np.ndarray:
-    """xorshift64* state for ``seed``: one splitmix64 step, never zero."""
-    z = (int(seed) + 0x9E3779B97F4A7C15) & 0xFFFFFFFFFFFFFFFF
-    z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & 0xFFFFFFFFFFFFFFFF
-    z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) & 0xFFFFFFFFFFFFFFFF
-    z ^= z >> 31
-    return np.array([z or 1], dtype=np.uint64)
-
-
 def _call(problem: PlanningProblem, tree: TreeArrays, rng: np.ndarray, n_iter: int) -> int:
-    return int(expand_tree(
-        n_iter, problem.heights, problem.origin[0], problem.origin[1], problem.resolution,
-        problem.clearance, problem.vector, problem.prim_right, problem.prim_left,
-        problem.sample_cells, rng, tree.swg, tree.sup, tree.mid, tree.sup_foot, tree.parent,
-        tree.first_child, tree.next_sibling, tree.cost, tree.apex, tree.alive, tree.fails,
-        tree.sup_head, tree.sup_next, tree.sup_cell, tree.mid_head, tree.mid_next,
-        tree.mid_cell, tree.geo, tree.buf_index, tree.buf_value, tree.buf_child, tree.stack,
-        tree.counts,
-    ))
+    return int(expand_tree(n_iter, problem.terrain(), problem.search, problem.prim_right,
+                           problem.prim_left, rng, tree.view(), False))
 
 
 def goal_vertices(problem: PlanningProblem, tree: TreeArrays) -> tuple[np.ndarray, np.ndarray]:
@@ -95,7 +60,7 @@ def new_tree(problem: PlanningProblem, capacity: int = 4096) -> TreeArrays:
 
 def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
                 iterations: int | None = None, seed: int = 0,
-                tree: TreeArrays | None = None) -> TreeSearch:
+                tree: TreeArrays | None = None) -> SearchResult:
     """Expand the tree for a wall-time ``budget`` [s] or exactly ``iterations``.
 
     Args:
@@ -126,10 +91,19 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
     done = chunks.done
     elapsed = time.perf_counter() - start
     goal, dist = goal_vertices(problem, tree)
-    best = int(goal[np.argmin(tree.cost[goal])]) if goal.size else -1
-    closest = float(dist.min()) if dist.size else float("inf")
-    return TreeSearch(tree=tree, best=best, iterations=done, time_s=elapsed,
-                      closest_goal_distance=closest)
+    closest = int(np.argmin(dist)) if dist.size else 0
+    poses: list[np.ndarray] | None = None
+    apexes: list[float] = []
+    cost = float("inf")
+    if goal.size:
+        poses, apexes, cost = tree_branch(tree, int(goal[np.argmin(tree.cost[goal])]))
+    return SearchResult(
+        planner="rrtstar", poses=poses, apexes=apexes, cost=cost, iterations=done,
+        tree_size=tree.size, time_s=elapsed,
+        closest_goal_distance=float(dist[closest]) if dist.size else float("inf"),
+        closest_stance=np.stack([tree.swg[closest], tree.sup[closest]]),
+        rejections=rejection_counts(tree.counts), drawing=tree_drawing(tree), tree=tree,
+        reason="" if goal.size else "no vertex reached the goal disc within the budget")
 
 
 def warm_up(params: PlannerParams, foot_size: tuple[float, float]) -> float:

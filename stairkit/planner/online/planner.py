@@ -6,11 +6,12 @@ will reach at t_s^{j+1}, a map snapshot M_z^j and a time budget, it
 1. *initializes* the tree from the previous one: the vertex closest to the stance by
    zeta, eq. (23) (gamma of eq. (4) with ``k_gamma = 1`` on both feet), is the new root,
    its subtree is kept (compacted, pre-order) and the root relocated onto the stance;
-2. *updates* it: the pre-order traversal of :func:`~stairkit.planner.online_kernel.
+2. *updates* it: the pre-order traversal of :func:`~stairkit.planner.online.kernel.
    update_vertices` with depth bound kappa, z from the known-cell rule and the on-line R1,
    R2 and R3 with the reused kernels, removing violating subtrees;
-3. *expands* it with the remaining budget (:func:`~stairkit.planner.online_kernel.
-   expand_online`);
+3. *expands* it with the remaining budget: the RRT* loop of the off-line planner
+   (:func:`~stairkit.planner.kernels.expand.expand_tree` with ``online=True``), with the
+   same sampling parameters (``goal_bias``, ``sampling``, ``retire_after``);
 4. *retrieves* the plan: the cheapest goal vertex, eq. (8); else the frontier vertex
    minimizing c(v) + g(v), eq. (24), with g = w_steps * distance to the goal disc / the
    longest catalogue step (the root itself is not a candidate: its plan would have no
@@ -20,7 +21,9 @@ Swing and body tests read the snapshot with known cells lowered by ``swing_toler
 (map noise) and unknown cells at their free-space ceiling when the snapshot has one
 (:class:`~stairkit.maps.mapping.MapSnapshot`); other unknown cells are obstacles for
 stances whose z is known and free for those whose z is unspecified
-(:mod:`~stairkit.planner.online_kernel`). Footstep heights read the raw snapshot.
+(:mod:`~stairkit.planner.online.kernel`). Footstep heights read the raw snapshot. With
+``sampling: walkable`` p_rand is drawn over the cells of the snapshot that are not known
+holes (unknown cells included: the map is partial by definition).
 """
 
 from __future__ import annotations
@@ -33,21 +36,29 @@ import numpy as np
 
 from stairkit.errors import PlannerError
 from stairkit.maps.elevation import ElevationMap
-from stairkit.planner.budget import IterationChunks
 from stairkit.planner.footsteps import FootstepPlan
-from stairkit.planner.online_kernel import (
-    FLAG_UNKNOWN,
-    expand_online,
-    preorder,
-    rebuild_index,
-    update_vertices,
+from stairkit.planner.kernels.expand import FLAG_UNKNOWN, expand_tree
+from stairkit.planner.kernels.metrics import zeta
+from stairkit.planner.kernels.params import Terrain
+from stairkit.planner.kernels.rng import seed_state
+from stairkit.planner.kernels.spatial import make_grid_geometry
+from stairkit.planner.kernels.tree import (
+    GRID_CELL,
+    TreeArrays,
+    allocate_tree,
+    branch_to_root,
+    grow_tree,
 )
-from stairkit.planner.online_types import PLAN_KINDS, OnlineParams, OnlinePlan, Stance
+from stairkit.planner.offline.budget import IterationChunks
+from stairkit.planner.online.kernel import preorder, rebuild_index, update_vertices
+from stairkit.planner.online.types import PLAN_KINDS, OnlineParams, OnlinePlan, Stance
 from stairkit.planner.outcome import build_plan
-from stairkit.planner.problem import PlanningProblem, build_problem, neighbourhood_mode
-from stairkit.planner.rrtstar import seed_state
-from stairkit.planner.spatial import make_grid_geometry
-from stairkit.planner.tree import GRID_CELL, TreeArrays, allocate_tree, branch_to_root, grow_tree
+from stairkit.planner.problem import (
+    PlanningProblem,
+    build_problem,
+    neighbourhood_mode,
+    sampling_options,
+)
 from stairkit.robot.params import PlannerParams
 
 __all__ = ["OnlineParams", "Stance", "OnlinePlan", "OnlinePlanner", "PLAN_KINDS"]
@@ -58,17 +69,13 @@ _RESERVE_S = 0.01
 
 
 def _zeta(tree: TreeArrays, stance: Stance, k_gamma: float) -> np.ndarray:
-    """Stance-to-stance metric zeta, eq. (23), from every slot to ``stance`` (dead: inf)."""
+    """zeta, eq. (23), from every slot to ``stance`` (dead or other support foot: inf)."""
     n = tree.n
-
-    def gamma(poses: np.ndarray, target: np.ndarray) -> np.ndarray:
-        dyaw = (poses[:, 3] - target[3] + np.pi) % (2.0 * np.pi) - np.pi
-        return np.linalg.norm(poses[:, :3] - target[:3], axis=1) + k_gamma * np.abs(dyaw)
-
-    zeta = gamma(tree.swg[:n], stance.swing) + gamma(tree.sup[:n], stance.support)
+    dist = zeta(tree.swg[:n], tree.sup[:n], np.asarray(stance.swing, dtype=np.float64),
+                np.asarray(stance.support, dtype=np.float64), k_gamma)
     bad = (tree.alive[:n] == 0) | (tree.sup_foot[:n] != stance.support_foot)
-    zeta[bad] = np.inf
-    return zeta
+    dist[bad] = np.inf
+    return dist
 
 
 _WARM: dict[str, float] = {}
@@ -127,6 +134,10 @@ class OnlinePlanner:
         self.problem: PlanningProblem = build_problem(
             np.zeros((ny, nx), dtype=np.float32), origin, resolution, None, pose, pose,
             "right", goal_center, goal_radius, params, foot_size, criterion)
+        self.search = self.problem.search._replace(
+            known_ratio=float(online.known_ratio),
+            height_tolerance=float(online.height_tolerance))
+        self.walkable = sampling_options(params)[1] == "walkable"
         self.online = online
         self.clearance = np.full((ny, nx), np.inf, dtype=np.float32)
         self.geo = make_grid_geometry(*self.problem.extent, GRID_CELL)
@@ -172,7 +183,11 @@ class OnlinePlanner:
             unseen = np.isnan(lowered) & np.isfinite(ceiling)
             strict = lowered.copy()
             strict[unseen] = np.asarray(ceiling, dtype=np.float32)[unseen]
-        maps = (heights, strict, optimistic)
+        cells = (np.flatnonzero(~np.isneginf(heights).reshape(-1)).astype(np.int64)
+                 if self.walkable else np.zeros(0, np.int64))
+        x0, y0 = self.problem.origin
+        maps = Terrain(heights, strict, optimistic, self.clearance, cells, float(x0), float(y0),
+                       self.problem.resolution)
         previous = self._plan
         reused, removed, previous = self._initialize(stance, maps, previous)
         tree = self.tree
@@ -197,7 +212,7 @@ class OnlinePlanner:
             iterations=done, tree_size=tree.size, reused=reused, removed=removed,
             frontier=n_frontier)
 
-    def _initialize(self, stance: Stance, maps: tuple[np.ndarray, np.ndarray, np.ndarray],
+    def _initialize(self, stance: Stance, maps: Terrain,
                     previous: list[int]) -> tuple[int, int, list[int]]:
         """Root the tree at ``stance`` (reusing the closest vertex's subtree) and update it.
 
@@ -236,18 +251,10 @@ class OnlinePlanner:
         tree.alive[:m] = 1
         tree.swg[0], tree.sup[0] = swing, support
         tree.sup_foot[0], tree.flags[0] = int(stance.support_foot), 0
-        new_depth = depth[order]
-        p = self.problem
-        x0, y0 = p.origin
-        removed = int(update_vertices(
-            m, *maps, x0, y0, p.resolution, self.clearance, p.vector,
-            self.online.known_ratio, self.online.height_tolerance, self.online.max_depth,
-            tree.swg, tree.sup, tree.sup_foot, tree.parent, tree.cost, tree.apex, tree.alive,
-            tree.flags, new_depth))
-        alive = int(rebuild_index(m, tree.parent, tree.alive, tree.flags, tree.first_child,
-                                  tree.next_sibling, tree.swg, tree.sup, tree.mid,
-                                  tree.sup_head, tree.sup_next, tree.sup_cell, tree.mid_head,
-                                  tree.mid_next, tree.mid_cell, tree.geo))
+        view = tree.view()
+        removed = int(update_vertices(m, maps, self.search, self.online.max_depth, view,
+                                      depth[order]))
+        alive = int(rebuild_index(m, view))
         tree.counts[:] = 0
         tree.counts[0], tree.counts[1] = m, alive
         self.tree = tree
@@ -264,7 +271,7 @@ class OnlinePlanner:
             survived.append(new)
         return alive, removed, survived
 
-    def _expand(self, maps: tuple[np.ndarray, np.ndarray, np.ndarray], budget: float | None,
+    def _expand(self, maps: Terrain, budget: float | None,
                 iterations: int | None, standstill: bool, start: float) -> int:
         """Grow the tree for the rest of ``budget`` (from ``start``) or ``iterations``."""
         tree = self.tree
@@ -276,15 +283,8 @@ class OnlinePlanner:
                     and self._select(tree)[0] != "stance"):
                 break
             t0 = time.perf_counter()
-            ran = int(expand_online(
-                todo, *maps, p.origin[0], p.origin[1], p.resolution,
-                self.clearance, p.vector, self.online.known_ratio,
-                self.online.height_tolerance, p.prim_right, p.prim_left, self.rng, tree.swg,
-                tree.sup, tree.mid, tree.sup_foot, tree.parent, tree.first_child,
-                tree.next_sibling, tree.cost, tree.apex, tree.alive, tree.fails, tree.flags,
-                tree.sup_head, tree.sup_next, tree.sup_cell, tree.mid_head, tree.mid_next,
-                tree.mid_cell, tree.geo, tree.buf_index, tree.buf_value, tree.buf_child,
-                tree.stack, tree.counts))
+            ran = int(expand_tree(todo, maps, self.search, p.prim_right, p.prim_left, self.rng,
+                                  tree.view(), True))
             if ran < todo:
                 grow_tree(tree)
             chunks.record(ran, time.perf_counter() - t0)

@@ -1,0 +1,111 @@
+"""Named structures the compiled kernels read: the numbers of a search and the terrain.
+
+Both are :class:`typing.NamedTuple` s, which numba passes to ``@njit`` kernels as typed
+tuples (fields read by name, no indexed vector). :func:`~stairkit.planner.problem.
+build_problem` fills a :class:`SearchParams` once per problem from the robot's and the
+world's planner block; the on-line planner of §4.3 replaces its ``known_ratio`` and
+``height_tolerance``. A :class:`Terrain` is built per call from the map arrays.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+__all__ = ["SearchParams", "Terrain", "offline_terrain"]
+
+
+class SearchParams(NamedTuple):
+    """Every number of one footstep search (units: m, rad).
+
+    Attributes:
+        half_length: Half length of the enlarged footprint of R1 [m].
+        half_width: Half width of the enlarged footprint of R1 [m].
+        h_min: Lowest swing apex above the higher foot [m].
+        h_max: Highest swing apex [m].
+        dh: Apex increment of the swing engine [m].
+        swing_samples: Points per swing in the collision test.
+        r2: R2 bounds (dx-, dx+, dy-, dy+, dz-, dz+, dtheta-, dtheta+, ell) (9,).
+        z_b: Height of the body cylinder's base above the support [m].
+        r_b: Radius of the body cylinder [m].
+        k_mu: Heading weight of mu [m/rad].
+        k_gamma: Yaw weight of gamma, eq. (4) [m/rad].
+        r_neigh: Neighbourhood radius of choose-parent and rewire [m].
+        reach: True: ``reach`` neighbourhoods; False: ``relocation`` (docs/planner.md).
+        w_steps: Weight of l1, eq. (5).
+        w_height: Weight of l2, eq. (6).
+        w_clearance: Weight of l3, eq. (7).
+        goal_x: Goal disc centre x [m].
+        goal_y: Goal disc centre y [m].
+        goal_r: Goal disc radius [m].
+        xmin: Map extent, lowest x [m].
+        ymin: Map extent, lowest y [m].
+        xmax: Map extent, highest x [m].
+        ymax: Map extent, highest y [m].
+        goal_bias: Probability of sampling p_rand in the goal disc.
+        retire_after: Failed expansions that retire a vertex from selection (0: never).
+        known_ratio: On-line n-bar: a footstep's z is known above this share of known
+            cells (0 off-line, where every cell is known).
+        height_tolerance: On-line z-bar: R1 tolerance on known heights [m].
+    """
+
+    half_length: float
+    half_width: float
+    h_min: float
+    h_max: float
+    dh: float
+    swing_samples: int
+    r2: np.ndarray
+    z_b: float
+    r_b: float
+    k_mu: float
+    k_gamma: float
+    r_neigh: float
+    reach: bool
+    w_steps: float
+    w_height: float
+    w_clearance: float
+    goal_x: float
+    goal_y: float
+    goal_r: float
+    xmin: float
+    ymin: float
+    xmax: float
+    ymax: float
+    goal_bias: float
+    retire_after: float
+    known_ratio: float
+    height_tolerance: float
+
+
+class Terrain(NamedTuple):
+    """The map arrays of a search, on one grid.
+
+    Attributes:
+        heights: Elevation map (ny, nx) float32 [m] the footstep heights are read from.
+        strict: Heights the swing and body tests of a stance with a known z read [m].
+        optimistic: Heights those tests read for a stance whose z is unspecified (on-line
+            frontier stances; off-line the same array as ``strict``) [m].
+        clearance: Clearance map (ny, nx) float32 [m] for l3.
+        cells: Flat indices of the cells p_rand is drawn from (empty: the map extent).
+        x0: Grid corner x [m].
+        y0: Grid corner y [m].
+        res: Cell side [m].
+    """
+
+    heights: np.ndarray
+    strict: np.ndarray
+    optimistic: np.ndarray
+    clearance: np.ndarray
+    cells: np.ndarray
+    x0: float
+    y0: float
+    res: float
+
+
+def offline_terrain(heights: np.ndarray, clearance: np.ndarray, cells: np.ndarray,
+                    origin: tuple[float, float], res: float) -> Terrain:
+    """The terrain of an off-line search: every test reads the one known map."""
+    return Terrain(heights, heights, heights, clearance, cells, float(origin[0]),
+                   float(origin[1]), float(res))
