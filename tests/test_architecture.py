@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 ORDER = ["errors", "world", "robot", "maps", "scene", "planner", "gait", "control", "sim",
-         "export", "cli"]
+         "export", "testing", "cli"]
 PACKAGE = Path(__file__).resolve().parents[1] / "stairkit"
 
 

@@ -13,9 +13,10 @@ import numpy as np
 
 from stairkit.errors import InputError
 from stairkit.world.checker import Checker, WorldValidationError
+from stairkit.world.expect import read_expect
 from stairkit.world.patches import read_events, read_patches
 from stairkit.world.schema import MapSpec, Patch, PlannerOverrides, World, paint_patches
-from stairkit.world.sections import read_expect, read_goal, read_map, read_planner, read_start
+from stairkit.world.sections import read_goal, read_map, read_planner, read_start
 from stairkit.world.yamldoc import YamlProblem, compose_document, format_path
 
 __all__ = ["DEFAULT_MAX_CELLS", "FORMAT_VERSION", "NAME_PATTERN", "max_cells_limit",

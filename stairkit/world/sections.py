@@ -1,4 +1,7 @@
-"""Readers of the world sections other than patches: map, start, goal, planner, expect."""
+"""Readers of the world sections other than patches: map, start, goal, planner (and expect).
+
+The ``expect`` reader lives in :mod:`stairkit.world.expect`.
+"""
 
 from __future__ import annotations
 
@@ -8,20 +11,12 @@ from typing import Any
 from stairkit.errors import InputError
 from stairkit.world.checker import Checker
 from stairkit.world.criterion import parse_criterion
-from stairkit.world.schema import (
-    Expect,
-    GoalSpec,
-    MapSpec,
-    PlanExpect,
-    PlannerOverrides,
-    SimulateExpect,
-    StartSpec,
-)
+from stairkit.world.schema import GoalSpec, MapSpec, PlannerOverrides, StartSpec
 from stairkit.world.yamldoc import KeyPath
 
 __all__ = ["DEFAULT_RESOLUTION", "GRID_TOLERANCE", "PLANNER_NUMBER_KEYS", "PLANNER_CHOICE_KEYS",
            "read_map",
-           "read_start", "read_goal", "read_planner", "read_expect", "read_criterion"]
+           "read_start", "read_goal", "read_planner", "read_criterion"]
 
 #: Default cell size [m].
 DEFAULT_RESOLUTION = 0.02
@@ -148,57 +143,3 @@ def read_planner(ck: Checker, path: KeyPath, value: Any) -> PlannerOverrides | N
     if ck.count > errors_before:
         return None
     return PlannerOverrides(criterion=criterion, budget=budget, seed=seed, extra=extra)
-
-
-def _plan_expect(ck: Checker, path: KeyPath, value: Any) -> PlanExpect | None:
-    optional = {"criterion": "a criterion", "budget": "seconds", "seeds": "a list of seeds",
-                "success_rate": "a fraction in [0, 1]", "max_cost": "a number"}
-    data = ck.mapping(path, value, {}, optional)
-    if data is None:
-        return None
-    errors_before = ck.count
-    criterion = read_criterion(ck, path + ("criterion",), data["criterion"]) \
-        if "criterion" in data else None
-    budget = ck.number(path + ("budget",), data["budget"], positive=True) \
-        if "budget" in data else None
-    seeds: tuple[int, ...] | None = None
-    if "seeds" in data:
-        raw = data["seeds"]
-        if not isinstance(raw, list) or not raw or not all(
-                isinstance(s, int) and not isinstance(s, bool) and s >= 0 for s in raw):
-            ck.error(path + ("seeds",), f"expected a non-empty list of integers >= 0, got {raw!r}")
-        else:
-            seeds = tuple(raw)
-    rate = ck.number(path + ("success_rate",), data["success_rate"], non_negative=True,
-                     at_most=1.0) if "success_rate" in data else None
-    max_cost = ck.number(path + ("max_cost",), data["max_cost"], non_negative=True) \
-        if "max_cost" in data else None
-    if ck.count > errors_before:
-        return None
-    return PlanExpect(criterion=criterion, budget=budget, seeds=seeds, success_rate=rate,
-                      max_cost=max_cost)
-
-
-def _simulate_expect(ck: Checker, path: KeyPath, value: Any) -> SimulateExpect | None:
-    data = ck.mapping(path, value, {}, {"reaches_goal": "true or false",
-                                        "falls": "true or false"})
-    if data is None:
-        return None
-    errors_before = ck.count
-    reaches = ck.boolean(path + ("reaches_goal",), data["reaches_goal"]) \
-        if "reaches_goal" in data else None
-    falls = ck.boolean(path + ("falls",), data["falls"]) if "falls" in data else None
-    if ck.count > errors_before:
-        return None
-    return SimulateExpect(reaches_goal=reaches, falls=falls)
-
-
-def read_expect(ck: Checker, path: KeyPath, value: Any) -> Expect | None:
-    """Validate ``expect``: optional ``plan`` and ``simulate`` blocks."""
-    data = ck.mapping(path, value, {}, {"plan": "a mapping", "simulate": "a mapping"})
-    if data is None:
-        return None
-    plan = _plan_expect(ck, path + ("plan",), data["plan"]) if "plan" in data else None
-    simulate = _simulate_expect(ck, path + ("simulate",), data["simulate"]) \
-        if "simulate" in data else None
-    return Expect(plan=plan, simulate=simulate)
