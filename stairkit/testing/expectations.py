@@ -128,13 +128,14 @@ def plan_checks(expect: Any, runs: list[SeedRun], seconds: float,
         expect: The :class:`~stairkit.world.PlanExpect`.
         runs: One run per seed.
         seconds: Wall time of the runs [s].
-        artifacts: ``plan.png`` saved per failing seed.
+        artifacts: ``plan.png`` saved per failing seed (no plan, or over ``max_cost``).
     """
     per_seed = {"runs": [asdict(r) for r in runs],
                 "budget_s": expect.budget, "iterations": expect.iterations}
     reached = [r for r in runs if r.success]
     failing = [r.seed for r in runs if not r.success]
     pictures = tuple(artifacts[s] for s in failing if s in artifacts)
+    over_pictures = tuple(artifacts[r.seed] for r in runs if r.success and r.seed in artifacts)
     checks = []
     if expect.success_rate is not None:
         rate = len(reached) / len(runs)
@@ -162,7 +163,7 @@ def plan_checks(expect: Any, runs: list[SeedRun], seconds: float,
         checks.append(CheckResult(
             "plan.max_cost", PASSED if ok else FAILED, cost if math.isfinite(cost) else None,
             f"<= {expect.max_cost:g}", f"{why} (expected <= {expect.max_cost:g})", seconds,
-            expect.timed, per_seed, pictures if not ok else ()))
+            expect.timed, per_seed, (pictures + over_pictures) if not ok else ()))
     return checks
 
 

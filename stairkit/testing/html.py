@@ -3,7 +3,7 @@
 One section per world (``<section class="world pass|fail" id="world-<name>">``) with its
 summary line, a table of every check (status, measured, bound, message; failing rows
 marked ``class="check failed"``) and the world, plan, gait and golden-difference pictures,
-copied into ``DIR/<world>/``. The page needs no script and no network.
+copied beside it as ``<world>-<kind>.png``. It needs no network.
 """
 
 from __future__ import annotations
@@ -36,6 +36,18 @@ figure { display: inline-block; margin: 0.5em; vertical-align: top; }
 figure img { max-width: 560px; border: 1px solid #ccc; }
 """
 _ORDER = ("world", "plan", "gait", "golden")
+#: Marks ``<body data-images="decoded/total">`` once the page has loaded (the page reads
+#: the same without it).
+_LOADED = ("<script>window.addEventListener('load', function () { var i = "
+           "document.images, n = 0; for (var k = 0; k < i.length; k++) { if (i[k].complete "
+           "&& i[k].naturalWidth > 0) { n++; } } document.body.dataset.images = n + '/' + "
+           "i.length; });</script>")
+
+
+def _measured(value: object) -> str:
+    if isinstance(value, float):
+        return f"{value:.6g}"
+    return json.dumps(value)
 
 
 def _world_section(report: WorldReport, pictures: dict[str, str]) -> str:
@@ -45,8 +57,15 @@ def _world_section(report: WorldReport, pictures: dict[str, str]) -> str:
         kind = " (performance)" if c.performance else ""
         rows.append(
             f'<tr class="check {c.status}"><td>{html.escape(c.name)}{kind}</td>'
-            f"<td>{c.status}</td><td>{html.escape(json.dumps(c.measured))}</td>"
+            f"<td>{c.status}</td><td>{html.escape(_measured(c.measured))}</td>"
             f"<td>{html.escape(c.bound)}</td><td>{html.escape(c.message)}</td></tr>")
+        if c.status == "failed" and c.details.get("runs"):
+            seeds = "; ".join(
+                f"seed {r['seed']}: {'ok' if r['success'] else 'no plan'}, cost {r['cost']}, "
+                f"{r['iterations']} iterations, closest {r['closest_goal_distance']:.3f} m"
+                for r in c.details["runs"])
+            rows.append(f'<tr class="seeds"><td></td><td colspan="4">{html.escape(seeds)}'
+                        "</td></tr>")
     table = ("<table><tr><th>expectation</th><th>status</th><th>measured</th><th>bound</th>"
              "<th>message</th></tr>" + "".join(rows) + "</table>") if rows else \
         "<p>no expectations</p>"
@@ -82,6 +101,6 @@ def write_html(folder: Path | str, reports: list[WorldReport]) -> Path:
                 f"</h1><p>{stamp}</p>")
         index = ("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
                  f"<title>stairkit test report</title><style>{_STYLE}</style></head>"
-                 f"<body>{head}{''.join(sections)}</body></html>\n")
+                 f"<body>{head}{''.join(sections)}{_LOADED}</body></html>\n")
         out.path("index.html").write_text(index, encoding="utf-8")
     return folder / "index.html"

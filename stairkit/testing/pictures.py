@@ -112,7 +112,7 @@ def draw_golden_difference(path: Path, scenario: Any, golden: dict[str, Any],
                             edgecolor="#8a7400", alpha=0.5, zorder=3))
         steps = doc["footsteps"] if doc else []
         _draw_steps(ax, steps, foot, first)
-        ax.set_title(f"{label}: {max(len(steps) - 2, 0)} steps, cost "
+        ax.set_title(f"{label} plan over this run's map: {max(len(steps) - 2, 0)} steps, cost "
                      f"{doc.get('cost') if doc else 'no plan'}", fontsize=9)
         ax.set_xlim(extent[0], extent[1])
         ax.set_ylim(extent[2], extent[3])

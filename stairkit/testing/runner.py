@@ -110,7 +110,9 @@ class _Run:
                 self.first_plan, self.first_outcome = outcome.plan, outcome
             if seed == seeds[0]:
                 self.seed0 = (seed, outcome)
-            path = self.picture_path(f"plan-seed{seed}.png") if not outcome.success else None
+            over = exp.max_cost is not None and outcome.success and outcome.cost > exp.max_cost
+            bad = not outcome.success or over
+            path = self.picture_path(f"plan-seed{seed}.png") if bad else None
             if path is not None:
                 _pictures().draw_outcome(path, self.scenario, outcome,
                                       f"{self.world.name} seed {seed}: {outcome.summary()}")
