@@ -38,5 +38,5 @@ start:
 goal: {center: [4.6, 1.2], radius: 0.5}
 planner: {criterion: steps, budget: 10.0, seed: 0}
 expect:
-  plan: {criterion: steps, budget: 10.0, seeds: [0, 1, 2], success_rate: 1.0, max_cost: 70}
+  plan: {criterion: steps, iterations: 40000, seeds: [0, 1, 2], success_rate: 1.0, max_cost: 70}
   simulate: {reaches_goal: true, falls: false}

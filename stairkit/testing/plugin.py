@@ -173,5 +173,8 @@ class ExpectationItem(pytest.Item):
         return str(super().repr_failure(excinfo))
 
     def reportinfo(self) -> tuple[Path, int | None, str]:
-        """Location shown in reports."""
-        return self.path, None, f"{self.path.name}::{self.name}"
+        """Location shown in reports: ``plan.max_cost (maze.yaml)``.
+
+        (A domain that ends the node id would have its dots shown as ``::`` by pytest.)
+        """
+        return self.path, None, f"{self.name} ({self.path.name})"
