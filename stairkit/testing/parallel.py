@@ -5,12 +5,15 @@ With ``jobs > 1`` every world is a Ray task (one CPU each) on a local Ray instan
 ``address``; the same engine as ``stairkit campaign``. Each task checks one whole world
 (its stages share the world's maps and plans), so worlds, not expectations, are the
 unit of parallelism. Reports come back in the order of the worlds; each is passed to
-``on_report`` as it arrives.
+``on_report`` as it arrives. When the Ray node does not start (it waits 30 s for its
+raylet, which an overloaded machine can miss) the worlds are checked one by one, with a
+warning on stderr: the results are the same, only slower.
 """
 
 from __future__ import annotations
 
 import os
+import sys
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -68,9 +71,16 @@ def check_worlds(paths: list[Path], options: RunOptions, jobs: int = 1,
     if started:
         env = {"PYTHONPATH": os.pathsep.join(
             p for p in (_package_root(), os.environ.get("PYTHONPATH", "")) if p)}
-        ray.init(address=address, num_cpus=None if address else jobs,
-                 include_dashboard=False, log_to_driver=False,
-                 runtime_env={"env_vars": env}, configure_logging=False)
+        try:
+            ray.init(address=address, num_cpus=None if address else jobs,
+                     include_dashboard=False, log_to_driver=False,
+                     runtime_env={"env_vars": env}, configure_logging=False)
+        except Exception as exc:  # Ray raises bare Exceptions when its node does not start
+            ray.shutdown()
+            first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+            print(f"stairkit test -j {jobs}: Ray did not start ({first}); checking the "
+                  "worlds one by one", file=sys.stderr)
+            return check_worlds(paths, options, 1, on_report)
     try:
         task: Any = ray.remote(num_cpus=1)(_ray_check)
         pending = {task.remote(str(p), options): i for i, p in enumerate(paths)}

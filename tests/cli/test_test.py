@@ -44,7 +44,8 @@ def test_plan_expectations_pass_and_report(tmp_path: Path, capsys: pytest.Captur
 def test_failed_expectation_is_exit_3(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
     world = _world(tmp_path, "expect:\n  plan: {budget: 0.5, seeds: [0], max_cost: 2}\n")
     report = tmp_path / "report.json"
-    assert main(["test", str(world), "--no-simulate", "--report", str(report)]) == 3
+    assert main(["test", str(world), "--no-simulate", "--report", str(report),
+                 "-o", str(tmp_path / "art")]) == 3
     out = capsys.readouterr().out
     assert "FAIL flat_small" in out and "plan.max_cost [performance]" in out
     assert "(expected <= 2)" in out
@@ -72,7 +73,7 @@ def test_simulate_expectations_walk_the_plan(tmp_path: Path,
                               "  simulate: {mode: kinematic, max_landing_error: 0.0, "
                               "steps: 1}\n", "strict.yaml")
     capsys.readouterr()
-    assert main(["test", str(strict)]) == 3
+    assert main(["test", str(strict), "-o", str(tmp_path / "art")]) == 3
     out = capsys.readouterr().out
     assert "simulate.max_landing_error: largest landing error" in out
     assert "(expected <= 0)" in out and "(expected == 1)" in out
