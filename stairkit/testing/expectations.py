@@ -95,27 +95,29 @@ SIMULATE_CHECKS = (
 )
 
 
-def expectation_names(expect: Any, golden_exists: bool) -> list[str]:
+def expectation_names(expect: Any, golden: dict[str, Any] | None,
+                      updating: bool = False) -> list[str]:
     """Names of the checks a run of this ``expect`` block makes, in report order.
 
     Args:
         expect: The world's :class:`~stairkit.world.Expect` (None: no checks).
-        golden_exists: Whether the world has a golden file (adds ``golden.plan`` and, with
-            simulate expectations, ``golden.walk``).
+        golden: The world's golden document (None: no golden file): ``golden.plan`` and
+            ``golden.walk`` are checked for the parts it holds.
+        updating: The run writes the golden file: ``golden.plan`` and ``golden.walk``
+            report what is written.
     """
     if expect is None:
         return []
     names = []
-    plan = expect.plan
+    plan, sim = expect.plan, expect.simulate
     if plan is not None:
         names += [f"plan.{key}" for key in ("success_rate", "max_cost")
                   if getattr(plan, key) is not None]
-        if golden_exists:
+        if updating or (golden is not None and golden.get("plan") is not None):
             names.append("golden.plan")
-    sim = expect.simulate
     if sim is not None:
         names += [f"simulate.{c.key}" for c in SIMULATE_CHECKS if getattr(sim, c.key) is not None]
-        if golden_exists:
+        if updating or (golden is not None and golden.get("walk") is not None):
             names.append("golden.walk")
     return names
 

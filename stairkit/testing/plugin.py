@@ -82,14 +82,15 @@ class WorldFile(pytest.File):
         from stairkit.testing.scenario import validate_worlds
         from stairkit.world.checker import WorldValidationError
 
+        updating = bool(self.config.getoption("stairkit_update_golden"))
         try:
-            (world,) = validate_worlds([self.path], self.config.getoption(
-                "stairkit_update_golden"))
+            (world,) = validate_worlds([self.path], updating)
         except WorldValidationError as exc:
             raise self.CollectError("\n".join(exc.errors)) from exc
-        from stairkit.testing.golden import golden_path
+        from stairkit.testing.golden import golden_path, load_golden
 
-        for name in expectation_names(world.expect, golden_path(self.path).is_file()):
+        golden = load_golden(golden_path(self.path))
+        for name in expectation_names(world.expect, golden, updating):
             yield ExpectationItem.from_parent(self, name=name)
 
 

@@ -61,7 +61,7 @@ class _Run:
         self.report = WorldReport(world=self.world.name, path=str(path))
         self.golden_file = golden_path(path)
         self.golden = load_golden(self.golden_file)
-        self.names = expectation_names(self.expect, self.golden is not None)
+        self.names = expectation_names(self.expect, self.golden, options.update_golden)
         self.folder: Path | None = None
         if options.artifacts is not None:
             self.folder = Path(options.artifacts) / self.world.name
@@ -145,8 +145,6 @@ class _Run:
                 "not budget"))])
             return
         if old is None:
-            self.add([CheckResult("golden.plan", PASSED, bound="== golden",
-                                  message="the golden file holds no plan")])
             return
         if (old.get("seed"), old.get("iterations")) != (seed, exp.iterations):
             self.add([CheckResult("golden.plan", FAILED, bound="== golden", message=(
@@ -254,6 +252,15 @@ class _Run:
             plan_doc = plan_record(outcome.plan, seed, int(exp.iterations))
         write_golden(self.golden_file, self.world, plan_doc, self.walk_summary)
         self.report.golden_written = str(self.golden_file)
+        written = f"written to {self.golden_file.name}"
+        if plan_doc is not None:
+            self.add([CheckResult("golden.plan", PASSED, len(plan_doc["footsteps"]), "written",
+                                  f"{len(plan_doc['footsteps'])} footsteps, cost "
+                                  f"{plan_doc['cost']} {written}")])
+        if self.walk_summary is not None:
+            self.add([CheckResult("golden.walk", PASSED, self.walk_summary["steps"], "written",
+                                  f"walk summary of {self.walk_summary['steps']} steps "
+                                  f"{written}")])
 
     def draw_pictures(self) -> None:
         path = self.picture_path("world.png")

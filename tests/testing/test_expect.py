@@ -32,12 +32,15 @@ def test_plan_iterations_and_simulate_metrics_are_read() -> None:
     assert sim.steps == (3, 9) and sim.duration == (0.0, 12.0) and sim.min_zmp_margin == -0.1
     assert not sim.online and sim.mode is None
     assert exp.golden == GoldenTolerance(landing_error=0.01, tracking=0.02)
-    assert expectation_names(exp, golden_exists=False) == [
+    assert expectation_names(exp, None) == [
         "plan.max_cost", "simulate.falls", "simulate.max_landing_error",
         "simulate.min_zmp_margin", "simulate.max_force_ratio", "simulate.steps",
         "simulate.duration"]
-    assert expectation_names(exp, golden_exists=True)[1] == "golden.plan"
-    assert expectation_names(exp, golden_exists=True)[-1] == "golden.walk"
+    both = {"plan": {}, "walk": {}}
+    assert expectation_names(exp, both)[1] == "golden.plan"
+    assert expectation_names(exp, both)[-1] == "golden.walk"
+    assert "golden.walk" not in expectation_names(exp, {"plan": {}, "walk": None})
+    assert expectation_names(exp, None, updating=True) == expectation_names(exp, both)
 
 
 def test_exact_step_count_and_online_keys() -> None:

@@ -88,8 +88,9 @@ def test_bad_world_is_a_collection_error(pytester: pytest.Pytester, folder: Path
 def test_golden_items_and_xdist(pytester: pytest.Pytester, folder: Path,
                                 monkeypatch: pytest.MonkeyPatch) -> None:
     (folder / "bad_cost.yaml").unlink()
-    result = pytester.runpytest(*PLUGIN, "worlds", "--stairkit-update-golden")
-    result.assert_outcomes(passed=2)
+    result = pytester.runpytest(*PLUGIN, "worlds", "--stairkit-update-golden", "-v")
+    result.assert_outcomes(passed=3)
+    result.stdout.fnmatch_lines(["*worlds/good.yaml::golden.plan PASSED*"])
     assert (folder / "good.golden.json").is_file()
     monkeypatch.setenv("PYTHONPATH", os.pathsep.join([str(ROOT), os.environ.get(
         "PYTHONPATH", "")]))
