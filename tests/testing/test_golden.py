@@ -108,3 +108,29 @@ def test_corrupt_golden_file_is_exit_2(tmp_path: Path, capsys: pytest.CaptureFix
     assert main(["test", str(world)]) == 2
     assert "wall_small.golden.json: format: expected 'stairkit.golden/1'" in \
         capsys.readouterr().err
+
+
+def test_golden_walk_round_trip_and_tolerance(tmp_path: Path,
+                                              capsys: pytest.CaptureFixture) -> None:
+    world = world_copy(tmp_path, expect=(
+        "expect:\n  plan: {iterations: 1500, seeds: [0]}\n"
+        "  simulate: {mode: kinematic, reaches_goal: true}\n"
+        "  golden: {landing_error: 0.002}\n"))
+    art = str(tmp_path / "art")
+    assert main(["test", str(world), "--update-golden", "-o", art]) == 0
+    golden_file = golden_path(world)
+    doc = json.loads(golden_file.read_text())
+    walk = doc["walk"]
+    assert walk["mode"] == "kinematic" and walk["reaches_goal"] is True
+    assert len(walk["landing_errors"]) == len(doc["plan"]["footsteps"]) - 2
+    capsys.readouterr()
+    assert main(["test", str(world), "-v", "-o", art]) == 0
+    assert "ok   golden.walk: walk summary within the golden tolerances" in \
+        capsys.readouterr().out
+    # a golden landing error 3 mm off the walk's, beyond the world's 2 mm tolerance
+    walk["landing_errors"][1] += 0.003
+    golden_file.write_text(json.dumps(doc), encoding="utf-8")
+    assert main(["test", str(world), "-o", art]) == 3
+    out = capsys.readouterr().out
+    assert "FAIL golden.walk: walk differs from the golden summary: footstep 3: landing " \
+           "error" in out and "(tolerance 0.002 m)" in out
