@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 ORDER = ["errors", "world", "robot", "maps", "scene", "planner", "gait", "control", "sim",
-         "export", "cli"]
+         "export", "testing", "cli"]
 PACKAGE = Path(__file__).resolve().parents[1] / "stairkit"
 #: Layers inside stairkit/planner (docs/architecture.md): the compiled kernels; the plans,
 #: problem, checker and outcome at the top of the folder; the off-line planners; the
