@@ -29,7 +29,7 @@ import numpy as np
 
 from stairkit.gait import MpcSchedule, generate_gait
 from stairkit.planner.footsteps import Footstep, FootstepPlan, Swing, load_plan
-from stairkit.robot.params import Robot, load_robot
+from stairkit.robot import Robot, load_robot
 
 RESULTS = Path(__file__).resolve().parent / "results"
 

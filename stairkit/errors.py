@@ -10,6 +10,8 @@ Backend errors (YAML, MuJoCo, Clarabel, ...) are re-raised as one of these with
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 __all__ = [
     "StairkitError",
     "InputError",
@@ -26,6 +28,7 @@ __all__ = [
     "FallError",
     "ExportError",
     "ExpectationError",
+    "DataFileError",
 ]
 
 
@@ -44,12 +47,28 @@ class InputError(StairkitError):
     """A bad command-line argument or input file that is not a world or robot."""
 
 
+class _ErrorList(InputError):
+    """Bad input built from one message or a list of ``FILE:LINE: key: expected ...`` lines.
+
+    Attributes:
+        errors: One line per error.
+    """
+
+    def __init__(self, errors: str | Sequence[str]) -> None:
+        lines = [errors] if isinstance(errors, str) else list(errors)
+        super().__init__("\n".join(lines))
+        self.errors = lines
+
+
 class WorldError(InputError):
     """An invalid world file. The message reads ``FILE:LINE: key: what was expected``."""
 
 
-class RobotError(InputError):
-    """An invalid or missing robot folder or robot parameter file."""
+class RobotError(_ErrorList):
+    """An invalid or missing robot folder: ``robot.yaml`` or the URDF it names.
+
+    Built from one message or from the list of every error of the folder (``errors``).
+    """
 
 
 class MapError(StairkitError):
@@ -102,6 +121,16 @@ class FallError(SimulationError):
 
 class ExportError(StairkitError):
     """An output file cannot be written or a stored file cannot be read back."""
+
+
+class DataFileError(_ErrorList):
+    """A data file stairkit reads back that is unreadable or invalid.
+
+    The one class of every reader of stairkit's own files (``footsteps.json``,
+    ``gait.npz``, ``replay.npz``, ``elevation.npz``, ``clearance.npz``, campaign files):
+    each line names the file, the line (JSON, YAML) or the array (npz), the key and what
+    was expected. ``errors`` holds the lines.
+    """
 
 
 class ExpectationError(StairkitError):

@@ -41,6 +41,7 @@ def run(args: argparse.Namespace) -> int:
     from stairkit.cli.pipeline import prepare_world
     from stairkit.errors import PlanInvalidError
     from stairkit.planner import check_plan, load_plan
+    from stairkit.planner.api import world_params
 
     plan_path = existing_file(args.footsteps, "footstep plan")
     prepared = prepare_world(args.world)
@@ -49,7 +50,9 @@ def run(args: argparse.Namespace) -> int:
     if plan.world_sha256 and plan.world_sha256 != world.sha256:
         print(f"stairkit check: note: {plan_path} was planned for world {plan.world!r} with "
               "another file content (world_sha256 differs)", file=sys.stderr)
-    report = check_plan(plan, prepared.emap, robot.planner, tuple(world.goal.center),
+    # The same effective parameters as ``plan``: the robot's, with the world's overrides.
+    params = world_params(robot.planner, world.planner.extra)
+    report = check_plan(plan, prepared.emap, params, tuple(world.goal.center),
                         float(world.goal.radius), robot.foot_size)
     if not report.ok:
         raise PlanInvalidError(f"{plan_path}: {report.message}")

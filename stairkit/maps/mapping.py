@@ -38,6 +38,7 @@ import numpy as np
 from stairkit.errors import MapError
 from stairkit.maps.elevation import ElevationMap
 from stairkit.maps.free_space import carve_rays
+from stairkit.robot.online_params import MappingParams
 
 __all__ = ["MappingParams", "ElevationMapper", "MapSnapshot"]
 
@@ -52,41 +53,6 @@ class MapSnapshot(ElevationMap):
     """
 
     ceiling: np.ndarray | None = None
-
-
-@dataclass(frozen=True)
-class MappingParams:
-    """Numbers of the mapper (``online.mapping`` of ``robot.yaml``).
-
-    Attributes:
-        fuse_tolerance: An estimate this close to the stored height is averaged in [m].
-        fuse_count: Largest number of observations in a cell's running mean.
-        min_points: Fewest points of one image that update a cell.
-        hole_z: Points below this height mark their cell as a hole [m].
-    """
-
-    fuse_tolerance: float = 0.02
-    fuse_count: int = 20
-    min_points: int = 2
-    hole_z: float = -1.0
-
-    @classmethod
-    def from_section(cls, section: dict[str, Any], hole_z: float = -1.0) -> MappingParams:
-        """Read ``online.mapping``; ``hole_z`` comes from the scene (its floor plus 1 m).
-
-        Raises:
-            MapError: On a negative tolerance or a count below 1.
-        """
-        try:
-            params = cls(fuse_tolerance=float(section.get("fuse_tolerance", 0.02)),
-                         fuse_count=int(section.get("fuse_count", 20)),
-                         min_points=int(section.get("min_points", 2)), hole_z=float(hole_z))
-        except (TypeError, ValueError) as exc:
-            raise MapError(f"online.mapping: expected numbers ({exc})") from exc
-        if params.fuse_tolerance < 0 or params.fuse_count < 1 or params.min_points < 1:
-            raise MapError("online.mapping: expected fuse_tolerance >= 0, fuse_count >= 1 and "
-                           "min_points >= 1")
-        return params
 
 
 class ElevationMapper:

@@ -12,7 +12,7 @@ from typing import Any
 
 import numpy as np
 
-from stairkit.errors import PlannerError
+from stairkit.errors import InputError, PlannerError
 from stairkit.planner.astar import run_astar
 from stairkit.planner.checker import map_arrays
 from stairkit.planner.outcome import PlanOutcome, build_plan, tree_drawing
@@ -20,6 +20,7 @@ from stairkit.planner.problem import PlanningProblem, build_problem
 from stairkit.planner.rrtstar import compile_time, run_rrtstar, warm_up
 from stairkit.planner.tree import branch_to_root
 from stairkit.robot.params import PlannerParams
+from stairkit.world.planner_keys import MAX_APEX_COUNT
 
 __all__ = ["PLANNERS", "plan_footsteps", "plan_world", "solve_problem", "world_params"]
 
@@ -137,18 +138,24 @@ def plan_footsteps(emap: Any, clearance: Any, start_swing: tuple[float, float, f
 
 
 def world_params(params: PlannerParams, extra: dict[str, Any]) -> PlannerParams:
-    """The robot's planner parameters with a world's numeric overrides applied.
+    """The robot's planner parameters with a world's overrides applied.
 
-    Keys naming a :class:`PlannerParams` number (``r_b``, ``k_mu``, ...) replace it;
-    ``iterations`` is a budget, not a parameter, and is left out; other keys go to
-    ``params.extra``.
+    The one source of the effective parameters (``plan``, ``check``, ``simulate``). Keys
+    naming a :class:`PlannerParams` field (``r_b``, ``k_mu``, ``sampling``, ...) replace
+    it; ``iterations`` is a budget, not a parameter, and is left out; other keys of the
+    planner key table go to ``params.extra``. Values were validated by the world loader.
     """
-    numbers = {f.name for f in fields(PlannerParams) if f.type in ("float", float)}
-    replaced: dict[str, Any] = {k: float(v) for k, v in extra.items() if k in numbers}
-    others = {k: v for k, v in extra.items() if k not in numbers and k != "iterations"}
+    names = {f.name for f in fields(PlannerParams)}
+    replaced: dict[str, Any] = {k: v for k, v in extra.items() if k in names}
+    others = {k: v for k, v in extra.items() if k not in names and k != "iterations"}
     if not replaced and not others:
         return params
-    return replace(params, extra={**params.extra, **others}, **replaced)
+    out = replace(params, extra={**params.extra, **others}, **replaced)
+    if out.h_min > out.h_max or (out.h_max - out.h_min) / out.dh + 1 > MAX_APEX_COUNT:
+        raise InputError(f"planner: expected h_min <= h_max and at most {MAX_APEX_COUNT} apex "
+                         f"heights after the world's overrides, got h_min = {out.h_min:g}, "
+                         f"h_max = {out.h_max:g}, dh = {out.dh:g}")
+    return out
 
 
 def _pose3(emap: Any, pose: tuple[float, float, float]) -> tuple[float, float, float, float]:

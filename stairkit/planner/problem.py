@@ -136,10 +136,10 @@ class PlanningProblem:
 def neighbourhood_mode(params: PlannerParams) -> str:
     """``reach`` (default) or ``relocation``: the ``neighbourhood`` key of the planner block.
 
-    Raises:
-        PlannerError: On another value.
+    Validated by the robot loader (the planner key table); a value built in code that is
+    not one of :data:`NEIGHBOURHOODS` raises PlannerError.
     """
-    mode = params.extra.get("neighbourhood", "reach")
+    mode = params.neighbourhood
     if mode not in NEIGHBOURHOODS:
         raise PlannerError(f"planner.neighbourhood: expected one of {', '.join(NEIGHBOURHOODS)},"
                            f" got {mode!r}")
@@ -149,31 +149,21 @@ def neighbourhood_mode(params: PlannerParams) -> str:
 def retire_after(params: PlannerParams) -> int:
     """``retire_after`` of the planner block: failed expansions that retire a vertex.
 
-    Missing or 0: never (the paper's selection).
-
-    Raises:
-        PlannerError: If it is not a non-negative whole number.
+    0: never (the paper's selection). Validated by the robot loader.
     """
-    value = params.extra.get("retire_after", 0)
-    if (isinstance(value, bool) or not isinstance(value, (int, float)) or value < 0
-            or not float(value).is_integer()):
-        raise PlannerError(f"planner.retire_after: expected a non-negative integer, got {value!r}")
-    return int(value)
+    return int(params.retire_after)
 
 
 def sampling_options(params: PlannerParams) -> tuple[float, str]:
     """``goal_bias`` and ``sampling`` of the planner block (docs/planner.md, "Sampling").
 
-    Missing keys mean the paper's sampling: no goal bias, uniform over the map extent.
-
-    Raises:
-        PlannerError: If ``goal_bias`` is not in [0, 1) or ``sampling`` is not one of
-            :data:`SAMPLINGS`.
+    The defaults are the paper's sampling: no goal bias, uniform over the map extent.
+    Validated by the robot loader (the planner key table); a value built in code outside
+    the table's range raises PlannerError.
     """
-    bias = params.extra.get("goal_bias", 0.0)
-    if isinstance(bias, bool) or not isinstance(bias, (int, float)) or not 0.0 <= bias < 1.0:
+    bias, mode = params.goal_bias, params.sampling
+    if not 0.0 <= bias < 1.0:
         raise PlannerError(f"planner.goal_bias: expected a probability in [0, 1), got {bias!r}")
-    mode = params.extra.get("sampling", "extent")
     if mode not in SAMPLINGS:
         raise PlannerError(f"planner.sampling: expected one of {', '.join(SAMPLINGS)}, "
                            f"got {mode!r}")

@@ -1,18 +1,23 @@
 """The ``control:`` section of ``robot.yaml``: posture, actuators, contact, controller gains.
 
-Parsed once into frozen dataclasses and validated here, so that the MuJoCo model builder,
-the kinematic controller and the simulator read the same numbers.
+Described once by the key table :data:`CONTROL_KEYS` (ranges and defaults written there
+only), read by :func:`stairkit.robot.load_robot` with the line of every key, and handed
+to the MuJoCo model builder, the kinematic controller and the simulator as frozen
+dataclasses.
 """
 
 from __future__ import annotations
 
 import fnmatch
 import math
-from dataclasses import dataclass
-from typing import Any
+from dataclasses import dataclass, fields
+from typing import TYPE_CHECKING, Any
 
 from stairkit.errors import RobotError
-from stairkit.robot.params import Robot
+from stairkit.world.keytable import NUMBER, NUMBER_MAP, NUMBERS, SECTION, SECTION_LIST, TEXT, Key
+
+if TYPE_CHECKING:
+    from stairkit.robot.params import Robot
 
 __all__ = [
     "ActuatorGroup",
@@ -21,6 +26,8 @@ __all__ = [
     "FeedbackParams",
     "FallParams",
     "ControlParams",
+    "CONTROL_KEYS",
+    "control_params",
     "load_control_params",
 ]
 
@@ -132,6 +139,7 @@ class ControlParams:
         weights: Controller task weights and gains.
         feedback: Closed-loop gains of the controller.
         fall: Fall detector thresholds.
+        torso_link: URDF link whose orientation the torso task controls.
     """
 
     rate: float
@@ -142,6 +150,7 @@ class ControlParams:
     weights: TaskWeights
     feedback: FeedbackParams
     fall: FallParams
+    torso_link: str = "torso"
 
     @property
     def control_period(self) -> float:
@@ -168,39 +177,56 @@ class ControlParams:
 
 _MIRRORED = ("_r", "_y")  # roll and yaw joints flip sign on the right side
 _UNSIDED = ("l_", "r_", "waist", "neck")  # names used as they are (not expanded to l_/r_)
-
-_DEFAULT_WEIGHTS = {"com": 10.0, "feet": 10.0, "torso": 1.0, "head": 0.1, "posture": 1e-3,
-                    "posture_arms": 1.0, "damping": 1e-4, "gain": 20.0}
-_DEFAULT_FEEDBACK = {"zmp_gain": 5.0, "zmp_filter": 0.1, "com_gain": 0.0, "swing_gain": 1.0,
-                     "head_pitch": 0.35, "swing_clearance": 0.03}
-_DEFAULT_FALL = {"base_drop": 0.25, "max_tilt": 0.8, "landing_tolerance": 0.06,
-                 "contact_force": 40.0}
+_BIG = 1.0e6  # largest gain, weight or force accepted
 
 
-def _finite(source: str, key: str, value: Any) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise RobotError(f"{source}: control.{key}: expected a finite number, got {value!r}")
-    return float(value)
+def _rows(names_defaults: dict[str, float], doc: str, low: float, above: bool,
+          high: float = _BIG) -> tuple[Key, ...]:
+    return tuple(Key(name, NUMBER, doc, default=value, low=low, above=above, high=high)
+                 for name, value in names_defaults.items())
 
 
-def _num(source: str, key: str, value: Any, positive: bool = True) -> float:
-    number = _finite(source, key, value)
-    if number < 0 or (positive and number == 0):
-        kind = "positive" if positive else "non-negative"
-        raise RobotError(f"{source}: control.{key}: expected a {kind} number, got {value!r}")
-    return number
+_ACTUATOR_KEYS = (
+    Key("joints", TEXT, "an fnmatch pattern of joint names", max_len=200),
+    Key("kp", NUMBER, "the position gain [N m/rad]", low=0.0, above=True, high=_BIG),
+    Key("kv", NUMBER, "the damping [N m s/rad]", default=0.0, low=0.0, high=_BIG),
+    Key("armature", NUMBER, "the rotor inertia [kg m^2]", default=0.0, low=0.0, high=_BIG),
+)
+_CONTACT_KEYS = (
+    Key("friction", NUMBER, "the sole friction", default=1.0, low=0.0, above=True, high=100.0),
+    Key("solref", NUMBERS, "[time constant, damping ratio]", default=(0.01, 1.0), length=2,
+        low=0.0, above=True, high=100.0),
+    Key("solimp", NUMBERS, "[d0, dwidth, width]", default=(0.95, 0.99, 0.001), length=3,
+        low=0.0, high=1.0),
+)
+_WEIGHT_KEYS = _rows({"com": 10.0, "feet": 10.0, "torso": 1.0, "head": 0.1, "posture": 1e-3,
+                      "posture_arms": 1.0, "damping": 1e-4, "gain": 20.0},
+                     "a task weight or gain", 0.0, True)
+_FEEDBACK_KEYS = _rows({"zmp_gain": 5.0, "zmp_filter": 0.1, "com_gain": 0.0, "swing_gain": 1.0,
+                        "head_pitch": 0.35, "swing_clearance": 0.03},
+                       "a feedback gain", 0.0, False)
+_FALL_KEYS = _rows({"base_drop": 0.25, "max_tilt": 0.8, "landing_tolerance": 0.06,
+                    "contact_force": 40.0}, "a fall threshold", 0.0, True)
+
+#: ``control``: every key of the section (robot.yaml).
+CONTROL_KEYS = (
+    Key("rate", NUMBER, "the controller rate [Hz]", low=1.0, high=10_000.0),
+    Key("physics_timestep", NUMBER, "the MuJoCo step [s]", low=1e-5, high=0.1),
+    Key("torso_link", TEXT, "the torso link of the URDF", default="torso", max_len=200),
+    Key("nominal_posture", NUMBER_MAP, "joint angles [rad]", default={}, low=-2 * math.pi,
+        high=2 * math.pi, max_len=1000),
+    Key("actuators", SECTION_LIST, "a list of {joints, kp, kv, armature}", max_len=1000,
+        table=_ACTUATOR_KEYS),
+    Key("contact", SECTION, "a mapping", default={}, table=_CONTACT_KEYS),
+    Key("weights", SECTION, "a mapping", default={}, table=_WEIGHT_KEYS),
+    Key("feedback", SECTION, "a mapping", default={}, table=_FEEDBACK_KEYS),
+    Key("fall", SECTION, "a mapping", default={}, table=_FALL_KEYS),
+)
 
 
-def _mapping(source: str, key: str, value: Any) -> dict[str, Any]:
-    if not isinstance(value, dict):
-        raise RobotError(f"{source}: control.{key}: expected a mapping, got {value!r}")
-    return value
-
-
-def _expand_posture(source: str, data: dict[str, Any]) -> dict[str, float]:
+def _expand_posture(data: dict[str, float]) -> dict[str, float]:
     posture: dict[str, float] = {}
-    for name, value in data.items():
-        angle = _finite(source, f"nominal_posture.{name}", value)
+    for name, angle in data.items():
         if name.startswith(_UNSIDED):
             posture[name] = angle
             continue
@@ -210,64 +236,33 @@ def _expand_posture(source: str, data: dict[str, Any]) -> dict[str, float]:
     return posture
 
 
+def control_params(values: dict[str, Any]) -> ControlParams:
+    """The section from the validated values of :data:`CONTROL_KEYS`."""
+    contact = values["contact"]
+    solref, solimp = contact["solref"], contact["solimp"]
+    return ControlParams(
+        rate=values["rate"], physics_timestep=values["physics_timestep"],
+        nominal_posture=_expand_posture(values["nominal_posture"]),
+        actuators=tuple(ActuatorGroup(pattern=g["joints"], kp=g["kp"], kv=g["kv"],
+                                      armature=g["armature"]) for g in values["actuators"]),
+        contact=ContactParams(friction=contact["friction"], solref=(solref[0], solref[1]),
+                              solimp=(solimp[0], solimp[1], solimp[2])),
+        weights=TaskWeights(**{f.name: values["weights"][f.name] for f in fields(TaskWeights)}),
+        feedback=FeedbackParams(**{f.name: values["feedback"][f.name]
+                                   for f in fields(FeedbackParams)}),
+        fall=FallParams(**{f.name: values["fall"][f.name] for f in fields(FallParams)}),
+        torso_link=values["torso_link"],
+    )
+
+
 def load_control_params(robot: Robot) -> ControlParams:
-    """Parse and validate the ``control`` section of a robot.
-
-    Args:
-        robot: The loaded robot.
-
-    Returns:
-        The validated parameters (defaults for absent weights and fall thresholds).
+    """The ``control`` section of a loaded robot (validated by :func:`load_robot`).
 
     Raises:
-        RobotError: On a missing section or a value of the wrong type.
+        RobotError: If the robot folder has no ``control`` section (planning-only robots
+            load without one; simulating needs it).
     """
-    source = str(robot.folder / "robot.yaml")
-    data = robot.section("control")
-    if not data:
-        raise RobotError(f"{source}: control: missing section (rate, physics_timestep, ...)")
-    rate = _num(source, "rate", data.get("rate"))
-    timestep = _num(source, "physics_timestep", data.get("physics_timestep"))
-    if timestep > 1.0 / rate:
-        raise RobotError(f"{source}: control.physics_timestep: expected at most 1/rate")
-    posture = _expand_posture(source, _mapping(source, "nominal_posture",
-                                               data.get("nominal_posture", {})))
-    groups_raw = data.get("actuators")
-    if not isinstance(groups_raw, list) or not groups_raw:
-        raise RobotError(f"{source}: control.actuators: expected a list of "
-                         "{joints, kp, kv, armature}")
-    groups = []
-    for i, g in enumerate(groups_raw):
-        g = _mapping(source, f"actuators[{i}]", g)
-        if not isinstance(g.get("joints"), str):
-            raise RobotError(f"{source}: control.actuators[{i}].joints: expected a pattern")
-        groups.append(ActuatorGroup(
-            pattern=g["joints"],
-            kp=_num(source, f"actuators[{i}].kp", g.get("kp")),
-            kv=_num(source, f"actuators[{i}].kv", g.get("kv", 0.0), positive=False),
-            armature=_num(source, f"actuators[{i}].armature", g.get("armature", 0.0),
-                          positive=False),
-        ))
-    c = _mapping(source, "contact", data.get("contact", {}))
-    solref = c.get("solref", [0.01, 1.0])
-    solimp = c.get("solimp", [0.95, 0.99, 0.001])
-    if not (isinstance(solref, list) and len(solref) == 2):
-        raise RobotError(f"{source}: control.contact.solref: expected 2 numbers")
-    if not (isinstance(solimp, list) and len(solimp) == 3):
-        raise RobotError(f"{source}: control.contact.solimp: expected 3 numbers")
-    contact = ContactParams(
-        friction=_num(source, "contact.friction", c.get("friction", 1.0)),
-        solref=(_num(source, "contact.solref", solref[0]), _num(source, "contact.solref",
-                                                                   solref[1])),
-        solimp=(float(solimp[0]), float(solimp[1]), float(solimp[2])),
-    )
-    w = {**_DEFAULT_WEIGHTS, **_mapping(source, "weights", data.get("weights", {}))}
-    weights = TaskWeights(**{k: _num(source, f"weights.{k}", w[k]) for k in _DEFAULT_WEIGHTS})
-    b = {**_DEFAULT_FEEDBACK, **_mapping(source, "feedback", data.get("feedback", {}))}
-    feedback = FeedbackParams(**{k: _num(source, f"feedback.{k}", b[k], positive=False)
-                                 for k in _DEFAULT_FEEDBACK})
-    f = {**_DEFAULT_FALL, **_mapping(source, "fall", data.get("fall", {}))}
-    fall = FallParams(**{k: _num(source, f"fall.{k}", f[k]) for k in _DEFAULT_FALL})
-    return ControlParams(rate=rate, physics_timestep=timestep, nominal_posture=posture,
-                         actuators=tuple(groups), contact=contact, weights=weights,
-                         feedback=feedback, fall=fall)
+    if robot.control is None:
+        raise RobotError(f"{robot.folder / 'robot.yaml'}:1: control: missing section "
+                         "(expected rate, physics_timestep, actuators, ...)")
+    return robot.control

@@ -98,7 +98,7 @@ def _frame_id(model: pin.Model, name: str, what: str, urdf: Path) -> int:
     return int(model.getFrameId(name))
 
 
-_CACHE: dict[tuple[str, float, str], RobotModel] = {}
+_CACHE: dict[tuple[str, str, str], RobotModel] = {}
 
 
 def _build_robot_model(robot: Robot) -> RobotModel:
@@ -125,7 +125,7 @@ def _build_robot_model(robot: Robot) -> RobotModel:
         q_nominal[q_index[names.index(name)]] = angle
     base_link = next(f.name for f in model.frames
                      if f.parentJoint == 1 and f.type == pin.FrameType.BODY)
-    torso = str(robot.section("control").get("torso_link", "torso"))
+    torso = control.torso_link
     _frame_id(model, torso, "torso", path)
     return RobotModel(
         robot=robot,
@@ -158,7 +158,7 @@ def load_robot_model(robot: Robot) -> RobotModel:
         RobotError: If the URDF does not load, a named frame is missing, or the nominal
             posture names an unknown joint.
     """
-    key = (str(robot.urdf_path), robot.urdf_path.stat().st_mtime, repr(robot.raw))
+    key = (str(robot.urdf_path), robot.sha256, repr(robot.control))
     if key not in _CACHE:
         _CACHE[key] = _build_robot_model(robot)
     return _CACHE[key]

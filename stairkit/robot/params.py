@@ -1,34 +1,34 @@
-"""Robot parameter files: ``robots/<name>/robot.yaml`` parsed into frozen dataclasses.
+"""Robot parameters: the frozen dataclasses of ``robots/<name>/robot.yaml``.
 
 Every robot-specific number (foot size, kinematic bounds of R2, the catalogue of
-primitives, gait parameters) is read from that file and validated once here.
+primitives, gait parameters) is described once by a key table (the planner's in
+:mod:`stairkit.world.planner_keys`, shared with the world's overrides; the gait's here),
+read and validated once by :func:`stairkit.robot.load_robot`, and trusted downstream.
 """
 
 from __future__ import annotations
 
 import itertools
-import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
-from stairkit.errors import RobotError
+from stairkit.robot.control_params import ControlParams
+from stairkit.robot.online_params import OnlineSection
+from stairkit.world.keytable import INTEGER, NUMBER, NUMBERS, Key
 
 __all__ = [
     "PlannerParams",
     "GaitParams",
     "Robot",
-    "ROBOTS_DIR",
-    "load_robot",
-    "resolve_robot_folder",
-    "available_robots",
+    "GAIT_KEYS",
+    "MAX_MPC_HORIZON_S",
+    "build_primitives",
+    "planner_params",
+    "gait_params",
 ]
-
-#: Folder holding the bundled robots (``<repo>/robots``).
-ROBOTS_DIR = Path(__file__).resolve().parents[2] / "robots"
 
 
 @dataclass(frozen=True)
@@ -61,7 +61,12 @@ class PlannerParams:
         primitives_right_support: Catalogue for right support, rows (dx, dy, dtheta) of
             the left foot in the right sole frame [m, m, rad].
         primitives_left_support: Mirror image for left support.
-        extra: Any further keys of the planner block, untouched.
+        neighbourhood: ``reach`` or ``relocation`` (docs/planner.md).
+        sampling: ``extent`` or ``walkable``: where p_rand is sampled.
+        goal_bias: Probability of sampling p_rand in the goal disc.
+        retire_after: Failed expansions after which a vertex is no longer selected
+            (0: never, the paper's selection).
+        extra: Further rows of the planner key table without a field here (validated).
     """
 
     criterion: str
@@ -88,6 +93,10 @@ class PlannerParams:
     r_neigh: float
     primitives_right_support: np.ndarray
     primitives_left_support: np.ndarray
+    neighbourhood: str = "reach"
+    sampling: str = "extent"
+    goal_bias: float = 0.0
+    retire_after: int = 0
     extra: dict[str, Any] = field(default_factory=dict)
 
     @property
@@ -117,7 +126,7 @@ class GaitParams:
         delta: Sampling time delta [s].
         initial_rest: Standing still at the start, before the moving box first slides [s].
         rest: Standing still after the last step [s].
-        extra: Any further keys of the gait block, untouched.
+        extra: Unused (kept for callers that replace fields through it).
     """
 
     eta: float
@@ -166,8 +175,10 @@ class Robot:
         camera_frame: URDF frame of the head camera.
         planner: Planner parameters.
         gait: Gait parameters.
-        raw: The whole parsed ``robot.yaml`` (sections such as ``control`` are read by
-            the stages that own them).
+        control: Controller, actuators, contact and fall thresholds (None when the
+            folder has no ``control`` section: planning only).
+        online: The sensor-based planner, camera and mapper of the on-line walk.
+        sha256: Hex SHA-256 of ``robot.yaml`` and the URDF (cache key of derived models).
     """
 
     name: str
@@ -179,77 +190,9 @@ class Robot:
     camera_frame: str
     planner: PlannerParams
     gait: GaitParams
-    raw: dict[str, Any] = field(default_factory=dict, repr=False)
-
-    def section(self, key: str) -> dict[str, Any]:
-        """Return a top-level section of ``robot.yaml`` (empty dict if absent)."""
-        value = self.raw.get(key, {})
-        if not isinstance(value, dict):
-            raise RobotError(f"{self.folder / 'robot.yaml'}: {key}: expected a mapping")
-        return value
-
-
-def available_robots() -> list[str]:
-    """Names of the bundled robots (folders of ``robots/`` holding a ``robot.yaml``)."""
-    if not ROBOTS_DIR.is_dir():
-        return []
-    return sorted(p.name for p in ROBOTS_DIR.iterdir() if (p / "robot.yaml").is_file())
-
-
-def resolve_robot_folder(name_or_path: str | Path, relative_to: Path | None = None) -> Path:
-    """Find a robot folder from a bundled name or a path.
-
-    Args:
-        name_or_path: A bundled robot name (``hrp4``) or a path to a robot folder.
-        relative_to: Folder against which a relative path is resolved (the world's folder).
-
-    Returns:
-        The absolute folder path.
-
-    Raises:
-        RobotError: If no such robot exists; the message lists the bundled robots.
-    """
-    text = str(name_or_path)
-    candidates: list[Path] = []
-    if "/" in text or text.startswith("."):
-        path = Path(text).expanduser()
-        if not path.is_absolute() and relative_to is not None:
-            candidates.append((relative_to / path).resolve())
-        candidates.append(path.resolve())
-    else:
-        candidates.append(ROBOTS_DIR / text)
-    for folder in candidates:
-        if (folder / "robot.yaml").is_file():
-            return folder
-    choices = ", ".join(available_robots()) or "none"
-    raise RobotError(
-        f"robot {text!r}: no robot folder with a robot.yaml found; bundled robots: {choices}"
-    )
-
-
-def _number(source: str, section: str, data: dict[str, Any], key: str, positive: bool) -> float:
-    if key not in data:
-        raise RobotError(f"{source}: {section}.{key}: missing (expected a number)")
-    value = data[key]
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise RobotError(f"{source}: {section}.{key}: expected a finite number, got {value!r}")
-    if positive and value <= 0:
-        raise RobotError(f"{source}: {section}.{key}: expected a positive number, got {value!r}")
-    if not positive and value < 0:
-        raise RobotError(
-            f"{source}: {section}.{key}: expected a non-negative number, got {value!r}"
-        )
-    return float(value)
-
-
-def _number_list(source: str, where: str, value: Any, length: int | None = None) -> list[float]:
-    ok = isinstance(value, list) and all(
-        isinstance(v, (int, float)) and not isinstance(v, bool) for v in value
-    )
-    if not ok or (length is not None and len(value) != length) or not value:
-        size = f"{length} numbers" if length else "a non-empty list of numbers"
-        raise RobotError(f"{source}: {where}: expected {size}, got {value!r}")
-    return [float(v) for v in value]
+    control: ControlParams | None = None
+    online: OnlineSection = field(default_factory=OnlineSection)
+    sha256: str = ""
 
 
 def build_primitives(x: list[float], y: list[float], theta: list[float]) -> np.ndarray:
@@ -267,117 +210,46 @@ def build_primitives(x: list[float], y: list[float], theta: list[float]) -> np.n
     return np.asarray(rows, dtype=np.float64)
 
 
-_PLANNER_NUMBERS = [
-    ("k_mu", False), ("k_gamma", False), ("h_min", True), ("h_max", True), ("dh", True),
-    ("dx_minus", False), ("dx_plus", False), ("dy_minus", False), ("dy_plus", False),
-    ("dz_minus", False), ("dz_plus", False), ("dtheta_minus", False), ("dtheta_plus", False),
-    ("ell", True), ("z_b", True), ("h_b", True), ("r_b", True), ("footprint_margin", False),
-]
-CRITERIA = ("steps", "height", "clearance")
+def planner_params(values: dict[str, Any]) -> PlannerParams:
+    """The planner parameters from the validated values of the planner key table.
 
-
-def _planner_params(source: str, data: Any) -> PlannerParams:
-    if not isinstance(data, dict):
-        raise RobotError(f"{source}: planner: expected a mapping")
-    values: dict[str, Any] = {
-        k: _number(source, "planner", data, k, pos) for k, pos in _PLANNER_NUMBERS
-    }
-    criterion = data.get("criterion", "steps")
-    if criterion not in CRITERIA:
-        raise RobotError(
-            f"{source}: planner.criterion: expected one of {', '.join(CRITERIA)}, got {criterion!r}"
-        )
-    budget = _number(source, "planner", {"budget": data.get("budget", 5.0)}, "budget", True)
-    seed = data.get("seed", 0)
-    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-        raise RobotError(f"{source}: planner.seed: expected a non-negative integer, got {seed!r}")
-    if values["h_min"] > values["h_max"]:
-        raise RobotError(f"{source}: planner.h_min: expected at most h_max ({values['h_max']})")
-    prim = data.get("primitives")
-    if not isinstance(prim, dict):
-        raise RobotError(f"{source}: planner.primitives: expected a mapping with x, y, theta")
-    px = _number_list(source, "planner.primitives.x", prim.get("x"))
-    py = _number_list(source, "planner.primitives.y", prim.get("y"))
-    pt = _number_list(source, "planner.primitives.theta", prim.get("theta"))
-    right = build_primitives(px, py, pt)
-    left = right * np.array([1.0, -1.0, -1.0])
-    # Default neighbourhood radius: see docs/planner.md (a few primitive spacings).
-    r_neigh = float(data.get("r_neigh", 0.15))
-    known = {k for k, _ in _PLANNER_NUMBERS}
-    known |= {"criterion", "budget", "seed", "primitives", "r_neigh"}
-    extra = {k: v for k, v in data.items() if k not in known}
-    return PlannerParams(
-        criterion=criterion,
-        budget=budget,
-        seed=seed,
-        r_neigh=r_neigh,
-        primitives_right_support=right,
-        primitives_left_support=left,
-        extra=extra,
-        **values,
-    )
-
-
-def _gait_params(source: str, data: Any) -> GaitParams:
-    if not isinstance(data, dict):
-        raise RobotError(f"{source}: gait: expected a mapping")
-    nums = {k: _number(source, "gait", data, k, True) for k in
-            ("eta", "gravity", "single_support", "double_support", "beta", "delta")}
-    for key, default in (("initial_rest", 0.6), ("rest", 2.0)):
-        nums[key] = _number(source, "gait", {key: data.get(key, default)}, key, False)
-    box = _number_list(source, "gait.box_size", data.get("box_size"), 3)
-    if min(box) <= 0:
-        raise RobotError(f"{source}: gait.box_size: expected positive sizes, got {box}")
-    horizon = data.get("horizon")
-    if isinstance(horizon, bool) or not isinstance(horizon, int) or horizon <= 0:
-        raise RobotError(f"{source}: gait.horizon: expected a positive integer, got {horizon!r}")
-    known = set(nums) | {"box_size", "horizon"}
-    extra = {k: v for k, v in data.items() if k not in known}
-    return GaitParams(box_size=(box[0], box[1], box[2]), horizon=horizon, extra=extra, **nums)
-
-
-def load_robot(name_or_path: str | Path = "hrp4", relative_to: Path | None = None) -> Robot:
-    """Load a robot folder (``robot.yaml`` plus the URDF it names).
-
-    Args:
-        name_or_path: Bundled robot name or path to a robot folder of the same layout.
-        relative_to: Folder against which a relative path is resolved.
-
-    Returns:
-        The validated :class:`Robot`.
-
-    Raises:
-        RobotError: On a missing folder, file or key, or a value of the wrong type.
+    Rows naming a field of :class:`PlannerParams` set it; the others go to ``extra``.
     """
-    folder = resolve_robot_folder(name_or_path, relative_to)
-    source = str(folder / "robot.yaml")
-    try:
-        raw = yaml.safe_load((folder / "robot.yaml").read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as exc:
-        raise RobotError(f"{source}: cannot read robot file: {exc}".splitlines()[0]) from exc
-    if not isinstance(raw, dict):
-        raise RobotError(f"{source}: expected a mapping at the top level")
-    urdf = folder / str(raw.get("urdf", ""))
-    if not raw.get("urdf") or not urdf.is_file():
-        raise RobotError(f"{source}: urdf: expected the name of a URDF file in {folder}")
-    feet = raw.get("feet")
-    if not isinstance(feet, dict):
-        raise RobotError(f"{source}: feet: expected a mapping with size, left_frame, right_frame")
-    size = _number_list(source, "feet.size", feet.get("size"), 2)
-    camera = raw.get("camera") or {}
-    return Robot(
-        name=str(raw.get("name", folder.name)),
-        folder=folder,
-        urdf_path=urdf,
-        foot_size=(size[0], size[1]),
-        left_sole_frame=str(feet.get("left_frame", "l_sole")),
-        right_sole_frame=str(feet.get("right_frame", "r_sole")),
-        camera_frame=(
-            str(camera.get("frame", "head_camera")) if isinstance(camera, dict) else "head_camera"
-        ),
-        planner=_planner_params(source, raw.get("planner")),
-        gait=_gait_params(source, raw.get("gait")),
-        raw=raw,
+    prim = values["primitives"]
+    right = build_primitives(list(prim["x"]), list(prim["y"]), list(prim["theta"]))
+    names = {f.name for f in fields(PlannerParams)}
+    given = {k: v for k, v in values.items() if k != "primitives"}
+    return PlannerParams(
+        primitives_right_support=right,
+        primitives_left_support=right * np.array([1.0, -1.0, -1.0]),
+        extra={k: v for k, v in given.items() if k not in names},
+        **{k: v for k, v in given.items() if k in names},
     )
 
 
+#: Longest preview of IS-MPC, horizon * delta [s] (bounds the QP size).
+MAX_MPC_HORIZON_S = 60.0
+_G = GaitParams  # defaults below are the dataclass's
+
+#: ``gait``: IS-MPC parameters (paper §3.3, §3.5).
+GAIT_KEYS = (
+    Key("eta", NUMBER, "the pendulum constant [1/s]", low=0.1, high=100.0),
+    Key("gravity", NUMBER, "gravity [m/s^2]", low=0.0, above=True, high=100.0),
+    Key("single_support", NUMBER, "T_ss [s]", low=0.01, high=60.0),
+    Key("double_support", NUMBER, "T_ds [s]", low=0.01, high=60.0),
+    Key("box_size", NUMBERS, "the moving box size [m]", length=3, low=0.0, above=True,
+        high=1.0),
+    Key("beta", NUMBER, "the ZMP weight", low=0.0, above=True, high=1e9),
+    Key("horizon", INTEGER, "the control horizon C [samples]", low=1, high=2000),
+    Key("delta", NUMBER, "the sampling time [s]", low=1e-3, high=1.0),
+    Key("initial_rest", NUMBER, "rest before the first step [s]",
+        default=_G.__dataclass_fields__["initial_rest"].default, low=0.0, high=600.0),
+    Key("rest", NUMBER, "rest after the last step [s]",
+        default=_G.__dataclass_fields__["rest"].default, low=0.0, high=600.0),
+)
+
+
+def gait_params(values: dict[str, Any]) -> GaitParams:
+    """The gait parameters from the validated values of :data:`GAIT_KEYS`."""
+    box = values["box_size"]
+    return GaitParams(**{**values, "box_size": (box[0], box[1], box[2])})

@@ -26,13 +26,14 @@ from stairkit.control.reference import SUPPORT_DOUBLE, SUPPORT_LEFT, SUPPORT_RIG
 from stairkit.errors import GaitError, InputError, SceneError
 from stairkit.gait.ismpc import IsMpc, MpcState
 from stairkit.maps.elevation import ElevationMap
-from stairkit.maps.mapping import ElevationMapper, MappingParams
+from stairkit.maps.mapping import ElevationMapper
 from stairkit.maps.rasterize import rasterize
 from stairkit.planner.footsteps import FootstepPlan
-from stairkit.planner.online import OnlineParams, OnlinePlan, OnlinePlanner, Stance
+from stairkit.planner.online import OnlinePlan, OnlinePlanner, Stance
 from stairkit.planner.outcome import build_plan
 from stairkit.robot.joint_map import JointMap
 from stairkit.robot.model import apply_physics_options, load_robot_model
+from stairkit.robot.online_params import OnlineSection
 from stairkit.scene import build_scene
 from stairkit.scene.start import StanceFeet
 from stairkit.sim.gaze import GazeController
@@ -150,21 +151,20 @@ def _stance(plan: OnlinePlan) -> Stance:
 class _Walker:
     """Mutable walk state: scene (rebuilt on events), mapper, clock, recordings."""
 
-    def __init__(self, world: Any, robot: Any, section: dict[str, Any], seed: int) -> None:
+    def __init__(self, world: Any, robot: Any, section: OnlineSection, seed: int) -> None:
         self.world, self.robot, self.seed = world, robot, seed
         self.rmodel = load_robot_model(robot)
-        self.camera = CameraParams.from_sections(section.get("camera", {}),
-                                                 section.get("mapping", {}))
-        self.period = float(section.get("camera", {}).get("period", 0.25))
+        self.camera = section.camera
+        self.period = section.camera.period
         self.scene = _Scene(world, robot, self.rmodel, 0.0, self.camera, seed)
         self.mjcf = self.scene.xml
         truth = self.scene.truth
         self.mapper = ElevationMapper(
             tuple(truth.origin), truth.shape, truth.resolution,
-            MappingParams.from_section(section.get("mapping", {}), self.scene.floor_z + 1.0))
+            replace(section.mapping, hole_z=self.scene.floor_z + 1.0))
         feet = self.scene.feet
         self.mapper.seed(truth, np.array([feet.left[:2], feet.right[:2]]),
-                         float(section.get("known_radius", 0.6)))
+                         section.known_radius)
         self.scene.data.qpos[:] = self.scene.start_qpos
         self.q = self.scene.jmap.from_mujoco(self.scene.data.qpos, self.rmodel.model.nq)
         self.scene.pose(self.q)
@@ -296,8 +296,8 @@ def run_online_walk(prepared: Any, robot: Any, mode: str = "kinematic",
     """
     if mode not in ONLINE_MODES:
         raise InputError(f"on-line walk mode {mode!r}: expected one of {', '.join(ONLINE_MODES)}")
-    world, section = prepared.world, robot.section("online")
-    online = OnlineParams.from_section(section)
+    world, section = prepared.world, robot.online
+    online = section.planner
     gait = robot.gait
     timing = (gait.single_support, gait.double_support)
     budget = sum(timing) if budget is None else budget

@@ -35,65 +35,16 @@ import mujoco
 import numpy as np
 
 from stairkit.errors import SimulationError
+from stairkit.robot.online_params import BACKENDS, CameraParams
 from stairkit.scene import TERRAIN_GROUP
 
 __all__ = ["BACKENDS", "CameraParams", "DepthCamera", "Scan", "depth_to_points",
            "pixel_rays", "to_open3d"]
 
-#: Depth image backends.
-BACKENDS = ("auto", "renderer", "raycast")
 #: Free-space rays are taken on every RAY_STRIDE-th pixel of rows and columns.
 RAY_STRIDE = 2
 #: Free length kept short of a hit, besides 3 noise sigmas, along the optical axis [m].
 RAY_MARGIN = 0.04
-
-
-@dataclass(frozen=True)
-class CameraParams:
-    """Numbers of the depth camera (``online.camera`` of ``robot.yaml``).
-
-    Attributes:
-        width: Image width [px].
-        height: Image height [px].
-        far: Depths beyond this are dropped [m].
-        noise: (a, b, c) of ``sigma(d) = a + b (d - c)^2`` [m, 1/m, m]; None: no noise.
-        normal_min_z: Keep points whose unit normal has ``|n_z|`` at least this (0: all).
-        backend: ``auto``, ``renderer`` or ``raycast``.
-    """
-
-    width: int = 240
-    height: int = 180
-    far: float = 8.0
-    noise: tuple[float, float, float] | None = (0.0012, 0.0019, 0.4)
-    normal_min_z: float = 0.9
-    backend: str = "auto"
-
-    @classmethod
-    def from_sections(cls, camera: dict[str, Any], mapping: dict[str, Any]) -> CameraParams:
-        """Read ``online.camera`` (and ``normal_min_z`` of ``online.mapping``).
-
-        Raises:
-            SimulationError: On a non-positive size or range.
-        """
-        try:
-            noise = camera.get("noise", cls.noise)
-            if noise is not None and len(noise) != 3:
-                raise ValueError(f"noise: expected [a, b, c], got {noise!r}")
-            params = cls(width=int(camera.get("width", 240)),
-                         height=int(camera.get("height", 180)),
-                         far=float(camera.get("far", 8.0)),
-                         noise=None if noise is None else (float(noise[0]), float(noise[1]),
-                                                           float(noise[2])),
-                         normal_min_z=float(mapping.get("normal_min_z", 0.9)),
-                         backend=str(camera.get("backend", "auto")))
-        except (TypeError, ValueError) as exc:
-            raise SimulationError(f"online.camera: expected numbers ({exc})") from exc
-        if params.width < 2 or params.height < 2 or not params.far > 0:
-            raise SimulationError("online.camera: expected width, height >= 2 and far > 0")
-        if params.backend not in BACKENDS:
-            raise SimulationError(f"online.camera.backend: expected one of "
-                                  f"{', '.join(BACKENDS)}, got {params.backend!r}")
-        return params
 
 
 def pixel_rays(width: int, height: int, fovy_deg: float) -> np.ndarray:

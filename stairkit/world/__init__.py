@@ -23,6 +23,7 @@ from stairkit.world.loader import (
     max_cells_limit,
     parse_world,
 )
+from stairkit.world.planner_keys import PLANNER_KEYS, WORLD_PLANNER_KEYS
 from stairkit.world.schema import (
     HOLE,
     AddEvent,
@@ -42,7 +43,7 @@ from stairkit.world.schema import (
     apply_events,
     paint_patches,
 )
-from stairkit.world.sections import DEFAULT_RESOLUTION, PLANNER_CHOICE_KEYS, PLANNER_NUMBER_KEYS
+from stairkit.world.sections import DEFAULT_RESOLUTION
 
 __all__ = [
     "BOUNDARY_TOLERANCE",
@@ -52,8 +53,8 @@ __all__ = [
     "FORMAT_VERSION",
     "HOLE",
     "HOLE_WORD",
-    "PLANNER_CHOICE_KEYS",
-    "PLANNER_NUMBER_KEYS",
+    "PLANNER_KEYS",
+    "WORLD_PLANNER_KEYS",
     "AddEvent",
     "CircleShape",
     "Event",

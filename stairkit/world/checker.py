@@ -12,7 +12,7 @@ import math
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any, TypeVar
 
-from stairkit.errors import WorldError
+from stairkit.errors import StairkitError, WorldError
 from stairkit.world.yamldoc import Doc, KeyPath, format_path
 
 __all__ = ["Checker", "WorldValidationError", "HOLE_WORD"]
@@ -50,11 +50,15 @@ class Checker:
     Args:
         doc: The parsed document.
         source: File name used in messages.
+        error_class: Raised by :meth:`raise_if_errors` with the list of error lines (the
+            one class of the file kind read: worlds, robot folders, data files).
     """
 
-    def __init__(self, doc: Doc, source: str) -> None:
+    def __init__(self, doc: Doc, source: str,
+                 error_class: Callable[[list[str]], StairkitError] | None = None) -> None:
         self.doc = doc
         self.source = source
+        self.error_class = error_class or WorldValidationError
         self._errors: list[tuple[int, int, str]] = []
 
     # -- errors -------------------------------------------------------------------------
@@ -75,9 +79,9 @@ class Checker:
         return len(self._errors)
 
     def raise_if_errors(self) -> None:
-        """Raise :class:`WorldValidationError` listing every error, sorted by line."""
+        """Raise ``error_class`` with every error, sorted by line."""
         if self._errors:
-            raise WorldValidationError([text for _, _, text in sorted(self._errors)])
+            raise self.error_class([text for _, _, text in sorted(self._errors)])
 
     # -- structure ----------------------------------------------------------------------
     def mapping(self, path: KeyPath, value: Any, required: Mapping[str, str],

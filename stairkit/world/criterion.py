@@ -5,7 +5,7 @@ Grammar (spaces are ignored)::
     criterion := term ('+' term)*
     term      := [weight '*'] name | name '*' weight
     name      := steps | height | clearance
-    weight    := a positive finite decimal number (default 1)
+    weight    := a positive decimal number, at most 1e6 (default 1)
 
 Examples: ``steps``, ``steps+0.5*clearance``, ``2*height + steps``.
 """
@@ -17,10 +17,12 @@ import re
 
 from stairkit.errors import InputError
 
-__all__ = ["CRITERIA", "parse_criterion", "format_criterion"]
+__all__ = ["CRITERIA", "MAX_WEIGHT", "parse_criterion", "format_criterion"]
 
 #: The base criteria of the paper (§3.2.4).
 CRITERIA = ("steps", "height", "clearance")
+#: Largest weight of a term (costs stay finite in float64 over any plan).
+MAX_WEIGHT = 1.0e6
 
 _NUMBER = r"(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?"
 _TERM = re.compile(rf"^(?:(?P<w1>{_NUMBER})\*)?(?P<name>[a-z_]+)(?:\*(?P<w2>{_NUMBER}))?$")
@@ -60,8 +62,9 @@ def parse_criterion(text: str) -> tuple[tuple[str, float], ...]:
         if any(name == seen for seen, _ in terms):
             raise _fail(text, f"{name!r} appears twice")
         weight = float(match["w1"] or match["w2"] or 1.0)
-        if not math.isfinite(weight) or weight <= 0.0:
-            raise _fail(text, f"the weight of {name!r} must be positive and finite")
+        if not math.isfinite(weight) or not 0.0 < weight <= MAX_WEIGHT:
+            raise _fail(text, f"the weight of {name!r} must be positive and at most "
+                        f"{MAX_WEIGHT:g}")
         terms.append((name, weight))
     return tuple(terms)
 

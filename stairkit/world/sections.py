@@ -8,6 +8,8 @@ from typing import Any
 from stairkit.errors import InputError
 from stairkit.world.checker import Checker
 from stairkit.world.criterion import parse_criterion
+from stairkit.world.keytable import read_table
+from stairkit.world.planner_keys import world_override_keys
 from stairkit.world.schema import (
     Expect,
     GoalSpec,
@@ -19,24 +21,13 @@ from stairkit.world.schema import (
 )
 from stairkit.world.yamldoc import KeyPath
 
-__all__ = ["DEFAULT_RESOLUTION", "GRID_TOLERANCE", "PLANNER_NUMBER_KEYS", "PLANNER_CHOICE_KEYS",
-           "read_map",
-           "read_start", "read_goal", "read_planner", "read_expect", "read_criterion"]
+__all__ = ["DEFAULT_RESOLUTION", "GRID_TOLERANCE", "read_map", "read_start", "read_goal",
+           "read_planner", "read_expect", "read_criterion"]
 
 #: Default cell size [m].
 DEFAULT_RESOLUTION = 0.02
 #: Relative tolerance on "each extent span is a whole number of cells".
 GRID_TOLERANCE = 1e-9
-#: Numeric robot planner parameters a world may override (names as in robot.yaml).
-PLANNER_NUMBER_KEYS = (
-    "k_mu", "k_gamma", "h_min", "h_max", "dh", "dx_minus", "dx_plus", "dy_minus", "dy_plus",
-    "dz_minus", "dz_plus", "dtheta_minus", "dtheta_plus", "ell", "z_b", "h_b", "r_b",
-    "footprint_margin", "r_neigh", "goal_bias", "retire_after",
-)
-#: Planner parameters a world may set to one of a few words (names as in robot.yaml; the
-#: choices are those of docs/planner.md).
-PLANNER_CHOICE_KEYS = {"neighbourhood": ("reach", "relocation"),
-                       "sampling": ("extent", "walkable")}
 _POSE = "[x, y, yaw]"
 
 
@@ -122,32 +113,19 @@ def read_criterion(ck: Checker, path: KeyPath, value: Any) -> str | None:
 
 
 def read_planner(ck: Checker, path: KeyPath, value: Any) -> PlannerOverrides | None:
-    """Validate ``planner``: criterion, budget, seed, iterations, parameter overrides."""
-    optional = {"criterion": "a criterion", "budget": "seconds", "seed": "an integer",
-                "iterations": "a positive integer"}
-    optional.update({key: "a number" for key in PLANNER_NUMBER_KEYS})
-    optional.update({key: " or ".join(words) for key, words in PLANNER_CHOICE_KEYS.items()})
-    data = ck.mapping(path, value, {}, optional)
-    if data is None:
+    """Validate ``planner``: the overridable rows of the planner key table.
+
+    ``criterion``, ``budget`` and ``seed`` become fields of :class:`PlannerOverrides`; the
+    other keys (``iterations`` and robot parameters, named as in robot.yaml) go to
+    ``extra``, validated against :data:`~stairkit.world.planner_keys.PLANNER_KEYS`.
+    """
+    values = read_table(ck, path, value, (), world_override_keys())
+    if values is None:
         return None
-    errors_before = ck.count
-    criterion = read_criterion(ck, path + ("criterion",), data["criterion"]) \
-        if "criterion" in data else None
-    budget = ck.number(path + ("budget",), data["budget"], positive=True) \
-        if "budget" in data else None
-    seed = ck.integer(path + ("seed",), data["seed"], 0) if "seed" in data else None
-    extra: dict[str, Any] = {}
-    if "iterations" in data:
-        extra["iterations"] = ck.integer(path + ("iterations",), data["iterations"], 1)
-    for key in PLANNER_NUMBER_KEYS:
-        if key in data:
-            extra[key] = ck.number(path + (key,), data[key], non_negative=True)
-    for key, words in PLANNER_CHOICE_KEYS.items():
-        if key in data:
-            extra[key] = ck.choice(path + (key,), data[key], words)
-    if ck.count > errors_before:
-        return None
-    return PlannerOverrides(criterion=criterion, budget=budget, seed=seed, extra=extra)
+    criterion = values.pop("criterion", None)
+    budget = values.pop("budget", None)
+    seed = values.pop("seed", None)
+    return PlannerOverrides(criterion=criterion, budget=budget, seed=seed, extra=values)
 
 
 def _plan_expect(ck: Checker, path: KeyPath, value: Any) -> PlanExpect | None:

@@ -16,7 +16,15 @@ from typing import Any
 
 import yaml
 
-__all__ = ["Doc", "KeyPath", "YamlProblem", "compose_document", "format_path"]
+__all__ = ["Doc", "KeyPath", "YamlProblem", "MAX_DEPTH", "MAX_NODES", "MAX_TEXT_CHARS",
+           "compose_document", "format_path"]
+
+#: Deepest nesting of mappings and lists accepted (stairkit files need fewer than 8).
+MAX_DEPTH = 32
+#: Most nodes (values) in one document.
+MAX_NODES = 2_000_000
+#: Longest document accepted [characters] (a world of 10,000 patches is under 2 M).
+MAX_TEXT_CHARS = 32_000_000
 
 #: A key path into the document: mapping keys (str) and sequence indices (int).
 KeyPath = tuple[str | int, ...]
@@ -183,6 +191,7 @@ def compose_document(text: str) -> Doc:
         YamlProblem: On a YAML syntax error, several documents, an empty document, or a
             construct listed in the module docstring.
     """
+    _prescan(text)
     fast_loader = getattr(yaml, "CSafeLoader", None)
     if fast_loader is not None:
         try:
@@ -199,6 +208,42 @@ def compose_document(text: str) -> Doc:
     except RecursionError as exc:
         raise YamlProblem(1, "expected valid YAML (nesting too deep)") from exc
     return _convert_root(root, shared_ok=True)
+
+
+def _line(event: yaml.Event) -> int:
+    mark = event.start_mark
+    return 1 if mark is None else int(mark.line) + 1
+
+
+def _prescan(text: str) -> None:
+    """Refuse, before any node is built, a document too long, too deep or too large.
+
+    The event stream of the parser is flat (no recursion), so a nesting of any depth is
+    measured safely here; composing it would recurse once per level (and libyaml's
+    composer overflows the C stack). A syntax error stops the scan: composing reports it
+    with its exact message. Aliases are reported by the composer below with their key.
+    """
+    if len(text) > MAX_TEXT_CHARS:
+        raise YamlProblem(1, f"expected a document of at most {MAX_TEXT_CHARS} characters, "
+                          f"got {len(text)}")
+    depth = nodes = 0
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    try:
+        for event in yaml.parse(text, Loader=loader):
+            if isinstance(event, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):
+                depth += 1
+                if depth > MAX_DEPTH:
+                    raise YamlProblem(_line(event), f"expected lists and mappings "
+                                      f"nested at most {MAX_DEPTH} deep")
+            elif isinstance(event, (yaml.MappingEndEvent, yaml.SequenceEndEvent)):
+                depth -= 1
+            if isinstance(event, yaml.NodeEvent):
+                nodes += 1
+                if nodes > MAX_NODES:
+                    raise YamlProblem(_line(event),
+                                      f"expected at most {MAX_NODES} values in the document")
+    except yaml.YAMLError:
+        return
 
 
 class _SharedNode(Exception):

@@ -3,7 +3,7 @@ from pathlib import Path
 
 import pytest
 
-from stairkit.robot.params import load_robot
+from stairkit.robot import load_robot
 
 sys.path.insert(0, str(Path(__file__).parent))
 

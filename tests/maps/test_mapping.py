@@ -98,13 +98,6 @@ def test_snapshot_is_an_immutable_copy() -> None:
     assert snap.heights[1, 1] == pytest.approx(0.2) and m.heights[1, 1] == pytest.approx(0.6)
 
 
-def test_bad_mapping_parameters_are_rejected() -> None:
-    with pytest.raises(MapError, match="min_points"):
-        MappingParams.from_section({"min_points": 0})
-    with pytest.raises(MapError, match="numbers"):
-        MappingParams.from_section({"fuse_count": "many"})
-
-
 def test_carve_rays_matches_its_twin() -> None:
     rng = np.random.default_rng(5)
     for _ in range(20):

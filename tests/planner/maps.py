@@ -41,6 +41,7 @@ def problem(heights: np.ndarray, goal: tuple[float, float], radius: float = 0.3,
     """A problem on ``heights`` (origin 0, 0) starting facing +x, right foot in support."""
     import dataclasses
 
+    overrides.update(overrides.pop("extra", None) or {})  # planner keys, named as in robot.yaml
     params = dataclasses.replace(PARAMS, **overrides) if overrides else PARAMS
     z = float(heights[round(start_y / RES), round(start_x / RES)])
     return build_problem(heights, (0.0, 0.0), RES, clearance,

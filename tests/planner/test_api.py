@@ -30,7 +30,7 @@ def test_world_block_overrides_the_robot_and_arguments_override_both(tmp_path) -
 def test_numeric_overrides_replace_robot_numbers() -> None:
     params = world_params(PARAMS, {"r_b": 0.3, "iterations": 10, "neighbourhood": "relocation"})
     assert params.r_b == 0.3 and params.k_mu == PARAMS.k_mu
-    assert params.extra["neighbourhood"] == "relocation" and "iterations" not in params.extra
+    assert params.neighbourhood == "relocation" and "iterations" not in params.extra
     assert world_params(PARAMS, {}) is PARAMS
 
 

@@ -19,7 +19,7 @@ from stairkit.planner.online_cells import (
 from stairkit.planner.online_kernel import FLAG_UNKNOWN, preorder
 from tests.planner.maps import FOOT, HALF_LENGTH, HALF_WIDTH, PARAMS, RES, ROBOT, flat, with_band
 
-ONLINE = OnlineParams.from_section(ROBOT.section("online"))
+ONLINE = ROBOT.online.planner
 START = Stance(np.array([0.4, 1.125, 0.0, 0.0]), np.array([0.4, 0.875, 0.0, 0.0]), 1)
 GOAL = ((2.4, 1.0), 0.3)
 
@@ -166,7 +166,7 @@ def test_update_removes_vertices_blocked_by_a_new_obstacle() -> None:
 def test_fallback_keeps_the_valid_part_of_the_plan() -> None:
     heights = flat()
     # Update the whole tree (a depth bound would leave deep goal stances unchecked).
-    p = planner(heights, OnlineParams.from_section({"max_depth": 100}))
+    p = planner(heights, OnlineParams(max_depth=100))
     plan = p.replan(START, None, snapshot(heights), iterations=3000)
     assert plan.kind == "goal" and plan.n_steps >= 5
     # The goal is now walled off by holes and nothing is unknown: no goal, no frontier;
@@ -189,10 +189,6 @@ def test_standstill_search_stops_at_the_first_subgoal() -> None:
 
 
 def test_bad_online_parameters_are_rejected() -> None:
-    with pytest.raises(PlannerError, match="known_ratio"):
-        OnlineParams.from_section({"known_ratio": 1.5})
-    with pytest.raises(PlannerError, match="max_depth"):
-        OnlineParams.from_section({"max_depth": 0})
     p = planner(flat())
     with pytest.raises(PlannerError, match="shape"):
         p.replan(START, 0.01, snapshot(flat(1.0, 1.0)))

@@ -2,17 +2,19 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from stairkit.errors import PlannerError
 from stairkit.planner.problem import walkable_cells
 from stairkit.planner.rrtstar import run_rrtstar, seed_state
 from stairkit.planner.sampling import random_unit, sample_point, sample_point_reference
 from tests.planner.maps import HALF_WIDTH, PARAMS, RES, flat, problem, with_band
 
+FLAT_WORLD = Path(__file__).parents[1] / "data" / "flat_small.yaml"
 #: 3 x 2 m: a hole column, a 1.2 m wall with a 0.6 m gap.
 MAP = with_band(with_band(flat(), 1.0, 1.3, -np.inf), 2.0, 2.1, 1.2, 0.0, 0.7)
 
@@ -76,8 +78,16 @@ def test_walkable_cells_leave_out_holes_walls_and_their_borders() -> None:
                                   {"sampling": "grid"}, {"retire_after": -1},
                                   {"retire_after": 2.5}])
 def test_bad_options_are_rejected_with_the_key_name(keys) -> None:
-    with pytest.raises(PlannerError, match=next(iter(keys))):
-        problem(MAP, goal=(2.6, 1.4), extra=_extra(**keys))
+    # Validated once, by the planner key table of the world (and robot) loader.
+    import yaml
+
+    from stairkit.errors import WorldError
+    from stairkit.world import parse_world
+
+    doc = yaml.safe_load(FLAT_WORLD.read_text(encoding="utf-8"))
+    doc["planner"] = keys
+    with pytest.raises(WorldError, match=f":[0-9]+: planner.{next(iter(keys))}: expected"):
+        parse_world(yaml.safe_dump(doc))
 
 
 @pytest.mark.parametrize("retire", [0, 4])

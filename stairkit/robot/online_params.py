@@ -1,0 +1,165 @@
+"""The ``online:`` section of ``robot.yaml``: sensor-based planner, depth camera, mapper.
+
+Read once by :func:`stairkit.robot.load_robot` against the key tables below (every key with
+its line, every default written here only); the on-line planner, the camera and the mapper
+take these frozen dataclasses as they are.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from stairkit.world.keytable import CHOICE, INTEGER, NUMBER, NUMBERS, SECTION, Key
+
+__all__ = ["BACKENDS", "OnlineParams", "CameraParams", "MappingParams", "OnlineSection",
+           "ONLINE_KEYS", "CAMERA_KEYS", "MAPPING_KEYS", "online_section"]
+
+#: Depth image backends.
+BACKENDS = ("auto", "renderer", "raycast")
+
+
+@dataclass(frozen=True)
+class OnlineParams:
+    """Numbers of the sensor-based planner (``online`` block of ``robot.yaml``).
+
+    Attributes:
+        known_ratio: n-bar, known-cell ratio above which a footstep's z is known.
+        height_tolerance: z-bar, largest deviation of a known height from z for R1 [m].
+        max_depth: kappa-bar, depth bound of the updating traversal.
+        k_gamma: k_gamma of eq. (4) used inside zeta, eq. (23) [m/rad].
+        swing_tolerance: Known heights are lowered by this for the swing and body tests [m].
+        fallback_repeats: Fallbacks in a row after which the robot stops at its subgoal.
+        standstill_budget: Longest search while standing still [s].
+    """
+
+    known_ratio: float = 0.9
+    height_tolerance: float = 0.02
+    max_depth: int = 5
+    k_gamma: float = 1.0
+    swing_tolerance: float = 0.005
+    fallback_repeats: int = 2
+    standstill_budget: float = 30.0
+
+
+@dataclass(frozen=True)
+class CameraParams:
+    """Numbers of the depth camera (``online.camera`` of ``robot.yaml``).
+
+    Attributes:
+        width: Image width [px].
+        height: Image height [px].
+        far: Depths beyond this are dropped [m].
+        noise: (a, b, c) of ``sigma(d) = a + b (d - c)^2`` [m, 1/m, m]; None: no noise.
+        normal_min_z: Keep points whose unit normal has ``|n_z|`` at least this (0: all);
+            written as ``online.mapping.normal_min_z``.
+        backend: ``auto``, ``renderer`` or ``raycast``.
+        period: One depth image every this many seconds of walk [s].
+    """
+
+    width: int = 240
+    height: int = 180
+    far: float = 8.0
+    noise: tuple[float, float, float] | None = (0.0012, 0.0019, 0.4)
+    normal_min_z: float = 0.9
+    backend: str = "auto"
+    period: float = 0.25
+
+
+@dataclass(frozen=True)
+class MappingParams:
+    """Numbers of the mapper (``online.mapping`` of ``robot.yaml``).
+
+    Attributes:
+        fuse_tolerance: An estimate this close to the stored height is averaged in [m].
+        fuse_count: Largest number of observations in a cell's running mean.
+        min_points: Fewest points of one image that update a cell.
+        hole_z: Points below this height mark their cell as a hole [m] (set from the
+            scene by the simulator: its floor plus 1 m).
+    """
+
+    fuse_tolerance: float = 0.02
+    fuse_count: int = 20
+    min_points: int = 2
+    hole_z: float = -1.0
+
+
+@dataclass(frozen=True)
+class OnlineSection:
+    """The whole ``online`` section.
+
+    Attributes:
+        planner: The sensor-based planner's numbers.
+        camera: The depth camera.
+        mapping: The mapper.
+        known_radius: Exogenous knowledge: the map is known this far around the start
+            feet [m].
+    """
+
+    planner: OnlineParams = field(default_factory=OnlineParams)
+    camera: CameraParams = field(default_factory=CameraParams)
+    mapping: MappingParams = field(default_factory=MappingParams)
+    known_radius: float = 0.6
+
+
+_CAM, _MAP, _ONL = CameraParams(), MappingParams(), OnlineParams()
+
+#: ``online.camera``.
+CAMERA_KEYS = (
+    Key("width", INTEGER, "the image width [px]", default=_CAM.width, low=2, high=4096),
+    Key("height", INTEGER, "the image height [px]", default=_CAM.height, low=2, high=4096),
+    Key("far", NUMBER, "the farthest depth kept [m]", default=_CAM.far, low=0.0, above=True,
+        high=1000.0),
+    Key("noise", NUMBERS, "[a, b, c] of sigma = a + b (d - c)^2", default=_CAM.noise,
+        length=3, low=-100.0, high=100.0),
+    Key("period", NUMBER, "the time between depth images [s]", default=_CAM.period,
+        low=0.01, high=60.0),
+    Key("backend", CHOICE, " or ".join(BACKENDS), default=_CAM.backend, choices=BACKENDS),
+)
+#: ``online.mapping``.
+MAPPING_KEYS = (
+    Key("normal_min_z", NUMBER, "the least |n_z| of a kept point", default=_CAM.normal_min_z,
+        low=0.0, high=1.0),
+    Key("fuse_tolerance", NUMBER, "the fusion tolerance [m]", default=_MAP.fuse_tolerance,
+        low=0.0, high=10.0),
+    Key("fuse_count", INTEGER, "the most observations in a cell's mean",
+        default=_MAP.fuse_count, low=1, high=10**6),
+    Key("min_points", INTEGER, "the fewest points that update a cell",
+        default=_MAP.min_points, low=1, high=10**6),
+)
+#: ``online``.
+ONLINE_KEYS = (
+    Key("known_ratio", NUMBER, "n-bar in [0, 1)", default=_ONL.known_ratio, low=0.0,
+        high=0.999),
+    Key("height_tolerance", NUMBER, "z-bar [m]", default=_ONL.height_tolerance, low=0.0,
+        high=1.0),
+    Key("max_depth", INTEGER, "kappa-bar", default=_ONL.max_depth, low=1, high=1000),
+    Key("k_gamma", NUMBER, "k_gamma inside zeta [m/rad]", default=_ONL.k_gamma, low=0.0,
+        high=100.0),
+    Key("swing_tolerance", NUMBER, "the swing test tolerance [m]",
+        default=_ONL.swing_tolerance, low=0.0, high=1.0),
+    Key("fallback_repeats", INTEGER, "fallbacks before stopping",
+        default=_ONL.fallback_repeats, low=1, high=1000),
+    Key("standstill_budget", NUMBER, "the standstill search budget [s]",
+        default=_ONL.standstill_budget, low=0.0, above=True, high=86400.0),
+    Key("known_radius", NUMBER, "the known radius around the start feet [m]",
+        default=OnlineSection().known_radius, low=0.0, high=100.0),
+    Key("camera", SECTION, "a mapping", default={}, table=CAMERA_KEYS),
+    Key("mapping", SECTION, "a mapping", default={}, table=MAPPING_KEYS),
+)
+
+
+def online_section(values: dict[str, Any]) -> OnlineSection:
+    """The section from the validated values of :data:`ONLINE_KEYS`."""
+    camera = dict(values["camera"])
+    mapping = dict(values["mapping"])
+    noise = camera.pop("noise")
+    planner = OnlineParams(**{k.name: values[k.name] for k in ONLINE_KEYS
+                              if k.name in OnlineParams.__dataclass_fields__})
+    return OnlineSection(
+        planner=planner,
+        camera=CameraParams(noise=None if noise is None else (noise[0], noise[1], noise[2]),
+                            normal_min_z=mapping.pop("normal_min_z"), **camera),
+        mapping=MappingParams(**mapping),
+        known_radius=values["known_radius"],
+    )
