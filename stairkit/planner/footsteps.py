@@ -16,11 +16,30 @@ from typing import Any
 
 import numpy as np
 
-from stairkit.errors import InputError
+from stairkit.errors import DataFileError
+from stairkit.world.checker import Checker
+from stairkit.world.documents import read_document
+from stairkit.world.keytable import (
+    ANY,
+    CHOICE,
+    COORDINATE_MAX,
+    INTEGER,
+    NUMBER,
+    Key,
+    read_table,
+)
+from stairkit.world.yamldoc import Doc, KeyPath
 
-__all__ = ["FORMAT", "Footstep", "Swing", "FootstepPlan", "load_plan"]
+__all__ = ["FORMAT", "MAX_FOOTSTEPS", "MAX_SWING_POINTS", "MAX_PLAN_BYTES", "Footstep",
+           "Swing", "FootstepPlan", "load_plan"]
 
 FORMAT = "stairkit.footsteps/1"
+#: Most footsteps in a plan (a plan of 1,000 footsteps is 1,000 s of walk).
+MAX_FOOTSTEPS = 1000
+#: Most sampled points of one swing.
+MAX_SWING_POINTS = 1000
+#: Largest footsteps.json accepted [bytes].
+MAX_PLAN_BYTES = 64_000_000
 
 
 @dataclass(frozen=True)
@@ -126,78 +145,169 @@ class FootstepPlan:
 
     @classmethod
     def from_dict(cls, doc: Any, source: str = "<plan>") -> FootstepPlan:
-        """Parse and validate a plan document.
+        """Validate a plan document given as plain data (no line numbers).
 
         Raises:
-            InputError: On a wrong format, missing key or value of the wrong type.
+            DataFileError: With every error, ``SOURCE:1: key.path: expected ...``.
         """
-
-        def fail(key: str, what: str) -> InputError:
-            return InputError(f"{source}: {key}: {what}")
-
-        if not isinstance(doc, dict):
-            raise fail("(top level)", "expected a JSON object")
-        if doc.get("format") != FORMAT:
-            raise fail("format", f"expected {FORMAT!r}, got {doc.get('format')!r}")
-        for key in ("footsteps", "swings"):
-            if not isinstance(doc.get(key), list):
-                raise fail(key, "expected a list")
-        steps: list[Footstep] = []
-        for i, item in enumerate(doc["footsteps"]):
-            if not isinstance(item, dict) or item.get("foot") not in ("left", "right"):
-                raise fail(f"footsteps[{i}].foot", "expected 'left' or 'right'")
-            vals = {}
-            for k in ("x", "y", "z", "yaw"):
-                v = item.get(k)
-                if isinstance(v, bool) or not isinstance(v, (int, float)):
-                    raise fail(f"footsteps[{i}].{k}", f"expected a number, got {v!r}")
-                if k != "z" and not math.isfinite(v):
-                    raise fail(f"footsteps[{i}].{k}", "expected a finite number")
-                vals[k] = float(v)
-            t = float(item.get("t", 0.0))
-            steps.append(Footstep(item["foot"], vals["x"], vals["y"], vals["z"], vals["yaw"], t))
-        if len(steps) < 2:
-            raise fail("footsteps", "expected at least the two footsteps of the initial stance")
-        swings: list[Swing] = []
-        for j, item in enumerate(doc["swings"]):
-            if not isinstance(item, dict):
-                raise fail(f"swings[{j}]", "expected an object")
-            pts = np.asarray(item.get("points", []), dtype=np.float64)
-            if pts.ndim != 2 or pts.shape[1] != 3 or pts.shape[0] < 2:
-                raise fail(f"swings[{j}].points", "expected a list of at least two [x, y, z]")
-            frm, to = item.get("from"), item.get("to")
-            if frm != j or to != j + 2:
-                raise fail(f"swings[{j}]", f"expected from={j}, to={j + 2}, got {frm}, {to}")
-            swings.append(Swing(int(frm), int(to), float(item.get("apex", 0.0)), pts))
-        if len(swings) != len(steps) - 2:
-            raise fail("swings", f"expected {len(steps) - 2} swings for {len(steps)} footsteps")
-        known = {"format", "world", "world_sha256", "robot", "planner", "result", "timing",
-                 "footsteps", "swings"}
-        timing = doc.get("timing") or {}
-        return cls(
-            world=str(doc.get("world", "")),
-            world_sha256=str(doc.get("world_sha256", "")),
-            robot=str(doc.get("robot", "hrp4")),
-            planner=dict(doc.get("planner") or {}),
-            result=dict(doc.get("result") or {}),
-            timing={k: float(v) for k, v in timing.items()},
-            footsteps=tuple(steps),
-            swings=tuple(swings),
-            extra={k: v for k, v in doc.items() if k not in known},
-        )
+        return _read_plan(Checker(Doc(data=doc), source, error_class=DataFileError), doc)
 
 
 def load_plan(path: Path | str) -> FootstepPlan:
-    """Read ``footsteps.json``.
+    """Read ``footsteps.json`` strictly (docs/formats.md, "footsteps.json").
+
+    The file must be a regular file of at most :data:`MAX_PLAN_BYTES` bytes, UTF-8 JSON
+    (no NaN, integers within int64, nesting at most 32 deep), with the schema of contract
+    §3: at most :data:`MAX_FOOTSTEPS` footsteps whose feet alternate, finite coordinates
+    within ±1e4 m, one swing per step with 2 to :data:`MAX_SWING_POINTS` points.
 
     Raises:
-        InputError: If the file is missing, not JSON, or not a valid plan.
+        DataFileError: With every error, ``FILE:LINE: key.path: expected ...`` (exit 2).
     """
-    path = Path(path)
-    try:
-        doc = json.loads(path.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise InputError(f"{path}: cannot read plan: {exc.strerror}") from exc
-    except json.JSONDecodeError as exc:
-        raise InputError(f"{path}:{exc.lineno}: not valid JSON: {exc.msg}") from exc
-    return FootstepPlan.from_dict(doc, str(path))
+    ck, data, _ = read_document(path, DataFileError, "a footstep plan",
+                                max_bytes=MAX_PLAN_BYTES, kind="json")
+    return _read_plan(ck, data)
+
+
+_COORD = dict(low=-COORDINATE_MAX, high=COORDINATE_MAX)
+FOOTSTEP_KEYS = (
+    Key("foot", CHOICE, "left or right", choices=("left", "right")),
+    Key("x", NUMBER, "the sole centre x [m]", **_COORD),  # type: ignore[arg-type]
+    Key("y", NUMBER, "the sole centre y [m]", **_COORD),  # type: ignore[arg-type]
+    Key("z", NUMBER, "the map height [m]", **_COORD),  # type: ignore[arg-type]
+    Key("yaw", NUMBER, "the sole yaw [rad]", **_COORD),  # type: ignore[arg-type]
+    Key("t", NUMBER, "the lift time [s]", default=0.0, low=0.0, high=1e7),
+)
+SWING_KEYS = (
+    Key("from", INTEGER, "the footstep left", low=0, high=MAX_FOOTSTEPS),
+    Key("to", INTEGER, "the footstep reached", low=0, high=MAX_FOOTSTEPS),
+    Key("apex", NUMBER, "the apex height [m]", default=0.0, low=0.0, high=10.0),
+    Key("points", ANY, "a list of [x, y, z]"),  # read by _points (one array)
+)
+
+
+def _points(ck: Checker, path: KeyPath, value: Any) -> np.ndarray | None:
+    if not isinstance(value, list) or not 2 <= len(value) <= MAX_SWING_POINTS:
+        ck.error(path, f"expected a list of 2 to {MAX_SWING_POINTS} points [x, y, z], got "
+                 f"{_show(value)}")
+        return None
+    for i, point in enumerate(value):
+        if not (isinstance(point, list) and len(point) == 3 and all(
+                isinstance(c, (int, float)) and not isinstance(c, bool) for c in point)):
+            ck.error(path + (i,), f"expected a point [x, y, z] of 3 numbers, got "
+                     f"{_show(point)}")
+            return None
+    points = np.asarray(value, dtype=np.float64)
+    bad = ~(np.isfinite(points) & (np.abs(points) <= COORDINATE_MAX))
+    if bad.any():
+        i, k = (int(v) for v in np.argwhere(bad)[0])
+        ck.error(path + (i, k), f"expected a finite coordinate within ±{COORDINATE_MAX:g} m, "
+                 f"got {value[i][k]!r}")
+        return None
+    return points
+
+
+def _show(value: Any) -> str:
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def _scalars(ck: Checker, path: KeyPath, value: Any, numbers_only: bool) -> dict[str, Any]:
+    """A flat object of plain values (``planner``, ``result``: numbers finite)."""
+    if not isinstance(value, dict):
+        ck.error(path, f"expected an object, got {_show(value)}")
+        return {}
+    out: dict[str, Any] = {}
+    for key, item in value.items():
+        number = isinstance(item, (int, float)) and not isinstance(item, bool)
+        if numbers_only and not number:
+            ck.error(path + (key,), f"expected a number, got {_show(item)}")
+        elif number and not (math.isfinite(item) and abs(item) <= 1e15):
+            ck.error(path + (key,), f"expected a finite number, got {_show(item)}")
+        elif isinstance(item, str) and len(item) > 1000:
+            ck.error(path + (key,), "expected a text of at most 1000 characters")
+        elif not (number or item is None or isinstance(item, (str, bool))):
+            ck.error(path + (key,), f"expected a plain value, got {_show(item)}")
+        else:
+            out[key] = float(item) if numbers_only else item
+    return out
+
+
+def _text(ck: Checker, data: dict[str, Any], key: str, default: str) -> str:
+    value = data.get(key, default)
+    if not isinstance(value, str) or len(value) > 200:
+        ck.error((key,), f"expected a text of at most 200 characters, got {_show(value)}")
+        return default
+    return value
+
+
+def _read_plan(ck: Checker, data: Any) -> FootstepPlan:
+    if not isinstance(data, dict):
+        ck.error((), f"expected a JSON object (a footstep plan), got {_show(data)}")
+        ck.raise_if_errors()
+    if data.get("format") != FORMAT:
+        ck.error(("format",), f"expected {FORMAT!r}, got {_show(data.get('format'))}")
+    for key in ("footsteps", "swings"):
+        if key not in data:
+            ck.error((key,), "missing (expected a list)", 1)
+    steps = _footsteps(ck, data.get("footsteps", []))
+    swings = _swings(ck, data.get("swings", []), len(steps) if steps is not None else None)
+    plan = FootstepPlan(
+        world=_text(ck, data, "world", ""), world_sha256=_text(ck, data, "world_sha256", ""),
+        robot=_text(ck, data, "robot", "hrp4"),
+        planner=_scalars(ck, ("planner",), data.get("planner", {}), False),
+        result=_scalars(ck, ("result",), data.get("result", {}), False),
+        timing=_scalars(ck, ("timing",), data.get("timing", {}), True),
+        footsteps=tuple(steps or ()), swings=tuple(swings or ()),
+        extra={k: v for k, v in data.items() if k not in _KNOWN},
+    )
+    ck.raise_if_errors()
+    return plan
+
+
+_KNOWN = {"format", "world", "world_sha256", "robot", "planner", "result", "timing",
+          "footsteps", "swings"}
+
+
+def _footsteps(ck: Checker, value: Any) -> list[Footstep] | None:
+    if not isinstance(value, list) or not 2 <= len(value) <= MAX_FOOTSTEPS:
+        ck.error(("footsteps",), f"expected a list of 2 (the initial stance) to "
+                 f"{MAX_FOOTSTEPS} footsteps, got {_show(value)[:40]}")
+        return None
+    steps: list[Footstep] = []
+    for i, item in enumerate(value):
+        row = read_table(ck, ("footsteps", i), item, FOOTSTEP_KEYS)
+        if row is None:
+            return None
+        if steps and row["foot"] == steps[-1].foot:
+            ck.error(("footsteps", i, "foot"), f"expected feet that alternate, footsteps "
+                     f"{i - 1} and {i} are both {row['foot']!r}")
+            return None
+        steps.append(Footstep(row["foot"], row["x"], row["y"], row["z"], row["yaw"], row["t"]))
+    return steps
+
+
+def _swings(ck: Checker, value: Any, n_steps: int | None) -> list[Swing] | None:
+    if not isinstance(value, list) or len(value) > MAX_FOOTSTEPS:
+        ck.error(("swings",), f"expected a list of at most {MAX_FOOTSTEPS} swings, got "
+                 f"{_show(value)[:40]}")
+        return None
+    if n_steps is not None and len(value) != n_steps - 2:
+        ck.error(("swings",), f"expected {n_steps - 2} swings for {n_steps} footsteps, got "
+                 f"{len(value)}")
+        return None
+    swings: list[Swing] = []
+    for j, item in enumerate(value):
+        path: KeyPath = ("swings", j)
+        row = read_table(ck, path, item, SWING_KEYS)
+        if row is None:
+            return None
+        if row["from"] != j or row["to"] != j + 2:
+            ck.error(path, f"expected from = {j} and to = {j + 2}, got {row['from']} and "
+                     f"{row['to']}")
+            return None
+        points = _points(ck, path + ("points",), row["points"])
+        if points is None:
+            return None
+        swings.append(Swing(row["from"], row["to"], row["apex"], points))
+    return swings

@@ -13,7 +13,6 @@ reads ``robot.yaml`` again.
 from __future__ import annotations
 
 import hashlib
-import stat
 from pathlib import Path
 from typing import Any
 
@@ -29,9 +28,11 @@ from stairkit.robot.params import (
 )
 from stairkit.robot.urdf_check import check_urdf, inside_folder
 from stairkit.world.checker import Checker
+from stairkit.world.documents import read_document
+from stairkit.world.documents import read_regular_file as read_file
 from stairkit.world.keytable import CHOICE, NUMBERS, SECTION, TEXT, Key, read_table
 from stairkit.world.planner_keys import MAX_APEX_COUNT, MAX_PRIMITIVES, PLANNER_KEYS
-from stairkit.world.yamldoc import KeyPath, YamlProblem, compose_document, format_path
+from stairkit.world.yamldoc import KeyPath
 
 __all__ = ["ROBOTS_DIR", "ROBOT_FORMAT", "ROBOT_KEYS", "MAX_ROBOT_FILE_BYTES", "load_robot",
            "resolve_robot_folder", "available_robots", "read_regular_file"]
@@ -113,43 +114,13 @@ def resolve_robot_folder(name_or_path: str | Path, relative_to: Path | None = No
 
 
 def read_regular_file(path: Path, limit: int, what: str) -> bytes:
-    """The bytes of a regular file of at most ``limit`` bytes.
-
-    Special files (``/dev/zero``, FIFOs, sockets, folders) are refused before reading.
-
-    Raises:
-        RobotError: If ``path`` is not a regular file, is too large or cannot be read.
-    """
-    try:
-        info = path.stat()
-        if not stat.S_ISREG(info.st_mode):
-            raise RobotError(f"{path}: expected {what} that is a regular file")
-        if info.st_size > limit:
-            raise RobotError(f"{path}: expected {what} of at most {limit} bytes, got "
-                             f"{info.st_size}")
-        with path.open("rb") as handle:
-            data = handle.read(limit + 1)
-    except OSError as exc:
-        raise RobotError(f"{path}: cannot read {what} ({exc.strerror or exc})") from exc
-    if len(data) > limit:
-        raise RobotError(f"{path}: expected {what} of at most {limit} bytes")
-    return data
+    """The bytes of a regular file of at most ``limit`` bytes (RobotError otherwise)."""
+    return read_file(path, limit, what, RobotError)
 
 
 def _document(source: Path) -> tuple[Checker, Any, bytes]:
-    raw = read_regular_file(source, MAX_ROBOT_FILE_BYTES, "a robot file")
-    try:
-        text = raw.decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        line = raw.count(b"\n", 0, exc.start) + 1
-        raise RobotError([f"{source}:{line}: (document): expected UTF-8 text, got byte "
-                          f"0x{raw[exc.start]:02x}"]) from exc
-    try:
-        doc = compose_document(text)
-    except YamlProblem as problem:
-        raise RobotError([f"{source}:{problem.line}: {format_path(problem.path)}: "
-                          f"{problem.message}"]) from problem
-    return Checker(doc, str(source), error_class=RobotError), doc.data, raw
+    return read_document(source, RobotError, "a robot file", max_bytes=MAX_ROBOT_FILE_BYTES,
+                         kind="yaml")
 
 
 def _cross_checks(ck: Checker, values: dict[str, Any]) -> None:

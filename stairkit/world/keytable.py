@@ -26,8 +26,8 @@ from stairkit.world.criterion import parse_criterion
 from stairkit.world.yamldoc import KeyPath
 
 __all__ = ["Key", "REQUIRED", "NUMBER", "INTEGER", "CHOICE", "TEXT", "BOOL", "NUMBERS",
-           "NUMBER_MAP", "SECTION", "SECTION_LIST", "CRITERION", "INT64_MAX", "COORDINATE_MAX",
-           "read_table", "read_value", "table_keys"]
+           "NUMBER_MAP", "SECTION", "SECTION_LIST", "CRITERION", "ANY", "INT64_MAX",
+           "COORDINATE_MAX", "read_table", "read_value", "table_keys"]
 
 #: Marks a key without a default: it must be given.
 REQUIRED: Any = object()
@@ -46,6 +46,7 @@ NUMBER_MAP = "number_map"  # a mapping of names to finite numbers
 SECTION = "section"        # a nested mapping described by ``table``
 SECTION_LIST = "section_list"  # a list of mappings, each described by ``table``
 CRITERION = "criterion"    # a planner criterion (``steps``, ``steps+0.5*clearance``, ...)
+ANY = "any"                # any value: the caller validates it (large arrays, fast path)
 
 
 @dataclass(frozen=True)
@@ -159,6 +160,8 @@ def read_value(ck: Checker, path: KeyPath, key: Key, value: Any) -> Any:
         return read_table(ck, path, value, key.table)
     if kind == SECTION_LIST:
         return _section_list(ck, path, key, value)
+    if kind == ANY:
+        return value
     raise ValueError(f"key table: unknown kind {kind!r} of {key.name!r}")
 
 
