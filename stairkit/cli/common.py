@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import argparse
+import math
+from collections.abc import Callable
 from pathlib import Path
 
 from stairkit.errors import InputError
@@ -13,7 +15,69 @@ __all__ = [
     "output_dir",
     "existing_file",
     "RawFormatter",
+    "check_range",
+    "bounded_float",
+    "bounded_int",
+    "MAX_BUDGET_S",
+    "MAX_ITERATIONS",
+    "MAX_SEED",
 ]
+
+#: Largest ``--budget`` [s] (a day).
+MAX_BUDGET_S = 86400.0
+#: Largest ``--iterations``.
+MAX_ITERATIONS = 10**9
+#: Largest ``--seed`` (int64).
+MAX_SEED = 2**63 - 1
+
+
+def check_range(option: str, value: float, low: float, high: float,
+                low_open: bool = False) -> None:
+    """Refuse a command-line number outside ``[low, high]`` (or NaN) with exit 2.
+
+    Raises:
+        InputError: Naming the option, the range and the value.
+    """
+    ok = math.isfinite(value) and (value > low if low_open else value >= low) and value <= high
+    if not ok:
+        bracket = "(" if low_open else "["
+        raise InputError(f"{option}: expected a number in {bracket}{low:g}, {high:g}], "
+                         f"got {value!r}")
+
+
+def bounded_float(low: float, high: float, low_open: bool = False) -> Callable[[str], float]:
+    """An argparse ``type``: a finite float in the range (usage error, exit 2, otherwise)."""
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError as exc:
+            raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from exc
+        try:
+            check_range("", value, low, high, low_open)
+        except InputError as exc:
+            raise argparse.ArgumentTypeError(str(exc).lstrip(": ")) from exc
+        return value
+
+    parse.__name__ = "number"
+    return parse
+
+
+def bounded_int(low: int, high: int) -> Callable[[str], int]:
+    """An argparse ``type``: an integer in ``[low, high]`` (usage error, exit 2, otherwise)."""
+    def parse(text: str) -> int:
+        if len(text) > 30:
+            raise argparse.ArgumentTypeError(f"expected an integer in [{low}, {high}]")
+        try:
+            value = int(text)
+        except ValueError as exc:
+            raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from exc
+        if not low <= value <= high:
+            raise argparse.ArgumentTypeError(f"expected an integer in [{low}, {high}], "
+                                             f"got {value}")
+        return value
+
+    parse.__name__ = "integer"
+    return parse
 
 
 class RawFormatter(argparse.ArgumentDefaultsHelpFormatter, argparse.RawDescriptionHelpFormatter):
@@ -43,11 +107,14 @@ def add_plan_options(parser: argparse.ArgumentParser) -> None:
                        help="optimality criterion: steps, height, clearance, or a weighted "
                        "combination such as 'steps+0.5*clearance' (default: world, then robot)")
     budget = group.add_mutually_exclusive_group()
-    budget.add_argument("--budget", type=float, default=None, metavar="S",
+    budget.add_argument("--budget", type=bounded_float(0.0, MAX_BUDGET_S, low_open=True),
+                        default=None, metavar="S",
                         help="wall-time budget in seconds (default: world, then robot)")
-    budget.add_argument("--iterations", type=int, default=None, metavar="N",
+    budget.add_argument("--iterations", type=bounded_int(1, MAX_ITERATIONS), default=None,
+                        metavar="N",
                         help="run exactly N iterations: deterministic, bit for bit")
-    group.add_argument("--seed", type=int, default=None, help="random seed")
+    group.add_argument("--seed", type=bounded_int(0, MAX_SEED), default=None,
+                       help="random seed (a non-negative integer)")
     group.add_argument("--planner", choices=("rrtstar", "astar"), default="rrtstar",
                        help="rrtstar (paper §3.2) or the weighted A* baseline of §5")
 

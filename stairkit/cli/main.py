@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import signal
 import sys
 from collections.abc import Sequence
 
@@ -47,10 +48,23 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the process exit code."""
+    from stairkit.export.atomic import Interrupted, install_signal_handlers
+
+    install_signal_handlers()  # SIGTERM is handled like SIGINT: staged files are removed
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
         return int(args.run(args))
+    except OSError as exc:
+        # Input and output failures not turned into a StairkitError on their way (a full
+        # disk, a read-only folder): bad input (exit 2), named, no traceback.
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"stairkit {args.command}: {where}{exc.strerror or exc}", file=sys.stderr)
+        return 2
+    except Interrupted as exc:
+        print(f"stairkit {args.command}: interrupted ({signal_name(exc.signum)})",
+              file=sys.stderr)
+        return 128 + exc.signum
     except StairkitError as exc:
         # One line per error (a world file may have several); never a traceback.
         lines = [" ".join(line.split()) for line in str(exc).splitlines() if line.strip()]
@@ -60,6 +74,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"stairkit {args.command}: interrupted", file=sys.stderr)
         return 130
+
+
+def signal_name(signum: int) -> str:
+    """``SIGTERM`` for 15."""
+    return signal.Signals(signum).name
 
 
 if __name__ == "__main__":

@@ -49,22 +49,30 @@ def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
 
 def run(args: argparse.Namespace) -> int:
     """Render the video or open the viewer; return the exit code."""
+    from stairkit.cli.common import check_range
     from stairkit.errors import InputError
     from stairkit.export.atomic import AtomicOutput
     from stairkit.export.replay_files import read_replay_npz, render_video
+    from stairkit.export.verify import verify_video
 
+    check_range("--fps", args.fps, 1, 240)
+    check_range("--size", min(args.size), 16, 4096)
+    check_range("--size", max(args.size), 16, 4096)
+    check_range("--speed", args.speed, 0.01, 100.0)
+    if args.seconds is not None:
+        check_range("--seconds", args.seconds, 0.0, 3600.0, low_open=True)
+    if args.video is not None and (Path(args.video).is_dir()
+                                   or Path(args.video).suffix.lower() != ".mp4"):
+        raise InputError(f"--video {args.video}: expected a file name ending in .mp4")
     replay = read_replay_npz(existing_file(args.replay, "replay file"))
-    if args.fps <= 0 or min(args.size) <= 0 or args.speed <= 0:
-        raise InputError("--fps, --size and --speed: expected positive numbers")
     if args.video is not None:
         video = Path(args.video)
-        if video.suffix.lower() != ".mp4":
-            raise InputError(f"--video {video}: expected a file name ending in .mp4")
         start = time.perf_counter()
         with AtomicOutput(video.parent if str(video.parent) else Path(".")) as out:
             frames = render_video(out.path(video.name), replay, fps=args.fps,
                                   width=args.size[0], height=args.size[1], camera=args.camera,
                                   max_seconds=args.seconds, fast=args.fast)
+            verify_video(out.path(video.name), frames)
         print(f"{video}: {frames} frames, {frames / args.fps:.1f} s of video "
               f"({replay.mode} replay, rendered in {time.perf_counter() - start:.1f} s)")
         return 0

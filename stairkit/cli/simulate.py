@@ -11,6 +11,7 @@ from stairkit.cli.common import (
     RawFormatter,
     add_output_option,
     add_plan_options,
+    bounded_float,
     existing_file,
     output_dir,
 )
@@ -59,7 +60,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
     parser.add_argument("--online", action="store_true",
                         help="the on-line case of §4: map with the head depth camera and "
                         "replan every step (kinematic mode; docs/online.md)")
-    parser.add_argument("--base-noise", type=float, default=0.0, metavar="STD",
+    parser.add_argument("--base-noise", type=bounded_float(0.0, 1.0), default=0.0,
+                        metavar="STD",
                         help="noise on the measured base pose (localization error) [m, rad]")
     add_plan_options(parser)
     add_output_option(parser)

@@ -15,10 +15,12 @@ from typing import Any
 
 import numpy as np
 
-from stairkit.errors import ExportError, InputError
+from stairkit.errors import ExportError
 from stairkit.gait.gait import Gait
+from stairkit.maps.npzfile import ArraySpec, check_time, npz_error, read_arrays
 
-__all__ = ["GAIT_FORMAT", "gait_arrays", "write_gait_npz", "read_gait_npz"]
+__all__ = ["GAIT_FORMAT", "GAIT_ARRAYS", "MAX_DURATION_S", "gait_arrays", "write_gait_npz",
+           "read_gait_npz"]
 
 GAIT_FORMAT = "stairkit.gait/1"
 
@@ -59,35 +61,36 @@ def write_gait_npz(path: Path | str, gait: Gait) -> None:
         raise ExportError(f"{path}: cannot write gait: {exc.strerror}") from exc
 
 
+#: Longest gait or replay accepted [s] (an hour of walk).
+MAX_DURATION_S = 3600.0
+_T3 = ("T", 3)
+GAIT_ARRAYS = (
+    ArraySpec("format", "text"),
+    ArraySpec("time", "float", ("T",)),
+    *(ArraySpec(name, "float", _T3, bound=1.0e5) for name in _SERIES3),
+    *(ArraySpec(name, "float", ("T",), bound=1.0e5) for name in _SERIES1),
+    ArraySpec("box_size", "float", (3,)),
+    ArraySpec("eta", "float", ()),
+)
+
+
 def read_gait_npz(path: Path | str) -> dict[str, Any]:
-    """Read and validate ``gait.npz``.
+    """Read and validate ``gait.npz`` (docs/formats.md, "gait.npz").
 
     Returns:
         The arrays by name (0-d arrays of scalars become Python floats/strings).
 
     Raises:
-        InputError: If the file is missing, not an npz, of another format, or lacks a
-            contract array or has one of the wrong shape.
+        DataFileError: If the file is missing, not an npz, of another format, or an array
+            is missing, of the wrong dtype or shape, or not finite; ``time`` must increase
+            strictly over at most :data:`MAX_DURATION_S`. Each line names the array.
     """
     path = Path(path)
-    try:
-        with np.load(path, allow_pickle=False) as data:
-            arrays = {k: data[k] for k in data.files}
-    except (OSError, ValueError) as exc:
-        raise InputError(f"{path}: cannot read gait file: {exc}") from exc
-    fmt = str(arrays.get("format", ""))
+    arrays = read_arrays(path, GAIT_ARRAYS, "a gait file", keep_others=True)
+    fmt = str(arrays["format"])
     if fmt != GAIT_FORMAT:
-        raise InputError(f"{path}: format: expected {GAIT_FORMAT!r}, got {fmt!r}")
-    missing = [k for k in ("time", "eta", "box_size", *_SERIES3, *_SERIES1) if k not in arrays]
-    if missing:
-        raise InputError(f"{path}: missing arrays: {', '.join(missing)}")
-    n = arrays["time"].shape[0]
-    for key in _SERIES3:
-        if arrays[key].shape != (n, 3):
-            raise InputError(f"{path}: {key}: expected shape ({n}, 3), got {arrays[key].shape}")
-    for key in _SERIES1:
-        if arrays[key].shape != (n,):
-            raise InputError(f"{path}: {key}: expected shape ({n},), got {arrays[key].shape}")
+        raise npz_error(path, "format", f"expected {GAIT_FORMAT!r}, got {fmt[:80]!r}")
+    check_time(path, arrays["time"], MAX_DURATION_S)
     out: dict[str, Any] = {}
     for key, value in arrays.items():
         if value.ndim == 0:

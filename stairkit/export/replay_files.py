@@ -21,13 +21,17 @@ from typing import Any
 import numpy as np
 
 from stairkit.errors import ExportError
+from stairkit.export.gait_files import MAX_DURATION_S
 from stairkit.export.ply import write_point_cloud_ply
+from stairkit.maps.npzfile import ArraySpec, check_time, npz_error, read_arrays
 
 __all__ = [
     "REPLAY_FORMAT",
     "Replay",
     "write_replay_npz",
     "read_replay_npz",
+    "REPLAY_ARRAYS",
+    "REPLAY_MODES",
     "write_trajectory_ply",
     "render_video",
     "TRAJECTORY_COLOURS",
@@ -90,30 +94,42 @@ def write_replay_npz(path: Path | str, mjcf: str, result: Any,
     )
 
 
+#: Modes a replay was recorded in.
+REPLAY_MODES = ("physics", "kinematic")
+REPLAY_ARRAYS = (
+    ArraySpec("format", "text"),
+    ArraySpec("mjcf", "text"),
+    ArraySpec("mode", "text"),
+    ArraySpec("time", "float", ("T",)),
+    ArraySpec("qpos", "float", ("T", "nq"), bound=1.0e5),
+    *(ArraySpec(name, "float", ("T", 3), bound=1.0e5)
+      for name in ("com", "zmp", "com_ref", "zmp_ref")),
+)
+
+
 def read_replay_npz(path: Path | str) -> Replay:
-    """Read and check a replay file.
+    """Read and check a replay file (docs/formats.md, "replay.npz").
 
     Raises:
-        ExportError: If the file is missing, not a replay, or its arrays disagree.
+        DataFileError: If the file is missing, not a replay, or an array is missing, of
+            the wrong dtype or shape, or not finite; ``time`` must increase strictly over
+            at most an hour. Each line names the array.
     """
     path = Path(path)
-    try:
-        with np.load(path, allow_pickle=False) as npz:
-            arrays = {k: npz[k] for k in npz.files}
-    except (OSError, ValueError) as exc:
-        raise ExportError(f"{path}: cannot read replay: {exc}") from exc
-    fmt = str(arrays.get("format", ""))
+    arrays = read_arrays(path, REPLAY_ARRAYS, "a replay file", keep_others=True)
+    fmt, mode = str(arrays["format"]), str(arrays["mode"])
     if fmt != REPLAY_FORMAT:
-        raise ExportError(f"{path}: format: expected {REPLAY_FORMAT!r}, got {fmt!r}")
-    for key in ("mjcf", "mode", "time", "qpos", "com", "zmp", "com_ref", "zmp_ref"):
-        if key not in arrays:
-            raise ExportError(f"{path}: missing array {key!r}")
-    n = len(arrays["time"])
-    if arrays["qpos"].ndim != 2 or len(arrays["qpos"]) != n:
-        raise ExportError(f"{path}: qpos: expected ({n}, nq), got {arrays['qpos'].shape}")
+        raise npz_error(path, "format", f"expected {REPLAY_FORMAT!r}, got {fmt[:80]!r}")
+    if mode not in REPLAY_MODES:
+        raise npz_error(path, "mode", f"expected one of {', '.join(REPLAY_MODES)}, got "
+                        f"{mode[:80]!r}")
+    if arrays["qpos"].shape[1] < 7:
+        raise npz_error(path, "qpos", f"expected (T, nq) with nq >= 7 (free joint first), got "
+                        f"{arrays['qpos'].shape}")
+    check_time(path, arrays["time"], MAX_DURATION_S)
     known = {"format", "mjcf", "mode", "time", "qpos", "com", "zmp", "com_ref", "zmp_ref"}
     return Replay(
-        mjcf=str(arrays["mjcf"]), mode=str(arrays["mode"]), time=arrays["time"],
+        mjcf=str(arrays["mjcf"]), mode=mode, time=arrays["time"],
         qpos=arrays["qpos"], com=arrays["com"], zmp=arrays["zmp"], com_ref=arrays["com_ref"],
         zmp_ref=arrays["zmp_ref"], extra={k: v for k, v in arrays.items() if k not in known},
     )

@@ -15,10 +15,13 @@ from typing import Any, TypeVar
 from stairkit.errors import StairkitError, WorldError
 from stairkit.world.yamldoc import Doc, KeyPath, format_path
 
-__all__ = ["Checker", "WorldValidationError", "HOLE_WORD"]
+__all__ = ["Checker", "WorldValidationError", "HOLE_WORD", "MAX_ABS_VALUE"]
 
 #: The word that stands for an infinitely deep hole in ``height`` and ``map.base``.
 HOLE_WORD = "hole"
+#: Largest magnitude of a number of a world (coordinates, heights, sizes [m], yaws
+#: [rad], times [s]): within float32 and far from overflow in any product of two.
+MAX_ABS_VALUE = 1.0e4
 
 T = TypeVar("T")
 
@@ -42,6 +45,13 @@ def _show(value: Any) -> str:
 
 def _is_number(value: Any) -> bool:
     return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+def _finite(value: Any) -> bool:
+    """A number that is finite as a float (a huge integer is not: it overflows)."""
+    if isinstance(value, int):
+        return abs(value) < 2**1023
+    return math.isfinite(value)
 
 
 class Checker:
@@ -117,10 +127,14 @@ class Checker:
         hint = f"; did you mean {close[0]!r}?" if close else ""
         return f"unknown key{hint} (valid keys: {', '.join(valid)})"
 
-    def sequence(self, path: KeyPath, value: Any, what: str) -> list[Any] | None:
-        """Check that ``value`` is a list; ``what`` describes its items."""
+    def sequence(self, path: KeyPath, value: Any, what: str,
+                 max_len: int | None = None) -> list[Any] | None:
+        """Check that ``value`` is a list of at most ``max_len`` items described by ``what``."""
         if not isinstance(value, list):
             self.error(path, f"expected a list of {what}, got {_show(value)}")
+            return None
+        if max_len is not None and len(value) > max_len:
+            self.error(path, f"expected at most {max_len} {what}, got {len(value)}")
             return None
         return value
 
@@ -134,13 +148,17 @@ class Checker:
     # -- scalars ------------------------------------------------------------------------
     def number(self, path: KeyPath, value: Any, *, positive: bool = False,
                non_negative: bool = False, allow_hole: bool = False,
-               at_most: float | None = None) -> float | None:
-        """A finite number (or ``hole`` -> -inf when allowed), with optional sign bounds."""
+               at_most: float | None = None,
+               bound: float | None = MAX_ABS_VALUE) -> float | None:
+        """A finite number within ±``bound`` (``hole`` -> -inf when allowed), sign bounds."""
         hole = f" or {HOLE_WORD!r}" if allow_hole else ""
         if allow_hole and value == HOLE_WORD:
             return -math.inf
-        if not _is_number(value) or not math.isfinite(value):
+        if not _is_number(value) or not _finite(value):
             self.error(path, f"expected a finite number{hole}, got {_show(value)}")
+            return None
+        if bound is not None and abs(value) > bound:
+            self.error(path, f"expected a number within ±{bound:g}{hole}, got {_show(value)}")
             return None
         if positive and value <= 0:
             self.error(path, f"expected a positive number, got {_show(value)}")
@@ -165,9 +183,11 @@ class Checker:
                 what: str) -> tuple[float, ...] | None:
         """A list of exactly ``length`` finite numbers, described as ``what``."""
         ok = (isinstance(value, list) and len(value) == length
-              and all(_is_number(v) and math.isfinite(v) for v in value))
+              and all(_is_number(v) and _finite(v) and abs(v) <= MAX_ABS_VALUE
+                      for v in value))
         if not ok:
-            self.error(path, f"expected {what} ({length} finite numbers), got {_show(value)}")
+            self.error(path, f"expected {what} ({length} finite numbers within "
+                       f"±{MAX_ABS_VALUE:g}), got {_show(value)}")
             return None
         return tuple(float(v) for v in value)
 
@@ -176,10 +196,15 @@ class Checker:
         pair = self.numbers(path, value, 2, what)
         return None if pair is None else (pair[0], pair[1])
 
-    def string(self, path: KeyPath, value: Any, what: str = "a string") -> str | None:
-        """A non-empty string."""
+    def string(self, path: KeyPath, value: Any, what: str = "a string",
+               max_len: int = 200) -> str | None:
+        """A non-empty string of at most ``max_len`` characters."""
         if not isinstance(value, str) or not value:
             self.error(path, f"expected {what}, got {_show(value)}")
+            return None
+        if len(value) > max_len:
+            self.error(path, f"expected {what} of at most {max_len} characters, got "
+                       f"{len(value)}")
             return None
         return value
 

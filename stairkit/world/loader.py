@@ -12,13 +12,15 @@ from typing import Any
 import numpy as np
 
 from stairkit.errors import InputError
-from stairkit.world.checker import Checker, WorldValidationError
+from stairkit.world.checker import MAX_ABS_VALUE, Checker, WorldValidationError
+from stairkit.world.documents import read_regular_file
 from stairkit.world.patches import read_events, read_patches
 from stairkit.world.schema import MapSpec, Patch, PlannerOverrides, World, paint_patches
 from stairkit.world.sections import read_expect, read_goal, read_map, read_planner, read_start
 from stairkit.world.yamldoc import YamlProblem, compose_document, format_path
 
-__all__ = ["DEFAULT_MAX_CELLS", "FORMAT_VERSION", "NAME_PATTERN", "max_cells_limit",
+__all__ = ["DEFAULT_MAX_CELLS", "FORMAT_VERSION", "NAME_PATTERN", "MAX_NAME_LENGTH",
+           "MAX_WORLD_BYTES", "BUILD_BYTES_PER_CELL", "max_cells_limit", "available_memory",
            "load_world", "parse_world"]
 
 #: Largest map accepted unless overridden (``max_cells`` or ``STAIRKIT_MAX_CELLS``).
@@ -27,6 +29,26 @@ DEFAULT_MAX_CELLS = 100_000_000
 FORMAT_VERSION = 1
 #: Pattern of a world name.
 NAME_PATTERN = re.compile(r"[a-z0-9_-]+")
+#: Longest world name.
+MAX_NAME_LENGTH = 100
+#: Largest world file [bytes].
+MAX_WORLD_BYTES = 16_000_000
+#: Peak memory of ``build`` per map cell [bytes]: float32 heights and clearance, float64
+#: painting coordinates and distance transform temporaries (benchmarks/bench_build.py
+#: measures 26 B/cell at 25 M cells; twice that is reserved).
+BUILD_BYTES_PER_CELL = 64
+
+
+def available_memory() -> int | None:
+    """Memory the system can still give this process [bytes] (MemAvailable), or None."""
+    try:
+        with open("/proc/meminfo", encoding="ascii") as handle:
+            for line in handle:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except (OSError, ValueError, IndexError):
+        return None
+    return None
 
 _REQUIRED = {"stairkit": "the format version 1", "name": "a name matching [a-z0-9_-]+",
              "map": "a mapping with resolution, extent, base",
@@ -72,11 +94,7 @@ def load_world(path: str | Path, max_cells: int | None = None) -> World:
             error, ``FILE:LINE: key.path: what was expected``.
     """
     file = Path(path)
-    try:
-        raw = file.read_bytes()
-    except OSError as exc:
-        reason = exc.strerror or type(exc).__name__
-        raise WorldValidationError([f"{file}: cannot read the world file ({reason})"]) from exc
+    raw = read_regular_file(file, MAX_WORLD_BYTES, "a world file", WorldValidationError)
     try:
         text = raw.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
@@ -139,6 +157,7 @@ def _build(text: str, raw: bytes, source: str, path: Path | None, base_dir: Path
     events = read_events(ck, ("events",), data["events"], patches) if "events" in data else ()
     expect = read_expect(ck, ("expect",), data["expect"]) if "expect" in data else None
     if spec is not None:
+        _check_memory(ck, spec)
         _check_placement(ck, spec, patches, data)
     ck.raise_if_errors()
     assert spec is not None and patches is not None and start is not None
@@ -148,10 +167,23 @@ def _build(text: str, raw: bytes, source: str, path: Path | None, base_dir: Path
                  robot=robot, planner=planner, events=events, expect=expect, base_dir=base_dir)
 
 
+def _check_memory(ck: Checker, spec: MapSpec) -> None:
+    """Refuse, before any array is allocated, a map the machine's memory cannot build."""
+    need, free = spec.n_cells * BUILD_BYTES_PER_CELL, available_memory()
+    if free is not None and need > free:
+        ck.error(("map", "extent"), f"expected a map that fits in memory: {spec.n_cells} "
+                 f"cells need about {need / 1e9:.1f} GB, {free / 1e9:.1f} GB are available "
+                 "(use a coarser resolution or a smaller extent)")
+
+
 def _read_name(ck: Checker, data: dict[str, Any]) -> str | None:
     if "name" not in data:
         return None
     name = data["name"]
+    if isinstance(name, str) and len(name) > MAX_NAME_LENGTH:
+        ck.error(("name",), f"expected a name of at most {MAX_NAME_LENGTH} characters, got "
+                 f"{len(name)}")
+        return None
     if not isinstance(name, str) or NAME_PATTERN.fullmatch(name) is None:
         ck.error(("name",), f"expected a name of lower-case letters, digits, '_' and '-' "
                  f"([a-z0-9_-]+), got {name!r}")
@@ -193,5 +225,5 @@ def _check_placement(ck: Checker, spec: MapSpec, patches: tuple[Patch, ...] | No
 
 def _is_point(value: Any, length: int) -> bool:
     return (isinstance(value, list) and len(value) == length and all(
-        isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+        isinstance(v, (int, float)) and not isinstance(v, bool) and abs(v) <= MAX_ABS_VALUE
         for v in value))

@@ -16,12 +16,17 @@ from stairkit.world.geometry import (
 from stairkit.world.schema import AddEvent, Event, MoveEvent, Patch, RemoveEvent
 from stairkit.world.yamldoc import KeyPath
 
-__all__ = ["SHAPE_KEYS", "MAX_POLYGON_VERTICES", "MAX_STAIR_STEPS", "read_patch",
+__all__ = ["SHAPE_KEYS", "MAX_POLYGON_VERTICES", "MAX_STAIR_STEPS", "MAX_PATCHES", "MAX_EVENTS",
+           "read_patch",
            "read_patches", "read_events"]
 
 SHAPE_KEYS = ("rect", "polygon", "circle", "stairs")
 MAX_POLYGON_VERTICES = 1000
 MAX_STAIR_STEPS = 10000
+#: Most patches in a world.
+MAX_PATCHES = 10_000
+#: Most events in a world.
+MAX_EVENTS = 1000
 _XY = "[x, y]"
 
 
@@ -165,7 +170,7 @@ def read_patch(ck: Checker, path: KeyPath, value: Any) -> Patch | None:
 
 def read_patches(ck: Checker, path: KeyPath, value: Any) -> tuple[Patch, ...] | None:
     """Validate the patch list (each patch, unique names); None if any patch is invalid."""
-    items = ck.sequence(path, value, "patch mappings")
+    items = ck.sequence(path, value, "patch mappings", MAX_PATCHES)
     if items is None:
         return None
     patches = [read_patch(ck, path + (i,), item) for i, item in enumerate(items)]
@@ -187,7 +192,7 @@ def read_patches(ck: Checker, path: KeyPath, value: Any) -> tuple[Patch, ...] | 
 def read_events(ck: Checker, path: KeyPath, value: Any,
                 patches: tuple[Patch, ...] | None) -> tuple[Event, ...] | None:
     """Validate the events (sorted stably by time) against the patch names at each time."""
-    items = ck.sequence(path, value, "event mappings")
+    items = ck.sequence(path, value, "event mappings", MAX_EVENTS)
     if items is None:
         return None
     indexed: list[tuple[int, Event]] = []

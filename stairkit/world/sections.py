@@ -149,7 +149,8 @@ def _plan_expect(ck: Checker, path: KeyPath, value: Any) -> PlanExpect | None:
             seeds = tuple(raw)
     rate = ck.number(path + ("success_rate",), data["success_rate"], non_negative=True,
                      at_most=1.0) if "success_rate" in data else None
-    max_cost = ck.number(path + ("max_cost",), data["max_cost"], non_negative=True) \
+    max_cost = ck.number(path + ("max_cost",), data["max_cost"], non_negative=True,
+                         bound=1e15) \
         if "max_cost" in data else None
     if ck.count > errors_before:
         return None

@@ -35,7 +35,7 @@ def test_reader_rejects_other_files(tmp_path, gait):
     with pytest.raises(InputError, match="format: expected 'stairkit.gait/1'"):
         read_gait_npz(bad)
     np.savez(bad, format=np.array(GAIT_FORMAT), time=np.zeros(3))
-    with pytest.raises(InputError, match="missing arrays: eta"):
+    with pytest.raises(InputError, match="eta: missing"):
         read_gait_npz(bad)
     with pytest.raises(InputError, match="cannot read"):
         read_gait_npz(tmp_path / "none.npz")

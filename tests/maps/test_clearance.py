@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from scipy import ndimage
 
-from stairkit.errors import ExportError
+from stairkit.errors import DataFileError
 from stairkit.maps import (
     ClearanceMap,
     ElevationMap,
@@ -170,7 +170,7 @@ def test_npz_round_trip_and_queries(tmp_path: Path) -> None:
     assert back.clearance_at(np.array([-0.9, 0.4, 5.0]), np.array([0.1, 0.6, 0.1])).tolist() == [
         0.25, 0.25, 0.0]
     np.savez(path, clearance=cmap.clearance, origin=cmap.origin, resolution=np.float64(0.25))
-    with pytest.raises(ExportError, match="missing arrays threshold"):
+    with pytest.raises(DataFileError, match="threshold: missing"):
         ClearanceMap.load_npz(path)
 
 

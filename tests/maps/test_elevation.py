@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from stairkit.errors import ExportError
+from stairkit.errors import DataFileError
 from stairkit.maps import ElevationMap
 
 
@@ -153,11 +153,11 @@ def test_npz_round_trip(tmp_path: Path) -> None:
 @pytest.mark.parametrize(("arrays", "message"), [
     ({"heights": np.zeros((2, 2)), "origin": np.zeros(2), "resolution": np.float64(0.1)},
      "heights: expected a non-empty float32"),
-    ({"heights": np.zeros((2, 2), np.float32), "resolution": np.float64(0.1)}, "missing arrays"),
+    ({"heights": np.zeros((2, 2), np.float32), "resolution": np.float64(0.1)}, "origin: missing"),
     ({"heights": np.zeros((2, 2), np.float32), "origin": np.zeros(3),
       "resolution": np.float64(0.1)}, "origin: expected 2 finite floats"),
     ({"heights": np.zeros((2, 2), np.float32), "origin": np.zeros(2),
-      "resolution": np.float64(-1)}, "resolution: expected a positive number"),
+      "resolution": np.float64(-1)}, "resolution: expected a number in"),
     ({"heights": np.zeros(4, np.float32), "origin": np.zeros(2), "resolution": np.float64(1)},
      "heights: expected 2 dimension"),
 ])
@@ -165,19 +165,19 @@ def test_malformed_npz_is_rejected(tmp_path: Path, arrays: dict[str, np.ndarray]
                                    message: str) -> None:
     path = tmp_path / "elevation.npz"
     np.savez(path, **arrays)  # type: ignore[arg-type]
-    with pytest.raises(ExportError, match=message):
+    with pytest.raises(DataFileError, match=message):
         ElevationMap.load_npz(path)
 
 
 def test_unreadable_npz_is_rejected(tmp_path: Path) -> None:
-    with pytest.raises(ExportError, match="cannot read"):
+    with pytest.raises(DataFileError, match="cannot read"):
         ElevationMap.load_npz(tmp_path / "missing.npz")
     path = tmp_path / "text.npz"
     path.write_text("not a zip")
-    with pytest.raises(ExportError, match="cannot read"):
+    with pytest.raises(DataFileError, match="cannot read"):
         ElevationMap.load_npz(path)
     pickled = tmp_path / "pickled.npz"
     np.savez(pickled, heights=np.array([{"a": 1}], dtype=object), origin=np.zeros(2),
              resolution=np.float64(1))
-    with pytest.raises(ExportError):
+    with pytest.raises(DataFileError):
         ElevationMap.load_npz(pickled)
