@@ -74,6 +74,31 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"stairkit {args.command}: interrupted", file=sys.stderr)
         return 130
+    except Exception as exc:
+        # A signal during an import surfaces as the import's own error (ImportError:
+        # initialization failed), caused by the interrupt: still an interrupt.
+        signum = _interrupt_in_chain(exc)
+        if signum is None:
+            raise
+        print(f"stairkit {args.command}: interrupted ({signal_name(signum)})",
+              file=sys.stderr)
+        return 128 + signum
+
+
+def _interrupt_in_chain(exc: BaseException) -> int | None:
+    """The signal number of an interrupt that caused ``exc`` (its cause chain), if any."""
+    from stairkit.export.atomic import Interrupted
+
+    seen: set[int] = set()
+    current: BaseException | None = exc
+    while current is not None and id(current) not in seen:
+        seen.add(id(current))
+        if isinstance(current, Interrupted):
+            return current.signum
+        if isinstance(current, KeyboardInterrupt):
+            return int(signal.SIGINT)
+        current = current.__cause__ or current.__context__
+    return None
 
 
 def signal_name(signum: int) -> str:

@@ -17,7 +17,7 @@ import numpy as np
 
 from stairkit.errors import ExportError
 from stairkit.gait.gait import Gait
-from stairkit.maps.npzfile import ArraySpec, check_time, npz_error, read_arrays
+from stairkit.maps.npzfile import ArraySpec, check_time, read_arrays
 
 __all__ = ["GAIT_FORMAT", "GAIT_ARRAYS", "MAX_DURATION_S", "gait_arrays", "write_gait_npz",
            "read_gait_npz"]
@@ -86,10 +86,8 @@ def read_gait_npz(path: Path | str) -> dict[str, Any]:
             strictly over at most :data:`MAX_DURATION_S`. Each line names the array.
     """
     path = Path(path)
-    arrays = read_arrays(path, GAIT_ARRAYS, "a gait file", keep_others=True)
-    fmt = str(arrays["format"])
-    if fmt != GAIT_FORMAT:
-        raise npz_error(path, "format", f"expected {GAIT_FORMAT!r}, got {fmt[:80]!r}")
+    arrays = read_arrays(path, GAIT_ARRAYS, "a gait file", keep_others=True,
+                         file_format=GAIT_FORMAT)
     check_time(path, arrays["time"], MAX_DURATION_S)
     out: dict[str, Any] = {}
     for key, value in arrays.items():

@@ -116,10 +116,9 @@ def read_replay_npz(path: Path | str) -> Replay:
             at most an hour. Each line names the array.
     """
     path = Path(path)
-    arrays = read_arrays(path, REPLAY_ARRAYS, "a replay file", keep_others=True)
-    fmt, mode = str(arrays["format"]), str(arrays["mode"])
-    if fmt != REPLAY_FORMAT:
-        raise npz_error(path, "format", f"expected {REPLAY_FORMAT!r}, got {fmt[:80]!r}")
+    arrays = read_arrays(path, REPLAY_ARRAYS, "a replay file", keep_others=True,
+                         file_format=REPLAY_FORMAT)
+    mode = str(arrays["mode"])
     if mode not in REPLAY_MODES:
         raise npz_error(path, "mode", f"expected one of {', '.join(REPLAY_MODES)}, got "
                         f"{mode[:80]!r}")

@@ -135,7 +135,8 @@ def _check(spec: ArraySpec, array: np.ndarray, dims: dict[str, int]) -> str | No
 
 
 def read_arrays(path: str | Path, specs: Sequence[ArraySpec], what: str,
-                keep_others: bool = False) -> dict[str, np.ndarray]:
+                keep_others: bool = False, file_format: str | None = None
+                ) -> dict[str, np.ndarray]:
     """Read and check the arrays of an ``.npz`` file against a schema.
 
     Args:
@@ -144,6 +145,7 @@ def read_arrays(path: str | Path, specs: Sequence[ArraySpec], what: str,
         what: What the file is, for messages (``a replay file``).
         keep_others: Also return the arrays the schema does not name (unchecked beyond
             loading without pickles).
+        file_format: The text the ``format`` array must hold (checked first).
 
     Returns:
         The arrays by name.
@@ -163,6 +165,11 @@ def read_arrays(path: str | Path, specs: Sequence[ArraySpec], what: str,
             if not hasattr(data, "files"):
                 raise DataFileError([f"{file}: expected an .npz archive ({what})"])
             names = [s.name for s in specs]
+            if file_format is not None and "format" in data.files:
+                found = data["format"]
+                if found.dtype.kind != "U" or found.ndim != 0 or str(found) != file_format:
+                    raise npz_error(file, "format", f"expected {file_format!r}, got "
+                                    f"{str(found)[:80]!r}")
             missing = [s.name for s in specs if s.required and s.name not in data.files]
             if missing:
                 raise DataFileError([f"{file}: {', '.join(missing)}: missing (expected {what} "

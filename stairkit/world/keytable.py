@@ -241,10 +241,10 @@ def read_table(ck: Checker, path: KeyPath, value: Any, table: Sequence[Key],
     filled = {key.name for key in table}
     required = {k.name: k.doc for k in table if k.required}
     optional = {k.name: k.doc for k in rows.values() if k.name not in required}
+    before = ck.count
     data = ck.mapping(path, value, required, optional)
     if data is None:
         return None
-    before = ck.count
     out: dict[str, Any] = {}
     for name, key in rows.items():
         if name in data:
