@@ -126,3 +126,19 @@ def test_check_applies_the_world_planner_overrides_like_plan(tmp_path: Path, cap
     capsys.readouterr()
     assert main(["check", str(tight), str(plan)]) == 3
     assert "R2" in capsys.readouterr().err
+
+
+def test_docs_list_every_key_of_the_robot_tables() -> None:
+    from stairkit.robot.loader import ROBOT_KEYS
+    from stairkit.world.keytable import SECTION, SECTION_LIST
+
+    def names(table, prefix=""):
+        for key in table:
+            yield prefix + key.name
+            if key.kind in (SECTION, SECTION_LIST):
+                yield from names(key.table, prefix + key.name
+                                 + ("[]." if key.kind == SECTION_LIST else "."))
+
+    text = (REPO / "docs" / "formats.md").read_text(encoding="utf-8")
+    missing = [name for name in names(ROBOT_KEYS) if f"| `{name}` |" not in text]
+    assert not missing, missing
