@@ -52,7 +52,7 @@ def run(args: argparse.Namespace) -> int:
               "another file content (world_sha256 differs)", file=sys.stderr)
     # The same effective parameters as ``plan``: the robot's, with the world's overrides.
     params = world_params(robot.planner, world.planner.extra)
-    report = check_plan(plan, prepared.emap, params, tuple(world.goal.center),
+    report = check_plan(plan, prepared.emap, params, world.goal.center,
                         float(world.goal.radius), robot.foot_size)
     if not report.ok:
         raise PlanInvalidError(f"{plan_path}: {report.message}")

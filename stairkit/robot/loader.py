@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from stairkit.errors import RobotError
+from stairkit.resources import bundled_dir
 from stairkit.robot.control_params import CONTROL_KEYS, control_params
 from stairkit.robot.online_params import ONLINE_KEYS, online_section
 from stairkit.robot.params import (
@@ -37,8 +38,8 @@ from stairkit.world.yamldoc import KeyPath
 __all__ = ["ROBOTS_DIR", "ROBOT_FORMAT", "ROBOT_KEYS", "MAX_ROBOT_FILE_BYTES", "load_robot",
            "resolve_robot_folder", "available_robots", "read_regular_file"]
 
-#: Folder holding the bundled robots (``<repo>/robots``).
-ROBOTS_DIR = Path(__file__).resolve().parents[2] / "robots"
+#: Folder holding the bundled robots (``<repo>/robots``, or the installed package data).
+ROBOTS_DIR = bundled_dir("robots")
 #: The robot file format.
 ROBOT_FORMAT = "stairkit.robot/1"
 #: Largest ``robot.yaml`` accepted [bytes].
