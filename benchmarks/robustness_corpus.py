@@ -95,6 +95,82 @@ def run_one(path: Path, tree: Path, timeout: float, cap: int) -> dict[str, objec
                 "message": lines[-1][:200] if lines else ""}
 
 
+class _Timeout(BaseException):
+    """The per-file time limit passed (raised by SIGALRM inside the command)."""
+
+
+def run_in_process(path: Path, timeout: float) -> dict[str, object]:
+    """Run one corpus file through ``stairkit.cli.main.main`` in this process.
+
+    Much cheaper than a fresh interpreter per file on a loaded machine; the limit is a
+    SIGALRM (effective between Python bytecodes, so a long compiled call may overrun it).
+    """
+    import contextlib
+    import io
+    import signal
+    import traceback
+
+    from stairkit.cli.main import main as stairkit_main
+
+    with tempfile.TemporaryDirectory(prefix="robust-corpus-") as tmp:
+        work = Path(tmp)
+        reader = reader_for(path)
+        err = io.StringIO()
+
+        def alarm(*_: object) -> None:
+            raise _Timeout
+
+        signal.signal(signal.SIGALRM, alarm)
+        signal.setitimer(signal.ITIMER_REAL, timeout)
+        start = time.perf_counter()
+        verdict = ""
+        code: object = None
+        try:
+            with contextlib.redirect_stderr(err):
+                if reader is not None:
+                    from stairkit.errors import StairkitError
+                    try:
+                        exec(READER_SNIPPET[reader].format(path=str(path)), {})
+                        code = 0
+                    except StairkitError as exc:
+                        print(f"stairkit read: {str(exc).splitlines()[0]}", file=sys.stderr)
+                        code = exc.exit_code
+                else:
+                    try:
+                        code = stairkit_main(command_for(path, work))
+                    except SystemExit as exc:
+                        code = exc.code
+        except _Timeout:
+            verdict = "hang"
+        except MemoryError:
+            verdict = "memory"
+        except BaseException:  # noqa: BLE001 - an escaped exception is the finding
+            err.write(traceback.format_exc())
+            verdict = "traceback"
+        finally:
+            signal.setitimer(signal.ITIMER_REAL, 0)
+        wall = time.perf_counter() - start
+        text = err.getvalue()
+        out = work / "out"
+        leftover = out.exists() and any(not p.name.startswith(".") for p in out.iterdir())
+        lines = [line for line in text.strip().splitlines() if line.strip()]
+        if not verdict:
+            if "Traceback" in text:
+                verdict = "traceback"
+            elif code != 2:
+                verdict = "wrong exit"
+            elif leftover:
+                verdict = "leftover"
+            elif not lines or len(lines) > 3 or not all(line.startswith("stairkit")
+                                                        for line in lines):
+                verdict = "unclear message"
+            else:
+                verdict = "handled"
+        return {"file": str(path.relative_to(REPO / "tests" / "inputs")), "verdict": verdict,
+                "exit": code, "wall_s": round(wall, 2), "children_max_rss_mb": None,
+                "message": lines[-1][:200] if lines else ""}
+
+
 def main() -> None:
     """Run the corpus, print the table, write the JSON."""
     parser = argparse.ArgumentParser(description=__doc__,
@@ -103,11 +179,20 @@ def main() -> None:
     parser.add_argument("--label", default="current", help="name of the results file")
     parser.add_argument("--timeout", type=float, default=60.0, help="per-run limit [s]")
     parser.add_argument("--memory-gb", type=float, default=8.0, help="address-space cap")
+    parser.add_argument("--in-process", action="store_true",
+                        help="run every file through main() in this process (the tree's "
+                        "stairkit first on sys.path); much faster on a loaded machine")
     args = parser.parse_args()
     cap = int(args.memory_gb * 2**30)
+    if args.in_process:
+        sys.path.insert(0, str(args.tree.resolve()))
+        for name in [m for m in sys.modules if m == "stairkit" or m.startswith("stairkit.")]:
+            del sys.modules[name]
+        _limit_memory(cap)
     rows = []
     for path in corpus_files():
-        row = run_one(path, args.tree.resolve(), args.timeout, cap)
+        row = run_in_process(path, args.timeout) if args.in_process else \
+            run_one(path, args.tree.resolve(), args.timeout, cap)
         rows.append(row)
         print(f"{row['verdict']:>15}  {row['exit']!s:>4}  {row['wall_s']:>6.1f} s  {row['file']}",
               flush=True)
@@ -125,6 +210,7 @@ def main() -> None:
     results.mkdir(parents=True, exist_ok=True)
     target = results / f"robustness_{args.label}.json"
     target.write_text(json.dumps({"tree": str(args.tree), "timeout_s": args.timeout,
+                                  "in_process": args.in_process,
                                   "memory_cap_gb": args.memory_gb, "rows": rows,
                                   "totals": dict(total)}, indent=1))
     print(f"-> {target}")
