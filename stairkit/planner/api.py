@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from stairkit.errors import PlannerError
+from stairkit.errors import InputError, PlannerError
 from stairkit.maps.clearance import ClearanceMap
 from stairkit.maps.elevation import ElevationMap
 from stairkit.planner.checker import map_arrays
@@ -26,6 +26,7 @@ from stairkit.planner.problem import PlanningProblem, build_problem
 from stairkit.planner.search import SearchResult
 from stairkit.robot.params import PlannerParams, Robot
 from stairkit.world import World
+from stairkit.world.planner_keys import MAX_APEX_COUNT
 
 __all__ = ["PLANNERS", "PlanOptions", "SEARCHES", "plan_footsteps", "plan_world",
            "resolve_options", "solve_problem", "world_params"]
@@ -162,18 +163,24 @@ def plan_footsteps(emap: Any, clearance: ClearanceMap | np.ndarray | None,
 
 
 def world_params(params: PlannerParams, extra: dict[str, Any]) -> PlannerParams:
-    """The robot's planner parameters with a world's numeric overrides applied.
+    """The robot's planner parameters with a world's overrides applied.
 
-    Keys naming a :class:`PlannerParams` number (``r_b``, ``k_mu``, ...) replace it;
-    ``iterations`` is a budget, not a parameter, and is left out; other keys go to
-    ``params.extra``.
+    The one source of the effective parameters (``plan``, ``check``, ``simulate``). Keys
+    naming a :class:`PlannerParams` field (``r_b``, ``k_mu``, ``sampling``, ...) replace
+    it; ``iterations`` is a budget, not a parameter, and is left out; other keys of the
+    planner key table go to ``params.extra``. Values were validated by the world loader.
     """
-    numbers = {f.name for f in fields(PlannerParams) if f.type in ("float", float)}
-    replaced: dict[str, Any] = {k: float(v) for k, v in extra.items() if k in numbers}
-    others = {k: v for k, v in extra.items() if k not in numbers and k != "iterations"}
+    names = {f.name for f in fields(PlannerParams)}
+    replaced: dict[str, Any] = {k: v for k, v in extra.items() if k in names}
+    others = {k: v for k, v in extra.items() if k not in names and k != "iterations"}
     if not replaced and not others:
         return params
-    return replace(params, extra={**params.extra, **others}, **replaced)
+    out = replace(params, extra={**params.extra, **others}, **replaced)
+    if out.h_min > out.h_max or (out.h_max - out.h_min) / out.dh + 1 > MAX_APEX_COUNT:
+        raise InputError(f"planner: expected h_min <= h_max and at most {MAX_APEX_COUNT} apex "
+                         f"heights after the world's overrides, got h_min = {out.h_min:g}, "
+                         f"h_max = {out.h_max:g}, dh = {out.dh:g}")
+    return out
 
 
 def resolve_options(world: World, params: PlannerParams, options: PlanOptions) -> PlanOptions:

@@ -125,11 +125,12 @@ class _Run:
 
     def _plan(self, criterion: str | None, budget: float | None, iterations: int | None,
               seed: int | None) -> Any:
-        from stairkit.planner import plan_world
+        from stairkit.planner.api import PlanOptions, plan_world
 
         s = self.scenario
-        return plan_world(s.world, s.robot, s.emap, s.clearance, criterion=criterion,
-                          budget=budget, iterations=iterations, seed=seed)
+        options = PlanOptions(criterion=criterion, budget=budget, iterations=iterations,
+                              seed=seed)
+        return plan_world(s.world, s.robot, s.emap, s.clearance, options)
 
     def golden_plan_stage(self) -> None:
         exp = self.expect.plan
