@@ -44,21 +44,33 @@ def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
 def run(args: argparse.Namespace) -> int:
     """Build the world named by ``args.world``; return the exit code."""
     from stairkit.cli.pipeline import prepare_world
-    from stairkit.export.atomic import AtomicOutput
-    from stairkit.export.build_files import write_build_files
-    from stairkit.scene import build_scene
+    from stairkit.progress import current
 
+    reporter = current()
     t0 = time.perf_counter()
     prepared = prepare_world(args.world)
     world = prepared.world
     robot = None if args.no_robot else prepared.robot
-    scene = build_scene(prepared.emap, robot, world.start, name=world.name)
+    with reporter.stage("scene"):
+        from stairkit.scene import build_scene
+
+        scene = build_scene(prepared.emap, robot, world.start, name=world.name)
     folder = output_dir(args, world.name)
-    with AtomicOutput(folder) as out:
-        summary = write_build_files(out, world, prepared.robot, prepared.emap,
-                                    prepared.clearance, scene)
+    with reporter.stage("writing", what=f"{folder}/"):
+        from stairkit.export.atomic import AtomicOutput
+        from stairkit.export.build_files import write_build_files
+
+        with AtomicOutput(folder) as out:
+            summary = write_build_files(out, world, prepared.robot, prepared.emap,
+                                        prepared.clearance, scene)
+    for name, seconds in summary.seconds.items():
+        reporter.detail(f"{name}: {seconds:.2f} s")
     elapsed = time.perf_counter() - t0
     resolution = float(prepared.emap.resolution)
+    reporter.record(world=world.name, output=str(folder), nx=summary.nx, ny=summary.ny,
+                    resolution_m=resolution, finite_cells=summary.n_finite,
+                    heights=summary.n_heights, boxes=summary.n_boxes,
+                    files_s=summary.seconds)
     print(
         f"{world.name}: {summary.nx} x {summary.ny} cells ({resolution:g} m, "
         f"{summary.n_finite} finite), {summary.n_heights} distinct heights, "

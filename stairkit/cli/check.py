@@ -41,6 +41,7 @@ def run(args: argparse.Namespace) -> int:
     from stairkit.cli.pipeline import prepare_world
     from stairkit.errors import PlanInvalidError
     from stairkit.planner import check_plan, load_plan
+    from stairkit.progress import current
 
     plan_path = existing_file(args.footsteps, "footstep plan")
     prepared = prepare_world(args.world)
@@ -49,8 +50,12 @@ def run(args: argparse.Namespace) -> int:
     if plan.world_sha256 and plan.world_sha256 != world.sha256:
         print(f"stairkit check: note: {plan_path} was planned for world {plan.world!r} with "
               "another file content (world_sha256 differs)", file=sys.stderr)
+    current().begin("check", what=f"({plan.n_steps} steps)")
     report = check_plan(plan, prepared.emap, robot.planner, tuple(world.goal.center),
                         float(world.goal.radius), robot.foot_size)
+    current().end()
+    current().record(world=world.name, footsteps=str(plan_path), feasible=bool(report.ok),
+                     message=report.message)
     if not report.ok:
         raise PlanInvalidError(f"{plan_path}: {report.message}")
     print(f"{plan_path}: {report.message}")

@@ -17,7 +17,17 @@ __all__ = [
 
 
 class RawFormatter(argparse.ArgumentDefaultsHelpFormatter, argparse.RawDescriptionHelpFormatter):
-    """Help formatter keeping description line breaks and showing defaults."""
+    """Help formatter keeping description line breaks and showing defaults.
+
+    A default is appended as ``(default: X)`` only when the help text does not already say
+    what the default is and the default is a value (not None, False or suppressed).
+    """
+
+    def _get_help_string(self, action: argparse.Action) -> str | None:
+        text = action.help or ""
+        if "default" in text.lower() or action.default in (None, False, argparse.SUPPRESS):
+            return text
+        return super()._get_help_string(action)
 
 
 def add_output_option(parser: argparse.ArgumentParser) -> None:

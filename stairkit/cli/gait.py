@@ -23,6 +23,7 @@ over the initial stance to rest over the last one.
   gait.npz   time, com, com_vel, zmp, box_center, box_yaw, box_size, eta, qp_solve_s
              (contract §3) and more: com_acc, zmp_vel, v_max, footsteps, contact, step
   gait.png   x, y, z of CoM and ZMP against time inside the moving box, and a top view
+             of the soles and paths over the terrain
 
 Without --footsteps the world is planned first (the planning options below apply).
 Exit 3 if the MPC cannot realize the plan (an infeasible QP, a step too long for v_max);
@@ -57,12 +58,10 @@ def run(args: argparse.Namespace) -> int:
 
     from stairkit.cli.pipeline import plan_prepared, prepare_world
     from stairkit.errors import PlanNotFoundError
-    from stairkit.export.atomic import AtomicOutput
-    from stairkit.export.gait_files import write_gait_npz
-    from stairkit.export.plot_gait import draw_gait
-    from stairkit.gait import check_balance, generate_gait
     from stairkit.planner.footsteps import load_plan
+    from stairkit.progress import compiling, current
 
+    reporter = current()
     prepared = prepare_world(args.world)
     world, robot = prepared.world, prepared.robot
     if args.footsteps is not None:
@@ -73,18 +72,39 @@ def run(args: argparse.Namespace) -> int:
         if not outcome.success or outcome.plan is None:
             raise PlanNotFoundError(f"{world.name}: {outcome.summary()}")
         plan = outcome.plan
+    from stairkit.gait import check_balance, generate_gait
+    from stairkit.gait.mpc_fast import KERNELS, warm_up
+
+    if args.method == "fast":
+        with compiling("gait", KERNELS):
+            warm_up()
+    reporter.begin("gait", what=f"({args.method}, {plan.n_steps} steps)")
     start = time.perf_counter()
     gait = generate_gait(plan, robot, method=args.method)
     elapsed = time.perf_counter() - start
     report = check_balance(gait, robot.foot_size)
     folder = output_dir(args, world.name)
+    reporter.begin("writing", what=f"{folder}/")
+    from stairkit.export.atomic import AtomicOutput
+    from stairkit.export.gait_files import write_gait_npz
+    from stairkit.export.plot_gait import draw_gait
+
     with AtomicOutput(folder) as out:
         write_gait_npz(out.path("gait.npz"), gait)
-        draw_gait(out.path("gait.png"), gait, robot.foot_size, title=world.name)
+        draw_gait(out.path("gait.png"), gait, robot.foot_size, title=world.name,
+                  emap=prepared.emap)
+    reporter.end()
     duration = float(gait.time[-1])
+    median_ms = 1e3 * float(np.median(gait.qp_solve_s))
+    reporter.record(world=world.name, output=str(folder), method=args.method,
+                    steps=int(plan.n_steps), walk_s=duration, ticks=len(gait.time),
+                    median_tick_ms=median_ms, gait_s=elapsed,
+                    box_excess_m=float(report.box_excess),
+                    pyramid_margin=float(report.pyramid_margin),
+                    friction_ratio=float(report.friction_ratio))
     print(
         f"{world.name}: {plan.n_steps} steps, {duration:.2f} s walk, {len(gait.time)} ticks "
-        f"({args.method}: median {1e3 * float(np.median(gait.qp_solve_s)):.3f}"
+        f"({args.method}: median {median_ms:.3f}"
         f" ms per tick, {elapsed:.2f} s in all); ZMP box excess {report.box_excess:+.4f} m, "
         f"pyramid margin {report.pyramid_margin:.3f}, friction ratio "
         f"{report.friction_ratio:.3f} -> {folder}/"

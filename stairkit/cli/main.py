@@ -1,9 +1,12 @@
 """Entry point of the ``stairkit`` command.
 
 Each command lives in ``stairkit/cli/<command>.py`` and exposes ``add_parser(subparsers)``
-and ``run(args) -> int``. Errors derived from :class:`~stairkit.errors.StairkitError` are
-printed as one line on stderr and turned into their exit code (2: bad input, 3: goal not
-reached); no traceback is shown for them.
+and ``run(args) -> int``; command modules import only the standard library and
+``stairkit.cli.common`` at module level (their heavy dependencies load inside ``run``), so
+``--help`` and the first stage line come fast. Every command gets ``--quiet``,
+``--verbose`` and ``--json`` here (:mod:`stairkit.cli.output`). Errors derived from
+:class:`~stairkit.errors.StairkitError` are printed as one line on stderr and turned into
+their exit code (2: bad input, 3: goal not reached); no traceback is shown for them.
 """
 
 from __future__ import annotations
@@ -14,12 +17,13 @@ import sys
 from collections.abc import Sequence
 
 from stairkit import __version__
+from stairkit.cli.output import CommandOutput, add_output_options
 from stairkit.errors import StairkitError
 
 __all__ = ["COMMANDS", "build_parser", "main"]
 
 #: Commands in pipeline order.
-COMMANDS = ("build", "plan", "check", "gait", "simulate", "replay", "test")
+COMMANDS = ("new", "build", "plan", "check", "gait", "simulate", "replay", "test")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -42,6 +46,7 @@ def build_parser() -> argparse.ArgumentParser:
     for name in COMMANDS:
         module = importlib.import_module(f"stairkit.cli.{name}")
         module.add_parser(sub)
+        add_output_options(sub.choices[name])
     return parser
 
 
@@ -49,17 +54,23 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the process exit code."""
     parser = build_parser()
     args = parser.parse_args(argv)
-    try:
-        return int(args.run(args))
-    except StairkitError as exc:
-        # One line per error (a world file may have several); never a traceback.
-        lines = [" ".join(line.split()) for line in str(exc).splitlines() if line.strip()]
-        for line in lines or [type(exc).__name__]:
-            print(f"stairkit {args.command}: {line}", file=sys.stderr)
-        return exc.exit_code
-    except KeyboardInterrupt:
-        print(f"stairkit {args.command}: interrupted", file=sys.stderr)
-        return 130
+    with CommandOutput(args) as output:
+        try:
+            code = int(args.run(args))
+        except StairkitError as exc:
+            # One line per error (a world file may have several); never a traceback.
+            lines = [" ".join(line.split()) for line in str(exc).splitlines() if line.strip()]
+            lines = lines or [type(exc).__name__]
+            for line in lines:
+                print(f"stairkit {args.command}: {line}", file=sys.stderr)
+            output.error(lines)
+            code = exc.exit_code
+        except KeyboardInterrupt:
+            print(f"stairkit {args.command}: interrupted", file=sys.stderr)
+            output.error(["interrupted"])
+            code = 130
+        output.finish(code)
+    return code
 
 
 if __name__ == "__main__":

@@ -31,6 +31,7 @@ def run_online(args: argparse.Namespace, prepared: Any) -> int:
     from stairkit.export.build_files import write_terrain_ply
     from stairkit.export.plan_files import write_footsteps_json
     from stairkit.export.replay_files import write_replay_npz, write_trajectory_ply
+    from stairkit.progress import current
     from stairkit.scene import HeightColors
     from stairkit.sim.online import ONLINE_MODES, run_online_walk
 
@@ -42,6 +43,7 @@ def run_online(args: argparse.Namespace, prepared: Any) -> int:
         raise InputError("--online --footsteps: an on-line walk plans as it maps; "
                          "give either --online or --footsteps")
     world = prepared.world
+    current().begin("walk", what=f"(on-line, {mode})")
     walk = run_online_walk(prepared, prepared.robot, mode=mode, budget=args.budget,
                            iterations=args.iterations, seed=args.seed or 0)
     final = walk.final_map
@@ -57,6 +59,7 @@ def run_online(args: argparse.Namespace, prepared: Any) -> int:
         "map_known_fraction": float(np.mean(~np.isnan(heights))),
     }
     folder = output_dir(args, world.name)
+    current().begin("writing", what=f"{folder}/")
     with AtomicOutput(folder) as out:
         write_replay_npz(out.path("replay.npz"), walk.mjcf, walk, metrics)
         write_trajectory_ply(out.path("trajectory.ply"), walk)
@@ -64,6 +67,7 @@ def run_online(args: argparse.Namespace, prepared: Any) -> int:
         final.save_npz(out.path("map.npz"))
         write_terrain_ply(out.path("map.ply"), heights, tuple(final.origin), final.resolution,
                           HeightColors(np.unique(finite).astype(float)))
+    current().record(world=world.name, output=str(folder), **metrics)
     status = "goal reached" if walk.reached_goal else "goal missed"
     print(f"{world.name}: on-line ({mode}): {metrics['steps']} steps, {walk.replans} replans "
           f"(max {replan_max:.3f} s), map "

@@ -61,6 +61,7 @@ def run(args: argparse.Namespace) -> int:
     from stairkit.errors import PlanNotFoundError
     from stairkit.export.atomic import AtomicOutput
     from stairkit.export.plan_files import write_footsteps_json, write_plan_png, write_tree_ply
+    from stairkit.progress import current
 
     check_plan_arguments(args)
     prepared = prepare_world(args.world)
@@ -72,6 +73,7 @@ def run(args: argparse.Namespace) -> int:
         raise PlanNotFoundError(summary)
     folder = output_dir(args, world.name)
     start = [(foot, *getattr(world.start, foot)) for foot in ("left", "right")]
+    current().begin("writing", what=f"{folder}/")
     with AtomicOutput(folder) as out:
         write_footsteps_json(out.path("footsteps.json"), outcome.plan)
         write_plan_png(out.path("plan.png"), outcome, prepared.emap, prepared.robot.foot_size,
@@ -79,5 +81,8 @@ def run(args: argparse.Namespace) -> int:
                        title=summary)
         if args.tree_ply:
             write_tree_ply(out.path("tree.ply"), outcome.tree)
+    current().record(world=world.name, output=str(folder), planner=args.planner,
+                     success=bool(outcome.success), steps=int(outcome.plan.n_steps),
+                     cost=float(outcome.cost), iterations=int(outcome.iterations))
     print(f"{summary} -> {folder}/")
     return 0

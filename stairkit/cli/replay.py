@@ -16,13 +16,16 @@ Play a replay.npz written by `stairkit simulate`: the file holds the full scene 
 it stands alone; each frame sets qpos on the model built from it.
 
 Without --video, opens the interactive MuJoCo viewer (needs a display) and plays the walk
-in real time (--speed scales it), looping. With --video, renders offscreen (MuJoCo EGL
-by default; set MUJOCO_GL=osmesa for software rendering) and encodes an H.264 MP4 with
-the ffmpeg executable.
+in real time (--speed scales it), looping. With --video, renders offscreen with one MuJoCo
+renderer (EGL by default: MUJOCO_GL=egl; MUJOCO_GL=osmesa for OSMesa), from an elevated
+chase camera behind the robot (or --camera NAME), without shadows, reflections or
+multisampling unless --quality, and encodes an H.264 MP4 with the ffmpeg executable. The
+file is read back (ffprobe) and its frame count checked before the command succeeds.
 
 example:
   stairkit replay build/rod/replay.npz
-  stairkit replay build/rod/replay.npz --video rod.mp4 --camera head_camera
+  stairkit replay build/rod/replay.npz --video rod.mp4 --start 2 --end 8
+  stairkit replay build/rod/replay.npz --video rod.mp4 --camera overview
 """
 
 
@@ -36,13 +39,20 @@ def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
     parser.add_argument("--fps", type=int, default=30, help="video frames per second")
     parser.add_argument("--size", type=int, nargs=2, default=(640, 360), metavar=("W", "H"),
                         help="video size in pixels")
-    parser.add_argument("--camera", default=None,
-                        help="scene camera name (for example head_camera or overview); "
-                        "default: a camera tracking the robot")
+    parser.add_argument("--camera", default=None, metavar="NAME",
+                        help="scene camera name (for example head_camera, overview or "
+                        "tracking); default: an elevated chase camera behind the robot")
+    parser.add_argument("--start", type=float, default=0.0, metavar="S",
+                        help="first second of the walk to render")
+    parser.add_argument("--end", type=float, default=None, metavar="S",
+                        help="last second of the walk to render (default: its end)")
     parser.add_argument("--seconds", type=float, default=None, metavar="S",
-                        help="render only the first S seconds")
+                        help="render at most S seconds from --start")
+    parser.add_argument("--quality", action="store_true",
+                        help="shadows, reflections, skybox and multisampling (several times "
+                        "slower on a software renderer)")
     parser.add_argument("--fast", action="store_true",
-                        help="no shadows, reflections or skybox (faster software rendering)")
+                        help="kept for old scripts: the default is already fast rendering")
     parser.add_argument("--speed", type=float, default=1.0, help="viewer playback speed")
     parser.set_defaults(run=run)
 
@@ -50,25 +60,44 @@ def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
 def run(args: argparse.Namespace) -> int:
     """Render the video or open the viewer; return the exit code."""
     from stairkit.errors import InputError
-    from stairkit.export.atomic import AtomicOutput
-    from stairkit.export.replay_files import read_replay_npz, render_video
+    from stairkit.progress import current
 
-    replay = read_replay_npz(existing_file(args.replay, "replay file"))
+    reporter = current()
+    with reporter.stage("load", what=str(args.replay)):
+        from stairkit.export.replay_files import read_replay_npz
+
+        replay = read_replay_npz(existing_file(args.replay, "replay file"))
     if args.fps <= 0 or min(args.size) <= 0 or args.speed <= 0:
         raise InputError("--fps, --size and --speed: expected positive numbers")
-    if args.video is not None:
-        video = Path(args.video)
-        if video.suffix.lower() != ".mp4":
-            raise InputError(f"--video {video}: expected a file name ending in .mp4")
-        start = time.perf_counter()
-        with AtomicOutput(video.parent if str(video.parent) else Path(".")) as out:
-            frames = render_video(out.path(video.name), replay, fps=args.fps,
-                                  width=args.size[0], height=args.size[1], camera=args.camera,
-                                  max_seconds=args.seconds, fast=args.fast)
-        print(f"{video}: {frames} frames, {frames / args.fps:.1f} s of video "
-              f"({replay.mode} replay, rendered in {time.perf_counter() - start:.1f} s)")
-        return 0
-    return _view(replay, args.speed)
+    if args.video is None:
+        return _view(replay, args.speed)
+    video = Path(args.video)
+    if video.suffix.lower() != ".mp4":
+        raise InputError(f"--video {video}: expected a file name ending in .mp4")
+    end = args.end
+    if args.seconds is not None:
+        end = args.start + args.seconds if end is None else min(end, args.start + args.seconds)
+    from stairkit.export.atomic import AtomicOutput
+    from stairkit.export.video import VideoStyle, render_video
+
+    start = time.perf_counter()
+    reporter.begin("render", what=f"({args.size[0]}x{args.size[1]}, {args.fps} fps)")
+    with AtomicOutput(video.parent if str(video.parent) else Path(".")) as out:
+        summary = render_video(out.path(video.name), replay, fps=args.fps,
+                               width=args.size[0], height=args.size[1], camera=args.camera,
+                               start=args.start, end=end,
+                               style=VideoStyle(quality=args.quality),
+                               progress=reporter.bar())
+    reporter.end()
+    reporter.record(video=str(video), frames=summary.frames, seconds=summary.seconds,
+                    render_s=summary.render_s, encode_s=summary.encode_s,
+                    render_fps=summary.render_fps, render_cpu_fps=summary.render_cpu_fps,
+                    mode=replay.mode)
+    print(f"{video}: {summary.frames} frames checked, {summary.seconds:.1f} s of video "
+          f"({replay.mode} replay); rendering {summary.render_fps:.1f} fps "
+          f"({summary.render_cpu_fps:.1f} per CPU second), "
+          f"{time.perf_counter() - start:.1f} s in all")
+    return 0
 
 
 def _view(replay: object, speed: float) -> int:

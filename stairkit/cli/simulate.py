@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import sys
 import time
 from typing import Any
 
@@ -26,7 +25,9 @@ the controller's motion without physics.
   replay.npz       format, mjcf, mode, time, qpos (T, nq), com, zmp, com_ref, zmp_ref
                    (contract §3), and soles, force, landing_errors, metrics
   trajectory.ply   CoM (red), ZMP (green), left sole (blue), right sole (yellow) paths
-  gait.png         the IS-MPC CoM/ZMP plot
+  footsteps.json   the footstep plan walked (planned, or the --footsteps file)
+  plan.png         that plan over the elevation map (as `stairkit plan` draws it)
+  gait.png         the IS-MPC CoM/ZMP plot, its top view over the terrain
 
 Exit 3 if no plan is found, the robot falls (time and cause named; the files of the walk
 up to the fall are written) or it ends without a support foot in the goal.
@@ -66,26 +67,6 @@ def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
     parser.set_defaults(run=run)
 
 
-class _Progress:
-    """A one-line progress bar on stderr, drawn only when stderr is a terminal."""
-
-    def __init__(self, label: str) -> None:
-        self.label = label
-        self.enabled = sys.stderr.isatty()
-
-    def __call__(self, t: float, duration: float) -> None:
-        if not self.enabled:
-            return
-        frac = min(max(t / duration, 0.0), 1.0) if duration > 0 else 1.0
-        bar = "#" * int(30 * frac)
-        sys.stderr.write(f"\r{self.label} [{bar:<30}] {t:6.1f}/{duration:.1f} s")
-        sys.stderr.flush()
-
-    def close(self) -> None:
-        if self.enabled:
-            sys.stderr.write("\n")
-
-
 def _load_plan(args: argparse.Namespace, prepared: Any) -> Any:
     from stairkit.errors import PlanNotFoundError
     from stairkit.planner.footsteps import load_plan
@@ -105,11 +86,14 @@ def run(args: argparse.Namespace) -> int:
     """Run the walk and write its files; return the exit code."""
     import numpy as np
 
-    from stairkit.cli.pipeline import prepare_world
+    from stairkit.cli.pipeline import prepare_world, walk_stages
     from stairkit.errors import InputError, SimulationError
     from stairkit.export.atomic import AtomicOutput
+    from stairkit.export.plan_files import write_footsteps_json
     from stairkit.export.plot_gait import draw_gait
+    from stairkit.export.plot_plan import draw_world_plan
     from stairkit.export.replay_files import write_replay_npz, write_trajectory_ply
+    from stairkit.progress import current
     from stairkit.sim import run_walk
 
     if args.base_noise < 0:
@@ -127,7 +111,7 @@ def run(args: argparse.Namespace) -> int:
     clock = time.perf_counter()
     plan = _load_plan(args, prepared)
     timings["plan"] = time.perf_counter() - clock
-    progress = _Progress(f"{world.name} ({args.mode})")
+    progress = walk_stages(args.mode)
     try:
         outcome = run_walk(prepared, plan, mode=args.mode, base_noise=args.base_noise,
                            progress=progress)
@@ -138,10 +122,15 @@ def run(args: argparse.Namespace) -> int:
     goal = np.asarray(world.goal.center, dtype=np.float64)
     metrics = _metrics(result, plan, timings, outcome.reached_goal, outcome.error)
     folder = output_dir(args, world.name)
+    current().begin("writing", what=f"{folder}/")
     with AtomicOutput(folder) as out:
         write_replay_npz(out.path("replay.npz"), outcome.walk.mjcf, result, metrics)
         write_trajectory_ply(out.path("trajectory.ply"), result)
-        draw_gait(out.path("gait.png"), gait, robot.foot_size, title=world.name)
+        write_footsteps_json(out.path("footsteps.json"), plan)
+        draw_world_plan(out.path("plan.png"), plan, prepared.emap, world, robot.foot_size)
+        draw_gait(out.path("gait.png"), gait, robot.foot_size, title=world.name,
+                  emap=prepared.emap)
+    current().record(world=world.name, output=str(folder), **metrics)
     print(_summary(world.name, result, metrics, folder))
     if outcome.error is not None:
         raise outcome.error

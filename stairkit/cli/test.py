@@ -20,6 +20,7 @@ from stairkit.cli.common import RawFormatter
 from stairkit.cli.pipeline import Prepared, plan_prepared, prepare_world
 from stairkit.errors import InputError, StairkitError
 from stairkit.export import atomic_write_text
+from stairkit.progress import current
 
 __all__ = ["Check", "WorldReport", "add_parser", "run", "check_world"]
 
@@ -168,6 +169,8 @@ def run(args: argparse.Namespace) -> int:
         if not report.checks:
             print("  no expectations")
     failed = [r.world for r in reports if not r.passed]
+    current().record(passed=len(reports) - len(failed), failed=len(failed),
+                     worlds=[asdict(r) | {"passed": r.passed} for r in reports])
     print(f"{len(reports) - len(failed)} passed, {len(failed)} failed")
     if args.report is not None:
         doc = {"worlds": [asdict(r) | {"passed": r.passed} for r in reports]}

@@ -21,8 +21,9 @@ __all__ = [
     "BUILD_FILES", "BuildSummary", "terrain_points", "write_terrain_ply", "write_build_files",
 ]
 
-#: Files written by ``stairkit build``, in writing order.
-BUILD_FILES = ("elevation.npz", "clearance.npz", "scene.xml", "elevation.png", "terrain.ply")
+#: Files written by ``stairkit build``, in writing order (the data files first, the picture
+#: last).
+BUILD_FILES = ("elevation.npz", "clearance.npz", "scene.xml", "terrain.ply", "elevation.png")
 
 
 @dataclass(frozen=True)
@@ -142,6 +143,8 @@ def write_build_files(
     out.path("scene.xml").write_text(scene.xml, encoding="utf-8")
     lap("scene.xml")
     levels = HeightColors(np.asarray(scene.levels, dtype=np.float64))
+    n_points = write_terrain_ply(out.path("terrain.ply"), heights, origin, resolution, levels)
+    lap("terrain.ply")
     feet = None
     support = None
     if scene.feet is not None:
@@ -155,11 +158,9 @@ def write_build_files(
         clearance=np.asarray(clearance.clearance), feet=feet, support=support,
         foot_size=tuple(robot.foot_size) if robot is not None else (0.25, 0.13),
         goal=(tuple(world.goal.center), float(world.goal.radius)), title=str(world.name),
-        levels=levels,
+        levels=levels, patches=world.patches,
     )
     lap("elevation.png")
-    n_points = write_terrain_ply(out.path("terrain.ply"), heights, origin, resolution, levels)
-    lap("terrain.ply")
     return BuildSummary(
         nx=heights.shape[1], ny=heights.shape[0], n_finite=n_points,
         n_heights=int(levels.levels.size), n_boxes=scene.n_boxes, seconds=seconds,

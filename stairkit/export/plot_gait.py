@@ -2,12 +2,14 @@
 
 Left: x, y and z of the CoM and the ZMP against time, with the world-axis extent of the
 moving box (its rotated footprint projected on the axis) shaded. Right: top view of the
-soles, the ZMP and the CoM paths. Measured signals (a simulation) may be overlaid.
+soles, the ZMP and the CoM paths over the terrain (when the map is given, drawn as in
+``plan.png``). Measured signals (a simulation) may be overlaid.
 """
 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import matplotlib
 
@@ -20,7 +22,14 @@ from stairkit.errors import ExportError  # noqa: E402
 from stairkit.gait.balance import sole_corners  # noqa: E402
 from stairkit.gait.gait import Gait  # noqa: E402
 
-__all__ = ["box_axis_extent", "draw_gait"]
+__all__ = ["LEGEND", "box_axis_extent", "draw_gait"]
+
+#: Legend and colour-bar labels of ``gait.png``.
+LEGEND = {
+    "box": "moving box", "zmp": "ZMP", "com": "CoM", "box_centre": "box centre",
+    "terrain": "terrain height [m] (white, hatched: hole)",
+    "top": "top view (soles: left blue, right red)",
+}
 
 _COM, _ZMP, _BOX = "#1f5fd6", "#d62728", "#f2c14e"
 _FEET = {"left": "#1f5fd6", "right": "#d62728"}
@@ -35,7 +44,7 @@ def box_axis_extent(box_yaw: np.ndarray, box_size: np.ndarray) -> np.ndarray:
 
 
 def draw_gait(path: Path | str, gait: Gait, foot_size: tuple[float, float], title: str = "",
-              measured: dict[str, np.ndarray] | None = None) -> None:
+              measured: dict[str, np.ndarray] | None = None, emap: Any | None = None) -> None:
     """Write ``gait.png``.
 
     Args:
@@ -45,6 +54,8 @@ def draw_gait(path: Path | str, gait: Gait, foot_size: tuple[float, float], titl
         title: Figure title.
         measured: Optional ``time`` (T',), ``com`` and ``zmp`` (T', 3) of a simulation,
             drawn dashed over the references.
+        emap: Elevation map (``heights``, ``origin``, ``resolution``) drawn under the top
+            view, or None.
 
     Raises:
         ExportError: If the file cannot be written.
@@ -57,7 +68,7 @@ def draw_gait(path: Path | str, gait: Gait, foot_size: tuple[float, float], titl
         ax = fig.add_subplot(grid[axis, 0])
         lo = gait.box_center[:, axis] - extent[:, axis]
         hi = gait.box_center[:, axis] + extent[:, axis]
-        ax.fill_between(t, lo, hi, color=_BOX, alpha=0.6, lw=0, label="moving box")
+        ax.fill_between(t, lo, hi, color=_BOX, alpha=0.6, lw=0, label=LEGEND["box"])
         ax.plot(t, gait.zmp[:, axis], color=_ZMP, lw=1.2, label="ZMP")
         ax.plot(t, gait.com[:, axis], color=_COM, lw=1.2, label="CoM")
         if measured is not None:
@@ -72,6 +83,8 @@ def draw_gait(path: Path | str, gait: Gait, foot_size: tuple[float, float], titl
         if axis == 2:
             ax.set_xlabel("time [s]")
     top = fig.add_subplot(grid[:, 1])
+    if emap is not None:
+        _terrain_under(top, emap, gait)
     timeline = gait.timeline
     for pose, foot in zip(timeline.poses, timeline.plan.feet()):
         corners = sole_corners(pose[:3], float(pose[3]), foot_size)[:, :2]
@@ -87,7 +100,7 @@ def draw_gait(path: Path | str, gait: Gait, foot_size: tuple[float, float], titl
     top.set_ylabel("y [m]")
     top.grid(alpha=0.3)
     top.legend(loc="best", fontsize=8)
-    top.set_title("top view (soles: left blue, right red)", fontsize=9)
+    top.set_title(LEGEND["top"], fontsize=9)
     solve_ms = 1e3 * np.median(gait.qp_solve_s)
     fig.suptitle(f"{title}  IS-MPC ({gait.method}): {t[-1]:.1f} s, median tick {solve_ms:.3f} ms,"
                  f" v_max {gait.v_max:.2f} m/s".strip())
@@ -97,3 +110,25 @@ def draw_gait(path: Path | str, gait: Gait, foot_size: tuple[float, float], titl
         raise ExportError(f"{path}: cannot write gait picture: {exc.strerror}") from exc
     finally:
         plt.close(fig)
+
+
+def _terrain_under(ax: Any, emap: Any, gait: Gait) -> None:
+    """Draw the part of the elevation map around the walk under the top view."""
+    from stairkit.export.plot_plan import draw_terrain, height_colorbar
+    from stairkit.scene.colors import HeightColors
+
+    heights = np.asarray(emap.heights)
+    res = float(emap.resolution)
+    ox, oy = float(emap.origin[0]), float(emap.origin[1])
+    xy = np.concatenate([gait.com[:, :2], gait.zmp[:, :2]])
+    lo, hi = xy.min(axis=0) - 0.6, xy.max(axis=0) + 0.6
+    ix0 = int(np.clip(np.floor((lo[0] - ox) / res), 0, heights.shape[1] - 1))
+    ix1 = int(np.clip(np.ceil((hi[0] - ox) / res), ix0 + 1, heights.shape[1]))
+    iy0 = int(np.clip(np.floor((lo[1] - oy) / res), 0, heights.shape[0] - 1))
+    iy1 = int(np.clip(np.ceil((hi[1] - oy) / res), iy0 + 1, heights.shape[0]))
+    extent = (ox + ix0 * res, ox + ix1 * res, oy + iy0 * res, oy + iy1 * res)
+    window = heights[iy0:iy1, ix0:ix1]
+    levels = HeightColors.from_heights(window)
+    image = draw_terrain(ax, window, extent, levels, alpha=0.45)
+    height_colorbar(ax, image, levels, LEGEND["terrain"], location="bottom", fraction=0.04,
+                    pad=0.06)

@@ -1,4 +1,8 @@
-"""Top-view pictures of maps (``elevation.png``): heights, clearance, start feet, goal."""
+"""Top-view pictures of maps (``elevation.png``): heights, clearance, start feet, goal.
+
+The left panel names each named patch at the middle of its bounds (as the picture of
+docs/worlds.md); the legend strings are :data:`LEGEND` (docs/worlds.md quotes them).
+"""
 
 from __future__ import annotations
 
@@ -10,10 +14,23 @@ import numpy as np
 
 from stairkit.scene.colors import HeightColors
 
-__all__ = ["MAX_PLOT_CELLS", "downsample_for_plot", "plot_elevation_png"]
+__all__ = ["LEGEND", "MAX_NAMED_PATCHES", "MAX_PLOT_CELLS", "downsample_for_plot",
+           "plot_elevation_png"]
 
 #: Longest side of a plotted grid [cells]; larger maps are strided down to it.
 MAX_PLOT_CELLS = 1200
+#: At most this many patch names are written (the largest patches first).
+MAX_NAMED_PATCHES = 40
+#: Every legend and colour-bar label of ``elevation.png``.
+LEGEND = {
+    "height": "height [m] (white: hole)",
+    "clearance": "clearance [m]",
+    "left": "left sole (blue)",
+    "right": "right sole (red)",
+    "support": "filled: initial support foot",
+    "goal": "goal disc (gold)",
+}
+_FOOT_COLOURS = {"left": "tab:blue", "right": "tab:red"}
 
 
 def downsample_for_plot(grid: np.ndarray) -> tuple[np.ndarray, int]:
@@ -55,7 +72,8 @@ def plot_elevation_png(
     goal: tuple[Sequence[float], float] | None = None,
     title: str = "",
     levels: HeightColors | None = None,
-) -> None:
+    patches: Sequence[object] = (),
+) -> list[str]:
     """Write the top view of an elevation map, with clearance in a second panel.
 
     Args:
@@ -70,6 +88,11 @@ def plot_elevation_png(
         goal: ``((x, y), radius)`` of the goal region, or ``None``.
         title: Figure title (the world's name).
         levels: The map's colour scale (computed from ``heights`` if ``None``).
+        patches: The world's patches (``name`` and ``shape.bounds()``); named ones are
+            labelled on the elevation panel.
+
+    Returns:
+        The legend and colour-bar labels drawn (values of :data:`LEGEND`).
     """
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -89,7 +112,8 @@ def plot_elevation_png(
     shown, _ = downsample_for_plot(heights)
     image = axes[0].imshow(np.ma.masked_invalid(shown), origin="lower", extent=extent,
                            cmap=cmap, norm=norm, interpolation="nearest")
-    bar = fig.colorbar(image, ax=axes[0], label="height [m] (white: hole)", shrink=0.9)
+    bar = fig.colorbar(image, ax=axes[0], label=LEGEND["height"], shrink=0.9)
+    drawn = [LEGEND["height"]]
     if ticks is not None:
         bar.set_ticks([float(t) for t in ticks])
         bar.set_ticklabels([f"{t:g}" for t in ticks])
@@ -98,7 +122,8 @@ def plot_elevation_png(
         shown_c, _ = downsample_for_plot(clearance)
         image_c = axes[1].imshow(shown_c, origin="lower", extent=extent, cmap="magma",
                                  interpolation="nearest")
-        fig.colorbar(image_c, ax=axes[1], label="clearance [m]", shrink=0.9)
+        fig.colorbar(image_c, ax=axes[1], label=LEGEND["clearance"], shrink=0.9)
+        drawn.append(LEGEND["clearance"])
         axes[1].set_title("clearance")
     for ax in axes:
         ax.set_xlabel("x [m]")
@@ -108,7 +133,47 @@ def plot_elevation_png(
             (gx, gy), radius = goal
             ax.add_patch(Circle((gx, gy), radius, fill=False, edgecolor="gold", linewidth=2.0))
             ax.plot([gx], [gy], marker="+", color="gold")
-        for side, colour in (("left", "tab:blue"), ("right", "tab:red")):
+        for side, colour in _FOOT_COLOURS.items():
             if feet is not None and side in feet:
                 _draw_foot(ax, feet[side], foot_size, side == support, colour)
+    _name_patches(axes[0], patches, extent)
+    from matplotlib.patches import Patch as LegendPatch
+
+    handles = [LegendPatch(facecolor="none", edgecolor=_FOOT_COLOURS["left"],
+                           label=LEGEND["left"]),
+               LegendPatch(facecolor="none", edgecolor=_FOOT_COLOURS["right"],
+                           label=LEGEND["right"]),
+               LegendPatch(facecolor="grey", edgecolor="grey", label=LEGEND["support"])]
+    if goal is not None:
+        handles.append(LegendPatch(facecolor="none", edgecolor="gold", label=LEGEND["goal"]))
+    fig.legend(handles=handles, loc="outside lower center", ncol=len(handles), fontsize=7,
+               frameon=False)
+    drawn += [str(h.get_label()) for h in handles]
     fig.savefig(str(path), format="png")
+    return drawn
+
+
+def _name_patches(ax: object, patches: Sequence[object],
+                  extent: tuple[float, float, float, float]) -> None:
+    """Write each named patch's name at the middle of its bounds, largest patches first.
+
+    Floors (a patch covering half the map or more) are not named: their middle would sit
+    on the patches painted over them.
+    """
+    import matplotlib.patheffects as effects
+
+    named = []
+    for patch in patches:
+        name = getattr(patch, "name", None)
+        shape = getattr(patch, "shape", None)
+        if not name or shape is None:
+            continue
+        x0, y0, x1, y1 = shape.bounds()
+        if (x1 - x0) * (y1 - y0) >= 0.5 * (extent[1] - extent[0]) * (extent[3] - extent[2]):
+            continue
+        named.append(((x1 - x0) * (y1 - y0), name, 0.5 * (x0 + x1), 0.5 * (y0 + y1)))
+    named.sort(key=lambda item: -item[0])
+    outline = [effects.withStroke(linewidth=1.8, foreground="black")]
+    for _, name, x, y in named[:MAX_NAMED_PATCHES]:
+        ax.text(x, y, name, ha="center", va="center", fontsize=6, color="white",  # type: ignore[attr-defined]
+                path_effects=outline, clip_on=True)

@@ -1,8 +1,11 @@
 """``plan.png``: top view of a footstep plan over the elevation map.
 
-Footsteps are drawn as oriented sole rectangles (left and right in two colours), swing
-apexes as dots coloured by apex height, the search tree as faint support-to-parent
-segments, the start stance and the goal disc on top.
+The terrain is drawn with the map's height colours (:class:`~stairkit.scene.HeightColors`:
+one colour per distinct height, so 8 cm treads and 1.2 m walls differ), thin outlines where
+the height changes, and holes white with a hatch. Footsteps are drawn as oriented sole
+rectangles (left and right in two colours), swing apexes as dots coloured by apex height,
+the search tree as faint support-to-parent segments, the start stance and the goal disc on
+top. The legend strings are :data:`LEGEND` (docs/planner.md quotes them).
 """
 
 from __future__ import annotations
@@ -17,12 +20,27 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection, PatchCollection  # noqa: E402
 from matplotlib.patches import Circle, Polygon  # noqa: E402
+from matplotlib.patches import Patch as LegendPatch  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
 
 from stairkit.errors import ExportError  # noqa: E402
+from stairkit.export.plot_map import downsample_for_plot  # noqa: E402
+from stairkit.scene.colors import HeightColors  # noqa: E402
 
-__all__ = ["draw_plan", "sole_corners"]
+__all__ = ["LEGEND", "draw_plan", "draw_terrain", "draw_world_plan", "height_colorbar",
+           "sole_corners"]
 
 _LEFT_COLOUR, _RIGHT_COLOUR = "#1f5fd6", "#d62728"
+#: Every legend and colour-bar label of ``plan.png``.
+LEGEND = {
+    "height": "height [m] (white, hatched: hole)",
+    "apex": "swing apex h [m]",
+    "left": "left sole",
+    "right": "right sole",
+    "start": "start stance (black outline)",
+    "goal": "goal disc (gold)",
+    "hole": "hole",
+}
 
 
 def sole_corners(x: float, y: float, yaw: float, length: float, width: float) -> np.ndarray:
@@ -33,11 +51,56 @@ def sole_corners(x: float, y: float, yaw: float, length: float, width: float) ->
     return local @ rot.T + np.array([x, y])
 
 
-def _terrain_image(heights: np.ndarray) -> np.ndarray:
-    """Heights with holes masked, for imshow."""
-    image = np.array(heights, dtype=np.float64)
-    image[~np.isfinite(image)] = np.nan
-    return np.ma.masked_invalid(image)
+def draw_terrain(ax: Any, heights: np.ndarray, extent: tuple[float, float, float, float],
+                 levels: HeightColors | None = None, alpha: float = 0.85) -> Any:
+    """Draw an elevation map on ``ax``: height colours, outlines, hatched white holes.
+
+    Args:
+        ax: Matplotlib axes.
+        heights: Elevation map (ny, nx) [m]; holes ``-inf``, unknown ``NaN``.
+        extent: (xmin, xmax, ymin, ymax) [m] of the grid.
+        levels: Colour scale (default: from ``heights``).
+        alpha: Opacity of the colours.
+
+    Returns:
+        The image (for a colour bar).
+    """
+    shown, _ = downsample_for_plot(np.asarray(heights))
+    colours = levels if levels is not None else HeightColors.from_heights(shown)
+    cmap, norm, _ = colours.matplotlib_scale()
+    finite = np.isfinite(shown)
+    image = ax.imshow(np.ma.masked_invalid(np.where(finite, shown, np.nan)), origin="lower",
+                      extent=extent, cmap=cmap, norm=norm, interpolation="nearest", alpha=alpha,
+                      zorder=0)
+    ny, nx = shown.shape
+    xs = np.linspace(extent[0], extent[1], nx + 1)
+    ys = np.linspace(extent[2], extent[3], ny + 1)
+    centres_x, centres_y = 0.5 * (xs[1:] + xs[:-1]), 0.5 * (ys[1:] + ys[:-1])
+    if finite.any() and colours.levels.size > 1:
+        rank = np.where(finite, np.searchsorted(colours.levels, np.where(finite, shown, 0.0)),
+                        -1).astype(float)
+        ax.contour(centres_x, centres_y, rank, levels=np.arange(-0.5, colours.levels.size),
+                   colors="black", linewidths=0.35, alpha=0.55, zorder=1)
+    if not finite.all():
+        ax.contourf(centres_x, centres_y, (~finite).astype(float), levels=[0.5, 1.5],
+                    colors="none", hatches=["////"], zorder=1)
+    return image
+
+
+def height_colorbar(ax: Any, image: Any, levels: HeightColors, label: str, **kwargs: Any) -> Any:
+    """Colour bar of a :func:`draw_terrain` image: one tick per level when discrete.
+
+    Tick labels of close levels never overlap: the discrete bar gives each level the same
+    length whatever the height gaps, and a linear bar picks at most 6 ticks.
+    """
+    bar = ax.figure.colorbar(image, ax=ax, label=label, **kwargs)
+    if levels.discrete:
+        bar.set_ticks([float(t) for t in levels.levels])
+        bar.set_ticklabels([f"{t:g}" for t in levels.levels])
+    else:
+        bar.locator = MaxNLocator(nbins=6)
+        bar.update_ticks()
+    return bar
 
 
 def draw_plan(path: Path | str, heights: np.ndarray, origin: tuple[float, float],
@@ -66,10 +129,9 @@ def draw_plan(path: Path | str, heights: np.ndarray, origin: tuple[float, float]
     extent = (origin[0], origin[0] + nx * resolution, origin[1], origin[1] + ny * resolution)
     aspect = (extent[3] - extent[2]) / max(extent[1] - extent[0], 1e-9)
     fig, ax = plt.subplots(figsize=(9.0, max(3.0, min(12.0, 9.0 * aspect)) + 0.6))
-    cmap = matplotlib.colormaps["Greys"].with_extremes(bad="#202020")
-    shown = ax.imshow(_terrain_image(heights), origin="lower", extent=extent, cmap=cmap,
-                      interpolation="nearest", alpha=0.8)
-    fig.colorbar(shown, ax=ax, fraction=0.035, pad=0.02, label="height [m] (black: hole)")
+    levels = HeightColors.from_heights(heights)
+    shown = draw_terrain(ax, heights, extent, levels)
+    height_colorbar(ax, shown, levels, LEGEND["height"], fraction=0.035, pad=0.02)
     if tree is not None and len(tree.support):
         segments = np.stack([tree.parent_support[:, :2], tree.support[:, :2]], axis=1)
         ax.add_collection(LineCollection(list(segments), colors="#2ca02c", linewidths=0.3,
@@ -90,11 +152,17 @@ def draw_plan(path: Path | str, heights: np.ndarray, origin: tuple[float, float]
             apex = np.array([s.apex for s in plan.swings])
             dots = ax.scatter(tops[:, 0], tops[:, 1], c=apex, s=10, cmap="viridis", zorder=6,
                               vmin=0.0, vmax=max(float(apex.max()), 1e-3))
-            fig.colorbar(dots, ax=ax, location="bottom", fraction=0.04, pad=0.08,
-                         label="swing apex h [m]")
-    ax.plot([], [], "s", color=_LEFT_COLOUR, label="left")
-    ax.plot([], [], "s", color=_RIGHT_COLOUR, label="right")
-    ax.legend(loc="upper right", fontsize=8)
+            apex_bar = fig.colorbar(dots, ax=ax, location="bottom", fraction=0.04, pad=0.08,
+                                    label=LEGEND["apex"])
+            apex_bar.locator = MaxNLocator(nbins=5)
+            apex_bar.update_ticks()
+    handles = [LegendPatch(facecolor=_LEFT_COLOUR, edgecolor="black", label=LEGEND["left"]),
+               LegendPatch(facecolor=_RIGHT_COLOUR, edgecolor="black", label=LEGEND["right"]),
+               LegendPatch(fill=False, edgecolor="black", label=LEGEND["start"]),
+               LegendPatch(facecolor="#ffd700", edgecolor="#8a7400", label=LEGEND["goal"]),
+               LegendPatch(facecolor="white", edgecolor="black", hatch="////",
+                           label=LEGEND["hole"])]
+    ax.legend(handles=handles, loc="upper right", fontsize=7, framealpha=0.85)
     ax.set_xlim(extent[0], extent[1])
     ax.set_ylim(extent[2], extent[3])
     ax.set_aspect("equal")
@@ -107,3 +175,24 @@ def draw_plan(path: Path | str, heights: np.ndarray, origin: tuple[float, float]
         raise ExportError(f"{path}: cannot write plan image: {exc.strerror}") from exc
     finally:
         plt.close(fig)
+
+
+def draw_world_plan(path: Path | str, plan: Any, emap: Any, world: Any,
+                    foot_size: tuple[float, float], tree: Any | None = None,
+                    title: str = "") -> None:
+    """``plan.png`` of a plan in its world (start stance and goal from the world).
+
+    Args:
+        path: PNG path.
+        plan: The :class:`~stairkit.planner.FootstepPlan` (walked or planned).
+        emap: Elevation map (``heights``, ``origin``, ``resolution``).
+        world: The :class:`~stairkit.world.World` (``start``, ``goal``, ``name``).
+        foot_size: Sole (length, width) [m].
+        tree: Search tree drawing, or None.
+        title: Figure title (default: the world's name and the step count).
+    """
+    start = [(foot, *getattr(world.start, foot)) for foot in ("left", "right")]
+    draw_plan(path, np.asarray(emap.heights), (float(emap.origin[0]), float(emap.origin[1])),
+              float(emap.resolution), foot_size, plan, tree, tuple(world.goal.center),
+              float(world.goal.radius), start,
+              title or f"{world.name}: {plan.n_steps} steps")

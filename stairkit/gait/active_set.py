@@ -14,7 +14,11 @@ four precomputed arrays (``Hinv``, ``G = delta H^-1 L^T``, ``M = delta L G``, an
 stability products); only the box directions ``d_{i,j}`` (the yaw) change per tick. Each
 iteration of the dual method then costs a small Schur-complement solve of the size of the
 active set. The same function runs compiled (numba) and as plain Python
-(``solve_group.py_func``), its readable twin.
+(``solve_group.py_func``), its readable twin. The Schur systems are solved by
+:func:`solve_small` (Gaussian elimination with partial pivoting, as LAPACK's ``gesv``) and
+the short dot products are written out: numba's ``np.linalg.solve`` and BLAS bindings
+cost more compile time (about 11 s of CPU on a cold cache) than the whole rest of the
+kernel, for systems of a few rows.
 """
 
 from __future__ import annotations
@@ -22,7 +26,8 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-__all__ = ["solve_group", "STATUS_OPTIMAL", "STATUS_INFEASIBLE", "STATUS_MAX_ITER"]
+__all__ = ["solve_group", "solve_small", "STATUS_OPTIMAL", "STATUS_INFEASIBLE",
+           "STATUS_MAX_ITER"]
 
 STATUS_OPTIMAL = 0
 STATUS_INFEASIBLE = 1
@@ -32,12 +37,49 @@ _BOX, _VEL = 0, 1
 
 
 @numba.njit(cache=True)
+def solve_small(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Solve ``a x = b`` for a small square ``a`` by elimination with partial pivoting.
+
+    Raises:
+        numpy.linalg.LinAlgError: If a pivot is exactly zero (a singular matrix).
+    """
+    n = b.shape[0]
+    m = a.copy()
+    x = b.copy()
+    for k in range(n):
+        p = k
+        for i in range(k + 1, n):
+            if abs(m[i, k]) > abs(m[p, k]):
+                p = i
+        if m[p, k] == 0.0:
+            raise np.linalg.LinAlgError("Matrix is singular to machine precision.")
+        if p != k:
+            for j in range(n):
+                m[k, j], m[p, j] = m[p, j], m[k, j]
+            x[k], x[p] = x[p], x[k]
+        for i in range(k + 1, n):
+            factor = m[i, k] / m[k, k]
+            for j in range(k, n):
+                m[i, j] -= factor * m[k, j]
+            x[i] -= factor * x[k]
+    for i in range(n - 1, -1, -1):
+        total = x[i]
+        for j in range(i + 1, n):
+            total -= m[i, j] * x[j]
+        x[i] = total / m[i, i]
+    return x
+
+
+@numba.njit(cache=True)
 def _normal_dot(kind1: int, i1: int, j1: int, s1: float, kind2: int, i2: int, j2: int,
                 s2: float, dirs: np.ndarray, hinv: np.ndarray, g: np.ndarray,
                 m: np.ndarray) -> float:
     """``n1^T H^-1 n2`` of two inequality rows (box: sample i, local axis j; vel: l, axis)."""
     if kind1 == _BOX and kind2 == _BOX:
-        return s1 * s2 * np.dot(dirs[i1, j1], dirs[i2, j2]) * m[i1, i2]
+        dot = 0.0
+        for k in range(dirs.shape[2]):
+            dot += dirs[i1, j1, k] * dirs[i2, j2, k]
+        return s1 * s2 * dot * m[i1, i2]
     if kind1 == _VEL and kind2 == _VEL:
         return s1 * s2 * hinv[i1, i2] if j1 == j2 else 0.0
     if kind1 == _BOX:  # box (i1, j1) with velocity of variable i2 on axis j2
@@ -125,7 +167,10 @@ def solve_group(hinv: np.ndarray, g: np.ndarray, m: np.ndarray, a: np.ndarray,
     u = u_free.copy()
     lam_eq = np.zeros(n_axes)
     for k in range(n_axes):
-        lam_eq[k] = (np.dot(a, u_free[k]) - b_eq[k]) / a_h_a
+        a_u = 0.0
+        for i in range(c):
+            a_u += a[i] * u_free[k, i]
+        lam_eq[k] = (a_u - b_eq[k]) / a_h_a
         u[k] -= lam_eq[k] * h_a
     cap = 4 * c * n_axes + 8
     kinds = np.zeros(cap, dtype=np.int64)
@@ -163,7 +208,7 @@ def solve_group(hinv: np.ndarray, g: np.ndarray, m: np.ndarray, a: np.ndarray,
                     s_mat[n_axes + r2, n_axes + r1] = v
                 rhs[n_axes + r1] = _normal_dot(kinds[r1], idx_i[r1], idx_j[r1], signs[r1],
                                                kp, ip, jp, sp, dirs, hinv, g, m)
-            r = np.linalg.solve(s_mat, rhs)
+            r = solve_small(s_mat, rhs)
             # Primal direction z = H^-1 (n_p - N r).
             z = np.zeros((n_axes, c))
             _add_hinv_normal(z, 1.0, kp, ip, jp, sp, dirs, hinv, g)

@@ -20,7 +20,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial import ConvexHull
 
 from stairkit.gait.gait import Gait
 
@@ -73,6 +72,8 @@ def cone_margin(apex: np.ndarray, base: np.ndarray, points: np.ndarray) -> np.nd
     def project(p: np.ndarray) -> np.ndarray:
         depth = apex[2] - p[:, 2]
         return (p[:, :2] - apex[:2]) / depth[:, None]
+
+    from scipy.spatial import ConvexHull
 
     hull = ConvexHull(project(base))
     eq = hull.equations  # rows (n_x, n_y, offset), unit normals pointing out

@@ -3,17 +3,21 @@
 Decision variables: the ZMP positions ``p_z^{k+i}``, i = 1..C (``p_z^k`` is fixed by the
 previous input); the ZMP velocities ``u_i = (p_z^{k+i+1} - p_z^{k+i}) / delta`` are the
 input of model (10), constant over delta. Everything that changes from tick to tick is a
-cvxpy :class:`~cvxpy.Parameter`, so the problem is canonicalized once (DPP).
+cvxpy :class:`~cvxpy.Parameter`, so the problem is canonicalized once (DPP). cvxpy is
+imported when a problem is built (seconds of imports that the fast path never needs).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-import cvxpy as cp
 import numpy as np
 
 from stairkit.gait.schedule import MpcSchedule, TickData
+
+if TYPE_CHECKING:
+    import cvxpy as cp
 
 __all__ = ["CvxpyMpc", "build_mpc", "solve_mpc", "stability_rhs", "SOLVER_OPTIONS"]
 
@@ -62,6 +66,8 @@ def build_mpc(schedule: MpcSchedule) -> CvxpyMpc:
     fixed by the previous input, so the position terms and (19) run over samples k+1..k+C).
     Constraints: (14) (one row per axis), (16) ``|u_i| <= v_max`` and (19) in the box frame.
     """
+    import cvxpy as cp
+
     c, delta = schedule.horizon, schedule.delta
     half = schedule.box_size / 2.0
     p_next = cp.Variable((c, 3), name="zmp")              # p_z^{k+1} .. p_z^{k+C}
@@ -115,6 +121,8 @@ def solve_mpc(mpc: CvxpyMpc, schedule: MpcSchedule, k: int, com: np.ndarray,
     Raises:
         GaitError: If the QP is infeasible or the solver fails (step and time named).
     """
+    import cvxpy as cp
+
     data = schedule.tick(k)
     mpc.zmp_now.value = np.asarray(zmp, dtype=np.float64)
     mpc.box_center.value = data.box_center

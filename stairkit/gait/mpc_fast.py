@@ -18,7 +18,7 @@ from stairkit.gait.active_set import STATUS_INFEASIBLE, STATUS_OPTIMAL, solve_gr
 from stairkit.gait.mpc_cvxpy import stability_rhs
 from stairkit.gait.schedule import MpcSchedule
 
-__all__ = ["FastMpc", "condensed_matrices"]
+__all__ = ["FastMpc", "KERNELS", "condensed_matrices", "warm_up"]
 
 #: Feasibility tolerance of the kernel [m, m/s].
 TOLERANCE = 1e-10
@@ -57,8 +57,12 @@ def _solve_tick(hinv: np.ndarray, g: np.ndarray, m: np.ndarray, a: np.ndarray,
     """One tick: unconstrained minimizers, then the (x, y) group and the z group."""
     c = center.shape[0]
     u_free = np.empty((3, c))
-    for k in range(3):
-        u_free[k] = beta * (g @ (center[:, k] - zmp[k]))
+    for k in range(3):  # beta * g @ (center[:, k] - zmp[k]), written out (no BLAS binding)
+        for i in range(c):
+            total = 0.0
+            for j in range(c):
+                total += g[i, j] * (center[j, k] - zmp[k])
+            u_free[k, i] = beta * total
     b_eq = rhs - a0 * zmp
     dirs = np.empty((c, 2, 2))
     cos, sin = np.cos(yaw), np.sin(yaw)
@@ -75,6 +79,23 @@ def _solve_tick(hinv: np.ndarray, g: np.ndarray, m: np.ndarray, a: np.ndarray,
     u[:2] = u_xy
     u[2:] = u_z
     return u, max(status_xy, status_z), it_xy + it_z
+
+
+def warm_up() -> None:
+    """Compile (or load from the numba cache) the tick kernel on a two-sample problem.
+
+    Only the argument types matter to numba, so the tiny problem compiles the same
+    machine code as a real walk; callers time this apart from the walk.
+    """
+    c = 2
+    eye = np.eye(c)
+    ones = np.ones(c)
+    _solve_tick(eye, eye, eye, ones, ones, ones, 1.0, 1.0, 1.0, np.zeros(3), np.zeros(3),
+                np.zeros((c, 3)), np.zeros(c), np.ones(3), 1.0, 0.01, TOLERANCE, 10)
+
+
+#: The numba kernels a walk compiles (entry points; their callees compile with them).
+KERNELS = (_solve_tick,)
 
 
 class FastMpc:

@@ -5,7 +5,10 @@ the nearest obstacle cell centre (``free == False``), ``+inf`` where there is no
 kernel is the separable algorithm of Felzenszwalb and Huttenlocher ("Distance Transforms of
 Sampled Functions", Theory of Computing 8, 2012): a two-sweep 1D distance along y, then the
 lower envelope of parabolas along x. :func:`distance_to_obstacles_reference` computes the
-same with :func:`scipy.ndimage.distance_transform_edt`; tests compare the two.
+same with :func:`scipy.ndimage.distance_transform_edt`; tests compare the two. Grids below
+:data:`PARALLEL_MIN_CELLS` go to scipy's transform (compiled C, as fast there on one
+thread) unless ``kernel=True``: a command on an ordinary map then never compiles the
+parallel kernels (about 8 s of CPU on a cold numba cache).
 """
 
 from __future__ import annotations
@@ -92,7 +95,7 @@ def _row_envelopes(g: np.ndarray, resolution: float, row0: int, row1: int, col0:
 
 
 def distance_to_obstacles(free: np.ndarray, resolution: float, rows: slice | None = None,
-                          cols: slice | None = None) -> np.ndarray:
+                          cols: slice | None = None, kernel: bool | None = None) -> np.ndarray:
     """Distance [m] from each cell centre to the nearest obstacle (``free`` False) centre.
 
     Args:
@@ -100,11 +103,15 @@ def distance_to_obstacles(free: np.ndarray, resolution: float, rows: slice | Non
         resolution: Cell side [m].
         rows: Rows of the result wanted (default all); obstacles anywhere in ``free`` count.
         cols: Columns of the result wanted (default all).
+        kernel: Use the numba kernel (True), scipy's transform (False), or the kernel only
+            for grids of at least :data:`PARALLEL_MIN_CELLS` cells (None).
 
     Returns:
         float32 ``[rows, cols]`` block; 0 on obstacles, ``+inf`` if there is no obstacle.
     """
     grid = np.ascontiguousarray(free, dtype=np.bool_)
+    if kernel is False or (kernel is None and grid.size < PARALLEL_MIN_CELLS):
+        return distance_to_obstacles_reference(grid, resolution, rows, cols)
     row0, row1, _ = (rows or slice(None)).indices(grid.shape[0])
     col0, col1, _ = (cols or slice(None)).indices(grid.shape[1])
     threads = numba.get_num_threads()

@@ -13,6 +13,7 @@ import numpy as np
 
 from stairkit.errors import InputError
 from stairkit.world.checker import Checker, WorldValidationError
+from stairkit.world.generators import expand_generators
 from stairkit.world.patches import read_events, read_patches
 from stairkit.world.schema import MapSpec, Patch, PlannerOverrides, World, paint_patches
 from stairkit.world.sections import read_expect, read_goal, read_map, read_planner, read_start
@@ -34,7 +35,8 @@ _REQUIRED = {"stairkit": "the format version 1", "name": "a name matching [a-z0-
              "goal": "a mapping with center, radius"}
 _OPTIONAL = {"description": "free text", "robot": "a robot name or folder",
              "planner": "planner overrides", "events": "a list of events",
-             "expect": "expectations"}
+             "expect": "expectations",
+             "generate": "a list of generators: stairs, stones, grid (docs/worlds.md)"}
 
 
 def max_cells_limit(max_cells: int | None = None) -> int:
@@ -132,6 +134,8 @@ def _build(text: str, raw: bytes, source: str, path: Path | None, base_dir: Path
         ck.error(("robot",), f"expected a robot name or folder path, got {robot!r}")
     spec = read_map(ck, ("map",), data["map"], limit) if "map" in data else None
     patches = read_patches(ck, ("patches",), data["patches"]) if "patches" in data else None
+    if "generate" in data:  # parametric layouts, expanded into patches painted after the list
+        patches = expand_generators(ck, ("generate",), data["generate"], patches)
     start = read_start(ck, ("start",), data["start"]) if "start" in data else None
     goal = read_goal(ck, ("goal",), data["goal"]) if "goal" in data else None
     planner = read_planner(ck, ("planner",), data["planner"]) \

@@ -144,15 +144,15 @@ def test_numba_transform_matches_its_scipy_twin() -> None:
     for _ in range(60):
         shape = tuple(rng.integers(1, 50, 2))
         free = rng.random(shape) < rng.uniform(0.5, 1.0)
-        got = distance_to_obstacles(free, 0.03)
+        got = distance_to_obstacles(free, 0.03, kernel=True)
         expected = distance_to_obstacles_reference(free, 0.03)
         assert got.dtype == np.float32
         np.testing.assert_allclose(got, expected, rtol=1e-6, atol=1e-7)
         rows, cols = slice(int(rng.integers(0, shape[0]))), slice(1, None)
-        np.testing.assert_allclose(distance_to_obstacles(free, 0.03, rows, cols),
+        np.testing.assert_allclose(distance_to_obstacles(free, 0.03, rows, cols, kernel=True),
                                    expected[rows, cols], rtol=1e-6, atol=1e-7)
-    assert np.isposinf(distance_to_obstacles(np.ones((3, 3), bool), 1.0)).all()
-    assert (distance_to_obstacles(np.zeros((3, 3), bool), 1.0) == 0).all()
+    assert np.isposinf(distance_to_obstacles(np.ones((3, 3), bool), 1.0, kernel=True)).all()
+    assert (distance_to_obstacles(np.zeros((3, 3), bool), 1.0, kernel=True) == 0).all()
 
 
 def test_npz_round_trip_and_queries(tmp_path: Path) -> None:
