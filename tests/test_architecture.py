@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
-ORDER = ["errors", "world", "robot", "maps", "scene", "planner", "gait", "control", "sim",
-         "export", "cli"]
+ORDER = ["errors", "progress", "world", "robot", "maps", "scene", "planner", "gait", "control",
+         "sim", "export", "cli"]
 PACKAGE = Path(__file__).resolve().parents[1] / "stairkit"
 
 
@@ -38,8 +38,8 @@ def _modules() -> list[Path]:
 def test_imports_flow_one_way(path: Path) -> None:
     rel = path.relative_to(PACKAGE)
     own = rel.parts[0] if len(rel.parts) > 1 else None
-    if own is None:  # stairkit/__init__.py, __main__.py, errors.py
-        own = "cli" if rel.name == "__main__.py" else "errors"
+    if own is None:  # stairkit/__init__.py, __main__.py, errors.py, progress.py
+        own = {"__main__.py": "cli", "progress.py": "progress"}.get(rel.name, "errors")
     assert own in ORDER, f"stairkit/{rel}: package {own!r} is not in the pipeline order"
     for line, module in _imports(path):
         stage = _stage(module)

@@ -16,7 +16,7 @@ Write a starter world file, commented key by key, that builds and plans as it is
   stairs   two flights of stairs joined by a landing (a `generate: stairs` item; its
            layout key makes it an L or a U)
   stones   a field of low stepping stones with height jitter (`generate: stones`)
-  maze     walls with openings and a grid of low tiles (`generate: grid`)
+  maze     walls with a doorway and a grid of low tiles (`generate: grid`)
 
 The world's name is the file name (lower case, [a-z0-9_-]). The file is refused if it
 exists, unless --force. Edit it, then `stairkit build` / `stairkit plan` it.
@@ -70,30 +70,28 @@ planner: {criterion: steps, budget: 5.0, seed: 0}
 
 _STONES = """\
 patches:
-  - name: near                    # where the robot starts
+  - name: floor
     height: 0.0
-    rect: {min: [0.0, 0.0], max: [1.4, 2.0]}
-  - name: far                     # where the goal is
-    height: 0.0
-    rect: {min: [3.0, 0.0], max: [4.4, 2.0]}
+    rect: {min: [0.0, 0.0], max: [4.4, 2.4]}
 generate:
   - stones:
-      name: stone                 # patches stone-ground and stone-<ix>-<iy>
-      min: [1.4, 0.5]             # the field's rectangle [m]
-      max: [3.0, 1.5]
+      name: stone                 # patches stone-<ix>-<iy>
+      min: [1.4, 0.8]             # the field's rectangle [m]
+      max: [3.0, 1.8]
       size: 0.4                   # a stone [m]: one number (square) or [sx, sy]
       gap: 0.1                    # between stones [m]: one number or [gx, gy]
       stagger: false              # true: every other row shifted by half a pitch
       height: 0.06                # mean height [m]
       jitter: 0.03                # uniform height noise +- [m], rounded to the mm
       seed: 0                     # same seed, same field
-      ground: 0.0                 # under the stones: a height, hole, or none (keep what is
-                                  # there); over a hole the robot must step stone to stone
+      ground: none                # under the stones: none (keep the floor), a height, or
+                                  # hole (a true stepping-stone field: the robot must step
+                                  # from stone to stone; plan it with a larger budget)
 start:
-  left: [0.6, 1.125, 0.0]
-  right: [0.6, 0.875, 0.0]
+  left: [0.6, 0.525, 0.0]
+  right: [0.6, 0.275, 0.0]
   support: right
-goal: {center: [3.8, 1.0], radius: 0.35}
+goal: {center: [3.8, 1.3], radius: 0.4}
 planner: {criterion: steps, budget: 5.0, seed: 0}
 """
 
@@ -104,29 +102,29 @@ patches:
     rect: {min: [0.0, 0.0], max: [5.0, 4.0]}
   - name: wall-1                  # 1.2 m walls: never stepped on nor over
     height: 1.2
-    rect: {min: [1.6, 0.0], max: [1.8, 2.8]}
-  - name: wall-2
+    rect: {min: [2.4, 0.0], max: [2.6, 1.4]}
+  - name: wall-2                  # the doorway between the walls is 1.2 m wide
     height: 1.2
-    rect: {min: [3.2, 1.2], max: [3.4, 4.0]}
+    rect: {min: [2.4, 2.6], max: [2.6, 4.0]}
 generate:
   - grid:                         # copies of one patch: tile-<i>-<j>
       name: tile
-      patch: {height: 0.05, rect: {center: [2.25, 0.7], size: [0.5, 0.5]}}
+      patch: {height: 0.05, rect: {center: [3.4, 1.4], size: [0.6, 0.6]}}
       count: [2, 2]               # [nx, ny] copies
-      spacing: [0.6, 0.7]         # [dx, dy] between copies [m]
+      spacing: [0.7, 1.0]         # [dx, dy] between copies [m]
 start:
-  left: [0.6, 1.125, 0.0]
-  right: [0.6, 0.875, 0.0]
+  left: [0.6, 2.125, 0.0]
+  right: [0.6, 1.875, 0.0]
   support: right
-goal: {center: [4.3, 2.0], radius: 0.4}
+goal: {center: [4.4, 2.0], radius: 0.4}
 planner: {criterion: steps, budget: 5.0, seed: 0}
 """
 
 #: Template name -> (description, extent, body).
 TEMPLATES = {
     "stairs": ("two flights of stairs joined by a landing", "[0.0, 0.0, 6.0, 3.0]", _STAIRS),
-    "stones": ("a field of low stepping stones", "[0.0, 0.0, 4.4, 2.0]", _STONES),
-    "maze": ("walls with openings and low tiles", "[0.0, 0.0, 5.0, 4.0]", _MAZE),
+    "stones": ("a field of low stepping stones", "[0.0, 0.0, 4.4, 2.4]", _STONES),
+    "maze": ("two walls with a doorway, low tiles beyond", "[0.0, 0.0, 5.0, 4.0]", _MAZE),
 }
 
 

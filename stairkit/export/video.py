@@ -1,9 +1,10 @@
 """Offscreen video of a replay: one MuJoCo renderer reused, an elevated chase camera, ffmpeg.
 
 :func:`render_video` sets ``qpos`` frame by frame on the model the replay's MJCF builds,
-renders it with one :class:`mujoco.Renderer` (EGL on headless machines, ``MUJOCO_GL``
-honoured; the GL context is made once), optionally lets an ``overlay`` callback draw on
-each frame (a picture-in-picture map, a caption), and pipes raw RGB frames to the ffmpeg
+renders it with one offscreen renderer (one GL context, made once from ``MUJOCO_GL``: EGL
+by default, or OSMesa), optionally lets an ``overlay`` callback draw on each frame (the
+hook for a picture-in-picture map or a caption: ``overlay(index, time_s, rgb)`` edits the
+uint8 frame in place), and pipes raw RGB frames to the ffmpeg
 executable (H.264). The written file is then checked: ffmpeg's exit status, and the frame
 count read back with ffprobe must equal the frames sent.
 
@@ -156,20 +157,65 @@ def count_frames(path: Path | str) -> int | None:
     return int(text)
 
 
-def _renderer(model: Any, width: int, height: int, style: VideoStyle) -> Any:
-    os.environ.setdefault("MUJOCO_GL", "egl")
-    import mujoco
+class _Renderer:
+    """One offscreen GL context, MuJoCo render context and scene, reused for every frame.
 
-    model.vis.global_.offwidth = max(model.vis.global_.offwidth, width)
-    model.vis.global_.offheight = max(model.vis.global_.offheight, height)
-    if not style.quality:
-        model.vis.quality.offsamples = 0
-    try:
-        return mujoco.Renderer(model, height=height, width=width)
-    except Exception as exc:  # GL failures surface as assorted exception types
-        backend = os.environ.get("MUJOCO_GL", "egl")
-        raise ExportError(f"video: MuJoCo cannot render offscreen (MUJOCO_GL={backend}; "
-                          f"install libegl1, or set MUJOCO_GL=osmesa): {exc}") from exc
+    The GL context is created here from ``MUJOCO_GL`` (``egl`` by default, or ``osmesa``),
+    whatever backend ``import mujoco`` picked for its own :class:`mujoco.Renderer`.
+    """
+
+    def __init__(self, model: Any, width: int, height: int, style: VideoStyle) -> None:
+        import mujoco
+
+        model.vis.global_.offwidth = max(model.vis.global_.offwidth, width)
+        model.vis.global_.offheight = max(model.vis.global_.offheight, height)
+        if not style.quality:
+            model.vis.quality.offsamples = 0
+        backend = os.environ.get("MUJOCO_GL", "egl").lower() or "egl"
+        try:
+            if backend == "osmesa":
+                from mujoco.osmesa import GLContext
+            else:
+                from mujoco.egl import GLContext
+            self._gl = GLContext(model.vis.global_.offwidth, model.vis.global_.offheight)
+            self._gl.make_current()
+            self._context = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_100)
+        except Exception as exc:  # GL failures surface as assorted exception types
+            raise ExportError(f"video: MuJoCo cannot render offscreen (MUJOCO_GL={backend}; "
+                              f"install libegl1, or set MUJOCO_GL=osmesa): {exc}") from exc
+        mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, self._context)
+        self.model = model
+        self.scene = mujoco.MjvScene(model, maxgeom=10000)
+        self.option = mujoco.MjvOption()
+        self.flags_off = () if style.quality else (mujoco.mjtRndFlag.mjRND_SHADOW,
+                                                   mujoco.mjtRndFlag.mjRND_REFLECTION,
+                                                   mujoco.mjtRndFlag.mjRND_SKYBOX)
+        self._viewport = mujoco.MjrRect(0, 0, width, height)
+        self._pixels = np.empty((height, width, 3), dtype=np.uint8)
+
+    def render(self, data: Any, camera: Any, segmentation: bool = False) -> np.ndarray:
+        """One RGB frame (height, width, 3), top row first (segmentation: ids in RGB)."""
+        import mujoco
+
+        if isinstance(camera, (int, np.integer)):
+            fixed = mujoco.MjvCamera()
+            fixed.type = mujoco.mjtCamera.mjCAMERA_FIXED
+            fixed.fixedcamid = int(camera)
+            camera = fixed
+        mujoco.mjv_updateScene(self.model, data, self.option, None, camera,
+                               mujoco.mjtCatBit.mjCAT_ALL, self.scene)
+        for flag in self.flags_off:
+            self.scene.flags[flag] = 0
+        self.scene.flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = int(segmentation)
+        self.scene.flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = int(segmentation)
+        mujoco.mjr_render(self._viewport, self.scene, self._context)
+        mujoco.mjr_readPixels(self._pixels, None, self._viewport, self._context)
+        return np.flipud(self._pixels)
+
+    def close(self) -> None:
+        """Free the GL context."""
+        self._context.free()
+        self._gl.free()
 
 
 def _scene_camera(model: Any, name: str) -> Any:
@@ -228,11 +274,7 @@ def render_video(path: Path | str, replay: Any, fps: int = 30, width: int = 640,
     chase = ChaseCamera() if camera is None else None
     fixed = _scene_camera(model, camera) if camera is not None else None
     data = mujoco.MjData(model)
-    renderer = _renderer(model, width, height, style)
-    options = mujoco.MjvOption()
-    off = () if style.quality else (mujoco.mjtRndFlag.mjRND_SHADOW,
-                                    mujoco.mjtRndFlag.mjRND_REFLECTION,
-                                    mujoco.mjtRndFlag.mjRND_SKYBOX)
+    renderer = _Renderer(model, width, height, style)
     command = [ffmpeg, "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgb24",
                "-s", f"{width}x{height}", "-r", str(fps), "-i", "-", "-an", "-c:v", "libx264",
                "-preset", style.preset, "-pix_fmt", "yuv420p", "-f", "mp4", str(path)]
@@ -245,10 +287,7 @@ def render_video(path: Path | str, replay: Any, fps: int = 30, width: int = 640,
             data.qpos[:] = replay.qpos[k]
             mujoco.mj_kinematics(model, data)
             cam = chase.update(data.xpos[1], data.xquat[1]) if chase is not None else fixed
-            renderer.update_scene(data, camera=cam, scene_option=options)
-            for flag in off:
-                renderer.scene.flags[flag] = 0
-            frame = renderer.render()
+            frame = renderer.render(data, cam)
             if overlay is not None:
                 overlay(i, float(t), frame)
             tick = time.perf_counter()
@@ -292,7 +331,7 @@ def robot_pixels(replay: Any, time_s: float, width: int = 320, height: int = 180
 
     model = mujoco.MjModel.from_xml_string(replay.mjcf)
     data = mujoco.MjData(model)
-    renderer = _renderer(model, width, height, VideoStyle())
+    renderer = _Renderer(model, width, height, VideoStyle())
     chase = ChaseCamera() if camera is None else None
     cam: Any = _scene_camera(model, camera) if camera is not None else None
     try:
@@ -302,12 +341,15 @@ def robot_pixels(replay: Any, time_s: float, width: int = 320, height: int = 180
             mujoco.mj_kinematics(model, data)
             if chase is not None:
                 cam = chase.update(data.xpos[1], data.xquat[1])
-        renderer.enable_segmentation_rendering()
-        renderer.update_scene(data, camera=cam)
-        seg = renderer.render()
+        seg = renderer.render(data, cam, segmentation=True).astype(np.int64)
+        scene = renderer.scene
+        index = seg[..., 0] + seg[..., 1] * 256 + seg[..., 2] * 65536 - 1
+        robot = np.zeros(scene.ngeom + 1, dtype=bool)
+        for i in range(scene.ngeom):
+            g = scene.geoms[i]
+            robot[i] = (g.objtype == int(mujoco.mjtObj.mjOBJ_GEOM)
+                        and model.geom_bodyid[g.objid] > 0)
     finally:
         renderer.close()
-    ids, kinds = seg[..., 0], seg[..., 1]
-    geom = (kinds == int(mujoco.mjtObj.mjOBJ_GEOM)) & (ids >= 0)
-    bodies = np.where(geom, model.geom_bodyid[np.clip(ids, 0, model.ngeom - 1)], 0)
-    return int(np.count_nonzero(geom & (bodies > 0)))
+    valid = (index >= 0) & (index < scene.ngeom)
+    return int(np.count_nonzero(robot[np.where(valid, index, scene.ngeom)]))
