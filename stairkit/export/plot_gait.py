@@ -69,8 +69,8 @@ def draw_gait(path: Path | str, gait: Gait, foot_size: tuple[float, float], titl
         lo = gait.box_center[:, axis] - extent[:, axis]
         hi = gait.box_center[:, axis] + extent[:, axis]
         ax.fill_between(t, lo, hi, color=_BOX, alpha=0.6, lw=0, label=LEGEND["box"])
-        ax.plot(t, gait.zmp[:, axis], color=_ZMP, lw=1.2, label="ZMP")
-        ax.plot(t, gait.com[:, axis], color=_COM, lw=1.2, label="CoM")
+        ax.plot(t, gait.zmp[:, axis], color=_ZMP, lw=1.2, label=LEGEND["zmp"])
+        ax.plot(t, gait.com[:, axis], color=_COM, lw=1.2, label=LEGEND["com"])
         if measured is not None:
             ax.plot(measured["time"], measured["zmp"][:, axis], color=_ZMP, lw=0.8, ls="--",
                     label="ZMP (measured)")
@@ -89,10 +89,10 @@ def draw_gait(path: Path | str, gait: Gait, foot_size: tuple[float, float], titl
     for pose, foot in zip(timeline.poses, timeline.plan.feet()):
         corners = sole_corners(pose[:3], float(pose[3]), foot_size)[:, :2]
         top.add_patch(Polygon(corners, closed=True, fill=False, ec=_FEET[foot], lw=1.0))
-    top.plot(gait.com[:, 0], gait.com[:, 1], color=_COM, lw=1.0, label="CoM")
-    top.plot(gait.zmp[:, 0], gait.zmp[:, 1], color=_ZMP, lw=1.0, label="ZMP")
+    top.plot(gait.com[:, 0], gait.com[:, 1], color=_COM, lw=1.0, label=LEGEND["com"])
+    top.plot(gait.zmp[:, 0], gait.zmp[:, 1], color=_ZMP, lw=1.0, label=LEGEND["zmp"])
     top.plot(gait.box_center[:, 0], gait.box_center[:, 1], color=_BOX, lw=2.5, alpha=0.7,
-             label="box centre", zorder=0)
+             label=LEGEND["box_centre"], zorder=0)
     if measured is not None:
         top.plot(measured["zmp"][:, 0], measured["zmp"][:, 1], color=_ZMP, lw=0.8, ls="--")
     top.set_aspect("equal", adjustable="datalim")
