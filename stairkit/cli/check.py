@@ -51,7 +51,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"stairkit check: note: {plan_path} was planned for world {plan.world!r} with "
               "another file content (world_sha256 differs)", file=sys.stderr)
     current().begin("check", what=f"({plan.n_steps} steps)")
-    report = check_plan(plan, prepared.emap, robot.planner, tuple(world.goal.center),
+    report = check_plan(plan, prepared.emap, robot.planner, world.goal.center,
                         float(world.goal.radius), robot.foot_size)
     current().end()
     current().record(world=world.name, footsteps=str(plan_path), feasible=bool(report.ok),
