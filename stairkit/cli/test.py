@@ -14,13 +14,16 @@ import math
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from stairkit.cli.common import RawFormatter
-from stairkit.cli.pipeline import Prepared, plan_prepared, prepare_world
+from stairkit.cli.pipeline import plan_prepared, prepare_world
 from stairkit.errors import InputError, StairkitError
 from stairkit.export import atomic_write_text
 from stairkit.progress import current
+
+if TYPE_CHECKING:  # imported lazily: numba and scipy load with it, --help need not
+    from stairkit.maps.prepared import Prepared
 
 __all__ = ["Check", "WorldReport", "add_parser", "run", "check_world"]
 
