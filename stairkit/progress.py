@@ -6,9 +6,12 @@ pipeline may report progress without knowing who listens. The command line insta
 :func:`current` and reports to it. Outside a command the current reporter is silent, so
 the library prints nothing on its own.
 
-Stage lines and bars go to standard error; a bar is drawn only when standard error is a
-terminal (a background ticker redraws it twice a second, so a stage with a known expected
-duration, such as a planner budget, shows a moving bar even when nothing reports).
+Stage lines and bars go to standard error. On a terminal (or with ``verbose``) each stage
+says when it starts, and a bar is drawn on a terminal (a background ticker redraws it twice
+a second, so a stage with a known expected duration, such as a planner budget, shows a
+moving bar even when nothing reports); into a pipe or a log file only the notes (kernel
+compilation) and the command's final summary are written, so that an error stays the
+first line there.
 """
 
 from __future__ import annotations
@@ -60,12 +63,15 @@ class Reporter:
         stream: Where stage lines and bars go (standard error by default).
         bars: Draw progress bars (default: when ``stream`` is a terminal).
         label: Prefix of every line (``stairkit build``).
+        announce: Print a line when each stage starts (default: on a terminal, or
+            verbose).
     """
 
     level: str = "normal"
     stream: TextIO | None = None
     bars: bool | None = None
     label: str = "stairkit"
+    announce: bool | None = None
     stages: list[StageTime] = field(default_factory=list)
     data: dict[str, Any] = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)
@@ -85,9 +91,12 @@ class Reporter:
             raise ValueError(f"level: expected one of {LEVELS}, got {self.level!r}")
         if self.stream is None:
             self.stream = sys.stderr
+        isatty = getattr(self.stream, "isatty", None)
+        terminal = bool(isatty and isatty())
         if self.bars is None:
-            isatty = getattr(self.stream, "isatty", None)
-            self.bars = bool(isatty and isatty()) and self.level != "quiet"
+            self.bars = terminal and self.level != "quiet"
+        if self.announce is None:
+            self.announce = (terminal and self.level != "quiet") or self.level == "verbose"
 
     # -- lines ----------------------------------------------------------------------------
     @property
@@ -134,7 +143,7 @@ class Reporter:
         self._expected = expected_s if expected_s and expected_s > 0 else None
         self._fraction = None
         self._text = ""
-        if not self.silent:
+        if self.announce and not self.silent:
             self._write(f"{self.label}: {name}{' ' + what if what else ''} ...")
         if self.bars and self._ticker is None:
             self._stop.clear()

@@ -67,7 +67,7 @@ def test_reporter_stages_and_bar() -> None:
     import io
 
     stream = io.StringIO()
-    reporter = Reporter(level="normal", stream=stream, bars=True, label="t")
+    reporter = Reporter(level="normal", stream=stream, bars=True, label="t", announce=True)
     with use_reporter(reporter):
         assert current() is reporter
         with reporter.stage("plan", expected_s=10.0):
