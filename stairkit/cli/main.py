@@ -1,9 +1,12 @@
 """Entry point of the ``stairkit`` command.
 
 Each command lives in ``stairkit/cli/<command>.py`` and exposes ``add_parser(subparsers)``
-and ``run(args) -> int``. Errors derived from :class:`~stairkit.errors.StairkitError` are
-printed as one line on stderr and turned into their exit code (2: bad input, 3: goal not
-reached); no traceback is shown for them.
+and ``run(args) -> int``; command modules import only the standard library and
+``stairkit.cli.common`` at module level (their heavy dependencies load inside ``run``), so
+``--help`` and the first stage line come fast. Every command gets ``--quiet``,
+``--verbose`` and ``--json`` here (:mod:`stairkit.cli.output`). Errors derived from
+:class:`~stairkit.errors.StairkitError` are printed as one line on stderr and turned into
+their exit code (2: bad input, 3: goal not reached); no traceback is shown for them.
 """
 
 from __future__ import annotations
@@ -15,12 +18,13 @@ import sys
 from collections.abc import Sequence
 
 from stairkit import __version__
+from stairkit.cli.output import CommandOutput, add_output_options
 from stairkit.errors import StairkitError
 
 __all__ = ["COMMANDS", "build_parser", "main"]
 
 #: Commands in pipeline order.
-COMMANDS = ("build", "plan", "check", "gait", "simulate", "replay", "test")
+COMMANDS = ("new", "build", "plan", "check", "gait", "simulate", "replay", "test")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -43,46 +47,55 @@ def build_parser() -> argparse.ArgumentParser:
     for name in COMMANDS:
         module = importlib.import_module(f"stairkit.cli.{name}")
         module.add_parser(sub)
+        add_output_options(sub.choices[name])
     return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the process exit code."""
-    from stairkit.export.atomic import Interrupted, install_signal_handlers
+    from stairkit.export.atomic import install_signal_handlers
 
     install_signal_handlers()  # SIGTERM is handled like SIGINT: staged files are removed
     parser = build_parser()
     args = parser.parse_args(argv)
+    with CommandOutput(args) as output:
+        code = _run_command(args, output)
+        output.finish(code)
+    return code
+
+
+def _run_command(args: argparse.Namespace, output: CommandOutput) -> int:
+    """Run the parsed command; turn every user-facing failure into its exit code."""
+    from stairkit.export.atomic import Interrupted
+
+    def fail(lines: list[str], code: int) -> int:
+        for line in lines:
+            print(f"stairkit {args.command}: {line}", file=sys.stderr)
+        output.error(lines)
+        return code
+
     try:
         return int(args.run(args))
     except OSError as exc:
         # Input and output failures not turned into a StairkitError on their way (a full
         # disk, a read-only folder): bad input (exit 2), named, no traceback.
         where = f"{exc.filename}: " if exc.filename else ""
-        print(f"stairkit {args.command}: {where}{exc.strerror or exc}", file=sys.stderr)
-        return 2
+        return fail([f"{where}{exc.strerror or exc}"], 2)
     except Interrupted as exc:
-        print(f"stairkit {args.command}: interrupted ({signal_name(exc.signum)})",
-              file=sys.stderr)
-        return 128 + exc.signum
+        return fail([f"interrupted ({signal_name(exc.signum)})"], 128 + exc.signum)
     except StairkitError as exc:
         # One line per error (a world file may have several); never a traceback.
         lines = [" ".join(line.split()) for line in str(exc).splitlines() if line.strip()]
-        for line in lines or [type(exc).__name__]:
-            print(f"stairkit {args.command}: {line}", file=sys.stderr)
-        return exc.exit_code
+        return fail(lines or [type(exc).__name__], exc.exit_code)
     except KeyboardInterrupt:
-        print(f"stairkit {args.command}: interrupted", file=sys.stderr)
-        return 130
+        return fail(["interrupted"], 130)
     except Exception as exc:
         # A signal during an import surfaces as the import's own error (ImportError:
         # initialization failed), caused by the interrupt: still an interrupt.
         signum = _interrupt_in_chain(exc)
         if signum is None:
             raise
-        print(f"stairkit {args.command}: interrupted ({signal_name(signum)})",
-              file=sys.stderr)
-        return 128 + signum
+        return fail([f"interrupted ({signal_name(signum)})"], 128 + signum)
 
 
 def _interrupt_in_chain(exc: BaseException) -> int | None:

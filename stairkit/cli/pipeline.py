@@ -4,7 +4,8 @@ Commands call these so that every command resolves defaults (command line, then 
 ``planner`` block, then the robot file) and builds maps the same way. Loading lives in
 :mod:`stairkit.maps.prepared` (the planner, the simulator and the tests use it too); this
 module hands it to the commands and imports it only when used, so that ``stairkit --help``
-stays fast.
+stays fast. Each function reports its stage (``build``, ``compile`` on a cold kernel cache,
+``plan``, ``gait``) to :func:`stairkit.progress.current`.
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ if TYPE_CHECKING:
     from stairkit.maps.prepared import Prepared
     from stairkit.planner import PlanOutcome
 
-__all__ = ["Prepared", "prepare_world", "plan_prepared"]
+__all__ = ["Prepared", "WalkProgress", "prepare_world", "plan_prepared", "walk_stages"]
 
 
 def __getattr__(name: str) -> Any:
@@ -31,8 +32,16 @@ def __getattr__(name: str) -> Any:
 def prepare_world(path: str | Path) -> Prepared:
     """:func:`stairkit.maps.prepared.prepare_world` (a file or a bundled world's name)."""
     from stairkit.maps.prepared import prepare_world as prepare
+    from stairkit.progress import current
 
-    return prepare(path)
+    reporter = current()
+    with reporter.stage("build", what=str(path)):
+        prepared = prepare(path)
+        emap = prepared.emap
+        reporter.detail(f"{prepared.world.name}: {emap.heights.shape[1]} x "
+                        f"{emap.heights.shape[0]} cells of {float(emap.resolution):g} m, "
+                        f"{len(prepared.world.patches)} patches")
+    return prepared
 
 
 def plan_prepared(
@@ -45,8 +54,59 @@ def plan_prepared(
 ) -> PlanOutcome:
     """Plan footsteps on a prepared world (defaults: world ``planner`` block, then robot)."""
     from stairkit.planner import PlanOptions, plan_world
+    from stairkit.planner.kernels.expand import expand_tree
+    from stairkit.planner.offline.rrtstar import warm_up
+    from stairkit.progress import compiling, current
 
+    robot = prepared.robot
+    with compiling("planner", [expand_tree]):
+        warm_up(robot.planner, robot.foot_size)
+    expected = None
+    if iterations is None:
+        expected = budget or prepared.world.planner.budget or robot.planner.budget
     options = PlanOptions(criterion=criterion, budget=budget, iterations=iterations, seed=seed,
                           planner=planner)
-    return plan_world(prepared.world, prepared.robot, prepared.emap, prepared.clearance,
-                      options)
+    with current().stage("plan", expected_s=expected, what=f"({planner})"):
+        return plan_world(prepared.world, prepared.robot, prepared.emap, prepared.clearance,
+                          options)
+
+
+class WalkProgress:
+    """``progress(t, duration)`` of a walk: the first call starts the walk's stage.
+
+    Args:
+        stage: Name of the stage the walk itself runs in (``physics`` or ``kinematic``).
+    """
+
+    def __init__(self, stage: str) -> None:
+        self.stage = stage
+        self.started = False
+
+    def __call__(self, t: float, duration: float) -> None:
+        """Report ``t`` of ``duration`` seconds walked."""
+        from stairkit.progress import current
+
+        reporter = current()
+        if not self.started:
+            reporter.begin(self.stage)
+            self.started = True
+        reporter.advance(t, duration, f"{t:.1f}/{duration:.1f} s walked")
+
+    def close(self) -> None:
+        """Nothing to release (the reporter ends the stage)."""
+
+
+def walk_stages(mode: str) -> WalkProgress:
+    """Compile the gait kernels (said once, on a cold cache), start the ``gait`` stage.
+
+    Returns:
+        The progress callback of the walk, which starts the ``mode`` stage (physics or
+        kinematic) when the walk reports first.
+    """
+    from stairkit.gait.mpc_fast import KERNELS, warm_up
+    from stairkit.progress import compiling, current
+
+    with compiling("gait", KERNELS):
+        warm_up()
+    current().begin("gait")
+    return WalkProgress("physics" if mode == "physics" else "kinematic")

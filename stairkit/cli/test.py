@@ -62,8 +62,6 @@ def add_parser(sub: Any) -> None:
                         metavar="DIR", help="report folder for pictures of failures")
     parser.add_argument("-j", "--jobs", type=int, default=1, metavar="N",
                         help="check N worlds at once (Ray tasks)")
-    parser.add_argument("-v", "--verbose", action="store_true",
-                        help="print every check, not only the failing ones")
     parser.set_defaults(run=run)
 
 
@@ -77,6 +75,7 @@ def _default_worlds() -> list[Path]:
 
 def run(args: argparse.Namespace) -> int:
     """Run ``stairkit test``; return 0 (all hold) or 3 (an expectation failed)."""
+    from stairkit.progress import current
     from stairkit.testing.parallel import check_worlds
     from stairkit.testing.records import RunOptions
     from stairkit.testing.report import console_lines
@@ -97,6 +96,7 @@ def run(args: argparse.Namespace) -> int:
     checks = sum(len(r.checks) for r in reports)
     print(f"{len(reports) - len(failed)} of {len(reports)} worlds passed ({checks} checks"
           f"{'; failed: ' + ', '.join(failed) if failed else ''})")
+    current().record(passed=len(reports) - len(failed), failed=len(failed), checks=checks)
     _write_reports(args, reports)
     return 3 if failed else 0
 
