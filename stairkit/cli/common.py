@@ -48,8 +48,14 @@ def add_plan_options(parser: argparse.ArgumentParser) -> None:
     budget.add_argument("--iterations", type=int, default=None, metavar="N",
                         help="run exactly N iterations: deterministic, bit for bit")
     group.add_argument("--seed", type=int, default=None, help="random seed")
-    group.add_argument("--planner", choices=("rrtstar", "astar"), default="rrtstar",
-                       help="rrtstar (paper §3.2) or the weighted A* baseline of §5")
+    group.add_argument("--planner", choices=("rrtstar", "astar", "optimal"), default="rrtstar",
+                       help="rrtstar (paper §3.2), the weighted A* baseline of §5, or the "
+                       "optimal reference (fewest steps of the catalogue lattice, or a proof "
+                       "that it holds no plan)")
+    group.add_argument("--preset", choices=("default", "paper"), default=None,
+                       help="RRT* sampling and selection: default (the robot file's "
+                       "refinements) or paper (§3.2 exactly: uniform sampling, no goal bias, "
+                       "no retirement) (default: world, then robot, then default)")
 
 
 def existing_file(path: str | Path, what: str) -> Path:

@@ -69,7 +69,8 @@ def run(args: argparse.Namespace) -> int:
         plan = load_plan(existing_file(args.footsteps, "footsteps file"))
     else:
         outcome = plan_prepared(prepared, criterion=args.criterion, budget=args.budget,
-                                iterations=args.iterations, seed=args.seed, planner=args.planner)
+                                iterations=args.iterations, seed=args.seed,
+                                planner=args.planner, preset=args.preset)
         if not outcome.success or outcome.plan is None:
             raise PlanNotFoundError(f"{world.name}: {outcome.summary()}")
         plan = outcome.plan

@@ -54,6 +54,7 @@ def plan_prepared(
     iterations: int | None = None,
     seed: int | None = None,
     planner: str = "rrtstar",
+    preset: str | None = None,
 ) -> Any:
     """Plan footsteps on a prepared world (defaults: world ``planner`` block, then robot)."""
     from stairkit.planner import plan_world
@@ -68,4 +69,5 @@ def plan_prepared(
         iterations=iterations,
         seed=seed,
         planner=planner,
+        preset=preset,
     )

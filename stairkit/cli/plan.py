@@ -66,7 +66,8 @@ def run(args: argparse.Namespace) -> int:
     prepared = prepare_world(args.world)
     world = prepared.world
     outcome = plan_prepared(prepared, criterion=args.criterion, budget=args.budget,
-                            iterations=args.iterations, seed=args.seed, planner=args.planner)
+                            iterations=args.iterations, seed=args.seed,
+                            planner=args.planner, preset=args.preset)
     summary = f"{world.name}: {args.planner}: {outcome.summary()}"
     if outcome.plan is None:
         raise PlanNotFoundError(summary)

@@ -95,7 +95,8 @@ def _load_plan(args: argparse.Namespace, prepared: Any) -> Any:
     from stairkit.cli.pipeline import plan_prepared
 
     outcome = plan_prepared(prepared, criterion=args.criterion, budget=args.budget,
-                            iterations=args.iterations, seed=args.seed, planner=args.planner)
+                            iterations=args.iterations, seed=args.seed,
+                            planner=args.planner, preset=args.preset)
     if not outcome.success or outcome.plan is None:
         raise PlanNotFoundError(f"{prepared.world.name}: {outcome.summary()}")
     return outcome.plan

@@ -15,6 +15,7 @@ import numpy as np
 from stairkit.errors import PlannerError
 from stairkit.planner.astar import run_astar
 from stairkit.planner.checker import map_arrays
+from stairkit.planner.offline.presets import apply_catalogue, apply_preset
 from stairkit.planner.outcome import PlanOutcome, build_plan, tree_drawing
 from stairkit.planner.problem import PlanningProblem, build_problem
 from stairkit.planner.rrtstar import compile_time, run_rrtstar, warm_up
@@ -56,7 +57,8 @@ def solve_problem(problem: PlanningProblem, budget: float | None = None,
         raise PlannerError(f"planner {planner!r}: expected one of {', '.join(PLANNERS)}")
     meta = dict(meta or {})
     meta["planner"] = {"name": planner, "criterion": problem.criterion,
-                       "budget_s": None if iterations is not None else budget, "seed": seed}
+                       "budget_s": None if iterations is not None else budget, "seed": seed,
+                       "preset": str(problem.params.extra.get("preset", "default"))}
     if iterations is not None:
         meta["planner"]["max_iterations"] = iterations
     t0 = time.perf_counter()
@@ -140,12 +142,14 @@ def world_params(params: PlannerParams, extra: dict[str, Any]) -> PlannerParams:
     """The robot's planner parameters with a world's numeric overrides applied.
 
     Keys naming a :class:`PlannerParams` number (``r_b``, ``k_mu``, ...) replace it;
-    ``iterations`` is a budget, not a parameter, and is left out; other keys go to
-    ``params.extra``.
+    ``iterations`` is a budget, not a parameter, and is left out; ``primitives``
+    (``{x, y, theta}``) replaces the catalogue; other keys go to ``params.extra``.
     """
     numbers = {f.name for f in fields(PlannerParams) if f.type in ("float", float)}
     replaced: dict[str, Any] = {k: float(v) for k, v in extra.items() if k in numbers}
-    others = {k: v for k, v in extra.items() if k not in numbers and k != "iterations"}
+    others = {k: v for k, v in extra.items()
+              if k not in numbers and k not in ("iterations", "primitives")}
+    params = apply_catalogue(params, extra.get("primitives"))
     if not replaced and not others:
         return params
     return replace(params, extra={**params.extra, **others}, **replaced)
@@ -161,7 +165,8 @@ def _pose3(emap: Any, pose: tuple[float, float, float]) -> tuple[float, float, f
 
 def plan_world(world: Any, robot: Any, emap: Any, clearance: Any, criterion: str | None = None,
                budget: float | None = None, iterations: int | None = None,
-               seed: int | None = None, planner: str = "rrtstar") -> PlanOutcome:
+               seed: int | None = None, planner: str = "rrtstar",
+               preset: str | None = None) -> PlanOutcome:
     """Plan in a loaded world; each None argument comes from the world, then the robot.
 
     Args:
@@ -175,9 +180,12 @@ def plan_world(world: Any, robot: Any, emap: Any, clearance: Any, criterion: str
         iterations: Exact iteration count (deterministic; overrides the budget).
         seed: Random seed.
         planner: ``rrtstar`` or ``astar``.
+        preset: ``default`` or ``paper`` (``--preset``; None: the world's ``preset``, then
+            the robot file's; see :mod:`stairkit.planner.offline.presets`).
     """
     overrides = getattr(world, "planner", None)
     params = world_params(robot.planner, getattr(overrides, "extra", None) or {})
+    params = apply_preset(params, preset)
     if criterion is None:
         criterion = getattr(overrides, "criterion", None) or params.criterion
     if budget is None and iterations is None:

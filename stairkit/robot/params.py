@@ -16,6 +16,7 @@ import numpy as np
 import yaml
 
 from stairkit.errors import RobotError
+from stairkit.world.sections import PAPER_PRESET, PLANNER_CHOICE_KEYS
 
 __all__ = [
     "PlannerParams",
@@ -306,6 +307,15 @@ def _planner_params(source: str, data: Any) -> PlannerParams:
     known = {k for k, _ in _PLANNER_NUMBERS}
     known |= {"criterion", "budget", "seed", "primitives", "r_neigh"}
     extra = {k: v for k, v in data.items() if k not in known}
+    for key, words in PLANNER_CHOICE_KEYS.items():
+        if key in extra and extra[key] not in words:
+            raise RobotError(f"{source}: planner.{key}: expected one of {', '.join(words)}, "
+                             f"got {extra[key]!r}")
+    if extra.get("preset") == "paper":
+        clash = sorted(k for k in PAPER_PRESET if k in data)
+        if clash:
+            raise RobotError(f"{source}: planner.{clash[0]}: conflicts with 'preset: paper', "
+                             f"which sets it to {PAPER_PRESET[clash[0]]!r}")
     return PlannerParams(
         criterion=criterion,
         budget=budget,

@@ -20,7 +20,7 @@ from stairkit.world.schema import (
 from stairkit.world.yamldoc import KeyPath
 
 __all__ = ["DEFAULT_RESOLUTION", "GRID_TOLERANCE", "PLANNER_NUMBER_KEYS", "PLANNER_CHOICE_KEYS",
-           "read_map",
+           "PLANNER_PRESETS", "PAPER_PRESET", "read_map",
            "read_start", "read_goal", "read_planner", "read_expect", "read_criterion"]
 
 #: Default cell size [m].
@@ -31,12 +31,22 @@ GRID_TOLERANCE = 1e-9
 PLANNER_NUMBER_KEYS = (
     "k_mu", "k_gamma", "h_min", "h_max", "dh", "dx_minus", "dx_plus", "dy_minus", "dy_plus",
     "dz_minus", "dz_plus", "dtheta_minus", "dtheta_plus", "ell", "z_b", "h_b", "r_b",
-    "footprint_margin", "r_neigh", "goal_bias", "retire_after",
+    "footprint_margin", "r_neigh", "goal_bias", "retire_after", "max_states",
 )
 #: Planner parameters a world may set to one of a few words (names as in robot.yaml; the
 #: choices are those of docs/planner.md).
 PLANNER_CHOICE_KEYS = {"neighbourhood": ("reach", "relocation"),
-                       "sampling": ("extent", "walkable")}
+                       "sampling": ("extent", "walkable"),
+                       "guidance": ("none", "field"),
+                       "preset": ("default", "paper")}
+#: Names of the planner presets (docs/planner.md, "Presets"): ``default`` keeps the robot
+#: file's refinements, ``paper`` restores the paper's RRT* exactly.
+PLANNER_PRESETS = PLANNER_CHOICE_KEYS["preset"]
+#: The paper's sampling and selection (§3.2.3): the values the ``paper`` preset imposes.
+#: Written once; stairkit.planner reads it from here.
+PAPER_PRESET: dict[str, Any] = {"goal_bias": 0.0, "sampling": "extent", "retire_after": 0,
+                                "guidance": "none"}
+_CATALOGUE = "a mapping with x, y, theta (lists of numbers)"
 _POSE = "[x, y, yaw]"
 
 
@@ -127,6 +137,7 @@ def read_planner(ck: Checker, path: KeyPath, value: Any) -> PlannerOverrides | N
                 "iterations": "a positive integer"}
     optional.update({key: "a number" for key in PLANNER_NUMBER_KEYS})
     optional.update({key: " or ".join(words) for key, words in PLANNER_CHOICE_KEYS.items()})
+    optional["primitives"] = _CATALOGUE
     data = ck.mapping(path, value, {}, optional)
     if data is None:
         return None
@@ -145,9 +156,40 @@ def read_planner(ck: Checker, path: KeyPath, value: Any) -> PlannerOverrides | N
     for key, words in PLANNER_CHOICE_KEYS.items():
         if key in data:
             extra[key] = ck.choice(path + (key,), data[key], words)
+    if "primitives" in data:
+        extra["primitives"] = _read_catalogue(ck, path + ("primitives",), data["primitives"])
+    if data.get("preset") == "paper":
+        for key in PAPER_PRESET:
+            if key in data:
+                ck.error(path + (key,), f"conflicts with 'preset: paper', which sets {key} to "
+                         f"{PAPER_PRESET[key]!r} (remove one of the two)")
     if ck.count > errors_before:
         return None
     return PlannerOverrides(criterion=criterion, budget=budget, seed=seed, extra=extra)
+
+
+def _read_catalogue(ck: Checker, path: KeyPath, value: Any) -> dict[str, list[float]] | None:
+    """Validate a catalogue override ``{x: [...], y: [...], theta: [...]}`` (robot.yaml form)."""
+    data = ck.mapping(path, value, {"x": "a list of numbers", "y": "a list of numbers",
+                                    "theta": "a list of numbers"}, {})
+    if data is None:
+        return None
+    out: dict[str, list[float]] = {}
+    for key in ("x", "y", "theta"):
+        if key not in data:
+            continue
+        raw = data[key]
+        ok = isinstance(raw, list) and bool(raw) and all(
+            isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+            for v in raw)
+        if not ok:
+            ck.error(path + (key,), f"expected a non-empty list of finite numbers, got {raw!r}")
+            continue
+        out[key] = [float(v) for v in raw]
+    if "y" in out and min(out["y"]) <= 0:
+        ck.error(path + ("y",), f"expected positive lateral displacements (the feet never "
+                 f"cross), got {out['y']}")
+    return out if len(out) == 3 else None
 
 
 def _plan_expect(ck: Checker, path: KeyPath, value: Any) -> PlanExpect | None:
