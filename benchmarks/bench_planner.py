@@ -7,6 +7,10 @@ apart: once from an empty numba cache (a fresh process with ``NUMBA_CACHE_DIR`` 
 empty folder) and once loading the cache, both outside any budget.
 
     python benchmarks/bench_planner.py --budgets 1 5 --runs 20
+    python benchmarks/bench_planner.py --suite hard --runs 20 [--optimal-budget 60]
+
+``--suite hard`` runs the hard-world suite of ``worlds/hard/`` instead (benchmarks/bench_hard.py:
+the optimal planner, RRT*, the paper preset and weighted A* side by side).
 
 ``--iterations N`` runs a fixed iteration count instead of the budgets (success counts
 that do not depend on the machine's load), and ``--param KEY=VALUE`` overrides a key of
@@ -113,7 +117,21 @@ def main() -> None:
     parser.add_argument("--worlds", nargs="*", default=None, help="world names (default: all)")
     parser.add_argument("--output", type=Path, default=ROOT / "benchmarks" / "results" /
                         "bench_planner.json")
+    parser.add_argument("--suite", choices=("bundled", "hard"), default="bundled",
+                        help="bundled worlds (worlds/*.yaml) or the hard suite (worlds/hard/)")
+    parser.add_argument("--optimal-budget", type=float, default=60.0,
+                        help="--suite hard: time bound of the optimal planner per world [s]")
+    parser.add_argument("--pictures", action="store_true",
+                        help="--suite hard: draw each world's best plan into docs/img/")
     args = parser.parse_args()
+    if args.suite == "hard":
+        from bench_hard import run_suite
+
+        output = args.output if args.output.name != "bench_planner.json" else \
+            args.output.with_name("bench_planner_hard.json")
+        run_suite(list(args.budgets), args.runs, args.optimal_budget, args.worlds,
+                  args.pictures, output)
+        return
     params = {}
     for item in args.param:
         key, sep, value = item.partition("=")

@@ -17,19 +17,27 @@ Plan a footstep sequence from the world's start stance to its goal disc and writ
 
 Criterion, budget and seed default to the world's planner block, then the robot file.
 --iterations N runs exactly N iterations: the same world, seed and N give the same
-footsteps, swings and cost, bit for bit. Exit 3 (nothing written) when no plan reaches
-the goal within the budget. Algorithm and choices: docs/planner.md.
+footsteps, swings and cost, bit for bit. Exit 3 when no plan reaches the goal: the
+message names why (a proof by the distance field, given at once without spending the
+budget; or the closest stance reached, the obstacle in front of it and the requirement
+that rejects most candidates there), and plan.png (plus tree.ply with --tree-ply) of the
+search so far is written, atomically, but no footsteps.json. --planner optimal returns
+the fewest steps of the catalogue lattice or proves there is no plan; it runs to the end
+(or its memory bound, planner.max_states) unless --budget or --iterations is given.
+Algorithm and choices: docs/planner.md.
 
 example:
   stairkit plan worlds/maze.yaml --budget 5
   stairkit plan worlds/spacious.yaml --criterion height --iterations 20000 --seed 3
   stairkit plan worlds/rod.yaml --planner astar -o /tmp/rod
+  stairkit plan worlds/hard/beam.yaml --planner optimal
+  stairkit plan worlds/maze.yaml --preset paper --iterations 25000
 """
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     """Register ``plan`` on the command's subparsers."""
-    parser = sub.add_parser("plan", help="plan footsteps (RRT* or weighted A*)",
+    parser = sub.add_parser("plan", help="plan footsteps (RRT*, weighted A*, optimal)",
                             description=DESCRIPTION, formatter_class=RawFormatter)
     parser.add_argument("world", metavar="WORLD.yaml", help="world file")
     add_plan_options(parser)
@@ -69,16 +77,18 @@ def run(args: argparse.Namespace) -> int:
                             iterations=args.iterations, seed=args.seed,
                             planner=args.planner, preset=args.preset)
     summary = f"{world.name}: {args.planner}: {outcome.summary()}"
-    if outcome.plan is None:
-        raise PlanNotFoundError(summary)
     folder = output_dir(args, world.name)
     start = [(foot, *getattr(world.start, foot)) for foot in ("left", "right")]
     with AtomicOutput(folder) as out:
-        write_footsteps_json(out.path("footsteps.json"), outcome.plan)
+        if outcome.plan is not None:
+            write_footsteps_json(out.path("footsteps.json"), outcome.plan)
+        title = summary if outcome.plan is not None else summary.split("; ")[0]
         write_plan_png(out.path("plan.png"), outcome, prepared.emap, prepared.robot.foot_size,
                        tuple(world.goal.center), float(world.goal.radius), start,
-                       title=summary)
+                       title=title)
         if args.tree_ply:
             write_tree_ply(out.path("tree.ply"), outcome.tree)
+    if outcome.plan is None:
+        raise PlanNotFoundError(f"{summary} (search drawn in {folder}/plan.png)")
     print(f"{summary} -> {folder}/")
     return 0

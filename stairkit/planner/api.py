@@ -15,8 +15,10 @@ import numpy as np
 from stairkit.errors import PlannerError
 from stairkit.planner.astar import run_astar
 from stairkit.planner.checker import map_arrays
+from stairkit.planner.offline.explain import stance_reason, start_block_hops, unreachable_reason
+from stairkit.planner.offline.optimal import problem_field, run_optimal
 from stairkit.planner.offline.presets import apply_catalogue, apply_preset
-from stairkit.planner.outcome import PlanOutcome, build_plan, tree_drawing
+from stairkit.planner.outcome import PlanOutcome, TreeDrawing, build_plan, tree_drawing
 from stairkit.planner.problem import PlanningProblem, build_problem
 from stairkit.planner.rrtstar import compile_time, run_rrtstar, warm_up
 from stairkit.planner.tree import branch_to_root
@@ -25,7 +27,7 @@ from stairkit.robot.params import PlannerParams
 __all__ = ["PLANNERS", "plan_footsteps", "plan_world", "solve_problem", "world_params"]
 
 #: Planner names accepted by ``--planner``.
-PLANNERS = ("rrtstar", "astar")
+PLANNERS = ("rrtstar", "astar", "optimal")
 
 
 def _clearance_array(clearance: Any) -> np.ndarray | None:
@@ -47,7 +49,7 @@ def solve_problem(problem: PlanningProblem, budget: float | None = None,
         seed: Random seed (RRT* only).
         timing: (T_ss, T_ds, T_first) of the gait [s], for the footstep times (see
             :func:`~stairkit.planner.outcome.build_plan`).
-        planner: ``rrtstar`` or ``astar``.
+        planner: ``rrtstar``, ``astar`` or ``optimal``.
         meta: ``world``, ``world_sha256``, ``robot`` written into the plan.
 
     Raises:
@@ -65,12 +67,34 @@ def solve_problem(problem: PlanningProblem, budget: float | None = None,
     first_compile = compile_time() == 0.0
     warm_up(problem.params, problem.foot_size)
     compile_s = time.perf_counter() - t0 if first_compile else 0.0
-    if planner == "astar":
+    field = problem_field(problem)
+    stance: tuple[np.ndarray, np.ndarray, int] | None = None
+    reason = ""
+    if start_block_hops(field, problem) < 0:
+        # Proof that no plan exists: do not spend the budget (docs/planner.md).
+        reason = unreachable_reason(problem, field)
+        stance = (problem.start_swing.copy(), problem.start_support.copy(),
+                  problem.support_foot)
+        poses, apexes, cost, iters, size, elapsed = None, [], float("inf"), 0, 1, 0.0
+        closest = float(np.hypot(*(problem.start_support[:2] - np.array(problem.goal_center))))
+        drawing = TreeDrawing(support=problem.start_support[None, :3].copy(),
+                              parent=np.array([-1]), foot=np.array([problem.support_foot],
+                                                                   dtype=np.int8))
+        raw_tree = None
+    elif planner == "optimal":
+        meta["planner"]["criterion"] = "steps"
+        best = run_optimal(problem, budget=budget, expansions=iterations, field=field)
+        poses, apexes = best.poses, best.apexes
+        cost = float(best.steps) if best.poses is not None else float("inf")
+        iters, size, elapsed = best.expansions, best.states, best.time_s
+        closest, drawing, raw_tree = best.closest_goal_distance, best.drawing, None
+        reason, stance = best.reason, best.closest
+    elif planner == "astar":
         found = run_astar(problem, budget=budget, expansions=iterations)
         poses, apexes, cost = found.poses, found.apexes, found.cost
         iters, size, elapsed, closest = (found.expansions, found.generated, found.time_s,
                                          found.closest_goal_distance)
-        drawing, raw_tree = found.drawing, None
+        drawing, raw_tree, stance = found.drawing, None, found.closest_stance
     else:
         search = run_rrtstar(problem, budget=budget, iterations=iterations, seed=seed)
         tree = search.tree
@@ -82,6 +106,10 @@ def solve_problem(problem: PlanningProblem, budget: float | None = None,
             poses = [tree.swg[0].copy()] + [tree.sup[v].copy() for v in branch]
             apexes = [float(tree.apex[v]) for v in branch[1:]]
             cost = float(tree.cost[search.best])
+        else:
+            stance = _closest_vertex(problem, tree)
+    if poses is None and stance is not None:
+        reason = "; ".join(r for r in (reason, stance_reason(problem, *stance)) if r)
     result: dict[str, Any] = {
         "success": poses is not None, "cost": cost if poses is not None else None,
         "iterations": int(iters), "tree_size": int(size), "time_s": float(elapsed),
@@ -96,8 +124,19 @@ def solve_problem(problem: PlanningProblem, budget: float | None = None,
         success=plan is not None, plan=plan, cost=cost, iterations=int(iters),
         tree_size=int(size), closest_goal_distance=float(closest), time_s=float(elapsed),
         compile_s=float(compile_s), tree=drawing,
-        planner=planner, criterion=problem.criterion, seed=seed, search_tree=raw_tree,
+        planner=planner, criterion=problem.criterion if planner != "optimal" else "steps",
+        seed=seed, search_tree=raw_tree, reason=reason,
     )
+
+
+def _closest_vertex(problem: PlanningProblem, tree: Any) -> tuple[np.ndarray, np.ndarray, int]:
+    """Stance (swing, support, support foot) of the alive vertex nearest the goal centre."""
+    n = tree.n
+    dist = np.hypot(tree.sup[:n, 0] - problem.goal_center[0],
+                    tree.sup[:n, 1] - problem.goal_center[1])
+    dist[tree.alive[:n] == 0] = np.inf
+    v = int(np.argmin(dist))
+    return tree.swg[v].copy(), tree.sup[v].copy(), int(tree.sup_foot[v])
 
 
 def plan_footsteps(emap: Any, clearance: Any, start_swing: tuple[float, float, float, float],
@@ -125,14 +164,14 @@ def plan_footsteps(emap: Any, clearance: Any, start_swing: tuple[float, float, f
         seed: Random seed.
         timing: (T_ss, T_ds, T_first) of the gait [s].
         foot_size: Sole (length, width) [m].
-        planner: ``rrtstar`` or ``astar``.
+        planner: ``rrtstar``, ``astar`` or ``optimal``.
         meta: ``world``, ``world_sha256``, ``robot`` written into the plan.
     """
     heights, x0, y0, res = map_arrays(emap)
     problem = build_problem(heights, (x0, y0), res, _clearance_array(clearance), start_swing,
                             start_support, support_foot, goal_center, goal_radius, params,
                             foot_size, criterion)
-    if iterations is None and budget is None:
+    if iterations is None and budget is None and planner != "optimal":
         budget = params.budget
     return solve_problem(problem, budget=budget, iterations=iterations, seed=seed,
                          timing=timing, planner=planner, meta=meta)
@@ -179,7 +218,7 @@ def plan_world(world: Any, robot: Any, emap: Any, clearance: Any, criterion: str
         budget: Wall-time budget [s].
         iterations: Exact iteration count (deterministic; overrides the budget).
         seed: Random seed.
-        planner: ``rrtstar`` or ``astar``.
+        planner: ``rrtstar``, ``astar`` or ``optimal``.
         preset: ``default`` or ``paper`` (``--preset``; None: the world's ``preset``, then
             the robot file's; see :mod:`stairkit.planner.offline.presets`).
     """
@@ -188,7 +227,9 @@ def plan_world(world: Any, robot: Any, emap: Any, clearance: Any, criterion: str
     params = apply_preset(params, preset)
     if criterion is None:
         criterion = getattr(overrides, "criterion", None) or params.criterion
-    if budget is None and iterations is None:
+    if planner == "optimal":
+        pass  # runs to a proof or its memory bound unless --budget / --iterations say else
+    elif budget is None and iterations is None:
         world_iterations = (getattr(overrides, "extra", None) or {}).get("iterations")
         if world_iterations is not None:
             iterations = int(world_iterations)

@@ -44,6 +44,7 @@ class AStarResult:
     time_s: float
     closest_goal_distance: float
     drawing: TreeDrawing
+    closest_stance: tuple[np.ndarray, np.ndarray, int] | None = None
 
 
 def _key(swg: np.ndarray, sup: np.ndarray) -> tuple[int, ...]:
@@ -73,6 +74,7 @@ def run_astar(problem: PlanningProblem, budget: float | None = None,
     best_g = {_key(swg[0], sup[0]): 0.0}
     queue = [(heuristic(sup[0]), 0, 0)]
     closest = distance(sup[0])
+    closest_v = 0
     done, found = 0, -1
     start = time.perf_counter()
     cand = np.empty(4)
@@ -109,14 +111,16 @@ def run_astar(problem: PlanningProblem, budget: float | None = None,
             parent.append(v)
             apex.append(h)
             g.append(cost)
-            closest = min(closest, distance(cand))
+            if distance(cand) < closest:
+                closest, closest_v = distance(cand), len(g) - 1
             heapq.heappush(queue, (cost + heuristic(cand), len(g) - 1, len(g) - 1))
     elapsed = time.perf_counter() - start
     support = np.array([s[:3] for s in sup])
     parents = np.array(parent)
     drawing = TreeDrawing(support=support, parent=parents, foot=np.array(foot, dtype=np.int8))
     if found < 0:
-        return AStarResult(None, [], math.inf, done, len(g), elapsed, closest, drawing)
+        stance = (swg[closest_v].copy(), sup[closest_v].copy(), foot[closest_v])
+        return AStarResult(None, [], math.inf, done, len(g), elapsed, closest, drawing, stance)
     chain = [found]
     while parent[chain[-1]] != -1:
         chain.append(parent[chain[-1]])

@@ -61,6 +61,8 @@ class PlanOutcome:
         criterion: Canonical criterion text.
         seed: Random seed of the run.
         search_tree: The raw tree arrays (RRT* only), for inspection and tests.
+        reason: Why there is no plan, when the planner knows (the optimal planner's proof
+            or bound, a distance-field proof); empty otherwise.
     """
 
     success: bool
@@ -76,6 +78,7 @@ class PlanOutcome:
     criterion: str = "steps"
     seed: int = 0
     search_tree: TreeArrays | None = field(default=None, repr=False)
+    reason: str = ""
 
     @property
     def n_steps(self) -> int:
@@ -90,6 +93,8 @@ class PlanOutcome:
                 f"time {self.time_s:.3f} s")
         if not self.success:
             tail += f", closest distance to the goal centre {self.closest_goal_distance:.3f} m"
+            if self.reason:
+                tail += f"; {self.reason}"
         return head + tail
 
 

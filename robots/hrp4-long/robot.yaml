@@ -1,0 +1,132 @@
+# HRP-4-like humanoid with a long-step catalogue for building stairs (issue 8, item 7).
+# Same URDF as robots/hrp4 (referenced, not copied); only the planner's catalogue and R2
+# bounds differ. The widened limits are justified by the leg's kinematic reach measured with
+# Pinocchio IK over the bounds: python benchmarks/ik_reach.py (docs/worlds.md, "What the
+# robot can and cannot climb").
+# Paper: Cipriano et al., "Humanoid motion generation in a world of stairs" (RAS 2023).
+# Units: metres, seconds, radians, kilograms.
+format: stairkit.robot/1
+name: hrp4-long
+description: HRP-4-like humanoid (about 1.51 m, 39 kg) built from primitive geometry
+urdf: ../hrp4/hrp4.urdf
+
+feet:
+  # sole rectangle (length along the foot's x, width along its y); HRP-4's published figure
+  size: [0.25, 0.13]
+  left_frame: l_sole           # URDF frame at the sole centre, z up, x forward
+  right_frame: r_sole
+camera:
+  frame: head_camera           # optical frame on the head (x forward, z up convention of the URDF)
+
+planner:                       # paper §3.2.4 unless noted
+  criterion: steps             # steps | height | clearance (or a weighted combination, see docs)
+  budget: 5.0                  # [s]
+  seed: 0
+  k_mu: 1.0
+  k_gamma: 0.0
+  h_min: 0.02                  # swing apex range [m]
+  h_max: 0.24
+  dh: 0.02
+  dx_minus: 0.08               # R2, eq. (1)-(3); dx_plus and dz widened (benchmarks/ik_reach.py)
+  dx_plus: 0.34
+  dy_minus: 0.07
+  dy_plus: 0.07
+  dz_minus: 0.18
+  dz_plus: 0.18
+  # The paper states 0.3 rad but its own catalogue turns by 0.4 rad, and it says the
+  # catalogue satisfies R2 by construction: we keep the catalogue and widen the bound.
+  dtheta_minus: 0.4
+  dtheta_plus: 0.4
+  ell: 0.25                    # nominal lateral distance between the feet [m]
+  z_b: 0.3                     # body cylinder B: vertical offset, height, radius [m]
+  h_b: 1.2
+  r_b: 0.25
+  footprint_margin: 0.01       # R1 enlarged footprint: added on every side of the sole [m]
+  # Refinements of the paper's sampling and selection (docs/planner.md, "Sampling and
+  # selection"); goal_bias: 0, sampling: extent, retire_after: 0 give the paper's planner.
+  goal_bias: 0.05              # probability of sampling p_rand in the goal disc
+  sampling: extent             # extent (uniform over the map) | walkable (footstep cells)
+  retire_after: 15             # failed expansions after which a vertex is no longer selected
+  primitives:                  # catalogue U: every combination, for right support (mirrored for left)
+    x: [-0.08, 0.00, 0.08, 0.16, 0.24, 0.30]   # 0.30: one building tread per step
+    y: [0.20, 0.30]
+    theta: [0.00, 0.40]
+
+gait:                          # paper §3.5
+  eta: 3.6                     # [1/s]; g/eta^2 = 0.757 m CoM height above the ZMP
+  gravity: 9.81
+  single_support: 0.6          # T_ss [s]
+  double_support: 0.4          # T_ds [s]
+  box_size: [0.05, 0.05, 0.05] # moving box d~ [m]
+  beta: 1000.0
+  horizon: 100                 # C
+  delta: 0.01                  # [s]
+  initial_rest: 0.6            # standing still before the first slide of the box [s] (docs/gait.md)
+  rest: 2.0                    # standing still after the last step [s]
+
+control:                       # kinematic controller, actuators and simulation (docs/simulation.md)
+  rate: 100.0                  # controller rate [Hz]
+  physics_timestep: 0.002      # MuJoCo step [s] (500 Hz)
+  # Nominal walking posture (knees bent): CoM g/eta^2 = 0.757 m above the soles.
+  # Names without side apply to l_ and r_; roll/yaw values are mirrored for r_.
+  nominal_posture:
+    hip_p: -0.57
+    knee: 1.14
+    ankle_p: -0.57
+    shoulder_p: 0.1
+    shoulder_r: 0.0
+    elbow_p: -0.6
+  actuators:                   # position servos: gain kp [N m/rad], damping kv [N m s/rad],
+    # rotor armature [kg m^2]; the first pattern matching a joint name (fnmatch) wins
+    - {joints: "*_hip_*", kp: 5000.0, kv: 100.0, armature: 0.1}
+    - {joints: "*_knee", kp: 5000.0, kv: 100.0, armature: 0.1}
+    - {joints: "*_ankle_*", kp: 3000.0, kv: 60.0, armature: 0.1}
+    - {joints: "waist_*", kp: 800.0, kv: 20.0, armature: 0.1}
+    - {joints: "*", kp: 200.0, kv: 5.0, armature: 0.02}
+  weights:                     # kinematic controller: task weights, DLS damping, gain [1/s]
+    com: 10.0
+    feet: 10.0
+    torso: 1.0
+    head: 0.1
+    posture: 0.001
+    posture_arms: 1.0          # arm joints (shoulders, elbows) hold the nominal posture
+    damping: 0.0001
+    gain: 20.0
+  feedback:                    # closed loop on the measured robot (docs/simulation.md)
+    zmp_gain: 5.0              # stabilizer: ZMP error -> CoM velocity [1/s]
+    zmp_filter: 0.1            # low-pass time constant of the ZMP error [s]
+    com_gain: 0.0              # weight of the measured CoM error
+    swing_gain: 1.0            # weight of the measured swing-sole error (servo lag)
+    head_pitch: 0.35           # head camera looks down ahead [rad]
+    swing_clearance: 0.03      # extra swing apex: margin for the servo lag [m]
+  fall:
+    base_drop: 0.25            # base this much below its reference height [m]
+    max_tilt: 0.8              # torso tilt from vertical [rad]
+    landing_tolerance: 0.06    # landed sole farther than this from its footstep [m]
+    contact_force: 40.0        # a non-sole geom bearing on the terrain harder than this [N]
+  contact:                     # sole-terrain contact
+    friction: 1.0
+    solref: [0.008, 1.0]       # time constant [s], damping ratio
+    solimp: [0.95, 0.99, 0.001]
+
+online:                        # sensor-based planner, mapping and camera of §4 (docs/online.md)
+  known_ratio: 0.9             # n-bar: a footstep's z is known when more of its cells are known
+  height_tolerance: 0.02       # z-bar: R1 holds when every known height is this close to z [m]
+  max_depth: 5                 # kappa-bar: depth bound of the updating traversal
+  k_gamma: 1.0                 # k_gamma of eq. (4) inside the stance metric zeta, eq. (23)
+  swing_tolerance: 0.005       # swing and body tests clear cells by their height less this [m] (map noise)
+  fallback_repeats: 2          # fallbacks in a row before the robot stops at its subgoal
+  standstill_budget: 30.0      # longest unlimited-budget search while standing still [s]
+  known_radius: 0.6            # exogenous knowledge: map known this far around the start feet [m]
+  camera:
+    width: 240                 # depth image [px]
+    height: 180
+    far: 8.0                   # farthest depth kept [m]
+    noise: [0.0012, 0.0019, 0.4]   # depth noise sigma = a + b (d - c)^2 [m] (Kinect-like)
+    period: 0.25               # one depth image every this many seconds of walk [s]
+    backend: auto              # auto | renderer (OpenGL, needs MUJOCO_GL=egl headless) | raycast (CPU)
+  mapping:
+    normal_min_z: 0.9          # keep points whose surface normal is this close to vertical
+    fuse_tolerance: 0.02       # a new cell estimate this close to the stored one is averaged in [m]
+    fuse_count: 20             # at most this many observations in a cell's running mean
+    min_points: 2              # fewest points of one image that update a cell

@@ -1,0 +1,3 @@
+"""Compiled kernels shared by the footstep planners."""
+
+__all__: list[str] = []

@@ -1,0 +1,322 @@
+"""Optimal reference planner (``--planner optimal``): fewest steps of the catalogue lattice.
+
+Best-first search (A*) over stances reached by the robot's catalogue from the start, every
+candidate tested by R1-R3 with the RRT* kernels, stances merged on quantized poses
+(:mod:`~stairkit.planner.offline.optimal_kernel`), guided by the distance field of
+:mod:`~stairkit.planner.kernels.distance_field` (an admissible, consistent lower bound on
+the steps left). It returns a plan with the minimum number of steps of that lattice, or a
+proof that the lattice holds none: the field already shows the goal unreachable, or every
+stance the field does not rule out was expanded. Memory is bounded by ``max_states``
+stored stances (planner key, default :data:`DEFAULT_MAX_STATES`, about 75 bytes each): the
+search then stops with a clear reason instead of exhausting the machine.
+
+:func:`search_reference` is the readable Python twin of the compiled loop (same order,
+same result), used by the tests.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from stairkit.errors import PlannerError
+from stairkit.planner.budget import IterationChunks
+from stairkit.planner.kernels.distance_field import (
+    DistanceField,
+    block_of,
+    build_distance_field,
+    double_step,
+)
+from stairkit.planner.offline.optimal_kernel import (
+    C_CLOSEST,
+    C_EXPANSIONS,
+    C_FMIN,
+    C_FOUND,
+    C_REJECT,
+    C_STATES,
+    C_STATUS,
+    ROOT_PRIM,
+    STATUS_EXHAUSTED,
+    STATUS_FOUND,
+    STATUS_FULL,
+    allocate_lattice,
+    best_first,
+    hash_slot,
+    state_key,
+)
+from stairkit.planner.outcome import TreeDrawing
+from stairkit.planner.problem import P_HALF_LENGTH, P_HALF_WIDTH, PlanningProblem
+from stairkit.planner.requirements import (
+    apply_primitive,
+    body_clear_reference,
+    r1_footstep_ok_reference,
+    r2_stance_ok_reference,
+)
+from stairkit.planner.swing import swing_min_apex_reference
+
+__all__ = ["DEFAULT_MAX_STATES", "BYTES_PER_STATE", "REQUIREMENTS", "OptimalResult",
+           "problem_field", "run_optimal", "search_reference", "heuristic_reference",
+           "max_states"]
+
+#: Default bound on the stored stances.
+DEFAULT_MAX_STATES = 4_000_000
+#: Memory of one stored stance, its hash slots included (about) [bytes].
+BYTES_PER_STATE = 75
+#: Names of the rejection counters, in the order of the kernel's ``C_REJECT`` entries.
+REQUIREMENTS = ("R1", "R2", "body", "swing")
+_F_MAX = 1 << 16
+_CHUNK_FIRST = 2000
+
+
+@dataclass(frozen=True)
+class OptimalResult:
+    """Outcome of :func:`run_optimal`.
+
+    Attributes:
+        poses: Footsteps of the plan (initial swing and support first), or None.
+        apexes: Swing apex of each step [m].
+        steps: Number of steps (-1 without a plan).
+        status: ``found``, ``no-plan`` (proof), ``unreachable`` (proof by the field alone),
+            ``memory`` (the state bound was hit) or ``stopped`` (budget or expansions).
+        reason: One sentence for the user (empty when found).
+        expansions: Stances expanded.
+        states: Stances stored.
+        time_s: Wall time of the search, the field included [s].
+        closest_goal_distance: Smallest distance of a support footstep to the goal centre [m].
+        closest: The stored stance nearest the goal: (swing, support) poses and support foot.
+        rejects: Candidates rejected by each of :data:`REQUIREMENTS`.
+        drawing: The stored stances, for plan.png and tree.ply.
+        field: The distance field used.
+    """
+
+    poses: list[np.ndarray] | None
+    apexes: list[float]
+    steps: int
+    status: str
+    reason: str
+    expansions: int
+    states: int
+    time_s: float
+    closest_goal_distance: float
+    closest: tuple[np.ndarray, np.ndarray, int]
+    rejects: dict[str, int]
+    drawing: TreeDrawing
+    field: DistanceField
+
+
+def max_states(problem: PlanningProblem) -> int:
+    """The ``max_states`` planner key (default :data:`DEFAULT_MAX_STATES`).
+
+    Raises:
+        PlannerError: If it is not a positive whole number.
+    """
+    value = problem.params.extra.get("max_states", DEFAULT_MAX_STATES)
+    if (isinstance(value, bool) or not isinstance(value, (int, float)) or value < 1
+            or not float(value).is_integer()):
+        raise PlannerError(f"planner.max_states: expected a positive integer, got {value!r}")
+    return int(value)
+
+
+def problem_field(problem: PlanningProblem) -> DistanceField:
+    """The distance field of a problem (its map, catalogue, R2 height bounds and goal)."""
+    params = problem.params
+    return build_distance_field(problem.heights, problem.origin, problem.resolution,
+                                float(problem.vector[P_HALF_WIDTH]), params.longest_step,
+                                double_step(problem.prim_right, problem.prim_left),
+                                params.dz_plus, params.dz_minus, problem.goal_center,
+                                problem.goal_radius)
+
+
+def _hops(field: DistanceField, pose: np.ndarray) -> int:
+    return int(field.hops[block_of(field, float(pose[0]), float(pose[1]))])
+
+
+def heuristic_reference(field: DistanceField, sup: np.ndarray, swg: np.ndarray | None) -> int:
+    """Lower bound on the steps left from stance (swg, sup); -1: the goal is unreachable.
+
+    With n steps left, footstep n lands in the goal. If it is the support foot's (n even),
+    that foot makes n/2 double steps: n >= 2 hops2(sup). If it is the swing foot's (n odd),
+    the swing foot makes (n+1)/2 double steps from where it stands (its next footstep is two
+    primitives from it): n >= 2 hops2(swg) - 1. Both cases and one hop per step give the
+    bound; ``swg`` None (the root, whose swing foot was not placed by a primitive) uses
+    the single hops only.
+    """
+    h1 = _hops(field, sup)
+    if h1 < 0 or swg is None:
+        return h1
+    iy, ix = block_of(field, float(sup[0]), float(sup[1]))
+    a = int(field.hops2[iy, ix])
+    iy, ix = block_of(field, float(swg[0]), float(swg[1]))
+    b = int(field.hops2[iy, ix])
+    both = [2 * a] if a >= 0 else []
+    both += [2 * b - 1] if b >= 0 else []
+    return max(h1, min(both)) if both else -1
+
+
+def run_optimal(problem: PlanningProblem, budget: float | None = None,
+                expansions: int | None = None, field: DistanceField | None = None
+                ) -> OptimalResult:
+    """Search the lattice to the end, or until ``budget`` [s] / ``expansions`` / memory.
+
+    Args:
+        problem: The planning problem (its criterion is ignored: the cost is the steps).
+        budget: Optional wall-time bound [s]; None: none.
+        expansions: Optional exact expansion count (deterministic).
+        field: A distance field already built for this problem.
+    """
+    start = time.perf_counter()
+    field = field if field is not None else problem_field(problem)
+    cap = max_states(problem)
+    lat = allocate_lattice(cap, _F_MAX, problem.start_swing)
+    lat.sup[0] = problem.start_support
+    lat.foot[0] = problem.support_foot
+    lat.parent[0] = -1
+    lat.prim[0] = ROOT_PRIM
+    s0 = problem.start_support
+    key = state_key(s0[0], s0[1], s0[3], problem.support_foot, ROOT_PRIM)
+    slot = hash_slot(lat.keys, key)
+    lat.keys[slot], lat.slot_state[slot] = key + 1, 0
+    lat.counts[C_STATES] = 1
+    h0 = _hops(field, s0)
+    if h0 >= 0:
+        lat.heads[h0], lat.next_in_bucket[0] = 0, -1
+        lat.counts[C_FMIN] = h0
+        chunks = IterationChunks(None if expansions is not None else budget, expansions,
+                                 start, _CHUNK_FIRST)
+        unbounded = budget is None and expansions is None
+        P, (x0, y0), res = problem.vector, problem.origin, problem.resolution
+        gx, gy = problem.goal_center
+        while lat.counts[C_STATUS] == 0:
+            todo = 1 << 30 if unbounded else chunks.next_size()
+            if todo <= 0:
+                break
+            t0 = time.perf_counter()
+            ran = best_first(todo, problem.heights, x0, y0, res, P, problem.prim_right,
+                             problem.prim_left, field.hops, field.hops2, field.x0, field.y0,
+                             field.side,
+                             gx, gy, problem.goal_radius, lat)
+            chunks.record(ran, time.perf_counter() - t0)
+    return _result(problem, field, lat, h0, cap, time.perf_counter() - start)
+
+
+def _result(problem: PlanningProblem, field: DistanceField, lat, h0: int, cap: int,
+            elapsed: float) -> OptimalResult:
+    n = int(lat.counts[C_STATES])
+    status_code = int(lat.counts[C_STATUS])
+    rejects = {name: int(lat.counts[C_REJECT + i]) for i, name in enumerate(REQUIREMENTS)}
+    gx, gy = problem.goal_center
+    best = int(lat.counts[C_CLOSEST])
+    closest_sup = lat.sup[best].copy()
+    closest_swg = (problem.start_swing if lat.parent[best] < 0
+                   else lat.sup[lat.parent[best]]).copy()
+    closest_d = math.hypot(closest_sup[0] - gx, closest_sup[1] - gy)
+    drawing = TreeDrawing(support=lat.sup[:n, :3].copy(), parent=lat.parent[:n].astype(np.int64),
+                          foot=lat.foot[:n].astype(np.int8))
+    expansions = int(lat.counts[C_EXPANSIONS])
+    poses, apexes, steps, reason = None, [], -1, ""
+    if h0 < 0:
+        status = "unreachable"
+        reason = ("proof: the distance field shows the goal unreachable from the start "
+                  "(no chain of footable cells within one step and the R2 rise of each other)")
+    elif status_code == STATUS_FOUND:
+        status = "found"
+        chain = [int(lat.counts[C_FOUND])]
+        while lat.parent[chain[-1]] >= 0:
+            chain.append(int(lat.parent[chain[-1]]))
+        chain.reverse()
+        poses = [problem.start_swing.copy()] + [lat.sup[v].copy() for v in chain]
+        apexes = [float(lat.apex[v]) for v in chain[1:]]
+        steps = len(apexes)
+    elif status_code == STATUS_EXHAUSTED:
+        status = "no-plan"
+        reason = (f"proof: the catalogue lattice holds no plan: all {n} stances reachable "
+                  f"from the start that the distance field does not rule out were expanded")
+    elif status_code == STATUS_FULL:
+        status = "memory"
+        reason = (f"memory bound: {n} stances stored (about {n * BYTES_PER_STATE / 1e6:.0f} MB,"
+                  f" planner.max_states = {cap}) before the search ended; raise max_states in "
+                  f"the world's or the robot's planner block")
+    else:
+        status = "stopped"
+        reason = f"stopped after {expansions} expansions, before the search ended"
+    return OptimalResult(poses=poses, apexes=apexes, steps=steps, status=status, reason=reason,
+                         expansions=expansions, states=n, time_s=elapsed,
+                         closest_goal_distance=closest_d,
+                         closest=(closest_swg, closest_sup, int(lat.foot[best])),
+                         rejects=rejects, drawing=drawing, field=field)
+
+
+def search_reference(problem: PlanningProblem, field: DistanceField,
+                     max_expansions: int = 10**6) -> tuple[int, int]:
+    """Python twin of the compiled search: (steps of the plan or -1, expansions).
+
+    Same lattice keys, same bucket order (last pushed first within one f), the numpy twins
+    of R1-R3; meant for small worlds.
+    """
+    P, (x0, y0), res = problem.vector, problem.origin, problem.resolution
+    hl, hw = float(P[P_HALF_LENGTH]), float(P[P_HALF_WIDTH])
+    bounds = problem.r2_bounds
+    gx, gy = problem.goal_center
+    sup = [problem.start_support.copy()]
+    foot, parent, prim, g = [problem.support_foot], [-1], [ROOT_PRIM], [0]
+    s0 = sup[0]
+    best_state = {int(state_key(s0[0], s0[1], s0[3], foot[0], ROOT_PRIM)): 0}
+    buckets: dict[int, list[int]] = {}
+    h0 = _hops(field, s0)
+    if h0 < 0:
+        return -1, 0
+    buckets.setdefault(h0, []).append(0)
+    expansions = 0
+    while buckets and expansions < max_expansions:
+        f = min(buckets)
+        v = buckets[f].pop()
+        if not buckets[f]:
+            del buckets[f]
+        sv = sup[v]
+        if best_state[int(state_key(sv[0], sv[1], sv[3], foot[v], prim[v]))] != v:
+            continue
+        if math.hypot(sv[0] - gx, sv[1] - gy) <= problem.goal_radius:
+            return g[v], expansions
+        expansions += 1
+        swg = problem.start_swing if parent[v] < 0 else sup[parent[v]]
+        prims = problem.prim_right if foot[v] == 1 else problem.prim_left
+        for p, (dx, dy, dth) in enumerate(prims):
+            cand = np.array(apply_primitive(problem.heights, x0, y0, res, sv[0], sv[1], sv[3],
+                                            dx, dy, dth))
+            h = heuristic_reference(field, cand, sv)
+            if h < 0:
+                continue
+            key = int(state_key(cand[0], cand[1], cand[3], 1 - foot[v], p))
+            if key in best_state and g[best_state[key]] <= g[v] + 1:
+                continue
+            if not r1_footstep_ok_reference(problem.heights, x0, y0, res, *cand, hl, hw):
+                continue
+            if not _step_ok(problem, swg, sv, foot[v], cand, bounds):
+                continue
+            sup.append(cand)
+            foot.append(1 - foot[v])
+            parent.append(v)
+            prim.append(p)
+            g.append(g[v] + 1)
+            best_state[key] = len(sup) - 1
+            buckets.setdefault(g[-1] + h, []).append(len(sup) - 1)
+    return -1, expansions
+
+
+def _step_ok(problem: PlanningProblem, swg: np.ndarray, sup: np.ndarray, foot: int,
+             cand: np.ndarray, bounds: np.ndarray) -> bool:
+    """R2, the body cylinder and the swing of one step, with the numpy twins."""
+    P, (x0, y0), res = problem.vector, problem.origin, problem.resolution
+    params = problem.params
+    if not r2_stance_ok_reference(foot, sup, cand, bounds):
+        return False
+    if not body_clear_reference(problem.heights, x0, y0, res, sup, cand, params.z_b,
+                                params.r_b):
+        return False
+    apex = swing_min_apex_reference(problem.heights, x0, y0, res, swg, cand,
+                                    float(P[P_HALF_LENGTH]), float(P[P_HALF_WIDTH]),
+                                    params.h_min, params.h_max, params.dh)
+    return apex >= 0.0

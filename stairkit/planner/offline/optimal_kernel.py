@@ -1,0 +1,238 @@
+"""Compiled best-first search over the catalogue lattice (the optimal planner's loop).
+
+A state is a stance: the support footstep (x, y, z, yaw), its foot, and the primitive that
+placed it, which fixes where the swing foot stands relative to it. States whose support
+poses agree to :data:`POS_QUANTUM` and :data:`YAW_QUANTUM` and whose primitive and foot are
+equal are one lattice state (an open-addressing hash table over packed integer keys). Every
+edge costs one step; the heuristic (:func:`heuristic`) reads the distance fields of
+:mod:`stairkit.planner.kernels.distance_field` and never overestimates the steps left, and
+a stance is queued again whenever a shorter path to it is found, so the first support
+footstep popped inside the goal disc ends a plan with the fewest steps of the lattice.
+Within one f the last node pushed is popped first (deeper nodes first). A run is resumable:
+every bit of state lives in
+:class:`LatticeArrays`, so the driver can cut a search into chunks of expansions.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+from numba import njit
+
+from stairkit.planner.grid_cells import wrap_angle
+from stairkit.planner.problem import P_HALF_LENGTH, P_HALF_WIDTH
+from stairkit.planner.requirements import apply_primitive, r1_footstep_ok
+from stairkit.planner.tree_edit import step_apex
+
+__all__ = [
+    "POS_QUANTUM", "YAW_QUANTUM", "ROOT_PRIM", "STATUS_RUNNING", "STATUS_FOUND",
+    "STATUS_EXHAUSTED", "STATUS_FULL", "C_STATES", "C_EXPANSIONS", "C_FMIN", "C_FOUND",
+    "C_STATUS", "C_CLOSEST", "C_REJECT", "LatticeArrays", "allocate_lattice", "state_key",
+    "hash_slot", "best_first",
+]
+
+#: Stances closer than this in x and y are merged [m].
+POS_QUANTUM = 0.01
+#: ... and in yaw [rad].
+YAW_QUANTUM = 0.02
+#: Primitive code of the root stance (the start swing foot is not a catalogue offset).
+ROOT_PRIM = 255
+STATUS_RUNNING, STATUS_FOUND, STATUS_EXHAUSTED, STATUS_FULL = 0, 1, 2, 3
+# Entries of LatticeArrays.counts.
+C_STATES, C_EXPANSIONS, C_FMIN, C_FOUND, C_STATUS, C_CLOSEST = 0, 1, 2, 3, 4, 5
+C_REJECT = 6  # four entries: candidates rejected by R1, R2, the body cylinder, the swing
+_EMPTY = np.int64(0)
+
+
+class LatticeArrays(NamedTuple):
+    """Every array of one search (capacity ``n`` states, ``2^b`` hash slots).
+
+    Attributes:
+        sup: (n, 4) support footstep (x, y, z, yaw) of each state [m, rad].
+        foot: (n,) its foot (0 left, 1 right).
+        parent: (n,) parent state (-1: the root).
+        prim: (n,) index of the primitive that placed the support (:data:`ROOT_PRIM`).
+        g: (n,) steps from the start.
+        apex: (n,) swing apex of the step into the state [m].
+        next_in_bucket: (n,) next state of the same f bucket (-1: none).
+        keys: (2^b,) packed lattice key plus one (0: empty slot).
+        slot_state: (2^b,) best state of the key.
+        heads: (f_max,) last state pushed with each f (-1: empty bucket).
+        counts: int64 counters (``C_*``).
+        start_swing: (4,) the initial swing footstep (the root's swing foot).
+    """
+
+    sup: np.ndarray
+    foot: np.ndarray
+    parent: np.ndarray
+    prim: np.ndarray
+    g: np.ndarray
+    apex: np.ndarray
+    next_in_bucket: np.ndarray
+    keys: np.ndarray
+    slot_state: np.ndarray
+    heads: np.ndarray
+    counts: np.ndarray
+    start_swing: np.ndarray
+
+
+def allocate_lattice(capacity: int, f_max: int, start_swing: np.ndarray) -> LatticeArrays:
+    """Arrays for at most ``capacity`` states (zero-filled, so untouched pages cost nothing)."""
+    slots = 1
+    while slots < 2 * capacity:
+        slots *= 2
+    return LatticeArrays(
+        sup=np.zeros((capacity, 4)), foot=np.zeros(capacity, np.int8),
+        parent=np.zeros(capacity, np.int32), prim=np.zeros(capacity, np.int16),
+        g=np.zeros(capacity, np.int32), apex=np.zeros(capacity, np.float32),
+        next_in_bucket=np.zeros(capacity, np.int32), keys=np.zeros(slots, np.int64),
+        slot_state=np.zeros(slots, np.int32), heads=np.full(f_max, -1, np.int32),
+        counts=np.zeros(C_REJECT + 4, np.int64),
+        start_swing=np.asarray(start_swing, dtype=np.float64).copy(),
+    )
+
+
+@njit(cache=True)
+def state_key(x: float, y: float, yaw: float, foot: int, prim: int) -> np.int64:
+    """Packed lattice key: 20 bits each of quantized x and y, 10 of yaw, foot, primitive."""
+    qx = np.int64(round(x / POS_QUANTUM)) + (1 << 19)
+    qy = np.int64(round(y / POS_QUANTUM)) + (1 << 19)
+    qa = np.int64(round(wrap_angle(yaw) / YAW_QUANTUM)) + (1 << 9)
+    return (((((qx << 20) | qy) << 10 | qa) << 1 | np.int64(foot)) << 8) | np.int64(prim)
+
+
+@njit(cache=True)
+def hash_slot(keys: np.ndarray, key: np.int64) -> int:
+    """Slot holding ``key`` or the empty slot where it goes (linear probing)."""
+    mask = np.int64(keys.shape[0] - 1)
+    h = key * np.int64(-7046029254386353131)  # the golden-ratio multiplier, wrapping
+    h ^= h >> np.int64(32)
+    i = h & mask
+    while keys[i] != _EMPTY and keys[i] != key + 1:
+        i = (i + np.int64(1)) & mask
+    return i
+
+
+@njit(cache=True)
+def _field_hops(hops: np.ndarray, bx0: float, by0: float, side: float, x: float,
+                y: float) -> int:
+    bny, bnx = hops.shape
+    ix = min(max(int(math.floor((x - bx0) / side)), 0), bnx - 1)
+    iy = min(max(int(math.floor((y - by0) / side)), 0), bny - 1)
+    return int(hops[iy, ix])
+
+
+@njit(cache=True)
+def heuristic(hops: np.ndarray, hops2: np.ndarray, bx0: float, by0: float, side: float,
+              sx: float, sy: float, wx: float, wy: float) -> int:
+    """Steps left from stance (swing w, support s), at least; -1: unreachable.
+
+    Compiled twin of :func:`stairkit.planner.offline.optimal.heuristic_reference`
+    (a stance placed by a primitive: its swing foot moves by double steps).
+    """
+    h1 = _field_hops(hops, bx0, by0, side, sx, sy)
+    if h1 < 0:
+        return -1
+    a = _field_hops(hops2, bx0, by0, side, sx, sy)
+    b = _field_hops(hops2, bx0, by0, side, wx, wy)
+    best = -1
+    if a >= 0:
+        best = 2 * a
+    if b >= 0 and (best < 0 or 2 * b - 1 < best):
+        best = 2 * b - 1
+    if best < 0:
+        return -1
+    return max(h1, best)
+
+
+@njit(cache=True)
+def _push(lat: LatticeArrays, s: int, f: int) -> None:
+    lat.next_in_bucket[s] = lat.heads[f]
+    lat.heads[f] = s
+    if f < lat.counts[C_FMIN]:
+        lat.counts[C_FMIN] = f
+
+
+@njit(cache=True)
+def best_first(n_expand: int, heights: np.ndarray, x0: float, y0: float, res: float,
+               P: np.ndarray, prim_right: np.ndarray, prim_left: np.ndarray,
+               hops: np.ndarray, hops2: np.ndarray, bx0: float, by0: float, side: float,
+               goal_x: float,
+               goal_y: float, goal_r: float, lat: LatticeArrays) -> int:
+    """Run at most ``n_expand`` expansions; return how many ran.
+
+    The root must be state 0, pushed (see :func:`~stairkit.planner.offline.optimal.search`).
+    Sets ``counts[C_STATUS]``: found (``counts[C_FOUND]`` the goal state), exhausted (the
+    lattice holds no plan), full (capacity reached before the end), or still running.
+    """
+    cand = np.empty(4)
+    f_max = lat.heads.shape[0]
+    cap = lat.sup.shape[0]
+    done = 0
+    while done < n_expand:
+        f = lat.counts[C_FMIN]
+        while f < f_max and lat.heads[f] < 0:
+            f += 1
+        if f >= f_max:
+            lat.counts[C_STATUS] = STATUS_EXHAUSTED
+            return done
+        lat.counts[C_FMIN] = f
+        v = lat.heads[f]
+        lat.heads[f] = lat.next_in_bucket[v]
+        sv = lat.sup[v]
+        key = state_key(sv[0], sv[1], sv[3], lat.foot[v], lat.prim[v])
+        if lat.slot_state[hash_slot(lat.keys, key)] != v:
+            continue  # a cheaper state of the same key replaced it
+        if math.hypot(sv[0] - goal_x, sv[1] - goal_y) <= goal_r:
+            lat.counts[C_FOUND] = v
+            lat.counts[C_STATUS] = STATUS_FOUND
+            return done
+        done += 1
+        lat.counts[C_EXPANSIONS] += 1
+        swg = lat.start_swing if lat.parent[v] < 0 else lat.sup[lat.parent[v]]
+        foot = lat.foot[v]
+        prims = prim_right if foot == 1 else prim_left
+        g_new = lat.g[v] + 1
+        for p in range(prims.shape[0]):
+            x, y, z, yaw = apply_primitive(heights, x0, y0, res, sv[0], sv[1], sv[3],
+                                           prims[p, 0], prims[p, 1], prims[p, 2])
+            h = heuristic(hops, hops2, bx0, by0, side, x, y, sv[0], sv[1])
+            if h < 0:
+                continue  # the goal is unreachable from there, whatever follows
+            key = state_key(x, y, yaw, 1 - foot, p)
+            slot = hash_slot(lat.keys, key)
+            if lat.keys[slot] != _EMPTY and lat.g[lat.slot_state[slot]] <= g_new:
+                continue
+            if not r1_footstep_ok(heights, x0, y0, res, x, y, z, yaw, P[P_HALF_LENGTH],
+                                  P[P_HALF_WIDTH]):
+                lat.counts[C_REJECT] += 1
+                continue
+            cand[0], cand[1], cand[2], cand[3] = x, y, z, yaw
+            apex = step_apex(heights, x0, y0, res, P, swg, sv, foot, cand)
+            if apex < 0.0:
+                lat.counts[C_REJECT + int(-apex)] += 1
+                continue
+            n = lat.counts[C_STATES]
+            if n >= cap:
+                lat.counts[C_STATUS] = STATUS_FULL
+                return done
+            lat.sup[n, 0], lat.sup[n, 1], lat.sup[n, 2], lat.sup[n, 3] = x, y, z, yaw
+            lat.foot[n] = 1 - foot
+            lat.parent[n] = v
+            lat.prim[n] = p
+            lat.g[n] = g_new
+            lat.apex[n] = apex
+            lat.keys[slot] = key + 1
+            lat.slot_state[slot] = n
+            lat.counts[C_STATES] = n + 1
+            best = lat.counts[C_CLOSEST]
+            if math.hypot(x - goal_x, y - goal_y) < math.hypot(lat.sup[best, 0] - goal_x,
+                                                              lat.sup[best, 1] - goal_y):
+                lat.counts[C_CLOSEST] = n
+            if g_new + h >= f_max:
+                lat.counts[C_STATUS] = STATUS_FULL
+                return done
+            _push(lat, n, g_new + h)
+    return done

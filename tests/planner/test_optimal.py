@@ -1,0 +1,164 @@
+"""The optimal planner against an exhaustive breadth-first search of the same lattice."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections import deque
+
+import numpy as np
+import pytest
+
+from stairkit.planner.api import solve_problem
+from stairkit.planner.checker import check_plan
+from stairkit.planner.kernels.distance_field import (
+    footable_cells,
+    footable_cells_reference,
+    hop_bfs,
+    hop_bfs_reference,
+    hop_offsets,
+)
+from stairkit.planner.offline.optimal import (
+    heuristic_reference,
+    problem_field,
+    run_optimal,
+    search_reference,
+)
+from stairkit.planner.offline.optimal_kernel import ROOT_PRIM, heuristic, state_key
+from stairkit.planner.offline.presets import apply_catalogue
+from stairkit.planner.requirements import apply_primitive, r1_footstep_ok_reference
+from tests.planner.maps import FOOT, PARAMS, flat, problem, with_band
+
+#: A small catalogue keeps the exhaustive search short.
+SMALL = apply_catalogue(PARAMS, {"x": [0.0, 0.16], "y": [0.2], "theta": [0.0, 0.4]})
+
+
+def _small_problem(heights: np.ndarray, goal: tuple[float, float], **kw):
+    pb = problem(heights, goal, **kw)
+    return dataclasses.replace(
+        pb, params=SMALL,
+        prim_right=np.ascontiguousarray(SMALL.primitives_right_support),
+        prim_left=np.ascontiguousarray(SMALL.primitives_left_support))
+
+
+def exhaustive_steps(pb, max_states: int = 200_000) -> int:
+    """Fewest steps by breadth-first search over every stance of the lattice (-1: none)."""
+    from stairkit.planner.offline.optimal import _step_ok
+
+    x0, y0 = pb.origin
+    hl, hw = pb.half_footprint
+    gx, gy = pb.goal_center
+    start = (None, pb.start_support.copy(), pb.support_foot, ROOT_PRIM, 0)
+    seen = {int(state_key(*pb.start_support[[0, 1, 3]], pb.support_foot, ROOT_PRIM))}
+    todo = deque([start])
+    while todo and len(seen) < max_states:
+        swg, sup, foot, _, depth = todo.popleft()
+        if math.hypot(sup[0] - gx, sup[1] - gy) <= pb.goal_radius:
+            return depth
+        swg = pb.start_swing if swg is None else swg
+        prims = pb.prim_right if foot == 1 else pb.prim_left
+        for p, (dx, dy, dth) in enumerate(prims):
+            cand = np.array(apply_primitive(pb.heights, x0, y0, pb.resolution, sup[0], sup[1],
+                                            sup[3], dx, dy, dth))
+            key = int(state_key(cand[0], cand[1], cand[3], 1 - foot, p))
+            if key in seen:
+                continue
+            if not r1_footstep_ok_reference(pb.heights, x0, y0, pb.resolution, *cand, hl, hw):
+                continue
+            if not _step_ok(pb, swg, sup, foot, cand, pb.r2_bounds):
+                continue
+            seen.add(key)
+            todo.append((sup, cand, 1 - foot, p, depth + 1))
+    return -1
+
+
+CASES = {
+    "flat": (flat(1.6, 1.2), (1.0, 0.6)),
+    "step": (with_band(flat(1.6, 1.2), 0.7, 1.6, 0.1), (1.1, 0.6)),
+    "gap": (with_band(flat(1.6, 1.2), 0.7, 0.8, -np.inf), (1.1, 0.6)),
+}
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_optimal_matches_exhaustive_search_on_small_worlds(name) -> None:
+    heights, goal = CASES[name]
+    pb = _small_problem(heights, goal, start_y=0.6, radius=0.2)
+    best = run_optimal(pb)
+    expected = exhaustive_steps(pb)
+    assert best.steps == expected
+    twin_steps, twin_expansions = search_reference(pb, problem_field(pb))
+    assert (twin_steps, twin_expansions) == (best.steps, best.expansions)
+    if expected >= 0:
+        assert best.status == "found" and len(best.poses) == best.steps + 2
+
+
+def test_optimal_plan_passes_the_checker_and_is_no_longer_than_weighted_astar() -> None:
+    # (RRT* may beat it: choose-parent and rewire join stances by any R2-feasible step,
+    # not only catalogue steps, so its plans leave the lattice; docs/planner.md.)
+    heights = with_band(flat(2.0, 1.6), 1.0, 2.0, 0.1)
+    pb = problem(heights, (1.6, 0.8), start_y=0.8)
+    outcome = solve_problem(pb, planner="optimal")
+    assert outcome.success and outcome.plan.planner["name"] == "optimal"
+    report = check_plan(outcome.plan, (heights, (0.0, 0.0), 0.02), PARAMS, pb.goal_center,
+                        pb.goal_radius, FOOT)
+    assert report.ok, report.message
+    astar = solve_problem(pb, planner="astar", iterations=20000)
+    assert astar.success and outcome.n_steps <= astar.n_steps
+
+
+def test_closed_region_is_proved_to_hold_no_plan() -> None:
+    # The goal pad is cut off by a 0.6 m wide hole: no step crosses it.
+    heights = with_band(flat(3.0, 2.0), 1.2, 1.8, -np.inf)
+    pb = problem(heights, (2.5, 1.0))
+    best = run_optimal(pb)
+    assert best.status == "unreachable" and best.poses is None
+    outcome = solve_problem(pb, planner="rrtstar", iterations=5000)
+    assert not outcome.success and outcome.iterations == 0
+    assert "proof by the distance field" in outcome.reason and "closest stance" in outcome.reason
+
+
+def test_exhausted_lattice_is_a_proof_and_the_memory_bound_a_clear_stop() -> None:
+    # A thin ring of 0.5 m walls around the start: the field lets hops cross it (it ignores
+    # the swing and the body cylinder), the lattice does not.
+    heights = flat(2.0, 2.0)
+    heights[20:80, 20:80] = 0.5
+    heights[23:77, 23:77] = 0.0
+    pb = _small_problem(heights, (1.9, 1.0), start_x=1.0)
+    best = run_optimal(pb)
+    assert best.status == "no-plan" and "holds no plan" in best.reason
+    bounded = run_optimal(dataclasses.replace(
+        pb, params=dataclasses.replace(SMALL, extra={**SMALL.extra, "max_states": 5})))
+    assert bounded.status == "memory" and "max_states" in bounded.reason
+
+
+def test_distance_field_kernels_match_their_twins() -> None:
+    rng = np.random.default_rng(1)
+    heights = np.round(rng.random((30, 40)) * 2).astype(np.float32) * 0.1
+    heights[rng.random((30, 40)) < 0.05] = -np.inf
+    heights[5:25, 5:30] = 0.0
+    assert np.array_equal(footable_cells(heights, 0.02, 0.075),
+                          footable_cells_reference(heights, 0.02, 0.075))
+    walk = rng.random((20, 25)) < 0.7
+    z = np.round(rng.random((20, 25)) * 3) * 0.1
+    seeds = np.zeros_like(walk)
+    seeds[10, 12] = True
+    off = hop_offsets(0.04, 0.2)
+    for backwards in (True, False):
+        assert np.array_equal(hop_bfs(walk, z, z, seeds, off, 0.16, 0.16, backwards),
+                              hop_bfs_reference(walk, z, z, seeds, off, 0.16, 0.16,
+                                                backwards))
+
+
+def test_heuristic_never_exceeds_the_optimal_steps_along_the_plan() -> None:
+    heights = with_band(flat(2.0, 1.6), 1.0, 2.0, 0.1)
+    pb = problem(heights, (1.6, 0.8), start_y=0.8)
+    best = run_optimal(pb)
+    field = best.field
+    poses = best.poses
+    for k in range(2, len(poses)):
+        left = best.steps - (k - 1)
+        sup, swg = poses[k], poses[k - 1]
+        h = heuristic_reference(field, sup, swg)
+        assert 0 <= h <= left
+        assert h == heuristic(field.hops, field.hops2, field.x0, field.y0, field.side,
+                              sup[0], sup[1], swg[0], swg[1])
