@@ -27,12 +27,12 @@ planner:                       # paper §3.2.4 unless noted
   h_min: 0.02                  # swing apex range [m]
   h_max: 0.24
   dh: 0.02
-  dx_minus: 0.08               # R2, eq. (1)-(3); dx_plus and dz widened (benchmarks/ik_reach.py)
-  dx_plus: 0.34
+  dx_minus: 0.08               # R2, eq. (1)-(3); dx_plus widened for the 0.30 m primitive
+  dx_plus: 0.32
   dy_minus: 0.07
   dy_plus: 0.07
-  dz_minus: 0.18
-  dz_plus: 0.18
+  dz_minus: 0.16
+  dz_plus: 0.16
   # The paper states 0.3 rad but its own catalogue turns by 0.4 rad, and it says the
   # catalogue satisfies R2 by construction: we keep the catalogue and widen the bound.
   dtheta_minus: 0.4
@@ -53,7 +53,9 @@ planner:                       # paper §3.2.4 unless noted
     theta: [0.00, 0.40]
 
 gait:                          # paper §3.5
-  eta: 3.6                     # [1/s]; g/eta^2 = 0.757 m CoM height above the ZMP
+  # [1/s]; g/eta^2 = 0.70 m CoM height above the ZMP, lower than hrp4's 0.757 m: the stance
+  # solver reaches a 0.30 m step up 0.16 m only below about 0.70 m (benchmarks/ik_reach.py)
+  eta: 3.7436
   gravity: 9.81
   single_support: 0.6          # T_ss [s]
   double_support: 0.4          # T_ds [s]

@@ -44,8 +44,10 @@ __all__ = [
 
 LEFT = 0
 RIGHT = 1
-#: Tolerance on the R2 bounds and on height equality [m or rad].
+#: Tolerance on the R2 bounds of eqs. (1) and (3) [m or rad].
 BOUND_TOL = 1e-9
+#: Tolerance on height equality (R1) and on the height bound of eq. (2): the elevation map
+#: is float32, whose spacing near 1 m is 6e-8 m [m].
 HEIGHT_TOL = 1e-6
 
 #: R2 bounds as an array, in this order [m, m, m, m, m, m, rad, rad, m].
@@ -120,7 +122,7 @@ def r2_stance_ok(prev_foot: int, px: float, py: float, pz: float, pyaw: float,
     return (
         -bounds[0] - BOUND_TOL <= lx <= bounds[1] + BOUND_TOL
         and -bounds[2] - BOUND_TOL <= ly <= bounds[3] + BOUND_TOL
-        and -bounds[4] - BOUND_TOL <= dz <= bounds[5] + BOUND_TOL
+        and -bounds[4] - HEIGHT_TOL <= dz <= bounds[5] + HEIGHT_TOL
         and -bounds[6] - BOUND_TOL <= dtheta <= bounds[7] + BOUND_TOL
     )
 
@@ -152,9 +154,11 @@ def r2_violation_reference(prev_foot: int, prev: np.ndarray, new: np.ndarray,
         ("eq. (3) yaw", dtheta, dt_m, dt_p),
     ]
     for name, value, lower, upper in checks:
-        if value < -lower - BOUND_TOL:
+        # Heights come from a float32 map: 0.16 m is stored as 0.16000000238 m.
+        tol = HEIGHT_TOL if name.startswith("eq. (2)") else BOUND_TOL
+        if value < -lower - tol:
             return f"{name} {value:.3f} < {-lower:.3f}"
-        if value > upper + BOUND_TOL:
+        if value > upper + tol:
             return f"{name} {value:.3f} > {upper:.3f}"
     return None
 

@@ -37,15 +37,13 @@ PLANNER_NUMBER_KEYS = (
 #: choices are those of docs/planner.md).
 PLANNER_CHOICE_KEYS = {"neighbourhood": ("reach", "relocation"),
                        "sampling": ("extent", "walkable"),
-                       "guidance": ("none", "field"),
                        "preset": ("default", "paper")}
 #: Names of the planner presets (docs/planner.md, "Presets"): ``default`` keeps the robot
 #: file's refinements, ``paper`` restores the paper's RRT* exactly.
 PLANNER_PRESETS = PLANNER_CHOICE_KEYS["preset"]
 #: The paper's sampling and selection (§3.2.3): the values the ``paper`` preset imposes.
 #: Written once; stairkit.planner reads it from here.
-PAPER_PRESET: dict[str, Any] = {"goal_bias": 0.0, "sampling": "extent", "retire_after": 0,
-                                "guidance": "none"}
+PAPER_PRESET: dict[str, Any] = {"goal_bias": 0.0, "sampling": "extent", "retire_after": 0}
 _CATALOGUE = "a mapping with x, y, theta (lists of numbers)"
 _POSE = "[x, y, yaw]"
 

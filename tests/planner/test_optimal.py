@@ -102,7 +102,7 @@ def test_optimal_plan_passes_the_checker_and_is_no_longer_than_weighted_astar() 
     report = check_plan(outcome.plan, (heights, (0.0, 0.0), 0.02), PARAMS, pb.goal_center,
                         pb.goal_radius, FOOT)
     assert report.ok, report.message
-    astar = solve_problem(pb, planner="astar", iterations=20000)
+    astar = solve_problem(pb, planner="astar", iterations=5000)
     assert astar.success and outcome.n_steps <= astar.n_steps
 
 
@@ -124,6 +124,9 @@ def test_exhausted_lattice_is_a_proof_and_the_memory_bound_a_clear_stop() -> Non
     heights[20:80, 20:80] = 0.5
     heights[23:77, 23:77] = 0.0
     pb = _small_problem(heights, (1.9, 1.0), start_x=1.0)
+    # Without turning primitives the stances inside the ring are few enough to exhaust.
+    pb = dataclasses.replace(pb, prim_right=pb.prim_right[pb.prim_right[:, 2] == 0],
+                             prim_left=pb.prim_left[pb.prim_left[:, 2] == 0])
     best = run_optimal(pb)
     assert best.status == "no-plan" and "holds no plan" in best.reason
     bounded = run_optimal(dataclasses.replace(

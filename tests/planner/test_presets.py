@@ -29,7 +29,7 @@ SPACIOUS = ROOT / "worlds" / "spacious.yaml"
 def _paper_by_hand():
     """The paper's sampling and selection written out without the preset code."""
     extra = {k: v for k, v in PARAMS.extra.items()
-             if k not in ("goal_bias", "retire_after", "sampling", "guidance")}
+             if k not in ("goal_bias", "retire_after", "sampling")}
     return dataclasses.replace(PARAMS, extra=extra)
 
 

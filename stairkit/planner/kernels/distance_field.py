@@ -57,6 +57,7 @@ __all__ = [
 
 #: Target side of a coarse block [m] (a whole number of map cells, at least one).
 BLOCK_SIDE = 0.04
+_HEIGHT_TOL = 1e-6  # the R2 height bound's tolerance (float32 map heights)
 
 
 class DistanceField(NamedTuple):
@@ -154,7 +155,7 @@ def coarse_blocks(heights: np.ndarray, footable: np.ndarray, k: int
     pad = np.full((bny * k, bnx * k), np.nan)
     pad[:ny, :nx] = np.where(footable, heights, np.nan)
     blocks = pad.reshape(bny, k, bnx, k).transpose(0, 2, 1, 3).reshape(bny, bnx, k * k)
-    walk = np.isfinite(blocks).any(axis=2)
+    walk = np.asarray(np.isfinite(blocks).any(axis=2))
     zmin = np.where(walk, np.nanmin(np.where(np.isfinite(blocks), blocks, np.inf), axis=2),
                     np.inf)
     zmax = np.where(walk, np.nanmax(np.where(np.isfinite(blocks), blocks, -np.inf), axis=2),
@@ -294,10 +295,10 @@ def build_distance_field(heights: np.ndarray, origin: tuple[float, float], res: 
     footable = footable_cells(heights, res, half_width)
     walk, zmin, zmax = coarse_blocks(heights, footable, k)
     seeds = _goal_blocks(walk.shape, origin[0], origin[1], side, goal_center, goal_radius)
-    hops = hop_bfs(walk, zmin, zmax, seeds, hop_offsets(side, step), float(up), float(down),
-                   True)
-    hops2 = hop_bfs(walk, zmin, zmax, seeds, hop_offsets(side, step2), 2.0 * float(up),
-                    2.0 * float(down), True)
+    up, down = float(up) + _HEIGHT_TOL, float(down) + _HEIGHT_TOL
+    hops = hop_bfs(walk, zmin, zmax, seeds, hop_offsets(side, step), up, down, True)
+    hops2 = hop_bfs(walk, zmin, zmax, seeds, hop_offsets(side, step2), 2.0 * up, 2.0 * down,
+                    True)
     return DistanceField(hops=hops, hops2=hops2, walk=walk, zmin=zmin, zmax=zmax,
                          x0=float(origin[0]), y0=float(origin[1]), side=side,
                          step=float(step), step2=float(step2), footable=footable)
@@ -316,4 +317,4 @@ def reach_from(field: DistanceField, x: float, y: float, up: float, down: float)
     seeds = np.zeros(field.walk.shape, dtype=np.bool_)
     seeds[block_of(field, x, y)] = True
     return hop_bfs(field.walk, field.zmin, field.zmax, seeds, hop_offsets(field.side, field.step),
-                   float(up), float(down), False)
+                   float(up) + _HEIGHT_TOL, float(down) + _HEIGHT_TOL, False)

@@ -124,7 +124,8 @@ def primitive_verdicts(problem: PlanningProblem, swing: np.ndarray, support: np.
     for dx, dy, dth in prims:
         cand = np.array(apply_primitive(heights, x0, y0, res, support[0], support[1],
                                         support[3], dx, dy, dth))
-        if not r1_footstep_ok_reference(heights, x0, y0, res, *cand, hl, hw):
+        if not r1_footstep_ok_reference(heights, x0, y0, res, cand[0], cand[1], cand[2],
+                                        cand[3], hl, hw):
             counts["R1"] += 1
         elif not r2_stance_ok_reference(foot, support, cand, problem.r2_bounds):
             counts["R2"] += 1

@@ -292,7 +292,8 @@ def search_reference(problem: PlanningProblem, field: DistanceField,
             key = int(state_key(cand[0], cand[1], cand[3], 1 - foot[v], p))
             if key in best_state and g[best_state[key]] <= g[v] + 1:
                 continue
-            if not r1_footstep_ok_reference(problem.heights, x0, y0, res, *cand, hl, hw):
+            if not r1_footstep_ok_reference(problem.heights, x0, y0, res, cand[0], cand[1],
+                                            cand[2], cand[3], hl, hw):
                 continue
             if not _step_ok(problem, swg, sv, foot[v], cand, bounds):
                 continue

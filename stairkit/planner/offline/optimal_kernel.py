@@ -104,7 +104,7 @@ def state_key(x: float, y: float, yaw: float, foot: int, prim: int) -> np.int64:
 
 
 @njit(cache=True)
-def hash_slot(keys: np.ndarray, key: np.int64) -> int:
+def hash_slot(keys: np.ndarray, key: np.int64) -> np.int64:
     """Slot holding ``key`` or the empty slot where it goes (linear probing)."""
     mask = np.int64(keys.shape[0] - 1)
     h = key * np.int64(-7046029254386353131)  # the golden-ratio multiplier, wrapping

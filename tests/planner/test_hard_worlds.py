@@ -1,0 +1,112 @@
+"""The hard-world suite: valid worlds, solved ones checked, the unsolvable one proved at once."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from stairkit.cli.pipeline import prepare_world
+from stairkit.planner.api import _pose3, world_params
+from stairkit.planner.problem import build_problem
+
+ROOT = Path(__file__).resolve().parents[2]
+HARD = sorted((ROOT / "worlds" / "hard").glob("*.yaml"))
+
+
+def _stairkit(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "stairkit", *args], capture_output=True,
+                          text=True, cwd=ROOT)
+
+
+def test_the_suite_has_the_issues_worlds() -> None:
+    names = {p.stem for p in HARD}
+    assert len(names) >= 10 and "building_stairs" in names and "ledge_unsolvable" in names
+
+
+@pytest.mark.parametrize("path", HARD, ids=[p.stem for p in HARD])
+def test_hard_world_is_valid_with_a_feasible_start_and_an_expect_block(path: Path) -> None:
+    prepared = prepare_world(path)
+    world = prepared.world
+    assert world.expect is not None and world.expect.plan is not None
+    params = world_params(prepared.robot.planner, world.planner.extra if world.planner else {})
+    swing = "right" if world.start.support == "left" else "left"
+    build_problem(prepared.emap.heights, prepared.emap.origin, prepared.emap.resolution,
+                  prepared.clearance.clearance, _pose3(prepared.emap, getattr(world.start, swing)),
+                  _pose3(prepared.emap, getattr(world.start, world.start.support)),
+                  world.start.support, tuple(world.goal.center), world.goal.radius, params,
+                  prepared.robot.foot_size)  # raises if the start stance violates R1
+
+
+def test_unsolvable_world_exits_3_at_once_with_its_reason_and_a_picture(tmp_path) -> None:
+    out = tmp_path / "ledge"
+    run = _stairkit("plan", str(ROOT / "worlds/hard/ledge_unsolvable.yaml"), "--budget", "30",
+                    "-o", str(out), "--tree-ply")
+    assert run.returncode == 3, run.stderr
+    assert "0 iterations" in run.stderr  # the budget was not spent
+    assert "proof by the distance field" in run.stderr and "rise of 0.30 m" in run.stderr
+    assert "closest stance" in run.stderr
+    assert (out / "plan.png").is_file() and (out / "tree.ply").is_file()
+    assert not (out / "footsteps.json").exists()
+
+
+@pytest.mark.parametrize("name", ["doorway", "beam"])
+def test_optimal_planner_solves_and_the_checker_accepts(name: str, tmp_path) -> None:
+    world = str(ROOT / "worlds" / "hard" / f"{name}.yaml")
+    run = _stairkit("plan", world, "--planner", "optimal", "-o", str(tmp_path))
+    assert run.returncode == 0, run.stderr
+    doc = json.loads((tmp_path / "footsteps.json").read_text())
+    assert doc["planner"]["name"] == "optimal" and doc["result"]["success"]
+    check = _stairkit("check", world, str(tmp_path / "footsteps.json"))
+    assert check.returncode == 0, check.stdout + check.stderr
+
+
+def _tread_stance(robot: str):
+    """The problem of building_stairs for ``robot`` and a stance facing up on tread 4."""
+    import dataclasses
+
+    import numpy as np
+    import yaml
+
+    from stairkit.robot import load_robot
+
+    doc = yaml.safe_load((ROOT / "worlds/hard/building_stairs.yaml").read_text())
+    prepared = prepare_world(ROOT / "worlds/hard/building_stairs.yaml")
+    rob = load_robot(robot)
+    emap = prepared.emap
+    pb = build_problem(emap.heights, emap.origin, emap.resolution, prepared.clearance.clearance,
+                       _pose3(emap, doc["start"]["left"]), _pose3(emap, doc["start"]["right"]),
+                       "right", tuple(prepared.world.goal.center), 0.3, rob.planner,
+                       rob.foot_size)
+    pb = dataclasses.replace(pb, params=rob.planner)
+    support = np.array([2.65, 0.90, 0.64, 0.0])  # right foot, centred on tread 4 (0.64 m)
+    swing = np.array([2.65, 1.15, 0.64, 0.0])
+    return pb, swing, support
+
+
+def test_long_step_catalogue_climbs_a_building_tread_per_step_facing_forward() -> None:
+    from stairkit.planner.offline.explain import primitive_verdicts
+
+    # From the centre of a 0.30 m tread, facing up: both catalogues can stay on the tread
+    # (x = 0, two lateral offsets); only hrp4-long's 0.30 m step reaches the next tread
+    # (R1-R3 all pass); every turned or other forward step straddles an edge (R1).
+    counts = {}
+    for robot in ("hrp4-long", "hrp4"):
+        pb, swing, support = _tread_stance(robot)
+        counts[robot] = primitive_verdicts(pb, swing, support, 1)
+    assert counts["hrp4-long"]["ok"] == 4 and counts["hrp4"]["ok"] == 2, counts
+    assert counts["hrp4"]["R1"] == len(_tread_stance("hrp4")[0].prim_right) - 2
+
+
+def test_default_robot_cannot_plan_building_stairs_and_says_why(tmp_path) -> None:
+    import yaml
+
+    doc = yaml.safe_load((ROOT / "worlds/hard/building_stairs.yaml").read_text())
+    doc["robot"] = "hrp4"
+    path = tmp_path / "short.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    run = _stairkit("plan", str(path), "--iterations", "3000", "-o", str(tmp_path / "o"))
+    assert run.returncode == 3 and "closest stance" in run.stderr
