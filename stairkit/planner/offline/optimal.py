@@ -68,7 +68,7 @@ BYTES_PER_STATE = 75
 #: Names of the rejection counters, in the order of the kernel's ``C_REJECT`` entries.
 REQUIREMENTS = ("R1", "R2", "body", "swing")
 _F_MAX = 1 << 16
-_CHUNK_FIRST = 2000
+_CHUNK_FIRST = 64
 
 
 @dataclass(frozen=True)
