@@ -24,11 +24,12 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def _run(prepared: Any, planner: str, preset: str | None, budget: float | None,
          seed: int) -> dict[str, Any]:
-    from stairkit.planner import check_plan, plan_world
+    from stairkit.planner import PlanOptions, check_plan, plan_world
 
     world, robot = prepared.world, prepared.robot
-    out = plan_world(world, robot, prepared.emap, prepared.clearance, criterion="steps",
-                     budget=budget, seed=seed, planner=planner, preset=preset)
+    out = plan_world(world, robot, prepared.emap, prepared.clearance,
+                     PlanOptions(criterion="steps", budget=budget, seed=seed, planner=planner,
+                                 preset=preset))
     checked = None
     if out.plan is not None:
         checked = check_plan(out.plan, prepared.emap, robot.planner, tuple(world.goal.center),

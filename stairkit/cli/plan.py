@@ -84,7 +84,7 @@ def run(args: argparse.Namespace) -> int:
             write_footsteps_json(out.path("footsteps.json"), outcome.plan)
         title = summary if outcome.plan is not None else summary.split("; ")[0]
         write_plan_png(out.path("plan.png"), outcome, prepared.emap, prepared.robot.foot_size,
-                       tuple(world.goal.center), float(world.goal.radius), start,
+                       world.goal.center, float(world.goal.radius), start,
                        title=title)
         if args.tree_ply:
             write_tree_ply(out.path("tree.ply"), outcome.tree)

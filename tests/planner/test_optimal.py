@@ -18,6 +18,7 @@ from stairkit.planner.kernels.distance_field import (
     hop_bfs_reference,
     hop_offsets,
 )
+from stairkit.planner.kernels.requirements import apply_primitive, r1_footstep_ok_reference
 from stairkit.planner.offline.optimal import (
     heuristic_reference,
     problem_field,
@@ -26,7 +27,6 @@ from stairkit.planner.offline.optimal import (
 )
 from stairkit.planner.offline.optimal_kernel import ROOT_PRIM, heuristic, state_key
 from stairkit.planner.offline.presets import apply_catalogue
-from stairkit.planner.requirements import apply_primitive, r1_footstep_ok_reference
 from tests.planner.maps import FOOT, PARAMS, flat, problem, with_band
 
 #: A small catalogue keeps the exhaustive search short.

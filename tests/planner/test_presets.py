@@ -14,10 +14,9 @@ import yaml
 
 from stairkit.cli.pipeline import prepare_world
 from stairkit.errors import WorldError
-from stairkit.planner import plan_world
+from stairkit.planner import PlanOptions, plan_world
 from stairkit.planner.offline.presets import apply_preset
-from stairkit.planner.problem import P_GOAL_BIAS, P_RETIRE
-from stairkit.planner.rrtstar import run_rrtstar
+from stairkit.planner.offline.rrtstar import run_rrtstar
 from stairkit.world import load_world
 from stairkit.world.sections import PAPER_PRESET
 from tests.planner.maps import PARAMS, flat, problem, with_band
@@ -46,8 +45,9 @@ def test_paper_preset_grows_the_tree_of_the_papers_sampling_bit_for_bit() -> Non
     paper = apply_preset(PARAMS, "paper")
     pa = problem(heights, (2.6, 1.0), extra=paper.extra)
     pb = problem(heights, (2.6, 1.0), extra=_paper_by_hand().extra)
-    assert (pa.vector[P_GOAL_BIAS], pa.vector[P_RETIRE]) == (0.0, 0.0)
-    assert np.array_equal(pa.vector, pb.vector) and pa.sample_cells.size == 0
+    assert (pa.search.goal_bias, pa.search.retire_after) == (0.0, 0.0)
+    assert all(np.array_equal(a, b) for a, b in zip(pa.search, pb.search, strict=True))
+    assert pa.sample_cells.size == 0
     first = run_rrtstar(pa, iterations=1500, seed=3)
     second = run_rrtstar(pb, iterations=1500, seed=3)
     assert _tree_bits(first.tree) == _tree_bits(second.tree)
@@ -62,7 +62,7 @@ def test_paper_preset_overrides_the_world_and_is_recorded(tmp_path) -> None:
     path.write_text(yaml.safe_dump(doc))
     prepared = prepare_world(path)
     paper = plan_world(prepared.world, prepared.robot, prepared.emap, prepared.clearance,
-                       preset="paper")
+                       PlanOptions(preset="paper"))
     doc["planner"] = {"preset": "paper", "iterations": 400, "seed": 2}
     path.write_text(yaml.safe_dump(doc))
     again = prepare_world(path)
@@ -71,7 +71,7 @@ def test_paper_preset_overrides_the_world_and_is_recorded(tmp_path) -> None:
     if world_paper.plan is not None:
         assert world_paper.plan.planner["preset"] == "paper"
     default = plan_world(again.world, again.robot, again.emap, again.clearance,
-                         preset="default")
+                         PlanOptions(preset="default"))
     assert _tree_bits(default.search_tree) != _tree_bits(paper.search_tree)
 
 

@@ -1,3 +1,6 @@
-"""Off-line footstep planners beside the RRT* of §3.2: presets and the optimal reference."""
+"""Off-line footstep planners on a fully known map: RRT* (paper §3.2) and weighted A* (§5)."""
 
-__all__: list[str] = []
+from stairkit.planner.offline.astar import run_astar
+from stairkit.planner.offline.rrtstar import run_rrtstar
+
+__all__ = ["run_astar", "run_rrtstar"]

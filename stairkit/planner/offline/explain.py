@@ -20,14 +20,14 @@ import math
 import numpy as np
 
 from stairkit.planner.kernels.distance_field import DistanceField, block_of, reach_from
-from stairkit.planner.problem import P_HALF_LENGTH, P_HALF_WIDTH, PlanningProblem
-from stairkit.planner.requirements import (
+from stairkit.planner.kernels.requirements import (
     apply_primitive,
     body_clear_reference,
     r1_footstep_ok_reference,
     r2_stance_ok_reference,
 )
-from stairkit.planner.swing import swing_min_apex_reference
+from stairkit.planner.kernels.swing import swing_min_apex_reference
+from stairkit.planner.problem import PlanningProblem
 
 __all__ = ["unreachable_reason", "stance_reason", "primitive_verdicts", "obstacle_ahead",
            "start_block_hops"]
@@ -116,9 +116,9 @@ def primitive_verdicts(problem: PlanningProblem, swing: np.ndarray, support: np.
     Requirements are tested in the planners' order (R1, R2, body cylinder, swing); the
     first failing one is counted; ``ok`` counts the candidates that pass them all.
     """
-    P, (x0, y0), res = problem.vector, problem.origin, problem.resolution
+    (x0, y0), res = problem.origin, problem.resolution
     params, heights = problem.params, problem.heights
-    hl, hw = float(P[P_HALF_LENGTH]), float(P[P_HALF_WIDTH])
+    hl, hw = problem.half_footprint
     counts = {"R1": 0, "R2": 0, "body": 0, "swing": 0, "ok": 0}
     prims = problem.prim_right if foot == 1 else problem.prim_left
     for dx, dy, dth in prims:

@@ -23,13 +23,20 @@ from dataclasses import dataclass
 import numpy as np
 
 from stairkit.errors import PlannerError
-from stairkit.planner.budget import IterationChunks
 from stairkit.planner.kernels.distance_field import (
     DistanceField,
     block_of,
     build_distance_field,
     double_step,
 )
+from stairkit.planner.kernels.requirements import (
+    apply_primitive,
+    body_clear_reference,
+    r1_footstep_ok_reference,
+    r2_stance_ok_reference,
+)
+from stairkit.planner.kernels.swing import swing_min_apex_reference
+from stairkit.planner.offline.budget import IterationChunks
 from stairkit.planner.offline.optimal_kernel import (
     C_CLOSEST,
     C_EXPANSIONS,
@@ -47,19 +54,12 @@ from stairkit.planner.offline.optimal_kernel import (
     hash_slot,
     state_key,
 )
-from stairkit.planner.outcome import TreeDrawing
-from stairkit.planner.problem import P_HALF_LENGTH, P_HALF_WIDTH, PlanningProblem
-from stairkit.planner.requirements import (
-    apply_primitive,
-    body_clear_reference,
-    r1_footstep_ok_reference,
-    r2_stance_ok_reference,
-)
-from stairkit.planner.swing import swing_min_apex_reference
+from stairkit.planner.problem import PlanningProblem
+from stairkit.planner.search import SearchResult, TreeDrawing
 
-__all__ = ["DEFAULT_MAX_STATES", "BYTES_PER_STATE", "REQUIREMENTS", "OptimalResult",
-           "problem_field", "run_optimal", "search_reference", "heuristic_reference",
-           "max_states"]
+__all__ = ["optimal_search", "DEFAULT_MAX_STATES", "BYTES_PER_STATE", "REQUIREMENTS",
+           "OptimalResult", "problem_field", "run_optimal", "search_reference",
+           "heuristic_reference", "max_states"]
 
 #: Default bound on the stored stances.
 DEFAULT_MAX_STATES = 4_000_000
@@ -124,7 +124,7 @@ def problem_field(problem: PlanningProblem) -> DistanceField:
     """The distance field of a problem (its map, catalogue, R2 height bounds and goal)."""
     params = problem.params
     return build_distance_field(problem.heights, problem.origin, problem.resolution,
-                                float(problem.vector[P_HALF_WIDTH]), params.longest_step,
+                                float(problem.half_footprint[1]), params.longest_step,
                                 double_step(problem.prim_right, problem.prim_left),
                                 params.dz_plus, params.dz_minus, problem.goal_center,
                                 problem.goal_radius)
@@ -187,17 +187,16 @@ def run_optimal(problem: PlanningProblem, budget: float | None = None,
         chunks = IterationChunks(None if expansions is not None else budget, expansions,
                                  start, _CHUNK_FIRST)
         unbounded = budget is None and expansions is None
-        P, (x0, y0), res = problem.vector, problem.origin, problem.resolution
+        terrain, search = problem.terrain(), problem.search
         gx, gy = problem.goal_center
         while lat.counts[C_STATUS] == 0:
             todo = 1 << 30 if unbounded else chunks.next_size()
             if todo <= 0:
                 break
             t0 = time.perf_counter()
-            ran = best_first(todo, problem.heights, x0, y0, res, P, problem.prim_right,
-                             problem.prim_left, field.hops, field.hops2, field.x0, field.y0,
-                             field.side,
-                             gx, gy, problem.goal_radius, lat)
+            ran = best_first(todo, terrain, search, problem.prim_right, problem.prim_left,
+                             field.hops, field.hops2, field.x0, field.y0, field.side, gx, gy,
+                             problem.goal_radius, lat)
             chunks.record(ran, time.perf_counter() - t0)
     return _result(problem, field, lat, h0, cap, time.perf_counter() - start)
 
@@ -256,8 +255,8 @@ def search_reference(problem: PlanningProblem, field: DistanceField,
     Same lattice keys, same bucket order (last pushed first within one f), the numpy twins
     of R1-R3; meant for small worlds.
     """
-    P, (x0, y0), res = problem.vector, problem.origin, problem.resolution
-    hl, hw = float(P[P_HALF_LENGTH]), float(P[P_HALF_WIDTH])
+    (x0, y0), res = problem.origin, problem.resolution
+    hl, hw = problem.half_footprint
     bounds = problem.r2_bounds
     gx, gy = problem.goal_center
     sup = [problem.start_support.copy()]
@@ -310,14 +309,29 @@ def search_reference(problem: PlanningProblem, field: DistanceField,
 def _step_ok(problem: PlanningProblem, swg: np.ndarray, sup: np.ndarray, foot: int,
              cand: np.ndarray, bounds: np.ndarray) -> bool:
     """R2, the body cylinder and the swing of one step, with the numpy twins."""
-    P, (x0, y0), res = problem.vector, problem.origin, problem.resolution
+    (x0, y0), res = problem.origin, problem.resolution
     params = problem.params
+    hl, hw = problem.half_footprint
     if not r2_stance_ok_reference(foot, sup, cand, bounds):
         return False
     if not body_clear_reference(problem.heights, x0, y0, res, sup, cand, params.z_b,
                                 params.r_b):
         return False
-    apex = swing_min_apex_reference(problem.heights, x0, y0, res, swg, cand,
-                                    float(P[P_HALF_LENGTH]), float(P[P_HALF_WIDTH]),
+    apex = swing_min_apex_reference(problem.heights, x0, y0, res, swg, cand, hl, hw,
                                     params.h_min, params.h_max, params.dh)
     return apex >= 0.0
+
+
+def optimal_search(problem: PlanningProblem, budget: float | None = None,
+                   expansions: int | None = None) -> SearchResult:
+    """:func:`run_optimal` as the :class:`~stairkit.planner.search.SearchResult` of all planners."""
+    best = run_optimal(problem, budget=budget, expansions=expansions)
+    swg, sup, _ = best.closest
+    return SearchResult(
+        planner="optimal", poses=best.poses, apexes=best.apexes,
+        cost=float(best.steps) if best.poses is not None else float("inf"),
+        iterations=best.expansions, tree_size=best.states, time_s=best.time_s,
+        closest_goal_distance=best.closest_goal_distance, closest_stance=np.stack([swg, sup]),
+        rejections=best.rejects, drawing=best.drawing,
+        infeasible=best.status in ("no-plan", "unreachable"), reason=best.reason,
+        stats={"states": best.states})

@@ -21,10 +21,10 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from stairkit.planner.grid_cells import wrap_angle
-from stairkit.planner.problem import P_HALF_LENGTH, P_HALF_WIDTH
-from stairkit.planner.requirements import apply_primitive, r1_footstep_ok
-from stairkit.planner.tree_edit import step_apex
+from stairkit.planner.kernels.grid_cells import wrap_angle
+from stairkit.planner.kernels.params import SearchParams, Terrain
+from stairkit.planner.kernels.requirements import apply_primitive, r1_footstep_ok
+from stairkit.planner.kernels.tree_edit import step_apex
 
 __all__ = [
     "POS_QUANTUM", "YAW_QUANTUM", "ROOT_PRIM", "STATUS_RUNNING", "STATUS_FOUND",
@@ -156,8 +156,8 @@ def _push(lat: LatticeArrays, s: int, f: int) -> None:
 
 
 @njit(cache=True)
-def best_first(n_expand: int, heights: np.ndarray, x0: float, y0: float, res: float,
-               P: np.ndarray, prim_right: np.ndarray, prim_left: np.ndarray,
+def best_first(n_expand: int, terrain: Terrain, params: SearchParams,
+               prim_right: np.ndarray, prim_left: np.ndarray,
                hops: np.ndarray, hops2: np.ndarray, bx0: float, by0: float, side: float,
                goal_x: float,
                goal_y: float, goal_r: float, lat: LatticeArrays) -> int:
@@ -168,6 +168,7 @@ def best_first(n_expand: int, heights: np.ndarray, x0: float, y0: float, res: fl
     lattice holds no plan), full (capacity reached before the end), or still running.
     """
     cand = np.empty(4)
+    heights, x0, y0, res = terrain.heights, terrain.x0, terrain.y0, terrain.res
     f_max = lat.heads.shape[0]
     cap = lat.sup.shape[0]
     done = 0
@@ -205,12 +206,12 @@ def best_first(n_expand: int, heights: np.ndarray, x0: float, y0: float, res: fl
             slot = hash_slot(lat.keys, key)
             if lat.keys[slot] != _EMPTY and lat.g[lat.slot_state[slot]] <= g_new:
                 continue
-            if not r1_footstep_ok(heights, x0, y0, res, x, y, z, yaw, P[P_HALF_LENGTH],
-                                  P[P_HALF_WIDTH]):
+            if not r1_footstep_ok(heights, x0, y0, res, x, y, z, yaw, params.half_length,
+                                  params.half_width):
                 lat.counts[C_REJECT] += 1
                 continue
             cand[0], cand[1], cand[2], cand[3] = x, y, z, yaw
-            apex = step_apex(heights, x0, y0, res, P, swg, sv, foot, cand)
+            apex = step_apex(terrain.strict, terrain, params, swg, sv, foot, cand)
             if apex < 0.0:
                 lat.counts[C_REJECT + int(-apex)] += 1
                 continue

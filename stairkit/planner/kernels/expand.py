@@ -1,0 +1,134 @@
+"""The RRT* expansion loop (paper §3.2.3, Procedure 1), one body for both planners.
+
+One call runs up to ``n_iter`` iterations of: sample a point, nearest vertex by mu,
+candidate footstep from the catalogue, R1-R3, choose parent, add vertex, rewire (with
+swing regeneration of the children and removal of the subtrees whose swing fails,
+footnote 8). It stops early, before touching anything, when the tree is full, so the
+driver can grow the arrays and call again: results never depend on how a run is cut into
+calls. Randomness comes from the :mod:`~stairkit.planner.kernels.rng` state only. The
+sampling (goal bias, walkable cells) and the retirement of vertices that keep failing
+follow the same :class:`~stairkit.planner.kernels.params.SearchParams` in both planners.
+
+Off-line (``online=False``, §3.2) the candidate's z is the height under its centre and R1
+is :func:`~stairkit.planner.kernels.requirements.r1_footstep_ok`. On-line (§4.3) z and R1
+come from the known cells (:func:`~stairkit.planner.kernels.known_cells.footstep_height`);
+a candidate whose z is unspecified is tested against ``terrain.optimistic`` and added as a
+leaf under v_near, marked :data:`FLAG_UNKNOWN` and kept out of both grids (never v_near,
+never a parent candidate, never rewired).
+
+Neighbourhoods (docs/planner.md): in the default ``reach`` mode choose-parent examines
+N(v_cand) of eq. (4), the vertices whose support lies within the R2 reach of f_sup^cand
+and whose identity matches v_near's, and rewire examines N(v_new) likewise. In the
+``relocation`` mode, choose-parent examines N(v_near) and rewire the children of the
+vertices of N(v_new), with a small radius: the stances whose relocated swing footstep
+moves by at most ``r_neigh``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from stairkit.planner.kernels.costs import edge_cost
+from stairkit.planner.kernels.known_cells import Z_UNKNOWN, Z_VIOLATED, footstep_height
+from stairkit.planner.kernels.params import SearchParams, Terrain
+from stairkit.planner.kernels.requirements import apply_primitive, r1_footstep_ok
+from stairkit.planner.kernels.rng import random_unit
+from stairkit.planner.kernels.sampling import sample_point
+from stairkit.planner.kernels.spatial import grid_insert, nearest_by_mu
+from stairkit.planner.kernels.tree import TreeView
+from stairkit.planner.kernels.tree_edit import (
+    add_vertex,
+    choose_parent,
+    count_failure,
+    rewire,
+    step_apex,
+)
+
+__all__ = ["FLAG_UNKNOWN", "expand_tree"]
+
+#: Bit of ``TreeArrays.flags``: the support footstep's z is unspecified (frontier stance).
+FLAG_UNKNOWN = np.uint8(1)
+
+
+@njit(cache=True)
+def expand_tree(n_iter: int, terrain: Terrain, params: SearchParams, prim_right: np.ndarray,
+                prim_left: np.ndarray, rng: np.ndarray, tree: TreeView, online: bool) -> int:
+    """Run up to ``n_iter`` RRT* iterations; return how many ran (fewer only when full).
+
+    Args:
+        n_iter: Iterations to run.
+        terrain: The map arrays.
+        params: The search numbers.
+        prim_right: Catalogue (dx, dy, dtheta) for a right support (n, 3).
+        prim_left: Catalogue for a left support (n, 3).
+        rng: Generator state (:func:`~stairkit.planner.kernels.rng.seed_state`).
+        tree: The tree, edited in place; ``counts`` [4:8] count the rejections by R1, R2,
+            the body cylinder and the swing.
+        online: Whether z and R1 come from the known cells of a partial map (§4.3).
+    """
+    capacity = tree.cost.shape[0]
+    sup, counts = tree.sup, tree.counts
+    cand = np.empty(4)
+    for it in range(n_iter):
+        if counts[0] >= capacity:
+            return it
+        # Selecting a vertex for expansion.
+        px, py = sample_point(rng, params, terrain)
+        u_prim = random_unit(rng)
+        near = nearest_by_mu(tree.mid_head, tree.mid_next, tree.geo, tree.mid, px, py,
+                             params.k_mu)
+        if near < 0:  # every vertex retired or unknown
+            return n_iter
+        # Generating a candidate vertex.
+        foot = tree.sup_foot[near]
+        prims = prim_right if foot == 1 else prim_left
+        k = min(int(u_prim * prims.shape[0]), prims.shape[0] - 1)
+        cx, cy, cz, cyaw = apply_primitive(terrain.heights, terrain.x0, terrain.y0, terrain.res,
+                                           sup[near, 0], sup[near, 1], sup[near, 3],
+                                           prims[k, 0], prims[k, 1], prims[k, 2])
+        unknown = False
+        if online:
+            cz, status = footstep_height(terrain.heights, terrain.x0, terrain.y0, terrain.res,
+                                         cx, cy, cyaw, params.half_length, params.half_width,
+                                         params.known_ratio, params.height_tolerance,
+                                         sup[near, 2])
+            feasible = status != Z_VIOLATED
+            unknown = status == Z_UNKNOWN
+        else:
+            feasible = r1_footstep_ok(terrain.heights, terrain.x0, terrain.y0, terrain.res, cx,
+                                      cy, cz, cyaw, params.half_length, params.half_width)
+        if not feasible:
+            counts[4] += 1
+            count_failure(tree, near, params.retire_after)
+            continue
+        cand[0] = cx
+        cand[1] = cy
+        cand[2] = cz
+        cand[3] = cyaw
+        collision = terrain.optimistic if unknown else terrain.strict
+        h_best = step_apex(collision, terrain, params, tree.swg[near], sup[near], foot, cand)
+        if h_best < 0.0:
+            counts[4 - int(h_best)] += 1
+            count_failure(tree, near, params.retire_after)
+            continue
+        if unknown:
+            best = near
+            c_best = tree.cost[near] + edge_cost(params, terrain, tree.swg[near, 2], cx, cy, cz)
+        else:
+            # Choosing a parent, cheapest first, among N(v_cand) (reach) or N(v_near).
+            best, c_best, h_best = choose_parent(near, foot, cand, h_best, collision, terrain,
+                                                 params, tree)
+        # Adding v_new = (f_sup^min, f_sup^cand) as a child of v_min.
+        new = add_vertex(tree, best, cand, foot, c_best, h_best)
+        if unknown:
+            tree.flags[new] = FLAG_UNKNOWN
+            tree.sup_cell[new] = -1
+            tree.mid_cell[new] = -1
+            continue
+        tree.flags[new] = 0
+        grid_insert(tree.sup_head, tree.sup_next, tree.sup_cell, tree.geo, new, cx, cy)
+        grid_insert(tree.mid_head, tree.mid_next, tree.mid_cell, tree.geo, new,
+                    tree.mid[new, 0], tree.mid[new, 1])
+        rewire(new, collision, terrain, params, tree)
+    return n_iter
