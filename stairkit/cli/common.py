@@ -125,8 +125,14 @@ def add_plan_options(parser: argparse.ArgumentParser) -> None:
                         help="run exactly N iterations: deterministic, bit for bit")
     group.add_argument("--seed", type=bounded_int(0, MAX_SEED), default=None,
                        help="random seed (a non-negative integer)")
-    group.add_argument("--planner", choices=("rrtstar", "astar"), default="rrtstar",
-                       help="rrtstar (paper §3.2) or the weighted A* baseline of §5")
+    group.add_argument("--planner", choices=("rrtstar", "astar", "optimal"), default="rrtstar",
+                       help="rrtstar (paper §3.2), the weighted A* baseline of §5, or the "
+                       "optimal reference (fewest steps of the catalogue lattice, or a proof "
+                       "that it holds no plan)")
+    group.add_argument("--preset", choices=("default", "paper"), default=None,
+                       help="RRT* sampling and selection: default (the robot file's "
+                       "refinements) or paper (§3.2 exactly: uniform sampling, no goal bias, "
+                       "no retirement) (default: world, then robot, then default)")
 
 
 def existing_file(path: str | Path, what: str) -> Path:

@@ -51,6 +51,7 @@ def plan_prepared(
     iterations: int | None = None,
     seed: int | None = None,
     planner: str = "rrtstar",
+    preset: str | None = None,
 ) -> PlanOutcome:
     """Plan footsteps on a prepared world (defaults: world ``planner`` block, then robot)."""
     from stairkit.planner import PlanOptions, plan_world
@@ -65,7 +66,7 @@ def plan_prepared(
     if iterations is None:
         expected = budget or prepared.world.planner.budget or robot.planner.budget
     options = PlanOptions(criterion=criterion, budget=budget, iterations=iterations, seed=seed,
-                          planner=planner)
+                          planner=planner, preset=preset)
     with current().stage("plan", expected_s=expected, what=f"({planner})"):
         return plan_world(prepared.world, prepared.robot, prepared.emap, prepared.clearance,
                           options)

@@ -20,6 +20,9 @@ from stairkit.maps.clearance import ClearanceMap
 from stairkit.maps.elevation import ElevationMap
 from stairkit.planner.checker import map_arrays
 from stairkit.planner.offline.astar import run_astar
+from stairkit.planner.offline.explain import stance_reason, start_block_hops, unreachable_reason
+from stairkit.planner.offline.optimal import optimal_search, problem_field
+from stairkit.planner.offline.presets import apply_catalogue, apply_preset
 from stairkit.planner.offline.rrtstar import compile_time, run_rrtstar, warm_up
 from stairkit.planner.outcome import PlanOutcome, build_plan
 from stairkit.planner.problem import PlanningProblem, build_problem
@@ -40,6 +43,8 @@ SEARCHES: dict[str, Search] = {
         problem, budget=budget, iterations=iterations, seed=seed),
     "astar": lambda problem, budget, iterations, seed: run_astar(
         problem, budget=budget, expansions=iterations),
+    "optimal": lambda problem, budget, iterations, seed: optimal_search(
+        problem, budget=budget, expansions=iterations),
 }
 #: Planner names accepted by ``--planner``.
 PLANNERS = tuple(SEARCHES)
@@ -55,6 +60,8 @@ class PlanOptions:
         iterations: Exact iteration count (deterministic; overrides the budget).
         seed: Random seed.
         planner: One of :data:`PLANNERS`.
+        preset: ``default`` or ``paper`` (None: the world's ``preset``, then the robot
+            file's; :mod:`stairkit.planner.offline.presets`).
     """
 
     criterion: str | None = None
@@ -62,6 +69,7 @@ class PlanOptions:
     iterations: int | None = None
     seed: int | None = None
     planner: str = "rrtstar"
+    preset: str | None = None
 
 
 def solve_problem(problem: PlanningProblem, budget: float | None = None,
@@ -86,15 +94,27 @@ def solve_problem(problem: PlanningProblem, budget: float | None = None,
     if planner not in SEARCHES:
         raise PlannerError(f"planner {planner!r}: expected one of {', '.join(PLANNERS)}")
     meta = dict(meta or {})
-    meta["planner"] = {"name": planner, "criterion": problem.criterion,
-                       "budget_s": None if iterations is not None else budget, "seed": seed}
+    meta["planner"] = {"name": planner,
+                       "criterion": "steps" if planner == "optimal" else problem.criterion,
+                       "budget_s": None if iterations is not None else budget, "seed": seed,
+                       "preset": str(problem.params.extra.get("preset", "default"))}
     if iterations is not None:
         meta["planner"]["max_iterations"] = iterations
     t0 = time.perf_counter()
     first_compile = compile_time() == 0.0
     warm_up(problem.params, problem.foot_size)
     compile_s = time.perf_counter() - t0 if first_compile else 0.0
-    found = SEARCHES[planner](problem, budget, iterations, seed)
+    field = problem_field(problem)
+    if start_block_hops(field, problem) < 0:
+        # Proof that no plan exists: the budget is not spent (docs/planner.md).
+        found = _unreachable(problem, planner, unreachable_reason(problem, field))
+    else:
+        found = SEARCHES[planner](problem, budget, iterations, seed)
+    if not found.success:
+        found = replace(found, reason="; ".join(
+            r for r in (found.reason, stance_reason(problem, found.closest_stance[0],
+                                                    found.closest_stance[1],
+                                                    _stance_foot(found))) if r))
     result: dict[str, Any] = {
         "success": found.success, "cost": found.cost if found.success else None,
         "iterations": int(found.iterations), "tree_size": int(found.tree_size),
@@ -111,8 +131,31 @@ def solve_problem(problem: PlanningProblem, budget: float | None = None,
         iterations=int(found.iterations), tree_size=int(found.tree_size),
         closest_goal_distance=float(found.closest_goal_distance), time_s=float(found.time_s),
         compile_s=float(compile_s), tree=found.drawing, planner=planner,
-        criterion=problem.criterion, seed=seed, search_tree=found.tree, search=found,
+        criterion="steps" if planner == "optimal" else problem.criterion, seed=seed,
+        search_tree=found.tree, search=found, reason=found.reason,
     )
+
+
+def _unreachable(problem: PlanningProblem, planner: str, reason: str) -> SearchResult:
+    """The result of a search not run because the distance field proves the goal unreachable."""
+    from stairkit.planner.search import TreeDrawing
+
+    sup = problem.start_support
+    drawing = TreeDrawing(support=sup[None, :3].copy(), parent=np.array([-1]),
+                          foot=np.array([problem.support_foot], dtype=np.int8))
+    gx, gy = problem.goal_center
+    return SearchResult(planner=planner, poses=None, apexes=[], cost=float("inf"),
+                        iterations=0, tree_size=1, time_s=0.0,
+                        closest_goal_distance=float(np.hypot(sup[0] - gx, sup[1] - gy)),
+                        closest_stance=np.stack([problem.start_swing, sup]),
+                        rejections={}, drawing=drawing, infeasible=True, reason=reason)
+
+
+def _stance_foot(found: SearchResult) -> int:
+    """Support foot of ``found.closest_stance`` (looked up in the drawing; 0 left, 1 right)."""
+    support = found.closest_stance[1][:3]
+    d = np.abs(found.drawing.support - support).sum(axis=1)
+    return int(found.drawing.foot[int(np.argmin(d))]) if len(d) else 0
 
 
 def _clearance_array(clearance: ClearanceMap | np.ndarray | None) -> np.ndarray | None:
@@ -156,7 +199,7 @@ def plan_footsteps(emap: Any, clearance: ClearanceMap | np.ndarray | None,
     problem = build_problem(heights, (x0, y0), res, _clearance_array(clearance), start_swing,
                             start_support, support_foot, goal_center, goal_radius, params,
                             foot_size, criterion)
-    if iterations is None and budget is None:
+    if iterations is None and budget is None and planner != "optimal":
         budget = params.budget
     return solve_problem(problem, budget=budget, iterations=iterations, seed=seed,
                          timing=timing, planner=planner, meta=meta)
@@ -167,12 +210,15 @@ def world_params(params: PlannerParams, extra: dict[str, Any]) -> PlannerParams:
 
     The one source of the effective parameters (``plan``, ``check``, ``simulate``). Keys
     naming a :class:`PlannerParams` field (``r_b``, ``k_mu``, ``sampling``, ...) replace
-    it; ``iterations`` is a budget, not a parameter, and is left out; other keys of the
-    planner key table go to ``params.extra``. Values were validated by the world loader.
+    it; ``iterations`` is a budget, not a parameter, and is left out; ``primitives``
+    (``{x, y, theta}``) replaces the catalogue; other keys of the planner key table go to
+    ``params.extra``. Values were validated by the world loader.
     """
     names = {f.name for f in fields(PlannerParams)}
     replaced: dict[str, Any] = {k: v for k, v in extra.items() if k in names}
-    others = {k: v for k, v in extra.items() if k not in names and k != "iterations"}
+    others = {k: v for k, v in extra.items()
+              if k not in names and k not in ("iterations", "primitives")}
+    params = apply_catalogue(params, extra.get("primitives"))
     if not replaced and not others:
         return params
     out = replace(params, extra={**params.extra, **others}, **replaced)
@@ -192,7 +238,9 @@ def resolve_options(world: World, params: PlannerParams, options: PlanOptions) -
     block = world.planner
     criterion = options.criterion or block.criterion or params.criterion
     budget, iterations = options.budget, options.iterations
-    if budget is None and iterations is None:
+    if options.planner == "optimal":
+        pass  # runs to a proof or its memory bound unless a budget or iterations is given
+    elif budget is None and iterations is None:
         world_iterations = block.extra.get("iterations")
         if world_iterations is not None:
             iterations = int(world_iterations)
@@ -225,7 +273,8 @@ def plan_world(world: World, robot: Robot, emap: ElevationMap,
         clearance: Its clearance map (None: no l3).
         options: Criterion, budget or iteration count, seed and planner.
     """
-    params = world_params(robot.planner, world.planner.extra)
+    chosen_preset = options.preset if options is not None else None
+    params = apply_preset(world_params(robot.planner, world.planner.extra), chosen_preset)
     chosen = resolve_options(world, params, options or PlanOptions())
     start = world.start
     support = start.support

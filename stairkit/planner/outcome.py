@@ -44,6 +44,8 @@ class PlanOutcome:
         search_tree: The raw tree arrays (RRT* only), for inspection and tests.
         search: The search result itself (closest stance, rejections, proof of
             infeasibility).
+        reason: Why there is no plan (a distance-field proof, the optimal planner's proof
+            or bound, and the closest stance explained); empty otherwise.
     """
 
     success: bool
@@ -60,6 +62,7 @@ class PlanOutcome:
     seed: int = 0
     search_tree: TreeArrays | None = field(default=None, repr=False)
     search: SearchResult | None = field(default=None, repr=False)
+    reason: str = ""
 
     @property
     def n_steps(self) -> int:
@@ -74,6 +77,8 @@ class PlanOutcome:
                 f"time {self.time_s:.3f} s")
         if not self.success:
             tail += f", closest distance to the goal centre {self.closest_goal_distance:.3f} m"
+            if self.reason:
+                tail += f"; {self.reason}"
         return head + tail
 
 

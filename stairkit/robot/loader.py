@@ -32,7 +32,13 @@ from stairkit.world.checker import Checker
 from stairkit.world.documents import read_document
 from stairkit.world.documents import read_regular_file as read_file
 from stairkit.world.keytable import CHOICE, NUMBERS, SECTION, TEXT, Key, read_table
-from stairkit.world.planner_keys import MAX_APEX_COUNT, MAX_PRIMITIVES, PLANNER_KEYS
+from stairkit.world.planner_keys import (
+    MAX_APEX_COUNT,
+    MAX_PRIMITIVES,
+    PAPER_PRESET,
+    PLANNER_KEYS,
+    preset_clashes,
+)
 from stairkit.world.yamldoc import KeyPath
 
 __all__ = ["ROBOTS_DIR", "ROBOT_FORMAT", "ROBOT_KEYS", "MAX_ROBOT_FILE_BYTES", "load_robot",
@@ -165,6 +171,10 @@ def load_robot(name_or_path: str | Path = "hrp4", relative_to: Path | None = Non
     folder = resolve_robot_folder(name_or_path, relative_to)
     source = folder / "robot.yaml"
     ck, data, raw = _document(source)
+    planner_block = data.get("planner") if isinstance(data, dict) else None
+    for key in preset_clashes(planner_block):
+        ck.error(("planner", key), f"conflicts with 'preset: paper', which sets {key} to "
+                 f"{PAPER_PRESET[key]!r} (remove one of the two)")
     values = read_table(ck, (), data, ROBOT_KEYS)
     if values is None:
         ck.raise_if_errors()

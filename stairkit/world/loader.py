@@ -97,7 +97,7 @@ def load_world(path: str | Path, max_cells: int | None = None) -> World:
             error, ``FILE:LINE: key.path: what was expected``.
     """
     file = Path(path)
-    raw = read_regular_file(file, MAX_WORLD_BYTES, "a world file", WorldValidationError)
+    raw = read_regular_file(file, MAX_WORLD_BYTES, "the world file", WorldValidationError)
     try:
         text = raw.decode("utf-8-sig")
     except UnicodeDecodeError as exc:

@@ -26,12 +26,21 @@ from stairkit.world.keytable import (
 )
 
 __all__ = ["PLANNER_KEYS", "WORLD_PLANNER_KEYS", "PRIMITIVE_KEYS", "NEIGHBOURHOODS",
-           "SAMPLINGS", "MAX_APEX_COUNT", "MAX_PRIMITIVES", "world_override_keys"]
+           "SAMPLINGS", "PLANNER_PRESETS", "PAPER_PRESET", "DEFAULT_MAX_STATES",
+           "MAX_APEX_COUNT", "MAX_PRIMITIVES", "world_override_keys", "preset_clashes"]
 
 #: Neighbourhoods of choose-parent and rewire (docs/planner.md).
 NEIGHBOURHOODS = ("reach", "relocation")
 #: Where p_rand is sampled (docs/planner.md, "Sampling").
 SAMPLINGS = ("extent", "walkable")
+#: Planner presets (docs/planner.md, "Presets"): ``default`` keeps the robot file's
+#: refinements, ``paper`` restores the paper's RRT* exactly.
+PLANNER_PRESETS = ("default", "paper")
+#: The paper's sampling and selection (§3.2.3): the values the ``paper`` preset imposes.
+#: Written once; stairkit.planner.offline.presets applies them.
+PAPER_PRESET: dict[str, object] = {"goal_bias": 0.0, "sampling": "extent", "retire_after": 0}
+#: Most stances the optimal planner stores before it stops (its memory bound).
+DEFAULT_MAX_STATES = 4_000_000
 #: Most apex heights tried per step, (h_max - h_min) / dh + 1.
 MAX_APEX_COUNT = 1000
 #: Most primitives in the catalogue (every combination of x, y, theta).
@@ -89,8 +98,12 @@ PLANNER_KEYS = (
         high=0.999, world=True),
     Key("retire_after", INTEGER, "failed expansions that retire a vertex (0: never)",
         default=0, low=0, high=10**9, world=True),
+    Key("preset", CHOICE, " or ".join(PLANNER_PRESETS), default="default",
+        choices=PLANNER_PRESETS, world=True),
+    Key("max_states", INTEGER, "the optimal planner's memory bound (stances)",
+        default=DEFAULT_MAX_STATES, low=1, high=10**9, world=True),
     Key("primitives", SECTION, "the catalogue: a mapping with x, y, theta", default=REQUIRED,
-        table=PRIMITIVE_KEYS),
+        table=PRIMITIVE_KEYS, world=True),
 )
 
 #: Keys a world's ``planner`` block accepts besides the overridable rows of PLANNER_KEYS.
@@ -103,3 +116,10 @@ WORLD_PLANNER_KEYS = (
 def world_override_keys() -> tuple[Key, ...]:
     """Every key a world's ``planner`` block accepts."""
     return tuple(k for k in PLANNER_KEYS if k.world) + WORLD_PLANNER_KEYS
+
+
+def preset_clashes(block: object) -> list[str]:
+    """Keys of a raw ``planner`` mapping that ``preset: paper`` beside them would override."""
+    if not isinstance(block, dict) or block.get("preset") != "paper":
+        return []
+    return [key for key in PAPER_PRESET if key in block]

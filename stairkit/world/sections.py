@@ -12,7 +12,7 @@ from stairkit.errors import InputError
 from stairkit.world.checker import Checker
 from stairkit.world.criterion import parse_criterion
 from stairkit.world.keytable import read_table
-from stairkit.world.planner_keys import world_override_keys
+from stairkit.world.planner_keys import PAPER_PRESET, preset_clashes, world_override_keys
 from stairkit.world.schema import GoalSpec, MapSpec, PlannerOverrides, StartSpec
 from stairkit.world.yamldoc import KeyPath
 
@@ -114,6 +114,9 @@ def read_planner(ck: Checker, path: KeyPath, value: Any) -> PlannerOverrides | N
     other keys (``iterations`` and robot parameters, named as in robot.yaml) go to
     ``extra``, validated against :data:`~stairkit.world.planner_keys.PLANNER_KEYS`.
     """
+    for key in preset_clashes(value):
+        ck.error(path + (key,), f"conflicts with 'preset: paper', which sets {key} to "
+                 f"{PAPER_PRESET[key]!r} (remove one of the two)")
     values = read_table(ck, path, value, (), world_override_keys())
     if values is None:
         return None

@@ -14,6 +14,7 @@ from stairkit.errors import RobotError
 from stairkit.robot import load_robot
 from stairkit.robot.online_params import CameraParams, MappingParams, OnlineParams
 from stairkit.world import PLANNER_KEYS, parse_world
+from stairkit.world.planner_keys import DEFAULT_MAX_STATES
 
 REPO = Path(__file__).resolve().parents[2]
 HRP4 = REPO / "robots" / "hrp4"
@@ -41,7 +42,8 @@ def test_the_bundled_robot_loads_every_section_with_its_defaults() -> None:
     assert robot.online.planner == OnlineParams()  # robot.yaml repeats the paper's values
     assert robot.online.camera == CameraParams() and robot.online.mapping == MappingParams()
     assert robot.planner.goal_bias == 0.05 and robot.planner.retire_after == 15
-    assert robot.planner.neighbourhood == "reach" and robot.planner.extra == {}
+    assert robot.planner.neighbourhood == "reach"
+    assert robot.planner.extra == {"preset": "default", "max_states": DEFAULT_MAX_STATES}
     assert robot.planner.primitives_right_support.shape == (20, 3)
     assert len(robot.sha256) == 64
 
