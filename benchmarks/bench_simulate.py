@@ -28,7 +28,7 @@ import numpy as np
 from stairkit.cli.pipeline import plan_prepared, prepare_world
 from stairkit.errors import StairkitError
 from stairkit.sim import run_walk
-from stairkit.sim.demo_plans import stairs_plan
+from tests.fixtures.walks import stairs_plan
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "benchmarks" / "results"

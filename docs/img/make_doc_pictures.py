@@ -59,7 +59,7 @@ def walk() -> None:
     walked = run_walk(prepared, outcome.plan, mode="physics")
     model = mujoco.MjModel.from_xml_string(walked.walk.mjcf)
     data = mujoco.MjData(model)
-    qpos = walked.result.qpos
+    qpos = walked.result.recording.qpos
     frames = []
     for k in np.linspace(0, len(qpos) - 1, 5).astype(int):
         data.qpos[:] = qpos[k]

@@ -61,6 +61,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
                         "replan every step (kinematic mode; docs/online.md)")
     parser.add_argument("--base-noise", type=float, default=0.0, metavar="STD",
                         help="noise on the measured base pose (localization error) [m, rad]")
+    parser.add_argument("--mpc-loop", choices=("open", "closed"), default="open",
+                        help="closed: IS-MPC re-solved every control tick from the measured "
+                        "CoM (paper Fig. 2); open: the gait computed before the walk")
     add_plan_options(parser)
     add_output_option(parser)
     parser.set_defaults(run=run)
@@ -110,7 +113,7 @@ def run(args: argparse.Namespace) -> int:
     from stairkit.export.atomic import AtomicOutput
     from stairkit.export.plot_gait import draw_gait
     from stairkit.export.replay_files import write_replay_npz, write_trajectory_ply
-    from stairkit.sim import run_walk
+    from stairkit.sim import SimOptions, run_walk
 
     if args.base_noise < 0:
         raise InputError(f"--base-noise: expected a non-negative number, got {args.base_noise}")
@@ -129,20 +132,21 @@ def run(args: argparse.Namespace) -> int:
     timings["plan"] = time.perf_counter() - clock
     progress = _Progress(f"{world.name} ({args.mode})")
     try:
-        outcome = run_walk(prepared, plan, mode=args.mode, base_noise=args.base_noise,
-                           progress=progress)
+        options = SimOptions(mode=args.mode, base_noise=args.base_noise,
+                             mpc_loop=args.mpc_loop)
+        outcome = run_walk(prepared, plan, progress=progress, options=options)
     finally:
         progress.close()
     timings.update(outcome.stage_time)
     result, gait = outcome.result, outcome.gait
     goal = np.asarray(world.goal.center, dtype=np.float64)
-    metrics = _metrics(result, plan, timings, outcome.reached_goal, outcome.error)
+    metrics = _metrics(result, plan, timings, outcome.reached_goal, len(world.events))
     folder = output_dir(args, world.name)
     with AtomicOutput(folder) as out:
         write_replay_npz(out.path("replay.npz"), outcome.walk.mjcf, result, metrics)
         write_trajectory_ply(out.path("trajectory.ply"), result)
         draw_gait(out.path("gait.png"), gait, robot.foot_size, title=world.name)
-    print(_summary(world.name, result, metrics, folder))
+    print(_summary(world.name, metrics, folder))
     if outcome.error is not None:
         raise outcome.error
     if not outcome.reached_goal:
@@ -152,36 +156,28 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _metrics(result: Any, plan: Any, timings: dict[str, float], reached: bool,
-             fall: Exception | None) -> dict[str, Any]:
-    import numpy as np
-
-    landing = result.landing_errors
-    return {
-        "mode": result.mode, "steps": int(plan.n_steps), "steps_done": result.steps_done,
-        "distance_m": result.distance, "sim_time_s": result.sim_time,
-        "wall_time_s": result.wall_time, "real_time_factor": result.real_time_factor,
-        "zmp_error_max_m": result.zmp_error_max, "zmp_error_rms_m": result.zmp_error_rms,
-        "com_error_max_m": result.com_error_max,
-        "force_ratio_peak": result.force_ratio_peak,
-        "force_ratio_p99": result.force_ratio_p99,
-        "force_ratio_ref_peak": result.force_ratio_ref_peak,
-        "landing_error_max_m": float(np.nanmax(landing)) if np.isfinite(landing).any() else None,
-        "landing_error_mean_m": float(np.nanmean(landing)) if np.isfinite(landing).any() else None,
-        "brush_time_s": result.brush_time, "brush_force_n": result.brush_force,
-        "brush_first": result.brush_first,
-        "reached_goal": reached, "fall": str(fall) if fall is not None else None,
-        "stage_time_s": timings,
+             events: int) -> dict[str, Any]:
+    """The walk's summary (computed once by the simulator) with the plan and stage times."""
+    return result.summary() | {
+        "steps": int(plan.n_steps), "reached_goal": reached, "stage_time_s": timings,
+        "world_events": events,
     }
 
 
-def _summary(name: str, result: Any, m: dict[str, Any], folder: Any) -> str:
+def _summary(name: str, m: dict[str, Any], folder: Any) -> str:
     ratio = f"{m['force_ratio_ref_peak']:.3f} in the gait" if m["mode"] == "kinematic" else (
         f"{m['force_ratio_peak']:.3f} (p99 {m['force_ratio_p99']:.3f}, gait "
         f"{m['force_ratio_ref_peak']:.3f})")
-    landing = "n/a" if m["landing_error_max_m"] is None else f"{m['landing_error_max_m']:.3f} m"
+    landing = "n/a" if m["landing_error_max_m"] is None else (
+        f"{m['landing_error_max_m']:.3f} m, {m['landing_yaw_error_max_rad']:.3f} rad")
     status = "fell" if m["fall"] else ("goal reached" if m["reached_goal"] else "goal missed")
+    events = ""
+    if m["world_events"]:
+        applied = ", ".join(f"{t:.1f}" for t in m["events_applied_s"]) or "none reached"
+        events = f"; world events applied to the scene at t = {applied} s"
     return (f"{name}: {m['steps_done']}/{m['steps']} steps, {m['distance_m']:.2f} m, "
             f"{m['sim_time_s']:.1f} s simulated in {m['wall_time_s']:.2f} s "
-            f"({m['real_time_factor']:.1f}x real time, {m['mode']}); max ZMP error "
-            f"{m['zmp_error_max_m']:.3f} m (rms {m['zmp_error_rms_m']:.3f}), peak force ratio "
-            f"{ratio}, max landing error {landing}; {status} -> {folder}/")
+            f"({m['real_time_factor']:.1f}x real time, {m['mode']}, IS-MPC {m['mpc_loop']} "
+            f"loop); max ZMP error {m['zmp_error_max_m']:.3f} m (rms "
+            f"{m['zmp_error_rms_m']:.3f}), peak force ratio {ratio}, max landing error "
+            f"{landing}{events}; {status} -> {folder}/")

@@ -115,9 +115,7 @@ class KinematicController:
                                    or "_elbow" in name for name in rmodel.joint_names])
         self._arm_scale = float(np.sqrt(w.posture_arms / w.posture))
         self._closed_loop = self.options.feedback
-        self._in_contact = np.stack([reference.support != SUPPORT_RIGHT,
-                                     reference.support != SUPPORT_LEFT], axis=1)
-        self._progress = swing_progress(reference.support)
+        self._set_reference(reference)
         self._swing_offset = np.zeros((2, 4))
         self._measured_soles: np.ndarray | None = None
         self._measured_com: np.ndarray | None = None
@@ -126,6 +124,32 @@ class KinematicController:
         margin = self.options.limit_margin
         self._lower = rmodel.lower + margin
         self._upper = rmodel.upper - margin
+
+    def _set_reference(self, reference: WalkReference) -> None:
+        self.reference = reference
+        self._in_contact = np.stack([reference.support != SUPPORT_RIGHT,
+                                     reference.support != SUPPORT_LEFT], axis=1)
+        self._progress = swing_progress(reference.support)
+
+    def extend(self, reference: WalkReference) -> None:
+        """Continue with ``reference`` appended (see :meth:`WalkReference.then`).
+
+        The controller's state (commanded configuration, swing offsets, filtered ZMP
+        error) carries over. Append at a phase boundary, or at least before the phase in
+        progress ends, so that the swing progress of the running step stays right.
+        """
+        self._set_reference(self.reference.then(reference))
+
+    def set_com_reference(self, k: int, com: np.ndarray, com_vel: np.ndarray) -> None:
+        """Replace the CoM reference of tick ``k`` (closed-loop IS-MPC re-solved per tick).
+
+        Args:
+            k: Tick index.
+            com: (3,) CoM position reference [m].
+            com_vel: (3,) CoM velocity reference [m/s].
+        """
+        self.reference.com[k] = com
+        self.reference.com_vel[k] = com_vel
 
     def _evaluation_configuration(self, k: int, q_measured: np.ndarray | None) -> np.ndarray:
         """Commanded joints at the measured base pose, anchored at the feet in contact.

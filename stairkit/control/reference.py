@@ -15,7 +15,7 @@ import numpy as np
 from stairkit.errors import ControlError
 
 __all__ = ["SUPPORT_DOUBLE", "SUPPORT_LEFT", "SUPPORT_RIGHT", "WalkReference",
-           "reference_from_timeline", "reference_from_gait"]
+           "hold_reference", "reference_from_timeline", "reference_from_gait"]
 
 #: Support codes of :attr:`WalkReference.support`.
 SUPPORT_DOUBLE, SUPPORT_LEFT, SUPPORT_RIGHT = 0, 1, 2
@@ -71,6 +71,54 @@ class WalkReference:
 
     def __len__(self) -> int:
         return len(self.time)
+
+    def then(self, other: WalkReference) -> WalkReference:
+        """This reference followed by ``other`` (appended plan of the next steps).
+
+        ``other``'s time restarts one period after this one's last sample whatever its
+        own start; its step indices are shifted past this reference's swings, so that
+        :attr:`step` still indexes :attr:`swings`.
+
+        Raises:
+            ControlError: If the periods differ.
+        """
+        if abs(other.period - self.period) > 1e-9:
+            raise ControlError(f"walk reference: cannot append a reference sampled every "
+                               f"{other.period:g} s to one sampled every {self.period:g} s")
+        shift = len(self.swings)
+        step = np.where(other.step >= 0, other.step + shift, self.step[-1])
+        time = self.time[-1] + self.period * (1.0 + other.time - other.time[0])
+        return WalkReference(
+            time=np.concatenate([self.time, time]),
+            com=np.concatenate([self.com, other.com]),
+            com_vel=np.concatenate([self.com_vel, other.com_vel]),
+            zmp=np.concatenate([self.zmp, other.zmp]),
+            left=np.concatenate([self.left, other.left]),
+            right=np.concatenate([self.right, other.right]),
+            support=np.concatenate([self.support, other.support]),
+            step=np.concatenate([self.step, step]),
+            swings=self.swings + other.swings,
+        )
+
+
+def hold_reference(last: WalkReference, ticks: int) -> WalkReference:
+    """``ticks`` samples standing still on ``last``'s final row (double support).
+
+    Args:
+        last: The reference to continue (its final CoM, ZMP and soles are held).
+        ticks: Number of samples (at least 2).
+    """
+    n = max(int(ticks), 2)
+    k = len(last) - 1
+
+    def rows(a: np.ndarray) -> np.ndarray:
+        return np.repeat(a[k:k + 1], n, axis=0)
+
+    return WalkReference(
+        time=np.arange(n) * last.period, com=rows(last.com), com_vel=np.zeros((n, 3)),
+        zmp=rows(last.zmp), left=rows(last.left), right=rows(last.right),
+        support=np.full(n, SUPPORT_DOUBLE, dtype=np.int8),
+        step=np.full(n, -1, dtype=np.int64), swings=())
 
 
 def _resample(t_src: np.ndarray, values: np.ndarray, t_dst: np.ndarray) -> np.ndarray:

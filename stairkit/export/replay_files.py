@@ -71,21 +71,36 @@ class Replay:
     extra: dict[str, Any]
 
 
-def write_replay_npz(path: Path | str, mjcf: str, result: Any,
+#: Arrays of a walk recording written besides the contract's (when the walk has them).
+_RECORDING_EXTRA = ("com_vel", "soles", "sole_ref", "footstep", "force", "foot_force",
+                    "other_force", "landing_errors")
+
+
+def write_replay_npz(path: Path | str, mjcf: str, walk: Any,
                      metrics: dict[str, Any] | None = None) -> None:
-    """Write ``replay.npz`` from a :class:`stairkit.sim.metrics.SimulationResult`.
+    """Write ``replay.npz`` from a walk's recording.
 
     Args:
         path: Output path (a staging path of ``AtomicOutput``).
         mjcf: The scene XML the walk ran in.
-        result: The recorded walk.
+        walk: A :class:`stairkit.sim.recording.WalkRecording`, or any result that embeds
+            one as ``recording`` (:class:`stairkit.sim.options.WalkResult`, the on-line
+            walk's result).
         metrics: Summary numbers, stored as JSON text under ``metrics``.
     """
+    rec = getattr(walk, "recording", walk)
+    extra: dict[str, Any] = {k: np.asarray(getattr(rec, k)) for k in _RECORDING_EXTRA
+                             if hasattr(rec, k)}
+    if hasattr(rec, "footstep") and hasattr(rec, "sole_ref"):
+        from stairkit.sim.metrics import landings
+
+        land = landings(rec)
+        extra.update(landing_errors=land.error, landing_yaw_errors=land.yaw_error,
+                     landing_footsteps=land.footstep)
     np.savez_compressed(
-        path, format=np.array(REPLAY_FORMAT), mjcf=np.array(mjcf), mode=np.array(result.mode),
-        time=result.time, qpos=result.qpos, com=result.com, zmp=result.zmp,
-        com_ref=result.com_ref, zmp_ref=result.zmp_ref, soles=result.soles,
-        force=result.force, landing_errors=result.landing_errors,
+        path, format=np.array(REPLAY_FORMAT), mjcf=np.array(mjcf), mode=np.array(rec.mode),
+        time=rec.time, qpos=rec.qpos, com=rec.com, zmp=rec.zmp,
+        com_ref=rec.com_ref, zmp_ref=rec.zmp_ref, **extra,
         metrics=np.array(json.dumps(metrics or {}, allow_nan=True)),
     )
 
@@ -120,7 +135,11 @@ def read_replay_npz(path: Path | str) -> Replay:
 
 
 def write_trajectory_ply(path: Path | str, result: Any) -> None:
-    """CoM, ZMP and both soles' paths as coloured points (see :data:`TRAJECTORY_COLOURS`)."""
+    """CoM, ZMP and both soles' paths as coloured points (see :data:`TRAJECTORY_COLOURS`).
+
+    ``result``: a walk recording or a result embedding one as ``recording``.
+    """
+    result = getattr(result, "recording", result)
     paths = {
         "com": result.com, "zmp": result.zmp,
         "left_sole": result.soles[:, 0, :3], "right_sole": result.soles[:, 1, :3],

@@ -1,14 +1,21 @@
-"""Fall detection: the checks that end a simulated walk with :class:`FallError`.
+"""Fall detection: what ends a simulated walk, told apart from a poor landing.
 
-A fall is declared when (checked at every control tick):
+A *fall* (checked every control tick, :func:`check_fall`) is one of:
 
-* the CoM drops more than ``fall.base_drop`` below its reference (the robot sank or
-  collapsed),
-* the torso tilts more than ``fall.max_tilt`` from the vertical,
-* a robot geom other than a sole touches the terrain,
-* a foot that has landed rests farther than ``fall.landing_tolerance`` from its planned
-  footstep, or its lowest sole corner is 2 cm off the footstep's height (it stands on the
-  wrong patch; a lifting heel or toe keeps a corner down and does not count).
+* ``drop``: the CoM is more than ``fall.base_drop`` below its reference (the robot sank
+  or collapsed);
+* ``tilt``: the torso tilts more than ``fall.max_tilt`` from the vertical;
+* ``contact``: a robot geom other than a sole bears on the terrain with more than
+  ``fall.contact_force`` (a knee, a hand, the pelvis on the ground);
+* ``tipping``: the instantaneous capture point ``c + c_dot / omega`` stays more than
+  :data:`TIP_MARGIN` outside the convex hull of the loaded soles for :data:`TIP_TIME`
+  (past recovery for a position-controlled robot that keeps its footsteps).
+
+A *poor landing* (a sole landed off its footstep, even on the wrong patch) is not a fall:
+it is measured (:mod:`stairkit.sim.metrics`, landing error, yaw error, height error,
+slip) and bounded by the caller; if it makes the robot fall, one of the four causes above
+ends the walk, and the message then names the last footstep landed on, its landing error
+and the cause.
 """
 
 from __future__ import annotations
@@ -20,9 +27,37 @@ import numpy as np
 from stairkit.errors import FallError
 from stairkit.robot.control_params import FallParams
 
-__all__ = ["FallCheck", "check_fall"]
+__all__ = ["FALL_CAUSES", "TIP_MARGIN", "TIP_TIME", "Fall", "FallCheck", "LastLanding",
+           "check_fall", "support_hull_distance"]
 
-_WRONG_PATCH_DZ = 0.02  # a landed sole this much off its footstep's height is on another patch
+#: Causes named by a fall message.
+FALL_CAUSES = ("drop", "tilt", "contact", "tipping")
+#: Capture point this far outside the loaded soles' hull counts toward tipping [m].
+TIP_MARGIN = 0.15
+#: ... for this long [s].
+TIP_TIME = 0.2
+
+
+@dataclass(frozen=True)
+class LastLanding:
+    """The last footstep landed on before a tick (for fall messages).
+
+    Attributes:
+        footstep: Footstep index.
+        foot: ``left`` or ``right``.
+        error: Horizontal distance of the sole centre to the footstep [m].
+        height_error: Sole centre height minus the footstep's [m].
+    """
+
+    footstep: int
+    foot: str
+    error: float
+    height_error: float
+
+    def describe(self) -> str:
+        """``footstep 11 (right sole 0.062 m off, +0.030 m high)``."""
+        return (f"footstep {self.footstep} ({self.foot} sole {self.error:.3f} m off, "
+                f"{self.height_error:+.3f} m in height)")
 
 
 @dataclass(frozen=True)
@@ -34,10 +69,11 @@ class FallCheck:
         com: Measured CoM [m].
         com_ref: Reference CoM [m].
         torso_z_axis: World z axis of the torso frame (unit vector).
-        other_contact: Name of a non-sole robot geom touching the terrain, or ``None``.
-        landed: For each foot settled on the ground: (foot name, measured sole position
-            (3,), planned footstep position (3,), footstep index, height of the sole's
-            lowest corner [m]).
+        other_contact: Name of a non-sole robot geom bearing on the terrain (above
+            ``fall.contact_force``), or ``None``.
+        tip_time: How long the capture point has been past :data:`TIP_MARGIN` [s].
+        tip_distance: Its current distance outside the loaded soles' hull [m].
+        last_landing: The last footstep landed on, or ``None``.
     """
 
     time: float
@@ -45,33 +81,103 @@ class FallCheck:
     com_ref: np.ndarray
     torso_z_axis: np.ndarray
     other_contact: str | None
-    landed: tuple[tuple[str, np.ndarray, np.ndarray, int, float], ...]
+    tip_time: float = 0.0
+    tip_distance: float = 0.0
+    last_landing: LastLanding | None = None
+
+
+class Fall(FallError):
+    """A fall, with its cause (one of :data:`FALL_CAUSES`)."""
+
+    def __init__(self, message: str, cause: str, time: float) -> None:
+        super().__init__(message)
+        self.cause = cause
+        self.time = time
 
 
 def check_fall(check: FallCheck, params: FallParams) -> None:
     """Raise :class:`FallError` if the robot fell.
 
     Raises:
-        FallError: The message names the time and the cause.
+        FallError: The message names the time, the cause and the last footstep landed on
+            with its landing error; its ``cause`` attribute is one of :data:`FALL_CAUSES`.
     """
     t = check.time
+    where = "" if check.last_landing is None else f" after {check.last_landing.describe()}"
+
+    def fall(cause: str, what: str) -> Fall:
+        return Fall(f"robot fell at t = {t:.2f} s ({cause}): {what}{where}", cause, t)
+
     drop = float(check.com_ref[2] - check.com[2])
     if drop > params.base_drop:
-        raise FallError(f"robot fell at t = {t:.2f} s: CoM {drop:.2f} m below its reference "
-                        f"(limit {params.base_drop:.2f} m)")
+        raise fall("drop", f"CoM {drop:.2f} m below its reference (limit "
+                   f"{params.base_drop:.2f} m)")
     tilt = float(np.arccos(np.clip(check.torso_z_axis[2], -1.0, 1.0)))
     if tilt > params.max_tilt:
-        raise FallError(f"robot fell at t = {t:.2f} s: torso tilted {tilt:.2f} rad from the "
-                        f"vertical (limit {params.max_tilt:.2f} rad)")
+        raise fall("tilt", f"torso tilted {tilt:.2f} rad from the vertical (limit "
+                   f"{params.max_tilt:.2f} rad)")
     if check.other_contact is not None:
-        raise FallError(f"robot fell at t = {t:.2f} s: {check.other_contact} touched the "
-                        "terrain (only the soles may)")
-    for foot, measured, planned, index, lowest in check.landed:
-        off = float(np.hypot(*(measured[:2] - planned[:2])))
-        # The lowest sole corner: a heel or toe lifting is not another patch.
-        dz = float(lowest - planned[2])
-        if off > params.landing_tolerance or abs(dz) > _WRONG_PATCH_DZ:
-            raise FallError(
-                f"robot fell at t = {t:.2f} s: {foot} sole on the wrong patch, {off:.3f} m "
-                f"from footstep {index}, its lowest corner {dz:+.3f} m off its height (limits "
-                f"{params.landing_tolerance:.3f} m, {_WRONG_PATCH_DZ:.3f} m)")
+        raise fall("contact", f"{check.other_contact} bears on the terrain (only the soles "
+                   "may)")
+    if check.tip_time >= TIP_TIME:
+        raise fall("tipping", f"capture point {check.tip_distance:.2f} m outside the soles "
+                   f"for {check.tip_time:.2f} s (limits {TIP_MARGIN:.2f} m, {TIP_TIME:.2f} s)")
+
+
+def support_hull_distance(point: np.ndarray, soles: np.ndarray, loaded: np.ndarray,
+                          half: np.ndarray) -> float:
+    """Distance of a point outside the convex hull of the loaded soles (0 inside) [m].
+
+    Args:
+        point: (2,) horizontal point [m].
+        soles: (2, 4) sole poses (x, y, z, yaw).
+        loaded: (2,) bool, which soles bear weight.
+        half: (2,) half length and width of a sole [m].
+
+    Returns:
+        The distance; ``inf`` when no sole is loaded.
+    """
+    corners = []
+    for foot in range(2):
+        if not loaded[foot]:
+            continue
+        x, y, _, yaw = soles[foot]
+        c, s = np.cos(yaw), np.sin(yaw)
+        for sx, sy in ((1, 1), (-1, 1), (-1, -1), (1, -1)):
+            dx, dy = sx * half[0], sy * half[1]
+            corners.append((x + c * dx - s * dy, y + s * dx + c * dy))
+    if not corners:
+        return float("inf")
+    pts = np.array(corners)
+    return _hull_distance(np.asarray(point, dtype=np.float64), pts)
+
+
+def _hull_distance(p: np.ndarray, pts: np.ndarray) -> float:
+    """Distance from ``p`` to the convex hull of ``pts`` (0 inside), monotone chain."""
+    order = np.lexsort((pts[:, 1], pts[:, 0]))
+    pts = pts[order]
+
+    def cross(o: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
+        return float((a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]))
+
+    lower: list[np.ndarray] = []
+    upper: list[np.ndarray] = []
+    for q in pts:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], q) <= 0:
+            lower.pop()
+        lower.append(q)
+    for q in pts[::-1]:
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], q) <= 0:
+            upper.pop()
+        upper.append(q)
+    hull = lower[:-1] + upper[:-1]
+    inside = True
+    best = float("inf")
+    for i in range(len(hull)):
+        a, b = hull[i], hull[(i + 1) % len(hull)]
+        if cross(a, b, p) < 0:
+            inside = False
+        ab = b - a
+        u = float(np.clip((p - a) @ ab / max(float(ab @ ab), 1e-12), 0.0, 1.0))
+        best = min(best, float(np.linalg.norm(p - (a + u * ab))))
+    return 0.0 if inside else best

@@ -1,155 +1,220 @@
-"""The recorded walk and its metrics (force ratio, landing errors, ZMP tracking).
+"""Metrics of a recorded walk (force ratio, landing errors, ZMP tracking), computed once.
 
+Every walk result (off-line, on-line, benchmark rows, ``replay.npz``'s ``metrics``) gets
+its numbers from :func:`walk_metrics` of its :class:`~stairkit.sim.recording.WalkRecording`.
+
+* Landing error of footstep ``i`` (``i >= 2``, the footsteps a swing lands on): distance
+  between the sole centre (horizontal) and yaw and the footstep, measured ``SETTLE`` after
+  its planned touchdown (the foot has landed; the impact has passed). Its *slip* is how
+  far the sole then moves horizontally until it lifts off again (or the walk ends).
 * Peak force ratio: the largest ``|F_xy| / F_z`` of the total ground reaction force over
   the samples where ``F_z`` is at least half its median, after the first 0.1 s (contacts
   settling on the start stance). The paper's no-slipping check of Assumption A4 (§3.5)
   reports about 0.1 for its *generated* trajectories: ``force_ratio_ref_peak`` here.
   Measured peaks are single samples at touchdown impacts; ``force_ratio_p99`` is robust.
-* Landing error of footstep ``i`` (``i >= 2``): horizontal distance between the sole
-  centre and the planned footstep, measured at the last tick the foot stands there.
 * ZMP tracking error: horizontal distance between the measured centre of pressure and
-  the IS-MPC ZMP, over the samples with sole contact.
+  the ZMP reference, over the samples with sole contact; the *ZMP margin* is the
+  smallest distance of the measured centre of pressure inside the support polygon's
+  bounding soles (negative: on or past an edge), over single-support samples.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
+from typing import Any
 
 import numpy as np
 
-from stairkit.control.reference import WalkReference
+from stairkit.sim.recording import WalkRecording
 
-__all__ = ["SimulationResult", "finish_result", "reached_goal"]
+__all__ = ["Landings", "WalkMetrics", "landings", "reached_goal", "walk_metrics"]
 
 _GRAVITY = 9.81  # [m/s^2], for the reference force ratio
 _SETTLE = 0.1  # [s] contacts settle after the robot is placed on its start stance
 _MIN_LOAD = 0.5  # fraction of the weight the vertical force must carry for the ratio
+SETTLE = 0.1  # [s] after a planned touchdown, the landing is measured
+
+
+def _wrap(a: np.ndarray) -> np.ndarray:
+    return np.arctan2(np.sin(a), np.cos(a))
 
 
 @dataclass(frozen=True)
-class SimulationResult:
-    """A walk, sampled at the control rate.
+class Landings:
+    """One row per footstep landed on (``footstep >= 2``), in landing order.
+
+    Attributes:
+        footstep: (m,) footstep index.
+        foot: (m,) 0 left, 1 right.
+        time: (m,) planned touchdown time [s].
+        error: (m,) horizontal distance of the settled sole centre to the footstep [m].
+        yaw_error: (m,) absolute yaw error of the settled sole [rad].
+        height_error: (m,) sole centre height minus the footstep's [m].
+        slip: (m,) horizontal displacement of the sole from settling to lift-off [m].
+    """
+
+    footstep: np.ndarray
+    foot: np.ndarray
+    time: np.ndarray
+    error: np.ndarray
+    yaw_error: np.ndarray
+    height_error: np.ndarray
+    slip: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.footstep)
+
+
+def landings(rec: WalkRecording) -> Landings:
+    """The landings of a recording (see the module docstring)."""
+    period = float(rec.time[1] - rec.time[0]) if len(rec) > 1 else 0.01
+    settle = max(1, int(round(SETTLE / period)))
+    rows: list[tuple[float, ...]] = []
+    for foot in range(2):
+        ids = rec.footstep[:, foot]
+        k = 0
+        n = len(ids)
+        while k < n:
+            i = int(ids[k])
+            end = k
+            while end + 1 < n and ids[end + 1] == i:
+                end += 1
+            if i >= 2 and (k == 0 or ids[k - 1] < 0):
+                s = min(k + settle, end)
+                d = rec.soles[s, foot] - rec.sole_ref[s, foot]
+                slip = float(np.hypot(*(rec.soles[end, foot, :2] - rec.soles[s, foot, :2])))
+                rows.append((i, foot, float(rec.time[k]), float(np.hypot(d[0], d[1])),
+                             float(abs(_wrap(d[3]))), float(d[2]), slip))
+            k = end + 1
+    rows.sort(key=lambda r: r[2])
+    a = np.array(rows, dtype=np.float64).reshape(-1, 7)
+    return Landings(footstep=a[:, 0].astype(np.int64), foot=a[:, 1].astype(np.int64),
+                    time=a[:, 2], error=a[:, 3], yaw_error=a[:, 4], height_error=a[:, 5],
+                    slip=a[:, 6])
+
+
+@dataclass(frozen=True)
+class WalkMetrics:
+    """Summary numbers of a walk (``None``/NaN where a quantity does not apply).
 
     Attributes:
         mode: ``physics`` or ``kinematic``.
-        time: (T,) [s].
-        qpos: (T, nq) MuJoCo configurations of the scene.
-        com: (T, 3) measured CoM [m].
-        zmp: (T, 3) measured ZMP (centre of pressure; the reference in kinematic mode),
-            NaN without sole contact [m].
-        com_ref: (T, 3) CoM reference [m].
-        zmp_ref: (T, 3) ZMP reference [m].
-        soles: (T, 2, 4) left and right sole (x, y, z, yaw) [m, rad].
-        force: (T, 3) total ground reaction force [N] (zero in kinematic mode).
-        landing_errors: (n - 2,) landing error of footsteps 2..n-1 [m] (NaN: not reached).
-        force_ratio_peak: Peak |F_xy| / F_z of the simulated contacts [-] (NaN in
-            kinematic mode).
-        force_ratio_p99: 99th percentile of the same samples [-] (impacts excluded).
-        force_ratio_ref_peak: Peak ratio of the reference gait, from the IS-MPC CoM
-            acceleration ``F = m (c_ddot + g)`` (what the paper's §3.5 reports) [-].
-        zmp_error_max: Max ZMP tracking error [m].
-        zmp_error_rms: RMS ZMP tracking error [m].
-        com_error_max: Max CoM tracking error (3D) [m].
-        steps_done: Steps whose landing was reached.
-        distance: Horizontal path length of the CoM [m].
-        wall_time: Wall time of the loop [s].
-        brush_time: Time during which a robot geom other than a sole touched the terrain
-            lightly (below the fall threshold ``fall.contact_force``) [s].
-        brush_force: Largest force of such a light contact [N].
-        brush_first: The first such contact (geoms and time), or ``None``.
-        control_time: Wall time spent in the controller [s].
-        physics_time: Wall time spent stepping MuJoCo [s] (the rest of ``wall_time`` is
-            state read-out, contact forces and fall checks).
+        steps_done: Footsteps landed on.
+        sim_time_s: Simulated duration [s].
+        distance_m: Horizontal path length of the CoM [m].
+        landing_error_max_m: Largest landing error [m].
+        landing_error_mean_m: Mean landing error [m].
+        landing_yaw_error_max_rad: Largest landing yaw error [rad].
+        slip_max_m: Largest stance slip [m].
+        zmp_error_max_m: Max ZMP tracking error [m].
+        zmp_error_rms_m: RMS ZMP tracking error [m].
+        zmp_margin_min_m: Smallest ZMP margin inside the support sole (single support) [m].
+        com_error_max_m: Max 3D CoM tracking error [m].
+        force_ratio_peak: Peak measured |F_xy| / F_z [-].
+        force_ratio_p99: Its 99th percentile [-].
+        force_ratio_ref_peak: Peak ratio of the reference, ``m (c_ddot + g)`` [-].
+        brush_time_s: Time a non-sole robot geom touched the terrain [s].
+        brush_force_n: Largest force of such a touch [N].
     """
 
     mode: str
-    time: np.ndarray
-    qpos: np.ndarray
-    com: np.ndarray
-    zmp: np.ndarray
-    com_ref: np.ndarray
-    zmp_ref: np.ndarray
-    soles: np.ndarray
-    force: np.ndarray
-    landing_errors: np.ndarray
+    steps_done: int
+    sim_time_s: float
+    distance_m: float
+    landing_error_max_m: float | None
+    landing_error_mean_m: float | None
+    landing_yaw_error_max_rad: float | None
+    slip_max_m: float | None
+    zmp_error_max_m: float
+    zmp_error_rms_m: float
+    zmp_margin_min_m: float | None
+    com_error_max_m: float
     force_ratio_peak: float
     force_ratio_p99: float
     force_ratio_ref_peak: float
-    zmp_error_max: float
-    zmp_error_rms: float
-    com_error_max: float
-    steps_done: int
-    distance: float
-    wall_time: float
-    brush_time: float = 0.0
-    brush_force: float = 0.0
-    brush_first: str | None = None
-    control_time: float = 0.0
-    physics_time: float = 0.0
+    brush_time_s: float
+    brush_force_n: float
 
-    @property
-    def sim_time(self) -> float:
-        """Simulated duration [s]."""
-        return float(self.time[-1]) if len(self.time) else 0.0
-
-    @property
-    def real_time_factor(self) -> float:
-        """Simulated time over wall time."""
-        return self.sim_time / self.wall_time if self.wall_time > 0 else float("inf")
+    def as_dict(self) -> dict[str, Any]:
+        """The metrics as JSON-ready numbers."""
+        return asdict(self)
 
 
-def _landing_errors(plan_poses: np.ndarray, in_contact: np.ndarray,
-                    soles: np.ndarray) -> np.ndarray:
-    errors = np.full(max(len(plan_poses) - 2, 0), np.nan)
-    for i in range(2, len(plan_poses)):
-        for foot in range(2):
-            ticks = np.flatnonzero(in_contact[: len(soles), foot] == i)
-            if len(ticks):
-                k = int(ticks[-1])
-                errors[i - 2] = float(np.hypot(*(soles[k, foot, :2] - plan_poses[i, :2])))
-    return errors
+def _max(a: np.ndarray) -> float | None:
+    return float(a.max()) if len(a) else None
 
 
-def finish_result(mode: str, reference: WalkReference, plan_poses: np.ndarray,
-                  in_contact: np.ndarray, rec: dict[str, np.ndarray], n: int,
-                  wall_time: float,
-                  brushes: tuple[float, float, str | None] = (0.0, 0.0, None),
-                  split: tuple[float, float] = (0.0, 0.0)) -> SimulationResult:
-    """Cut the recording to the ``n`` ticks done and compute the metrics."""
-    com, zmp, force = rec["com"][:n], rec["zmp"][:n], rec["force"][:n]
-    com_ref, zmp_ref = reference.com[:n], reference.zmp[:n]
-    ok = np.all(np.isfinite(zmp), axis=1)
-    zmp_err = np.hypot(*(zmp[ok, :2] - zmp_ref[ok, :2]).T) if ok.any() else np.zeros(1)
-    if mode == "physics" and n:
+def _zmp_margin(rec: WalkRecording, half: np.ndarray, weight: float) -> float | None:
+    """Smallest distance of the CoP inside the sole rectangle, while one sole bears it [m].
+
+    A sole bears the robot when at least 10 % of its weight (or of the median vertical
+    force, without a robot mass at hand) is on it.
+    """
+    loaded = rec.foot_force[:, :, 2] > 0.1 * weight
+    single = loaded.sum(axis=1) == 1
+    ok = single & np.all(np.isfinite(rec.zmp), axis=1)
+    if not ok.any():
+        return None
+    foot = np.argmax(loaded[ok], axis=1)
+    sole = rec.soles[ok][np.arange(int(ok.sum())), foot]
+    d = rec.zmp[ok, :2] - sole[:, :2]
+    c, s = np.cos(sole[:, 3]), np.sin(sole[:, 3])
+    local = np.stack([c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1]], axis=1)
+    margin = np.min(half[None, :] - np.abs(local), axis=1)
+    return float(margin.min())
+
+
+def walk_metrics(rec: WalkRecording, foot_size: tuple[float, float] = (0.25, 0.13),
+                 contact_force: float = 40.0) -> WalkMetrics:
+    """Compute the metrics of a recording.
+
+    Args:
+        rec: The recording.
+        foot_size: Sole length and width [m] (ZMP margin).
+        contact_force: Force above which a non-sole touch is a fall, below a brush [N].
+    """
+    n = len(rec)
+    period = float(rec.time[1] - rec.time[0]) if n > 1 else 0.01
+    ok = np.all(np.isfinite(rec.zmp), axis=1)
+    zmp_err = np.hypot(*(rec.zmp[ok, :2] - rec.zmp_ref[ok, :2]).T) if ok.any() else np.zeros(1)
+    force = rec.force
+    if rec.mode == "physics" and n:
         loaded = force[:, 2] > _MIN_LOAD * max(float(np.median(force[:, 2])), 1e-9)
-        loaded[: int(round(_SETTLE / reference.period))] = False
+        loaded[: int(round(_SETTLE / period))] = False
         ratio = np.hypot(force[loaded, 0], force[loaded, 1]) / force[loaded, 2]
         peak = float(ratio.max()) if len(ratio) else float("nan")
         p99 = float(np.percentile(ratio, 99)) if len(ratio) else float("nan")
+        weight = float(np.median(force[:, 2])) if n else 0.0
+        margin = _zmp_margin(rec, 0.5 * np.asarray(foot_size, dtype=np.float64), weight)
     else:
         peak = p99 = float("nan")
-    acc = np.gradient(reference.com_vel, reference.period, axis=0)
-    ratio_ref = np.hypot(acc[:, 0], acc[:, 1]) / (acc[:, 2] + _GRAVITY)
-    landing = _landing_errors(plan_poses, in_contact, rec["soles"][:n])
-    path = np.hypot(*np.diff(com[:, :2], axis=0).T).sum() if n > 1 else 0.0
-    return SimulationResult(
-        mode=mode, time=reference.time[:n].copy(), qpos=rec["qpos"][:n].copy(), com=com.copy(),
-        zmp=zmp.copy(), com_ref=com_ref.copy(), zmp_ref=zmp_ref.copy(),
-        soles=rec["soles"][:n].copy(), force=force.copy(), landing_errors=landing,
-        force_ratio_peak=peak, force_ratio_p99=p99,
-        force_ratio_ref_peak=float(ratio_ref.max()),
-        zmp_error_max=float(zmp_err.max()) if len(zmp_err) else 0.0,
-        zmp_error_rms=float(np.sqrt(np.mean(zmp_err**2))) if len(zmp_err) else 0.0,
-        com_error_max=float(np.linalg.norm(com - com_ref, axis=1).max()) if n else 0.0,
-        steps_done=int(np.count_nonzero(np.isfinite(landing))), distance=float(path),
-        wall_time=wall_time, brush_time=brushes[0], brush_force=brushes[1],
-        brush_first=brushes[2], control_time=split[0], physics_time=split[1],
+        margin = None
+    if n > 2:
+        acc = np.gradient(np.gradient(rec.com_ref, period, axis=0), period, axis=0)
+        ratio_ref = float(np.max(np.hypot(acc[:, 0], acc[:, 1]) / (acc[:, 2] + _GRAVITY)))
+    else:
+        ratio_ref = float("nan")
+    land = landings(rec)
+    path = float(np.hypot(*np.diff(rec.com[:, :2], axis=0).T).sum()) if n > 1 else 0.0
+    brushing = (rec.other_force > 0.0) & (rec.other_force <= contact_force)
+    return WalkMetrics(
+        mode=rec.mode, steps_done=len(land), sim_time_s=rec.sim_time, distance_m=path,
+        landing_error_max_m=_max(land.error),
+        landing_error_mean_m=float(land.error.mean()) if len(land) else None,
+        landing_yaw_error_max_rad=_max(land.yaw_error), slip_max_m=_max(land.slip),
+        zmp_error_max_m=float(zmp_err.max()) if len(zmp_err) else 0.0,
+        zmp_error_rms_m=float(np.sqrt(np.mean(zmp_err**2))) if len(zmp_err) else 0.0,
+        zmp_margin_min_m=margin,
+        com_error_max_m=float(np.linalg.norm(rec.com - rec.com_ref, axis=1).max()) if n else 0.0,
+        force_ratio_peak=peak, force_ratio_p99=p99, force_ratio_ref_peak=ratio_ref,
+        brush_time_s=float(brushing.sum() * period),
+        brush_force_n=float(rec.other_force[brushing].max()) if brushing.any() else 0.0,
     )
 
 
-def reached_goal(result: SimulationResult, center: np.ndarray, radius: float) -> bool:
+def reached_goal(rec: WalkRecording, center: np.ndarray, radius: float) -> bool:
     """True when, at the end, a sole centre lies inside the goal disc."""
-    if not len(result.time):
+    if not len(rec):
         return False
-    last = result.soles[-1]
+    last = rec.soles[-1]
     return bool(np.any(np.hypot(last[:, 0] - center[0], last[:, 1] - center[1]) <= radius))

@@ -1,4 +1,10 @@
-"""One whole walk of a prepared world: gait, scene, control and physics, with stage times."""
+"""One whole walk of a prepared world: gait, scene, control and physics, with stage times.
+
+World ``events`` are applied to the physics scene during the walk, at their times (the
+same schedule as the on-line walk): the terrain is rasterized after the event and the
+scene rebuilt, the robot's state carried over; a plan made before the event meets the
+new world.
+"""
 
 from __future__ import annotations
 
@@ -9,12 +15,14 @@ from typing import Any
 
 import numpy as np
 
-from stairkit.errors import InputError
-from stairkit.sim.metrics import SimulationResult, reached_goal
+from stairkit.errors import InputError, SimulationError
+from stairkit.sim.metrics import reached_goal
+from stairkit.sim.options import SimOptions, WalkFall, WalkResult
+from stairkit.sim.physics import PhysicsScene
 from stairkit.sim.scene_walk import Walk, prepare_walk, start_mismatch
-from stairkit.sim.simulate import SimOptions, WalkFall, simulate_walk
+from stairkit.sim.simulate import simulate_walk
 
-__all__ = ["WalkOutcome", "run_walk"]
+__all__ = ["WalkOutcome", "event_scenes", "run_walk"]
 
 _START_TOLERANCE = 0.01  # [m] plan's first stance vs the world's start stance
 
@@ -24,17 +32,17 @@ class WalkOutcome:
     """A finished walk (fallen or not).
 
     Attributes:
-        result: The recorded walk and its metrics.
+        result: The recorded walk, its metrics and timing.
         walk: The scene and reference it ran in (``walk.mjcf`` goes into replay.npz).
         gait: The IS-MPC gait of the plan.
-        fall: The fall message (time and cause), or ``None``.
+        fall: The fall message (time, cause, last footstep), or ``None``.
         reached_goal: A sole centre ends inside the goal disc (and no fall).
         stage_time: Wall time of each stage [s]: ``gait``, ``scene``, ``simulate``,
-            ``simulate_control``, ``simulate_physics``.
-        error: The :class:`~stairkit.sim.simulate.WalkFall` raised, or ``None``.
+            ``simulate_control``, ``simulate_physics``, ``simulate_mpc``.
+        error: The :class:`~stairkit.sim.options.WalkFall` raised, or ``None``.
     """
 
-    result: SimulationResult
+    result: WalkResult
     walk: Walk
     gait: Any
     fall: str | None
@@ -43,17 +51,32 @@ class WalkOutcome:
     error: WalkFall | None = None
 
 
+def event_scenes(world: Any, robot: Any, control: Any
+                 ) -> tuple[tuple[float, Callable[[], PhysicsScene]], ...]:
+    """``(time, build scene)`` of every world event (terrain after the event)."""
+    from stairkit.maps.rasterize import rasterize
+
+    def builder(at: float) -> Callable[[], PhysicsScene]:
+        return lambda: PhysicsScene.from_grid(rasterize(world, at=at), robot, world.start,
+                                              control, name=world.name)
+
+    times = sorted({float(e.at) for e in getattr(world, "events", ())})
+    return tuple((at, builder(at)) for at in times)
+
+
 def run_walk(prepared: Any, plan: Any, mode: str = "physics", base_noise: float = 0.0,
-             progress: Callable[[float, float], None] | None = None) -> WalkOutcome:
+             progress: Callable[[float, float], None] | None = None,
+             options: SimOptions | None = None) -> WalkOutcome:
     """Generate the gait of ``plan`` and walk it in the world's scene.
 
     Args:
         prepared: A :class:`stairkit.cli.pipeline.Prepared`-like object (``world``,
             ``robot``, ``emap``).
         plan: The footstep plan; its first stance must be the world's start stance.
-        mode: ``physics`` or ``kinematic``.
-        base_noise: Noise on the measured base pose [m, rad].
+        mode: ``physics`` or ``kinematic`` (ignored when ``options`` is given).
+        base_noise: Noise on the measured base pose [m, rad] (idem).
         progress: Called as ``progress(t, duration)`` during the walk.
+        options: Every simulation option (pushes, noise, closed-loop IS-MPC).
 
     Returns:
         The outcome; a fall is reported in it, not raised.
@@ -64,7 +87,9 @@ def run_walk(prepared: Any, plan: Any, mode: str = "physics", base_noise: float 
         SimulationError: If the physics diverges.
     """
     from stairkit.gait import generate_gait
+    from stairkit.gait.ismpc import IsMpc
 
+    opts = options or SimOptions(mode=mode, base_noise=base_noise)
     world, robot = prepared.world, prepared.robot
     times: dict[str, float] = {}
     clock = time.perf_counter()
@@ -72,23 +97,30 @@ def run_walk(prepared: Any, plan: Any, mode: str = "physics", base_noise: float 
     times["gait"] = time.perf_counter() - clock
     clock = time.perf_counter()
     walk = prepare_walk(prepared.emap, robot, world, gait)
+    events = event_scenes(world, robot, walk.rmodel.control)
     times["scene"] = time.perf_counter() - clock
-    mismatch = start_mismatch(walk.reference, walk.start_feet)
+    mismatch = start_mismatch(walk.reference, walk.scene.start_feet)
     if mismatch > _START_TOLERANCE:
         raise InputError(f"plan of {world.name}: its first stance is {mismatch:.3f} m from the "
                          "world's start stance (expected the same feet)")
+    mpc = None
+    if opts.mpc_loop == "closed":
+        if abs(gait.delta - walk.reference.period) > 1e-9:
+            raise SimulationError(f"closed-loop IS-MPC: the gait's delta ({gait.delta:g} s) "
+                                  f"differs from the control period ({walk.reference.period:g} s)")
+        mpc = IsMpc(plan, robot)
     error: WalkFall | None = None
     try:
-        result = simulate_walk(walk.model, walk.qpos_start, walk.rmodel, walk.reference,
-                               gait.timeline, walk.root_body,
-                               SimOptions(mode=mode, base_noise=base_noise), progress=progress)
+        result = simulate_walk(walk.scene, walk.rmodel, walk.reference, opts, mpc=mpc,
+                               progress=progress, events=events)
     except WalkFall as exc:
         error, result = exc, exc.result
     times["simulate"] = result.wall_time
     times["simulate_control"] = result.control_time
     times["simulate_physics"] = result.physics_time
+    times["simulate_mpc"] = result.mpc_time
     goal = np.asarray(world.goal.center, dtype=np.float64)
-    reached = error is None and reached_goal(result, goal, float(world.goal.radius))
+    reached = error is None and reached_goal(result.recording, goal, float(world.goal.radius))
     return WalkOutcome(result=result, walk=walk, gait=gait,
                        fall=str(error) if error is not None else None, reached_goal=reached,
                        stage_time=times, error=error)

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import mujoco
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -14,7 +13,8 @@ from stairkit.robot import load_robot
 from stairkit.robot.joint_map import JointMap
 from stairkit.robot.model import load_robot_model
 from stairkit.robot.stance import stance_configuration
-from stairkit.sim.demo_plans import profile_scene, straight_plan
+from stairkit.sim import WalkSimulator
+from tests.fixtures.walks import profile_scene, straight_plan
 
 LEFT = np.array([0.0, 0.125, 0.0, 0.3])
 RIGHT = np.array([0.05, -0.12, 0.0, 0.3])
@@ -69,22 +69,15 @@ def test_open_loop_tracks_com_and_keeps_feet(rmodel):
 def test_closed_loop_weight_shift_in_physics(rmodel):
     robot = rmodel.robot
     ref, q0 = weight_shift(rmodel)
-    model = profile_scene(robot, lambda x: 0.0, (-1.0, 1.0)).compile()
-    data = mujoco.MjData(model)
-    jmap = JointMap.build(model, rmodel)
-    jmap.to_mujoco(q0, data.qpos)
-    mujoco.mj_forward(model, data)
-    ctl = KinematicController(rmodel, ref, q0)
-    data.ctrl[jmap.actuator_index] = q0[rmodel.q_index]
-    pdata = rmodel.model.createData()
+    scene = profile_scene(robot, lambda x: 0.0, (-1.0, 1.0), (LEFT, RIGHT))
+    qpos = scene.start_qpos.copy()
+    JointMap.build(scene.model, rmodel).to_mujoco(q0, qpos)
+    sim = WalkSimulator(scene, rmodel, qpos=qpos)
+    sim.feed(ref)
     errors = []
-    for k in range(len(ref)):
-        q_meas = jmap.from_mujoco(data.qpos, rmodel.model.nq)
-        errors.append(np.linalg.norm(pin.centerOfMass(rmodel.model, pdata, q_meas) - ref.com[k]))
-        ctl.step(k, q_meas)
-        data.ctrl[jmap.actuator_index] = ctl.joint_command()
-        for _ in range(rmodel.control.substeps):
-            mujoco.mj_step(model, data)
+    while sim.ticks_left:
+        state = sim.step()
+        errors.append(np.linalg.norm(state.com - ref.com[state.tick]))
     assert max(errors) < 0.03
     assert np.mean(errors) < 0.015
 

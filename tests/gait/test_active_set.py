@@ -1,12 +1,12 @@
 import numpy as np
 import pytest
-from plans import wide_walk
 
 from stairkit.errors import GaitError
 from stairkit.gait.gait import generate_gait
 from stairkit.gait.mpc_cvxpy import build_mpc, solve_mpc
 from stairkit.gait.mpc_fast import FastMpc, _solve_tick, condensed_matrices
 from stairkit.gait.schedule import MpcSchedule
+from tests.fixtures.gait_plans import wide_walk
 
 
 @pytest.fixture(scope="module")

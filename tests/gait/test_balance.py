@@ -2,10 +2,17 @@
 
 import numpy as np
 import pytest
-from plans import catalogue_walk, stair_walk, standing, straight_walk, turning_walk, wide_walk
 
 from stairkit.gait.balance import check_balance, cone_margin, pyramid_margins, sole_corners
 from stairkit.gait.gait import generate_gait
+from tests.fixtures.gait_plans import (
+    catalogue_walk,
+    stair_walk,
+    standing,
+    straight_walk,
+    turning_walk,
+    wide_walk,
+)
 
 PLANS = {
     "standing": standing,

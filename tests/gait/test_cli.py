@@ -3,10 +3,10 @@
 from pathlib import Path
 
 import pytest
-from plans import stair_walk, straight_walk
 
 from stairkit.cli.main import main
 from stairkit.export.gait_files import read_gait_npz
+from tests.fixtures.gait_plans import stair_walk, straight_walk
 
 WORLDS = Path(__file__).resolve().parents[2] / "worlds"
 

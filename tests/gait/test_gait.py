@@ -2,11 +2,11 @@ import dataclasses
 
 import numpy as np
 import pytest
-from plans import stair_walk, straight_walk, wide_walk
 
 from stairkit.errors import GaitError, InputError
 from stairkit.gait.gait import generate_gait
 from stairkit.gait.ismpc import IsMpc, MpcState
+from tests.fixtures.gait_plans import stair_walk, straight_walk, wide_walk
 
 
 def _with_gait(robot, **changes):

@@ -1,11 +1,11 @@
 import numpy as np
 import pytest
-from plans import turning_walk
 
 from stairkit.errors import InputError
 from stairkit.export.gait_files import GAIT_FORMAT, read_gait_npz, write_gait_npz
 from stairkit.export.plot_gait import box_axis_extent, draw_gait
 from stairkit.gait.gait import generate_gait
+from tests.fixtures.gait_plans import turning_walk
 
 
 @pytest.fixture(scope="module")

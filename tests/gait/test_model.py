@@ -2,12 +2,12 @@ import math
 
 import numpy as np
 import pytest
-from plans import straight_walk
 from scipy.integrate import quad, solve_ivp
 
 from stairkit.gait.model import LipModel, max_zmp_velocity, stability_weights, tail_integrals
 from stairkit.gait.mpc_cvxpy import stability_rhs
 from stairkit.gait.schedule import MpcSchedule
+from tests.fixtures.gait_plans import straight_walk
 
 
 def test_discrete_model_matches_ode(robot):

@@ -2,11 +2,11 @@ import math
 
 import numpy as np
 import pytest
-from plans import stair_walk, straight_walk, turning_walk
 
 from stairkit.errors import GaitError
 from stairkit.gait.timeline import Timeline, anglin
 from stairkit.planner.footsteps import FootstepPlan
+from tests.fixtures.gait_plans import stair_walk, straight_walk, turning_walk
 
 
 def test_anglin_wraps_through_pi():

@@ -12,7 +12,7 @@ import pytest
 
 from stairkit.cli.main import main
 from stairkit.export.replay_files import read_replay_npz
-from stairkit.sim.demo_plans import stairs_plan
+from tests.fixtures.walks import stairs_plan
 
 WORLD = Path(__file__).parent / "data" / "stairs_walk.yaml"
 

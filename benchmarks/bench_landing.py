@@ -1,0 +1,151 @@
+"""Where the landing error comes from: swing tracking (IK), base drift, servo lag, slip.
+
+Usage (from the repository root, ``PYTHONPATH=$PWD``):
+    python benchmarks/bench_landing.py [--walks rises,turns,backward,lateral] [--mpc-loop L]
+
+Walks (hand-written catalogue primitives, tests/fixtures/walks.py): ``rises`` (a zigzag
+up four 0.16 m rises, then down four), ``turns`` (0.4 rad per step), ``backward``
+(-0.08 m steps), ``lateral`` (the widest 0.30 m primitive, then 0.20 m). At the tick a
+landing is measured (``SETTLE`` after the planned touchdown), the sole error against the
+footstep splits exactly into
+
+* ``ik``: the controller's own commanded sole (its joints at its predicted base) against
+  the footstep (swing tracking and IK weights),
+* ``base``: the commanded joints placed at the *measured* base against that (base drift:
+  the controller's base estimate against the real base),
+* ``servo``: the measured sole against the commanded joints at the measured base (servo
+  lag and compliance),
+
+and ``slip`` is how far the sole then moves until it lifts off. Prints the largest norm
+of each part per walk (and the landing yaw error) and writes
+``benchmarks/results/bench_landing.json``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+
+from stairkit.control.reference import reference_from_gait
+from stairkit.gait import generate_gait
+from stairkit.gait.ismpc import IsMpc
+from stairkit.robot import load_robot
+from stairkit.robot.model import load_robot_model
+from stairkit.sim import PhysicsScene, SimOptions, WalkFall, WalkSimulator
+from stairkit.sim.metrics import SETTLE
+from tests.fixtures.walks import footstep_grid, grid_plan, primitive_poses
+
+ROOT = Path(__file__).resolve().parents[1]
+RESULTS = ROOT / "benchmarks" / "results"
+
+
+def walk_poses(robot, name: str) -> tuple[np.ndarray, str]:
+    """The footsteps of a named walk and its terrain kind."""
+    if name == "rises":
+        steps = [(0.16, 0.25, 0.0)] * 4 + [(0.0, 0.25, 0.0)] + [(0.16, 0.25, 0.0)] * 4 \
+            + [(0.0, 0.25, 0.0)]
+        dz = [0.16] * 4 + [0.0] + [-0.16] * 4 + [0.0]
+        return primitive_poses(robot, steps, dz), "terraces"
+    if name == "turns":
+        return primitive_poses(robot, [(0.0, 0.20, 0.4), (0.0, 0.20, 0.0)] * 3), "terraces"
+    if name == "backward":
+        return primitive_poses(robot, [(-0.08, 0.20, 0.0)] * 6), "terraces"
+    if name == "lateral":
+        return primitive_poses(robot, [(0.0, 0.30, 0.0), (0.0, 0.20, 0.0)] * 3), "terraces"
+    raise SystemExit(f"unknown walk {name!r}")
+
+
+def _sole(model, data, q, frame) -> np.ndarray:
+    pin.framesForwardKinematics(model, data, q)
+    placement = data.oMf[frame]
+    rot = placement.rotation
+    return np.array([*placement.translation, np.arctan2(rot[1, 0], rot[0, 0])])
+
+
+def breakdown(robot, rmodel, name: str, mpc_loop: str) -> dict:
+    """Walk one plan and split each landing error."""
+    poses, kind = walk_poses(robot, name)
+    grid = footstep_grid(poses, robot.foot_size, kind)
+    plan = grid_plan(poses, grid, name=name)
+    gait = generate_gait(plan, robot)
+    ref = reference_from_gait(gait, rmodel.control.control_period)
+    start = type("Start", (), {"left": tuple(poses[1, [0, 1, 3]]),
+                               "right": tuple(poses[0, [0, 1, 3]]), "support": "left"})()
+    scene = PhysicsScene.from_grid(grid, robot, start, rmodel.control, name=name)
+    sim = WalkSimulator(scene, rmodel, SimOptions(mpc_loop=mpc_loop))
+    sim.feed(ref, mpc=IsMpc(plan, robot) if mpc_loop == "closed" else None)
+    model, data = rmodel.model, rmodel.model.createData()
+    frames = (rmodel.left_sole, rmodel.right_sole)
+    settle = int(round(SETTLE / ref.period))
+    rows, touch, last_ids = [], {}, np.array([0, 1])
+    fall = None
+    clock = time.perf_counter()
+    try:
+        while sim.ticks_left:
+            q_cmd = sim.ctl.q_cmd.copy()
+            state = sim.step()
+            for f in range(2):
+                i = int(state.footstep[f])
+                if i >= 2 and last_ids[f] != i:
+                    touch[f] = (i, state.tick)
+                if f in touch and state.tick - touch[f][1] == settle:
+                    planned = (ref.left if f == 0 else ref.right)[state.tick]
+                    cmd = _sole(model, data, q_cmd, frames[f])
+                    mix_q = q_cmd.copy()
+                    mix_q[:7] = state.q[:7]
+                    mix = _sole(model, data, mix_q, frames[f])
+                    meas = state.soles[f]
+                    rows.append({"footstep": touch[f][0], "ik": cmd[:2] - planned[:2],
+                                 "base": mix[:2] - cmd[:2], "servo": meas[:2] - mix[:2],
+                                 "total": meas[:2] - planned[:2],
+                                 "yaw": float(np.arctan2(np.sin(meas[3] - planned[3]),
+                                                         np.cos(meas[3] - planned[3])))})
+            last_ids = state.footstep.copy()
+    except WalkFall as exc:
+        fall = str(exc)
+    result = sim.result()
+    land = result.metrics
+    out = {"walk": name, "mpc_loop": mpc_loop, "steps": plan.n_steps,
+           "steps_done": land.steps_done, "fall": fall,
+           "wall_s": time.perf_counter() - clock, "rtf": result.real_time_factor}
+    for part in ("ik", "base", "servo", "total"):
+        norms = [float(np.linalg.norm(r[part])) for r in rows]
+        out[f"{part}_max_m"] = max(norms) if norms else None
+    out["yaw_max_rad"] = max(abs(r["yaw"]) for r in rows) if rows else None
+    out["slip_max_m"] = land.slip_max_m
+    out["landing_error_max_m"] = land.landing_error_max_m
+    return out
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--walks", default="rises,turns,backward,lateral")
+    parser.add_argument("--mpc-loop", default="open", choices=("open", "closed"))
+    parser.add_argument("--tag", default="", help="label stored with the rows")
+    args = parser.parse_args()
+    robot = load_robot("hrp4")
+    rmodel = load_robot_model(robot)
+    rows = [breakdown(robot, rmodel, w, args.mpc_loop) for w in args.walks.split(",")]
+    head = ("walk", "steps", "ik", "base", "servo", "total", "yaw", "slip", "fall")
+    print(" | ".join(head))
+    for r in rows:
+        def f(v):
+            return "-" if v is None else f"{v:.4f}"
+        print(" | ".join([r["walk"], f"{r['steps_done']}/{r['steps']}", f(r["ik_max_m"]),
+                          f(r["base_max_m"]), f(r["servo_max_m"]), f(r["total_max_m"]),
+                          f(r["yaw_max_rad"]), f(r["slip_max_m"]),
+                          (r["fall"] or "no")[:90]]))
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    path = RESULTS / "bench_landing.json"
+    old = json.loads(path.read_text()) if path.exists() else {}
+    old[args.tag or args.mpc_loop] = rows
+    path.write_text(json.dumps(old, indent=1))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,478 @@
+"""The steppable walk simulator: one control tick per :meth:`WalkSimulator.step`.
+
+Kinematic controller at the control rate (100 Hz) driving MuJoCo physics at the robot's
+physics time step (500 Hz), the servo set points interpolated linearly over the substeps.
+Used by the off-line walk (:func:`stairkit.sim.run.run_walk`), the tests, and the on-line
+walk, which feeds the footsteps as it plans them::
+
+    scene = PhysicsScene.from_grid(emap, robot, world.start, rmodel.control)
+    sim = WalkSimulator(scene, rmodel, SimOptions(mpc_loop="closed"))
+    sim.feed(reference_of_step_0, mpc=mpc_0, mpc_tick=0)   # first chunk starts the walk
+    while sim.ticks_left:
+        state = sim.step()             # SimState: base pose, CoM, ZMP, soles, contacts
+        if state.tick == replan_tick:  # append the plan of the next steps while walking
+            sim.feed(reference_of_step_1, mpc=mpc_1, mpc_tick=k0)
+        rgb = sim.render("head_camera", 240, 180)     # or use sim.model / sim.data
+    sim.hold(ticks)                    # stand still (double support) when nothing is fed
+    result = sim.result()              # WalkResult: recording, metrics, timing, fall
+
+Per tick (physics mode): read the robot's state (ground-truth base pose standing in for
+the localization of §3.4, optional Gaussian noise on it and on the joint encoders), the
+ground reaction (centre of pressure as the measured ZMP), check for a fall
+(:mod:`stairkit.sim.falls`), re-solve IS-MPC from the measured CoM (closed loop), run the
+controller and step the physics. In ``kinematic`` mode the controller runs open loop and
+its configuration is the robot's, with no physics.
+
+Footstep indices count the walk's footsteps: the first swing foot's start footstep is 0,
+the support foot's 1, and every touchdown takes the next index (the plan's numbering for
+an off-line walk, the executed footsteps' for an on-line one).
+"""
+
+from __future__ import annotations
+
+import time as _time
+from collections.abc import Callable
+from dataclasses import replace
+
+import mujoco
+import numpy as np
+import pinocchio as pin
+
+from stairkit.control.controller import ControllerOptions, KinematicController
+from stairkit.control.reference import SUPPORT_LEFT, SUPPORT_RIGHT, WalkReference, hold_reference
+from stairkit.errors import FallError, GaitError, SimulationError
+from stairkit.robot.joint_map import JointMap
+from stairkit.robot.model import RobotModel, sole_geom_name
+from stairkit.sim.contacts import ContactModel, GroundForces, ground_forces
+from stairkit.sim.falls import (
+    TIP_MARGIN,
+    FallCheck,
+    LastLanding,
+    check_fall,
+    support_hull_distance,
+)
+from stairkit.sim.metrics import SETTLE, walk_metrics
+from stairkit.sim.options import SimOptions, SimState, WalkFall, WalkResult
+from stairkit.sim.physics import PhysicsScene
+from stairkit.sim.recording import Recorder
+
+__all__ = ["ControllerFactory", "WalkSimulator"]
+
+#: Builds the controller from (robot model, reference, start configuration, options);
+#: the on-line walk passes :class:`stairkit.sim.gaze.GazeController`.
+ControllerFactory = Callable[[RobotModel, WalkReference, np.ndarray, ControllerOptions],
+                             KinematicController]
+_LOADED = 0.1  # fraction of the weight on a sole for it to count as loaded
+
+
+class WalkSimulator:
+    """One walk in one scene, advanced a control tick at a time.
+
+    Args:
+        scene: The compiled scene with the robot at its start (:class:`PhysicsScene`).
+        rmodel: The robot model.
+        options: Simulation options.
+        controller: Controller factory (default :class:`KinematicController`).
+        qpos: Start configuration (default ``scene.start_qpos``).
+    """
+
+    def __init__(self, scene: PhysicsScene, rmodel: RobotModel,
+                 options: SimOptions | None = None,
+                 controller: ControllerFactory | None = None,
+                 qpos: np.ndarray | None = None) -> None:
+        self.options = opts = options or SimOptions()
+        self.rmodel = rmodel
+        self.control = rmodel.control
+        self.physics = opts.mode == "physics"
+        self.mjcf = scene.mjcf
+        self._factory = controller or KinematicController
+        self._pdata = rmodel.model.createData()
+        self._torso = rmodel.model.getFrameId(rmodel.torso_link)
+        self._rng = np.random.default_rng(opts.seed)
+        self._half = 0.5 * np.asarray(rmodel.robot.foot_size, dtype=np.float64)
+        self._weight = rmodel.mass * 9.81
+        self._omega = float(np.sqrt(9.81 / 0.757))
+        self._bind(scene)
+        self.data.qpos[:] = scene.start_qpos if qpos is None else qpos
+        mujoco.mj_forward(self.model, self.data)
+        self.ctl: KinematicController | None = None
+        self._k = 0
+        self._recorder = Recorder(opts.mode, self.model.nq)
+        self._ids = np.array([0, 1], dtype=np.int64)
+        self._lifted_once = False
+        self._next_id = 2
+        self._touchdown = np.full(2, -1, dtype=np.int64)
+        self._last_landing: LastLanding | None = None
+        self._tip_ticks = 0
+        self._segments: list[tuple[int, int, object, int]] = []
+        self._mpc_state: object | None = None
+        self._mpc_fallbacks = 0
+        self._events: list[tuple[float, Callable[[], PhysicsScene]]] = []
+        self._applied: list[float] = []
+        self._time = {"wall": 0.0, "control": 0.0, "physics": 0.0, "mpc": 0.0}
+        self._fall: FallError | None = None
+        self._renderer: mujoco.Renderer | None = None
+        self.state = self._read(0, 0.0)
+
+    # ---------------------------------------------------------------- scene
+    def _bind(self, scene: PhysicsScene) -> None:
+        self.scene = scene
+        self.model = scene.model
+        self.data = mujoco.MjData(self.model)
+        self.jmap = JointMap.build(self.model, self.rmodel)
+        soles = (sole_geom_name(self.rmodel, "left"), sole_geom_name(self.rmodel, "right"))
+        self.contacts = ContactModel.build(self.model, scene.root_body, soles)
+        torso = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, self.rmodel.torso_link)
+        self._torso_body = torso if torso >= 0 else mujoco.mj_name2id(
+            self.model, mujoco.mjtObj.mjOBJ_BODY, scene.root_body)
+
+    def replace_scene(self, scene: PhysicsScene) -> None:
+        """Continue in another scene of the same robot (a world event changed the terrain).
+
+        The robot's state (configuration, velocities, servo set points, time) carries over.
+
+        Raises:
+            SimulationError: If the robot's configuration size differs.
+        """
+        if scene.model.nq != self.model.nq:
+            raise SimulationError(f"replace_scene: the new scene has nq = {scene.model.nq}, "
+                                  f"the walk {self.model.nq}")
+        old = self.data
+        self._bind(scene)
+        for name in ("qpos", "qvel", "ctrl", "act", "qacc_warmstart"):
+            getattr(self.data, name)[:] = getattr(old, name)
+        self.data.time = old.time
+        mujoco.mj_forward(self.model, self.data)
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
+
+    def schedule_event(self, time: float, scene: Callable[[], PhysicsScene]) -> None:
+        """Replace the scene by ``scene()`` at simulated ``time`` (a world event)."""
+        self._events.append((float(time), scene))
+        self._events.sort(key=lambda e: e[0])
+
+    # ---------------------------------------------------------------- feeding
+    def feed(self, reference: WalkReference, mpc: object | None = None,
+             mpc_tick: int = 0) -> None:
+        """Append ``reference`` to what the robot walks (the first call starts the walk).
+
+        Args:
+            reference: Controller reference of the next steps (its own time from 0; it
+                continues one period after what was fed before).
+            mpc: The :class:`stairkit.gait.ismpc.IsMpc` that produced it; re-solved every
+                tick in closed loop (``options.mpc_loop == "closed"``).
+            mpc_tick: IS-MPC tick of ``reference``'s first sample.
+        """
+        start = 0 if self.ctl is None else len(self.ctl.reference)
+        if self.ctl is None:
+            q0 = self.jmap.from_mujoco(self.data.qpos, self.rmodel.model.nq)
+            copy = replace(reference, **{f: getattr(reference, f).copy() for f in (
+                "time", "com", "com_vel", "zmp", "left", "right", "support", "step")})
+            self.ctl = self._factory(self.rmodel, copy, q0, ControllerOptions.from_control(
+                self.control, feedback=self.physics))
+            self.data.ctrl[self.jmap.actuator_index] = q0[self.rmodel.q_index]
+        else:
+            self.ctl.extend(reference)
+        if mpc is not None:
+            self._segments.append((start, start + len(reference), mpc, int(mpc_tick)))
+
+    def hold(self, ticks: int) -> None:
+        """Append ``ticks`` of standing still on the last fed sample (double support)."""
+        if self.ctl is None:
+            raise SimulationError("hold: feed a reference first")
+        self.ctl.extend(hold_reference(self.ctl.reference, ticks))
+
+    @property
+    def ticks_left(self) -> int:
+        """Ticks fed but not yet walked."""
+        return 0 if self.ctl is None else len(self.ctl.reference) - self._k
+
+    @property
+    def tick(self) -> int:
+        """Index of the next tick."""
+        return self._k
+
+    @property
+    def fell(self) -> bool:
+        """Whether the walk stopped on a fall."""
+        return self._fall is not None
+
+    # ---------------------------------------------------------------- state
+    def _read(self, k: int, t: float, forces: GroundForces | None = None) -> SimState:
+        model, pdata = self.rmodel.model, self._pdata
+        if self.physics or self.ctl is None:
+            q = self.jmap.from_mujoco(self.data.qpos, model.nq)
+            v = self.jmap.velocity_from_mujoco(self.data.qvel, q, model.nv)
+        else:
+            q = self.ctl.q_cmd.copy()
+            v = np.zeros(model.nv)
+        pin.forwardKinematics(model, pdata, q, v)
+        pin.updateFramePlacements(model, pdata)
+        com = pin.centerOfMass(model, pdata, q, v, False).copy()
+        com_vel = pdata.vcom[0].copy()
+        soles = np.empty((2, 4))
+        for foot, frame in enumerate((self.rmodel.left_sole, self.rmodel.right_sole)):
+            placement = pdata.oMf[frame]
+            soles[foot, :3] = placement.translation
+            soles[foot, 3] = np.arctan2(placement.rotation[1, 0], placement.rotation[0, 0])
+        if forces is None:
+            foot_force, zmp, other = np.zeros((2, 3)), np.full(3, np.nan), 0.0
+        else:
+            foot_force, zmp, other = forces.foot_force, forces.cop, forces.other_force
+        return SimState(
+            tick=k, time=t, qpos=self.data.qpos.copy(), q=q, base_position=q[:3].copy(),
+            base_rotation=pin.Quaternion(q[6], q[3], q[4], q[5]).toRotationMatrix(),
+            com=com, com_vel=com_vel, zmp=zmp, soles=soles, foot_force=foot_force.copy(),
+            loaded=foot_force[:, 2] > _LOADED * self._weight, footstep=self._ids.copy(),
+            other_force=float(other))
+
+    def _update_footsteps(self, k: int, soles: np.ndarray, ref: WalkReference) -> None:
+        """Footstep indices from the reference's support; the last landing once settled."""
+        support = int(ref.support[k])
+        contact = (support != SUPPORT_RIGHT, support != SUPPORT_LEFT)
+        for foot in range(2):
+            if not contact[foot] and self._ids[foot] >= 0:
+                if not self._lifted_once:  # the first swing foot stood on footstep 0
+                    self._ids[:] = (0, 1) if foot == 0 else (1, 0)
+                    self._lifted_once = True
+                self._ids[foot] = -1
+            elif contact[foot] and self._ids[foot] < 0:
+                self._ids[foot] = self._next_id
+                self._next_id += 1
+                self._touchdown[foot] = k
+        settle = max(1, int(round(SETTLE / ref.period)))
+        for foot in range(2):
+            if self._ids[foot] >= 2 and k - self._touchdown[foot] == settle:
+                planned = (ref.left if foot == 0 else ref.right)[k]
+                self._last_landing = LastLanding(
+                    int(self._ids[foot]), ("left", "right")[foot],
+                    float(np.hypot(*(soles[foot, :2] - planned[:2]))),
+                    float(soles[foot, 2] - planned[2]))
+
+    def _check_fall(self, state: SimState, forces: GroundForces, com_ref: np.ndarray) -> None:
+        fall = self.control.fall
+        other = None
+        if forces.other_contact and forces.other_force > fall.contact_force:
+            other = _geom_pair(self.model, forces.other_geom, forces.other_terrain)
+        capture = state.com[:2] + state.com_vel[:2] / self._omega
+        distance = support_hull_distance(capture, state.soles, state.loaded, self._half)
+        self._tip_ticks = self._tip_ticks + 1 if distance > TIP_MARGIN else 0
+        torso_z = self._pdata.oMf[self._torso].rotation[:, 2]
+        check = FallCheck(state.time, state.com, com_ref, torso_z, other,
+                          self._tip_ticks * self.ctl.dt if self.ctl else 0.0,
+                          distance if np.isfinite(distance) else 0.0, self._last_landing)
+        check_fall(check, fall)
+
+    # ---------------------------------------------------------------- MPC
+    def _closed_loop_mpc(self, k: int, state: SimState) -> None:
+        """Re-solve IS-MPC at tick ``k`` from the measured CoM (closed loop)."""
+        from stairkit.gait.ismpc import MpcState
+
+        assert self.ctl is not None
+        ref = self.ctl.reference
+        segment = next((s for s in self._segments if s[0] <= k < s[1]), None)
+        if segment is None:
+            self._mpc_state = None
+            return
+        start, _, mpc, tick0 = segment
+        predicted = self._mpc_state
+        if predicted is None:
+            predicted = MpcState(ref.com[k].copy(), ref.com_vel[k].copy(), ref.zmp[k].copy())
+        # Horizontal feedback only: the measured CoM height of the servoed robot sits a few
+        # millimetres off the LIP's and would make the vertical constraints infeasible.
+        beta = self.options.mpc_feedback
+        com = np.array(predicted.com, dtype=np.float64)  # type: ignore[attr-defined]
+        vel = np.array(predicted.com_vel, dtype=np.float64)  # type: ignore[attr-defined]
+        com[:2] += beta * (state.com[:2] - com[:2])
+        vel[:2] += beta * (state.com_vel[:2] - vel[:2])
+        now = MpcState(com, vel, predicted.zmp)  # type: ignore[attr-defined]
+        clock = _time.perf_counter()
+        try:
+            out = mpc.step(now, tick0 + k - start)  # type: ignore[attr-defined]
+        except GaitError:
+            self._mpc_fallbacks += 1
+            self._mpc_state = None
+            return
+        finally:
+            self._time["mpc"] += _time.perf_counter() - clock
+        self.ctl.set_com_reference(k, now.com, (out.next_state.com - now.com) / ref.period)
+        ref.zmp[k] = now.zmp
+        self._mpc_state = out.next_state
+
+    # ---------------------------------------------------------------- stepping
+    def step(self) -> SimState:
+        """Advance one control tick.
+
+        Returns:
+            The state read at the start of the tick (before its command).
+
+        Raises:
+            WalkFall: The robot fell (physics mode with ``detect_falls``): the message
+                names the time, the cause and the last footstep with its landing error;
+                the walk so far is in ``result``.
+            SimulationError: Nothing left to walk (``feed`` or ``hold`` first), or the
+                physics diverged.
+        """
+        if self.ctl is None or self._k >= len(self.ctl.reference):
+            raise SimulationError("WalkSimulator.step: no reference left (feed or hold)")
+        if self._fall is not None:
+            raise SimulationError("WalkSimulator.step: the robot fell")
+        wall = _time.perf_counter()
+        ctl, k = self.ctl, self._k
+        ref = ctl.reference
+        t = float(ref.time[k])
+        while self._events and self._events[0][0] <= t + 1e-9:
+            at, build = self._events.pop(0)
+            self.replace_scene(build())
+            self._applied.append(at)
+        forces = ground_forces(self.model, self.data, self.contacts) if self.physics else None
+        state = self._read(k, t, forces)
+        self._update_footsteps(k, state.soles, ref)
+        state = _with_footsteps(state, self._ids)
+        self.state = state
+        if self.physics and self.options.mpc_loop == "closed":
+            self._closed_loop_mpc(k, state)
+        zmp = state.zmp if self.physics else ref.zmp[k]
+        self._recorder.append(
+            time=t, qpos=state.qpos, com=state.com, com_vel=state.com_vel, zmp=zmp,
+            com_ref=ref.com[k], zmp_ref=ref.zmp[k], soles=state.soles,
+            sole_ref=np.stack([ref.left[k], ref.right[k]]), footstep=self._ids,
+            force=state.foot_force.sum(axis=0), foot_force=state.foot_force,
+            other_force=state.other_force)
+        if self.physics and self.options.detect_falls:
+            assert forces is not None
+            try:
+                self._check_fall(state, forces, ref.com[k])
+            except FallError as exc:
+                self._fall = exc
+                self._time["wall"] += _time.perf_counter() - wall
+                raise WalkFall(str(exc), self.result()) from exc
+        if self.physics:
+            self._physics_tick(k, state, forces)
+        else:
+            clock = _time.perf_counter()
+            ctl.step(k)
+            self._time["control"] += _time.perf_counter() - clock
+            self.jmap.to_mujoco(ctl.q_cmd, self.data.qpos)
+            mujoco.mj_kinematics(self.model, self.data)
+        self._k += 1
+        self._time["wall"] += _time.perf_counter() - wall
+        return state
+
+    def _physics_tick(self, k: int, state: SimState, forces: GroundForces | None) -> None:
+        assert self.ctl is not None
+        opts, rm = self.options, self.rmodel
+        q_meas = state.q
+        if opts.base_noise > 0.0 or opts.joint_noise > 0.0:
+            q_meas = q_meas.copy()
+            if opts.base_noise > 0.0:
+                q_meas[:3] += self._rng.normal(0.0, opts.base_noise, 3)
+                rot = state.base_rotation @ pin.exp3(self._rng.normal(0.0, opts.base_noise, 3))
+                q_meas[3:7] = pin.Quaternion(rot).coeffs()
+            if opts.joint_noise > 0.0:
+                q_meas[rm.q_index] += self._rng.normal(0.0, opts.joint_noise, len(rm.q_index))
+        zmp = forces.cop if forces is not None and np.all(np.isfinite(forces.cop)) else None
+        idx = self.jmap.actuator_index
+        previous = self.data.ctrl[idx].copy()
+        clock = _time.perf_counter()
+        self.ctl.step(k, q_meas, zmp)
+        target = self.ctl.joint_command()
+        tock = _time.perf_counter()
+        self._time["control"] += tock - clock
+        substeps = self.control.substeps
+        for s in range(substeps):
+            self.data.ctrl[idx] = previous + (target - previous) * (s + 1) / substeps
+            self.data.xfrc_applied[:] = 0.0
+            for push in opts.pushes:
+                if push.active(self.data.time):
+                    body = self._torso_body if push.body is None else mujoco.mj_name2id(
+                        self.model, mujoco.mjtObj.mjOBJ_BODY, push.body)
+                    self.data.xfrc_applied[body, :3] += push.force
+            mujoco.mj_step(self.model, self.data)
+        self._time["physics"] += _time.perf_counter() - tock
+        if not np.all(np.isfinite(self.data.qpos)):
+            raise SimulationError(f"t = {state.time:.2f} s: the physics diverged "
+                                  "(non-finite state)")
+
+    def run(self, progress: Callable[[float, float], None] | None = None) -> WalkResult:
+        """Step until everything fed is walked.
+
+        Args:
+            progress: Called as ``progress(t, duration)`` every simulated second.
+
+        Raises:
+            WalkFall: The robot fell (its ``result`` holds the walk up to the fall).
+        """
+        assert self.ctl is not None
+        every = int(round(1.0 / self.ctl.dt))
+        while self.ticks_left:
+            state = self.step()
+            if progress is not None and state.tick % every == 0:
+                progress(state.time, self.ctl.reference.duration)
+        return self.result()
+
+    def result(self) -> WalkResult:
+        """The walk so far: recording, metrics, timing and fall."""
+        rec = self._recorder.recording()
+        fall = self._fall
+        return WalkResult(
+            recording=rec,
+            metrics=walk_metrics(rec, self.rmodel.robot.foot_size,
+                                 self.control.fall.contact_force),
+            fall=None if fall is None else str(fall),
+            fall_cause=getattr(fall, "cause", None) if fall is not None else None,
+            wall_time=self._time["wall"], control_time=self._time["control"],
+            physics_time=self._time["physics"], mpc_time=self._time["mpc"],
+            mpc_loop=self.options.mpc_loop if self.physics else "open",
+            mpc_fallbacks=self._mpc_fallbacks, events=tuple(self._applied))
+
+    # ---------------------------------------------------------------- camera
+    def render(self, camera: str = "head_camera", width: int = 320, height: int = 240,
+               depth: bool = False) -> np.ndarray:
+        """An image of a named camera of the scene from the simulated robot's state.
+
+        Needs an OpenGL backend (``MUJOCO_GL=egl`` headless).
+
+        Returns:
+            (height, width, 3) uint8 RGB, or (height, width) depth [m] with ``depth``.
+
+        Raises:
+            SimulationError: If the camera is unknown or MuJoCo cannot render.
+        """
+        if mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_CAMERA, camera) < 0:
+            raise SimulationError(f"render: no camera named {camera!r} in the scene")
+        try:
+            if self._renderer is None or (self._renderer.width, self._renderer.height) != (
+                    width, height):
+                if self._renderer is not None:
+                    self._renderer.close()
+                self.model.vis.global_.offwidth = max(self.model.vis.global_.offwidth, width)
+                self.model.vis.global_.offheight = max(self.model.vis.global_.offheight,
+                                                       height)
+                self._renderer = mujoco.Renderer(self.model, height, width)
+            r = self._renderer
+            if depth:
+                r.enable_depth_rendering()
+            else:
+                r.disable_depth_rendering()
+            mujoco.mj_forward(self.model, self.data)
+            r.update_scene(self.data, camera)
+            return r.render().copy()
+        except Exception as exc:  # GL failures surface as assorted exception types
+            raise SimulationError(f"render: MuJoCo cannot render offscreen: {exc}") from exc
+
+
+def _with_footsteps(state: SimState, ids: np.ndarray) -> SimState:
+    return replace(state, footstep=ids.copy())
+
+
+def _geom_pair(model: mujoco.MjModel, robot_geom: int, terrain_geom: int) -> str:
+    """``<robot geom> (on <terrain geom>)`` for fall messages."""
+    def name(i: int) -> str:
+        return mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, i) or f"geom {i}"
+
+    if terrain_geom < 0:
+        return name(robot_geom)
+    top = float(model.geom_pos[terrain_geom][2] + model.geom_size[terrain_geom][2])
+    return f"{name(robot_geom)} ({name(terrain_geom)}, top at z = {top:.2f} m)"
