@@ -3,8 +3,8 @@
 Usage (from the repository root, ``PYTHONPATH=$PWD``):
     python benchmarks/bench_landing.py [--walks rises,turns,backward,lateral] [--mpc-loop L]
 
-Walks (hand-written catalogue primitives, tests/fixtures/walks.py): ``rises`` (a zigzag
-up four 0.16 m rises, then down four), ``turns`` (0.4 rad per step), ``backward``
+Walks (hand-written catalogue primitives, tests/fixtures/walks.py): ``rises`` (staggered
+feet up three 0.16 m rises, then down three), ``turns`` (0.4 rad per step), ``backward``
 (-0.08 m steps), ``lateral`` (the widest 0.30 m primitive, then 0.20 m). At the tick a
 landing is measured (``SETTLE`` after the planned touchdown), the sole error against the
 footstep splits exactly into
@@ -26,11 +26,13 @@ from __future__ import annotations
 import argparse
 import json
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
 
+from stairkit.control.controller import KinematicController
 from stairkit.control.reference import reference_from_gait
 from stairkit.gait import generate_gait
 from stairkit.gait.ismpc import IsMpc
@@ -47,9 +49,10 @@ RESULTS = ROOT / "benchmarks" / "results"
 def walk_poses(robot, name: str) -> tuple[np.ndarray, str]:
     """The footsteps of a named walk and its terrain kind."""
     if name == "rises":
-        steps = [(0.16, 0.25, 0.0)] * 4 + [(0.0, 0.25, 0.0)] + [(0.16, 0.25, 0.0)] * 4 \
-            + [(0.0, 0.25, 0.0)]
-        dz = [0.16] * 4 + [0.0] + [-0.16] * 4 + [0.0]
+        # Staggered feet (the catalogue's 0.20 m reach cannot put both feet on a tread):
+        # every swing climbs or descends one 0.16 m rise.
+        steps = [(0.16, 0.25, 0.0)] * 12 + [(0.0, 0.25, 0.0)]
+        dz = [0.16, 0.0] * 3 + [-0.16, 0.0] * 3 + [0.0]
         return primitive_poses(robot, steps, dz), "terraces"
     if name == "turns":
         return primitive_poses(robot, [(0.0, 0.20, 0.4), (0.0, 0.20, 0.0)] * 3), "terraces"
@@ -67,7 +70,8 @@ def _sole(model, data, q, frame) -> np.ndarray:
     return np.array([*placement.translation, np.arctan2(rot[1, 0], rot[0, 0])])
 
 
-def breakdown(robot, rmodel, name: str, mpc_loop: str) -> dict:
+def breakdown(robot, rmodel, name: str, mpc_loop: str, overrides: dict,
+              verbose: bool = False) -> dict:
     """Walk one plan and split each landing error."""
     poses, kind = walk_poses(robot, name)
     grid = footstep_grid(poses, robot.foot_size, kind)
@@ -77,7 +81,10 @@ def breakdown(robot, rmodel, name: str, mpc_loop: str) -> dict:
     start = type("Start", (), {"left": tuple(poses[1, [0, 1, 3]]),
                                "right": tuple(poses[0, [0, 1, 3]]), "support": "left"})()
     scene = PhysicsScene.from_grid(grid, robot, start, rmodel.control, name=name)
-    sim = WalkSimulator(scene, rmodel, SimOptions(mpc_loop=mpc_loop))
+    def factory(rm, reference, q0, options):
+        return KinematicController(rm, reference, q0, replace(options, **overrides))
+
+    sim = WalkSimulator(scene, rmodel, SimOptions(mpc_loop=mpc_loop), controller=factory)
     sim.feed(ref, mpc=IsMpc(plan, robot) if mpc_loop == "closed" else None)
     model, data = rmodel.model, rmodel.model.createData()
     frames = (rmodel.left_sole, rmodel.right_sole)
@@ -105,6 +112,11 @@ def breakdown(robot, rmodel, name: str, mpc_loop: str) -> dict:
                                  "total": meas[:2] - planned[:2],
                                  "yaw": float(np.arctan2(np.sin(meas[3] - planned[3]),
                                                          np.cos(meas[3] - planned[3])))})
+                    if verbose:
+                        r = rows[-1]
+                        print(name, r["footstep"], *(f"{k} {np.linalg.norm(r[k]):.4f}" for k in
+                                                     ("ik", "base", "servo", "total")),
+                              f"yaw {r['yaw']:.3f}")
             last_ids = state.footstep.copy()
     except WalkFall as exc:
         fall = str(exc)
@@ -127,10 +139,15 @@ def main() -> None:
     parser.add_argument("--walks", default="rises,turns,backward,lateral")
     parser.add_argument("--mpc-loop", default="open", choices=("open", "closed"))
     parser.add_argument("--tag", default="", help="label stored with the rows")
+    parser.add_argument("--set", action="append", default=[], metavar="OPTION=VALUE",
+                        help="override a ControllerOptions field (float), e.g. com_vertical=0.1")
+    parser.add_argument("--verbose", action="store_true", help="print every landing")
     args = parser.parse_args()
     robot = load_robot("hrp4")
     rmodel = load_robot_model(robot)
-    rows = [breakdown(robot, rmodel, w, args.mpc_loop) for w in args.walks.split(",")]
+    overrides = {k: float(v) for k, v in (item.split("=", 1) for item in args.set)}
+    rows = [breakdown(robot, rmodel, w, args.mpc_loop, overrides, args.verbose) | {
+        "overrides": overrides} for w in args.walks.split(",")]
     head = ("walk", "steps", "ik", "base", "servo", "total", "yaw", "slip", "fall")
     print(" | ".join(head))
     for r in rows:

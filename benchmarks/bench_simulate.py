@@ -1,17 +1,28 @@
-"""Real-time factor of whole simulated walks, and the wall time of each stage.
+"""Simulated walks: real-time factor per stage, landing errors, and the robustness suite.
 
-Usage:
+Usage (from the repository root, ``PYTHONPATH=$PWD``):
     python benchmarks/bench_simulate.py [WORLD.yaml ...] [--iterations N] [--mode M]
+    python benchmarks/bench_simulate.py --suite robust [--seeds 0,1] [--steps 30]
 
-Default walks: the staircase test world ``tests/sim/data/stairs_walk.yaml`` with its
-hand-written plan (3 steps of 8 cm up, a platform, 3 down; 18 steps), then every bundled
-world under ``worlds/`` planned with ``--iterations`` RRT* iterations (seed 0; a world
-without a plan is reported and skipped). Stages: build (world load, rasterization,
-clearance), plan, gait (IS-MPC fast path), scene (MJCF, compile, reference), simulate
-(the control loop: controller at 100 Hz, MuJoCo at 500 Hz; split into control, physics
-and the rest: state read-out, contact forces, fall checks). Goal (issue 5): at least 5x
-real time for the whole walk. Prints a table and writes
-``benchmarks/results/bench_simulate.json``. The machine is shared: numbers vary.
+``--suite worlds`` (default): the staircase test world ``tests/sim/data/stairs_walk.yaml``
+with its hand-written plan (18 steps), then every bundled world under ``worlds/`` planned
+with ``--iterations`` RRT* iterations (seed 0), each walked with IS-MPC open loop and
+closed loop (``--loops``). Stages: build, plan, gait (IS-MPC fast path), scene (MJCF,
+compile, reference), simulate (controller 100 Hz, MuJoCo 500 Hz; split into control,
+physics, closed-loop IS-MPC and the rest).
+
+``--suite robust``: random catalogue walks of ``--steps`` steps (tests/fixtures/walks.py
+``random_walk``: flat, up and down 0.16 m rises, flat stepping stones, stepping stones
+with 0.16 m rises; the stones are 0.31 m x 0.19 m, the sole and 3 cm), one per kind and
+seed, each walked by "today's" controller (the committed settings of before this
+benchmark's issue: IS-MPC open loop, CoM height weighted as the horizontal CoM) and the
+current one, side by side in the same run; then pushes (a force of N newtons for 0.1 s at
+the torso, 8 directions, at mid-swing; the largest N every direction survives), base-pose
+noise and joint-encoder noise on a flat walk. Real-time factor "all" counts gait, scene
+and simulation.
+
+Prints tables and writes ``benchmarks/results/bench_simulate.json`` (worlds) or
+``benchmarks/results/bench_simulate_robust.json``. The machine is shared: timings vary.
 """
 
 from __future__ import annotations
@@ -21,101 +32,244 @@ import json
 import os
 import platform
 import time
+from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from stairkit.cli.pipeline import plan_prepared, prepare_world
+from stairkit.control.controller import KinematicController
+from stairkit.control.reference import reference_from_gait
 from stairkit.errors import StairkitError
-from stairkit.sim import run_walk
-from tests.fixtures.walks import stairs_plan
+from stairkit.gait import generate_gait
+from stairkit.gait.ismpc import IsMpc
+from stairkit.robot import load_robot
+from stairkit.robot.model import load_robot_model
+from stairkit.sim import PhysicsScene, Push, SimOptions, WalkFall, WalkSimulator, run_walk
+from tests.fixtures.walks import WALK_KINDS, grid_plan, random_walk, stairs_plan
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "benchmarks" / "results"
 STAIRS_WORLD = ROOT / "tests" / "sim" / "data" / "stairs_walk.yaml"
 
+#: "Today's" controller: the settings before closed-loop IS-MPC and the CoM height yield.
+TODAY = {"mpc_loop": "open", "controller": {"com_vertical": 1.0}}
+#: The current controller: the committed defaults.
+CURRENT: dict[str, Any] = {"mpc_loop": "closed", "controller": {}}
 
-def timed_walk(world_path: Path, iterations: int, mode: str) -> dict:
-    """One walk, timed per stage."""
-    row: dict = {"world": world_path.stem, "mode": mode}
+
+def _machine() -> dict:
+    return {"platform": platform.platform(), "cpus": os.cpu_count(),
+            "load_1min": os.getloadavg()[0], "note": "shared 2-core machine"}
+
+
+def _row_metrics(result: Any) -> dict:
+    m = result.metrics
+    return {
+        "steps_done": m.steps_done, "sim_time_s": m.sim_time_s, "simulate_s": result.wall_time,
+        "control_s": result.control_time, "physics_s": result.physics_time,
+        "mpc_s": result.mpc_time, "mpc_fallbacks": result.mpc_fallbacks,
+        "landing_error_max_m": m.landing_error_max_m,
+        "landing_yaw_error_max_rad": m.landing_yaw_error_max_rad, "slip_max_m": m.slip_max_m,
+        "zmp_margin_min_m": m.zmp_margin_min_m, "zmp_error_rms_m": m.zmp_error_rms_m,
+        "force_ratio_p99": m.force_ratio_p99, "force_ratio_peak": m.force_ratio_peak,
+        "fall": result.fall,
+    }
+
+
+# ------------------------------------------------------------------ worlds suite
+def timed_walk(world_path: Path, iterations: int, mode: str, loops: list[str]) -> list[dict]:
+    """One world planned once and walked with each IS-MPC loop, timed per stage."""
+    base: dict = {"world": world_path.stem, "mode": mode}
     t0 = time.perf_counter()
     prepared = prepare_world(world_path)
-    row["build_s"] = time.perf_counter() - t0
+    base["build_s"] = time.perf_counter() - t0
     t0 = time.perf_counter()
     if world_path == STAIRS_WORLD:
         plan = stairs_plan()[0]
     else:
         for attempt in range(3):  # double the iterations when no plan was found
-            row["plan_iterations"] = iterations * 2**attempt
-            outcome = plan_prepared(prepared, iterations=row["plan_iterations"], seed=0)
+            base["plan_iterations"] = iterations * 2**attempt
+            outcome = plan_prepared(prepared, iterations=base["plan_iterations"], seed=0)
             if outcome.success and outcome.plan is not None:
                 break
         else:
-            row["error"] = f"no plan in {row['plan_iterations']} iterations"
-            return row
+            return [base | {"error": f"no plan in {base['plan_iterations']} iterations"}]
         plan = outcome.plan
-    row["plan_s"] = time.perf_counter() - t0
-    outcome = run_walk(prepared, plan, mode=mode)
-    result = outcome.result
-    row["fall"] = outcome.fall
-    row["reached_goal"] = outcome.reached_goal
-    row["gait_s"] = outcome.stage_time["gait"]
-    row["scene_s"] = outcome.stage_time["scene"]
-    row.update({
-        "steps": plan.n_steps, "steps_done": result.steps_done,
-        "sim_time_s": result.sim_time, "simulate_s": result.wall_time,
-        "control_s": result.control_time, "physics_s": result.physics_time,
-        "force_ratio_peak": result.force_ratio_peak, "force_ratio_p99": result.force_ratio_p99,
-        "force_ratio_ref_peak": result.force_ratio_ref_peak,
-        "zmp_error_max_m": result.zmp_error_max,
-        "zmp_error_rms_m": result.zmp_error_rms,
-        "landing_error_max_m": float(np.nanmax(result.landing_errors))
-        if np.isfinite(result.landing_errors).any() else None,
-    })
-    stages = ("build_s", "plan_s", "gait_s", "scene_s", "simulate_s")
-    row["total_s"] = sum(row[k] for k in stages)
-    row["rtf_simulate"] = result.sim_time / result.wall_time
-    row["rtf_total"] = result.sim_time / row["total_s"]
-    return row
+    base["plan_s"] = time.perf_counter() - t0
+    rows = []
+    for loop in loops:
+        walk = run_walk(prepared, plan, options=SimOptions(mode=mode, mpc_loop=loop))
+        result = walk.result
+        row = base | {"mpc_loop": loop, "steps": plan.n_steps,
+                      "reached_goal": walk.reached_goal,
+                      "gait_s": walk.stage_time["gait"], "scene_s": walk.stage_time["scene"]}
+        row.update(_row_metrics(result))
+        stages = ("build_s", "plan_s", "gait_s", "scene_s", "simulate_s")
+        row["total_s"] = sum(row[k] for k in stages)
+        row["rtf_simulate"] = row["sim_time_s"] / row["simulate_s"]
+        row["rtf_total"] = row["sim_time_s"] / row["total_s"]
+        rows.append(row)
+    return rows
+
+
+def _f(v: Any, fmt: str = ".3f") -> str:
+    return "-" if v is None or (isinstance(v, float) and not np.isfinite(v)) else format(v, fmt)
+
+
+def worlds_suite(args: argparse.Namespace) -> None:
+    """Every world, each IS-MPC loop."""
+    worlds = args.worlds or [STAIRS_WORLD, *sorted((ROOT / "worlds").glob("*.yaml"))]
+    loops = args.loops.split(",")
+    print(f"{'world':<12} {'loop':<6} {'steps':>7} {'sim s':>6} {'plan':>6} {'gait':>6} "
+          f"{'sim':>6} {'ctrl':>6} {'phys':>6} {'mpc':>6} {'RTF sim':>8} {'RTF all':>8} "
+          f"{'p99':>6} {'land':>6} {'yaw':>6}  result")
+    rows = []
+    for world in worlds:
+        try:
+            got = timed_walk(world.resolve(), args.iterations, args.mode, loops)
+        except StairkitError as exc:
+            got = [{"world": world.stem, "error": str(exc)}]
+        rows += got
+        for row in got:
+            if "error" in row:
+                print(f"{row['world']:<12} {row['error']}")
+                continue
+            status = "fell: " + row["fall"] if row["fall"] else (
+                "ok" if row["reached_goal"] else "goal missed")
+            print(f"{row['world']:<12} {row['mpc_loop']:<6} {row['steps_done']:>3}/"
+                  f"{row['steps']:<3} {row['sim_time_s']:>6.1f} {row['plan_s']:>6.2f} "
+                  f"{row['gait_s']:>6.2f} {row['simulate_s']:>6.2f} {row['control_s']:>6.2f} "
+                  f"{row['physics_s']:>6.2f} {row['mpc_s']:>6.2f} {row['rtf_simulate']:>8.1f} "
+                  f"{row['rtf_total']:>8.1f} {_f(row['force_ratio_p99']):>6} "
+                  f"{_f(row['landing_error_max_m']):>6} "
+                  f"{_f(row['landing_yaw_error_max_rad']):>6}  {status}")
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    out = {"machine": _machine(), "iterations": args.iterations, "rows": rows}
+    (RESULTS / "bench_simulate.json").write_text(json.dumps(out, indent=1))
+    print(f"-> {RESULTS / 'bench_simulate.json'}")
+
+
+# ------------------------------------------------------------------ robust suite
+class _Walk:
+    """A random walk's plan, gait, reference and scene, built once for several runs."""
+
+    def __init__(self, robot: Any, rmodel: Any, kind: str, seed: int, steps: int) -> None:
+        t0 = time.perf_counter()
+        poses, grid = random_walk(robot, np.random.default_rng(seed), steps, kind)
+        self.plan = grid_plan(poses, grid, name=f"{kind}-{seed}")
+        self.gait = generate_gait(self.plan, robot)
+        self.gait_s = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        self.reference = reference_from_gait(self.gait, rmodel.control.control_period)
+        start = type("Start", (), {"left": tuple(poses[1, [0, 1, 3]]),
+                                   "right": tuple(poses[0, [0, 1, 3]]), "support": "left"})()
+        self.scene = PhysicsScene.from_grid(grid, robot, start, rmodel.control, name=kind)
+        self.scene_s = time.perf_counter() - t0
+        self.robot, self.rmodel = robot, rmodel
+
+    def run(self, setting: dict, **options: Any) -> dict:
+        """Walk it with a controller setting and simulation options."""
+        overrides = setting["controller"]
+
+        def factory(rm: Any, ref: Any, q0: Any, opts: Any) -> KinematicController:
+            return KinematicController(rm, ref, q0, replace(opts, **overrides))
+
+        t0 = time.perf_counter()
+        mpc = IsMpc(self.plan, self.robot, max_iter=200) \
+            if setting["mpc_loop"] == "closed" else None
+        sim = WalkSimulator(self.scene, self.rmodel,
+                            SimOptions(mpc_loop=setting["mpc_loop"], **options),
+                            controller=factory)
+        sim.feed(self.reference, mpc=mpc)
+        try:
+            result = sim.run()
+        except WalkFall as exc:
+            result = exc.result
+        wall = time.perf_counter() - t0
+        row = {"steps": self.plan.n_steps} | _row_metrics(result)
+        row["rtf_all"] = row["sim_time_s"] / (self.gait_s + self.scene_s + wall)
+        return row
+
+
+def robust_suite(args: argparse.Namespace) -> None:
+    """Random walks by both controllers, pushes and noise."""
+    robot = load_robot("hrp4")
+    rmodel = load_robot_model(robot)
+    seeds = [int(s) for s in args.seeds.split(",")]
+    kinds = args.kinds.split(",") if args.kinds else list(WALK_KINDS)
+    settings = {"today": TODAY, "current": CURRENT}
+    rows: list[dict] = []
+    print(f"{'walk':<16} {'ctl':<8} {'steps':>7} {'land m':>7} {'yaw':>6} {'ZMP mrg':>8} "
+          f"{'p99':>6} {'peak':>6} {'RTF all':>8}  result")
+
+    def show(name: str, label: str, row: dict) -> None:
+        print(f"{name:<16} {label:<8} {row['steps_done']:>3}/{row['steps']:<3} "
+              f"{_f(row['landing_error_max_m'], '.4f'):>7} "
+              f"{_f(row['landing_yaw_error_max_rad']):>6} "
+              f"{_f(row['zmp_margin_min_m']):>8} {_f(row['force_ratio_p99']):>6} "
+              f"{_f(row['force_ratio_peak']):>6} {row['rtf_all']:>8.1f}  "
+              f"{(row['fall'] or 'ok')[:100]}")
+
+    for kind in kinds:
+        for seed in seeds:
+            walk = _Walk(robot, rmodel, kind, seed, args.steps)
+            for label, setting in settings.items():
+                row = walk.run(setting) | {"walk": kind, "seed": seed, "controller": label}
+                rows.append(row)
+                show(f"{kind}-{seed}", label, row)
+    flat = _Walk(robot, rmodel, "flat", seeds[0], args.push_steps)
+    for label, setting in settings.items():
+        survived = 0.0
+        for force in args.pushes:
+            ok = True
+            for i in range(8):
+                angle = 2 * np.pi * i / 8
+                push = Push(args.push_time, 0.1, (force * np.cos(angle), force * np.sin(angle),
+                                                  0.0))
+                row = flat.run(setting, pushes=(push,))
+                if row["fall"] is not None:
+                    ok = False
+                    break
+            if not ok:
+                break
+            survived = force
+        rows.append({"walk": "push", "controller": label, "largest_push_survived_n": survived})
+        print(f"{'push':<16} {label:<8} largest push survived (8 directions, 0.1 s at the "
+              f"torso): {survived:.0f} N")
+        for noise in ({"base_noise": 0.002}, {"base_noise": 0.005}, {"joint_noise": 0.002},
+                      {"joint_noise": 0.005}):
+            row = flat.run(setting, **noise) | {"walk": "noise", "controller": label} | noise
+            rows.append(row)
+            show("noise " + ",".join(f"{k}={v}" for k, v in noise.items())[:16], label, row)
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    out = {"machine": _machine(), "seeds": seeds, "steps": args.steps, "today": TODAY,
+           "current": CURRENT, "rows": rows}
+    (RESULTS / "bench_simulate_robust.json").write_text(json.dumps(out, indent=1))
+    print(f"-> {RESULTS / 'bench_simulate_robust.json'}")
 
 
 def main() -> None:
-    """Run the walks, print the table, write the JSON."""
+    """Run the chosen suite."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("worlds", nargs="*", type=Path)
+    parser.add_argument("--suite", choices=("worlds", "robust"), default="worlds")
     parser.add_argument("--iterations", type=int, default=40000)
     parser.add_argument("--mode", choices=("physics", "kinematic"), default="physics")
+    parser.add_argument("--loops", default="open,closed", help="IS-MPC loops (worlds suite)")
+    parser.add_argument("--seeds", default="0,1")
+    parser.add_argument("--kinds", default="", help="walk kinds (default: all)")
+    parser.add_argument("--steps", type=int, default=30)
+    parser.add_argument("--push-steps", type=int, default=6)
+    parser.add_argument("--push-time", type=float, default=2.1,
+                        help="push start [s] (mid-swing of the first step by default)")
+    parser.add_argument("--pushes", type=float, nargs="+", default=[50, 100, 150, 200, 300])
     args = parser.parse_args()
-    worlds = args.worlds or [STAIRS_WORLD, *sorted((ROOT / "worlds").glob("*.yaml"))]
-    rows = []
-    header = (f"{'world':<12} {'steps':>7} {'sim s':>6} {'build':>6} {'plan':>6} {'gait':>6} "
-              f"{'scene':>6} {'sim':>6} {'ctrl':>6} {'phys':>6} {'RTF sim':>8} {'RTF all':>8} "
-              f"{'ratio':>6} {'land':>6}  result")
-    print(header)
-    for world in worlds:
-        try:
-            row = timed_walk(world.resolve(), args.iterations, args.mode)
-        except StairkitError as exc:
-            row = {"world": world.stem, "error": str(exc)}
-        rows.append(row)
-        if "error" in row:
-            print(f"{row['world']:<12} {row['error']}")
-            continue
-        status = "fell: " + row["fall"] if row["fall"] else (
-            "ok" if row["reached_goal"] else "goal missed")
-        land = row["landing_error_max_m"]
-        print(f"{row['world']:<12} {row['steps_done']:>3}/{row['steps']:<3} "
-              f"{row['sim_time_s']:>6.1f} {row['build_s']:>6.2f} {row['plan_s']:>6.2f} "
-              f"{row['gait_s']:>6.2f} {row['scene_s']:>6.2f} {row['simulate_s']:>6.2f} "
-              f"{row['control_s']:>6.2f} {row['physics_s']:>6.2f} {row['rtf_simulate']:>8.1f} "
-              f"{row['rtf_total']:>8.1f} {row['force_ratio_peak']:>6.3f} "
-              f"{(land if land is not None else float('nan')):>6.3f}  {status}")
-    RESULTS.mkdir(parents=True, exist_ok=True)
-    out = {"machine": {"platform": platform.platform(), "cpus": os.cpu_count(),
-                       "note": "shared 2-core machine"},
-           "iterations": args.iterations, "rows": rows}
-    (RESULTS / "bench_simulate.json").write_text(json.dumps(out, indent=1))
-    print(f"-> {RESULTS / 'bench_simulate.json'}")
+    if args.suite == "robust":
+        robust_suite(args)
+    else:
+        worlds_suite(args)
 
 
 if __name__ == "__main__":

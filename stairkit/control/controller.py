@@ -63,6 +63,12 @@ class ControllerOptions:
         zmp_feedback: Gain from the measured ZMP error to the CoM velocity [1/s].
         zmp_filter: Time constant of the low-pass filter on the ZMP error [s].
         swing_clearance: Extra apex added to every swing (servo lag margin) [m].
+        stance_weight: Weight, relative to the feet task, of the horizontal and yaw rows of
+            a sole in contact (held still; the other tasks push it less, see
+            ``docs/simulation.md``, landing errors).
+        com_vertical: Weight of the CoM task's vertical row relative to its horizontal
+            rows. Where the legs cannot reach both the CoM height of the LIP and the
+            footstep (a 0.16 m step down), the CoM height yields, not the foot.
     """
 
     feedback: bool = True
@@ -74,6 +80,8 @@ class ControllerOptions:
     zmp_feedback: float = 5.0
     zmp_filter: float = 0.1
     swing_clearance: float = 0.0
+    com_vertical: float = 1.0
+    stance_weight: float = 1.0
 
     @classmethod
     def from_control(cls, control: ControlParams, feedback: bool = True) -> ControllerOptions:
@@ -114,10 +122,12 @@ class KinematicController:
         self._arm_rows = np.array([name.startswith(_ARM_PREFIXES) or "_shoulder" in name
                                    or "_elbow" in name for name in rmodel.joint_names])
         self._arm_scale = float(np.sqrt(w.posture_arms / w.posture))
+        self._stance_scale = float(np.sqrt(self.options.stance_weight))
         self._closed_loop = self.options.feedback
         self._set_reference(reference)
         self._swing_offset = np.zeros((2, 4))
         self._measured_soles: np.ndarray | None = None
+        self._measured_yaws = np.zeros(2)
         self._measured_com: np.ndarray | None = None
         self._measured_zmp: np.ndarray | None = None
         self._zmp_error = np.zeros(2)
@@ -193,7 +203,11 @@ class KinematicController:
         if not self._in_contact[k, foot]:
             offset = self._swing_offset[foot]
             now += offset * (1.0 - smoothstep(self._progress[k]))
-            nxt += offset * (1.0 - smoothstep(self._progress[k1]))
+            if not self._in_contact[k1, foot]:
+                # (At the last swing tick the next one is a touchdown: the offset has faded
+                # out; adding it back there made the touchdown command jump by the whole
+                # lift-off offset, the previous landing's error, measured up to 0.06 rad.)
+                nxt += offset * (1.0 - smoothstep(self._progress[k1]))
             lift = self.options.swing_clearance
             now[2] += lift * bump(self._progress[k])
             nxt[2] += lift * bump(self._progress[k1]) if not self._in_contact[k1, foot] else 0.0
@@ -236,6 +250,10 @@ class KinematicController:
                 self._zmp_error += blend * (self._measured_zmp[:2] - ref.zmp[k, :2]
                                             - self._zmp_error)
                 com.error[:2] += o.zmp_feedback * self.dt * self._zmp_error
+        if self.options.com_vertical != 1.0:
+            scale = float(np.sqrt(self.options.com_vertical))
+            com.jacobian[2] *= scale
+            com.error[2] *= scale
         tasks = [com]
         for foot, frame in enumerate((self.rmodel.left_sole, self.rmodel.right_sole)):
             pose_now, pose_next = self._foot_target(k, foot)
@@ -246,6 +264,8 @@ class KinematicController:
             task = pose_task(model, data, frame, now, w.feet, gain=a, feedforward=ff)
             if self._closed_loop and self._in_contact[k, foot]:
                 task.error[[0, 1, 5]] = 0.0
+                # On the ground: no horizontal or yaw motion of the commanded sole, stiffly.
+                task.jacobian[[0, 1, 5]] *= self._stance_scale
             elif self._closed_loop and self._measured_soles is not None:
                 # Swing: the servos lag; correct the measured sole position as well.
                 lag = now.translation - self._measured_soles[foot]
@@ -305,9 +325,11 @@ class KinematicController:
         if q_measured is not None and self._closed_loop:
             self._latch_swing_offsets(k, q_measured)
             pin.framesForwardKinematics(self.model, self._anchor_data, q_measured)
-            self._measured_soles = np.array([
-                self._anchor_data.oMf[self.rmodel.left_sole].translation,
-                self._anchor_data.oMf[self.rmodel.right_sole].translation])
+            soles = [self._anchor_data.oMf[f] for f in (self.rmodel.left_sole,
+                                                         self.rmodel.right_sole)]
+            self._measured_soles = np.array([m.translation for m in soles])
+            self._measured_yaws = np.array([np.arctan2(m.rotation[1, 0], m.rotation[0, 0])
+                                            for m in soles])
             self._measured_com = pin.centerOfMass(self.model, self._anchor_data, q_measured)
             self._measured_zmp = zmp_measured
         dv = solve_dls(self.tasks(k, q_eval), self.model.nv, self.rmodel.control.weights.damping)

@@ -47,9 +47,13 @@ def descent_hold(points: np.ndarray, progress: float, measured_xy: np.ndarray,
     """Lowest safe height of a swing sole given its *measured* horizontal progress [m].
 
     After the apex, a sole that lags horizontally behind its timed reference must not
-    descend yet: it is held at the highest planned height among the samples it has not
-    passed horizontally (the planned swing clears the terrain there), so a late foot does
-    not land on the edge it was meant to clear.
+    descend yet: it is held at the planned height of the point of the swing it has
+    reached horizontally (the planned swing clears the terrain there), so a late foot does
+    not land on the edge it was meant to clear. (Holding it at the highest planned height
+    of every sample not yet passed lifted a foot lagging 2.6 cm at the end of a 0.16 m
+    descent by 10 cm just before touchdown, where the planned swing drops almost
+    vertically; it then landed late, 5.8 cm and 0.14 rad off: measured by
+    ``benchmarks/bench_landing.py``.)
 
     Args:
         points: (K, 3) planned swing sole positions, equally spaced in time [m].
@@ -69,5 +73,8 @@ def descent_hold(points: np.ndarray, progress: float, measured_xy: np.ndarray,
         return -np.inf
     fraction = (points[:, :2] - points[0, :2]) @ span / length2
     measured = float((measured_xy - (points[0, :2] + offset_xy)) @ span / length2)
-    ahead = fraction[apex:] >= measured
-    return float(points[apex:, 2][ahead].max()) if ahead.any() else -np.inf
+    after = fraction[apex:]
+    if measured >= after[-1]:
+        return -np.inf
+    order = np.maximum.accumulate(after)  # horizontal progress along the descent
+    return float(np.interp(measured, order, points[apex:, 2]))

@@ -73,18 +73,22 @@ class IsMpc:
         plan: The footstep plan.
         robot: Robot (gait parameters, sole size).
         method: ``"fast"`` (condensed dual active set) or ``"cvxpy"`` (Clarabel).
+        max_iter: Active-set iteration limit of the fast path per axis group (a closed
+            loop lowers it: a measured state without a feasible plan is then given up
+            quickly).
 
     Raises:
         InputError: On an unknown method.
         GaitError: If the plan cannot be sampled (durations, a step too fast for v_max).
     """
 
-    def __init__(self, plan: FootstepPlan, robot: Robot, method: str = "fast") -> None:
+    def __init__(self, plan: FootstepPlan, robot: Robot, method: str = "fast",
+                 max_iter: int = 2000) -> None:
         if method not in METHODS:
             raise InputError(f"gait method {method!r}: expected one of {', '.join(METHODS)}")
         self.method = method
         self.schedule = MpcSchedule.from_plan(plan, robot)
-        self._fast = FastMpc(self.schedule) if method == "fast" else None
+        self._fast = FastMpc(self.schedule, max_iter) if method == "fast" else None
         self._cvxpy = build_mpc(self.schedule) if method == "cvxpy" else None
         self.tick = 0
 

@@ -289,9 +289,15 @@ class WalkSimulator:
         now = MpcState(com, vel, predicted.zmp)  # type: ignore[attr-defined]
         clock = _time.perf_counter()
         try:
-            out = mpc.step(now, tick0 + k - start)  # type: ignore[attr-defined]
+            try:
+                out = mpc.step(now, tick0 + k - start)  # type: ignore[attr-defined]
+            except GaitError:
+                # The measured state has no feasible plan within the moving box: go on from
+                # the prediction (recursively feasible, §3.3) and count the tick.
+                self._mpc_fallbacks += 1
+                now = predicted  # type: ignore[assignment]
+                out = mpc.step(now, tick0 + k - start)  # type: ignore[attr-defined]
         except GaitError:
-            self._mpc_fallbacks += 1
             self._mpc_state = None
             return
         finally:

@@ -28,15 +28,17 @@ def test_descent_hold_keeps_a_lagging_foot_up_over_a_step_down():
     points = swing_points(a, b, 0.04)[0]
     # Before the apex: no hold.
     assert descent_hold(points, 0.3, np.array([0.05, 0.0]), np.zeros(2)) == -np.inf
-    # Late in the swing, a foot still at a third of the way is held at least as high as
-    # the plan wherever it has not yet passed.
+    # Late in the swing, a foot still at a third of the way is held at the planned
+    # height of where it is horizontally.
     hold = descent_hold(points, 0.8, np.array([0.12, 0.0]), np.zeros(2))
-    ahead = points[np.argmax(points[:, 2]):]
-    assert hold == pytest.approx(ahead[ahead[:, 0] >= 0.12, 2].max())
+    after = points[np.argmax(points[:, 2]):]
+    assert hold == pytest.approx(np.interp(0.12, after[:, 0], after[:, 2]))
     assert hold > points[int(0.8 * (len(points) - 1)), 2]
-    # A foot on time is not held above its reference.
+    # A foot on time is held at its reference's height, not above it.
     k = int(0.9 * (len(points) - 1))
     on_time = descent_hold(points, 0.9, points[k, :2], np.zeros(2))
-    assert on_time == pytest.approx(points[k:, 2].max())
+    assert on_time == pytest.approx(points[k, 2], abs=1e-9)
+    # A foot past the end of the swing is not held.
+    assert descent_hold(points, 0.95, b[:2] + [0.01, 0.0], np.zeros(2)) == -np.inf
     # In-place steps have nothing to hold.
     assert descent_hold(np.tile(points[:1], (5, 1)), 0.9, points[0, :2], np.zeros(2)) == -np.inf
