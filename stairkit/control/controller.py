@@ -221,8 +221,13 @@ class KinematicController:
         step = int(self.reference.step[k])
         if self._measured_soles is None or not (0 <= step < len(self.reference.swings)):
             return -np.inf
-        return descent_hold(self.reference.swings[step], float(self._progress[k]),
-                            self._measured_soles[foot, :2], offset[:2])
+        # The swing target is the plan shifted by the lift-off offset fading out: measure
+        # the progress against that, with the offset left at this tick (the whole offset
+        # made an on-time foot that had lifted off 3 cm ahead of its footstep read as 3 cm
+        # late, and the hold lifted it 12 cm just before a 0.16 m step-down touchdown).
+        left = float(self._progress[k])
+        return descent_hold(self.reference.swings[step], left, self._measured_soles[foot, :2],
+                            offset[:2] * (1.0 - smoothstep(left)))
 
     def tasks(self, k: int, q: np.ndarray) -> list[Task]:
         """The tasks of tick ``k`` at configuration ``q`` (kinematics updated here).

@@ -59,7 +59,8 @@ def descent_hold(points: np.ndarray, progress: float, measured_xy: np.ndarray,
         points: (K, 3) planned swing sole positions, equally spaced in time [m].
         progress: Elapsed fraction of the swing, 0..1.
         measured_xy: Measured sole position (x, y) [m].
-        offset_xy: Lift-off offset of the real foot from the plan (x, y) [m].
+        offset_xy: Offset of the swing target from the plan at this tick (the lift-off
+            offset, fading out over the swing) (x, y) [m].
 
     Returns:
         The height, or ``-inf`` before the apex or for an in-place step.

@@ -1,0 +1,92 @@
+"""Falls are falls: walks that truly fall (named cause, footstep, landing error), walks that
+land badly but stand (a metric, not a stop), and a video of a fall."""
+
+from __future__ import annotations
+
+import shutil
+
+import numpy as np
+import pytest
+
+from stairkit.cli.main import main
+from stairkit.control.reference import reference_from_gait
+from stairkit.export.replay_files import read_replay_npz, write_replay_npz
+from stairkit.gait import generate_gait
+from stairkit.robot import load_robot
+from stairkit.robot.model import load_robot_model
+from stairkit.sim import PhysicsScene, Push, SimOptions, WalkFall, simulate_walk
+from tests.fixtures.walks import footstep_grid, grid_plan, primitive_poses
+
+
+@pytest.fixture(scope="module")
+def rmodel():
+    return load_robot_model(load_robot("hrp4"))
+
+
+def _walk(rmodel, poses, grid, options=None):
+    robot = rmodel.robot
+    plan = grid_plan(poses, grid)
+    ref = reference_from_gait(generate_gait(plan, robot), rmodel.control.control_period)
+    start = type("Start", (), {"left": tuple(poses[1, [0, 1, 3]]),
+                               "right": tuple(poses[0, [0, 1, 3]]), "support": "left"})()
+    scene = PhysicsScene.from_grid(grid, robot, start, rmodel.control)
+    return scene, simulate_walk(scene, rmodel, ref, options)
+
+
+@pytest.fixture(scope="module")
+def stones(rmodel):
+    poses = primitive_poses(rmodel.robot, [(0.16, 0.25, 0.0)] * 3 + [(0.0, 0.25, 0.0)])
+    return poses
+
+
+def test_missing_stone_is_a_fall_naming_footstep_and_cause(rmodel, stones, tmp_path):
+    """Footstep 3's stone is missing: the foot steps into the hole and the robot falls."""
+    grid = footstep_grid(np.delete(stones, 3, axis=0), rmodel.robot.foot_size, "stones")
+    scene = None
+    with pytest.raises(WalkFall) as info:
+        scene, _ = _walk(rmodel, stones, grid)
+    fall = info.value
+    assert fall.result.fall_cause in ("drop", "contact", "tilt", "tipping")
+    assert f"({fall.result.fall_cause})" in str(fall)
+    assert "after footstep 2 (" in str(fall) and "m off" in str(fall)
+    assert fall.result.recording.time[-1] < 6.0
+    # The fall's replay renders (stairkit replay --video) up to the moment of the fall.
+    if shutil.which("ffmpeg") is None:
+        pytest.skip("needs the ffmpeg executable")
+    start = type("Start", (), {"left": tuple(stones[1, [0, 1, 3]]),
+                               "right": tuple(stones[0, [0, 1, 3]]), "support": "left"})()
+    mjcf = PhysicsScene.from_grid(grid, rmodel.robot, start, rmodel.control).mjcf
+    replay = tmp_path / "fall.npz"
+    write_replay_npz(replay, mjcf, fall.result, fall.result.summary())
+    assert read_replay_npz(replay).extra["landing_errors"].shape == (1,)
+    video = tmp_path / "fall.mp4"
+    assert main(["replay", str(replay), "--video", str(video), "--size", "160", "120",
+                 "--fps", "5", "--fast"]) == 0
+    data = video.read_bytes()
+    assert len(data) > 1000 and data[4:8] == b"ftyp"
+
+
+def test_bad_landing_on_a_lower_stone_is_measured_not_a_stop(rmodel, stones):
+    """Stone 3 is 3 cm lower than planned: the old detector called this the wrong patch
+    and stopped; the robot lands 3 cm low and walks on, and the metrics say so."""
+    lowered = stones.copy()
+    lowered[3, 2] -= 0.03
+    grid = footstep_grid(lowered, rmodel.robot.foot_size, "stones")
+    _, result = _walk(rmodel, stones, grid)
+    assert result.fall is None and result.metrics.steps_done == 4
+    from stairkit.sim import landings
+
+    land = landings(result.recording)
+    low = land.height_error[land.footstep == 3]
+    assert low[0] < -0.02
+
+
+def test_push_during_a_swing_lands_badly_but_stands(rmodel):
+    """A lateral push in a swing moves the landing; a mild one is survived."""
+    poses = primitive_poses(rmodel.robot, [(0.16, 0.25, 0.0)] * 3 + [(0.0, 0.25, 0.0)])
+    grid = footstep_grid(poses, rmodel.robot.foot_size, "terraces")
+    _, calm = _walk(rmodel, poses, grid)
+    push = SimOptions(pushes=(Push(1.9, 0.1, (0.0, 60.0, 0.0)),))
+    _, pushed = _walk(rmodel, poses, grid, push)
+    assert pushed.fall is None and pushed.metrics.steps_done == 4
+    assert pushed.metrics.com_error_max_m > calm.metrics.com_error_max_m
