@@ -14,11 +14,10 @@ physics, closed-loop IS-MPC and the rest).
 ``--suite robust``: random catalogue walks of ``--steps`` steps (tests/fixtures/walks.py
 ``random_walk``: flat, up and down 0.16 m rises, flat stepping stones, stepping stones
 with 0.16 m rises; the stones are 0.31 m x 0.19 m, the sole and 3 cm), one per kind and
-seed, each walked by "today's" controller (the committed settings of before this
-benchmark's issue: IS-MPC open loop, CoM height weighted as the horizontal CoM) and the
-current one, side by side in the same run; then pushes (a force of N newtons for 0.1 s at
-the torso, 8 directions, at mid-swing; the largest N every direction survives), base-pose
-noise and joint-encoder noise on a flat walk. Real-time factor "all" counts gait, scene
+seed, each walked with every setting of ``--controllers`` (IS-MPC open and closed loop)
+side by side in the same run; then pushes (a force of N newtons for 0.1 s at the torso,
+``--directions`` directions, at mid-swing; the largest N every direction survives),
+base-pose noise and joint-encoder noise on a flat walk. Real-time factor "all" counts gait, scene
 and simulation.
 
 Prints tables and writes ``benchmarks/results/bench_simulate.json`` (worlds) or
@@ -53,10 +52,11 @@ ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "benchmarks" / "results"
 STAIRS_WORLD = ROOT / "tests" / "sim" / "data" / "stairs_walk.yaml"
 
-#: "Today's" controller: the settings before closed-loop IS-MPC and the CoM height yield.
-TODAY = {"mpc_loop": "open", "controller": {"com_vertical": 1.0}}
-#: The current controller: the committed defaults.
-CURRENT: dict[str, Any] = {"mpc_loop": "closed", "controller": {}}
+#: Controller settings the robust suite can compare side by side (``--controllers``).
+SETTINGS: dict[str, dict[str, Any]] = {
+    "open": {"mpc_loop": "open", "controller": {}},
+    "closed": {"mpc_loop": "closed", "controller": {}},
+}
 
 
 def _machine() -> dict:
@@ -199,7 +199,7 @@ def robust_suite(args: argparse.Namespace) -> None:
     rmodel = load_robot_model(robot)
     seeds = [int(s) for s in args.seeds.split(",")]
     kinds = args.kinds.split(",") if args.kinds else list(WALK_KINDS)
-    settings = {"today": TODAY, "current": CURRENT}
+    settings = {name: SETTINGS[name] for name in args.controllers.split(",")}
     rows: list[dict] = []
     print(f"{'walk':<16} {'ctl':<8} {'steps':>7} {'land m':>7} {'yaw':>6} {'ZMP mrg':>8} "
           f"{'p99':>6} {'peak':>6} {'RTF all':>8}  result")
@@ -220,12 +220,12 @@ def robust_suite(args: argparse.Namespace) -> None:
                 rows.append(row)
                 show(f"{kind}-{seed}", label, row)
     flat = _Walk(robot, rmodel, "flat", seeds[0], args.push_steps)
-    for label, setting in settings.items():
+    for label, setting in ({} if args.no_perturb else settings).items():
         survived = 0.0
         for force in args.pushes:
             ok = True
-            for i in range(8):
-                angle = 2 * np.pi * i / 8
+            for i in range(args.directions):
+                angle = 2 * np.pi * i / args.directions
                 push = Push(args.push_time, 0.1, (force * np.cos(angle), force * np.sin(angle),
                                                   0.0))
                 row = flat.run(setting, pushes=(push,))
@@ -236,18 +236,19 @@ def robust_suite(args: argparse.Namespace) -> None:
                 break
             survived = force
         rows.append({"walk": "push", "controller": label, "largest_push_survived_n": survived})
-        print(f"{'push':<16} {label:<8} largest push survived (8 directions, 0.1 s at the "
-              f"torso): {survived:.0f} N")
+        print(f"{'push':<16} {label:<8} largest push survived ({args.directions} directions, 0.1 s "
+              f"at the torso): {survived:.0f} N")
         for noise in ({"base_noise": 0.002}, {"base_noise": 0.005}, {"joint_noise": 0.002},
                       {"joint_noise": 0.005}):
             row = flat.run(setting, **noise) | {"walk": "noise", "controller": label} | noise
             rows.append(row)
             show("noise " + ",".join(f"{k}={v}" for k, v in noise.items())[:16], label, row)
     RESULTS.mkdir(parents=True, exist_ok=True)
-    out = {"machine": _machine(), "seeds": seeds, "steps": args.steps, "today": TODAY,
-           "current": CURRENT, "rows": rows}
-    (RESULTS / "bench_simulate_robust.json").write_text(json.dumps(out, indent=1))
-    print(f"-> {RESULTS / 'bench_simulate_robust.json'}")
+    out = {"machine": _machine(), "seeds": seeds, "steps": args.steps,
+           "settings": settings, "rows": rows}
+    path = RESULTS / (args.out or "bench_simulate_robust.json")
+    path.write_text(json.dumps(out, indent=1))
+    print(f"-> {path}")
 
 
 def main() -> None:
@@ -261,6 +262,12 @@ def main() -> None:
     parser.add_argument("--seeds", default="0,1")
     parser.add_argument("--kinds", default="", help="walk kinds (default: all)")
     parser.add_argument("--steps", type=int, default=30)
+    parser.add_argument("--controllers", default="open,closed",
+                        help="settings compared side by side (robust suite): open, closed")
+    parser.add_argument("--directions", type=int, default=8, help="push directions")
+    parser.add_argument("--no-perturb", action="store_true",
+                        help="robust suite: walks only (no pushes, no noise)")
+    parser.add_argument("--out", default="", help="result file name under benchmarks/results")
     parser.add_argument("--push-steps", type=int, default=6)
     parser.add_argument("--push-time", type=float, default=2.1,
                         help="push start [s] (mid-swing of the first step by default)")

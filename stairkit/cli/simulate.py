@@ -24,12 +24,20 @@ robot simulated by MuJoCo (500 Hz, position servos); or, with --mode kinematic, 
 the controller's motion without physics.
 
   replay.npz       format, mjcf, mode, time, qpos (T, nq), com, zmp, com_ref, zmp_ref
-                   (contract §3), and soles, force, landing_errors, metrics
+                   (contract §3), and the rest of the walk's recording (com_vel, soles,
+                   sole_ref, footstep, force, foot_force, other_force), landing_errors,
+                   landing_yaw_errors, landing_footsteps, metrics
   trajectory.ply   CoM (red), ZMP (green), left sole (blue), right sole (yellow) paths
   gait.png         the IS-MPC CoM/ZMP plot
 
-Exit 3 if no plan is found, the robot falls (time and cause named; the files of the walk
-up to the fall are written) or it ends without a support foot in the goal.
+World events (a crate appearing, a patch moving) are applied to the physics scene at
+their times, as on-line: a plan made before the event meets the new world; the summary
+says when they were applied. --mpc-loop closed re-solves IS-MPC every control tick from
+the measured CoM (paper Fig. 2; default: open, the gait computed before the walk).
+
+Exit 3 if no plan is found, the robot falls (time, cause, last footstep and its landing
+error named; the files of the walk up to the fall are written) or it ends without a
+support foot in the goal. A poor landing is not a fall: its error is in the metrics.
 Details: docs/simulation.md. Watch the result with `stairkit replay DIR/replay.npz`.
 
 With --online (paper §4, kinematic mode) the robot knows only the ground around its feet:

@@ -72,7 +72,8 @@ class FallCheck:
         other_contact: Name of a non-sole robot geom bearing on the terrain (above
             ``fall.contact_force``), or ``None``.
         tip_time: How long the capture point has been past :data:`TIP_MARGIN` [s].
-        tip_distance: Its current distance outside the loaded soles' hull [m].
+        tip_distance: Its current distance outside the loaded soles' hull [m] (``inf``
+            when no sole bears weight).
         last_landing: The last footstep landed on, or ``None``.
     """
 
@@ -120,6 +121,8 @@ def check_fall(check: FallCheck, params: FallParams) -> None:
         raise fall("contact", f"{check.other_contact} bears on the terrain (only the soles "
                    "may)")
     if check.tip_time >= TIP_TIME:
+        if not np.isfinite(check.tip_distance):
+            raise fall("tipping", f"no sole bears weight for {check.tip_time:.2f} s")
         raise fall("tipping", f"capture point {check.tip_distance:.2f} m outside the soles "
                    f"for {check.tip_time:.2f} s (limits {TIP_MARGIN:.2f} m, {TIP_TIME:.2f} s)")
 

@@ -40,7 +40,7 @@ import pinocchio as pin
 
 from stairkit.control.controller import ControllerOptions, KinematicController
 from stairkit.control.reference import SUPPORT_LEFT, SUPPORT_RIGHT, WalkReference, hold_reference
-from stairkit.errors import FallError, GaitError, SimulationError
+from stairkit.errors import FallError, SimulationError
 from stairkit.robot.joint_map import JointMap
 from stairkit.robot.model import RobotModel, sole_geom_name
 from stairkit.sim.contacts import ContactModel, GroundForces, ground_forces
@@ -52,6 +52,7 @@ from stairkit.sim.falls import (
     support_hull_distance,
 )
 from stairkit.sim.metrics import SETTLE, walk_metrics
+from stairkit.sim.mpc_loop import MpcLoop
 from stairkit.sim.options import SimOptions, SimState, WalkFall, WalkResult
 from stairkit.sim.physics import PhysicsScene
 from stairkit.sim.recording import Recorder
@@ -104,9 +105,7 @@ class WalkSimulator:
         self._touchdown = np.full(2, -1, dtype=np.int64)
         self._last_landing: LastLanding | None = None
         self._tip_ticks = 0
-        self._segments: list[tuple[int, int, object, int]] = []
-        self._mpc_state: object | None = None
-        self._mpc_fallbacks = 0
+        self._mpc = MpcLoop(opts.mpc_feedback)
         self._events: list[tuple[float, Callable[[], PhysicsScene]]] = []
         self._applied: list[float] = []
         self._time = {"wall": 0.0, "control": 0.0, "physics": 0.0, "mpc": 0.0}
@@ -175,7 +174,7 @@ class WalkSimulator:
         else:
             self.ctl.extend(reference)
         if mpc is not None:
-            self._segments.append((start, start + len(reference), mpc, int(mpc_tick)))
+            self._mpc.add(start, start + len(reference), mpc, int(mpc_tick))
 
     def hold(self, ticks: int) -> None:
         """Append ``ticks`` of standing still on the last fed sample (double support)."""
@@ -261,50 +260,8 @@ class WalkSimulator:
         torso_z = self._pdata.oMf[self._torso].rotation[:, 2]
         check = FallCheck(state.time, state.com, com_ref, torso_z, other,
                           self._tip_ticks * self.ctl.dt if self.ctl else 0.0,
-                          distance if np.isfinite(distance) else 0.0, self._last_landing)
+                          distance, self._last_landing)
         check_fall(check, fall)
-
-    # ---------------------------------------------------------------- MPC
-    def _closed_loop_mpc(self, k: int, state: SimState) -> None:
-        """Re-solve IS-MPC at tick ``k`` from the measured CoM (closed loop)."""
-        from stairkit.gait.ismpc import MpcState
-
-        assert self.ctl is not None
-        ref = self.ctl.reference
-        segment = next((s for s in self._segments if s[0] <= k < s[1]), None)
-        if segment is None:
-            self._mpc_state = None
-            return
-        start, _, mpc, tick0 = segment
-        predicted = self._mpc_state
-        if predicted is None:
-            predicted = MpcState(ref.com[k].copy(), ref.com_vel[k].copy(), ref.zmp[k].copy())
-        # Horizontal feedback only: the measured CoM height of the servoed robot sits a few
-        # millimetres off the LIP's and would make the vertical constraints infeasible.
-        beta = self.options.mpc_feedback
-        com = np.array(predicted.com, dtype=np.float64)  # type: ignore[attr-defined]
-        vel = np.array(predicted.com_vel, dtype=np.float64)  # type: ignore[attr-defined]
-        com[:2] += beta * (state.com[:2] - com[:2])
-        vel[:2] += beta * (state.com_vel[:2] - vel[:2])
-        now = MpcState(com, vel, predicted.zmp)  # type: ignore[attr-defined]
-        clock = _time.perf_counter()
-        try:
-            try:
-                out = mpc.step(now, tick0 + k - start)  # type: ignore[attr-defined]
-            except GaitError:
-                # The measured state has no feasible plan within the moving box: go on from
-                # the prediction (recursively feasible, §3.3) and count the tick.
-                self._mpc_fallbacks += 1
-                now = predicted  # type: ignore[assignment]
-                out = mpc.step(now, tick0 + k - start)  # type: ignore[attr-defined]
-        except GaitError:
-            self._mpc_state = None
-            return
-        finally:
-            self._time["mpc"] += _time.perf_counter() - clock
-        self.ctl.set_com_reference(k, now.com, (out.next_state.com - now.com) / ref.period)
-        ref.zmp[k] = now.zmp
-        self._mpc_state = out.next_state
 
     # ---------------------------------------------------------------- stepping
     def step(self) -> SimState:
@@ -338,7 +295,9 @@ class WalkSimulator:
         state = _with_footsteps(state, self._ids)
         self.state = state
         if self.physics and self.options.mpc_loop == "closed":
-            self._closed_loop_mpc(k, state)
+            clock = _time.perf_counter()
+            self._mpc.tick(k, state.com, state.com_vel, ctl)
+            self._time["mpc"] += _time.perf_counter() - clock
         zmp = state.zmp if self.physics else ref.zmp[k]
         self._recorder.append(
             time=t, qpos=state.qpos, com=state.com, com_vel=state.com_vel, zmp=zmp,
@@ -431,7 +390,7 @@ class WalkSimulator:
             wall_time=self._time["wall"], control_time=self._time["control"],
             physics_time=self._time["physics"], mpc_time=self._time["mpc"],
             mpc_loop=self.options.mpc_loop if self.physics else "open",
-            mpc_fallbacks=self._mpc_fallbacks, events=tuple(self._applied))
+            mpc_fallbacks=self._mpc.fallbacks, events=tuple(self._applied))
 
     # ---------------------------------------------------------------- camera
     def render(self, camera: str = "head_camera", width: int = 320, height: int = 240,

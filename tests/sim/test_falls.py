@@ -35,7 +35,8 @@ def _walk(rmodel, poses, grid, options=None):
 
 @pytest.fixture(scope="module")
 def stones(rmodel):
-    poses = primitive_poses(rmodel.robot, [(0.16, 0.25, 0.0)] * 3 + [(0.0, 0.25, 0.0)])
+    # 0.20 m strides: the 0.31 m stones of one foot do not touch.
+    poses = primitive_poses(rmodel.robot, [(0.20, 0.25, 0.0)] * 3 + [(0.0, 0.25, 0.0)])
     return poses
 
 
