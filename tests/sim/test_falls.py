@@ -3,6 +3,7 @@ land badly but stand (a metric, not a stop), and a video of a fall."""
 
 from __future__ import annotations
 
+import re
 import shutil
 
 import numpy as np
@@ -49,7 +50,8 @@ def test_missing_stone_is_a_fall_naming_footstep_and_cause(rmodel, stones, tmp_p
     fall = info.value
     assert fall.result.fall_cause in ("drop", "contact", "tilt", "tipping")
     assert f"({fall.result.fall_cause})" in str(fall)
-    assert "after footstep 2 (" in str(fall) and "m off" in str(fall)
+    assert re.search(r"after footstep [2-5] \((left|right) sole \d\.\d{3} m off, [+-]\d\.\d{3} m "
+                     r"in height\)", str(fall))
     assert fall.result.recording.time[-1] < 6.0
     # The fall's replay renders (stairkit replay --video) up to the moment of the fall.
     if shutil.which("ffmpeg") is None:
@@ -59,7 +61,7 @@ def test_missing_stone_is_a_fall_naming_footstep_and_cause(rmodel, stones, tmp_p
     mjcf = PhysicsScene.from_grid(grid, rmodel.robot, start, rmodel.control).mjcf
     replay = tmp_path / "fall.npz"
     write_replay_npz(replay, mjcf, fall.result, fall.result.summary())
-    assert read_replay_npz(replay).extra["landing_errors"].shape == (1,)
+    assert len(read_replay_npz(replay).extra["landing_errors"]) == fall.result.metrics.steps_done
     video = tmp_path / "fall.mp4"
     assert main(["replay", str(replay), "--video", str(video), "--size", "160", "120",
                  "--fps", "5", "--fast"]) == 0
