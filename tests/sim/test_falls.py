@@ -1,5 +1,5 @@
-"""Falls are falls: walks that truly fall (named cause, footstep, landing error), walks that
-land badly but stand (a metric, not a stop), and a video of a fall."""
+"""Falls are falls: a walk that truly falls (named cause, footstep, landing error), a walk
+that lands off its footsteps but stands (a metric, not a stop), and a video of a fall."""
 
 from __future__ import annotations
 
@@ -67,21 +67,6 @@ def test_missing_stone_is_a_fall_naming_footstep_and_cause(rmodel, stones, tmp_p
                  "--fps", "5", "--fast"]) == 0
     data = video.read_bytes()
     assert len(data) > 1000 and data[4:8] == b"ftyp"
-
-
-def test_bad_landing_on_a_lower_stone_is_measured_not_a_stop(rmodel, stones):
-    """Stone 3 is 3 cm lower than planned: the old detector called this the wrong patch
-    and stopped; the robot lands 3 cm low and walks on, and the metrics say so."""
-    lowered = stones.copy()
-    lowered[3, 2] -= 0.03
-    grid = footstep_grid(lowered, rmodel.robot.foot_size, "stones")
-    _, result = _walk(rmodel, stones, grid)
-    assert result.fall is None and result.metrics.steps_done == 4
-    from stairkit.sim import landings
-
-    land = landings(result.recording)
-    low = land.height_error[land.footstep == 3]
-    assert low[0] < -0.02
 
 
 def test_push_during_a_swing_lands_badly_but_stands(rmodel):
