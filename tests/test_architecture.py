@@ -8,7 +8,8 @@ from pathlib import Path
 import pytest
 
 ORDER = ["errors", "world", "robot", "maps", "scene", "planner", "gait", "control", "sim",
-         "export", "cli"]
+         "export", "campaign",
+         "cli"]
 PACKAGE = Path(__file__).resolve().parents[1] / "stairkit"
 
 

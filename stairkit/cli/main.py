@@ -19,7 +19,7 @@ from stairkit.errors import StairkitError
 __all__ = ["COMMANDS", "build_parser", "main"]
 
 #: Commands in pipeline order.
-COMMANDS = ("build", "plan", "check", "gait", "simulate", "replay", "test")
+COMMANDS = ("build", "plan", "check", "gait", "simulate", "replay", "test", "campaign")
 
 
 class _Parser(argparse.ArgumentParser):

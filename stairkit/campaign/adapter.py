@@ -1,0 +1,87 @@
+"""The one place where a campaign calls the planner: a run in, a result row out.
+
+Workers keep each world they have prepared (world, robot, elevation and clearance maps)
+and call :func:`plan_run` per run; the planner API's arguments are assembled here only,
+so a change of that API touches this module alone.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import platform
+import socket
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from stairkit.campaign.grid import RunSpec
+
+__all__ = ["PreparedWorld", "machine", "plan_run", "prepare", "warm_up"]
+
+
+@dataclass(frozen=True)
+class PreparedWorld:
+    """A loaded world with its robot and maps (built once per worker)."""
+
+    world: Any
+    robot: Any
+    emap: Any
+    clearance: Any
+
+
+def prepare(path: str | Path) -> PreparedWorld:
+    """Load a world and its robot and rasterize its maps (as ``stairkit plan`` does)."""
+    from stairkit.maps import compute_clearance, rasterize
+    from stairkit.robot import load_robot
+    from stairkit.world import load_world
+
+    path = Path(path)
+    world = load_world(path)
+    robot = load_robot(world.robot, relative_to=path.resolve().parent)
+    emap = rasterize(world)
+    clearance = compute_clearance(emap, robot.planner.clearance_threshold)
+    return PreparedWorld(world, robot, emap, clearance)
+
+
+def warm_up(prepared: PreparedWorld) -> float:
+    """Compile or load the planner kernels once; returns the seconds it took."""
+    from stairkit.planner.rrtstar import warm_up as warm_kernels
+
+    t0 = time.perf_counter()
+    warm_kernels(prepared.robot.planner, prepared.robot.foot_size)
+    return time.perf_counter() - t0
+
+
+def machine() -> dict[str, Any]:
+    """Where a run executed: host name, CPU count, platform."""
+    return {"host": socket.gethostname(), "cpus": os.cpu_count(),
+            "platform": platform.platform(), "python": platform.python_version()}
+
+
+def plan_run(prepared: PreparedWorld, run: RunSpec) -> dict[str, Any]:
+    """Plan one run and return its result fields (contract §2 ``runs.jsonl``).
+
+    Planner errors other than "no plan within the budget" propagate: they are bugs or bad
+    campaign values, not results.
+    """
+    from stairkit.planner import plan_world
+
+    started = time.time()
+    options: dict[str, Any] = {}
+    if run.preset != "default":
+        options["preset"] = run.preset
+    outcome = plan_world(prepared.world, prepared.robot, prepared.emap, prepared.clearance,
+                         criterion=run.criterion, budget=run.budget_s,
+                         iterations=run.max_iterations, seed=run.seed, planner=run.planner,
+                         **options)
+    cost = float(outcome.cost) if outcome.success and math.isfinite(outcome.cost) else None
+    return {
+        "success": bool(outcome.success), "cost": cost,
+        "steps": outcome.plan.n_steps if outcome.plan is not None else None,
+        "iterations": int(outcome.iterations), "tree_size": int(outcome.tree_size),
+        "time_s": float(outcome.time_s), "compile_s": float(outcome.compile_s),
+        "closest_goal_distance": float(outcome.closest_goal_distance),
+        "started": started, "finished": time.time(),
+    }
