@@ -3,8 +3,8 @@ name: rod
 description: >
   Paper Fig. 7, "Rod": a thin straight rod (2 cm wide, 5 cm high) across the whole
   platform, too narrow to step on, must be stepped over before ascending and descending a
-  staircase (8 cm steps) to reach the goal, next to a tall block. The robot starts heading
-  diagonally across the rod, as the paper's plan crosses it. Crates stand aside.
+  staircase (8 cm steps) to reach the goal, next to a tall block. The robot starts
+  straight, facing the rod. Crates stand aside.
 map:
   resolution: 0.02
   extent: [-0.8, -1.8, 4.2, 1.8]
@@ -21,10 +21,10 @@ patches:
   - {name: crate-3, rect: {min: [3.7, 1.2], max: [4.1, 1.6]}, height: 0.6}
   - {name: crate-4, rect: {min: [3.6, -1.7], max: [4.0, -1.3]}, height: 0.6}
 start:
-  # heading diagonally across the rod, as the paper's Fig. 8 plan crosses it: feet must
-  # straddle the rod, farther apart along x than a straight 0.2 m step puts them
-  left: [-0.212, 1.288, -0.7853982]
-  right: [-0.388, 1.112, -0.7853982]
+  # standing straight, facing the rod (+x), as in Fig. 8; the catalogue's longest forward
+  # step (0.20 m) cannot straddle the rod head-on, so the planner turns to cross it
+  left: [-0.3, 0.725, 0.0]
+  right: [-0.3, 0.475, 0.0]
   support: right
 goal: {center: [2.6, -0.8], radius: 0.5}
 planner: {criterion: steps, budget: 5.0, seed: 0}

@@ -69,13 +69,10 @@ def plan_run(prepared: PreparedWorld, run: RunSpec) -> dict[str, Any]:
     from stairkit.planner import plan_world
 
     started = time.time()
-    options: dict[str, Any] = {}
-    if run.preset != "default":
-        options["preset"] = run.preset
     outcome = plan_world(prepared.world, prepared.robot, prepared.emap, prepared.clearance,
                          criterion=run.criterion, budget=run.budget_s,
                          iterations=run.max_iterations, seed=run.seed, planner=run.planner,
-                         **options)
+                         preset=run.preset)
     cost = float(outcome.cost) if outcome.success and math.isfinite(outcome.cost) else None
     return {
         "success": bool(outcome.success), "cost": cost,

@@ -100,11 +100,11 @@ def world_info(path: Path) -> WorldInfo:
 
 
 def expand(campaign: Campaign, infos: dict[Path, WorldInfo] | None = None) -> list[RunSpec]:
-    """Every run of the campaign, cheapest budgets first, then seed by seed.
+    """Every run of the campaign: budget by budget, preset by preset, then seed by seed.
 
-    The order makes an interrupted campaign useful: the budgets listed first complete for
-    every grid point before the later ones start, and within a budget every row gains
-    runs evenly.
+    The order makes an interrupted campaign useful: the budgets listed first complete
+    before the later ones start, the presets listed first before the later ones within a
+    budget, and within those every row (world, criterion, planner) gains runs evenly.
 
     Args:
         campaign: The validated campaign.
@@ -116,13 +116,13 @@ def expand(campaign: Campaign, infos: dict[Path, WorldInfo] | None = None) -> li
     infos = infos if infos is not None else {p: world_info(p) for p in campaign.worlds}
     runs: list[RunSpec] = []
     for budget in campaign.budgets:
-        for seed in campaign.seeds:
-            for path in campaign.worlds:
-                info = infos[path]
-                for criterion in campaign.criteria:
-                    for planner in campaign.planners:
-                        for preset in campaign.presets:
-                            runs.append(_run(info, criterion, planner, preset, budget, seed))
+        for preset in campaign.presets:
+            for seed in campaign.seeds:
+                for path in campaign.worlds:
+                    for criterion in campaign.criteria:
+                        for planner in campaign.planners:
+                            runs.append(_run(infos[path], criterion, planner, preset, budget,
+                                             seed))
     return runs
 
 
