@@ -24,7 +24,7 @@ from typing import Any
 from stairkit.campaign.adapter import PreparedWorld, machine, plan_run, prepare, warm_up
 from stairkit.campaign.grid import RunSpec, expand
 from stairkit.campaign.progress import Progress
-from stairkit.campaign.spec import Campaign, CampaignError
+from stairkit.campaign.spec import Campaign, CampaignError, CampaignRunError
 from stairkit.campaign.store import RunLog
 
 __all__ = ["CampaignSummary", "CampaignWorker", "run_campaign"]
@@ -72,20 +72,43 @@ class CampaignSummary:
     warm_s: tuple[float, ...]
 
 
-def _init_ray(address: str | None, workers: int | None) -> Any:
+def _init_ray(address: str | None, workers: int | None, tries: int = 3
+              ) -> tuple[Any, bool]:
+    """Ray, connected; True when this call started the session (and must end it).
+
+    Ray waits a fixed 30 s for a new node to register, which a loaded machine can miss:
+    starting is tried ``tries`` times.
+
+    Raises:
+        CampaignRunError: If Ray cannot be started or reached.
+    """
     import ray
 
     import stairkit
 
+    if ray.is_initialized():
+        return ray, False
+    options: dict[str, Any] = {"log_to_driver": False}
     if address is None:
         root = str(Path(stairkit.__file__).resolve().parents[1])
         path = os.pathsep.join(p for p in (root, os.environ.get("PYTHONPATH", "")) if p)
-        ray.init(address="local", num_cpus=workers or os.cpu_count() or 1,
-                 include_dashboard=False, log_to_driver=False,
-                 runtime_env={"env_vars": {"PYTHONPATH": path}})
+        options.update(address="local", num_cpus=workers or os.cpu_count() or 1,
+                       include_dashboard=False,
+                       runtime_env={"env_vars": {"PYTHONPATH": path}})
     else:
-        ray.init(address=address, log_to_driver=False)
-    return ray
+        options.update(address=address)
+    for attempt in range(1, tries + 1):
+        try:
+            ray.init(**options)
+            return ray, True
+        except Exception as exc:  # noqa: BLE001 - Ray raises a bare Exception on a slow start
+            ray.shutdown()
+            if attempt == tries:
+                where = "start a local Ray cluster" if address is None else \
+                    f"connect to the Ray cluster at {address}"
+                raise CampaignRunError(f"could not {where} ({tries} tries): "
+                                       f"{' '.join(str(exc).split())}") from exc
+    raise AssertionError("unreachable")
 
 
 def run_campaign(campaign: Campaign, out_dir: Path, address: str | None = None,
@@ -96,13 +119,15 @@ def run_campaign(campaign: Campaign, out_dir: Path, address: str | None = None,
     Args:
         campaign: The validated campaign.
         out_dir: Results folder (created if missing).
-        address: Ray cluster address (None: a new local cluster).
+        address: Ray cluster address (None: a new local cluster). When Ray is already
+            initialized in this process, that session is used and left running.
         workers: Worker actors (None: the campaign's ``workers``, else one per CPU of the
             cluster).
         progress_every_s: Seconds between progress lines when stderr is not a terminal.
 
     Raises:
         CampaignError: On a bad campaign value or a run that raised an error.
+        CampaignRunError: If Ray cannot be started or reached.
     """
     runs = expand(campaign)
     t0 = time.monotonic()
@@ -113,19 +138,23 @@ def run_campaign(campaign: Campaign, out_dir: Path, address: str | None = None,
         if not todo:
             return CampaignSummary(len(runs), skipped, 0, 0, 0.0, ())
         wanted = workers or campaign.workers
-        ray = _init_ray(address, wanted)
+        ray, owned = _init_ray(address, wanted)
+        actors: list[Any] = []
         try:
             count = max(1, min(wanted or int(ray.cluster_resources().get("CPU", 1)),
                                len(todo)))
             remote = ray.remote(num_cpus=1, max_restarts=-1, max_task_retries=3)(
                 CampaignWorker)
-            actors = [remote.remote() for _ in range(count)]
+            actors += [remote.remote() for _ in range(count)]
             warm = ray.get([a.warm.remote(todo[0].world_path) for a in actors])
             progress = Progress(campaign.name, len(runs), skipped, every_s=progress_every_s)
             finished = _drain(ray, actors, todo, log, campaign.name, progress)
             progress.close()
         finally:
-            ray.shutdown()
+            for actor in actors:
+                ray.kill(actor)
+            if owned:
+                ray.shutdown()
     return CampaignSummary(len(runs), skipped, finished, count, time.monotonic() - t0,
                            tuple(float(w["warm_s"]) for w in warm))
 

@@ -65,6 +65,9 @@ def _figure(rows: Sequence[Row], criterion: str, quantity: str, path: Path) -> N
             py = [float(p.avg_cost or 0.0) for p in kept_paper]
         if px:
             ax.plot(px, py, "k^:", ms=5, label="paper (100 runs)")
+        if not _series(mine):
+            ax.text(0.5, 0.5, "no budget in seconds\n(plain iteration budgets)",
+                    ha="center", va="center", transform=ax.transAxes, fontsize=8)
         ax.set_xscale("log")
         ax.set_title(world)
         ax.set_xlabel("budget [s]")
@@ -78,8 +81,9 @@ def _figure(rows: Sequence[Row], criterion: str, quantity: str, path: Path) -> N
             if label not in labels:
                 handles.append(h)
                 labels.append(label)
-    fig.legend(handles, labels, loc="lower center", ncol=min(4, len(labels)), fontsize=8,
-               bbox_to_anchor=(0.5, -0.02))
+    if labels:
+        fig.legend(handles, labels, loc="lower center", ncol=min(4, len(labels)), fontsize=8,
+                   bbox_to_anchor=(0.5, -0.02))
     fig.suptitle(f"{'Success rate' if quantity == 'success' else 'Mean cost'} against budget, "
                  f"criterion {criterion} (95% intervals)")
     fig.tight_layout(rect=(0, 0.1, 1, 1))

@@ -21,10 +21,11 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-from stairkit.errors import InputError
+from stairkit.errors import InputError, StairkitError
 from stairkit.world.yamldoc import Doc, KeyPath, YamlProblem, compose_document, format_path
 
 __all__ = ["CRITERIA", "PLANNERS", "PRESETS", "Budget", "Campaign", "CampaignError",
+           "CampaignRunError",
            "load_campaign", "parse_campaign"]
 
 #: Accepted values of the grid axes (the planner validates them again when it runs).
@@ -39,6 +40,12 @@ _NAME = re.compile(r"^[a-z0-9_-]+$")
 
 class CampaignError(InputError):
     """An invalid campaign file or results folder (exit code 2)."""
+
+
+class CampaignRunError(StairkitError):
+    """The campaign could not run: Ray could not be started or reached (exit code 3)."""
+
+    exit_code = 3
 
 
 @dataclass(frozen=True)
