@@ -45,12 +45,29 @@ def prepare(path: str | Path) -> PreparedWorld:
     return PreparedWorld(world, robot, emap, clearance)
 
 
-def warm_up(prepared: PreparedWorld) -> float:
-    """Compile or load the planner kernels once; returns the seconds it took."""
-    from stairkit.planner.rrtstar import warm_up as warm_kernels
+def _plan(prepared: PreparedWorld, criterion: str, budget_s: float | None,
+          iterations: int | None, seed: int, planner: str, preset: str) -> Any:
+    """The planner call: :func:`stairkit.planner.plan_world` with explicit options.
 
+    The planner API takes its options either as keywords or as one ``PlanOptions``
+    record (the planner package's layout of issue 10); both are handled here only.
+    """
+    from stairkit import planner as api
+
+    values: dict[str, Any] = {"criterion": criterion, "budget": budget_s, "iterations": iterations,
+              "seed": seed, "planner": planner, "preset": preset}
+    options_type = getattr(api, "PlanOptions", None)
+    if options_type is None:
+        return api.plan_world(prepared.world, prepared.robot, prepared.emap,
+                              prepared.clearance, **values)
+    return api.plan_world(prepared.world, prepared.robot, prepared.emap, prepared.clearance,
+                          options_type(**values))
+
+
+def warm_up(prepared: PreparedWorld) -> float:
+    """Compile or load the planner kernels once (a one-iteration plan); returns seconds."""
     t0 = time.perf_counter()
-    warm_kernels(prepared.robot.planner, prepared.robot.foot_size)
+    _plan(prepared, "steps", None, 1, 0, "rrtstar", "default")
     return time.perf_counter() - t0
 
 
@@ -66,13 +83,9 @@ def plan_run(prepared: PreparedWorld, run: RunSpec) -> dict[str, Any]:
     Planner errors other than "no plan within the budget" propagate: they are bugs or bad
     campaign values, not results.
     """
-    from stairkit.planner import plan_world
-
     started = time.time()
-    outcome = plan_world(prepared.world, prepared.robot, prepared.emap, prepared.clearance,
-                         criterion=run.criterion, budget=run.budget_s,
-                         iterations=run.max_iterations, seed=run.seed, planner=run.planner,
-                         preset=run.preset)
+    outcome = _plan(prepared, run.criterion, run.budget_s, run.max_iterations, run.seed,
+                    run.planner, run.preset)
     cost = float(outcome.cost) if outcome.success and math.isfinite(outcome.cost) else None
     return {
         "success": bool(outcome.success), "cost": cost,
