@@ -18,7 +18,7 @@ from scipy import stats
 
 from stairkit.campaign.spec import Budget
 
-__all__ = ["Row", "RowKey", "mean_interval", "summarize", "wilson_interval"]
+__all__ = ["Row", "RowKey", "current_rows", "mean_interval", "summarize", "wilson_interval"]
 
 #: (world, criterion, planner, preset, budget kind, budget value).
 RowKey = tuple[str, str, str, str, str, float]
@@ -92,6 +92,22 @@ class Row:
 def _key(row: dict[str, Any]) -> RowKey:
     return (str(row["world"]), str(row["criterion"]), str(row["planner"]),
             str(row["preset"]), str(row["budget_kind"]), float(row["budget_value"]))
+
+
+def current_rows(rows: Iterable[dict[str, Any]]) -> tuple[list[dict[str, Any]], int]:
+    """The rows of each world's latest version, and how many older rows were left out.
+
+    A world file changed during a campaign has rows under two ``world_sha256``: only those
+    of the version that finished a run last describe the world as it is.
+    """
+    rows = list(rows)
+    latest: dict[str, tuple[float, str]] = {}
+    for row in rows:
+        stamp = (float(row.get("finished", 0.0)), str(row.get("world_sha256")))
+        if row["world"] not in latest or stamp > latest[row["world"]]:
+            latest[row["world"]] = stamp
+    kept = [r for r in rows if str(r.get("world_sha256")) == latest[r["world"]][1]]
+    return kept, len(rows) - len(kept)
 
 
 def summarize(rows: Iterable[dict[str, Any]]) -> list[Row]:

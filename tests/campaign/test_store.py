@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from stairkit.campaign import CampaignError, RunLog, read_rows
-from stairkit.campaign.stats import summarize, wilson_interval
+from stairkit.campaign.stats import current_rows, summarize, wilson_interval
 
 
 def _row(seed: int, success: bool = True, cost: float | None = 10.0) -> dict:
@@ -51,3 +51,13 @@ def test_rows_count_each_config_once_and_average_over_successes() -> None:
     low, high = row.success_ci
     assert low < 2 / 3 < high
     assert wilson_interval(100, 100)[1] == 1.0 and wilson_interval(100, 100)[0] > 0.95
+
+
+def test_rows_of_an_earlier_world_version_are_left_out() -> None:
+    old = [{**_row(s), "world_sha256": "old", "finished": 1.0} for s in range(3)]
+    new = [{**_row(s), "config_hash": f"n{s}", "world_sha256": "new", "finished": 2.0}
+           for s in range(2)]
+    kept, dropped = current_rows(old + new)
+    assert dropped == 3 and {r["world_sha256"] for r in kept} == {"new"}
+    (row,) = summarize(kept)
+    assert row.runs == 2
