@@ -51,5 +51,5 @@ start:
 goal: {center: [3.4, 1.0], radius: 0.5}
 planner: {criterion: steps, budget: 10.0, seed: 0}
 expect:
-  plan: {criterion: steps, budget: 10.0, seeds: [0, 1, 2], success_rate: 1.0, max_cost: 70}
+  plan: {criterion: steps, iterations: 20000, seeds: [0, 1, 2], success_rate: 1.0, max_cost: 70}
   simulate: {reaches_goal: true, falls: false}

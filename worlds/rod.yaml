@@ -29,5 +29,5 @@ start:
 goal: {center: [2.6, -0.8], radius: 0.5}
 planner: {criterion: steps, budget: 5.0, seed: 0}
 expect:
-  plan: {criterion: steps, budget: 5.0, seeds: [0, 1, 2], success_rate: 1.0, max_cost: 30}
+  plan: {criterion: steps, iterations: 20000, seeds: [0, 1, 2], success_rate: 1.0, max_cost: 30}
   simulate: {reaches_goal: true, falls: false}
