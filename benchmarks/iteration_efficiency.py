@@ -65,7 +65,9 @@ def main() -> None:
                                                      args.row)
     robot = prepared.robot
     results = []
-    print(f"{prepared.world.name} ({args.world_file or 'bundled'}), {args.criterion}, {iterations} iterations, seeds 0..{args.seeds - 1}")
+    where = args.world_file or "bundled"
+    print(f"{prepared.world.name} ({where}), {args.criterion}, {iterations} iterations, "
+          f"seeds 0..{args.seeds - 1}")
     print(f"{'variant':<12} {'successes':>9} {'tree/iter':>9} {'avg cost':>9} {'s/run':>7}")
     for name in args.variants:
         change = VARIANTS[name]
@@ -95,7 +97,8 @@ def main() -> None:
     out_path.parent.mkdir(parents=True, exist_ok=True)
     out_path.write_text(json.dumps({"date": time.strftime("%Y-%m-%d %H:%M"),
                                     "world": args.world,
-                                    "world_file": str(args.world_file or ""), "criterion": args.criterion,
+                                    "world_file": str(args.world_file or ""),
+                                    "criterion": args.criterion,
                                     "iterations": iterations, "results": results}, indent=1))
     print(f"-> {out_path}")
 
