@@ -35,5 +35,5 @@ start:
 goal: {center: [4.1, 0.5], radius: 0.5}
 planner: {criterion: steps, budget: 5.0, seed: 0}
 expect:
-  plan: {criterion: steps, budget: 10.0, seeds: [0, 1, 2], success_rate: 1.0, max_cost: 45}
+  plan: {criterion: steps, iterations: 40000, seeds: [0, 1, 2], success_rate: 1.0, max_cost: 45}
   simulate: {reaches_goal: true, falls: false}
