@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 ORDER = ["errors", "progress", "world", "robot", "maps", "scene", "planner", "gait", "control",
-         "sim", "export", "testing", "cli"]
+         "sim", "export", "testing", "campaign", "cli"]
 PACKAGE = Path(__file__).resolve().parents[1] / "stairkit"
 #: Layers inside stairkit/planner (docs/architecture.md): the compiled kernels; the plans,
 #: problem, checker and outcome at the top of the folder; the off-line planners; the

@@ -24,7 +24,7 @@ from stairkit.errors import StairkitError
 __all__ = ["COMMANDS", "build_parser", "main"]
 
 #: Commands in pipeline order.
-COMMANDS = ("new", "build", "plan", "check", "gait", "simulate", "replay", "test")
+COMMANDS = ("new", "build", "plan", "check", "gait", "simulate", "replay", "test", "campaign")
 
 
 class _Parser(argparse.ArgumentParser):
