@@ -1,36 +1,41 @@
-"""Incremental elevation mapping from world-frame point clouds (paper §4.2).
+"""Incremental elevation mapping with uncertainty from depth images (paper §4.2).
 
-:class:`ElevationMapper` keeps a global :class:`ElevationMap` on the world's grid. It
-starts unknown (``NaN``) except for the "limited exogenous knowledge" the caller seeds
-with :meth:`ElevationMapper.seed` (the ground around the start feet). Each
+:class:`ElevationMapper` keeps a global map on the world's grid: per cell a height
+estimate and its variance (elevation mapping for legged robots, Fankhauser et al. 2014).
+It starts unknown except for the "limited exogenous knowledge" the caller seeds with
+:meth:`ElevationMapper.seed` (the ground around the start feet). Each
 :meth:`ElevationMapper.integrate` call is one depth image:
 
 1. points are binned into cells and sorted by (cell, z) in one ``np.lexsort``;
-2. a cell's estimate is the median of its points (``np.bincount`` gives the counts): a
-   cell holding the edge of a tread gets the height of the surface covering most of it,
-   which is the rasterization rule's "surface at the cell centre" up to half a cell,
-   and a few points spilled across the edge by depth noise do not move it (the camera
-   already drops the points of vertical risers and walls by their normals);
-3. points below ``hole_z`` (the scene's deep floor, seen through a hole or past the
-   extent) mark their cell as a hole (``-inf``);
-4. fusion with the stored height: an estimate within ``fuse_tolerance`` of it is averaged
-   in (running mean over at most ``fuse_count`` observations, which filters sensor
-   noise); any other estimate *replaces* it. A moved, added or removed obstacle is thus
-   mapped as soon as one image sees the cell again, higher or lower. Cells not seen by
-   the image (occluded) keep their last value.
+2. a cell's measurement is the median of its points (a tread cell holding an edge gets
+   the surface covering most of it; points spilled across the edge by noise do not move
+   it), and only with at least ``min_points`` points; its variance is the median's,
+   ``pi/2 * mean(sigma_z^2) / n``, from each point's vertical variance (the camera's
+   range-dependent noise model projected on the vertical,
+   :meth:`~stairkit.sim.rgbd.DepthCamera.scan`), plus ``measurement_sigma^2`` (what the
+   median of one image cannot resolve: sub-cell structure, edges);
+3. points below ``hole_z`` (the scene's deep floor) mark their cell a hole (``-inf``);
+4. fusion (:func:`~stairkit.maps.fusion.fuse_cells`): a measurement within ``gate``
+   standard deviations is fused by the scalar Kalman update, a higher one replaces the
+   estimate (an obstacle appeared), a lower one is an outlier until ``outlier_count`` of
+   them in a row replace it (the surface went away).
 
 Before the points, :meth:`ElevationMapper.integrate_scan` carves the free space of the
 image's rays (:mod:`~stairkit.maps.free_space`): cells under a ray get a *ceiling* (an
 upper bound of their height, which lets the planner use unseen cells in the occlusion
-shadow behind a step down), and a stored height a ray passed below is forgotten (the
-surface is gone: a moved or removed obstacle, even where it is no longer seen).
+shadow behind a step down), and a stored height a ray passed below by more than
+``forget_tolerance`` is forgotten: moving obstacles are forgotten by evidence, even where
+their old place is not seen directly.
 
-:meth:`ElevationMapper.snapshot` returns the immutable copy M_z^j given to the planner.
+:meth:`ElevationMapper.snapshot` returns the immutable copy M_z^j given to the planner: a
+cell is *known* there only when its standard deviation is at most ``known_sigma``.
+:func:`map_quality` counts the known cells that are wrong against the true map.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import math
+from dataclasses import dataclass, fields
 from typing import Any
 
 import numpy as np
@@ -38,20 +43,27 @@ import numpy as np
 from stairkit.errors import MapError
 from stairkit.maps.elevation import ElevationMap
 from stairkit.maps.free_space import carve_rays
+from stairkit.maps.fusion import fuse_cells
 
-__all__ = ["MappingParams", "ElevationMapper", "MapSnapshot"]
+__all__ = ["MappingParams", "ElevationMapper", "MapSnapshot", "MapQuality", "map_quality"]
+
+#: Efficiency of the median against the mean for Gaussian samples (variance ratio).
+MEDIAN_VARIANCE = math.pi / 2.0
 
 
 @dataclass(frozen=True, eq=False)
 class MapSnapshot(ElevationMap):
-    """An immutable map M_z^j with the free-space ceilings of its cells.
+    """An immutable map M_z^j with the free-space ceilings and variances of its cells.
 
     Attributes:
         ceiling: (ny, nx) float32 upper bound of each cell's height from the free space
             along camera rays [m] (``inf``: no ray passed over the cell).
+        variance: (ny, nx) float32 variance of each cell's height [m^2] (``inf``:
+            unknown; heights of cells not confident enough are NaN).
     """
 
     ceiling: np.ndarray | None = None
+    variance: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -59,44 +71,107 @@ class MappingParams:
     """Numbers of the mapper (``online.mapping`` of ``robot.yaml``).
 
     Attributes:
-        fuse_tolerance: An estimate this close to the stored height is averaged in [m].
-        fuse_count: Largest number of observations in a cell's running mean.
-        min_points: Fewest points of one image that update a cell.
+        min_points: Fewest points of one image that make a cell measurement.
+        measurement_sigma: Standard deviation added to every cell measurement [m].
+        default_sigma: Vertical standard deviation of points given without one [m].
+        gate: A measurement within this many standard deviations is fused.
+        outlier_count: Lower outliers in a row that replace a cell's estimate.
+        process_sigma: Standard deviation added to a cell at each fusion [m].
+        known_sigma: A cell is known when its standard deviation is at most this [m].
+        forget_tolerance: A stored height a free ray passed this far below is forgotten [m].
         hole_z: Points below this height mark their cell as a hole [m].
     """
 
-    fuse_tolerance: float = 0.02
-    fuse_count: int = 20
     min_points: int = 2
+    measurement_sigma: float = 0.002
+    default_sigma: float = 0.005
+    gate: float = 3.0
+    outlier_count: int = 2
+    process_sigma: float = 0.0005
+    known_sigma: float = 0.01
+    forget_tolerance: float = 0.02
     hole_z: float = -1.0
 
     @classmethod
     def from_section(cls, section: dict[str, Any], hole_z: float = -1.0) -> MappingParams:
         """Read ``online.mapping``; ``hole_z`` comes from the scene (its floor plus 1 m).
 
+        Keys other than the attributes (``normal_min_z``: the camera's) are ignored.
+
         Raises:
-            MapError: On a negative tolerance or a count below 1.
+            MapError: On a value that is not a number or out of range (key named).
         """
-        try:
-            params = cls(fuse_tolerance=float(section.get("fuse_tolerance", 0.02)),
-                         fuse_count=int(section.get("fuse_count", 20)),
-                         min_points=int(section.get("min_points", 2)), hole_z=float(hole_z))
-        except (TypeError, ValueError) as exc:
-            raise MapError(f"online.mapping: expected numbers ({exc})") from exc
-        if params.fuse_tolerance < 0 or params.fuse_count < 1 or params.min_points < 1:
-            raise MapError("online.mapping: expected fuse_tolerance >= 0, fuse_count >= 1 and "
-                           "min_points >= 1")
+        values: dict[str, Any] = {"hole_z": float(hole_z)}
+        for f in fields(cls):
+            if f.name == "hole_z" or f.name not in section:
+                continue
+            kind = int if f.name in ("min_points", "outlier_count") else float
+            try:
+                values[f.name] = kind(section[f.name])
+            except (TypeError, ValueError) as exc:
+                raise MapError(f"online.mapping.{f.name}: expected numbers, got "
+                               f"{section[f.name]!r}") from exc
+        params = cls(**values)
+        if params.min_points < 1 or params.outlier_count < 1:
+            raise MapError("online.mapping: expected min_points >= 1 and outlier_count >= 1")
+        for name in ("measurement_sigma", "default_sigma", "process_sigma",
+                     "forget_tolerance"):
+            if not getattr(params, name) >= 0.0:
+                raise MapError(f"online.mapping.{name}: expected a non-negative number [m]")
+        if not (params.gate > 0.0 and params.known_sigma > 0.0):
+            raise MapError("online.mapping: expected gate > 0 and known_sigma > 0 [m]")
         return params
 
 
+@dataclass(frozen=True)
+class MapQuality:
+    """A reconstructed map against the true one.
+
+    Attributes:
+        cells: Cells of the grid.
+        known: Known cells (finite height or hole).
+        wrong: Known cells farther than the tolerance from the truth (or hole vs surface).
+        max_error: Largest error of a known finite cell [m] (0 when none).
+    """
+
+    cells: int
+    known: int
+    wrong: int
+    max_error: float
+
+    @property
+    def known_fraction(self) -> float:
+        """Fraction of the cells that are known."""
+        return self.known / self.cells if self.cells else 0.0
+
+
+def map_quality(heights: np.ndarray, truth: np.ndarray, tolerance: float = 0.02) -> MapQuality:
+    """Count the known cells of ``heights`` wrong by more than ``tolerance`` [m] vs ``truth``."""
+    heights = np.asarray(heights, dtype=np.float64)
+    truth = np.asarray(truth, dtype=np.float64)
+    known = ~np.isnan(heights)
+    both = known & np.isfinite(heights) & np.isfinite(truth)
+    with np.errstate(invalid="ignore"):
+        error = np.where(both, np.abs(heights - truth), 0.0)
+    wrong = (error > tolerance) | (known & (np.isinf(heights) != np.isinf(truth)))
+    return MapQuality(cells=int(heights.size), known=int(known.sum()), wrong=int(wrong.sum()),
+                      max_error=float(error.max()) if both.any() else 0.0)
+
+
 class ElevationMapper:
-    """Global elevation map built from point clouds.
+    """Global elevation map with per-cell variance, built from point clouds.
 
     Args:
         origin: Grid corner (xmin, ymin) [m].
         shape: Grid shape (ny, nx).
         resolution: Cell side [m].
         params: Mapper parameters.
+
+    Attributes:
+        heights: (ny, nx) float32 estimates [m] (NaN unknown, -inf hole).
+        variance: (ny, nx) float32 variances [m^2] (``inf`` unknown).
+        misses: (ny, nx) int32 lower outliers in a row.
+        ceiling: (ny, nx) float32 free-space upper bounds [m].
     """
 
     def __init__(self, origin: tuple[float, float], shape: tuple[int, int], resolution: float,
@@ -105,18 +180,28 @@ class ElevationMapper:
         self.resolution = float(resolution)
         self.params = params or MappingParams()
         self.heights = np.full(shape, np.nan, dtype=np.float32)
-        self.counts = np.zeros(shape, dtype=np.int32)
+        self.variance = np.full(shape, np.inf, dtype=np.float32)
+        self.misses = np.zeros(shape, dtype=np.int32)
         self.ceiling = np.full(shape, np.inf, dtype=np.float32)
         self.updates = 0
         self.forgotten = 0
+        self.rejected = 0
+
+    @property
+    def known(self) -> np.ndarray:
+        """(ny, nx) mask of the cells confident enough to be known."""
+        return ~np.isnan(self.heights) & (self.variance <= np.float32(
+            self.params.known_sigma**2))
 
     @property
     def known_fraction(self) -> float:
         """Fraction of cells whose height is known (finite or hole)."""
-        return float(np.mean(~np.isnan(self.heights)))
+        return float(np.mean(self.known))
 
     def seed(self, truth: ElevationMap, centres: np.ndarray, radius: float) -> None:
         """Copy ``truth`` into the cells within ``radius`` of any of ``centres`` (x, y).
+
+        The seeded cells get the variance of one cell measurement (``measurement_sigma``).
 
         Raises:
             MapError: If ``truth`` is on another grid.
@@ -129,7 +214,8 @@ class ElevationMapper:
         for cx, cy in np.asarray(centres, dtype=np.float64).reshape(-1, 2):
             near |= (xs[None, :] - cx) ** 2 + (ys[:, None] - cy) ** 2 <= radius**2
         self.heights[near] = truth.heights[near]
-        self.counts[near] = self.params.fuse_count
+        self.variance[near] = np.float32(self.params.measurement_sigma**2)
+        self.misses[near] = 0
 
     def carve(self, origin: np.ndarray, ray_ends: np.ndarray, ray_lengths: np.ndarray) -> int:
         """Free space along rays (:func:`~stairkit.maps.free_space.carve_rays`).
@@ -137,62 +223,84 @@ class ElevationMapper:
         Returns:
             The number of stored heights forgotten (a ray passed below them).
         """
+        before = np.isnan(self.heights)
         forgotten = int(carve_rays(
             self.ceiling, self.heights, float(self.origin[0]), float(self.origin[1]),
             self.resolution, np.asarray(origin, dtype=np.float64),
             np.ascontiguousarray(ray_ends, dtype=np.float64),
-            np.ascontiguousarray(ray_lengths, dtype=np.float64), self.params.fuse_tolerance))
+            np.ascontiguousarray(ray_lengths, dtype=np.float64), self.params.forget_tolerance))
+        if forgotten:
+            gone = np.isnan(self.heights) & ~before
+            self.variance[gone] = np.inf
+            self.misses[gone] = 0
         self.forgotten += forgotten
         return forgotten
 
     def integrate_scan(self, scan: Any) -> int:
-        """Carve a camera scan's free space, then fuse its points; return cells updated."""
+        """Carve a camera scan's free space, then fuse its points; return cells measured."""
         self.carve(scan.origin, scan.ray_ends, scan.ray_lengths)
-        return self.integrate(scan.points)
+        return self.integrate(scan.points, getattr(scan, "variances", None))
 
-    def integrate(self, points_world: np.ndarray) -> int:
-        """Fuse one cloud of world-frame points (N, 3) [m]; return the cells updated."""
+    def measure(self, points_world: np.ndarray, variances: np.ndarray | None = None
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Cell measurements of one cloud: (cells, z, variance, hole cells), flat indices.
+
+        Args:
+            points_world: (N, 3) world-frame points [m].
+            variances: (N,) vertical variance of each point [m^2]; None: ``default_sigma``.
+        """
         pts = np.asarray(points_world, dtype=np.float64).reshape(-1, 3)
-        pts = pts[np.isfinite(pts).all(axis=1)]
+        var = (np.full(len(pts), self.params.default_sigma**2) if variances is None
+               else np.asarray(variances, dtype=np.float64).reshape(-1))
+        ok = np.isfinite(pts).all(axis=1) & np.isfinite(var)
+        pts, var = pts[ok], var[ok]
         ny, nx = self.heights.shape
         ix = np.floor((pts[:, 0] - self.origin[0]) / self.resolution).astype(np.int64)
         iy = np.floor((pts[:, 1] - self.origin[1]) / self.resolution).astype(np.int64)
         inside = (ix >= 0) & (iy >= 0) & (ix < nx) & (iy < ny)
-        flat, z = iy[inside] * nx + ix[inside], pts[inside, 2]
+        flat, z, var = iy[inside] * nx + ix[inside], pts[inside, 2], var[inside]
         hole = z < self.params.hole_z
-        size = ny * nx
         hole_cells = np.unique(flat[hole])
-        flat, z = flat[~hole], z[~hole]
+        flat, z, var = flat[~hole], z[~hole], var[~hole]
         order = np.lexsort((z, flat))
-        flat, z = flat[order], z[order]
-        number = np.bincount(flat, minlength=size)
+        flat, z, var = flat[order], z[order], var[order]
+        number = np.bincount(flat, minlength=ny * nx)
         present = np.flatnonzero(number)
-        first = np.concatenate(([0], np.cumsum(number[present])[:-1])).astype(np.int64)
-        low = first + (number[present] - 1) // 2
-        high = first + number[present] // 2
-        enough = number[present] >= self.params.min_points
-        seen = present[enough]
-        estimate = 0.5 * (z[low] + z[high])[enough]
+        n = number[present]
+        first = np.concatenate(([0], np.cumsum(n)[:-1])).astype(np.int64)
+        median = 0.5 * (z[first + (n - 1) // 2] + z[first + n // 2])
+        mean_var = np.bincount(flat, weights=var, minlength=ny * nx)[present] / np.maximum(n, 1)
+        r = MEDIAN_VARIANCE * mean_var / np.maximum(n, 1) + self.params.measurement_sigma**2
+        enough = n >= self.params.min_points
         # Holes seen through: only where no surface was seen in this image.
         hole_cells = hole_cells[number[hole_cells] == 0]
-        heights = self.heights.reshape(-1)
-        counts = self.counts.reshape(-1)
-        stored = heights[seen].astype(np.float64)
-        same = np.isfinite(stored) & (np.abs(estimate - stored) <= self.params.fuse_tolerance)
-        n_old = np.minimum(counts[seen], self.params.fuse_count - 1)
-        fused = np.where(same, (stored * n_old + estimate) / (n_old + 1), estimate)
-        heights[seen] = fused.astype(np.float32)
-        counts[seen] = np.where(same, n_old + 1, 1)
+        return present[enough], median[enough], r[enough], hole_cells
+
+    def integrate(self, points_world: np.ndarray, variances: np.ndarray | None = None) -> int:
+        """Fuse one cloud of world-frame points (N, 3) [m]; return the cells measured.
+
+        Args:
+            points_world: (N, 3) points [m].
+            variances: (N,) vertical variance of each point [m^2] (None: ``default_sigma``).
+        """
+        cells, z, r, hole_cells = self.measure(points_world, variances)
+        p = self.params
+        heights, variance = self.heights.reshape(-1), self.variance.reshape(-1)
+        misses = self.misses.reshape(-1)
+        self.rejected += int(fuse_cells(heights, variance, misses, cells, z, r, p.gate,
+                                        p.process_sigma**2, p.outlier_count))
         heights[hole_cells] = -np.inf
-        counts[hole_cells] = 1
+        variance[hole_cells] = np.float32(p.measurement_sigma**2)
+        misses[hole_cells] = 0
         self.updates += 1
-        return int(seen.size + hole_cells.size)
+        return int(cells.size + hole_cells.size)
 
     def snapshot(self) -> MapSnapshot:
-        """Immutable copy M_z^j of the current map (its arrays are read-only)."""
-        heights = self.heights.copy()
-        heights.setflags(write=False)
+        """Immutable copy M_z^j: heights of the known cells, NaN elsewhere (read-only)."""
+        heights = np.where(self.known, self.heights, np.float32(np.nan)).astype(np.float32)
         ceiling = self.ceiling.copy()
-        ceiling.setflags(write=False)
+        variance = self.variance.copy()
+        for array in (heights, ceiling, variance):
+            array.setflags(write=False)
         return MapSnapshot(heights=heights, origin=self.origin.copy(),
-                           resolution=self.resolution, ceiling=ceiling)
+                           resolution=self.resolution, ceiling=ceiling, variance=variance)

@@ -150,12 +150,16 @@ class Scan:
 
     Attributes:
         points: (N, 3) points on horizontal surfaces [m].
+        variances: (N,) vertical variance of each point from the noise model [m^2]: the
+            depth's ``sigma(d)^2`` times the squared world-z component of the pixel's
+            unit-depth ray (a depth error moves the point along its ray).
         origin: (3,) camera position [m].
         ray_ends: (M, 3) a point on each free-space ray [m].
         ray_lengths: (M,) free length of each ray from ``origin`` [m].
     """
 
     points: np.ndarray
+    variances: np.ndarray
     origin: np.ndarray
     ray_ends: np.ndarray
     ray_lengths: np.ndarray
@@ -200,7 +204,8 @@ class DepthCamera:
                                           "set MUJOCO_GL=egl or osmesa before importing "
                                           "mujoco, or use the raycast backend") from exc
         self.backend = "renderer" if self.renderer is not None else "raycast"
-        rays = pixel_rays(self.params.width, self.params.height, self.fovy).reshape(-1, 3)
+        self._rays = pixel_rays(self.params.width, self.params.height, self.fovy)
+        rays = self._rays.reshape(-1, 3)
         self._ray_norm = np.linalg.norm(rays, axis=1)
         self._rays_unit = rays / self._ray_norm[:, None]
         self._geomgroup = np.asarray(self.option.geomgroup, dtype=np.uint8)
@@ -254,16 +259,17 @@ class DepthCamera:
         # the ray, or up to the far range when nothing was hit.
         s = RAY_STRIDE
         sub_depth = depth[::s, ::s]
-        norm = np.linalg.norm(pixel_rays(self.params.width, self.params.height,
-                                         self.fovy)[::s, ::s], axis=-1)
+        norm = np.linalg.norm(self._rays[::s, ::s], axis=-1)
         reach = np.where(np.isfinite(sub_depth), sub_depth, self.params.far)
         far_points = depth_to_points(np.full_like(sub_depth, self.params.far), self.fovy,
                                      cam_pos, cam_mat)
         ends = np.where(np.isfinite(sub_depth)[..., None], grid[::s, ::s], far_points)
         margin = np.where(np.isfinite(sub_depth), 3.0 * self.sigma(reach) + RAY_MARGIN, 0.0)
         lengths = reach * norm - margin * norm
-        return Scan(points=grid[keep], origin=cam_pos, ray_ends=ends.reshape(-1, 3),
-                    ray_lengths=np.maximum(lengths, 0.0).reshape(-1))
+        ray_z = self._rays @ np.asarray(cam_mat)[2]
+        variances = (self.sigma(depth) * ray_z) ** 2
+        return Scan(points=grid[keep], variances=variances[keep], origin=cam_pos,
+                    ray_ends=ends.reshape(-1, 3), ray_lengths=np.maximum(lengths, 0.0).reshape(-1))
 
     def close(self) -> None:
         """Free the OpenGL context (renderer backend)."""
