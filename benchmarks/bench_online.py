@@ -1,15 +1,18 @@
-"""Benchmark the on-line walk of §4 (kinematic mode): replan times, success, map quality.
+"""Benchmark the on-line walk of §4 over the on-line worlds: goal, steps, replans, map.
 
 Each world is walked with the planner's budget of one step (T_ss + T_ds = 1 s, the
-paper's ΔT^j) or the budget given. Speed goal: every replan made while walking fits in
-one step (``mean s``/``max s``; searches while standing still, §4.5, are counted apart:
-``still``). Map quality:
-the fraction of known cells of the final map, and the known cells farther than z-bar
-(0.02 m) from the true heights at the end of the walk (events applied).
+paper's ΔT^j) or the budget given, the planner running in its worker thread while the
+robot walks. Reported per world: goal reached, executed steps (next to the paper's count
+where it has one: Corridor 54, dynamic Maze 106, stalled Maze 103), replans, replan
+mean/max over the invocations made while walking, budget overruns (goal: none),
+invocations standing still (§4.5), the executed steps that violate R1-R3 on the true map
+at their landing, the known fraction of the final map and its known cells wrong by more
+than 2 cm against the true map at the end (events applied), simulated and wall time and
+their ratio (real-time factor).
 
 Usage:
-    python benchmarks/bench_online.py                        # the three test worlds
-    python benchmarks/bench_online.py worlds/maze.yaml --budget 1.0
+    python benchmarks/bench_online.py                       # worlds/online/*.yaml
+    python benchmarks/bench_online.py tests/data/online_block.yaml --budget 1.0
 Prints a table and writes benchmarks/results/bench_online.json.
 """
 
@@ -21,46 +24,29 @@ import platform
 import time
 from pathlib import Path
 
-import numpy as np
-
+from stairkit.cli.online import online_metrics
 from stairkit.cli.pipeline import prepare_world
-from stairkit.maps import rasterize
 from stairkit.sim.online import run_online_walk
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "benchmarks" / "results" / "bench_online.json"
-DEFAULT_WORLDS = [ROOT / "tests" / "data" / name for name in
-                  ("flat_small.yaml", "online_block.yaml", "stairs_small.yaml")]
+DEFAULT_WORLDS = sorted((ROOT / "worlds" / "online").glob("*.yaml"))
+#: Executed steps of the paper's on-line runs (Figs. 15-17).
+PAPER_STEPS = {"corridor_online": 54, "maze_dynamic": 106, "maze_stall": 103}
 
 
-def bench(path: Path, budget: float | None, seed: int) -> dict[str, object]:
+def bench(path: Path, budget: float | None, seed: int, max_steps: int) -> dict[str, object]:
     """One on-line walk of ``path``: its numbers."""
     prepared = prepare_world(path)
     clock = time.perf_counter()
-    walk = run_online_walk(prepared, prepared.robot, budget=budget, seed=seed)
+    walk = run_online_walk(prepared, prepared.robot, budget=budget, seed=seed,
+                           max_steps=max_steps)
     wall = time.perf_counter() - clock
-    truth = rasterize(prepared.world, at=float("inf"))
-    heights, true = walk.final_map.heights, truth.heights
-    known = ~np.isnan(heights)
-    both = known & np.isfinite(heights) & np.isfinite(true)
-    wrong = (both & (np.abs(heights - true) > 0.02)) | (known & (np.isinf(heights)
-                                                                 != np.isinf(true)))
-    kinds = {k: walk.plan_kinds.count(k) for k in sorted(set(walk.plan_kinds))}
-    stepping = ~np.array(walk.standstill)
-    replan = walk.replan_time_s[stepping]
-    return {
-        "world": prepared.world.name, "reached_goal": walk.reached_goal,
-        "steps": walk.executed.n_steps, "replans": walk.replans, "kinds": kinds,
-        "standstill_replans": int((~stepping).sum()),
-        "standstill_max_s": float(walk.replan_time_s[~stepping].max()) if (~stepping).any()
-        else 0.0,
-        "replan_mean_s": float(replan.mean()), "replan_max_s": float(replan.max()),
-        "walk_time_s": float(walk.time[-1]) if len(walk.time) else 0.0, "wall_s": wall,
-        "known_fraction": float(known.mean()), "wrong_cells": int(wrong.sum()),
-        "known_cells": int(known.sum()),
-        "landing_error_max_m": float(walk.landing_errors.max()) if walk.landing_errors.size
-        else 0.0,
-    }
+    row = online_metrics(walk)
+    row.update(world=prepared.world.name, wall_s=wall,
+               paper_steps=PAPER_STEPS.get(prepared.world.name),
+               real_time_factor=row["sim_time_s"] / wall if wall > 0 else 0.0)
+    return row
 
 
 def main() -> None:
@@ -69,22 +55,27 @@ def main() -> None:
     parser.add_argument("worlds", nargs="*", type=Path, default=DEFAULT_WORLDS)
     parser.add_argument("--budget", type=float, default=None, help="[s] per replan")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--max-steps", type=int, default=200)
     args = parser.parse_args()
-    rows = [bench(path, args.budget, args.seed) for path in args.worlds]
-    header = (f"{'world':<16}{'goal':>6}{'steps':>7}{'replans':>9}{'mean s':>9}{'max s':>8}"
-              f"{'still':>6}{'walk s':>8}{'wall s':>8}{'known':>7}{'wrong':>7}  kinds")
+    rows = [bench(path, args.budget, args.seed, args.max_steps) for path in args.worlds]
+    header = (f"{'world':<17}{'goal':>6}{'steps':>7}{'paper':>7}{'replans':>9}{'mean s':>8}"
+              f"{'max s':>7}{'over':>6}{'still':>6}{'R1-R3 x':>8}{'known':>7}{'wrong':>7}"
+              f"{'sim s':>7}{'wall s':>8}{'rtf':>6}")
     print(header)
     for r in rows:
-        print(f"{r['world']:<16}{str(r['reached_goal']):>6}{r['steps']:>7}{r['replans']:>9}"
-              f"{r['replan_mean_s']:>9.3f}{r['replan_max_s']:>8.3f}{r['standstill_replans']:>6}"
-              f"{r['walk_time_s']:>8.1f}"
-              f"{r['wall_s']:>8.1f}{r['known_fraction']:>7.2f}{r['wrong_cells']:>7}  "
-              f"{r['kinds']}")
+        paper = "" if r["paper_steps"] is None else r["paper_steps"]
+        print(f"{r['world']:<17}{str(r['reached_goal']):>6}{r['steps']:>7}{paper:>7}"
+              f"{r['replans']:>9}{r['replan_time_mean_s']:>8.3f}{r['replan_time_max_s']:>7.3f}"
+              f"{r['overruns']:>6}{r['standstill_replans']:>6}{r['landings_failed']:>8}"
+              f"{r['map_known_fraction']:>7.2f}{r['map_wrong_cells']:>7}{r['sim_time_s']:>7.1f}"
+              f"{r['wall_s']:>8.1f}{r['real_time_factor']:>6.2f}")
+        if not r["reached_goal"]:
+            print(f"  {r['world']}: {r['reason']}")
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
     RESULTS.write_text(json.dumps({
         "machine": platform.platform(), "python": platform.python_version(),
         "budget_s": args.budget, "seed": args.seed, "rows": rows,
-        "note": "shared 2-core machine; kinematic mode; raycast camera unless MUJOCO_GL set",
+        "note": "kinematic mode; raycast camera unless MUJOCO_GL set; shared machine",
     }, indent=2) + "\n")
     print(f"wrote {RESULTS.relative_to(ROOT)}")
 

@@ -4,7 +4,8 @@ The robot starts knowing only the ground around its feet; its head depth camera 
 world as it walks, the sensor-based planner (§4.3) replans once per step, and world
 ``events`` move, add or remove patches during the walk. Writes ``replay.npz``,
 ``trajectory.ply``, ``footsteps.json`` (the executed footsteps), ``map.npz`` and ``map.ply``
-(the reconstructed elevation map).
+(the reconstructed elevation map), ``map_sequence.npz`` (the map given to every replan)
+and ``online.png`` (true and reconstructed maps, replan times).
 """
 
 from __future__ import annotations
@@ -15,7 +16,35 @@ from typing import Any
 from stairkit.cli.common import output_dir
 from stairkit.errors import InputError, SimulationError
 
-__all__ = ["run_online"]
+__all__ = ["online_metrics", "run_online"]
+
+
+def online_metrics(walk: Any) -> dict[str, Any]:
+    """The numbers of an on-line walk (replay.npz ``metrics``, benchmarks)."""
+    import numpy as np
+
+    stepping = ~np.array(walk.standstill, dtype=bool)
+    times = walk.replan_time_s
+    moving = times[stepping] if stepping.any() else np.zeros(1)
+    q = walk.map_quality
+    failed = [c for c in walk.landings if not c.ok]
+    return {
+        "mode": walk.mode, "online": True, "steps": int(walk.executed.n_steps),
+        "replans": int(walk.replans), "reached_goal": bool(walk.reached_goal),
+        "reason": walk.reason,
+        "replan_time_mean_s": float(moving.mean()), "replan_time_max_s": float(moving.max()),
+        "overruns": int(walk.overruns), "standstill_replans": int((~stepping).sum()),
+        "stalled": bool(walk.stalled), "gait_stops": int(walk.gait_stops),
+        "plan_kinds": {k: walk.plan_kinds.count(k) for k in sorted(set(walk.plan_kinds))},
+        "ticks_during_planning": int(sum(i.ticks_during for i in walk.invocations)),
+        "map_known_fraction": q.known_fraction, "map_known_cells": q.known,
+        "map_wrong_cells": q.wrong, "map_max_error_m": q.max_error,
+        "landings_checked": len(walk.landings), "landings_failed": len(failed),
+        "landing_failures": [c.message for c in failed][:10],
+        "landing_height_error_max_m": max((c.height_error for c in walk.landings),
+                                          default=0.0),
+        "sim_time_s": float(walk.time[-1]) if len(walk.time) else 0.0,
+    }
 
 
 def run_online(args: argparse.Namespace, prepared: Any) -> int:
@@ -29,8 +58,10 @@ def run_online(args: argparse.Namespace, prepared: Any) -> int:
 
     from stairkit.export.atomic import AtomicOutput
     from stairkit.export.build_files import write_terrain_ply
+    from stairkit.export.online_files import draw_online_summary, write_map_sequence_npz
     from stairkit.export.plan_files import write_footsteps_json
     from stairkit.export.replay_files import write_replay_npz, write_trajectory_ply
+    from stairkit.maps import rasterize
     from stairkit.scene import HeightColors
     from stairkit.sim.online import ONLINE_MODES, run_online_walk
 
@@ -44,18 +75,10 @@ def run_online(args: argparse.Namespace, prepared: Any) -> int:
     world = prepared.world
     walk = run_online_walk(prepared, prepared.robot, mode=mode, budget=args.budget,
                            iterations=args.iterations, seed=args.seed or 0)
+    metrics = online_metrics(walk)
     final = walk.final_map
     heights = final.heights
     finite = heights[np.isfinite(heights)]
-    replan_max = float(np.max(walk.replan_time_s)) if walk.replans else 0.0
-    metrics: dict[str, Any] = {
-        "mode": mode, "online": True, "steps": int(walk.executed.n_steps),
-        "replans": int(walk.replans), "reached_goal": bool(walk.reached_goal),
-        "replan_time_mean_s": float(np.mean(walk.replan_time_s)) if walk.replans else None,
-        "replan_time_max_s": replan_max,
-        "plan_kinds": list(walk.plan_kinds),
-        "map_known_fraction": float(np.mean(~np.isnan(heights))),
-    }
     folder = output_dir(args, world.name)
     with AtomicOutput(folder) as out:
         write_replay_npz(out.path("replay.npz"), walk.mjcf, walk, metrics)
@@ -64,11 +87,20 @@ def run_online(args: argparse.Namespace, prepared: Any) -> int:
         final.save_npz(out.path("map.npz"))
         write_terrain_ply(out.path("map.ply"), heights, tuple(final.origin), final.resolution,
                           HeightColors(np.unique(finite).astype(float)))
-    status = "goal reached" if walk.reached_goal else "goal missed"
+        write_map_sequence_npz(out.path("map_sequence.npz"), walk,
+                               (tuple(world.goal.center), float(world.goal.radius)),
+                               prepared.robot.foot_size)
+        draw_online_summary(out.path("online.png"), walk,
+                            rasterize(world, at=float(walk.time[-1])).heights, world,
+                            prepared.robot.foot_size)
+    q = walk.map_quality
+    status = "goal reached" if walk.reached_goal else f"goal missed ({walk.reason})"
     print(f"{world.name}: on-line ({mode}): {metrics['steps']} steps, {walk.replans} replans "
-          f"(max {replan_max:.3f} s), map "
-          f"{100 * metrics['map_known_fraction']:.0f}% known; {status} -> {folder}/")
+          f"(mean {metrics['replan_time_mean_s']:.3f} s, max {metrics['replan_time_max_s']:.3f}"
+          f" s, {walk.overruns} overruns, {metrics['standstill_replans']} standing still), "
+          f"map {100 * q.known_fraction:.0f}% known, {q.wrong} cells wrong; R1-R3 at landing "
+          f"{'ok' if walk.landings_ok else 'VIOLATED'}; {status} -> {folder}/")
     if not walk.reached_goal:
         raise SimulationError(f"{world.name}: the on-line walk ended without a support foot "
-                              f"in the goal after {walk.replans} replans")
+                              f"in the goal after {walk.replans} replans: {walk.reason}")
     return 0

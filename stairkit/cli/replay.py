@@ -61,10 +61,17 @@ def run(args: argparse.Namespace) -> int:
         if video.suffix.lower() != ".mp4":
             raise InputError(f"--video {video}: expected a file name ending in .mp4")
         start = time.perf_counter()
+        overlay = None
+        sequence = Path(args.replay).with_name("map_sequence.npz")
+        if sequence.is_file():  # an on-line walk: its growing map as a picture-in-picture
+            from stairkit.export.online_files import MapOverlay, read_map_sequence
+
+            overlay = MapOverlay(read_map_sequence(sequence), args.size[0] // 3,
+                                 args.size[1] // 2)
         with AtomicOutput(video.parent if str(video.parent) else Path(".")) as out:
             frames = render_video(out.path(video.name), replay, fps=args.fps,
                                   width=args.size[0], height=args.size[1], camera=args.camera,
-                                  max_seconds=args.seconds, fast=args.fast)
+                                  max_seconds=args.seconds, fast=args.fast, overlay=overlay)
         print(f"{video}: {frames} frames, {frames / args.fps:.1f} s of video "
               f"({replay.mode} replay, rendered in {time.perf_counter() - start:.1f} s)")
         return 0

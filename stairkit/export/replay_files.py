@@ -136,7 +136,8 @@ def write_trajectory_ply(path: Path | str, result: Any) -> None:
 
 def render_video(path: Path | str, replay: Replay, fps: int = 30, width: int = 640,
                  height: int = 360, camera: str | None = None, max_seconds: float | None = None,
-                 progress: Callable[[int, int], None] | None = None, fast: bool = False) -> int:
+                 progress: Callable[[int, int], None] | None = None, fast: bool = False,
+                 overlay: Callable[[float], np.ndarray] | None = None) -> int:
     """Render a replay offscreen and encode it as an H.264 MP4 with ``ffmpeg``.
 
     The default camera tracks the robot's base from behind and above.
@@ -152,6 +153,9 @@ def render_video(path: Path | str, replay: Replay, fps: int = 30, width: int = 6
         progress: Called as ``progress(frame, n_frames)``.
         fast: Skip shadows, reflections and the skybox (software GL renders several
             times faster).
+        overlay: Picture-in-picture: ``overlay(t)`` gives an RGB picture pasted into the
+            bottom-right corner of the frame at time ``t`` [s] (an on-line walk's map,
+            :class:`stairkit.export.online_files.MapOverlay`).
 
     Returns:
         The number of frames written.
@@ -193,8 +197,12 @@ def render_video(path: Path | str, replay: Replay, fps: int = 30, width: int = 6
         for i, k in enumerate(samples):
             data.qpos[:] = replay.qpos[k]
             mujoco.mj_forward(model, data)
-            proc.stdin.write(renderer.render(data, camera if camera is not None else tracking,
-                                             fast).tobytes())
+            image = renderer.render(data, camera if camera is not None else tracking, fast)
+            if overlay is not None:
+                from stairkit.export.online_files import MapOverlay
+
+                image = MapOverlay.paste(image, overlay(float(replay.time[k])))
+            proc.stdin.write(image.tobytes())
             if progress is not None:
                 progress(i + 1, n_frames)
         proc.stdin.close()

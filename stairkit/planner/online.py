@@ -30,6 +30,7 @@ import time
 from typing import Any
 
 import numpy as np
+from numba import njit
 
 from stairkit.errors import PlannerError
 from stairkit.maps.elevation import ElevationMap
@@ -53,6 +54,16 @@ from stairkit.robot.params import PlannerParams
 __all__ = ["OnlineParams", "Stance", "OnlinePlan", "OnlinePlanner", "PLAN_KINDS"]
 
 _CHUNK_FIRST = 32  # iterations of the first call of a budgeted expansion
+
+
+@njit(cache=True, nogil=True)
+def _expand_released(*args: Any) -> int:
+    """:func:`expand_online` with the interpreter lock released while it runs.
+
+    The on-line walk runs the planner in a worker thread while the simulation goes on
+    (:mod:`stairkit.sim.online_timing`).
+    """
+    return expand_online(*args)
 #: Time kept from the budget for the retrieval after the expansion [s].
 _RESERVE_S = 0.01
 
@@ -143,7 +154,7 @@ class OnlinePlanner:
 
     # -------------------------------------------------------------- invocation
     def replan(self, stance: Stance, budget: float | None, snapshot: Any,
-               iterations: int | None = None) -> OnlinePlan:
+               iterations: int | None = None, until_found: bool | None = None) -> OnlinePlan:
         """One invocation of the planner (Initializing, Updating, Expanding, retrieval).
 
         Args:
@@ -154,6 +165,9 @@ class OnlinePlanner:
                 planner's grid.
             iterations: Exact number of expansion iterations (deterministic; overrides
                 the budget).
+            until_found: Stop the expansion as soon as a goal or frontier vertex exists
+                (a search while standing still, §4.5); default: when ``budget`` and
+                ``iterations`` are both None. With a budget it bounds that search.
 
         Raises:
             PlannerError: If the snapshot's grid differs from the planner's.
@@ -177,8 +191,9 @@ class OnlinePlanner:
         reused, removed, previous = self._initialize(stance, maps, previous)
         tree = self.tree
         assert tree is not None
-        standstill = budget is None and iterations is None
-        limit = self.online.standstill_budget if standstill else budget
+        standstill = (budget is None and iterations is None) if until_found is None \
+            else until_found
+        limit = self.online.standstill_budget if budget is None else budget
         if limit is not None:
             limit -= min(_RESERVE_S, 0.05 * limit)  # retrieval after the expansion
         done = self._expand(maps, limit, iterations, standstill, start)
@@ -276,7 +291,7 @@ class OnlinePlanner:
                     and self._select(tree)[0] != "stance"):
                 break
             t0 = time.perf_counter()
-            ran = int(expand_online(
+            ran = int(_expand_released(
                 todo, *maps, p.origin[0], p.origin[1], p.resolution,
                 self.clearance, p.vector, self.online.known_ratio,
                 self.online.height_tolerance, p.prim_right, p.prim_left, self.rng, tree.swg,

@@ -30,6 +30,7 @@ __all__ = [
     "Event",
     "PlanExpect",
     "SimulateExpect",
+    "OnlineExpect",
     "Expect",
     "World",
     "apply_events",
@@ -292,11 +293,29 @@ class SimulateExpect:
 
 
 @dataclass(frozen=True)
+class OnlineExpect:
+    """On-line walk expectations (``simulate --online``, docs/online.md; None: not checked).
+
+    Attributes:
+        reaches_goal: Whether a support foot ends in the goal disc.
+        falls: Whether the robot falls (physics mode).
+        max_steps: Most executed steps.
+        stall: Whether the §4.5 fallback (no subgoal: stop, search standing still) occurs.
+    """
+
+    reaches_goal: bool | None = None
+    falls: bool | None = None
+    max_steps: int | None = None
+    stall: bool | None = None
+
+
+@dataclass(frozen=True)
 class Expect:
     """The ``expect`` block: each part None when absent."""
 
     plan: PlanExpect | None = None
     simulate: SimulateExpect | None = None
+    online: OnlineExpect | None = None
 
 
 @dataclass(frozen=True)

@@ -12,6 +12,7 @@ from stairkit.world.schema import (
     Expect,
     GoalSpec,
     MapSpec,
+    OnlineExpect,
     PlanExpect,
     PlannerOverrides,
     SimulateExpect,
@@ -193,12 +194,37 @@ def _simulate_expect(ck: Checker, path: KeyPath, value: Any) -> SimulateExpect |
     return SimulateExpect(reaches_goal=reaches, falls=falls)
 
 
+def _online_expect(ck: Checker, path: KeyPath, value: Any) -> OnlineExpect | None:
+    data = ck.mapping(path, value, {}, {"reaches_goal": "true or false",
+                                        "falls": "true or false",
+                                        "max_steps": "an integer >= 1",
+                                        "stall": "true or false"})
+    if data is None:
+        return None
+    errors_before = ck.count
+    flags = {key: ck.boolean(path + (key,), data[key]) if key in data else None
+             for key in ("reaches_goal", "falls", "stall")}
+    max_steps = None
+    if "max_steps" in data:
+        raw = data["max_steps"]
+        if isinstance(raw, bool) or not isinstance(raw, int) or raw < 1:
+            ck.error(path + ("max_steps",), f"expected an integer >= 1, got {raw!r}")
+        else:
+            max_steps = raw
+    if ck.count > errors_before:
+        return None
+    return OnlineExpect(max_steps=max_steps, **flags)
+
+
 def read_expect(ck: Checker, path: KeyPath, value: Any) -> Expect | None:
-    """Validate ``expect``: optional ``plan`` and ``simulate`` blocks."""
-    data = ck.mapping(path, value, {}, {"plan": "a mapping", "simulate": "a mapping"})
+    """Validate ``expect``: optional ``plan``, ``simulate`` and ``online`` blocks."""
+    data = ck.mapping(path, value, {}, {"plan": "a mapping", "simulate": "a mapping",
+                                        "online": "a mapping"})
     if data is None:
         return None
     plan = _plan_expect(ck, path + ("plan",), data["plan"]) if "plan" in data else None
     simulate = _simulate_expect(ck, path + ("simulate",), data["simulate"]) \
         if "simulate" in data else None
-    return Expect(plan=plan, simulate=simulate)
+    online = _online_expect(ck, path + ("online",), data["online"]) \
+        if "online" in data else None
+    return Expect(plan=plan, simulate=simulate, online=online)

@@ -1,4 +1,4 @@
-"""On-line walk of §4: depth camera, and whole walks on small worlds (kinematic mode)."""
+"""On-line walk of §4: depth camera noise, planning during the step, fallback, whole walks."""
 
 from __future__ import annotations
 
@@ -9,6 +9,7 @@ import mujoco
 import numpy as np
 import pytest
 
+from stairkit.cli.main import main
 from stairkit.cli.pipeline import prepare_world
 from stairkit.errors import InputError
 from stairkit.export.replay_files import read_replay_npz, write_replay_npz
@@ -18,7 +19,10 @@ from stairkit.planner.footsteps import FootstepPlan, Swing
 from stairkit.planner.swing import swing_points
 from stairkit.scene import build_scene
 from stairkit.sim.online import run_online_walk
+from stairkit.export.online_files import read_map_sequence
 from stairkit.sim.rgbd import CameraParams, DepthCamera, depth_to_points
+
+ROOT = Path(__file__).resolve().parents[2]
 
 DATA = Path(__file__).resolve().parents[1] / "data"
 ITERATIONS = 2000  # per planner invocation: deterministic walks
@@ -92,6 +96,8 @@ def test_walk_on_flat_ground_reaches_the_goal_with_feasible_steps(tmp_path: Path
     assert walk.reached_goal and walk.executed.n_steps >= 4
     assert walk.replans >= walk.executed.n_steps
     assert len(walk.replan_time_s) == walk.replans and walk.plan_kinds[0] == "frontier"
+    assert walk.landings_ok and len(walk.landings) == walk.executed.n_steps
+    assert walk.map_quality.wrong == 0 and walk.map_quality.known_fraction > 0.5
     report = check_plan(on_truth(walk.executed, prepared.emap), prepared.emap, robot.planner,
                         tuple(world.goal.center), world.goal.radius, robot.foot_size)
     assert report.ok, report.message
@@ -132,4 +138,74 @@ def test_walk_around_a_block_that_appears_in_front_of_the_robot() -> None:
 def test_unknown_mode_is_rejected() -> None:
     prepared = prepare_world(DATA / "flat_small.yaml")
     with pytest.raises(InputError, match="kinematic"):
-        run_online_walk(prepared, prepared.robot, mode="physics")
+        run_online_walk(prepared, prepared.robot, mode="acrobatic")
+
+
+def test_depth_noise_follows_the_range_dependent_model() -> None:
+    """The noise model's statistics: depth residuals / sigma(d) and point z / sigma_z ~ N(0, 1)."""
+    model, data, _ = scene_data("flat_small.yaml")
+    clean = DepthCamera(model, "head_camera", CameraParams(noise=None, backend="raycast",
+                                                           normal_min_z=0.0))
+    noisy = DepthCamera(model, "head_camera", CameraParams(backend="raycast", normal_min_z=0.0),
+                        seed=3)
+    truth = clean.depth(data)
+    residual = np.concatenate([(noisy.depth(data) - truth)[np.isfinite(truth)]
+                               / noisy.sigma(truth[np.isfinite(truth)]) for _ in range(3)])
+    assert residual.size > 50000
+    assert abs(residual.mean()) < 0.02 and 0.97 < residual.std() < 1.03
+    # Far pixels are noisier: sigma grows with (d - 0.4)^2.
+    far = truth > np.nanpercentile(truth, 90)
+    assert noisy.sigma(truth[far]).min() > noisy.sigma(truth[truth < np.nanpercentile(
+        truth, 10)]).max()
+    scan = noisy.scan(data)
+    z = scan.points[:, 2] / np.sqrt(scan.variances)  # the ground is at z = 0
+    assert 0.9 < z.std() < 1.1
+
+
+def test_planning_runs_during_the_step_and_time_does_not_stop() -> None:
+    prepared = prepare_world(DATA / "flat_small.yaml")
+    walk = run_online_walk(prepared, prepared.robot, iterations=ITERATIONS)
+    gait = prepared.robot.gait
+    step = gait.single_support + gait.double_support
+    walking = [i for i in walk.invocations[1:] if not i.standstill]
+    assert walking and walk.reached_goal
+    for inv in walking:
+        # Submitted at a step start, its plan taken one step later in simulated time.
+        assert inv.sim_collected - inv.sim_submitted == pytest.approx(step, abs=0.02)
+    # The simulation ticked while the planner thread was running.
+    assert sum(i.ticks_during for i in walking) > 0
+    # Invocations follow each other without gaps: one per step.
+    starts = np.array([i.sim_submitted for i in walking])
+    np.testing.assert_allclose(np.diff(starts), step, atol=0.02)
+
+
+def test_no_subgoal_fallback_stops_searches_standing_and_recovers() -> None:
+    prepared = prepare_world(DATA / "online_door.yaml")
+    walk = run_online_walk(prepared, prepared.robot, iterations=ITERATIONS, max_steps=60)
+    assert walk.stalled, walk.plan_kinds
+    assert walk.reached_goal, walk.reason
+    still = [i for i in walk.invocations if i.standstill]
+    # The robot stood still searching while the door was closed, and went on after.
+    assert min(i.sim_submitted for i in still) < 8.0
+    assert walk.executed.poses()[-1, 0] > 2.0
+    assert walk.landings_ok, [c.message for c in walk.landings if not c.ok]
+
+
+def test_online_cli_writes_valid_footsteps_and_the_map_sequence(tmp_path: Path) -> None:
+    jsonschema = pytest.importorskip("jsonschema")
+    import json
+
+    out = tmp_path / "run"
+    code = main(["simulate", str(DATA / "flat_small.yaml"), "--online", "--iterations",
+                 str(ITERATIONS), "-o", str(out)])
+    assert code == 0
+    document = json.loads((out / "footsteps.json").read_text())
+    schema = json.loads((ROOT / "docs" / "footsteps.schema.json").read_text())
+    jsonschema.validate(document, schema)
+    sequence = read_map_sequence(out / "map_sequence.npz")
+    assert len(sequence.time) == len(sequence.plans) >= 5
+    known = np.isfinite(sequence.heights).sum(axis=(1, 2))
+    assert known[-1] > known[0]  # the map grows
+    assert (out / "online.png").stat().st_size > 10000
+    replay = np.load(out / "replay.npz")
+    assert "metrics" in replay.files

@@ -1,0 +1,191 @@
+"""The simulated world of an on-line walk: scene, camera, mapper, clock and recordings.
+
+:class:`OnlineScene` is the MuJoCo scene of the world at a time with its head camera
+(rebuilt when a world event comes: the terrain boxes come from the rasterized map, not
+from patches). :class:`Walker` owns the scene, the mapper and the simulated clock: it
+tracks a step's reference with the gaze controller tick by tick (``kinematic`` mode: the
+robot's configuration is the controller's output), stands still, takes a depth image
+every ``camera.period`` and fuses it, applies the events whose time has come, and records
+the walk. Every tick is counted by the planner worker, so the ticks run while the
+planner thinks are known (:class:`~stairkit.sim.online_timing.PlannerWorker`).
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+import mujoco
+import numpy as np
+import pinocchio as pin
+
+from stairkit.control.controller import ControllerOptions
+from stairkit.control.reference import SUPPORT_DOUBLE, WalkReference
+from stairkit.errors import SceneError
+from stairkit.maps.mapping import ElevationMapper, MappingParams
+from stairkit.maps.rasterize import rasterize
+from stairkit.robot.joint_map import JointMap
+from stairkit.robot.model import apply_physics_options, load_robot_model
+from stairkit.scene import build_scene
+from stairkit.scene.start import StanceFeet
+from stairkit.sim.gaze import GazeController
+from stairkit.sim.online_timing import PlannerWorker
+from stairkit.sim.rgbd import CameraParams, DepthCamera
+
+__all__ = ["OnlineScene", "Walker"]
+
+
+class OnlineScene:
+    """MuJoCo scene of the world at a time, with its camera (rebuilt on events)."""
+
+    def __init__(self, world: Any, robot: Any, rmodel: Any, at: float,
+                 camera: CameraParams, seed: int) -> None:
+        self.truth = rasterize(world, at=at)
+        grid: Any = self.truth  # build_scene's HeightGrid protocol wants settable fields
+        scene = build_scene(grid, robot, world.start, name=world.name)
+        if scene.feet is None or scene.start_qpos is None:
+            raise SceneError(f"scene {world.name!r}: no robot at a start stance")
+        spec = mujoco.MjSpec.from_string(scene.xml)
+        apply_physics_options(spec, rmodel.control)
+        self.model = spec.compile()
+        self.xml = spec.to_xml()
+        self.data = mujoco.MjData(self.model)
+        self.start_qpos = np.asarray(scene.start_qpos)
+        self.feet: StanceFeet = scene.feet
+        self.floor_z = scene.floor_z
+        self.jmap = JointMap.build(self.model, rmodel)
+        self.camera = DepthCamera(self.model, robot.camera_frame, camera, seed)
+
+    def pose(self, q_pin: np.ndarray) -> None:
+        """Put the robot at the Pinocchio configuration ``q_pin`` (kinematics, cameras)."""
+        self.jmap.to_mujoco(q_pin, self.data.qpos)
+        mujoco.mj_kinematics(self.model, self.data)
+        mujoco.mj_camlight(self.model, self.data)
+
+
+class Walker:
+    """Mutable walk state: scene (rebuilt on events), mapper, clock, recordings."""
+
+    def __init__(self, world: Any, robot: Any, section: dict[str, Any], seed: int) -> None:
+        self.world, self.robot, self.seed = world, robot, seed
+        self.rmodel = load_robot_model(robot)
+        self.camera = CameraParams.from_sections(section.get("camera", {}),
+                                                 section.get("mapping", {}))
+        self.period = float(section.get("camera", {}).get("period", 0.25))
+        self.scene = OnlineScene(world, robot, self.rmodel, 0.0, self.camera, seed)
+        self.mjcf = self.scene.xml
+        truth = self.scene.truth
+        self.mapper = ElevationMapper(
+            tuple(truth.origin), truth.shape, truth.resolution,
+            MappingParams.from_section(section.get("mapping", {}), self.scene.floor_z + 1.0))
+        feet = self.scene.feet
+        self.mapper.seed(truth, np.array([feet.left[:2], feet.right[:2]]),
+                         float(section.get("known_radius", 0.6)))
+        self.scene.data.qpos[:] = self.scene.start_qpos
+        self.q = self.scene.jmap.from_mujoco(self.scene.data.qpos, self.rmodel.model.nq)
+        self.scene.pose(self.q)
+        self.events = sorted(float(e.at) for e in world.events)
+        self.t = 0.0
+        self.next_shot = 0.0
+        self.rec: dict[str, list[np.ndarray]] = {k: [] for k in ("qpos", "com", "com_ref",
+                                                                  "zmp", "soles")}
+        self._pdata = self.rmodel.model.createData()
+        self.worker: PlannerWorker | None = None
+        self.last: WalkReference | None = None
+        self.look()
+
+    @property
+    def truth(self) -> Any:
+        """The true elevation map of the world now (events applied)."""
+        return self.scene.truth
+
+    def look(self) -> None:
+        """Fuse one depth image of the current scene into the map."""
+        self.mapper.integrate_scan(self.scene.camera.scan(self.scene.data))
+
+    def _tick(self, dt: float, com: np.ndarray, zmp: np.ndarray) -> None:
+        while self.events and self.events[0] <= self.t:
+            self.scene = OnlineScene(self.world, self.robot, self.rmodel,
+                                     self.events.pop(0), self.camera, self.seed)
+        self.scene.pose(self.q)
+        if self.t >= self.next_shot - 1e-9:
+            self.look()
+            self.next_shot += self.period
+        self.rec["qpos"].append(self.scene.data.qpos.copy())
+        self.rec["com_ref"].append(np.asarray(com, dtype=np.float64))
+        self.rec["zmp"].append(np.asarray(zmp, dtype=np.float64))
+        self.rec["com"].append(pin.centerOfMass(self.rmodel.model, self._pdata, self.q).copy())
+        pin.framesForwardKinematics(self.rmodel.model, self._pdata, self.q)
+        soles = np.empty((2, 4))
+        for i, frame in enumerate((self.rmodel.left_sole, self.rmodel.right_sole)):
+            placement = self._pdata.oMf[frame]
+            soles[i, :3] = placement.translation
+            soles[i, 3] = np.arctan2(placement.rotation[1, 0], placement.rotation[0, 0])
+        self.rec["soles"].append(soles)
+        self.t += dt
+        if self.worker is not None:
+            self.worker.tick()
+
+    def walk(self, reference: WalkReference, target: np.ndarray) -> None:
+        """Track ``reference`` with the gaze on ``target``, tick by tick."""
+        ctl = GazeController(self.rmodel, reference, self.q,
+                             ControllerOptions.from_control(self.rmodel.control, feedback=False))
+        ctl.target = target
+        self.last = reference
+        for k in range(len(reference)):
+            self.q = ctl.step(k).copy()
+            self._tick(reference.period, reference.com[k], reference.zmp[k])
+
+    def standing(self, ticks: int) -> WalkReference | None:
+        """``ticks`` of double support on the last sample walked (None before any)."""
+        last = self.last
+        if last is None:
+            return None
+
+        def repeat(a: np.ndarray) -> np.ndarray:
+            return np.repeat(a[-1:], ticks, axis=0)
+
+        return WalkReference(
+            time=np.arange(ticks) * last.period, com=repeat(last.com),
+            com_vel=np.zeros((ticks, 3)), zmp=repeat(last.zmp), left=repeat(last.left),
+            right=repeat(last.right), support=np.full(ticks, SUPPORT_DOUBLE, dtype=np.int8),
+            step=repeat(last.step), swings=last.swings)
+
+    def hold(self, duration: float, target: np.ndarray | None = None) -> None:
+        """Stand still for ``duration`` [s], looking at ``target`` (world, [m]) if given."""
+        ticks = max(2, round(duration / self.rmodel.control.control_period))
+        reference = self.standing(ticks) if target is not None else None
+        if reference is None:
+            for _ in range(ticks):
+                self._stand_tick()
+            return
+        self.walk(reference, target)
+
+    def hold_while(self, worker: PlannerWorker, duration: float, deterministic: bool,
+                   target: np.ndarray | None = None) -> None:
+        """Stand still for ``duration`` [s], and on while ``worker`` is busy.
+
+        Args:
+            worker: The planner worker.
+            duration: Shortest standing time [s].
+            deterministic: Stand exactly ``duration`` (``--iterations`` runs: the caller
+                then waits for the planner, so the walk does not depend on its speed);
+                otherwise stand on in real time (the simulated clock kept at the wall
+                clock) until the planner is done, as a robot standing while it searches.
+            target: Where the camera looks meanwhile (world, [m]); None: it stays still.
+        """
+        if deterministic:
+            self.hold(duration, target)
+            return
+        start_t, clock = self.t, time.perf_counter()
+        while self.t - start_t < duration - 1e-9 or worker.busy:
+            ahead = (self.t - start_t) - (time.perf_counter() - clock)
+            if ahead > 0:
+                time.sleep(min(ahead, 0.02))
+                continue
+            self.hold(self.rmodel.control.control_period * 10, target)
+
+    def _stand_tick(self) -> None:
+        com = self.rec["com_ref"][-1] if self.rec["com_ref"] else np.full(3, np.nan)
+        zmp = self.rec["zmp"][-1] if self.rec["zmp"] else np.full(3, np.nan)
+        self._tick(self.rmodel.control.control_period, com, zmp)
