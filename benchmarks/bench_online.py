@@ -13,6 +13,7 @@ their ratio (real-time factor).
 Usage:
     python benchmarks/bench_online.py                       # worlds/online/*.yaml
     python benchmarks/bench_online.py tests/data/online_block.yaml --budget 1.0
+    python benchmarks/bench_online.py --mode kinematic --out benchmarks/results/x.json
 Prints a table and writes benchmarks/results/bench_online.json.
 """
 
@@ -35,11 +36,12 @@ DEFAULT_WORLDS = sorted((ROOT / "worlds" / "online").glob("*.yaml"))
 PAPER_STEPS = {"corridor_online": 54, "maze_dynamic": 106, "maze_stall": 103}
 
 
-def bench(path: Path, budget: float | None, seed: int, max_steps: int) -> dict[str, object]:
+def bench(path: Path, budget: float | None, seed: int, max_steps: int,
+          mode: str) -> dict[str, object]:
     """One on-line walk of ``path``: its numbers."""
     prepared = prepare_world(path)
     clock = time.perf_counter()
-    walk = run_online_walk(prepared, prepared.robot, budget=budget, seed=seed,
+    walk = run_online_walk(prepared, prepared.robot, mode=mode, budget=budget, seed=seed,
                            max_steps=max_steps)
     wall = time.perf_counter() - clock
     row = online_metrics(walk)
@@ -56,8 +58,11 @@ def main() -> None:
     parser.add_argument("--budget", type=float, default=None, help="[s] per replan")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--max-steps", type=int, default=200)
+    parser.add_argument("--mode", choices=("physics", "kinematic"), default="physics")
+    parser.add_argument("--out", type=Path, default=RESULTS, help="JSON results file")
     args = parser.parse_args()
-    rows = [bench(path, args.budget, args.seed, args.max_steps) for path in args.worlds]
+    rows = [bench(path, args.budget, args.seed, args.max_steps, args.mode)
+            for path in args.worlds]
     header = (f"{'world':<17}{'goal':>6}{'steps':>7}{'paper':>7}{'replans':>9}{'mean s':>8}"
               f"{'max s':>7}{'over':>6}{'still':>6}{'R1-R3 x':>8}{'known':>7}{'wrong':>7}"
               f"{'sim s':>7}{'wall s':>8}{'rtf':>6}")
@@ -71,13 +76,13 @@ def main() -> None:
               f"{r['wall_s']:>8.1f}{r['real_time_factor']:>6.2f}")
         if not r["reached_goal"]:
             print(f"  {r['world']}: {r['reason']}")
-    RESULTS.parent.mkdir(parents=True, exist_ok=True)
-    RESULTS.write_text(json.dumps({
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps({
         "machine": platform.platform(), "python": platform.python_version(),
-        "budget_s": args.budget, "seed": args.seed, "rows": rows,
-        "note": "kinematic mode; raycast camera unless MUJOCO_GL set; shared machine",
-    }, indent=2) + "\n")
-    print(f"wrote {RESULTS.relative_to(ROOT)}")
+        "mode": args.mode, "budget_s": args.budget, "seed": args.seed, "rows": rows,
+        "note": "raycast camera unless MUJOCO_GL set; shared machine",
+    }, indent=2, default=str) + "\n")
+    print(f"wrote {args.out}")
 
 
 if __name__ == "__main__":

@@ -44,6 +44,7 @@ def online_metrics(walk: Any) -> dict[str, Any]:
         "landing_height_error_max_m": max((c.height_error for c in walk.landings),
                                           default=0.0),
         "sim_time_s": float(walk.time[-1]) if len(walk.time) else 0.0,
+        "fall": walk.fall,
     }
 
 
@@ -51,7 +52,7 @@ def run_online(args: argparse.Namespace, prepared: Any) -> int:
     """Walk ``prepared`` on-line and write its files; return the exit code.
 
     Raises:
-        InputError: On options the on-line walk does not take (physics mode, --footsteps).
+        InputError: On options the on-line walk does not take (--footsteps).
         SimulationError: If the walk ends without a support foot in the goal (exit 3).
     """
     import numpy as np

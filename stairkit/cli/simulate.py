@@ -32,9 +32,10 @@ Exit 3 if no plan is found, the robot falls (time and cause named; the files of 
 up to the fall are written) or it ends without a support foot in the goal.
 Details: docs/simulation.md. Watch the result with `stairkit replay DIR/replay.npz`.
 
-With --online (paper §4, kinematic mode) the robot knows only the ground around its feet:
-its head depth camera builds the map, the sensor-based planner replans every step, world
-events move obstacles; it also writes footsteps.json (executed), map.npz and map.ply.
+With --online (paper §4; physics by default) the robot knows only the ground around its
+feet: its head depth camera builds the map, the sensor-based planner replans during every
+step, world events move obstacles; it also writes footsteps.json (executed), map.npz,
+map.ply, map_sequence.npz (the map at each replan) and online.png.
 Details: docs/online.md.
 
 example:
@@ -55,10 +56,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
                         help="footsteps.json to walk instead of planning")
     parser.add_argument("--mode", choices=("physics", "kinematic"), default=None,
                         help="physics: MuJoCo simulation; kinematic: controller only "
-                        "(default: physics; kinematic with --online)")
+                        "(default: physics)")
     parser.add_argument("--online", action="store_true",
                         help="the on-line case of §4: map with the head depth camera and "
-                        "replan every step (kinematic mode; docs/online.md)")
+                        "replan during every step (docs/online.md)")
     parser.add_argument("--base-noise", type=float, default=0.0, metavar="STD",
                         help="noise on the measured base pose (localization error) [m, rad]")
     parser.add_argument("--mpc-loop", choices=("open", "closed"), default="open",

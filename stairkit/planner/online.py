@@ -65,7 +65,7 @@ def _expand_released(*args: Any) -> int:
     """
     return expand_online(*args)
 #: Time kept from the budget for the retrieval after the expansion [s].
-_RESERVE_S = 0.01
+_RESERVE_S = 0.05
 
 
 def _zeta(tree: TreeArrays, stance: Stance, k_gamma: float) -> np.ndarray:

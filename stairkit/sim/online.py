@@ -24,7 +24,10 @@ budget, stopping as soon as a subgoal exists, on a fresh map every slice of one 
 to ``standstill_budget`` seconds in all. Every executed footstep is checked against R1-R3
 on the true map at its landing time (:mod:`~stairkit.sim.online_checks`).
 
-Mode ``kinematic``: the robot's configuration is the controller's output
+Mode ``physics`` (default): the robot is simulated by MuJoCo under the off-line walk's
+controller, driven through :class:`~stairkit.sim.simulator.WalkSimulator`
+(:class:`~stairkit.sim.online_physics.SimWalker`); a fall ends the walk. Mode
+``kinematic``: the robot's configuration is the controller's output
 (:class:`~stairkit.sim.online_scene.Walker`).
 """
 
@@ -42,12 +45,15 @@ from stairkit.planner.online import OnlineParams, OnlinePlan, OnlinePlanner, Sta
 from stairkit.planner.outcome import build_plan
 from stairkit.sim.online_checks import LandingCheck, check_landing
 from stairkit.sim.online_gait import bare_stance, gait_plan, reference, stance_after, step_gait
+from stairkit.sim.online_physics import SimWalker
 from stairkit.sim.online_scene import Walker
 from stairkit.sim.online_timing import Invocation, PlannerWorker
+from stairkit.sim.options import WalkFall
 
 __all__ = ["ONLINE_MODES", "MapFrame", "OnlineWalk", "run_online_walk"]
 
-ONLINE_MODES = ("kinematic",)
+#: Modes of the on-line walk, the default first.
+ONLINE_MODES = ("physics", "kinematic")
 
 
 @dataclass(frozen=True)
@@ -81,7 +87,8 @@ class OnlineWalk:
         final_map: The reconstructed map at the end.
         map_quality: The final map against the true map at the end (events applied).
         mjcf: Scene XML at the start (replay.npz).
-        mode: ``kinematic``.
+        mode: ``physics`` or ``kinematic``.
+        fall: The fall that ended the walk (physics mode), or None.
         time: (T,) sample times [s]; qpos (T, nq) MuJoCo configurations.
         com: (T, 3) CoM of the robot's configuration [m].
         zmp: (T, 3) ZMP (the IS-MPC one: kinematic mode) [m].
@@ -117,6 +124,7 @@ class OnlineWalk:
     force: np.ndarray
     landing_errors: np.ndarray
     gait_stops: int = 0
+    fall: str | None = None
 
     @property
     def replans(self) -> int:
@@ -158,7 +166,7 @@ class OnlineWalk:
 class _Run:
     """Mutable state of the walk loop."""
 
-    walker: Walker
+    walker: Walker | SimWalker
     planner: OnlinePlanner
     worker: PlannerWorker
     budget: float
@@ -166,6 +174,7 @@ class _Run:
     step_s: float
     invocations: list[Invocation] = field(default_factory=list)
     frames: list[MapFrame] = field(default_factory=list)
+    gait_stops: int = 0
 
     def start(self, stance: Stance, budget: float | None, standstill: bool = False) -> None:
         """Submit one invocation on the map of now (the budget is moot with iterations)."""
@@ -208,7 +217,7 @@ def run_online_walk(prepared: Any, robot: Any, mode: str = "kinematic",
     Args:
         prepared: Loaded world (``world``; its map, events and goal are used).
         robot: The robot.
-        mode: ``kinematic``.
+        mode: ``physics`` (MuJoCo) or ``kinematic``.
         budget: Planner budget per step [s] (default T_ss + T_ds).
         iterations: Expansion iterations per invocation instead (deterministic walks).
         seed: Seed of the planner and of the camera noise.
@@ -225,32 +234,59 @@ def run_online_walk(prepared: Any, robot: Any, mode: str = "kinematic",
     timing = (robot.gait.single_support, robot.gait.double_support)
     step_s = float(sum(timing))
     budget = step_s if budget is None else float(budget)
-    walker = Walker(world, robot, section, seed)
-    truth, feet = walker.scene.truth, walker.scene.feet
+    walker: Walker | SimWalker = (SimWalker(world, robot, section, seed) if mode == "physics"
+                                  else Walker(world, robot, section, seed))
+    truth, feet = walker.truth, walker.feet
     planner = OnlinePlanner(robot.planner, online, robot.foot_size, tuple(truth.origin),
                             truth.shape, truth.resolution, tuple(world.goal.center),
                             float(world.goal.radius), seed=seed)
     worker = PlannerWorker(planner)
     walker.worker = worker
     run = _Run(walker, planner, worker, budget, iterations, step_s)
-    support = 0 if feet.support == "left" else 1
-    poses = {0: np.array(feet.left), 1: np.array(feet.right)}
+    support = 0 if world.start.support == "left" else 1
+    poses = {0: feet[0].copy(), 1: feet[1].copy()}
     stance = Stance(poses[1 - support], poses[support], support)
     walked, apexes, landing, checks = [stance.swing, stance.support], [], [], []
     goal = (np.asarray(world.goal.center, dtype=np.float64), float(world.goal.radius))
     # The initial off-line phase: the first plan, the robot standing (§4.1).
     run.start(stance, budget)
     plan = run.finish()
+    reached, reason, fall = False, "", None
+    try:
+        reached, reason = _loop(run, online, goal, timing, robot, max_steps, stance, plan,
+                                walked, apexes, landing, checks)
+    except WalkFall as exc:
+        fall, reason = str(exc), f"fell: {exc}"
+    if worker.busy:
+        worker.collect(walker.t)
+    if not reached:
+        closest = min(float(np.hypot(*(w[:2] - goal[0]))) for w in walked)
+        reason += f"; closest support footstep {closest:.2f} m from the goal centre"
+    return _result(world, robot, run, walked, support, apexes, timing, reached, reason,
+                   checks, landing, 0, mode, budget, seed, fall)
+
+
+def _loop(run: _Run, online: OnlineParams, goal: tuple[np.ndarray, float],
+          timing: tuple[float, float], robot: Any, max_steps: int, stance: Stance,
+          plan: OnlinePlan, walked: list[np.ndarray], apexes: list[float],
+          landing: list[float], checks: list[LandingCheck]) -> tuple[bool, str]:
+    """The walk loop (fills ``walked``, ``apexes``, ``landing``, ``checks``).
+
+    Returns:
+        (goal reached, why the walk ended).
+    """
+    walker, planner = run.walker, run.planner
+    budget = run.budget
     following: OnlinePlan | None = None
-    state, at_rest, gait_stops, standing_s = None, True, 0, 0.0
-    reached, reason = False, f"{max_steps} steps walked without reaching the goal"
+    state, at_rest, standing_s = None, True, 0.0
+    reason = f"{max_steps} steps walked without reaching the goal"
     while len(apexes) < max_steps:
         if plan.n_steps == 0:
             standstill = planner.fallbacks >= online.fallback_repeats
             if standstill and standing_s >= online.standstill_budget:
-                reason = (f"no subgoal: searched standing still for {standing_s:.0f} s; the "
-                          "known map has neither a goal nor a frontier stance in reach")
-                break
+                return False, (f"no subgoal: searched standing still for {standing_s:.0f} s; "
+                               "the known map has neither a goal nor a frontier stance in "
+                               "reach")
             t0 = walker.t
             # No subgoal to look at: the camera looks towards the goal meanwhile.
             look = np.array([goal[0][0], goal[0][1], stance.support[2]])
@@ -277,13 +313,14 @@ def run_online_walk(prepared: Any, robot: Any, mode: str = "kinematic",
             if stopping:
                 raise
             # IS-MPC cannot realize the preview: walk this step and stop on it.
-            stopping, gait_stops = True, gait_stops + 1
+            stopping = True
+            run.gait_stops += 1
             step = step_gait(gait_plan(planner, plan, bare_stance(plan), timing), robot,
                              at_rest, state, stopping)
         fplan, mpc, k0, k1, states, state = step
         walker.walk(reference(mpc, fplan, range(k0, k1), states, mpc.schedule.delta),
                     plan.subgoal[:3])
-        landed = walker.rec["soles"][-1][plan.first_foot]
+        landed = walker.soles[plan.first_foot]
         landing.append(float(np.linalg.norm(landed[:3] - plan.poses[2, :3])))
         checks.append(check_landing(planner.problem, walker.truth, plan.poses[:3],
                                     plan.first_foot, float(plan.apexes[0]), len(walked),
@@ -294,23 +331,17 @@ def run_online_walk(prepared: Any, robot: Any, mode: str = "kinematic",
         stance, plan, at_rest = next_stance, following, stopping
         following = None if stopping else after
         if _in_goal(stance.support, goal):
-            reached, reason = True, "goal reached"
-            break
-    if worker.busy:
-        worker.collect(walker.t)
-    if not reached:
-        closest = min(float(np.hypot(*(w[:2] - goal[0]))) for w in walked)
-        reason += f"; closest support footstep {closest:.2f} m from the goal centre"
-    return _result(world, robot, run, walked, support, apexes, timing, reached, reason,
-                   checks, landing, gait_stops, mode, budget, seed)
+            return True, "goal reached"
+    return False, reason
 
 
 def _result(world: Any, robot: Any, run: _Run, walked: list[np.ndarray], support: int,
             apexes: list[float], timing: tuple[float, float], reached: bool, reason: str,
             checks: list[LandingCheck], landing: list[float], gait_stops: int, mode: str,
-            budget: float, seed: int) -> OnlineWalk:
+            budget: float, seed: int, fall: str | None) -> OnlineWalk:
     """Assemble the :class:`OnlineWalk` of a finished loop."""
     planner, walker, invs = run.planner, run.walker, run.invocations
+    gait_stops = run.gait_stops
     meta = {"world": world.name, "world_sha256": world.sha256, "robot": robot.name,
             "planner": {"name": "online", "criterion": planner.problem.criterion,
                         "budget_s": budget, "seed": seed}}
@@ -320,14 +351,13 @@ def _result(world: Any, robot: Any, run: _Run, walked: list[np.ndarray], support
               "time_s": float(sum(i.wall_s for i in invs)), "replans": len(invs),
               "gait_stops": gait_stops, "reason": reason}
     executed = build_plan(planner.problem, walked, 1 - support, apexes, timing, meta, result)
-    rec = {k: np.array(v) for k, v in walker.rec.items()}
-    n = len(rec["qpos"])
+    rec = walker.recording()
     final = walker.mapper.snapshot()
     return OnlineWalk(
         executed=executed, reached_goal=reached, reason=reason, invocations=tuple(invs),
         landings=tuple(checks), frames=tuple(run.frames), final_map=final,
         map_quality=map_quality(final.heights, walker.truth.heights), mjcf=walker.mjcf,
-        mode=mode, time=np.arange(n) * walker.rmodel.control.control_period,
-        qpos=rec["qpos"], com=rec["com"], zmp=rec["zmp"], com_ref=rec["com_ref"],
-        zmp_ref=rec["zmp"].copy(), soles=rec["soles"], force=np.zeros((n, 3)),
-        landing_errors=np.array(landing), gait_stops=gait_stops)
+        mode=mode, time=rec["time"], qpos=rec["qpos"], com=rec["com"], zmp=rec["zmp"],
+        com_ref=rec["com_ref"], zmp_ref=rec["zmp_ref"], soles=rec["soles"],
+        force=rec["force"], landing_errors=np.array(landing), gait_stops=gait_stops,
+        fall=fall)

@@ -99,6 +99,24 @@ class Walker:
         """The true elevation map of the world now (events applied)."""
         return self.scene.truth
 
+    @property
+    def feet(self) -> np.ndarray:
+        """(2, 4) left and right start soles (x, y, z, yaw) [m, rad]."""
+        return np.array([self.scene.feet.left, self.scene.feet.right], dtype=np.float64)
+
+    @property
+    def soles(self) -> np.ndarray:
+        """(2, 4) left and right soles now (x, y, z, yaw) [m, rad]."""
+        return self.rec["soles"][-1]
+
+    def recording(self) -> dict[str, np.ndarray]:
+        """The walk so far: time, qpos, com, zmp, com_ref, zmp_ref, soles, force."""
+        rec = {k: np.array(v) for k, v in self.rec.items()}
+        n = len(rec["qpos"])
+        rec.update(time=np.arange(n) * self.rmodel.control.control_period,
+                   zmp_ref=rec["zmp"].copy(), force=np.zeros((n, 3)))
+        return rec
+
     def look(self) -> None:
         """Fuse one depth image of the current scene into the map."""
         self.mapper.integrate_scan(self.scene.camera.scan(self.scene.data))

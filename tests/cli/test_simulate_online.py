@@ -16,12 +16,13 @@ DATA = Path(__file__).resolve().parents[1] / "data"
 
 def test_online_walk_writes_its_files(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
     out = tmp_path / "out"
-    code = main(["simulate", str(DATA / "flat_small.yaml"), "--online", "--iterations", "1500",
-                 "-o", str(out)])
+    code = main(["simulate", str(DATA / "flat_small.yaml"), "--online", "--mode", "kinematic",
+                 "--iterations", "1500", "-o", str(out)])
     assert code == 0, capsys.readouterr().err
     assert "goal reached" in capsys.readouterr().out
     assert {p.name for p in out.iterdir()} == {"replay.npz", "trajectory.ply", "footsteps.json",
-                                               "map.npz", "map.ply"}
+                                               "map.npz", "map.ply", "map_sequence.npz",
+                                               "online.png"}
     plan = load_plan(out / "footsteps.json")
     assert plan.n_steps >= 3
     final = ElevationMap.load_npz(out / "map.npz")
@@ -30,11 +31,8 @@ def test_online_walk_writes_its_files(tmp_path: Path, capsys: pytest.CaptureFixt
         assert str(replay["mode"]) == "kinematic"
 
 
-def test_online_physics_and_footsteps_are_rejected(tmp_path: Path,
-                                                   capsys: pytest.CaptureFixture) -> None:
+def test_online_footsteps_are_rejected(tmp_path: Path) -> None:
     world = str(DATA / "flat_small.yaml")
-    assert main(["simulate", world, "--online", "--mode", "physics", "-o", str(tmp_path)]) == 2
-    assert "kinematic" in capsys.readouterr().err
     assert main(["simulate", world, "--online", "--footsteps", "x.json",
                  "-o", str(tmp_path)]) == 2
     assert not any(tmp_path.iterdir())

@@ -12,6 +12,7 @@ import pytest
 from stairkit.cli.main import main
 from stairkit.cli.pipeline import prepare_world
 from stairkit.errors import InputError
+from stairkit.export.online_files import read_map_sequence
 from stairkit.export.replay_files import read_replay_npz, write_replay_npz
 from stairkit.maps import rasterize
 from stairkit.planner.checker import check_plan
@@ -19,7 +20,6 @@ from stairkit.planner.footsteps import FootstepPlan, Swing
 from stairkit.planner.swing import swing_points
 from stairkit.scene import build_scene
 from stairkit.sim.online import run_online_walk
-from stairkit.export.online_files import read_map_sequence
 from stairkit.sim.rgbd import CameraParams, DepthCamera, depth_to_points
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -91,7 +91,7 @@ def test_renderer_and_raycast_give_the_same_depth() -> None:
 
 def test_walk_on_flat_ground_reaches_the_goal_with_feasible_steps(tmp_path: Path) -> None:
     prepared = prepare_world(DATA / "flat_small.yaml")
-    walk = run_online_walk(prepared, prepared.robot, iterations=ITERATIONS)
+    walk = run_online_walk(prepared, prepared.robot, mode="kinematic", iterations=ITERATIONS)
     world, robot = prepared.world, prepared.robot
     assert walk.reached_goal and walk.executed.n_steps >= 4
     assert walk.replans >= walk.executed.n_steps
@@ -117,7 +117,7 @@ def test_walk_on_flat_ground_reaches_the_goal_with_feasible_steps(tmp_path: Path
 
 def test_walk_around_a_block_that_appears_in_front_of_the_robot() -> None:
     prepared = prepare_world(DATA / "online_block.yaml")
-    walk = run_online_walk(prepared, prepared.robot, iterations=ITERATIONS)
+    walk = run_online_walk(prepared, prepared.robot, mode="kinematic", iterations=ITERATIONS)
     world, robot = prepared.world, prepared.robot
     assert walk.reached_goal
     after = rasterize(world, at=1e9)
@@ -164,7 +164,7 @@ def test_depth_noise_follows_the_range_dependent_model() -> None:
 
 def test_planning_runs_during_the_step_and_time_does_not_stop() -> None:
     prepared = prepare_world(DATA / "flat_small.yaml")
-    walk = run_online_walk(prepared, prepared.robot, iterations=ITERATIONS)
+    walk = run_online_walk(prepared, prepared.robot, mode="kinematic", iterations=ITERATIONS)
     gait = prepared.robot.gait
     step = gait.single_support + gait.double_support
     walking = [i for i in walk.invocations[1:] if not i.standstill]
@@ -181,7 +181,8 @@ def test_planning_runs_during_the_step_and_time_does_not_stop() -> None:
 
 def test_no_subgoal_fallback_stops_searches_standing_and_recovers() -> None:
     prepared = prepare_world(DATA / "online_door.yaml")
-    walk = run_online_walk(prepared, prepared.robot, iterations=ITERATIONS, max_steps=60)
+    walk = run_online_walk(prepared, prepared.robot, mode="kinematic", iterations=ITERATIONS,
+                           max_steps=60)
     assert walk.stalled, walk.plan_kinds
     assert walk.reached_goal, walk.reason
     still = [i for i in walk.invocations if i.standstill]
@@ -196,7 +197,8 @@ def test_online_cli_writes_valid_footsteps_and_the_map_sequence(tmp_path: Path) 
     import json
 
     out = tmp_path / "run"
-    code = main(["simulate", str(DATA / "flat_small.yaml"), "--online", "--iterations",
+    code = main(["simulate", str(DATA / "flat_small.yaml"), "--online", "--mode", "kinematic",
+                 "--iterations",
                  str(ITERATIONS), "-o", str(out)])
     assert code == 0
     document = json.loads((out / "footsteps.json").read_text())
@@ -209,3 +211,15 @@ def test_online_cli_writes_valid_footsteps_and_the_map_sequence(tmp_path: Path) 
     assert (out / "online.png").stat().st_size > 10000
     replay = np.load(out / "replay.npz")
     assert "metrics" in replay.files
+
+
+def test_physics_walk_with_an_event_reaches_the_goal_without_a_fall() -> None:
+    """A short on-line walk in MuJoCo physics: the block appears at t = 2 s."""
+    prepared = prepare_world(DATA / "online_block.yaml")
+    walk = run_online_walk(prepared, prepared.robot, mode="physics", iterations=ITERATIONS)
+    assert walk.mode == "physics" and walk.fall is None, walk.reason
+    assert walk.reached_goal, walk.reason
+    assert walk.landings_ok, [c.message for c in walk.landings if not c.ok]
+    # The simulated robot's soles landed near their footsteps (servoed, not exact).
+    assert walk.landing_errors.max() < 0.05
+    assert np.abs(walk.executed.poses()[:, 1]).max() > 0.6  # it went around the block
