@@ -36,7 +36,7 @@ def main() -> None:
     for row, name in enumerate(WORLDS):
         prepared = prepare_world(ROOT / "tests" / "data" / name)
         world, robot = prepared.world, prepared.robot
-        walk = run_online_walk(prepared, robot)
+        walk = run_online_walk(prepared, robot, mode="kinematic")
         truth = rasterize(world, at=float("inf"))
         x0, y0, x1, y1 = truth.extent
         top = float(np.nanmax(np.where(np.isfinite(truth.heights), truth.heights, np.nan)))

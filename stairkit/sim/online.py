@@ -205,6 +205,18 @@ class _Run:
         return self.finish()
 
 
+#: Distance towards the goal of the ground the camera looks at while standing [m].
+LOOK_AHEAD = 1.0
+
+
+def _look_ahead(support: np.ndarray, goal: np.ndarray) -> np.ndarray:
+    """The ground point ``LOOK_AHEAD`` from ``support`` towards ``goal`` (world, [m])."""
+    way = np.asarray(goal[:2], dtype=np.float64) - support[:2]
+    length = float(np.hypot(*way))
+    ahead = support[:2] + way * min(1.0, LOOK_AHEAD / length) if length > 1e-9 else support[:2]
+    return np.array([ahead[0], ahead[1], support[2]])
+
+
 def _in_goal(pose: np.ndarray, goal: tuple[np.ndarray, float]) -> bool:
     return bool(np.hypot(*(pose[:2] - goal[0])) <= goal[1])
 
@@ -288,8 +300,9 @@ def _loop(run: _Run, online: OnlineParams, goal: tuple[np.ndarray, float],
                                "the known map has neither a goal nor a frontier stance in "
                                "reach")
             t0 = walker.t
-            # No subgoal to look at: the camera looks towards the goal meanwhile.
-            look = np.array([goal[0][0], goal[0][1], stance.support[2]])
+            # No subgoal to look at: the camera looks at the ground LOOK_AHEAD metres
+            # from the support foot towards the goal (the nearer ground is seen too).
+            look = _look_ahead(stance.support, goal[0])
             plan = run.plan_standing(stance, standstill, look)
             standing_s = standing_s + walker.t - t0 if standstill else 0.0
             following, at_rest = None, True
