@@ -143,7 +143,7 @@ def test_unknown_mode_is_rejected() -> None:
 
 def test_depth_noise_follows_the_range_dependent_model() -> None:
     """The noise model's statistics: depth residuals / sigma(d) and point z / sigma_z ~ N(0, 1)."""
-    model, data, _ = scene_data("flat_small.yaml")
+    model, data, _ = scene_data("online_block.yaml")  # flat at t = 0, ground to 3.3 m ahead
     clean = DepthCamera(model, "head_camera", CameraParams(noise=None, backend="raycast",
                                                            normal_min_z=0.0))
     noisy = DepthCamera(model, "head_camera", CameraParams(backend="raycast", normal_min_z=0.0),
@@ -151,7 +151,7 @@ def test_depth_noise_follows_the_range_dependent_model() -> None:
     truth = clean.depth(data)
     residual = np.concatenate([(noisy.depth(data) - truth)[np.isfinite(truth)]
                                / noisy.sigma(truth[np.isfinite(truth)]) for _ in range(3)])
-    assert residual.size > 50000
+    assert residual.size > 5000
     assert abs(residual.mean()) < 0.02 and 0.97 < residual.std() < 1.03
     # Far pixels are noisier: sigma grows with (d - 0.4)^2.
     far = truth > np.nanpercentile(truth, 90)
