@@ -41,7 +41,7 @@ import numpy as np
 from stairkit.errors import GaitError, InputError
 from stairkit.maps.mapping import MapQuality, MapSnapshot, map_quality
 from stairkit.planner.footsteps import FootstepPlan
-from stairkit.planner.online import OnlineParams, OnlinePlan, OnlinePlanner, Stance
+from stairkit.planner.online.planner import OnlineParams, OnlinePlan, OnlinePlanner, Stance
 from stairkit.planner.outcome import build_plan
 from stairkit.sim.online_checks import LandingCheck, check_landing
 from stairkit.sim.online_gait import bare_stance, gait_plan, reference, stance_after, step_gait

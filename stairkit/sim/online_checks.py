@@ -20,7 +20,7 @@ from stairkit.planner.checker import check_plan
 from stairkit.planner.footsteps import FootstepPlan
 from stairkit.planner.outcome import build_plan
 from stairkit.planner.problem import PlanningProblem
-from stairkit.planner.requirements import height_at_point_reference
+from stairkit.planner.kernels.requirements import height_at_point_reference
 
 __all__ = ["LandingCheck", "check_landing"]
 
