@@ -35,7 +35,7 @@ cell is *known* there only when its standard deviation is at most ``known_sigma`
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -44,6 +44,7 @@ from stairkit.errors import MapError
 from stairkit.maps.elevation import ElevationMap
 from stairkit.maps.free_space import carve_rays
 from stairkit.maps.fusion import fuse_cells
+from stairkit.robot.online_params import MappingParams
 
 __all__ = ["MappingParams", "ElevationMapper", "MapSnapshot", "MapQuality", "map_quality"]
 
@@ -64,63 +65,6 @@ class MapSnapshot(ElevationMap):
 
     ceiling: np.ndarray | None = None
     variance: np.ndarray | None = None
-
-
-@dataclass(frozen=True)
-class MappingParams:
-    """Numbers of the mapper (``online.mapping`` of ``robot.yaml``).
-
-    Attributes:
-        min_points: Fewest points of one image that make a cell measurement.
-        measurement_sigma: Standard deviation added to every cell measurement [m].
-        default_sigma: Vertical standard deviation of points given without one [m].
-        gate: A measurement within this many standard deviations is fused.
-        outlier_count: Lower outliers in a row that replace a cell's estimate.
-        process_sigma: Standard deviation added to a cell at each fusion [m].
-        known_sigma: A cell is known when its standard deviation is at most this [m].
-        forget_tolerance: A stored height a free ray passed this far below is forgotten [m].
-        hole_z: Points below this height mark their cell as a hole [m].
-    """
-
-    min_points: int = 2
-    measurement_sigma: float = 0.002
-    default_sigma: float = 0.005
-    gate: float = 3.0
-    outlier_count: int = 2
-    process_sigma: float = 0.0005
-    known_sigma: float = 0.01
-    forget_tolerance: float = 0.02
-    hole_z: float = -1.0
-
-    @classmethod
-    def from_section(cls, section: dict[str, Any], hole_z: float = -1.0) -> MappingParams:
-        """Read ``online.mapping``; ``hole_z`` comes from the scene (its floor plus 1 m).
-
-        Keys other than the attributes (``normal_min_z``: the camera's) are ignored.
-
-        Raises:
-            MapError: On a value that is not a number or out of range (key named).
-        """
-        values: dict[str, Any] = {"hole_z": float(hole_z)}
-        for f in fields(cls):
-            if f.name == "hole_z" or f.name not in section:
-                continue
-            kind = int if f.name in ("min_points", "outlier_count") else float
-            try:
-                values[f.name] = kind(section[f.name])
-            except (TypeError, ValueError) as exc:
-                raise MapError(f"online.mapping.{f.name}: expected numbers, got "
-                               f"{section[f.name]!r}") from exc
-        params = cls(**values)
-        if params.min_points < 1 or params.outlier_count < 1:
-            raise MapError("online.mapping: expected min_points >= 1 and outlier_count >= 1")
-        for name in ("measurement_sigma", "default_sigma", "process_sigma",
-                     "forget_tolerance"):
-            if not getattr(params, name) >= 0.0:
-                raise MapError(f"online.mapping.{name}: expected a non-negative number [m]")
-        if not (params.gate > 0.0 and params.known_sigma > 0.0):
-            raise MapError("online.mapping: expected gate > 0 and known_sigma > 0 [m]")
-        return params
 
 
 @dataclass(frozen=True)

@@ -241,8 +241,8 @@ def run_online_walk(prepared: Any, robot: Any, mode: str = "kinematic",
     """
     if mode not in ONLINE_MODES:
         raise InputError(f"on-line walk mode {mode!r}: expected one of {', '.join(ONLINE_MODES)}")
-    world, section = prepared.world, robot.section("online")
-    online = OnlineParams.from_section(section)
+    world, section = prepared.world, robot.online
+    online = section.planner
     timing = (robot.gait.single_support, robot.gait.double_support)
     step_s = float(sum(timing))
     budget = step_s if budget is None else float(budget)

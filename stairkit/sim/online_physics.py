@@ -13,6 +13,7 @@ as it is generated (:meth:`WalkSimulator.feed`) and walked tick by tick.
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 from typing import Any
 
 import mujoco
@@ -20,14 +21,15 @@ import numpy as np
 import pinocchio as pin
 
 from stairkit.control.reference import SUPPORT_DOUBLE, WalkReference
-from stairkit.maps.mapping import ElevationMapper, MappingParams
+from stairkit.maps.mapping import ElevationMapper
 from stairkit.maps.rasterize import rasterize
 from stairkit.robot.model import load_robot_model
+from stairkit.robot.online_params import OnlineSection
 from stairkit.sim.gaze import GazeController
 from stairkit.sim.online_timing import PlannerWorker
 from stairkit.sim.options import SimOptions, WalkResult
 from stairkit.sim.physics import PhysicsScene
-from stairkit.sim.rgbd import CameraParams, DepthCamera
+from stairkit.sim.rgbd import DepthCamera
 from stairkit.sim.run import event_scenes
 from stairkit.sim.simulator import WalkSimulator
 
@@ -56,13 +58,12 @@ class SimWalker:
         mode: ``physics`` or ``kinematic`` (the simulator's modes).
     """
 
-    def __init__(self, world: Any, robot: Any, section: dict[str, Any], seed: int,
+    def __init__(self, world: Any, robot: Any, section: OnlineSection, seed: int,
                  mode: str = "physics") -> None:
         self.world, self.robot = world, robot
         self.rmodel = load_robot_model(robot)
-        self.params = CameraParams.from_sections(section.get("camera", {}),
-                                                 section.get("mapping", {}))
-        self.period = float(section.get("camera", {}).get("period", 0.25))
+        self.params = section.camera
+        self.period = float(section.camera.period)
         self.seed = seed
         truth = rasterize(world, at=0.0)
         scene = PhysicsScene.from_grid(truth, robot, world.start, self.rmodel.control,
@@ -78,9 +79,9 @@ class SimWalker:
         self.truth = truth
         self.mapper = ElevationMapper(
             tuple(truth.origin), truth.shape, truth.resolution,
-            MappingParams.from_section(section.get("mapping", {}), scene.floor_z + 1.0))
+            replace(section.mapping, hole_z=scene.floor_z + 1.0))
         feet = np.asarray(scene.start_feet)
-        self.mapper.seed(truth, feet[:, :2], float(section.get("known_radius", 0.6)))
+        self.mapper.seed(truth, feet[:, :2], float(section.known_radius))
         self.feet = feet
         self.camera = DepthCamera(self.sim.model, robot.camera_frame, self.params, seed)
         self.t = 0.0

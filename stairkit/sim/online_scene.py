@@ -13,6 +13,7 @@ planner thinks are known (:class:`~stairkit.sim.online_timing.PlannerWorker`).
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 from typing import Any
 
 import mujoco
@@ -22,10 +23,11 @@ import pinocchio as pin
 from stairkit.control.controller import ControllerOptions
 from stairkit.control.reference import SUPPORT_DOUBLE, WalkReference
 from stairkit.errors import SceneError
-from stairkit.maps.mapping import ElevationMapper, MappingParams
+from stairkit.maps.mapping import ElevationMapper
 from stairkit.maps.rasterize import rasterize
 from stairkit.robot.joint_map import JointMap
 from stairkit.robot.model import apply_physics_options, load_robot_model
+from stairkit.robot.online_params import OnlineSection
 from stairkit.scene import build_scene
 from stairkit.scene.start import StanceFeet
 from stairkit.sim.gaze import GazeController
@@ -66,21 +68,20 @@ class OnlineScene:
 class Walker:
     """Mutable walk state: scene (rebuilt on events), mapper, clock, recordings."""
 
-    def __init__(self, world: Any, robot: Any, section: dict[str, Any], seed: int) -> None:
+    def __init__(self, world: Any, robot: Any, section: OnlineSection, seed: int) -> None:
         self.world, self.robot, self.seed = world, robot, seed
         self.rmodel = load_robot_model(robot)
-        self.camera = CameraParams.from_sections(section.get("camera", {}),
-                                                 section.get("mapping", {}))
-        self.period = float(section.get("camera", {}).get("period", 0.25))
+        self.camera = section.camera
+        self.period = float(section.camera.period)
         self.scene = OnlineScene(world, robot, self.rmodel, 0.0, self.camera, seed)
         self.mjcf = self.scene.xml
         truth = self.scene.truth
         self.mapper = ElevationMapper(
             tuple(truth.origin), truth.shape, truth.resolution,
-            MappingParams.from_section(section.get("mapping", {}), self.scene.floor_z + 1.0))
+            replace(section.mapping, hole_z=self.scene.floor_z + 1.0))
         feet = self.scene.feet
         self.mapper.seed(truth, np.array([feet.left[:2], feet.right[:2]]),
-                         float(section.get("known_radius", 0.6)))
+                         float(section.known_radius))
         self.scene.data.qpos[:] = self.scene.start_qpos
         self.q = self.scene.jmap.from_mujoco(self.scene.data.qpos, self.rmodel.model.nq)
         self.scene.pose(self.q)

@@ -1,6 +1,6 @@
 import pytest
 
-from stairkit.robot.params import load_robot
+from stairkit.robot import load_robot
 
 
 @pytest.fixture(scope="session")
