@@ -179,17 +179,25 @@ def test_planning_runs_during_the_step_and_time_does_not_stop() -> None:
     np.testing.assert_allclose(np.diff(starts), step, atol=0.02)
 
 
-def test_no_subgoal_fallback_stops_searches_standing_and_recovers() -> None:
+def test_no_subgoal_fallback_stops_and_searches_standing_still() -> None:
+    """§4.5: the door closes, neither goal nor frontier: stop, search standing, say why."""
     prepared = prepare_world(DATA / "online_door.yaml")
-    walk = run_online_walk(prepared, prepared.robot, mode="kinematic", iterations=ITERATIONS,
-                           max_steps=60)
+    robot = prepared.robot
+    online = replace(robot.online, planner=replace(robot.online.planner, standstill_budget=4.0))
+    walk = run_online_walk(prepared, replace(robot, online=online), mode="kinematic",
+                           iterations=ITERATIONS, max_steps=60)
     assert walk.stalled, walk.plan_kinds
-    assert walk.reached_goal, walk.reason
     still = [i for i in walk.invocations if i.standstill]
-    # The robot stood still searching while the door was closed, and went on after.
-    assert min(i.sim_submitted for i in still) < 8.0
-    assert walk.executed.poses()[-1, 0] > 2.0
-    assert walk.landings_ok, [c.message for c in walk.landings if not c.ok]
+    step = robot.gait.single_support + robot.gait.double_support
+    # Searches standing still, one step long each, on the map of their start.
+    assert len(still) >= 3
+    for inv in still:
+        assert inv.plan.n_steps == 0
+        assert inv.sim_collected - inv.sim_submitted == pytest.approx(step, abs=0.02)
+    # The robot stopped: no step after the first search standing still.
+    first = min(i.sim_submitted for i in still)
+    assert all(c.time <= first + 1e-6 for c in walk.landings)
+    assert not walk.reached_goal and walk.reason.startswith("no subgoal"), walk.reason
 
 
 def test_online_cli_writes_valid_footsteps_and_the_map_sequence(tmp_path: Path) -> None:
