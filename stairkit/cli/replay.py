@@ -6,6 +6,7 @@ import argparse
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 from stairkit.cli.common import RawFormatter, existing_file
 
@@ -89,13 +90,14 @@ def run(args: argparse.Namespace) -> int:
     from stairkit.export.atomic import AtomicOutput
     from stairkit.export.video import VideoStyle, render_video
 
+    overlay = _map_overlay(Path(args.replay), args.size)
     start = time.perf_counter()
     reporter.begin("render", what=f"({args.size[0]}x{args.size[1]}, {args.fps} fps)")
     with AtomicOutput(video.parent if str(video.parent) else Path(".")) as out:
         summary = render_video(out.path(video.name), replay, fps=args.fps,
                                width=args.size[0], height=args.size[1], camera=args.camera,
                                start=args.start, end=end,
-                               style=VideoStyle(quality=args.quality),
+                               style=VideoStyle(quality=args.quality), overlay=overlay,
                                progress=reporter.bar())
     reporter.end()
     reporter.record(video=str(video), frames=summary.frames, seconds=summary.seconds,
@@ -107,6 +109,25 @@ def run(args: argparse.Namespace) -> int:
           f"({summary.render_cpu_fps:.1f} per CPU second), "
           f"{time.perf_counter() - start:.1f} s in all")
     return 0
+
+
+def _map_overlay(replay: Path, size: tuple[int, int]) -> Any:
+    """The growing map of an on-line walk as a picture-in-picture (None off-line).
+
+    An on-line run writes ``map_sequence.npz`` beside its ``replay.npz``; its map at each
+    frame's time is pasted into the frame's bottom-right corner.
+    """
+    sequence = replay.with_name("map_sequence.npz")
+    if not sequence.is_file():
+        return None
+    from stairkit.export.online_files import MapOverlay, read_map_sequence
+
+    panel = MapOverlay(read_map_sequence(sequence), size[0] // 3, size[1] // 2)
+
+    def overlay(_: int, t: float, rgb: Any) -> None:
+        rgb[:] = MapOverlay.paste(rgb, panel(t))
+
+    return overlay
 
 
 def _view(replay: object, speed: float) -> int:

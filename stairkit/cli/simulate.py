@@ -42,9 +42,10 @@ error named; the files of the walk up to the fall are written) or it ends withou
 support foot in the goal. A poor landing is not a fall: its error is in the metrics.
 Details: docs/simulation.md. Watch the result with `stairkit replay DIR/replay.npz`.
 
-With --online (paper §4, kinematic mode) the robot knows only the ground around its feet:
-its head depth camera builds the map, the sensor-based planner replans every step, world
-events move obstacles; it also writes footsteps.json (executed), map.npz and map.ply.
+With --online (paper §4; physics by default) the robot knows only the ground around its
+feet: its head depth camera builds the map, the sensor-based planner replans during every
+step, world events move obstacles; it also writes footsteps.json (executed), map.npz,
+map.ply, map_sequence.npz (the map at each replan) and online.png.
 Details: docs/online.md.
 
 example:
@@ -65,10 +66,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
                         help="footsteps.json to walk instead of planning")
     parser.add_argument("--mode", choices=("physics", "kinematic"), default=None,
                         help="physics: MuJoCo simulation; kinematic: controller only "
-                        "(default: physics; kinematic with --online)")
+                        "(default: physics)")
     parser.add_argument("--online", action="store_true",
                         help="the on-line case of §4: map with the head depth camera and "
-                        "replan every step (kinematic mode; docs/online.md)")
+                        "replan during every step (docs/online.md)")
     parser.add_argument("--base-noise", type=bounded_float(0.0, 1.0), default=0.0,
                         metavar="STD",
                         help="noise on the measured base pose (localization error) [m, rad]")

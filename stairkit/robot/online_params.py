@@ -68,19 +68,29 @@ class CameraParams:
 
 @dataclass(frozen=True)
 class MappingParams:
-    """Numbers of the mapper (``online.mapping`` of ``robot.yaml``).
+    """Numbers of the mapper (``online.mapping`` of ``robot.yaml``; docs/online.md).
 
     Attributes:
-        fuse_tolerance: An estimate this close to the stored height is averaged in [m].
-        fuse_count: Largest number of observations in a cell's running mean.
-        min_points: Fewest points of one image that update a cell.
+        min_points: Fewest points of one image that make a cell measurement.
+        measurement_sigma: Standard deviation added to every cell measurement [m].
+        default_sigma: Vertical standard deviation of points given without one [m].
+        gate: A measurement within this many standard deviations is Kalman-fused.
+        outlier_count: Lower outliers in a row that replace a cell's estimate.
+        process_sigma: Standard deviation added to a cell at each fusion [m].
+        known_sigma: A cell is known when its standard deviation is at most this [m].
+        forget_tolerance: A stored height a free ray passed this far below is forgotten [m].
         hole_z: Points below this height mark their cell as a hole [m] (set from the
             scene by the simulator: its floor plus 1 m).
     """
 
-    fuse_tolerance: float = 0.02
-    fuse_count: int = 20
     min_points: int = 2
+    measurement_sigma: float = 0.002
+    default_sigma: float = 0.005
+    gate: float = 3.0
+    outlier_count: int = 2
+    process_sigma: float = 0.0005
+    known_sigma: float = 0.01
+    forget_tolerance: float = 0.02
     hole_z: float = -1.0
 
 
@@ -120,12 +130,22 @@ CAMERA_KEYS = (
 MAPPING_KEYS = (
     Key("normal_min_z", NUMBER, "the least |n_z| of a kept point", default=_CAM.normal_min_z,
         low=0.0, high=1.0),
-    Key("fuse_tolerance", NUMBER, "the fusion tolerance [m]", default=_MAP.fuse_tolerance,
-        low=0.0, high=10.0),
-    Key("fuse_count", INTEGER, "the most observations in a cell's mean",
-        default=_MAP.fuse_count, low=1, high=10**6),
-    Key("min_points", INTEGER, "the fewest points that update a cell",
+    Key("min_points", INTEGER, "the fewest points that make a cell measurement",
         default=_MAP.min_points, low=1, high=10**6),
+    Key("measurement_sigma", NUMBER, "the sigma added to a cell measurement [m]",
+        default=_MAP.measurement_sigma, low=0.0, high=1.0),
+    Key("default_sigma", NUMBER, "the sigma of points given without one [m]",
+        default=_MAP.default_sigma, low=0.0, high=1.0),
+    Key("gate", NUMBER, "the fusion gate [sigmas]", default=_MAP.gate, low=0.0, above=True,
+        high=100.0),
+    Key("outlier_count", INTEGER, "the lower outliers that replace a cell",
+        default=_MAP.outlier_count, low=1, high=1000),
+    Key("process_sigma", NUMBER, "the sigma added at each fusion [m]",
+        default=_MAP.process_sigma, low=0.0, high=1.0),
+    Key("known_sigma", NUMBER, "the largest sigma of a known cell [m]",
+        default=_MAP.known_sigma, low=0.0, above=True, high=10.0),
+    Key("forget_tolerance", NUMBER, "the free-ray tolerance that forgets a height [m]",
+        default=_MAP.forget_tolerance, low=0.0, high=10.0),
 )
 #: ``online``.
 ONLINE_KEYS = (

@@ -1,4 +1,4 @@
-"""On-line walk of §4: depth camera, and whole walks on small worlds (kinematic mode)."""
+"""On-line walk of §4: depth camera noise, planning during the step, fallback, whole walks."""
 
 from __future__ import annotations
 
@@ -9,8 +9,10 @@ import mujoco
 import numpy as np
 import pytest
 
+from stairkit.cli.main import main
 from stairkit.cli.pipeline import prepare_world
 from stairkit.errors import InputError
+from stairkit.export.online_files import read_map_sequence
 from stairkit.export.replay_files import read_replay_npz, write_replay_npz
 from stairkit.maps import rasterize
 from stairkit.planner.checker import check_plan
@@ -19,6 +21,8 @@ from stairkit.planner.kernels.swing import swing_points
 from stairkit.scene import build_scene
 from stairkit.sim.online import run_online_walk
 from stairkit.sim.rgbd import CameraParams, DepthCamera, depth_to_points
+
+ROOT = Path(__file__).resolve().parents[2]
 
 DATA = Path(__file__).resolve().parents[1] / "data"
 ITERATIONS = 2000  # per planner invocation: deterministic walks
@@ -87,11 +91,13 @@ def test_renderer_and_raycast_give_the_same_depth() -> None:
 
 def test_walk_on_flat_ground_reaches_the_goal_with_feasible_steps(tmp_path: Path) -> None:
     prepared = prepare_world(DATA / "flat_small.yaml")
-    walk = run_online_walk(prepared, prepared.robot, iterations=ITERATIONS)
+    walk = run_online_walk(prepared, prepared.robot, mode="kinematic", iterations=ITERATIONS)
     world, robot = prepared.world, prepared.robot
     assert walk.reached_goal and walk.executed.n_steps >= 4
     assert walk.replans >= walk.executed.n_steps
     assert len(walk.replan_time_s) == walk.replans and walk.plan_kinds[0] == "frontier"
+    assert walk.landings_ok and len(walk.landings) == walk.executed.n_steps
+    assert walk.map_quality.wrong == 0 and walk.map_quality.known_fraction > 0.5
     report = check_plan(on_truth(walk.executed, prepared.emap), prepared.emap, robot.planner,
                         tuple(world.goal.center), world.goal.radius, robot.foot_size)
     assert report.ok, report.message
@@ -111,7 +117,7 @@ def test_walk_on_flat_ground_reaches_the_goal_with_feasible_steps(tmp_path: Path
 
 def test_walk_around_a_block_that_appears_in_front_of_the_robot() -> None:
     prepared = prepare_world(DATA / "online_block.yaml")
-    walk = run_online_walk(prepared, prepared.robot, iterations=ITERATIONS)
+    walk = run_online_walk(prepared, prepared.robot, mode="kinematic", iterations=ITERATIONS)
     world, robot = prepared.world, prepared.robot
     assert walk.reached_goal
     after = rasterize(world, at=1e9)
@@ -132,4 +138,96 @@ def test_walk_around_a_block_that_appears_in_front_of_the_robot() -> None:
 def test_unknown_mode_is_rejected() -> None:
     prepared = prepare_world(DATA / "flat_small.yaml")
     with pytest.raises(InputError, match="kinematic"):
-        run_online_walk(prepared, prepared.robot, mode="physics")
+        run_online_walk(prepared, prepared.robot, mode="acrobatic")
+
+
+def test_depth_noise_follows_the_range_dependent_model() -> None:
+    """The noise model's statistics: depth residuals / sigma(d) and point z / sigma_z ~ N(0, 1)."""
+    model, data, _ = scene_data("online_block.yaml")  # flat at t = 0, ground to 3.3 m ahead
+    clean = DepthCamera(model, "head_camera", CameraParams(noise=None, backend="raycast",
+                                                           normal_min_z=0.0))
+    noisy = DepthCamera(model, "head_camera", CameraParams(backend="raycast", normal_min_z=0.0),
+                        seed=3)
+    truth = clean.depth(data)
+    residual = np.concatenate([(noisy.depth(data) - truth)[np.isfinite(truth)]
+                               / noisy.sigma(truth[np.isfinite(truth)]) for _ in range(3)])
+    assert residual.size > 5000
+    assert abs(residual.mean()) < 0.02 and 0.97 < residual.std() < 1.03
+    # Far pixels are noisier: sigma grows with (d - 0.4)^2.
+    far = truth > np.nanpercentile(truth, 90)
+    assert noisy.sigma(truth[far]).min() > noisy.sigma(truth[truth < np.nanpercentile(
+        truth, 10)]).max()
+    scan = noisy.scan(data)
+    z = scan.points[:, 2] / np.sqrt(scan.variances)  # the ground is at z = 0
+    assert 0.9 < z.std() < 1.1
+
+
+def test_planning_runs_during_the_step_and_time_does_not_stop() -> None:
+    prepared = prepare_world(DATA / "flat_small.yaml")
+    walk = run_online_walk(prepared, prepared.robot, mode="kinematic", iterations=ITERATIONS)
+    gait = prepared.robot.gait
+    step = gait.single_support + gait.double_support
+    walking = [i for i in walk.invocations[1:] if not i.standstill]
+    assert walking and walk.reached_goal
+    for inv in walking:
+        # Submitted at a step start, its plan taken one step later in simulated time.
+        assert inv.sim_collected - inv.sim_submitted == pytest.approx(step, abs=0.02)
+    # The simulation ticked while the planner thread was running.
+    assert sum(i.ticks_during for i in walking) > 0
+    # Invocations follow each other without gaps: one per step.
+    starts = np.array([i.sim_submitted for i in walking])
+    np.testing.assert_allclose(np.diff(starts), step, atol=0.02)
+
+
+def test_no_subgoal_fallback_stops_and_searches_standing_still() -> None:
+    """§4.5: the door closes, neither goal nor frontier: stop, search standing, say why."""
+    prepared = prepare_world(DATA / "online_door.yaml")
+    robot = prepared.robot
+    online = replace(robot.online, planner=replace(robot.online.planner, standstill_budget=4.0))
+    walk = run_online_walk(prepared, replace(robot, online=online), mode="kinematic",
+                           iterations=ITERATIONS, max_steps=60)
+    assert walk.stalled, walk.plan_kinds
+    still = [i for i in walk.invocations if i.standstill]
+    step = robot.gait.single_support + robot.gait.double_support
+    # Searches standing still, one step long each, on the map of their start.
+    assert len(still) >= 3
+    for inv in still:
+        assert inv.plan.n_steps == 0
+        assert inv.sim_collected - inv.sim_submitted == pytest.approx(step, abs=0.02)
+    # The robot stopped: no step after the first search standing still.
+    first = min(i.sim_submitted for i in still)
+    assert all(c.time <= first + 1e-6 for c in walk.landings)
+    assert not walk.reached_goal and walk.reason.startswith("no subgoal"), walk.reason
+
+
+def test_online_cli_writes_valid_footsteps_and_the_map_sequence(tmp_path: Path) -> None:
+    jsonschema = pytest.importorskip("jsonschema")
+    import json
+
+    out = tmp_path / "run"
+    code = main(["simulate", str(DATA / "flat_small.yaml"), "--online", "--mode", "kinematic",
+                 "--iterations",
+                 str(ITERATIONS), "-o", str(out)])
+    assert code == 0
+    document = json.loads((out / "footsteps.json").read_text())
+    schema = json.loads((ROOT / "docs" / "footsteps.schema.json").read_text())
+    jsonschema.validate(document, schema)
+    sequence = read_map_sequence(out / "map_sequence.npz")
+    assert len(sequence.time) == len(sequence.plans) >= 5
+    known = np.isfinite(sequence.heights).sum(axis=(1, 2))
+    assert known[-1] > known[0]  # the map grows
+    assert (out / "online.png").stat().st_size > 10000
+    replay = np.load(out / "replay.npz")
+    assert "metrics" in replay.files
+
+
+def test_physics_walk_with_an_event_reaches_the_goal_without_a_fall() -> None:
+    """A short on-line walk in MuJoCo physics: the block appears at t = 2 s."""
+    prepared = prepare_world(DATA / "online_block.yaml")
+    walk = run_online_walk(prepared, prepared.robot, mode="physics", iterations=ITERATIONS)
+    assert walk.mode == "physics" and walk.fall is None, walk.reason
+    assert walk.reached_goal, walk.reason
+    assert walk.landings_ok, [c.message for c in walk.landings if not c.ok]
+    # The simulated robot's soles landed near their footsteps (servoed, not exact).
+    assert walk.landing_errors.max() < 0.05
+    assert np.abs(walk.executed.poses()[:, 1]).max() > 0.6  # it went around the block
