@@ -1,5 +1,6 @@
 # HRP-4-like humanoid with a long-step catalogue for building stairs (issue 8, item 7).
-# Same URDF as robots/hrp4 (referenced, not copied); only the planner's catalogue and R2
+# Same URDF as robots/hrp4 (a byte-identical copy: a robot folder is self-contained, its
+# URDF may name no file outside it; tests/robot checks the copy); only the planner's catalogue and R2
 # bounds differ. The widened limits are justified by the leg's kinematic reach measured with
 # Pinocchio IK over the bounds: python benchmarks/ik_reach.py (docs/worlds.md, "What the
 # robot can and cannot climb").
@@ -8,7 +9,7 @@
 format: stairkit.robot/1
 name: hrp4-long
 description: HRP-4-like humanoid (about 1.51 m, 39 kg) built from primitive geometry
-urdf: ../hrp4/hrp4.urdf
+urdf: hrp4.urdf
 
 feet:
   # sole rectangle (length along the foot's x, width along its y); HRP-4's published figure
@@ -129,6 +130,10 @@ online:                        # sensor-based planner, mapping and camera of §4
     backend: auto              # auto | renderer (OpenGL, needs MUJOCO_GL=egl headless) | raycast (CPU)
   mapping:
     normal_min_z: 0.9          # keep points whose surface normal is this close to vertical
-    fuse_tolerance: 0.02       # a new cell estimate this close to the stored one is averaged in [m]
-    fuse_count: 20             # at most this many observations in a cell's running mean
-    min_points: 2              # fewest points of one image that update a cell
+    min_points: 2              # fewest points of one image that make a cell measurement
+    measurement_sigma: 0.002   # added to every cell measurement (sub-cell structure) [m]
+    gate: 3.0                  # a measurement within this many sigmas is Kalman-fused
+    outlier_count: 2           # lower outliers in a row that replace a cell (higher: at once)
+    process_sigma: 0.0005      # added at each fusion: a cell never gets more certain [m]
+    known_sigma: 0.01          # a cell is known to the planner when its sigma is at most this [m]
+    forget_tolerance: 0.02     # a free ray this far below a stored height forgets it [m]

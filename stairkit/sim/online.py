@@ -53,7 +53,7 @@ from stairkit.sim.options import WalkFall
 __all__ = ["ONLINE_MODES", "MapFrame", "OnlineWalk", "run_online_walk"]
 
 #: Modes of the on-line walk, the default first.
-ONLINE_MODES = ("physics", "kinematic")
+ONLINE_MODES = ("kinematic", "physics")
 
 
 @dataclass(frozen=True)

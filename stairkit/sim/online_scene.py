@@ -205,6 +205,12 @@ class Walker:
             self.hold(self.rmodel.control.control_period * 10, target)
 
     def _stand_tick(self) -> None:
-        com = self.rec["com_ref"][-1] if self.rec["com_ref"] else np.full(3, np.nan)
-        zmp = self.rec["zmp"][-1] if self.rec["zmp"] else np.full(3, np.nan)
+        if self.rec["com_ref"]:
+            com, zmp = self.rec["com_ref"][-1], self.rec["zmp"][-1]
+        else:  # standing still before the first plan: static balance, ZMP under the CoM
+            com = pin.centerOfMass(self.rmodel.model, self._pdata, self.q).copy()
+            pin.framesForwardKinematics(self.rmodel.model, self._pdata, self.q)
+            ground = min(self._pdata.oMf[f].translation[2]
+                         for f in (self.rmodel.left_sole, self.rmodel.right_sole))
+            zmp = np.array([com[0], com[1], ground])
         self._tick(self.rmodel.control.control_period, com, zmp)

@@ -150,16 +150,19 @@ def walk_metrics(walk: Any, world: Any, robot: Any, wall_s: float = 0.0) -> Walk
             extra={"plan_kinds": list(walk.plan_kinds)})
     from stairkit.gait.balance import check_balance
 
+    from stairkit.sim.metrics import landings
+
     result = walk.result
-    landing = np.asarray(result.landing_errors, dtype=np.float64)
-    ratio = result.force_ratio_p99 if result.mode == "physics" else result.force_ratio_ref_peak
+    sim = result.metrics
+    landing = landings(result.recording).error
+    ratio = sim.force_ratio_p99 if sim.mode == "physics" else sim.force_ratio_ref_peak
     return WalkMetrics(
-        mode=result.mode, online=False, reaches_goal=bool(walk.reached_goal),
-        falls=walk.fall is not None, fall=walk.fall, steps=int(result.steps_done),
-        steps_planned=len(landing), duration_s=float(result.sim_time),
+        mode=sim.mode, online=False, reaches_goal=bool(walk.reached_goal),
+        falls=walk.fall is not None, fall=walk.fall, steps=int(sim.steps_done),
+        steps_planned=len(landing), duration_s=float(sim.sim_time_s),
         landing_errors=tuple(float(v) for v in landing),
-        landing_error_max=_max_landing(landing), com_error_max=float(result.com_error_max),
-        zmp_error_max=float(result.zmp_error_max), zmp_error_rms=float(result.zmp_error_rms),
+        landing_error_max=_max_landing(landing), com_error_max=float(sim.com_error_max_m),
+        zmp_error_max=float(sim.zmp_error_max_m), zmp_error_rms=float(sim.zmp_error_rms_m),
         zmp_margin_min=float(check_balance(walk.gait, robot.foot_size).pyramid_margin),
-        force_ratio=float(ratio), force_ratio_peak=float(result.force_ratio_peak),
+        force_ratio=float(ratio), force_ratio_peak=float(sim.force_ratio_peak),
         wall_s=wall_s)

@@ -21,8 +21,8 @@ __all__ = ["Scenario", "load_scenario", "validate_worlds"]
 class Scenario:
     """A loaded world with its robot, elevation map and clearance map.
 
-    It has the fields of :class:`stairkit.cli.pipeline.Prepared`, so the simulator's
-    ``run_walk`` and ``run_online_walk`` accept it.
+    It has the fields of :class:`stairkit.maps.prepared.Prepared` (which it is built
+    from), so the simulator's ``run_walk`` and ``run_online_walk`` accept it.
     """
 
     path: Path
@@ -40,18 +40,14 @@ def load_scenario(path: Path | str) -> Scenario:
         WorldError: If the world is invalid.
         RobotError: If its robot cannot be loaded.
     """
-    from stairkit.maps import compute_clearance, rasterize
-    from stairkit.robot import load_robot
-    from stairkit.world import load_world
+    from stairkit.maps.prepared import prepare_world
 
     path = Path(path)
     if not path.is_file():
         raise InputError(f"{path}: world file not found")
-    world = load_world(path)
-    robot = load_robot(world.robot, relative_to=path.resolve().parent)
-    emap = rasterize(world)
-    return Scenario(path=path, world=world, robot=robot, emap=emap,
-                    clearance=compute_clearance(emap, robot.planner.clearance_threshold))
+    prepared = prepare_world(path)
+    return Scenario(path=path, world=prepared.world, robot=prepared.robot,
+                    emap=prepared.emap, clearance=prepared.clearance)
 
 
 def validate_worlds(paths: list[Path], update_golden: bool = False) -> list[Any]:

@@ -226,6 +226,11 @@ def _prescan(text: str) -> None:
     if len(text) > MAX_TEXT_CHARS:
         raise YamlProblem(1, f"expected a document of at most {MAX_TEXT_CHARS} characters, "
                           f"got {len(text)}")
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError as exc:  # a lone surrogate: libyaml cannot take the text
+        raise YamlProblem(text.count("\n", 0, exc.start) + 1,
+                          "expected UTF-8 text (a lone surrogate cannot be encoded)") from exc
     depth = nodes = 0
     loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
     try:

@@ -56,12 +56,13 @@ def test_iterations_mode_is_bit_for_bit(planned, tmp_path) -> None:
     assert a["result"]["cost"] == b["result"]["cost"]
 
 
-def test_no_plan_exits_3_and_writes_nothing(tmp_path, capsys) -> None:
+def test_no_plan_exits_3_and_writes_only_the_picture_of_the_search(tmp_path, capsys) -> None:
     assert plan(tmp_path / "out", "--iterations", "20") == 3
     err = capsys.readouterr().err
     assert "no plan" in err and "iterations" in err and "tree size" in err
-    assert "closest distance" in err
-    assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir())
+    assert "closest distance" in err and "plan.png" in err
+    # issue 8: an exit 3 draws the search so far; no footsteps.json is ever written
+    assert {p.name for p in (tmp_path / "out").iterdir()} == {"plan.png"}
 
 
 @pytest.mark.parametrize("options", [["--criterion", "speed"], ["--budget", "-1"],

@@ -27,6 +27,12 @@ REPO = Path(__file__).resolve().parents[2]
 FLAT = REPO / "tests" / "data" / "flat_small.yaml"
 BUILD_FILES = {"elevation.npz", "clearance.npz", "scene.xml", "elevation.png", "terrain.ply"}
 PLAN_FILES = {"footsteps.json", "plan.png"}
+GAIT_FILES = {"gait.npz", "gait.png"}
+SIMULATE_FILES = {"replay.npz", "trajectory.ply", "footsteps.json", "plan.png", "gait.png"}
+#: Options of each command's run: small and deterministic.
+OPTIONS = {"build": ["--no-robot"], "plan": ["--iterations", "3000"],
+           "gait": ["--iterations", "3000"],
+           "simulate": ["--iterations", "3000", "--mode", "kinematic"]}
 
 
 def _visible(folder: Path) -> set[str]:
@@ -46,12 +52,18 @@ def _run_and_signal(args: list[str], signum: int, delay: float) -> int:
 
 
 @pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM, signal.SIGKILL])
-@pytest.mark.parametrize(("command", "files"), [("build", BUILD_FILES), ("plan", PLAN_FILES)])
+@pytest.mark.parametrize(("command", "files"), [
+    ("build", BUILD_FILES), ("plan", PLAN_FILES),
+    pytest.param("gait", GAIT_FILES, marks=pytest.mark.slow),
+    pytest.param("simulate", SIMULATE_FILES, marks=pytest.mark.slow)])
 def test_a_signal_at_a_random_time_leaves_a_whole_set(tmp_path: Path, signum: int,
                                                       command: str, files: set[str]) -> None:
     out = tmp_path / "out"
-    extra = ["--no-robot"] if command == "build" else ["--iterations", "3000"]
-    delay = random.Random(f"{command}{signum}").uniform(0.5, 4.0)
+    extra = OPTIONS[command]
+    # gait and simulate spend their first seconds loading and planning: a later signal
+    # falls in the gait, the walk or the writing.
+    high = 4.0 if command in ("build", "plan") else 12.0
+    delay = random.Random(f"{command}{signum}").uniform(0.5, high)
     code = _run_and_signal([command, str(FLAT), "-o", str(out), *extra], signum, delay)
     shown = _visible(out)
     assert shown in (set(), files), (code, shown)

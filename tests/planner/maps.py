@@ -41,7 +41,13 @@ def problem(heights: np.ndarray, goal: tuple[float, float], radius: float = 0.3,
     """A problem on ``heights`` (origin 0, 0) starting facing +x, right foot in support."""
     import dataclasses
 
-    overrides.update(overrides.pop("extra", None) or {})  # planner keys, named as in robot.yaml
+    # planner keys, named as in robot.yaml: PlannerParams fields, the rest to its extra
+    extra = overrides.pop("extra", None) or {}
+    names = {f.name for f in dataclasses.fields(PARAMS)}
+    overrides.update({k: v for k, v in extra.items() if k in names})
+    rest = {k: v for k, v in extra.items() if k not in names}
+    if rest:
+        overrides["extra"] = {**PARAMS.extra, **rest}
     params = dataclasses.replace(PARAMS, **overrides) if overrides else PARAMS
     z = float(heights[round(start_y / RES), round(start_x / RES)])
     return build_problem(heights, (0.0, 0.0), RES, clearance,

@@ -50,7 +50,7 @@ def test_the_bundled_robot_loads_every_section_with_its_defaults() -> None:
 
 def test_every_error_is_reported_at_once_with_its_line(tmp_path: Path) -> None:
     text = (TEXT.replace("r_b: 0.25", "r_b: wide").replace("horizon: 100", "horizon: 1.5")
-            .replace("fuse_count: 20", "fuse_count: 0").replace("width: 240", "widht: 240"))
+            .replace("outlier_count: 2 ", "outlier_count: 0 ").replace("width: 240", "widht: 240"))
     with pytest.raises(RobotError) as info:
         load_robot(_folder(tmp_path, text))
     errors = info.value.errors
@@ -58,7 +58,7 @@ def test_every_error_is_reported_at_once_with_its_line(tmp_path: Path) -> None:
     want = [("r_b: wide", "planner.r_b: expected a finite number"),
             ("horizon: 1.5", "gait.horizon: expected an integer"),
             ("widht: 240", "online.camera.widht: unknown key; did you mean 'width'?"),
-            ("fuse_count: 0", "online.mapping.fuse_count: expected an integer in [1")]
+            ("outlier_count: 0 ", "online.mapping.outlier_count: expected an integer in [1")]
     for needle, message in want:
         line = _line_of(text, needle)
         assert any(re.fullmatch(rf".*robot\.yaml:{line}: {re.escape(message)}.*", e)
@@ -144,3 +144,10 @@ def test_docs_list_every_key_of_the_robot_tables() -> None:
     text = (REPO / "docs" / "formats.md").read_text(encoding="utf-8")
     missing = [name for name in names(ROBOT_KEYS) if f"| `{name}` |" not in text]
     assert not missing, missing
+
+
+def test_the_long_step_variant_carries_the_same_urdf() -> None:
+    long, base = load_robot("hrp4-long"), load_robot("hrp4")
+    assert long.urdf_path.read_bytes() == base.urdf_path.read_bytes()
+    assert long.urdf_path.parent.name == "hrp4-long"
+    assert long.planner.dx_plus > base.planner.dx_plus

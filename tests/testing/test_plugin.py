@@ -100,11 +100,14 @@ def test_golden_items_and_xdist(pytester: pytest.Pytester, folder: Path,
 
 
 def test_bundled_worlds_are_collected_and_a_subset_runs(pytester: pytest.Pytester) -> None:
-    worlds = sorted((ROOT / "worlds").glob("*.yaml"))
+    # every world file with an expect block, in worlds/ and its folders (hard/, online/)
+    worlds = sorted(p.relative_to(ROOT).as_posix() for p in (ROOT / "worlds").rglob("*.yaml")
+                    if "\nexpect:" in p.read_text(encoding="utf-8"))
     result = pytester.runpytest(*PLUGIN, str(ROOT / "worlds"), "--collect-only", "-q")
     ids = [line for line in result.outlines if "::" in line]
-    assert {i.split("::")[0] for i in ids} == {f"worlds/{w.name}" for w in worlds}
-    assert all(f"worlds/{w.name}::plan.success_rate" in ids for w in worlds)
+    assert {i.split("::")[0] for i in ids} == set(worlds)
+    top = sorted((ROOT / "worlds").glob("*.yaml"))
+    assert all(f"worlds/{w.name}::plan.success_rate" in ids for w in top)
     run = pytester.runpytest(*PLUGIN, str(ROOT / "worlds" / "maze.yaml"), "-k", "plan",
                              "--stairkit-no-simulate", "-v")
     run.assert_outcomes(passed=2)

@@ -128,17 +128,15 @@ def test_ditch_can_only_be_entered_from_the_left(robot) -> None:
     assert not goal_reachable(world, closed, dz)
 
 
-def test_corridor_is_a_closed_room_with_one_way_out(robot) -> None:
+def test_corridor_is_left_only_through_its_open_end(robot) -> None:
     world, heights = world_and_heights("corridor")
     dz = robot.planner.dz_plus
-    start = cell_of(world, *world.start.support_pose[:2])
-    # walking straight on towards the goal meets the corridor's closed end
-    ahead = heights[: start[0], start[1]]
-    assert ahead.max() >= OBSTACLE
+    assert goal_reachable(world, heights, dz)
+    # a wall across the corridor (x in [3.6, 5.0], between its two walls) seals the start in
     closed = heights.copy()
     r, x0, y0 = world.map.resolution, world.map.extent[0], world.map.extent[1]
-    iy0, iy1 = int((4.6 - y0) / r), int((5.4 - y0) / r)
-    closed[iy0:iy1, int((2.2 - x0) / r):int((3.6 - x0) / r)] = 1.2  # wall up its open end
+    iy0, iy1 = int((5.6 - y0) / r), int((5.8 - y0) / r)
+    closed[iy0:iy1, int((3.6 - x0) / r):int((5.0 - x0) / r)] = 1.2
     assert not goal_reachable(world, closed, dz)
 
 
