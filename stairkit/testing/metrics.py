@@ -149,7 +149,6 @@ def walk_metrics(walk: Any, world: Any, robot: Any, wall_s: float = 0.0) -> Walk
             map_known=known, map_wrong_cells=wrong, wall_s=wall_s,
             extra={"plan_kinds": list(walk.plan_kinds)})
     from stairkit.gait.balance import check_balance
-
     from stairkit.sim.metrics import landings
 
     result = walk.result
