@@ -26,6 +26,9 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle, Polygon
 
+from stairkit.errors import DataFileError
+from stairkit.maps.npzfile import ArraySpec, read_arrays
+
 __all__ = ["MapOverlay", "MapSequence", "draw_map_panel", "draw_online_summary",
            "read_map_sequence", "write_map_sequence_npz"]
 
@@ -96,17 +99,45 @@ def write_map_sequence_npz(path: str | Path, walk: Any, goal: tuple[Any, float],
         foot_size=np.asarray(foot_size, dtype=np.float64))
 
 
+#: The arrays of ``map_sequence.npz`` (K invocations; ``kind`` is checked apart: K words).
+MAP_SEQUENCE_ARRAYS = (
+    ArraySpec("time", "float", ("K",), min_len=0),
+    ArraySpec("heights", "float", ("K", "*", "*"), min_len=0, nan=True, neg_inf=True),
+    ArraySpec("plan", "float", ("*", 4), min_len=0),
+    ArraySpec("plan_start", "int", ("*",)),
+    ArraySpec("origin", "float", (2,)),
+    ArraySpec("resolution", "float", ()),
+    ArraySpec("goal", "float", (3,)),
+    ArraySpec("foot_size", "float", (2,)),
+)
+
+
 def read_map_sequence(path: str | Path) -> MapSequence:
-    """Read a ``map_sequence.npz``."""
-    with np.load(path, allow_pickle=False) as data:
-        starts = data["plan_start"]
-        plan = data["plan"]
-        return MapSequence(
-            time=data["time"], heights=data["heights"],
-            plans=tuple(plan[a:b] for a, b in zip(starts[:-1], starts[1:])),
-            kinds=tuple(str(k) for k in data["kind"]), origin=data["origin"],
-            resolution=float(data["resolution"]), goal=data["goal"],
-            foot_size=(float(data["foot_size"][0]), float(data["foot_size"][1])))
+    """Read a ``map_sequence.npz`` strictly (the field of any problem named).
+
+    Raises:
+        DataFileError: On a missing, malformed or inconsistent array.
+    """
+    data = read_arrays(path, MAP_SEQUENCE_ARRAYS, "a map sequence file", keep_others=True)
+    n = len(data["time"])
+    starts, plan, kind = data["plan_start"], data["plan"], data.get("kind")
+    problems = []
+    if kind is None or kind.ndim != 1 or kind.dtype.kind != "U" or len(kind) != n:
+        problems.append(f"{path}: kind: expected {n} words, one per invocation")
+    if len(starts) != n + 1 or starts[0] != 0 or starts[-1] != len(plan) or \
+            np.any(np.diff(starts) < 0):
+        problems.append(f"{path}: plan_start: expected {n + 1} increasing offsets from 0 to "
+                        f"{len(plan)}")
+    if not data["resolution"] > 0:
+        problems.append(f"{path}: resolution: expected a positive cell size")
+    if problems:
+        raise DataFileError(problems)
+    return MapSequence(
+        time=data["time"], heights=data["heights"],
+        plans=tuple(plan[a:b] for a, b in zip(starts[:-1], starts[1:])),
+        kinds=tuple(str(k) for k in kind), origin=data["origin"],  # type: ignore[union-attr]
+        resolution=float(data["resolution"]), goal=data["goal"],
+        foot_size=(float(data["foot_size"][0]), float(data["foot_size"][1])))
 
 
 def _sole(ax: Any, pose: np.ndarray, size: tuple[float, float], colour: str,
