@@ -68,7 +68,9 @@ def test_a_signal_at_a_random_time_leaves_a_whole_set(tmp_path: Path, signum: in
     shown = _visible(out)
     assert shown in (set(), files), (code, shown)
     if code != 0 and signum != signal.SIGKILL:
-        assert code in (130, 128 + signum), code
+        # 130 / 128 + n: handled by stairkit; -n: the signal came during the interpreter's
+        # own start-up (about 0.7 s here), before Python installs any handler
+        assert code in (130, 128 + signum, -signum), code
         assert not list(out.glob(f"{STAGING_PREFIX}*"))  # removed on the way out
     # The next run removes any stale staging folder and commits a whole set.
     assert main([command, str(FLAT), "-o", str(out), *extra]) == 0
