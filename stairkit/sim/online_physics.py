@@ -12,7 +12,6 @@ as it is generated (:meth:`WalkSimulator.feed`) and walked tick by tick.
 
 from __future__ import annotations
 
-import time
 from dataclasses import replace
 from typing import Any
 
@@ -26,7 +25,7 @@ from stairkit.maps.rasterize import rasterize
 from stairkit.robot.model import load_robot_model
 from stairkit.robot.online_params import OnlineSection
 from stairkit.sim.gaze import GazeController
-from stairkit.sim.online_timing import PlannerWorker
+from stairkit.sim.online_timing import PlannerWorker, stand_while_planning
 from stairkit.sim.options import SimOptions, WalkResult
 from stairkit.sim.physics import PhysicsScene
 from stairkit.sim.rgbd import DepthCamera
@@ -174,16 +173,7 @@ class SimWalker:
 
         As :meth:`stairkit.sim.online_scene.Walker.hold_while`.
         """
-        if deterministic:
-            self.hold(duration, target)
-            return
-        start_t, clock = self.t, time.perf_counter()
-        while self.t - start_t < duration - 1e-9 or worker.busy:
-            ahead = (self.t - start_t) - (time.perf_counter() - clock)
-            if ahead > 0:
-                time.sleep(min(ahead, 0.02))
-                continue
-            self.hold(self.dt * 10, target)
+        stand_while_planning(self, worker, duration, deterministic, self.dt * 10, target)
 
     def result(self) -> WalkResult:
         """The simulator's walk so far (recording, metrics, fall)."""

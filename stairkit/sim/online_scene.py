@@ -12,7 +12,6 @@ planner thinks are known (:class:`~stairkit.sim.online_timing.PlannerWorker`).
 
 from __future__ import annotations
 
-import time
 from dataclasses import replace
 from typing import Any
 
@@ -31,7 +30,7 @@ from stairkit.robot.online_params import OnlineSection
 from stairkit.scene import build_scene
 from stairkit.scene.start import StanceFeet
 from stairkit.sim.gaze import GazeController
-from stairkit.sim.online_timing import PlannerWorker
+from stairkit.sim.online_timing import PlannerWorker, stand_while_planning
 from stairkit.sim.rgbd import CameraParams, DepthCamera
 
 __all__ = ["OnlineScene", "Walker"]
@@ -193,16 +192,8 @@ class Walker:
                 clock) until the planner is done, as a robot standing while it searches.
             target: Where the camera looks meanwhile (world, [m]); None: it stays still.
         """
-        if deterministic:
-            self.hold(duration, target)
-            return
-        start_t, clock = self.t, time.perf_counter()
-        while self.t - start_t < duration - 1e-9 or worker.busy:
-            ahead = (self.t - start_t) - (time.perf_counter() - clock)
-            if ahead > 0:
-                time.sleep(min(ahead, 0.02))
-                continue
-            self.hold(self.rmodel.control.control_period * 10, target)
+        stand_while_planning(self, worker, duration, deterministic,
+                             self.rmodel.control.control_period * 10, target)
 
     def _stand_tick(self) -> None:
         if self.rec["com_ref"]:

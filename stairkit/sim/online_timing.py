@@ -27,7 +27,7 @@ from typing import Any
 
 from stairkit.planner.online import OnlinePlan, OnlinePlanner, Stance
 
-__all__ = ["Invocation", "PlannerWorker"]
+__all__ = ["stand_while_planning", "Invocation", "PlannerWorker"]
 
 
 @dataclass(frozen=True)
@@ -121,3 +121,32 @@ class PlannerWorker:
         return Invocation(plan=self._plan, budget=budget, standstill=standstill,
                           wall_s=self._wall, sim_submitted=submitted, sim_collected=sim_time,
                           ticks_during=self.ticks)
+
+
+def stand_while_planning(walker: Any, worker: PlannerWorker, duration: float,
+                         deterministic: bool, tick_s: float, target: Any = None) -> None:
+    """Stand ``duration`` [s], and on in real time while ``worker`` is busy.
+
+    The one loop of both walkers (kinematic and physics): with ``deterministic`` the walker
+    stands exactly ``duration`` (``--iterations`` runs, where the caller then waits for the
+    planner); otherwise the simulated clock is kept at the wall clock until the planner is
+    done, as a robot standing while it searches.
+
+    Args:
+        walker: Has ``t`` (simulated time [s]) and ``hold(duration, target)``.
+        worker: The planner thread.
+        duration: Least time to stand [s].
+        deterministic: Stand exactly ``duration``.
+        tick_s: Time of one ``hold`` call while waiting [s].
+        target: Where the camera looks meanwhile (world, [m]); None: it stays still.
+    """
+    if deterministic:
+        walker.hold(duration, target)
+        return
+    start_t, clock = walker.t, time.perf_counter()
+    while walker.t - start_t < duration - 1e-9 or worker.busy:
+        ahead = (walker.t - start_t) - (time.perf_counter() - clock)
+        if ahead > 0:
+            time.sleep(min(ahead, 0.02))
+            continue
+        walker.hold(tick_s, target)

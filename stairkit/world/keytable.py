@@ -27,7 +27,7 @@ from stairkit.world.yamldoc import KeyPath
 
 __all__ = ["Key", "REQUIRED", "NUMBER", "INTEGER", "CHOICE", "TEXT", "BOOL", "NUMBERS",
            "NUMBER_MAP", "SECTION", "SECTION_LIST", "CRITERION", "ANY", "INT64_MAX",
-           "COORDINATE_MAX", "read_table", "read_value", "table_keys"]
+           "COORDINATE_MAX", "read_criterion", "read_table", "read_value", "table_keys"]
 
 #: Marks a key without a default: it must be given.
 REQUIRED: Any = object()
@@ -143,7 +143,7 @@ def read_value(ck: Checker, path: KeyPath, key: Key, value: Any) -> Any:
     if kind == CHOICE:
         return ck.choice(path, value, key.choices)
     if kind == CRITERION:
-        return _criterion(ck, path, value)
+        return read_criterion(ck, path, value)
     if kind == TEXT:
         if not isinstance(value, str) or not value or len(value) > key.max_len:
             ck.error(path, f"expected a non-empty string of at most {key.max_len} characters, "
@@ -165,7 +165,8 @@ def read_value(ck: Checker, path: KeyPath, key: Key, value: Any) -> Any:
     raise ValueError(f"key table: unknown kind {kind!r} of {key.name!r}")
 
 
-def _criterion(ck: Checker, path: KeyPath, value: Any) -> str | None:
+def read_criterion(ck: Checker, path: KeyPath, value: Any) -> str | None:
+    """A criterion text that :func:`parse_criterion` accepts (at most 200 characters)."""
     if not isinstance(value, str) or len(value) > 200:
         ck.error(path, f"expected a criterion (steps, height, clearance or a weighted sum "
                  f"such as 'steps+0.5*clearance'), got {_show(value)}")

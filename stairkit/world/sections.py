@@ -8,10 +8,8 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from stairkit.errors import InputError
 from stairkit.world.checker import Checker
-from stairkit.world.criterion import parse_criterion
-from stairkit.world.keytable import read_table
+from stairkit.world.keytable import read_criterion, read_table
 from stairkit.world.planner_keys import PAPER_PRESET, preset_clashes, world_override_keys
 from stairkit.world.schema import GoalSpec, MapSpec, PlannerOverrides, StartSpec
 from stairkit.world.yamldoc import KeyPath
@@ -91,20 +89,6 @@ def read_goal(ck: Checker, path: KeyPath, value: Any) -> GoalSpec | None:
     if center is None or radius is None:
         return None
     return GoalSpec(center=(center[0], center[1]), radius=radius)
-
-
-def read_criterion(ck: Checker, path: KeyPath, value: Any) -> str | None:
-    """A criterion text that :func:`parse_criterion` accepts."""
-    if not isinstance(value, str):
-        ck.error(path, f"expected a criterion (steps, height, clearance or a weighted sum "
-                 f"such as 'steps+0.5*clearance'), got {value!r}")
-        return None
-    try:
-        parse_criterion(value)
-    except InputError as exc:
-        ck.error(path, str(exc))
-        return None
-    return value
 
 
 def read_planner(ck: Checker, path: KeyPath, value: Any) -> PlannerOverrides | None:
