@@ -1,8 +1,10 @@
 """Root conftest of the test suite.
 
-World files under ``data/`` folders are fixtures of the tests, not regression scenarios:
-when the stairkit pytest plugin is active (stairkit installed), ``pytest`` would otherwise
-collect those with an ``expect`` block as test items (docs/testing.md).
+World files under ``tests/`` (``data/`` fixtures, the bad-input corpus ``inputs/``) are
+fixtures of the tests, not regression scenarios: when the stairkit pytest plugin is active
+(stairkit installed), ``pytest`` would otherwise collect those with an ``expect`` block as
+test items, and report the deliberately bad ones as collection errors (docs/testing.md).
+The plugin's own tests run it on temporary folders (pytester) and on ``worlds/``.
 """
 
-collect_ignore_glob = ["data/*.yaml", "*/data/*.yaml", "data/*.yml", "*/data/*.yml"]
+collect_ignore_glob = ["*.yaml", "*.yml"]
