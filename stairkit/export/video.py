@@ -143,6 +143,32 @@ def frame_samples(times: np.ndarray, fps: int, start: float = 0.0,
     return at, index
 
 
+#: Fast-style tessellation: sides of a sphere or capsule (MuJoCo's default 28 x 16) and
+#: quads per box face (default 4 x 4, which only matters under spot lights).
+FAST_SLICES, FAST_STACKS, FAST_QUADS = 16, 8, 1
+
+
+def _fast_geometry(model: Any) -> None:
+    """Cut what a software rasterizer pays per frame without changing what the frame shows.
+
+    Measured on Mesa llvmpipe at 640x360 (``benchmarks/bench_video.py``): no multisampling;
+    coarser tessellation of spheres, capsules and box faces; and each infinite plane drawn
+    as a finite one reaching the far clipping distance in one quad (MuJoCo tessellates an
+    infinite plane into a fine grid every frame, which cost a third of the frame).
+    """
+    model.vis.quality.offsamples = 0
+    model.vis.quality.numslices = min(int(model.vis.quality.numslices), FAST_SLICES)
+    model.vis.quality.numstacks = min(int(model.vis.quality.numstacks), FAST_STACKS)
+    model.vis.quality.numquads = FAST_QUADS
+    import mujoco
+
+    reach = float(model.vis.map.zfar) * float(model.stat.extent)
+    for g in range(model.ngeom):
+        infinite = model.geom_size[g, 0] <= 0 or model.geom_size[g, 1] <= 0
+        if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_PLANE and infinite:
+            model.geom_size[g] = (reach, reach, reach)
+
+
 class _Renderer:
     """One offscreen GL context, MuJoCo render context and scene, reused for every frame.
 
@@ -153,10 +179,10 @@ class _Renderer:
     def __init__(self, model: Any, width: int, height: int, style: VideoStyle) -> None:
         import mujoco
 
-        model.vis.global_.offwidth = max(model.vis.global_.offwidth, width)
-        model.vis.global_.offheight = max(model.vis.global_.offheight, height)
+        model.vis.global_.offwidth = width
+        model.vis.global_.offheight = height
         if not style.quality:
-            model.vis.quality.offsamples = 0
+            _fast_geometry(model)
         backend = os.environ.get("MUJOCO_GL", "egl").lower() or "egl"
         try:
             if backend == "osmesa":
