@@ -32,15 +32,29 @@ SUMMARY_MIN_S = 2.0
 
 
 def add_output_options(parser: argparse.ArgumentParser) -> None:
-    """Add ``-q/--quiet``, ``-v/--verbose`` and ``--json`` to a command's parser."""
+    """Add ``-q/--quiet``, ``-v/--verbose`` and ``--json`` to a command's parser.
+
+    A command with actions (``campaign run``) gets them on each action's parser too, so
+    they may follow the action's arguments; there they default to the command's value.
+    """
+    _add(parser, nested=False)
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for nested in dict.fromkeys(action.choices.values()):
+                _add(nested, nested=True)
+
+
+def _add(parser: argparse.ArgumentParser, nested: bool) -> None:
+    unset = {"default": argparse.SUPPRESS} if nested else {}
     group = parser.add_argument_group("output")
     level = group.add_mutually_exclusive_group()
     level.add_argument("-q", "--quiet", action="store_true",
-                       help="print nothing but errors")
+                       help="print nothing but errors", **unset)
     level.add_argument("-v", "--verbose", action="store_true",
-                       help="also print each stage's time and details")
+                       help="also print each stage's time and details", **unset)
     group.add_argument("--json", action="store_true",
-                       help="print the summary as one JSON object on stdout (for scripts)")
+                       help="print the summary as one JSON object on stdout (for scripts)",
+                       **unset)
 
 
 def json_safe(value: Any) -> Any:

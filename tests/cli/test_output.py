@@ -24,6 +24,16 @@ def test_every_command_has_the_output_options_and_clean_defaults(name: str, caps
         assert block.count("(default") <= 1, block
 
 
+def test_an_action_takes_the_output_options_after_its_arguments() -> None:
+    parser = build_parser()
+    after = parser.parse_args(["campaign", "run", "c.yaml", "-o", "d", "--json", "-q"])
+    before = parser.parse_args(["campaign", "--verbose", "report", "d"])
+    plain = parser.parse_args(["campaign", "report", "d"])
+    assert (after.json, after.quiet, after.verbose) == (True, True, False)
+    assert (before.json, before.quiet, before.verbose) == (False, False, True)
+    assert (plain.json, plain.quiet, plain.verbose) == (False, False, False)
+
+
 def test_json_is_one_object_on_stdout(tmp_path: Path, capsys) -> None:
     assert main(["new", str(tmp_path / "w.yaml"), "--template", "maze", "--json"]) == 0
     out = capsys.readouterr().out
