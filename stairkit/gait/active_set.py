@@ -100,11 +100,14 @@ def _eq_dot(kind: int, i: int, j: int, s: float, axis: int, dirs: np.ndarray,
 def _add_hinv_normal(out: np.ndarray, scale: float, kind: int, i: int, j: int, s: float,
                      dirs: np.ndarray, hinv: np.ndarray, g: np.ndarray) -> None:
     """``out += scale * H^-1 n`` for one inequality row, ``out`` of shape (axes, C)."""
-    if kind == _BOX:
+    if kind == _BOX:  # element by element (see mpc_fast._solve_tick)
         for k in range(out.shape[0]):
-            out[k] += scale * s * dirs[i, j, k] * g[:, i]
+            w = scale * s * dirs[i, j, k]
+            for q in range(out.shape[1]):
+                out[k, q] += w * g[q, i]
     else:
-        out[j] += scale * s * hinv[:, i]
+        for q in range(out.shape[1]):
+            out[j, q] += scale * s * hinv[q, i]
 
 
 @numba.njit(cache=True)
@@ -171,7 +174,8 @@ def solve_group(hinv: np.ndarray, g: np.ndarray, m: np.ndarray, a: np.ndarray,
         for i in range(c):
             a_u += a[i] * u_free[k, i]
         lam_eq[k] = (a_u - b_eq[k]) / a_h_a
-        u[k] -= lam_eq[k] * h_a
+        for i in range(c):
+            u[k, i] -= lam_eq[k] * h_a[i]
     cap = 4 * c * n_axes + 8
     kinds = np.zeros(cap, dtype=np.int64)
     idx_i = np.zeros(cap, dtype=np.int64)
@@ -213,7 +217,8 @@ def solve_group(hinv: np.ndarray, g: np.ndarray, m: np.ndarray, a: np.ndarray,
             z = np.zeros((n_axes, c))
             _add_hinv_normal(z, 1.0, kp, ip, jp, sp, dirs, hinv, g)
             for k in range(n_axes):
-                z[k] -= r[k] * h_a
+                for q in range(c):
+                    z[k, q] -= r[k] * h_a[q]
             for r1 in range(n_act):
                 _add_hinv_normal(z, -r[n_axes + r1], kinds[r1], idx_i[r1], idx_j[r1],
                                  signs[r1], dirs, hinv, g)

@@ -65,19 +65,20 @@ def _solve_tick(hinv: np.ndarray, g: np.ndarray, m: np.ndarray, a: np.ndarray,
             u_free[k, i] = beta * total
     b_eq = rhs - a0 * zmp
     dirs = np.empty((c, 2, 2))
-    cos, sin = np.cos(yaw), np.sin(yaw)
-    dirs[:, 0, 0], dirs[:, 0, 1] = cos, sin
-    dirs[:, 1, 0], dirs[:, 1, 1] = -sin, cos
+    for i in range(c):  # element by element: a slice assigned from an array compiles numba's
+        cos, sin = np.cos(yaw[i]), np.sin(yaw[i])  # shape-mismatch message (seconds cold)
+        dirs[i, 0, 0], dirs[i, 0, 1] = cos, sin
+        dirs[i, 1, 0], dirs[i, 1, 1] = -sin, cos
     u = np.empty((3, c))
     u_xy, status_xy, it_xy = solve_group(
         hinv, g, m, a, h_a, g_a, a_h_a, u_free[:2].copy(), b_eq[:2].copy(), zmp[:2].copy(),
-        np.ascontiguousarray(center[:, :2]), dirs, half[:2].copy(), v_max, delta, tol, max_iter)
+        center[:, :2].copy(), dirs, half[:2].copy(), v_max, delta, tol, max_iter)
     u_z, status_z, it_z = solve_group(
         hinv, g, m, a, h_a, g_a, a_h_a, u_free[2:].copy(), b_eq[2:].copy(), zmp[2:].copy(),
-        np.ascontiguousarray(center[:, 2:]), np.ones((c, 1, 1)), half[2:].copy(), v_max,
+        center[:, 2:].copy(), np.ones((c, 1, 1)), half[2:].copy(), v_max,
         delta, tol, max_iter)
-    u[:2] = u_xy
-    u[2:] = u_z
+    for i in range(c):
+        u[0, i], u[1, i], u[2, i] = u_xy[0, i], u_xy[1, i], u_z[0, i]
     return u, max(status_xy, status_z), it_xy + it_z
 
 
