@@ -87,7 +87,7 @@ class WalkReference:
                                f"{other.period:g} s to one sampled every {self.period:g} s")
         shift = len(self.swings)
         step = np.where(other.step >= 0, other.step + shift, self.step[-1])
-        time = self.time[-1] + self.period * (1.0 + other.time - other.time[0])
+        time = self.time[-1] + self.period + (other.time - other.time[0])
         return WalkReference(
             time=np.concatenate([self.time, time]),
             com=np.concatenate([self.com, other.com]),
