@@ -42,7 +42,7 @@ error named; the files of the walk up to the fall are written) or it ends withou
 support foot in the goal. A poor landing is not a fall: its error is in the metrics.
 Details: docs/simulation.md. Watch the result with `stairkit replay DIR/replay.npz`.
 
-With --online (paper §4; kinematic by default, --mode physics is not yet usable:
+With --online (paper §4; physics by default, --mode kinematic records the controller;
 docs/online.md) the robot knows only the ground around its feet: its head depth camera
 builds the map, the sensor-based planner replans during every step, world events move
 obstacles; it also writes footsteps.json (executed), map.npz,
@@ -67,7 +67,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
                         help="footsteps.json to walk instead of planning")
     parser.add_argument("--mode", choices=("physics", "kinematic"), default=None,
                         help="physics: MuJoCo simulation; kinematic: controller only "
-                        "(default: physics; with --online: kinematic)")
+                        "(default: physics)")
     parser.add_argument("--online", action="store_true",
                         help="the on-line case of §4: map with the head depth camera and "
                         "replan during every step (docs/online.md)")

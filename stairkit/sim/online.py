@@ -53,7 +53,7 @@ from stairkit.sim.options import WalkFall
 __all__ = ["ONLINE_MODES", "MapFrame", "OnlineWalk", "run_online_walk"]
 
 #: Modes of the on-line walk, the default first.
-ONLINE_MODES = ("kinematic", "physics")
+ONLINE_MODES = ("physics", "kinematic")
 
 
 @dataclass(frozen=True)
@@ -221,7 +221,7 @@ def _in_goal(pose: np.ndarray, goal: tuple[np.ndarray, float]) -> bool:
     return bool(np.hypot(*(pose[:2] - goal[0])) <= goal[1])
 
 
-def run_online_walk(prepared: Any, robot: Any, mode: str = "kinematic",
+def run_online_walk(prepared: Any, robot: Any, mode: str = "physics",
                     budget: float | None = None, iterations: int | None = None,
                     seed: int = 0, max_steps: int = 200) -> OnlineWalk:
     """Walk a world on-line: the robot knows only the ground around its start feet.
