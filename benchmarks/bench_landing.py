@@ -50,9 +50,10 @@ def walk_poses(robot, name: str) -> tuple[np.ndarray, str]:
     """The footsteps of a named walk and its terrain kind."""
     if name == "rises":
         # Staggered feet (the catalogue's 0.20 m reach cannot put both feet on a tread):
-        # every swing climbs or descends one 0.16 m rise.
-        steps = [(0.16, 0.25, 0.0)] * 12 + [(0.0, 0.25, 0.0)]
-        dz = [0.16, 0.0] * 3 + [-0.16, 0.0] * 3 + [0.0]
+        # after a first flat step, every swing climbs or descends one 0.16 m rise (the
+        # first step is flat so that no two footsteps of different heights overlap, R1).
+        steps = [(0.16, 0.25, 0.0)] * 13 + [(0.0, 0.25, 0.0)]
+        dz = [0.0] + [0.16, 0.0] * 3 + [-0.16, 0.0] * 3 + [0.0]
         return primitive_poses(robot, steps, dz), "terraces"
     if name == "turns":
         return primitive_poses(robot, [(0.0, 0.20, 0.4), (0.0, 0.20, 0.0)] * 3), "terraces"

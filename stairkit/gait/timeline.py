@@ -99,6 +99,41 @@ def _midpoint(pose_a: np.ndarray, pose_b: np.ndarray) -> np.ndarray:
     return mid
 
 
+def _vertical_box(poses: np.ndarray, final_z: float) -> list[tuple[float, float, float]]:
+    """Box heights of every step: at lift-off, at touchdown and at the end of its double support.
+
+    The box (and with it the CoM, ``g / eta^2`` above it) follows the footstep heights,
+    but across a height change it stands at the *mean* height of the two footsteps where
+    the lower leg would otherwise have to reach from a CoM over the upper one: at the
+    touchdown of a step down (the box descends already during the single support) and at
+    the lift-off after a step up (it finishes rising during the next single support).
+    That is the height of the double-support stance that the stance IK reaches
+    (``benchmarks/ik_reach.py``); with the box at the upper footstep, a 0.16 m step down
+    was out of the swing leg's reach and landed 5 cm short (``benchmarks/bench_landing.py``).
+
+    Args:
+        poses: (n, 4) footsteps.
+        final_z: Box height at rest after the last step [m].
+
+    Returns:
+        ``(z_lift, z_touch, z_end)`` per step [m].
+    """
+    out = []
+    z_lift = float(poses[1, 2])
+    n = len(poses) - 2
+    for j in range(n):
+        high, low = float(poses[j + 1, 2]), float(poses[j + 2, 2])
+        mean = 0.5 * (high + low)
+        z_touch = mean if low < high else high
+        if j == n - 1:
+            z_end = final_z
+        else:
+            z_end = mean if low > high else low
+        out.append((z_lift, z_touch, z_end))
+        z_lift = z_end
+    return out
+
+
 class Timeline:
     """Phases of a footstep plan and the signals defined by them.
 
@@ -163,12 +198,15 @@ class Timeline:
             t = self.initial_rest
         segs.append(_Segment(_DOUBLE, -1, t, t + t_ds, start.copy(), first_to.copy()))
         t += t_ds
+        heights = _vertical_box(poses, float(final[2]))
         for j in range(n):
             support = poses[j + 1]
-            segs.append(_Segment(_SINGLE, j, t, t + t_ss, support.copy(), support.copy()))
-            target = poses[j + 2] if j < n - 1 else final
-            segs.append(_Segment(_DOUBLE, j, t + t_ss, t + t_ss + t_ds, support.copy(),
-                                 target.copy()))
+            target = (poses[j + 2] if j < n - 1 else final).copy()
+            z_lift, z_touch, z_end = heights[j]
+            lift, touch = support.copy(), support.copy()
+            lift[2], touch[2], target[2] = z_lift, z_touch, z_end
+            segs.append(_Segment(_SINGLE, j, t, t + t_ss, lift, touch))
+            segs.append(_Segment(_DOUBLE, j, t + t_ss, t + t_ss + t_ds, touch.copy(), target))
             t += t_ss + t_ds
         if self.rest > 0.0:
             segs.append(_Segment(_DOUBLE, n - 1, t, t + self.rest, final.copy(), final.copy()))

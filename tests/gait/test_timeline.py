@@ -45,9 +45,16 @@ def test_box_follows_footsteps_and_is_continuous(robot):
     assert np.max(np.abs(np.diff(center, axis=0))) < 0.02  # no jumps
     np.testing.assert_allclose(center[0], 0.5 * (poses[0, :3] + poses[1, :3]))
     np.testing.assert_allclose(center[-1], tl.final_point)
+    g = robot.gait
     for j in range(len(poses) - 2):
-        mid = tl.step_start(j) + 0.3
-        np.testing.assert_allclose(tl.box_center([mid])[0], poses[j + 1, :3])
+        lift, touch = tl.step_start(j), tl.step_start(j) + g.single_support
+        np.testing.assert_allclose(tl.box_center([lift + 0.3])[0, :2], poses[j + 1, :2])
+        high, low, before = poses[j + 1, 2], poses[j + 2, 2], poses[j, 2]
+        z_lift, z_touch = tl.box_center([lift + 1e-6, touch - 1e-6])[:, 2]
+        # Lift-off after a step up, touchdown of a step down: the mean of the two heights.
+        assert z_lift == pytest.approx(0.5 * (before + high) if high > before else high,
+                                       abs=1e-4)
+        assert z_touch == pytest.approx(0.5 * (high + low) if low < high else high, abs=1e-4)
     assert center[:, 2].max() == pytest.approx(poses[:, 2].max())
 
 

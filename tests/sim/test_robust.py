@@ -1,8 +1,8 @@
 """Walk robustness: random catalogue walks land within 1.5 cm and 0.03 rad, without falls.
 
 Short walks here (the suite with pushes and noise is ``benchmarks/bench_simulate.py
---suite robust``). Steps down 0.16 m are the known exception (docs/simulation.md,
-"Landing errors"): they are walked without a fall but not held to the bound.
+--suite robust``). Steps down 0.16 m are held to the same bound (the moving box stands at
+the mean height of the two footsteps at their touchdown, docs/simulation.md).
 """
 
 from __future__ import annotations
@@ -23,12 +23,7 @@ def rmodel():
     return load_robot_model(load_robot("hrp4"))
 
 
-@pytest.mark.parametrize("kind,seed", [
-    ("stones", 0),
-    pytest.param("rises", 0, marks=pytest.mark.xfail(
-        strict=True, reason="falls after a 0.16 m step down (footstep 6, 0.129 m off): the "
-        "open problem of docs/simulation.md, 'Landing errors'")),
-])
+@pytest.mark.parametrize("kind,seed", [("stones", 0), ("rises", 0), ("stone_rises", 1)])
 def test_random_catalogue_walk_lands_on_its_footsteps(rmodel, kind, seed):
     robot = rmodel.robot
     poses, grid = random_walk(robot, np.random.default_rng(seed), 6, kind)
@@ -40,8 +35,7 @@ def test_random_catalogue_walk_lands_on_its_footsteps(rmodel, kind, seed):
     result = simulate_walk(scene, rmodel, ref)
     assert result.fall is None and result.metrics.steps_done == plan.n_steps
     land = landings(result.recording)
-    down = np.array([poses[i, 2] < min(poses[i - 1, 2], poses[i - 2, 2]) - 0.01
-                     for i in land.footstep])
-    assert np.all(land.error[~down] <= 0.015)
-    assert np.all(land.yaw_error[~down] <= 0.03)
+    assert len(land.footstep) == plan.n_steps
+    assert np.all(land.error <= 0.015)
+    assert np.all(land.yaw_error <= 0.03)
     assert result.metrics.zmp_margin_min_m is not None
