@@ -28,6 +28,7 @@ from stairkit.planner.footsteps import load_plan
 from stairkit.robot import load_robot
 from stairkit.world.jsondoc import parse_json
 from stairkit.world.yamldoc import YamlProblem, compose_document
+from tests.fixtures.documents import document_paths
 from tests.inputs.generate import _gait, _plan, _replay
 
 REPO = Path(__file__).resolve().parents[2]
@@ -47,21 +48,10 @@ values = st.recursive(scalars, lambda inner: st.one_of(
     max_leaves=8)
 
 
-def _paths(node: Any, prefix: tuple[Any, ...] = ()) -> list[tuple[Any, ...]]:
-    out = [prefix]
-    if isinstance(node, dict):
-        for key, value in node.items():
-            out += _paths(value, prefix + (key,))
-    elif isinstance(node, list):
-        for i, value in enumerate(node[:3]):
-            out += _paths(value, prefix + (i,))
-    return out
-
-
 def _mutate(doc: Any, data: st.DataObject, rounds: int = 3) -> Any:
     doc = copy.deepcopy(doc)
     for _ in range(rounds):
-        paths = _paths(doc)[1:]
+        paths = document_paths(doc, max_items=3)[1:]
         if not paths:
             break
         path = data.draw(st.sampled_from(paths))

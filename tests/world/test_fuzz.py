@@ -12,6 +12,7 @@ from hypothesis import strategies as st
 
 from stairkit.errors import WorldError
 from stairkit.world import World, WorldValidationError, parse_world
+from tests.fixtures.documents import document_paths
 
 SMALL_TEXT = (Path(__file__).parent / "data" / "small.yaml").read_text(encoding="utf-8")
 VALID = yaml.safe_load(SMALL_TEXT)
@@ -27,18 +28,7 @@ values = st.recursive(scalars, lambda inner: st.one_of(
     max_leaves=12)
 
 
-def _paths(node: Any, prefix: tuple[Any, ...] = ()) -> list[tuple[Any, ...]]:
-    out = [prefix]
-    if isinstance(node, dict):
-        for key, value in node.items():
-            out += _paths(value, prefix + (key,))
-    elif isinstance(node, list):
-        for i, value in enumerate(node):
-            out += _paths(value, prefix + (i,))
-    return out
-
-
-ALL_PATHS = _paths(VALID)[1:]
+ALL_PATHS = document_paths(VALID)[1:]
 
 
 def _mutate(doc: Any, path: tuple[Any, ...], action: str, value: Any) -> Any:
