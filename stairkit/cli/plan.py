@@ -84,12 +84,16 @@ def run(args: argparse.Namespace) -> int:
     with AtomicOutput(folder) as out:
         if outcome.plan is not None:
             write_footsteps_json(out.path("footsteps.json"), outcome.plan)
+        else:  # no plan: an earlier run's plan must not stay beside this picture
+            out.discard("footsteps.json")
         title = summary if outcome.plan is not None else summary.split("; ")[0]
         write_plan_png(out.path("plan.png"), outcome, prepared.emap, prepared.robot.foot_size,
                        world.goal.center, float(world.goal.radius), start,
                        title=title)
         if args.tree_ply:
             write_tree_ply(out.path("tree.ply"), outcome.tree)
+        else:
+            out.discard("tree.ply")
     if outcome.plan is None:
         raise PlanNotFoundError(f"{summary} (search drawn in {folder}/plan.png)")
     current().record(world=world.name, output=str(folder), planner=args.planner,

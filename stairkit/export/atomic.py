@@ -50,6 +50,7 @@ STAGING_PREFIX = ".stairkit-tmp-"
 _OWNER = "OWNER"
 _JOURNAL = "COMMIT"
 _OLD = ".old"
+_DISCARD = "-"  # journal prefix of a file the commit removes
 #: A staging folder without an owner record is stale after this long [s].
 _ORPHAN_AGE_S = 120.0
 
@@ -126,7 +127,10 @@ def _roll_forward(staging: Path, directory: Path) -> None:
     if not journal.is_file():
         return
     for name in journal.read_text().split("\n"):
-        if name and (staging / name).is_file():
+        if name.startswith(_DISCARD):
+            with contextlib.suppress(OSError):
+                (directory / name[len(_DISCARD):]).unlink()
+        elif name and (staging / name).is_file():
             with contextlib.suppress(OSError):
                 os.replace(staging / name, directory / name)
 
@@ -189,6 +193,7 @@ class AtomicOutput:
         self.directory = Path(directory)
         self._staging: Path | None = None
         self._names: list[str] = []
+        self._discard: list[str] = []
 
     def __enter__(self) -> AtomicOutput:
         try:
@@ -214,7 +219,21 @@ class AtomicOutput:
             raise ExportError(f"output name must be a plain file name, got {name!r}")
         if name not in self._names:
             self._names.append(name)
+        if name in self._discard:
+            self._discard.remove(name)
         return self._staging / name
+
+    def discard(self, name: str) -> None:
+        """Remove the folder's file ``name``, if any, in the same commit (a stale output).
+
+        A failed command's folder must not keep, say, the ``footsteps.json`` of an earlier
+        run beside the new ``plan.png``; the removal is undone with the rest if the commit
+        fails.
+        """
+        if Path(name).name != name or not name or name in self._names:
+            raise ExportError(f"cannot discard output {name!r}")
+        if name not in self._discard:
+            self._discard.append(name)
 
     def final_path(self, name: str) -> Path:
         """Return where ``name`` will be once committed."""
@@ -252,7 +271,7 @@ class AtomicOutput:
         old = staging / _OLD
         try:
             old.mkdir()
-            for name in self._names:
+            for name in self._names + self._discard:
                 final = self.directory / name
                 if final.is_file() and not final.is_symlink():
                     try:
@@ -260,7 +279,8 @@ class AtomicOutput:
                     except OSError:
                         shutil.copy2(final, old / name)
             journal = staging / f"{_JOURNAL}.part"
-            journal.write_text("\n".join(self._names) + "\n")
+            journal.write_text("\n".join(self._names + [_DISCARD + name for name in
+                                                          self._discard]) + "\n")
             os.replace(journal, staging / _JOURNAL)
         except OSError as exc:
             raise ExportError(f"{self.directory}: cannot write in the output folder "
@@ -270,6 +290,9 @@ class AtomicOutput:
             for name in self._names:
                 os.replace(staging / name, self.directory / name)
                 done.append(name)
+            for name in self._discard:
+                (self.directory / name).unlink(missing_ok=True)
+                done.append(name)
         except OSError as exc:
             for name in done:  # put every old file back: all old or all new
                 with contextlib.suppress(OSError):
@@ -278,7 +301,7 @@ class AtomicOutput:
                     else:
                         (self.directory / name).unlink()
             (staging / _JOURNAL).unlink(missing_ok=True)
-            failed = self.directory / self._names[len(done)]
+            failed = self.directory / (self._names + self._discard)[len(done)]
             raise ExportError(f"{failed}: cannot write ({exc.strerror or exc}); the folder "
                               "keeps its previous files") from exc
 

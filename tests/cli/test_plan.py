@@ -65,6 +65,15 @@ def test_no_plan_exits_3_and_writes_only_the_picture_of_the_search(tmp_path, cap
     assert {p.name for p in (tmp_path / "out").iterdir()} == {"plan.png"}
 
 
+def test_a_failed_plan_removes_the_earlier_plan_of_its_folder(planned, tmp_path) -> None:
+    folder = tmp_path / "again"
+    folder.mkdir()
+    for name in ("footsteps.json", "tree.ply"):
+        (folder / name).write_bytes((planned / name).read_bytes())
+    assert plan(folder, "--iterations", "20") == 3
+    assert {p.name for p in folder.iterdir()} == {"plan.png"}
+
+
 @pytest.mark.parametrize("options", [["--criterion", "speed"], ["--budget", "-1"],
                                      ["--iterations", "-5"], ["--planner", "dijkstra"]])
 def test_bad_options_exit_2(tmp_path, options, capsys) -> None:

@@ -127,6 +127,38 @@ def test_a_failed_replace_puts_every_old_file_back(tmp_path: Path, monkeypatch) 
     assert not list(tmp_path.glob(f"{STAGING_PREFIX}*"))
 
 
+def test_a_discarded_stale_file_goes_with_the_commit_or_stays_with_a_failed_one(
+        tmp_path: Path, monkeypatch) -> None:
+    (tmp_path / "plan.png").write_text("old picture")
+    (tmp_path / "footsteps.json").write_text("old plan")
+    with AtomicOutput(tmp_path) as out:
+        out.path("plan.png").write_text("new picture")
+        out.discard("footsteps.json")
+        out.discard("never_there.ply")
+    assert {p.name: p.read_text() for p in tmp_path.iterdir()} == {"plan.png": "new picture"}
+
+    (tmp_path / "footsteps.json").write_text("old plan")
+    monkeypatch.setattr(Path, "unlink", lambda self, missing_ok=False: (_ for _ in ()).throw(
+        OSError(13, "Permission denied")) if self.name == "footsteps.json" else None)
+    with pytest.raises(ExportError, match="footsteps.json: cannot write"):
+        with AtomicOutput(tmp_path) as out:
+            out.path("plan.png").write_text("newer picture")
+            out.discard("footsteps.json")
+    assert (tmp_path / "plan.png").read_text() == "new picture"
+    assert (tmp_path / "footsteps.json").read_text() == "old plan"
+
+
+def test_roll_forward_removes_a_discarded_file(tmp_path: Path) -> None:
+    (tmp_path / "footsteps.json").write_text("old plan")
+    staging = tmp_path / f"{STAGING_PREFIX}4-killed"
+    staging.mkdir()
+    (staging / "OWNER").write_text("999999999 1\n")
+    (staging / "plan.png").write_text("new picture")
+    (staging / "COMMIT").write_text("plan.png\n-footsteps.json\n")
+    remove_stale_staging(tmp_path)
+    assert {p.name for p in tmp_path.iterdir()} == {"plan.png"}
+
+
 def test_an_empty_written_file_is_not_committed(tmp_path: Path) -> None:
     with pytest.raises(ExportError, match="empty"):
         with AtomicOutput(tmp_path / "out") as out:
