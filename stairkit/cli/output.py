@@ -45,7 +45,7 @@ def add_output_options(parser: argparse.ArgumentParser) -> None:
 
 
 def _add(parser: argparse.ArgumentParser, nested: bool) -> None:
-    unset = {"default": argparse.SUPPRESS} if nested else {}
+    unset: dict[str, Any] = {"default": argparse.SUPPRESS} if nested else {}
     group = parser.add_argument_group("output")
     level = group.add_mutually_exclusive_group()
     level.add_argument("-q", "--quiet", action="store_true",
