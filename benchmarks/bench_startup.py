@@ -1,20 +1,25 @@
-"""Start-up and first-run costs: --help, each command's first output line, cold compiles.
+"""Start-up and first-run costs: --help, each command's first output line, the README command
+on a cold and a warm numba cache (with the CPU seconds spent compiling), video frame rate.
 
-Usage (from the repository root; ``--tree`` measures another checkout the same way, so a
-baseline and the working tree run side by side on the same machine)::
+Usage (from the repository root)::
 
-    PYTHONPATH=$PWD python benchmarks/bench_startup.py [--tree DIR] [--cold] [--readme]
+    PYTHONPATH=$PWD python benchmarks/bench_startup.py [--baseline DIR] [--readme]
 
-Rows:
+``--baseline DIR`` measures another checkout the same way in the same run (for example
+``git archive 800b83a | tar -x -C /tmp/base``), so that "before" and "after" see the same
+load of a shared machine: single runs alternate between the trees, the README runs of the
+two trees run at the same time. Rows:
 
-- ``python -c pass`` and ``python -m stairkit --help``: wall time (median of 3).
-- per command: wall time to the first line on stdout or stderr, and to the end, of a
-  small run (``tests/data/flat_small.yaml``, ``--iterations 300``), warm numba cache.
-- ``--cold``: CPU seconds of compiling each kernel family on an empty ``NUMBA_CACHE_DIR``
-  (maps: the clearance transform of a small map; gait: the IS-MPC tick kernel), measured
-  in a fresh interpreter (CPU time, so that a busy machine inflates it less than wall).
-- ``--readme``: first run (cold cache) and second run of ``stairkit simulate
-  worlds/maze.yaml``, wall and CPU seconds (minutes of work).
+- ``python -c pass`` and ``stairkit --help``: wall and CPU seconds (median of 5).
+- per command (``new``, ``build``, ``plan``, ``check``, ``gait``, ``simulate``, ``replay
+  --video``, ``test``) on the small world ``tests/data/flat_small.yaml``: seconds to its
+  first output line (stdout or stderr), warm cache (median of 3; the command is stopped
+  there with SIGTERM, which it handles).
+- ``--readme``: ``stairkit simulate worlds/maze.yaml`` on an empty ``NUMBA_CACHE_DIR``, then
+  again on the filled one: wall and CPU seconds (``getrusage`` of the child), and the CPU
+  seconds numba spent compiling, summed over its top-level compile events (``numba:compile``
+  listener in the child), with the kernels that cost most; then the frame rate of
+  ``stairkit replay --video`` (640x360, 4 s) on the walk it wrote.
 
 Prints a table and writes ``benchmarks/results/bench_startup.json``.
 """
@@ -25,6 +30,7 @@ import argparse
 import json
 import os
 import resource
+import signal
 import statistics
 import subprocess
 import sys
@@ -35,32 +41,35 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 WORLD = "tests/data/flat_small.yaml"
 
-_MAPS = """
-import time, numpy as np
-from stairkit.maps.clearance import compute_clearance
-from stairkit.maps.elevation import ElevationMap
-heights = np.zeros((60, 80), np.float32); heights[20:30, 20:30] = 0.5
-emap = ElevationMap(heights, np.array([0.0, 0.0]), 0.02)
-c = time.process_time(); compute_clearance(emap, 0.16); print(time.process_time() - c)
-"""
-_GAIT_NEW = """
-import time
-from stairkit.gait.mpc_fast import warm_up
-c = time.process_time(); warm_up(); print(time.process_time() - c)
-"""
-_GAIT_OLD = """
-import sys, time
-sys.path.insert(0, "tests/gait")
-from plans import straight_walk
-from stairkit.robot import load_robot
-from stairkit.gait.mpc_fast import FastMpc
-from stairkit.gait.schedule import MpcSchedule
-from stairkit.gait.timeline import Timeline
-import numpy as np
-robot = load_robot("hrp4")
-plan = straight_walk(2)
-from stairkit.gait import generate_gait
-c = time.process_time(); generate_gait(plan, robot); print(time.process_time() - c)
+#: Runs ``stairkit ARGV`` in this interpreter, recording numba's compile events (CPU s).
+_PROFILED = r"""
+import json, sys, time
+from numba.core import event
+records, stack = [], []
+class _Listener(event.Listener):
+    def on_start(self, ev):
+        stack.append([time.process_time(), 0.0])
+    def on_end(self, ev):
+        start, inner = stack.pop()
+        total = time.process_time() - start
+        if stack:
+            stack[-1][1] += total
+        fn = getattr((ev.data or {}).get("dispatcher"), "py_func", None)
+        name = f"{fn.__module__}.{fn.__qualname__}" if fn is not None else "?"
+        records.append((name, total, total - inner, len(stack)))
+event.register("numba:compile", _Listener())
+from stairkit.cli.main import main
+try:
+    code = main(sys.argv[2:])
+except SystemExit as exc:
+    code = exc.code
+by_kernel = {}
+for name, total, own, depth in records:
+    by_kernel[name] = by_kernel.get(name, 0.0) + own
+top = sorted(by_kernel.items(), key=lambda kv: -kv[1])[:8]
+json.dump({"exit": code, "compile_cpu_s": round(sum(r[1] for r in records if r[3] == 0), 2),
+           "compiled": len(records), "costliest": {k: round(v, 2) for k, v in top}},
+          open(sys.argv[1], "w"))
 """
 
 
@@ -71,93 +80,142 @@ def _env(tree: Path, cache: str | None = None) -> dict[str, str]:
     return env
 
 
-def _wall(argv: list[str], tree: Path, repeat: int = 3) -> float:
-    times = []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        subprocess.run(argv, cwd=tree, env=_env(tree), capture_output=True, check=False)
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
-
-
-def _first_line(argv: list[str], tree: Path, out: Path) -> tuple[float, float, int]:
-    """(seconds to the first output line, seconds to the end, exit code)."""
-    start = time.perf_counter()
-    proc = subprocess.Popen(argv + ["-o", str(out)] if "-o" not in argv else argv, cwd=tree,
-                            env=_env(tree), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                            text=True)
-    assert proc.stdout is not None
-    first = None
-    for _ in proc.stdout:
-        if first is None:
-            first = time.perf_counter() - start
-    code = proc.wait()
-    end = time.perf_counter() - start
-    return (first if first is not None else end), end, code
-
-
-def _cpu_of(snippet: str, tree: Path, cache: str) -> float | None:
-    done = subprocess.run([sys.executable, "-c", snippet], cwd=tree, env=_env(tree, cache),
-                          capture_output=True, text=True, check=False)
-    try:
-        return float(done.stdout.strip().splitlines()[-1])
-    except (IndexError, ValueError):
-        return None
-
-
-def _timed_run(argv: list[str], tree: Path, cache: str | None) -> dict[str, float]:
+def _run(argv: list[str], tree: Path) -> tuple[float, float, int]:
+    """(wall s, CPU s of the child, exit code) of a run to its end."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
-    done = subprocess.run(argv, cwd=tree, env=_env(tree, cache), capture_output=True,
-                          check=False)
+    done = subprocess.run(argv, cwd=tree, env=_env(tree), capture_output=True, check=False)
     wall = time.perf_counter() - start
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-    return {"wall_s": round(wall, 2), "cpu_s": round(cpu, 2), "exit": done.returncode}
+    return wall, cpu, done.returncode
+
+
+def _first_line(argv: list[str], tree: Path) -> float:
+    """Seconds to the first output line; then the command is stopped (SIGTERM)."""
+    start = time.perf_counter()
+    proc = subprocess.Popen(argv, cwd=tree, env=_env(tree), stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT)
+    assert proc.stdout is not None
+    proc.stdout.readline()
+    first = time.perf_counter() - start
+    if proc.poll() is None:
+        proc.send_signal(signal.SIGTERM)
+    proc.stdout.read()
+    proc.wait()
+    return first
+
+
+def _commands(py: str, tmp: Path) -> dict[str, list[str]]:
+    sk = [py, "-m", "stairkit"]
+    return {
+        "new": [*sk, "new", str(tmp / "n.yaml"), "--template", "stairs", "--force"],
+        "build": [*sk, "build", WORLD, "-o", str(tmp / "b")],
+        "plan": [*sk, "plan", WORLD, "--iterations", "300", "-o", str(tmp / "p")],
+        "check": [*sk, "check", WORLD, str(tmp / "p" / "footsteps.json")],
+        "gait": [*sk, "gait", WORLD, "--iterations", "300", "-o", str(tmp / "g")],
+        "simulate": [*sk, "simulate", WORLD, "--iterations", "300", "-o", str(tmp / "s")],
+        "replay --video": [*sk, "replay", str(tmp / "s" / "replay.npz"), "--video",
+                           str(tmp / "v.mp4"), "--seconds", "1"],
+        "test": [*sk, "test", WORLD, "--no-simulate", "-o", str(tmp / "t")],
+    }
+
+
+def _readme(trees: dict[str, Path], tmp: Path) -> dict[str, dict[str, object]]:
+    """Cold then warm README runs, the trees side by side (at the same time)."""
+    script = tmp / "profiled.py"
+    script.write_text(_PROFILED, encoding="utf-8")
+    rows: dict[str, dict[str, object]] = {name: {} for name in trees}
+    caches = {name: tempfile.mkdtemp(prefix=f"nb_{name}_", dir=tmp) for name in trees}
+    for run in ("first run (cold cache)", "second run"):
+        procs = {}
+        for name, tree in trees.items():
+            out = tmp / f"{name}.json"
+            argv = [sys.executable, str(script), str(out), "simulate", "worlds/maze.yaml",
+                    "-o", str(tmp / f"maze_{name}")]
+            procs[name] = (subprocess.Popen(argv, cwd=tree, env=_env(tree, caches[name]),
+                                            stdout=subprocess.DEVNULL,
+                                            stderr=subprocess.DEVNULL),
+                           time.perf_counter(), out)
+        for name, (proc, start, out) in procs.items():
+            _, status, usage = os.wait4(proc.pid, 0)
+            proc.returncode = os.waitstatus_to_exitcode(status)
+            doc = json.loads(out.read_text()) if out.is_file() else {}
+            rows[name][run] = {"wall_s": round(time.perf_counter() - start, 1),
+                               "cpu_s": round(usage.ru_utime + usage.ru_stime, 1), **doc}
+    return rows
+
+
+def _video(trees: dict[str, Path], tmp: Path) -> dict[str, float]:
+    """Frames per CPU second of rendering, 640x360, 4 s of the maze walk (median of 3)."""
+    fps: dict[str, list[float]] = {name: [] for name in trees}
+    for _ in range(3):
+        for name, tree in trees.items():
+            replay = tmp / f"maze_{name}" / "replay.npz"
+            done = subprocess.run([sys.executable, "-m", "stairkit", "replay", str(replay),
+                                   "--video", str(tmp / "v.mp4"), "--seconds", "4", "--json"],
+                                  cwd=tree, env=_env(tree), capture_output=True, text=True,
+                                  check=False)
+            if done.returncode == 0:
+                fps[name].append(json.loads(done.stdout)["render_cpu_fps"])
+    return {name: round(statistics.median(v), 1) for name, v in fps.items() if v}
 
 
 def main() -> None:
     """Measure and print the table."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--tree", type=Path, default=ROOT, help="checkout to measure")
-    parser.add_argument("--cold", action="store_true", help="cold-cache compile CPU times")
-    parser.add_argument("--readme", action="store_true", help="the README command, twice")
+    parser.add_argument("--baseline", type=Path, default=None, help="checkout to compare")
+    parser.add_argument("--readme", action="store_true",
+                        help="the README command on a cold and a warm cache (minutes)")
     args = parser.parse_args()
-    tree = args.tree.resolve()
+    trees = {"this tree": ROOT}
+    if args.baseline is not None:
+        trees = {"baseline": args.baseline.resolve(), "this tree": ROOT}
     py = sys.executable
-    rows: dict[str, object] = {"tree": str(tree)}
-    rows["python -c pass [s]"] = round(_wall([py, "-c", "pass"], tree), 3)
-    rows["stairkit --help [s]"] = round(_wall([py, "-m", "stairkit", "--help"], tree), 3)
-    with tempfile.TemporaryDirectory() as tmp:
-        out = Path(tmp)
-        commands = {
-            "build": [py, "-m", "stairkit", "build", WORLD],
-            "plan": [py, "-m", "stairkit", "plan", WORLD, "--iterations", "300"],
-            "gait": [py, "-m", "stairkit", "gait", WORLD, "--iterations", "300"],
-        }
-        for name, argv in commands.items():
-            _first_line(argv, tree, out / name)  # warm the numba cache of this tree
-            first, end, code = _first_line(argv, tree, out / name)
-            rows[f"{name}: first line / end [s]"] = [round(first, 2), round(end, 2), code]
-        if args.cold:
-            for label, snippet in (("maps", _MAPS), ("gait (tick kernel)", _GAIT_NEW)):
-                cache = tempfile.mkdtemp(prefix="nb_", dir=tmp)
-                rows[f"cold compile CPU, {label} [s]"] = _cpu_of(snippet, tree, cache)
-            cache = tempfile.mkdtemp(prefix="nb_", dir=tmp)
-            rows["cold first gait CPU (compile + 2-step walk) [s]"] = _cpu_of(_GAIT_OLD, tree,
-                                                                              cache)
+    rows: dict[str, dict[str, object]] = {name: {"tree": str(t)} for name, t in trees.items()}
+    with tempfile.TemporaryDirectory() as tmp_name:
+        tmp = Path(tmp_name)
+        for label, argv in (("python -c pass", [py, "-c", "pass"]),
+                            ("stairkit --help", [py, "-m", "stairkit", "--help"])):
+            runs: dict[str, list[tuple[float, float, int]]] = {name: [] for name in trees}
+            for _ in range(5):
+                for name, tree in trees.items():
+                    runs[name].append(_run(argv, tree))
+            for name in trees:
+                rows[name][f"{label}: wall / CPU [s]"] = [
+                    round(statistics.median(r[0] for r in runs[name]), 3),
+                    round(statistics.median(r[1] for r in runs[name]), 3)]
+        for name, tree in trees.items():  # whole runs: fill the caches, write the inputs
+            for argv in _commands(py, tmp / name).values():
+                _run(argv, tree)
+        for command in _commands(py, tmp):
+            firsts: dict[str, list[float]] = {name: [] for name in trees}
+            for _ in range(3):
+                for name, tree in trees.items():
+                    firsts[name].append(_first_line(_commands(py, tmp / name)[command], tree))
+            for name in trees:
+                rows[name][f"{command}: first output line [s]"] = round(
+                    statistics.median(firsts[name]), 2)
         if args.readme:
-            cache = tempfile.mkdtemp(prefix="nb_", dir=tmp)
-            argv = [py, "-m", "stairkit", "simulate", "worlds/maze.yaml", "-o", str(out / "m")]
-            rows["README command, first run (cold cache)"] = _timed_run(argv, tree, cache)
-            rows["README command, second run"] = _timed_run(argv, tree, cache)
-    width = max(len(k) for k in rows)
-    for key, value in rows.items():
-        print(f"{key:<{width}}  {value}")
+            for name, values in _readme(trees, tmp).items():
+                rows[name]["README command"] = values
+            for name, fps in _video(trees, tmp).items():
+                rows[name]["replay --video 640x360: frames per CPU second"] = fps
+    keys = list(dict.fromkeys(k for r in rows.values() for k in r))
+    width = max(len(k) for k in keys)
+    print(f"{'':<{width}}  " + "  ".join(f"{name:>24s}" for name in trees))
+    for key in keys:
+        if key == "README command":
+            continue
+        print(f"{key:<{width}}  " + "  ".join(f"{str(rows[n].get(key, '')):>24s}"
+                                            for n in trees))
+    for name in trees:
+        for run, values in dict(rows[name].get("README command", {})).items():
+            print(f"README command, {name}, {run}: {json.dumps(values)}")
     results = ROOT / "benchmarks" / "results"
     results.mkdir(parents=True, exist_ok=True)
-    name = "bench_startup.json" if tree == ROOT else "bench_startup_baseline.json"
-    (results / name).write_text(json.dumps(rows, indent=1) + "\n", encoding="utf-8")
+    (results / "bench_startup.json").write_text(json.dumps(rows, indent=1) + "\n",
+                                                encoding="utf-8")
 
 
 if __name__ == "__main__":

@@ -15,9 +15,13 @@ from stairkit.cli.main import build_parser
 
 ROOT = Path(__file__).resolve().parents[2]
 PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
-#: Commands run for real (in a temporary folder, with few iterations); the others are
-#: parsed and their input files checked (they need minutes of planning and physics).
-RUN = {"new", "build", "plan", "check"}
+#: Commands run for real (in a temporary folder, with few planner iterations; a replay line
+#: plays the walk of a small world); the others (``test``, ``campaign``: regression suites
+#: and Ray grids of many minutes, or a line that rewrites the golden files) are parsed and
+#: their input files checked.
+RUN = {"new", "build", "plan", "check", "gait", "simulate", "replay"}
+#: The planner iterations a command line shown runs with here.
+FEW = "300"
 _INPUT = re.compile(r"\.(yaml|yml|json|npz)$")
 
 
@@ -61,8 +65,18 @@ def test_the_docs_show_commands() -> None:
     assert {"build", "plan", "simulate", "replay", "new"} <= names
 
 
+@pytest.fixture(scope="module")
+def walk_replay(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The replay.npz of a physics walk on the small flat test world."""
+    out = tmp_path_factory.mktemp("walk")
+    _stairkit("simulate", str(ROOT / "tests" / "data" / "flat_small.yaml"), "--iterations",
+              "3000", "--seed", "0", "-o", str(out), cwd=out)
+    return out / "replay.npz"
+
+
 @pytest.mark.parametrize(("page", "line"), COMMANDS, ids=[c[1] for c in COMMANDS])
-def test_command_line_is_current(page: str, line: str, tmp_path: Path) -> None:
+def test_command_line_is_current(page: str, line: str, tmp_path: Path,
+                                 request: pytest.FixtureRequest) -> None:
     argv = shlex.split(line)[1:]
     parser = build_parser()
     try:
@@ -83,6 +97,10 @@ def test_command_line_is_current(page: str, line: str, tmp_path: Path) -> None:
     cwd = ROOT
     if args.command == "new":
         run[4] = str(tmp_path / Path(argv[1]).name)
+    elif args.command == "replay":
+        run[4] = str(request.getfixturevalue("walk_replay"))
+        if args.video is not None:
+            run[run.index(str(args.video))] = str(tmp_path / Path(args.video).name)
     else:
         if not (ROOT / argv[1]).is_file():  # a world an earlier `stairkit new` line writes
             made = tmp_path / Path(argv[1]).name
@@ -93,6 +111,9 @@ def test_command_line_is_current(page: str, line: str, tmp_path: Path) -> None:
     done = subprocess.run(run, cwd=cwd, capture_output=True, text=True, timeout=900,
                           env={"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin",
                                "HOME": str(tmp_path)})
+    if args.command == "replay" and args.video is None:  # the viewer: no display here
+        assert done.returncode == 2 and "no display" in done.stderr, done.stderr
+        return
     # 3: it ran but found no plan in few iterations; 2 would be a stale input or option.
     assert done.returncode in (0, 3), f"{page}: `{line}` -> {done.returncode}: {done.stderr}"
 
@@ -108,13 +129,13 @@ def _template_of(world: str) -> str:
 
 def _stairkit(*argv: str, cwd: Path) -> None:
     done = subprocess.run([sys.executable, "-m", "stairkit", *argv], cwd=cwd, text=True,
-                          capture_output=True, timeout=300, env={"PYTHONPATH": str(ROOT)})
+                          capture_output=True, timeout=900, env={"PYTHONPATH": str(ROOT)})
     assert done.returncode == 0, done.stderr
 
 
 def _with_few_iterations(argv: list[str], command: str) -> list[str]:
     """``argv`` with ``--budget S`` or ``--iterations N`` replaced by ``--iterations 300``."""
-    if command != "plan":
+    if command not in ("plan", "gait", "simulate"):
         return list(argv)
     out: list[str] = []
     skip = False
@@ -125,7 +146,7 @@ def _with_few_iterations(argv: list[str], command: str) -> list[str]:
             skip = True
         else:
             out.append(word)
-    return out + ["--iterations", "300"]
+    return out + ["--iterations", FEW]
 
 
 def test_picture_legends_match_the_docs(tmp_path: Path) -> None:
