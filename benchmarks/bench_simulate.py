@@ -2,12 +2,15 @@
 
 Usage (from the repository root, ``PYTHONPATH=$PWD``):
     python benchmarks/bench_simulate.py [WORLD.yaml ...] [--iterations N] [--mode M]
+    python benchmarks/bench_simulate.py --suite hard [--loops open]
     python benchmarks/bench_simulate.py --suite robust [--seeds 0,1] [--steps 30]
 
 ``--suite worlds`` (default): the staircase test world ``tests/sim/data/stairs_walk.yaml``
 with its hand-written plan (18 steps), then every bundled world under ``worlds/`` planned
 with ``--iterations`` RRT* iterations (seed 0), each walked with IS-MPC open loop and
-closed loop (``--loops``). Stages: build, plan, gait (IS-MPC fast path), scene (MJCF,
+closed loop (``--loops``). ``--suite hard``: the same for every world of ``worlds/hard/``
+(the planner work's hard-world suite), planned by the optimal planner (the unsolvable
+world reports its exit). Stages: build, plan, gait (IS-MPC fast path), scene (MJCF,
 compile, reference), simulate (controller 100 Hz, MuJoCo 500 Hz; split into control,
 physics, closed-loop IS-MPC and the rest).
 
@@ -79,15 +82,21 @@ def _row_metrics(result: Any) -> dict:
 
 
 # ------------------------------------------------------------------ worlds suite
-def timed_walk(world_path: Path, iterations: int, mode: str, loops: list[str]) -> list[dict]:
+def timed_walk(world_path: Path, iterations: int, mode: str, loops: list[str],
+               planner: str = "rrtstar") -> list[dict]:
     """One world planned once and walked with each IS-MPC loop, timed per stage."""
-    base: dict = {"world": world_path.stem, "mode": mode}
+    base: dict = {"world": world_path.stem, "mode": mode, "planner": planner}
     t0 = time.perf_counter()
     prepared = prepare_world(world_path)
     base["build_s"] = time.perf_counter() - t0
     t0 = time.perf_counter()
     if world_path == STAIRS_WORLD:
         plan = stairs_plan()[0]
+    elif planner == "optimal":
+        outcome = plan_prepared(prepared, planner="optimal")
+        if not (outcome.success and outcome.plan is not None):
+            return [base | {"error": "no plan (optimal planner)"}]
+        plan = outcome.plan
     else:
         for attempt in range(3):  # double the iterations when no plan was found
             base["plan_iterations"] = iterations * 2**attempt
@@ -120,7 +129,11 @@ def _f(v: Any, fmt: str = ".3f") -> str:
 
 def worlds_suite(args: argparse.Namespace) -> None:
     """Every world, each IS-MPC loop."""
-    worlds = args.worlds or [STAIRS_WORLD, *sorted((ROOT / "worlds").glob("*.yaml"))]
+    if args.suite == "hard":
+        worlds = args.worlds or sorted((ROOT / "worlds" / "hard").glob("*.yaml"))
+    else:
+        worlds = args.worlds or [STAIRS_WORLD, *sorted((ROOT / "worlds").glob("*.yaml"))]
+    planner = "optimal" if args.suite == "hard" else args.planner
     loops = args.loops.split(",")
     print(f"{'world':<12} {'loop':<6} {'steps':>7} {'sim s':>6} {'plan':>6} {'gait':>6} "
           f"{'sim':>6} {'ctrl':>6} {'phys':>6} {'mpc':>6} {'RTF sim':>8} {'RTF all':>8} "
@@ -128,7 +141,7 @@ def worlds_suite(args: argparse.Namespace) -> None:
     rows = []
     for world in worlds:
         try:
-            got = timed_walk(world.resolve(), args.iterations, args.mode, loops)
+            got = timed_walk(world.resolve(), args.iterations, args.mode, loops, planner)
         except StairkitError as exc:
             got = [{"world": world.stem, "error": str(exc)}]
         rows += got
@@ -146,9 +159,12 @@ def worlds_suite(args: argparse.Namespace) -> None:
                   f"{_f(row['landing_error_max_m']):>6} "
                   f"{_f(row['landing_yaw_error_max_rad']):>6}  {status}")
     RESULTS.mkdir(parents=True, exist_ok=True)
-    out = {"machine": _machine(), "iterations": args.iterations, "rows": rows}
-    (RESULTS / "bench_simulate.json").write_text(json.dumps(out, indent=1))
-    print(f"-> {RESULTS / 'bench_simulate.json'}")
+    out = {"machine": _machine(), "iterations": args.iterations, "planner": planner,
+           "rows": rows}
+    path = RESULTS / (args.out or ("bench_simulate_hard.json" if args.suite == "hard"
+                                   else "bench_simulate.json"))
+    path.write_text(json.dumps(out, indent=1))
+    print(f"-> {path}")
 
 
 # ------------------------------------------------------------------ robust suite
@@ -255,7 +271,9 @@ def main() -> None:
     """Run the chosen suite."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("worlds", nargs="*", type=Path)
-    parser.add_argument("--suite", choices=("worlds", "robust"), default="worlds")
+    parser.add_argument("--suite", choices=("worlds", "hard", "robust"), default="worlds")
+    parser.add_argument("--planner", default="rrtstar", choices=("rrtstar", "astar", "optimal"),
+                        help="planner of the worlds suite (the hard suite uses optimal)")
     parser.add_argument("--iterations", type=int, default=40000)
     parser.add_argument("--mode", choices=("physics", "kinematic"), default="physics")
     parser.add_argument("--loops", default="open,closed", help="IS-MPC loops (worlds suite)")

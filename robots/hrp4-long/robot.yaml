@@ -54,9 +54,12 @@ planner:                       # paper §3.2.4 unless noted
     theta: [0.00, 0.40]
 
 gait:                          # paper §3.5
-  # [1/s]; g/eta^2 = 0.70 m CoM height above the ZMP, lower than hrp4's 0.757 m: the stance
-  # solver reaches a 0.30 m step up 0.16 m only below about 0.70 m (benchmarks/ik_reach.py)
-  eta: 3.7436
+  # [1/s]; g/eta^2 = 0.735 m CoM height above the ZMP, lower than hrp4's 0.757 m: the stance
+  # solver (CoM g/eta^2 above the mean sole height: where the gait's box stands at a
+  # step-down touchdown) reaches every R2 corner at dx 0.30-0.32 m, dz +-0.16 m for CoM
+  # heights 0.73-0.74 m only (0.72: one corner fails; 0.71 and below: steps down 0.30 m
+  # fail at the ankle; 0.75 and above: steps up; benchmarks/ik_reach.py --scan-heights)
+  eta: 3.6533
   gravity: 9.81
   single_support: 0.6          # T_ss [s]
   double_support: 0.4          # T_ds [s]

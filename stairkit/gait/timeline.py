@@ -106,7 +106,9 @@ def _vertical_box(poses: np.ndarray, final_z: float) -> list[tuple[float, float,
     but across a height change it stands at the *mean* height of the two footsteps where
     the lower leg would otherwise have to reach from a CoM over the upper one: at the
     touchdown of a step down (the box descends already during the single support) and at
-    the lift-off after a step up (it finishes rising during the next single support).
+    the lift-off after a step up (it finishes rising during the next single support),
+    unless that next swing climbs again (on stairs the swing leg then folds to its joint
+    limits under a CoM held low: measured on ``worlds/hard/building_stairs.yaml``).
     That is the height of the double-support stance that the stance IK reaches
     (``benchmarks/ik_reach.py``); with the box at the upper footstep, a 0.16 m step down
     was out of the swing leg's reach and landed 5 cm short (``benchmarks/bench_landing.py``).
@@ -125,10 +127,11 @@ def _vertical_box(poses: np.ndarray, final_z: float) -> list[tuple[float, float,
         high, low = float(poses[j + 1, 2]), float(poses[j + 2, 2])
         mean = 0.5 * (high + low)
         z_touch = mean if low < high else high
+        after = float(poses[j + 3, 2]) if j + 3 < len(poses) else low
         if j == n - 1:
             z_end = final_z
         else:
-            z_end = mean if low > high else low
+            z_end = mean if high < low and after <= low else low
         out.append((z_lift, z_touch, z_end))
         z_lift = z_end
     return out

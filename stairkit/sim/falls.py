@@ -22,13 +22,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import mujoco
 import numpy as np
 
 from stairkit.errors import FallError
 from stairkit.robot.control_params import FallParams
 
 __all__ = ["FALL_CAUSES", "TIP_MARGIN", "TIP_TIME", "Fall", "FallCheck", "LastLanding",
-           "check_fall", "support_hull_distance"]
+           "check_fall", "geom_pair", "support_hull_distance"]
 
 #: Causes named by a fall message.
 FALL_CAUSES = ("drop", "tilt", "contact", "tipping")
@@ -184,3 +185,14 @@ def _hull_distance(p: np.ndarray, pts: np.ndarray) -> float:
         u = float(np.clip((p - a) @ ab / max(float(ab @ ab), 1e-12), 0.0, 1.0))
         best = min(best, float(np.linalg.norm(p - (a + u * ab))))
     return 0.0 if inside else best
+
+
+def geom_pair(model: mujoco.MjModel, robot_geom: int, terrain_geom: int) -> str:
+    """``<robot geom> (on <terrain geom>)`` for fall messages."""
+    def name(i: int) -> str:
+        return mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, i) or f"geom {i}"
+
+    if terrain_geom < 0:
+        return name(robot_geom)
+    top = float(model.geom_pos[terrain_geom][2] + model.geom_size[terrain_geom][2])
+    return f"{name(robot_geom)} ({name(terrain_geom)}, top at z = {top:.2f} m)"

@@ -43,17 +43,20 @@ from stairkit.control.reference import SUPPORT_LEFT, SUPPORT_RIGHT, WalkReferenc
 from stairkit.errors import FallError, SimulationError
 from stairkit.robot.joint_map import JointMap
 from stairkit.robot.model import RobotModel, sole_geom_name
+from stairkit.sim.camera import SceneCamera
 from stairkit.sim.contacts import ContactModel, GroundForces, ground_forces
 from stairkit.sim.falls import (
     TIP_MARGIN,
     FallCheck,
     LastLanding,
     check_fall,
+    geom_pair,
     support_hull_distance,
 )
 from stairkit.sim.metrics import SETTLE, walk_metrics
 from stairkit.sim.mpc_loop import MpcLoop
 from stairkit.sim.options import SimOptions, SimState, WalkFall, WalkResult
+from stairkit.sim.perturb import apply_pushes, measured_configuration
 from stairkit.sim.physics import PhysicsScene
 from stairkit.sim.recording import Recorder
 
@@ -110,7 +113,7 @@ class WalkSimulator:
         self._applied: list[float] = []
         self._time = {"wall": 0.0, "control": 0.0, "physics": 0.0, "mpc": 0.0}
         self._fall: FallError | None = None
-        self._renderer: mujoco.Renderer | None = None
+        self._camera = SceneCamera()
         self.state = self._read(0, 0.0)
 
     # ---------------------------------------------------------------- scene
@@ -142,9 +145,7 @@ class WalkSimulator:
             getattr(self.data, name)[:] = getattr(old, name)
         self.data.time = old.time
         mujoco.mj_forward(self.model, self.data)
-        if self._renderer is not None:
-            self._renderer.close()
-            self._renderer = None
+        self._camera.close()
 
     def schedule_event(self, time: float, scene: Callable[[], PhysicsScene]) -> None:
         """Replace the scene by ``scene()`` at simulated ``time`` (a world event)."""
@@ -253,7 +254,7 @@ class WalkSimulator:
         fall = self.control.fall
         other = None
         if forces.other_contact and forces.other_force > fall.contact_force:
-            other = _geom_pair(self.model, forces.other_geom, forces.other_terrain)
+            other = geom_pair(self.model, forces.other_geom, forces.other_terrain)
         capture = state.com[:2] + state.com_vel[:2] / self._omega
         distance = support_hull_distance(capture, state.soles, state.loaded, self._half)
         self._tip_ticks = self._tip_ticks + 1 if distance > TIP_MARGIN else 0
@@ -292,7 +293,7 @@ class WalkSimulator:
         forces = ground_forces(self.model, self.data, self.contacts) if self.physics else None
         state = self._read(k, t, forces)
         self._update_footsteps(k, state.soles, ref)
-        state = _with_footsteps(state, self._ids)
+        state = replace(state, footstep=self._ids.copy())
         self.state = state
         if self.physics and self.options.mpc_loop == "closed":
             clock = _time.perf_counter()
@@ -327,16 +328,9 @@ class WalkSimulator:
 
     def _physics_tick(self, k: int, state: SimState, forces: GroundForces | None) -> None:
         assert self.ctl is not None
-        opts, rm = self.options, self.rmodel
-        q_meas = state.q
-        if opts.base_noise > 0.0 or opts.joint_noise > 0.0:
-            q_meas = q_meas.copy()
-            if opts.base_noise > 0.0:
-                q_meas[:3] += self._rng.normal(0.0, opts.base_noise, 3)
-                rot = state.base_rotation @ pin.exp3(self._rng.normal(0.0, opts.base_noise, 3))
-                q_meas[3:7] = pin.Quaternion(rot).coeffs()
-            if opts.joint_noise > 0.0:
-                q_meas[rm.q_index] += self._rng.normal(0.0, opts.joint_noise, len(rm.q_index))
+        opts = self.options
+        q_meas = measured_configuration(state.q, state.base_rotation, opts, self._rng,
+                                        self.rmodel.q_index)
         zmp = forces.cop if forces is not None and np.all(np.isfinite(forces.cop)) else None
         idx = self.jmap.actuator_index
         previous = self.data.ctrl[idx].copy()
@@ -348,12 +342,7 @@ class WalkSimulator:
         substeps = self.control.substeps
         for s in range(substeps):
             self.data.ctrl[idx] = previous + (target - previous) * (s + 1) / substeps
-            self.data.xfrc_applied[:] = 0.0
-            for push in opts.pushes:
-                if push.active(self.data.time):
-                    body = self._torso_body if push.body is None else mujoco.mj_name2id(
-                        self.model, mujoco.mjtObj.mjOBJ_BODY, push.body)
-                    self.data.xfrc_applied[body, :3] += push.force
+            apply_pushes(self.model, self.data, opts.pushes, self._torso_body)
             mujoco.mj_step(self.model, self.data)
         self._time["physics"] += _time.perf_counter() - tock
         if not np.all(np.isfinite(self.data.qpos)):
@@ -405,39 +394,4 @@ class WalkSimulator:
         Raises:
             SimulationError: If the camera is unknown or MuJoCo cannot render.
         """
-        if mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_CAMERA, camera) < 0:
-            raise SimulationError(f"render: no camera named {camera!r} in the scene")
-        try:
-            if self._renderer is None or (self._renderer.width, self._renderer.height) != (
-                    width, height):
-                if self._renderer is not None:
-                    self._renderer.close()
-                self.model.vis.global_.offwidth = max(self.model.vis.global_.offwidth, width)
-                self.model.vis.global_.offheight = max(self.model.vis.global_.offheight,
-                                                       height)
-                self._renderer = mujoco.Renderer(self.model, height, width)
-            r = self._renderer
-            if depth:
-                r.enable_depth_rendering()
-            else:
-                r.disable_depth_rendering()
-            mujoco.mj_forward(self.model, self.data)
-            r.update_scene(self.data, camera)
-            return r.render().copy()
-        except Exception as exc:  # GL failures surface as assorted exception types
-            raise SimulationError(f"render: MuJoCo cannot render offscreen: {exc}") from exc
-
-
-def _with_footsteps(state: SimState, ids: np.ndarray) -> SimState:
-    return replace(state, footstep=ids.copy())
-
-
-def _geom_pair(model: mujoco.MjModel, robot_geom: int, terrain_geom: int) -> str:
-    """``<robot geom> (on <terrain geom>)`` for fall messages."""
-    def name(i: int) -> str:
-        return mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, i) or f"geom {i}"
-
-    if terrain_geom < 0:
-        return name(robot_geom)
-    top = float(model.geom_pos[terrain_geom][2] + model.geom_size[terrain_geom][2])
-    return f"{name(robot_geom)} ({name(terrain_geom)}, top at z = {top:.2f} m)"
+        return self._camera.render(self.model, self.data, camera, width, height, depth)
