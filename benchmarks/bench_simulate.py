@@ -49,6 +49,7 @@ from stairkit.gait.ismpc import IsMpc
 from stairkit.robot import load_robot
 from stairkit.robot.model import load_robot_model
 from stairkit.sim import PhysicsScene, Push, SimOptions, WalkFall, WalkSimulator, run_walk
+from stairkit.sim.mpc_loop import MAX_ITER
 from tests.fixtures.walks import WALK_KINDS, grid_plan, random_walk, stairs_plan
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -193,7 +194,7 @@ class _Walk:
             return KinematicController(rm, ref, q0, replace(opts, **overrides))
 
         t0 = time.perf_counter()
-        mpc = IsMpc(self.plan, self.robot, max_iter=200) \
+        mpc = IsMpc(self.plan, self.robot, max_iter=MAX_ITER) \
             if setting["mpc_loop"] == "closed" else None
         sim = WalkSimulator(self.scene, self.rmodel,
                             SimOptions(mpc_loop=setting["mpc_loop"], **options),

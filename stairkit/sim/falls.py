@@ -147,6 +147,11 @@ def support_hull_distance(point: np.ndarray, soles: np.ndarray, loaded: np.ndarr
             continue
         x, y, _, yaw = soles[foot]
         c, s = np.cos(yaw), np.sin(yaw)
+        # Inside a loaded sole: inside the hull (most ticks; the hull is then not built).
+        u = c * (point[0] - x) + s * (point[1] - y)
+        v = -s * (point[0] - x) + c * (point[1] - y)
+        if abs(u) <= half[0] and abs(v) <= half[1]:
+            return 0.0
         for sx, sy in ((1, 1), (-1, 1), (-1, -1), (1, -1)):
             dx, dy = sx * half[0], sy * half[1]
             corners.append((x + c * dx - s * dy, y + s * dx + c * dy))

@@ -17,7 +17,13 @@ import numpy as np
 
 from stairkit.errors import GaitError
 
-__all__ = ["MpcLoop"]
+__all__ = ["MAX_ITER", "MpcLoop"]
+
+#: Active-set iteration limit of a closed-loop tick. A measured state without a feasible
+#: plan is then given up in milliseconds: measured on a 4-step flat walk, 130-504 of 700
+#: ticks fell back; at 200 iterations IS-MPC took 480 s of the walk, at 30 iterations
+#: 12 s, with the same landings (``docs/simulation.md``, closed-loop IS-MPC).
+MAX_ITER = 30
 
 
 class MpcLoop:

@@ -17,6 +17,7 @@ import numpy as np
 
 from stairkit.errors import InputError, SimulationError
 from stairkit.sim.metrics import reached_goal
+from stairkit.sim.mpc_loop import MAX_ITER
 from stairkit.sim.options import SimOptions, WalkFall, WalkResult
 from stairkit.sim.physics import PhysicsScene
 from stairkit.sim.scene_walk import Walk, prepare_walk, start_mismatch
@@ -108,7 +109,7 @@ def run_walk(prepared: Any, plan: Any, mode: str = "physics", base_noise: float 
         if abs(gait.delta - walk.reference.period) > 1e-9:
             raise SimulationError(f"closed-loop IS-MPC: the gait's delta ({gait.delta:g} s) "
                                   f"differs from the control period ({walk.reference.period:g} s)")
-        mpc = IsMpc(plan, robot)
+        mpc = IsMpc(plan, robot, max_iter=MAX_ITER)
     error: WalkFall | None = None
     try:
         result = simulate_walk(walk.scene, walk.rmodel, walk.reference, opts, mpc=mpc,
