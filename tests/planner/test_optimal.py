@@ -25,7 +25,8 @@ from stairkit.planner.offline.optimal import (
     run_optimal,
     search_reference,
 )
-from stairkit.planner.offline.optimal_kernel import ROOT_PRIM, heuristic, state_key
+from stairkit.planner.offline.optimal_heuristic import build_bounds, lower_bound, problem_guides
+from stairkit.planner.offline.optimal_kernel import ROOT_PRIM, state_key
 from stairkit.planner.offline.presets import apply_catalogue
 from tests.planner.maps import FOOT, PARAMS, flat, problem, with_band
 
@@ -73,20 +74,24 @@ def exhaustive_steps(pb, max_states: int = 200_000) -> int:
 
 
 CASES = {
-    "flat": (flat(1.6, 1.2), (1.0, 0.6)),
-    "step": (with_band(flat(1.6, 1.2), 0.7, 1.6, 0.1), (1.1, 0.6)),
-    "gap": (with_band(flat(1.6, 1.2), 0.7, 0.8, -np.inf), (1.1, 0.6)),
+    "flat": (flat(1.6, 1.2), (1.0, 0.6), 0.4),
+    "step": (with_band(flat(1.6, 1.2), 0.7, 1.6, 0.1), (1.1, 0.6), 0.4),
+    "gap": (with_band(flat(1.6, 1.2), 0.7, 0.8, -np.inf), (1.1, 0.6), 0.4),
+    # the goal is ahead and to the left: the plan turns (the stance field's headings)
+    "turn": (flat(1.0, 1.2), (0.55, 0.95), 0.4),
 }
 
 
 @pytest.mark.parametrize("name", sorted(CASES))
 def test_optimal_matches_exhaustive_search_on_small_worlds(name) -> None:
-    heights, goal = CASES[name]
-    pb = _small_problem(heights, goal, start_y=0.6, radius=0.2)
+    heights, goal, start_x = CASES[name]
+    pb = _small_problem(heights, goal, start_x=start_x, start_y=0.6, radius=0.15)
     best = run_optimal(pb)
     expected = exhaustive_steps(pb)
     assert best.steps == expected
-    twin_steps, twin_expansions = search_reference(pb, problem_field(pb))
+    field = problem_field(pb)
+    stance, _ = problem_guides(pb, field)
+    twin_steps, twin_expansions = search_reference(pb, field, stance)
     assert (twin_steps, twin_expansions) == (best.steps, best.expansions)
     if expected >= 0:
         assert best.status == "found" and len(best.poses) == best.steps + 2
@@ -118,17 +123,20 @@ def test_closed_region_is_proved_to_hold_no_plan() -> None:
 
 
 def test_exhausted_lattice_is_a_proof_and_the_memory_bound_a_clear_stop() -> None:
-    # A thin ring of 0.5 m walls around the start: the field lets hops cross it (it ignores
-    # the swing and the body cylinder), the lattice does not.
+    # A fence of 1 m posts (one cell, 0.30 m apart) around the start: soles fit between
+    # them, so the fields let footsteps cross it (they ignore the swing and the body
+    # cylinder), the lattice does not (the body cylinder, 0.5 m wide, does not pass).
     heights = flat(2.0, 2.0)
-    heights[20:80, 20:80] = 0.5
-    heights[23:77, 23:77] = 0.0
+    for k in range(0, 61, 15):
+        for a, b in ((20, 20 + k), (80, 20 + k), (20 + k, 20), (20 + k, 80)):
+            heights[a, b] = 1.0
     pb = _small_problem(heights, (1.9, 1.0), start_x=1.0)
     # Without turning primitives the stances inside the ring are few enough to exhaust.
     pb = dataclasses.replace(pb, prim_right=pb.prim_right[pb.prim_right[:, 2] == 0],
                              prim_left=pb.prim_left[pb.prim_left[:, 2] == 0])
     best = run_optimal(pb)
     assert best.status == "no-plan" and "holds no plan" in best.reason
+    assert best.rejects["body"] > 0
     bounded = run_optimal(dataclasses.replace(
         pb, params=dataclasses.replace(SMALL, extra={**SMALL.extra, "max_states": 5})))
     assert bounded.status == "memory" and "max_states" in bounded.reason
@@ -152,16 +160,20 @@ def test_distance_field_kernels_match_their_twins() -> None:
                                                 backwards))
 
 
-def test_heuristic_never_exceeds_the_optimal_steps_along_the_plan() -> None:
+@pytest.mark.parametrize("goal", [(1.6, 0.8), (0.3, 1.35)])
+def test_heuristic_never_exceeds_the_optimal_steps_along_the_plan(goal) -> None:
     heights = with_band(flat(2.0, 1.6), 1.0, 2.0, 0.1)
-    pb = problem(heights, (1.6, 0.8), start_y=0.8)
+    pb = problem(heights, goal, start_x=0.6, start_y=0.8)
     best = run_optimal(pb)
-    field = best.field
+    assert best.status == "found"
+    field, stance = best.field, best.stance
+    bounds = build_bounds(field, stance)
     poses = best.poses
-    for k in range(2, len(poses)):
+    foot = pb.support_foot
+    for k in range(1, len(poses)):
         left = best.steps - (k - 1)
         sup, swg = poses[k], poses[k - 1]
-        h = heuristic_reference(field, sup, swg)
+        h = heuristic_reference(field, stance, sup, foot, None if k == 1 else swg)
         assert 0 <= h <= left
-        assert h == heuristic(field.hops, field.hops2, field.x0, field.y0, field.side,
-                              sup[0], sup[1], swg[0], swg[1])
+        assert h == lower_bound(bounds, sup[0], sup[1], sup[3], foot, swg[0], swg[1], k > 1)
+        foot = 1 - foot

@@ -53,6 +53,7 @@ __all__ = [
     "reach_from",
     "block_of",
     "double_step",
+    "goal_blocks",
 ]
 
 #: Target side of a coarse block [m] (a whole number of map cells, at least one).
@@ -243,9 +244,9 @@ def hop_bfs_reference(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray,
     return dist
 
 
-def _goal_blocks(shape: tuple[int, int], x0: float, y0: float, side: float,
+def goal_blocks(shape: tuple[int, int], x0: float, y0: float, side: float,
                  goal_center: tuple[float, float], goal_radius: float) -> np.ndarray:
-    """Blocks whose square meets the goal disc."""
+    """(bny, bnx) bool: blocks (side ``side`` [m], grid corner (x0, y0)) meeting the goal disc."""
     bny, bnx = shape
     xs = x0 + side * np.arange(bnx)
     ys = y0 + side * np.arange(bny)
@@ -294,7 +295,7 @@ def build_distance_field(heights: np.ndarray, origin: tuple[float, float], res: 
     side = k * res
     footable = footable_cells(heights, res, half_width)
     walk, zmin, zmax = coarse_blocks(heights, footable, k)
-    seeds = _goal_blocks(walk.shape, origin[0], origin[1], side, goal_center, goal_radius)
+    seeds = goal_blocks(walk.shape, origin[0], origin[1], side, goal_center, goal_radius)
     up, down = float(up) + _HEIGHT_TOL, float(down) + _HEIGHT_TOL
     hops = hop_bfs(walk, zmin, zmax, seeds, hop_offsets(side, step), up, down, True)
     hops2 = hop_bfs(walk, zmin, zmax, seeds, hop_offsets(side, step2), 2.0 * up, 2.0 * down,

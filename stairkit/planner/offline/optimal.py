@@ -35,8 +35,14 @@ from stairkit.planner.kernels.requirements import (
     r1_footstep_ok_reference,
     r2_stance_ok_reference,
 )
+from stairkit.planner.kernels.stance_field import StanceField
 from stairkit.planner.kernels.swing import swing_min_apex_reference
 from stairkit.planner.offline.budget import IterationChunks
+from stairkit.planner.offline.optimal_heuristic import (
+    build_bounds,
+    lower_bound_reference,
+    problem_guides,
+)
 from stairkit.planner.offline.optimal_kernel import (
     C_CLOSEST,
     C_EXPANSIONS,
@@ -90,6 +96,7 @@ class OptimalResult:
         rejects: Candidates rejected by each of :data:`REQUIREMENTS`.
         drawing: The stored stances, for plan.png and tree.ply.
         field: The distance field used.
+        stance: The stance field used.
     """
 
     poses: list[np.ndarray] | None
@@ -105,6 +112,7 @@ class OptimalResult:
     rejects: dict[str, int]
     drawing: TreeDrawing
     field: DistanceField
+    stance: StanceField
 
 
 def max_states(problem: PlanningProblem) -> int:
@@ -130,30 +138,14 @@ def problem_field(problem: PlanningProblem) -> DistanceField:
                                 problem.goal_radius)
 
 
-def _hops(field: DistanceField, pose: np.ndarray) -> int:
-    return int(field.hops[block_of(field, float(pose[0]), float(pose[1]))])
-
-
-def heuristic_reference(field: DistanceField, sup: np.ndarray, swg: np.ndarray | None) -> int:
+def heuristic_reference(field: DistanceField, stance: StanceField, sup: np.ndarray,
+                        foot: int, swg: np.ndarray | None) -> int:
     """Lower bound on the steps left from stance (swg, sup); -1: the goal is unreachable.
 
-    With n steps left, footstep n lands in the goal. If it is the support foot's (n even),
-    that foot makes n/2 double steps: n >= 2 hops2(sup). If it is the swing foot's (n odd),
-    the swing foot makes (n+1)/2 double steps from where it stands (its next footstep is two
-    primitives from it): n >= 2 hops2(swg) - 1. Both cases and one hop per step give the
-    bound; ``swg`` None (the root, whose swing foot was not placed by a primitive) uses
-    the single hops only.
+    The readable twin of the compiled heuristic
+    (:func:`~stairkit.planner.offline.optimal_heuristic.lower_bound_reference`).
     """
-    h1 = _hops(field, sup)
-    if h1 < 0 or swg is None:
-        return h1
-    iy, ix = block_of(field, float(sup[0]), float(sup[1]))
-    a = int(field.hops2[iy, ix])
-    iy, ix = block_of(field, float(swg[0]), float(swg[1]))
-    b = int(field.hops2[iy, ix])
-    both = [2 * a] if a >= 0 else []
-    both += [2 * b - 1] if b >= 0 else []
-    return max(h1, min(both)) if both else -1
+    return lower_bound_reference(field, stance, sup, foot, swg)
 
 
 def run_optimal(problem: PlanningProblem, budget: float | None = None,
@@ -169,6 +161,8 @@ def run_optimal(problem: PlanningProblem, budget: float | None = None,
     """
     start = time.perf_counter()
     field = field if field is not None else problem_field(problem)
+    stance, cuts = problem_guides(problem, field)
+    bounds = build_bounds(field, stance)
     cap = max_states(problem)
     lat = allocate_lattice(cap, _F_MAX, problem.start_swing)
     lat.sup[0] = problem.start_support
@@ -180,7 +174,7 @@ def run_optimal(problem: PlanningProblem, budget: float | None = None,
     slot = hash_slot(lat.keys, key)
     lat.keys[slot], lat.slot_state[slot] = key + 1, 0
     lat.counts[C_STATES] = 1
-    h0 = _hops(field, s0)
+    h0 = heuristic_reference(field, stance, s0, problem.support_foot, None)
     if h0 >= 0:
         lat.heads[h0], lat.next_in_bucket[0] = 0, -1
         lat.counts[C_FMIN] = h0
@@ -195,14 +189,13 @@ def run_optimal(problem: PlanningProblem, budget: float | None = None,
                 break
             t0 = time.perf_counter()
             ran = best_first(todo, terrain, search, problem.prim_right, problem.prim_left,
-                             field.hops, field.hops2, field.x0, field.y0, field.side, gx, gy,
-                             problem.goal_radius, lat)
+                             bounds, cuts, gx, gy, problem.goal_radius, lat)
             chunks.record(ran, time.perf_counter() - t0)
-    return _result(problem, field, lat, h0, cap, time.perf_counter() - start)
+    return _result(problem, field, stance, lat, h0, cap, time.perf_counter() - start)
 
 
-def _result(problem: PlanningProblem, field: DistanceField, lat, h0: int, cap: int,
-            elapsed: float) -> OptimalResult:
+def _result(problem: PlanningProblem, field: DistanceField, stance: StanceField, lat, h0: int,
+            cap: int, elapsed: float) -> OptimalResult:
     n = int(lat.counts[C_STATES])
     status_code = int(lat.counts[C_STATUS])
     rejects = {name: int(lat.counts[C_REJECT + i]) for i, name in enumerate(REQUIREMENTS)}
@@ -219,7 +212,11 @@ def _result(problem: PlanningProblem, field: DistanceField, lat, h0: int, cap: i
     if h0 < 0:
         status = "unreachable"
         reason = ("proof: the distance field shows the goal unreachable from the start "
-                  "(no chain of footable cells within one step and the R2 rise of each other)")
+                  "(no chain of footable cells within one step and the R2 rise of each other)"
+                  if _hops_at(field, problem.start_support) < 0 else
+                  "proof: the stance field shows the goal unreachable from the start (no "
+                  "chain of catalogue steps, with their headings, on ground where a sole of "
+                  "that heading fits and within the R2 rise of each other)")
     elif status_code == STATUS_FOUND:
         status = "found"
         chain = [int(lat.counts[C_FOUND])]
@@ -245,10 +242,14 @@ def _result(problem: PlanningProblem, field: DistanceField, lat, h0: int, cap: i
                          expansions=expansions, states=n, time_s=elapsed,
                          closest_goal_distance=closest_d,
                          closest=(closest_swg, closest_sup, int(lat.foot[best])),
-                         rejects=rejects, drawing=drawing, field=field)
+                         rejects=rejects, drawing=drawing, field=field, stance=stance)
 
 
-def search_reference(problem: PlanningProblem, field: DistanceField,
+def _hops_at(field: DistanceField, pose: np.ndarray) -> int:
+    return int(field.hops[block_of(field, float(pose[0]), float(pose[1]))])
+
+
+def search_reference(problem: PlanningProblem, field: DistanceField, stance: StanceField,
                      max_expansions: int = 10**6) -> tuple[int, int]:
     """Python twin of the compiled search: (steps of the plan or -1, expansions).
 
@@ -264,7 +265,7 @@ def search_reference(problem: PlanningProblem, field: DistanceField,
     s0 = sup[0]
     best_state = {int(state_key(s0[0], s0[1], s0[3], foot[0], ROOT_PRIM)): 0}
     buckets: dict[int, list[int]] = {}
-    h0 = _hops(field, s0)
+    h0 = heuristic_reference(field, stance, s0, foot[0], None)
     if h0 < 0:
         return -1, 0
     buckets.setdefault(h0, []).append(0)
@@ -285,7 +286,7 @@ def search_reference(problem: PlanningProblem, field: DistanceField,
         for p, (dx, dy, dth) in enumerate(prims):
             cand = np.array(apply_primitive(problem.heights, x0, y0, res, sv[0], sv[1], sv[3],
                                             dx, dy, dth))
-            h = heuristic_reference(field, cand, sv)
+            h = heuristic_reference(field, stance, cand, 1 - foot[v], sv)
             if h < 0:
                 continue
             key = int(state_key(cand[0], cand[1], cand[3], 1 - foot[v], p))

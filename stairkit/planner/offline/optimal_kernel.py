@@ -4,8 +4,8 @@ A state is a stance: the support footstep (x, y, z, yaw), its foot, and the prim
 placed it, which fixes where the swing foot stands relative to it. States whose support
 poses agree to :data:`POS_QUANTUM` and :data:`YAW_QUANTUM` and whose primitive and foot are
 equal are one lattice state (an open-addressing hash table over packed integer keys). Every
-edge costs one step; the heuristic (:func:`heuristic`) reads the distance fields of
-:mod:`stairkit.planner.kernels.distance_field` and never overestimates the steps left, and
+edge costs one step; the heuristic (:func:`~stairkit.planner.offline.optimal_heuristic.
+lower_bound`) never overestimates the steps left, and
 a stance is queued again whenever a shorter path to it is found, so the first support
 footstep popped inside the goal disc ends a plan with the fewest steps of the lattice.
 Within one f the last node pushed is popped first (deeper nodes first). A run is resumable:
@@ -23,8 +23,9 @@ from numba import njit
 
 from stairkit.planner.kernels.grid_cells import wrap_angle
 from stairkit.planner.kernels.params import SearchParams, Terrain
-from stairkit.planner.kernels.requirements import apply_primitive, r1_footstep_ok
-from stairkit.planner.kernels.tree_edit import step_apex
+from stairkit.planner.kernels.requirements import apply_primitive
+from stairkit.planner.offline.optimal_checks import Shortcuts, step_check
+from stairkit.planner.offline.optimal_heuristic import Bounds, lower_bound
 
 __all__ = [
     "POS_QUANTUM", "YAW_QUANTUM", "ROOT_PRIM", "STATUS_RUNNING", "STATUS_FOUND",
@@ -116,38 +117,6 @@ def hash_slot(keys: np.ndarray, key: np.int64) -> np.int64:
 
 
 @njit(cache=True)
-def _field_hops(hops: np.ndarray, bx0: float, by0: float, side: float, x: float,
-                y: float) -> int:
-    bny, bnx = hops.shape
-    ix = min(max(int(math.floor((x - bx0) / side)), 0), bnx - 1)
-    iy = min(max(int(math.floor((y - by0) / side)), 0), bny - 1)
-    return int(hops[iy, ix])
-
-
-@njit(cache=True)
-def heuristic(hops: np.ndarray, hops2: np.ndarray, bx0: float, by0: float, side: float,
-              sx: float, sy: float, wx: float, wy: float) -> int:
-    """Steps left from stance (swing w, support s), at least; -1: unreachable.
-
-    Compiled twin of :func:`stairkit.planner.offline.optimal.heuristic_reference`
-    (a stance placed by a primitive: its swing foot moves by double steps).
-    """
-    h1 = _field_hops(hops, bx0, by0, side, sx, sy)
-    if h1 < 0:
-        return -1
-    a = _field_hops(hops2, bx0, by0, side, sx, sy)
-    b = _field_hops(hops2, bx0, by0, side, wx, wy)
-    best = -1
-    if a >= 0:
-        best = 2 * a
-    if b >= 0 and (best < 0 or 2 * b - 1 < best):
-        best = 2 * b - 1
-    if best < 0:
-        return -1
-    return max(h1, best)
-
-
-@njit(cache=True)
 def _push(lat: LatticeArrays, s: int, f: int) -> None:
     lat.next_in_bucket[s] = lat.heads[f]
     lat.heads[f] = s
@@ -157,17 +126,14 @@ def _push(lat: LatticeArrays, s: int, f: int) -> None:
 
 @njit(cache=True)
 def best_first(n_expand: int, terrain: Terrain, params: SearchParams,
-               prim_right: np.ndarray, prim_left: np.ndarray,
-               hops: np.ndarray, hops2: np.ndarray, bx0: float, by0: float, side: float,
-               goal_x: float,
-               goal_y: float, goal_r: float, lat: LatticeArrays) -> int:
+               prim_right: np.ndarray, prim_left: np.ndarray, bounds: Bounds, cuts: Shortcuts,
+               goal_x: float, goal_y: float, goal_r: float, lat: LatticeArrays) -> int:
     """Run at most ``n_expand`` expansions; return how many ran.
 
     The root must be state 0, pushed (see :func:`~stairkit.planner.offline.optimal.search`).
     Sets ``counts[C_STATUS]``: found (``counts[C_FOUND]`` the goal state), exhausted (the
     lattice holds no plan), full (capacity reached before the end), or still running.
     """
-    cand = np.empty(4)
     heights, x0, y0, res = terrain.heights, terrain.x0, terrain.y0, terrain.res
     f_max = lat.heads.shape[0]
     cap = lat.sup.shape[0]
@@ -199,21 +165,16 @@ def best_first(n_expand: int, terrain: Terrain, params: SearchParams,
         for p in range(prims.shape[0]):
             x, y, z, yaw = apply_primitive(heights, x0, y0, res, sv[0], sv[1], sv[3],
                                            prims[p, 0], prims[p, 1], prims[p, 2])
-            h = heuristic(hops, hops2, bx0, by0, side, x, y, sv[0], sv[1])
+            h = lower_bound(bounds, x, y, yaw, 1 - foot, sv[0], sv[1], True)
             if h < 0:
                 continue  # the goal is unreachable from there, whatever follows
             key = state_key(x, y, yaw, 1 - foot, p)
             slot = hash_slot(lat.keys, key)
             if lat.keys[slot] != _EMPTY and lat.g[lat.slot_state[slot]] <= g_new:
                 continue
-            if not r1_footstep_ok(heights, x0, y0, res, x, y, z, yaw, params.half_length,
-                                  params.half_width):
-                lat.counts[C_REJECT] += 1
-                continue
-            cand[0], cand[1], cand[2], cand[3] = x, y, z, yaw
-            apex = step_apex(terrain.strict, terrain, params, swg, sv, foot, cand)
+            apex = step_check(cuts, terrain, params, swg, sv, foot, x, y, z, yaw)
             if apex < 0.0:
-                lat.counts[C_REJECT + int(-apex)] += 1
+                lat.counts[C_REJECT + int(-apex) % 4] += 1  # R1 0, R2 1, body 2, swing 3
                 continue
             n = lat.counts[C_STATES]
             if n >= cap:

@@ -1,0 +1,110 @@
+"""The optimal planner on the hard-world suite, this tree against a baseline tree, side by side.
+
+``python benchmarks/bench_optimal.py [--baseline /work/main] [--budget 20] [worlds...]``
+
+Per world of ``worlds/hard/`` (or those named), in one run and alternating so that both
+see the same machine load: the optimal planner of this tree and, with ``--baseline``, that
+of another checkout (its ``PYTHONPATH``), each in a fresh interpreter whose numba kernels
+are compiled before the clock starts (a one-expansion run). Reported: status, steps,
+planning time (wall, and the process's CPU time, which a shared machine inflates less),
+expansions and stored stances. Prints a table and writes ``benchmarks/results/optimal.json``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import subprocess
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parents[1]
+
+#: Run inside the child interpreter: argv = world path, budget; prints one JSON line.
+_CHILD = r"""
+import json, sys, time
+from stairkit.cli.pipeline import prepare_world
+from stairkit.planner import PlanOptions, check_plan, plan_world
+p = prepare_world(sys.argv[1])
+warm = PlanOptions(criterion="steps", iterations=1, planner="optimal")
+plan_world(p.world, p.robot, p.emap, p.clearance, warm)
+opts = PlanOptions(criterion="steps", budget=float(sys.argv[2]), planner="optimal")
+wall, cpu = time.perf_counter(), time.process_time()
+out = plan_world(p.world, p.robot, p.emap, p.clearance, opts)
+wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
+checked = None
+if out.plan is not None:
+    checked = check_plan(out.plan, p.emap, p.robot.planner, tuple(p.world.goal.center),
+                         float(p.world.goal.radius), p.robot.foot_size).ok
+reason = out.reason or ""
+status = ("found" if out.success else "proof" if "proof" in reason else
+          "memory" if "memory bound" in reason else "stopped")
+print(json.dumps({"status": status, "steps": out.n_steps if out.success else None,
+                  "plan_s": wall, "cpu_s": cpu, "expansions": out.iterations,
+                  "states": out.tree_size, "checked": checked, "reason": reason[:300]}))
+"""
+
+
+def run_one(tree: Path, world: Path, budget: float) -> dict[str, Any]:
+    """Plan ``world`` with the optimal planner of checkout ``tree`` in a fresh interpreter."""
+    env = {**os.environ, "PYTHONPATH": str(tree)}
+    done = subprocess.run([sys.executable, "-c", _CHILD, str(world), str(budget)], env=env,
+                          cwd=tree, capture_output=True, text=True, check=False)
+    lines = [ln for ln in done.stdout.splitlines() if ln.startswith("{")]
+    if done.returncode != 0 or not lines:
+        return {"status": "error", "error": done.stderr.strip().splitlines()[-1:]}
+    return json.loads(lines[-1])
+
+
+def _cell(r: dict[str, Any] | None) -> str:
+    if r is None:
+        return "-"
+    what = str(r["steps"]) if r["status"] == "found" else r["status"]
+    if r["status"] == "error":
+        return "error"
+    return f"{what:>7} {r['plan_s']:6.2f} {r['cpu_s']:6.2f} {r['expansions']:>8}"
+
+
+def main() -> None:
+    """Parse the arguments, run the suite, print the table and write the JSON."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("worlds", nargs="*", help="world names of worlds/hard (default: all)")
+    parser.add_argument("--budget", type=float, default=20.0, help="planning budget [s]")
+    parser.add_argument("--baseline", type=Path, default=None,
+                        help="another checkout to run side by side (e.g. /work/main)")
+    parser.add_argument("--output", type=Path, default=ROOT / "benchmarks" / "results" /
+                        "optimal.json")
+    args = parser.parse_args()
+    paths = sorted((ROOT / "worlds" / "hard").glob("*.yaml"))
+    if args.worlds:
+        paths = [p for p in paths if p.stem in args.worlds]
+    head = f"{'world':<18} {'after: steps/status  plan s  cpu s  expansions':>40}"
+    if args.baseline:
+        head += f"   {'before: steps/status  plan s  cpu s  expansions':>40}"
+    print(head, flush=True)
+    rows = []
+    for path in paths:
+        before = run_one(args.baseline, path, args.budget) if args.baseline else None
+        after = run_one(ROOT, path, args.budget)
+        rows.append({"world": path.stem, "after": after, "before": before})
+        line = f"{path.stem:<18} {_cell(after):>40}"
+        if args.baseline:
+            line += f"   {_cell(before):>40}"
+        print(line, flush=True)
+    doc = {"machine": {"platform": platform.platform(), "cpus": os.cpu_count(),
+                       "load_average": os.getloadavg(),
+                       "note": "shared machine: other processes ran at the same time"},
+           "date": time.strftime("%Y-%m-%d %H:%M:%S"), "budget_s": args.budget,
+           "command": "python benchmarks/bench_optimal.py " + " ".join(sys.argv[1:]),
+           "baseline": str(args.baseline) if args.baseline else None, "results": rows}
+    args.output.parent.mkdir(parents=True, exist_ok=True)
+    args.output.write_text(json.dumps(doc, indent=1))
+    print(f"-> {args.output}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,163 @@
+"""The optimal planner's step test: R1, R2, body cylinder and swing, most of them at a lookup.
+
+Per map cell, precomputed once per problem (square max / min filters, which over-cover the
+discs and capsules they stand for, so each bound is safe):
+
+* ``flat``: every cell a sole centred anywhere in the cell can overlap, at any yaw, has
+  the cell's (finite) height: R1 holds without a scan;
+* ``foot``: (per yaw bin) the necessary condition of
+  :mod:`~stairkit.planner.kernels.yaw_footing`: where it fails, R1 fails;
+* ``body_top``: at least the highest cell the body disc centred in the cell can
+  overlap: below the cylinder's base, the body test passes without a scan;
+* ``sweep_top``: at least the highest cell a sole centred within half a cell of the
+  cell's centre can overlap: if it is at most the lower end of a swing all along the
+  swing's segment, the swing is free at ``h_min`` (the shortcut of
+  :func:`~stairkit.planner.kernels.swing.swing_min_apex`, on a capsule instead of a box).
+
+Every undecided test runs the exact kernel, so :func:`step_check` returns what R1 and
+:func:`~stairkit.planner.kernels.tree_edit.step_apex` return, in the same order of
+requirements.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+from numba import njit
+from scipy import ndimage
+
+from stairkit.planner.kernels.grid_cells import disc_max_height
+from stairkit.planner.kernels.params import SearchParams, Terrain
+from stairkit.planner.kernels.requirements import r1_footstep_ok, r2_stance_ok
+from stairkit.planner.kernels.swing import swing_min_apex
+from stairkit.planner.kernels.yaw_bins import bin_of
+
+__all__ = ["Shortcuts", "build_shortcuts", "step_check", "REJECT_R1"]
+
+#: :func:`step_check`'s code of an R1 rejection (R2, body, swing: -1, -2, -3 as step_apex).
+REJECT_R1 = -4.0
+
+
+class Shortcuts(NamedTuple):
+    """Per-cell bounds of one problem (module docstring); the yaw bins of ``foot``.
+
+    Attributes:
+        flat: (ny, nx) bool.
+        foot: (nbins, ny, nx) bool.
+        body_top: (ny, nx) float64 [m].
+        sweep_top: (ny, nx) float64 [m].
+        points: Point yaws of the yaw bins of ``foot`` [rad].
+    """
+
+    flat: np.ndarray
+    foot: np.ndarray
+    body_top: np.ndarray
+    sweep_top: np.ndarray
+    points: np.ndarray
+
+
+def _square_max(values: np.ndarray, half: int, outside: float) -> np.ndarray:
+    return ndimage.maximum_filter(values, size=2 * half + 1, mode="constant", cval=outside)
+
+
+def build_shortcuts(heights: np.ndarray, res: float, half_length: float, half_width: float,
+                    r_b: float, foot: np.ndarray, points: np.ndarray) -> Shortcuts:
+    """The bounds of a map (module docstring).
+
+    Args:
+        heights: Elevation map (ny, nx) [m] (-inf hole, NaN unknown).
+        res: Cell side [m].
+        half_length: Half length of the enlarged footprint [m].
+        half_width: Half width of the enlarged footprint [m].
+        r_b: Radius of the body cylinder [m].
+        foot: (nbins, ny, nx) bool cells of :func:`~stairkit.planner.kernels.yaw_footing.
+            yaw_footable`.
+        points: The point yaws of its bins [rad].
+    """
+    h = np.asarray(heights, dtype=np.float64)
+    high = np.where(np.isnan(h), np.inf, h)  # unknown cells block, holes do not
+    low = np.where(np.isnan(h), -np.inf, h)
+    diag = math.hypot(half_length, half_width)
+    # cells a sole centred in the cell overlaps: centres within diag + 2 half-diagonals
+    reach = int(math.ceil((diag + res * math.sqrt(2.0)) / res))
+    lo = -ndimage.maximum_filter(-low, size=2 * reach + 1, mode="constant", cval=np.inf)
+    hi = _square_max(high, reach, -np.inf)
+    flat = np.isfinite(h) & (lo == h) & (hi == h)
+    body = int(math.ceil((r_b + res * math.sqrt(2.0)) / res + 0.5))
+    sweep = int(math.ceil((diag + 1.5 * res * math.sqrt(2.0) + 0.5 * res) / res))
+    return Shortcuts(flat=flat, foot=foot, body_top=_square_max(high, body, -np.inf),
+                     sweep_top=_square_max(high, sweep, -np.inf), points=points)
+
+
+@njit(cache=True)
+def _cell_value(grid: np.ndarray, x0: float, y0: float, res: float, x: float, y: float,
+                default: float) -> float:
+    ix = int(math.floor((x - x0) / res))
+    iy = int(math.floor((y - y0) / res))
+    if ix < 0 or iy < 0 or iy >= grid.shape[0] or ix >= grid.shape[1]:
+        return default
+    return grid[iy, ix]
+
+
+@njit(cache=True)
+def _r1(cuts: Shortcuts, terrain: Terrain, params: SearchParams, x: float, y: float,
+        z: float, yaw: float) -> bool:
+    ix = int(math.floor((x - terrain.x0) / terrain.res))
+    iy = int(math.floor((y - terrain.y0) / terrain.res))
+    if ix < 0 or iy < 0 or iy >= cuts.flat.shape[0] or ix >= cuts.flat.shape[1]:
+        return False
+    if not cuts.foot[bin_of(cuts.points, yaw), iy, ix]:
+        return False
+    if cuts.flat[iy, ix]:
+        return True
+    return r1_footstep_ok(terrain.heights, terrain.x0, terrain.y0, terrain.res, x, y, z, yaw,
+                          params.half_length, params.half_width)
+
+
+@njit(cache=True)
+def _swing_free_low(cuts: Shortcuts, terrain: Terrain, ax: float, ay: float, az: float,
+                    bx: float, by: float, bz: float) -> bool:
+    """Every cell a sole on segment ab can overlap is at most min(az, bz) (sweep_top)."""
+    res = terrain.res
+    n = int(math.ceil(math.hypot(bx - ax, by - ay) / res)) + 1
+    low = min(az, bz)
+    for i in range(n + 1):
+        t = i / n
+        top = _cell_value(cuts.sweep_top, terrain.x0, terrain.y0, res, ax + (bx - ax) * t,
+                          ay + (by - ay) * t, np.inf)
+        if top > low:
+            return False
+    return True
+
+
+@njit(cache=True)
+def step_check(cuts: Shortcuts, terrain: Terrain, params: SearchParams, swg: np.ndarray,
+               sup: np.ndarray, support_foot: int, x: float, y: float, z: float,
+               yaw: float) -> float:
+    """R1 of footstep (x, y, z, yaw), then R2, body and swing of the step to it from (swg, sup).
+
+    Returns:
+        The swing apex h >= 0 [m], or :data:`REJECT_R1`, -1 (R2), -2 (body), -3 (swing).
+    """
+    if not _r1(cuts, terrain, params, x, y, z, yaw):
+        return REJECT_R1
+    if not r2_stance_ok(support_foot, sup[0], sup[1], sup[2], sup[3], x, y, z, yaw,
+                        params.r2):
+        return -1.0
+    mx, my = 0.5 * (sup[0] + x), 0.5 * (sup[1] + y)
+    base = 0.5 * (sup[2] + z) + params.z_b
+    strict = terrain.strict
+    if not _cell_value(cuts.body_top, terrain.x0, terrain.y0, terrain.res, mx, my,
+                       np.inf) < base:
+        top = disc_max_height(strict, terrain.x0, terrain.y0, terrain.res, mx, my, params.r_b)
+        if not top < base:
+            return -2.0
+    # the step's swing is from the swing footstep swg to the new footstep
+    if _swing_free_low(cuts, terrain, swg[0], swg[1], swg[2], x, y, z):
+        return params.h_min
+    h = swing_min_apex(strict, terrain.x0, terrain.y0, terrain.res, swg[0], swg[1], swg[2],
+                       swg[3], x, y, z, yaw, params.half_length, params.half_width,
+                       params.h_min, params.h_max, params.dh, params.swing_samples)
+    return h if h >= 0.0 else -3.0

@@ -1,0 +1,160 @@
+"""The optimal planner's heuristic: the largest of three lower bounds on the steps left.
+
+For a stance (swing footstep w, support footstep s of foot f) with n steps left, footstep
+n lands in the goal disc, and:
+
+* **hops** (:mod:`~stairkit.planner.kernels.distance_field`): one hop per step,
+  ``n >= hops(s)``;
+* **double steps**: if the last footstep is the support foot's (n even), that foot makes
+  n/2 double steps: ``n >= 2 hops2(s)``; if it is the swing foot's (n odd), the swing foot
+  makes (n+1)/2 double steps from w: ``n >= 2 hops2(w) - 1``; so n is at least the
+  smaller of the two (the root, whose swing foot was not placed by a primitive, uses
+  ``hops`` only);
+* **stance** (:mod:`~stairkit.planner.kernels.stance_field`): the catalogue's steps with
+  their headings, ``n >= stance(f, yaw(s), s)``.
+
+Each is admissible and consistent (an edge changes it by at most one), so is their
+maximum. -1 from any of them proves the goal unreachable from the stance.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+from numba import njit
+
+from stairkit.planner.kernels.distance_field import DistanceField, block_of
+from stairkit.planner.kernels.requirements import HEIGHT_TOL
+from stairkit.planner.kernels.stance_field import (
+    StanceField,
+    build_stance_field,
+    stance_hops,
+    stance_hops_reference,
+)
+from stairkit.planner.kernels.yaw_bins import yaw_bins
+from stairkit.planner.kernels.yaw_footing import bin_cell_offsets, yaw_footable
+from stairkit.planner.offline.optimal_checks import Shortcuts, build_shortcuts
+from stairkit.planner.problem import PlanningProblem
+
+__all__ = ["Bounds", "build_bounds", "lower_bound", "lower_bound_reference",
+           "problem_guides"]
+
+
+class Bounds(NamedTuple):
+    """The fields the compiled heuristic reads.
+
+    Attributes:
+        hops: (bny, bnx) int32 :attr:`DistanceField.hops`.
+        hops2: (bny, bnx) int32 :attr:`DistanceField.hops2`.
+        x0: Corner x of the distance field's blocks [m].
+        y0: Corner y [m].
+        side: Their side [m].
+        stance: (2, nbins, sny, snx) int32 :attr:`StanceField.dist`.
+        sx0: Corner x of the stance field's blocks [m].
+        sy0: Corner y [m].
+        sside: Their side [m].
+        points: Point yaws of the yaw bins [rad].
+    """
+
+    hops: np.ndarray
+    hops2: np.ndarray
+    x0: float
+    y0: float
+    side: float
+    stance: np.ndarray
+    sx0: float
+    sy0: float
+    sside: float
+    points: np.ndarray
+
+
+def problem_guides(problem: PlanningProblem, field: DistanceField
+                   ) -> tuple[StanceField, Shortcuts]:
+    """The stance field of a problem and the step-test shortcuts sharing its yaw bins."""
+    params = problem.params
+    hl, hw = problem.half_footprint
+    turns = np.concatenate([problem.prim_right[:, 2], problem.prim_left[:, 2]])
+    bins = yaw_bins(turns, float(problem.start_support[3]))
+    cells = yaw_footable(problem.heights, field.footable,
+                         bin_cell_offsets(bins, problem.resolution, hl, hw))
+    k = int(round(field.side / problem.resolution))
+    stance = build_stance_field(problem.heights, field.footable, problem.origin,
+                                problem.resolution, k, bins, cells, problem.prim_right,
+                                problem.prim_left, float(params.dz_plus) + HEIGHT_TOL,
+                                float(params.dz_minus) + HEIGHT_TOL, problem.goal_center,
+                                problem.goal_radius,
+                                (float(problem.start_support[0]),
+                                 float(problem.start_support[1])))
+    cuts = build_shortcuts(problem.heights, problem.resolution, hl, hw, float(params.r_b),
+                           cells, bins.points)
+    return stance, cuts
+
+
+def build_bounds(field: DistanceField, stance: StanceField) -> Bounds:
+    """The :class:`Bounds` of a distance field and a stance field."""
+    return Bounds(hops=field.hops, hops2=field.hops2, x0=field.x0, y0=field.y0,
+                  side=field.side, stance=stance.dist, sx0=stance.x0, sy0=stance.y0,
+                  sside=stance.side, points=stance.points)
+
+
+@njit(cache=True)
+def _block_value(grid: np.ndarray, x0: float, y0: float, side: float, x: float,
+                 y: float) -> int:
+    bny, bnx = grid.shape
+    ix = min(max(int(math.floor((x - x0) / side)), 0), bnx - 1)
+    iy = min(max(int(math.floor((y - y0) / side)), 0), bny - 1)
+    return int(grid[iy, ix])
+
+
+@njit(cache=True)
+def lower_bound(bounds: Bounds, sx: float, sy: float, syaw: float, foot: int, wx: float,
+                wy: float, placed: bool) -> int:
+    """Steps left from a stance, at least (module docstring); -1: the goal is unreachable.
+
+    Args:
+        bounds: The fields.
+        sx: Support footstep x [m].
+        sy: Support footstep y [m].
+        syaw: Support footstep yaw [rad].
+        foot: Support foot (0 left, 1 right).
+        wx: Swing footstep x [m].
+        wy: Swing footstep y [m].
+        placed: The support was placed by a primitive from the swing (not the root).
+    """
+    h1 = _block_value(bounds.hops, bounds.x0, bounds.y0, bounds.side, sx, sy)
+    if h1 < 0:
+        return -1
+    h3 = stance_hops(bounds.stance, bounds.sx0, bounds.sy0, bounds.sside, bounds.points,
+                     sx, sy, syaw, foot)
+    if h3 < 0:
+        return -1
+    best = max(h1, h3)
+    if not placed:
+        return best
+    a = _block_value(bounds.hops2, bounds.x0, bounds.y0, bounds.side, sx, sy)
+    b = _block_value(bounds.hops2, bounds.x0, bounds.y0, bounds.side, wx, wy)
+    h2 = -1
+    if a >= 0:
+        h2 = 2 * a
+    if b >= 0 and (h2 < 0 or 2 * b - 1 < h2):
+        h2 = 2 * b - 1
+    if h2 < 0:
+        return -1
+    return max(best, h2)
+
+
+def lower_bound_reference(field: DistanceField, stance: StanceField, sup: np.ndarray,
+                          foot: int, swg: np.ndarray | None) -> int:
+    """Python twin of :func:`lower_bound` (``swg`` None: the root stance)."""
+    h1 = int(field.hops[block_of(field, float(sup[0]), float(sup[1]))])
+    h3 = stance_hops_reference(stance, float(sup[0]), float(sup[1]), float(sup[3]), foot)
+    if h1 < 0 or h3 < 0:
+        return -1
+    if swg is None:
+        return max(h1, h3)
+    a = int(field.hops2[block_of(field, float(sup[0]), float(sup[1]))])
+    b = int(field.hops2[block_of(field, float(swg[0]), float(swg[1]))])
+    both = ([2 * a] if a >= 0 else []) + ([2 * b - 1] if b >= 0 else [])
+    return max(h1, h3, min(both)) if both else -1
