@@ -43,6 +43,15 @@ planner:                       # paper §3.2.4 unless noted
   goal_bias: 0.05              # probability of sampling p_rand in the goal disc
   sampling: extent             # extent (uniform over the map) | walkable (footstep cells)
   retire_after: 15             # failed expansions after which a vertex is no longer selected
+  # Field-guided sampling (docs/planner.md, "Field-guided sampling"); field_bias: 0 is the
+  # paper's sampling.
+  field_bias: 0.5              # probability of drawing p_rand just beyond the tree's frontier
+  field_spread: 2.0            # mean extra levels of that draw
+  field_k_mu: 0.0              # angle weight of mu selecting v_near for that draw [m/rad]
+  # Footstep adjustment (docs/planner.md): a candidate failing R1 slides onto one patch,
+  # within R2; adjust_shift: 0 is the paper's catalogue-only expansion.
+  adjust_shift: 0.06           # largest shift along or across the sole [m]
+  adjust_turn: 0.2             # largest turn [rad]
   primitives:                  # catalogue U: every combination, for right support (mirrored for left)
     x: [-0.08, 0.00, 0.08, 0.16, 0.20]
     y: [0.20, 0.30]

@@ -38,7 +38,8 @@ SAMPLINGS = ("extent", "walkable")
 PLANNER_PRESETS = ("default", "paper")
 #: The paper's sampling and selection (§3.2.3): the values the ``paper`` preset imposes.
 #: Written once; stairkit.planner.offline.presets applies them.
-PAPER_PRESET: dict[str, object] = {"goal_bias": 0.0, "sampling": "extent", "retire_after": 0}
+PAPER_PRESET: dict[str, object] = {"goal_bias": 0.0, "sampling": "extent", "retire_after": 0,
+                                   "field_bias": 0.0, "adjust_shift": 0.0}
 #: Most stances the optimal planner stores before it stops (its memory bound).
 DEFAULT_MAX_STATES = 4_000_000
 #: Most apex heights tried per step, (h_max - h_min) / dh + 1.
@@ -98,6 +99,16 @@ PLANNER_KEYS = (
         high=0.999, world=True),
     Key("retire_after", INTEGER, "failed expansions that retire a vertex (0: never)",
         default=0, low=0, high=10**9, world=True),
+    Key("field_bias", NUMBER, "the probability of field-guided sampling", default=0.0,
+        low=0.0, high=0.999, world=True),
+    Key("field_spread", NUMBER, "the mean extra levels of field-guided sampling",
+        default=0.0, low=0.0, high=1000.0, world=True),
+    Key("adjust_shift", NUMBER, "the largest shift of a footstep adjusted onto a patch [m]",
+        default=0.0, low=0.0, high=0.5, world=True),
+    Key("adjust_turn", NUMBER, "the largest turn of a footstep adjusted onto a patch [rad]",
+        default=0.0, low=0.0, high=1.0, world=True),
+    Key("field_k_mu", NUMBER, "the angle weight of mu for field-guided samples [m/rad]",
+        default=0.0, low=0.0, high=100.0, world=True),
     Key("preset", CHOICE, " or ".join(PLANNER_PRESETS), default="default",
         choices=PLANNER_PRESETS, world=True),
     Key("max_states", INTEGER, "the optimal planner's memory bound (stances)",

@@ -16,7 +16,7 @@ from stairkit.cli.pipeline import prepare_world
 from stairkit.errors import WorldError
 from stairkit.planner import PlanOptions, plan_world
 from stairkit.planner.offline.presets import apply_preset
-from stairkit.planner.offline.rrtstar import run_rrtstar
+from stairkit.planner.offline.rrtstar import run_rrtstar, search_inputs
 from stairkit.world import load_world
 from stairkit.world.planner_keys import PAPER_PRESET
 from tests.planner.maps import PARAMS, flat, problem, with_band
@@ -27,7 +27,14 @@ SPACIOUS = ROOT / "worlds" / "spacious.yaml"
 
 def _paper_by_hand():
     """The paper's sampling and selection written out without the preset code."""
-    return dataclasses.replace(PARAMS, goal_bias=0.0, retire_after=0, sampling="extent")
+    return dataclasses.replace(PARAMS, goal_bias=0.0, retire_after=0, sampling="extent",
+                               extra={**PARAMS.extra, "field_bias": 0.0, "adjust_shift": 0.0})
+
+
+def _keys(params) -> dict[str, object]:
+    """The preset's keys as ``params`` has them (fields or extra)."""
+    return {k: getattr(params, k) if hasattr(params, k) else params.extra[k]
+            for k in PAPER_PRESET}
 
 
 def _tree_bits(tree) -> tuple[bytes, ...]:
@@ -38,16 +45,21 @@ def _tree_bits(tree) -> tuple[bytes, ...]:
 
 def test_paper_preset_grows_the_tree_of_the_papers_sampling_bit_for_bit() -> None:
     heights = with_band(flat(3.0, 2.0), 1.4, 1.6, 0.1)
-    # The robot file refines the sampling (goal bias, retirement): the paper preset undoes it.
+    # The robot file refines the sampling (goal bias, retirement, field guidance) and the
+    # expansion (footstep adjustment): the paper preset undoes it.
     assert PARAMS.goal_bias > 0 and PARAMS.retire_after > 0
+    assert PARAMS.extra["field_bias"] > 0 and PARAMS.extra["adjust_shift"] > 0
     paper = apply_preset(PARAMS, "paper")
     by_hand = _paper_by_hand()
-    keys = ("goal_bias", "retire_after", "sampling")
-    pa = problem(heights, (2.6, 1.0), **{k: getattr(paper, k) for k in keys})
-    pb = problem(heights, (2.6, 1.0), **{k: getattr(by_hand, k) for k in keys})
+    assert _keys(paper) == _keys(by_hand)
+    pa = problem(heights, (2.6, 1.0), extra=_keys(paper))
+    pb = problem(heights, (2.6, 1.0), extra=_keys(by_hand))
     assert (pa.search.goal_bias, pa.search.retire_after) == (0.0, 0.0)
     assert all(np.array_equal(a, b) for a, b in zip(pa.search, pb.search, strict=True))
     assert pa.sample_cells.size == 0
+    terrain, search = search_inputs(pa)
+    assert terrain.guide.order.size == 0 and terrain.footable.size == 0  # no field, no adjust
+    assert search.field_bias == 0.0 and search.adjust.shape == (0, 3)
     first = run_rrtstar(pa, iterations=1500, seed=3)
     second = run_rrtstar(pb, iterations=1500, seed=3)
     assert _tree_bits(first.tree) == _tree_bits(second.tree)
@@ -86,7 +98,8 @@ def test_preset_conflicting_with_a_paper_key_is_an_input_error(tmp_path) -> None
     path.write_text(yaml.safe_dump(doc))
     with pytest.raises(WorldError, match="preset"):
         load_world(path)
-    assert set(PAPER_PRESET) >= {"goal_bias", "retire_after", "sampling"}
+    assert set(PAPER_PRESET) >= {"goal_bias", "retire_after", "sampling", "field_bias",
+                                 "adjust_shift"}
 
 
 def test_cli_preset_option_writes_the_preset_into_footsteps_json(tmp_path) -> None:

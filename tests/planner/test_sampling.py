@@ -36,7 +36,7 @@ def test_sample_point_matches_its_twin_draw_for_draw(seed, bias, sampling) -> No
         want = sample_point_reference(lambda: random_unit(twin_rng), (2.6, 1.4, 0.3), bias,
                                       pb.extent, pb.sample_cells, MAP.shape[1], (0.0, 0.0),
                                       RES)
-        assert got == want
+        assert got == (*want, pb.search.k_mu)
         assert rng[0] == twin_rng[0]
 
 
@@ -44,7 +44,7 @@ def test_paper_sampling_draws_two_numbers_uniformly_over_the_extent() -> None:
     pb = problem(MAP, goal=(2.6, 1.4), extra=_extra(goal_bias=0.0, sampling="extent"))
     rng = seed_state(5)
     copy = rng.copy()
-    px, py = sample_point(rng, pb.search, pb.terrain())
+    px, py, _ = sample_point(rng, pb.search, pb.terrain())
     assert (px, py) == (random_unit(copy) * 3.0, random_unit(copy) * 2.0)
     assert rng[0] == copy[0]
 
@@ -52,7 +52,7 @@ def test_paper_sampling_draws_two_numbers_uniformly_over_the_extent() -> None:
 def test_goal_bias_lands_in_the_goal_disc_about_as_often_as_asked() -> None:
     pb = problem(MAP, goal=(2.6, 1.4), radius=0.3, extra=_extra(goal_bias=0.3))
     rng = seed_state(1)
-    points = np.array([sample_point(rng, pb.search, pb.terrain()) for _ in range(4000)])
+    points = np.array([sample_point(rng, pb.search, pb.terrain())[:2] for _ in range(4000)])
     inside = np.hypot(points[:, 0] - 2.6, points[:, 1] - 1.4) <= 0.3
     # 0.3 from the bias plus the disc's share of uniform samples (pi 0.09 / 6 m^2 of 0.7).
     assert 0.30 < inside.mean() < 0.36
@@ -70,7 +70,7 @@ def test_walkable_cells_leave_out_holes_walls_and_their_borders() -> None:
     pb = problem(MAP, goal=(2.6, 1.4), clearance=clearance, extra=_extra(sampling="walkable"))
     rng = seed_state(2)
     for _ in range(500):
-        px, py = sample_point(rng, pb.search, pb.terrain())
+        px, py, _ = sample_point(rng, pb.search, pb.terrain())
         assert ok[int(py / RES), int(px / RES)]
 
 

@@ -29,7 +29,9 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from stairkit.planner.kernels.adjust import adjust_footstep
 from stairkit.planner.kernels.costs import edge_cost
+from stairkit.planner.kernels.guide import guide_level
 from stairkit.planner.kernels.known_cells import Z_UNKNOWN, Z_VIOLATED, footstep_height
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.requirements import apply_primitive, r1_footstep_ok
@@ -64,7 +66,9 @@ def expand_tree(n_iter: int, terrain: Terrain, params: SearchParams, prim_right:
         prim_left: Catalogue for a left support (n, 3).
         rng: Generator state (:func:`~stairkit.planner.kernels.rng.seed_state`).
         tree: The tree, edited in place; ``counts`` [4:8] count the rejections by R1, R2,
-            the body cylinder and the swing.
+            the body cylinder and the swing; ``counts[8]`` is its frontier level in the
+            field guide (:mod:`~stairkit.planner.kernels.guide`), lowered as vertices
+            are added.
         online: Whether z and R1 come from the known cells of a partial map (§4.3).
     """
     capacity = tree.cost.shape[0]
@@ -74,10 +78,9 @@ def expand_tree(n_iter: int, terrain: Terrain, params: SearchParams, prim_right:
         if counts[0] >= capacity:
             return it
         # Selecting a vertex for expansion.
-        px, py = sample_point(rng, params, terrain)
+        px, py, k_mu = sample_point(rng, params, terrain, counts[8])
         u_prim = random_unit(rng)
-        near = nearest_by_mu(tree.mid_head, tree.mid_next, tree.geo, tree.mid, px, py,
-                             params.k_mu)
+        near = nearest_by_mu(tree.mid_head, tree.mid_next, tree.geo, tree.mid, px, py, k_mu)
         if near < 0:  # every vertex retired or unknown
             return n_iter
         # Generating a candidate vertex.
@@ -98,6 +101,12 @@ def expand_tree(n_iter: int, terrain: Terrain, params: SearchParams, prim_right:
         else:
             feasible = r1_footstep_ok(terrain.heights, terrain.x0, terrain.y0, terrain.res, cx,
                                       cy, cz, cyaw, params.half_length, params.half_width)
+            if not feasible and params.adjust.shape[0] > 0:
+                feasible, cx, cy, cz, cyaw = adjust_footstep(
+                    terrain.heights, terrain.footable, terrain.x0, terrain.y0, terrain.res,
+                    params.adjust,
+                    params.half_length, params.half_width, params.r2, foot, sup[near], cx, cy,
+                    cyaw)
         if not feasible:
             counts[4] += 1
             count_failure(tree, near, params.retire_after)
@@ -130,5 +139,8 @@ def expand_tree(n_iter: int, terrain: Terrain, params: SearchParams, prim_right:
         grid_insert(tree.sup_head, tree.sup_next, tree.sup_cell, tree.geo, new, cx, cy)
         grid_insert(tree.mid_head, tree.mid_next, tree.mid_cell, tree.geo, new,
                     tree.mid[new, 0], tree.mid[new, 1])
+        level = guide_level(terrain.guide, cx, cy)
+        if 0 <= level < counts[8]:
+            counts[8] = level
         rewire(new, collision, terrain, params, tree)
     return n_iter

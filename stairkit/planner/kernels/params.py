@@ -13,7 +13,13 @@ from typing import NamedTuple
 
 import numpy as np
 
-__all__ = ["SearchParams", "Terrain", "offline_terrain"]
+from stairkit.planner.kernels.adjust import NO_OFFSETS
+from stairkit.planner.kernels.guide import NO_GUIDE, FieldGuide
+
+__all__ = ["SearchParams", "Terrain", "offline_terrain", "NO_CELLS"]
+
+#: No footable-cell map (a (0, 0) bool array).
+NO_CELLS = np.zeros((0, 0), dtype=np.bool_)
 
 
 class SearchParams(NamedTuple):
@@ -48,6 +54,13 @@ class SearchParams(NamedTuple):
         known_ratio: On-line n-bar: a footstep's z is known above this share of known
             cells (0 off-line, where every cell is known).
         height_tolerance: On-line z-bar: R1 tolerance on known heights [m].
+        field_bias: Probability of drawing p_rand just beyond the tree's frontier in the
+            distance field (:mod:`~stairkit.planner.kernels.guide`; used only with a
+            ``Terrain.guide``).
+        field_spread: Mean number of extra levels of that draw.
+        field_k_mu: Heading weight of mu selecting v_near for that draw [m/rad].
+        adjust: (m, 3) sole-frame displacements tried on an off-line candidate that fails
+            R1 (:mod:`~stairkit.planner.kernels.adjust`); (0, 3): none.
     """
 
     half_length: float
@@ -77,6 +90,10 @@ class SearchParams(NamedTuple):
     retire_after: float
     known_ratio: float
     height_tolerance: float
+    field_bias: float = 0.0
+    field_spread: float = 0.0
+    field_k_mu: float = 0.0
+    adjust: np.ndarray = NO_OFFSETS
 
 
 class Terrain(NamedTuple):
@@ -92,6 +109,9 @@ class Terrain(NamedTuple):
         x0: Grid corner x [m].
         y0: Grid corner y [m].
         res: Cell side [m].
+        guide: Levels of the distance field for field-guided sampling (default: none).
+        footable: (ny, nx) bool: cells a footstep satisfying R1 can be centred in, the
+            quick rejection of footstep adjustment ((0, 0): none).
     """
 
     heights: np.ndarray
@@ -102,10 +122,13 @@ class Terrain(NamedTuple):
     x0: float
     y0: float
     res: float
+    guide: FieldGuide = NO_GUIDE
+    footable: np.ndarray = NO_CELLS
 
 
 def offline_terrain(heights: np.ndarray, clearance: np.ndarray, cells: np.ndarray,
-                    origin: tuple[float, float], res: float) -> Terrain:
+                    origin: tuple[float, float], res: float,
+                    guide: FieldGuide = NO_GUIDE, footable: np.ndarray = NO_CELLS) -> Terrain:
     """The terrain of an off-line search: every test reads the one known map."""
     return Terrain(heights, heights, heights, clearance, cells, float(origin[0]),
-                   float(origin[1]), float(res))
+                   float(origin[1]), float(res), guide, footable)

@@ -16,6 +16,7 @@ from collections.abc import Callable
 import numpy as np
 from numba import njit
 
+from stairkit.planner.kernels.guide import FieldGuide, sample_level, sample_level_reference
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.rng import random_unit
 
@@ -23,36 +24,51 @@ __all__ = ["sample_point", "sample_point_reference"]
 
 
 @njit(cache=True)
-def sample_point(rng: np.ndarray, params: SearchParams, terrain: Terrain) -> tuple[float, float]:
+def sample_point(rng: np.ndarray, params: SearchParams, terrain: Terrain,
+                 frontier: int = -1) -> tuple[float, float, float]:
     """Sample point p_rand of one iteration (docs/planner.md, "Sampling").
 
-    With probability ``params.goal_bias`` a point uniform over the goal disc; otherwise a
-    point uniform over the cells ``terrain.cells`` (flat indices into the map), or over the
-    map extent when there are none. The goal-bias draw is skipped when the bias is 0, so
-    the paper's sampling (bias 0, no cells) draws exactly two numbers.
+    With probability ``params.goal_bias`` a point uniform over the goal disc; else, when
+    the terrain carries a field guide and the tree's ``frontier`` level is known (>= 0),
+    with probability ``params.field_bias`` a point just beyond the frontier
+    (:func:`~stairkit.planner.kernels.guide.sample_level`); otherwise a point uniform over
+    the cells ``terrain.cells`` (flat indices into the map), or over the map extent when
+    there are none. A draw of probability 0 is skipped, so the paper's sampling (no bias,
+    no guide, no cells) draws exactly two numbers.
+
+    Returns:
+        (x, y) of p_rand [m] and the heading weight of mu to select v_near with [m/rad]:
+        ``params.field_k_mu`` for a field-guided point, ``params.k_mu`` otherwise.
     """
     if params.goal_bias > 0.0 and random_unit(rng) < params.goal_bias:
         r = params.goal_r * math.sqrt(random_unit(rng))
         a = 2.0 * math.pi * random_unit(rng)
-        return params.goal_x + r * math.cos(a), params.goal_y + r * math.sin(a)
+        return params.goal_x + r * math.cos(a), params.goal_y + r * math.sin(a), params.k_mu
+    guide = terrain.guide
+    if (params.field_bias > 0.0 and frontier >= 0 and guide.order.shape[0] > 0
+            and random_unit(rng) < params.field_bias):
+        px, py = sample_level(rng, guide, frontier, params.field_spread)
+        return px, py, params.field_k_mu
     cells = terrain.cells
     if cells.shape[0] == 0:
         px = params.xmin + random_unit(rng) * (params.xmax - params.xmin)
         py = params.ymin + random_unit(rng) * (params.ymax - params.ymin)
-        return px, py
+        return px, py, params.k_mu
     nx = terrain.heights.shape[1]
     k = min(int(random_unit(rng) * cells.shape[0]), cells.shape[0] - 1)
     iy = cells[k] // nx
     ix = cells[k] - iy * nx
     px = terrain.x0 + (ix + random_unit(rng)) * terrain.res
     py = terrain.y0 + (iy + random_unit(rng)) * terrain.res
-    return px, py
+    return px, py, params.k_mu
 
 
 def sample_point_reference(draw: Callable[[], float], goal: tuple[float, float, float],
                            bias: float, extent: tuple[float, float, float, float],
                            cells: np.ndarray, nx: int, origin: tuple[float, float],
-                           res: float) -> tuple[float, float]:
+                           res: float, guide: FieldGuide | None = None,
+                           field: tuple[float, float] = (0.0, 0.0),
+                           frontier: int = -1) -> tuple[float, float]:
     """Python twin of :func:`sample_point`; ``draw()`` returns the next number in [0, 1).
 
     Args:
@@ -64,11 +80,17 @@ def sample_point_reference(draw: Callable[[], float], goal: tuple[float, float, 
         nx: Map width [cells].
         origin: Map corner (x, y) [m].
         res: Cell side [m].
+        guide: The field guide (None: none).
+        field: (field_bias, field_spread).
+        frontier: The tree's frontier level (-1: unknown).
     """
     if bias > 0.0 and draw() < bias:
         radius = goal[2] * math.sqrt(draw())
         angle = 2.0 * math.pi * draw()
         return goal[0] + radius * math.cos(angle), goal[1] + radius * math.sin(angle)
+    if (guide is not None and field[0] > 0.0 and frontier >= 0 and len(guide.order)
+            and draw() < field[0]):
+        return sample_level_reference(draw, guide, frontier, field[1])
     if len(cells) == 0:
         px = extent[0] + draw() * (extent[2] - extent[0])
         return px, extent[1] + draw() * (extent[3] - extent[1])

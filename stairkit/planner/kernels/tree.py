@@ -96,7 +96,9 @@ class TreeArrays:
     buf_child: np.ndarray
     stack: np.ndarray
     #: counts: [0] used slots n, [1] alive vertices, [2] rewirings, [3] removed vertices,
-    #: candidates rejected by [4] R1, [5] R2, [6] the body cylinder, [7] the swing engine.
+    #: candidates rejected by [4] R1, [5] R2, [6] the body cylinder, [7] the swing engine,
+    #: [8] the frontier level in the field guide (:mod:`~stairkit.planner.kernels.guide`;
+    #: -1: not tracked).
     counts: np.ndarray
 
     def view(self) -> TreeView:
@@ -151,7 +153,8 @@ def allocate_tree(root_swing: np.ndarray, root_support: np.ndarray, support_foot
         capacity: Initial number of vertex slots (grown on demand).
     """
     arrays = _empty(capacity, int(geo[3]) * int(geo[4]))
-    tree = TreeArrays(geo=geo.copy(), counts=np.zeros(8, np.int64), **arrays)
+    tree = TreeArrays(geo=geo.copy(), counts=np.zeros(9, np.int64), **arrays)
+    tree.counts[8] = -1
     tree.swg[0] = root_swing
     tree.sup[0] = root_support
     tree.sup_foot[0] = support_foot

@@ -11,7 +11,7 @@ file's refinements are. ``default`` changes nothing. The preset's name is record
 
 from __future__ import annotations
 
-from dataclasses import replace
+from dataclasses import fields, replace
 from typing import Any
 
 from stairkit.errors import PlannerError
@@ -40,8 +40,11 @@ def apply_preset(params: PlannerParams, override: str | None = None) -> PlannerP
     """Parameters with the preset in force applied (see the module docstring)."""
     name = preset_name(params, override)
     extra: dict[str, Any] = {**params.extra, "preset": name}
-    if name == "paper":  # the preset's keys are PlannerParams fields
-        return replace(params, extra=extra, **PAPER_PRESET)  # type: ignore[arg-type]
+    if name == "paper":  # keys that are PlannerParams fields set them, the others go to extra
+        names = {f.name for f in fields(PlannerParams)}
+        extra.update({k: v for k, v in PAPER_PRESET.items() if k not in names})
+        return replace(params, extra=extra,  # type: ignore[arg-type]
+                       **{k: v for k, v in PAPER_PRESET.items() if k in names})
     return replace(params, extra=extra)
 
 

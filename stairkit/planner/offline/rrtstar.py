@@ -15,7 +15,12 @@ import time
 import numpy as np
 
 from stairkit.errors import PlannerError
+from stairkit.planner.kernels.adjust import adjust_offsets
 from stairkit.planner.kernels.expand import expand_tree
+from stairkit.planner.kernels.guide import NO_GUIDE, FieldGuide, field_guide, tree_level
+from stairkit.planner.kernels.guide_field import guide_hops
+from stairkit.planner.kernels.distance_field import footable_cells
+from stairkit.planner.kernels.params import NO_CELLS, SearchParams, Terrain
 from stairkit.planner.kernels.rng import seed_state
 from stairkit.planner.kernels.spatial import make_grid_geometry
 from stairkit.planner.kernels.tree import GRID_CELL, TreeArrays, allocate_tree, grow_tree
@@ -25,15 +30,72 @@ from stairkit.planner.search import SearchResult, rejection_counts, tree_branch,
 from stairkit.robot.params import PlannerParams
 
 __all__ = [
-    "run_rrtstar", "warm_up", "compile_time", "goal_vertices", "new_tree",
+    "run_rrtstar", "warm_up", "compile_time", "goal_vertices", "new_tree", "field_options", "adjust_options",
+    "problem_guide", "search_inputs",
 ]
 
 _CHUNK_FIRST = 64  # iterations of the first call of a budgeted run
 _WARM: dict[str, float] = {}
 
 
-def _call(problem: PlanningProblem, tree: TreeArrays, rng: np.ndarray, n_iter: int) -> int:
-    return int(expand_tree(n_iter, problem.terrain(), problem.search, problem.prim_right,
+_HELD: dict[int, tuple[PlanningProblem, FieldGuide, np.ndarray]] = {}
+
+
+def adjust_options(problem: PlanningProblem) -> tuple[float, float]:
+    """``adjust_shift`` [m] and ``adjust_turn`` [rad] of the planner block (0: none)."""
+    extra = problem.params.extra
+    return float(extra.get("adjust_shift", 0.0)), float(extra.get("adjust_turn", 0.0))
+
+
+def field_options(problem: PlanningProblem) -> tuple[float, float, float]:
+    """``field_bias``, ``field_spread``, ``field_k_mu`` of the planner block (0: no guide)."""
+    extra = problem.params.extra
+    return (float(extra.get("field_bias", 0.0)), float(extra.get("field_spread", 0.0)),
+            float(extra.get("field_k_mu", 0.0)))
+
+
+def _build_guide(problem: PlanningProblem) -> FieldGuide:
+    params, search = problem.params, problem.search
+    hops, side = guide_hops(problem.heights, problem.origin, problem.resolution,
+                            search.half_width, params.longest_step, params.dz_plus,
+                            params.dz_minus, search.z_b, search.r_b, problem.goal_center,
+                            problem.goal_radius)
+    return field_guide(hops, problem.origin, side)
+
+
+def _held(problem: PlanningProblem) -> tuple[FieldGuide, np.ndarray]:
+    """The field guide and footable cells of a problem, built once (for the last problem)."""
+    held = _HELD.get(id(problem))
+    if held is None or held[0] is not problem:
+        _HELD.clear()
+        guide = _build_guide(problem) if field_options(problem)[0] > 0.0 else NO_GUIDE
+        footable = (footable_cells(problem.heights, problem.resolution,
+                                   problem.search.half_width)
+                    if adjust_options(problem)[0] > 0.0 else NO_CELLS)
+        held = (problem, guide, footable)
+        _HELD[id(problem)] = held
+    return held[1], held[2]
+
+
+def problem_guide(problem: PlanningProblem) -> FieldGuide:
+    """The field guide of a problem (:data:`NO_GUIDE` when ``field_bias`` is 0)."""
+    return _held(problem)[0]
+
+
+def search_inputs(problem: PlanningProblem) -> tuple[Terrain, SearchParams]:
+    """The terrain (field guide, footable cells) and the search numbers of an off-line run."""
+    bias, spread, k_mu = field_options(problem)
+    shift, turn = adjust_options(problem)
+    guide, footable = _held(problem)
+    terrain = problem.terrain()._replace(guide=guide, footable=footable)
+    return terrain, problem.search._replace(
+        field_bias=bias, field_spread=spread, field_k_mu=k_mu,
+        adjust=adjust_offsets(shift, turn, problem.resolution))
+
+
+def _call(inputs: tuple[Terrain, SearchParams], problem: PlanningProblem, tree: TreeArrays,
+          rng: np.ndarray, n_iter: int) -> int:
+    return int(expand_tree(n_iter, inputs[0], inputs[1], problem.prim_right,
                            problem.prim_left, rng, tree.view(), False))
 
 
@@ -81,10 +143,13 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
     tree = tree if tree is not None else new_tree(problem)
     rng = seed_state(seed)
     start = time.perf_counter()
+    inputs = search_inputs(problem)
+    if inputs[0].guide.order.shape[0]:
+        tree.counts[8] = tree_level(inputs[0].guide, tree.sup[:tree.n], tree.alive[:tree.n])
     chunks = IterationChunks(budget, iterations, start, _CHUNK_FIRST, budget_fraction=0.01)
     while (todo := chunks.next_size()) > 0:
         t0 = time.perf_counter()
-        ran = _call(problem, tree, rng, todo)
+        ran = _call(inputs, problem, tree, rng, todo)
         if ran < todo:
             grow_tree(tree)
         chunks.record(ran, time.perf_counter() - t0)
@@ -120,8 +185,12 @@ def warm_up(params: PlannerParams, foot_size: tuple[float, float]) -> float:
                             (0.6, 0.4), 0.1, params, foot_size, "steps+height+clearance")
     tree = new_tree(problem, capacity=8)
     rng = seed_state(0)
+    inputs = search_inputs(problem)
+    inputs = (inputs[0]._replace(guide=_build_guide(problem)), inputs[1]._replace(
+        adjust=adjust_offsets(0.04, 0.2, problem.resolution)))
+    tree.counts[8] = tree_level(inputs[0].guide, tree.sup[:1], tree.alive[:1])
     for _ in range(3):
-        if _call(problem, tree, rng, 50) < 50:
+        if _call(inputs, problem, tree, rng, 50) < 50:
             grow_tree(tree)
     _WARM["rrtstar"] = time.perf_counter() - start
     return _WARM["rrtstar"]

@@ -1,0 +1,134 @@
+"""Local footstep adjustment: a candidate that fails R1 slides onto one patch, within R2.
+
+The catalogue places a footstep by a fixed displacement of the support sole; on 0.30 m
+treads, 0.44 m stones or a 0.40 m beam the enlarged sole fits one patch only in a window
+of a few centimetres, so most catalogue candidates straddle an edge and fail R1. When an
+off-line candidate fails R1, the expansion tries the displacements of
+:func:`adjust_offsets` in the candidate's sole frame (shifts along and across the sole,
+small turns), smallest first, and keeps the first pose that satisfies R1 and R2 after the
+support: the footstep a planner with a continuous catalogue would have placed there
+(docs/planner.md, "Footstep adjustment"). The pose is still checked by R2-R3 like every
+candidate; no random number is drawn, so runs stay deterministic. No offsets (the paper
+preset, ``adjust_shift: 0``): candidates are the catalogue's only.
+
+:func:`adjust_footstep` is compiled; :func:`adjust_footstep_reference` is its twin.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from stairkit.planner.kernels.grid_cells import height_at_point, wrap_angle
+from stairkit.planner.kernels.requirements import (
+    height_at_point_reference,
+    r1_footstep_ok,
+    r1_footstep_ok_reference,
+    r2_stance_ok,
+    r2_stance_ok_reference,
+)
+
+__all__ = ["NO_OFFSETS", "adjust_offsets", "adjust_footstep", "adjust_footstep_reference"]
+
+#: No adjustment: (0, 3).
+NO_OFFSETS = np.zeros((0, 3), dtype=np.float64)
+
+
+def adjust_offsets(shift: float, turn: float, step: float) -> np.ndarray:
+    """Sole-frame displacements (dx, dy, dyaw) tried on a candidate, smallest first.
+
+    Args:
+        shift: Largest shift along and across the sole [m] (0: no adjustment).
+        turn: Largest turn [rad]; turns of ``turn / 2`` and ``turn`` are tried.
+        step: Spacing of the shifts [m] (the map cell).
+
+    Returns:
+        (m, 3) rows, the zero displacement left out, ordered by ``|dx| + |dy|`` in steps
+        plus the turn in half-``turn`` units (ties: a fixed order).
+    """
+    if shift <= 0.0 or step <= 0.0:
+        return NO_OFFSETS.copy()
+    n = int(math.floor(shift / step + 1e-9))
+    shifts = step * np.arange(-n, n + 1)
+    turns = [0.0] if turn <= 0.0 else [0.0, -0.5 * turn, 0.5 * turn, -turn, turn]
+    rows = [(dx, dy, dt) for dt in turns for dx in shifts for dy in shifts
+            if (dx, dy, dt) != (0.0, 0.0, 0.0)]
+    unit = 0.5 * turn if turn > 0.0 else 1.0
+    rank = [round((abs(dx) + abs(dy)) / step) + round(abs(dt) / unit) for dx, dy, dt in rows]
+    order = np.argsort(np.asarray(rank), kind="stable")
+    return np.asarray(rows, dtype=np.float64)[order].reshape(-1, 3)
+
+
+@njit(cache=True)
+def adjust_footstep(heights: np.ndarray, footable: np.ndarray, x0: float, y0: float,
+                    res: float, offsets: np.ndarray, half_length: float, half_width: float,
+                    r2: np.ndarray, support_foot: int, sup: np.ndarray, cx: float,
+                    cy: float, cyaw: float) -> tuple[bool, float, float, float, float]:
+    """The first displacement of ``offsets`` putting the candidate on one patch within R2.
+
+    Args:
+        heights: Elevation map (ny, nx) [m].
+        footable: (ny, nx) bool: the cells a footstep satisfying R1 can be centred in
+            (:func:`~stairkit.planner.kernels.distance_field.footable_cells`), a quick
+            rejection before R1; (0, 0): none.
+        x0: Grid corner x [m].
+        y0: Grid corner y [m].
+        res: Cell side [m].
+        offsets: (m, 3) sole-frame displacements (:func:`adjust_offsets`).
+        half_length: Half length of the enlarged footprint [m].
+        half_width: Half width of the enlarged footprint [m].
+        r2: R2 bounds (dx-, dx+, dy-, dy+, dz-, dz+, dtheta-, dtheta+, ell).
+        support_foot: Foot of the support footstep (0 left, 1 right).
+        sup: Support footstep (x, y, z, yaw).
+        cx: Candidate x [m].
+        cy: Candidate y [m].
+        cyaw: Candidate yaw [rad].
+
+    Returns:
+        (found, x, y, z, yaw) of the adjusted footstep (the candidate when not found).
+    """
+    c = math.cos(cyaw)
+    s = math.sin(cyaw)
+    quick = footable.shape[0] == heights.shape[0] and footable.shape[1] == heights.shape[1]
+    for k in range(offsets.shape[0]):
+        x = cx + c * offsets[k, 0] - s * offsets[k, 1]
+        y = cy + s * offsets[k, 0] + c * offsets[k, 1]
+        if quick:
+            ix = int(math.floor((x - x0) / res))
+            iy = int(math.floor((y - y0) / res))
+            if (ix < 0 or iy < 0 or iy >= footable.shape[0] or ix >= footable.shape[1]
+                    or not footable[iy, ix]):
+                continue
+        yaw = wrap_angle(cyaw + offsets[k, 2])
+        z = height_at_point(heights, x0, y0, res, x, y)
+        if not math.isfinite(z):
+            continue
+        if not r2_stance_ok(support_foot, sup[0], sup[1], sup[2], sup[3], x, y, z, yaw, r2):
+            continue
+        if r1_footstep_ok(heights, x0, y0, res, x, y, z, yaw, half_length, half_width):
+            return True, x, y, z, yaw
+    return False, cx, cy, math.nan, cyaw
+
+
+def adjust_footstep_reference(heights: np.ndarray, origin: tuple[float, float], res: float,
+                              offsets: np.ndarray, half: tuple[float, float],
+                              r2: np.ndarray, support_foot: int, sup: np.ndarray,
+                              cand: tuple[float, float, float]
+                              ) -> tuple[float, float, float, float] | None:
+    """Python twin of :func:`adjust_footstep`: the adjusted (x, y, z, yaw), or None."""
+    cx, cy, cyaw = cand
+    for dx, dy, dt in offsets:
+        x = cx + math.cos(cyaw) * dx - math.sin(cyaw) * dy
+        y = cy + math.sin(cyaw) * dx + math.cos(cyaw) * dy
+        yaw = (cyaw + dt + math.pi) % (2.0 * math.pi) - math.pi
+        z = height_at_point_reference(heights, origin[0], origin[1], res, x, y)
+        if not math.isfinite(z):
+            continue
+        pose = np.array([x, y, z, yaw])
+        if not r2_stance_ok_reference(support_foot, np.asarray(sup, float), pose, r2):
+            continue
+        if r1_footstep_ok_reference(heights, origin[0], origin[1], res, x, y, z, yaw, *half):
+            return x, y, z, yaw
+    return None
