@@ -48,6 +48,12 @@ planner:                       # paper §3.2.4 unless noted
   goal_bias: 0.05              # probability of sampling p_rand in the goal disc
   sampling: extent             # extent (uniform over the map) | walkable (footstep cells)
   retire_after: 15             # failed expansions after which a vertex is no longer selected
+  # Field-guided sampling and footstep adjustment, as robots/hrp4 (docs/planner.md).
+  field_bias: 0.8
+  field_spread: 2.0
+  field_k_mu: 0.0
+  adjust_shift: 0.06
+  adjust_turn: 0.2
   primitives:                  # catalogue U: every combination, for right support (mirrored for left)
     x: [-0.08, 0.00, 0.08, 0.16, 0.24, 0.30]   # 0.30: one building tread per step
     y: [0.20, 0.30]

@@ -45,7 +45,7 @@ planner:                       # paper §3.2.4 unless noted
   retire_after: 15             # failed expansions after which a vertex is no longer selected
   # Field-guided sampling (docs/planner.md, "Field-guided sampling"); field_bias: 0 is the
   # paper's sampling.
-  field_bias: 0.5              # probability of drawing p_rand just beyond the tree's frontier
+  field_bias: 0.8              # probability of drawing p_rand just beyond the tree's frontier
   field_spread: 2.0            # mean extra levels of that draw
   field_k_mu: 0.0              # angle weight of mu selecting v_near for that draw [m/rad]
   # Footstep adjustment (docs/planner.md): a candidate failing R1 slides onto one patch,

@@ -8,7 +8,8 @@ guide field adds the body test of the stance a hop makes. The body cylinder of t
 lower than their mean height plus ``z_b`` (:func:`~stairkit.planner.kernels.requirements.
 body_clear`). For footsteps anywhere in blocks A and B the midpoint lies in the square of
 side ``side`` around the midpoint of the two block centres, so its disc contains the disc of
-radius ``r_b - side / sqrt(2) - res`` around that point: when that smaller disc holds a cell
+radius ``r_b - side / sqrt(2) - res`` around that point, and so the square inscribed in it
+(:func:`body_top`): when that square holds a cell
 at or above ``(zmax_A + zmax_B) / 2 + z_b``, no footstep pair of the two blocks passes the
 body test, and the hop is dropped. Every dropped hop is one no plan makes, so the field is
 still a lower bound on the steps left (like the distance field it refines); walls now stop
@@ -39,12 +40,15 @@ _HEIGHT_TOL = 1e-6  # R2's tolerance on float32 map heights [m]
 
 
 def body_top(heights: np.ndarray, res: float, radius: float) -> np.ndarray:
-    """Highest cell within ``radius`` [m] of each cell's centre (holes: -inf) [m]."""
-    n = max(int(math.floor(radius / res)), 0)
-    di, dj = np.meshgrid(np.arange(-n, n + 1), np.arange(-n, n + 1), indexing="ij")
-    disc = res * np.hypot(di, dj) <= radius
+    """Highest cell of the square inscribed in the disc of ``radius`` [m] about each cell [m].
+
+    The square (half side ``radius / sqrt(2)``) lies inside the disc, so a cell it finds
+    is one the disc holds (separable maximum filter: linear in the map's size). Unknown
+    cells count as obstacles (+inf), cells outside the map as free (-inf).
+    """
+    n = max(int(math.floor(radius / math.sqrt(2.0) / res)), 0)
     z = np.where(np.isnan(heights), np.inf, heights).astype(np.float64)
-    return ndimage.maximum_filter(z, footprint=disc, mode="constant", cval=-np.inf)
+    return ndimage.maximum_filter(z, size=2 * n + 1, mode="constant", cval=-np.inf)
 
 
 def goal_blocks(shape: tuple[int, int], origin: tuple[float, float], side: float,
@@ -139,8 +143,8 @@ def guide_bfs_reference(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray,
 
 def guide_hops(heights: np.ndarray, origin: tuple[float, float], res: float,
                half_width: float, step: float, up: float, down: float, z_b: float,
-               r_b: float, goal_center: tuple[float, float], goal_radius: float
-               ) -> tuple[np.ndarray, float]:
+               r_b: float, goal_center: tuple[float, float], goal_radius: float,
+               footable: np.ndarray | None = None) -> tuple[np.ndarray, float]:
     """The guide field of a map and goal, and its block side [m].
 
     Args:
@@ -155,13 +159,17 @@ def guide_hops(heights: np.ndarray, origin: tuple[float, float], res: float,
         r_b: Radius of the body cylinder [m].
         goal_center: Goal disc centre [m].
         goal_radius: Goal disc radius [m].
+        footable: The map's footable cells (default: computed here,
+            :func:`~stairkit.planner.kernels.distance_field.footable_cells`).
 
     Returns:
         ((bny, bnx) int32 hops, -1 unreachable; side of a block [m]).
     """
     k = max(int(round(BLOCK_SIDE / res)), 1)
     side = k * res
-    walk, zmin, zmax = coarse_blocks(heights, footable_cells(heights, res, half_width), k)
+    if footable is None:
+        footable = footable_cells(heights, res, half_width)
+    walk, zmin, zmax = coarse_blocks(heights, footable, k)
     top = body_top(heights, res, max(r_b - side / math.sqrt(2.0) - res, 0.0))
     seeds = goal_blocks(walk.shape, origin, side, goal_center, goal_radius)
     hops = guide_bfs(walk, zmin, zmax, seeds, hop_offsets(side, step), float(up) + _HEIGHT_TOL,

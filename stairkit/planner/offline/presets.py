@@ -43,8 +43,8 @@ def apply_preset(params: PlannerParams, override: str | None = None) -> PlannerP
     if name == "paper":  # keys that are PlannerParams fields set them, the others go to extra
         names = {f.name for f in fields(PlannerParams)}
         extra.update({k: v for k, v in PAPER_PRESET.items() if k not in names})
-        return replace(params, extra=extra,  # type: ignore[arg-type]
-                       **{k: v for k, v in PAPER_PRESET.items() if k in names})
+        given: dict[str, Any] = {k: v for k, v in PAPER_PRESET.items() if k in names}
+        return replace(params, extra=extra, **given)
     return replace(params, extra=extra)
 
 

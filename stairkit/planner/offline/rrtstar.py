@@ -16,10 +16,10 @@ import numpy as np
 
 from stairkit.errors import PlannerError
 from stairkit.planner.kernels.adjust import adjust_offsets
+from stairkit.planner.kernels.distance_field import footable_cells
 from stairkit.planner.kernels.expand import expand_tree
 from stairkit.planner.kernels.guide import NO_GUIDE, FieldGuide, field_guide, tree_level
 from stairkit.planner.kernels.guide_field import guide_hops
-from stairkit.planner.kernels.distance_field import footable_cells
 from stairkit.planner.kernels.params import NO_CELLS, SearchParams, Terrain
 from stairkit.planner.kernels.rng import seed_state
 from stairkit.planner.kernels.spatial import make_grid_geometry
@@ -30,8 +30,8 @@ from stairkit.planner.search import SearchResult, rejection_counts, tree_branch,
 from stairkit.robot.params import PlannerParams
 
 __all__ = [
-    "run_rrtstar", "warm_up", "compile_time", "goal_vertices", "new_tree", "field_options", "adjust_options",
-    "problem_guide", "search_inputs",
+    "run_rrtstar", "warm_up", "compile_time", "goal_vertices", "new_tree", "field_options",
+    "adjust_options", "problem_guide", "search_inputs",
 ]
 
 _CHUNK_FIRST = 64  # iterations of the first call of a budgeted run
@@ -54,12 +54,12 @@ def field_options(problem: PlanningProblem) -> tuple[float, float, float]:
             float(extra.get("field_k_mu", 0.0)))
 
 
-def _build_guide(problem: PlanningProblem) -> FieldGuide:
+def _build_guide(problem: PlanningProblem, footable: np.ndarray | None = None) -> FieldGuide:
     params, search = problem.params, problem.search
     hops, side = guide_hops(problem.heights, problem.origin, problem.resolution,
                             search.half_width, params.longest_step, params.dz_plus,
                             params.dz_minus, search.z_b, search.r_b, problem.goal_center,
-                            problem.goal_radius)
+                            problem.goal_radius, footable)
     return field_guide(hops, problem.origin, side)
 
 
@@ -68,11 +68,11 @@ def _held(problem: PlanningProblem) -> tuple[FieldGuide, np.ndarray]:
     held = _HELD.get(id(problem))
     if held is None or held[0] is not problem:
         _HELD.clear()
-        guide = _build_guide(problem) if field_options(problem)[0] > 0.0 else NO_GUIDE
-        footable = (footable_cells(problem.heights, problem.resolution,
-                                   problem.search.half_width)
-                    if adjust_options(problem)[0] > 0.0 else NO_CELLS)
-        held = (problem, guide, footable)
+        guided, adjusted = field_options(problem)[0] > 0.0, adjust_options(problem)[0] > 0.0
+        cells = (footable_cells(problem.heights, problem.resolution, problem.search.half_width)
+                 if guided or adjusted else None)
+        guide = _build_guide(problem, cells) if guided else NO_GUIDE
+        held = (problem, guide, cells if adjusted and cells is not None else NO_CELLS)
         _HELD[id(problem)] = held
     return held[1], held[2]
 
@@ -142,8 +142,10 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
     warm_up(problem.params, problem.foot_size)
     tree = tree if tree is not None else new_tree(problem)
     rng = seed_state(seed)
-    start = time.perf_counter()
+    # The field guide and footable cells are map preprocessing, built before the budget
+    # starts like the distance field's proof (docs/planner.md, "Field-guided sampling").
     inputs = search_inputs(problem)
+    start = time.perf_counter()
     if inputs[0].guide.order.shape[0]:
         tree.counts[8] = tree_level(inputs[0].guide, tree.sup[:tree.n], tree.alive[:tree.n])
     chunks = IterationChunks(budget, iterations, start, _CHUNK_FIRST, budget_fraction=0.01)
