@@ -205,7 +205,7 @@ def add_vertex(tree: TreeView, parent_v: int, cand: np.ndarray, foot: int, c: fl
     Returns:
         The new vertex's index (the spatial grids are the caller's to update).
     """
-    new = np.int64(tree.counts[0])  # int64, as the other callers of the grid kernels
+    new = int(np.int64(tree.counts[0]))  # int64, as the other callers of the grid kernels
     tree.counts[0] += 1
     tree.counts[1] += 1
     for d in range(4):
@@ -225,14 +225,14 @@ def add_vertex(tree: TreeView, parent_v: int, cand: np.ndarray, foot: int, c: fl
 @njit(cache=True)
 def remove_subtree(tree: TreeView, root: int) -> None:
     """Remove the subtree rooted at ``root`` (root included) from the tree (footnote 8)."""
-    _detach(tree, np.int64(root))
+    _detach(tree, int(np.int64(root)))
     stack = tree.stack
     top = 0
     stack[top] = root
     top += 1
     while top > 0:
         top -= 1
-        u = np.int64(stack[top])  # int64: the grid kernels compile once
+        u = int(np.int64(stack[top]))  # int64: the grid kernels compile once
         tree.alive[u] = 0
         grid_remove(tree.sup_head, tree.sup_next, tree.sup_cell, u)
         grid_remove(tree.mid_head, tree.mid_next, tree.mid_cell, u)
@@ -293,7 +293,7 @@ def rewire(new: int, collision: np.ndarray, terrain: Terrain, params: SearchPara
     foot = tree.sup_foot[new]
     q = _rewire_candidates(tree, params, new)
     for j in range(q):
-        v = np.int64(tree.buf_child[j])  # int64 like every other caller: one signature each
+        v = int(np.int64(tree.buf_child[j]))  # int64 like every other caller: one signature each
         # Every edge costs at least w_steps and rounding is monotone: an exact early skip.
         if tree.alive[v] == 0 or cost[new] + params.w_steps >= cost[v] - COST_TOL:
             continue
