@@ -18,7 +18,7 @@ PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
 #: Commands run for real (in a temporary folder, with few planner iterations; a replay line
 #: plays the walk of a small world); the others (``test``, ``campaign``: regression suites
 #: and Ray grids of many minutes, or a line that rewrites the golden files) are parsed and
-#: their input files checked.
+#: their input files checked; so are ``simulate --online`` lines.
 RUN = {"new", "build", "plan", "check", "gait", "simulate", "replay"}
 #: The planner iterations a command line shown runs with here.
 FEW = "300"
@@ -89,8 +89,8 @@ def test_command_line_is_current(page: str, line: str, tmp_path: Path,
             shipped = text.startswith(("worlds/", "tests/", "docs/"))
             if _INPUT.search(text) and shipped and args.command != "new":
                 assert (ROOT / text).is_file(), f"{page}: `{line}`: {text} does not exist"
-    if args.command not in RUN:
-        return
+    if args.command not in RUN or getattr(args, "online", False):
+        return  # (an on-line walk maps and replans every step: many minutes whatever its budget)
     if args.command == "check":
         pytest.skip("checks the plan of an earlier command")
     run = [sys.executable, "-m", "stairkit", *_with_few_iterations(argv, args.command)]
