@@ -121,6 +121,13 @@ def main() -> None:
                         help="bundled worlds (worlds/*.yaml) or the hard suite (worlds/hard/)")
     parser.add_argument("--optimal-budget", type=float, default=60.0,
                         help="--suite hard: time bound of the optimal planner per world [s]")
+    parser.add_argument("--paper-runs", type=int, default=None,
+                        help="--suite hard: seeds of the paper preset (default: --runs)")
+    parser.add_argument("--optimal-file", type=Path, default=None,
+                        help="--suite hard: JSON {world: {steps, time_s, success}} of an "
+                             "earlier optimal run, used instead of running it")
+    parser.add_argument("--markdown", type=Path, default=None,
+                        help="--suite hard: also write the table as Markdown to this file")
     parser.add_argument("--pictures", action="store_true",
                         help="--suite hard: draw each world's best plan into docs/img/")
     args = parser.parse_args()
@@ -130,7 +137,7 @@ def main() -> None:
         output = args.output if args.output.name != "bench_planner.json" else \
             args.output.with_name("bench_planner_hard.json")
         run_suite(list(args.budgets), args.runs, args.optimal_budget, args.worlds,
-                  args.pictures, output)
+                  args.pictures, output, args.paper_runs, args.optimal_file, args.markdown)
         return
     params = {}
     for item in args.param:

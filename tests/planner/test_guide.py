@@ -17,6 +17,8 @@ from stairkit.planner.kernels.adjust import (
 from stairkit.planner.kernels.distance_field import footable_cells, hop_offsets
 from stairkit.planner.kernels.guide import (
     NO_LEVEL,
+    descending_primitive,
+    descending_primitive_reference,
     field_guide,
     guide_level,
     guide_level_reference,
@@ -106,18 +108,33 @@ def test_field_draws_follow_the_field_bias_and_leave_the_paper_stream_alone() ->
     twin = rng.copy()
     guided = 0
     for _ in range(2000):
-        px, py, k_mu = sample_point(rng, search, terrain, 6)
+        px, py, guided_draw = sample_point(rng, search, terrain, 6)
         want = sample_point_reference(lambda: random_unit(twin), (2.7, 1.0, 0.3), 0.0,
                                       pb.extent, pb.sample_cells, STAIRS.shape[1], (0.0, 0.0),
                                       RES, terrain.guide, (0.6, 0.0), 6)
         assert (px, py) == want
-        if k_mu == search.field_k_mu and guide_level_reference(terrain.guide, px, py) == 5:
+        if guided_draw and guide_level_reference(terrain.guide, px, py) == 5:
             guided += 1
     assert 0.55 < guided / 2000 < 0.7  # 0.6 plus the level's share of uniform samples
     # Without a known frontier (-1) no field draw is made: the stream is the plain one.
     rng, copy = seed_state(3), seed_state(3)
     assert sample_point(rng, search, terrain, -1)[:2] == (
         random_unit(copy) * 3.0, random_unit(copy) * 2.0)
+
+
+@settings(max_examples=60, deadline=None)
+@given(x=st.floats(0.2, 2.8), y=st.floats(0.2, 1.8), yaw=st.floats(-3.1, 3.1),
+       u=st.floats(0.0, 0.999))
+def test_descending_primitive_matches_its_twin_and_lands_lowest(x, y, yaw, u) -> None:
+    guide, _ = _guide(STAIRS, (2.7, 1.0))
+    prims = PARAMS.primitives_right_support
+    k = descending_primitive(guide, prims, x, y, yaw, u)
+    assert k == descending_primitive_reference(guide, prims, x, y, yaw, u)
+    c, s = math.cos(yaw), math.sin(yaw)
+    levels = [guide_level_reference(guide, x + c * dx - s * dy, y + s * dx + c * dy)
+              for dx, dy, _ in prims]
+    if any(lv >= 0 for lv in levels):
+        assert levels[k] == min(lv for lv in levels if lv >= 0)
 
 
 def test_tree_frontier_level_is_the_lowest_level_reached() -> None:

@@ -110,3 +110,43 @@ def test_default_robot_cannot_plan_building_stairs_and_says_why(tmp_path) -> Non
     path.write_text(yaml.safe_dump(doc))
     run = _stairkit("plan", str(path), "--iterations", "3000", "-o", str(tmp_path / "o"))
     assert run.returncode == 3 and "closest stance" in run.stderr
+
+
+#: Hard worlds the default planner (RRT*, robot file's refinements) solves, with the
+#: deterministic run that solves them: (world, seed, iterations). Measured by
+#: ``python -m stairkit plan worlds/hard/WORLD.yaml --iterations N --seed S``.
+SOLVED_BY_DEFAULT = [
+    ("beam", 0, 20000),
+    ("building_stairs", 0, 20000),
+    ("causeway_yaw", 0, 20000),
+    ("corridor_yaw", 0, 20000),
+]
+
+
+@pytest.mark.parametrize(("name", "seed", "iterations"), SOLVED_BY_DEFAULT,
+                         ids=[w for w, _, _ in SOLVED_BY_DEFAULT])
+def test_default_planner_solves_the_hard_world_and_the_checker_accepts(
+        name: str, seed: int, iterations: int, tmp_path) -> None:
+    world = str(ROOT / "worlds" / "hard" / f"{name}.yaml")
+    run = _stairkit("plan", world, "--iterations", str(iterations), "--seed", str(seed),
+                    "-o", str(tmp_path))
+    assert run.returncode == 0, run.stderr
+    doc = json.loads((tmp_path / "footsteps.json").read_text())
+    assert doc["planner"]["name"] == "rrtstar" and doc["planner"]["preset"] == "default"
+    assert doc["result"]["success"] and doc["result"]["iterations"] == iterations
+    check = _stairkit("check", world, str(tmp_path / "footsteps.json"))
+    assert check.returncode == 0, check.stdout + check.stderr
+
+
+def test_default_planner_run_of_a_hard_world_is_deterministic() -> None:
+    from stairkit.planner import PlanOptions, plan_world
+
+    prepared = prepare_world(ROOT / "worlds" / "hard" / "stairs_head_on.yaml")
+    runs = [plan_world(prepared.world, prepared.robot, prepared.emap, prepared.clearance,
+                       PlanOptions(criterion="steps", iterations=3000, seed=5))
+            for _ in range(2)]
+    trees = [r.search_tree for r in runs]
+    n = trees[0].n
+    assert n == trees[1].n and n > 100
+    assert trees[0].sup[:n].tobytes() == trees[1].sup[:n].tobytes()
+    assert trees[0].parent[:n].tobytes() == trees[1].parent[:n].tobytes()

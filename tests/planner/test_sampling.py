@@ -36,7 +36,7 @@ def test_sample_point_matches_its_twin_draw_for_draw(seed, bias, sampling) -> No
         want = sample_point_reference(lambda: random_unit(twin_rng), (2.6, 1.4, 0.3), bias,
                                       pb.extent, pb.sample_cells, MAP.shape[1], (0.0, 0.0),
                                       RES)
-        assert got == (*want, pb.search.k_mu)
+        assert got == (*want, False)
         assert rng[0] == twin_rng[0]
 
 

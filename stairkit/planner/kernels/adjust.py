@@ -30,7 +30,8 @@ from stairkit.planner.kernels.requirements import (
     r2_stance_ok_reference,
 )
 
-__all__ = ["NO_OFFSETS", "adjust_offsets", "adjust_footstep", "adjust_footstep_reference"]
+__all__ = ["NO_OFFSETS", "adjust_offsets", "adjust_footstep", "adjust_footstep_reference",
+           "sole_may_fit"]
 
 #: No adjustment: (0, 3).
 NO_OFFSETS = np.zeros((0, 3), dtype=np.float64)
@@ -62,6 +63,38 @@ def adjust_offsets(shift: float, turn: float, step: float) -> np.ndarray:
 
 
 @njit(cache=True)
+def _footable_at(footable: np.ndarray, heights: np.ndarray, x0: float, y0: float, res: float,
+                 x: float, y: float, z: float) -> bool:
+    ix = int(math.floor((x - x0) / res))
+    iy = int(math.floor((y - y0) / res))
+    if ix < 0 or iy < 0 or iy >= footable.shape[0] or ix >= footable.shape[1]:
+        return False
+    return footable[iy, ix] and heights[iy, ix] == z
+
+
+@njit(cache=True)
+def sole_may_fit(footable: np.ndarray, heights: np.ndarray, x0: float, y0: float, res: float,
+                 x: float, y: float, z: float, yaw: float, half_length: float,
+                 half_width: float) -> bool:
+    """Quick necessary test of R1 at height ``z`` (three look-ups; no map: True).
+
+    The enlarged sole holds the discs of radius ``half_width`` around its centre and around
+    the two points ``half_length - half_width`` from it along its axis; a footstep satisfying
+    R1 has each of those points in a footable cell of height ``z``
+    (:func:`~stairkit.planner.kernels.distance_field.footable_cells`).
+    """
+    if footable.shape[0] != heights.shape[0] or footable.shape[1] != heights.shape[1]:
+        return True
+    if not _footable_at(footable, heights, x0, y0, res, x, y, z):
+        return False
+    reach = half_length - half_width
+    ex = reach * math.cos(yaw)
+    ey = reach * math.sin(yaw)
+    return (_footable_at(footable, heights, x0, y0, res, x + ex, y + ey, z)
+            and _footable_at(footable, heights, x0, y0, res, x - ex, y - ey, z))
+
+
+@njit(cache=True)
 def adjust_footstep(heights: np.ndarray, footable: np.ndarray, x0: float, y0: float,
                     res: float, offsets: np.ndarray, half_length: float, half_width: float,
                     r2: np.ndarray, support_foot: int, sup: np.ndarray, cx: float,
@@ -71,8 +104,8 @@ def adjust_footstep(heights: np.ndarray, footable: np.ndarray, x0: float, y0: fl
     Args:
         heights: Elevation map (ny, nx) [m].
         footable: (ny, nx) bool: the cells a footstep satisfying R1 can be centred in
-            (:func:`~stairkit.planner.kernels.distance_field.footable_cells`), a quick
-            rejection before R1; (0, 0): none.
+            (:func:`~stairkit.planner.kernels.distance_field.footable_cells`), for the
+            quick rejection :func:`sole_may_fit` before R1; (0, 0): none.
         x0: Grid corner x [m].
         y0: Grid corner y [m].
         res: Cell side [m].
@@ -91,19 +124,15 @@ def adjust_footstep(heights: np.ndarray, footable: np.ndarray, x0: float, y0: fl
     """
     c = math.cos(cyaw)
     s = math.sin(cyaw)
-    quick = footable.shape[0] == heights.shape[0] and footable.shape[1] == heights.shape[1]
     for k in range(offsets.shape[0]):
         x = cx + c * offsets[k, 0] - s * offsets[k, 1]
         y = cy + s * offsets[k, 0] + c * offsets[k, 1]
-        if quick:
-            ix = int(math.floor((x - x0) / res))
-            iy = int(math.floor((y - y0) / res))
-            if (ix < 0 or iy < 0 or iy >= footable.shape[0] or ix >= footable.shape[1]
-                    or not footable[iy, ix]):
-                continue
-        yaw = wrap_angle(cyaw + offsets[k, 2])
         z = height_at_point(heights, x0, y0, res, x, y)
         if not math.isfinite(z):
+            continue
+        yaw = wrap_angle(cyaw + offsets[k, 2])
+        if not sole_may_fit(footable, heights, x0, y0, res, x, y, z, yaw, half_length,
+                            half_width):
             continue
         if not r2_stance_ok(support_foot, sup[0], sup[1], sup[2], sup[3], x, y, z, yaw, r2):
             continue

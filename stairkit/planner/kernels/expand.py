@@ -29,9 +29,9 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from stairkit.planner.kernels.adjust import adjust_footstep
+from stairkit.planner.kernels.adjust import adjust_footstep, sole_may_fit
 from stairkit.planner.kernels.costs import edge_cost
-from stairkit.planner.kernels.guide import guide_level
+from stairkit.planner.kernels.guide import descending_primitive, guide_level
 from stairkit.planner.kernels.known_cells import Z_UNKNOWN, Z_VIOLATED, footstep_height
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.requirements import apply_primitive, r1_footstep_ok
@@ -78,15 +78,20 @@ def expand_tree(n_iter: int, terrain: Terrain, params: SearchParams, prim_right:
         if counts[0] >= capacity:
             return it
         # Selecting a vertex for expansion.
-        px, py, k_mu = sample_point(rng, params, terrain, counts[8])
+        px, py, guided = sample_point(rng, params, terrain, counts[8])
         u_prim = random_unit(rng)
-        near = nearest_by_mu(tree.mid_head, tree.mid_next, tree.geo, tree.mid, px, py, k_mu)
+        near = nearest_by_mu(tree.mid_head, tree.mid_next, tree.geo, tree.mid, px, py,
+                             params.field_k_mu if guided else params.k_mu)
         if near < 0:  # every vertex retired or unknown
             return n_iter
-        # Generating a candidate vertex.
+        # Generating a candidate vertex (a field-guided sample descends the guide field).
         foot = tree.sup_foot[near]
         prims = prim_right if foot == 1 else prim_left
-        k = min(int(u_prim * prims.shape[0]), prims.shape[0] - 1)
+        if guided:
+            k = descending_primitive(terrain.guide, prims, sup[near, 0], sup[near, 1],
+                                     sup[near, 3], u_prim)
+        else:
+            k = min(int(u_prim * prims.shape[0]), prims.shape[0] - 1)
         cx, cy, cz, cyaw = apply_primitive(terrain.heights, terrain.x0, terrain.y0, terrain.res,
                                            sup[near, 0], sup[near, 1], sup[near, 3],
                                            prims[k, 0], prims[k, 1], prims[k, 2])
@@ -99,8 +104,12 @@ def expand_tree(n_iter: int, terrain: Terrain, params: SearchParams, prim_right:
             feasible = status != Z_VIOLATED
             unknown = status == Z_UNKNOWN
         else:
-            feasible = r1_footstep_ok(terrain.heights, terrain.x0, terrain.y0, terrain.res, cx,
-                                      cy, cz, cyaw, params.half_length, params.half_width)
+            feasible = (sole_may_fit(terrain.footable, terrain.heights, terrain.x0, terrain.y0,
+                                     terrain.res, cx, cy, cz, cyaw, params.half_length,
+                                     params.half_width)
+                        and r1_footstep_ok(terrain.heights, terrain.x0, terrain.y0,
+                                           terrain.res, cx, cy, cz, cyaw, params.half_length,
+                                           params.half_width))
             if not feasible and params.adjust.shape[0] > 0:
                 feasible, cx, cy, cz, cyaw = adjust_footstep(
                     terrain.heights, terrain.footable, terrain.x0, terrain.y0, terrain.res,

@@ -29,7 +29,8 @@ from numba import njit
 
 from stairkit.planner.kernels.rng import random_unit
 
-__all__ = ["FieldGuide", "NO_GUIDE", "NO_LEVEL", "field_guide", "guide_level",
+__all__ = ["FieldGuide", "NO_GUIDE", "NO_LEVEL", "descending_primitive",
+           "descending_primitive_reference", "field_guide", "guide_level",
            "guide_level_reference", "sample_level", "sample_level_reference", "tree_level"]
 
 #: Frontier level of a tree without any vertex in a reachable block.
@@ -83,6 +84,54 @@ def guide_level(guide: FieldGuide, x: float, y: float) -> int:
     if ix < 0 or iy < 0 or ix >= bnx or iy >= bny:
         return -1
     return int(guide.hops[iy, ix])
+
+
+@njit(cache=True)
+def descending_primitive(guide: FieldGuide, prims: np.ndarray, sx: float, sy: float,
+                         syaw: float, u: float) -> int:
+    """A primitive whose landing centre has the lowest guide level from support (sx, sy, syaw).
+
+    ``u`` in [0, 1) picks among the primitives of that level (catalogue order); when no
+    landing is in a reachable block, ``u`` picks among all of them, as a uniform choice.
+    """
+    c = math.cos(syaw)
+    s = math.sin(syaw)
+    best = NO_LEVEL
+    count = 0
+    for k in range(prims.shape[0]):
+        level = guide_level(guide, sx + c * prims[k, 0] - s * prims[k, 1],
+                            sy + s * prims[k, 0] + c * prims[k, 1])
+        if level < 0:
+            continue
+        if level < best:
+            best = level
+            count = 1
+        elif level == best:
+            count += 1
+    if count == 0:
+        return min(int(u * prims.shape[0]), prims.shape[0] - 1)
+    pick = min(int(u * count), count - 1)
+    for k in range(prims.shape[0]):
+        level = guide_level(guide, sx + c * prims[k, 0] - s * prims[k, 1],
+                            sy + s * prims[k, 0] + c * prims[k, 1])
+        if level == best:
+            if pick == 0:
+                return k
+            pick -= 1
+    return prims.shape[0] - 1
+
+
+def descending_primitive_reference(guide: FieldGuide, prims: np.ndarray, sx: float,
+                                   sy: float, syaw: float, u: float) -> int:
+    """Python twin of :func:`descending_primitive`."""
+    c, s = math.cos(syaw), math.sin(syaw)
+    levels = [guide_level_reference(guide, sx + c * dx - s * dy, sy + s * dx + c * dy)
+              for dx, dy, _ in prims]
+    reach = [lv for lv in levels if lv >= 0]
+    if not reach:
+        return min(int(u * len(prims)), len(prims) - 1)
+    ties = [k for k, lv in enumerate(levels) if lv == min(reach)]
+    return ties[min(int(u * len(ties)), len(ties) - 1)]
 
 
 def guide_level_reference(guide: FieldGuide, x: float, y: float) -> int:

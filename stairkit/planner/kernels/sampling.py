@@ -25,7 +25,7 @@ __all__ = ["sample_point", "sample_point_reference"]
 
 @njit(cache=True)
 def sample_point(rng: np.ndarray, params: SearchParams, terrain: Terrain,
-                 frontier: int = -1) -> tuple[float, float, float]:
+                 frontier: int = -1) -> tuple[float, float, bool]:
     """Sample point p_rand of one iteration (docs/planner.md, "Sampling").
 
     With probability ``params.goal_bias`` a point uniform over the goal disc; else, when
@@ -37,30 +37,29 @@ def sample_point(rng: np.ndarray, params: SearchParams, terrain: Terrain,
     no guide, no cells) draws exactly two numbers.
 
     Returns:
-        (x, y) of p_rand [m] and the heading weight of mu to select v_near with [m/rad]:
-        ``params.field_k_mu`` for a field-guided point, ``params.k_mu`` otherwise.
+        (x, y) of p_rand [m] and whether it is a field-guided point.
     """
     if params.goal_bias > 0.0 and random_unit(rng) < params.goal_bias:
         r = params.goal_r * math.sqrt(random_unit(rng))
         a = 2.0 * math.pi * random_unit(rng)
-        return params.goal_x + r * math.cos(a), params.goal_y + r * math.sin(a), params.k_mu
+        return params.goal_x + r * math.cos(a), params.goal_y + r * math.sin(a), False
     guide = terrain.guide
     if (params.field_bias > 0.0 and frontier >= 0 and guide.order.shape[0] > 0
             and random_unit(rng) < params.field_bias):
         px, py = sample_level(rng, guide, frontier, params.field_spread)
-        return px, py, params.field_k_mu
+        return px, py, True
     cells = terrain.cells
     if cells.shape[0] == 0:
         px = params.xmin + random_unit(rng) * (params.xmax - params.xmin)
         py = params.ymin + random_unit(rng) * (params.ymax - params.ymin)
-        return px, py, params.k_mu
+        return px, py, False
     nx = terrain.heights.shape[1]
     k = min(int(random_unit(rng) * cells.shape[0]), cells.shape[0] - 1)
     iy = cells[k] // nx
     ix = cells[k] - iy * nx
     px = terrain.x0 + (ix + random_unit(rng)) * terrain.res
     py = terrain.y0 + (iy + random_unit(rng)) * terrain.res
-    return px, py, params.k_mu
+    return px, py, False
 
 
 def sample_point_reference(draw: Callable[[], float], goal: tuple[float, float, float],
