@@ -120,6 +120,10 @@ SOLVED_BY_DEFAULT = [
     ("building_stairs", 0, 20000),
     ("causeway_yaw", 0, 20000),
     ("corridor_yaw", 0, 20000),
+    ("doorway", 0, 20000),
+    ("platform_far_side", 0, 20000),
+    ("stairs_sideways", 0, 20000),
+    ("stepping_stones", 0, 20000),
 ]
 
 
