@@ -57,9 +57,13 @@ RESULTS = ROOT / "benchmarks" / "results"
 STAIRS_WORLD = ROOT / "tests" / "sim" / "data" / "stairs_walk.yaml"
 
 #: Controller settings the robust suite can compare side by side (``--controllers``).
+#: ``closed``: IS-MPC from the measured CoM (``mpc_feedback`` 1); ``closed-0.2``,
+#: ``closed-0.05``: from IS-MPC's prediction corrected by that fraction of the measured error.
 SETTINGS: dict[str, dict[str, Any]] = {
-    "open": {"mpc_loop": "open", "controller": {}},
-    "closed": {"mpc_loop": "closed", "controller": {}},
+    "open": {"mpc_loop": "open", "controller": {}, "sim": {}},
+    "closed": {"mpc_loop": "closed", "controller": {}, "sim": {}},
+    "closed-0.2": {"mpc_loop": "closed", "controller": {}, "sim": {"mpc_feedback": 0.2}},
+    "closed-0.05": {"mpc_loop": "closed", "controller": {}, "sim": {"mpc_feedback": 0.05}},
 }
 
 
@@ -197,7 +201,8 @@ class _Walk:
         mpc = IsMpc(self.plan, self.robot, max_iter=MAX_ITER) \
             if setting["mpc_loop"] == "closed" else None
         sim = WalkSimulator(self.scene, self.rmodel,
-                            SimOptions(mpc_loop=setting["mpc_loop"], **options),
+                            SimOptions(mpc_loop=setting["mpc_loop"],
+                                       **(setting["sim"] | options)),
                             controller=factory)
         sim.feed(self.reference, mpc=mpc)
         try:
@@ -282,7 +287,8 @@ def main() -> None:
     parser.add_argument("--kinds", default="", help="walk kinds (default: all)")
     parser.add_argument("--steps", type=int, default=30)
     parser.add_argument("--controllers", default="open,closed",
-                        help="settings compared side by side (robust suite): open, closed")
+                        help="settings compared side by side (robust suite): "
+                        + ", ".join(SETTINGS))
     parser.add_argument("--directions", type=int, default=8, help="push directions")
     parser.add_argument("--no-perturb", action="store_true",
                         help="robust suite: walks only (no pushes, no noise)")

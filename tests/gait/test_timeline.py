@@ -7,6 +7,7 @@ from stairkit.errors import GaitError
 from stairkit.gait.timeline import Timeline, anglin
 from stairkit.planner.footsteps import FootstepPlan
 from tests.fixtures.gait_plans import stair_walk, straight_walk, turning_walk
+from tests.fixtures.walks import plan_from_poses
 
 
 def test_anglin_wraps_through_pi():
@@ -36,8 +37,19 @@ def test_phase_sequence_and_durations(robot):
         assert tl.phase(ph.t_end + 1e-6).kind == "double"
 
 
-def test_box_follows_footsteps_and_is_continuous(robot):
-    plan = stair_walk()
+def _staggered_stairs() -> FootstepPlan:
+    """One foot per tread: 0.30 m treads, up three 0.16 m rises, then down three."""
+    poses = [(0.0, -0.125, 0.0, 0.0), (0.0, 0.125, 0.0, 0.0), (0.30, -0.125, 0.0, 0.0)]
+    z = [0.16, 0.32, 0.48, 0.48, 0.32, 0.16, 0.0, 0.0]
+    for i, h in enumerate(z):
+        poses.append((0.30 * (i + 2), 0.125 if i % 2 == 0 else -0.125, h, 0.0))
+    feet = ["right" if i % 2 == 0 else "left" for i in range(len(poses))]
+    return plan_from_poses(feet, np.array(poses), apex=0.05)
+
+
+@pytest.mark.parametrize("make", [stair_walk, _staggered_stairs])
+def test_box_follows_footsteps_and_is_continuous(robot, make):
+    plan = make()
     tl = Timeline.from_plan(plan, robot.gait)
     poses = tl.poses
     t = np.arange(0.0, tl.duration, 0.005)
@@ -49,10 +61,12 @@ def test_box_follows_footsteps_and_is_continuous(robot):
     for j in range(len(poses) - 2):
         lift, touch = tl.step_start(j), tl.step_start(j) + g.single_support
         np.testing.assert_allclose(tl.box_center([lift + 0.3])[0, :2], poses[j + 1, :2])
-        high, low, before = poses[j + 1, 2], poses[j + 2, 2], poses[j, 2]
+        before, high, low = poses[j, 2], poses[j + 1, 2], poses[j + 2, 2]
         z_lift, z_touch = tl.box_center([lift + 1e-6, touch - 1e-6])[:, 2]
-        # Lift-off after a step up, touchdown of a step down: the mean of the two heights.
-        assert z_lift == pytest.approx(0.5 * (before + high) if high > before else high,
+        # Lift-off after a step up (unless this swing climbs again), touchdown of a step
+        # down: the mean of the two heights; else the support footstep's height.
+        up_then_level = j > 0 and high > before and low <= high
+        assert z_lift == pytest.approx(0.5 * (before + high) if up_then_level else high,
                                        abs=1e-4)
         assert z_touch == pytest.approx(0.5 * (high + low) if low < high else high, abs=1e-4)
     assert center[:, 2].max() == pytest.approx(poses[:, 2].max())
