@@ -12,8 +12,12 @@ The default camera, :class:`ChaseCamera`, follows the robot's base from behind a
 (elevation -35 degrees, 4.5 m away), smoothing its heading, so that walls up to a couple of
 metres never hide the robot; ``camera="NAME"`` renders a camera of the scene instead.
 
-Rendering cost on a CPU (Mesa llvmpipe) is dominated by shadows, reflections, the skybox
-and multisampling; :class:`VideoStyle` turns them off unless ``quality=True``.
+Rendering cost on a CPU (Mesa llvmpipe, which EGL gives on a machine without a GPU) is
+dominated by shadows, reflections, the skybox and multisampling, then by geometry: the
+fine tessellation of round geoms and box faces, and an infinite plane's grid.
+:class:`VideoStyle` turns them off or coarsens them unless ``quality=True``
+(``benchmarks/bench_video.py``: 53 frames per CPU second at 640x360 on the maze walk, 23
+before the geometry cuts).
 """
 
 from __future__ import annotations
