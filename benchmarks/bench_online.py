@@ -8,12 +8,15 @@ mean/max over the invocations made while walking, budget overruns (goal: none),
 invocations standing still (§4.5), the executed steps that violate R1-R3 on the true map
 at their landing, the known fraction of the final map and its known cells wrong by more
 than 2 cm against the true map at the end (events applied), simulated and wall time and
-their ratio (real-time factor).
+their ratio (real-time factor); with ``--optimal``, the optimal plan's steps on the final
+true map (``--planner optimal`` of ``stairkit plan``, on the world with every event
+applied) and the executed steps' ratio to it (goal: at most 1.3).
 
 Usage:
     python benchmarks/bench_online.py                       # worlds/online/*.yaml
     python benchmarks/bench_online.py tests/data/online_block.yaml --budget 1.0
     python benchmarks/bench_online.py --mode kinematic --out benchmarks/results/x.json
+    python benchmarks/bench_online.py --optimal    # + optimal steps on the final map
 Prints a table and writes benchmarks/results/bench_online.json.
 """
 
@@ -36,8 +39,20 @@ DEFAULT_WORLDS = sorted((ROOT / "worlds" / "online").glob("*.yaml"))
 PAPER_STEPS = {"corridor_online": 54, "maze_dynamic": 106, "maze_stall": 103}
 
 
+def optimal_steps(prepared: object) -> int | None:
+    """Steps of the optimal plan on the world's final true map (every event applied)."""
+    from stairkit.maps.rasterize import rasterize
+    from stairkit.planner import PlanOptions, plan_world
+
+    world = prepared.world  # type: ignore[attr-defined]
+    final = rasterize(world, at=float("inf"))
+    outcome = plan_world(world, prepared.robot, final, None,  # type: ignore[attr-defined]
+                         PlanOptions(criterion="steps", planner="optimal"))
+    return outcome.plan.n_steps if outcome.success and outcome.plan is not None else None
+
+
 def bench(path: Path, budget: float | None, seed: int, max_steps: int,
-          mode: str) -> dict[str, object]:
+          mode: str, optimal: bool = False) -> dict[str, object]:
     """One on-line walk of ``path``: its numbers."""
     prepared = prepare_world(path)
     clock = time.perf_counter()
@@ -48,7 +63,20 @@ def bench(path: Path, budget: float | None, seed: int, max_steps: int,
     row.update(world=prepared.world.name, wall_s=wall,
                paper_steps=PAPER_STEPS.get(prepared.world.name),
                real_time_factor=row["sim_time_s"] / wall if wall > 0 else 0.0)
+    best = optimal_steps(prepared) if optimal else None
+    row.update(optimal_steps=best,
+               optimal_ratio=(row["steps"] / best if best and row["reached_goal"] else None))
     return row
+
+
+def _write(args: argparse.Namespace, rows: list[dict[str, object]]) -> None:
+    """Write the rows measured so far to ``args.out``."""
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps({
+        "machine": platform.platform(), "python": platform.python_version(),
+        "mode": args.mode, "budget_s": args.budget, "seed": args.seed, "rows": rows,
+        "note": "raycast camera unless MUJOCO_GL set; shared machine",
+    }, indent=2, default=str) + "\n")
 
 
 def main() -> None:
@@ -59,13 +87,18 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--max-steps", type=int, default=200)
     parser.add_argument("--mode", choices=("physics", "kinematic"), default="physics")
+    parser.add_argument("--optimal", action="store_true",
+                        help="also plan the optimal plan on the final true map")
     parser.add_argument("--out", type=Path, default=RESULTS, help="JSON results file")
     args = parser.parse_args()
-    rows = [bench(path, args.budget, args.seed, args.max_steps, args.mode)
-            for path in args.worlds]
+    rows: list[dict[str, object]] = []
+    for path in args.worlds:
+        rows.append(bench(path, args.budget, args.seed, args.max_steps, args.mode,
+                          args.optimal))
+        _write(args, rows)  # after every world: a long run keeps what it measured
     header = (f"{'world':<17}{'goal':>6}{'steps':>7}{'paper':>7}{'replans':>9}{'mean s':>8}"
               f"{'max s':>7}{'over':>6}{'still':>6}{'R1-R3 x':>8}{'known':>7}{'wrong':>7}"
-              f"{'sim s':>7}{'wall s':>8}{'rtf':>6}")
+              f"{'sim s':>7}{'wall s':>8}{'rtf':>6}{'opt':>5}{'ratio':>6}")
     print(header)
     for r in rows:
         paper = "" if r["paper_steps"] is None else r["paper_steps"]
@@ -73,15 +106,12 @@ def main() -> None:
               f"{r['replans']:>9}{r['replan_time_mean_s']:>8.3f}{r['replan_time_max_s']:>7.3f}"
               f"{r['overruns']:>6}{r['standstill_replans']:>6}{r['landings_failed']:>8}"
               f"{r['map_known_fraction']:>7.2f}{r['map_wrong_cells']:>7}{r['sim_time_s']:>7.1f}"
-              f"{r['wall_s']:>8.1f}{r['real_time_factor']:>6.2f}")
+              f"{r['wall_s']:>8.1f}{r['real_time_factor']:>6.2f}"
+              f"{'' if r['optimal_steps'] is None else r['optimal_steps']:>5}"
+              f"{'' if r['optimal_ratio'] is None else format(r['optimal_ratio'], '.2f'):>6}")
         if not r["reached_goal"]:
             print(f"  {r['world']}: {r['reason']}")
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps({
-        "machine": platform.platform(), "python": platform.python_version(),
-        "mode": args.mode, "budget_s": args.budget, "seed": args.seed, "rows": rows,
-        "note": "raycast camera unless MUJOCO_GL set; shared machine",
-    }, indent=2, default=str) + "\n")
+    _write(args, rows)
     print(f"wrote {args.out}")
 
 

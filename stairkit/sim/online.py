@@ -43,8 +43,20 @@ from stairkit.maps.mapping import MapQuality, MapSnapshot, map_quality
 from stairkit.planner.footsteps import FootstepPlan
 from stairkit.planner.online.planner import OnlineParams, OnlinePlan, OnlinePlanner, Stance
 from stairkit.planner.outcome import build_plan
-from stairkit.sim.online_checks import LandingCheck, check_landing
-from stairkit.sim.online_gait import bare_stance, gait_plan, reference, stance_after, step_gait
+from stairkit.sim.online_checks import (
+    LandingCheck,
+    check_landing,
+    step_ok_on_map,
+)
+from stairkit.sim.online_gait import (
+    closing_step,
+    in_place,
+    own_plan,
+    reference,
+    remainder,
+    stance_after,
+    step_gait,
+)
 from stairkit.sim.online_physics import SimWalker
 from stairkit.sim.online_scene import Walker
 from stairkit.sim.online_timing import Invocation, PlannerWorker
@@ -287,16 +299,35 @@ def _loop(run: _Run, online: OnlineParams, goal: tuple[np.ndarray, float],
           landing: list[float], checks: list[LandingCheck]) -> tuple[bool, str]:
     """The walk loop (fills ``walked``, ``apexes``, ``landing``, ``checks``).
 
+    Step j walks the first step of P^j with P^j as IS-MPC's preview while invocation j+1
+    runs for the stance that step reaches; its plan P^{j+1} is walked from step j+1
+    (§4.1). When IS-MPC cannot realize P^{j+1} from the state step j ended in, the part
+    of P^j that step j previewed and that is still valid on the new map (``kept``) is
+    walked instead; when there is none, or P^{j+1} has no step, the robot stops with a
+    step beside its support foot (in place when that step fails R1-R3 on its map).
+
     Returns:
         (goal reached, why the walk ended).
     """
     walker, planner = run.walker, run.planner
-    budget = run.budget
-    following: OnlinePlan | None = None
-    state, at_rest, standing_s = None, True, 0.0
+    state: Any = None
+    at_rest, standing_s = True, 0.0
+    previous: OnlinePlan | None = None
     reason = f"{max_steps} steps walked without reaching the goal"
     while len(apexes) < max_steps:
-        if plan.n_steps == 0:
+        step = None
+        if plan.n_steps and not at_rest and previous is not None:
+            step, plan = _switch(run, robot, timing, state, previous, plan, goal)
+        elif plan.n_steps:
+            step = _gait(run, robot, timing, plan, True, state, _arrives(plan, goal), True)
+        if step is None:
+            if not at_rest:
+                # No step to take (or none IS-MPC can realize): stop with a step beside
+                # the support foot (one in place if that one fails on the robot's map).
+                stop = _stop_step(run, stance)
+                _execute(run, _gait(run, robot, timing, stop, False, state, True, True), stop,
+                         walked, apexes, landing, checks)
+                stance, at_rest, state = stance_after(stop), True, None
             standstill = planner.fallbacks >= online.fallback_repeats
             if standstill and standing_s >= online.standstill_budget:
                 return False, (f"no subgoal: searched standing still for {standing_s:.0f} s; "
@@ -308,47 +339,111 @@ def _loop(run: _Run, online: OnlineParams, goal: tuple[np.ndarray, float],
             look = _look_ahead(stance.support, goal[0])
             plan = run.plan_standing(stance, standstill, look)
             standing_s = standing_s + walker.t - t0 if standstill else 0.0
-            following, at_rest = None, True
             continue
         standing_s = 0.0
         next_stance = stance_after(plan)
-        if _in_goal(next_stance.support, goal):
-            following = bare_stance(plan)
-        elif following is None:
-            # From rest the pipeline needs the next plan before the first step: plan it
-            # standing, one step long.
-            following = run.plan_standing(next_stance, False)
-        stopping = following.n_steps == 0
-        planning = not stopping and not _in_goal(stance_after(following).support, goal)
-        if planning:
-            run.start(stance_after(following), budget)
-        try:
-            step = step_gait(gait_plan(planner, plan, following, timing), robot, at_rest,
-                             state, stopping)
-        except GaitError:
-            if stopping:
-                raise
-            # IS-MPC cannot realize the preview: walk this step and stop on it.
-            stopping = True
-            run.gait_stops += 1
-            step = step_gait(gait_plan(planner, plan, bare_stance(plan), timing), robot,
-                             at_rest, state, stopping)
-        fplan, mpc, k0, k1, states, state = step
-        walker.walk(reference(mpc, fplan, range(k0, k1), states, mpc.schedule.delta),
-                    plan.subgoal[:3])
-        landed = walker.soles[plan.first_foot]
-        landing.append(float(np.linalg.norm(landed[:3] - plan.poses[2, :3])))
-        checks.append(check_landing(planner.problem, walker.truth, plan.poses[:3],
-                                    plan.first_foot, float(plan.apexes[0]), len(walked),
-                                    walker.t))
-        walked.append(plan.poses[2].copy())
-        apexes.append(float(plan.apexes[0]))
-        after = run.finish() if planning else None
-        stance, plan, at_rest = next_stance, following, stopping
-        following = None if stopping else after
-        if _in_goal(stance.support, goal):
+        arriving = _arrives(plan, goal)
+        # Invocation j+1 runs during step j (none after the last step).
+        state = _execute(run, step, plan, walked, apexes, landing, checks,
+                         None if arriving else next_stance)
+        stance, previous, at_rest = next_stance, plan, False
+        if arriving:
+            # The last step was walked with the rest tail of its IS-MPC.
             return True, "goal reached"
+        plan = run.finish()
     return False, reason
+
+
+_Step = tuple[Any, Any, int, int, list[Any], Any]
+
+
+def _gait(run: _Run, robot: Any, timing: tuple[float, float], plan: OnlinePlan,
+          at_rest: bool, state: Any, stopping: bool = False,
+          required: bool = False) -> _Step | None:
+    """IS-MPC of ``plan``'s first step previewing ``plan``; None if infeasible.
+
+    ``stopping``: walk the step and come to rest; ``required``: raise instead of None.
+
+    Raises:
+        GaitError: If infeasible and ``required``.
+    """
+    try:
+        return step_gait(own_plan(run.planner, plan, timing, walking_on=not stopping), robot,
+                         at_rest, state, stopping)
+    except GaitError:
+        if required:
+            raise
+        return None
+
+
+def _stop_step(run: _Run, stance: Stance) -> OnlinePlan:
+    """The step that stops the walking robot: beside the support foot, else in place.
+
+    The foot beside the support one is tried at the nominal lateral distance and shifted
+    along the support foot by up to 0.1 m; the first that satisfies R1-R3 on the robot's
+    map is taken.
+    """
+    params = run.planner.problem.params
+    apex = float(params.h_min)
+    snapshot = run.walker.mapper.snapshot()
+    for shift in (0.0, -0.05, 0.05, -0.1, 0.1):
+        closing = closing_step(stance, float(params.ell), apex, shift)
+        if step_ok_on_map(run.planner.problem, snapshot, closing.poses, closing.first_foot,
+                          apex, float(run.planner.search.height_tolerance)):
+            return closing
+    return in_place(stance, apex)
+
+
+def _arrives(plan: OnlinePlan, goal: tuple[np.ndarray, float]) -> bool:
+    """Whether ``plan``'s first step puts the support foot in the goal disc."""
+    return _in_goal(plan.poses[2], goal)
+
+
+def _switch(run: _Run, robot: Any, timing: tuple[float, float], state: Any,
+            previous: OnlinePlan, plan: OnlinePlan,
+            goal: tuple[np.ndarray, float]) -> tuple[_Step | None, OnlinePlan]:
+    """The gait of step j+1 on P^{j+1}, else on the still valid part of P^j.
+
+    Returns:
+        (the step's gait or None, the plan it walks).
+    """
+    step = _gait(run, robot, timing, plan, False, state, _arrives(plan, goal))
+    if step is not None:
+        return step, plan
+    run.gait_stops += 1
+    kept = remainder(previous, plan.kept)
+    if kept.n_steps:
+        step = _gait(run, robot, timing, kept, False, state, _arrives(kept, goal))
+        if step is not None:
+            return step, kept
+    return None, plan
+
+
+def _execute(run: _Run, step: _Step | None, plan: OnlinePlan, walked: list[np.ndarray],
+             apexes: list[float], landing: list[float], checks: list[LandingCheck],
+             invoke: Stance | None = None) -> Any:
+    """Walk ``plan``'s first step with its gait ``step``; check and record its landing.
+
+    ``invoke``: submit the planner invocation for this stance as the step starts (its
+    reference built), so that it runs while the step is walked.
+
+    Returns:
+        The IS-MPC state the step ended in.
+    """
+    assert step is not None
+    walker, planner = run.walker, run.planner
+    fplan, mpc, k0, k1, states, state = step
+    ref = reference(mpc, fplan, range(k0, k1), states, mpc.schedule.delta)
+    if invoke is not None:
+        run.start(invoke, run.budget)
+    walker.walk(ref, plan.subgoal[:3])
+    landed = walker.soles[plan.first_foot]
+    landing.append(float(np.linalg.norm(landed[:3] - plan.poses[2, :3])))
+    checks.append(check_landing(planner.problem, walker.truth, plan.poses[:3],
+                                plan.first_foot, float(plan.apexes[0]), len(walked), walker.t))
+    walked.append(plan.poses[2].copy())
+    apexes.append(float(plan.apexes[0]))
+    return state
 
 
 def _result(world: Any, robot: Any, run: _Run, walked: list[np.ndarray], support: int,

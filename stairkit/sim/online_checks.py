@@ -16,13 +16,14 @@ from typing import Any
 
 import numpy as np
 
+from stairkit.maps.elevation import ElevationMap
 from stairkit.planner.checker import check_plan
 from stairkit.planner.footsteps import FootstepPlan
 from stairkit.planner.kernels.requirements import height_at_point_reference
 from stairkit.planner.outcome import build_plan
 from stairkit.planner.problem import PlanningProblem
 
-__all__ = ["LandingCheck", "check_landing"]
+__all__ = ["LandingCheck", "check_landing", "step_ok_on_map"]
 
 
 @dataclass(frozen=True)
@@ -86,3 +87,37 @@ def check_landing(problem: PlanningProblem, truth: Any, poses: np.ndarray,
     return LandingCheck(index=index, time=time, ok=report.ok,
                         requirement=report.requirement, message=report.message,
                         height_error=error)
+
+
+#: Height given to unknown cells when a step is checked on the robot's own map [m]:
+#: an unseen cell is an obstacle.
+_UNSEEN = 100.0
+
+
+def step_ok_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarray,
+                   first_foot: int, apex: float, tolerance: float) -> bool:
+    """Whether the step ``poses[0] -> poses[2]`` satisfies R1-R3 on the robot's map.
+
+    For a step the walk adds itself (the step that stops the robot): unknown cells count
+    as obstacles, unless a free-space ray passed within ``tolerance`` above the support
+    footstep's z (the ceiling of cells the robot's own legs hide); known cells within
+    ``tolerance`` (the on-line z-bar [m]) of that z, and the footsteps, count at that z
+    (map noise).
+    """
+    heights = np.asarray(snapshot.heights, dtype=np.float32)
+    z = np.float32(poses[1][2])
+    ceiling = getattr(snapshot, "ceiling", None)
+    known = np.where(np.isnan(heights), np.float32(_UNSEEN), heights)
+    if ceiling is not None:
+        under = np.isnan(heights) & (np.asarray(ceiling) <= z + tolerance)
+        known[under] = z
+    known = np.where(np.abs(known - z) <= tolerance, z, known).astype(np.float32)
+    poses = np.array(poses, dtype=np.float64)
+    level = np.abs(poses[:, 2] - z) <= tolerance
+    poses[level, 2] = float(z)
+    emap = ElevationMap(known, np.asarray(snapshot.origin), float(snapshot.resolution))
+    plan = build_plan(problem, list(np.asarray(poses, dtype=np.float64)), first_foot, [apex],
+                      (1.0, 0.0), {}, {})
+    land = plan.footsteps[-1]
+    return check_plan(plan, emap, problem.params, (land.x, land.y), 1.0,
+                      problem.foot_size).ok

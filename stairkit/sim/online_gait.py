@@ -1,10 +1,13 @@
-"""The gait of one on-line step: IS-MPC on the footsteps of the current and next plans.
+"""The gait of one on-line step: IS-MPC on the footsteps of the current plan.
 
 The gait of step j is IS-MPC (:class:`~stairkit.gait.ismpc.IsMpc`, unchanged from the
-off-line case) on step j of the current plan P^j followed by the plan P^{j+1} (whose first
-stance is the one step j reaches): :func:`gait_plan` joins them, :func:`step_gait` runs
-IS-MPC over the ticks of step j from the CoM state the previous step ended in, and
-:func:`reference` turns those ticks into the controller's :class:`WalkReference`.
+off-line case) previewing the current plan P^j (§4.1; :func:`own_plan`, which ends a plan
+of one step with a step in place so that the robot walks on into the next plan):
+:func:`step_gait` runs IS-MPC over the ticks of step j from the CoM state the previous
+step ended in, and :func:`reference` turns those ticks into the controller's
+:class:`WalkReference`. :func:`remainder` is the part of P^j after its first step (walked
+when IS-MPC cannot realize P^{j+1}); :func:`closing_step` and :func:`in_place` are the
+steps that stop a walking robot.
 """
 
 from __future__ import annotations
@@ -20,7 +23,8 @@ from stairkit.planner.footsteps import FootstepPlan
 from stairkit.planner.online import OnlinePlan, OnlinePlanner, Stance
 from stairkit.planner.outcome import build_plan
 
-__all__ = ["bare_stance", "gait_plan", "reference", "stance_after", "step_gait"]
+__all__ = ["closing_step", "in_place", "own_plan", "reference", "remainder", "stance_after",
+           "step_gait"]
 
 
 def reference(mpc: IsMpc, plan: FootstepPlan, ticks: range, states: list[MpcState],
@@ -51,18 +55,64 @@ def stance_after(plan: OnlinePlan) -> Stance:
     return Stance(plan.poses[1].copy(), plan.poses[2].copy(), plan.first_foot)
 
 
-def gait_plan(planner: OnlinePlanner, plan: OnlinePlan, following: OnlinePlan,
-               timing: tuple[float, float]) -> FootstepPlan:
-    """Step 1 of ``plan`` followed by ``following`` (which starts at its stance)."""
-    poses = [plan.poses[0]] + [p for p in following.poses]
-    apexes = [float(plan.apexes[0])] + [float(h) for h in following.apexes]
+def own_plan(planner: OnlinePlanner, plan: OnlinePlan, timing: tuple[float, float],
+             walking_on: bool = False) -> FootstepPlan:
+    """``plan`` as the IS-MPC preview of its first step (§4.1: step j previews P^j).
+
+    ``walking_on``: the robot walks on after a plan of one step (the next plan comes
+    during the step). The preview then ends with a step in place of the foot the step
+    stands on, so that the double support after the step shifts the ZMP onto the landed
+    foot, where the next step's single support needs it (after a plan's last step IS-MPC
+    shifts it to the midpoint of the feet, to stop, and the next plan's QP is infeasible
+    from there: measured on ``flat_small``).
+    """
+    poses, apexes = list(plan.poses), [float(h) for h in plan.apexes]
+    if walking_on and plan.n_steps == 1:
+        after = in_place(stance_after(plan), float(planner.problem.params.h_min))
+        poses.append(after.poses[2])
+        apexes.append(float(after.apexes[0]))
     return build_plan(planner.problem, poses, plan.first_foot, apexes, timing, {}, {})
 
 
-def bare_stance(plan: OnlinePlan) -> OnlinePlan:
-    """A plan of no step standing on the stance after ``plan``'s first step."""
-    return OnlinePlan(plan.poses[1:3].copy(), plan.first_foot ^ 1, np.zeros(0), "stance",
+def in_place(stance: Stance, apex: float) -> OnlinePlan:
+    """A plan of one step in place: the swing foot of ``stance`` lifted and put back.
+
+    The preview that ends a plan of one step while the robot walks on (:func:`own_plan`),
+    and the last resort to stop a walking robot (it breaks R2 after a step forward).
+    """
+    poses = np.array([stance.swing, stance.support, stance.swing], dtype=np.float64)
+    return OnlinePlan(poses, 1 - int(stance.support_foot), np.array([float(apex)]), "stance",
                       0.0, 0.0, 0, 0, 0, 0, 0)
+
+
+def closing_step(stance: Stance, ell: float, apex: float, shift: float = 0.0) -> OnlinePlan:
+    """A plan of one step that puts the swing foot beside the support foot.
+
+    How the walking robot stops when it has no step to take: the swing foot lands at the
+    nominal lateral distance ``ell`` [m] from the support foot, parallel to it (R2's
+    nominal stance), ``shift`` [m] ahead of it along its heading; the step's double
+    support shifts the ZMP to the midpoint of the feet and IS-MPC's rest tail follows.
+    """
+    support = np.asarray(stance.support, dtype=np.float64)
+    side = 1.0 if stance.support_foot == 1 else -1.0  # the left foot lands to the left
+    yaw = float(support[3])
+    land = support.copy()
+    land[0] += shift * np.cos(yaw) - side * ell * np.sin(yaw)
+    land[1] += shift * np.sin(yaw) + side * ell * np.cos(yaw)
+    poses = np.array([stance.swing, support, land], dtype=np.float64)
+    return OnlinePlan(poses, 1 - int(stance.support_foot), np.array([float(apex)]), "stance",
+                      0.0, 0.0, 0, 0, 0, 0, 0)
+
+
+def remainder(plan: OnlinePlan, steps: int) -> OnlinePlan:
+    """``plan`` after its first step, at most ``steps`` steps long (kind ``fallback``).
+
+    The part of P^j that step j's IS-MPC previewed, walked when the new plan cannot be.
+    """
+    n = max(0, min(int(steps), plan.n_steps - 1))
+    return OnlinePlan(plan.poses[1:n + 3].copy(), plan.first_foot ^ 1,
+                      plan.apexes[1:n + 1].copy(), "fallback" if n else "stance", 0.0, 0.0,
+                      0, 0, 0, 0, 0)
 
 
 def _no_initial_rest(gait: Any) -> Any:

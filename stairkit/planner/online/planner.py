@@ -194,6 +194,7 @@ class OnlinePlanner:
         optimistic = np.where(np.isnan(lowered), np.float32(-np.inf), lowered)
         strict = lowered
         ceiling = getattr(snapshot, "ceiling", None)
+        strict = lowered
         if ceiling is not None:
             # Unseen cells under free-space rays: their ceiling bounds their height.
             unseen = np.isnan(lowered) & np.isfinite(ceiling)
@@ -227,7 +228,7 @@ class OnlinePlanner:
             apexes=np.array([tree.apex[v] for v in branch[1:]], dtype=np.float64),
             kind=kind, cost=float(tree.cost[best]), time_s=time.perf_counter() - start,
             iterations=done, tree_size=tree.size, reused=reused, removed=removed,
-            frontier=n_frontier)
+            frontier=n_frontier, kept=max(len(previous) - 1, 0))
 
     def _initialize(self, stance: Stance, maps: Terrain,
                     previous: list[int]) -> tuple[int, int, list[int]]:

@@ -46,6 +46,8 @@ class OnlinePlan:
         reused: Vertices kept from the previous tree (after updating).
         removed: Vertices removed while updating.
         frontier: Number of frontier vertices V_fron.
+        kept: Steps of the previous plan, from this invocation's root on, that are still
+            valid on this invocation's map (the surviving prefix after Updating).
     """
 
     poses: np.ndarray
@@ -59,6 +61,7 @@ class OnlinePlan:
     reused: int
     removed: int
     frontier: int
+    kept: int = 0
 
     @property
     def n_steps(self) -> int:
