@@ -21,7 +21,8 @@ seed, each walked with every setting of ``--controllers`` (IS-MPC open and close
 side by side in the same run; then pushes (a force of N newtons for 0.1 s at the torso,
 ``--directions`` directions, at mid-swing; the largest N every direction survives),
 base-pose noise and joint-encoder noise on a flat walk. Real-time factor "all" counts gait, scene
-and simulation.
+and simulation; "RTF cpu" divides by the process's CPU time instead of the wall time (on
+a machine shared with other jobs the wall time mostly measures the wait for a core).
 
 Prints tables and writes ``benchmarks/results/bench_simulate.json`` (worlds) or
 ``benchmarks/results/bench_simulate_robust.json``. The machine is shared: timings vary.
@@ -177,17 +178,17 @@ class _Walk:
     """A random walk's plan, gait, reference and scene, built once for several runs."""
 
     def __init__(self, robot: Any, rmodel: Any, kind: str, seed: int, steps: int) -> None:
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         poses, grid = random_walk(robot, np.random.default_rng(seed), steps, kind)
         self.plan = grid_plan(poses, grid, name=f"{kind}-{seed}")
         self.gait = generate_gait(self.plan, robot)
-        self.gait_s = time.perf_counter() - t0
-        t0 = time.perf_counter()
+        self.gait_s, self.gait_cpu = time.perf_counter() - t0, time.process_time() - c0
+        t0, c0 = time.perf_counter(), time.process_time()
         self.reference = reference_from_gait(self.gait, rmodel.control.control_period)
         start = type("Start", (), {"left": tuple(poses[1, [0, 1, 3]]),
                                    "right": tuple(poses[0, [0, 1, 3]]), "support": "left"})()
         self.scene = PhysicsScene.from_grid(grid, robot, start, rmodel.control, name=kind)
-        self.scene_s = time.perf_counter() - t0
+        self.scene_s, self.scene_cpu = time.perf_counter() - t0, time.process_time() - c0
         self.robot, self.rmodel = robot, rmodel
 
     def run(self, setting: dict, **options: Any) -> dict:
@@ -197,7 +198,7 @@ class _Walk:
         def factory(rm: Any, ref: Any, q0: Any, opts: Any) -> KinematicController:
             return KinematicController(rm, ref, q0, replace(opts, **overrides))
 
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         mpc = IsMpc(self.plan, self.robot, max_iter=MAX_ITER) \
             if setting["mpc_loop"] == "closed" else None
         sim = WalkSimulator(self.scene, self.rmodel,
@@ -209,9 +210,12 @@ class _Walk:
             result = sim.run()
         except WalkFall as exc:
             result = exc.result
-        wall = time.perf_counter() - t0
+        wall, cpu = time.perf_counter() - t0, time.process_time() - c0
         row = {"steps": self.plan.n_steps} | _row_metrics(result)
         row["rtf_all"] = row["sim_time_s"] / (self.gait_s + self.scene_s + wall)
+        # CPU seconds of this process (all stages): what the code costs on a shared machine.
+        row["cpu_all_s"] = self.gait_cpu + self.scene_cpu + cpu
+        row["rtf_all_cpu"] = row["sim_time_s"] / row["cpu_all_s"]
         return row
 
 
@@ -224,14 +228,15 @@ def robust_suite(args: argparse.Namespace) -> None:
     settings = {name: SETTINGS[name] for name in args.controllers.split(",")}
     rows: list[dict] = []
     print(f"{'walk':<16} {'ctl':<8} {'steps':>7} {'land m':>7} {'yaw':>6} {'ZMP mrg':>8} "
-          f"{'p99':>6} {'peak':>6} {'RTF all':>8}  result")
+          f"{'p99':>6} {'peak':>6} {'RTF all':>8} {'RTF cpu':>8}  result")
 
     def show(name: str, label: str, row: dict) -> None:
         print(f"{name:<16} {label:<8} {row['steps_done']:>3}/{row['steps']:<3} "
               f"{_f(row['landing_error_max_m'], '.4f'):>7} "
               f"{_f(row['landing_yaw_error_max_rad']):>6} "
               f"{_f(row['zmp_margin_min_m']):>8} {_f(row['force_ratio_p99']):>6} "
-              f"{_f(row['force_ratio_peak']):>6} {row['rtf_all']:>8.1f}  "
+              f"{_f(row['force_ratio_peak']):>6} {row['rtf_all']:>8.1f} "
+              f"{row['rtf_all_cpu']:>8.1f}  "
               f"{(row['fall'] or 'ok')[:100]}")
 
     for kind in kinds:
