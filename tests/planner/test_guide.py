@@ -186,3 +186,19 @@ def test_adjustment_lands_more_candidates_on_treads() -> None:
     assert adjusted.rejections["R1"] < plain.rejections["R1"]
     assert adjusted.tree.sup[:adjusted.tree.n, 2].max() > plain.tree.sup[:plain.tree.n, 2].max()
 
+
+
+@settings(max_examples=80, deadline=None)
+@given(x=st.floats(0.2, 2.8), y=st.floats(0.2, 1.8), yaw=st.floats(-3.1, 3.1),
+       noise=st.sampled_from([0.0, 4e-7]))
+def test_quick_r1_test_never_rejects_a_footstep_r1_accepts(x, y, yaw, noise) -> None:
+    from stairkit.planner.kernels.adjust import footable_within_tolerance, sole_may_fit
+    from stairkit.planner.kernels.requirements import height_at_point_reference
+
+    heights = STAIRS + np.float32(noise) * (np.arange(STAIRS.size) % 3).reshape(STAIRS.shape)
+    heights = heights.astype(np.float32)
+    footable = footable_within_tolerance(heights, RES, HALF_WIDTH)
+    z = height_at_point_reference(heights, 0.0, 0.0, RES, x, y)
+    if r1_footstep_ok_reference(heights, 0.0, 0.0, RES, x, y, z, yaw, HALF_LENGTH, HALF_WIDTH):
+        assert sole_may_fit(footable, heights, 0.0, 0.0, RES, x, y, z, yaw, HALF_LENGTH,
+                            HALF_WIDTH)

@@ -23,6 +23,7 @@ from numba import njit
 
 from stairkit.planner.kernels.grid_cells import height_at_point, wrap_angle
 from stairkit.planner.kernels.requirements import (
+    HEIGHT_TOL,
     height_at_point_reference,
     r1_footstep_ok,
     r1_footstep_ok_reference,
@@ -31,7 +32,7 @@ from stairkit.planner.kernels.requirements import (
 )
 
 __all__ = ["NO_OFFSETS", "adjust_offsets", "adjust_footstep", "adjust_footstep_reference",
-           "sole_may_fit"]
+           "footable_within_tolerance", "sole_may_fit"]
 
 #: No adjustment: (0, 3).
 NO_OFFSETS = np.zeros((0, 3), dtype=np.float64)
@@ -62,6 +63,43 @@ def adjust_offsets(shift: float, turn: float, step: float) -> np.ndarray:
     return np.asarray(rows, dtype=np.float64)[order].reshape(-1, 3)
 
 
+def footable_within_tolerance(heights: np.ndarray, res: float, half_width: float) -> np.ndarray:
+    """Cells a footstep satisfying R1 can be centred in, with R1's height tolerance.
+
+    Like :func:`~stairkit.planner.kernels.distance_field.footable_cells` (a cell whose
+    offset from the centre's cell is ``(di, dj)`` overlaps the disc of radius ``half_width``
+    around the centre when ``res * hypot(di, dj) < half_width``), but with R1's tolerance:
+    R1 puts every such cell within ``HEIGHT_TOL`` of the footstep's z, so within
+    ``2 HEIGHT_TOL`` of the centre cell's height, which is what a footable cell asks.
+    """
+    n = int(math.ceil(half_width / res)) + 1
+    di, dj = np.meshgrid(np.arange(-n, n + 1), np.arange(-n, n + 1), indexing="ij")
+    keep = res * np.hypot(di, dj) < half_width
+    offsets = np.stack([di[keep], dj[keep]], axis=1).astype(np.int64)
+    return _footable_kernel(np.ascontiguousarray(heights, dtype=np.float32), offsets)
+
+
+@njit(cache=True)
+def _footable_kernel(heights: np.ndarray, offsets: np.ndarray) -> np.ndarray:
+    ny, nx = heights.shape
+    out = np.zeros((ny, nx), dtype=np.bool_)
+    for iy in range(ny):
+        for ix in range(nx):
+            z = heights[iy, ix]
+            if not math.isfinite(z):
+                continue
+            ok = True
+            for k in range(offsets.shape[0]):
+                jy = iy + offsets[k, 0]
+                jx = ix + offsets[k, 1]
+                if (jy < 0 or jy >= ny or jx < 0 or jx >= nx
+                        or not abs(heights[jy, jx] - z) <= 2.0 * HEIGHT_TOL):
+                    ok = False
+                    break
+            out[iy, ix] = ok
+    return out
+
+
 @njit(cache=True)
 def _footable_at(footable: np.ndarray, heights: np.ndarray, x0: float, y0: float, res: float,
                  x: float, y: float, z: float) -> bool:
@@ -69,7 +107,7 @@ def _footable_at(footable: np.ndarray, heights: np.ndarray, x0: float, y0: float
     iy = int(math.floor((y - y0) / res))
     if ix < 0 or iy < 0 or iy >= footable.shape[0] or ix >= footable.shape[1]:
         return False
-    return footable[iy, ix] and heights[iy, ix] == z
+    return footable[iy, ix] and abs(heights[iy, ix] - z) <= HEIGHT_TOL
 
 
 @njit(cache=True)
@@ -81,7 +119,7 @@ def sole_may_fit(footable: np.ndarray, heights: np.ndarray, x0: float, y0: float
     The enlarged sole holds the discs of radius ``half_width`` around its centre and around
     the two points ``half_length - half_width`` from it along its axis; a footstep satisfying
     R1 has each of those points in a footable cell of height ``z``
-    (:func:`~stairkit.planner.kernels.distance_field.footable_cells`).
+    (:func:`footable_within_tolerance`) whose height is within ``HEIGHT_TOL`` of ``z``.
     """
     if footable.shape[0] != heights.shape[0] or footable.shape[1] != heights.shape[1]:
         return True
@@ -104,8 +142,8 @@ def adjust_footstep(heights: np.ndarray, footable: np.ndarray, x0: float, y0: fl
     Args:
         heights: Elevation map (ny, nx) [m].
         footable: (ny, nx) bool: the cells a footstep satisfying R1 can be centred in
-            (:func:`~stairkit.planner.kernels.distance_field.footable_cells`), for the
-            quick rejection :func:`sole_may_fit` before R1; (0, 0): none.
+            (:func:`footable_within_tolerance`), for the quick rejection
+            :func:`sole_may_fit` before R1; (0, 0): none.
         x0: Grid corner x [m].
         y0: Grid corner y [m].
         res: Cell side [m].

@@ -15,8 +15,7 @@ import time
 import numpy as np
 
 from stairkit.errors import PlannerError
-from stairkit.planner.kernels.adjust import adjust_offsets
-from stairkit.planner.kernels.distance_field import footable_cells
+from stairkit.planner.kernels.adjust import adjust_offsets, footable_within_tolerance
 from stairkit.planner.kernels.expand import expand_tree
 from stairkit.planner.kernels.guide import NO_GUIDE, FieldGuide, field_guide, tree_level
 from stairkit.planner.kernels.guide_field import guide_hops
@@ -69,7 +68,8 @@ def _held(problem: PlanningProblem) -> tuple[FieldGuide, np.ndarray]:
     if held is None or held[0] is not problem:
         _HELD.clear()
         guided, adjusted = field_options(problem)[0] > 0.0, adjust_options(problem)[0] > 0.0
-        cells = (footable_cells(problem.heights, problem.resolution, problem.search.half_width)
+        cells = (footable_within_tolerance(problem.heights, problem.resolution,
+                                           problem.search.half_width)
                  if guided or adjusted else None)
         guide = _build_guide(problem, cells) if guided else NO_GUIDE
         held = (problem, guide, cells if adjusted and cells is not None else NO_CELLS)
