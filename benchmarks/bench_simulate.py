@@ -2,12 +2,15 @@
 
 Usage (from the repository root, ``PYTHONPATH=$PWD``):
     python benchmarks/bench_simulate.py [WORLD.yaml ...] [--iterations N] [--mode M]
+    python benchmarks/bench_simulate.py --suite hard [--loops open]
     python benchmarks/bench_simulate.py --suite robust [--seeds 0,1] [--steps 30]
 
 ``--suite worlds`` (default): the staircase test world ``tests/sim/data/stairs_walk.yaml``
 with its hand-written plan (18 steps), then every bundled world under ``worlds/`` planned
 with ``--iterations`` RRT* iterations (seed 0), each walked with IS-MPC open loop and
-closed loop (``--loops``). Stages: build, plan, gait (IS-MPC fast path), scene (MJCF,
+closed loop (``--loops``). ``--suite hard``: the same for every world of ``worlds/hard/``
+(the planner work's hard-world suite), planned by the optimal planner (the unsolvable
+world reports its exit). Stages: build, plan, gait (IS-MPC fast path), scene (MJCF,
 compile, reference), simulate (controller 100 Hz, MuJoCo 500 Hz; split into control,
 physics, closed-loop IS-MPC and the rest).
 
@@ -18,7 +21,8 @@ seed, each walked with every setting of ``--controllers`` (IS-MPC open and close
 side by side in the same run; then pushes (a force of N newtons for 0.1 s at the torso,
 ``--directions`` directions, at mid-swing; the largest N every direction survives),
 base-pose noise and joint-encoder noise on a flat walk. Real-time factor "all" counts gait, scene
-and simulation.
+and simulation; "RTF cpu" divides by the process's CPU time instead of the wall time (on
+a machine shared with other jobs the wall time mostly measures the wait for a core).
 
 Prints tables and writes ``benchmarks/results/bench_simulate.json`` (worlds) or
 ``benchmarks/results/bench_simulate_robust.json``. The machine is shared: timings vary.
@@ -46,6 +50,7 @@ from stairkit.gait.ismpc import IsMpc
 from stairkit.robot import load_robot
 from stairkit.robot.model import load_robot_model
 from stairkit.sim import PhysicsScene, Push, SimOptions, WalkFall, WalkSimulator, run_walk
+from stairkit.sim.mpc_loop import MAX_ITER
 from tests.fixtures.walks import WALK_KINDS, grid_plan, random_walk, stairs_plan
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -53,9 +58,13 @@ RESULTS = ROOT / "benchmarks" / "results"
 STAIRS_WORLD = ROOT / "tests" / "sim" / "data" / "stairs_walk.yaml"
 
 #: Controller settings the robust suite can compare side by side (``--controllers``).
+#: ``closed``: IS-MPC from the measured CoM (``mpc_feedback`` 1); ``closed-0.2``,
+#: ``closed-0.05``: from IS-MPC's prediction corrected by that fraction of the measured error.
 SETTINGS: dict[str, dict[str, Any]] = {
-    "open": {"mpc_loop": "open", "controller": {}},
-    "closed": {"mpc_loop": "closed", "controller": {}},
+    "open": {"mpc_loop": "open", "controller": {}, "sim": {}},
+    "closed": {"mpc_loop": "closed", "controller": {}, "sim": {}},
+    "closed-0.2": {"mpc_loop": "closed", "controller": {}, "sim": {"mpc_feedback": 0.2}},
+    "closed-0.05": {"mpc_loop": "closed", "controller": {}, "sim": {"mpc_feedback": 0.05}},
 }
 
 
@@ -79,15 +88,21 @@ def _row_metrics(result: Any) -> dict:
 
 
 # ------------------------------------------------------------------ worlds suite
-def timed_walk(world_path: Path, iterations: int, mode: str, loops: list[str]) -> list[dict]:
+def timed_walk(world_path: Path, iterations: int, mode: str, loops: list[str],
+               planner: str = "rrtstar") -> list[dict]:
     """One world planned once and walked with each IS-MPC loop, timed per stage."""
-    base: dict = {"world": world_path.stem, "mode": mode}
+    base: dict = {"world": world_path.stem, "mode": mode, "planner": planner}
     t0 = time.perf_counter()
     prepared = prepare_world(world_path)
     base["build_s"] = time.perf_counter() - t0
     t0 = time.perf_counter()
     if world_path == STAIRS_WORLD:
         plan = stairs_plan()[0]
+    elif planner == "optimal":
+        outcome = plan_prepared(prepared, planner="optimal")
+        if not (outcome.success and outcome.plan is not None):
+            return [base | {"error": "no plan (optimal planner)"}]
+        plan = outcome.plan
     else:
         for attempt in range(3):  # double the iterations when no plan was found
             base["plan_iterations"] = iterations * 2**attempt
@@ -120,7 +135,11 @@ def _f(v: Any, fmt: str = ".3f") -> str:
 
 def worlds_suite(args: argparse.Namespace) -> None:
     """Every world, each IS-MPC loop."""
-    worlds = args.worlds or [STAIRS_WORLD, *sorted((ROOT / "worlds").glob("*.yaml"))]
+    if args.suite == "hard":
+        worlds = args.worlds or sorted((ROOT / "worlds" / "hard").glob("*.yaml"))
+    else:
+        worlds = args.worlds or [STAIRS_WORLD, *sorted((ROOT / "worlds").glob("*.yaml"))]
+    planner = "optimal" if args.suite == "hard" else args.planner
     loops = args.loops.split(",")
     print(f"{'world':<12} {'loop':<6} {'steps':>7} {'sim s':>6} {'plan':>6} {'gait':>6} "
           f"{'sim':>6} {'ctrl':>6} {'phys':>6} {'mpc':>6} {'RTF sim':>8} {'RTF all':>8} "
@@ -128,7 +147,7 @@ def worlds_suite(args: argparse.Namespace) -> None:
     rows = []
     for world in worlds:
         try:
-            got = timed_walk(world.resolve(), args.iterations, args.mode, loops)
+            got = timed_walk(world.resolve(), args.iterations, args.mode, loops, planner)
         except StairkitError as exc:
             got = [{"world": world.stem, "error": str(exc)}]
         rows += got
@@ -146,9 +165,12 @@ def worlds_suite(args: argparse.Namespace) -> None:
                   f"{_f(row['landing_error_max_m']):>6} "
                   f"{_f(row['landing_yaw_error_max_rad']):>6}  {status}")
     RESULTS.mkdir(parents=True, exist_ok=True)
-    out = {"machine": _machine(), "iterations": args.iterations, "rows": rows}
-    (RESULTS / "bench_simulate.json").write_text(json.dumps(out, indent=1))
-    print(f"-> {RESULTS / 'bench_simulate.json'}")
+    out = {"machine": _machine(), "iterations": args.iterations, "planner": planner,
+           "rows": rows}
+    path = RESULTS / (args.out or ("bench_simulate_hard.json" if args.suite == "hard"
+                                   else "bench_simulate.json"))
+    path.write_text(json.dumps(out, indent=1))
+    print(f"-> {path}")
 
 
 # ------------------------------------------------------------------ robust suite
@@ -156,17 +178,17 @@ class _Walk:
     """A random walk's plan, gait, reference and scene, built once for several runs."""
 
     def __init__(self, robot: Any, rmodel: Any, kind: str, seed: int, steps: int) -> None:
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         poses, grid = random_walk(robot, np.random.default_rng(seed), steps, kind)
         self.plan = grid_plan(poses, grid, name=f"{kind}-{seed}")
         self.gait = generate_gait(self.plan, robot)
-        self.gait_s = time.perf_counter() - t0
-        t0 = time.perf_counter()
+        self.gait_s, self.gait_cpu = time.perf_counter() - t0, time.process_time() - c0
+        t0, c0 = time.perf_counter(), time.process_time()
         self.reference = reference_from_gait(self.gait, rmodel.control.control_period)
         start = type("Start", (), {"left": tuple(poses[1, [0, 1, 3]]),
                                    "right": tuple(poses[0, [0, 1, 3]]), "support": "left"})()
         self.scene = PhysicsScene.from_grid(grid, robot, start, rmodel.control, name=kind)
-        self.scene_s = time.perf_counter() - t0
+        self.scene_s, self.scene_cpu = time.perf_counter() - t0, time.process_time() - c0
         self.robot, self.rmodel = robot, rmodel
 
     def run(self, setting: dict, **options: Any) -> dict:
@@ -176,20 +198,24 @@ class _Walk:
         def factory(rm: Any, ref: Any, q0: Any, opts: Any) -> KinematicController:
             return KinematicController(rm, ref, q0, replace(opts, **overrides))
 
-        t0 = time.perf_counter()
-        mpc = IsMpc(self.plan, self.robot, max_iter=200) \
+        t0, c0 = time.perf_counter(), time.process_time()
+        mpc = IsMpc(self.plan, self.robot, max_iter=MAX_ITER) \
             if setting["mpc_loop"] == "closed" else None
         sim = WalkSimulator(self.scene, self.rmodel,
-                            SimOptions(mpc_loop=setting["mpc_loop"], **options),
+                            SimOptions(mpc_loop=setting["mpc_loop"],
+                                       **(setting["sim"] | options)),
                             controller=factory)
         sim.feed(self.reference, mpc=mpc)
         try:
             result = sim.run()
         except WalkFall as exc:
             result = exc.result
-        wall = time.perf_counter() - t0
+        wall, cpu = time.perf_counter() - t0, time.process_time() - c0
         row = {"steps": self.plan.n_steps} | _row_metrics(result)
         row["rtf_all"] = row["sim_time_s"] / (self.gait_s + self.scene_s + wall)
+        # CPU seconds of this process (all stages): what the code costs on a shared machine.
+        row["cpu_all_s"] = self.gait_cpu + self.scene_cpu + cpu
+        row["rtf_all_cpu"] = row["sim_time_s"] / row["cpu_all_s"]
         return row
 
 
@@ -202,14 +228,15 @@ def robust_suite(args: argparse.Namespace) -> None:
     settings = {name: SETTINGS[name] for name in args.controllers.split(",")}
     rows: list[dict] = []
     print(f"{'walk':<16} {'ctl':<8} {'steps':>7} {'land m':>7} {'yaw':>6} {'ZMP mrg':>8} "
-          f"{'p99':>6} {'peak':>6} {'RTF all':>8}  result")
+          f"{'p99':>6} {'peak':>6} {'RTF all':>8} {'RTF cpu':>8}  result")
 
     def show(name: str, label: str, row: dict) -> None:
         print(f"{name:<16} {label:<8} {row['steps_done']:>3}/{row['steps']:<3} "
               f"{_f(row['landing_error_max_m'], '.4f'):>7} "
               f"{_f(row['landing_yaw_error_max_rad']):>6} "
               f"{_f(row['zmp_margin_min_m']):>8} {_f(row['force_ratio_p99']):>6} "
-              f"{_f(row['force_ratio_peak']):>6} {row['rtf_all']:>8.1f}  "
+              f"{_f(row['force_ratio_peak']):>6} {row['rtf_all']:>8.1f} "
+              f"{row['rtf_all_cpu']:>8.1f}  "
               f"{(row['fall'] or 'ok')[:100]}")
 
     for kind in kinds:
@@ -255,7 +282,9 @@ def main() -> None:
     """Run the chosen suite."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("worlds", nargs="*", type=Path)
-    parser.add_argument("--suite", choices=("worlds", "robust"), default="worlds")
+    parser.add_argument("--suite", choices=("worlds", "hard", "robust"), default="worlds")
+    parser.add_argument("--planner", default="rrtstar", choices=("rrtstar", "astar", "optimal"),
+                        help="planner of the worlds suite (the hard suite uses optimal)")
     parser.add_argument("--iterations", type=int, default=40000)
     parser.add_argument("--mode", choices=("physics", "kinematic"), default="physics")
     parser.add_argument("--loops", default="open,closed", help="IS-MPC loops (worlds suite)")
@@ -263,7 +292,8 @@ def main() -> None:
     parser.add_argument("--kinds", default="", help="walk kinds (default: all)")
     parser.add_argument("--steps", type=int, default=30)
     parser.add_argument("--controllers", default="open,closed",
-                        help="settings compared side by side (robust suite): open, closed")
+                        help="settings compared side by side (robust suite): "
+                        + ", ".join(SETTINGS))
     parser.add_argument("--directions", type=int, default=8, help="push directions")
     parser.add_argument("--no-perturb", action="store_true",
                         help="robust suite: walks only (no pushes, no noise)")
