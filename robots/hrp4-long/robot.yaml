@@ -79,7 +79,8 @@ gait:                          # paper §3.5
 control:                       # kinematic controller, actuators and simulation (docs/simulation.md)
   rate: 100.0                  # controller rate [Hz]
   physics_timestep: 0.002      # MuJoCo step [s] (500 Hz)
-  # Nominal walking posture (knees bent): CoM g/eta^2 = 0.757 m above the soles.
+  # Nominal walking posture (knees bent): hrp4's, CoM 0.758 m above the soles; the CoM task
+  # bends the knees further to this robot's g/eta^2 = 0.735 m.
   # Names without side apply to l_ and r_; roll/yaw values are mirrored for r_.
   nominal_posture:
     hip_p: -0.57
