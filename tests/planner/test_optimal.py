@@ -90,8 +90,8 @@ def test_optimal_matches_exhaustive_search_on_small_worlds(name) -> None:
     expected = exhaustive_steps(pb)
     assert best.steps == expected
     field = problem_field(pb)
-    stance, _ = problem_guides(pb, field)
-    twin_steps, twin_expansions = search_reference(pb, field, stance)
+    stance, cuts = problem_guides(pb, field)
+    twin_steps, twin_expansions = search_reference(pb, field, stance, cuts)
     assert (twin_steps, twin_expansions) == (best.steps, best.expansions)
     if expected >= 0:
         assert best.status == "found" and len(best.poses) == best.steps + 2

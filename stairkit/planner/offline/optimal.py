@@ -38,6 +38,7 @@ from stairkit.planner.kernels.requirements import (
 from stairkit.planner.kernels.stance_field import StanceField
 from stairkit.planner.kernels.swing import swing_min_apex_reference
 from stairkit.planner.offline.budget import IterationChunks
+from stairkit.planner.offline.optimal_checks import Shortcuts
 from stairkit.planner.offline.optimal_heuristic import (
     build_bounds,
     lower_bound_reference,
@@ -51,6 +52,7 @@ from stairkit.planner.offline.optimal_kernel import (
     C_REJECT,
     C_STATES,
     C_STATUS,
+    CALM_PRIM,
     ROOT_PRIM,
     STATUS_EXHAUSTED,
     STATUS_FOUND,
@@ -250,7 +252,7 @@ def _hops_at(field: DistanceField, pose: np.ndarray) -> int:
 
 
 def search_reference(problem: PlanningProblem, field: DistanceField, stance: StanceField,
-                     max_expansions: int = 10**6) -> tuple[int, int]:
+                     cuts: Shortcuts, max_expansions: int = 10**6) -> tuple[int, int]:
     """Python twin of the compiled search: (steps of the plan or -1, expansions).
 
     Same lattice keys, same bucket order (last pushed first within one f), the numpy twins
@@ -289,7 +291,8 @@ def search_reference(problem: PlanningProblem, field: DistanceField, stance: Sta
             h = heuristic_reference(field, stance, cand, 1 - foot[v], sv)
             if h < 0:
                 continue
-            key = int(state_key(cand[0], cand[1], cand[3], 1 - foot[v], p))
+            code = CALM_PRIM if _calm_reference(problem, cuts, cand) else p
+            key = int(state_key(cand[0], cand[1], cand[3], 1 - foot[v], code))
             if key in best_state and g[best_state[key]] <= g[v] + 1:
                 continue
             if not r1_footstep_ok_reference(problem.heights, x0, y0, res, cand[0], cand[1],
@@ -300,11 +303,19 @@ def search_reference(problem: PlanningProblem, field: DistanceField, stance: Sta
             sup.append(cand)
             foot.append(1 - foot[v])
             parent.append(v)
-            prim.append(p)
+            prim.append(code)
             g.append(g[v] + 1)
             best_state[key] = len(sup) - 1
             buckets.setdefault(g[-1] + h, []).append(len(sup) - 1)
     return -1, expansions
+
+
+def _calm_reference(problem: PlanningProblem, cuts: Shortcuts, pose: np.ndarray) -> bool:
+    """Twin of :func:`~stairkit.planner.offline.optimal_checks.is_calm`."""
+    (x0, y0), res = problem.origin, problem.resolution
+    ix, iy = math.floor((pose[0] - x0) / res), math.floor((pose[1] - y0) / res)
+    ny, nx = cuts.calm.shape
+    return bool(0 <= ix < nx and 0 <= iy < ny and cuts.calm[iy, ix])
 
 
 def _step_ok(problem: PlanningProblem, swg: np.ndarray, sup: np.ndarray, foot: int,

@@ -1,7 +1,7 @@
 """The optimal planner's step test: R1, R2, body cylinder and swing, most of them at a lookup.
 
-Per map cell, precomputed once per problem (square max / min filters, which over-cover the
-discs and capsules they stand for, so each bound is safe):
+Per map cell, precomputed once per problem (max / min over the cells within reach of the
+cell, which over-cover the shapes they stand for, so each bound is safe):
 
 * ``flat``: every cell a sole centred anywhere in the cell can overlap, at any yaw, has
   the cell's (finite) height: R1 holds without a scan;
@@ -12,7 +12,13 @@ discs and capsules they stand for, so each bound is safe):
 * ``sweep_top``: at least the highest cell a sole centred within half a cell of the
   cell's centre can overlap: if it is at most the lower end of a swing all along the
   swing's segment, the swing is free at ``h_min`` (the shortcut of
-  :func:`~stairkit.planner.kernels.swing.swing_min_apex`, on a capsule instead of a box).
+  :func:`~stairkit.planner.kernels.swing.swing_min_apex`, on a capsule instead of a box);
+* ``calm``: every cell within ``s_max`` plus a sole of the cell has the cell's height.
+  From a support footstep there, every swing (its start and its end are support
+  footsteps one step from it) is free at ``h_min``, whatever foot pose it starts from:
+  the stances of that support differ only in the swing foot and have the same futures,
+  so the search keys them as one (:data:`~stairkit.planner.offline.optimal_kernel.
+  CALM_PRIM`).
 
 Every undecided test runs the exact kernel, so :func:`step_check` returns what R1 and
 :func:`~stairkit.planner.kernels.tree_edit.step_apex` return, in the same order of
@@ -26,7 +32,6 @@ from typing import NamedTuple
 
 import numpy as np
 from numba import njit
-from scipy import ndimage
 
 from stairkit.planner.kernels.grid_cells import disc_max_height
 from stairkit.planner.kernels.params import SearchParams, Terrain
@@ -34,7 +39,8 @@ from stairkit.planner.kernels.requirements import r1_footstep_ok, r2_stance_ok
 from stairkit.planner.kernels.swing import swing_min_apex
 from stairkit.planner.kernels.yaw_bins import bin_of
 
-__all__ = ["Shortcuts", "build_shortcuts", "step_check", "REJECT_R1"]
+__all__ = ["Shortcuts", "build_shortcuts", "step_check", "REJECT_R1", "square_reach",
+           "offsets_max", "is_calm"]
 
 #: :func:`step_check`'s code of an R1 rejection (R2, body, swing: -1, -2, -3 as step_apex).
 REJECT_R1 = -4.0
@@ -48,6 +54,7 @@ class Shortcuts(NamedTuple):
         foot: (nbins, ny, nx) bool.
         body_top: (ny, nx) float64 [m].
         sweep_top: (ny, nx) float64 [m].
+        calm: (ny, nx) bool.
         points: Point yaws of the yaw bins of ``foot`` [rad].
     """
 
@@ -55,16 +62,45 @@ class Shortcuts(NamedTuple):
     foot: np.ndarray
     body_top: np.ndarray
     sweep_top: np.ndarray
+    calm: np.ndarray
     points: np.ndarray
 
 
-def _square_max(values: np.ndarray, half: int, outside: float) -> np.ndarray:
-    return ndimage.maximum_filter(values, size=2 * half + 1, mode="constant", cval=outside)
+def square_reach(res: float, radius: float) -> np.ndarray:
+    """Cell offsets (di, dj) whose square lies within ``radius`` of the centre cell's centre."""
+    n = int(math.ceil(radius / res)) + 1
+    di, dj = np.meshgrid(np.arange(-n, n + 1), np.arange(-n, n + 1), indexing="ij")
+    gap = res * np.hypot(np.maximum(np.abs(di) - 0.5, 0.0), np.maximum(np.abs(dj) - 0.5, 0.0))
+    keep = gap < radius
+    return np.stack([di[keep], dj[keep]], axis=1).astype(np.int64)
+
+
+@njit(cache=True)
+def offsets_max(values: np.ndarray, offsets: np.ndarray, outside: float) -> np.ndarray:
+    """Per cell, the largest value over the cells at ``offsets`` (``outside`` off the grid)."""
+    ny, nx = values.shape
+    out = np.empty((ny, nx))
+    for iy in range(ny):
+        for ix in range(nx):
+            best = -np.inf
+            for r in range(offsets.shape[0]):
+                jy = iy + offsets[r, 0]
+                jx = ix + offsets[r, 1]
+                v = values[jy, jx] if 0 <= jy < ny and 0 <= jx < nx else outside
+                if v > best:
+                    best = v
+            out[iy, ix] = best
+    return out
 
 
 def build_shortcuts(heights: np.ndarray, res: float, half_length: float, half_width: float,
-                    r_b: float, foot: np.ndarray, points: np.ndarray) -> Shortcuts:
+                    r_b: float, step: float, foot: np.ndarray, points: np.ndarray
+                    ) -> Shortcuts:
     """The bounds of a map (module docstring).
+
+    A shape centred anywhere in a cell lies within its radius plus ``res / sqrt(2)`` of the
+    cell's centre: the cells whose squares lie that close (:func:`square_reach`) hold every
+    cell it overlaps.
 
     Args:
         heights: Elevation map (ny, nx) [m] (-inf hole, NaN unknown).
@@ -72,23 +108,28 @@ def build_shortcuts(heights: np.ndarray, res: float, half_length: float, half_wi
         half_length: Half length of the enlarged footprint [m].
         half_width: Half width of the enlarged footprint [m].
         r_b: Radius of the body cylinder [m].
+        step: Longest planar step of the catalogue, s_max [m].
         foot: (nbins, ny, nx) bool cells of :func:`~stairkit.planner.kernels.yaw_footing.
             yaw_footable`.
         points: The point yaws of its bins [rad].
     """
-    h = np.asarray(heights, dtype=np.float64)
+    h = np.ascontiguousarray(heights, dtype=np.float64)
     high = np.where(np.isnan(h), np.inf, h)  # unknown cells block, holes do not
     low = np.where(np.isnan(h), -np.inf, h)
-    diag = math.hypot(half_length, half_width)
-    # cells a sole centred in the cell overlaps: centres within diag + 2 half-diagonals
-    reach = int(math.ceil((diag + res * math.sqrt(2.0)) / res))
-    lo = -ndimage.maximum_filter(-low, size=2 * reach + 1, mode="constant", cval=np.inf)
-    hi = _square_max(high, reach, -np.inf)
+    diag = math.hypot(half_length, half_width)  # the sole within its circumscribed disc
+    corner = res / math.sqrt(2.0)
+    sole = square_reach(res, diag + corner)
+    lo = -offsets_max(-low, sole, np.inf)  # off the grid: a hole (R1 fails)
+    hi = offsets_max(high, sole, -np.inf)
     flat = np.isfinite(h) & (lo == h) & (hi == h)
-    body = int(math.ceil((r_b + res * math.sqrt(2.0)) / res + 0.5))
-    sweep = int(math.ceil((diag + 1.5 * res * math.sqrt(2.0) + 0.5 * res) / res))
-    return Shortcuts(flat=flat, foot=foot, body_top=_square_max(high, body, -np.inf),
-                     sweep_top=_square_max(high, sweep, -np.inf), points=points)
+    body_top = offsets_max(high, square_reach(res, r_b + corner), -np.inf)
+    # soles centred within half a cell of a sample point in the cell
+    sweep_top = offsets_max(high, square_reach(res, diag + 0.5 * res + corner), -np.inf)
+    near = square_reach(res, step + diag + corner)
+    calm = (np.isfinite(h) & (-offsets_max(-low, near, np.inf) == h)
+            & (offsets_max(high, near, -np.inf) == h))
+    return Shortcuts(flat=flat, foot=foot, body_top=body_top, sweep_top=sweep_top, calm=calm,
+                     points=points)
 
 
 @njit(cache=True)
@@ -99,6 +140,16 @@ def _cell_value(grid: np.ndarray, x0: float, y0: float, res: float, x: float, y:
     if ix < 0 or iy < 0 or iy >= grid.shape[0] or ix >= grid.shape[1]:
         return default
     return grid[iy, ix]
+
+
+@njit(cache=True)
+def is_calm(cuts: Shortcuts, terrain: Terrain, x: float, y: float) -> bool:
+    """Is a support footstep at (x, y) [m] in a ``calm`` cell (module docstring)?"""
+    ix = int(math.floor((x - terrain.x0) / terrain.res))
+    iy = int(math.floor((y - terrain.y0) / terrain.res))
+    if ix < 0 or iy < 0 or iy >= cuts.calm.shape[0] or ix >= cuts.calm.shape[1]:
+        return False
+    return bool(cuts.calm[iy, ix])
 
 
 @njit(cache=True)

@@ -88,7 +88,7 @@ def problem_guides(problem: PlanningProblem, field: DistanceField
                                 (float(problem.start_support[0]),
                                  float(problem.start_support[1])))
     cuts = build_shortcuts(problem.heights, problem.resolution, hl, hw, float(params.r_b),
-                           cells, bins.points)
+                           float(params.longest_step), cells, bins.points)
     return stance, cuts
 
 

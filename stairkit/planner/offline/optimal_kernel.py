@@ -24,11 +24,11 @@ from numba import njit
 from stairkit.planner.kernels.grid_cells import wrap_angle
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.requirements import apply_primitive
-from stairkit.planner.offline.optimal_checks import Shortcuts, step_check
+from stairkit.planner.offline.optimal_checks import Shortcuts, is_calm, step_check
 from stairkit.planner.offline.optimal_heuristic import Bounds, lower_bound
 
 __all__ = [
-    "POS_QUANTUM", "YAW_QUANTUM", "ROOT_PRIM", "STATUS_RUNNING", "STATUS_FOUND",
+    "POS_QUANTUM", "YAW_QUANTUM", "ROOT_PRIM", "CALM_PRIM", "STATUS_RUNNING", "STATUS_FOUND",
     "STATUS_EXHAUSTED", "STATUS_FULL", "C_STATES", "C_EXPANSIONS", "C_FMIN", "C_FOUND",
     "C_STATUS", "C_CLOSEST", "C_REJECT", "LatticeArrays", "allocate_lattice", "state_key",
     "hash_slot", "best_first",
@@ -40,6 +40,9 @@ POS_QUANTUM = 0.01
 YAW_QUANTUM = 0.02
 #: Primitive code of the root stance (the start swing foot is not a catalogue offset).
 ROOT_PRIM = 255
+#: Primitive code of a stance whose support is calm (every swing from it is free, whatever
+#: the swing foot: :mod:`~stairkit.planner.offline.optimal_checks`): one state per support.
+CALM_PRIM = 254
 STATUS_RUNNING, STATUS_FOUND, STATUS_EXHAUSTED, STATUS_FULL = 0, 1, 2, 3
 # Entries of LatticeArrays.counts.
 C_STATES, C_EXPANSIONS, C_FMIN, C_FOUND, C_STATUS, C_CLOSEST = 0, 1, 2, 3, 4, 5
@@ -54,7 +57,8 @@ class LatticeArrays(NamedTuple):
         sup: (n, 4) support footstep (x, y, z, yaw) of each state [m, rad].
         foot: (n,) its foot (0 left, 1 right).
         parent: (n,) parent state (-1: the root).
-        prim: (n,) index of the primitive that placed the support (:data:`ROOT_PRIM`).
+        prim: (n,) index of the primitive that placed the support (:data:`ROOT_PRIM`,
+            :data:`CALM_PRIM`): the key's.
         g: (n,) steps from the start.
         apex: (n,) swing apex of the step into the state [m].
         next_in_bucket: (n,) next state of the same f bucket (-1: none).
@@ -168,7 +172,8 @@ def best_first(n_expand: int, terrain: Terrain, params: SearchParams,
             h = lower_bound(bounds, x, y, yaw, 1 - foot, sv[0], sv[1], True)
             if h < 0:
                 continue  # the goal is unreachable from there, whatever follows
-            key = state_key(x, y, yaw, 1 - foot, p)
+            code = CALM_PRIM if is_calm(cuts, terrain, x, y) else p
+            key = state_key(x, y, yaw, 1 - foot, code)
             slot = hash_slot(lat.keys, key)
             if lat.keys[slot] != _EMPTY and lat.g[lat.slot_state[slot]] <= g_new:
                 continue
@@ -183,7 +188,7 @@ def best_first(n_expand: int, terrain: Terrain, params: SearchParams,
             lat.sup[n, 0], lat.sup[n, 1], lat.sup[n, 2], lat.sup[n, 3] = x, y, z, yaw
             lat.foot[n] = 1 - foot
             lat.parent[n] = v
-            lat.prim[n] = p
+            lat.prim[n] = code
             lat.g[n] = g_new
             lat.apex[n] = apex
             lat.keys[slot] = key + 1

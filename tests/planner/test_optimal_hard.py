@@ -1,0 +1,44 @@
+"""The optimal planner on the hard-world suite: solved worlds checked, the unsolvable one proved."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from stairkit.cli.pipeline import prepare_world
+from stairkit.planner import PlanOptions, check_plan, plan_world
+
+ROOT = Path(__file__).resolve().parents[2]
+
+#: Fewest steps of the catalogue lattice (the same with the distance field alone as the
+#: heuristic, where that search ended: beam, building_stairs, doorway).
+SOLVED = {"doorway": 10, "beam": 15, "building_stairs": 20, "corridor_yaw": 17}
+#: Expansions allowed: a deterministic bound far above what each search needs.
+EXPANSIONS = 200_000
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(SOLVED))
+def test_optimal_planner_solves_the_world_and_the_checker_accepts_the_plan(name: str) -> None:
+    prepared = prepare_world(ROOT / "worlds" / "hard" / f"{name}.yaml")
+    world, robot = prepared.world, prepared.robot
+    out = plan_world(world, robot, prepared.emap, prepared.clearance,
+                     PlanOptions(planner="optimal", iterations=EXPANSIONS))
+    assert out.success, out.reason
+    assert out.n_steps == SOLVED[name] and out.iterations < EXPANSIONS
+    report = check_plan(out.plan, prepared.emap, robot.planner, tuple(world.goal.center),
+                        float(world.goal.radius), robot.foot_size)
+    assert report.ok, report.message
+
+
+def test_unsolvable_world_is_proved_by_the_optimal_planner_without_a_search(tmp_path) -> None:
+    run = subprocess.run([sys.executable, "-m", "stairkit", "plan",
+                          str(ROOT / "worlds/hard/ledge_unsolvable.yaml"), "--planner", "optimal",
+                          "-o", str(tmp_path / "out")], capture_output=True, text=True, cwd=ROOT)
+    assert run.returncode == 3, run.stderr
+    assert "0 iterations" in run.stderr and "proof" in run.stderr
+    assert "rise of 0.30 m > dz_plus 0.16 m" in run.stderr
+    assert not (tmp_path / "out" / "footsteps.json").exists()
