@@ -31,6 +31,7 @@ from stairkit.planner.kernels.yaw_footing import (
     yaw_footable_reference,
 )
 from stairkit.planner.offline.optimal import problem_field
+from stairkit.planner.offline.optimal_checks import offsets_max, reach_max, square_reach
 from stairkit.planner.offline.optimal_heuristic import problem_guides
 from tests.planner.maps import HALF_LENGTH, HALF_WIDTH, PARAMS, flat, problem, with_band
 
@@ -137,3 +138,13 @@ def test_stance_field_bounds_the_steps_of_a_turn_and_reads_like_its_twin() -> No
     # which the distance field (any direction, one hop per step) does not see
     hops = int(field.hops[block_of(field, s[0], s[1])])
     assert h >= hops + 4
+
+
+def test_fast_reach_maximum_matches_its_twin() -> None:
+    rng = np.random.default_rng(4)
+    values = np.round(rng.random((40, 55)) * 3) * 0.1
+    values[rng.random(values.shape) < 0.05] = -np.inf
+    for radius in (0.05, 0.17, 0.53):
+        for outside in (-np.inf, np.inf):
+            assert np.array_equal(reach_max(values, 0.02, radius, outside),
+                                  offsets_max(values, square_reach(0.02, radius), outside))

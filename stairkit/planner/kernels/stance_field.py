@@ -58,7 +58,7 @@ class StanceField(NamedTuple):
     """Lower bound on the steps to the goal per (support foot, yaw bin, block).
 
     Attributes:
-        dist: (2, nbins, bny, bnx) int32 steps; -1: the goal is unreachable.
+        dist: (2, nbins, bny, bnx) int16 steps; -1: the goal is unreachable.
         x0: Grid corner x [m].
         y0: Grid corner y [m].
         side: Block side [m].
@@ -165,11 +165,11 @@ def stance_bfs(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, seeds: np.n
         down: Largest fall [m].
 
     Returns:
-        (2, nbins, bny, bnx) int32 distances, -1 where unreached.
+        (2, nbins, bny, bnx) int16 distances, -1 where unreached.
     """
     nb, bny, bnx = walk.shape
-    dist = np.full((2, nb, bny, bnx), -1, dtype=np.int32)
-    queue = np.empty(2 * nb * bny * bnx, dtype=np.int64)
+    dist = np.full((2, nb, bny, bnx), -1, dtype=np.int16)
+    queue = np.empty(2 * nb * bny * bnx, dtype=np.int32)
     tail = 0
     for f in range(2):
         for b in range(nb):
@@ -194,7 +194,7 @@ def stance_bfs(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, seeds: np.n
             jx = ix - rows[r, 2]
             if jy < 0 or jy >= bny or jx < 0 or jx >= bnx:
                 continue
-            if dist[f, b, jy, jx] >= 0 or not walk[b, jy, jx]:
+            if not walk[b, jy, jx] or dist[f, b, jy, jx] >= 0:
                 continue
             # the step rises from block j to block i by z_i - z_j in [-down, up]
             if zmin[iy, ix] - zmax[jy, jx] > up or zmax[iy, ix] - zmin[jy, jx] < -down:

@@ -32,6 +32,7 @@ from typing import NamedTuple
 
 import numpy as np
 from numba import njit
+from scipy import ndimage
 
 from stairkit.planner.kernels.grid_cells import disc_max_height
 from stairkit.planner.kernels.params import SearchParams, Terrain
@@ -40,7 +41,7 @@ from stairkit.planner.kernels.swing import swing_min_apex
 from stairkit.planner.kernels.yaw_bins import bin_of
 
 __all__ = ["Shortcuts", "build_shortcuts", "step_check", "REJECT_R1", "square_reach",
-           "offsets_max", "is_calm"]
+           "offsets_max", "reach_max", "is_calm"]
 
 #: :func:`step_check`'s code of an R1 rejection (R2, body, swing: -1, -2, -3 as step_apex).
 REJECT_R1 = -4.0
@@ -75,6 +76,30 @@ def square_reach(res: float, radius: float) -> np.ndarray:
     return np.stack([di[keep], dj[keep]], axis=1).astype(np.int64)
 
 
+def reach_max(values: np.ndarray, res: float, radius: float, outside: float) -> np.ndarray:
+    """Per cell, the largest value over the cells of :func:`square_reach` (``outside``: off grid).
+
+    The reach is symmetric and a row interval per row offset: a sliding maximum along each
+    row per interval width (:func:`scipy.ndimage.maximum_filter1d`), then a maximum over
+    the row offsets. Same result as :func:`offsets_max`, its readable twin.
+    """
+    widths: dict[int, int] = {}
+    for di, dj in square_reach(res, radius):
+        widths[int(di)] = max(widths.get(int(di), 0), abs(int(dj)))
+    ny, nx = values.shape
+    n = max(abs(d) for d in widths)
+    pad = np.full((ny + 2 * n, nx), outside, dtype=np.float64)
+    out = np.full((ny, nx), -np.inf)
+    rows: dict[int, np.ndarray] = {}
+    for di, w in sorted(widths.items()):
+        if w not in rows:
+            rows[w] = ndimage.maximum_filter1d(values, size=2 * w + 1, axis=1, mode="constant",
+                                               cval=outside)
+        pad[n:n + ny] = rows[w]
+        np.maximum(out, pad[n + di:n + di + ny], out=out)
+    return out
+
+
 @njit(cache=True)
 def offsets_max(values: np.ndarray, offsets: np.ndarray, outside: float) -> np.ndarray:
     """Per cell, the largest value over the cells at ``offsets`` (``outside`` off the grid)."""
@@ -100,7 +125,7 @@ def build_shortcuts(heights: np.ndarray, res: float, half_length: float, half_wi
 
     A shape centred anywhere in a cell lies within its radius plus ``res / sqrt(2)`` of the
     cell's centre: the cells whose squares lie that close (:func:`square_reach`) hold every
-    cell it overlaps.
+    cell it overlaps (maxima by :func:`reach_max`).
 
     Args:
         heights: Elevation map (ny, nx) [m] (-inf hole, NaN unknown).
@@ -118,16 +143,16 @@ def build_shortcuts(heights: np.ndarray, res: float, half_length: float, half_wi
     low = np.where(np.isnan(h), -np.inf, h)
     diag = math.hypot(half_length, half_width)  # the sole within its circumscribed disc
     corner = res / math.sqrt(2.0)
-    sole = square_reach(res, diag + corner)
-    lo = -offsets_max(-low, sole, np.inf)  # off the grid: a hole (R1 fails)
-    hi = offsets_max(high, sole, -np.inf)
+    sole = diag + corner
+    lo = -reach_max(-low, res, sole, np.inf)  # off the grid: a hole (R1 fails)
+    hi = reach_max(high, res, sole, -np.inf)
     flat = np.isfinite(h) & (lo == h) & (hi == h)
-    body_top = offsets_max(high, square_reach(res, r_b + corner), -np.inf)
+    body_top = reach_max(high, res, r_b + corner, -np.inf)
     # soles centred within half a cell of a sample point in the cell
-    sweep_top = offsets_max(high, square_reach(res, diag + 0.5 * res + corner), -np.inf)
-    near = square_reach(res, step + diag + corner)
-    calm = (np.isfinite(h) & (-offsets_max(-low, near, np.inf) == h)
-            & (offsets_max(high, near, -np.inf) == h))
+    sweep_top = reach_max(high, res, diag + 0.5 * res + corner, -np.inf)
+    near = step + diag + corner
+    calm = (np.isfinite(h) & (-reach_max(-low, res, near, np.inf) == h)
+            & (reach_max(high, res, near, -np.inf) == h))
     return Shortcuts(flat=flat, foot=foot, body_top=body_top, sweep_top=sweep_top, calm=calm,
                      points=points)
 

@@ -51,7 +51,7 @@ class Bounds(NamedTuple):
         x0: Corner x of the distance field's blocks [m].
         y0: Corner y [m].
         side: Their side [m].
-        stance: (2, nbins, sny, snx) int32 :attr:`StanceField.dist`.
+        stance: (2, nbins, sny, snx) int16 :attr:`StanceField.dist`.
         sx0: Corner x of the stance field's blocks [m].
         sy0: Corner y [m].
         sside: Their side [m].
