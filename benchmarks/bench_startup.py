@@ -14,7 +14,10 @@ two trees run at the same time. Rows:
 - per command (``new``, ``build``, ``plan``, ``check``, ``gait``, ``simulate``, ``replay
   --video``, ``test``) on the small world ``tests/data/flat_small.yaml``: seconds to its
   first output line (stdout or stderr), warm cache (median of 3; the command is stopped
-  there with SIGTERM, which it handles).
+  there with SIGTERM, which it handles). The output is a pipe, where the commands print
+  no stage lines (only notes and the summary, as into a log), so this is the time to the
+  first note or to the end, wall clock: an upper bound of the first stage line a terminal
+  shows.
 - ``--readme``: ``stairkit simulate worlds/maze.yaml`` on an empty ``NUMBA_CACHE_DIR``, then
   again on the filled one: wall and CPU seconds (``getrusage`` of the child), and the CPU
   seconds numba spent compiling, summed over its top-level compile events (``numba:compile``
