@@ -43,7 +43,9 @@ def test_the_bundled_robot_loads_every_section_with_its_defaults() -> None:
     assert robot.online.camera == CameraParams() and robot.online.mapping == MappingParams()
     assert robot.planner.goal_bias == 0.05 and robot.planner.retire_after == 15
     assert robot.planner.neighbourhood == "reach"
-    assert robot.planner.extra == {"preset": "default", "max_states": DEFAULT_MAX_STATES}
+    assert robot.planner.extra == {"preset": "default", "max_states": DEFAULT_MAX_STATES,
+                                   "field_bias": 0.8, "field_spread": 2.0, "field_k_mu": 0.0,
+                                   "adjust_shift": 0.06, "adjust_turn": 0.2}
     assert robot.planner.primitives_right_support.shape == (20, 3)
     assert len(robot.sha256) == 64
 
