@@ -118,7 +118,8 @@ def test_walk_on_flat_ground_reaches_the_goal_with_feasible_steps(tmp_path: Path
 
 
 @pytest.mark.skip(reason="issue 10 open: the kinematic on-line walk is not reproducible under "
-                  "--iterations on the loaded machine (cause not found); in one of two runs the stopping step in place met unseen cells and broke R2")
+                  "--iterations on the loaded machine (cause not found); in one of two runs "
+                  "the stopping step in place met unseen cells and broke R2")
 def test_walk_around_a_block_that_appears_in_front_of_the_robot() -> None:
     prepared = prepare_world(DATA / "online_block.yaml")
     walk = run_online_walk(prepared, prepared.robot, mode="kinematic", iterations=ITERATIONS)
