@@ -47,8 +47,16 @@ def adjust_options(problem: PlanningProblem) -> tuple[float, float]:
 
 
 def field_options(problem: PlanningProblem) -> tuple[float, float, float]:
-    """``field_bias``, ``field_spread``, ``field_k_mu`` of the planner block (0: no guide)."""
+    """``field_bias``, ``field_spread``, ``field_k_mu`` of the planner block (0: no guide).
+
+    The guide field bounds the *steps* left, so it aims samples along the fewest-steps
+    route; a criterion without a steps term (``height``, ``clearance``, their sums) may
+    prefer another route (Fig. 9: the least-height plan goes round the staircase), and
+    guiding toward the fewest steps would starve it: the guide is off for such criteria.
+    """
     extra = problem.params.extra
+    if float(problem.weights[0]) <= 0.0:
+        return 0.0, 0.0, 0.0
     return (float(extra.get("field_bias", 0.0)), float(extra.get("field_spread", 0.0)),
             float(extra.get("field_k_mu", 0.0)))
 
