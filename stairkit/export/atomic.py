@@ -33,17 +33,20 @@ import fcntl
 import os
 import shutil
 import signal
+import sys
 import tempfile
 import time
 import zipfile
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from types import TracebackType
+from typing import Any
 
 from stairkit.errors import ExportError
 
 __all__ = ["AtomicOutput", "STAGING_PREFIX", "atomic_write_text", "atomic_write_bytes",
-           "remove_stale_staging", "verify_file", "install_signal_handlers", "Interrupted"]
+           "remove_stale_staging", "verify_file", "install_signal_handlers", "Interrupted",
+           "raise_if_interrupted"]
 
 #: Name prefix of staging folders.
 STAGING_PREFIX = ".stairkit-tmp-"
@@ -63,14 +66,46 @@ class Interrupted(KeyboardInterrupt):
         self.signum = signum
 
 
+#: Signals received (SIGINT/SIGTERM) whose :class:`Interrupted` may have been swallowed.
+_RECEIVED: list[int] = []
+_QUIET_HOOKS: list[Callable[[Any], None]] = []
+
+
+def _quiet_about_interrupted(previous: Callable[[Any], object]) -> Callable[[Any], None]:
+    """An unraisable hook silent about an :class:`Interrupted` Python could not raise."""
+    def hook(args: Any) -> None:
+        if not isinstance(args.exc_value, Interrupted):
+            previous(args)
+
+    _QUIET_HOOKS.append(hook)
+    return hook
+
+
 def install_signal_handlers() -> None:
-    """Make SIGTERM (and SIGINT) raise :class:`Interrupted` in the main thread."""
+    """Make SIGTERM (and SIGINT) raise :class:`Interrupted` in the main thread.
+
+    A signal that arrives while Python code runs inside a C callback (numba's LLVM object
+    cache notifies the compiler through a ctypes callback) raises there, and Python drops
+    the exception ("Exception ignored on calling ctypes callback function"). Such a signal
+    is remembered and raised again by :func:`raise_if_interrupted`, which every commit of
+    :class:`AtomicOutput` calls first, so the command still stops without writing.
+    """
     def handler(signum: int, _frame: object) -> None:
+        _RECEIVED.append(signum)
         raise Interrupted(signum)
 
+    _RECEIVED.clear()  # a new command: what an earlier one received was handled
+    if sys.unraisablehook not in _QUIET_HOOKS:
+        sys.unraisablehook = _quiet_about_interrupted(sys.unraisablehook)
     for signum in (signal.SIGINT, signal.SIGTERM):
         with contextlib.suppress(ValueError, OSError):  # not the main thread
             signal.signal(signum, handler)
+
+
+def raise_if_interrupted() -> None:
+    """Raise :class:`Interrupted` for a signal received whose exception was dropped."""
+    if _RECEIVED:
+        raise Interrupted(_RECEIVED[-1])
 
 
 def _start_time(pid: int) -> str:
@@ -256,6 +291,7 @@ class AtomicOutput:
             shutil.rmtree(staging, ignore_errors=True)
 
     def _commit(self, staging: Path) -> None:
+        raise_if_interrupted()
         for name in self._names:
             verify_file(staging / name)
         try:

@@ -159,6 +159,27 @@ def test_roll_forward_removes_a_discarded_file(tmp_path: Path) -> None:
     assert {p.name for p in tmp_path.iterdir()} == {"plan.png"}
 
 
+def test_a_signal_dropped_inside_a_c_callback_still_stops_the_commit(tmp_path: Path,
+                                                                     capsys) -> None:
+    import ctypes
+
+    previous = signal.getsignal(signal.SIGTERM), sys.unraisablehook
+    try:
+        atomic.install_signal_handlers()
+        # numba's LLVM object cache calls back into Python through ctypes: a signal handled
+        # there raises inside the callback, and Python drops the exception.
+        ctypes.CFUNCTYPE(None)(lambda: signal.raise_signal(signal.SIGTERM))()
+        with pytest.raises(atomic.Interrupted):
+            with AtomicOutput(tmp_path) as out:
+                out.path("plan.png").write_text("new picture")
+        assert not list(tmp_path.iterdir())
+        assert "Traceback" not in capsys.readouterr().err
+    finally:
+        signal.signal(signal.SIGTERM, previous[0])
+        sys.unraisablehook = previous[1]
+        atomic._RECEIVED.clear()
+
+
 def test_an_empty_written_file_is_not_committed(tmp_path: Path) -> None:
     with pytest.raises(ExportError, match="empty"):
         with AtomicOutput(tmp_path / "out") as out:
