@@ -39,26 +39,13 @@ from typing import Any
 import numpy as np
 
 from stairkit.errors import GaitError, InputError
-from stairkit.maps.mapping import MapQuality, MapSnapshot, map_quality
-from stairkit.planner.footsteps import FootstepPlan
 from stairkit.planner.online.planner import OnlineParams, OnlinePlan, OnlinePlanner, Stance
-from stairkit.planner.outcome import build_plan
-from stairkit.sim.online_checks import (
-    LandingCheck,
-    check_landing,
-    step_ok_on_map,
-)
-from stairkit.sim.online_gait import (
-    closing_step,
-    in_place,
-    own_plan,
-    reference,
-    remainder,
-    stance_after,
-    step_gait,
-)
+from stairkit.sim.online_checks import LandingCheck, check_landing
+from stairkit.sim.online_gait import own_plan, reference, remainder, stance_after, step_gait
 from stairkit.sim.online_physics import SimWalker
+from stairkit.sim.online_result import MapFrame, OnlineWalk, assemble
 from stairkit.sim.online_scene import Walker
+from stairkit.sim.online_stop import look_ahead, stop_step
 from stairkit.sim.online_timing import Invocation, PlannerWorker
 from stairkit.sim.options import WalkFall
 
@@ -66,112 +53,6 @@ __all__ = ["ONLINE_MODES", "MapFrame", "OnlineWalk", "run_online_walk"]
 
 #: Modes of the on-line walk, the default first.
 ONLINE_MODES = ("physics", "kinematic")
-
-
-@dataclass(frozen=True)
-class MapFrame:
-    """The map given to one planner invocation, and what it returned (map_sequence.npz).
-
-    Attributes:
-        time: Simulated time of the invocation [s].
-        heights: (ny, nx) float32 snapshot M_z (NaN unknown).
-        plan: (n, 4) footsteps of the returned plan [m, rad].
-        kind: The plan's kind.
-    """
-
-    time: float
-    heights: np.ndarray
-    plan: np.ndarray
-    kind: str
-
-
-@dataclass(frozen=True)
-class OnlineWalk:
-    """Result of an on-line walk.
-
-    Attributes:
-        executed: The footsteps actually walked, as a plan (footsteps.json).
-        reached_goal: A support footstep ended in the goal disc.
-        reason: Why the walk ended (one line).
-        invocations: Every planner invocation (timing, kind, simulated times).
-        landings: R1-R3 of every executed step on the true map at its landing.
-        frames: The map and plan of every invocation.
-        final_map: The reconstructed map at the end.
-        map_quality: The final map against the true map at the end (events applied).
-        mjcf: Scene XML at the start (replay.npz).
-        mode: ``physics`` or ``kinematic``.
-        fall: The fall that ended the walk (physics mode), or None.
-        time: (T,) sample times [s]; qpos (T, nq) MuJoCo configurations.
-        com: (T, 3) CoM of the robot's configuration [m].
-        zmp: (T, 3) ZMP (the IS-MPC one: kinematic mode) [m].
-        com_ref: (T, 3) IS-MPC CoM [m].
-        zmp_ref: (T, 3) IS-MPC ZMP [m].
-        soles: (T, 2, 4) left and right sole (x, y, z, yaw) of the configuration [m, rad].
-        force: (T, 3) ground reaction force: zero (kinematic mode).
-        landing_errors: (steps,) distance from each landed sole to its footstep [m].
-        gait_stops: Steps after which the robot stopped because IS-MPC could not realize
-            the preview of the next plan.
-
-    ``write_replay_npz`` and ``write_trajectory_ply`` of :mod:`stairkit.export.replay_files`
-    accept it in place of a :class:`~stairkit.sim.metrics.SimulationResult`.
-    """
-
-    executed: FootstepPlan
-    reached_goal: bool
-    reason: str
-    invocations: tuple[Invocation, ...]
-    landings: tuple[LandingCheck, ...]
-    frames: tuple[MapFrame, ...]
-    final_map: MapSnapshot
-    map_quality: MapQuality
-    mjcf: str
-    mode: str
-    time: np.ndarray
-    qpos: np.ndarray
-    com: np.ndarray
-    zmp: np.ndarray
-    com_ref: np.ndarray
-    zmp_ref: np.ndarray
-    soles: np.ndarray
-    force: np.ndarray
-    landing_errors: np.ndarray
-    gait_stops: int = 0
-    fall: str | None = None
-
-    @property
-    def replans(self) -> int:
-        """Planner invocations."""
-        return len(self.invocations)
-
-    @property
-    def replan_time_s(self) -> np.ndarray:
-        """(replans,) wall time of each invocation [s]."""
-        return np.array([i.wall_s for i in self.invocations])
-
-    @property
-    def plan_kinds(self) -> tuple[str, ...]:
-        """Kind of each invocation's plan (goal, frontier, fallback, stance)."""
-        return tuple(i.plan.kind for i in self.invocations)
-
-    @property
-    def standstill(self) -> tuple[bool, ...]:
-        """Whether each invocation was a search standing still (§4.5)."""
-        return tuple(i.standstill for i in self.invocations)
-
-    @property
-    def overruns(self) -> int:
-        """Budgeted invocations that took longer than their budget."""
-        return sum(i.overrun for i in self.invocations)
-
-    @property
-    def stalled(self) -> bool:
-        """Whether the §4.5 fallback stopped the robot for a search standing still."""
-        return any(self.standstill)
-
-    @property
-    def landings_ok(self) -> bool:
-        """Whether every executed step satisfied R1-R3 on the true map at its landing."""
-        return all(c.ok for c in self.landings)
 
 
 @dataclass
@@ -215,18 +96,6 @@ class _Run:
         self.start(stance, self.step_s if standstill else self.budget, standstill)
         self.walker.hold_while(self.worker, self.step_s, self.iterations is not None, look_at)
         return self.finish()
-
-
-#: Distance towards the goal of the ground the camera looks at while standing [m].
-LOOK_AHEAD = 1.0
-
-
-def _look_ahead(support: np.ndarray, goal: np.ndarray) -> np.ndarray:
-    """The ground point ``LOOK_AHEAD`` from ``support`` towards ``goal`` (world, [m])."""
-    way = np.asarray(goal[:2], dtype=np.float64) - support[:2]
-    length = float(np.hypot(*way))
-    ahead = support[:2] + way * min(1.0, LOOK_AHEAD / length) if length > 1e-9 else support[:2]
-    return np.array([ahead[0], ahead[1], support[2]])
 
 
 def _in_goal(pose: np.ndarray, goal: tuple[np.ndarray, float]) -> bool:
@@ -289,8 +158,9 @@ def run_online_walk(prepared: Any, robot: Any, mode: str = "physics",
     if not reached:
         closest = min(float(np.hypot(*(w[:2] - goal[0]))) for w in walked)
         reason += f"; closest support footstep {closest:.2f} m from the goal centre"
-    return _result(world, robot, run, walked, support, apexes, timing, reached, reason,
-                   checks, landing, 0, mode, budget, seed, fall)
+    return assemble(world, robot, run.planner, run.walker, run.invocations, run.frames,
+                    run.gait_stops, walked, support, apexes, timing, reached, reason, checks,
+                    landing, mode, budget, seed, fall)
 
 
 def _loop(run: _Run, online: OnlineParams, goal: tuple[np.ndarray, float],
@@ -324,7 +194,7 @@ def _loop(run: _Run, online: OnlineParams, goal: tuple[np.ndarray, float],
             if not at_rest:
                 # No step to take (or none IS-MPC can realize): stop with a step beside
                 # the support foot (one in place if that one fails on the robot's map).
-                stop = _stop_step(run, stance)
+                stop = stop_step(planner, walker.mapper.snapshot(), stance)
                 _execute(run, _gait(run, robot, timing, stop, False, state, True, True), stop,
                          walked, apexes, landing, checks)
                 stance, at_rest, state = stance_after(stop), True, None
@@ -336,7 +206,7 @@ def _loop(run: _Run, online: OnlineParams, goal: tuple[np.ndarray, float],
             t0 = walker.t
             # No subgoal to look at: the camera looks at the ground LOOK_AHEAD metres
             # from the support foot towards the goal (the nearer ground is seen too).
-            look = _look_ahead(stance.support, goal[0])
+            look = look_ahead(stance.support, goal[0])
             plan = run.plan_standing(stance, standstill, look)
             standing_s = standing_s + walker.t - t0 if standstill else 0.0
             continue
@@ -374,24 +244,6 @@ def _gait(run: _Run, robot: Any, timing: tuple[float, float], plan: OnlinePlan,
         if required:
             raise
         return None
-
-
-def _stop_step(run: _Run, stance: Stance) -> OnlinePlan:
-    """The step that stops the walking robot: beside the support foot, else in place.
-
-    The foot beside the support one is tried at the nominal lateral distance and shifted
-    along the support foot by up to 0.1 m; the first that satisfies R1-R3 on the robot's
-    map is taken.
-    """
-    params = run.planner.problem.params
-    apex = float(params.h_min)
-    snapshot = run.walker.mapper.snapshot()
-    for shift in (0.0, -0.05, 0.05, -0.1, 0.1):
-        closing = closing_step(stance, float(params.ell), apex, shift)
-        if step_ok_on_map(run.planner.problem, snapshot, closing.poses, closing.first_foot,
-                          apex, float(run.planner.search.height_tolerance)):
-            return closing
-    return in_place(stance, apex)
 
 
 def _arrives(plan: OnlinePlan, goal: tuple[np.ndarray, float]) -> bool:
@@ -446,29 +298,3 @@ def _execute(run: _Run, step: _Step | None, plan: OnlinePlan, walked: list[np.nd
     return state
 
 
-def _result(world: Any, robot: Any, run: _Run, walked: list[np.ndarray], support: int,
-            apexes: list[float], timing: tuple[float, float], reached: bool, reason: str,
-            checks: list[LandingCheck], landing: list[float], gait_stops: int, mode: str,
-            budget: float, seed: int, fall: str | None) -> OnlineWalk:
-    """Assemble the :class:`OnlineWalk` of a finished loop."""
-    planner, walker, invs = run.planner, run.walker, run.invocations
-    gait_stops = run.gait_stops
-    meta = {"world": world.name, "world_sha256": world.sha256, "robot": robot.name,
-            "planner": {"name": "online", "criterion": planner.problem.criterion,
-                        "budget_s": budget, "seed": seed}}
-    result = {"success": reached, "cost": float(len(apexes)), "steps": len(apexes),
-              "iterations": int(sum(i.plan.iterations for i in invs)),
-              "tree_size": int(max((i.plan.tree_size for i in invs), default=0)),
-              "time_s": float(sum(i.wall_s for i in invs)), "replans": len(invs),
-              "gait_stops": gait_stops, "reason": reason}
-    executed = build_plan(planner.problem, walked, 1 - support, apexes, timing, meta, result)
-    rec = walker.recording()
-    final = walker.mapper.snapshot()
-    return OnlineWalk(
-        executed=executed, reached_goal=reached, reason=reason, invocations=tuple(invs),
-        landings=tuple(checks), frames=tuple(run.frames), final_map=final,
-        map_quality=map_quality(final.heights, walker.truth.heights), mjcf=walker.mjcf,
-        mode=mode, time=rec["time"], qpos=rec["qpos"], com=rec["com"], zmp=rec["zmp"],
-        com_ref=rec["com_ref"], zmp_ref=rec["zmp_ref"], soles=rec["soles"],
-        force=rec["force"], landing_errors=np.array(landing), gait_stops=gait_stops,
-        fall=fall)

@@ -19,7 +19,9 @@ import numpy as np
 from stairkit.maps.elevation import ElevationMap
 from stairkit.planner.checker import check_plan
 from stairkit.planner.footsteps import FootstepPlan
+from stairkit.planner.kernels.known_cells import Z_KNOWN, footstep_height
 from stairkit.planner.kernels.requirements import height_at_point_reference
+from stairkit.planner.online.margin import dilate_known
 from stairkit.planner.outcome import build_plan
 from stairkit.planner.problem import PlanningProblem
 
@@ -94,27 +96,77 @@ def check_landing(problem: PlanningProblem, truth: Any, poses: np.ndarray,
 _UNSEEN = 100.0
 
 
+def _sole_cells(shape: tuple[int, ...], origin: np.ndarray, resolution: float,
+                pose: np.ndarray, foot_size: tuple[float, float], margin: float) -> np.ndarray:
+    """(ny, nx) mask of the cells that may overlap R1's footprint at ``pose``.
+
+    The footprint is the sole enlarged by ``margin`` [m] on every side; a cell is taken
+    when its centre lies within half a cell diagonal of it.
+    """
+    ny, nx = shape
+    xs = origin[0] + (np.arange(nx) + 0.5) * resolution
+    ys = origin[1] + (np.arange(ny) + 0.5) * resolution
+    dx, dy = xs[None, :] - pose[0], ys[:, None] - pose[1]
+    c, s = np.cos(pose[3]), np.sin(pose[3])
+    along, across = c * dx + s * dy, -s * dx + c * dy
+    reach = margin + resolution * np.sqrt(0.5)
+    return ((np.abs(along) <= 0.5 * foot_size[0] + reach)
+            & (np.abs(across) <= 0.5 * foot_size[1] + reach))
+
+
 def step_ok_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarray,
-                   first_foot: int, apex: float, tolerance: float) -> bool:
+                   first_foot: int, apex: float, tolerance: float,
+                   body_margin: float = 0.0, known_ratio: float | None = None) -> bool:
     """Whether the step ``poses[0] -> poses[2]`` satisfies R1-R3 on the robot's map.
 
-    For a step the walk adds itself (the step that stops the robot): unknown cells count
-    as obstacles, unless a free-space ray passed within ``tolerance`` above the support
-    footstep's z (the ceiling of cells the robot's own legs hide); known cells within
-    ``tolerance`` (the on-line z-bar [m]) of that z, and the footsteps, count at that z
-    (map noise).
+    For a step the walk adds itself (the step that stops the robot), on the planner's
+    terms: an unknown cell counts at its free-space ceiling (a ray passed above it: its
+    height is at most that), an unknown cell no ray passed over as an obstacle; known
+    cells within ``tolerance`` (the on-line z-bar [m]) of the support footstep's z, and
+    the footsteps, count at that z (map noise); unknown cells under the soles the robot
+    stands on (``poses[0]``, ``poses[1]``) count at their sole's z (it stands there).
+    With ``known_ratio`` (n-bar) the landing's unknown cells count at its z when the
+    planner's known-cell rule gives it a known z (at least that fraction of its cells known,
+    all within ``tolerance``). Known cells are grown by ``body_margin`` [m] as the on-line
+    planner grows them
+    (:func:`~stairkit.planner.online.margin.dilate_known`).
     """
     heights = np.asarray(snapshot.heights, dtype=np.float32)
     z = np.float32(poses[1][2])
     ceiling = getattr(snapshot, "ceiling", None)
     known = np.where(np.isnan(heights), np.float32(_UNSEEN), heights)
     if ceiling is not None:
-        under = np.isnan(heights) & (np.asarray(ceiling) <= z + tolerance)
-        known[under] = z
+        bound = np.asarray(ceiling, dtype=np.float32)
+        under = np.isnan(heights) & np.isfinite(bound)
+        known[under] = np.minimum(bound[under], np.float32(_UNSEEN))
     known = np.where(np.abs(known - z) <= tolerance, z, known).astype(np.float32)
     poses = np.array(poses, dtype=np.float64)
+    origin, res = np.asarray(snapshot.origin, dtype=np.float64), float(snapshot.resolution)
+    margin = float(problem.params.footprint_margin)
+    for pose in poses[:2]:  # the robot stands on these soles: their ground is where they are
+        under = _sole_cells(known.shape, origin, res, pose, problem.foot_size, margin)
+        under &= np.isnan(heights)
+        known[under] = np.float32(pose[2]) if abs(pose[2] - z) > tolerance else z
+        heights = np.where(under, np.float32(pose[2]), heights).astype(np.float32)
+    if known_ratio is not None:
+        # The landing's z and R1 by the planner's known-cell rule (n-bar, z-bar): its
+        # unknown cells then count at that z.
+        land = poses[2]
+        zk, status = footstep_height(heights, float(origin[0]), float(origin[1]), res,
+                                     float(land[0]), float(land[1]), float(land[3]),
+                                     0.5 * problem.foot_size[0] + margin,
+                                     0.5 * problem.foot_size[1] + margin, float(known_ratio),
+                                     float(tolerance), float(z))
+        if status != Z_KNOWN or abs(zk - land[2]) > tolerance:
+            return False
+        under = _sole_cells(known.shape, origin, res, land, problem.foot_size, margin)
+        known[under & np.isnan(heights)] = np.float32(land[2])
     level = np.abs(poses[:, 2] - z) <= tolerance
     poses[level, 2] = float(z)
+    if body_margin > 0.0:  # known cells grown as the on-line planner grows them
+        grown = dilate_known(np.where(np.isnan(heights), np.float32(np.nan), known),
+                             body_margin, float(snapshot.resolution))
+        known = np.maximum(known, grown).astype(np.float32)
     emap = ElevationMap(known, np.asarray(snapshot.origin), float(snapshot.resolution))
     plan = build_plan(problem, list(np.asarray(poses, dtype=np.float64)), first_foot, [apex],
                       (1.0, 0.0), {}, {})

@@ -123,6 +123,7 @@ class Walker:
 
     def _tick(self, dt: float, com: np.ndarray, zmp: np.ndarray) -> None:
         while self.events and self.events[0] <= self.t:
+            self.scene.camera.close()  # its OpenGL context (renderer backend)
             self.scene = OnlineScene(self.world, self.robot, self.rmodel,
                                      self.events.pop(0), self.camera, self.seed)
         self.scene.pose(self.q)

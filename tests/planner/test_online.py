@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -17,6 +19,7 @@ from stairkit.planner.kernels.known_cells import (
     footstep_height_reference,
 )
 from stairkit.planner.online.kernel import preorder
+from stairkit.planner.online.margin import dilate_known
 from stairkit.planner.online.planner import OnlineParams, OnlinePlanner, Stance
 from tests.planner.maps import FOOT, HALF_LENGTH, HALF_WIDTH, PARAMS, RES, ROBOT, flat, with_band
 
@@ -106,13 +109,48 @@ def test_preorder_puts_parents_first_with_depths() -> None:
 
 
 def test_known_map_plan_reaches_goal_and_passes_the_checker() -> None:
-    heights = with_band(flat(), 1.2, 1.4, 0.5, 0.0, 1.5)  # a wall with a gap at y > 1.5
+    heights = with_band(flat(), 1.2, 1.4, 0.5, 0.0, 1.2)  # a wall with a gap at y > 1.2
     p = planner(heights)
     plan = p.replan(START, None, snapshot(heights), iterations=6000)
     assert plan.kind == "goal"
     report = check_plan(p.footstep_plan(plan, (0.6, 0.4)), snapshot(heights), PARAMS,
                         GOAL[0], GOAL[1], FOOT)
     assert report.ok, report.message
+
+
+def test_body_margin_keeps_stances_farther_from_known_walls() -> None:
+    """On-line the swing and body tests read known cells grown by body_margin (the walking
+    robot's thighs and arms reach 0.34 m from the stance midpoint): no stance of the tree
+    has its midpoint within r_b + the grown cells of a wall, which the paper's r_b allows."""
+    wall = 1.5
+    heights = with_band(flat(), wall, wall + 0.2, 1.2)  # the goal is walled off
+    assert ONLINE.body_margin > 0.0
+    grown = int(ONLINE.body_margin / RES) * RES  # whole cells within the margin
+    reach = {}
+    for margin in (0.0, ONLINE.body_margin):
+        p = planner(heights, replace(ONLINE, body_margin=margin))
+        p.replan(START, None, snapshot(heights), iterations=3000)
+        tree = p.tree
+        assert tree is not None
+        alive = np.flatnonzero(tree.alive[:tree.n])
+        mid = 0.5 * (tree.swg[alive, 0] + tree.sup[alive, 0])
+        reach[margin] = float(mid.max())
+    # Wall cells start at x = 1.5 (centres 1.51): a midpoint clears them up to 1.51 - r_b.
+    assert reach[ONLINE.body_margin] <= wall + 0.5 * RES - grown - PARAMS.r_b
+    assert reach[0.0] > wall + 0.5 * RES - grown - PARAMS.r_b
+
+
+def test_dilate_known_grows_known_cells_only() -> None:
+    heights = flat(0.2, 0.2)
+    heights[5, 5] = 1.0
+    grown = dilate_known(heights, 0.05, RES)
+    assert grown[5, 7] == 1.0 and grown[6, 7] == 1.0 and grown[7, 7] == 0.0  # 2.5 cells
+    assert grown[5, 8] == 0.0
+    np.testing.assert_array_equal(dilate_known(heights, 0.0, RES), heights)
+    unseen = np.full_like(heights, np.nan)
+    unseen[5, 5] = 1.0
+    grown = dilate_known(unseen, 0.05, RES)
+    assert grown[5, 7] == 1.0 and np.isneginf(grown[5, 8])  # unknown cells add nothing
 
 
 def test_partial_map_gives_a_frontier_plan_on_known_ground() -> None:
@@ -156,7 +194,9 @@ def test_update_removes_vertices_blocked_by_a_new_obstacle() -> None:
     p = planner(heights)
     plan = p.replan(START, None, snapshot(heights), iterations=3000)
     assert plan.kind == "goal"
-    blocked = with_band(heights, 0.9, 1.1, 0.5, 0.6, 1.4)
+    # 0.8 m on either side: wider than the on-line body cylinder (2 (r_b + body_margin));
+    # far enough ahead that the next stance can still step (dx_minus) away from it
+    blocked = with_band(heights, 1.2, 1.4, 0.5, 0.8, 1.2)
     again = p.replan(next_stance(plan), None, snapshot(blocked), iterations=4000)
     assert again.removed > 0 and again.kind == "goal"
     report = check_plan(p.footstep_plan(again, (0.6, 0.4)), snapshot(blocked), PARAMS,

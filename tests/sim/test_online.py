@@ -117,14 +117,12 @@ def test_walk_on_flat_ground_reaches_the_goal_with_feasible_steps(tmp_path: Path
     assert replay.mode == "kinematic" and replay.qpos.shape == walk.qpos.shape
 
 
-@pytest.mark.skip(reason="issue 10 open: the kinematic on-line walk is not reproducible under "
-                  "--iterations on the loaded machine (cause not found); in one of two runs "
-                  "the stopping step in place met unseen cells and broke R2")
 def test_walk_around_a_block_that_appears_in_front_of_the_robot() -> None:
     prepared = prepare_world(DATA / "online_block.yaml")
     walk = run_online_walk(prepared, prepared.robot, mode="kinematic", iterations=ITERATIONS)
     world, robot = prepared.world, prepared.robot
     assert walk.reached_goal
+    assert walk.landings_ok, [c.message for c in walk.landings if not c.ok]
     after = rasterize(world, at=1e9)
     report = check_plan(on_truth(walk.executed, after), after, robot.planner,
                         tuple(world.goal.center), world.goal.radius, robot.foot_size)
@@ -138,6 +136,18 @@ def test_walk_around_a_block_that_appears_in_front_of_the_robot() -> None:
     seen = block & np.isfinite(heights)
     assert seen.sum() > 0.5 * block.sum()
     np.testing.assert_allclose(heights[seen], 0.5, atol=0.02)
+
+
+def test_kinematic_walk_with_iterations_is_reproducible() -> None:
+    """--iterations: the same walk twice in one process (the planner thread, the camera
+    and the mapper): the same plans at the same simulated times."""
+    prepared = prepare_world(DATA / "flat_small.yaml")
+    walks = [run_online_walk(prepared, prepared.robot, mode="kinematic", iterations=300)
+             for _ in range(2)]
+    first, second = ([(i.sim_submitted, i.plan.kind, i.plan.poses.tobytes())
+                      for i in w.invocations] for w in walks)
+    assert first == second
+    np.testing.assert_array_equal(walks[0].final_map.heights, walks[1].final_map.heights)
 
 
 def test_unknown_mode_is_rejected() -> None:

@@ -52,6 +52,7 @@ from stairkit.planner.kernels.tree import (
 )
 from stairkit.planner.offline.budget import IterationChunks
 from stairkit.planner.online.kernel import preorder, rebuild_index, update_vertices
+from stairkit.planner.online.margin import dilate_known
 from stairkit.planner.online.types import PLAN_KINDS, OnlineParams, OnlinePlan, Stance
 from stairkit.planner.outcome import build_plan
 from stairkit.planner.problem import (
@@ -191,15 +192,18 @@ class OnlinePlanner:
             raise PlannerError(f"map snapshot shape {heights.shape} differs from the planner's "
                                f"{self.clearance.shape}")
         lowered = (heights - np.float32(self.online.swing_tolerance)).astype(np.float32)
-        optimistic = np.where(np.isnan(lowered), np.float32(-np.inf), lowered)
-        strict = lowered
+        # Known cells grown by body_margin for the swing and body tests (docs/online.md,
+        # "Body cylinder"): the walking robot's thighs and arms reach beyond r_b.
+        grown = dilate_known(lowered, self.online.body_margin, self.problem.resolution)
+        optimistic = np.maximum(np.where(np.isnan(lowered), np.float32(-np.inf), lowered),
+                                grown)
+        strict = lowered.copy()
         ceiling = getattr(snapshot, "ceiling", None)
-        strict = lowered
         if ceiling is not None:
             # Unseen cells under free-space rays: their ceiling bounds their height.
             unseen = np.isnan(lowered) & np.isfinite(ceiling)
-            strict = lowered.copy()
             strict[unseen] = np.asarray(ceiling, dtype=np.float32)[unseen]
+        strict = np.where(np.isnan(strict), strict, np.maximum(strict, grown)).astype(np.float32)
         cells = (np.flatnonzero(~np.isneginf(heights).reshape(-1)).astype(np.int64)
                  if self.walkable else np.zeros(0, np.int64))
         x0, y0 = self.problem.origin

@@ -1,0 +1,182 @@
+"""The result of an on-line walk: :class:`OnlineWalk`, its map frames, and its assembly.
+
+:func:`assemble` turns the state a finished walk loop leaves (:mod:`stairkit.sim.online`)
+into the :class:`OnlineWalk`: the executed footsteps as a plan (``footsteps.json``), every
+planner invocation, the landing checks, the map given to every invocation
+(``map_sequence.npz``), the final map and its error against the true map, and the
+recording of the walk.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from stairkit.maps.mapping import MapQuality, MapSnapshot, map_quality
+from stairkit.planner.footsteps import FootstepPlan
+from stairkit.planner.online.planner import OnlinePlanner
+from stairkit.planner.outcome import build_plan
+from stairkit.sim.online_checks import LandingCheck
+from stairkit.sim.online_timing import Invocation
+
+__all__ = ["MapFrame", "OnlineWalk", "assemble"]
+
+
+@dataclass(frozen=True)
+class MapFrame:
+    """The map given to one planner invocation, and what it returned (map_sequence.npz).
+
+    Attributes:
+        time: Simulated time of the invocation [s].
+        heights: (ny, nx) float32 snapshot M_z (NaN unknown).
+        plan: (n, 4) footsteps of the returned plan [m, rad].
+        kind: The plan's kind.
+    """
+
+    time: float
+    heights: np.ndarray
+    plan: np.ndarray
+    kind: str
+
+
+@dataclass(frozen=True)
+class OnlineWalk:
+    """Result of an on-line walk.
+
+    Attributes:
+        executed: The footsteps actually walked, as a plan (footsteps.json).
+        reached_goal: A support footstep ended in the goal disc.
+        reason: Why the walk ended (one line).
+        invocations: Every planner invocation (timing, kind, simulated times).
+        landings: R1-R3 of every executed step on the true map at its landing.
+        frames: The map and plan of every invocation.
+        final_map: The reconstructed map at the end.
+        map_quality: The final map against the true map at the end (events applied).
+        mjcf: Scene XML at the start (replay.npz).
+        mode: ``physics`` or ``kinematic``.
+        fall: The fall that ended the walk (physics mode), or None.
+        time: (T,) sample times [s]; qpos (T, nq) MuJoCo configurations.
+        com: (T, 3) CoM of the robot's configuration [m].
+        zmp: (T, 3) ZMP (the IS-MPC one: kinematic mode) [m].
+        com_ref: (T, 3) IS-MPC CoM [m].
+        zmp_ref: (T, 3) IS-MPC ZMP [m].
+        soles: (T, 2, 4) left and right sole (x, y, z, yaw) of the configuration [m, rad].
+        force: (T, 3) ground reaction force: zero (kinematic mode).
+        landing_errors: (steps,) distance from each landed sole to its footstep [m].
+        gait_stops: Steps after which the robot stopped because IS-MPC could not realize
+            the preview of the next plan.
+
+    ``write_replay_npz`` and ``write_trajectory_ply`` of :mod:`stairkit.export.replay_files`
+    accept it in place of a :class:`~stairkit.sim.metrics.SimulationResult`.
+    """
+
+    executed: FootstepPlan
+    reached_goal: bool
+    reason: str
+    invocations: tuple[Invocation, ...]
+    landings: tuple[LandingCheck, ...]
+    frames: tuple[MapFrame, ...]
+    final_map: MapSnapshot
+    map_quality: MapQuality
+    mjcf: str
+    mode: str
+    time: np.ndarray
+    qpos: np.ndarray
+    com: np.ndarray
+    zmp: np.ndarray
+    com_ref: np.ndarray
+    zmp_ref: np.ndarray
+    soles: np.ndarray
+    force: np.ndarray
+    landing_errors: np.ndarray
+    gait_stops: int = 0
+    fall: str | None = None
+
+    @property
+    def replans(self) -> int:
+        """Planner invocations."""
+        return len(self.invocations)
+
+    @property
+    def replan_time_s(self) -> np.ndarray:
+        """(replans,) wall time of each invocation [s]."""
+        return np.array([i.wall_s for i in self.invocations])
+
+    @property
+    def plan_kinds(self) -> tuple[str, ...]:
+        """Kind of each invocation's plan (goal, frontier, fallback, stance)."""
+        return tuple(i.plan.kind for i in self.invocations)
+
+    @property
+    def standstill(self) -> tuple[bool, ...]:
+        """Whether each invocation was a search standing still (§4.5)."""
+        return tuple(i.standstill for i in self.invocations)
+
+    @property
+    def overruns(self) -> int:
+        """Budgeted invocations that took longer than their budget."""
+        return sum(i.overrun for i in self.invocations)
+
+    @property
+    def stalled(self) -> bool:
+        """Whether the §4.5 fallback stopped the robot for a search standing still."""
+        return any(self.standstill)
+
+    @property
+    def landings_ok(self) -> bool:
+        """Whether every executed step satisfied R1-R3 on the true map at its landing."""
+        return all(c.ok for c in self.landings)
+
+
+def assemble(world: Any, robot: Any, planner: OnlinePlanner, walker: Any,
+             invocations: list[Invocation], frames: list[MapFrame], gait_stops: int,
+             walked: list[np.ndarray], support: int, apexes: list[float],
+             timing: tuple[float, float], reached: bool, reason: str,
+             checks: list[LandingCheck], landing: list[float], mode: str, budget: float,
+             seed: int, fall: str | None) -> OnlineWalk:
+    """Assemble the :class:`OnlineWalk` of a finished walk loop.
+
+    Args:
+        world: The world walked.
+        robot: The robot.
+        planner: The on-line planner (its problem builds the executed plan).
+        walker: The walker (recording, mapper, true map, scene XML).
+        invocations: Every planner invocation.
+        frames: The map and plan of every invocation.
+        gait_stops: Steps after which the robot stopped because IS-MPC could not
+            realize the next plan.
+        walked: Executed footsteps, the two start footsteps first [m, rad].
+        support: Start support foot (0 left, 1 right).
+        apexes: Swing apex of each executed step [m].
+        timing: (T_ss, T_ds) [s].
+        reached: Whether the goal was reached.
+        reason: Why the walk ended.
+        checks: R1-R3 of every landing on the true map.
+        landing: Distance of each landed sole to its footstep [m].
+        mode: ``physics`` or ``kinematic``.
+        budget: Planner budget per step [s].
+        seed: The walk's seed.
+        fall: The fall that ended the walk, or None.
+    """
+    invs = invocations
+    meta = {"world": world.name, "world_sha256": world.sha256, "robot": robot.name,
+            "planner": {"name": "online", "criterion": planner.problem.criterion,
+                        "budget_s": budget, "seed": seed}}
+    result = {"success": reached, "cost": float(len(apexes)), "steps": len(apexes),
+              "iterations": int(sum(i.plan.iterations for i in invs)),
+              "tree_size": int(max((i.plan.tree_size for i in invs), default=0)),
+              "time_s": float(sum(i.wall_s for i in invs)), "replans": len(invs),
+              "gait_stops": gait_stops, "reason": reason}
+    executed = build_plan(planner.problem, walked, 1 - support, apexes, timing, meta, result)
+    rec = walker.recording()
+    final = walker.mapper.snapshot()
+    return OnlineWalk(
+        executed=executed, reached_goal=reached, reason=reason, invocations=tuple(invs),
+        landings=tuple(checks), frames=tuple(frames), final_map=final,
+        map_quality=map_quality(final.heights, walker.truth.heights), mjcf=walker.mjcf,
+        mode=mode, time=rec["time"], qpos=rec["qpos"], com=rec["com"], zmp=rec["zmp"],
+        com_ref=rec["com_ref"], zmp_ref=rec["zmp_ref"], soles=rec["soles"],
+        force=rec["force"], landing_errors=np.array(landing), gait_stops=gait_stops,
+        fall=fall)

@@ -1,0 +1,80 @@
+"""The step that stops the walking robot of an on-line walk (sim.online_stop)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from stairkit.maps import ElevationMap
+from stairkit.maps.mapping import MapSnapshot
+from stairkit.planner.online.planner import OnlinePlanner, Stance
+from stairkit.sim.online_checks import step_ok_on_map
+from stairkit.sim.online_stop import stop_candidates, stop_step
+from tests.planner.maps import FOOT, PARAMS, RES, ROBOT, flat
+
+ONLINE = ROBOT.online.planner
+# The right foot has just landed 0.2 m ahead of the left one (the robot walks along +x).
+STANCE = Stance(np.array([1.0, 1.125, 0.0, 0.0]), np.array([1.2, 0.875, 0.0, 0.0]), 1)
+
+
+def planner() -> OnlinePlanner:
+    return OnlinePlanner(PARAMS, ONLINE, FOOT, (0.0, 0.0), flat().shape, RES, (2.4, 1.0), 0.3)
+
+
+def cells(x0: float, x1: float, y0: float, y1: float) -> tuple[slice, slice]:
+    return slice(round(y0 / RES), round(y1 / RES)), slice(round(x0 / RES), round(x1 / RES))
+
+
+def ok(p: OnlinePlanner, heights: np.ndarray | MapSnapshot, plan: object,
+       margin: float = 0.0) -> bool:
+    snapshot = heights if isinstance(heights, MapSnapshot) else ElevationMap(
+        heights, np.zeros(2), RES)
+    return step_ok_on_map(p.problem, snapshot,
+                          plan.poses, plan.first_foot, float(plan.apexes[0]),  # type: ignore
+                          float(p.search.height_tolerance), margin,
+                          float(ONLINE.known_ratio))
+
+
+def test_on_known_flat_ground_the_robot_stops_with_its_feet_side_by_side() -> None:
+    p = planner()
+    plan = stop_step(p, ElevationMap(flat(), np.zeros(2), RES), STANCE)
+    np.testing.assert_allclose(plan.poses[2], [1.2, 1.125, 0.0, 0.0], atol=1e-9)
+
+
+def test_unseen_ground_beside_the_support_foot_gives_another_valid_step() -> None:
+    """Measured on online_block, doorway and Corridor: the cells beside the support foot
+    were never seen (the camera looks ahead), every step beside it failed R1 and the robot
+    stopped with a step in place, which breaks R2 after a step forward."""
+    p = planner()
+    heights = flat()
+    ceiling = np.full_like(heights, np.inf)
+    unseen = cells(1.2, 1.4, 1.1, 1.3)  # beside the support foot; free rays passed above
+    heights[unseen], ceiling[unseen] = np.nan, 0.1
+    heights[cells(0.9, 1.1, 1.06, 1.19)] = np.nan  # under the swing foot (it stands there)
+    snapshot = MapSnapshot(heights=heights, origin=np.zeros(2), resolution=RES,
+                           ceiling=ceiling, variance=None)
+    beside = stop_candidates(p, STANCE)[:4]
+    assert not any(ok(p, snapshot, c) for c in beside)
+    plan = stop_step(p, snapshot, STANCE)
+    assert not np.allclose(plan.poses[2], STANCE.swing)  # not in place
+    assert ok(p, snapshot, plan, ONLINE.body_margin)
+
+
+def test_a_wall_within_the_body_margin_is_avoided_when_a_step_can() -> None:
+    """A wall 0.28 m left of the side-by-side stance's midpoint: clear of the paper's r_b,
+    within r_b + body_margin; the stop step keeps the margin when one can."""
+    p = planner()
+    heights = flat()
+    mid_y = 0.5 * (0.875 + 1.125)
+    heights[cells(0.0, 3.0, mid_y + 0.28, 2.0)] = 1.2
+    beside = stop_candidates(p, STANCE)[0]
+    assert ok(p, heights, beside) and not ok(p, heights, beside, ONLINE.body_margin)
+    plan = stop_step(p, ElevationMap(heights, np.zeros(2), RES), STANCE)
+    assert ok(p, heights, plan, ONLINE.body_margin)
+
+
+def test_with_no_valid_step_the_swing_foot_is_put_back() -> None:
+    p = planner()
+    heights = np.full_like(flat(), np.nan)
+    heights[cells(0.85, 1.35, 0.8, 0.95)] = 0.0  # only under the support foot
+    plan = stop_step(p, ElevationMap(heights, np.zeros(2), RES), STANCE)
+    np.testing.assert_allclose(plan.poses[2], STANCE.swing)
