@@ -29,9 +29,9 @@ class OnlineParams:
         max_depth: kappa-bar, depth bound of the updating traversal.
         k_gamma: k_gamma of eq. (4) used inside zeta, eq. (23) [m/rad].
         swing_tolerance: Known heights are lowered by this for the swing and body tests [m].
-        body_margin: Added to the body cylinder's radius r_b in the on-line R3 test and in
-            the check of the step that stops the robot [m]: the robot's thighs and arms
-            reach beyond r_b from the stance midpoint while it walks (docs/online.md).
+        body_margin: Known cells are grown by this for the on-line swing and body tests
+            and the check of the step that stops the robot [m]: the robot's thighs and
+            arms reach beyond r_b from the stance midpoint while it walks (docs/online.md).
         fallback_repeats: Fallbacks in a row after which the robot stops at its subgoal.
         standstill_budget: Longest search while standing still [s].
     """
@@ -41,7 +41,7 @@ class OnlineParams:
     max_depth: int = 5
     k_gamma: float = 1.0
     swing_tolerance: float = 0.005
-    body_margin: float = 0.05
+    body_margin: float = 0.1
     fallback_repeats: int = 2
     standstill_budget: float = 30.0
 
@@ -162,7 +162,7 @@ ONLINE_KEYS = (
         high=100.0),
     Key("swing_tolerance", NUMBER, "the swing test tolerance [m]",
         default=_ONL.swing_tolerance, low=0.0, high=1.0),
-    Key("body_margin", NUMBER, "the on-line body cylinder margin [m]",
+    Key("body_margin", NUMBER, "the on-line growth of known cells [m]",
         default=_ONL.body_margin, low=0.0, high=1.0),
     Key("fallback_repeats", INTEGER, "fallbacks before stopping",
         default=_ONL.fallback_repeats, low=1, high=1000),

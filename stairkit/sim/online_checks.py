@@ -20,7 +20,10 @@ from stairkit.maps.elevation import ElevationMap
 from stairkit.planner.checker import check_plan
 from stairkit.planner.footsteps import FootstepPlan
 from stairkit.planner.kernels.known_cells import Z_KNOWN, footstep_height
-from stairkit.planner.kernels.requirements import height_at_point_reference
+from stairkit.planner.kernels.requirements import (
+    body_clear_reference,
+    height_at_point_reference,
+)
 from stairkit.planner.online.margin import dilate_known
 from stairkit.planner.outcome import build_plan
 from stairkit.planner.problem import PlanningProblem
@@ -127,8 +130,8 @@ def step_ok_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarray,
     stands on (``poses[0]``, ``poses[1]``) count at their sole's z (it stands there).
     With ``known_ratio`` (n-bar) the landing's unknown cells count at its z when the
     planner's known-cell rule gives it a known z (at least that fraction of its cells known,
-    all within ``tolerance``). Known cells are grown by ``body_margin`` [m] as the on-line
-    planner grows them
+    all within ``tolerance``). The new stance's body cylinder is also checked against known
+    cells grown by ``body_margin`` [m] as the on-line planner grows them
     (:func:`~stairkit.planner.online.margin.dilate_known`).
     """
     heights = np.asarray(snapshot.heights, dtype=np.float32)
@@ -163,13 +166,19 @@ def step_ok_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarray,
         known[under & np.isnan(heights)] = np.float32(land[2])
     level = np.abs(poses[:, 2] - z) <= tolerance
     poses[level, 2] = float(z)
-    if body_margin > 0.0:  # known cells grown as the on-line planner grows them
-        grown = dilate_known(np.where(np.isnan(heights), np.float32(np.nan), known),
-                             body_margin, float(snapshot.resolution))
-        known = np.maximum(known, grown).astype(np.float32)
     emap = ElevationMap(known, np.asarray(snapshot.origin), float(snapshot.resolution))
     plan = build_plan(problem, list(np.asarray(poses, dtype=np.float64)), first_foot, [apex],
                       (1.0, 0.0), {}, {})
     land = plan.footsteps[-1]
-    return check_plan(plan, emap, problem.params, (land.x, land.y), 1.0,
-                      problem.foot_size).ok
+    if not check_plan(plan, emap, problem.params, (land.x, land.y), 1.0,
+                      problem.foot_size).ok:
+        return False
+    if body_margin <= 0.0:
+        return True
+    # The new stance's body against known cells grown as the on-line planner grows them
+    # (the stance the robot stands in now is where it is: not checked again).
+    grown = dilate_known(np.where(np.isnan(heights), np.float32(np.nan), known),
+                         body_margin, res)
+    return body_clear_reference(np.maximum(known, grown), float(origin[0]), float(origin[1]),
+                                res, poses[1], poses[2], float(problem.params.z_b),
+                                float(problem.params.r_b))

@@ -60,16 +60,18 @@ def test_unseen_ground_beside_the_support_foot_gives_another_valid_step() -> Non
 
 
 def test_a_wall_within_the_body_margin_is_avoided_when_a_step_can() -> None:
-    """A wall 0.28 m left of the side-by-side stance's midpoint: clear of the paper's r_b,
-    within r_b + body_margin; the stop step keeps the margin when one can."""
+    """A wall 0.32 m ahead of the side-by-side stance's midpoint: clear of the paper's r_b,
+    not of the known cells grown by body_margin; the stop step keeps the margin (a step
+    beside the support foot 8 cm back) when one can."""
     p = planner()
     heights = flat()
-    mid_y = 0.5 * (0.875 + 1.125)
-    heights[cells(0.0, 3.0, mid_y + 0.28, 2.0)] = 1.2
+    heights[cells(1.52, 3.0, 0.0, 2.0)] = 1.2
     beside = stop_candidates(p, STANCE)[0]
     assert ok(p, heights, beside) and not ok(p, heights, beside, ONLINE.body_margin)
     plan = stop_step(p, ElevationMap(heights, np.zeros(2), RES), STANCE)
+    assert not np.allclose(plan.poses[2], STANCE.swing)
     assert ok(p, heights, plan, ONLINE.body_margin)
+    assert plan.poses[2, 0] < beside.poses[2, 0]
 
 
 def test_with_no_valid_step_the_swing_foot_is_put_back() -> None:
