@@ -140,17 +140,20 @@ def test_body_margin_keeps_stances_farther_from_known_walls() -> None:
     assert reach[0.0] > wall + 0.5 * RES - grown - PARAMS.r_b
 
 
-def test_dilate_known_grows_known_cells_only() -> None:
-    heights = flat(0.2, 0.2)
+def test_dilate_known_grows_known_obstacle_cells_only() -> None:
+    heights = flat(0.4, 0.4)
     heights[5, 5] = 1.0
+    heights[12, 12] = 0.08  # a riser, not an obstacle
+    heights[2, 12] = 0.004  # floor noise
     grown = dilate_known(heights, 0.05, RES)
-    assert grown[5, 7] == 1.0 and grown[6, 7] == 1.0 and grown[7, 7] == 0.0  # 2.5 cells
-    assert grown[5, 8] == 0.0
-    np.testing.assert_array_equal(dilate_known(heights, 0.0, RES), heights)
+    assert grown[5, 7] == 1.0 and grown[6, 7] == 1.0 and grown[5, 5] == 1.0  # 2.5 cells
+    assert np.isneginf(grown[7, 7]) and np.isneginf(grown[5, 8])
+    assert np.isneginf(grown[12, 13]) and np.isneginf(grown[2, 13])
+    assert np.isneginf(dilate_known(heights, 0.0, RES)).all()
     unseen = np.full_like(heights, np.nan)
-    unseen[5, 5] = 1.0
+    unseen[5, 5], unseen[5, 6] = 1.0, 0.0
     grown = dilate_known(unseen, 0.05, RES)
-    assert grown[5, 7] == 1.0 and np.isneginf(grown[5, 8])  # unknown cells add nothing
+    assert grown[5, 7] == 1.0 and np.isneginf(grown[5, 9])  # unknown cells add nothing
 
 
 def test_partial_map_gives_a_frontier_plan_on_known_ground() -> None:

@@ -3,7 +3,8 @@
 R3's body cylinder B (radius r_b around the stance midpoint) does not contain the walking
 robot: its thighs and arms reach up to 0.34 m from the midpoint of its soles (measured,
 docs/online.md, "Body cylinder"). On-line, the swing and body tests therefore read a map in
-which every *known* cell is raised to the highest known cell within ``body_margin`` of it
+which every cell is raised to the highest known *obstacle* cell (a known cell more than
+:data:`RISE` above the lowest known cell near it) within ``body_margin`` of it
 (:func:`dilate_known`): against known obstacles B has radius r_b + body_margin, and the
 swing keeps the same distance. Unknown cells are not grown (they already count as
 obstacles, or at their free-space ceiling): a robot next to ground it has not seen yet is
@@ -14,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["dilate_known", "margin_offsets"]
+__all__ = ["RISE", "dilate_known", "margin_offsets"]
 
 
 def margin_offsets(margin: float, resolution: float) -> list[tuple[int, int]]:
@@ -25,24 +26,45 @@ def margin_offsets(margin: float, resolution: float) -> list[tuple[int, int]]:
             if dy * dy + dx * dx <= reach * reach]
 
 
+#: A known cell is grown only when it stands this much above the lowest known cell
+#: within the margin [m]: walls and crates, not the floor's noise (growing the floor by
+#: its local maximum ate the swing tolerance and every swing met the noise at landing) nor
+#: an 8 cm riser.
+RISE = 0.15
+
+
+def _shifted(values: np.ndarray, offsets: list[tuple[int, int]], reduce: np.ufunc) -> np.ndarray:
+    """``reduce`` of ``values`` over the cells at ``offsets`` of each cell."""
+    out = values.copy()
+    ny, nx = values.shape
+    for dy, dx in offsets:
+        if dy == 0 and dx == 0:
+            continue
+        ys, yd = slice(max(dy, 0), ny + min(dy, 0)), slice(max(-dy, 0), ny + min(-dy, 0))
+        xs, xd = slice(max(dx, 0), nx + min(dx, 0)), slice(max(-dx, 0), nx + min(-dx, 0))
+        reduce(out[yd, xd], values[ys, xs], out=out[yd, xd])
+    return out
+
+
 def dilate_known(heights: np.ndarray, margin: float, resolution: float) -> np.ndarray:
-    """The highest known height within ``margin`` [m] of each cell (-inf: none).
+    """The highest obstacle cell within ``margin`` [m] of each cell (-inf: none).
+
+    An obstacle cell is a known cell standing more than :data:`RISE` above the lowest
+    known cell within ``margin`` of it.
 
     Args:
         heights: (ny, nx) heights [m] (NaN unknown, -inf hole).
-        margin: Radius of the disc of cells [m] (0: the known heights themselves).
+        margin: Radius of the disc of cells [m] (0: nothing is grown).
         resolution: Cell side [m].
 
     Returns:
         (ny, nx) float32 array; NaN cells contribute nothing.
     """
+    offsets = margin_offsets(margin, resolution)
     known = np.where(np.isnan(heights), -np.inf, heights).astype(np.float32)
-    out = known.copy()
-    ny, nx = known.shape
-    for dy, dx in margin_offsets(margin, resolution):
-        if dy == 0 and dx == 0:
-            continue
-        ys, yd = slice(max(dy, 0), ny + min(dy, 0)), slice(max(-dy, 0), ny + min(-dy, 0))
-        xs, xd = slice(max(dx, 0), nx + min(dx, 0)), slice(max(-dx, 0), nx + min(-dx, 0))
-        np.maximum(out[yd, xd], known[ys, xs], out=out[yd, xd])
-    return out
+    if len(offsets) <= 1:
+        return np.full_like(known, -np.inf)
+    floor = _shifted(np.where(np.isfinite(known), known, np.inf).astype(np.float32), offsets,
+                     np.minimum)
+    tall = np.where(known > floor + np.float32(RISE), known, np.float32(-np.inf))
+    return _shifted(tall.astype(np.float32), offsets, np.maximum)
