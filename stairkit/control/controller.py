@@ -1,7 +1,8 @@
 """Kinematic controller (paper Fig. 2): CoM and feet references to joint commands.
 
-Each tick solves one weighted damped least squares problem on the Pinocchio model
-(:func:`stairkit.robot.kinematics.solve_dls`) over the tasks
+Each tick solves one weighted damped least squares problem on the Pinocchio model (the
+normal equations of :func:`stairkit.robot.kinematics.solve_dls`, assembled in place into
+preallocated rows) over the tasks
 
 * CoM position (IS-MPC reference, velocity feedforward plus error feedback),
 * both sole poses (the support foot on its footstep, the swing foot on its trajectory),
@@ -21,26 +22,17 @@ kinematic preview).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
 
 from stairkit.control.reference import SUPPORT_LEFT, SUPPORT_RIGHT, WalkReference
-from stairkit.control.swing import bump, descent_hold, smoothstep, swing_progress
+from stairkit.control.swing import bump, descent_profile, smoothstep_array, swing_progress
 from stairkit.errors import ControlError
 from stairkit.robot.control_params import ControlParams
-from stairkit.robot.kinematics import (
-    Task,
-    clamp_joints,
-    com_task,
-    orientation_task,
-    pose_from_footstep,
-    pose_task,
-    posture_task,
-    solve_dls,
-    yaw_rotation,
-)
+from stairkit.robot.kinematics import Task, clamp_joints, yaw_rotation
 from stairkit.robot.model import RobotModel
 from stairkit.robot.stance import mean_yaw
 
@@ -121,7 +113,6 @@ class KinematicController:
         self._pelvis = self.model.getFrameId(rmodel.base_link)
         self._arm_rows = np.array([name.startswith(_ARM_PREFIXES) or "_shoulder" in name
                                    or "_elbow" in name for name in rmodel.joint_names])
-        self._arm_scale = float(np.sqrt(w.posture_arms / w.posture))
         self._stance_scale = float(np.sqrt(self.options.stance_weight))
         self._closed_loop = self.options.feedback
         self._set_reference(reference)
@@ -134,12 +125,33 @@ class KinematicController:
         margin = self.options.limit_margin
         self._lower = rmodel.lower + margin
         self._upper = rmodel.upper - margin
+        # Preallocated per-tick buffers: the stacked rows of the CoM (3), soles (2 x 6),
+        # torso, pelvis and head (3 each) tasks, scaled by the square roots of their
+        # weights; the posture task is diagonal and kept apart.
+        nv = self.model.nv
+        self._soles = (rmodel.left_sole, rmodel.right_sole)
+        self._rows = np.zeros((24, nv))
+        self._rhs = np.zeros(24)
+        self._hessian = np.zeros((nv, nv))
+        self._shift = np.zeros(3)
+        self._q_eval = np.zeros(self.model.nq)
+        self._sqrt_w = np.sqrt([w.com, w.feet, w.torso, w.head])
+        self._com_vertical = float(np.sqrt(self.options.com_vertical))
+        self._damping = float(w.damping)
+        self._posture_w = np.where(self._arm_rows, w.posture_arms, w.posture).astype(float)
+        self._posture_rhs = np.zeros(len(rmodel.q_index))
+        c, s = np.cos(self.options.head_pitch), np.sin(self.options.head_pitch)
+        self._pitch = np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
 
     def _set_reference(self, reference: WalkReference) -> None:
         self.reference = reference
         self._in_contact = np.stack([reference.support != SUPPORT_RIGHT,
                                      reference.support != SUPPORT_LEFT], axis=1)
         self._progress = swing_progress(reference.support)
+        # Per tick: the lift-off offset's remaining fraction and the apex profile.
+        self._fade = 1.0 - smoothstep_array(self._progress)
+        self._bump = bump(self._progress)
+        self._profiles = [descent_profile(points) for points in reference.swings]
 
     def extend(self, reference: WalkReference) -> None:
         """Continue with ``reference`` appended (see :meth:`WalkReference.then`).
@@ -161,34 +173,64 @@ class KinematicController:
         self.reference.com[k] = com
         self.reference.com_vel[k] = com_vel
 
-    def _evaluation_configuration(self, k: int, q_measured: np.ndarray | None) -> np.ndarray:
-        """Commanded joints at the measured base pose, anchored at the feet in contact.
+    def _measure(self, q_measured: np.ndarray) -> None:
+        """Kinematics of the measured configuration, once per tick (``_anchor_data``)."""
+        model, data = self.model, self._anchor_data
+        self._measured_com = pin.centerOfMass(model, data, q_measured).copy()
+        pin.updateFramePlacements(model, data)
+        soles = self._measured_soles
+        if soles is None:
+            soles = self._measured_soles = np.empty((2, 3))
+        for foot, frame in enumerate(self._soles):
+            placement = data.oMf[frame]
+            soles[foot] = placement.translation
+            rot = placement.rotation
+            self._measured_yaws[foot] = np.arctan2(rot[1, 0], rot[0, 0])
 
-        The base orientation is the measured one; its position is shifted so that the soles
-        in contact, placed by the commanded joints, sit where the measured configuration
-        puts them (servo compliance then does not show up as a support foot error).
+    def _evaluation_configuration(self, k: int, q_measured: np.ndarray | None) -> np.ndarray:
+        """Commanded joints at the measured base pose (the anchoring shift not yet applied).
+
+        The base orientation is the measured one; :meth:`_kinematics` then shifts its
+        position so that the soles in contact, placed by the commanded joints, sit where the
+        measured configuration puts them (servo compliance then does not show up as a
+        support foot error).
         """
+        q = self._q_eval
+        q[:] = self.q_cmd
         if q_measured is None or not self.options.feedback:
-            return self.q_cmd.copy()
-        q = self.q_cmd.copy()
+            return q
         q[:7] = q_measured[:7]
         beta = self.options.joint_feedback
-        idx = self.rmodel.q_index
         if beta > 0.0:
+            idx = self.rmodel.q_index
             q[idx] = (1.0 - beta) * self.q_cmd[idx] + beta * q_measured[idx]
-        support = int(self.reference.support[k])
-        feet = [self.rmodel.left_sole, self.rmodel.right_sole]
-        if support == SUPPORT_LEFT:
-            feet = feet[:1]
-        elif support == SUPPORT_RIGHT:
-            feet = feet[1:]
-        model, data = self.model, self._anchor_data
-        pin.framesForwardKinematics(model, data, q_measured)
-        measured = sum(data.oMf[f].translation for f in feet)
-        pin.framesForwardKinematics(model, data, q)
-        evaluated = sum(data.oMf[f].translation for f in feet)
-        q[:3] += (measured - evaluated) / len(feet)
         return q
+
+    def _kinematics(self, k: int, q: np.ndarray, anchored: bool) -> None:
+        """Joint Jacobians, frames and CoM of ``q``; the anchoring shift into ``_shift``.
+
+        Translating the base moves every frame and the CoM by the same vector and leaves
+        every Jacobian unchanged, so the kinematics are computed once, before the shift:
+        positions read from ``data`` get :attr:`_shift` added (:meth:`frame_position`).
+        """
+        model, data = self.model, self.data
+        pin.computeJointJacobians(model, data, q)
+        pin.updateFramePlacements(model, data)
+        pin.jacobianCenterOfMass(model, data, False)
+        shift = self._shift
+        shift[:] = 0.0
+        if not anchored or self._measured_soles is None:
+            return
+        support = int(self.reference.support[k])
+        feet = (0, 1) if support not in (SUPPORT_LEFT, SUPPORT_RIGHT) else (
+            (0,) if support == SUPPORT_LEFT else (1,))
+        for foot in feet:
+            shift += self._measured_soles[foot] - data.oMf[self._soles[foot]].translation
+        shift /= len(feet)
+
+    def frame_position(self, frame: int) -> np.ndarray:
+        """World position of a frame at the tick's evaluation configuration [m]."""
+        return self.data.oMf[frame].translation + self._shift
 
     def _foot_target(self, k: int, foot: int) -> tuple[np.ndarray, np.ndarray]:
         """Sole target pose (x, y, z, yaw) at ticks ``k`` and ``k + 1``.
@@ -202,15 +244,15 @@ class KinematicController:
         now, nxt = poses[k].copy(), poses[k1].copy()
         if not self._in_contact[k, foot]:
             offset = self._swing_offset[foot]
-            now += offset * (1.0 - smoothstep(self._progress[k]))
+            now += offset * self._fade[k]
+            lift = self.options.swing_clearance
+            now[2] += lift * self._bump[k]
             if not self._in_contact[k1, foot]:
                 # (At the last swing tick the next one is a touchdown: the offset has faded
                 # out; adding it back there made the touchdown command jump by the whole
                 # lift-off offset, the previous landing's error, measured up to 0.06 rad.)
-                nxt += offset * (1.0 - smoothstep(self._progress[k1]))
-            lift = self.options.swing_clearance
-            now[2] += lift * bump(self._progress[k])
-            nxt[2] += lift * bump(self._progress[k1]) if not self._in_contact[k1, foot] else 0.0
+                nxt += offset * self._fade[k1]
+                nxt[2] += lift * self._bump[k1]
             hold = self._descent_hold(k, foot, offset)
             if hold > now[2]:
                 now[2] = nxt[2] = hold
@@ -219,92 +261,152 @@ class KinematicController:
     def _descent_hold(self, k: int, foot: int, offset: np.ndarray) -> float:
         """:func:`~stairkit.control.swing.descent_hold` of the sole swinging at tick ``k``."""
         step = int(self.reference.step[k])
-        if self._measured_soles is None or not (0 <= step < len(self.reference.swings)):
+        if self._measured_soles is None or not (0 <= step < len(self._profiles)):
             return -np.inf
         # The swing target is the plan shifted by the lift-off offset fading out: measure
         # the progress against that, with the offset left at this tick (the whole offset
         # made an on-time foot that had lifted off 3 cm ahead of its footstep read as 3 cm
         # late, and the hold lifted it 12 cm just before a 0.16 m step-down touchdown).
-        left = float(self._progress[k])
-        return descent_hold(self.reference.swings[step], left, self._measured_soles[foot, :2],
-                            offset[:2] * (1.0 - smoothstep(left)))
+        return self._profiles[step].hold(float(self._progress[k]),
+                                         self._measured_soles[foot, :2],
+                                         offset[:2] * self._fade[k])
 
-    def tasks(self, k: int, q: np.ndarray) -> list[Task]:
-        """The tasks of tick ``k`` at configuration ``q`` (kinematics updated here).
+    def head_rotation(self, k: int, upright: np.ndarray) -> np.ndarray:
+        """Wanted head-camera orientation at tick ``k``: the feet's yaw, pitched down.
 
-        Each error is the change wanted over one tick: the reference's own change
-        (feedforward) plus a fraction ``gain * dt`` of the current error (feedback). In
-        closed loop, a sole in contact keeps its horizontal position and yaw (it is on the
-        ground where it landed; only its height and tilt are corrected).
+        Subclasses aim the camera elsewhere (:class:`stairkit.sim.gaze.GazeController`).
+
+        Args:
+            k: Tick index.
+            upright: (3, 3) yaw rotation of the feet (the torso's wanted orientation).
         """
-        ref, model, data, w = self.reference, self.model, self.data, self.rmodel.control.weights
+        return upright @ self._pitch
+
+    def _assemble(self, k: int, q: np.ndarray) -> None:
+        """Fill the stacked task rows ``_rows``/``_rhs`` and the posture diagonal of tick ``k``.
+
+        Each row block is a task's Jacobian and error scaled by the square root of its
+        weight (so that ``A^T A`` and ``A^T b`` are the weighted sums of the DLS normal
+        equations). Each error is the change wanted over one tick: the reference's own
+        change (feedforward) plus a fraction ``gain * dt`` of the current error
+        (feedback). In closed loop, a sole in contact keeps its horizontal position and
+        yaw (it is on the ground where it landed; only its height and tilt are corrected).
+        Requires :meth:`_kinematics` at ``q``.
+        """
+        ref, model, data = self.reference, self.model, self.data
+        rows, rhs, sw = self._rows, self._rhs, self._sqrt_w
         k1 = min(k + 1, len(ref) - 1)
-        pin.computeJointJacobians(model, data, q)
-        pin.updateFramePlacements(model, data)
         a = self._alpha
-        com = com_task(model, data, q, ref.com[k], w.com, gain=a,
-                       feedforward=ref.com_vel[k] * self.dt)
+        shift = self._shift
+        # CoM (rows 0..2).
+        com_now = data.com[0] + shift
+        com_err = a * (ref.com[k] - com_now) + ref.com_vel[k] * self.dt
         if self._closed_loop and self._measured_com is not None:
             # Stabilizer (Kajita et al. 2010): track the measured CoM, and move the CoM
             # along the measured ZMP error so that the ZMP returns to its reference.
             o = self.options
-            com.error[:2] += o.com_feedback * a * (data.com[0][:2] - self._measured_com[:2])
+            com_err[:2] += o.com_feedback * a * (com_now[:2] - self._measured_com[:2])
             if self._measured_zmp is not None:
                 # First-order low-pass: the centre of pressure jumps at each touchdown.
                 blend = min(1.0, self.dt / max(o.zmp_filter, 1e-9))
                 self._zmp_error += blend * (self._measured_zmp[:2] - ref.zmp[k, :2]
                                             - self._zmp_error)
-                com.error[:2] += o.zmp_feedback * self.dt * self._zmp_error
-        if self.options.com_vertical != 1.0:
-            scale = float(np.sqrt(self.options.com_vertical))
-            com.jacobian[2] *= scale
-            com.error[2] *= scale
-        tasks = [com]
-        for foot, frame in enumerate((self.rmodel.left_sole, self.rmodel.right_sole)):
-            pose_now, pose_next = self._foot_target(k, foot)
-            now, nxt = pose_from_footstep(pose_now), pose_from_footstep(pose_next)
-            ff = np.zeros(6)
-            ff[:3] = nxt.translation - now.translation
-            ff[3:] = now.rotation @ pin.log3(now.rotation.T @ nxt.rotation)
-            task = pose_task(model, data, frame, now, w.feet, gain=a, feedforward=ff)
+                com_err[:2] += o.zmp_feedback * self.dt * self._zmp_error
+        rows[0:3] = data.Jcom
+        rows[0:3] *= sw[0]
+        rhs[0:3] = com_err
+        rhs[0:3] *= sw[0]
+        if self._com_vertical != 1.0:
+            rows[2] *= self._com_vertical
+            rhs[2] *= self._com_vertical
+        # Soles (rows 3..14).
+        lwa = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+        for foot, frame in enumerate(self._soles):
+            now, nxt = self._foot_target(k, foot)
+            r0 = 3 + 6 * foot
+            current = data.oMf[frame]
+            rot = current.rotation
+            err = rhs[r0:r0 + 6]
+            err[:3] = a * (now[:3] - (current.translation + shift)) + (nxt[:3] - now[:3])
+            err[3:] = a * (rot @ pin.log3(rot.T @ yaw_rotation(float(now[3]))))
+            turn = float(nxt[3] - now[3])
+            err[5] += math.atan2(math.sin(turn), math.cos(turn))
+            block = rows[r0:r0 + 6]
+            block[:] = pin.getFrameJacobian(model, data, frame, lwa)
             if self._closed_loop and self._in_contact[k, foot]:
-                task.error[[0, 1, 5]] = 0.0
+                err[0:2] = 0.0
+                err[5] = 0.0
                 # On the ground: no horizontal or yaw motion of the commanded sole, stiffly.
-                task.jacobian[[0, 1, 5]] *= self._stance_scale
+                block[0:2] *= self._stance_scale
+                block[5] *= self._stance_scale
             elif self._closed_loop and self._measured_soles is not None:
                 # Swing: the servos lag; correct the measured sole position as well.
-                lag = now.translation - self._measured_soles[foot]
-                task.error[:3] += self.options.swing_feedback * a * lag
-            tasks.append(task)
+                err[:3] += self.options.swing_feedback * a * (now[:3]
+                                                              - self._measured_soles[foot])
+            block *= sw[1]
+            err *= sw[1]
+        # Torso, pelvis, head (rows 15..23).
         yaw = mean_yaw(float(ref.left[k1, 3]), float(ref.right[k1, 3]))
         upright = yaw_rotation(yaw)
-        tasks.append(orientation_task(model, data, self._torso, upright, w.torso, gain=a))
-        tasks.append(orientation_task(model, data, self._pelvis, upright, w.torso, gain=a))
-        pitch = self.options.head_pitch
-        c, s = np.cos(pitch), np.sin(pitch)
-        look = upright @ np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
-        tasks.append(orientation_task(model, data, self.rmodel.camera, look, w.head, gain=a))
-        posture = posture_task(q, self.rmodel.q_nominal, self.rmodel.q_index,
-                               self.rmodel.v_index, model.nv, w.posture, gain=a)
-        posture.jacobian[self._arm_rows] *= self._arm_scale
-        posture.error[self._arm_rows] *= self._arm_scale
-        tasks.append(posture)
-        return tasks
+        for r0, frame, target, weight in (
+                (15, self._torso, upright, sw[2]), (18, self._pelvis, upright, sw[2]),
+                (21, self.rmodel.camera, self.head_rotation(k, upright), sw[3])):
+            rot = data.oMf[frame].rotation
+            rhs[r0:r0 + 3] = (weight * a) * (rot @ pin.log3(rot.T @ target))
+            rows[r0:r0 + 3] = pin.getFrameJacobian(model, data, frame, lwa)[3:]
+            rows[r0:r0 + 3] *= weight
+        # Posture (diagonal): pull toward the nominal posture, arms more.
+        idx = self.rmodel.q_index
+        self._posture_rhs[:] = self._posture_w * (a * (self.rmodel.q_nominal[idx] - q[idx]))
 
-    def _latch_swing_offsets(self, k: int, q_measured: np.ndarray) -> None:
-        """At lift-off, store where each lifted sole really is relative to the plan."""
-        if k == 0 or not self._closed_loop:
+    def tasks(self, k: int, q: np.ndarray) -> list[Task]:
+        """The tasks of tick ``k`` at configuration ``q`` (for inspection; kinematics here).
+
+        The same numbers as the control step solves (:meth:`_assemble`), one
+        :class:`~stairkit.robot.kinematics.Task` per block: CoM, left sole, right sole,
+        torso, pelvis, head camera, posture. ``q`` is taken as already anchored.
+        """
+        self._kinematics(k, q, anchored=False)
+        self._assemble(k, q)
+        w = self.rmodel.control.weights
+        out = []
+        for (r0, r1), weight in zip(((0, 3), (3, 9), (9, 15), (15, 18), (18, 21), (21, 24)),
+                                    (w.com, w.feet, w.feet, w.torso, w.torso, w.head)):
+            scale = float(np.sqrt(weight))
+            out.append(Task(self._rhs[r0:r1] / scale, self._rows[r0:r1] / scale, weight))
+        n = len(self.rmodel.q_index)
+        jac = np.zeros((n, self.model.nv))
+        jac[np.arange(n), self.rmodel.v_index] = np.sqrt(self._posture_w / w.posture)
+        out.append(Task(self._posture_rhs / np.sqrt(self._posture_w * w.posture), jac,
+                        w.posture))
+        return out
+
+    def _solve(self) -> np.ndarray:
+        """The weighted DLS step of the assembled rows (normal equations)."""
+        hessian = self._hessian
+        np.matmul(self._rows.T, self._rows, out=hessian)
+        vi = self.rmodel.v_index
+        diag = hessian.reshape(-1)[:: self.model.nv + 1]
+        diag += self._damping
+        diag[vi] += self._posture_w
+        gradient = self._rows.T @ self._rhs
+        gradient[vi] += self._posture_rhs
+        return np.linalg.solve(hessian, gradient)
+
+    def _latch_swing_offsets(self, k: int) -> None:
+        """At lift-off, store where each lifted sole really is relative to the plan.
+
+        Requires :meth:`_measure` of this tick.
+        """
+        if k == 0 or not self._closed_loop or self._measured_soles is None:
             return
-        for foot, frame in enumerate((self.rmodel.left_sole, self.rmodel.right_sole)):
+        for foot in range(2):
             if self._in_contact[k - 1, foot] and not self._in_contact[k, foot]:
-                pin.framesForwardKinematics(self.model, self._anchor_data, q_measured)
-                placement = self._anchor_data.oMf[frame]
                 planned = (self.reference.left if foot == 0 else self.reference.right)[k - 1]
                 offset = np.zeros(4)
-                offset[:3] = placement.translation - planned[:3]
+                offset[:3] = self._measured_soles[foot] - planned[:3]
                 offset[2] = 0.0
-                rot = placement.rotation
-                actual_yaw = float(np.arctan2(rot[1, 0], rot[0, 0]))
+                actual_yaw = float(self._measured_yaws[foot])
                 offset[3] = float(np.arctan2(np.sin(actual_yaw - planned[3]),
                                              np.cos(actual_yaw - planned[3])))
                 self._swing_offset[foot] = offset
@@ -326,21 +428,19 @@ class KinematicController:
         Raises:
             ControlError: If the solution is not finite.
         """
-        q_eval = self._evaluation_configuration(k, q_measured)
-        if q_measured is not None and self._closed_loop:
-            self._latch_swing_offsets(k, q_measured)
-            pin.framesForwardKinematics(self.model, self._anchor_data, q_measured)
-            soles = [self._anchor_data.oMf[f] for f in (self.rmodel.left_sole,
-                                                         self.rmodel.right_sole)]
-            self._measured_soles = np.array([m.translation for m in soles])
-            self._measured_yaws = np.array([np.arctan2(m.rotation[1, 0], m.rotation[0, 0])
-                                            for m in soles])
-            self._measured_com = pin.centerOfMass(self.model, self._anchor_data, q_measured)
+        closed = q_measured is not None and self._closed_loop
+        if closed:
+            self._measure(q_measured)
+            self._latch_swing_offsets(k)
             self._measured_zmp = zmp_measured
-        dv = solve_dls(self.tasks(k, q_eval), self.model.nv, self.rmodel.control.weights.damping)
+        q_eval = self._evaluation_configuration(k, q_measured)
+        self._kinematics(k, q_eval, anchored=closed)
+        self._assemble(k, q_eval)
+        dv = self._solve()
         if not np.all(np.isfinite(dv)):
             raise ControlError(f"t = {self.reference.time[k]:.2f} s: inverse kinematics "
                                "produced a non-finite step")
+        q_eval[:3] += self._shift
         q_next = pin.integrate(self.model, q_eval, dv)
         # Joints integrate from the command (servo set points), the base from q_eval.
         idx = self.rmodel.q_index

@@ -2,16 +2,25 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from stairkit.control.reference import SUPPORT_DOUBLE
 
-__all__ = ["smoothstep", "bump", "swing_progress", "descent_hold"]
+__all__ = ["smoothstep", "smoothstep_array", "bump", "swing_progress", "descent_hold",
+           "DescentProfile", "descent_profile"]
 
 
 def smoothstep(s: float) -> float:
     """Quintic smoothstep ``10 s^3 - 15 s^4 + 6 s^5``, clipped to [0, 1]."""
     s = min(max(s, 0.0), 1.0)
+    return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s)
+
+
+def smoothstep_array(s: np.ndarray) -> np.ndarray:
+    """:func:`smoothstep` of every element (the same arithmetic)."""
+    s = np.minimum(np.maximum(np.asarray(s, dtype=np.float64), 0.0), 1.0)
     return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s)
 
 
@@ -65,17 +74,53 @@ def descent_hold(points: np.ndarray, progress: float, measured_xy: np.ndarray,
     Returns:
         The height, or ``-inf`` before the apex or for an in-place step.
     """
+    return descent_profile(points).hold(progress, measured_xy, offset_xy)
+
+
+@dataclass(frozen=True)
+class DescentProfile:
+    """What :func:`descent_hold` needs of a planned swing, computed once per swing.
+
+    Attributes:
+        apex: Index of the highest swing point.
+        samples: Number of swing points.
+        start: (2,) horizontal start of the swing [m].
+        span: (2,) horizontal start-to-end vector [m]; ``None`` for an in-place step.
+        length2: Its squared length [m^2].
+        last: Horizontal progress (fraction of ``span``) of the last swing point.
+        order: Horizontal progress along the descent, made non-decreasing.
+        heights: Planned heights of the descent's points [m].
+    """
+
+    apex: int
+    samples: int
+    start: np.ndarray
+    span: np.ndarray | None
+    length2: float
+    last: float
+    order: np.ndarray
+    heights: np.ndarray
+
+    def hold(self, progress: float, measured_xy: np.ndarray, offset_xy: np.ndarray) -> float:
+        """:func:`descent_hold` of this swing (the same arguments after ``points``)."""
+        if progress * (self.samples - 1) < self.apex or self.span is None:
+            return -np.inf
+        measured = float((measured_xy - (self.start + offset_xy)) @ self.span / self.length2)
+        if measured >= self.last:
+            return -np.inf
+        return float(np.interp(measured, self.order, self.heights))
+
+
+def descent_profile(points: np.ndarray) -> DescentProfile:
+    """The :class:`DescentProfile` of swing ``points`` ((K, 3), equally spaced in time)."""
+    points = np.asarray(points, dtype=np.float64)
     apex = int(np.argmax(points[:, 2]))
-    if progress * (len(points) - 1) < apex:
-        return -np.inf
-    span = points[-1, :2] - points[0, :2]
+    start = points[0, :2].copy()
+    span = points[-1, :2] - start
     length2 = float(span @ span)
     if length2 < 1e-6:
-        return -np.inf
-    fraction = (points[:, :2] - points[0, :2]) @ span / length2
-    measured = float((measured_xy - (points[0, :2] + offset_xy)) @ span / length2)
-    after = fraction[apex:]
-    if measured >= after[-1]:
-        return -np.inf
-    order = np.maximum.accumulate(after)  # horizontal progress along the descent
-    return float(np.interp(measured, order, points[apex:, 2]))
+        return DescentProfile(apex, len(points), start, None, length2, 0.0, np.zeros(1),
+                              np.zeros(1))
+    after = ((points[:, :2] - start) @ span / length2)[apex:]
+    return DescentProfile(apex, len(points), start, span, length2, float(after[-1]),
+                          np.maximum.accumulate(after), points[apex:, 2].copy())

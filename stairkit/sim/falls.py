@@ -20,6 +20,7 @@ and the cause.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import mujoco
@@ -132,6 +133,8 @@ def support_hull_distance(point: np.ndarray, soles: np.ndarray, loaded: np.ndarr
                           half: np.ndarray) -> float:
     """Distance of a point outside the convex hull of the loaded soles (0 inside) [m].
 
+    Checked every control tick: plain floats (at most 8 corners), no arrays.
+
     Args:
         point: (2,) horizontal point [m].
         soles: (2, 4) sole poses (x, y, z, yaw).
@@ -141,42 +144,42 @@ def support_hull_distance(point: np.ndarray, soles: np.ndarray, loaded: np.ndarr
     Returns:
         The distance; ``inf`` when no sole is loaded.
     """
-    corners = []
+    px, py = float(point[0]), float(point[1])
+    hx, hy = float(half[0]), float(half[1])
+    corners: list[tuple[float, float]] = []
     for foot in range(2):
         if not loaded[foot]:
             continue
-        x, y, _, yaw = soles[foot]
-        c, s = np.cos(yaw), np.sin(yaw)
+        x, y, _, yaw = (float(v) for v in soles[foot])
+        c, s = math.cos(yaw), math.sin(yaw)
         # Inside a loaded sole: inside the hull (most ticks; the hull is then not built).
-        u = c * (point[0] - x) + s * (point[1] - y)
-        v = -s * (point[0] - x) + c * (point[1] - y)
-        if abs(u) <= half[0] and abs(v) <= half[1]:
+        u = c * (px - x) + s * (py - y)
+        v = -s * (px - x) + c * (py - y)
+        if abs(u) <= hx and abs(v) <= hy:
             return 0.0
         for sx, sy in ((1, 1), (-1, 1), (-1, -1), (1, -1)):
-            dx, dy = sx * half[0], sy * half[1]
+            dx, dy = sx * hx, sy * hy
             corners.append((x + c * dx - s * dy, y + s * dx + c * dy))
     if not corners:
         return float("inf")
-    pts = np.array(corners)
-    return _hull_distance(np.asarray(point, dtype=np.float64), pts)
+    return _hull_distance_xy((px, py), corners)
 
 
-def _hull_distance(p: np.ndarray, pts: np.ndarray) -> float:
-    """Distance from ``p`` to the convex hull of ``pts`` (0 inside), monotone chain."""
-    order = np.lexsort((pts[:, 1], pts[:, 0]))
-    pts = pts[order]
+def _cross(o: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> float:
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
 
-    def cross(o: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
-        return float((a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]))
 
-    lower: list[np.ndarray] = []
-    upper: list[np.ndarray] = []
+def _hull_distance_xy(p: tuple[float, float], points: list[tuple[float, float]]) -> float:
+    """Distance from ``p`` to the convex hull of ``points`` (0 inside), monotone chain."""
+    pts = sorted(points)
+    lower: list[tuple[float, float]] = []
+    upper: list[tuple[float, float]] = []
     for q in pts:
-        while len(lower) >= 2 and cross(lower[-2], lower[-1], q) <= 0:
+        while len(lower) >= 2 and _cross(lower[-2], lower[-1], q) <= 0:
             lower.pop()
         lower.append(q)
-    for q in pts[::-1]:
-        while len(upper) >= 2 and cross(upper[-2], upper[-1], q) <= 0:
+    for q in reversed(pts):
+        while len(upper) >= 2 and _cross(upper[-2], upper[-1], q) <= 0:
             upper.pop()
         upper.append(q)
     hull = lower[:-1] + upper[:-1]
@@ -184,11 +187,12 @@ def _hull_distance(p: np.ndarray, pts: np.ndarray) -> float:
     best = float("inf")
     for i in range(len(hull)):
         a, b = hull[i], hull[(i + 1) % len(hull)]
-        if cross(a, b, p) < 0:
+        if _cross(a, b, p) < 0:
             inside = False
-        ab = b - a
-        u = float(np.clip((p - a) @ ab / max(float(ab @ ab), 1e-12), 0.0, 1.0))
-        best = min(best, float(np.linalg.norm(p - (a + u * ab))))
+        abx, aby = b[0] - a[0], b[1] - a[1]
+        u = ((p[0] - a[0]) * abx + (p[1] - a[1]) * aby) / max(abx * abx + aby * aby, 1e-12)
+        u = min(max(u, 0.0), 1.0)
+        best = min(best, math.hypot(p[0] - (a[0] + u * abx), p[1] - (a[1] + u * aby)))
     return 0.0 if inside else best
 
 

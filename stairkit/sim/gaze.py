@@ -11,14 +11,8 @@ from __future__ import annotations
 import numpy as np
 
 from stairkit.control.controller import KinematicController
-from stairkit.robot.kinematics import Task, orientation_task
 
 __all__ = ["look_at_rotation", "GazeController"]
-
-#: Position of the head-camera task in :meth:`KinematicController.tasks` (com, left sole,
-#: right sole, torso, pelvis, head, posture).
-_HEAD_TASK = 5
-
 
 def look_at_rotation(eye_world: np.ndarray, target_world: np.ndarray) -> np.ndarray:
     """Rotation whose x axis points from ``eye_world`` to ``target_world``, z up-ish, no roll."""
@@ -38,14 +32,8 @@ class GazeController(KinematicController):
 
     target: np.ndarray | None = None
 
-    def tasks(self, k: int, q: np.ndarray) -> list[Task]:
-        """The controller's tasks with the head task aimed at :attr:`target`."""
-        tasks = super().tasks(k, q)
+    def head_rotation(self, k: int, upright: np.ndarray) -> np.ndarray:
+        """The head camera's wanted orientation: looking at :attr:`target` when set."""
         if self.target is None:
-            return tasks
-        eye = self.data.oMf[self.rmodel.camera].translation
-        look = look_at_rotation(eye, self.target)
-        a = min(1.0, self.rmodel.control.weights.gain * self.dt)
-        tasks[_HEAD_TASK] = orientation_task(self.model, self.data, self.rmodel.camera, look,
-                                             self.rmodel.control.weights.head, gain=a)
-        return tasks
+            return super().head_rotation(k, upright)
+        return look_at_rotation(self.frame_position(self.rmodel.camera), self.target)

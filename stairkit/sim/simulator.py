@@ -207,19 +207,22 @@ class WalkSimulator:
         else:
             q = self.ctl.q_cmd.copy()
             v = np.zeros(model.nv)
-        pin.forwardKinematics(model, pdata, q, v)
-        pin.updateFramePlacements(model, pdata)
+        # One forward pass (positions, velocities, CoM); then the frames.
         com = pin.centerOfMass(model, pdata, q, v, False).copy()
+        pin.updateFramePlacements(model, pdata)
         com_vel = pdata.vcom[0].copy()
         soles = np.empty((2, 4))
         for foot, frame in enumerate((self.rmodel.left_sole, self.rmodel.right_sole)):
             placement = pdata.oMf[frame]
             soles[foot, :3] = placement.translation
-            soles[foot, 3] = np.arctan2(placement.rotation[1, 0], placement.rotation[0, 0])
+            rot = placement.rotation
+            soles[foot, 3] = np.arctan2(rot[1, 0], rot[0, 0])
         if forces is None:
             foot_force, zmp, other = np.zeros((2, 3)), np.full(3, np.nan), 0.0
         else:
             foot_force, zmp, other = forces.foot_force, forces.cop, forces.other_force
+        if self.ctl is not None:
+            self._update_footsteps(k, soles, self.ctl.reference)
         return SimState(
             tick=k, time=t, qpos=self.data.qpos.copy(), q=q, base_position=q[:3].copy(),
             base_rotation=pin.Quaternion(q[6], q[3], q[4], q[5]).toRotationMatrix(),
@@ -292,8 +295,6 @@ class WalkSimulator:
             self._applied.append(at)
         forces = ground_forces(self.model, self.data, self.contacts) if self.physics else None
         state = self._read(k, t, forces)
-        self._update_footsteps(k, state.soles, ref)
-        state = replace(state, footstep=self._ids.copy())
         self.state = state
         if self.physics and self.options.mpc_loop == "closed":
             clock = _time.perf_counter()
@@ -333,17 +334,22 @@ class WalkSimulator:
                                         self.rmodel.q_index)
         zmp = forces.cop if forces is not None and np.all(np.isfinite(forces.cop)) else None
         idx = self.jmap.actuator_index
-        previous = self.data.ctrl[idx].copy()
+        previous = self.data.ctrl[idx]
         clock = _time.perf_counter()
         self.ctl.step(k, q_meas, zmp)
-        target = self.ctl.joint_command()
+        target = self.ctl.q_cmd[self.rmodel.q_index]
         tock = _time.perf_counter()
         self._time["control"] += tock - clock
         substeps = self.control.substeps
+        model, data, ctrl = self.model, self.data, self.data.ctrl
+        delta = (target - previous) / substeps
+        pushes = opts.pushes
         for s in range(substeps):
-            self.data.ctrl[idx] = previous + (target - previous) * (s + 1) / substeps
-            apply_pushes(self.model, self.data, opts.pushes, self._torso_body)
-            mujoco.mj_step(self.model, self.data)
+            # Set points interpolated linearly over the substeps (the last one on target).
+            ctrl[idx] = target if s == substeps - 1 else previous + delta * (s + 1)
+            if pushes:
+                apply_pushes(model, data, pushes, self._torso_body)
+            mujoco.mj_step(model, data)
         self._time["physics"] += _time.perf_counter() - tock
         if not np.all(np.isfinite(self.data.qpos)):
             raise SimulationError(f"t = {state.time:.2f} s: the physics diverged "
