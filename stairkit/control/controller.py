@@ -27,9 +27,15 @@ from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
+from scipy.linalg.lapack import dposv as _dposv
 
 from stairkit.control.reference import SUPPORT_LEFT, SUPPORT_RIGHT, WalkReference
-from stairkit.control.swing import bump, descent_profile, smoothstep_array, swing_progress
+from stairkit.control.swing import (
+    bump_array,
+    descent_profile,
+    smoothstep_array,
+    swing_progress,
+)
 from stairkit.errors import ControlError
 from stairkit.robot.control_params import ControlParams
 from stairkit.robot.kinematics import Task, clamp_joints, yaw_rotation
@@ -150,7 +156,7 @@ class KinematicController:
         self._progress = swing_progress(reference.support)
         # Per tick: the lift-off offset's remaining fraction and the apex profile.
         self._fade = 1.0 - smoothstep_array(self._progress)
-        self._bump = bump(self._progress)
+        self._bump = bump_array(self._progress)
         self._profiles = [descent_profile(points) for points in reference.swings]
 
     def extend(self, reference: WalkReference) -> None:
@@ -391,7 +397,12 @@ class KinematicController:
         diag[vi] += self._posture_w
         gradient = self._rows.T @ self._rhs
         gradient[vi] += self._posture_rhs
-        return np.linalg.solve(hessian, gradient)
+        # Symmetric positive definite (damped): Cholesky, LAPACK called directly (the
+        # wrappers of numpy.linalg.solve cost more than the 30 x 30 solve itself).
+        _, dv, info = _dposv(hessian, gradient, lower=0, overwrite_a=1, overwrite_b=1)
+        if info != 0:
+            return np.full(self.model.nv, np.nan)
+        return dv
 
     def _latch_swing_offsets(self, k: int) -> None:
         """At lift-off, store where each lifted sole really is relative to the plan.
@@ -429,7 +440,7 @@ class KinematicController:
             ControlError: If the solution is not finite.
         """
         closed = q_measured is not None and self._closed_loop
-        if closed:
+        if q_measured is not None and closed:
             self._measure(q_measured)
             self._latch_swing_offsets(k)
             self._measured_zmp = zmp_measured
@@ -437,7 +448,7 @@ class KinematicController:
         self._kinematics(k, q_eval, anchored=closed)
         self._assemble(k, q_eval)
         dv = self._solve()
-        if not np.all(np.isfinite(dv)):
+        if not math.isfinite(float(dv @ dv)):
             raise ControlError(f"t = {self.reference.time[k]:.2f} s: inverse kinematics "
                                "produced a non-finite step")
         q_eval[:3] += self._shift

@@ -145,22 +145,9 @@ def reference_from_timeline(timeline: object, gait_time: np.ndarray, com: np.nda
     end = float(gait_time[-1])
     time = np.arange(0.0, end + 0.5 * period, period)
     time = time[time <= end + 1e-9]
-    left = np.empty((len(time), 4))
-    right = np.empty((len(time), 4))
-    support = np.empty(len(time), dtype=np.int8)
-    step = np.empty(len(time), dtype=np.int64)
-    for k, t in enumerate(time):
-        poses = timeline.foot_poses(float(t))  # type: ignore[attr-defined]
-        contact = timeline.contact(float(t))  # type: ignore[attr-defined]
-        for arr, foot in ((left, "left"), (right, "right")):
-            position, yaw = poses[foot]
-            arr[k, :3] = position
-            arr[k, 3] = yaw
-        if contact["left"] and contact["right"]:
-            support[k] = SUPPORT_DOUBLE
-        else:
-            support[k] = SUPPORT_LEFT if contact["left"] else SUPPORT_RIGHT
-        step[k] = timeline.step_at(float(t))  # type: ignore[attr-defined]
+    left, right, contact, step = timeline.sample_feet(time)  # type: ignore[attr-defined]
+    support = np.where(contact[:, 0] & contact[:, 1], SUPPORT_DOUBLE,
+                       np.where(contact[:, 0], SUPPORT_LEFT, SUPPORT_RIGHT)).astype(np.int8)
     return WalkReference(
         time=time,
         com=_resample(gait_time, com, time),

@@ -8,7 +8,7 @@ import numpy as np
 
 from stairkit.control.reference import SUPPORT_DOUBLE
 
-__all__ = ["smoothstep", "smoothstep_array", "bump", "swing_progress", "descent_hold",
+__all__ = ["smoothstep", "smoothstep_array", "bump", "bump_array", "swing_progress", "descent_hold",
            "DescentProfile", "descent_profile"]
 
 
@@ -26,6 +26,12 @@ def smoothstep_array(s: np.ndarray) -> np.ndarray:
 
 def bump(s: float) -> float:
     """Apex profile ``16 s^2 (1 - s)^2`` of the swing engine: 1 at mid-swing, 0 at the ends."""
+    return 16.0 * s * s * (1.0 - s) * (1.0 - s)
+
+
+def bump_array(s: np.ndarray) -> np.ndarray:
+    """:func:`bump` of every element (the same arithmetic)."""
+    s = np.asarray(s, dtype=np.float64)
     return 16.0 * s * s * (1.0 - s) * (1.0 - s)
 
 

@@ -174,6 +174,7 @@ class Timeline:
         self._box_from = np.array([s.box_from for s in self._segments])
         self._box_to = np.array([s.box_to for s in self._segments])
         self._durations = np.array([s.t_end - s.t_start for s in self._segments])
+        self._swing_points = [np.asarray(sw.points, dtype=np.float64) for sw in plan.swings]
 
     @classmethod
     def from_plan(cls, plan: FootstepPlan, gait: GaitParams) -> Timeline:
@@ -313,6 +314,52 @@ class Timeline:
         first = ph.step + 1
         return {feet[k]: (self.poses[k, :3].copy(), float(self.poses[k, 3]))
                 for k in (first, first + 1)}
+
+    def sample_feet(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray,
+                                                       np.ndarray]:
+        """:meth:`foot_poses`, :meth:`contact` and :meth:`step_at` at every time, at once.
+
+        The same numbers as the per-time methods (the control reference samples every
+        control tick of the walk through this).
+
+        Args:
+            times: (T,) times [s].
+
+        Returns:
+            ``(left, right, contact, step)``: (T, 4) left and right sole poses (x, y, z,
+            yaw), (T, 2) bool contact of the left and right soles, (T,) int64 step index.
+        """
+        t = np.asarray(times, dtype=np.float64)
+        n_seg = len(self._segments)
+        index = np.clip(np.searchsorted(self._starts, t + 1e-9, side="right") - 1, 0,
+                        n_seg - 1)
+        is_left = np.array([f == "left" for f in self.plan.feet()])
+        poses = self.poses
+        out = np.empty((2, len(t), 4))
+        contact = np.ones((len(t), 2), dtype=bool)
+        step = np.empty(len(t), dtype=np.int64)
+        for k, (tk, i) in enumerate(zip(t.tolist(), index.tolist(), strict=True)):
+            seg = self._segments[i]
+            step[k] = seg.step
+            if seg.kind != _SINGLE:
+                first = seg.step + 1
+                for f in (first, first + 1):
+                    out[0 if is_left[f] else 1, k] = poses[f]
+                continue
+            j = seg.step
+            span = seg.t_end - seg.t_start
+            progress = min(max((tk - seg.t_start) / span, 0.0), 1.0) if span > 0 else 1.0
+            support, swing = j + 1, j
+            out[0 if is_left[support] else 1, k] = poses[support]
+            foot = 0 if is_left[swing] else 1
+            contact[k, foot] = False
+            points = self._swing_points[j]
+            s = progress * (len(points) - 1)
+            m = min(int(s), len(points) - 2)
+            w = s - m
+            out[foot, k, :3] = (1.0 - w) * points[m] + w * points[m + 1]
+            out[foot, k, 3] = float(anglin(poses[swing, 3], poses[j + 2, 3], progress))
+        return out[0], out[1], contact, step
 
     def contact(self, t: float) -> dict[str, bool]:
         """Which feet touch the ground at ``t``."""

@@ -11,11 +11,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import mujoco
+import numba
 import numpy as np
 
 from stairkit.errors import SimulationError
 
-__all__ = ["ContactModel", "GroundForces", "ground_forces"]
+__all__ = ["ContactModel", "GroundForces", "ground_forces", "ground_forces_reference"]
 
 
 @dataclass(frozen=True)
@@ -84,10 +85,11 @@ def ground_forces(model: mujoco.MjModel, data: mujoco.MjData,
                   contacts: ContactModel) -> GroundForces:
     """Sum the contact forces between the robot and the terrain.
 
-    Vectorized over the contacts (a robot on a terrain of many boxes touches it at tens
-    of points): with elliptic cones a contact's force in its frame is its ``efc_force``
-    rows (what ``mj_contactForce`` copies); pyramidal cones go through
-    ``mj_contactForce``, one contact at a time.
+    A robot on a terrain of many boxes touches it at tens of points, every physics read:
+    with elliptic cones (the walks') the sum is one small numba kernel
+    (:func:`_sum_elliptic`) over MuJoCo's contact arrays, where a contact's force in its
+    frame is its ``efc_force`` rows (what ``mj_contactForce`` copies); other cones go
+    through :func:`ground_forces_reference`, one ``mj_contactForce`` per contact.
 
     Args:
         model: The model.
@@ -97,62 +99,110 @@ def ground_forces(model: mujoco.MjModel, data: mujoco.MjData,
     Returns:
         The ground reaction.
     """
-    feet = np.zeros((2, 3))
     n = int(data.ncon)
+    if int(model.opt.cone) != int(mujoco.mjtCone.mjCONE_ELLIPTIC):
+        return ground_forces_reference(model, data, contacts)
+    feet = np.zeros((2, 3))
+    cop = np.full(3, np.nan)
+    other = np.array([-1, -1], dtype=np.int64)
     if n == 0:
-        return GroundForces(force=feet.sum(axis=0), foot_force=feet, cop=np.full(3, np.nan),
+        return GroundForces(force=feet.sum(axis=0), foot_force=feet, cop=cop,
                             other_contact=False, other_geom=-1, other_terrain=-1,
                             other_force=0.0)
     con = data.contact
-    geoms = np.asarray(con.geom)[:n]
-    robot = contacts.robot_geom[geoms]
-    ground = np.flatnonzero(robot[:, 0] != robot[:, 1])  # robot-terrain pairs only
-    first = robot[ground, 0]
-    geom = np.where(first, geoms[ground, 0], geoms[ground, 1])
-    terrain = np.where(first, geoms[ground, 1], geoms[ground, 0])
-    # The contact frame's first row is the normal, from geom1 to geom2; the force acts on
-    # geom2 along +normal, so on the robot with ``sign``.
-    sign = np.where(first, -1.0, 1.0)
-    local = _local_forces(model, data, ground)
-    frames = np.asarray(con.frame)[ground].reshape(-1, 3, 3)
-    force = sign[:, None] * np.einsum("nji,nj->ni", frames, local)
-    foot = contacts.sole_of_geom[geom]
-    other = terrain_id = -1
-    other_force = 0.0
-    others = np.flatnonzero(foot < 0)
-    if len(others):
-        magnitude = np.linalg.norm(force[others], axis=1)
-        last = len(others) - 1 - int(np.argmax(magnitude[::-1]))  # the last largest
-        other, terrain_id = int(geom[others[last]]), int(terrain[others[last]])
-        other_force = float(magnitude[last])
-    soles = np.flatnonzero(foot >= 0)
-    for f in (0, 1):
-        feet[f] = force[soles[foot[soles] == f]].sum(axis=0)
-    normal = np.abs(force[soles, 2])
-    normal_sum = float(normal.sum())
-    if normal_sum > 1e-9:
-        cop = normal @ np.asarray(con.pos)[ground[soles]] / normal_sum
-    else:
-        cop = np.full(3, np.nan)
+    other_force = _sum_elliptic(con.geom, con.frame, con.pos, con.efc_address, con.dim,
+                                data.efc_force, contacts.robot_geom, contacts.sole_of_geom,
+                                feet, cop, other)
     return GroundForces(force=feet.sum(axis=0), foot_force=feet, cop=cop,
-                        other_contact=other >= 0, other_geom=other, other_terrain=terrain_id,
+                        other_contact=bool(other[0] >= 0), other_geom=int(other[0]),
+                        other_terrain=int(other[1]), other_force=float(other_force))
+
+
+@numba.njit(cache=True)
+def _sum_elliptic(geom: np.ndarray, frame: np.ndarray, pos: np.ndarray,
+                  efc_address: np.ndarray, dim: np.ndarray, efc_force: np.ndarray,
+                  robot: np.ndarray, sole: np.ndarray, feet: np.ndarray, cop: np.ndarray,
+                  other: np.ndarray) -> float:  # pragma: no cover - numba
+    """Kernel of :func:`ground_forces` (elliptic cones); its twin is the reference.
+
+    Writes ``feet`` (2, 3), ``cop`` (3,) (left NaN without sole force) and ``other``
+    (robot geom, terrain geom) of the largest non-sole contact; returns its force [N].
+    """
+    moment = np.zeros(3)
+    normal_sum = 0.0
+    other_force = 0.0
+    local = np.zeros(3)
+    force = np.zeros(3)
+    for i in range(geom.shape[0]):
+        g1, g2 = geom[i, 0], geom[i, 1]
+        r1, r2 = robot[g1], robot[g2]
+        if r1 == r2:  # robot-robot (excluded by contype) or terrain-terrain
+            continue
+        local[:] = 0.0
+        adr = efc_address[i]
+        if adr >= 0:
+            for j in range(min(dim[i], 3)):
+                local[j] = efc_force[adr + j]
+        sign = -1.0 if r1 else 1.0
+        rg, tg = (g1, g2) if r1 else (g2, g1)
+        # The contact frame's first row is the normal, from geom1 to geom2; the force
+        # acts on geom2 along +normal, so on the robot with ``sign``.
+        for a in range(3):
+            force[a] = sign * (frame[i, a] * local[0] + frame[i, 3 + a] * local[1]
+                               + frame[i, 6 + a] * local[2])
+        foot = sole[rg]
+        if foot < 0:
+            magnitude = np.sqrt(force[0] ** 2 + force[1] ** 2 + force[2] ** 2)
+            if magnitude >= other_force:
+                other[0], other[1], other_force = rg, tg, magnitude
+            continue
+        for a in range(3):
+            feet[foot, a] += force[a]
+        normal = abs(force[2])
+        for a in range(3):
+            moment[a] += normal * pos[i, a]
+        normal_sum += normal
+    if normal_sum > 1e-9:
+        for a in range(3):
+            cop[a] = moment[a] / normal_sum
+    return other_force
+
+
+def ground_forces_reference(model: mujoco.MjModel, data: mujoco.MjData,
+                            contacts: ContactModel) -> GroundForces:
+    """:func:`ground_forces` one contact at a time through ``mj_contactForce`` (any cone).
+
+    The readable twin of the kernel (tests compare them).
+    """
+    wrench = np.zeros(6)
+    feet = np.zeros((2, 3))
+    moment_sum = np.zeros(3)
+    normal_sum = 0.0
+    other = terrain = -1
+    other_force = 0.0
+    robot, sole = contacts.robot_geom, contacts.sole_of_geom
+    for i in range(data.ncon):
+        con = data.contact[i]
+        g1, g2 = con.geom1, con.geom2
+        r1, r2 = robot[g1], robot[g2]
+        if r1 == r2:  # robot-robot (excluded by contype) or terrain-terrain
+            continue
+        geom, sign = (g1, -1.0) if r1 else (g2, 1.0)
+        mujoco.mj_contactForce(model, data, i, wrench)
+        # The contact frame's first row is the normal, from geom1 to geom2; the force
+        # acts on geom2 along +normal, so on the robot with ``sign``.
+        force = sign * (con.frame.reshape(3, 3).T @ wrench[:3])
+        foot = sole[geom]
+        if foot < 0:
+            magnitude = float(np.linalg.norm(force))
+            if magnitude >= other_force:
+                other, terrain, other_force = int(geom), int(g2 if r1 else g1), magnitude
+            continue
+        feet[foot] += force
+        normal = abs(force[2])
+        moment_sum += normal * con.pos
+        normal_sum += normal
+    cop = moment_sum / normal_sum if normal_sum > 1e-9 else np.full(3, np.nan)
+    return GroundForces(force=feet.sum(axis=0), foot_force=feet, cop=cop,
+                        other_contact=other >= 0, other_geom=other, other_terrain=terrain,
                         other_force=other_force)
-
-
-def _local_forces(model: mujoco.MjModel, data: mujoco.MjData, which: np.ndarray) -> np.ndarray:
-    """(len(which), 3) forces of contacts ``which`` in their contact frames [N]."""
-    out = np.zeros((len(which), 3))
-    if int(model.opt.cone) != int(mujoco.mjtCone.mjCONE_ELLIPTIC):
-        wrench = np.zeros(6)
-        for row, i in enumerate(which):
-            mujoco.mj_contactForce(model, data, int(i), wrench)
-            out[row] = wrench[:3]
-        return out
-    con = data.contact
-    address = np.asarray(con.efc_address)[which]
-    dim = np.asarray(con.dim)[which]
-    efc = data.efc_force
-    for j in range(3):
-        use = (address >= 0) & (dim > j)
-        out[use, j] = efc[address[use] + j]
-    return out

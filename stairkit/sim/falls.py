@@ -106,16 +106,16 @@ def check_fall(check: FallCheck, params: FallParams) -> None:
             with its landing error; its ``cause`` attribute is one of :data:`FALL_CAUSES`.
     """
     t = check.time
-    where = "" if check.last_landing is None else f" after {check.last_landing.describe()}"
 
     def fall(cause: str, what: str) -> Fall:
+        where = "" if check.last_landing is None else f" after {check.last_landing.describe()}"
         return Fall(f"robot fell at t = {t:.2f} s ({cause}): {what}{where}", cause, t)
 
     drop = float(check.com_ref[2] - check.com[2])
     if drop > params.base_drop:
         raise fall("drop", f"CoM {drop:.2f} m below its reference (limit "
                    f"{params.base_drop:.2f} m)")
-    tilt = float(np.arccos(np.clip(check.torso_z_axis[2], -1.0, 1.0)))
+    tilt = math.acos(min(max(float(check.torso_z_axis[2]), -1.0), 1.0))
     if tilt > params.max_tilt:
         raise fall("tilt", f"torso tilted {tilt:.2f} rad from the vertical (limit "
                    f"{params.max_tilt:.2f} rad)")

@@ -30,6 +30,7 @@ an off-line walk, the executed footsteps' for an on-line one).
 
 from __future__ import annotations
 
+import math
 import time as _time
 from collections.abc import Callable
 from dataclasses import replace
@@ -202,11 +203,24 @@ class WalkSimulator:
     def _read(self, k: int, t: float, forces: GroundForces | None = None) -> SimState:
         model, pdata = self.rmodel.model, self._pdata
         if self.physics or self.ctl is None:
-            q = self.jmap.from_mujoco(self.data.qpos, model.nq)
-            v = self.jmap.velocity_from_mujoco(self.data.qvel, q, model.nv)
+            # JointMap.from_mujoco and velocity_from_mujoco, with one rotation matrix.
+            jm, qpos, qvel = self.jmap, self.data.qpos, self.data.qvel
+            a, b = jm.free_qpos, jm.free_qvel
+            q = np.zeros(model.nq)
+            q[:3] = qpos[a:a + 3]
+            w, x, y, z = qpos[a + 3:a + 7]
+            norm = math.sqrt(w * w + x * x + y * y + z * z)
+            q[3:7] = (x / norm, y / norm, z / norm, w / norm)
+            q[jm.pin_q_index] = qpos[jm.qpos_index]
+            rotation = pin.Quaternion(q[6], q[3], q[4], q[5]).toRotationMatrix()
+            v = np.zeros(model.nv)
+            v[:3] = rotation.T @ qvel[b:b + 3]
+            v[3:6] = qvel[b + 3:b + 6]
+            v[jm.pin_v_index] = qvel[jm.qvel_index]
         else:
             q = self.ctl.q_cmd.copy()
             v = np.zeros(model.nv)
+            rotation = pin.Quaternion(q[6], q[3], q[4], q[5]).toRotationMatrix()
         # One forward pass (positions, velocities, CoM); then the frames.
         com = pin.centerOfMass(model, pdata, q, v, False).copy()
         pin.updateFramePlacements(model, pdata)
@@ -225,7 +239,7 @@ class WalkSimulator:
             self._update_footsteps(k, soles, self.ctl.reference)
         return SimState(
             tick=k, time=t, qpos=self.data.qpos.copy(), q=q, base_position=q[:3].copy(),
-            base_rotation=pin.Quaternion(q[6], q[3], q[4], q[5]).toRotationMatrix(),
+            base_rotation=rotation,
             com=com, com_vel=com_vel, zmp=zmp, soles=soles, foot_force=foot_force.copy(),
             loaded=foot_force[:, 2] > _LOADED * self._weight, footstep=self._ids.copy(),
             other_force=float(other))
@@ -351,7 +365,7 @@ class WalkSimulator:
                 apply_pushes(model, data, pushes, self._torso_body)
             mujoco.mj_step(model, data)
         self._time["physics"] += _time.perf_counter() - tock
-        if not np.all(np.isfinite(self.data.qpos)):
+        if not math.isfinite(float(self.data.qpos @ self.data.qpos)):
             raise SimulationError(f"t = {state.time:.2f} s: the physics diverged "
                                   "(non-finite state)")
 

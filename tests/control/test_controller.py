@@ -96,3 +96,29 @@ def test_reference_from_gait_follows_plan(rmodel):
     assert ref.support[k] == 1  # left support
     assert ref.right[k, 2] > 0.02
     assert len(ref.swings) == plan.n_steps
+
+
+def test_timeline_sample_feet_matches_the_per_time_methods(rmodel):
+    plan = straight_plan(3)
+    timeline = generate_gait(plan, rmodel.robot).timeline
+    times = np.arange(0.0, timeline.duration, 0.01)
+    left, right, contact, step = timeline.sample_feet(times)
+    for k, t in enumerate(times):
+        poses = timeline.foot_poses(float(t))
+        for arr, foot in ((left, "left"), (right, "right")):
+            np.testing.assert_array_equal(arr[k, :3], poses[foot][0])
+            assert arr[k, 3] == poses[foot][1]
+        touching = timeline.contact(float(t))
+        assert (contact[k, 0], contact[k, 1]) == (touching["left"], touching["right"])
+        assert step[k] == timeline.step_at(float(t))
+    assert not contact.all()  # single supports were sampled
+
+
+def test_tasks_view_matches_the_solved_rows(rmodel):
+    """The inspection view of the tasks gives the step the controller takes."""
+    from stairkit.robot.kinematics import solve_dls
+
+    ref, q0 = weight_shift(rmodel)
+    ctl = KinematicController(rmodel, ref, q0, ControllerOptions(feedback=False))
+    dv = solve_dls(ctl.tasks(5, q0), rmodel.model.nv, rmodel.control.weights.damping)
+    np.testing.assert_allclose(dv, ctl._solve(), atol=1e-10)

@@ -6,7 +6,15 @@ import numpy as np
 import pytest
 
 from stairkit.control.reference import SUPPORT_DOUBLE, SUPPORT_LEFT, SUPPORT_RIGHT
-from stairkit.control.swing import bump, descent_hold, smoothstep, swing_progress
+from stairkit.control.swing import (
+    bump,
+    bump_array,
+    descent_hold,
+    descent_profile,
+    smoothstep,
+    smoothstep_array,
+    swing_progress,
+)
 from stairkit.planner.kernels.swing import swing_points
 
 
@@ -42,3 +50,17 @@ def test_descent_hold_keeps_a_lagging_foot_up_over_a_step_down():
     assert descent_hold(points, 0.95, b[:2] + [0.01, 0.0], np.zeros(2)) == -np.inf
     # In-place steps have nothing to hold.
     assert descent_hold(np.tile(points[:1], (5, 1)), 0.9, points[0, :2], np.zeros(2)) == -np.inf
+
+
+def test_array_profiles_match_the_scalar_ones():
+    s = np.linspace(-0.2, 1.2, 57)
+    np.testing.assert_array_equal(smoothstep_array(s), [smoothstep(float(x)) for x in s])
+    np.testing.assert_array_equal(bump_array(s), [bump(float(x)) for x in s])
+
+
+def test_descent_profile_of_an_in_place_step_never_holds():
+    points = np.tile([[0.1, 0.2, 0.0]], (9, 1))
+    points[:, 2] = np.sin(np.linspace(0.0, np.pi, 9)) * 0.05
+    profile = descent_profile(points)
+    assert profile.span is None
+    assert profile.hold(0.9, np.array([0.1, 0.2]), np.zeros(2)) == -np.inf

@@ -13,7 +13,7 @@ from stairkit.robot import load_robot
 from stairkit.robot.control_params import FallParams
 from stairkit.robot.model import load_robot_model, sole_geom_name
 from stairkit.sim import Push, SimOptions, WalkFall, WalkSimulator, simulate_walk
-from stairkit.sim.contacts import ContactModel, ground_forces
+from stairkit.sim.contacts import ContactModel, ground_forces, ground_forces_reference
 from stairkit.sim.falls import FallCheck, LastLanding, check_fall, support_hull_distance
 from tests.fixtures.walks import profile_scene, straight_plan
 
@@ -51,6 +51,12 @@ def test_standing_ground_reaction_carries_the_weight(rmodel, flat_walk):
     assert not forces.other_contact
     # The centre of pressure lies between the feet, on the ground.
     assert abs(forces.cop[1]) < 0.03 and abs(forces.cop[2]) < 1e-3
+    # The kernel sums what mj_contactForce gives, contact by contact.
+    twin = ground_forces_reference(model, data, contacts)
+    assert data.ncon >= 8
+    np.testing.assert_allclose(forces.foot_force, twin.foot_force, rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(forces.cop, twin.cop, rtol=1e-12, atol=1e-12)
+    assert (forces.other_geom, forces.other_force) == (twin.other_geom, twin.other_force)
 
 
 def test_fall_checks_name_time_cause_and_footstep():
