@@ -12,19 +12,19 @@ two trees run at the same time. Rows:
 
 - ``python -c pass`` and ``stairkit --help``: wall and CPU seconds (median of 5).
 - per command (``new``, ``build``, ``plan``, ``check``, ``gait``, ``simulate``, ``replay
-  --video``, ``test``) on the small world ``tests/data/flat_small.yaml``: seconds to its
-  first output line (stdout or stderr), warm cache (median of 3; the command is stopped
-  there with SIGTERM, which it handles). The output is a pipe, where the commands print
-  no stage lines (only notes and the summary, as into a log), so this is the time to the
-  first note or to the end, wall clock: an upper bound of the first stage line a terminal
-  shows.
+  --video``, ``test``, ``campaign run``, ``campaign report``, ``simulate --online``) on the
+  small world ``tests/data/flat_small.yaml``: wall seconds to its first output line, run
+  under a pseudo-terminal (stdout and stderr both a terminal, as a user sees it: stage
+  lines are printed there), warm cache (median of 3; the command is then stopped with
+  SIGTERM, which it handles). Goal of issue 13: under 2 s for every command.
 - ``--readme``: ``stairkit simulate worlds/maze.yaml`` on an empty ``NUMBA_CACHE_DIR``, then
   again on the filled one: wall and CPU seconds (``getrusage`` of the child), and the CPU
   seconds numba spent compiling, summed over its top-level compile events (``numba:compile``
   listener in the child), with the kernels that cost most; then the frame rate of
   ``stairkit replay --video`` (640x360, 4 s) on the walk it wrote.
 
-Prints a table and writes ``benchmarks/results/bench_startup.json``.
+Prints a table and writes ``benchmarks/results/bench_startup.json`` (rows not measured in
+this run keep their values there).
 """
 
 from __future__ import annotations
@@ -33,6 +33,7 @@ import argparse
 import json
 import os
 import resource
+import select
 import signal
 import statistics
 import subprocess
@@ -95,22 +96,57 @@ def _run(argv: list[str], tree: Path) -> tuple[float, float, int]:
 
 
 def _first_line(argv: list[str], tree: Path) -> float:
-    """Seconds to the first output line; then the command is stopped (SIGTERM)."""
+    """Wall seconds to the first output line under a pseudo-terminal; then SIGTERM."""
+    master, slave = os.openpty()
     start = time.perf_counter()
-    proc = subprocess.Popen(argv, cwd=tree, env=_env(tree), stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT)
-    assert proc.stdout is not None
-    proc.stdout.readline()
-    first = time.perf_counter() - start
+    proc = subprocess.Popen(argv, cwd=tree, env=_env(tree), stdin=subprocess.DEVNULL,
+                            stdout=slave, stderr=slave, start_new_session=True)
+    os.close(slave)
+    seen = b""
+    first = float("nan")
+    while True:
+        ready, _, _ = select.select([master], [], [], 120.0)
+        try:
+            chunk = os.read(master, 4096) if ready else b""
+        except OSError:  # EIO: the child closed the terminal
+            chunk = b""
+        if not chunk:
+            break
+        seen += chunk
+        if b"\n" in seen.lstrip(b"\r\n"):
+            first = time.perf_counter() - start
+            break
     if proc.poll() is None:
         proc.send_signal(signal.SIGTERM)
-    proc.stdout.read()
+    while True:  # drain, so that the child never blocks on a full terminal
+        try:
+            if not os.read(master, 65536):
+                break
+        except OSError:
+            break
     proc.wait()
-    return first
+    os.close(master)
+    return first if first == first else time.perf_counter() - start
+
+
+#: A campaign of two planner runs on the small world (campaign run / report rows).
+_CAMPAIGN = """campaign: 1
+name: startup
+worlds: [{world}]
+criteria: [steps]
+planners: [rrtstar]
+budgets: [{{iterations: 300}}]
+runs: 2
+workers: 1
+"""
 
 
 def _commands(py: str, tmp: Path) -> dict[str, list[str]]:
     sk = [py, "-m", "stairkit"]
+    campaign = tmp / "c.yaml"
+    if not campaign.is_file():
+        tmp.mkdir(parents=True, exist_ok=True)
+        campaign.write_text(_CAMPAIGN.format(world=ROOT / WORLD), encoding="utf-8")
     return {
         "new": [*sk, "new", str(tmp / "n.yaml"), "--template", "stairs", "--force"],
         "build": [*sk, "build", WORLD, "-o", str(tmp / "b")],
@@ -121,6 +157,10 @@ def _commands(py: str, tmp: Path) -> dict[str, list[str]]:
         "replay --video": [*sk, "replay", str(tmp / "s" / "replay.npz"), "--video",
                            str(tmp / "v.mp4"), "--seconds", "1"],
         "test": [*sk, "test", WORLD, "--no-simulate", "-o", str(tmp / "t")],
+        "campaign run": [*sk, "campaign", "run", str(campaign), "-o", str(tmp / "c")],
+        "campaign report": [*sk, "campaign", "report", str(tmp / "c")],
+        "simulate --online": [*sk, "simulate", WORLD, "--online", "--iterations", "300",
+                              "-o", str(tmp / "o")],
     }
 
 
@@ -170,6 +210,8 @@ def main() -> None:
     parser.add_argument("--baseline", type=Path, default=None, help="checkout to compare")
     parser.add_argument("--readme", action="store_true",
                         help="the README command on a cold and a warm cache (minutes)")
+    parser.add_argument("--commands", nargs="+", default=None, metavar="NAME",
+                        help="first-line rows of these commands only (default: all)")
     args = parser.parse_args()
     trees = {"this tree": ROOT}
     if args.baseline is not None:
@@ -188,10 +230,12 @@ def main() -> None:
                 rows[name][f"{label}: wall / CPU [s]"] = [
                     round(statistics.median(r[0] for r in runs[name]), 3),
                     round(statistics.median(r[1] for r in runs[name]), 3)]
+        chosen = [c for c in _commands(py, tmp) if args.commands is None or c in args.commands
+                  or c.split()[0] in args.commands]
         for name, tree in trees.items():  # whole runs: fill the caches, write the inputs
             for argv in _commands(py, tmp / name).values():
                 _run(argv, tree)
-        for command in _commands(py, tmp):
+        for command in chosen:
             firsts: dict[str, list[float]] = {name: [] for name in trees}
             for _ in range(3):
                 for name, tree in trees.items():
@@ -217,8 +261,11 @@ def main() -> None:
             print(f"README command, {name}, {run}: {json.dumps(values)}")
     results = ROOT / "benchmarks" / "results"
     results.mkdir(parents=True, exist_ok=True)
-    (results / "bench_startup.json").write_text(json.dumps(rows, indent=1) + "\n",
-                                                encoding="utf-8")
+    path = results / "bench_startup.json"
+    # Rows not measured this time (--readme, other --commands) keep their last values.
+    kept = json.loads(path.read_text(encoding="utf-8")) if path.is_file() else {}
+    merged = {name: {**dict(kept.get(name, {})), **values} for name, values in rows.items()}
+    path.write_text(json.dumps(merged, indent=1) + "\n", encoding="utf-8")
 
 
 if __name__ == "__main__":

@@ -119,6 +119,15 @@ class Reporter:
         if not self.silent:
             self._write(f"{self.label}: {text}")
 
+    def echo(self, text: str) -> None:
+        """Print ``text`` on standard output, erasing a drawn bar first (it is redrawn)."""
+        with self._lock:
+            if self._drawn and self.stream is not None:
+                self.stream.write("\r\033[K")
+                self.stream.flush()
+                self._drawn = False
+            print(text, flush=True)
+
     def detail(self, text: str) -> None:
         """A line shown with ``--verbose`` only."""
         if self.level == "verbose":

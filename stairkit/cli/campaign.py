@@ -58,22 +58,35 @@ def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
 
 def run(args: argparse.Namespace) -> int:
     """Run or report a campaign; return the exit code."""
-    from stairkit.campaign import load_campaign, run_campaign, write_report
     from stairkit.errors import InputError
+    from stairkit.progress import current
 
+    reporter = current()
     if args.action == "report":
-        for path in write_report(Path(args.folder)):
+        with reporter.stage("report", what=f"{args.folder}/"):  # the line before the imports
+            from stairkit.campaign import write_report
+
+            paths = write_report(Path(args.folder))
+        for path in paths:
             print(path)
         return 0
     if args.workers is not None and args.workers < 1:
         raise InputError(f"--workers: expected a positive integer, got {args.workers}")
+    # The stage line before the imports and Ray's start; the campaign's own progress bar
+    # (stairkit.campaign.progress) follows once its workers run.
+    reporter.begin("start", what=f"({args.campaign}, Ray)")
+    from stairkit.campaign import load_campaign, run_campaign, write_report
+
     campaign = load_campaign(args.campaign)
+    reporter.end()
     summary = run_campaign(campaign, Path(args.out), address=args.address,
                            workers=args.workers)
     print(f"stairkit campaign: {summary.finished} runs done, {summary.skipped} skipped "
           f"(already in {args.out}/runs.jsonl), {summary.total} in the campaign; "
           f"{summary.workers} workers, {summary.wall_s:.1f} s", file=sys.stderr)
     if args.report:
-        for path in write_report(Path(args.out)):
+        with reporter.stage("report", what=f"{args.out}/"):
+            paths = write_report(Path(args.out))
+        for path in paths:
             print(path)
     return 0

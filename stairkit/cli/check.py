@@ -40,12 +40,13 @@ def run(args: argparse.Namespace) -> int:
     from stairkit.cli.common import existing_file
     from stairkit.cli.pipeline import prepare_world
     from stairkit.errors import PlanInvalidError
-    from stairkit.planner import check_plan, load_plan
-    from stairkit.planner.api import world_params
     from stairkit.progress import current
 
     plan_path = existing_file(args.footsteps, "footstep plan")
-    prepared = prepare_world(args.world)
+    prepared = prepare_world(args.world)  # prints the first stage line before heavy imports
+    from stairkit.planner import check_plan, load_plan
+    from stairkit.planner.api import world_params
+
     plan = load_plan(plan_path)
     world, robot = prepared.world, prepared.robot
     if plan.world_sha256 and plan.world_sha256 != world.sha256:

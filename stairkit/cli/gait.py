@@ -54,15 +54,16 @@ def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
 
 def run(args: argparse.Namespace) -> int:
     """Plan (unless ``--footsteps``), run IS-MPC and write the files; return the exit code."""
-    import numpy as np
-
     from stairkit.cli.pipeline import plan_prepared, prepare_world
     from stairkit.errors import PlanNotFoundError
-    from stairkit.planner.footsteps import load_plan
     from stairkit.progress import compiling, current
 
     reporter = current()
-    prepared = prepare_world(args.world)
+    prepared = prepare_world(args.world)  # prints the first stage line before heavy imports
+    import numpy as np
+
+    from stairkit.planner.footsteps import load_plan
+
     world, robot = prepared.world, prepared.robot
     if args.footsteps is not None:
         plan = load_plan(existing_file(args.footsteps, "footsteps file"))

@@ -31,11 +31,12 @@ def __getattr__(name: str) -> Any:
 
 def prepare_world(path: str | Path) -> Prepared:
     """:func:`stairkit.maps.prepared.prepare_world` (a file or a bundled world's name)."""
-    from stairkit.maps.prepared import prepare_world as prepare
     from stairkit.progress import current
 
     reporter = current()
-    with reporter.stage("build", what=str(path)):
+    with reporter.stage("build", what=str(path)):  # the stage line first, then the imports
+        from stairkit.maps.prepared import prepare_world as prepare
+
         prepared = prepare(path)
         emap = prepared.emap
         reporter.detail(f"{prepared.world.name}: {emap.heights.shape[1]} x "

@@ -67,8 +67,6 @@ def run(args: argparse.Namespace) -> int:
     """Plan the world named by ``args.world``; return the exit code."""
     from stairkit.cli.pipeline import plan_prepared, prepare_world
     from stairkit.errors import PlanNotFoundError
-    from stairkit.export.atomic import AtomicOutput
-    from stairkit.export.plan_files import write_footsteps_json, write_plan_png, write_tree_ply
     from stairkit.progress import current
 
     check_plan_arguments(args)
@@ -81,6 +79,9 @@ def run(args: argparse.Namespace) -> int:
     folder = output_dir(args, world.name)
     start = [(foot, *getattr(world.start, foot)) for foot in ("left", "right")]
     current().begin("writing", what=f"{folder}/")
+    from stairkit.export.atomic import AtomicOutput
+    from stairkit.export.plan_files import write_footsteps_json, write_plan_png, write_tree_ply
+
     with AtomicOutput(folder) as out:
         if outcome.plan is not None:
             write_footsteps_json(out.path("footsteps.json"), outcome.plan)

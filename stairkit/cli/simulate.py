@@ -100,27 +100,22 @@ def _load_plan(args: argparse.Namespace, prepared: Any) -> Any:
 
 def run(args: argparse.Namespace) -> int:
     """Run the walk and write its files; return the exit code."""
-    import numpy as np
-
     from stairkit.cli.pipeline import prepare_world, walk_stages
     from stairkit.errors import InputError, SimulationError
-    from stairkit.export.atomic import AtomicOutput
-    from stairkit.export.plan_files import write_footsteps_json
-    from stairkit.export.plot_gait import draw_gait
-    from stairkit.export.plot_plan import draw_world_plan
-    from stairkit.export.replay_files import write_replay_npz, write_trajectory_ply
     from stairkit.progress import current
-    from stairkit.sim import SimOptions, run_walk
 
     if args.base_noise < 0:
         raise InputError(f"--base-noise: expected a non-negative number, got {args.base_noise}")
     timings: dict[str, float] = {}
     clock = time.perf_counter()
-    prepared = prepare_world(args.world)
+    prepared = prepare_world(args.world)  # prints the first stage line before heavy imports
     if args.online:
         from stairkit.cli.online import run_online
 
         return run_online(args, prepared)
+    import numpy as np
+
+    from stairkit.sim import SimOptions, run_walk
     args.mode = args.mode or "physics"
     world, robot = prepared.world, prepared.robot
     timings["build"] = time.perf_counter() - clock
@@ -140,6 +135,12 @@ def run(args: argparse.Namespace) -> int:
     metrics = _metrics(result, plan, timings, outcome.reached_goal, len(world.events))
     folder = output_dir(args, world.name)
     current().begin("writing", what=f"{folder}/")
+    from stairkit.export.atomic import AtomicOutput
+    from stairkit.export.plan_files import write_footsteps_json
+    from stairkit.export.plot_gait import draw_gait
+    from stairkit.export.plot_plan import draw_world_plan
+    from stairkit.export.replay_files import write_replay_npz, write_trajectory_ply
+
     with AtomicOutput(folder) as out:
         write_replay_npz(out.path("replay.npz"), outcome.walk.mjcf, result, metrics)
         write_trajectory_ply(out.path("trajectory.ply"), result)

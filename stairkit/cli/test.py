@@ -76,32 +76,51 @@ def _default_worlds() -> list[Path]:
 def run(args: argparse.Namespace) -> int:
     """Run ``stairkit test``; return 0 (all hold) or 3 (an expectation failed)."""
     from stairkit.progress import current
+
+    if args.jobs < 1:
+        raise InputError(f"-j: expected a positive number of jobs, got {args.jobs}")
+    paths = list(args.worlds) or _default_worlds()
+    reporter = current()
+    # The stage line first, then the imports; the bar counts the worlds checked.
+    reporter.begin("check", what=f"({len(paths)} world{'s' * (len(paths) != 1)})")
     from stairkit.testing.parallel import check_worlds
     from stairkit.testing.records import RunOptions
     from stairkit.testing.report import console_lines
     from stairkit.testing.scenario import validate_worlds
 
-    if args.jobs < 1:
-        raise InputError(f"-j: expected a positive number of jobs, got {args.jobs}")
-    paths = list(args.worlds) or _default_worlds()
     validate_worlds(paths, update_golden=args.update_golden)
     options = RunOptions(simulate=not args.no_simulate, update_golden=args.update_golden,
                          artifacts=args.output, pictures=args.html is not None)
+    checked: list[Any] = []
+    advance = reporter.bar()
+    advance(0, len(paths))
 
     def show(report: Any) -> None:
-        print("\n".join(console_lines(report, args.verbose)), flush=True)
+        checked.append(report)
+        reporter.echo("\n".join(console_lines(report, args.verbose)))
+        advance(len(checked), len(paths))
 
     reports = check_worlds(paths, options, jobs=args.jobs, on_report=show)
+    reporter.end()
     failed = [r.world for r in reports if not r.passed]
     checks = sum(len(r.checks) for r in reports)
     print(f"{len(reports) - len(failed)} of {len(reports)} worlds passed ({checks} checks"
           f"{'; failed: ' + ', '.join(failed) if failed else ''})")
     current().record(passed=len(reports) - len(failed), failed=len(failed), checks=checks)
-    _write_reports(args, reports)
+    if _asks_reports(args):
+        with reporter.stage("writing"):
+            page = _write_reports(args, reports)
+        if page is not None:
+            print(f"report page: {page}")
     return 3 if failed else 0
 
 
-def _write_reports(args: argparse.Namespace, reports: list[Any]) -> None:
+def _asks_reports(args: argparse.Namespace) -> bool:
+    return any(getattr(args, name) is not None for name in ("report", "junit", "html"))
+
+
+def _write_reports(args: argparse.Namespace, reports: list[Any]) -> Path | None:
+    """Write the reports asked for; return the HTML page's path (None without --html)."""
     from stairkit.testing.html import write_html
     from stairkit.testing.junit import write_junit
     from stairkit.testing.report import write_report
@@ -110,5 +129,4 @@ def _write_reports(args: argparse.Namespace, reports: list[Any]) -> None:
         write_report(args.report, reports)
     if args.junit is not None:
         write_junit(args.junit, reports)
-    if args.html is not None:
-        print(f"report page: {write_html(args.html, reports)}")
+    return write_html(args.html, reports) if args.html is not None else None
