@@ -11,13 +11,9 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-from stairkit.campaign.paper import paper_rows  # noqa: E402
-from stairkit.campaign.stats import Row  # noqa: E402
+from stairkit.campaign.paper import paper_rows
+from stairkit.campaign.stats import Row
+from stairkit.export.figure import new_figure, save_figure
 
 __all__ = ["write_plots"]
 
@@ -36,7 +32,8 @@ def _series(rows: Sequence[Row]) -> dict[tuple[str, str, str], list[Row]]:
 def _figure(rows: Sequence[Row], criterion: str, quantity: str, path: Path) -> None:
     worlds = sorted({r.key[0] for r in rows},
                     key=lambda w: (_WORLD_ORDER.index(w) if w in _WORLD_ORDER else 9, w))
-    fig, axes = plt.subplots(1, len(worlds), figsize=(3.6 * len(worlds), 3.4), squeeze=False)
+    fig = new_figure(figsize=(3.6 * len(worlds), 3.4))
+    axes = fig.subplots(1, len(worlds), squeeze=False)
     for ax, world in zip(axes[0], worlds, strict=True):
         mine = [r for r in rows if r.key[0] == world]
         for (planner, preset, kind), series in sorted(_series(mine).items()):
@@ -87,8 +84,7 @@ def _figure(rows: Sequence[Row], criterion: str, quantity: str, path: Path) -> N
     fig.suptitle(f"{'Success rate' if quantity == 'success' else 'Mean cost'} against budget, "
                  f"criterion {criterion} (95% intervals)")
     fig.tight_layout(rect=(0, 0.1, 1, 1))
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path, "campaign plot", dpi=110)
 
 
 def write_plots(rows: Sequence[Row], path_of: Callable[[str], Path]) -> list[str]:

@@ -79,7 +79,7 @@ def run(args: argparse.Namespace) -> int:
                             planner=args.planner, preset=args.preset)
     summary = f"{world.name}: {args.planner}: {outcome.summary()}"
     folder = output_dir(args, world.name)
-    start = [(foot, *getattr(world.start, foot)) for foot in ("left", "right")]
+    start = world.start.soles()
     current().begin("writing", what=f"{folder}/")
     with AtomicOutput(folder) as out:
         if outcome.plan is not None:

@@ -22,11 +22,10 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from matplotlib.backends.backend_agg import FigureCanvasAgg
-from matplotlib.figure import Figure
 from matplotlib.patches import Circle, Polygon
 
 from stairkit.errors import DataFileError
+from stairkit.export.figure import new_figure, save_figure
 from stairkit.maps.npzfile import ArraySpec, read_arrays
 
 __all__ = ["MapOverlay", "MapSequence", "draw_map_panel", "draw_online_summary",
@@ -202,9 +201,9 @@ class MapOverlay:
         i = self.sequence.at(t)
         if i not in self._cache:
             dpi = 100
-            fig = Figure(figsize=(self.width / dpi, self.height / dpi), dpi=dpi,
-                         layout="constrained")
-            canvas = FigureCanvasAgg(fig)
+            fig = new_figure(figsize=(self.width / dpi, self.height / dpi), dpi=dpi,
+                             layout="constrained")
+            canvas: Any = fig.canvas  # the Agg canvas of new_figure
             draw_map_panel(fig.add_subplot(), self.sequence, float(self.sequence.time[i]),
                            self._vmax)
             canvas.draw()
@@ -234,8 +233,7 @@ def draw_online_summary(path: str | Path, walk: Any, truth: np.ndarray, world: A
         world: The world (name, goal).
         foot_size: Sole (length, width) [m].
     """
-    fig = Figure(figsize=(15, 4.8), dpi=100, layout="constrained")
-    FigureCanvasAgg(fig)
+    fig = new_figure(figsize=(15, 4.8), dpi=100, layout="constrained")
     axes = fig.subplots(1, 3, width_ratios=(1, 1, 1.2))
     final = walk.final_map
     ny, nx = final.heights.shape
@@ -281,4 +279,4 @@ def draw_online_summary(path: str | Path, walk: Any, truth: np.ndarray, world: A
     ax.set_xlabel("simulated time of the invocation [s]")
     ax.set_ylabel("replan wall time [s]")
     ax.legend(fontsize=7, loc="upper right")
-    fig.savefig(path)
+    save_figure(fig, path, "on-line summary")

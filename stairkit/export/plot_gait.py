@@ -11,16 +11,12 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-import matplotlib
+import numpy as np
+from matplotlib.patches import Polygon
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.patches import Polygon  # noqa: E402
-
-from stairkit.errors import ExportError  # noqa: E402
-from stairkit.gait.balance import sole_corners  # noqa: E402
-from stairkit.gait.gait import Gait  # noqa: E402
+from stairkit.export.figure import new_figure, save_figure
+from stairkit.gait.balance import sole_corners
+from stairkit.gait.gait import Gait
 
 __all__ = ["LEGEND", "box_axis_extent", "draw_gait"]
 
@@ -60,7 +56,7 @@ def draw_gait(path: Path | str, gait: Gait, foot_size: tuple[float, float], titl
     Raises:
         ExportError: If the file cannot be written.
     """
-    fig = plt.figure(figsize=(13, 7.5), constrained_layout=True)
+    fig = new_figure(figsize=(13, 7.5), layout="constrained")
     grid = fig.add_gridspec(3, 2, width_ratios=[1.5, 1.0])
     extent = box_axis_extent(gait.box_yaw, gait.box_size)
     t = gait.time
@@ -104,12 +100,7 @@ def draw_gait(path: Path | str, gait: Gait, foot_size: tuple[float, float], titl
     solve_ms = 1e3 * np.median(gait.qp_solve_s)
     fig.suptitle(f"{title}  IS-MPC ({gait.method}): {t[-1]:.1f} s, median tick {solve_ms:.3f} ms,"
                  f" v_max {gait.v_max:.2f} m/s".strip())
-    try:
-        fig.savefig(path, dpi=110, format="png")
-    except OSError as exc:
-        raise ExportError(f"{path}: cannot write gait picture: {exc.strerror}") from exc
-    finally:
-        plt.close(fig)
+    save_figure(fig, path, "gait picture", dpi=110, format="png")
 
 
 def _terrain_under(ax: Any, emap: Any, gait: Gait) -> None:

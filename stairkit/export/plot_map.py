@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
+from stairkit.export.figure import new_figure, save_figure
 from stairkit.scene.colors import HeightColors
 
 __all__ = ["LEGEND", "MAX_NAMED_PATCHES", "MAX_PLOT_CELLS", "downsample_for_plot",
@@ -94,8 +95,6 @@ def plot_elevation_png(
     Returns:
         The legend and colour-bar labels drawn (values of :data:`LEGEND`).
     """
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
     from matplotlib.patches import Circle
 
     ny, nx = heights.shape
@@ -103,9 +102,8 @@ def plot_elevation_png(
     panels = 2 if clearance is not None else 1
     aspect = min(max(ny / max(nx, 1), 0.4), 2.5)
     panel_w = 4.6 / max(aspect, 1.0) ** 0.5 + 1.3
-    fig = Figure(figsize=(panel_w * panels, 4.6 * min(aspect, 1.0) ** 0.3 + 0.6), dpi=130,
-                 layout="constrained")
-    FigureCanvasAgg(fig)
+    fig = new_figure(figsize=(panel_w * panels, 4.6 * min(aspect, 1.0) ** 0.3 + 0.6), dpi=130,
+                     layout="constrained")
     axes = fig.subplots(1, panels, squeeze=False)[0]
     colours = levels if levels is not None else HeightColors.from_heights(heights)
     cmap, norm, ticks = colours.matplotlib_scale()
@@ -149,7 +147,7 @@ def plot_elevation_png(
     fig.legend(handles=handles, loc="outside lower center", ncol=len(handles), fontsize=7,
                frameon=False)
     drawn += [str(h.get_label()) for h in handles]
-    fig.savefig(str(path), format="png")
+    save_figure(fig, path, "elevation picture", format="png")
     return drawn
 
 

@@ -13,19 +13,15 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-import matplotlib
+import numpy as np
+from matplotlib.collections import LineCollection, PatchCollection
+from matplotlib.patches import Circle, Polygon
+from matplotlib.patches import Patch as LegendPatch
+from matplotlib.ticker import MaxNLocator
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.collections import LineCollection, PatchCollection  # noqa: E402
-from matplotlib.patches import Circle, Polygon  # noqa: E402
-from matplotlib.patches import Patch as LegendPatch  # noqa: E402
-from matplotlib.ticker import MaxNLocator  # noqa: E402
-
-from stairkit.errors import ExportError  # noqa: E402
-from stairkit.export.plot_map import downsample_for_plot  # noqa: E402
-from stairkit.scene.colors import HeightColors  # noqa: E402
+from stairkit.export.figure import new_figure, save_figure
+from stairkit.export.plot_map import downsample_for_plot
+from stairkit.scene.colors import HeightColors
 
 __all__ = ["LEGEND", "draw_plan", "draw_terrain", "draw_world_plan", "height_colorbar",
            "sole_corners"]
@@ -128,7 +124,8 @@ def draw_plan(path: Path | str, heights: np.ndarray, origin: tuple[float, float]
     ny, nx = heights.shape
     extent = (origin[0], origin[0] + nx * resolution, origin[1], origin[1] + ny * resolution)
     aspect = (extent[3] - extent[2]) / max(extent[1] - extent[0], 1e-9)
-    fig, ax = plt.subplots(figsize=(9.0, max(3.0, min(12.0, 9.0 * aspect)) + 0.6))
+    fig = new_figure(figsize=(9.0, max(3.0, min(12.0, 9.0 * aspect)) + 0.6))
+    ax = fig.subplots()
     levels = HeightColors.from_heights(heights)
     shown = draw_terrain(ax, heights, extent, levels)
     height_colorbar(ax, shown, levels, LEGEND["height"], fraction=0.035, pad=0.02)
@@ -169,12 +166,7 @@ def draw_plan(path: Path | str, heights: np.ndarray, origin: tuple[float, float]
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.set_title(title, fontsize=9)
-    try:
-        fig.savefig(path, dpi=110, bbox_inches="tight")
-    except OSError as exc:
-        raise ExportError(f"{path}: cannot write plan image: {exc.strerror}") from exc
-    finally:
-        plt.close(fig)
+    save_figure(fig, path, "plan image", dpi=110, bbox_inches="tight")
 
 
 def draw_world_plan(path: Path | str, plan: Any, emap: Any, world: Any,
@@ -191,7 +183,7 @@ def draw_world_plan(path: Path | str, plan: Any, emap: Any, world: Any,
         tree: Search tree drawing, or None.
         title: Figure title (default: the world's name and the step count).
     """
-    start = [(foot, *getattr(world.start, foot)) for foot in ("left", "right")]
+    start = world.start.soles()
     draw_plan(path, np.asarray(emap.heights), (float(emap.origin[0]), float(emap.origin[1])),
               float(emap.resolution), foot_size, plan, tree, tuple(world.goal.center),
               float(world.goal.radius), start,

@@ -12,15 +12,12 @@ from pathlib import Path
 from typing import Any
 
 import matplotlib
+import numpy as np
+from matplotlib.collections import PatchCollection
+from matplotlib.patches import Circle, Polygon
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.collections import PatchCollection  # noqa: E402
-from matplotlib.patches import Circle, Polygon  # noqa: E402
-
-from stairkit.errors import ExportError  # noqa: E402
-from stairkit.export.plot_plan import sole_corners  # noqa: E402
+from stairkit.export.figure import new_figure, save_figure
+from stairkit.export.plot_plan import sole_corners
 
 __all__ = ["draw_world", "draw_outcome", "draw_walk_gait", "draw_golden_difference"]
 
@@ -28,7 +25,7 @@ _LEFT, _RIGHT, _FIRST = "#1f5fd6", "#d62728", "#ff7f0e"
 
 
 def _start(world: Any) -> list[tuple[str, float, float, float]]:
-    return [(foot, *getattr(world.start, foot)) for foot in ("left", "right")]
+    return world.start.soles()
 
 
 def draw_world(path: Path, scenario: Any) -> Path:
@@ -103,7 +100,8 @@ def draw_golden_difference(path: Path, scenario: Any, golden: dict[str, Any],
     x0, y0, r = float(emap.origin[0]), float(emap.origin[1]), float(emap.resolution)
     extent = (x0, x0 + nx * r, y0, y0 + ny * r)
     aspect = (extent[3] - extent[2]) / max(extent[1] - extent[0], 1e-9)
-    fig, axes = plt.subplots(1, 2, figsize=(13.0, max(3.0, min(9.0, 6.0 * aspect)) + 0.8))
+    fig = new_figure(figsize=(13.0, max(3.0, min(9.0, 6.0 * aspect)) + 0.8))
+    axes = fig.subplots(1, 2)
     cmap = matplotlib.colormaps["Greys"].with_extremes(bad="#202020")
     for ax, doc, label in ((axes[0], golden, "golden"), (axes[1], now, "now")):
         ax.imshow(np.ma.masked_invalid(heights), origin="lower", extent=extent, cmap=cmap,
@@ -120,10 +118,5 @@ def draw_golden_difference(path: Path, scenario: Any, golden: dict[str, Any],
         ax.set_xlabel("x [m]")
     axes[0].set_ylabel("y [m]")
     fig.suptitle(f"{world.name}: {message}", fontsize=9)
-    try:
-        fig.savefig(path, dpi=100, bbox_inches="tight")
-    except OSError as exc:
-        raise ExportError(f"{path}: cannot write the golden difference: {exc.strerror}") from exc
-    finally:
-        plt.close(fig)
+    save_figure(fig, path, "the golden difference", dpi=100, bbox_inches="tight")
     return path

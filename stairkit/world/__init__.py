@@ -8,6 +8,8 @@ Example:
 
 from stairkit.world.checker import HOLE_WORD, WorldValidationError
 from stairkit.world.criterion import CRITERIA, format_criterion, parse_criterion
+from stairkit.world.events import AddEvent, Event, MoveEvent, RemoveEvent, apply_events
+from stairkit.world.expectations import Expect, GoldenTolerance, PlanExpect, SimulateExpect
 from stairkit.world.geometry import (
     BOUNDARY_TOLERANCE,
     CircleShape,
@@ -26,22 +28,13 @@ from stairkit.world.loader import (
 from stairkit.world.planner_keys import PLANNER_KEYS, WORLD_PLANNER_KEYS
 from stairkit.world.schema import (
     HOLE,
-    AddEvent,
-    Event,
-    Expect,
     GoalSpec,
-    GoldenTolerance,
     MapSpec,
-    MoveEvent,
     Patch,
-    PlanExpect,
     PlannerOverrides,
     Pose2D,
-    RemoveEvent,
-    SimulateExpect,
     StartSpec,
     World,
-    apply_events,
     paint_patches,
 )
 from stairkit.world.sections import DEFAULT_RESOLUTION

@@ -13,7 +13,7 @@ from __future__ import annotations
 from typing import Any
 
 from stairkit.world.checker import Checker
-from stairkit.world.schema import Expect, GoldenTolerance, PlanExpect, SimulateExpect
+from stairkit.world.expectations import Expect, GoldenTolerance, PlanExpect, SimulateExpect
 from stairkit.world.sections import read_criterion
 from stairkit.world.yamldoc import KeyPath
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from stairkit.world.checker import Checker
+from stairkit.world.events import AddEvent, Event, MoveEvent, RemoveEvent
 from stairkit.world.geometry import (
     CircleShape,
     PolygonShape,
@@ -13,7 +14,7 @@ from stairkit.world.geometry import (
     StairsShape,
     polygon_defect,
 )
-from stairkit.world.schema import AddEvent, Event, MoveEvent, Patch, RemoveEvent
+from stairkit.world.schema import Patch
 from stairkit.world.yamldoc import KeyPath
 
 __all__ = ["SHAPE_KEYS", "MAX_POLYGON_VERTICES", "MAX_STAIR_STEPS", "MAX_PATCHES", "MAX_EVENTS",
