@@ -77,7 +77,7 @@ def run(args: argparse.Namespace) -> int:
                             planner=args.planner, preset=args.preset)
     summary = f"{world.name}: {args.planner}: {outcome.summary()}"
     folder = output_dir(args, world.name)
-    start = [(foot, *getattr(world.start, foot)) for foot in ("left", "right")]
+    start = world.start.soles()
     current().begin("writing", what=f"{folder}/")
     from stairkit.export.atomic import AtomicOutput
     from stairkit.export.plan_files import write_footsteps_json, write_plan_png, write_tree_ply
