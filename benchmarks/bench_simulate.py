@@ -24,6 +24,13 @@ base-pose noise and joint-encoder noise on a flat walk. Real-time factor "all" c
 and simulation; "RTF cpu" divides by the process's CPU time instead of the wall time (on
 a machine shared with other jobs the wall time mostly measures the wait for a core).
 
+``--baseline DIR`` (robust suite): the same walks also walked by another tree (a
+baseline checkout, e.g. ``git -C /work/main archive f9cbf81 | tar -x -C /tmp/base``), in a
+subprocess running this script on that tree's ``stairkit`` (``PYTHONPATH=DIR``), kind by
+kind, alternating with this tree's walks; both warm up first (``--warmup``: one short
+walk, not recorded, so that numba's cached kernels are loaded before any timing). The
+table then shows both side by side with the aggregate real-time factor per CPU second.
+
 Prints tables and writes ``benchmarks/results/bench_simulate.json`` (worlds) or
 ``benchmarks/results/bench_simulate_robust.json``. The machine is shared: timings vary.
 """
@@ -34,6 +41,9 @@ import argparse
 import json
 import os
 import platform
+import subprocess
+import sys
+import tempfile
 import time
 from dataclasses import replace
 from pathlib import Path
@@ -69,8 +79,11 @@ SETTINGS: dict[str, dict[str, Any]] = {
 
 
 def _machine() -> dict:
+    import stairkit
+
     return {"platform": platform.platform(), "cpus": os.cpu_count(),
-            "load_1min": os.getloadavg()[0], "note": "shared 2-core machine"}
+            "load_1min": os.getloadavg()[0], "note": "shared 2-core machine",
+            "stairkit": str(Path(stairkit.__file__).parent)}
 
 
 def _row_metrics(result: Any) -> dict:
@@ -219,33 +232,86 @@ class _Walk:
         return row
 
 
+def _warm_up(robot: Any, rmodel: Any) -> None:
+    """One short walk, not recorded: loads numba's cached kernels before any timing."""
+    _Walk(robot, rmodel, "flat", 0, 2).run(SETTINGS["open"])
+
+
+def _baseline_rows(baseline: Path, kind: str, seeds: list[int], args: argparse.Namespace
+                   ) -> list[dict]:
+    """The walks of ``kind`` walked by the tree at ``baseline`` (this script, its stairkit)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "rows.json"
+        command = [sys.executable, str(Path(__file__).resolve()), "--suite", "robust",
+                   "--kinds", kind, "--seeds", ",".join(map(str, seeds)), "--steps",
+                   str(args.steps), "--controllers", args.controllers, "--no-perturb",
+                   "--warmup", "--out", str(out)]
+        env = os.environ | {"PYTHONPATH": str(baseline)}
+        done = subprocess.run(command, cwd=baseline, env=env, capture_output=True, text=True,
+                              check=False)
+        if done.returncode != 0 or not out.exists():
+            raise SystemExit(f"baseline {baseline} failed:\n{done.stdout}\n{done.stderr}")
+        return list(json.loads(out.read_text())["rows"])
+
+
+def _aggregate(rows: list[dict]) -> dict:
+    """Summed simulated time over summed CPU seconds, the slowest walk, falls, errors."""
+    sim = sum(r["sim_time_s"] for r in rows)
+    cpu = sum(r["cpu_all_s"] for r in rows)
+    land = [r["landing_error_max_m"] for r in rows if r["landing_error_max_m"] is not None]
+    return {"walks": len(rows), "sim_time_s": sim, "cpu_all_s": cpu,
+            "rtf_all_cpu": sim / cpu if cpu > 0 else float("nan"),
+            "rtf_all_cpu_min": min((r["rtf_all_cpu"] for r in rows), default=float("nan")),
+            "falls": sum(r["fall"] is not None for r in rows),
+            "landing_error_max_m": max(land, default=float("nan"))}
+
+
 def robust_suite(args: argparse.Namespace) -> None:
-    """Random walks by both controllers, pushes and noise."""
+    """Random walks by both controllers (and by a baseline tree), pushes and noise."""
     robot = load_robot("hrp4")
     rmodel = load_robot_model(robot)
+    if args.warmup:
+        _warm_up(robot, rmodel)
     seeds = [int(s) for s in args.seeds.split(",")]
     kinds = args.kinds.split(",") if args.kinds else list(WALK_KINDS)
     settings = {name: SETTINGS[name] for name in args.controllers.split(",")}
+    baseline = Path(args.baseline).resolve() if args.baseline else None
     rows: list[dict] = []
-    print(f"{'walk':<16} {'ctl':<8} {'steps':>7} {'land m':>7} {'yaw':>6} {'ZMP mrg':>8} "
-          f"{'p99':>6} {'peak':>6} {'RTF all':>8} {'RTF cpu':>8}  result")
+    base_rows: list[dict] = []
+    print(f"{'walk':<16} {'ctl':<8} {'tree':<5} {'steps':>7} {'land m':>7} {'yaw':>6} "
+          f"{'ZMP mrg':>8} {'p99':>6} {'peak':>6} {'RTF all':>8} {'RTF cpu':>8}  result")
 
-    def show(name: str, label: str, row: dict) -> None:
-        print(f"{name:<16} {label:<8} {row['steps_done']:>3}/{row['steps']:<3} "
+    def show(name: str, label: str, row: dict, tree: str = "this") -> None:
+        print(f"{name:<16} {label:<8} {tree:<5} {row['steps_done']:>3}/{row['steps']:<3} "
               f"{_f(row['landing_error_max_m'], '.4f'):>7} "
               f"{_f(row['landing_yaw_error_max_rad']):>6} "
               f"{_f(row['zmp_margin_min_m']):>8} {_f(row['force_ratio_p99']):>6} "
               f"{_f(row['force_ratio_peak']):>6} {row['rtf_all']:>8.1f} "
               f"{row['rtf_all_cpu']:>8.1f}  "
-              f"{(row['fall'] or 'ok')[:100]}")
+              f"{(row['fall'] or 'ok')[:100]}", flush=True)
 
     for kind in kinds:
+        got = _baseline_rows(baseline, kind, seeds, args) if baseline else []
+        base_rows += got
         for seed in seeds:
             walk = _Walk(robot, rmodel, kind, seed, args.steps)
             for label, setting in settings.items():
                 row = walk.run(setting) | {"walk": kind, "seed": seed, "controller": label}
                 rows.append(row)
                 show(f"{kind}-{seed}", label, row)
+                for old in got:
+                    if old["seed"] == seed and old["controller"] == label:
+                        show(f"{kind}-{seed}", label, old, "base")
+    summary = {label: _aggregate([r for r in rows if r["controller"] == label])
+               for label in settings}
+    base_summary = {label: _aggregate([r for r in base_rows if r["controller"] == label])
+                    for label in settings} if baseline else {}
+    for tree, table in (("this", summary), ("base", base_summary)):
+        for label, agg in table.items():
+            print(f"all walks {label:<8} {tree:<5} {agg['walks']} walks, {agg['falls']} falls, "
+                  f"max landing error {agg['landing_error_max_m']:.4f} m, RTF per CPU second "
+                  f"{agg['rtf_all_cpu']:.2f} (slowest walk {agg['rtf_all_cpu_min']:.2f}): "
+                  f"{agg['sim_time_s']:.0f} s simulated in {agg['cpu_all_s']:.1f} CPU s")
     flat = _Walk(robot, rmodel, "flat", seeds[0], args.push_steps)
     for label, setting in ({} if args.no_perturb else settings).items():
         survived = 0.0
@@ -272,7 +338,10 @@ def robust_suite(args: argparse.Namespace) -> None:
             show("noise " + ",".join(f"{k}={v}" for k, v in noise.items())[:16], label, row)
     RESULTS.mkdir(parents=True, exist_ok=True)
     out = {"machine": _machine(), "seeds": seeds, "steps": args.steps,
-           "settings": settings, "rows": rows}
+           "settings": settings, "rows": rows, "summary": summary}
+    if baseline:
+        out |= {"baseline": str(baseline), "baseline_rows": base_rows,
+                "baseline_summary": base_summary}
     path = RESULTS / (args.out or "bench_simulate_robust.json")
     path.write_text(json.dumps(out, indent=1))
     print(f"-> {path}")
@@ -298,6 +367,10 @@ def main() -> None:
     parser.add_argument("--no-perturb", action="store_true",
                         help="robust suite: walks only (no pushes, no noise)")
     parser.add_argument("--out", default="", help="result file name under benchmarks/results")
+    parser.add_argument("--baseline", default="",
+                        help="robust suite: also walk every walk with the tree at this path")
+    parser.add_argument("--warmup", action="store_true",
+                        help="one short unrecorded walk first (numba caches loaded)")
     parser.add_argument("--push-steps", type=int, default=6)
     parser.add_argument("--push-time", type=float, default=2.1,
                         help="push start [s] (mid-swing of the first step by default)")
