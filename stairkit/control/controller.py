@@ -35,6 +35,8 @@ from stairkit.control.swing import (
     descent_profile,
     smoothstep_array,
     swing_progress,
+    toe_off_pitch,
+    toe_offset,
 )
 from stairkit.errors import ControlError
 from stairkit.robot.control_params import ControlParams
@@ -67,6 +69,13 @@ class ControllerOptions:
         com_vertical: Weight of the CoM task's vertical row relative to its horizontal
             rows. Where the legs cannot reach both the CoM height of the LIP and the
             footstep (a 0.16 m step down), the CoM height yields, not the foot.
+        toe_off_pitch: Heel lift of the trailing sole in the double support after a long
+            step down [rad] (:func:`~stairkit.control.swing.toe_off_pitch`); 0: off.
+        toe_off_drop: Height of the trailing footstep above the leading one from which
+            the heel lifts [m].
+        toe_off_reach: Distance of the trailing footstep behind the leading one from
+            which the heel lifts, along the trailing sole's x [m] (longer than hrp4's
+            catalogue steps, 0.20 m: only hrp4-long's 0.30 m treads get it).
     """
 
     feedback: bool = True
@@ -80,6 +89,9 @@ class ControllerOptions:
     swing_clearance: float = 0.0
     com_vertical: float = 1.0
     stance_weight: float = 1.0
+    toe_off_pitch: float = 0.3
+    toe_off_drop: float = 0.10
+    toe_off_reach: float = 0.26
 
     @classmethod
     def from_control(cls, control: ControlParams, feedback: bool = True) -> ControllerOptions:
@@ -136,6 +148,7 @@ class KinematicController:
         # weights; the posture task is diagonal and kept apart.
         nv = self.model.nv
         self._soles = (rmodel.left_sole, rmodel.right_sole)
+        self._half_length = 0.5 * float(rmodel.robot.foot_size[0])
         self._rows = np.zeros((24, nv))
         self._rhs = np.zeros(24)
         self._hessian = np.zeros((nv, nv))
@@ -158,6 +171,9 @@ class KinematicController:
         self._fade = 1.0 - smoothstep_array(self._progress)
         self._bump = bump_array(self._progress)
         self._profiles = [descent_profile(points) for points in reference.swings]
+        o = self.options
+        self._toe = toe_off_pitch(reference.support, reference.left, reference.right,
+                                  o.toe_off_pitch, o.toe_off_drop, o.toe_off_reach)
 
     def extend(self, reference: WalkReference) -> None:
         """Continue with ``reference`` appended (see :meth:`WalkReference.then`).
@@ -333,14 +349,26 @@ class KinematicController:
             current = data.oMf[frame]
             rot = current.rotation
             err = rhs[r0:r0 + 6]
+            target = yaw_rotation(float(now[3]))
+            toe, toe_next = self._toe[k, foot], self._toe[k1, foot]
+            if toe != 0.0 or toe_next != 0.0:
+                # Heel lifted: the sole rolls about its toe edge (pitch about its y axis).
+                now[:3] += toe_offset(float(now[3]), toe, self._half_length)
+                nxt[:3] += toe_offset(float(nxt[3]), toe_next, self._half_length)
+                c, s = math.cos(toe), math.sin(toe)
+                target = target @ np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
             err[:3] = a * (now[:3] - (current.translation + shift)) + (nxt[:3] - now[:3])
-            err[3:] = a * (rot @ pin.log3(rot.T @ yaw_rotation(float(now[3]))))
+            err[3:] = a * (rot @ pin.log3(rot.T @ target))
             turn = float(nxt[3] - now[3])
             err[5] += math.atan2(math.sin(turn), math.cos(turn))
+            if toe != toe_next:
+                err[3:5] += (toe_next - toe) * target[:2, 1]
             block = rows[r0:r0 + 6]
             block[:] = pin.getFrameJacobian(model, data, frame, lwa)
             if self._closed_loop and self._in_contact[k, foot]:
-                err[0:2] = 0.0
+                # (A heel lifting about the toe edge moves the centre forward: that
+                # change only, so the toe edge stays where it is.)
+                err[0:2] = nxt[:2] - now[:2] if toe != toe_next else 0.0
                 err[5] = 0.0
                 # On the ground: no horizontal or yaw motion of the commanded sole, stiffly.
                 block[0:2] *= self._stance_scale

@@ -6,10 +6,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from stairkit.control.reference import SUPPORT_DOUBLE
+from stairkit.control.reference import SUPPORT_DOUBLE, SUPPORT_LEFT, SUPPORT_RIGHT
 
 __all__ = ["smoothstep", "smoothstep_array", "bump", "bump_array", "swing_progress", "descent_hold",
-           "DescentProfile", "descent_profile"]
+           "DescentProfile", "descent_profile", "toe_off_pitch", "toe_offset"]
 
 
 def smoothstep(s: float) -> float:
@@ -130,3 +130,79 @@ def descent_profile(points: np.ndarray) -> DescentProfile:
     after = ((points[:, :2] - start) @ span / length2)[apex:]
     return DescentProfile(apex, len(points), start, span, length2, float(after[-1]),
                           np.maximum.accumulate(after), points[apex:, 2].copy())
+
+
+def toe_off_pitch(support: np.ndarray, left: np.ndarray, right: np.ndarray, pitch: float,
+                  min_drop: float, min_reach: float, start: float = 0.0,
+                  fade: float = 0.25) -> np.ndarray:
+    """Heel-lift (toe-off) pitch of each sole at every tick [rad] (0: flat).
+
+    In the double support after a long step down, the trailing sole, higher and far
+    behind, cannot stay flat while the weight moves onto the lower foot: its ankle reaches
+    its dorsiflexion limit (measured on ``worlds/hard/building_stairs.yaml`` with
+    ``robots/hrp4-long``: 0.30 m treads, 0.16 m rises). There the trailing sole rolls
+    about its toe edge: its pitch rises from 0 to ``pitch`` over the double support
+    (smoothstep, from the fraction ``start`` of it), and fades back to 0 over the first
+    ``fade`` of the swing that follows, in the air.
+
+    Args:
+        support: (T,) support codes of the reference.
+        left: (T, 4) left sole reference (x, y, z, yaw) [m, rad].
+        right: (T, 4) right sole reference.
+        pitch: Largest heel-lift angle [rad].
+        min_drop: The trailing footstep is at least this much higher than the leading
+            one [m] ...
+        min_reach: ... and at least this far behind it along the trailing sole's x [m].
+        start: Fraction of the double support before the heel starts to rise.
+        fade: Fraction of the swing over which the sole returns flat.
+
+    Returns:
+        (T, 2) pitch of the left and right soles (positive: heel up, about the toe).
+    """
+    n = len(support)
+    out = np.zeros((n, 2))
+    if pitch <= 0.0:
+        return out
+    k = 0
+    while k < n:
+        end = k
+        while end + 1 < n and support[end + 1] == support[k]:
+            end += 1
+        if support[k] == SUPPORT_DOUBLE and end + 1 < n and support[end + 1] != SUPPORT_DOUBLE:
+            trail = 1 if support[end + 1] == SUPPORT_LEFT else 0  # the foot that swings next
+            poses = (left, right)
+            back, front = poses[trail][end], poses[1 - trail][end]
+            # Along the trailing sole's x: the plane its shank tilts in.
+            c, s = np.cos(back[3]), np.sin(back[3])
+            reach = c * (front[0] - back[0]) + s * (front[1] - back[1])
+            if back[2] - front[2] >= min_drop and reach >= min_reach:
+                m = end - k + 1
+                frac = (np.arange(m) + 1) / m
+                out[k:end + 1, trail] = pitch * smoothstep_array((frac - start) / (1.0 - start))
+                swing_end = end + 1
+                swinging = SUPPORT_RIGHT if trail == 0 else SUPPORT_LEFT
+                while swing_end + 1 < n and support[swing_end + 1] == swinging:
+                    swing_end += 1
+                m = swing_end - end
+                frac = (np.arange(m) + 1) / m
+                out[end + 1:swing_end + 1, trail] = pitch * (
+                    1.0 - smoothstep_array(frac / fade))
+        k = end + 1
+    return out
+
+
+def toe_offset(yaw: float, pitch: float, half_length: float) -> np.ndarray:
+    """Shift of the sole centre when the sole rolls about its toe edge by ``pitch`` [m].
+
+    Args:
+        yaw: Sole yaw [rad].
+        pitch: Heel-lift angle [rad].
+        half_length: Distance from the sole centre to its toe edge [m].
+
+    Returns:
+        (3,) world shift: the centre rises ``h sin(pitch)`` and moves ``h (1 - cos)``
+        toward the toe.
+    """
+    forward = half_length * (1.0 - np.cos(pitch))
+    return np.array([np.cos(yaw) * forward, np.sin(yaw) * forward,
+                     half_length * np.sin(pitch)])

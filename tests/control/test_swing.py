@@ -14,6 +14,8 @@ from stairkit.control.swing import (
     smoothstep,
     smoothstep_array,
     swing_progress,
+    toe_off_pitch,
+    toe_offset,
 )
 from stairkit.planner.kernels.swing import swing_points
 
@@ -64,3 +66,36 @@ def test_descent_profile_of_an_in_place_step_never_holds():
     profile = descent_profile(points)
     assert profile.span is None
     assert profile.hold(0.9, np.array([0.1, 0.2]), np.zeros(2)) == -np.inf
+
+
+def _stairs_down(reach: float, drop: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Left foot stepped down ``drop`` and ``reach`` ahead; then the right foot swings."""
+    support = np.array([SUPPORT_DOUBLE] * 4 + [SUPPORT_LEFT] * 5 + [SUPPORT_DOUBLE] * 2)
+    left = np.tile([reach, 0.125, 0.0, 0.0], (len(support), 1))
+    right = np.tile([0.0, -0.125, drop, 0.0], (len(support), 1))
+    right[4:, :3] = [reach + 0.3, -0.125, -drop]  # the swing goes on down (not checked)
+    return support, left, right
+
+
+def test_toe_off_lifts_the_trailing_heel_after_a_long_step_down_only():
+    support, left, right = _stairs_down(0.30, 0.16)
+    toe = toe_off_pitch(support, left, right, 0.5, 0.10, 0.26)
+    assert np.all(toe[:, 0] == 0.0)  # the leading (left) sole stays flat
+    # The right heel rises over the double support, to the full pitch at lift-off ...
+    assert np.all(np.diff(toe[:4, 1]) > 0) and toe[3, 1] == pytest.approx(0.5)
+    # ... and the sole is flat again early in its swing, and after it.
+    assert toe[4, 1] > 0.0 and np.all(toe[6:, 1] == 0.0)
+    # Short steps (hrp4's catalogue, 0.20 m) and small drops keep both soles flat.
+    for reach, drop in ((0.20, 0.16), (0.30, 0.08), (0.30, -0.16)):
+        assert not toe_off_pitch(support, *_stairs_down(reach, drop)[1:], 0.5, 0.10,
+                                 0.26).any()
+
+
+def test_toe_offset_keeps_the_toe_edge_in_place():
+    yaw, pitch, half = 0.4, 0.5, 0.125
+    shift = toe_offset(yaw, pitch, half)
+    c, s = np.cos(yaw), np.sin(yaw)
+    toe_flat = half * np.array([c, s, 0.0])
+    # The toe edge of the pitched sole: centre + R_z(yaw) R_y(pitch) (half, 0, 0).
+    toe = shift + half * np.array([c * np.cos(pitch), s * np.cos(pitch), -np.sin(pitch)])
+    np.testing.assert_allclose(toe, toe_flat, atol=1e-15)
