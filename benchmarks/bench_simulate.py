@@ -152,7 +152,7 @@ def worlds_suite(args: argparse.Namespace) -> None:
         worlds = args.worlds or sorted((ROOT / "worlds" / "hard").glob("*.yaml"))
     else:
         worlds = args.worlds or [STAIRS_WORLD, *sorted((ROOT / "worlds").glob("*.yaml"))]
-    planner = "optimal" if args.suite == "hard" else args.planner
+    planner = args.hard_planner if args.suite == "hard" else args.planner
     loops = args.loops.split(",")
     print(f"{'world':<12} {'loop':<6} {'steps':>7} {'sim s':>6} {'plan':>6} {'gait':>6} "
           f"{'sim':>6} {'ctrl':>6} {'phys':>6} {'mpc':>6} {'RTF sim':>8} {'RTF all':>8} "
@@ -354,6 +354,8 @@ def main() -> None:
     parser.add_argument("--suite", choices=("worlds", "hard", "robust"), default="worlds")
     parser.add_argument("--planner", default="rrtstar", choices=("rrtstar", "astar", "optimal"),
                         help="planner of the worlds suite (the hard suite uses optimal)")
+    parser.add_argument("--hard-planner", default="optimal", choices=("optimal", "rrtstar"),
+                        help="planner of the hard suite (rrtstar: --iterations, seed 0)")
     parser.add_argument("--iterations", type=int, default=40000)
     parser.add_argument("--mode", choices=("physics", "kinematic"), default="physics")
     parser.add_argument("--loops", default="open,closed", help="IS-MPC loops (worlds suite)")
