@@ -3,7 +3,7 @@ on a cold and a warm numba cache (with the CPU seconds spent compiling), video f
 
 Usage (from the repository root)::
 
-    PYTHONPATH=$PWD python benchmarks/bench_startup.py [--baseline DIR] [--readme]
+    PYTHONPATH=$PWD python benchmarks/bench_startup.py [--baseline DIR] [--readme | --readme-only]
 
 ``--baseline DIR`` measures another checkout the same way in the same run (for example
 ``git archive 800b83a | tar -x -C /tmp/base``), so that "before" and "after" see the same
@@ -21,8 +21,10 @@ two trees run at the same time. Rows:
 - ``--readme``: ``stairkit simulate worlds/maze.yaml`` on an empty ``NUMBA_CACHE_DIR``, then
   again on the filled one: wall and CPU seconds (``getrusage`` of the child), and the CPU
   seconds numba spent compiling, summed over its top-level compile events (``numba:compile``
-  listener in the child), with the kernels that cost most; then the frame rate of
-  ``stairkit replay --video`` (640x360, 4 s) on the walk it wrote.
+  listener in the child), in all and per package (``stairkit.planner``, ``stairkit.gait``),
+  with the kernels that cost most; then the frame rate of ``stairkit replay --video``
+  (640x360, 4 s) on the walk it wrote. ``--readme-only``: these rows alone, written to
+  ``benchmarks/results/bench_startup_readme.json``.
 
 Prints a table and writes ``benchmarks/results/bench_startup.json``.
 """
@@ -70,8 +72,14 @@ by_kernel = {}
 for name, total, own, depth in records:
     by_kernel[name] = by_kernel.get(name, 0.0) + own
 top = sorted(by_kernel.items(), key=lambda kv: -kv[1])[:8]
+family = {}
+for name, total, own, depth in records:
+    if depth == 0:
+        key = ".".join(name.split(".")[:2])
+        family[key] = round(family.get(key, 0.0) + total, 2)
 json.dump({"exit": code, "compile_cpu_s": round(sum(r[1] for r in records if r[3] == 0), 2),
-           "compiled": len(records), "costliest": {k: round(v, 2) for k, v in top}},
+           "compiled": len(records), "compile_cpu_s_by_package": family,
+           "costliest": {k: round(v, 2) for k, v in top}},
           open(sys.argv[1], "w"))
 """
 
@@ -170,7 +178,10 @@ def main() -> None:
     parser.add_argument("--baseline", type=Path, default=None, help="checkout to compare")
     parser.add_argument("--readme", action="store_true",
                         help="the README command on a cold and a warm cache (minutes)")
+    parser.add_argument("--readme-only", action="store_true",
+                        help="only the --readme rows (no --help or first-line rows)")
     args = parser.parse_args()
+    args.readme = args.readme or args.readme_only
     trees = {"this tree": ROOT}
     if args.baseline is not None:
         trees = {"baseline": args.baseline.resolve(), "this tree": ROOT}
@@ -178,7 +189,7 @@ def main() -> None:
     rows: dict[str, dict[str, object]] = {name: {"tree": str(t)} for name, t in trees.items()}
     with tempfile.TemporaryDirectory() as tmp_name:
         tmp = Path(tmp_name)
-        for label, argv in (("python -c pass", [py, "-c", "pass"]),
+        for label, argv in () if args.readme_only else (("python -c pass", [py, "-c", "pass"]),
                             ("stairkit --help", [py, "-m", "stairkit", "--help"])):
             runs: dict[str, list[tuple[float, float, int]]] = {name: [] for name in trees}
             for _ in range(5):
@@ -189,9 +200,9 @@ def main() -> None:
                     round(statistics.median(r[0] for r in runs[name]), 3),
                     round(statistics.median(r[1] for r in runs[name]), 3)]
         for name, tree in trees.items():  # whole runs: fill the caches, write the inputs
-            for argv in _commands(py, tmp / name).values():
+            for argv in () if args.readme_only else _commands(py, tmp / name).values():
                 _run(argv, tree)
-        for command in _commands(py, tmp):
+        for command in () if args.readme_only else _commands(py, tmp):
             firsts: dict[str, list[float]] = {name: [] for name in trees}
             for _ in range(3):
                 for name, tree in trees.items():
@@ -217,7 +228,8 @@ def main() -> None:
             print(f"README command, {name}, {run}: {json.dumps(values)}")
     results = ROOT / "benchmarks" / "results"
     results.mkdir(parents=True, exist_ok=True)
-    (results / "bench_startup.json").write_text(json.dumps(rows, indent=1) + "\n",
+    out_name = "bench_startup_readme.json" if args.readme_only else "bench_startup.json"
+    (results / out_name).write_text(json.dumps(rows, indent=1) + "\n",
                                                 encoding="utf-8")
 
 

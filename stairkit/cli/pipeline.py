@@ -60,8 +60,9 @@ def plan_prepared(
     from stairkit.progress import compiling, current
 
     robot = prepared.robot
-    with compiling("planner", [expand_tree]):
-        warm_up(robot.planner, robot.foot_size)
+    if planner == "rrtstar":  # compile only the kernels of the planner that runs
+        with compiling("planner", [expand_tree]):
+            warm_up(robot.planner, robot.foot_size)
     expected = None
     if iterations is None:
         expected = budget or prepared.world.planner.budget or robot.planner.budget

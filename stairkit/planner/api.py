@@ -100,10 +100,12 @@ def solve_problem(problem: PlanningProblem, budget: float | None = None,
                        "preset": str(problem.params.extra.get("preset", "default"))}
     if iterations is not None:
         meta["planner"]["max_iterations"] = iterations
-    t0 = time.perf_counter()
-    first_compile = compile_time() == 0.0
-    warm_up(problem.params, problem.foot_size)
-    compile_s = time.perf_counter() - t0 if first_compile else 0.0
+    compile_s = 0.0
+    if planner == "rrtstar":  # A* and the optimal planner compile their own kernels
+        t0 = time.perf_counter()
+        first_compile = compile_time() == 0.0
+        warm_up(problem.params, problem.foot_size)
+        compile_s = time.perf_counter() - t0 if first_compile else 0.0
     field = problem_field(problem)
     if start_block_hops(field, problem) < 0:
         # Proof that no plan exists: the budget is not spent (docs/planner.md).

@@ -21,6 +21,7 @@ import math
 import numpy as np
 from numba import njit
 
+from stairkit.planner.kernels.distance_field import disc_offsets, footable_kernel
 from stairkit.planner.kernels.grid_cells import height_at_point, wrap_angle
 from stairkit.planner.kernels.requirements import (
     HEIGHT_TOL,
@@ -70,34 +71,12 @@ def footable_within_tolerance(heights: np.ndarray, res: float, half_width: float
     offset from the centre's cell is ``(di, dj)`` overlaps the disc of radius ``half_width``
     around the centre when ``res * hypot(di, dj) < half_width``), but with R1's tolerance:
     R1 puts every such cell within ``HEIGHT_TOL`` of the footstep's z, so within
-    ``2 HEIGHT_TOL`` of the centre cell's height, which is what a footable cell asks.
+    ``2 HEIGHT_TOL`` of the centre cell's height, which is what a footable cell asks
+    (float32 heights; the same compiled scan,
+    :func:`~stairkit.planner.kernels.distance_field.footable_kernel`).
     """
-    n = int(math.ceil(half_width / res)) + 1
-    di, dj = np.meshgrid(np.arange(-n, n + 1), np.arange(-n, n + 1), indexing="ij")
-    keep = res * np.hypot(di, dj) < half_width
-    offsets = np.stack([di[keep], dj[keep]], axis=1).astype(np.int64)
-    return _footable_kernel(np.ascontiguousarray(heights, dtype=np.float32), offsets)
-
-
-@njit(cache=True)
-def _footable_kernel(heights: np.ndarray, offsets: np.ndarray) -> np.ndarray:
-    ny, nx = heights.shape
-    out = np.zeros((ny, nx), dtype=np.bool_)
-    for iy in range(ny):
-        for ix in range(nx):
-            z = heights[iy, ix]
-            if not math.isfinite(z):
-                continue
-            ok = True
-            for k in range(offsets.shape[0]):
-                jy = iy + offsets[k, 0]
-                jx = ix + offsets[k, 1]
-                if (jy < 0 or jy >= ny or jx < 0 or jx >= nx
-                        or not abs(heights[jy, jx] - z) <= 2.0 * HEIGHT_TOL):
-                    ok = False
-                    break
-            out[iy, ix] = ok
-    return out
+    return footable_kernel(np.ascontiguousarray(heights, dtype=np.float32),
+                           disc_offsets(res, half_width), 2.0 * HEIGHT_TOL)
 
 
 @njit(cache=True)

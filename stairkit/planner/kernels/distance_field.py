@@ -46,6 +46,10 @@ __all__ = [
     "build_distance_field",
     "footable_cells",
     "footable_cells_reference",
+    "footable_kernel",
+    "disc_offsets",
+    "NO_TOP",
+    "hop_search",
     "coarse_blocks",
     "hop_offsets",
     "hop_bfs",
@@ -93,7 +97,7 @@ class DistanceField(NamedTuple):
     footable: np.ndarray
 
 
-def _disc_offsets(res: float, radius: float) -> np.ndarray:
+def disc_offsets(res: float, radius: float) -> np.ndarray:
     """Cell offsets (di, dj) with ``res * hypot(di, dj) < radius`` (rows of int64)."""
     n = int(math.ceil(radius / res)) + 1
     di, dj = np.meshgrid(np.arange(-n, n + 1), np.arange(-n, n + 1), indexing="ij")
@@ -102,7 +106,21 @@ def _disc_offsets(res: float, radius: float) -> np.ndarray:
 
 
 @njit(cache=True)
-def _footable_kernel(heights: np.ndarray, offsets: np.ndarray) -> np.ndarray:
+def footable_kernel(heights: np.ndarray, offsets: np.ndarray, tol: float) -> np.ndarray:
+    """Cells whose height is finite and within ``tol`` of every cell at ``offsets`` from them.
+
+    The one compiled scan behind :func:`footable_cells` (``tol`` 0: equal heights, since
+    ``abs(a - b) <= 0`` only when ``a == b``; a NaN or infinite neighbour never passes) and
+    :func:`~stairkit.planner.kernels.adjust.footable_within_tolerance` (R1's tolerance).
+
+    Args:
+        heights: Elevation map (ny, nx) [m] (-inf hole, NaN unknown).
+        offsets: (m, 2) int64 cell offsets (di, dj) (:func:`disc_offsets`).
+        tol: Largest height difference to a neighbour [m] (>= 0).
+
+    Returns:
+        (ny, nx) bool.
+    """
     ny, nx = heights.shape
     out = np.zeros((ny, nx), dtype=np.bool_)
     for iy in range(ny):
@@ -114,7 +132,8 @@ def _footable_kernel(heights: np.ndarray, offsets: np.ndarray) -> np.ndarray:
             for k in range(offsets.shape[0]):
                 jy = iy + offsets[k, 0]
                 jx = ix + offsets[k, 1]
-                if jy < 0 or jy >= ny or jx < 0 or jx >= nx or heights[jy, jx] != z:
+                if (jy < 0 or jy >= ny or jx < 0 or jx >= nx
+                        or not abs(heights[jy, jx] - z) <= tol):
                     ok = False
                     break
             out[iy, ix] = ok
@@ -132,14 +151,14 @@ def footable_cells(heights: np.ndarray, res: float, half_width: float) -> np.nda
     Returns:
         (ny, nx) bool.
     """
-    return _footable_kernel(np.ascontiguousarray(heights), _disc_offsets(res, half_width))
+    return footable_kernel(np.ascontiguousarray(heights), disc_offsets(res, half_width), 0.0)
 
 
 def footable_cells_reference(heights: np.ndarray, res: float, half_width: float) -> np.ndarray:
     """Numpy twin of :func:`footable_cells` (shifted copies of the map)."""
     ny, nx = heights.shape
     ok = np.isfinite(heights)
-    for di, dj in _disc_offsets(res, half_width):
+    for di, dj in disc_offsets(res, half_width):
         shifted = np.full((ny, nx), np.nan)
         ys, xs = slice(max(di, 0), ny + min(di, 0)), slice(max(dj, 0), nx + min(dj, 0))
         yd, xd = slice(max(-di, 0), ny + min(-di, 0)), slice(max(-dj, 0), nx + min(-dj, 0))
@@ -173,19 +192,31 @@ def hop_offsets(side: float, step: float) -> np.ndarray:
     return np.stack([di[keep], dj[keep]], axis=1).astype(np.int64)
 
 
+#: No body test in :func:`hop_search` (a (0, 0) float64 array of body-disc maxima).
+NO_TOP = np.zeros((0, 0), dtype=np.float64)
+
+
 @njit(cache=True)
-def hop_bfs(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, seeds: np.ndarray,
-            offsets: np.ndarray, up: float, down: float, backwards: bool) -> np.ndarray:
+def hop_search(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, seeds: np.ndarray,
+               offsets: np.ndarray, up: float, down: float, backwards: bool, top: np.ndarray,
+               k: int, z_b: float) -> np.ndarray:
     """Breadth-first hop counts over walkable blocks from the ``seeds`` (bool mask).
 
-    A hop from block A to block B exists when B is at one of ``offsets`` from A and some
-    heights of the two intervals satisfy ``-down <= z_B - z_A <= up``. ``backwards``
-    follows hops in reverse (distance *to* the seeds).
+    The one compiled search behind :func:`hop_bfs` (the distance field) and
+    :func:`~stairkit.planner.kernels.guide_field.guide_bfs` (the guide field, which adds
+    the body test). A hop from block A to block B exists when B is at one of ``offsets``
+    from A and some heights of the two intervals satisfy ``-down <= z_B - z_A <= up``;
+    with a non-empty ``top`` (the map's body-disc maxima), also when ``top`` at the cell
+    of the midpoint of the two block centres (blocks of ``k x k`` cells) is below
+    ``(zmax_A + zmax_B) / 2 + z_b``. ``backwards`` follows hops in reverse (distance *to*
+    the seeds).
 
     Returns:
         (bny, bnx) int32 hop counts, -1 where unreached.
     """
     bny, bnx = walk.shape
+    ny, nx = top.shape
+    body = ny > 0 and nx > 0
     dist = np.full((bny, bnx), -1, dtype=np.int32)
     queue = np.empty(bny * bnx, dtype=np.int64)
     head = 0
@@ -201,9 +232,9 @@ def hop_bfs(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, seeds: np.ndar
         head += 1
         iy = cell // bnx
         ix = cell - iy * bnx
-        for k in range(offsets.shape[0]):
-            jy = iy + offsets[k, 0]
-            jx = ix + offsets[k, 1]
+        for n in range(offsets.shape[0]):
+            jy = iy + offsets[n, 0]
+            jx = ix + offsets[n, 1]
             if jy < 0 or jy >= bny or jx < 0 or jx >= bnx:
                 continue
             if dist[jy, jx] >= 0 or not walk[jy, jx]:
@@ -212,11 +243,33 @@ def hop_bfs(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, seeds: np.ndar
                 ok = zmin[iy, ix] - zmax[jy, jx] <= up and zmax[iy, ix] - zmin[jy, jx] >= -down
             else:  # j follows i
                 ok = zmin[jy, jx] - zmax[iy, ix] <= up and zmax[jy, jx] - zmin[iy, ix] >= -down
-            if ok:
-                dist[jy, jx] = dist[iy, ix] + 1
-                queue[tail] = jy * bnx + jx
-                tail += 1
+            if not ok:
+                continue
+            if body:  # cell of the midpoint of the two block centres
+                my = min(int(((iy + jy + 1) * k) // 2), ny - 1)
+                mx = min(int(((ix + jx + 1) * k) // 2), nx - 1)
+                if top[my, mx] >= 0.5 * (zmax[iy, ix] + zmax[jy, jx]) + z_b:
+                    continue
+            dist[jy, jx] = dist[iy, ix] + 1
+            queue[tail] = jy * bnx + jx
+            tail += 1
     return dist
+
+
+def hop_bfs(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, seeds: np.ndarray,
+            offsets: np.ndarray, up: float, down: float, backwards: bool) -> np.ndarray:
+    """Breadth-first hop counts over walkable blocks from the ``seeds`` (bool mask).
+
+    A hop from block A to block B exists when B is at one of ``offsets`` from A and some
+    heights of the two intervals satisfy ``-down <= z_B - z_A <= up``. ``backwards``
+    follows hops in reverse (distance *to* the seeds). Compiled: :func:`hop_search`
+    without the body test.
+
+    Returns:
+        (bny, bnx) int32 hop counts, -1 where unreached.
+    """
+    return hop_search(walk, zmin, zmax, seeds, offsets, float(up), float(down),
+                      bool(backwards), NO_TOP, 1, 0.0)
 
 
 def hop_bfs_reference(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray,

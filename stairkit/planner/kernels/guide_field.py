@@ -15,7 +15,9 @@ body test, and the hop is dropped. Every dropped hop is one no plan makes, so th
 still a lower bound on the steps left (like the distance field it refines); walls now stop
 it.
 
-:func:`guide_bfs` is compiled; :func:`guide_bfs_reference` is its readable twin.
+:func:`guide_bfs` runs the distance field's compiled search
+(:func:`~stairkit.planner.kernels.distance_field.hop_search`) with the body test;
+:func:`guide_bfs_reference` is its readable twin.
 """
 
 from __future__ import annotations
@@ -24,7 +26,6 @@ import math
 from collections import deque
 
 import numpy as np
-from numba import njit
 from scipy import ndimage
 
 from stairkit.planner.kernels.distance_field import (
@@ -32,6 +33,7 @@ from stairkit.planner.kernels.distance_field import (
     coarse_blocks,
     footable_cells,
     hop_offsets,
+    hop_search,
 )
 
 __all__ = ["body_top", "goal_blocks", "guide_bfs", "guide_bfs_reference", "guide_hops"]
@@ -63,7 +65,6 @@ def goal_blocks(shape: tuple[int, int], origin: tuple[float, float], side: float
     return np.hypot(dy[:, None], dx[None, :]) <= goal_radius
 
 
-@njit(cache=True)
 def guide_bfs(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, seeds: np.ndarray,
               offsets: np.ndarray, up: float, down: float, top: np.ndarray, k: int,
               z_b: float) -> np.ndarray:
@@ -72,46 +73,14 @@ def guide_bfs(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, seeds: np.nd
     Block j may precede block i when i is at one of ``offsets`` from j, their height
     intervals admit a rise within ``[-down, up]``, and ``top`` (the map's body-disc maxima)
     at the cell of the midpoint of their centres is below ``(zmax_i + zmax_j) / 2 + z_b``.
-    Blocks are ``k x k`` map cells.
+    Blocks are ``k x k`` map cells. Compiled: the distance field's
+    :func:`~stairkit.planner.kernels.distance_field.hop_search` (backwards, with ``top``).
 
     Returns:
         (bny, bnx) int32 hop counts, -1 where the seeds cannot be reached.
     """
-    bny, bnx = walk.shape
-    ny, nx = top.shape
-    dist = np.full((bny, bnx), -1, dtype=np.int32)
-    queue = np.empty(bny * bnx, dtype=np.int64)
-    head = 0
-    tail = 0
-    for iy in range(bny):
-        for ix in range(bnx):
-            if seeds[iy, ix] and walk[iy, ix]:
-                dist[iy, ix] = 0
-                queue[tail] = iy * bnx + ix
-                tail += 1
-    while head < tail:
-        cell = queue[head]
-        head += 1
-        iy = cell // bnx
-        ix = cell - iy * bnx
-        for n in range(offsets.shape[0]):
-            jy = iy + offsets[n, 0]
-            jx = ix + offsets[n, 1]
-            if jy < 0 or jy >= bny or jx < 0 or jx >= bnx:
-                continue
-            if dist[jy, jx] >= 0 or not walk[jy, jx]:
-                continue
-            if zmin[iy, ix] - zmax[jy, jx] > up or zmax[iy, ix] - zmin[jy, jx] < -down:
-                continue
-            # Cell of the midpoint of the two block centres.
-            my = min(int(((iy + jy + 1) * k) // 2), ny - 1)
-            mx = min(int(((ix + jx + 1) * k) // 2), nx - 1)
-            if top[my, mx] >= 0.5 * (zmax[iy, ix] + zmax[jy, jx]) + z_b:
-                continue
-            dist[jy, jx] = dist[iy, ix] + 1
-            queue[tail] = jy * bnx + jx
-            tail += 1
-    return dist
+    return hop_search(walk, zmin, zmax, seeds, offsets, float(up), float(down), True,
+                      np.ascontiguousarray(top, dtype=np.float64), int(k), float(z_b))
 
 
 def guide_bfs_reference(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray,
