@@ -106,15 +106,14 @@ def plot_elevation_png(
                      layout="constrained")
     axes = fig.subplots(1, panels, squeeze=False)[0]
     colours = levels if levels is not None else HeightColors.from_heights(heights)
-    cmap, norm, ticks = colours.matplotlib_scale()
+    cmap, norm, _ = colours.matplotlib_scale()
     shown, _ = downsample_for_plot(heights)
     image = axes[0].imshow(np.ma.masked_invalid(shown), origin="lower", extent=extent,
                            cmap=cmap, norm=norm, interpolation="nearest")
-    bar = fig.colorbar(image, ax=axes[0], label=LEGEND["height"], shrink=0.9)
+    from stairkit.export.plot_plan import height_colorbar  # (plot_plan imports this module)
+
+    height_colorbar(axes[0], image, colours, LEGEND["height"], shrink=0.9)
     drawn = [LEGEND["height"]]
-    if ticks is not None:
-        bar.set_ticks([float(t) for t in ticks])
-        bar.set_ticklabels([f"{t:g}" for t in ticks])
     axes[0].set_title(f"{title} elevation" if title else "elevation")
     if clearance is not None:
         shown_c, _ = downsample_for_plot(clearance)

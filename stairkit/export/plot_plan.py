@@ -87,11 +87,16 @@ def height_colorbar(ax: Any, image: Any, levels: HeightColors, label: str, **kwa
     """Colour bar of a :func:`draw_terrain` image: one tick per level when discrete.
 
     Tick labels of close levels never overlap: the discrete bar gives each level the same
-    length whatever the height gaps, and a linear bar picks at most 6 ticks.
+    length whatever the height gaps and labels it at the middle of its colour box (not at
+    its height, which may lie next to the box's edge), and a linear bar picks at most 6
+    ticks.
     """
     bar = ax.figure.colorbar(image, ax=ax, label=label, **kwargs)
     if levels.discrete:
-        bar.set_ticks([float(t) for t in levels.levels])
+        bounds = np.asarray(getattr(image.norm, "boundaries", ()), dtype=np.float64)
+        at = (0.5 * (bounds[1:] + bounds[:-1]) if bounds.size == levels.levels.size + 1
+              else levels.levels)
+        bar.set_ticks([float(t) for t in at])
         bar.set_ticklabels([f"{t:g}" for t in levels.levels])
     else:
         bar.locator = MaxNLocator(nbins=6)
