@@ -30,6 +30,7 @@ an off-line walk, the executed footsteps' for an on-line one).
 
 from __future__ import annotations
 
+import math
 import time as _time
 from collections.abc import Callable
 from dataclasses import replace
@@ -202,27 +203,43 @@ class WalkSimulator:
     def _read(self, k: int, t: float, forces: GroundForces | None = None) -> SimState:
         model, pdata = self.rmodel.model, self._pdata
         if self.physics or self.ctl is None:
-            q = self.jmap.from_mujoco(self.data.qpos, model.nq)
-            v = self.jmap.velocity_from_mujoco(self.data.qvel, q, model.nv)
+            # JointMap.from_mujoco and velocity_from_mujoco, with one rotation matrix.
+            jm, qpos, qvel = self.jmap, self.data.qpos, self.data.qvel
+            a, b = jm.free_qpos, jm.free_qvel
+            q = np.zeros(model.nq)
+            q[:3] = qpos[a:a + 3]
+            w, x, y, z = qpos[a + 3:a + 7]
+            norm = math.sqrt(w * w + x * x + y * y + z * z)
+            q[3:7] = (x / norm, y / norm, z / norm, w / norm)
+            q[jm.pin_q_index] = qpos[jm.qpos_index]
+            rotation = pin.Quaternion(q[6], q[3], q[4], q[5]).toRotationMatrix()
+            v = np.zeros(model.nv)
+            v[:3] = rotation.T @ qvel[b:b + 3]
+            v[3:6] = qvel[b + 3:b + 6]
+            v[jm.pin_v_index] = qvel[jm.qvel_index]
         else:
             q = self.ctl.q_cmd.copy()
             v = np.zeros(model.nv)
-        pin.forwardKinematics(model, pdata, q, v)
-        pin.updateFramePlacements(model, pdata)
+            rotation = pin.Quaternion(q[6], q[3], q[4], q[5]).toRotationMatrix()
+        # One forward pass (positions, velocities, CoM); then the frames.
         com = pin.centerOfMass(model, pdata, q, v, False).copy()
+        pin.updateFramePlacements(model, pdata)
         com_vel = pdata.vcom[0].copy()
         soles = np.empty((2, 4))
         for foot, frame in enumerate((self.rmodel.left_sole, self.rmodel.right_sole)):
             placement = pdata.oMf[frame]
             soles[foot, :3] = placement.translation
-            soles[foot, 3] = np.arctan2(placement.rotation[1, 0], placement.rotation[0, 0])
+            rot = placement.rotation
+            soles[foot, 3] = np.arctan2(rot[1, 0], rot[0, 0])
         if forces is None:
             foot_force, zmp, other = np.zeros((2, 3)), np.full(3, np.nan), 0.0
         else:
             foot_force, zmp, other = forces.foot_force, forces.cop, forces.other_force
+        if self.ctl is not None:
+            self._update_footsteps(k, soles, self.ctl.reference)
         return SimState(
             tick=k, time=t, qpos=self.data.qpos.copy(), q=q, base_position=q[:3].copy(),
-            base_rotation=pin.Quaternion(q[6], q[3], q[4], q[5]).toRotationMatrix(),
+            base_rotation=rotation,
             com=com, com_vel=com_vel, zmp=zmp, soles=soles, foot_force=foot_force.copy(),
             loaded=foot_force[:, 2] > _LOADED * self._weight, footstep=self._ids.copy(),
             other_force=float(other))
@@ -292,8 +309,6 @@ class WalkSimulator:
             self._applied.append(at)
         forces = ground_forces(self.model, self.data, self.contacts) if self.physics else None
         state = self._read(k, t, forces)
-        self._update_footsteps(k, state.soles, ref)
-        state = replace(state, footstep=self._ids.copy())
         self.state = state
         if self.physics and self.options.mpc_loop == "closed":
             clock = _time.perf_counter()
@@ -333,19 +348,24 @@ class WalkSimulator:
                                         self.rmodel.q_index)
         zmp = forces.cop if forces is not None and np.all(np.isfinite(forces.cop)) else None
         idx = self.jmap.actuator_index
-        previous = self.data.ctrl[idx].copy()
+        previous = self.data.ctrl[idx]
         clock = _time.perf_counter()
         self.ctl.step(k, q_meas, zmp)
-        target = self.ctl.joint_command()
+        target = self.ctl.q_cmd[self.rmodel.q_index]
         tock = _time.perf_counter()
         self._time["control"] += tock - clock
         substeps = self.control.substeps
+        model, data, ctrl = self.model, self.data, self.data.ctrl
+        delta = (target - previous) / substeps
+        pushes = opts.pushes
         for s in range(substeps):
-            self.data.ctrl[idx] = previous + (target - previous) * (s + 1) / substeps
-            apply_pushes(self.model, self.data, opts.pushes, self._torso_body)
-            mujoco.mj_step(self.model, self.data)
+            # Set points interpolated linearly over the substeps (the last one on target).
+            ctrl[idx] = target if s == substeps - 1 else previous + delta * (s + 1)
+            if pushes:
+                apply_pushes(model, data, pushes, self._torso_body)
+            mujoco.mj_step(model, data)
         self._time["physics"] += _time.perf_counter() - tock
-        if not np.all(np.isfinite(self.data.qpos)):
+        if not math.isfinite(float(self.data.qpos @ self.data.qpos)):
             raise SimulationError(f"t = {state.time:.2f} s: the physics diverged "
                                   "(non-finite state)")
 
