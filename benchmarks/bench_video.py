@@ -16,7 +16,8 @@ of a shared machine; medians are reported. Rows:
   reflections, skybox, 4x multisampling, default tessellation), and the baseline's default;
 - frames per CPU second of rendering (what one free core sustains), frames per wall
   second (on a busy machine, lower), and the whole command's CPU seconds, ffmpeg's
-  encoder included.
+  encoder included; the load average before and after (``--egl-only``: the EGL rows
+  alone, for a quick wall-clock reading at a quiet moment).
 
 Without ``--replay``, ``build/maze/replay.npz`` is used, written first by the README's
 ``stairkit simulate worlds/maze.yaml`` if missing (minutes). Prints a table and writes
@@ -92,6 +93,11 @@ def main() -> None:
     parser.add_argument("--baseline", type=Path, default=None, help="checkout to compare")
     parser.add_argument("--seconds", type=float, default=4.0, help="seconds of video per run")
     parser.add_argument("--repeat", type=int, default=3, help="runs per row (median)")
+    parser.add_argument("--json", type=Path, default=None, metavar="FILE",
+                        help="write the results here (default: "
+                        "benchmarks/results/bench_video.json)")
+    parser.add_argument("--egl-only", action="store_true",
+                        help="only the EGL rows (this tree, baseline): no OSMesa, --quality")
     args = parser.parse_args()
     replay = _ensure_replay(args.replay)
     rows: dict[str, tuple[Path, str, list[str]]] = {
@@ -99,9 +105,12 @@ def main() -> None:
         "this tree, OSMesa": (ROOT, "osmesa", []),
         "this tree, EGL, --quality": (ROOT, "egl", ["--quality"]),
     }
+    if args.egl_only:
+        rows = {"this tree, EGL": rows["this tree, EGL"]}
     if args.baseline is not None:
         rows["baseline, EGL"] = (args.baseline.resolve(), "egl", [])
     samples: dict[str, list[dict[str, float]]] = {name: [] for name in rows}
+    load_before = os.getloadavg()
     with tempfile.TemporaryDirectory() as tmp:
         for _ in range(args.repeat):
             for name, (tree, backend, extra) in rows.items():
@@ -113,6 +122,8 @@ def main() -> None:
         "replay": str(replay), "size": "640x360", "seconds": args.seconds,
         "repeat": args.repeat, "EGL": _gl_info("egl"), "OSMesa": _gl_info("osmesa"),
         "rows": table,
+        "load average (1, 5, 15 min) before, after": [
+            [round(v, 2) for v in load_before], [round(v, 2) for v in os.getloadavg()]],
     }
     if "baseline, EGL" in table:
         result["ratio render fps (CPU), this / baseline"] = round(
@@ -120,6 +131,7 @@ def main() -> None:
             / table["baseline, EGL"]["render fps (CPU)"], 2)
     print(f"replay {replay}, 640x360, {args.seconds:g} s per run, median of {args.repeat}")
     print(f"EGL: {result['EGL']}\nOSMesa: {result['OSMesa']}")
+    print(f"load average before, after: {result['load average (1, 5, 15 min) before, after']}")
     keys = list(next(iter(table.values())))
     print(f"{'':28s}" + "".join(f"{k:>30s}" for k in keys))
     for name, values in table.items():
@@ -127,10 +139,9 @@ def main() -> None:
     if "ratio render fps (CPU), this / baseline" in result:
         print(f"ratio render fps (CPU), this / baseline: "
               f"{result['ratio render fps (CPU), this / baseline']}")
-    results = ROOT / "benchmarks" / "results"
-    results.mkdir(parents=True, exist_ok=True)
-    (results / "bench_video.json").write_text(json.dumps(result, indent=1) + "\n",
-                                              encoding="utf-8")
+    out = args.json or ROOT / "benchmarks" / "results" / "bench_video.json"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(result, indent=1) + "\n", encoding="utf-8")
 
 
 if __name__ == "__main__":

@@ -422,3 +422,40 @@ def test_picture_legends_match_the_docs(tmp_path: Path) -> None:
                                         feet={"left": (1, 1, 0), "right": (1, 0.7, 0)},
                                         support="right", goal=((2.0, 1.0), 0.3))
     assert set(drawn) == set(plot_map.LEGEND.values())
+
+
+def script_lines() -> list[tuple[str, str]]:
+    """``(page, line)`` of every ``python benchmarks/X.py ...`` or ``python docs/img/X.py``."""
+    found: dict[tuple[str, str], None] = {}
+    for page in PAGES:
+        text = re.sub(r"\\\n\s*", " ", page.read_text(encoding="utf-8"))
+        for match in re.finditer(r"python ((?:benchmarks|docs/img)/\w+\.py)([^`&|;#\n]*)",
+                                 text):
+            found.setdefault((page.name, match.group(0).strip()), None)
+    return list(found)
+
+
+SCRIPTS = script_lines()
+
+
+@pytest.mark.parametrize(("page", "line"), SCRIPTS, ids=[s[1] for s in SCRIPTS])
+def test_script_line_is_current(page: str, line: str) -> None:
+    """A benchmark or picture script shown exists and defines every option the line uses
+    (they run for minutes, so they are not run here)."""
+    words = line.split()
+    script = ROOT / words[1]
+    assert script.is_file(), f"{page}: `{line}`: {words[1]} does not exist"
+    source = script.read_text(encoding="utf-8")
+    for word in words[2:]:
+        option = word.split("=")[0]
+        if option.startswith("--"):
+            assert f'"{option}"' in source or f"'{option}'" in source, \
+                f"{page}: `{line}`: {words[1]} has no option {option}"
+
+
+def test_a_stale_script_line_fails() -> None:
+    with pytest.raises(AssertionError, match="has no option --frames-per-second"):
+        test_script_line_is_current("x.md", "python benchmarks/bench_video.py "
+                                            "--frames-per-second 30")
+    with pytest.raises(AssertionError, match="does not exist"):
+        test_script_line_is_current("x.md", "python benchmarks/bench_gone.py")

@@ -32,9 +32,12 @@ def physics_run(tmp_path_factory, footsteps) -> Path:
     return out
 
 
-def test_physics_walk_up_and_down_reaches_goal(physics_run, capsys):
-    for name in ("replay.npz", "trajectory.ply", "gait.png"):
+def test_physics_walk_up_and_down_reaches_goal(physics_run, footsteps, capsys):
+    for name in ("replay.npz", "trajectory.ply", "gait.png", "plan.png", "footsteps.json"):
         assert (physics_run / name).stat().st_size > 0
+    # footsteps.json is the plan walked (here the --footsteps file), plan.png draws it.
+    walked = json.loads((physics_run / "footsteps.json").read_text())
+    assert walked["footsteps"] == json.loads(footsteps.read_text())["footsteps"]
     replay = read_replay_npz(physics_run / "replay.npz")
     metrics = json.loads(str(replay.extra["metrics"]))
     assert metrics["reached_goal"] and metrics["fall"] is None
