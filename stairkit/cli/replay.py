@@ -42,7 +42,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
                         help="video size in pixels")
     parser.add_argument("--camera", default=None, metavar="NAME",
                         help="scene camera name (for example head_camera, overview or "
-                        "tracking); default: an elevated chase camera behind the robot")
+                        "track); default: an elevated chase camera behind the robot")
     parser.add_argument("--start", type=float, default=0.0, metavar="S",
                         help="first second of the walk to render")
     parser.add_argument("--end", type=float, default=None, metavar="S",

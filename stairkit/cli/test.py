@@ -36,7 +36,7 @@ or expectation (before anything runs).
 example:
   stairkit test                                  # every worlds/*.yaml
   stairkit test worlds/rod.yaml --junit build/junit.xml --html build/test-html
-  stairkit test tests/data/flat_small.yaml --update-golden
+  stairkit test worlds/rod.yaml --update-golden   # writes worlds/rod.golden.json
   stairkit test -j 2 --report build/test.json
 """
 

@@ -459,3 +459,29 @@ def test_a_stale_script_line_fails() -> None:
                                             "--frames-per-second 30")
     with pytest.raises(AssertionError, match="does not exist"):
         test_script_line_is_current("x.md", "python benchmarks/bench_gone.py")
+
+
+def help_examples() -> list[tuple[str, str]]:
+    """``(command, line)`` of the ``example:`` lines of every command's ``--help``."""
+    from stairkit.cli.main import COMMANDS
+
+    found = []
+    for name in COMMANDS:
+        module = __import__(f"stairkit.cli.{name}", fromlist=["DESCRIPTION"])
+        text = re.sub(r"\\\n\s*", " ", getattr(module, "DESCRIPTION", ""))
+        for line in text.splitlines():
+            for part in line.split("  #")[0].split("&&"):
+                command = _command(part)
+                if command is not None and _is_command_line(command, True):
+                    found.append((name, command))
+    return found
+
+
+EXAMPLES = help_examples()
+
+
+@pytest.mark.parametrize(("name", "line"), EXAMPLES, ids=[e[1] for e in EXAMPLES])
+def test_help_example_parses(name: str, line: str) -> None:
+    """The examples of ``stairkit COMMAND --help`` parse and name shipped files that exist
+    (the docs pages' lines run above; these are the same commands)."""
+    test_command_line_parses(f"stairkit {name} --help", line)

@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import re
 import shutil
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from stairkit.cli.main import build_parser
 from stairkit.errors import ExportError
 from stairkit.export.replay_files import Replay
 from stairkit.export.video import frame_samples, render_video, robot_pixels
@@ -61,6 +63,12 @@ def test_named_camera_and_bad_interval(replay: Replay, tmp_path: Path) -> None:
     summary = render_video(tmp_path / "o.mp4", replay, fps=10, width=160, height=96,
                            camera="overview", end=0.5)
     assert summary.frames == 6
+    replay_parser = build_parser()._subparsers._group_actions[0].choices["replay"]
+    text = next(a.help for a in replay_parser._actions if "--camera" in a.option_strings)
+    names = re.search(r"for example ([\w ,]+)\)", text).group(1).replace(" or ", ", ")
+    for name in names.split(", "):  # the cameras the help names are the scene's
+        assert render_video(tmp_path / f"{name}.mp4", replay, camera=name, end=0.1,
+                            width=64, height=36).frames == 4
     with pytest.raises(ExportError, match="no such camera"):
         render_video(tmp_path / "x.mp4", replay, camera="nope", end=0.1)
     with pytest.raises(ExportError, match="--start"):
