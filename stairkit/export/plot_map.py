@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
+from stairkit.export.figure import new_figure, save_figure
 from stairkit.scene.colors import HeightColors
 
 __all__ = ["LEGEND", "MAX_NAMED_PATCHES", "MAX_PLOT_CELLS", "downsample_for_plot",
@@ -94,8 +95,6 @@ def plot_elevation_png(
     Returns:
         The legend and colour-bar labels drawn (values of :data:`LEGEND`).
     """
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
     from matplotlib.patches import Circle
 
     ny, nx = heights.shape
@@ -103,20 +102,18 @@ def plot_elevation_png(
     panels = 2 if clearance is not None else 1
     aspect = min(max(ny / max(nx, 1), 0.4), 2.5)
     panel_w = 4.6 / max(aspect, 1.0) ** 0.5 + 1.3
-    fig = Figure(figsize=(panel_w * panels, 4.6 * min(aspect, 1.0) ** 0.3 + 0.6), dpi=130,
-                 layout="constrained")
-    FigureCanvasAgg(fig)
+    fig = new_figure(figsize=(panel_w * panels, 4.6 * min(aspect, 1.0) ** 0.3 + 0.6), dpi=130,
+                     layout="constrained")
     axes = fig.subplots(1, panels, squeeze=False)[0]
     colours = levels if levels is not None else HeightColors.from_heights(heights)
-    cmap, norm, ticks = colours.matplotlib_scale()
+    cmap, norm, _ = colours.matplotlib_scale()
     shown, _ = downsample_for_plot(heights)
     image = axes[0].imshow(np.ma.masked_invalid(shown), origin="lower", extent=extent,
                            cmap=cmap, norm=norm, interpolation="nearest")
-    bar = fig.colorbar(image, ax=axes[0], label=LEGEND["height"], shrink=0.9)
+    from stairkit.export.plot_plan import height_colorbar  # (plot_plan imports this module)
+
+    height_colorbar(axes[0], image, colours, LEGEND["height"], shrink=0.9)
     drawn = [LEGEND["height"]]
-    if ticks is not None:
-        bar.set_ticks([float(t) for t in ticks])
-        bar.set_ticklabels([f"{t:g}" for t in ticks])
     axes[0].set_title(f"{title} elevation" if title else "elevation")
     if clearance is not None:
         shown_c, _ = downsample_for_plot(clearance)
@@ -149,7 +146,7 @@ def plot_elevation_png(
     fig.legend(handles=handles, loc="outside lower center", ncol=len(handles), fontsize=7,
                frameon=False)
     drawn += [str(h.get_label()) for h in handles]
-    fig.savefig(str(path), format="png")
+    save_figure(fig, path, "elevation picture", format="png")
     return drawn
 
 

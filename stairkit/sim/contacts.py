@@ -11,11 +11,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import mujoco
+import numba
 import numpy as np
 
 from stairkit.errors import SimulationError
 
-__all__ = ["ContactModel", "GroundForces", "ground_forces"]
+__all__ = ["ContactModel", "GroundForces", "ground_forces", "ground_forces_reference"]
 
 
 @dataclass(frozen=True)
@@ -84,6 +85,12 @@ def ground_forces(model: mujoco.MjModel, data: mujoco.MjData,
                   contacts: ContactModel) -> GroundForces:
     """Sum the contact forces between the robot and the terrain.
 
+    A robot on a terrain of many boxes touches it at tens of points, every physics read:
+    with elliptic cones (the walks') the sum is one small numba kernel
+    (:func:`_sum_elliptic`) over MuJoCo's contact arrays, where a contact's force in its
+    frame is its ``efc_force`` rows (what ``mj_contactForce`` copies); other cones go
+    through :func:`ground_forces_reference`, one ``mj_contactForce`` per contact.
+
     Args:
         model: The model.
         data: Its data after a step (``efc_force`` up to date).
@@ -91,6 +98,81 @@ def ground_forces(model: mujoco.MjModel, data: mujoco.MjData,
 
     Returns:
         The ground reaction.
+    """
+    n = int(data.ncon)
+    if int(model.opt.cone) != int(mujoco.mjtCone.mjCONE_ELLIPTIC):
+        return ground_forces_reference(model, data, contacts)
+    feet = np.zeros((2, 3))
+    cop = np.full(3, np.nan)
+    other = np.array([-1, -1], dtype=np.int64)
+    if n == 0:
+        return GroundForces(force=feet.sum(axis=0), foot_force=feet, cop=cop,
+                            other_contact=False, other_geom=-1, other_terrain=-1,
+                            other_force=0.0)
+    con = data.contact
+    other_force = _sum_elliptic(con.geom, con.frame, con.pos, con.efc_address, con.dim,
+                                data.efc_force, contacts.robot_geom, contacts.sole_of_geom,
+                                feet, cop, other)
+    return GroundForces(force=feet.sum(axis=0), foot_force=feet, cop=cop,
+                        other_contact=bool(other[0] >= 0), other_geom=int(other[0]),
+                        other_terrain=int(other[1]), other_force=float(other_force))
+
+
+@numba.njit(cache=True)
+def _sum_elliptic(geom: np.ndarray, frame: np.ndarray, pos: np.ndarray,
+                  efc_address: np.ndarray, dim: np.ndarray, efc_force: np.ndarray,
+                  robot: np.ndarray, sole: np.ndarray, feet: np.ndarray, cop: np.ndarray,
+                  other: np.ndarray) -> float:  # pragma: no cover - numba
+    """Kernel of :func:`ground_forces` (elliptic cones); its twin is the reference.
+
+    Writes ``feet`` (2, 3), ``cop`` (3,) (left NaN without sole force) and ``other``
+    (robot geom, terrain geom) of the largest non-sole contact; returns its force [N].
+    """
+    moment = np.zeros(3)
+    normal_sum = 0.0
+    other_force = 0.0
+    local = np.zeros(3)
+    force = np.zeros(3)
+    for i in range(geom.shape[0]):
+        g1, g2 = geom[i, 0], geom[i, 1]
+        r1, r2 = robot[g1], robot[g2]
+        if r1 == r2:  # robot-robot (excluded by contype) or terrain-terrain
+            continue
+        local[:] = 0.0
+        adr = efc_address[i]
+        if adr >= 0:
+            for j in range(min(dim[i], 3)):
+                local[j] = efc_force[adr + j]
+        sign = -1.0 if r1 else 1.0
+        rg, tg = (g1, g2) if r1 else (g2, g1)
+        # The contact frame's first row is the normal, from geom1 to geom2; the force
+        # acts on geom2 along +normal, so on the robot with ``sign``.
+        for a in range(3):
+            force[a] = sign * (frame[i, a] * local[0] + frame[i, 3 + a] * local[1]
+                               + frame[i, 6 + a] * local[2])
+        foot = sole[rg]
+        if foot < 0:
+            magnitude = np.sqrt(force[0] ** 2 + force[1] ** 2 + force[2] ** 2)
+            if magnitude >= other_force:
+                other[0], other[1], other_force = rg, tg, magnitude
+            continue
+        for a in range(3):
+            feet[foot, a] += force[a]
+        normal = abs(force[2])
+        for a in range(3):
+            moment[a] += normal * pos[i, a]
+        normal_sum += normal
+    if normal_sum > 1e-9:
+        for a in range(3):
+            cop[a] = moment[a] / normal_sum
+    return other_force
+
+
+def ground_forces_reference(model: mujoco.MjModel, data: mujoco.MjData,
+                            contacts: ContactModel) -> GroundForces:
+    """:func:`ground_forces` one contact at a time through ``mj_contactForce`` (any cone).
+
+    The readable twin of the kernel (tests compare them).
     """
     wrench = np.zeros(6)
     feet = np.zeros((2, 3))
