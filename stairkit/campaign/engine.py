@@ -26,6 +26,7 @@ from stairkit.campaign.grid import RunSpec, expand
 from stairkit.campaign.progress import Progress
 from stairkit.campaign.spec import Campaign, CampaignError, CampaignRunError
 from stairkit.campaign.store import RunLog
+from stairkit.progress import current
 
 __all__ = ["CampaignSummary", "CampaignWorker", "run_campaign"]
 
@@ -147,6 +148,7 @@ def run_campaign(campaign: Campaign, out_dir: Path, address: str | None = None,
                 CampaignWorker)
             actors += [remote.remote() for _ in range(count)]
             warm = ray.get([a.warm.remote(todo[0].world_path) for a in actors])
+            current().end()  # the command's start stage (Ray, workers); this bar follows
             progress = Progress(campaign.name, len(runs), skipped, every_s=progress_every_s)
             finished = _drain(ray, actors, todo, log, campaign.name, progress)
             progress.close()

@@ -72,13 +72,12 @@ def run(args: argparse.Namespace) -> int:
         return 0
     if args.workers is not None and args.workers < 1:
         raise InputError(f"--workers: expected a positive integer, got {args.workers}")
-    # The stage line before the imports and Ray's start; the campaign's own progress bar
-    # (stairkit.campaign.progress) follows once its workers run.
-    reporter.begin("start", what=f"({args.campaign}, Ray)")
+    # The stage line before the imports; the stage lasts while Ray and its workers start,
+    # then the campaign's own progress bar (stairkit.campaign.progress) takes over.
+    reporter.begin("start", what=f"({args.campaign}: Ray, workers)")
     from stairkit.campaign import load_campaign, run_campaign, write_report
 
     campaign = load_campaign(args.campaign)
-    reporter.end()
     summary = run_campaign(campaign, Path(args.out), address=args.address,
                            workers=args.workers)
     print(f"stairkit campaign: {summary.finished} runs done, {summary.skipped} skipped "
