@@ -100,7 +100,10 @@ def draw_gait(path: Path | str, gait: Gait, foot_size: tuple[float, float], titl
     solve_ms = 1e3 * np.median(gait.qp_solve_s)
     fig.suptitle(f"{title}  IS-MPC ({gait.method}): {t[-1]:.1f} s, median tick {solve_ms:.3f} ms,"
                  f" v_max {gait.v_max:.2f} m/s".strip())
-    save_figure(fig, path, "gait picture", dpi=110, format="png")
+    # "tight": the constrained layout can leave a y label of the left column outside the
+    # figure when that axis's tick labels widen at the final draw (a label was cut off).
+    save_figure(fig, path, "gait picture", dpi=110, format="png", bbox_inches="tight",
+                pad_inches=0.08)
 
 
 def _terrain_under(ax: Any, emap: Any, gait: Gait) -> None:
