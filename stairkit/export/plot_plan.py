@@ -129,7 +129,9 @@ def draw_plan(path: Path | str, heights: np.ndarray, origin: tuple[float, float]
     ny, nx = heights.shape
     extent = (origin[0], origin[0] + nx * resolution, origin[1], origin[1] + ny * resolution)
     aspect = (extent[3] - extent[2]) / max(extent[1] - extent[0], 1e-9)
-    fig = new_figure(figsize=(9.0, max(3.0, min(12.0, 9.0 * aspect)) + 0.6))
+    # Constrained: the colour bars never cover the axis labels (the apex bar hid "x [m]").
+    fig = new_figure(figsize=(9.0, max(3.0, min(12.0, 9.0 * aspect)) + 0.6),
+                     layout="constrained")
     ax = fig.subplots()
     levels = HeightColors.from_heights(heights)
     shown = draw_terrain(ax, heights, extent, levels)
@@ -154,7 +156,7 @@ def draw_plan(path: Path | str, heights: np.ndarray, origin: tuple[float, float]
             apex = np.array([s.apex for s in plan.swings])
             dots = ax.scatter(tops[:, 0], tops[:, 1], c=apex, s=10, cmap="viridis", zorder=6,
                               vmin=0.0, vmax=max(float(apex.max()), 1e-3))
-            apex_bar = fig.colorbar(dots, ax=ax, location="bottom", fraction=0.04, pad=0.08,
+            apex_bar = fig.colorbar(dots, ax=ax, location="bottom", fraction=0.04, pad=0.02,
                                     label=LEGEND["apex"])
             apex_bar.locator = MaxNLocator(nbins=5)
             apex_bar.update_ticks()

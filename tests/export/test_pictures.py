@@ -115,3 +115,31 @@ def test_elevation_png_names_the_patches(monkeypatch: pytest.MonkeyPatch,
                                 emap.resolution, patches=world.patches)
     texts = {t.get_text() for t in figures[0].axes[0].texts}
     assert {"crate-start", "wall-upper", "ditch-middle"} <= texts
+
+
+@pytest.mark.parametrize("shape", [(50, 300), (300, 300)])
+def test_plan_colour_bars_leave_the_axis_labels_visible(shape: tuple[int, int],
+                                                        monkeypatch: pytest.MonkeyPatch,
+                                                        tmp_path: Path) -> None:
+    from tests.fixtures.walks import stairs_plan
+
+    plan = stairs_plan()[0]
+    assert plan.swings
+    heights = np.zeros(shape, np.float32)
+    heights[:, shape[1] // 2:] = 0.08
+    figures: list[Any] = []
+    monkeypatch.setattr(plot_plan, "save_figure", lambda fig, *a, **k: figures.append(fig))
+    plot_plan.draw_plan(tmp_path / "plan.png", heights, (-0.5, -0.5), RES, (0.25, 0.13), plan,
+                        None, (3.0, 0.0), 0.3, [("left", 0.0, 0.1, 0.0)], "t")
+    fig = figures[0]
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    main = fig.axes[0]
+    labels = [main.xaxis.label.get_window_extent(renderer),
+              main.yaxis.label.get_window_extent(renderer)]
+    labels += [t.get_window_extent(renderer) for t in main.get_xticklabels() if t.get_text()]
+    bars = [ax.get_window_extent(renderer) for ax in fig.axes[1:]]
+    assert len(bars) == 2  # height and swing apex
+    for label in labels:
+        for bar in bars:
+            assert not label.overlaps(bar), (label, bar)
