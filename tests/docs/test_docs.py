@@ -3,14 +3,16 @@ parses, its input files exist, and it runs; the outputs the README's table names
 written; the pictures' legends are the strings the code draws.
 
 Each page's command lines run in order in a temporary folder (a sandbox, so that a line may
-use what an earlier line of its page wrote, and nothing is written into the checkout),
+use what an earlier line of its page wrote, and nothing is written into the checkout), in
+this process (``stairkit.cli.main.main``: imports and compiled kernels serve every line),
 with these substitutions, so that a page costs seconds rather than hours:
 
 - ``--budget S`` / ``--iterations N`` of ``plan``, ``gait`` and ``simulate``:
   ``--iterations 300`` (:data:`FEW`);
 - a world file of the checkout's ``worlds/`` (or one no earlier line wrote): a stand-in at
   the same path in the sandbox, a small flat world with the original's ``name`` and a
-  plan-only ``expect`` block (:func:`_stand_in`); ``tests/`` worlds are copied as they are,
+  plan-only ``expect`` block mirroring the original's (:func:`_stand_in`); ``tests/``
+  worlds are copied as they are,
   worlds written by a ``stairkit new`` line and bundled world names (``maze``) are real;
 - a campaign file: a copy with one world, criterion, planner and preset, ``{iterations:
   50}``, one run and one worker (its file is first loaded as it is: a stale campaign file
@@ -22,6 +24,9 @@ Exit 2 (bad input: a stale option, file or key) fails a line, and so does any ex
 than 0 and 3 (3: the work ran but found no plan in few iterations, or an expectation the
 docs show failing); a command that exits 0 must have written the files of its row of the
 README's command table. ``test_a_stale_line_fails`` proves the runner catches a stale line.
+Benchmark and picture scripts shown (``python benchmarks/X.py ...``) are not run (minutes):
+the script must exist and define every option shown; the ``--help`` examples of every
+command are parsed.
 """
 
 from __future__ import annotations
