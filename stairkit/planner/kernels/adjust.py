@@ -23,6 +23,7 @@ from numba import njit
 
 from stairkit.planner.kernels.distance_field import disc_offsets, footable_kernel
 from stairkit.planner.kernels.grid_cells import height_at_point, wrap_angle
+from stairkit.planner.kernels.jit import inner_kernel
 from stairkit.planner.kernels.requirements import (
     HEIGHT_TOL,
     height_at_point_reference,
@@ -79,7 +80,7 @@ def footable_within_tolerance(heights: np.ndarray, res: float, half_width: float
                            disc_offsets(res, half_width), 2.0 * HEIGHT_TOL)
 
 
-@njit(cache=True)
+@inner_kernel
 def _footable_at(footable: np.ndarray, heights: np.ndarray, x0: float, y0: float, res: float,
                  x: float, y: float, z: float) -> bool:
     ix = int(math.floor((x - x0) / res))

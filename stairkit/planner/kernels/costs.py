@@ -12,14 +12,14 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
+from stairkit.planner.kernels.jit import inner_kernel
 from stairkit.planner.kernels.params import SearchParams, Terrain
 
 __all__ = ["edge_cost", "edge_cost_reference"]
 
 
-@njit(cache=True)
+@inner_kernel
 def edge_cost(params: SearchParams, terrain: Terrain, swing_z: float, x: float, y: float,
               z: float) -> float:
     """Weighted edge cost w1*l1 + w2*l2 + w3*l3 of a step.

@@ -17,6 +17,8 @@ import math
 import numpy as np
 from numba import njit
 
+from stairkit.planner.kernels.jit import inner_kernel
+
 __all__ = [
     "rect_scan",
     "wrap_angle",
@@ -28,7 +30,7 @@ __all__ = [
 ]
 
 
-@njit(cache=True)
+@inner_kernel
 def rect_scan(x: float, y: float, yaw: float, half_length: float, half_width: float,
               x0: float, y0: float, res: float) -> tuple[float, float, float, float, float,
                                                          float, int, int, int, int]:
@@ -64,7 +66,7 @@ def wrap_angle(angle: float) -> float:
     return (angle + math.pi) % (2.0 * math.pi) - math.pi
 
 
-@njit(cache=True)
+@inner_kernel
 def height_at_point(heights: np.ndarray, x0: float, y0: float, res: float,
                     x: float, y: float) -> float:
     """Height of the cell containing (x, y) [m]; ``-inf`` outside the grid."""

@@ -18,6 +18,7 @@ import numpy as np
 from numba import njit
 
 from stairkit.planner.kernels.grid_cells import wrap_angle
+from stairkit.planner.kernels.jit import inner_kernel
 
 __all__ = ["gamma", "gamma_many", "mu_metric", "zeta"]
 
@@ -42,7 +43,7 @@ def mu_metric(mx: float, my: float, myaw: float, px: float, py: float, k_mu: flo
     return dist + k_mu * abs(wrap_angle(math.atan2(dy, dx) - myaw))
 
 
-@njit(cache=True)
+@inner_kernel
 def gamma(a: np.ndarray, b: np.ndarray, k_gamma: float) -> float:
     """Footstep-to-footstep metric gamma, eq. (4), of (x, y, z, yaw) footsteps [m]."""
     d = math.sqrt((a[0] - b[0]) ** 2 + (a[1] - b[1]) ** 2 + (a[2] - b[2]) ** 2)

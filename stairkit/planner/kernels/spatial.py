@@ -18,6 +18,8 @@ import math
 import numpy as np
 from numba import njit
 
+from stairkit.planner.kernels.jit import inner_kernel
+
 __all__ = [
     "make_grid_geometry",
     "grid_cell",
@@ -38,7 +40,7 @@ def make_grid_geometry(xmin: float, ymin: float, xmax: float, ymax: float,
     return np.array([xmin, ymin, cell, nx, ny], dtype=np.float64)
 
 
-@njit(cache=True)
+@inner_kernel
 def _cell_xy(geo: np.ndarray, x: float, y: float) -> tuple[int, int]:
     nx = int(geo[3])
     ny = int(geo[4])
@@ -47,7 +49,7 @@ def _cell_xy(geo: np.ndarray, x: float, y: float) -> tuple[int, int]:
     return ix, iy
 
 
-@njit(cache=True)
+@inner_kernel
 def grid_cell(geo: np.ndarray, x: float, y: float) -> int:
     """Flat index of the (clamped) cell containing (x, y)."""
     ix, iy = _cell_xy(geo, x, y)
@@ -107,7 +109,7 @@ def grid_collect(head: np.ndarray, nxt: np.ndarray, geo: np.ndarray, x: float, y
     return count
 
 
-@njit(cache=True)
+@inner_kernel
 def _axis_gap(lo_edge: float, hi_edge: float, first: bool, last: bool, t: float) -> float:
     """Distance from ``t`` to the cell interval [lo_edge, hi_edge] along one axis [m].
 

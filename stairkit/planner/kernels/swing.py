@@ -29,6 +29,7 @@ from stairkit.planner.kernels.grid_cells import (
     rect_height_range_reference,
     wrap_angle,
 )
+from stairkit.planner.kernels.jit import inner_kernel
 
 __all__ = [
     "SWING_SAMPLES",
@@ -90,7 +91,7 @@ def swing_points(a: np.ndarray, b: np.ndarray, apex: float,
     return points, yaws
 
 
-@njit(cache=True)
+@inner_kernel
 def _sweep_max_height(heights: np.ndarray, x0: float, y0: float, res: float, ax: float,
                       ay: float, bx: float, by: float, half_length: float,
                       half_width: float) -> float:

@@ -17,10 +17,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
 from stairkit.planner.kernels.costs import edge_cost
 from stairkit.planner.kernels.grid_cells import wrap_angle
+from stairkit.planner.kernels.jit import inner_kernel
 from stairkit.planner.kernels.metrics import gamma
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.requirements import body_clear, r2_stance_ok
@@ -44,7 +44,7 @@ __all__ = [
 COST_TOL = 1e-9
 
 
-@njit(cache=True)
+@inner_kernel
 def step_apex(collision: np.ndarray, terrain: Terrain, params: SearchParams, swg: np.ndarray,
               sup: np.ndarray, support_foot: int, target: np.ndarray) -> float:
     """R2 and R3 of the step from stance (swg, sup) to ``target``: its swing apex if feasible.
@@ -67,7 +67,7 @@ def step_apex(collision: np.ndarray, terrain: Terrain, params: SearchParams, swg
     return h if h >= 0.0 else -3.0
 
 
-@njit(cache=True)
+@inner_kernel
 def set_mid(mid: np.ndarray, v: int, swg: np.ndarray, sup: np.ndarray) -> None:
     """Midpoint (x, y), mean heading and its (cos, sin) of stance ``v`` into ``mid[v]``."""
     mid[v, 0] = 0.5 * (swg[v, 0] + sup[v, 0])
@@ -77,7 +77,7 @@ def set_mid(mid: np.ndarray, v: int, swg: np.ndarray, sup: np.ndarray) -> None:
     mid[v, 4] = math.sin(mid[v, 2])
 
 
-@njit(cache=True)
+@inner_kernel
 def attach(tree: TreeView, v: int, p: int) -> None:
     """Make ``v`` the first child of ``p`` (children are linked lists)."""
     tree.parent[v] = p
@@ -85,7 +85,7 @@ def attach(tree: TreeView, v: int, p: int) -> None:
     tree.first_child[p] = v
 
 
-@njit(cache=True)
+@inner_kernel
 def _detach(tree: TreeView, v: int) -> None:
     """Unlink ``v`` from its parent's child list."""
     p = tree.parent[v]
@@ -104,7 +104,7 @@ def _detach(tree: TreeView, v: int) -> None:
     tree.next_sibling[v] = -1
 
 
-@njit(cache=True)
+@inner_kernel
 def _is_ancestor(parent: np.ndarray, a: int, v: int) -> bool:
     """Whether ``a`` is ``v`` or one of its ancestors."""
     cur = v
@@ -115,7 +115,7 @@ def _is_ancestor(parent: np.ndarray, a: int, v: int) -> bool:
     return False
 
 
-@njit(cache=True)
+@inner_kernel
 def count_failure(tree: TreeView, v: int, retire_after: float) -> None:
     """Count a failed expansion of ``v``; retire it from selection at ``retire_after`` failures.
 
@@ -127,7 +127,7 @@ def count_failure(tree: TreeView, v: int, retire_after: float) -> None:
         grid_remove(tree.mid_head, tree.mid_next, tree.mid_cell, v)
 
 
-@njit(cache=True)
+@inner_kernel
 def choose_parent(near: int, foot: int, cand: np.ndarray, h_near: float,
                   collision: np.ndarray, terrain: Terrain, params: SearchParams,
                   tree: TreeView) -> tuple[int, float, float]:
@@ -197,7 +197,7 @@ def choose_parent(near: int, foot: int, cand: np.ndarray, h_near: float,
     return best, c_best, h_best
 
 
-@njit(cache=True)
+@inner_kernel
 def add_vertex(tree: TreeView, parent_v: int, cand: np.ndarray, foot: int, c: float,
                h: float) -> int:
     """Add v_new = (f_sup of ``parent_v``, ``cand``) as a child of ``parent_v``.
@@ -222,7 +222,7 @@ def add_vertex(tree: TreeView, parent_v: int, cand: np.ndarray, foot: int, c: fl
     return new
 
 
-@njit(cache=True)
+@inner_kernel
 def remove_subtree(tree: TreeView, root: int) -> None:
     """Remove the subtree rooted at ``root`` (root included) from the tree (footnote 8)."""
     _detach(tree, int(np.int64(root)))
@@ -246,7 +246,7 @@ def remove_subtree(tree: TreeView, root: int) -> None:
         tree.first_child[u] = -1
 
 
-@njit(cache=True)
+@inner_kernel
 def _rewire_candidates(tree: TreeView, params: SearchParams, new: int) -> int:
     """Write the vertices v' that rewiring tries under ``new`` into ``buf_child``.
 
@@ -281,7 +281,7 @@ def _rewire_candidates(tree: TreeView, params: SearchParams, new: int) -> int:
     return q
 
 
-@njit(cache=True)
+@inner_kernel
 def rewire(new: int, collision: np.ndarray, terrain: Terrain, params: SearchParams,
            tree: TreeView) -> None:
     """Hang v' under v_new when that lowers c(v') and the step is feasible.
