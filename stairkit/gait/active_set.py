@@ -29,6 +29,12 @@ import numpy as np
 __all__ = ["solve_group", "solve_small", "STATUS_OPTIMAL", "STATUS_INFEASIBLE",
            "STATUS_MAX_ITER"]
 
+#: numba options of the kernels only :func:`solve_group` calls: no CPython wrapper (less
+#: cold compile; calling one from Python would crash, which
+#: ``tests/planner/test_inner_kernels.py`` checks no code does). ``solve_group`` keeps its
+#: wrapper: the Python twin ``_solve_tick.py_func`` calls it.
+_INNER = {"cache": True, "no_cpython_wrapper": True}
+
 STATUS_OPTIMAL = 0
 STATUS_INFEASIBLE = 1
 STATUS_MAX_ITER = 2
@@ -36,7 +42,7 @@ STATUS_MAX_ITER = 2
 _BOX, _VEL = 0, 1
 
 
-@numba.njit(cache=True)
+@numba.njit(**_INNER)
 def solve_small(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Solve ``a x = b`` for a small square ``a`` by elimination with partial pivoting.
 
@@ -70,7 +76,7 @@ def solve_small(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return x
 
 
-@numba.njit(cache=True)
+@numba.njit(**_INNER)
 def _normal_dot(kind1: int, i1: int, j1: int, s1: float, kind2: int, i2: int, j2: int,
                 s2: float, dirs: np.ndarray, hinv: np.ndarray, g: np.ndarray,
                 m: np.ndarray) -> float:
@@ -87,7 +93,7 @@ def _normal_dot(kind1: int, i1: int, j1: int, s1: float, kind2: int, i2: int, j2
     return s1 * s2 * dirs[i2, j2, j1] * g[i1, i2]
 
 
-@numba.njit(cache=True)
+@numba.njit(**_INNER)
 def _eq_dot(kind: int, i: int, j: int, s: float, axis: int, dirs: np.ndarray,
             h_a: np.ndarray, g_a: np.ndarray) -> float:
     """``n^T H^-1 a_axis`` of an inequality row and the stability row of ``axis``."""
@@ -96,7 +102,7 @@ def _eq_dot(kind: int, i: int, j: int, s: float, axis: int, dirs: np.ndarray,
     return s * h_a[i] if j == axis else 0.0
 
 
-@numba.njit(cache=True)
+@numba.njit(**_INNER)
 def _add_hinv_normal(out: np.ndarray, scale: float, kind: int, i: int, j: int, s: float,
                      dirs: np.ndarray, hinv: np.ndarray, g: np.ndarray) -> None:
     """``out += scale * H^-1 n`` for one inequality row, ``out`` of shape (axes, C)."""
@@ -110,7 +116,7 @@ def _add_hinv_normal(out: np.ndarray, scale: float, kind: int, i: int, j: int, s
             out[j, q] += scale * s * hinv[q, i]
 
 
-@numba.njit(cache=True)
+@numba.njit(**_INNER)
 def _most_violated(u: np.ndarray, z0: np.ndarray, center: np.ndarray, dirs: np.ndarray,
                    half: np.ndarray, v_max: float, delta: float) -> tuple[int, int, int, float,
                                                                           float]:
@@ -258,7 +264,7 @@ def solve_group(hinv: np.ndarray, g: np.ndarray, m: np.ndarray, a: np.ndarray,
                 half[jp] if kp == _BOX else v_max)
 
 
-@numba.njit(cache=True)
+@numba.njit(**_INNER)
 def _row_value(kind: int, i: int, j: int, s: float, u: np.ndarray, z0: np.ndarray,
                center: np.ndarray, dirs: np.ndarray, delta: float) -> float:
     """Signed value of one inequality row at ``u`` (to compare with its bound)."""

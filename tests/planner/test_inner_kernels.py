@@ -16,14 +16,17 @@ import stairkit.planner.kernels as kernels
 from stairkit.planner.kernels.jit import inner_kernel, is_inner
 
 ROOT = Path(__file__).resolve().parents[2]
-#: Names of the kernel modules (``tree_edit.rewire(...)`` is a call too).
-MODULES = {info.name for info in pkgutil.iter_modules(kernels.__path__)}
+#: The modules holding inner kernels: the planner's kernels and the gait's QP kernel.
+KERNEL_MODULES = [f"{kernels.__name__}.{info.name}" for info in
+                  pkgutil.iter_modules(kernels.__path__)] + ["stairkit.gait.active_set"]
+#: Their short names (``tree_edit.rewire(...)`` is a call too).
+MODULES = {name.rsplit(".", 1)[1] for name in KERNEL_MODULES}
 
 
 def _inner_names() -> set[str]:
     names = set()
-    for info in pkgutil.iter_modules(kernels.__path__):
-        module = importlib.import_module(f"{kernels.__name__}.{info.name}")
+    for module_name in KERNEL_MODULES:
+        module = importlib.import_module(module_name)
         for name, value in vars(module).items():
             if is_inner(value) and value.py_func.__module__ == module.__name__:
                 names.add(name)
@@ -63,7 +66,7 @@ def _python_calls(tree: ast.AST, names: set[str]) -> list[tuple[int, str]]:
 
 def test_the_planner_has_inner_kernels() -> None:
     names = _inner_names()
-    assert {"rewire", "choose_parent", "attach", "_detach"} <= names
+    assert {"rewire", "choose_parent", "attach", "_detach", "solve_small"} <= names
 
 
 def test_no_python_code_calls_an_inner_kernel() -> None:
