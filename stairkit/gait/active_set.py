@@ -23,6 +23,8 @@ kernel, for systems of a few rows.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numba
 import numpy as np
 
@@ -33,7 +35,7 @@ __all__ = ["solve_group", "solve_small", "STATUS_OPTIMAL", "STATUS_INFEASIBLE",
 #: cold compile; calling one from Python would crash, which
 #: ``tests/planner/test_inner_kernels.py`` checks no code does). ``solve_group`` keeps its
 #: wrapper: the Python twin ``_solve_tick.py_func`` calls it.
-_INNER = {"cache": True, "no_cpython_wrapper": True}
+_INNER: dict[str, Any] = {"cache": True, "no_cpython_wrapper": True}
 
 STATUS_OPTIMAL = 0
 STATUS_INFEASIBLE = 1
