@@ -31,11 +31,12 @@ def __getattr__(name: str) -> Any:
 
 def prepare_world(path: str | Path) -> Prepared:
     """:func:`stairkit.maps.prepared.prepare_world` (a file or a bundled world's name)."""
-    from stairkit.maps.prepared import prepare_world as prepare
     from stairkit.progress import current
 
     reporter = current()
-    with reporter.stage("build", what=str(path)):
+    with reporter.stage("build", what=str(path)):  # the stage line first, then the imports
+        from stairkit.maps.prepared import prepare_world as prepare
+
         prepared = prepare(path)
         emap = prepared.emap
         reporter.detail(f"{prepared.world.name}: {emap.heights.shape[1]} x "
@@ -60,8 +61,9 @@ def plan_prepared(
     from stairkit.progress import compiling, current
 
     robot = prepared.robot
-    with compiling("planner", [expand_tree]):
-        warm_up(robot.planner, robot.foot_size)
+    if planner == "rrtstar":  # compile only the kernels of the planner that runs
+        with compiling("planner", [expand_tree]):
+            warm_up(robot.planner, robot.foot_size)
     expected = None
     if iterations is None:
         expected = budget or prepared.world.planner.budget or robot.planner.budget

@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
-from stairkit.control.reference import SUPPORT_DOUBLE
+from stairkit.control.reference import SUPPORT_DOUBLE, SUPPORT_LEFT, SUPPORT_RIGHT
 
-__all__ = ["smoothstep", "bump", "swing_progress", "descent_hold"]
+__all__ = ["smoothstep", "smoothstep_array", "bump", "bump_array", "swing_progress", "descent_hold",
+           "DescentProfile", "descent_profile", "toe_off_pitch", "toe_offset"]
 
 
 def smoothstep(s: float) -> float:
@@ -15,8 +18,20 @@ def smoothstep(s: float) -> float:
     return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s)
 
 
+def smoothstep_array(s: np.ndarray) -> np.ndarray:
+    """:func:`smoothstep` of every element (the same arithmetic)."""
+    s = np.minimum(np.maximum(np.asarray(s, dtype=np.float64), 0.0), 1.0)
+    return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s)
+
+
 def bump(s: float) -> float:
     """Apex profile ``16 s^2 (1 - s)^2`` of the swing engine: 1 at mid-swing, 0 at the ends."""
+    return 16.0 * s * s * (1.0 - s) * (1.0 - s)
+
+
+def bump_array(s: np.ndarray) -> np.ndarray:
+    """:func:`bump` of every element (the same arithmetic)."""
+    s = np.asarray(s, dtype=np.float64)
     return 16.0 * s * s * (1.0 - s) * (1.0 - s)
 
 
@@ -65,17 +80,129 @@ def descent_hold(points: np.ndarray, progress: float, measured_xy: np.ndarray,
     Returns:
         The height, or ``-inf`` before the apex or for an in-place step.
     """
+    return descent_profile(points).hold(progress, measured_xy, offset_xy)
+
+
+@dataclass(frozen=True)
+class DescentProfile:
+    """What :func:`descent_hold` needs of a planned swing, computed once per swing.
+
+    Attributes:
+        apex: Index of the highest swing point.
+        samples: Number of swing points.
+        start: (2,) horizontal start of the swing [m].
+        span: (2,) horizontal start-to-end vector [m]; ``None`` for an in-place step.
+        length2: Its squared length [m^2].
+        last: Horizontal progress (fraction of ``span``) of the last swing point.
+        order: Horizontal progress along the descent, made non-decreasing.
+        heights: Planned heights of the descent's points [m].
+    """
+
+    apex: int
+    samples: int
+    start: np.ndarray
+    span: np.ndarray | None
+    length2: float
+    last: float
+    order: np.ndarray
+    heights: np.ndarray
+
+    def hold(self, progress: float, measured_xy: np.ndarray, offset_xy: np.ndarray) -> float:
+        """:func:`descent_hold` of this swing (the same arguments after ``points``)."""
+        if progress * (self.samples - 1) < self.apex or self.span is None:
+            return -np.inf
+        measured = float((measured_xy - (self.start + offset_xy)) @ self.span / self.length2)
+        if measured >= self.last:
+            return -np.inf
+        return float(np.interp(measured, self.order, self.heights))
+
+
+def descent_profile(points: np.ndarray) -> DescentProfile:
+    """The :class:`DescentProfile` of swing ``points`` ((K, 3), equally spaced in time)."""
+    points = np.asarray(points, dtype=np.float64)
     apex = int(np.argmax(points[:, 2]))
-    if progress * (len(points) - 1) < apex:
-        return -np.inf
-    span = points[-1, :2] - points[0, :2]
+    start = points[0, :2].copy()
+    span = points[-1, :2] - start
     length2 = float(span @ span)
     if length2 < 1e-6:
-        return -np.inf
-    fraction = (points[:, :2] - points[0, :2]) @ span / length2
-    measured = float((measured_xy - (points[0, :2] + offset_xy)) @ span / length2)
-    after = fraction[apex:]
-    if measured >= after[-1]:
-        return -np.inf
-    order = np.maximum.accumulate(after)  # horizontal progress along the descent
-    return float(np.interp(measured, order, points[apex:, 2]))
+        return DescentProfile(apex, len(points), start, None, length2, 0.0, np.zeros(1),
+                              np.zeros(1))
+    after = ((points[:, :2] - start) @ span / length2)[apex:]
+    return DescentProfile(apex, len(points), start, span, length2, float(after[-1]),
+                          np.maximum.accumulate(after), points[apex:, 2].copy())
+
+
+def toe_off_pitch(support: np.ndarray, left: np.ndarray, right: np.ndarray, pitch: float,
+                  min_drop: float, min_reach: float, start: float = 0.0,
+                  fade: float = 0.25) -> np.ndarray:
+    """Heel-lift (toe-off) pitch of each sole at every tick [rad] (0: flat).
+
+    In the double support after a long step down, the trailing sole, higher and far
+    behind, cannot stay flat while the weight moves onto the lower foot: its ankle reaches
+    its dorsiflexion limit (measured on ``worlds/hard/building_stairs.yaml`` with
+    ``robots/hrp4-long``: 0.30 m treads, 0.16 m rises). There the trailing sole rolls
+    about its toe edge: its pitch rises from 0 to ``pitch`` over the double support
+    (smoothstep, from the fraction ``start`` of it), and fades back to 0 over the first
+    ``fade`` of the swing that follows, in the air.
+
+    Args:
+        support: (T,) support codes of the reference.
+        left: (T, 4) left sole reference (x, y, z, yaw) [m, rad].
+        right: (T, 4) right sole reference.
+        pitch: Largest heel-lift angle [rad].
+        min_drop: The trailing footstep is at least this much higher than the leading
+            one [m] ...
+        min_reach: ... and at least this far behind it along the trailing sole's x [m].
+        start: Fraction of the double support before the heel starts to rise.
+        fade: Fraction of the swing over which the sole returns flat.
+
+    Returns:
+        (T, 2) pitch of the left and right soles (positive: heel up, about the toe).
+    """
+    n = len(support)
+    out = np.zeros((n, 2))
+    if pitch <= 0.0:
+        return out
+    k = 0
+    while k < n:
+        end = k
+        while end + 1 < n and support[end + 1] == support[k]:
+            end += 1
+        if support[k] == SUPPORT_DOUBLE and end + 1 < n and support[end + 1] != SUPPORT_DOUBLE:
+            trail = 1 if support[end + 1] == SUPPORT_LEFT else 0  # the foot that swings next
+            poses = (left, right)
+            back, front = poses[trail][end], poses[1 - trail][end]
+            # Along the trailing sole's x: the plane its shank tilts in.
+            c, s = np.cos(back[3]), np.sin(back[3])
+            reach = c * (front[0] - back[0]) + s * (front[1] - back[1])
+            if back[2] - front[2] >= min_drop and reach >= min_reach:
+                m = end - k + 1
+                frac = (np.arange(m) + 1) / m
+                out[k:end + 1, trail] = pitch * smoothstep_array((frac - start) / (1.0 - start))
+                swing_end = end + 1
+                swinging = SUPPORT_RIGHT if trail == 0 else SUPPORT_LEFT
+                while swing_end + 1 < n and support[swing_end + 1] == swinging:
+                    swing_end += 1
+                m = swing_end - end
+                frac = (np.arange(m) + 1) / m
+                out[end + 1:swing_end + 1, trail] = pitch * (
+                    1.0 - smoothstep_array(frac / fade))
+        k = end + 1
+    return out
+
+
+def toe_offset(yaw: float, pitch: float, half_length: float) -> np.ndarray:
+    """Shift of the sole centre when the sole rolls about its toe edge by ``pitch`` [m].
+
+    Args:
+        yaw: Sole yaw [rad].
+        pitch: Heel-lift angle [rad].
+        half_length: Distance from the sole centre to its toe edge [m].
+
+    Returns:
+        (3,) world shift: the centre rises ``h sin(pitch)`` and moves ``h (1 - cos)``
+        toward the toe.
+    """
+    forward = half_length * (1.0 - np.cos(pitch))
+    return np.array([np.cos(yaw) * forward, np.sin(yaw) * forward,
+                     half_length * np.sin(pitch)])

@@ -13,19 +13,15 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-import matplotlib
+import numpy as np
+from matplotlib.collections import LineCollection, PatchCollection
+from matplotlib.patches import Circle, Polygon
+from matplotlib.patches import Patch as LegendPatch
+from matplotlib.ticker import MaxNLocator
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.collections import LineCollection, PatchCollection  # noqa: E402
-from matplotlib.patches import Circle, Polygon  # noqa: E402
-from matplotlib.patches import Patch as LegendPatch  # noqa: E402
-from matplotlib.ticker import MaxNLocator  # noqa: E402
-
-from stairkit.errors import ExportError  # noqa: E402
-from stairkit.export.plot_map import downsample_for_plot  # noqa: E402
-from stairkit.scene.colors import HeightColors  # noqa: E402
+from stairkit.export.figure import new_figure, save_figure
+from stairkit.export.plot_map import downsample_for_plot
+from stairkit.scene.colors import HeightColors
 
 __all__ = ["LEGEND", "draw_plan", "draw_terrain", "draw_world_plan", "height_colorbar",
            "sole_corners"]
@@ -91,11 +87,16 @@ def height_colorbar(ax: Any, image: Any, levels: HeightColors, label: str, **kwa
     """Colour bar of a :func:`draw_terrain` image: one tick per level when discrete.
 
     Tick labels of close levels never overlap: the discrete bar gives each level the same
-    length whatever the height gaps, and a linear bar picks at most 6 ticks.
+    length whatever the height gaps and labels it at the middle of its colour box (not at
+    its height, which may lie next to the box's edge), and a linear bar picks at most 6
+    ticks.
     """
     bar = ax.figure.colorbar(image, ax=ax, label=label, **kwargs)
     if levels.discrete:
-        bar.set_ticks([float(t) for t in levels.levels])
+        bounds = np.asarray(getattr(image.norm, "boundaries", ()), dtype=np.float64)
+        at = (0.5 * (bounds[1:] + bounds[:-1]) if bounds.size == levels.levels.size + 1
+              else levels.levels)
+        bar.set_ticks([float(t) for t in at])
         bar.set_ticklabels([f"{t:g}" for t in levels.levels])
     else:
         bar.locator = MaxNLocator(nbins=6)
@@ -128,7 +129,10 @@ def draw_plan(path: Path | str, heights: np.ndarray, origin: tuple[float, float]
     ny, nx = heights.shape
     extent = (origin[0], origin[0] + nx * resolution, origin[1], origin[1] + ny * resolution)
     aspect = (extent[3] - extent[2]) / max(extent[1] - extent[0], 1e-9)
-    fig, ax = plt.subplots(figsize=(9.0, max(3.0, min(12.0, 9.0 * aspect)) + 0.6))
+    # Constrained: the colour bars never cover the axis labels (the apex bar hid "x [m]").
+    fig = new_figure(figsize=(9.0, max(3.0, min(12.0, 9.0 * aspect)) + 0.6),
+                     layout="constrained")
+    ax = fig.subplots()
     levels = HeightColors.from_heights(heights)
     shown = draw_terrain(ax, heights, extent, levels)
     height_colorbar(ax, shown, levels, LEGEND["height"], fraction=0.035, pad=0.02)
@@ -152,7 +156,7 @@ def draw_plan(path: Path | str, heights: np.ndarray, origin: tuple[float, float]
             apex = np.array([s.apex for s in plan.swings])
             dots = ax.scatter(tops[:, 0], tops[:, 1], c=apex, s=10, cmap="viridis", zorder=6,
                               vmin=0.0, vmax=max(float(apex.max()), 1e-3))
-            apex_bar = fig.colorbar(dots, ax=ax, location="bottom", fraction=0.04, pad=0.08,
+            apex_bar = fig.colorbar(dots, ax=ax, location="bottom", fraction=0.04, pad=0.02,
                                     label=LEGEND["apex"])
             apex_bar.locator = MaxNLocator(nbins=5)
             apex_bar.update_ticks()
@@ -169,12 +173,7 @@ def draw_plan(path: Path | str, heights: np.ndarray, origin: tuple[float, float]
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.set_title(title, fontsize=9)
-    try:
-        fig.savefig(path, dpi=110, bbox_inches="tight")
-    except OSError as exc:
-        raise ExportError(f"{path}: cannot write plan image: {exc.strerror}") from exc
-    finally:
-        plt.close(fig)
+    save_figure(fig, path, "plan image", dpi=110, bbox_inches="tight")
 
 
 def draw_world_plan(path: Path | str, plan: Any, emap: Any, world: Any,
@@ -191,7 +190,7 @@ def draw_world_plan(path: Path | str, plan: Any, emap: Any, world: Any,
         tree: Search tree drawing, or None.
         title: Figure title (default: the world's name and the step count).
     """
-    start = [(foot, *getattr(world.start, foot)) for foot in ("left", "right")]
+    start = world.start.soles()
     draw_plan(path, np.asarray(emap.heights), (float(emap.origin[0]), float(emap.origin[1])),
               float(emap.resolution), foot_size, plan, tree, tuple(world.goal.center),
               float(world.goal.radius), start,
