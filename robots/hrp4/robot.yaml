@@ -120,7 +120,7 @@ online:                        # sensor-based planner, mapping and camera of §4
   max_depth: 5                 # kappa-bar: depth bound of the updating traversal
   k_gamma: 1.0                 # k_gamma of eq. (4) inside the stance metric zeta, eq. (23)
   swing_tolerance: 0.005       # swing and body tests clear cells by their height less this [m] (map noise)
-  body_margin: 0.1             # on-line swing and body tests: known cells grown by this [m] (thighs, arms reach 0.34 m from the stance midpoint)
+  body_margin: 0.0             # on-line swing and body tests: known obstacle cells grown by this [m] (0.1 covers the measured reach, but stalls: docs/online.md)
   fallback_repeats: 2          # fallbacks in a row before the robot stops at its subgoal
   standstill_budget: 30.0      # longest unlimited-budget search while standing still [s]
   known_radius: 0.6            # exogenous knowledge: map known this far around the start feet [m]

@@ -41,7 +41,7 @@ class OnlineParams:
     max_depth: int = 5
     k_gamma: float = 1.0
     swing_tolerance: float = 0.005
-    body_margin: float = 0.1
+    body_margin: float = 0.0
     fallback_repeats: int = 2
     standstill_budget: float = 30.0
 

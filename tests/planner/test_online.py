@@ -24,6 +24,7 @@ from stairkit.planner.online.planner import OnlineParams, OnlinePlanner, Stance
 from tests.planner.maps import FOOT, HALF_LENGTH, HALF_WIDTH, PARAMS, RES, ROBOT, flat, with_band
 
 ONLINE = ROBOT.online.planner
+MARGIN = 0.1  # body_margin of the margin tests (robot.yaml's default is 0: docs/online.md)
 START = Stance(np.array([0.4, 1.125, 0.0, 0.0]), np.array([0.4, 0.875, 0.0, 0.0]), 1)
 GOAL = ((2.4, 1.0), 0.3)
 
@@ -124,10 +125,9 @@ def test_body_margin_keeps_stances_farther_from_known_walls() -> None:
     has its midpoint within r_b + the grown cells of a wall, which the paper's r_b allows."""
     wall = 1.5
     heights = with_band(flat(), wall, wall + 0.2, 1.2)  # the goal is walled off
-    assert ONLINE.body_margin > 0.0
-    grown = int(ONLINE.body_margin / RES) * RES  # whole cells within the margin
+    grown = int(MARGIN / RES) * RES  # whole cells within the margin
     reach = {}
-    for margin in (0.0, ONLINE.body_margin):
+    for margin in (0.0, MARGIN):
         p = planner(heights, replace(ONLINE, body_margin=margin))
         p.replan(START, None, snapshot(heights), iterations=3000)
         tree = p.tree
@@ -136,7 +136,7 @@ def test_body_margin_keeps_stances_farther_from_known_walls() -> None:
         mid = 0.5 * (tree.swg[alive, 0] + tree.sup[alive, 0])
         reach[margin] = float(mid.max())
     # Wall cells start at x = 1.5 (centres 1.51): a midpoint clears them up to 1.51 - r_b.
-    assert reach[ONLINE.body_margin] <= wall + 0.5 * RES - grown - PARAMS.r_b
+    assert reach[MARGIN] <= wall + 0.5 * RES - grown - PARAMS.r_b
     assert reach[0.0] > wall + 0.5 * RES - grown - PARAMS.r_b
 
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from stairkit.maps import ElevationMap
@@ -11,7 +13,7 @@ from stairkit.sim.online_checks import step_ok_on_map
 from stairkit.sim.online_stop import stop_candidates, stop_step
 from tests.planner.maps import FOOT, PARAMS, RES, ROBOT, flat
 
-ONLINE = ROBOT.online.planner
+ONLINE = replace(ROBOT.online.planner, body_margin=0.1)  # robot.yaml's default is 0
 # The right foot has just landed 0.2 m ahead of the left one (the robot walks along +x).
 STANCE = Stance(np.array([1.0, 1.125, 0.0, 0.0]), np.array([1.2, 0.875, 0.0, 0.0]), 1)
 
