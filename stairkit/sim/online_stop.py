@@ -41,10 +41,8 @@ __all__ = ["CLOSING_SHIFTS", "LOOK_AHEAD", "look_ahead", "stop_candidates", "sto
 
 #: Shifts along the support foot of the step beside it [m].
 CLOSING_SHIFTS = (0.0, 0.05, -0.05, 0.1)
-#: Distance towards the goal of the ground the camera looks at while standing [m]: close
-#: enough that the image reaches the ground just in front of the feet (at 1 m the cells
-#: of a door removed in front of the robot stayed unseen: online_door, paced 60 steps).
-LOOK_AHEAD = 0.4
+#: Distance towards the goal of the ground the camera looks at while standing [m].
+LOOK_AHEAD = 1.0
 
 
 def look_ahead(support: np.ndarray, goal: np.ndarray) -> np.ndarray:
