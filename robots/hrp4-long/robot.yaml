@@ -112,6 +112,11 @@ control:                       # kinematic controller, actuators and simulation 
     swing_gain: 1.0            # weight of the measured swing-sole error (servo lag)
     head_pitch: 0.35           # head camera looks down ahead [rad]
     swing_clearance: 0.03      # extra swing apex: margin for the servo lag [m]
+  toe_off:                     # trailing heel lift after a long step down (docs/simulation.md)
+    pitch: 0.3                 # heel lift about the toe edge over the double support [rad]; 0: off
+    drop: 0.10                 # trailing footstep at least this much above the leading one [m]
+    reach: 0.26                # ... and at least this far behind it along its sole [m]
+                               # (lifts down the 0.30 m treads of building stairs)
   fall:
     base_drop: 0.25            # base this much below its reference height [m]
     max_tilt: 0.8              # torso tilt from vertical [rad]

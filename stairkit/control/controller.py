@@ -99,7 +99,9 @@ class ControllerOptions:
         f = control.feedback
         return cls(feedback=feedback, head_pitch=f.head_pitch, swing_feedback=f.swing_gain,
                    com_feedback=f.com_gain, zmp_feedback=f.zmp_gain,
-                   zmp_filter=f.zmp_filter, swing_clearance=f.swing_clearance)
+                   zmp_filter=f.zmp_filter, swing_clearance=f.swing_clearance,
+                   toe_off_pitch=control.toe_off.pitch, toe_off_drop=control.toe_off.drop,
+                   toe_off_reach=control.toe_off.reach)
 
 
 _ARM_PREFIXES = ("shoulder", "elbow")

@@ -24,6 +24,7 @@ __all__ = [
     "ContactParams",
     "TaskWeights",
     "FeedbackParams",
+    "ToeOffParams",
     "FallParams",
     "ControlParams",
     "CONTROL_KEYS",
@@ -106,6 +107,26 @@ class FeedbackParams:
 
 
 @dataclass(frozen=True)
+class ToeOffParams:
+    """Heel lift of the trailing sole after a long step down (``control.toe_off``).
+
+    When the trailing footstep stands at least ``drop`` above the leading one and at least
+    ``reach`` behind it along its own sole, the trailing heel rolls about the toe edge by
+    ``pitch`` over the double support, so the rear ankle stays off its dorsiflexion limit
+    while the weight moves down (docs/simulation.md, building stairs).
+
+    Attributes:
+        pitch: Heel lift [rad]; 0 turns it off.
+        drop: Least height of the trailing footstep above the leading one [m].
+        reach: Least distance of the trailing footstep behind the leading one [m].
+    """
+
+    pitch: float
+    drop: float
+    reach: float
+
+
+@dataclass(frozen=True)
 class FallParams:
     """Fall detector thresholds.
 
@@ -140,6 +161,7 @@ class ControlParams:
         feedback: Closed-loop gains of the controller.
         fall: Fall detector thresholds.
         torso_link: URDF link whose orientation the torso task controls.
+        toe_off: Heel lift of the trailing sole after a long step down.
     """
 
     rate: float
@@ -150,6 +172,7 @@ class ControlParams:
     weights: TaskWeights
     feedback: FeedbackParams
     fall: FallParams
+    toe_off: ToeOffParams
     torso_link: str = "torso"
 
     @property
@@ -205,6 +228,13 @@ _WEIGHT_KEYS = _rows({"com": 10.0, "feet": 10.0, "torso": 1.0, "head": 0.1, "pos
 _FEEDBACK_KEYS = _rows({"zmp_gain": 5.0, "zmp_filter": 0.1, "com_gain": 0.0, "swing_gain": 1.0,
                         "head_pitch": 0.35, "swing_clearance": 0.03},
                        "a feedback gain", 0.0, False)
+_TOE_OFF_KEYS = (
+    Key("pitch", NUMBER, "the heel lift [rad] (0: off)", default=0.3, low=0.0, high=1.0),
+    Key("drop", NUMBER, "the least height of the trailing footstep above the leading one [m]",
+        default=0.10, low=0.0, high=1.0),
+    Key("reach", NUMBER, "the least distance of the trailing footstep behind the leading one "
+        "[m]", default=0.26, low=0.0, high=2.0),
+)
 _FALL_KEYS = _rows({"base_drop": 0.25, "max_tilt": 0.8, "landing_tolerance": 0.06,
                     "contact_force": 40.0}, "a fall threshold", 0.0, True)
 
@@ -221,6 +251,7 @@ CONTROL_KEYS = (
     Key("weights", SECTION, "a mapping", default={}, table=_WEIGHT_KEYS),
     Key("feedback", SECTION, "a mapping", default={}, table=_FEEDBACK_KEYS),
     Key("fall", SECTION, "a mapping", default={}, table=_FALL_KEYS),
+    Key("toe_off", SECTION, "a mapping", default={}, table=_TOE_OFF_KEYS),
 )
 
 
@@ -252,6 +283,7 @@ def control_params(values: dict[str, Any]) -> ControlParams:
                                    for f in fields(FeedbackParams)}),
         fall=FallParams(**{f.name: values["fall"][f.name] for f in fields(FallParams)}),
         torso_link=values["torso_link"],
+        toe_off=ToeOffParams(**values["toe_off"]),
     )
 
 
