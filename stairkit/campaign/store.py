@@ -5,11 +5,15 @@ encoded whole, written with a single ``os.write`` on a file opened ``O_APPEND`` 
 ``fsync``'d before the next run is counted as done, so a crash or Ctrl-C loses at most the
 runs in flight. A power cut in the middle of a write can leave a torn last line (no
 newline): :func:`read_rows` ignores it, and :class:`RunLog` cuts it off before appending,
-so a later row is never glued to it.
+so a later row is never glued to it. One driver at a time: :class:`RunLog` holds an
+exclusive lock on ``runs.lock`` beside the file for as long as it is open (released by the
+kernel if the driver dies), so a second campaign started into the same folder is refused
+instead of interleaving its rows and its torn-tail repair with the first one's writes.
 """
 
 from __future__ import annotations
 
+import fcntl
 import json
 import os
 from collections.abc import Iterator
@@ -18,10 +22,12 @@ from typing import Any
 
 from stairkit.campaign.spec import CampaignError
 
-__all__ = ["RUNS_FILE", "RunLog", "read_rows"]
+__all__ = ["LOCK_FILE", "RUNS_FILE", "RunLog", "read_rows"]
 
 #: Name of the result file inside a campaign folder.
 RUNS_FILE = "runs.jsonl"
+#: Name of the lock file held by the one driver writing a campaign folder.
+LOCK_FILE = "runs.lock"
 
 
 def read_rows(path: Path) -> list[dict[str, Any]]:
@@ -51,6 +57,22 @@ def read_rows(path: Path) -> list[dict[str, Any]]:
     return rows
 
 
+def _hold_lock(path: Path) -> int:
+    """Open ``path`` and take its exclusive lock, or refuse: another driver holds it."""
+    try:
+        fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+    except OSError as exc:
+        raise CampaignError(f"{path}: cannot create the lock file: {exc.strerror}") from exc
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError as exc:
+        os.close(fd)
+        raise CampaignError(f"{path.parent}: another campaign is writing its results "
+                            f"({path.name} is held); wait for it to finish or choose another "
+                            "folder") from exc
+    return fd
+
+
 class RunLog:
     """Appends rows to ``DIR/runs.jsonl`` durably.
 
@@ -64,7 +86,12 @@ class RunLog:
             self.path.parent.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
             raise CampaignError(f"{folder}: cannot create the output folder: {exc}") from exc
-        self.rows = read_rows(self.path)
+        self._lock = _hold_lock(Path(folder) / LOCK_FILE)
+        try:
+            self.rows = read_rows(self.path)
+        except CampaignError:
+            os.close(self._lock)
+            raise
         self._cut_torn_tail()
         self._fd = os.open(self.path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
 
@@ -96,6 +123,9 @@ class RunLog:
         if self._fd >= 0:
             os.close(self._fd)
             self._fd = -1
+        if self._lock >= 0:
+            os.close(self._lock)  # closing the descriptor releases the lock
+            self._lock = -1
 
     def __enter__(self) -> RunLog:
         return self

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -33,6 +35,22 @@ def test_a_torn_last_line_is_ignored_then_cut_before_the_next_append(tmp_path: P
     rows = read_rows(path)
     assert [r["seed"] for r in rows] == [0, 1, 3]
     assert path.read_bytes().endswith(b"\n")
+
+
+def test_one_driver_at_a_time_writes_a_folder(tmp_path: Path) -> None:
+    first = RunLog(tmp_path)
+    first.append(_row(0))
+    with pytest.raises(CampaignError, match="another campaign is writing its results"):
+        RunLog(tmp_path)
+    # the lock is held by another process too (flock is per open file, across processes)
+    probe = ("import sys; from stairkit.campaign import CampaignError, RunLog\n"
+             "try:\n    RunLog(sys.argv[1])\nexcept CampaignError as e:\n    print(e)")
+    out = subprocess.run([sys.executable, "-c", probe, str(tmp_path)], capture_output=True,
+                         text=True, check=True).stdout
+    assert "another campaign is writing" in out
+    first.close()
+    with RunLog(tmp_path) as again:  # released at close (and by the kernel on a crash)
+        assert again.done() == {"h0"}
 
 
 def test_a_corrupt_middle_line_is_an_error_with_its_line(tmp_path: Path) -> None:
