@@ -89,11 +89,11 @@ class RunLog:
         self._lock = _hold_lock(Path(folder) / LOCK_FILE)
         try:
             self.rows = read_rows(self.path)
-        except CampaignError:
+            self._cut_torn_tail()
+            self._fd = os.open(self.path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+        except BaseException:  # nothing opened here outlives a failed open
             os.close(self._lock)
             raise
-        self._cut_torn_tail()
-        self._fd = os.open(self.path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
 
     def _cut_torn_tail(self) -> None:
         if not self.path.is_file():
