@@ -8,15 +8,17 @@ mean/max over the invocations made while walking, budget overruns (goal: none),
 invocations standing still (§4.5), the executed steps that violate R1-R3 on the true map
 at their landing, the known fraction of the final map and its known cells wrong by more
 than 2 cm against the true map at the end (events applied), simulated and wall time and
-their ratio (real-time factor); with ``--optimal``, the optimal plan's steps on the final
-true map (``--planner optimal`` of ``stairkit plan``, on the world with every event
-applied) and the executed steps' ratio to it (goal: at most 1.3).
+their ratio (real-time factor), of the wrong cells those next to an edge of the true map
+(``edge``: a cell straddling a wall's or tread's edge); with ``--optimal``, the optimal
+plan's steps on the final true map (``--planner optimal`` of ``stairkit plan``, on the
+world with every event applied) and the executed steps' ratio to it (goal: at most 1.3).
 
 Usage:
     python benchmarks/bench_online.py                       # worlds/online/*.yaml
     python benchmarks/bench_online.py tests/data/online_block.yaml --budget 1.0
     python benchmarks/bench_online.py --mode kinematic --out benchmarks/results/x.json
     python benchmarks/bench_online.py --optimal    # + optimal steps on the final map
+    python benchmarks/bench_online.py --iterations 1500   # deterministic, any machine
 Prints a table and writes benchmarks/results/bench_online.json.
 """
 
@@ -52,15 +54,16 @@ def optimal_steps(prepared: object) -> int | None:
 
 
 def bench(path: Path, budget: float | None, seed: int, max_steps: int,
-          mode: str, optimal: bool = False) -> dict[str, object]:
-    """One on-line walk of ``path``: its numbers."""
+          mode: str, optimal: bool = False, iterations: int | None = None) -> dict[str, object]:
+    """One on-line walk of ``path``: its numbers (CPU seconds of the process included)."""
     prepared = prepare_world(path)
-    clock = time.perf_counter()
+    clock, cpu = time.perf_counter(), time.process_time()
     walk = run_online_walk(prepared, prepared.robot, mode=mode, budget=budget, seed=seed,
-                           max_steps=max_steps)
+                           max_steps=max_steps, iterations=iterations)
     wall = time.perf_counter() - clock
+    cpu = time.process_time() - cpu
     row = online_metrics(walk)
-    row.update(world=prepared.world.name, wall_s=wall,
+    row.update(world=prepared.world.name, wall_s=wall, cpu_s=cpu, iterations=iterations,
                paper_steps=PAPER_STEPS.get(prepared.world.name),
                real_time_factor=row["sim_time_s"] / wall if wall > 0 else 0.0)
     best = optimal_steps(prepared) if optimal else None
@@ -84,6 +87,8 @@ def main() -> None:
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("worlds", nargs="*", type=Path, default=DEFAULT_WORLDS)
     parser.add_argument("--budget", type=float, default=None, help="[s] per replan")
+    parser.add_argument("--iterations", type=int, default=None,
+                        help="expansion iterations per replan (deterministic walks)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--max-steps", type=int, default=200)
     parser.add_argument("--mode", choices=("physics", "kinematic"), default="physics")
@@ -94,10 +99,11 @@ def main() -> None:
     rows: list[dict[str, object]] = []
     for path in args.worlds:
         rows.append(bench(path, args.budget, args.seed, args.max_steps, args.mode,
-                          args.optimal))
+                          args.optimal, args.iterations))
         _write(args, rows)  # after every world: a long run keeps what it measured
     header = (f"{'world':<17}{'goal':>6}{'steps':>7}{'paper':>7}{'replans':>9}{'mean s':>8}"
               f"{'max s':>7}{'over':>6}{'still':>6}{'R1-R3 x':>8}{'known':>7}{'wrong':>7}"
+              f"{'edge':>6}"
               f"{'sim s':>7}{'wall s':>8}{'rtf':>6}{'opt':>5}{'ratio':>6}")
     print(header)
     for r in rows:
@@ -105,7 +111,8 @@ def main() -> None:
         print(f"{r['world']:<17}{str(r['reached_goal']):>6}{r['steps']:>7}{paper:>7}"
               f"{r['replans']:>9}{r['replan_time_mean_s']:>8.3f}{r['replan_time_max_s']:>7.3f}"
               f"{r['overruns']:>6}{r['standstill_replans']:>6}{r['landings_failed']:>8}"
-              f"{r['map_known_fraction']:>7.2f}{r['map_wrong_cells']:>7}{r['sim_time_s']:>7.1f}"
+              f"{r['map_known_fraction']:>7.2f}{r['map_wrong_cells']:>7}{r['map_wrong_at_edges']:>6}"
+              f"{r['sim_time_s']:>7.1f}"
               f"{r['wall_s']:>8.1f}{r['real_time_factor']:>6.2f}"
               f"{'' if r['optimal_steps'] is None else r['optimal_steps']:>5}"
               f"{'' if r['optimal_ratio'] is None else format(r['optimal_ratio'], '.2f'):>6}")

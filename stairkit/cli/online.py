@@ -38,7 +38,8 @@ def online_metrics(walk: Any) -> dict[str, Any]:
         "plan_kinds": {k: walk.plan_kinds.count(k) for k in sorted(set(walk.plan_kinds))},
         "ticks_during_planning": int(sum(i.ticks_during for i in walk.invocations)),
         "map_known_fraction": q.known_fraction, "map_known_cells": q.known,
-        "map_wrong_cells": q.wrong, "map_max_error_m": q.max_error,
+        "map_wrong_cells": q.wrong, "map_wrong_at_edges": q.wrong_at_edges,
+        "map_max_error_m": q.max_error,
         "landings_checked": len(walk.landings), "landings_failed": len(failed),
         "landing_failures": [c.message for c in failed][:10],
         "landing_height_error_max_m": max((c.height_error for c in walk.landings),
@@ -103,7 +104,8 @@ def run_online(args: argparse.Namespace, prepared: Any) -> int:
     print(f"{world.name}: on-line ({mode}): {metrics['steps']} steps, {walk.replans} replans "
           f"(mean {metrics['replan_time_mean_s']:.3f} s, max {metrics['replan_time_max_s']:.3f}"
           f" s, {walk.overruns} overruns, {metrics['standstill_replans']} standing still), "
-          f"map {100 * q.known_fraction:.0f}% known, {q.wrong} cells wrong; R1-R3 at landing "
+          f"map {100 * q.known_fraction:.0f}% known, {q.wrong} cells wrong ({q.wrong_at_edges} "
+          f"at edges); R1-R3 at landing "
           f"{'ok' if walk.landings_ok else 'VIOLATED'}; {status} -> {folder}/")
     if not walk.reached_goal:
         raise SimulationError(f"{world.name}: the on-line walk ended without a support foot "

@@ -26,6 +26,7 @@ upper bound of their height, which lets the planner use unseen cells in the occl
 shadow behind a step down), and a stored height a ray passed below by more than
 ``forget_tolerance`` is forgotten: moving obstacles are forgotten by evidence, even where
 their old place is not seen directly.
+Points on steep faces bound their cells' heights from below (:meth:`integrate_faces`).
 
 :meth:`ElevationMapper.snapshot` returns the immutable copy M_z^j given to the planner: a
 cell is *known* there only when its standard deviation is at most ``known_sigma``.
@@ -61,10 +62,13 @@ class MapSnapshot(ElevationMap):
             along camera rays [m] (``inf``: no ray passed over the cell).
         variance: (ny, nx) float32 variance of each cell's height [m^2] (``inf``:
             unknown; heights of cells not confident enough are NaN).
+        faces: (ny, nx) float32 lower bound of each cell's height from the points seen
+            on steep faces in it (walls, crates' sides, risers) [m] (NaN: none).
     """
 
     ceiling: np.ndarray | None = None
     variance: np.ndarray | None = None
+    faces: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -76,12 +80,16 @@ class MapQuality:
         known: Known cells (finite height or hole).
         wrong: Known cells farther than the tolerance from the truth (or hole vs surface).
         max_error: Largest error of a known finite cell [m] (0 when none).
+        wrong_at_edges: Wrong cells next to an edge of the true map (one of their eight
+            neighbours differs from them by more than the tolerance): the cell straddles
+            a wall's, a crate's or a tread's edge, whose points of both sides fall in it.
     """
 
     cells: int
     known: int
     wrong: int
     max_error: float
+    wrong_at_edges: int = 0
 
     @property
     def known_fraction(self) -> float:
@@ -99,7 +107,21 @@ def map_quality(heights: np.ndarray, truth: np.ndarray, tolerance: float = 0.02)
         error = np.where(both, np.abs(heights - truth), 0.0)
     wrong = (error > tolerance) | (known & (np.isinf(heights) != np.isinf(truth)))
     return MapQuality(cells=int(heights.size), known=int(known.sum()), wrong=int(wrong.sum()),
-                      max_error=float(error.max()) if both.any() else 0.0)
+                      max_error=float(error.max()) if both.any() else 0.0,
+                      wrong_at_edges=int((wrong & _at_edges(truth, tolerance)).sum()))
+
+
+def _at_edges(truth: np.ndarray, tolerance: float) -> np.ndarray:
+    """(ny, nx) mask of the cells one of whose eight neighbours differs by > ``tolerance``."""
+    filled = np.where(np.isfinite(truth), truth, -1e3)
+    padded = np.pad(filled, 1, mode="edge")
+    ny, nx = truth.shape
+    edge = np.zeros(truth.shape, dtype=bool)
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            if dy or dx:
+                edge |= np.abs(padded[1 + dy:1 + dy + ny, 1 + dx:1 + dx + nx] - filled) > tolerance
+    return edge
 
 
 class ElevationMapper:
@@ -116,6 +138,7 @@ class ElevationMapper:
         variance: (ny, nx) float32 variances [m^2] (``inf`` unknown).
         misses: (ny, nx) int32 lower outliers in a row.
         ceiling: (ny, nx) float32 free-space upper bounds [m].
+        faces: (ny, nx) float32 lower bounds from points on steep faces [m] (NaN: none).
     """
 
     def __init__(self, origin: tuple[float, float], shape: tuple[int, int], resolution: float,
@@ -127,6 +150,8 @@ class ElevationMapper:
         self.variance = np.full(shape, np.inf, dtype=np.float32)
         self.misses = np.zeros(shape, dtype=np.int32)
         self.ceiling = np.full(shape, np.inf, dtype=np.float32)
+        self.faces = np.full(shape, np.nan, dtype=np.float32)
+        self._scratch = np.full(shape, np.inf, dtype=np.float32)
         self.updates = 0
         self.forgotten = 0
         self.rejected = 0
@@ -178,12 +203,57 @@ class ElevationMapper:
             self.variance[gone] = np.inf
             self.misses[gone] = 0
         self.forgotten += forgotten
+        # Face bounds a ray passed below are gone too (a crate or a door moved away).
+        carve_rays(self._scratch, self.faces, float(self.origin[0]), float(self.origin[1]),
+                   self.resolution, np.asarray(origin, dtype=np.float64),
+                   np.ascontiguousarray(ray_ends, dtype=np.float64),
+                   np.ascontiguousarray(ray_lengths, dtype=np.float64),
+                   self.params.forget_tolerance)
         return forgotten
 
     def integrate_scan(self, scan: Any) -> int:
-        """Carve a camera scan's free space, then fuse its points; return cells measured."""
+        """Carve a camera scan's free space, then fuse its points; return cells measured.
+
+        The scan's points on steep faces (``scan.faces``) raise the cells' face bounds
+        (:meth:`integrate_faces`).
+        """
         self.carve(scan.origin, scan.ray_ends, scan.ray_lengths)
+        faces = getattr(scan, "faces", None)
+        if faces is not None:
+            self.integrate_faces(faces)
         return self.integrate(scan.points, getattr(scan, "variances", None))
+
+    def integrate_faces(self, points_world: np.ndarray) -> int:
+        """Raise the face bounds with points seen on steep faces (N, 3) [m].
+
+        A wall seen from the side, not from above, is still an obstacle: each of its
+        points lies at or below the top of its cell, so the second highest of a cell's
+        points in one image (one stray point does not count; at least ``min_points``)
+        is a lower bound of the cell's height. The bound only grows, until a free-space
+        ray passes below it (:meth:`carve`). Points below ``hole_z`` count nothing.
+
+        Returns:
+            The number of cells whose bound was raised.
+        """
+        pts = np.asarray(points_world, dtype=np.float64).reshape(-1, 3)
+        pts = pts[np.isfinite(pts).all(axis=1) & (pts[:, 2] >= self.params.hole_z)]
+        ny, nx = self.faces.shape
+        ix = np.floor((pts[:, 0] - self.origin[0]) / self.resolution).astype(np.int64)
+        iy = np.floor((pts[:, 1] - self.origin[1]) / self.resolution).astype(np.int64)
+        inside = (ix >= 0) & (iy >= 0) & (ix < nx) & (iy < ny)
+        flat, z = iy[inside] * nx + ix[inside], pts[inside, 2]
+        if flat.size == 0:
+            return 0
+        order = np.lexsort((z, flat))
+        flat, z = flat[order], z[order]
+        number = np.bincount(flat, minlength=ny * nx)
+        present = np.flatnonzero(number >= max(self.params.min_points, 2))
+        last = np.cumsum(number)[present] - 1
+        bound = z[last - 1].astype(np.float32)
+        faces = self.faces.reshape(-1)
+        raised = ~(faces[present] >= bound)
+        faces[present[raised]] = bound[raised]
+        return int(raised.sum())
 
     def measure(self, points_world: np.ndarray, variances: np.ndarray | None = None
                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -244,7 +314,9 @@ class ElevationMapper:
         heights = np.where(self.known, self.heights, np.float32(np.nan)).astype(np.float32)
         ceiling = self.ceiling.copy()
         variance = self.variance.copy()
-        for array in (heights, ceiling, variance):
+        faces = self.faces.copy()
+        for array in (heights, ceiling, variance, faces):
             array.setflags(write=False)
         return MapSnapshot(heights=heights, origin=self.origin.copy(),
-                           resolution=self.resolution, ceiling=ceiling, variance=variance)
+                           resolution=self.resolution, ceiling=ceiling, variance=variance,
+                           faces=faces)

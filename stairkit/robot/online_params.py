@@ -29,9 +29,14 @@ class OnlineParams:
         max_depth: kappa-bar, depth bound of the updating traversal.
         k_gamma: k_gamma of eq. (4) used inside zeta, eq. (23) [m/rad].
         swing_tolerance: Known heights are lowered by this for the swing and body tests [m].
-        body_margin: Known cells are grown by this for the on-line swing and body tests
-            and the check of the step that stops the robot [m]: the robot's thighs and
-            arms reach beyond r_b from the stance midpoint while it walks (docs/online.md).
+        body_reach: The walking robot's largest horizontal reach from its soles'
+            midpoint above z_b [m], measured (:func:`stairkit.sim.online_reach.
+            body_reach`): known obstacle cells are grown by ``body_reach - r_b`` (when
+            positive) for the on-line swing and body tests and the check of the step
+            that stops the robot (docs/online.md, "Body cylinder"); 0: the paper's R3.
+        adjust_shift: Footstep adjustment on-line: largest shift of a candidate failing
+            the known-cell R1 [m] (its turns: the planner block's ``adjust_turn``); 0:
+            none, the paper's catalogue (docs/online.md, "Footstep adjustment on-line").
         fallback_repeats: Fallbacks in a row after which the robot stops at its subgoal.
         standstill_budget: Longest search while standing still [s].
     """
@@ -41,7 +46,8 @@ class OnlineParams:
     max_depth: int = 5
     k_gamma: float = 1.0
     swing_tolerance: float = 0.005
-    body_margin: float = 0.0
+    body_reach: float = 0.0
+    adjust_shift: float = 0.0
     fallback_repeats: int = 2
     standstill_budget: float = 30.0
 
@@ -162,8 +168,10 @@ ONLINE_KEYS = (
         high=100.0),
     Key("swing_tolerance", NUMBER, "the swing test tolerance [m]",
         default=_ONL.swing_tolerance, low=0.0, high=1.0),
-    Key("body_margin", NUMBER, "the on-line growth of known cells [m]",
-        default=_ONL.body_margin, low=0.0, high=1.0),
+    Key("body_reach", NUMBER, "the walking robot's measured reach [m]",
+        default=_ONL.body_reach, low=0.0, high=2.0),
+    Key("adjust_shift", NUMBER, "the on-line footstep adjustment's largest shift [m]",
+        default=_ONL.adjust_shift, low=0.0, high=0.2),
     Key("fallback_repeats", INTEGER, "fallbacks before stopping",
         default=_ONL.fallback_repeats, low=1, high=1000),
     Key("standstill_budget", NUMBER, "the standstill search budget [s]",

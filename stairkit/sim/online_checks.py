@@ -132,7 +132,8 @@ def step_ok_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarray,
     planner's known-cell rule gives it a known z (at least that fraction of its cells known,
     all within ``tolerance``). The new stance's body cylinder is also checked against known
     cells grown by ``body_margin`` [m] as the on-line planner grows them
-    (:func:`~stairkit.planner.online.margin.dilate_known`).
+    (:func:`~stairkit.planner.online.margin.dilate_known`). Cells with a face bound
+    (``snapshot.faces``: walls seen from the side) count at least at that bound.
     """
     heights = np.asarray(snapshot.heights, dtype=np.float32)
     z = np.float32(poses[1][2])
@@ -142,6 +143,14 @@ def step_ok_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarray,
         bound = np.asarray(ceiling, dtype=np.float32)
         under = np.isnan(heights) & np.isfinite(bound)
         known[under] = np.minimum(bound[under], np.float32(_UNSEEN))
+    faces = getattr(snapshot, "faces", None)
+    if faces is not None:
+        # Cells seen by their steep faces are at least as high as their face points
+        # (a bound within z-bar of a known height is noise).
+        faces = np.asarray(faces, dtype=np.float32)
+        faces = np.where(np.isnan(heights) | (faces > heights + np.float32(tolerance)),
+                         faces, np.float32(np.nan))
+        known = np.fmax(known, faces)
     known = np.where(np.abs(known - z) <= tolerance, z, known).astype(np.float32)
     poses = np.array(poses, dtype=np.float64)
     origin, res = np.asarray(snapshot.origin, dtype=np.float64), float(snapshot.resolution)
@@ -177,8 +186,10 @@ def step_ok_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarray,
         return True
     # The new stance's body against known cells grown as the on-line planner grows them
     # (the stance the robot stands in now is where it is: not checked again).
-    grown = dilate_known(np.where(np.isnan(heights), np.float32(np.nan), known),
-                         body_margin, res)
+    seen = np.where(np.isnan(heights), np.float32(np.nan), known)
+    if faces is not None:
+        seen = np.fmax(seen, np.asarray(faces, dtype=np.float32))
+    grown = dilate_known(seen.astype(np.float32), body_margin, res)
     return body_clear_reference(np.maximum(known, grown), float(origin[0]), float(origin[1]),
                                 res, poses[1], poses[2], float(problem.params.z_b),
                                 float(problem.params.r_b))

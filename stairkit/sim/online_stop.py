@@ -12,7 +12,7 @@ obstacles), from these candidates in order:
    shifted along it by 0, +5, -5 or +10 cm (R2's longitudinal range is [-8, +24] cm);
 2. every displacement of the catalogue U, the shortest first.
 
-Each candidate is checked with the body cylinder widened by ``online.body_margin``, as
+Each candidate is checked with the body cylinder widened by the planner's ``body_margin``, as
 the on-line planner checks its stances (the walking robot's thighs and arms reach beyond
 r_b from the stance midpoint; a stop with the paper's r_b was measured to leave the robot
 in a stance from which no step keeps the margin: Corridor, stalled). If none passes, the
@@ -37,7 +37,8 @@ from stairkit.planner.online import OnlinePlan, OnlinePlanner, Stance
 from stairkit.sim.online_checks import step_ok_on_map
 from stairkit.sim.online_gait import closing_step, in_place
 
-__all__ = ["CLOSING_SHIFTS", "LOOK_AHEAD", "look_ahead", "stop_candidates", "stop_step"]
+__all__ = ["CLOSING_SHIFTS", "LOOK_AHEAD", "gaze_point", "look_ahead", "stop_candidates",
+           "stop_step"]
 
 #: Shifts along the support foot of the step beside it [m].
 CLOSING_SHIFTS = (0.0, 0.05, -0.05, 0.1)
@@ -51,6 +52,31 @@ def look_ahead(support: np.ndarray, goal: np.ndarray) -> np.ndarray:
     length = float(np.hypot(*way))
     ahead = support[:2] + way * min(1.0, LOOK_AHEAD / length) if length > 1e-9 else support[:2]
     return np.array([ahead[0], ahead[1], support[2]])
+
+
+def gaze_point(support: np.ndarray, subgoal: np.ndarray) -> np.ndarray:
+    """Where the camera looks while a step is walked (§4.4), world [m].
+
+    The subgoal, pushed out to ``LOOK_AHEAD`` from ``support`` along the way to it when it
+    is nearer.
+    A frontier subgoal one or two steps away lies in the camera's blind zone (the head
+    cannot pitch down to the feet): aimed there, the unknown cells just beyond it, which
+    made it a frontier, were never seen and the robot paced around them (measured,
+    ``corridor_online``: 99 frontier plans in 100 steps within 0.3 m, an unseen patch
+    0.1-0.3 m ahead). With the subgoal nearer than ``LOOK_AHEAD`` the robot looks that far
+    along its way (where the subgoal is on the support foot, along its yaw): the ground
+    near the subgoal stays in the image.
+    """
+    support = np.asarray(support, dtype=np.float64)
+    target = np.asarray(subgoal[:3], dtype=np.float64).copy()
+    way = target[:2] - support[:2]
+    length = float(np.hypot(*way))
+    if length >= LOOK_AHEAD:
+        return target
+    unit = (way / length if length > 0.05
+            else np.array([math.cos(float(support[3])), math.sin(float(support[3]))]))
+    target[:2] = support[:2] + LOOK_AHEAD * unit
+    return target
 
 
 def _displaced(stance: Stance, dx: float, dy: float, dtheta: float, apex: float) -> OnlinePlan:
@@ -86,13 +112,13 @@ def stop_step(planner: OnlinePlanner, snapshot: Any, stance: Stance) -> OnlinePl
     """The step that stops the walking robot (see the module docstring).
 
     Args:
-        planner: The on-line planner (robot numbers, catalogue, ``online.body_margin``).
+        planner: The on-line planner (robot numbers, catalogue, ``body_margin``).
         snapshot: The robot's map now (``heights``, ``ceiling``, ``origin``, ``resolution``).
         stance: The stance the robot stands in at the end of its last step.
     """
     params = planner.problem.params
     tolerance = float(planner.search.height_tolerance)
-    margin = float(planner.online.body_margin)
+    margin = float(planner.body_margin)
     ratio = float(planner.online.known_ratio)
     apexes = np.arange(float(params.h_min), float(params.h_max) + 1e-9, float(params.dh))
     def ok(plan: OnlinePlan, apex: float) -> bool:

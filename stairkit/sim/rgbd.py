@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import math
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import mujoco
@@ -38,13 +38,18 @@ from stairkit.errors import SimulationError
 from stairkit.robot.online_params import BACKENDS, CameraParams
 from stairkit.scene import TERRAIN_GROUP
 
-__all__ = ["BACKENDS", "CameraParams", "DepthCamera", "Scan", "depth_to_points",
-           "pixel_rays", "to_open3d"]
+__all__ = ["BACKENDS", "FACE_MAX_NZ", "CameraParams", "DepthCamera", "Scan",
+           "depth_to_points", "pixel_rays", "to_open3d"]
 
 #: Free-space rays are taken on every RAY_STRIDE-th pixel of rows and columns.
 RAY_STRIDE = 2
 #: Free length kept short of a hit, besides 3 noise sigmas, along the optical axis [m].
 RAY_MARGIN = 0.04
+#: A point is on a steep face (a wall, a riser) when its normal's ``|n_z|`` is below this
+#: (60 degrees from vertical): far floor, whose normals depth noise tilts past
+#: ``normal_min_z``, stays out (measured on ``corridor_online`` with ``normal_min_z``
+#: as the limit: floor cells got face bounds up to 7 mm above the floor).
+FACE_MAX_NZ = 0.5
 
 
 def pixel_rays(width: int, height: int, fovy_deg: float) -> np.ndarray:
@@ -77,22 +82,28 @@ def depth_to_points(depth: np.ndarray, fovy_deg: float, cam_pos: np.ndarray,
     return local @ np.asarray(cam_mat).T + np.asarray(cam_pos)
 
 
-def _horizontal(points: np.ndarray, min_z: float, step: int = 2) -> np.ndarray:
-    """(H, W) mask of pixels whose surface normal is near vertical.
+def _normal_z(points: np.ndarray, step: int = 2) -> np.ndarray:
+    """(H, W) |n_z| / |n| of each pixel's surface normal (NaN where it is not defined).
 
     The normal of a pixel is the cross product of the differences between its neighbours
     ``step`` pixels away on each side (a baseline of ``2 step`` pixels, so that depth noise
-    hardly tilts the normal of a vertical riser into the horizontal ones).
+    hardly tilts the normal of a vertical riser into the horizontal ones). Pixels within
+    ``step`` of the border, or with a neighbour without depth, have none.
     """
     du = points[step:-step, 2 * step:] - points[step:-step, :-2 * step]
     dv = points[2 * step:, step:-step] - points[:-2 * step, step:-step]
     normal = np.cross(du, dv)
     norm = np.linalg.norm(normal, axis=-1)
+    out = np.full(points.shape[:2], np.nan)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        out[step:-step, step:-step] = np.where(norm > 0, np.abs(normal[..., 2]) / norm, np.nan)
+    return out
+
+
+def _horizontal(points: np.ndarray, min_z: float, step: int = 2) -> np.ndarray:
+    """(H, W) mask of pixels whose surface normal is near vertical (:func:`_normal_z`)."""
     with np.errstate(invalid="ignore"):
-        ok = np.abs(normal[..., 2]) >= min_z * norm
-    mask = np.zeros(points.shape[:2], dtype=bool)
-    mask[step:-step, step:-step] = ok & (norm > 0)
-    return mask
+        return _normal_z(points, step) >= min_z
 
 
 @dataclass(frozen=True)
@@ -107,6 +118,9 @@ class Scan:
         origin: (3,) camera position [m].
         ray_ends: (M, 3) a point on each free-space ray [m].
         ray_lengths: (M,) free length of each ray from ``origin`` [m].
+        faces: (K, 3) points on steep surfaces (walls, risers, crates' sides: ``|n_z|``
+            of the normal below :data:`FACE_MAX_NZ`) [m]; each is a lower bound of its
+            cell's height.
     """
 
     points: np.ndarray
@@ -114,6 +128,7 @@ class Scan:
     origin: np.ndarray
     ray_ends: np.ndarray
     ray_lengths: np.ndarray
+    faces: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
 
 
 class DepthCamera:
@@ -204,8 +219,12 @@ class DepthCamera:
         grid = depth_to_points(depth, self.fovy, cam_pos, cam_mat)
         hit = np.isfinite(depth)
         keep = hit.copy()
+        steep = np.zeros_like(hit)
         if self.params.normal_min_z > 0:
-            keep &= _horizontal(grid, self.params.normal_min_z)
+            nz = _normal_z(grid)
+            with np.errstate(invalid="ignore"):
+                keep &= nz >= self.params.normal_min_z
+                steep = hit & (nz < FACE_MAX_NZ)
         # Free-space rays on every other pixel: up to the hit less 3 sigma and 4 cm along
         # the ray, or up to the far range when nothing was hit.
         s = RAY_STRIDE
@@ -220,7 +239,8 @@ class DepthCamera:
         ray_z = self._rays @ np.asarray(cam_mat)[2]
         variances = (self.sigma(depth) * ray_z) ** 2
         return Scan(points=grid[keep], variances=variances[keep], origin=cam_pos,
-                    ray_ends=ends.reshape(-1, 3), ray_lengths=np.maximum(lengths, 0.0).reshape(-1))
+                    ray_ends=ends.reshape(-1, 3), ray_lengths=np.maximum(lengths, 0.0).reshape(-1),
+                    faces=grid[steep])
 
     def close(self) -> None:
         """Free the OpenGL context (renderer backend)."""

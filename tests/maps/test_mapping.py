@@ -205,3 +205,23 @@ def test_free_rays_bound_unseen_cells_and_forget_removed_obstacles() -> None:
     assert (m.heights[10, :20] == 0.0).all()  # ground under the ray is kept
     snap = m.snapshot()
     assert snap.ceiling is not None and snap.ceiling[10, 20] == m.ceiling[10, 20]
+
+
+def test_points_on_steep_faces_bound_their_cells_from_below_until_a_ray_passes_below() -> None:
+    """A wall seen only from the side is in the map: the second highest face point of a
+    cell bounds its height from below (one stray point does not), the bound only grows,
+    and a free ray below it (the wall moved away) clears it."""
+    rng = np.random.default_rng(6)
+    m = mapper(forget_tolerance=0.02)
+    face = np.vstack([cell_points(30, 10, [0.2, 0.5, 0.9], rng), cell_points(31, 10, [1.5], rng)])
+    assert m.integrate_faces(face) == 1
+    assert m.faces[10, 30] == pytest.approx(0.5) and np.isnan(m.faces[10, 31])
+    m.integrate_faces(cell_points(30, 10, [0.1, 0.3], rng))  # lower: the bound stays
+    assert m.faces[10, 30] == pytest.approx(0.5)
+    assert np.isnan(m.heights).all()  # the heights are the top surfaces only
+    snap = m.snapshot()
+    assert snap.faces is not None and snap.faces[10, 30] == pytest.approx(0.5)
+    origin = np.array([0.01, 0.21, 0.4])
+    end = np.array([0.99, 0.21, 0.3])  # a ray along row 10 at about 0.37 m
+    m.carve(origin, end[None, :], np.array([np.linalg.norm(end - origin)]))
+    assert np.isnan(m.faces[10, 30])

@@ -24,7 +24,7 @@ from stairkit.planner.online.planner import OnlineParams, OnlinePlanner, Stance
 from tests.planner.maps import FOOT, HALF_LENGTH, HALF_WIDTH, PARAMS, RES, ROBOT, flat, with_band
 
 ONLINE = ROBOT.online.planner
-MARGIN = 0.1  # body_margin of the margin tests (robot.yaml's default is 0: docs/online.md)
+MARGIN = 0.1  # body margin of the margin tests (body_reach - r_b; robot.yaml: 0.34 - 0.25)
 START = Stance(np.array([0.4, 1.125, 0.0, 0.0]), np.array([0.4, 0.875, 0.0, 0.0]), 1)
 GOAL = ((2.4, 1.0), 0.3)
 
@@ -128,7 +128,7 @@ def test_body_margin_keeps_stances_farther_from_known_walls() -> None:
     grown = int(MARGIN / RES) * RES  # whole cells within the margin
     reach = {}
     for margin in (0.0, MARGIN):
-        p = planner(heights, replace(ONLINE, body_margin=margin))
+        p = planner(heights, replace(ONLINE, body_reach=PARAMS.r_b + margin))
         p.replan(START, None, snapshot(heights), iterations=3000)
         tree = p.tree
         assert tree is not None
@@ -236,3 +236,82 @@ def test_bad_online_parameters_are_rejected() -> None:
     p = planner(flat())
     with pytest.raises(PlannerError, match="shape"):
         p.replan(START, 0.01, snapshot(flat(1.0, 1.0)))
+
+
+def test_a_wall_seen_only_by_its_face_is_an_obstacle() -> None:
+    """Cells unknown from above but with a face bound (MapSnapshot.faces) are obstacles
+    at that height for the swing and body tests, and grown by the body margin."""
+    from stairkit.maps.mapping import MapSnapshot
+
+    wall = 1.5
+    heights = flat()
+    faces = np.full_like(heights, np.nan)
+    band = with_band(flat(), wall, wall + 0.2, 1.0) > 0.5
+    heights[band] = np.nan  # never seen from above
+    faces[band] = 0.8  # seen from the side up to 0.8 m
+    ceiling = np.where(band, np.float32(np.inf), np.float32(0.0)).astype(np.float32)
+    snap = MapSnapshot(heights=heights, origin=np.zeros(2), resolution=RES, ceiling=ceiling,
+                       faces=faces)
+    p = planner(heights, replace(ONLINE, body_reach=PARAMS.r_b + MARGIN))
+    p.replan(START, None, snap, iterations=3000)
+    tree = p.tree
+    assert tree is not None
+    alive = np.flatnonzero(tree.alive[:tree.n])
+    mid = 0.5 * (tree.swg[alive, 0] + tree.sup[alive, 0])
+    grown = int(MARGIN / RES) * RES
+    assert float(mid.max()) <= wall + 0.5 * RES - grown - PARAMS.r_b
+
+
+#: 3 x 2 m floor with steps of 0.40 m treads and 0.08 m rises from x = 1.0 (Corridor's and
+#: the Maze's staircases), its last treads unknown.
+STEPS = flat(3.0, 2.0)
+for _k in range(3):
+    STEPS = with_band(STEPS, 1.0 + 0.4 * _k, 3.0, 0.08 * (_k + 1))
+STEPS_PARTIAL = with_band(STEPS, 2.2, 3.0, np.nan)
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_adjusted_known_footstep_matches_its_twin_and_satisfies_r1_and_r2(seed: int) -> None:
+    from stairkit.planner.kernels.adjust import (
+        adjust_known_footstep,
+        adjust_known_footstep_reference,
+        adjust_offsets,
+    )
+    from tests.planner.maps import BOUNDS
+
+    rng = np.random.default_rng(seed)
+    x, y, yaw = rng.uniform(0.9, 2.4), rng.uniform(0.6, 1.4), rng.uniform(-1.6, 1.6)
+    offsets = adjust_offsets(0.06, 0.2, RES)
+    sup = np.array([x - 0.1, y - 0.25, float(STEPS[int((y - 0.25) / RES), int((x - 0.1) / RES)]),
+                    yaw])
+    rule = (ONLINE.known_ratio, ONLINE.height_tolerance)
+    found, ax, ay, az, ayaw = adjust_known_footstep(
+        STEPS_PARTIAL, 0.0, 0.0, RES, offsets, HALF_LENGTH, HALF_WIDTH, *rule, BOUNDS, 1, sup,
+        x, y, yaw)
+    want = adjust_known_footstep_reference(STEPS_PARTIAL, (0.0, 0.0), RES, offsets,
+                                           (HALF_LENGTH, HALF_WIDTH), rule, BOUNDS, 1, sup,
+                                           (x, y, yaw))
+    assert found == (want is not None)
+    if found:
+        assert (ax, ay, az, ayaw) == pytest.approx(want, abs=1e-6)
+        z, status = footstep_height_reference(STEPS_PARTIAL, 0.0, 0.0, RES, ax, ay, ayaw,
+                                              HALF_LENGTH, HALF_WIDTH, *rule, float(sup[2]))
+        assert status == Z_KNOWN and z == pytest.approx(az, abs=1e-6)
+
+
+def test_online_adjustment_climbs_treads_of_0_4_m() -> None:
+    """A 0.40 m tread leaves the 0.27 m enlarged sole a 0.13 m window, and R2's forward
+    reach (0.24 m) is shorter than the 0.27 m between two soles on consecutive treads:
+    catalogue candidates alone rarely land on the treads; slid by the footstep adjustment
+    (as off-line) the on-line tree climbs them."""
+    tops, on_treads = {}, {}
+    for adjust in (False, True):
+        p = planner(STEPS, replace(ONLINE, adjust_shift=0.06 if adjust else 0.0))
+        p.replan(START, None, snapshot(STEPS), iterations=1000)
+        tree = p.tree
+        assert tree is not None
+        alive = np.flatnonzero(tree.alive[:tree.n])
+        tops[adjust] = float(tree.sup[alive, 2].max())
+        on_treads[adjust] = int((tree.sup[alive, 2] > 0.04).sum())
+    assert tops[True] >= 0.24 - 1e-6 > tops[False]  # 1000 iterations: 0.24 vs 0.08 m
+    assert on_treads[True] > 10 * on_treads[False]  # 278 vs 9 vertices

@@ -20,6 +20,7 @@ from stairkit.planner.footsteps import FootstepPlan, Swing
 from stairkit.planner.kernels.swing import swing_points
 from stairkit.scene import build_scene
 from stairkit.sim.online import run_online_walk
+from stairkit.sim.online_reach import MEASURED_REACH, body_reach
 from stairkit.sim.rgbd import CameraParams, DepthCamera, depth_to_points
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -265,3 +266,7 @@ def test_physics_walk_with_an_event_reaches_the_goal_without_a_fall() -> None:
     seen = crate & np.isfinite(heights)
     assert seen.sum() > 0.3 * crate.sum()
     np.testing.assert_allclose(heights[seen], 0.3, atol=0.02)
+    # The walking robot reaches beyond R3's r_b from its soles' midpoint above z_b, and
+    # within MEASURED_REACH (docs/online.md, "Body cylinder"; online.body_reach).
+    reach = body_reach(walk.mjcf, walk.qpos, walk.soles, prepared.robot.planner.z_b, every=5)
+    assert prepared.robot.planner.r_b < reach.max() <= MEASURED_REACH

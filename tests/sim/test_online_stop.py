@@ -13,7 +13,7 @@ from stairkit.sim.online_checks import step_ok_on_map
 from stairkit.sim.online_stop import stop_candidates, stop_step
 from tests.planner.maps import FOOT, PARAMS, RES, ROBOT, flat
 
-ONLINE = replace(ROBOT.online.planner, body_margin=0.1)  # robot.yaml's default is 0
+ONLINE = replace(ROBOT.online.planner, body_reach=ROBOT.planner.r_b + 0.1)  # margin 0.1
 # The right foot has just landed 0.2 m ahead of the left one (the robot walks along +x).
 STANCE = Stance(np.array([1.0, 1.125, 0.0, 0.0]), np.array([1.2, 0.875, 0.0, 0.0]), 1)
 
@@ -58,7 +58,7 @@ def test_unseen_ground_beside_the_support_foot_gives_another_valid_step() -> Non
     assert not any(ok(p, snapshot, c) for c in beside)
     plan = stop_step(p, snapshot, STANCE)
     assert not np.allclose(plan.poses[2], STANCE.swing)  # not in place
-    assert ok(p, snapshot, plan, ONLINE.body_margin)
+    assert ok(p, snapshot, plan, 0.1)
 
 
 def test_a_wall_within_the_body_margin_is_avoided_when_a_step_can() -> None:
@@ -69,10 +69,10 @@ def test_a_wall_within_the_body_margin_is_avoided_when_a_step_can() -> None:
     heights = flat()
     heights[cells(1.52, 3.0, 0.0, 2.0)] = 1.2
     beside = stop_candidates(p, STANCE)[0]
-    assert ok(p, heights, beside) and not ok(p, heights, beside, ONLINE.body_margin)
+    assert ok(p, heights, beside) and not ok(p, heights, beside, 0.1)
     plan = stop_step(p, ElevationMap(heights, np.zeros(2), RES), STANCE)
     assert not np.allclose(plan.poses[2], STANCE.swing)
-    assert ok(p, heights, plan, ONLINE.body_margin)
+    assert ok(p, heights, plan, 0.1)
     assert plan.poses[2, 0] < beside.poses[2, 0]
 
 

@@ -24,6 +24,11 @@ from numba import njit
 from stairkit.planner.kernels.distance_field import disc_offsets, footable_kernel
 from stairkit.planner.kernels.grid_cells import height_at_point, wrap_angle
 from stairkit.planner.kernels.jit import inner_kernel
+from stairkit.planner.kernels.known_cells import (
+    Z_KNOWN,
+    footstep_height,
+    footstep_height_reference,
+)
 from stairkit.planner.kernels.requirements import (
     HEIGHT_TOL,
     height_at_point_reference,
@@ -34,6 +39,7 @@ from stairkit.planner.kernels.requirements import (
 )
 
 __all__ = ["NO_OFFSETS", "adjust_offsets", "adjust_footstep", "adjust_footstep_reference",
+           "adjust_known_footstep", "adjust_known_footstep_reference",
            "footable_within_tolerance", "sole_may_fit"]
 
 #: No adjustment: (0, 3).
@@ -177,5 +183,58 @@ def adjust_footstep_reference(heights: np.ndarray, origin: tuple[float, float], 
         if not r2_stance_ok_reference(support_foot, np.asarray(sup, float), pose, r2):
             continue
         if r1_footstep_ok_reference(heights, origin[0], origin[1], res, x, y, z, yaw, *half):
+            return x, y, z, yaw
+    return None
+
+
+@njit(cache=True)
+def adjust_known_footstep(heights: np.ndarray, x0: float, y0: float, res: float,
+                          offsets: np.ndarray, half_length: float, half_width: float,
+                          n_bar: float, z_bar: float, r2: np.ndarray, support_foot: int,
+                          sup: np.ndarray, cx: float, cy: float,
+                          cyaw: float) -> tuple[bool, float, float, float, float]:
+    """On-line counterpart of :func:`adjust_footstep` (known-cell R1).
+
+    The first displacement of ``offsets`` whose footstep has a known z satisfying R1 by
+    the known-cell rule (:func:`~stairkit.planner.kernels.known_cells.footstep_height`,
+    n-bar ``n_bar``, z-bar ``z_bar``) and R2 after ``sup``.
+
+    Returns:
+        (found, x, y, z, yaw) of the adjusted footstep (the candidate when not found).
+    """
+    c = math.cos(cyaw)
+    s = math.sin(cyaw)
+    for k in range(offsets.shape[0]):
+        x = cx + c * offsets[k, 0] - s * offsets[k, 1]
+        y = cy + s * offsets[k, 0] + c * offsets[k, 1]
+        yaw = wrap_angle(cyaw + offsets[k, 2])
+        z, status = footstep_height(heights, x0, y0, res, x, y, yaw, half_length, half_width,
+                                    n_bar, z_bar, sup[2])
+        if status != Z_KNOWN:
+            continue
+        if r2_stance_ok(support_foot, sup[0], sup[1], sup[2], sup[3], x, y, z, yaw, r2):
+            return True, x, y, z, yaw
+    return False, cx, cy, math.nan, cyaw
+
+
+def adjust_known_footstep_reference(heights: np.ndarray, origin: tuple[float, float],
+                                    res: float, offsets: np.ndarray, half: tuple[float, float],
+                                    rule: tuple[float, float], r2: np.ndarray,
+                                    support_foot: int, sup: np.ndarray,
+                                    cand: tuple[float, float, float]
+                                    ) -> tuple[float, float, float, float] | None:
+    """Python twin of :func:`adjust_known_footstep` (``rule``: (n-bar, z-bar))."""
+    cx, cy, cyaw = cand
+    for dx, dy, dt in offsets:
+        x = cx + math.cos(cyaw) * dx - math.sin(cyaw) * dy
+        y = cy + math.sin(cyaw) * dx + math.cos(cyaw) * dy
+        yaw = (cyaw + dt + math.pi) % (2.0 * math.pi) - math.pi
+        z, status = footstep_height_reference(heights, origin[0], origin[1], res, x, y, yaw,
+                                              half[0], half[1], rule[0], rule[1],
+                                              float(sup[2]))
+        if status != Z_KNOWN:
+            continue
+        pose = np.array([x, y, z, yaw])
+        if r2_stance_ok_reference(support_foot, np.asarray(sup, float), pose, r2):
             return x, y, z, yaw
     return None

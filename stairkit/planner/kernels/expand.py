@@ -11,7 +11,9 @@ follow the same :class:`~stairkit.planner.kernels.params.SearchParams` in both p
 
 Off-line (``online=False``, §3.2) the candidate's z is the height under its centre and R1
 is :func:`~stairkit.planner.kernels.requirements.r1_footstep_ok`. On-line (§4.3) z and R1
-come from the known cells (:func:`~stairkit.planner.kernels.known_cells.footstep_height`);
+come from the known cells (:func:`~stairkit.planner.kernels.known_cells.footstep_height`),
+a candidate violating R1 is slid as off-line, onto known cells of one height
+(:func:`~stairkit.planner.kernels.adjust.adjust_known_footstep`);
 a candidate whose z is unspecified is tested against ``terrain.optimistic`` and added as a
 leaf under v_near, marked :data:`FLAG_UNKNOWN` and kept out of both grids (never v_near,
 never a parent candidate, never rewired).
@@ -29,10 +31,10 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from stairkit.planner.kernels.adjust import adjust_footstep, sole_may_fit
+from stairkit.planner.kernels.adjust import adjust_footstep, adjust_known_footstep, sole_may_fit
 from stairkit.planner.kernels.costs import edge_cost
 from stairkit.planner.kernels.guide import descending_primitive, guide_level
-from stairkit.planner.kernels.known_cells import Z_UNKNOWN, Z_VIOLATED, footstep_height
+from stairkit.planner.kernels.known_cells import Z_KNOWN, Z_UNKNOWN, Z_VIOLATED, footstep_height
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.requirements import apply_primitive, r1_footstep_ok
 from stairkit.planner.kernels.rng import random_unit
@@ -101,6 +103,13 @@ def expand_tree(n_iter: int, terrain: Terrain, params: SearchParams, prim_right:
                                          cx, cy, cyaw, params.half_length, params.half_width,
                                          params.known_ratio, params.height_tolerance,
                                          sup[near, 2])
+            if status == Z_VIOLATED and params.adjust.shape[0] > 0:
+                # Slide the candidate onto known cells of one height, within R2.
+                found, cx, cy, cz, cyaw = adjust_known_footstep(
+                    terrain.heights, terrain.x0, terrain.y0, terrain.res, params.adjust,
+                    params.half_length, params.half_width, params.known_ratio,
+                    params.height_tolerance, params.r2, foot, sup[near], cx, cy, cyaw)
+                status = Z_KNOWN if found else Z_VIOLATED
             feasible = status != Z_VIOLATED
             unknown = status == Z_UNKNOWN
         else:

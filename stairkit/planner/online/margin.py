@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["RISE", "dilate_known", "margin_offsets"]
+__all__ = ["OBSTACLE_RADIUS", "RISE", "dilate_known", "margin_offsets", "obstacle_cells"]
 
 
 def margin_offsets(margin: float, resolution: float) -> list[tuple[int, int]]:
@@ -68,3 +68,23 @@ def dilate_known(heights: np.ndarray, margin: float, resolution: float) -> np.nd
                      np.minimum)
     tall = np.where(known > floor + np.float32(RISE), known, np.float32(-np.inf))
     return _shifted(tall.astype(np.float32), offsets, np.maximum)
+
+
+#: Neighbourhood of :func:`obstacle_cells` [m].
+OBSTACLE_RADIUS = 0.1
+
+
+def obstacle_cells(heights: np.ndarray, resolution: float,
+                   radius: float = OBSTACLE_RADIUS) -> np.ndarray:
+    """(ny, nx) mask of the obstacle cells: walls and crates, not lowered by the tolerance.
+
+    An obstacle cell is a known cell more than :data:`RISE` above the lowest known cell
+    within ``radius`` [m].
+    The on-line swing and body tests lower known cells by ``swing_tolerance`` (map noise
+    at a landing); lowered, a crate exactly z_b high passed the body test inside B
+    (measured: ``online_event``, a 0.3 m crate, B's floor 0.3 m above the footsteps).
+    """
+    known = np.where(np.isnan(heights), np.inf, heights).astype(np.float32)
+    low = _shifted(known, margin_offsets(radius, resolution), np.minimum)
+    with np.errstate(invalid="ignore"):
+        return np.isfinite(heights) & (heights > low + np.float32(RISE))

@@ -38,6 +38,7 @@ from numba import njit
 from stairkit.errors import PlannerError
 from stairkit.maps.elevation import ElevationMap
 from stairkit.planner.footsteps import FootstepPlan
+from stairkit.planner.kernels.adjust import adjust_offsets
 from stairkit.planner.kernels.expand import FLAG_UNKNOWN, expand_tree
 from stairkit.planner.kernels.metrics import zeta
 from stairkit.planner.kernels.params import Terrain
@@ -51,8 +52,9 @@ from stairkit.planner.kernels.tree import (
     grow_tree,
 )
 from stairkit.planner.offline.budget import IterationChunks
+from stairkit.planner.offline.rrtstar import adjust_options
 from stairkit.planner.online.kernel import preorder, rebuild_index, update_vertices
-from stairkit.planner.online.margin import dilate_known
+from stairkit.planner.online.margin import dilate_known, obstacle_cells
 from stairkit.planner.online.types import PLAN_KINDS, OnlineParams, OnlinePlan, Stance
 from stairkit.planner.outcome import build_plan
 from stairkit.planner.problem import (
@@ -148,11 +150,18 @@ class OnlinePlanner:
         self.problem: PlanningProblem = build_problem(
             np.zeros((ny, nx), dtype=np.float32), origin, resolution, None, pose, pose,
             "right", goal_center, goal_radius, params, foot_size, criterion)
+        # Footstep adjustment as off-line (docs/planner.md) with online.adjust_shift and
+        # the planner block's adjust_turn, on the known cells (adjust_known_footstep).
+        shift, turn = float(online.adjust_shift), adjust_options(self.problem)[1]
         self.search = self.problem.search._replace(
             known_ratio=float(online.known_ratio),
-            height_tolerance=float(online.height_tolerance))
+            height_tolerance=float(online.height_tolerance),
+            adjust=adjust_offsets(shift, turn, resolution))
         self.walkable = sampling_options(params)[1] == "walkable"
         self.online = online
+        #: Growth of known obstacle cells for the swing and body tests [m]: how far the
+        #: walking robot reaches beyond B (``online.body_reach - r_b``, docs/online.md).
+        self.body_margin = max(0.0, float(online.body_reach) - float(params.r_b))
         self.clearance = np.full((ny, nx), np.inf, dtype=np.float32)
         self.geo = make_grid_geometry(*self.problem.extent, GRID_CELL)
         self.rng = seed_state(seed)
@@ -191,18 +200,30 @@ class OnlinePlanner:
         if heights.shape != self.clearance.shape:
             raise PlannerError(f"map snapshot shape {heights.shape} differs from the planner's "
                                f"{self.clearance.shape}")
-        lowered = (heights - np.float32(self.online.swing_tolerance)).astype(np.float32)
+        tol = np.float32(self.online.swing_tolerance)
+        # Known cells lowered by the swing tolerance (map noise), obstacles excepted.
+        lowered = np.where(obstacle_cells(heights, self.problem.resolution), heights,
+                           heights - tol).astype(np.float32)
+        # Cells seen only by their steep faces (walls, crates' sides) are obstacles at
+        # least as high as their face points (MapSnapshot.faces).
+        faces = getattr(snapshot, "faces", None)
+        faces = (np.full_like(lowered, np.nan) if faces is None
+                 else (np.asarray(faces, dtype=np.float32) - tol).astype(np.float32))
+        # A bound within z-bar of a known height adds nothing but noise.
+        faces[~(faces > lowered + np.float32(self.online.height_tolerance))
+              & ~np.isnan(lowered)] = np.nan
+        seen = np.fmax(lowered, faces)
         # Known cells grown by body_margin for the swing and body tests (docs/online.md,
         # "Body cylinder"): the walking robot's thighs and arms reach beyond r_b.
-        grown = dilate_known(lowered, self.online.body_margin, self.problem.resolution)
-        optimistic = np.maximum(np.where(np.isnan(lowered), np.float32(-np.inf), lowered),
-                                grown)
+        grown = dilate_known(seen, self.body_margin, self.problem.resolution)
+        optimistic = np.maximum(np.where(np.isnan(seen), np.float32(-np.inf), seen), grown)
         strict = lowered.copy()
         ceiling = getattr(snapshot, "ceiling", None)
         if ceiling is not None:
             # Unseen cells under free-space rays: their ceiling bounds their height.
             unseen = np.isnan(lowered) & np.isfinite(ceiling)
             strict[unseen] = np.asarray(ceiling, dtype=np.float32)[unseen]
+        strict = np.where(np.isnan(strict), strict, np.fmax(strict, faces))
         strict = np.where(np.isnan(strict), strict, np.maximum(strict, grown)).astype(np.float32)
         cells = (np.flatnonzero(~np.isneginf(heights).reshape(-1)).astype(np.int64)
                  if self.walkable else np.zeros(0, np.int64))
