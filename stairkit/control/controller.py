@@ -23,85 +23,21 @@ kinematic preview).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
-from scipy.linalg.lapack import dposv as _dposv
 
+from stairkit.control.dls import dls_step
+from stairkit.control.options import ControllerOptions
 from stairkit.control.reference import SUPPORT_LEFT, SUPPORT_RIGHT, WalkReference
-from stairkit.control.swing import (
-    bump_array,
-    descent_profile,
-    smoothstep_array,
-    swing_progress,
-    toe_off_pitch,
-    toe_offset,
-)
+from stairkit.control.sole_targets import SoleTargets
+from stairkit.control.swing import toe_offset
 from stairkit.errors import ControlError
-from stairkit.robot.control_params import ControlParams
 from stairkit.robot.kinematics import Task, clamp_joints, yaw_rotation
 from stairkit.robot.model import RobotModel
 from stairkit.robot.stance import mean_yaw
 
 __all__ = ["ControllerOptions", "KinematicController"]
-
-
-@dataclass(frozen=True)
-class ControllerOptions:
-    """Run-time options of the controller.
-
-    Attributes:
-        feedback: Use the measured base pose (closed loop) or not (open loop).
-        joint_feedback: Weight in [0, 1] of the measured joints against the commanded
-            ones when evaluating the task errors.
-        head_pitch: Downward pitch of the head camera [rad] (looks at the ground ahead).
-        limit_margin: Margin kept from every joint limit [rad].
-        swing_feedback: Weight of the measured (rather than commanded) swing sole
-            position error: makes up for the servo lag of the swing leg.
-        com_feedback: Weight of the measured CoM error (makes up for servo compliance).
-        zmp_feedback: Gain from the measured ZMP error to the CoM velocity [1/s].
-        zmp_filter: Time constant of the low-pass filter on the ZMP error [s].
-        swing_clearance: Extra apex added to every swing (servo lag margin) [m].
-        stance_weight: Weight, relative to the feet task, of the horizontal and yaw rows of
-            a sole in contact (held still; the other tasks push it less, see
-            ``docs/simulation.md``, landing errors).
-        com_vertical: Weight of the CoM task's vertical row relative to its horizontal
-            rows. Where the legs cannot reach both the CoM height of the LIP and the
-            footstep (a 0.16 m step down), the CoM height yields, not the foot.
-        toe_off_pitch: Heel lift of the trailing sole in the double support after a long
-            step down [rad] (:func:`~stairkit.control.swing.toe_off_pitch`); 0: off.
-        toe_off_drop: Height of the trailing footstep above the leading one from which
-            the heel lifts [m].
-        toe_off_reach: Distance of the trailing footstep behind the leading one from
-            which the heel lifts, along the trailing sole's x [m] (longer than hrp4's
-            catalogue steps, 0.20 m: only hrp4-long's 0.30 m treads get it).
-    """
-
-    feedback: bool = True
-    joint_feedback: float = 0.0
-    head_pitch: float = 0.35
-    limit_margin: float = 0.01
-    swing_feedback: float = 1.0
-    com_feedback: float = 0.0
-    zmp_feedback: float = 5.0
-    zmp_filter: float = 0.1
-    swing_clearance: float = 0.0
-    com_vertical: float = 1.0
-    stance_weight: float = 1.0
-    toe_off_pitch: float = 0.3
-    toe_off_drop: float = 0.10
-    toe_off_reach: float = 0.26
-
-    @classmethod
-    def from_control(cls, control: ControlParams, feedback: bool = True) -> ControllerOptions:
-        """Options with the gains of the robot's ``control.feedback`` section."""
-        f = control.feedback
-        return cls(feedback=feedback, head_pitch=f.head_pitch, swing_feedback=f.swing_gain,
-                   com_feedback=f.com_gain, zmp_feedback=f.zmp_gain,
-                   zmp_filter=f.zmp_filter, swing_clearance=f.swing_clearance,
-                   toe_off_pitch=control.toe_off.pitch, toe_off_drop=control.toe_off.drop,
-                   toe_off_reach=control.toe_off.reach)
 
 
 _ARM_PREFIXES = ("shoulder", "elbow")
@@ -135,8 +71,8 @@ class KinematicController:
                                    or "_elbow" in name for name in rmodel.joint_names])
         self._stance_scale = float(np.sqrt(self.options.stance_weight))
         self._closed_loop = self.options.feedback
-        self._set_reference(reference)
-        self._swing_offset = np.zeros((2, 4))
+        self._targets = SoleTargets(reference, self.options)
+        self._in_contact, self._toe = self._targets.in_contact, self._targets.toe
         self._measured_soles: np.ndarray | None = None
         self._measured_yaws = np.zeros(2)
         self._measured_com: np.ndarray | None = None
@@ -166,16 +102,8 @@ class KinematicController:
 
     def _set_reference(self, reference: WalkReference) -> None:
         self.reference = reference
-        self._in_contact = np.stack([reference.support != SUPPORT_RIGHT,
-                                     reference.support != SUPPORT_LEFT], axis=1)
-        self._progress = swing_progress(reference.support)
-        # Per tick: the lift-off offset's remaining fraction and the apex profile.
-        self._fade = 1.0 - smoothstep_array(self._progress)
-        self._bump = bump_array(self._progress)
-        self._profiles = [descent_profile(points) for points in reference.swings]
-        o = self.options
-        self._toe = toe_off_pitch(reference.support, reference.left, reference.right,
-                                  o.toe_off_pitch, o.toe_off_drop, o.toe_off_reach)
+        self._targets.set_reference(reference)
+        self._in_contact, self._toe = self._targets.in_contact, self._targets.toe
 
     def extend(self, reference: WalkReference) -> None:
         """Continue with ``reference`` appended (see :meth:`WalkReference.then`).
@@ -257,43 +185,8 @@ class KinematicController:
         return self.data.oMf[frame].translation + self._shift
 
     def _foot_target(self, k: int, foot: int) -> tuple[np.ndarray, np.ndarray]:
-        """Sole target pose (x, y, z, yaw) at ticks ``k`` and ``k + 1``.
-
-        A swing starts from where the foot really is: the lift-off offset to the plan
-        fades out over the swing (smoothstep), so the foot lands on the planned footstep.
-        """
-        ref = self.reference
-        poses = ref.left if foot == 0 else ref.right
-        k1 = min(k + 1, len(ref) - 1)
-        now, nxt = poses[k].copy(), poses[k1].copy()
-        if not self._in_contact[k, foot]:
-            offset = self._swing_offset[foot]
-            now += offset * self._fade[k]
-            lift = self.options.swing_clearance
-            now[2] += lift * self._bump[k]
-            if not self._in_contact[k1, foot]:
-                # (At the last swing tick the next one is a touchdown: the offset has faded
-                # out; adding it back there made the touchdown command jump by the whole
-                # lift-off offset, the previous landing's error, measured up to 0.06 rad.)
-                nxt += offset * self._fade[k1]
-                nxt[2] += lift * self._bump[k1]
-            hold = self._descent_hold(k, foot, offset)
-            if hold > now[2]:
-                now[2] = nxt[2] = hold
-        return now, nxt
-
-    def _descent_hold(self, k: int, foot: int, offset: np.ndarray) -> float:
-        """:func:`~stairkit.control.swing.descent_hold` of the sole swinging at tick ``k``."""
-        step = int(self.reference.step[k])
-        if self._measured_soles is None or not (0 <= step < len(self._profiles)):
-            return -np.inf
-        # The swing target is the plan shifted by the lift-off offset fading out: measure
-        # the progress against that, with the offset left at this tick (the whole offset
-        # made an on-time foot that had lifted off 3 cm ahead of its footstep read as 3 cm
-        # late, and the hold lifted it 12 cm just before a 0.16 m step-down touchdown).
-        return self._profiles[step].hold(float(self._progress[k]),
-                                         self._measured_soles[foot, :2],
-                                         offset[:2] * self._fade[k])
+        """Sole target pose (x, y, z, yaw) at ticks ``k`` and ``k + 1`` (:class:`SoleTargets`)."""
+        return self._targets.target(k, foot, self._measured_soles)
 
     def head_rotation(self, k: int, upright: np.ndarray) -> np.ndarray:
         """Wanted head-camera orientation at tick ``k``: the feet's yaw, pitched down.
@@ -418,39 +311,14 @@ class KinematicController:
         return out
 
     def _solve(self) -> np.ndarray:
-        """The weighted DLS step of the assembled rows (normal equations)."""
-        hessian = self._hessian
-        np.matmul(self._rows.T, self._rows, out=hessian)
-        vi = self.rmodel.v_index
-        diag = hessian.reshape(-1)[:: self.model.nv + 1]
-        diag += self._damping
-        diag[vi] += self._posture_w
-        gradient = self._rows.T @ self._rhs
-        gradient[vi] += self._posture_rhs
-        # Symmetric positive definite (damped): Cholesky, LAPACK called directly (the
-        # wrappers of numpy.linalg.solve cost more than the 30 x 30 solve itself).
-        _, dv, info = _dposv(hessian, gradient, lower=0, overwrite_a=1, overwrite_b=1)
-        if info != 0:
-            return np.full(self.model.nv, np.nan)
-        return dv
+        """The weighted DLS step of the assembled rows (:func:`dls_step`)."""
+        return dls_step(self._rows, self._rhs, self._hessian, self._damping,
+                        self.rmodel.v_index, self._posture_w, self._posture_rhs)
 
     def _latch_swing_offsets(self, k: int) -> None:
-        """At lift-off, store where each lifted sole really is relative to the plan.
-
-        Requires :meth:`_measure` of this tick.
-        """
-        if k == 0 or not self._closed_loop or self._measured_soles is None:
-            return
-        for foot in range(2):
-            if self._in_contact[k - 1, foot] and not self._in_contact[k, foot]:
-                planned = (self.reference.left if foot == 0 else self.reference.right)[k - 1]
-                offset = np.zeros(4)
-                offset[:3] = self._measured_soles[foot] - planned[:3]
-                offset[2] = 0.0
-                actual_yaw = float(self._measured_yaws[foot])
-                offset[3] = float(np.arctan2(np.sin(actual_yaw - planned[3]),
-                                             np.cos(actual_yaw - planned[3])))
-                self._swing_offset[foot] = offset
+        """At lift-off, store where each lifted sole really is (after :meth:`_measure`)."""
+        if self._closed_loop and self._measured_soles is not None:
+            self._targets.latch(k, self._measured_soles, self._measured_yaws)
 
     def step(self, k: int, q_measured: np.ndarray | None = None,
              zmp_measured: np.ndarray | None = None) -> np.ndarray:

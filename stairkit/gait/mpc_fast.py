@@ -24,8 +24,15 @@ __all__ = ["FastMpc", "KERNELS", "condensed_matrices", "warm_up"]
 TOLERANCE = 1e-10
 
 
+#: :func:`condensed_matrices` by (horizon, delta, beta, stability row): a walk's gait and
+#: its closed-loop IS-MPC (and every walk of a robot) share them.
+_CONDENSED: dict[tuple[int, float, float, bytes], dict[str, np.ndarray]] = {}
+
+
 def condensed_matrices(schedule: MpcSchedule) -> dict[str, np.ndarray]:
-    """The constant arrays of the condensed QP (one axis).
+    """The constant arrays of the condensed QP (one axis), computed once per parameters.
+
+    The arrays are shared between callers: read them, do not write them.
 
     Returns:
         ``L`` (C, C) cumulative-sum matrix (row i gives sample i + 1), ``H``, ``Hinv``,
@@ -34,13 +41,21 @@ def condensed_matrices(schedule: MpcSchedule) -> dict[str, np.ndarray]:
         ``g_a = G^T a`` and ``a_h_a = a^T Hinv a`` (0-d array).
     """
     c, delta, beta = schedule.horizon, schedule.delta, schedule.beta
+    row = np.asarray(schedule.stability_row, dtype=np.float64)
+    key = (int(c), float(delta), float(beta), row.tobytes())
+    cached = _CONDENSED.get(key)
+    if cached is None:
+        cached = _CONDENSED[key] = _condensed(c, delta, beta, row)
+    return cached
+
+
+def _condensed(c: int, delta: float, beta: float, row: np.ndarray) -> dict[str, np.ndarray]:
     lower = np.tril(np.ones((c, c)))
     hess = np.eye(c) + beta * delta**2 * lower.T @ lower
     hinv = np.linalg.inv(hess)
     hinv = 0.5 * (hinv + hinv.T)
     g = delta * hinv @ lower.T
     m = delta * lower @ g
-    row = schedule.stability_row
     a = delta * lower.T @ row[1:]
     h_a = hinv @ a
     return {"L": lower, "H": hess, "Hinv": hinv, "G": np.ascontiguousarray(g),

@@ -10,7 +10,9 @@ from __future__ import annotations
 
 import fnmatch
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, fields
+from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
 from stairkit.errors import RobotError
@@ -28,6 +30,8 @@ __all__ = [
     "FallParams",
     "ControlParams",
     "CONTROL_KEYS",
+    "FEEDBACK_DEFAULTS",
+    "TOE_OFF_DEFAULTS",
     "control_params",
     "load_control_params",
 ]
@@ -203,7 +207,7 @@ _UNSIDED = ("l_", "r_", "waist", "neck")  # names used as they are (not expanded
 _BIG = 1.0e6  # largest gain, weight or force accepted
 
 
-def _rows(names_defaults: dict[str, float], doc: str, low: float, above: bool,
+def _rows(names_defaults: Mapping[str, float], doc: str, low: float, above: bool,
           high: float = _BIG) -> tuple[Key, ...]:
     return tuple(Key(name, NUMBER, doc, default=value, low=low, above=above, high=high)
                  for name, value in names_defaults.items())
@@ -225,15 +229,20 @@ _CONTACT_KEYS = (
 _WEIGHT_KEYS = _rows({"com": 10.0, "feet": 10.0, "torso": 1.0, "head": 0.1, "posture": 1e-3,
                       "posture_arms": 1.0, "damping": 1e-4, "gain": 20.0},
                      "a task weight or gain", 0.0, True)
-_FEEDBACK_KEYS = _rows({"zmp_gain": 5.0, "zmp_filter": 0.1, "com_gain": 0.0, "swing_gain": 1.0,
-                        "head_pitch": 0.35, "swing_clearance": 0.03},
-                       "a feedback gain", 0.0, False)
+#: Defaults of ``control.feedback`` (also :class:`stairkit.control.options.ControllerOptions`').
+FEEDBACK_DEFAULTS = MappingProxyType({
+    "zmp_gain": 5.0, "zmp_filter": 0.1, "com_gain": 0.0, "swing_gain": 1.0, "head_pitch": 0.35,
+    "swing_clearance": 0.03})
+#: Defaults of ``control.toe_off`` (idem).
+TOE_OFF_DEFAULTS = MappingProxyType({"pitch": 0.3, "drop": 0.10, "reach": 0.26})
+_FEEDBACK_KEYS = _rows(FEEDBACK_DEFAULTS, "a feedback gain", 0.0, False)
 _TOE_OFF_KEYS = (
-    Key("pitch", NUMBER, "the heel lift [rad] (0: off)", default=0.3, low=0.0, high=1.0),
+    Key("pitch", NUMBER, "the heel lift [rad] (0: off)", default=TOE_OFF_DEFAULTS["pitch"],
+        low=0.0, high=1.0),
     Key("drop", NUMBER, "the least height of the trailing footstep above the leading one [m]",
-        default=0.10, low=0.0, high=1.0),
+        default=TOE_OFF_DEFAULTS["drop"], low=0.0, high=1.0),
     Key("reach", NUMBER, "the least distance of the trailing footstep behind the leading one "
-        "[m]", default=0.26, low=0.0, high=2.0),
+        "[m]", default=TOE_OFF_DEFAULTS["reach"], low=0.0, high=2.0),
 )
 _FALL_KEYS = _rows({"base_drop": 0.25, "max_tilt": 0.8, "landing_tolerance": 0.06,
                     "contact_force": 40.0}, "a fall threshold", 0.0, True)

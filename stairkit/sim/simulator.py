@@ -40,21 +40,15 @@ import numpy as np
 import pinocchio as pin
 
 from stairkit.control.controller import ControllerOptions, KinematicController
-from stairkit.control.reference import SUPPORT_LEFT, SUPPORT_RIGHT, WalkReference, hold_reference
+from stairkit.control.reference import WalkReference, hold_reference
 from stairkit.errors import FallError, SimulationError
 from stairkit.robot.joint_map import JointMap
 from stairkit.robot.model import RobotModel, sole_geom_name
 from stairkit.sim.camera import SceneCamera
 from stairkit.sim.contacts import ContactModel, GroundForces, ground_forces
-from stairkit.sim.falls import (
-    TIP_MARGIN,
-    FallCheck,
-    LastLanding,
-    check_fall,
-    geom_pair,
-    support_hull_distance,
-)
-from stairkit.sim.metrics import SETTLE, walk_metrics
+from stairkit.sim.falls import TIP_MARGIN, FallCheck, check_fall, geom_pair, support_hull_distance
+from stairkit.sim.footsteps import FootstepTracker
+from stairkit.sim.metrics import walk_metrics
 from stairkit.sim.mpc_loop import MpcLoop
 from stairkit.sim.options import SimOptions, SimState, WalkFall, WalkResult
 from stairkit.sim.perturb import apply_pushes, measured_configuration
@@ -103,11 +97,7 @@ class WalkSimulator:
         self.ctl: KinematicController | None = None
         self._k = 0
         self._recorder = Recorder(opts.mode, self.model.nq)
-        self._ids = np.array([0, 1], dtype=np.int64)
-        self._lifted_once = False
-        self._next_id = 2
-        self._touchdown = np.full(2, -1, dtype=np.int64)
-        self._last_landing: LastLanding | None = None
+        self._footsteps = FootstepTracker()
         self._tip_ticks = 0
         self._mpc = MpcLoop(opts.mpc_feedback)
         self._events: list[tuple[float, Callable[[], PhysicsScene]]] = []
@@ -236,36 +226,13 @@ class WalkSimulator:
         else:
             foot_force, zmp, other = forces.foot_force, forces.cop, forces.other_force
         if self.ctl is not None:
-            self._update_footsteps(k, soles, self.ctl.reference)
+            self._footsteps.update(k, soles, self.ctl.reference)
         return SimState(
             tick=k, time=t, qpos=self.data.qpos.copy(), q=q, base_position=q[:3].copy(),
             base_rotation=rotation,
             com=com, com_vel=com_vel, zmp=zmp, soles=soles, foot_force=foot_force.copy(),
-            loaded=foot_force[:, 2] > _LOADED * self._weight, footstep=self._ids.copy(),
+            loaded=foot_force[:, 2] > _LOADED * self._weight, footstep=self._footsteps.ids.copy(),
             other_force=float(other))
-
-    def _update_footsteps(self, k: int, soles: np.ndarray, ref: WalkReference) -> None:
-        """Footstep indices from the reference's support; the last landing once settled."""
-        support = int(ref.support[k])
-        contact = (support != SUPPORT_RIGHT, support != SUPPORT_LEFT)
-        for foot in range(2):
-            if not contact[foot] and self._ids[foot] >= 0:
-                if not self._lifted_once:  # the first swing foot stood on footstep 0
-                    self._ids[:] = (0, 1) if foot == 0 else (1, 0)
-                    self._lifted_once = True
-                self._ids[foot] = -1
-            elif contact[foot] and self._ids[foot] < 0:
-                self._ids[foot] = self._next_id
-                self._next_id += 1
-                self._touchdown[foot] = k
-        settle = max(1, int(round(SETTLE / ref.period)))
-        for foot in range(2):
-            if self._ids[foot] >= 2 and k - self._touchdown[foot] == settle:
-                planned = (ref.left if foot == 0 else ref.right)[k]
-                self._last_landing = LastLanding(
-                    int(self._ids[foot]), ("left", "right")[foot],
-                    float(np.hypot(*(soles[foot, :2] - planned[:2]))),
-                    float(soles[foot, 2] - planned[2]))
 
     def _check_fall(self, state: SimState, forces: GroundForces, com_ref: np.ndarray) -> None:
         fall = self.control.fall
@@ -278,7 +245,7 @@ class WalkSimulator:
         torso_z = self._pdata.oMf[self._torso].rotation[:, 2]
         check = FallCheck(state.time, state.com, com_ref, torso_z, other,
                           self._tip_ticks * self.ctl.dt if self.ctl else 0.0,
-                          distance, self._last_landing)
+                          distance, self._footsteps.last_landing)
         check_fall(check, fall)
 
     # ---------------------------------------------------------------- stepping
@@ -318,7 +285,7 @@ class WalkSimulator:
         self._recorder.append(
             time=t, qpos=state.qpos, com=state.com, com_vel=state.com_vel, zmp=zmp,
             com_ref=ref.com[k], zmp_ref=ref.zmp[k], soles=state.soles,
-            sole_ref=np.stack([ref.left[k], ref.right[k]]), footstep=self._ids,
+            sole_ref=np.stack([ref.left[k], ref.right[k]]), footstep=self._footsteps.ids,
             force=state.foot_force.sum(axis=0), foot_force=state.foot_force,
             other_force=state.other_force)
         if self.physics and self.options.detect_falls:

@@ -15,7 +15,7 @@ from stairkit.export.replay_files import read_replay_npz, write_replay_npz
 from stairkit.gait import generate_gait
 from stairkit.robot import load_robot
 from stairkit.robot.model import load_robot_model
-from stairkit.sim import PhysicsScene, Push, SimOptions, WalkFall, simulate_walk
+from stairkit.sim import PhysicsScene, Push, SimOptions, WalkFall, landings, simulate_walk
 from tests.fixtures.walks import footstep_grid, grid_plan, primitive_poses
 
 
@@ -70,11 +70,23 @@ def test_missing_stone_is_a_fall_naming_footstep_and_cause(rmodel, stones, tmp_p
 
 
 def test_push_during_a_swing_lands_badly_but_stands(rmodel):
-    """A lateral push in a swing moves the landing; a mild one is survived."""
+    """A lateral push in a swing lands the foot badly: a metric, not a stop.
+
+    140 N for 0.1 s at 1.9 s turns footstep 3's landing by about 0.05 rad (beyond the
+    0.03 rad landing bound of issue 9) and moves it by 1 cm; the robot stands and walks
+    on (measured: 160 N falls, tipping).
+    """
     poses = primitive_poses(rmodel.robot, [(0.16, 0.25, 0.0)] * 3 + [(0.0, 0.25, 0.0)])
     grid = footstep_grid(poses, rmodel.robot.foot_size, "terraces")
     _, calm = _walk(rmodel, poses, grid)
-    push = SimOptions(pushes=(Push(1.9, 0.1, (0.0, 60.0, 0.0)),))
+    push = SimOptions(pushes=(Push(1.9, 0.1, (0.0, 140.0, 0.0)),))
     _, pushed = _walk(rmodel, poses, grid, push)
-    assert pushed.fall is None and pushed.metrics.steps_done == 4
+    assert pushed.fall is None and pushed.fall_cause is None
+    assert pushed.metrics.steps_done == 4
     assert pushed.metrics.com_error_max_m > calm.metrics.com_error_max_m
+    poor, good = landings(pushed.recording), landings(calm.recording)
+    assert len(poor) == len(good) == 4
+    assert good.yaw_error.max() < 0.03 and good.error.max() < 0.015
+    assert poor.yaw_error.max() > 0.03  # a poor landing by the walk's own bound ...
+    assert poor.error.max() > good.error.max() + 0.005
+    assert pushed.metrics.landing_yaw_error_max_rad == pytest.approx(poor.yaw_error.max())

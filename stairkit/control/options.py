@@ -1,0 +1,71 @@
+"""Run-time options of the kinematic controller (:class:`ControllerOptions`).
+
+The defaults are the robot file's (``control.feedback``, ``control.toe_off``: the key
+tables of :mod:`stairkit.robot.control_params`), written once there;
+:meth:`ControllerOptions.from_control` takes a robot's values.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from stairkit.robot.control_params import FEEDBACK_DEFAULTS, TOE_OFF_DEFAULTS, ControlParams
+
+__all__ = ["ControllerOptions"]
+
+
+@dataclass(frozen=True)
+class ControllerOptions:
+    """Run-time options of the controller.
+
+    Attributes:
+        feedback: Use the measured base pose (closed loop) or not (open loop).
+        joint_feedback: Weight in [0, 1] of the measured joints against the commanded
+            ones when evaluating the task errors.
+        head_pitch: Downward pitch of the head camera [rad] (looks at the ground ahead).
+        limit_margin: Margin kept from every joint limit [rad].
+        swing_feedback: Weight of the measured (rather than commanded) swing sole
+            position error: makes up for the servo lag of the swing leg.
+        com_feedback: Weight of the measured CoM error (makes up for servo compliance).
+        zmp_feedback: Gain from the measured ZMP error to the CoM velocity [1/s].
+        zmp_filter: Time constant of the low-pass filter on the ZMP error [s].
+        swing_clearance: Extra apex added to every swing (servo lag margin) [m].
+        stance_weight: Weight, relative to the feet task, of the horizontal and yaw rows of
+            a sole in contact (held still; the other tasks push it less, see
+            ``docs/simulation.md``, landing errors).
+        com_vertical: Weight of the CoM task's vertical row relative to its horizontal
+            rows. Where the legs cannot reach both the CoM height of the LIP and the
+            footstep (a 0.16 m step down), the CoM height yields, not the foot.
+        toe_off_pitch: Heel lift of the trailing sole in the double support after a long
+            step down [rad] (:func:`~stairkit.control.swing.toe_off_pitch`); 0: off.
+        toe_off_drop: Height of the trailing footstep above the leading one from which
+            the heel lifts [m].
+        toe_off_reach: Distance of the trailing footstep behind the leading one from
+            which the heel lifts, along the trailing sole's x [m] (longer than hrp4's
+            catalogue steps, 0.20 m: only hrp4-long's 0.30 m treads get it).
+    """
+
+    feedback: bool = True
+    joint_feedback: float = 0.0
+    head_pitch: float = FEEDBACK_DEFAULTS["head_pitch"]
+    limit_margin: float = 0.01
+    swing_feedback: float = FEEDBACK_DEFAULTS["swing_gain"]
+    com_feedback: float = FEEDBACK_DEFAULTS["com_gain"]
+    zmp_feedback: float = FEEDBACK_DEFAULTS["zmp_gain"]
+    zmp_filter: float = FEEDBACK_DEFAULTS["zmp_filter"]
+    swing_clearance: float = FEEDBACK_DEFAULTS["swing_clearance"]
+    com_vertical: float = 1.0
+    stance_weight: float = 1.0
+    toe_off_pitch: float = TOE_OFF_DEFAULTS["pitch"]
+    toe_off_drop: float = TOE_OFF_DEFAULTS["drop"]
+    toe_off_reach: float = TOE_OFF_DEFAULTS["reach"]
+
+    @classmethod
+    def from_control(cls, control: ControlParams, feedback: bool = True) -> ControllerOptions:
+        """Options with the gains of the robot's ``control.feedback`` section."""
+        f = control.feedback
+        return cls(feedback=feedback, head_pitch=f.head_pitch, swing_feedback=f.swing_gain,
+                   com_feedback=f.com_gain, zmp_feedback=f.zmp_gain,
+                   zmp_filter=f.zmp_filter, swing_clearance=f.swing_clearance,
+                   toe_off_pitch=control.toe_off.pitch, toe_off_drop=control.toe_off.drop,
+                   toe_off_reach=control.toe_off.reach)
