@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import argparse
 import time
-from typing import Any
+from collections.abc import Callable
+from typing import TYPE_CHECKING, Any
 
 from stairkit.cli.common import (
     RawFormatter,
@@ -14,6 +15,9 @@ from stairkit.cli.common import (
     existing_file,
     output_dir,
 )
+
+if TYPE_CHECKING:
+    from stairkit.export.pictures import BackgroundPictures
 
 __all__ = ["add_parser", "run"]
 
@@ -31,6 +35,7 @@ the controller's motion without physics.
   footsteps.json   the footstep plan walked (planned, or the --footsteps file)
   plan.png         that plan over the elevation map (as `stairkit plan` draws it)
   gait.png         the IS-MPC CoM/ZMP plot, its top view over the terrain
+                   (both pictures drawn by a second process during the walk)
 
 World events (a crate appearing, a patch moving) are applied to the physics scene at
 their times, as on-line: a plan made before the event meets the new world; the summary
@@ -77,6 +82,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
     parser.add_argument("--mpc-loop", choices=("open", "closed"), default="open",
                         help="closed: IS-MPC re-solved every control tick from the measured "
                         "CoM (paper Fig. 2); open: the gait computed before the walk")
+    parser.add_argument("--pictures", choices=("background", "inline"), default="background",
+                        help="background: plan.png and gait.png drawn by a second process "
+                        "during the walk; inline: drawn by this process at the end")
     add_plan_options(parser)
     add_output_option(parser)
     parser.set_defaults(run=run)
@@ -100,9 +108,8 @@ def _load_plan(args: argparse.Namespace, prepared: Any) -> Any:
 
 def run(args: argparse.Namespace) -> int:
     """Run the walk and write its files; return the exit code."""
-    from stairkit.cli.pipeline import prepare_world, walk_stages
-    from stairkit.errors import InputError, SimulationError
-    from stairkit.progress import current
+    from stairkit.cli.pipeline import prepare_world
+    from stairkit.errors import InputError
 
     if args.base_noise < 0:
         raise InputError(f"--base-noise: expected a non-negative number, got {args.base_noise}")
@@ -113,41 +120,62 @@ def run(args: argparse.Namespace) -> int:
         from stairkit.cli.online import run_online
 
         return run_online(args, prepared)
-    import numpy as np
-
-    from stairkit.sim import SimOptions, run_walk
     args.mode = args.mode or "physics"
     world, robot = prepared.world, prepared.robot
     timings["build"] = time.perf_counter() - clock
     clock = time.perf_counter()
     plan = _load_plan(args, prepared)
     timings["plan"] = time.perf_counter() - clock
+    from stairkit.export.pictures import BackgroundPictures
+    from stairkit.export.plot_gait import draw_gait
+    from stairkit.export.plot_plan import draw_world_plan
+
+    with BackgroundPictures(background=args.pictures == "background") as pictures:
+        # plan.png and gait.png are drawn by a second process during the gait and physics
+        pictures.draw("plan.png", draw_world_plan, plan, prepared.emap, world, robot.foot_size)
+
+        def draw_gait_picture(gait: Any) -> None:
+            pictures.draw("gait.png", draw_gait, gait, robot.foot_size, title=world.name,
+                          emap=prepared.emap)
+
+        return _walk_and_write(args, prepared, plan, timings, pictures, draw_gait_picture)
+
+
+def _walk_and_write(args: argparse.Namespace, prepared: Any, plan: Any,
+                    timings: dict[str, float], pictures: BackgroundPictures,
+                    on_gait: Callable[[Any], None]) -> int:
+    """Walk the plan (pictures drawn meanwhile), write the files; return the exit code."""
+    import numpy as np
+
+    from stairkit.cli.pipeline import walk_stages
+    from stairkit.errors import SimulationError
+    from stairkit.progress import current
+    from stairkit.sim import SimOptions, run_walk
+
+    world = prepared.world
     progress = walk_stages(args.mode)
     try:
         options = SimOptions(mode=args.mode, base_noise=args.base_noise,
                              mpc_loop=args.mpc_loop)
-        outcome = run_walk(prepared, plan, progress=progress, options=options)
+        outcome = run_walk(prepared, plan, progress=progress, options=options,
+                           on_gait=on_gait)
     finally:
         progress.close()
     timings.update(outcome.stage_time)
-    result, gait = outcome.result, outcome.gait
+    result = outcome.result
     goal = np.asarray(world.goal.center, dtype=np.float64)
     metrics = _metrics(result, plan, timings, outcome.reached_goal, len(world.events))
     folder = output_dir(args, world.name)
     current().begin("writing", what=f"{folder}/")
     from stairkit.export.atomic import AtomicOutput
     from stairkit.export.plan_files import write_footsteps_json
-    from stairkit.export.plot_gait import draw_gait
-    from stairkit.export.plot_plan import draw_world_plan
     from stairkit.export.replay_files import write_replay_npz, write_trajectory_ply
 
     with AtomicOutput(folder) as out:
         write_replay_npz(out.path("replay.npz"), outcome.walk.mjcf, result, metrics)
         write_trajectory_ply(out.path("trajectory.ply"), result)
         write_footsteps_json(out.path("footsteps.json"), plan)
-        draw_world_plan(out.path("plan.png"), plan, prepared.emap, world, robot.foot_size)
-        draw_gait(out.path("gait.png"), gait, robot.foot_size, title=world.name,
-                  emap=prepared.emap)
+        pictures.collect(out)  # plan.png, gait.png: drawn during the walk
     current().record(world=world.name, output=str(folder), **metrics)
     print(_summary(world.name, metrics, folder))
     if outcome.error is not None:

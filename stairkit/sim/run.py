@@ -67,7 +67,8 @@ def event_scenes(world: Any, robot: Any, control: Any
 
 def run_walk(prepared: Any, plan: Any, mode: str = "physics", base_noise: float = 0.0,
              progress: Callable[[float, float], None] | None = None,
-             options: SimOptions | None = None) -> WalkOutcome:
+             options: SimOptions | None = None,
+             on_gait: Callable[[Any], None] | None = None) -> WalkOutcome:
     """Generate the gait of ``plan`` and walk it in the world's scene.
 
     Args:
@@ -78,6 +79,8 @@ def run_walk(prepared: Any, plan: Any, mode: str = "physics", base_noise: float 
         base_noise: Noise on the measured base pose [m, rad] (idem).
         progress: Called as ``progress(t, duration)`` during the walk.
         options: Every simulation option (pushes, noise, closed-loop IS-MPC).
+        on_gait: Called with the gait as soon as it is generated, before the walk
+            (``simulate`` starts drawing ``gait.png`` there).
 
     Returns:
         The outcome; a fall is reported in it, not raised.
@@ -96,6 +99,8 @@ def run_walk(prepared: Any, plan: Any, mode: str = "physics", base_noise: float 
     clock = time.perf_counter()
     gait = generate_gait(plan, robot)
     times["gait"] = time.perf_counter() - clock
+    if on_gait is not None:
+        on_gait(gait)
     clock = time.perf_counter()
     walk = prepare_walk(prepared.emap, robot, world, gait)
     events = event_scenes(world, robot, walk.rmodel.control)

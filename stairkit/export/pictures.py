@@ -1,0 +1,155 @@
+"""Pictures drawn in a background process while the command goes on.
+
+A command that knows what to draw before its work is done (``simulate`` knows the plan
+before the gait, and the gait before the physics) hands each picture to
+:class:`BackgroundPictures`: one spawned process draws them, on the machine's other core,
+into a private temporary folder, while the command computes. When the command writes its
+files, :meth:`BackgroundPictures.collect` waits for the pictures and moves them into the
+command's :class:`~stairkit.export.atomic.AtomicOutput`, so they are committed with the
+data files, as one set, or not at all. A picture that fails raises its error in the
+command (an :class:`~stairkit.errors.ExportError` stays one). Leaving the context by an
+exception (a fall, Ctrl-C) stops the process and removes the temporary folder.
+
+With ``background=False`` the pictures are drawn by the command's own process when they
+are collected (the same files, drawn at the end; for machines where a second process is
+not wanted).
+
+Example:
+    >>> with BackgroundPictures() as pictures:  # doctest: +SKIP
+    ...     pictures.draw("plan.png", draw_world_plan, plan, emap, world, foot_size)
+    ...     gait = generate_gait(plan, robot)          # drawn meanwhile
+    ...     with AtomicOutput(folder) as out:
+    ...         write_footsteps_json(out.path("footsteps.json"), plan)
+    ...         pictures.collect(out)
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import shutil
+import signal
+import tempfile
+from collections.abc import Callable
+from multiprocessing.pool import AsyncResult, Pool
+from pathlib import Path
+from types import TracebackType
+from typing import Any
+
+from stairkit.errors import ExportError
+
+__all__ = ["BackgroundPictures"]
+
+
+def _ignore_interrupts() -> None:
+    """Pool initializer: Ctrl-C is the command's to handle, not the drawing process's."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _draw(func: Callable[..., Any], path: str, args: tuple[Any, ...],
+          kwargs: dict[str, Any]) -> str:
+    """Run one drawing function in the drawing process; return the path it wrote."""
+    func(path, *args, **kwargs)
+    return path
+
+
+class BackgroundPictures:
+    """Pictures drawn by one background process, collected into an atomic output.
+
+    Args:
+        background: Draw in a spawned process as soon as handed over (True), or in this
+            process when collected (False).
+    """
+
+    def __init__(self, background: bool = True) -> None:
+        self.background = background
+        self._folder: Path | None = None
+        self._pool: Pool | None = None
+        self._jobs: dict[str, AsyncResult[str]] = {}
+        self._later: dict[str, tuple[Callable[..., Any], str, tuple[Any, ...],
+                                     dict[str, Any]]] = {}
+        self._drawn: dict[str, Path] = {}
+
+    def __enter__(self) -> BackgroundPictures:
+        self._folder = Path(tempfile.mkdtemp(prefix="stairkit-pictures-"))
+        return self
+
+    def __exit__(self, kind: type[BaseException] | None, exc: BaseException | None,
+                 tb: TracebackType | None) -> None:
+        self.close()
+
+    @property
+    def folder(self) -> Path | None:
+        """The private temporary folder the pictures are drawn into (None when closed)."""
+        return self._folder
+
+    @property
+    def names(self) -> list[str]:
+        """File names of the pictures handed over so far, in order."""
+        return [*self._drawn, *self._jobs, *self._later]
+
+    def draw(self, name: str, func: Callable[..., Any], *args: Any, **kwargs: Any) -> None:
+        """Draw a picture: ``func(path, *args, **kwargs)`` writes ``name``.
+
+        Args:
+            name: File name in the command's output folder (``plan.png``).
+            func: A module-level drawing function (the drawing process imports it by name).
+            *args: Its arguments after the path (pickled for the drawing process).
+            **kwargs: Its keyword arguments.
+        """
+        if self._folder is None:
+            raise RuntimeError("BackgroundPictures.draw outside its context")
+        if name in self.names:
+            raise ValueError(f"picture {name!r} is already being drawn")
+        path = str(self._folder / name)
+        if not self.background:
+            self._later[name] = (func, path, args, kwargs)
+            return
+        if self._pool is None:
+            context = multiprocessing.get_context("spawn")
+            self._pool = context.Pool(1, initializer=_ignore_interrupts)
+        self._jobs[name] = self._pool.apply_async(_draw, (func, path, args, kwargs))
+
+    def wait(self) -> dict[str, Path]:
+        """Wait for every picture; returns the temporary path of each by name.
+
+        Raises:
+            ExportError: A picture could not be drawn (the drawing function's error, or
+                the drawing process died).
+        """
+        for name in list(self._jobs):
+            job = self._jobs.pop(name)
+            try:
+                self._drawn[name] = Path(job.get())
+            except ExportError:
+                raise
+            except Exception as exc:  # the drawing function's own error, pickled back
+                raise ExportError(f"{name}: cannot draw the picture: {exc}") from exc
+        for name in list(self._later):
+            self._drawn[name] = Path(_draw(*self._later.pop(name)))
+        return dict(self._drawn)
+
+    def collect(self, out: Any) -> list[str]:
+        """Wait for the pictures and move each to ``out.path(name)``; returns the names.
+
+        Args:
+            out: The command's :class:`~stairkit.export.atomic.AtomicOutput` (any object
+                with a ``path(name)`` method naming where the file goes).
+        """
+        drawn = self.wait()
+        for name, path in drawn.items():
+            shutil.move(str(path), str(out.path(name)))
+        self._drawn.clear()
+        return list(drawn)
+
+    def close(self) -> None:
+        """Stop the drawing process (pictures not collected are dropped) and clean up."""
+        if self._pool is not None:  # collected pictures are done: nothing is lost here
+            self._pool.terminate()
+            self._pool.join()
+            self._pool = None
+        self._jobs.clear()
+        self._later.clear()
+        self._drawn.clear()
+        if self._folder is not None:
+            shutil.rmtree(self._folder, ignore_errors=True)
+            self._folder = None
