@@ -1,24 +1,38 @@
 """Grid expansion: a :class:`~stairkit.campaign.spec.Campaign` into one :class:`RunSpec` per run.
 
 A run is one point of the grid (world x criterion x planner x preset x budget) times one
-seed. Each run has a ``config_hash``: the SHA-256 of everything that decides its result
-(world file bytes, robot file bytes, criterion, planner, preset, budget, seed), so that a
-re-run skips exactly the runs already done with the same inputs, and a changed world or
-robot file is run again.
+seed. Each run has a ``config_hash``: the SHA-256 of everything that decides its result,
+so that a re-run skips exactly the runs already done with the same inputs:
+
+* ``world_key``: the world as the planner sees it (patches, map, start, goal, planner block,
+  events), not its ``expect`` block, description or comments: tightening a regression
+  bound does not make a campaign plan the world again, nor its report drop the runs
+  already made;
+* ``robot_key``: what the planner reads of the robot (its planner parameters, sole size
+  and step timing), not its controller, camera or on-line sections;
+* criterion, planner, preset, budget and seed.
+
+The file hashes (``world_sha256``, ``robot_sha256``) are recorded beside them, for the
+record only.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import json
 from dataclasses import asdict, dataclass
 from pathlib import Path
+from typing import Any
+
+import numpy as np
 
 from stairkit.campaign.paper import paper_iterations
 from stairkit.campaign.spec import Budget, Campaign, CampaignError
 from stairkit.errors import StairkitError
 
-__all__ = ["RunSpec", "WorldInfo", "expand", "world_info"]
+__all__ = ["RunSpec", "WorldInfo", "config_hash", "expand", "robot_key", "world_info",
+           "world_key"]
 
 
 @dataclass(frozen=True)
@@ -29,6 +43,8 @@ class WorldInfo:
     name: str
     sha256: str
     robot_sha256: str
+    key: str = ""
+    robot_key: str = ""
 
 
 @dataclass(frozen=True)
@@ -38,8 +54,8 @@ class RunSpec:
     Attributes:
         world_path: Absolute world file path (workers read it).
         world: World name.
-        world_sha256: SHA-256 of the world file's bytes.
-        robot_sha256: SHA-256 of the robot file's bytes.
+        world_sha256: SHA-256 of the world file's bytes (recorded, not in the identity).
+        robot_sha256: SHA-256 of the robot file's bytes (idem).
         criterion: Optimality criterion.
         planner: ``rrtstar``, ``astar`` or ``optimal``.
         preset: Planner preset.
@@ -48,7 +64,10 @@ class RunSpec:
         budget_s: Wall-time budget asked [s] (None for iteration budgets).
         max_iterations: Iteration count asked (None for wall-time budgets).
         seed: Random seed.
-        config_hash: SHA-256 of the fields above (paths excluded).
+        world_key: :func:`world_key` of the world (in the identity).
+        robot_key: :func:`robot_key` of its robot (in the identity).
+        config_hash: SHA-256 of the identity: the fields above but the paths and the file
+            hashes.
     """
 
     world_path: str
@@ -63,6 +82,8 @@ class RunSpec:
     budget_s: float | None
     max_iterations: int | None
     seed: int
+    world_key: str = ""
+    robot_key: str = ""
     config_hash: str = ""
 
     @property
@@ -75,9 +96,52 @@ class RunSpec:
         return asdict(self)
 
 
-def _hash(fields: dict[str, object]) -> str:
-    text = json.dumps(fields, sort_keys=True, separators=(",", ":"))
+#: RunSpec fields left out of the identity: where the files are, and their bytes' hashes.
+_NOT_IDENTITY = ("world_path", "world_sha256", "robot_sha256", "config_hash")
+
+
+def _hash(fields: object) -> str:
+    text = json.dumps(fields, sort_keys=True, separators=(",", ":"), default=_plain)
     return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+
+def _plain(value: Any) -> Any:
+    """JSON form of what ``json`` cannot write: arrays, paths, dataclasses, tuples' sets."""
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, np.generic):
+        return value.item()
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return {f.name: getattr(value, f.name) for f in dataclasses.fields(value)}
+    if isinstance(value, (set, frozenset)):
+        return sorted(value, key=repr)
+    if isinstance(value, Path):
+        return str(value)
+    raise TypeError(f"cannot hash a {type(value).__name__}")
+
+
+def world_key(world: Any) -> str:
+    """SHA-256 of a loaded world as the planner sees it.
+
+    Everything of the validated :class:`~stairkit.world.World` but its ``expect`` block,
+    description, source path, file hash and folder: two files that differ only there plan
+    alike, and share a key.
+    """
+    skip = {"expect", "description", "source", "sha256", "base_dir"}
+    return _hash({f.name: getattr(world, f.name) for f in dataclasses.fields(world)
+                  if f.name not in skip})
+
+
+def robot_key(robot: Any) -> str:
+    """SHA-256 of what the planner reads of a robot.
+
+    Its :class:`~stairkit.robot.PlannerParams` (catalogue, R2 bounds, body, sampling...),
+    its sole size and its step timing; not its controller, camera, mapper or on-line
+    sections, which a campaign does not use.
+    """
+    gait = robot.gait
+    return _hash({"planner": robot.planner, "foot_size": robot.foot_size,
+                  "timing": [gait.single_support, gait.double_support, gait.first_lift]})
 
 
 def world_info(path: Path) -> WorldInfo:
@@ -96,7 +160,8 @@ def world_info(path: Path) -> WorldInfo:
     except (StairkitError, OSError) as exc:
         raise CampaignError(f"{path}: {exc}") from exc
     return WorldInfo(path=str(path), name=world.name, sha256=world.sha256,
-                     robot_sha256=hashlib.sha256(robot_bytes).hexdigest())
+                     robot_sha256=hashlib.sha256(robot_bytes).hexdigest(),
+                     key=world_key(world), robot_key=robot_key(robot))
 
 
 def expand(campaign: Campaign, infos: dict[Path, WorldInfo] | None = None) -> list[RunSpec]:
@@ -142,6 +207,12 @@ def _run(info: WorldInfo, criterion: str, planner: str, preset: str, budget: Bud
     run = RunSpec(world_path=info.path, world=info.name, world_sha256=info.sha256,
                   robot_sha256=info.robot_sha256, criterion=criterion, planner=planner,
                   preset=preset, budget_kind=budget.kind, budget_value=budget.value,
-                  budget_s=budget_s, max_iterations=iterations, seed=seed)
-    identity = {k: v for k, v in asdict(run).items() if k not in ("world_path", "config_hash")}
-    return RunSpec(**{**asdict(run), "config_hash": _hash(identity)})
+                  budget_s=budget_s, max_iterations=iterations, seed=seed,
+                  world_key=info.key, robot_key=info.robot_key)
+    return RunSpec(**{**asdict(run), "config_hash": config_hash(asdict(run))})
+
+
+def config_hash(fields: dict[str, Any]) -> str:
+    """The identity hash of a run from its fields (a :class:`RunSpec`'s or a row's)."""
+    names = [f.name for f in dataclasses.fields(RunSpec) if f.name not in _NOT_IDENTITY]
+    return _hash({name: fields.get(name) for name in names})

@@ -97,17 +97,23 @@ def _key(row: dict[str, Any]) -> RowKey:
 def current_rows(rows: Iterable[dict[str, Any]]) -> tuple[list[dict[str, Any]], int]:
     """The rows of each world's latest version, and how many older rows were left out.
 
-    A world file changed during a campaign has rows under two ``world_sha256``: only those
-    of the version that finished a run last describe the world as it is.
+    A world changed during a campaign has rows under two ``world_key`` values (the world as
+    the planner sees it; rows written before the key existed count by ``world_sha256``):
+    only those of the version that finished a run last describe the world as it is. A
+    change of the world's ``expect`` block or comments changes no key and drops nothing.
     """
     rows = list(rows)
     latest: dict[str, tuple[float, str]] = {}
     for row in rows:
-        stamp = (float(row.get("finished", 0.0)), str(row.get("world_sha256")))
+        stamp = (float(row.get("finished", 0.0)), _world_version(row))
         if row["world"] not in latest or stamp > latest[row["world"]]:
             latest[row["world"]] = stamp
-    kept = [r for r in rows if str(r.get("world_sha256")) == latest[r["world"]][1]]
+    kept = [r for r in rows if _world_version(r) == latest[r["world"]][1]]
     return kept, len(rows) - len(kept)
+
+
+def _world_version(row: dict[str, Any]) -> str:
+    return str(row.get("world_key") or row.get("world_sha256"))
 
 
 def summarize(rows: Iterable[dict[str, Any]]) -> list[Row]:

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from stairkit.campaign import CampaignError, expand, load_campaign, parse_campaign
-from stairkit.campaign.grid import WorldInfo
+from stairkit.campaign.grid import WorldInfo, robot_key, world_key
 from stairkit.campaign.paper import paper_iterations, paper_rows
 from stairkit.cli.main import main
 
@@ -26,7 +26,7 @@ runs: 3
 
 def _infos(campaign) -> dict[Path, WorldInfo]:
     return {p: WorldInfo(str(p), p.stem if p.stem != "flat_small" else "rod", "w" + p.stem,
-                         "r") for p in campaign.worlds}
+                         "r", key="k" + p.stem, robot_key="rk") for p in campaign.worlds}
 
 
 def test_grid_is_the_product_of_the_axes_times_the_seeds() -> None:
@@ -43,13 +43,58 @@ def test_grid_is_the_product_of_the_axes_times_the_seeds() -> None:
     assert all(r.budget_s == 0.5 and r.max_iterations is None for r in seconds)
 
 
-def test_config_hash_follows_the_world_bytes() -> None:
+def test_config_hash_follows_the_planning_keys_not_the_file_bytes() -> None:
     campaign = parse_campaign(GOOD)
     infos = _infos(campaign)
     before = expand(campaign, infos)[0].config_hash
     path = campaign.worlds[0]
-    infos[path] = WorldInfo(str(path), infos[path].name, "changed", "r")
-    assert expand(campaign, infos)[0].config_hash != before
+    info = infos[path]
+    infos[path] = WorldInfo(info.path, info.name, "other bytes", "other robot bytes",
+                            key=info.key, robot_key=info.robot_key)
+    assert expand(campaign, infos)[0].config_hash == before  # same world and robot planned
+    for changed in ({"key": "changed"}, {"robot_key": "changed"}):
+        infos[path] = WorldInfo(info.path, info.name, info.sha256, info.robot_sha256,
+                                **{"key": info.key, "robot_key": info.robot_key, **changed})
+        assert expand(campaign, infos)[0].config_hash != before
+
+
+def test_world_key_ignores_expect_and_description_not_the_terrain(tmp_path: Path) -> None:
+    from stairkit.world import load_world
+
+    text = (DATA / "flat_small.yaml").read_text()
+    variants = {
+        "same": text,
+        "expect": text.replace("max_cost: 15", "max_cost: 12"),
+        "description": text.replace("Small test world", "A small world") + "# a comment\n",
+        "goal": text.replace("center: [1.6, 0.0]", "center: [1.7, 0.0]"),
+        "planner": text.replace("seed: 0}", "seed: 1}"),
+    }
+    keys = {}
+    for name, body in variants.items():
+        (tmp_path / f"{name}.yaml").write_text(body)
+        keys[name] = world_key(load_world(tmp_path / f"{name}.yaml"))
+    assert keys["expect"] == keys["same"] and keys["description"] == keys["same"]
+    assert keys["goal"] != keys["same"] and keys["planner"] != keys["same"]
+
+
+def test_robot_key_follows_the_planner_section_only(tmp_path: Path) -> None:
+    import shutil
+
+    from stairkit.resources import bundled_dir
+    from stairkit.robot import load_robot
+
+    source = bundled_dir("robots") / "hrp4"
+    text = (source / "robot.yaml").read_text()
+    keys = {}
+    variants = {"same": text, "control": text.replace("kp: 5000.0", "kp: 4000.0", 1),
+                "planner": text.replace("r_b: 0.25", "r_b: 0.26", 1)}
+    for name, body in variants.items():
+        assert name == "same" or body != text
+        folder = tmp_path / name
+        shutil.copytree(source, folder)
+        (folder / "robot.yaml").write_text(body)
+        keys[name] = robot_key(load_robot(folder))
+    assert keys["control"] == keys["same"] != keys["planner"]
 
 
 def test_paper_iterations_are_the_paper_rows_means() -> None:
