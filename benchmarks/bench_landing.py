@@ -2,6 +2,7 @@
 
 Usage (from the repository root, ``PYTHONPATH=$PWD``):
     python benchmarks/bench_landing.py [--walks rises,turns,backward,lateral] [--mpc-loop L]
+    python benchmarks/bench_landing.py --world worlds/hard/building_stairs.yaml --plan P.json
 
 Walks (hand-written catalogue primitives, tests/fixtures/walks.py): ``rises`` (staggered
 feet up three 0.16 m rises, then down three), ``turns`` (0.4 rad per step), ``backward``
@@ -40,6 +41,7 @@ from stairkit.robot import load_robot
 from stairkit.robot.model import load_robot_model
 from stairkit.sim import PhysicsScene, SimOptions, WalkFall, WalkSimulator
 from stairkit.sim.metrics import SETTLE
+from stairkit.sim.mpc_loop import MAX_ITER
 from tests.fixtures.walks import footstep_grid, grid_plan, primitive_poses
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -64,11 +66,44 @@ def walk_poses(robot, name: str) -> tuple[np.ndarray, str]:
     raise SystemExit(f"unknown walk {name!r}")
 
 
+def _wrap(angle: float) -> float:
+    return float(np.arctan2(np.sin(angle), np.cos(angle)))
+
+
 def _sole(model, data, q, frame) -> np.ndarray:
     pin.framesForwardKinematics(model, data, q)
     placement = data.oMf[frame]
     rot = placement.rotation
     return np.array([*placement.translation, np.arctan2(rot[1, 0], rot[0, 0])])
+
+
+def world_walk(world_path: str, plan_path: str, mpc_loop: str, overrides: dict,
+               verbose: bool = False) -> dict:
+    """Walk a world's plan file (``--world``, ``--plan``) and split each landing error."""
+    from stairkit.cli.pipeline import prepare_world
+    from stairkit.planner.footsteps import load_plan
+    from stairkit.sim.run import event_scenes
+    from stairkit.sim.scene_walk import prepare_walk
+
+    prepared = prepare_world(world_path)
+    plan = load_plan(plan_path)
+    robot = prepared.robot
+    gait = generate_gait(plan, robot)
+    walk = prepare_walk(prepared.emap, robot, prepared.world, gait)
+    sim = _simulator(walk.scene, walk.rmodel, plan, robot, mpc_loop, overrides, walk.reference)
+    for at, build in event_scenes(prepared.world, robot, walk.rmodel.control):
+        sim.schedule_event(at, build)
+    return _split(sim, walk.rmodel, walk.reference, plan, prepared.world.name, mpc_loop,
+                  verbose)
+
+
+def _simulator(scene, rmodel, plan, robot, mpc_loop: str, overrides: dict, ref):
+    def factory(rm, reference, q0, options):
+        return KinematicController(rm, reference, q0, replace(options, **overrides))
+
+    sim = WalkSimulator(scene, rmodel, SimOptions(mpc_loop=mpc_loop), controller=factory)
+    sim.feed(ref, mpc=IsMpc(plan, robot, max_iter=MAX_ITER) if mpc_loop == "closed" else None)
+    return sim
 
 
 def breakdown(robot, rmodel, name: str, mpc_loop: str, overrides: dict,
@@ -82,11 +117,12 @@ def breakdown(robot, rmodel, name: str, mpc_loop: str, overrides: dict,
     start = type("Start", (), {"left": tuple(poses[1, [0, 1, 3]]),
                                "right": tuple(poses[0, [0, 1, 3]]), "support": "left"})()
     scene = PhysicsScene.from_grid(grid, robot, start, rmodel.control, name=name)
-    def factory(rm, reference, q0, options):
-        return KinematicController(rm, reference, q0, replace(options, **overrides))
+    sim = _simulator(scene, rmodel, plan, robot, mpc_loop, overrides, ref)
+    return _split(sim, rmodel, ref, plan, name, mpc_loop, verbose)
 
-    sim = WalkSimulator(scene, rmodel, SimOptions(mpc_loop=mpc_loop), controller=factory)
-    sim.feed(ref, mpc=IsMpc(plan, robot) if mpc_loop == "closed" else None)
+
+def _split(sim, rmodel, ref, plan, name: str, mpc_loop: str, verbose: bool) -> dict:
+    """Step ``sim`` to its end and split every landing (see the module docstring)."""
     model, data = rmodel.model, rmodel.model.createData()
     frames = (rmodel.left_sole, rmodel.right_sole)
     settle = int(round(SETTLE / ref.period))
@@ -109,6 +145,7 @@ def breakdown(robot, rmodel, name: str, mpc_loop: str, overrides: dict,
                     mix = _sole(model, data, mix_q, frames[f])
                     meas = state.soles[f]
                     rows.append({"footstep": touch[f][0], "ik": cmd[:2] - planned[:2],
+                                 "yaw_ik": _wrap(cmd[3] - planned[3]),
                                  "base": mix[:2] - cmd[:2], "servo": meas[:2] - mix[:2],
                                  "total": meas[:2] - planned[:2],
                                  "yaw": float(np.arctan2(np.sin(meas[3] - planned[3]),
@@ -117,7 +154,7 @@ def breakdown(robot, rmodel, name: str, mpc_loop: str, overrides: dict,
                         r = rows[-1]
                         print(name, r["footstep"], *(f"{k} {np.linalg.norm(r[k]):.4f}" for k in
                                                      ("ik", "base", "servo", "total")),
-                              f"yaw {r['yaw']:.3f}")
+                              f"yaw {r['yaw']:+.3f} (ik {r['yaw_ik']:+.3f})")
             last_ids = state.footstep.copy()
     except WalkFall as exc:
         fall = str(exc)
@@ -130,6 +167,7 @@ def breakdown(robot, rmodel, name: str, mpc_loop: str, overrides: dict,
         norms = [float(np.linalg.norm(r[part])) for r in rows]
         out[f"{part}_max_m"] = max(norms) if norms else None
     out["yaw_max_rad"] = max(abs(r["yaw"]) for r in rows) if rows else None
+    out["yaw_ik_max_rad"] = max(abs(r["yaw_ik"]) for r in rows) if rows else None
     out["slip_max_m"] = land.slip_max_m
     out["landing_error_max_m"] = land.landing_error_max_m
     return out
@@ -143,20 +181,29 @@ def main() -> None:
     parser.add_argument("--set", action="append", default=[], metavar="OPTION=VALUE",
                         help="override a ControllerOptions field (float), e.g. com_vertical=0.1")
     parser.add_argument("--verbose", action="store_true", help="print every landing")
+    parser.add_argument("--world", help="walk this world's --plan instead of --walks "
+                        "(its robot, events applied)")
+    parser.add_argument("--plan", help="footsteps.json of --world")
     args = parser.parse_args()
-    robot = load_robot("hrp4")
-    rmodel = load_robot_model(robot)
     overrides = {k: float(v) for k, v in (item.split("=", 1) for item in args.set)}
-    rows = [breakdown(robot, rmodel, w, args.mpc_loop, overrides, args.verbose) | {
-        "overrides": overrides} for w in args.walks.split(",")]
-    head = ("walk", "steps", "ik", "base", "servo", "total", "yaw", "slip", "fall")
+    if args.world:
+        if not args.plan:
+            raise SystemExit("--world needs --plan FOOTSTEPS.json")
+        rows = [world_walk(args.world, args.plan, args.mpc_loop, overrides, args.verbose)
+                | {"overrides": overrides, "plan": args.plan}]
+    else:
+        robot = load_robot("hrp4")
+        rmodel = load_robot_model(robot)
+        rows = [breakdown(robot, rmodel, w, args.mpc_loop, overrides, args.verbose) | {
+            "overrides": overrides} for w in args.walks.split(",")]
+    head = ("walk", "steps", "ik", "base", "servo", "total", "yaw", "yaw ik", "slip", "fall")
     print(" | ".join(head))
     for r in rows:
         def f(v):
             return "-" if v is None else f"{v:.4f}"
         print(" | ".join([r["walk"], f"{r['steps_done']}/{r['steps']}", f(r["ik_max_m"]),
                           f(r["base_max_m"]), f(r["servo_max_m"]), f(r["total_max_m"]),
-                          f(r["yaw_max_rad"]), f(r["slip_max_m"]),
+                          f(r["yaw_max_rad"]), f(r["yaw_ik_max_rad"]), f(r["slip_max_m"]),
                           (r["fall"] or "no")[:90]]))
     RESULTS.mkdir(parents=True, exist_ok=True)
     path = RESULTS / "bench_landing.json"
