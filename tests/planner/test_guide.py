@@ -16,14 +16,18 @@ from stairkit.planner.kernels.adjust import (
 )
 from stairkit.planner.kernels.distance_field import footable_cells, hop_offsets
 from stairkit.planner.kernels.guide import (
+    GOAL_REACHED,
     NO_LEVEL,
     descending_primitive,
     descending_primitive_reference,
     field_guide,
     guide_level,
     guide_level_reference,
+    next_frontier,
+    next_frontier_reference,
     sample_level,
     sample_level_reference,
+    scan_frontier,
     tree_level,
 )
 from stairkit.planner.kernels.guide_field import guide_bfs, guide_bfs_reference, guide_hops
@@ -143,7 +147,47 @@ def test_tree_frontier_level_is_the_lowest_level_reached() -> None:
     guide = search_inputs(pb)[0].guide
     n = tree.n
     assert tree.counts[8] == tree_level(guide, tree.sup[:n], tree.alive[:n] | 1)
+    assert tree.counts[8] >= 0  # no goal stance yet at 600 iterations
     assert tree_level(guide, tree.sup[:0], tree.alive[:0]) == NO_LEVEL
+
+
+@settings(max_examples=60, deadline=None)
+@given(x=st.floats(-0.5, 3.5), y=st.floats(-0.5, 2.5), frontier=st.integers(-2, 60))
+def test_next_frontier_matches_its_twin_and_turns_the_guide_off_in_the_goal_disc(
+        x, y, frontier) -> None:
+    guide, _ = _guide(STAIRS, (2.7, 1.0))
+    got = next_frontier(guide, frontier, x, y, 2.7, 1.0, 0.3)
+    assert got == next_frontier_reference(guide, frontier, x, y, 2.7, 1.0, 0.3)
+    if frontier < 0:
+        assert got == frontier  # not tracked, or already off: stays so
+    elif math.hypot(x - 2.7, y - 1.0) <= 0.3:
+        assert got == GOAL_REACHED
+    else:
+        assert 0 <= got <= frontier
+
+
+def test_guide_stops_steering_once_a_goal_stance_is_in_the_tree() -> None:
+    # A goal stance switches the guide off for good: no field-guided draw after it, so the
+    # rest of the run is the paper's uniform sampling improving the plan.
+    pb = problem(WALL, goal=(3.5, 0.5))
+    found = run_rrtstar(pb, iterations=3000, seed=1)
+    assert found.success
+    guide = search_inputs(pb)[0].guide
+    tree = found.tree
+    assert tree.counts[8] == GOAL_REACHED
+    assert tree_level(guide, tree.sup[:tree.n], tree.alive[:tree.n],
+                      (3.5, 0.5, 0.3)) == GOAL_REACHED
+    # Continuing the tree keeps the guide off (the driver recomputes the frontier).
+    more = run_rrtstar(pb, iterations=50, seed=2, tree=tree)
+    assert more.tree.counts[8] == GOAL_REACHED and more.cost <= found.cost
+    # From scratch (after a rewiring removed subtrees): the compiled scan and its twin agree,
+    # and without a goal stance the frontier is the lowest level again.
+    n, goal = tree.n, (3.5, 0.5, 0.3)
+    assert scan_frontier(guide, tree.sup, tree.alive, n, *goal) == GOAL_REACHED
+    away = (-5.0, -5.0, 0.1)  # a disc outside the map
+    assert scan_frontier(guide, tree.sup, tree.alive, n, *away) == tree_level(
+        guide, tree.sup[:n], tree.alive[:n], away) == tree_level(guide, tree.sup[:n],
+                                                                 tree.alive[:n])
 
 
 def test_adjust_offsets_are_ordered_and_bounded() -> None:

@@ -31,7 +31,12 @@ from numba import njit
 
 from stairkit.planner.kernels.adjust import adjust_footstep, sole_may_fit
 from stairkit.planner.kernels.costs import edge_cost
-from stairkit.planner.kernels.guide import descending_primitive, guide_level
+from stairkit.planner.kernels.guide import (
+    GOAL_REACHED,
+    descending_primitive,
+    next_frontier,
+    scan_frontier,
+)
 from stairkit.planner.kernels.known_cells import Z_UNKNOWN, Z_VIOLATED, footstep_height
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.requirements import apply_primitive, r1_footstep_ok
@@ -68,7 +73,7 @@ def expand_tree(n_iter: int, terrain: Terrain, params: SearchParams, prim_right:
         tree: The tree, edited in place; ``counts`` [4:8] count the rejections by R1, R2,
             the body cylinder and the swing; ``counts[8]`` is its frontier level in the
             field guide (:mod:`~stairkit.planner.kernels.guide`), lowered as vertices
-            are added.
+            are added, ``GOAL_REACHED`` (guide off) while the tree holds a goal stance.
         online: Whether z and R1 come from the known cells of a partial map (§4.3).
     """
     capacity = tree.cost.shape[0]
@@ -148,8 +153,12 @@ def expand_tree(n_iter: int, terrain: Terrain, params: SearchParams, prim_right:
         grid_insert(tree.sup_head, tree.sup_next, tree.sup_cell, tree.geo, new, cx, cy)
         grid_insert(tree.mid_head, tree.mid_next, tree.mid_cell, tree.geo, new,
                     tree.mid[new, 0], tree.mid[new, 1])
-        level = guide_level(terrain.guide, cx, cy)
-        if 0 <= level < counts[8]:
-            counts[8] = level
+        counts[8] = next_frontier(terrain.guide, counts[8], cx, cy, params.goal_x,
+                                  params.goal_y, params.goal_r)
+        removed = counts[3]
         rewire(new, collision, terrain, params, tree)
+        if counts[8] == GOAL_REACHED and counts[3] != removed:
+            # The rewiring removed subtrees (footnote 8): steer again if no plan is left.
+            counts[8] = scan_frontier(terrain.guide, sup, tree.alive, counts[0],
+                                      params.goal_x, params.goal_y, params.goal_r)
     return n_iter

@@ -29,12 +29,18 @@ from numba import njit
 
 from stairkit.planner.kernels.rng import random_unit
 
-__all__ = ["FieldGuide", "NO_GUIDE", "NO_LEVEL", "descending_primitive",
+__all__ = ["FieldGuide", "GOAL_REACHED", "NO_GUIDE", "NO_LEVEL", "descending_primitive",
            "descending_primitive_reference", "field_guide", "guide_level",
-           "guide_level_reference", "sample_level", "sample_level_reference", "tree_level"]
+           "guide_level_reference", "next_frontier", "next_frontier_reference", "sample_level",
+           "scan_frontier",
+           "sample_level_reference", "tree_level"]
 
 #: Frontier level of a tree without any vertex in a reachable block.
 NO_LEVEL = 1 << 30
+
+#: Frontier level of a tree holding a goal stance: the guide is off (negative, like the
+#: -1 of a tree whose frontier is not tracked, so no field-guided number is drawn).
+GOAL_REACHED = -2
 
 
 class FieldGuide(NamedTuple):
@@ -143,6 +149,61 @@ def guide_level_reference(guide: FieldGuide, x: float, y: float) -> int:
 
 
 @njit(cache=True)
+def next_frontier(guide: FieldGuide, frontier: int, x: float, y: float, gx: float, gy: float,
+                  gr: float) -> int:
+    """Frontier level after adding a support footstep at (x, y) [m] (goal disc (gx, gy, gr)).
+
+    A footstep in the goal disc switches the guide off (:data:`GOAL_REACHED`): the tree
+    holds a plan, and the budget goes to improving its cost by the paper's uniform sampling,
+    choose-parent and rewire instead of pulling the tree along the field (until a rewiring
+    removes every goal stance: :func:`scan_frontier`). A tree
+    whose frontier is not tracked (negative) stays so; otherwise the frontier is lowered to
+    the footstep's level.
+    """
+    if frontier < 0:
+        return frontier
+    if math.hypot(x - gx, y - gy) <= gr:  # the goal test of retrieval, eq. (8)
+        return GOAL_REACHED
+    level = guide_level(guide, x, y)
+    if 0 <= level < frontier:
+        return level
+    return frontier
+
+
+@njit(cache=True)
+def scan_frontier(guide: FieldGuide, sup: np.ndarray, alive: np.ndarray, n: int, gx: float,
+                  gy: float, gr: float) -> int:
+    """Frontier level of the first ``n`` slots of a tree, from scratch (twin: :func:`tree_level`).
+
+    :data:`GOAL_REACHED` when an alive support footstep lies in the goal disc (gx, gy, gr)
+    [m]; else the lowest level of an alive support footstep (:data:`NO_LEVEL`: none). Used
+    when a rewiring removed vertices from a tree that held a goal stance: if none is left,
+    the guide steers again from the tree's frontier.
+    """
+    best = NO_LEVEL
+    for v in range(n):
+        if alive[v] == 0:
+            continue
+        if math.hypot(sup[v, 0] - gx, sup[v, 1] - gy) <= gr:
+            return GOAL_REACHED
+        level = guide_level(guide, sup[v, 0], sup[v, 1])
+        if 0 <= level < best:
+            best = level
+    return best
+
+
+def next_frontier_reference(guide: FieldGuide, frontier: int, x: float, y: float, gx: float,
+                            gy: float, gr: float) -> int:
+    """Python twin of :func:`next_frontier`."""
+    if frontier < 0:
+        return frontier
+    if math.hypot(x - gx, y - gy) <= gr:
+        return GOAL_REACHED
+    level = guide_level_reference(guide, x, y)
+    return level if 0 <= level < frontier else frontier
+
+
+@njit(cache=True)
 def sample_level(rng: np.ndarray, guide: FieldGuide, frontier: int,
                  spread: float) -> tuple[float, float]:
     """A point uniform in a block of level ``max(frontier - 1, 0) + e`` (three draws).
@@ -184,9 +245,16 @@ def sample_level_reference(draw: Callable[[], float], guide: FieldGuide, frontie
     return px, guide.y0 + (iy + draw()) * guide.side
 
 
-def tree_level(guide: FieldGuide, sup: np.ndarray, alive: np.ndarray) -> int:
-    """Frontier level of a tree: lowest level of its alive support footsteps (or NO_LEVEL)."""
-    levels = [guide_level_reference(guide, float(x), float(y))
-              for (x, y), a in zip(sup[:, :2], alive, strict=True) if a]
-    levels = [h for h in levels if h >= 0]
+def tree_level(guide: FieldGuide, sup: np.ndarray, alive: np.ndarray,
+               goal: tuple[float, float, float] | None = None) -> int:
+    """Frontier level of a tree: lowest level of its alive support footsteps (or NO_LEVEL).
+
+    With ``goal`` (x, y, radius) [m], a tree with an alive support footstep in the goal
+    disc has :data:`GOAL_REACHED` (the guide is off, :func:`next_frontier`).
+    """
+    live = [(float(x), float(y)) for (x, y), a in zip(sup[:, :2], alive, strict=True) if a]
+    if goal is not None and any(math.hypot(x - goal[0], y - goal[1]) <= goal[2]
+                                for x, y in live):
+        return GOAL_REACHED
+    levels = [h for h in (guide_level_reference(guide, x, y) for x, y in live) if h >= 0]
     return min(levels) if levels else NO_LEVEL

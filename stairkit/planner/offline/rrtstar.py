@@ -155,7 +155,8 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
     inputs = search_inputs(problem)
     start = time.perf_counter()
     if inputs[0].guide.order.shape[0]:
-        tree.counts[8] = tree_level(inputs[0].guide, tree.sup[:tree.n], tree.alive[:tree.n])
+        tree.counts[8] = tree_level(inputs[0].guide, tree.sup[:tree.n], tree.alive[:tree.n],
+                                    (*problem.goal_center, problem.goal_radius))
     chunks = IterationChunks(budget, iterations, start, _CHUNK_FIRST, budget_fraction=0.01)
     while (todo := chunks.next_size()) > 0:
         t0 = time.perf_counter()
