@@ -47,6 +47,8 @@ goal: {center: [3.6, 0.6], radius: 0.5}
 planner: {criterion: steps, budget: 10.0, seed: 0}
 expect:
   # Default planner with field-guided sampling and footstep adjustment (issue 8): measured
-  # 99, 91, 74 steps for seeds 0-2 at 20 000 iterations (before them: at most 80).
+  # 99, 85, 57 steps for seeds 0-2 at 20 000 iterations with the guide off once a plan
+  # exists (99, 91, 74 before that; at most 80 before the guide): seed 0 reaches the goal
+  # late, with a long first plan, so the old bound of 80 does not hold yet.
   plan: {criterion: steps, iterations: 20000, seeds: [0, 1, 2], success_rate: 1.0, max_cost: 100}
   simulate: {reaches_goal: true, falls: false}
