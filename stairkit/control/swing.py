@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -9,7 +10,7 @@ import numpy as np
 from stairkit.control.reference import SUPPORT_DOUBLE, SUPPORT_LEFT, SUPPORT_RIGHT
 
 __all__ = ["smoothstep", "smoothstep_array", "bump", "bump_array", "swing_progress", "descent_hold",
-           "DescentProfile", "descent_profile", "toe_off_pitch", "toe_offset"]
+           "DESCENT_SLACK", "DescentProfile", "descent_profile", "toe_off_pitch", "toe_offset"]
 
 
 def smoothstep(s: float) -> float:
@@ -57,8 +58,18 @@ def swing_progress(support: np.ndarray) -> np.ndarray:
     return progress
 
 
+#: Horizontal lag a swing sole may have before :func:`descent_hold` holds it up [m]. The
+#: planned descent of a step down ends almost vertically, so without it a lag of 1 cm
+#: (the servo lag of the swing leg) held the target up to 12 cm above the footstep in the
+#: last ticks of the swing; the sole then dropped the 12 cm after the planned touchdown
+#: and turned by 0.03-0.05 rad (hrp4, rises-0 of the robustness suite, footstep 11;
+#: measured in ``docs/simulation.md``, descent hold). The planner's footprints keep 1 cm
+#: of margin and more from the edges.
+DESCENT_SLACK = 0.02
+
+
 def descent_hold(points: np.ndarray, progress: float, measured_xy: np.ndarray,
-                 offset_xy: np.ndarray) -> float:
+                 offset_xy: np.ndarray, slack: float = DESCENT_SLACK) -> float:
     """Lowest safe height of a swing sole given its *measured* horizontal progress [m].
 
     After the apex, a sole that lags horizontally behind its timed reference must not
@@ -76,11 +87,13 @@ def descent_hold(points: np.ndarray, progress: float, measured_xy: np.ndarray,
         measured_xy: Measured sole position (x, y) [m].
         offset_xy: Offset of the swing target from the plan at this tick (the lift-off
             offset, fading out over the swing) (x, y) [m].
+        slack: Horizontal lag not held up [m] (:data:`DESCENT_SLACK`): the sole counts as
+            this much further along the swing than measured.
 
     Returns:
         The height, or ``-inf`` before the apex or for an in-place step.
     """
-    return descent_profile(points).hold(progress, measured_xy, offset_xy)
+    return descent_profile(points).hold(progress, measured_xy, offset_xy, slack)
 
 
 @dataclass(frozen=True)
@@ -107,11 +120,13 @@ class DescentProfile:
     order: np.ndarray
     heights: np.ndarray
 
-    def hold(self, progress: float, measured_xy: np.ndarray, offset_xy: np.ndarray) -> float:
+    def hold(self, progress: float, measured_xy: np.ndarray, offset_xy: np.ndarray,
+             slack: float = DESCENT_SLACK) -> float:
         """:func:`descent_hold` of this swing (the same arguments after ``points``)."""
         if progress * (self.samples - 1) < self.apex or self.span is None:
             return -np.inf
         measured = float((measured_xy - (self.start + offset_xy)) @ self.span / self.length2)
+        measured += slack / math.sqrt(self.length2)
         if measured >= self.last:
             return -np.inf
         return float(np.interp(measured, self.order, self.heights))

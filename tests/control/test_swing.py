@@ -7,6 +7,7 @@ import pytest
 
 from stairkit.control.reference import SUPPORT_DOUBLE, SUPPORT_LEFT, SUPPORT_RIGHT
 from stairkit.control.swing import (
+    DESCENT_SLACK,
     bump,
     bump_array,
     descent_hold,
@@ -39,15 +40,22 @@ def test_descent_hold_keeps_a_lagging_foot_up_over_a_step_down():
     # Before the apex: no hold.
     assert descent_hold(points, 0.3, np.array([0.05, 0.0]), np.zeros(2)) == -np.inf
     # Late in the swing, a foot still at a third of the way is held at the planned
-    # height of where it is horizontally.
-    hold = descent_hold(points, 0.8, np.array([0.12, 0.0]), np.zeros(2))
+    # height of where it is horizontally (less the slack).
+    hold = descent_hold(points, 0.8, np.array([0.12, 0.0]), np.zeros(2), slack=0.0)
     after = points[np.argmax(points[:, 2]):]
     assert hold == pytest.approx(np.interp(0.12, after[:, 0], after[:, 2]))
     assert hold > points[int(0.8 * (len(points) - 1)), 2]
+    slack = descent_hold(points, 0.8, np.array([0.12, 0.0]), np.zeros(2))
+    assert slack == pytest.approx(np.interp(0.12 + DESCENT_SLACK, after[:, 0], after[:, 2]))
     # A foot on time is held at its reference's height, not above it.
     k = int(0.9 * (len(points) - 1))
-    on_time = descent_hold(points, 0.9, points[k, :2], np.zeros(2))
+    on_time = descent_hold(points, 0.9, points[k, :2], np.zeros(2), slack=0.0)
     assert on_time == pytest.approx(points[k, 2], abs=1e-9)
+    # Near the end, where the descent is almost vertical, a lag within the slack is not
+    # held up (it was: 1 cm of lag held the target 12 cm up just before touchdown).
+    end = np.array([0.35 - 0.8 * DESCENT_SLACK, 0.0])
+    assert descent_hold(points, 0.97, end, np.zeros(2)) == -np.inf
+    assert descent_hold(points, 0.97, end, np.zeros(2), slack=0.0) > b[2]
     # A foot past the end of the swing is not held.
     assert descent_hold(points, 0.95, b[:2] + [0.01, 0.0], np.zeros(2)) == -np.inf
     # In-place steps have nothing to hold.
