@@ -35,7 +35,7 @@ __all__ = ["solve_group", "solve_small", "STATUS_OPTIMAL", "STATUS_INFEASIBLE",
 #: cold compile; calling one from Python would crash, which
 #: ``tests/planner/test_inner_kernels.py`` checks no code does). ``solve_group`` keeps its
 #: wrapper: the Python twin ``_solve_tick.py_func`` calls it.
-_INNER: dict[str, Any] = {"cache": True, "no_cpython_wrapper": True}
+_INNER: dict[str, Any] = {"cache": True, "no_cpython_wrapper": True, "no_cfunc_wrapper": True}
 
 STATUS_OPTIMAL = 0
 STATUS_INFEASIBLE = 1
@@ -142,7 +142,7 @@ def _most_violated(u: np.ndarray, z0: np.ndarray, center: np.ndarray, dirs: np.n
     return best
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, no_cfunc_wrapper=True)
 def solve_group(hinv: np.ndarray, g: np.ndarray, m: np.ndarray, a: np.ndarray,
                 h_a: np.ndarray, g_a: np.ndarray, a_h_a: float, u_free: np.ndarray,
                 b_eq: np.ndarray, z0: np.ndarray, center: np.ndarray, dirs: np.ndarray,

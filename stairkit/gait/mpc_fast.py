@@ -48,7 +48,7 @@ def condensed_matrices(schedule: MpcSchedule) -> dict[str, np.ndarray]:
             "h_a": h_a, "g_a": g.T @ a, "a_h_a": np.array(float(a @ h_a))}
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, no_cfunc_wrapper=True)
 def _solve_tick(hinv: np.ndarray, g: np.ndarray, m: np.ndarray, a: np.ndarray,
                 h_a: np.ndarray, g_a: np.ndarray, a_h_a: float, a0: float, beta: float,
                 zmp: np.ndarray, rhs: np.ndarray, center: np.ndarray, yaw: np.ndarray,

@@ -118,7 +118,7 @@ def ground_forces(model: mujoco.MjModel, data: mujoco.MjData,
                         other_terrain=int(other[1]), other_force=float(other_force))
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, no_cfunc_wrapper=True)
 def _sum_elliptic(geom: np.ndarray, frame: np.ndarray, pos: np.ndarray,
                   efc_address: np.ndarray, dim: np.ndarray, efc_force: np.ndarray,
                   robot: np.ndarray, sole: np.ndarray, feet: np.ndarray, cop: np.ndarray,

@@ -39,7 +39,8 @@ import math
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
+
+from stairkit.planner.kernels.jit import entry_kernel
 
 __all__ = [
     "DistanceField",
@@ -105,7 +106,7 @@ def disc_offsets(res: float, radius: float) -> np.ndarray:
     return np.stack([di[keep], dj[keep]], axis=1).astype(np.int64)
 
 
-@njit(cache=True)
+@entry_kernel
 def footable_kernel(heights: np.ndarray, offsets: np.ndarray, tol: float) -> np.ndarray:
     """Cells whose height is finite and within ``tol`` of every cell at ``offsets`` from them.
 
@@ -196,7 +197,7 @@ def hop_offsets(side: float, step: float) -> np.ndarray:
 NO_TOP = np.zeros((0, 0), dtype=np.float64)
 
 
-@njit(cache=True)
+@entry_kernel
 def hop_search(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, seeds: np.ndarray,
                offsets: np.ndarray, up: float, down: float, backwards: bool, top: np.ndarray,
                k: int, z_b: float) -> np.ndarray:

@@ -27,11 +27,11 @@ moves by at most ``r_neigh``.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
 from stairkit.planner.kernels.adjust import adjust_footstep, sole_may_fit
 from stairkit.planner.kernels.costs import edge_cost
 from stairkit.planner.kernels.guide import descending_primitive, guide_level
+from stairkit.planner.kernels.jit import entry_kernel
 from stairkit.planner.kernels.known_cells import Z_UNKNOWN, Z_VIOLATED, footstep_height
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.requirements import apply_primitive, r1_footstep_ok
@@ -53,7 +53,7 @@ __all__ = ["FLAG_UNKNOWN", "expand_tree"]
 FLAG_UNKNOWN = np.uint8(1)
 
 
-@njit(cache=True)
+@entry_kernel
 def expand_tree(n_iter: int, terrain: Terrain, params: SearchParams, prim_right: np.ndarray,
                 prim_left: np.ndarray, rng: np.ndarray, tree: TreeView, online: bool) -> int:
     """Run up to ``n_iter`` RRT* iterations; return how many ran (fewer only when full).

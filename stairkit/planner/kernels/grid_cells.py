@@ -15,9 +15,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
-from stairkit.planner.kernels.jit import inner_kernel
+from stairkit.planner.kernels.jit import entry_kernel, inner_kernel
 
 __all__ = [
     "rect_scan",
@@ -60,7 +59,7 @@ def rect_scan(x: float, y: float, yaw: float, half_length: float, half_width: fl
     return c, s, ext_x, ext_y, lim_u, lim_v, ix_lo, ix_hi, iy_lo, iy_hi
 
 
-@njit(cache=True)
+@entry_kernel
 def wrap_angle(angle: float) -> float:
     """Wrap an angle to [-pi, pi) [rad]."""
     return (angle + math.pi) % (2.0 * math.pi) - math.pi
@@ -77,7 +76,7 @@ def height_at_point(heights: np.ndarray, x0: float, y0: float, res: float,
     return float(heights[iy, ix])
 
 
-@njit(cache=True)
+@entry_kernel
 def rect_height_range(heights: np.ndarray, x0: float, y0: float, res: float,
                       x: float, y: float, yaw: float, half_length: float,
                       half_width: float) -> tuple[float, float]:
@@ -129,7 +128,7 @@ def rect_height_range(heights: np.ndarray, x0: float, y0: float, res: float,
     return lowest, highest
 
 
-@njit(cache=True)
+@entry_kernel
 def disc_max_height(heights: np.ndarray, x0: float, y0: float, res: float,
                     x: float, y: float, radius: float) -> float:
     """Highest height of the cells overlapping a disc [m] (outside: ``-inf``, NaN: ``+inf``)."""

@@ -17,9 +17,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
 from stairkit.planner.kernels.grid_cells import rect_scan
+from stairkit.planner.kernels.jit import entry_kernel
 
 __all__ = [
     "Z_KNOWN", "Z_UNKNOWN", "Z_VIOLATED", "footstep_height", "footstep_height_reference",
@@ -29,7 +29,7 @@ __all__ = [
 Z_KNOWN, Z_UNKNOWN, Z_VIOLATED = 0, 1, 2
 
 
-@njit(cache=True)
+@entry_kernel
 def footstep_height(heights: np.ndarray, x0: float, y0: float, res: float, x: float,
                     y: float, yaw: float, half_length: float, half_width: float,
                     n_bar: float, z_bar: float, z_conjecture: float) -> tuple[float, int]:

@@ -15,15 +15,14 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
 from stairkit.planner.kernels.grid_cells import wrap_angle
-from stairkit.planner.kernels.jit import inner_kernel
+from stairkit.planner.kernels.jit import entry_kernel, inner_kernel
 
 __all__ = ["gamma", "gamma_many", "mu_metric", "zeta"]
 
 
-@njit(cache=True)
+@entry_kernel
 def mu_metric(mx: float, my: float, myaw: float, px: float, py: float, k_mu: float) -> float:
     """Vertex-to-point metric mu: distance plus k_mu times the heading error [m].
 

@@ -38,9 +38,9 @@ from collections import deque
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
 
 from stairkit.planner.kernels.distance_field import coarse_blocks, goal_blocks
+from stairkit.planner.kernels.jit import entry_kernel
 from stairkit.planner.kernels.yaw_bins import (
     YawBins,
     bin_arc,
@@ -149,7 +149,7 @@ def predecessor_table(bins: YawBins, prim_right: np.ndarray, prim_left: np.ndarr
     return np.ascontiguousarray(table[:, 1:]), starts
 
 
-@njit(cache=True)
+@entry_kernel
 def stance_bfs(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, seeds: np.ndarray,
                rows: np.ndarray, starts: np.ndarray, up: float, down: float) -> np.ndarray:
     """Breadth-first steps to the seed blocks over the reversed edges of the stance field.
@@ -232,7 +232,7 @@ def stance_bfs_reference(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray,
     return dist
 
 
-@njit(cache=True)
+@entry_kernel
 def stance_hops(dist: np.ndarray, x0: float, y0: float, side: float, points: np.ndarray,
                 x: float, y: float, yaw: float, foot: int) -> int:
     """Steps at least from a support footstep (x, y, yaw) of ``foot`` to the goal; -1: none."""

@@ -22,14 +22,13 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
 from stairkit.planner.kernels.grid_cells import (
     rect_height_range,
     rect_height_range_reference,
     wrap_angle,
 )
-from stairkit.planner.kernels.jit import inner_kernel
+from stairkit.planner.kernels.jit import entry_kernel, inner_kernel
 
 __all__ = [
     "SWING_SAMPLES",
@@ -47,7 +46,7 @@ NO_SWING = -1.0
 _APEX_TOL = 1e-9
 
 
-@njit(cache=True)
+@entry_kernel
 def swing_timing(s: float) -> tuple[float, float, float]:
     """Normalized profiles at time ``s`` in [0, 1].
 
@@ -117,7 +116,7 @@ def _sweep_max_height(heights: np.ndarray, x0: float, y0: float, res: float, ax:
     return highest
 
 
-@njit(cache=True)
+@entry_kernel
 def swing_min_apex(heights: np.ndarray, x0: float, y0: float, res: float, ax: float,
                    ay: float, az: float, ayaw: float, bx: float, by: float, bz: float,
                    byaw: float, half_length: float, half_width: float, h_min: float,

@@ -18,9 +18,9 @@ import math
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
 
 from stairkit.planner.kernels.grid_cells import wrap_angle
+from stairkit.planner.kernels.jit import entry_kernel
 
 __all__ = ["TOL", "MAX_POINTS", "YawBins", "yaw_bins", "bin_arc", "bin_of",
            "bin_of_reference", "arc_image", "image_table"]
@@ -73,7 +73,7 @@ def bin_arc(bins: YawBins, b: int) -> tuple[float, float]:
     return float(bins.points[i]), length if n > 1 else _TWO_PI
 
 
-@njit(cache=True)
+@entry_kernel
 def bin_of(points: np.ndarray, yaw: float) -> int:
     """Bin index of a yaw [rad] (see the module docstring)."""
     n = points.shape[0]

@@ -24,8 +24,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
+from stairkit.planner.kernels.jit import entry_kernel
 from stairkit.planner.kernels.yaw_bins import YawBins, bin_arc
 
 __all__ = ["bin_cell_offsets", "yaw_footable", "yaw_footable_reference", "block_walk"]
@@ -93,7 +93,7 @@ def _point_offsets(yaw: float, res: float, half_length: float, half_width: float
     return np.stack([di[keep], dj[keep]], axis=1).astype(np.int64)
 
 
-@njit(cache=True)
+@entry_kernel
 def _same_height(heights: np.ndarray, iy: int, ix: int, offsets: np.ndarray, lo: int,
                  hi: int) -> bool:
     ny, nx = heights.shape
@@ -106,7 +106,7 @@ def _same_height(heights: np.ndarray, iy: int, ix: int, offsets: np.ndarray, lo:
     return True
 
 
-@njit(cache=True)
+@entry_kernel
 def _yaw_footable_kernel(heights: np.ndarray, footable: np.ndarray, offsets: np.ndarray,
                          starts: np.ndarray, hull: np.ndarray) -> np.ndarray:
     nb = starts.shape[0] - 1
