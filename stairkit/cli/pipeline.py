@@ -56,13 +56,13 @@ def plan_prepared(
 ) -> PlanOutcome:
     """Plan footsteps on a prepared world (defaults: world ``planner`` block, then robot)."""
     from stairkit.planner import PlanOptions, plan_world
-    from stairkit.planner.kernels.expand import expand_tree
+    from stairkit.planner.kernels.expand import expand_offline
     from stairkit.planner.offline.rrtstar import warm_up
     from stairkit.progress import compiling, current
 
     robot = prepared.robot
     if planner == "rrtstar":  # compile only the kernels of the planner that runs
-        with compiling("planner", [expand_tree]):
+        with compiling("planner", [expand_offline]):
             warm_up(robot.planner, robot.foot_size)
     expected = None
     if iterations is None:

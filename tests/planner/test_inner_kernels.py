@@ -1,8 +1,11 @@
-"""Inner numba kernels (no CPython wrapper) are never called from Python code.
+"""Inner numba kernels (no CPython wrapper) and the Python calls of them.
 
 :func:`~stairkit.planner.kernels.jit.inner_kernel` compiles a kernel without the wrapper
-that unboxes Python arguments, so a call from Python would crash the interpreter. These
-tests scan every module of the package, the tests and the benchmarks for such a call.
+that unboxes Python arguments; a Python call goes to a second, wrapped build of it
+(:class:`~stairkit.planner.kernels.jit.InnerKernel`). The package's own Python code must
+not call one (the command would compile the kernel twice), and a raw wrapper-free numba
+dispatcher (the gait's helpers) must not be called from any Python code, since that
+would crash the interpreter. These tests scan the package, the tests and the benchmarks.
 """
 
 from __future__ import annotations
@@ -12,8 +15,11 @@ import importlib
 import pkgutil
 from pathlib import Path
 
+import numpy as np
+from numba import njit
+
 import stairkit.planner.kernels as kernels
-from stairkit.planner.kernels.jit import inner_kernel, is_inner
+from stairkit.planner.kernels.jit import InnerKernel, inner_kernel, is_inner
 
 ROOT = Path(__file__).resolve().parents[2]
 #: The modules holding inner kernels: the planner's kernels and the gait's QP kernel.
@@ -23,11 +29,14 @@ KERNEL_MODULES = [f"{kernels.__name__}.{info.name}" for info in
 MODULES = {name.rsplit(".", 1)[1] for name in KERNEL_MODULES}
 
 
-def _inner_names() -> set[str]:
+def _inner_names(raw_only: bool = False) -> set[str]:
+    """Names of the inner kernels (``raw_only``: those without a Python twin)."""
     names = set()
     for module_name in KERNEL_MODULES:
         module = importlib.import_module(module_name)
         for name, value in vars(module).items():
+            if raw_only and isinstance(value, InnerKernel):
+                continue
             if is_inner(value) and value.py_func.__module__ == module.__name__:
                 names.add(name)
     return names
@@ -35,19 +44,27 @@ def _inner_names() -> set[str]:
 
 def _jitted(node: ast.AST) -> bool:
     decorators = getattr(node, "decorator_list", [])
-    return any("njit" in ast.unparse(d) or "inner_kernel" in ast.unparse(d) or "jit(" in
+    return any("njit" in ast.unparse(d) or "_kernel" in ast.unparse(d) or "jit(" in
                ast.unparse(d) for d in decorators)
+
+
+def _compiled_by_call(tree: ast.AST) -> set[str]:
+    """Functions compiled by a call rather than a decorator (``entry_kernel(loop)``)."""
+    return {node.args[0].id for node in ast.walk(tree)
+            if isinstance(node, ast.Call) and node.args and isinstance(node.args[0], ast.Name)
+            and ("_kernel" in ast.unparse(node.func) or "njit" in ast.unparse(node.func))}
 
 
 def _python_calls(tree: ast.AST, names: set[str]) -> list[tuple[int, str]]:
     """(line, name) of calls of ``names`` (or ``.py_func`` uses) outside compiled functions."""
     found: list[tuple[int, str]] = []
+    by_call = _compiled_by_call(tree)
 
     def visit(node: ast.AST, compiled: bool) -> None:
         for child in ast.iter_child_nodes(node):
             inside = compiled
             if isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)):
-                inside = _jitted(child)
+                inside = _jitted(child) or getattr(child, "name", None) in by_call
             if isinstance(child, ast.Call) and not compiled:
                 func = child.func
                 name = func.id if isinstance(func, ast.Name) else (
@@ -69,15 +86,24 @@ def test_the_planner_has_inner_kernels() -> None:
     assert {"rewire", "choose_parent", "attach", "_detach", "solve_small"} <= names
 
 
-def test_no_python_code_calls_an_inner_kernel() -> None:
-    names = _inner_names()
+def _scan(folders: tuple[str, ...], names: set[str]) -> list[str]:
     bad = []
-    for folder in ("stairkit", "tests", "benchmarks"):
+    for folder in folders:
         for path in sorted((ROOT / folder).rglob("*.py")):
             tree = ast.parse(path.read_text(encoding="utf-8"))
             bad += [f"{path.relative_to(ROOT)}:{line}: {name}"
                     for line, name in _python_calls(tree, names)]
-    assert not bad, "inner kernels called from Python:\n" + "\n".join(bad)
+    return bad
+
+
+def test_no_python_code_calls_a_wrapper_free_dispatcher() -> None:
+    bad = _scan(("stairkit", "tests", "benchmarks"), _inner_names(raw_only=True))
+    assert not bad, "wrapper-free kernels called from Python:\n" + "\n".join(bad)
+
+
+def test_the_package_never_calls_an_inner_kernel_from_python() -> None:
+    bad = _scan(("stairkit",), _inner_names())
+    assert not bad, "inner kernels called from the package's Python code:\n" + "\n".join(bad)
 
 
 def test_the_scan_finds_a_python_call() -> None:
@@ -93,3 +119,28 @@ def test_inner_kernels_compile_without_a_wrapper() -> None:
         return 2.0 * x
 
     assert is_inner(inner_kernel(double))
+    assert is_inner(njit(no_cpython_wrapper=True)(double))
+    assert not is_inner(njit(double))
+
+
+def _bump(values: np.ndarray, i: int) -> float:
+    values[i] += 1.0
+    return 2.0 * values[i]
+
+
+BUMP = inner_kernel(_bump)
+
+
+@njit
+def _bump_twice(values: np.ndarray) -> float:
+    return BUMP(values, 0) + BUMP(values, 1)
+
+
+def test_an_inner_kernel_runs_from_python_and_from_a_kernel() -> None:
+    values = np.zeros(3)
+    assert _bump_twice(values) == 4.0
+    assert BUMP(values, 2) == 2.0  # through the wrapped twin, not the inner build
+    assert values.tolist() == [1.0, 1.0, 1.0]
+    assert BUMP.inner.signatures and BUMP.python.signatures
+    assert BUMP.python.py_func.__qualname__ == "_bump__python"
+    assert BUMP.inner.targetoptions["no_cpython_wrapper"]

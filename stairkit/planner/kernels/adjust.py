@@ -22,7 +22,7 @@ import numpy as np
 
 from stairkit.planner.kernels.distance_field import disc_offsets, footable_kernel
 from stairkit.planner.kernels.grid_cells import height_at_point, wrap_angle
-from stairkit.planner.kernels.jit import entry_kernel, inner_kernel
+from stairkit.planner.kernels.jit import inner_kernel
 from stairkit.planner.kernels.requirements import (
     HEIGHT_TOL,
     height_at_point_reference,
@@ -89,7 +89,7 @@ def _footable_at(footable: np.ndarray, heights: np.ndarray, x0: float, y0: float
     return footable[iy, ix] and abs(heights[iy, ix] - z) <= HEIGHT_TOL
 
 
-@entry_kernel
+@inner_kernel
 def sole_may_fit(footable: np.ndarray, heights: np.ndarray, x0: float, y0: float, res: float,
                  x: float, y: float, z: float, yaw: float, half_length: float,
                  half_width: float) -> bool:
@@ -111,7 +111,7 @@ def sole_may_fit(footable: np.ndarray, heights: np.ndarray, x0: float, y0: float
             and _footable_at(footable, heights, x0, y0, res, x - ex, y - ey, z))
 
 
-@entry_kernel
+@inner_kernel
 def adjust_footstep(heights: np.ndarray, footable: np.ndarray, x0: float, y0: float,
                     res: float, offsets: np.ndarray, half_length: float, half_width: float,
                     r2: np.ndarray, support_foot: int, sup: np.ndarray, cx: float,

@@ -16,6 +16,12 @@ a candidate whose z is unspecified is tested against ``terrain.optimistic`` and 
 leaf under v_near, marked :data:`FLAG_UNKNOWN` and kept out of both grids (never v_near,
 never a parent candidate, never rewired).
 
+The mode is a constant of each compiled loop: :func:`expand_offline` and
+:func:`expand_online` are the same body compiled twice, and numba drops the other mode's
+branch, so the off-line planner never compiles the known-cell kernels (nor the on-line
+planner the footstep adjustment it does not use either way). :func:`expand_tree` takes
+the mode as an argument.
+
 Neighbourhoods (docs/planner.md): in the default ``reach`` mode choose-parent examines
 N(v_cand) of eq. (4), the vertices whose support lies within the R2 reach of f_sup^cand
 and whose identity matches v_near's, and rewire examines N(v_new) likewise. In the
@@ -25,6 +31,8 @@ moves by at most ``r_neigh``.
 """
 
 from __future__ import annotations
+
+from typing import Any
 
 import numpy as np
 
@@ -47,109 +55,134 @@ from stairkit.planner.kernels.tree_edit import (
     step_apex,
 )
 
-__all__ = ["FLAG_UNKNOWN", "expand_tree"]
+__all__ = ["FLAG_UNKNOWN", "expand_offline", "expand_online", "expand_tree"]
 
 #: Bit of ``TreeArrays.flags``: the support footstep's z is unspecified (frontier stance).
 FLAG_UNKNOWN = np.uint8(1)
 
 
+def _expansion_loop(online: bool) -> Any:
+    """The expansion kernel of one mode (``online`` is a compile-time constant of it)."""
+
+    def expand_loop(n_iter: int, terrain: Terrain, params: SearchParams,
+                    prim_right: np.ndarray, prim_left: np.ndarray, rng: np.ndarray,
+                    tree: TreeView) -> int:
+        """Run up to ``n_iter`` RRT* iterations; return how many ran (fewer only when full).
+
+        Args:
+            n_iter: Iterations to run.
+            terrain: The map arrays.
+            params: The search numbers.
+            prim_right: Catalogue (dx, dy, dtheta) for a right support (n, 3).
+            prim_left: Catalogue for a left support (n, 3).
+            rng: Generator state (:func:`~stairkit.planner.kernels.rng.seed_state`).
+            tree: The tree, edited in place; ``counts`` [4:8] count the rejections by R1,
+                R2, the body cylinder and the swing; ``counts[8]`` is its frontier level in
+                the field guide (:mod:`~stairkit.planner.kernels.guide`), lowered as
+                vertices are added.
+        """
+        capacity = tree.cost.shape[0]
+        sup, counts = tree.sup, tree.counts
+        cand = np.empty(4)
+        for it in range(n_iter):
+            if counts[0] >= capacity:
+                return it
+            # Selecting a vertex for expansion.
+            px, py, guided = sample_point(rng, params, terrain, counts[8])
+            u_prim = random_unit(rng)
+            near = nearest_by_mu(tree.mid_head, tree.mid_next, tree.geo, tree.mid, px, py,
+                                 params.field_k_mu if guided else params.k_mu)
+            if near < 0:  # every vertex retired or unknown
+                return n_iter
+            # Generating a candidate vertex (a field-guided sample descends the guide field).
+            foot = tree.sup_foot[near]
+            prims = prim_right if foot == 1 else prim_left
+            if guided:
+                k = descending_primitive(terrain.guide, prims, sup[near, 0], sup[near, 1],
+                                         sup[near, 3], u_prim)
+            else:
+                k = min(int(u_prim * prims.shape[0]), prims.shape[0] - 1)
+            cx, cy, cz, cyaw = apply_primitive(terrain.heights, terrain.x0, terrain.y0, terrain.res,
+                                               sup[near, 0], sup[near, 1], sup[near, 3],
+                                               prims[k, 0], prims[k, 1], prims[k, 2])
+            unknown = False
+            if online:
+                cz, status = footstep_height(terrain.heights, terrain.x0, terrain.y0, terrain.res,
+                                             cx, cy, cyaw, params.half_length, params.half_width,
+                                             params.known_ratio, params.height_tolerance,
+                                             sup[near, 2])
+                feasible = status != Z_VIOLATED
+                unknown = status == Z_UNKNOWN
+            else:
+                feasible = (sole_may_fit(terrain.footable, terrain.heights, terrain.x0, terrain.y0,
+                                         terrain.res, cx, cy, cz, cyaw, params.half_length,
+                                         params.half_width)
+                            and r1_footstep_ok(terrain.heights, terrain.x0, terrain.y0,
+                                               terrain.res, cx, cy, cz, cyaw, params.half_length,
+                                               params.half_width))
+                if not feasible and params.adjust.shape[0] > 0:
+                    feasible, cx, cy, cz, cyaw = adjust_footstep(
+                        terrain.heights, terrain.footable, terrain.x0, terrain.y0, terrain.res,
+                        params.adjust,
+                        params.half_length, params.half_width, params.r2, foot, sup[near], cx, cy,
+                        cyaw)
+            if not feasible:
+                counts[4] += 1
+                count_failure(tree, near, params.retire_after)
+                continue
+            cand[0] = cx
+            cand[1] = cy
+            cand[2] = cz
+            cand[3] = cyaw
+            collision = terrain.optimistic if unknown else terrain.strict
+            h_best = step_apex(collision, terrain, params, tree.swg[near], sup[near], foot, cand)
+            if h_best < 0.0:
+                counts[4 - int(h_best)] += 1
+                count_failure(tree, near, params.retire_after)
+                continue
+            if unknown:
+                best = near
+                c_best = tree.cost[near] + edge_cost(params, terrain, tree.swg[near, 2], cx, cy, cz)
+            else:
+                # Choosing a parent, cheapest first, among N(v_cand) (reach) or N(v_near).
+                best, c_best, h_best = choose_parent(near, foot, cand, h_best, collision, terrain,
+                                                     params, tree)
+            # Adding v_new = (f_sup^min, f_sup^cand) as a child of v_min.
+            new = add_vertex(tree, best, cand, foot, c_best, h_best)
+            if unknown:
+                tree.flags[new] = FLAG_UNKNOWN
+                tree.sup_cell[new] = -1
+                tree.mid_cell[new] = -1
+                continue
+            tree.flags[new] = 0
+            grid_insert(tree.sup_head, tree.sup_next, tree.sup_cell, tree.geo, new, cx, cy)
+            grid_insert(tree.mid_head, tree.mid_next, tree.mid_cell, tree.geo, new,
+                        tree.mid[new, 0], tree.mid[new, 1])
+            level = guide_level(terrain.guide, cx, cy)
+            if 0 <= level < counts[8]:
+                counts[8] = level
+            rewire(new, collision, terrain, params, tree)
+        return n_iter
+
+    # Its own name, so that the two modes are cached in two files.
+    expand_loop.__qualname__ = expand_loop.__name__ = (
+        "expand_online" if online else "expand_offline")
+    return entry_kernel(expand_loop)
+
+
+#: The loop of the off-line planner (§3.2): z is the height under the candidate's centre.
+expand_offline = _expansion_loop(False)
+#: The loop of the on-line planner (§4.3): z and R1 from the known cells.
+expand_online = _expansion_loop(True)
+
+
 @entry_kernel
 def expand_tree(n_iter: int, terrain: Terrain, params: SearchParams, prim_right: np.ndarray,
                 prim_left: np.ndarray, rng: np.ndarray, tree: TreeView, online: bool) -> int:
-    """Run up to ``n_iter`` RRT* iterations; return how many ran (fewer only when full).
+    """:func:`expand_offline` or (``online``) :func:`expand_online`, same arguments.
 
-    Args:
-        n_iter: Iterations to run.
-        terrain: The map arrays.
-        params: The search numbers.
-        prim_right: Catalogue (dx, dy, dtheta) for a right support (n, 3).
-        prim_left: Catalogue for a left support (n, 3).
-        rng: Generator state (:func:`~stairkit.planner.kernels.rng.seed_state`).
-        tree: The tree, edited in place; ``counts`` [4:8] count the rejections by R1, R2,
-            the body cylinder and the swing; ``counts[8]`` is its frontier level in the
-            field guide (:mod:`~stairkit.planner.kernels.guide`), lowered as vertices
-            are added.
-        online: Whether z and R1 come from the known cells of a partial map (§4.3).
+    Compiles both loops: the planners call theirs directly.
     """
-    capacity = tree.cost.shape[0]
-    sup, counts = tree.sup, tree.counts
-    cand = np.empty(4)
-    for it in range(n_iter):
-        if counts[0] >= capacity:
-            return it
-        # Selecting a vertex for expansion.
-        px, py, guided = sample_point(rng, params, terrain, counts[8])
-        u_prim = random_unit(rng)
-        near = nearest_by_mu(tree.mid_head, tree.mid_next, tree.geo, tree.mid, px, py,
-                             params.field_k_mu if guided else params.k_mu)
-        if near < 0:  # every vertex retired or unknown
-            return n_iter
-        # Generating a candidate vertex (a field-guided sample descends the guide field).
-        foot = tree.sup_foot[near]
-        prims = prim_right if foot == 1 else prim_left
-        if guided:
-            k = descending_primitive(terrain.guide, prims, sup[near, 0], sup[near, 1],
-                                     sup[near, 3], u_prim)
-        else:
-            k = min(int(u_prim * prims.shape[0]), prims.shape[0] - 1)
-        cx, cy, cz, cyaw = apply_primitive(terrain.heights, terrain.x0, terrain.y0, terrain.res,
-                                           sup[near, 0], sup[near, 1], sup[near, 3],
-                                           prims[k, 0], prims[k, 1], prims[k, 2])
-        unknown = False
-        if online:
-            cz, status = footstep_height(terrain.heights, terrain.x0, terrain.y0, terrain.res,
-                                         cx, cy, cyaw, params.half_length, params.half_width,
-                                         params.known_ratio, params.height_tolerance,
-                                         sup[near, 2])
-            feasible = status != Z_VIOLATED
-            unknown = status == Z_UNKNOWN
-        else:
-            feasible = (sole_may_fit(terrain.footable, terrain.heights, terrain.x0, terrain.y0,
-                                     terrain.res, cx, cy, cz, cyaw, params.half_length,
-                                     params.half_width)
-                        and r1_footstep_ok(terrain.heights, terrain.x0, terrain.y0,
-                                           terrain.res, cx, cy, cz, cyaw, params.half_length,
-                                           params.half_width))
-            if not feasible and params.adjust.shape[0] > 0:
-                feasible, cx, cy, cz, cyaw = adjust_footstep(
-                    terrain.heights, terrain.footable, terrain.x0, terrain.y0, terrain.res,
-                    params.adjust,
-                    params.half_length, params.half_width, params.r2, foot, sup[near], cx, cy,
-                    cyaw)
-        if not feasible:
-            counts[4] += 1
-            count_failure(tree, near, params.retire_after)
-            continue
-        cand[0] = cx
-        cand[1] = cy
-        cand[2] = cz
-        cand[3] = cyaw
-        collision = terrain.optimistic if unknown else terrain.strict
-        h_best = step_apex(collision, terrain, params, tree.swg[near], sup[near], foot, cand)
-        if h_best < 0.0:
-            counts[4 - int(h_best)] += 1
-            count_failure(tree, near, params.retire_after)
-            continue
-        if unknown:
-            best = near
-            c_best = tree.cost[near] + edge_cost(params, terrain, tree.swg[near, 2], cx, cy, cz)
-        else:
-            # Choosing a parent, cheapest first, among N(v_cand) (reach) or N(v_near).
-            best, c_best, h_best = choose_parent(near, foot, cand, h_best, collision, terrain,
-                                                 params, tree)
-        # Adding v_new = (f_sup^min, f_sup^cand) as a child of v_min.
-        new = add_vertex(tree, best, cand, foot, c_best, h_best)
-        if unknown:
-            tree.flags[new] = FLAG_UNKNOWN
-            tree.sup_cell[new] = -1
-            tree.mid_cell[new] = -1
-            continue
-        tree.flags[new] = 0
-        grid_insert(tree.sup_head, tree.sup_next, tree.sup_cell, tree.geo, new, cx, cy)
-        grid_insert(tree.mid_head, tree.mid_next, tree.mid_cell, tree.geo, new,
-                    tree.mid[new, 0], tree.mid[new, 1])
-        level = guide_level(terrain.guide, cx, cy)
-        if 0 <= level < counts[8]:
-            counts[8] = level
-        rewire(new, collision, terrain, params, tree)
-    return n_iter
+    if online:
+        return expand_online(n_iter, terrain, params, prim_right, prim_left, rng, tree)
+    return expand_offline(n_iter, terrain, params, prim_right, prim_left, rng, tree)

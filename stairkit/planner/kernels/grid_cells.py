@@ -76,7 +76,7 @@ def height_at_point(heights: np.ndarray, x0: float, y0: float, res: float,
     return float(heights[iy, ix])
 
 
-@entry_kernel
+@inner_kernel
 def rect_height_range(heights: np.ndarray, x0: float, y0: float, res: float,
                       x: float, y: float, yaw: float, half_length: float,
                       half_width: float) -> tuple[float, float]:
@@ -128,7 +128,7 @@ def rect_height_range(heights: np.ndarray, x0: float, y0: float, res: float,
     return lowest, highest
 
 
-@entry_kernel
+@inner_kernel
 def disc_max_height(heights: np.ndarray, x0: float, y0: float, res: float,
                     x: float, y: float, radius: float) -> float:
     """Highest height of the cells overlapping a disc [m] (outside: ``-inf``, NaN: ``+inf``)."""

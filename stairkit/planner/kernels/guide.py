@@ -26,7 +26,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from stairkit.planner.kernels.jit import entry_kernel
+from stairkit.planner.kernels.jit import inner_kernel
 from stairkit.planner.kernels.rng import random_unit
 
 __all__ = ["FieldGuide", "NO_GUIDE", "NO_LEVEL", "descending_primitive",
@@ -75,7 +75,7 @@ def field_guide(hops: np.ndarray, origin: tuple[float, float], side: float) -> F
     return FieldGuide(hops, order, start, float(origin[0]), float(origin[1]), float(side))
 
 
-@entry_kernel
+@inner_kernel
 def guide_level(guide: FieldGuide, x: float, y: float) -> int:
     """Level of the block holding (x, y); -1 outside the grid or where the goal is unreachable."""
     bny, bnx = guide.hops.shape
@@ -86,7 +86,7 @@ def guide_level(guide: FieldGuide, x: float, y: float) -> int:
     return int(guide.hops[iy, ix])
 
 
-@entry_kernel
+@inner_kernel
 def descending_primitive(guide: FieldGuide, prims: np.ndarray, sx: float, sy: float,
                          syaw: float, u: float) -> int:
     """A primitive whose landing centre has the lowest guide level from support (sx, sy, syaw).
@@ -142,7 +142,7 @@ def guide_level_reference(guide: FieldGuide, x: float, y: float) -> int:
     return int(guide.hops[iy, ix])
 
 
-@entry_kernel
+@inner_kernel
 def sample_level(rng: np.ndarray, guide: FieldGuide, frontier: int,
                  spread: float) -> tuple[float, float]:
     """A point uniform in a block of level ``max(frontier - 1, 0) + e`` (three draws).

@@ -1,13 +1,16 @@
 """How the planner's numba kernels are compiled: entry kernels and inner kernels.
 
 An *entry* kernel (:func:`entry_kernel`) is called from Python. An *inner* kernel
-(:func:`inner_kernel`) is called only by other kernels: numba then compiles no CPython
-wrapper for it (the code that unboxes each Python argument, a large part of the cold
-compile of a small kernel taking a :class:`~stairkit.planner.kernels.tree.TreeView` or a
-:class:`~stairkit.planner.kernels.params.SearchParams`). Calling an inner kernel from
-Python would crash the interpreter, so ``tests/planner/test_inner_kernels.py`` checks
-that no Python code of the package or of the tests calls one; their readable twins are
-those of the entry kernels that call them.
+(:func:`inner_kernel`, an :class:`InnerKernel`) is what other kernels call: numba then
+compiles no CPython wrapper for it (the code that unboxes each Python argument, a large
+part of the cold compile of a small kernel taking a
+:class:`~stairkit.planner.kernels.tree.TreeView` or a
+:class:`~stairkit.planner.kernels.params.SearchParams`). Python code (the tests, which
+compare a kernel with its readable twin) may call an inner kernel too: that call goes to
+a second, wrapped compilation of the same function, made (and cached under its own name)
+only when Python calls it, so a command compiles it only if it calls the kernel from
+Python. ``tests/planner/test_inner_kernels.py`` checks that the package's own Python code
+never does (that would compile the kernel twice).
 
 Neither kind gets numba's C-callable ``cfunc`` wrapper (``no_cfunc_wrapper``): it serves
 only first-class function values, which no kernel uses, and building it is part of every
@@ -16,12 +19,15 @@ kernel's cold compile.
 
 from __future__ import annotations
 
+import types as pytypes
 from collections.abc import Callable
 from typing import Any
 
-from numba import njit
+from numba import njit, types
+from numba.extending import typeof_impl
 
-__all__ = ["ENTRY_OPTIONS", "INNER_OPTIONS", "entry_kernel", "inner_kernel", "is_inner"]
+__all__ = ["ENTRY_OPTIONS", "INNER_OPTIONS", "InnerKernel", "entry_kernel", "inner_kernel",
+           "is_inner"]
 
 #: numba options of an entry kernel (cached, no cfunc wrapper).
 ENTRY_OPTIONS: dict[str, Any] = {"cache": True, "no_cfunc_wrapper": True}
@@ -35,11 +41,60 @@ def entry_kernel(func: Callable[..., Any]) -> Any:
     return njit(**ENTRY_OPTIONS)(func)
 
 
+class InnerKernel:
+    """A kernel compiled without a CPython wrapper for kernels, with a wrapped twin for Python.
+
+    Compiled code that names it calls :attr:`inner` (numba types it as that dispatcher).
+    Calling it from Python calls :attr:`python`, the same function compiled with a
+    wrapper, cached under the name ``<qualname>__python`` (numba's cache index does not
+    tell the two builds apart, so they must not share a name).
+
+    Attributes:
+        inner: The wrapper-free dispatcher.
+        py_func: The Python function (its body calls other kernels through Python).
+    """
+
+    def __init__(self, func: Callable[..., Any]) -> None:
+        """Make the inner dispatcher of ``func`` (nothing is compiled yet)."""
+        self.inner = njit(**INNER_OPTIONS)(func)
+        self.py_func = func
+        self.__doc__ = func.__doc__
+        self.__name__ = func.__name__
+        self.__qualname__ = func.__qualname__
+        self.__module__ = func.__module__
+        self.__wrapped__ = func
+        self._python: Any = None
+
+    @property
+    def python(self) -> Any:
+        """The wrapped twin dispatcher (made on first use)."""
+        if self._python is None:
+            func = self.py_func
+            twin = pytypes.FunctionType(func.__code__, func.__globals__, func.__name__,
+                                        func.__defaults__, func.__closure__)
+            twin.__qualname__ = f"{func.__qualname__}__python"
+            twin.__module__ = func.__module__
+            twin.__doc__ = func.__doc__
+            self._python = njit(**ENTRY_OPTIONS)(twin)
+        return self._python
+
+    def __call__(self, *args: Any) -> Any:
+        """Run the kernel from Python (through :attr:`python`)."""
+        return self.python(*args)
+
+
+@typeof_impl.register(InnerKernel)
+def _typeof_inner(value: InnerKernel, context: Any) -> types.Dispatcher:
+    return types.Dispatcher(value.inner)
+
+
 def inner_kernel(func: Callable[..., Any]) -> Any:
-    """Compile ``func`` as an inner numba kernel (called only by other kernels)."""
-    return njit(**INNER_OPTIONS)(func)
+    """Compile ``func`` as an inner numba kernel (see :class:`InnerKernel`)."""
+    return InnerKernel(func)
 
 
-def is_inner(dispatcher: Any) -> bool:
-    """Whether a numba dispatcher was made by :func:`inner_kernel`."""
-    return bool(getattr(dispatcher, "targetoptions", {}).get("no_cpython_wrapper", False))
+def is_inner(kernel: Any) -> bool:
+    """Whether ``kernel`` is an :class:`InnerKernel` or a dispatcher without a wrapper."""
+    if isinstance(kernel, InnerKernel):
+        return True
+    return bool(getattr(kernel, "targetoptions", {}).get("no_cpython_wrapper", False))

@@ -17,12 +17,12 @@ import math
 import numpy as np
 
 from stairkit.planner.kernels.grid_cells import wrap_angle
-from stairkit.planner.kernels.jit import entry_kernel, inner_kernel
+from stairkit.planner.kernels.jit import inner_kernel
 
 __all__ = ["gamma", "gamma_many", "mu_metric", "zeta"]
 
 
-@entry_kernel
+@inner_kernel
 def mu_metric(mx: float, my: float, myaw: float, px: float, py: float, k_mu: float) -> float:
     """Vertex-to-point metric mu: distance plus k_mu times the heading error [m].
 

@@ -24,7 +24,7 @@ from stairkit.planner.kernels.grid_cells import (
     rect_height_range_reference,
     wrap_angle,
 )
-from stairkit.planner.kernels.jit import entry_kernel
+from stairkit.planner.kernels.jit import entry_kernel, inner_kernel
 
 __all__ = [
     "LEFT",
@@ -54,7 +54,7 @@ HEIGHT_TOL = 1e-6
 R2Bounds = tuple[float, float, float, float, float, float, float, float, float]
 
 
-@entry_kernel
+@inner_kernel
 def r1_footstep_ok(heights: np.ndarray, x0: float, y0: float, res: float, x: float,
                    y: float, z: float, yaw: float, half_length: float,
                    half_width: float) -> bool:
@@ -90,7 +90,7 @@ def r1_footstep_ok_reference(heights: np.ndarray, x0: float, y0: float, res: flo
     return abs(lowest - z) <= HEIGHT_TOL and abs(highest - z) <= HEIGHT_TOL
 
 
-@entry_kernel
+@inner_kernel
 def r2_stance_ok(prev_foot: int, px: float, py: float, pz: float, pyaw: float,
                  x: float, y: float, z: float, yaw: float, bounds: np.ndarray) -> bool:
     """R2, eqs. (1)-(3): footstep (x, y, z, yaw) is admissible after ``prev`` of the other foot.
@@ -169,7 +169,7 @@ def r2_stance_ok_reference(prev_foot: int, prev: np.ndarray, new: np.ndarray,
     return r2_violation_reference(prev_foot, prev, new, bounds) is None
 
 
-@entry_kernel
+@inner_kernel
 def body_clear(heights: np.ndarray, x0: float, y0: float, res: float, ax: float, ay: float,
                az: float, bx: float, by: float, bz: float, z_b: float, r_b: float) -> bool:
     """R3 (ii): the body cylinder B of the stance (a, b) is collision-free.

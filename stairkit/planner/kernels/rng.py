@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from stairkit.planner.kernels.jit import entry_kernel
+from stairkit.planner.kernels.jit import inner_kernel
 
 __all__ = ["random_unit", "seed_state"]
 
@@ -24,7 +24,7 @@ def seed_state(seed: int) -> np.ndarray:
     return np.array([z or 1], dtype=np.uint64)
 
 
-@entry_kernel
+@inner_kernel
 def random_unit(rng: np.ndarray) -> float:
     """Next number in [0, 1) of the xorshift64* generator held in ``rng[0]`` (uint64)."""
     x = rng[0]

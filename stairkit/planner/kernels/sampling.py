@@ -16,14 +16,14 @@ from collections.abc import Callable
 import numpy as np
 
 from stairkit.planner.kernels.guide import FieldGuide, sample_level, sample_level_reference
-from stairkit.planner.kernels.jit import entry_kernel
+from stairkit.planner.kernels.jit import inner_kernel
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.rng import random_unit
 
 __all__ = ["sample_point", "sample_point_reference"]
 
 
-@entry_kernel
+@inner_kernel
 def sample_point(rng: np.ndarray, params: SearchParams, terrain: Terrain,
                  frontier: int = -1) -> tuple[float, float, bool]:
     """Sample point p_rand of one iteration (docs/planner.md, "Sampling").

@@ -65,7 +65,7 @@ def grid_insert(head: np.ndarray, nxt: np.ndarray, cell_of: np.ndarray, geo: np.
     cell_of[v] = cell
 
 
-@entry_kernel
+@inner_kernel
 def grid_remove(head: np.ndarray, nxt: np.ndarray, cell_of: np.ndarray, v: int) -> None:
     """Unlink vertex ``v`` from its cell's list (no-op if it is in none)."""
     cell = cell_of[v]
@@ -86,7 +86,7 @@ def grid_remove(head: np.ndarray, nxt: np.ndarray, cell_of: np.ndarray, v: int) 
     cell_of[v] = -1
 
 
-@entry_kernel
+@inner_kernel
 def grid_collect(head: np.ndarray, nxt: np.ndarray, geo: np.ndarray, x: float, y: float,
                  radius: float, out: np.ndarray) -> int:
     """Write into ``out`` every vertex of the cells meeting the square of half side ``radius``.
@@ -122,7 +122,7 @@ def _axis_gap(lo_edge: float, hi_edge: float, first: bool, last: bool, t: float)
     return 0.0
 
 
-@entry_kernel
+@inner_kernel
 def grid_collect_disc(head: np.ndarray, nxt: np.ndarray, geo: np.ndarray, x: float, y: float,
                       radius: float, out: np.ndarray) -> int:
     """Like :func:`grid_collect`, but only from the cells meeting the disc of ``radius``.
@@ -168,7 +168,7 @@ def grid_collect_disc_reference(points: np.ndarray, x: float, y: float,
     return {int(v) for v in np.flatnonzero(dist <= radius)}
 
 
-@entry_kernel
+@inner_kernel
 def nearest_by_mu(head: np.ndarray, nxt: np.ndarray, geo: np.ndarray, mid: np.ndarray,
                   px: float, py: float, k_mu: float) -> int:
     """Vertex minimizing mu(v, p), searching rings of cells outwards (exact).

@@ -116,7 +116,7 @@ def _sweep_max_height(heights: np.ndarray, x0: float, y0: float, res: float, ax:
     return highest
 
 
-@entry_kernel
+@inner_kernel
 def swing_min_apex(heights: np.ndarray, x0: float, y0: float, res: float, ax: float,
                    ay: float, az: float, ayaw: float, bx: float, by: float, bz: float,
                    byaw: float, half_length: float, half_width: float, h_min: float,

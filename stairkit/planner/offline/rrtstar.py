@@ -1,7 +1,7 @@
 """Off-line RRT* footstep planner driver (paper §3.2, Algorithm 1).
 
 :func:`run_rrtstar` roots the tree at the initial stance, calls the compiled loop
-:func:`~stairkit.planner.kernels.expand.expand_tree` in chunks until the budget is spent
+:func:`~stairkit.planner.kernels.expand.expand_offline` in chunks until the budget is spent
 (wall time) or exactly N iterations ran (deterministic), and retrieves the best plan by
 eq. (8) into a :class:`~stairkit.planner.search.SearchResult`.
 :func:`warm_up` compiles (or loads from the numba cache) every kernel on a tiny map, so
@@ -16,7 +16,7 @@ import numpy as np
 
 from stairkit.errors import PlannerError
 from stairkit.planner.kernels.adjust import adjust_offsets, footable_within_tolerance
-from stairkit.planner.kernels.expand import expand_tree
+from stairkit.planner.kernels.expand import expand_offline
 from stairkit.planner.kernels.guide import NO_GUIDE, FieldGuide, field_guide, tree_level
 from stairkit.planner.kernels.guide_field import guide_hops
 from stairkit.planner.kernels.params import NO_CELLS, SearchParams, Terrain
@@ -103,8 +103,8 @@ def search_inputs(problem: PlanningProblem) -> tuple[Terrain, SearchParams]:
 
 def _call(inputs: tuple[Terrain, SearchParams], problem: PlanningProblem, tree: TreeArrays,
           rng: np.ndarray, n_iter: int) -> int:
-    return int(expand_tree(n_iter, inputs[0], inputs[1], problem.prim_right,
-                           problem.prim_left, rng, tree.view(), False))
+    return int(expand_offline(n_iter, inputs[0], inputs[1], problem.prim_right,
+                              problem.prim_left, rng, tree.view()))
 
 
 def goal_vertices(problem: PlanningProblem, tree: TreeArrays) -> tuple[np.ndarray, np.ndarray]:

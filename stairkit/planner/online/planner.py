@@ -38,7 +38,7 @@ from numba import njit
 from stairkit.errors import PlannerError
 from stairkit.maps.elevation import ElevationMap
 from stairkit.planner.footsteps import FootstepPlan
-from stairkit.planner.kernels.expand import FLAG_UNKNOWN, expand_tree
+from stairkit.planner.kernels.expand import FLAG_UNKNOWN, expand_online
 from stairkit.planner.kernels.metrics import zeta
 from stairkit.planner.kernels.params import Terrain
 from stairkit.planner.kernels.rng import seed_state
@@ -70,12 +70,12 @@ _CHUNK_FIRST = 32  # iterations of the first call of a budgeted expansion
 
 @njit(cache=True, nogil=True)
 def _expand_released(*args: Any) -> int:
-    """:func:`expand_tree` with the interpreter lock released while it runs.
+    """:func:`expand_online` with the interpreter lock released while it runs.
 
     The on-line walk runs the planner in a worker thread while the simulation goes on
     (:mod:`stairkit.sim.online_timing`).
     """
-    return expand_tree(*args)
+    return expand_online(*args)
 
 
 #: Time kept from the budget for the retrieval after the expansion [s].
@@ -306,7 +306,7 @@ class OnlinePlanner:
                 break
             t0 = time.perf_counter()
             ran = int(_expand_released(todo, maps, self.search, p.prim_right, p.prim_left,
-                                       self.rng, tree.view(), True))
+                                       self.rng, tree.view()))
             if ran < todo:
                 grow_tree(tree)
             chunks.record(ran, time.perf_counter() - t0)
