@@ -28,6 +28,8 @@ from typing import Any
 import numba
 import numpy as np
 
+from stairkit.planner.kernels.jit import inner_kernel
+
 __all__ = ["solve_group", "solve_small", "STATUS_OPTIMAL", "STATUS_INFEASIBLE",
            "STATUS_MAX_ITER"]
 
@@ -142,7 +144,7 @@ def _most_violated(u: np.ndarray, z0: np.ndarray, center: np.ndarray, dirs: np.n
     return best
 
 
-@numba.njit(cache=True, no_cfunc_wrapper=True)
+@inner_kernel
 def solve_group(hinv: np.ndarray, g: np.ndarray, m: np.ndarray, a: np.ndarray,
                 h_a: np.ndarray, g_a: np.ndarray, a_h_a: float, u_free: np.ndarray,
                 b_eq: np.ndarray, z0: np.ndarray, center: np.ndarray, dirs: np.ndarray,
