@@ -17,6 +17,7 @@ import numpy as np
 from stairkit.gait.active_set import STATUS_INFEASIBLE, STATUS_OPTIMAL, solve_group
 from stairkit.gait.mpc_cvxpy import stability_rhs
 from stairkit.gait.schedule import MpcSchedule
+from stairkit.planner.kernels.jit import ENTRY_OPTIONS
 
 __all__ = ["FastMpc", "KERNELS", "condensed_matrices", "warm_up"]
 
@@ -48,7 +49,7 @@ def condensed_matrices(schedule: MpcSchedule) -> dict[str, np.ndarray]:
             "h_a": h_a, "g_a": g.T @ a, "a_h_a": np.array(float(a @ h_a))}
 
 
-@numba.njit(cache=True, no_cfunc_wrapper=True)
+@numba.njit(**ENTRY_OPTIONS)
 def _solve_tick(hinv: np.ndarray, g: np.ndarray, m: np.ndarray, a: np.ndarray,
                 h_a: np.ndarray, g_a: np.ndarray, a_h_a: float, a0: float, beta: float,
                 zmp: np.ndarray, rhs: np.ndarray, center: np.ndarray, yaw: np.ndarray,

@@ -9,6 +9,7 @@ pelvis touching the terrain) means the robot fell.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import mujoco
 import numba
@@ -17,6 +18,10 @@ import numpy as np
 from stairkit.errors import SimulationError
 
 __all__ = ["ContactModel", "GroundForces", "ground_forces", "ground_forces_reference"]
+
+#: numba options of the contact kernel: cached, no cfunc wrapper (no kernel takes it as a
+#: first-class function; building the wrapper is part of the cold compile).
+_KERNEL: dict[str, Any] = {"cache": True, "no_cfunc_wrapper": True}
 
 
 @dataclass(frozen=True)
@@ -118,7 +123,7 @@ def ground_forces(model: mujoco.MjModel, data: mujoco.MjData,
                         other_terrain=int(other[1]), other_force=float(other_force))
 
 
-@numba.njit(cache=True, no_cfunc_wrapper=True)
+@numba.njit(**_KERNEL)
 def _sum_elliptic(geom: np.ndarray, frame: np.ndarray, pos: np.ndarray,
                   efc_address: np.ndarray, dim: np.ndarray, efc_force: np.ndarray,
                   robot: np.ndarray, sole: np.ndarray, feet: np.ndarray, cop: np.ndarray,
