@@ -38,7 +38,12 @@ import numpy as np
 
 from stairkit.planner.kernels.adjust import adjust_footstep, sole_may_fit
 from stairkit.planner.kernels.costs import edge_cost
-from stairkit.planner.kernels.guide import descending_primitive, guide_level
+from stairkit.planner.kernels.guide import (
+    GOAL_REACHED,
+    descending_primitive,
+    next_frontier,
+    scan_frontier,
+)
 from stairkit.planner.kernels.jit import entry_kernel
 from stairkit.planner.kernels.known_cells import Z_UNKNOWN, Z_VIOLATED, footstep_height
 from stairkit.planner.kernels.params import SearchParams, Terrain
@@ -79,7 +84,8 @@ def _expansion_loop(online: bool) -> Any:
             tree: The tree, edited in place; ``counts`` [4:8] count the rejections by R1,
                 R2, the body cylinder and the swing; ``counts[8]`` is its frontier level in
                 the field guide (:mod:`~stairkit.planner.kernels.guide`), lowered as
-                vertices are added.
+                vertices are added, ``GOAL_REACHED`` (guide off) while the tree holds a
+                goal stance.
         """
         capacity = tree.cost.shape[0]
         sup, counts = tree.sup, tree.counts
@@ -158,10 +164,14 @@ def _expansion_loop(online: bool) -> Any:
             grid_insert(tree.sup_head, tree.sup_next, tree.sup_cell, tree.geo, new, cx, cy)
             grid_insert(tree.mid_head, tree.mid_next, tree.mid_cell, tree.geo, new,
                         tree.mid[new, 0], tree.mid[new, 1])
-            level = guide_level(terrain.guide, cx, cy)
-            if 0 <= level < counts[8]:
-                counts[8] = level
+            counts[8] = next_frontier(terrain.guide, counts[8], cx, cy, params.goal_x,
+                                      params.goal_y, params.goal_r)
+            removed = counts[3]
             rewire(new, collision, terrain, params, tree)
+            if counts[8] == GOAL_REACHED and counts[3] != removed:
+                # The rewiring removed subtrees (footnote 8): steer again if no plan is left.
+                counts[8] = scan_frontier(terrain.guide, sup, tree.alive, counts[0],
+                                          params.goal_x, params.goal_y, params.goal_r)
         return n_iter
 
     # Its own name, so that the two modes are cached in two files.
