@@ -1,13 +1,17 @@
 """The optimal planner on the hard-world suite, this tree against a baseline tree, side by side.
 
-``python benchmarks/bench_optimal.py [--baseline /work/main] [--budget 20] [worlds...]``
+``python benchmarks/bench_optimal.py [--baseline /work/main] [--budget 20] [--weights 1.5 2]
+[worlds...]``
 
 Per world of ``worlds/hard/`` (or those named), in one run and alternating so that both
 see the same machine load: the optimal planner of this tree and, with ``--baseline``, that
 of another checkout (its ``PYTHONPATH``), each in a fresh interpreter whose numba kernels
 are compiled before the clock starts (a one-expansion run). Reported: status, steps,
 planning time (wall, and the process's CPU time, which a shared machine inflates less),
-expansions and stored stances. Prints a table and writes ``benchmarks/results/optimal.json``.
+expansions and stored stances, the heuristic's bound at the start (h0) and the bound on the
+fewest steps proven when the search stopped (``lb``). ``--weights``: also this tree's search
+with ``optimal_weight`` w (weighted A*: a plan of at most w times the fewest steps), kept
+apart from the optimal columns. Prints a table and writes ``benchmarks/results/optimal.json``.
 """
 
 from __future__ import annotations
@@ -24,15 +28,24 @@ from typing import Any
 
 ROOT = Path(__file__).resolve().parents[1]
 
-#: Run inside the child interpreter: argv = world path, budget; prints one JSON line.
+#: Run inside the child interpreter: argv = world path, budget[, optimal_weight]; prints
+#: one JSON line.
 _CHILD = r"""
 import json, sys, time
+from dataclasses import replace
 from stairkit.cli.pipeline import prepare_world
 from stairkit.planner import PlanOptions, check_plan, plan_world
 p = prepare_world(sys.argv[1])
+if len(sys.argv) > 3 and float(sys.argv[3]) != 1.0:
+    from stairkit.planner.api import world_params
+    p = replace(p, robot=replace(p.robot, planner=world_params(
+        p.robot.planner, {"optimal_weight": float(sys.argv[3])})))
 warm = PlanOptions(criterion="steps", iterations=1, planner="optimal")
 plan_world(p.world, p.robot, p.emap, p.clearance, warm)
-opts = PlanOptions(criterion="steps", budget=float(sys.argv[2]), planner="optimal")
+if sys.argv[2].startswith("e"):  # a fixed expansion count: independent of the load
+    opts = PlanOptions(criterion="steps", iterations=int(sys.argv[2][1:]), planner="optimal")
+else:
+    opts = PlanOptions(criterion="steps", budget=float(sys.argv[2]), planner="optimal")
 wall, cpu = time.perf_counter(), time.process_time()
 out = plan_world(p.world, p.robot, p.emap, p.clearance, opts)
 wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
@@ -45,14 +58,22 @@ status = ("found" if out.success else "proof" if "proof" in reason else
           "memory" if "memory bound" in reason else "stopped")
 print(json.dumps({"status": status, "steps": out.n_steps if out.success else None,
                   "plan_s": wall, "cpu_s": cpu, "expansions": out.iterations,
-                  "states": out.tree_size, "checked": checked, "reason": reason[:300]}))
+                  "states": out.tree_size, "checked": checked, "reason": reason[:300],
+                  "h0": out.search.stats.get("h0"),
+                  "lower_bound": out.search.stats.get("lower_bound")}))
 """
 
 
-def run_one(tree: Path, world: Path, budget: float) -> dict[str, Any]:
-    """Plan ``world`` with the optimal planner of checkout ``tree`` in a fresh interpreter."""
+def run_one(tree: Path, world: Path, budget: float | str, weight: float = 1.0
+            ) -> dict[str, Any]:
+    """Plan ``world`` with the optimal planner of checkout ``tree`` in a fresh interpreter.
+
+    ``budget``: seconds, or ``"eN"`` for exactly N expansions.
+    """
     env = {**os.environ, "PYTHONPATH": str(tree)}
-    done = subprocess.run([sys.executable, "-c", _CHILD, str(world), str(budget)], env=env,
+    extra = [str(weight)] if weight != 1.0 else []
+    done = subprocess.run([sys.executable, "-c", _CHILD, str(world), str(budget), *extra],
+                          env=env,
                           cwd=tree, capture_output=True, text=True, check=False)
     lines = [ln for ln in done.stdout.splitlines() if ln.startswith("{")]
     if done.returncode != 0 or not lines:
@@ -78,7 +99,12 @@ def main() -> None:
                         help="another checkout to run side by side (e.g. /work/main)")
     parser.add_argument("--output", type=Path, default=ROOT / "benchmarks" / "results" /
                         "optimal.json")
+    parser.add_argument("--expansions", type=int, default=None,
+                        help="exactly this many expansions instead of --budget")
+    parser.add_argument("--weights", type=float, nargs="*", default=[],
+                        help="optimal_weight values > 1 of extra bounded-suboptimal runs")
     args = parser.parse_args()
+    bound: float | str = f"e{args.expansions}" if args.expansions else args.budget
     paths = sorted((ROOT / "worlds" / "hard").glob("*.yaml"))
     if args.worlds:
         paths = [p for p in paths if p.stem in args.worlds]
@@ -88,17 +114,23 @@ def main() -> None:
     print(head, flush=True)
     rows = []
     for path in paths:
-        before = run_one(args.baseline, path, args.budget) if args.baseline else None
-        after = run_one(ROOT, path, args.budget)
-        rows.append({"world": path.stem, "after": after, "before": before})
-        line = f"{path.stem:<18} {_cell(after):>40}"
+        before = run_one(args.baseline, path, bound) if args.baseline else None
+        after = run_one(ROOT, path, bound)
+        weighted = {str(w): run_one(ROOT, path, bound, w) for w in args.weights}
+        rows.append({"world": path.stem, "after": after, "before": before,
+                     "weighted": weighted})
+        line = f"{path.stem:<18} {_cell(after):>40} h0 {after.get('h0')} lb " \
+               f"{after.get('lower_bound')}"
         if args.baseline:
             line += f"   {_cell(before):>40}"
+        for w, r in weighted.items():
+            line += f"   w={w}: {_cell(r)}"
         print(line, flush=True)
     doc = {"machine": {"platform": platform.platform(), "cpus": os.cpu_count(),
                        "load_average": os.getloadavg(),
                        "note": "shared machine: other processes ran at the same time"},
            "date": time.strftime("%Y-%m-%d %H:%M:%S"), "budget_s": args.budget,
+           "expansions": args.expansions,
            "command": "python benchmarks/bench_optimal.py " + " ".join(sys.argv[1:]),
            "baseline": str(args.baseline) if args.baseline else None, "results": rows}
     args.output.parent.mkdir(parents=True, exist_ok=True)

@@ -21,7 +21,7 @@ from stairkit.maps.elevation import ElevationMap
 from stairkit.planner.checker import map_arrays
 from stairkit.planner.offline.astar import run_astar
 from stairkit.planner.offline.explain import stance_reason, start_block_hops, unreachable_reason
-from stairkit.planner.offline.optimal import optimal_search, problem_field
+from stairkit.planner.offline.optimal import optimal_search, optimal_weight, problem_field
 from stairkit.planner.offline.presets import apply_catalogue, apply_preset
 from stairkit.planner.offline.rrtstar import compile_time, run_rrtstar, warm_up
 from stairkit.planner.outcome import PlanOutcome, build_plan
@@ -100,6 +100,9 @@ def solve_problem(problem: PlanningProblem, budget: float | None = None,
                        "preset": str(problem.params.extra.get("preset", "default"))}
     if iterations is not None:
         meta["planner"]["max_iterations"] = iterations
+    if planner == "optimal":  # 1: the fewest steps; w > 1: at most w times them
+        w_num, w_den = optimal_weight(problem)
+        meta["planner"]["optimal_weight"] = w_num / w_den
     compile_s = 0.0
     if planner == "rrtstar":  # A* and the optimal planner compile their own kernels
         t0 = time.perf_counter()

@@ -113,6 +113,9 @@ PLANNER_KEYS = (
         choices=PLANNER_PRESETS, world=True),
     Key("max_states", INTEGER, "the optimal planner's memory bound (stances)",
         default=DEFAULT_MAX_STATES, low=1, high=10**9, world=True),
+    Key("optimal_weight", NUMBER, "the optimal planner's suboptimality bound w (1: the fewest "
+        "steps; w > 1: weighted A*, at most w times them)", default=1.0, low=1.0, high=10.0,
+        world=True),
     Key("primitives", SECTION, "the catalogue: a mapping with x, y, theta", default=REQUIRED,
         table=PRIMITIVE_KEYS, world=True),
 )

@@ -9,6 +9,7 @@ from collections import deque
 import numpy as np
 import pytest
 
+from stairkit.errors import PlannerError
 from stairkit.planner.api import solve_problem
 from stairkit.planner.checker import check_plan
 from stairkit.planner.kernels.distance_field import (
@@ -109,6 +110,43 @@ def test_optimal_plan_passes_the_checker_and_is_no_longer_than_weighted_astar() 
     assert report.ok, report.message
     astar = solve_problem(pb, planner="astar", iterations=5000)
     assert astar.success and outcome.n_steps <= astar.n_steps
+
+
+def test_a_stopped_search_proves_a_lower_bound_between_the_start_bound_and_the_optimum() -> None:
+    heights = with_band(flat(2.0, 1.6), 1.0, 2.0, 0.1)
+    pb = problem(heights, (1.6, 0.8), start_y=0.8)
+    best = run_optimal(pb)
+    assert best.status == "found" and best.lower_bound == best.steps
+    bounds = []
+    for n in (1, best.expansions // 4, best.expansions // 2, best.expansions - 1):
+        part = run_optimal(pb, expansions=n)
+        assert part.status == "stopped" and f"at least {part.lower_bound} steps" in part.reason
+        assert best.h0 == part.h0 <= part.lower_bound <= best.steps
+        bounds.append(part.lower_bound)
+    assert bounds == sorted(bounds) and bounds[-1] > best.h0  # it rises as the search goes
+
+
+def test_weighted_search_is_bounded_suboptimal_and_says_so() -> None:
+    # optimal_weight w > 1: weighted A* on the same lattice; its plan has at most w times
+    # the fewest steps, is checked like any plan and is recorded as such, apart from w = 1.
+    heights = with_band(flat(3.0, 1.6), 1.2, 3.0, 0.1)
+    pb = problem(heights, (2.6, 0.8), start_y=0.8)
+    best = run_optimal(pb)
+    assert best.status == "found" and best.weight == 1.0
+    for w in (1.5, 2.0, 3.0):
+        weighted = problem(heights, (2.6, 0.8), start_y=0.8, extra={"optimal_weight": w})
+        found = run_optimal(weighted)
+        assert found.status == "found" and found.weight == w
+        assert best.steps <= found.steps <= w * best.steps
+        assert found.h0 <= found.lower_bound <= best.steps
+        outcome = solve_problem(weighted, planner="optimal")
+        assert outcome.plan.planner["optimal_weight"] == w
+        report = check_plan(outcome.plan, (heights, (0.0, 0.0), 0.02), PARAMS,
+                            weighted.goal_center, weighted.goal_radius, FOOT)
+        assert report.ok, report.message
+    assert solve_problem(pb, planner="optimal").plan.planner["optimal_weight"] == 1.0
+    with pytest.raises(PlannerError, match="optimal_weight"):
+        run_optimal(problem(heights, (2.6, 0.8), start_y=0.8, extra={"optimal_weight": 0.5}))
 
 
 def test_closed_region_is_proved_to_hold_no_plan() -> None:

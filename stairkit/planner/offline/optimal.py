@@ -68,7 +68,7 @@ from stairkit.world.planner_keys import DEFAULT_MAX_STATES
 
 __all__ = ["optimal_search", "DEFAULT_MAX_STATES", "BYTES_PER_STATE", "REQUIREMENTS",
            "OptimalResult", "problem_field", "run_optimal", "search_reference",
-           "heuristic_reference", "max_states"]
+           "heuristic_reference", "max_states", "optimal_weight"]
 
 #: Default bound on the stored stances.
 #: Memory of one stored stance, its hash slots included (about) [bytes].
@@ -99,6 +99,13 @@ class OptimalResult:
         drawing: The stored stances, for plan.png and tree.ply.
         field: The distance field used.
         stance: The stance field used.
+        lower_bound: Fewest steps the lattice's plans can have, proven by the search so far:
+            the plan's steps when found; when stopped or at the memory bound, the lowest
+            f = g + h of the queue (the heuristic is admissible and consistent, so every
+            plan of the lattice has at least that many steps); -1 after a proof.
+        h0: The heuristic's bound at the start stance (-1: unreachable).
+        weight: The ``optimal_weight`` w of the search (1: the fewest steps; w > 1: at most
+            w times them).
     """
 
     poses: list[np.ndarray] | None
@@ -115,6 +122,9 @@ class OptimalResult:
     drawing: TreeDrawing
     field: DistanceField
     stance: StanceField
+    lower_bound: int = -1
+    h0: int = -1
+    weight: float = 1.0
 
 
 def max_states(problem: PlanningProblem) -> int:
@@ -128,6 +138,24 @@ def max_states(problem: PlanningProblem) -> int:
             or not float(value).is_integer()):
         raise PlannerError(f"planner.max_states: expected a positive integer, got {value!r}")
     return int(value)
+
+
+def optimal_weight(problem: PlanningProblem) -> tuple[int, int]:
+    """The ``optimal_weight`` planner key w as (numerator, denominator) (1, 1: optimal).
+
+    w > 1 is rounded to quarters: the search is weighted A* on the same lattice and
+    heuristic, and its plan has at most w times the lattice's fewest steps.
+
+    Raises:
+        PlannerError: If it is not a number in [1, 10].
+    """
+    value = problem.params.extra.get("optimal_weight", 1.0)
+    if (isinstance(value, bool) or not isinstance(value, (int, float))
+            or not 1.0 <= value <= 10.0):
+        raise PlannerError(f"planner.optimal_weight: expected a number in [1, 10], "
+                           f"got {value!r}")
+    quarters = int(round(4.0 * float(value)))
+    return (1, 1) if quarters == 4 else (quarters, 4)
 
 
 def problem_field(problem: PlanningProblem) -> DistanceField:
@@ -177,9 +205,10 @@ def run_optimal(problem: PlanningProblem, budget: float | None = None,
     lat.keys[slot], lat.slot_state[slot] = key + 1, 0
     lat.counts[C_STATES] = 1
     h0 = heuristic_reference(field, stance, s0, problem.support_foot, None)
+    w_num, w_den = optimal_weight(problem)
     if h0 >= 0:
-        lat.heads[h0], lat.next_in_bucket[0] = 0, -1
-        lat.counts[C_FMIN] = h0
+        lat.heads[w_num * h0], lat.next_in_bucket[0] = 0, -1
+        lat.counts[C_FMIN] = w_num * h0
         chunks = IterationChunks(None if expansions is not None else budget, expansions,
                                  start, _CHUNK_FIRST)
         unbounded = budget is None and expansions is None
@@ -191,13 +220,14 @@ def run_optimal(problem: PlanningProblem, budget: float | None = None,
                 break
             t0 = time.perf_counter()
             ran = best_first(todo, terrain, search, problem.prim_right, problem.prim_left,
-                             bounds, cuts, gx, gy, problem.goal_radius, lat)
+                             bounds, cuts, gx, gy, problem.goal_radius, lat, w_num, w_den)
             chunks.record(ran, time.perf_counter() - t0)
-    return _result(problem, field, stance, lat, h0, cap, time.perf_counter() - start)
+    return _result(problem, field, stance, lat, h0, cap, time.perf_counter() - start,
+                   (w_num, w_den))
 
 
 def _result(problem: PlanningProblem, field: DistanceField, stance: StanceField, lat, h0: int,
-            cap: int, elapsed: float) -> OptimalResult:
+            cap: int, elapsed: float, weight: tuple[int, int] = (1, 1)) -> OptimalResult:
     n = int(lat.counts[C_STATES])
     status_code = int(lat.counts[C_STATUS])
     rejects = {name: int(lat.counts[C_REJECT + i]) for i, name in enumerate(REQUIREMENTS)}
@@ -211,6 +241,12 @@ def _result(problem: PlanningProblem, field: DistanceField, stance: StanceField,
                           foot=lat.foot[:n].astype(np.int8))
     expansions = int(lat.counts[C_EXPANSIONS])
     poses, apexes, steps, reason = None, [], -1, ""
+    # Every queued state has f >= counts[C_FMIN] (lowered at each push, raised only past
+    # empty buckets), so no plan of the lattice is shorter: the bound proven so far.
+    lower = int(lat.counts[C_FMIN]) if h0 >= 0 else -1
+    w = weight[0] / weight[1]
+    if weight != (1, 1):  # the queue is ordered by g + w h: only the start's bound holds
+        lower = h0
     if h0 < 0:
         status = "unreachable"
         reason = ("proof: the distance field shows the goal unreachable from the start "
@@ -228,23 +264,29 @@ def _result(problem: PlanningProblem, field: DistanceField, stance: StanceField,
         poses = [problem.start_swing.copy()] + [lat.sup[v].copy() for v in chain]
         apexes = [float(lat.apex[v]) for v in chain[1:]]
         steps = len(apexes)
+        # Weighted: steps <= w * fewest, so the fewest are at least steps / w.
+        lower = steps if weight == (1, 1) else max(h0, math.ceil(steps / w - 1e-9))
     elif status_code == STATUS_EXHAUSTED:
         status = "no-plan"
         reason = (f"proof: the catalogue lattice holds no plan: all {n} stances reachable "
                   f"from the start that the distance field does not rule out were expanded")
+        lower = -1
     elif status_code == STATUS_FULL:
         status = "memory"
         reason = (f"memory bound: {n} stances stored (about {n * BYTES_PER_STATE / 1e6:.0f} MB,"
                   f" planner.max_states = {cap}) before the search ended; raise max_states in "
-                  f"the world's or the robot's planner block")
+                  f"the world's or the robot's planner block; the lattice's plans have at "
+                  f"least {lower} steps (bound at the start: {h0})")
     else:
         status = "stopped"
-        reason = f"stopped after {expansions} expansions, before the search ended"
+        reason = (f"stopped after {expansions} expansions, before the search ended; the "
+                  f"lattice's plans have at least {lower} steps (bound at the start: {h0})")
     return OptimalResult(poses=poses, apexes=apexes, steps=steps, status=status, reason=reason,
                          expansions=expansions, states=n, time_s=elapsed,
                          closest_goal_distance=closest_d,
                          closest=(closest_swg, closest_sup, int(lat.foot[best])),
-                         rejects=rejects, drawing=drawing, field=field, stance=stance)
+                         rejects=rejects, drawing=drawing, field=field, stance=stance,
+                         lower_bound=lower, h0=h0, weight=w)
 
 
 def _hops_at(field: DistanceField, pose: np.ndarray) -> int:
@@ -346,4 +388,5 @@ def optimal_search(problem: PlanningProblem, budget: float | None = None,
         closest_goal_distance=best.closest_goal_distance, closest_stance=np.stack([swg, sup]),
         rejections=best.rejects, drawing=best.drawing,
         infeasible=best.status in ("no-plan", "unreachable"), reason=best.reason,
-        stats={"states": best.states})
+        stats={"states": best.states, "lower_bound": best.lower_bound, "h0": best.h0,
+               "optimal_weight": best.weight})

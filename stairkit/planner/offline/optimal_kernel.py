@@ -131,12 +131,16 @@ def _push(lat: LatticeArrays, s: int, f: int) -> None:
 @njit(cache=True)
 def best_first(n_expand: int, terrain: Terrain, params: SearchParams,
                prim_right: np.ndarray, prim_left: np.ndarray, bounds: Bounds, cuts: Shortcuts,
-               goal_x: float, goal_y: float, goal_r: float, lat: LatticeArrays) -> int:
+               goal_x: float, goal_y: float, goal_r: float, lat: LatticeArrays,
+               w_num: int = 1, w_den: int = 1) -> int:
     """Run at most ``n_expand`` expansions; return how many ran.
 
     The root must be state 0, pushed (see :func:`~stairkit.planner.offline.optimal.search`).
     Sets ``counts[C_STATUS]``: found (``counts[C_FOUND]`` the goal state), exhausted (the
     lattice holds no plan), full (capacity reached before the end), or still running.
+    States are queued by ``w_den g + w_num h``: 1, 1 is A* (f = g + h, the fewest steps);
+    ``w_num / w_den = w > 1`` is weighted A*, whose plan has at most w times the fewest
+    steps (the heuristic is admissible); ``counts[C_FMIN]`` then holds that priority.
     """
     heights, x0, y0, res = terrain.heights, terrain.x0, terrain.y0, terrain.res
     f_max = lat.heads.shape[0]
@@ -198,8 +202,9 @@ def best_first(n_expand: int, terrain: Terrain, params: SearchParams,
             if math.hypot(x - goal_x, y - goal_y) < math.hypot(lat.sup[best, 0] - goal_x,
                                                               lat.sup[best, 1] - goal_y):
                 lat.counts[C_CLOSEST] = n
-            if g_new + h >= f_max:
+            key_f = w_den * g_new + w_num * h
+            if key_f >= f_max:
                 lat.counts[C_STATUS] = STATUS_FULL
                 return done
-            _push(lat, n, g_new + h)
+            _push(lat, n, key_f)
     return done
