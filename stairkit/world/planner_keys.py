@@ -113,9 +113,6 @@ PLANNER_KEYS = (
         choices=PLANNER_PRESETS, world=True),
     Key("max_states", INTEGER, "the optimal planner's memory bound (stances)",
         default=DEFAULT_MAX_STATES, low=1, high=10**9, world=True),
-    Key("optimal_weight", NUMBER, "the optimal planner's suboptimality bound w (1: the fewest "
-        "steps; w > 1: weighted A*, at most w times them)", default=1.0, low=1.0, high=10.0,
-        world=True),
     Key("primitives", SECTION, "the catalogue: a mapping with x, y, theta", default=REQUIRED,
         table=PRIMITIVE_KEYS, world=True),
 )
@@ -124,6 +121,10 @@ PLANNER_KEYS = (
 WORLD_PLANNER_KEYS = (
     Key("iterations", INTEGER, "a positive integer (iterations instead of a budget)", low=1,
         high=10**9),
+    # Not a robot key, so that the robot's planner section (and a campaign's robot_key)
+    # stays as it was: absent means 1.
+    Key("optimal_weight", NUMBER, "the optimal planner's suboptimality bound w (1: the fewest "
+        "steps; w > 1: weighted A*, at most w times them)", low=1.0, high=10.0),
 )
 
 

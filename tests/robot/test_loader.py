@@ -118,6 +118,19 @@ def test_world_overrides_use_the_same_planner_table() -> None:
         parse_world(yaml.safe_dump(doc))
 
 
+def test_optimal_weight_is_a_world_key_and_not_a_robot_default() -> None:
+    # A world may ask the optimal planner for a bounded-suboptimal search; the robot's
+    # planner section does not carry the key (its defaults, and campaign robot keys, stay).
+    assert "optimal_weight" not in load_robot("hrp4").planner.extra
+    doc = yaml.safe_load(FLAT.read_text(encoding="utf-8"))
+    doc["planner"] = {"optimal_weight": 1.5}
+    assert parse_world(yaml.safe_dump(doc)).planner.extra["optimal_weight"] == 1.5
+    doc["planner"] = {"optimal_weight": 0.5}
+    with pytest.raises(Exception, match=r"planner.optimal_weight: expected a finite number "
+                       r"in \[1, 10\]"):
+        parse_world(yaml.safe_dump(doc))
+
+
 def test_check_applies_the_world_planner_overrides_like_plan(tmp_path: Path, capsys) -> None:
     out = tmp_path / "plan"
     assert main(["plan", str(FLAT), "--iterations", "1500", "-o", str(out)]) == 0
