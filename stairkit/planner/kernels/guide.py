@@ -25,8 +25,8 @@ from collections.abc import Callable
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
 
+from stairkit.planner.kernels.jit import inner_kernel
 from stairkit.planner.kernels.rng import random_unit
 
 __all__ = ["FieldGuide", "GOAL_REACHED", "NO_GUIDE", "NO_LEVEL", "descending_primitive",
@@ -81,7 +81,7 @@ def field_guide(hops: np.ndarray, origin: tuple[float, float], side: float) -> F
     return FieldGuide(hops, order, start, float(origin[0]), float(origin[1]), float(side))
 
 
-@njit(cache=True)
+@inner_kernel
 def guide_level(guide: FieldGuide, x: float, y: float) -> int:
     """Level of the block holding (x, y); -1 outside the grid or where the goal is unreachable."""
     bny, bnx = guide.hops.shape
@@ -92,7 +92,7 @@ def guide_level(guide: FieldGuide, x: float, y: float) -> int:
     return int(guide.hops[iy, ix])
 
 
-@njit(cache=True)
+@inner_kernel
 def descending_primitive(guide: FieldGuide, prims: np.ndarray, sx: float, sy: float,
                          syaw: float, u: float) -> int:
     """A primitive whose landing centre has the lowest guide level from support (sx, sy, syaw).
@@ -148,7 +148,7 @@ def guide_level_reference(guide: FieldGuide, x: float, y: float) -> int:
     return int(guide.hops[iy, ix])
 
 
-@njit(cache=True)
+@inner_kernel
 def next_frontier(guide: FieldGuide, frontier: int, x: float, y: float, gx: float, gy: float,
                   gr: float) -> int:
     """Frontier level after adding a support footstep at (x, y) [m] (goal disc (gx, gy, gr)).
@@ -170,7 +170,7 @@ def next_frontier(guide: FieldGuide, frontier: int, x: float, y: float, gx: floa
     return frontier
 
 
-@njit(cache=True)
+@inner_kernel
 def scan_frontier(guide: FieldGuide, sup: np.ndarray, alive: np.ndarray, n: int, gx: float,
                   gy: float, gr: float) -> int:
     """Frontier level of the first ``n`` slots of a tree, from scratch (twin: :func:`tree_level`).
@@ -203,7 +203,7 @@ def next_frontier_reference(guide: FieldGuide, frontier: int, x: float, y: float
     return level if 0 <= level < frontier else frontier
 
 
-@njit(cache=True)
+@inner_kernel
 def sample_level(rng: np.ndarray, guide: FieldGuide, frontier: int,
                  spread: float) -> tuple[float, float]:
     """A point uniform in a block of level ``max(frontier - 1, 0) + e`` (three draws).
