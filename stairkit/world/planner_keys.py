@@ -121,6 +121,10 @@ PLANNER_KEYS = (
 WORLD_PLANNER_KEYS = (
     Key("iterations", INTEGER, "a positive integer (iterations instead of a budget)", low=1,
         high=10**9),
+    # Not a robot key, so that the robot's planner section (and a campaign's robot_key)
+    # stays as it was: absent means 1.
+    Key("optimal_weight", NUMBER, "the optimal planner's suboptimality bound w (1: the fewest "
+        "steps; w > 1: weighted A*, at most w times them)", low=1.0, high=10.0),
 )
 
 
