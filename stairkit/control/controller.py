@@ -72,6 +72,7 @@ class KinematicController:
         self._stance_scale = float(np.sqrt(self.options.stance_weight))
         self._closed_loop = self.options.feedback
         self._targets = SoleTargets(reference, self.options)
+        self._held_yaw = np.zeros(2)  # commanded yaw of each sole at its touchdown [rad]
         self._in_contact, self._toe = self._targets.in_contact, self._targets.toe
         self._measured_soles: np.ndarray | None = None
         self._measured_yaws = np.zeros(2)
@@ -265,6 +266,15 @@ class KinematicController:
                 # change only, so the toe edge stays where it is.)
                 err[0:2] = nxt[:2] - now[:2] if toe != toe_next else 0.0
                 err[5] = 0.0
+                yaw_now = math.atan2(rot[1, 0], rot[0, 0])
+                if k == 0 or not self._in_contact[k - 1, foot]:
+                    self._held_yaw[foot] = yaw_now  # touchdown: latch the yaw
+                if self._toe[k, 1 - foot] != 0.0:
+                    # While the other heel lifts (toe-off after a long step down), back to
+                    # the yaw of the touchdown: the trailing leg on its limits otherwise
+                    # turned this loaded sole by up to 0.12 rad (building_stairs).
+                    turn = self._held_yaw[foot] - yaw_now
+                    err[5] = a * math.atan2(math.sin(turn), math.cos(turn))
                 # On the ground: no horizontal or yaw motion of the commanded sole, stiffly.
                 block[0:2] *= self._stance_scale
                 block[5] *= self._stance_scale
