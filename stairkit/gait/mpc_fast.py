@@ -17,6 +17,7 @@ import numpy as np
 from stairkit.gait.active_set import STATUS_INFEASIBLE, STATUS_OPTIMAL, solve_group
 from stairkit.gait.mpc_cvxpy import stability_rhs
 from stairkit.gait.schedule import MpcSchedule
+from stairkit.planner.kernels.jit import ENTRY_OPTIONS
 
 __all__ = ["FastMpc", "KERNELS", "condensed_matrices", "warm_up"]
 
@@ -24,8 +25,15 @@ __all__ = ["FastMpc", "KERNELS", "condensed_matrices", "warm_up"]
 TOLERANCE = 1e-10
 
 
+#: :func:`condensed_matrices` by (horizon, delta, beta, stability row): a walk's gait and
+#: its closed-loop IS-MPC (and every walk of a robot) share them.
+_CONDENSED: dict[tuple[int, float, float, bytes], dict[str, np.ndarray]] = {}
+
+
 def condensed_matrices(schedule: MpcSchedule) -> dict[str, np.ndarray]:
-    """The constant arrays of the condensed QP (one axis).
+    """The constant arrays of the condensed QP (one axis), computed once per parameters.
+
+    The arrays are shared between callers: read them, do not write them.
 
     Returns:
         ``L`` (C, C) cumulative-sum matrix (row i gives sample i + 1), ``H``, ``Hinv``,
@@ -34,13 +42,21 @@ def condensed_matrices(schedule: MpcSchedule) -> dict[str, np.ndarray]:
         ``g_a = G^T a`` and ``a_h_a = a^T Hinv a`` (0-d array).
     """
     c, delta, beta = schedule.horizon, schedule.delta, schedule.beta
+    row = np.asarray(schedule.stability_row, dtype=np.float64)
+    key = (int(c), float(delta), float(beta), row.tobytes())
+    cached = _CONDENSED.get(key)
+    if cached is None:
+        cached = _CONDENSED[key] = _condensed(c, delta, beta, row)
+    return cached
+
+
+def _condensed(c: int, delta: float, beta: float, row: np.ndarray) -> dict[str, np.ndarray]:
     lower = np.tril(np.ones((c, c)))
     hess = np.eye(c) + beta * delta**2 * lower.T @ lower
     hinv = np.linalg.inv(hess)
     hinv = 0.5 * (hinv + hinv.T)
     g = delta * hinv @ lower.T
     m = delta * lower @ g
-    row = schedule.stability_row
     a = delta * lower.T @ row[1:]
     h_a = hinv @ a
     return {"L": lower, "H": hess, "Hinv": hinv, "G": np.ascontiguousarray(g),
@@ -48,7 +64,7 @@ def condensed_matrices(schedule: MpcSchedule) -> dict[str, np.ndarray]:
             "h_a": h_a, "g_a": g.T @ a, "a_h_a": np.array(float(a @ h_a))}
 
 
-@numba.njit(cache=True)
+@numba.njit(**ENTRY_OPTIONS)
 def _solve_tick(hinv: np.ndarray, g: np.ndarray, m: np.ndarray, a: np.ndarray,
                 h_a: np.ndarray, g_a: np.ndarray, a_h_a: float, a0: float, beta: float,
                 zmp: np.ndarray, rhs: np.ndarray, center: np.ndarray, yaw: np.ndarray,

@@ -15,7 +15,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
 from stairkit.planner.kernels.grid_cells import wrap_angle
 from stairkit.planner.kernels.jit import inner_kernel
@@ -23,7 +22,7 @@ from stairkit.planner.kernels.jit import inner_kernel
 __all__ = ["gamma", "gamma_many", "mu_metric", "zeta"]
 
 
-@njit(cache=True)
+@inner_kernel
 def mu_metric(mx: float, my: float, myaw: float, px: float, py: float, k_mu: float) -> float:
     """Vertex-to-point metric mu: distance plus k_mu times the heading error [m].
 
