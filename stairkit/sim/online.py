@@ -45,7 +45,7 @@ from stairkit.sim.online_gait import own_plan, reference, remainder, stance_afte
 from stairkit.sim.online_physics import SimWalker
 from stairkit.sim.online_result import MapFrame, OnlineWalk, assemble
 from stairkit.sim.online_scene import Walker
-from stairkit.sim.online_stop import gaze_point, look_ahead, stop_step
+from stairkit.sim.online_stop import look_ahead, stop_step
 from stairkit.sim.online_timing import Invocation, PlannerWorker
 from stairkit.sim.options import WalkFall
 
@@ -288,7 +288,7 @@ def _execute(run: _Run, step: _Step | None, plan: OnlinePlan, walked: list[np.nd
     ref = reference(mpc, fplan, range(k0, k1), states, mpc.schedule.delta)
     if invoke is not None:
         run.start(invoke, run.budget)
-    walker.walk(ref, gaze_point(plan.poses[1], plan.subgoal))
+    walker.walk(ref, plan.subgoal[:3])
     landed = walker.soles[plan.first_foot]
     landing.append(float(np.linalg.norm(landed[:3] - plan.poses[2, :3])))
     checks.append(check_landing(planner.problem, walker.truth, plan.poses[:3],

@@ -37,8 +37,7 @@ from stairkit.planner.online import OnlinePlan, OnlinePlanner, Stance
 from stairkit.sim.online_checks import step_ok_on_map
 from stairkit.sim.online_gait import closing_step, in_place
 
-__all__ = ["CLOSING_SHIFTS", "LOOK_AHEAD", "gaze_point", "look_ahead", "stop_candidates",
-           "stop_step"]
+__all__ = ["CLOSING_SHIFTS", "LOOK_AHEAD", "look_ahead", "stop_candidates", "stop_step"]
 
 #: Shifts along the support foot of the step beside it [m].
 CLOSING_SHIFTS = (0.0, 0.05, -0.05, 0.1)
@@ -52,31 +51,6 @@ def look_ahead(support: np.ndarray, goal: np.ndarray) -> np.ndarray:
     length = float(np.hypot(*way))
     ahead = support[:2] + way * min(1.0, LOOK_AHEAD / length) if length > 1e-9 else support[:2]
     return np.array([ahead[0], ahead[1], support[2]])
-
-
-def gaze_point(support: np.ndarray, subgoal: np.ndarray) -> np.ndarray:
-    """Where the camera looks while a step is walked (§4.4), world [m].
-
-    The subgoal, pushed out to ``LOOK_AHEAD`` from ``support`` along the way to it when it
-    is nearer.
-    A frontier subgoal one or two steps away lies in the camera's blind zone (the head
-    cannot pitch down to the feet): aimed there, the unknown cells just beyond it, which
-    made it a frontier, were never seen and the robot paced around them (measured,
-    ``corridor_online``: 99 frontier plans in 100 steps within 0.3 m, an unseen patch
-    0.1-0.3 m ahead). With the subgoal nearer than ``LOOK_AHEAD`` the robot looks that far
-    along its way (where the subgoal is on the support foot, along its yaw): the ground
-    near the subgoal stays in the image.
-    """
-    support = np.asarray(support, dtype=np.float64)
-    target = np.asarray(subgoal[:3], dtype=np.float64).copy()
-    way = target[:2] - support[:2]
-    length = float(np.hypot(*way))
-    if length >= LOOK_AHEAD:
-        return target
-    unit = (way / length if length > 0.05
-            else np.array([math.cos(float(support[3])), math.sin(float(support[3]))]))
-    target[:2] = support[:2] + LOOK_AHEAD * unit
-    return target
 
 
 def _displaced(stance: Stance, dx: float, dy: float, dtheta: float, apex: float) -> OnlinePlan:
