@@ -48,6 +48,8 @@ ROOT = Path(__file__).resolve().parents[1]
 WORLD = "tests/data/flat_small.yaml"
 
 #: Runs ``stairkit ARGV`` in this interpreter, recording numba's compile events (CPU s).
+#: Guarded: ``simulate`` draws its pictures in a spawned process, which imports the main
+#: script; unguarded, every such process ran the whole command again.
 _PROFILED = r"""
 import json, sys, time
 from numba.core import event
@@ -64,24 +66,25 @@ class _Listener(event.Listener):
         name = f"{fn.__module__}.{fn.__qualname__}" if fn is not None else "?"
         records.append((name, total, total - inner, len(stack)))
 event.register("numba:compile", _Listener())
-from stairkit.cli.main import main
-try:
-    code = main(sys.argv[2:])
-except SystemExit as exc:
-    code = exc.code
-by_kernel = {}
-for name, total, own, depth in records:
-    by_kernel[name] = by_kernel.get(name, 0.0) + own
-top = sorted(by_kernel.items(), key=lambda kv: -kv[1])[:8]
-family = {}
-for name, total, own, depth in records:
-    if depth == 0:
-        key = ".".join(name.split(".")[:2])
-        family[key] = round(family.get(key, 0.0) + total, 2)
-json.dump({"exit": code, "compile_cpu_s": round(sum(r[1] for r in records if r[3] == 0), 2),
-           "compiled": len(records), "compile_cpu_s_by_package": family,
-           "costliest": {k: round(v, 2) for k, v in top}},
-          open(sys.argv[1], "w"))
+if __name__ == "__main__":  # a spawned process (simulate's picture pool) imports it
+    from stairkit.cli.main import main
+    try:
+        code = main(sys.argv[2:])
+    except SystemExit as exc:
+        code = exc.code
+    by_kernel = {}
+    for name, total, own, depth in records:
+        by_kernel[name] = by_kernel.get(name, 0.0) + own
+    top = sorted(by_kernel.items(), key=lambda kv: -kv[1])[:8]
+    family = {}
+    for name, total, own, depth in records:
+        if depth == 0:
+            key = ".".join(name.split(".")[:2])
+            family[key] = round(family.get(key, 0.0) + total, 2)
+    json.dump({"exit": code, "compile_cpu_s": round(sum(r[1] for r in records if r[3] == 0), 2),
+               "compiled": len(records), "compile_cpu_s_by_package": family,
+               "costliest": {k: round(v, 2) for k, v in top}},
+              open(sys.argv[1], "w"))
 """
 
 
