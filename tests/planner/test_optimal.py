@@ -74,12 +74,24 @@ def exhaustive_steps(pb, max_states: int = 200_000) -> int:
     return -1
 
 
+def _with_post(heights: np.ndarray, rows: slice, cols: slice) -> np.ndarray:
+    out = heights.copy()
+    out[rows, cols] = 1.0  # a post far above the body cylinder's base
+    return out
+
+
 CASES = {
     "flat": (flat(1.6, 1.2), (1.0, 0.6), 0.4),
     "step": (with_band(flat(1.6, 1.2), 0.7, 1.6, 0.1), (1.1, 0.6), 0.4),
     "gap": (with_band(flat(1.6, 1.2), 0.7, 0.8, -np.inf), (1.1, 0.6), 0.4),
     # the goal is ahead and to the left: the plan turns (the stance field's headings)
     "turn": (flat(1.0, 1.2), (0.55, 0.95), 0.4),
+    # tall posts beside and across the straight route: the body cylinder keeps the
+    # midpoints 0.25 m off them (the stance field's body rule, kernels/body_field.py,
+    # changes the field here; across the route it proves the goal unreachable)
+    "post": (_with_post(flat(1.6, 1.2), slice(38, 60), slice(35, 40)), (1.1, 0.6), 0.4),
+    "post_across": (_with_post(flat(1.6, 1.2), slice(36, 60), slice(30, 45)), (1.1, 0.6),
+                    0.4),
 }
 
 
@@ -160,24 +172,42 @@ def test_closed_region_is_proved_to_hold_no_plan() -> None:
     assert "proof by the distance field" in outcome.reason and "closest stance" in outcome.reason
 
 
-def test_exhausted_lattice_is_a_proof_and_the_memory_bound_a_clear_stop() -> None:
-    # A fence of 1 m posts (one cell, 0.30 m apart) around the start: soles fit between
-    # them, so the fields let footsteps cross it (they ignore the swing and the body
-    # cylinder), the lattice does not (the body cylinder, 0.5 m wide, does not pass).
+def _fenced(height: float) -> np.ndarray:
+    """A ring of one-cell posts of ``height``, 0.30 m apart, around the start."""
     heights = flat(2.0, 2.0)
     for k in range(0, 61, 15):
         for a, b in ((20, 20 + k), (80, 20 + k), (20 + k, 20), (20 + k, 80)):
-            heights[a, b] = 1.0
-    pb = _small_problem(heights, (1.9, 1.0), start_x=1.0)
+            heights[a, b] = height
+    return heights
+
+
+def _fenced_problem(height: float):
+    pb = _small_problem(_fenced(height), (1.9, 1.0), start_x=1.0)
     # Without turning primitives the stances inside the ring are few enough to exhaust.
-    pb = dataclasses.replace(pb, prim_right=pb.prim_right[pb.prim_right[:, 2] == 0],
-                             prim_left=pb.prim_left[pb.prim_left[:, 2] == 0])
+    return dataclasses.replace(pb, prim_right=pb.prim_right[pb.prim_right[:, 2] == 0],
+                               prim_left=pb.prim_left[pb.prim_left[:, 2] == 0])
+
+
+def test_exhausted_lattice_is_a_proof_and_the_memory_bound_a_clear_stop() -> None:
+    # Posts of 0.27 m, below the body cylinder's base (0.3 m) and above the highest swing
+    # apex (0.24 m): soles fit between them, so the fields let footsteps cross the ring
+    # (they ignore the swing and R1 at the footstep's real pose), the lattice does not.
+    pb = _fenced_problem(0.27)
     best = run_optimal(pb)
     assert best.status == "no-plan" and "holds no plan" in best.reason
-    assert best.rejects["body"] > 0
+    assert best.rejects["R1"] > 0 and best.expansions > 0
     bounded = run_optimal(dataclasses.replace(
         pb, params=dataclasses.replace(SMALL, extra={**SMALL.extra, "max_states": 5})))
     assert bounded.status == "memory" and "max_states" in bounded.reason
+
+
+def test_the_stance_field_sees_a_fence_the_body_cylinder_cannot_pass() -> None:
+    # 1 m posts: the body cylinder (0.5 m wide) does not pass between them; the stance
+    # field's body rule proves it before any expansion (kernels/body_field.py), where the
+    # lattice used to be exhausted (with body-cylinder rejections).
+    best = run_optimal(_fenced_problem(1.0))
+    assert best.status == "unreachable" and best.expansions == 0
+    assert "stance field" in best.reason
 
 
 def test_distance_field_kernels_match_their_twins() -> None:

@@ -42,3 +42,17 @@ def test_unsolvable_world_is_proved_by_the_optimal_planner_without_a_search(tmp_
     assert "0 iterations" in run.stderr and "proof" in run.stderr
     assert "rise of 0.30 m > dz_plus 0.16 m" in run.stderr
     assert not (tmp_path / "out" / "footsteps.json").exists()
+
+
+#: Fewest steps known for worlds the search does not finish at a test's expansions (the
+#: issue's exhaustive search).
+KNOWN = {**SOLVED, "causeway_yaw": 31, "switchback": 77}
+
+
+@pytest.mark.parametrize("name", sorted(KNOWN))
+def test_heuristic_at_the_start_is_at_most_the_fewest_steps(name: str) -> None:
+    prepared = prepare_world(ROOT / "worlds" / "hard" / f"{name}.yaml")
+    out = plan_world(prepared.world, prepared.robot, prepared.emap, prepared.clearance,
+                     PlanOptions(planner="optimal", iterations=1))
+    h0 = out.search.stats["h0"]
+    assert 0 < h0 <= KNOWN[name]

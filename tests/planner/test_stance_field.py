@@ -120,10 +120,17 @@ def test_stance_bfs_matches_its_twin() -> None:
     seeds[6, 7] = True
     left = np.ascontiguousarray(PARAMS.primitives_left_support)
     rows, starts = predecessor_table(bins, PRIMS, left, 0.04)
-    dist = stance_bfs(walk, z, z, seeds, rows, starts, 0.16, 0.16)
-    assert np.array_equal(dist, stance_bfs_reference(walk, z, z, seeds, rows, starts, 0.16,
-                                                     0.16))
-    assert (dist > 2).any()
+    mid = np.where(rng.random((24, 28)) < 0.15, 1.0, -np.inf)
+    for mid_top, z_b in ((np.full((24, 28), -np.inf), 0.0), (mid, 0.3)):
+        dist = stance_bfs(walk, z, z, seeds, rows, starts, 0.16, 0.16, mid_top, z_b)
+        assert np.array_equal(dist, stance_bfs_reference(walk, z, z, seeds, rows, starts,
+                                                         0.16, 0.16, mid_top, z_b))
+        assert (dist > 2).any()
+    # the body rule only drops edges: never a smaller distance, and some larger
+    free = stance_bfs(walk, z, z, seeds, rows, starts, 0.16, 0.16, np.full((24, 28), -np.inf),
+                      0.0)
+    assert ((dist < 0) | ((free >= 0) & (dist >= free))).all()
+    assert (dist != free).any()
 
 
 def test_stance_field_bounds_the_steps_of_a_turn_and_reads_like_its_twin() -> None:

@@ -21,7 +21,9 @@ Relaxed, in order:
 3. **Ground.** A state exists where the block holds a cell that a footstep with a yaw of
    the bin could be centred on (:mod:`~stairkit.planner.kernels.yaw_footing`); the heights
    of two blocks an edge joins must admit the R2 rise or fall (their intervals of footable
-   heights). Swing, body cylinder and the other R2 bounds are left out.
+   heights). With ``body`` (the optimal planner's), an edge is left out when no step
+   between its two blocks can clear the body cylinder (:mod:`~stairkit.planner.kernels.
+   body_field`). Swing and the other R2 bounds are left out.
 
 A goal state is one whose block meets the goal disc. The bounds are those of exact
 arithmetic: a footstep computed within rounding (about 1e-15 m, 1e-9 rad) of a block
@@ -39,6 +41,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from stairkit.planner.kernels.body_field import midpoint_floor
 from stairkit.planner.kernels.distance_field import coarse_blocks, goal_blocks
 from stairkit.planner.kernels.jit import entry_kernel
 from stairkit.planner.kernels.yaw_bins import (
@@ -49,6 +52,9 @@ from stairkit.planner.kernels.yaw_bins import (
     image_table,
 )
 from stairkit.planner.kernels.yaw_footing import block_walk
+
+#: Margin of the body rule of an edge [m] (it only drops fewer edges).
+_BODY_TOL = 1e-9
 
 __all__ = ["StanceField", "build_stance_field", "predecessor_table", "stance_bfs",
            "stance_bfs_reference", "stance_hops", "stance_hops_reference", "block_offsets"]
@@ -151,7 +157,8 @@ def predecessor_table(bins: YawBins, prim_right: np.ndarray, prim_left: np.ndarr
 
 @entry_kernel
 def stance_bfs(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, seeds: np.ndarray,
-               rows: np.ndarray, starts: np.ndarray, up: float, down: float) -> np.ndarray:
+               rows: np.ndarray, starts: np.ndarray, up: float, down: float,
+               mid_top: np.ndarray, z_b: float) -> np.ndarray:
     """Breadth-first steps to the seed blocks over the reversed edges of the stance field.
 
     Args:
@@ -163,6 +170,10 @@ def stance_bfs(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, seeds: np.n
         starts: Their starts per (foot, bin).
         up: Largest rise of a step [m] (tolerance included).
         down: Largest fall [m].
+        mid_top: (2 bny, 2 bnx) heights no body disc of a step between blocks j and i
+            clears, at index i + j (:func:`~stairkit.planner.kernels.body_field.
+            midpoint_floor`; all -inf: no body test) [m].
+        z_b: Height of the body cylinder's base above the footsteps' mean [m].
 
     Returns:
         (2, nbins, bny, bnx) int16 distances, -1 where unreached.
@@ -199,6 +210,10 @@ def stance_bfs(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, seeds: np.n
             # the step rises from block j to block i by z_i - z_j in [-down, up]
             if zmin[iy, ix] - zmax[jy, jx] > up or zmax[iy, ix] - zmin[jy, jx] < -down:
                 continue
+            # the body disc of every such step overlaps a cell at mid_top or higher
+            base = 0.5 * (zmax[iy, ix] + zmax[jy, jx]) + z_b
+            if mid_top[iy + jy, ix + jx] >= base + _BODY_TOL:
+                continue
             dist[f, b, jy, jx] = d
             queue[tail] = ((f * nb + b) * bny + jy) * bnx + jx
             tail += 1
@@ -207,7 +222,7 @@ def stance_bfs(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, seeds: np.n
 
 def stance_bfs_reference(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray,
                          seeds: np.ndarray, rows: np.ndarray, starts: np.ndarray, up: float,
-                         down: float) -> np.ndarray:
+                         down: float, mid_top: np.ndarray, z_b: float) -> np.ndarray:
     """Python twin of :func:`stance_bfs` (a deque of (foot, bin, row, column) tuples)."""
     nb, bny, bnx = walk.shape
     dist = np.full((2, nb, bny, bnx), -1, dtype=np.int32)
@@ -226,6 +241,9 @@ def stance_bfs_reference(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray,
             if not walk[b, jy, jx]:
                 continue
             if zmin[iy, ix] - zmax[jy, jx] > up or zmax[iy, ix] - zmin[jy, jx] < -down:
+                continue
+            base = 0.5 * (zmax[iy, ix] + zmax[jy, jx]) + z_b
+            if mid_top[iy + jy, ix + jx] >= base + _BODY_TOL:
                 continue
             dist[f, b, jy, jx] = dist[f2, b2, iy, ix] + 1
             todo.append((f, int(b), jy, jx))
@@ -259,7 +277,8 @@ def build_stance_field(heights: np.ndarray, footable: np.ndarray, origin: tuple[
                        res: float, k: int, bins: YawBins, cells: np.ndarray,
                        prim_right: np.ndarray, prim_left: np.ndarray, up: float, down: float,
                        goal_center: tuple[float, float], goal_radius: float,
-                       start: tuple[float, float]) -> StanceField:
+                       start: tuple[float, float], body: tuple[float, float] | None = None
+                       ) -> StanceField:
     """The stance field of a map, catalogue and goal (see the module docstring).
 
     The block grid is shifted by whole cells so that the start support lies nearest a
@@ -282,6 +301,9 @@ def build_stance_field(heights: np.ndarray, footable: np.ndarray, origin: tuple[
         goal_center: Goal disc centre [m].
         goal_radius: Goal disc radius [m].
         start: Start support footstep (x, y) [m].
+        body: (r_b, z_b) of the body cylinder [m]: edges whose every step fails the body
+            test are left out (:mod:`~stairkit.planner.kernels.body_field`); None: no
+            body test.
     """
     side = k * res
     shift = []
@@ -301,5 +323,11 @@ def build_stance_field(heights: np.ndarray, footable: np.ndarray, origin: tuple[
     walk = block_walk(pad_c, k)
     seeds = goal_blocks(zmin.shape, x0, y0, side, goal_center, goal_radius)
     rows, starts = predecessor_table(bins, prim_right, prim_left, side)
-    dist = stance_bfs(walk, zmin, zmax, seeds, rows, starts, up, down)
+    shape = (2 * zmin.shape[0], 2 * zmin.shape[1])
+    if body is None:
+        mid_top, z_b = np.full(shape, -np.inf), 0.0
+    else:
+        mid_top = midpoint_floor(heights, origin, res, x0, y0, side, shape, body[0])
+        z_b = float(body[1])
+    dist = stance_bfs(walk, zmin, zmax, seeds, rows, starts, up, down, mid_top, z_b)
     return StanceField(dist=dist, x0=x0, y0=y0, side=side, points=bins.points)

@@ -86,7 +86,8 @@ def problem_guides(problem: PlanningProblem, field: DistanceField
                                 float(params.dz_minus) + HEIGHT_TOL, problem.goal_center,
                                 problem.goal_radius,
                                 (float(problem.start_support[0]),
-                                 float(problem.start_support[1])))
+                                 float(problem.start_support[1])),
+                                body=(float(params.r_b), float(params.z_b)))
     cuts = build_shortcuts(problem.heights, problem.resolution, hl, hw, float(params.r_b),
                            float(params.longest_step), cells, bins.points)
     return stance, cuts
