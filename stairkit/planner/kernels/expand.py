@@ -11,7 +11,9 @@ follow the same :class:`~stairkit.planner.kernels.params.SearchParams` in both p
 
 Off-line (``online=False``, §3.2) the candidate's z is the height under its centre and R1
 is :func:`~stairkit.planner.kernels.requirements.r1_footstep_ok`. On-line (§4.3) z and R1
-come from the known cells (:func:`~stairkit.planner.kernels.known_cells.footstep_height`);
+come from the known cells (:func:`~stairkit.planner.kernels.known_cells.footstep_height`),
+a candidate violating R1 is slid, with ``params.adjust``, onto known cells of one height
+(:func:`~stairkit.planner.kernels.adjust.adjust_known_footstep`);
 a candidate whose z is unspecified is tested against ``terrain.optimistic`` and added as a
 leaf under v_near, marked :data:`FLAG_UNKNOWN` and kept out of both grids (never v_near,
 never a parent candidate, never rewired).
@@ -36,7 +38,7 @@ from typing import Any
 
 import numpy as np
 
-from stairkit.planner.kernels.adjust import adjust_footstep, sole_may_fit
+from stairkit.planner.kernels.adjust import adjust_footstep, adjust_known_footstep, sole_may_fit
 from stairkit.planner.kernels.costs import edge_cost
 from stairkit.planner.kernels.guide import (
     GOAL_REACHED,
@@ -45,7 +47,7 @@ from stairkit.planner.kernels.guide import (
     scan_frontier,
 )
 from stairkit.planner.kernels.jit import entry_kernel
-from stairkit.planner.kernels.known_cells import Z_UNKNOWN, Z_VIOLATED, footstep_height
+from stairkit.planner.kernels.known_cells import Z_KNOWN, Z_UNKNOWN, Z_VIOLATED, footstep_height
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.requirements import apply_primitive, r1_footstep_ok
 from stairkit.planner.kernels.rng import random_unit
@@ -117,6 +119,13 @@ def _expansion_loop(online: bool) -> Any:
                                              cx, cy, cyaw, params.half_length, params.half_width,
                                              params.known_ratio, params.height_tolerance,
                                              sup[near, 2])
+                if status == Z_VIOLATED and params.adjust.shape[0] > 0:
+                    # Slide the candidate onto known cells of one height, within R2.
+                    found, cx, cy, cz, cyaw = adjust_known_footstep(
+                        terrain.heights, terrain.x0, terrain.y0, terrain.res, params.adjust,
+                        params.half_length, params.half_width, params.known_ratio,
+                        params.height_tolerance, params.r2, foot, sup[near], cx, cy, cyaw)
+                    status = Z_KNOWN if found else Z_VIOLATED
                 feasible = status != Z_VIOLATED
                 unknown = status == Z_UNKNOWN
             else:
