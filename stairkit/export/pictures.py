@@ -2,13 +2,19 @@
 
 A command that knows what to draw before its work is done (``simulate`` knows the plan
 before the gait, and the gait before the physics) hands each picture to
-:class:`BackgroundPictures`: one spawned process draws them, on the machine's other core,
+:class:`BackgroundPictures`: one child process draws them, on the machine's other core,
 into a private temporary folder, while the command computes. When the command writes its
 files, :meth:`BackgroundPictures.collect` waits for the pictures and moves them into the
 command's :class:`~stairkit.export.atomic.AtomicOutput`, so they are committed with the
 data files, as one set, or not at all. A picture that fails raises its error in the
 command (an :class:`~stairkit.errors.ExportError` stays one). Leaving the context by an
 exception (a fall, Ctrl-C) stops the process and removes the temporary folder.
+
+The child is forked on Linux: it starts at once, and it does not import the program's
+``__main__`` again, as a spawned one would (a user's script calling the command without an
+``if __name__ == "__main__"`` guard would run a second time). Elsewhere (macOS, Windows,
+where forking a process with threads is unsafe) it is spawned. It only draws: Ctrl-C is
+left to the command, SIGTERM ends it.
 
 With ``background=False`` the pictures are drawn by the command's own process when they
 are collected (the same files, drawn at the end; for machines where a second process is
@@ -28,6 +34,7 @@ from __future__ import annotations
 import multiprocessing
 import shutil
 import signal
+import sys
 import tempfile
 from collections.abc import Callable
 from multiprocessing.pool import AsyncResult, Pool
@@ -37,12 +44,17 @@ from typing import Any
 
 from stairkit.errors import ExportError
 
-__all__ = ["BackgroundPictures"]
+__all__ = ["START_METHOD", "BackgroundPictures"]
 
 
-def _ignore_interrupts() -> None:
-    """Pool initializer: Ctrl-C is the command's to handle, not the drawing process's."""
+#: How the drawing process starts (see the module docstring).
+START_METHOD = "fork" if sys.platform.startswith("linux") else "spawn"
+
+
+def _drawing_process() -> None:
+    """Pool initializer: Ctrl-C is the command's to handle; SIGTERM (terminate) ends it."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
 
 
 def _draw(func: Callable[..., Any], path: str, args: tuple[Any, ...],
@@ -56,7 +68,7 @@ class BackgroundPictures:
     """Pictures drawn by one background process, collected into an atomic output.
 
     Args:
-        background: Draw in a spawned process as soon as handed over (True), or in this
+        background: Draw in a child process as soon as handed over (True), or in this
             process when collected (False).
     """
 
@@ -105,8 +117,8 @@ class BackgroundPictures:
             self._later[name] = (func, path, args, kwargs)
             return
         if self._pool is None:
-            context = multiprocessing.get_context("spawn")
-            self._pool = context.Pool(1, initializer=_ignore_interrupts)
+            context = multiprocessing.get_context(START_METHOD)
+            self._pool = context.Pool(1, initializer=_drawing_process)
         self._jobs[name] = self._pool.apply_async(_draw, (func, path, args, kwargs))
 
     def wait(self) -> dict[str, Path]:

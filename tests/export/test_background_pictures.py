@@ -67,3 +67,28 @@ def test_one_picture_per_name() -> None:
         pictures.draw("plan.png", write_pid)
         with pytest.raises(ValueError, match="already"):
             pictures.draw("plan.png", write_pid)
+
+
+def test_a_script_without_a_main_guard_runs_once(tmp_path: Path) -> None:
+    """The drawing process does not run the program's __main__ again (a spawn would)."""
+    import subprocess
+    import sys
+
+    script = tmp_path / "unguarded.py"
+    script.write_text(
+        "from pathlib import Path\n"
+        "from stairkit.export.atomic import AtomicOutput\n"
+        "from stairkit.export.pictures import BackgroundPictures\n"
+        "from tests.fixtures.drawings import write_pid\n"
+        "print('script body ran', flush=True)\n"
+        f"folder = Path({str(tmp_path / 'o')!r})\n"
+        "with BackgroundPictures() as pictures, AtomicOutput(folder) as out:\n"
+        "    pictures.draw('plan.png', write_pid)\n"
+        "    pictures.collect(out)\n")
+    root = Path(__file__).resolve().parents[2]
+    path = os.pathsep.join([str(root), os.environ.get("PYTHONPATH", "")])
+    env = {**os.environ, "PYTHONPATH": path}
+    done = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
+                          env=env, timeout=120, check=True)
+    assert done.stdout.count("script body ran") == 1
+    assert (tmp_path / "o" / "plan.png").is_file()
