@@ -12,7 +12,7 @@ obstacles), from these candidates in order:
    shifted along it by 0, +5, -5 or +10 cm (R2's longitudinal range is [-8, +24] cm);
 2. every displacement of the catalogue U, the shortest first.
 
-Each candidate is checked with the body cylinder widened by ``online.body_margin``, as
+Each candidate is checked with the body cylinder widened by the planner's ``body_margin``, as
 the on-line planner checks its stances (the walking robot's thighs and arms reach beyond
 r_b from the stance midpoint; a stop with the paper's r_b was measured to leave the robot
 in a stance from which no step keeps the margin: Corridor, stalled). If none passes, the
@@ -86,13 +86,13 @@ def stop_step(planner: OnlinePlanner, snapshot: Any, stance: Stance) -> OnlinePl
     """The step that stops the walking robot (see the module docstring).
 
     Args:
-        planner: The on-line planner (robot numbers, catalogue, ``online.body_margin``).
+        planner: The on-line planner (robot numbers, catalogue, ``body_margin``).
         snapshot: The robot's map now (``heights``, ``ceiling``, ``origin``, ``resolution``).
         stance: The stance the robot stands in at the end of its last step.
     """
     params = planner.problem.params
     tolerance = float(planner.search.height_tolerance)
-    margin = float(planner.online.body_margin)
+    margin = float(planner.body_margin)
     ratio = float(planner.online.known_ratio)
     apexes = np.arange(float(params.h_min), float(params.h_max) + 1e-9, float(params.dh))
     def ok(plan: OnlinePlan, apex: float) -> bool:
