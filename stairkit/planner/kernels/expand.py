@@ -21,7 +21,7 @@ never a parent candidate, never rewired).
 The mode is a constant of each compiled loop: :func:`expand_offline` and
 :func:`expand_online` are the same body compiled twice, and numba drops the other mode's
 branch, so the off-line planner never compiles the known-cell kernels (nor the on-line
-planner the footstep adjustment it does not use either way). :func:`expand_tree` takes
+planner the off-line R1 test and footstep adjustment). :func:`expand_tree` takes
 the mode as an argument.
 
 Neighbourhoods (docs/planner.md): in the default ``reach`` mode choose-parent examines
