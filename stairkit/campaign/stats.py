@@ -32,7 +32,8 @@ def wilson_interval(successes: int, runs: int, z: float = 1.959964) -> tuple[flo
     denom = 1 + z * z / runs
     centre = (p + z * z / (2 * runs)) / denom
     half = z * math.sqrt(p * (1 - p) / runs + z * z / (4 * runs * runs)) / denom
-    return (max(0.0, centre - half), min(1.0, centre + half))
+    # rounding must not leave the observed rate outside (10/10: 1 - 1.1e-16)
+    return (max(0.0, min(p, centre - half)), min(1.0, max(p, centre + half)))
 
 
 def mean_interval(values: np.ndarray) -> tuple[float, float]:

@@ -79,3 +79,15 @@ def test_rows_of_an_earlier_world_version_are_left_out() -> None:
     assert dropped == 3 and {r["world_sha256"] for r in kept} == {"new"}
     (row,) = summarize(kept)
     assert row.runs == 2
+
+
+def test_plots_accept_rows_whose_runs_all_succeed_at_one_cost(tmp_path: Path) -> None:
+    """Wilson's upper bound of 10/10 rounds to 1 - 1e-16; the plot must not fail."""
+    from stairkit.campaign.plots import write_plots
+
+    low, high = wilson_interval(10, 10)
+    assert low <= 1.0 <= high  # the interval holds the observed rate
+    rows = [_row(s, cost=0.64) for s in range(10)]
+    table = summarize(rows)
+    names = write_plots(table, lambda name: tmp_path / name)
+    assert names and all((tmp_path / n).stat().st_size > 0 for n in names)
