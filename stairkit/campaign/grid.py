@@ -106,17 +106,13 @@ def _hash(fields: object) -> str:
 
 
 def _plain(value: Any) -> Any:
-    """JSON form of what ``json`` cannot write: arrays, paths, dataclasses, tuples' sets."""
+    """JSON form of what ``json`` cannot write: arrays, numpy scalars, dataclasses."""
     if isinstance(value, np.ndarray):
         return value.tolist()
     if isinstance(value, np.generic):
         return value.item()
     if dataclasses.is_dataclass(value) and not isinstance(value, type):
         return {f.name: getattr(value, f.name) for f in dataclasses.fields(value)}
-    if isinstance(value, (set, frozenset)):
-        return sorted(value, key=repr)
-    if isinstance(value, Path):
-        return str(value)
     raise TypeError(f"cannot hash a {type(value).__name__}")
 
 

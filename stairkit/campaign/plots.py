@@ -48,8 +48,6 @@ def _figure(rows: Sequence[Row], criterion: str, quantity: str, path: Path) -> N
                 y = [float(r.cost_avg) for r in kept]  # type: ignore[arg-type]
                 low = [y_ - r.cost_ci[0] for y_, r in zip(y, kept, strict=True)]  # type: ignore[index]
                 high = [r.cost_ci[1] - y_ for y_, r in zip(y, kept, strict=True)]  # type: ignore[index]
-            # an interval equal to its mean (every run the same cost) can round below it
-            low, high = [max(0.0, v) for v in low], [max(0.0, v) for v in high]
             ax.errorbar(x, y, yerr=[low, high], marker="o", ms=3, capsize=3,
                         linestyle="--" if kind == "paper_iterations" else "-",
                         label=f"{planner}/{preset} ({_KIND_TEXT.get(kind, kind)})")

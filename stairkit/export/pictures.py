@@ -31,13 +31,14 @@ Example:
 
 from __future__ import annotations
 
+import functools
 import multiprocessing
 import shutil
 import signal
 import sys
 import tempfile
 from collections.abc import Callable
-from multiprocessing.pool import AsyncResult, Pool
+from multiprocessing.pool import Pool
 from pathlib import Path
 from types import TracebackType
 from typing import Any
@@ -76,9 +77,7 @@ class BackgroundPictures:
         self.background = background
         self._folder: Path | None = None
         self._pool: Pool | None = None
-        self._jobs: dict[str, AsyncResult[str]] = {}
-        self._later: dict[str, tuple[Callable[..., Any], str, tuple[Any, ...],
-                                     dict[str, Any]]] = {}
+        self._pending: dict[str, Callable[[], str]] = {}  # name -> the path, once drawn
         self._drawn: dict[str, Path] = {}
 
     def __enter__(self) -> BackgroundPictures:
@@ -97,7 +96,7 @@ class BackgroundPictures:
     @property
     def names(self) -> list[str]:
         """File names of the pictures handed over so far, in order."""
-        return [*self._drawn, *self._jobs, *self._later]
+        return [*self._drawn, *self._pending]
 
     def draw(self, name: str, func: Callable[..., Any], *args: Any, **kwargs: Any) -> None:
         """Draw a picture: ``func(path, *args, **kwargs)`` writes ``name``.
@@ -114,12 +113,12 @@ class BackgroundPictures:
             raise ValueError(f"picture {name!r} is already being drawn")
         path = str(self._folder / name)
         if not self.background:
-            self._later[name] = (func, path, args, kwargs)
+            self._pending[name] = functools.partial(_draw, func, path, args, kwargs)
             return
         if self._pool is None:
             context = multiprocessing.get_context(START_METHOD)
             self._pool = context.Pool(1, initializer=_drawing_process)
-        self._jobs[name] = self._pool.apply_async(_draw, (func, path, args, kwargs))
+        self._pending[name] = self._pool.apply_async(_draw, (func, path, args, kwargs)).get
 
     def wait(self) -> dict[str, Path]:
         """Wait for every picture; returns the temporary path of each by name.
@@ -128,16 +127,14 @@ class BackgroundPictures:
             ExportError: A picture could not be drawn (the drawing function's error, or
                 the drawing process died).
         """
-        for name in list(self._jobs):
-            job = self._jobs.pop(name)
+        for name in list(self._pending):
+            drawn = self._pending.pop(name)
             try:
-                self._drawn[name] = Path(job.get())
+                self._drawn[name] = Path(drawn())
             except ExportError:
                 raise
-            except Exception as exc:  # the drawing function's own error, pickled back
+            except Exception as exc:  # the drawing function's own error (pickled back)
                 raise ExportError(f"{name}: cannot draw the picture: {exc}") from exc
-        for name in list(self._later):
-            self._drawn[name] = Path(_draw(*self._later.pop(name)))
         return dict(self._drawn)
 
     def collect(self, out: Any) -> list[str]:
@@ -159,8 +156,7 @@ class BackgroundPictures:
             self._pool.terminate()
             self._pool.join()
             self._pool = None
-        self._jobs.clear()
-        self._later.clear()
+        self._pending.clear()
         self._drawn.clear()
         if self._folder is not None:
             shutil.rmtree(self._folder, ignore_errors=True)
