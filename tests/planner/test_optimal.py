@@ -29,7 +29,8 @@ from stairkit.planner.offline.optimal import (
 from stairkit.planner.offline.optimal_heuristic import build_bounds, lower_bound, problem_guides
 from stairkit.planner.offline.optimal_kernel import ROOT_PRIM, state_key
 from stairkit.planner.offline.presets import apply_catalogue
-from tests.planner.maps import FOOT, PARAMS, flat, problem, with_band
+from stairkit.planner.problem import build_problem
+from tests.planner.maps import FOOT, PARAMS, RES, flat, problem, with_band
 
 #: A small catalogue keeps the exhaustive search short.
 SMALL = apply_catalogue(PARAMS, {"x": [0.0, 0.16], "y": [0.2], "theta": [0.0, 0.4]})
@@ -125,8 +126,11 @@ def test_optimal_plan_passes_the_checker_and_is_no_longer_than_weighted_astar() 
 
 
 def test_a_stopped_search_proves_a_lower_bound_between_the_start_bound_and_the_optimum() -> None:
-    heights = with_band(flat(2.0, 1.6), 1.0, 2.0, 0.1)
-    pb = problem(heights, (1.6, 0.8), start_y=0.8)
+    # A 0.30 m ridge 0.15 m high across the way (a tread to step over): the fields bound
+    # 8 steps at the start, the lattice needs 11 (on a plain step up the fine field's bound
+    # is the optimum, and no bound can rise).
+    heights = with_band(flat(2.4, 1.6), 1.0, 1.3, 0.15)
+    pb = problem(heights, (2.0, 0.8), start_y=0.8)
     best = run_optimal(pb)
     assert best.status == "found" and best.lower_bound == best.steps
     bounds = []
@@ -188,17 +192,45 @@ def _fenced_problem(height: float):
                                prim_left=pb.prim_left[pb.prim_left[:, 2] == 0])
 
 
+def _walled_problem():
+    """A ring of one-cell walls 0.27 m high around the start, and a catalogue without turns
+    whose 0.32 m step crosses its far side (R2's dx_plus widened to 0.4 m)."""
+    heights = flat(2.0, 2.0)
+    heights[20:81, 20] = heights[20:81, 73] = 0.27
+    heights[20, 20:74] = heights[80, 20:74] = 0.27
+    params = apply_catalogue(dataclasses.replace(PARAMS, dx_plus=0.4),
+                             {"x": [0.0, 0.16, 0.32], "y": [0.2], "theta": [0.0]})
+    return build_problem(heights, (0.0, 0.0), RES, None, (1.0, 1.125, 0.0, 0.0),
+                         (1.0, 0.875, 0.0, 0.0), "right", (1.9, 1.0), 0.15, params, FOOT,
+                         "steps")
+
+
 def test_exhausted_lattice_is_a_proof_and_the_memory_bound_a_clear_stop() -> None:
-    # Posts of 0.27 m, below the body cylinder's base (0.3 m) and above the highest swing
-    # apex (0.24 m): soles fit between them, so the fields let footsteps cross the ring
-    # (they ignore the swing and R1 at the footstep's real pose), the lattice does not.
-    pb = _fenced_problem(0.27)
+    # Walls of 0.27 m, below the body cylinder's base (0.3 m) and above the highest swing
+    # apex (0.24 m): a sole fits on each side of the far wall and the 0.32 m step joins
+    # them, so the fields (which leave the swing out) reach the goal; the lattice does not.
+    pb = _walled_problem()
     best = run_optimal(pb)
-    assert best.status == "no-plan" and "holds no plan" in best.reason
-    assert best.rejects["R1"] > 0 and best.expansions > 0
+    assert best.h0 > 0 and best.status == "no-plan" and "holds no plan" in best.reason
+    assert best.rejects["swing"] > 0 and best.expansions > 0
     bounded = run_optimal(dataclasses.replace(
-        pb, params=dataclasses.replace(SMALL, extra={**SMALL.extra, "max_states": 5})))
+        pb, params=dataclasses.replace(pb.params, extra={**pb.params.extra, "max_states": 5})))
     assert bounded.status == "memory" and "max_states" in bounded.reason
+
+
+def test_the_fine_field_sees_that_no_sole_passes_between_the_posts() -> None:
+    # Posts of 0.27 m 0.30 m apart, and a catalogue without turns: the feet keep their
+    # lateral positions, and no sole there passes between two posts. The 4 cm stance field
+    # lets footsteps slide sideways in their blocks and cross; the fine field (1 cm cells,
+    # exact footing) proves the goal unreachable before any expansion.
+    best = run_optimal(_fenced_problem(0.27))
+    assert best.status == "unreachable" and best.expansions == 0
+    field = problem_field(_fenced_problem(0.27))
+    stance, _ = problem_guides(_fenced_problem(0.27), field)
+    pb = _fenced_problem(0.27)
+    s0 = pb.start_support
+    assert heuristic_reference(field, stance, s0, pb.support_foot, None) > 0
+    assert best.fine.dist[pb.support_foot, 0].max() >= 0  # reached near the goal only
 
 
 def test_the_stance_field_sees_a_fence_the_body_cylinder_cannot_pass() -> None:
@@ -234,14 +266,14 @@ def test_heuristic_never_exceeds_the_optimal_steps_along_the_plan(goal) -> None:
     pb = problem(heights, goal, start_x=0.6, start_y=0.8)
     best = run_optimal(pb)
     assert best.status == "found"
-    field, stance = best.field, best.stance
-    bounds = build_bounds(field, stance)
+    field, stance, fine = best.field, best.stance, best.fine
+    bounds = build_bounds(field, stance, fine)
     poses = best.poses
     foot = pb.support_foot
     for k in range(1, len(poses)):
         left = best.steps - (k - 1)
         sup, swg = poses[k], poses[k - 1]
-        h = heuristic_reference(field, stance, sup, foot, None if k == 1 else swg)
+        h = heuristic_reference(field, stance, sup, foot, None if k == 1 else swg, fine)
         assert 0 <= h <= left
         assert h == lower_bound(bounds, sup[0], sup[1], sup[3], foot, swg[0], swg[1], k > 1)
         foot = 1 - foot

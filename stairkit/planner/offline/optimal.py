@@ -29,6 +29,7 @@ from stairkit.planner.kernels.distance_field import (
     build_distance_field,
     double_step,
 )
+from stairkit.planner.kernels.fine_field import NO_FINE, FineField
 from stairkit.planner.kernels.requirements import (
     apply_primitive,
     body_clear_reference,
@@ -42,6 +43,7 @@ from stairkit.planner.offline.optimal_checks import Shortcuts
 from stairkit.planner.offline.optimal_heuristic import (
     build_bounds,
     lower_bound_reference,
+    problem_fine,
     problem_guides,
 )
 from stairkit.planner.offline.optimal_kernel import (
@@ -106,6 +108,7 @@ class OptimalResult:
         h0: The heuristic's bound at the start stance (-1: unreachable).
         weight: The ``optimal_weight`` w of the search (1: the fewest steps; w > 1: at most
             w times them).
+        fine: The fine field used.
     """
 
     poses: list[np.ndarray] | None
@@ -125,6 +128,7 @@ class OptimalResult:
     lower_bound: int = -1
     h0: int = -1
     weight: float = 1.0
+    fine: FineField = NO_FINE
 
 
 def max_states(problem: PlanningProblem) -> int:
@@ -169,13 +173,13 @@ def problem_field(problem: PlanningProblem) -> DistanceField:
 
 
 def heuristic_reference(field: DistanceField, stance: StanceField, sup: np.ndarray,
-                        foot: int, swg: np.ndarray | None) -> int:
+                        foot: int, swg: np.ndarray | None, fine: FineField = NO_FINE) -> int:
     """Lower bound on the steps left from stance (swg, sup); -1: the goal is unreachable.
 
     The readable twin of the compiled heuristic
     (:func:`~stairkit.planner.offline.optimal_heuristic.lower_bound_reference`).
     """
-    return lower_bound_reference(field, stance, sup, foot, swg)
+    return lower_bound_reference(field, stance, sup, foot, swg, fine)
 
 
 def run_optimal(problem: PlanningProblem, budget: float | None = None,
@@ -192,7 +196,8 @@ def run_optimal(problem: PlanningProblem, budget: float | None = None,
     start = time.perf_counter()
     field = field if field is not None else problem_field(problem)
     stance, cuts = problem_guides(problem, field)
-    bounds = build_bounds(field, stance)
+    fine = problem_fine(problem, field, stance, cuts)
+    bounds = build_bounds(field, stance, fine)
     cap = max_states(problem)
     lat = allocate_lattice(cap, _F_MAX, problem.start_swing)
     lat.sup[0] = problem.start_support
@@ -204,7 +209,7 @@ def run_optimal(problem: PlanningProblem, budget: float | None = None,
     slot = hash_slot(lat.keys, key)
     lat.keys[slot], lat.slot_state[slot] = key + 1, 0
     lat.counts[C_STATES] = 1
-    h0 = heuristic_reference(field, stance, s0, problem.support_foot, None)
+    h0 = heuristic_reference(field, stance, s0, problem.support_foot, None, fine)
     w_num, w_den = optimal_weight(problem)
     if h0 >= 0:
         lat.heads[w_num * h0], lat.next_in_bucket[0] = 0, -1
@@ -223,11 +228,12 @@ def run_optimal(problem: PlanningProblem, budget: float | None = None,
                              bounds, cuts, gx, gy, problem.goal_radius, lat, w_num, w_den)
             chunks.record(ran, time.perf_counter() - t0)
     return _result(problem, field, stance, lat, h0, cap, time.perf_counter() - start,
-                   (w_num, w_den))
+                   (w_num, w_den), fine)
 
 
 def _result(problem: PlanningProblem, field: DistanceField, stance: StanceField, lat, h0: int,
-            cap: int, elapsed: float, weight: tuple[int, int] = (1, 1)) -> OptimalResult:
+            cap: int, elapsed: float, weight: tuple[int, int] = (1, 1),
+            fine: FineField = NO_FINE) -> OptimalResult:
     n = int(lat.counts[C_STATES])
     status_code = int(lat.counts[C_STATUS])
     rejects = {name: int(lat.counts[C_REJECT + i]) for i, name in enumerate(REQUIREMENTS)}
@@ -254,7 +260,8 @@ def _result(problem: PlanningProblem, field: DistanceField, stance: StanceField,
                   if _hops_at(field, problem.start_support) < 0 else
                   "proof: the stance field shows the goal unreachable from the start (no "
                   "chain of catalogue steps, with their headings, on ground where a sole of "
-                  "that heading fits and within the R2 rise of each other)")
+                  "that heading fits and within the R2 rise of each other; on 4 cm blocks "
+                  "or, for the headings near the start's, on 1 cm cells)")
     elif status_code == STATUS_FOUND:
         status = "found"
         chain = [int(lat.counts[C_FOUND])]
@@ -286,7 +293,7 @@ def _result(problem: PlanningProblem, field: DistanceField, stance: StanceField,
                          closest_goal_distance=closest_d,
                          closest=(closest_swg, closest_sup, int(lat.foot[best])),
                          rejects=rejects, drawing=drawing, field=field, stance=stance,
-                         lower_bound=lower, h0=h0, weight=w)
+                         lower_bound=lower, h0=h0, weight=w, fine=fine)
 
 
 def _hops_at(field: DistanceField, pose: np.ndarray) -> int:
@@ -294,12 +301,16 @@ def _hops_at(field: DistanceField, pose: np.ndarray) -> int:
 
 
 def search_reference(problem: PlanningProblem, field: DistanceField, stance: StanceField,
-                     cuts: Shortcuts, max_expansions: int = 10**6) -> tuple[int, int]:
+                     cuts: Shortcuts, max_expansions: int = 10**6,
+                     fine: FineField | None = None) -> tuple[int, int]:
     """Python twin of the compiled search: (steps of the plan or -1, expansions).
 
     Same lattice keys, same bucket order (last pushed first within one f), the numpy twins
-    of R1-R3; meant for small worlds.
+    of R1-R3; meant for small worlds. ``fine`` None: the fine field of the problem, as
+    :func:`run_optimal` builds it.
     """
+    if fine is None:
+        fine = problem_fine(problem, field, stance, cuts)
     (x0, y0), res = problem.origin, problem.resolution
     hl, hw = problem.half_footprint
     bounds = problem.r2_bounds
@@ -309,7 +320,7 @@ def search_reference(problem: PlanningProblem, field: DistanceField, stance: Sta
     s0 = sup[0]
     best_state = {int(state_key(s0[0], s0[1], s0[3], foot[0], ROOT_PRIM)): 0}
     buckets: dict[int, list[int]] = {}
-    h0 = heuristic_reference(field, stance, s0, foot[0], None)
+    h0 = heuristic_reference(field, stance, s0, foot[0], None, fine)
     if h0 < 0:
         return -1, 0
     buckets.setdefault(h0, []).append(0)
@@ -330,7 +341,7 @@ def search_reference(problem: PlanningProblem, field: DistanceField, stance: Sta
         for p, (dx, dy, dth) in enumerate(prims):
             cand = np.array(apply_primitive(problem.heights, x0, y0, res, sv[0], sv[1], sv[3],
                                             dx, dy, dth))
-            h = heuristic_reference(field, stance, cand, 1 - foot[v], sv)
+            h = heuristic_reference(field, stance, cand, 1 - foot[v], sv, fine)
             if h < 0:
                 continue
             code = CALM_PRIM if _calm_reference(problem, cuts, cand) else p

@@ -11,7 +11,10 @@ n lands in the goal disc, and:
   smaller of the two (the root, whose swing foot was not placed by a primitive, uses
   ``hops`` only);
 * **stance** (:mod:`~stairkit.planner.kernels.stance_field`): the catalogue's steps with
-  their headings, ``n >= stance(f, yaw(s), s)``.
+  their headings, ``n >= stance(f, yaw(s), s)``;
+* **fine** (:mod:`~stairkit.planner.kernels.fine_field`): the same on 1 cm cells with a
+  subdivided footing test, for the yaws within :data:`FINE_TURNS` turns of the start,
+  ``n >= fine(f, yaw(s), s)`` (no bound at other yaws).
 
 Each is admissible and consistent (an edge changes it by at most one), so is their
 maximum. -1 from any of them proves the goal unreachable from the stance.
@@ -26,6 +29,14 @@ import numpy as np
 from numba import njit
 
 from stairkit.planner.kernels.distance_field import DistanceField, block_of
+from stairkit.planner.kernels.fine_field import (
+    NO_FINE,
+    FineField,
+    build_fine_field,
+    fine_hops,
+    fine_hops_reference,
+    near_points,
+)
 from stairkit.planner.kernels.requirements import HEIGHT_TOL
 from stairkit.planner.kernels.stance_field import (
     StanceField,
@@ -33,13 +44,20 @@ from stairkit.planner.kernels.stance_field import (
     stance_hops,
     stance_hops_reference,
 )
-from stairkit.planner.kernels.yaw_bins import yaw_bins
+from stairkit.planner.kernels.yaw_bins import YawBins, bin_of, bin_of_reference, yaw_bins
 from stairkit.planner.kernels.yaw_footing import bin_cell_offsets, yaw_footable
 from stairkit.planner.offline.optimal_checks import Shortcuts, build_shortcuts
 from stairkit.planner.problem import PlanningProblem
 
 __all__ = ["Bounds", "build_bounds", "lower_bound", "lower_bound_reference",
-           "problem_guides"]
+           "problem_guides", "problem_fine", "FINE_CELL", "FINE_TURNS", "FINE_LEVELS"]
+
+#: Side of the fine field's cells [m] (a whole fraction of the map's cell).
+FINE_CELL = 0.01
+#: Turns from the start yaw the fine field covers (17 point yaws, +-3.2 rad, for HRP-4).
+FINE_TURNS = 8
+#: Subdivisions of the fine field's footing test (1.25 mm squares on 1 cm cells).
+FINE_LEVELS = 3
 
 
 class Bounds(NamedTuple):
@@ -56,6 +74,11 @@ class Bounds(NamedTuple):
         sy0: Corner y [m].
         sside: Their side [m].
         points: Point yaws of the yaw bins [rad].
+        fine: (2, npts, fny, fnx) int16 :attr:`FineField.dist`.
+        fine_of_bin: (nbins,) int64 :attr:`FineField.of_bin`.
+        fx0: Corner x of the fine cells [m].
+        fy0: Corner y [m].
+        fside: Their side [m].
     """
 
     hops: np.ndarray
@@ -68,6 +91,11 @@ class Bounds(NamedTuple):
     sy0: float
     sside: float
     points: np.ndarray
+    fine: np.ndarray
+    fine_of_bin: np.ndarray
+    fx0: float
+    fy0: float
+    fside: float
 
 
 def problem_guides(problem: PlanningProblem, field: DistanceField
@@ -93,11 +121,35 @@ def problem_guides(problem: PlanningProblem, field: DistanceField
     return stance, cuts
 
 
-def build_bounds(field: DistanceField, stance: StanceField) -> Bounds:
-    """The :class:`Bounds` of a distance field and a stance field."""
+def problem_fine(problem: PlanningProblem, field: DistanceField, stance: StanceField,
+                 cuts: Shortcuts) -> FineField:
+    """The fine field of a problem (:mod:`~stairkit.planner.kernels.fine_field`).
+
+    Its cells are :data:`FINE_CELL` (or the map's cell when that is finer), its yaws the
+    stance field's points within :data:`FINE_TURNS` turns of the start yaw.
+    """
+    params = problem.params
+    turns = np.concatenate([problem.prim_right[:, 2], problem.prim_left[:, 2]])
+    bins = YawBins(points=stance.points, n_bins=2 * len(stance.points))
+    points, of_bin = near_points(turns, float(problem.start_support[3]), FINE_TURNS, bins)
+    m = max(int(round(problem.resolution / FINE_CELL)), 1)
+    hl, hw = problem.half_footprint
+    return build_fine_field(problem.heights, field.footable, cuts.flat, problem.origin,
+                            problem.resolution, m, points, of_bin, stance,
+                            problem.prim_right, problem.prim_left, (float(hl), float(hw)),
+                            float(params.dz_plus) + HEIGHT_TOL,
+                            float(params.dz_minus) + HEIGHT_TOL, problem.goal_center,
+                            problem.goal_radius, (float(params.r_b), float(params.z_b)),
+                            FINE_LEVELS)
+
+
+def build_bounds(field: DistanceField, stance: StanceField, fine: FineField = NO_FINE
+                 ) -> Bounds:
+    """The :class:`Bounds` of a distance field, a stance field and a fine field."""
     return Bounds(hops=field.hops, hops2=field.hops2, x0=field.x0, y0=field.y0,
                   side=field.side, stance=stance.dist, sx0=stance.x0, sy0=stance.y0,
-                  sside=stance.side, points=stance.points)
+                  sside=stance.side, points=stance.points, fine=fine.dist,
+                  fine_of_bin=fine.of_bin, fx0=fine.x0, fy0=fine.y0, fside=fine.side)
 
 
 @njit(cache=True)
@@ -131,7 +183,11 @@ def lower_bound(bounds: Bounds, sx: float, sy: float, syaw: float, foot: int, wx
                      sx, sy, syaw, foot)
     if h3 < 0:
         return -1
-    best = max(h1, h3)
+    h4 = fine_hops(bounds.fine, bounds.fine_of_bin, bounds.fx0, bounds.fy0, bounds.fside,
+                   bin_of(bounds.points, syaw), sx, sy, foot)
+    if h4 < 0:
+        return -1
+    best = max(h1, h3, h4)
     if not placed:
         return best
     a = _block_value(bounds.hops2, bounds.x0, bounds.y0, bounds.side, sx, sy)
@@ -147,15 +203,18 @@ def lower_bound(bounds: Bounds, sx: float, sy: float, syaw: float, foot: int, wx
 
 
 def lower_bound_reference(field: DistanceField, stance: StanceField, sup: np.ndarray,
-                          foot: int, swg: np.ndarray | None) -> int:
+                          foot: int, swg: np.ndarray | None, fine: FineField = NO_FINE
+                          ) -> int:
     """Python twin of :func:`lower_bound` (``swg`` None: the root stance)."""
     h1 = int(field.hops[block_of(field, float(sup[0]), float(sup[1]))])
     h3 = stance_hops_reference(stance, float(sup[0]), float(sup[1]), float(sup[3]), foot)
-    if h1 < 0 or h3 < 0:
+    b = bin_of_reference(YawBins(stance.points, 2 * len(stance.points)), float(sup[3]))
+    h4 = fine_hops_reference(fine, b, float(sup[0]), float(sup[1]), foot)
+    if h1 < 0 or h3 < 0 or h4 < 0:
         return -1
     if swg is None:
-        return max(h1, h3)
+        return max(h1, h3, h4)
     a = int(field.hops2[block_of(field, float(sup[0]), float(sup[1]))])
     b = int(field.hops2[block_of(field, float(swg[0]), float(swg[1]))])
     both = ([2 * a] if a >= 0 else []) + ([2 * b - 1] if b >= 0 else [])
-    return max(h1, h3, min(both)) if both else -1
+    return max(h1, h3, h4, min(both)) if both else -1

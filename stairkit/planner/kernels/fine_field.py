@@ -1,0 +1,598 @@
+"""Fine stance field: the stance field's relaxation on 1 cm cells, near headings, exact footing.
+
+The stance field (:mod:`~stairkit.planner.kernels.stance_field`) lets a footstep stand
+anywhere in a 4 cm block and on a cell whose *whole* square might hold a sole: on a
+0.30 m tread, where a sole fits in a band a few millimetres wide, that slack lets its
+shortest chains walk up facing forward, one tread a step, which the catalogue cannot.
+This field keeps the same kind of relaxation with far less slack, on the headings a plan
+uses most:
+
+1. **Headings**: only the *point* yaws reached from the start yaw by at most ``depth``
+   catalogue turns (:func:`near_points`; 17 for HRP-4 at depth 8: +-3.2 rad). A primitive
+   whose turned yaw leaves them *exits* to the stance field: the state's distance is at
+   most one plus the stance field's bound where the footstep lands
+   (:func:`exit_candidates`), so the field never exceeds a true distance for those plans
+   either.
+2. **Positions**: a state holds every point of its cell of side ``side = res / m``
+   (1 cm; the cells nest in the map's cells, so each has one height); a primitive from it
+   reaches every cell meeting the cell plus its displacement turned by the point yaw.
+3. **Ground** (:func:`square_feasible`): a cell holds a footstep of a point yaw when a sole
+   of that yaw centred somewhere in the cell's closed square could pass R1. Decided by
+   subdividing the square ``levels`` times: a square is out when every sole centred in
+   it overlaps a cell of another height (the sole shrunk by the square's extent along its
+   axes, as :mod:`~stairkit.planner.kernels.yaw_footing`), in when the sole at its centre
+   passes R1, and kept when still undecided at the smallest size; so only squares that no
+   R1-passing footstep reaches are dropped. Heights of the two cells of an edge must admit
+   the R2 rise or fall, and the body rule of :mod:`~stairkit.planner.kernels.body_field`
+   (on squares of one cell) drops edges no step can clear.
+
+The distance is a breadth-first search from the goal cells over reversed edges, started
+also from the exit candidates (each enters the queue when the search's front reaches its
+value), so it is the fewest relaxed steps to the goal or to an exit: a lower bound on the
+steps left of every stance whose support lies in the state (admissible) that changes by at
+most one along an edge (consistent). As in the stance field, the bounds are those of exact
+arithmetic (a footstep within rounding of a cell edge could count in its neighbour). Each
+kernel has a readable twin (``*_reference``) used by tests.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from stairkit.planner.kernels.body_field import midpoint_floor
+from stairkit.planner.kernels.distance_field import goal_blocks
+from stairkit.planner.kernels.jit import entry_kernel, inner_kernel
+from stairkit.planner.kernels.requirements import HEIGHT_TOL
+from stairkit.planner.kernels.stance_field import StanceField
+from stairkit.planner.kernels.yaw_bins import TOL, YawBins, bin_of, bin_of_reference
+
+__all__ = ["FineField", "NO_FINE", "EMPTY", "near_points", "fine_edges", "square_feasible",
+           "square_feasible_reference", "fine_walk", "fine_walk_reference",
+           "exit_candidates", "exit_candidates_reference", "fine_bfs", "fine_bfs_reference",
+           "fine_hops", "fine_hops_reference", "build_fine_field"]
+
+#: No candidate / unreached in the int16 arrays of :func:`exit_candidates`.
+EMPTY = 32767
+#: Margin of the body rule of an edge [m] (it only drops fewer edges).
+_BODY_TOL = 1e-9
+
+
+class FineField(NamedTuple):
+    """Lower bound on the steps to the goal per (support foot, near point yaw, fine cell).
+
+    Attributes:
+        dist: (2, npts, fny, fnx) int16 steps; -1: the goal is unreachable.
+        x0: Corner x of the fine cells [m] (the map's corner).
+        y0: Corner y [m].
+        side: Fine cell side [m].
+        points: (npts,) the near point yaws [rad], sorted.
+        of_bin: (nbins,) int64: the near point of each bin of the stance field (-1: none).
+    """
+
+    dist: np.ndarray
+    x0: float
+    y0: float
+    side: float
+    points: np.ndarray
+    of_bin: np.ndarray
+
+
+#: A field that bounds nothing (no near point): the heuristic skips it.
+NO_FINE = FineField(dist=np.zeros((2, 1, 1, 1), dtype=np.int16), x0=0.0, y0=0.0, side=1.0,
+                    points=np.zeros(1), of_bin=np.full(1, -1, dtype=np.int64))
+
+
+def _wrap(angle: float) -> float:
+    return (angle + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def near_points(turns: np.ndarray, ref: float, depth: int, bins: YawBins
+                ) -> tuple[np.ndarray, np.ndarray]:
+    """Point yaws within ``depth`` turns of ``ref``, and each stance-field bin's near point.
+
+    Args:
+        turns: The catalogue's yaw changes [rad].
+        ref: The start yaw [rad].
+        depth: Most turns.
+        bins: The stance field's bins (its points hold these yaws).
+
+    Returns:
+        (points, of_bin): sorted (npts,) yaws taken from ``bins.points``, and (nbins,) int64.
+    """
+    distinct = sorted({round(float(t), 12) for t in turns})
+    found = [_wrap(ref)]
+    frontier = list(found)
+    for _ in range(depth):
+        nxt = []
+        for y in frontier:
+            for t in distinct:
+                z = _wrap(y + t)
+                if all(abs(_wrap(z - p)) > TOL for p in found):
+                    found.append(z)
+                    nxt.append(z)
+        frontier = nxt
+    chosen = sorted(b for b in {bin_of_reference(bins, y) for y in found} if b % 2 == 0)
+    points = np.array([bins.points[b // 2] for b in chosen], dtype=np.float64)
+    of_bin = np.full(bins.n_bins, -1, dtype=np.int64)
+    for j, b in enumerate(chosen):
+        of_bin[b] = j
+    return points, of_bin
+
+
+def fine_edges(points: np.ndarray, prim_right: np.ndarray, prim_left: np.ndarray, side: float,
+               coarse_points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Reversed edges by target (foot, point), and the exits.
+
+    A state (f, j, C) precedes (1 - f, j', C + (di, dj)) when a primitive of foot f's
+    support catalogue turns point j onto point j' and its displacement, turned by point j,
+    moves the cell's closed square onto a square meeting cell C + (di, dj).
+
+    Returns:
+        (rows, starts, exits): rows (m, 3) int64 (source point, di, dj), the rows of target
+        (f', j') being ``rows[starts[f' npts + j'] : starts[f' npts + j' + 1]]``; exits
+        (e, 5) float64 (foot, point, stance-field bin of the turned yaw, dx, dy [m]).
+    """
+    n = points.shape[0]
+    found, exits = [], []
+    for foot, prims in ((1, prim_right), (0, prim_left)):
+        for j in range(n):
+            c, s = math.cos(points[j]), math.sin(points[j])
+            for dx, dy, dth in prims:
+                vx, vy = c * dx - s * dy, s * dx + c * dy
+                turned = float(points[j]) + float(dth)
+                to = [k for k in range(n) if abs(_wrap(turned - points[k])) <= TOL]
+                if not to:
+                    exits.append((foot, j, int(bin_of(coarse_points, turned)), vx, vy))
+                    continue
+                for di in range(math.floor(vy / side), math.ceil((side + vy) / side)):
+                    for dj in range(math.floor(vx / side), math.ceil((side + vx) / side)):
+                        found.append(((1 - foot) * n + to[0], j, di, dj))
+    table = (np.unique(np.array(found, dtype=np.int64), axis=0) if found
+             else np.zeros((0, 4), dtype=np.int64))
+    starts = np.searchsorted(table[:, 0], np.arange(2 * n + 1)).astype(np.int64)
+    out = np.array(exits, dtype=np.float64).reshape(-1, 5)
+    return np.ascontiguousarray(table[:, 1:]), starts, out
+
+
+@inner_kernel
+def _all_at(heights: np.ndarray, x0: float, y0: float, res: float, x: float, y: float,
+            c: float, s: float, hl: float, hw: float, z: float) -> bool:
+    """Every cell overlapping the rectangle (centre x, y; yaw (c, s); half sides) is at z.
+
+    The cells are those of :func:`~stairkit.planner.kernels.grid_cells.rect_scan`; off the
+    map or NaN: not at z (R1's test, :func:`~stairkit.planner.kernels.requirements.
+    r1_footstep_ok`, with its tolerance).
+    """
+    ac = abs(c)
+    as_ = abs(s)
+    half = 0.5 * res
+    ext_x = hl * ac + hw * as_ + half
+    ext_y = hl * as_ + hw * ac + half
+    lim_u = hl + half * (ac + as_)
+    lim_v = hw + half * (ac + as_)
+    ny, nx = heights.shape
+    for iy in range(int(math.floor((y - ext_y - y0) / res)),
+                    int(math.floor((y + ext_y - y0) / res)) + 1):
+        dy = y0 + (iy + 0.5) * res - y
+        if abs(dy) >= ext_y:
+            continue
+        for ix in range(int(math.floor((x - ext_x - x0) / res)),
+                        int(math.floor((x + ext_x - x0) / res)) + 1):
+            dx = x0 + (ix + 0.5) * res - x
+            if abs(dx) >= ext_x or abs(dx * c + dy * s) >= lim_u:
+                continue
+            if abs(-dx * s + dy * c) >= lim_v:
+                continue
+            if iy < 0 or ix < 0 or iy >= ny or ix >= nx:
+                return False
+            if not abs(heights[iy, ix] - z) <= HEIGHT_TOL:
+                return False
+    return True
+
+
+@inner_kernel
+def square_feasible(heights: np.ndarray, x0: float, y0: float, res: float, qx: float,
+                    qy: float, size: float, c: float, s: float, hl: float, hw: float,
+                    z: float, levels: int) -> bool:
+    """Might a sole of yaw (c, s) centred in the closed square (centre q, side size) pass R1?
+
+    False only when none can (module docstring, item 3); ``levels`` subdivisions.
+
+    Args:
+        heights: Elevation map (ny, nx) [m].
+        x0: Map corner x [m].
+        y0: Map corner y [m].
+        res: Cell side [m].
+        qx: Square centre x [m].
+        qy: Square centre y [m].
+        size: Square side [m].
+        c: Cosine of the yaw.
+        s: Sine of the yaw.
+        hl: Half length of the enlarged sole [m].
+        hw: Half width [m].
+        z: Height of the map cell holding the square [m].
+        levels: Subdivisions left.
+    """
+    shrink = 0.5 * size * (abs(c) + abs(s)) + 1e-9
+    if hl > shrink and hw > shrink:
+        if not _all_at(heights, x0, y0, res, qx, qy, c, s, hl - shrink, hw - shrink, z):
+            return False  # every sole centred in the square overlaps another height
+    if levels == 0:
+        return True
+    if _all_at(heights, x0, y0, res, qx, qy, c, s, hl, hw, z):
+        return True  # the sole at the centre passes R1
+    q = 0.25 * size
+    for ey in (-1.0, 1.0):
+        for ex in (-1.0, 1.0):
+            if square_feasible(heights, x0, y0, res, qx + ex * q, qy + ey * q, 0.5 * size,
+                               c, s, hl, hw, z, levels - 1):
+                return True
+    return False
+
+
+def _all_at_reference(heights: np.ndarray, x0: float, y0: float, res: float, x: float,
+                      y: float, yaw: float, hl: float, hw: float, z: float) -> bool:
+    """Twin of :func:`_all_at`: every cell whose square meets the open rectangle is at z."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    ny, nx = heights.shape
+    reach = math.hypot(hl, hw) + res
+    for iy in range(math.floor((y - reach - y0) / res), math.floor((y + reach - y0) / res) + 1):
+        for ix in range(math.floor((x - reach - x0) / res),
+                        math.floor((x + reach - x0) / res) + 1):
+            dx, dy = x0 + (ix + 0.5) * res - x, y0 + (iy + 0.5) * res - y
+            half = 0.5 * res
+            # separating axes: the grid's two and the rectangle's two
+            if abs(dx) >= hl * abs(c) + hw * abs(s) + half:
+                continue
+            if abs(dy) >= hl * abs(s) + hw * abs(c) + half:
+                continue
+            if abs(dx * c + dy * s) >= hl + half * (abs(c) + abs(s)):
+                continue
+            if abs(-dx * s + dy * c) >= hw + half * (abs(c) + abs(s)):
+                continue
+            if not (0 <= iy < ny and 0 <= ix < nx) or not abs(heights[iy, ix] - z) <= HEIGHT_TOL:
+                return False
+    return True
+
+
+def square_feasible_reference(heights: np.ndarray, x0: float, y0: float, res: float,
+                              qx: float, qy: float, size: float, yaw: float, hl: float,
+                              hw: float, z: float, levels: int) -> bool:
+    """Readable twin of :func:`square_feasible` (a stack of squares instead of recursion)."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    todo = [(qx, qy, size, levels)]
+    while todo:
+        x, y, side, left = todo.pop()
+        shrink = 0.5 * side * (abs(c) + abs(s)) + 1e-9
+        if hl > shrink and hw > shrink and not _all_at_reference(
+                heights, x0, y0, res, x, y, yaw, hl - shrink, hw - shrink, z):
+            continue
+        if left == 0 or _all_at_reference(heights, x0, y0, res, x, y, yaw, hl, hw, z):
+            return True
+        q = 0.25 * side
+        todo.extend((x + ex * q, y + ey * q, 0.5 * side, left - 1)
+                    for ey in (1.0, -1.0) for ex in (1.0, -1.0))
+    return False
+
+
+@entry_kernel
+def fine_walk(heights: np.ndarray, footable: np.ndarray, flat: np.ndarray, x0: float,
+              y0: float, res: float, m: int, points: np.ndarray, hl: float, hw: float,
+              levels: int) -> np.ndarray:
+    """(npts, m ny, m nx) bool: fine cells that may hold a footstep of each point yaw.
+
+    Args:
+        heights: Elevation map (ny, nx) [m].
+        footable: (ny, nx) bool cells passing the disc test of R1 (necessary).
+        flat: (ny, nx) bool cells where R1 holds at every yaw and point of the cell.
+        x0: Map corner x [m].
+        y0: Map corner y [m].
+        res: Cell side [m].
+        m: Fine cells per map cell along each axis.
+        points: The point yaws [rad].
+        hl: Half length of the enlarged sole [m].
+        hw: Half width [m].
+        levels: Subdivisions of :func:`square_feasible`.
+    """
+    ny, nx = heights.shape
+    npts = points.shape[0]
+    side = res / m
+    out = np.zeros((npts, ny * m, nx * m), dtype=np.bool_)
+    for iy in range(ny):
+        for ix in range(nx):
+            if not footable[iy, ix]:
+                continue
+            z = heights[iy, ix]
+            for py in range(m):
+                for px in range(m):
+                    fy = iy * m + py
+                    fx = ix * m + px
+                    if flat[iy, ix]:
+                        out[:, fy, fx] = True
+                        continue
+                    qx = x0 + (fx + 0.5) * side
+                    qy = y0 + (fy + 0.5) * side
+                    for j in range(npts):
+                        out[j, fy, fx] = square_feasible(
+                            heights, x0, y0, res, qx, qy, side, math.cos(points[j]),
+                            math.sin(points[j]), hl, hw, z, levels)
+    return out
+
+
+def fine_walk_reference(heights: np.ndarray, footable: np.ndarray, flat: np.ndarray,
+                        x0: float, y0: float, res: float, m: int, points: np.ndarray,
+                        hl: float, hw: float, levels: int) -> np.ndarray:
+    """Readable twin of :func:`fine_walk` (one fine cell at a time)."""
+    ny, nx = heights.shape
+    side = res / m
+    out = np.zeros((len(points), ny * m, nx * m), dtype=np.bool_)
+    for fy in range(ny * m):
+        for fx in range(nx * m):
+            iy, ix = fy // m, fx // m
+            if not footable[iy, ix]:
+                continue
+            for j, yaw in enumerate(points):
+                out[j, fy, fx] = bool(flat[iy, ix]) or square_feasible_reference(
+                    heights, x0, y0, res, x0 + (fx + 0.5) * side, y0 + (fy + 0.5) * side,
+                    side, float(yaw), hl, hw, float(heights[iy, ix]), levels)
+    return out
+
+
+@entry_kernel
+def exit_candidates(walk: np.ndarray, exits: np.ndarray, cdist: np.ndarray, cx0: float,
+                    cy0: float, cside: float, x0: float, y0: float, side: float) -> np.ndarray:
+    """(2, npts, fny, fnx) int16: one plus the stance field's bound after an exit (EMPTY: none).
+
+    Args:
+        walk: :func:`fine_walk`.
+        exits: Exits of :func:`fine_edges`.
+        cdist: The stance field's distances (2, nbins, bny, bnx).
+        cx0: Corner x of its blocks [m].
+        cy0: Corner y [m].
+        cside: Their side [m].
+        x0: Corner x of the fine cells [m].
+        y0: Corner y [m].
+        side: Their side [m].
+    """
+    npts, fny, fnx = walk.shape
+    out = np.full((2, npts, fny, fnx), EMPTY, dtype=np.int16)
+    bny, bnx = cdist.shape[2], cdist.shape[3]
+    for r in range(exits.shape[0]):
+        f = int(exits[r, 0])
+        j = int(exits[r, 1])
+        b = int(exits[r, 2])
+        for iy in range(fny):
+            ylo = y0 + iy * side + exits[r, 4]
+            r0 = max(int(math.floor((ylo - cy0) / cside)), 0)
+            r1 = min(int(math.floor((ylo + side - cy0) / cside)), bny - 1)
+            for ix in range(fnx):
+                if not walk[j, iy, ix]:
+                    continue
+                xlo = x0 + ix * side + exits[r, 3]
+                c0 = max(int(math.floor((xlo - cx0) / cside)), 0)
+                c1 = min(int(math.floor((xlo + side - cx0) / cside)), bnx - 1)
+                for by in range(r0, r1 + 1):
+                    for bx in range(c0, c1 + 1):
+                        v = cdist[1 - f, b, by, bx]
+                        if v >= 0 and v + 1 < out[f, j, iy, ix]:
+                            out[f, j, iy, ix] = v + 1
+    return out
+
+
+def exit_candidates_reference(walk: np.ndarray, exits: np.ndarray, cdist: np.ndarray,
+                              cx0: float, cy0: float, cside: float, x0: float, y0: float,
+                              side: float) -> np.ndarray:
+    """Readable twin of :func:`exit_candidates`."""
+    npts, fny, fnx = walk.shape
+    out = np.full((2, npts, fny, fnx), EMPTY, dtype=np.int32)
+    _, _, bny, bnx = cdist.shape
+    for f, j, b, dx, dy in exits:
+        f, j, b = int(f), int(j), int(b)
+        for iy, ix in zip(*np.nonzero(walk[j]), strict=True):
+            xlo, ylo = x0 + ix * side + dx, y0 + iy * side + dy
+            for by in range(max(math.floor((ylo - cy0) / cside), 0),
+                            min(math.floor((ylo + side - cy0) / cside), bny - 1) + 1):
+                for bx in range(max(math.floor((xlo - cx0) / cside), 0),
+                                min(math.floor((xlo + side - cx0) / cside), bnx - 1) + 1):
+                    v = int(cdist[1 - f, b, by, bx])
+                    if v >= 0:
+                        out[f, j, iy, ix] = min(out[f, j, iy, ix], v + 1)
+    return out.astype(np.int16)
+
+
+@entry_kernel
+def fine_bfs(walk: np.ndarray, hz: np.ndarray, seeds: np.ndarray, rows: np.ndarray,
+             starts: np.ndarray, up: float, down: float, mid_top: np.ndarray, z_b: float,
+             cand: np.ndarray) -> np.ndarray:
+    """Breadth-first steps to the goal cells or an exit, over reversed edges.
+
+    Args:
+        walk: (npts, fny, fnx) bool (:func:`fine_walk`).
+        hz: (fny, fnx) height of each fine cell [m].
+        seeds: (fny, fnx) bool cells meeting the goal disc.
+        rows: Reversed edges of :func:`fine_edges`.
+        starts: Their starts per (foot, point).
+        up: Largest rise of a step [m] (tolerance included).
+        down: Largest fall [m].
+        mid_top: (2 fny, 2 fnx) heights no body disc of a step between cells j and i
+            clears, at index i + j (:func:`~stairkit.planner.kernels.body_field.
+            midpoint_floor`) [m].
+        z_b: Height of the body cylinder's base above the footsteps' mean [m].
+        cand: :func:`exit_candidates`.
+
+    Returns:
+        (2, npts, fny, fnx) int16 distances, -1 where unreached.
+    """
+    npts, fny, fnx = walk.shape
+    dist = np.full((2, npts, fny, fnx), -1, dtype=np.int16)
+    flat_dist = dist.ravel()
+    flat_cand = cand.ravel()
+    queue = np.empty(flat_dist.shape[0], dtype=np.int32)
+    tail = 0
+    for f in range(2):
+        for j in range(npts):
+            for iy in range(fny):
+                for ix in range(fnx):
+                    if seeds[iy, ix] and walk[j, iy, ix]:
+                        dist[f, j, iy, ix] = 0
+                        queue[tail] = ((f * npts + j) * fny + iy) * fnx + ix
+                        tail += 1
+    # the exit candidates in increasing value (a counting sort)
+    counts = np.zeros(EMPTY + 1, dtype=np.int64)
+    for i in range(flat_cand.shape[0]):
+        if flat_cand[i] < EMPTY:
+            counts[flat_cand[i] + 1] += 1
+    for v in range(1, EMPTY + 1):
+        counts[v] += counts[v - 1]
+    order = np.empty(counts[EMPTY], dtype=np.int32)
+    for i in range(flat_cand.shape[0]):
+        if flat_cand[i] < EMPTY:
+            order[counts[flat_cand[i]]] = i
+            counts[flat_cand[i]] += 1
+    head = 0
+    nxt = 0
+    while head < tail or nxt < order.shape[0]:
+        if nxt < order.shape[0] and (head == tail
+                                     or flat_cand[order[nxt]] <= flat_dist[queue[head]]):
+            s = order[nxt]
+            nxt += 1
+            if flat_dist[s] < 0:  # enters the front at its candidate value
+                flat_dist[s] = flat_cand[s]
+                queue[tail] = s
+                tail += 1
+            continue
+        s = queue[head]
+        head += 1
+        ix = s % fnx
+        iy = (s // fnx) % fny
+        fj = s // (fnx * fny)
+        d = flat_dist[s] + 1
+        f = 1 - fj // npts  # the predecessor's support foot
+        zi = hz[iy, ix]
+        for r in range(starts[fj], starts[fj + 1]):
+            j = rows[r, 0]
+            jy = iy - rows[r, 1]
+            jx = ix - rows[r, 2]
+            if jy < 0 or jy >= fny or jx < 0 or jx >= fnx:
+                continue
+            if not walk[j, jy, jx] or dist[f, j, jy, jx] >= 0:
+                continue
+            zj = hz[jy, jx]
+            if zi - zj > up or zj - zi > down:
+                continue
+            if mid_top[iy + jy, ix + jx] >= 0.5 * (zi + zj) + z_b + _BODY_TOL:
+                continue
+            dist[f, j, jy, jx] = d
+            queue[tail] = ((f * npts + j) * fny + jy) * fnx + jx
+            tail += 1
+    return dist
+
+
+def fine_bfs_reference(walk: np.ndarray, hz: np.ndarray, seeds: np.ndarray, rows: np.ndarray,
+                       starts: np.ndarray, up: float, down: float, mid_top: np.ndarray,
+                       z_b: float, cand: np.ndarray) -> np.ndarray:
+    """Readable twin of :func:`fine_bfs`: a label-correcting search, layer by layer."""
+    npts, fny, fnx = walk.shape
+    best = np.where(cand < EMPTY, cand.astype(np.int64), np.iinfo(np.int64).max)
+    for f in range(2):
+        best[f][walk & seeds[None]] = 0
+    settled = np.zeros(best.shape, dtype=bool)
+    while True:
+        pending = best[~settled]
+        if pending.size == 0 or pending.min() == np.iinfo(np.int64).max:
+            break
+        d = int(pending.min())
+        layer = list(zip(*np.nonzero((best == d) & ~settled), strict=True))
+        for f2, j2, iy, ix in layer:
+            settled[f2, j2, iy, ix] = True
+        for f2, j2, iy, ix in layer:
+            fj = f2 * npts + j2
+            for j, di, dj in rows[starts[fj]:starts[fj + 1]]:
+                f, jy, jx = 1 - f2, iy - int(di), ix - int(dj)
+                if not (0 <= jy < fny and 0 <= jx < fnx) or not walk[j, jy, jx]:
+                    continue
+                zi, zj = hz[iy, ix], hz[jy, jx]
+                if zi - zj > up or zj - zi > down:
+                    continue
+                if mid_top[iy + jy, ix + jx] >= 0.5 * (zi + zj) + z_b + _BODY_TOL:
+                    continue
+                best[f, j, jy, jx] = min(best[f, j, jy, jx], d + 1)
+    return np.where(best == np.iinfo(np.int64).max, -1, best).astype(np.int16)
+
+
+@inner_kernel
+def fine_hops(dist: np.ndarray, of_bin: np.ndarray, x0: float, y0: float, side: float,
+              b: int, x: float, y: float, foot: int) -> int:
+    """Steps at least from a support footstep at (x, y) of ``foot`` in stance-field bin ``b``.
+
+    Returns:
+        The bound; 0 when the yaw is no near point (no bound); -1: the goal is unreachable.
+    """
+    j = of_bin[b] if b < of_bin.shape[0] else -1
+    if j < 0:
+        return 0
+    ix = int(math.floor((x - x0) / side))
+    iy = int(math.floor((y - y0) / side))
+    if ix < 0 or iy < 0 or iy >= dist.shape[2] or ix >= dist.shape[3]:
+        return -1
+    return int(dist[foot, j, iy, ix])
+
+
+def fine_hops_reference(field: FineField, b: int, x: float, y: float, foot: int) -> int:
+    """Python twin of :func:`fine_hops`."""
+    j = int(field.of_bin[b]) if b < len(field.of_bin) else -1
+    if j < 0:
+        return 0
+    ix, iy = math.floor((x - field.x0) / field.side), math.floor((y - field.y0) / field.side)
+    if not (0 <= iy < field.dist.shape[2] and 0 <= ix < field.dist.shape[3]):
+        return -1
+    return int(field.dist[foot, j, iy, ix])
+
+
+def build_fine_field(heights: np.ndarray, footable: np.ndarray, flat: np.ndarray,
+                     origin: tuple[float, float], res: float, m: int, points: np.ndarray,
+                     of_bin: np.ndarray, stance: StanceField, prim_right: np.ndarray,
+                     prim_left: np.ndarray, half_footprint: tuple[float, float], up: float,
+                     down: float, goal_center: tuple[float, float], goal_radius: float,
+                     body: tuple[float, float], levels: int = 3) -> FineField:
+    """The fine field of a map, catalogue and goal (module docstring).
+
+    Args:
+        heights: Elevation map (ny, nx) [m].
+        footable: (ny, nx) bool cells passing the disc test of R1.
+        flat: (ny, nx) bool cells where R1 holds at every yaw
+            (:class:`~stairkit.planner.offline.optimal_checks.Shortcuts`).
+        origin: Map corner (x0, y0) [m].
+        res: Cell side [m].
+        m: Fine cells per map cell along each axis (2: 1 cm on a 2 cm map).
+        points: Near point yaws (:func:`near_points`) [rad].
+        of_bin: Their index per stance-field bin.
+        stance: The stance field (for the exits).
+        prim_right: Catalogue for right support (n, 3) (dx [m], dy [m], dtheta [rad]).
+        prim_left: Catalogue for left support (n, 3).
+        half_footprint: (half length, half width) of the enlarged sole [m].
+        up: Largest rise of a step, dz_plus [m] (tolerance included).
+        down: Largest fall, dz_minus [m].
+        goal_center: Goal disc centre [m].
+        goal_radius: Goal disc radius [m].
+        body: (r_b, z_b) of the body cylinder [m].
+        levels: Subdivisions of the footing test.
+    """
+    side = res / m
+    x0, y0 = float(origin[0]), float(origin[1])
+    h = np.ascontiguousarray(heights, dtype=np.float64)
+    hl, hw = float(half_footprint[0]), float(half_footprint[1])
+    walk = fine_walk(h, footable, flat, x0, y0, res, m, points, hl, hw, levels)
+    hz = np.repeat(np.repeat(h, m, axis=0), m, axis=1)
+    seeds = goal_blocks(hz.shape, x0, y0, side, goal_center, goal_radius)
+    rows, starts, exits = fine_edges(points, prim_right, prim_left, side, stance.points)
+    cand = exit_candidates(walk, exits, stance.dist, stance.x0, stance.y0, stance.side, x0,
+                           y0, side)
+    mid_top = midpoint_floor(heights, origin, res, x0, y0, side,
+                             (2 * hz.shape[0], 2 * hz.shape[1]), float(body[0]))
+    dist = fine_bfs(walk, hz, seeds, rows, starts, float(up), float(down), mid_top,
+                    float(body[1]), cand)
+    return FineField(dist=dist, x0=x0, y0=y0, side=side, points=points, of_bin=of_bin)
