@@ -110,3 +110,12 @@ def test_every_module_declares_all() -> None:
         if "__all__" not in names:
             missing.append(str(path.relative_to(PACKAGE)))
     assert not missing, f"modules without __all__: {missing}"
+
+
+def test_sim_online_walk_is_its_own_subpackage() -> None:
+    """The on-line walk's modules live in stairkit/sim/online/, not beside the off-line walk."""
+    sim = PACKAGE / "sim"
+    stray = sorted(p.name for p in sim.glob("online*.py"))
+    assert not stray, f"on-line modules at the top of stairkit/sim (move to sim/online/): {stray}"
+    online = {p.stem for p in (sim / "online").glob("*.py")}
+    assert {"__init__", "walk", "timing", "gait", "stop", "checks", "result"} <= online

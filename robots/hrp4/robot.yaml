@@ -125,7 +125,7 @@ online:                        # sensor-based planner, mapping and camera of §4
   max_depth: 5                 # kappa-bar: depth bound of the updating traversal
   k_gamma: 1.0                 # k_gamma of eq. (4) inside the stance metric zeta, eq. (23)
   swing_tolerance: 0.005       # swing and body tests clear cells by their height less this [m] (map noise)
-  body_reach: 0.0              # 0: the paper's R3; the walking robot's measured reach is 0.34 m (max 0.338, stairkit.sim.online_reach):
+  body_reach: 0.0              # 0: the paper's R3; the walking robot's measured reach is 0.34 m (max 0.338, stairkit.sim.online.reach):
                                # known obstacles are then grown by body_reach - r_b = 0.09 m, but online_door paces (docs/online.md)
   adjust_shift: 0.0            # on-line footstep adjustment's largest shift [m] (0: none; 0.06 climbs 0.4 m treads, but online_door paces: docs/online.md)
   fallback_repeats: 2          # fallbacks in a row before the robot stops at its subgoal

@@ -30,7 +30,7 @@ class OnlineParams:
         k_gamma: k_gamma of eq. (4) used inside zeta, eq. (23) [m/rad].
         swing_tolerance: Known heights are lowered by this for the swing and body tests [m].
         body_reach: The walking robot's largest horizontal reach from its soles'
-            midpoint above z_b [m], measured (:func:`stairkit.sim.online_reach.
+            midpoint above z_b [m], measured (:func:`stairkit.sim.online.reach.
             body_reach`): known obstacle cells are grown by ``body_reach - r_b`` (when
             positive) for the on-line swing and body tests and the check of the step
             that stops the robot (docs/online.md, "Body cylinder"); 0: the paper's R3.

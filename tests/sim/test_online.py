@@ -20,7 +20,7 @@ from stairkit.planner.footsteps import FootstepPlan, Swing
 from stairkit.planner.kernels.swing import swing_points
 from stairkit.scene import build_scene
 from stairkit.sim.online import run_online_walk
-from stairkit.sim.online_reach import MEASURED_REACH, body_reach
+from stairkit.sim.online.reach import MEASURED_REACH, body_reach
 from stairkit.sim.rgbd import CameraParams, DepthCamera, depth_to_points
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -1,4 +1,4 @@
-"""The step that stops the walking robot of an on-line walk (sim.online_stop)."""
+"""The step that stops the walking robot of an on-line walk (sim.online.stop)."""
 
 from __future__ import annotations
 
@@ -9,8 +9,8 @@ import numpy as np
 from stairkit.maps import ElevationMap
 from stairkit.maps.mapping import MapSnapshot
 from stairkit.planner.online.planner import OnlinePlanner, Stance
-from stairkit.sim.online_checks import step_ok_on_map
-from stairkit.sim.online_stop import stop_candidates, stop_step
+from stairkit.sim.online.checks import step_ok_on_map
+from stairkit.sim.online.stop import stop_candidates, stop_step
 from tests.planner.maps import FOOT, PARAMS, RES, ROBOT, flat
 
 ONLINE = replace(ROBOT.online.planner, body_reach=ROBOT.planner.r_b + 0.1)  # margin 0.1

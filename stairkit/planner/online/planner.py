@@ -75,7 +75,7 @@ def _expand_released(*args: Any) -> int:
     """:func:`expand_online` with the interpreter lock released while it runs.
 
     The on-line walk runs the planner in a worker thread while the simulation goes on
-    (:mod:`stairkit.sim.online_timing`).
+    (:mod:`stairkit.sim.online.timing`).
     """
     return expand_online(*args)
 

@@ -2,7 +2,7 @@
 
 The robot knows only the ground around its start feet. After an initial invocation of the
 planner (the "initial off-line phase" of §4.1), the walk is a pipeline in which the
-planner thinks while the robot walks (:class:`~stairkit.sim.online_timing.PlannerWorker`,
+planner thinks while the robot walks (:class:`~stairkit.sim.online.timing.PlannerWorker`,
 a worker thread):
 
 * while step j of the current plan P^j is walked (IS-MPC on step j followed by P^{j+1},
@@ -22,13 +22,13 @@ valid part of the previous plan walked to its subgoal), the robot stands and rep
 after ``fallback_repeats`` such invocations it searches standing still, with no step
 budget, stopping as soon as a subgoal exists, on a fresh map every slice of one step, up
 to ``standstill_budget`` seconds in all. Every executed footstep is checked against R1-R3
-on the true map at its landing time (:mod:`~stairkit.sim.online_checks`).
+on the true map at its landing time (:mod:`~stairkit.sim.online.checks`).
 
 Mode ``physics`` (default): the robot is simulated by MuJoCo under the off-line walk's
 controller, driven through :class:`~stairkit.sim.simulator.WalkSimulator`
-(:class:`~stairkit.sim.online_physics.SimWalker`); a fall ends the walk. Mode
+(:class:`~stairkit.sim.online.physics.SimWalker`); a fall ends the walk. Mode
 ``kinematic``: the robot's configuration is the controller's output
-(:class:`~stairkit.sim.online_scene.Walker`).
+(:class:`~stairkit.sim.online.scene.Walker`).
 """
 
 from __future__ import annotations
@@ -40,16 +40,16 @@ import numpy as np
 
 from stairkit.errors import GaitError, InputError
 from stairkit.planner.online.planner import OnlineParams, OnlinePlan, OnlinePlanner, Stance
-from stairkit.sim.online_checks import LandingCheck, check_landing
-from stairkit.sim.online_gait import own_plan, reference, remainder, stance_after, step_gait
-from stairkit.sim.online_physics import SimWalker
-from stairkit.sim.online_result import MapFrame, OnlineWalk, assemble
-from stairkit.sim.online_scene import Walker
-from stairkit.sim.online_stop import look_ahead, stop_step
-from stairkit.sim.online_timing import Invocation, PlannerWorker
+from stairkit.sim.online.checks import LandingCheck, check_landing
+from stairkit.sim.online.gait import own_plan, reference, remainder, stance_after, step_gait
+from stairkit.sim.online.physics import SimWalker
+from stairkit.sim.online.result import MapFrame, OnlineWalk, assemble
+from stairkit.sim.online.scene import Walker
+from stairkit.sim.online.stop import look_ahead, stop_step
+from stairkit.sim.online.timing import Invocation, PlannerWorker
 from stairkit.sim.options import WalkFall
 
-__all__ = ["ONLINE_MODES", "MapFrame", "OnlineWalk", "run_online_walk"]
+__all__ = ["ONLINE_MODES", "run_online_walk"]
 
 #: Modes of the on-line walk, the default first.
 ONLINE_MODES = ("physics", "kinematic")

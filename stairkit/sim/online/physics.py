@@ -1,6 +1,6 @@
 """The on-line walk driven by the steppable :class:`~stairkit.sim.simulator.WalkSimulator`.
 
-:class:`SimWalker` has the interface of :class:`~stairkit.sim.online_scene.Walker` (clock,
+:class:`SimWalker` has the interface of :class:`~stairkit.sim.online.scene.Walker` (clock,
 mapper, true map, ``walk``/``hold``/``hold_while``) but the robot is the simulator's: in
 ``physics`` mode MuJoCo simulates it under the same controller as the off-line walk
 (:class:`~stairkit.sim.gaze.GazeController`, the kinematic controller with its head task
@@ -25,7 +25,7 @@ from stairkit.maps.rasterize import rasterize
 from stairkit.robot.model import load_robot_model
 from stairkit.robot.online_params import OnlineSection
 from stairkit.sim.gaze import GazeController
-from stairkit.sim.online_timing import PlannerWorker, stand_while_planning
+from stairkit.sim.online.timing import PlannerWorker, stand_while_planning
 from stairkit.sim.options import SimOptions, WalkResult
 from stairkit.sim.physics import PhysicsScene
 from stairkit.sim.rgbd import DepthCamera
@@ -171,7 +171,7 @@ class SimWalker:
                    target: np.ndarray | None = None) -> None:
         """Stand ``duration`` [s], and on in real time while ``worker`` is busy.
 
-        As :meth:`stairkit.sim.online_scene.Walker.hold_while`.
+        As :meth:`stairkit.sim.online.scene.Walker.hold_while`.
         """
         stand_while_planning(self, worker, duration, deterministic, self.dt * 10, target)
 

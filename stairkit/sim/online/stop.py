@@ -3,7 +3,7 @@
 When the plan of an invocation has no step (the §4.5 fallback found nothing valid), or
 IS-MPC cannot realize the next plan, the robot is walking: it needs one more step to come
 to rest. :func:`stop_step` picks it on the robot's own map, by
-:func:`~stairkit.sim.online_checks.step_ok_on_map` (R1-R3 with unknown cells as
+:func:`~stairkit.sim.online.checks.step_ok_on_map` (R1-R3 with unknown cells as
 obstacles), from these candidates in order:
 
 (with the lowest swing apex of the catalogue's range that clears the map):
@@ -16,7 +16,7 @@ Each candidate is checked with the body cylinder widened by the planner's ``body
 the on-line planner checks its stances (the walking robot's thighs and arms reach beyond
 r_b from the stance midpoint; a stop with the paper's r_b was measured to leave the robot
 in a stance from which no step keeps the margin: Corridor, stalled). If none passes, the
-swing foot is lifted and put back where it was (:func:`~stairkit.sim.online_gait.
+swing foot is lifted and put back where it was (:func:`~stairkit.sim.online.gait.
 in_place`): the robot stays in the stance the planner checked; after a step forward this
 breaks R2 (the landing check reports it).
 
@@ -34,8 +34,8 @@ from typing import Any
 import numpy as np
 
 from stairkit.planner.online import OnlinePlan, OnlinePlanner, Stance
-from stairkit.sim.online_checks import step_ok_on_map
-from stairkit.sim.online_gait import closing_step, in_place
+from stairkit.sim.online.checks import step_ok_on_map
+from stairkit.sim.online.gait import closing_step, in_place
 
 __all__ = ["CLOSING_SHIFTS", "LOOK_AHEAD", "look_ahead", "stop_candidates", "stop_step"]
 

@@ -1,6 +1,6 @@
 """The result of an on-line walk: :class:`OnlineWalk`, its map frames, and its assembly.
 
-:func:`assemble` turns the state a finished walk loop leaves (:mod:`stairkit.sim.online`)
+:func:`assemble` turns the state a finished walk loop leaves (:mod:`stairkit.sim.online.walk`)
 into the :class:`OnlineWalk`: the executed footsteps as a plan (``footsteps.json``), every
 planner invocation, the landing checks, the map given to every invocation
 (``map_sequence.npz``), the final map and its error against the true map, and the
@@ -18,8 +18,8 @@ from stairkit.maps.mapping import MapQuality, MapSnapshot, map_quality
 from stairkit.planner.footsteps import FootstepPlan
 from stairkit.planner.online.planner import OnlinePlanner
 from stairkit.planner.outcome import build_plan
-from stairkit.sim.online_checks import LandingCheck
-from stairkit.sim.online_timing import Invocation
+from stairkit.sim.online.checks import LandingCheck
+from stairkit.sim.online.timing import Invocation
 
 __all__ = ["MapFrame", "OnlineWalk", "assemble"]
 

@@ -7,7 +7,7 @@ tracks a step's reference with the gaze controller tick by tick (``kinematic`` m
 robot's configuration is the controller's output), stands still, takes a depth image
 every ``camera.period`` and fuses it, applies the events whose time has come, and records
 the walk. Every tick is counted by the planner worker, so the ticks run while the
-planner thinks are known (:class:`~stairkit.sim.online_timing.PlannerWorker`).
+planner thinks are known (:class:`~stairkit.sim.online.timing.PlannerWorker`).
 """
 
 from __future__ import annotations
@@ -30,7 +30,7 @@ from stairkit.robot.online_params import OnlineSection
 from stairkit.scene import build_scene
 from stairkit.scene.start import StanceFeet
 from stairkit.sim.gaze import GazeController
-from stairkit.sim.online_timing import PlannerWorker, stand_while_planning
+from stairkit.sim.online.timing import PlannerWorker, stand_while_planning
 from stairkit.sim.rgbd import CameraParams, DepthCamera
 
 __all__ = ["OnlineScene", "Walker"]
