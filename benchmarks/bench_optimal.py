@@ -112,6 +112,7 @@ def main() -> None:
     if args.baseline:
         head += f"   {'before: steps/status  plan s  cpu s  expansions':>40}"
     print(head, flush=True)
+    load_before = os.getloadavg()
     rows = []
     for path in paths:
         before = run_one(args.baseline, path, bound) if args.baseline else None
@@ -122,12 +123,13 @@ def main() -> None:
         line = f"{path.stem:<18} {_cell(after):>40} h0 {after.get('h0')} lb " \
                f"{after.get('lower_bound')}"
         if args.baseline:
-            line += f"   {_cell(before):>40}"
+            line += f"   {_cell(before):>40} h0 {before.get('h0')} lb " \
+                    f"{before.get('lower_bound')}"
         for w, r in weighted.items():
             line += f"   w={w}: {_cell(r)}"
         print(line, flush=True)
     doc = {"machine": {"platform": platform.platform(), "cpus": os.cpu_count(),
-                       "load_average": os.getloadavg(),
+                       "load_average": os.getloadavg(), "load_average_start": load_before,
                        "note": "shared machine: other processes ran at the same time"},
            "date": time.strftime("%Y-%m-%d %H:%M:%S"), "budget_s": args.budget,
            "expansions": args.expansions,

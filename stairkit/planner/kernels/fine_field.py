@@ -409,6 +409,9 @@ def fine_bfs(walk: np.ndarray, hz: np.ndarray, seeds: np.ndarray, rows: np.ndarr
              cand: np.ndarray) -> np.ndarray:
     """Breadth-first steps to the goal cells or an exit, over reversed edges.
 
+    The search runs on copies padded by the longest edge, so that the inner loop reads
+    one state per edge without bounds tests (-2: no footstep there, -1: not reached yet).
+
     Args:
         walk: (npts, fny, fnx) bool (:func:`fine_walk`).
         hz: (fny, fnx) height of each fine cell [m].
@@ -427,67 +430,100 @@ def fine_bfs(walk: np.ndarray, hz: np.ndarray, seeds: np.ndarray, rows: np.ndarr
         (2, npts, fny, fnx) int16 distances, -1 where unreached.
     """
     npts, fny, fnx = walk.shape
-    dist = np.full((2, npts, fny, fnx), -1, dtype=np.int16)
-    flat_dist = dist.ravel()
-    flat_cand = cand.ravel()
-    queue = np.empty(flat_dist.shape[0], dtype=np.int32)
+    pad = 1
+    for r in range(rows.shape[0]):
+        pad = max(pad, abs(rows[r, 1]) + 1, abs(rows[r, 2]) + 1)
+    hgt = fny + 2 * pad
+    wid = fnx + 2 * pad
+    plane = hgt * wid
+    state = np.full(2 * npts * plane, -2, dtype=np.int16)
+    hzp = np.zeros(plane)
+    midp = np.full(4 * plane, -np.inf)
+    for iy in range(fny):
+        for ix in range(fnx):
+            hzp[(iy + pad) * wid + ix + pad] = hz[iy, ix]
+    for iy in range(2 * fny):
+        for ix in range(2 * fnx):
+            midp[(iy + 2 * pad) * 2 * wid + ix + 2 * pad] = mid_top[iy, ix]
+    queue = np.empty(2 * npts * fny * fnx, dtype=np.int64)
     tail = 0
     for f in range(2):
         for j in range(npts):
+            base = (f * npts + j) * plane
             for iy in range(fny):
                 for ix in range(fnx):
-                    if seeds[iy, ix] and walk[j, iy, ix]:
-                        dist[f, j, iy, ix] = 0
-                        queue[tail] = ((f * npts + j) * fny + iy) * fnx + ix
-                        tail += 1
-    # the exit candidates in increasing value (a counting sort)
+                    if walk[j, iy, ix]:
+                        k = base + (iy + pad) * wid + ix + pad
+                        state[k] = -1
+                        if seeds[iy, ix]:
+                            state[k] = 0
+                            queue[tail] = k
+                            tail += 1
+    # the exit candidates in increasing value (a counting sort), as padded indices
+    flat_cand = cand.ravel()
     counts = np.zeros(EMPTY + 1, dtype=np.int64)
     for i in range(flat_cand.shape[0]):
         if flat_cand[i] < EMPTY:
             counts[flat_cand[i] + 1] += 1
     for v in range(1, EMPTY + 1):
         counts[v] += counts[v - 1]
-    order = np.empty(counts[EMPTY], dtype=np.int32)
+    order = np.empty(counts[EMPTY], dtype=np.int64)
+    value = np.empty(counts[EMPTY], dtype=np.int16)
     for i in range(flat_cand.shape[0]):
         if flat_cand[i] < EMPTY:
-            order[counts[flat_cand[i]]] = i
+            ix = i % fnx
+            iy = (i // fnx) % fny
+            fj = i // (fnx * fny)
+            order[counts[flat_cand[i]]] = fj * plane + (iy + pad) * wid + ix + pad
+            value[counts[flat_cand[i]]] = flat_cand[i]
             counts[flat_cand[i]] += 1
+    deltas = np.empty(rows.shape[0], dtype=np.int64)
+    for r in range(rows.shape[0]):
+        deltas[r] = rows[r, 1] * wid + rows[r, 2]
     head = 0
     nxt = 0
     while head < tail or nxt < order.shape[0]:
-        if nxt < order.shape[0] and (head == tail
-                                     or flat_cand[order[nxt]] <= flat_dist[queue[head]]):
-            s = order[nxt]
-            nxt += 1
-            if flat_dist[s] < 0:  # enters the front at its candidate value
-                flat_dist[s] = flat_cand[s]
-                queue[tail] = s
+        if nxt < order.shape[0] and (head == tail or value[nxt] <= state[queue[head]]):
+            k = order[nxt]
+            if state[k] == -1:  # enters the front at its candidate value
+                state[k] = value[nxt]
+                queue[tail] = k
                 tail += 1
+            nxt += 1
             continue
-        s = queue[head]
+        k = queue[head]
         head += 1
-        ix = s % fnx
-        iy = (s // fnx) % fny
-        fj = s // (fnx * fny)
-        d = flat_dist[s] + 1
-        f = 1 - fj // npts  # the predecessor's support foot
-        zi = hz[iy, ix]
+        fj = k // plane
+        cell = k - fj * plane
+        d = state[k] + 1
+        src = (1 - fj // npts) * npts  # the predecessor's support foot, first point
+        zi = hzp[cell]
+        ci = cell // wid
+        cx = cell - ci * wid
         for r in range(starts[fj], starts[fj + 1]):
-            j = rows[r, 0]
-            jy = iy - rows[r, 1]
-            jx = ix - rows[r, 2]
-            if jy < 0 or jy >= fny or jx < 0 or jx >= fnx:
+            pcell = cell - deltas[r]
+            q = (src + rows[r, 0]) * plane + pcell
+            if state[q] != -1:
                 continue
-            if not walk[j, jy, jx] or dist[f, j, jy, jx] >= 0:
-                continue
-            zj = hz[jy, jx]
+            zj = hzp[pcell]
             if zi - zj > up or zj - zi > down:
                 continue
-            if mid_top[iy + jy, ix + jx] >= 0.5 * (zi + zj) + z_b + _BODY_TOL:
+            pi = pcell // wid
+            top = midp[(ci + pi) * 2 * wid + cx + pcell - pi * wid]
+            if top >= 0.5 * (zi + zj) + z_b + _BODY_TOL:
                 continue
-            dist[f, j, jy, jx] = d
-            queue[tail] = ((f * npts + j) * fny + jy) * fnx + jx
+            state[q] = d
+            queue[tail] = q
             tail += 1
+    dist = np.full((2, npts, fny, fnx), -1, dtype=np.int16)
+    for f in range(2):
+        for j in range(npts):
+            base = (f * npts + j) * plane
+            for iy in range(fny):
+                for ix in range(fnx):
+                    v = state[base + (iy + pad) * wid + ix + pad]
+                    if v >= 0:
+                        dist[f, j, iy, ix] = v
     return dist
 
 
