@@ -28,8 +28,8 @@ from typing import Any
 
 ROOT = Path(__file__).resolve().parents[1]
 
-#: Run inside the child interpreter: argv = world path, budget[, optimal_weight]; prints
-#: one JSON line.
+#: Run inside the child interpreter: argv = world path, budget, optimal_weight, world to
+#: compile the kernels on (the kernels are compiled before the clock); prints one JSON line.
 _CHILD = r"""
 import json, sys, time
 from dataclasses import replace
@@ -41,7 +41,8 @@ if len(sys.argv) > 3 and float(sys.argv[3]) != 1.0:
     p = replace(p, robot=replace(p.robot, planner=world_params(
         p.robot.planner, {"optimal_weight": float(sys.argv[3])})))
 warm = PlanOptions(criterion="steps", iterations=1, planner="optimal")
-plan_world(p.world, p.robot, p.emap, p.clearance, warm)
+w = prepare_world(sys.argv[4]) if len(sys.argv) > 4 else p  # a small world compiles the same
+plan_world(w.world, w.robot, w.emap, w.clearance, warm)
 if sys.argv[2].startswith("e"):  # a fixed expansion count: independent of the load
     opts = PlanOptions(criterion="steps", iterations=int(sys.argv[2][1:]), planner="optimal")
 else:
@@ -71,7 +72,7 @@ def run_one(tree: Path, world: Path, budget: float | str, weight: float = 1.0
     ``budget``: seconds, or ``"eN"`` for exactly N expansions.
     """
     env = {**os.environ, "PYTHONPATH": str(tree)}
-    extra = [str(weight)] if weight != 1.0 else []
+    extra = [str(weight), str(world.parent / "beam.yaml")]
     done = subprocess.run([sys.executable, "-c", _CHILD, str(world), str(budget), *extra],
                           env=env,
                           cwd=tree, capture_output=True, text=True, check=False)
