@@ -82,3 +82,58 @@ def test_with_no_valid_step_the_swing_foot_is_put_back() -> None:
     heights[cells(0.85, 1.35, 0.8, 0.95)] = 0.0  # only under the support foot
     plan = stop_step(p, ElevationMap(heights, np.zeros(2), RES), STANCE)
     np.testing.assert_allclose(plan.poses[2], STANCE.swing)
+
+
+def test_each_executed_footstep_is_judged_once_at_its_landing() -> None:
+    """check_landing: a bad footstep is reported by its own landing, not by the next two."""
+    from stairkit.sim.online.checks import check_landing
+
+    p = planner()
+    truth = flat()
+    truth[cells(1.05, 3.0, 1.0, 2.0)] = 0.08  # a tread's corner (1.05, 1.0) under the left sole
+    emap = ElevationMap(truth, np.zeros(2), RES)
+    left = np.array([1.0, 1.125, 0.0, 0.0])  # straddles the edge: its own landing broke R1
+    right = np.array([0.8, 0.875, 0.0, 0.0])
+    bad = check_landing(p.problem, emap, np.array([[0.8, 1.125, 0.0, 0.0], right, left]), 0,
+                        float(PARAMS.h_min), 2, 1.0)
+    assert not bad.ok and bad.requirement == "R1" and "footstep 2" in bad.message
+    # The next step, right foot from x = 0.8 to 0.95 m, lands well: ok, although the left
+    # sole it walks past still straddles the edge.
+    nxt = check_landing(p.problem, emap, np.array([right, left, [0.95, 0.875, 0.0, 0.0]]), 1,
+                        float(PARAMS.h_max), 3, 2.0)
+    assert nxt.ok, nxt.message
+    # A landing that straddles the edge itself is reported.
+    worse = check_landing(p.problem, emap, np.array([right, left, [1.0, 0.95, 0.0, 0.0]]),
+                          1, float(PARAMS.h_max), 3, 2.0)
+    assert not worse.ok and worse.requirement == "R1" and "footstep 2" in worse.message
+
+
+def test_the_standing_robot_turns_towards_a_target_beyond_the_necks_reach() -> None:
+    from stairkit.sim.online.stop import NECK_REACH, bearing, view_turn
+
+    p = planner()
+    snap = ElevationMap(flat(), np.zeros(2), RES)
+    stance = Stance(np.array([1.2, 1.125, 0.0, 0.0]), np.array([1.2, 0.875, 0.0, 0.0]), 1)
+    ahead, behind = np.array([2.2, 1.0, 0.0]), np.array([0.2, 1.1, 0.0])
+    assert view_turn(p, snap, stance, ahead) is None  # seen without turning
+    assert abs(bearing(stance, behind)) > NECK_REACH
+    turn = view_turn(p, snap, stance, behind)
+    assert turn is not None and turn.first_foot == 0  # the left foot swings
+    after = Stance(turn.poses[1], turn.poses[2], turn.first_foot)
+    assert abs(bearing(after, behind)) < abs(bearing(stance, behind)) - 0.1
+    assert ok(p, flat(), turn)
+    # Turning left (towards +y, where the target lies a little) is the shorter way round.
+    assert turn.poses[2][3] > 0.0
+
+
+def test_stop_steps_end_with_the_step_in_place() -> None:
+    from stairkit.sim.online.stop import stop_steps
+
+    p = planner()
+    walled = flat()
+    walled[cells(0.0, 3.0, 0.0, 2.0)] = np.nan  # nothing known: only the step in place
+    walled[cells(0.85, 1.35, 0.8, 1.2)] = 0.0
+    steps = list(stop_steps(p, ElevationMap(walled, np.zeros(2), RES), STANCE))
+    last = steps[-1]
+    np.testing.assert_array_equal(last.poses[2], STANCE.swing)
+    assert len(steps) >= 1

@@ -55,6 +55,7 @@ from stairkit.planner.offline.budget import IterationChunks
 from stairkit.planner.offline.rrtstar import adjust_options
 from stairkit.planner.online.kernel import preorder, rebuild_index, update_vertices
 from stairkit.planner.online.margin import dilate_known, obstacle_cells
+from stairkit.planner.online.shadow import with_drops
 from stairkit.planner.online.types import PLAN_KINDS, OnlineParams, OnlinePlan, Stance
 from stairkit.planner.outcome import build_plan
 from stairkit.planner.problem import (
@@ -228,8 +229,11 @@ class OnlinePlanner:
         cells = (np.flatnonzero(~np.isneginf(heights).reshape(-1)).astype(np.int64)
                  if self.walkable else np.zeros(0, np.int64))
         x0, y0 = self.problem.origin
-        maps = Terrain(heights, strict, optimistic, self.clearance, cells, float(x0), float(y0),
-                       self.problem.resolution)
+        # Footstep z and R1 read the unseen cells behind a step down at their ceiling
+        # (planner.online.shadow): a footprint reaching over the edge fails R1.
+        footsteps = self.footstep_heights(heights, ceiling)
+        maps = Terrain(footsteps, strict, optimistic, self.clearance, cells, float(x0),
+                       float(y0), self.problem.resolution)
         previous = self._plan
         reused, removed, previous = self._initialize(stance, maps, previous)
         tree = self.tree
@@ -254,6 +258,19 @@ class OnlinePlanner:
             kind=kind, cost=float(tree.cost[best]), time_s=time.perf_counter() - start,
             iterations=done, tree_size=tree.size, reused=reused, removed=removed,
             frontier=n_frontier, kept=max(len(previous) - 1, 0))
+
+    def footstep_heights(self, heights: np.ndarray, ceiling: np.ndarray | None) -> np.ndarray:
+        """The snapshot's heights as the footstep rule reads them: drop cells at their ceiling.
+
+        See :mod:`stairkit.planner.online.shadow`: reach is the enlarged footprint's
+        diagonal, the largest drop R2's Delta_z bound.
+        """
+        p = self.problem
+        half = (0.5 * p.foot_size[0] + p.params.footprint_margin,
+                0.5 * p.foot_size[1] + p.params.footprint_margin)
+        return with_drops(heights, ceiling, float(self.online.height_tolerance),
+                          float(p.params.clearance_threshold), 2.0 * math.hypot(*half),
+                          p.resolution)
 
     def _initialize(self, stance: Stance, maps: Terrain,
                     previous: list[int]) -> tuple[int, int, list[int]]:

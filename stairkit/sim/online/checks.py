@@ -11,6 +11,7 @@ the difference is reported as the footstep's height error.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -25,6 +26,7 @@ from stairkit.planner.kernels.requirements import (
     height_at_point_reference,
 )
 from stairkit.planner.online.margin import dilate_known
+from stairkit.planner.online.shadow import with_drops
 from stairkit.planner.outcome import build_plan
 from stairkit.planner.problem import PlanningProblem
 
@@ -73,6 +75,11 @@ def check_landing(problem: PlanningProblem, truth: Any, poses: np.ndarray,
                   first_foot: int, apex: float, index: int, time: float) -> LandingCheck:
     """Check the step from ``poses[0]`` to ``poses[2]`` (support ``poses[1]``) on ``truth``.
 
+    Each executed footstep is judged once, at its landing: R1 of ``poses[2]``, R2 of it
+    against ``poses[1]``, R3 of the swing and of the new stance; the cells under the
+    soles of ``poses[0]`` and ``poses[1]`` (outside the landed footprint) count at their
+    soles' heights (those footsteps' R1 was judged when they landed).
+
     Args:
         problem: The planner's problem (robot numbers, swing engine).
         truth: True elevation map at the landing time (``heights``, ``origin``,
@@ -84,11 +91,24 @@ def check_landing(problem: PlanningProblem, truth: Any, poses: np.ndarray,
         time: Landing time [s].
     """
     heights = np.asarray(truth.heights, dtype=np.float32)
+    origin = np.asarray(truth.origin, dtype=np.float64)
     plan, error = _plan_on_truth(problem, np.asarray(poses, dtype=np.float64), first_foot,
-                                 apex, heights, np.asarray(truth.origin), truth.resolution)
+                                 apex, heights, origin, truth.resolution)
+    # The two footsteps the robot stood on were judged at their own landings: here their
+    # ground is where their soles are, so a violation is reported once, by the landing
+    # that made it (the landed footstep's R1, its R2 and the step's R3 are judged here).
+    margin = float(problem.params.footprint_margin)
+    true = plan.poses()
+    landed = _sole_cells(heights.shape, origin, truth.resolution, true[-1], problem.foot_size,
+                         margin)
+    judged = heights.copy()
+    for pose in true[:-1]:
+        under = _sole_cells(heights.shape, origin, truth.resolution, pose, problem.foot_size,
+                            margin) & ~landed
+        judged[under] = np.float32(pose[2])
     land = plan.footsteps[-1]
-    report = check_plan(plan, truth, problem.params, (land.x, land.y), 1.0,
-                        problem.foot_size)
+    report = check_plan(plan, (judged, origin, truth.resolution), problem.params,
+                        (land.x, land.y), 1.0, problem.foot_size)
     return LandingCheck(index=index, time=time, ok=report.ok,
                         requirement=report.requirement, message=report.message,
                         height_error=error)
@@ -135,9 +155,14 @@ def step_ok_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarray,
     (:func:`~stairkit.planner.online.margin.dilate_known`). Cells with a face bound
     (``snapshot.faces``: walls seen from the side) count at least at that bound.
     """
-    heights = np.asarray(snapshot.heights, dtype=np.float32)
-    z = np.float32(poses[1][2])
     ceiling = getattr(snapshot, "ceiling", None)
+    half = (0.5 * problem.foot_size[0] + problem.params.footprint_margin,
+            0.5 * problem.foot_size[1] + problem.params.footprint_margin)
+    # Unseen cells behind a step down at their ceiling, as the planner reads them.
+    heights = with_drops(np.asarray(snapshot.heights, dtype=np.float32), ceiling,
+                         float(tolerance), float(problem.params.clearance_threshold),
+                         2.0 * math.hypot(*half), float(snapshot.resolution))
+    z = np.float32(poses[1][2])
     known = np.where(np.isnan(heights), np.float32(_UNSEEN), heights)
     if ceiling is not None:
         bound = np.asarray(ceiling, dtype=np.float32)

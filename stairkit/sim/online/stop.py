@@ -28,6 +28,7 @@ support foot being unseen (the camera looks ahead at the subgoal).
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from dataclasses import replace
 from typing import Any
 
@@ -37,12 +38,16 @@ from stairkit.planner.online import OnlinePlan, OnlinePlanner, Stance
 from stairkit.sim.online.checks import step_ok_on_map
 from stairkit.sim.online.gait import closing_step, in_place
 
-__all__ = ["CLOSING_SHIFTS", "LOOK_AHEAD", "look_ahead", "stop_candidates", "stop_step"]
+__all__ = ["CLOSING_SHIFTS", "LOOK_AHEAD", "NECK_REACH", "look_ahead", "stop_candidates",
+           "stop_step", "stop_steps", "bearing", "view_turn"]
 
 #: Shifts along the support foot of the step beside it [m].
 CLOSING_SHIFTS = (0.0, 0.05, -0.05, 0.1)
 #: Distance towards the goal of the ground the camera looks at while standing [m].
 LOOK_AHEAD = 1.0
+#: Largest bearing of a target from the stance's heading the camera looks at without
+#: the robot turning [rad]: the HRP-4 neck's yaw range (neck_y, +-1.2 rad in the URDF).
+NECK_REACH = 1.2
 
 
 def look_ahead(support: np.ndarray, goal: np.ndarray) -> np.ndarray:
@@ -82,8 +87,12 @@ def stop_candidates(planner: OnlinePlanner, stance: Stance) -> list[OnlinePlan]:
     return plans
 
 
-def stop_step(planner: OnlinePlanner, snapshot: Any, stance: Stance) -> OnlinePlan:
-    """The step that stops the walking robot (see the module docstring).
+def stop_steps(planner: OnlinePlanner, snapshot: Any, stance: Stance) -> Iterator[OnlinePlan]:
+    """The steps that may stop the walking robot, in order (see the module docstring).
+
+    Every candidate that satisfies R1-R3 on the robot's map (with the lowest apex that
+    clears it), then the step in place: the walk takes the first one IS-MPC realizes
+    from the state the robot is in.
 
     Args:
         planner: The on-line planner (robot numbers, catalogue, ``body_margin``).
@@ -95,6 +104,7 @@ def stop_step(planner: OnlinePlanner, snapshot: Any, stance: Stance) -> OnlinePl
     margin = float(planner.body_margin)
     ratio = float(planner.online.known_ratio)
     apexes = np.arange(float(params.h_min), float(params.h_max) + 1e-9, float(params.dh))
+
     def ok(plan: OnlinePlan, apex: float) -> bool:
         return step_ok_on_map(planner.problem, snapshot, plan.poses, plan.first_foot, apex,
                               tolerance, margin, ratio)
@@ -105,6 +115,59 @@ def stop_step(planner: OnlinePlanner, snapshot: Any, stance: Stance) -> OnlinePl
                 continue  # fails whatever the apex (R1, R2, the body)
             # The lowest apex whose swing clears the map, as the planner picks it.
             apex = next(float(h) for h in apexes[1:] if ok(plan, float(h)))
-            return replace(plan, apexes=np.array([apex]))
-        return plan
-    return in_place(stance, float(params.h_min))
+            yield replace(plan, apexes=np.array([apex]))
+        else:
+            yield plan
+    yield in_place(stance, float(params.h_min))
+
+
+def stop_step(planner: OnlinePlanner, snapshot: Any, stance: Stance) -> OnlinePlan:
+    """The first of :func:`stop_steps`: the step that stops the walking robot."""
+    return next(stop_steps(planner, snapshot, stance))
+
+
+def bearing(stance: Stance, target: np.ndarray) -> float:
+    """Angle from the stance's heading (mean yaw of its feet) to ``target`` [rad], in (-pi, pi]."""
+    swing, support = np.asarray(stance.swing), np.asarray(stance.support)
+    heading = float(support[3]) + 0.5 * math.remainder(float(swing[3] - support[3]),
+                                                       2.0 * math.pi)
+    mid = 0.5 * (swing[:2] + support[:2])
+    way = np.asarray(target[:2], dtype=np.float64) - mid
+    return math.remainder(math.atan2(float(way[1]), float(way[0])) - heading, 2.0 * math.pi)
+
+
+def view_turn(planner: OnlinePlanner, snapshot: Any, stance: Stance,
+              target: np.ndarray) -> OnlinePlan | None:
+    """A step that turns the standing robot towards ``target`` to look at it, or None.
+
+    While the robot searches standing still (§4.5) the camera looks towards the goal;
+    when that lies beyond the neck's reach (:data:`NECK_REACH` from the stance's
+    heading) it sees only the ground beside the robot, and an obstacle removed behind it
+    is never seen gone (measured: ``maze_stall``, the robot stood 30 s facing away from
+    the door that had opened). The step is the catalogue displacement that turns the
+    stance's heading most towards ``target`` (then the shortest), with the lowest apex,
+    that satisfies R1-R3 on the robot's map as the stopping step does; None when the
+    target is within reach or no displacement turns the robot towards it.
+    """
+    before = bearing(stance, target)
+    if abs(before) <= NECK_REACH:
+        return None
+    problem = planner.problem
+    params = problem.params
+    catalogue = problem.prim_right if int(stance.support_foot) == 1 else problem.prim_left
+    apex = float(params.h_min)
+    tolerance = float(planner.search.height_tolerance)
+    ratio = float(planner.online.known_ratio)
+    scored = []
+    for i in range(len(catalogue)):
+        dx, dy, dtheta = (float(v) for v in catalogue[i, :3])
+        plan = _displaced(stance, dx, dy, dtheta, apex)
+        after = bearing(Stance(plan.poses[1], plan.poses[2], plan.first_foot), target)
+        gain = abs(before) - abs(after)
+        if gain > 1e-3:
+            scored.append((-round(gain, 3), abs(dx) + abs(abs(dy) - float(params.ell)), i, plan))
+    for *_, plan in sorted(scored, key=lambda item: item[:3]):
+        if step_ok_on_map(problem, snapshot, plan.poses, plan.first_foot, apex, tolerance,
+                          float(planner.body_margin), ratio):
+            return plan
+    return None

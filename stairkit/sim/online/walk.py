@@ -45,7 +45,7 @@ from stairkit.sim.online.gait import own_plan, reference, remainder, stance_afte
 from stairkit.sim.online.physics import SimWalker
 from stairkit.sim.online.result import MapFrame, OnlineWalk, assemble
 from stairkit.sim.online.scene import Walker
-from stairkit.sim.online.stop import look_ahead, stop_step
+from stairkit.sim.online.stop import look_ahead, stop_steps, view_turn
 from stairkit.sim.online.timing import Invocation, PlannerWorker
 from stairkit.sim.options import WalkFall
 
@@ -118,7 +118,6 @@ def run_online_walk(prepared: Any, robot: Any, mode: str = "physics",
 
     Raises:
         InputError: On an unknown mode.
-        GaitError: If IS-MPC cannot realize a step even with the robot stopping on it.
     """
     if mode not in ONLINE_MODES:
         raise InputError(f"on-line walk mode {mode!r}: expected one of {', '.join(ONLINE_MODES)}")
@@ -153,6 +152,10 @@ def run_online_walk(prepared: Any, robot: Any, mode: str = "physics",
                                 walked, apexes, landing, checks)
     except WalkFall as exc:
         fall, reason = str(exc), f"fell: {exc}"
+    except GaitError as exc:
+        # IS-MPC realizes no step from the state the robot is in, not even a stop: the
+        # walk ends there (the robot would have to stop on the spot).
+        reason = f"gait: {exc}"
     if worker.busy:
         worker.collect(walker.t)
     if not reached:
@@ -194,9 +197,16 @@ def _loop(run: _Run, online: OnlineParams, goal: tuple[np.ndarray, float],
             if not at_rest:
                 # No step to take (or none IS-MPC can realize): stop with a step beside
                 # the support foot (one in place if that one fails on the robot's map).
-                stop = stop_step(planner, walker.mapper.snapshot(), stance)
-                _execute(run, _gait(run, robot, timing, stop, False, state, True, True), stop,
-                         walked, apexes, landing, checks)
+                # The first stopping step IS-MPC realizes from the state the robot is in.
+                stops = stop_steps(planner, walker.mapper.snapshot(), stance)
+                for stop in stops:
+                    gait = _gait(run, robot, timing, stop, False, state, True)
+                    if gait is not None:
+                        break
+                else:
+                    raise GaitError(f"t = {walker.t:.2f} s: IS-MPC realizes no step that "
+                                    "stops the robot (not even one in place)")
+                _execute(run, gait, stop, walked, apexes, landing, checks)
                 stance, at_rest, state = stance_after(stop), True, None
             standstill = planner.fallbacks >= online.fallback_repeats
             if standstill and standing_s >= online.standstill_budget:
@@ -207,6 +217,13 @@ def _loop(run: _Run, online: OnlineParams, goal: tuple[np.ndarray, float],
             # No subgoal to look at: the camera looks at the ground LOOK_AHEAD metres
             # from the support foot towards the goal (the nearer ground is seen too).
             look = look_ahead(stance.support, goal[0])
+            turn = view_turn(planner, walker.mapper.snapshot(), stance, look) \
+                if standstill else None
+            step = None if turn is None else _gait(run, robot, timing, turn, True, None, True)
+            if turn is not None and step is not None:
+                # Beyond the neck's reach: turn towards the goal to look there (§4.5 search).
+                _execute(run, step, turn, walked, apexes, landing, checks, gaze=look)
+                stance = stance_after(turn)
             plan = run.plan_standing(stance, standstill, look)
             standing_s = standing_s + walker.t - t0 if standstill else 0.0
             continue
@@ -273,11 +290,12 @@ def _switch(run: _Run, robot: Any, timing: tuple[float, float], state: Any,
 
 def _execute(run: _Run, step: _Step | None, plan: OnlinePlan, walked: list[np.ndarray],
              apexes: list[float], landing: list[float], checks: list[LandingCheck],
-             invoke: Stance | None = None) -> Any:
+             invoke: Stance | None = None, gaze: np.ndarray | None = None) -> Any:
     """Walk ``plan``'s first step with its gait ``step``; check and record its landing.
 
     ``invoke``: submit the planner invocation for this stance as the step starts (its
-    reference built), so that it runs while the step is walked.
+    reference built), so that it runs while the step is walked. ``gaze``: where the
+    camera looks meanwhile (default: the plan's subgoal).
 
     Returns:
         The IS-MPC state the step ended in.
@@ -288,7 +306,7 @@ def _execute(run: _Run, step: _Step | None, plan: OnlinePlan, walked: list[np.nd
     ref = reference(mpc, fplan, range(k0, k1), states, mpc.schedule.delta)
     if invoke is not None:
         run.start(invoke, run.budget)
-    walker.walk(ref, plan.subgoal[:3])
+    walker.walk(ref, plan.subgoal[:3] if gaze is None else gaze)
     landed = walker.soles[plan.first_foot]
     landing.append(float(np.linalg.norm(landed[:3] - plan.poses[2, :3])))
     checks.append(check_landing(planner.problem, walker.truth, plan.poses[:3],

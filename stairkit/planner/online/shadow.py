@@ -1,0 +1,256 @@
+"""Drop cells: unseen cells in the occlusion shadow behind a step down.
+
+Behind a step down (a tread's edge, a crate's top edge seen from above) the camera does
+not see the first centimetres of the lower surface: those cells stay unknown. The
+known-cell rule of §4.3 (z known when a fraction n-bar of the footprint's cells is known,
+all within z-bar) then accepts a footstep on the upper surface whose footprint reaches
+over the edge into the shadow: on the true map it straddles the edge and breaks R1
+(measured on Corridor: every footstep that broke R1 at its landing covered 7 to 10
+unknown cells behind the step down of its tread).
+
+The free space says more than "unknown" there: a ray that grazed the edge went on down
+over the shadow to the lower surface, so each shadow cell's free-space *ceiling* (an
+upper bound of its height, :mod:`stairkit.maps.free_space`) lies below the edge.
+:func:`drop_cells` marks the unknown cells whose ceiling lies more than ``tolerance``
+(z-bar) below a known surface within ``reach`` of them, at most ``max_drop`` below (a
+step, not a wall's top): such a cell is certainly lower than that surface. The on-line
+footstep rule reads it at the lower surface beside it, the highest known height within
+``reach`` not above its ceiling (:func:`with_drops`; the shadow lies between the edge
+and the first lower cells the camera saw): a footstep on the upper surface reaching over
+it fails R1 as it does on the true map, and one on the lower surface may cover it. A
+drop cell with no lower surface in reach stays unknown (a frontier to look at).
+
+Measured (Corridor, physics, 1500 iterations): reading drop cells at their ceiling
+instead made every footstep near a step down fail, and the robot found no way over the
+staircase (stalled at its foot).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+__all__ = ["drop_cells", "drop_cells_reference", "lower_surface", "shadow_fill", "with_drops",
+           "with_drops_reference"]
+
+
+def _max3(values: np.ndarray) -> np.ndarray:
+    """Maximum over each cell's 3 x 3 neighbourhood (edges padded with -inf)."""
+    padded = np.pad(values, 1, mode="constant", constant_values=-np.inf)
+    ny, nx = values.shape
+    out = np.full_like(values, -np.inf)
+    for dy in range(3):
+        for dx in range(3):
+            np.maximum(out, padded[dy:dy + ny, dx:dx + nx], out=out)
+    return out
+
+
+def drop_cells(heights: np.ndarray, ceiling: np.ndarray | None, tolerance: float,
+               max_drop: float, reach: float, resolution: float) -> np.ndarray:
+    """(ny, nx) mask of the unknown cells certainly lower than a known surface near them.
+
+    The reference surface of an unknown cell is the highest known cell reached from it
+    through unknown cells under free space, in at most ``reach`` (Chebyshev distance,
+    one cell per 3 x 3 step), counting only surfaces at most ``max_drop`` above the
+    cell's ceiling; the cell is a drop cell when its ceiling lies more than
+    ``tolerance`` below that surface.
+
+    Args:
+        heights: (ny, nx) heights [m] (NaN unknown, -inf hole).
+        ceiling: (ny, nx) free-space upper bounds [m] (inf: none), or None (no cell).
+        tolerance: z-bar [m].
+        max_drop: Largest drop considered (a step, not a wall) [m].
+        reach: Farthest known surface considered [m] (the footprint's diagonal).
+        resolution: Cell side [m].
+    """
+    heights = np.asarray(heights, dtype=np.float64)
+    if ceiling is None:
+        return np.zeros(heights.shape, dtype=bool)
+    ceiling = np.asarray(ceiling, dtype=np.float64)
+    candidate = np.isnan(heights) & np.isfinite(ceiling)
+    if not candidate.any():
+        return candidate
+    ref = np.where(np.isfinite(heights), heights, -np.inf)
+    for _ in range(max(1, math.ceil(reach / resolution))):
+        near = _max3(ref)
+        grow = candidate & (near > ref) & (near - ceiling <= max_drop)
+        if not grow.any():
+            break
+        ref[grow] = near[grow]
+    return candidate & (ceiling < ref - tolerance)
+
+
+def drop_cells_reference(heights: np.ndarray, ceiling: np.ndarray | None, tolerance: float,
+                         max_drop: float, reach: float, resolution: float) -> np.ndarray:
+    """Readable twin of :func:`drop_cells`: one breadth-first pass per unknown cell."""
+    heights = np.asarray(heights, dtype=np.float64)
+    out = np.zeros(heights.shape, dtype=bool)
+    if ceiling is None:
+        return out
+    ceiling = np.asarray(ceiling, dtype=np.float64)
+    ny, nx = heights.shape
+    steps = max(1, math.ceil(reach / resolution))
+    candidate = np.isnan(heights) & np.isfinite(ceiling)
+    ref = np.where(np.isfinite(heights), heights, -np.inf)
+    # Synchronous relaxation, as the vectorized version: each round reads the last one.
+    for _ in range(steps):
+        new = ref.copy()
+        for y, x in zip(*np.nonzero(candidate)):
+            best = ref[y, x]
+            for dy in (-1, 0, 1):
+                for dx in (-1, 0, 1):
+                    v, u = y + dy, x + dx
+                    if 0 <= v < ny and 0 <= u < nx and ref[v, u] > best:
+                        best = ref[v, u]
+            if best > ref[y, x] and best - ceiling[y, x] <= max_drop:
+                new[y, x] = best
+        if np.array_equal(new, ref):
+            break
+        ref = new
+    for y, x in zip(*np.nonzero(candidate)):
+        out[y, x] = ceiling[y, x] < ref[y, x] - tolerance
+    return out
+
+
+def _shifts(values: np.ndarray) -> list[np.ndarray]:
+    """The 9 arrays of each cell's 3 x 3 neighbours (edges padded with -inf)."""
+    padded = np.pad(values, 1, mode="constant", constant_values=-np.inf)
+    ny, nx = values.shape
+    return [padded[dy:dy + ny, dx:dx + nx] for dy in range(3) for dx in range(3)]
+
+
+def lower_surface(heights: np.ndarray, ceiling: np.ndarray, cells: np.ndarray,
+                  tolerance: float, reach: float, resolution: float) -> np.ndarray:
+    """For each of ``cells``, the highest known height within ``reach`` not above its ceiling.
+
+    Reached through ``cells`` (one cell per 3 x 3 step); -inf where there is none. A
+    height within ``tolerance`` above the ceiling counts (the ceiling's noise).
+
+    Args:
+        heights: (ny, nx) heights [m] (NaN unknown, -inf hole).
+        ceiling: (ny, nx) free-space upper bounds [m].
+        cells: (ny, nx) mask of the cells to fill.
+        tolerance: z-bar [m].
+        reach: Farthest known surface considered [m].
+        resolution: Cell side [m].
+    """
+    heights = np.asarray(heights, dtype=np.float64)
+    ceiling = np.asarray(ceiling, dtype=np.float64)
+    low = np.where(np.isfinite(heights), heights, -np.inf)
+    bound = ceiling + tolerance
+    for _ in range(max(1, math.ceil(reach / resolution))):
+        near = np.full_like(low, -np.inf)
+        for shifted in _shifts(low):
+            np.maximum(near, np.where(shifted <= bound, shifted, -np.inf), out=near)
+        grow = cells & (near > low)
+        if not grow.any():
+            break
+        low[grow] = near[grow]
+    return np.where(cells, low, -np.inf)
+
+
+def with_drops_reference(heights: np.ndarray, ceiling: np.ndarray | None, tolerance: float,
+                         max_drop: float, reach: float, resolution: float) -> np.ndarray:
+    """Readable numpy twin of :func:`with_drops` (:func:`drop_cells`, :func:`lower_surface`)."""
+    out = np.array(heights, dtype=np.float32)
+    drops = drop_cells(out, ceiling, tolerance, max_drop, reach, resolution)
+    if drops.any():
+        assert ceiling is not None
+        low = lower_surface(out, ceiling, drops, tolerance, reach, resolution)
+        fill = drops & np.isfinite(low)
+        out[fill] = low[fill].astype(np.float32)
+    return out
+
+
+@njit(cache=True, nogil=True)
+def _relax_max(values: np.ndarray, cells: np.ndarray, ceiling: np.ndarray, limit: float,
+               below: bool) -> bool:
+    """One synchronous 3 x 3 max relaxation of ``values`` on ``cells`` (in place).
+
+    ``below``: a neighbour counts when at most ``ceiling + limit`` (lower surface);
+    otherwise a larger value is taken when at most ``limit`` above the cell's ceiling.
+    """
+    ny, nx = values.shape
+    old = values.copy()
+    grew = False
+    for y in range(ny):
+        for x in range(nx):
+            if not cells[y, x]:
+                continue
+            best = -np.inf
+            for v in range(max(y - 1, 0), min(y + 2, ny)):
+                for u in range(max(x - 1, 0), min(x + 2, nx)):
+                    w = old[v, u]
+                    if below and not w <= ceiling[y, x] + limit:
+                        continue
+                    if w > best:
+                        best = w
+            if best > old[y, x] and (below or best - ceiling[y, x] <= limit):
+                values[y, x] = best
+                grew = True
+    return grew
+
+
+@njit(cache=True, nogil=True)
+def shadow_fill(heights: np.ndarray, ceiling: np.ndarray, tolerance: float, max_drop: float,
+                steps: int) -> np.ndarray:
+    """:func:`with_drops` in one compiled call (no interpreter lock held while it runs).
+
+    Args:
+        heights: (ny, nx) float32 heights [m] (NaN unknown, -inf hole).
+        ceiling: (ny, nx) float32 free-space upper bounds [m] (inf: none).
+        tolerance: z-bar [m].
+        max_drop: Largest drop considered [m].
+        steps: Relaxation rounds (the reach in cells).
+
+    Returns:
+        (ny, nx) float32 heights with the drop cells at their lower surface.
+    """
+    ny, nx = heights.shape
+    out = heights.copy()
+    ref = np.empty((ny, nx), dtype=np.float64)
+    low = np.empty((ny, nx), dtype=np.float64)
+    cell = np.empty((ny, nx), dtype=np.float64)
+    candidate = np.zeros((ny, nx), dtype=np.bool_)
+    for y in range(ny):
+        for x in range(nx):
+            h = heights[y, x]
+            ref[y, x] = h if np.isfinite(h) else -np.inf
+            low[y, x] = ref[y, x]
+            cell[y, x] = ceiling[y, x]
+            candidate[y, x] = np.isnan(h) and np.isfinite(ceiling[y, x])
+    for _ in range(steps):
+        if not _relax_max(ref, candidate, cell, max_drop, False):
+            break
+    drops = np.zeros((ny, nx), dtype=np.bool_)
+    for y in range(ny):
+        for x in range(nx):
+            drops[y, x] = candidate[y, x] and cell[y, x] < ref[y, x] - tolerance
+    for _ in range(steps):
+        if not _relax_max(low, drops, cell, tolerance, True):
+            break
+    for y in range(ny):
+        for x in range(nx):
+            if drops[y, x] and np.isfinite(low[y, x]):
+                out[y, x] = np.float32(low[y, x])
+    return out
+
+
+def with_drops(heights: np.ndarray, ceiling: np.ndarray | None, tolerance: float,
+               max_drop: float, reach: float, resolution: float) -> np.ndarray:
+    """``heights`` (float32) as the on-line footstep rule reads them (see module).
+
+    A drop cell is read at the lower surface next to it (the highest known height within
+    ``reach`` not above its ceiling): a footstep on the upper surface reaching over it
+    then fails R1 as on the true map, one on the lower surface may cover it. A drop cell
+    with no lower surface in reach stays unknown. Compiled (:func:`shadow_fill`), so the
+    planner's worker thread does not hold the interpreter lock for it; its twin is
+    :func:`with_drops_reference`.
+    """
+    out = np.ascontiguousarray(heights, dtype=np.float32)
+    if ceiling is None:
+        return out.copy()
+    return shadow_fill(out, np.ascontiguousarray(ceiling, dtype=np.float32), float(tolerance),
+                       float(max_drop), max(1, math.ceil(reach / resolution)))
