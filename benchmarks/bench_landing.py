@@ -35,6 +35,7 @@ import pinocchio as pin
 
 from stairkit.control.controller import KinematicController
 from stairkit.control.reference import reference_from_gait
+from stairkit.control.swing_shape import shape_plan_swings
 from stairkit.gait import generate_gait
 from stairkit.gait.ismpc import IsMpc
 from stairkit.robot import load_robot
@@ -78,7 +79,7 @@ def _sole(model, data, q, frame) -> np.ndarray:
 
 
 def world_walk(world_path: str, plan_path: str, mpc_loop: str, overrides: dict,
-               verbose: bool = False) -> dict:
+               verbose: bool = False, shape: bool = True) -> dict:
     """Walk a world's plan file (``--world``, ``--plan``) and split each landing error."""
     from stairkit.cli.pipeline import prepare_world
     from stairkit.planner.footsteps import load_plan
@@ -88,8 +89,12 @@ def world_walk(world_path: str, plan_path: str, mpc_loop: str, overrides: dict,
     prepared = prepare_world(world_path)
     plan = load_plan(plan_path)
     robot = prepared.robot
+    floors: tuple = ()
+    if shape:  # as run_walk does (SimOptions.shape_swings)
+        shaped = shape_plan_swings(plan, prepared.emap, robot)
+        plan, floors = shaped.plan, shaped.floors
     gait = generate_gait(plan, robot)
-    walk = prepare_walk(prepared.emap, robot, prepared.world, gait)
+    walk = prepare_walk(prepared.emap, robot, prepared.world, gait, floors)
     sim = _simulator(walk.scene, walk.rmodel, plan, robot, mpc_loop, overrides, walk.reference)
     for at, build in event_scenes(prepared.world, robot, walk.rmodel.control):
         sim.schedule_event(at, build)
@@ -107,13 +112,19 @@ def _simulator(scene, rmodel, plan, robot, mpc_loop: str, overrides: dict, ref):
 
 
 def breakdown(robot, rmodel, name: str, mpc_loop: str, overrides: dict,
-              verbose: bool = False) -> dict:
+              verbose: bool = False, shape: bool = True) -> dict:
     """Walk one plan and split each landing error."""
     poses, kind = walk_poses(robot, name)
     grid = footstep_grid(poses, robot.foot_size, kind)
     plan = grid_plan(poses, grid, name=name)
+    floors: tuple = ()
+    if shape:
+        shaped = shape_plan_swings(plan, grid, robot)
+        plan, floors = shaped.plan, shaped.floors
     gait = generate_gait(plan, robot)
     ref = reference_from_gait(gait, rmodel.control.control_period)
+    if floors:
+        ref = replace(ref, floors=floors)
     start = type("Start", (), {"left": tuple(poses[1, [0, 1, 3]]),
                                "right": tuple(poses[0, [0, 1, 3]]), "support": "left"})()
     scene = PhysicsScene.from_grid(grid, robot, start, rmodel.control, name=name)
@@ -184,18 +195,23 @@ def main() -> None:
     parser.add_argument("--world", help="walk this world's --plan instead of --walks "
                         "(its robot, events applied)")
     parser.add_argument("--plan", help="footsteps.json of --world")
+    parser.add_argument("--no-shape", action="store_true",
+                        help="walk the plan's own swings (not shaped to the terrain)")
     args = parser.parse_args()
     overrides = {k: float(v) for k, v in (item.split("=", 1) for item in args.set)}
     if args.world:
         if not args.plan:
             raise SystemExit("--world needs --plan FOOTSTEPS.json")
-        rows = [world_walk(args.world, args.plan, args.mpc_loop, overrides, args.verbose)
-                | {"overrides": overrides, "plan": args.plan}]
+        rows = [world_walk(args.world, args.plan, args.mpc_loop, overrides, args.verbose,
+                           not args.no_shape)
+                | {"overrides": overrides, "plan": args.plan, "shaped": not args.no_shape}]
     else:
         robot = load_robot("hrp4")
         rmodel = load_robot_model(robot)
-        rows = [breakdown(robot, rmodel, w, args.mpc_loop, overrides, args.verbose) | {
-            "overrides": overrides} for w in args.walks.split(",")]
+        rows = [breakdown(robot, rmodel, w, args.mpc_loop, overrides, args.verbose,
+                          not args.no_shape) | {"overrides": overrides,
+                                                "shaped": not args.no_shape}
+                for w in args.walks.split(",")]
     head = ("walk", "steps", "ik", "base", "servo", "total", "yaw", "yaw ik", "slip", "fall")
     print(" | ".join(head))
     for r in rows:

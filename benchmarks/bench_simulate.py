@@ -63,6 +63,11 @@ from stairkit.sim import PhysicsScene, Push, SimOptions, WalkFall, WalkSimulator
 from stairkit.sim.mpc_loop import MAX_ITER
 from tests.fixtures.walks import WALK_KINDS, grid_plan, random_walk, stairs_plan
 
+try:  # a baseline tree (--baseline) from before the terrain-shaped swings lacks it
+    from stairkit.control.swing_shape import shape_plan_swings
+except ImportError:  # pragma: no cover - baseline trees only
+    shape_plan_swings = None  # type: ignore[assignment]
+
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "benchmarks" / "results"
 STAIRS_WORLD = ROOT / "tests" / "sim" / "data" / "stairs_walk.yaml"
@@ -194,10 +199,16 @@ class _Walk:
         t0, c0 = time.perf_counter(), time.process_time()
         poses, grid = random_walk(robot, np.random.default_rng(seed), steps, kind)
         self.plan = grid_plan(poses, grid, name=f"{kind}-{seed}")
+        floors: tuple = ()
+        if shape_plan_swings is not None:  # as run_walk does (a baseline tree may lack it)
+            shaped = shape_plan_swings(self.plan, grid, robot)
+            self.plan, floors = shaped.plan, shaped.floors
         self.gait = generate_gait(self.plan, robot)
         self.gait_s, self.gait_cpu = time.perf_counter() - t0, time.process_time() - c0
         t0, c0 = time.perf_counter(), time.process_time()
         self.reference = reference_from_gait(self.gait, rmodel.control.control_period)
+        if floors:
+            self.reference = replace(self.reference, floors=floors)
         start = type("Start", (), {"left": tuple(poses[1, [0, 1, 3]]),
                                    "right": tuple(poses[0, [0, 1, 3]]), "support": "left"})()
         self.scene = PhysicsScene.from_grid(grid, robot, start, rmodel.control, name=kind)

@@ -79,6 +79,11 @@ class KinematicController:
         self._measured_com: np.ndarray | None = None
         self._measured_zmp: np.ndarray | None = None
         self._zmp_error = np.zeros(2)
+        # Each sole's contact as the controller treats it: the reference's, except that a
+        # sole the reference puts down is treated as swinging until it bears weight
+        # (``loaded`` of :meth:`step`; late touchdowns).
+        self._landed = np.ones(2, dtype=bool)
+        self._touchdown = np.ones(2, dtype=bool)  # landed at this tick
         margin = self.options.limit_margin
         self._lower = rmodel.lower + margin
         self._upper = rmodel.upper - margin
@@ -177,6 +182,8 @@ class KinematicController:
         support = int(self.reference.support[k])
         feet = (0, 1) if support not in (SUPPORT_LEFT, SUPPORT_RIGHT) else (
             (0,) if support == SUPPORT_LEFT else (1,))
+        if len(feet) == 2 and self._landed.any() and not self._landed.all():
+            feet = (0,) if self._landed[0] else (1,)  # a late sole is not on the ground yet
         for foot in feet:
             shift += self._measured_soles[foot] - data.oMf[self._soles[foot]].translation
         shift /= len(feet)
@@ -261,13 +268,13 @@ class KinematicController:
                 err[3:5] += (toe_next - toe) * target[:2, 1]
             block = rows[r0:r0 + 6]
             block[:] = pin.getFrameJacobian(model, data, frame, lwa)
-            if self._closed_loop and self._in_contact[k, foot]:
+            if self._closed_loop and self._in_contact[k, foot] and self._landed[foot]:
                 # (A heel lifting about the toe edge moves the centre forward: that
                 # change only, so the toe edge stays where it is.)
                 err[0:2] = nxt[:2] - now[:2] if toe != toe_next else 0.0
                 err[5] = 0.0
                 yaw_now = math.atan2(rot[1, 0], rot[0, 0])
-                if k == 0 or not self._in_contact[k - 1, foot]:
+                if self._touchdown[foot]:
                     self._held_yaw[foot] = yaw_now  # touchdown: latch the yaw
                 if self._toe[k, 1 - foot] != 0.0:
                     # While the other heel lifts (toe-off after a long step down), back to
@@ -330,8 +337,19 @@ class KinematicController:
         if self._closed_loop and self._measured_soles is not None:
             self._targets.latch(k, self._measured_soles, self._measured_yaws)
 
+    def _update_landed(self, k: int, loaded: np.ndarray | None) -> None:
+        """Which soles the reference puts down are on the ground (see ``_landed``)."""
+        for foot in range(2):
+            was = bool(self._landed[foot])
+            if not self._in_contact[k, foot]:
+                self._landed[foot] = False
+            elif loaded is None or loaded[foot]:
+                self._landed[foot] = True
+            self._touchdown[foot] = bool(self._landed[foot]) and (not was or k == 0)
+
     def step(self, k: int, q_measured: np.ndarray | None = None,
-             zmp_measured: np.ndarray | None = None) -> np.ndarray:
+             zmp_measured: np.ndarray | None = None,
+             loaded: np.ndarray | None = None) -> np.ndarray:
         """One control tick: update and return the commanded configuration.
 
         Args:
@@ -339,6 +357,13 @@ class KinematicController:
             q_measured: Measured Pinocchio configuration (base pose from localization,
                 joints from the encoders); ``None`` for open loop.
             zmp_measured: Measured ZMP (centre of pressure of the contact forces) [m].
+            loaded: (2,) bool, each sole bearing weight (left, right), or ``None``. A sole
+                the reference puts down but that bears no weight yet (a late touchdown)
+                keeps tracking its footstep like a swing sole, and the base is not
+                anchored on it (measured on ``building_stairs``: a step-down sole held 3 cm
+                up by the descent hold reached the touchdown tick 7 cm above its tread,
+                was then held still horizontally as if it stood, drifted 22 cm forward
+                in the air and turned the support sole by 0.6 rad through the anchoring).
 
         Returns:
             The commanded Pinocchio configuration after the tick (its joints are the
@@ -348,6 +373,7 @@ class KinematicController:
             ControlError: If the solution is not finite.
         """
         closed = q_measured is not None and self._closed_loop
+        self._update_landed(k, loaded if closed and self.options.late_touchdown else None)
         if q_measured is not None and closed:
             self._measure(q_measured)
             self._latch_swing_offsets(k)

@@ -43,6 +43,8 @@ class ControllerOptions:
         toe_off_reach: Distance of the trailing footstep behind the leading one from
             which the heel lifts, along the trailing sole's x [m] (longer than hrp4's
             catalogue steps, 0.20 m: only hrp4-long's 0.30 m treads get it).
+        late_touchdown: A sole the reference puts down is treated as swinging until it
+            bears weight (``loaded`` of :meth:`KinematicController.step`).
     """
 
     feedback: bool = True
@@ -59,6 +61,7 @@ class ControllerOptions:
     toe_off_pitch: float = TOE_OFF_DEFAULTS["pitch"]
     toe_off_drop: float = TOE_OFF_DEFAULTS["drop"]
     toe_off_reach: float = TOE_OFF_DEFAULTS["reach"]
+    late_touchdown: bool = True
 
     @classmethod
     def from_control(cls, control: ControlParams, feedback: bool = True) -> ControllerOptions:

@@ -38,6 +38,10 @@ class WalkReference:
             first).
         swings: Swing sole positions of every step, (K, 3) each, equally spaced in time
             over its single support (the plan's ``swings[j].points``).
+        floors: Least height of each swing's sole at its points, (K,) each: the terrain
+            under it plus clearance (:func:`stairkit.control.swing_shape.swing_floors`),
+            what the descent hold keeps a lagging sole above; empty: the swings' own
+            heights.
     """
 
     time: np.ndarray
@@ -49,6 +53,7 @@ class WalkReference:
     support: np.ndarray
     step: np.ndarray
     swings: tuple[np.ndarray, ...] = ()
+    floors: tuple[np.ndarray, ...] = ()
 
     def __post_init__(self) -> None:
         n = len(self.time)
@@ -58,6 +63,9 @@ class WalkReference:
                                    f"samples, time has {n}")
         if n < 2:
             raise ControlError("walk reference: expected at least two samples")
+        if self.floors and len(self.floors) != len(self.swings):
+            raise ControlError(f"walk reference: {len(self.floors)} swing floors for "
+                               f"{len(self.swings)} swings")
 
     @property
     def period(self) -> float:
@@ -98,7 +106,13 @@ class WalkReference:
             support=np.concatenate([self.support, other.support]),
             step=np.concatenate([self.step, step]),
             swings=self.swings + other.swings,
+            floors=(self._floors() + other._floors()) if (self.floors or other.floors)
+            else (),
         )
+
+    def _floors(self) -> tuple[np.ndarray, ...]:
+        """:attr:`floors`, or the swings' own heights where there are none."""
+        return self.floors or tuple(np.asarray(sw)[:, 2] for sw in self.swings)
 
 
 def hold_reference(last: WalkReference, ticks: int) -> WalkReference:

@@ -53,7 +53,9 @@ class SoleTargets:
         # Per tick: the lift-off offset's remaining fraction and the apex profile.
         self._fade = 1.0 - smoothstep_array(self._progress)
         self._bump = bump_array(self._progress)
-        self._profiles = [descent_profile(points) for points in reference.swings]
+        floors = reference.floors or (None,) * len(reference.swings)
+        self._profiles = [descent_profile(points, floor)
+                          for points, floor in zip(reference.swings, floors, strict=True)]
         o = self.options
         self.toe = toe_off_pitch(reference.support, reference.left, reference.right,
                                  o.toe_off_pitch, o.toe_off_drop, o.toe_off_reach)

@@ -132,9 +132,19 @@ class DescentProfile:
         return float(np.interp(measured, self.order, self.heights))
 
 
-def descent_profile(points: np.ndarray) -> DescentProfile:
-    """The :class:`DescentProfile` of swing ``points`` ((K, 3), equally spaced in time)."""
+def descent_profile(points: np.ndarray, floor: np.ndarray | None = None) -> DescentProfile:
+    """The :class:`DescentProfile` of swing ``points`` ((K, 3), equally spaced in time).
+
+    Args:
+        points: The swing's sole positions [m].
+        floor: (K,) least sole height at each point (the terrain under it plus clearance)
+            [m]; the hold keeps a lagging sole above it. Default the points' own heights
+            (a plan's descent is steeper at its end than the terrain needs: held at its
+            heights, a sole lagging 2.6 cm was lifted 3 cm at the touchdown tick of a step
+            down on ``building_stairs``, landed late and the support sole slipped).
+    """
     points = np.asarray(points, dtype=np.float64)
+    heights = points[:, 2] if floor is None else np.asarray(floor, dtype=np.float64)
     apex = int(np.argmax(points[:, 2]))
     start = points[0, :2].copy()
     span = points[-1, :2] - start
@@ -144,7 +154,7 @@ def descent_profile(points: np.ndarray) -> DescentProfile:
                               np.zeros(1))
     after = ((points[:, :2] - start) @ span / length2)[apex:]
     return DescentProfile(apex, len(points), start, span, length2, float(after[-1]),
-                          np.maximum.accumulate(after), points[apex:, 2].copy())
+                          np.maximum.accumulate(after), heights[apex:].copy())
 
 
 def toe_off_pitch(support: np.ndarray, left: np.ndarray, right: np.ndarray, pitch: float,

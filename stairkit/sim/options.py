@@ -57,6 +57,8 @@ class SimOptions:
             handed to :meth:`WalkSimulator.feed`).
         mpc_feedback: Weight in [0, 1] of the measured CoM position and velocity against
             IS-MPC's own prediction in the closed-loop initial state.
+        shape_swings: Off-line walks follow terrain-shaped swing heights instead of the
+            plan's fixed-apex ones (:mod:`stairkit.control.swing_shape`).
     """
 
     mode: str = "physics"
@@ -67,6 +69,7 @@ class SimOptions:
     pushes: tuple[Push, ...] = ()
     mpc_loop: str = "open"
     mpc_feedback: float = 1.0
+    shape_swings: bool = True
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:

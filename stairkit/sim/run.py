@@ -74,7 +74,8 @@ def run_walk(prepared: Any, plan: Any, mode: str = "physics", base_noise: float 
     Args:
         prepared: A :class:`stairkit.maps.prepared.Prepared`-like object (``world``,
             ``robot``, ``emap``).
-        plan: The footstep plan; its first stance must be the world's start stance.
+        plan: The footstep plan; its first stance must be the world's start stance. Its
+            swings are reshaped to the terrain under them (``options.shape_swings``).
         mode: ``physics`` or ``kinematic`` (ignored when ``options`` is given).
         base_noise: Noise on the measured base pose [m, rad] (idem).
         progress: Called as ``progress(t, duration)`` during the walk.
@@ -97,12 +98,18 @@ def run_walk(prepared: Any, plan: Any, mode: str = "physics", base_noise: float 
     world, robot = prepared.world, prepared.robot
     times: dict[str, float] = {}
     clock = time.perf_counter()
+    floors: tuple[np.ndarray, ...] = ()
+    if opts.shape_swings:
+        from stairkit.control.swing_shape import shape_plan_swings
+
+        shaped = shape_plan_swings(plan, prepared.emap, robot)
+        plan, floors = shaped.plan, shaped.floors
     gait = generate_gait(plan, robot)
     times["gait"] = time.perf_counter() - clock
     if on_gait is not None:
         on_gait(gait)
     clock = time.perf_counter()
-    walk = prepare_walk(prepared.emap, robot, world, gait)
+    walk = prepare_walk(prepared.emap, robot, world, gait, floors)
     events = event_scenes(world, robot, walk.rmodel.control)
     times["scene"] = time.perf_counter() - clock
     mismatch = start_mismatch(walk.reference, walk.scene.start_feet)

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -35,7 +35,8 @@ class Walk:
         return self.scene.mjcf
 
 
-def prepare_walk(emap: Any, robot: Robot, world: Any, gait: Any) -> Walk:
+def prepare_walk(emap: Any, robot: Robot, world: Any, gait: Any,
+                 floors: tuple[np.ndarray, ...] = ()) -> Walk:
     """Build the world's scene (terrain and robot at its start) and the walk reference.
 
     Args:
@@ -43,6 +44,8 @@ def prepare_walk(emap: Any, robot: Robot, world: Any, gait: Any) -> Walk:
         robot: The robot.
         world: The world (``start``, ``name``).
         gait: The IS-MPC gait of the plan to walk.
+        floors: Least sole height at each swing point (the terrain under the swings,
+            :class:`~stairkit.control.swing_shape.ShapedPlan`); empty: the swings' own.
 
     Raises:
         SceneError: If the scene cannot be built.
@@ -50,6 +53,8 @@ def prepare_walk(emap: Any, robot: Robot, world: Any, gait: Any) -> Walk:
     rmodel = load_robot_model(robot)
     scene = PhysicsScene.from_grid(emap, robot, world.start, rmodel.control, name=world.name)
     reference = reference_from_gait(gait, rmodel.control.control_period)
+    if floors:
+        reference = replace(reference, floors=tuple(floors))
     return Walk(scene=scene, rmodel=rmodel, reference=reference)
 
 

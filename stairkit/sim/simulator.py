@@ -317,7 +317,7 @@ class WalkSimulator:
         idx = self.jmap.actuator_index
         previous = self.data.ctrl[idx]
         clock = _time.perf_counter()
-        self.ctl.step(k, q_meas, zmp)
+        self.ctl.step(k, q_meas, zmp, state.loaded)
         target = self.ctl.q_cmd[self.rmodel.q_index]
         tock = _time.perf_counter()
         self._time["control"] += tock - clock

@@ -19,7 +19,7 @@ from stairkit.cli.pipeline import prepare_world
 from stairkit.control.controller import KinematicController
 from stairkit.gait import generate_gait
 from stairkit.planner.footsteps import load_plan
-from stairkit.sim import SimOptions, WalkSimulator, landings
+from stairkit.sim import SimOptions, WalkSimulator, landings, run_walk
 from stairkit.sim.scene_walk import prepare_walk
 
 ROOT = Path(__file__).parents[2]
@@ -53,3 +53,36 @@ def test_building_stairs_up_and_down_lands_on_every_footstep(walk, pitch):
     assert heights.max() > 0.9  # up the flight to the 0.96 m landing ...
     assert np.all(land.error <= 0.015)  # ... and down again, every footstep within bounds
     assert np.all(land.yaw_error <= 0.03)
+
+
+HARD = ROOT / "worlds" / "hard"
+DATA = Path(__file__).parent / "data"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("world, plan_file, steps", [
+    ("building_stairs", "building_stairs_rrtstar.json", 21),
+    ("platform_far_side", "platform_far_side_rrtstar.json", 46)])
+def test_hard_rrtstar_plans_walk_with_terrain_shaped_swings(world, plan_file, steps):
+    """``stairkit plan worlds/hard/W.yaml --iterations 20000 --seed 0``, walked end to end.
+
+    With the planner's fixed-apex swings both fell (building_stairs at footstep 7, a swing
+    0.2 m over a two-tread climb; platform_far_side at footstep 30): the swing legs hit
+    their knee and hip limits and the commanded sole landed 13-14 cm behind.
+    """
+    prepared = prepare_world(HARD / f"{world}.yaml")
+    plan = load_plan(DATA / plan_file)
+    out = run_walk(prepared, plan, options=SimOptions(mode="physics"))
+    assert out.fall is None and out.reached_goal
+    assert out.result.metrics.steps_done == plan.n_steps == steps
+    land = landings(out.result.recording)
+    assert np.all(land.error <= 0.015) and np.all(land.yaw_error <= 0.03)
+
+
+@pytest.mark.slow
+def test_building_stairs_rrtstar_falls_with_the_plans_own_swings():
+    """The same plan with ``shape_swings`` off: the swing over two treads falls (footstep 7)."""
+    prepared = prepare_world(WORLD)
+    plan = load_plan(DATA / "building_stairs_rrtstar.json")
+    out = run_walk(prepared, plan, options=SimOptions(mode="physics", shape_swings=False))
+    assert out.fall is not None and "footstep 7" in out.fall

@@ -7,10 +7,13 @@ the mean height of the two footsteps at their touchdown, docs/simulation.md).
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
 from stairkit.control.reference import reference_from_gait
+from stairkit.control.swing_shape import shape_plan_swings
 from stairkit.gait import generate_gait
 from stairkit.robot import load_robot
 from stairkit.robot.model import load_robot_model
@@ -27,8 +30,10 @@ def rmodel():
 def test_random_catalogue_walk_lands_on_its_footsteps(rmodel, kind, seed):
     robot = rmodel.robot
     poses, grid = random_walk(robot, np.random.default_rng(seed), 6, kind)
-    plan = grid_plan(poses, grid)
-    ref = reference_from_gait(generate_gait(plan, robot), rmodel.control.control_period)
+    shaped = shape_plan_swings(grid_plan(poses, grid), grid, robot)  # as run_walk does
+    plan = shaped.plan
+    ref = replace(reference_from_gait(generate_gait(plan, robot), rmodel.control.control_period),
+                  floors=shaped.floors)
     start = type("Start", (), {"left": tuple(poses[1, [0, 1, 3]]),
                                "right": tuple(poses[0, [0, 1, 3]]), "support": "left"})()
     scene = PhysicsScene.from_grid(grid, robot, start, rmodel.control)
