@@ -44,7 +44,7 @@ def online_metrics(walk: Any) -> dict[str, Any]:
         "landing_failures": [c.message for c in failed][:10],
         "landing_height_error_max_m": max((c.height_error for c in walk.landings),
                                           default=0.0),
-        "sim_time_s": float(walk.time[-1]) if len(walk.time) else 0.0,
+        "sim_time_s": walk.sim_time,
         "fall": walk.fall,
     }
 
@@ -96,7 +96,7 @@ def run_online(args: argparse.Namespace, prepared: Any) -> int:
                                (tuple(world.goal.center), float(world.goal.radius)),
                                prepared.robot.foot_size)
         draw_online_summary(out.path("online.png"), walk,
-                            rasterize(world, at=float(walk.time[-1])).heights, world,
+                            rasterize(world, at=walk.sim_time).heights, world,
                             prepared.robot.foot_size)
     current().record(world=world.name, output=str(folder), **metrics)
     q = walk.map_quality

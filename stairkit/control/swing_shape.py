@@ -38,14 +38,15 @@ from typing import Any
 
 import numpy as np
 
-from stairkit.planner.kernels.grid_cells import rect_height_range_reference
-
 __all__ = ["MIN_GAIN", "SHAPED_SAMPLES", "CLEARANCE", "RISE", "hermite_slopes", "hermite_eval",
-           "cover_heights", "required_heights", "shape_swing", "ShapedPlan",
+           "cover_heights", "footprint_tops", "required_heights", "shape_swing", "ShapedPlan",
            "shape_plan_swings"]
 
-#: A swing is reshaped only if its highest point comes down by more than this [m].
-MIN_GAIN = 0.01
+#: A swing is reshaped only if its highest point comes down by more than this [m]. With
+#: 0.01 m, hrp4's random walks up and down 0.16 m rises (robustness suite) reshaped flat
+#: steps beside a terrace for 3 cm and rises-1 closed loop landed 0.0315 rad turned (0.010
+#: with the plan's swings, 0.009 at 0.05 m); the climbs that fell come down 0.09-0.20 m.
+MIN_GAIN = 0.05
 #: Samples of a reshaped swing (both ends included), equally spaced in time: 2x the
 #: planner's 41 intervals, so the linear interpolation of the controller's reference is
 #: smooth.
@@ -155,15 +156,56 @@ def _swept_top(heights: np.ndarray, x0: float, y0: float, res: float, xy: np.nda
     return float(box.max())
 
 
-def _footprint_top(heights: np.ndarray, x0: float, y0: float, res: float, x: float,
-                   y: float, yaws: tuple[float, ...], half_length: float,
-                   half_width: float) -> float:
-    top = -math.inf
-    for yaw in yaws:
-        _, t = rect_height_range_reference(heights, x0, y0, res, x, y, yaw, half_length,
-                                           half_width)
-        top = max(top, float(t))
-    return top
+def footprint_tops(heights: np.ndarray, x0: float, y0: float, res: float, xs: np.ndarray,
+                   ys: np.ndarray, yaws: np.ndarray, half_length: float,
+                   half_width: float) -> np.ndarray:
+    """Highest map cell under a sole rectangle at each of many poses, at once [m].
+
+    The same cells as :func:`~stairkit.planner.kernels.grid_cells.rect_height_range_reference`
+    (cell centres strictly inside the rectangle grown by half a cell along each axis;
+    ``-inf`` outside the grid, ``inf`` where a cell is NaN), for every pose in one array
+    pass (the per-pose reference costs about 25 us of numpy overhead per call: 0.7 CPU s
+    for a 30-step walk up and down rises).
+
+    Args:
+        heights: Elevation grid (rows y, columns x) [m].
+        x0: Grid origin x [m].
+        y0: Grid origin y [m].
+        res: Cell size [m].
+        xs: (S,) rectangle centres x [m].
+        ys: (S,) rectangle centres y [m].
+        yaws: (S,) rectangle yaws [rad].
+        half_length: Half length [m].
+        half_width: Half width [m].
+
+    Returns:
+        (S,) the highest cell of each footprint.
+    """
+    xs, ys, yaws = (np.asarray(v, dtype=np.float64) for v in (xs, ys, yaws))
+    half = 0.5 * res
+    reach = math.hypot(half_length, half_width) + half
+    width = int(math.ceil(2.0 * reach / res)) + 2
+    steps = np.arange(width)
+    ix = np.floor((xs - reach - x0) / res).astype(np.int64)[:, None] + steps  # (S, W)
+    iy = np.floor((ys - reach - y0) / res).astype(np.int64)[:, None] + steps
+    dx = (x0 + (ix + 0.5) * res - xs[:, None])[:, None, :]  # (S, 1, W)
+    dy = (y0 + (iy + 0.5) * res - ys[:, None])[:, :, None]  # (S, W, 1)
+    c, s = np.cos(yaws)[:, None, None], np.sin(yaws)[:, None, None]
+    ext_x = half_length * np.abs(c) + half_width * np.abs(s) + half
+    ext_y = half_length * np.abs(s) + half_width * np.abs(c) + half
+    slack = half * (np.abs(c) + np.abs(s))
+    overlap = ((np.abs(dx) < ext_x) & (np.abs(dy) < ext_y)
+               & (np.abs(dx * c + dy * s) < half_length + slack)
+               & (np.abs(-dx * s + dy * c) < half_width + slack))
+    rows, cols = heights.shape
+    inside = ((iy >= 0) & (iy < rows))[:, :, None] & ((ix >= 0) & (ix < cols))[:, None, :]
+    values = np.full(overlap.shape, -np.inf)
+    grid_y = np.broadcast_to(np.clip(iy, 0, rows - 1)[:, :, None], overlap.shape)
+    grid_x = np.broadcast_to(np.clip(ix, 0, cols - 1)[:, None, :], overlap.shape)
+    take = overlap & inside
+    values[take] = heights[grid_y[take], grid_x[take]]
+    values = np.where(np.isnan(values), np.inf, values)
+    return values.reshape(len(xs), -1).max(axis=1)
 
 
 def required_heights(heights: np.ndarray, x0: float, y0: float, res: float, s: np.ndarray,
@@ -204,13 +246,14 @@ def required_heights(heights: np.ndarray, x0: float, y0: float, res: float, s: n
         return out
     fine_s = np.linspace(0.0, 1.0, (n - 1) * _SUB + 1)
     fine_xy = np.stack([np.interp(fine_s, s, xy[:, 0]), np.interp(fine_s, s, xy[:, 1])], 1)
-    top = np.empty(len(fine_s))
-    for i, (t, p) in enumerate(zip(fine_s, fine_xy, strict=True)):
-        u = float(np.clip((p - a[:2]) @ span / length2, 0.0, 1.0)) if length2 > 1e-12 else t
-        yaws = (a[3] + dyaw * u,) if dyaw == 0.0 else (a[3] + dyaw * u, a[3] + dyaw * t)
-        top[i] = _footprint_top(heights, x0, y0, res, float(p[0]), float(p[1]), yaws,
-                                half_length, half_width)
-    top = np.where(np.isnan(top), np.inf, top)
+    u = (np.clip((fine_xy - a[:2]) @ span / length2, 0.0, 1.0) if length2 > 1e-12
+         else fine_s)
+    top = footprint_tops(heights, x0, y0, res, fine_xy[:, 0], fine_xy[:, 1], a[3] + dyaw * u,
+                         half_length, half_width)
+    if dyaw != 0.0:  # the controller's yaw (linear in time) as well as the checker's
+        top = np.maximum(top, footprint_tops(heights, x0, y0, res, fine_xy[:, 0],
+                                             fine_xy[:, 1], a[3] + dyaw * fine_s,
+                                             half_length, half_width))
     for i in range(1, n - 1):
         lo, hi = (i - 1) * _SUB, (i + 1) * _SUB
         out[i] = max(float(top[lo:hi + 1].max()), floor) + ramp[i]

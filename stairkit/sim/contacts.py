@@ -17,11 +17,20 @@ import numpy as np
 
 from stairkit.errors import SimulationError
 
-__all__ = ["ContactModel", "GroundForces", "ground_forces", "ground_forces_reference"]
+__all__ = ["ContactModel", "GroundForces", "SUM_ELLIPTIC_SIGNATURE", "ground_forces",
+           "ground_forces_reference"]
 
 #: numba options of the contact kernel: cached, no cfunc wrapper (no kernel takes it as a
 #: first-class function; building the wrapper is part of the cold compile).
 _KERNEL: dict[str, Any] = {"cache": True, "no_cfunc_wrapper": True}
+#: The kernel's one signature, every array of any layout ('A'). MuJoCo's contact fields are
+#: views into its array of contact structs: C-contiguous with 0 or 1 contact, strided with
+#: more, so a lazily typed kernel compiled a second specialization in the middle of a
+#: warm walk (the first tick with two contacts); one explicit signature compiles (or loads
+#: from the cache) once, at import.
+SUM_ELLIPTIC_SIGNATURE = (
+    "float64(int32[:, :], float64[:, :], float64[:, :], int32[:], int32[:], float64[:], "
+    "boolean[:], int8[:], float64[:, :], float64[:], int64[:])")
 
 
 @dataclass(frozen=True)
@@ -123,7 +132,7 @@ def ground_forces(model: mujoco.MjModel, data: mujoco.MjData,
                         other_terrain=int(other[1]), other_force=float(other_force))
 
 
-@numba.njit(**_KERNEL)
+@numba.njit(SUM_ELLIPTIC_SIGNATURE, **_KERNEL)
 def _sum_elliptic(geom: np.ndarray, frame: np.ndarray, pos: np.ndarray,
                   efc_address: np.ndarray, dim: np.ndarray, efc_force: np.ndarray,
                   robot: np.ndarray, sole: np.ndarray, feet: np.ndarray, cop: np.ndarray,

@@ -175,7 +175,7 @@ def walk_metrics(rec: WalkRecording, foot_size: tuple[float, float] = (0.25, 0.1
     """
     n = len(rec)
     period = float(rec.time[1] - rec.time[0]) if n > 1 else 0.01
-    ok = np.all(np.isfinite(rec.zmp), axis=1)
+    ok = np.all(np.isfinite(rec.zmp), axis=1) & np.all(np.isfinite(rec.zmp_ref), axis=1)
     zmp_err = np.hypot(*(rec.zmp[ok, :2] - rec.zmp_ref[ok, :2]).T) if ok.any() else np.zeros(1)
     force = rec.force
     if rec.mode == "physics" and n:

@@ -102,15 +102,6 @@ def _max_landing(errors: np.ndarray) -> float:
     return float(np.max(errors)) if np.all(np.isfinite(errors)) else math.inf
 
 
-def _tracking(com: np.ndarray, com_ref: np.ndarray, zmp: np.ndarray,
-              zmp_ref: np.ndarray) -> tuple[float, float, float]:
-    """(CoM max, ZMP max, ZMP rms) tracking errors [m] of recorded signals."""
-    com_err = float(np.linalg.norm(com - com_ref, axis=1).max()) if len(com) else 0.0
-    ok = np.all(np.isfinite(zmp), axis=1) & np.all(np.isfinite(zmp_ref), axis=1)
-    err = np.hypot(*(zmp[ok, :2] - zmp_ref[ok, :2]).T) if ok.any() else np.zeros(1)
-    return com_err, float(err.max()), float(np.sqrt(np.mean(err**2)))
-
-
 def _map_errors(walk: Any, world: Any) -> tuple[float, int]:
     from stairkit.maps.rasterize import rasterize
 
@@ -134,14 +125,17 @@ def walk_metrics(walk: Any, world: Any, robot: Any, wall_s: float = 0.0) -> Walk
         wall_s: Wall time of the walk [s].
     """
     if hasattr(walk, "final_map"):
+        from stairkit.sim.metrics import walk_metrics as recording_metrics
+
         landing = np.asarray(walk.landing_errors, dtype=np.float64)
-        com_err, zmp_max, zmp_rms = _tracking(walk.com, walk.com_ref, walk.zmp, walk.zmp_ref)
+        rec = recording_metrics(walk.recording, robot.foot_size)
+        com_err, zmp_max, zmp_rms = rec.com_error_max_m, rec.zmp_error_max_m, rec.zmp_error_rms_m
         known, wrong = _map_errors(walk, world)
         replan = np.asarray(walk.replan_time_s, dtype=np.float64)
         return WalkMetrics(
             mode=walk.mode, online=True, reaches_goal=bool(walk.reached_goal), falls=False,
             fall=None, steps=int(walk.executed.n_steps), steps_planned=int(walk.executed.n_steps),
-            duration_s=float(walk.time[-1]) if len(walk.time) else 0.0,
+            duration_s=walk.sim_time,
             landing_errors=tuple(float(v) for v in landing),
             landing_error_max=_max_landing(landing), com_error_max=com_err,
             zmp_error_max=zmp_max, zmp_error_rms=zmp_rms,

@@ -108,3 +108,18 @@ def test_descent_hold_uses_the_floor():
     lagging = np.array([0.19, 0.0])  # reached two thirds, short of the last third
     assert own.hold(0.7, lagging, np.zeros(2), 0.0) > 0.2
     assert low.hold(0.7, lagging, np.zeros(2), 0.0) < 0.05
+
+
+def test_footprint_tops_match_the_checkers_cells():
+    from stairkit.control.swing_shape import footprint_tops
+
+    rng = np.random.default_rng(3)
+    heights = rng.uniform(0.0, 0.3, (40, 60)).round(2)
+    heights[5, 7] = np.nan
+    xs, ys = rng.uniform(-0.2, 1.4, 400), rng.uniform(-0.2, 0.9, 400)  # some off the grid
+    yaws = rng.uniform(-np.pi, np.pi, 400)
+    got = footprint_tops(heights, 0.0, 0.0, 0.02, xs, ys, yaws, 0.135, 0.075)
+    want = [rect_height_range_reference(heights, 0.0, 0.0, 0.02, x, y, t, 0.135, 0.075)[1]
+            for x, y, t in zip(xs, ys, yaws, strict=True)]
+    np.testing.assert_array_equal(got, want)
+    assert np.isinf(got).any() and (got == np.inf).any()  # off the grid and the NaN cell

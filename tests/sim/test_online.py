@@ -19,8 +19,10 @@ from stairkit.planner.checker import check_plan
 from stairkit.planner.footsteps import FootstepPlan, Swing
 from stairkit.planner.kernels.swing import swing_points
 from stairkit.scene import build_scene
+from stairkit.sim.metrics import landings
 from stairkit.sim.online import run_online_walk
 from stairkit.sim.online.reach import MEASURED_REACH, body_reach
+from stairkit.sim.recording import WalkRecording
 from stairkit.sim.rgbd import CameraParams, DepthCamera, depth_to_points
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -103,19 +105,24 @@ def test_walk_on_flat_ground_reaches_the_goal_with_feasible_steps(tmp_path: Path
                         tuple(world.goal.center), world.goal.radius, robot.foot_size)
     assert report.ok, report.message
     np.testing.assert_allclose(walk.executed.poses()[:, 2], 0.0, atol=0.01)
-    assert walk.qpos.shape == (len(walk.time), mujoco.MjModel.from_xml_string(walk.mjcf).nq)
+    rec = walk.recording  # the one WalkRecording of every walk result
+    assert isinstance(rec, WalkRecording) and rec.mode == "kinematic"
+    assert rec.qpos.shape == (len(rec.time), mujoco.MjModel.from_xml_string(walk.mjcf).nq)
+    # Its footstep indices count the executed footsteps: the landings come out of it.
+    assert len(landings(rec)) >= walk.executed.n_steps - 1
     known = np.isfinite(walk.final_map.heights)
     assert known.mean() > 0.5
     assert np.abs(walk.final_map.heights[known]).max() < 0.02
     # Kinematic mode: the soles land on the footsteps; the CoM follows IS-MPC.
     assert walk.landing_errors.shape == (walk.executed.n_steps,)
     assert walk.landing_errors.max() < 0.01
-    tracked = np.all(np.isfinite(walk.com_ref), axis=1)  # no reference before the first plan
+    tracked = np.all(np.isfinite(rec.com_ref), axis=1)  # no reference before the first plan
     assert tracked.mean() > 0.5
-    assert np.abs(walk.com[tracked] - walk.com_ref[tracked]).max() < 0.03
+    assert np.abs(rec.com[tracked] - rec.com_ref[tracked]).max() < 0.03
     write_replay_npz(tmp_path / "replay.npz", walk.mjcf, walk)
     replay = read_replay_npz(tmp_path / "replay.npz")
-    assert replay.mode == "kinematic" and replay.qpos.shape == walk.qpos.shape
+    assert replay.mode == "kinematic" and replay.qpos.shape == rec.qpos.shape
+    assert len(replay.extra["landing_errors"]) == len(landings(rec))
 
 
 @pytest.mark.skip(reason="issue 10 open: the walk is reproducible under --iterations "
@@ -258,7 +265,7 @@ def test_physics_walk_with_an_event_reaches_the_goal_without_a_fall() -> None:
     # The simulated robot's soles landed near their footsteps (servoed, not exact).
     assert walk.landing_errors.max() < 0.05
     # The simulated clock ran through the event: the crate is in the map.
-    assert walk.time[-1] > 1.5
+    assert walk.sim_time > 1.5
     heights = walk.final_map.heights
     xs, ys = walk.final_map.cell_centers()
     crate = (xs[None, :] > 0.82) & (xs[None, :] < 1.08) & (ys[:, None] > -0.3) & (
@@ -268,5 +275,6 @@ def test_physics_walk_with_an_event_reaches_the_goal_without_a_fall() -> None:
     np.testing.assert_allclose(heights[seen], 0.3, atol=0.02)
     # The walking robot reaches beyond R3's r_b from its soles' midpoint above z_b, and
     # within MEASURED_REACH (docs/online.md, "Body cylinder"; online.body_reach).
-    reach = body_reach(walk.mjcf, walk.qpos, walk.soles, prepared.robot.planner.z_b, every=5)
+    reach = body_reach(walk.mjcf, walk.recording.qpos, walk.recording.soles,
+                       prepared.robot.planner.z_b, every=5)
     assert prepared.robot.planner.r_b < reach.max() <= MEASURED_REACH

@@ -59,6 +59,37 @@ def test_standing_ground_reaction_carries_the_weight(rmodel, flat_walk):
     assert (forces.other_geom, forces.other_force) == (twin.other_geom, twin.other_force)
 
 
+def test_contact_kernel_compiles_once_for_every_contact_count(rmodel, flat_walk):
+    """MuJoCo's contact views are C-contiguous with one contact and strided with more: one
+    compiled kernel serves both (a lazily typed one compiled a second time mid-walk)."""
+    from stairkit.sim.contacts import _sum_elliptic
+
+    scene, _, _ = flat_walk
+    model = scene.model
+    data = mujoco.MjData(model)
+    data.qpos[:] = scene.start_qpos
+    for i in range(model.nu):
+        data.ctrl[i] = data.qpos[model.jnt_qposadr[model.actuator_trnid[i, 0]]]
+    for _ in range(200):
+        mujoco.mj_step(model, data)
+    contacts = ContactModel.build(model, scene.root_body,
+                                  (sole_geom_name(rmodel, "left"), sole_geom_name(rmodel, "right")))
+    con = data.contact
+    assert data.ncon >= 2 and not con.geom.flags["C_CONTIGUOUS"]  # strided views
+    sums = []
+    for rows in (slice(0, 1), slice(0, data.ncon)):
+        views = [getattr(con, f)[rows] for f in ("geom", "frame", "pos", "efc_address", "dim")]
+        for arrays in (views, [np.ascontiguousarray(a) for a in views]):
+            feet, cop, other = np.zeros((2, 3)), np.full(3, np.nan), np.array([-1, -1])
+            _sum_elliptic(*arrays, data.efc_force, contacts.robot_geom, contacts.sole_of_geom,
+                          feet, cop, other)
+            sums.append(feet)
+    assert len(_sum_elliptic.signatures) == 1
+    np.testing.assert_array_equal(sums[0], sums[1])  # one contact: views and copies agree
+    np.testing.assert_array_equal(sums[2], sums[3])  # all contacts
+    assert sums[2][:, 2].sum() > sums[0][:, 2].sum() > 0.0
+
+
 def test_fall_checks_name_time_cause_and_footstep():
     params = FallParams(base_drop=0.25, max_tilt=0.8, landing_tolerance=0.06, contact_force=40.0)
     up = np.array([0.0, 0.0, 1.0])

@@ -28,6 +28,7 @@ from stairkit.sim.gaze import GazeController
 from stairkit.sim.online.timing import PlannerWorker, stand_while_planning
 from stairkit.sim.options import SimOptions, WalkResult
 from stairkit.sim.physics import PhysicsScene
+from stairkit.sim.recording import WalkRecording
 from stairkit.sim.rgbd import DepthCamera
 from stairkit.sim.run import event_scenes
 from stairkit.sim.simulator import WalkSimulator
@@ -179,8 +180,6 @@ class SimWalker:
         """The simulator's walk so far (recording, metrics, fall)."""
         return self.sim.result()
 
-    def recording(self) -> dict[str, np.ndarray]:
-        """The walk so far: time, qpos, com, zmp, com_ref, zmp_ref, soles, force."""
-        rec = self.sim.result().recording
-        return {name: np.asarray(getattr(rec, name)) for name in (
-            "time", "qpos", "com", "zmp", "com_ref", "zmp_ref", "soles", "force")}
+    def recording(self) -> WalkRecording:
+        """The simulator's recording of the walk so far."""
+        return self.sim.result().recording

@@ -4,7 +4,9 @@
 into the :class:`OnlineWalk`: the executed footsteps as a plan (``footsteps.json``), every
 planner invocation, the landing checks, the map given to every invocation
 (``map_sequence.npz``), the final map and its error against the true map, and the
-recording of the walk.
+recording of the walk (the :class:`~stairkit.sim.recording.WalkRecording` every walk
+result embeds, written by ``write_replay_npz``; its metrics by
+:func:`stairkit.sim.metrics.walk_metrics`).
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ from stairkit.planner.online.planner import OnlinePlanner
 from stairkit.planner.outcome import build_plan
 from stairkit.sim.online.checks import LandingCheck
 from stairkit.sim.online.timing import Invocation
+from stairkit.sim.recording import WalkRecording
 
 __all__ = ["MapFrame", "OnlineWalk", "assemble"]
 
@@ -57,19 +60,15 @@ class OnlineWalk:
         mjcf: Scene XML at the start (replay.npz).
         mode: ``physics`` or ``kinematic``.
         fall: The fall that ended the walk (physics mode), or None.
-        time: (T,) sample times [s]; qpos (T, nq) MuJoCo configurations.
-        com: (T, 3) CoM of the robot's configuration [m].
-        zmp: (T, 3) ZMP (the IS-MPC one: kinematic mode) [m].
-        com_ref: (T, 3) IS-MPC CoM [m].
-        zmp_ref: (T, 3) IS-MPC ZMP [m].
-        soles: (T, 2, 4) left and right sole (x, y, z, yaw) of the configuration [m, rad].
-        force: (T, 3) ground reaction force: zero (kinematic mode).
+        recording: The walk at every control tick (time, qpos, CoM, ZMP and their
+            references, soles, footsteps, forces; kinematic mode: the ZMP is IS-MPC's,
+            no forces).
         landing_errors: (steps,) distance from each landed sole to its footstep [m].
         gait_stops: Steps after which the robot stopped because IS-MPC could not realize
             the preview of the next plan.
 
     ``write_replay_npz`` and ``write_trajectory_ply`` of :mod:`stairkit.export.replay_files`
-    accept it in place of a :class:`~stairkit.sim.metrics.SimulationResult`.
+    take it as any walk result (they read ``recording``).
     """
 
     executed: FootstepPlan
@@ -82,17 +81,15 @@ class OnlineWalk:
     map_quality: MapQuality
     mjcf: str
     mode: str
-    time: np.ndarray
-    qpos: np.ndarray
-    com: np.ndarray
-    zmp: np.ndarray
-    com_ref: np.ndarray
-    zmp_ref: np.ndarray
-    soles: np.ndarray
-    force: np.ndarray
+    recording: WalkRecording
     landing_errors: np.ndarray
     gait_stops: int = 0
     fall: str | None = None
+
+    @property
+    def sim_time(self) -> float:
+        """Simulated duration [s]."""
+        return self.recording.sim_time
 
     @property
     def replans(self) -> int:
@@ -176,7 +173,5 @@ def assemble(world: Any, robot: Any, planner: OnlinePlanner, walker: Any,
         executed=executed, reached_goal=reached, reason=reason, invocations=tuple(invs),
         landings=tuple(checks), frames=tuple(frames), final_map=final,
         map_quality=map_quality(final.heights, walker.truth.heights), mjcf=walker.mjcf,
-        mode=mode, time=rec["time"], qpos=rec["qpos"], com=rec["com"], zmp=rec["zmp"],
-        com_ref=rec["com_ref"], zmp_ref=rec["zmp_ref"], soles=rec["soles"],
-        force=rec["force"], landing_errors=np.array(landing), gait_stops=gait_stops,
+        mode=mode, recording=rec, landing_errors=np.array(landing), gait_stops=gait_stops,
         fall=fall)

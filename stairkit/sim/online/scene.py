@@ -1,13 +1,16 @@
-"""The simulated world of an on-line walk: scene, camera, mapper, clock and recordings.
+"""The simulated world of an on-line walk: scene, camera, mapper, clock and recording.
 
 :class:`OnlineScene` is the MuJoCo scene of the world at a time with its head camera
 (rebuilt when a world event comes: the terrain boxes come from the rasterized map, not
-from patches). :class:`Walker` owns the scene, the mapper and the simulated clock: it
-tracks a step's reference with the gaze controller tick by tick (``kinematic`` mode: the
-robot's configuration is the controller's output), stands still, takes a depth image
-every ``camera.period`` and fuses it, applies the events whose time has come, and records
-the walk. Every tick is counted by the planner worker, so the ticks run while the
-planner thinks are known (:class:`~stairkit.sim.online.timing.PlannerWorker`).
+from patches), compiled by :meth:`~stairkit.sim.physics.PhysicsScene.from_grid`, the one
+place that builds a walk's scene and applies the physics options. :class:`Walker` owns
+the scene, the mapper and the simulated clock: it tracks a step's reference with the gaze
+controller tick by tick (``kinematic`` mode: the robot's configuration is the
+controller's output), stands still, takes a depth image every ``camera.period`` and fuses
+it, applies the events whose time has come, and records the walk in the
+:class:`~stairkit.sim.recording.WalkRecording` every walk result embeds. Every tick is
+counted by the planner worker, so the ticks run while the planner thinks are known
+(:class:`~stairkit.sim.online.timing.PlannerWorker`).
 """
 
 from __future__ import annotations
@@ -25,12 +28,13 @@ from stairkit.errors import SceneError
 from stairkit.maps.mapping import ElevationMapper
 from stairkit.maps.rasterize import rasterize
 from stairkit.robot.joint_map import JointMap
-from stairkit.robot.model import apply_physics_options, load_robot_model
+from stairkit.robot.model import load_robot_model
 from stairkit.robot.online_params import OnlineSection
-from stairkit.scene import build_scene
-from stairkit.scene.start import StanceFeet
+from stairkit.sim.footsteps import FootstepTracker
 from stairkit.sim.gaze import GazeController
 from stairkit.sim.online.timing import PlannerWorker, stand_while_planning
+from stairkit.sim.physics import PhysicsScene
+from stairkit.sim.recording import Recorder, WalkRecording
 from stairkit.sim.rgbd import CameraParams, DepthCamera
 
 __all__ = ["OnlineScene", "Walker"]
@@ -42,17 +46,15 @@ class OnlineScene:
     def __init__(self, world: Any, robot: Any, rmodel: Any, at: float,
                  camera: CameraParams, seed: int) -> None:
         self.truth = rasterize(world, at=at)
-        grid: Any = self.truth  # build_scene's HeightGrid protocol wants settable fields
-        scene = build_scene(grid, robot, world.start, name=world.name)
-        if scene.feet is None or scene.start_qpos is None:
+        scene = PhysicsScene.from_grid(self.truth, robot, world.start, rmodel.control,
+                                       name=world.name)
+        if scene.start_feet is None:
             raise SceneError(f"scene {world.name!r}: no robot at a start stance")
-        spec = mujoco.MjSpec.from_string(scene.xml)
-        apply_physics_options(spec, rmodel.control)
-        self.model = spec.compile()
-        self.xml = spec.to_xml()
+        self.model = scene.model
+        self.xml = scene.mjcf
         self.data = mujoco.MjData(self.model)
-        self.start_qpos = np.asarray(scene.start_qpos)
-        self.feet: StanceFeet = scene.feet
+        self.start_qpos = scene.start_qpos
+        self.feet: np.ndarray = scene.start_feet  # (2, 4) left, right (x, y, z, yaw)
         self.floor_z = scene.floor_z
         self.jmap = JointMap.build(self.model, rmodel)
         self.camera = DepthCamera(self.model, robot.camera_frame, camera, seed)
@@ -78,17 +80,17 @@ class Walker:
         self.mapper = ElevationMapper(
             tuple(truth.origin), truth.shape, truth.resolution,
             replace(section.mapping, hole_z=self.scene.floor_z + 1.0))
-        feet = self.scene.feet
-        self.mapper.seed(truth, np.array([feet.left[:2], feet.right[:2]]),
-                         float(section.known_radius))
+        self.mapper.seed(truth, self.scene.feet[:, :2], float(section.known_radius))
         self.scene.data.qpos[:] = self.scene.start_qpos
         self.q = self.scene.jmap.from_mujoco(self.scene.data.qpos, self.rmodel.model.nq)
         self.scene.pose(self.q)
         self.events = sorted(float(e.at) for e in world.events)
         self.t = 0.0
         self.next_shot = 0.0
-        self.rec: dict[str, list[np.ndarray]] = {k: [] for k in ("qpos", "com", "com_ref",
-                                                                  "zmp", "soles")}
+        self._recorder = Recorder("kinematic", self.scene.model.nq)
+        self._footsteps = FootstepTracker()
+        self._soles = self.feet.copy()
+        self._last: tuple[np.ndarray, np.ndarray] | None = None  # (com_ref, zmp_ref)
         self._pdata = self.rmodel.model.createData()
         self.worker: PlannerWorker | None = None
         self.last: WalkReference | None = None
@@ -102,26 +104,23 @@ class Walker:
     @property
     def feet(self) -> np.ndarray:
         """(2, 4) left and right start soles (x, y, z, yaw) [m, rad]."""
-        return np.array([self.scene.feet.left, self.scene.feet.right], dtype=np.float64)
+        return np.array(self.scene.feet, dtype=np.float64)
 
     @property
     def soles(self) -> np.ndarray:
         """(2, 4) left and right soles now (x, y, z, yaw) [m, rad]."""
-        return self.rec["soles"][-1]
+        return self._soles
 
-    def recording(self) -> dict[str, np.ndarray]:
-        """The walk so far: time, qpos, com, zmp, com_ref, zmp_ref, soles, force."""
-        rec = {k: np.array(v) for k, v in self.rec.items()}
-        n = len(rec["qpos"])
-        rec.update(time=np.arange(n) * self.rmodel.control.control_period,
-                   zmp_ref=rec["zmp"].copy(), force=np.zeros((n, 3)))
-        return rec
+    def recording(self) -> WalkRecording:
+        """The walk so far (``kinematic``: the ZMP is the reference's, no forces)."""
+        return self._recorder.recording()
 
     def look(self) -> None:
         """Fuse one depth image of the current scene into the map."""
         self.mapper.integrate_scan(self.scene.camera.scan(self.scene.data))
 
-    def _tick(self, dt: float, com: np.ndarray, zmp: np.ndarray) -> None:
+    def _tick(self, dt: float, com: np.ndarray, zmp: np.ndarray,
+              reference: WalkReference | None = None, k: int = 0) -> None:
         while self.events and self.events[0] <= self.t:
             self.scene.camera.close()  # its OpenGL context (renderer backend)
             self.scene = OnlineScene(self.world, self.robot, self.rmodel,
@@ -130,17 +129,28 @@ class Walker:
         if self.t >= self.next_shot - 1e-9:
             self.look()
             self.next_shot += self.period
-        self.rec["qpos"].append(self.scene.data.qpos.copy())
-        self.rec["com_ref"].append(np.asarray(com, dtype=np.float64))
-        self.rec["zmp"].append(np.asarray(zmp, dtype=np.float64))
-        self.rec["com"].append(pin.centerOfMass(self.rmodel.model, self._pdata, self.q).copy())
+        com_now = pin.centerOfMass(self.rmodel.model, self._pdata, self.q).copy()
         pin.framesForwardKinematics(self.rmodel.model, self._pdata, self.q)
         soles = np.empty((2, 4))
         for i, frame in enumerate((self.rmodel.left_sole, self.rmodel.right_sole)):
             placement = self._pdata.oMf[frame]
             soles[i, :3] = placement.translation
             soles[i, 3] = np.arctan2(placement.rotation[1, 0], placement.rotation[0, 0])
-        self.rec["soles"].append(soles)
+        self._soles = soles
+        if reference is not None:
+            self._footsteps.update(k, soles, reference)
+            sole_ref = np.stack([reference.left[k], reference.right[k]])
+        else:
+            sole_ref = soles
+        com = np.asarray(com, dtype=np.float64)
+        zmp = np.asarray(zmp, dtype=np.float64)
+        self._last = (com, zmp)
+        self._recorder.append(
+            time=self._recorder.n * self.rmodel.control.control_period,
+            qpos=self.scene.data.qpos, com=com_now, com_vel=np.zeros(3), zmp=zmp,
+            com_ref=com, zmp_ref=zmp, soles=soles, sole_ref=sole_ref,
+            footstep=self._footsteps.ids, force=np.zeros(3), foot_force=np.zeros((2, 3)),
+            other_force=0.0)
         self.t += dt
         if self.worker is not None:
             self.worker.tick()
@@ -153,7 +163,7 @@ class Walker:
         self.last = reference
         for k in range(len(reference)):
             self.q = ctl.step(k).copy()
-            self._tick(reference.period, reference.com[k], reference.zmp[k])
+            self._tick(reference.period, reference.com[k], reference.zmp[k], reference, k)
 
     def standing(self, ticks: int) -> WalkReference | None:
         """``ticks`` of double support on the last sample walked (None before any)."""
@@ -197,8 +207,8 @@ class Walker:
                              self.rmodel.control.control_period * 10, target)
 
     def _stand_tick(self) -> None:
-        if self.rec["com_ref"]:
-            com, zmp = self.rec["com_ref"][-1], self.rec["zmp"][-1]
+        if self._last is not None:
+            com, zmp = self._last
         else:  # standing still before the first plan: static balance, ZMP under the CoM
             com = pin.centerOfMass(self.rmodel.model, self._pdata, self.q).copy()
             pin.framesForwardKinematics(self.rmodel.model, self._pdata, self.q)
