@@ -17,20 +17,27 @@ import numpy as np
 
 from stairkit.errors import SimulationError
 
-__all__ = ["ContactModel", "GroundForces", "SUM_ELLIPTIC_SIGNATURE", "ground_forces",
-           "ground_forces_reference"]
+__all__ = ["CONTACT_FIELDS", "ContactModel", "GroundForces", "contact_arrays",
+           "ground_forces", "ground_forces_reference"]
 
 #: numba options of the contact kernel: cached, no cfunc wrapper (no kernel takes it as a
 #: first-class function; building the wrapper is part of the cold compile).
 _KERNEL: dict[str, Any] = {"cache": True, "no_cfunc_wrapper": True}
-#: The kernel's one signature, every array of any layout ('A'). MuJoCo's contact fields are
-#: views into its array of contact structs: C-contiguous with 0 or 1 contact, strided with
-#: more, so a lazily typed kernel compiled a second specialization in the middle of a
-#: warm walk (the first tick with two contacts); one explicit signature compiles (or loads
-#: from the cache) once, at import.
-SUM_ELLIPTIC_SIGNATURE = (
-    "float64(int32[:, :], float64[:, :], float64[:, :], int32[:], int32[:], float64[:], "
-    "boolean[:], int8[:], float64[:, :], float64[:], int64[:])")
+CONTACT_FIELDS = ("geom", "frame", "pos", "efc_address", "dim")
+
+
+def contact_arrays(contact: Any) -> tuple[np.ndarray, ...]:
+    """The kernel's contact fields (:data:`CONTACT_FIELDS`) as C-contiguous arrays.
+
+    MuJoCo's contact fields are views into its array of contact structs: C-contiguous with
+    0 or 1 contact, strided with more, so the kernel, typed by layout, compiled a second
+    specialization in the middle of a warm walk (the first tick with two contacts). Copies
+    of a few dozen rows cost microseconds; one specialization serves every contact count.
+    (One explicit signature of 'A' arrays compiles at import instead, and that eager compile
+    inside ``stairkit test``'s imports tripped numba's registry: "duplicate registration
+    for PolynomialType".)
+    """
+    return tuple(np.ascontiguousarray(getattr(contact, name)) for name in CONTACT_FIELDS)
 
 
 @dataclass(frozen=True)
@@ -123,16 +130,14 @@ def ground_forces(model: mujoco.MjModel, data: mujoco.MjData,
         return GroundForces(force=feet.sum(axis=0), foot_force=feet, cop=cop,
                             other_contact=False, other_geom=-1, other_terrain=-1,
                             other_force=0.0)
-    con = data.contact
-    other_force = _sum_elliptic(con.geom, con.frame, con.pos, con.efc_address, con.dim,
-                                data.efc_force, contacts.robot_geom, contacts.sole_of_geom,
-                                feet, cop, other)
+    other_force = _sum_elliptic(*contact_arrays(data.contact), data.efc_force,
+                                contacts.robot_geom, contacts.sole_of_geom, feet, cop, other)
     return GroundForces(force=feet.sum(axis=0), foot_force=feet, cop=cop,
                         other_contact=bool(other[0] >= 0), other_geom=int(other[0]),
                         other_terrain=int(other[1]), other_force=float(other_force))
 
 
-@numba.njit(SUM_ELLIPTIC_SIGNATURE, **_KERNEL)
+@numba.njit(**_KERNEL)
 def _sum_elliptic(geom: np.ndarray, frame: np.ndarray, pos: np.ndarray,
                   efc_address: np.ndarray, dim: np.ndarray, efc_force: np.ndarray,
                   robot: np.ndarray, sole: np.ndarray, feet: np.ndarray, cop: np.ndarray,

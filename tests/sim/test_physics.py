@@ -62,7 +62,7 @@ def test_standing_ground_reaction_carries_the_weight(rmodel, flat_walk):
 def test_contact_kernel_compiles_once_for_every_contact_count(rmodel, flat_walk):
     """MuJoCo's contact views are C-contiguous with one contact and strided with more: one
     compiled kernel serves both (a lazily typed one compiled a second time mid-walk)."""
-    from stairkit.sim.contacts import _sum_elliptic
+    from stairkit.sim.contacts import CONTACT_FIELDS, _sum_elliptic, contact_arrays
 
     scene, _, _ = flat_walk
     model = scene.model
@@ -77,17 +77,15 @@ def test_contact_kernel_compiles_once_for_every_contact_count(rmodel, flat_walk)
     con = data.contact
     assert data.ncon >= 2 and not con.geom.flags["C_CONTIGUOUS"]  # strided views
     sums = []
-    for rows in (slice(0, 1), slice(0, data.ncon)):
-        views = [getattr(con, f)[rows] for f in ("geom", "frame", "pos", "efc_address", "dim")]
-        for arrays in (views, [np.ascontiguousarray(a) for a in views]):
-            feet, cop, other = np.zeros((2, 3)), np.full(3, np.nan), np.array([-1, -1])
-            _sum_elliptic(*arrays, data.efc_force, contacts.robot_geom, contacts.sole_of_geom,
-                          feet, cop, other)
-            sums.append(feet)
-    assert len(_sum_elliptic.signatures) == 1
-    np.testing.assert_array_equal(sums[0], sums[1])  # one contact: views and copies agree
-    np.testing.assert_array_equal(sums[2], sums[3])  # all contacts
-    assert sums[2][:, 2].sum() > sums[0][:, 2].sum() > 0.0
+    for rows in (slice(0, 1), slice(0, data.ncon)):  # MuJoCo's views of 1 and of n contacts
+        views = type("Contacts", (), {f: getattr(con, f)[rows] for f in CONTACT_FIELDS})
+        feet, cop, other = np.zeros((2, 3)), np.full(3, np.nan), np.array([-1, -1])
+        _sum_elliptic(*contact_arrays(views), data.efc_force, contacts.robot_geom,
+                      contacts.sole_of_geom, feet, cop, other)
+        sums.append(feet)
+    np.testing.assert_array_equal(sums[1], ground_forces(model, data, contacts).foot_force)
+    assert len(_sum_elliptic.signatures) == 1  # ground_forces passes the same arrays
+    assert sums[1][:, 2].sum() > sums[0][:, 2].sum() > 0.0
 
 
 def test_fall_checks_name_time_cause_and_footstep():
