@@ -62,7 +62,7 @@ from stairkit.planner.kernels.tree_edit import (
     step_apex,
 )
 
-__all__ = ["FLAG_UNKNOWN", "expand_offline", "expand_online", "expand_tree"]
+__all__ = ["FLAG_UNKNOWN", "expand_offline", "expand_online", "expand_tree", "insert_branch"]
 
 #: Bit of ``TreeArrays.flags``: the support footstep's z is unspecified (frontier stance).
 FLAG_UNKNOWN = np.uint8(1)
@@ -205,3 +205,51 @@ def expand_tree(n_iter: int, terrain: Terrain, params: SearchParams, prim_right:
     if online:
         return expand_online(n_iter, terrain, params, prim_right, prim_left, rng, tree)
     return expand_offline(n_iter, terrain, params, prim_right, prim_left, rng, tree)
+
+
+@entry_kernel
+def insert_branch(chain: np.ndarray, terrain: Terrain, params: SearchParams,
+                  tree: TreeView) -> int:
+    """Add the footsteps ``chain`` (m, 4) as a branch below the root, each step tested.
+
+    Footstep i is the next support of the stance reached by footsteps 0..i-1 (the first
+    one after the root's support). Each step goes through the off-line loop's tests and
+    edits: R1 of the footstep (:func:`~stairkit.planner.kernels.requirements.
+    r1_footstep_ok`), R2, the body cylinder and the swing from the stance
+    (:func:`~stairkit.planner.kernels.tree_edit.step_apex`), then
+    :func:`~stairkit.planner.kernels.tree_edit.add_vertex` below the previous vertex, the
+    two spatial grids, the frontier level and
+    :func:`~stairkit.planner.kernels.tree_edit.rewire`. The tree must have room for
+    ``m`` more vertices.
+
+    Returns:
+        How many footsteps were added (fewer than ``m``: footstep ``i`` failed a test, and
+        the branch stops there).
+    """
+    counts = tree.counts
+    cand = np.empty(4)
+    v = 0
+    for i in range(chain.shape[0]):
+        for d in range(4):
+            cand[d] = chain[i, d]
+        foot = tree.sup_foot[v]
+        if not r1_footstep_ok(terrain.heights, terrain.x0, terrain.y0, terrain.res, cand[0],
+                              cand[1], cand[2], cand[3], params.half_length,
+                              params.half_width):
+            return i
+        h = step_apex(terrain.strict, terrain, params, tree.swg[v], tree.sup[v], foot, cand)
+        if h < 0.0:
+            return i
+        c = tree.cost[v] + edge_cost(params, terrain, tree.swg[v, 2], cand[0], cand[1],
+                                     cand[2])
+        new = add_vertex(tree, v, cand, foot, c, h)
+        tree.flags[new] = 0
+        grid_insert(tree.sup_head, tree.sup_next, tree.sup_cell, tree.geo, new, cand[0],
+                    cand[1])
+        grid_insert(tree.mid_head, tree.mid_next, tree.mid_cell, tree.geo, new,
+                    tree.mid[new, 0], tree.mid[new, 1])
+        counts[8] = next_frontier(terrain.guide, counts[8], cand[0], cand[1], params.goal_x,
+                                  params.goal_y, params.goal_r)
+        rewire(new, terrain.strict, terrain, params, tree)
+        v = new
+    return chain.shape[0]

@@ -24,6 +24,7 @@ from stairkit.planner.kernels.rng import seed_state
 from stairkit.planner.kernels.spatial import make_grid_geometry
 from stairkit.planner.kernels.tree import GRID_CELL, TreeArrays, allocate_tree, grow_tree
 from stairkit.planner.offline.budget import IterationChunks
+from stairkit.planner.offline.seeding import lattice_seed, seed_fields, seed_options, seed_tree
 from stairkit.planner.problem import PlanningProblem, build_problem
 from stairkit.planner.search import SearchResult, rejection_counts, tree_branch, tree_drawing
 from stairkit.robot.params import PlannerParams
@@ -148,15 +149,29 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
     if iterations is not None and iterations < 0:
         raise PlannerError(f"iterations: expected a non-negative integer, got {iterations}")
     warm_up(problem.params, problem.foot_size)
+    fresh = tree is None
     tree = tree if tree is not None else new_tree(problem)
     rng = seed_state(seed)
     # The field guide and footable cells are map preprocessing, built before the budget
     # starts like the distance field's proof (docs/planner.md, "Field-guided sampling").
     inputs = search_inputs(problem)
+    seed_expansions, seed_weight, seed_share = seed_options(problem)
+    seeding = fresh and seed_expansions > 0 and (iterations is not None or seed_share > 0.0)
+    if seeding:
+        seed_fields(problem)  # map preprocessing too
     start = time.perf_counter()
     if inputs[0].guide.order.shape[0]:
         tree.counts[8] = tree_level(inputs[0].guide, tree.sup[:tree.n], tree.alive[:tree.n],
                                     (*problem.goal_center, problem.goal_radius))
+    stats: dict[str, float] = {}
+    if seeding:
+        # A bounded part of the run on the lattice (docs/planner.md, "Lattice seed").
+        share = None if iterations is not None else seed_share * float(budget or 0.0)
+        lattice = lattice_seed(problem, share, seed_expansions, seed_weight)
+        inserted = (seed_tree(tree, inputs[0], inputs[1], lattice.poses)
+                    if lattice.poses is not None else -1)
+        stats = {"seed_steps": lattice.steps, "seed_expansions": lattice.expansions,
+                 "seed_time_s": lattice.time_s, "seed_inserted": inserted}
     chunks = IterationChunks(budget, iterations, start, _CHUNK_FIRST, budget_fraction=0.01)
     while (todo := chunks.next_size()) > 0:
         t0 = time.perf_counter()
@@ -179,7 +194,8 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
         closest_goal_distance=float(dist[closest]) if dist.size else float("inf"),
         closest_stance=np.stack([tree.swg[closest], tree.sup[closest]]),
         rejections=rejection_counts(tree.counts), drawing=tree_drawing(tree), tree=tree,
-        reason="" if goal.size else "no vertex reached the goal disc within the budget")
+        reason="" if goal.size else "no vertex reached the goal disc within the budget",
+        stats=stats)
 
 
 def warm_up(params: PlannerParams, foot_size: tuple[float, float]) -> float:
@@ -200,6 +216,9 @@ def warm_up(params: PlannerParams, foot_size: tuple[float, float]) -> float:
     inputs = (inputs[0]._replace(guide=_build_guide(problem)), inputs[1]._replace(
         adjust=adjust_offsets(0.04, 0.2, problem.resolution)))
     tree.counts[8] = tree_level(inputs[0].guide, tree.sup[:1], tree.alive[:1])
+    lattice = lattice_seed(problem, None, 50, 2.0)  # the lattice seed's kernels
+    if lattice.poses is not None:
+        seed_tree(tree, inputs[0], inputs[1], lattice.poses)
     for _ in range(3):
         if _call(inputs, problem, tree, rng, 50) < 50:
             grow_tree(tree)

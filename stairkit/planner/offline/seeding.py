@@ -1,0 +1,226 @@
+"""Seeding RRT* with a lattice plan: a bounded weighted best-first search before the loop.
+
+Before its first iteration, an off-line RRT* run with field-guided sampling spends a bounded
+part of its effort on the optimal planner's lattice (:mod:`~stairkit.planner.offline.
+optimal`, weighted A*: queue order g + w h with the stance-field heuristic, a plan of at
+most w times the lattice's fewest steps), at most ``seed_expansions`` expansions (an
+``--iterations`` run: deterministic) or ``seed_share`` of the wall-time budget, whichever
+comes first (the fields are map preprocessing, built before the budget like the guide). A
+plan found is inserted into the tree as a branch below the root
+(:func:`~stairkit.planner.kernels.expand.insert_branch`: every step tested by R1, R2, the
+body cylinder and the swing, added, rewired like a loop iteration's), so the tree
+holds a goal stance from the start and the rest of the budget is RRT*'s choose-parent and
+rewire improving it (the guide is off while a goal stance is held,
+:mod:`~stairkit.planner.kernels.guide`). When the search finds nothing within its share,
+RRT* runs as without it (the search draws no random number: the loop's stream is the same).
+
+The paper preset never seeds (``field_bias: 0``: no guide, no seed), so its tree is the
+paper's bit for bit; nor does a criterion without a steps term (the lattice plan is a
+fewest-steps plan).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+
+from stairkit.errors import PlannerError
+from stairkit.planner.kernels.expand import insert_branch
+from stairkit.planner.kernels.params import SearchParams, Terrain
+from stairkit.planner.kernels.tree import TreeArrays, grow_tree
+from stairkit.planner.offline.budget import IterationChunks
+from stairkit.planner.offline.optimal_checks import Shortcuts
+from stairkit.planner.offline.optimal_heuristic import Bounds, build_bounds, problem_guides
+from stairkit.planner.offline.optimal_kernel import (
+    C_EXPANSIONS,
+    C_FMIN,
+    C_FOUND,
+    C_STATES,
+    C_STATUS,
+    ROOT_PRIM,
+    STATUS_FOUND,
+    STATUS_RUNNING,
+    allocate_lattice,
+    best_first,
+    hash_slot,
+    state_key,
+)
+from stairkit.planner.problem import PlanningProblem
+
+__all__ = ["DEFAULT_SEED_EXPANSIONS", "DEFAULT_SEED_SHARE", "DEFAULT_SEED_WEIGHT", "Seed",
+           "SeedFields", "lattice_seed", "seed_fields", "seed_options", "seed_tree"]
+
+#: Expansions of the lattice search of an ``--iterations`` run (absent ``seed_expansions``).
+DEFAULT_SEED_EXPANSIONS = 20000
+#: Its weight w (absent ``seed_weight``).
+DEFAULT_SEED_WEIGHT = 3.0
+#: Share of a wall-time budget it may use (absent ``seed_share``).
+DEFAULT_SEED_SHARE = 0.3
+_F_MAX = 1 << 16
+_CHUNK_FIRST = 64
+
+
+@dataclass(frozen=True)
+class Seed:
+    """Outcome of :func:`lattice_seed`.
+
+    Attributes:
+        poses: Footsteps of the lattice plan (initial swing and support first), or None.
+        steps: Its steps (-1: none found).
+        expansions: Lattice stances expanded.
+        time_s: Wall time of the search, fields included [s].
+        inserted: Footsteps added to the tree (:func:`seed_tree`; -1: not inserted).
+    """
+
+    poses: list[np.ndarray] | None
+    steps: int
+    expansions: int
+    time_s: float
+    inserted: int = -1
+
+
+def _number(problem: PlanningProblem, key: str, default: float, low: float,
+            high: float) -> float:
+    value = problem.params.extra.get(key, default)
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not low <= value <= high:
+        raise PlannerError(f"planner.{key}: expected a number in [{low:g}, {high:g}], "
+                           f"got {value!r}")
+    return float(value)
+
+
+def seed_options(problem: PlanningProblem) -> tuple[int, float, float]:
+    """``seed_expansions``, ``seed_weight``, ``seed_share`` of a problem (0 expansions: off).
+
+    Seeding is off without field-guided sampling (``field_bias: 0``, the paper preset) and
+    under a criterion without a steps term.
+
+    Raises:
+        PlannerError: If a key is out of range (expansions a whole number in [0, 1e9],
+            weight in [1, 10], share in [0, 1]).
+    """
+    expansions = _number(problem, "seed_expansions", DEFAULT_SEED_EXPANSIONS, 0, 1e9)
+    if not expansions.is_integer():
+        raise PlannerError(f"planner.seed_expansions: expected a whole number, got "
+                           f"{expansions!r}")
+    weight = _number(problem, "seed_weight", DEFAULT_SEED_WEIGHT, 1.0, 10.0)
+    share = _number(problem, "seed_share", DEFAULT_SEED_SHARE, 0.0, 1.0)
+    guided = float(problem.params.extra.get("field_bias", 0.0)) > 0.0
+    if not guided or float(problem.weights[0]) <= 0.0:
+        return 0, weight, share
+    return int(expansions), weight, share
+
+
+class SeedFields(NamedTuple):
+    """The optimal planner's fields of one problem, built once before the budget starts.
+
+    Attributes:
+        bounds: The heuristic's fields (distance field and stance field).
+        cuts: The step test's per-cell shortcuts.
+        h0: The heuristic at the start stance (-1: the fields prove the goal unreachable).
+        time_s: Wall time of building them [s].
+    """
+
+    bounds: Bounds
+    cuts: Shortcuts
+    h0: int
+    time_s: float
+
+
+_FIELDS: dict[int, tuple[PlanningProblem, SeedFields]] = {}
+
+
+def seed_fields(problem: PlanningProblem) -> SeedFields:
+    """The fields of :func:`lattice_seed` for ``problem`` (kept for the last problem).
+
+    Map preprocessing, like the field guide: built before a budget starts.
+    """
+    from stairkit.planner.offline.optimal import heuristic_reference, problem_field
+
+    held = _FIELDS.get(id(problem))
+    if held is not None and held[0] is problem:
+        return held[1]
+    _FIELDS.clear()
+    start = time.perf_counter()
+    field = problem_field(problem)
+    stance, cuts = problem_guides(problem, field)
+    h0 = heuristic_reference(field, stance, problem.start_support, problem.support_foot, None)
+    fields = SeedFields(build_bounds(field, stance), cuts, int(h0),
+                        time.perf_counter() - start)
+    _FIELDS[id(problem)] = (problem, fields)
+    return fields
+
+
+def lattice_seed(problem: PlanningProblem, budget: float | None, expansions: int,
+                 weight: float) -> Seed:
+    """Weighted best-first search of the lattice for ``budget`` [s] or ``expansions``.
+
+    The optimal planner's compiled loop (:func:`~stairkit.planner.offline.optimal_kernel.
+    best_first`) over :func:`seed_fields`, queued by g + w h (w rounded to quarters), with
+    at most ``expansions`` stored stances' worth of memory.
+
+    Args:
+        problem: The planning problem.
+        budget: Wall-time bound of the search [s] (None: ``expansions`` only, deterministic).
+        expansions: Expansion bound.
+        weight: The weight w of the queue order g + w h.
+    """
+    fields = seed_fields(problem)
+    start = time.perf_counter()
+    if fields.h0 < 0 or expansions <= 0:
+        return Seed(None, -1, 0, time.perf_counter() - start)
+    quarters = max(int(round(4.0 * weight)), 4)
+    w_num, w_den = (1, 1) if quarters == 4 else (quarters, 4)
+    lat = allocate_lattice(24 * expansions + 64, _F_MAX, problem.start_swing)
+    lat.sup[0] = problem.start_support
+    lat.foot[0] = problem.support_foot
+    lat.parent[0] = -1
+    lat.prim[0] = ROOT_PRIM
+    s0 = problem.start_support
+    key = state_key(s0[0], s0[1], s0[3], problem.support_foot, ROOT_PRIM)
+    slot = hash_slot(lat.keys, key)
+    lat.keys[slot], lat.slot_state[slot] = key + 1, 0
+    lat.counts[C_STATES] = 1
+    f0 = w_num * fields.h0
+    if f0 >= _F_MAX:
+        return Seed(None, -1, 0, time.perf_counter() - start)
+    lat.heads[f0], lat.next_in_bucket[0] = 0, -1
+    lat.counts[C_FMIN] = f0
+    chunks = IterationChunks(budget, None if budget is not None else expansions, start,
+                             _CHUNK_FIRST)
+    terrain, search = problem.terrain(), problem.search
+    gx, gy = problem.goal_center
+    while lat.counts[C_STATUS] == STATUS_RUNNING and lat.counts[C_EXPANSIONS] < expansions:
+        todo = min(chunks.next_size(), expansions - int(lat.counts[C_EXPANSIONS]))
+        if todo <= 0:
+            break
+        t0 = time.perf_counter()
+        ran = best_first(todo, terrain, search, problem.prim_right, problem.prim_left,
+                         fields.bounds, fields.cuts, gx, gy, problem.goal_radius, lat,
+                         w_num, w_den)
+        chunks.record(ran, time.perf_counter() - t0)
+    done = int(lat.counts[C_EXPANSIONS])
+    if lat.counts[C_STATUS] != STATUS_FOUND:
+        return Seed(None, -1, done, time.perf_counter() - start)
+    chain = [int(lat.counts[C_FOUND])]
+    while lat.parent[chain[-1]] >= 0:
+        chain.append(int(lat.parent[chain[-1]]))
+    chain.reverse()
+    poses = [problem.start_swing.copy()] + [lat.sup[v].copy() for v in chain]
+    return Seed(poses, len(chain) - 1, done, time.perf_counter() - start)
+
+
+def seed_tree(tree: TreeArrays, terrain: Terrain, search: SearchParams,
+              poses: list[np.ndarray]) -> int:
+    """Insert a plan's footsteps after the start stance as a branch of a fresh tree.
+
+    Returns:
+        How many footsteps were added (each tested like a loop iteration's candidate; the
+        branch stops at the first that fails).
+    """
+    chain = np.ascontiguousarray(np.asarray(poses[2:], dtype=np.float64).reshape(-1, 4))
+    while tree.cost.shape[0] - tree.n < chain.shape[0] + 1:
+        grow_tree(tree)
+    return int(insert_branch(chain, terrain, search, tree.view()))

@@ -1,0 +1,90 @@
+"""RRT* seeded with a lattice plan: the branch is tested, the plan checked, the paper unchanged."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from stairkit.errors import PlannerError
+from stairkit.planner.checker import check_plan
+from stairkit.planner.kernels.guide import GOAL_REACHED
+from stairkit.planner.offline.presets import apply_preset
+from stairkit.planner.offline.rrtstar import new_tree, run_rrtstar, search_inputs
+from stairkit.planner.offline.seeding import lattice_seed, seed_options, seed_tree
+from stairkit.planner.outcome import build_plan
+from tests.planner.maps import FOOT, PARAMS, flat, problem, with_band
+
+#: 3 x 2 m floor, four steps of 0.15 m rises and 0.40 m treads from x = 1.0, a landing.
+STAIRS = flat(3.2, 2.0)
+for _k in range(4):
+    STAIRS = with_band(STAIRS, 1.0 + 0.4 * _k, 3.2, 0.15 * (_k + 1))
+GOAL = (2.9, 1.0)
+
+
+def _checked(pb, found) -> None:
+    plan = build_plan(pb, found.poses, 1 - pb.support_foot, found.apexes, (0.6, 0.4, 1.0),
+                      {}, {"success": True})
+    report = check_plan(plan, (pb.heights, pb.origin, pb.resolution), pb.params, GOAL, 0.3,
+                        FOOT)
+    assert report.ok, report.message
+
+
+def test_an_iterations_run_on_stairs_is_seeded_reaches_the_goal_and_passes_check_plan() -> None:
+    pb = problem(STAIRS, GOAL)
+    assert seed_options(pb)[0] > 0  # the robot file's guided sampling: seeding on
+    found = run_rrtstar(pb, iterations=300, seed=0)
+    stats = found.stats
+    assert stats["seed_steps"] > 0 and stats["seed_inserted"] == stats["seed_steps"]
+    assert found.success and found.poses[-1][2] == pytest.approx(0.6)
+    assert found.tree.counts[8] == GOAL_REACHED  # the guide is off from the first iteration
+    assert len(found.apexes) <= stats["seed_steps"]  # RRT* only improves the seeded plan
+    _checked(pb, found)
+    # Deterministic: the same iterations and seed give the same plan.
+    again = run_rrtstar(pb, iterations=300, seed=0)
+    np.testing.assert_array_equal(np.asarray(found.poses), np.asarray(again.poses))
+    # seed_expansions: 0 turns it off (no lattice search, no seed numbers).
+    bare = run_rrtstar(problem(STAIRS, GOAL, extra={"seed_expansions": 0}), iterations=300,
+                       seed=0)
+    assert not bare.stats
+
+
+def test_the_branch_stops_at_the_first_footstep_a_requirement_rejects() -> None:
+    pb = problem(STAIRS, GOAL)
+    seed = lattice_seed(pb, None, 5000, 3.0)
+    assert seed.poses is not None and seed.steps == len(seed.poses) - 2
+    bad = [p.copy() for p in seed.poses]
+    k = 5
+    bad[k][0] += 0.9  # a footstep far out of R2's reach of its support
+    terrain, search = search_inputs(pb)
+    tree = new_tree(pb, capacity=4)  # grown by seed_tree
+    assert seed_tree(tree, terrain, search, bad) == k - 2
+    assert tree.size == k - 1  # the root and the footsteps before the bad one
+    whole = new_tree(pb)
+    assert seed_tree(whole, terrain, search, seed.poses) == seed.steps
+
+
+def test_the_paper_preset_and_non_step_criteria_never_seed() -> None:
+    import dataclasses
+
+    pp = apply_preset(PARAMS, "paper")
+    given = {f.name: getattr(pp, f.name) for f in dataclasses.fields(pp) if f.name != "extra"}
+    paper = problem(STAIRS, GOAL, extra=dict(pp.extra), **given)
+    assert paper.search.goal_bias == 0.0 and paper.params.extra["field_bias"] == 0.0
+    assert seed_options(paper)[0] == 0
+    found = run_rrtstar(paper, iterations=200, seed=3)
+    assert not found.stats
+    assert seed_options(problem(STAIRS, GOAL, criterion="height"))[0] == 0
+
+
+@pytest.mark.parametrize("key, value", [("seed_expansions", -1), ("seed_expansions", 2.5),
+                                        ("seed_weight", 0.5), ("seed_share", 1.5),
+                                        ("seed_weight", True)])
+def test_bad_seed_keys_are_refused(key: str, value: object) -> None:
+    with pytest.raises(PlannerError, match=key):
+        seed_options(problem(STAIRS, GOAL, extra={key: value}))
+
+
+def test_the_robot_file_does_not_name_the_seed_keys() -> None:
+    # World-only keys (like optimal_weight): the robot's planner block, and so a campaign's
+    # robot key, is unchanged by seeding.
+    assert not {"seed_expansions", "seed_weight", "seed_share"} & set(PARAMS.extra)
