@@ -20,14 +20,10 @@ from stairkit.planner.kernels.distance_field import (
     hop_offsets,
 )
 from stairkit.planner.kernels.requirements import apply_primitive, r1_footstep_ok_reference
-from stairkit.planner.offline.optimal import (
-    heuristic_reference,
-    problem_field,
-    run_optimal,
-    search_reference,
-)
+from stairkit.planner.offline.optimal import heuristic_reference, problem_field, run_optimal
 from stairkit.planner.offline.optimal_heuristic import build_bounds, lower_bound, problem_guides
 from stairkit.planner.offline.optimal_kernel import ROOT_PRIM, state_key
+from stairkit.planner.offline.optimal_reference import search_reference
 from stairkit.planner.offline.presets import apply_catalogue
 from stairkit.planner.problem import build_problem
 from tests.planner.maps import FOOT, PARAMS, RES, flat, problem, with_band
@@ -46,7 +42,7 @@ def _small_problem(heights: np.ndarray, goal: tuple[float, float], **kw):
 
 def exhaustive_steps(pb, max_states: int = 200_000) -> int:
     """Fewest steps by breadth-first search over every stance of the lattice (-1: none)."""
-    from stairkit.planner.offline.optimal import _step_ok
+    from stairkit.planner.offline.optimal_reference import step_ok_reference
 
     x0, y0 = pb.origin
     hl, hw = pb.half_footprint
@@ -68,7 +64,7 @@ def exhaustive_steps(pb, max_states: int = 200_000) -> int:
                 continue
             if not r1_footstep_ok_reference(pb.heights, x0, y0, pb.resolution, *cand, hl, hw):
                 continue
-            if not _step_ok(pb, swg, sup, foot, cand, pb.r2_bounds):
+            if not step_ok_reference(pb, swg, sup, foot, cand, pb.r2_bounds):
                 continue
             seen.add(key)
             todo.append((sup, cand, 1 - foot, p, depth + 1))

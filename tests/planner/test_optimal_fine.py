@@ -6,18 +6,18 @@ import math
 
 import numpy as np
 
-from stairkit.planner.kernels.fine_field import (
+from stairkit.planner.kernels.fine_field import fine_bfs, fine_bfs_reference, fine_hops_reference
+from stairkit.planner.kernels.fine_footing import (
+    fine_walk,
+    fine_walk_reference,
+    square_feasible_reference,
+)
+from stairkit.planner.kernels.fine_lattice import (
     EMPTY,
     exit_candidates,
     exit_candidates_reference,
-    fine_bfs,
-    fine_bfs_reference,
     fine_edges,
-    fine_hops_reference,
-    fine_walk,
-    fine_walk_reference,
     near_points,
-    square_feasible_reference,
 )
 from stairkit.planner.kernels.requirements import r1_footstep_ok_reference
 from stairkit.planner.kernels.yaw_bins import yaw_bins

@@ -16,15 +16,16 @@ uses most:
 2. **Positions**: a state holds every point of its cell of side ``side = res / m``
    (1 cm; the cells nest in the map's cells, so each has one height); a primitive from it
    reaches every cell meeting the cell plus its displacement turned by the point yaw.
-3. **Ground** (:func:`square_feasible`): a cell holds a footstep of a point yaw when a sole
-   of that yaw centred somewhere in the cell's closed square could pass R1. Decided by
-   subdividing the square ``levels`` times: a square is out when every sole centred in
-   it overlaps a cell of another height (the sole shrunk by the square's extent along its
-   axes, as :mod:`~stairkit.planner.kernels.yaw_footing`), in when the sole at its centre
-   passes R1, and kept when still undecided at the smallest size; so only squares that no
-   R1-passing footstep reaches are dropped. Heights of the two cells of an edge must admit
-   the R2 rise or fall, and the body rule of :mod:`~stairkit.planner.kernels.body_field`
-   (on squares of one cell) drops edges no step can clear.
+3. **Ground** (:mod:`~stairkit.planner.kernels.fine_footing`): a cell holds a footstep of a
+   point yaw when a sole of that yaw centred somewhere in the cell's closed square could
+   pass R1. Decided by subdividing the square ``levels`` times: a square is out when every
+   sole centred in it overlaps a cell of another height (the sole shrunk by the square's
+   extent along its axes, as :mod:`~stairkit.planner.kernels.yaw_footing`), in when the sole
+   at its centre passes R1, and kept when still undecided at the smallest size; so only
+   squares that no R1-passing footstep reaches are dropped. Heights of the two cells of an
+   edge must admit the R2 rise or fall, and the body rule of
+   :mod:`~stairkit.planner.kernels.body_field` (on squares of one cell) drops edges no step
+   can clear.
 
 The distance is a breadth-first search from the goal cells over reversed edges, started
 also from the exit candidates (each enters the queue when the search's front reaches its
@@ -44,18 +45,14 @@ import numpy as np
 
 from stairkit.planner.kernels.body_field import midpoint_floor
 from stairkit.planner.kernels.distance_field import goal_blocks
+from stairkit.planner.kernels.fine_footing import fine_walk
+from stairkit.planner.kernels.fine_lattice import EMPTY, exit_candidates, fine_edges
 from stairkit.planner.kernels.jit import entry_kernel, inner_kernel
-from stairkit.planner.kernels.requirements import HEIGHT_TOL
 from stairkit.planner.kernels.stance_field import StanceField
-from stairkit.planner.kernels.yaw_bins import TOL, YawBins, bin_of, bin_of_reference
 
-__all__ = ["FineField", "NO_FINE", "EMPTY", "near_points", "fine_edges", "square_feasible",
-           "square_feasible_reference", "fine_walk", "fine_walk_reference",
-           "exit_candidates", "exit_candidates_reference", "fine_bfs", "fine_bfs_reference",
-           "fine_hops", "fine_hops_reference", "build_fine_field"]
+__all__ = ["FineField", "NO_FINE", "fine_bfs", "fine_bfs_reference", "fine_hops",
+           "fine_hops_reference", "build_fine_field"]
 
-#: No candidate / unreached in the int16 arrays of :func:`exit_candidates`.
-EMPTY = 32767
 #: Margin of the body rule of an edge [m] (it only drops fewer edges).
 _BODY_TOL = 1e-9
 
@@ -83,324 +80,6 @@ class FineField(NamedTuple):
 #: A field that bounds nothing (no near point): the heuristic skips it.
 NO_FINE = FineField(dist=np.zeros((2, 1, 1, 1), dtype=np.int16), x0=0.0, y0=0.0, side=1.0,
                     points=np.zeros(1), of_bin=np.full(1, -1, dtype=np.int64))
-
-
-def _wrap(angle: float) -> float:
-    return (angle + math.pi) % (2.0 * math.pi) - math.pi
-
-
-def near_points(turns: np.ndarray, ref: float, depth: int, bins: YawBins
-                ) -> tuple[np.ndarray, np.ndarray]:
-    """Point yaws within ``depth`` turns of ``ref``, and each stance-field bin's near point.
-
-    Args:
-        turns: The catalogue's yaw changes [rad].
-        ref: The start yaw [rad].
-        depth: Most turns.
-        bins: The stance field's bins (its points hold these yaws).
-
-    Returns:
-        (points, of_bin): sorted (npts,) yaws taken from ``bins.points``, and (nbins,) int64.
-    """
-    distinct = sorted({round(float(t), 12) for t in turns})
-    found = [_wrap(ref)]
-    frontier = list(found)
-    for _ in range(depth):
-        nxt = []
-        for y in frontier:
-            for t in distinct:
-                z = _wrap(y + t)
-                if all(abs(_wrap(z - p)) > TOL for p in found):
-                    found.append(z)
-                    nxt.append(z)
-        frontier = nxt
-    chosen = sorted(b for b in {bin_of_reference(bins, y) for y in found} if b % 2 == 0)
-    points = np.array([bins.points[b // 2] for b in chosen], dtype=np.float64)
-    of_bin = np.full(bins.n_bins, -1, dtype=np.int64)
-    for j, b in enumerate(chosen):
-        of_bin[b] = j
-    return points, of_bin
-
-
-def fine_edges(points: np.ndarray, prim_right: np.ndarray, prim_left: np.ndarray, side: float,
-               coarse_points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Reversed edges by target (foot, point), and the exits.
-
-    A state (f, j, C) precedes (1 - f, j', C + (di, dj)) when a primitive of foot f's
-    support catalogue turns point j onto point j' and its displacement, turned by point j,
-    moves the cell's closed square onto a square meeting cell C + (di, dj).
-
-    Returns:
-        (rows, starts, exits): rows (m, 3) int64 (source point, di, dj), the rows of target
-        (f', j') being ``rows[starts[f' npts + j'] : starts[f' npts + j' + 1]]``; exits
-        (e, 5) float64 (foot, point, stance-field bin of the turned yaw, dx, dy [m]).
-    """
-    n = points.shape[0]
-    found, exits = [], []
-    for foot, prims in ((1, prim_right), (0, prim_left)):
-        for j in range(n):
-            c, s = math.cos(points[j]), math.sin(points[j])
-            for dx, dy, dth in prims:
-                vx, vy = c * dx - s * dy, s * dx + c * dy
-                turned = float(points[j]) + float(dth)
-                to = [k for k in range(n) if abs(_wrap(turned - points[k])) <= TOL]
-                if not to:
-                    exits.append((foot, j, int(bin_of(coarse_points, turned)), vx, vy))
-                    continue
-                for di in range(math.floor(vy / side), math.ceil((side + vy) / side)):
-                    for dj in range(math.floor(vx / side), math.ceil((side + vx) / side)):
-                        found.append(((1 - foot) * n + to[0], j, di, dj))
-    table = (np.unique(np.array(found, dtype=np.int64), axis=0) if found
-             else np.zeros((0, 4), dtype=np.int64))
-    starts = np.searchsorted(table[:, 0], np.arange(2 * n + 1)).astype(np.int64)
-    out = np.array(exits, dtype=np.float64).reshape(-1, 5)
-    return np.ascontiguousarray(table[:, 1:]), starts, out
-
-
-@inner_kernel
-def _all_at(heights: np.ndarray, x0: float, y0: float, res: float, x: float, y: float,
-            c: float, s: float, hl: float, hw: float, z: float) -> bool:
-    """Every cell overlapping the rectangle (centre x, y; yaw (c, s); half sides) is at z.
-
-    The cells are those of :func:`~stairkit.planner.kernels.grid_cells.rect_scan`; off the
-    map or NaN: not at z (R1's test, :func:`~stairkit.planner.kernels.requirements.
-    r1_footstep_ok`, with its tolerance).
-    """
-    ac = abs(c)
-    as_ = abs(s)
-    half = 0.5 * res
-    ext_x = hl * ac + hw * as_ + half
-    ext_y = hl * as_ + hw * ac + half
-    lim_u = hl + half * (ac + as_)
-    lim_v = hw + half * (ac + as_)
-    ny, nx = heights.shape
-    for iy in range(int(math.floor((y - ext_y - y0) / res)),
-                    int(math.floor((y + ext_y - y0) / res)) + 1):
-        dy = y0 + (iy + 0.5) * res - y
-        if abs(dy) >= ext_y:
-            continue
-        for ix in range(int(math.floor((x - ext_x - x0) / res)),
-                        int(math.floor((x + ext_x - x0) / res)) + 1):
-            dx = x0 + (ix + 0.5) * res - x
-            if abs(dx) >= ext_x or abs(dx * c + dy * s) >= lim_u:
-                continue
-            if abs(-dx * s + dy * c) >= lim_v:
-                continue
-            if iy < 0 or ix < 0 or iy >= ny or ix >= nx:
-                return False
-            if not abs(heights[iy, ix] - z) <= HEIGHT_TOL:
-                return False
-    return True
-
-
-@inner_kernel
-def square_feasible(heights: np.ndarray, x0: float, y0: float, res: float, qx: float,
-                    qy: float, size: float, c: float, s: float, hl: float, hw: float,
-                    z: float, levels: int) -> bool:
-    """Might a sole of yaw (c, s) centred in the closed square (centre q, side size) pass R1?
-
-    False only when none can (module docstring, item 3); ``levels`` subdivisions.
-
-    Args:
-        heights: Elevation map (ny, nx) [m].
-        x0: Map corner x [m].
-        y0: Map corner y [m].
-        res: Cell side [m].
-        qx: Square centre x [m].
-        qy: Square centre y [m].
-        size: Square side [m].
-        c: Cosine of the yaw.
-        s: Sine of the yaw.
-        hl: Half length of the enlarged sole [m].
-        hw: Half width [m].
-        z: Height of the map cell holding the square [m].
-        levels: Subdivisions left.
-    """
-    shrink = 0.5 * size * (abs(c) + abs(s)) + 1e-9
-    if hl > shrink and hw > shrink:
-        if not _all_at(heights, x0, y0, res, qx, qy, c, s, hl - shrink, hw - shrink, z):
-            return False  # every sole centred in the square overlaps another height
-    if levels == 0:
-        return True
-    if _all_at(heights, x0, y0, res, qx, qy, c, s, hl, hw, z):
-        return True  # the sole at the centre passes R1
-    q = 0.25 * size
-    for ey in (-1.0, 1.0):
-        for ex in (-1.0, 1.0):
-            if square_feasible(heights, x0, y0, res, qx + ex * q, qy + ey * q, 0.5 * size,
-                               c, s, hl, hw, z, levels - 1):
-                return True
-    return False
-
-
-def _all_at_reference(heights: np.ndarray, x0: float, y0: float, res: float, x: float,
-                      y: float, yaw: float, hl: float, hw: float, z: float) -> bool:
-    """Twin of :func:`_all_at`: every cell whose square meets the open rectangle is at z."""
-    c, s = math.cos(yaw), math.sin(yaw)
-    ny, nx = heights.shape
-    reach = math.hypot(hl, hw) + res
-    for iy in range(math.floor((y - reach - y0) / res), math.floor((y + reach - y0) / res) + 1):
-        for ix in range(math.floor((x - reach - x0) / res),
-                        math.floor((x + reach - x0) / res) + 1):
-            dx, dy = x0 + (ix + 0.5) * res - x, y0 + (iy + 0.5) * res - y
-            half = 0.5 * res
-            # separating axes: the grid's two and the rectangle's two
-            if abs(dx) >= hl * abs(c) + hw * abs(s) + half:
-                continue
-            if abs(dy) >= hl * abs(s) + hw * abs(c) + half:
-                continue
-            if abs(dx * c + dy * s) >= hl + half * (abs(c) + abs(s)):
-                continue
-            if abs(-dx * s + dy * c) >= hw + half * (abs(c) + abs(s)):
-                continue
-            if not (0 <= iy < ny and 0 <= ix < nx) or not abs(heights[iy, ix] - z) <= HEIGHT_TOL:
-                return False
-    return True
-
-
-def square_feasible_reference(heights: np.ndarray, x0: float, y0: float, res: float,
-                              qx: float, qy: float, size: float, yaw: float, hl: float,
-                              hw: float, z: float, levels: int) -> bool:
-    """Readable twin of :func:`square_feasible` (a stack of squares instead of recursion)."""
-    c, s = math.cos(yaw), math.sin(yaw)
-    todo = [(qx, qy, size, levels)]
-    while todo:
-        x, y, side, left = todo.pop()
-        shrink = 0.5 * side * (abs(c) + abs(s)) + 1e-9
-        if hl > shrink and hw > shrink and not _all_at_reference(
-                heights, x0, y0, res, x, y, yaw, hl - shrink, hw - shrink, z):
-            continue
-        if left == 0 or _all_at_reference(heights, x0, y0, res, x, y, yaw, hl, hw, z):
-            return True
-        q = 0.25 * side
-        todo.extend((x + ex * q, y + ey * q, 0.5 * side, left - 1)
-                    for ey in (1.0, -1.0) for ex in (1.0, -1.0))
-    return False
-
-
-@entry_kernel
-def fine_walk(heights: np.ndarray, footable: np.ndarray, flat: np.ndarray, x0: float,
-              y0: float, res: float, m: int, points: np.ndarray, hl: float, hw: float,
-              levels: int) -> np.ndarray:
-    """(npts, m ny, m nx) bool: fine cells that may hold a footstep of each point yaw.
-
-    Args:
-        heights: Elevation map (ny, nx) [m].
-        footable: (ny, nx) bool cells passing the disc test of R1 (necessary).
-        flat: (ny, nx) bool cells where R1 holds at every yaw and point of the cell.
-        x0: Map corner x [m].
-        y0: Map corner y [m].
-        res: Cell side [m].
-        m: Fine cells per map cell along each axis.
-        points: The point yaws [rad].
-        hl: Half length of the enlarged sole [m].
-        hw: Half width [m].
-        levels: Subdivisions of :func:`square_feasible`.
-    """
-    ny, nx = heights.shape
-    npts = points.shape[0]
-    side = res / m
-    out = np.zeros((npts, ny * m, nx * m), dtype=np.bool_)
-    for iy in range(ny):
-        for ix in range(nx):
-            if not footable[iy, ix]:
-                continue
-            z = heights[iy, ix]
-            for py in range(m):
-                for px in range(m):
-                    fy = iy * m + py
-                    fx = ix * m + px
-                    if flat[iy, ix]:
-                        out[:, fy, fx] = True
-                        continue
-                    qx = x0 + (fx + 0.5) * side
-                    qy = y0 + (fy + 0.5) * side
-                    for j in range(npts):
-                        out[j, fy, fx] = square_feasible(
-                            heights, x0, y0, res, qx, qy, side, math.cos(points[j]),
-                            math.sin(points[j]), hl, hw, z, levels)
-    return out
-
-
-def fine_walk_reference(heights: np.ndarray, footable: np.ndarray, flat: np.ndarray,
-                        x0: float, y0: float, res: float, m: int, points: np.ndarray,
-                        hl: float, hw: float, levels: int) -> np.ndarray:
-    """Readable twin of :func:`fine_walk` (one fine cell at a time)."""
-    ny, nx = heights.shape
-    side = res / m
-    out = np.zeros((len(points), ny * m, nx * m), dtype=np.bool_)
-    for fy in range(ny * m):
-        for fx in range(nx * m):
-            iy, ix = fy // m, fx // m
-            if not footable[iy, ix]:
-                continue
-            for j, yaw in enumerate(points):
-                out[j, fy, fx] = bool(flat[iy, ix]) or square_feasible_reference(
-                    heights, x0, y0, res, x0 + (fx + 0.5) * side, y0 + (fy + 0.5) * side,
-                    side, float(yaw), hl, hw, float(heights[iy, ix]), levels)
-    return out
-
-
-@entry_kernel
-def exit_candidates(walk: np.ndarray, exits: np.ndarray, cdist: np.ndarray, cx0: float,
-                    cy0: float, cside: float, x0: float, y0: float, side: float) -> np.ndarray:
-    """(2, npts, fny, fnx) int16: one plus the stance field's bound after an exit (EMPTY: none).
-
-    Args:
-        walk: :func:`fine_walk`.
-        exits: Exits of :func:`fine_edges`.
-        cdist: The stance field's distances (2, nbins, bny, bnx).
-        cx0: Corner x of its blocks [m].
-        cy0: Corner y [m].
-        cside: Their side [m].
-        x0: Corner x of the fine cells [m].
-        y0: Corner y [m].
-        side: Their side [m].
-    """
-    npts, fny, fnx = walk.shape
-    out = np.full((2, npts, fny, fnx), EMPTY, dtype=np.int16)
-    bny, bnx = cdist.shape[2], cdist.shape[3]
-    for r in range(exits.shape[0]):
-        f = int(exits[r, 0])
-        j = int(exits[r, 1])
-        b = int(exits[r, 2])
-        for iy in range(fny):
-            ylo = y0 + iy * side + exits[r, 4]
-            r0 = max(int(math.floor((ylo - cy0) / cside)), 0)
-            r1 = min(int(math.floor((ylo + side - cy0) / cside)), bny - 1)
-            for ix in range(fnx):
-                if not walk[j, iy, ix]:
-                    continue
-                xlo = x0 + ix * side + exits[r, 3]
-                c0 = max(int(math.floor((xlo - cx0) / cside)), 0)
-                c1 = min(int(math.floor((xlo + side - cx0) / cside)), bnx - 1)
-                for by in range(r0, r1 + 1):
-                    for bx in range(c0, c1 + 1):
-                        v = cdist[1 - f, b, by, bx]
-                        if v >= 0 and v + 1 < out[f, j, iy, ix]:
-                            out[f, j, iy, ix] = v + 1
-    return out
-
-
-def exit_candidates_reference(walk: np.ndarray, exits: np.ndarray, cdist: np.ndarray,
-                              cx0: float, cy0: float, cside: float, x0: float, y0: float,
-                              side: float) -> np.ndarray:
-    """Readable twin of :func:`exit_candidates`."""
-    npts, fny, fnx = walk.shape
-    out = np.full((2, npts, fny, fnx), EMPTY, dtype=np.int32)
-    _, _, bny, bnx = cdist.shape
-    for f, j, b, dx, dy in exits:
-        f, j, b = int(f), int(j), int(b)
-        for iy, ix in zip(*np.nonzero(walk[j]), strict=True):
-            xlo, ylo = x0 + ix * side + dx, y0 + iy * side + dy
-            for by in range(max(math.floor((ylo - cy0) / cside), 0),
-                            min(math.floor((ylo + side - cy0) / cside), bny - 1) + 1):
-                for bx in range(max(math.floor((xlo - cx0) / cside), 0),
-                                min(math.floor((xlo + side - cx0) / cside), bnx - 1) + 1):
-                    v = int(cdist[1 - f, b, by, bx])
-                    if v >= 0:
-                        out[f, j, iy, ix] = min(out[f, j, iy, ix], v + 1)
-    return out.astype(np.int16)
 
 
 @entry_kernel

@@ -10,8 +10,8 @@ stance the field does not rule out was expanded. Memory is bounded by ``max_stat
 stored stances (planner key, default :data:`DEFAULT_MAX_STATES`, about 75 bytes each): the
 search then stops with a clear reason instead of exhausting the machine.
 
-:func:`search_reference` is the readable Python twin of the compiled loop (same order,
-same result), used by the tests.
+:func:`~stairkit.planner.offline.optimal_reference.search_reference` is the readable
+Python twin of the compiled loop (same order, same result), used by the tests.
 """
 
 from __future__ import annotations
@@ -30,16 +30,8 @@ from stairkit.planner.kernels.distance_field import (
     double_step,
 )
 from stairkit.planner.kernels.fine_field import NO_FINE, FineField
-from stairkit.planner.kernels.requirements import (
-    apply_primitive,
-    body_clear_reference,
-    r1_footstep_ok_reference,
-    r2_stance_ok_reference,
-)
 from stairkit.planner.kernels.stance_field import StanceField
-from stairkit.planner.kernels.swing import swing_min_apex_reference
 from stairkit.planner.offline.budget import IterationChunks
-from stairkit.planner.offline.optimal_checks import Shortcuts
 from stairkit.planner.offline.optimal_heuristic import (
     build_bounds,
     lower_bound_reference,
@@ -54,7 +46,6 @@ from stairkit.planner.offline.optimal_kernel import (
     C_REJECT,
     C_STATES,
     C_STATUS,
-    CALM_PRIM,
     ROOT_PRIM,
     STATUS_EXHAUSTED,
     STATUS_FOUND,
@@ -69,10 +60,9 @@ from stairkit.planner.search import SearchResult, TreeDrawing
 from stairkit.world.planner_keys import DEFAULT_MAX_STATES
 
 __all__ = ["optimal_search", "DEFAULT_MAX_STATES", "BYTES_PER_STATE", "REQUIREMENTS",
-           "OptimalResult", "problem_field", "run_optimal", "search_reference",
+           "OptimalResult", "problem_field", "run_optimal",
            "heuristic_reference", "max_states", "optimal_weight"]
 
-#: Default bound on the stored stances.
 #: Memory of one stored stance, its hash slots included (about) [bytes].
 BYTES_PER_STATE = 75
 #: Names of the rejection counters, in the order of the kernel's ``C_REJECT`` entries.
@@ -298,93 +288,6 @@ def _result(problem: PlanningProblem, field: DistanceField, stance: StanceField,
 
 def _hops_at(field: DistanceField, pose: np.ndarray) -> int:
     return int(field.hops[block_of(field, float(pose[0]), float(pose[1]))])
-
-
-def search_reference(problem: PlanningProblem, field: DistanceField, stance: StanceField,
-                     cuts: Shortcuts, max_expansions: int = 10**6,
-                     fine: FineField | None = None) -> tuple[int, int]:
-    """Python twin of the compiled search: (steps of the plan or -1, expansions).
-
-    Same lattice keys, same bucket order (last pushed first within one f), the numpy twins
-    of R1-R3; meant for small worlds. ``fine`` None: the fine field of the problem, as
-    :func:`run_optimal` builds it.
-    """
-    if fine is None:
-        fine = problem_fine(problem, field, stance, cuts)
-    (x0, y0), res = problem.origin, problem.resolution
-    hl, hw = problem.half_footprint
-    bounds = problem.r2_bounds
-    gx, gy = problem.goal_center
-    sup = [problem.start_support.copy()]
-    foot, parent, prim, g = [problem.support_foot], [-1], [ROOT_PRIM], [0]
-    s0 = sup[0]
-    best_state = {int(state_key(s0[0], s0[1], s0[3], foot[0], ROOT_PRIM)): 0}
-    buckets: dict[int, list[int]] = {}
-    h0 = heuristic_reference(field, stance, s0, foot[0], None, fine)
-    if h0 < 0:
-        return -1, 0
-    buckets.setdefault(h0, []).append(0)
-    expansions = 0
-    while buckets and expansions < max_expansions:
-        f = min(buckets)
-        v = buckets[f].pop()
-        if not buckets[f]:
-            del buckets[f]
-        sv = sup[v]
-        if best_state[int(state_key(sv[0], sv[1], sv[3], foot[v], prim[v]))] != v:
-            continue
-        if math.hypot(sv[0] - gx, sv[1] - gy) <= problem.goal_radius:
-            return g[v], expansions
-        expansions += 1
-        swg = problem.start_swing if parent[v] < 0 else sup[parent[v]]
-        prims = problem.prim_right if foot[v] == 1 else problem.prim_left
-        for p, (dx, dy, dth) in enumerate(prims):
-            cand = np.array(apply_primitive(problem.heights, x0, y0, res, sv[0], sv[1], sv[3],
-                                            dx, dy, dth))
-            h = heuristic_reference(field, stance, cand, 1 - foot[v], sv, fine)
-            if h < 0:
-                continue
-            code = CALM_PRIM if _calm_reference(problem, cuts, cand) else p
-            key = int(state_key(cand[0], cand[1], cand[3], 1 - foot[v], code))
-            if key in best_state and g[best_state[key]] <= g[v] + 1:
-                continue
-            if not r1_footstep_ok_reference(problem.heights, x0, y0, res, cand[0], cand[1],
-                                            cand[2], cand[3], hl, hw):
-                continue
-            if not _step_ok(problem, swg, sv, foot[v], cand, bounds):
-                continue
-            sup.append(cand)
-            foot.append(1 - foot[v])
-            parent.append(v)
-            prim.append(code)
-            g.append(g[v] + 1)
-            best_state[key] = len(sup) - 1
-            buckets.setdefault(g[-1] + h, []).append(len(sup) - 1)
-    return -1, expansions
-
-
-def _calm_reference(problem: PlanningProblem, cuts: Shortcuts, pose: np.ndarray) -> bool:
-    """Twin of :func:`~stairkit.planner.offline.optimal_checks.is_calm`."""
-    (x0, y0), res = problem.origin, problem.resolution
-    ix, iy = math.floor((pose[0] - x0) / res), math.floor((pose[1] - y0) / res)
-    ny, nx = cuts.calm.shape
-    return bool(0 <= ix < nx and 0 <= iy < ny and cuts.calm[iy, ix])
-
-
-def _step_ok(problem: PlanningProblem, swg: np.ndarray, sup: np.ndarray, foot: int,
-             cand: np.ndarray, bounds: np.ndarray) -> bool:
-    """R2, the body cylinder and the swing of one step, with the numpy twins."""
-    (x0, y0), res = problem.origin, problem.resolution
-    params = problem.params
-    hl, hw = problem.half_footprint
-    if not r2_stance_ok_reference(foot, sup, cand, bounds):
-        return False
-    if not body_clear_reference(problem.heights, x0, y0, res, sup, cand, params.z_b,
-                                params.r_b):
-        return False
-    apex = swing_min_apex_reference(problem.heights, x0, y0, res, swg, cand, hl, hw,
-                                    params.h_min, params.h_max, params.dh)
-    return apex >= 0.0
 
 
 def optimal_search(problem: PlanningProblem, budget: float | None = None,

@@ -35,8 +35,8 @@ from stairkit.planner.kernels.fine_field import (
     build_fine_field,
     fine_hops,
     fine_hops_reference,
-    near_points,
 )
+from stairkit.planner.kernels.fine_lattice import near_points
 from stairkit.planner.kernels.requirements import HEIGHT_TOL
 from stairkit.planner.kernels.stance_field import (
     StanceField,
