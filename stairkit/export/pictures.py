@@ -14,7 +14,9 @@ The child is forked on Linux: it starts at once, and it does not import the prog
 ``__main__`` again, as a spawned one would (a user's script calling the command without an
 ``if __name__ == "__main__"`` guard would run a second time). Elsewhere (macOS, Windows,
 where forking a process with threads is unsafe) it is spawned. It only draws: Ctrl-C is
-left to the command, SIGTERM ends it.
+left to the command, and it is stopped by SIGKILL, which no signal handler it inherited
+from the command can catch (a SIGTERM sent before it reset the command's handler was
+caught there, and a pool's terminate then waited for it forever).
 
 With ``background=False`` the pictures are drawn by the command's own process when they
 are collected (the same files, drawn at the end; for machines where a second process is
@@ -38,7 +40,8 @@ import signal
 import sys
 import tempfile
 from collections.abc import Callable
-from multiprocessing.pool import Pool
+from multiprocessing.connection import Connection
+from multiprocessing.process import BaseProcess
 from pathlib import Path
 from types import TracebackType
 from typing import Any
@@ -52,15 +55,27 @@ __all__ = ["START_METHOD", "BackgroundPictures"]
 START_METHOD = "fork" if sys.platform.startswith("linux") else "spawn"
 
 
-def _drawing_process() -> None:
-    """Pool initializer: Ctrl-C is the command's to handle; SIGTERM (terminate) ends it."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
+def _serve(conn: Connection) -> None:
+    """The drawing process: draw each task received, reply (True, path) or (False, error)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the command's to handle
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    while True:
+        try:
+            func, path, args, kwargs = conn.recv()
+        except EOFError:  # the command closed its end
+            return
+        try:
+            conn.send((True, _draw(func, path, args, kwargs)))
+        except Exception as exc:  # the drawing function's error, for the command to raise
+            try:
+                conn.send((False, exc))
+            except Exception:  # an error that does not pickle: its text
+                conn.send((False, RuntimeError(f"{type(exc).__name__}: {exc}")))
 
 
 def _draw(func: Callable[..., Any], path: str, args: tuple[Any, ...],
           kwargs: dict[str, Any]) -> str:
-    """Run one drawing function in the drawing process; return the path it wrote."""
+    """Run one drawing function; return the path it wrote."""
     func(path, *args, **kwargs)
     return path
 
@@ -76,7 +91,8 @@ class BackgroundPictures:
     def __init__(self, background: bool = True) -> None:
         self.background = background
         self._folder: Path | None = None
-        self._pool: Pool | None = None
+        self._process: BaseProcess | None = None
+        self._conn: Connection | None = None
         self._pending: dict[str, Callable[[], str]] = {}  # name -> the path, once drawn
         self._drawn: dict[str, Path] = {}
 
@@ -115,10 +131,26 @@ class BackgroundPictures:
         if not self.background:
             self._pending[name] = functools.partial(_draw, func, path, args, kwargs)
             return
-        if self._pool is None:
-            context = multiprocessing.get_context(START_METHOD)
-            self._pool = context.Pool(1, initializer=_drawing_process)
-        self._pending[name] = self._pool.apply_async(_draw, (func, path, args, kwargs)).get
+        if self._conn is None:
+            context: Any = multiprocessing.get_context(START_METHOD)  # Fork or Spawn
+            self._conn, theirs = context.Pipe()
+            self._process = context.Process(target=_serve, args=(theirs,), daemon=True,
+                                            name="stairkit-pictures")
+            self._process.start()
+            theirs.close()
+        self._conn.send((func, path, args, kwargs))
+        self._pending[name] = self._receive  # replies come in the order of the tasks
+
+    def _receive(self) -> str:
+        """The drawing process's reply to the oldest task not yet answered (its path)."""
+        assert self._conn is not None
+        try:
+            ok, value = self._conn.recv()
+        except (EOFError, OSError) as exc:
+            raise ExportError("the drawing process died before it drew the picture") from exc
+        if not ok:
+            raise value
+        return str(value)
 
     def wait(self) -> dict[str, Path]:
         """Wait for every picture; returns the temporary path of each by name.
@@ -152,10 +184,13 @@ class BackgroundPictures:
 
     def close(self) -> None:
         """Stop the drawing process (pictures not collected are dropped) and clean up."""
-        if self._pool is not None:  # collected pictures are done: nothing is lost here
-            self._pool.terminate()
-            self._pool.join()
-            self._pool = None
+        if self._process is not None:  # collected pictures are done: nothing is lost here
+            self._process.kill()
+            self._process.join()
+            self._process = None
+        if self._conn is not None:
+            self._conn.close()
+            self._conn = None
         self._pending.clear()
         self._drawn.clear()
         if self._folder is not None:

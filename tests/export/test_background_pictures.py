@@ -12,7 +12,12 @@ import pytest
 from stairkit.errors import ExportError
 from stairkit.export.atomic import AtomicOutput
 from stairkit.export.pictures import BackgroundPictures
-from tests.fixtures.drawings import fail_to_draw, write_nothing_but_raise, write_pid
+from tests.fixtures.drawings import (
+    draw_deaf_to_sigterm,
+    fail_to_draw,
+    write_nothing_but_raise,
+    write_pid,
+)
 
 
 @pytest.mark.parametrize("background", [True, False])
@@ -60,6 +65,33 @@ def test_leaving_by_an_error_stops_the_drawing_and_cleans_up() -> None:
             pictures.draw("plan.png", write_pid)
             raise KeyboardInterrupt
     assert folder is not None and not folder.exists()
+
+
+def test_closing_stops_a_drawing_process_that_ignores_sigterm(tmp_path: Path) -> None:
+    """Closing kills the drawing process even when SIGTERM cannot end it.
+
+    A drawing process forked while the command's SIGTERM handler was installed (the CLI's
+    ``install_signal_handlers``) can catch the signal before it resets the handler; a
+    multiprocessing pool's ``terminate`` then waited for it forever (a hung CI run).
+    """
+    import threading
+    import time
+
+    ready = tmp_path / "ready"
+    pictures = BackgroundPictures()
+    pictures.__enter__()
+    pictures.draw("plan.png", draw_deaf_to_sigterm, str(ready))
+    for _ in range(600):  # the drawing process has started and ignores SIGTERM
+        if ready.exists() and ready.read_text():
+            break
+        time.sleep(0.05)
+    pid = int(ready.read_text())
+    closing = threading.Thread(target=pictures.close, daemon=True)
+    closing.start()
+    closing.join(timeout=60)
+    assert not closing.is_alive(), "close() waits for a drawing process that ignores SIGTERM"
+    with pytest.raises(ProcessLookupError):
+        os.kill(pid, 0)
 
 
 def test_one_picture_per_name() -> None:

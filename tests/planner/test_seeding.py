@@ -32,7 +32,7 @@ def _checked(pb, found) -> None:
 def test_an_iterations_run_on_stairs_is_seeded_reaches_the_goal_and_passes_check_plan() -> None:
     pb = problem(STAIRS, GOAL)
     assert seed_options(pb)[0] > 0  # the robot file's guided sampling: seeding on
-    found = run_rrtstar(pb, iterations=300, seed=0)
+    found = run_rrtstar(pb, iterations=3000, seed=0)
     stats = found.stats
     assert stats["seed_steps"] > 0 and stats["seed_inserted"] == stats["seed_steps"]
     assert found.success and found.poses[-1][2] == pytest.approx(0.6)
@@ -40,10 +40,10 @@ def test_an_iterations_run_on_stairs_is_seeded_reaches_the_goal_and_passes_check
     assert len(found.apexes) <= stats["seed_steps"]  # RRT* only improves the seeded plan
     _checked(pb, found)
     # Deterministic: the same iterations and seed give the same plan.
-    again = run_rrtstar(pb, iterations=300, seed=0)
+    again = run_rrtstar(pb, iterations=3000, seed=0)
     np.testing.assert_array_equal(np.asarray(found.poses), np.asarray(again.poses))
     # seed_expansions: 0 turns it off (no lattice search, no seed numbers).
-    bare = run_rrtstar(problem(STAIRS, GOAL, extra={"seed_expansions": 0}), iterations=300,
+    bare = run_rrtstar(problem(STAIRS, GOAL, extra={"seed_expansions": 0}), iterations=3000,
                        seed=0)
     assert not bare.stats
 

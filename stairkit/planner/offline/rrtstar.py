@@ -166,8 +166,12 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
     stats: dict[str, float] = {}
     if seeding:
         # A bounded part of the run on the lattice (docs/planner.md, "Lattice seed").
+        # the share bounds both budgets: seed_share of the seconds, or of the iterations
+        # (one lattice expansion per iteration), so ``--iterations 20`` stays a tiny run
         share = None if iterations is not None else seed_share * float(budget or 0.0)
-        lattice = lattice_seed(problem, share, seed_expansions, seed_weight)
+        cap = seed_expansions if iterations is None else min(
+            seed_expansions, int(seed_share * iterations))
+        lattice = lattice_seed(problem, share, cap, seed_weight)
         inserted = (seed_tree(tree, inputs[0], inputs[1], lattice.poses)
                     if lattice.poses is not None else -1)
         stats = {"seed_steps": lattice.steps, "seed_expansions": lattice.expansions,

@@ -3,14 +3,14 @@
 Before its first iteration, an off-line RRT* run with field-guided sampling spends a bounded
 part of its effort on the optimal planner's lattice (:mod:`~stairkit.planner.offline.
 optimal`, weighted A*: queue order g + w h with the stance-field heuristic, a plan of at
-most w times the lattice's fewest steps), at most ``seed_expansions`` expansions (an
-``--iterations`` run: deterministic) or ``seed_share`` of the wall-time budget, whichever
-comes first (the fields are map preprocessing, built before the budget like the guide). A
-plan found is inserted into the tree as a branch below the root
-(:func:`~stairkit.planner.kernels.expand.insert_branch`: every step tested by R1, R2, the
-body cylinder and the swing, added, rewired like a loop iteration's), so the tree
-holds a goal stance from the start and the rest of the budget is RRT*'s choose-parent and
-rewire improving it (the guide is off while a goal stance is held,
+most w times the lattice's fewest steps), at most ``seed_expansions`` expansions and at most
+``seed_share`` of the budget: of its seconds, or of an ``--iterations`` run's iterations
+(one expansion for one iteration; deterministic), whichever comes first (the fields are map
+preprocessing, built before the budget like the guide). A plan found is inserted into the
+tree as a branch below the root (:func:`~stairkit.planner.kernels.expand.insert_branch`:
+every step tested by R1, R2, the body cylinder and the swing, added, rewired like a loop
+iteration's), so the tree holds a goal stance from the start and the rest of the budget is
+RRT*'s choose-parent and rewire improving it (the guide is off while a goal stance is held,
 :mod:`~stairkit.planner.kernels.guide`). When the search finds nothing within its share,
 RRT* runs as without it (the search draws no random number: the loop's stream is the same).
 
