@@ -46,14 +46,12 @@ from stairkit.planner.offline.optimal_kernel import (
     C_REJECT,
     C_STATES,
     C_STATUS,
-    ROOT_PRIM,
     STATUS_EXHAUSTED,
     STATUS_FOUND,
     STATUS_FULL,
-    allocate_lattice,
     best_first,
-    hash_slot,
-    state_key,
+    rooted_lattice,
+    weight_fraction,
 )
 from stairkit.planner.problem import PlanningProblem
 from stairkit.planner.search import SearchResult, TreeDrawing
@@ -148,8 +146,7 @@ def optimal_weight(problem: PlanningProblem) -> tuple[int, int]:
             or not 1.0 <= value <= 10.0):
         raise PlannerError(f"planner.optimal_weight: expected a number in [1, 10], "
                            f"got {value!r}")
-    quarters = int(round(4.0 * float(value)))
-    return (1, 1) if quarters == 4 else (quarters, 4)
+    return weight_fraction(float(value))
 
 
 def problem_field(problem: PlanningProblem) -> DistanceField:
@@ -189,16 +186,9 @@ def run_optimal(problem: PlanningProblem, budget: float | None = None,
     fine = problem_fine(problem, field, stance, cuts)
     bounds = build_bounds(field, stance, fine)
     cap = max_states(problem)
-    lat = allocate_lattice(cap, _F_MAX, problem.start_swing)
-    lat.sup[0] = problem.start_support
-    lat.foot[0] = problem.support_foot
-    lat.parent[0] = -1
-    lat.prim[0] = ROOT_PRIM
+    lat = rooted_lattice(cap, _F_MAX, problem.start_swing, problem.start_support,
+                         problem.support_foot)
     s0 = problem.start_support
-    key = state_key(s0[0], s0[1], s0[3], problem.support_foot, ROOT_PRIM)
-    slot = hash_slot(lat.keys, key)
-    lat.keys[slot], lat.slot_state[slot] = key + 1, 0
-    lat.counts[C_STATES] = 1
     h0 = heuristic_reference(field, stance, s0, problem.support_foot, None, fine)
     w_num, w_den = optimal_weight(problem)
     if h0 >= 0:

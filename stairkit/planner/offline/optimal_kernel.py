@@ -30,8 +30,8 @@ from stairkit.planner.offline.optimal_heuristic import Bounds, lower_bound
 __all__ = [
     "POS_QUANTUM", "YAW_QUANTUM", "ROOT_PRIM", "CALM_PRIM", "STATUS_RUNNING", "STATUS_FOUND",
     "STATUS_EXHAUSTED", "STATUS_FULL", "C_STATES", "C_EXPANSIONS", "C_FMIN", "C_FOUND",
-    "C_STATUS", "C_CLOSEST", "C_REJECT", "LatticeArrays", "allocate_lattice", "state_key",
-    "hash_slot", "best_first",
+    "C_STATUS", "C_CLOSEST", "C_REJECT", "LatticeArrays", "allocate_lattice", "rooted_lattice",
+    "weight_fraction", "state_key", "hash_slot", "best_first",
 ]
 
 #: Stances closer than this in x and y are merged [m].
@@ -97,6 +97,36 @@ def allocate_lattice(capacity: int, f_max: int, start_swing: np.ndarray) -> Latt
         counts=np.zeros(C_REJECT + 4, np.int64),
         start_swing=np.asarray(start_swing, dtype=np.float64).copy(),
     )
+
+
+def rooted_lattice(capacity: int, f_max: int, start_swing: np.ndarray,
+                   start_support: np.ndarray, support_foot: int) -> LatticeArrays:
+    """:func:`allocate_lattice` holding the start stance as state 0 (keyed, not queued).
+
+    Args:
+        capacity: Most states stored.
+        f_max: Buckets of the queue (f values 0 .. f_max - 1).
+        start_swing: (4,) start footstep of the swing foot [m, m, m, rad].
+        start_support: (4,) start footstep of the support foot.
+        support_foot: 0 (left) or 1 (right).
+    """
+    lat = allocate_lattice(capacity, f_max, start_swing)
+    lat.sup[0] = start_support
+    lat.foot[0] = support_foot
+    lat.parent[0] = -1
+    lat.prim[0] = ROOT_PRIM
+    s0 = start_support
+    key = state_key(s0[0], s0[1], s0[3], support_foot, ROOT_PRIM)
+    slot = hash_slot(lat.keys, key)
+    lat.keys[slot], lat.slot_state[slot] = key + 1, 0
+    lat.counts[C_STATES] = 1
+    return lat
+
+
+def weight_fraction(weight: float) -> tuple[int, int]:
+    """The queue weight w >= 1 rounded to quarters, as (numerator, denominator)."""
+    quarters = max(int(round(4.0 * float(weight))), 4)
+    return (1, 1) if quarters == 4 else (quarters, 4)
 
 
 @njit(cache=True)

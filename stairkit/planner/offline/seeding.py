@@ -38,15 +38,12 @@ from stairkit.planner.offline.optimal_kernel import (
     C_EXPANSIONS,
     C_FMIN,
     C_FOUND,
-    C_STATES,
     C_STATUS,
-    ROOT_PRIM,
     STATUS_FOUND,
     STATUS_RUNNING,
-    allocate_lattice,
     best_first,
-    hash_slot,
-    state_key,
+    rooted_lattice,
+    weight_fraction,
 )
 from stairkit.planner.problem import PlanningProblem
 
@@ -171,18 +168,9 @@ def lattice_seed(problem: PlanningProblem, budget: float | None, expansions: int
     start = time.perf_counter()
     if fields.h0 < 0 or expansions <= 0:
         return Seed(None, -1, 0, time.perf_counter() - start)
-    quarters = max(int(round(4.0 * weight)), 4)
-    w_num, w_den = (1, 1) if quarters == 4 else (quarters, 4)
-    lat = allocate_lattice(24 * expansions + 64, _F_MAX, problem.start_swing)
-    lat.sup[0] = problem.start_support
-    lat.foot[0] = problem.support_foot
-    lat.parent[0] = -1
-    lat.prim[0] = ROOT_PRIM
-    s0 = problem.start_support
-    key = state_key(s0[0], s0[1], s0[3], problem.support_foot, ROOT_PRIM)
-    slot = hash_slot(lat.keys, key)
-    lat.keys[slot], lat.slot_state[slot] = key + 1, 0
-    lat.counts[C_STATES] = 1
+    w_num, w_den = weight_fraction(weight)
+    lat = rooted_lattice(24 * expansions + 64, _F_MAX, problem.start_swing,
+                         problem.start_support, problem.support_foot)
     f0 = w_num * fields.h0
     if f0 >= _F_MAX:
         return Seed(None, -1, 0, time.perf_counter() - start)
