@@ -4,7 +4,8 @@ For each world and budget, runs the RRT* planner ``--runs`` times (seeds 0..runs
 minimizing steps and reports successes, iterations per second, tree size and costs; the
 best plan length is compared with the paper's minimal step counts. Compilation is timed
 apart: once from an empty numba cache (a fresh process with ``NUMBA_CACHE_DIR`` set to an
-empty folder) and once loading the cache, both outside any budget.
+empty folder; skipped with ``--no-cold-compile``, recorded as null) and once loading the
+cache, both outside any budget.
 
     python benchmarks/bench_planner.py --budgets 1 5 --runs 20
     python benchmarks/bench_planner.py --suite hard --runs 20 [--optimal-budget 60]
@@ -128,6 +129,9 @@ def main() -> None:
                              "earlier optimal run, used instead of running it")
     parser.add_argument("--markdown", type=Path, default=None,
                         help="--suite hard: also write the table as Markdown to this file")
+    parser.add_argument("--no-cold-compile", action="store_true",
+                        help="skip the empty-cache compile measurement (minutes under load); "
+                             "only the cached load is timed")
     parser.add_argument("--pictures", action="store_true",
                         help="--suite hard: draw each world's best plan into docs/img/")
     args = parser.parse_args()
@@ -149,9 +153,10 @@ def main() -> None:
     paths = sorted((ROOT / "worlds").glob("*.yaml"))
     if args.worlds:
         paths = [p for p in paths if p.stem in args.worlds]
-    cold = compile_seconds(empty_cache=True)
+    cold = None if args.no_cold_compile else compile_seconds(empty_cache=True)
     warm = compile_seconds(empty_cache=False)
-    print(f"kernel compile, empty numba cache: {cold:.2f} s; loading the cache: {warm:.2f} s "
+    cold_text = "not measured (--no-cold-compile)" if cold is None else f"{cold:.2f} s"
+    print(f"kernel compile, empty numba cache: {cold_text}; loading the cache: {warm:.2f} s "
           "(import included, outside every budget)")
     results = []
     header = (f"{'world':<9} {'budget':>6} {'succ':>7} {'it/s':>8} {'iters':>8} {'tree':>7} "

@@ -88,3 +88,29 @@ def test_the_robot_file_does_not_name_the_seed_keys() -> None:
     # World-only keys (like optimal_weight): the robot's planner block, and so a campaign's
     # robot key, is unchanged by seeding.
     assert not {"seed_expansions", "seed_weight", "seed_share"} & set(PARAMS.extra)
+
+
+def test_a_world_planner_block_sets_the_seed_keys_and_bad_values_name_file_and_line() -> None:
+    from pathlib import Path
+
+    import yaml
+
+    from stairkit.world import WorldValidationError, parse_world
+
+    flat_world = Path(__file__).resolve().parents[1] / "data" / "flat_small.yaml"
+    doc = yaml.safe_load(flat_world.read_text(encoding="utf-8"))
+    doc["planner"] = {"seed_expansions": 0, "seed_weight": 2.5, "seed_share": 0.2}
+    block = parse_world(yaml.safe_dump(doc), source="w.yaml").planner.extra
+    assert block == doc["planner"]
+    assert seed_options(problem(STAIRS, GOAL, extra=block)) == (0, 2.5, 0.2)
+    doc["planner"] = {"seed_expansions": 500, "seed_weight": 4}
+    block = parse_world(yaml.safe_dump(doc), source="w.yaml").planner.extra
+    assert seed_options(problem(STAIRS, GOAL, extra=block)) == (500, 4.0, 0.3)
+    for key, value, expected in [("seed_expansions", 2.5, r"an integer in \[0, 1e\+09\]"),
+                                 ("seed_expansions", -1, r"an integer in \[0, 1e\+09\]"),
+                                 ("seed_weight", 0.5, r"a finite number in \[1, 10\]"),
+                                 ("seed_share", 1.5, r"a finite number in \[0, 1\]")]:
+        doc["planner"] = {key: value}
+        with pytest.raises(WorldValidationError, match=rf"^w\.yaml:\d+: planner\.{key}: "
+                           rf"expected {expected}, got {value}$"):
+            parse_world(yaml.safe_dump(doc), source="w.yaml")
