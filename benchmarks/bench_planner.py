@@ -14,7 +14,8 @@ cache, both outside any budget.
 the optimal planner, RRT*, the paper preset and weighted A* side by side).
 
 ``--iterations N`` runs a fixed iteration count instead of the budgets (success counts
-that do not depend on the machine's load), and ``--param KEY=VALUE`` overrides a key of
+that do not depend on the machine's load; with ``--suite hard``, RRT* alone on the hard
+worlds), and ``--param KEY=VALUE`` overrides a key of
 the robot's ``planner`` block (e.g. ``--param goal_bias=0 --param retire_after=0`` for
 the paper's sampling and selection). Prints a table and writes
 ``benchmarks/results/bench_planner.json`` (``--output`` elsewhere). The numbers depend on
@@ -135,7 +136,7 @@ def main() -> None:
     parser.add_argument("--pictures", action="store_true",
                         help="--suite hard: draw each world's best plan into docs/img/")
     args = parser.parse_args()
-    if args.suite == "hard":
+    if args.suite == "hard" and args.iterations is None:
         from bench_hard import run_suite
 
         output = args.output if args.output.name != "bench_planner.json" else \
@@ -150,7 +151,8 @@ def main() -> None:
             parser.error(f"--param {item!r}: expected KEY=VALUE")
         params[key] = yaml.safe_load(value)
     budgets: list[float | None] = [None] if args.iterations else list(args.budgets)
-    paths = sorted((ROOT / "worlds").glob("*.yaml"))
+    # --suite hard --iterations N: the fixed-iteration success of RRT* on the hard worlds
+    paths = sorted((ROOT / "worlds" / ("hard" if args.suite == "hard" else "")).glob("*.yaml"))
     if args.worlds:
         paths = [p for p in paths if p.stem in args.worlds]
     cold = None if args.no_cold_compile else compile_seconds(empty_cache=True)
@@ -159,7 +161,7 @@ def main() -> None:
     print(f"kernel compile, empty numba cache: {cold_text}; loading the cache: {warm:.2f} s "
           "(import included, outside every budget)")
     results = []
-    header = (f"{'world':<9} {'budget':>6} {'succ':>7} {'it/s':>8} {'iters':>8} {'tree':>7} "
+    header = (f"{'world':<18} {'budget':>6} {'succ':>7} {'it/s':>8} {'iters':>8} {'tree':>7} "
               f"{'avg':>7} {'min':>5} {'max':>5} {'paper min':>9} {'paper succ':>10} {'max t':>6}")
     print(header)
     for path in paths:
@@ -171,7 +173,7 @@ def main() -> None:
             label = f"{budget:g}" if budget is not None else f"{args.iterations}it"
             fmt = (lambda v: "-" if v is None else f"{v:.1f}")  # noqa: E731
             paper_min = PAPER_MIN_STEPS.get(res["world"], "-") if args.criterion == "steps" else "-"
-            print(f"{res['world']:<9} {label:>6} {res['successes']:>3}/{args.runs:<3} "
+            print(f"{res['world']:<18} {label:>6} {res['successes']:>3}/{args.runs:<3} "
                   f"{res['iterations_per_s']:>8.0f} {res['iterations']:>8.0f} "
                   f"{res['tree_size']:>7.0f} {fmt(res['cost_avg']):>7} {fmt(res['cost_min']):>5} "
                   f"{fmt(res['cost_max']):>5} "

@@ -125,14 +125,16 @@ WORLD_PLANNER_KEYS = (
     # stays as it was: absent means 1.
     Key("optimal_weight", NUMBER, "the optimal planner's suboptimality bound w (1: the fewest "
         "steps; w > 1: weighted A*, at most w times them)", low=1.0, high=10.0),
-    # The lattice seed of RRT* (stairkit/planner/offline/seeding.py): world-only for the same
-    # reason; absent means the defaults there (20 000, 3, 0.3).
-    Key("seed_expansions", INTEGER, "the lattice seed's most expansions (0: no seed)", low=0,
+    # The seed of RRT* (stairkit/planner/offline/seeding.py): world-only for the same
+    # reason; absent means the defaults there (20 000, 6, 0.7, stances).
+    Key("seed_expansions", INTEGER, "the seed search's most expansions (0: no seed)", low=0,
         high=10**9),
-    Key("seed_weight", NUMBER, "the lattice seed's weight w (queue order g + w h)", low=1.0,
+    Key("seed_weight", NUMBER, "the seed search's weight w (queue order g + w h)", low=1.0,
         high=10.0),
-    Key("seed_share", NUMBER, "the share of the budget the lattice seed may use", low=0.0,
+    Key("seed_share", NUMBER, "the share of the budget the seed search may use", low=0.0,
         high=1.0),
+    Key("seed_search", CHOICE, "stances or lattice (the seed's search)",
+        choices=("stances", "lattice")),
 )
 
 

@@ -79,8 +79,11 @@ def test_deterministic_bit_for_bit_and_independent_of_array_growth() -> None:
     for name in ("swg", "sup", "cost", "apex", "parent"):
         np.testing.assert_array_equal(getattr(small.tree, name)[:small.tree.n],
                                       getattr(large.tree, name)[:large.tree.n])
-    other = solve_problem(pb, iterations=4000, seed=8)
-    assert other.plan is None or other.plan.to_dict()["footsteps"] != a["footsteps"]
+    # Another seed grows another tree (the seed search's plan, its branch, is the same: it
+    # draws no random number, and RRT* may keep it as the best plan).
+    other = run_rrtstar(pb, iterations=4000, seed=8)
+    n = min(other.tree.n, large.tree.n)
+    assert not np.array_equal(other.tree.sup[:n], large.tree.sup[:n])
 
 
 def test_plans_satisfy_the_checker_and_start_at_the_start_stance() -> None:

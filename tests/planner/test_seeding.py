@@ -105,7 +105,7 @@ def test_a_world_planner_block_sets_the_seed_keys_and_bad_values_name_file_and_l
     assert seed_options(problem(STAIRS, GOAL, extra=block)) == (0, 2.5, 0.2)
     doc["planner"] = {"seed_expansions": 500, "seed_weight": 4}
     block = parse_world(yaml.safe_dump(doc), source="w.yaml").planner.extra
-    assert seed_options(problem(STAIRS, GOAL, extra=block)) == (500, 4.0, 0.3)
+    assert seed_options(problem(STAIRS, GOAL, extra=block)) == (500, 4.0, 0.7)
     for key, value, expected in [("seed_expansions", 2.5, r"an integer in \[0, 1e\+09\]"),
                                  ("seed_expansions", -1, r"an integer in \[0, 1e\+09\]"),
                                  ("seed_weight", 0.5, r"a finite number in \[1, 10\]"),

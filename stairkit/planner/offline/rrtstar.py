@@ -24,7 +24,14 @@ from stairkit.planner.kernels.rng import seed_state
 from stairkit.planner.kernels.spatial import make_grid_geometry
 from stairkit.planner.kernels.tree import GRID_CELL, TreeArrays, allocate_tree, grow_tree
 from stairkit.planner.offline.budget import IterationChunks
-from stairkit.planner.offline.seeding import lattice_seed, seed_fields, seed_options, seed_tree
+from stairkit.planner.offline.seeding import (
+    find_seed,
+    lattice_seed,
+    seed_fields,
+    seed_options,
+    seed_tree,
+    stance_seed,
+)
 from stairkit.planner.problem import PlanningProblem, build_problem
 from stairkit.planner.search import SearchResult, rejection_counts, tree_branch, tree_drawing
 from stairkit.robot.params import PlannerParams
@@ -165,13 +172,13 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
                                     (*problem.goal_center, problem.goal_radius))
     stats: dict[str, float] = {}
     if seeding:
-        # A bounded part of the run on the lattice (docs/planner.md, "Lattice seed").
+        # A bounded part of the run on a seed search (docs/planner.md, "Seed search").
         # the share bounds both budgets: seed_share of the seconds, or of the iterations
         # (one lattice expansion per iteration), so ``--iterations 20`` stays a tiny run
         share = None if iterations is not None else seed_share * float(budget or 0.0)
         cap = seed_expansions if iterations is None else min(
             seed_expansions, int(seed_share * iterations))
-        lattice = lattice_seed(problem, share, cap, seed_weight)
+        lattice = find_seed(problem, share, cap, seed_weight)
         inserted = (seed_tree(tree, inputs[0], inputs[1], lattice.poses)
                     if lattice.poses is not None else -1)
         stats = {"seed_steps": lattice.steps, "seed_expansions": lattice.expansions,
@@ -220,7 +227,8 @@ def warm_up(params: PlannerParams, foot_size: tuple[float, float]) -> float:
     inputs = (inputs[0]._replace(guide=_build_guide(problem)), inputs[1]._replace(
         adjust=adjust_offsets(0.04, 0.2, problem.resolution)))
     tree.counts[8] = tree_level(inputs[0].guide, tree.sup[:1], tree.alive[:1])
-    lattice = lattice_seed(problem, None, 50, 2.0)  # the lattice seed's kernels
+    lattice = lattice_seed(problem, None, 50, 2.0)  # the seeds' kernels
+    stance_seed(problem, None, 50, 2.0)
     if lattice.poses is not None:
         seed_tree(tree, inputs[0], inputs[1], lattice.poses)
     for _ in range(3):

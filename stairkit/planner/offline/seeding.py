@@ -1,12 +1,16 @@
-"""Seeding RRT* with a lattice plan: a bounded weighted best-first search before the loop.
+"""Seeding RRT* with a search plan: a bounded weighted best-first search before the loop.
 
 Before its first iteration, an off-line RRT* run with field-guided sampling spends a bounded
-part of its effort on the optimal planner's lattice (:mod:`~stairkit.planner.offline.
-optimal`, weighted A*: queue order g + w h with the stance-field heuristic, a plan of at
-most w times the lattice's fewest steps), at most ``seed_expansions`` expansions and at most
+part of its effort on a weighted best-first search (queue order g + w h with the optimal
+planner's heuristic fields), at most ``seed_expansions`` expansions and at most
 ``seed_share`` of the budget: of its seconds, or of an ``--iterations`` run's iterations
 (one expansion for one iteration; deterministic), whichever comes first (the fields are map
-preprocessing, built before the budget like the guide). A plan found is inserted into the
+preprocessing, built before the budget like the guide). ``seed_search`` picks the search:
+``stances`` (default, :mod:`~stairkit.planner.offline.stance_search`: the catalogue plus a
+grid over R2's admissible steps, a candidate failing R1 shifted onto one patch, states
+merged on quantized support footsteps) or ``lattice`` (the optimal planner's catalogue
+lattice, :mod:`~stairkit.planner.offline.optimal`; a plan of at most w times the lattice's
+fewest steps). A plan found is inserted into the
 tree as a branch below the root (:func:`~stairkit.planner.kernels.expand.insert_branch`:
 every step tested by R1, R2, the body cylinder and the swing, added, rewired like a loop
 iteration's), so the tree holds a goal stance from the start and the rest of the budget is
@@ -23,11 +27,12 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 
 from stairkit.errors import PlannerError
+from stairkit.planner.kernels.adjust import adjust_offsets
 from stairkit.planner.kernels.expand import insert_branch
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.tree import TreeArrays, grow_tree
@@ -45,17 +50,38 @@ from stairkit.planner.offline.optimal_kernel import (
     rooted_lattice,
     weight_fraction,
 )
+from stairkit.planner.offline.stance_search import (
+    FOUND,
+    RUNNING,
+    S_EXPANSIONS,
+    S_STATUS,
+    allocate_stances,
+    dense_primitives,
+    search_chain,
+    stance_search,
+)
 from stairkit.planner.problem import PlanningProblem
 
-__all__ = ["DEFAULT_SEED_EXPANSIONS", "DEFAULT_SEED_SHARE", "DEFAULT_SEED_WEIGHT", "Seed",
-           "SeedFields", "lattice_seed", "seed_fields", "seed_options", "seed_tree"]
+__all__ = ["DEFAULT_SEED_EXPANSIONS", "DEFAULT_SEED_SHARE", "DEFAULT_SEED_WEIGHT",
+           "SEED_SEARCHES", "SEED_ADJUST_SHIFT", "Seed", "SeedFields", "find_seed",
+           "lattice_seed", "seed_fields", "seed_options", "seed_search", "seed_tree",
+           "stance_seed"]
 
 #: Expansions of the lattice search of an ``--iterations`` run (absent ``seed_expansions``).
 DEFAULT_SEED_EXPANSIONS = 20000
-#: Its weight w (absent ``seed_weight``).
-DEFAULT_SEED_WEIGHT = 3.0
-#: Share of a wall-time budget it may use (absent ``seed_share``).
-DEFAULT_SEED_SHARE = 0.3
+#: Its weight w (absent ``seed_weight``; the lattice seed of planner5 was measured with 3).
+DEFAULT_SEED_WEIGHT = 6.0
+#: Share of a wall-time budget it may use (absent ``seed_share``; planner5's lattice seed:
+#: 0.3). The stance search needs 0.6-2.8 CPU s on the stair worlds (planner7) and ends in
+#: 0.01-0.2 s on the bundled ones, and once it holds a plan RRT* only shortens it.
+DEFAULT_SEED_SHARE = 0.7
+#: The searches of ``seed_search``: ``stances`` (R2-dense steps with adjustment,
+#: :mod:`~stairkit.planner.offline.stance_search`, the default) or ``lattice`` (the
+#: optimal planner's catalogue lattice).
+SEED_SEARCHES = ("stances", "lattice")
+#: Largest shift of the stance search's footstep adjustment [m] (no turns): the robot
+#: file's 0.06 m and 0.2 rad cost 2-4 times the CPU for no more worlds solved (planner7).
+SEED_ADJUST_SHIFT = 0.02
 _F_MAX = 1 << 16
 _CHUNK_FIRST = 64
 
@@ -108,6 +134,19 @@ def seed_options(problem: PlanningProblem) -> tuple[int, float, float]:
     if not guided or float(problem.weights[0]) <= 0.0:
         return 0, weight, share
     return int(expansions), weight, share
+
+
+def seed_search(problem: PlanningProblem) -> str:
+    """``seed_search`` of a problem: ``stances`` (absent) or ``lattice``.
+
+    Raises:
+        PlannerError: If it names another search.
+    """
+    value = problem.params.extra.get("seed_search", SEED_SEARCHES[0])
+    if value not in SEED_SEARCHES:
+        raise PlannerError(f"planner.seed_search: expected {' or '.join(SEED_SEARCHES)}, "
+                           f"got {value!r}")
+    return str(value)
 
 
 class SeedFields(NamedTuple):
@@ -212,3 +251,71 @@ def seed_tree(tree: TreeArrays, terrain: Terrain, search: SearchParams,
     while tree.cost.shape[0] - tree.n < chain.shape[0] + 1:
         grow_tree(tree)
     return int(insert_branch(chain, terrain, search, tree.view()))
+
+
+_DENSE: dict[int, tuple[PlanningProblem, tuple[Any, Any, np.ndarray, np.ndarray]]] = {}
+
+
+def _stance_inputs(problem: PlanningProblem) -> tuple[Any, Any, np.ndarray, np.ndarray]:
+    """Terrain, search numbers and the two dense step sets of a problem (kept for the last)."""
+    from stairkit.planner.offline.rrtstar import adjust_options, search_inputs
+
+    held = _DENSE.get(id(problem))
+    if held is not None and held[0] is problem:
+        return held[1]
+    _DENSE.clear()
+    terrain, search = search_inputs(problem)
+    shift = min(adjust_options(problem)[0], SEED_ADJUST_SHIFT)
+    search = search._replace(adjust=adjust_offsets(shift, 0.0, problem.resolution))
+    r2 = np.asarray(search.r2)
+    inputs = (terrain, search, dense_primitives(problem.prim_right, r2, True),
+              dense_primitives(problem.prim_left, r2, False))
+    _DENSE[id(problem)] = (problem, inputs)
+    return inputs
+
+
+def stance_seed(problem: PlanningProblem, budget: float | None, expansions: int,
+                weight: float) -> Seed:
+    """Best-first search over stances with R2-dense steps, for ``budget`` [s] or ``expansions``.
+
+    :mod:`~stairkit.planner.offline.stance_search`.
+
+    The catalogue plus a grid over R2's admissible steps, a candidate failing R1 adjusted by
+    shifts of at most :data:`SEED_ADJUST_SHIFT` (none with ``adjust_shift: 0``), every step
+    tested by RRT*'s kernels; queue order g + w h over :func:`seed_fields`.
+
+    Args:
+        problem: The planning problem.
+        budget: Wall-time bound of the search [s] (None: ``expansions`` only, deterministic).
+        expansions: Expansion bound.
+        weight: The weight w of the queue order g + w h.
+    """
+    fields = seed_fields(problem)
+    terrain, search, dense_right, dense_left = _stance_inputs(problem)
+    start = time.perf_counter()
+    if fields.h0 < 0 or expansions <= 0:
+        return Seed(None, -1, 0, time.perf_counter() - start)
+    arr = allocate_stances(10 * expansions + 64, problem.start_swing, problem.start_support,
+                           problem.support_foot)
+    chunks = IterationChunks(budget, None if budget is not None else expansions, start,
+                             _CHUNK_FIRST)
+    while arr.counts[S_STATUS] == RUNNING and arr.counts[S_EXPANSIONS] < expansions:
+        todo = min(chunks.next_size(), expansions - int(arr.counts[S_EXPANSIONS]))
+        if todo <= 0:
+            break
+        t0 = time.perf_counter()
+        ran = stance_search(todo, terrain, search, dense_right, dense_left, fields.bounds,
+                            float(weight), arr)
+        chunks.record(ran, time.perf_counter() - t0)
+    done = int(arr.counts[S_EXPANSIONS])
+    poses = search_chain(arr) if arr.counts[S_STATUS] == FOUND else None
+    steps = len(poses) - 2 if poses is not None else -1
+    return Seed(poses, steps, done, time.perf_counter() - start)
+
+
+def find_seed(problem: PlanningProblem, budget: float | None, expansions: int,
+              weight: float) -> Seed:
+    """The seed search ``seed_search`` names: :func:`stance_seed` or :func:`lattice_seed`."""
+    if seed_search(problem) == "lattice":
+        return lattice_seed(problem, budget, expansions, weight)
+    return stance_seed(problem, budget, expansions, weight)

@@ -1,0 +1,389 @@
+"""Weighted best-first search over stances with R2-dense steps: RRT*'s seed off the lattice.
+
+The optimal planner's lattice (:mod:`~stairkit.planner.offline.optimal_kernel`) places each
+footstep by a catalogue primitive exactly; on 0.30 m treads at a yaw, a 0.30 m tread climbed
+sideways or stairs turning on a landing, the enlarged sole fits a tread only in a window of
+2-3 cm, which the catalogue's 8-10 cm spacing misses: the lattice holds no plan there in
+300 000 expansions (docs/results.md, "Hard worlds"). This search expands a stance by the
+catalogue **and** a regular grid of displacements over R2's admissible set
+(:func:`dense_primitives`: ``dx`` in [-dx_minus, dx_plus], the lateral offset in
+[ell - dy_minus, ell + dy_plus], the turn in [-dtheta_minus, dtheta_plus]; every one
+satisfies eqs. (1) and (3), as RRT*'s choose-parent and rewire joins do), and a candidate
+that fails R1 slides onto one patch (:func:`~stairkit.planner.kernels.adjust.
+adjust_footstep`, the loop's footstep adjustment). Each successor passes R1, R2, the body
+cylinder and the swing by RRT*'s own kernels, so a plan found passes ``stairkit check``.
+
+States are stances keyed by the support footstep (foot, x and y to :data:`POS_QUANTUM`,
+yaw to :data:`YAW_QUANTUM`): the first, cheapest stance of a key is kept (hybrid-A*
+style; what the swing foot's position changes is left out of the key). The queue order is
+g + w h with h the optimal planner's heuristic fields (the distance field's hops, and the
+stance field's heading-aware bound where it gives one: off the lattice it may not, and
+then the hops plus :data:`OFF_FIELD_PENALTY`); ties pop the deeper state first. Nothing
+random is drawn: a search is deterministic, and resumable (every bit of its state lives in
+:class:`StanceArrays`), so the driver cuts it into chunks of expansions under a budget.
+
+:func:`stance_search` is compiled; :func:`stance_search_reference` is its twin (Python
+heap, the same tests and order).
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+from typing import NamedTuple
+
+import numpy as np
+from numba import njit
+
+from stairkit.planner.kernels.adjust import adjust_footstep, sole_may_fit
+from stairkit.planner.kernels.grid_cells import wrap_angle
+from stairkit.planner.kernels.params import SearchParams, Terrain
+from stairkit.planner.kernels.requirements import apply_primitive, r1_footstep_ok
+from stairkit.planner.kernels.stance_field import stance_hops
+from stairkit.planner.kernels.tree_edit import step_apex
+from stairkit.planner.offline.optimal_heuristic import Bounds
+
+__all__ = ["POS_QUANTUM", "YAW_QUANTUM", "OFF_FIELD_PENALTY", "DENSE_GRID", "S_STATES",
+           "S_HEAP", "S_EXPANSIONS", "S_FOUND", "S_STATUS", "S_REJECT", "RUNNING", "FOUND",
+           "EXHAUSTED", "FULL", "StanceArrays", "allocate_stances", "dense_primitives",
+           "stance_key", "stance_search", "stance_search_reference", "search_chain"]
+
+#: Stances whose support footsteps agree to this in x and y are one state [m].
+POS_QUANTUM = 0.02
+#: ... and to this in yaw [rad].
+YAW_QUANTUM = 0.1
+#: Added to the hops where the stance field gives no bound (an off-lattice heading).
+OFF_FIELD_PENALTY = 4
+#: Points of the R2 grid of :func:`dense_primitives`: dx, lateral offset, turn.
+DENSE_GRID = (5, 3, 5)
+# Entries of StanceArrays.counts.
+S_STATES, S_HEAP, S_EXPANSIONS, S_FOUND, S_STATUS = 0, 1, 2, 3, 4
+S_REJECT = 5  # four entries: candidates rejected by R1, R2, the body cylinder, the swing
+RUNNING, FOUND, EXHAUSTED, FULL = 0, 1, 2, 3
+_EDGE = 1e-3  # the R2 grid stays this far inside the bounds [m, rad]
+
+
+class StanceArrays(NamedTuple):
+    """Every array of one search (capacity ``n`` states, ``2^b`` hash slots).
+
+    Attributes:
+        sup: (n, 4) support footstep (x, y, z, yaw) of each state [m, rad].
+        foot: (n,) its foot (0 left, 1 right).
+        parent: (n,) parent state (-1: the root, state 0).
+        g: (n,) steps from the root.
+        apex: (n,) swing apex of the step that placed it [m].
+        heap_key: (n,) priorities of the queue (a binary heap).
+        heap_state: (n,) their states.
+        keys: (2^b,) packed stance keys plus one (0: empty slot).
+        slot_state: (2^b,) the state holding each key.
+        start_swing: (4,) the root's swing footstep.
+        counts: (9,) int64, see the ``S_*`` indices.
+    """
+
+    sup: np.ndarray
+    foot: np.ndarray
+    parent: np.ndarray
+    g: np.ndarray
+    apex: np.ndarray
+    heap_key: np.ndarray
+    heap_state: np.ndarray
+    keys: np.ndarray
+    slot_state: np.ndarray
+    start_swing: np.ndarray
+    counts: np.ndarray
+
+
+def allocate_stances(capacity: int, start_swing: np.ndarray, start_support: np.ndarray,
+                     support_foot: int) -> StanceArrays:
+    """Arrays for ``capacity`` states, the root (state 0) stored and queued."""
+    capacity = max(int(capacity), 2)
+    slots = 1 << max(int(4 * capacity - 1).bit_length(), 4)
+    arrays = StanceArrays(
+        sup=np.zeros((capacity, 4)), foot=np.zeros(capacity, np.int8),
+        parent=np.full(capacity, -1, np.int32), g=np.zeros(capacity, np.int32),
+        apex=np.zeros(capacity), heap_key=np.zeros(capacity),
+        heap_state=np.zeros(capacity, np.int32), keys=np.zeros(slots, np.int64),
+        slot_state=np.zeros(slots, np.int32),
+        start_swing=np.asarray(start_swing, dtype=np.float64).copy(),
+        counts=np.zeros(S_REJECT + 4, np.int64))
+    arrays.sup[0] = np.asarray(start_support, dtype=np.float64)
+    arrays.foot[0] = support_foot
+    key = stance_key(arrays.sup[0, 0], arrays.sup[0, 1], arrays.sup[0, 3], support_foot)
+    slot = _slot(arrays.keys, key)
+    arrays.keys[slot] = key + 1
+    arrays.counts[S_STATES] = 1
+    arrays.counts[S_HEAP] = 1
+    return arrays
+
+
+def dense_primitives(catalogue: np.ndarray, r2: np.ndarray, right: bool,
+                     grid: tuple[int, int, int] = DENSE_GRID) -> np.ndarray:
+    """The catalogue followed by a regular grid over R2's admissible steps.
+
+    Args:
+        catalogue: (n, 3) the support foot's primitives (dx, dy, dtheta).
+        r2: R2 bounds (dx-, dx+, dy-, dy+, dz-, dz+, dtheta-, dtheta+, ell).
+        right: True for a right support (the swing foot lands to its left, dy > 0).
+        grid: Points in dx, in the lateral offset and in the turn.
+
+    Returns:
+        (n + nx ny nt, 3): the grid keeps :data:`_EDGE` inside every bound; for a left
+        support the lateral offset and the turn are mirrored, as for the catalogue.
+    """
+    nx, ny, nt = grid
+    xs = np.linspace(-r2[0] + _EDGE, r2[1] - _EDGE, nx)
+    ys = np.linspace(r2[8] - r2[2] + _EDGE, r2[8] + r2[3] - _EDGE, ny)
+    ts = np.linspace(-r2[6] + _EDGE, r2[7] - _EDGE, nt)
+    rows = np.array([(x, y, t) for x in xs for y in ys for t in ts]).reshape(-1, 3)
+    if not right:
+        rows = rows * np.array([1.0, -1.0, -1.0])
+    return np.ascontiguousarray(np.vstack([np.asarray(catalogue, float).reshape(-1, 3), rows]))
+
+
+@njit(cache=True)
+def stance_key(x: float, y: float, yaw: float, foot: int) -> np.int64:
+    """Packed key: 20 bits each of quantized x and y, 10 of yaw, the foot."""
+    qx = np.int64(round(x / POS_QUANTUM)) + (1 << 19)
+    qy = np.int64(round(y / POS_QUANTUM)) + (1 << 19)
+    qa = np.int64(round(wrap_angle(yaw) / YAW_QUANTUM)) + (1 << 9)
+    return ((((qx << 20) | qy) << 10 | qa) << 1) | np.int64(foot)
+
+
+@njit(cache=True)
+def _slot(keys: np.ndarray, key: np.int64) -> np.int64:
+    mask = np.int64(keys.shape[0] - 1)
+    h = key * np.int64(-7046029254386353131)  # the golden-ratio multiplier, wrapping
+    h ^= h >> np.int64(32)
+    i = h & mask
+    while keys[i] != 0 and keys[i] != key + 1:
+        i = (i + np.int64(1)) & mask
+    return i
+
+
+@njit(cache=True)
+def _heap_push(arr: StanceArrays, key: float, state: int) -> None:
+    i = arr.counts[S_HEAP]
+    arr.heap_key[i] = key
+    arr.heap_state[i] = state
+    arr.counts[S_HEAP] = i + 1
+    while i > 0:
+        p = (i - 1) >> 1
+        if arr.heap_key[p] < arr.heap_key[i] or (arr.heap_key[p] == arr.heap_key[i]
+                                                 and arr.heap_state[p] < arr.heap_state[i]):
+            break
+        arr.heap_key[p], arr.heap_key[i] = arr.heap_key[i], arr.heap_key[p]
+        arr.heap_state[p], arr.heap_state[i] = arr.heap_state[i], arr.heap_state[p]
+        i = p
+
+
+@njit(cache=True)
+def _heap_pop(arr: StanceArrays) -> int:
+    hk, hs = arr.heap_key, arr.heap_state
+    top = hs[0]
+    n = arr.counts[S_HEAP] - 1
+    arr.counts[S_HEAP] = n
+    hk[0], hs[0] = hk[n], hs[n]
+    i = 0
+    while True:
+        c = 2 * i + 1
+        if c >= n:
+            break
+        if c + 1 < n and (hk[c + 1] < hk[c] or (hk[c + 1] == hk[c] and hs[c + 1] < hs[c])):
+            c += 1
+        if hk[i] < hk[c] or (hk[i] == hk[c] and hs[i] < hs[c]):
+            break
+        hk[c], hk[i] = hk[i], hk[c]
+        hs[c], hs[i] = hs[i], hs[c]
+        i = c
+    return top
+
+
+@njit(cache=True)
+def _steps_left(bounds: Bounds, x: float, y: float, yaw: float, foot: int) -> int:
+    """Hops, or the stance field's bound where larger; -1: the goal is unreachable."""
+    hops = bounds.hops
+    bny, bnx = hops.shape
+    ix = min(max(int(math.floor((x - bounds.x0) / bounds.side)), 0), bnx - 1)
+    iy = min(max(int(math.floor((y - bounds.y0) / bounds.side)), 0), bny - 1)
+    h1 = int(hops[iy, ix])
+    if h1 < 0:
+        return -1
+    h3 = stance_hops(bounds.stance, bounds.sx0, bounds.sy0, bounds.sside, bounds.points, x, y,
+                     yaw, foot)
+    if h3 < 0:
+        return h1 + OFF_FIELD_PENALTY
+    return max(h1, h3)
+
+
+@njit(cache=True)
+def _candidate(terrain: Terrain, params: SearchParams, sup: np.ndarray, foot: int,
+               prim: np.ndarray) -> tuple[bool, float, float, float, float]:
+    """The footstep primitive ``prim`` places from ``sup``, adjusted when R1 fails it."""
+    heights, x0, y0, res = terrain.heights, terrain.x0, terrain.y0, terrain.res
+    cx, cy, cz, cyaw = apply_primitive(heights, x0, y0, res, sup[0], sup[1], sup[3], prim[0],
+                                       prim[1], prim[2])
+    ok = (sole_may_fit(terrain.footable, heights, x0, y0, res, cx, cy, cz, cyaw,
+                       params.half_length, params.half_width)
+          and r1_footstep_ok(heights, x0, y0, res, cx, cy, cz, cyaw, params.half_length,
+                             params.half_width))
+    if not ok and params.adjust.shape[0] > 0:
+        ok, cx, cy, cz, cyaw = adjust_footstep(heights, terrain.footable, x0, y0, res,
+                                               params.adjust, params.half_length,
+                                               params.half_width, params.r2, foot, sup, cx,
+                                               cy, cyaw)
+    return ok, cx, cy, cz, cyaw
+
+
+@njit(cache=True)
+def _step(terrain: Terrain, params: SearchParams, swg: np.ndarray, sup: np.ndarray, foot: int,
+          cand: np.ndarray) -> float:
+    """R2 and R3 of the step to ``cand`` (the loop's ``step_apex``): its apex, or < 0."""
+    return step_apex(terrain.strict, terrain, params, swg, sup, foot, cand)
+
+
+@njit(cache=True)
+def _known(arr: StanceArrays, terrain: Terrain, sup: np.ndarray, foot: int, prim: np.ndarray,
+           g_new: int) -> bool:
+    """True when the primitive's unadjusted landing is a state reached in ``g_new`` or fewer.
+
+    The candidate is then skipped before R1 and the adjustment (the costly tests): a
+    shortcut of the seed's search, which adjusts by at most a cell or two.
+    """
+    x, y, _, yaw = apply_primitive(terrain.heights, terrain.x0, terrain.y0, terrain.res,
+                                   sup[0], sup[1], sup[3], prim[0], prim[1], prim[2])
+    slot = _slot(arr.keys, stance_key(x, y, yaw, 1 - foot))
+    return bool(arr.keys[slot] != 0 and arr.g[arr.slot_state[slot]] <= g_new)
+
+
+@njit(cache=True)
+def stance_search(n_expand: int, terrain: Terrain, params: SearchParams,
+                  prim_right: np.ndarray, prim_left: np.ndarray, bounds: Bounds,
+                  weight: float, arr: StanceArrays) -> int:
+    """Run at most ``n_expand`` expansions; return how many ran.
+
+    Sets ``counts[S_STATUS]``: found (``counts[S_FOUND]`` the goal state), exhausted (no
+    state left), full (capacity reached), or still running.
+    """
+    gx, gy, gr = params.goal_x, params.goal_y, params.goal_r
+    cap = arr.sup.shape[0]
+    cand = np.empty(4)
+    done = 0
+    while done < n_expand:
+        if arr.counts[S_HEAP] == 0:
+            arr.counts[S_STATUS] = EXHAUSTED
+            return done
+        v = _heap_pop(arr)
+        sv = arr.sup[v]
+        key = stance_key(sv[0], sv[1], sv[3], arr.foot[v])
+        if arr.slot_state[_slot(arr.keys, key)] != v:
+            continue  # a cheaper state of the same key replaced it
+        if math.hypot(sv[0] - gx, sv[1] - gy) <= gr:
+            arr.counts[S_FOUND] = v
+            arr.counts[S_STATUS] = FOUND
+            return done
+        done += 1
+        arr.counts[S_EXPANSIONS] += 1
+        swg = arr.start_swing if arr.parent[v] < 0 else arr.sup[arr.parent[v]]
+        foot = int(arr.foot[v])
+        prims = prim_right if foot == 1 else prim_left
+        g_new = arr.g[v] + 1
+        for k in range(prims.shape[0]):
+            if _known(arr, terrain, sv, foot, prims[k], g_new):
+                continue
+            ok, cx, cy, cz, cyaw = _candidate(terrain, params, sv, foot, prims[k])
+            if not ok:
+                arr.counts[S_REJECT] += 1
+                continue
+            h = _steps_left(bounds, cx, cy, cyaw, 1 - foot)
+            if h < 0:
+                continue
+            key = stance_key(cx, cy, cyaw, 1 - foot)
+            slot = _slot(arr.keys, key)
+            if arr.keys[slot] != 0 and arr.g[arr.slot_state[slot]] <= g_new:
+                continue
+            cand[0], cand[1], cand[2], cand[3] = cx, cy, cz, cyaw
+            apex = _step(terrain, params, swg, sv, foot, cand)
+            if apex < 0.0:
+                arr.counts[S_REJECT - int(apex)] += 1
+                continue
+            n = arr.counts[S_STATES]
+            if n >= cap:
+                arr.counts[S_STATUS] = FULL
+                return done
+            for d in range(4):
+                arr.sup[n, d] = cand[d]
+            arr.foot[n] = 1 - foot
+            arr.parent[n] = v
+            arr.g[n] = g_new
+            arr.apex[n] = apex
+            arr.keys[slot] = key + 1
+            arr.slot_state[slot] = n
+            arr.counts[S_STATES] = n + 1
+            _heap_push(arr, g_new + weight * h - 1e-3 * g_new, n)
+    return done
+
+
+def stance_search_reference(n_expand: int, terrain: Terrain, params: SearchParams,
+                            prim_right: np.ndarray, prim_left: np.ndarray, bounds: Bounds,
+                            weight: float, start_swing: np.ndarray, start_support: np.ndarray,
+                            support_foot: int) -> tuple[list[np.ndarray] | None, int]:
+    """Twin of :func:`stance_search` from the root: (footsteps of the plan or None, expansions).
+
+    A dictionary of keys and :mod:`heapq` of (priority, state) replace the hash table and
+    the compiled heap; the per-candidate tests are the same compiled requirement kernels.
+    """
+    sups = [np.asarray(start_support, dtype=np.float64).copy()]
+    feet, parents, gs = [int(support_foot)], [-1], [0]
+    best = {int(stance_key(sups[0][0], sups[0][1], sups[0][3], feet[0])): 0}
+    queue: list[tuple[float, int]] = [(0.0, 0)]
+    done = 0
+    while queue and done < n_expand:
+        _, v = heapq.heappop(queue)
+        sv = sups[v]
+        if best[int(stance_key(sv[0], sv[1], sv[3], feet[v]))] != v:
+            continue
+        if math.hypot(sv[0] - params.goal_x, sv[1] - params.goal_y) <= params.goal_r:
+            chain = [v]
+            while parents[chain[-1]] >= 0:
+                chain.append(parents[chain[-1]])
+            poses = [np.asarray(start_swing, float).copy()] + [sups[s] for s in reversed(chain)]
+            return poses, done
+        done += 1
+        swg = np.asarray(start_swing, float) if parents[v] < 0 else sups[parents[v]]
+        foot = feet[v]
+        for prim in (prim_right if foot == 1 else prim_left):
+            x, y, _, yaw = apply_primitive(terrain.heights, terrain.x0, terrain.y0,
+                                           terrain.res, sv[0], sv[1], sv[3], prim[0], prim[1],
+                                           prim[2])
+            raw = int(stance_key(x, y, yaw, 1 - foot))
+            if raw in best and gs[best[raw]] <= gs[v] + 1:
+                continue
+            ok, cx, cy, cz, cyaw = _candidate(terrain, params, sv, foot, prim)
+            if not ok:
+                continue
+            h = int(_steps_left(bounds, cx, cy, cyaw, 1 - foot))
+            key = int(stance_key(cx, cy, cyaw, 1 - foot))
+            g_new = gs[v] + 1
+            if h < 0 or (key in best and gs[best[key]] <= g_new):
+                continue
+            cand = np.array([cx, cy, cz, cyaw])
+            if _step(terrain, params, swg, sv, foot, cand) < 0.0:
+                continue
+            sups.append(cand)
+            feet.append(1 - foot)
+            parents.append(v)
+            gs.append(g_new)
+            best[key] = len(sups) - 1
+            heapq.heappush(queue, (g_new + weight * h - 1e-3 * g_new, len(sups) - 1))
+    return None, done
+
+
+def search_chain(arr: StanceArrays) -> list[np.ndarray] | None:
+    """The footsteps of a found search (initial swing and support first), or None."""
+    if arr.counts[S_STATUS] != FOUND:
+        return None
+    chain = [int(arr.counts[S_FOUND])]
+    while arr.parent[chain[-1]] >= 0:
+        chain.append(int(arr.parent[chain[-1]]))
+    chain.reverse()
+    return [arr.start_swing.copy()] + [arr.sup[v].copy() for v in chain]
