@@ -20,9 +20,11 @@ with 0.16 m rises; the stones are 0.31 m x 0.19 m, the sole and 3 cm), one per k
 seed, each walked with every setting of ``--controllers`` (IS-MPC open and closed loop)
 side by side in the same run; then pushes (a force of N newtons for 0.1 s at the torso,
 ``--directions`` directions, at mid-swing; the largest N every direction survives),
-base-pose noise and joint-encoder noise on a flat walk. Real-time factor "all" counts gait, scene
-and simulation; "RTF cpu" divides by the process's CPU time instead of the wall time (on
-a machine shared with other jobs the wall time mostly measures the wait for a core).
+base-pose noise and joint-encoder noise on a flat walk. Real-time factor "all" counts gait
+(swing shaping, IS-MPC, reference), scene and simulation, not the random walk's own making
+(a test fixture standing in for the world and the planner, ``fixture_cpu_s``); "RTF cpu"
+divides by the process's CPU time instead of the wall time (on a machine shared with other
+jobs the wall time mostly measures the wait for a core).
 
 ``--baseline DIR`` (robust suite): the same walks also walked by another tree (a
 baseline checkout, e.g. ``git -C /work/main archive f9cbf81 | tar -x -C /tmp/base``), in a
@@ -196,9 +198,13 @@ class _Walk:
     """A random walk's plan, gait, reference and scene, built once for several runs."""
 
     def __init__(self, robot: Any, rmodel: Any, kind: str, seed: int, steps: int) -> None:
-        t0, c0 = time.perf_counter(), time.process_time()
+        # The random catalogue walk and its grid stand in for the world and the planner:
+        # test fixtures, not a stage of the pipeline, timed apart (``fixture_cpu``).
+        c0 = time.process_time()
         poses, grid = random_walk(robot, np.random.default_rng(seed), steps, kind)
         self.plan = grid_plan(poses, grid, name=f"{kind}-{seed}")
+        self.fixture_cpu = time.process_time() - c0
+        t0, c0 = time.perf_counter(), time.process_time()
         floors: tuple = ()
         if shape_plan_swings is not None:  # as run_walk does (a baseline tree may lack it)
             shaped = shape_plan_swings(self.plan, grid, robot)
@@ -240,6 +246,9 @@ class _Walk:
         # CPU seconds of this process (all stages): what the code costs on a shared machine.
         row["cpu_all_s"] = self.gait_cpu + self.scene_cpu + cpu
         row["rtf_all_cpu"] = row["sim_time_s"] / row["cpu_all_s"]
+        row["fixture_cpu_s"] = self.fixture_cpu
+        row["gait_cpu_s"], row["scene_cpu_s"], row["walk_cpu_s"] = \
+            self.gait_cpu, self.scene_cpu, cpu
         return row
 
 

@@ -43,7 +43,8 @@ BOX_MARGIN = 0.3
 
 def feasible_fraction(error: np.ndarray, predicted: np.ndarray, row: np.ndarray,
                       zmp: np.ndarray, center: np.ndarray, yaw: np.ndarray,
-                      tail: np.ndarray, half: np.ndarray, margin: float = BOX_MARGIN) -> float:
+                      tail: np.ndarray, half: np.ndarray, margin: float = BOX_MARGIN,
+                      trig: tuple[np.ndarray, np.ndarray] | None = None) -> float:
     """Largest ``s`` in [0, 1] with ``predicted + s error`` inside the boxes' reach (x, y).
 
     (14) reads ``p_u = tail + row[0] zmp + sum_i row[i] p_z^{k+i}`` with every future ZMP
@@ -61,6 +62,8 @@ def feasible_fraction(error: np.ndarray, predicted: np.ndarray, row: np.ndarray,
         tail: (2,) anticipative tail of (15) [m].
         half: (2,) half sizes of the box [m].
         margin: Fraction of the half sizes used.
+        trig: ``(cos(yaw), sin(yaw))`` when the caller has them (the closed loop takes
+            them once per walk from the schedule's box yaws).
 
     Returns:
         The fraction ``s`` (1 when ``error`` is zero).
@@ -68,7 +71,7 @@ def feasible_fraction(error: np.ndarray, predicted: np.ndarray, row: np.ndarray,
     norm2 = float(error @ error)
     if norm2 <= 0.0:
         return 1.0
-    cos, sin = np.cos(yaw), np.sin(yaw)
+    cos, sin = (np.cos(yaw), np.sin(yaw)) if trig is None else trig
     along_x = np.abs(error[0] * cos + error[1] * sin)   # |error . local x|
     along_y = np.abs(-error[0] * sin + error[1] * cos)  # |error . local y|
     weights = row[1:]
@@ -94,6 +97,12 @@ class MpcLoop:
         self._predicted: Any | None = None
         self._plan: np.ndarray | None = None
         self._plan_age = 0
+        # Per IS-MPC (by id): cos and sin of every box yaw of its schedule, the box half
+        # sizes (x, y): computed once, sliced per tick.
+        self._constants: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+        from stairkit.gait.ismpc import MpcState
+
+        self._state = MpcState
 
     def add(self, start: int, end: int, mpc: Any, mpc_tick: int) -> None:
         """Ticks ``start .. end - 1`` of the walk are IS-MPC ticks ``mpc_tick ..`` of ``mpc``."""
@@ -102,8 +111,6 @@ class MpcLoop:
     def _estimate(self, mpc: Any, tick: int, predicted: Any, com: np.ndarray,
                   com_vel: np.ndarray) -> Any:
         """The prediction corrected by the measured error, scaled to a feasible one."""
-        from stairkit.gait.ismpc import MpcState
-
         sched = mpc.schedule
         eta = sched.model.eta
         pred_com = np.asarray(predicted.com, dtype=np.float64)
@@ -112,16 +119,25 @@ class MpcLoop:
         d_com = self.feedback * (com[:2] - pred_com[:2])
         d_vel = self.feedback * (com_vel[:2] - pred_vel[:2])
         data = sched.tick(tick)
+        constants = self._constants.get(id(mpc))
+        if constants is None:
+            constants = self._constants[id(mpc)] = (
+                np.cos(sched.box_yaw), np.sin(sched.box_yaw),
+                0.5 * np.asarray(sched.box_size[:2], dtype=np.float64))
+        cos, sin, half = constants
+        # (the samples of data.box_yaw: k + 1 .. k + C of the clamped tick)
+        first = data.k + 1
+        c = len(data.box_yaw)
         fraction = feasible_fraction(
             d_com + d_vel / eta, pred_com[:2] + pred_vel[:2] / eta, sched.stability_row,
-            zmp[:2], data.box_center[:, :2], data.box_yaw, data.tail[:2],
-            0.5 * np.asarray(sched.box_size[:2], dtype=np.float64))
+            zmp[:2], data.box_center[:, :2], data.box_yaw, data.tail[:2], half,
+            trig=(cos[first:first + c], sin[first:first + c]))
         if fraction < 1.0:
             self.scaled += 1
         est_com, est_vel = pred_com.copy(), pred_vel.copy()
         est_com[:2] += fraction * d_com
         est_vel[:2] += fraction * d_vel
-        return MpcState(est_com, est_vel, zmp)
+        return self._state(est_com, est_vel, zmp)
 
     def tick(self, k: int, com: np.ndarray, com_vel: np.ndarray, controller: Any) -> None:
         """Re-solve at walk tick ``k`` and set the controller's CoM reference of that tick.
@@ -132,8 +148,7 @@ class MpcLoop:
             com_vel: (3,) measured CoM velocity [m/s].
             controller: The :class:`~stairkit.control.controller.KinematicController`.
         """
-        from stairkit.gait.ismpc import MpcState
-
+        MpcState = self._state
         ref = controller.reference
         segment = next((s for s in self._segments if s[0] <= k < s[1]), None)
         if segment is None:

@@ -113,6 +113,12 @@ class WalkSimulator:
         self.model = scene.model
         self.data = mujoco.MjData(self.model)
         self.jmap = JointMap.build(self.model, self.rmodel)
+        # The servo set points as a slice when the actuators are contiguous (they are in
+        # every scene built here): a slice assignment per substep instead of a gather.
+        act = self.jmap.actuator_index
+        contiguous = len(act) > 0 and bool(np.all(np.diff(act) == 1))
+        self._actuators: slice | np.ndarray = (
+            slice(int(act[0]), int(act[-1]) + 1) if contiguous else act)
         soles = (sole_geom_name(self.rmodel, "left"), sole_geom_name(self.rmodel, "right"))
         self.contacts = ContactModel.build(self.model, scene.root_body, soles)
         torso = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, self.rmodel.torso_link)
@@ -313,9 +319,11 @@ class WalkSimulator:
         opts = self.options
         q_meas = measured_configuration(state.q, state.base_rotation, opts, self._rng,
                                         self.rmodel.q_index)
-        zmp = forces.cop if forces is not None and np.all(np.isfinite(forces.cop)) else None
-        idx = self.jmap.actuator_index
-        previous = self.data.ctrl[idx]
+        cop = None if forces is None else forces.cop
+        zmp = cop if cop is not None and (math.isfinite(cop[0]) and math.isfinite(cop[1])
+                                          and math.isfinite(cop[2])) else None
+        idx = self._actuators
+        previous = self.data.ctrl[idx].copy()  # (a slice is a view)
         clock = _time.perf_counter()
         self.ctl.step(k, q_meas, zmp, state.loaded)
         target = self.ctl.q_cmd[self.rmodel.q_index]

@@ -69,6 +69,27 @@ def test_feasible_fraction_keeps_small_errors_and_cuts_large_ones(rmodel, walk):
     assert cut == 20
 
 
+def test_feasible_fraction_from_the_loops_cached_trigonometry(rmodel, walk):
+    """The loop's estimate (box yaw cos/sin taken once per walk) is the function's own."""
+    mpc = IsMpc(walk[2], rmodel.robot, max_iter=2000)
+    state = mpc.initial_state()
+    for k in range(150):
+        state = mpc.step(state, k).next_state
+    loop = MpcLoop(1.0)
+    sched, eta = mpc.schedule, mpc.schedule.model.eta
+    rng = np.random.default_rng(2)
+    for k in (150, 151, sched.n_ticks + 5):  # the last one is clamped to the walk's end
+        com = state.com + np.r_[0.1 * rng.normal(size=2), 0.0]
+        vel = state.com_vel + np.r_[0.1 * rng.normal(size=2), 0.0]
+        got = loop._estimate(mpc, k, state, com, vel)
+        s = _fraction(mpc, k, state, (com - state.com)[:2] + (vel - state.com_vel)[:2] / eta,
+                      BOX_MARGIN)
+        assert 0.0 <= s <= 1.0
+        np.testing.assert_allclose(got.com[:2], state.com[:2] + s * (com - state.com)[:2],
+                                   rtol=0, atol=1e-12)
+        np.testing.assert_array_equal(got.com[2], state.com[2])
+
+
 def test_closed_loop_solves_one_qp_per_tick(rmodel, walk, monkeypatch):
     poses, grid, plan = walk
     robot = rmodel.robot
