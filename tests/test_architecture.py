@@ -119,3 +119,21 @@ def test_sim_online_walk_is_its_own_subpackage() -> None:
     assert not stray, f"on-line modules at the top of stairkit/sim (move to sim/online/): {stray}"
     online = {p.stem for p in (sim / "online").glob("*.py")}
     assert {"__init__", "walk", "timing", "gait", "stop", "checks", "result"} <= online
+
+
+def test_every_package_folder_has_an_init_with_all() -> None:
+    """Each folder of stairkit/ is a regular package whose ``__init__`` declares ``__all__``.
+
+    A folder without ``__init__.py`` is an implicit namespace package: it has no docstring,
+    no public API and is found only by namespace-aware packaging.
+    """
+    folders = sorted({p.parent for p in _modules()} - {PACKAGE})
+    missing = [str(f.relative_to(PACKAGE)) for f in folders if not (f / "__init__.py").is_file()]
+    assert not missing, f"package folders without __init__.py: {missing}"
+    for folder in folders:
+        tree = ast.parse((folder / "__init__.py").read_text(encoding="utf-8"))
+        targets = [t for n in tree.body if isinstance(n, ast.Assign) for t in n.targets]
+        targets += [n.target for n in tree.body if isinstance(n, ast.AnnAssign)]
+        names = {t.id for t in targets if isinstance(t, ast.Name)}
+        rel = folder.relative_to(PACKAGE)
+        assert "__all__" in names, f"stairkit/{rel}/__init__.py has no __all__"
