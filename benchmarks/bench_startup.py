@@ -21,9 +21,12 @@ two trees run at the same time. Rows:
   again on the filled one: wall and CPU seconds (``getrusage`` of the child), and the CPU
   seconds numba spent compiling, summed over its top-level compile events (``numba:compile``
   listener in the child), in all and per package (``stairkit.planner``, ``stairkit.gait``),
-  with the kernels that cost most; then the frame rate of ``stairkit replay --video``
-  (640x360, 4 s) on the walk it wrote. ``--readme-only``: these rows alone (the other rows
-  of ``bench_startup.json`` keep their last values).
+  with the kernels that cost most (that listener sees the command's own process: kernels
+  compiled by background warm-up processes count in ``compile_cpu_total_s``, the cold run's
+  CPU minus the warm run's, and in the ``compile`` stage's wall time); ``--in-turn`` runs
+  the trees one after the other instead of at the same time; then the frame rate of
+  ``stairkit replay --video`` (640x360, 4 s) on the walk it wrote. ``--readme-only``: these
+  rows alone (the other rows of ``bench_startup.json`` keep their last values).
 
 Prints a table and writes ``benchmarks/results/bench_startup.json`` (rows not measured in
 this run keep their values there).
@@ -175,28 +178,50 @@ def _commands(py: str, tmp: Path) -> dict[str, list[str]]:
     }
 
 
-def _readme(trees: dict[str, Path], tmp: Path) -> dict[str, dict[str, object]]:
-    """Cold then warm README runs, the trees side by side (at the same time)."""
+def _readme(trees: dict[str, Path], tmp: Path, together: bool = True
+            ) -> dict[str, dict[str, object]]:
+    """Cold then warm README runs, the trees side by side (at the same time) or in turn.
+
+    Each run also records the command's own stage times (``--json``: ``compile`` is the
+    wall time from the first compile note to the kernels loaded, background warm-up
+    processes included) and ``compile_cpu_total_s``, the cold run's CPU minus the warm
+    run's (every process of the command, so warm-up processes count too).
+    """
     script = tmp / "profiled.py"
     script.write_text(_PROFILED, encoding="utf-8")
     rows: dict[str, dict[str, object]] = {name: {} for name in trees}
     caches = {name: tempfile.mkdtemp(prefix=f"nb_{name}_", dir=tmp) for name in trees}
-    for run in ("first run (cold cache)", "second run"):
-        procs = {}
-        for name, tree in trees.items():
-            out = tmp / f"{name}.json"
-            argv = [sys.executable, str(script), str(out), "simulate", "worlds/maze.yaml",
-                    "-o", str(tmp / f"maze_{name}")]
-            procs[name] = (subprocess.Popen(argv, cwd=tree, env=_env(tree, caches[name]),
-                                            stdout=subprocess.DEVNULL,
-                                            stderr=subprocess.DEVNULL),
-                           time.perf_counter(), out)
-        for name, (proc, start, out) in procs.items():
-            _, status, usage = os.wait4(proc.pid, 0)
-            proc.returncode = os.waitstatus_to_exitcode(status)
-            doc = json.loads(out.read_text()) if out.is_file() else {}
-            rows[name][run] = {"wall_s": round(time.perf_counter() - start, 1),
-                               "cpu_s": round(usage.ru_utime + usage.ru_stime, 1), **doc}
+    runs = ("first run (cold cache)", "second run")
+    for run in runs:
+        batches = [list(trees)] if together else [[name] for name in trees]
+        for batch in batches:
+            procs = {}
+            for name in batch:
+                tree = trees[name]
+                out = tmp / f"{name}.json"
+                argv = [sys.executable, str(script), str(out), "simulate", "worlds/maze.yaml",
+                        "-o", str(tmp / f"maze_{name}"), "--json"]
+                summary = open(tmp / f"{name}.summary.json", "wb")
+                procs[name] = (subprocess.Popen(argv, cwd=tree, env=_env(tree, caches[name]),
+                                                stdout=summary, stderr=subprocess.DEVNULL),
+                               time.perf_counter(), out, summary)
+            for name, (proc, start, out, summary) in procs.items():
+                _, status, usage = os.wait4(proc.pid, 0)
+                wall = time.perf_counter() - start
+                proc.returncode = os.waitstatus_to_exitcode(status)
+                summary.close()
+                doc = json.loads(out.read_text()) if out.is_file() else {}
+                try:
+                    stages = json.loads(Path(summary.name).read_text()).get("stages_s", {})
+                except (OSError, ValueError):
+                    stages = {}
+                rows[name][run] = {"wall_s": round(wall, 1),
+                                   "cpu_s": round(usage.ru_utime + usage.ru_stime, 1),
+                                   "stages_s": stages, **doc}
+    for name in trees:
+        cold, warm = (dict(rows[name][run]) for run in runs)
+        rows[name][runs[0]]["compile_cpu_total_s"] = round(
+            float(cold["cpu_s"]) - float(warm["cpu_s"]), 1)
     return rows
 
 
@@ -225,6 +250,10 @@ def main() -> None:
                         help="first-line rows of these commands only (default: all)")
     parser.add_argument("--readme-only", action="store_true",
                         help="only the --readme rows (no --help or first-line rows)")
+    parser.add_argument("--in-turn", action="store_true",
+                        help="README runs of the trees one after the other, not at the same "
+                             "time (wall-time compile rows: a tree that compiles in parallel "
+                             "processes needs the machine's cores to itself)")
     args = parser.parse_args()
     args.readme = args.readme or args.readme_only
     trees = {"this tree": ROOT}
@@ -258,7 +287,7 @@ def main() -> None:
                 rows[name][f"{command}: first output line [s]"] = round(
                     statistics.median(firsts[name]), 2)
         if args.readme:
-            for name, values in _readme(trees, tmp).items():
+            for name, values in _readme(trees, tmp, together=not args.in_turn).items():
                 rows[name]["README command"] = values
             for name, fps in _video(trees, tmp).items():
                 rows[name]["replay --video 640x360: frames per CPU second"] = fps

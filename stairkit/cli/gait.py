@@ -54,12 +54,14 @@ def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
 
 def run(args: argparse.Namespace) -> int:
     """Plan (unless ``--footsteps``), run IS-MPC and write the files; return the exit code."""
-    from stairkit.cli.pipeline import plan_prepared, prepare_world
+    from stairkit.cli import prewarm
+    from stairkit.cli.pipeline import kernel_groups, plan_prepared, prepare_world
     from stairkit.errors import PlanNotFoundError
     from stairkit.progress import compiling, current
 
     reporter = current()
-    prepared = prepare_world(args.world)  # prints the first stage line before heavy imports
+    kernels = kernel_groups(None if args.footsteps else args.planner, args.method == "fast")
+    prepared = prepare_world(args.world, kernels)  # the first stage line before heavy imports
     import numpy as np
 
     from stairkit.planner.footsteps import load_plan
@@ -79,6 +81,7 @@ def run(args: argparse.Namespace) -> int:
 
     if args.method == "fast":
         with compiling("gait", KERNELS):
+            prewarm.wait(["gait"])
             warm_up()
     reporter.begin("gait", what=f"({args.method}, {plan.n_steps} steps)")
     start = time.perf_counter()

@@ -58,9 +58,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     install_signal_handlers()  # SIGTERM is handled like SIGINT: staged files are removed
     parser = build_parser()
     args = parser.parse_args(argv)
-    with CommandOutput(args) as output:
-        code = _run_command(args, output)
-        output.finish(code)
+    from stairkit.cli import prewarm
+
+    try:
+        with CommandOutput(args) as output:
+            code = _run_command(args, output)
+            output.finish(code)
+    finally:
+        prewarm.stop()  # kernel warm-ups the command did not wait for (it ended early)
     return code
 
 

@@ -10,6 +10,7 @@ stays fast. Each function reports its stage (``build``, ``compile`` on a cold ke
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -17,7 +18,8 @@ if TYPE_CHECKING:
     from stairkit.maps.prepared import Prepared
     from stairkit.planner import PlanOutcome
 
-__all__ = ["Prepared", "WalkProgress", "prepare_world", "plan_prepared", "walk_stages"]
+__all__ = ["Prepared", "WalkProgress", "kernel_groups", "prepare_world", "plan_prepared",
+           "walk_stages"]
 
 
 def __getattr__(name: str) -> Any:
@@ -29,15 +31,42 @@ def __getattr__(name: str) -> Any:
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
-def prepare_world(path: str | Path) -> Prepared:
-    """:func:`stairkit.maps.prepared.prepare_world` (a file or a bundled world's name)."""
+def kernel_groups(planner: str | None, gait: bool) -> tuple[str, ...]:
+    """Kernel groups (:mod:`stairkit.cli.prewarm`) of a command that plans and walks.
+
+    Args:
+        planner: The planner that runs (``rrtstar``: the tree's and the lattice seed's
+            kernels), or None when the command reads its footsteps.
+        gait: Whether it runs the fast IS-MPC.
+    """
+    groups = ("tree", "lattice") if planner == "rrtstar" else ()
+    return groups + (("gait",) if gait else ())
+
+
+def prepare_world(path: str | Path, kernels: Sequence[str] = ()) -> Prepared:
+    """:func:`stairkit.maps.prepared.prepare_world` (a file or a bundled world's name).
+
+    Args:
+        path: World file or bundled world's name.
+        kernels: Kernel groups of :mod:`stairkit.cli.prewarm` the command will run: those
+            with a cold cache start compiling in their own processes as soon as the world
+            and robot are loaded, while the maps are built.
+    """
+    from stairkit.cli import prewarm
     from stairkit.progress import current
 
     reporter = current()
+
+    def start_compiling(world: Any, robot: Any) -> None:
+        started = prewarm.start(kernels, robot.folder)
+        if started:
+            reporter.note(f"compiling the {', '.join(started)} kernels in {len(started)} "
+                          "background processes: first run only, cached afterwards ...")
+
     with reporter.stage("build", what=str(path)):  # the stage line first, then the imports
         from stairkit.maps.prepared import prepare_world as prepare
 
-        prepared = prepare(path)
+        prepared = prepare(path, on_loaded=start_compiling if kernels else None)
         emap = prepared.emap
         reporter.detail(f"{prepared.world.name}: {emap.heights.shape[1]} x "
                         f"{emap.heights.shape[0]} cells of {float(emap.resolution):g} m, "
@@ -55,14 +84,16 @@ def plan_prepared(
     preset: str | None = None,
 ) -> PlanOutcome:
     """Plan footsteps on a prepared world (defaults: world ``planner`` block, then robot)."""
+    from stairkit.cli import prewarm
     from stairkit.planner import PlanOptions, plan_world
-    from stairkit.planner.kernels.expand import expand_offline
     from stairkit.planner.offline.rrtstar import warm_up
     from stairkit.progress import compiling, current
 
     robot = prepared.robot
     if planner == "rrtstar":  # compile only the kernels of the planner that runs
-        with compiling("planner", [expand_offline]):
+        groups = ("tree", "lattice")
+        with compiling("planner", [k for g in groups for k in prewarm.group_kernels(g)]):
+            prewarm.wait(groups)  # the processes started by prepare_world, if any
             warm_up(robot.planner, robot.foot_size)
     expected = None
     if iterations is None:
@@ -106,10 +137,12 @@ def walk_stages(mode: str) -> WalkProgress:
         The progress callback of the walk, which starts the ``mode`` stage (physics or
         kinematic) when the walk reports first.
     """
+    from stairkit.cli import prewarm
     from stairkit.gait.mpc_fast import KERNELS, warm_up
     from stairkit.progress import compiling, current
 
     with compiling("gait", KERNELS):
+        prewarm.wait(["gait"])  # the process started by prepare_world, if any
         warm_up()
     current().begin("gait")
     return WalkProgress("physics" if mode == "physics" else "kinematic")

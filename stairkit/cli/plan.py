@@ -65,12 +65,12 @@ def check_plan_arguments(args: argparse.Namespace) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Plan the world named by ``args.world``; return the exit code."""
-    from stairkit.cli.pipeline import plan_prepared, prepare_world
+    from stairkit.cli.pipeline import kernel_groups, plan_prepared, prepare_world
     from stairkit.errors import PlanNotFoundError
     from stairkit.progress import current
 
     check_plan_arguments(args)
-    prepared = prepare_world(args.world)
+    prepared = prepare_world(args.world, kernel_groups(args.planner, gait=False))
     world = prepared.world
     outcome = plan_prepared(prepared, criterion=args.criterion, budget=args.budget,
                             iterations=args.iterations, seed=args.seed,

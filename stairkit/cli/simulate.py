@@ -108,14 +108,16 @@ def _load_plan(args: argparse.Namespace, prepared: Any) -> Any:
 
 def run(args: argparse.Namespace) -> int:
     """Run the walk and write its files; return the exit code."""
-    from stairkit.cli.pipeline import prepare_world
+    from stairkit.cli.pipeline import kernel_groups, prepare_world
     from stairkit.errors import InputError
 
     if args.base_noise < 0:
         raise InputError(f"--base-noise: expected a non-negative number, got {args.base_noise}")
     timings: dict[str, float] = {}
     clock = time.perf_counter()
-    prepared = prepare_world(args.world)  # prints the first stage line before heavy imports
+    kernels = () if args.online else kernel_groups(
+        None if args.footsteps else args.planner, gait=True)
+    prepared = prepare_world(args.world, kernels)  # the first stage line before heavy imports
     if args.online:
         from stairkit.cli.online import run_online
 

@@ -7,6 +7,7 @@ the planner's tests and the simulator build them the same way.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -55,8 +56,14 @@ def resolve_world_path(path: str | Path) -> Path:
                      f"{', '.join(names) or 'none'})")
 
 
-def prepare_world(path: str | Path) -> Prepared:
+def prepare_world(path: str | Path,
+                  on_loaded: Callable[[World, Robot], None] | None = None) -> Prepared:
     """Load and validate a world file (or bundled world), its robot, and rasterize its maps.
+
+    Args:
+        path: World file, or a bundled world's name.
+        on_loaded: Called with the world and its robot once both are loaded, before the
+            maps are built (a command starts work that needs only them).
 
     Raises:
         InputError: If the file does not exist and no bundled world has that name.
@@ -66,6 +73,8 @@ def prepare_world(path: str | Path) -> Prepared:
     path = resolve_world_path(path)
     world = load_world(path)
     robot = load_robot(world.robot, relative_to=path.resolve().parent)
+    if on_loaded is not None:
+        on_loaded(world, robot)
     emap = rasterize(world)
     clearance = compute_clearance(emap, robot.planner.clearance_threshold)
     return Prepared(world=world, robot=robot, emap=emap, clearance=clearance)

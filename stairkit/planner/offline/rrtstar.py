@@ -30,8 +30,8 @@ from stairkit.planner.search import SearchResult, rejection_counts, tree_branch,
 from stairkit.robot.params import PlannerParams
 
 __all__ = [
-    "run_rrtstar", "warm_up", "compile_time", "goal_vertices", "new_tree", "field_options",
-    "adjust_options", "problem_guide", "search_inputs",
+    "run_rrtstar", "warm_up", "warm_up_lattice", "compile_time", "goal_vertices", "new_tree",
+    "field_options", "adjust_options", "problem_guide", "search_inputs",
 ]
 
 _CHUNK_FIRST = 64  # iterations of the first call of a budgeted run
@@ -202,30 +202,49 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
         stats=stats)
 
 
-def warm_up(params: PlannerParams, foot_size: tuple[float, float]) -> float:
+def _warm_problem(params: PlannerParams, foot_size: tuple[float, float]) -> PlanningProblem:
+    """The problem the warm-ups compile on: a 0.8 m flat map (only argument types matter)."""
+    heights = np.zeros((40, 40), dtype=np.float32)
+    return build_problem(heights, (0.0, 0.0), 0.02, np.ones_like(heights),
+                         (0.4, 0.525, 0.0, 0.0), (0.4, 0.275, 0.0, 0.0), "right",
+                         (0.6, 0.4), 0.1, params, foot_size, "steps+height+clearance")
+
+
+def warm_up_lattice(params: PlannerParams, foot_size: tuple[float, float]) -> None:
+    """Compile or load the lattice seed's kernels (its fields and weighted lattice search)."""
+    lattice_seed(_warm_problem(params, foot_size), None, 50, 2.0)
+
+
+def warm_up(params: PlannerParams, foot_size: tuple[float, float],
+            lattice: bool = True) -> float:
     """Compile or load every kernel once (on a 0.8 m flat map); return the time it took [s].
+
+    Args:
+        params: Planner parameters (their types select the compiled signatures).
+        foot_size: Sole length and width [m].
+        lattice: Also the lattice seed's kernels (:func:`warm_up_lattice`); without them
+            only the tree's kernels (a process that leaves the lattice to another one).
 
     Later calls return 0 immediately.
     """
     if "rrtstar" in _WARM:
         return 0.0
     start = time.perf_counter()
-    heights = np.zeros((40, 40), dtype=np.float32)
-    problem = build_problem(heights, (0.0, 0.0), 0.02, np.ones_like(heights),
-                            (0.4, 0.525, 0.0, 0.0), (0.4, 0.275, 0.0, 0.0), "right",
-                            (0.6, 0.4), 0.1, params, foot_size, "steps+height+clearance")
+    problem = _warm_problem(params, foot_size)
     tree = new_tree(problem, capacity=8)
     rng = seed_state(0)
     inputs = search_inputs(problem)
     inputs = (inputs[0]._replace(guide=_build_guide(problem)), inputs[1]._replace(
         adjust=adjust_offsets(0.04, 0.2, problem.resolution)))
     tree.counts[8] = tree_level(inputs[0].guide, tree.sup[:1], tree.alive[:1])
-    lattice = lattice_seed(problem, None, 50, 2.0)  # the lattice seed's kernels
-    if lattice.poses is not None:
-        seed_tree(tree, inputs[0], inputs[1], lattice.poses)
+    poses = lattice_seed(problem, None, 50, 2.0).poses if lattice else None
+    # an empty branch compiles the insertion kernel as well as a real one
+    seed_tree(tree, inputs[0], inputs[1], poses or [problem.start_swing, problem.start_support])
     for _ in range(3):
         if _call(inputs, problem, tree, rng, 50) < 50:
             grow_tree(tree)
+    if not lattice:
+        return time.perf_counter() - start
     _WARM["rrtstar"] = time.perf_counter() - start
     return _WARM["rrtstar"]
 

@@ -1,0 +1,93 @@
+"""Cold-cache kernel warm-up in background processes (issue 13 item 1)."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+from types import SimpleNamespace
+
+import pytest
+
+from stairkit.cli import prewarm
+from stairkit.cli.pipeline import kernel_groups
+from stairkit.progress import _cache_index
+
+ROOT = Path(__file__).resolve().parents[2]
+HRP4 = ROOT / "robots" / "hrp4"
+
+
+def _dispatcher(index: Path) -> SimpleNamespace:
+    """A stand-in of a numba dispatcher whose on-disk cache index is ``index``."""
+    cache = SimpleNamespace(_cache_file=SimpleNamespace(_index_path=str(index)))
+    return SimpleNamespace(__name__=index.stem, signatures=[], _cache=cache)
+
+
+def test_commands_name_the_groups_they_run() -> None:
+    assert kernel_groups("rrtstar", gait=True) == ("tree", "lattice", "gait")
+    assert kernel_groups("rrtstar", gait=False) == ("tree", "lattice")
+    assert kernel_groups("astar", gait=True) == ("gait",)
+    assert kernel_groups(None, gait=False) == ()
+
+
+@pytest.mark.parametrize("group", prewarm.GROUPS)
+def test_every_group_is_told_cold_by_cached_kernels(group: str) -> None:
+    kernels = prewarm.group_kernels(group)
+    assert kernels and all(_cache_index(k) is not None for k in kernels)
+
+
+def test_unknown_group_is_refused() -> None:
+    with pytest.raises(ValueError, match="unknown kernel group"):
+        prewarm.group_kernels("physics")
+    done = subprocess.run([sys.executable, "-m", "stairkit.cli.prewarm", "physics", str(HRP4)],
+                          capture_output=True, text=True, check=False)
+    assert done.returncode == 2 and "usage:" in done.stderr
+
+
+@pytest.fixture()
+def fake_groups(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> dict[str, Path]:
+    """Groups ``cold`` (no cache index) and ``warm`` (one), each a 60 s sleeping process."""
+    indexes = {"cold": tmp_path / "cold.nbi", "warm": tmp_path / "warm.nbi"}
+    indexes["warm"].write_text("")
+    monkeypatch.setattr(prewarm, "group_kernels", lambda g: [_dispatcher(indexes[g])])
+    real_popen = subprocess.Popen
+
+    def popen(argv: list[str], **kwargs: object) -> subprocess.Popen[bytes]:
+        assert argv[1:4] == ["-m", "stairkit.cli.prewarm", argv[3]]
+        return real_popen([sys.executable, "-c", "import time; time.sleep(60)"])
+
+    monkeypatch.setattr(prewarm.subprocess, "Popen", popen)
+    monkeypatch.delenv("STAIRKIT_PREWARM", raising=False)
+    yield indexes
+    prewarm.stop()
+
+
+@pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="nothing is started on one CPU")
+def test_only_cold_groups_start_and_stop_kills_them(fake_groups: dict[str, Path]) -> None:
+    assert prewarm.start(["cold", "warm"], HRP4) == ["cold"]
+    assert prewarm.start(["cold"], HRP4) == []  # already running
+    proc = prewarm._RUNNING["cold"]
+    prewarm.stop()
+    assert proc.returncode is not None and not prewarm._RUNNING
+
+
+def test_nothing_starts_when_disabled(fake_groups: dict[str, Path],
+                                      monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("STAIRKIT_PREWARM", "0")
+    assert prewarm.start(["cold"], HRP4) == []
+    assert not prewarm._RUNNING
+
+
+def test_a_warm_up_process_fills_the_cache_the_command_reads(tmp_path: Path) -> None:
+    """The gait group compiled by ``python -m stairkit.cli.prewarm`` into an empty cache is
+    warm for the next process on that cache."""
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "numba"), PYTHONPATH=str(ROOT))
+    probe = ("from stairkit.cli import prewarm; import sys; "
+             "sys.exit(0 if prewarm.cold_groups(['gait']) == ['gait'] else 1)")
+    assert subprocess.run([sys.executable, "-c", probe], env=env, check=False).returncode == 0
+    done = subprocess.run([sys.executable, "-m", "stairkit.cli.prewarm", "gait", str(HRP4)],
+                          env=env, capture_output=True, text=True, check=False)
+    assert done.returncode == 0, done.stderr
+    probe = probe.replace("== ['gait']", "== []")
+    assert subprocess.run([sys.executable, "-c", probe], env=env, check=False).returncode == 0
