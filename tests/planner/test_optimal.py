@@ -22,7 +22,7 @@ from stairkit.planner.kernels.distance_field import (
 from stairkit.planner.kernels.requirements import apply_primitive, r1_footstep_ok_reference
 from stairkit.planner.offline.optimal import heuristic_reference, problem_field, run_optimal
 from stairkit.planner.offline.optimal_heuristic import build_bounds, lower_bound, problem_guides
-from stairkit.planner.offline.optimal_kernel import ROOT_PRIM, state_key
+from stairkit.planner.offline.optimal_kernel import COARSE_EXPANSIONS, ROOT_PRIM, state_key
 from stairkit.planner.offline.optimal_reference import search_reference
 from stairkit.planner.offline.presets import apply_catalogue
 from stairkit.planner.problem import build_problem
@@ -92,16 +92,19 @@ CASES = {
 }
 
 
+@pytest.mark.parametrize("coarse", [0, 3, COARSE_EXPANSIONS])
 @pytest.mark.parametrize("name", sorted(CASES))
-def test_optimal_matches_exhaustive_search_on_small_worlds(name) -> None:
+def test_optimal_matches_exhaustive_search_on_small_worlds(name, coarse) -> None:
+    # coarse: expansions before the fine field is built and the queue re-keyed with it
+    # (0: from the start; 3: mid-search; the default: these small searches end before)
     heights, goal, start_x = CASES[name]
     pb = _small_problem(heights, goal, start_x=start_x, start_y=0.6, radius=0.15)
-    best = run_optimal(pb)
+    best = run_optimal(pb, coarse=coarse)
     expected = exhaustive_steps(pb)
     assert best.steps == expected
     field = problem_field(pb)
     stance, cuts = problem_guides(pb, field)
-    twin_steps, twin_expansions = search_reference(pb, field, stance, cuts)
+    twin_steps, twin_expansions = search_reference(pb, field, stance, cuts, coarse=coarse)
     assert (twin_steps, twin_expansions) == (best.steps, best.expansions)
     if expected >= 0:
         assert best.status == "found" and len(best.poses) == best.steps + 2
@@ -127,11 +130,11 @@ def test_a_stopped_search_proves_a_lower_bound_between_the_start_bound_and_the_o
     # is the optimum, and no bound can rise).
     heights = with_band(flat(2.4, 1.6), 1.0, 1.3, 0.15)
     pb = problem(heights, (2.0, 0.8), start_y=0.8)
-    best = run_optimal(pb)
+    best = run_optimal(pb, coarse=0)  # the fine field from the start: h0 is its bound
     assert best.status == "found" and best.lower_bound == best.steps
     bounds = []
     for n in (1, best.expansions // 4, best.expansions // 2, best.expansions - 1):
-        part = run_optimal(pb, expansions=n)
+        part = run_optimal(pb, expansions=n, coarse=0)
         assert part.status == "stopped" and f"at least {part.lower_bound} steps" in part.reason
         assert best.h0 == part.h0 <= part.lower_bound <= best.steps
         bounds.append(part.lower_bound)
@@ -218,9 +221,15 @@ def test_the_fine_field_sees_that_no_sole_passes_between_the_posts() -> None:
     # Posts of 0.27 m 0.30 m apart, and a catalogue without turns: the feet keep their
     # lateral positions, and no sole there passes between two posts. The 4 cm stance field
     # lets footsteps slide sideways in their blocks and cross; the fine field (1 cm cells,
-    # exact footing) proves the goal unreachable before any expansion.
-    best = run_optimal(_fenced_problem(0.27))
+    # exact footing) proves the goal unreachable before any expansion; searched with the
+    # coarse bounds first, the proof comes when the fine field is built (after 5
+    # expansions), or from the exhaustion of the 10 stances inside the ring (default).
+    best = run_optimal(_fenced_problem(0.27), coarse=0)
     assert best.status == "unreachable" and best.expansions == 0
+    later = run_optimal(_fenced_problem(0.27), coarse=5)
+    assert later.status == "unreachable" and later.expansions == 5 and later.h0 == -1
+    default = run_optimal(_fenced_problem(0.27))
+    assert default.status == "no-plan" and default.expansions == 10
     field = problem_field(_fenced_problem(0.27))
     stance, _ = problem_guides(_fenced_problem(0.27), field)
     pb = _fenced_problem(0.27)
@@ -273,3 +282,101 @@ def test_heuristic_never_exceeds_the_optimal_steps_along_the_plan(goal) -> None:
         assert 0 <= h <= left
         assert h == lower_bound(bounds, sup[0], sup[1], sup[3], foot, swg[0], swg[1], k > 1)
         foot = 1 - foot
+
+
+def lattice_distances(pb, depth: int) -> list[tuple[object, np.ndarray, int, int, int]]:
+    """Every stance of the lattice within ``depth`` steps of the start, with its exact steps
+    to the goal: (swing or None, support, foot, depth, steps left or -1).
+
+    Breadth-first over every primitive (keys as in :func:`exhaustive_steps`, the first
+    stance of a key its representative), then backwards from the stances in the goal disc
+    over the edges found. Steps left are exact where depth + steps left <= ``depth`` (the
+    whole shortest path then lies in the enumerated part); -1 elsewhere (not known).
+    """
+    from stairkit.planner.offline.optimal_reference import step_ok_reference
+
+    x0, y0 = pb.origin
+    hl, hw = pb.half_footprint
+    gx, gy = pb.goal_center
+    k0 = int(state_key(*pb.start_support[[0, 1, 3]], pb.support_foot, ROOT_PRIM))
+    nodes = {k0: (None, pb.start_support.copy(), pb.support_foot, 0)}
+    into: dict[int, list[int]] = {k0: []}
+    frontier, goal = [k0], []
+    for d in range(depth + 1):
+        nxt = []
+        for u in frontier:
+            swg, sup, foot, _ = nodes[u]
+            if math.hypot(sup[0] - gx, sup[1] - gy) <= pb.goal_radius:
+                goal.append(u)  # a plan ends there
+                continue
+            if d == depth:
+                continue
+            swg = pb.start_swing if swg is None else swg
+            prims = pb.prim_right if foot == 1 else pb.prim_left
+            for p, (dx, dy, dth) in enumerate(prims):
+                cand = np.array(apply_primitive(pb.heights, x0, y0, pb.resolution, sup[0],
+                                                sup[1], sup[3], dx, dy, dth))
+                if not r1_footstep_ok_reference(pb.heights, x0, y0, pb.resolution, *cand,
+                                                hl, hw):
+                    continue
+                if not step_ok_reference(pb, swg, sup, foot, cand, pb.r2_bounds):
+                    continue
+                v = int(state_key(cand[0], cand[1], cand[3], 1 - foot, p))
+                if v not in nodes:
+                    nodes[v] = (sup, cand, 1 - foot, d + 1)
+                    into[v] = []
+                    nxt.append(v)
+                into[v].append(u)
+        frontier = nxt
+    left = dict.fromkeys(goal, 0)
+    todo = deque(goal)
+    while todo:
+        v = todo.popleft()
+        for u in into[v]:
+            if u not in left:
+                left[u] = left[v] + 1
+                todo.append(u)
+    out = []
+    for k, (swg, sup, foot, d) in nodes.items():
+        n = left.get(k, -1)
+        out.append((swg, sup, foot, d, n if 0 <= n and d + n <= depth else -1))
+    return out
+
+
+def _overestimates(stances, bound) -> list[tuple[int, int]]:
+    """(bound, exact steps left) of every stance whose bound exceeds its exact steps left
+    or claims the goal unreachable from it."""
+    bad = []
+    for swg, sup, foot, _, left in stances:
+        if left < 0:
+            continue
+        h = bound(swg, sup, foot)
+        if h < 0 or h > left:
+            bad.append((h, left))
+    return bad
+
+
+@pytest.mark.parametrize("name", ["flat", "turn", "post"])
+def test_every_stance_near_the_plans_is_bounded_admissibly(name) -> None:
+    # The heuristic with all its terms (the fine field too) never exceeds the exact steps
+    # left from any stance of the lattice whose shortest plan lies within the optimum + 2
+    # steps of the start (hundreds of stances, not only those along one plan), nor calls
+    # such a stance cut off; an overestimate of one step would be seen.
+    heights, goal, start_x = CASES[name]
+    pb = _small_problem(heights, goal, start_x=start_x, start_y=0.6, radius=0.15)
+    best = run_optimal(pb, coarse=0)
+    assert best.status == "found"
+    stances = lattice_distances(pb, best.steps + 2)
+    known = [s for s in stances if s[4] >= 0]
+    assert len(known) >= 20 and stances[0][4] == best.steps  # the start's: the optimum
+
+    def bound(swg, sup, foot):
+        return heuristic_reference(best.field, best.stance, sup, foot, swg, best.fine)
+
+    assert _overestimates(stances, bound) == []
+    assert _overestimates(stances, lambda swg, sup, foot: bound(swg, sup, foot) + 1)
+    bounds = build_bounds(best.field, best.stance, best.fine)
+    for swg, sup, foot, _, _ in known:
+        w = sup if swg is None else swg
+        assert bound(swg, sup, foot) == lower_bound(bounds, sup[0], sup[1], sup[3], foot,
+                                                    w[0], w[1], swg is not None)

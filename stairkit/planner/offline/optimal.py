@@ -46,10 +46,12 @@ from stairkit.planner.offline.optimal_kernel import (
     C_REJECT,
     C_STATES,
     C_STATUS,
+    COARSE_EXPANSIONS,
     STATUS_EXHAUSTED,
     STATUS_FOUND,
     STATUS_FULL,
     best_first,
+    requeue,
     rooted_lattice,
     weight_fraction,
 )
@@ -59,7 +61,7 @@ from stairkit.world.planner_keys import DEFAULT_MAX_STATES
 
 __all__ = ["optimal_search", "DEFAULT_MAX_STATES", "BYTES_PER_STATE", "REQUIREMENTS",
            "OptimalResult", "problem_field", "run_optimal",
-           "heuristic_reference", "max_states", "optimal_weight"]
+           "heuristic_reference", "max_states", "optimal_weight", "COARSE_EXPANSIONS"]
 
 #: Memory of one stored stance, its hash slots included (about) [bytes].
 BYTES_PER_STATE = 75
@@ -170,26 +172,33 @@ def heuristic_reference(field: DistanceField, stance: StanceField, sup: np.ndarr
 
 
 def run_optimal(problem: PlanningProblem, budget: float | None = None,
-                expansions: int | None = None, field: DistanceField | None = None
-                ) -> OptimalResult:
+                expansions: int | None = None, field: DistanceField | None = None,
+                coarse: int = COARSE_EXPANSIONS) -> OptimalResult:
     """Search the lattice to the end, or until ``budget`` [s] / ``expansions`` / memory.
+
+    The search starts with the cheap bounds (distance and stance fields) and builds the
+    fine field only if it has not ended after ``coarse`` expansions; the open states are
+    then re-keyed with it (:func:`~stairkit.planner.offline.optimal_kernel.requeue`), so
+    the plan, the proofs and the bound proven hold as for a search with the fine field from
+    the start (docs/planner.md, "Coarse first").
 
     Args:
         problem: The planning problem (its criterion is ignored: the cost is the steps).
         budget: Optional wall-time bound [s]; None: none.
         expansions: Optional exact expansion count (deterministic).
         field: A distance field already built for this problem.
+        coarse: Expansions before the fine field is built (0: from the start).
     """
     start = time.perf_counter()
     field = field if field is not None else problem_field(problem)
     stance, cuts = problem_guides(problem, field)
-    fine = problem_fine(problem, field, stance, cuts)
+    fine = problem_fine(problem, field, stance, cuts) if coarse <= 0 else NO_FINE
     bounds = build_bounds(field, stance, fine)
     cap = max_states(problem)
     lat = rooted_lattice(cap, _F_MAX, problem.start_swing, problem.start_support,
                          problem.support_foot)
-    s0 = problem.start_support
-    h0 = heuristic_reference(field, stance, s0, problem.support_foot, None, fine)
+    s0, foot0 = problem.start_support, problem.support_foot
+    h0 = heuristic_reference(field, stance, s0, foot0, None, fine)
     w_num, w_den = optimal_weight(problem)
     if h0 >= 0:
         lat.heads[w_num * h0], lat.next_in_bucket[0] = 0, -1
@@ -203,6 +212,17 @@ def run_optimal(problem: PlanningProblem, budget: float | None = None,
             todo = 1 << 30 if unbounded else chunks.next_size()
             if todo <= 0:
                 break
+            coarse_left = coarse - int(lat.counts[C_EXPANSIONS])
+            if fine is NO_FINE and coarse_left <= 0:
+                fine = problem_fine(problem, field, stance, cuts)
+                bounds = build_bounds(field, stance, fine)
+                h0 = heuristic_reference(field, stance, s0, foot0, None, fine)
+                if h0 < 0:
+                    break  # the fine field proves the start cut off from the goal
+                requeue(lat, bounds, w_num, w_den)
+                continue
+            if fine is NO_FINE:
+                todo = min(todo, coarse_left)
             t0 = time.perf_counter()
             ran = best_first(todo, terrain, search, problem.prim_right, problem.prim_left,
                              bounds, cuts, gx, gy, problem.goal_radius, lat, w_num, w_den)

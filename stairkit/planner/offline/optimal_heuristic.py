@@ -7,7 +7,7 @@ n lands in the goal disc, and:
   ``n >= hops(s)``;
 * **double steps**: if the last footstep is the support foot's (n even), that foot makes
   n/2 double steps: ``n >= 2 hops2(s)``; if it is the swing foot's (n odd), the swing foot
-  makes (n+1)/2 double steps from w: ``n >= 2 hops2(w) - 1``; so n is at least the
+  makes (n+1)/2 double steps from w: ``n >= max(2 hops2(w) - 1, 1)``; so n is at least the
   smaller of the two (the root, whose swing foot was not placed by a primitive, uses
   ``hops`` only);
 * **stance** (:mod:`~stairkit.planner.kernels.stance_field`): the catalogue's steps with
@@ -195,8 +195,9 @@ def lower_bound(bounds: Bounds, sx: float, sy: float, syaw: float, foot: int, wx
     h2 = -1
     if a >= 0:
         h2 = 2 * a
-    if b >= 0 and (h2 < 0 or 2 * b - 1 < h2):
-        h2 = 2 * b - 1
+    odd = max(2 * b - 1, 1)  # an odd count is at least 1 (hops2(w) = 0 bounds nothing)
+    if b >= 0 and (h2 < 0 or odd < h2):
+        h2 = odd
     if h2 < 0:
         return -1
     return max(best, h2)
@@ -216,5 +217,5 @@ def lower_bound_reference(field: DistanceField, stance: StanceField, sup: np.nda
         return max(h1, h3, h4)
     a = int(field.hops2[block_of(field, float(sup[0]), float(sup[1]))])
     b = int(field.hops2[block_of(field, float(swg[0]), float(swg[1]))])
-    both = ([2 * a] if a >= 0 else []) + ([2 * b - 1] if b >= 0 else [])
+    both = ([2 * a] if a >= 0 else []) + ([max(2 * b - 1, 1)] if b >= 0 else [])
     return max(h1, h3, h4, min(both)) if both else -1

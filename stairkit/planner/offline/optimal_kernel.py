@@ -10,7 +10,10 @@ a stance is queued again whenever a shorter path to it is found, so the first su
 footstep popped inside the goal disc ends a plan with the fewest steps of the lattice.
 Within one f the last node pushed is popped first (deeper nodes first). A run is resumable:
 every bit of state lives in
-:class:`LatticeArrays`, so the driver can cut a search into chunks of expansions.
+:class:`LatticeArrays`, so the driver can cut a search into chunks of expansions, and
+:func:`requeue` re-keys the open states with a tighter heuristic between two chunks (the
+driver searches with the cheap bounds first and adds the fine field only if that did not
+end the search).
 """
 
 from __future__ import annotations
@@ -28,16 +31,21 @@ from stairkit.planner.offline.optimal_checks import Shortcuts, is_calm, step_che
 from stairkit.planner.offline.optimal_heuristic import Bounds, lower_bound
 
 __all__ = [
-    "POS_QUANTUM", "YAW_QUANTUM", "ROOT_PRIM", "CALM_PRIM", "STATUS_RUNNING", "STATUS_FOUND",
+    "POS_QUANTUM", "YAW_QUANTUM", "COARSE_EXPANSIONS", "ROOT_PRIM", "CALM_PRIM",
+    "STATUS_RUNNING", "STATUS_FOUND",
     "STATUS_EXHAUSTED", "STATUS_FULL", "C_STATES", "C_EXPANSIONS", "C_FMIN", "C_FOUND",
     "C_STATUS", "C_CLOSEST", "C_REJECT", "LatticeArrays", "allocate_lattice", "rooted_lattice",
-    "weight_fraction", "state_key", "hash_slot", "best_first",
+    "weight_fraction", "state_key", "hash_slot", "best_first", "requeue",
 ]
 
 #: Stances closer than this in x and y are merged [m].
 POS_QUANTUM = 0.01
 #: ... and in yaw [rad].
 YAW_QUANTUM = 0.02
+#: Expansions with the distance and stance fields alone before the driver builds the fine
+#: field: the worlds those bounds solve quickly keep their time (docs/planner.md, "Coarse
+#: first").
+COARSE_EXPANSIONS = 6000
 #: Primitive code of the root stance (the start swing foot is not a catalogue offset).
 ROOT_PRIM = 255
 #: Primitive code of a stance whose support is calm (every swing from it is free, whatever
@@ -238,3 +246,50 @@ def best_first(n_expand: int, terrain: Terrain, params: SearchParams,
                 return done
             _push(lat, n, key_f)
     return done
+
+
+@njit(cache=True)
+def requeue(lat: LatticeArrays, bounds: Bounds, w_num: int = 1, w_den: int = 1) -> int:
+    """Re-key every open state with the heuristic of ``bounds``; return how many stay queued.
+
+    The open states (those in a bucket whose key still points at them) are taken out of the
+    queue and pushed again in increasing state order with ``w_den g + w_num h`` of the new
+    bounds; those the new bounds show cut off from the goal (h = -1) are dropped. With
+    bounds that are admissible and consistent (and at least the old ones, as the driver's
+    are: the same terms plus the fine field), the search stays an A* whose popped states
+    are re-opened whenever a shorter path reaches them, so the plan found still has the
+    fewest steps and ``counts[C_FMIN]`` still bounds them from below. Sets
+    ``counts[C_FMIN]`` to the lowest key pushed (``heads.shape[0]``: queue empty, the next
+    :func:`best_first` call reports exhaustion) and ``counts[C_STATUS]`` to full if a key
+    exceeds the buckets.
+    """
+    f_max = lat.heads.shape[0]
+    n = lat.counts[C_STATES]
+    queued = np.zeros(n, np.bool_)
+    for f in range(min(lat.counts[C_FMIN], f_max), f_max):
+        v = lat.heads[f]
+        while v >= 0:
+            queued[v] = True
+            v = lat.next_in_bucket[v]
+        lat.heads[f] = -1
+    lat.counts[C_FMIN] = f_max
+    kept = 0
+    for v in range(n):
+        if not queued[v]:
+            continue
+        sv = lat.sup[v]
+        key = state_key(sv[0], sv[1], sv[3], lat.foot[v], lat.prim[v])
+        if lat.slot_state[hash_slot(lat.keys, key)] != v:
+            continue  # stale: a cheaper state of the same key replaced it
+        placed = lat.parent[v] >= 0
+        swg = lat.sup[lat.parent[v]] if placed else lat.start_swing
+        h = lower_bound(bounds, sv[0], sv[1], sv[3], lat.foot[v], swg[0], swg[1], placed)
+        if h < 0:
+            continue
+        key_f = w_den * lat.g[v] + w_num * h
+        if key_f >= f_max:
+            lat.counts[C_STATUS] = STATUS_FULL
+            return kept
+        _push(lat, v, key_f)
+        kept += 1
+    return kept

@@ -14,7 +14,7 @@ import math
 import numpy as np
 
 from stairkit.planner.kernels.distance_field import DistanceField
-from stairkit.planner.kernels.fine_field import FineField
+from stairkit.planner.kernels.fine_field import NO_FINE, FineField
 from stairkit.planner.kernels.requirements import (
     apply_primitive,
     body_clear_reference,
@@ -25,7 +25,12 @@ from stairkit.planner.kernels.stance_field import StanceField
 from stairkit.planner.kernels.swing import swing_min_apex_reference
 from stairkit.planner.offline.optimal_checks import Shortcuts
 from stairkit.planner.offline.optimal_heuristic import lower_bound_reference, problem_fine
-from stairkit.planner.offline.optimal_kernel import CALM_PRIM, ROOT_PRIM, state_key
+from stairkit.planner.offline.optimal_kernel import (
+    CALM_PRIM,
+    COARSE_EXPANSIONS,
+    ROOT_PRIM,
+    state_key,
+)
 from stairkit.planner.problem import PlanningProblem
 
 __all__ = ["search_reference", "step_ok_reference"]
@@ -33,15 +38,18 @@ __all__ = ["search_reference", "step_ok_reference"]
 
 def search_reference(problem: PlanningProblem, field: DistanceField, stance: StanceField,
                      cuts: Shortcuts, max_expansions: int = 10**6,
-                     fine: FineField | None = None) -> tuple[int, int]:
+                     fine: FineField | None = None, coarse: int = COARSE_EXPANSIONS
+                     ) -> tuple[int, int]:
     """Python twin of the compiled search: (steps of the plan or -1, expansions).
 
     Same lattice keys, same bucket order (last pushed first within one f), the numpy twins
-    of R1-R3; meant for small worlds. ``fine`` None: the fine field of the problem, as
-    :func:`run_optimal` builds it.
+    of R1-R3, the same switch to the fine field after ``coarse`` expansions (the open
+    states re-keyed in increasing order, as
+    :func:`~stairkit.planner.offline.optimal_kernel.requeue`); meant for small worlds.
+    ``fine`` None: the fine field of the problem, as :func:`run_optimal` builds it.
     """
-    if fine is None:
-        fine = problem_fine(problem, field, stance, cuts)
+    final = problem_fine(problem, field, stance, cuts) if fine is None else fine
+    fine = final if coarse <= 0 else NO_FINE
     (x0, y0), res = problem.origin, problem.resolution
     hl, hw = problem.half_footprint
     bounds = problem.r2_bounds
@@ -57,6 +65,13 @@ def search_reference(problem: PlanningProblem, field: DistanceField, stance: Sta
     buckets.setdefault(h0, []).append(0)
     expansions = 0
     while buckets and expansions < max_expansions:
+        if fine is NO_FINE and expansions >= coarse:
+            fine = final
+            if lower_bound_reference(field, stance, s0, foot[0], None, fine) < 0:
+                return -1, expansions
+            buckets = _requeue(buckets, sup, foot, parent, prim, g, best_state, field, stance,
+                               fine, problem.start_swing)
+            continue
         f = min(buckets)
         v = buckets[f].pop()
         if not buckets[f]:
@@ -92,6 +107,23 @@ def search_reference(problem: PlanningProblem, field: DistanceField, stance: Sta
             best_state[key] = len(sup) - 1
             buckets.setdefault(g[-1] + h, []).append(len(sup) - 1)
     return -1, expansions
+
+
+def _requeue(buckets: dict[int, list[int]], sup: list[np.ndarray], foot: list[int],
+             parent: list[int], prim: list[int], g: list[int], best_state: dict[int, int],
+             field: DistanceField, stance: StanceField, fine: FineField,
+             start_swing: np.ndarray) -> dict[int, list[int]]:
+    """Twin of :func:`~stairkit.planner.offline.optimal_kernel.requeue` (w = 1)."""
+    out: dict[int, list[int]] = {}
+    for v in sorted(v for bucket in buckets.values() for v in bucket):
+        sv = sup[v]
+        if best_state[int(state_key(sv[0], sv[1], sv[3], foot[v], prim[v]))] != v:
+            continue
+        swg = None if parent[v] < 0 else sup[parent[v]]
+        h = lower_bound_reference(field, stance, sv, foot[v], swg, fine)
+        if h >= 0:
+            out.setdefault(g[v] + h, []).append(v)
+    return out
 
 
 def _calm_reference(problem: PlanningProblem, cuts: Shortcuts, pose: np.ndarray) -> bool:
