@@ -11,14 +11,16 @@ import math
 import os
 import platform
 import socket
+import subprocess
 import time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from stairkit import __version__
 from stairkit.campaign.grid import RunSpec
 
-__all__ = ["PreparedWorld", "machine", "plan_run", "prepare", "warm_up"]
+__all__ = ["PreparedWorld", "code_version", "machine", "plan_run", "prepare", "warm_up"]
 
 
 @dataclass(frozen=True)
@@ -69,6 +71,28 @@ def warm_up(prepared: PreparedWorld) -> float:
     t0 = time.perf_counter()
     _plan(prepared, "steps", None, 1, 0, "rrtstar", "default")
     return time.perf_counter() - t0
+
+
+def code_version() -> dict[str, Any]:
+    """Which stairkit ran: its version, and the git commit of its checkout when it has one.
+
+    ``commit`` is None for an installed wheel (or without git); ``dirty`` says whether the
+    checkout's tracked files differed from that commit. Recorded with each run, not in its
+    identity: rows of two code versions of the same run are told apart, not re-run.
+    """
+    root = Path(__file__).resolve().parents[2]
+    found: dict[str, Any] = {"version": __version__, "commit": None, "dirty": None}
+    if not (root / ".git").exists():
+        return found
+    try:
+        head = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], check=True,
+                              capture_output=True, text=True, timeout=10).stdout.strip()
+        status = subprocess.run(["git", "-C", str(root), "status", "--porcelain",
+                                 "--untracked-files=no"], check=True, capture_output=True,
+                                text=True, timeout=10).stdout
+    except (OSError, subprocess.SubprocessError):
+        return found
+    return {**found, "commit": head or None, "dirty": bool(status.strip())}
 
 
 def machine() -> dict[str, Any]:

@@ -21,7 +21,14 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from stairkit.campaign.adapter import PreparedWorld, machine, plan_run, prepare, warm_up
+from stairkit.campaign.adapter import (
+    PreparedWorld,
+    code_version,
+    machine,
+    plan_run,
+    prepare,
+    warm_up,
+)
 from stairkit.campaign.grid import RunSpec, expand
 from stairkit.campaign.progress import Progress
 from stairkit.campaign.spec import Campaign, CampaignError, CampaignRunError
@@ -40,6 +47,7 @@ class CampaignWorker:
     def __init__(self) -> None:
         self._worlds: dict[str, PreparedWorld] = {}
         self._machine = machine()
+        self._code = code_version()
         self._warm_s: float | None = None
 
     def _world(self, path: str) -> PreparedWorld:
@@ -58,7 +66,7 @@ class CampaignWorker:
         """Plan one run; its result fields plus where it ran."""
         self.warm(run.world_path)
         result = plan_run(self._world(run.world_path), run)
-        return {**result, "machine": self._machine, "pid": os.getpid()}
+        return {**result, "machine": self._machine, "pid": os.getpid(), "code": self._code}
 
 
 @dataclass(frozen=True)

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import pytest
 
+import stairkit
 from stairkit.campaign import expand, parse_campaign, read_rows, run_campaign, write_report
 from stairkit.campaign.engine import _init_ray
 
@@ -58,6 +59,7 @@ def test_runs_resume_and_report(ray_session, tmp_path: Path) -> None:
         assert all(key in row for key in CONTRACT_FIELDS)
         assert row["iterations"] == 300 and row["max_iterations"] == 300
         assert row["success"] == (row["cost"] is not None)
+        assert row["code"]["version"] == stairkit.__version__
     # a planner run is deterministic under an iteration budget: same seed, same result
     by_seed = {(r["preset"], r["seed"]): (r["cost"], r["tree_size"]) for r in rows}
     assert len(by_seed) == 4
