@@ -76,6 +76,9 @@ class IsMpc:
         max_iter: Active-set iteration limit of the fast path per axis group (a closed
             loop lowers it: a measured state without a feasible plan is then given up
             quickly).
+        lift_z: Box height at the first lift-off [m] (a walk that goes on from a step of
+            another plan: :class:`~stairkit.gait.timeline.Timeline`); default the support
+            footstep's.
 
     Raises:
         InputError: On an unknown method.
@@ -83,11 +86,11 @@ class IsMpc:
     """
 
     def __init__(self, plan: FootstepPlan, robot: Robot, method: str = "fast",
-                 max_iter: int = 2000) -> None:
+                 max_iter: int = 2000, lift_z: float | None = None) -> None:
         if method not in METHODS:
             raise InputError(f"gait method {method!r}: expected one of {', '.join(METHODS)}")
         self.method = method
-        self.schedule = MpcSchedule.from_plan(plan, robot)
+        self.schedule = MpcSchedule.from_plan(plan, robot, lift_z)
         self._fast = FastMpc(self.schedule, max_iter) if method == "fast" else None
         self._cvxpy = build_mpc(self.schedule) if method == "cvxpy" else None
         self.tick = 0

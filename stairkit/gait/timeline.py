@@ -99,7 +99,8 @@ def _midpoint(pose_a: np.ndarray, pose_b: np.ndarray) -> np.ndarray:
     return mid
 
 
-def _vertical_box(poses: np.ndarray, final_z: float) -> list[tuple[float, float, float]]:
+def _vertical_box(poses: np.ndarray, final_z: float,
+                  lift_z: float | None = None) -> list[tuple[float, float, float]]:
     """Box heights of every step: at lift-off, at touchdown and at the end of its double support.
 
     The box (and with it the CoM, ``g / eta^2`` above it) follows the footstep heights,
@@ -116,12 +117,17 @@ def _vertical_box(poses: np.ndarray, final_z: float) -> list[tuple[float, float,
     Args:
         poses: (n, 4) footsteps.
         final_z: Box height at rest after the last step [m].
+        lift_z: Box height at the first lift-off [m] (default ``poses[1].z``): a walk
+            that goes on from a step of another plan starts where that step left the box
+            (after a step up, at the mean height when the previewed next footstep did not
+            climb; a new plan starting at its upper footstep's height is a jump of half
+            the riser, more than the box's vertical size: the QP is infeasible).
 
     Returns:
         ``(z_lift, z_touch, z_end)`` per step [m].
     """
     out = []
-    z_lift = float(poses[1, 2])
+    z_lift = float(poses[1, 2]) if lift_z is None else float(lift_z)
     n = len(poses) - 2
     for j in range(n):
         high, low = float(poses[j + 1, 2]), float(poses[j + 2, 2])
@@ -148,10 +154,15 @@ class Timeline:
         double_support: T_ds [s].
         initial_rest: T_0, the rest at the start before the box slides [s].
         rest: Rest tail after the final double support [s].
+        lift_z: Box height at the first lift-off [m], when the walk goes on from a step
+            of an earlier plan (the on-line walk: a new plan from the state the previous
+            step ended in, whose box height the previous plan's next footstep decided,
+            :func:`_vertical_box`); default: ``footsteps[1].z``, as from rest. The initial
+            double support slides the box to that height.
     """
 
     def __init__(self, plan: FootstepPlan, single_support: float, double_support: float,
-                 initial_rest: float, rest: float) -> None:
+                 initial_rest: float, rest: float, lift_z: float | None = None) -> None:
         for name, value in (("single_support", single_support),
                             ("double_support", double_support)):
             if not (math.isfinite(value) and value > 0.0):
@@ -164,6 +175,9 @@ class Timeline:
         self.double_support = float(double_support)
         self.initial_rest = float(initial_rest)
         self.rest = float(rest)
+        if lift_z is not None and not math.isfinite(lift_z):
+            raise GaitError(f"lift_z: expected a finite height, got {lift_z!r}")
+        self.lift_z = None if lift_z is None else float(lift_z)
         self.poses = plan.poses()
         self.n_steps = len(self.poses) - 2
         if self.n_steps < 0 or plan.n_steps != self.n_steps:
@@ -177,16 +191,18 @@ class Timeline:
         self._swing_points = [np.asarray(sw.points, dtype=np.float64) for sw in plan.swings]
 
     @classmethod
-    def from_plan(cls, plan: FootstepPlan, gait: GaitParams) -> Timeline:
+    def from_plan(cls, plan: FootstepPlan, gait: GaitParams,
+                  lift_z: float | None = None) -> Timeline:
         """Timeline of ``plan`` with the durations of ``gait``.
 
         The rests before the first and after the last step are ``gait.initial_rest`` and
-        ``gait.rest`` [s].
+        ``gait.rest`` [s]; ``lift_z`` as in the class.
 
         Raises:
             GaitError: On a non-positive duration or a plan whose swings do not match.
         """
-        return cls(plan, gait.single_support, gait.double_support, gait.initial_rest, gait.rest)
+        return cls(plan, gait.single_support, gait.double_support, gait.initial_rest, gait.rest,
+                   lift_z)
 
     # ------------------------------------------------------------------ phases
     def _build_segments(self) -> list[_Segment]:
@@ -194,7 +210,9 @@ class Timeline:
         t_ss, t_ds = self.single_support, self.double_support
         final = _midpoint(poses[-2], poses[-1])
         start = _midpoint(poses[0], poses[1])
-        first_to = poses[1] if n > 0 else final
+        first_to = (poses[1] if n > 0 else final).copy()
+        if self.lift_z is not None and n > 0:
+            first_to[2] = self.lift_z
         segs = []
         t = 0.0
         if self.initial_rest > 0.0:
@@ -202,7 +220,7 @@ class Timeline:
             t = self.initial_rest
         segs.append(_Segment(_DOUBLE, -1, t, t + t_ds, start.copy(), first_to.copy()))
         t += t_ds
-        heights = _vertical_box(poses, float(final[2]))
+        heights = _vertical_box(poses, float(final[2]), self.lift_z)
         for j in range(n):
             support = poses[j + 1]
             target = (poses[j + 2] if j < n - 1 else final).copy()
