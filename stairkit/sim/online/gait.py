@@ -132,7 +132,11 @@ def step_gait(fplan: FootstepPlan, robot: Any, at_rest: bool, state: MpcState | 
     """IS-MPC over step 0 of ``fplan`` (and the rest tail when ``stopping``).
 
     From rest the walk starts with the robot's initial rest; otherwise at the lift-off of
-    step 0 (its initial double support was the previous step's) from ``state``.
+    step 0 (its initial double support was the previous step's) from ``state``, with the
+    moving box at ``state``'s ZMP height there (where the previous plan's step left it:
+    after a step up, at the mean of the two treads when that plan's next footstep did not
+    climb; from the new support footstep's height the box jumps by half the riser, beyond
+    its vertical size, and the QP is infeasible: every staircase's first tread on-line).
 
     Returns:
         (plan, mpc, first tick, end tick, states of the ticks, state after the last).
@@ -140,11 +144,13 @@ def step_gait(fplan: FootstepPlan, robot: Any, at_rest: bool, state: MpcState | 
     Raises:
         GaitError: If a QP is infeasible.
     """
-    mpc = IsMpc(fplan, robot if at_rest else replace(robot, gait=_no_initial_rest(robot.gait)))
+    going_on = not at_rest and state is not None
+    mpc = IsMpc(fplan, robot if at_rest else replace(robot, gait=_no_initial_rest(robot.gait)),
+                lift_z=float(state.zmp[2]) if going_on and state is not None else None)
     delta = mpc.schedule.delta
     k0 = 0 if at_rest else round(robot.gait.double_support / delta)
     k1 = mpc.n_ticks + 1 if stopping else round(mpc.timeline.step_start(1) / delta)
-    current = mpc.initial_state() if at_rest or state is None else state
+    current = state if going_on and state is not None else mpc.initial_state()
     states = []
     for k in range(k0, k1):
         states.append(current)

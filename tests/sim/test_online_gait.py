@@ -1,0 +1,71 @@
+"""The gait of one on-line step (sim.online.gait): a new plan from the state of the last step."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from stairkit.errors import GaitError
+from stairkit.gait.ismpc import IsMpc, MpcState
+from stairkit.planner.online import OnlinePlan, OnlinePlanner
+from stairkit.sim.online.gait import closing_step, own_plan, stance_after, step_gait
+from tests.planner.maps import FOOT, PARAMS, RES, ROBOT, flat
+
+TIMING = (ROBOT.gait.single_support, ROBOT.gait.double_support)
+# A staircase along +x: the first tread at z 0.08 (x >= 0.6), the second at z 0.16.
+LEFT0, RIGHT0 = [0.4, 1.1, 0.0, 0.0], [0.4, 0.9, 0.0, 0.0]
+LEFT1, RIGHT1 = [0.75, 1.1, 0.08, 0.0], [0.75, 0.9, 0.08, 0.0]
+RIGHT2, LEFT2 = [1.1, 0.9, 0.16, 0.0], [1.1, 1.1, 0.16, 0.0]
+
+
+def planner() -> OnlinePlanner:
+    return OnlinePlanner(PARAMS, ROBOT.online.planner, FOOT, (0.0, 0.0), flat().shape, RES,
+                         (2.4, 1.0), 0.3)
+
+
+def plan(poses: list[list[float]], first_foot: int) -> OnlinePlan:
+    arr = np.array(poses, dtype=np.float64)
+    return OnlinePlan(arr, first_foot, np.full(len(arr) - 2, 0.12), "goal", 0.0, 0.0, 0, 0, 0,
+                      0, 0)
+
+
+def step_up(p: OnlinePlanner) -> MpcState:
+    """Step j: the left foot steps up onto the first tread; P^j's next footstep (the right
+    foot joining it on the same tread) does not climb, so the box ends the step at the mean
+    height of floor and tread."""
+    first = plan([LEFT0, RIGHT0, LEFT1, RIGHT1, LEFT1], 0)
+    *_, state = step_gait(own_plan(p, first, TIMING, walking_on=True), ROBOT, True, None, False)
+    assert state.zmp[2] == pytest.approx(0.04, abs=0.005)
+    return state
+
+
+def test_after_a_step_up_a_new_plan_that_climbs_on_is_realized() -> None:
+    p = planner()
+    state = step_up(p)
+    # P^{j+1}: the right foot climbs to the second tread instead of joining (a new plan).
+    switched = plan([RIGHT0, LEFT1, RIGHT2, LEFT2], 1)
+    fplan, mpc, k0, k1, states, after = step_gait(
+        own_plan(p, switched, TIMING, walking_on=True), ROBOT, False, state, False)
+    # The new plan's box starts where the step up left it and rises onto the tread.
+    assert mpc.schedule.box_center[k0, 2] == pytest.approx(float(state.zmp[2]))
+    assert after.zmp[2] > 0.075
+    assert len(states) == k1 - k0
+    # From the support footstep's height instead (the box jumps by half the riser), the
+    # first QP of the new plan is infeasible: the stall of every staircase on-line.
+    walking = replace(ROBOT, gait=replace(ROBOT.gait, initial_rest=0.0))
+    mpc = IsMpc(own_plan(p, switched, TIMING, walking_on=True), walking, lift_z=None)
+    with pytest.raises(GaitError, match="infeasible"):
+        mpc.step(state, k0)
+
+
+def test_after_a_step_up_the_robot_can_stop() -> None:
+    p = planner()
+    state = step_up(p)
+    stop = closing_step(stance_after(plan([LEFT0, RIGHT0, LEFT1], 0)),
+                        float(PARAMS.ell), 0.05)
+    *_, after = step_gait(own_plan(p, stop, TIMING), ROBOT, False, state, True)
+    # At rest on the tread: the box at the midpoint of the two feet there.
+    assert after.zmp[2] == pytest.approx(0.08, abs=0.005)
+    assert np.linalg.norm(after.com_vel) < 0.05
