@@ -53,9 +53,11 @@ from stairkit.planner.kernels.tree import (
 )
 from stairkit.planner.offline.budget import IterationChunks
 from stairkit.planner.offline.rrtstar import adjust_options
+from stairkit.planner.online.faces import trusted_faces
 from stairkit.planner.online.kernel import preorder, rebuild_index, update_vertices
 from stairkit.planner.online.margin import dilate_known, obstacle_cells
 from stairkit.planner.online.shadow import with_drops
+from stairkit.planner.online.stance_ground import stood_on
 from stairkit.planner.online.types import PLAN_KINDS, OnlineParams, OnlinePlan, Stance
 from stairkit.planner.outcome import build_plan
 from stairkit.planner.problem import (
@@ -201,18 +203,22 @@ class OnlinePlanner:
         if heights.shape != self.clearance.shape:
             raise PlannerError(f"map snapshot shape {heights.shape} differs from the planner's "
                                f"{self.clearance.shape}")
+        # The robot stands on the stance's soles: unknown cells under them (the camera's
+        # blind zone) are at their sole's height (planner.online.stance_ground).
+        p = self.problem
+        heights = stood_on(heights, np.asarray(p.origin, dtype=np.float64),
+                           p.resolution, (stance.swing, stance.support), p.foot_size,
+                           float(p.params.footprint_margin))
         tol = np.float32(self.online.swing_tolerance)
         # Known cells lowered by the swing tolerance (map noise), obstacles excepted.
         lowered = np.where(obstacle_cells(heights, self.problem.resolution), heights,
                            heights - tol).astype(np.float32)
         # Cells seen only by their steep faces (walls, crates' sides) are obstacles at
         # least as high as their face points (MapSnapshot.faces).
+        # On a known cell only a wall's or crate's bound counts (planner.online.faces).
         faces = getattr(snapshot, "faces", None)
         faces = (np.full_like(lowered, np.nan) if faces is None
-                 else (np.asarray(faces, dtype=np.float32) - tol).astype(np.float32))
-        # A bound within z-bar of a known height adds nothing but noise.
-        faces[~(faces > lowered + np.float32(self.online.height_tolerance))
-              & ~np.isnan(lowered)] = np.nan
+                 else (trusted_faces(faces, heights) - tol).astype(np.float32))
         seen = np.fmax(lowered, faces)
         # Known cells grown by body_margin for the swing and body tests (docs/online.md,
         # "Body cylinder"): the walking robot's thighs and arms reach beyond r_b.

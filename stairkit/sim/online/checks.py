@@ -25,8 +25,10 @@ from stairkit.planner.kernels.requirements import (
     body_clear_reference,
     height_at_point_reference,
 )
+from stairkit.planner.online.faces import trusted_faces
 from stairkit.planner.online.margin import dilate_known
 from stairkit.planner.online.shadow import with_drops
+from stairkit.planner.online.stance_ground import sole_cells
 from stairkit.planner.outcome import build_plan
 from stairkit.planner.problem import PlanningProblem
 
@@ -99,12 +101,12 @@ def check_landing(problem: PlanningProblem, truth: Any, poses: np.ndarray,
     # that made it (the landed footstep's R1, its R2 and the step's R3 are judged here).
     margin = float(problem.params.footprint_margin)
     true = plan.poses()
-    landed = _sole_cells(heights.shape, origin, truth.resolution, true[-1], problem.foot_size,
-                         margin)
+    landed = sole_cells(heights.shape, origin, truth.resolution, true[-1], problem.foot_size,
+                        margin)
     judged = heights.copy()
     for pose in true[:-1]:
-        under = _sole_cells(heights.shape, origin, truth.resolution, pose, problem.foot_size,
-                            margin) & ~landed
+        under = sole_cells(heights.shape, origin, truth.resolution, pose, problem.foot_size,
+                           margin) & ~landed
         judged[under] = np.float32(pose[2])
     land = plan.footsteps[-1]
     report = check_plan(plan, (judged, origin, truth.resolution), problem.params,
@@ -117,24 +119,6 @@ def check_landing(problem: PlanningProblem, truth: Any, poses: np.ndarray,
 #: Height given to unknown cells when a step is checked on the robot's own map [m]:
 #: an unseen cell is an obstacle.
 _UNSEEN = 100.0
-
-
-def _sole_cells(shape: tuple[int, ...], origin: np.ndarray, resolution: float,
-                pose: np.ndarray, foot_size: tuple[float, float], margin: float) -> np.ndarray:
-    """(ny, nx) mask of the cells that may overlap R1's footprint at ``pose``.
-
-    The footprint is the sole enlarged by ``margin`` [m] on every side; a cell is taken
-    when its centre lies within half a cell diagonal of it.
-    """
-    ny, nx = shape
-    xs = origin[0] + (np.arange(nx) + 0.5) * resolution
-    ys = origin[1] + (np.arange(ny) + 0.5) * resolution
-    dx, dy = xs[None, :] - pose[0], ys[:, None] - pose[1]
-    c, s = np.cos(pose[3]), np.sin(pose[3])
-    along, across = c * dx + s * dy, -s * dx + c * dy
-    reach = margin + resolution * np.sqrt(0.5)
-    return ((np.abs(along) <= 0.5 * foot_size[0] + reach)
-            & (np.abs(across) <= 0.5 * foot_size[1] + reach))
 
 
 def step_ok_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarray,
@@ -171,17 +155,15 @@ def step_ok_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarray,
     faces = getattr(snapshot, "faces", None)
     if faces is not None:
         # Cells seen by their steep faces are at least as high as their face points
-        # (a bound within z-bar of a known height is noise).
-        faces = np.asarray(faces, dtype=np.float32)
-        faces = np.where(np.isnan(heights) | (faces > heights + np.float32(tolerance)),
-                         faces, np.float32(np.nan))
+        # (on a known cell only a wall's or crate's: planner.online.faces).
+        faces = trusted_faces(faces, heights)
         known = np.fmax(known, faces)
     known = np.where(np.abs(known - z) <= tolerance, z, known).astype(np.float32)
     poses = np.array(poses, dtype=np.float64)
     origin, res = np.asarray(snapshot.origin, dtype=np.float64), float(snapshot.resolution)
     margin = float(problem.params.footprint_margin)
     for pose in poses[:2]:  # the robot stands on these soles: their ground is where they are
-        under = _sole_cells(known.shape, origin, res, pose, problem.foot_size, margin)
+        under = sole_cells(known.shape, origin, res, pose, problem.foot_size, margin)
         under &= np.isnan(heights)
         known[under] = np.float32(pose[2]) if abs(pose[2] - z) > tolerance else z
         heights = np.where(under, np.float32(pose[2]), heights).astype(np.float32)
@@ -196,7 +178,7 @@ def step_ok_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarray,
                                      float(tolerance), float(z))
         if status != Z_KNOWN or abs(zk - land[2]) > tolerance:
             return False
-        under = _sole_cells(known.shape, origin, res, land, problem.foot_size, margin)
+        under = sole_cells(known.shape, origin, res, land, problem.foot_size, margin)
         known[under & np.isnan(heights)] = np.float32(land[2])
     level = np.abs(poses[:, 2] - z) <= tolerance
     poses[level, 2] = float(z)
