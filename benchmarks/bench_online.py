@@ -19,6 +19,7 @@ Usage:
     python benchmarks/bench_online.py --mode kinematic --out benchmarks/results/x.json
     python benchmarks/bench_online.py --optimal    # + optimal steps on the final map
     python benchmarks/bench_online.py --iterations 1500   # deterministic, any machine
+    python benchmarks/bench_online.py --adjust-shift 0.06  # on-line footstep adjustment on
 Prints a table and writes benchmarks/results/bench_online.json.
 """
 
@@ -28,6 +29,7 @@ import argparse
 import json
 import platform
 import time
+from dataclasses import replace
 from pathlib import Path
 
 from stairkit.cli.online import online_metrics
@@ -54,16 +56,27 @@ def optimal_steps(prepared: object) -> int | None:
 
 
 def bench(path: Path, budget: float | None, seed: int, max_steps: int,
-          mode: str, optimal: bool = False, iterations: int | None = None) -> dict[str, object]:
-    """One on-line walk of ``path``: its numbers (CPU seconds of the process included)."""
+          mode: str, optimal: bool = False, iterations: int | None = None,
+          adjust_shift: float | None = None) -> dict[str, object]:
+    """One on-line walk of ``path``: its numbers (CPU seconds of the process included).
+
+    ``adjust_shift``: the on-line footstep adjustment's largest shift [m] instead of the
+    robot's ``online.adjust_shift``.
+    """
     prepared = prepare_world(path)
+    robot = prepared.robot
+    if adjust_shift is not None:
+        section = robot.online
+        robot = replace(robot, online=replace(section, planner=replace(
+            section.planner, adjust_shift=float(adjust_shift))))
     clock, cpu = time.perf_counter(), time.process_time()
-    walk = run_online_walk(prepared, prepared.robot, mode=mode, budget=budget, seed=seed,
+    walk = run_online_walk(prepared, robot, mode=mode, budget=budget, seed=seed,
                            max_steps=max_steps, iterations=iterations)
     wall = time.perf_counter() - clock
     cpu = time.process_time() - cpu
     row = online_metrics(walk)
     row.update(world=prepared.world.name, wall_s=wall, cpu_s=cpu, iterations=iterations,
+               adjust_shift=float(robot.online.planner.adjust_shift),
                paper_steps=PAPER_STEPS.get(prepared.world.name),
                real_time_factor=row["sim_time_s"] / wall if wall > 0 else 0.0)
     best = optimal_steps(prepared) if optimal else None
@@ -94,12 +107,14 @@ def main() -> None:
     parser.add_argument("--mode", choices=("physics", "kinematic"), default="physics")
     parser.add_argument("--optimal", action="store_true",
                         help="also plan the optimal plan on the final true map")
+    parser.add_argument("--adjust-shift", type=float, default=None,
+                        help="[m] on-line footstep adjustment (default: robot.yaml's)")
     parser.add_argument("--out", type=Path, default=RESULTS, help="JSON results file")
     args = parser.parse_args()
     rows: list[dict[str, object]] = []
     for path in args.worlds:
         rows.append(bench(path, args.budget, args.seed, args.max_steps, args.mode,
-                          args.optimal, args.iterations))
+                          args.optimal, args.iterations, args.adjust_shift))
         _write(args, rows)  # after every world: a long run keeps what it measured
     header = (f"{'world':<17}{'goal':>6}{'steps':>7}{'paper':>7}{'replans':>9}{'mean s':>8}"
               f"{'max s':>7}{'over':>6}{'still':>6}{'R1-R3 x':>8}{'known':>7}{'wrong':>7}"

@@ -315,3 +315,16 @@ def test_online_adjustment_climbs_treads_of_0_4_m() -> None:
         on_treads[adjust] = int((tree.sup[alive, 2] > 0.04).sum())
     assert tops[True] >= 0.24 - 1e-6 > tops[False]  # 1000 iterations: 0.24 vs 0.08 m
     assert on_treads[True] > 10 * on_treads[False]  # 278 vs 9 vertices
+
+
+def test_budgeted_invocations_measure_their_stop_latency() -> None:
+    """The reserve kept from the budget learns the planner's own stop latency (from the
+    expansion's deadline to the return); fixed-count invocations leave it alone."""
+    p = planner(flat())
+    p.replan(START, None, snapshot(flat()), iterations=300)
+    assert p.stop_latency == 0.0
+    p.replan(START, 0.05, snapshot(flat()))
+    first = p.stop_latency
+    assert first > 0.0
+    p.replan(START, 0.05, snapshot(flat()), iterations=100)
+    assert p.stop_latency == first

@@ -53,11 +53,10 @@ from stairkit.planner.kernels.tree import (
 )
 from stairkit.planner.offline.budget import IterationChunks
 from stairkit.planner.offline.rrtstar import adjust_options
-from stairkit.planner.online.faces import trusted_faces
 from stairkit.planner.online.kernel import preorder, rebuild_index, update_vertices
-from stairkit.planner.online.margin import dilate_known, obstacle_cells
 from stairkit.planner.online.shadow import with_drops
 from stairkit.planner.online.stance_ground import stood_on
+from stairkit.planner.online.swing_maps import swing_maps
 from stairkit.planner.online.types import PLAN_KINDS, OnlineParams, OnlinePlan, Stance
 from stairkit.planner.outcome import build_plan
 from stairkit.planner.problem import (
@@ -83,8 +82,11 @@ def _expand_released(*args: Any) -> int:
     return expand_online(*args)
 
 
-#: Time kept from the budget for the retrieval after the expansion [s].
+#: Time kept from the budget for the retrieval after the expansion, at least [s].
 _RESERVE_S = 0.05
+#: The reserve is at least this multiple of the longest stop latency measured so far
+#: (:attr:`OnlinePlanner.stop_latency`), and at most this fraction of the budget.
+_LATENCY_FACTOR, _RESERVE_MAX = 1.5, 0.2
 
 
 def _zeta(tree: TreeArrays, stance: Stance, k_gamma: float) -> np.ndarray:
@@ -170,6 +172,8 @@ class OnlinePlanner:
         self.rng = seed_state(seed)
         self.tree: TreeArrays | None = None
         self.fallbacks = 0
+        #: Longest time from a budgeted expansion's deadline to the invocation's return [s].
+        self.stop_latency = 0.0
         self._plan: list[int] = []
         _warm_up(params, online, foot_size)
 
@@ -180,7 +184,8 @@ class OnlinePlanner:
 
     # -------------------------------------------------------------- invocation
     def replan(self, stance: Stance, budget: float | None, snapshot: Any,
-               iterations: int | None = None, until_found: bool | None = None) -> OnlinePlan:
+               iterations: int | None = None, until_found: bool | None = None,
+               started: float | None = None) -> OnlinePlan:
         """One invocation of the planner (Initializing, Updating, Expanding, retrieval).
 
         Args:
@@ -194,11 +199,19 @@ class OnlinePlanner:
             until_found: Stop the expansion as soon as a goal or frontier vertex exists
                 (a search while standing still, §4.5); default: when ``budget`` and
                 ``iterations`` are both None. With a budget it bounds that search.
+            started: ``time.perf_counter()`` at which the budget began (default: now; the
+                walk's worker thread passes its own start, so that the time it took to
+                get here counts).
+
+        The expansion stops a reserve before the budget: 50 ms, or 1.5 times the longest
+        *stop latency* of the budgeted invocations so far (:attr:`stop_latency`: from the
+        expansion's deadline to the return, the last kernel chunk, the retrieval and the
+        waits for the interpreter lock included), at most a fifth of the budget.
 
         Raises:
             PlannerError: If the snapshot's grid differs from the planner's.
         """
-        start = time.perf_counter()
+        start = time.perf_counter() if started is None else float(started)
         heights = np.ascontiguousarray(snapshot.heights, dtype=np.float32)
         if heights.shape != self.clearance.shape:
             raise PlannerError(f"map snapshot shape {heights.shape} differs from the planner's "
@@ -209,29 +222,11 @@ class OnlinePlanner:
         heights = stood_on(heights, np.asarray(p.origin, dtype=np.float64),
                            p.resolution, (stance.swing, stance.support), p.foot_size,
                            float(p.params.footprint_margin))
-        tol = np.float32(self.online.swing_tolerance)
-        # Known cells lowered by the swing tolerance (map noise), obstacles excepted.
-        lowered = np.where(obstacle_cells(heights, self.problem.resolution), heights,
-                           heights - tol).astype(np.float32)
-        # Cells seen only by their steep faces (walls, crates' sides) are obstacles at
-        # least as high as their face points (MapSnapshot.faces).
-        # On a known cell only a wall's or crate's bound counts (planner.online.faces).
-        faces = getattr(snapshot, "faces", None)
-        faces = (np.full_like(lowered, np.nan) if faces is None
-                 else (trusted_faces(faces, heights) - tol).astype(np.float32))
-        seen = np.fmax(lowered, faces)
-        # Known cells grown by body_margin for the swing and body tests (docs/online.md,
-        # "Body cylinder"): the walking robot's thighs and arms reach beyond r_b.
-        grown = dilate_known(seen, self.body_margin, self.problem.resolution)
-        optimistic = np.maximum(np.where(np.isnan(seen), np.float32(-np.inf), seen), grown)
-        strict = lowered.copy()
+        # The swing and body tests' maps (planner.online.swing_maps).
         ceiling = getattr(snapshot, "ceiling", None)
-        if ceiling is not None:
-            # Unseen cells under free-space rays: their ceiling bounds their height.
-            unseen = np.isnan(lowered) & np.isfinite(ceiling)
-            strict[unseen] = np.asarray(ceiling, dtype=np.float32)[unseen]
-        strict = np.where(np.isnan(strict), strict, np.fmax(strict, faces))
-        strict = np.where(np.isnan(strict), strict, np.maximum(strict, grown)).astype(np.float32)
+        strict, optimistic = swing_maps(heights, getattr(snapshot, "faces", None), ceiling,
+                                        float(self.online.swing_tolerance), self.body_margin,
+                                        self.problem.resolution)
         cells = (np.flatnonzero(~np.isneginf(heights).reshape(-1)).astype(np.int64)
                  if self.walkable else np.zeros(0, np.int64))
         x0, y0 = self.problem.origin
@@ -248,7 +243,9 @@ class OnlinePlanner:
             else until_found
         limit = self.online.standstill_budget if budget is None else budget
         if limit is not None:
-            limit -= min(_RESERVE_S, 0.05 * limit)  # retrieval after the expansion
+            # Retrieval after the expansion, and the stop's own latency.
+            reserve = max(_RESERVE_S, _LATENCY_FACTOR * self.stop_latency)
+            limit -= min(reserve, _RESERVE_MAX * limit)
         done = self._expand(maps, limit, iterations, standstill, start)
         kind, best, n_frontier = self._select(tree)
         if kind == "stance":
@@ -258,6 +255,8 @@ class OnlinePlanner:
         branch = branch_to_root(tree.parent, best)
         self._plan = branch
         poses = np.array([tree.swg[0]] + [tree.sup[v] for v in branch])
+        if budget is not None and iterations is None and limit is not None:
+            self.stop_latency = max(self.stop_latency, time.perf_counter() - start - limit)
         return OnlinePlan(
             poses=poses, first_foot=1 - int(tree.sup_foot[0]),
             apexes=np.array([tree.apex[v] for v in branch[1:]], dtype=np.float64),

@@ -95,7 +95,7 @@ class PlannerWorker:
             clock = time.perf_counter()
             try:
                 self._plan = self.planner.replan(stance, budget, snapshot, iterations,
-                                                 until_found=standstill)
+                                                 until_found=standstill, started=clock)
             except BaseException as exc:  # re-raised in the main thread by collect()
                 self._error = exc
             self._wall = time.perf_counter() - clock

@@ -1,0 +1,56 @@
+"""The two maps the on-line swing and body tests read (R3 on the robot's map).
+
+From the snapshot's known heights: known cells lowered by ``swing_tolerance`` (map
+noise; obstacle cells not, :func:`~stairkit.planner.online.margin.obstacle_cells`), at
+least at their trusted face bound (:mod:`~stairkit.planner.online.faces`), raised to the
+obstacles grown by the body margin (:func:`~stairkit.planner.online.margin.dilate_known`,
+docs/online.md, "Body cylinder"). *strict* (stances whose z is known) reads unseen cells
+under free-space rays at their ceiling and other unknown cells as obstacles (NaN);
+*optimistic* (stances whose z is unspecified) reads unknown cells as free.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from stairkit.planner.online.faces import trusted_faces
+from stairkit.planner.online.margin import dilate_known, obstacle_cells
+
+__all__ = ["swing_maps"]
+
+
+def swing_maps(heights: np.ndarray, faces: Any, ceiling: Any, swing_tolerance: float,
+               body_margin: float, resolution: float) -> tuple[np.ndarray, np.ndarray]:
+    """(strict, optimistic) maps of the swing and body tests.
+
+    Args:
+        heights: (ny, nx) known heights [m] (NaN unknown, -inf hole).
+        faces: (ny, nx) face bounds [m] (NaN: none), or None.
+        ceiling: (ny, nx) free-space ceilings [m] (inf: none), or None.
+        swing_tolerance: Known cells are lowered by this [m].
+        body_margin: Growth of known obstacles [m].
+        resolution: Cell side [m].
+
+    Returns:
+        Two (ny, nx) float32 arrays.
+    """
+    tol = np.float32(swing_tolerance)
+    lowered = np.where(obstacle_cells(heights, resolution), heights,
+                       heights - tol).astype(np.float32)
+    # Cells seen only by their steep faces (walls, crates' sides) are obstacles at least
+    # as high as their face points; on a known cell only a wall's or crate's bound counts.
+    bounds = (np.full_like(lowered, np.nan) if faces is None
+              else (trusted_faces(faces, heights) - tol).astype(np.float32))
+    seen = np.fmax(lowered, bounds)
+    grown = dilate_known(seen, body_margin, resolution)
+    optimistic = np.maximum(np.where(np.isnan(seen), np.float32(-np.inf), seen), grown)
+    strict = lowered.copy()
+    if ceiling is not None:
+        # Unseen cells under free-space rays: their ceiling bounds their height.
+        unseen = np.isnan(lowered) & np.isfinite(ceiling)
+        strict[unseen] = np.asarray(ceiling, dtype=np.float32)[unseen]
+    strict = np.where(np.isnan(strict), strict, np.fmax(strict, bounds))
+    strict = np.where(np.isnan(strict), strict, np.maximum(strict, grown)).astype(np.float32)
+    return strict, optimistic.astype(np.float32)
