@@ -42,7 +42,16 @@ if len(sys.argv) > 3 and float(sys.argv[3]) != 1.0:
         p.robot.planner, {"optimal_weight": float(sys.argv[3])})))
 warm = PlanOptions(criterion="steps", iterations=1, planner="optimal")
 w = prepare_world(sys.argv[4]) if len(sys.argv) > 4 else p  # a small world compiles the same
+import stairkit.planner.api as api
+import stairkit.planner.offline.optimal as optimal
+solve = api.solve_problem
+if "coarse" in optimal.run_optimal.__code__.co_varnames:  # coarse first: the fine field's
+    def solve_warm(problem, **kw):  # kernels are compiled only past the coarse expansions
+        optimal.run_optimal(problem, expansions=2, coarse=1)  # requeue compiled too
+        return solve(problem, **kw)
+    api.solve_problem = solve_warm
 plan_world(w.world, w.robot, w.emap, w.clearance, warm)
+api.solve_problem = solve
 if sys.argv[2].startswith("e"):  # a fixed expansion count: independent of the load
     opts = PlanOptions(criterion="steps", iterations=int(sys.argv[2][1:]), planner="optimal")
 else:
