@@ -24,14 +24,21 @@ from stairkit.planner.kernels.rng import seed_state
 from stairkit.planner.kernels.spatial import make_grid_geometry
 from stairkit.planner.kernels.tree import GRID_CELL, TreeArrays, allocate_tree, grow_tree
 from stairkit.planner.offline.budget import IterationChunks
-from stairkit.planner.offline.seeding import lattice_seed, seed_fields, seed_options, seed_tree
+from stairkit.planner.offline.seeding import (
+    find_seed,
+    lattice_seed,
+    seed_fields,
+    seed_options,
+    seed_tree,
+    stance_seed,
+)
 from stairkit.planner.problem import PlanningProblem, build_problem
 from stairkit.planner.search import SearchResult, rejection_counts, tree_branch, tree_drawing
 from stairkit.robot.params import PlannerParams
 
 __all__ = [
-    "run_rrtstar", "warm_up", "compile_time", "goal_vertices", "new_tree", "field_options",
-    "adjust_options", "problem_guide", "search_inputs",
+    "run_rrtstar", "warm_up", "warm_up_lattice", "compile_time", "goal_vertices", "new_tree",
+    "field_options", "adjust_options", "problem_guide", "search_inputs",
 ]
 
 _CHUNK_FIRST = 64  # iterations of the first call of a budgeted run
@@ -165,13 +172,13 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
                                     (*problem.goal_center, problem.goal_radius))
     stats: dict[str, float] = {}
     if seeding:
-        # A bounded part of the run on the lattice (docs/planner.md, "Lattice seed").
+        # A bounded part of the run on a seed search (docs/planner.md, "Seed search").
         # the share bounds both budgets: seed_share of the seconds, or of the iterations
         # (one lattice expansion per iteration), so ``--iterations 20`` stays a tiny run
         share = None if iterations is not None else seed_share * float(budget or 0.0)
         cap = seed_expansions if iterations is None else min(
             seed_expansions, int(seed_share * iterations))
-        lattice = lattice_seed(problem, share, cap, seed_weight)
+        lattice = find_seed(problem, share, cap, seed_weight)
         inserted = (seed_tree(tree, inputs[0], inputs[1], lattice.poses)
                     if lattice.poses is not None else -1)
         stats = {"seed_steps": lattice.steps, "seed_expansions": lattice.expansions,
@@ -202,30 +209,53 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
         stats=stats)
 
 
-def warm_up(params: PlannerParams, foot_size: tuple[float, float]) -> float:
+def _warm_problem(params: PlannerParams, foot_size: tuple[float, float]) -> PlanningProblem:
+    """The problem the warm-ups compile on: a 0.8 m flat map (only argument types matter)."""
+    heights = np.zeros((40, 40), dtype=np.float32)
+    return build_problem(heights, (0.0, 0.0), 0.02, np.ones_like(heights),
+                         (0.4, 0.525, 0.0, 0.0), (0.4, 0.275, 0.0, 0.0), "right",
+                         (0.6, 0.4), 0.1, params, foot_size, "steps+height+clearance")
+
+
+def warm_up_lattice(params: PlannerParams, foot_size: tuple[float, float]) -> None:
+    """Compile or load the seed searches' kernels (fields, lattice and stance searches)."""
+    problem = _warm_problem(params, foot_size)
+    lattice_seed(problem, None, 50, 2.0)
+    stance_seed(problem, None, 50, 2.0)
+
+
+def warm_up(params: PlannerParams, foot_size: tuple[float, float],
+            lattice: bool = True) -> float:
     """Compile or load every kernel once (on a 0.8 m flat map); return the time it took [s].
+
+    Args:
+        params: Planner parameters (their types select the compiled signatures).
+        foot_size: Sole length and width [m].
+        lattice: Also the lattice seed's kernels (:func:`warm_up_lattice`); without them
+            only the tree's kernels (a process that leaves the lattice to another one).
 
     Later calls return 0 immediately.
     """
     if "rrtstar" in _WARM:
         return 0.0
     start = time.perf_counter()
-    heights = np.zeros((40, 40), dtype=np.float32)
-    problem = build_problem(heights, (0.0, 0.0), 0.02, np.ones_like(heights),
-                            (0.4, 0.525, 0.0, 0.0), (0.4, 0.275, 0.0, 0.0), "right",
-                            (0.6, 0.4), 0.1, params, foot_size, "steps+height+clearance")
+    problem = _warm_problem(params, foot_size)
     tree = new_tree(problem, capacity=8)
     rng = seed_state(0)
     inputs = search_inputs(problem)
     inputs = (inputs[0]._replace(guide=_build_guide(problem)), inputs[1]._replace(
         adjust=adjust_offsets(0.04, 0.2, problem.resolution)))
     tree.counts[8] = tree_level(inputs[0].guide, tree.sup[:1], tree.alive[:1])
-    lattice = lattice_seed(problem, None, 50, 2.0)  # the lattice seed's kernels
-    if lattice.poses is not None:
-        seed_tree(tree, inputs[0], inputs[1], lattice.poses)
+    poses = lattice_seed(problem, None, 50, 2.0).poses if lattice else None
+    if lattice:
+        stance_seed(problem, None, 50, 2.0)  # the stance search's kernels
+    # an empty branch compiles the insertion kernel as well as a real one
+    seed_tree(tree, inputs[0], inputs[1], poses or [problem.start_swing, problem.start_support])
     for _ in range(3):
         if _call(inputs, problem, tree, rng, 50) < 50:
             grow_tree(tree)
+    if not lattice:
+        return time.perf_counter() - start
     _WARM["rrtstar"] = time.perf_counter() - start
     return _WARM["rrtstar"]
 
