@@ -127,7 +127,7 @@ online:                        # sensor-based planner, mapping and camera of §4
   swing_tolerance: 0.005       # swing and body tests clear cells by their height less this [m] (map noise)
   body_reach: 0.0              # 0: the paper's R3; the walking robot's measured reach is 0.34 m (max 0.338, stairkit.sim.online.reach):
                                # known obstacles are then grown by body_reach - r_b = 0.09 m, but online_door paces (docs/online.md)
-  adjust_shift: 0.0            # on-line footstep adjustment's largest shift [m] (0: none; 0.06 climbs 0.4 m treads, but online_door paces: docs/online.md)
+  adjust_shift: 0.0            # on-line footstep adjustment's largest shift [m] (0: none; 0.06 climbs the staircases, but online_door's stop then steps in place: docs/online.md)
   fallback_repeats: 2          # fallbacks in a row before the robot stops at its subgoal
   standstill_budget: 30.0      # longest unlimited-budget search while standing still [s]
   known_radius: 0.6            # exogenous knowledge: map known this far around the start feet [m]
