@@ -19,6 +19,7 @@ from stairkit.planner.kernels.distance_field import (
     hop_bfs_reference,
     hop_offsets,
 )
+from stairkit.planner.kernels.fine_field import NO_FINE
 from stairkit.planner.kernels.requirements import apply_primitive, r1_footstep_ok_reference
 from stairkit.planner.offline.optimal import heuristic_reference, problem_field, run_optimal
 from stairkit.planner.offline.optimal_heuristic import build_bounds, lower_bound, problem_guides
@@ -380,3 +381,23 @@ def test_every_stance_near_the_plans_is_bounded_admissibly(name) -> None:
         w = sup if swg is None else swg
         assert bound(swg, sup, foot) == lower_bound(bounds, sup[0], sup[1], sup[3], foot,
                                                     w[0], w[1], swg is not None)
+
+
+@pytest.mark.parametrize("fits", [True, False])
+def test_under_a_wall_budget_the_fine_field_is_built_only_if_expected_to_fit(monkeypatch,
+                                                                              fits) -> None:
+    # (No clock in the assertion: fine_fits is replaced by a fixed answer.) When the build
+    # is not expected to end within the budget, the search goes on with the coarse bounds
+    # and still returns the optimum; --iterations runs build it regardless.
+    import stairkit.planner.offline.optimal as optimal
+
+    assert optimal.fine_fits(3.1, 1.0) and not optimal.fine_fits(2.9, 1.0)
+    heights, goal, start_x = CASES["turn"]
+    pb = _small_problem(heights, goal, start_x=start_x, start_y=0.6, radius=0.15)
+    exact = run_optimal(pb, coarse=0)
+    monkeypatch.setattr(optimal, "fine_fits", lambda left, guides: fits)
+    timed = run_optimal(pb, budget=1e6, coarse=1)
+    assert timed.steps == exact.steps and timed.status == "found"
+    assert (timed.fine is not NO_FINE) == fits
+    counted = run_optimal(pb, expansions=10**6, coarse=1)
+    assert counted.steps == exact.steps and counted.fine is not NO_FINE

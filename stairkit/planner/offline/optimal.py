@@ -61,12 +61,15 @@ from stairkit.world.planner_keys import DEFAULT_MAX_STATES
 
 __all__ = ["optimal_search", "DEFAULT_MAX_STATES", "BYTES_PER_STATE", "REQUIREMENTS",
            "OptimalResult", "problem_field", "run_optimal",
-           "heuristic_reference", "max_states", "optimal_weight", "COARSE_EXPANSIONS"]
+           "heuristic_reference", "max_states", "optimal_weight", "COARSE_EXPANSIONS",
+           "FINE_COST_RATIO", "fine_fits"]
 
 #: Memory of one stored stance, its hash slots included (about) [bytes].
 BYTES_PER_STATE = 75
 #: Names of the rejection counters, in the order of the kernel's ``C_REJECT`` entries.
 REQUIREMENTS = ("R1", "R2", "body", "swing")
+#: Estimated cost of building the fine field over that of the stance field (:func:`fine_fits`).
+FINE_COST_RATIO = 3.0
 _F_MAX = 1 << 16
 _CHUNK_FIRST = 64
 
@@ -171,6 +174,16 @@ def heuristic_reference(field: DistanceField, stance: StanceField, sup: np.ndarr
     return lower_bound_reference(field, stance, sup, foot, swg, fine)
 
 
+def fine_fits(time_left: float, guides_s: float) -> bool:
+    """Whether the fine field's build is expected to end within ``time_left`` [s].
+
+    Its cost was 2.7-3.1 times that of the stance field and shortcuts (``guides_s`` [s],
+    measured in the same run, hence under the same load) on the hard worlds (5 worlds,
+    0.6-4.0 CPU s): :data:`FINE_COST_RATIO` times ``guides_s`` is the estimate.
+    """
+    return time_left >= FINE_COST_RATIO * guides_s
+
+
 def run_optimal(problem: PlanningProblem, budget: float | None = None,
                 expansions: int | None = None, field: DistanceField | None = None,
                 coarse: int = COARSE_EXPANSIONS) -> OptimalResult:
@@ -187,11 +200,16 @@ def run_optimal(problem: PlanningProblem, budget: float | None = None,
         budget: Optional wall-time bound [s]; None: none.
         expansions: Optional exact expansion count (deterministic).
         field: A distance field already built for this problem.
-        coarse: Expansions before the fine field is built (0: from the start).
+        coarse: Expansions before the fine field is built (0: from the start). Under a
+            wall ``budget`` it is built only if :func:`fine_fits` the time left; otherwise
+            the search goes on with the coarse bounds (``--iterations`` runs always build it,
+            so they stay deterministic).
     """
     start = time.perf_counter()
     field = field if field is not None else problem_field(problem)
+    t_guides = time.perf_counter()
     stance, cuts = problem_guides(problem, field)
+    t_guides = time.perf_counter() - t_guides
     fine = problem_fine(problem, field, stance, cuts) if coarse <= 0 else NO_FINE
     bounds = build_bounds(field, stance, fine)
     cap = max_states(problem)
@@ -213,6 +231,10 @@ def run_optimal(problem: PlanningProblem, budget: float | None = None,
             if todo <= 0:
                 break
             coarse_left = coarse - int(lat.counts[C_EXPANSIONS])
+            if (fine is NO_FINE and coarse_left <= 0 and expansions is None
+                    and budget is not None and not fine_fits(chunks.left(), t_guides)):
+                coarse = 1 << 62  # the budget ends before the fine field would: go on coarse
+                continue
             if fine is NO_FINE and coarse_left <= 0:
                 fine = problem_fine(problem, field, stance, cuts)
                 bounds = build_bounds(field, stance, fine)
