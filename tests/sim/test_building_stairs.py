@@ -86,3 +86,23 @@ def test_building_stairs_rrtstar_falls_with_the_plans_own_swings():
     plan = load_plan(DATA / "building_stairs_rrtstar.json")
     out = run_walk(prepared, plan, options=SimOptions(mode="physics", shape_swings=False))
     assert out.fall is not None and "footstep 7" in out.fall
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason=(
+    "issue 9 open: today's RRT* plan of building_stairs (24 steps, planner of 2026-12-24) "
+    "falls after footstep 18 (open loop 18.56 s, closed 19.74 s): footstep 19 swings "
+    "0.65 m forward, 0.32 m down over two treads and turns 0.4 rad; landings before it "
+    "within 0.4 cm. Measured: in the double support before it the lower front sole bears "
+    "no weight (0 N at 17.9-18.0 s, 0.9 cm over its tread) while the rear heel lifts, the "
+    "CoM 4.4 cm behind its reference; in the swing the swing sole's yaw runs 0.5 rad off "
+    "and the support sole spins (yaw 0.1 -> 1.5 rad); shaping the descents too falls "
+    "earlier (18.09 s); cause not found"))
+def test_building_stairs_rrtstar_24_steps_walks():
+    """``stairkit plan worlds/hard/building_stairs.yaml --iterations 20000 --seed 0`` (today's)."""
+    prepared = prepare_world(WORLD)
+    plan = load_plan(DATA / "building_stairs_rrtstar_24.json")
+    out = run_walk(prepared, plan, options=SimOptions(mode="physics"))
+    assert out.fall is None and out.reached_goal
+    land = landings(out.result.recording)
+    assert np.all(land.error <= 0.015) and np.all(land.yaw_error <= 0.03)
