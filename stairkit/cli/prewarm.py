@@ -28,7 +28,7 @@ __all__ = ["GROUPS", "cold_groups", "group_kernels", "main", "start", "stop", "w
            "warm_group"]
 
 #: The kernel groups, each compiled by one process: the RRT* loop, tree edits and branch
-#: insertion; the lattice seed's fields and weighted search; the IS-MPC tick.
+#: insertion; the seed searches' fields, lattice and stance searches; the IS-MPC tick.
 GROUPS = ("tree", "lattice", "gait")
 
 #: Running warm-up processes of this command, by group.
@@ -44,8 +44,9 @@ def group_kernels(group: str) -> list[Any]:
     if group == "lattice":
         from stairkit.planner.kernels.stance_field import stance_bfs
         from stairkit.planner.offline.optimal_kernel import best_first
+        from stairkit.planner.offline.stance_search import stance_search
 
-        return [best_first, stance_bfs]
+        return [best_first, stance_bfs, stance_search]
     if group == "gait":
         from stairkit.gait.mpc_fast import KERNELS
 

@@ -231,8 +231,8 @@ def warm_up(params: PlannerParams, foot_size: tuple[float, float],
     Args:
         params: Planner parameters (their types select the compiled signatures).
         foot_size: Sole length and width [m].
-        lattice: Also the lattice seed's kernels (:func:`warm_up_lattice`); without them
-            only the tree's kernels (a process that leaves the lattice to another one).
+        lattice: Also the seed searches' kernels (:func:`warm_up_lattice`); without them
+            only the tree's kernels (a process that leaves the seeds to another one).
 
     Later calls return 0 immediately.
     """
@@ -246,11 +246,10 @@ def warm_up(params: PlannerParams, foot_size: tuple[float, float],
     inputs = (inputs[0]._replace(guide=_build_guide(problem)), inputs[1]._replace(
         adjust=adjust_offsets(0.04, 0.2, problem.resolution)))
     tree.counts[8] = tree_level(inputs[0].guide, tree.sup[:1], tree.alive[:1])
-    poses = lattice_seed(problem, None, 50, 2.0).poses if lattice else None
     if lattice:
-        stance_seed(problem, None, 50, 2.0)  # the stance search's kernels
+        warm_up_lattice(params, foot_size)
     # an empty branch compiles the insertion kernel as well as a real one
-    seed_tree(tree, inputs[0], inputs[1], poses or [problem.start_swing, problem.start_support])
+    seed_tree(tree, inputs[0], inputs[1], [problem.start_swing, problem.start_support])
     for _ in range(3):
         if _call(inputs, problem, tree, rng, 50) < 50:
             grow_tree(tree)
