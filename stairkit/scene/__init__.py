@@ -2,6 +2,7 @@
 
 from stairkit.scene.boxes import Boxes, cell_cover_count, decompose_boxes
 from stairkit.scene.colors import HEIGHT_COLORMAP, MAX_DISCRETE_LEVELS, HeightColors
+from stairkit.scene.cover import RotatedBoxes, TerrainCover, cover_heights, cover_terrain
 from stairkit.scene.mjcf import (
     HOLE_DEPTH,
     TERRAIN_CHUNK,
@@ -17,6 +18,10 @@ __all__ = [
     "Boxes",
     "cell_cover_count",
     "decompose_boxes",
+    "RotatedBoxes",
+    "TerrainCover",
+    "cover_heights",
+    "cover_terrain",
     "HEIGHT_COLORMAP",
     "MAX_DISCRETE_LEVELS",
     "HeightColors",

@@ -24,8 +24,8 @@ import mujoco
 import numpy as np
 
 from stairkit.errors import SceneError
-from stairkit.scene.boxes import Boxes, decompose_boxes
 from stairkit.scene.colors import HeightColors
+from stairkit.scene.cover import TerrainCover, cover_terrain
 from stairkit.scene.start import START_KEY, StanceFeet, feet_on_map, mount_robot_spec
 
 __all__ = [
@@ -127,11 +127,12 @@ def _add_visuals(spec: mujoco.MjSpec) -> None:
 
 
 def _add_terrain(
-    spec: mujoco.MjSpec, boxes: Boxes, origin: tuple[float, float], resolution: float,
+    spec: mujoco.MjSpec, cover: TerrainCover, origin: tuple[float, float], resolution: float,
     floor_z: float,
 ) -> None:
-    """Add one box geom per rectangle, from its top down to ``floor_z``, and the floor.
+    """Add one box geom per box of the cover, from its top down to ``floor_z``, and the floor.
 
+    Rotated boxes (:attr:`TerrainCover.rotated`) come first, then the exact cell boxes.
     Boxes are added to small specs of :data:`TERRAIN_CHUNK` geoms each, then attached to
     the world body: :meth:`mujoco.MjsBody.add_geom` slows down with the number of
     elements already in a spec (MuJoCo 4.0.1), so 35 000 boxes take 1.4 s this way
@@ -142,21 +143,27 @@ def _add_terrain(
         name="terrain_floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0.0, 0.0, 1.0],
         pos=[0.0, 0.0, floor_z], material="stairkit_floor", group=TERRAIN_GROUP,
     )
-    xy_min, xy_max = boxes.bounds_world(origin, resolution)
-    centre = 0.5 * (xy_min + xy_max)
-    half = 0.5 * (xy_max - xy_min)
-    z_centre = 0.5 * (boxes.top + floor_z)
-    z_half = 0.5 * (boxes.top - floor_z)
-    rgba = HeightColors(np.unique(boxes.top)).rgba(boxes.top)
-    for j, first in enumerate(range(0, len(boxes), TERRAIN_CHUNK)):
+    rot, cells = cover.rotated, cover.cells
+    xy_min, xy_max = cells.bounds_world(origin, resolution)
+    centre = np.concatenate([np.asarray(origin) + resolution * rot.centre,
+                             0.5 * (xy_min + xy_max)])
+    half = np.concatenate([resolution * rot.half, 0.5 * (xy_max - xy_min)])
+    yaw = np.concatenate([rot.yaw, np.zeros(len(cells))])
+    top = cover.tops
+    z_centre = 0.5 * (top + floor_z)
+    z_half = 0.5 * (top - floor_z)
+    rgba = HeightColors(np.unique(top)).rgba(top)
+    for j, first in enumerate(range(0, len(top), TERRAIN_CHUNK)):
         chunk = mujoco.MjSpec()
-        for k in range(first, min(first + TERRAIN_CHUNK, len(boxes))):
-            chunk.worldbody.add_geom(
+        for k in range(first, min(first + TERRAIN_CHUNK, len(top))):
+            geom = chunk.worldbody.add_geom(
                 name=f"box{k}", type=mujoco.mjtGeom.mjGEOM_BOX,
                 size=[half[k, 0], half[k, 1], z_half[k]],
                 pos=[centre[k, 0], centre[k, 1], z_centre[k]],
                 rgba=rgba[k], group=TERRAIN_GROUP,
             )
+            if yaw[k] != 0.0:
+                geom.quat = [math.cos(0.5 * yaw[k]), 0.0, 0.0, math.sin(0.5 * yaw[k])]
         prefix = f"terrain{j}/"
         spec.attach(chunk, frame=spec.worldbody.add_frame(), prefix=prefix)
         spec.delete(spec.find_default(f"{prefix}main"))
@@ -198,7 +205,7 @@ def _add_tracking_camera(spec: mujoco.MjSpec, feet: StanceFeet) -> None:
 
 def build_scene_spec(
     emap: HeightGrid, robot: Any | None = None, start: Any | None = None, name: str = "stairkit"
-) -> tuple[mujoco.MjSpec, Boxes, float, StanceFeet | None]:
+) -> tuple[mujoco.MjSpec, TerrainCover, float, StanceFeet | None]:
     """Describe the scene as an :class:`mujoco.MjSpec` (nothing compiled yet).
 
     Args:
@@ -208,7 +215,8 @@ def build_scene_spec(
         name: Model name.
 
     Returns:
-        ``(spec, boxes, floor_z, feet)``.
+        ``(spec, cover, floor_z, feet)``: the terrain's boxes are
+        :func:`~stairkit.scene.cover.cover_terrain`'s.
 
     Raises:
         SceneError: If a start foot is not on finite ground or the robot spec is unusable.
@@ -216,9 +224,10 @@ def build_scene_spec(
     heights = np.asarray(emap.heights)
     origin = (float(emap.origin[0]), float(emap.origin[1]))
     resolution = float(emap.resolution)
-    boxes = decompose_boxes(heights)
-    lowest = float(boxes.top.min()) if len(boxes) else 0.0
-    top_z = float(boxes.top.max()) if len(boxes) else 0.0
+    cover = cover_terrain(heights)
+    tops = cover.tops
+    lowest = float(tops.min()) if len(cover) else 0.0
+    top_z = float(tops.max()) if len(cover) else 0.0
     floor_z = min(0.0, lowest) - HOLE_DEPTH
     feet = feet_on_map(emap, start) if start is not None else None
     if robot is not None:
@@ -227,12 +236,12 @@ def build_scene_spec(
         spec = mujoco.MjSpec()
     spec.modelname = name
     _add_visuals(spec)
-    _add_terrain(spec, boxes, origin, resolution, floor_z)
+    _add_terrain(spec, cover, origin, resolution, floor_z)
     ny, nx = heights.shape
     _add_overview_camera(spec, origin, (nx * resolution, ny * resolution), top_z)
     if robot is not None and feet is not None:
         _add_tracking_camera(spec, feet)
-    return spec, boxes, floor_z, feet
+    return spec, cover, floor_z, feet
 
 
 def build_scene(
@@ -254,7 +263,7 @@ def build_scene(
     """
     if robot is not None and start is None:
         raise SceneError("build_scene: a robot needs a start stance")
-    spec, boxes, floor_z, feet = build_scene_spec(emap, robot, start, name)
+    spec, cover, floor_z, feet = build_scene_spec(emap, robot, start, name)
     try:
         # The XML is a faithful dump of the compiled spec (no attached prefixes, builtin
         # textures only); tests reload it for every bundled world. Parsing it again here
@@ -269,9 +278,10 @@ def build_scene(
         key = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, START_KEY)
         start_qpos = np.array(model.key_qpos[key], dtype=np.float64)
         root_body = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, int(model.jnt_bodyid[0]))
-    top_z = float(boxes.top.max()) if len(boxes) else floor_z
+    tops = cover.tops
+    top_z = float(tops.max()) if len(cover) else floor_z
     return Scene(
-        xml=xml, n_boxes=len(boxes), floor_z=floor_z, top_z=top_z,
-        levels=np.unique(boxes.top),
+        xml=xml, n_boxes=len(cover), floor_z=floor_z, top_z=top_z,
+        levels=np.unique(tops),
         start_qpos=start_qpos, root_body=root_body, feet=feet,
     )

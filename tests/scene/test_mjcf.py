@@ -61,14 +61,15 @@ def test_terrain_only_scene_with_holes_and_steps() -> None:
 
 
 def test_many_boxes_are_attached_in_chunks() -> None:
-    heights = np.zeros((40, 60), dtype=np.float32)
-    heights[(np.indices(heights.shape).sum(axis=0) % 2) == 1] = 0.08  # one box per cell
+    heights = np.full((40, 120), 0.08, dtype=np.float32)
+    heights[(np.indices(heights.shape).sum(axis=0) % 2) == 1] = -np.inf  # a box per cell
     emap = grid(heights)
     scene = build_scene(emap, None, None)
-    assert scene.n_boxes == heights.size > 2 * TERRAIN_CHUNK
+    n = int(np.isfinite(heights).sum())
+    assert scene.n_boxes == n > 2 * TERRAIN_CHUNK
     model = scene.model()
     names = [model.geom(g).name for g in range(model.ngeom)]
-    assert len(set(names)) == len(names) == heights.size + 1
+    assert len(set(names)) == len(names) == n + 1
     assert "terrain2/box2399" in names and "terrain_floor" in names
     assert "<default" not in scene.xml
     assert_rays_match(scene, emap)
