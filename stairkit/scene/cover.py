@@ -203,6 +203,8 @@ def _boundary(forbidden: np.ndarray) -> np.ndarray:
 
 
 _Rect = tuple[float, float, float, float, float]
+#: A valid rectangle, its cell window and the mask of the level's cells it covers there.
+_Candidate = tuple[_Rect, tuple[slice, slice], np.ndarray]
 
 
 class _Level:
@@ -263,7 +265,7 @@ class _Level:
         best = int(np.argmax(score))
         u0, u1, v0, v1 = bounds[best]
         yaw, top = float(both[best]), int(score[best])
-        for step in np.deg2rad([1.5, 0.75, 0.375, 0.1875]):  # refine the orientation
+        for step in np.deg2rad([1.5, 0.75, 0.375]):  # refine the orientation
             around = np.array([yaw - step, yaw + step])
             b2 = _grow(qx, qy, around)
             a2 = np.concatenate([around, around])
@@ -276,11 +278,11 @@ class _Level:
         return (cx + c * uc - s * vc, cy + s * uc + c * vc, 0.5 * (u1 - u0),
                 0.5 * (v1 - v0), yaw)
 
-    def covers(self, rect: _Rect, clear: bool = False) -> int:
-        """Uncovered cells of the level ``rect`` covers (clearing them if ``clear``).
+    def candidate(self, rect: _Rect) -> _Candidate | None:
+        """``rect`` with the window and mask of the level's cells it covers, if valid.
 
-        Returns -1 if a forbidden cell centre lies in the rectangle or within half of
-        :data:`EDGE_MARGIN` of it.
+        ``None`` if a forbidden cell centre lies in the rectangle or within half of
+        :data:`EDGE_MARGIN` of it (the exact check that makes the cover match the map).
         """
         box = RotatedBoxes(np.array([rect[:2]]), np.array([rect[2:4]]),
                            np.array([rect[4]]), np.array([self.h]))
@@ -290,67 +292,60 @@ class _Level:
         reach = box.contains(0, px, py, margin=0.5 * EDGE_MARGIN)
         ok = self.finite[wy, wx] & (self.heights[wy, wx] >= self.h)
         if not np.all(ok[reach]):
-            return -1
-        level = self.uncovered[wy, wx]  # a view
-        newly = box.contains(0, px, py, margin=-0.5 * EDGE_MARGIN) & level
-        if clear:
-            level[newly] = False
-        return int(newly.sum())
+            return None
+        inside = box.contains(0, px, py, margin=-0.5 * EDGE_MARGIN) & self.level[wy, wx]
+        return rect, (wy, wx), inside
 
-    def _cells(self, rect: _Rect) -> tuple[tuple[slice, slice], np.ndarray]:
-        """The window and the mask of the level's cells that ``rect`` covers."""
-        box = RotatedBoxes(np.array([rect[:2]]), np.array([rect[2:4]]),
-                           np.array([rect[4]]), np.array([self.h]))
-        wy, wx = box.cell_window(0, self.heights.shape)
-        gy, gx = np.mgrid[wy, wx]
-        inside = box.contains(0, gx + 0.5, gy + 0.5, margin=-0.5 * EDGE_MARGIN)
-        return (wy, wx), inside & self.level[wy, wx]
+    def covers(self, cand: _Candidate) -> int:
+        """How many cells of the level not yet covered ``cand`` covers."""
+        _, (wy, wx), inside = cand
+        return int(np.count_nonzero(inside & self.uncovered[wy, wx]))
 
-    def prune(self, rects: list[_Rect]) -> list[_Rect]:
+    def prune(self, cands: list[_Candidate]) -> list[_Rect]:
         """Drop rectangles whose every cell another kept rectangle covers, smallest first."""
         count = np.zeros(self.heights.shape, dtype=np.int32)
-        cells = [self._cells(rect) for rect in rects]
-        for (wy, wx), mask in cells:
+        for _, (wy, wx), mask in cands:
             count[wy, wx] += mask
-        keep = [True] * len(rects)
-        for k in sorted(range(len(rects)), key=lambda k: int(cells[k][1].sum())):
-            (wy, wx), mask = cells[k]
+        keep = [True] * len(cands)
+        for k in sorted(range(len(cands)), key=lambda k: int(cands[k][2].sum())):
+            _, (wy, wx), mask = cands[k]
             if np.all(count[wy, wx][mask] >= 2):
                 count[wy, wx] -= mask
                 keep[k] = False
-        return [rect for rect, kept in zip(rects, keep) if kept]
+        return [cand[0] for cand, kept in zip(cands, keep) if kept]
 
     def rectangles(self) -> list[_Rect]:
         """Greedy cover (most uncovered cells first, lazy re-check), then pruned."""
         return self.prune(self._greedy())
 
-    def _greedy(self) -> list[_Rect]:
+    def _greedy(self) -> list[_Candidate]:
         """Greedy cover: the candidate covering most uncovered cells first (lazy re-check)."""
         tried = np.zeros_like(self.todo)
-        heap: list[tuple[int, int, _Rect]] = []
-        out: list[_Rect] = []
+        heap: list[tuple[int, int, _Candidate]] = []
+        out: list[_Candidate] = []
         serial = 0
         while True:
             if not heap:
                 for sy, sx in self.seeds(tried):
                     tried[sy, sx] = True
-                    rect = self.rectangle(sy, sx)
-                    n = self.covers(rect)
-                    if n >= MIN_CELLS:
-                        heapq.heappush(heap, (-n, serial, rect))
+                    cand = self.candidate(self.rectangle(sy, sx))
+                    n = -1 if cand is None else self.covers(cand)
+                    if cand is not None and n >= MIN_CELLS:
+                        heapq.heappush(heap, (-n, serial, cand))
                         serial += 1
                 if not heap:
                     return out
-            neg, _, rect = heapq.heappop(heap)
-            n = self.covers(rect)
+            _, _, cand = heapq.heappop(heap)
+            n = self.covers(cand)
             if n < MIN_CELLS:
                 continue
             if heap and n < -heap[0][0]:  # others may cover more now: re-queue
-                heapq.heappush(heap, (-n, serial, rect))
+                heapq.heappush(heap, (-n, serial, cand))
                 serial += 1
                 continue
-            self.covers(rect, clear=True)
-            out.append(rect)
+            _, (wy, wx), inside = cand
+            self.uncovered[wy, wx][inside] = False
+            out.append(cand)
 
 
 def cover_terrain(heights: np.ndarray) -> TerrainCover:

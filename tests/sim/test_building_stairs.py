@@ -97,7 +97,15 @@ def test_building_stairs_rrtstar_falls_with_the_plans_own_swings():
     "no weight (0 N at 17.9-18.0 s, 0.9 cm over its tread) while the rear heel lifts, the "
     "CoM 4.4 cm behind its reference; in the swing the swing sole's yaw runs 0.5 rad off "
     "and the support sole spins (yaw 0.1 -> 1.5 rad); shaping the descents too falls "
-    "earlier (18.09 s); cause not found"))
+    "earlier (18.09 s). walk5: the same with the rotated-box terrain (the world's treads "
+    "were one box each already: 13 boxes before and after). In kinematic mode (no "
+    "physics) every two-tread descent swing of this plan (footsteps 19-23) leaves the "
+    "swing sole 17-21 cm and 0.93-1.17 rad off its reference, the swing knee on its limit "
+    "(2.39 of 2.4 rad) and the ankle on its dorsiflexion limit (-1.19 of -1.2): the "
+    "reference is out of the leg's reach; holding limit joints in the IK instead of "
+    "clipping removed the yaw excursion but raised the CoM 14 cm and fell at footstep 6; "
+    "shaping the two-tread descents only: 4.5-6.8 cm / 0.24 rad in kinematic mode, the "
+    "physics walk still falls (18.66 s)"))
 def test_building_stairs_rrtstar_24_steps_walks():
     """``stairkit plan worlds/hard/building_stairs.yaml --iterations 20000 --seed 0`` (today's)."""
     prepared = prepare_world(WORLD)
