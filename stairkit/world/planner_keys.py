@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 
 from stairkit.world.keytable import (
+    BOOL,
     CHOICE,
     CRITERION,
     INT64_MAX,
@@ -39,7 +40,8 @@ PLANNER_PRESETS = ("default", "paper")
 #: The paper's sampling and selection (§3.2.3): the values the ``paper`` preset imposes.
 #: Written once; stairkit.planner.offline.presets applies them.
 PAPER_PRESET: dict[str, object] = {"goal_bias": 0.0, "sampling": "extent", "retire_after": 0,
-                                   "field_bias": 0.0, "adjust_shift": 0.0}
+                                   "field_bias": 0.0, "adjust_shift": 0.0,
+                                   "keep_subtrees": False}
 #: Most stances the optimal planner stores before it stops (its memory bound).
 DEFAULT_MAX_STATES = 4_000_000
 #: Most apex heights tried per step, (h_max - h_min) / dh + 1.
@@ -135,6 +137,9 @@ WORLD_PLANNER_KEYS = (
         high=1.0),
     Key("seed_search", CHOICE, "stances or lattice (the seed's search)",
         choices=("stances", "lattice")),
+    # Rewire without footnote 8's removals (stairkit/planner/kernels/tree_edit.py): absent
+    # means true with field-guided sampling (field_bias > 0), false without (the paper).
+    Key("keep_subtrees", BOOL, "true or false (a rewire never removes a subtree)"),
 )
 
 

@@ -35,6 +35,18 @@ def with_band(heights: np.ndarray, x_from: float, x_to: float, height: float,
     return out
 
 
+def staircase(width: float, depth: float, x_first: float, tread: float, rise: float = 0.15,
+              steps: int = 4) -> np.ndarray:
+    """A flat map with ``steps`` treads of ``tread`` m rising by ``rise`` m from ``x_first``.
+
+    The last tread runs to the map's far edge (a landing).
+    """
+    heights = flat(width, depth)
+    for k in range(steps):
+        heights = with_band(heights, x_first + tread * k, width, rise * (k + 1))
+    return heights
+
+
 def problem(heights: np.ndarray, goal: tuple[float, float], radius: float = 0.3,
             start_x: float = 0.4, start_y: float = 1.0, criterion: str = "steps",
             clearance: np.ndarray | None = None, **overrides: Any) -> PlanningProblem:

@@ -11,6 +11,7 @@ from hypothesis import strategies as st
 from stairkit.planner.kernels.grid_cells import (
     disc_max_height,
     disc_max_height_reference,
+    rect_all_at,
     rect_height_range,
     rect_height_range_reference,
 )
@@ -36,6 +37,22 @@ def test_rect_kernel_matches_twin(seed, pose, half) -> None:
     heights = random_map(seed)
     args = (heights, -0.1, 0.05, RES, *pose, *half)
     assert rect_height_range(*args) == rect_height_range_reference(*args)
+
+
+@settings(max_examples=300, deadline=None)
+@given(seed=st.integers(0, 50), pose=poses, half=st.tuples(st.floats(0.01, 0.2),
+                                                           st.floats(0.01, 0.1)),
+       level=st.sampled_from([0.0, 0.08, 0.16, 0.5]), flat_map=st.booleans())
+def test_rect_all_at_is_the_range_test(seed, pose, half, level, flat_map) -> None:
+    # R1's early-exit scan answers what the full range does (corners first, then cells)
+    heights = random_map(seed)
+    if flat_map:  # mostly one level, so that many rectangles pass
+        heights = np.where(np.random.default_rng(seed).random(heights.shape) < 0.97,
+                           np.float32(level), heights).astype(np.float32)
+    args = (heights, -0.1, 0.05, RES, *pose, *half)
+    low, high = rect_height_range_reference(*args)
+    expected = abs(low - level) <= 1e-6 and abs(high - level) <= 1e-6
+    assert rect_all_at(*args, level, 1e-6) == expected
 
 
 @settings(max_examples=200, deadline=None)

@@ -12,12 +12,10 @@ from stairkit.planner.offline.presets import apply_preset
 from stairkit.planner.offline.rrtstar import new_tree, run_rrtstar, search_inputs
 from stairkit.planner.offline.seeding import lattice_seed, seed_options, seed_tree
 from stairkit.planner.outcome import build_plan
-from tests.planner.maps import FOOT, PARAMS, flat, problem, with_band
+from tests.planner.maps import FOOT, PARAMS, problem, staircase
 
 #: 3 x 2 m floor, four steps of 0.15 m rises and 0.40 m treads from x = 1.0, a landing.
-STAIRS = flat(3.2, 2.0)
-for _k in range(4):
-    STAIRS = with_band(STAIRS, 1.0 + 0.4 * _k, 3.2, 0.15 * (_k + 1))
+STAIRS = staircase(3.2, 2.0, 1.0, 0.4)
 GOAL = (2.9, 1.0)
 
 
@@ -61,6 +59,20 @@ def test_the_branch_stops_at_the_first_footstep_a_requirement_rejects() -> None:
     assert tree.size == k - 1  # the root and the footsteps before the bad one
     whole = new_tree(pb)
     assert seed_tree(whole, terrain, search, seed.poses) == seed.steps
+
+
+def test_a_seeded_run_keeps_every_subtree_and_footnote_8_removes_them_without() -> None:
+    # keep_subtrees (absent: on with field-guided sampling): a rewire that would fail a
+    # child's swing is not made, so no vertex is ever removed and the seeded branch stays
+    kept = run_rrtstar(problem(STAIRS, GOAL), iterations=3000, seed=0)
+    assert kept.success and search_inputs(problem(STAIRS, GOAL))[1].keep_subtrees
+    assert kept.tree.counts[3] == 0 and kept.tree.counts[2] > 0  # rewired, none removed
+    _checked(problem(STAIRS, GOAL), kept)
+    paper_rule = run_rrtstar(problem(STAIRS, GOAL, extra={"keep_subtrees": False}),
+                             iterations=3000, seed=0)
+    assert paper_rule.success and paper_rule.tree.counts[3] > 0  # footnote 8's removals
+    pp = apply_preset(PARAMS, "paper")
+    assert pp.extra["keep_subtrees"] is False
 
 
 def test_the_paper_preset_and_non_step_criteria_never_seed() -> None:

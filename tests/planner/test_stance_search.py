@@ -19,21 +19,22 @@ from stairkit.planner.offline.seeding import (
 )
 from stairkit.planner.offline.stance_search import (
     FOUND,
+    FULL,
+    S_STATES,
     S_STATUS,
     allocate_stances,
     dense_primitives,
+    grow_stances,
     search_chain,
     stance_search,
     stance_search_reference,
 )
 from stairkit.planner.outcome import build_plan
-from tests.planner.maps import BOUNDS, FOOT, flat, problem, with_band
+from tests.planner.maps import BOUNDS, FOOT, flat, problem, staircase
 
 #: 3.6 x 2 m floor, four steps of 0.15 m rises and 0.30 m treads from x = 1.2 (building
 #: stairs: the catalogue's 0.20 m forward step is shorter than a tread), a landing.
-TREADS = flat(3.6, 2.0)
-for _k in range(4):
-    TREADS = with_band(TREADS, 1.2 + 0.3 * _k, 3.6, 0.15 * (_k + 1))
+TREADS = staircase(3.6, 2.0, 1.2, 0.3)
 GOAL = (3.2, 1.0)
 
 
@@ -90,6 +91,37 @@ def test_the_compiled_search_and_its_twin_find_the_same_plan() -> None:
                                          pb.support_foot)
     assert twin is not None and done == ran
     np.testing.assert_array_equal(np.asarray(search_chain(arr)), np.asarray(twin))
+
+
+def test_a_full_search_grows_and_resumes_exactly_like_the_twin() -> None:
+    pb = problem(TREADS, GOAL)
+    fields = seed_fields(pb)
+    terrain, search, right, left = _stance_inputs(pb)
+    arr = allocate_stances(right.shape[0] + 8, pb.start_swing, pb.start_support,
+                           pb.support_foot)
+    ran, grown = 0, 0
+    while arr.counts[S_STATUS] in (0, FULL) and ran < 3000:
+        if arr.counts[S_STATUS] == FULL:  # checked before a pop: nothing half-expanded
+            assert arr.counts[S_STATES] + right.shape[0] > arr.sup.shape[0]
+            arr, grown = grow_stances(arr, 2 * arr.sup.shape[0]), grown + 1
+        ran += stance_search(50, terrain, search, right, left, fields.bounds, 3.0, arr)
+    assert grown >= 4 and arr.counts[S_STATUS] == FOUND
+    twin, done = stance_search_reference(3000, terrain, search, right, left, fields.bounds,
+                                         3.0, pb.start_swing, pb.start_support,
+                                         pb.support_foot)
+    assert twin is not None and done == ran
+    np.testing.assert_array_equal(np.asarray(search_chain(arr)), np.asarray(twin))
+
+
+def test_a_small_iterations_run_gets_its_seed() -> None:
+    # 300 iterations: at most 210 expansions; on open ground an expansion adds about 90
+    # states, more than the arrays first hold (before they grew, the search stopped full
+    # after about 24 expansions and this run, like ``plan maze --iterations 500``, had none)
+    pb = problem(flat(7.0, 2.0), (6.5, 1.0))
+    found = run_rrtstar(pb, iterations=300, seed=0)
+    assert found.success and found.stats["seed_steps"] > 0
+    assert 24 < found.stats["seed_expansions"] <= 210
+    assert found.stats["seed_inserted"] == found.stats["seed_steps"]
 
 
 def test_an_iterations_run_is_seeded_by_the_stance_search_and_the_lattice_on_request() -> None:

@@ -24,6 +24,7 @@ __all__ = [
     "height_at_point",
     "rect_height_range",
     "rect_height_range_reference",
+    "rect_all_at",
     "disc_max_height",
     "disc_max_height_reference",
 ]
@@ -74,6 +75,52 @@ def height_at_point(heights: np.ndarray, x0: float, y0: float, res: float,
     if ix < 0 or iy < 0 or iy >= heights.shape[0] or ix >= heights.shape[1]:
         return -np.inf
     return float(heights[iy, ix])
+
+
+@inner_kernel
+def rect_all_at(heights: np.ndarray, x0: float, y0: float, res: float, x: float, y: float,
+                yaw: float, half_length: float, half_width: float, z: float,
+                tol: float) -> bool:
+    """True when every cell overlapping a rotated rectangle has a height within ``tol`` of z.
+
+    :func:`rect_height_range`'s test ``|lowest - z| <= tol and |highest - z| <= tol``
+    (cells outside the grid and NaN cells fail it; so does a rectangle overlapping no
+    cell), answered without a full scan: the cells under the four corners (pulled a
+    tenth of a cell inside, so they overlap it with positive area) are read first, and
+    the scan stops at the first cell that fails (most R1 candidates on stairs fail).
+    """
+    c, s, ext_x, ext_y, lim_u, lim_v, ix_lo, ix_hi, iy_lo, iy_hi = rect_scan(
+        x, y, yaw, half_length, half_width, x0, y0, res)
+    ny = heights.shape[0]
+    nx = heights.shape[1]
+    inset = 0.1 * res
+    if half_length > inset and half_width > inset:
+        for corner in range(4):
+            u = (half_length - inset) * (1.0 if corner & 1 else -1.0)
+            v = (half_width - inset) * (1.0 if corner & 2 else -1.0)
+            ix = int(math.floor((x + u * c - v * s - x0) / res))
+            iy = int(math.floor((y + u * s + v * c - y0) / res))
+            if iy < 0 or ix < 0 or iy >= ny or ix >= nx:
+                return False
+            if not abs(float(heights[iy, ix]) - z) <= tol:  # NaN fails too
+                return False
+    seen = False
+    for iy in range(iy_lo, iy_hi + 1):
+        dy = y0 + (iy + 0.5) * res - y
+        if abs(dy) >= ext_y:
+            continue
+        for ix in range(ix_lo, ix_hi + 1):
+            dx = x0 + (ix + 0.5) * res - x
+            if abs(dx) >= ext_x:
+                continue
+            if abs(dx * c + dy * s) >= lim_u or abs(-dx * s + dy * c) >= lim_v:
+                continue
+            if iy < 0 or ix < 0 or iy >= ny or ix >= nx:
+                return False
+            if not abs(float(heights[iy, ix]) - z) <= tol:
+                return False
+            seen = True
+    return seen
 
 
 @inner_kernel

@@ -61,6 +61,8 @@ class SearchParams(NamedTuple):
         field_k_mu: Heading weight of mu selecting v_near for that draw [m/rad].
         adjust: (m, 3) sole-frame displacements tried on an off-line candidate that fails
             R1 (:mod:`~stairkit.planner.kernels.adjust`); (0, 3): none.
+        keep_subtrees: True: a rewire whose relocation would fail a child's swing is not
+            made, instead of removing that child's subtree (footnote 8; False: the paper).
     """
 
     half_length: float
@@ -94,6 +96,7 @@ class SearchParams(NamedTuple):
     field_spread: float = 0.0
     field_k_mu: float = 0.0
     adjust: np.ndarray = NO_OFFSETS
+    keep_subtrees: bool = False
 
 
 class Terrain(NamedTuple):

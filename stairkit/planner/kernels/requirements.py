@@ -20,7 +20,7 @@ from stairkit.planner.kernels.grid_cells import (
     disc_max_height,
     disc_max_height_reference,
     height_at_point,
-    rect_height_range,
+    rect_all_at,
     rect_height_range_reference,
     wrap_angle,
 )
@@ -74,9 +74,8 @@ def r1_footstep_ok(heights: np.ndarray, x0: float, y0: float, res: float, x: flo
     """
     if not math.isfinite(z):
         return False
-    lowest, highest = rect_height_range(heights, x0, y0, res, x, y, yaw, half_length,
-                                        half_width)
-    return abs(lowest - z) <= HEIGHT_TOL and abs(highest - z) <= HEIGHT_TOL
+    return rect_all_at(heights, x0, y0, res, x, y, yaw, half_length, half_width, z,
+                       HEIGHT_TOL)
 
 
 def r1_footstep_ok_reference(heights: np.ndarray, x0: float, y0: float, res: float,

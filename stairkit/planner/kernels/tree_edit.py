@@ -282,12 +282,39 @@ def _rewire_candidates(tree: TreeView, params: SearchParams, new: int) -> int:
 
 
 @inner_kernel
+def _children_swings(collision: np.ndarray, terrain: Terrain, params: SearchParams,
+                     tree: TreeView, v: int, lift: np.ndarray, out: np.ndarray) -> bool:
+    """Swing apexes of the children of ``v`` lifting off from ``lift`` into ``out``.
+
+    Returns:
+        False as soon as one child's swing fails (``out`` then holds the first ones only).
+    """
+    sup = tree.sup
+    k = 0
+    child = tree.first_child[v]
+    while child != -1:
+        hc = swing_min_apex(collision, terrain.x0, terrain.y0, terrain.res, lift[0], lift[1],
+                            lift[2], lift[3], sup[child, 0], sup[child, 1], sup[child, 2],
+                            sup[child, 3], params.half_length, params.half_width,
+                            params.h_min, params.h_max, params.dh, params.swing_samples)
+        if hc < 0.0:
+            return False
+        out[k] = hc
+        k += 1
+        child = tree.next_sibling[child]
+    return True
+
+
+@inner_kernel
 def rewire(new: int, collision: np.ndarray, terrain: Terrain, params: SearchParams,
            tree: TreeView) -> None:
     """Hang v' under v_new when that lowers c(v') and the step is feasible.
 
     The swing footstep of v' moves to the support of v_new, so the swings of its children
-    are regenerated; a child whose swing fails loses its subtree (footnote 8).
+    are regenerated; a child whose swing fails loses its subtree (footnote 8). With
+    ``params.keep_subtrees`` a rewire that would remove a subtree is not made (the tree
+    never loses a branch, the seeded plan's included; docs/planner.md, "Choose-parent,
+    rewire, footnote 8").
     """
     swg, sup, cost, first_child = tree.swg, tree.sup, tree.cost, tree.first_child
     foot = tree.sup_foot[new]
@@ -308,6 +335,9 @@ def rewire(new: int, collision: np.ndarray, terrain: Terrain, params: SearchPara
         h = step_apex(collision, terrain, params, swg[new], sup[new], foot, sup[v])
         if h < 0.0:
             continue
+        if params.keep_subtrees and not _children_swings(collision, terrain, params, tree, v,
+                                                         sup[new], tree.buf_value):
+            continue
         # Relocate the swing footstep of v' to f_sup^new and hang v' under v_new.
         _detach(tree, v)
         attach(tree, v, new)
@@ -323,8 +353,14 @@ def rewire(new: int, collision: np.ndarray, terrain: Terrain, params: SearchPara
         tree.counts[2] += 1
         # Regenerate the swings of the children of v' (their lift-off point moved).
         child = first_child[v]
+        k = 0
         while child != -1:
             following = tree.next_sibling[child]
+            if params.keep_subtrees:  # every one measured above, none fails
+                tree.apex[child] = tree.buf_value[k]
+                k += 1
+                child = following
+                continue
             hc = swing_min_apex(collision, terrain.x0, terrain.y0, terrain.res, swg[v, 0],
                                 swg[v, 1], swg[v, 2], swg[v, 3], sup[child, 0], sup[child, 1],
                                 sup[child, 2], sup[child, 3], params.half_length,

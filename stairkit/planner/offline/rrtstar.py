@@ -32,13 +32,14 @@ from stairkit.planner.offline.seeding import (
     seed_tree,
     stance_seed,
 )
+from stairkit.planner.offline.stance_arrays import allocate_stances, grow_stances
 from stairkit.planner.problem import PlanningProblem, build_problem
 from stairkit.planner.search import SearchResult, rejection_counts, tree_branch, tree_drawing
 from stairkit.robot.params import PlannerParams
 
 __all__ = [
     "run_rrtstar", "warm_up", "warm_up_lattice", "compile_time", "goal_vertices", "new_tree",
-    "field_options", "adjust_options", "problem_guide", "search_inputs",
+    "field_options", "adjust_options", "keep_subtrees", "problem_guide", "search_inputs",
 ]
 
 _CHUNK_FIRST = 64  # iterations of the first call of a budgeted run
@@ -52,6 +53,17 @@ def adjust_options(problem: PlanningProblem) -> tuple[float, float]:
     """``adjust_shift`` [m] and ``adjust_turn`` [rad] of the planner block (0: none)."""
     extra = problem.params.extra
     return float(extra.get("adjust_shift", 0.0)), float(extra.get("adjust_turn", 0.0))
+
+
+def keep_subtrees(problem: PlanningProblem) -> bool:
+    """``keep_subtrees`` of the planner block; absent: true with field-guided sampling.
+
+    A rewire that would fail a child's swing is then not made, instead of removing the
+    child's subtree (footnote 8): the seeded plan's branch is never lost (docs/planner.md).
+    The paper preset sets it false.
+    """
+    extra = problem.params.extra
+    return bool(extra.get("keep_subtrees", float(extra.get("field_bias", 0.0)) > 0.0))
 
 
 def field_options(problem: PlanningProblem) -> tuple[float, float, float]:
@@ -106,7 +118,8 @@ def search_inputs(problem: PlanningProblem) -> tuple[Terrain, SearchParams]:
     terrain = problem.terrain()._replace(guide=guide, footable=footable)
     return terrain, problem.search._replace(
         field_bias=bias, field_spread=spread, field_k_mu=k_mu,
-        adjust=adjust_offsets(shift, turn, problem.resolution))
+        adjust=adjust_offsets(shift, turn, problem.resolution),
+        keep_subtrees=keep_subtrees(problem))
 
 
 def _call(inputs: tuple[Terrain, SearchParams], problem: PlanningProblem, tree: TreeArrays,
@@ -222,6 +235,9 @@ def warm_up_lattice(params: PlannerParams, foot_size: tuple[float, float]) -> No
     problem = _warm_problem(params, foot_size)
     lattice_seed(problem, None, 50, 2.0)
     stance_seed(problem, None, 50, 2.0)
+    # the rehash of a search that grows (it may not grow above)
+    grow_stances(allocate_stances(2, problem.start_swing, problem.start_support,
+                                  problem.support_foot), 4)
 
 
 def warm_up(params: PlannerParams, foot_size: tuple[float, float],

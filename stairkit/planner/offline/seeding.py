@@ -52,11 +52,13 @@ from stairkit.planner.offline.optimal_kernel import (
 )
 from stairkit.planner.offline.stance_search import (
     FOUND,
+    FULL,
     RUNNING,
     S_EXPANSIONS,
     S_STATUS,
     allocate_stances,
     dense_primitives,
+    grow_stances,
     search_chain,
     stance_search,
 )
@@ -84,6 +86,8 @@ SEED_SEARCHES = ("stances", "lattice")
 SEED_ADJUST_SHIFT = 0.02
 _F_MAX = 1 << 16
 _CHUNK_FIRST = 64
+#: States the stance search's arrays first hold (they double when full).
+_STANCES_FIRST = 1 << 16
 
 
 @dataclass(frozen=True)
@@ -295,11 +299,14 @@ def stance_seed(problem: PlanningProblem, budget: float | None, expansions: int,
     start = time.perf_counter()
     if fields.h0 < 0 or expansions <= 0:
         return Seed(None, -1, 0, time.perf_counter() - start)
-    arr = allocate_stances(10 * expansions + 64, problem.start_swing, problem.start_support,
-                           problem.support_foot)
+    widest = max(dense_right.shape[0], dense_left.shape[0])
+    arr = allocate_stances(min(10 * expansions, _STANCES_FIRST) + 2 * widest,
+                           problem.start_swing, problem.start_support, problem.support_foot)
     chunks = IterationChunks(budget, None if budget is not None else expansions, start,
                              _CHUNK_FIRST)
-    while arr.counts[S_STATUS] == RUNNING and arr.counts[S_EXPANSIONS] < expansions:
+    while arr.counts[S_STATUS] in (RUNNING, FULL) and arr.counts[S_EXPANSIONS] < expansions:
+        if arr.counts[S_STATUS] == FULL:  # room for every state an expansion may add
+            arr = grow_stances(arr, 2 * arr.sup.shape[0])
         todo = min(chunks.next_size(), expansions - int(arr.counts[S_EXPANSIONS]))
         if todo <= 0:
             break

@@ -20,7 +20,8 @@ g + w h with h the optimal planner's heuristic fields (the distance field's hops
 stance field's heading-aware bound where it gives one: off the lattice it may not, and
 then the hops plus :data:`OFF_FIELD_PENALTY`); ties pop the deeper state first. Nothing
 random is drawn: a search is deterministic, and resumable (every bit of its state lives in
-:class:`StanceArrays`), so the driver cuts it into chunks of expansions under a budget.
+:class:`~stairkit.planner.offline.stance_arrays.StanceArrays`, which grow when full), so
+the driver cuts it into chunks of expansions under a budget.
 
 :func:`stance_search` is compiled; :func:`stance_search_reference` is its twin (Python
 heap, the same tests and order).
@@ -30,90 +31,50 @@ from __future__ import annotations
 
 import heapq
 import math
-from typing import NamedTuple
 
 import numpy as np
 from numba import njit
 
 from stairkit.planner.kernels.adjust import adjust_footstep, sole_may_fit
-from stairkit.planner.kernels.grid_cells import wrap_angle
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.requirements import apply_primitive, r1_footstep_ok
 from stairkit.planner.kernels.stance_field import stance_hops
 from stairkit.planner.kernels.tree_edit import step_apex
 from stairkit.planner.offline.optimal_heuristic import Bounds
+from stairkit.planner.offline.stance_arrays import (
+    EXHAUSTED,
+    FOUND,
+    FULL,
+    POS_QUANTUM,
+    RUNNING,
+    S_EXPANSIONS,
+    S_FOUND,
+    S_HEAP,
+    S_REJECT,
+    S_STATES,
+    S_STATUS,
+    YAW_QUANTUM,
+    StanceArrays,
+    allocate_stances,
+    grow_stances,
+    heap_pop,
+    heap_push,
+    key_slot,
+    search_chain,
+    stance_key,
+)
 
 __all__ = ["POS_QUANTUM", "YAW_QUANTUM", "OFF_FIELD_PENALTY", "DENSE_GRID", "S_STATES",
            "S_HEAP", "S_EXPANSIONS", "S_FOUND", "S_STATUS", "S_REJECT", "RUNNING", "FOUND",
-           "EXHAUSTED", "FULL", "StanceArrays", "allocate_stances", "dense_primitives",
-           "stance_key", "stance_search", "stance_search_reference", "search_chain"]
+           "EXHAUSTED", "FULL", "StanceArrays", "allocate_stances", "grow_stances",
+           "dense_primitives", "stance_key", "stance_search", "stance_search_reference",
+           "search_chain"]
 
-#: Stances whose support footsteps agree to this in x and y are one state [m].
-POS_QUANTUM = 0.02
-#: ... and to this in yaw [rad].
-YAW_QUANTUM = 0.1
 #: Added to the hops where the stance field gives no bound (an off-lattice heading).
 OFF_FIELD_PENALTY = 4
 #: Points of the R2 grid of :func:`dense_primitives`: dx, lateral offset, turn.
 DENSE_GRID = (5, 3, 5)
-# Entries of StanceArrays.counts.
-S_STATES, S_HEAP, S_EXPANSIONS, S_FOUND, S_STATUS = 0, 1, 2, 3, 4
-S_REJECT = 5  # four entries: candidates rejected by R1, R2, the body cylinder, the swing
-RUNNING, FOUND, EXHAUSTED, FULL = 0, 1, 2, 3
 _EDGE = 1e-3  # the R2 grid stays this far inside the bounds [m, rad]
-
-
-class StanceArrays(NamedTuple):
-    """Every array of one search (capacity ``n`` states, ``2^b`` hash slots).
-
-    Attributes:
-        sup: (n, 4) support footstep (x, y, z, yaw) of each state [m, rad].
-        foot: (n,) its foot (0 left, 1 right).
-        parent: (n,) parent state (-1: the root, state 0).
-        g: (n,) steps from the root.
-        apex: (n,) swing apex of the step that placed it [m].
-        heap_key: (n,) priorities of the queue (a binary heap).
-        heap_state: (n,) their states.
-        keys: (2^b,) packed stance keys plus one (0: empty slot).
-        slot_state: (2^b,) the state holding each key.
-        start_swing: (4,) the root's swing footstep.
-        counts: (9,) int64, see the ``S_*`` indices.
-    """
-
-    sup: np.ndarray
-    foot: np.ndarray
-    parent: np.ndarray
-    g: np.ndarray
-    apex: np.ndarray
-    heap_key: np.ndarray
-    heap_state: np.ndarray
-    keys: np.ndarray
-    slot_state: np.ndarray
-    start_swing: np.ndarray
-    counts: np.ndarray
-
-
-def allocate_stances(capacity: int, start_swing: np.ndarray, start_support: np.ndarray,
-                     support_foot: int) -> StanceArrays:
-    """Arrays for ``capacity`` states, the root (state 0) stored and queued."""
-    capacity = max(int(capacity), 2)
-    slots = 1 << max(int(4 * capacity - 1).bit_length(), 4)
-    arrays = StanceArrays(
-        sup=np.zeros((capacity, 4)), foot=np.zeros(capacity, np.int8),
-        parent=np.full(capacity, -1, np.int32), g=np.zeros(capacity, np.int32),
-        apex=np.zeros(capacity), heap_key=np.zeros(capacity),
-        heap_state=np.zeros(capacity, np.int32), keys=np.zeros(slots, np.int64),
-        slot_state=np.zeros(slots, np.int32),
-        start_swing=np.asarray(start_swing, dtype=np.float64).copy(),
-        counts=np.zeros(S_REJECT + 4, np.int64))
-    arrays.sup[0] = np.asarray(start_support, dtype=np.float64)
-    arrays.foot[0] = support_foot
-    key = stance_key(arrays.sup[0, 0], arrays.sup[0, 1], arrays.sup[0, 3], support_foot)
-    slot = _slot(arrays.keys, key)
-    arrays.keys[slot] = key + 1
-    arrays.counts[S_STATES] = 1
-    arrays.counts[S_HEAP] = 1
-    return arrays
 
 
 def dense_primitives(catalogue: np.ndarray, r2: np.ndarray, right: bool,
@@ -138,64 +99,6 @@ def dense_primitives(catalogue: np.ndarray, r2: np.ndarray, right: bool,
     if not right:
         rows = rows * np.array([1.0, -1.0, -1.0])
     return np.ascontiguousarray(np.vstack([np.asarray(catalogue, float).reshape(-1, 3), rows]))
-
-
-@njit(cache=True)
-def stance_key(x: float, y: float, yaw: float, foot: int) -> np.int64:
-    """Packed key: 20 bits each of quantized x and y, 10 of yaw, the foot."""
-    qx = np.int64(round(x / POS_QUANTUM)) + (1 << 19)
-    qy = np.int64(round(y / POS_QUANTUM)) + (1 << 19)
-    qa = np.int64(round(wrap_angle(yaw) / YAW_QUANTUM)) + (1 << 9)
-    return ((((qx << 20) | qy) << 10 | qa) << 1) | np.int64(foot)
-
-
-@njit(cache=True)
-def _slot(keys: np.ndarray, key: np.int64) -> np.int64:
-    mask = np.int64(keys.shape[0] - 1)
-    h = key * np.int64(-7046029254386353131)  # the golden-ratio multiplier, wrapping
-    h ^= h >> np.int64(32)
-    i = h & mask
-    while keys[i] != 0 and keys[i] != key + 1:
-        i = (i + np.int64(1)) & mask
-    return i
-
-
-@njit(cache=True)
-def _heap_push(arr: StanceArrays, key: float, state: int) -> None:
-    i = arr.counts[S_HEAP]
-    arr.heap_key[i] = key
-    arr.heap_state[i] = state
-    arr.counts[S_HEAP] = i + 1
-    while i > 0:
-        p = (i - 1) >> 1
-        if arr.heap_key[p] < arr.heap_key[i] or (arr.heap_key[p] == arr.heap_key[i]
-                                                 and arr.heap_state[p] < arr.heap_state[i]):
-            break
-        arr.heap_key[p], arr.heap_key[i] = arr.heap_key[i], arr.heap_key[p]
-        arr.heap_state[p], arr.heap_state[i] = arr.heap_state[i], arr.heap_state[p]
-        i = p
-
-
-@njit(cache=True)
-def _heap_pop(arr: StanceArrays) -> int:
-    hk, hs = arr.heap_key, arr.heap_state
-    top = hs[0]
-    n = arr.counts[S_HEAP] - 1
-    arr.counts[S_HEAP] = n
-    hk[0], hs[0] = hk[n], hs[n]
-    i = 0
-    while True:
-        c = 2 * i + 1
-        if c >= n:
-            break
-        if c + 1 < n and (hk[c + 1] < hk[c] or (hk[c + 1] == hk[c] and hs[c + 1] < hs[c])):
-            c += 1
-        if hk[i] < hk[c] or (hk[i] == hk[c] and hs[i] < hs[c]):
-            break
-        hk[c], hk[i] = hk[i], hk[c]
-        hs[c], hs[i] = hs[i], hs[c]
-        i = c
-    return top
 
 
 @njit(cache=True)
@@ -251,7 +154,7 @@ def _known(arr: StanceArrays, terrain: Terrain, sup: np.ndarray, foot: int, prim
     """
     x, y, _, yaw = apply_primitive(terrain.heights, terrain.x0, terrain.y0, terrain.res,
                                    sup[0], sup[1], sup[3], prim[0], prim[1], prim[2])
-    slot = _slot(arr.keys, stance_key(x, y, yaw, 1 - foot))
+    slot = key_slot(arr.keys, stance_key(x, y, yaw, 1 - foot))
     return bool(arr.keys[slot] != 0 and arr.g[arr.slot_state[slot]] <= g_new)
 
 
@@ -262,20 +165,26 @@ def stance_search(n_expand: int, terrain: Terrain, params: SearchParams,
     """Run at most ``n_expand`` expansions; return how many ran.
 
     Sets ``counts[S_STATUS]``: found (``counts[S_FOUND]`` the goal state), exhausted (no
-    state left), full (capacity reached), or still running.
+    state left), full (fewer free states than one expansion may add: checked before the
+    next state is popped, so :func:`grow_stances` and another call resume the search
+    exactly), or still running.
     """
     gx, gy, gr = params.goal_x, params.goal_y, params.goal_r
     cap = arr.sup.shape[0]
+    widest = max(prim_right.shape[0], prim_left.shape[0])
     cand = np.empty(4)
     done = 0
     while done < n_expand:
         if arr.counts[S_HEAP] == 0:
             arr.counts[S_STATUS] = EXHAUSTED
             return done
-        v = _heap_pop(arr)
+        if arr.counts[S_STATES] + widest > cap:
+            arr.counts[S_STATUS] = FULL
+            return done
+        v = heap_pop(arr)
         sv = arr.sup[v]
         key = stance_key(sv[0], sv[1], sv[3], arr.foot[v])
-        if arr.slot_state[_slot(arr.keys, key)] != v:
+        if arr.slot_state[key_slot(arr.keys, key)] != v:
             continue  # a cheaper state of the same key replaced it
         if math.hypot(sv[0] - gx, sv[1] - gy) <= gr:
             arr.counts[S_FOUND] = v
@@ -298,7 +207,7 @@ def stance_search(n_expand: int, terrain: Terrain, params: SearchParams,
             if h < 0:
                 continue
             key = stance_key(cx, cy, cyaw, 1 - foot)
-            slot = _slot(arr.keys, key)
+            slot = key_slot(arr.keys, key)
             if arr.keys[slot] != 0 and arr.g[arr.slot_state[slot]] <= g_new:
                 continue
             cand[0], cand[1], cand[2], cand[3] = cx, cy, cz, cyaw
@@ -307,9 +216,6 @@ def stance_search(n_expand: int, terrain: Terrain, params: SearchParams,
                 arr.counts[S_REJECT - int(apex)] += 1
                 continue
             n = arr.counts[S_STATES]
-            if n >= cap:
-                arr.counts[S_STATUS] = FULL
-                return done
             for d in range(4):
                 arr.sup[n, d] = cand[d]
             arr.foot[n] = 1 - foot
@@ -319,7 +225,7 @@ def stance_search(n_expand: int, terrain: Terrain, params: SearchParams,
             arr.keys[slot] = key + 1
             arr.slot_state[slot] = n
             arr.counts[S_STATES] = n + 1
-            _heap_push(arr, g_new + weight * h - 1e-3 * g_new, n)
+            heap_push(arr, g_new + weight * h - 1e-3 * g_new, n)
     return done
 
 
@@ -378,12 +284,3 @@ def stance_search_reference(n_expand: int, terrain: Terrain, params: SearchParam
     return None, done
 
 
-def search_chain(arr: StanceArrays) -> list[np.ndarray] | None:
-    """The footsteps of a found search (initial swing and support first), or None."""
-    if arr.counts[S_STATUS] != FOUND:
-        return None
-    chain = [int(arr.counts[S_FOUND])]
-    while arr.parent[chain[-1]] >= 0:
-        chain.append(int(arr.parent[chain[-1]]))
-    chain.reverse()
-    return [arr.start_swing.copy()] + [arr.sup[v].copy() for v in chain]
