@@ -37,6 +37,11 @@ class OnlineParams:
         adjust_shift: Footstep adjustment on-line: largest shift of a candidate failing
             the known-cell R1 [m] (its turns: the planner block's ``adjust_turn``); 0:
             none, the paper's catalogue (docs/online.md, "Footstep adjustment on-line").
+        apex_margin: Added to the swing apex of every planned step that clears something
+            (a level change or an apex above the catalogue's lowest), at most up to its
+            highest [m]: a clearance over riser edges that the swing test, reading known
+            cells lowered by ``swing_tolerance``, does not keep (docs/online.md, "Swing
+            clearance"); 0: the apex of the swing test.
         fallback_repeats: Fallbacks in a row after which the robot stops at its subgoal.
         standstill_budget: Longest search while standing still [s].
     """
@@ -48,6 +53,7 @@ class OnlineParams:
     swing_tolerance: float = 0.005
     body_reach: float = 0.0
     adjust_shift: float = 0.0
+    apex_margin: float = 0.02
     fallback_repeats: int = 2
     standstill_budget: float = 30.0
 
@@ -172,6 +178,8 @@ ONLINE_KEYS = (
         default=_ONL.body_reach, low=0.0, high=2.0),
     Key("adjust_shift", NUMBER, "the on-line footstep adjustment's largest shift [m]",
         default=_ONL.adjust_shift, low=0.0, high=0.2),
+    Key("apex_margin", NUMBER, "the swing apex margin [m]",
+        default=_ONL.apex_margin, low=0.0, high=0.2),
     Key("fallback_repeats", INTEGER, "fallbacks before stopping",
         default=_ONL.fallback_repeats, low=1, high=1000),
     Key("standstill_budget", NUMBER, "the standstill search budget [s]",

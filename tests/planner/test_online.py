@@ -18,6 +18,7 @@ from stairkit.planner.kernels.known_cells import (
     footstep_height,
     footstep_height_reference,
 )
+from stairkit.planner.online.clearance import with_apex_margin
 from stairkit.planner.online.kernel import preorder
 from stairkit.planner.online.margin import dilate_known
 from stairkit.planner.online.planner import OnlineParams, OnlinePlanner, Stance
@@ -328,3 +329,26 @@ def test_budgeted_invocations_measure_their_stop_latency() -> None:
     assert first > 0.0
     p.replan(START, 0.05, snapshot(flat()), iterations=100)
     assert p.stop_latency == first
+
+
+def test_the_apex_margin_raises_the_swings_that_clear_something() -> None:
+    low, high = float(PARAMS.h_min), float(PARAMS.h_max)
+    # step i from poses[i] to poses[i + 2]: a step up, then level steps (the second one
+    # over something: its apex above the lowest; the third at the highest already)
+    poses = np.array([[0.0, 0.125, 0.0, 0.0], [0.0, -0.125, 0.08, 0.0],
+                      [0.2, 0.125, 0.08, 0.0], [0.4, -0.125, 0.08, 0.0],
+                      [0.6, 0.125, 0.08, 0.0], [0.8, -0.125, 0.08, 0.0]])
+    apexes = [low, low, low + 0.04, high]
+    np.testing.assert_allclose(with_apex_margin(poses, apexes, low, high, 0.0, 0.02), apexes)
+    np.testing.assert_allclose(with_apex_margin(poses, apexes, low, high, 0.02, 0.02),
+                               [low + 0.02, low, low + 0.06, high])
+    # the planner's plans carry it: a plan up the steps
+    p = planner(STEPS, replace(ONLINE, adjust_shift=0.06))
+    plan = p.replan(START, None, snapshot(STEPS), iterations=3000)
+    assert plan.n_steps > 0 and plan.poses[:, 2].max() > 0.04
+    tree = p.tree
+    assert tree is not None
+    raw = [float(tree.apex[v]) for v in p._plan[1:]]
+    np.testing.assert_allclose(plan.apexes, with_apex_margin(
+        plan.poses, raw, low, high, float(ONLINE.apex_margin), float(ONLINE.height_tolerance)))
+    assert (plan.apexes > np.array(raw) + 0.01).any()

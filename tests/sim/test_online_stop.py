@@ -9,7 +9,7 @@ import numpy as np
 from stairkit.maps import ElevationMap
 from stairkit.maps.mapping import MapSnapshot
 from stairkit.planner.online.planner import OnlinePlanner, Stance
-from stairkit.sim.online.checks import step_ok_on_map
+from stairkit.sim.online.checks import step_failure_on_map, step_ok_on_map
 from stairkit.sim.online.stop import stop_candidates, stop_step
 from tests.planner.maps import FOOT, PARAMS, RES, ROBOT, flat
 
@@ -74,6 +74,33 @@ def test_a_wall_within_the_body_margin_is_avoided_when_a_step_can() -> None:
     assert not np.allclose(plan.poses[2], STANCE.swing)
     assert ok(p, heights, plan, 0.1)
     assert plan.poses[2, 0] < beside.poses[2, 0]
+
+
+def test_the_failing_requirement_of_a_stopping_step_is_named() -> None:
+    """step_failure_on_map says which test a candidate fails (None when it passes)."""
+    p = planner()
+    beside = stop_candidates(p, STANCE)[0]
+
+    def why(heights: np.ndarray, margin: float = 0.0) -> str | None:
+        return step_failure_on_map(p.problem, ElevationMap(heights, np.zeros(2), RES),
+                                   beside.poses, beside.first_foot, float(beside.apexes[0]),
+                                   float(p.search.height_tolerance), margin,
+                                   float(ONLINE.known_ratio))
+
+    assert why(flat()) is None
+    wall = flat()
+    wall[cells(1.52, 3.0, 0.0, 2.0)] = 1.2  # 0.32 m ahead of the new stance's midpoint
+    assert why(wall) is None
+    reason = why(wall, 0.1)
+    assert reason is not None and reason.startswith("body margin")
+    close = flat()
+    close[cells(1.4, 3.0, 0.0, 2.0)] = 1.2  # 0.2 m ahead: within r_b
+    reason = why(close)
+    assert reason is not None and reason.startswith("R3") and "body cylinder" in reason
+    unseen = flat()
+    unseen[cells(1.0, 1.45, 1.0, 1.3)] = np.nan  # the landing's cells never seen
+    reason = why(unseen)
+    assert reason is not None and reason.startswith("known z: unknown")
 
 
 def test_with_no_valid_step_the_swing_foot_is_put_back() -> None:

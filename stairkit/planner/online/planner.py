@@ -53,6 +53,7 @@ from stairkit.planner.kernels.tree import (
 )
 from stairkit.planner.offline.budget import IterationChunks
 from stairkit.planner.offline.rrtstar import adjust_options
+from stairkit.planner.online.clearance import with_apex_margin
 from stairkit.planner.online.kernel import preorder, rebuild_index, update_vertices
 from stairkit.planner.online.shadow import with_drops
 from stairkit.planner.online.stance_ground import stood_on
@@ -222,17 +223,16 @@ class OnlinePlanner:
         heights = stood_on(heights, np.asarray(p.origin, dtype=np.float64),
                            p.resolution, (stance.swing, stance.support), p.foot_size,
                            float(p.params.footprint_margin))
-        # The swing and body tests' maps (planner.online.swing_maps).
         ceiling = getattr(snapshot, "ceiling", None)
+        # Footstep z and R1 read the unseen cells behind a step down at the lower surface
+        # beside them (planner.online.shadow): a footprint reaching over the edge fails R1.
+        footsteps = self.footstep_heights(heights, ceiling)
         strict, optimistic = swing_maps(heights, getattr(snapshot, "faces", None), ceiling,
                                         float(self.online.swing_tolerance), self.body_margin,
-                                        self.problem.resolution)
+                                        self.problem.resolution, footsteps)  # swing_maps
         cells = (np.flatnonzero(~np.isneginf(heights).reshape(-1)).astype(np.int64)
                  if self.walkable else np.zeros(0, np.int64))
         x0, y0 = self.problem.origin
-        # Footstep z and R1 read the unseen cells behind a step down at their ceiling
-        # (planner.online.shadow): a footprint reaching over the edge fails R1.
-        footsteps = self.footstep_heights(heights, ceiling)
         maps = Terrain(footsteps, strict, optimistic, self.clearance, cells, float(x0),
                        float(y0), self.problem.resolution)
         previous = self._plan
@@ -259,7 +259,10 @@ class OnlinePlanner:
             self.stop_latency = max(self.stop_latency, time.perf_counter() - start - limit)
         return OnlinePlan(
             poses=poses, first_foot=1 - int(tree.sup_foot[0]),
-            apexes=np.array([tree.apex[v] for v in branch[1:]], dtype=np.float64),
+            apexes=with_apex_margin(poses, [float(tree.apex[v]) for v in branch[1:]],
+                                    float(p.params.h_min), float(p.params.h_max),
+                                    float(self.online.apex_margin),
+                                    float(self.online.height_tolerance)),
             kind=kind, cost=float(tree.cost[best]), time_s=time.perf_counter() - start,
             iterations=done, tree_size=tree.size, reused=reused, removed=removed,
             frontier=n_frontier, kept=max(len(previous) - 1, 0))

@@ -7,6 +7,17 @@ obstacles grown by the body margin (:func:`~stairkit.planner.online.margin.dilat
 docs/online.md, "Body cylinder"). *strict* (stances whose z is known) reads unseen cells
 under free-space rays at their ceiling and other unknown cells as obstacles (NaN);
 *optimistic* (stances whose z is unspecified) reads unknown cells as free.
+
+Drop cells (:mod:`~stairkit.planner.online.shadow`: unseen cells behind a step down,
+certainly lower than the edge) are read by *strict* as the footstep rule reads them, at
+the lower surface beside them, not at their ceiling: a footstep whose footprint covers
+some of them has its z known at that surface, and its own swing then lifts off from
+and lands on cells at its sole's height. Read at their ceiling (a ray that grazed the
+edge passed 4-14 cm above the shadow's first cells), every such footstep was a dead end
+of the tree (its swings collide with its own footprint at the first sample): measured on
+Corridor, the stance on the staircase's top tread whose tree found neither goal nor
+frontier (1500 iterations, three invocations) had 11-step plans on the true map, 4 of
+whose 11 steps failed the swing test on the robot's map that way.
 """
 
 from __future__ import annotations
@@ -22,7 +33,8 @@ __all__ = ["swing_maps"]
 
 
 def swing_maps(heights: np.ndarray, faces: Any, ceiling: Any, swing_tolerance: float,
-               body_margin: float, resolution: float) -> tuple[np.ndarray, np.ndarray]:
+               body_margin: float, resolution: float,
+               drops: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """(strict, optimistic) maps of the swing and body tests.
 
     Args:
@@ -32,6 +44,9 @@ def swing_maps(heights: np.ndarray, faces: Any, ceiling: Any, swing_tolerance: f
         swing_tolerance: Known cells are lowered by this [m].
         body_margin: Growth of known obstacles [m].
         resolution: Cell side [m].
+        drops: (ny, nx) heights as the footstep rule reads them
+            (:func:`~stairkit.planner.online.shadow.with_drops`: drop cells at the lower
+            surface), or None (no drop cells).
 
     Returns:
         Two (ny, nx) float32 arrays.
@@ -51,6 +66,10 @@ def swing_maps(heights: np.ndarray, faces: Any, ceiling: Any, swing_tolerance: f
         # Unseen cells under free-space rays: their ceiling bounds their height.
         unseen = np.isnan(lowered) & np.isfinite(ceiling)
         strict[unseen] = np.asarray(ceiling, dtype=np.float32)[unseen]
+    if drops is not None:
+        # Drop cells at the lower surface, as the footstep rule reads them.
+        drop = np.isnan(lowered) & np.isfinite(drops)
+        strict[drop] = (np.asarray(drops, dtype=np.float32)[drop] - tol).astype(np.float32)
     strict = np.where(np.isnan(strict), strict, np.fmax(strict, bounds))
     strict = np.where(np.isnan(strict), strict, np.maximum(strict, grown)).astype(np.float32)
     return strict, optimistic.astype(np.float32)

@@ -20,7 +20,7 @@ import numpy as np
 from stairkit.maps.elevation import ElevationMap
 from stairkit.planner.checker import check_plan
 from stairkit.planner.footsteps import FootstepPlan
-from stairkit.planner.kernels.known_cells import Z_KNOWN, footstep_height
+from stairkit.planner.kernels.known_cells import Z_KNOWN, Z_UNKNOWN, Z_VIOLATED, footstep_height
 from stairkit.planner.kernels.requirements import (
     body_clear_reference,
     height_at_point_reference,
@@ -32,7 +32,7 @@ from stairkit.planner.online.stance_ground import sole_cells
 from stairkit.planner.outcome import build_plan
 from stairkit.planner.problem import PlanningProblem
 
-__all__ = ["LandingCheck", "check_landing", "step_ok_on_map"]
+__all__ = ["LandingCheck", "check_landing", "step_failure_on_map", "step_ok_on_map"]
 
 
 @dataclass(frozen=True)
@@ -126,6 +126,18 @@ def step_ok_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarray,
                    body_margin: float = 0.0, known_ratio: float | None = None) -> bool:
     """Whether the step ``poses[0] -> poses[2]`` satisfies R1-R3 on the robot's map.
 
+    :func:`step_failure_on_map` is None (same arguments; it says which test fails).
+    """
+    return step_failure_on_map(problem, snapshot, poses, first_foot, apex, tolerance,
+                               body_margin, known_ratio) is None
+
+
+def step_failure_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarray,
+                        first_foot: int, apex: float, tolerance: float,
+                        body_margin: float = 0.0,
+                        known_ratio: float | None = None) -> str | None:
+    """Which requirement the step ``poses[0] -> poses[2]`` fails on the robot's map, or None.
+
     For a step the walk adds itself (the step that stops the robot), on the planner's
     terms: an unknown cell counts at its free-space ceiling (a ray passed above it: its
     height is at most that), an unknown cell no ray passed over as an obstacle; known
@@ -138,6 +150,11 @@ def step_ok_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarray,
     cells grown by ``body_margin`` [m] as the on-line planner grows them
     (:func:`~stairkit.planner.online.margin.dilate_known`). Cells with a face bound
     (``snapshot.faces``: walls seen from the side) count at least at that bound.
+
+    Returns:
+        None if the step passes; else one line naming the test it fails: ``known z``
+        (the landing's known-cell rule), the validator's ``R1``/``R2``/``R3`` line, or
+        ``body margin`` (the grown body cylinder).
     """
     ceiling = getattr(snapshot, "ceiling", None)
     half = (0.5 * problem.foot_size[0] + problem.params.footprint_margin,
@@ -177,7 +194,10 @@ def step_ok_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarray,
                                      0.5 * problem.foot_size[1] + margin, float(known_ratio),
                                      float(tolerance), float(z))
         if status != Z_KNOWN or abs(zk - land[2]) > tolerance:
-            return False
+            what = {Z_UNKNOWN: "unknown (fewer than n-bar of its cells known)",
+                    Z_VIOLATED: "violated (known cells differ by more than z-bar)"}
+            return (f"known z: {what.get(int(status), f'{float(zk):.3f} m')} for a landing "
+                    f"at {float(land[2]):.3f} m")
         under = sole_cells(known.shape, origin, res, land, problem.foot_size, margin)
         known[under & np.isnan(heights)] = np.float32(land[2])
     level = np.abs(poses[:, 2] - z) <= tolerance
@@ -186,17 +206,19 @@ def step_ok_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarray,
     plan = build_plan(problem, list(np.asarray(poses, dtype=np.float64)), first_foot, [apex],
                       (1.0, 0.0), {}, {})
     land = plan.footsteps[-1]
-    if not check_plan(plan, emap, problem.params, (land.x, land.y), 1.0,
-                      problem.foot_size).ok:
-        return False
+    report = check_plan(plan, emap, problem.params, (land.x, land.y), 1.0, problem.foot_size)
+    if not report.ok:
+        return f"{report.requirement}: {report.message}"
     if body_margin <= 0.0:
-        return True
+        return None
     # The new stance's body against known cells grown as the on-line planner grows them
     # (the stance the robot stands in now is where it is: not checked again).
     seen = np.where(np.isnan(heights), np.float32(np.nan), known)
     if faces is not None:
         seen = np.fmax(seen, np.asarray(faces, dtype=np.float32))
     grown = dilate_known(seen.astype(np.float32), body_margin, res)
-    return body_clear_reference(np.maximum(known, grown), float(origin[0]), float(origin[1]),
-                                res, poses[1], poses[2], float(problem.params.z_b),
-                                float(problem.params.r_b))
+    if body_clear_reference(np.maximum(known, grown), float(origin[0]), float(origin[1]),
+                            res, poses[1], poses[2], float(problem.params.z_b),
+                            float(problem.params.r_b)):
+        return None
+    return f"body margin: the body cylinder grown by {body_margin:.3f} m hits a known cell"

@@ -1,0 +1,58 @@
+"""The swing test's map reads drop cells where the footstep rule reads them."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from stairkit.planner.kernels.known_cells import Z_KNOWN, footstep_height
+from stairkit.planner.kernels.swing import NO_SWING, SWING_SAMPLES, swing_min_apex
+from stairkit.planner.online.shadow import with_drops
+from stairkit.planner.online.swing_maps import swing_maps
+from tests.planner.maps import HALF_LENGTH, HALF_WIDTH, PARAMS, RES
+from tests.planner.test_online_shadow import MAX_DROP, REACH, _step_down
+
+TOL = 0.005  # the on-line swing_tolerance
+
+
+def _swing(strict: np.ndarray, a: tuple[float, ...], b: tuple[float, ...]) -> float:
+    return float(swing_min_apex(strict, 0.0, 0.0, RES, *a, *b, HALF_LENGTH, HALF_WIDTH,
+                                float(PARAMS.h_min), float(PARAMS.h_max), float(PARAMS.dh),
+                                SWING_SAMPLES))
+
+
+@pytest.mark.parametrize("drops", [True, False])
+def test_a_footstep_on_drop_cells_can_lift_off(drops: bool) -> None:
+    heights, ceiling, truth = _step_down()
+    footsteps = with_drops(heights, ceiling, 0.02, MAX_DROP, REACH, RES)
+    # On the lower tread (0.08 m), its heel 3 cm into the shadow behind the edge (x 1.0).
+    x = 1.03 + HALF_LENGTH
+    z, status = footstep_height(footsteps, 0.0, 0.0, RES, x, 0.5, 0.0, HALF_LENGTH,
+                                HALF_WIDTH, 0.9, 0.02, 0.08)
+    assert status == Z_KNOWN and z == pytest.approx(0.08, abs=1e-6)
+    strict, _ = swing_maps(heights, None, ceiling, TOL, 0.0, RES, footsteps if drops else None)
+    # Its next step, 0.2 m on along the lower tread, and the step that brought it there.
+    forward = _swing(strict, (x, 0.5, 0.08, 0.0), (x + 0.2, 0.5, 0.08, 0.0))
+    on_truth = _swing((truth - TOL).astype(np.float32), (x, 0.5, 0.08, 0.0),
+                      (x + 0.2, 0.5, 0.08, 0.0))
+    assert on_truth == pytest.approx(float(PARAMS.h_min))
+    if drops:
+        assert forward == pytest.approx(float(PARAMS.h_min))
+    else:
+        # the shadow read at its ceiling (up to 0.15 m) under its own heel: no swing
+        assert forward == NO_SWING
+
+
+def test_drop_cells_elsewhere_stay_as_they_were() -> None:
+    heights, ceiling, _ = _step_down()
+    footsteps = with_drops(heights, ceiling, 0.02, MAX_DROP, REACH, RES)
+    with_fill, optimistic = swing_maps(heights, None, ceiling, TOL, 0.0, RES, footsteps)
+    without, optimistic0 = swing_maps(heights, None, ceiling, TOL, 0.0, RES, None)
+    known = ~np.isnan(heights)
+    np.testing.assert_array_equal(with_fill[known], without[known])
+    np.testing.assert_array_equal(optimistic, optimistic0)
+    drop = np.isnan(heights) & np.isfinite(footsteps)
+    assert drop.any()
+    np.testing.assert_allclose(with_fill[drop], footsteps[drop] - TOL, atol=1e-6)
+    # still below their ceiling: never higher than a ray that passed over them
+    assert (with_fill[drop] <= ceiling[drop]).all()
