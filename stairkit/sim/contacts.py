@@ -17,8 +17,8 @@ import numpy as np
 
 from stairkit.errors import SimulationError
 
-__all__ = ["CONTACT_FIELDS", "ContactModel", "GroundForces", "contact_arrays",
-           "ground_forces", "ground_forces_reference"]
+__all__ = ["CONTACT_FIELDS", "KERNELS", "ContactModel", "GroundForces", "contact_arrays",
+           "ground_forces", "ground_forces_reference", "warm_up"]
 
 #: numba options of the contact kernel: cached, no cfunc wrapper (no kernel takes it as a
 #: first-class function; building the wrapper is part of the cold compile).
@@ -225,3 +225,27 @@ def ground_forces_reference(model: mujoco.MjModel, data: mujoco.MjData,
     return GroundForces(force=feet.sum(axis=0), foot_force=feet, cop=cop,
                         other_contact=other >= 0, other_geom=other, other_terrain=terrain,
                         other_force=other_force)
+
+
+#: The numba kernels a physics walk compiles.
+KERNELS = (_sum_elliptic,)
+
+#: A box resting on a plane, elliptic cones: the smallest scene with a ground contact.
+_WARM_SCENE = """<mujoco><option cone="elliptic"/><worldbody>
+<geom type="plane" size="1 1 0.1"/>
+<body pos="0 0 0.049"><freejoint/><geom type="box" size="0.05 0.05 0.05"/></body>
+</worldbody></mujoco>"""
+
+
+def warm_up() -> None:
+    """Compile (or load from the numba cache) :data:`KERNELS` on a one-box scene.
+
+    MuJoCo's own contact arrays give the kernel the argument types of a walk (a process
+    that warms the cache before the physics starts, ``stairkit.cli.prewarm``).
+    """
+    model = mujoco.MjModel.from_xml_string(_WARM_SCENE)
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    contacts = ContactModel(robot_geom=np.array([False, True]),
+                            sole_of_geom=np.array([-1, 0], dtype=np.int8))
+    ground_forces(model, data, contacts)
