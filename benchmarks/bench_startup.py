@@ -28,6 +28,12 @@ two trees run at the same time. Rows:
   ``stairkit replay --video`` (640x360, 4 s) on the walk it wrote. ``--readme-only``: these
   rows alone (the other rows of ``bench_startup.json`` keep their last values).
 
+``--kernels``: instead, the per-kernel table of the README command's cold compile: each
+tree in turn on an empty cache with ``STAIRKIT_PREWARM=0`` (every kernel compiled in the
+command's process, where the listener sees it), each kernel's own compile CPU seconds
+(its callees' compiles subtracted) and how many signatures it was compiled for; written
+to ``benchmarks/results/bench_compile_kernels.json``.
+
 Prints a table and writes ``benchmarks/results/bench_startup.json`` (rows not measured in
 this run keep their values there).
 """
@@ -75,9 +81,10 @@ if __name__ == "__main__":  # a spawned process (simulate's picture pool) import
         code = main(sys.argv[2:])
     except SystemExit as exc:
         code = exc.code
-    by_kernel = {}
+    by_kernel, signatures = {}, {}
     for name, total, own, depth in records:
         by_kernel[name] = by_kernel.get(name, 0.0) + own
+        signatures[name] = signatures.get(name, 0) + 1
     top = sorted(by_kernel.items(), key=lambda kv: -kv[1])[:8]
     family = {}
     for name, total, own, depth in records:
@@ -86,7 +93,8 @@ if __name__ == "__main__":  # a spawned process (simulate's picture pool) import
             family[key] = round(family.get(key, 0.0) + total, 2)
     json.dump({"exit": code, "compile_cpu_s": round(sum(r[1] for r in records if r[3] == 0), 2),
                "compiled": len(records), "compile_cpu_s_by_package": family,
-               "costliest": {k: round(v, 2) for k, v in top}},
+               "costliest": {k: round(v, 2) for k, v in top},
+               "kernels": {k: [round(v, 3), signatures[k]] for k, v in by_kernel.items()}},
               open(sys.argv[1], "w"))
 """
 
@@ -215,6 +223,7 @@ def _readme(trees: dict[str, Path], tmp: Path, together: bool = True
                     stages = json.loads(Path(summary.name).read_text()).get("stages_s", {})
                 except (OSError, ValueError):
                     stages = {}
+                doc.pop("kernels", None)  # the per-kernel table is --kernels' (one process)
                 rows[name][run] = {"wall_s": round(wall, 1),
                                    "cpu_s": round(usage.ru_utime + usage.ru_stime, 1),
                                    "stages_s": stages, **doc}
@@ -223,6 +232,42 @@ def _readme(trees: dict[str, Path], tmp: Path, together: bool = True
         rows[name][runs[0]]["compile_cpu_total_s"] = round(
             float(cold["cpu_s"]) - float(warm["cpu_s"]), 1)
     return rows
+
+
+def _kernels(trees: dict[str, Path], tmp: Path) -> dict[str, object]:
+    """Per-kernel compile CPU of the README command, every kernel compiled in one process.
+
+    Each tree in turn runs ``simulate worlds/maze.yaml`` on an empty cache with
+    ``STAIRKIT_PREWARM=0`` (no warm-up processes: the ``numba:compile`` listener sees every
+    compile). A kernel's CPU is its own: its compile events' CPU less that of the kernels
+    compiled inside them (its callees), so the linking and LLVM optimization of its
+    callees' code into its module count for it. ``signatures``: how many times it was
+    compiled (a kernel compiled for several argument types counts each).
+    """
+    script = tmp / "profiled.py"
+    script.write_text(_PROFILED, encoding="utf-8")
+    found: dict[str, dict[str, list[float]]] = {}
+    totals: dict[str, dict[str, object]] = {}
+    for name, tree in trees.items():
+        cache = tempfile.mkdtemp(prefix=f"nbk_{name}_", dir=tmp)
+        out = tmp / f"kernels_{name}.json"
+        env = dict(_env(tree, cache), STAIRKIT_PREWARM="0")
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        subprocess.run([sys.executable, str(script), str(out), "simulate", "worlds/maze.yaml",
+                        "-o", str(tmp / f"mazek_{name}"), "--json"], cwd=tree, env=env,
+                       capture_output=True, check=False)
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        doc = json.loads(out.read_text()) if out.is_file() else {}
+        found[name] = dict(doc.get("kernels", {}))
+        totals[name] = {"exit": doc.get("exit"), "compile_cpu_s": doc.get("compile_cpu_s"),
+                        "kernels_compiled": len(found[name]),
+                        "compilations": sum(int(v[1]) for v in found[name].values()),
+                        "command_cpu_s": round((after.ru_utime - before.ru_utime)
+                                               + (after.ru_stime - before.ru_stime), 1)}
+    names = sorted({k for kernels in found.values() for k in kernels},
+                   key=lambda k: -max(float(found[t].get(k, [0.0])[0]) for t in trees))
+    table = {k: {t: found[t].get(k, [0.0, 0]) for t in trees} for k in names}
+    return {"load": os.getloadavg(), "totals": totals, "kernels": table}
 
 
 def _video(trees: dict[str, Path], tmp: Path) -> dict[str, float]:
@@ -250,6 +295,9 @@ def main() -> None:
                         help="first-line rows of these commands only (default: all)")
     parser.add_argument("--readme-only", action="store_true",
                         help="only the --readme rows (no --help or first-line rows)")
+    parser.add_argument("--kernels", action="store_true",
+                        help="only the per-kernel compile CPU table of the README command "
+                             "(every kernel in one process; writes bench_compile_kernels.json)")
     parser.add_argument("--in-turn", action="store_true",
                         help="README runs of the trees one after the other, not at the same "
                              "time (wall-time compile rows: a tree that compiles in parallel "
@@ -260,6 +308,23 @@ def main() -> None:
     if args.baseline is not None:
         trees = {"baseline": args.baseline.resolve(), "this tree": ROOT}
     py = sys.executable
+    results = ROOT / "benchmarks" / "results"
+    if args.kernels:
+        with tempfile.TemporaryDirectory() as tmp_name:
+            table = _kernels(trees, Path(tmp_name))
+        print(f"{'kernel (own compile CPU s, signatures)':<72s}  "
+              + "  ".join(f"{name:>14s}" for name in trees))
+        for kernel, values in dict(table["kernels"]).items():  # type: ignore[call-overload]
+            print(f"{kernel[-72:]:<72s}  " + "  ".join(
+                f"{values[n][0]:>9.2f} ({values[n][1]:>2d})" for n in trees))
+        for name, total in dict(table["totals"]).items():  # type: ignore[call-overload]
+            print(f"{name}: {json.dumps(total)}")
+        results.mkdir(parents=True, exist_ok=True)
+        doc = {"command": "stairkit simulate worlds/maze.yaml (STAIRKIT_PREWARM=0, empty cache)",
+               "trees": {name: str(t) for name, t in trees.items()}, **table}
+        (results / "bench_compile_kernels.json").write_text(json.dumps(doc, indent=1) + "\n",
+                                                            encoding="utf-8")
+        return
     rows: dict[str, dict[str, object]] = {name: {"tree": str(t)} for name, t in trees.items()}
     with tempfile.TemporaryDirectory() as tmp_name:
         tmp = Path(tmp_name)
@@ -302,7 +367,6 @@ def main() -> None:
     for name in trees:
         for run, values in dict(rows[name].get("README command", {})).items():
             print(f"README command, {name}, {run}: {json.dumps(values)}")
-    results = ROOT / "benchmarks" / "results"
     results.mkdir(parents=True, exist_ok=True)
     path = results / "bench_startup.json"
     # Rows not measured this time (--readme, other --commands) keep their last values.

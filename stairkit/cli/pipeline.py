@@ -31,16 +31,20 @@ def __getattr__(name: str) -> Any:
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
-def kernel_groups(planner: str | None, gait: bool) -> tuple[str, ...]:
+def kernel_groups(planner: str | None, gait: bool, physics: bool = False) -> tuple[str, ...]:
     """Kernel groups (:mod:`stairkit.cli.prewarm`) of a command that plans and walks.
 
     Args:
-        planner: The planner that runs (``rrtstar``: the tree's and the lattice seed's
-            kernels), or None when the command reads its footsteps.
+        planner: The planner that runs (``rrtstar``: the tree's and the seed search's
+            kernels, :data:`~stairkit.cli.prewarm.SEED` until the world names the search),
+            or None when the command reads its footsteps.
         gait: Whether it runs the fast IS-MPC.
+        physics: Whether it walks in MuJoCo physics (the contact kernel).
     """
-    groups = ("tree", "lattice") if planner == "rrtstar" else ()
-    return groups + (("gait",) if gait else ())
+    from stairkit.cli.prewarm import SEED
+
+    groups = ("tree", SEED) if planner == "rrtstar" else ()
+    return groups + (("gait",) if gait else ()) + (("contacts",) if physics else ())
 
 
 def prepare_world(path: str | Path, kernels: Sequence[str] = ()) -> Prepared:
@@ -58,9 +62,9 @@ def prepare_world(path: str | Path, kernels: Sequence[str] = ()) -> Prepared:
     reporter = current()
 
     def start_compiling(world: Any, robot: Any) -> None:
-        started = prewarm.start(kernels, robot.folder)
+        started = prewarm.start(prewarm.resolve(kernels, world, robot), robot.folder)
         if started:
-            reporter.note(f"compiling the {', '.join(started)} kernels in {len(started)} "
+            reporter.note(f"compiling the {', '.join(started)} kernels in {prewarm.processes()} "
                           "background processes: first run only, cached afterwards ...")
 
     with reporter.stage("build", what=str(path)):  # the stage line first, then the imports
@@ -86,15 +90,18 @@ def plan_prepared(
     """Plan footsteps on a prepared world (defaults: world ``planner`` block, then robot)."""
     from stairkit.cli import prewarm
     from stairkit.planner import PlanOptions, plan_world
+    from stairkit.planner.api import world_params
     from stairkit.planner.offline.rrtstar import warm_up
     from stairkit.progress import compiling, current
 
     robot = prepared.robot
     if planner == "rrtstar":  # compile only the kernels of the planner that runs
-        groups = ("tree", "lattice")
+        groups = prewarm.resolve(("tree", prewarm.SEED), prepared.world, robot)
         with compiling("planner", [k for g in groups for k in prewarm.group_kernels(g)]):
             prewarm.wait(groups)  # the processes started by prepare_world, if any
-            warm_up(robot.planner, robot.foot_size)
+            # the world's planner block may name the seed search (its kernels only)
+            warm_up(world_params(robot.planner, prepared.world.planner.extra),
+                    robot.foot_size)
     expected = None
     if iterations is None:
         expected = budget or prepared.world.planner.budget or robot.planner.budget
@@ -133,6 +140,8 @@ class WalkProgress:
 def walk_stages(mode: str) -> WalkProgress:
     """Compile the gait kernels (said once, on a cold cache), start the ``gait`` stage.
 
+    In physics (``mode``) the contact forces' kernel is compiled with them.
+
     Returns:
         The progress callback of the walk, which starts the ``mode`` stage (physics or
         kinematic) when the walk reports first.
@@ -140,9 +149,14 @@ def walk_stages(mode: str) -> WalkProgress:
     from stairkit.cli import prewarm
     from stairkit.gait.mpc_fast import KERNELS, warm_up
     from stairkit.progress import compiling, current
+    from stairkit.sim import contacts
 
-    with compiling("gait", KERNELS):
-        prewarm.wait(["gait"])  # the process started by prepare_world, if any
+    physics = mode == "physics"
+    with compiling("gait", list(KERNELS) + (list(contacts.KERNELS) if physics else [])):
+        # the processes started by prepare_world, if any
+        prewarm.wait(["gait", "contacts"] if physics else ["gait"])
         warm_up()
+        if physics:  # the contact forces' kernel, before the walk's first physics step
+            contacts.warm_up()
     current().begin("gait")
     return WalkProgress("physics" if mode == "physics" else "kinematic")

@@ -2,14 +2,23 @@
 
 numba compiles one kernel at a time in a process (its compiler holds a lock), and on a cold
 cache the kernels of ``stairkit simulate`` take tens of CPU seconds: the RRT* tree's, the
-lattice seed's and the IS-MPC's. As soon as a command knows which groups it will run,
-:func:`start` launches one ``python -m stairkit.cli.prewarm GROUP ROBOT`` process for each
-group whose cache is cold. Each fills numba's on-disk cache (written atomically, file by
-file) while the command goes on building its maps. Before a stage compiles, the command
-calls :func:`wait` for the groups it needs. Its own warm-up then loads the kernels from
-the cache. A process that fails only costs the time it took: the command then compiles
-what is still missing itself. :func:`stop` kills the processes still running when the
-command ends early.
+seed search's and the IS-MPC's. As soon as a command knows which groups it will run,
+:func:`start` launches ``python -m stairkit.cli.prewarm GROUP[,GROUP...] ROBOT`` processes
+for the groups whose cache is cold, at most one per CPU. Each fills numba's on-disk cache
+(written atomically, file by file) while the command goes on building its maps. Before a
+stage compiles, the command calls :func:`wait` for the groups it needs. Its own warm-up
+then loads the kernels from the cache. A process that fails only costs the time it took:
+the command then compiles what is still missing itself. :func:`stop` kills the processes
+still running when the command ends early.
+
+Only the seed search the world's planner block names is compiled (:data:`SEED` resolves to
+``stances`` or ``lattice``, :func:`resolve`), and the physics' contact kernel only for a
+walk in physics. With fewer CPUs than cold groups, the groups after the first are run one
+after the other by the last process, the IS-MPC's first: the seed search shares kernels
+with the tree (the fields, the step tests), which the tree's process has cached by then,
+so they are loaded rather than compiled twice (:func:`batches`). A process reports each
+group done on its standard output, so a command waits for its groups, not for the
+process.
 
 With one CPU the processes would only compete with the command, so nothing is started.
 """
@@ -24,15 +33,23 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-__all__ = ["GROUPS", "cold_groups", "group_kernels", "main", "start", "stop", "wait",
-           "warm_group"]
+__all__ = ["GROUPS", "SEED", "batches", "cold_groups", "group_kernels", "main", "processes",
+           "resolve", "start", "stop", "wait", "warm_group"]
 
-#: The kernel groups, each compiled by one process: the RRT* loop, tree edits and branch
-#: insertion; the seed searches' fields, lattice and stance searches; the IS-MPC tick.
-GROUPS = ("tree", "lattice", "gait")
+#: The kernel groups: the RRT* loop, tree edits and branch insertion; the stance search
+#: seed (the default) or the lattice seed, each with the fields; the IS-MPC tick; the
+#: physics' contact forces. A process runs its groups in this order.
+GROUPS = ("tree", "gait", "stances", "lattice", "contacts")
 
-#: Running warm-up processes of this command, by group.
+#: A command's placeholder for the seed search's group (``stances`` or ``lattice``).
+SEED = "seed"
+
+#: Running warm-up processes of this command, by group (a process may run several).
 _RUNNING: dict[str, subprocess.Popen[bytes]] = {}
+#: Groups whose process reported them done.
+_DONE: set[str] = set()
+#: What a warm-up process prints when a group is done (then the group's name).
+_DONE_LINE = "done "
 
 
 def group_kernels(group: str) -> list[Any]:
@@ -41,17 +58,42 @@ def group_kernels(group: str) -> list[Any]:
         from stairkit.planner.kernels.expand import expand_offline, insert_branch
 
         return [expand_offline, insert_branch]
+    if group == "stances":
+        from stairkit.planner.kernels.stance_field import stance_bfs
+        from stairkit.planner.offline.stance_search import stance_search
+
+        return [stance_bfs, stance_search]
     if group == "lattice":
         from stairkit.planner.kernels.stance_field import stance_bfs
         from stairkit.planner.offline.optimal_kernel import best_first
-        from stairkit.planner.offline.stance_search import stance_search
 
-        return [best_first, stance_bfs, stance_search]
+        return [best_first, stance_bfs]
     if group == "gait":
         from stairkit.gait.mpc_fast import KERNELS
 
         return list(KERNELS)
+    if group == "contacts":
+        from stairkit.sim import contacts
+
+        return list(contacts.KERNELS)
     raise ValueError(f"unknown kernel group {group!r}; expected one of {', '.join(GROUPS)}")
+
+
+def resolve(groups: Sequence[str], world: Any, robot: Any) -> list[str]:
+    """``groups`` with :data:`SEED` replaced by the seed search of ``world`` and ``robot``.
+
+    Args:
+        groups: Group names, :data:`SEED` among them or not.
+        world: The loaded world (its planner block may name ``seed_search``).
+        robot: The loaded robot (its planner parameters).
+    """
+    if SEED not in groups:
+        return list(groups)
+    from stairkit.planner.api import world_params
+    from stairkit.planner.offline.rrtstar import seed_search_of
+
+    seed = seed_search_of(world_params(robot.planner, world.planner.extra))
+    return [seed if g == SEED else g for g in groups]
 
 
 def cold_groups(groups: Sequence[str]) -> list[str]:
@@ -68,45 +110,83 @@ def warm_group(group: str, robot_folder: str | Path) -> None:
 
         mpc_fast.warm_up()
         return
-    from stairkit.planner.offline.rrtstar import warm_up, warm_up_lattice
+    if group == "contacts":
+        from stairkit.sim import contacts
+
+        contacts.warm_up()
+        return
+    if group not in GROUPS:
+        raise ValueError(f"unknown kernel group {group!r}; expected one of {', '.join(GROUPS)}")
+    from stairkit.planner.offline.rrtstar import warm_up, warm_up_seed
     from stairkit.robot import load_robot
 
     robot = load_robot(robot_folder)
     if group == "tree":
-        warm_up(robot.planner, robot.foot_size, lattice=False)
-    elif group == "lattice":
-        warm_up_lattice(robot.planner, robot.foot_size)
+        warm_up(robot.planner, robot.foot_size, seed=False)
     else:
-        raise ValueError(f"unknown kernel group {group!r}; expected one of {', '.join(GROUPS)}")
+        warm_up_seed(robot.planner, robot.foot_size, group)
+
+
+def batches(groups: Sequence[str], slots: int) -> list[list[str]]:
+    """The groups of each process: at most ``slots`` processes, each running in order.
+
+    The first groups (in :data:`GROUPS` order) get a process each; the last process runs
+    the rest one after the other.
+    """
+    ordered = sorted(dict.fromkeys(groups),
+                     key=lambda g: GROUPS.index(g) if g in GROUPS else len(GROUPS))
+    if not ordered or slots < 1:
+        return []
+    alone = min(slots, len(ordered)) - 1
+    return [[g] for g in ordered[:alone]] + [ordered[alone:]]
 
 
 def start(groups: Sequence[str], robot_folder: str | Path) -> list[str]:
-    """Start a warm-up process for each cold group of ``groups``; return those started.
+    """Start warm-up processes for the cold groups of ``groups``; return the groups started.
 
-    Nothing is started on a single CPU, for a group already running, or when the
-    environment sets ``STAIRKIT_PREWARM=0``.
+    At most one process per CPU (:func:`batches`). Nothing is started on a single CPU, for
+    a group already running, or when the environment sets ``STAIRKIT_PREWARM=0``.
     """
-    if (os.cpu_count() or 1) < 2 or os.environ.get("STAIRKIT_PREWARM", "1") == "0":
+    cpus = os.cpu_count() or 1
+    if cpus < 2 or os.environ.get("STAIRKIT_PREWARM", "1") == "0":
         return []
     started = []
-    for group in cold_groups([g for g in groups if g not in _RUNNING]):
-        _RUNNING[group] = subprocess.Popen(
-            [sys.executable, "-m", "stairkit.cli.prewarm", group, str(robot_folder)],
-            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        started.append(group)
+    for batch in batches(cold_groups([g for g in groups if g not in _RUNNING]), cpus):
+        proc = subprocess.Popen(
+            [sys.executable, "-m", "stairkit.cli.prewarm", ",".join(batch), str(robot_folder)],
+            stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
+        for group in batch:
+            _RUNNING[group] = proc
+        started += batch
     return started
 
 
-def wait(groups: Sequence[str]) -> float:
-    """Wait for the warm-up processes of ``groups`` to finish; return the wait [s].
+def processes() -> int:
+    """How many warm-up processes of this command are running or not yet waited for."""
+    return len({id(p) for p in _RUNNING.values()})
 
-    A failed process is not an error: the caller's warm-up compiles what it left.
+
+def wait(groups: Sequence[str]) -> float:
+    """Wait until the warm-up processes of ``groups`` report them done; return the wait [s].
+
+    A process that ends without reporting a group (it failed) is not an error: the
+    caller's warm-up compiles what it left.
     """
     begin = time.perf_counter()
     for group in groups:
         proc = _RUNNING.pop(group, None)
-        if proc is not None:
-            proc.wait()
+        while proc is not None and group not in _DONE:
+            line = proc.stdout.readline() if proc.stdout is not None else b""
+            if not line:  # the process ended
+                proc.wait()
+                break
+            text = line.decode(errors="replace").strip()
+            if text.startswith(_DONE_LINE):
+                _DONE.add(text[len(_DONE_LINE):])
+        if proc is not None and proc not in _RUNNING.values():
+            proc.wait()  # its last group: it exits now (reaped, its CPU time counted)
+            if proc.stdout is not None:
+                proc.stdout.close()
     return time.perf_counter() - begin
 
 
@@ -116,22 +196,29 @@ def stop() -> None:
     A killed process leaves no partial cache entry: numba writes each file to a temporary
     name and renames it.
     """
-    for proc in _RUNNING.values():
+    procs = list({id(p): p for p in _RUNNING.values()}.values())
+    for proc in procs:
         if proc.poll() is None:
             proc.kill()
-    for proc in _RUNNING.values():
+    for proc in procs:
         proc.wait()
+        if proc.stdout is not None:
+            proc.stdout.close()
     _RUNNING.clear()
+    _DONE.clear()
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """``python -m stairkit.cli.prewarm GROUP ROBOT_FOLDER``: warm one group; exit code."""
+    """``python -m stairkit.cli.prewarm GROUP[,GROUP...] ROBOT_FOLDER``: warm them; exit code."""
     args = list(sys.argv[1:] if argv is None else argv)
-    if len(args) != 2 or args[0] not in GROUPS:
-        print(f"usage: python -m stairkit.cli.prewarm {{{','.join(GROUPS)}}} ROBOT_FOLDER",
+    groups = args[0].split(",") if args else []
+    if len(args) != 2 or not groups or any(g not in GROUPS for g in groups):
+        print(f"usage: python -m stairkit.cli.prewarm {{{','.join(GROUPS)}}}[,...] ROBOT_FOLDER",
               file=sys.stderr)
         return 2
-    warm_group(args[0], args[1])
+    for group in groups:
+        warm_group(group, args[1])
+        print(f"{_DONE_LINE}{group}", flush=True)
     return 0
 
 

@@ -116,7 +116,7 @@ def run(args: argparse.Namespace) -> int:
     timings: dict[str, float] = {}
     clock = time.perf_counter()
     kernels = () if args.online else kernel_groups(
-        None if args.footsteps else args.planner, gait=True)
+        None if args.footsteps else args.planner, gait=True, physics=args.mode != "kinematic")
     prepared = prepare_world(args.world, kernels)  # the first stage line before heavy imports
     if args.online:
         from stairkit.cli.online import run_online

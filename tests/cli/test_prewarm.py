@@ -13,6 +13,7 @@ import pytest
 from stairkit.cli import prewarm
 from stairkit.cli.pipeline import kernel_groups
 from stairkit.progress import _cache_index
+from stairkit.robot import load_robot
 
 ROOT = Path(__file__).resolve().parents[2]
 HRP4 = ROOT / "robots" / "hrp4"
@@ -25,10 +26,50 @@ def _dispatcher(index: Path) -> SimpleNamespace:
 
 
 def test_commands_name_the_groups_they_run() -> None:
-    assert kernel_groups("rrtstar", gait=True) == ("tree", "lattice", "gait")
-    assert kernel_groups("rrtstar", gait=False) == ("tree", "lattice")
+    assert kernel_groups("rrtstar", gait=True, physics=True) == ("tree", "seed", "gait",
+                                                                 "contacts")
+    assert kernel_groups("rrtstar", gait=True) == ("tree", "seed", "gait")
+    assert kernel_groups("rrtstar", gait=False) == ("tree", "seed")
     assert kernel_groups("astar", gait=True) == ("gait",)
     assert kernel_groups(None, gait=False) == ()
+
+
+def test_the_seed_group_is_the_search_the_world_names() -> None:
+    robot = SimpleNamespace(planner=load_robot(HRP4).planner)
+    world = SimpleNamespace(planner=SimpleNamespace(extra={}))
+    assert prewarm.resolve(("tree", "seed", "gait"), world, robot) == ["tree", "stances", "gait"]
+    world = SimpleNamespace(planner=SimpleNamespace(extra={"seed_search": "lattice"}))
+    assert prewarm.resolve(("tree", "seed"), world, robot) == ["tree", "lattice"]
+    assert prewarm.resolve(("gait",), world, robot) == ["gait"]
+
+
+def test_groups_are_packed_one_process_per_cpu_gait_before_the_seed() -> None:
+    groups = ["contacts", "stances", "gait", "tree"]
+    assert prewarm.batches(groups, 2) == [["tree"], ["gait", "stances", "contacts"]]
+    assert prewarm.batches(groups, 16) == [["tree"], ["gait"], ["stances"], ["contacts"]]
+    assert prewarm.batches(groups, 1) == [["tree", "gait", "stances", "contacts"]]
+    assert prewarm.batches([], 2) == []
+
+
+def test_the_default_seed_warms_the_stance_search_only() -> None:
+    """The stance search (the default seed) never runs the lattice's loop: a warm-up on
+    the robot's parameters leaves ``best_first`` uncompiled, and one naming the lattice
+    seed leaves the stance search's loop uncompiled."""
+    probe = ("import sys, dataclasses; from stairkit.robot import load_robot; "
+             "from stairkit.planner.offline import rrtstar; "
+             "from stairkit.planner.offline.optimal_kernel import best_first; "
+             "from stairkit.planner.offline.stance_search import stance_search; "
+             f"r = load_robot({str(HRP4)!r}); p = r.planner; "
+             "p = p if sys.argv[1] == 'stances' else dataclasses.replace("
+             "p, extra={**p.extra, 'seed_search': 'lattice'}); "
+             "rrtstar.warm_up(p, r.foot_size); "
+             "print(len(best_first.signatures), len(stance_search.signatures))")
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    for search, counts in (("stances", "0 1"), ("lattice", "1 0")):
+        done = subprocess.run([sys.executable, "-c", probe, search], env=env,
+                              capture_output=True, text=True, check=False)
+        assert done.returncode == 0, done.stderr
+        assert done.stdout.split()[-2:] == counts.split(), search
 
 
 @pytest.mark.parametrize("group", prewarm.GROUPS)
@@ -54,8 +95,11 @@ def fake_groups(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> dict[str, Pa
     real_popen = subprocess.Popen
 
     def popen(argv: list[str], **kwargs: object) -> subprocess.Popen[bytes]:
-        assert argv[1:4] == ["-m", "stairkit.cli.prewarm", argv[3]]
-        return real_popen([sys.executable, "-c", "import time; time.sleep(60)"])
+        assert argv[1:3] == ["-m", "stairkit.cli.prewarm"]
+        # reports its groups done, then goes on (a process with more groups to warm)
+        report = "; ".join(f"print('done {g}', flush=True)" for g in argv[3].split(","))
+        return real_popen([sys.executable, "-c", f"{report}; import time; time.sleep(60)"],
+                          stdout=kwargs.get("stdout"))
 
     monkeypatch.setattr(prewarm.subprocess, "Popen", popen)
     monkeypatch.delenv("STAIRKIT_PREWARM", raising=False)
@@ -70,6 +114,17 @@ def test_only_cold_groups_start_and_stop_kills_them(fake_groups: dict[str, Path]
     proc = prewarm._RUNNING["cold"]
     prewarm.stop()
     assert proc.returncode is not None and not prewarm._RUNNING
+
+
+@pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="nothing is started on one CPU")
+def test_wait_returns_when_the_group_is_reported_done(fake_groups: dict[str, Path]) -> None:
+    """The command waits for its group, not for the process (which may warm more groups)."""
+    assert prewarm.start(["cold"], HRP4) == ["cold"]
+    proc = prewarm._RUNNING["cold"]
+    prewarm.wait(["cold"])
+    assert "cold" in prewarm._DONE
+    prewarm.stop()
+    assert proc.returncode is not None
 
 
 def test_nothing_starts_when_disabled(fake_groups: dict[str, Path],

@@ -4,8 +4,9 @@
 :func:`~stairkit.planner.kernels.expand.expand_offline` in chunks until the budget is spent
 (wall time) or exactly N iterations ran (deterministic), and retrieves the best plan by
 eq. (8) into a :class:`~stairkit.planner.search.SearchResult`.
-:func:`warm_up` compiles (or loads from the numba cache) every kernel on a tiny map, so
-that compilation never eats into a timed budget.
+:func:`warm_up` compiles (or loads from the numba cache) the tree's kernels and those of the
+seed search the parameters name on a tiny map, so that compilation never eats into a timed
+budget.
 """
 
 from __future__ import annotations
@@ -37,8 +38,8 @@ from stairkit.planner.search import SearchResult, rejection_counts, tree_branch,
 from stairkit.robot.params import PlannerParams
 
 __all__ = [
-    "run_rrtstar", "warm_up", "warm_up_lattice", "compile_time", "goal_vertices", "new_tree",
-    "field_options", "adjust_options", "problem_guide", "search_inputs",
+    "run_rrtstar", "warm_up", "warm_up_seed", "seed_search_of", "compile_time", "goal_vertices",
+    "new_tree", "field_options", "adjust_options", "problem_guide", "search_inputs",
 ]
 
 _CHUNK_FIRST = 64  # iterations of the first call of a budgeted run
@@ -217,27 +218,51 @@ def _warm_problem(params: PlannerParams, foot_size: tuple[float, float]) -> Plan
                          (0.6, 0.4), 0.1, params, foot_size, "steps+height+clearance")
 
 
-def warm_up_lattice(params: PlannerParams, foot_size: tuple[float, float]) -> None:
-    """Compile or load the seed searches' kernels (fields, lattice and stance searches)."""
-    problem = _warm_problem(params, foot_size)
-    lattice_seed(problem, None, 50, 2.0)
-    stance_seed(problem, None, 50, 2.0)
+def seed_search_of(params: PlannerParams) -> str:
+    """The seed search ``params`` name (``seed_search``: ``stances``, absent, or ``lattice``)."""
+    return "lattice" if params.extra.get("seed_search") == "lattice" else "stances"
 
 
-def warm_up(params: PlannerParams, foot_size: tuple[float, float],
-            lattice: bool = True) -> float:
-    """Compile or load every kernel once (on a 0.8 m flat map); return the time it took [s].
+def warm_up_seed(params: PlannerParams, foot_size: tuple[float, float],
+                 search: str | None = None) -> float:
+    """Compile or load one seed search's kernels (its fields and search loop) once.
 
     Args:
         params: Planner parameters (their types select the compiled signatures).
         foot_size: Sole length and width [m].
-        lattice: Also the seed searches' kernels (:func:`warm_up_lattice`); without them
-            only the tree's kernels (a process that leaves the seeds to another one).
+        search: ``stances`` or ``lattice`` (default: the one ``params`` name,
+            :func:`seed_search_of`). Only that search is compiled: the stance search (the
+            default seed) never runs the lattice's loop, whose kernels cost about 5 CPU s
+            more on a cold cache.
 
-    Later calls return 0 immediately.
+    Returns:
+        The time it took [s] (0 when this process already warmed that search).
+    """
+    search = search or seed_search_of(params)
+    key = f"seed:{search}"
+    if key in _WARM:
+        return 0.0
+    start = time.perf_counter()
+    problem = _warm_problem(params, foot_size)
+    (lattice_seed if search == "lattice" else stance_seed)(problem, None, 50, 2.0)
+    _WARM[key] = time.perf_counter() - start
+    return _WARM[key]
+
+
+def warm_up(params: PlannerParams, foot_size: tuple[float, float], seed: bool = True) -> float:
+    """Compile or load the tree's kernels once (on a 0.8 m flat map); return the time [s].
+
+    Args:
+        params: Planner parameters (their types select the compiled signatures).
+        foot_size: Sole length and width [m].
+        seed: Also the kernels of the seed search ``params`` name (:func:`warm_up_seed`);
+            without them only the tree's kernels (a process that leaves the seed to
+            another one).
+
+    Later calls return 0 immediately (a seed search not warmed yet is warmed then).
     """
     if "rrtstar" in _WARM:
-        return 0.0
+        return warm_up_seed(params, foot_size) if seed else 0.0
     start = time.perf_counter()
     problem = _warm_problem(params, foot_size)
     tree = new_tree(problem, capacity=8)
@@ -246,19 +271,17 @@ def warm_up(params: PlannerParams, foot_size: tuple[float, float],
     inputs = (inputs[0]._replace(guide=_build_guide(problem)), inputs[1]._replace(
         adjust=adjust_offsets(0.04, 0.2, problem.resolution)))
     tree.counts[8] = tree_level(inputs[0].guide, tree.sup[:1], tree.alive[:1])
-    if lattice:
-        warm_up_lattice(params, foot_size)
     # an empty branch compiles the insertion kernel as well as a real one
     seed_tree(tree, inputs[0], inputs[1], [problem.start_swing, problem.start_support])
     for _ in range(3):
         if _call(inputs, problem, tree, rng, 50) < 50:
             grow_tree(tree)
-    if not lattice:
-        return time.perf_counter() - start
     _WARM["rrtstar"] = time.perf_counter() - start
-    return _WARM["rrtstar"]
+    if seed:
+        warm_up_seed(params, foot_size)
+    return time.perf_counter() - start
 
 
 def compile_time() -> float:
-    """Time the first :func:`warm_up` took in this process [s] (0 before it ran)."""
-    return _WARM.get("rrtstar", 0.0)
+    """Time the warm-ups took in this process [s], seed searches included (0 before any)."""
+    return sum(_WARM.values())
