@@ -228,7 +228,7 @@ def insert_branch(chain: np.ndarray, terrain: Terrain, params: SearchParams,
     """
     counts = tree.counts
     cand = np.empty(4)
-    v = 0
+    v = np.int64(0)  # not a literal 0: add_vertex would compile a second signature for it
     for i in range(chain.shape[0]):
         for d in range(4):
             cand[d] = chain[i, d]

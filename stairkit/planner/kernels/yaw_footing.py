@@ -116,7 +116,8 @@ def _yaw_footable_kernel(heights: np.ndarray, footable: np.ndarray, offsets: np.
         for ix in range(nx):
             if not footable[iy, ix]:
                 continue
-            if _same_height(heights, iy, ix, hull, 0, hull.shape[0]):
+            # np.int64(0), not a literal 0: one compiled signature serves both calls
+            if _same_height(heights, iy, ix, hull, np.int64(0), hull.shape[0]):
                 out[:, iy, ix] = True  # flat around the cell: every bin passes
                 continue
             for b in range(nb):

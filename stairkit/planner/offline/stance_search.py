@@ -274,7 +274,8 @@ def stance_search(n_expand: int, terrain: Terrain, params: SearchParams,
             return done
         v = _heap_pop(arr)
         sv = arr.sup[v]
-        key = stance_key(sv[0], sv[1], sv[3], arr.foot[v])
+        # the foot as int64 (as the other calls pass it): one compiled signature
+        key = stance_key(sv[0], sv[1], sv[3], np.int64(arr.foot[v]))
         if arr.slot_state[_slot(arr.keys, key)] != v:
             continue  # a cheaper state of the same key replaced it
         if math.hypot(sv[0] - gx, sv[1] - gy) <= gr:
