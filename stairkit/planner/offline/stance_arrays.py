@@ -86,7 +86,7 @@ def allocate_stances(capacity: int, start_swing: np.ndarray, start_support: np.n
 
 
 @njit(cache=True)
-def stance_key(x: float, y: float, yaw: float, foot: int) -> np.int64:
+def stance_key(x: float, y: float, yaw: float, foot: int | np.int64) -> np.int64:
     """Packed key: 20 bits each of quantized x and y, 10 of yaw, the foot."""
     qx = np.int64(round(x / POS_QUANTUM)) + (1 << 19)
     qy = np.int64(round(y / POS_QUANTUM)) + (1 << 19)
@@ -154,7 +154,8 @@ def _rehash(arr: StanceArrays) -> None:
     holding a key is the one the table held.
     """
     for n in range(arr.counts[S_STATES]):
-        key = stance_key(arr.sup[n, 0], arr.sup[n, 1], arr.sup[n, 3], arr.foot[n])
+        # the foot as int64, as the search passes it: one compiled signature of stance_key
+        key = stance_key(arr.sup[n, 0], arr.sup[n, 1], arr.sup[n, 3], np.int64(arr.foot[n]))
         slot = key_slot(arr.keys, key)
         arr.keys[slot] = key + 1
         arr.slot_state[slot] = n
