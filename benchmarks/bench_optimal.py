@@ -46,8 +46,9 @@ import stairkit.planner.api as api
 import stairkit.planner.offline.optimal as optimal
 solve = api.solve_problem
 if "coarse" in optimal.run_optimal.__code__.co_varnames:  # coarse first: the fine field's
+    extra = {"double": 1} if "double" in optimal.run_optimal.__code__.co_varnames else {}
     def solve_warm(problem, **kw):  # kernels are compiled only past the coarse expansions
-        optimal.run_optimal(problem, expansions=2, coarse=1)  # requeue compiled too
+        optimal.run_optimal(problem, expansions=2, coarse=1, **extra)  # requeue compiled too
         return solve(problem, **kw)
     api.solve_problem = solve_warm
 plan_world(w.world, w.robot, w.emap, w.clearance, warm)

@@ -19,11 +19,17 @@ from stairkit.planner.kernels.distance_field import (
     hop_bfs_reference,
     hop_offsets,
 )
+from stairkit.planner.kernels.fine_double import NO_DOUBLE
 from stairkit.planner.kernels.fine_field import NO_FINE
 from stairkit.planner.kernels.requirements import apply_primitive, r1_footstep_ok_reference
 from stairkit.planner.offline.optimal import heuristic_reference, problem_field, run_optimal
 from stairkit.planner.offline.optimal_heuristic import build_bounds, lower_bound, problem_guides
-from stairkit.planner.offline.optimal_kernel import COARSE_EXPANSIONS, ROOT_PRIM, state_key
+from stairkit.planner.offline.optimal_kernel import (
+    COARSE_EXPANSIONS,
+    DOUBLE_EXPANSIONS,
+    ROOT_PRIM,
+    state_key,
+)
 from stairkit.planner.offline.optimal_reference import search_reference
 from stairkit.planner.offline.presets import apply_catalogue
 from stairkit.planner.problem import build_problem
@@ -93,19 +99,22 @@ CASES = {
 }
 
 
-@pytest.mark.parametrize("coarse", [0, 3, COARSE_EXPANSIONS])
+@pytest.mark.parametrize(("coarse", "double"), [(0, 0), (3, 3), (0, 4),
+                                               (COARSE_EXPANSIONS, DOUBLE_EXPANSIONS)])
 @pytest.mark.parametrize("name", sorted(CASES))
-def test_optimal_matches_exhaustive_search_on_small_worlds(name, coarse) -> None:
-    # coarse: expansions before the fine field is built and the queue re-keyed with it
-    # (0: from the start; 3: mid-search; the default: these small searches end before)
+def test_optimal_matches_exhaustive_search_on_small_worlds(name, coarse, double) -> None:
+    # coarse, double: expansions before the fine field and its double steps are built and
+    # the queue re-keyed with each (0: from the start; 3, 4: mid-search; the defaults:
+    # these small searches end before)
     heights, goal, start_x = CASES[name]
     pb = _small_problem(heights, goal, start_x=start_x, start_y=0.6, radius=0.15)
-    best = run_optimal(pb, coarse=coarse)
+    best = run_optimal(pb, coarse=coarse, double=double)
     expected = exhaustive_steps(pb)
     assert best.steps == expected
     field = problem_field(pb)
     stance, cuts = problem_guides(pb, field)
-    twin_steps, twin_expansions = search_reference(pb, field, stance, cuts, coarse=coarse)
+    twin_steps, twin_expansions = search_reference(pb, field, stance, cuts, coarse=coarse,
+                                                   double_at=double)
     assert (twin_steps, twin_expansions) == (best.steps, best.expansions)
     if expected >= 0:
         assert best.status == "found" and len(best.poses) == best.steps + 2
@@ -272,16 +281,18 @@ def test_heuristic_never_exceeds_the_optimal_steps_along_the_plan(goal) -> None:
     pb = problem(heights, goal, start_x=0.6, start_y=0.8)
     best = run_optimal(pb)
     assert best.status == "found"
-    field, stance, fine = best.field, best.stance, best.fine
-    bounds = build_bounds(field, stance, fine)
+    field, stance, fine, double = best.field, best.stance, best.fine, best.double
+    bounds = build_bounds(field, stance, fine, double)
     poses = best.poses
     foot = pb.support_foot
     for k in range(1, len(poses)):
         left = best.steps - (k - 1)
         sup, swg = poses[k], poses[k - 1]
-        h = heuristic_reference(field, stance, sup, foot, None if k == 1 else swg, fine)
+        h = heuristic_reference(field, stance, sup, foot, None if k == 1 else swg, fine,
+                                double)
         assert 0 <= h <= left
-        assert h == lower_bound(bounds, sup[0], sup[1], sup[3], foot, swg[0], swg[1], k > 1)
+        assert h == lower_bound(bounds, sup[0], sup[1], sup[3], foot, swg[0], swg[1], swg[3],
+                                k > 1)
         foot = 1 - foot
 
 
@@ -359,28 +370,32 @@ def _overestimates(stances, bound) -> list[tuple[int, int]]:
 
 @pytest.mark.parametrize("name", ["flat", "turn", "post"])
 def test_every_stance_near_the_plans_is_bounded_admissibly(name) -> None:
-    # The heuristic with all its terms (the fine field too) never exceeds the exact steps
-    # left from any stance of the lattice whose shortest plan lies within the optimum + 2
-    # steps of the start (hundreds of stances, not only those along one plan), nor calls
-    # such a stance cut off; an overestimate of one step would be seen.
+    # The heuristic with all its terms (the fine field and its double steps too) never
+    # exceeds the exact steps left from any stance of the lattice whose shortest plan lies
+    # within the optimum + 2 steps of the start (hundreds of stances, not only those along
+    # one plan), nor calls such a stance cut off; an overestimate of one step would be seen,
+    # and so would a double-step field one double step too high.
     heights, goal, start_x = CASES[name]
     pb = _small_problem(heights, goal, start_x=start_x, start_y=0.6, radius=0.15)
-    best = run_optimal(pb, coarse=0)
-    assert best.status == "found"
+    best = run_optimal(pb, coarse=0, double=0)
+    assert best.status == "found" and best.double is not NO_DOUBLE
     stances = lattice_distances(pb, best.steps + 2)
     known = [s for s in stances if s[4] >= 0]
     assert len(known) >= 20 and stances[0][4] == best.steps  # the start's: the optimum
 
-    def bound(swg, sup, foot):
-        return heuristic_reference(best.field, best.stance, sup, foot, swg, best.fine)
+    def bound(swg, sup, foot, double=best.double):
+        return heuristic_reference(best.field, best.stance, sup, foot, swg, best.fine, double)
 
     assert _overestimates(stances, bound) == []
     assert _overestimates(stances, lambda swg, sup, foot: bound(swg, sup, foot) + 1)
-    bounds = build_bounds(best.field, best.stance, best.fine)
+    raised = best.double._replace(dist=np.where(best.double.dist > 0, best.double.dist + 1,
+                                                best.double.dist).astype(np.int16))
+    assert _overestimates(stances, lambda swg, sup, foot: bound(swg, sup, foot, raised))
+    bounds = build_bounds(best.field, best.stance, best.fine, best.double)
     for swg, sup, foot, _, _ in known:
         w = sup if swg is None else swg
         assert bound(swg, sup, foot) == lower_bound(bounds, sup[0], sup[1], sup[3], foot,
-                                                    w[0], w[1], swg is not None)
+                                                    w[0], w[1], w[3], swg is not None)
 
 
 @pytest.mark.parametrize("fits", [True, False])

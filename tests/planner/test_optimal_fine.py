@@ -147,8 +147,9 @@ def test_fine_bound_reads_like_its_twin_and_tightens_the_heuristic_on_a_tread() 
     coarse = build_bounds(field, stance)
     bounds = build_bounds(field, stance, fine)
     s0 = pb.start_support
-    with_fine = lower_bound(bounds, s0[0], s0[1], s0[3], pb.support_foot, 0.0, 0.0, False)
-    without = lower_bound(coarse, s0[0], s0[1], s0[3], pb.support_foot, 0.0, 0.0, False)
+    with_fine = lower_bound(bounds, s0[0], s0[1], s0[3], pb.support_foot, 0.0, 0.0, 0.0,
+                            False)
+    without = lower_bound(coarse, s0[0], s0[1], s0[3], pb.support_foot, 0.0, 0.0, 0.0, False)
     assert without < with_fine == best.h0
     rng = np.random.default_rng(4)
     for _ in range(200):

@@ -51,7 +51,7 @@ from stairkit.planner.kernels.jit import entry_kernel, inner_kernel
 from stairkit.planner.kernels.stance_field import StanceField
 
 __all__ = ["FineField", "NO_FINE", "fine_bfs", "fine_bfs_reference", "fine_hops",
-           "fine_hops_reference", "build_fine_field"]
+           "fine_hops_reference", "build_fine_field", "fine_field_from_walk"]
 
 #: Margin of the body rule of an edge [m] (it only drops fewer edges).
 _BODY_TOL = 1e-9
@@ -296,11 +296,26 @@ def build_fine_field(heights: np.ndarray, footable: np.ndarray, flat: np.ndarray
         body: (r_b, z_b) of the body cylinder [m].
         levels: Subdivisions of the footing test.
     """
-    side = res / m
     x0, y0 = float(origin[0]), float(origin[1])
     h = np.ascontiguousarray(heights, dtype=np.float64)
     hl, hw = float(half_footprint[0]), float(half_footprint[1])
     walk = fine_walk(h, footable, flat, x0, y0, res, m, points, hl, hw, levels)
+    return fine_field_from_walk(walk, h, origin, res, m, points, of_bin, stance, prim_right,
+                                prim_left, up, down, goal_center, goal_radius, body)
+
+
+def fine_field_from_walk(walk: np.ndarray, heights: np.ndarray, origin: tuple[float, float],
+                         res: float, m: int, points: np.ndarray, of_bin: np.ndarray,
+                         stance: StanceField, prim_right: np.ndarray, prim_left: np.ndarray,
+                         up: float, down: float, goal_center: tuple[float, float],
+                         goal_radius: float, body: tuple[float, float]) -> FineField:
+    """:func:`build_fine_field` from its footing ``walk`` (:func:`fine_walk`), already built.
+
+    The arguments are those of :func:`build_fine_field`; ``walk`` is (npts, fny, fnx) bool.
+    """
+    side = res / m
+    x0, y0 = float(origin[0]), float(origin[1])
+    h = np.ascontiguousarray(heights, dtype=np.float64)
     hz = np.repeat(np.repeat(h, m, axis=0), m, axis=1)
     seeds = goal_blocks(hz.shape, x0, y0, side, goal_center, goal_radius)
     rows, starts, exits = fine_edges(points, prim_right, prim_left, side, stance.points)

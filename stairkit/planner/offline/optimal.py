@@ -29,12 +29,14 @@ from stairkit.planner.kernels.distance_field import (
     build_distance_field,
     double_step,
 )
+from stairkit.planner.kernels.fine_double import NO_DOUBLE
 from stairkit.planner.kernels.fine_field import NO_FINE, FineField
 from stairkit.planner.kernels.stance_field import StanceField
 from stairkit.planner.offline.budget import IterationChunks
 from stairkit.planner.offline.optimal_heuristic import (
     build_bounds,
     lower_bound_reference,
+    problem_double,
     problem_fine,
     problem_guides,
 )
@@ -47,6 +49,7 @@ from stairkit.planner.offline.optimal_kernel import (
     C_STATES,
     C_STATUS,
     COARSE_EXPANSIONS,
+    DOUBLE_EXPANSIONS,
     STATUS_EXHAUSTED,
     STATUS_FOUND,
     STATUS_FULL,
@@ -62,7 +65,8 @@ from stairkit.world.planner_keys import DEFAULT_MAX_STATES
 __all__ = ["optimal_search", "DEFAULT_MAX_STATES", "BYTES_PER_STATE", "REQUIREMENTS",
            "OptimalResult", "problem_field", "run_optimal",
            "heuristic_reference", "max_states", "optimal_weight", "COARSE_EXPANSIONS",
-           "FINE_COST_RATIO", "fine_fits"]
+           "FINE_COST_RATIO", "fine_fits", "DOUBLE_EXPANSIONS", "DOUBLE_COST_RATIO",
+           "double_fits"]
 
 #: Memory of one stored stance, its hash slots included (about) [bytes].
 BYTES_PER_STATE = 75
@@ -70,6 +74,9 @@ BYTES_PER_STATE = 75
 REQUIREMENTS = ("R1", "R2", "body", "swing")
 #: Estimated cost of building the fine field over that of the stance field (:func:`fine_fits`).
 FINE_COST_RATIO = 3.0
+#: Estimated cost of building the double-step field over that of the fine field
+#: (:func:`double_fits`).
+DOUBLE_COST_RATIO = 13.0
 _F_MAX = 1 << 16
 _CHUNK_FIRST = 64
 
@@ -102,6 +109,7 @@ class OptimalResult:
         weight: The ``optimal_weight`` w of the search (1: the fewest steps; w > 1: at most
             w times them).
         fine: The fine field used.
+        double: The double-step field used (:mod:`~stairkit.planner.kernels.fine_double`).
     """
 
     poses: list[np.ndarray] | None
@@ -122,6 +130,7 @@ class OptimalResult:
     h0: int = -1
     weight: float = 1.0
     fine: FineField = NO_FINE
+    double: FineField = NO_DOUBLE
 
 
 def max_states(problem: PlanningProblem) -> int:
@@ -165,13 +174,14 @@ def problem_field(problem: PlanningProblem) -> DistanceField:
 
 
 def heuristic_reference(field: DistanceField, stance: StanceField, sup: np.ndarray,
-                        foot: int, swg: np.ndarray | None, fine: FineField = NO_FINE) -> int:
+                        foot: int, swg: np.ndarray | None, fine: FineField = NO_FINE,
+                        double: FineField = NO_DOUBLE) -> int:
     """Lower bound on the steps left from stance (swg, sup); -1: the goal is unreachable.
 
     The readable twin of the compiled heuristic
     (:func:`~stairkit.planner.offline.optimal_heuristic.lower_bound_reference`).
     """
-    return lower_bound_reference(field, stance, sup, foot, swg, fine)
+    return lower_bound_reference(field, stance, sup, foot, swg, fine, double)
 
 
 def fine_fits(time_left: float, guides_s: float) -> bool:
@@ -184,16 +194,28 @@ def fine_fits(time_left: float, guides_s: float) -> bool:
     return time_left >= FINE_COST_RATIO * guides_s
 
 
+def double_fits(time_left: float, fine_s: float) -> bool:
+    """Whether the double-step field's build is expected to end within ``time_left`` [s].
+
+    Its cost was 7.0-12.6 times that of the fine field (``fine_s`` [s], measured in the
+    same run, hence under the same load) on four hard worlds (3.4-36 CPU s):
+    :data:`DOUBLE_COST_RATIO` times ``fine_s`` is the estimate.
+    """
+    return time_left >= DOUBLE_COST_RATIO * fine_s
+
+
 def run_optimal(problem: PlanningProblem, budget: float | None = None,
                 expansions: int | None = None, field: DistanceField | None = None,
-                coarse: int = COARSE_EXPANSIONS) -> OptimalResult:
+                coarse: int = COARSE_EXPANSIONS, double: int = DOUBLE_EXPANSIONS
+                ) -> OptimalResult:
     """Search the lattice to the end, or until ``budget`` [s] / ``expansions`` / memory.
 
-    The search starts with the cheap bounds (distance and stance fields) and builds the
-    fine field only if it has not ended after ``coarse`` expansions; the open states are
-    then re-keyed with it (:func:`~stairkit.planner.offline.optimal_kernel.requeue`), so
-    the plan, the proofs and the bound proven hold as for a search with the fine field from
-    the start (docs/planner.md, "Coarse first").
+    The search starts with the cheap bounds (distance and stance fields), builds the fine
+    field only if it has not ended after ``coarse`` expansions and its double-step field
+    only if it has not ended after ``double``; the open states are re-keyed with each
+    (:func:`~stairkit.planner.offline.optimal_kernel.requeue`), so the plan, the proofs and
+    the bound proven hold as for a search with every field from the start (docs/planner.md,
+    "Coarse first").
 
     Args:
         problem: The planning problem (its criterion is ignored: the cost is the steps).
@@ -204,19 +226,25 @@ def run_optimal(problem: PlanningProblem, budget: float | None = None,
             wall ``budget`` it is built only if :func:`fine_fits` the time left; otherwise
             the search goes on with the coarse bounds (``--iterations`` runs always build it,
             so they stay deterministic).
+        double: Expansions before the double-step field is built (at the earliest with the
+            fine field); under a wall ``budget`` only if :func:`double_fits` the time left.
     """
     start = time.perf_counter()
     field = field if field is not None else problem_field(problem)
     t_guides = time.perf_counter()
     stance, cuts = problem_guides(problem, field)
     t_guides = time.perf_counter() - t_guides
+    t_fine = time.perf_counter()
     fine = problem_fine(problem, field, stance, cuts) if coarse <= 0 else NO_FINE
-    bounds = build_bounds(field, stance, fine)
+    t_fine = time.perf_counter() - t_fine
+    dbl = (problem_double(problem, field, stance, cuts, fine)
+           if coarse <= 0 and double <= 0 else NO_DOUBLE)
+    bounds = build_bounds(field, stance, fine, dbl)
     cap = max_states(problem)
     lat = rooted_lattice(cap, _F_MAX, problem.start_swing, problem.start_support,
                          problem.support_foot)
     s0, foot0 = problem.start_support, problem.support_foot
-    h0 = heuristic_reference(field, stance, s0, foot0, None, fine)
+    h0 = heuristic_reference(field, stance, s0, foot0, None, fine, dbl)
     w_num, w_den = optimal_weight(problem)
     if h0 >= 0:
         lat.heads[w_num * h0], lat.next_in_bucket[0] = 0, -1
@@ -224,38 +252,48 @@ def run_optimal(problem: PlanningProblem, budget: float | None = None,
         chunks = IterationChunks(None if expansions is not None else budget, expansions,
                                  start, _CHUNK_FIRST)
         unbounded = budget is None and expansions is None
+        timed = expansions is None and budget is not None
         terrain, search = problem.terrain(), problem.search
         gx, gy = problem.goal_center
         while lat.counts[C_STATUS] == 0:
             todo = 1 << 30 if unbounded else chunks.next_size()
             if todo <= 0:
                 break
-            coarse_left = coarse - int(lat.counts[C_EXPANSIONS])
-            if (fine is NO_FINE and coarse_left <= 0 and expansions is None
-                    and budget is not None and not fine_fits(chunks.left(), t_guides)):
-                coarse = 1 << 62  # the budget ends before the fine field would: go on coarse
-                continue
-            if fine is NO_FINE and coarse_left <= 0:
+            done = int(lat.counts[C_EXPANSIONS])
+            if fine is NO_FINE and coarse - done <= 0:
+                if timed and not fine_fits(chunks.left(), t_guides):
+                    coarse = double = 1 << 62  # the budget ends first: go on coarse
+                    continue
+                t_fine = time.perf_counter()
                 fine = problem_fine(problem, field, stance, cuts)
-                bounds = build_bounds(field, stance, fine)
-                h0 = heuristic_reference(field, stance, s0, foot0, None, fine)
-                if h0 < 0:
-                    break  # the fine field proves the start cut off from the goal
-                requeue(lat, bounds, w_num, w_den)
+                t_fine = time.perf_counter() - t_fine
+            elif fine is not NO_FINE and dbl is NO_DOUBLE and double - done <= 0:
+                if timed and not double_fits(chunks.left(), t_fine):
+                    double = 1 << 62  # the budget ends first: go on without it
+                    continue
+                dbl = problem_double(problem, field, stance, cuts, fine)
+            else:
+                if fine is NO_FINE:
+                    todo = min(todo, coarse - done)
+                elif dbl is NO_DOUBLE:
+                    todo = min(todo, max(double - done, 1))
+                t0 = time.perf_counter()
+                ran = best_first(todo, terrain, search, problem.prim_right, problem.prim_left,
+                                 bounds, cuts, gx, gy, problem.goal_radius, lat, w_num, w_den)
+                chunks.record(ran, time.perf_counter() - t0)
                 continue
-            if fine is NO_FINE:
-                todo = min(todo, coarse_left)
-            t0 = time.perf_counter()
-            ran = best_first(todo, terrain, search, problem.prim_right, problem.prim_left,
-                             bounds, cuts, gx, gy, problem.goal_radius, lat, w_num, w_den)
-            chunks.record(ran, time.perf_counter() - t0)
+            bounds = build_bounds(field, stance, fine, dbl)
+            h0 = heuristic_reference(field, stance, s0, foot0, None, fine, dbl)
+            if h0 < 0:
+                break  # the fine field proves the start cut off from the goal
+            requeue(lat, bounds, w_num, w_den)
     return _result(problem, field, stance, lat, h0, cap, time.perf_counter() - start,
-                   (w_num, w_den), fine)
+                   (w_num, w_den), fine, dbl)
 
 
 def _result(problem: PlanningProblem, field: DistanceField, stance: StanceField, lat, h0: int,
             cap: int, elapsed: float, weight: tuple[int, int] = (1, 1),
-            fine: FineField = NO_FINE) -> OptimalResult:
+            fine: FineField = NO_FINE, double: FineField = NO_DOUBLE) -> OptimalResult:
     n = int(lat.counts[C_STATES])
     status_code = int(lat.counts[C_STATUS])
     rejects = {name: int(lat.counts[C_REJECT + i]) for i, name in enumerate(REQUIREMENTS)}
@@ -315,7 +353,8 @@ def _result(problem: PlanningProblem, field: DistanceField, stance: StanceField,
                          closest_goal_distance=closest_d,
                          closest=(closest_swg, closest_sup, int(lat.foot[best])),
                          rejects=rejects, drawing=drawing, field=field, stance=stance,
-                         lower_bound=lower, h0=h0, weight=w, fine=fine)
+                         lower_bound=lower, h0=h0, weight=w, fine=fine,
+                         double=double)
 
 
 def _hops_at(field: DistanceField, pose: np.ndarray) -> int:

@@ -1,4 +1,4 @@
-"""The optimal planner's heuristic: the largest of three lower bounds on the steps left.
+"""The optimal planner's heuristic: the largest of five lower bounds on the steps left.
 
 For a stance (swing footstep w, support footstep s of foot f) with n steps left, footstep
 n lands in the goal disc, and:
@@ -14,10 +14,19 @@ n lands in the goal disc, and:
   their headings, ``n >= stance(f, yaw(s), s)``;
 * **fine** (:mod:`~stairkit.planner.kernels.fine_field`): the same on 1 cm cells with a
   subdivided footing test, for the yaws within :data:`FINE_TURNS` turns of the start,
-  ``n >= fine(f, yaw(s), s)`` (no bound at other yaws).
+  ``n >= fine(f, yaw(s), s)`` (no bound at other yaws);
+* **fine double steps** (:mod:`~stairkit.planner.kernels.fine_double`): the fine field over
+  the moves of one foot, two composed primitives per move (half the cell slack): as for
+  hops2, ``n >= 2 D2(f, yaw(s), s)`` if the support foot lands last, ``n >= max(2 D2(f',
+  yaw(w), w) - 1, 1)`` if the swing foot does, so n is at least the smaller (no bound at
+  yaws off the fine field's points, nor at the root); its conservative swing test is what
+  the single-step fields cannot have (a swing joins two footsteps of one foot).
 
-Each is admissible and consistent (an edge changes it by at most one), so is their
-maximum. -1 from any of them proves the goal unreachable from the stance.
+Each is admissible (never above the steps left) and changes by at most one along an edge
+where the yaws stay on the fields' points (the fields' exits to coarser bounds may break
+that; the search re-opens a stance whenever a shorter path reaches it, so an admissible
+heuristic suffices for the optimum and for the bound proven). So is their maximum. -1 from
+any of them proves the goal unreachable from the stance.
 """
 
 from __future__ import annotations
@@ -28,14 +37,16 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from stairkit.planner.kernels.distance_field import DistanceField, block_of
+from stairkit.planner.kernels.distance_field import DistanceField, block_of, goal_blocks
+from stairkit.planner.kernels.fine_double import NO_DOUBLE, build_double_field, swing_relax
 from stairkit.planner.kernels.fine_field import (
     NO_FINE,
     FineField,
-    build_fine_field,
+    fine_field_from_walk,
     fine_hops,
     fine_hops_reference,
 )
+from stairkit.planner.kernels.fine_footing import fine_walk
 from stairkit.planner.kernels.fine_lattice import near_points
 from stairkit.planner.kernels.requirements import HEIGHT_TOL
 from stairkit.planner.kernels.stance_field import (
@@ -50,7 +61,8 @@ from stairkit.planner.offline.optimal_checks import Shortcuts, build_shortcuts
 from stairkit.planner.problem import PlanningProblem
 
 __all__ = ["Bounds", "build_bounds", "lower_bound", "lower_bound_reference",
-           "problem_guides", "problem_fine", "FINE_CELL", "FINE_TURNS", "FINE_LEVELS"]
+           "problem_guides", "problem_fine", "problem_double", "problem_fine_fields",
+           "FINE_CELL", "FINE_TURNS", "FINE_LEVELS"]
 
 #: Side of the fine field's cells [m] (a whole fraction of the map's cell).
 FINE_CELL = 0.01
@@ -79,6 +91,9 @@ class Bounds(NamedTuple):
         fx0: Corner x of the fine cells [m].
         fy0: Corner y [m].
         fside: Their side [m].
+        double: (2, npts, fny, fnx) int16 double steps of one foot (:mod:`~stairkit.
+            planner.kernels.fine_double`), on the fine field's cells and points.
+        double_of_bin: (nbins,) int64 its point of each stance-field bin (-1: none).
     """
 
     hops: np.ndarray
@@ -96,6 +111,8 @@ class Bounds(NamedTuple):
     fx0: float
     fy0: float
     fside: float
+    double: np.ndarray
+    double_of_bin: np.ndarray
 
 
 def problem_guides(problem: PlanningProblem, field: DistanceField
@@ -121,6 +138,23 @@ def problem_guides(problem: PlanningProblem, field: DistanceField
     return stance, cuts
 
 
+def _fine_setup(problem: PlanningProblem, field: DistanceField, stance: StanceField,
+                cuts: Shortcuts):
+    params = problem.params
+    turns = np.concatenate([problem.prim_right[:, 2], problem.prim_left[:, 2]])
+    bins = YawBins(points=stance.points, n_bins=2 * len(stance.points))
+    points, of_bin = near_points(turns, float(problem.start_support[3]), FINE_TURNS, bins)
+    m = max(int(round(problem.resolution / FINE_CELL)), 1)
+    hl, hw = problem.half_footprint
+    h = np.ascontiguousarray(problem.heights, dtype=np.float64)
+    walk = fine_walk(h, field.footable, cuts.flat, float(problem.origin[0]),
+                     float(problem.origin[1]), problem.resolution, m, points, float(hl),
+                     float(hw), FINE_LEVELS)
+    up = float(params.dz_plus) + HEIGHT_TOL
+    down = float(params.dz_minus) + HEIGHT_TOL
+    return h, m, points, of_bin, walk, up, down
+
+
 def problem_fine(problem: PlanningProblem, field: DistanceField, stance: StanceField,
                  cuts: Shortcuts) -> FineField:
     """The fine field of a problem (:mod:`~stairkit.planner.kernels.fine_field`).
@@ -129,27 +163,51 @@ def problem_fine(problem: PlanningProblem, field: DistanceField, stance: StanceF
     stance field's points within :data:`FINE_TURNS` turns of the start yaw.
     """
     params = problem.params
-    turns = np.concatenate([problem.prim_right[:, 2], problem.prim_left[:, 2]])
-    bins = YawBins(points=stance.points, n_bins=2 * len(stance.points))
-    points, of_bin = near_points(turns, float(problem.start_support[3]), FINE_TURNS, bins)
-    m = max(int(round(problem.resolution / FINE_CELL)), 1)
-    hl, hw = problem.half_footprint
-    return build_fine_field(problem.heights, field.footable, cuts.flat, problem.origin,
-                            problem.resolution, m, points, of_bin, stance,
-                            problem.prim_right, problem.prim_left, (float(hl), float(hw)),
-                            float(params.dz_plus) + HEIGHT_TOL,
-                            float(params.dz_minus) + HEIGHT_TOL, problem.goal_center,
-                            problem.goal_radius, (float(params.r_b), float(params.z_b)),
-                            FINE_LEVELS)
+    h, m, points, of_bin, walk, up, down = _fine_setup(problem, field, stance, cuts)
+    return fine_field_from_walk(walk, h, problem.origin, problem.resolution, m, points, of_bin,
+                                stance, problem.prim_right, problem.prim_left, up, down,
+                                problem.goal_center, problem.goal_radius,
+                                (float(params.r_b), float(params.z_b)))
 
 
-def build_bounds(field: DistanceField, stance: StanceField, fine: FineField = NO_FINE
-                 ) -> Bounds:
-    """The :class:`Bounds` of a distance field, a stance field and a fine field."""
+def problem_double(problem: PlanningProblem, field: DistanceField, stance: StanceField,
+                   cuts: Shortcuts, fine: FineField) -> FineField:
+    """The double-step field of a problem (:mod:`~stairkit.planner.kernels.fine_double`).
+
+    On the cells, point yaws and footing of its fine field ``fine`` (:func:`problem_fine`),
+    with the conservative swing test of the robot's largest apex.
+    """
+    h, m, _, _, walk, up, down = _fine_setup(problem, field, stance, cuts)
+    hz = np.repeat(np.repeat(h, m, axis=0), m, axis=1)
+    seeds = goal_blocks(hz.shape, fine.x0, fine.y0, fine.side, problem.goal_center,
+                        problem.goal_radius)
+    sw = swing_relax(h, problem.origin, problem.resolution, fine.side,
+                     (float(problem.half_footprint[0]), float(problem.half_footprint[1])),
+                     float(problem.search.h_max), cuts.sweep_top,
+                     int(problem.search.swing_samples))
+    return build_double_field(walk, hz, seeds, fine, problem.prim_right, problem.prim_left,
+                              stance.points, stance.dist, (stance.x0, stance.y0), stance.side,
+                              up, down, sw)
+
+
+def problem_fine_fields(problem: PlanningProblem, field: DistanceField, stance: StanceField,
+                        cuts: Shortcuts) -> tuple[FineField, FineField]:
+    """:func:`problem_fine` and :func:`problem_double` of a problem."""
+    fine = problem_fine(problem, field, stance, cuts)
+    return fine, problem_double(problem, field, stance, cuts, fine)
+
+
+def build_bounds(field: DistanceField, stance: StanceField, fine: FineField = NO_FINE,
+                 double: FineField = NO_DOUBLE) -> Bounds:
+    """The :class:`Bounds` of a distance field, a stance field, a fine field and its double steps.
+
+    ``double`` must share ``fine``'s cells and points (:func:`problem_fine_fields`).
+    """
     return Bounds(hops=field.hops, hops2=field.hops2, x0=field.x0, y0=field.y0,
                   side=field.side, stance=stance.dist, sx0=stance.x0, sy0=stance.y0,
                   sside=stance.side, points=stance.points, fine=fine.dist,
-                  fine_of_bin=fine.of_bin, fx0=fine.x0, fy0=fine.y0, fside=fine.side)
+                  fine_of_bin=fine.of_bin, fx0=fine.x0, fy0=fine.y0, fside=fine.side,
+                  double=double.dist, double_of_bin=double.of_bin)
 
 
 @njit(cache=True)
@@ -163,7 +221,7 @@ def _block_value(grid: np.ndarray, x0: float, y0: float, side: float, x: float,
 
 @njit(cache=True)
 def lower_bound(bounds: Bounds, sx: float, sy: float, syaw: float, foot: int, wx: float,
-                wy: float, placed: bool) -> int:
+                wy: float, wyaw: float, placed: bool) -> int:
     """Steps left from a stance, at least (module docstring); -1: the goal is unreachable.
 
     Args:
@@ -174,6 +232,7 @@ def lower_bound(bounds: Bounds, sx: float, sy: float, syaw: float, foot: int, wx
         foot: Support foot (0 left, 1 right).
         wx: Swing footstep x [m].
         wy: Swing footstep y [m].
+        wyaw: Swing footstep yaw [rad].
         placed: The support was placed by a primitive from the swing (not the root).
     """
     h1 = _block_value(bounds.hops, bounds.x0, bounds.y0, bounds.side, sx, sy)
@@ -183,8 +242,9 @@ def lower_bound(bounds: Bounds, sx: float, sy: float, syaw: float, foot: int, wx
                      sx, sy, syaw, foot)
     if h3 < 0:
         return -1
+    bs = bin_of(bounds.points, syaw)
     h4 = fine_hops(bounds.fine, bounds.fine_of_bin, bounds.fx0, bounds.fy0, bounds.fside,
-                   bin_of(bounds.points, syaw), sx, sy, foot)
+                   bs, sx, sy, foot)
     if h4 < 0:
         return -1
     best = max(h1, h3, h4)
@@ -200,22 +260,45 @@ def lower_bound(bounds: Bounds, sx: float, sy: float, syaw: float, foot: int, wx
         h2 = odd
     if h2 < 0:
         return -1
-    return max(best, h2)
+    best = max(best, h2)
+    a = fine_hops(bounds.double, bounds.double_of_bin, bounds.fx0, bounds.fy0, bounds.fside,
+                  bs, sx, sy, foot)
+    b = fine_hops(bounds.double, bounds.double_of_bin, bounds.fx0, bounds.fy0, bounds.fside,
+                  bin_of(bounds.points, wyaw), wx, wy, 1 - foot)
+    h5 = -1
+    if a >= 0:
+        h5 = 2 * a
+    odd = max(2 * b - 1, 1)
+    if b >= 0 and (h5 < 0 or odd < h5):
+        h5 = odd
+    if h5 < 0:
+        return -1
+    return max(best, h5)
 
 
 def lower_bound_reference(field: DistanceField, stance: StanceField, sup: np.ndarray,
-                          foot: int, swg: np.ndarray | None, fine: FineField = NO_FINE
-                          ) -> int:
+                          foot: int, swg: np.ndarray | None, fine: FineField = NO_FINE,
+                          double: FineField = NO_DOUBLE) -> int:
     """Python twin of :func:`lower_bound` (``swg`` None: the root stance)."""
+    bins = YawBins(stance.points, 2 * len(stance.points))
     h1 = int(field.hops[block_of(field, float(sup[0]), float(sup[1]))])
     h3 = stance_hops_reference(stance, float(sup[0]), float(sup[1]), float(sup[3]), foot)
-    b = bin_of_reference(YawBins(stance.points, 2 * len(stance.points)), float(sup[3]))
+    b = bin_of_reference(bins, float(sup[3]))
     h4 = fine_hops_reference(fine, b, float(sup[0]), float(sup[1]), foot)
     if h1 < 0 or h3 < 0 or h4 < 0:
         return -1
     if swg is None:
         return max(h1, h3, h4)
-    a = int(field.hops2[block_of(field, float(sup[0]), float(sup[1]))])
-    b = int(field.hops2[block_of(field, float(swg[0]), float(swg[1]))])
-    both = ([2 * a] if a >= 0 else []) + ([max(2 * b - 1, 1)] if b >= 0 else [])
-    return max(h1, h3, h4, min(both)) if both else -1
+
+    def smaller(even: int, odd_of: int) -> list[int]:
+        return ([2 * even] if even >= 0 else []) + ([max(2 * odd_of - 1, 1)]
+                                                     if odd_of >= 0 else [])
+
+    hops2 = smaller(int(field.hops2[block_of(field, float(sup[0]), float(sup[1]))]),
+                    int(field.hops2[block_of(field, float(swg[0]), float(swg[1]))]))
+    dbl = smaller(fine_hops_reference(double, b, float(sup[0]), float(sup[1]), foot),
+                  fine_hops_reference(double, bin_of_reference(bins, float(swg[3])),
+                                      float(swg[0]), float(swg[1]), 1 - foot))
+    if not hops2 or not dbl:
+        return -1
+    return max(h1, h3, h4, min(hops2), min(dbl))

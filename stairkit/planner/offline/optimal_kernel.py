@@ -31,7 +31,8 @@ from stairkit.planner.offline.optimal_checks import Shortcuts, is_calm, step_che
 from stairkit.planner.offline.optimal_heuristic import Bounds, lower_bound
 
 __all__ = [
-    "POS_QUANTUM", "YAW_QUANTUM", "COARSE_EXPANSIONS", "ROOT_PRIM", "CALM_PRIM",
+    "POS_QUANTUM", "YAW_QUANTUM", "COARSE_EXPANSIONS", "DOUBLE_EXPANSIONS", "ROOT_PRIM",
+    "CALM_PRIM",
     "STATUS_RUNNING", "STATUS_FOUND",
     "STATUS_EXHAUSTED", "STATUS_FULL", "C_STATES", "C_EXPANSIONS", "C_FMIN", "C_FOUND",
     "C_STATUS", "C_CLOSEST", "C_REJECT", "LatticeArrays", "allocate_lattice", "rooted_lattice",
@@ -46,6 +47,10 @@ YAW_QUANTUM = 0.02
 #: field: the worlds those bounds solve quickly keep their time (docs/planner.md, "Coarse
 #: first").
 COARSE_EXPANSIONS = 6000
+#: Expansions before the driver builds the double-step field (at the earliest with the
+#: fine field): it costs about ten times the fine field, so only searches that the fine
+#: field did not end soon pay for it.
+DOUBLE_EXPANSIONS = 30000
 #: Primitive code of the root stance (the start swing foot is not a catalogue offset).
 ROOT_PRIM = 255
 #: Primitive code of a stance whose support is calm (every swing from it is free, whatever
@@ -211,7 +216,7 @@ def best_first(n_expand: int, terrain: Terrain, params: SearchParams,
         for p in range(prims.shape[0]):
             x, y, z, yaw = apply_primitive(heights, x0, y0, res, sv[0], sv[1], sv[3],
                                            prims[p, 0], prims[p, 1], prims[p, 2])
-            h = lower_bound(bounds, x, y, yaw, 1 - foot, sv[0], sv[1], True)
+            h = lower_bound(bounds, x, y, yaw, 1 - foot, sv[0], sv[1], sv[3], True)
             if h < 0:
                 continue  # the goal is unreachable from there, whatever follows
             code = CALM_PRIM if is_calm(cuts, terrain, x, y) else p
@@ -283,7 +288,8 @@ def requeue(lat: LatticeArrays, bounds: Bounds, w_num: int = 1, w_den: int = 1) 
             continue  # stale: a cheaper state of the same key replaced it
         placed = lat.parent[v] >= 0
         swg = lat.sup[lat.parent[v]] if placed else lat.start_swing
-        h = lower_bound(bounds, sv[0], sv[1], sv[3], lat.foot[v], swg[0], swg[1], placed)
+        h = lower_bound(bounds, sv[0], sv[1], sv[3], lat.foot[v], swg[0], swg[1], swg[3],
+                        placed)
         if h < 0:
             continue
         key_f = w_den * lat.g[v] + w_num * h

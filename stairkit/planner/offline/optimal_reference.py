@@ -14,6 +14,7 @@ import math
 import numpy as np
 
 from stairkit.planner.kernels.distance_field import DistanceField
+from stairkit.planner.kernels.fine_double import NO_DOUBLE
 from stairkit.planner.kernels.fine_field import NO_FINE, FineField
 from stairkit.planner.kernels.requirements import (
     apply_primitive,
@@ -24,10 +25,11 @@ from stairkit.planner.kernels.requirements import (
 from stairkit.planner.kernels.stance_field import StanceField
 from stairkit.planner.kernels.swing import swing_min_apex_reference
 from stairkit.planner.offline.optimal_checks import Shortcuts
-from stairkit.planner.offline.optimal_heuristic import lower_bound_reference, problem_fine
+from stairkit.planner.offline.optimal_heuristic import lower_bound_reference, problem_fine_fields
 from stairkit.planner.offline.optimal_kernel import (
     CALM_PRIM,
     COARSE_EXPANSIONS,
+    DOUBLE_EXPANSIONS,
     ROOT_PRIM,
     state_key,
 )
@@ -38,18 +40,24 @@ __all__ = ["search_reference", "step_ok_reference"]
 
 def search_reference(problem: PlanningProblem, field: DistanceField, stance: StanceField,
                      cuts: Shortcuts, max_expansions: int = 10**6,
-                     fine: FineField | None = None, coarse: int = COARSE_EXPANSIONS
+                     fine: FineField | None = None, coarse: int = COARSE_EXPANSIONS,
+                     double: FineField | None = None, double_at: int = DOUBLE_EXPANSIONS
                      ) -> tuple[int, int]:
     """Python twin of the compiled search: (steps of the plan or -1, expansions).
 
     Same lattice keys, same bucket order (last pushed first within one f), the numpy twins
-    of R1-R3, the same switch to the fine field after ``coarse`` expansions (the open
-    states re-keyed in increasing order, as
+    of R1-R3, the same switches to the fine field after ``coarse`` expansions and to its
+    double steps after ``double_at`` (the open states re-keyed in increasing order, as
     :func:`~stairkit.planner.offline.optimal_kernel.requeue`); meant for small worlds.
-    ``fine`` None: the fine field of the problem, as :func:`run_optimal` builds it.
+    ``fine`` None: the fine field of the problem and its double steps, as
+    :func:`run_optimal` builds them; else ``fine`` and ``double`` (None: no double steps).
     """
-    final = problem_fine(problem, field, stance, cuts) if fine is None else fine
+    if fine is None:
+        final, final_double = problem_fine_fields(problem, field, stance, cuts)
+    else:
+        final, final_double = fine, (NO_DOUBLE if double is None else double)
     fine = final if coarse <= 0 else NO_FINE
+    double = final_double if coarse <= 0 and double_at <= 0 else NO_DOUBLE
     (x0, y0), res = problem.origin, problem.resolution
     hl, hw = problem.half_footprint
     bounds = problem.r2_bounds
@@ -59,18 +67,22 @@ def search_reference(problem: PlanningProblem, field: DistanceField, stance: Sta
     s0 = sup[0]
     best_state = {int(state_key(s0[0], s0[1], s0[3], foot[0], ROOT_PRIM)): 0}
     buckets: dict[int, list[int]] = {}
-    h0 = lower_bound_reference(field, stance, s0, foot[0], None, fine)
+    h0 = lower_bound_reference(field, stance, s0, foot[0], None, fine, double)
     if h0 < 0:
         return -1, 0
     buckets.setdefault(h0, []).append(0)
     expansions = 0
     while buckets and expansions < max_expansions:
-        if fine is NO_FINE and expansions >= coarse:
+        switch = fine is NO_FINE and expansions >= coarse
+        more = (fine is not NO_FINE and double is NO_DOUBLE and final_double is not NO_DOUBLE
+                and expansions >= double_at)
+        if switch or more:
             fine = final
-            if lower_bound_reference(field, stance, s0, foot[0], None, fine) < 0:
+            double = final_double if more or expansions >= double_at else NO_DOUBLE
+            if lower_bound_reference(field, stance, s0, foot[0], None, fine, double) < 0:
                 return -1, expansions
             buckets = _requeue(buckets, sup, foot, parent, prim, g, best_state, field, stance,
-                               fine, problem.start_swing)
+                               fine, problem.start_swing, double)
             continue
         f = min(buckets)
         v = buckets[f].pop()
@@ -87,7 +99,7 @@ def search_reference(problem: PlanningProblem, field: DistanceField, stance: Sta
         for p, (dx, dy, dth) in enumerate(prims):
             cand = np.array(apply_primitive(problem.heights, x0, y0, res, sv[0], sv[1], sv[3],
                                             dx, dy, dth))
-            h = lower_bound_reference(field, stance, cand, 1 - foot[v], sv, fine)
+            h = lower_bound_reference(field, stance, cand, 1 - foot[v], sv, fine, double)
             if h < 0:
                 continue
             code = CALM_PRIM if _calm_reference(problem, cuts, cand) else p
@@ -112,7 +124,7 @@ def search_reference(problem: PlanningProblem, field: DistanceField, stance: Sta
 def _requeue(buckets: dict[int, list[int]], sup: list[np.ndarray], foot: list[int],
              parent: list[int], prim: list[int], g: list[int], best_state: dict[int, int],
              field: DistanceField, stance: StanceField, fine: FineField,
-             start_swing: np.ndarray) -> dict[int, list[int]]:
+             start_swing: np.ndarray, double: FineField = NO_DOUBLE) -> dict[int, list[int]]:
     """Twin of :func:`~stairkit.planner.offline.optimal_kernel.requeue` (w = 1)."""
     out: dict[int, list[int]] = {}
     for v in sorted(v for bucket in buckets.values() for v in bucket):
@@ -120,7 +132,7 @@ def _requeue(buckets: dict[int, list[int]], sup: list[np.ndarray], foot: list[in
         if best_state[int(state_key(sv[0], sv[1], sv[3], foot[v], prim[v]))] != v:
             continue
         swg = None if parent[v] < 0 else sup[parent[v]]
-        h = lower_bound_reference(field, stance, sv, foot[v], swg, fine)
+        h = lower_bound_reference(field, stance, sv, foot[v], swg, fine, double)
         if h >= 0:
             out.setdefault(g[v] + h, []).append(v)
     return out

@@ -1,0 +1,552 @@
+"""Double-step fine field: the fine field's relaxation over the moves of one foot.
+
+The fine field (:mod:`~stairkit.planner.kernels.fine_field`) relaxes each step on its own: a
+state holds every point of a 1 cm cell, so every step may re-centre the footstep anywhere
+in its cell, and over n steps that slack adds up to n cells along each axis. This field
+follows one foot instead: a *double step* of foot f is a primitive of f's support catalogue
+(placing the other foot, the intermediate footstep) followed by a primitive of the other
+foot's catalogue (placing f again), and its displacement is composed exactly, so the slack
+is one cell per two steps:
+
+1. **States**: (foot f, near point yaw j, fine cell C): foot f stands in C at yaw j and is
+   the support (the other foot moves next). The near points and the footing (``walk``) are
+   the fine field's.
+2. **Edges**: (f, j, C) -> (f, j2, C + (di, dj)) for each pair (p, q) of primitives that
+   turns j onto a near point j1 and then onto a near point j2, whenever the composed
+   displacement turned by j moves C's closed square onto a square meeting the target cell.
+   The intermediate footstep (yaw j1, displacement of p) must have a fine cell that holds a
+   footstep of yaw j1 among those its square meets, within the R2 rise and fall of both the
+   source and the target cells' heights. The swing of foot f from C to the target cell is
+   tested conservatively (:class:`SwingRelax`): the edge is dropped only if, at some sample
+   of the swing, every sole centred where that sample can lie (a square of one cell, since
+   both ends lie in cells) overlaps a cell at least as high as the swing at its highest
+   apex ``h_max``; so no swing that Procedure 2 accepts is dropped. The body rule is not
+   tested (the field only bounds fewer plans out).
+3. **Exits**: a pair whose intermediate yaw leaves the near points bounds the source's
+   value by ``ceil((m + 1) / 2)``, m the stance field's bound where the intermediate
+   footstep lands (its foot is the support then, and foot f moves (n + 1) / 2 times in n
+   odd steps); one whose final yaw leaves them by ``1 + ceil(m / 2)``, m the stance field's
+   bound where foot f lands.
+
+The value is the fewest double steps of foot f to a cell meeting the goal disc (or to an
+exit): a lower bound on the moves of foot f before it stands in the goal, for every stance
+whose support is f in C. Used by :func:`~stairkit.planner.offline.optimal_heuristic.
+lower_bound`: with n steps left, n >= 2 D2(support) if the support foot lands last, and
+n >= 2 D2(swing) - 1 if the swing foot does. Each kernel has a readable twin
+(``*_reference``) used by tests.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from stairkit.planner.kernels.fine_field import FineField
+from stairkit.planner.kernels.fine_lattice import EMPTY
+from stairkit.planner.kernels.grid_cells import (
+    rect_height_range,
+    rect_height_range_reference,
+    wrap_angle,
+)
+from stairkit.planner.kernels.jit import entry_kernel, inner_kernel
+from stairkit.planner.kernels.swing import SWING_SAMPLES, swing_timing
+from stairkit.planner.kernels.yaw_bins import TOL, bin_of
+
+__all__ = ["NO_DOUBLE", "SwingRelax", "swing_relax", "NO_SWING_TEST", "swing_blocked",
+           "swing_blocked_reference", "double_edges", "double_exit_candidates",
+           "double_exit_candidates_reference", "double_bfs", "double_bfs_reference",
+           "build_double_field"]
+
+#: A field that bounds nothing (no near point): the heuristic skips it.
+NO_DOUBLE = FineField(dist=np.zeros((2, 1, 1, 1), dtype=np.int16), x0=0.0, y0=0.0, side=1.0,
+                      points=np.zeros(1), of_bin=np.full(1, -1, dtype=np.int64))
+
+
+class SwingRelax(NamedTuple):
+    """What the conservative swing test of a double step reads.
+
+    Attributes:
+        heights: (ny, nx) heights the swing test reads (the map's) [m].
+        x0: Map corner x [m] (the fine cells' too).
+        y0: Map corner y [m].
+        res: Map cell side [m].
+        side: Fine cell side [m].
+        half_length: Half length of the enlarged sole [m].
+        half_width: Half width [m].
+        h_top: Highest apex tried by Procedure 2, its tolerance included [m].
+        sweep_top: (ny, nx) at least the highest cell a sole centred within half a cell of
+            each cell's centre overlaps, at any yaw
+            (:class:`~stairkit.planner.offline.optimal_checks.Shortcuts`) [m].
+        timing: (m, 3) horizontal progress, vertical progress and apex bump of each
+            interior sample (:func:`~stairkit.planner.kernels.swing.swing_timing`).
+        enabled: False: no edge is dropped by the swing.
+    """
+
+    heights: np.ndarray
+    x0: float
+    y0: float
+    res: float
+    side: float
+    half_length: float
+    half_width: float
+    h_top: float
+    sweep_top: np.ndarray
+    timing: np.ndarray
+    enabled: bool
+
+
+def swing_relax(heights: np.ndarray, origin: tuple[float, float], res: float, side: float,
+                half_footprint: tuple[float, float], h_max: float, sweep_top: np.ndarray,
+                n_samples: int = SWING_SAMPLES) -> SwingRelax:
+    """The :class:`SwingRelax` of a map (``h_max`` [m]: the largest swing apex)."""
+    timing = np.array([swing_timing((i + 1) / (n_samples - 1)) for i in range(n_samples - 2)],
+                      dtype=np.float64).reshape(-1, 3)
+    return SwingRelax(heights=np.ascontiguousarray(heights, dtype=np.float64),
+                      x0=float(origin[0]), y0=float(origin[1]), res=float(res),
+                      side=float(side), half_length=float(half_footprint[0]),
+                      half_width=float(half_footprint[1]), h_top=float(h_max) + 2e-9,
+                      sweep_top=np.ascontiguousarray(sweep_top, dtype=np.float64),
+                      timing=timing, enabled=True)
+
+
+#: A swing test that drops nothing.
+NO_SWING_TEST = SwingRelax(heights=np.zeros((1, 1)), x0=0.0, y0=0.0, res=1.0, side=1.0,
+                           half_length=0.0, half_width=0.0, h_top=0.0,
+                           sweep_top=np.zeros((1, 1)), timing=np.zeros((0, 3)), enabled=False)
+
+
+@inner_kernel
+def swing_blocked(sw: SwingRelax, ax: float, ay: float, az: float, ayaw: float, bx: float,
+                  by: float, bz: float, byaw: float) -> bool:
+    """Whether every swing from a footstep in one fine cell to one in another collides.
+
+    Args:
+        sw: The map and swing data.
+        ax: Centre x of the lift-off cell [m].
+        ay: Centre y [m].
+        az: Its height [m].
+        ayaw: Lift-off yaw [rad].
+        bx: Centre x of the touch-down cell [m].
+        by: Centre y [m].
+        bz: Its height [m].
+        byaw: Touch-down yaw [rad].
+
+    Returns:
+        True if at some interior sample every sole centred in the square (of one fine cell)
+        where that sample lies overlaps a cell not lower than the swing at apex ``h_top``.
+    """
+    if not sw.enabled:
+        return False
+    low = min(az, bz)
+    half_rise = 0.5 * abs(bz - az)
+    dyaw = wrap_angle(byaw - ayaw)
+    ny, nx = sw.sweep_top.shape
+    for i in range(sw.timing.shape[0]):
+        hor = sw.timing[i, 0]
+        px = ax + (bx - ax) * hor
+        py = ay + (by - ay) * hor
+        ix = int(math.floor((px - sw.x0) / sw.res))
+        iy = int(math.floor((py - sw.y0) / sw.res))
+        if 0 <= ix < nx and 0 <= iy < ny and sw.sweep_top[iy, ix] <= low:
+            continue  # no cell under any sole there rises above the lower end
+        z = az + (bz - az) * sw.timing[i, 1] + (sw.h_top + half_rise) * sw.timing[i, 2]
+        yaw = ayaw + dyaw * hor
+        shrink = 0.5 * sw.side * (abs(math.cos(yaw)) + abs(math.sin(yaw))) + 1e-9
+        if sw.half_length <= shrink or sw.half_width <= shrink:
+            continue
+        _, top = rect_height_range(sw.heights, sw.x0, sw.y0, sw.res, px, py, yaw,
+                                   sw.half_length - shrink, sw.half_width - shrink)
+        if not top < z:
+            return True
+    return False
+
+
+def swing_blocked_reference(sw: SwingRelax, a: tuple[float, float, float, float],
+                            b: tuple[float, float, float, float]) -> bool:
+    """Readable twin of :func:`swing_blocked` (a, b: (centre x, centre y, height, yaw))."""
+    if not sw.enabled:
+        return False
+    (ax, ay, az, ayaw), (bx, by, bz, byaw) = a, b
+    for hor, vert, bump in sw.timing:
+        px, py = ax + (bx - ax) * hor, ay + (by - ay) * hor
+        yaw = ayaw + wrap_angle(byaw - ayaw) * hor
+        shrink = 0.5 * sw.side * (abs(math.cos(yaw)) + abs(math.sin(yaw))) + 1e-9
+        if min(sw.half_length, sw.half_width) <= shrink:
+            continue
+        z = az + (bz - az) * vert + (sw.h_top + 0.5 * abs(bz - az)) * bump
+        _, top = rect_height_range_reference(sw.heights, sw.x0, sw.y0, sw.res, px, py, yaw,
+                                             sw.half_length - shrink, sw.half_width - shrink)
+        if not top < z:
+            return True
+    return False
+
+
+def _wrap(angle: float) -> float:
+    return (angle + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def _near(points: np.ndarray, yaw: float) -> int:
+    for k in range(points.shape[0]):
+        if abs(_wrap(yaw - float(points[k]))) <= TOL:
+            return k
+    return -1
+
+
+def _span(v: float, side: float) -> tuple[int, int]:
+    """First and last cell offsets that the closed square of a cell meets when moved by v."""
+    return math.floor(v / side), math.ceil((side + v) / side) - 1
+
+
+def double_edges(points: np.ndarray, prim_right: np.ndarray, prim_left: np.ndarray,
+                 side: float, coarse_points: np.ndarray
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Reversed double-step edges by target (foot, point), their intermediates, and the exits.
+
+    Returns:
+        (rows, starts, mids, mid_starts, exits): rows (g, 3) int64 (source point j, di, dj),
+        the rows of target (f, j2) being ``rows[starts[f npts + j2] : starts[f npts + j2 +
+        1]]``; the intermediate footsteps of row r ``mids[mid_starts[r] : mid_starts[r +
+        1]]``, (k, 5) int64 (point j1, mi0, mi1, mj0, mj1: the cells of the source cell plus
+        [mi0, mi1] x [mj0, mj1]; one of them must hold the footstep); exits (e, 6) float64
+        (foot f, source point j, kind (0: the intermediate yaw leaves, 1: the final one),
+        stance-field bin of that yaw, dx, dy [m] of that footstep from the source).
+    """
+    n = points.shape[0]
+    found: dict[tuple[int, int, int, int], set[tuple[int, int, int, int, int]]] = {}
+    exits = []
+    for foot, first, second in ((1, prim_right, prim_left), (0, prim_left, prim_right)):
+        for j in range(n):
+            c, s = math.cos(points[j]), math.sin(points[j])
+            for dx, dy, dth in first:
+                vx, vy = c * dx - s * dy, s * dx + c * dy
+                yaw1 = float(points[j]) + float(dth)
+                j1 = _near(points, yaw1)
+                if j1 < 0:
+                    exits.append((foot, j, 0, int(bin_of(coarse_points, yaw1)), vx, vy))
+                    continue
+                mid = (j1, *_span(vy, side), *_span(vx, side))
+                c1, s1 = math.cos(points[j1]), math.sin(points[j1])
+                for ex, ey, eth in second:
+                    wx, wy = vx + c1 * ex - s1 * ey, vy + s1 * ex + c1 * ey
+                    yaw2 = float(points[j1]) + float(eth)
+                    j2 = _near(points, yaw2)
+                    if j2 < 0:
+                        exits.append((foot, j, 1, int(bin_of(coarse_points, yaw2)), wx, wy))
+                        continue
+                    i0, i1 = _span(wy, side)
+                    k0, k1 = _span(wx, side)
+                    for di in range(i0, i1 + 1):
+                        for dj in range(k0, k1 + 1):
+                            found.setdefault((foot * n + j2, j, di, dj), set()).add(mid)
+    keys = sorted(found)
+    rows = np.array([k[1:] for k in keys], dtype=np.int64).reshape(-1, 3)
+    target = np.array([k[0] for k in keys], dtype=np.int64)
+    starts = np.searchsorted(target, np.arange(2 * n + 1)).astype(np.int64)
+    groups = [sorted(found[k]) for k in keys]
+    mid_starts = np.concatenate([[0], np.cumsum([len(g) for g in groups])]).astype(np.int64)
+    mids = np.array([m for g in groups for m in g], dtype=np.int64).reshape(-1, 5)
+    out = np.array(exits, dtype=np.float64).reshape(-1, 6)
+    return rows, starts, mids, mid_starts, out
+
+
+@entry_kernel
+def double_exit_candidates(walk: np.ndarray, exits: np.ndarray, cdist: np.ndarray,
+                           cx0: float, cy0: float, cside: float, x0: float, y0: float,
+                           side: float) -> np.ndarray:
+    """(2, npts, fny, fnx) int16: each state's bound through its exits (EMPTY: none).
+
+    Args:
+        walk: (npts, fny, fnx) bool footing of the fine field.
+        exits: Exits of :func:`double_edges`.
+        cdist: The stance field's distances (2, nbins, bny, bnx).
+        cx0: Corner x of its blocks [m].
+        cy0: Corner y [m].
+        cside: Their side [m].
+        x0: Corner x of the fine cells [m].
+        y0: Corner y [m].
+        side: Their side [m].
+    """
+    npts, fny, fnx = walk.shape
+    out = np.full((2, npts, fny, fnx), EMPTY, dtype=np.int16)
+    bny, bnx = cdist.shape[2], cdist.shape[3]
+    for r in range(exits.shape[0]):
+        f = int(exits[r, 0])
+        j = int(exits[r, 1])
+        kind = int(exits[r, 2])
+        b = int(exits[r, 3])
+        lands = 1 - f if kind == 0 else f  # the foot whose footstep leaves the near yaws
+        for iy in range(fny):
+            ylo = y0 + iy * side + exits[r, 5]
+            r0 = max(int(math.floor((ylo - cy0) / cside)), 0)
+            r1 = min(int(math.floor((ylo + side - cy0) / cside)), bny - 1)
+            for ix in range(fnx):
+                if not walk[j, iy, ix]:
+                    continue
+                xlo = x0 + ix * side + exits[r, 4]
+                c0 = max(int(math.floor((xlo - cx0) / cside)), 0)
+                c1 = min(int(math.floor((xlo + side - cx0) / cside)), bnx - 1)
+                for by in range(r0, r1 + 1):
+                    for bx in range(c0, c1 + 1):
+                        m = int(cdist[lands, b, by, bx])
+                        if m < 0:
+                            continue
+                        v = (m + 2) // 2 if kind == 0 else 1 + (m + 1) // 2
+                        if v < out[f, j, iy, ix]:
+                            out[f, j, iy, ix] = v
+    return out
+
+
+def double_exit_candidates_reference(walk: np.ndarray, exits: np.ndarray, cdist: np.ndarray,
+                                     cx0: float, cy0: float, cside: float, x0: float,
+                                     y0: float, side: float) -> np.ndarray:
+    """Readable twin of :func:`double_exit_candidates`."""
+    npts, fny, fnx = walk.shape
+    out = np.full((2, npts, fny, fnx), EMPTY, dtype=np.int32)
+    _, _, bny, bnx = cdist.shape
+    for f, j, kind, b, dx, dy in exits:
+        f, j, kind, b = int(f), int(j), int(kind), int(b)
+        lands = 1 - f if kind == 0 else f
+        for iy, ix in zip(*np.nonzero(walk[j]), strict=True):
+            xlo, ylo = x0 + ix * side + dx, y0 + iy * side + dy
+            for by in range(max(math.floor((ylo - cy0) / cside), 0),
+                            min(math.floor((ylo + side - cy0) / cside), bny - 1) + 1):
+                for bx in range(max(math.floor((xlo - cx0) / cside), 0),
+                                min(math.floor((xlo + side - cx0) / cside), bnx - 1) + 1):
+                    m = int(cdist[lands, b, by, bx])
+                    if m >= 0:
+                        v = math.ceil((m + 1) / 2) if kind == 0 else 1 + math.ceil(m / 2)
+                        out[f, j, iy, ix] = min(out[f, j, iy, ix], v)
+    return out.astype(np.int16)
+
+
+@entry_kernel
+def double_bfs(walk: np.ndarray, hz: np.ndarray, seeds: np.ndarray, rows: np.ndarray,
+               starts: np.ndarray, mids: np.ndarray, mid_starts: np.ndarray, up: float,
+               down: float, cand: np.ndarray, points: np.ndarray, sw: SwingRelax
+               ) -> np.ndarray:
+    """Breadth-first double steps to the goal cells or an exit, over reversed edges.
+
+    Runs on copies padded by the longest offset (as
+    :func:`~stairkit.planner.kernels.fine_field.fine_bfs`): -2 no footstep, -1 unreached.
+
+    Args:
+        walk: (npts, fny, fnx) bool footing of the fine field.
+        hz: (fny, fnx) height of each fine cell [m].
+        seeds: (fny, fnx) bool cells meeting the goal disc.
+        rows: Reversed edges of :func:`double_edges`.
+        starts: Their starts per (foot, point).
+        mids: Intermediate footsteps of the rows (:func:`double_edges`).
+        mid_starts: Their starts per row.
+        up: Largest rise of a step [m] (tolerance included).
+        down: Largest fall [m].
+        cand: :func:`double_exit_candidates`.
+        points: (npts,) the near point yaws [rad].
+        sw: The swing test (:func:`swing_blocked`).
+
+    Returns:
+        (2, npts, fny, fnx) int16 double steps, -1 where unreached.
+    """
+    npts, fny, fnx = walk.shape
+    pad = 1
+    for r in range(rows.shape[0]):
+        pad = max(pad, abs(rows[r, 1]) + 1, abs(rows[r, 2]) + 1)
+    for r in range(mids.shape[0]):
+        for c in range(1, 5):
+            pad = max(pad, abs(mids[r, c]) + 1)
+    wid = fnx + 2 * pad
+    plane = (fny + 2 * pad) * wid
+    state = np.full(2 * npts * plane, -2, dtype=np.int16)
+    walkp = np.zeros(npts * plane, dtype=np.bool_)
+    hzp = np.zeros(plane)
+    for iy in range(fny):
+        for ix in range(fnx):
+            hzp[(iy + pad) * wid + ix + pad] = hz[iy, ix]
+    queue = np.empty(2 * npts * fny * fnx, dtype=np.int64)
+    tail = 0
+    for j in range(npts):
+        for iy in range(fny):
+            for ix in range(fnx):
+                if walk[j, iy, ix]:
+                    walkp[j * plane + (iy + pad) * wid + ix + pad] = True
+    for f in range(2):
+        for j in range(npts):
+            base = (f * npts + j) * plane
+            for iy in range(fny):
+                for ix in range(fnx):
+                    if walk[j, iy, ix]:
+                        k = base + (iy + pad) * wid + ix + pad
+                        state[k] = -1
+                        if seeds[iy, ix]:
+                            state[k] = 0
+                            queue[tail] = k
+                            tail += 1
+    flat_cand = cand.ravel()
+    counts = np.zeros(EMPTY + 1, dtype=np.int64)
+    for i in range(flat_cand.shape[0]):
+        if flat_cand[i] < EMPTY:
+            counts[flat_cand[i] + 1] += 1
+    for v in range(1, EMPTY + 1):
+        counts[v] += counts[v - 1]
+    order = np.empty(counts[EMPTY], dtype=np.int64)
+    value = np.empty(counts[EMPTY], dtype=np.int16)
+    for i in range(flat_cand.shape[0]):
+        if flat_cand[i] < EMPTY:
+            ix = i % fnx
+            iy = (i // fnx) % fny
+            fj = i // (fnx * fny)
+            order[counts[flat_cand[i]]] = fj * plane + (iy + pad) * wid + ix + pad
+            value[counts[flat_cand[i]]] = flat_cand[i]
+            counts[flat_cand[i]] += 1
+    deltas = np.empty(rows.shape[0], dtype=np.int64)
+    for r in range(rows.shape[0]):
+        deltas[r] = rows[r, 1] * wid + rows[r, 2]
+    head = 0
+    nxt = 0
+    while head < tail or nxt < order.shape[0]:
+        if nxt < order.shape[0] and (head == tail or value[nxt] <= state[queue[head]]):
+            k = order[nxt]
+            if state[k] == -1:
+                state[k] = value[nxt]
+                queue[tail] = k
+                tail += 1
+            nxt += 1
+            continue
+        k = queue[head]
+        head += 1
+        fj = k // plane
+        cell = k - fj * plane
+        d = state[k] + 1
+        src = (fj // npts) * npts  # the same foot, first point
+        z2 = hzp[cell]
+        bx = sw.x0 + (cell % wid - pad + 0.5) * sw.side
+        by = sw.y0 + (cell // wid - pad + 0.5) * sw.side
+        byaw = points[fj - src]
+        for r in range(starts[fj], starts[fj + 1]):
+            pcell = cell - deltas[r]
+            q = (src + rows[r, 0]) * plane + pcell
+            if state[q] != -1:
+                continue
+            z0 = hzp[pcell]
+            ok = False
+            for t in range(mid_starts[r], mid_starts[r + 1]):
+                mid = mids[t, 0] * plane
+                for mi in range(mids[t, 1], mids[t, 2] + 1):
+                    for mj in range(mids[t, 3], mids[t, 4] + 1):
+                        mc = pcell + mi * wid + mj
+                        if not walkp[mid + mc]:
+                            continue
+                        z1 = hzp[mc]
+                        if (z1 - z0 <= up and z0 - z1 <= down and z2 - z1 <= up
+                                and z1 - z2 <= down):
+                            ok = True
+                            break
+                    if ok:
+                        break
+                if ok:
+                    break
+            if not ok:
+                continue
+            ax = sw.x0 + (pcell % wid - pad + 0.5) * sw.side
+            ay = sw.y0 + (pcell // wid - pad + 0.5) * sw.side
+            if swing_blocked(sw, ax, ay, z0, points[rows[r, 0]], bx, by, z2, byaw):
+                continue
+            state[q] = d
+            queue[tail] = q
+            tail += 1
+    dist = np.full((2, npts, fny, fnx), -1, dtype=np.int16)
+    for f in range(2):
+        for j in range(npts):
+            base = (f * npts + j) * plane
+            for iy in range(fny):
+                for ix in range(fnx):
+                    v = state[base + (iy + pad) * wid + ix + pad]
+                    if v >= 0:
+                        dist[f, j, iy, ix] = v
+    return dist
+
+
+def double_bfs_reference(walk: np.ndarray, hz: np.ndarray, seeds: np.ndarray, rows: np.ndarray,
+                         starts: np.ndarray, mids: np.ndarray, mid_starts: np.ndarray,
+                         up: float, down: float, cand: np.ndarray, points: np.ndarray,
+                         sw: SwingRelax) -> np.ndarray:
+    """Readable twin of :func:`double_bfs`: a label-correcting search, layer by layer."""
+    npts, fny, fnx = walk.shape
+    big = np.iinfo(np.int64).max
+    best = np.where(cand < EMPTY, cand.astype(np.int64), big)
+    best[:, ~walk] = big
+    for f in range(2):
+        best[f][walk & seeds[None]] = 0
+    settled = np.zeros(best.shape, dtype=bool)
+
+    def inside(iy: int, ix: int) -> bool:
+        return 0 <= iy < fny and 0 <= ix < fnx
+
+    while True:
+        pending = best[~settled]
+        if pending.size == 0 or pending.min() == big:
+            break
+        d = int(pending.min())
+        layer = list(zip(*np.nonzero((best == d) & ~settled), strict=True))
+        for f, j2, iy, ix in layer:
+            settled[f, j2, iy, ix] = True
+        for f, j2, iy, ix in layer:
+            z2 = hz[iy, ix]
+            for r in range(starts[f * npts + j2], starts[f * npts + j2 + 1]):
+                j, di, dj = (int(v) for v in rows[r])
+                jy, jx = iy - di, ix - dj
+                if not inside(jy, jx) or not walk[j, jy, jx]:
+                    continue
+                z0 = hz[jy, jx]
+                cells = [(my, mx) for j1, mi0, mi1, mj0, mj1 in mids[mid_starts[r]:
+                                                                     mid_starts[r + 1]]
+                         for my in range(jy + mi0, jy + mi1 + 1)
+                         for mx in range(jx + mj0, jx + mj1 + 1)
+                         if inside(my, mx) and walk[j1, my, mx]]
+                if not any(hz[m] - z0 <= up and z0 - hz[m] <= down and z2 - hz[m] <= up
+                           and hz[m] - z2 <= down for m in cells):
+                    continue
+                a = (sw.x0 + (jx + 0.5) * sw.side, sw.y0 + (jy + 0.5) * sw.side, z0,
+                     float(points[j]))
+                b = (sw.x0 + (ix + 0.5) * sw.side, sw.y0 + (iy + 0.5) * sw.side, z2,
+                     float(points[j2]))
+                if swing_blocked_reference(sw, a, b):
+                    continue
+                best[f, j, jy, jx] = min(best[f, j, jy, jx], d + 1)
+    return np.where(best == big, -1, best).astype(np.int16)
+
+
+def build_double_field(walk: np.ndarray, hz: np.ndarray, seeds: np.ndarray, fine: FineField,
+                       prim_right: np.ndarray, prim_left: np.ndarray, stance_points: np.ndarray,
+                       stance_dist: np.ndarray, stance_corner: tuple[float, float],
+                       stance_side: float, up: float, down: float,
+                       sw: SwingRelax = NO_SWING_TEST) -> FineField:
+    """The double-step field on the fine field's cells, points and footing (module docstring).
+
+    Args:
+        walk: (npts, fny, fnx) bool footing of the fine field
+            (:func:`~stairkit.planner.kernels.fine_footing.fine_walk`).
+        hz: (fny, fnx) fine cell heights [m].
+        seeds: (fny, fnx) bool fine cells meeting the goal disc.
+        fine: The fine field (its cells, points and bins are this field's).
+        prim_right: Catalogue for right support (n, 3) (dx [m], dy [m], dtheta [rad]).
+        prim_left: Catalogue for left support (n, 3).
+        stance_points: The stance field's point yaws [rad].
+        stance_dist: The stance field's distances (2, nbins, bny, bnx).
+        stance_corner: Corner (x, y) of its blocks [m].
+        stance_side: Their side [m].
+        up: Largest rise of a step [m] (tolerance included).
+        down: Largest fall [m].
+        sw: The conservative swing test (:func:`swing_relax`; default: none).
+    """
+    rows, starts, mids, mid_starts, exits = double_edges(fine.points, prim_right, prim_left,
+                                                         fine.side, stance_points)
+    cand = double_exit_candidates(walk, exits, stance_dist, float(stance_corner[0]),
+                                  float(stance_corner[1]), float(stance_side), fine.x0,
+                                  fine.y0, fine.side)
+    dist = double_bfs(walk, hz, seeds, rows, starts, mids, mid_starts, float(up), float(down),
+                      cand,
+                      np.ascontiguousarray(fine.points, dtype=np.float64), sw)
+    return FineField(dist=dist, x0=fine.x0, y0=fine.y0, side=fine.side, points=fine.points,
+                     of_bin=fine.of_bin)
