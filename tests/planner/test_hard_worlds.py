@@ -112,22 +112,33 @@ def test_default_robot_cannot_plan_building_stairs_and_says_why(tmp_path) -> Non
     assert run.returncode == 3 and "closest stance" in run.stderr
 
 
-#: Hard worlds the default planner (RRT*, robot file's refinements) solves, with the
-#: deterministic run that solves them: (world, seed, iterations). Measured by
-#: ``python -m stairkit plan worlds/hard/WORLD.yaml --iterations N --seed S``.
-#: ``causeway_yaw`` seed 0 reaches the goal (36 steps at 4 000 iterations, 30 at 15 000)
-#: and then loses every goal stance to a rewiring's subtree removal (footnote 8) before
-#: 20 000 since the guide stops steering once a plan exists; seed 1 keeps its plan (30).
+#: Every solvable hard world with the deterministic run of the default planner (RRT*, the
+#: robot file's refinements) that solves it: (world, seed, iterations). Measured by
+#: ``python -m stairkit plan worlds/hard/WORLD.yaml --iterations N --seed S``. 25 000
+#: iterations allow the seed search 17 500 expansions (the slowest world, stairs_sideways,
+#: needs 14 085). Until keep_subtrees (planner9) ``causeway_yaw`` seed 0 reached the goal
+#: and then lost every goal stance to a rewiring's subtree removal (footnote 8).
 SOLVED_BY_DEFAULT = [
     ("beam", 0, 20000),
     ("building_stairs", 0, 20000),
-    ("causeway_yaw", 1, 20000),
+    ("causeway_yaw", 0, 20000),
     ("corridor_yaw", 0, 20000),
+    ("dead_end", 0, 25000),
     ("doorway", 0, 20000),
+    ("l_stairs", 0, 25000),
     ("platform_far_side", 0, 20000),
+    ("stairs_head_on", 0, 25000),
     ("stairs_sideways", 0, 20000),
     ("stepping_stones", 0, 20000),
+    ("stones_mixed", 0, 25000),
+    ("switchback", 0, 25000),
+    ("winder", 0, 25000),
 ]
+
+
+def test_every_solvable_hard_world_has_a_deterministic_solved_run() -> None:
+    unsolvable = {"ledge_unsolvable"}
+    assert {w for w, _, _ in SOLVED_BY_DEFAULT} == {p.stem for p in HARD} - unsolvable
 
 
 @pytest.mark.parametrize(("name", "seed", "iterations"), SOLVED_BY_DEFAULT,

@@ -67,9 +67,10 @@ def test_spacious_minimizing_height_takes_the_flat_route() -> None:
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="issue 8 open: with footstep adjustment the default "
-                   "planner's height-criterion trees reach the goal over the staircase first "
-                   "(cost 0.64 on seeds 0-2 at 40 000 iterations; the paper preset goes round "
-                   "on 2 of 3)")
+                   "planner's height-criterion trees reach the goal over the staircase "
+                   "(cost 0.64 on seeds 0-2 at 40 000 iterations, planner9 on af848fa; with "
+                   "adjust_shift: 0 seeds 0 and 2 go round at cost 0, as the paper preset; "
+                   "retire_after: 0 or goal_bias: 0 change nothing)")
 @pytest.mark.skipif(not any(p.stem == "spacious" for p in WORLDS), reason="no spacious world")
 def test_spacious_default_planner_minimizing_height_takes_the_flat_route() -> None:
     world = prepared(next(p for p in WORLDS if p.stem == "spacious"))

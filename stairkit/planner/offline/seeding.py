@@ -193,6 +193,19 @@ def seed_fields(problem: PlanningProblem) -> SeedFields:
     return fields
 
 
+def _prologue(problem: PlanningProblem, expansions: int
+              ) -> tuple[SeedFields, float, Seed | None]:
+    """What both searches start with: the fields and the search's start time [s].
+
+    The third value is the empty seed to return when there is nothing to search (no
+    expansion allowed, or the fields prove the goal unreachable), else None.
+    """
+    fields = seed_fields(problem)
+    start = time.perf_counter()
+    nothing = Seed(None, -1, 0, 0.0) if fields.h0 < 0 or expansions <= 0 else None
+    return fields, start, nothing
+
+
 def lattice_seed(problem: PlanningProblem, budget: float | None, expansions: int,
                  weight: float) -> Seed:
     """Weighted best-first search of the lattice for ``budget`` [s] or ``expansions``.
@@ -207,10 +220,9 @@ def lattice_seed(problem: PlanningProblem, budget: float | None, expansions: int
         expansions: Expansion bound.
         weight: The weight w of the queue order g + w h.
     """
-    fields = seed_fields(problem)
-    start = time.perf_counter()
-    if fields.h0 < 0 or expansions <= 0:
-        return Seed(None, -1, 0, time.perf_counter() - start)
+    fields, start, nothing = _prologue(problem, expansions)
+    if nothing is not None:
+        return nothing
     w_num, w_den = weight_fraction(weight)
     lat = rooted_lattice(24 * expansions + 64, _F_MAX, problem.start_swing,
                          problem.start_support, problem.support_foot)
@@ -294,11 +306,10 @@ def stance_seed(problem: PlanningProblem, budget: float | None, expansions: int,
         expansions: Expansion bound.
         weight: The weight w of the queue order g + w h.
     """
-    fields = seed_fields(problem)
     terrain, search, dense_right, dense_left = _stance_inputs(problem)
-    start = time.perf_counter()
-    if fields.h0 < 0 or expansions <= 0:
-        return Seed(None, -1, 0, time.perf_counter() - start)
+    fields, start, nothing = _prologue(problem, expansions)
+    if nothing is not None:
+        return nothing
     widest = max(dense_right.shape[0], dense_left.shape[0])
     arr = allocate_stances(min(10 * expansions, _STANCES_FIRST) + 2 * widest,
                            problem.start_swing, problem.start_support, problem.support_foot)
