@@ -411,8 +411,10 @@ def test_under_a_wall_budget_the_fine_field_is_built_only_if_expected_to_fit(mon
     pb = _small_problem(heights, goal, start_x=start_x, start_y=0.6, radius=0.15)
     exact = run_optimal(pb, coarse=0)
     monkeypatch.setattr(optimal, "fine_fits", lambda left, guides: fits)
-    timed = run_optimal(pb, budget=1e6, coarse=1)
+    timed = run_optimal(pb, budget=1e6, coarse=1, double=1)
     assert timed.steps == exact.steps and timed.status == "found"
     assert (timed.fine is not NO_FINE) == fits
-    counted = run_optimal(pb, expansions=10**6, coarse=1)
+    assert timed.double is NO_DOUBLE  # never under a wall budget (docs/planner.md)
+    counted = run_optimal(pb, expansions=10**6, coarse=1, double=1)
     assert counted.steps == exact.steps and counted.fine is not NO_FINE
+    assert counted.double is not NO_DOUBLE

@@ -65,8 +65,7 @@ from stairkit.world.planner_keys import DEFAULT_MAX_STATES
 __all__ = ["optimal_search", "DEFAULT_MAX_STATES", "BYTES_PER_STATE", "REQUIREMENTS",
            "OptimalResult", "problem_field", "run_optimal",
            "heuristic_reference", "max_states", "optimal_weight", "COARSE_EXPANSIONS",
-           "FINE_COST_RATIO", "fine_fits", "DOUBLE_EXPANSIONS", "DOUBLE_COST_RATIO",
-           "double_fits"]
+           "FINE_COST_RATIO", "fine_fits", "DOUBLE_EXPANSIONS"]
 
 #: Memory of one stored stance, its hash slots included (about) [bytes].
 BYTES_PER_STATE = 75
@@ -74,9 +73,6 @@ BYTES_PER_STATE = 75
 REQUIREMENTS = ("R1", "R2", "body", "swing")
 #: Estimated cost of building the fine field over that of the stance field (:func:`fine_fits`).
 FINE_COST_RATIO = 3.0
-#: Estimated cost of building the double-step field over that of the fine field
-#: (:func:`double_fits`).
-DOUBLE_COST_RATIO = 13.0
 _F_MAX = 1 << 16
 _CHUNK_FIRST = 64
 
@@ -194,16 +190,6 @@ def fine_fits(time_left: float, guides_s: float) -> bool:
     return time_left >= FINE_COST_RATIO * guides_s
 
 
-def double_fits(time_left: float, fine_s: float) -> bool:
-    """Whether the double-step field's build is expected to end within ``time_left`` [s].
-
-    Its cost was 7.0-12.6 times that of the fine field (``fine_s`` [s], measured in the
-    same run, hence under the same load) on four hard worlds (3.4-36 CPU s):
-    :data:`DOUBLE_COST_RATIO` times ``fine_s`` is the estimate.
-    """
-    return time_left >= DOUBLE_COST_RATIO * fine_s
-
-
 def run_optimal(problem: PlanningProblem, budget: float | None = None,
                 expansions: int | None = None, field: DistanceField | None = None,
                 coarse: int = COARSE_EXPANSIONS, double: int = DOUBLE_EXPANSIONS
@@ -227,16 +213,16 @@ def run_optimal(problem: PlanningProblem, budget: float | None = None,
             the search goes on with the coarse bounds (``--iterations`` runs always build it,
             so they stay deterministic).
         double: Expansions before the double-step field is built (at the earliest with the
-            fine field); under a wall ``budget`` only if :func:`double_fits` the time left.
+            fine field). Not under a wall ``budget``: it costs 7-13 times the fine field,
+            and at 10 s the search without it proved the same or higher bounds
+            (docs/results.md, planner8).
     """
     start = time.perf_counter()
     field = field if field is not None else problem_field(problem)
     t_guides = time.perf_counter()
     stance, cuts = problem_guides(problem, field)
     t_guides = time.perf_counter() - t_guides
-    t_fine = time.perf_counter()
     fine = problem_fine(problem, field, stance, cuts) if coarse <= 0 else NO_FINE
-    t_fine = time.perf_counter() - t_fine
     dbl = (problem_double(problem, field, stance, cuts, fine)
            if coarse <= 0 and double <= 0 else NO_DOUBLE)
     bounds = build_bounds(field, stance, fine, dbl)
@@ -264,12 +250,10 @@ def run_optimal(problem: PlanningProblem, budget: float | None = None,
                 if timed and not fine_fits(chunks.left(), t_guides):
                     coarse = double = 1 << 62  # the budget ends first: go on coarse
                     continue
-                t_fine = time.perf_counter()
                 fine = problem_fine(problem, field, stance, cuts)
-                t_fine = time.perf_counter() - t_fine
             elif fine is not NO_FINE and dbl is NO_DOUBLE and double - done <= 0:
-                if timed and not double_fits(chunks.left(), t_fine):
-                    double = 1 << 62  # the budget ends first: go on without it
+                if timed:
+                    double = 1 << 62  # not worth its cost within a wall budget: go on
                     continue
                 dbl = problem_double(problem, field, stance, cuts, fine)
             else:
