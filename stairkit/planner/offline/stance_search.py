@@ -183,7 +183,9 @@ def stance_search(n_expand: int, terrain: Terrain, params: SearchParams,
             return done
         v = heap_pop(arr)
         sv = arr.sup[v]
-        key = stance_key(sv[0], sv[1], sv[3], arr.foot[v])
+        # the foot as int64, as the other calls pass it (int() keeps numba's int8): one
+        # compiled signature of stance_key
+        key = stance_key(sv[0], sv[1], sv[3], np.int64(arr.foot[v]))
         if arr.slot_state[key_slot(arr.keys, key)] != v:
             continue  # a cheaper state of the same key replaced it
         if math.hypot(sv[0] - gx, sv[1] - gy) <= gr:
