@@ -1,4 +1,4 @@
-"""The double-step fine field (kernels/fine_double.py): kernels against twins, soundness."""
+"""The double-step fine field (fine_double, double_edges, swing_relax): kernels vs twins."""
 
 from __future__ import annotations
 
@@ -6,21 +6,23 @@ import math
 
 import numpy as np
 
+from stairkit.planner.kernels.double_edges import double_edges
 from stairkit.planner.kernels.fine_double import (
-    NO_SWING_TEST,
     double_bfs,
     double_bfs_reference,
-    double_edges,
     double_exit_candidates,
     double_exit_candidates_reference,
-    swing_blocked,
-    swing_blocked_reference,
-    swing_relax,
 )
 from stairkit.planner.kernels.fine_footing import fine_walk
 from stairkit.planner.kernels.fine_lattice import EMPTY
 from stairkit.planner.kernels.requirements import HEIGHT_TOL
 from stairkit.planner.kernels.swing import swing_min_apex_reference
+from stairkit.planner.kernels.swing_relax import (
+    NO_SWING_TEST,
+    swing_blocked,
+    swing_blocked_reference,
+    swing_relax,
+)
 from stairkit.planner.offline.optimal_checks import build_shortcuts
 from stairkit.planner.offline.presets import apply_catalogue
 from tests.planner.maps import HALF_LENGTH as HL

@@ -39,216 +39,26 @@ n >= 2 D2(swing) - 1 if the swing foot does. Each kernel has a readable twin
 from __future__ import annotations
 
 import math
-from typing import NamedTuple
 
 import numpy as np
 
+from stairkit.planner.kernels.double_edges import double_edges
 from stairkit.planner.kernels.fine_field import FineField
 from stairkit.planner.kernels.fine_lattice import EMPTY
-from stairkit.planner.kernels.grid_cells import (
-    rect_height_range,
-    rect_height_range_reference,
-    wrap_angle,
+from stairkit.planner.kernels.jit import entry_kernel
+from stairkit.planner.kernels.swing_relax import (
+    NO_SWING_TEST,
+    SwingRelax,
+    swing_blocked,
+    swing_blocked_reference,
 )
-from stairkit.planner.kernels.jit import entry_kernel, inner_kernel
-from stairkit.planner.kernels.swing import SWING_SAMPLES, swing_timing
-from stairkit.planner.kernels.yaw_bins import TOL, bin_of
 
-__all__ = ["NO_DOUBLE", "SwingRelax", "swing_relax", "NO_SWING_TEST", "swing_blocked",
-           "swing_blocked_reference", "double_edges", "double_exit_candidates",
-           "double_exit_candidates_reference", "double_bfs", "double_bfs_reference",
-           "build_double_field"]
+__all__ = ["NO_DOUBLE", "double_exit_candidates", "double_exit_candidates_reference",
+           "double_bfs", "double_bfs_reference", "build_double_field"]
 
 #: A field that bounds nothing (no near point): the heuristic skips it.
 NO_DOUBLE = FineField(dist=np.zeros((2, 1, 1, 1), dtype=np.int16), x0=0.0, y0=0.0, side=1.0,
                       points=np.zeros(1), of_bin=np.full(1, -1, dtype=np.int64))
-
-
-class SwingRelax(NamedTuple):
-    """What the conservative swing test of a double step reads.
-
-    Attributes:
-        heights: (ny, nx) heights the swing test reads (the map's) [m].
-        x0: Map corner x [m] (the fine cells' too).
-        y0: Map corner y [m].
-        res: Map cell side [m].
-        side: Fine cell side [m].
-        half_length: Half length of the enlarged sole [m].
-        half_width: Half width [m].
-        h_top: Highest apex tried by Procedure 2, its tolerance included [m].
-        sweep_top: (ny, nx) at least the highest cell a sole centred within half a cell of
-            each cell's centre overlaps, at any yaw
-            (:class:`~stairkit.planner.offline.optimal_checks.Shortcuts`) [m].
-        timing: (m, 3) horizontal progress, vertical progress and apex bump of each
-            interior sample (:func:`~stairkit.planner.kernels.swing.swing_timing`).
-        enabled: False: no edge is dropped by the swing.
-    """
-
-    heights: np.ndarray
-    x0: float
-    y0: float
-    res: float
-    side: float
-    half_length: float
-    half_width: float
-    h_top: float
-    sweep_top: np.ndarray
-    timing: np.ndarray
-    enabled: bool
-
-
-def swing_relax(heights: np.ndarray, origin: tuple[float, float], res: float, side: float,
-                half_footprint: tuple[float, float], h_max: float, sweep_top: np.ndarray,
-                n_samples: int = SWING_SAMPLES) -> SwingRelax:
-    """The :class:`SwingRelax` of a map (``h_max`` [m]: the largest swing apex)."""
-    timing = np.array([swing_timing((i + 1) / (n_samples - 1)) for i in range(n_samples - 2)],
-                      dtype=np.float64).reshape(-1, 3)
-    return SwingRelax(heights=np.ascontiguousarray(heights, dtype=np.float64),
-                      x0=float(origin[0]), y0=float(origin[1]), res=float(res),
-                      side=float(side), half_length=float(half_footprint[0]),
-                      half_width=float(half_footprint[1]), h_top=float(h_max) + 2e-9,
-                      sweep_top=np.ascontiguousarray(sweep_top, dtype=np.float64),
-                      timing=timing, enabled=True)
-
-
-#: A swing test that drops nothing.
-NO_SWING_TEST = SwingRelax(heights=np.zeros((1, 1)), x0=0.0, y0=0.0, res=1.0, side=1.0,
-                           half_length=0.0, half_width=0.0, h_top=0.0,
-                           sweep_top=np.zeros((1, 1)), timing=np.zeros((0, 3)), enabled=False)
-
-
-@inner_kernel
-def swing_blocked(sw: SwingRelax, ax: float, ay: float, az: float, ayaw: float, bx: float,
-                  by: float, bz: float, byaw: float) -> bool:
-    """Whether every swing from a footstep in one fine cell to one in another collides.
-
-    Args:
-        sw: The map and swing data.
-        ax: Centre x of the lift-off cell [m].
-        ay: Centre y [m].
-        az: Its height [m].
-        ayaw: Lift-off yaw [rad].
-        bx: Centre x of the touch-down cell [m].
-        by: Centre y [m].
-        bz: Its height [m].
-        byaw: Touch-down yaw [rad].
-
-    Returns:
-        True if at some interior sample every sole centred in the square (of one fine cell)
-        where that sample lies overlaps a cell not lower than the swing at apex ``h_top``.
-    """
-    if not sw.enabled:
-        return False
-    low = min(az, bz)
-    half_rise = 0.5 * abs(bz - az)
-    dyaw = wrap_angle(byaw - ayaw)
-    ny, nx = sw.sweep_top.shape
-    for i in range(sw.timing.shape[0]):
-        hor = sw.timing[i, 0]
-        px = ax + (bx - ax) * hor
-        py = ay + (by - ay) * hor
-        ix = int(math.floor((px - sw.x0) / sw.res))
-        iy = int(math.floor((py - sw.y0) / sw.res))
-        if 0 <= ix < nx and 0 <= iy < ny and sw.sweep_top[iy, ix] <= low:
-            continue  # no cell under any sole there rises above the lower end
-        z = az + (bz - az) * sw.timing[i, 1] + (sw.h_top + half_rise) * sw.timing[i, 2]
-        yaw = ayaw + dyaw * hor
-        shrink = 0.5 * sw.side * (abs(math.cos(yaw)) + abs(math.sin(yaw))) + 1e-9
-        if sw.half_length <= shrink or sw.half_width <= shrink:
-            continue
-        _, top = rect_height_range(sw.heights, sw.x0, sw.y0, sw.res, px, py, yaw,
-                                   sw.half_length - shrink, sw.half_width - shrink)
-        if not top < z:
-            return True
-    return False
-
-
-def swing_blocked_reference(sw: SwingRelax, a: tuple[float, float, float, float],
-                            b: tuple[float, float, float, float]) -> bool:
-    """Readable twin of :func:`swing_blocked` (a, b: (centre x, centre y, height, yaw))."""
-    if not sw.enabled:
-        return False
-    (ax, ay, az, ayaw), (bx, by, bz, byaw) = a, b
-    for hor, vert, bump in sw.timing:
-        px, py = ax + (bx - ax) * hor, ay + (by - ay) * hor
-        yaw = ayaw + wrap_angle(byaw - ayaw) * hor
-        shrink = 0.5 * sw.side * (abs(math.cos(yaw)) + abs(math.sin(yaw))) + 1e-9
-        if min(sw.half_length, sw.half_width) <= shrink:
-            continue
-        z = az + (bz - az) * vert + (sw.h_top + 0.5 * abs(bz - az)) * bump
-        _, top = rect_height_range_reference(sw.heights, sw.x0, sw.y0, sw.res, px, py, yaw,
-                                             sw.half_length - shrink, sw.half_width - shrink)
-        if not top < z:
-            return True
-    return False
-
-
-def _wrap(angle: float) -> float:
-    return (angle + math.pi) % (2.0 * math.pi) - math.pi
-
-
-def _near(points: np.ndarray, yaw: float) -> int:
-    for k in range(points.shape[0]):
-        if abs(_wrap(yaw - float(points[k]))) <= TOL:
-            return k
-    return -1
-
-
-def _span(v: float, side: float) -> tuple[int, int]:
-    """First and last cell offsets that the closed square of a cell meets when moved by v."""
-    return math.floor(v / side), math.ceil((side + v) / side) - 1
-
-
-def double_edges(points: np.ndarray, prim_right: np.ndarray, prim_left: np.ndarray,
-                 side: float, coarse_points: np.ndarray
-                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Reversed double-step edges by target (foot, point), their intermediates, and the exits.
-
-    Returns:
-        (rows, starts, mids, mid_starts, exits): rows (g, 3) int64 (source point j, di, dj),
-        the rows of target (f, j2) being ``rows[starts[f npts + j2] : starts[f npts + j2 +
-        1]]``; the intermediate footsteps of row r ``mids[mid_starts[r] : mid_starts[r +
-        1]]``, (k, 5) int64 (point j1, mi0, mi1, mj0, mj1: the cells of the source cell plus
-        [mi0, mi1] x [mj0, mj1]; one of them must hold the footstep); exits (e, 6) float64
-        (foot f, source point j, kind (0: the intermediate yaw leaves, 1: the final one),
-        stance-field bin of that yaw, dx, dy [m] of that footstep from the source).
-    """
-    n = points.shape[0]
-    found: dict[tuple[int, int, int, int], set[tuple[int, int, int, int, int]]] = {}
-    exits = []
-    for foot, first, second in ((1, prim_right, prim_left), (0, prim_left, prim_right)):
-        for j in range(n):
-            c, s = math.cos(points[j]), math.sin(points[j])
-            for dx, dy, dth in first:
-                vx, vy = c * dx - s * dy, s * dx + c * dy
-                yaw1 = float(points[j]) + float(dth)
-                j1 = _near(points, yaw1)
-                if j1 < 0:
-                    exits.append((foot, j, 0, int(bin_of(coarse_points, yaw1)), vx, vy))
-                    continue
-                mid = (j1, *_span(vy, side), *_span(vx, side))
-                c1, s1 = math.cos(points[j1]), math.sin(points[j1])
-                for ex, ey, eth in second:
-                    wx, wy = vx + c1 * ex - s1 * ey, vy + s1 * ex + c1 * ey
-                    yaw2 = float(points[j1]) + float(eth)
-                    j2 = _near(points, yaw2)
-                    if j2 < 0:
-                        exits.append((foot, j, 1, int(bin_of(coarse_points, yaw2)), wx, wy))
-                        continue
-                    i0, i1 = _span(wy, side)
-                    k0, k1 = _span(wx, side)
-                    for di in range(i0, i1 + 1):
-                        for dj in range(k0, k1 + 1):
-                            found.setdefault((foot * n + j2, j, di, dj), set()).add(mid)
-    keys = sorted(found)
-    rows = np.array([k[1:] for k in keys], dtype=np.int64).reshape(-1, 3)
-    target = np.array([k[0] for k in keys], dtype=np.int64)
-    starts = np.searchsorted(target, np.arange(2 * n + 1)).astype(np.int64)
-    groups = [sorted(found[k]) for k in keys]
-    mid_starts = np.concatenate([[0], np.cumsum([len(g) for g in groups])]).astype(np.int64)
-    mids = np.array([m for g in groups for m in g], dtype=np.int64).reshape(-1, 5)
-    out = np.array(exits, dtype=np.float64).reshape(-1, 6)
-    return rows, starts, mids, mid_starts, out
 
 
 @entry_kernel

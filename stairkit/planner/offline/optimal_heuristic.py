@@ -38,7 +38,7 @@ import numpy as np
 from numba import njit
 
 from stairkit.planner.kernels.distance_field import DistanceField, block_of, goal_blocks
-from stairkit.planner.kernels.fine_double import NO_DOUBLE, build_double_field, swing_relax
+from stairkit.planner.kernels.fine_double import NO_DOUBLE, build_double_field
 from stairkit.planner.kernels.fine_field import (
     NO_FINE,
     FineField,
@@ -55,6 +55,7 @@ from stairkit.planner.kernels.stance_field import (
     stance_hops,
     stance_hops_reference,
 )
+from stairkit.planner.kernels.swing_relax import swing_relax
 from stairkit.planner.kernels.yaw_bins import YawBins, bin_of, bin_of_reference, yaw_bins
 from stairkit.planner.kernels.yaw_footing import bin_cell_offsets, yaw_footable
 from stairkit.planner.offline.optimal_checks import Shortcuts, build_shortcuts
