@@ -86,7 +86,8 @@ def _open_checks(path: Path) -> str | None:
     try:
         with zipfile.ZipFile(path) as archive:
             members = archive.infolist()
-    except (zipfile.BadZipFile, OSError, ValueError, EOFError) as exc:
+    except (zipfile.BadZipFile, OSError, ValueError, EOFError, NotImplementedError) as exc:
+        # NotImplementedError: zipfile's "zip file version 6.4" or unsupported compression
         reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         return f"cannot read as an .npz (zip) archive ({reason})"
     total = sum(m.file_size for m in members)
@@ -182,7 +183,7 @@ def read_arrays(path: str | Path, specs: Sequence[ArraySpec], what: str,
                 try:
                     array = np.asarray(data[name])
                 except (ValueError, OSError, EOFError, zipfile.BadZipFile, zlib.error,
-                        MemoryError) as exc:
+                        MemoryError, NotImplementedError) as exc:
                     reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
                     errors.append(f"{file}: {name}: cannot read the array ({reason})")
                     continue
@@ -192,8 +193,10 @@ def read_arrays(path: str | Path, specs: Sequence[ArraySpec], what: str,
                 arrays[name] = array
     except DataFileError:
         raise
-    except (OSError, ValueError, EOFError, zipfile.BadZipFile, zlib.error) as exc:
-        errors.append(f"{file}: cannot read as .npz ({str(exc).splitlines()[0]})")
+    except (OSError, ValueError, EOFError, zipfile.BadZipFile, zlib.error,
+            NotImplementedError) as exc:
+        reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        errors.append(f"{file}: cannot read as .npz ({reason})")
     if errors:
         raise DataFileError(errors)
     return arrays

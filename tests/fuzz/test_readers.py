@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import pytest
 import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -163,3 +164,18 @@ def test_npz_readers(tmp_path_factory: Any, data: st.DataObject, kind: str) -> N
     path.write_bytes(_corrupt(_npz_bytes(arrays), data))
     reader = read_replay_npz if kind == "replay" else read_gait_npz
     _assert_only_input_errors(lambda: reader(path))
+
+
+@pytest.mark.parametrize("kind", ["replay", "gait"])
+def test_npz_of_an_unsupported_zip_version_is_an_input_error(tmp_path: Path, kind: str) -> None:
+    """A byte flipped into "version needed to extract" (zipfile: NotImplementedError)."""
+    raw = bytearray(_npz_bytes(dict(np.load(io.BytesIO(_replay() if kind == "replay"
+                                                       else _gait())))))
+    central = raw.find(b"PK\x01\x02")
+    raw[central + 6] = 64  # version needed: 6.4, more than zipfile reads
+    path = tmp_path / f"{kind}.npz"
+    path.write_bytes(bytes(raw))
+    reader = read_replay_npz if kind == "replay" else read_gait_npz
+    with pytest.raises(StairkitError) as info:
+        reader(path)
+    assert info.value.exit_code == 2 and "zip file version 6.4" in str(info.value)
