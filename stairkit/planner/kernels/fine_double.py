@@ -43,7 +43,7 @@ import math
 import numpy as np
 
 from stairkit.planner.kernels.double_edges import double_edges
-from stairkit.planner.kernels.fine_field import FineField
+from stairkit.planner.kernels.fine_field import FineField, candidates_by_value, seed_front
 from stairkit.planner.kernels.fine_lattice import EMPTY
 from stairkit.planner.kernels.jit import entry_kernel
 from stairkit.planner.kernels.swing_relax import (
@@ -174,41 +174,13 @@ def double_bfs(walk: np.ndarray, hz: np.ndarray, seeds: np.ndarray, rows: np.nda
         for ix in range(fnx):
             hzp[(iy + pad) * wid + ix + pad] = hz[iy, ix]
     queue = np.empty(2 * npts * fny * fnx, dtype=np.int64)
-    tail = 0
     for j in range(npts):
         for iy in range(fny):
             for ix in range(fnx):
                 if walk[j, iy, ix]:
                     walkp[j * plane + (iy + pad) * wid + ix + pad] = True
-    for f in range(2):
-        for j in range(npts):
-            base = (f * npts + j) * plane
-            for iy in range(fny):
-                for ix in range(fnx):
-                    if walk[j, iy, ix]:
-                        k = base + (iy + pad) * wid + ix + pad
-                        state[k] = -1
-                        if seeds[iy, ix]:
-                            state[k] = 0
-                            queue[tail] = k
-                            tail += 1
-    flat_cand = cand.ravel()
-    counts = np.zeros(EMPTY + 1, dtype=np.int64)
-    for i in range(flat_cand.shape[0]):
-        if flat_cand[i] < EMPTY:
-            counts[flat_cand[i] + 1] += 1
-    for v in range(1, EMPTY + 1):
-        counts[v] += counts[v - 1]
-    order = np.empty(counts[EMPTY], dtype=np.int64)
-    value = np.empty(counts[EMPTY], dtype=np.int16)
-    for i in range(flat_cand.shape[0]):
-        if flat_cand[i] < EMPTY:
-            ix = i % fnx
-            iy = (i // fnx) % fny
-            fj = i // (fnx * fny)
-            order[counts[flat_cand[i]]] = fj * plane + (iy + pad) * wid + ix + pad
-            value[counts[flat_cand[i]]] = flat_cand[i]
-            counts[flat_cand[i]] += 1
+    tail = seed_front(walk, seeds, state, queue, plane, wid, pad)
+    order, value = candidates_by_value(cand, plane, wid, pad)
     deltas = np.empty(rows.shape[0], dtype=np.int64)
     for r in range(rows.shape[0]):
         deltas[r] = rows[r, 1] * wid + rows[r, 2]

@@ -50,7 +50,8 @@ from stairkit.planner.kernels.fine_lattice import EMPTY, exit_candidates, fine_e
 from stairkit.planner.kernels.jit import entry_kernel, inner_kernel
 from stairkit.planner.kernels.stance_field import StanceField
 
-__all__ = ["FineField", "NO_FINE", "fine_bfs", "fine_bfs_reference", "fine_hops",
+__all__ = ["FineField", "NO_FINE", "seed_front", "candidates_by_value", "fine_bfs",
+           "fine_bfs_reference", "fine_hops",
            "fine_hops_reference", "build_fine_field", "fine_field_from_walk"]
 
 #: Margin of the body rule of an edge [m] (it only drops fewer edges).
@@ -80,6 +81,75 @@ class FineField(NamedTuple):
 #: A field that bounds nothing (no near point): the heuristic skips it.
 NO_FINE = FineField(dist=np.zeros((2, 1, 1, 1), dtype=np.int16), x0=0.0, y0=0.0, side=1.0,
                     points=np.zeros(1), of_bin=np.full(1, -1, dtype=np.int64))
+
+
+@inner_kernel
+def seed_front(walk: np.ndarray, seeds: np.ndarray, state: np.ndarray, queue: np.ndarray,
+               plane: int, wid: int, pad: int) -> int:
+    """Mark the footable states of both feet unreached (-1), the goal's at 0 and queued.
+
+    Args:
+        walk: (npts, fny, fnx) bool footing.
+        seeds: (fny, fnx) bool cells meeting the goal disc.
+        state: (2 npts plane,) int16 padded states, -2 (not footable) on entry; written.
+        queue: The breadth-first queue; the goal's states are written from index 0.
+        plane: Padded cells of one (foot, point) plane.
+        wid: Padded row length [cells].
+        pad: Padding on every side [cells].
+
+    Returns:
+        The queue's tail (number of goal states).
+    """
+    npts, fny, fnx = walk.shape
+    tail = 0
+    for f in range(2):
+        for j in range(npts):
+            base = (f * npts + j) * plane
+            for iy in range(fny):
+                for ix in range(fnx):
+                    if walk[j, iy, ix]:
+                        k = base + (iy + pad) * wid + ix + pad
+                        state[k] = -1
+                        if seeds[iy, ix]:
+                            state[k] = 0
+                            queue[tail] = k
+                            tail += 1
+    return tail
+
+
+@inner_kernel
+def candidates_by_value(cand: np.ndarray, plane: int, wid: int,
+                        pad: int) -> tuple[np.ndarray, np.ndarray]:
+    """The exit candidates in increasing value (a counting sort), as padded indices.
+
+    Args:
+        cand: (2, npts, fny, fnx) int16 candidate values, EMPTY where none.
+        plane: Padded cells of one (foot, point) plane.
+        wid: Padded row length [cells].
+        pad: Padding on every side [cells].
+
+    Returns:
+        (order, value): padded state indices and their int16 values, by value.
+    """
+    fny, fnx = cand.shape[2], cand.shape[3]
+    flat_cand = cand.ravel()
+    counts = np.zeros(EMPTY + 1, dtype=np.int64)
+    for i in range(flat_cand.shape[0]):
+        if flat_cand[i] < EMPTY:
+            counts[flat_cand[i] + 1] += 1
+    for v in range(1, EMPTY + 1):
+        counts[v] += counts[v - 1]
+    order = np.empty(counts[EMPTY], dtype=np.int64)
+    value = np.empty(counts[EMPTY], dtype=np.int16)
+    for i in range(flat_cand.shape[0]):
+        if flat_cand[i] < EMPTY:
+            ix = i % fnx
+            iy = (i // fnx) % fny
+            fj = i // (fnx * fny)
+            order[counts[flat_cand[i]]] = fj * plane + (iy + pad) * wid + ix + pad
+            value[counts[flat_cand[i]]] = flat_cand[i]
+            counts[flat_cand[i]] += 1
+    return order, value
 
 
 @entry_kernel
@@ -125,37 +195,8 @@ def fine_bfs(walk: np.ndarray, hz: np.ndarray, seeds: np.ndarray, rows: np.ndarr
         for ix in range(2 * fnx):
             midp[(iy + 2 * pad) * 2 * wid + ix + 2 * pad] = mid_top[iy, ix]
     queue = np.empty(2 * npts * fny * fnx, dtype=np.int64)
-    tail = 0
-    for f in range(2):
-        for j in range(npts):
-            base = (f * npts + j) * plane
-            for iy in range(fny):
-                for ix in range(fnx):
-                    if walk[j, iy, ix]:
-                        k = base + (iy + pad) * wid + ix + pad
-                        state[k] = -1
-                        if seeds[iy, ix]:
-                            state[k] = 0
-                            queue[tail] = k
-                            tail += 1
-    # the exit candidates in increasing value (a counting sort), as padded indices
-    flat_cand = cand.ravel()
-    counts = np.zeros(EMPTY + 1, dtype=np.int64)
-    for i in range(flat_cand.shape[0]):
-        if flat_cand[i] < EMPTY:
-            counts[flat_cand[i] + 1] += 1
-    for v in range(1, EMPTY + 1):
-        counts[v] += counts[v - 1]
-    order = np.empty(counts[EMPTY], dtype=np.int64)
-    value = np.empty(counts[EMPTY], dtype=np.int16)
-    for i in range(flat_cand.shape[0]):
-        if flat_cand[i] < EMPTY:
-            ix = i % fnx
-            iy = (i // fnx) % fny
-            fj = i // (fnx * fny)
-            order[counts[flat_cand[i]]] = fj * plane + (iy + pad) * wid + ix + pad
-            value[counts[flat_cand[i]]] = flat_cand[i]
-            counts[flat_cand[i]] += 1
+    tail = seed_front(walk, seeds, state, queue, plane, wid, pad)
+    order, value = candidates_by_value(cand, plane, wid, pad)
     deltas = np.empty(rows.shape[0], dtype=np.int64)
     for r in range(rows.shape[0]):
         deltas[r] = rows[r, 1] * wid + rows[r, 2]
