@@ -35,11 +35,15 @@ import math
 import numpy as np
 from numba import njit
 
-from stairkit.planner.kernels.adjust import adjust_footstep, sole_may_fit
 from stairkit.planner.kernels.params import SearchParams, Terrain
-from stairkit.planner.kernels.requirements import apply_primitive, r1_footstep_ok
+from stairkit.planner.kernels.requirements import apply_primitive
 from stairkit.planner.kernels.stance_field import stance_hops
-from stairkit.planner.kernels.tree_edit import step_apex
+from stairkit.planner.offline.dense_steps import (
+    DENSE_GRID,
+    dense_candidate,
+    dense_primitives,
+    step_test,
+)
 from stairkit.planner.offline.optimal_heuristic import Bounds
 from stairkit.planner.offline.stance_arrays import (
     EXHAUSTED,
@@ -72,35 +76,6 @@ __all__ = ["POS_QUANTUM", "YAW_QUANTUM", "OFF_FIELD_PENALTY", "DENSE_GRID", "S_S
 
 #: Added to the hops where the stance field gives no bound (an off-lattice heading).
 OFF_FIELD_PENALTY = 4
-#: Points of the R2 grid of :func:`dense_primitives`: dx, lateral offset, turn.
-DENSE_GRID = (5, 3, 5)
-_EDGE = 1e-3  # the R2 grid stays this far inside the bounds [m, rad]
-
-
-def dense_primitives(catalogue: np.ndarray, r2: np.ndarray, right: bool,
-                     grid: tuple[int, int, int] = DENSE_GRID) -> np.ndarray:
-    """The catalogue followed by a regular grid over R2's admissible steps.
-
-    Args:
-        catalogue: (n, 3) the support foot's primitives (dx, dy, dtheta).
-        r2: R2 bounds (dx-, dx+, dy-, dy+, dz-, dz+, dtheta-, dtheta+, ell).
-        right: True for a right support (the swing foot lands to its left, dy > 0).
-        grid: Points in dx, in the lateral offset and in the turn.
-
-    Returns:
-        (n + nx ny nt, 3): the grid keeps :data:`_EDGE` inside every bound; for a left
-        support the lateral offset and the turn are mirrored, as for the catalogue.
-    """
-    nx, ny, nt = grid
-    xs = np.linspace(-r2[0] + _EDGE, r2[1] - _EDGE, nx)
-    ys = np.linspace(r2[8] - r2[2] + _EDGE, r2[8] + r2[3] - _EDGE, ny)
-    ts = np.linspace(-r2[6] + _EDGE, r2[7] - _EDGE, nt)
-    rows = np.array([(x, y, t) for x in xs for y in ys for t in ts]).reshape(-1, 3)
-    if not right:
-        rows = rows * np.array([1.0, -1.0, -1.0])
-    return np.ascontiguousarray(np.vstack([np.asarray(catalogue, float).reshape(-1, 3), rows]))
-
-
 @njit(cache=True)
 def _steps_left(bounds: Bounds, x: float, y: float, yaw: float, foot: int) -> int:
     """Hops, or the stance field's bound where larger; -1: the goal is unreachable."""
@@ -116,32 +91,6 @@ def _steps_left(bounds: Bounds, x: float, y: float, yaw: float, foot: int) -> in
     if h3 < 0:
         return h1 + OFF_FIELD_PENALTY
     return max(h1, h3)
-
-
-@njit(cache=True)
-def _candidate(terrain: Terrain, params: SearchParams, sup: np.ndarray, foot: int,
-               prim: np.ndarray) -> tuple[bool, float, float, float, float]:
-    """The footstep primitive ``prim`` places from ``sup``, adjusted when R1 fails it."""
-    heights, x0, y0, res = terrain.heights, terrain.x0, terrain.y0, terrain.res
-    cx, cy, cz, cyaw = apply_primitive(heights, x0, y0, res, sup[0], sup[1], sup[3], prim[0],
-                                       prim[1], prim[2])
-    ok = (sole_may_fit(terrain.footable, heights, x0, y0, res, cx, cy, cz, cyaw,
-                       params.half_length, params.half_width)
-          and r1_footstep_ok(heights, x0, y0, res, cx, cy, cz, cyaw, params.half_length,
-                             params.half_width))
-    if not ok and params.adjust.shape[0] > 0:
-        ok, cx, cy, cz, cyaw = adjust_footstep(heights, terrain.footable, x0, y0, res,
-                                               params.adjust, params.half_length,
-                                               params.half_width, params.r2, foot, sup, cx,
-                                               cy, cyaw)
-    return ok, cx, cy, cz, cyaw
-
-
-@njit(cache=True)
-def _step(terrain: Terrain, params: SearchParams, swg: np.ndarray, sup: np.ndarray, foot: int,
-          cand: np.ndarray) -> float:
-    """R2 and R3 of the step to ``cand`` (the loop's ``step_apex``): its apex, or < 0."""
-    return step_apex(terrain.strict, terrain, params, swg, sup, foot, cand)
 
 
 @njit(cache=True)
@@ -201,7 +150,7 @@ def stance_search(n_expand: int, terrain: Terrain, params: SearchParams,
         for k in range(prims.shape[0]):
             if _known(arr, terrain, sv, foot, prims[k], g_new):
                 continue
-            ok, cx, cy, cz, cyaw = _candidate(terrain, params, sv, foot, prims[k])
+            ok, cx, cy, cz, cyaw = dense_candidate(terrain, params, sv, foot, prims[k])
             if not ok:
                 arr.counts[S_REJECT] += 1
                 continue
@@ -213,7 +162,7 @@ def stance_search(n_expand: int, terrain: Terrain, params: SearchParams,
             if arr.keys[slot] != 0 and arr.g[arr.slot_state[slot]] <= g_new:
                 continue
             cand[0], cand[1], cand[2], cand[3] = cx, cy, cz, cyaw
-            apex = _step(terrain, params, swg, sv, foot, cand)
+            apex = step_test(terrain, params, swg, sv, foot, cand)
             if apex < 0.0:
                 arr.counts[S_REJECT - int(apex)] += 1
                 continue
@@ -266,7 +215,7 @@ def stance_search_reference(n_expand: int, terrain: Terrain, params: SearchParam
             raw = int(stance_key(x, y, yaw, 1 - foot))
             if raw in best and gs[best[raw]] <= gs[v] + 1:
                 continue
-            ok, cx, cy, cz, cyaw = _candidate(terrain, params, sv, foot, prim)
+            ok, cx, cy, cz, cyaw = dense_candidate(terrain, params, sv, foot, prim)
             if not ok:
                 continue
             h = int(_steps_left(bounds, cx, cy, cyaw, 1 - foot))
@@ -275,7 +224,7 @@ def stance_search_reference(n_expand: int, terrain: Terrain, params: SearchParam
             if h < 0 or (key in best and gs[best[key]] <= g_new):
                 continue
             cand = np.array([cx, cy, cz, cyaw])
-            if _step(terrain, params, swg, sv, foot, cand) < 0.0:
+            if step_test(terrain, params, swg, sv, foot, cand) < 0.0:
                 continue
             sups.append(cand)
             feet.append(1 - foot)
