@@ -127,6 +127,10 @@ WORLD_PLANNER_KEYS = (
     # stays as it was: absent means 1.
     Key("optimal_weight", NUMBER, "the optimal planner's suboptimality bound w (1: the fewest "
         "steps; w > 1: weighted A*, at most w times them)", low=1.0, high=10.0),
+    # The optimal planner's lattice (stairkit/planner/offline/optimal.py): absent means
+    # catalogue.
+    Key("optimal_lattice", CHOICE, "catalogue or dense (the optimal planner's lattice)",
+        choices=("catalogue", "dense")),
     # The seed of RRT* (stairkit/planner/offline/seeding.py): world-only for the same
     # reason; absent means the defaults there (20 000, 6, 0.7, stances).
     Key("seed_expansions", INTEGER, "the seed search's most expansions (0: no seed)", low=0,

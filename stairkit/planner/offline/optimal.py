@@ -1,4 +1,9 @@
-"""Optimal reference planner (``--planner optimal``): fewest steps of the catalogue lattice.
+"""Optimal reference planner (``--planner optimal``): fewest steps of a lattice, or a proof.
+
+Two lattices (the ``optimal_lattice`` planner key): ``catalogue`` (the default, this
+module's search, below) and ``dense`` (:mod:`~stairkit.planner.offline.optimal_dense`: the
+stance search's R2-dense steps on a 2 cm / 0.1 rad grid, which holds plans where the
+catalogue's does not, but whose admissible bound is weaker: docs/planner.md).
 
 Best-first search (A*) over stances reached by the robot's catalogue from the start, every
 candidate tested by R1-R3 with the RRT* kernels, stances merged on quantized poses
@@ -62,11 +67,14 @@ from stairkit.planner.problem import PlanningProblem
 from stairkit.planner.search import SearchResult, TreeDrawing
 from stairkit.world.planner_keys import DEFAULT_MAX_STATES
 
-__all__ = ["optimal_search", "DEFAULT_MAX_STATES", "BYTES_PER_STATE", "REQUIREMENTS",
+__all__ = ["optimal_search", "LATTICES", "optimal_lattice", "DEFAULT_MAX_STATES",
+           "BYTES_PER_STATE", "REQUIREMENTS",
            "OptimalResult", "problem_field", "run_optimal",
            "heuristic_reference", "max_states", "optimal_weight", "COARSE_EXPANSIONS",
            "FINE_COST_RATIO", "fine_fits", "DOUBLE_EXPANSIONS"]
 
+#: Values of the ``optimal_lattice`` planner key (the first: the default).
+LATTICES = ("catalogue", "dense")
 #: Memory of one stored stance, its hash slots included (about) [bytes].
 BYTES_PER_STATE = 75
 #: Names of the rejection counters, in the order of the kernel's ``C_REJECT`` entries.
@@ -157,6 +165,19 @@ def optimal_weight(problem: PlanningProblem) -> tuple[int, int]:
         raise PlannerError(f"planner.optimal_weight: expected a number in [1, 10], "
                            f"got {value!r}")
     return weight_fraction(float(value))
+
+
+def optimal_lattice(problem: PlanningProblem) -> str:
+    """The ``optimal_lattice`` planner key: ``catalogue`` (default) or ``dense``.
+
+    Raises:
+        PlannerError: If it is neither.
+    """
+    value = problem.params.extra.get("optimal_lattice", LATTICES[0])
+    if value not in LATTICES:
+        raise PlannerError(f"planner.optimal_lattice: expected one of {', '.join(LATTICES)}, "
+                           f"got {value!r}")
+    return str(value)
 
 
 def problem_field(problem: PlanningProblem) -> DistanceField:
@@ -347,8 +368,17 @@ def _hops_at(field: DistanceField, pose: np.ndarray) -> int:
 
 def optimal_search(problem: PlanningProblem, budget: float | None = None,
                    expansions: int | None = None) -> SearchResult:
-    """:func:`run_optimal` as the :class:`~stairkit.planner.search.SearchResult` of all planners."""
-    best = run_optimal(problem, budget=budget, expansions=expansions)
+    """The ``optimal_lattice`` key's search as the result of all planners.
+
+    :func:`~stairkit.planner.offline.optimal_dense.run_dense` (``dense``) or
+    :func:`run_optimal` (``catalogue``), as a :class:`~stairkit.planner.search.SearchResult`.
+    """
+    if optimal_lattice(problem) == "dense":
+        from stairkit.planner.offline.optimal_dense import run_dense
+
+        best = run_dense(problem, budget=budget, expansions=expansions)
+    else:
+        best = run_optimal(problem, budget=budget, expansions=expansions)
     swg, sup, _ = best.closest
     return SearchResult(
         planner="optimal", poses=best.poses, apexes=best.apexes,

@@ -1,0 +1,285 @@
+"""The optimal planner over the dense lattice: fewest steps of R2-dense steps on a grid.
+
+The catalogue lattice (:mod:`~stairkit.planner.offline.optimal`) can hold no plan where
+the worlds' plans need steps off the catalogue (0.30 m treads at a yaw, a tread climbed
+sideways: docs/results.md, planner8), while the stance search's step set (the catalogue
+plus a grid over R2's admissible steps, with the loop's footstep adjustment) plans every
+solvable hard world. This module searches that step set exactly: the lattice of
+:mod:`~stairkit.planner.offline.optimal_dense_kernel` (footsteps on a 2 cm / 0.1 rad grid,
+the swing in the state), by A* with a heuristic admissible for **every** step R2 allows:
+the distance field of :mod:`~stairkit.planner.kernels.distance_field` with R2's longest
+step (:func:`r2_reach`) and longest double step of one foot (:func:`r2_double_reach`) in
+place of the catalogue's, read by the optimal planner's own
+:func:`~stairkit.planner.offline.optimal_heuristic.lower_bound` (the catalogue's stance and
+fine fields bound catalogue steps only, so they are left neutral). Memory is bounded by
+``max_states`` as for the catalogue lattice (about :data:`BYTES_PER_STATE` bytes each).
+
+:func:`~stairkit.planner.offline.optimal_dense_reference.dense_search_reference` is the
+readable twin of the compiled loop (same order, same result).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from typing import NamedTuple
+
+import numpy as np
+
+from stairkit.planner.kernels.adjust import adjust_offsets
+from stairkit.planner.kernels.distance_field import DistanceField, build_distance_field
+from stairkit.planner.kernels.params import SearchParams, Terrain
+from stairkit.planner.kernels.requirements import BOUND_TOL
+from stairkit.planner.kernels.stance_field import StanceField
+from stairkit.planner.offline.budget import IterationChunks
+from stairkit.planner.offline.dense_steps import DENSE_GRID, dense_primitives
+from stairkit.planner.offline.optimal_checks import Shortcuts, build_shortcuts
+from stairkit.planner.offline.optimal_dense_kernel import (
+    D_CLOSEST,
+    D_COUNTS,
+    D_FMAX,
+    POS_QUANTUM,
+    dense_best_first,
+    dense_key,
+)
+from stairkit.planner.offline.optimal_heuristic import Bounds, build_bounds, lower_bound_reference
+from stairkit.planner.offline.stance_arrays import (
+    EXHAUSTED,
+    FOUND,
+    FULL,
+    S_EXPANSIONS,
+    S_HEAP,
+    S_REJECT,
+    S_STATES,
+    S_STATUS,
+    StanceArrays,
+    key_slot,
+)
+from stairkit.planner.problem import PlanningProblem
+
+__all__ = ["NEUTRAL_STANCE", "BYTES_PER_STATE", "DenseLattice", "r2_reach",
+           "r2_double_reach", "dense_lattice", "allocate_dense", "run_dense"]
+
+#: A stance field bounding nothing (0 everywhere): the catalogue's fields are not
+#: admissible for R2-dense steps.
+NEUTRAL_STANCE = StanceField(dist=np.zeros((2, 2, 1, 1), dtype=np.int16), x0=-1e6, y0=-1e6,
+                             side=4e6, points=np.zeros(1))
+#: Memory of one stored stance, its hash slots and heap entry included (about) [bytes].
+BYTES_PER_STATE = 110
+_CHUNK_FIRST = 16
+_ROOT_CODE = (1 << 16) + 2  # optimal_dense_kernel's swing code of the root itself
+
+
+class DenseLattice(NamedTuple):
+    """What the dense search reads, built once per problem (:func:`dense_lattice`).
+
+    Attributes:
+        terrain: The map arrays (footable cells included).
+        search: The search numbers; ``adjust``: the lattice's adjustment offsets.
+        prim_right: (n, 3) steps from a right support (catalogue, then the R2 grid).
+        prim_left: (n, 3) from a left support.
+        field: The distance field with R2's reach.
+        bounds: The heuristic's fields (that distance field, the other terms neutral).
+        cuts: The step-test shortcuts (only ``calm`` is read), with R2's reach.
+    """
+
+    terrain: Terrain
+    search: SearchParams
+    prim_right: np.ndarray
+    prim_left: np.ndarray
+    field: DistanceField
+    bounds: Bounds
+    cuts: Shortcuts
+
+
+def r2_reach(r2: np.ndarray) -> float:
+    """Longest planar displacement of one step R2 admits (its tolerance included) [m]."""
+    return math.hypot(max(r2[0], r2[1]) + BOUND_TOL, r2[8] + r2[3] + BOUND_TOL)
+
+
+def r2_double_reach(r2: np.ndarray, samples: int = 2001) -> float:
+    """Longest planar displacement of one foot over two steps R2 admits, at least [m].
+
+    The other foot lands at (a, -l) in this foot's frame and this foot at (b, m) in the
+    other's, turned by t: the displacement (a, -l) + R(t) (b, m) is convex in (a, l, b, m)
+    for a fixed t, so its largest norm is at a corner of their box; over t, the samples'
+    largest plus the most any turn between two samples can add (|(b, m)| times half their
+    spacing).
+    """
+    tol = BOUND_TOL
+    xs = (-r2[0] - tol, r2[1] + tol)
+    ls = (r2[8] - r2[2] - tol, r2[8] + r2[3] + tol)
+    turn = max(r2[6], r2[7]) + tol
+    ts = np.linspace(-turn, turn, samples)
+    c, s = np.cos(ts), np.sin(ts)
+    best = 0.0
+    for a in xs:
+        for lat in ls:
+            for b in xs:
+                for m in ls:
+                    dx = a + c * b - s * m
+                    dy = -lat + s * b + c * m
+                    best = max(best, float(np.max(np.hypot(dx, dy))))
+    half = turn / (samples - 1)
+    return best + r2_reach(r2) * half
+
+
+def dense_lattice(problem: PlanningProblem, grid: tuple[int, int, int] = DENSE_GRID
+                  ) -> DenseLattice:
+    """The step sets, fields and shortcuts of the dense lattice of a problem.
+
+    Args:
+        problem: The planning problem.
+        grid: Points of the R2 grid in dx, lateral offset and turn (the stance search's).
+    """
+    from stairkit.planner.offline.rrtstar import adjust_options, search_inputs
+    from stairkit.planner.offline.seeding import SEED_ADJUST_SHIFT
+
+    terrain, search = search_inputs(problem)
+    shift = min(adjust_options(problem)[0], SEED_ADJUST_SHIFT)
+    search = search._replace(adjust=adjust_offsets(shift, 0.0, POS_QUANTUM))
+    r2 = np.asarray(search.r2, dtype=np.float64)
+    params = problem.params
+    hl, hw = problem.half_footprint
+    reach = r2_reach(r2)
+    field = build_distance_field(problem.heights, problem.origin, problem.resolution,
+                                 float(hw), reach, r2_double_reach(r2), params.dz_plus,
+                                 params.dz_minus, problem.goal_center, problem.goal_radius)
+    cuts = build_shortcuts(problem.heights, problem.resolution, float(hl), float(hw),
+                           float(params.r_b), reach,
+                           np.zeros((0,) + problem.heights.shape, dtype=bool), np.zeros(1))
+    return DenseLattice(terrain=terrain, search=search,
+                        prim_right=dense_primitives(problem.prim_right, r2, True, grid),
+                        prim_left=dense_primitives(problem.prim_left, r2, False, grid),
+                        field=field, bounds=build_bounds(field, NEUTRAL_STANCE), cuts=cuts)
+
+
+def allocate_dense(capacity: int, start_swing: np.ndarray, start_support: np.ndarray,
+                   support_foot: int) -> StanceArrays:
+    """Arrays for ``capacity`` states, the root (state 0) stored and queued (f = 0)."""
+    capacity = max(int(capacity), 2)
+    slots = 1 << max(int(2 * capacity - 1).bit_length(), 4)
+    arr = StanceArrays(
+        sup=np.zeros((capacity, 4)), foot=np.zeros(capacity, np.int8),
+        parent=np.full(capacity, -1, np.int32), g=np.zeros(capacity, np.int32),
+        apex=np.zeros(capacity), heap_key=np.zeros(capacity),
+        heap_state=np.zeros(capacity, np.int32), keys=np.zeros(slots, np.int64),
+        slot_state=np.zeros(slots, np.int32),
+        start_swing=np.asarray(start_swing, dtype=np.float64).copy(),
+        counts=np.zeros(D_COUNTS, np.int64))
+    arr.sup[0] = np.asarray(start_support, dtype=np.float64)
+    arr.foot[0] = support_foot
+    key = dense_key(arr.sup[0, 0], arr.sup[0, 1], arr.sup[0, 3], np.int64(support_foot),
+                    arr.start_swing, _ROOT_CODE)
+    arr.keys[key_slot(arr.keys, key)] = key + 1
+    arr.counts[S_STATES] = 1
+    arr.counts[S_HEAP] = 1
+    return arr
+
+
+def run_dense(problem: PlanningProblem, budget: float | None = None,
+              expansions: int | None = None, lattice: DenseLattice | None = None):
+    """Search the dense lattice to the end, or until ``budget`` [s] / ``expansions`` / memory.
+
+    Args:
+        problem: The planning problem (its criterion is ignored: the cost is the steps).
+        budget: Optional wall-time bound [s]; None: none.
+        expansions: Optional exact expansion count (deterministic).
+        lattice: :func:`dense_lattice` of this problem, if already built.
+
+    Returns:
+        An :class:`~stairkit.planner.offline.optimal.OptimalResult` (``stance``: neutral).
+    """
+    from stairkit.planner.offline.optimal import max_states, optimal_weight
+
+    start = time.perf_counter()
+    lat = lattice if lattice is not None else dense_lattice(problem)
+    cap = max_states(problem)
+    arr = allocate_dense(cap, problem.start_swing, problem.start_support,
+                         problem.support_foot)
+    h0 = lower_bound_reference(lat.field, NEUTRAL_STANCE, problem.start_support,
+                               problem.support_foot, None)
+    w_num, w_den = optimal_weight(problem)
+    weight = w_num / w_den
+    if h0 >= 0:
+        arr.heap_key[0] = weight * h0
+        chunks = IterationChunks(None if expansions is not None else budget, expansions,
+                                 start, _CHUNK_FIRST)
+        unbounded = budget is None and expansions is None
+        while arr.counts[S_STATUS] not in (FOUND, EXHAUSTED, FULL):
+            todo = 1 << 30 if unbounded else chunks.next_size()
+            if todo <= 0:
+                break
+            t0 = time.perf_counter()
+            ran = dense_best_first(todo, lat.terrain, lat.search, lat.prim_right,
+                                   lat.prim_left, lat.bounds, lat.cuts, weight, arr)
+            chunks.record(ran, time.perf_counter() - t0)
+    return _dense_result(problem, lat, arr, h0, cap, time.perf_counter() - start, weight)
+
+
+def _open_bound(arr: StanceArrays) -> int:
+    """Lowest f of the queue, at least the largest f popped (-1: empty queue)."""
+    n = int(arr.counts[S_HEAP])
+    if n == 0:
+        return -1
+    states = arr.heap_state[:n]
+    f = np.rint(arr.heap_key[:n] + 1e-3 * arr.g[states]).astype(np.int64)
+    return max(int(f.min()), int(arr.counts[D_FMAX]))
+
+
+def _dense_result(problem: PlanningProblem, lat: DenseLattice, arr: StanceArrays, h0: int,
+                  cap: int, elapsed: float, weight: float = 1.0):
+    from stairkit.planner.offline.optimal import REQUIREMENTS, OptimalResult
+    from stairkit.planner.search import TreeDrawing
+
+    n = int(arr.counts[S_STATES])
+    code = int(arr.counts[S_STATUS])
+    rejects = {name: int(arr.counts[S_REJECT + i]) for i, name in enumerate(REQUIREMENTS)}
+    gx, gy = problem.goal_center
+    best = int(arr.counts[D_CLOSEST])
+    sup = arr.sup[best].copy()
+    swg = (problem.start_swing if arr.parent[best] < 0 else arr.sup[arr.parent[best]]).copy()
+    drawing = TreeDrawing(support=arr.sup[:n, :3].copy(), parent=arr.parent[:n].astype(np.int64),
+                          foot=arr.foot[:n].astype(np.int8))
+    done = int(arr.counts[S_EXPANSIONS])
+    poses, apexes, steps, reason = None, [], -1, ""
+    lower = _open_bound(arr) if h0 >= 0 else -1
+    if weight != 1.0:  # the queue is ordered by g + w h: only the start's bound holds
+        lower = h0
+    where = "the dense lattice (R2-dense steps on a 2 cm / 0.1 rad grid)"
+    if h0 < 0:
+        status = "unreachable"
+        reason = ("proof: the distance field shows the goal unreachable from the start (no "
+                  "chain of footable cells within one R2 step and the R2 rise of each other)")
+    elif code == FOUND:
+        status = "found"
+        chain = [int(arr.counts[3])]
+        while arr.parent[chain[-1]] >= 0:
+            chain.append(int(arr.parent[chain[-1]]))
+        chain.reverse()
+        poses = [problem.start_swing.copy()] + [arr.sup[v].copy() for v in chain]
+        apexes = [float(arr.apex[v]) for v in chain[1:]]
+        steps = len(apexes)
+        # weighted: steps <= w * fewest, so the fewest are at least steps / w
+        lower = steps if weight == 1.0 else max(h0, math.ceil(steps / weight - 1e-9))
+    elif code == EXHAUSTED:
+        status = "no-plan"
+        reason = (f"proof: {where} holds no plan: all {n} stances reachable from the start "
+                  f"that the distance field does not rule out were expanded")
+        lower = -1
+    elif code == FULL:
+        status = "memory"
+        reason = (f"memory bound: {n} stances stored (about {n * BYTES_PER_STATE / 1e6:.0f} MB,"
+                  f" planner.max_states = {cap}) before the search ended; raise max_states in "
+                  f"the world's or the robot's planner block; plans of {where} have at least "
+                  f"{lower} steps (bound at the start: {h0})")
+    else:
+        status = "stopped"
+        reason = (f"stopped after {done} expansions, before the search ended; plans of "
+                  f"{where} have at least {lower} steps (bound at the start: {h0})")
+    return OptimalResult(poses=poses, apexes=apexes, steps=steps, status=status, reason=reason,
+                         expansions=done, states=n, time_s=elapsed,
+                         closest_goal_distance=math.hypot(sup[0] - gx, sup[1] - gy),
+                         closest=(swg, sup, int(arr.foot[best])), rejects=rejects,
+                         drawing=drawing, field=lat.field, stance=NEUTRAL_STANCE,
+                         lower_bound=lower, h0=h0, weight=weight)

@@ -1,0 +1,133 @@
+"""Readable twin of the dense lattice's A* (:mod:`~stairkit.planner.offline.optimal_dense_kernel`).
+
+A dictionary of stance keys (tuples: grid x, grid y, grid yaw, foot, swing code) and
+:mod:`heapq` replace the hash table and the compiled heap; the heuristic is
+:func:`~stairkit.planner.offline.optimal_heuristic.lower_bound_reference`; the edges are
+:func:`dense_edges`, the lattice's definition, which the tests' exhaustive search walks
+too. Same order as the compiled loop, so the same expansions and the same plan.
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+
+import numpy as np
+
+from stairkit.planner.kernels.requirements import apply_primitive
+from stairkit.planner.offline.dense_steps import step_test
+from stairkit.planner.offline.optimal_checks import is_calm
+from stairkit.planner.offline.optimal_dense import NEUTRAL_STANCE, DenseLattice
+from stairkit.planner.offline.optimal_dense_kernel import (
+    POS_QUANTUM,
+    YAW_QUANTUM,
+    dense_successor,
+    snap_pose,
+)
+from stairkit.planner.offline.optimal_heuristic import lower_bound_reference
+from stairkit.planner.problem import PlanningProblem
+
+__all__ = ["stance_key_reference", "dense_edges", "dense_search_reference"]
+
+
+def stance_key_reference(lat: DenseLattice, sup: np.ndarray, foot: int, swg: np.ndarray,
+                         root: bool) -> tuple:
+    """The stance's key: (grid x, grid y, grid yaw, foot, swing code).
+
+    The swing code is ``"calm"`` where the support is calm, ``"root"`` when the swing is
+    the start's support (``root``), else the swing's grid offset from the support.
+    """
+    ix, iy = round(sup[0] / POS_QUANTUM), round(sup[1] / POS_QUANTUM)
+    ia = round(_wrap(sup[3]) / YAW_QUANTUM)
+    if is_calm(lat.cuts, lat.terrain, float(sup[0]), float(sup[1])):
+        code: object = "calm"
+    elif root:
+        code = "root"
+    else:
+        code = (round((swg[0] - sup[0]) / POS_QUANTUM), round((swg[1] - sup[1]) / POS_QUANTUM),
+                round(_wrap(swg[3] - sup[3]) / YAW_QUANTUM))
+    return (ix, iy, ia, int(foot), code)
+
+
+def _wrap(a: float) -> float:
+    return (a + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def dense_edges(lat: DenseLattice, swg: np.ndarray, sup: np.ndarray, foot: int
+                ) -> list[tuple[np.ndarray, float, int]]:
+    """Every edge of stance (swg, sup): (new support footstep, apex, index of the step).
+
+    The step's landing snapped to the grid, adjusted (and snapped) if R1 fails there, then
+    R2, the body cylinder and the swing: the lattice's definition (module docstring of
+    :mod:`~stairkit.planner.offline.optimal_dense_kernel`).
+    """
+    out = []
+    prims = lat.prim_right if foot == 1 else lat.prim_left
+    for k, prim in enumerate(prims):
+        ok, _, cx, cy, cz, cyaw = dense_successor(lat.terrain, lat.search, sup, foot, prim)
+        if not ok:
+            continue
+        cand = np.array([cx, cy, cz, cyaw])
+        apex = float(step_test(lat.terrain, lat.search, swg, sup, foot, cand))
+        if apex >= 0.0:
+            out.append((cand, apex, k))
+    return out
+
+
+def dense_search_reference(problem: PlanningProblem, lat: DenseLattice,
+                           n_expand: int = 1 << 40, weight: float = 1.0
+                           ) -> tuple[int, int, int]:
+    """The A* from the start: (steps of the plan or -1, expansions, largest key popped).
+
+    ``weight`` w: the queue order g + w h, as the compiled loop's.
+    """
+    t, s = lat.terrain, lat.search
+    sups = [np.asarray(problem.start_support, dtype=np.float64).copy()]
+    feet, parents, gs = [int(problem.support_foot)], [-1], [0]
+    keys: list[tuple] = [("start",)]
+    best = {keys[0]: 0}
+    h0 = lower_bound_reference(lat.field, NEUTRAL_STANCE, sups[0], feet[0], None)
+    if h0 < 0:
+        return -1, 0, -1
+    queue: list[tuple[float, int]] = [(weight * h0, 0)]
+    done, fmax = 0, 0
+    gx, gy, gr = s.goal_x, s.goal_y, s.goal_r
+    while queue and done < n_expand:
+        f, v = heapq.heappop(queue)
+        if best[keys[v]] != v:
+            continue
+        fmax = max(fmax, round(f + 1e-3 * gs[v]))
+        sv = sups[v]
+        if math.hypot(sv[0] - gx, sv[1] - gy) <= gr:
+            return gs[v], done, fmax
+        done += 1
+        root = parents[v] < 0
+        swg = np.asarray(problem.start_swing, float) if root else sups[parents[v]]
+        foot, g_new = feet[v], gs[v] + 1
+        for prim in (lat.prim_right if foot == 1 else lat.prim_left):
+            ax, ay, _, ayaw = apply_primitive(t.heights, t.x0, t.y0, t.res, sv[0], sv[1],
+                                              sv[3], prim[0], prim[1], prim[2])
+            raw = np.array(snap_pose(t.heights, t.x0, t.y0, t.res, ax, ay, ayaw))
+            key = stance_key_reference(lat, raw, 1 - foot, sv, root)
+            if key in best and gs[best[key]] <= g_new:
+                continue
+            ok, _, cx, cy, cz, cyaw = dense_successor(t, s, sv, foot, prim)
+            if not ok:
+                continue
+            cand = np.array([cx, cy, cz, cyaw])
+            h = lower_bound_reference(lat.field, NEUTRAL_STANCE, cand, 1 - foot, sv)
+            if h < 0:
+                continue
+            key = stance_key_reference(lat, cand, 1 - foot, sv, root)
+            if key in best and gs[best[key]] <= g_new:
+                continue
+            if step_test(t, s, swg, sv, foot, cand) < 0.0:
+                continue
+            sups.append(cand)
+            feet.append(1 - foot)
+            parents.append(v)
+            gs.append(g_new)
+            keys.append(key)
+            best[key] = len(sups) - 1
+            heapq.heappush(queue, (g_new + weight * h - 1e-3 * g_new, len(sups) - 1))
+    return -1, done, fmax
