@@ -113,10 +113,16 @@ control:                       # kinematic controller, actuators and simulation 
     head_pitch: 0.35           # head camera looks down ahead [rad]
     swing_clearance: 0.03      # extra swing apex: margin for the servo lag [m]
   toe_off:                     # trailing heel lift after a long step down (docs/simulation.md)
-    pitch: 0.3                 # heel lift about the toe edge over the double support [rad]; 0: off
+    # Measured on worlds/hard/building_stairs.yaml, physics, open loop (docs/simulation.md,
+    # "Building stairs: descents"): in the double support before a swing down two treads,
+    # the trailing ankle sits on its dorsiflexion limit (-1.2 rad), the lower front sole
+    # unloads and the robot tips at lift-off. pitch 0.3 tipped on the 24-step RRT* plan
+    # (footstep 19, its trailing sole 0.35 m behind and turned 0.4 rad); 0.4 and 0.5 walk
+    # it. reach 0.26 left out a trailing sole 0.257 m behind (22-step plan, footstep 17:
+    # its ankle on the limit, tipped at lift-off); 0.20 lifts it.
+    pitch: 0.4                 # heel lift about the toe edge over the double support [rad]; 0: off
     drop: 0.10                 # trailing footstep at least this much above the leading one [m]
-    reach: 0.26                # ... and at least this far behind it along its sole [m]
-                               # (lifts down the 0.30 m treads of building stairs)
+    reach: 0.20                # ... and at least this far behind it along its sole [m]
   fall:
     base_drop: 0.25            # base this much below its reference height [m]
     max_tilt: 0.8              # torso tilt from vertical [rad]

@@ -18,16 +18,25 @@ clears what lies under the swing:
    zero vertical velocity at lift-off and touchdown);
 3. every sample at which the cubic dips below ``required`` becomes a knot, until none does.
 
-The horizontal path and its timing are the plan's (only the height changes), so the
-footprints, yaw and R3 ii of the plan are unchanged, and every interior sample stays
-strictly above the terrain (R3 i). A swing is reshaped only where this lowers its highest
-point by more than :data:`MIN_GAIN` (flat steps keep the plan's bump), and not when it
-steps down: measured on the same plan, the plan's descents (apex 0.16 m over the start,
-the foot coming down from mid-swing on) walk every tread; shaped ones (the foot held over
-the upper tread until its heel has passed the nosing, then lowered late and steeply) made
-the commanded support sole turn by 0.35 rad while the swing leg's hip and ankle rolls sat
-on their limits, and the robot fell (clearance 0.02, 0.05, 0.10 m: falls at footsteps
-15-16; ``docs/simulation.md``, building stairs).
+The horizontal path is the plan's, so the footprints, yaw and R3 ii of the plan are
+unchanged, and every interior sample stays strictly above the terrain (R3 i). A swing
+that climbs or stays level keeps the plan's timing, and is reshaped only where this lowers
+its highest point by more than :data:`MIN_GAIN` (flat steps keep the plan's bump).
+
+A swing that **steps down** is always reshaped, and its timing too: *forward, then down*
+(:func:`descent_timing`). Its horizontal motion is done by :data:`DESCENT_FORWARD` of the
+swing, and it spends the rest going straight down onto its footstep. Measured in kinematic
+mode (the controller alone) on ``worlds/hard/building_stairs.yaml`` with
+``robots/hrp4-long`` (24-step RRT* plan, ``tests/sim/data/building_stairs_rrtstar_24.json``,
+``docs/simulation.md``): the plan's descent over two treads (0.60-0.65 m forward, 0.32 m
+down) rises 0.23 m over the upper tread to clear the lower one's nosing, its foot 0.39 m
+over the support sole a third into the swing while the CoM reference is 0.70 m over it;
+the swing knee folds onto its limit (2.39 of 2.4 rad), and the sole ends 17-21 cm and up
+to 1.17 rad off its reference. The foot must stay over the upper treads until its heel has
+passed the lower nosing, which with the plan's timing is 97 % of the swing: the terrain's
+lowest smooth swing on the plan's timing then drops 0.3 m in the last ticks (still 4.5-6.8
+cm off, physics fell). Forward then down: 3.6-5.5 cm off (the controller's 3 cm
+``swing_clearance`` bump included), 0.12-0.19 rad, knee on its limit 0-7 % of the swing.
 """
 
 from __future__ import annotations
@@ -38,7 +47,8 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["MIN_GAIN", "SHAPED_SAMPLES", "CLEARANCE", "RISE", "hermite_slopes", "hermite_eval",
+__all__ = ["MIN_GAIN", "SHAPED_SAMPLES", "CLEARANCE", "RISE", "DESCENT_FORWARD", "descent_timing",
+           "hermite_slopes", "hermite_eval",
            "cover_heights", "footprint_tops", "required_heights", "shape_swing", "ShapedPlan",
            "shape_plan_swings"]
 
@@ -60,6 +70,44 @@ CLEARANCE = 0.05
 #: touchdown).
 RISE = 0.15
 _DESCENT = 1e-3  # [m] a swing ending this much lower than it starts is a step down
+#: Fraction of a step-down swing's time by which its horizontal motion is done: the foot
+#: goes forward over the upper treads first, then down onto its footstep (a path the
+#: folded swing leg can follow; :func:`descent_timing`). The last 30 % of a 0.6 s single
+#: support (0.18 s) lowers the foot at most 0.37 m on building_stairs (0.32 m riser plus
+#: clearance).
+DESCENT_FORWARD = 0.7
+
+
+def descent_timing(s: np.ndarray, plan_law: np.ndarray,
+                   forward: float = DESCENT_FORWARD) -> np.ndarray:
+    """Path fraction of a step-down swing at time fractions ``s``: forward first, then down.
+
+    The plan's horizontal timing law (its path fraction at equally spaced times) is run
+    ``1 / forward`` times faster: the foot has travelled its whole horizontal path at
+    ``forward`` of the swing and spends the rest going straight down.
+
+    Args:
+        s: (K,) time fractions 0..1.
+        plan_law: (P,) the plan's path fraction at ``P`` equally spaced times, 0 to 1.
+        forward: Time fraction at which the horizontal motion ends.
+
+    Returns:
+        (K,) path fractions, 0 to 1, non-decreasing.
+    """
+    law = np.maximum.accumulate(np.clip(np.asarray(plan_law, dtype=np.float64), 0.0, 1.0))
+    t = np.minimum(np.asarray(s, dtype=np.float64) / forward, 1.0)
+    return np.interp(t, np.linspace(0.0, 1.0, len(law)), law)
+
+
+def _descent_path(points: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """(K, 2) horizontal sole positions of a step-down swing at times ``s`` (forward first)."""
+    seg = np.linalg.norm(np.diff(points[:, :2], axis=0), axis=1)
+    arc = np.concatenate([[0.0], np.cumsum(seg)])
+    if arc[-1] < 1e-9:
+        return np.repeat(points[:1, :2], len(s), axis=0)
+    law = arc / arc[-1]
+    w = descent_timing(s, law)
+    return np.stack([np.interp(w, law, points[:, 0]), np.interp(w, law, points[:, 1])], 1)
 
 
 def hermite_slopes(x: np.ndarray, y: np.ndarray) -> np.ndarray:
@@ -277,12 +325,13 @@ def shape_swing(points: np.ndarray, a: np.ndarray, b: np.ndarray, emap: Any,
 
     Returns:
         ``(shaped, floor)``: ``shaped`` (samples, 3) is the plan's horizontal path
-        resampled in time with heights from :func:`cover_heights` of
-        :func:`required_heights`, or ``None`` for a step down, when that does not lower
-        the swing's highest point by more than :data:`MIN_GAIN`, or when the terrain has
-        no finite bound under the path; ``floor`` is the required height at each point of
-        the swing walked (``shaped``, else ``points``), never above that swing's own
-        height (what the descent hold keeps a lagging sole above).
+        resampled in time (a step down: forward first, :func:`descent_timing`) with heights
+        from :func:`cover_heights` of :func:`required_heights`, or ``None`` where the plan's
+        swing is kept: a climb or level step that this does not lower by more than
+        :data:`MIN_GAIN`, or a terrain with no finite bound under the path; ``floor`` is the
+        required height at each point of the swing walked (``shaped``, else ``points``),
+        never above that swing's own height (what the descent hold keeps a lagging sole
+        above).
     """
     from stairkit.planner.checker import map_arrays
 
@@ -291,14 +340,20 @@ def shape_swing(points: np.ndarray, a: np.ndarray, b: np.ndarray, emap: Any,
     a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
     s_plan = np.linspace(0.0, 1.0, len(points))
     descent = b[2] < a[2] - _DESCENT
-    s = s_plan if descent else np.linspace(0.0, 1.0, samples)
-    xy = np.stack([np.interp(s, s_plan, points[:, 0]), np.interp(s, s_plan, points[:, 1])], 1)
+    s = np.linspace(0.0, 1.0, samples)
+    if descent:
+        xy = _descent_path(points, s)
+    else:
+        xy = np.stack([np.interp(s, s_plan, points[:, 0]), np.interp(s, s_plan, points[:, 1])],
+                      1)
     required = required_heights(heights, x0, y0, res, s, xy, a, b, half_length, half_width,
                                 clearance)
     finite = bool(np.all(np.isfinite(required)))
-    if descent or not finite:
-        floor = np.minimum(required, points[:, 2]) if finite else points[:, 2].copy()
-        return None, floor
+    if not finite:
+        return None, points[:, 2].copy()
+    if descent:
+        z = cover_heights(s, required)
+        return np.column_stack([xy, z]), np.minimum(required, z)
     z = cover_heights(s, required)
     if float(z.max()) > float(points[:, 2].max()) - MIN_GAIN:
         return None, np.minimum(np.interp(s_plan, s, required), points[:, 2])

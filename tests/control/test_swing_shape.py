@@ -11,7 +11,9 @@ from stairkit.cli.pipeline import prepare_world
 from stairkit.control.swing import descent_profile
 from stairkit.control.swing_shape import (
     CLEARANCE,
+    DESCENT_FORWARD,
     cover_heights,
+    descent_timing,
     hermite_eval,
     hermite_slopes,
     shape_plan_swings,
@@ -71,17 +73,40 @@ def test_two_tread_climbs_come_down_to_what_they_must_clear(shaped):
         assert after <= top + CLEARANCE + 1e-6  # shaped: the clearance over the top tread
 
 
-def test_shaped_plan_still_passes_the_checker_and_keeps_descents(shaped):
+def test_shaped_plan_still_passes_the_checker_keeps_flat_steps_and_reshapes_descents(shaped):
     prepared, plan, out = shaped
     world = prepared.world
     report = check_plan(out.plan, prepared.emap, prepared.robot.planner, world.goal.center,
                         world.goal.radius, prepared.robot.foot_size)
     assert report.ok, report.message
     poses = plan.poses()
+    downs = [j for j in range(plan.n_steps) if poses[j + 2][2] < poses[j][2] - 1e-3]
+    assert len(downs) >= 6 and set(downs) <= set(out.reshaped)
     for j in range(plan.n_steps):
-        if poses[j + 2][2] < poses[j][2] - 1e-3 or poses[j + 2][2] == poses[j][2]:
-            assert j not in out.reshaped  # steps down and flat steps keep the plan's swing
+        if poses[j + 2][2] == poses[j][2]:
+            assert j not in out.reshaped  # flat steps keep the plan's swing
             assert out.plan.swings[j] is plan.swings[j]
+    for j in downs:
+        points = out.plan.swings[j].points
+        s = np.linspace(0.0, 1.0, len(points))
+        end = poses[j + 2]
+        # Forward first: the horizontal path is done at DESCENT_FORWARD of the swing, ...
+        done = s >= DESCENT_FORWARD
+        assert np.allclose(points[done, :2], end[:2], atol=1e-9)
+        assert np.linalg.norm(points[s <= 0.5, :2][-1] - end[:2]) < 0.5 * np.linalg.norm(
+            points[0, :2] - end[:2])
+        # ... then down, never higher than the upper end plus the clearance.
+        assert np.all(np.diff(points[done, 2]) <= 1e-12)
+        assert points[:, 2].max() <= max(poses[j][2], end[2]) + CLEARANCE + 1e-6
+
+
+def test_descent_timing_runs_the_plans_law_faster_and_then_stops():
+    law = np.linspace(0.0, 1.0, 41) ** 2
+    s = np.linspace(0.0, 1.0, 81)
+    w = descent_timing(s, law, forward=0.5)
+    assert w[0] == 0.0 and np.all(np.diff(w) >= 0.0)
+    assert np.all(w[s >= 0.5] == 1.0)
+    assert w[20] == pytest.approx(0.25)  # s = 0.25: the plan's law at 0.5
 
 
 def test_floors_lie_between_the_terrain_and_the_swing(shaped):

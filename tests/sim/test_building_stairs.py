@@ -1,11 +1,10 @@
-"""hrp4-long walks building_stairs' optimal plan: feet within 1.5 cm and 0.03 rad, descent too.
+"""hrp4-long walks building_stairs' plans: feet within 1.5 cm and 0.03 rad, descent too.
 
-The plan (``data/building_stairs_optimal.json``: ``stairkit plan
+The optimal plan (``data/building_stairs_optimal.json``: ``stairkit plan
 worlds/hard/building_stairs.yaml --planner optimal``, 20 steps, one 0.30 m x 0.16 m tread
 per step, 0.6 m and 0.32 m between a foot's footsteps) is walked in physics, open loop,
-at toe-off pitches of 0.3 rad (the robot file's) and 0.4 rad (a setting next to it: before
-the yaw hold of a loaded sole during the other foot's toe-off only 0.3 rad walked).
-"""
+at toe-off pitches of 0.3 rad and 0.4 rad (the robot file's, since the RRT* plan of 24
+steps needed it: ``robots/hrp4-long/robot.yaml``)."""
 
 from __future__ import annotations
 
@@ -89,28 +88,43 @@ def test_building_stairs_rrtstar_falls_with_the_plans_own_swings():
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason=(
-    "issue 9 open: today's RRT* plan of building_stairs (24 steps, planner of 2026-12-24) "
-    "falls after footstep 18 (open loop 18.56 s, closed 19.74 s): footstep 19 swings "
-    "0.65 m forward, 0.32 m down over two treads and turns 0.4 rad; landings before it "
-    "within 0.4 cm. Measured: in the double support before it the lower front sole bears "
-    "no weight (0 N at 17.9-18.0 s, 0.9 cm over its tread) while the rear heel lifts, the "
-    "CoM 4.4 cm behind its reference; in the swing the swing sole's yaw runs 0.5 rad off "
-    "and the support sole spins (yaw 0.1 -> 1.5 rad); shaping the descents too falls "
-    "earlier (18.09 s). walk5: the same with the rotated-box terrain (the world's treads "
-    "were one box each already: 13 boxes before and after). In kinematic mode (no "
-    "physics) every two-tread descent swing of this plan (footsteps 19-23) leaves the "
-    "swing sole 17-21 cm and 0.93-1.17 rad off its reference, the swing knee on its limit "
-    "(2.39 of 2.4 rad) and the ankle on its dorsiflexion limit (-1.19 of -1.2): the "
-    "reference is out of the leg's reach; holding limit joints in the IK instead of "
-    "clipping removed the yaw excursion but raised the CoM 14 cm and fell at footstep 6; "
-    "shaping the two-tread descents only: 4.5-6.8 cm / 0.24 rad in kinematic mode, the "
-    "physics walk still falls (18.66 s)"))
-def test_building_stairs_rrtstar_24_steps_walks():
-    """``stairkit plan worlds/hard/building_stairs.yaml --iterations 20000 --seed 0`` (today's)."""
+@pytest.mark.parametrize("plan_file, steps", [
+    ("building_stairs_rrtstar_24.json", 24), ("building_stairs_rrtstar_22.json", 22)])
+def test_building_stairs_rrtstar_plans_walk_down_two_treads_per_swing(plan_file, steps):
+    """RRT* plans of ``worlds/hard/building_stairs.yaml`` (``--iterations 20000 --seed 0``).
+
+    ``_24``: the planner of the morning of 2026-12-24; ``_22``: after planner9's rewire
+    (the hard suite's plan). Both go down the flight two treads per swing (0.60-0.65 m
+    forward, 0.32 m down), the 24-step one with a 0.4 rad turn before it. They fell
+    (18.56 s, 16.00 s) with the plan's descent swings (the swing knee on its limit, the
+    sole 17-21 cm and up to 1.17 rad off in kinematic mode), before the descents were
+    shaped forward-then-down and the trailing heel lifted 0.4 rad from 0.20 m behind
+    (``robots/hrp4-long/robot.yaml``, ``docs/simulation.md``).
+    """
     prepared = prepare_world(WORLD)
-    plan = load_plan(DATA / "building_stairs_rrtstar_24.json")
+    plan = load_plan(DATA / plan_file)
     out = run_walk(prepared, plan, options=SimOptions(mode="physics"))
     assert out.fall is None and out.reached_goal
+    assert out.result.metrics.steps_done == plan.n_steps == steps
     land = landings(out.result.recording)
+    assert len(land) == steps
+    heights = np.asarray(plan.poses())[land.footstep, 2]
+    assert heights.max() > 0.9 and heights[-1] == 0.0  # up to the landing and down again
     assert np.all(land.error <= 0.015) and np.all(land.yaw_error <= 0.03)
+
+
+@pytest.mark.slow
+def test_building_stairs_plans_of_both_planners_are_the_walked_ones():
+    """The stored plans are today's: ``stairkit plan`` (RRT*, 20 000 iterations, seed 0, and
+    ``--planner optimal``) gives the same footsteps."""
+    from stairkit.planner import PlanOptions, plan_world
+
+    prepared = prepare_world(WORLD)
+    for options, name in ((PlanOptions(iterations=20_000, seed=0), "building_stairs_rrtstar_22"),
+                          (PlanOptions(planner="optimal", iterations=200_000),
+                           "building_stairs_optimal")):
+        out = plan_world(prepared.world, prepared.robot, prepared.emap, prepared.clearance,
+                         options)
+        assert out.success, out.reason
+        stored = np.asarray(load_plan(DATA / f"{name}.json").poses())
+        assert np.allclose(np.asarray(out.plan.poses()), stored, atol=1e-6), name
