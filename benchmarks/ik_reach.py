@@ -12,9 +12,21 @@ stairkit/gait/timeline.py). ``--scan-heights`` repeats the corner survey over Co
 heights, which is how robots/hrp4-long's g/eta^2 was chosen. This is the evidence behind
 robots/hrp4-long's widened catalogue.
 
-    python benchmarks/ik_reach.py [--robots hrp4 hrp4-long] [--scan-heights 0.70 0.74]
+``--swings``: reach **over the whole swing**, not only at touchdown. For each forward R2
+bound and catalogue step (dx) and rise (dz = +dz_plus, 0, -dz_minus), a straight staircase
+of such steps (``tests/fixtures/walks``: one terrace per footstep, the planner's swings,
+shaped by ``stairkit.control.swing_shape`` as the walk does, the IS-MPC gait) gives the
+references of every swing over two treads: at every control tick of the single support,
+the support sole on its footstep, the swing sole on its reference (with the controller's
+``swing_clearance`` bump and heel lift) and the CoM on the IS-MPC reference; an IK
+(warm-started from the previous tick, 200 Gauss-Newton iterations, soles weighted 1000,
+CoM 10, joint limits clamped) must meet the swing sole to 1 cm and the CoM to 1 cm at
+every tick. Reported: the largest swing-sole and CoM residuals over the swing.
 
-Prints a table and writes benchmarks/results/ik_reach.json.
+    python benchmarks/ik_reach.py [--robots hrp4 hrp4-long] [--scan-heights 0.70 0.74] [--swings]
+
+Prints a table and writes benchmarks/results/ik_reach.json (with ``--swings``:
+ik_reach_swings.json).
 """
 
 from __future__ import annotations
@@ -86,12 +98,128 @@ def longest_forward(rmodel, lateral: float, dz: float, hi: float = 0.6) -> float
     return lo
 
 
+SWING_ITERATIONS = 200
+SWING_TOLERANCE = 0.01  # [m] swing sole and CoM residual that counts as reached
+
+
+def swing_reach(rmodel, dx: float, lateral: float, dz: float, steps: int = 6) -> dict:
+    """Whole-swing reach of a staircase of ``steps`` equal steps (see the module docstring)."""
+    import pinocchio as pin
+
+    from stairkit.control.options import ControllerOptions
+    from stairkit.control.reference import SUPPORT_DOUBLE, reference_from_gait
+    from stairkit.control.sole_targets import SoleTargets
+    from stairkit.control.swing import toe_offset
+    from stairkit.control.swing_shape import shape_plan_swings
+    from stairkit.gait import generate_gait
+    from stairkit.robot.kinematics import (
+        clamp_joints,
+        com_task,
+        orientation_task,
+        pose_task,
+        posture_task,
+        solve_dls,
+        yaw_rotation,
+    )
+    from tests.fixtures.walks import footstep_grid, grid_plan, primitive_poses
+
+    robot = rmodel.robot
+    poses = primitive_poses(robot, [(dx, lateral, 0.0)] * steps,
+                            dz=[0.0] + [dz] * (steps - 2) + [0.0])
+    grid = footstep_grid(poses, tuple(robot.foot_size))
+    plan = shape_plan_swings(grid_plan(poses, grid, foot_size=tuple(robot.foot_size)), grid,
+                             robot).plan
+    gait = generate_gait(plan, robot)
+    ref = reference_from_gait(gait, rmodel.control.control_period)
+    targets = SoleTargets(ref, ControllerOptions.from_control(rmodel.control, feedback=False))
+    model, data = rmodel.model, rmodel.model.createData()
+    soles = (rmodel.left_sole, rmodel.right_sole)
+    torso = model.getFrameId(rmodel.torso_link)
+    half = 0.5 * float(robot.foot_size[0])
+    q = stance_configuration(rmodel, ref.left[0], ref.right[0], iterations=ITERATIONS)
+    worst_sole, worst_com, worst_at = 0.0, 0.0, None
+    for k in range(len(ref)):
+        step = int(ref.step[k])
+        # Solved at every tick (continuity), counted over the swings over two treads (the
+        # first and last steps are flat).
+        counted = ref.support[k] != SUPPORT_DOUBLE and 1 <= step <= steps - 2
+        tasks_at = []
+        for foot in range(2):
+            now, _ = targets.target(k, foot, None)
+            rot = yaw_rotation(float(now[3]))
+            toe = float(targets.toe[k, foot])
+            if toe:
+                now[:3] += toe_offset(float(now[3]), toe, half)
+                c, s = np.cos(toe), np.sin(toe)
+                rot = rot @ np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+            tasks_at.append(pin.SE3(rot, now[:3].copy()))
+        upright = yaw_rotation(float(0.5 * (ref.left[k, 3] + ref.right[k, 3])))
+
+        def solve(q: np.ndarray) -> tuple[np.ndarray, float, float]:
+            for _ in range(SWING_ITERATIONS):
+                pin.computeJointJacobians(model, data, q)
+                pin.updateFramePlacements(model, data)
+                tasks = [pose_task(model, data, f, t, 1000.0)
+                         for f, t in zip(soles, tasks_at, strict=True)]
+                tasks.append(com_task(model, data, q, ref.com[k], 10.0))
+                tasks.append(orientation_task(model, data, torso, upright, 1.0))
+                tasks.append(posture_task(q, rmodel.q_nominal, rmodel.q_index,
+                                          rmodel.v_index, model.nv, 1e-3))
+                q = pin.integrate(model, q, solve_dls(tasks, model.nv, 1e-4))
+                clamp_joints(q, rmodel.q_index, rmodel.lower, rmodel.upper)
+            pin.framesForwardKinematics(model, data, q)
+            sole = max(float(np.linalg.norm(data.oMf[f].translation - t.translation))
+                       for f, t in zip(soles, tasks_at, strict=True))
+            return q, sole, float(np.linalg.norm(pin.centerOfMass(model, data, q)
+                                                 - ref.com[k]))
+
+        q, sole, com = solve(q)
+        if counted and max(sole, com) > SWING_TOLERANCE:
+            # Warm starts can stall on a straight knee: retry from the nominal posture
+            # with the base over the soles' midpoint (the stance solver's start).
+            fresh = rmodel.q_nominal.copy()
+            fresh[3:7] = pin.Quaternion(upright).coeffs()
+            pin.framesForwardKinematics(model, data, fresh)
+            mid = 0.5 * (tasks_at[0].translation + tasks_at[1].translation)
+            fresh[:3] += mid - 0.5 * (data.oMf[soles[0]].translation
+                                      + data.oMf[soles[1]].translation)
+            q2, sole2, com2 = solve(fresh)
+            if max(sole2, com2) < max(sole, com):
+                q, sole, com = q2, sole2, com2
+        if not counted:
+            continue
+        if max(sole, com) > max(worst_sole, worst_com):
+            worst_at = round(float(ref.time[k]), 2)
+        worst_sole, worst_com = max(worst_sole, sole), max(worst_com, com)
+    return {"dx": dx, "lateral": lateral, "dz": dz, "sole_residual": worst_sole,
+            "com_residual": worst_com, "worst_at_s": worst_at,
+            "ok": worst_sole <= SWING_TOLERANCE and worst_com <= SWING_TOLERANCE}
+
+
+def swing_survey(rmodel) -> list[dict]:
+    """:func:`swing_reach` of the forward R2 bound and catalogue steps at every rise."""
+    p = rmodel.robot.planner
+    x_max = float(p.primitives_right_support[:, 0].max())
+    rows = []
+    for dx in sorted({x_max, float(p.dx_plus)}):
+        for dz in (float(p.dz_plus), 0.0, -float(p.dz_minus)):
+            row = swing_reach(rmodel, dx, float(p.ell), dz)
+            rows.append(row)
+            print(f"{rmodel.robot.name:10s} swing dx {dx:.2f} lateral {p.ell:.2f} dz {dz:+.2f}: "
+                  f"sole residual {row['sole_residual'] * 100:.1f} cm, CoM "
+                  f"{row['com_residual'] * 100:.1f} cm (t {row['worst_at_s']} s) "
+                  f"{'reached' if row['ok'] else 'NOT reached'}")
+    return rows
+
+
 def main() -> None:
     """Run the reach survey and print the table."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--robots", nargs="+", default=["hrp4", "hrp4-long"])
     parser.add_argument("--scan-heights", nargs="+", type=float, default=[],
                         help="also survey the forward corners at these CoM heights [m]")
+    parser.add_argument("--swings", action="store_true",
+                        help="also test the reach over whole swings of straight staircases")
     args = parser.parse_args()
     report = {"date": time.strftime("%Y-%m-%d %H:%M"), "robots": {}}
     print(f"{'robot':10s} {'dx':>6s} {'lateral':>7s} {'dz':>6s} {'dtheta':>6s}  reached")
@@ -113,9 +241,11 @@ def main() -> None:
                                   "dx_plus": p.dx_plus, "dz_plus": p.dz_plus,
                                   "catalogue_x_max": float(p.primitives_right_support[:, 0].max()),
                                   "com_height": robot.gait.com_height, "iterations": ITERATIONS,
-                                  "scan": scan_heights(rmodel, args.scan_heights)}
+                                  "scan": scan_heights(rmodel, args.scan_heights),
+                                  "swings": swing_survey(rmodel) if args.swings else []}
     RESULTS.mkdir(exist_ok=True)
-    (RESULTS / "ik_reach.json").write_text(json.dumps(report, indent=2) + "\n")
+    name = "ik_reach_swings.json" if args.swings else "ik_reach.json"
+    (RESULTS / name).write_text(json.dumps(report, indent=2) + "\n")
 
 
 if __name__ == "__main__":
