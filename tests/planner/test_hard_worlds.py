@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -39,6 +40,21 @@ def test_hard_world_is_valid_with_a_feasible_start_and_an_expect_block(path: Pat
                   _pose3(prepared.emap, getattr(world.start, world.start.support)),
                   world.start.support, tuple(world.goal.center), world.goal.radius, params,
                   prepared.robot.foot_size)  # raises if the start stance violates R1
+
+
+def test_trench_world_exits_3_naming_the_gap_and_the_widest_crossing(tmp_path) -> None:
+    # planner11: a 0.24 m trench (no step crosses more than 0.17 m sideways). The distance
+    # field does not prove it (its relaxation has no yaw: footable centres are 0.39 m apart,
+    # the longest catalogue step 0.361 m plus block slack), so the search runs; its exit 3
+    # names the hole ahead of the closest stance, its width and the widest crossing.
+    out = tmp_path / "gap"
+    run = _stairkit("plan", str(ROOT / "worlds/hard/gap_unsolvable.yaml"), "--iterations",
+                    "1500", "-o", str(out))
+    assert run.returncode == 3, run.stderr
+    assert "closest stance" in run.stderr and "a hole at" in run.stderr
+    assert re.search(r"0\.2[4-9] m wide on the way to the goal", run.stderr), run.stderr
+    assert "0.17 m sideways" in run.stderr and "none facing it" in run.stderr
+    assert (out / "plan.png").is_file() and not (out / "footsteps.json").exists()
 
 
 def test_unsolvable_world_exits_3_at_once_with_its_reason_and_a_picture(tmp_path) -> None:
@@ -133,11 +149,19 @@ SOLVED_BY_DEFAULT = [
     ("stones_mixed", 0, 25000),
     ("switchback", 0, 25000),
     ("winder", 0, 25000),
+    # planner11's worlds, written from docs/worlds.md before any planner ran on them; the
+    # fewest of 3000, 6000, 10000 iterations that solve seed 0 (measured 10:55 UTC).
+    ("corridor_135", 0, 3000),
+    ("descent_first", 0, 3000),
+    ("stairs_from_walkway", 0, 10000),
+    ("stairs_yaw_1p1", 0, 3000),
+    ("stones_generated", 0, 3000),
+    ("three_flights", 0, 6000),
 ]
 
 
 def test_every_solvable_hard_world_has_a_deterministic_solved_run() -> None:
-    unsolvable = {"ledge_unsolvable"}
+    unsolvable = {"ledge_unsolvable", "gap_unsolvable"}
     assert {w for w, _, _ in SOLVED_BY_DEFAULT} == {p.stem for p in HARD} - unsolvable
 
 

@@ -103,10 +103,47 @@ def obstacle_ahead(problem: PlanningProblem, support: np.ndarray, limit: float =
                 kind = f"a step {'up' if z > sz else 'down'} of {abs(z - sz):.2f} m"
             else:
                 kind = "a hole" if not math.isnan(z) else "unknown ground"
-            return (f"{kind} at ({x:.2f}, {y:.2f}), {t:.2f} m ahead toward the goal "
+            text = (f"{kind} at ({x:.2f}, {y:.2f}), {t:.2f} m ahead toward the goal "
                     f"({_height_text(z)})")
+            if math.isinf(z):
+                text += _gap_text(problem, sx, sy, sz, ux, uy, t, d)
+            return text
         t += 0.5 * res
     return f"no change of height within {min(d, limit):.2f} m toward the goal"
+
+
+def _gap_text(problem: PlanningProblem, sx: float, sy: float, sz: float, ux: float,
+              uy: float, t0: float, d: float) -> str:
+    """The width of a hole along the way to the goal against the widest gap a step crosses.
+
+    The hole starts ``t0`` [m] along the unit direction (ux, uy) from (sx, sy); it ends at
+    the first cell of a height within the R2 rise and drop of ``sz``. A step crosses a gap
+    at most as wide as its largest displacement less the enlarged sole's extent along it:
+    sideways, ``ell + dy_plus`` less the sole's width; facing it, ``dx_plus`` less its
+    length (negative for HRP-4: no gap at all).
+    """
+    heights, (x0, y0), res = problem.heights, problem.origin, problem.resolution
+    params = problem.params
+    hl, hw = problem.half_footprint
+    ny, nx = heights.shape
+    t = t0
+    while t < d:
+        ix = math.floor((sx + ux * t - x0) / res)
+        iy = math.floor((sy + uy * t - y0) / res)
+        if not (0 <= iy < ny and 0 <= ix < nx):
+            return ""
+        z = float(heights[iy, ix])
+        if math.isfinite(z) and -params.dz_minus <= z - sz <= params.dz_plus:
+            break
+        t += 0.5 * res
+    else:
+        return ""
+    side = params.ell + params.dy_plus - 2.0 * hw
+    ahead = params.dx_plus - 2.0 * hl
+    return (f", {t - t0:.2f} m wide on the way to the goal (the widest gap one step crosses: "
+            f"{max(side, 0.0):.2f} m sideways, ell + dy_plus {params.ell + params.dy_plus:.2f} m "
+            f"less the enlarged sole's width {2.0 * hw:.2f} m; "
+            + (f"{ahead:.2f} m facing it)" if ahead > 0 else "none facing it)"))
 
 
 def primitive_verdicts(problem: PlanningProblem, swing: np.ndarray, support: np.ndarray,
