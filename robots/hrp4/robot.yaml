@@ -131,6 +131,8 @@ online:                        # sensor-based planner, mapping and camera of §4
   apex_margin: 0.02            # added to the apex of a planned swing that clears something (riser edges: docs/online.md, "Swing clearance") [m]
   fallback_repeats: 2          # fallbacks in a row before the robot stops at its subgoal
   standstill_budget: 30.0      # longest unlimited-budget search while standing still [s]
+  frontier_views: 3            # views from close by after which unknown frontier ground leaves V_fron (blind zone: docs/online.md)
+  view_radius: 1.0             # counted frontier ground lies this close to the stance [m]
   known_radius: 0.6            # exogenous knowledge: map known this far around the start feet [m]
   camera:
     width: 240                 # depth image [px]

@@ -44,6 +44,10 @@ class OnlineParams:
             clearance"); 0: the apex of the swing test.
         fallback_repeats: Fallbacks in a row after which the robot stops at its subgoal.
         standstill_budget: Longest search while standing still [s].
+        frontier_views: Views of unknown frontier ground from close by after which its
+            cells count as unobservable from there and leave V_fron
+            (:mod:`stairkit.planner.online.unobservable`); 0: never.
+        view_radius: Farthest distance of a counted cell from the stance's midpoint [m].
     """
 
     known_ratio: float = 0.9
@@ -56,6 +60,8 @@ class OnlineParams:
     apex_margin: float = 0.02
     fallback_repeats: int = 2
     standstill_budget: float = 30.0
+    frontier_views: int = 3
+    view_radius: float = 1.0
 
 
 @dataclass(frozen=True)
@@ -184,6 +190,10 @@ ONLINE_KEYS = (
         default=_ONL.fallback_repeats, low=1, high=1000),
     Key("standstill_budget", NUMBER, "the standstill search budget [s]",
         default=_ONL.standstill_budget, low=0.0, above=True, high=86400.0),
+    Key("frontier_views", INTEGER, "the views of unknown frontier ground before it is dropped",
+        default=_ONL.frontier_views, low=0, high=1000),
+    Key("view_radius", NUMBER, "the radius of the counted frontier views [m]",
+        default=_ONL.view_radius, low=0.0, high=100.0),
     Key("known_radius", NUMBER, "the known radius around the start feet [m]",
         default=OnlineSection().known_radius, low=0.0, high=100.0),
     Key("camera", SECTION, "a mapping", default={}, table=CAMERA_KEYS),

@@ -55,10 +55,12 @@ from stairkit.planner.offline.budget import IterationChunks
 from stairkit.planner.offline.rrtstar import adjust_options
 from stairkit.planner.online.clearance import with_apex_margin
 from stairkit.planner.online.kernel import preorder, rebuild_index, update_vertices
+from stairkit.planner.online.retrieval import select_vertex
 from stairkit.planner.online.shadow import with_drops
 from stairkit.planner.online.stance_ground import stood_on
 from stairkit.planner.online.swing_maps import swing_maps
 from stairkit.planner.online.types import PLAN_KINDS, OnlineParams, OnlinePlan, Stance
+from stairkit.planner.online.unobservable import FrontierViews
 from stairkit.planner.outcome import build_plan
 from stairkit.planner.problem import (
     PlanningProblem,
@@ -176,6 +178,11 @@ class OnlinePlanner:
         #: Longest time from a budgeted expansion's deadline to the invocation's return [s].
         self.stop_latency = 0.0
         self._plan: list[int] = []
+        search = self.search
+        #: Views of unknown frontier ground from close by (planner.online.unobservable).
+        self.views = FrontierViews((ny, nx), origin, resolution,
+                                   (float(search.half_length), float(search.half_width)),
+                                   int(online.frontier_views), float(online.view_radius))
         _warm_up(params, online, foot_size)
 
     @property
@@ -227,6 +234,7 @@ class OnlinePlanner:
         # Footstep z and R1 read the unseen cells behind a step down at the lower surface
         # beside them (planner.online.shadow): a footprint reaching over the edge fails R1.
         footsteps = self.footstep_heights(heights, ceiling)
+        self.views.refresh(np.isnan(footsteps))
         strict, optimistic = swing_maps(heights, getattr(snapshot, "faces", None), ceiling,
                                         float(self.online.swing_tolerance), self.body_margin,
                                         self.problem.resolution, footsteps)  # swing_maps
@@ -248,6 +256,10 @@ class OnlinePlanner:
             limit -= min(reserve, _RESERVE_MAX * limit)
         done = self._expand(maps, limit, iterations, standstill, start)
         kind, best, n_frontier = self._select(tree)
+        if kind == "frontier":
+            n = tree.n
+            unknown = (tree.alive[:n] != 0) & ((tree.flags[:n] & FLAG_UNKNOWN) != 0)
+            self.views.record(tree.sup[:n][unknown], (stance.swing, stance.support))
         if kind == "stance":
             best = previous[-1] if previous else 0
             kind = "fallback" if best != 0 else "stance"
@@ -359,26 +371,10 @@ class OnlinePlanner:
         return chunks.done
 
     def _select(self, tree: TreeArrays) -> tuple[str, int, int]:
-        """Retrieval: (kind, v*, |V_fron|): goal by eq. (8), else frontier by eq. (24)."""
-        n = tree.n
-        alive = tree.alive[:n] != 0
-        unknown = (tree.flags[:n] & FLAG_UNKNOWN) != 0
-        known = alive & ~unknown
-        (gx, gy), radius = self.goal
-        dist = np.hypot(tree.sup[:n, 0] - gx, tree.sup[:n, 1] - gy)
-        goal = np.flatnonzero(known & (dist <= radius))
-        if goal.size:
-            return "goal", int(goal[np.argmin(tree.cost[goal])]), 0
-        frontier = np.unique(tree.parent[:n][alive & unknown])
-        # The root is left out: a plan ending there has no step and explores nothing.
-        frontier = frontier[frontier > 0]
-        if frontier.size == 0:
-            return "stance", 0, 0
-        step = max(self.problem.params.longest_step, 1e-6)
+        """Retrieval: (kind, v*, |V_fron|) by :func:`~.retrieval.select_vertex`."""
         weight = float(self.problem.weights[0]) if self.problem.weights[0] > 0 else 1.0
-        to_go = weight * np.maximum(dist[frontier] - radius, 0.0) / step
-        total = tree.cost[frontier] + to_go
-        return "frontier", int(frontier[np.argmin(total)]), int(frontier.size)
+        return select_vertex(tree, self.goal, float(self.problem.params.longest_step), weight,
+                             self.views)
 
     # ------------------------------------------------------------------ output
     def footstep_plan(self, plan: OnlinePlan, timing: tuple[float, float],
