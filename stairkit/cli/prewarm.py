@@ -13,12 +13,14 @@ still running when the command ends early.
 
 Only the seed search the world's planner block names is compiled (:data:`SEED` resolves to
 ``stances`` or ``lattice``, :func:`resolve`), and the physics' contact kernel only for a
-walk in physics. With fewer CPUs than cold groups, the groups after the first are run one
-after the other by the last process, the IS-MPC's first: the seed search shares kernels
-with the tree (the fields, the step tests), which the tree's process has cached by then,
-so they are loaded rather than compiled twice (:func:`batches`). A process reports each
-group done on its standard output, so a command waits for its groups, not for the
-process.
+walk in physics. The groups run in :data:`GROUPS` order: the tree's loop (the longest
+group) first, then the seed search with the maps' fields (the field guide and footable
+cells, which every off-line search builds), then the IS-MPC and the contact kernel, which
+a command needs only once it has planned. With fewer CPUs than cold groups, the groups
+after the first are run one after the other by the last process (:func:`batches`): the
+plan then waits for the tree and the seed search only, and the IS-MPC compiles while the
+command plans. A process reports each group done on its standard output, so a command
+waits for its groups, not for the process.
 
 With one CPU the processes would only compete with the command, so nothing is started.
 """
@@ -36,10 +38,11 @@ from typing import Any
 __all__ = ["GROUPS", "SEED", "batches", "cold_groups", "group_kernels", "main", "processes",
            "resolve", "start", "stop", "wait", "warm_group"]
 
-#: The kernel groups: the RRT* loop, tree edits and branch insertion; the stance search
-#: seed (the default) or the lattice seed, each with the fields; the IS-MPC tick; the
-#: physics' contact forces. A process runs its groups in this order.
-GROUPS = ("tree", "gait", "stances", "lattice", "contacts")
+#: The kernel groups: the RRT* loop (tree edits and branch insertion included); the stance
+#: search seed (the default) or the lattice seed, each with the maps' fields; the IS-MPC
+#: tick; the physics' contact forces. A process runs its groups in this order: those the
+#: plan needs first.
+GROUPS = ("tree", "stances", "lattice", "gait", "contacts")
 
 #: A command's placeholder for the seed search's group (``stances`` or ``lattice``).
 SEED = "seed"
@@ -55,19 +58,21 @@ _DONE_LINE = "done "
 def group_kernels(group: str) -> list[Any]:
     """The numba dispatchers whose cache says whether ``group`` is cold (entry kernels)."""
     if group == "tree":
-        from stairkit.planner.kernels.expand import expand_offline, insert_branch
+        from stairkit.planner.kernels.expand import expand_offline
 
-        return [expand_offline, insert_branch]
-    if group == "stances":
+        return [expand_offline]  # the branch insertion of the seed runs in it too
+    if group in ("stances", "lattice"):
+        from stairkit.planner.kernels.distance_field import footable_kernel, hop_search
         from stairkit.planner.kernels.stance_field import stance_bfs
-        from stairkit.planner.offline.stance_search import stance_search
 
-        return [stance_bfs, stance_search]
-    if group == "lattice":
-        from stairkit.planner.kernels.stance_field import stance_bfs
+        fields = [footable_kernel, hop_search, stance_bfs]
+        if group == "stances":
+            from stairkit.planner.offline.stance_search import stance_search
+
+            return [*fields, stance_search]
         from stairkit.planner.offline.optimal_kernel import best_first
 
-        return [best_first, stance_bfs]
+        return [*fields, best_first]
     if group == "gait":
         from stairkit.gait.mpc_fast import KERNELS
 
@@ -117,13 +122,14 @@ def warm_group(group: str, robot_folder: str | Path) -> None:
         return
     if group not in GROUPS:
         raise ValueError(f"unknown kernel group {group!r}; expected one of {', '.join(GROUPS)}")
-    from stairkit.planner.offline.rrtstar import warm_up, warm_up_seed
+    from stairkit.planner.offline.rrtstar import warm_up, warm_up_fields, warm_up_seed
     from stairkit.robot import load_robot
 
     robot = load_robot(robot_folder)
     if group == "tree":
-        warm_up(robot.planner, robot.foot_size, seed=False)
+        warm_up(robot.planner, robot.foot_size, seed=False, fields=False)
     else:
+        warm_up_fields(robot.planner, robot.foot_size)
         warm_up_seed(robot.planner, robot.foot_size, group)
 
 
@@ -131,7 +137,8 @@ def batches(groups: Sequence[str], slots: int) -> list[list[str]]:
     """The groups of each process: at most ``slots`` processes, each running in order.
 
     The first groups (in :data:`GROUPS` order) get a process each; the last process runs
-    the rest one after the other.
+    the rest one after the other (with two CPUs: the tree alone, then the seed search,
+    the IS-MPC and the contact kernel).
     """
     ordered = sorted(dict.fromkeys(groups),
                      key=lambda g: GROUPS.index(g) if g in GROUPS else len(GROUPS))

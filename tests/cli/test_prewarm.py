@@ -43,11 +43,13 @@ def test_the_seed_group_is_the_search_the_world_names() -> None:
     assert prewarm.resolve(("gait",), world, robot) == ["gait"]
 
 
-def test_groups_are_packed_one_process_per_cpu_gait_before_the_seed() -> None:
+def test_groups_are_packed_one_process_per_cpu_seed_before_the_gait() -> None:
+    """The plan waits for the tree and the seed search only: with two CPUs the IS-MPC and
+    the contact kernel compile after the seed search, while the command plans."""
     groups = ["contacts", "stances", "gait", "tree"]
-    assert prewarm.batches(groups, 2) == [["tree"], ["gait", "stances", "contacts"]]
-    assert prewarm.batches(groups, 16) == [["tree"], ["gait"], ["stances"], ["contacts"]]
-    assert prewarm.batches(groups, 1) == [["tree", "gait", "stances", "contacts"]]
+    assert prewarm.batches(groups, 2) == [["tree"], ["stances", "gait", "contacts"]]
+    assert prewarm.batches(groups, 16) == [["tree"], ["stances"], ["gait"], ["contacts"]]
+    assert prewarm.batches(groups, 1) == [["tree", "stances", "gait", "contacts"]]
     assert prewarm.batches([], 2) == []
 
 
@@ -70,6 +72,26 @@ def test_the_default_seed_warms_the_stance_search_only() -> None:
                               capture_output=True, text=True, check=False)
         assert done.returncode == 0, done.stderr
         assert done.stdout.split()[-2:] == counts.split(), search
+
+
+def test_the_tree_group_leaves_the_fields_to_the_seed_group() -> None:
+    """The tree's warm-up process compiles its loop (the branch insertion of the seed is
+    in it: no kernel of its own) but not the maps' fields, which the seed search's
+    process compiles with the search; the full warm-up compiles all three."""
+    probe = ("import sys; from stairkit.robot import load_robot; "
+             "from stairkit.planner.offline import rrtstar; "
+             "from stairkit.planner.kernels.distance_field import footable_kernel, hop_search; "
+             "from stairkit.planner.kernels.expand import expand_offline; "
+             f"r = load_robot({str(HRP4)!r}); "
+             "rrtstar.warm_up(r.planner, r.foot_size, seed=False, fields=sys.argv[1] == '1'); "
+             "print(len(expand_offline.signatures), len(footable_kernel.signatures), "
+             "len(hop_search.signatures))")
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    for fields, counts in (("0", "1 0 0"), ("1", "1 1 1")):
+        done = subprocess.run([sys.executable, "-c", probe, fields], env=env,
+                              capture_output=True, text=True, check=False)
+        assert done.returncode == 0, done.stderr
+        assert done.stdout.split()[-3:] == counts.split(), fields
 
 
 @pytest.mark.parametrize("group", prewarm.GROUPS)

@@ -37,6 +37,7 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+from numba import njit
 
 from stairkit.planner.kernels.adjust import adjust_footstep, adjust_known_footstep, sole_may_fit
 from stairkit.planner.kernels.costs import edge_cost
@@ -62,19 +63,58 @@ from stairkit.planner.kernels.tree_edit import (
     step_apex,
 )
 
-__all__ = ["FLAG_UNKNOWN", "expand_offline", "expand_online", "expand_tree", "insert_branch"]
+__all__ = ["FLAG_UNKNOWN", "NO_BRANCH", "expand_offline", "expand_online", "expand_tree",
+           "insert_branch"]
 
 #: Bit of ``TreeArrays.flags``: the support footstep's z is unspecified (frontier stance).
 FLAG_UNKNOWN = np.uint8(1)
 
 
+@njit(inline="always")
+def _insert_chain(chain: np.ndarray, terrain: Terrain, params: SearchParams, tree: TreeView,
+                  cand: np.ndarray) -> int:
+    """The body of :func:`insert_branch`, inlined into the off-line loop (``cand``: scratch)."""
+    counts = tree.counts
+    v = np.int64(0)  # not a literal 0: add_vertex would compile a second signature for it
+    for i in range(chain.shape[0]):
+        for d in range(4):
+            cand[d] = chain[i, d]
+        foot = tree.sup_foot[v]
+        if not r1_footstep_ok(terrain.heights, terrain.x0, terrain.y0, terrain.res, cand[0],
+                              cand[1], cand[2], cand[3], params.half_length,
+                              params.half_width):
+            return i
+        h = step_apex(terrain.strict, terrain, params, tree.swg[v], tree.sup[v], foot, cand)
+        if h < 0.0:
+            return i
+        c = tree.cost[v] + edge_cost(params, terrain, tree.swg[v, 2], cand[0], cand[1],
+                                     cand[2])
+        new = add_vertex(tree, v, cand, foot, c, h)
+        tree.flags[new] = 0
+        grid_insert(tree.sup_head, tree.sup_next, tree.sup_cell, tree.geo, new, cand[0],
+                    cand[1])
+        grid_insert(tree.mid_head, tree.mid_next, tree.mid_cell, tree.geo, new,
+                    tree.mid[new, 0], tree.mid[new, 1])
+        counts[8] = next_frontier(terrain.guide, counts[8], cand[0], cand[1], params.goal_x,
+                                  params.goal_y, params.goal_r)
+        rewire(new, terrain.strict, terrain, params, tree)
+        v = new
+    return chain.shape[0]
+
+
 def _expansion_loop(online: bool) -> Any:
     """The expansion kernel of one mode (``online`` is a compile-time constant of it)."""
+    offline = not online  # a constant of the compiled loop, as ``online``
 
     def expand_loop(n_iter: int, terrain: Terrain, params: SearchParams,
                     prim_right: np.ndarray, prim_left: np.ndarray, rng: np.ndarray,
-                    tree: TreeView) -> int:
+                    tree: TreeView, chain: Any = None) -> int:
         """Run up to ``n_iter`` RRT* iterations; return how many ran (fewer only when full).
+
+        Off-line, a non-empty ``chain`` is instead inserted as a branch below the root
+        (:func:`insert_branch`, which returns how many footsteps were added): the same
+        compiled kernel does both, so that the code of the tree edits they share is
+        optimized and compiled once, not once in each of two kernels.
 
         Args:
             n_iter: Iterations to run.
@@ -88,10 +128,15 @@ def _expansion_loop(online: bool) -> Any:
                 the field guide (:mod:`~stairkit.planner.kernels.guide`), lowered as
                 vertices are added, ``GOAL_REACHED`` (guide off) while the tree holds a
                 goal stance.
+            chain: Off-line: footsteps (m, 4) to insert as a branch (:func:`insert_branch`;
+                (0, 4): none, the expansion runs). On-line: omitted.
         """
         capacity = tree.cost.shape[0]
         sup, counts = tree.sup, tree.counts
         cand = np.empty(4)
+        if offline:
+            if chain.shape[0] > 0:
+                return _insert_chain(chain, terrain, params, tree, cand)
         for it in range(n_iter):
             if counts[0] >= capacity:
                 return it
@@ -204,10 +249,17 @@ def expand_tree(n_iter: int, terrain: Terrain, params: SearchParams, prim_right:
     """
     if online:
         return expand_online(n_iter, terrain, params, prim_right, prim_left, rng, tree)
-    return expand_offline(n_iter, terrain, params, prim_right, prim_left, rng, tree)
+    return expand_offline(n_iter, terrain, params, prim_right, prim_left, rng, tree,
+                          np.empty((0, 4)))
 
 
-@entry_kernel
+#: "No branch to insert": the ``chain`` of an off-line expansion (:func:`expand_offline`).
+NO_BRANCH = np.empty((0, 4))
+#: Catalogue and generator state an insertion passes (unused; the loop's argument types).
+_NO_PRIMS = np.empty((0, 3))
+_NO_RNG = np.zeros(1, np.uint64)
+
+
 def insert_branch(chain: np.ndarray, terrain: Terrain, params: SearchParams,
                   tree: TreeView) -> int:
     """Add the footsteps ``chain`` (m, 4) as a branch below the root, each step tested.
@@ -220,36 +272,19 @@ def insert_branch(chain: np.ndarray, terrain: Terrain, params: SearchParams,
     :func:`~stairkit.planner.kernels.tree_edit.add_vertex` below the previous vertex, the
     two spatial grids, the frontier level and
     :func:`~stairkit.planner.kernels.tree_edit.rewire`. The tree must have room for
-    ``m`` more vertices.
+    ``m`` more vertices. It runs in :func:`expand_offline`'s compiled kernel (no kernel of
+    its own: the tree edits are compiled once for both).
+
+    Args:
+        chain: Footsteps (m, 4) float64, C-contiguous (x, y, z, yaw).
+        terrain: The map arrays.
+        params: The search numbers.
+        tree: The tree, edited in place.
 
     Returns:
         How many footsteps were added (fewer than ``m``: footstep ``i`` failed a test, and
         the branch stops there).
     """
-    counts = tree.counts
-    cand = np.empty(4)
-    v = np.int64(0)  # not a literal 0: add_vertex would compile a second signature for it
-    for i in range(chain.shape[0]):
-        for d in range(4):
-            cand[d] = chain[i, d]
-        foot = tree.sup_foot[v]
-        if not r1_footstep_ok(terrain.heights, terrain.x0, terrain.y0, terrain.res, cand[0],
-                              cand[1], cand[2], cand[3], params.half_length,
-                              params.half_width):
-            return i
-        h = step_apex(terrain.strict, terrain, params, tree.swg[v], tree.sup[v], foot, cand)
-        if h < 0.0:
-            return i
-        c = tree.cost[v] + edge_cost(params, terrain, tree.swg[v, 2], cand[0], cand[1],
-                                     cand[2])
-        new = add_vertex(tree, v, cand, foot, c, h)
-        tree.flags[new] = 0
-        grid_insert(tree.sup_head, tree.sup_next, tree.sup_cell, tree.geo, new, cand[0],
-                    cand[1])
-        grid_insert(tree.mid_head, tree.mid_next, tree.mid_cell, tree.geo, new,
-                    tree.mid[new, 0], tree.mid[new, 1])
-        counts[8] = next_frontier(terrain.guide, counts[8], cand[0], cand[1], params.goal_x,
-                                  params.goal_y, params.goal_r)
-        rewire(new, terrain.strict, terrain, params, tree)
-        v = new
-    return chain.shape[0]
+    if chain.shape[0] == 0:
+        return 0
+    return int(expand_offline(0, terrain, params, _NO_PRIMS, _NO_PRIMS, _NO_RNG, tree, chain))

@@ -17,7 +17,7 @@ import numpy as np
 
 from stairkit.errors import PlannerError
 from stairkit.planner.kernels.adjust import adjust_offsets, footable_within_tolerance
-from stairkit.planner.kernels.expand import expand_offline
+from stairkit.planner.kernels.expand import NO_BRANCH, expand_offline
 from stairkit.planner.kernels.guide import NO_GUIDE, FieldGuide, field_guide, tree_level
 from stairkit.planner.kernels.guide_field import guide_hops
 from stairkit.planner.kernels.params import NO_CELLS, SearchParams, Terrain
@@ -112,11 +112,18 @@ def problem_guide(problem: PlanningProblem) -> FieldGuide:
     return _held(problem)[0]
 
 
-def search_inputs(problem: PlanningProblem) -> tuple[Terrain, SearchParams]:
-    """The terrain (field guide, footable cells) and the search numbers of an off-line run."""
+def search_inputs(problem: PlanningProblem, fields: bool = True) -> tuple[Terrain, SearchParams]:
+    """The terrain (field guide, footable cells) and the search numbers of an off-line run.
+
+    Args:
+        problem: The planning problem.
+        fields: Build the field guide and the footable cells the problem asks for (else
+            :data:`NO_GUIDE` and :data:`NO_CELLS`, arrays of the same types: what a
+            warm-up that only compiles the loop passes).
+    """
     bias, spread, k_mu = field_options(problem)
     shift, turn = adjust_options(problem)
-    guide, footable = _held(problem)
+    guide, footable = _held(problem) if fields else (NO_GUIDE, NO_CELLS)
     terrain = problem.terrain()._replace(guide=guide, footable=footable)
     return terrain, problem.search._replace(
         field_bias=bias, field_spread=spread, field_k_mu=k_mu,
@@ -127,7 +134,7 @@ def search_inputs(problem: PlanningProblem) -> tuple[Terrain, SearchParams]:
 def _call(inputs: tuple[Terrain, SearchParams], problem: PlanningProblem, tree: TreeArrays,
           rng: np.ndarray, n_iter: int) -> int:
     return int(expand_offline(n_iter, inputs[0], inputs[1], problem.prim_right,
-                              problem.prim_left, rng, tree.view()))
+                              problem.prim_left, rng, tree.view(), NO_BRANCH))
 
 
 def goal_vertices(problem: PlanningProblem, tree: TreeArrays) -> tuple[np.ndarray, np.ndarray]:
@@ -269,7 +276,28 @@ def warm_up_seed(params: PlannerParams, foot_size: tuple[float, float],
     return _WARM[key]
 
 
-def warm_up(params: PlannerParams, foot_size: tuple[float, float], seed: bool = True) -> float:
+def warm_up_fields(params: PlannerParams, foot_size: tuple[float, float]) -> float:
+    """Compile or load the kernels of the field guide and the footable cells once.
+
+    Both are map preprocessing of every off-line search (:func:`search_inputs`), the
+    seed searches' included, so they are warmed with the seed search in a process of
+    their own (:mod:`stairkit.cli.prewarm`), not with the tree's loop.
+
+    Returns:
+        The time it took [s] (0 when this process already warmed them).
+    """
+    if "fields" in _WARM:
+        return 0.0
+    start = time.perf_counter()
+    problem = _warm_problem(params, foot_size)
+    search_inputs(problem)  # what a run builds (with the problem's options)
+    _build_guide(problem)  # a guide whatever the options say
+    _WARM["fields"] = time.perf_counter() - start
+    return _WARM["fields"]
+
+
+def warm_up(params: PlannerParams, foot_size: tuple[float, float], seed: bool = True,
+            fields: bool = True) -> float:
     """Compile or load the tree's kernels once (on a 0.8 m flat map); return the time [s].
 
     Args:
@@ -278,28 +306,30 @@ def warm_up(params: PlannerParams, foot_size: tuple[float, float], seed: bool = 
         seed: Also the kernels of the seed search ``params`` name (:func:`warm_up_seed`);
             without them only the tree's kernels (a process that leaves the seed to
             another one).
+        fields: Also the kernels of the field guide and footable cells
+            (:func:`warm_up_fields`); the tree's loop is compiled without them (its
+            arguments' types are those of :data:`NO_GUIDE` and :data:`NO_CELLS`).
 
-    Later calls return 0 immediately (a seed search not warmed yet is warmed then).
+    Later calls return 0 immediately (a seed search or the fields not warmed yet are
+    warmed then).
     """
+    spent = warm_up_fields(params, foot_size) if fields else 0.0
     if "rrtstar" in _WARM:
-        return warm_up_seed(params, foot_size) if seed else 0.0
+        return spent + (warm_up_seed(params, foot_size) if seed else 0.0)
     start = time.perf_counter()
     problem = _warm_problem(params, foot_size)
     tree = new_tree(problem, capacity=8)
     rng = seed_state(0)
-    inputs = search_inputs(problem)
-    inputs = (inputs[0]._replace(guide=_build_guide(problem)), inputs[1]._replace(
-        adjust=adjust_offsets(0.04, 0.2, problem.resolution)))
+    terrain, search = search_inputs(problem, fields=False)
+    inputs = (terrain, search._replace(adjust=adjust_offsets(0.04, 0.2, problem.resolution)))
     tree.counts[8] = tree_level(inputs[0].guide, tree.sup[:1], tree.alive[:1])
-    # an empty branch compiles the insertion kernel as well as a real one
-    seed_tree(tree, inputs[0], inputs[1], [problem.start_swing, problem.start_support])
     for _ in range(3):
         if _call(inputs, problem, tree, rng, 50) < 50:
             grow_tree(tree)
     _WARM["rrtstar"] = time.perf_counter() - start
     if seed:
         warm_up_seed(params, foot_size)
-    return time.perf_counter() - start
+    return spent + time.perf_counter() - start
 
 
 def compile_time() -> float:
