@@ -54,6 +54,9 @@ planner:                       # paper §3.2.4 unless noted
   field_k_mu: 0.0
   adjust_shift: 0.06
   adjust_turn: 0.2
+  # Goal margin (docs/planner.md): the last footstep lands this far inside the goal disc,
+  # the walk's landing tolerance (issue 9: 1.5 cm), so the walked sole ends in the goal.
+  goal_margin: 0.015           # [m]; 0 is the paper's goal test
   primitives:                  # catalogue U: every combination, for right support (mirrored for left)
     x: [-0.08, 0.00, 0.08, 0.16, 0.24, 0.30]   # 0.30: one building tread per step
     y: [0.20, 0.30]

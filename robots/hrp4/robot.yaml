@@ -52,6 +52,9 @@ planner:                       # paper §3.2.4 unless noted
   # within R2; adjust_shift: 0 is the paper's catalogue-only expansion.
   adjust_shift: 0.06           # largest shift along or across the sole [m]
   adjust_turn: 0.2             # largest turn [rad]
+  # Goal margin (docs/planner.md): the last footstep lands this far inside the goal disc,
+  # the walk's landing tolerance (issue 9: 1.5 cm), so the walked sole ends in the goal.
+  goal_margin: 0.015           # [m]; 0 is the paper's goal test
   primitives:                  # catalogue U: every combination, for right support (mirrored for left)
     x: [-0.08, 0.00, 0.08, 0.16, 0.20]
     y: [0.20, 0.30]

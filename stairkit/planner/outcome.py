@@ -115,5 +115,6 @@ def build_plan(problem: PlanningProblem, poses: list[np.ndarray], first_foot: in
         result=dict(result),
         timing={"single_support_s": t_ss, "double_support_s": t_ds, "first_lift_s": t_first},
         footsteps=steps, swings=tuple(swings),
-        extra={"goal": {"center": list(problem.goal_center), "radius": problem.goal_radius}},
+        extra={"goal": {"center": list(problem.goal_center),
+                        "radius": problem.goal_radius + problem.goal_margin}},
     )

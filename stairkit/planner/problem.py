@@ -31,6 +31,7 @@ __all__ = [
     "neighbourhood_mode",
     "reach_radius",
     "retire_after",
+    "goal_margin",
     "sampling_options",
     "walkable_cells",
 ]
@@ -76,7 +77,9 @@ class PlanningProblem:
         start_support: Initial support footstep (x, y, z, yaw).
         support_foot: Foot of the initial support (0 left, 1 right).
         goal_center: Goal disc centre (x, y) [m].
-        goal_radius: Goal disc radius [m].
+        goal_radius: Radius of the disc the plan's last support footstep must reach [m]:
+            the world's goal radius less ``goal_margin``.
+        goal_margin: The world's goal radius minus ``goal_radius`` [m] (:func:`goal_margin`).
         search: The numbers the kernels read.
         prim_right: Catalogue for right support (n, 3) (dx, dy, dtheta).
         prim_left: Catalogue for left support (n, 3).
@@ -97,6 +100,7 @@ class PlanningProblem:
     support_foot: int
     goal_center: tuple[float, float]
     goal_radius: float
+    goal_margin: float
     search: SearchParams
     prim_right: np.ndarray
     prim_left: np.ndarray
@@ -144,6 +148,20 @@ def retire_after(params: PlannerParams) -> int:
     0: never (the paper's selection). Validated by the robot loader.
     """
     return int(params.retire_after)
+
+
+def goal_margin(params: PlannerParams, goal_radius: float) -> float:
+    """How far inside the goal disc the planner's last footstep must lie [m].
+
+    ``goal_margin`` of the planner block (0: the disc itself, the paper's goal test), at
+    most half the radius: the planner aims at the disc of radius ``goal_radius - margin``,
+    so a walk that lands within the margin of its plan still ends with a support foot in
+    the goal (the contract's ``reaches_goal``). Validated by the robot loader.
+    """
+    margin = float(params.extra.get("goal_margin", 0.0))
+    if not (margin >= 0.0 and math.isfinite(margin)):
+        raise PlannerError(f"planner.goal_margin: expected a length >= 0, got {margin!r}")
+    return min(margin, 0.5 * float(goal_radius))
 
 
 def sampling_options(params: PlannerParams) -> tuple[float, str]:
@@ -221,6 +239,8 @@ def build_problem(heights: np.ndarray, origin: tuple[float, float], resolution: 
                            f"elevation map's {heights.shape}")
     if not (goal_radius > 0 and math.isfinite(goal_radius)):
         raise PlannerError(f"goal radius: expected a positive number, got {goal_radius!r}")
+    margin = goal_margin(params, goal_radius)
+    goal_radius = float(goal_radius) - margin
     weights = criterion_weights(criterion)
     swing = _pose("start swing footstep", start_swing)
     support = _pose("start support footstep", start_support)
@@ -262,7 +282,7 @@ def build_problem(heights: np.ndarray, origin: tuple[float, float], resolution: 
         criterion=format_criterion(parse_criterion(criterion)), weights=weights,
         start_swing=swing, start_support=support, support_foot=foot,
         goal_center=(float(goal_center[0]), float(goal_center[1])),
-        goal_radius=float(goal_radius), search=search,
+        goal_radius=float(goal_radius), goal_margin=margin, search=search,
         prim_right=np.ascontiguousarray(params.primitives_right_support, dtype=np.float64),
         prim_left=np.ascontiguousarray(params.primitives_left_support, dtype=np.float64),
         sample_cells=cells,

@@ -41,7 +41,7 @@ PLANNER_PRESETS = ("default", "paper")
 #: Written once; stairkit.planner.offline.presets applies them.
 PAPER_PRESET: dict[str, object] = {"goal_bias": 0.0, "sampling": "extent", "retire_after": 0,
                                    "field_bias": 0.0, "adjust_shift": 0.0,
-                                   "keep_subtrees": False}
+                                   "keep_subtrees": False, "goal_margin": 0.0}
 #: Most stances the optimal planner stores before it stops (its memory bound).
 DEFAULT_MAX_STATES = 4_000_000
 #: Most apex heights tried per step, (h_max - h_min) / dh + 1.
@@ -111,6 +111,8 @@ PLANNER_KEYS = (
         default=0.0, low=0.0, high=1.0, world=True),
     Key("field_k_mu", NUMBER, "the angle weight of mu for field-guided samples [m/rad]",
         default=0.0, low=0.0, high=100.0, world=True),
+    Key("goal_margin", NUMBER, "how far inside the goal disc the last footstep lands [m]",
+        default=0.0, low=0.0, high=1.0, world=True),
     Key("preset", CHOICE, " or ".join(PLANNER_PRESETS), default="default",
         choices=PLANNER_PRESETS, world=True),
     Key("max_states", INTEGER, "the optimal planner's memory bound (stances)",

@@ -14,8 +14,10 @@ from stairkit.planner import PlanOptions, check_plan, plan_world
 ROOT = Path(__file__).resolve().parents[2]
 
 #: Fewest steps of the catalogue lattice (the same with the distance field alone as the
-#: heuristic, where that search ended: beam, building_stairs, doorway).
-SOLVED = {"doorway": 10, "beam": 15, "building_stairs": 20, "corridor_yaw": 17}
+#: heuristic, where that search ended: beam, building_stairs, doorway). doorway: 10 to the
+#: goal disc itself, 11 with the robot file's goal margin (its 10-step plan ends 0.3 mm
+#: inside the rim).
+SOLVED = {"doorway": 11, "beam": 15, "building_stairs": 20, "corridor_yaw": 17}
 #: Expansions allowed: a deterministic bound far above what each search needs.
 EXPANSIONS = 200_000
 

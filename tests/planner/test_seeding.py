@@ -64,11 +64,13 @@ def test_the_branch_stops_at_the_first_footstep_a_requirement_rejects() -> None:
 def test_a_seeded_run_keeps_every_subtree_and_footnote_8_removes_them_without() -> None:
     # keep_subtrees (absent: on with field-guided sampling): a rewire that would fail a
     # child's swing is not made, so no vertex is ever removed and the seeded branch stays
-    kept = run_rrtstar(problem(STAIRS, GOAL), iterations=3000, seed=0)
+    # (the goal disc itself, no goal margin: the runs this test was written against)
+    disc = {"goal_margin": 0.0}
+    kept = run_rrtstar(problem(STAIRS, GOAL, extra=disc), iterations=3000, seed=0)
     assert kept.success and search_inputs(problem(STAIRS, GOAL))[1].keep_subtrees
     assert kept.tree.counts[3] == 0 and kept.tree.counts[2] > 0  # rewired, none removed
-    _checked(problem(STAIRS, GOAL), kept)
-    paper_rule = run_rrtstar(problem(STAIRS, GOAL, extra={"keep_subtrees": False}),
+    _checked(problem(STAIRS, GOAL, extra=disc), kept)
+    paper_rule = run_rrtstar(problem(STAIRS, GOAL, extra={**disc, "keep_subtrees": False}),
                              iterations=3000, seed=0)
     assert paper_rule.success and paper_rule.tree.counts[3] > 0  # footnote 8's removals
     pp = apply_preset(PARAMS, "paper")

@@ -45,7 +45,8 @@ def test_the_bundled_robot_loads_every_section_with_its_defaults() -> None:
     assert robot.planner.neighbourhood == "reach"
     assert robot.planner.extra == {"preset": "default", "max_states": DEFAULT_MAX_STATES,
                                    "field_bias": 0.8, "field_spread": 2.0, "field_k_mu": 0.0,
-                                   "adjust_shift": 0.06, "adjust_turn": 0.2}
+                                   "adjust_shift": 0.06, "adjust_turn": 0.2,
+                                   "goal_margin": 0.015}
     assert robot.planner.primitives_right_support.shape == (20, 3)
     assert len(robot.sha256) == 64
 
