@@ -27,18 +27,12 @@ import numpy as np
 
 from stairkit.sim.recording import WalkRecording
 
-__all__ = ["GOAL_TOLERANCE", "Landings", "WalkMetrics", "landings", "reached_goal", "walk_metrics"]
+__all__ = ["Landings", "WalkMetrics", "landings", "reached_goal", "walk_metrics"]
 
 _GRAVITY = 9.81  # [m/s^2], for the reference force ratio
 _SETTLE = 0.1  # [s] contacts settle after the robot is placed on its start stance
 _MIN_LOAD = 0.5  # fraction of the weight the vertical force must carry for the ratio
 SETTLE = 0.1  # [s] after a planned touchdown, the landing is measured
-#: A walk reaches its goal when a sole centre ends within the goal radius plus this [m]:
-#: the landing tolerance of issue 9 (feet land within 1.5 cm of their footsteps). The
-#: planner's goal test has no margin (the hard suite's doorway plan ends 0.2997 m from the
-#: centre of its 0.3 m disc), so a plan's last footstep, landed within tolerance, reaches
-#: the goal.
-GOAL_TOLERANCE = 0.015
 
 
 def _wrap(a: np.ndarray) -> np.ndarray:
@@ -219,14 +213,18 @@ def walk_metrics(rec: WalkRecording, foot_size: tuple[float, float] = (0.25, 0.1
 
 
 def reached_goal(rec: WalkRecording, center: np.ndarray, radius: float,
-                 tolerance: float = GOAL_TOLERANCE) -> bool:
+                 tolerance: float = 0.0) -> bool:
     """True when, at the end, a sole centre lies within ``radius + tolerance`` of ``center``.
+
+    The contract's ``reaches_goal`` ("ends with a support foot in the goal") is the default,
+    ``tolerance`` 0. The planners keep the walk's landing error inside the disc instead: they
+    aim at the disc shrunk by the planner key ``goal_margin`` (docs/planner.md).
 
     Args:
         rec: The walk's recording.
         center: (2,) goal centre [m].
         radius: Goal radius [m].
-        tolerance: Landing tolerance added to the radius [m] (:data:`GOAL_TOLERANCE`).
+        tolerance: Distance added to the radius [m] (0: the goal disc itself).
     """
     if not len(rec):
         return False

@@ -37,8 +37,7 @@ class WalkOutcome:
         walk: The scene and reference it ran in (``walk.mjcf`` goes into replay.npz).
         gait: The IS-MPC gait of the plan.
         fall: The fall message (time, cause, last footstep), or ``None``.
-        reached_goal: A sole centre ends within the goal radius plus
-            :data:`~stairkit.sim.metrics.GOAL_TOLERANCE` (1.5 cm) of its centre, and no fall.
+        reached_goal: A sole centre ends inside the goal disc (and no fall).
         stage_time: Wall time of each stage [s]: ``gait``, ``scene``, ``simulate``,
             ``simulate_control``, ``simulate_physics``, ``simulate_mpc``.
         error: The :class:`~stairkit.sim.options.WalkFall` raised, or ``None``.

@@ -33,7 +33,8 @@ def test_sample_point_matches_its_twin_draw_for_draw(seed, bias, sampling) -> No
     twin_rng = rng.copy()
     for _ in range(20):
         got = sample_point(rng, pb.search, pb.terrain())
-        want = sample_point_reference(lambda: random_unit(twin_rng), (2.6, 1.4, pb.goal_radius), bias,
+        goal = (2.6, 1.4, pb.goal_radius)
+        want = sample_point_reference(lambda: random_unit(twin_rng), goal, bias,
                                       pb.extent, pb.sample_cells, MAP.shape[1], (0.0, 0.0),
                                       RES)
         assert got == (*want, False)

@@ -1,7 +1,8 @@
-"""The walk's goal test: the goal radius plus the landing tolerance (1.5 cm)."""
+"""The walk's goal test (the goal disc itself) and the planner's goal margin that feeds it."""
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -10,7 +11,6 @@ import pytest
 from stairkit.cli.pipeline import prepare_world
 from stairkit.planner.footsteps import load_plan
 from stairkit.sim import SimOptions, landings, reached_goal
-from stairkit.sim.metrics import GOAL_TOLERANCE
 from stairkit.sim.recording import Recorder
 from stairkit.sim.run import run_walk
 
@@ -30,37 +30,33 @@ def _ending_at(distance: float):
     return rec.recording()
 
 
-def test_goal_tolerance_is_the_landing_tolerance():
-    assert GOAL_TOLERANCE == 0.015
-
-
 @pytest.mark.parametrize("distance, reached", [
-    (0.29, True), (0.30, True), (0.3149, True),   # inside the disc, and within 1.5 cm of it
-    (0.3151, False), (0.33, False)])                # farther out: missed
-def test_a_sole_within_radius_plus_tolerance_reaches_the_goal(distance, reached):
+    (0.29, True), (0.30, True), (0.3001, False), (0.33, False)])
+def test_a_sole_inside_the_disc_reaches_the_goal(distance, reached):
     rec = _ending_at(distance)
     assert reached_goal(rec, np.zeros(2), 0.3) is reached
-    assert reached_goal(rec, np.zeros(2), 0.3, tolerance=0.0) is (distance <= 0.3)
+    assert reached_goal(rec, np.zeros(2), 0.3, tolerance=0.02) is (distance <= 0.32)
 
 
 @pytest.mark.slow
-def test_the_doorway_plan_ending_on_the_goal_circle_reaches_it():
+def test_the_doorway_plan_ends_inside_by_the_margin_and_the_walk_reaches_the_goal():
     """``stairkit plan worlds/hard/doorway.yaml --iterations 20000 --seed 0`` (11 steps).
 
-    Its last footstep is 0.2994 m from the centre of the 0.3 m goal disc (the planner's goal
-    test has no margin); the walk landed it 5 mm off, outside the disc, and reported the
-    goal missed (walk5, the hard suite).
+    Without the planner's goal margin its last footstep was 0.2994 m from the centre of the
+    0.3 m goal disc; the walk landed it 5 mm off, outside the disc: "goal missed" (walk5).
+    With the robot file's ``goal_margin`` (1.5 cm) it ends inside the shrunk disc.
     """
     prepared = prepare_world(ROOT / "worlds" / "hard" / "doorway.yaml")
     plan = load_plan(DATA / "doorway_rrtstar.json")
-    goal = np.asarray(prepared.world.goal.center)
+    goal, radius = np.asarray(prepared.world.goal.center), prepared.world.goal.radius
+    margin = prepared.robot.planner.extra["goal_margin"]
+    assert margin == 0.015
     last = np.asarray(plan.poses())[-1]
-    assert 0.29 < np.hypot(*(last[:2] - goal)) <= prepared.world.goal.radius
+    assert np.hypot(*(last[:2] - goal)) <= radius - margin
+    written = json.loads((DATA / "doorway_rrtstar.json").read_text())["goal"]
+    assert written["radius"] == pytest.approx(radius)  # footsteps.json keeps the world's
     out = run_walk(prepared, plan, options=SimOptions(mode="physics"))
     assert out.fall is None and out.result.metrics.steps_done == plan.n_steps == 11
     land = landings(out.result.recording)
     assert np.all(land.error <= 0.015)
     assert out.reached_goal
-    end = out.result.recording.soles[-1]
-    closest = float(np.min(np.hypot(end[:, 0] - goal[0], end[:, 1] - goal[1])))
-    assert closest <= prepared.world.goal.radius + GOAL_TOLERANCE
