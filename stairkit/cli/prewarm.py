@@ -122,15 +122,18 @@ def warm_group(group: str, robot_folder: str | Path) -> None:
         return
     if group not in GROUPS:
         raise ValueError(f"unknown kernel group {group!r}; expected one of {', '.join(GROUPS)}")
-    from stairkit.planner.offline.rrtstar import warm_up, warm_up_fields, warm_up_seed
+    from stairkit.planner.offline import rrtstar
     from stairkit.robot import load_robot
 
     robot = load_robot(robot_folder)
     if group == "tree":
-        warm_up(robot.planner, robot.foot_size, seed=False, fields=False)
+        rrtstar.warm_up(robot.planner, robot.foot_size, seed=False, fields=False)
     else:
-        warm_up_fields(robot.planner, robot.foot_size)
-        warm_up_seed(robot.planner, robot.foot_size, group)
+        # first the tree loop's selection kernels (:func:`rrtstar.warm_up_selection`),
+        # which the tree's process then loads, then the fields and the search
+        rrtstar.warm_up_selection(robot.planner, robot.foot_size)
+        rrtstar.warm_up_fields(robot.planner, robot.foot_size)
+        rrtstar.warm_up_seed(robot.planner, robot.foot_size, group)
 
 
 def batches(groups: Sequence[str], slots: int) -> list[list[str]]:

@@ -94,6 +94,45 @@ def test_the_tree_group_leaves_the_fields_to_the_seed_group() -> None:
         assert done.stdout.split()[-3:] == counts.split(), fields
 
 
+def test_the_selection_kernels_compiled_apart_are_those_the_loop_calls(tmp_path: Path) -> None:
+    """The seed search's process compiles the tree loop's selection kernels for the loop's
+    argument types: the tree's process, compiling the loop on that cache, loads them (no
+    compile event of theirs) and adds no signature (a type that differed would compile
+    each a second time)."""
+    probe = f"""
+import sys
+from numba.core import event
+from stairkit.planner.kernels import expand
+from stairkit.planner.offline import rrtstar
+from stairkit.robot import load_robot
+
+compiled = []
+
+class Seen(event.Listener):
+    def on_start(self, ev):
+        compiled.append(ev.data["dispatcher"].py_func.__name__)
+
+    def on_end(self, ev):
+        pass
+
+event.register("numba:compile", Seen())
+r = load_robot({str(HRP4)!r})
+if sys.argv[1] == "selection":
+    rrtstar.warm_up_selection(r.planner, r.foot_size)
+else:
+    rrtstar.warm_up(r.planner, r.foot_size, seed=False, fields=False)
+kernels = (expand.sample_point, expand.nearest_by_mu, expand.descending_primitive)
+print(sum(k.py_func.__name__ in compiled for k in kernels),
+      *(len(k.inner.signatures) for k in kernels))
+"""
+    env = dict(os.environ, PYTHONPATH=str(ROOT), NUMBA_CACHE_DIR=str(tmp_path / "numba"))
+    for step, expected in (("selection", "3 1 1 1"), ("tree", "0 1 1 1")):
+        done = subprocess.run([sys.executable, "-c", probe, step], env=env,
+                              capture_output=True, text=True, check=False)
+        assert done.returncode == 0, done.stderr
+        assert done.stdout.split()[-4:] == expected.split(), step
+
+
 @pytest.mark.parametrize("group", prewarm.GROUPS)
 def test_every_group_is_told_cold_by_cached_kernels(group: str) -> None:
     kernels = prewarm.group_kernels(group)

@@ -37,7 +37,7 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-from numba import njit
+from numba import njit, typeof, types
 
 from stairkit.planner.kernels.adjust import adjust_footstep, adjust_known_footstep, sole_may_fit
 from stairkit.planner.kernels.costs import edge_cost
@@ -63,8 +63,8 @@ from stairkit.planner.kernels.tree_edit import (
     step_apex,
 )
 
-__all__ = ["FLAG_UNKNOWN", "NO_BRANCH", "expand_offline", "expand_online", "expand_tree",
-           "insert_branch"]
+__all__ = ["FLAG_UNKNOWN", "NO_BRANCH", "compile_selection", "expand_offline", "expand_online",
+           "expand_tree", "insert_branch"]
 
 #: Bit of ``TreeArrays.flags``: the support footstep's z is unspecified (frontier stance).
 FLAG_UNKNOWN = np.uint8(1)
@@ -288,3 +288,28 @@ def insert_branch(chain: np.ndarray, terrain: Terrain, params: SearchParams,
     if chain.shape[0] == 0:
         return 0
     return int(expand_offline(0, terrain, params, _NO_PRIMS, _NO_PRIMS, _NO_RNG, tree, chain))
+
+
+def compile_selection(terrain: Terrain, params: SearchParams, prims: np.ndarray,
+                      rng: np.ndarray, tree: TreeView) -> None:
+    """Compile the loop's vertex-selection kernels for the argument types it passes them.
+
+    Sampling p_rand, the nearest vertex by mu and the field-guided primitive call none of
+    the tree edits, and the off-line loop's compile reaches them last: a process warming
+    another group compiles them (no call: each kernel's ``compile`` on the loop's types),
+    and the tree's process, compiling the loop at the same time, loads them from the
+    cache instead of compiling them (``tests/cli/test_prewarm.py`` checks that the loop
+    then adds no signature of its own).
+
+    Args:
+        terrain: A terrain of the loop's types (its arrays' dtypes and layouts).
+        params: Search numbers of the loop's types.
+        prims: A catalogue (n, 3) float64.
+        rng: A generator state (:func:`~stairkit.planner.kernels.rng.seed_state`).
+        tree: A tree view.
+    """
+    f8, i8 = types.float64, types.int64
+    sample_point.inner.compile((typeof(rng), typeof(params), typeof(terrain), i8))
+    nearest_by_mu.inner.compile((typeof(tree.mid_head), typeof(tree.mid_next),
+                                 typeof(tree.geo), typeof(tree.mid), f8, f8, f8))
+    descending_primitive.inner.compile((typeof(terrain.guide), typeof(prims), f8, f8, f8, f8))

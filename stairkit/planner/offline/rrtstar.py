@@ -17,7 +17,7 @@ import numpy as np
 
 from stairkit.errors import PlannerError
 from stairkit.planner.kernels.adjust import adjust_offsets, footable_within_tolerance
-from stairkit.planner.kernels.expand import NO_BRANCH, expand_offline
+from stairkit.planner.kernels.expand import NO_BRANCH, compile_selection, expand_offline
 from stairkit.planner.kernels.guide import NO_GUIDE, FieldGuide, field_guide, tree_level
 from stairkit.planner.kernels.guide_field import guide_hops
 from stairkit.planner.kernels.params import NO_CELLS, SearchParams, Terrain
@@ -39,9 +39,9 @@ from stairkit.planner.search import SearchResult, rejection_counts, tree_branch,
 from stairkit.robot.params import PlannerParams
 
 __all__ = [
-    "run_rrtstar", "warm_up", "warm_up_seed", "seed_search_of", "compile_time", "goal_vertices",
-    "new_tree", "field_options", "adjust_options", "keep_subtrees", "problem_guide",
-    "search_inputs",
+    "run_rrtstar", "warm_up", "warm_up_fields", "warm_up_selection", "warm_up_seed",
+    "seed_search_of", "compile_time", "goal_vertices", "new_tree", "field_options",
+    "adjust_options", "keep_subtrees", "problem_guide", "search_inputs",
 ]
 
 _CHUNK_FIRST = 64  # iterations of the first call of a budgeted run
@@ -294,6 +294,28 @@ def warm_up_fields(params: PlannerParams, foot_size: tuple[float, float]) -> flo
     _build_guide(problem)  # a guide whatever the options say
     _WARM["fields"] = time.perf_counter() - start
     return _WARM["fields"]
+
+
+def warm_up_selection(params: PlannerParams, foot_size: tuple[float, float]) -> float:
+    """Compile or load the tree loop's vertex-selection kernels, for another process.
+
+    :func:`~stairkit.planner.kernels.expand.compile_selection` on the warm-up's types: the
+    seed search's warm-up process runs it first, while the tree's process compiles the
+    loop, which then loads these kernels instead of compiling them (the two processes'
+    shares of the cold compile even out).
+
+    Returns:
+        The time it took [s] (0 when this process already warmed them or the loop).
+    """
+    if "selection" in _WARM or "rrtstar" in _WARM:
+        return 0.0
+    start = time.perf_counter()
+    problem = _warm_problem(params, foot_size)
+    terrain, search = search_inputs(problem, fields=False)
+    compile_selection(terrain, search, problem.prim_right, seed_state(0),
+                      new_tree(problem, capacity=8).view())
+    _WARM["selection"] = time.perf_counter() - start
+    return _WARM["selection"]
 
 
 def warm_up(params: PlannerParams, foot_size: tuple[float, float], seed: bool = True,
