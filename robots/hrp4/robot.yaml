@@ -52,6 +52,9 @@ planner:                       # paper §3.2.4 unless noted
   # within R2; adjust_shift: 0 is the paper's catalogue-only expansion.
   adjust_shift: 0.06           # largest shift along or across the sole [m]
   adjust_turn: 0.2             # largest turn [rad]
+  # Goal margin (docs/planner.md): the last footstep lands this far inside the goal disc,
+  # the walk's landing tolerance (issue 9: 1.5 cm), so the walked sole ends in the goal.
+  goal_margin: 0.015           # [m]; 0 is the paper's goal test
   primitives:                  # catalogue U: every combination, for right support (mirrored for left)
     x: [-0.08, 0.00, 0.08, 0.16, 0.20]
     y: [0.20, 0.30]
@@ -131,6 +134,8 @@ online:                        # sensor-based planner, mapping and camera of §4
   apex_margin: 0.02            # added to the apex of a planned swing that clears something (riser edges: docs/online.md, "Swing clearance") [m]
   fallback_repeats: 2          # fallbacks in a row before the robot stops at its subgoal
   standstill_budget: 30.0      # longest unlimited-budget search while standing still [s]
+  frontier_views: 3            # views from close by after which unknown frontier ground leaves V_fron (blind zone: docs/online.md)
+  view_radius: 1.0             # counted frontier ground lies this close to the stance [m]
   known_radius: 0.6            # exogenous knowledge: map known this far around the start feet [m]
   camera:
     width: 240                 # depth image [px]
