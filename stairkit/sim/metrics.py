@@ -212,9 +212,22 @@ def walk_metrics(rec: WalkRecording, foot_size: tuple[float, float] = (0.25, 0.1
     )
 
 
-def reached_goal(rec: WalkRecording, center: np.ndarray, radius: float) -> bool:
-    """True when, at the end, a sole centre lies inside the goal disc."""
+def reached_goal(rec: WalkRecording, center: np.ndarray, radius: float,
+                 tolerance: float = 0.0) -> bool:
+    """True when, at the end, a sole centre lies within ``radius + tolerance`` of ``center``.
+
+    The contract's ``reaches_goal`` ("ends with a support foot in the goal") is the default,
+    ``tolerance`` 0. The planners keep the walk's landing error inside the disc instead: they
+    aim at the disc shrunk by the planner key ``goal_margin`` (docs/planner.md).
+
+    Args:
+        rec: The walk's recording.
+        center: (2,) goal centre [m].
+        radius: Goal radius [m].
+        tolerance: Distance added to the radius [m] (0: the goal disc itself).
+    """
     if not len(rec):
         return False
     last = rec.soles[-1]
-    return bool(np.any(np.hypot(last[:, 0] - center[0], last[:, 1] - center[1]) <= radius))
+    distance = np.hypot(last[:, 0] - center[0], last[:, 1] - center[1])
+    return bool(np.any(distance <= radius + tolerance))
