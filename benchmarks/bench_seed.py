@@ -39,7 +39,9 @@ held = {}
 def capture(problem, budget, expansions, weight):
     held["problem"], held["weight"] = problem, weight
     return seeding.find_seed(problem, budget, expansions, weight)
-rrtstar.find_seed = capture
+rrtstar.find_seed = capture  # trees before planner11's anytime_seed
+rrtstar.anytime_seed = lambda problem, budget, expansions, weight: (
+    capture(problem, budget, expansions, weight), {})  # its first search only
 p = prepare_world(sys.argv[1])
 plan_world(p.world, p.robot, p.emap, p.clearance,
            PlanOptions(criterion="steps", iterations=2, planner="rrtstar"))

@@ -26,7 +26,7 @@ from stairkit.planner.kernels.spatial import make_grid_geometry
 from stairkit.planner.kernels.tree import GRID_CELL, TreeArrays, allocate_tree, grow_tree
 from stairkit.planner.offline.budget import IterationChunks
 from stairkit.planner.offline.seeding import (
-    find_seed,
+    anytime_seed,
     lattice_seed,
     seed_fields,
     seed_options,
@@ -200,11 +200,11 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
         share = None if iterations is not None else seed_share * float(budget or 0.0)
         cap = seed_expansions if iterations is None else min(
             seed_expansions, int(seed_share * iterations))
-        lattice = find_seed(problem, share, cap, seed_weight)
+        lattice, refine = anytime_seed(problem, share, cap, seed_weight)
         inserted = (seed_tree(tree, inputs[0], inputs[1], lattice.poses)
                     if lattice.poses is not None else -1)
         stats = {"seed_steps": lattice.steps, "seed_expansions": lattice.expansions,
-                 "seed_time_s": lattice.time_s, "seed_inserted": inserted}
+                 "seed_time_s": lattice.time_s, "seed_inserted": inserted, **refine}
     chunks = IterationChunks(budget, iterations, start, _CHUNK_FIRST, budget_fraction=0.01)
     while (todo := chunks.next_size()) > 0:
         t0 = time.perf_counter()

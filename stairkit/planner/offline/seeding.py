@@ -65,9 +65,9 @@ from stairkit.planner.offline.stance_search import (
 from stairkit.planner.problem import PlanningProblem
 
 __all__ = ["DEFAULT_SEED_EXPANSIONS", "DEFAULT_SEED_SHARE", "DEFAULT_SEED_WEIGHT",
-           "SEED_SEARCHES", "SEED_ADJUST_SHIFT", "Seed", "SeedFields", "find_seed",
-           "lattice_seed", "seed_fields", "seed_options", "seed_search", "seed_tree",
-           "stance_seed"]
+           "SEED_REFINE_RATIO", "SEED_REFINE_WEIGHT", "SEED_SEARCHES", "SEED_ADJUST_SHIFT",
+           "Seed", "SeedFields", "anytime_seed", "find_seed", "lattice_seed", "seed_fields",
+           "seed_options", "seed_search", "seed_tree", "stance_seed"]
 
 #: Expansions of the lattice search of an ``--iterations`` run (absent ``seed_expansions``).
 DEFAULT_SEED_EXPANSIONS = 20000
@@ -77,6 +77,14 @@ DEFAULT_SEED_WEIGHT = 6.0
 #: 0.3). The stance search needs 0.6-2.8 CPU s on the stair worlds (planner7) and ends in
 #: 0.01-0.2 s on the bundled ones, and once it holds a plan RRT* only shortens it.
 DEFAULT_SEED_SHARE = 0.7
+#: Weight of the second, refining search that runs in what is left of the share once the
+#: first (``seed_weight``) holds a plan, when ``seed_weight`` is larger (planner11: on
+#: three_flights, 3 seeds at 25 000 iterations, w = 6 gave 39-41 steps, w = 2 26).
+SEED_REFINE_WEIGHT = 2.0
+#: The refining search expands at most this many times the first's expansions (there, it
+#: needed 3.6 times them; where it finds nothing, e.g. dead_end, stairs_yaw_1p1, it would
+#: otherwise spend the whole share).
+SEED_REFINE_RATIO = 4
 #: The searches of ``seed_search``: ``stances`` (R2-dense steps with adjustment,
 #: :mod:`~stairkit.planner.offline.stance_search`, the default) or ``lattice`` (the
 #: optimal planner's catalogue lattice).
@@ -337,3 +345,36 @@ def find_seed(problem: PlanningProblem, budget: float | None, expansions: int,
     if seed_search(problem) == "lattice":
         return lattice_seed(problem, budget, expansions, weight)
     return stance_seed(problem, budget, expansions, weight)
+
+
+def anytime_seed(problem: PlanningProblem, budget: float | None, expansions: int,
+                 weight: float) -> tuple[Seed, dict[str, float]]:
+    """:func:`find_seed` at ``weight``, then at :data:`SEED_REFINE_WEIGHT` in what is left.
+
+    The first search finds a plan fast (a large w); once it holds one and ``weight`` is
+    larger than :data:`SEED_REFINE_WEIGHT`, a second search with that weight gets the rest
+    of the same bounds (``budget`` [s] less the first's time, ``expansions`` less its
+    expansions, and at most :data:`SEED_REFINE_RATIO` times its expansions) and its plan
+    replaces the first's when it has fewer steps. Neither draws a
+    random number; with ``budget`` None both are deterministic.
+
+    Returns:
+        The seed to insert (the shorter plan; the first when the second finds none), and
+        ``refine_steps`` (-1: none found or not run), ``refine_expansions``,
+        ``refine_time_s`` of the second search.
+    """
+    first = find_seed(problem, budget, expansions, weight)
+    stats = {"refine_steps": -1, "refine_expansions": 0, "refine_time_s": 0.0}
+    left = min(expansions - first.expansions, SEED_REFINE_RATIO * first.expansions)
+    time_left = None if budget is None else budget - first.time_s
+    if (first.poses is None or weight <= SEED_REFINE_WEIGHT or left <= 0
+            or (time_left is not None and time_left <= 0.0)):
+        return first, stats
+    second = find_seed(problem, time_left, left, SEED_REFINE_WEIGHT)
+    stats = {"refine_steps": second.steps, "refine_expansions": second.expansions,
+             "refine_time_s": second.time_s}
+    if second.poses is not None and second.steps < first.steps:
+        return Seed(second.poses, second.steps, first.expansions + second.expansions,
+                    first.time_s + second.time_s), stats
+    return Seed(first.poses, first.steps, first.expansions + second.expansions,
+                first.time_s + second.time_s), stats
