@@ -61,10 +61,15 @@ def test_the_branch_stops_at_the_first_footstep_a_requirement_rejects() -> None:
     assert seed_tree(whole, terrain, search, seed.poses) == seed.steps
 
 
-def test_a_seeded_run_keeps_every_subtree_and_footnote_8_removes_them_without() -> None:
+def test_a_seeded_run_keeps_every_subtree_and_footnote_8_removes_them_without(
+        monkeypatch) -> None:
     # keep_subtrees (absent: on with field-guided sampling): a rewire that would fail a
     # child's swing is not made, so no vertex is ever removed and the seeded branch stays
-    # (the goal disc itself, no goal margin: the runs this test was written against)
+    # (the goal disc itself, no goal margin, the first seed only: the runs this test was
+    # written against; with the refining search the 11-step seed leaves no subtree to cut)
+    import stairkit.planner.offline.seeding as seeding
+
+    monkeypatch.setattr(seeding, "SEED_REFINE_WEIGHT", 10.0)
     disc = {"goal_margin": 0.0}
     kept = run_rrtstar(problem(STAIRS, GOAL, extra=disc), iterations=3000, seed=0)
     assert kept.success and search_inputs(problem(STAIRS, GOAL))[1].keep_subtrees
@@ -128,3 +133,17 @@ def test_a_world_planner_block_sets_the_seed_keys_and_bad_values_name_file_and_l
         with pytest.raises(WorldValidationError, match=rf"^w\.yaml:\d+: planner\.{key}: "
                            rf"expected {expected}, got {value}$"):
             parse_world(yaml.safe_dump(doc), source="w.yaml")
+
+
+def test_the_refining_search_replaces_the_first_seed_only_by_a_shorter_plan() -> None:
+    import stairkit.planner.offline.seeding as seeding
+
+    pb = problem(STAIRS, GOAL, extra={"goal_margin": 0.0})
+    seed, stats = seeding.anytime_seed(pb, None, 2000, 6.0)
+    first = seeding.find_seed(pb, None, 2000, 6.0)
+    assert first.steps == 15 and stats["refine_steps"] == 11 and seed.steps == 11
+    assert seed.expansions == first.expansions + stats["refine_expansions"]
+    again, _ = seeding.anytime_seed(pb, None, 2000, 6.0)  # deterministic
+    assert [p.tobytes() for p in again.poses] == [p.tobytes() for p in seed.poses]
+    only, none = seeding.anytime_seed(pb, None, 2000, 2.0)  # w <= 2: one search
+    assert none["refine_steps"] == -1 and none["refine_expansions"] == 0
