@@ -32,7 +32,8 @@ two trees run at the same time. Rows:
 tree in turn on an empty cache with ``STAIRKIT_PREWARM=0`` (every kernel compiled in the
 command's process, where the listener sees it), each kernel's own compile CPU seconds
 (its callees' compiles subtracted) and how many signatures it was compiled for; written
-to ``benchmarks/results/bench_compile_kernels.json``.
+to ``benchmarks/results/bench_compile_kernels.json``, with each kernel's CPU split into
+type inference, lowering (LLVM included) and the other compiler passes.
 
 Prints a table and writes ``benchmarks/results/bench_startup.json`` (rows not measured in
 this run keep their values there).
@@ -75,6 +76,21 @@ class _Listener(event.Listener):
         name = f"{fn.__module__}.{fn.__qualname__}" if fn is not None else "?"
         records.append((name, total, total - inner, len(stack)))
 event.register("numba:compile", _Listener())
+passes, pass_stack = {}, []  # (kernel, stage) -> own CPU s of its compiler passes
+class _Passes(event.Listener):
+    def on_start(self, ev):
+        pass_stack.append([time.process_time(), 0.0])
+    def on_end(self, ev):
+        start, inner = pass_stack.pop()
+        total = time.process_time() - start
+        if pass_stack:
+            pass_stack[-1][1] += total
+        name = ev.data["name"].split(" [")[0]
+        stage = ("typing" if "type_inference" in name else
+                 "lowering" if name == "native_lowering" else "other")
+        key = (f"{ev.data['module']}.{ev.data['qualname']}", stage)
+        passes[key] = passes.get(key, 0.0) + total - inner
+event.register("numba:run_pass", _Passes())
 if __name__ == "__main__":  # a spawned process (simulate's picture pool) imports it
     from stairkit.cli.main import main
     try:
@@ -94,7 +110,8 @@ if __name__ == "__main__":  # a spawned process (simulate's picture pool) import
     json.dump({"exit": code, "compile_cpu_s": round(sum(r[1] for r in records if r[3] == 0), 2),
                "compiled": len(records), "compile_cpu_s_by_package": family,
                "costliest": {k: round(v, 2) for k, v in top},
-               "kernels": {k: [round(v, 3), signatures[k]] for k, v in by_kernel.items()}},
+               "kernels": {k: [round(v, 3), signatures[k]] for k, v in by_kernel.items()},
+               "stages": {f"{k}|{st}": round(v, 3) for (k, st), v in passes.items()}},
               open(sys.argv[1], "w"))
 """
 
@@ -224,6 +241,7 @@ def _readme(trees: dict[str, Path], tmp: Path, together: bool = True
                 except (OSError, ValueError):
                     stages = {}
                 doc.pop("kernels", None)  # the per-kernel table is --kernels' (one process)
+                doc.pop("stages", None)
                 rows[name][run] = {"wall_s": round(wall, 1),
                                    "cpu_s": round(usage.ru_utime + usage.ru_stime, 1),
                                    "stages_s": stages, **doc}
@@ -242,11 +260,16 @@ def _kernels(trees: dict[str, Path], tmp: Path) -> dict[str, object]:
     compile). A kernel's CPU is its own: its compile events' CPU less that of the kernels
     compiled inside them (its callees), so the linking and LLVM optimization of its
     callees' code into its module count for it. ``signatures``: how many times it was
-    compiled (a kernel compiled for several argument types counts each).
+    compiled (a kernel compiled for several argument types counts each). ``stages``: per
+    kernel, the own CPU seconds of its compiler passes (``numba:run_pass`` events, nested
+    compiles subtracted) in type inference (``typing``), in ``native_lowering``
+    (``lowering``: its LLVM IR built, optimized and compiled to machine code, its
+    callees' linked in) and in the other passes (``other``).
     """
     script = tmp / "profiled.py"
     script.write_text(_PROFILED, encoding="utf-8")
     found: dict[str, dict[str, list[float]]] = {}
+    stages: dict[str, dict[str, dict[str, float]]] = {}
     totals: dict[str, dict[str, object]] = {}
     for name, tree in trees.items():
         cache = tempfile.mkdtemp(prefix=f"nbk_{name}_", dir=tmp)
@@ -259,7 +282,13 @@ def _kernels(trees: dict[str, Path], tmp: Path) -> dict[str, object]:
         after = resource.getrusage(resource.RUSAGE_CHILDREN)
         doc = json.loads(out.read_text()) if out.is_file() else {}
         found[name] = dict(doc.get("kernels", {}))
+        for key, value in dict(doc.get("stages", {})).items():
+            kernel, stage = key.split("|")
+            stages.setdefault(name, {}).setdefault(kernel, {})[stage] = value
+        by_stage = {st: round(sum(v.get(st, 0.0) for v in stages.get(name, {}).values()), 2)
+                    for st in ("typing", "lowering", "other")}
         totals[name] = {"exit": doc.get("exit"), "compile_cpu_s": doc.get("compile_cpu_s"),
+                        "compile_cpu_s_by_stage": by_stage,
                         "kernels_compiled": len(found[name]),
                         "compilations": sum(int(v[1]) for v in found[name].values()),
                         "command_cpu_s": round((after.ru_utime - before.ru_utime)
@@ -267,7 +296,8 @@ def _kernels(trees: dict[str, Path], tmp: Path) -> dict[str, object]:
     names = sorted({k for kernels in found.values() for k in kernels},
                    key=lambda k: -max(float(found[t].get(k, [0.0])[0]) for t in trees))
     table = {k: {t: found[t].get(k, [0.0, 0]) for t in trees} for k in names}
-    return {"load": os.getloadavg(), "totals": totals, "kernels": table}
+    split = {k: {t: stages.get(t, {}).get(k, {}) for t in trees} for k in names}
+    return {"load": os.getloadavg(), "totals": totals, "kernels": table, "stages": split}
 
 
 def _video(trees: dict[str, Path], tmp: Path) -> dict[str, float]:
