@@ -53,7 +53,7 @@ from stairkit.planner.offline.stance_arrays import (
     S_STATES,
     S_STATUS,
     StanceArrays,
-    key_slot,
+    new_stance_arrays,
 )
 from stairkit.planner.problem import PlanningProblem
 
@@ -157,24 +157,11 @@ def dense_lattice(problem: PlanningProblem, grid: tuple[int, int, int] = DENSE_G
 def allocate_dense(capacity: int, start_swing: np.ndarray, start_support: np.ndarray,
                    support_foot: int) -> StanceArrays:
     """Arrays for ``capacity`` states, the root (state 0) stored and queued (f = 0)."""
-    capacity = max(int(capacity), 2)
-    slots = 1 << max(int(2 * capacity - 1).bit_length(), 4)
-    arr = StanceArrays(
-        sup=np.zeros((capacity, 4)), foot=np.zeros(capacity, np.int8),
-        parent=np.full(capacity, -1, np.int32), g=np.zeros(capacity, np.int32),
-        apex=np.zeros(capacity), heap_key=np.zeros(capacity),
-        heap_state=np.zeros(capacity, np.int32), keys=np.zeros(slots, np.int64),
-        slot_state=np.zeros(slots, np.int32),
-        start_swing=np.asarray(start_swing, dtype=np.float64).copy(),
-        counts=np.zeros(D_COUNTS, np.int64))
-    arr.sup[0] = np.asarray(start_support, dtype=np.float64)
-    arr.foot[0] = support_foot
-    key = dense_key(arr.sup[0, 0], arr.sup[0, 1], arr.sup[0, 3], np.int64(support_foot),
-                    arr.start_swing, _ROOT_CODE)
-    arr.keys[key_slot(arr.keys, key)] = key + 1
-    arr.counts[S_STATES] = 1
-    arr.counts[S_HEAP] = 1
-    return arr
+    sup = np.asarray(start_support, dtype=np.float64)
+    swing = np.asarray(start_swing, dtype=np.float64)
+    key = dense_key(sup[0], sup[1], sup[3], np.int64(support_foot), swing, _ROOT_CODE)
+    return new_stance_arrays(capacity, swing, sup, support_foot, key, slots_per_state=2,
+                             n_counts=D_COUNTS)
 
 
 def run_dense(problem: PlanningProblem, budget: float | None = None,

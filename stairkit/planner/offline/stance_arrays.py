@@ -19,8 +19,8 @@ from stairkit.planner.kernels.grid_cells import wrap_angle
 
 __all__ = ["POS_QUANTUM", "YAW_QUANTUM", "S_STATES", "S_HEAP", "S_EXPANSIONS", "S_FOUND",
            "S_STATUS", "S_REJECT", "RUNNING", "FOUND", "EXHAUSTED", "FULL", "StanceArrays",
-           "allocate_stances", "grow_stances", "stance_key", "key_slot", "heap_push",
-           "heap_pop", "search_chain"]
+           "allocate_stances", "new_stance_arrays", "grow_stances", "stance_key", "key_slot",
+           "heap_push", "heap_pop", "search_chain"]
 
 #: Stances whose support footsteps agree to this in x and y are one state [m].
 POS_QUANTUM = 0.02
@@ -65,8 +65,28 @@ class StanceArrays(NamedTuple):
 def allocate_stances(capacity: int, start_swing: np.ndarray, start_support: np.ndarray,
                      support_foot: int) -> StanceArrays:
     """Arrays for ``capacity`` states, the root (state 0) stored and queued."""
+    sup = np.asarray(start_support, dtype=np.float64)
+    return new_stance_arrays(capacity, start_swing, sup, support_foot,
+                             stance_key(sup[0], sup[1], sup[3], support_foot),
+                             slots_per_state=4, n_counts=S_REJECT + 4)
+
+
+def new_stance_arrays(capacity: int, start_swing: np.ndarray, start_support: np.ndarray,
+                      support_foot: int, root_key: np.int64, slots_per_state: int,
+                      n_counts: int) -> StanceArrays:
+    """Arrays for ``capacity`` states, the root (state 0) stored under ``root_key``, queued.
+
+    Args:
+        capacity: States the arrays hold (at least 2).
+        start_swing: Initial swing footstep (x, y, z, yaw).
+        start_support: Initial support footstep (x, y, z, yaw), the root's.
+        support_foot: Foot of the initial support (0 left, 1 right).
+        root_key: The root's key in the search's own packing.
+        slots_per_state: Hash slots per state (rounded up to a power of two).
+        n_counts: Length of ``counts`` (the search's own counters after the shared ones).
+    """
     capacity = max(int(capacity), 2)
-    slots = 1 << max(int(4 * capacity - 1).bit_length(), 4)
+    slots = 1 << max(int(slots_per_state * capacity - 1).bit_length(), 4)
     arrays = StanceArrays(
         sup=np.zeros((capacity, 4)), foot=np.zeros(capacity, np.int8),
         parent=np.full(capacity, -1, np.int32), g=np.zeros(capacity, np.int32),
@@ -74,12 +94,10 @@ def allocate_stances(capacity: int, start_swing: np.ndarray, start_support: np.n
         heap_state=np.zeros(capacity, np.int32), keys=np.zeros(slots, np.int64),
         slot_state=np.zeros(slots, np.int32),
         start_swing=np.asarray(start_swing, dtype=np.float64).copy(),
-        counts=np.zeros(S_REJECT + 4, np.int64))
+        counts=np.zeros(n_counts, np.int64))
     arrays.sup[0] = np.asarray(start_support, dtype=np.float64)
     arrays.foot[0] = support_foot
-    key = stance_key(arrays.sup[0, 0], arrays.sup[0, 1], arrays.sup[0, 3], support_foot)
-    slot = key_slot(arrays.keys, key)
-    arrays.keys[slot] = key + 1
+    arrays.keys[key_slot(arrays.keys, root_key)] = root_key + 1
     arrays.counts[S_STATES] = 1
     arrays.counts[S_HEAP] = 1
     return arrays
