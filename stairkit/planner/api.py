@@ -20,8 +20,8 @@ from stairkit.maps.clearance import ClearanceMap
 from stairkit.maps.elevation import ElevationMap
 from stairkit.planner.checker import map_arrays
 from stairkit.planner.offline.astar import run_astar
-from stairkit.planner.offline.explain import stance_reason, start_block_hops, unreachable_reason
-from stairkit.planner.offline.optimal import optimal_search, optimal_weight, problem_field
+from stairkit.planner.offline.explain import r2_proof, stance_reason, unreachable_reason
+from stairkit.planner.offline.optimal import optimal_search, optimal_weight
 from stairkit.planner.offline.presets import apply_catalogue, apply_preset
 from stairkit.planner.offline.rrtstar import compile_time, run_rrtstar, warm_up
 from stairkit.planner.outcome import PlanOutcome, build_plan
@@ -104,16 +104,17 @@ def solve_problem(problem: PlanningProblem, budget: float | None = None,
         w_num, w_den = optimal_weight(problem)
         meta["planner"]["optimal_weight"] = w_num / w_den
     compile_s = 0.0
-    if planner == "rrtstar":  # A* and the optimal planner compile their own kernels
-        t0 = time.perf_counter()
-        first_compile = compile_time() == 0.0
-        warm_up(problem.params, problem.foot_size)
-        compile_s = time.perf_counter() - t0 if first_compile else 0.0
-    field = problem_field(problem)
-    if start_block_hops(field, problem) < 0:
-        # Proof that no plan exists: the budget is not spent (docs/planner.md).
-        found = _unreachable(problem, planner, unreachable_reason(problem, field))
+    reach = r2_proof(problem)
+    if reach.proved:
+        # Proof that no plan of any planner exists: nothing is compiled, the budget is not
+        # spent (docs/planner.md, "Failures explained").
+        found = _unreachable(problem, planner, unreachable_reason(problem, reach))
     else:
+        if planner == "rrtstar":  # A* and the optimal planner compile their own kernels
+            t0 = time.perf_counter()
+            first_compile = compile_time() == 0.0
+            warm_up(problem.params, problem.foot_size)
+            compile_s = time.perf_counter() - t0 if first_compile else 0.0
         found = SEARCHES[planner](problem, budget, iterations, seed)
     if not found.success:
         found = replace(found, reason="; ".join(
@@ -142,7 +143,7 @@ def solve_problem(problem: PlanningProblem, budget: float | None = None,
 
 
 def _unreachable(problem: PlanningProblem, planner: str, reason: str) -> SearchResult:
-    """The result of a search not run because the distance field proves the goal unreachable."""
+    """The result of a search not run because the R2 field proves the goal unreachable."""
     from stairkit.planner.search import TreeDrawing
 
     sup = problem.start_support

@@ -42,18 +42,17 @@ def test_hard_world_is_valid_with_a_feasible_start_and_an_expect_block(path: Pat
                   prepared.robot.foot_size)  # raises if the start stance violates R1
 
 
-def test_trench_world_exits_3_naming_the_gap_and_the_widest_crossing(tmp_path) -> None:
-    # planner11: a 0.24 m trench (no step crosses more than 0.17 m sideways). The distance
-    # field does not prove it (its relaxation has no yaw: footable centres are 0.39 m apart,
-    # the longest catalogue step 0.361 m plus block slack), so the search runs; its exit 3
-    # names the hole ahead of the closest stance, its width and the widest crossing.
+def test_trench_world_exits_3_at_once_naming_the_gap_and_the_widest_crossing(tmp_path) -> None:
+    # planner11's 0.24 m trench: no R2 step crosses more than 0.191 m (0.17 m sideways). The
+    # R2 reachability field (the soles' yaw in bins, R2's box) proves it before any search.
     out = tmp_path / "gap"
-    run = _stairkit("plan", str(ROOT / "worlds/hard/gap_unsolvable.yaml"), "--iterations",
-                    "1500", "-o", str(out))
+    run = _stairkit("plan", str(ROOT / "worlds/hard/gap_unsolvable.yaml"), "--budget", "30",
+                    "-o", str(out))
     assert run.returncode == 3, run.stderr
-    assert "closest stance" in run.stderr and "a hole at" in run.stderr
+    assert "0 iterations" in run.stderr  # the budget was not spent
+    assert "proof by the distance field of R2 steps" in run.stderr and "a hole at" in run.stderr
     assert re.search(r"0\.2[4-9] m wide on the way to the goal", run.stderr), run.stderr
-    assert "0.17 m sideways" in run.stderr and "none facing it" in run.stderr
+    assert "0.17 m sideways" in run.stderr and "0.19 m at best" in run.stderr
     assert (out / "plan.png").is_file() and not (out / "footsteps.json").exists()
 
 
@@ -63,7 +62,8 @@ def test_unsolvable_world_exits_3_at_once_with_its_reason_and_a_picture(tmp_path
                     "-o", str(out), "--tree-ply")
     assert run.returncode == 3, run.stderr
     assert "0 iterations" in run.stderr  # the budget was not spent
-    assert "proof by the distance field" in run.stderr and "rise of 0.30 m" in run.stderr
+    assert "proof by the distance field of R2 steps" in run.stderr
+    assert "rise of 0.30 m" in run.stderr
     assert "closest stance" in run.stderr
     assert (out / "plan.png").is_file() and (out / "tree.ply").is_file()
     assert not (out / "footsteps.json").exists()

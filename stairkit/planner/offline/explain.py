@@ -2,11 +2,12 @@
 
 Two readings, each one sentence for ``stairkit plan``'s exit 3:
 
-* :func:`unreachable_reason`: the distance field (a relaxation of R1 and R2, see
-  :mod:`stairkit.planner.kernels.distance_field`) shows that no chain of footsteps leads
-  from the start to the goal. It names the point of the region reachable from the start
-  nearest the goal, and the footable ground beyond it nearest that point: the gap to it
-  against the longest step, its height against the R2 rise.
+* :func:`unreachable_reason`: the R2 reachability field (:func:`r2_proof`, a relaxation
+  of R1 and R2 that holds for every planner, see :mod:`stairkit.planner.kernels.r2_field`)
+  shows that no chain of footsteps leads from the start to the goal. It names the cell of
+  the region reachable from the start nearest the goal and what is in front of it: a hole
+  with its width against the widest trench one step crosses, or a rise or drop against
+  the R2 bounds.
 * :func:`stance_reason`: for the stance of a search tree nearest the goal, the obstacle in
   front of it (the first cell on the way to the goal whose height differs from the support
   footstep's) and the requirement that rejects most of the catalogue's candidates from it
@@ -19,7 +20,7 @@ import math
 
 import numpy as np
 
-from stairkit.planner.kernels.distance_field import DistanceField, block_of, reach_from
+from stairkit.planner.kernels.r2_field import R2Reach, build_r2_reach
 from stairkit.planner.kernels.requirements import (
     apply_primitive,
     body_clear_reference,
@@ -29,8 +30,8 @@ from stairkit.planner.kernels.requirements import (
 from stairkit.planner.kernels.swing import swing_min_apex_reference
 from stairkit.planner.problem import PlanningProblem
 
-__all__ = ["unreachable_reason", "stance_reason", "primitive_verdicts", "obstacle_ahead",
-           "start_block_hops"]
+__all__ = ["r2_proof", "unreachable_reason", "widest_crossing", "stance_reason",
+           "primitive_verdicts", "obstacle_ahead"]
 
 _FOOT = ("left", "right")
 
@@ -39,47 +40,93 @@ def _height_text(z: float) -> str:
     return "a hole" if not math.isfinite(z) else f"height {z:.2f} m"
 
 
-def unreachable_reason(problem: PlanningProblem, field: DistanceField) -> str:
-    """Explain a start from which the distance field cannot reach the goal."""
-    params = problem.params
-    sx, sy = float(problem.start_support[0]), float(problem.start_support[1])
-    reach = reach_from(field, sx, sy, params.dz_plus, params.dz_minus)
+def r2_proof(problem: PlanningProblem) -> R2Reach:
+    """The R2 reachability field from the start support toward the world's goal disc.
+
+    ``proved`` on the result is a proof for every planner (RRT*, A*, the optimal
+    planner's lattices): :mod:`~stairkit.planner.kernels.r2_field`.
+    """
+    sup = problem.start_support
+    return build_r2_reach(problem.heights, problem.origin, problem.resolution,
+                          problem.half_footprint, problem.r2_bounds,
+                          (float(sup[0]), float(sup[1])), problem.goal_center,
+                          problem.goal_radius + problem.goal_margin)
+
+
+def unreachable_reason(problem: PlanningProblem, reach: R2Reach) -> str:
+    """Explain a start from which the R2 reachability field cannot reach the goal.
+
+    Names the R2 bounds the proof rests on, the reachable cell nearest the goal centre
+    and what lies in front of it on the way to the goal (:func:`obstacle_ahead`: a hole
+    with its width against the widest crossing, or a rise or drop against the R2 bound).
+    """
+    r2 = problem.r2_bounds
+    dxm, dxp, dym, dyp, dzm, dzp, dtm, dtp, ell = (float(v) for v in r2)
     gx, gy = problem.goal_center
-    side = field.side
-    iy, ix = np.nonzero(reach >= 0)
-    cx = field.x0 + (ix + 0.5) * side
-    cy = field.y0 + (iy + 0.5) * side
+    res, (x0, y0) = problem.resolution, problem.origin
+    iy, ix = np.nonzero(reach.reached)
+    cx, cy = x0 + (ix + 0.5) * res, y0 + (iy + 0.5) * res
     k = int(np.argmin(np.hypot(cx - gx, cy - gy)))
-    near = (float(cx[k]), float(cy[k]))
-    z_near = float(field.zmax[iy[k], ix[k]])
-    text = (f"proof by the distance field: no chain of footsteps (each at most "
-            f"{field.step:.3f} m from the last, rising at most {params.dz_plus:.2f} m and "
-            f"falling at most {params.dz_minus:.2f} m, on cells where the enlarged sole fits) "
-            f"leads from the start to the goal; the reachable region ends at "
-            f"({near[0]:.2f}, {near[1]:.2f}), {math.hypot(near[0] - gx, near[1] - gy):.2f} m "
-            f"from the goal centre")
-    other = field.walk & (reach < 0)
-    if other.any():
-        jy, jx = np.nonzero(other)
-        ox = field.x0 + (jx + 0.5) * side
-        oy = field.y0 + (jy + 0.5) * side
-        gap = np.hypot(ox - near[0], oy - near[1])
-        toward = np.hypot(ox - gx, oy - gy) < math.hypot(near[0] - gx, near[1] - gy)
-        if toward.any():
-            gap = np.where(toward, gap, np.inf)
-        m = int(np.argmin(gap))
-        rise = float(field.zmin[jy[m], jx[m]]) - z_near
-        why = []
-        if gap[m] - side * math.sqrt(2) > field.step:
-            why.append(f"{gap[m]:.2f} m away, farther than the longest step")
-        if rise > params.dz_plus:
-            why.append(f"a rise of {rise:.2f} m > dz_plus {params.dz_plus:.2f} m")
-        elif -rise > params.dz_minus:
-            why.append(f"a drop of {-rise:.2f} m > dz_minus {params.dz_minus:.2f} m")
-        text += (f"; the nearest footable ground beyond is at ({ox[m]:.2f}, {oy[m]:.2f}), "
-                 f"height {float(field.zmin[jy[m], jx[m]]):.2f} m"
-                 + (f" ({'; '.join(why)})" if why else ""))
+    near = np.array([cx[k], cy[k], float(problem.heights[iy[k], ix[k]]), 0.0])
+    text = (f"proof by the distance field of R2 steps (the R2 reachability field: it holds "
+            f"for every planner): no chain of footsteps, each with its enlarged sole on one "
+            f"patch at its yaw (R1) and placed within R2 of the last ({dxm:.2f} m back to "
+            f"{dxp:.2f} m forward, {ell - dym:.2f}-{ell + dyp:.2f} m across, turning at most "
+            f"{max(dtm, dtp):.2f} rad, rising at most {dzp:.2f} m, falling at most "
+            f"{dzm:.2f} m), leads from the start to the goal; the reachable region "
+            f"({int(reach.reached.sum())} cells) ends at ({near[0]:.2f}, {near[1]:.2f}), "
+            f"height {near[2]:.2f} m, {math.hypot(near[0] - gx, near[1] - gy):.2f} m from the "
+            f"goal centre; in front of it: {obstacle_ahead(problem, near)}")
+    rise = _first_change(problem, near)
+    if rise is not None and rise > dzp:
+        text += f" (a rise of {rise:.2f} m > dz_plus {dzp:.2f} m)"
+    elif rise is not None and -rise > dzm:
+        text += f" (a drop of {-rise:.2f} m > dz_minus {dzm:.2f} m)"
     return text
+
+
+def _first_change(problem: PlanningProblem, support: np.ndarray, limit: float = 1.5
+                  ) -> float | None:
+    """Height difference [m] of the first finite change toward the goal (None: a hole first)."""
+    heights, (x0, y0), res = problem.heights, problem.origin, problem.resolution
+    gx, gy = problem.goal_center
+    sx, sy, sz = float(support[0]), float(support[1]), float(support[2])
+    d = math.hypot(gx - sx, gy - sy)
+    ny, nx = heights.shape
+    t = 0.0
+    while d > 1e-9 and t < min(d, limit):
+        ix = math.floor((sx + (gx - sx) / d * t - x0) / res)
+        iy = math.floor((sy + (gy - sy) / d * t - y0) / res)
+        z = float(heights[iy, ix]) if 0 <= iy < ny and 0 <= ix < nx else -math.inf
+        if not abs(z - sz) <= 1e-6:
+            return z - sz if math.isfinite(z) else None
+        t += 0.5 * res
+    return None
+
+
+def widest_crossing(r2: np.ndarray, half_footprint: tuple[float, float],
+                    samples: int = 721) -> float:
+    """Widest straight trench one R2 step crosses, by a brute-force maximum [m].
+
+    For a trench of normal n, a step from a support of yaw ``psi`` (to n) by the R2 box
+    offset (dx, dy) and turn ``t`` crosses ``n . R(psi) (dx, dy)`` less the extents of the
+    two enlarged soles along n (``l |cos| + w |sin|`` of their yaws to n). The projection
+    is linear in (dx, dy), so its largest value is at a corner of the box; ``psi`` and
+    ``t`` are sampled (``samples`` and 81 values).
+    """
+    dxm, dxp, dym, dyp = (float(v) for v in r2[:4])
+    ell, turn = float(r2[8]), max(float(r2[6]), float(r2[7]))
+    hl, hw = half_footprint
+    psi = np.linspace(-math.pi, math.pi, samples)[:, None]
+    t = np.linspace(-turn, turn, 81)[None, :]
+    best = -math.inf
+    for dx in (-dxm, dxp):
+        for dy in (ell - dym, ell + dyp, -(ell - dym), -(ell + dyp)):
+            reach = np.cos(psi) * dx - np.sin(psi) * dy  # along n = (1, 0)
+            ext = (hl * np.abs(np.cos(psi)) + hw * np.abs(np.sin(psi))
+                   + hl * np.abs(np.cos(psi + t)) + hw * np.abs(np.sin(psi + t)))
+            best = max(best, float(np.max(reach - ext)))
+    return best
 
 
 def obstacle_ahead(problem: PlanningProblem, support: np.ndarray, limit: float = 1.5
@@ -120,7 +167,7 @@ def _gap_text(problem: PlanningProblem, sx: float, sy: float, sz: float, ux: flo
     the first cell of a height within the R2 rise and drop of ``sz``. A step crosses a gap
     at most as wide as its largest displacement less the enlarged sole's extent along it:
     sideways, ``ell + dy_plus`` less the sole's width; facing it, ``dx_plus`` less its
-    length (negative for HRP-4: no gap at all).
+    length (negative for HRP-4: no gap at all); at best :func:`widest_crossing`.
     """
     heights, (x0, y0), res = problem.heights, problem.origin, problem.resolution
     params = problem.params
@@ -143,7 +190,9 @@ def _gap_text(problem: PlanningProblem, sx: float, sy: float, sz: float, ux: flo
     return (f", {t - t0:.2f} m wide on the way to the goal (the widest gap one step crosses: "
             f"{max(side, 0.0):.2f} m sideways, ell + dy_plus {params.ell + params.dy_plus:.2f} m "
             f"less the enlarged sole's width {2.0 * hw:.2f} m; "
-            + (f"{ahead:.2f} m facing it)" if ahead > 0 else "none facing it)"))
+            + (f"{ahead:.2f} m facing it" if ahead > 0 else "none facing it")
+            + f"; {widest_crossing(problem.r2_bounds, (hl, hw)):.2f} m at best, diagonally "
+            f"with the soles turned)")
 
 
 def primitive_verdicts(problem: PlanningProblem, swing: np.ndarray, support: np.ndarray,
@@ -195,9 +244,3 @@ def stance_reason(problem: PlanningProblem, swing: np.ndarray, support: np.ndarr
             f"{math.hypot(support[0] - gx, support[1] - gy):.2f} m from the goal centre; in "
             f"front of it: {obstacle_ahead(problem, support)}; from it {verdicts[worst]} of "
             f"{total} catalogue candidates fail {_WHAT[worst]}, {verdicts['ok']} pass R1-R3")
-
-
-def start_block_hops(field: DistanceField, problem: PlanningProblem) -> int:
-    """Field value at the start support footstep (-1: unreachable goal)."""
-    return int(field.hops[block_of(field, float(problem.start_support[0]),
-                                   float(problem.start_support[1]))])
