@@ -1,7 +1,7 @@
 """The optimal planner on the hard-world suite, this tree against a baseline tree, side by side.
 
 ``python benchmarks/bench_optimal.py [--baseline /work/main] [--budget 20] [--weights 1.5 2]
-[worlds...]``
+[--lattice catalogue|dense] [worlds...]``
 
 Per world of ``worlds/hard/`` (or those named), in one run and alternating so that both
 see the same machine load: the optimal planner of this tree and, with ``--baseline``, that
@@ -35,13 +35,24 @@ import json, sys, time
 from dataclasses import replace
 from stairkit.cli.pipeline import prepare_world
 from stairkit.planner import PlanOptions, check_plan, plan_world
-p = prepare_world(sys.argv[1])
-if len(sys.argv) > 3 and float(sys.argv[3]) != 1.0:
+def keyed(p):
+    extra = {}
+    if len(sys.argv) > 3 and float(sys.argv[3]) != 1.0:
+        extra["optimal_weight"] = float(sys.argv[3])
+    if len(sys.argv) > 5 and sys.argv[5] != "-":
+        extra["optimal_lattice"] = sys.argv[5]
+    if not extra:
+        return p
     from stairkit.planner.api import world_params
-    p = replace(p, robot=replace(p.robot, planner=world_params(
-        p.robot.planner, {"optimal_weight": float(sys.argv[3])})))
+    world = p.world
+    if world.planner is not None:  # the world's block would override the robot's
+        world = replace(world, planner=replace(world.planner, extra={**world.planner.extra,
+                                                                     **extra}))
+    return replace(p, world=world, robot=replace(p.robot, planner=world_params(
+        p.robot.planner, extra)))
+p = keyed(prepare_world(sys.argv[1]))
 warm = PlanOptions(criterion="steps", iterations=1, planner="optimal")
-w = prepare_world(sys.argv[4]) if len(sys.argv) > 4 else p  # a small world compiles the same
+w = keyed(prepare_world(sys.argv[4])) if len(sys.argv) > 4 else p  # small: compiles the same
 import stairkit.planner.api as api
 import stairkit.planner.offline.optimal as optimal
 solve = api.solve_problem
@@ -75,14 +86,15 @@ print(json.dumps({"status": status, "steps": out.n_steps if out.success else Non
 """
 
 
-def run_one(tree: Path, world: Path, budget: float | str, weight: float = 1.0
-            ) -> dict[str, Any]:
+def run_one(tree: Path, world: Path, budget: float | str, weight: float = 1.0,
+            lattice: str | None = None) -> dict[str, Any]:
     """Plan ``world`` with the optimal planner of checkout ``tree`` in a fresh interpreter.
 
-    ``budget``: seconds, or ``"eN"`` for exactly N expansions.
+    ``budget``: seconds, or ``"eN"`` for exactly N expansions; ``lattice``: the
+    ``optimal_lattice`` key (None: the world's or the robot's).
     """
     env = {**os.environ, "PYTHONPATH": str(tree)}
-    extra = [str(weight), str(world.parent / "beam.yaml")]
+    extra = [str(weight), str(world.parent / "beam.yaml"), lattice or "-"]
     done = subprocess.run([sys.executable, "-c", _CHILD, str(world), str(budget), *extra],
                           env=env,
                           cwd=tree, capture_output=True, text=True, check=False)
@@ -112,6 +124,8 @@ def main() -> None:
                         "optimal.json")
     parser.add_argument("--expansions", type=int, default=None,
                         help="exactly this many expansions instead of --budget")
+    parser.add_argument("--lattice", choices=("catalogue", "dense"), default=None,
+                        help="the optimal_lattice key of every run (default: the worlds')")
     parser.add_argument("--weights", type=float, nargs="*", default=[],
                         help="optimal_weight values > 1 of extra bounded-suboptimal runs")
     args = parser.parse_args()
@@ -126,9 +140,10 @@ def main() -> None:
     load_before = os.getloadavg()
     rows = []
     for path in paths:
-        before = run_one(args.baseline, path, bound) if args.baseline else None
-        after = run_one(ROOT, path, bound)
-        weighted = {str(w): run_one(ROOT, path, bound, w) for w in args.weights}
+        before = (run_one(args.baseline, path, bound, lattice=args.lattice) if args.baseline
+                  else None)
+        after = run_one(ROOT, path, bound, lattice=args.lattice)
+        weighted = {str(w): run_one(ROOT, path, bound, w, args.lattice) for w in args.weights}
         rows.append({"world": path.stem, "after": after, "before": before,
                      "weighted": weighted})
         line = f"{path.stem:<18} {_cell(after):>40} h0 {after.get('h0')} lb " \
@@ -143,7 +158,7 @@ def main() -> None:
                        "load_average": os.getloadavg(), "load_average_start": load_before,
                        "note": "shared machine: other processes ran at the same time"},
            "date": time.strftime("%Y-%m-%d %H:%M:%S"), "budget_s": args.budget,
-           "expansions": args.expansions,
+           "expansions": args.expansions, "lattice": args.lattice,
            "command": "python benchmarks/bench_optimal.py " + " ".join(sys.argv[1:]),
            "baseline": str(args.baseline) if args.baseline else None, "results": rows}
     args.output.parent.mkdir(parents=True, exist_ok=True)

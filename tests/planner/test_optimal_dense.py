@@ -14,6 +14,7 @@ from stairkit.planner.api import solve_problem
 from stairkit.planner.checker import check_plan
 from stairkit.planner.offline.optimal_dense import (
     NEUTRAL_STANCE,
+    dense_bound_reference,
     dense_lattice,
     r2_double_reach,
     r2_reach,
@@ -124,9 +125,9 @@ def _overestimates(stances, bound) -> list[tuple[int, int]]:
 
 @pytest.mark.parametrize("name", ["flat", "turn", "step"])
 def test_every_stance_near_the_plans_is_bounded_admissibly(name) -> None:
-    # The heuristic (the distance field with R2's reach) never exceeds the exact steps left
-    # from any stance within the optimum + 1 steps of the start whose shortest plan lies in
-    # that part of the lattice; one step more would be seen.
+    # The heuristic (the distance field with R2's reach and the dense stance field) never
+    # exceeds the exact steps left from any stance within the optimum + 1 steps of the start
+    # whose shortest plan lies in that part of the lattice; one step more would be seen.
     pb = _problem(name)
     lat = dense_lattice(pb, GRID)
     best = run_dense(pb, lattice=lat)
@@ -146,9 +147,14 @@ def test_every_stance_near_the_plans_is_bounded_admissibly(name) -> None:
     assert len(known) >= 20 and left[("start",)] == best.steps
 
     def bound(swg, sup, foot):
+        return dense_bound_reference(lat, sup, foot, swg)
+
+    def old(swg, sup, foot):
         return lower_bound_reference(lat.field, NEUTRAL_STANCE, sup, foot, swg)
 
     assert _overestimates(known, bound) == []
+    # the dense stance field is tighter than the distance field somewhere near the plans
+    assert any(bound(*s[:3]) > old(*s[:3]) for s in known)
     assert _overestimates(known, lambda swg, sup, foot: bound(swg, sup, foot) + 1)
 
 

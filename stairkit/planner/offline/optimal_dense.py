@@ -27,6 +27,11 @@ from typing import NamedTuple
 import numpy as np
 
 from stairkit.planner.kernels.adjust import adjust_offsets
+from stairkit.planner.kernels.dense_field import (
+    DenseField,
+    build_dense_field,
+    dense_field_hops_reference,
+)
 from stairkit.planner.kernels.distance_field import DistanceField, build_distance_field
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.requirements import BOUND_TOL
@@ -39,6 +44,7 @@ from stairkit.planner.offline.optimal_dense_kernel import (
     D_COUNTS,
     D_FMAX,
     POS_QUANTUM,
+    YAW_QUANTUM,
     dense_best_first,
     dense_key,
 )
@@ -58,7 +64,8 @@ from stairkit.planner.offline.stance_arrays import (
 from stairkit.planner.problem import PlanningProblem
 
 __all__ = ["NEUTRAL_STANCE", "BYTES_PER_STATE", "DenseLattice", "r2_reach",
-           "r2_double_reach", "dense_lattice", "allocate_dense", "run_dense"]
+           "r2_double_reach", "dense_lattice", "dense_bound_reference", "allocate_dense",
+           "run_dense"]
 
 #: A stance field bounding nothing (0 everywhere): the catalogue's fields are not
 #: admissible for R2-dense steps.
@@ -81,6 +88,8 @@ class DenseLattice(NamedTuple):
         field: The distance field with R2's reach.
         bounds: The heuristic's fields (that distance field, the other terms neutral).
         cuts: The step-test shortcuts (only ``calm`` is read), with R2's reach.
+        dense: The dense stance field (:mod:`~stairkit.planner.kernels.dense_field`): the
+            foot, heading and body of R2's steps.
     """
 
     terrain: Terrain
@@ -90,6 +99,7 @@ class DenseLattice(NamedTuple):
     field: DistanceField
     bounds: Bounds
     cuts: Shortcuts
+    dense: DenseField
 
 
 def r2_reach(r2: np.ndarray) -> float:
@@ -148,10 +158,34 @@ def dense_lattice(problem: PlanningProblem, grid: tuple[int, int, int] = DENSE_G
     cuts = build_shortcuts(problem.heights, problem.resolution, float(hl), float(hw),
                            float(params.r_b), reach,
                            np.zeros((0,) + problem.heights.shape, dtype=bool), np.zeros(1))
+    dense = build_dense_field(problem.heights, field.footable, problem.origin,
+                              problem.resolution, int(round(field.side / problem.resolution)),
+                              YAW_QUANTUM, r2, (float(hl), float(hw)), problem.goal_center,
+                              problem.goal_radius, body=(float(params.r_b), float(params.z_b)),
+                              start=(float(problem.start_support[0]),
+                                     float(problem.start_support[1])))
     return DenseLattice(terrain=terrain, search=search,
                         prim_right=dense_primitives(problem.prim_right, r2, True, grid),
                         prim_left=dense_primitives(problem.prim_left, r2, False, grid),
-                        field=field, bounds=build_bounds(field, NEUTRAL_STANCE), cuts=cuts)
+                        field=field, bounds=build_bounds(field, NEUTRAL_STANCE), cuts=cuts,
+                        dense=dense)
+
+
+def dense_bound_reference(lat: DenseLattice, sup: np.ndarray, foot: int,
+                          swg: np.ndarray | None) -> int:
+    """The dense lattice's heuristic at stance (swg, sup) (``swg`` None: the root); -1: none.
+
+    The larger of the distance field's bounds
+    (:func:`~stairkit.planner.offline.optimal_heuristic.lower_bound_reference`) and the
+    dense stance field's (:func:`~stairkit.planner.kernels.dense_field.
+    dense_field_hops_reference`); the twin of the kernel's ``dense_bound``.
+    """
+    h = lower_bound_reference(lat.field, NEUTRAL_STANCE, sup, foot, swg)
+    d = dense_field_hops_reference(lat.dense, float(sup[0]), float(sup[1]), float(sup[3]),
+                                   foot)
+    if h < 0 or d < 0:
+        return -1
+    return max(h, d)
 
 
 def allocate_dense(capacity: int, start_swing: np.ndarray, start_support: np.ndarray,
@@ -184,8 +218,7 @@ def run_dense(problem: PlanningProblem, budget: float | None = None,
     cap = max_states(problem)
     arr = allocate_dense(cap, problem.start_swing, problem.start_support,
                          problem.support_foot)
-    h0 = lower_bound_reference(lat.field, NEUTRAL_STANCE, problem.start_support,
-                               problem.support_foot, None)
+    h0 = dense_bound_reference(lat, problem.start_support, problem.support_foot, None)
     w_num, w_den = optimal_weight(problem)
     weight = w_num / w_den
     if h0 >= 0:
@@ -199,7 +232,7 @@ def run_dense(problem: PlanningProblem, budget: float | None = None,
                 break
             t0 = time.perf_counter()
             ran = dense_best_first(todo, lat.terrain, lat.search, lat.prim_right,
-                                   lat.prim_left, lat.bounds, lat.cuts, weight, arr)
+                                   lat.prim_left, lat.bounds, lat.dense, lat.cuts, weight, arr)
             chunks.record(ran, time.perf_counter() - t0)
     return _dense_result(problem, lat, arr, h0, cap, time.perf_counter() - start, weight)
 

@@ -15,15 +15,17 @@ snapped again and tested by R1 again; then R2, the body cylinder and the swing
 the lattice passes ``stairkit check``. Each edge is a function of the state alone:
 :func:`dense_successor` is it, shared with the exhaustive search of the tests.
 
-**The search** is A*: f = g + h with h the optimal planner's
+**The search** is A*: f = g + h with h the larger of the optimal planner's
 :func:`~stairkit.planner.offline.optimal_heuristic.lower_bound` on fields built for R2's
-steps (:mod:`~stairkit.planner.offline.optimal_dense`), admissible for every step of the
-lattice; a stance reached again by a shorter path is stored again (the older copy is
-skipped when popped); ties pop the deeper state first. The first state popped in the goal
-disc ends a plan with the fewest steps of the lattice; an empty queue proves the lattice
-holds none. States live in a :class:`~stairkit.planner.offline.stance_arrays.StanceArrays`
-with :data:`D_COUNTS` counters (the stance search's heap and hash table), bounded: the
-search stops as full when fewer slots are left than one expansion may add.
+steps (:mod:`~stairkit.planner.offline.optimal_dense`) and the dense stance field
+(:mod:`~stairkit.planner.kernels.dense_field`: foot, heading and body of R2's steps), each
+admissible for every step of the lattice; a stance reached again by a shorter path is
+stored again (the older copy is skipped when popped); ties pop the deeper state first. The
+first state popped in the goal disc ends a plan with the fewest steps of the lattice; an
+empty queue proves the lattice holds none. States live in a
+:class:`~stairkit.planner.offline.stance_arrays.StanceArrays` with :data:`D_COUNTS` counters
+(the stance search's heap and hash table), bounded: the search stops as full when fewer
+slots are left than one expansion may add.
 """
 
 from __future__ import annotations
@@ -33,6 +35,7 @@ import math
 import numpy as np
 from numba import njit
 
+from stairkit.planner.kernels.dense_field import DenseField, dense_field_hops
 from stairkit.planner.kernels.grid_cells import height_at_point, wrap_angle
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.requirements import apply_primitive
@@ -56,7 +59,7 @@ from stairkit.planner.offline.stance_arrays import (
 )
 
 __all__ = ["POS_QUANTUM", "YAW_QUANTUM", "D_FMAX", "D_CLOSEST", "D_COUNTS", "snap_pose",
-           "dense_key", "dense_successor", "dense_best_first", "REJECT_R1"]
+           "dense_key", "dense_successor", "dense_bound", "dense_best_first", "REJECT_R1"]
 
 #: Grid of the lattice's footsteps in x and y [m].
 POS_QUANTUM = 0.02
@@ -157,9 +160,28 @@ def _state_key(arr: StanceArrays, cuts: Shortcuts, terrain: Terrain, v: int) -> 
 
 
 @njit(cache=True)
+def dense_bound(bounds: Bounds, dense: DenseField, x: float, y: float, yaw: float, foot: int,
+                sv: np.ndarray) -> int:
+    """Steps left from the stance (support (x, y, yaw) of ``foot``, swing ``sv``); -1: none.
+
+    The larger of the distance field's :func:`~stairkit.planner.offline.optimal_heuristic.
+    lower_bound` and the dense stance field's
+    :func:`~stairkit.planner.kernels.dense_field.dense_field_hops`.
+    """
+    h = lower_bound(bounds, x, y, yaw, foot, sv[0], sv[1], sv[3], True)
+    if h < 0:
+        return -1
+    d = dense_field_hops(dense, x, y, yaw, foot)
+    if d < 0:
+        return -1
+    return max(h, d)
+
+
+@njit(cache=True)
 def dense_best_first(n_expand: int, terrain: Terrain, params: SearchParams,
                      prim_right: np.ndarray, prim_left: np.ndarray, bounds: Bounds,
-                     cuts: Shortcuts, weight: float, arr: StanceArrays) -> int:
+                     dense: DenseField, cuts: Shortcuts, weight: float,
+                     arr: StanceArrays) -> int:
     """Run at most ``n_expand`` expansions of the A* (module docstring); return how many ran.
 
     ``weight`` w orders the queue by g + w h (1: A*, the fewest steps; w > 1: weighted A*,
@@ -214,7 +236,7 @@ def dense_best_first(n_expand: int, terrain: Terrain, params: SearchParams,
             if not ok:
                 arr.counts[S_REJECT] += 1
                 continue
-            h = lower_bound(bounds, cx, cy, cyaw, nfoot, sv[0], sv[1], sv[3], True)
+            h = dense_bound(bounds, dense, cx, cy, cyaw, nfoot, sv)
             if h < 0:
                 continue
             slot = key_slot(arr.keys, dense_key(cx, cy, cyaw, nfoot, sv,

@@ -2,7 +2,7 @@
 
 A dictionary of stance keys (tuples: grid x, grid y, grid yaw, foot, swing code) and
 :mod:`heapq` replace the hash table and the compiled heap; the heuristic is
-:func:`~stairkit.planner.offline.optimal_heuristic.lower_bound_reference`; the edges are
+:func:`~stairkit.planner.offline.optimal_dense.dense_bound_reference`; the edges are
 :func:`dense_edges`, the lattice's definition, which the tests' exhaustive search walks
 too. Same order as the compiled loop, so the same expansions and the same plan.
 """
@@ -17,14 +17,13 @@ import numpy as np
 from stairkit.planner.kernels.requirements import apply_primitive
 from stairkit.planner.offline.dense_steps import step_test
 from stairkit.planner.offline.optimal_checks import is_calm
-from stairkit.planner.offline.optimal_dense import NEUTRAL_STANCE, DenseLattice
+from stairkit.planner.offline.optimal_dense import DenseLattice, dense_bound_reference
 from stairkit.planner.offline.optimal_dense_kernel import (
     POS_QUANTUM,
     YAW_QUANTUM,
     dense_successor,
     snap_pose,
 )
-from stairkit.planner.offline.optimal_heuristic import lower_bound_reference
 from stairkit.planner.problem import PlanningProblem
 
 __all__ = ["stance_key_reference", "dense_edges", "dense_search_reference"]
@@ -86,7 +85,7 @@ def dense_search_reference(problem: PlanningProblem, lat: DenseLattice,
     feet, parents, gs = [int(problem.support_foot)], [-1], [0]
     keys: list[tuple] = [("start",)]
     best = {keys[0]: 0}
-    h0 = lower_bound_reference(lat.field, NEUTRAL_STANCE, sups[0], feet[0], None)
+    h0 = dense_bound_reference(lat, sups[0], feet[0], None)
     if h0 < 0:
         return -1, 0, -1
     queue: list[tuple[float, int]] = [(weight * h0, 0)]
@@ -115,7 +114,7 @@ def dense_search_reference(problem: PlanningProblem, lat: DenseLattice,
             if not ok:
                 continue
             cand = np.array([cx, cy, cz, cyaw])
-            h = lower_bound_reference(lat.field, NEUTRAL_STANCE, cand, 1 - foot, sv)
+            h = dense_bound_reference(lat, cand, 1 - foot, sv)
             if h < 0:
                 continue
             key = stance_key_reference(lat, cand, 1 - foot, sv, root)
