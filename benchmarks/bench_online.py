@@ -78,7 +78,13 @@ def bench(path: Path, budget: float | None, seed: int, max_steps: int,
     row.update(world=prepared.world.name, wall_s=wall, cpu_s=cpu, iterations=iterations,
                adjust_shift=float(robot.online.planner.adjust_shift),
                paper_steps=PAPER_STEPS.get(prepared.world.name),
-               real_time_factor=row["sim_time_s"] / wall if wall > 0 else 0.0)
+               real_time_factor=row["sim_time_s"] / wall if wall > 0 else 0.0,
+               overrun_calls=[{"index": k, "wall_s": c.wall_s, "budget_s": c.budget,
+                               "sim_submitted_s": c.sim_submitted,
+                               "kind": c.plan.kind}
+                              for k, c in enumerate(walk.invocations) if c.overrun],
+               budget_wall_s=[c.wall_s for c in walk.invocations
+                              if c.budget is not None and not c.standstill])
     best = optimal_steps(prepared) if optimal else None
     row.update(optimal_steps=best,
                optimal_ratio=(row["steps"] / best if best and row["reached_goal"] else None))

@@ -7,10 +7,20 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from stairkit.control.reference import SUPPORT_DOUBLE
 from stairkit.errors import GaitError
 from stairkit.gait.ismpc import IsMpc, MpcState
 from stairkit.planner.online import OnlinePlan, OnlinePlanner
-from stairkit.sim.online.gait import closing_step, own_plan, stance_after, step_gait
+from stairkit.sim.online.gait import (
+    closing_step,
+    in_place,
+    is_in_place,
+    own_plan,
+    reference,
+    resting,
+    stance_after,
+    step_gait,
+)
 from tests.planner.maps import FOOT, PARAMS, RES, ROBOT, flat
 
 TIMING = (ROBOT.gait.single_support, ROBOT.gait.double_support)
@@ -69,3 +79,29 @@ def test_after_a_step_up_the_robot_can_stop() -> None:
     # At rest on the tread: the box at the midpoint of the two feet there.
     assert after.zmp[2] == pytest.approx(0.08, abs=0.005)
     assert np.linalg.norm(after.com_vel) < 0.05
+
+
+def test_with_no_valid_stop_the_walking_robot_comes_to_rest_in_double_support() -> None:
+    """After a step forward, the step in place (the last stopping candidate) breaks R2 if
+    the swing foot is lifted and put back; ``resting`` walks its CoM and ZMP with both
+    soles held on their footsteps: the robot stops in the stance it is in."""
+    p = planner()
+    back, front = [0.4, 1.1, 0.0, 0.0], [0.62, 0.9, 0.0, 0.0]
+    first = plan([[0.4, 0.9, 0.0, 0.0], back, front], 1)  # the right foot steps 0.22 m
+    *_, state = step_gait(own_plan(p, first, TIMING, walking_on=True), ROBOT, True, None,
+                          False)
+    stance = stance_after(first)
+    stop = in_place(stance, float(PARAMS.h_min))
+    assert is_in_place(stop) and not is_in_place(plan([back, front, [0.62, 1.1, 0, 0]], 0))
+    fplan, mpc, k0, k1, states, after = step_gait(own_plan(p, stop, TIMING), ROBOT, False,
+                                                  state, True)
+    lifted = reference(mpc, fplan, range(k0, k1), states, mpc.schedule.delta)
+    assert lifted.left[:, 2].max() > 0.01  # the step in place lifts the back foot
+    rest = resting(lifted)
+    assert (rest.support == SUPPORT_DOUBLE).all() and not rest.swings
+    np.testing.assert_allclose(rest.left, np.repeat([back], len(rest), axis=0), atol=1e-9)
+    np.testing.assert_allclose(rest.right, np.repeat([front], len(rest), axis=0), atol=1e-9)
+    np.testing.assert_array_equal(rest.com, lifted.com)
+    # At rest between the feet, the ZMP within the support polygon of the two soles.
+    assert np.linalg.norm(after.com_vel) < 0.05
+    assert 0.4 <= after.zmp[0] <= 0.62

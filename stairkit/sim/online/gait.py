@@ -7,7 +7,8 @@ of one step with a step in place so that the robot walks on into the next plan):
 step ended in, and :func:`reference` turns those ticks into the controller's
 :class:`WalkReference`. :func:`remainder` is the part of P^j after its first step (walked
 when IS-MPC cannot realize P^{j+1}); :func:`closing_step` and :func:`in_place` are the
-steps that stop a walking robot.
+steps that stop a walking robot; :func:`resting` turns the step in place into a stop in
+the double support of the stance the robot is in (no footstep).
 """
 
 from __future__ import annotations
@@ -23,8 +24,8 @@ from stairkit.planner.footsteps import FootstepPlan
 from stairkit.planner.online import OnlinePlan, OnlinePlanner, Stance
 from stairkit.planner.outcome import build_plan
 
-__all__ = ["closing_step", "in_place", "own_plan", "reference", "remainder", "stance_after",
-           "step_gait"]
+__all__ = ["closing_step", "in_place", "is_in_place", "own_plan", "reference", "remainder",
+           "resting", "stance_after", "step_gait"]
 
 
 def reference(mpc: IsMpc, plan: FootstepPlan, ticks: range, states: list[MpcState],
@@ -83,6 +84,31 @@ def in_place(stance: Stance, apex: float) -> OnlinePlan:
     poses = np.array([stance.swing, stance.support, stance.swing], dtype=np.float64)
     return OnlinePlan(poses, 1 - int(stance.support_foot), np.array([float(apex)]), "stance",
                       0.0, 0.0, 0, 0, 0, 0, 0)
+
+
+def is_in_place(plan: OnlinePlan) -> bool:
+    """Whether ``plan``'s first step lands where its swing foot was (:func:`in_place`)."""
+    return bool(np.array_equal(plan.poses[2], plan.poses[0]))
+
+
+def resting(ref: WalkReference) -> WalkReference:
+    """The reference ``ref`` of a step in place with both soles held where they are.
+
+    How the walking robot stops when no step that stops it is valid on its map: the CoM
+    and ZMP of IS-MPC's step in place (the ZMP on the support foot while the other foot
+    would swing, then to the midpoint of the feet in the double support, then the rest
+    tail), with the other foot kept on the ground at its footstep instead of lifted and
+    put back: the robot comes to rest in the double support of the stance it is in. The
+    ZMP stays in the support polygon of the two feet (the support sole is part of it), and
+    no footstep is taken: the stance is the one the planner checked, whose footsteps were
+    each judged at their own landings. (Lifted and put back, the foot's landing was judged
+    as a new footstep behind the support foot: R2 broken after every step forward.)
+    """
+    n = len(ref)
+    return replace(ref, left=np.repeat(ref.left[:1], n, axis=0),
+                   right=np.repeat(ref.right[:1], n, axis=0),
+                   support=np.full(n, SUPPORT_DOUBLE, dtype=np.int8),
+                   step=np.full(n, -1, dtype=np.int64), swings=(), floors=())
 
 
 def closing_step(stance: Stance, ell: float, apex: float, shift: float = 0.0) -> OnlinePlan:

@@ -66,6 +66,8 @@ class OnlineWalk:
         landing_errors: (steps,) distance from each landed sole to its footstep [m].
         gait_stops: Steps after which the robot stopped because IS-MPC could not realize
             the preview of the next plan.
+        rests: Stops with no valid stopping step: the robot came to rest in the double
+            support of its stance (:func:`~stairkit.sim.online.gait.resting`).
 
     ``write_replay_npz`` and ``write_trajectory_ply`` of :mod:`stairkit.export.replay_files`
     take it as any walk result (they read ``recording``).
@@ -85,6 +87,7 @@ class OnlineWalk:
     landing_errors: np.ndarray
     gait_stops: int = 0
     fall: str | None = None
+    rests: int = 0
 
     @property
     def sim_time(self) -> float:

@@ -16,9 +16,12 @@ Each candidate is checked with the body cylinder widened by the planner's ``body
 the on-line planner checks its stances (the walking robot's thighs and arms reach beyond
 r_b from the stance midpoint; a stop with the paper's r_b was measured to leave the robot
 in a stance from which no step keeps the margin: Corridor, stalled). If none passes, the
-swing foot is lifted and put back where it was (:func:`~stairkit.sim.online.gait.
-in_place`): the robot stays in the stance the planner checked; after a step forward this
-breaks R2 (the landing check reports it).
+last candidate is the step in place (:func:`~stairkit.sim.online.gait.in_place`), which the
+walk walks with both soles held down (:func:`~stairkit.sim.online.gait.resting`): the
+robot comes to rest in the double support of the stance the planner checked, with no
+footstep. (Lifted and put back, the foot's landing broke R2 after every step forward:
+the stop of ``online_door`` with the on-line adjustment on, the door mapped one cell
+nearer than it is, 5 mm inside the body cylinder of every valid stop.)
 
 Measured before the catalogue was added: on ``online_block`` (kinematic), ``doorway`` and
 ``corridor_online`` (physics) every stop was the step in place, the cells beside the

@@ -13,6 +13,16 @@ never stops for the planner: the plan is taken at the end of the step whatever i
 * With ``iterations`` (deterministic runs) the main thread waits at t_s^{j+1} for the
   exact count to finish: the simulated walk is the same whatever the machine's speed.
 
+The planner keeps a reserve before the budget's end for what follows its expansion's
+deadline (the last kernel chunk, the retrieval of eq. (8) / (24)), measured on its own
+budgeted invocations (``OnlinePlanner.stop_latency``). A fresh planner has measured none:
+its first invocation, the initial off-line phase, overran the budget (measured, paper
+worlds at high priority: doorway 1.039 s of 1 s, the retrieval of a first tree of 6000
+vertices taking longer than the 50 ms minimum reserve; Corridor 1.71 s, the first
+process to run after a kernel change loading kernels). :func:`measure_stop_latency` runs
+one budgeted invocation of a twin planner on the same stance and map before the walk,
+the robot standing, and the walk's planner starts from its latency.
+
 The compiled kernels run in chunks of at most about 10 ms (budget mode) between which
 the interpreter lock passes to the simulation thread; kernels compiled with
 ``nogil=True`` (the mapper's) release it while they run.
@@ -22,12 +32,13 @@ from __future__ import annotations
 
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
 from stairkit.planner.online import OnlinePlan, OnlinePlanner, Stance
 
-__all__ = ["stand_while_planning", "Invocation", "PlannerWorker"]
+__all__ = ["stand_while_planning", "Invocation", "PlannerWorker", "measure_stop_latency"]
 
 
 @dataclass(frozen=True)
@@ -121,6 +132,21 @@ class PlannerWorker:
         return Invocation(plan=self._plan, budget=budget, standstill=standstill,
                           wall_s=self._wall, sim_submitted=submitted, sim_collected=sim_time,
                           ticks_during=self.ticks)
+
+
+def measure_stop_latency(make_planner: Callable[[], OnlinePlanner], stance: Stance,
+                         snapshot: Any, budget: float) -> float:
+    """The stop latency [s] of one budgeted invocation of a fresh planner (see the module).
+
+    Args:
+        make_planner: Builds a planner like the walk's (same world, robot and seed).
+        stance: The start stance.
+        snapshot: The map at the start.
+        budget: The invocation's wall-time budget [s].
+    """
+    probe = make_planner()
+    probe.replan(stance, budget, snapshot)
+    return float(probe.stop_latency)
 
 
 def stand_while_planning(walker: Any, worker: PlannerWorker, duration: float,

@@ -33,7 +33,7 @@ controller, driven through :class:`~stairkit.sim.simulator.WalkSimulator`
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -41,12 +41,20 @@ import numpy as np
 from stairkit.errors import GaitError, InputError
 from stairkit.planner.online.planner import OnlineParams, OnlinePlan, OnlinePlanner, Stance
 from stairkit.sim.online.checks import LandingCheck, check_landing
-from stairkit.sim.online.gait import own_plan, reference, remainder, stance_after, step_gait
+from stairkit.sim.online.gait import (
+    is_in_place,
+    own_plan,
+    reference,
+    remainder,
+    resting,
+    stance_after,
+    step_gait,
+)
 from stairkit.sim.online.physics import SimWalker
 from stairkit.sim.online.result import MapFrame, OnlineWalk, assemble
 from stairkit.sim.online.scene import Walker
 from stairkit.sim.online.stop import look_ahead, stop_steps, view_turn
-from stairkit.sim.online.timing import Invocation, PlannerWorker
+from stairkit.sim.online.timing import Invocation, PlannerWorker, measure_stop_latency
 from stairkit.sim.options import WalkFall
 
 __all__ = ["ONLINE_MODES", "run_online_walk"]
@@ -68,6 +76,7 @@ class _Run:
     invocations: list[Invocation] = field(default_factory=list)
     frames: list[MapFrame] = field(default_factory=list)
     gait_stops: int = 0
+    rests: int = 0
 
     def start(self, stance: Stance, budget: float | None, standstill: bool = False) -> None:
         """Submit one invocation on the map of now (the budget is moot with iterations)."""
@@ -129,9 +138,12 @@ def run_online_walk(prepared: Any, robot: Any, mode: str = "physics",
     walker: Walker | SimWalker = (SimWalker(world, robot, section, seed) if mode == "physics"
                                   else Walker(world, robot, section, seed))
     truth, feet = walker.truth, walker.feet
-    planner = OnlinePlanner(robot.planner, online, robot.foot_size, tuple(truth.origin),
-                            truth.shape, truth.resolution, tuple(world.goal.center),
-                            float(world.goal.radius), seed=seed)
+    def make_planner() -> OnlinePlanner:
+        return OnlinePlanner(robot.planner, online, robot.foot_size, tuple(truth.origin),
+                             truth.shape, truth.resolution, tuple(world.goal.center),
+                             float(world.goal.radius), seed=seed)
+
+    planner = make_planner()
     worker = PlannerWorker(planner)
     walker.worker = worker
     run = _Run(walker, planner, worker, budget, iterations, step_s)
@@ -143,6 +155,10 @@ def run_online_walk(prepared: Any, robot: Any, mode: str = "physics",
     landing: list[Any] = []
     checks: list[Any] = []
     goal = (np.asarray(world.goal.center, dtype=np.float64), float(world.goal.radius))
+    if iterations is None:
+        # The first invocation's reserve for what follows the expansion (timing module).
+        planner.stop_latency = measure_stop_latency(make_planner, stance,
+                                                    walker.mapper.snapshot(), budget)
     # The initial off-line phase: the first plan, the robot standing (§4.1).
     run.start(stance, budget)
     plan = run.finish()
@@ -161,9 +177,10 @@ def run_online_walk(prepared: Any, robot: Any, mode: str = "physics",
     if not reached:
         closest = min(float(np.hypot(*(w[:2] - goal[0]))) for w in walked)
         reason += f"; closest support footstep {closest:.2f} m from the goal centre"
-    return assemble(world, robot, run.planner, run.walker, run.invocations, run.frames,
+    walk = assemble(world, robot, run.planner, run.walker, run.invocations, run.frames,
                     run.gait_stops, walked, support, apexes, timing, reached, reason, checks,
                     landing, mode, budget, seed, fall)
+    return replace(walk, rests=run.rests)
 
 
 def _loop(run: _Run, online: OnlineParams, goal: tuple[np.ndarray, float],
@@ -177,7 +194,8 @@ def _loop(run: _Run, online: OnlineParams, goal: tuple[np.ndarray, float],
     (§4.1). When IS-MPC cannot realize P^{j+1} from the state step j ended in, the part
     of P^j that step j previewed and that is still valid on the new map (``kept``) is
     walked instead; when there is none, or P^{j+1} has no step, the robot stops with a
-    step beside its support foot (in place when that step fails R1-R3 on its map).
+    step beside its support foot (at rest in its double support, no step, when no such
+    step satisfies R1-R3 on its map).
 
     Returns:
         (goal reached, why the walk ended).
@@ -196,8 +214,9 @@ def _loop(run: _Run, online: OnlineParams, goal: tuple[np.ndarray, float],
         if step is None:
             if not at_rest:
                 # No step to take (or none IS-MPC can realize): stop with a step beside
-                # the support foot (one in place if that one fails on the robot's map).
-                # The first stopping step IS-MPC realizes from the state the robot is in.
+                # the support foot, the first IS-MPC realizes from the state the robot is
+                # in; if none is valid on the robot's map, come to rest in the double
+                # support of the stance it is in (the step in place, feet kept down).
                 stops = stop_steps(planner, walker.mapper.snapshot(), stance)
                 for stop in stops:
                     gait = _gait(run, robot, timing, stop, False, state, True)
@@ -206,7 +225,11 @@ def _loop(run: _Run, online: OnlineParams, goal: tuple[np.ndarray, float],
                 else:
                     raise GaitError(f"t = {walker.t:.2f} s: IS-MPC realizes no step that "
                                     "stops the robot (not even one in place)")
-                _execute(run, gait, stop, walked, apexes, landing, checks)
+                # At rest in the double support (no footstep), the next step may lift
+                # either foot: the planner plans it with the other foot lifted, as after
+                # the step in place (the foot it just stepped with may step back).
+                _execute(run, gait, stop, walked, apexes, landing, checks,
+                         rest=is_in_place(stop))
                 stance, at_rest, state = stance_after(stop), True, None
             standstill = planner.fallbacks >= online.fallback_repeats
             if standstill and standing_s >= online.standstill_budget:
@@ -290,12 +313,15 @@ def _switch(run: _Run, robot: Any, timing: tuple[float, float], state: Any,
 
 def _execute(run: _Run, step: _Step | None, plan: OnlinePlan, walked: list[np.ndarray],
              apexes: list[float], landing: list[float], checks: list[LandingCheck],
-             invoke: Stance | None = None, gaze: np.ndarray | None = None) -> Any:
+             invoke: Stance | None = None, gaze: np.ndarray | None = None,
+             rest: bool = False) -> Any:
     """Walk ``plan``'s first step with its gait ``step``; check and record its landing.
 
     ``invoke``: submit the planner invocation for this stance as the step starts (its
     reference built), so that it runs while the step is walked. ``gaze``: where the
-    camera looks meanwhile (default: the plan's subgoal).
+    camera looks meanwhile (default: the plan's subgoal). ``rest``: ``plan`` is the step
+    in place and the robot comes to rest in its double support instead
+    (:func:`~stairkit.sim.online.gait.resting`): no footstep is landed, none recorded.
 
     Returns:
         The IS-MPC state the step ended in.
@@ -306,7 +332,10 @@ def _execute(run: _Run, step: _Step | None, plan: OnlinePlan, walked: list[np.nd
     ref = reference(mpc, fplan, range(k0, k1), states, mpc.schedule.delta)
     if invoke is not None:
         run.start(invoke, run.budget)
-    walker.walk(ref, plan.subgoal[:3] if gaze is None else gaze)
+    walker.walk(resting(ref) if rest else ref, plan.subgoal[:3] if gaze is None else gaze)
+    if rest:
+        run.rests += 1
+        return state
     landed = walker.soles[plan.first_foot]
     landing.append(float(np.linalg.norm(landed[:3] - plan.poses[2, :3])))
     checks.append(check_landing(planner.problem, walker.truth, plan.poses[:3],
