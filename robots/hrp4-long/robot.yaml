@@ -115,6 +115,11 @@ control:                       # kinematic controller, actuators and simulation 
     swing_gain: 1.0            # weight of the measured swing-sole error (servo lag)
     head_pitch: 0.35           # head camera looks down ahead [rad]
     swing_clearance: 0.03      # extra swing apex: margin for the servo lag [m]
+    # The measured CoM trails its reference by this much (benchmarks/com_lag.py --stairs:
+    # the delay of least rms, open loop; building_stairs' three stored plans: 50 ms each):
+    # the closed-loop IS-MPC trusts the measured state with this time constant,
+    # 0.01 / (0.01 + 0.05) = 0.17 per tick (sim.mpc_loop.estimate_gain).
+    com_lag: 0.05              # [s]
   toe_off:                     # trailing heel lift after a long step down (docs/simulation.md)
     # Measured on worlds/hard/building_stairs.yaml, physics, open loop (docs/simulation.md,
     # "Building stairs: descents"): in the double support before a swing down two treads,

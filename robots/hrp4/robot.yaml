@@ -107,6 +107,11 @@ control:                       # kinematic controller, actuators and simulation 
     swing_gain: 1.0            # weight of the measured swing-sole error (servo lag)
     head_pitch: 0.35           # head camera looks down ahead [rad]
     swing_clearance: 0.03      # extra swing apex: margin for the servo lag [m]
+    # The measured CoM trails its reference by this much (benchmarks/com_lag.py: the delay
+    # of least rms, open loop; the robust suite's flat, rises and stones walks, seeds 0 and
+    # 1: 40 ms each): the closed-loop IS-MPC trusts the measured state with this time
+    # constant, 0.01 / (0.01 + 0.04) = 0.2 per tick (sim.mpc_loop.estimate_gain).
+    com_lag: 0.04              # [s]
   toe_off:                     # trailing heel lift after a long step down (docs/simulation.md)
     pitch: 0.3                 # heel lift about the toe edge over the double support [rad]; 0: off
     drop: 0.10                 # trailing footstep at least this much above the leading one [m]

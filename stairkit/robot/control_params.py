@@ -100,6 +100,10 @@ class FeedbackParams:
         swing_gain: Weight of the measured swing sole error, 0..1.
         head_pitch: Downward pitch of the head camera [rad].
         swing_clearance: Extra apex added to every swing (margin for servo lag) [m].
+        com_lag: Time by which the measured CoM of the servoed robot trails its reference
+            (the delay that best fits one to the other on an open-loop walk) [s]; the
+            closed-loop IS-MPC trusts the measured state with this time constant
+            (:func:`stairkit.sim.mpc_loop.estimate_gain`).
     """
 
     zmp_gain: float
@@ -108,6 +112,7 @@ class FeedbackParams:
     swing_gain: float
     head_pitch: float
     swing_clearance: float
+    com_lag: float = 0.04
 
 
 @dataclass(frozen=True)
@@ -232,7 +237,7 @@ _WEIGHT_KEYS = _rows({"com": 10.0, "feet": 10.0, "torso": 1.0, "head": 0.1, "pos
 #: Defaults of ``control.feedback`` (also :class:`stairkit.control.options.ControllerOptions`').
 FEEDBACK_DEFAULTS = MappingProxyType({
     "zmp_gain": 5.0, "zmp_filter": 0.1, "com_gain": 0.0, "swing_gain": 1.0, "head_pitch": 0.35,
-    "swing_clearance": 0.03})
+    "swing_clearance": 0.03, "com_lag": 0.04})
 #: Defaults of ``control.toe_off`` (idem).
 TOE_OFF_DEFAULTS = MappingProxyType({"pitch": 0.3, "drop": 0.10, "reach": 0.26})
 _FEEDBACK_KEYS = _rows(FEEDBACK_DEFAULTS, "a feedback gain", 0.0, False)

@@ -17,6 +17,14 @@ from the boxes' support functions, shrunk by ``BOX_MARGIN`` for the ZMP velocity
 (16)). When the QP still fails, the tick goes on from the prediction with the next input
 of the last optimal plan (recursively feasible, §3.3) instead of a second solve; such
 ticks are counted (``fallbacks``).
+
+The measured state is trusted with the time constant of the robot's own tracking lag
+(:func:`estimate_gain`): the servoed robot's CoM trails its reference by about 40 ms
+(``control.feedback.com_lag``), so a measurement taken at face value every tick reads
+that lag as a state error. The re-solved plan then moved back towards the trailing
+robot, which trailed the moved plan again: on worlds/hard/building_stairs.yaml the
+closed-loop reference ran 1.5-4 cm behind the open-loop one and the robot 6-8 cm behind
+it on the descent, where the late feet tipped it (``docs/simulation.md``).
 """
 
 from __future__ import annotations
@@ -27,7 +35,7 @@ import numpy as np
 
 from stairkit.errors import GaitError
 
-__all__ = ["BOX_MARGIN", "MAX_ITER", "MpcLoop", "feasible_fraction"]
+__all__ = ["BOX_MARGIN", "MAX_ITER", "MpcLoop", "estimate_gain", "feasible_fraction"]
 
 #: Active-set iteration limit of a closed-loop tick. A measured state without a feasible
 #: plan is then given up in milliseconds: measured on a 4-step flat walk, 130-504 of 700
@@ -39,6 +47,28 @@ MAX_ITER = 30
 #: :func:`feasible_fraction` (the rest is left to the ZMP velocity bound and the start of
 #: the ZMP at the prediction's).
 BOX_MARGIN = 0.3
+
+
+def estimate_gain(lag: float, period: float) -> float:
+    """Per-tick weight of the measured state: a first-order filter with the robot's lag.
+
+    ``period / (period + lag)``: the estimate moves towards the measured CoM state with
+    the time constant ``lag`` by which the measured CoM trails the reference it is
+    servoed to (no lag: the measurement as is).
+
+    Args:
+        lag: The robot's CoM tracking lag ``control.feedback.com_lag`` [s].
+        period: Control period [s].
+
+    Returns:
+        The weight in (0, 1].
+
+    Raises:
+        ValueError: If ``period`` is not positive or ``lag`` is negative.
+    """
+    if not period > 0.0 or not lag >= 0.0:
+        raise ValueError(f"estimate_gain: period {period!r} must be > 0 and lag {lag!r} >= 0")
+    return float(period / (period + lag))
 
 
 def feasible_fraction(error: np.ndarray, predicted: np.ndarray, row: np.ndarray,

@@ -56,7 +56,9 @@ class SimOptions:
         mpc_loop: ``open`` or ``closed`` (see :data:`MPC_LOOPS`; closed needs the IS-MPC
             handed to :meth:`WalkSimulator.feed`).
         mpc_feedback: Weight in [0, 1] of the measured CoM position and velocity against
-            IS-MPC's own prediction in the closed-loop initial state.
+            IS-MPC's own prediction in the closed-loop initial state, per control tick;
+            ``None``: the robot's, from the lag of its measured CoM
+            (:func:`stairkit.sim.mpc_loop.estimate_gain`, ``control.feedback.com_lag``).
         shape_swings: Off-line walks follow terrain-shaped swing heights instead of the
             plan's fixed-apex ones (:mod:`stairkit.control.swing_shape`).
     """
@@ -68,7 +70,7 @@ class SimOptions:
     detect_falls: bool = True
     pushes: tuple[Push, ...] = ()
     mpc_loop: str = "open"
-    mpc_feedback: float = 1.0
+    mpc_feedback: float | None = None
     shape_swings: bool = True
 
     def __post_init__(self) -> None:
@@ -77,6 +79,9 @@ class SimOptions:
         if self.mpc_loop not in MPC_LOOPS:
             raise SimulationError(f"mpc_loop {self.mpc_loop!r}: expected one of "
                                   f"{', '.join(MPC_LOOPS)}")
+        if self.mpc_feedback is not None and not 0.0 <= self.mpc_feedback <= 1.0:
+            raise SimulationError(f"mpc_feedback {self.mpc_feedback!r}: expected a weight "
+                                  "in [0, 1]")
         if self.base_noise < 0 or self.joint_noise < 0:
             raise SimulationError("base_noise, joint_noise: expected non-negative numbers")
 

@@ -49,7 +49,7 @@ from stairkit.sim.contacts import ContactModel, GroundForces, ground_forces
 from stairkit.sim.falls import TIP_MARGIN, FallCheck, check_fall, geom_pair, support_hull_distance
 from stairkit.sim.footsteps import FootstepTracker
 from stairkit.sim.metrics import walk_metrics
-from stairkit.sim.mpc_loop import MpcLoop
+from stairkit.sim.mpc_loop import MpcLoop, estimate_gain
 from stairkit.sim.options import SimOptions, SimState, WalkFall, WalkResult
 from stairkit.sim.perturb import apply_pushes, measured_configuration
 from stairkit.sim.physics import PhysicsScene
@@ -99,7 +99,9 @@ class WalkSimulator:
         self._recorder = Recorder(opts.mode, self.model.nq)
         self._footsteps = FootstepTracker()
         self._tip_ticks = 0
-        self._mpc = MpcLoop(opts.mpc_feedback)
+        control = rmodel.control
+        self._mpc = MpcLoop(opts.mpc_feedback if opts.mpc_feedback is not None else
+                            estimate_gain(control.feedback.com_lag, control.control_period))
         self._events: list[tuple[float, Callable[[], PhysicsScene]]] = []
         self._applied: list[float] = []
         self._time = {"wall": 0.0, "control": 0.0, "physics": 0.0, "mpc": 0.0}

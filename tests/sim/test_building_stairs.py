@@ -128,3 +128,36 @@ def test_building_stairs_plans_of_both_planners_are_the_walked_ones():
         assert out.success, out.reason
         stored = np.asarray(load_plan(DATA / f"{name}.json").poses())
         assert np.allclose(np.asarray(out.plan.poses()), stored, atol=1e-6), name
+
+
+def _closed_loop_walk(plan_file: str, steps: int) -> None:
+    prepared = prepare_world(WORLD)
+    plan = load_plan(DATA / plan_file)
+    out = run_walk(prepared, plan, options=SimOptions(mode="physics", mpc_loop="closed"))
+    assert out.fall is None and out.reached_goal, out.fall
+    assert out.result.metrics.steps_done == plan.n_steps == steps
+    land = landings(out.result.recording)
+    assert len(land) == steps
+    assert np.all(land.error <= 0.015) and np.all(land.yaw_error <= 0.03)
+
+
+@pytest.mark.slow
+def test_building_stairs_optimal_plan_walks_in_closed_loop():
+    """IS-MPC re-solved every tick from the measured CoM, with the robot's weight of the
+    measurement (``sim.mpc_loop.estimate_gain``: 0.17 per tick for the 50 ms lag of the
+    measured CoM). With the measurement taken as is (weight 1) the re-solved reference ran
+    1.5-4 cm behind the open-loop one and the robot 6-8 cm behind it on the descent; it
+    tipped at 16.16 s, after footstep 16 (``docs/simulation.md``)."""
+    _closed_loop_walk("building_stairs_optimal.json", 20)
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason="closed loop tips on the two-tread descent's "
+                   "single support (docs/simulation.md, closed loop on building_stairs)")
+@pytest.mark.parametrize("plan_file, steps", [
+    ("building_stairs_rrtstar_22.json", 22), ("building_stairs_rrtstar_24.json", 24)])
+def test_building_stairs_rrtstar_plans_walk_in_closed_loop(plan_file, steps):
+    """Not yet: the support sole rolls on its outer edge in the single support before the
+    landing two treads down, the landing sole hangs 2-3 cm above its tread for 0.4 s (open
+    loop too, which recovers with the CoM 12 cm off sideways); in closed loop it tips."""
+    _closed_loop_walk(plan_file, steps)

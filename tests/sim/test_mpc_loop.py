@@ -6,14 +6,14 @@ import numpy as np
 import pytest
 
 from stairkit.control.reference import reference_from_gait
-from stairkit.errors import GaitError
+from stairkit.errors import GaitError, SimulationError
 from stairkit.gait import generate_gait
 from stairkit.gait.ismpc import IsMpc, MpcState
 from stairkit.gait.mpc_fast import FastMpc
 from stairkit.robot import load_robot
 from stairkit.robot.model import load_robot_model
 from stairkit.sim import PhysicsScene, SimOptions, WalkSimulator, landings
-from stairkit.sim.mpc_loop import BOX_MARGIN, MAX_ITER, MpcLoop, feasible_fraction
+from stairkit.sim.mpc_loop import BOX_MARGIN, MAX_ITER, MpcLoop, estimate_gain, feasible_fraction
 from tests.fixtures.walks import grid_plan, random_walk
 
 
@@ -119,3 +119,30 @@ def test_closed_loop_solves_one_qp_per_tick(rmodel, walk, monkeypatch):
     assert np.max(np.abs(result.recording.com_ref - ref.com)) > 1e-4
     land = landings(result.recording)
     assert np.all(land.error <= 0.015) and np.all(land.yaw_error <= 0.03)
+
+
+def test_estimate_gain_is_a_first_order_filter_with_the_robots_lag(rmodel):
+    period = rmodel.control.control_period
+    assert estimate_gain(0.0, period) == 1.0
+    assert estimate_gain(0.04, 0.01) == pytest.approx(0.2)
+    assert estimate_gain(0.08, 0.01) < estimate_gain(0.04, 0.01)
+    with pytest.raises(ValueError):
+        estimate_gain(-0.01, period)
+    with pytest.raises(ValueError):
+        estimate_gain(0.04, 0.0)
+    assert rmodel.control.feedback.com_lag == pytest.approx(0.04)  # benchmarks/com_lag.py
+
+
+def test_closed_loop_weight_is_the_robots_unless_given(rmodel, walk):
+    poses, grid, _ = walk
+    start = type("Start", (), {"left": tuple(poses[1, [0, 1, 3]]),
+                               "right": tuple(poses[0, [0, 1, 3]]), "support": "left"})()
+    scene = PhysicsScene.from_grid(grid, rmodel.robot, start, rmodel.control)
+    control = rmodel.control
+    default = WalkSimulator(scene, rmodel, SimOptions(mpc_loop="closed"))
+    assert default._mpc.feedback == pytest.approx(
+        estimate_gain(control.feedback.com_lag, control.control_period))
+    given = WalkSimulator(scene, rmodel, SimOptions(mpc_loop="closed", mpc_feedback=1.0))
+    assert given._mpc.feedback == 1.0
+    with pytest.raises(SimulationError):
+        SimOptions(mpc_feedback=1.5)
