@@ -65,7 +65,7 @@ from stairkit.planner.offline.stance_search import (
 from stairkit.planner.problem import PlanningProblem
 
 __all__ = ["DEFAULT_SEED_EXPANSIONS", "DEFAULT_SEED_SHARE", "DEFAULT_SEED_WEIGHT",
-           "SEED_REFINE_RATIO", "SEED_REFINE_WEIGHT", "SEED_SEARCHES", "SEED_ADJUST_SHIFT",
+           "SEED_REFINE_WEIGHT", "SEED_SEARCHES", "SEED_ADJUST_SHIFT",
            "Seed", "SeedFields", "anytime_seed", "find_seed", "lattice_seed", "seed_fields",
            "seed_options", "seed_search", "seed_tree", "stance_seed"]
 
@@ -81,10 +81,9 @@ DEFAULT_SEED_SHARE = 0.7
 #: first (``seed_weight``) holds a plan, when ``seed_weight`` is larger (planner11: on
 #: three_flights, 3 seeds at 25 000 iterations, w = 6 gave 39-41 steps, w = 2 26).
 SEED_REFINE_WEIGHT = 2.0
-#: The refining search expands at most this many times the first's expansions (there, it
-#: needed 3.6 times them; where it finds nothing, e.g. dead_end, stairs_yaw_1p1, it would
-#: otherwise spend the whole share).
-SEED_REFINE_RATIO = 4
+#: (planner12: no bound of its own beyond the share's seconds and expansions: a bound of
+#: 4 times the first's expansions stopped it before its plan on 6 of the 13 hard worlds
+#: where it runs; at fixed expansions, w = 2 needs 0.5-21 times w = 6's, three_flights 6.5.)
 #: The searches of ``seed_search``: ``stances`` (R2-dense steps with adjustment,
 #: :mod:`~stairkit.planner.offline.stance_search`, the default) or ``lattice`` (the
 #: optimal planner's catalogue lattice).
@@ -354,8 +353,7 @@ def anytime_seed(problem: PlanningProblem, budget: float | None, expansions: int
     The first search finds a plan fast (a large w); once it holds one and ``weight`` is
     larger than :data:`SEED_REFINE_WEIGHT`, a second search with that weight gets the rest
     of the same bounds (``budget`` [s] less the first's time, ``expansions`` less its
-    expansions, and at most :data:`SEED_REFINE_RATIO` times its expansions) and its plan
-    replaces the first's when it has fewer steps. Neither draws a
+    expansions) and its plan replaces the first's when it has fewer steps. Neither draws a
     random number; with ``budget`` None both are deterministic.
 
     Returns:
@@ -365,7 +363,7 @@ def anytime_seed(problem: PlanningProblem, budget: float | None, expansions: int
     """
     first = find_seed(problem, budget, expansions, weight)
     stats = {"refine_steps": -1, "refine_expansions": 0, "refine_time_s": 0.0}
-    left = min(expansions - first.expansions, SEED_REFINE_RATIO * first.expansions)
+    left = expansions - first.expansions
     time_left = None if budget is None else budget - first.time_s
     if (first.poses is None or weight <= SEED_REFINE_WEIGHT or left <= 0
             or (time_left is not None and time_left <= 0.0)):
