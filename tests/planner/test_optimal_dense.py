@@ -202,3 +202,38 @@ def test_optimal_lattice_key_picks_the_search() -> None:
     assert report.ok, report.message
     with pytest.raises(PlannerError, match="optimal_lattice"):
         solve_problem(full(optimal_lattice="grid"), planner="optimal")
+
+
+def test_the_landing_cache_returns_the_snapped_landing_bit_for_bit() -> None:
+    from stairkit.planner.offline.dense_cache import (
+        UNKNOWN,
+        allocate_cache,
+        store_landing,
+        stored_landing,
+        support_row,
+    )
+    from stairkit.planner.offline.optimal_dense_kernel import dense_successor
+
+    pb = _problem("step")
+    lat = dense_lattice(pb, GRID)
+    cache = allocate_cache(lat.prim_right.shape[0], POS_QUANTUM, YAW_QUANTUM, slots=1)
+    rng = np.random.default_rng(5)
+    held = 0
+    for _ in range(300):
+        sup = np.array([round(rng.uniform(0.5, 2.5) / POS_QUANTUM) * POS_QUANTUM,
+                        round(rng.uniform(0.5, 1.9) / POS_QUANTUM) * POS_QUANTUM, 0.0,
+                        round(rng.uniform(-3.0, 3.0) / YAW_QUANTUM) * YAW_QUANTUM])
+        sup[2] = pb.heights[int(sup[1] / 0.02), int(sup[0] / 0.02)]
+        foot = int(rng.integers(2))
+        row = support_row(cache, sup, foot)  # one slot: every new support empties it
+        assert (cache.status[row] == UNKNOWN).all()
+        prims = lat.prim_right if foot == 1 else lat.prim_left
+        for k in range(prims.shape[0]):
+            ok, _, x, y, z, yaw = dense_successor(lat.terrain, lat.search, sup, foot, prims[k])
+            store_landing(cache, row, k, ok, x, y, yaw)
+            got = stored_landing(cache, row, k, lat.terrain)
+            assert got[0] == ok
+            if ok:
+                held += 1
+                assert got[1:] == (x, y, z, yaw)  # bit for bit
+    assert held > 1000

@@ -37,6 +37,7 @@ from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.requirements import BOUND_TOL
 from stairkit.planner.kernels.stance_field import StanceField
 from stairkit.planner.offline.budget import IterationChunks
+from stairkit.planner.offline.dense_cache import allocate_cache
 from stairkit.planner.offline.dense_steps import DENSE_GRID, dense_primitives
 from stairkit.planner.offline.optimal_checks import Shortcuts, build_shortcuts
 from stairkit.planner.offline.optimal_dense_kernel import (
@@ -221,6 +222,8 @@ def run_dense(problem: PlanningProblem, budget: float | None = None,
     h0 = dense_bound_reference(lat, problem.start_support, problem.support_foot, None)
     w_num, w_den = optimal_weight(problem)
     weight = w_num / w_den
+    cache = allocate_cache(max(lat.prim_right.shape[0], lat.prim_left.shape[0]), POS_QUANTUM,
+                           YAW_QUANTUM)
     if h0 >= 0:
         arr.heap_key[0] = weight * h0
         chunks = IterationChunks(None if expansions is not None else budget, expansions,
@@ -232,7 +235,8 @@ def run_dense(problem: PlanningProblem, budget: float | None = None,
                 break
             t0 = time.perf_counter()
             ran = dense_best_first(todo, lat.terrain, lat.search, lat.prim_right,
-                                   lat.prim_left, lat.bounds, lat.dense, lat.cuts, weight, arr)
+                                   lat.prim_left, lat.bounds, lat.dense, lat.cuts, weight, arr,
+                                   cache)
             chunks.record(ran, time.perf_counter() - t0)
     return _dense_result(problem, lat, arr, h0, cap, time.perf_counter() - start, weight)
 

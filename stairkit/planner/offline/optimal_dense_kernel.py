@@ -39,6 +39,13 @@ from stairkit.planner.kernels.dense_field import DenseField, dense_field_hops
 from stairkit.planner.kernels.grid_cells import height_at_point, wrap_angle
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.requirements import apply_primitive
+from stairkit.planner.offline.dense_cache import (
+    UNKNOWN,
+    SuccessorCache,
+    store_landing,
+    stored_landing,
+    support_row,
+)
 from stairkit.planner.offline.dense_steps import footstep_fits, place_footstep, step_test
 from stairkit.planner.offline.optimal_checks import Shortcuts, is_calm
 from stairkit.planner.offline.optimal_heuristic import Bounds, lower_bound
@@ -181,11 +188,12 @@ def dense_bound(bounds: Bounds, dense: DenseField, x: float, y: float, yaw: floa
 def dense_best_first(n_expand: int, terrain: Terrain, params: SearchParams,
                      prim_right: np.ndarray, prim_left: np.ndarray, bounds: Bounds,
                      dense: DenseField, cuts: Shortcuts, weight: float,
-                     arr: StanceArrays) -> int:
+                     arr: StanceArrays, cache: SuccessorCache) -> int:
     """Run at most ``n_expand`` expansions of the A* (module docstring); return how many ran.
 
     ``weight`` w orders the queue by g + w h (1: A*, the fewest steps; w > 1: weighted A*,
-    a plan of at most w times them).
+    a plan of at most w times them). ``cache`` keeps each support's landings
+    (:mod:`~stairkit.planner.offline.dense_cache`: the same results, fewer R1 tests).
 
     Sets ``counts[S_STATUS]``: found (``counts[S_FOUND]`` the goal state), exhausted (the
     proof), full (the memory bound: checked before a state is popped) or still running.
@@ -220,6 +228,7 @@ def dense_best_first(n_expand: int, terrain: Terrain, params: SearchParams,
         prims = prim_right if foot == 1 else prim_left
         g_new = arr.g[v] + 1
         root = arr.parent[v] < 0
+        row = -1 if root else support_row(cache, sv, foot)
         for k in range(prims.shape[0]):
             ax, ay, _, ayaw = apply_primitive(terrain.heights, terrain.x0, terrain.y0,
                                               terrain.res, sv[0], sv[1], sv[3], prims[k, 0],
@@ -232,7 +241,12 @@ def dense_best_first(n_expand: int, terrain: Terrain, params: SearchParams,
                                                 _code(cuts, terrain, qx, qy, root)))
             if arr.keys[slot] != 0 and arr.g[arr.slot_state[slot]] <= g_new:
                 continue
-            ok, _, cx, cy, cz, cyaw = dense_successor(terrain, params, sv, foot, prims[k])
+            if row >= 0 and cache.status[row, k] != UNKNOWN:
+                ok, cx, cy, cz, cyaw = stored_landing(cache, row, k, terrain)
+            else:
+                ok, _, cx, cy, cz, cyaw = dense_successor(terrain, params, sv, foot, prims[k])
+                if row >= 0:
+                    store_landing(cache, row, k, ok, cx, cy, cyaw)
             if not ok:
                 arr.counts[S_REJECT] += 1
                 continue
