@@ -79,6 +79,7 @@ def bench(path: Path, budget: float | None, seed: int, max_steps: int,
                adjust_shift=float(robot.online.planner.adjust_shift),
                paper_steps=PAPER_STEPS.get(prepared.world.name),
                real_time_factor=row["sim_time_s"] / wall if wall > 0 else 0.0,
+               rests=int(getattr(walk, "rests", 0)),
                overrun_calls=[{"index": k, "wall_s": c.wall_s, "budget_s": c.budget,
                                "sim_submitted_s": c.sim_submitted,
                                "kind": c.plan.kind}
