@@ -114,6 +114,18 @@ def test_compiled_search_matches_its_twin(name) -> None:
                 == dense_field_hops_reference(field, x, y, yaw, foot))
 
 
+def _r2_offsets(rng: np.random.Generator, foot: int, n: int) -> np.ndarray:
+    """(n, 2) landing offsets R2 admits from a support of ``foot``, in its frame (from the
+    bounds themselves, not from the module's rectangle)."""
+    along = rng.uniform(-BOUNDS[0], BOUNDS[1], n)
+    side = rng.uniform(BOUNDS[8] - BOUNDS[2], BOUNDS[8] + BOUNDS[3], n)
+    # corners and edges are where a narrowed rule would fail: a third of the samples there
+    edge = rng.random(n) < 0.33
+    along = np.where(edge & (rng.random(n) < 0.5), BOUNDS[1], along)
+    side = np.where(edge & (rng.random(n) < 0.5), BOUNDS[8] + BOUNDS[3], side)
+    return np.stack([along, side if foot != LEFT else -side], axis=1)
+
+
 def test_block_offsets_hold_every_turned_offset_of_the_rectangle() -> None:
     rng = np.random.default_rng(1)
     side = 0.04
@@ -123,8 +135,7 @@ def test_block_offsets_hold_every_turned_offset_of_the_rectangle() -> None:
             offs = {tuple(o) for o in block_offsets(rect, yaw, side)}
             c, s = math.cos(yaw), math.sin(yaw)
             p = rng.uniform(0.0, side, (3000, 2))
-            d = np.stack([rng.uniform(rect[0], rect[1], 3000),
-                          rng.uniform(rect[2], rect[3], 3000)], axis=1)
+            d = _r2_offsets(rng, foot, 3000)
             q = p + np.stack([c * d[:, 0] - s * d[:, 1], s * d[:, 0] + c * d[:, 1]], axis=1)
             for qx, qy in q:
                 assert (math.floor(qy / side), math.floor(qx / side)) in offs
@@ -148,8 +159,7 @@ def test_every_random_step_that_passes_r1_r2_and_the_body_is_an_edge(name) -> No
         if not r1_footstep_ok_reference(heights, 0.0, 0.0, RES, s[0], s[1], s[2], s[3],
                                         HALF_LENGTH, HALF_WIDTH):
             continue
-        lo, hi = step_rectangle(BOUNDS, foot)[:2], step_rectangle(BOUNDS, foot)[2:]
-        lx, ly = rng.uniform(*lo), rng.uniform(*hi)
+        lx, ly = _r2_offsets(rng, foot, 1)[0]
         mirror = -1.0 if foot == LEFT else 1.0
         turn = mirror * rng.uniform(-BOUNDS[6], BOUNDS[7])
         yaw = round(((s[3] + turn + math.pi) % (2 * math.pi) - math.pi) / YAW_QUANTUM)
