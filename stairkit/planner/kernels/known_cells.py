@@ -5,7 +5,10 @@ The cells overlapping the enlarged footprint at ``f_sup`` (the overlap rule of
 (``NaN``) ones. When ``n_k / (n_k + n_u) > n_bar`` the footstep's z is the mean of the
 known heights; otherwise z is *unspecified* and conjectured equal to the swing foot's z.
 R1 then holds when every known height lies within ``z_bar`` of z. Holes (``-inf``, and
-cells outside the grid) are known heights that can never satisfy R1.
+cells outside the grid) are known heights that can never satisfy R1. A ``+inf`` cell is a
+*gap* (:mod:`stairkit.planner.online.gaps`: unknown, between known surfaces of different
+heights): it counts as unknown, but a footstep whose z is known and whose footprint covers
+one breaks R1 (its unknown cell may lie at the other level).
 
 :func:`footstep_height` is the numba kernel, :func:`footstep_height_reference` its numpy
 twin (built on :func:`~stairkit.planner.kernels.grid_cells.rect_height_range_reference`'s overlap
@@ -51,7 +54,9 @@ def footstep_height(heights: np.ndarray, x0: float, y0: float, res: float, x: fl
 
     Returns:
         (z [m], status): :data:`Z_KNOWN` (R1 holds, z the mean of the known heights),
-        :data:`Z_UNKNOWN` (R1 holds with z = ``z_conjecture``) or :data:`Z_VIOLATED`.
+        :data:`Z_UNKNOWN` (R1 holds with z = ``z_conjecture``) or :data:`Z_VIOLATED`
+        (a known height differs from z by more than ``z_bar``, a hole, or a gap cell
+        under a footprint whose z is known).
     """
     c, s, ext_x, ext_y, lim_u, lim_v, ix_lo, ix_hi, iy_lo, iy_hi = rect_scan(
         x, y, yaw, half_length, half_width, x0, y0, res)
@@ -59,6 +64,7 @@ def footstep_height(heights: np.ndarray, x0: float, y0: float, res: float, x: fl
     nx = heights.shape[1]
     n_known = 0
     n_unknown = 0
+    n_gap = 0
     total = 0.0
     lowest = np.inf
     highest = -np.inf
@@ -78,6 +84,10 @@ def footstep_height(heights: np.ndarray, x0: float, y0: float, res: float, x: fl
             if math.isnan(h):
                 n_unknown += 1
                 continue
+            if h == np.inf:
+                n_unknown += 1
+                n_gap += 1
+                continue
             if not math.isfinite(h):
                 return -np.inf, Z_VIOLATED
             n_known += 1
@@ -89,6 +99,8 @@ def footstep_height(heights: np.ndarray, x0: float, y0: float, res: float, x: fl
     if n_known + n_unknown > 0 and n_known > n_bar * (n_known + n_unknown):
         z = total / n_known
         status = Z_KNOWN
+        if n_gap > 0:
+            return z, Z_VIOLATED
     if n_known > 0 and (highest - z > z_bar or z - lowest > z_bar):
         return z, Z_VIOLATED
     return z, status
@@ -117,11 +129,14 @@ def footstep_height_reference(heights: np.ndarray, x0: float, y0: float, res: fl
     if not inside.all():
         return -math.inf, Z_VIOLATED
     values = heights[rows, cols].astype(np.float64)
-    known = values[~np.isnan(values)]
+    gaps = values == np.inf
+    known = values[~np.isnan(values) & ~gaps]
     if np.isinf(known).any():
         return -math.inf, Z_VIOLATED
     if values.size and known.size > n_bar * values.size:
         z, status = float(known.mean()), Z_KNOWN
+        if gaps.any():
+            return z, Z_VIOLATED
     else:
         z, status = float(z_conjecture), Z_UNKNOWN
     if known.size and (known.max() - z > z_bar or z - known.min() > z_bar):

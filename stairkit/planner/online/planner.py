@@ -54,6 +54,7 @@ from stairkit.planner.kernels.tree import (
 from stairkit.planner.offline.budget import IterationChunks
 from stairkit.planner.offline.rrtstar import adjust_options
 from stairkit.planner.online.clearance import with_apex_margin
+from stairkit.planner.online.gaps import with_gaps
 from stairkit.planner.online.kernel import preorder, rebuild_index, update_vertices
 from stairkit.planner.online.retrieval import select_vertex
 from stairkit.planner.online.shadow import with_drops
@@ -179,6 +180,8 @@ class OnlinePlanner:
         self.stop_latency = 0.0
         self._plan: list[int] = []
         search = self.search
+        #: The enlarged footprint's diagonal [m]: the reach of drop and gap cells.
+        self.footprint_reach = 2.0 * math.hypot(search.half_length, search.half_width)
         #: Views of unknown frontier ground from close by (planner.online.unobservable).
         self.views = FrontierViews((ny, nx), origin, resolution,
                                    (float(search.half_length), float(search.half_width)),
@@ -238,10 +241,14 @@ class OnlinePlanner:
         strict, optimistic = swing_maps(heights, getattr(snapshot, "faces", None), ceiling,
                                         float(self.online.swing_tolerance), self.body_margin,
                                         self.problem.resolution, footsteps)  # swing_maps
+        # Unknown cells between known surfaces of different heights do not support a
+        # known z (planner.online.gaps): a footprint over such a sliver breaks R1.
+        support = with_gaps(footsteps, float(self.online.height_tolerance),
+                            self.footprint_reach, p.resolution)
         cells = (np.flatnonzero(~np.isneginf(heights).reshape(-1)).astype(np.int64)
                  if self.walkable else np.zeros(0, np.int64))
         x0, y0 = self.problem.origin
-        maps = Terrain(footsteps, strict, optimistic, self.clearance, cells, float(x0),
+        maps = Terrain(support, strict, optimistic, self.clearance, cells, float(x0),
                        float(y0), self.problem.resolution)
         previous = self._plan
         reused, removed, previous = self._initialize(stance, maps, previous)
@@ -286,10 +293,8 @@ class OnlinePlanner:
         diagonal, the largest drop R2's Delta_z bound.
         """
         p = self.problem
-        half = (0.5 * p.foot_size[0] + p.params.footprint_margin,
-                0.5 * p.foot_size[1] + p.params.footprint_margin)
         return with_drops(heights, ceiling, float(self.online.height_tolerance),
-                          float(p.params.clearance_threshold), 2.0 * math.hypot(*half),
+                          float(p.params.clearance_threshold), self.footprint_reach,
                           p.resolution)
 
     def _initialize(self, stance: Stance, maps: Terrain,
