@@ -50,3 +50,21 @@ def test_the_support_foot_can_be_lifted_from_unseen_cells_under_it() -> None:
     parents = tree.parent[alive]
     grandchildren = alive[(parents > 0)]
     assert grandchildren.size > 100
+
+
+def test_the_stood_on_cells_are_those_of_the_r1_footprint() -> None:
+    """A cell counts as stood on exactly when R1's overlap rule reads it: one raised cell
+    near the footprint's border breaks R1 iff it is one of ``sole_cells``."""
+    from stairkit.planner.kernels.known_cells import Z_VIOLATED, footstep_height
+
+    half = (0.5 * FOOT[0] + PARAMS.footprint_margin, 0.5 * FOOT[1] + PARAMS.footprint_margin)
+    for pose in (np.array([1.013, 1.0, 0.0, 0.0]), np.array([1.0, 0.987, 0.0, 0.4]),
+                 np.array([0.995, 1.004, 0.0, -1.3])):
+        cells = sole_cells(flat().shape, np.zeros(2), RES, pose, FOOT, PARAMS.footprint_margin)
+        for iy in range(round(0.7 / RES), round(1.3 / RES)):
+            for ix in range(round(0.7 / RES), round(1.3 / RES)):
+                heights = flat()
+                heights[iy, ix] = 1.0
+                _, status = footstep_height(heights, 0.0, 0.0, RES, pose[0], pose[1], pose[3],
+                                            half[0], half[1], 0.9, 0.02, 0.0)
+                assert (status == Z_VIOLATED) == bool(cells[iy, ix]), (pose, iy, ix)

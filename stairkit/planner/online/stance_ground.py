@@ -22,10 +22,15 @@ __all__ = ["sole_cells", "stood_on"]
 
 def sole_cells(shape: tuple[int, ...], origin: np.ndarray, resolution: float,
                pose: np.ndarray, foot_size: tuple[float, float], margin: float) -> np.ndarray:
-    """(ny, nx) mask of the cells that may overlap R1's footprint at ``pose``.
+    """(ny, nx) mask of the cells overlapping R1's footprint at ``pose``.
 
-    The footprint is the sole enlarged by ``margin`` [m] on every side; a cell is taken
-    when its centre lies within half a cell diagonal of it.
+    The footprint is the sole enlarged by ``margin`` [m] on every side; a cell is taken by
+    the overlap rule of R1 (:func:`~stairkit.planner.kernels.known_cells.footstep_height`:
+    its centre within half a cell, measured along the footprint's axes, of the footprint).
+    The half cell diagonal used before took cells a few millimetres beyond that: on
+    ``stairs_small`` (physics, 1500 iterations, adjustment 0.06) the unseen cells past a
+    tread's edge in front of the support sole's toe were set to the tread's height, and
+    the next footstep, turned on the same spot, covered them and broke R1 at its landing.
 
     Args:
         shape: Map shape (ny, nx).
@@ -40,10 +45,14 @@ def sole_cells(shape: tuple[int, ...], origin: np.ndarray, resolution: float,
     ys = origin[1] + (np.arange(ny) + 0.5) * resolution
     dx, dy = xs[None, :] - pose[0], ys[:, None] - pose[1]
     c, s = np.cos(pose[3]), np.sin(pose[3])
+    half_length, half_width = 0.5 * foot_size[0] + margin, 0.5 * foot_size[1] + margin
+    half = 0.5 * resolution
+    ext_x = half_length * abs(c) + half_width * abs(s) + half
+    ext_y = half_length * abs(s) + half_width * abs(c) + half
+    slack = half * (abs(c) + abs(s))
     along, across = c * dx + s * dy, -s * dx + c * dy
-    reach = margin + resolution * np.sqrt(0.5)
-    return ((np.abs(along) <= 0.5 * foot_size[0] + reach)
-            & (np.abs(across) <= 0.5 * foot_size[1] + reach))
+    return ((np.abs(dx) < ext_x) & (np.abs(dy) < ext_y)
+            & (np.abs(along) < half_length + slack) & (np.abs(across) < half_width + slack))
 
 
 def stood_on(heights: np.ndarray, origin: np.ndarray, resolution: float,

@@ -26,6 +26,7 @@ from stairkit.planner.kernels.requirements import (
     height_at_point_reference,
 )
 from stairkit.planner.online.faces import trusted_faces
+from stairkit.planner.online.gaps import with_gaps
 from stairkit.planner.online.margin import dilate_known
 from stairkit.planner.online.shadow import with_drops
 from stairkit.planner.online.stance_ground import sole_cells
@@ -188,7 +189,9 @@ def step_failure_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarr
         # The landing's z and R1 by the planner's known-cell rule (n-bar, z-bar): its
         # unknown cells then count at that z.
         land = poses[2]
-        zk, status = footstep_height(heights, float(origin[0]), float(origin[1]), res,
+        # Unknown cells between two levels support no known z (planner.online.gaps).
+        support = with_gaps(heights, float(tolerance), 2.0 * math.hypot(*half), res)
+        zk, status = footstep_height(support, float(origin[0]), float(origin[1]), res,
                                      float(land[0]), float(land[1]), float(land[3]),
                                      0.5 * problem.foot_size[0] + margin,
                                      0.5 * problem.foot_size[1] + margin, float(known_ratio),
