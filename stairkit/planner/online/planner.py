@@ -228,17 +228,17 @@ class OnlinePlanner:
         if heights.shape != self.clearance.shape:
             raise PlannerError(f"map snapshot shape {heights.shape} differs from the planner's "
                                f"{self.clearance.shape}")
-        # The robot stands on the stance's soles: unknown cells under them (the camera's
-        # blind zone) are at their sole's height (planner.online.stance_ground).
-        p = self.problem
-        heights = stood_on(heights, np.asarray(p.origin, dtype=np.float64),
-                           p.resolution, (stance.swing, stance.support), p.foot_size,
-                           float(p.params.footprint_margin))
+        # Unseen cells under the soles stood on at their height (R1's; swing: + half a cell).
+        p, soles = self.problem, (stance.swing, stance.support)
+        origin, margin = np.asarray(p.origin, dtype=np.float64), float(p.params.footprint_margin)
+        lifted = stood_on(heights, origin, p.resolution, soles, p.foot_size,
+                          margin + 0.5 * p.resolution)
+        heights = stood_on(heights, origin, p.resolution, soles, p.foot_size, margin)
         ceiling = getattr(snapshot, "ceiling", None)
         # Footstep z, R1: unseen cells behind a step down at the lower surface beside them.
         footsteps = self.footstep_heights(heights, ceiling)
         self.views.refresh(np.isnan(footsteps))
-        strict, optimistic = swing_maps(heights, getattr(snapshot, "faces", None), ceiling,
+        strict, optimistic = swing_maps(lifted, getattr(snapshot, "faces", None), ceiling,
                                         float(self.online.swing_tolerance), self.body_margin,
                                         self.problem.resolution, footsteps)  # swing_maps
         # Unknown cells between known surfaces of different heights do not support a
