@@ -54,7 +54,6 @@ from stairkit.planner.kernels.tree import (
 from stairkit.planner.offline.budget import IterationChunks
 from stairkit.planner.offline.rrtstar import adjust_options
 from stairkit.planner.online.clearance import with_apex_margin
-from stairkit.planner.online.cost_to_go import GoalField, goal_field
 from stairkit.planner.online.gaps import with_gaps
 from stairkit.planner.online.kernel import preorder, rebuild_index, update_vertices
 from stairkit.planner.online.retrieval import select_vertex
@@ -235,7 +234,8 @@ class OnlinePlanner:
                           margin + 0.5 * p.resolution)
         heights = stood_on(heights, origin, p.resolution, soles, p.foot_size, margin)
         ceiling = getattr(snapshot, "ceiling", None)
-        # Footstep z, R1: unseen cells behind a step down at the lower surface beside them.
+        # Footstep z and R1 read the unseen cells behind a step down at the lower surface
+        # beside them (planner.online.shadow): a footprint reaching over the edge fails R1.
         footsteps = self.footstep_heights(heights, ceiling)
         self.views.refresh(np.isnan(footsteps))
         strict, optimistic = swing_maps(lifted, getattr(snapshot, "faces", None), ceiling,
@@ -262,9 +262,7 @@ class OnlinePlanner:
             reserve = max(_RESERVE_S, _LATENCY_FACTOR * self.stop_latency)
             limit -= min(reserve, _RESERVE_MAX * limit)
         done = self._expand(maps, limit, iterations, standstill, start)
-        field = goal_field(heights, getattr(snapshot, "faces", None), p.origin, p.resolution,
-                           self.goal, float(p.params.dz_plus), float(self.search.half_width))
-        kind, best, n_frontier = self._select(tree, field)  # g round the walls seen
+        kind, best, n_frontier = self._select(tree)
         if kind == "frontier":
             n = tree.n
             unknown = (tree.alive[:n] != 0) & ((tree.flags[:n] & FLAG_UNKNOWN) != 0)
@@ -377,12 +375,11 @@ class OnlinePlanner:
             chunks.record(ran, time.perf_counter() - t0)
         return chunks.done
 
-    def _select(self, tree: TreeArrays,
-                field: GoalField | None = None) -> tuple[str, int, int]:
+    def _select(self, tree: TreeArrays) -> tuple[str, int, int]:
         """Retrieval: (kind, v*, |V_fron|) by :func:`~.retrieval.select_vertex`."""
         weight = float(self.problem.weights[0]) if self.problem.weights[0] > 0 else 1.0
         return select_vertex(tree, self.goal, float(self.problem.params.longest_step), weight,
-                             self.views, field)
+                             self.views)
 
     # ------------------------------------------------------------------ output
     def footstep_plan(self, plan: OnlinePlan, timing: tuple[float, float],
