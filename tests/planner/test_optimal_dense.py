@@ -14,6 +14,7 @@ from stairkit.planner.api import solve_problem
 from stairkit.planner.checker import check_plan
 from stairkit.planner.offline.optimal_dense import (
     NEUTRAL_STANCE,
+    dense_bound_reference,
     dense_lattice,
     r2_double_reach,
     r2_reach,
@@ -124,9 +125,9 @@ def _overestimates(stances, bound) -> list[tuple[int, int]]:
 
 @pytest.mark.parametrize("name", ["flat", "turn", "step"])
 def test_every_stance_near_the_plans_is_bounded_admissibly(name) -> None:
-    # The heuristic (the distance field with R2's reach) never exceeds the exact steps left
-    # from any stance within the optimum + 1 steps of the start whose shortest plan lies in
-    # that part of the lattice; one step more would be seen.
+    # The heuristic (the distance field with R2's reach and the dense stance field) never
+    # exceeds the exact steps left from any stance within the optimum + 1 steps of the start
+    # whose shortest plan lies in that part of the lattice; one step more would be seen.
     pb = _problem(name)
     lat = dense_lattice(pb, GRID)
     best = run_dense(pb, lattice=lat)
@@ -146,9 +147,14 @@ def test_every_stance_near_the_plans_is_bounded_admissibly(name) -> None:
     assert len(known) >= 20 and left[("start",)] == best.steps
 
     def bound(swg, sup, foot):
+        return dense_bound_reference(lat, sup, foot, swg)
+
+    def old(swg, sup, foot):
         return lower_bound_reference(lat.field, NEUTRAL_STANCE, sup, foot, swg)
 
     assert _overestimates(known, bound) == []
+    # the dense stance field is tighter than the distance field somewhere near the plans
+    assert any(bound(*s[:3]) > old(*s[:3]) for s in known)
     assert _overestimates(known, lambda swg, sup, foot: bound(swg, sup, foot) + 1)
 
 
@@ -196,3 +202,38 @@ def test_optimal_lattice_key_picks_the_search() -> None:
     assert report.ok, report.message
     with pytest.raises(PlannerError, match="optimal_lattice"):
         solve_problem(full(optimal_lattice="grid"), planner="optimal")
+
+
+def test_the_landing_cache_returns_the_snapped_landing_bit_for_bit() -> None:
+    from stairkit.planner.offline.dense_cache import (
+        UNKNOWN,
+        allocate_cache,
+        store_landing,
+        stored_landing,
+        support_row,
+    )
+    from stairkit.planner.offline.optimal_dense_kernel import dense_successor
+
+    pb = _problem("step")
+    lat = dense_lattice(pb, GRID)
+    cache = allocate_cache(lat.prim_right.shape[0], POS_QUANTUM, YAW_QUANTUM, slots=1)
+    rng = np.random.default_rng(5)
+    held = 0
+    for _ in range(300):
+        sup = np.array([round(rng.uniform(0.5, 2.5) / POS_QUANTUM) * POS_QUANTUM,
+                        round(rng.uniform(0.5, 1.9) / POS_QUANTUM) * POS_QUANTUM, 0.0,
+                        round(rng.uniform(-3.0, 3.0) / YAW_QUANTUM) * YAW_QUANTUM])
+        sup[2] = pb.heights[int(sup[1] / 0.02), int(sup[0] / 0.02)]
+        foot = int(rng.integers(2))
+        row = support_row(cache, sup, foot)  # one slot: every new support empties it
+        assert (cache.status[row] == UNKNOWN).all()
+        prims = lat.prim_right if foot == 1 else lat.prim_left
+        for k in range(prims.shape[0]):
+            ok, _, x, y, z, yaw = dense_successor(lat.terrain, lat.search, sup, foot, prims[k])
+            store_landing(cache, row, k, ok, x, y, yaw)
+            got = stored_landing(cache, row, k, lat.terrain)
+            assert got[0] == ok
+            if ok:
+                held += 1
+                assert got[1:] == (x, y, z, yaw)  # bit for bit
+    assert held > 1000

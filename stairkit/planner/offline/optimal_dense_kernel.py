@@ -15,15 +15,17 @@ snapped again and tested by R1 again; then R2, the body cylinder and the swing
 the lattice passes ``stairkit check``. Each edge is a function of the state alone:
 :func:`dense_successor` is it, shared with the exhaustive search of the tests.
 
-**The search** is A*: f = g + h with h the optimal planner's
+**The search** is A*: f = g + h with h the larger of the optimal planner's
 :func:`~stairkit.planner.offline.optimal_heuristic.lower_bound` on fields built for R2's
-steps (:mod:`~stairkit.planner.offline.optimal_dense`), admissible for every step of the
-lattice; a stance reached again by a shorter path is stored again (the older copy is
-skipped when popped); ties pop the deeper state first. The first state popped in the goal
-disc ends a plan with the fewest steps of the lattice; an empty queue proves the lattice
-holds none. States live in a :class:`~stairkit.planner.offline.stance_arrays.StanceArrays`
-with :data:`D_COUNTS` counters (the stance search's heap and hash table), bounded: the
-search stops as full when fewer slots are left than one expansion may add.
+steps (:mod:`~stairkit.planner.offline.optimal_dense`) and the dense stance field
+(:mod:`~stairkit.planner.kernels.dense_field`: foot, heading and body of R2's steps), each
+admissible for every step of the lattice; a stance reached again by a shorter path is
+stored again (the older copy is skipped when popped); ties pop the deeper state first. The
+first state popped in the goal disc ends a plan with the fewest steps of the lattice; an
+empty queue proves the lattice holds none. States live in a
+:class:`~stairkit.planner.offline.stance_arrays.StanceArrays` with :data:`D_COUNTS` counters
+(the stance search's heap and hash table), bounded: the search stops as full when fewer
+slots are left than one expansion may add.
 """
 
 from __future__ import annotations
@@ -33,9 +35,17 @@ import math
 import numpy as np
 from numba import njit
 
+from stairkit.planner.kernels.dense_field import DenseField, dense_field_hops
 from stairkit.planner.kernels.grid_cells import height_at_point, wrap_angle
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.requirements import apply_primitive
+from stairkit.planner.offline.dense_cache import (
+    UNKNOWN,
+    SuccessorCache,
+    store_landing,
+    stored_landing,
+    support_row,
+)
 from stairkit.planner.offline.dense_steps import footstep_fits, place_footstep, step_test
 from stairkit.planner.offline.optimal_checks import Shortcuts, is_calm
 from stairkit.planner.offline.optimal_heuristic import Bounds, lower_bound
@@ -56,7 +66,7 @@ from stairkit.planner.offline.stance_arrays import (
 )
 
 __all__ = ["POS_QUANTUM", "YAW_QUANTUM", "D_FMAX", "D_CLOSEST", "D_COUNTS", "snap_pose",
-           "dense_key", "dense_successor", "dense_best_first", "REJECT_R1"]
+           "dense_key", "dense_successor", "dense_bound", "dense_best_first", "REJECT_R1"]
 
 #: Grid of the lattice's footsteps in x and y [m].
 POS_QUANTUM = 0.02
@@ -157,13 +167,33 @@ def _state_key(arr: StanceArrays, cuts: Shortcuts, terrain: Terrain, v: int) -> 
 
 
 @njit(cache=True)
+def dense_bound(bounds: Bounds, dense: DenseField, x: float, y: float, yaw: float, foot: int,
+                sv: np.ndarray) -> int:
+    """Steps left from the stance (support (x, y, yaw) of ``foot``, swing ``sv``); -1: none.
+
+    The larger of the distance field's :func:`~stairkit.planner.offline.optimal_heuristic.
+    lower_bound` and the dense stance field's
+    :func:`~stairkit.planner.kernels.dense_field.dense_field_hops`.
+    """
+    h = lower_bound(bounds, x, y, yaw, foot, sv[0], sv[1], sv[3], True)
+    if h < 0:
+        return -1
+    d = dense_field_hops(dense, x, y, yaw, foot)
+    if d < 0:
+        return -1
+    return max(h, d)
+
+
+@njit(cache=True)
 def dense_best_first(n_expand: int, terrain: Terrain, params: SearchParams,
                      prim_right: np.ndarray, prim_left: np.ndarray, bounds: Bounds,
-                     cuts: Shortcuts, weight: float, arr: StanceArrays) -> int:
+                     dense: DenseField, cuts: Shortcuts, weight: float,
+                     arr: StanceArrays, cache: SuccessorCache) -> int:
     """Run at most ``n_expand`` expansions of the A* (module docstring); return how many ran.
 
     ``weight`` w orders the queue by g + w h (1: A*, the fewest steps; w > 1: weighted A*,
-    a plan of at most w times them).
+    a plan of at most w times them). ``cache`` keeps each support's landings
+    (:mod:`~stairkit.planner.offline.dense_cache`: the same results, fewer R1 tests).
 
     Sets ``counts[S_STATUS]``: found (``counts[S_FOUND]`` the goal state), exhausted (the
     proof), full (the memory bound: checked before a state is popped) or still running.
@@ -198,6 +228,7 @@ def dense_best_first(n_expand: int, terrain: Terrain, params: SearchParams,
         prims = prim_right if foot == 1 else prim_left
         g_new = arr.g[v] + 1
         root = arr.parent[v] < 0
+        row = -1 if root else support_row(cache, sv, foot)
         for k in range(prims.shape[0]):
             ax, ay, _, ayaw = apply_primitive(terrain.heights, terrain.x0, terrain.y0,
                                               terrain.res, sv[0], sv[1], sv[3], prims[k, 0],
@@ -210,11 +241,16 @@ def dense_best_first(n_expand: int, terrain: Terrain, params: SearchParams,
                                                 _code(cuts, terrain, qx, qy, root)))
             if arr.keys[slot] != 0 and arr.g[arr.slot_state[slot]] <= g_new:
                 continue
-            ok, _, cx, cy, cz, cyaw = dense_successor(terrain, params, sv, foot, prims[k])
+            if row >= 0 and cache.status[row, k] != UNKNOWN:
+                ok, cx, cy, cz, cyaw = stored_landing(cache, row, k, terrain)
+            else:
+                ok, _, cx, cy, cz, cyaw = dense_successor(terrain, params, sv, foot, prims[k])
+                if row >= 0:
+                    store_landing(cache, row, k, ok, cx, cy, cyaw)
             if not ok:
                 arr.counts[S_REJECT] += 1
                 continue
-            h = lower_bound(bounds, cx, cy, cyaw, nfoot, sv[0], sv[1], sv[3], True)
+            h = dense_bound(bounds, dense, cx, cy, cyaw, nfoot, sv)
             if h < 0:
                 continue
             slot = key_slot(arr.keys, dense_key(cx, cy, cyaw, nfoot, sv,
