@@ -19,9 +19,10 @@ budgeted invocations (``OnlinePlanner.stop_latency``). A fresh planner has measu
 its first invocation, the initial off-line phase, overran the budget (measured, paper
 worlds at high priority: doorway 1.039 s of 1 s, the retrieval of a first tree of 6000
 vertices taking longer than the 50 ms minimum reserve; Corridor 1.71 s, the first
-process to run after a kernel change loading kernels). :func:`measure_stop_latency` runs
-one budgeted invocation of a twin planner on the same stance and map before the walk,
-the robot standing, and the walk's planner starts from its latency.
+walk of a fresh worktree, not reproduced later: kernel loading, assumed).
+:func:`measure_stop_latency` runs one budgeted invocation of a twin planner on the same
+stance and map before the walk, the robot standing, and the walk's planner starts from
+its latency.
 
 The compiled kernels run in chunks of at most about 10 ms (budget mode) between which
 the interpreter lock passes to the simulation thread; kernels compiled with
