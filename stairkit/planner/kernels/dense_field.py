@@ -55,14 +55,16 @@ from stairkit.planner.kernels.dense_field_edges import grid_yaws, offset_table, 
 from stairkit.planner.kernels.distance_field import coarse_blocks, goal_blocks
 from stairkit.planner.kernels.jit import entry_kernel
 from stairkit.planner.kernels.requirements import HEIGHT_TOL
+from stairkit.planner.kernels.stance_field import (
+    block_step_ok,
+    block_step_ok_reference,
+    seed_goal_states,
+)
 from stairkit.planner.kernels.yaw_bins import YawBins
 from stairkit.planner.kernels.yaw_footing import bin_cell_offsets, block_walk, yaw_footable
 
 __all__ = ["DenseField", "NO_DENSE_FIELD", "dense_bfs", "dense_bfs_reference",
            "dense_field_hops", "dense_field_hops_reference", "build_dense_field"]
-
-#: Margin of the body rule of an edge [m] (it only drops fewer edges).
-_BODY_TOL = 1e-9
 
 
 class DenseField(NamedTuple):
@@ -128,15 +130,7 @@ def dense_bfs(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, seeds: np.nd
     dist = np.full((2, npts, bny, bnx), -1, dtype=np.int16)
     turned = np.zeros((2, npts, bny, bnx), dtype=np.bool_)
     queue = np.empty(2 * npts * bny * bnx, dtype=np.int32)
-    tail = 0
-    for f in range(2):
-        for b in range(npts):
-            for iy in range(bny):
-                for ix in range(bnx):
-                    if seeds[iy, ix] and walk[b, iy, ix]:
-                        dist[f, b, iy, ix] = 0
-                        queue[tail] = ((f * npts + b) * bny + iy) * bnx + ix
-                        tail += 1
+    tail = seed_goal_states(walk, seeds, dist, queue)
     head = 0
     while head < tail:
         s = queue[head]
@@ -163,10 +157,7 @@ def dense_bfs(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, seeds: np.nd
                     continue
                 if not walk[a, jy, jx] or dist[f, a, jy, jx] >= 0:
                     continue
-                if zmin[iy, ix] - zmax[jy, jx] > up or zmax[iy, ix] - zmin[jy, jx] < -down:
-                    continue
-                base = 0.5 * (zmax[iy, ix] + zmax[jy, jx]) + z_b
-                if mid_top[iy + jy, ix + jx] >= base + _BODY_TOL:
+                if not block_step_ok(zmin, zmax, mid_top, iy, ix, jy, jx, up, down, z_b):
                     continue
                 dist[f, a, jy, jx] = d
                 queue[tail] = ((f * npts + a) * bny + jy) * bnx + jx
@@ -199,10 +190,8 @@ def dense_bfs_reference(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray,
                     continue
                 if not walk[a, jy, jx]:
                     continue
-                if zmin[iy, ix] - zmax[jy, jx] > up or zmax[iy, ix] - zmin[jy, jx] < -down:
-                    continue
-                base = 0.5 * (zmax[iy, ix] + zmax[jy, jx]) + z_b
-                if mid_top[iy + jy, ix + jx] >= base + _BODY_TOL:
+                if not block_step_ok_reference(zmin, zmax, mid_top, iy, ix, jy, jx, up, down,
+                                               z_b):
                     continue
                 dist[f, a, jy, jx] = dist[f2, b2, iy, ix] + 1
                 todo.append((f, int(a), jy, jx))

@@ -43,7 +43,7 @@ import numpy as np
 
 from stairkit.planner.kernels.body_field import midpoint_floor
 from stairkit.planner.kernels.distance_field import coarse_blocks, goal_blocks
-from stairkit.planner.kernels.jit import entry_kernel
+from stairkit.planner.kernels.jit import entry_kernel, inner_kernel
 from stairkit.planner.kernels.yaw_bins import (
     YawBins,
     bin_arc,
@@ -57,7 +57,8 @@ from stairkit.planner.kernels.yaw_footing import block_walk
 _BODY_TOL = 1e-9
 
 __all__ = ["StanceField", "build_stance_field", "predecessor_table", "stance_bfs",
-           "stance_bfs_reference", "stance_hops", "stance_hops_reference", "block_offsets"]
+           "stance_bfs_reference", "stance_hops", "stance_hops_reference", "block_offsets",
+           "seed_goal_states", "block_step_ok", "block_step_ok_reference"]
 
 
 class StanceField(NamedTuple):
@@ -155,6 +156,63 @@ def predecessor_table(bins: YawBins, prim_right: np.ndarray, prim_left: np.ndarr
     return np.ascontiguousarray(table[:, 1:]), starts
 
 
+@inner_kernel
+def seed_goal_states(walk: np.ndarray, seeds: np.ndarray, dist: np.ndarray,
+                     queue: np.ndarray) -> int:
+    """Distance 0 for every state (foot, bin, block) of a seed block whose bin fits there.
+
+    Shared by the breadth-first searches over (foot, bin, block) states (this module's and
+    :mod:`~stairkit.planner.kernels.dense_field`'s).
+
+    Args:
+        walk: (nbins, bny, bnx) bool: a footstep of the bin fits in the block.
+        seeds: (bny, bnx) bool: blocks meeting the goal disc.
+        dist: (2, nbins, bny, bnx) distances, written 0 at the seed states.
+        queue: Flat state indices ``((f * nbins + b) * bny + iy) * bnx + ix``, filled from 0.
+
+    Returns:
+        The number of states queued.
+    """
+    nb, bny, bnx = walk.shape
+    tail = 0
+    for f in range(2):
+        for b in range(nb):
+            for iy in range(bny):
+                for ix in range(bnx):
+                    if seeds[iy, ix] and walk[b, iy, ix]:
+                        dist[f, b, iy, ix] = 0
+                        queue[tail] = ((f * nb + b) * bny + iy) * bnx + ix
+                        tail += 1
+    return tail
+
+
+@inner_kernel
+def block_step_ok(zmin: np.ndarray, zmax: np.ndarray, mid_top: np.ndarray, iy: int, ix: int,
+                  jy: int, jx: int, up: float, down: float, z_b: float) -> bool:
+    """Whether a relaxed step from block j to block i passes the height and body rules.
+
+    The step rises from block j to block i by z_i - z_j, which must lie in [-down, up] for
+    some footable heights of the two blocks; and the body disc of every such step must not
+    overlap a cell at ``mid_top`` or higher (:func:`~stairkit.planner.kernels.body_field.
+    midpoint_floor`). Arguments as in :func:`stance_bfs`; (iy, ix) and (jy, jx) are block
+    indices.
+    """
+    if zmin[iy, ix] - zmax[jy, jx] > up or zmax[iy, ix] - zmin[jy, jx] < -down:
+        return False
+    base = 0.5 * (zmax[iy, ix] + zmax[jy, jx]) + z_b
+    return not mid_top[iy + jy, ix + jx] >= base + _BODY_TOL
+
+
+def block_step_ok_reference(zmin: np.ndarray, zmax: np.ndarray, mid_top: np.ndarray, iy: int,
+                            ix: int, jy: int, jx: int, up: float, down: float,
+                            z_b: float) -> bool:
+    """Python twin of :func:`block_step_ok` (used by the searches' Python twins)."""
+    if zmin[iy, ix] - zmax[jy, jx] > up or zmax[iy, ix] - zmin[jy, jx] < -down:
+        return False
+    base = 0.5 * (zmax[iy, ix] + zmax[jy, jx]) + z_b
+    return not mid_top[iy + jy, ix + jx] >= base + _BODY_TOL
+
+
 @entry_kernel
 def stance_bfs(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, seeds: np.ndarray,
                rows: np.ndarray, starts: np.ndarray, up: float, down: float,
@@ -181,15 +239,7 @@ def stance_bfs(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, seeds: np.n
     nb, bny, bnx = walk.shape
     dist = np.full((2, nb, bny, bnx), -1, dtype=np.int16)
     queue = np.empty(2 * nb * bny * bnx, dtype=np.int32)
-    tail = 0
-    for f in range(2):
-        for b in range(nb):
-            for iy in range(bny):
-                for ix in range(bnx):
-                    if seeds[iy, ix] and walk[b, iy, ix]:
-                        dist[f, b, iy, ix] = 0
-                        queue[tail] = ((f * nb + b) * bny + iy) * bnx + ix
-                        tail += 1
+    tail = seed_goal_states(walk, seeds, dist, queue)
     head = 0
     while head < tail:
         s = queue[head]
@@ -207,12 +257,7 @@ def stance_bfs(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, seeds: np.n
                 continue
             if not walk[b, jy, jx] or dist[f, b, jy, jx] >= 0:
                 continue
-            # the step rises from block j to block i by z_i - z_j in [-down, up]
-            if zmin[iy, ix] - zmax[jy, jx] > up or zmax[iy, ix] - zmin[jy, jx] < -down:
-                continue
-            # the body disc of every such step overlaps a cell at mid_top or higher
-            base = 0.5 * (zmax[iy, ix] + zmax[jy, jx]) + z_b
-            if mid_top[iy + jy, ix + jx] >= base + _BODY_TOL:
+            if not block_step_ok(zmin, zmax, mid_top, iy, ix, jy, jx, up, down, z_b):
                 continue
             dist[f, b, jy, jx] = d
             queue[tail] = ((f * nb + b) * bny + jy) * bnx + jx
@@ -240,10 +285,7 @@ def stance_bfs_reference(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray,
                 continue
             if not walk[b, jy, jx]:
                 continue
-            if zmin[iy, ix] - zmax[jy, jx] > up or zmax[iy, ix] - zmin[jy, jx] < -down:
-                continue
-            base = 0.5 * (zmax[iy, ix] + zmax[jy, jx]) + z_b
-            if mid_top[iy + jy, ix + jx] >= base + _BODY_TOL:
+            if not block_step_ok_reference(zmin, zmax, mid_top, iy, ix, jy, jx, up, down, z_b):
                 continue
             dist[f, b, jy, jx] = dist[f2, b2, iy, ix] + 1
             todo.append((f, int(b), jy, jx))
