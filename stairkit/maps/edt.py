@@ -17,7 +17,6 @@ import math
 
 import numba
 import numpy as np
-from scipy import ndimage
 
 __all__ = ["PARALLEL_MIN_CELLS", "distance_to_obstacles", "distance_to_obstacles_reference"]
 
@@ -133,6 +132,8 @@ def distance_to_obstacles_reference(free: np.ndarray, resolution: float,
     if grid.all():
         distances = np.full(grid.shape, np.inf)
     else:
+        from scipy import ndimage  # on first use: ``stairkit plan``'s early exit needs none
+
         distances = ndimage.distance_transform_edt(grid, sampling=resolution)
     block = distances[rows or slice(None), cols or slice(None)]
     return np.asarray(block, dtype=np.float32)

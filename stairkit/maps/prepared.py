@@ -2,13 +2,16 @@
 
 :func:`prepare_world` is the one place that loads a world file (or a bundled world by
 name), its robot, and rasterizes the elevation and clearance maps, so that every command,
-the planner's tests and the simulator build them the same way.
+the planner's tests and the simulator build them the same way. The clearance map is
+computed when first asked for: ``stairkit plan`` on a world the R2 reachability field
+proves unreachable never needs it.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 
 from stairkit.errors import InputError
@@ -30,13 +33,16 @@ class Prepared:
         world: The validated world.
         robot: Its robot.
         emap: The elevation map rasterized from its patches.
-        clearance: The clearance map of ``emap`` at the robot's threshold.
     """
 
     world: World
     robot: Robot
     emap: ElevationMap
-    clearance: ClearanceMap
+
+    @cached_property
+    def clearance(self) -> ClearanceMap:
+        """The clearance map of ``emap`` at the robot's threshold (computed on first use)."""
+        return compute_clearance(self.emap, self.robot.planner.clearance_threshold)
 
 
 def resolve_world_path(path: str | Path) -> Path:
@@ -75,6 +81,4 @@ def prepare_world(path: str | Path,
     robot = load_robot(world.robot, relative_to=path.resolve().parent)
     if on_loaded is not None:
         on_loaded(world, robot)
-    emap = rasterize(world)
-    clearance = compute_clearance(emap, robot.planner.clearance_threshold)
-    return Prepared(world=world, robot=robot, emap=emap, clearance=clearance)
+    return Prepared(world=world, robot=robot, emap=rasterize(world))

@@ -10,7 +10,6 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 import numpy as np
-from scipy import ndimage
 
 __all__ = ["height_levels", "height_groups"]
 
@@ -68,6 +67,8 @@ def height_groups(heights: np.ndarray) -> Iterator[tuple[float, Box, np.ndarray]
     its bounding box. The other cells are split into 4-connected regions (one labelling of
     the whole grid) and each region by height. Every non-NaN cell is in exactly one group.
     """
+    from scipy import ndimage  # on first use: ``stairkit plan``'s early exit needs none
+
     levels = height_levels(heights)
     rest = ~np.isnan(heights)
     for level, box, n_cells in levels:
