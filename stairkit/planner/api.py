@@ -11,7 +11,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, fields, replace
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -19,11 +19,9 @@ from stairkit.errors import InputError, PlannerError
 from stairkit.maps.clearance import ClearanceMap
 from stairkit.maps.elevation import ElevationMap
 from stairkit.planner.checker import map_arrays
-from stairkit.planner.offline.astar import run_astar
+from stairkit.planner.kernels.r2_field import R2Reach
 from stairkit.planner.offline.explain import r2_proof, stance_reason, unreachable_reason
-from stairkit.planner.offline.optimal import optimal_search, optimal_weight
 from stairkit.planner.offline.presets import apply_catalogue, apply_preset
-from stairkit.planner.offline.rrtstar import compile_time, run_rrtstar, warm_up
 from stairkit.planner.outcome import PlanOutcome, build_plan
 from stairkit.planner.problem import PlanningProblem, build_problem
 from stairkit.planner.search import SearchResult
@@ -31,21 +29,38 @@ from stairkit.robot.params import PlannerParams, Robot
 from stairkit.world import World
 from stairkit.world.planner_keys import MAX_APEX_COUNT
 
-__all__ = ["PLANNERS", "PlanOptions", "SEARCHES", "plan_footsteps", "plan_world",
-           "resolve_options", "solve_problem", "world_params"]
+__all__ = ["PLANNERS", "PlanOptions", "Proof", "SEARCHES", "plan_footsteps", "plan_world",
+           "prove_problem", "resolve_options", "solve_problem", "world_params", "world_problem"]
 
 #: A search: (problem, budget [s] or None, exact iteration count or None, seed) -> result.
 Search = Callable[[PlanningProblem, float | None, int | None, int], SearchResult]
 
-#: The searches behind ``--planner``, by name.
-SEARCHES: dict[str, Search] = {
-    "rrtstar": lambda problem, budget, iterations, seed: run_rrtstar(
-        problem, budget=budget, iterations=iterations, seed=seed),
-    "astar": lambda problem, budget, iterations, seed: run_astar(
-        problem, budget=budget, expansions=iterations),
-    "optimal": lambda problem, budget, iterations, seed: optimal_search(
-        problem, budget=budget, expansions=iterations),
-}
+
+
+def _rrtstar(problem: PlanningProblem, budget: float | None, iterations: int | None,
+             seed: int) -> SearchResult:
+    from stairkit.planner.offline.rrtstar import run_rrtstar
+
+    return run_rrtstar(problem, budget=budget, iterations=iterations, seed=seed)
+
+
+def _astar(problem: PlanningProblem, budget: float | None, iterations: int | None,
+           seed: int) -> SearchResult:
+    from stairkit.planner.offline.astar import run_astar
+
+    return run_astar(problem, budget=budget, expansions=iterations)
+
+
+def _optimal(problem: PlanningProblem, budget: float | None, iterations: int | None,
+             seed: int) -> SearchResult:
+    from stairkit.planner.offline.optimal import optimal_search
+
+    return optimal_search(problem, budget=budget, expansions=iterations)
+
+
+#: The searches behind ``--planner``, by name (each planner's modules are imported when it
+#: runs: a world the R2 field proves unreachable loads none of them).
+SEARCHES: dict[str, Search] = {"rrtstar": _rrtstar, "astar": _astar, "optimal": _optimal}
 #: Planner names accepted by ``--planner``.
 PLANNERS = tuple(SEARCHES)
 
@@ -93,6 +108,11 @@ def solve_problem(problem: PlanningProblem, budget: float | None = None,
     """
     if planner not in SEARCHES:
         raise PlannerError(f"planner {planner!r}: expected one of {', '.join(PLANNERS)}")
+    proof = prove_problem(problem, planner, seed)
+    if proof is not None:
+        # Proof that no plan of any planner exists: nothing is compiled, the budget is not
+        # spent (docs/planner.md, "Failures explained").
+        return proof.outcome
     meta = dict(meta or {})
     meta["planner"] = {"name": planner,
                        "criterion": "steps" if planner == "optimal" else problem.criterion,
@@ -101,21 +121,62 @@ def solve_problem(problem: PlanningProblem, budget: float | None = None,
     if iterations is not None:
         meta["planner"]["max_iterations"] = iterations
     if planner == "optimal":  # 1: the fewest steps; w > 1: at most w times them
+        from stairkit.planner.offline.optimal import optimal_weight
+
         w_num, w_den = optimal_weight(problem)
         meta["planner"]["optimal_weight"] = w_num / w_den
     compile_s = 0.0
+    if planner == "rrtstar":  # A* and the optimal planner compile their own kernels
+        from stairkit.planner.offline.rrtstar import compile_time, warm_up
+
+        t0 = time.perf_counter()
+        first_compile = compile_time() == 0.0
+        warm_up(problem.params, problem.foot_size)
+        compile_s = time.perf_counter() - t0 if first_compile else 0.0
+    found = SEARCHES[planner](problem, budget, iterations, seed)
+    return _outcome(problem, found, planner, seed, compile_s, timing, meta)
+
+
+class Proof(NamedTuple):
+    """A goal the R2 reachability field proves unreachable (:func:`prove_problem`).
+
+    Attributes:
+        outcome: The outcome :func:`solve_problem` returns (no plan, 0 iterations, the
+            reason).
+        reach: The field (its ``reached`` cells: where footsteps can get at all).
+    """
+
+    outcome: PlanOutcome
+    reach: R2Reach
+
+
+def prove_problem(problem: PlanningProblem, planner: str = "rrtstar", seed: int = 0
+                  ) -> Proof | None:
+    """The R2 reachability field's proof that no planner reaches the goal, if it has one.
+
+    The first thing :func:`solve_problem` does, before any kernel of a planner is compiled
+    or imported; ``stairkit plan`` calls it before building the clearance map.
+
+    Args:
+        problem: See :func:`~stairkit.planner.problem.build_problem` (the clearance map
+            plays no part).
+        planner: The planner named in the outcome.
+        seed: The seed named in the outcome.
+
+    Returns:
+        The proof, or None when the field reaches the goal (or stops at its cap).
+    """
     reach = r2_proof(problem)
-    if reach.proved:
-        # Proof that no plan of any planner exists: nothing is compiled, the budget is not
-        # spent (docs/planner.md, "Failures explained").
-        found = _unreachable(problem, planner, unreachable_reason(problem, reach))
-    else:
-        if planner == "rrtstar":  # A* and the optimal planner compile their own kernels
-            t0 = time.perf_counter()
-            first_compile = compile_time() == 0.0
-            warm_up(problem.params, problem.foot_size)
-            compile_s = time.perf_counter() - t0 if first_compile else 0.0
-        found = SEARCHES[planner](problem, budget, iterations, seed)
+    if not reach.proved:
+        return None
+    found = _unreachable(problem, planner, unreachable_reason(problem, reach))
+    return Proof(_outcome(problem, found, planner, seed, 0.0, (0.6, 0.4, 1.0), {}), reach)
+
+
+def _outcome(problem: PlanningProblem, found: SearchResult, planner: str, seed: int,
+             compile_s: float, timing: tuple[float, ...], meta: dict[str, Any]
+             ) -> PlanOutcome:
+    """The outcome of a search: the plan (footstep times from ``timing``) or the reason."""
     if not found.success:
         found = replace(found, reason="; ".join(
             r for r in (found.reason, stance_reason(problem, found.closest_stance[0],
@@ -267,17 +328,17 @@ def _pose3(emap: ElevationMap, pose: tuple[float, float, float]) -> tuple[float,
     return (float(pose[0]), float(pose[1]), float(heights[iy, ix]), float(pose[2]))
 
 
-def plan_world(world: World, robot: Robot, emap: ElevationMap,
-               clearance: ClearanceMap | None, options: PlanOptions | None = None,
-               ) -> PlanOutcome:
-    """Plan in a loaded world; each None option comes from the world, then the robot.
+def world_problem(world: World, robot: Robot, emap: ElevationMap,
+                  clearance: ClearanceMap | None, options: PlanOptions | None = None,
+                  ) -> tuple[PlanningProblem, PlanOptions]:
+    """The problem :func:`plan_world` solves, and its options with every None filled.
 
     Args:
         world: The world (start stance, goal, planner block).
         robot: Its robot.
         emap: Its elevation map.
         clearance: Its clearance map (None: no l3).
-        options: Criterion, budget or iteration count, seed and planner.
+        options: Criterion, budget or iteration count, seed, planner and preset.
     """
     chosen_preset = options.preset if options is not None else None
     params = apply_preset(world_params(robot.planner, world.planner.extra), chosen_preset)
@@ -291,6 +352,22 @@ def plan_world(world: World, robot: Robot, emap: ElevationMap,
                             support_pose, support, world.goal.center,
                             float(world.goal.radius), params, robot.foot_size,
                             chosen.criterion or params.criterion)
+    return problem, chosen
+
+
+def plan_world(world: World, robot: Robot, emap: ElevationMap,
+               clearance: ClearanceMap | None, options: PlanOptions | None = None,
+               ) -> PlanOutcome:
+    """Plan in a loaded world; each None option comes from the world, then the robot.
+
+    Args:
+        world: The world (start stance, goal, planner block).
+        robot: Its robot.
+        emap: Its elevation map.
+        clearance: Its clearance map (None: no l3).
+        options: Criterion, budget or iteration count, seed and planner.
+    """
+    problem, chosen = world_problem(world, robot, emap, clearance, options)
     timing = (robot.gait.single_support, robot.gait.double_support, robot.gait.first_lift)
     meta = {"world": world.name, "world_sha256": world.sha256, "robot": robot.name}
     return solve_problem(problem, budget=chosen.budget, iterations=chosen.iterations,
