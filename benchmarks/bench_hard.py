@@ -1,15 +1,20 @@
 """The hard-world suite (issue 8, item 6): ``python benchmarks/bench_planner.py --suite hard``.
 
-Per world of ``worlds/hard/``, in one run (same machine load): the optimal planner (its
-steps, time and status, bounded by ``--optimal-budget``), RRT* with the robot file's
-refinements at each budget over ``--runs`` seeds (successes, iterations/s, best and median
-steps, and the best of the first three seeds at the largest budget against the optimum),
-the paper preset at the largest budget (``--paper-runs`` seeds), and the weighted A* at the
-largest budget. ``--optimal-file`` takes the optimal planner's rows (steps, time, success
-per world name) from the JSON of an earlier, longer run instead of running it here.
-Every plan found goes through ``check_plan``. The best plan of each world is drawn
-into ``docs/img/hard_<world>.png`` with ``--pictures``. Prints a table and writes
-``benchmarks/results/bench_planner_hard.json``.
+Per world of ``worlds/hard/``, in one run (same machine load), at every budget of
+``--budgets`` (1 and 5 s by default): RRT* with the robot file's refinements over
+``--runs`` seeds (successes, iterations/s, best and median steps, the best of the first
+three seeds), the paper preset (``preset: paper``, ``--paper-runs`` seeds) and the weighted
+A* (deterministic: one run), side by side; against the optimal planner (its steps or
+lower bound, its time and status, bounded by ``--optimal-budget``). ``--optimal-file``
+takes the optimal rows from the JSON of an earlier, longer run (``{world: {steps,
+time_s, success, status, lower_bound, catalogue_steps, catalogue_status,
+catalogue_lower_bound}}``: the dense lattice's optimum and the catalogue lattice's)
+instead of running it here. Every plan found goes through ``check_plan``. With
+``--pictures`` the best plan of each world (fewest steps over every planner and budget)
+is drawn into ``docs/img/hard/<world>.png``; a world the R2 field proves unreachable gets
+the picture of its proof. Prints a table (Markdown with ``--markdown``) and writes
+``benchmarks/results/bench_planner_hard.json`` with the load before and after and the
+git commit.
 """
 
 from __future__ import annotations
@@ -68,72 +73,127 @@ def _optimal(prepared: Any, budget: float, known: dict[str, Any]) -> dict[str, A
     return row
 
 
+def _load() -> list[float]:
+    return [round(v, 2) for v in os.getloadavg()]
+
+
+def _commit() -> str:
+    import subprocess
+
+    done = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"],
+                          capture_output=True, text=True, check=False)
+    return done.stdout.strip() or "unknown"
+
+
+def _optimum_text(opt: dict[str, Any], prefix: str = "") -> tuple[str, int | None]:
+    """(``12``, ``lb 26`` or ``none``; the steps when found) of a known optimal row."""
+    status = opt.get(f"{prefix}status", "found" if opt.get("success") else "")
+    steps = opt.get(f"{prefix}steps")
+    if status == "found" and steps:
+        return str(steps), int(steps)
+    if status in ("infeasible", "proved") or steps == -1:
+        return "none", None
+    bound = opt.get(f"{prefix}lower_bound")
+    return (f"lb {bound}" if bound else "-"), None
+
+
 def run_suite(budgets: list[float], runs: int, optimal_budget: float, worlds: list[str] | None,
               pictures: bool, output: Path, paper_runs: int | None = None,
               optimal_file: Path | None = None, markdown: Path | None = None) -> None:
     """Run the suite and write the JSON (see the module docstring)."""
     from stairkit.cli.pipeline import prepare_world
-    from stairkit.export.plan_files import write_plan_png
+    from stairkit.export.plan_files import write_plan_png, write_proof_png
 
     known = json.loads(optimal_file.read_text()) if optimal_file else {}
     paper_runs = runs if paper_runs is None else paper_runs
     paths = sorted((ROOT / "worlds" / "hard").glob("*.yaml"))
     if worlds:
         paths = [p for p in paths if p.stem in worlds]
-    big = max(budgets)
-    cols = (["world", "optimal", "opt t [s]"] + [f"RRT* {b:g} s" for b in budgets]
-            + ["best", "best of 3", "median", "best of 3 / optimal", "it/s",
-               f"paper {big:g} s", "paper best", f"A* {big:g} s"])
+    cols = (["world", "optimal (dense)", "catalogue", "opt t [s]"]
+            + [c for b in budgets for c in (f"RRT* {b:g} s", "best", "median", "best/opt",
+                                             "med/opt", "it/s", f"paper {b:g} s",
+                                             "paper best", f"A* {b:g} s")]
+            + ["best of 3"])
     print(" | ".join(cols), flush=True)
     lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     results = []
+    load_start, cpu_start, wall_start = _load(), time.process_time(), time.perf_counter()
+    fmt = (lambda v: "-" if v is None else f"{v:g}")  # noqa: E731
     for path in paths:
         prepared = prepare_world(path)
         opt = _optimal(prepared, optimal_budget, known)
+        dense_text, dense = _optimum_text(opt)
+        cat_text, _ = _optimum_text(opt, "catalogue_") if "catalogue_steps" in opt else ("-", None)
         entry: dict[str, Any] = {"world": prepared.world.name,
                                  "optimal": {k: v for k, v in opt.items() if k != "outcome"}}
-        best_out = None
+        best_out, proof_reason, best_label = None, None, ""
+        cells = [entry["world"], dense_text, cat_text, f"{opt.get('time_s') or 0:.1f}"]
         for b in budgets:
-            rows = [_run(prepared, "rrtstar", None, b, s) for s in range(runs)]
-            for r in rows:
-                if r["success"] and (best_out is None or r["steps"] < best_out.n_steps):
-                    best_out = r["outcome"]
-            entry[f"rrtstar_{b:g}s"] = _summary(rows) | {
-                "rows": [{k: v for k, v in r.items() if k != "outcome"} for r in rows]}
-        paper = [_run(prepared, "rrtstar", "paper", big, s) for s in range(paper_runs)]
-        entry["paper"] = _summary(paper)
-        astar = _run(prepared, "astar", None, big, 0)
-        entry["astar"] = {k: v for k, v in astar.items() if k != "outcome"}
-        main = entry[f"rrtstar_{big:g}s"]
-        ratio = (main["best_of_3"] / opt["steps"]) if (main["best_of_3"] and opt["success"]
-                                                         and opt["steps"]) else None
-        entry["best_of_3_over_optimal"] = ratio
+            runs_of = {"rrtstar": [_run(prepared, "rrtstar", None, b, s) for s in range(runs)],
+                       "paper": [_run(prepared, "rrtstar", "paper", b, s)
+                                 for s in range(paper_runs)],
+                       "astar": [_run(prepared, "astar", None, b, 0)]}
+            for rows in runs_of.values():
+                for r in rows:
+                    if r["success"] and (best_out is None or r["steps"] < best_out.n_steps):
+                        best_out = r["outcome"]
+                        best_label = (f"{'paper preset' if r['preset'] else r['planner']} "
+                                      f"{b:g} s, seed {r['seed']}")
+                    if r["iterations"] == 0 and "proof by" in (r["reason"] or ""):
+                        proof_reason = r["reason"]
+            summary = {name: _summary(rows) | {
+                "rows": [{k: v for k, v in r.items() if k not in ("outcome", "reason")}
+                         for r in rows]} for name, rows in runs_of.items()}
+            main = summary["rrtstar"]
+            for name in ("best", "median"):
+                main[f"{name}_over_optimal"] = (main[name] / dense if dense and main[name]
+                                                else None)
+            entry[f"{b:g}s"] = summary
+            ratio = (lambda v: "-" if v is None else f"{v:.2f}")  # noqa: E731
+            cells += [f"{main['successes']}/{runs}", fmt(main["best"]), fmt(main["median"]),
+                      ratio(main["best_over_optimal"]), ratio(main["median_over_optimal"]),
+                      f"{(main['iterations_per_s'] or 0):.0f}",
+                      f"{summary['paper']['successes']}/{paper_runs}",
+                      fmt(summary["paper"]["best"]), fmt(summary["astar"]["best"])]
+        big = entry[f"{max(budgets):g}s"]["rrtstar"]
+        cells.append(fmt(big["best_of_3"]))
+        entry["proved_unreachable"] = proof_reason is not None
         results.append(entry)
-        fmt = (lambda v: "-" if v is None else f"{v:g}")  # noqa: E731
-        opt_text = str(opt["steps"]) if opt["success"] else "no plan"
-        cells = ([entry["world"], opt_text, f"{opt['time_s']:.1f}"]
-                 + [f"{entry[f'rrtstar_{b:g}s']['successes']}/{runs}" for b in budgets]
-                 + [fmt(main["best"]), fmt(main["best_of_3"]), fmt(main["median"]),
-                    "-" if ratio is None else f"{ratio:.2f}",
-                    f"{(main['iterations_per_s'] or 0):.0f}",
-                    f"{entry['paper']['successes']}/{paper_runs}", fmt(entry["paper"]["best"]),
-                    fmt(astar["steps"])])
         print(" | ".join(cells), flush=True)
         lines.append("| " + " | ".join(cells) + " |")
-        if pictures and best_out is not None:
+        if pictures:
             world = prepared.world
+            folder = ROOT / "docs" / "img" / "hard"
+            folder.mkdir(parents=True, exist_ok=True)
             start = [(f, *getattr(world.start, f)) for f in ("left", "right")]
-            write_plan_png(ROOT / "docs" / "img" / f"hard_{world.name}.png", best_out,
-                           prepared.emap, prepared.robot.foot_size, tuple(world.goal.center),
-                           float(world.goal.radius), start,
-                           title=f"{world.name}: {best_out.planner}, {best_out.n_steps} steps")
+            goal = (tuple(world.goal.center), float(world.goal.radius))
+            if best_out is not None:
+                write_plan_png(folder / f"{world.name}.png", best_out, prepared.emap,
+                               prepared.robot.foot_size, *goal, start,
+                               title=f"{world.name}: best plan, {best_out.n_steps} steps "
+                                     f"({best_label})")
+                entry["best_plan"] = {"steps": best_out.n_steps, "by": best_label}
+            elif proof_reason is not None:
+                from stairkit.planner.api import PlanOptions, prove_problem, world_problem
+
+                problem, _ = world_problem(world, prepared.robot, prepared.emap, None,
+                                           PlanOptions())
+                proof = prove_problem(problem)
+                if proof is not None:
+                    write_proof_png(folder / f"{world.name}.png", proof.reach.reached,
+                                    prepared.emap, prepared.robot.foot_size, *goal, start,
+                                    title=f"{world.name}: proved unreachable")
     doc = {"machine": {"platform": platform.platform(), "cpus": os.cpu_count(),
                        "note": "shared machine: other processes ran at the same time"},
-           "date": time.strftime("%Y-%m-%d %H:%M:%S"), "budgets": budgets, "runs": runs,
-           "paper_runs": paper_runs, "optimal_budget_s": optimal_budget,
+           "date": time.strftime("%Y-%m-%d %H:%M:%S"), "commit": _commit(),
+           "load_start": load_start, "load_end": _load(),
+           "cpu_s": time.process_time() - cpu_start, "wall_s": time.perf_counter() - wall_start,
+           "budgets": budgets, "runs": runs, "paper_runs": paper_runs,
+           "optimal_budget_s": optimal_budget,
            "optimal_file": str(optimal_file) if optimal_file else None, "results": results}
     output.parent.mkdir(parents=True, exist_ok=True)
     output.write_text(json.dumps(doc, indent=1, default=str))
     if markdown is not None:
         markdown.write_text("\n".join(lines) + "\n")
-    print(f"-> {output}")
+    print(f"-> {output} (load {load_start} -> {doc['load_end']}, {doc['wall_s']:.0f} s wall, "
+          f"{doc['cpu_s']:.0f} CPU s, commit {doc['commit']})")

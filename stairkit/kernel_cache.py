@@ -10,6 +10,16 @@ cache, compiled once on the next run (a cold cache). A folder is touched wheneve
 used; those unused for :data:`MAX_AGE_DAYS` are removed, beyond the newest :data:`KEEP`
 (several checkouts in use keep their own caches).
 
+Data computed by the kernel packages' code alone (tables such as the R2 field's) may be
+kept beside the kernels: :func:`data_folder` is a subfolder of the keyed folder, so it is
+dropped with it when that code changes.
+
+numba's first kernel (compiled or loaded from the cache) initializes its CPU target, which
+probes for a BLAS by importing ``scipy.linalg.cython_blas``, and that import runs the
+whole ``scipy.linalg`` package (0.3-0.5 s on these machines, mostly scipy's array-API
+set-up). :func:`preload_blas` loads that one extension module by itself instead (about
+10 ms); the probe then finds it. The package is imported as usual by whoever uses it.
+
 ``NUMBA_CACHE_DIR`` set by the user is left alone (numba's own rule then applies). The
 folder is ``$STAIRKIT_CACHE_DIR``, else ``$XDG_CACHE_HOME/stairkit``, else
 ``~/.cache/stairkit``; if it cannot be written, numba's default (``__pycache__`` beside
@@ -18,14 +28,18 @@ the modules) is kept.
 
 from __future__ import annotations
 
+import glob
 import hashlib
+import importlib.machinery
+import importlib.util
 import os
 import shutil
 import sys
 import time
 from pathlib import Path
 
-__all__ = ["KEEP", "KERNEL_PACKAGES", "MAX_AGE_DAYS", "cache_root", "configure", "source_digest"]
+__all__ = ["KEEP", "KERNEL_PACKAGES", "MAX_AGE_DAYS", "cache_root", "configure", "data_folder",
+           "preload_blas", "source_digest"]
 
 #: Subpackages of stairkit whose modules define or call numba kernels.
 KERNEL_PACKAGES = ("maps", "planner", "gait", "sim")
@@ -35,6 +49,8 @@ KEEP = 4
 MAX_AGE_DAYS = 14.0
 
 _PACKAGE = Path(__file__).resolve().parent
+#: The keyed folder :func:`configure` chose (None: not configured, or numba's default).
+_FOLDER: list[Path] = []
 
 
 def source_digest(package: Path = _PACKAGE) -> str:
@@ -96,7 +112,58 @@ def configure() -> Path | None:
     if fresh:
         _prune(root, folder)
     os.environ["NUMBA_CACHE_DIR"] = str(folder)
+    _FOLDER[:] = [folder]
     config = sys.modules.get("numba.core.config")
     if config is not None:
         config.CACHE_DIR = str(folder)  # type: ignore[attr-defined]
     return folder
+
+
+
+def data_folder(name: str) -> Path | None:
+    """``name`` inside the keyed cache folder (created), or None without one.
+
+    None when :func:`configure` kept numba's default or the user's ``NUMBA_CACHE_DIR`` (no
+    folder keyed by the sources: data there could outlive the code that computed it), or
+    when the folder cannot be created.
+    """
+    if not _FOLDER or os.environ.get("NUMBA_CACHE_DIR") != str(_FOLDER[0]):
+        return None
+    folder = _FOLDER[0] / name
+    try:
+        folder.mkdir(exist_ok=True)
+    except OSError:
+        return None
+    return folder
+
+
+def preload_blas() -> bool:
+    """Load ``scipy.linalg.cython_blas`` alone, before numba's target probes for it.
+
+    Does nothing when it (or ``scipy.linalg``) is already loaded, or when scipy is not
+    installed or not laid out as expected: numba's own probe then imports the package.
+
+    Returns:
+        Whether the module was loaded here.
+    """
+    name = "scipy.linalg.cython_blas"
+    if name in sys.modules or "scipy.linalg" in sys.modules:
+        return False
+    try:
+        import scipy
+
+        folder = os.path.join(os.path.dirname(scipy.__file__), "linalg")
+        found = sorted(glob.glob(os.path.join(folder, "cython_blas.*.so"))
+                       + glob.glob(os.path.join(folder, "cython_blas.*.pyd")))
+        if not found:
+            return False
+        loader = importlib.machinery.ExtensionFileLoader(name, found[0])
+        spec = importlib.util.spec_from_file_location(name, found[0], loader=loader)
+        if spec is None:
+            return False
+        module = importlib.util.module_from_spec(spec)
+        loader.exec_module(module)
+    except Exception:  # noqa: BLE001 - any failure: numba's probe imports the package
+        return False
+    sys.modules[name] = module
+    return True

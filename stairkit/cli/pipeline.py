@@ -17,9 +17,10 @@ from typing import TYPE_CHECKING, Any
 if TYPE_CHECKING:
     from stairkit.maps.prepared import Prepared
     from stairkit.planner import PlanOutcome
+    from stairkit.planner.api import Proof
 
 __all__ = ["Prepared", "WalkProgress", "kernel_groups", "prepare_world", "plan_prepared",
-           "walk_stages"]
+           "prove_prepared", "walk_stages"]
 
 
 def __getattr__(name: str) -> Any:
@@ -35,16 +36,33 @@ def kernel_groups(planner: str | None, gait: bool, physics: bool = False) -> tup
     """Kernel groups (:mod:`stairkit.cli.prewarm`) of a command that plans and walks.
 
     Args:
-        planner: The planner that runs (``rrtstar``: the tree's and the seed search's
-            kernels, :data:`~stairkit.cli.prewarm.SEED` until the world names the search),
-            or None when the command reads its footsteps.
+        planner: The planner that runs (every planner: the R2 field's kernels of the early
+            proof; ``rrtstar``: the tree's and the seed search's kernels too,
+            :data:`~stairkit.cli.prewarm.SEED` until the world names the search), or None
+            when the command reads its footsteps.
         gait: Whether it runs the fast IS-MPC.
         physics: Whether it walks in MuJoCo physics (the contact kernel).
     """
     from stairkit.cli.prewarm import SEED
 
-    groups = ("tree", SEED) if planner == "rrtstar" else ()
+    groups: tuple[str, ...] = ("r2",) if planner is not None else ()  # every planner's proof
+    groups += ("tree", SEED) if planner == "rrtstar" else ()
     return groups + (("gait",) if gait else ()) + (("contacts",) if physics else ())
+
+
+#: Kernel groups whose look for a cold cache waits for the proof: [(groups, world, robot)].
+_DEFERRED: list[tuple[list[str], Any, Any]] = []
+
+
+def _start(kernels: Sequence[str], world: Any, robot: Any) -> None:
+    """Start the background compiles of the cold groups among ``kernels``; say so."""
+    from stairkit.cli import prewarm
+    from stairkit.progress import current
+
+    started = prewarm.start(prewarm.resolve(kernels, world, robot), robot.folder)
+    if started:
+        current().note(f"compiling the {', '.join(started)} kernels in {prewarm.processes()} "
+                       "background processes: first run only, cached afterwards ...")
 
 
 def prepare_world(path: str | Path, kernels: Sequence[str] = ()) -> Prepared:
@@ -54,20 +72,26 @@ def prepare_world(path: str | Path, kernels: Sequence[str] = ()) -> Prepared:
         path: World file or bundled world's name.
         kernels: Kernel groups of :mod:`stairkit.cli.prewarm` the command will run: those
             with a cold cache start compiling in their own processes as soon as the world
-            and robot are loaded, while the maps are built.
+            and robot are loaded, while the maps are built. When the R2 field's group
+            (``r2``, the early proof) is among them and its cache is warm, the others are
+            looked at only after the proof (:func:`plan_prepared`): the look imports every
+            planner's modules, which a world proved unreachable never needs (and the
+            kernels share one cache folder, so they are warm too but for a killed run).
     """
+    from stairkit import kernel_cache
     from stairkit.cli import prewarm
     from stairkit.progress import current
 
     reporter = current()
 
     def start_compiling(world: Any, robot: Any) -> None:
-        started = prewarm.start(prewarm.resolve(kernels, world, robot), robot.folder)
-        if started:
-            reporter.note(f"compiling the {', '.join(started)} kernels in {prewarm.processes()} "
-                          "background processes: first run only, cached afterwards ...")
+        if "r2" in kernels and not prewarm.cold_groups(["r2"]):
+            _DEFERRED[:] = [(list(kernels), world, robot)]
+            return
+        _start(kernels, world, robot)
 
     with reporter.stage("build", what=str(path)):  # the stage line first, then the imports
+        kernel_cache.preload_blas()  # numba's first kernel then skips scipy.linalg's import
         from stairkit.maps.prepared import prepare_world as prepare
 
         prepared = prepare(path, on_loaded=start_compiling if kernels else None)
@@ -76,6 +100,36 @@ def prepare_world(path: str | Path, kernels: Sequence[str] = ()) -> Prepared:
                         f"{emap.heights.shape[0]} cells of {float(emap.resolution):g} m, "
                         f"{len(prepared.world.patches)} patches")
     return prepared
+
+
+def prove_prepared(
+    prepared: Prepared,
+    criterion: str | None = None,
+    seed: int | None = None,
+    planner: str = "rrtstar",
+    preset: str | None = None,
+) -> Proof | None:
+    """The R2 field's proof that no plan exists (:func:`~stairkit.planner.api.prove_problem`).
+
+    Runs in the ``plan`` stage before anything else a plan needs: the clearance map, the
+    planners' modules and kernels (it waits only for the field's own kernels when a
+    background process compiles them on a cold cache).
+
+    Returns:
+        The proof, or None when the field does not prove the goal unreachable.
+    """
+    from stairkit.cli import prewarm
+    from stairkit.planner.api import PlanOptions, prove_problem, world_problem
+    from stairkit.planner.kernels.r2_field import KERNELS
+    from stairkit.progress import compiling, current
+
+    with compiling("R2 field", list(KERNELS)):
+        prewarm.wait(["r2"])  # the process started by prepare_world, if any
+    options = PlanOptions(criterion=criterion, seed=seed, planner=planner, preset=preset)
+    with current().stage("plan", what=f"({planner})"):
+        problem, chosen = world_problem(prepared.world, prepared.robot, prepared.emap, None,
+                                        options)
+        return prove_problem(problem, planner, int(chosen.seed or 0))
 
 
 def plan_prepared(
@@ -87,15 +141,29 @@ def plan_prepared(
     planner: str = "rrtstar",
     preset: str | None = None,
 ) -> PlanOutcome:
-    """Plan footsteps on a prepared world (defaults: world ``planner`` block, then robot)."""
+    """Plan footsteps on a prepared world (defaults: world ``planner`` block, then robot).
+
+    First the R2 field's proof (:func:`prove_prepared`): a goal it proves unreachable is
+    answered before the clearance map is built and before any planner kernel is waited
+    for or loaded.
+    """
+    proof = prove_prepared(prepared, criterion, seed, planner, preset)
+    if proof is not None:
+        return proof.outcome
+    if _DEFERRED:  # the groups prepare_world left until the proof
+        groups, world, deferred_robot = _DEFERRED.pop()
+        _start(groups, world, deferred_robot)
     from stairkit.cli import prewarm
     from stairkit.planner import PlanOptions, plan_world
     from stairkit.planner.api import world_params
-    from stairkit.planner.offline.rrtstar import warm_up
     from stairkit.progress import compiling, current
 
+    with current().stage("build"):
+        clearance = prepared.clearance  # computed on first use
     robot = prepared.robot
     if planner == "rrtstar":  # compile only the kernels of the planner that runs
+        from stairkit.planner.offline.rrtstar import warm_up
+
         groups = prewarm.resolve(("tree", prewarm.SEED), prepared.world, robot)
         with compiling("planner", [k for g in groups for k in prewarm.group_kernels(g)]):
             prewarm.wait(groups)  # the processes started by prepare_world, if any
@@ -108,8 +176,7 @@ def plan_prepared(
     options = PlanOptions(criterion=criterion, budget=budget, iterations=iterations, seed=seed,
                           planner=planner, preset=preset)
     with current().stage("plan", expected_s=expected, what=f"({planner})"):
-        return plan_world(prepared.world, prepared.robot, prepared.emap, prepared.clearance,
-                          options)
+        return plan_world(prepared.world, prepared.robot, prepared.emap, clearance, options)
 
 
 class WalkProgress:

@@ -65,22 +65,34 @@ def check_plan_arguments(args: argparse.Namespace) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Plan the world named by ``args.world``; return the exit code."""
-    from stairkit.cli.pipeline import kernel_groups, plan_prepared, prepare_world
+    from stairkit.cli.pipeline import kernel_groups, plan_prepared, prepare_world, prove_prepared
     from stairkit.errors import PlanNotFoundError
     from stairkit.progress import current
 
     check_plan_arguments(args)
     prepared = prepare_world(args.world, kernel_groups(args.planner, gait=False))
     world = prepared.world
-    outcome = plan_prepared(prepared, criterion=args.criterion, budget=args.budget,
-                            iterations=args.iterations, seed=args.seed,
-                            planner=args.planner, preset=args.preset)
+    # A goal the R2 field proves unreachable is answered here: no clearance map, no planner
+    # module or kernel, a raster picture of the reachable region (docs/planner.md).
+    proof = prove_prepared(prepared, criterion=args.criterion, seed=args.seed,
+                           planner=args.planner, preset=args.preset)
+    if proof is not None:
+        outcome = proof.outcome
+    else:
+        outcome = plan_prepared(prepared, criterion=args.criterion, budget=args.budget,
+                                iterations=args.iterations, seed=args.seed,
+                                planner=args.planner, preset=args.preset)
     summary = f"{world.name}: {args.planner}: {outcome.summary()}"
     folder = output_dir(args, world.name)
     start = world.start.soles()
     current().begin("writing", what=f"{folder}/")
     from stairkit.export.atomic import AtomicOutput
-    from stairkit.export.plan_files import write_footsteps_json, write_plan_png, write_tree_ply
+    from stairkit.export.plan_files import (
+        write_footsteps_json,
+        write_plan_png,
+        write_proof_png,
+        write_tree_ply,
+    )
 
     with AtomicOutput(folder) as out:
         if outcome.plan is not None:
@@ -88,9 +100,13 @@ def run(args: argparse.Namespace) -> int:
         else:  # no plan: an earlier run's plan must not stay beside this picture
             out.discard("footsteps.json")
         title = summary if outcome.plan is not None else summary.split("; ")[0]
-        write_plan_png(out.path("plan.png"), outcome, prepared.emap, prepared.robot.foot_size,
-                       world.goal.center, float(world.goal.radius), start,
-                       title=title)
+        goal = (world.goal.center, float(world.goal.radius))
+        if proof is not None:
+            write_proof_png(out.path("plan.png"), proof.reach.reached, prepared.emap,
+                            prepared.robot.foot_size, *goal, start, title=title)
+        else:
+            write_plan_png(out.path("plan.png"), outcome, prepared.emap,
+                           prepared.robot.foot_size, *goal, start, title=title)
         if args.tree_ply:
             write_tree_ply(out.path("tree.ply"), outcome.tree)
         else:

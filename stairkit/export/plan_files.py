@@ -12,11 +12,10 @@ from typing import Any
 import numpy as np
 
 from stairkit.errors import ExportError
-from stairkit.export.plot_plan import draw_plan
 from stairkit.planner.footsteps import FootstepPlan
 from stairkit.planner.outcome import PlanOutcome, TreeDrawing
 
-__all__ = ["write_footsteps_json", "write_plan_png", "write_tree_ply"]
+__all__ = ["write_footsteps_json", "write_plan_png", "write_proof_png", "write_tree_ply"]
 
 _LEFT_RGB, _RIGHT_RGB = (31, 95, 214), (214, 39, 40)
 
@@ -45,9 +44,34 @@ def write_plan_png(path: Path | str, outcome: PlanOutcome, emap: Any,
         start: Initial stance as (foot, x, y, yaw) entries.
         title: Figure title (default: the outcome's summary line).
     """
+    from stairkit.export.plot_plan import draw_plan  # matplotlib: only when a search ran
+
     draw_plan(path, np.asarray(emap.heights), (float(emap.origin[0]), float(emap.origin[1])),
               float(emap.resolution), foot_size, outcome.plan, outcome.tree, goal_center,
               goal_radius, start, title or outcome.summary())
+
+
+def write_proof_png(path: Path | str, reached: np.ndarray, emap: Any,
+                    foot_size: tuple[float, float], goal_center: tuple[float, float],
+                    goal_radius: float, start: list[tuple[str, float, float, float]],
+                    title: str = "") -> None:
+    """Write ``plan.png`` of a goal the R2 field proves unreachable (its reachable region).
+
+    Args:
+        path: PNG path.
+        reached: (ny, nx) bool cells of the field's reachable region.
+        emap: Elevation map (``.heights``, ``.origin``, ``.resolution``).
+        foot_size: Sole (length, width) [m].
+        goal_center: Goal centre [m].
+        goal_radius: Goal radius [m].
+        start: Initial stance as (foot, x, y, yaw) entries.
+        title: The PNG's title text.
+    """
+    from stairkit.export.plot_reach import draw_reach
+
+    draw_reach(path, np.asarray(emap.heights), (float(emap.origin[0]), float(emap.origin[1])),
+               float(emap.resolution), reached, foot_size, start, goal_center, goal_radius,
+               title)
 
 
 def write_tree_ply(path: Path | str, tree: TreeDrawing) -> None:

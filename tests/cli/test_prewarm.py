@@ -26,11 +26,13 @@ def _dispatcher(index: Path) -> SimpleNamespace:
 
 
 def test_commands_name_the_groups_they_run() -> None:
-    assert kernel_groups("rrtstar", gait=True, physics=True) == ("tree", "seed", "gait",
+    """Every planner first runs the R2 field's proof (its ``r2`` group)."""
+    assert kernel_groups("rrtstar", gait=True, physics=True) == ("r2", "tree", "seed", "gait",
                                                                  "contacts")
-    assert kernel_groups("rrtstar", gait=True) == ("tree", "seed", "gait")
-    assert kernel_groups("rrtstar", gait=False) == ("tree", "seed")
-    assert kernel_groups("astar", gait=True) == ("gait",)
+    assert kernel_groups("rrtstar", gait=True) == ("r2", "tree", "seed", "gait")
+    assert kernel_groups("rrtstar", gait=False) == ("r2", "tree", "seed")
+    assert kernel_groups("astar", gait=True) == ("r2", "gait")
+    assert kernel_groups("optimal", gait=False) == ("r2",)
     assert kernel_groups(None, gait=False) == ()
 
 
@@ -51,6 +53,15 @@ def test_groups_are_packed_one_process_per_cpu_seed_before_the_gait() -> None:
     assert prewarm.batches(groups, 16) == [["tree"], ["stances"], ["gait"], ["contacts"]]
     assert prewarm.batches(groups, 1) == [["tree", "stances", "gait", "contacts"]]
     assert prewarm.batches([], 2) == []
+
+
+def test_the_r2_field_compiles_first_beside_the_tree() -> None:
+    """The proof's kernels start at once in the second process (the tree has the first):
+    a command waits for them alone before its proof, then for the seed search."""
+    groups = ["stances", "r2", "tree"]
+    assert prewarm.batches(groups, 2) == [["tree"], ["r2", "stances"]]
+    assert prewarm.batches(groups, 3) == [["tree"], ["r2"], ["stances"]]
+    assert prewarm.batches(["r2"], 2) == [["r2"]]
 
 
 def test_the_default_seed_warms_the_stance_search_only() -> None:

@@ -31,7 +31,16 @@ from stairkit.planner.kernels.requirements import (
 )
 from stairkit.planner.kernels.yaw_bins import bin_of_reference
 from stairkit.planner.offline.explain import r2_proof, widest_crossing
-from tests.planner.maps import BOUNDS, HALF_LENGTH, HALF_WIDTH, RES, flat, with_band
+from tests.planner.maps import (
+    BOUNDS,
+    FOOT,
+    HALF_LENGTH,
+    HALF_WIDTH,
+    PARAMS,
+    RES,
+    flat,
+    with_band,
+)
 
 ROOT = Path(__file__).resolve().parents[2]
 GEO = r2_geometry(RES, HALF_LENGTH, HALF_WIDTH, BOUNDS)
@@ -189,3 +198,44 @@ def test_the_field_proves_the_unsolvable_worlds_and_no_other(path: Path) -> None
     reach = r2_proof(_world_problem(path))
     assert reach.complete
     assert reach.proved == path.stem.endswith("_unsolvable"), path.stem
+
+
+def test_tables_read_back_from_the_kernel_cache_equal_the_built_ones(tmp_path, monkeypatch) -> None:
+    """``stairkit plan``'s proof reads the tables from the keyed cache folder: the same
+    arrays, dtypes and numbers as those it would build."""
+    from stairkit import kernel_cache
+    from stairkit.planner.kernels import r2_tables
+
+    monkeypatch.setattr(kernel_cache, "_FOLDER", [tmp_path])
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path))
+    args = (RES, HALF_LENGTH, HALF_WIDTH, tuple(float(v) for v in BOUNDS), 64, 4)
+    built = r2_tables._build(*args)
+    r2_tables._geometry.cache_clear()
+    try:
+        written = r2_tables._geometry(*args)
+        assert len(list((tmp_path / "r2_tables").glob("*.npz"))) == 1
+        r2_tables._geometry.cache_clear()
+        read = r2_tables._geometry(*args)
+    finally:
+        r2_tables._geometry.cache_clear()
+    for name in r2_tables.R2Geometry._fields:
+        a, b, c = getattr(built, name), getattr(written, name), getattr(read, name)
+        assert type(a) is type(c) and np.array_equal(a, c) and np.array_equal(a, b), name
+        if isinstance(a, np.ndarray):
+            assert a.dtype == c.dtype and c.flags.c_contiguous and c.flags.writeable, name
+
+
+def test_the_proof_is_computed_once_per_map_start_and_goal() -> None:
+    """The plan command asks before building the clearance map, the planner again after."""
+    from dataclasses import replace
+
+    from stairkit.planner.problem import build_problem
+
+    heights = with_band(flat(2.4, 1.2), 1.0, 1.4, -np.inf)
+    problem = build_problem(heights, (0.0, 0.0), RES, None, (0.4, 0.5, 0.0, 0.0),
+                            (0.4, 0.7, 0.0, 0.0), "left", (2.0, 0.6), 0.1, PARAMS, FOOT,
+                            "steps")
+    first = r2_proof(problem)
+    assert r2_proof(replace(problem, clearance=np.zeros_like(problem.clearance))) is first
+    moved = replace(problem, goal_center=(2.0, 0.5))
+    assert r2_proof(moved) is not first and r2_proof(moved).proved == first.proved

@@ -53,9 +53,12 @@ from stairkit.planner.kernels.r2_footing import (
     hop_ok,
     hop_ok_reference,
 )
+from stairkit.planner.kernels.r2_steps import step_window
 from stairkit.planner.kernels.r2_tables import R2Geometry, r2_geometry
+from stairkit.planner.kernels.sole_cells import polygon_cells
 
-__all__ = ["R2Reach", "goal_cells", "reach_search", "reach_search_reference", "build_r2_reach"]
+__all__ = ["KERNELS", "R2Reach", "goal_cells", "reach_search", "reach_search_reference",
+           "build_r2_reach"]
 
 _UNKNOWN = -1  # footing box not computed yet
 
@@ -317,3 +320,8 @@ def build_r2_reach(heights: np.ndarray, origin: tuple[float, float], res: float,
                                                 down, int(max_pops))
     return R2Reach(reached=reached, goal_hit=bool(hit), complete=bool(complete),
                    pops=int(pops))
+
+
+#: The field's entry kernels (a cold cache compiles them: ``stairkit.cli.prewarm``'s
+#: ``r2`` group): the search, and the two kernels of its tables.
+KERNELS = (reach_search, polygon_cells, step_window)

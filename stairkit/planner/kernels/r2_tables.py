@@ -3,16 +3,22 @@
 :class:`R2Geometry` gathers the footing tables (:mod:`~stairkit.planner.kernels.
 sole_cells`) and the step tables (:mod:`~stairkit.planner.kernels.r2_steps`) that the
 field's kernels (:mod:`~stairkit.planner.kernels.r2_footing`, :mod:`~stairkit.planner.
-kernels.r2_field`) read; :func:`r2_geometry` builds them once per robot and resolution.
+kernels.r2_field`) read; :func:`r2_geometry` builds them once per robot and resolution
+(about 0.15 CPU s) and keeps them in the keyed kernel cache (:func:`stairkit.kernel_cache.
+data_folder`, dropped when the planner's code changes), so that a later command reads them
+in milliseconds: ``stairkit plan``'s early proof is a second's work.
 """
 
 from __future__ import annotations
 
+import hashlib
+import os
 from functools import lru_cache
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 
+from stairkit.kernel_cache import data_folder
 from stairkit.planner.kernels.r2_steps import (
     N_POINTS,
     cell_offsets,
@@ -78,6 +84,32 @@ class R2Geometry(NamedTuple):
 @lru_cache(maxsize=8)
 def _geometry(res: float, half_length: float, half_width: float, r2: tuple[float, ...],
               n_points: int, m: int) -> R2Geometry:
+    folder = data_folder("r2_tables")
+    if folder is None:
+        return _build(res, half_length, half_width, r2, n_points, m)
+    key = repr((res, half_length, half_width, r2, n_points, m)).encode()
+    path = folder / f"{hashlib.blake2b(key, digest_size=12).hexdigest()}.npz"
+    try:
+        with np.load(path) as data:
+            if bytes(data["key"]) == key:
+                values: dict[str, Any] = {name: np.ascontiguousarray(data[name])
+                                          for name in R2Geometry._fields}
+                values.update(m=int(data["m"]), res=float(data["res"]))
+                return R2Geometry(**values)
+    except (OSError, KeyError, ValueError):
+        pass  # absent or unreadable: built and written again
+    geo = _build(res, half_length, half_width, r2, n_points, m)
+    tmp = path.with_name(f"{path.stem}.{os.getpid()}.tmp.npz")
+    try:
+        np.savez(tmp, key=np.frombuffer(key, dtype=np.uint8), **geo._asdict())
+        os.replace(tmp, path)  # atomic: a reader sees the whole file or none
+    except OSError:
+        tmp.unlink(missing_ok=True)
+    return geo
+
+
+def _build(res: float, half_length: float, half_width: float, r2: tuple[float, ...],
+           n_points: int, m: int) -> R2Geometry:
     bins = uniform_bins(n_points)
     cell_off, cell_start, sub_off, sub_start = sub_cell_offsets(bins, res, m, half_length,
                                                                 half_width)

@@ -16,7 +16,9 @@ Two readings, each one sentence for ``stairkit plan``'s exit 3:
 
 from __future__ import annotations
 
+import hashlib
 import math
+from typing import Any
 
 import numpy as np
 
@@ -28,12 +30,15 @@ from stairkit.planner.kernels.requirements import (
     r2_stance_ok_reference,
 )
 from stairkit.planner.kernels.swing import swing_min_apex_reference
-from stairkit.planner.problem import PlanningProblem
+from stairkit.planner.problem import PlanningProblem, build_problem
+from stairkit.robot.params import PlannerParams
 
 __all__ = ["r2_proof", "unreachable_reason", "widest_crossing", "stance_reason",
-           "primitive_verdicts", "obstacle_ahead"]
+           "primitive_verdicts", "obstacle_ahead", "warm_up"]
 
 _FOOT = ("left", "right")
+#: The last field of :func:`r2_proof`: [(key of its inputs, field)].
+_LAST: list[tuple[Any, R2Reach]] = []
 
 
 def _height_text(z: float) -> str:
@@ -44,13 +49,26 @@ def r2_proof(problem: PlanningProblem) -> R2Reach:
     """The R2 reachability field from the start support toward the world's goal disc.
 
     ``proved`` on the result is a proof for every planner (RRT*, A*, the optimal
-    planner's lattices): :mod:`~stairkit.planner.kernels.r2_field`.
+    planner's lattices): :mod:`~stairkit.planner.kernels.r2_field`. The last field is
+    kept: ``stairkit plan`` asks for it before building the clearance map, then the
+    planner asks again for the same map, start and goal (one field per map).
     """
     sup = problem.start_support
-    return build_r2_reach(problem.heights, problem.origin, problem.resolution,
-                          problem.half_footprint, problem.r2_bounds,
-                          (float(sup[0]), float(sup[1])), problem.goal_center,
-                          problem.goal_radius + problem.goal_margin)
+    start = (float(sup[0]), float(sup[1]))
+    radius = problem.goal_radius + problem.goal_margin
+    heights = np.ascontiguousarray(problem.heights, dtype=np.float64)
+    key = (hashlib.blake2b(heights.tobytes(), digest_size=16).digest(), heights.shape,
+           tuple(map(float, problem.origin)), float(problem.resolution),
+           tuple(map(float, problem.half_footprint)),
+           tuple(float(v) for v in problem.r2_bounds), start,
+           tuple(map(float, problem.goal_center)), float(radius))
+    if _LAST and _LAST[0][0] == key:
+        return _LAST[0][1]
+    reach = build_r2_reach(heights, problem.origin, problem.resolution,
+                           problem.half_footprint, problem.r2_bounds, start,
+                           problem.goal_center, radius)
+    _LAST[:] = [(key, reach)]
+    return reach
 
 
 def unreachable_reason(problem: PlanningProblem, reach: R2Reach) -> str:
@@ -244,3 +262,25 @@ def stance_reason(problem: PlanningProblem, swing: np.ndarray, support: np.ndarr
             f"{math.hypot(support[0] - gx, support[1] - gy):.2f} m from the goal centre; in "
             f"front of it: {obstacle_ahead(problem, support)}; from it {verdicts[worst]} of "
             f"{total} catalogue candidates fail {_WHAT[worst]}, {verdicts['ok']} pass R1-R3")
+
+
+def warm_up(params: PlannerParams, foot_size: tuple[float, float]) -> None:
+    """Compile (or load) the kernels of a proof and its reason on a small map.
+
+    A 1.0 x 0.5 m floor at 0.02 m cells cut by a 0.4 m trench, the goal beyond it: the
+    field proves it unreachable, so the reason's kernels run too.
+
+    Args:
+        params: The robot's planner parameters (its R2 bounds and sole enlargement).
+        foot_size: Sole (length, width) [m].
+    """
+    heights = np.zeros((25, 50))
+    heights[:, 20:40] = -np.inf
+    problem = build_problem(heights, (0.0, 0.0), 0.02, None, (0.2, 0.14, 0.0, 0.0),
+                            (0.2, 0.36, 0.0, 0.0), "left", (0.9, 0.25), 0.05, params,
+                            foot_size, "steps")
+    reach = r2_proof(problem)
+    if reach.proved:
+        unreachable_reason(problem, reach)
+        stance_reason(problem, problem.start_swing, problem.start_support,
+                      problem.support_foot)
