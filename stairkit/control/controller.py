@@ -94,6 +94,18 @@ class KinematicController:
         self._soles = (rmodel.left_sole, rmodel.right_sole)
         self._half_length = 0.5 * float(rmodel.robot.foot_size[0])
         self._rows = np.zeros((24, nv))
+        # Contact-consistent step (closed loop, :meth:`_rooted_solve`): the raw LOCAL_WORLD_
+        # ALIGNED Jacobian of each sole, the soles held as the kinematic root, and the
+        # reduced problem over the actuated joints.
+        self._sole_jac = np.zeros((2, 6, nv))
+        self._roots: tuple[int, ...] = ()
+        self._loaded: np.ndarray | None = None
+        nj = len(rmodel.v_index)
+        self._expand = np.zeros((nv, nj))  # dv = _expand @ dv_joints
+        self._expand[rmodel.v_index, np.arange(nj)] = 1.0
+        self._reduced_hessian = np.zeros((nj, nj))
+        self._reduced_index = np.arange(nj)
+        self._root_scale = np.array([1.0, 1.0, 1.0] + [self._half_length] * 3)
         self._rhs = np.zeros(24)
         self._hessian = np.zeros((nv, nv))
         self._shift = np.zeros(3)
@@ -177,6 +189,7 @@ class KinematicController:
         pin.jacobianCenterOfMass(model, data, False)
         shift = self._shift
         shift[:] = 0.0
+        self._roots = ()
         if not anchored or self._measured_soles is None:
             return
         support = int(self.reference.support[k])
@@ -187,6 +200,15 @@ class KinematicController:
         for foot in feet:
             shift += self._measured_soles[foot] - data.oMf[self._soles[foot]].translation
         shift /= len(feet)
+        if self.options.contact_root:
+            # The kinematic root: the anchoring soles that bear weight, except one whose
+            # heel lifts (it rolls about its toe edge by design, it does not stay put).
+            k1 = min(k + 1, len(self.reference) - 1)
+            loaded = self._loaded
+            self._roots = tuple(f for f in feet
+                                if self._toe[k, f] == 0.0 and self._toe[k1, f] == 0.0
+                                and (loaded is None or loaded[f]))
+
 
     def frame_position(self, frame: int) -> np.ndarray:
         """World position of a frame at the tick's evaluation configuration [m]."""
@@ -268,6 +290,7 @@ class KinematicController:
                 err[3:5] += (toe_next - toe) * target[:2, 1]
             block = rows[r0:r0 + 6]
             block[:] = pin.getFrameJacobian(model, data, frame, lwa)
+            self._sole_jac[foot] = block
             if self._closed_loop and self._in_contact[k, foot] and self._landed[foot]:
                 # (A heel lifting about the toe edge moves the centre forward: that
                 # change only, so the toe edge stays where it is.)
@@ -328,9 +351,45 @@ class KinematicController:
         return out
 
     def _solve(self) -> np.ndarray:
-        """The weighted DLS step of the assembled rows (:func:`dls_step`)."""
+        """The weighted DLS step of the assembled rows (:func:`dls_step`).
+
+        With soles on the ground in closed loop (``options.contact_root``), the step of
+        :meth:`_rooted_solve` instead.
+        """
+        if self._roots:
+            return self._rooted_solve()
         return dls_step(self._rows, self._rhs, self._hessian, self._damping,
                         self.rmodel.v_index, self._posture_w, self._posture_rhs)
+
+    def _rooted_solve(self) -> np.ndarray:
+        """The DLS step with the base motion implied by the soles on the ground.
+
+        In physics the base is re-measured every tick, so base motion that no joint
+        realizes is thrown away: a correction that the free-floating solve puts into the
+        base's roll (the cheapest way to re-tilt a rolled support sole) never happens and
+        leaves a steady error elsewhere (measured on building_stairs: the landing sole
+        2 cm above its tread for 0.45 s while the support sole rolled 0.145 rad). Here the
+        soles of :attr:`_roots` are the kinematic root: the base velocity is the one that
+        keeps them where they are, ``v_b = M v_j`` with ``M = -J_b^+ J_j`` (their stacked
+        Jacobians; exact for one sole, whose base block is invertible, least squares for
+        two; angular rows scaled by the half sole length [m] so that both rows are corner
+        displacements). Every task row is then a function of the joints alone; the rooted
+        soles' own rows vanish for one sole and become their relative motion for two. The
+        base is not damped (it is no longer a variable); the joints are, as before.
+
+        Returns:
+            (nv,) the step (base part ``M v_j``); NaN if not positive definite.
+        """
+        roots = self._roots
+        jac = self._sole_jac[list(roots)] * self._root_scale[None, :, None]
+        jac = jac.reshape(6 * len(roots), -1)
+        v_index = self.rmodel.v_index
+        base = jac[:, :6]
+        expand = self._expand
+        expand[:6] = -np.linalg.lstsq(base, jac[:, v_index], rcond=None)[0]
+        dq = dls_step(self._rows @ expand, self._rhs, self._reduced_hessian, self._damping,
+                      self._reduced_index, self._posture_w, self._posture_rhs)
+        return expand @ dq
 
     def _latch_swing_offsets(self, k: int) -> None:
         """At lift-off, store where each lifted sole really is (after :meth:`_measure`)."""
@@ -373,6 +432,7 @@ class KinematicController:
             ControlError: If the solution is not finite.
         """
         closed = q_measured is not None and self._closed_loop
+        self._loaded = loaded
         self._update_landed(k, loaded if closed and self.options.late_touchdown else None)
         if q_measured is not None and closed:
             self._measure(q_measured)

@@ -45,6 +45,12 @@ class ControllerOptions:
             catalogue steps, 0.20 m: only hrp4-long's 0.30 m treads get it).
         late_touchdown: A sole the reference puts down is treated as swinging until it
             bears weight (``loaded`` of :meth:`KinematicController.step`).
+        contact_root: Closed loop: the loaded soles on the ground are the kinematic root
+            of the step, the base moving only as they imply (``docs/simulation.md``,
+            contact-consistent IK). Off (the default): a free-floating base, whose motion
+            the next measurement discards. Measured on building_stairs and the robust
+            walks, the rooted step turns every whole-body attitude error into joint motion
+            and falls on the climbs; kept as an option, not the default.
     """
 
     feedback: bool = True
@@ -62,6 +68,7 @@ class ControllerOptions:
     toe_off_drop: float = TOE_OFF_DEFAULTS["drop"]
     toe_off_reach: float = TOE_OFF_DEFAULTS["reach"]
     late_touchdown: bool = True
+    contact_root: bool = False
 
     @classmethod
     def from_control(cls, control: ControlParams, feedback: bool = True) -> ControllerOptions:

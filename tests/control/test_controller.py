@@ -122,3 +122,30 @@ def test_tasks_view_matches_the_solved_rows(rmodel):
     ctl = KinematicController(rmodel, ref, q0, ControllerOptions(feedback=False))
     dv = solve_dls(ctl.tasks(5, q0), rmodel.model.nv, rmodel.control.weights.damping)
     np.testing.assert_allclose(dv, ctl._solve(), atol=1e-10)
+
+
+@pytest.mark.parametrize("rooted", [False, True])
+def test_contact_rooted_step_keeps_the_loaded_sole_still(rmodel, rooted):
+    """Closed loop on a body rolled 0.05 rad, the left sole alone loaded: with
+    ``contact_root`` the step's base motion is the one the joints imply with that sole
+    still (it does not move to first order); the free-floating step moves it (its
+    correction is a base roll, which the next measurement throws away)."""
+    ref, q0 = weight_shift(rmodel)
+    options = ControllerOptions(feedback=True, contact_root=rooted)
+    ctl = KinematicController(rmodel, ref, q0, options)
+    q_meas = q0.copy()
+    roll = pin.Quaternion(pin.utils.rpyToMatrix(0.05, 0.0, 0.0)).coeffs()  # x, y, z, w
+    q_meas[3:7] = roll
+    loaded = np.array([True, False])
+    ctl.step(0, q_meas, None, loaded)
+    # The step from the evaluation configuration (measured base, anchored) to the command.
+    dv = pin.difference(rmodel.model, ctl._q_eval, ctl.q_cmd)
+    jac = pin.getFrameJacobian(rmodel.model, ctl.data, rmodel.left_sole,
+                               pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+    moved = np.abs(jac @ dv).max()  # the left sole's first-order motion [m, rad]
+    assert ctl._roots == ((0,) if rooted else ())
+    assert np.abs(dv[6:]).max() > 0.01  # the joints move in both
+    if rooted:
+        assert moved < 1e-9
+    else:
+        assert moved > 1e-3
