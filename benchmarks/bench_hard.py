@@ -89,12 +89,18 @@ def _optimum_text(opt: dict[str, Any], prefix: str = "") -> tuple[str, int | Non
     """(``12``, ``lb 26`` or ``none``; the steps when found) of a known optimal row."""
     status = opt.get(f"{prefix}status", "found" if opt.get("success") else "")
     steps = opt.get(f"{prefix}steps")
+    bound = opt.get(f"{prefix}lower_bound")
     if status == "found" and steps:
         return str(steps), int(steps)
-    if status in ("infeasible", "proved") or steps == -1:
-        return "none", None
-    bound = opt.get(f"{prefix}lower_bound")
+    if status in ("infeasible", "proved", "proof") or steps == -1 or bound == -1:
+        return "none (proof)", None
     return (f"lb {bound}" if bound else "-"), None
+
+
+def _bound(opt: dict[str, Any]) -> int | None:
+    """The dense optimum's lower bound when it was not found (None otherwise)."""
+    bound = opt.get("lower_bound")
+    return int(bound) if bound and bound > 0 and opt.get("status") != "found" else None
 
 
 def run_suite(budgets: list[float], runs: int, optimal_budget: float, worlds: list[str] | None,
@@ -145,13 +151,22 @@ def run_suite(budgets: list[float], runs: int, optimal_budget: float, worlds: li
                 "rows": [{k: v for k, v in r.items() if k not in ("outcome", "reason")}
                          for r in rows]} for name, rows in runs_of.items()}
             main = summary["rrtstar"]
+            lb = _bound(opt)
             for name in ("best", "median"):
                 main[f"{name}_over_optimal"] = (main[name] / dense if dense and main[name]
                                                 else None)
+                # the optimum was not settled: the ratio to its lower bound bounds it above
+                main[f"{name}_over_lower_bound"] = (main[name] / lb if lb and main[name]
+                                                    else None)
             entry[f"{b:g}s"] = summary
-            ratio = (lambda v: "-" if v is None else f"{v:.2f}")  # noqa: E731
+
+            def ratio(name: str) -> str:
+                value, upper = main[f"{name}_over_optimal"], main[f"{name}_over_lower_bound"]
+                return (f"{value:.2f}" if value is not None else
+                        f"<= {upper:.2f}" if upper is not None else "-")
+
             cells += [f"{main['successes']}/{runs}", fmt(main["best"]), fmt(main["median"]),
-                      ratio(main["best_over_optimal"]), ratio(main["median_over_optimal"]),
+                      ratio("best"), ratio("median"),
                       f"{(main['iterations_per_s'] or 0):.0f}",
                       f"{summary['paper']['successes']}/{paper_runs}",
                       fmt(summary["paper"]["best"]), fmt(summary["astar"]["best"])]
