@@ -135,12 +135,13 @@ online:                        # sensor-based planner, mapping and camera of §4
   swing_tolerance: 0.005       # swing and body tests clear cells by their height less this [m] (map noise)
   body_reach: 0.0              # 0: the paper's R3; the walking robot's measured reach is 0.34 m (max 0.338, stairkit.sim.online.reach):
                                # known obstacles are then grown by body_reach - r_b = 0.09 m, but online_door paces (docs/online.md)
-  adjust_shift: 0.0            # on-line footstep adjustment's largest shift [m] (0: none; 0.06 climbs the staircases, but online_door's stop then steps in place: docs/online.md)
+  adjust_shift: 0.06           # on-line footstep adjustment's largest shift [m] (0: none; 0.06 climbs the staircases; online_door needs the viewing stance with it: docs/online.md)
   apex_margin: 0.02            # added to the apex of a planned swing that clears something (riser edges: docs/online.md, "Swing clearance") [m]
   fallback_repeats: 2          # fallbacks in a row before the robot stops at its subgoal
   standstill_budget: 30.0      # longest unlimited-budget search while standing still [s]
   frontier_views: 3            # views from close by after which unknown frontier ground leaves V_fron (blind zone: docs/online.md)
   view_radius: 1.0             # counted frontier ground lies this close to the stance [m]
+  view_distance: 0.5           # blind zone: unobservable ground is viewed from a stance this far from it [m] (0: never; docs/online.md)
   known_radius: 0.6            # exogenous knowledge: map known this far around the start feet [m]
   camera:
     width: 240                 # depth image [px]

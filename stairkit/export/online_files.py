@@ -31,7 +31,8 @@ from stairkit.maps.npzfile import ArraySpec, read_arrays
 __all__ = ["MapOverlay", "MapSequence", "draw_map_panel", "draw_online_summary",
            "read_map_sequence", "write_map_sequence_npz"]
 
-_KIND_COLOURS = {"goal": "tab:green", "frontier": "tab:blue", "fallback": "tab:orange",
+_KIND_COLOURS = {"goal": "tab:green", "frontier": "tab:blue", "view": "tab:purple",
+                 "fallback": "tab:orange",
                  "stance": "tab:red"}
 
 

@@ -48,6 +48,10 @@ class OnlineParams:
             cells count as unobservable from there and leave V_fron
             (:mod:`stairkit.planner.online.unobservable`); 0: never.
         view_radius: Farthest distance of a counted cell from the stance's midpoint [m].
+        view_distance: The camera's blind zone: nearest distance from the soles of the
+            ground it images [m]; with no goal and no frontier vertex the robot steps
+            to a stance this far from the unobservable cells to map them
+            (:mod:`stairkit.planner.online.viewing`); 0: never.
     """
 
     known_ratio: float = 0.9
@@ -62,6 +66,7 @@ class OnlineParams:
     standstill_budget: float = 30.0
     frontier_views: int = 3
     view_radius: float = 1.0
+    view_distance: float = 0.5
 
 
 @dataclass(frozen=True)
@@ -194,6 +199,8 @@ ONLINE_KEYS = (
         default=_ONL.frontier_views, low=0, high=1000),
     Key("view_radius", NUMBER, "the radius of the counted frontier views [m]",
         default=_ONL.view_radius, low=0.0, high=100.0),
+    Key("view_distance", NUMBER, "the camera's blind zone from the soles [m]",
+        default=_ONL.view_distance, low=0.0, high=100.0),
     Key("known_radius", NUMBER, "the known radius around the start feet [m]",
         default=OnlineSection().known_radius, low=0.0, high=100.0),
     Key("camera", SECTION, "a mapping", default={}, table=CAMERA_KEYS),

@@ -56,7 +56,7 @@ from stairkit.planner.offline.rrtstar import adjust_options
 from stairkit.planner.online.clearance import with_apex_margin
 from stairkit.planner.online.gaps import with_gaps
 from stairkit.planner.online.kernel import preorder, rebuild_index, update_vertices
-from stairkit.planner.online.retrieval import select_vertex
+from stairkit.planner.online.retrieval import Selection, select_vertex
 from stairkit.planner.online.shadow import with_drops
 from stairkit.planner.online.stance_ground import stood_on
 from stairkit.planner.online.swing_maps import swing_maps
@@ -182,6 +182,8 @@ class OnlinePlanner:
         search = self.search
         #: The enlarged footprint's diagonal [m]: the reach of drop and gap cells.
         self.footprint_reach = 2.0 * math.hypot(search.half_length, search.half_width)
+        #: Largest turn of one catalogue step [rad] (viewing stances).
+        self.turn_step = float(np.abs(self.problem.prim_right[:, 2]).max())
         #: Views of unknown frontier ground from close by (planner.online.unobservable).
         self.views = FrontierViews((ny, nx), origin, resolution,
                                    (float(search.half_length), float(search.half_width)),
@@ -262,7 +264,10 @@ class OnlinePlanner:
             reserve = max(_RESERVE_S, _LATENCY_FACTOR * self.stop_latency)
             limit -= min(reserve, _RESERVE_MAX * limit)
         done = self._expand(maps, limit, iterations, standstill, start)
-        kind, best, n_frontier = self._select(tree)
+        selection = self._select(tree)
+        kind, best, n_frontier = selection.kind, selection.vertex, selection.frontier
+        if selection.looked is not None:
+            self.views.record_afar(selection.looked)
         if kind == "frontier":
             n = tree.n
             unknown = (tree.alive[:n] != 0) & ((tree.flags[:n] & FLAG_UNKNOWN) != 0)
@@ -284,7 +289,7 @@ class OnlinePlanner:
                                     float(self.online.height_tolerance)),
             kind=kind, cost=float(tree.cost[best]), time_s=time.perf_counter() - start,
             iterations=done, tree_size=tree.size, reused=reused, removed=removed,
-            frontier=n_frontier, kept=max(len(previous) - 1, 0))
+            frontier=n_frontier, kept=max(len(previous) - 1, 0), look_at=selection.look_at)
 
     def footstep_heights(self, heights: np.ndarray, ceiling: np.ndarray | None) -> np.ndarray:
         """The snapshot's heights as the footstep rule reads them: drop cells at their ceiling.
@@ -375,11 +380,11 @@ class OnlinePlanner:
             chunks.record(ran, time.perf_counter() - t0)
         return chunks.done
 
-    def _select(self, tree: TreeArrays) -> tuple[str, int, int]:
-        """Retrieval: (kind, v*, |V_fron|) by :func:`~.retrieval.select_vertex`."""
+    def _select(self, tree: TreeArrays) -> Selection:
+        """Retrieval: v* by :func:`~.retrieval.select_vertex`."""
         weight = float(self.problem.weights[0]) if self.problem.weights[0] > 0 else 1.0
         return select_vertex(tree, self.goal, float(self.problem.params.longest_step), weight,
-                             self.views)
+                             self.views, float(self.online.view_distance), self.turn_step)
 
     # ------------------------------------------------------------------ output
     def footstep_plan(self, plan: OnlinePlan, timing: tuple[float, float],

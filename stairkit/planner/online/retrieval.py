@@ -4,29 +4,69 @@ When the expansion stops, V_goal holds the alive vertices of known z whose suppo
 in the goal disc: v* is the cheapest, eq. (8). Otherwise V_fron holds the vertices having
 a child whose support z is unspecified, and v* minimizes c(v) + g(v), eq. (24), with g the
 cost-to-go of §4.5: ``w_steps`` times the distance from the support to the goal disc
-over the longest catalogue step. Two vertices are left out of V_fron: the root (a plan
-ending there has no step and explores nothing), and a vertex whose unknown children lie
-only on ground viewed from close by often enough without being mapped
+over the longest catalogue step. Three vertices are left out of V_fron: the root (a plan
+ending there has no step and explores nothing), the root's own stance with its feet
+swapped (the root's child re-landing the swing foot where it stands: a one-step plan that
+moves nothing and sees nothing new), and a vertex whose unknown children lie only on
+ground viewed from close by often enough without being mapped
 (:class:`~stairkit.planner.online.unobservable.FrontierViews`).
+
+When neither set has a vertex but such *hidden* ground remains, v* is a viewing stance
+(:mod:`~stairkit.planner.online.viewing`, kind ``view``), the plan's gaze on the hidden
+cells; if the root is itself one, the look from it is counted and nothing is selected.
 """
 
 from __future__ import annotations
+
+from typing import NamedTuple
 
 import numpy as np
 
 from stairkit.planner.kernels.expand import FLAG_UNKNOWN
 from stairkit.planner.kernels.tree import TreeArrays
 from stairkit.planner.online.unobservable import FrontierViews
+from stairkit.planner.online.viewing import view_vertex, viewing_stances
 
-__all__ = ["select_vertex"]
+__all__ = ["SAME_POSE", "Selection", "select_vertex"]
+
+
+class Selection(NamedTuple):
+    """The retrieval's choice.
+
+    Attributes:
+        kind: ``goal``, ``frontier``, ``view`` or ``stance``.
+        vertex: v* (0: the root).
+        frontier: |V_fron|.
+        look_at: Gaze (x, y, z) of a ``view`` plan: the hidden cells' centroid [m].
+        looked: Flat indices of the hidden cells the root itself views (to be counted
+            with :meth:`~stairkit.planner.online.unobservable.FrontierViews.record_afar`).
+    """
+
+    kind: str
+    vertex: int
+    frontier: int
+    look_at: np.ndarray | None = None
+    looked: np.ndarray | None = None
+
+#: Position [m] and yaw [rad] within which a footstep is the one the root stands on.
+SAME_POSE = (0.01, 0.05)
+
+
+def _is_root_swapped(tree: TreeArrays, vertices: np.ndarray) -> np.ndarray:
+    """Whether each vertex is the root's stance with the feet swapped."""
+    def same(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        yaw = np.abs(np.remainder(a[:, 3] - b[3] + np.pi, 2.0 * np.pi) - np.pi)
+        return (np.hypot(a[:, 0] - b[0], a[:, 1] - b[1]) <= SAME_POSE[0]) & (yaw <= SAME_POSE[1])
+    return same(tree.sup[vertices], tree.swg[0]) & same(tree.swg[vertices], tree.sup[0])
 
 
 def select_vertex(tree: TreeArrays, goal: tuple[tuple[float, float], float],
-                  longest_step: float, weight: float,
-                  views: FrontierViews) -> tuple[str, int, int]:
-    """(kind, v*, |V_fron|): ``goal`` (eq. 8), else ``frontier`` (eq. 24), else ``stance``.
+                  longest_step: float, weight: float, views: FrontierViews,
+                  view_distance: float = 0.0, turn_step: float = 0.4) -> Selection:
+    """v*: ``goal`` (eq. 8), else ``frontier`` (eq. 24), else ``view``, else ``stance``.
 
-    ``stance``: neither set has a vertex; v* is then the root.
+    ``stance``: no set has a vertex; v* is then the root. Nothing is recorded (the
+    expansion calls it to know when to stop).
 
     Args:
         tree: The tree after the expansion.
@@ -34,6 +74,9 @@ def select_vertex(tree: TreeArrays, goal: tuple[tuple[float, float], float],
         longest_step: Longest step of the catalogue [m].
         weight: Cost of one step (``w_steps``).
         views: Views of unknown frontier ground.
+        view_distance: ``near`` of the viewing stances [m] (their ``far``: the views'
+            radius); 0: none.
+        turn_step: Largest turn of one catalogue step [rad] (viewing stances).
     """
     n = tree.n
     alive = tree.alive[:n] != 0
@@ -42,14 +85,28 @@ def select_vertex(tree: TreeArrays, goal: tuple[tuple[float, float], float],
     dist = np.hypot(tree.sup[:n, 0] - gx, tree.sup[:n, 1] - gy)
     in_goal = np.flatnonzero(alive & ~unknown & (dist <= radius))
     if in_goal.size:
-        return "goal", int(in_goal[np.argmin(tree.cost[in_goal])]), 0
-    children = np.flatnonzero(alive & unknown)
-    children = children[views.observable(tree.sup[children])]
+        return Selection("goal", int(in_goal[np.argmin(tree.cost[in_goal])]), 0)
+    every = np.flatnonzero(alive & unknown)
+    observable = views.observable(tree.sup[every])
+    children = every[observable]
     frontier = np.unique(tree.parent[children])
     frontier = frontier[frontier > 0]
-    if frontier.size == 0:
-        return "stance", 0, 0
-    to_go = weight * np.maximum(dist[frontier] - radius, 0.0) / max(longest_step, 1e-6)
-    total = tree.cost[frontier] + to_go
-    return "frontier", int(frontier[np.argmin(total)]), int(frontier.size)
+    frontier = frontier[~_is_root_swapped(tree, frontier)]
+    to_go = weight * np.maximum(dist - radius, 0.0) / max(longest_step, 1e-6)
+    if frontier.size:
+        total = tree.cost[frontier] + to_go[frontier]
+        return Selection("frontier", int(frontier[np.argmin(total)]), int(frontier.size))
+    hidden = (views.hidden(tree.sup[every[~observable]]) if view_distance > 0
+              else np.zeros(0, dtype=np.int64))
+    if len(hidden) == 0:
+        return Selection("stance", 0, 0)
+    targets = views.centres(hidden)
+    far = views.radius
+    if viewing_stances(tree.swg[:1], tree.sup[:1], targets, view_distance, far)[0]:
+        return Selection("stance", 0, 0, looked=hidden)  # looked at from here
+    best = view_vertex(tree, targets, view_distance, far, to_go, weight, turn_step)
+    if best == 0:
+        return Selection("stance", 0, 0)
+    centre = targets.mean(axis=0)
+    return Selection("view", best, 0, np.array([centre[0], centre[1], float(tree.sup[best, 2])]))
 

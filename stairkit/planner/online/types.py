@@ -10,9 +10,10 @@ from stairkit.robot.online_params import OnlineParams
 
 __all__ = ["OnlineParams", "Stance", "OnlinePlan", "PLAN_KINDS"]
 
-#: What a plan leads to: the goal, the map frontier, the valid part of the previous
-#: plan (fallback of §4.5), or nothing beyond the stance.
-PLAN_KINDS = ("goal", "frontier", "fallback", "stance")
+#: What a plan leads to: the goal, the map frontier, a stance from which hidden ground
+#: is seen (planner.online.viewing), the valid part of the previous plan (fallback of
+#: §4.5), or nothing beyond the stance.
+PLAN_KINDS = ("goal", "frontier", "view", "fallback", "stance")
 
 
 @dataclass(frozen=True)
@@ -48,6 +49,8 @@ class OnlinePlan:
         frontier: Number of frontier vertices V_fron.
         kept: Steps of the previous plan, from this invocation's root on, that are still
             valid on this invocation's map (the surviving prefix after Updating).
+        look_at: Where the camera looks while the plan is walked (world (x, y, z) [m]);
+            None: at the subgoal (§4.4).
     """
 
     poses: np.ndarray
@@ -62,6 +65,7 @@ class OnlinePlan:
     removed: int
     frontier: int
     kept: int = 0
+    look_at: np.ndarray | None = None
 
     @property
     def n_steps(self) -> int:

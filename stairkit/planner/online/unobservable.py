@@ -22,6 +22,12 @@ A cell counted ``views`` times and still unknown is *unobservable from there*: a
 whose unknown cells are all unobservable no longer puts its parent in V_fron. A cell whose
 known state changes (seen, or forgotten by free space: an obstacle moved) starts counting
 again.
+
+Such cells are *hidden*: the robot must step back to see them
+(:mod:`~stairkit.planner.online.viewing`). :meth:`FrontierViews.hidden` gives them, less
+those already looked at ``views`` times from a viewing stance
+(:meth:`FrontierViews.record_afar`) without being mapped: those are given up until their
+state changes.
 """
 
 from __future__ import annotations
@@ -51,6 +57,8 @@ class FrontierViews:
         self.views = int(views)
         self.radius = float(radius)
         self.counts = np.zeros(self.shape, dtype=np.int32)
+        #: Invocations rooted at a viewing stance of the cell while it stayed unknown.
+        self.afar = np.zeros(self.shape, dtype=np.int32)
         self._unknown: np.ndarray | None = None
         # Footprint sample offsets (along, across) at cell spacing, edges included [m].
         along = np.linspace(-half_size[0], half_size[0],
@@ -68,7 +76,9 @@ class FrontierViews:
         """
         unknown = np.asarray(unknown, dtype=bool)
         if self._unknown is not None:
-            self.counts[unknown != self._unknown] = 0
+            changed = unknown != self._unknown
+            self.counts[changed] = 0
+            self.afar[changed] = 0
         self._unknown = unknown.copy()
 
     def cells(self, poses: np.ndarray) -> np.ndarray:
@@ -103,6 +113,35 @@ class FrontierViews:
         unknown = self._unknown.reshape(-1)[flat] & valid
         fresh = unknown & (self.counts.reshape(-1)[flat] < self.views)
         return fresh.any(axis=1) | ~unknown.any(axis=1)
+
+    def hidden(self, poses: np.ndarray) -> np.ndarray:
+        """Flat indices of the hidden cells under ``poses``, each once.
+
+        A hidden cell is unknown, was viewed ``views`` times from close by, and was not
+        yet looked at ``views`` times from a viewing stance (:meth:`record_afar`).
+
+        Args:
+            poses: (k, 4) unknown children (supports) [m, rad].
+        """
+        poses = np.asarray(poses, dtype=np.float64).reshape(-1, 4)
+        if self.views <= 0 or self._unknown is None or len(poses) == 0:
+            return np.zeros(0, dtype=np.int64)
+        cells = np.unique(self.cells(poses))
+        cells = cells[cells >= 0]
+        keep = (self._unknown.reshape(-1)[cells] & (self.counts.reshape(-1)[cells] >= self.views)
+                & (self.afar.reshape(-1)[cells] < self.views))
+        return cells[keep].astype(np.int64)
+
+    def record_afar(self, cells: np.ndarray) -> None:
+        """One look at hidden ``cells`` (flat indices) from a viewing stance."""
+        self.afar.reshape(-1)[np.asarray(cells, dtype=np.int64)] += 1
+
+    def centres(self, cells: np.ndarray) -> np.ndarray:
+        """(k, 2) centres (x, y) of flat cell indices [m]."""
+        cells = np.asarray(cells, dtype=np.int64)
+        nx = self.shape[1]
+        return np.stack([self.origin[0] + (cells % nx + 0.5) * self.resolution,
+                         self.origin[1] + (cells // nx + 0.5) * self.resolution], axis=1)
 
     def record(self, poses: np.ndarray, stance: tuple[np.ndarray, np.ndarray]) -> int:
         """One view of the unknown cells under ``poses`` near and in front of ``stance``.

@@ -236,6 +236,13 @@ def _loop(run: _Run, online: OnlineParams, goal: tuple[np.ndarray, float],
                 return False, (f"no subgoal: searched standing still for {standing_s:.0f} s; "
                                "the known map has neither a goal nor a frontier stance in "
                                "reach")
+            if standstill and at_rest and plan.kind == "stance":
+                # Nothing from this stance: the next search lifts the other foot (the
+                # robot stands in double support). Measured on online_door (physics):
+                # the robot straddling the forgotten door cells, every step of its back
+                # foot landed on unseen ground in front of the other (blind zone).
+                stance = Stance(stance.support.copy(), stance.swing.copy(),
+                                1 - int(stance.support_foot))
             t0 = walker.t
             # No subgoal to look at: the camera looks at the ground LOOK_AHEAD metres
             # from the support foot towards the goal (the nearer ground is seen too).
@@ -319,8 +326,9 @@ def _execute(run: _Run, step: _Step | None, plan: OnlinePlan, walked: list[np.nd
 
     ``invoke``: submit the planner invocation for this stance as the step starts (its
     reference built), so that it runs while the step is walked. ``gaze``: where the
-    camera looks meanwhile (default: the plan's subgoal). ``rest``: ``plan`` is the step
-    in place and the robot comes to rest in its double support instead
+    camera looks meanwhile (default: the plan's ``look_at``, else its subgoal).
+    ``rest``: ``plan`` is the step in place and the robot comes to rest in its double
+    support instead
     (:func:`~stairkit.sim.online.gait.resting`): no footstep is landed, none recorded.
 
     Returns:
@@ -332,7 +340,9 @@ def _execute(run: _Run, step: _Step | None, plan: OnlinePlan, walked: list[np.nd
     ref = reference(mpc, fplan, range(k0, k1), states, mpc.schedule.delta)
     if invoke is not None:
         run.start(invoke, run.budget)
-    walker.walk(resting(ref) if rest else ref, plan.subgoal[:3] if gaze is None else gaze)
+    if gaze is None:
+        gaze = plan.subgoal[:3] if plan.look_at is None else plan.look_at
+    walker.walk(resting(ref) if rest else ref, gaze)
     if rest:
         run.rests += 1
         return state
