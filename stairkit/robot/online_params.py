@@ -60,7 +60,7 @@ class OnlineParams:
     k_gamma: float = 1.0
     swing_tolerance: float = 0.005
     body_reach: float = 0.0
-    adjust_shift: float = 0.0
+    adjust_shift: float = 0.06
     apex_margin: float = 0.02
     fallback_repeats: int = 2
     standstill_budget: float = 30.0
