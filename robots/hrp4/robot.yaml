@@ -37,6 +37,10 @@ planner:                       # paper §3.2.4 unless noted
   z_b: 0.3                     # body cylinder B: vertical offset, height, radius [m]
   h_b: 1.2
   r_b: 0.25
+  # R3's body volume (docs/planning.md, "Body volume"): B stretched along the stance heading
+  # (mean sole yaw) by body_ahead / body_behind beyond r_b; 0 and 0: the paper's cylinder.
+  body_ahead: 0.0              # [m]
+  body_behind: 0.0             # [m]
   footprint_margin: 0.01       # R1 enlarged footprint: added on every side of the sole [m]
   # Refinements of the paper's sampling and selection (docs/planner.md, "Sampling and
   # selection"); goal_bias: 0, sampling: extent, retire_after: 0 give the paper's planner.

@@ -9,7 +9,9 @@ the requirement it violates:
 * R2: feet alternate and eqs. (1)-(3) hold with respect to the previous footstep;
 * R3: the swing that lands on it starts and ends on its footsteps, every interior sample
   is strictly above every cell under the enlarged sole (yaw interpolated by the sample's
-  horizontal progress), and the body cylinder B of the stance it closes is free;
+  horizontal progress), and the body of the stance it closes is free: the paper's
+  cylinder B, or B stretched along the stance heading by ``body_ahead`` and
+  ``body_behind`` (:mod:`~stairkit.planner.kernels.body_volume`);
 * goal: some support footstep lies in the goal disc.
 """
 
@@ -95,6 +97,14 @@ def _swing_violation(heights: np.ndarray, x0: float, y0: float, res: float,
     return None
 
 
+def _body_name(params: PlannerParams) -> str:
+    """R3's body as the checker's message names it: the paper's cylinder or the volume."""
+    if params.body_ahead <= 0.0 and params.body_behind <= 0.0:
+        return f"body cylinder (r_b {params.r_b:.3f} m)"
+    return (f"body volume (r_b {params.r_b:.3f} m, {params.body_ahead:.3f} m ahead and "
+            f"{params.body_behind:.3f} m behind along the stance heading)")
+
+
 def check_plan(plan: FootstepPlan, emap: Any, params: PlannerParams,
                goal_center: tuple[float, float], goal_radius: float,
                foot_size: tuple[float, float]) -> CheckReport:
@@ -143,8 +153,8 @@ def check_plan(plan: FootstepPlan, emap: Any, params: PlannerParams,
         if why is not None:
             return fail(j, "R3", why)
         if not body_clear_reference(heights, x0, y0, res, poses[j - 1], pose, params.z_b,
-                                    params.r_b):
-            return fail(j, "R3", f"the body cylinder of stance ({j - 1}, {j}) collides")
+                                    params.r_b, params.body_ahead, params.body_behind):
+            return fail(j, "R3", f"the {_body_name(params)} of stance ({j - 1}, {j}) collides")
     dist = np.hypot(poses[1:, 0] - goal_center[0], poses[1:, 1] - goal_center[1])
     inside = np.flatnonzero(dist <= goal_radius)
     if inside.size == 0:

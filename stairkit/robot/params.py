@@ -66,6 +66,10 @@ class PlannerParams:
         goal_bias: Probability of sampling p_rand in the goal disc.
         retire_after: Failed expansions after which a vertex is no longer selected
             (0: never, the paper's selection).
+        body_ahead: R3's body volume: how far its axis runs ahead of the stance midpoint
+            along the stance heading [m] (0 with ``body_behind`` 0: the paper's cylinder
+            B; :mod:`stairkit.planner.kernels.body_volume`).
+        body_behind: How far that axis runs behind the midpoint [m].
         extra: Further rows of the planner key table without a field here (validated).
     """
 
@@ -97,6 +101,8 @@ class PlannerParams:
     sampling: str = "extent"
     goal_bias: float = 0.0
     retire_after: int = 0
+    body_ahead: float = 0.0
+    body_behind: float = 0.0
     extra: dict[str, Any] = field(default_factory=dict)
 
     @property

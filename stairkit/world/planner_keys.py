@@ -37,11 +37,13 @@ SAMPLINGS = ("extent", "walkable")
 #: Planner presets (docs/planner.md, "Presets"): ``default`` keeps the robot file's
 #: refinements, ``paper`` restores the paper's RRT* exactly.
 PLANNER_PRESETS = ("default", "paper")
-#: The paper's sampling and selection (§3.2.3): the values the ``paper`` preset imposes.
+#: The paper's sampling and selection (§3.2.3) and its body cylinder B (§3.2.1, no body
+#: volume stretched along the heading): the values the ``paper`` preset imposes.
 #: Written once; stairkit.planner.offline.presets applies them.
 PAPER_PRESET: dict[str, object] = {"goal_bias": 0.0, "sampling": "extent", "retire_after": 0,
                                    "field_bias": 0.0, "adjust_shift": 0.0,
-                                   "keep_subtrees": False, "goal_margin": 0.0}
+                                   "keep_subtrees": False, "goal_margin": 0.0,
+                                   "body_ahead": 0.0, "body_behind": 0.0}
 #: Most stances the optimal planner stores before it stops (its memory bound).
 DEFAULT_MAX_STATES = 4_000_000
 #: Most apex heights tried per step, (h_max - h_min) / dh + 1.
@@ -88,6 +90,12 @@ PLANNER_KEYS = (
     Key("h_b", NUMBER, "the body cylinder height [m]", low=0.0, above=True, high=_M,
         world=True),
     Key("r_b", NUMBER, "the body cylinder radius [m]", low=0.0, above=True, high=_M,
+        world=True),
+    Key("body_ahead", NUMBER, "how far R3's body volume reaches ahead of the stance "
+        "midpoint beyond r_b, along the stance heading [m] (0: the paper's cylinder)",
+        default=0.0, low=0.0, high=_M, world=True),
+    Key("body_behind", NUMBER, "how far R3's body volume reaches behind the stance "
+        "midpoint beyond r_b [m] (0: the paper's cylinder)", default=0.0, low=0.0, high=_M,
         world=True),
     Key("footprint_margin", NUMBER, "the R1 margin around the sole [m]", low=0.0, high=0.5,
         world=True),

@@ -172,7 +172,8 @@ def test_every_random_step_that_passes_r1_r2_and_the_body_is_an_edge(name) -> No
         if not (r1_footstep_ok_reference(heights, 0.0, 0.0, RES, t[0], t[1], t[2], t[3],
                                          HALF_LENGTH, HALF_WIDTH)
                 and r2_stance_ok_reference(foot, s, t, BOUNDS)
-                and body_clear_reference(heights, 0.0, 0.0, RES, s, t, BODY[1], BODY[0])):
+                and body_clear_reference(heights, 0.0, 0.0, RES, s, t, BODY[1], BODY[0], 0.0,
+                                             0.0)):
             continue
         hs = dense_field_hops_reference(field, s[0], s[1], s[3], foot)
         ht = dense_field_hops_reference(field, t[0], t[1], t[3], 1 - foot)

@@ -107,9 +107,9 @@ def test_body_cylinder_against_a_wall() -> None:
 
     def clear(mid_x: float, heights: np.ndarray = wall) -> bool:
         a, b = (mid_x, 0.875, 0.0, 0.0), (mid_x, 1.125, 0.0, 0.0)
-        result = body_clear(heights, 0.0, 0.0, RES, *a[:3], *b[:3], z_b, r_b)
+        result = body_clear(heights, 0.0, 0.0, RES, *a, *b, z_b, r_b, 0.0, 0.0)
         assert result == body_clear_reference(heights, 0.0, 0.0, RES, np.array(a),
-                                              np.array(b), z_b, r_b)
+                                              np.array(b), z_b, r_b, 0.0, 0.0)
         return result
 
     assert clear(0.70)          # 0.30 m from the wall > r_b
@@ -127,5 +127,6 @@ footsteps = st.tuples(st.floats(0.0, 2.0), st.floats(0.0, 1.0), st.sampled_from(
 def test_kernels_match_twins_on_random_footsteps(a, b, foot) -> None:
     r1(STEP, *b)
     r2(foot, a, b)
-    assert body_clear(STEP, 0.0, 0.0, RES, *a[:3], *b[:3], 0.05, 0.25) == body_clear_reference(
-        STEP, 0.0, 0.0, RES, np.array(a), np.array(b), 0.05, 0.25)
+    assert body_clear(STEP, 0.0, 0.0, RES, *a, *b, 0.05, 0.25, 0.0, 0.0) == \
+        body_clear_reference(STEP, 0.0, 0.0, RES, np.array(a), np.array(b), 0.05, 0.25, 0.0,
+                             0.0)

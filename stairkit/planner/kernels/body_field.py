@@ -16,6 +16,12 @@ contains. Unknown (NaN) cells count as +inf, as in the body test; cells off the 
 as nothing. A step whose two blocks' highest footable heights ``zmax`` give
 ``L(Q_ij) >= (zmax_i + zmax_j) / 2 + z_b`` fails the body test from every pose of the two
 blocks, so the stance field may drop the edge and stay a lower bound.
+
+R3's body may be the disc stretched along the stance heading (``body_ahead``,
+``body_behind``: :mod:`~stairkit.planner.kernels.body_volume`). That volume holds the
+disc, so a step whose disc is not clear has no clear volume either: every rule here (and
+in the stance, dense, fine and guide fields that use it) tests the disc only and stays
+sound, merely less tight.
 """
 
 from __future__ import annotations

@@ -24,7 +24,8 @@ in B lands a footstep of yaw b in B':
    (:mod:`~stairkit.planner.kernels.yaw_footing`); the footable heights of B and B' admit
    the R2 rise or fall; and the body rule of :mod:`~stairkit.planner.kernels.body_field`
    (as the catalogue's stance field): an edge is left out when no step between its two
-   blocks can clear the body cylinder. The swing is left out.
+   blocks can clear the body cylinder (sound for R3's body volume too, which holds it).
+   The swing is left out.
 
 Every step of a dense-lattice plan is an edge between the states of its two supports
 (the relaxation only adds edges), so the breadth-first distance from the goal states over

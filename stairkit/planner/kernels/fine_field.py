@@ -25,7 +25,7 @@ uses most:
    squares that no R1-passing footstep reaches are dropped. Heights of the two cells of an
    edge must admit the R2 rise or fall, and the body rule of
    :mod:`~stairkit.planner.kernels.body_field` (on squares of one cell) drops edges no step
-   can clear.
+   can clear (sound for R3's body volume too, which holds the disc).
 
 The distance is a breadth-first search from the goal cells over reversed edges, started
 also from the exit candidates (each enters the queue when the search's front reaches its

@@ -13,7 +13,8 @@ radius ``r_b - side / sqrt(2) - res`` around that point, and so the square inscr
 at or above ``(zmax_A + zmax_B) / 2 + z_b``, no footstep pair of the two blocks passes the
 body test, and the hop is dropped. Every dropped hop is one no plan makes, so the field is
 still a lower bound on the steps left (like the distance field it refines); walls now stop
-it.
+it. With R3's body volume (B stretched along the heading, which holds the disc:
+:mod:`~stairkit.planner.kernels.body_volume`) the disc test stays sound.
 
 :func:`guide_bfs` runs the distance field's compiled search
 (:func:`~stairkit.planner.kernels.distance_field.hop_search`) with the body test;

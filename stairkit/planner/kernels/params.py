@@ -35,6 +35,10 @@ class SearchParams(NamedTuple):
         r2: R2 bounds (dx-, dx+, dy-, dy+, dz-, dz+, dtheta-, dtheta+, ell) (9,).
         z_b: Height of the body cylinder's base above the support [m].
         r_b: Radius of the body cylinder [m].
+        body_ahead: Length of R3's body volume axis ahead of the stance midpoint, along
+            the stance heading [m] (0 with ``body_behind`` 0: the paper's cylinder;
+            :mod:`~stairkit.planner.kernels.body_volume`).
+        body_behind: Length of that axis behind the midpoint [m].
         k_mu: Heading weight of mu [m/rad].
         k_gamma: Yaw weight of gamma, eq. (4) [m/rad].
         r_neigh: Neighbourhood radius of choose-parent and rewire [m].
@@ -74,6 +78,8 @@ class SearchParams(NamedTuple):
     r2: np.ndarray
     z_b: float
     r_b: float
+    body_ahead: float
+    body_behind: float
     k_mu: float
     k_gamma: float
     r_neigh: float

@@ -1,4 +1,4 @@
-"""Footstep feasibility requirements R1, R2 and the body cylinder of R3 (paper §3.2.1).
+"""Footstep feasibility requirements R1, R2 and the body volume of R3 (paper §3.2.1).
 
 A footstep pose is ``(x, y, z, yaw)`` of the sole centre [m, m, m, rad]. Feet are
 coded ``0`` (left) and ``1`` (right). Each numba kernel has a numpy twin
@@ -16,9 +16,13 @@ import math
 
 import numpy as np
 
+from stairkit.planner.kernels.body_volume import (
+    stance_heading,
+    stance_heading_reference,
+    volume_max_height,
+    volume_max_height_reference,
+)
 from stairkit.planner.kernels.grid_cells import (
-    disc_max_height,
-    disc_max_height_reference,
     height_at_point,
     rect_all_at,
     rect_height_range_reference,
@@ -170,21 +174,47 @@ def r2_stance_ok_reference(prev_foot: int, prev: np.ndarray, new: np.ndarray,
 
 @inner_kernel
 def body_clear(heights: np.ndarray, x0: float, y0: float, res: float, ax: float, ay: float,
-               az: float, bx: float, by: float, bz: float, z_b: float, r_b: float) -> bool:
-    """R3 (ii): the body cylinder B of the stance (a, b) is collision-free.
+               az: float, ayaw: float, bx: float, by: float, bz: float, byaw: float,
+               z_b: float, r_b: float, ahead: float, behind: float) -> bool:
+    """R3 (ii): the body volume of the stance (a, b) is collision-free.
 
-    B is a vertical cylinder of radius ``r_b`` whose base is ``z_b`` above the midpoint of
-    the two footsteps; every cell overlapping its ground projection must be lower.
+    The volume (:mod:`~stairkit.planner.kernels.body_volume`) is the paper's body cylinder
+    B (radius ``r_b`` around the midpoint of the two footsteps) stretched ``ahead`` and
+    ``behind`` the midpoint along the stance heading (the mean yaw of the two soles); its
+    base is ``z_b`` above the footsteps' mean height, and every cell overlapping its
+    ground projection must be lower. ``ahead = behind = 0`` is the paper's B.
+
+    Args:
+        heights: Elevation map (ny, nx) [m].
+        x0: Grid corner x [m].
+        y0: Grid corner y [m].
+        res: Cell side [m].
+        ax: Footstep a x [m].
+        ay: Footstep a y [m].
+        az: Footstep a z [m].
+        ayaw: Footstep a yaw [rad].
+        bx: Footstep b x [m].
+        by: Footstep b y [m].
+        bz: Footstep b z [m].
+        byaw: Footstep b yaw [rad].
+        z_b: Height of the volume's base above the footsteps' mean [m].
+        r_b: Radius of B [m].
+        ahead: Length of the volume's axis ahead of the midpoint [m].
+        behind: Length of the volume's axis behind the midpoint [m].
     """
-    top = disc_max_height(heights, x0, y0, res, 0.5 * (ax + bx), 0.5 * (ay + by), r_b)
+    top = volume_max_height(heights, x0, y0, res, 0.5 * (ax + bx), 0.5 * (ay + by),
+                            stance_heading(ayaw, byaw), r_b, ahead, behind)
     return top < 0.5 * (az + bz) + z_b
 
 
 def body_clear_reference(heights: np.ndarray, x0: float, y0: float, res: float,
-                         a: np.ndarray, b: np.ndarray, z_b: float, r_b: float) -> bool:
-    """Numpy twin of :func:`body_clear` (footsteps as (x, y, z, ...) arrays)."""
+                         a: np.ndarray, b: np.ndarray, z_b: float, r_b: float,
+                         ahead: float, behind: float) -> bool:
+    """Numpy twin of :func:`body_clear` (footsteps as (x, y, z, yaw) arrays)."""
     mid = 0.5 * (np.asarray(a[:3], dtype=float) + np.asarray(b[:3], dtype=float))
-    top = disc_max_height_reference(heights, x0, y0, res, mid[0], mid[1], r_b)
+    heading = stance_heading_reference(float(a[3]), float(b[3]))
+    top = volume_max_height_reference(heights, x0, y0, res, mid[0], mid[1], heading, r_b,
+                                      ahead, behind)
     return bool(top < mid[2] + z_b)
 
 

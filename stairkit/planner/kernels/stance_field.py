@@ -23,7 +23,8 @@ Relaxed, in order:
    of two blocks an edge joins must admit the R2 rise or fall (their intervals of footable
    heights). With ``body`` (the optimal planner's), an edge is left out when no step
    between its two blocks can clear the body cylinder (:mod:`~stairkit.planner.kernels.
-   body_field`). Swing and the other R2 bounds are left out.
+   body_field`; sound for R3's body volume too, which holds the cylinder). Swing and the
+   other R2 bounds are left out.
 
 A goal state is one whose block meets the goal disc. The bounds are those of exact
 arithmetic: a footstep computed within rounding (about 1e-15 m, 1e-9 rad) of a block

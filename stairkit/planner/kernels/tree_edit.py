@@ -52,14 +52,15 @@ def step_apex(collision: np.ndarray, terrain: Terrain, params: SearchParams, swg
     R1 of ``target`` is the caller's (it does not depend on the stance).
 
     Returns:
-        The apex h >= 0 [m], or -1 (R2 fails), -2 (body cylinder collides), -3 (no swing).
+        The apex h >= 0 [m], or -1 (R2 fails), -2 (body volume collides), -3 (no swing).
     """
     x0, y0, res = terrain.x0, terrain.y0, terrain.res
     if not r2_stance_ok(support_foot, sup[0], sup[1], sup[2], sup[3], target[0], target[1],
                         target[2], target[3], params.r2):
         return -1.0
-    if not body_clear(collision, x0, y0, res, sup[0], sup[1], sup[2], target[0], target[1],
-                      target[2], params.z_b, params.r_b):
+    if not body_clear(collision, x0, y0, res, sup[0], sup[1], sup[2], sup[3], target[0],
+                      target[1], target[2], target[3], params.z_b, params.r_b,
+                      params.body_ahead, params.body_behind):
         return -2.0
     h = swing_min_apex(collision, x0, y0, res, swg[0], swg[1], swg[2], swg[3], target[0],
                        target[1], target[2], target[3], params.half_length, params.half_width,

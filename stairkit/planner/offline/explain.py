@@ -216,7 +216,7 @@ def primitive_verdicts(problem: PlanningProblem, swing: np.ndarray, support: np.
         elif not r2_stance_ok_reference(foot, support, cand, problem.r2_bounds):
             counts["R2"] += 1
         elif not body_clear_reference(heights, x0, y0, res, support, cand, params.z_b,
-                                      params.r_b):
+                                      params.r_b, params.body_ahead, params.body_behind):
             counts["body"] += 1
         elif swing_min_apex_reference(heights, x0, y0, res, swing, cand, hl, hw, params.h_min,
                                       params.h_max, params.dh) < 0.0:

@@ -1,4 +1,4 @@
-"""The optimal planner's step test: R1, R2, body cylinder and swing, most of them at a lookup.
+"""The optimal planner's step test: R1, R2, body volume and swing, most of them at a lookup.
 
 Per map cell, precomputed once per problem (max / min over the cells within reach of the
 cell, which over-cover the shapes they stand for, so each bound is safe):
@@ -7,8 +7,10 @@ cell, which over-cover the shapes they stand for, so each bound is safe):
   the cell's (finite) height: R1 holds without a scan;
 * ``foot``: (per yaw bin) the necessary condition of
   :mod:`~stairkit.planner.kernels.yaw_footing`: where it fails, R1 fails;
-* ``body_top``: at least the highest cell the body disc centred in the cell can
-  overlap: below the cylinder's base, the body test passes without a scan;
+* ``body_top``: at least the highest cell R3's body volume of a stance whose midpoint is
+  in the cell can overlap (it lies within ``r_b + max(ahead, behind)`` of the midpoint:
+  :func:`~stairkit.planner.kernels.body_volume.volume_radius`): below the volume's base,
+  the body test passes without a scan;
 * ``sweep_top``: at least the highest cell a sole centred within half a cell of the
   cell's centre can overlap: if it is at most the lower end of a swing all along the
   swing's segment, the swing is free at ``h_min`` (the shortcut of
@@ -34,9 +36,8 @@ import numpy as np
 from numba import njit
 from scipy import ndimage
 
-from stairkit.planner.kernels.grid_cells import disc_max_height
 from stairkit.planner.kernels.params import SearchParams, Terrain
-from stairkit.planner.kernels.requirements import r1_footstep_ok, r2_stance_ok
+from stairkit.planner.kernels.requirements import body_clear, r1_footstep_ok, r2_stance_ok
 from stairkit.planner.kernels.swing import swing_min_apex
 from stairkit.planner.kernels.yaw_bins import bin_of
 
@@ -119,7 +120,7 @@ def offsets_max(values: np.ndarray, offsets: np.ndarray, outside: float) -> np.n
 
 
 def build_shortcuts(heights: np.ndarray, res: float, half_length: float, half_width: float,
-                    r_b: float, step: float, foot: np.ndarray, points: np.ndarray
+                    body_radius: float, step: float, foot: np.ndarray, points: np.ndarray
                     ) -> Shortcuts:
     """The bounds of a map (module docstring).
 
@@ -132,7 +133,8 @@ def build_shortcuts(heights: np.ndarray, res: float, half_length: float, half_wi
         res: Cell side [m].
         half_length: Half length of the enlarged footprint [m].
         half_width: Half width of the enlarged footprint [m].
-        r_b: Radius of the body cylinder [m].
+        body_radius: Radius of a disc around the stance midpoint that holds R3's body
+            volume, ``volume_radius(r_b, ahead, behind)`` [m].
         step: Longest planar step of the catalogue, s_max [m].
         foot: (nbins, ny, nx) bool cells of :func:`~stairkit.planner.kernels.yaw_footing.
             yaw_footable`.
@@ -147,7 +149,7 @@ def build_shortcuts(heights: np.ndarray, res: float, half_length: float, half_wi
     lo = -reach_max(-low, res, sole, np.inf)  # off the grid: a hole (R1 fails)
     hi = reach_max(high, res, sole, -np.inf)
     flat = np.isfinite(h) & (lo == h) & (hi == h)
-    body_top = reach_max(high, res, r_b + corner, -np.inf)
+    body_top = reach_max(high, res, body_radius + corner, -np.inf)
     # soles centred within half a cell of a sample point in the cell
     sweep_top = reach_max(high, res, diag + 0.5 * res + corner, -np.inf)
     near = step + diag + corner
@@ -227,8 +229,9 @@ def step_check(cuts: Shortcuts, terrain: Terrain, params: SearchParams, swg: np.
     strict = terrain.strict
     if not _cell_value(cuts.body_top, terrain.x0, terrain.y0, terrain.res, mx, my,
                        np.inf) < base:
-        top = disc_max_height(strict, terrain.x0, terrain.y0, terrain.res, mx, my, params.r_b)
-        if not top < base:
+        if not body_clear(strict, terrain.x0, terrain.y0, terrain.res, sup[0], sup[1], sup[2],
+                          sup[3], x, y, z, yaw, params.z_b, params.r_b, params.body_ahead,
+                          params.body_behind):
             return -2.0
     # the step's swing is from the swing footstep swg to the new footstep
     if _swing_free_low(cuts, terrain, swg[0], swg[1], swg[2], x, y, z):

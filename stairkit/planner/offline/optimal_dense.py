@@ -27,6 +27,7 @@ from typing import NamedTuple
 import numpy as np
 
 from stairkit.planner.kernels.adjust import adjust_offsets
+from stairkit.planner.kernels.body_volume import volume_radius
 from stairkit.planner.kernels.dense_field import (
     DenseField,
     build_dense_field,
@@ -157,7 +158,8 @@ def dense_lattice(problem: PlanningProblem, grid: tuple[int, int, int] = DENSE_G
                                  float(hw), reach, r2_double_reach(r2), params.dz_plus,
                                  params.dz_minus, problem.goal_center, problem.goal_radius)
     cuts = build_shortcuts(problem.heights, problem.resolution, float(hl), float(hw),
-                           float(params.r_b), reach,
+                           volume_radius(params.r_b, params.body_ahead,
+                                         params.body_behind), reach,
                            np.zeros((0,) + problem.heights.shape, dtype=bool), np.zeros(1))
     dense = build_dense_field(problem.heights, field.footable, problem.origin,
                               problem.resolution, int(round(field.side / problem.resolution)),

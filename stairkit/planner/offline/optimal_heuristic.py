@@ -37,6 +37,7 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
+from stairkit.planner.kernels.body_volume import volume_radius
 from stairkit.planner.kernels.distance_field import DistanceField, block_of, goal_blocks
 from stairkit.planner.kernels.fine_double import NO_DOUBLE, build_double_field
 from stairkit.planner.kernels.fine_field import (
@@ -134,7 +135,8 @@ def problem_guides(problem: PlanningProblem, field: DistanceField
                                 (float(problem.start_support[0]),
                                  float(problem.start_support[1])),
                                 body=(float(params.r_b), float(params.z_b)))
-    cuts = build_shortcuts(problem.heights, problem.resolution, hl, hw, float(params.r_b),
+    cuts = build_shortcuts(problem.heights, problem.resolution, hl, hw,
+                           volume_radius(params.r_b, params.body_ahead, params.body_behind),
                            float(params.longest_step), cells, bins.points)
     return stance, cuts
 

@@ -155,7 +155,7 @@ def step_ok_reference(problem: PlanningProblem, swg: np.ndarray, sup: np.ndarray
     if not r2_stance_ok_reference(foot, sup, cand, bounds):
         return False
     if not body_clear_reference(problem.heights, x0, y0, res, sup, cand, params.z_b,
-                                params.r_b):
+                                params.r_b, params.body_ahead, params.body_behind):
         return False
     apex = swing_min_apex_reference(problem.heights, x0, y0, res, swg, cand, hl, hw,
                                     params.h_min, params.h_max, params.dh)

@@ -3,7 +3,7 @@
 A preset is chosen by ``--preset``, else the world's ``planner: {preset: ...}``, else the
 robot file's ``planner.preset``, else ``default``. ``paper`` sets the keys of
 :data:`~stairkit.world.planner_keys.PAPER_PRESET` (no goal bias, uniform sampling over the map
-extent, no retirement) over whatever the robot file and the
+extent, no retirement, R3's body the paper's cylinder B) over whatever the robot file and the
 world say, so that the reproduction tables run the paper's planner whatever the robot
 file's refinements are. ``default`` changes nothing. The preset's name is recorded in
 ``params.extra["preset"]`` and written to the ``planner`` object of footsteps.json.

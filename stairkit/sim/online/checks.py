@@ -222,6 +222,7 @@ def step_failure_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarr
     grown = dilate_known(seen.astype(np.float32), body_margin, res)
     if body_clear_reference(np.maximum(known, grown), float(origin[0]), float(origin[1]),
                             res, poses[1], poses[2], float(problem.params.z_b),
-                            float(problem.params.r_b)):
+                            float(problem.params.r_b), float(problem.params.body_ahead),
+                            float(problem.params.body_behind)):
         return None
-    return f"body margin: the body cylinder grown by {body_margin:.3f} m hits a known cell"
+    return f"body margin: the body volume grown by {body_margin:.3f} m hits a known cell"
