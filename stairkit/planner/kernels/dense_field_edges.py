@@ -117,8 +117,23 @@ def offset_table(points: np.ndarray, r2: np.ndarray, side: float
 
     Returns:
         rows (m, 2) int64 offsets; those of (f, a) are
-        ``rows[starts[f * npts + a] : starts[f * npts + a + 1]]``.
+        ``rows[starts[f * npts + a] : starts[f * npts + a + 1]]``. The table depends on
+        the robot's bounds only, so it is kept per (points, bounds, side) for the process
+        (the plan refinement builds a tube's fields on every run; not to be written to).
     """
+    key = (np.asarray(points, dtype=np.float64).tobytes(),
+           np.asarray(r2, dtype=np.float64).tobytes(), float(side))
+    held = _TABLES.get(key)
+    if held is None:
+        held = _TABLES[key] = _offset_table(points, r2, side)
+    return held
+
+
+_TABLES: dict[tuple[bytes, bytes, float], tuple[np.ndarray, np.ndarray]] = {}
+
+
+def _offset_table(points: np.ndarray, r2: np.ndarray, side: float
+                  ) -> tuple[np.ndarray, np.ndarray]:
     chunks = [block_offsets(step_rectangle(r2, f), float(a), side) for f in range(2)
               for a in points]
     starts = np.zeros(len(chunks) + 1, dtype=np.int64)

@@ -66,7 +66,7 @@ from stairkit.planner.problem import PlanningProblem
 
 __all__ = ["NEUTRAL_STANCE", "BYTES_PER_STATE", "DenseLattice", "r2_reach",
            "r2_double_reach", "dense_lattice", "dense_bound_reference", "allocate_dense",
-           "run_dense"]
+           "run_dense", "open_bound"]
 
 #: A stance field bounding nothing (0 everywhere): the catalogue's fields are not
 #: admissible for R2-dense steps.
@@ -241,7 +241,7 @@ def run_dense(problem: PlanningProblem, budget: float | None = None,
     return _dense_result(problem, lat, arr, h0, cap, time.perf_counter() - start, weight)
 
 
-def _open_bound(arr: StanceArrays) -> int:
+def open_bound(arr: StanceArrays) -> int:
     """Lowest f of the queue, at least the largest f popped (-1: empty queue)."""
     n = int(arr.counts[S_HEAP])
     if n == 0:
@@ -267,7 +267,7 @@ def _dense_result(problem: PlanningProblem, lat: DenseLattice, arr: StanceArrays
                           foot=arr.foot[:n].astype(np.int8))
     done = int(arr.counts[S_EXPANSIONS])
     poses, apexes, steps, reason = None, [], -1, ""
-    lower = _open_bound(arr) if h0 >= 0 else -1
+    lower = open_bound(arr) if h0 >= 0 else -1
     if weight != 1.0:  # the queue is ordered by g + w h: only the start's bound holds
         lower = h0
     where = "the dense lattice (R2-dense steps on a 2 cm / 0.1 rad grid)"

@@ -25,6 +25,7 @@ from stairkit.planner.kernels.rng import seed_state
 from stairkit.planner.kernels.spatial import make_grid_geometry
 from stairkit.planner.kernels.tree import GRID_CELL, TreeArrays, allocate_tree, grow_tree
 from stairkit.planner.offline.budget import IterationChunks
+from stairkit.planner.offline.refine import REFINE_AT, REFINE_SHARE, refine_plan
 from stairkit.planner.offline.seeding import (
     anytime_seed,
     lattice_seed,
@@ -206,7 +207,18 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
         stats = {"seed_steps": lattice.steps, "seed_expansions": lattice.expansions,
                  "seed_time_s": lattice.time_s, "seed_inserted": inserted, **refine}
     chunks = IterationChunks(budget, iterations, start, _CHUNK_FIRST, budget_fraction=0.01)
+    # the plan refinement (docs/planner.md, "Plan refinement"): once, when the tree holds a
+    # plan at or after REFINE_AT of the run; draws no random number
+    pending = seeding
+    refine_iter = int(REFINE_AT * iterations) if iterations is not None else 0
     while (todo := chunks.next_size()) > 0:
+        if pending and (chunks.done >= refine_iter if iterations is not None else
+                        time.perf_counter() - start >= REFINE_AT * float(budget or 0.0)):
+            pending = not _refine(problem, inputs, tree, budget, iterations, chunks, stats)
+            if (todo := chunks.next_size()) <= 0:
+                break
+        elif pending and iterations is not None:
+            todo = min(todo, refine_iter - chunks.done)
         t0 = time.perf_counter()
         ran = _call(inputs, problem, tree, rng, todo)
         if ran < todo:
@@ -229,6 +241,33 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
         rejections=rejection_counts(tree.counts), drawing=tree_drawing(tree), tree=tree,
         reason="" if goal.size else "no vertex reached the goal disc within the budget",
         stats=stats)
+
+
+def _refine(problem: PlanningProblem, inputs: tuple[Terrain, SearchParams], tree: TreeArrays,
+            budget: float | None, iterations: int | None, chunks: IterationChunks,
+            stats: dict[str, float]) -> bool:
+    """Search the tube around the tree's plan; insert a shorter plan found (see ``refine``).
+
+    Returns:
+        False when the tree holds no plan yet (nothing was done), else True.
+    """
+    goal, _ = goal_vertices(problem, tree)
+    if not goal.size:
+        return False
+    poses, _, _ = tree_branch(tree, int(goal[np.argmin(tree.cost[goal])]))
+    if iterations is not None:
+        seconds, expansions = None, int(REFINE_SHARE * iterations)
+    else:
+        seconds = min(REFINE_SHARE * float(budget or 0.0), 0.5 * chunks.left())
+        expansions = 1 << 40
+    found = refine_plan(problem, poses, seconds, expansions)
+    inserted = (seed_tree(tree, inputs[0], inputs[1], found.poses)
+                if found.poses is not None else -1)
+    stats.update({"tube_from_steps": len(poses) - 2, "tube_steps": found.steps,
+                  "tube_expansions": found.expansions, "tube_time_s": found.time_s,
+                  "tube_cells": found.cells, "tube_h0": found.h0, "tube_proved": float(found.proved),
+                  "tube_inserted": inserted})
+    return True
 
 
 def _warm_problem(params: PlannerParams, foot_size: tuple[float, float]) -> PlanningProblem:
@@ -269,6 +308,10 @@ def warm_up_seed(params: PlannerParams, foot_size: tuple[float, float],
         lattice_seed(problem, None, 50, 2.0)
     else:
         stance_seed(problem, None, 50, 2.0)
+        # the plan refinement's tube search (the dense lattice's fields and loop)
+        far = np.array([0.6, 0.4, 0.0, 0.0])
+        refine_plan(problem, [problem.start_swing, problem.start_support] + [far] * 8,
+                    None, 50)
         # the rehash of a search that grows (it may not grow above)
         grow_stances(allocate_stances(2, problem.start_swing, problem.start_support,
                                       problem.support_foot), 4)

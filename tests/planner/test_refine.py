@@ -1,0 +1,121 @@
+"""The plan refinement: the dense lattice searched in a tube around RRT*'s plan."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from stairkit.planner.checker import check_plan
+from stairkit.planner.offline.optimal_dense import run_dense
+from stairkit.planner.offline.refine import (
+    TUBE_WALL,
+    refine_plan,
+    tube_mask,
+    tube_problem,
+)
+from stairkit.planner.offline.rrtstar import new_tree, search_inputs
+from stairkit.planner.offline.seeding import seed_tree
+from stairkit.planner.outcome import build_plan
+from stairkit.planner.search import tree_branch
+from tests.planner.maps import FOOT, RES, flat, problem
+
+ROOT = Path(__file__).resolve().parents[2]
+GOAL = (2.1, 1.2)
+
+
+def _detour(pb, n: int = 14) -> list[np.ndarray]:
+    """A plan's footsteps from the start to the goal by a bow 0.3 m to the side (only the
+    tube is read from them: they need not be steps)."""
+    start = pb.start_support
+    out = [pb.start_swing.copy(), start.copy()]
+    for t in np.linspace(0.0, 1.0, n + 1)[1:]:
+        x = start[0] + t * (GOAL[0] - start[0])
+        y = start[1] + t * (GOAL[1] - start[1]) + 0.3 * np.sin(np.pi * t)
+        out.append(np.array([x, y, 0.0, 0.0]))
+    return out
+
+
+def _segment_distance(px, py, a, b):
+    d = b - a
+    t = np.clip(((px - a[0]) * d[0] + (py - a[1]) * d[1]) / max(float(d @ d), 1e-12), 0, 1)
+    return np.hypot(px - a[0] - t * d[0], py - a[1] - t * d[1])
+
+
+def test_the_tube_is_the_cells_within_the_radius_of_the_polyline() -> None:
+    heights = flat(3.0, 2.4)
+    pb = problem(heights, GOAL, start_x=1.0, start_y=1.2)
+    poses = _detour(pb, 6)
+    radius = 0.3
+    mask = tube_mask(heights, (0.0, 0.0), RES, poses, radius)
+    ny, nx = heights.shape
+    xs, ys = np.meshgrid((np.arange(nx) + 0.5) * RES, (np.arange(ny) + 0.5) * RES)
+    pts = np.asarray([p[:2] for p in poses])
+    dist = np.min([_segment_distance(xs, ys, a, b) for a, b in zip(pts[:-1], pts[1:])], axis=0)
+    assert np.all(dist[mask] <= radius + 1e-9)  # nothing outside the radius
+    assert np.all(mask[dist <= radius - 0.5 * RES])  # all within it, up to the sampling
+    assert 0.1 * mask.size < mask.sum() < 0.6 * mask.size
+
+
+def test_the_tube_problem_walls_the_cells_outside_and_is_cropped() -> None:
+    pb = problem(flat(3.0, 2.4), GOAL, start_x=1.0, start_y=1.2)
+    tube, cells = tube_problem(pb, _detour(pb), 0.3)
+    assert tube.heights.size < pb.heights.size
+    inside = tube.heights == 0.0
+    assert inside.sum() == cells and np.all(tube.heights[~inside] == TUBE_WALL)
+    assert tube.goal_radius == pytest.approx(pb.goal_radius)
+    np.testing.assert_array_equal(tube.start_support, pb.start_support)
+    # the crop starts on whole 4 cm blocks of the fields
+    assert round(tube.origin[0] / (4 * RES)) * 4 * RES == pytest.approx(tube.origin[0])
+
+
+def test_a_detour_is_refined_to_the_lattice_optimum_and_passes_check_plan() -> None:
+    pb = problem(flat(3.0, 2.4), GOAL, radius=0.15, start_x=1.0, start_y=1.2)
+    best = run_dense(pb)
+    assert best.status == "found"
+    detour = _detour(pb)
+    found = refine_plan(pb, detour, None, 20000, radius=0.4, gap=20)
+    assert found.proved and found.poses is not None
+    assert found.steps == best.steps < len(detour) - 2  # the straight line is in the tube
+    # RRT*'s own tests on the real map accept every footstep (the branch insertion)
+    terrain, search = search_inputs(pb)
+    tree = new_tree(pb, capacity=8)
+    assert seed_tree(tree, terrain, search, found.poses) == found.steps
+    poses, apexes, _ = tree_branch(tree, tree.n - 1)
+    plan = build_plan(pb, poses, 1 - pb.support_foot, apexes, (0.6, 0.4, 1.0), {},
+                      {"success": True})
+    report = check_plan(plan, (pb.heights, pb.origin, pb.resolution), pb.params, GOAL, 0.15,
+                        FOOT)
+    assert report.ok, report.message
+    # every footstep stays inside the tube
+    mask = tube_mask(pb.heights, pb.origin, RES, detour, 0.4)
+    for p in found.poses:
+        assert mask[int(p[1] / RES), int(p[0] / RES)]
+
+
+def test_no_search_when_the_plan_is_already_the_shortest_or_the_bound_too_loose() -> None:
+    pb = problem(flat(3.0, 2.4), GOAL, radius=0.15, start_x=1.0, start_y=1.2)
+    best = run_dense(pb)
+    short = refine_plan(pb, best.poses, None, 20000, radius=0.4, gap=20)
+    assert short.poses is None and short.proved  # no plan with fewer steps in its tube
+    loose = refine_plan(pb, _detour(pb, 30), None, 20000, radius=0.4, gap=2)
+    assert loose.poses is None and not loose.proved and loose.expansions == 0
+    assert loose.h0 > 0
+
+
+def test_doorway_iterations_run_inserts_the_tube_plan_of_the_dense_optimum() -> None:
+    """``stairkit plan worlds/hard/doorway.yaml --iterations 10000 --seed 0``: RRT* alone
+    keeps its seed's 11 steps; the tube holds the dense lattice's 9 (its known optimum)."""
+    from stairkit.cli.pipeline import prepare_world
+    from stairkit.planner import PlanOptions, plan_world
+
+    p = prepare_world(ROOT / "worlds" / "hard" / "doorway.yaml")
+    out = plan_world(p.world, p.robot, p.emap, p.clearance,
+                     PlanOptions(iterations=10000, seed=0))
+    stats = out.search.stats
+    assert stats["tube_from_steps"] > 9 and stats["tube_steps"] == 9
+    assert stats["tube_inserted"] == 9 and out.plan.n_steps == 9
+    report = check_plan(out.plan, p.emap, p.robot.planner, tuple(p.world.goal.center),
+                        float(p.world.goal.radius), p.robot.foot_size)
+    assert report.ok, report.message
