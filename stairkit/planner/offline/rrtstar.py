@@ -265,8 +265,8 @@ def _refine(problem: PlanningProblem, inputs: tuple[Terrain, SearchParams], tree
                 if found.poses is not None else -1)
     stats.update({"tube_from_steps": len(poses) - 2, "tube_steps": found.steps,
                   "tube_expansions": found.expansions, "tube_time_s": found.time_s,
-                  "tube_cells": found.cells, "tube_h0": found.h0, "tube_proved": float(found.proved),
-                  "tube_inserted": inserted})
+                  "tube_cells": found.cells, "tube_h0": found.h0,
+                  "tube_proved": float(found.proved), "tube_inserted": inserted})
     return True
 
 
