@@ -11,12 +11,12 @@ and the swing must clear it), so a tube plan is a plan of the world too; RRT* in
 as a branch (:func:`~stairkit.planner.offline.seeding.seed_tree`: every step re-tested by
 its own kernels on the real map) and keeps the better one by its criterion.
 
-The search is bounded by the current plan: it stops as soon as the lowest f in its queue
-is at least the plan's steps (no shorter plan in the tube) or on a plan, which is then the
-tube's fewest steps (the heuristic is admissible). Where the plan's detours are local (a
-doorway approached at an angle, stones taken in a zig-zag) the tube holds the shorter
-route and the search is cheap: the tube's fields are built over a few thousand cells
-(docs/planner.md, "Plan refinement").
+The search is bounded by the current plan: it stops as soon as the largest f it popped
+(a lower bound on the tube's plans) is at least the plan's steps (no shorter plan in the
+tube) or on a plan, which is then the tube's fewest steps (the heuristic is admissible).
+Where the plan's detours are local (a doorway approached at an angle, stones taken in a
+zig-zag) the tube holds the shorter route and the search is cheap: the tube's fields are
+built over a few thousand cells (docs/planner.md, "Plan refinement").
 """
 
 from __future__ import annotations
@@ -27,15 +27,17 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from stairkit.planner.kernels.dense_field_edges import grid_yaws, offset_table
+from stairkit.planner.kernels.distance_field import BLOCK_SIDE
 from stairkit.planner.offline.budget import IterationChunks
 from stairkit.planner.offline.dense_cache import allocate_cache
 from stairkit.planner.offline.optimal_dense import (
     allocate_dense,
     dense_bound_reference,
     dense_lattice,
-    open_bound,
 )
 from stairkit.planner.offline.optimal_dense_kernel import (
+    D_FMAX,
     POS_QUANTUM,
     YAW_QUANTUM,
     dense_best_first,
@@ -43,8 +45,9 @@ from stairkit.planner.offline.optimal_dense_kernel import (
 from stairkit.planner.offline.stance_arrays import EXHAUSTED, FOUND, FULL, S_EXPANSIONS, S_STATUS
 from stairkit.planner.problem import PlanningProblem, build_problem
 
-__all__ = ["REFINE_AT", "REFINE_SHARE", "REFINE_RADIUS", "REFINE_GAP", "REFINE_STATES", "TUBE_WALL",
-           "Refinement", "tube_mask", "tube_heights", "tube_problem", "refine_plan"]
+__all__ = ["REFINE_AT", "REFINE_SHARE", "REFINE_RADII", "REFINE_RADIUS", "REFINE_GAP",
+           "REFINE_STATES", "TUBE_WALL", "Refinement", "prepare_refinement", "tube_mask",
+           "tube_heights", "tube_problem", "refine_plan"]
 
 #: Share of the budget (seconds, or an ``--iterations`` run's iterations) RRT* runs before
 #: the refinement, when its tree holds a plan by then (else as soon as it does).
@@ -52,7 +55,13 @@ REFINE_AT = 0.3
 #: Share of the budget the refinement may use (of the seconds, or one expansion per
 #: iteration of an ``--iterations`` run), at most half the time left.
 REFINE_SHARE = 0.35
-#: Radius of the tube around the plan's footsteps [m].
+#: Radii of the tubes around the plan's footsteps, searched in turn while each search
+#: ends within the share [m]. Measured and not kept (5 s, hi-prio, load 6.5): 0.3 m
+#: first, then 0.6 m: building_stairs 21/25/20 steps (seeds 0-2) but doorway 10/11/11
+#: (0.3 m alone needs 1 550 expansions there, not done within the share; 0.6 m alone:
+#: 9 on 17 of 20 seeds).
+REFINE_RADII = (0.6,)
+#: Default radius of :func:`refine_plan` [m].
 REFINE_RADIUS = 0.6
 #: Largest gap between the plan's steps and the tube's bound at the start worth a search:
 #: where the bound is looser the search cannot end within the budget (measured on the 20
@@ -82,6 +91,7 @@ class Refinement:
             the tube holds none with fewer steps than the given plan.
         cells: Cells of the tube.
         h0: The dense lattice's bound at the start in the tube (-1: none).
+        fields_s: Wall time of building the tube's problem and fields [s].
     """
 
     poses: list[np.ndarray] | None
@@ -91,6 +101,19 @@ class Refinement:
     proved: bool
     cells: int
     h0: int = -1
+    fields_s: float = 0.0
+
+
+def prepare_refinement(problem: PlanningProblem) -> None:
+    """Build what a tube's fields share for the problem's robot (its block-offset table).
+
+    Map preprocessing: called before a budget starts, so that the first run of a process
+    (or the first with other R2 bounds) does not spend its budget on it (1.6 CPU s).
+    """
+    res = problem.resolution
+    side = max(int(round(BLOCK_SIDE / res)), 1) * res
+    offset_table(grid_yaws(YAW_QUANTUM), np.asarray(problem.search.r2, dtype=np.float64),
+                 side)
 
 
 def _polyline(points: np.ndarray, spacing: float) -> np.ndarray:
@@ -203,13 +226,14 @@ def refine_plan(problem: PlanningProblem, poses: list[np.ndarray], budget: float
     bound = len(poses) - 2  # a plan must have fewer steps than this to be kept
     tube, cells = tube_problem(problem, poses, radius)
     lat = dense_lattice(tube)
+    built = time.perf_counter() - start
     arr = allocate_dense(REFINE_STATES, tube.start_swing, tube.start_support,
                          tube.support_foot)
     h0 = dense_bound_reference(lat, tube.start_support, tube.support_foot, None)
     if h0 < 0 or h0 >= bound:
-        return Refinement(None, -1, 0, time.perf_counter() - start, True, cells, h0)
+        return Refinement(None, -1, 0, time.perf_counter() - start, True, cells, h0, built)
     if bound - h0 > gap:
-        return Refinement(None, -1, 0, time.perf_counter() - start, False, cells, h0)
+        return Refinement(None, -1, 0, time.perf_counter() - start, False, cells, h0, built)
     arr.heap_key[0] = float(h0)
     cache = allocate_cache(max(lat.prim_right.shape[0], lat.prim_left.shape[0]), POS_QUANTUM,
                            YAW_QUANTUM)
@@ -225,17 +249,18 @@ def refine_plan(problem: PlanningProblem, poses: list[np.ndarray], budget: float
         ran = dense_best_first(todo, lat.terrain, lat.search, lat.prim_right, lat.prim_left,
                                lat.bounds, lat.dense, lat.cuts, 1.0, arr, cache)
         chunks.record(ran, time.perf_counter() - t0)
-        if arr.counts[S_STATUS] != FOUND and open_bound(arr) >= bound:
+        if arr.counts[S_STATUS] != FOUND and arr.counts[D_FMAX] >= bound:
             proved = True
             break
     done = int(arr.counts[S_EXPANSIONS])
     status = int(arr.counts[S_STATUS])
     proved = proved or status in (FOUND, EXHAUSTED)
     if status != FOUND:
-        return Refinement(None, -1, done, time.perf_counter() - start, proved, cells, h0)
+        return Refinement(None, -1, done, time.perf_counter() - start, proved, cells, h0,
+                          built)
     found = [tube.start_swing.copy()] + [arr.sup[v].copy() for v in _chain(arr)]
     steps = len(found) - 2
     if steps >= bound:
-        return Refinement(None, -1, done, time.perf_counter() - start, True, cells, h0)
-    return Refinement(found, steps, done, time.perf_counter() - start, True, cells, h0)
+        return Refinement(None, -1, done, time.perf_counter() - start, True, cells, h0, built)
+    return Refinement(found, steps, done, time.perf_counter() - start, True, cells, h0, built)
 

@@ -25,7 +25,13 @@ from stairkit.planner.kernels.rng import seed_state
 from stairkit.planner.kernels.spatial import make_grid_geometry
 from stairkit.planner.kernels.tree import GRID_CELL, TreeArrays, allocate_tree, grow_tree
 from stairkit.planner.offline.budget import IterationChunks
-from stairkit.planner.offline.refine import REFINE_AT, REFINE_SHARE, refine_plan
+from stairkit.planner.offline.refine import (
+    REFINE_AT,
+    REFINE_RADII,
+    REFINE_SHARE,
+    prepare_refinement,
+    refine_plan,
+)
 from stairkit.planner.offline.seeding import (
     anytime_seed,
     lattice_seed,
@@ -189,6 +195,7 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
     seeding = fresh and seed_expansions > 0 and (iterations is not None or seed_share > 0.0)
     if seeding:
         seed_fields(problem)  # map preprocessing too
+        prepare_refinement(problem)
     start = time.perf_counter()
     if inputs[0].guide.order.shape[0]:
         tree.counts[8] = tree_level(inputs[0].guide, tree.sup[:tree.n], tree.alive[:tree.n],
@@ -246,7 +253,10 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
 def _refine(problem: PlanningProblem, inputs: tuple[Terrain, SearchParams], tree: TreeArrays,
             budget: float | None, iterations: int | None, chunks: IterationChunks,
             stats: dict[str, float]) -> bool:
-    """Search the tube around the tree's plan; insert a shorter plan found (see ``refine``).
+    """Search the tubes around the tree's plan; insert each shorter plan (see ``refine``).
+
+    The tubes of :data:`~stairkit.planner.offline.refine.REFINE_RADII` in turn, each around
+    the tree's plan at that time, while the searches end within the share.
 
     Returns:
         False when the tree holds no plan yet (nothing was done), else True.
@@ -254,19 +264,34 @@ def _refine(problem: PlanningProblem, inputs: tuple[Terrain, SearchParams], tree
     goal, _ = goal_vertices(problem, tree)
     if not goal.size:
         return False
-    poses, _, _ = tree_branch(tree, int(goal[np.argmin(tree.cost[goal])]))
-    if iterations is not None:
-        seconds, expansions = None, int(REFINE_SHARE * iterations)
-    else:
-        seconds = min(REFINE_SHARE * float(budget or 0.0), 0.5 * chunks.left())
-        expansions = 1 << 40
-    found = refine_plan(problem, poses, seconds, expansions)
-    inserted = (seed_tree(tree, inputs[0], inputs[1], found.poses)
-                if found.poses is not None else -1)
-    stats.update({"tube_from_steps": len(poses) - 2, "tube_steps": found.steps,
-                  "tube_expansions": found.expansions, "tube_time_s": found.time_s,
-                  "tube_cells": found.cells, "tube_h0": found.h0,
-                  "tube_proved": float(found.proved), "tube_inserted": inserted})
+    t0 = time.perf_counter()
+    seconds = (None if iterations is not None else
+               min(REFINE_SHARE * float(budget or 0.0), 0.5 * chunks.left()))
+    expansions = int(REFINE_SHARE * iterations) if iterations is not None else 1 << 40
+    first = -1
+    totals = {"tube_expansions": 0.0, "tube_fields_s": 0.0, "tube_rounds": 0.0}
+    for radius in REFINE_RADII:
+        goal, _ = goal_vertices(problem, tree)
+        poses, _, _ = tree_branch(tree, int(goal[np.argmin(tree.cost[goal])]))
+        first = len(poses) - 2 if first < 0 else first
+        left = None if seconds is None else seconds - (time.perf_counter() - t0)
+        todo = expansions - int(totals["tube_expansions"])
+        if (left is not None and left <= 0.0) or todo <= 0:
+            break
+        found = refine_plan(problem, poses, left, todo, radius)
+        inserted = (seed_tree(tree, inputs[0], inputs[1], found.poses)
+                    if found.poses is not None else -1)
+        totals["tube_expansions"] += found.expansions
+        totals["tube_fields_s"] += found.fields_s
+        totals["tube_rounds"] += 1
+        stats.update({"tube_steps": found.steps if found.poses is not None else
+                      stats.get("tube_steps", -1), "tube_h0": found.h0,
+                      "tube_cells": found.cells, "tube_proved": float(found.proved),
+                      "tube_radius": radius, "tube_inserted": inserted
+                      if found.poses is not None else stats.get("tube_inserted", -1)})
+        if not found.proved:
+            break
+    stats.update({"tube_from_steps": first, "tube_time_s": time.perf_counter() - t0, **totals})
     return True
 
 
@@ -311,7 +336,7 @@ def warm_up_seed(params: PlannerParams, foot_size: tuple[float, float],
         # the plan refinement's tube search (the dense lattice's fields and loop)
         far = np.array([0.6, 0.4, 0.0, 0.0])
         refine_plan(problem, [problem.start_swing, problem.start_support] + [far] * 8,
-                    None, 50)
+                    None, 50, gap=1 << 20)
         # the rehash of a search that grows (it may not grow above)
         grow_stances(allocate_stances(2, problem.start_swing, problem.start_support,
                                       problem.support_foot), 4)
