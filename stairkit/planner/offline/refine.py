@@ -29,6 +29,8 @@ import numpy as np
 
 from stairkit.planner.kernels.dense_field_edges import grid_yaws, offset_table
 from stairkit.planner.kernels.distance_field import BLOCK_SIDE
+from stairkit.planner.kernels.params import SearchParams, Terrain
+from stairkit.planner.kernels.tree import TreeArrays
 from stairkit.planner.offline.budget import IterationChunks
 from stairkit.planner.offline.dense_cache import allocate_cache
 from stairkit.planner.offline.optimal_dense import (
@@ -47,7 +49,7 @@ from stairkit.planner.problem import PlanningProblem, build_problem
 
 __all__ = ["REFINE_AT", "REFINE_SHARE", "REFINE_RADII", "REFINE_RADIUS", "REFINE_GAP",
            "REFINE_STATES", "TUBE_WALL", "Refinement", "prepare_refinement", "tube_mask",
-           "tube_heights", "tube_problem", "refine_plan"]
+           "tube_heights", "tube_problem", "refine_plan", "refine_tree"]
 
 #: Share of the budget (seconds, or an ``--iterations`` run's iterations) RRT* runs before
 #: the refinement, when its tree holds a plan by then (else as soon as it does).
@@ -264,3 +266,59 @@ def refine_plan(problem: PlanningProblem, poses: list[np.ndarray], budget: float
         return Refinement(None, -1, done, time.perf_counter() - start, True, cells, h0, built)
     return Refinement(found, steps, done, time.perf_counter() - start, True, cells, h0, built)
 
+
+def refine_tree(problem: PlanningProblem, inputs: tuple[Terrain, SearchParams],
+                tree: TreeArrays, seconds: float | None, expansions: int,
+                stats: dict[str, float]) -> bool:
+    """Search the tubes around the tree's plan; insert each shorter plan as a branch.
+
+    The tubes of :data:`REFINE_RADII` in turn, each around the tree's plan at that time
+    (its goal vertex of least cost), while the searches end within the bounds; a plan found
+    is inserted by :func:`~stairkit.planner.offline.seeding.seed_tree` (every step tested
+    by the loop's kernels). Draws no random number.
+
+    Args:
+        problem: The planning problem.
+        inputs: The run's terrain and search numbers (the loop's).
+        tree: The RRT* tree, edited in place.
+        seconds: Wall-time bound of all the searches [s] (None: ``expansions`` only).
+        expansions: Expansion bound of all the searches.
+        stats: The run's statistics, updated with the ``tube_*`` numbers.
+
+    Returns:
+        False when the tree holds no plan yet (nothing was done), else True.
+    """
+    from stairkit.planner.offline.rrtstar import goal_vertices
+    from stairkit.planner.offline.seeding import seed_tree
+    from stairkit.planner.search import tree_branch
+
+    goal, _ = goal_vertices(problem, tree)
+    if not goal.size:
+        return False
+    t0 = time.perf_counter()
+    first = -1
+    totals = {"tube_expansions": 0.0, "tube_fields_s": 0.0, "tube_rounds": 0.0}
+    for radius in REFINE_RADII:
+        goal, _ = goal_vertices(problem, tree)
+        poses, _, _ = tree_branch(tree, int(goal[np.argmin(tree.cost[goal])]))
+        first = len(poses) - 2 if first < 0 else first
+        left = None if seconds is None else seconds - (time.perf_counter() - t0)
+        todo = expansions - int(totals["tube_expansions"])
+        if (left is not None and left <= 0.0) or todo <= 0:
+            break
+        found = refine_plan(problem, poses, left, todo, radius)
+        totals["tube_expansions"] += found.expansions
+        totals["tube_fields_s"] += found.fields_s
+        totals["tube_rounds"] += 1
+        stats.update({"tube_h0": found.h0, "tube_cells": found.cells,
+                      "tube_proved": float(found.proved), "tube_radius": radius})
+        if found.poses is not None:
+            stats["tube_steps"] = found.steps
+            stats["tube_inserted"] = seed_tree(tree, inputs[0], inputs[1], found.poses)
+        if not found.proved:
+            break
+    stats.setdefault("tube_steps", -1)
+    stats.setdefault("tube_inserted", -1)
+    stats.update({"tube_from_steps": first, "tube_time_s": time.perf_counter() - t0,
+                  **totals})
+    return True

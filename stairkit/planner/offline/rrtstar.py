@@ -27,10 +27,10 @@ from stairkit.planner.kernels.tree import GRID_CELL, TreeArrays, allocate_tree, 
 from stairkit.planner.offline.budget import IterationChunks
 from stairkit.planner.offline.refine import (
     REFINE_AT,
-    REFINE_RADII,
     REFINE_SHARE,
     prepare_refinement,
     refine_plan,
+    refine_tree,
 )
 from stairkit.planner.offline.seeding import (
     anytime_seed,
@@ -221,7 +221,10 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
     while (todo := chunks.next_size()) > 0:
         if pending and (chunks.done >= refine_iter if iterations is not None else
                         time.perf_counter() - start >= REFINE_AT * float(budget or 0.0)):
-            pending = not _refine(problem, inputs, tree, budget, iterations, chunks, stats)
+            seconds = (None if iterations is not None else
+                       min(REFINE_SHARE * float(budget or 0.0), 0.5 * chunks.left()))
+            allowed = int(REFINE_SHARE * iterations) if iterations is not None else 1 << 40
+            pending = not refine_tree(problem, inputs, tree, seconds, allowed, stats)
             if (todo := chunks.next_size()) <= 0:
                 break
         elif pending and iterations is not None:
@@ -248,51 +251,6 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
         rejections=rejection_counts(tree.counts), drawing=tree_drawing(tree), tree=tree,
         reason="" if goal.size else "no vertex reached the goal disc within the budget",
         stats=stats)
-
-
-def _refine(problem: PlanningProblem, inputs: tuple[Terrain, SearchParams], tree: TreeArrays,
-            budget: float | None, iterations: int | None, chunks: IterationChunks,
-            stats: dict[str, float]) -> bool:
-    """Search the tubes around the tree's plan; insert each shorter plan (see ``refine``).
-
-    The tubes of :data:`~stairkit.planner.offline.refine.REFINE_RADII` in turn, each around
-    the tree's plan at that time, while the searches end within the share.
-
-    Returns:
-        False when the tree holds no plan yet (nothing was done), else True.
-    """
-    goal, _ = goal_vertices(problem, tree)
-    if not goal.size:
-        return False
-    t0 = time.perf_counter()
-    seconds = (None if iterations is not None else
-               min(REFINE_SHARE * float(budget or 0.0), 0.5 * chunks.left()))
-    expansions = int(REFINE_SHARE * iterations) if iterations is not None else 1 << 40
-    first = -1
-    totals = {"tube_expansions": 0.0, "tube_fields_s": 0.0, "tube_rounds": 0.0}
-    for radius in REFINE_RADII:
-        goal, _ = goal_vertices(problem, tree)
-        poses, _, _ = tree_branch(tree, int(goal[np.argmin(tree.cost[goal])]))
-        first = len(poses) - 2 if first < 0 else first
-        left = None if seconds is None else seconds - (time.perf_counter() - t0)
-        todo = expansions - int(totals["tube_expansions"])
-        if (left is not None and left <= 0.0) or todo <= 0:
-            break
-        found = refine_plan(problem, poses, left, todo, radius)
-        inserted = (seed_tree(tree, inputs[0], inputs[1], found.poses)
-                    if found.poses is not None else -1)
-        totals["tube_expansions"] += found.expansions
-        totals["tube_fields_s"] += found.fields_s
-        totals["tube_rounds"] += 1
-        stats.update({"tube_steps": found.steps if found.poses is not None else
-                      stats.get("tube_steps", -1), "tube_h0": found.h0,
-                      "tube_cells": found.cells, "tube_proved": float(found.proved),
-                      "tube_radius": radius, "tube_inserted": inserted
-                      if found.poses is not None else stats.get("tube_inserted", -1)})
-        if not found.proved:
-            break
-    stats.update({"tube_from_steps": first, "tube_time_s": time.perf_counter() - t0, **totals})
-    return True
 
 
 def _warm_problem(params: PlannerParams, foot_size: tuple[float, float]) -> PlanningProblem:
