@@ -124,6 +124,7 @@ def run_suite(budgets: list[float], runs: int, optimal_budget: float, worlds: li
     lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     results = []
     load_start, cpu_start, wall_start = _load(), time.process_time(), time.perf_counter()
+    commit = _commit()  # the code that runs (HEAD may move while the suite runs)
     fmt = (lambda v: "-" if v is None else f"{v:g}")  # noqa: E731
     for path in paths:
         prepared = prepare_world(path)
@@ -200,7 +201,7 @@ def run_suite(budgets: list[float], runs: int, optimal_budget: float, worlds: li
                                     title=f"{world.name}: proved unreachable")
     doc = {"machine": {"platform": platform.platform(), "cpus": os.cpu_count(),
                        "note": "shared machine: other processes ran at the same time"},
-           "date": time.strftime("%Y-%m-%d %H:%M:%S"), "commit": _commit(),
+           "date": time.strftime("%Y-%m-%d %H:%M:%S"), "commit": commit,
            "load_start": load_start, "load_end": _load(),
            "cpu_s": time.process_time() - cpu_start, "wall_s": time.perf_counter() - wall_start,
            "budgets": budgets, "runs": runs, "paper_runs": paper_runs,
