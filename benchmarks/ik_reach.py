@@ -24,9 +24,10 @@ CoM 10, joint limits clamped) must meet the swing sole to 1 cm and the CoM to 1 
 every tick. Reported: the largest swing-sole and CoM residuals over the swing.
 
     python benchmarks/ik_reach.py [--robots hrp4 hrp4-long] [--scan-heights 0.70 0.74] [--swings]
+        [--climb-heel-lift]
 
 Prints a table and writes benchmarks/results/ik_reach.json (with ``--swings``:
-ik_reach_swings.json).
+ik_reach_swings.json; with ``--climb-heel-lift``, ik_reach_swings_climb_lift.json).
 """
 
 from __future__ import annotations
@@ -35,6 +36,7 @@ import argparse
 import itertools
 import json
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -102,10 +104,12 @@ SWING_ITERATIONS = 200
 SWING_TOLERANCE = 0.01  # [m] swing sole and CoM residual that counts as reached
 
 
-def swing_reach(rmodel, dx: float, lateral: float, dz: float, steps: int = 6) -> dict:
+def swing_reach(rmodel, dx: float, lateral: float, dz: float, steps: int = 6,
+                climb_lift: bool = False) -> dict:
     """Whole-swing reach of a staircase of ``steps`` equal steps (see the module docstring)."""
     import pinocchio as pin
 
+    from stairkit.control.leg_reach import LegReach
     from stairkit.control.options import ControllerOptions
     from stairkit.control.reference import SUPPORT_DOUBLE, reference_from_gait
     from stairkit.control.sole_targets import SoleTargets
@@ -131,7 +135,10 @@ def swing_reach(rmodel, dx: float, lateral: float, dz: float, steps: int = 6) ->
                              robot).plan
     gait = generate_gait(plan, robot)
     ref = reference_from_gait(gait, rmodel.control.control_period)
-    targets = SoleTargets(ref, ControllerOptions.from_control(rmodel.control, feedback=False))
+    options = replace(ControllerOptions.from_control(rmodel.control, feedback=False),
+                      climb_heel_lift=climb_lift)
+    targets = SoleTargets(ref, options,
+                          LegReach.from_model(rmodel) if options.climb_heel_lift else None)
     model, data = rmodel.model, rmodel.model.createData()
     soles = (rmodel.left_sole, rmodel.right_sole)
     torso = model.getFrameId(rmodel.torso_link)
@@ -196,14 +203,14 @@ def swing_reach(rmodel, dx: float, lateral: float, dz: float, steps: int = 6) ->
             "ok": worst_sole <= SWING_TOLERANCE and worst_com <= SWING_TOLERANCE}
 
 
-def swing_survey(rmodel) -> list[dict]:
+def swing_survey(rmodel, climb_lift: bool = False) -> list[dict]:
     """:func:`swing_reach` of the forward R2 bound and catalogue steps at every rise."""
     p = rmodel.robot.planner
     x_max = float(p.primitives_right_support[:, 0].max())
     rows = []
     for dx in sorted({x_max, float(p.dx_plus)}):
         for dz in (float(p.dz_plus), 0.0, -float(p.dz_minus)):
-            row = swing_reach(rmodel, dx, float(p.ell), dz)
+            row = swing_reach(rmodel, dx, float(p.ell), dz, climb_lift=climb_lift)
             rows.append(row)
             print(f"{rmodel.robot.name:10s} swing dx {dx:.2f} lateral {p.ell:.2f} dz {dz:+.2f}: "
                   f"sole residual {row['sole_residual'] * 100:.1f} cm, CoM "
@@ -220,6 +227,9 @@ def main() -> None:
                         help="also survey the forward corners at these CoM heights [m]")
     parser.add_argument("--swings", action="store_true",
                         help="also test the reach over whole swings of straight staircases")
+    parser.add_argument("--climb-heel-lift", action="store_true",
+                        help="swings with the heel lift before a climb sized from the leg's "
+                             "reach (ControllerOptions.climb_heel_lift)")
     args = parser.parse_args()
     report = {"date": time.strftime("%Y-%m-%d %H:%M"), "robots": {}}
     print(f"{'robot':10s} {'dx':>6s} {'lateral':>7s} {'dz':>6s} {'dtheta':>6s}  reached")
@@ -242,9 +252,12 @@ def main() -> None:
                                   "catalogue_x_max": float(p.primitives_right_support[:, 0].max()),
                                   "com_height": robot.gait.com_height, "iterations": ITERATIONS,
                                   "scan": scan_heights(rmodel, args.scan_heights),
-                                  "swings": swing_survey(rmodel) if args.swings else []}
+                                  "climb_heel_lift": args.climb_heel_lift,
+                                  "swings": swing_survey(rmodel, args.climb_heel_lift)
+                                  if args.swings else []}
     RESULTS.mkdir(exist_ok=True)
-    name = "ik_reach_swings.json" if args.swings else "ik_reach.json"
+    name = ("ik_reach_swings_climb_lift.json" if args.climb_heel_lift else
+            "ik_reach_swings.json") if args.swings else "ik_reach.json"
     (RESULTS / name).write_text(json.dumps(report, indent=2) + "\n")
 
 

@@ -28,6 +28,7 @@ import numpy as np
 import pinocchio as pin
 
 from stairkit.control.dls import dls_step
+from stairkit.control.leg_reach import LegReach
 from stairkit.control.options import ControllerOptions
 from stairkit.control.reference import SUPPORT_LEFT, SUPPORT_RIGHT, WalkReference
 from stairkit.control.sole_targets import SoleTargets
@@ -71,7 +72,8 @@ class KinematicController:
                                    or "_elbow" in name for name in rmodel.joint_names])
         self._stance_scale = float(np.sqrt(self.options.stance_weight))
         self._closed_loop = self.options.feedback
-        self._targets = SoleTargets(reference, self.options)
+        reach = LegReach.from_model(rmodel) if self.options.climb_heel_lift else None
+        self._targets = SoleTargets(reference, self.options, reach)
         self._held_yaw = np.zeros(2)  # commanded yaw of each sole at its touchdown [rad]
         self._in_contact, self._toe = self._targets.in_contact, self._targets.toe
         self._measured_soles: np.ndarray | None = None

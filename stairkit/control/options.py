@@ -51,6 +51,13 @@ class ControllerOptions:
             the next measurement discards. Measured on building_stairs and the robust
             walks, the rooted step turns every whole-body attitude error into joint motion
             and falls on the climbs; kept as an option, not the default.
+        climb_heel_lift: Before a climbing swing, the trailing heel lifts by the least
+            angle (at most ``toe_off_pitch``) that brings its ankle within the leg's reach
+            of the hip under the CoM reference (:func:`~stairkit.control.leg_reach.
+            climb_heel_lift`). Off by default: it makes the references reachable
+            (``benchmarks/ik_reach.py --swings --climb-heel-lift``) but building_stairs'
+            22-step RRT* plan then falls or walks on its descent depending on 0.1 mm of
+            the leg's reach (``docs/simulation.md``).
     """
 
     feedback: bool = True
@@ -69,6 +76,7 @@ class ControllerOptions:
     toe_off_reach: float = TOE_OFF_DEFAULTS["reach"]
     late_touchdown: bool = True
     contact_root: bool = False
+    climb_heel_lift: bool = False
 
     @classmethod
     def from_control(cls, control: ControlParams, feedback: bool = True) -> ControllerOptions:

@@ -6,13 +6,15 @@ on the planned footstep. Every swing gets ``swing_clearance`` of extra apex; aft
 apex a lagging foot is not lowered below the planned height of the part of the swing not
 yet passed horizontally (:class:`~stairkit.control.swing.DescentProfile`). After a long
 step down the trailing heel lifts about its toe edge
-(:func:`~stairkit.control.swing.toe_off_pitch`).
+(:func:`~stairkit.control.swing.toe_off_pitch`), and before a climb as far as the leg's
+reach needs (:func:`~stairkit.control.leg_reach.climb_heel_lift`).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from stairkit.control.leg_reach import LegReach, climb_heel_lift
 from stairkit.control.options import ControllerOptions
 from stairkit.control.reference import SUPPORT_LEFT, SUPPORT_RIGHT, WalkReference
 from stairkit.control.swing import (
@@ -32,6 +34,7 @@ class SoleTargets:
     Args:
         reference: The walk reference.
         options: Controller options (``swing_clearance``, ``toe_off_*``).
+        reach: The leg geometry for the heel lift before a climb (``None``: none).
 
     Attributes:
         in_contact: (n, 2) bool, each sole in contact in the reference (left, right).
@@ -39,8 +42,10 @@ class SoleTargets:
         offset: (2, 4) lift-off offset of each sole to the plan (x, y, 0, yaw) [m, rad].
     """
 
-    def __init__(self, reference: WalkReference, options: ControllerOptions) -> None:
+    def __init__(self, reference: WalkReference, options: ControllerOptions,
+                 reach: LegReach | None = None) -> None:
         self.options = options
+        self.reach = reach
         self.offset = np.zeros((2, 4))
         self.set_reference(reference)
 
@@ -59,6 +64,12 @@ class SoleTargets:
         o = self.options
         self.toe = toe_off_pitch(reference.support, reference.left, reference.right,
                                  o.toe_off_pitch, o.toe_off_drop, o.toe_off_reach)
+        if self.reach is not None:
+            # The two lifts never overlap: after a step down the trailing sole is higher,
+            # before a climb lower.
+            self.toe = np.maximum(self.toe, climb_heel_lift(
+                reference.support, reference.left, reference.right, reference.com,
+                self.reach, o.toe_off_pitch))
 
     def latch(self, k: int, soles: np.ndarray, yaws: np.ndarray) -> None:
         """At lift-off (tick ``k``), store where each lifted sole is relative to the plan.
