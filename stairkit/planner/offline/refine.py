@@ -47,7 +47,8 @@ from stairkit.planner.offline.optimal_dense_kernel import (
 from stairkit.planner.offline.stance_arrays import EXHAUSTED, FOUND, FULL, S_EXPANSIONS, S_STATUS
 from stairkit.planner.problem import PlanningProblem, build_problem
 
-__all__ = ["REFINE_AT", "REFINE_SHARE", "REFINE_RADII", "REFINE_RADIUS", "REFINE_GAP",
+__all__ = ["REFINE_AT", "REFINE_SHARE", "REFINE_MIN_S", "REFINE_RADII", "REFINE_RADIUS",
+           "REFINE_GAP",
            "REFINE_STATES", "TUBE_WALL", "Refinement", "prepare_refinement", "tube_mask",
            "tube_heights", "tube_problem", "refine_plan", "refine_tree"]
 
@@ -65,6 +66,11 @@ REFINE_SHARE = 0.35
 REFINE_RADII = (0.6,)
 #: Default radius of :func:`refine_plan` [m].
 REFINE_RADIUS = 0.6
+#: Least time a budgeted run's refinement must have [s]: a tube's fields are built
+#: before the search's clock can stop it (0.3-0.9 s on the hard worlds, hi-prio, load 5-7;
+#: more on the bundled corridor, where a refinement at 1 s overran the budget by 0.65 s),
+#: so shorter budgets (1 s: 0.35 s) are not refined.
+REFINE_MIN_S = 1.0
 #: Largest gap between the plan's steps and the tube's bound at the start worth a search:
 #: where the bound is looser the search cannot end within the budget (measured on the 20
 #: solvable hard worlds at 20 000 iterations: the tube held a shorter plan, found in at

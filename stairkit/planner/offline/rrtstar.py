@@ -27,6 +27,7 @@ from stairkit.planner.kernels.tree import GRID_CELL, TreeArrays, allocate_tree, 
 from stairkit.planner.offline.budget import IterationChunks
 from stairkit.planner.offline.refine import (
     REFINE_AT,
+    REFINE_MIN_S,
     REFINE_SHARE,
     prepare_refinement,
     refine_plan,
@@ -224,7 +225,8 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
             seconds = (None if iterations is not None else
                        min(REFINE_SHARE * float(budget or 0.0), 0.5 * chunks.left()))
             allowed = int(REFINE_SHARE * iterations) if iterations is not None else 1 << 40
-            pending = not refine_tree(problem, inputs, tree, seconds, allowed, stats)
+            pending = (seconds is None or seconds >= REFINE_MIN_S) and not refine_tree(
+                problem, inputs, tree, seconds, allowed, stats)
             if (todo := chunks.next_size()) <= 0:
                 break
         elif pending and iterations is not None:
