@@ -25,6 +25,14 @@ from stairkit.planner.kernels.rng import seed_state
 from stairkit.planner.kernels.spatial import make_grid_geometry
 from stairkit.planner.kernels.tree import GRID_CELL, TreeArrays, allocate_tree, grow_tree
 from stairkit.planner.offline.budget import IterationChunks
+from stairkit.planner.offline.refine import (
+    REFINE_AT,
+    REFINE_MIN_S,
+    REFINE_SHARE,
+    prepare_refinement,
+    refine_plan,
+    refine_tree,
+)
 from stairkit.planner.offline.seeding import (
     anytime_seed,
     lattice_seed,
@@ -188,6 +196,7 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
     seeding = fresh and seed_expansions > 0 and (iterations is not None or seed_share > 0.0)
     if seeding:
         seed_fields(problem)  # map preprocessing too
+        prepare_refinement(problem)
     start = time.perf_counter()
     if inputs[0].guide.order.shape[0]:
         tree.counts[8] = tree_level(inputs[0].guide, tree.sup[:tree.n], tree.alive[:tree.n],
@@ -206,7 +215,22 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
         stats = {"seed_steps": lattice.steps, "seed_expansions": lattice.expansions,
                  "seed_time_s": lattice.time_s, "seed_inserted": inserted, **refine}
     chunks = IterationChunks(budget, iterations, start, _CHUNK_FIRST, budget_fraction=0.01)
+    # the plan refinement (docs/planner.md, "Plan refinement"): once, when the tree holds a
+    # plan at or after REFINE_AT of the run; draws no random number
+    pending = seeding
+    refine_iter = int(REFINE_AT * iterations) if iterations is not None else 0
     while (todo := chunks.next_size()) > 0:
+        if pending and (chunks.done >= refine_iter if iterations is not None else
+                        time.perf_counter() - start >= REFINE_AT * float(budget or 0.0)):
+            seconds = (None if iterations is not None else
+                       min(REFINE_SHARE * float(budget or 0.0), 0.5 * chunks.left()))
+            allowed = int(REFINE_SHARE * iterations) if iterations is not None else 1 << 40
+            pending = (seconds is None or seconds >= REFINE_MIN_S) and not refine_tree(
+                problem, inputs, tree, seconds, allowed, stats)
+            if (todo := chunks.next_size()) <= 0:
+                break
+        elif pending and iterations is not None:
+            todo = min(todo, refine_iter - chunks.done)
         t0 = time.perf_counter()
         ran = _call(inputs, problem, tree, rng, todo)
         if ran < todo:
@@ -269,6 +293,10 @@ def warm_up_seed(params: PlannerParams, foot_size: tuple[float, float],
         lattice_seed(problem, None, 50, 2.0)
     else:
         stance_seed(problem, None, 50, 2.0)
+        # the plan refinement's tube search (the dense lattice's fields and loop)
+        far = np.array([0.6, 0.4, 0.0, 0.0])
+        refine_plan(problem, [problem.start_swing, problem.start_support] + [far] * 8,
+                    None, 50, gap=1 << 20)
         # the rehash of a search that grows (it may not grow above)
         grow_stances(allocate_stances(2, problem.start_swing, problem.start_support,
                                       problem.support_foot), 4)
