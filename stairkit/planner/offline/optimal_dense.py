@@ -27,6 +27,7 @@ from typing import NamedTuple
 import numpy as np
 
 from stairkit.planner.kernels.adjust import adjust_offsets
+from stairkit.planner.kernels.body_volume import volume_radius
 from stairkit.planner.kernels.dense_field import (
     DenseField,
     build_dense_field,
@@ -66,7 +67,7 @@ from stairkit.planner.problem import PlanningProblem
 
 __all__ = ["NEUTRAL_STANCE", "BYTES_PER_STATE", "DenseLattice", "r2_reach",
            "r2_double_reach", "dense_lattice", "dense_bound_reference", "allocate_dense",
-           "run_dense"]
+           "run_dense", "open_bound"]
 
 #: A stance field bounding nothing (0 everywhere): the catalogue's fields are not
 #: admissible for R2-dense steps.
@@ -157,7 +158,8 @@ def dense_lattice(problem: PlanningProblem, grid: tuple[int, int, int] = DENSE_G
                                  float(hw), reach, r2_double_reach(r2), params.dz_plus,
                                  params.dz_minus, problem.goal_center, problem.goal_radius)
     cuts = build_shortcuts(problem.heights, problem.resolution, float(hl), float(hw),
-                           float(params.r_b), reach,
+                           volume_radius(params.r_b, params.body_ahead,
+                                         params.body_behind), reach,
                            np.zeros((0,) + problem.heights.shape, dtype=bool), np.zeros(1))
     dense = build_dense_field(problem.heights, field.footable, problem.origin,
                               problem.resolution, int(round(field.side / problem.resolution)),
@@ -241,7 +243,7 @@ def run_dense(problem: PlanningProblem, budget: float | None = None,
     return _dense_result(problem, lat, arr, h0, cap, time.perf_counter() - start, weight)
 
 
-def _open_bound(arr: StanceArrays) -> int:
+def open_bound(arr: StanceArrays) -> int:
     """Lowest f of the queue, at least the largest f popped (-1: empty queue)."""
     n = int(arr.counts[S_HEAP])
     if n == 0:
@@ -267,7 +269,7 @@ def _dense_result(problem: PlanningProblem, lat: DenseLattice, arr: StanceArrays
                           foot=arr.foot[:n].astype(np.int8))
     done = int(arr.counts[S_EXPANSIONS])
     poses, apexes, steps, reason = None, [], -1, ""
-    lower = _open_bound(arr) if h0 >= 0 else -1
+    lower = open_bound(arr) if h0 >= 0 else -1
     if weight != 1.0:  # the queue is ordered by g + w h: only the start's bound holds
         lower = h0
     where = "the dense lattice (R2-dense steps on a 2 cm / 0.1 rad grid)"
