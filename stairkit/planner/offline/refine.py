@@ -27,6 +27,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from stairkit.planner.kernels.body_volume import volume_radius
 from stairkit.planner.kernels.dense_field_edges import grid_yaws, offset_table
 from stairkit.planner.kernels.distance_field import BLOCK_SIDE
 from stairkit.planner.kernels.params import SearchParams, Terrain
@@ -178,9 +179,9 @@ def tube_problem(problem: PlanningProblem, poses: list[np.ndarray], radius: floa
                  ) -> tuple[PlanningProblem, int]:
     """The problem on the tube around ``poses``, cropped to it (walls outside).
 
-    The crop keeps a ring of walls one body radius wide around the tube and starts at a
-    multiple of :data:`_ALIGN` cells; the copy's planner block has no field guide (the
-    tube search reads none).
+    The crop keeps a ring of walls one body radius (R3's body volume: ``volume_radius``)
+    wide around the tube and starts at a multiple of :data:`_ALIGN` cells; the copy's
+    planner block has no field guide (the tube search reads none).
 
     Returns:
         (the tube's problem, its cell count).
@@ -188,7 +189,9 @@ def tube_problem(problem: PlanningProblem, poses: list[np.ndarray], radius: floa
     res = problem.resolution
     mask = tube_mask(problem.heights, problem.origin, res, poses, radius)
     rows, cols = np.flatnonzero(mask.any(axis=1)), np.flatnonzero(mask.any(axis=0))
-    ring = int(math.ceil(float(problem.params.r_b) / res)) + 2
+    body = volume_radius(problem.params.r_b, problem.params.body_ahead,
+                         problem.params.body_behind)  # R3's body volume, B when 0 / 0
+    ring = int(math.ceil(body / res)) + 2
     ny, nx = mask.shape
     i0 = max(0, (int(rows[0]) - ring) // _ALIGN * _ALIGN)
     j0 = max(0, (int(cols[0]) - ring) // _ALIGN * _ALIGN)
