@@ -27,6 +27,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from stairkit.planner.kernels.body_volume import volume_radius
 from stairkit.planner.kernels.dense_field_edges import grid_yaws, offset_table
 from stairkit.planner.kernels.distance_field import BLOCK_SIDE
 from stairkit.planner.kernels.params import SearchParams, Terrain
@@ -47,7 +48,8 @@ from stairkit.planner.offline.optimal_dense_kernel import (
 from stairkit.planner.offline.stance_arrays import EXHAUSTED, FOUND, FULL, S_EXPANSIONS, S_STATUS
 from stairkit.planner.problem import PlanningProblem, build_problem
 
-__all__ = ["REFINE_AT", "REFINE_SHARE", "REFINE_RADII", "REFINE_RADIUS", "REFINE_GAP",
+__all__ = ["REFINE_AT", "REFINE_SHARE", "REFINE_MIN_S", "REFINE_RADII", "REFINE_RADIUS",
+           "REFINE_GAP",
            "REFINE_STATES", "TUBE_WALL", "Refinement", "prepare_refinement", "tube_mask",
            "tube_heights", "tube_problem", "refine_plan", "refine_tree"]
 
@@ -65,6 +67,11 @@ REFINE_SHARE = 0.35
 REFINE_RADII = (0.6,)
 #: Default radius of :func:`refine_plan` [m].
 REFINE_RADIUS = 0.6
+#: Least time a budgeted run's refinement must have [s]: a tube's fields are built
+#: before the search's clock can stop it (0.3-0.9 s on the hard worlds, hi-prio, load 5-7;
+#: more on the bundled corridor, where a refinement at 1 s overran the budget by 0.65 s),
+#: so shorter budgets (1 s: 0.35 s) are not refined.
+REFINE_MIN_S = 1.0
 #: Largest gap between the plan's steps and the tube's bound at the start worth a search:
 #: where the bound is looser the search cannot end within the budget (measured on the 20
 #: solvable hard worlds at 20 000 iterations: the tube held a shorter plan, found in at
@@ -172,9 +179,9 @@ def tube_problem(problem: PlanningProblem, poses: list[np.ndarray], radius: floa
                  ) -> tuple[PlanningProblem, int]:
     """The problem on the tube around ``poses``, cropped to it (walls outside).
 
-    The crop keeps a ring of walls one body radius wide around the tube and starts at a
-    multiple of :data:`_ALIGN` cells; the copy's planner block has no field guide (the
-    tube search reads none).
+    The crop keeps a ring of walls one body radius (R3's body volume: ``volume_radius``)
+    wide around the tube and starts at a multiple of :data:`_ALIGN` cells; the copy's
+    planner block has no field guide (the tube search reads none).
 
     Returns:
         (the tube's problem, its cell count).
@@ -182,7 +189,9 @@ def tube_problem(problem: PlanningProblem, poses: list[np.ndarray], radius: floa
     res = problem.resolution
     mask = tube_mask(problem.heights, problem.origin, res, poses, radius)
     rows, cols = np.flatnonzero(mask.any(axis=1)), np.flatnonzero(mask.any(axis=0))
-    ring = int(math.ceil(float(problem.params.r_b) / res)) + 2
+    body = volume_radius(problem.params.r_b, problem.params.body_ahead,
+                         problem.params.body_behind)  # R3's body volume, B when 0 / 0
+    ring = int(math.ceil(body / res)) + 2
     ny, nx = mask.shape
     i0 = max(0, (int(rows[0]) - ring) // _ALIGN * _ALIGN)
     j0 = max(0, (int(cols[0]) - ring) // _ALIGN * _ALIGN)
