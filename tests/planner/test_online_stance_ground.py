@@ -6,7 +6,7 @@ import numpy as np
 
 from stairkit.maps.mapping import MapSnapshot
 from stairkit.planner.online.planner import OnlinePlanner, Stance
-from stairkit.planner.online.stance_ground import sole_cells, stood_on
+from stairkit.planner.online.stance_ground import pressed, sole_cells, stood_on
 from tests.planner.maps import FOOT, PARAMS, RES, ROBOT, flat
 
 START = Stance(np.array([0.6, 1.125, 0.0, 0.0]), np.array([0.6, 0.875, 0.0, 0.0]), 1)
@@ -68,3 +68,18 @@ def test_the_stood_on_cells_are_those_of_the_r1_footprint() -> None:
                 _, status = footstep_height(heights, 0.0, 0.0, RES, pose[0], pose[1], pose[3],
                                             half[0], half[1], 0.9, 0.02, 0.0)
                 assert (status == Z_VIOLATED) == bool(cells[iy, ix]), (pose, iy, ix)
+
+
+def test_known_cells_under_the_soles_stood_on_are_at_most_their_height() -> None:
+    """Noise 1 mm above a sole on its own cells is pressed down (the swing test keeps
+    riser edges unlowered); cells off the soles and unknown ones are left alone."""
+    heights = flat() + np.float32(0.001)
+    heights[0, 0] = np.nan
+    out = pressed(heights, np.zeros(2), RES, (START.swing, START.support), FOOT,
+                  PARAMS.footprint_margin)
+    under = sole_cells(heights.shape, np.zeros(2), RES, START.support, FOOT,
+                       PARAMS.footprint_margin)
+    assert float(out[under].max()) == 0.0
+    far = sole_cells(heights.shape, np.zeros(2), RES, START.support - [0.5, 0, 0, 0], FOOT,
+                     PARAMS.footprint_margin)
+    assert np.allclose(out[far], 0.001) and np.isnan(out[0, 0])

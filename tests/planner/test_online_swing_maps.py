@@ -56,3 +56,24 @@ def test_drop_cells_elsewhere_stay_as_they_were() -> None:
     np.testing.assert_allclose(with_fill[drop], footsteps[drop] - TOL, atol=1e-6)
     # still below their ceiling: never higher than a ray that passed over them
     assert (with_fill[drop] <= ceiling[drop]).all()
+
+
+def test_a_riser_top_edge_is_not_lowered_and_swings_clear_it_on_the_true_map() -> None:
+    """A step down onto the tread just past an edge (x 1.0 m, 0.24 -> 0.16 m): with the
+    edge cells lowered by the tolerance the lowest apex the test accepts passes the
+    edge below its true height; with them kept (edge_rise z-bar) it clears the truth."""
+    truth = np.full((50, 150), 0.16, dtype=np.float32)
+    truth[:, :50] = 0.24
+    mapped = (truth + np.random.default_rng(0).normal(0.0, 0.0005, truth.shape)
+              ).astype(np.float32)
+    lowered, _ = swing_maps(mapped, None, None, TOL, 0.0, RES)
+    kept, _ = swing_maps(mapped, None, None, TOL, 0.0, RES, edge_rise=0.02)
+    assert kept[0, 49] == mapped[0, 49] and kept[0, 40] == pytest.approx(mapped[0, 40] - TOL)
+    start = (0.80, 0.5, 0.24, 0.0)
+    grazed = []
+    for heel in (0.002, 0.004, 0.006, 0.008):
+        land = (1.0 + HALF_LENGTH + heel, 0.5, 0.16, 0.0)
+        exact = _swing(truth, start, land)
+        assert _swing(kept, start, land) >= exact
+        grazed.append(_swing(lowered, start, land) < exact)
+    assert any(grazed)

@@ -58,7 +58,7 @@ from stairkit.planner.online.gaps import with_gaps
 from stairkit.planner.online.kernel import preorder, rebuild_index, update_vertices
 from stairkit.planner.online.retrieval import Selection, select_vertex
 from stairkit.planner.online.shadow import with_drops
-from stairkit.planner.online.stance_ground import stood_on
+from stairkit.planner.online.stance_ground import stance_ground
 from stairkit.planner.online.swing_maps import swing_maps
 from stairkit.planner.online.types import PLAN_KINDS, OnlineParams, OnlinePlan, Stance
 from stairkit.planner.online.unobservable import FrontierViews
@@ -229,12 +229,10 @@ class OnlinePlanner:
         if heights.shape != self.clearance.shape:
             raise PlannerError(f"map snapshot shape {heights.shape} differs from the planner's "
                                f"{self.clearance.shape}")
-        # Unseen cells under the soles stood on at their height (R1's; swing: + half a cell).
+        # Unseen cells under the soles stood on at their height (planner.online.stance_ground).
         p, soles = self.problem, (stance.swing, stance.support)
         origin, margin = np.asarray(p.origin, dtype=np.float64), float(p.params.footprint_margin)
-        lifted = stood_on(heights, origin, p.resolution, soles, p.foot_size,
-                          margin + 0.5 * p.resolution)
-        heights = stood_on(heights, origin, p.resolution, soles, p.foot_size, margin)
+        lifted, heights = stance_ground(heights, origin, p.resolution, soles, p.foot_size, margin)
         ceiling = getattr(snapshot, "ceiling", None)
         # Footstep z and R1 read the unseen cells behind a step down at the lower surface
         # beside them (planner.online.shadow): a footprint reaching over the edge fails R1.
@@ -242,16 +240,16 @@ class OnlinePlanner:
         self.views.refresh(np.isnan(footsteps))
         strict, optimistic = swing_maps(lifted, getattr(snapshot, "faces", None), ceiling,
                                         float(self.online.swing_tolerance), self.body_margin,
-                                        self.problem.resolution, footsteps)  # swing_maps
+                                        self.problem.resolution, footsteps,
+                                        float(self.online.height_tolerance))
         # Unknown cells between known surfaces of different heights do not support a
         # known z (planner.online.gaps): a footprint over such a sliver breaks R1.
         support = with_gaps(footsteps, float(self.online.height_tolerance),
                             self.footprint_reach, p.resolution)
         cells = (np.flatnonzero(~np.isneginf(heights).reshape(-1)).astype(np.int64)
                  if self.walkable else np.zeros(0, np.int64))
-        x0, y0 = self.problem.origin
-        maps = Terrain(support, strict, optimistic, self.clearance, cells, float(x0),
-                       float(y0), self.problem.resolution)
+        maps = Terrain(support, strict, optimistic, self.clearance, cells, float(origin[0]),
+                       float(origin[1]), p.resolution)
         previous = self._plan
         reused, removed, previous = self._initialize(stance, maps, previous)
         tree = self.tree

@@ -17,7 +17,7 @@ from collections.abc import Iterable
 
 import numpy as np
 
-__all__ = ["sole_cells", "stood_on"]
+__all__ = ["pressed", "sole_cells", "stance_ground", "stood_on"]
 
 
 def sole_cells(shape: tuple[int, ...], origin: np.ndarray, resolution: float,
@@ -79,3 +79,63 @@ def stood_on(heights: np.ndarray, origin: np.ndarray, resolution: float,
             & np.isnan(out)
         out[under] = np.float32(pose[2])
     return out
+
+
+def pressed(heights: np.ndarray, origin: np.ndarray, resolution: float,
+            soles: Iterable[np.ndarray], foot_size: tuple[float, float],
+            margin: float) -> np.ndarray:
+    """``heights`` with R1's cells under ``soles`` at most at their sole's z.
+
+    Nothing stands above a sole the robot stands on.
+
+    For the swing test: R1 held for those cells at the sole's landing (within z-bar),
+    and the swing test keeps the top edges of risers at their mapped height
+    (:func:`~stairkit.planner.online.margin.edge_cells`), so a sole standing on one, mapped
+    a millimetre above the sole's z (noise), would otherwise fail every first swing
+    sample of its foot.
+
+    Args:
+        heights: (ny, nx) map [m] (NaN: unknown).
+        origin: Grid corner (x, y) [m].
+        resolution: Cell side [m].
+        soles: Poses (x, y, z, yaw) of the soles the robot stands on [m, rad].
+        foot_size: Sole (length, width) [m].
+        margin: Footprint margin [m].
+
+    Returns:
+        A float32 copy; unknown cells unchanged.
+    """
+    out = np.array(heights, dtype=np.float32)
+    origin = np.asarray(origin, dtype=np.float64)
+    for pose in soles:
+        pose = np.asarray(pose, dtype=np.float64)
+        under = sole_cells(out.shape, origin, resolution, pose, foot_size, margin)
+        with np.errstate(invalid="ignore"):
+            over = under & (out > np.float32(pose[2]))
+        out[over] = np.float32(pose[2])
+    return out
+
+
+def stance_ground(heights: np.ndarray, origin: np.ndarray, resolution: float,
+                  soles: Iterable[np.ndarray], foot_size: tuple[float, float],
+                  margin: float) -> tuple[np.ndarray, np.ndarray]:
+    """The map under the stance's soles, for the swing test and for R1.
+
+    Args:
+        heights: (ny, nx) map [m] (NaN: unknown).
+        origin: Grid corner (x, y) [m].
+        resolution: Cell side [m].
+        soles: Poses (x, y, z, yaw) of the soles the robot stands on [m, rad].
+        foot_size: Sole (length, width) [m].
+        margin: Footprint margin [m] (R1's cells).
+
+    Returns:
+        (swing, footing): for the swing test, the unknown cells within half a cell more than
+        R1's cells stood on (:func:`stood_on`) and R1's cells pressed to at most their
+        sole's z (:func:`pressed`); for R1, the unknown cells of R1's footprint stood on.
+    """
+    soles = [np.asarray(pose, dtype=np.float64) for pose in soles]
+    swing = pressed(stood_on(heights, origin, resolution, soles, foot_size,
+                             margin + 0.5 * resolution),
+                    origin, resolution, soles, foot_size, margin)
+    return swing, stood_on(heights, origin, resolution, soles, foot_size, margin)

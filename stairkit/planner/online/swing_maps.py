@@ -1,7 +1,8 @@
 """The two maps the on-line swing and body tests read (R3 on the robot's map).
 
 From the snapshot's known heights: known cells lowered by ``swing_tolerance`` (map
-noise; obstacle cells not, :func:`~stairkit.planner.online.margin.obstacle_cells`), at
+noise; obstacle cells not, :func:`~stairkit.planner.online.margin.obstacle_cells`, nor
+the top edges of risers, :func:`~stairkit.planner.online.margin.edge_cells`), at
 least at their trusted face bound (:mod:`~stairkit.planner.online.faces`), raised to the
 obstacles grown by the body margin (:func:`~stairkit.planner.online.margin.dilate_known`,
 docs/online.md, "Body cylinder"). *strict* (stances whose z is known) reads unseen cells
@@ -27,14 +28,15 @@ from typing import Any
 import numpy as np
 
 from stairkit.planner.online.faces import trusted_faces
-from stairkit.planner.online.margin import dilate_known, obstacle_cells
+from stairkit.planner.online.margin import dilate_known, edge_cells, obstacle_cells
 
 __all__ = ["swing_maps"]
 
 
 def swing_maps(heights: np.ndarray, faces: Any, ceiling: Any, swing_tolerance: float,
                body_margin: float, resolution: float,
-               drops: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+               drops: np.ndarray | None = None, edge_rise: float | None = None
+               ) -> tuple[np.ndarray, np.ndarray]:
     """(strict, optimistic) maps of the swing and body tests.
 
     Args:
@@ -47,13 +49,17 @@ def swing_maps(heights: np.ndarray, faces: Any, ceiling: Any, swing_tolerance: f
         drops: (ny, nx) heights as the footstep rule reads them
             (:func:`~stairkit.planner.online.shadow.with_drops`: drop cells at the lower
             surface), or None (no drop cells).
+        edge_rise: Known cells more than this above a neighbour are not lowered [m]
+            (z-bar; None: every known cell is).
 
     Returns:
         Two (ny, nx) float32 arrays.
     """
     tol = np.float32(swing_tolerance)
-    lowered = np.where(obstacle_cells(heights, resolution), heights,
-                       heights - tol).astype(np.float32)
+    kept = obstacle_cells(heights, resolution)
+    if edge_rise is not None:
+        kept |= edge_cells(heights, float(edge_rise))
+    lowered = np.where(kept, heights, heights - tol).astype(np.float32)
     # Cells seen only by their steep faces (walls, crates' sides) are obstacles at least
     # as high as their face points; on a known cell only a wall's or crate's bound counts.
     bounds = (np.full_like(lowered, np.nan) if faces is None
