@@ -38,6 +38,9 @@ def _plan(*args: str) -> subprocess.CompletedProcess[str]:
 def test_a_proved_world_exits_3_loading_no_planner_and_no_plotting(tmp_path: Path) -> None:
     from PIL import Image
 
+    # A first run compiles the R2 kernels if the cache is cold: on a cold cache the command
+    # checks the other kernel groups too, which imports the planners (cli/prewarm).
+    _plan(str(ROOT / "worlds/hard/gap_unsolvable.yaml"), "-o", str(tmp_path / "warm"), "-q")
     out = tmp_path / "gap"
     run = _plan(str(ROOT / "worlds/hard/gap_unsolvable.yaml"), "--budget", "30", "-o",
                 str(out), "--tree-ply")
