@@ -21,8 +21,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pinocchio as pin
 
-from stairkit.control.reference import SUPPORT_DOUBLE, SUPPORT_LEFT
-from stairkit.control.swing import smoothstep_array
+from stairkit.control.swing import fade_in_swing, pre_swing_phases
 
 if TYPE_CHECKING:
     from stairkit.robot.model import RobotModel
@@ -138,31 +137,19 @@ def climb_heel_lift(support: np.ndarray, left: np.ndarray, right: np.ndarray,
     angles = np.linspace(0.0, max_pitch, _ANGLES)
     limit = reach.length
     poses = (left, right)
-    k = 0
-    while k < n:
-        end = k
-        while end + 1 < n and support[end + 1] == support[k]:
-            end += 1
-        if support[k] == SUPPORT_DOUBLE and end + 1 < n and support[end + 1] != SUPPORT_DOUBLE:
-            trail = 1 if support[end + 1] == SUPPORT_LEFT else 0  # the foot that swings next
-            back, front = poses[trail][end], poses[1 - trail][end]
-            if back[2] < front[2]:
-                ankles = reach.ankle_positions(back, angles)
-                lift = 0.0
-                for t in range(k, end + 1):
-                    yaw = 0.5 * (left[t, 3] + right[t, 3])
-                    c, s = np.cos(yaw), np.sin(yaw)
-                    h = reach.hip[trail]
-                    hip = com[t] + np.array([c * h[0] - s * h[1], s * h[0] + c * h[1], h[2]])
-                    far = np.linalg.norm(ankles - hip, axis=1) > limit
-                    need = max_pitch if far.all() else float(angles[np.argmin(far)])
-                    lift = max(lift, need)  # the heel does not come down again
-                    out[t, trail] = lift
-                swing_end = end + 1
-                while swing_end + 1 < n and support[swing_end + 1] == support[end + 1]:
-                    swing_end += 1
-                m = swing_end - end
-                frac = (np.arange(m) + 1) / m
-                out[end + 1:swing_end + 1, trail] = lift * (1.0 - smoothstep_array(frac / fade))
-        k = end + 1
+    for k, end, swing_end, trail in pre_swing_phases(support):
+        back, front = poses[trail][end], poses[1 - trail][end]
+        if back[2] < front[2]:
+            ankles = reach.ankle_positions(back, angles)
+            lift = 0.0
+            for t in range(k, end + 1):
+                yaw = 0.5 * (left[t, 3] + right[t, 3])
+                c, s = np.cos(yaw), np.sin(yaw)
+                h = reach.hip[trail]
+                hip = com[t] + np.array([c * h[0] - s * h[1], s * h[0] + c * h[1], h[2]])
+                far = np.linalg.norm(ankles - hip, axis=1) > limit
+                need = max_pitch if far.all() else float(angles[np.argmin(far)])
+                lift = max(lift, need)  # the heel does not come down again
+                out[t, trail] = lift
+            fade_in_swing(out[:, trail], end, swing_end, lift, fade)
     return out

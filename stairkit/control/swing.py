@@ -3,14 +3,16 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
 
-from stairkit.control.reference import SUPPORT_DOUBLE, SUPPORT_LEFT, SUPPORT_RIGHT
+from stairkit.control.reference import SUPPORT_DOUBLE, SUPPORT_LEFT
 
 __all__ = ["smoothstep", "smoothstep_array", "bump", "bump_array", "swing_progress", "descent_hold",
-           "DESCENT_SLACK", "DescentProfile", "descent_profile", "toe_off_pitch", "toe_offset"]
+           "DESCENT_SLACK", "DescentProfile", "descent_profile", "toe_off_pitch", "toe_offset",
+           "pre_swing_phases", "fade_in_swing"]
 
 
 def smoothstep(s: float) -> float:
@@ -188,32 +190,59 @@ def toe_off_pitch(support: np.ndarray, left: np.ndarray, right: np.ndarray, pitc
     out = np.zeros((n, 2))
     if pitch <= 0.0:
         return out
+    poses = (left, right)
+    for k, end, swing_end, trail in pre_swing_phases(support):
+        back, front = poses[trail][end], poses[1 - trail][end]
+        # Along the trailing sole's x: the plane its shank tilts in.
+        c, s = np.cos(back[3]), np.sin(back[3])
+        reach = c * (front[0] - back[0]) + s * (front[1] - back[1])
+        if back[2] - front[2] >= min_drop and reach >= min_reach:
+            m = end - k + 1
+            frac = (np.arange(m) + 1) / m
+            out[k:end + 1, trail] = pitch * smoothstep_array((frac - start) / (1.0 - start))
+            fade_in_swing(out[:, trail], end, swing_end, pitch, fade)
+    return out
+
+
+def pre_swing_phases(support: np.ndarray) -> Iterator[tuple[int, int, int, int]]:
+    """Every double support that a single support follows, with that swing.
+
+    Args:
+        support: (T,) support codes of the reference.
+
+    Yields:
+        (k, end, swing_end, trail): ticks ``k..end`` are the double support, ticks
+        ``end + 1..swing_end`` the swing, ``trail`` the foot that swings (0 left, 1 right).
+    """
+    n = len(support)
     k = 0
     while k < n:
         end = k
         while end + 1 < n and support[end + 1] == support[k]:
             end += 1
         if support[k] == SUPPORT_DOUBLE and end + 1 < n and support[end + 1] != SUPPORT_DOUBLE:
-            trail = 1 if support[end + 1] == SUPPORT_LEFT else 0  # the foot that swings next
-            poses = (left, right)
-            back, front = poses[trail][end], poses[1 - trail][end]
-            # Along the trailing sole's x: the plane its shank tilts in.
-            c, s = np.cos(back[3]), np.sin(back[3])
-            reach = c * (front[0] - back[0]) + s * (front[1] - back[1])
-            if back[2] - front[2] >= min_drop and reach >= min_reach:
-                m = end - k + 1
-                frac = (np.arange(m) + 1) / m
-                out[k:end + 1, trail] = pitch * smoothstep_array((frac - start) / (1.0 - start))
-                swing_end = end + 1
-                swinging = SUPPORT_RIGHT if trail == 0 else SUPPORT_LEFT
-                while swing_end + 1 < n and support[swing_end + 1] == swinging:
-                    swing_end += 1
-                m = swing_end - end
-                frac = (np.arange(m) + 1) / m
-                out[end + 1:swing_end + 1, trail] = pitch * (
-                    1.0 - smoothstep_array(frac / fade))
+            swing_end = end + 1
+            while swing_end + 1 < n and support[swing_end + 1] == support[end + 1]:
+                swing_end += 1
+            yield k, end, swing_end, (1 if support[end + 1] == SUPPORT_LEFT else 0)
         k = end + 1
-    return out
+
+
+def fade_in_swing(pitch: np.ndarray, end: int, swing_end: int, value: float,
+                  fade: float) -> None:
+    """Bring a heel lift of ``value`` [rad] back to 0 over the first ``fade`` of the swing.
+
+    Args:
+        pitch: (T,) heel-lift pitch of the swinging sole [rad], written in place over
+            ticks ``end + 1..swing_end``.
+        end: Last tick of the double support.
+        swing_end: Last tick of the swing.
+        value: Heel lift at the end of the double support [rad].
+        fade: Fraction of the swing over which the sole returns flat.
+    """
+    m = swing_end - end
+    frac = (np.arange(m) + 1) / m
+    pitch[end + 1:swing_end + 1] = value * (1.0 - smoothstep_array(frac / fade))
 
 
 def toe_offset(yaw: float, pitch: float, half_length: float) -> np.ndarray:
