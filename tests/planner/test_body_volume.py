@@ -130,6 +130,26 @@ def test_checker_names_the_volume() -> None:
     assert check_plan(plan, emap, turned, goal, 0.3, FOOT).ok
 
 
+def test_explain_names_the_body_it_tested() -> None:
+    from stairkit.planner.offline.explain import stance_reason
+    from stairkit.planner.problem import build_problem
+
+    # Right support at x 0.5 facing the wall at x = 1.0: every catalogue step's stance
+    # midpoint is at x >= 0.46, its disc (r_b) clear of the wall, a volume reaching 0.55 m
+    # ahead not, nor a cylinder of radius 0.6 m.
+    def reason(params, heights) -> str:
+        problem = build_problem(heights, (0.0, 0.0), RES, None, (0.5, 1.125, 0.0, 0.0),
+                                (0.5, 0.875, 0.0, 0.0), "right", (1.8, 1.0), 0.3, params,
+                                FOOT)
+        return stance_reason(problem, problem.start_swing, problem.start_support, 1)
+
+    far = dataclasses.replace(PARAMS, body_ahead=0.3, body_behind=0.0)
+    assert "fail the body volume (it meets" in reason(far, WALL)
+    assert "body" not in reason(CYLINDER, WALL).split("fail")[1]
+    wide = dataclasses.replace(CYLINDER, r_b=0.6)
+    assert "fail the body cylinder (it meets" in reason(wide, WALL)
+
+
 def test_keys_validated_and_the_paper_preset_keeps_the_cylinder(tmp_path: Path) -> None:
     text = (HRP4 / "robot.yaml").read_text(encoding="utf-8")
     assert "body_ahead" in text and "body_behind" in text  # the robot file states them

@@ -61,13 +61,15 @@ DATA = Path(__file__).parent / "data"
 @pytest.mark.slow
 @pytest.mark.parametrize("world, plan_file, steps", [
     ("building_stairs", "building_stairs_rrtstar.json", 21),
-    ("platform_far_side", "platform_far_side_rrtstar.json", 46)])
+    ("platform_far_side", "platform_far_side_rrtstar.json", 33)])
 def test_hard_rrtstar_plans_walk_with_terrain_shaped_swings(world, plan_file, steps):
     """``stairkit plan worlds/hard/W.yaml --iterations 20000 --seed 0``, walked end to end.
 
+    platform_far_side's plan was regenerated with R3's body volume on (robots/hrp4: 33
+    steps; the cylinder's plan of 46 steps fails ``stairkit check`` at stance (27, 28)).
     With the planner's fixed-apex swings both fell (building_stairs at footstep 7, a swing
-    0.2 m over a two-tread climb; platform_far_side at footstep 30): the swing legs hit
-    their knee and hip limits and the commanded sole landed 13-14 cm behind.
+    0.2 m over a two-tread climb; the 46-step platform_far_side plan at footstep 30): the
+    swing legs hit their knee and hip limits and the commanded sole landed 13-14 cm behind.
     """
     prepared = prepare_world(HARD / f"{world}.yaml")
     plan = load_plan(DATA / plan_file)

@@ -40,7 +40,8 @@ def test_a_sole_inside_the_disc_reaches_the_goal(distance, reached):
 
 @pytest.mark.slow
 def test_the_doorway_plan_ends_inside_by_the_margin_and_the_walk_reaches_the_goal():
-    """``stairkit plan worlds/hard/doorway.yaml --iterations 20000 --seed 0`` (11 steps).
+    """``stairkit plan worlds/hard/doorway.yaml --iterations 20000 --seed 0`` (9 steps with
+    R3's body volume on; the cylinder's 11-step plan fails ``stairkit check`` at stance (8, 9)).
 
     Without the planner's goal margin its last footstep was 0.2994 m from the centre of the
     0.3 m goal disc; the walk landed it 5 mm off, outside the disc: "goal missed" (walk5).
@@ -56,7 +57,7 @@ def test_the_doorway_plan_ends_inside_by_the_margin_and_the_walk_reaches_the_goa
     written = json.loads((DATA / "doorway_rrtstar.json").read_text())["goal"]
     assert written["radius"] == pytest.approx(radius)  # footsteps.json keeps the world's
     out = run_walk(prepared, plan, options=SimOptions(mode="physics"))
-    assert out.fall is None and out.result.metrics.steps_done == plan.n_steps == 11
+    assert out.fall is None and out.result.metrics.steps_done == plan.n_steps == 9
     land = landings(out.result.recording)
     assert np.all(land.error <= 0.015)
     assert out.reached_goal

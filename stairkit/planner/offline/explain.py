@@ -11,7 +11,8 @@ Two readings, each one sentence for ``stairkit plan``'s exit 3:
 * :func:`stance_reason`: for the stance of a search tree nearest the goal, the obstacle in
   front of it (the first cell on the way to the goal whose height differs from the support
   footstep's) and the requirement that rejects most of the catalogue's candidates from it
-  (R1, R2, the body cylinder or the swing, tested with the numpy twins).
+  (R1, R2, R3's body (the paper's cylinder, or the body volume when ``body_ahead`` or
+  ``body_behind`` is set) or the swing, tested with the numpy twins).
 """
 
 from __future__ import annotations
@@ -217,7 +218,7 @@ def primitive_verdicts(problem: PlanningProblem, swing: np.ndarray, support: np.
                        foot: int) -> dict[str, int]:
     """How many catalogue candidates from stance (swing, support) each requirement rejects.
 
-    Requirements are tested in the planners' order (R1, R2, body cylinder, swing); the
+    Requirements are tested in the planners' order (R1, R2, R3's body, swing); the
     first failing one is counted; ``ok`` counts the candidates that pass them all.
     """
     (x0, y0), res = problem.origin, problem.resolution
@@ -246,7 +247,7 @@ def primitive_verdicts(problem: PlanningProblem, swing: np.ndarray, support: np.
 
 _WHAT = {"R1": "R1 (the enlarged sole overlaps cells of another height)",
          "R2": "R2 (the kinematic bounds)",
-         "body": "the body cylinder (it meets an obstacle)",
+         "body": "the body {body} (it meets an obstacle)",
          "swing": "the swing (no apex up to h_max clears the terrain)"}
 
 
@@ -261,7 +262,14 @@ def stance_reason(problem: PlanningProblem, swing: np.ndarray, support: np.ndarr
             f"{support[2]:.2f}) yaw {support[3]:.2f} rad, "
             f"{math.hypot(support[0] - gx, support[1] - gy):.2f} m from the goal centre; in "
             f"front of it: {obstacle_ahead(problem, support)}; from it {verdicts[worst]} of "
-            f"{total} catalogue candidates fail {_WHAT[worst]}, {verdicts['ok']} pass R1-R3")
+            f"{total} catalogue candidates fail {_what(worst, problem.params)}, "
+            f"{verdicts['ok']} pass R1-R3")
+
+
+def _what(requirement: str, params: PlannerParams) -> str:
+    """The requirement as :func:`stance_reason` names it (R3's body: cylinder or volume)."""
+    volume = params.body_ahead > 0.0 or params.body_behind > 0.0
+    return _WHAT[requirement].format(body="volume" if volume else "cylinder")
 
 
 def warm_up(params: PlannerParams, foot_size: tuple[float, float]) -> None:
