@@ -26,7 +26,9 @@ base-pose noise and joint-encoder noise on a flat walk. Real-time factor "all" c
 divides by the process's CPU time instead of the wall time (on a machine shared with other
 jobs the wall time mostly measures the wait for a core).
 
-``--baseline DIR`` (robust suite): the same walks also walked by another tree (a
+``--baseline DIR`` (robust suite; worlds and hard suites: each world planned and walked
+by the other tree right after this one's, rows marked ``tree``): the same walks also
+walked by another tree (a
 baseline checkout, e.g. ``git -C /work/main archive f9cbf81 | tar -x -C /tmp/base``), in a
 subprocess running this script on that tree's ``stairkit`` (``PYTHONPATH=DIR``), kind by
 kind, alternating with this tree's walks; both warm up first (``--warmup``: one short
@@ -156,6 +158,23 @@ def _f(v: Any, fmt: str = ".3f") -> str:
     return "-" if v is None or (isinstance(v, float) and not np.isfinite(v)) else format(v, fmt)
 
 
+def _baseline_world_rows(baseline: Path, world: Path, planner: str,
+                         args: argparse.Namespace) -> list[dict]:
+    """One world planned and walked by the tree at ``baseline`` (this script, its stairkit)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "rows.json"
+        option = "--hard-planner" if args.suite == "hard" else "--planner"
+        command = [sys.executable, str(Path(__file__).resolve()), "--suite", args.suite,
+                   str(world), option, planner, "--iterations", str(args.iterations),
+                   "--mode", args.mode, "--loops", args.loops, "--out", str(out)]
+        env = os.environ | {"PYTHONPATH": str(baseline)}
+        done = subprocess.run(command, cwd=baseline, env=env, capture_output=True, text=True,
+                              check=False)
+        if done.returncode != 0 or not out.exists():
+            raise SystemExit(f"baseline {baseline} failed:\n{done.stdout}\n{done.stderr}")
+        return list(json.loads(out.read_text())["rows"])
+
+
 def worlds_suite(args: argparse.Namespace) -> None:
     """Every world, each IS-MPC loop."""
     if args.suite == "hard":
@@ -168,18 +187,26 @@ def worlds_suite(args: argparse.Namespace) -> None:
           f"{'sim':>6} {'ctrl':>6} {'phys':>6} {'mpc':>6} {'RTF sim':>8} {'RTF all':>8} "
           f"{'p99':>6} {'land':>6} {'yaw':>6}  result")
     rows = []
+    baseline = Path(args.baseline).resolve() if args.baseline else None
     for world in worlds:
         try:
             got = timed_walk(world.resolve(), args.iterations, args.mode, loops, planner)
         except StairkitError as exc:
             got = [{"world": world.stem, "error": str(exc)}]
+        for row in got:
+            row["tree"] = "this"
+        if baseline is not None:
+            got += [row | {"tree": "base"} for row in _baseline_world_rows(
+                baseline, world.resolve(), planner, args)]
         rows += got
         for row in got:
             if "error" in row:
-                print(f"{row['world']:<12} {row['error']}")
+                print(f"{row['world']:<12} {row['tree']:<4} {row['error']}")
                 continue
             status = "fell: " + row["fall"] if row["fall"] else (
                 "ok" if row["reached_goal"] else "goal missed")
+            if baseline is not None:
+                status = f"[{row['tree']}] {status}"
             print(f"{row['world']:<12} {row['mpc_loop']:<6} {row['steps_done']:>3}/"
                   f"{row['steps']:<3} {row['sim_time_s']:>6.1f} {row['plan_s']:>6.2f} "
                   f"{row['gait_s']:>6.2f} {row['simulate_s']:>6.2f} {row['control_s']:>6.2f} "
@@ -190,6 +217,8 @@ def worlds_suite(args: argparse.Namespace) -> None:
     RESULTS.mkdir(parents=True, exist_ok=True)
     out = {"machine": _machine(), "iterations": args.iterations, "planner": planner,
            "rows": rows}
+    if baseline is not None:
+        out["baseline"] = str(baseline)
     path = RESULTS / (args.out or ("bench_simulate_hard.json" if args.suite == "hard"
                                    else "bench_simulate.json"))
     path.write_text(json.dumps(out, indent=1))

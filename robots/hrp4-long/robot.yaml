@@ -135,6 +135,16 @@ control:                       # kinematic controller, actuators and simulation 
     pitch: 0.4                 # heel lift about the toe edge over the double support [rad]; 0: off
     drop: 0.10                 # trailing footstep at least this much above the leading one [m]
     reach: 0.20                # ... and at least this far behind it along its sole [m]
+  compliance:                  # sole force control in closed loop (stairkit/control/compliance.py)
+    # Foot force difference control (Kajita et al. 2010; Caron et al. 2019, whose HRP-4
+    # used 1e-4): in the double support the soles' commanded heights move apart at
+    # dfz_admittance x (measured - reference vertical-force difference), the over-loaded
+    # sole up. Measured on building_stairs' three stored plans, both IS-MPC loops
+    # (docs/simulation.md, "Sole force control"): at 0 the RRT* 22 and 24 plans fall in
+    # closed loop, 1e-4 falls on RRT* 22 closed, 1.5e-4, 2e-4 and 3e-4 walk all six,
+    # 2.5e-4 falls on RRT* 24 closed, 5e-4 and 1e-3 fall. Foot damping (cop_admittance
+    # 0.003-0.01) and the horizontal admittance (1e-4) made walks fall: off.
+    dfz_admittance: 2.0e-4     # [m/(s N)]
   fall:
     base_drop: 0.25            # base this much below its reference height [m]
     max_tilt: 0.8              # torso tilt from vertical [rad]

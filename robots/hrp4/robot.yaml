@@ -121,6 +121,12 @@ control:                       # kinematic controller, actuators and simulation 
     drop: 0.10                 # trailing footstep at least this much above the leading one [m]
     reach: 0.26                # ... and at least this far behind it along its sole [m]
                                # (never lifts here: reach is longer than the catalogue's 0.20 m steps)
+  compliance:                  # sole force control in closed loop (stairkit/control/compliance.py)
+    # Off here. hrp4-long's force difference gain (2e-4 m/(s N), same legs and servos)
+    # lands the robust suite's walks better (0.0074 / 0.0073 m open / closed against
+    # 0.0089 / 0.0080, 0 falls, pushes 100 N) but a 140 N lateral push in a swing on 0.16 m
+    # terraces then tips the robot (tests/sim/test_falls.py; off: it stands, 160 N tips).
+    dfz_admittance: 0.0        # [m/(s N)]
   fall:
     base_drop: 0.25            # base this much below its reference height [m]
     max_tilt: 0.8              # torso tilt from vertical [rad]

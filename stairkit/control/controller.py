@@ -27,6 +27,7 @@ import math
 import numpy as np
 import pinocchio as pin
 
+from stairkit.control.compliance import SoleCompliance
 from stairkit.control.dls import dls_step
 from stairkit.control.leg_reach import LegReach
 from stairkit.control.options import ControllerOptions
@@ -78,6 +79,7 @@ class KinematicController:
         self._in_contact, self._toe = self._targets.in_contact, self._targets.toe
         self._measured_soles: np.ndarray | None = None
         self._measured_yaws = np.zeros(2)
+        self._measured_rotations = np.tile(np.eye(3), (2, 1, 1))
         self._measured_com: np.ndarray | None = None
         self._measured_zmp: np.ndarray | None = None
         self._zmp_error = np.zeros(2)
@@ -95,6 +97,12 @@ class KinematicController:
         nv = self.model.nv
         self._soles = (rmodel.left_sole, rmodel.right_sole)
         self._half_length = 0.5 * float(rmodel.robot.foot_size[0])
+        # Force-level compliance of the soles on the ground (closed loop only).
+        self._compliance = (SoleCompliance(self.options.compliance,
+                                           0.5 * np.asarray(rmodel.robot.foot_size, dtype=float),
+                                           self.dt)
+                            if self.options.feedback and self.options.compliance.active
+                            else None)
         self._rows = np.zeros((24, nv))
         # Contact-consistent step (closed loop, :meth:`_rooted_solve`): the raw LOCAL_WORLD_
         # ALIGNED Jacobian of each sole, the soles held as the kinematic root, and the
@@ -158,6 +166,7 @@ class KinematicController:
             soles[foot] = placement.translation
             rot = placement.rotation
             self._measured_yaws[foot] = np.arctan2(rot[1, 0], rot[0, 0])
+            self._measured_rotations[foot] = rot
 
     def _evaluation_configuration(self, k: int, q_measured: np.ndarray | None) -> np.ndarray:
         """Commanded joints at the measured base pose (the anchoring shift not yet applied).
@@ -284,7 +293,24 @@ class KinematicController:
                 nxt[:3] += toe_offset(float(nxt[3]), toe_next, self._half_length)
                 c, s = math.cos(toe), math.sin(toe)
                 target = target @ np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+            comply = self._compliance if self._closed_loop else None
+            if comply is not None:
+                # Force control of the soles (control/compliance.py): the offsets to the
+                # targets, and this tick's change of them as feedforward.
+                if comply.tilting:
+                    roll, pitch = comply.tilt[foot]
+                    target = target @ pin.rpy.rpyToMatrix(float(roll), float(pitch), 0.0)
+                if comply.shifting:
+                    now[:2] += comply.shift[foot]
+                    nxt[:2] += comply.shift[foot]
+                lift = float(comply.height[foot])
+                now[2] += lift
+                nxt[2] += lift
             err[:3] = a * (now[:3] - (current.translation + shift)) + (nxt[:3] - now[:3])
+            if comply is not None:
+                err[2] += comply.rate[foot, 2]
+                if comply.shifting:
+                    err[:2] += comply.rate[foot, :2]
             err[3:] = a * (rot @ pin.log3(rot.T @ target))
             turn = float(nxt[3] - now[3])
             err[5] += math.atan2(math.sin(turn), math.cos(turn))
@@ -297,6 +323,8 @@ class KinematicController:
                 # (A heel lifting about the toe edge moves the centre forward: that
                 # change only, so the toe edge stays where it is.)
                 err[0:2] = nxt[:2] - now[:2] if toe != toe_next else 0.0
+                if comply is not None and comply.shifting:
+                    err[0:2] += self._stance_scale * comply.rate[foot, :2]
                 err[5] = 0.0
                 yaw_now = math.atan2(rot[1, 0], rot[0, 0])
                 if self._touchdown[foot]:
@@ -408,9 +436,24 @@ class KinematicController:
                 self._landed[foot] = True
             self._touchdown[foot] = bool(self._landed[foot]) and (not was or k == 0)
 
+    def _update_compliance(self, k: int, loaded: np.ndarray | None,
+                           foot_force: np.ndarray, foot_cop: np.ndarray) -> None:
+        """The soles' compliance offsets of tick ``k`` (after :meth:`_measure`)."""
+        comply, soles = self._compliance, self._measured_soles
+        if comply is None or soles is None:
+            return
+        k1 = min(k + 1, len(self.reference) - 1)
+        contact = self._in_contact[k] & self._landed
+        if loaded is not None:
+            contact = contact & loaded
+        heel = (self._toe[k] != 0.0) | (self._toe[k1] != 0.0)
+        comply.update(self.reference.zmp[k], soles, self._measured_yaws,
+                      self._measured_rotations, contact, heel, foot_force, foot_cop)
+
     def step(self, k: int, q_measured: np.ndarray | None = None,
              zmp_measured: np.ndarray | None = None,
-             loaded: np.ndarray | None = None) -> np.ndarray:
+             loaded: np.ndarray | None = None, foot_force: np.ndarray | None = None,
+             foot_cop: np.ndarray | None = None) -> np.ndarray:
         """One control tick: update and return the commanded configuration.
 
         Args:
@@ -425,6 +468,9 @@ class KinematicController:
                 up by the descent hold reached the touchdown tick 7 cm above its tread,
                 was then held still horizontally as if it stood, drifted 22 cm forward
                 in the air and turned the support sole by 0.6 rad through the anchoring).
+            foot_force: (2, 3) measured ground force on each sole, world [N] (the
+                compliance of ``options.compliance``; ignored without it).
+            foot_cop: (2, 3) each sole's measured centre of pressure, world [m].
 
         Returns:
             The commanded Pinocchio configuration after the tick (its joints are the
@@ -440,6 +486,8 @@ class KinematicController:
             self._measure(q_measured)
             self._latch_swing_offsets(k)
             self._measured_zmp = zmp_measured
+            if foot_force is not None and foot_cop is not None:
+                self._update_compliance(k, loaded, foot_force, foot_cop)
         q_eval = self._evaluation_configuration(k, q_measured)
         self._kinematics(k, q_eval, anchored=closed)
         self._assemble(k, q_eval)

@@ -9,7 +9,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from stairkit.robot.control_params import FEEDBACK_DEFAULTS, TOE_OFF_DEFAULTS, ControlParams
+from stairkit.robot.control_params import (
+    FEEDBACK_DEFAULTS,
+    TOE_OFF_DEFAULTS,
+    ComplianceParams,
+    ControlParams,
+)
 
 __all__ = ["ControllerOptions"]
 
@@ -58,6 +63,9 @@ class ControllerOptions:
             (``benchmarks/ik_reach.py --swings --climb-heel-lift``) but building_stairs'
             22-step RRT* plan then falls or walks on its descent depending on 0.1 mm of
             the leg's reach (``docs/simulation.md``).
+        compliance: Force-level compliance of the soles on the ground in closed loop
+            (foot damping, force difference, horizontal admittance:
+            :mod:`stairkit.control.compliance`); the robot file's ``control.compliance``.
     """
 
     feedback: bool = True
@@ -77,6 +85,7 @@ class ControllerOptions:
     late_touchdown: bool = True
     contact_root: bool = False
     climb_heel_lift: bool = False
+    compliance: ComplianceParams = ComplianceParams()
 
     @classmethod
     def from_control(cls, control: ControlParams, feedback: bool = True) -> ControllerOptions:
@@ -86,4 +95,4 @@ class ControllerOptions:
                    com_feedback=f.com_gain, zmp_feedback=f.zmp_gain,
                    zmp_filter=f.zmp_filter, swing_clearance=f.swing_clearance,
                    toe_off_pitch=control.toe_off.pitch, toe_off_drop=control.toe_off.drop,
-                   toe_off_reach=control.toe_off.reach)
+                   toe_off_reach=control.toe_off.reach, compliance=control.compliance)

@@ -27,11 +27,13 @@ __all__ = [
     "TaskWeights",
     "FeedbackParams",
     "ToeOffParams",
+    "ComplianceParams",
     "FallParams",
     "ControlParams",
     "CONTROL_KEYS",
     "FEEDBACK_DEFAULTS",
     "TOE_OFF_DEFAULTS",
+    "COMPLIANCE_DEFAULTS",
     "control_params",
     "load_control_params",
 ]
@@ -136,6 +138,42 @@ class ToeOffParams:
 
 
 @dataclass(frozen=True)
+class ComplianceParams:
+    """Force-level compliance of the soles on the ground (``control.compliance``).
+
+    Foot damping, foot force difference and horizontal admittance of
+    :mod:`stairkit.control.compliance` (Kajita et al. 2010; Caron et al. 2019). A zero
+    admittance turns its part off; all zero (the default): no compliance.
+
+    Attributes:
+        cop_admittance: Sole tilt rate per unit of ground-torque error [rad/(s N m)].
+        dfz_admittance: Sole height-difference rate per unit of vertical-force-difference
+            error [m/(s N)].
+        horizontal_admittance: Sole horizontal rate per unit of internal force [m/(s N)].
+        tilt_limit: Largest tilt offset [rad].
+        height_limit: Largest height offset of a sole [m].
+        horizontal_limit: Largest horizontal offset of a sole [m].
+        leak: Time constant by which an offset returns to zero [s].
+        swing_leak: The same while its sole is in the air [s].
+    """
+
+    cop_admittance: float = 0.0
+    dfz_admittance: float = 0.0
+    horizontal_admittance: float = 0.0
+    tilt_limit: float = 0.1
+    height_limit: float = 0.02
+    horizontal_limit: float = 0.02
+    leak: float = 0.5
+    swing_leak: float = 0.05
+
+    @property
+    def active(self) -> bool:
+        """Whether any part is on."""
+        return (self.cop_admittance > 0.0 or self.dfz_admittance > 0.0
+                or self.horizontal_admittance > 0.0)
+
+
+@dataclass(frozen=True)
 class FallParams:
     """Fall detector thresholds.
 
@@ -171,6 +209,7 @@ class ControlParams:
         fall: Fall detector thresholds.
         torso_link: URDF link whose orientation the torso task controls.
         toe_off: Heel lift of the trailing sole after a long step down.
+        compliance: Force-level compliance of the soles on the ground (off by default).
     """
 
     rate: float
@@ -183,6 +222,7 @@ class ControlParams:
     fall: FallParams
     toe_off: ToeOffParams
     torso_link: str = "torso"
+    compliance: ComplianceParams = ComplianceParams()
 
     @property
     def control_period(self) -> float:
@@ -249,6 +289,26 @@ _TOE_OFF_KEYS = (
     Key("reach", NUMBER, "the least distance of the trailing footstep behind the leading one "
         "[m]", default=TOE_OFF_DEFAULTS["reach"], low=0.0, high=2.0),
 )
+#: Defaults of ``control.compliance`` (:class:`ComplianceParams`' own).
+COMPLIANCE_DEFAULTS = MappingProxyType({f.name: f.default for f in fields(ComplianceParams)})
+_COMPLIANCE_KEYS = (
+    Key("cop_admittance", NUMBER, "the foot damping admittance [rad/(s N m)] (0: off)",
+        default=COMPLIANCE_DEFAULTS["cop_admittance"], low=0.0, high=1.0),
+    Key("dfz_admittance", NUMBER, "the force difference admittance [m/(s N)] (0: off)",
+        default=COMPLIANCE_DEFAULTS["dfz_admittance"], low=0.0, high=0.1),
+    Key("horizontal_admittance", NUMBER, "the horizontal admittance [m/(s N)] (0: off)",
+        default=COMPLIANCE_DEFAULTS["horizontal_admittance"], low=0.0, high=0.1),
+    Key("tilt_limit", NUMBER, "the largest tilt offset [rad]",
+        default=COMPLIANCE_DEFAULTS["tilt_limit"], low=0.0, high=0.5),
+    Key("height_limit", NUMBER, "the largest height offset [m]",
+        default=COMPLIANCE_DEFAULTS["height_limit"], low=0.0, high=0.1),
+    Key("horizontal_limit", NUMBER, "the largest horizontal offset [m]",
+        default=COMPLIANCE_DEFAULTS["horizontal_limit"], low=0.0, high=0.1),
+    Key("leak", NUMBER, "the time constant back to zero [s]",
+        default=COMPLIANCE_DEFAULTS["leak"], low=0.0, above=True, high=100.0),
+    Key("swing_leak", NUMBER, "the time constant back to zero in the air [s]",
+        default=COMPLIANCE_DEFAULTS["swing_leak"], low=0.0, above=True, high=100.0),
+)
 _FALL_KEYS = _rows({"base_drop": 0.25, "max_tilt": 0.8, "landing_tolerance": 0.06,
                     "contact_force": 40.0}, "a fall threshold", 0.0, True)
 
@@ -266,6 +326,7 @@ CONTROL_KEYS = (
     Key("feedback", SECTION, "a mapping", default={}, table=_FEEDBACK_KEYS),
     Key("fall", SECTION, "a mapping", default={}, table=_FALL_KEYS),
     Key("toe_off", SECTION, "a mapping", default={}, table=_TOE_OFF_KEYS),
+    Key("compliance", SECTION, "a mapping", default={}, table=_COMPLIANCE_KEYS),
 )
 
 
@@ -298,6 +359,7 @@ def control_params(values: dict[str, Any]) -> ControlParams:
         fall=FallParams(**{f.name: values["fall"][f.name] for f in fields(FallParams)}),
         torso_link=values["torso_link"],
         toe_off=ToeOffParams(**values["toe_off"]),
+        compliance=ComplianceParams(**values["compliance"]),
     )
 
 

@@ -87,6 +87,8 @@ class GroundForces:
         foot_force: (2, 3) force on the left and right soles [N].
         cop: (3,) centre of pressure of the sole contacts (normal-force weighted mean of
             the contact points) [m]; NaN without sole contact.
+        foot_cop: (2, 3) centre of pressure of each sole's own contacts (world frame) [m];
+            a row of NaN for a sole without contact force.
         other_contact: Name-free flag: a non-sole robot geom touches the terrain.
         other_geom: Id of such a robot geom (-1 if none).
         other_terrain: Id of the terrain geom it touches (-1 if none).
@@ -96,6 +98,7 @@ class GroundForces:
     force: np.ndarray
     foot_force: np.ndarray
     cop: np.ndarray
+    foot_cop: np.ndarray
     other_contact: bool
     other_geom: int
     other_terrain: int = -1
@@ -125,14 +128,16 @@ def ground_forces(model: mujoco.MjModel, data: mujoco.MjData,
         return ground_forces_reference(model, data, contacts)
     feet = np.zeros((2, 3))
     cop = np.full(3, np.nan)
+    foot_cop = np.full((2, 3), np.nan)
     other = np.array([-1, -1], dtype=np.int64)
     if n == 0:
         return GroundForces(force=feet.sum(axis=0), foot_force=feet, cop=cop,
-                            other_contact=False, other_geom=-1, other_terrain=-1,
-                            other_force=0.0)
+                            foot_cop=foot_cop, other_contact=False, other_geom=-1,
+                            other_terrain=-1, other_force=0.0)
     other_force = _sum_elliptic(*contact_arrays(data.contact), data.efc_force,
-                                contacts.robot_geom, contacts.sole_of_geom, feet, cop, other)
-    return GroundForces(force=feet.sum(axis=0), foot_force=feet, cop=cop,
+                                contacts.robot_geom, contacts.sole_of_geom, feet, cop,
+                                foot_cop, other)
+    return GroundForces(force=feet.sum(axis=0), foot_force=feet, cop=cop, foot_cop=foot_cop,
                         other_contact=bool(other[0] >= 0), other_geom=int(other[0]),
                         other_terrain=int(other[1]), other_force=float(other_force))
 
@@ -141,13 +146,16 @@ def ground_forces(model: mujoco.MjModel, data: mujoco.MjData,
 def _sum_elliptic(geom: np.ndarray, frame: np.ndarray, pos: np.ndarray,
                   efc_address: np.ndarray, dim: np.ndarray, efc_force: np.ndarray,
                   robot: np.ndarray, sole: np.ndarray, feet: np.ndarray, cop: np.ndarray,
-                  other: np.ndarray) -> float:  # pragma: no cover - numba
+                  foot_cop: np.ndarray, other: np.ndarray) -> float:  # pragma: no cover
     """Kernel of :func:`ground_forces` (elliptic cones); its twin is the reference.
 
-    Writes ``feet`` (2, 3), ``cop`` (3,) (left NaN without sole force) and ``other``
-    (robot geom, terrain geom) of the largest non-sole contact; returns its force [N].
+    Writes ``feet`` (2, 3), ``cop`` (3,) and ``foot_cop`` (2, 3) (rows left NaN without
+    sole force) and ``other`` (robot geom, terrain geom) of the largest non-sole contact;
+    returns its force [N].
     """
     moment = np.zeros(3)
+    foot_moment = np.zeros((2, 3))
+    foot_normal = np.zeros(2)
     normal_sum = 0.0
     other_force = 0.0
     local = np.zeros(3)
@@ -180,10 +188,16 @@ def _sum_elliptic(geom: np.ndarray, frame: np.ndarray, pos: np.ndarray,
         normal = abs(force[2])
         for a in range(3):
             moment[a] += normal * pos[i, a]
+            foot_moment[foot, a] += normal * pos[i, a]
         normal_sum += normal
+        foot_normal[foot] += normal
     if normal_sum > 1e-9:
         for a in range(3):
             cop[a] = moment[a] / normal_sum
+    for f in range(2):
+        if foot_normal[f] > 1e-9:
+            for a in range(3):
+                foot_cop[f, a] = foot_moment[f, a] / foot_normal[f]
     return other_force
 
 
@@ -197,6 +211,8 @@ def ground_forces_reference(model: mujoco.MjModel, data: mujoco.MjData,
     feet = np.zeros((2, 3))
     moment_sum = np.zeros(3)
     normal_sum = 0.0
+    foot_moment = np.zeros((2, 3))
+    foot_normal = np.zeros(2)
     other = terrain = -1
     other_force = 0.0
     robot, sole = contacts.robot_geom, contacts.sole_of_geom
@@ -221,8 +237,13 @@ def ground_forces_reference(model: mujoco.MjModel, data: mujoco.MjData,
         normal = abs(force[2])
         moment_sum += normal * con.pos
         normal_sum += normal
+        foot_moment[foot] += normal * con.pos
+        foot_normal[foot] += normal
     cop = moment_sum / normal_sum if normal_sum > 1e-9 else np.full(3, np.nan)
-    return GroundForces(force=feet.sum(axis=0), foot_force=feet, cop=cop,
+    foot_cop = np.full((2, 3), np.nan)
+    loaded = foot_normal > 1e-9
+    foot_cop[loaded] = foot_moment[loaded] / foot_normal[loaded, None]
+    return GroundForces(force=feet.sum(axis=0), foot_force=feet, cop=cop, foot_cop=foot_cop,
                         other_contact=other >= 0, other_geom=other, other_terrain=terrain,
                         other_force=other_force)
 

@@ -327,7 +327,10 @@ class WalkSimulator:
         idx = self._actuators
         previous = self.data.ctrl[idx].copy()  # (a slice is a view)
         clock = _time.perf_counter()
-        self.ctl.step(k, q_meas, zmp, state.loaded)
+        if forces is None:
+            self.ctl.step(k, q_meas, zmp, state.loaded)
+        else:
+            self.ctl.step(k, q_meas, zmp, state.loaded, forces.foot_force, forces.foot_cop)
         target = self.ctl.q_cmd[self.rmodel.q_index]
         tock = _time.perf_counter()
         self._time["control"] += tock - clock

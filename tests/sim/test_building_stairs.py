@@ -152,12 +152,13 @@ def test_building_stairs_optimal_plan_walks_in_closed_loop():
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="closed loop tips on the two-tread descent's "
-                   "single support (docs/simulation.md, closed loop on building_stairs)")
 @pytest.mark.parametrize("plan_file, steps", [
     ("building_stairs_rrtstar_22.json", 22), ("building_stairs_rrtstar_24.json", 24)])
 def test_building_stairs_rrtstar_plans_walk_in_closed_loop(plan_file, steps):
-    """Not yet: the support sole rolls on its outer edge in the single support before the
-    landing two treads down, the landing sole hangs 2-3 cm above its tread for 0.4 s (open
-    loop too, which recovers with the CoM 12 cm off sideways); in closed loop it tips."""
+    """With the soles' force difference control (``control.compliance.dfz_admittance``,
+    2e-4 m/(s N) for hrp4-long). Without it both tipped (22 at 17.32 s after footstep 17,
+    24 at 20.33 s): in the double support before the two-tread descent the heel-lifted
+    trailing sole kept 40 % of the weight the reference had moved to the leading one, the
+    ground squeezed the soles (44 N mean, 89 N peak), the CoM left at 0.22 m/s outward
+    against the reference's 0.07 (docs/simulation.md, "Sole force control")."""
     _closed_loop_walk(plan_file, steps)

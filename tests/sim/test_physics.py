@@ -56,6 +56,13 @@ def test_standing_ground_reaction_carries_the_weight(rmodel, flat_walk):
     assert data.ncon >= 8
     np.testing.assert_allclose(forces.foot_force, twin.foot_force, rtol=1e-12, atol=1e-9)
     np.testing.assert_allclose(forces.cop, twin.cop, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(forces.foot_cop, twin.foot_cop, rtol=1e-12, atol=1e-12)
+    # Each sole's own centre of pressure lies under that sole (the feet 0.2 m apart).
+    soles = [data.geom_xpos[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM,
+                                              sole_geom_name(rmodel, side))]
+             for side in ("left", "right")]
+    for foot in (0, 1):
+        assert np.linalg.norm(forces.foot_cop[foot, :2] - soles[foot][:2]) < 0.05
     assert (forces.other_geom, forces.other_force) == (twin.other_geom, twin.other_force)
 
 
@@ -81,7 +88,7 @@ def test_contact_kernel_compiles_once_for_every_contact_count(rmodel, flat_walk)
         views = type("Contacts", (), {f: getattr(con, f)[rows] for f in CONTACT_FIELDS})
         feet, cop, other = np.zeros((2, 3)), np.full(3, np.nan), np.array([-1, -1])
         _sum_elliptic(*contact_arrays(views), data.efc_force, contacts.robot_geom,
-                      contacts.sole_of_geom, feet, cop, other)
+                      contacts.sole_of_geom, feet, cop, np.full((2, 3), np.nan), other)
         sums.append(feet)
     np.testing.assert_array_equal(sums[1], ground_forces(model, data, contacts).foot_force)
     assert len(_sum_elliptic.signatures) == 1  # ground_forces passes the same arrays
