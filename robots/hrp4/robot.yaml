@@ -37,10 +37,10 @@ planner:                       # paper §3.2.4 unless noted
   z_b: 0.3                     # body cylinder B: vertical offset, height, radius [m]
   h_b: 1.2
   r_b: 0.25
-  # R3's body volume (docs/planning.md, "Body volume"): B stretched along the stance heading
+  # R3's body volume (docs/planner.md, "Body volume"): B stretched along the stance heading
   # (mean sole yaw) by body_ahead / body_behind beyond r_b; 0 and 0: the paper's cylinder.
-  body_ahead: 0.0              # [m] measured need 0.147 (benchmarks/body_reach.py, thighs); 0.15 walks switchback (docs/planner.md)
-  body_behind: 0.0             # [m] measured need 0.090; 0.09 with body_ahead 0.15: not yet the default (suite not rerun)
+  body_ahead: 0.15             # [m] measured need 0.147 (benchmarks/body_reach.py: the swing thigh on climbs)
+  body_behind: 0.09            # [m] measured need 0.090; --preset paper sets both to 0 (docs/planner.md, "Body volume")
   footprint_margin: 0.01       # R1 enlarged footprint: added on every side of the sole [m]
   # Refinements of the paper's sampling and selection (docs/planner.md, "Sampling and
   # selection"); goal_bias: 0, sampling: extent, retire_after: 0 give the paper's planner.

@@ -68,7 +68,8 @@ def test_r3_swing_through_terrain_and_body_cylinder(plan) -> None:
     assert (report.index, report.requirement) == (2, "R3")
     assert "swing sample" in report.message
     # A 1.2 m pillar 0.2 m in front of the stance midpoint: clear of both soles and of the
-    # swing, inside the body cylinder (r_b = 0.25 m).
+    # swing, inside the body cylinder (r_b = 0.25 m) and so inside the robot file's body
+    # volume (0.15 m ahead, 0.09 m behind: the message names the volume).
     steps = (Footstep("left", 0.4, 1.125, 0.0, 0.0), Footstep("right", 0.4, 0.875, 0.0, 0.0),
              Footstep("left", 0.5, 1.125, 0.0, 0.0))
     points, _ = swing_points(steps[0].pose, steps[2].pose, PARAMS.h_min)
@@ -76,7 +77,7 @@ def test_r3_swing_through_terrain_and_body_cylinder(plan) -> None:
     pillar = with_band(HEIGHTS, 0.66, 0.70, 1.2, 0.98, 1.02)
     report = check(short, pillar)
     assert (report.index, report.requirement) == (2, "R3")
-    assert "body cylinder" in report.message
+    assert "body volume" in report.message and "0.150 m ahead" in report.message
     assert check(short).requirement == "goal"  # without the pillar only the goal is missed
 
 

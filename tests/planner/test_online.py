@@ -22,6 +22,7 @@ from stairkit.planner.online.clearance import with_apex_margin
 from stairkit.planner.online.kernel import preorder
 from stairkit.planner.online.margin import dilate_known
 from stairkit.planner.online.planner import OnlineParams, OnlinePlanner, Stance
+from stairkit.robot.params import PlannerParams
 from tests.planner.maps import FOOT, HALF_LENGTH, HALF_WIDTH, PARAMS, RES, ROBOT, flat, with_band
 
 ONLINE = ROBOT.online.planner
@@ -30,8 +31,9 @@ START = Stance(np.array([0.4, 1.125, 0.0, 0.0]), np.array([0.4, 0.875, 0.0, 0.0]
 GOAL = ((2.4, 1.0), 0.3)
 
 
-def planner(heights: np.ndarray, online: OnlineParams = ONLINE) -> OnlinePlanner:
-    return OnlinePlanner(PARAMS, online, FOOT, (0.0, 0.0), heights.shape, RES, GOAL[0],
+def planner(heights: np.ndarray, online: OnlineParams = ONLINE,
+            params: PlannerParams = PARAMS) -> OnlinePlanner:
+    return OnlinePlanner(params, online, FOOT, (0.0, 0.0), heights.shape, RES, GOAL[0],
                          GOAL[1], seed=0)
 
 
@@ -129,7 +131,10 @@ def test_body_margin_keeps_stances_farther_from_known_walls() -> None:
     grown = int(MARGIN / RES) * RES  # whole cells within the margin
     reach = {}
     for margin in (0.0, MARGIN):
-        p = planner(heights, replace(ONLINE, body_reach=PARAMS.r_b + margin))
+        # The paper's cylinder: the margin is measured against r_b (the robot file's body
+        # volume already keeps midpoints 0.40 m from a wall ahead).
+        p = planner(heights, replace(ONLINE, body_reach=PARAMS.r_b + margin),
+                    replace(PARAMS, body_ahead=0.0, body_behind=0.0))
         p.replan(START, None, snapshot(heights), iterations=3000)
         tree = p.tree
         assert tree is not None

@@ -66,8 +66,12 @@ def test_cells_viewed_from_close_by_become_unobservable_and_count_again_when_the
 
 def _kinds(frontier_views: int, invocations: int) -> list[str]:
     online = replace(ROBOT.online.planner, frontier_views=frontier_views)
-    planner = OnlinePlanner(PARAMS, online, FOOT, (0.0, 0.0), flat().shape, RES, (2.6, 1.0),
-                            0.3, seed=0)
+    # The paper's cylinder: with the robot file's body volume (0.40 m ahead of the stance
+    # midpoint) every forward stance's body meets the unknown patch (read as an obstacle
+    # by the strict map) and no frontier vertex is found (body10's note: for online10).
+    cylinder = replace(PARAMS, body_ahead=0.0, body_behind=0.0)
+    planner = OnlinePlanner(cylinder, online, FOOT, (0.0, 0.0), flat().shape, RES,
+                            (2.6, 1.0), 0.3, seed=0)
     return [planner.replan(START, None, patch_map(), iterations=600).kind
             for _ in range(invocations)]
 

@@ -71,8 +71,12 @@ def test_the_roots_own_stance_with_the_feet_swapped_is_no_frontier_vertex() -> N
 
 def _plans(view_distance: float, invocations: int) -> list:
     online = replace(ROBOT.online.planner, view_distance=view_distance)
-    planner = OnlinePlanner(PARAMS, online, FOOT, (0.0, 0.0), flat().shape, RES, (2.6, 1.0),
-                            0.3, seed=0)
+    # The paper's cylinder: with the robot file's body volume (0.40 m ahead of the stance
+    # midpoint) every forward stance's body meets the unknown patch (read as an obstacle
+    # by the strict map) and no frontier vertex is found (body10's note: for online10).
+    cylinder = replace(PARAMS, body_ahead=0.0, body_behind=0.0)
+    planner = OnlinePlanner(cylinder, online, FOOT, (0.0, 0.0), flat().shape, RES,
+                            (2.6, 1.0), 0.3, seed=0)
     return [planner.replan(START, None, patch_map(), iterations=600)
             for _ in range(invocations)]
 

@@ -36,7 +36,12 @@ from stairkit.planner.problem import build_problem
 from tests.planner.maps import FOOT, PARAMS, RES, flat, problem, with_band
 
 #: A small catalogue keeps the exhaustive search short.
-SMALL = apply_catalogue(PARAMS, {"x": [0.0, 0.16], "y": [0.2], "theta": [0.0, 0.4]})
+# The paper's body cylinder: the posts of these small maps are laid out against r_b (the
+# robot file's body volume, 0.40 m ahead, blocks the post cases; the volume's optimal
+# searches are tested on the hard worlds, tests/planner/test_optimal_hard.py).
+SMALL = dataclasses.replace(
+    apply_catalogue(PARAMS, {"x": [0.0, 0.16], "y": [0.2], "theta": [0.0, 0.4]}),
+    body_ahead=0.0, body_behind=0.0)
 
 
 def _small_problem(heights: np.ndarray, goal: tuple[float, float], **kw):

@@ -31,7 +31,13 @@ from stairkit.planner.offline.presets import apply_catalogue
 from tests.planner.maps import BOUNDS, FOOT, PARAMS, flat, problem, with_band
 
 #: A small catalogue and R2 grid keep the exhaustive search short.
-SMALL = apply_catalogue(PARAMS, {"x": [0.0, 0.16], "y": [0.2], "theta": [0.0, 0.4]})
+# The paper's body cylinder: the posts of these small maps are laid out against r_b (the
+# robot file's body volume, 0.40 m ahead, blocks the post cases; the volume's optimal
+# searches are tested on the hard worlds, tests/planner/test_optimal_hard.py).
+SMALL = dataclasses.replace(
+    apply_catalogue(PARAMS, {"x": [0.0, 0.16], "y": [0.2], "theta": [0.0, 0.4]}),
+    body_ahead=0.0, body_behind=0.0)
+CYLINDER = {"body_ahead": 0.0, "body_behind": 0.0}  # the problem's search keys too
 GRID = (3, 2, 2)
 
 
@@ -53,7 +59,7 @@ CASES = {
 def _problem(name: str, **extra):
     heights, goal = CASES[name]
     pb = problem(heights, goal, radius=0.15, start_x=1.0, start_y=1.2,
-                 extra=extra or None)
+                 extra={**CYLINDER, **extra})
     return dataclasses.replace(
         pb, params=dataclasses.replace(SMALL, extra={**SMALL.extra, **extra}),
         prim_right=np.ascontiguousarray(SMALL.primitives_right_support),

@@ -28,6 +28,7 @@ SPACIOUS = ROOT / "worlds" / "spacious.yaml"
 def _paper_by_hand():
     """The paper's sampling and selection written out without the preset code."""
     return dataclasses.replace(PARAMS, goal_bias=0.0, retire_after=0, sampling="extent",
+                               body_ahead=0.0, body_behind=0.0,  # R3's B, the cylinder
                                extra={**PARAMS.extra, "field_bias": 0.0, "adjust_shift": 0.0,
                                       "keep_subtrees": False,  # footnote 8's removals
                                       "goal_margin": 0.0})  # the disc itself

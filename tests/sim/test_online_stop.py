@@ -14,12 +14,16 @@ from stairkit.sim.online.stop import stop_candidates, stop_step
 from tests.planner.maps import FOOT, PARAMS, RES, ROBOT, flat
 
 ONLINE = replace(ROBOT.online.planner, body_reach=ROBOT.planner.r_b + 0.1)  # margin 0.1
+# The paper's cylinder (the robot file's body volume reaches 0.40 m ahead of the midpoint):
+# the walls below are placed against r_b and the on-line margin.
+CYLINDER = replace(PARAMS, body_ahead=0.0, body_behind=0.0)
 # The right foot has just landed 0.2 m ahead of the left one (the robot walks along +x).
 STANCE = Stance(np.array([1.0, 1.125, 0.0, 0.0]), np.array([1.2, 0.875, 0.0, 0.0]), 1)
 
 
 def planner() -> OnlinePlanner:
-    return OnlinePlanner(PARAMS, ONLINE, FOOT, (0.0, 0.0), flat().shape, RES, (2.4, 1.0), 0.3)
+    return OnlinePlanner(CYLINDER, ONLINE, FOOT, (0.0, 0.0), flat().shape, RES, (2.4, 1.0),
+                         0.3)
 
 
 def cells(x0: float, x1: float, y0: float, y1: float) -> tuple[slice, slice]:

@@ -10,7 +10,9 @@ import pytest
 from stairkit.cli.main import main
 from tests.testing.worlds import WALL_ON_PATH, world_copy
 
-_EXPECT = "expect:\n  plan: {iterations: 800, seeds: [0, 1], success_rate: 1.0, max_cost: 9}\n"
+# The wall beside the path: 5 steps; across it: 9 steps with R3's body volume (seeds 0, 1;
+# 11 and 9 with the paper's cylinder), so max_cost 8 fails wall_on_path (exit 3).
+_EXPECT = "expect:\n  plan: {iterations: 800, seeds: [0, 1], success_rate: 1.0, max_cost: 8}\n"
 
 
 def test_ray_jobs_match_the_serial_run(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
