@@ -9,6 +9,14 @@ each step's landing (its grid indices) or its rejection, so the repeated R1 test
 skipped. Direct-mapped by the support's grid key: a slot holding another support is
 overwritten (the key is checked), so results are those of the uncached search, bit for
 bit. The root (off the grid in general) is not cached.
+
+It also holds the **swing-free supports** (planner16): a support expanded from some
+stance without any step rejected by its swing has every successor any other swing foot
+could give it (R1, R2, the body and the bound do not depend on the swing foot; the
+successors' keys hold the support, not the swing): a later stance of that support with as
+many steps or more is dominated and the A* skips it
+(:func:`~stairkit.planner.offline.optimal_dense_kernel.dense_best_first`). Open addressing
+over the same support key, at most half full (a support not recorded is only not pruned).
 """
 
 from __future__ import annotations
@@ -22,11 +30,14 @@ from numba import njit
 from stairkit.planner.kernels.grid_cells import height_at_point, wrap_angle
 from stairkit.planner.kernels.params import Terrain
 
-__all__ = ["CACHE_SLOTS", "SuccessorCache", "allocate_cache", "support_row", "store_landing",
-           "stored_landing", "UNKNOWN", "LANDS", "REJECTED"]
+__all__ = ["CACHE_SLOTS", "FREE_SLOTS", "SuccessorCache", "allocate_cache", "support_row",
+           "store_landing", "stored_landing", "support_key", "free_steps", "record_free",
+           "UNKNOWN", "LANDS", "REJECTED"]
 
 #: Supports held at once (about 13 bytes per step each: 20 MB for 95 steps).
 CACHE_SLOTS = 1 << 14
+#: Slots of the swing-free table (it records at most half as many supports; 12 bytes each).
+FREE_SLOTS = 1 << 21
 #: Entry states.
 UNKNOWN, LANDS, REJECTED = 0, 1, 2
 
@@ -39,30 +50,79 @@ class SuccessorCache(NamedTuple):
         status: (slots, steps) int8 :data:`UNKNOWN`, :data:`LANDS` or :data:`REJECTED`.
         grid: (slots, steps, 3) int32 the landing's grid x, y and yaw indices.
         quantum: (2,) the lattice's position and yaw quanta [m, rad].
+        free_keys: (free slots,) support key plus one of each swing-free support (0: empty).
+        free_g: (free slots,) the fewest steps at which it was expanded swing-free.
+        free_count: (1,) supports recorded.
     """
 
     keys: np.ndarray
     status: np.ndarray
     grid: np.ndarray
     quantum: np.ndarray
+    free_keys: np.ndarray
+    free_g: np.ndarray
+    free_count: np.ndarray
 
 
 def allocate_cache(steps: int, pos_quantum: float, yaw_quantum: float,
-                   slots: int = CACHE_SLOTS) -> SuccessorCache:
-    """An empty cache for ``steps`` steps per support (``slots`` a power of two)."""
+                   slots: int = CACHE_SLOTS, free_slots: int = FREE_SLOTS) -> SuccessorCache:
+    """An empty cache for ``steps`` steps per support (``slots``, ``free_slots``: powers of two)."""
     return SuccessorCache(keys=np.zeros(slots, np.int64),
                           status=np.zeros((slots, steps), np.int8),
                           grid=np.zeros((slots, steps, 3), np.int32),
-                          quantum=np.array([pos_quantum, yaw_quantum]))
+                          quantum=np.array([pos_quantum, yaw_quantum]),
+                          free_keys=np.zeros(free_slots, np.int64),
+                          free_g=np.zeros(free_slots, np.int32),
+                          free_count=np.zeros(1, np.int64))
+
+
+@njit(cache=True)
+def support_key(cache: SuccessorCache, sv: np.ndarray, foot: int) -> np.int64:
+    """Packed grid key of support footstep ``sv`` of ``foot``."""
+    q, qa = cache.quantum[0], cache.quantum[1]
+    return (((np.int64(round(sv[0] / q)) + (1 << 20)) << 22
+             | (np.int64(round(sv[1] / q)) + (1 << 20))) << 8
+            | (np.int64(round(wrap_angle(sv[3]) / qa)) + 64)) << 1 | np.int64(foot)
+
+
+@njit(cache=True)
+def _free_slot(cache: SuccessorCache, key: np.int64) -> int:
+    mask = np.int64(cache.free_keys.shape[0] - 1)
+    h = key * np.int64(-7046029254386353131)
+    h ^= h >> np.int64(29)
+    i = h & mask
+    while cache.free_keys[i] != 0 and cache.free_keys[i] != key + 1:
+        i = (i + np.int64(1)) & mask
+    return int(i)
+
+
+@njit(cache=True)
+def free_steps(cache: SuccessorCache, sv: np.ndarray, foot: int) -> int:
+    """Fewest steps at which support ``sv`` of ``foot`` was expanded swing-free; -1: never."""
+    i = _free_slot(cache, support_key(cache, sv, foot))
+    return int(cache.free_g[i]) if cache.free_keys[i] != 0 else -1
+
+
+@njit(cache=True)
+def record_free(cache: SuccessorCache, sv: np.ndarray, foot: int, g: int) -> None:
+    """Record that support ``sv`` of ``foot`` was expanded at ``g`` steps, no swing rejected.
+
+    A new support is recorded only while the table is less than half full.
+    """
+    key = support_key(cache, sv, foot)
+    i = _free_slot(cache, key)
+    if cache.free_keys[i] != 0:
+        cache.free_g[i] = min(cache.free_g[i], g)
+    elif 2 * (cache.free_count[0] + 1) <= cache.free_keys.shape[0]:
+        cache.free_keys[i] = key + 1
+        cache.free_g[i] = g
+        cache.free_count[0] += 1
 
 
 @njit(cache=True)
 def support_row(cache: SuccessorCache, sv: np.ndarray, foot: int) -> int:
     """The slot of support ``sv`` of ``foot`` (emptied if it held another support)."""
-    q, qa = cache.quantum[0], cache.quantum[1]
-    key = (((np.int64(round(sv[0] / q)) + (1 << 20)) << 22
-            | (np.int64(round(sv[1] / q)) + (1 << 20))) << 8
-           | (np.int64(round(wrap_angle(sv[3]) / qa)) + 64)) << 1 | np.int64(foot)
+    key = support_key(cache, sv, foot)
     h = key * np.int64(-7046029254386353131)
     h ^= h >> np.int64(29)
     row = int(h & np.int64(cache.keys.shape[0] - 1))

@@ -42,6 +42,8 @@ from stairkit.planner.kernels.requirements import apply_primitive
 from stairkit.planner.offline.dense_cache import (
     UNKNOWN,
     SuccessorCache,
+    free_steps,
+    record_free,
     store_landing,
     stored_landing,
     support_row,
@@ -65,7 +67,8 @@ from stairkit.planner.offline.stance_arrays import (
     key_slot,
 )
 
-__all__ = ["POS_QUANTUM", "YAW_QUANTUM", "D_FMAX", "D_CLOSEST", "D_COUNTS", "snap_pose",
+__all__ = ["POS_QUANTUM", "YAW_QUANTUM", "D_FMAX", "D_CLOSEST", "D_DOMINATED", "D_COUNTS",
+           "snap_pose",
            "dense_key", "dense_successor", "dense_bound", "dense_best_first", "REJECT_R1"]
 
 #: Grid of the lattice's footsteps in x and y [m].
@@ -76,8 +79,10 @@ YAW_QUANTUM = 0.1
 D_FMAX = S_REJECT + 4
 #: Counter: the stored state nearest the goal centre.
 D_CLOSEST = D_FMAX + 1
+#: Counter: states popped and skipped as dominated (their support expanded swing-free).
+D_DOMINATED = D_CLOSEST + 1
 #: Length of the counters of a dense search.
-D_COUNTS = D_CLOSEST + 1
+D_COUNTS = D_DOMINATED + 1
 #: :func:`dense_successor`'s code of an R1 rejection (R2, body, swing: -1, -2, -3).
 REJECT_R1 = -4.0
 _HALF = 1 << 17  # offset of the 18-bit grid coordinates
@@ -193,7 +198,12 @@ def dense_best_first(n_expand: int, terrain: Terrain, params: SearchParams,
 
     ``weight`` w orders the queue by g + w h (1: A*, the fewest steps; w > 1: weighted A*,
     a plan of at most w times them). ``cache`` keeps each support's landings
-    (:mod:`~stairkit.planner.offline.dense_cache`: the same results, fewer R1 tests).
+    (:mod:`~stairkit.planner.offline.dense_cache`: the same results, fewer R1 tests) and
+    the swing-free supports: a stance whose support was already expanded with as few
+    steps or fewer and no step rejected by the swing is dominated (every successor it has
+    is stored with as few steps), and is neither stored nor expanded (when it was stored
+    before the support's expansion, it is skipped when popped); counted in
+    ``counts[D_DOMINATED]``.
 
     Sets ``counts[S_STATUS]``: found (``counts[S_FOUND]`` the goal state), exhausted (the
     proof), full (the memory bound: checked before a state is popped) or still running.
@@ -220,14 +230,20 @@ def dense_best_first(n_expand: int, terrain: Terrain, params: SearchParams,
             arr.counts[S_FOUND] = v
             arr.counts[S_STATUS] = FOUND
             return done
-        done += 1
-        arr.counts[S_EXPANSIONS] += 1
         swg = arr.start_swing if arr.parent[v] < 0 else arr.sup[arr.parent[v]]
         foot = int(arr.foot[v])
+        root = arr.parent[v] < 0
+        if not root:
+            g_free = free_steps(cache, sv, foot)
+            if 0 <= g_free <= arr.g[v]:
+                arr.counts[D_DOMINATED] += 1
+                continue
+        done += 1
+        arr.counts[S_EXPANSIONS] += 1
         nfoot = 1 - foot
         prims = prim_right if foot == 1 else prim_left
         g_new = arr.g[v] + 1
-        root = arr.parent[v] < 0
+        swung_out = False
         row = -1 if root else support_row(cache, sv, foot)
         for k in range(prims.shape[0]):
             ax, ay, _, ayaw = apply_primitive(terrain.heights, terrain.x0, terrain.y0,
@@ -250,6 +266,11 @@ def dense_best_first(n_expand: int, terrain: Terrain, params: SearchParams,
             if not ok:
                 arr.counts[S_REJECT] += 1
                 continue
+            cand[0], cand[1], cand[2], cand[3] = cx, cy, cz, cyaw
+            g_free = free_steps(cache, cand, nfoot)
+            if 0 <= g_free <= g_new:
+                arr.counts[D_DOMINATED] += 1
+                continue  # dominated before it is stored
             h = dense_bound(bounds, dense, cx, cy, cyaw, nfoot, sv)
             if h < 0:
                 continue
@@ -257,10 +278,10 @@ def dense_best_first(n_expand: int, terrain: Terrain, params: SearchParams,
                                                 _code(cuts, terrain, cx, cy, root)))
             if arr.keys[slot] != 0 and arr.g[arr.slot_state[slot]] <= g_new:
                 continue
-            cand[0], cand[1], cand[2], cand[3] = cx, cy, cz, cyaw
             apex = step_test(terrain, params, swg, sv, foot, cand)
             if apex < 0.0:
                 arr.counts[S_REJECT - int(apex)] += 1
+                swung_out = swung_out or apex == -3.0
                 continue
             n = arr.counts[S_STATES]
             for d in range(4):
@@ -278,4 +299,6 @@ def dense_best_first(n_expand: int, terrain: Terrain, params: SearchParams,
                     < math.hypot(arr.sup[c, 0] - gx, arr.sup[c, 1] - gy)):
                 arr.counts[D_CLOSEST] = n
             heap_push(arr, g_new + weight * h - 1e-3 * g_new, n)
+        if not root and not swung_out:
+            record_free(cache, sv, foot, int(arr.g[v]))
     return done

@@ -4,7 +4,9 @@ A dictionary of stance keys (tuples: grid x, grid y, grid yaw, foot, swing code)
 :mod:`heapq` replace the hash table and the compiled heap; the heuristic is
 :func:`~stairkit.planner.offline.optimal_dense.dense_bound_reference`; the edges are
 :func:`dense_edges`, the lattice's definition, which the tests' exhaustive search walks
-too. Same order as the compiled loop, so the same expansions and the same plan.
+too. Same order as the compiled loop, so the same expansions and the same plan, the
+swing-free supports included (a dictionary of support keys, recording at most
+``free_capacity`` supports as the compiled table does).
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ import math
 import numpy as np
 
 from stairkit.planner.kernels.requirements import apply_primitive
+from stairkit.planner.offline.dense_cache import FREE_SLOTS
 from stairkit.planner.offline.dense_steps import step_test
 from stairkit.planner.offline.optimal_checks import is_calm
 from stairkit.planner.offline.optimal_dense import DenseLattice, dense_bound_reference
@@ -74,11 +77,12 @@ def dense_edges(lat: DenseLattice, swg: np.ndarray, sup: np.ndarray, foot: int
 
 
 def dense_search_reference(problem: PlanningProblem, lat: DenseLattice,
-                           n_expand: int = 1 << 40, weight: float = 1.0
-                           ) -> tuple[int, int, int]:
+                           n_expand: int = 1 << 40, weight: float = 1.0,
+                           free_capacity: int = FREE_SLOTS // 2) -> tuple[int, int, int]:
     """The A* from the start: (steps of the plan or -1, expansions, largest key popped).
 
-    ``weight`` w: the queue order g + w h, as the compiled loop's.
+    ``weight`` w: the queue order g + w h, as the compiled loop's. ``free_capacity``: most
+    swing-free supports recorded (0: no dominance pruning).
     """
     t, s = lat.terrain, lat.search
     sups = [np.asarray(problem.start_support, dtype=np.float64).copy()]
@@ -90,6 +94,7 @@ def dense_search_reference(problem: PlanningProblem, lat: DenseLattice,
         return -1, 0, -1
     queue: list[tuple[float, int]] = [(weight * h0, 0)]
     done, fmax = 0, 0
+    free: dict[tuple, int] = {}  # swing-free support -> fewest steps it was expanded at
     gx, gy, gr = s.goal_x, s.goal_y, s.goal_r
     while queue and done < n_expand:
         f, v = heapq.heappop(queue)
@@ -99,10 +104,15 @@ def dense_search_reference(problem: PlanningProblem, lat: DenseLattice,
         sv = sups[v]
         if math.hypot(sv[0] - gx, sv[1] - gy) <= gr:
             return gs[v], done, fmax
-        done += 1
         root = parents[v] < 0
+        sk = (round(sv[0] / POS_QUANTUM), round(sv[1] / POS_QUANTUM),
+              round(_wrap(sv[3]) / YAW_QUANTUM), feet[v])
+        if not root and sk in free and free[sk] <= gs[v]:
+            continue  # dominated: that support's every successor is stored as short
+        done += 1
         swg = np.asarray(problem.start_swing, float) if root else sups[parents[v]]
         foot, g_new = feet[v], gs[v] + 1
+        swung_out = False
         for prim in (lat.prim_right if foot == 1 else lat.prim_left):
             ax, ay, _, ayaw = apply_primitive(t.heights, t.x0, t.y0, t.res, sv[0], sv[1],
                                               sv[3], prim[0], prim[1], prim[2])
@@ -114,13 +124,19 @@ def dense_search_reference(problem: PlanningProblem, lat: DenseLattice,
             if not ok:
                 continue
             cand = np.array([cx, cy, cz, cyaw])
+            ck = (round(cx / POS_QUANTUM), round(cy / POS_QUANTUM),
+                  round(_wrap(cyaw) / YAW_QUANTUM), 1 - foot)
+            if ck in free and free[ck] <= g_new:
+                continue  # dominated before it is stored
             h = dense_bound_reference(lat, cand, 1 - foot, sv)
             if h < 0:
                 continue
             key = stance_key_reference(lat, cand, 1 - foot, sv, root)
             if key in best and gs[best[key]] <= g_new:
                 continue
-            if step_test(t, s, swg, sv, foot, cand) < 0.0:
+            apex = step_test(t, s, swg, sv, foot, cand)
+            if apex < 0.0:
+                swung_out = swung_out or apex == -3.0
                 continue
             sups.append(cand)
             feet.append(1 - foot)
@@ -129,4 +145,9 @@ def dense_search_reference(problem: PlanningProblem, lat: DenseLattice,
             keys.append(key)
             best[key] = len(sups) - 1
             heapq.heappush(queue, (g_new + weight * h - 1e-3 * g_new, len(sups) - 1))
+        if not root and not swung_out:
+            if sk in free:
+                free[sk] = min(free[sk], gs[v])
+            elif len(free) < free_capacity:
+                free[sk] = gs[v]
     return -1, done, fmax
