@@ -20,14 +20,24 @@ Usage:
     python benchmarks/bench_online.py --optimal    # + optimal steps on the final map
     python benchmarks/bench_online.py --iterations 1500   # deterministic, any machine
     python benchmarks/bench_online.py --adjust-shift 0.06  # on-line footstep adjustment on
-Prints a table and writes benchmarks/results/bench_online.json.
+    python benchmarks/bench_online.py --iterations 1500 --baseline /tmp/base  # side by side
+Prints a table and writes benchmarks/results/bench_online.json. ``--baseline DIR``: every
+world is also walked by the tree at DIR (a checkout of an earlier commit, e.g. ``git -C
+/work/main archive d0d0ad3 | tar -x -C /tmp/base``; this script run there as a
+subprocess, the same options but ``--optimal``: the final map's optimum is the world's),
+one world after the other in the same run, and the table gives both trees' steps, their
+ratio (this tree over the baseline) and both CPU seconds.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import platform
+import subprocess
+import sys
+import tempfile
 import time
 from dataclasses import replace
 from pathlib import Path
@@ -92,6 +102,25 @@ def bench(path: Path, budget: float | None, seed: int, max_steps: int,
     return row
 
 
+def baseline_row(baseline: Path, path: Path, args: argparse.Namespace) -> dict[str, object]:
+    """The row of ``path`` walked by the tree at ``baseline`` (this script, its stairkit)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "row.json"
+        command = [sys.executable, str(Path(__file__).resolve()), str(path.resolve()),
+                   "--seed", str(args.seed), "--max-steps", str(args.max_steps), "--mode",
+                   args.mode, "--out", str(out)]
+        for flag, value in (("--budget", args.budget), ("--iterations", args.iterations),
+                            ("--adjust-shift", args.adjust_shift)):
+            if value is not None:
+                command += [flag, str(value)]
+        env = os.environ | {"PYTHONPATH": str(baseline)}
+        done = subprocess.run(command, cwd=baseline, env=env, capture_output=True, text=True,
+                              check=False)
+        if done.returncode != 0:
+            raise SystemExit(f"baseline {baseline} failed on {path}:\n{done.stderr[-2000:]}")
+        return dict(json.loads(out.read_text())["rows"][0])
+
+
 def _write(args: argparse.Namespace, rows: list[dict[str, object]]) -> None:
     """Write the rows measured so far to ``args.out``."""
     args.out.parent.mkdir(parents=True, exist_ok=True)
@@ -100,6 +129,20 @@ def _write(args: argparse.Namespace, rows: list[dict[str, object]]) -> None:
         "mode": args.mode, "budget_s": args.budget, "seed": args.seed, "rows": rows,
         "note": "raycast camera unless MUJOCO_GL set; shared machine",
     }, indent=2, default=str) + "\n")
+
+
+def _print_baseline(rows: list[dict[str, object]], baseline: Path) -> None:
+    """Both trees side by side: goal, steps, their ratio, violations, standstills, CPU s."""
+    print(f"\nthis tree against the baseline {baseline}:")
+    print(f"{'world':<17}{'goal':>6}{'base':>6}{'steps':>7}{'base':>6}{'ratio':>7}"
+          f"{'R1-R3 x':>8}{'base':>6}{'still':>6}{'base':>6}{'cpu s':>8}{'base':>8}")
+    for r in rows:
+        b: dict[str, object] = r["baseline"]  # type: ignore[assignment]
+        ratio = r["steps"] / b["steps"] if b["steps"] else float("nan")  # type: ignore[operator]
+        print(f"{r['world']:<17}{str(r['reached_goal']):>6}{str(b['reached_goal']):>6}"
+              f"{r['steps']:>7}{b['steps']:>6}{ratio:>7.2f}{r['landings_failed']:>8}"
+              f"{b['landings_failed']:>6}{r['standstill_replans']:>6}"
+              f"{b['standstill_replans']:>6}{r['cpu_s']:>8.1f}{b['cpu_s']:>8.1f}")
 
 
 def main() -> None:
@@ -116,12 +159,17 @@ def main() -> None:
                         help="also plan the optimal plan on the final true map")
     parser.add_argument("--adjust-shift", type=float, default=None,
                         help="[m] on-line footstep adjustment (default: robot.yaml's)")
+    parser.add_argument("--baseline", type=Path, default=None,
+                        help="also walk every world with the tree at this directory")
     parser.add_argument("--out", type=Path, default=RESULTS, help="JSON results file")
     args = parser.parse_args()
     rows: list[dict[str, object]] = []
     for path in args.worlds:
-        rows.append(bench(path, args.budget, args.seed, args.max_steps, args.mode,
-                          args.optimal, args.iterations, args.adjust_shift))
+        row = bench(path, args.budget, args.seed, args.max_steps, args.mode, args.optimal,
+                    args.iterations, args.adjust_shift)
+        if args.baseline is not None:
+            row["baseline"] = baseline_row(args.baseline.resolve(), path, args)
+        rows.append(row)
         _write(args, rows)  # after every world: a long run keeps what it measured
     header = (f"{'world':<17}{'goal':>6}{'steps':>7}{'paper':>7}{'replans':>9}{'mean s':>8}"
               f"{'max s':>7}{'over':>6}{'still':>6}{'R1-R3 x':>8}{'known':>7}{'wrong':>7}"
@@ -140,6 +188,8 @@ def main() -> None:
               f"{'' if r['optimal_ratio'] is None else format(r['optimal_ratio'], '.2f'):>6}")
         if not r["reached_goal"]:
             print(f"  {r['world']}: {r['reason']}")
+    if args.baseline is not None:
+        _print_baseline(rows, args.baseline)
     _write(args, rows)
     print(f"wrote {args.out}")
 

@@ -10,12 +10,12 @@ will reach at t_s^{j+1}, a map snapshot M_z^j and a time budget, it
    update_vertices` with depth bound kappa, z from the known-cell rule and the on-line R1,
    R2 and R3 with the reused kernels, removing violating subtrees;
 3. *expands* it with the remaining budget: the RRT* loop of the off-line planner
-   (:func:`~stairkit.planner.kernels.expand.expand_tree` with ``online=True``), with the
-   same sampling parameters (``goal_bias``, ``sampling``, ``retire_after``);
+   (``expand_tree`` with ``online=True``), the same sampling parameters (``goal_bias``,
+   ``sampling``, ``retire_after``; field-guided sampling is off: docs/online.md);
 4. *retrieves* the plan: the cheapest goal vertex, eq. (8); else the frontier vertex
-   minimizing c(v) + g(v), eq. (24), with g = w_steps * distance to the goal disc / the
-   longest catalogue step (the root itself is not a candidate: its plan would have no
-   step); else (§4.5) the part of the previous plan still valid.
+   minimizing c(v) + g(v), eq. (24), g the steps of the terrain-aware field of the map
+   (:mod:`~stairkit.planner.online.cost_to_go`), the previous subgoal kept unless beaten
+   by a step; else (§4.5) the part of the previous plan still valid.
 
 Swing and body tests read the snapshot with known cells lowered by ``swing_tolerance``
 (map noise) and unknown cells at their free-space ceiling when the snapshot has one
@@ -40,6 +40,7 @@ from stairkit.maps.elevation import ElevationMap
 from stairkit.planner.footsteps import FootstepPlan
 from stairkit.planner.kernels.adjust import adjust_offsets
 from stairkit.planner.kernels.expand import FLAG_UNKNOWN, expand_online
+from stairkit.planner.kernels.guide import FieldGuide
 from stairkit.planner.kernels.metrics import zeta
 from stairkit.planner.kernels.params import Terrain
 from stairkit.planner.kernels.rng import seed_state
@@ -54,6 +55,7 @@ from stairkit.planner.kernels.tree import (
 from stairkit.planner.offline.budget import IterationChunks
 from stairkit.planner.offline.rrtstar import adjust_options
 from stairkit.planner.online.clearance import with_apex_margin
+from stairkit.planner.online.cost_to_go import planner_field
 from stairkit.planner.online.gaps import with_gaps
 from stairkit.planner.online.kernel import preorder, rebuild_index, update_vertices
 from stairkit.planner.online.retrieval import Selection, select_vertex
@@ -179,6 +181,7 @@ class OnlinePlanner:
         #: Longest time from a budgeted expansion's deadline to the invocation's return [s].
         self.stop_latency = 0.0
         self._plan: list[int] = []
+        self.field: FieldGuide | None = None  # of the last invocation (cost_to_go)
         search = self.search
         #: The enlarged footprint's diagonal [m]: the reach of drop and gap cells.
         self.footprint_reach = 2.0 * math.hypot(search.half_length, search.half_width)
@@ -235,8 +238,12 @@ class OnlinePlanner:
         lifted, heights = stance_ground(heights, origin, p.resolution, soles, p.foot_size, margin)
         ceiling = getattr(snapshot, "ceiling", None)
         # Footstep z and R1 read the unseen cells behind a step down at the lower surface
-        # beside them (planner.online.shadow): a footprint reaching over the edge fails R1.
-        footsteps = self.footstep_heights(heights, ceiling)
+        # beside them (planner.online.shadow): a footprint reaching over the edge fails R1
+        # (reach: the enlarged footprint's diagonal; the largest drop: R2's Delta_z bound).
+        footsteps = with_drops(heights, ceiling, float(self.online.height_tolerance),
+                               float(p.params.clearance_threshold), self.footprint_reach,
+                               p.resolution)
+        self.field = planner_field(p, float(self.online.height_tolerance), footsteps)
         self.views.refresh(np.isnan(footsteps))
         strict, optimistic = swing_maps(lifted, getattr(snapshot, "faces", None), ceiling,
                                         float(self.online.swing_tolerance), self.body_margin,
@@ -250,8 +257,7 @@ class OnlinePlanner:
                  if self.walkable else np.zeros(0, np.int64))
         maps = Terrain(support, strict, optimistic, self.clearance, cells, float(origin[0]),
                        float(origin[1]), p.resolution)
-        previous = self._plan
-        reused, removed, previous = self._initialize(stance, maps, previous)
+        reused, removed, previous = self._initialize(stance, maps, self._plan)
         tree = self.tree
         assert tree is not None
         standstill = (budget is None and iterations is None) if until_found is None \
@@ -262,7 +268,7 @@ class OnlinePlanner:
             reserve = max(_RESERVE_S, _LATENCY_FACTOR * self.stop_latency)
             limit -= min(reserve, _RESERVE_MAX * limit)
         done = self._expand(maps, limit, iterations, standstill, start)
-        selection = self._select(tree)
+        selection = self._select(tree, previous[-1] if len(previous) > 1 else 0)
         kind, best, n_frontier = selection.kind, selection.vertex, selection.frontier
         if selection.looked is not None:
             self.views.record_afar(selection.looked)
@@ -288,17 +294,6 @@ class OnlinePlanner:
             kind=kind, cost=float(tree.cost[best]), time_s=time.perf_counter() - start,
             iterations=done, tree_size=tree.size, reused=reused, removed=removed,
             frontier=n_frontier, kept=max(len(previous) - 1, 0), look_at=selection.look_at)
-
-    def footstep_heights(self, heights: np.ndarray, ceiling: np.ndarray | None) -> np.ndarray:
-        """The snapshot's heights as the footstep rule reads them: drop cells at their ceiling.
-
-        See :mod:`stairkit.planner.online.shadow`: reach is the enlarged footprint's
-        diagonal, the largest drop R2's Delta_z bound.
-        """
-        p = self.problem
-        return with_drops(heights, ceiling, float(self.online.height_tolerance),
-                          float(p.params.clearance_threshold), self.footprint_reach,
-                          p.resolution)
 
     def _initialize(self, stance: Stance, maps: Terrain,
                     previous: list[int]) -> tuple[int, int, list[int]]:
@@ -378,11 +373,12 @@ class OnlinePlanner:
             chunks.record(ran, time.perf_counter() - t0)
         return chunks.done
 
-    def _select(self, tree: TreeArrays) -> Selection:
-        """Retrieval: v* by :func:`~.retrieval.select_vertex`."""
+    def _select(self, tree: TreeArrays, keep: int = 0) -> Selection:
+        """Retrieval: v* by :func:`~.retrieval.select_vertex` (``keep``: its argument)."""
         weight = float(self.problem.weights[0]) if self.problem.weights[0] > 0 else 1.0
         return select_vertex(tree, self.goal, float(self.problem.params.longest_step), weight,
-                             self.views, float(self.online.view_distance), self.turn_step)
+                             self.views, float(self.online.view_distance), self.turn_step,
+                             self.field, keep)
 
     # ------------------------------------------------------------------ output
     def footstep_plan(self, plan: OnlinePlan, timing: tuple[float, float],

@@ -3,8 +3,10 @@
 When the expansion stops, V_goal holds the alive vertices of known z whose support lies
 in the goal disc: v* is the cheapest, eq. (8). Otherwise V_fron holds the vertices having
 a child whose support z is unspecified, and v* minimizes c(v) + g(v), eq. (24), with g the
-cost-to-go of §4.5: ``w_steps`` times the distance from the support to the goal disc
-over the longest catalogue step. Three vertices are left out of V_fron: the root (a plan
+cost-to-go of §4.5: ``w_steps`` times the steps the terrain-aware field of the map gives
+from the support to the goal disc (:mod:`~stairkit.planner.online.cost_to_go`: known
+walls and drops in the way, unknown ground free), or without a field the distance to the
+goal disc over the longest catalogue step. Three vertices are left out of V_fron: the root (a plan
 ending there has no step and explores nothing), the root's own stance with its feet
 swapped (the root's child re-landing the swing foot where it stands: a one-step plan that
 moves nothing and sees nothing new), and a vertex whose unknown children lie only on
@@ -23,11 +25,13 @@ from typing import NamedTuple
 import numpy as np
 
 from stairkit.planner.kernels.expand import FLAG_UNKNOWN
+from stairkit.planner.kernels.guide import FieldGuide
 from stairkit.planner.kernels.tree import TreeArrays
+from stairkit.planner.online.cost_to_go import steps_to_go
 from stairkit.planner.online.unobservable import FrontierViews
 from stairkit.planner.online.viewing import view_vertex, viewing_stances
 
-__all__ = ["SAME_POSE", "Selection", "select_vertex"]
+__all__ = ["KEEP_MARGIN", "SAME_POSE", "Selection", "select_vertex"]
 
 
 class Selection(NamedTuple):
@@ -48,6 +52,9 @@ class Selection(NamedTuple):
     look_at: np.ndarray | None = None
     looked: np.ndarray | None = None
 
+#: Steps by which a frontier vertex must beat the previous plan's subgoal to replace it.
+KEEP_MARGIN = 1.0
+
 #: Position [m] and yaw [rad] within which a footstep is the one the root stands on.
 SAME_POSE = (0.01, 0.05)
 
@@ -62,7 +69,8 @@ def _is_root_swapped(tree: TreeArrays, vertices: np.ndarray) -> np.ndarray:
 
 def select_vertex(tree: TreeArrays, goal: tuple[tuple[float, float], float],
                   longest_step: float, weight: float, views: FrontierViews,
-                  view_distance: float = 0.0, turn_step: float = 0.4) -> Selection:
+                  view_distance: float = 0.0, turn_step: float = 0.4,
+                  field: FieldGuide | None = None, keep: int = 0) -> Selection:
     """v*: ``goal`` (eq. 8), else ``frontier`` (eq. 24), else ``view``, else ``stance``.
 
     ``stance``: no set has a vertex; v* is then the root. Nothing is recorded (the
@@ -77,6 +85,13 @@ def select_vertex(tree: TreeArrays, goal: tuple[tuple[float, float], float],
         view_distance: ``near`` of the viewing stances [m] (their ``far``: the views'
             radius); 0: none.
         turn_step: Largest turn of one catalogue step [rad] (viewing stances).
+        field: The terrain-aware cost-to-go field of the invocation's map
+            (:mod:`~stairkit.planner.online.cost_to_go`): g(v) is ``weight`` times its
+            level at v's support; None: the straight line to the goal disc over
+            ``longest_step``.
+        keep: The previous plan's subgoal as a vertex of this tree (0: none): while it
+            is still a frontier vertex, v* stays it unless another frontier vertex costs
+            at least :data:`KEEP_MARGIN` steps less by eq. (24).
     """
     n = tree.n
     alive = tree.alive[:n] != 0
@@ -92,10 +107,15 @@ def select_vertex(tree: TreeArrays, goal: tuple[tuple[float, float], float],
     frontier = np.unique(tree.parent[children])
     frontier = frontier[frontier > 0]
     frontier = frontier[~_is_root_swapped(tree, frontier)]
-    to_go = weight * np.maximum(dist - radius, 0.0) / max(longest_step, 1e-6)
+    straight = np.maximum(dist - radius, 0.0) / max(longest_step, 1e-6)
+    to_go = weight * steps_to_go(field, tree.sup[:n, :2], straight)
     if frontier.size:
         total = tree.cost[frontier] + to_go[frontier]
-        return Selection("frontier", int(frontier[np.argmin(total)]), int(frontier.size))
+        best = int(np.argmin(total))
+        kept = np.flatnonzero(frontier == keep) if keep > 0 else np.zeros(0, np.int64)
+        if kept.size and total[kept[0]] < total[best] + KEEP_MARGIN * weight:
+            best = int(kept[0])
+        return Selection("frontier", int(frontier[best]), int(frontier.size))
     hidden = (views.hidden(tree.sup[every[~observable]]) if view_distance > 0
               else np.zeros(0, dtype=np.int64))
     if len(hidden) == 0:

@@ -23,9 +23,10 @@ import numpy as np
 __all__ = ["MEASURED_REACH", "body_reach"]
 
 #: The bundled HRP-4's largest reach measured while walking [m] (0.338 m over
-#: ``online_block``, kinematic and physics; 0.329 m over ``online_event`` physics),
-#: rounded up to the centimetre: ``online.body_reach`` to keep obstacles beyond it.
-MEASURED_REACH = 0.34
+#: ``online_block``, kinematic and physics; 0.329 m over ``online_event`` physics, 0.345 m
+#: there with the eighth session's retrieval: other footsteps), rounded up to the
+#: centimetre: ``online.body_reach`` to keep obstacles beyond it.
+MEASURED_REACH = 0.35
 
 
 def _geom_points(model: mujoco.MjModel, data: mujoco.MjData, g: int
