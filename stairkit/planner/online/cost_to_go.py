@@ -21,7 +21,9 @@ vertex on a crate's top) keeps the straight-line g plus the field's largest leve
 that it ranks after every vertex the field reaches without leaving V_fron.
 
 :func:`cost_to_go_field` builds the field once per invocation; :func:`field_levels`
-reads it at the support footsteps of the tree's vertices (numpy).
+reads it at the support footsteps of the tree's vertices (numpy). Off by default
+(:data:`ON`): measured shorter on the doorway and the bundled Corridor, but on both mazes
+the robot stalled or wandered with it (docs/online.md, "Measured", eighth session).
 """
 
 from __future__ import annotations
@@ -41,7 +43,11 @@ from stairkit.planner.kernels.distance_field import (
 from stairkit.planner.kernels.guide import FieldGuide, field_guide
 from stairkit.planner.kernels.guide_field import body_top, goal_blocks, guide_bfs
 
-__all__ = ["cost_to_go_field", "field_levels", "planner_field", "steps_to_go"]
+__all__ = ["ON", "cost_to_go_field", "field_levels", "planner_field", "steps_to_go"]
+
+#: Whether the on-line planner scores V_fron with the field (False: the straight line of
+#: the paper's g). See docs/online.md, eighth session, for what each choice measured.
+ON = False
 
 _HEIGHT_TOL = 1e-6  # R2's tolerance on float32 map heights [m]
 

@@ -13,9 +13,9 @@ will reach at t_s^{j+1}, a map snapshot M_z^j and a time budget, it
    (``expand_tree`` with ``online=True``), the same sampling parameters (``goal_bias``,
    ``sampling``, ``retire_after``; field-guided sampling is off: docs/online.md);
 4. *retrieves* the plan: the cheapest goal vertex, eq. (8); else the frontier vertex
-   minimizing c(v) + g(v), eq. (24), g the steps of the terrain-aware field of the map
-   (:mod:`~stairkit.planner.online.cost_to_go`), the previous subgoal kept unless beaten
-   by a step; else (§4.5) the part of the previous plan still valid.
+   minimizing c(v) + g(v), eq. (24) (g: the straight line, or the map's cost-to-go field,
+   :mod:`~stairkit.planner.online.cost_to_go`, off by default), the previous subgoal kept
+   unless beaten by a step; else (§4.5) the part of the previous plan still valid.
 
 Swing and body tests read the snapshot with known cells lowered by ``swing_tolerance``
 (map noise) and unknown cells at their free-space ceiling when the snapshot has one
@@ -54,6 +54,7 @@ from stairkit.planner.kernels.tree import (
 )
 from stairkit.planner.offline.budget import IterationChunks
 from stairkit.planner.offline.rrtstar import adjust_options
+from stairkit.planner.online import cost_to_go
 from stairkit.planner.online.clearance import with_apex_margin
 from stairkit.planner.online.cost_to_go import planner_field
 from stairkit.planner.online.gaps import with_gaps
@@ -243,7 +244,8 @@ class OnlinePlanner:
         footsteps = with_drops(heights, ceiling, float(self.online.height_tolerance),
                                float(p.params.clearance_threshold), self.footprint_reach,
                                p.resolution)
-        self.field = planner_field(p, float(self.online.height_tolerance), footsteps)
+        self.field = (planner_field(p, float(self.online.height_tolerance), footsteps)
+                      if cost_to_go.ON else None)
         self.views.refresh(np.isnan(footsteps))
         strict, optimistic = swing_maps(lifted, getattr(snapshot, "faces", None), ceiling,
                                         float(self.online.swing_tolerance), self.body_margin,

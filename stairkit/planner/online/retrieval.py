@@ -3,13 +3,15 @@
 When the expansion stops, V_goal holds the alive vertices of known z whose support lies
 in the goal disc: v* is the cheapest, eq. (8). Otherwise V_fron holds the vertices having
 a child whose support z is unspecified, and v* minimizes c(v) + g(v), eq. (24), with g the
-cost-to-go of §4.5: ``w_steps`` times the steps the terrain-aware field of the map gives
-from the support to the goal disc (:mod:`~stairkit.planner.online.cost_to_go`: known
-walls and drops in the way, unknown ground free), or without a field the distance to the
-goal disc over the longest catalogue step. Three vertices are left out of V_fron: the root (a plan
-ending there has no step and explores nothing), the root's own stance with its feet
-swapped (the root's child re-landing the swing foot where it stands: a one-step plan that
-moves nothing and sees nothing new), and a vertex whose unknown children lie only on
+cost-to-go of §4.5: ``w_steps`` times the distance from the support to the goal disc
+over the longest catalogue step (or, when the planner passes one, the steps of the map's
+terrain-aware field, :mod:`~stairkit.planner.online.cost_to_go`, off by default); the
+previous plan's subgoal stays v* unless another frontier vertex is :data:`KEEP_MARGIN`
+steps cheaper (the plan no longer switches between subgoals of nearly equal cost).
+Three vertices are left out of V_fron: the root (a plan ending there has no step and
+explores nothing), the root's own stance with its feet swapped (the root's child
+re-landing the swing foot where it stands: a one-step plan that moves nothing and sees
+nothing new), and a vertex whose unknown children lie only on
 ground viewed from close by often enough without being mapped
 (:class:`~stairkit.planner.online.unobservable.FrontierViews`).
 
