@@ -61,13 +61,15 @@ DATA = Path(__file__).parent / "data"
 @pytest.mark.slow
 @pytest.mark.parametrize("world, plan_file, steps", [
     ("building_stairs", "building_stairs_rrtstar.json", 21),
-    ("platform_far_side", "platform_far_side_rrtstar.json", 46)])
+    ("platform_far_side", "platform_far_side_rrtstar.json", 33)])
 def test_hard_rrtstar_plans_walk_with_terrain_shaped_swings(world, plan_file, steps):
     """``stairkit plan worlds/hard/W.yaml --iterations 20000 --seed 0``, walked end to end.
 
+    platform_far_side's plan was regenerated with R3's body volume on (robots/hrp4: 33
+    steps; the cylinder's plan of 46 steps fails ``stairkit check`` at stance (27, 28)).
     With the planner's fixed-apex swings both fell (building_stairs at footstep 7, a swing
-    0.2 m over a two-tread climb; platform_far_side at footstep 30): the swing legs hit
-    their knee and hip limits and the commanded sole landed 13-14 cm behind.
+    0.2 m over a two-tread climb; the 46-step platform_far_side plan at footstep 30): the
+    swing legs hit their knee and hip limits and the commanded sole landed 13-14 cm behind.
     """
     prepared = prepare_world(HARD / f"{world}.yaml")
     plan = load_plan(DATA / plan_file)
@@ -152,12 +154,13 @@ def test_building_stairs_optimal_plan_walks_in_closed_loop():
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="closed loop tips on the two-tread descent's "
-                   "single support (docs/simulation.md, closed loop on building_stairs)")
 @pytest.mark.parametrize("plan_file, steps", [
     ("building_stairs_rrtstar_22.json", 22), ("building_stairs_rrtstar_24.json", 24)])
 def test_building_stairs_rrtstar_plans_walk_in_closed_loop(plan_file, steps):
-    """Not yet: the support sole rolls on its outer edge in the single support before the
-    landing two treads down, the landing sole hangs 2-3 cm above its tread for 0.4 s (open
-    loop too, which recovers with the CoM 12 cm off sideways); in closed loop it tips."""
+    """With the soles' force difference control (``control.compliance.dfz_admittance``,
+    2e-4 m/(s N) for hrp4-long). Without it both tipped (22 at 17.32 s after footstep 17,
+    24 at 20.33 s): in the double support before the two-tread descent the heel-lifted
+    trailing sole kept 40 % of the weight the reference had moved to the leading one, the
+    ground squeezed the soles (44 N mean, 89 N peak), the CoM left at 0.22 m/s outward
+    against the reference's 0.07 (docs/simulation.md, "Sole force control")."""
     _closed_loop_walk(plan_file, steps)
