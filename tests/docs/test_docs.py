@@ -287,10 +287,32 @@ def _argv(line: str, sandbox: Sandbox) -> list[str]:
     return out
 
 
+#: Whether this module started a Ray session for the campaign lines (ended at teardown).
+_RAY: dict[str, bool] = {"started": False}
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _one_ray_session():
+    """One local Ray session for every ``campaign run`` line of the module's pages: the
+    engine uses a session it finds started (its ``run_campaign``), so the lines pay Ray's
+    start-up once, not once a line."""
+    yield
+    if _RAY["started"]:
+        import ray
+
+        ray.shutdown()
+        _RAY["started"] = False
+
+
 def _run(argv: list[str], cwd: Path) -> tuple[int, str]:
     """``(exit code, stderr)`` of ``stairkit ARGV`` run in this process, in folder ``cwd``
     (in process: the imports and compiled kernels of one command serve the next)."""
     from stairkit.cli.main import main
+
+    if argv[:2] == ["campaign", "run"] and not _RAY["started"]:
+        from stairkit.campaign.engine import _init_ray
+
+        _RAY["started"] = _init_ray(None, None)[1]
 
     err = io.StringIO()
     here = Path.cwd()

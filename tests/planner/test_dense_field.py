@@ -16,6 +16,7 @@ from stairkit.planner.kernels.dense_field import (
 )
 from stairkit.planner.kernels.dense_field_edges import (
     block_offsets,
+    block_offsets_reference,
     grid_yaws,
     offset_table,
     step_rectangle,
@@ -139,6 +140,17 @@ def test_block_offsets_hold_every_turned_offset_of_the_rectangle() -> None:
             q = p + np.stack([c * d[:, 0] - s * d[:, 1], s * d[:, 0] + c * d[:, 1]], axis=1)
             for qx, qy in q:
                 assert (math.floor(qy / side), math.floor(qx / side)) in offs
+
+
+def test_block_offsets_are_those_of_the_cell_by_cell_twin() -> None:
+    for foot in (0, 1):
+        rect = step_rectangle(BOUNDS, foot)
+        for yaw in (*grid_yaws(YAW_QUANTUM)[::7], math.pi / 4, -math.pi / 2):
+            for side in (0.02, 0.04, 0.06):
+                fast = block_offsets(rect, float(yaw), side)
+                assert len(fast) > 0
+                np.testing.assert_array_equal(fast, block_offsets_reference(rect, float(yaw),
+                                                                            side))
 
 
 @pytest.mark.parametrize("name", ["step", "wall", "holes"])

@@ -19,8 +19,20 @@ HARD = sorted((ROOT / "worlds" / "hard").glob("*.yaml"))
 
 
 def _stairkit(*args: str) -> subprocess.CompletedProcess:
+    """``stairkit ARGS`` in a fresh process (what a proof costs from start-up on)."""
     return subprocess.run([sys.executable, "-m", "stairkit", *args], capture_output=True,
                           text=True, cwd=ROOT)
+
+
+def _in_process(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str]:
+    """``(exit code, stdout + stderr)`` of ``stairkit ARGS`` run in this process (a worker
+    imports and loads the kernels once for every world, not once per command)."""
+    from stairkit.cli.main import main
+
+    capsys.readouterr()
+    code = main(list(args))
+    out = capsys.readouterr()
+    return code, out.out + out.err
 
 
 def test_the_suite_has_the_issues_worlds() -> None:
@@ -70,14 +82,14 @@ def test_unsolvable_world_exits_3_at_once_with_its_reason_and_a_picture(tmp_path
 
 
 @pytest.mark.parametrize("name", ["doorway", "beam"])
-def test_optimal_planner_solves_and_the_checker_accepts(name: str, tmp_path) -> None:
+def test_optimal_planner_solves_and_the_checker_accepts(name: str, tmp_path, capsys) -> None:
     world = str(ROOT / "worlds" / "hard" / f"{name}.yaml")
-    run = _stairkit("plan", world, "--planner", "optimal", "-o", str(tmp_path))
-    assert run.returncode == 0, run.stderr
+    code, out = _in_process(capsys, "plan", world, "--planner", "optimal", "-o", str(tmp_path))
+    assert code == 0, out
     doc = json.loads((tmp_path / "footsteps.json").read_text())
     assert doc["planner"]["name"] == "optimal" and doc["result"]["success"]
-    check = _stairkit("check", world, str(tmp_path / "footsteps.json"))
-    assert check.returncode == 0, check.stdout + check.stderr
+    code, out = _in_process(capsys, "check", world, str(tmp_path / "footsteps.json"))
+    assert code == 0, out
 
 
 def _tread_stance(robot: str):
@@ -117,15 +129,16 @@ def test_long_step_catalogue_climbs_a_building_tread_per_step_facing_forward() -
     assert counts["hrp4"]["R1"] == len(_tread_stance("hrp4")[0].prim_right) - 2
 
 
-def test_default_robot_cannot_plan_building_stairs_and_says_why(tmp_path) -> None:
+def test_default_robot_cannot_plan_building_stairs_and_says_why(tmp_path, capsys) -> None:
     import yaml
 
     doc = yaml.safe_load((ROOT / "worlds/hard/building_stairs.yaml").read_text())
     doc["robot"] = "hrp4"
     path = tmp_path / "short.yaml"
     path.write_text(yaml.safe_dump(doc))
-    run = _stairkit("plan", str(path), "--iterations", "3000", "-o", str(tmp_path / "o"))
-    assert run.returncode == 3 and "closest stance" in run.stderr
+    code, out = _in_process(capsys, "plan", str(path), "--iterations", "3000", "-o",
+                            str(tmp_path / "o"))
+    assert code == 3 and "closest stance" in out, out
 
 
 #: Every solvable hard world with the deterministic run of the default planner (RRT*, the
@@ -168,16 +181,16 @@ def test_every_solvable_hard_world_has_a_deterministic_solved_run() -> None:
 @pytest.mark.parametrize(("name", "seed", "iterations"), SOLVED_BY_DEFAULT,
                          ids=[w for w, _, _ in SOLVED_BY_DEFAULT])
 def test_default_planner_solves_the_hard_world_and_the_checker_accepts(
-        name: str, seed: int, iterations: int, tmp_path) -> None:
+        name: str, seed: int, iterations: int, tmp_path, capsys) -> None:
     world = str(ROOT / "worlds" / "hard" / f"{name}.yaml")
-    run = _stairkit("plan", world, "--iterations", str(iterations), "--seed", str(seed),
-                    "-o", str(tmp_path))
-    assert run.returncode == 0, run.stderr
+    code, out = _in_process(capsys, "plan", world, "--iterations", str(iterations), "--seed",
+                            str(seed), "-o", str(tmp_path))
+    assert code == 0, out
     doc = json.loads((tmp_path / "footsteps.json").read_text())
     assert doc["planner"]["name"] == "rrtstar" and doc["planner"]["preset"] == "default"
     assert doc["result"]["success"] and doc["result"]["iterations"] == iterations
-    check = _stairkit("check", world, str(tmp_path / "footsteps.json"))
-    assert check.returncode == 0, check.stdout + check.stderr
+    code, out = _in_process(capsys, "check", world, str(tmp_path / "footsteps.json"))
+    assert code == 0 and "plan ok" in out, out
 
 
 def test_default_planner_run_of_a_hard_world_is_deterministic() -> None:

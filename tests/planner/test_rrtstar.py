@@ -15,6 +15,8 @@ from tests.planner.validate import assert_valid_plan
 
 #: 3 x 2 m: a 10 cm platform, then a 1.2 m wall with a 0.6 m gap.
 OBSTACLES = with_band(with_band(flat(), 1.0, 1.6, 0.1), 2.0, 2.1, 1.2, 0.0, 0.7)
+#: Vertices whose swing apex :func:`assert_tree_invariants` recomputes with the twin.
+SWING_SAMPLE = 150
 
 
 def assert_tree_invariants(pb, tree: TreeArrays) -> None:
@@ -36,6 +38,9 @@ def assert_tree_invariants(pb, tree: TreeArrays) -> None:
         while c != -1:
             children[int(v)].append(c)
             c = int(tree.next_sibling[c])
+    # the swing twin (pure Python, ~10 ms a vertex) on a fixed sample of the vertices
+    rng = np.random.default_rng(0)
+    swung = set(rng.choice(alive[1:], min(SWING_SAMPLE, alive.size - 1), replace=False).tolist())
     for v in alive[1:]:
         p = int(tree.parent[v])
         assert children[p].count(int(v)) == 1
@@ -44,10 +49,12 @@ def assert_tree_invariants(pb, tree: TreeArrays) -> None:
         edge = edge_cost_reference(pb.weights, pb.clearance, pb.origin, RES, tree.swg[p, 2],
                                    tree.sup[v, :3])
         assert tree.cost[v] == pytest.approx(tree.cost[p] + edge, abs=1e-9)
-        h = swing_min_apex_reference(pb.heights, 0.0, 0.0, RES, tree.swg[p], tree.sup[v],
-                                     HALF_LENGTH, HALF_WIDTH, PARAMS.h_min, PARAMS.h_max,
-                                     PARAMS.dh)
-        assert h == tree.apex[v] >= 0.0
+        assert tree.apex[v] >= 0.0
+        if int(v) in swung:
+            h = swing_min_apex_reference(pb.heights, 0.0, 0.0, RES, tree.swg[p], tree.sup[v],
+                                         HALF_LENGTH, HALF_WIDTH, PARAMS.h_min, PARAMS.h_max,
+                                         PARAMS.dh)
+            assert h == tree.apex[v]
     assert sum(len(c) for c in children.values()) == alive.size - 1
     in_grid = np.flatnonzero(tree.sup_cell[:n] >= 0)
     np.testing.assert_array_equal(in_grid, alive)

@@ -16,7 +16,7 @@ import numpy as np
 from stairkit.planner.kernels.requirements import BOUND_TOL, LEFT
 
 __all__ = ["EPS", "grid_yaws", "turn_sources", "step_rectangle", "block_offsets",
-           "offset_table"]
+           "block_offsets_reference", "offset_table"]
 
 #: Widening of the squares of the position rule and of the yaw rule [m, rad] (rounding).
 EPS = 1e-9
@@ -77,6 +77,39 @@ def step_rectangle(r2: np.ndarray, foot: int) -> tuple[float, float, float, floa
 def block_offsets(rect: tuple[float, float, float, float], yaw: float,
                   side: float) -> np.ndarray:
     """Block offsets (di, dj) (rows, columns) a landing offset in ``rect`` turned by ``yaw`` meets.
+
+    An offset is kept when the turned rectangle meets the square
+    ``[(dj - 1) side, (dj + 1) side] x [(di - 1) side, (di + 1) side]`` (every difference of
+    a point of a block and a point of the block (di, dj) away) widened by :data:`EPS`:
+    a separating-axis test (the square's axes and the rectangle's), over every candidate
+    offset at once (:func:`block_offsets_reference` tests them one by one).
+
+    Returns:
+        (m, 2) int64 offsets, rows di then columns dj in increasing order.
+    """
+    xlo, xhi, ylo, yhi = rect
+    c, s = math.cos(yaw), math.sin(yaw)
+    corners = np.array([[c * x - s * y, s * x + c * y] for x in (xlo, xhi) for y in (ylo, yhi)])
+    n = int(math.ceil(np.abs(corners).max() / side)) + 2
+    di, dj = (a.ravel() for a in np.meshgrid(np.arange(-n, n + 1), np.arange(-n, n + 1),
+                                             indexing="ij"))
+    sq_x = np.stack([(dj - 1) * side - EPS, (dj + 1) * side + EPS])  # (2, M) lo, hi
+    sq_y = np.stack([(di - 1) * side - EPS, (di + 1) * side + EPS])
+    meets = ((corners[:, 0].max() >= sq_x[0]) & (corners[:, 0].min() <= sq_x[1])
+             & (corners[:, 1].max() >= sq_y[0]) & (corners[:, 1].min() <= sq_y[1]))
+    # the square's four corners (x, y) for x in sq_x for y in sq_y, projected on the
+    # rectangle's axes (c, s) and (-s, c)
+    xs = sq_x[[0, 0, 1, 1]]
+    ys = sq_y[[0, 1, 0, 1]]
+    for (ax, ay), lo, hi in (((c, s), xlo, xhi), ((-s, c), ylo, yhi)):
+        proj = xs * ax + ys * ay
+        meets &= (proj.max(axis=0) >= lo) & (proj.min(axis=0) <= hi)
+    return np.stack([di[meets], dj[meets]], axis=1).astype(np.int64).reshape(-1, 2)
+
+
+def block_offsets_reference(rect: tuple[float, float, float, float], yaw: float,
+                  side: float) -> np.ndarray:
+    """:func:`block_offsets` cell by cell, as first written (the readable twin of the tests).
 
     An offset is kept when the turned rectangle meets the square
     ``[(dj - 1) side, (dj + 1) side] x [(di - 1) side, (di + 1) side]`` (every difference of
