@@ -161,12 +161,19 @@ def _f(v: Any, fmt: str = ".3f") -> str:
 def _baseline_world_rows(baseline: Path, world: Path, planner: str,
                          args: argparse.Namespace) -> list[dict]:
     """One world planned and walked by the tree at ``baseline`` (this script, its stairkit)."""
+    option = "--hard-planner" if args.suite == "hard" else "--planner"
+    return _run_baseline(baseline, ["--suite", args.suite, str(world), option, planner,
+                                    "--iterations", str(args.iterations), "--mode", args.mode,
+                                    "--loops", args.loops])
+
+
+def _run_baseline(baseline: Path, arguments: list[str]) -> list[dict]:
+    """The result rows of this script run with ``arguments`` by the tree at ``baseline``
+    (its copy of this script, its stairkit), in a subprocess."""
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "rows.json"
-        option = "--hard-planner" if args.suite == "hard" else "--planner"
-        command = [sys.executable, str(Path(__file__).resolve()), "--suite", args.suite,
-                   str(world), option, planner, "--iterations", str(args.iterations),
-                   "--mode", args.mode, "--loops", args.loops, "--out", str(out)]
+        command = [sys.executable, str(Path(__file__).resolve()), *arguments,
+                   "--out", str(out)]
         env = os.environ | {"PYTHONPATH": str(baseline)}
         done = subprocess.run(command, cwd=baseline, env=env, capture_output=True, text=True,
                               check=False)
@@ -292,18 +299,10 @@ def _warm_up(robot: Any, rmodel: Any) -> None:
 def _baseline_rows(baseline: Path, kind: str, seeds: list[int], args: argparse.Namespace
                    ) -> list[dict]:
     """The walks of ``kind`` walked by the tree at ``baseline`` (this script, its stairkit)."""
-    with tempfile.TemporaryDirectory() as tmp:
-        out = Path(tmp) / "rows.json"
-        command = [sys.executable, str(Path(__file__).resolve()), "--suite", "robust",
-                   "--kinds", kind, "--seeds", ",".join(map(str, seeds)), "--steps",
-                   str(args.steps), "--controllers", args.controllers, "--no-perturb",
-                   "--warmup", "--out", str(out)]
-        env = os.environ | {"PYTHONPATH": str(baseline)}
-        done = subprocess.run(command, cwd=baseline, env=env, capture_output=True, text=True,
-                              check=False)
-        if done.returncode != 0 or not out.exists():
-            raise SystemExit(f"baseline {baseline} failed:\n{done.stdout}\n{done.stderr}")
-        return list(json.loads(out.read_text())["rows"])
+    return _run_baseline(baseline, ["--suite", "robust", "--kinds", kind, "--seeds",
+                                    ",".join(map(str, seeds)), "--steps", str(args.steps),
+                                    "--controllers", args.controllers, "--no-perturb",
+                                    "--warmup"])
 
 
 def _aggregate(rows: list[dict]) -> dict:

@@ -13,7 +13,7 @@ grew beyond the root's children and the walk ended in the §4.5 search with no s
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 
 import numpy as np
 
@@ -71,14 +71,8 @@ def stood_on(heights: np.ndarray, origin: np.ndarray, resolution: float,
     Returns:
         A float32 copy; known cells unchanged.
     """
-    out = np.array(heights, dtype=np.float32)
-    origin = np.asarray(origin, dtype=np.float64)
-    for pose in soles:
-        pose = np.asarray(pose, dtype=np.float64)
-        under = sole_cells(out.shape, origin, resolution, pose, foot_size, margin) \
-            & np.isnan(out)
-        out[under] = np.float32(pose[2])
-    return out
+    return _set_under_soles(heights, origin, resolution, soles, foot_size, margin,
+                            lambda cells, z: np.isnan(cells))
 
 
 def pressed(heights: np.ndarray, origin: np.ndarray, resolution: float,
@@ -105,14 +99,28 @@ def pressed(heights: np.ndarray, origin: np.ndarray, resolution: float,
     Returns:
         A float32 copy; unknown cells unchanged.
     """
+    return _set_under_soles(heights, origin, resolution, soles, foot_size, margin,
+                            lambda cells, z: cells > z)
+
+
+def _set_under_soles(heights: np.ndarray, origin: np.ndarray, resolution: float,
+                     soles: Iterable[np.ndarray], foot_size: tuple[float, float],
+                     margin: float, pick: Callable[[np.ndarray, np.float32], np.ndarray]
+                     ) -> np.ndarray:
+    """A float32 copy of ``heights``, its cells under each sole that ``pick`` selects at z.
+
+    Soles are applied one after the other; ``pick(heights, z)`` gives the cells of the map
+    so far to set to the sole's z [m] (NaN comparisons are quiet).
+    """
     out = np.array(heights, dtype=np.float32)
     origin = np.asarray(origin, dtype=np.float64)
     for pose in soles:
         pose = np.asarray(pose, dtype=np.float64)
+        z = np.float32(pose[2])
         under = sole_cells(out.shape, origin, resolution, pose, foot_size, margin)
         with np.errstate(invalid="ignore"):
-            over = under & (out > np.float32(pose[2]))
-        out[over] = np.float32(pose[2])
+            under &= pick(out, z)
+        out[under] = z
     return out
 
 
