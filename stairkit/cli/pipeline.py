@@ -73,25 +73,25 @@ def prepare_world(path: str | Path, kernels: Sequence[str] = ()) -> Prepared:
         kernels: Kernel groups of :mod:`stairkit.cli.prewarm` the command will run: those
             with a cold cache start compiling in their own processes as soon as the world
             and robot are loaded, while the maps are built. When the R2 field's group
-            (``r2``, the early proof) is among them and its cache is warm, the others are
-            looked at only after the proof (:func:`plan_prepared`): the look imports every
-            planner's modules, which a world proved unreachable never needs (and the
-            kernels share one cache folder, so they are warm too but for a killed run).
+            (``r2``, the early proof: numpy, no kernel) is among them, the others are
+            looked at only after the proof (:func:`plan_prepared`): the look imports numba
+            and every planner's modules, which a world proved unreachable never needs.
     """
     from stairkit import kernel_cache
-    from stairkit.cli import prewarm
     from stairkit.progress import current
 
     reporter = current()
+    proof_first = "r2" in kernels
 
     def start_compiling(world: Any, robot: Any) -> None:
-        if "r2" in kernels and not prewarm.cold_groups(["r2"]):
+        if proof_first:
             _DEFERRED[:] = [(list(kernels), world, robot)]
             return
         _start(kernels, world, robot)
 
     with reporter.stage("build", what=str(path)):  # the stage line first, then the imports
-        kernel_cache.preload_blas()  # numba's first kernel then skips scipy.linalg's import
+        if not proof_first:  # else after the proof (plan_prepared): it loads no scipy
+            kernel_cache.preload_blas()  # numba's first kernel then skips scipy.linalg's import
         from stairkit.maps.prepared import prepare_world as prepare
 
         prepared = prepare(path, on_loaded=start_compiling if kernels else None)
@@ -112,19 +112,15 @@ def prove_prepared(
     """The R2 field's proof that no plan exists (:func:`~stairkit.planner.api.prove_problem`).
 
     Runs in the ``plan`` stage before anything else a plan needs: the clearance map, the
-    planners' modules and kernels (it waits only for the field's own kernels when a
-    background process compiles them on a cold cache).
+    planners' modules and kernels. The field is numpy (its tables read from the kernel
+    cache's data folder, or built in numpy): numba is not imported, no kernel is loaded.
 
     Returns:
         The proof, or None when the field does not prove the goal unreachable.
     """
-    from stairkit.cli import prewarm
     from stairkit.planner.api import PlanOptions, prove_problem, world_problem
-    from stairkit.planner.kernels.r2_field import KERNELS
-    from stairkit.progress import compiling, current
+    from stairkit.progress import current
 
-    with compiling("R2 field", list(KERNELS)):
-        prewarm.wait(["r2"])  # the process started by prepare_world, if any
     options = PlanOptions(criterion=criterion, seed=seed, planner=planner, preset=preset)
     with current().stage("plan", what=f"({planner})"):
         problem, chosen = world_problem(prepared.world, prepared.robot, prepared.emap, None,
@@ -152,6 +148,9 @@ def plan_prepared(
         return proof.outcome
     if _DEFERRED:  # the groups prepare_world left until the proof
         groups, world, deferred_robot = _DEFERRED.pop()
+        from stairkit import kernel_cache
+
+        kernel_cache.preload_blas()  # before numba's first kernel (it then skips scipy.linalg)
         _start(groups, world, deferred_robot)
     from stairkit.cli import prewarm
     from stairkit.planner import PlanOptions, plan_world

@@ -15,6 +15,14 @@ never does (that would compile the kernel twice).
 Neither kind gets numba's C-callable ``cfunc`` wrapper (``no_cfunc_wrapper``): it serves
 only first-class function values, which no kernel uses, and building it is part of every
 kernel's cold compile.
+
+Both kinds are made **lazily**: defining a kernel imports nothing; numba is imported and the
+dispatcher made when the kernel is first called, asked for a dispatcher attribute, or typed
+by a kernel being compiled that names it (numba's ``_numba_type_`` protocol, the one its
+own dispatchers use). A module of kernels can therefore be imported without numba:
+``stairkit plan`` on a world whose goal the R2 field proves unreachable
+(:mod:`~stairkit.planner.kernels.r2_field`, numpy) never imports numba
+(``tests/planner/test_proof_imports.py``).
 """
 
 from __future__ import annotations
@@ -23,11 +31,8 @@ import types as pytypes
 from collections.abc import Callable
 from typing import Any
 
-from numba import njit, types
-from numba.extending import typeof_impl
-
-__all__ = ["ENTRY_OPTIONS", "INNER_OPTIONS", "InnerKernel", "entry_kernel", "inner_kernel",
-           "is_inner"]
+__all__ = ["ENTRY_OPTIONS", "INNER_OPTIONS", "EntryKernel", "InnerKernel", "entry_kernel",
+           "inner_kernel", "is_inner"]
 
 #: numba options of an entry kernel (cached, no cfunc wrapper).
 ENTRY_OPTIONS: dict[str, Any] = {"cache": True, "no_cfunc_wrapper": True}
@@ -36,9 +41,61 @@ ENTRY_OPTIONS: dict[str, Any] = {"cache": True, "no_cfunc_wrapper": True}
 INNER_OPTIONS: dict[str, Any] = {**ENTRY_OPTIONS, "no_cpython_wrapper": True}
 
 
+def _njit(func: Callable[..., Any], options: dict[str, Any]) -> Any:
+    """The numba dispatcher of ``func`` (numba imported here, on first need)."""
+    from numba import njit
+
+    return njit(**options)(func)
+
+
+class EntryKernel:
+    """An entry kernel whose numba dispatcher is made on first use (module docstring).
+
+    Calls, numba's typing and every attribute it does not have itself go to the
+    dispatcher (``signatures``, ``stats``, ``compile``, ...).
+
+    Attributes:
+        py_func: The Python function.
+        targetoptions: numba's options of the dispatcher (:data:`ENTRY_OPTIONS`).
+    """
+
+    def __init__(self, func: Callable[..., Any]) -> None:
+        """Keep ``func`` (nothing is imported or compiled yet)."""
+        self.py_func = func
+        self.targetoptions = ENTRY_OPTIONS
+        self.__doc__ = func.__doc__
+        self.__name__ = func.__name__
+        self.__qualname__ = func.__qualname__
+        self.__module__ = func.__module__
+        self.__wrapped__ = func
+        self._dispatcher: Any = None
+
+    @property
+    def dispatcher(self) -> Any:
+        """The numba dispatcher (made on first use)."""
+        if self._dispatcher is None:
+            self._dispatcher = _njit(self.py_func, ENTRY_OPTIONS)
+        return self._dispatcher
+
+    @property
+    def _numba_type_(self) -> Any:
+        """The numba type of the kernel, when a kernel being compiled calls it."""
+        return self.dispatcher._numba_type_
+
+    def __call__(self, *args: Any) -> Any:
+        """Run the kernel from Python."""
+        return self.dispatcher(*args)
+
+    def __getattr__(self, name: str) -> Any:
+        """The dispatcher's attribute ``name``."""
+        if name.startswith("__") or name == "_dispatcher":
+            raise AttributeError(name)
+        return getattr(self.dispatcher, name)
+
+
 def entry_kernel(func: Callable[..., Any]) -> Any:
     """Compile ``func`` as an entry numba kernel (called from Python and from kernels)."""
-    return njit(**ENTRY_OPTIONS)(func)
+    return EntryKernel(func)
 
 
 class InnerKernel:
@@ -55,8 +112,8 @@ class InnerKernel:
     """
 
     def __init__(self, func: Callable[..., Any]) -> None:
-        """Make the inner dispatcher of ``func`` (nothing is compiled yet)."""
-        self.inner = njit(**INNER_OPTIONS)(func)
+        """Keep ``func``: its dispatchers are made on first use (nothing is compiled yet)."""
+        self._inner: Any = None
         self.py_func = func
         self.__doc__ = func.__doc__
         self.__name__ = func.__name__
@@ -64,6 +121,18 @@ class InnerKernel:
         self.__module__ = func.__module__
         self.__wrapped__ = func
         self._python: Any = None
+
+    @property
+    def inner(self) -> Any:
+        """The wrapper-free dispatcher (made on first use)."""
+        if self._inner is None:
+            self._inner = _njit(self.py_func, INNER_OPTIONS)
+        return self._inner
+
+    @property
+    def _numba_type_(self) -> Any:
+        """The numba type of the kernel: that of :attr:`inner`, which compiled callers call."""
+        return self.inner._numba_type_
 
     @property
     def python(self) -> Any:
@@ -75,17 +144,12 @@ class InnerKernel:
             twin.__qualname__ = f"{func.__qualname__}__python"
             twin.__module__ = func.__module__
             twin.__doc__ = func.__doc__
-            self._python = njit(**ENTRY_OPTIONS)(twin)
+            self._python = _njit(twin, ENTRY_OPTIONS)
         return self._python
 
     def __call__(self, *args: Any) -> Any:
         """Run the kernel from Python (through :attr:`python`)."""
         return self.python(*args)
-
-
-@typeof_impl.register(InnerKernel)
-def _typeof_inner(value: InnerKernel, context: Any) -> types.Dispatcher:
-    return types.Dispatcher(value.inner)
 
 
 def inner_kernel(func: Callable[..., Any]) -> Any:

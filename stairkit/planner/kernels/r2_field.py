@@ -43,24 +43,19 @@ from typing import NamedTuple
 
 import numpy as np
 
-from stairkit.planner.kernels.jit import entry_kernel, inner_kernel
 from stairkit.planner.kernels.r2_footing import (
+    EMPTY,
     HEIGHT_TOL,
     box_code,
-    flat_at,
-    footing_box,
     footing_box_reference,
-    hop_ok,
     hop_ok_reference,
 )
-from stairkit.planner.kernels.r2_steps import step_window
+from stairkit.planner.kernels.r2_steps import sat_many
 from stairkit.planner.kernels.r2_tables import R2Geometry, r2_geometry
-from stairkit.planner.kernels.sole_cells import polygon_cells
 
-__all__ = ["KERNELS", "R2Reach", "goal_cells", "reach_search", "reach_search_reference",
-           "build_r2_reach"]
+__all__ = ["KERNELS", "R2Reach", "build_r2_reach", "footing_codes", "goal_cells",
+           "hop_ok_many", "reach_search", "reach_search_reference"]
 
-_UNKNOWN = -1  # footing box not computed yet
 
 
 class R2Reach(NamedTuple):
@@ -99,40 +94,163 @@ def goal_cells(shape: tuple[int, int], origin: tuple[float, float], res: float,
 _FREE = 2  # cell states of the search: every bin anywhere in the cell
 _SOME = 1  # some bins may fit: their boxes are computed on first use
 _NONE = 0  # no footing at all
+_ONES = np.uint64(0xFFFFFFFFFFFFFFFF)
 
 
-@inner_kernel
-def _touch(heights: np.ndarray, geo: R2Geometry, state: np.ndarray, iy: int, ix: int
-           ) -> int:
-    """The cell's state (:data:`_FREE`, :data:`_SOME`, :data:`_NONE`), computed on first use."""
-    st = state[iy, ix]
-    if st >= 0:
-        return st
-    z = heights[iy, ix]
-    if not math.isfinite(z):
-        st = _NONE
-    elif flat_at(heights, iy, ix, z, geo.hull, 0, geo.hull.shape[0]):
-        st = _FREE
-    elif flat_at(heights, iy, ix, z, geo.core, 0, geo.core.shape[0]):
-        st = _SOME
-    else:
-        st = _NONE
-    state[iy, ix] = st
-    return st
+class _Masks(NamedTuple):
+    """Bit masks of one geometry's tables (:func:`_masks`), over the rows of ``geo.hull``.
+
+    Attributes:
+        cell: (nbins, W) uint8 packed: the offsets of each bin's cell test.
+        sub: (nbins * m * m, W) uint8 packed: those each (bin, sub-cell) adds.
+        core: (W,) uint8 packed: the offsets of ``geo.core``.
+        every: (W,) uint8 packed: every offset (a free cell's signature).
+        hold: (E, 2) uint64: the bins holding each row of ``geo.all_off`` (128 bits).
+        n_hull: Rows of ``geo.hull``.
+    """
+
+    cell: np.ndarray
+    sub: np.ndarray
+    core: np.ndarray
+    every: np.ndarray
+    hold: np.ndarray
+    n_hull: int
 
 
-@entry_kernel
+_MASKS: list[tuple[R2Geometry, _Masks]] = []
+
+
+def _masks(geo: R2Geometry) -> _Masks:
+    """The bit masks of ``geo`` (the last geometry's are kept)."""
+    if _MASKS and _MASKS[0][0] is geo:
+        return _MASKS[0][1]
+    span = 1 << 20
+    hull_keys = (geo.hull[:, 0] + span // 2) * span + geo.hull[:, 1] + span // 2
+    order = np.argsort(hull_keys)
+    sorted_keys = hull_keys[order]
+    nh = geo.hull.shape[0]
+
+    def rows_to_bits(rows: np.ndarray, starts: np.ndarray) -> np.ndarray:
+        """(len(starts) - 1, W) packed: segment k holds rows[starts[k]:starts[k + 1]]."""
+        keys = (rows[:, 0] + span // 2) * span + rows[:, 1] + span // 2
+        col = order[np.searchsorted(sorted_keys, keys)]
+        seg = np.repeat(np.arange(starts.shape[0] - 1), np.diff(starts))
+        bits = np.zeros((starts.shape[0] - 1, nh), dtype=np.bool_)
+        bits[seg, col] = True
+        return np.packbits(bits, axis=1)
+
+    nb = geo.img_start.shape[0] - 1
+    n_off = geo.all_off.shape[0]
+    hold = np.zeros((n_off, 128 * ((nb + 127) // 128)), dtype=np.bool_)
+    hold[np.repeat(np.arange(n_off), np.diff(geo.hold_start)), geo.hold] = True
+    if hold.shape[1] > 128:
+        raise ValueError(f"{nb} yaw bins: the field's masks hold at most 128")
+    hold = np.pad(hold, ((0, 0), (0, 128 - hold.shape[1])))
+    masks = _Masks(cell=rows_to_bits(geo.cell_off, geo.cell_start),
+                   sub=rows_to_bits(geo.sub_off, geo.sub_start),
+                   core=rows_to_bits(geo.core, np.array([0, geo.core.shape[0]]))[0],
+                   every=np.packbits(np.ones(nh, dtype=np.bool_)),
+                   hold=np.ascontiguousarray(np.packbits(hold, axis=1)).view(np.uint64),
+                   n_hull=nh)
+    _MASKS[:] = [(geo, masks)]
+    return masks
+
+
+def footing_codes(geo: R2Geometry, signatures: np.ndarray) -> np.ndarray:
+    """Footing box codes of every bin for cells of the given signatures (numpy).
+
+    A cell's signature is the packed bits of the rows of ``geo.hull`` whose cell has its
+    height (R1's tolerance); :func:`~stairkit.planner.kernels.r2_footing.footing_box` of a
+    bin reads only those, so equal signatures have equal codes.
+
+    Args:
+        geo: The tables.
+        signatures: (U, W) uint8 packed signatures.
+
+    Returns:
+        (U, nbins) int64 codes (:func:`~stairkit.planner.kernels.r2_footing.box_code`; -2:
+        no footing).
+    """
+    masks = _masks(geo)
+    m = geo.m
+    nb = geo.img_start.shape[0] - 1
+    sig = signatures[:, None, :]
+    cell_ok = ((sig & masks.cell[None]) == masks.cell[None]).all(axis=2)
+    sub_ok = ((sig & masks.sub[None]) == masks.sub[None]).all(axis=2)
+    sub_ok = sub_ok.reshape(-1, nb, m, m) & cell_ok[:, :, None, None]
+    rows, cols = sub_ok.any(axis=3), sub_ok.any(axis=2)
+    i0, i1 = rows.argmax(axis=2), m - 1 - rows[:, :, ::-1].argmax(axis=2)
+    j0, j1 = cols.argmax(axis=2), m - 1 - cols[:, :, ::-1].argmax(axis=2)
+    codes = (i0 | (i1 << 4) | (j0 << 8) | (j1 << 12)).astype(np.int64)
+    corners = (sub_ok[:, :, 0, 0] & sub_ok[:, :, 0, m - 1] & sub_ok[:, :, m - 1, 0]
+               & sub_ok[:, :, m - 1, m - 1])
+    codes[corners] = box_code(0, m - 1, 0, m - 1)
+    codes[~rows.any(axis=2)] = EMPTY
+    return codes
+
+
+def hop_ok_many(geo: R2Geometry, di: np.ndarray, dj: np.ndarray, code_a: np.ndarray,
+                code_c: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """:func:`~stairkit.planner.kernels.r2_footing.hop_ok` of many hops at once (numpy).
+
+    Args:
+        geo: The tables.
+        di: Row offsets from cell a to cell c.
+        dj: Column offsets.
+        code_a: Footing box codes in cell a.
+        code_c: Those in cell c.
+        b: The bins of the steps.
+
+    Returns:
+        Bool per hop, the kernel's arithmetic in the same order.
+    """
+    res = geo.res
+    sub = res / geo.m
+    a_i0, a_i1 = code_a & 15, (code_a >> 4) & 15
+    a_j0, a_j1 = (code_a >> 8) & 15, (code_a >> 12) & 15
+    c_i0, c_i1 = code_c & 15, (code_c >> 4) & 15
+    c_j0, c_j1 = (code_c >> 8) & 15, (code_c >> 12) & 15
+    dx0 = dj * res + c_j0 * sub - (a_j1 + 1) * sub
+    dx1 = dj * res + (c_j1 + 1) * sub - a_j0 * sub
+    dy0 = di * res + c_i0 * sub - (a_i1 + 1) * sub
+    dy1 = di * res + (c_i1 + 1) * sub - a_i0 * sub
+    obb, box = geo.obb, geo.box
+    out = np.zeros(b.shape[0], dtype=np.bool_)
+    for k in range(obb.shape[1]):
+        used = obb[b, k, 3] != 0.0
+        if not used.any():
+            break
+        c, s = obb[b, k, 0], obb[b, k, 1]
+        hx, hy = box[2] + obb[b, k, 2], box[3] + obb[b, k, 2]
+        for sign in (1.0, -1.0):
+            ly = sign * box[1]
+            out |= used & sat_many(dx0, dx1, dy0, dy1, c * box[0] - s * ly, s * box[0] + c * ly,
+                                   c, s, hx, hy)
+    return out
+
+
 def reach_search(heights: np.ndarray, geo: R2Geometry, goal: np.ndarray, start_iy: int,
                  start_ix: int, priority: np.ndarray, up: float, down: float,
                  max_pops: int) -> tuple[np.ndarray, bool, bool, int]:
-    """Best-first reachability over cells from the start cell (module docstring).
+    """Best-first reachability over cells from the start cell (module docstring), numpy.
 
-    The start cell counts as free (a footstep of every bin anywhere in it, whatever R1
-    says of the start: only a relaxation). For each target of a popped cell, the bins
-    whose offsets hold it (``geo.hold``) are tried: a free target needs one whose step
-    reaches the cell from the popped cell's box of that bin, another target an image bin
-    of it (``geo.img``) with a footing whose box the step reaches. Footing boxes are
-    computed when first needed and kept (one row of codes per cell, in a pool).
+    The hops are those of :func:`reach_search_reference`; the cells are expanded in
+    batches of the best ``priority`` (one at a time while the batch brings cells nearer
+    the goal, twice as many each time it does not), every batch's hops at once:
+
+    * every cell gets a *signature*, the bits of the rows of ``geo.hull`` whose cell has
+      its height: free cells have them all, cells without ``geo.core`` no footing; the
+      footing boxes of the others are computed once per distinct signature
+      (:func:`footing_codes`), when first needed;
+    * a hop between two free cells is any offset of ``geo.all_off``; otherwise the bins
+      decide: with 128-bit masks of the bins holding the offset, the source's bins of a
+      full (and of any) box, and the bins whose images have a full (any) box in the
+      target, a hop is certain when full boxes meet, impossible when no boxes do, and
+      tested box by box (:func:`hop_ok_many`) in between.
+
+    When the search ends by itself the reached cells are those of the twin (the least set
+    closed under the hops, whatever the order); a search that meets the goal (or
+    ``max_pops``) stops at a batch, not at a cell.
 
     Args:
         heights: Elevation map (ny, nx) [m].
@@ -148,79 +266,151 @@ def reach_search(heights: np.ndarray, geo: R2Geometry, goal: np.ndarray, start_i
     Returns:
         (reached, goal_hit, complete, pops).
     """
+    masks = _masks(geo)
     ny, nx = heights.shape
+    pad = int(max(np.abs(geo.all_off).max(), np.abs(geo.hull).max())) + 1
+    big_y, big_x = ny + 2 * pad, nx + 2 * pad
+    inside = (slice(pad, pad + ny), slice(pad, pad + nx))
+    padded = np.full((big_y, big_x), np.nan)  # outside the map: no height, no footing
+    padded[inside] = heights
+    same = np.empty((masks.n_hull, ny, nx), dtype=np.bool_)
+    with np.errstate(invalid="ignore"):  # inf - inf: not the same height
+        for k, (di, dj) in enumerate(geo.hull.tolist()):
+            shifted = padded[pad + di:pad + di + ny, pad + dj:pad + dj + nx]
+            np.less_equal(np.abs(shifted - heights), HEIGHT_TOL, out=same[k])
+    packed = np.packbits(same, axis=0)  # (W, ny, nx)
+    finite = np.isfinite(heights)
+    free = finite & (packed == masks.every[:, None, None]).all(axis=0)
+    core = masks.core[:, None, None]
+    some = finite & ~free & ((packed & core) == core).all(axis=0)
+    state = np.zeros((big_y, big_x), dtype=np.int8)
+    state[inside] = np.where(free, _FREE, np.where(some, _SOME, _NONE))
+    start = (start_iy + pad) * big_x + start_ix + pad
+    state_flat = state.ravel()
+    state_flat[start] = _FREE
+    # the SOME cells by distinct signature; one more row for the free cells
+    sig_id = np.zeros(big_y * big_x, dtype=np.int64)
+    some_cells = np.flatnonzero(some.ravel())
+    sigs = packed.reshape(packed.shape[0], -1).T[some_cells]
+    uniq, inverse = np.unique(sigs, axis=0, return_inverse=True)
+    iy, ix = np.divmod(some_cells, nx)
+    sig_id[(iy + pad) * big_x + ix + pad] = inverse.ravel()
+    n_sig = uniq.shape[0]
+    sig_id[state_flat == _FREE] = n_sig
     nb = geo.img_start.shape[0] - 1
-    m = geo.m
-    full = 0 | ((m - 1) << 4) | 0 | ((m - 1) << 12)
-    reached = np.zeros((ny, nx), dtype=np.bool_)
-    state = np.full((ny, nx), -1, dtype=np.int8)
-    state[start_iy, start_ix] = _FREE
-    slot = np.full((ny, nx), -1, dtype=np.int32)
-    pool = np.empty((1024, nb), dtype=np.int16)
-    used = 0
-    codes = np.empty(nb, dtype=np.int64)
-    ncell = ny * nx
-    heap = [priority[start_iy, start_ix] * ncell + start_iy * nx + start_ix]
-    reached[start_iy, start_ix] = True
-    pops = 0
-    while len(heap) > 0:
+    codes = np.zeros((n_sig + 1, nb), dtype=np.int64)
+    codes[n_sig] = box_code(0, geo.m - 1, 0, geo.m - 1)
+    bits = np.zeros((n_sig + 1, 4, 2), dtype=np.uint64)  # full, any; images full, any
+    bits[n_sig] = _ONES
+    known = np.zeros(n_sig + 1, dtype=np.bool_)
+    known[n_sig] = True
+    img_starts = geo.img_start[:-1]
+
+    def learn(ids: np.ndarray) -> None:
+        """Compute the codes and bin masks of the signatures ``ids`` not known yet."""
+        need = np.unique(ids[~known[ids]])
+        if need.size == 0:
+            return
+        got = footing_codes(geo, uniq[need])
+        codes[need] = got
+        full_b, any_b = got == codes[n_sig], got >= 0
+        for k, rows in enumerate((full_b, any_b,
+                                  np.logical_or.reduceat(full_b[:, geo.img], img_starts, axis=1),
+                                  np.logical_or.reduceat(any_b[:, geo.img], img_starts, axis=1))):
+            wide = np.zeros((rows.shape[0], 128), dtype=np.bool_)
+            wide[:, :nb] = rows
+            bits[need, k] = np.ascontiguousarray(np.packbits(wide, axis=1)).view(np.uint64)
+        known[need] = True
+
+    heights_flat = padded.ravel()
+    goal_flat = np.zeros((big_y, big_x), dtype=np.bool_)
+    goal_flat[inside] = goal
+    goal_flat = goal_flat.ravel()
+    prio = np.zeros((big_y, big_x), dtype=np.int64)
+    prio[inside] = priority
+    prio = prio.ravel()
+    steps = (geo.all_off[:, 0] * big_x + geo.all_off[:, 1]).astype(np.int32)
+    reached = np.zeros(big_y * big_x, dtype=np.bool_)
+    reached[start] = True
+    live = (state_flat != _NONE) & ~reached  # a cell a hop may still reach
+    hit = np.zeros(big_y * big_x, dtype=np.bool_)
+    frontier = np.array([start], dtype=np.int32)
+    pops, batch, best = 0, 1, None
+
+    def result(goal_hit: bool, complete: bool) -> tuple[np.ndarray, bool, bool, int]:
+        return reached.reshape(big_y, big_x)[inside].copy(), goal_hit, complete, pops
+
+    if goal_flat[start]:
+        return result(True, True)
+    while frontier.size:
         if pops >= max_pops:
-            return reached, False, False, pops
-        key = heapq.heappop(heap)
-        cell = key % ncell
-        iy = cell // nx
-        ix = cell - iy * nx
-        pops += 1
-        if goal[iy, ix]:
-            return reached, True, True, pops
-        za = heights[iy, ix]
-        free_a = _touch(heights, geo, state, iy, ix) == _FREE
-        for b in range(nb):
-            codes[b] = full if free_a else footing_box(heights, iy, ix, b, geo)
-        for r in range(geo.all_off.shape[0]):
-            jy = iy + geo.all_off[r, 0]
-            jx = ix + geo.all_off[r, 1]
-            if jy < 0 or jy >= ny or jx < 0 or jx >= nx or reached[jy, jx]:
-                continue
-            dz = heights[jy, jx] - za
-            if not (-down <= dz <= up):
-                continue
-            st = _touch(heights, geo, state, jy, jx)
-            if st == _NONE:
-                continue
-            if st == _SOME and slot[jy, jx] < 0:
-                if used == pool.shape[0]:
-                    grown = np.empty((2 * used, nb), dtype=np.int16)
-                    grown[:used] = pool
-                    pool = grown
-                pool[used, :] = _UNKNOWN
-                slot[jy, jx] = used
-                used += 1
-            ok = False
-            for h in range(geo.hold_start[r], geo.hold_start[r + 1]):
-                b = geo.hold[h]
-                code_a = codes[b]
-                if code_a < 0:
-                    continue
-                if st == _FREE:
-                    ok = code_a == full or hop_ok(geo, iy, ix, code_a, jy, jx, full, b)
-                else:
-                    row = slot[jy, jx]
-                    for q in range(geo.img_start[b], geo.img_start[b + 1]):
-                        bc = geo.img[q]
-                        code_c = pool[row, bc]
-                        if code_c == _UNKNOWN:
-                            code_c = footing_box(heights, jy, jx, bc, geo)
-                            pool[row, bc] = code_c
-                        if code_c >= 0 and hop_ok(geo, iy, ix, code_a, jy, jx, code_c, b):
-                            ok = True
-                            break
-                if ok:
-                    break
-            if ok:
-                reached[jy, jx] = True
-                heapq.heappush(heap, priority[jy, jx] * ncell + jy * nx + jx)
-    return reached, False, True, pops
+            return result(False, False)
+        k = min(batch, max_pops - pops, frontier.size)
+        if k < frontier.size:
+            order = np.argpartition(prio[frontier] * (big_y * big_x) + frontier, k - 1)
+            take, frontier = frontier[order[:k]], frontier[order[k:]]
+        else:
+            take, frontier = frontier, frontier[:0]
+        pops += take.size
+        nearest = int(prio[take].min())
+        batch = 1 if best is None or nearest < best else min(2 * batch, 1024)
+        best = nearest if best is None else min(best, nearest)
+        targets = take[:, None] + steps[None, :]
+        src, row = np.nonzero(live[targets])
+        tgt, src = targets[src, row], take[src]
+        dz = heights_flat[tgt] - heights_flat[src]
+        keep = (dz >= -down) & (dz <= up)
+        tgt, src, row = tgt[keep], src[keep], row[keep]
+        both_free = (state_flat[src] == _FREE) & (state_flat[tgt] == _FREE)
+        hit[tgt[both_free]] = True  # every offset of all_off joins two free cells
+        rest = ~both_free
+        rest[rest] = ~hit[tgt[rest]]
+        if rest.any():
+            tgt2, src2, row2 = tgt[rest], src[rest], row[rest]
+            id_a, id_c = sig_id[src2], sig_id[tgt2]
+            learn(np.concatenate([id_a, id_c]))
+            hold = masks.hold[row2]
+            sure = ((hold & bits[id_a, 0] & bits[id_c, 2]) != 0).any(axis=1)
+            hit[tgt2[sure]] = True
+            maybe = ~sure & ((hold & bits[id_a, 1] & bits[id_c, 3]) != 0).any(axis=1)
+            maybe[maybe] = ~hit[tgt2[maybe]]
+            if maybe.any():
+                hit[_tested_hops(geo, codes, tgt2[maybe], row2[maybe], id_a[maybe],
+                                 id_c[maybe])] = True
+        new = np.unique(tgt[hit[tgt]])
+        hit[new] = False
+        reached[new] = True
+        live[new] = False
+        if goal_flat[new].any():
+            return result(True, True)
+        frontier = np.concatenate([frontier, new])
+    return result(False, True)
+
+
+def _tested_hops(geo: R2Geometry, codes: np.ndarray, tgt: np.ndarray, row: np.ndarray,
+                 id_a: np.ndarray, id_c: np.ndarray) -> np.ndarray:
+    """Targets of the hops (source of signature ``id_a``, offset row ``row``) that exist.
+
+    Every bin b holding the offset with a box in the source, every image of b with a box
+    in the target, box against box (the loops of :func:`reach_search_reference`).
+    """
+    count = np.diff(geo.hold_start)[row]
+    pair = np.repeat(np.arange(row.shape[0]), count)
+    within = np.arange(pair.shape[0]) - np.repeat(np.cumsum(count) - count, count)
+    b = geo.hold[geo.hold_start[row][pair] + within]
+    code_a = codes[id_a[pair], b]
+    keep = code_a >= 0
+    pair, b, code_a = pair[keep], b[keep], code_a[keep]
+    count = np.diff(geo.img_start)[b]
+    step = np.repeat(np.arange(b.shape[0]), count)
+    within = np.arange(step.shape[0]) - np.repeat(np.cumsum(count) - count, count)
+    pair_s = pair[step]
+    code_c = codes[id_c[pair_s], geo.img[geo.img_start[b][step] + within]]
+    keep = code_c >= 0
+    step, pair_s, code_c = step[keep], pair_s[keep], code_c[keep]
+    off = geo.all_off[row[pair_s]]
+    ok = hop_ok_many(geo, off[:, 0], off[:, 1], code_a[step], code_c, b[step])
+    return np.unique(tgt[pair_s[ok]])
 
 
 def reach_search_reference(heights: np.ndarray, geo: R2Geometry, goal: np.ndarray,
@@ -322,6 +512,6 @@ def build_r2_reach(heights: np.ndarray, origin: tuple[float, float], res: float,
                    pops=int(pops))
 
 
-#: The field's entry kernels (a cold cache compiles them: ``stairkit.cli.prewarm``'s
-#: ``r2`` group): the search, and the two kernels of its tables.
-KERNELS = (reach_search, polygon_cells, step_window)
+#: The field's numba kernels: none (the search and its tables are numpy; the tables are
+#: kept in the kernel cache's data folder, :mod:`~stairkit.planner.kernels.r2_tables`).
+KERNELS: tuple[object, ...] = ()

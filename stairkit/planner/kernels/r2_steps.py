@@ -12,14 +12,15 @@ reach from anywhere in a cell, :func:`turn_images` the bins the new footstep's y
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 
-from stairkit.planner.kernels.jit import entry_kernel, inner_kernel
+from stairkit.planner.kernels.jit import inner_kernel
 from stairkit.planner.kernels.yaw_bins import YawBins, bin_arc
 
-__all__ = ["N_POINTS", "ARC_SAMPLES", "uniform_bins", "step_boxes", "sat", "step_window",
-           "cell_offsets", "turn_images"]
+__all__ = ["N_POINTS", "ARC_SAMPLES", "uniform_bins", "step_boxes", "sat", "sat_many",
+           "step_window", "cell_offsets", "turn_images"]
 
 #: Point yaws of the bins (as many gaps between them) [count].
 N_POINTS = 64
@@ -87,35 +88,40 @@ def _sat(ax0: float, ax1: float, ay0: float, ay1: float, cx: float, cy: float, c
 sat = inner_kernel(_sat)
 
 
-@entry_kernel
+def sat_many(ax0: Any, ax1: Any, ay0: Any, ay1: Any, cx: Any, cy: Any, c: Any, s: Any,
+             hx: Any, hy: Any) -> np.ndarray:
+    """:func:`_sat` of numpy arrays (broadcast), the same arithmetic in the same order."""
+    ahx, ahy = 0.5 * (ax1 - ax0), 0.5 * (ay1 - ay0)
+    dx, dy = cx - 0.5 * (ax0 + ax1), cy - 0.5 * (ay0 + ay1)
+    ac, as_ = np.abs(c), np.abs(s)
+    ok = np.abs(dx) <= ahx + hx * ac + hy * as_ + _TOL
+    ok = ok & (np.abs(dy) <= ahy + hx * as_ + hy * ac + _TOL)
+    ok = ok & (np.abs(dx * c + dy * s) <= hx + ahx * ac + ahy * as_ + _TOL)
+    ok = ok & (np.abs(-dx * s + dy * c) <= hy + ahx * as_ + ahy * ac + _TOL)
+    return np.asarray(ok)
+
+
 def step_window(obb: np.ndarray, box: np.ndarray, res: float, n: int) -> np.ndarray:
     """(nbins, 2n+1, 2n+1) bool: offset (di, dj) = (i - n, j - n) is one of the bin's.
 
     Cell c is an offset of bin b when the box of differences of two whole cells,
     ``[dj res - res, dj res + res] x [di res - res, di res + res]``, meets one of the
-    bin's grown step boxes (either lateral side).
+    bin's grown step boxes (either lateral side). Numpy, every offset at once.
     """
     nb = obb.shape[0]
     out = np.zeros((nb, 2 * n + 1, 2 * n + 1), dtype=np.bool_)
+    y = ((np.arange(2 * n + 1) - n) * res)[:, None]
+    x = ((np.arange(2 * n + 1) - n) * res)[None, :]
     for b in range(nb):
         for k in range(obb.shape[1]):
             if obb[b, k, 3] == 0.0:
                 break
-            c = obb[b, k, 0]
-            s = obb[b, k, 1]
-            hx = box[2] + obb[b, k, 2]
-            hy = box[3] + obb[b, k, 2]
+            c, s = float(obb[b, k, 0]), float(obb[b, k, 1])
+            hx, hy = box[2] + obb[b, k, 2], box[3] + obb[b, k, 2]
             for sign in (1.0, -1.0):
                 ly = sign * box[1]
-                cx = c * box[0] - s * ly
-                cy = s * box[0] + c * ly
-                for i in range(2 * n + 1):
-                    for j in range(2 * n + 1):
-                        if not out[b, i, j]:
-                            x = (j - n) * res
-                            y = (i - n) * res
-                            out[b, i, j] = sat(x - res, x + res, y - res, y + res,
-                                                       cx, cy, c, s, hx, hy)
+                out[b] |= sat_many(x - res, x + res, y - res, y + res, c * box[0] - s * ly,
+                                   s * box[0] + c * ly, c, s, hx, hy)
     return out
 
 

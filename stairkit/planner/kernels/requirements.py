@@ -43,6 +43,7 @@ __all__ = [
     "body_clear",
     "body_clear_reference",
     "apply_primitive",
+    "apply_primitive_reference",
     "height_at_point_reference",
 ]
 
@@ -233,6 +234,18 @@ def apply_primitive(heights: np.ndarray, x0: float, y0: float, res: float, sx: f
     y = sy + s * dx + c * dy
     z = height_at_point(heights, x0, y0, res, x, y)
     return x, y, z, wrap_angle(syaw + dtheta)
+
+
+def apply_primitive_reference(heights: np.ndarray, x0: float, y0: float, res: float,
+                              sx: float, sy: float, syaw: float, dx: float, dy: float,
+                              dtheta: float) -> tuple[float, float, float, float]:
+    """Python twin of :func:`apply_primitive` (no numba: the explanation of a proof)."""
+    c = math.cos(syaw)
+    s = math.sin(syaw)
+    x = sx + c * dx - s * dy
+    y = sy + s * dx + c * dy
+    z = height_at_point_reference(heights, x0, y0, res, x, y)
+    return x, y, z, (syaw + dtheta + math.pi) % (2.0 * math.pi) - math.pi
 
 
 def height_at_point_reference(heights: np.ndarray, x0: float, y0: float, res: float,

@@ -17,7 +17,6 @@ import math
 
 import numpy as np
 
-from stairkit.planner.kernels.jit import entry_kernel
 from stairkit.planner.kernels.yaw_bins import YawBins, bin_arc
 
 __all__ = ["sole_polygon", "polygon_cells", "sub_cell_offsets", "farthest_first"]
@@ -54,51 +53,39 @@ def sole_polygon(half_length: float, half_width: float, e: float, delta: float
     return np.array(poly, dtype=np.float64)
 
 
-@entry_kernel
-def polygon_cells(poly: np.ndarray, cx: float, cy: float, res: float, out: np.ndarray,
-                  n: int) -> int:
-    """Append to ``out[n:]`` the cells (di, dj) whose open square meets the open polygon.
+def polygon_cells(poly: np.ndarray, cx: float, cy: float, res: float) -> np.ndarray:
+    """The cells (di, dj) whose open square meets the open polygon, row by row (numpy).
 
     The polygon (k, 2) [m] is placed at (cx, cy) from the corner of cell (0, 0); a cell
     within 1e-9 m of only touching it is left out (fewer cells: a weaker, sound test).
+    Separating axes: the two of the squares, then each edge normal of the polygon.
 
     Returns:
-        The new row count.
+        (n, 2) int64 rows (di, dj), in increasing di, then dj.
     """
     k = poly.shape[0]
     if k == 0:
-        return n
+        return np.zeros((0, 2), dtype=np.int64)
     xs = poly[:, 0] + cx
     ys = poly[:, 1] + cy
     tol = 1e-9
-    for i in range(int(math.floor(ys.min() / res)), int(math.floor(ys.max() / res)) + 1):
-        for j in range(int(math.floor(xs.min() / res)), int(math.floor(xs.max() / res)) + 1):
-            x0, x1, y0, y1 = j * res, (j + 1) * res, i * res, (i + 1) * res
-            if xs.max() <= x0 + tol or xs.min() >= x1 - tol:
-                continue
-            if ys.max() <= y0 + tol or ys.min() >= y1 - tol:
-                continue
-            apart = False
-            for v in range(k):
-                w = (v + 1) % k
-                nx_, ny_ = ys[w] - ys[v], xs[v] - xs[w]  # an edge normal
-                lo, hi = math.inf, -math.inf
-                for p in range(k):
-                    d = nx_ * xs[p] + ny_ * ys[p]
-                    lo, hi = min(lo, d), max(hi, d)
-                clo, chi = math.inf, -math.inf
-                for qx, qy in ((x0, y0), (x1, y0), (x0, y1), (x1, y1)):
-                    d = nx_ * qx + ny_ * qy
-                    clo, chi = min(clo, d), max(chi, d)
-                scale = math.hypot(nx_, ny_)
-                if hi <= clo + tol * scale or chi <= lo + tol * scale:
-                    apart = True
-                    break
-            if not apart:
-                out[n, 0] = i
-                out[n, 1] = j
-                n += 1
-    return n
+    i = np.arange(math.floor(ys.min() / res), math.floor(ys.max() / res) + 1)[:, None]
+    j = np.arange(math.floor(xs.min() / res), math.floor(xs.max() / res) + 1)[None, :]
+    x0, x1, y0, y1 = j * res, (j + 1) * res, i * res, (i + 1) * res
+    meets = ~((xs.max() <= x0 + tol) | (xs.min() >= x1 - tol))
+    meets = meets & ~((ys.max() <= y0 + tol) | (ys.min() >= y1 - tol))
+    for v in range(k):
+        w = (v + 1) % k
+        nx_, ny_ = ys[w] - ys[v], xs[v] - xs[w]  # an edge normal
+        d = nx_ * xs + ny_ * ys
+        lo, hi = float(d.min()), float(d.max())
+        corners = [nx_ * qx + ny_ * qy for qx, qy in ((x0, y0), (x1, y0), (x0, y1), (x1, y1))]
+        clo = np.minimum(np.minimum(corners[0], corners[1]), np.minimum(corners[2], corners[3]))
+        chi = np.maximum(np.maximum(corners[0], corners[1]), np.maximum(corners[2], corners[3]))
+        scale = math.hypot(nx_, ny_)
+        meets = meets & ~((hi <= clo + tol * scale) | (chi <= lo + tol * scale))
+    di, dj = np.nonzero(meets)
+    return np.stack([i[di, 0], j[0, dj]], axis=1).astype(np.int64)
 
 
 def sub_cell_offsets(bins: YawBins, res: float, m: int, half_length: float,
@@ -125,8 +112,6 @@ def sub_cell_offsets(bins: YawBins, res: float, m: int, half_length: float,
         ``q = (b * m + si) * m + sj``.
     """
     sub = res / m
-    side = int(math.ceil(2.0 * math.hypot(half_length, half_width) / res)) + 4
-    buf = np.zeros((side * side, 2), dtype=np.int64)
     cell_rows, sub_rows = [], []
     for b in range(bins.n_bins):
         start, length = bin_arc(bins, b)
@@ -136,15 +121,13 @@ def sub_cell_offsets(bins: YawBins, res: float, m: int, half_length: float,
                                   0.5 * length) @ turn.T
         part_poly = sole_polygon(half_length, half_width, sub / math.sqrt(2.0) + 1e-9,
                                  0.5 * length) @ turn.T
-        n = polygon_cells(np.ascontiguousarray(whole_poly), 0.5 * res, 0.5 * res, res, buf, 0)
-        whole = farthest_first(buf[:n].copy())
+        whole = farthest_first(polygon_cells(whole_poly, 0.5 * res, 0.5 * res, res))
         cell_rows.append(whole)
         seen = set(map(tuple, whole.tolist()))
         for si in range(m):
             for sj in range(m):
-                n = polygon_cells(np.ascontiguousarray(part_poly), (sj + 0.5) * sub,
-                                  (si + 0.5) * sub, res, buf, 0)
-                extra = [r for r in buf[:n].tolist() if tuple(r) not in seen]
+                cells = polygon_cells(part_poly, (sj + 0.5) * sub, (si + 0.5) * sub, res)
+                extra = [r for r in cells.tolist() if tuple(r) not in seen]
                 sub_rows.append(farthest_first(np.array(extra, dtype=np.int64).reshape(-1, 2)))
     out = []
     for rows in (cell_rows, sub_rows):

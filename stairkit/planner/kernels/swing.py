@@ -79,10 +79,11 @@ def swing_points(a: np.ndarray, b: np.ndarray, apex: float,
     b = np.asarray(b, dtype=np.float64)
     points = np.empty((n, 3))
     yaws = np.empty(n)
-    dyaw = wrap_angle(b[3] - a[3])
+    # the kernels' Python functions, the same arithmetic: no numba for a proof's reason
+    dyaw = wrap_angle.py_func(b[3] - a[3])
     lift = apex + 0.5 * abs(b[2] - a[2])
     for i in range(n):
-        horizontal, vertical, bump = swing_timing(i / (n - 1))
+        horizontal, vertical, bump = swing_timing.py_func(i / (n - 1))
         points[i, 0] = a[0] + (b[0] - a[0]) * horizontal
         points[i, 1] = a[1] + (b[1] - a[1]) * horizontal
         points[i, 2] = a[2] + (b[2] - a[2]) * vertical + lift * bump

@@ -25,7 +25,7 @@ import numpy as np
 
 from stairkit.planner.kernels.r2_field import R2Reach, build_r2_reach
 from stairkit.planner.kernels.requirements import (
-    apply_primitive,
+    apply_primitive_reference,
     body_clear_reference,
     r1_footstep_ok_reference,
     r2_stance_ok_reference,
@@ -227,8 +227,8 @@ def primitive_verdicts(problem: PlanningProblem, swing: np.ndarray, support: np.
     counts = {"R1": 0, "R2": 0, "body": 0, "swing": 0, "ok": 0}
     prims = problem.prim_right if foot == 1 else problem.prim_left
     for dx, dy, dth in prims:
-        cand = np.array(apply_primitive(heights, x0, y0, res, support[0], support[1],
-                                        support[3], dx, dy, dth))
+        cand = np.array(apply_primitive_reference(heights, x0, y0, res, support[0], support[1],
+                                                  support[3], dx, dy, dth))
         if not r1_footstep_ok_reference(heights, x0, y0, res, cand[0], cand[1], cand[2],
                                         cand[3], hl, hw):
             counts["R1"] += 1
