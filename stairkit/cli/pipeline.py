@@ -19,7 +19,7 @@ if TYPE_CHECKING:
     from stairkit.planner import PlanOutcome
     from stairkit.planner.api import Proof
 
-__all__ = ["Prepared", "WalkProgress", "kernel_groups", "prepare_world", "plan_prepared",
+__all__ = ["PROOF", "Prepared", "WalkProgress", "kernel_groups", "prepare_world", "plan_prepared",
            "prove_prepared", "walk_stages"]
 
 
@@ -32,20 +32,25 @@ def __getattr__(name: str) -> Any:
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
+#: The marker, among a command's groups, of the R2 field's early proof (no kernel: it is
+#: not a group of :mod:`stairkit.cli.prewarm`; the others are looked at after it).
+PROOF = "r2"
+
+
 def kernel_groups(planner: str | None, gait: bool, physics: bool = False) -> tuple[str, ...]:
     """Kernel groups (:mod:`stairkit.cli.prewarm`) of a command that plans and walks.
 
     Args:
-        planner: The planner that runs (every planner: the R2 field's kernels of the early
-            proof; ``rrtstar``: the tree's and the seed search's kernels too,
-            :data:`~stairkit.cli.prewarm.SEED` until the world names the search), or None
-            when the command reads its footsteps.
+        planner: The planner that runs (every planner: :data:`PROOF`, the R2 field's early
+            proof, numpy, which comes first; ``rrtstar``: the tree's and the seed search's
+            kernels, :data:`~stairkit.cli.prewarm.SEED` until the world names the search),
+            or None when the command reads its footsteps.
         gait: Whether it runs the fast IS-MPC.
         physics: Whether it walks in MuJoCo physics (the contact kernel).
     """
     from stairkit.cli.prewarm import SEED
 
-    groups: tuple[str, ...] = ("r2",) if planner is not None else ()  # every planner's proof
+    groups: tuple[str, ...] = (PROOF,) if planner is not None else ()  # every planner's proof
     groups += ("tree", SEED) if planner == "rrtstar" else ()
     return groups + (("gait",) if gait else ()) + (("contacts",) if physics else ())
 
@@ -59,7 +64,8 @@ def _start(kernels: Sequence[str], world: Any, robot: Any) -> None:
     from stairkit.cli import prewarm
     from stairkit.progress import current
 
-    started = prewarm.start(prewarm.resolve(kernels, world, robot), robot.folder)
+    groups = prewarm.resolve([k for k in kernels if k != PROOF], world, robot)
+    started = prewarm.start(groups, robot.folder)
     if started:
         current().note(f"compiling the {', '.join(started)} kernels in {prewarm.processes()} "
                        "background processes: first run only, cached afterwards ...")
@@ -81,7 +87,7 @@ def prepare_world(path: str | Path, kernels: Sequence[str] = ()) -> Prepared:
     from stairkit.progress import current
 
     reporter = current()
-    proof_first = "r2" in kernels
+    proof_first = PROOF in kernels
 
     def start_compiling(world: Any, robot: Any) -> None:
         if proof_first:

@@ -14,16 +14,16 @@ still running when the command ends early.
 Only the seed search the world's planner block names is compiled (:data:`SEED` resolves to
 ``stances`` or ``lattice``, :func:`resolve`), and the physics' contact kernel only for a
 walk in physics. The groups run in :data:`GROUPS` order: the tree's loop (the longest
-group) first, then the R2 reachability field (``r2``: every planner's first step, the
-proof that a goal is unreachable), then the seed search with the maps' fields (the field
-guide and footable cells, which every off-line search builds), then the IS-MPC and the
-contact kernel, which a command needs only once it has planned. With fewer CPUs than cold
-groups, the groups after the first are run one after the other by the last process
-(:func:`batches`): with two CPUs the R2 field starts at once in the second process, the
-command waits for it alone before its proof (a world proved unreachable exits without
-waiting for the tree), and then for the tree and the seed search; the IS-MPC compiles
-while the command plans. A process reports each group done on its standard output, so a
-command waits for its groups, not for the process.
+group) first, then the seed search with the maps' fields (the field guide and footable
+cells, which every off-line search builds), then the IS-MPC and the contact kernel, which
+a command needs only once it has planned. With fewer CPUs than cold groups, the groups
+after the first are run one after the other by the last process (:func:`batches`): with
+two CPUs the seed search, then the IS-MPC compile in the second process while the first
+compiles the tree; the IS-MPC compiles while the command plans. The R2 reachability
+field of every planner's early proof has no kernel (numpy): a command whose proof comes
+first looks at the cache, and starts these processes, only after it. A process reports
+each group done on its standard output, so a command waits for its groups, not for the
+process.
 
 With one CPU the processes would only compete with the command, so nothing is started.
 """
@@ -41,11 +41,11 @@ from typing import Any
 __all__ = ["GROUPS", "SEED", "batches", "cold_groups", "group_kernels", "main", "processes",
            "resolve", "start", "stop", "wait", "warm_group"]
 
-#: The kernel groups: the RRT* loop (tree edits and branch insertion included); the R2
-#: reachability field of the early proof (every planner); the stance search seed (the
-#: default) or the lattice seed, each with the maps' fields; the IS-MPC tick; the physics'
-#: contact forces. A process runs its groups in this order: those the plan needs first.
-GROUPS = ("tree", "r2", "stances", "lattice", "gait", "contacts")
+#: The kernel groups: the RRT* loop (tree edits and branch insertion included); the stance
+#: search seed (the default) or the lattice seed, each with the maps' fields; the IS-MPC
+#: tick; the physics' contact forces. A process runs its groups in this order: those the
+#: plan needs first.
+GROUPS = ("tree", "stances", "lattice", "gait", "contacts")
 
 #: A command's placeholder for the seed search's group (``stances`` or ``lattice``).
 SEED = "seed"
@@ -64,10 +64,6 @@ def group_kernels(group: str) -> list[Any]:
         from stairkit.planner.kernels.expand import expand_offline
 
         return [expand_offline]  # the branch insertion of the seed runs in it too
-    if group == "r2":
-        from stairkit.planner.kernels.r2_field import KERNELS as R2_KERNELS
-
-        return list(R2_KERNELS)
     if group in ("stances", "lattice"):
         from stairkit.planner.kernels.distance_field import footable_kernel, hop_search
         from stairkit.planner.kernels.stance_field import stance_bfs
@@ -132,11 +128,6 @@ def warm_group(group: str, robot_folder: str | Path) -> None:
     from stairkit.robot import load_robot
 
     robot = load_robot(robot_folder)
-    if group == "r2":
-        from stairkit.planner.offline.explain import warm_up
-
-        warm_up(robot.planner, robot.foot_size)
-        return
     from stairkit.planner.offline import rrtstar
 
     if group == "tree":

@@ -26,7 +26,7 @@ def _dispatcher(index: Path) -> SimpleNamespace:
 
 
 def test_commands_name_the_groups_they_run() -> None:
-    """Every planner first runs the R2 field's proof (its ``r2`` group)."""
+    """Every planner first runs the R2 field's proof (the ``r2`` marker: no kernel)."""
     assert kernel_groups("rrtstar", gait=True, physics=True) == ("r2", "tree", "seed", "gait",
                                                                  "contacts")
     assert kernel_groups("rrtstar", gait=True) == ("r2", "tree", "seed", "gait")
@@ -55,13 +55,11 @@ def test_groups_are_packed_one_process_per_cpu_seed_before_the_gait() -> None:
     assert prewarm.batches([], 2) == []
 
 
-def test_the_r2_field_compiles_first_beside_the_tree() -> None:
-    """The proof's kernels start at once in the second process (the tree has the first):
-    a command waits for them alone before its proof, then for the seed search."""
-    groups = ["stances", "r2", "tree"]
-    assert prewarm.batches(groups, 2) == [["tree"], ["r2", "stances"]]
-    assert prewarm.batches(groups, 3) == [["tree"], ["r2"], ["stances"]]
-    assert prewarm.batches(["r2"], 2) == [["r2"]]
+def test_the_r2_field_is_no_kernel_group() -> None:
+    """The proof is numpy (planner17): no group, no process; the command's marker only."""
+    assert "r2" not in prewarm.GROUPS
+    with pytest.raises(ValueError, match="unknown kernel group"):
+        prewarm.group_kernels("r2")
 
 
 def test_the_default_seed_warms_the_stance_search_only() -> None:

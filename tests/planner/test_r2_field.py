@@ -133,17 +133,46 @@ def test_every_r1_r2_step_is_a_hop_of_the_field(seed, x, y, yaw, fx, fy, ft, lef
         assert hop_ok(GEO, a[0], a[1], ca, cc[0], cc[1], ccode, b)
 
 
-def test_kernel_and_twin_reach_the_same_cells() -> None:
-    geo = r2_geometry(RES, HALF_LENGTH, HALF_WIDTH, BOUNDS, n_points=6, m=2)
-    for seed in range(3):
-        heights = _rough_map(seed)[:40, :50].astype(np.float64)
-        goal = goal_cells(heights.shape, (0.0, 0.0), RES, (0.9, 0.6), 0.1)
-        prio = np.zeros(heights.shape, dtype=np.int64)
-        for g, cap in ((goal, 10 ** 6), (np.zeros_like(goal), 10 ** 6), (goal, 30)):
-            got = reach_search(heights, geo, g, 20, 10, prio, 0.16 + 1e-6, 0.16 + 1e-6, cap)
-            want = reach_search_reference(heights, geo, g, 20, 10, prio, 0.16 + 1e-6,
-                                          0.16 + 1e-6, cap)
-            assert np.array_equal(got[0], want[0]) and tuple(got[1:]) == tuple(want[1:])
+def test_search_and_twin_reach_the_same_cells() -> None:
+    # the numpy search expands cells in batches: the same closure when it ends by itself,
+    # the same verdict on the goal; a capped search stops (neither proves anything)
+    for n_points, m in ((6, 2), (64, 4)):
+        geo = r2_geometry(RES, HALF_LENGTH, HALF_WIDTH, BOUNDS, n_points=n_points, m=m)
+        for seed in range(3):
+            heights = _rough_map(seed)[:40, :50].astype(np.float64)
+            goal = goal_cells(heights.shape, (0.0, 0.0), RES, (0.9, 0.6), 0.1)
+            prio = np.zeros(heights.shape, dtype=np.int64)
+            for g in (goal, np.zeros_like(goal)):
+                got = reach_search(heights, geo, g, 20, 10, prio, 0.16 + 1e-6, 0.16 + 1e-6,
+                                   10 ** 6)
+                want = reach_search_reference(heights, geo, g, 20, 10, prio, 0.16 + 1e-6,
+                                              0.16 + 1e-6, 10 ** 6)
+                assert got[1:3] == want[1:3], (n_points, seed)
+                if not want[1]:
+                    assert np.array_equal(got[0], want[0]) and got[3] == want[3]
+            capped = reach_search(heights, geo, np.zeros_like(goal), 20, 10, prio,
+                                  0.16 + 1e-6, 0.16 + 1e-6, 30)
+            assert capped[1:3] == (False, False) and capped[3] == 30
+
+
+def test_footing_codes_are_the_kernel_twins_boxes() -> None:
+    from stairkit.planner.kernels.r2_batch import footing_codes
+
+    heights = _rough_map(4)[:40, :50].astype(np.float64)
+    ny, nx = heights.shape
+    rows = []
+    for iy in range(8, 32, 3):
+        for ix in range(8, 42, 3):
+            sig = [0 <= iy + di < ny and 0 <= ix + dj < nx
+                   and abs(float(heights[iy + di, ix + dj]) - float(heights[iy, ix])) <= 1e-6
+                   for di, dj in GEO.hull.tolist()]
+            rows.append(((iy, ix), np.packbits(np.array(sig))))
+    codes = footing_codes(GEO, np.stack([r[1] for r in rows]))
+    for (cell, _), got in zip(rows, codes):
+        if not np.isfinite(heights[cell]):
+            continue
+        want = [footing_box_reference(heights, *cell, b, GEO) for b in range(0, 128, 5)]
+        assert got[::5].tolist() == want, cell
 
 
 def test_plan_footsteps_lie_in_the_reachable_cells() -> None:
