@@ -21,12 +21,15 @@ Usage:
     python benchmarks/bench_online.py --iterations 1500   # deterministic, any machine
     python benchmarks/bench_online.py --adjust-shift 0.06  # on-line footstep adjustment on
     python benchmarks/bench_online.py --iterations 1500 --baseline /tmp/base  # side by side
+    python benchmarks/bench_online.py --iterations 1500 --cylinder  # volume | cylinder
+    python benchmarks/bench_online.py --edge-cells 0   # no edge margin (online.edge_cells)
 Prints a table and writes benchmarks/results/bench_online.json. ``--baseline DIR``: every
 world is also walked by the tree at DIR (a checkout of an earlier commit, e.g. ``git -C
 /work/main archive d0d0ad3 | tar -x -C /tmp/base``; this script run there as a
 subprocess, the same options but ``--optimal``: the final map's optimum is the world's),
 one world after the other in the same run, and the table gives both trees' steps, their
-ratio (this tree over the baseline) and both CPU seconds.
+ratio (this tree over the baseline) and both CPU seconds. ``--cylinder``: the same with
+this tree's R3 body set to the paper's cylinder as the baseline (``baseline`` of each row).
 """
 
 from __future__ import annotations
@@ -67,18 +70,28 @@ def optimal_steps(prepared: object) -> int | None:
 
 def bench(path: Path, budget: float | None, seed: int, max_steps: int,
           mode: str, optimal: bool = False, iterations: int | None = None,
-          adjust_shift: float | None = None) -> dict[str, object]:
+          adjust_shift: float | None = None, edge_cells: int | None = None,
+          cylinder: bool = False) -> dict[str, object]:
     """One on-line walk of ``path``: its numbers (CPU seconds of the process included).
 
     ``adjust_shift``: the on-line footstep adjustment's largest shift [m] instead of the
-    robot's ``online.adjust_shift``.
+    robot's ``online.adjust_shift``; ``edge_cells``: ``online.edge_cells`` instead of the
+    robot's; ``cylinder``: R3's body the paper's cylinder (``planner.body_ahead`` and
+    ``body_behind`` 0).
     """
     prepared = prepare_world(path)
     robot = prepared.robot
+    section = robot.online
     if adjust_shift is not None:
-        section = robot.online
         robot = replace(robot, online=replace(section, planner=replace(
             section.planner, adjust_shift=float(adjust_shift))))
+    if edge_cells is not None:
+        section = robot.online
+        robot = replace(robot, online=replace(section, planner=replace(
+            section.planner, edge_cells=int(edge_cells))))
+    if cylinder:
+        robot = replace(robot, planner=replace(robot.planner, body_ahead=0.0, body_behind=0.0))
+        prepared = replace(prepared, robot=robot)
     clock, cpu = time.perf_counter(), time.process_time()
     walk = run_online_walk(prepared, robot, mode=mode, budget=budget, seed=seed,
                            max_steps=max_steps, iterations=iterations)
@@ -87,6 +100,9 @@ def bench(path: Path, budget: float | None, seed: int, max_steps: int,
     row = online_metrics(walk)
     row.update(world=prepared.world.name, wall_s=wall, cpu_s=cpu, iterations=iterations,
                adjust_shift=float(robot.online.planner.adjust_shift),
+               edge_cells=int(getattr(robot.online.planner, "edge_cells", 0)),
+               body_ahead=float(robot.planner.body_ahead),
+               body_behind=float(robot.planner.body_behind),
                paper_steps=PAPER_STEPS.get(prepared.world.name),
                real_time_factor=row["sim_time_s"] / wall if wall > 0 else 0.0,
                rests=int(getattr(walk, "rests", 0)),
@@ -159,6 +175,11 @@ def main() -> None:
                         help="also plan the optimal plan on the final true map")
     parser.add_argument("--adjust-shift", type=float, default=None,
                         help="[m] on-line footstep adjustment (default: robot.yaml's)")
+    parser.add_argument("--edge-cells", type=int, default=None,
+                        help="online.edge_cells (default: robot.yaml's)")
+    parser.add_argument("--cylinder", action="store_true",
+                        help="also walk every world with R3's body the paper's cylinder "
+                             "(planner.body_ahead, body_behind 0), side by side")
     parser.add_argument("--baseline", type=Path, default=None,
                         help="also walk every world with the tree at this directory")
     parser.add_argument("--out", type=Path, default=RESULTS, help="JSON results file")
@@ -166,8 +187,12 @@ def main() -> None:
     rows: list[dict[str, object]] = []
     for path in args.worlds:
         row = bench(path, args.budget, args.seed, args.max_steps, args.mode, args.optimal,
-                    args.iterations, args.adjust_shift)
-        if args.baseline is not None:
+                    args.iterations, args.adjust_shift, args.edge_cells)
+        if args.cylinder:
+            row["baseline"] = bench(path, args.budget, args.seed, args.max_steps, args.mode,
+                                    False, args.iterations, args.adjust_shift,
+                                    args.edge_cells, cylinder=True)
+        elif args.baseline is not None:
             row["baseline"] = baseline_row(args.baseline.resolve(), path, args)
         rows.append(row)
         _write(args, rows)  # after every world: a long run keeps what it measured
@@ -188,7 +213,9 @@ def main() -> None:
               f"{'' if r['optimal_ratio'] is None else format(r['optimal_ratio'], '.2f'):>6}")
         if not r["reached_goal"]:
             print(f"  {r['world']}: {r['reason']}")
-    if args.baseline is not None:
+    if args.cylinder:
+        _print_baseline(rows, Path("(the cylinder: planner.body_ahead, body_behind 0)"))
+    elif args.baseline is not None:
         _print_baseline(rows, args.baseline)
     _write(args, rows)
     print(f"wrote {args.out}")

@@ -152,6 +152,7 @@ online:                        # sensor-based planner, mapping and camera of §4
   frontier_views: 3            # views from close by after which unknown frontier ground leaves V_fron (blind zone: docs/online.md)
   view_radius: 1.0             # counted frontier ground lies this close to the stance [m]
   view_distance: 0.5           # blind zone: unobservable ground is viewed from a stance this far from it [m] (0: never; docs/online.md)
+  edge_cells: 1                # a known footstep's footprint keeps this many cells from the top of a level change (the nosing's smear: docs/online.md) [cells] (0: none)
   known_radius: 0.6            # exogenous knowledge: map known this far around the start feet [m]
   camera:
     width: 240                 # depth image [px]

@@ -52,6 +52,10 @@ class OnlineParams:
             ground it images [m]; with no goal and no frontier vertex the robot steps
             to a stance this far from the unobservable cells to map them
             (:mod:`stairkit.planner.online.viewing`); 0: never.
+        edge_cells: Edge margin of a footstep of known z [cells]: its enlarged footprint
+            covers no known cell more than z-bar above a known cell or hole within this
+            many cells (the top of a riser, where the mapper smears the upper tread one
+            cell onto the lower one: :mod:`stairkit.planner.online.edges`); 0: none.
     """
 
     known_ratio: float = 0.9
@@ -67,6 +71,7 @@ class OnlineParams:
     frontier_views: int = 3
     view_radius: float = 1.0
     view_distance: float = 0.5
+    edge_cells: int = 1
 
 
 @dataclass(frozen=True)
@@ -201,6 +206,8 @@ ONLINE_KEYS = (
         default=_ONL.view_radius, low=0.0, high=100.0),
     Key("view_distance", NUMBER, "the camera's blind zone from the soles [m]",
         default=_ONL.view_distance, low=0.0, high=100.0),
+    Key("edge_cells", INTEGER, "the edge margin of a known footstep [cells]",
+        default=_ONL.edge_cells, low=0, high=10),
     Key("known_radius", NUMBER, "the known radius around the start feet [m]",
         default=OnlineSection().known_radius, low=0.0, high=100.0),
     Key("camera", SECTION, "a mapping", default={}, table=CAMERA_KEYS),

@@ -67,6 +67,10 @@ class SearchParams(NamedTuple):
             R1 (:mod:`~stairkit.planner.kernels.adjust`); (0, 3): none.
         keep_subtrees: True: a rewire whose relocation would fail a child's swing is not
             made, instead of removing that child's subtree (footnote 8; False: the paper).
+        volume_unknown_free: True (the on-line planner): R3's body volume beyond the
+            cylinder B reads ``Terrain.optimistic`` (unknown cells free), B the step's own
+            collision map (:mod:`~stairkit.planner.kernels.online_body`); False: the whole
+            volume reads the collision map.
     """
 
     half_length: float
@@ -103,6 +107,7 @@ class SearchParams(NamedTuple):
     field_k_mu: float = 0.0
     adjust: np.ndarray = NO_OFFSETS
     keep_subtrees: bool = False
+    volume_unknown_free: bool = False
 
 
 class Terrain(NamedTuple):

@@ -22,6 +22,7 @@ from stairkit.planner.kernels.costs import edge_cost
 from stairkit.planner.kernels.grid_cells import wrap_angle
 from stairkit.planner.kernels.jit import inner_kernel
 from stairkit.planner.kernels.metrics import gamma
+from stairkit.planner.kernels.online_body import split_body_clear
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.requirements import body_clear, r2_stance_ok
 from stairkit.planner.kernels.spatial import grid_collect_disc, grid_insert, grid_remove
@@ -58,9 +59,17 @@ def step_apex(collision: np.ndarray, terrain: Terrain, params: SearchParams, swg
     if not r2_stance_ok(support_foot, sup[0], sup[1], sup[2], sup[3], target[0], target[1],
                         target[2], target[3], params.r2):
         return -1.0
-    if not body_clear(collision, x0, y0, res, sup[0], sup[1], sup[2], sup[3], target[0],
-                      target[1], target[2], target[3], params.z_b, params.r_b,
-                      params.body_ahead, params.body_behind):
+    if params.volume_unknown_free:
+        # On-line: B on ``collision``, the volume beyond B with unknown cells free
+        # (planner.kernels.online_body).
+        clear = split_body_clear(collision, terrain.optimistic, x0, y0, res, sup[0], sup[1],
+                                 sup[2], sup[3], target[0], target[1], target[2], target[3],
+                                 params.z_b, params.r_b, params.body_ahead, params.body_behind)
+    else:
+        clear = body_clear(collision, x0, y0, res, sup[0], sup[1], sup[2], sup[3], target[0],
+                           target[1], target[2], target[3], params.z_b, params.r_b,
+                           params.body_ahead, params.body_behind)
+    if not clear:
         return -2.0
     h = swing_min_apex(collision, x0, y0, res, swg[0], swg[1], swg[2], swg[3], target[0],
                        target[1], target[2], target[3], params.half_length, params.half_width,

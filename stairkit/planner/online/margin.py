@@ -15,8 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["OBSTACLE_RADIUS", "RISE", "dilate_known", "edge_cells", "margin_offsets",
-           "obstacle_cells"]
+__all__ = ["OBSTACLE_RADIUS", "RISE", "dilate_known", "margin_offsets", "obstacle_cells"]
 
 
 def margin_offsets(margin: float, resolution: float) -> list[tuple[int, int]]:
@@ -89,22 +88,3 @@ def obstacle_cells(heights: np.ndarray, resolution: float,
     low = _shifted(known, margin_offsets(radius, resolution), np.minimum)
     with np.errstate(invalid="ignore"):
         return np.isfinite(heights) & (heights > low + np.float32(RISE))
-
-
-def edge_cells(heights: np.ndarray, rise: float) -> np.ndarray:
-    """(ny, nx) mask of the known cells more than ``rise`` [m] above a neighbour.
-
-    The neighbours are the eight around the cell, known or holes: these are the top
-    edges of risers, steps and crates.
-
-    The on-line swing test does not lower them by ``swing_tolerance`` either: lowered,
-    the swings that pass a riser's top edge at the lowest apex the test accepts
-    passed it 5 mm low on the true map (measured on ``stairs_small``, physics, 1500
-    iterations, adjustment 0.06: 3 of 30 steps, R3 at landing, the heel's corner over the
-    upper tread's edge as the foot came down onto the lower one, and the toe's at lift-off
-    below the next riser's edge).
-    """
-    known = np.where(np.isnan(heights), np.inf, heights).astype(np.float32)
-    low = _shifted(known, margin_offsets(1.5, 1.0), np.minimum)
-    with np.errstate(invalid="ignore"):
-        return np.isfinite(heights) & (heights > low + np.float32(rise))

@@ -84,7 +84,7 @@ def pressed(heights: np.ndarray, origin: np.ndarray, resolution: float,
 
     For the swing test: R1 held for those cells at the sole's landing (within z-bar),
     and the swing test keeps the top edges of risers at their mapped height
-    (:func:`~stairkit.planner.online.margin.edge_cells`), so a sole standing on one, mapped
+    (:func:`~stairkit.planner.online.edges.edge_mask`), so a sole standing on one, mapped
     a millimetre above the sole's z (noise), would otherwise fail every first swing
     sample of its foot.
 

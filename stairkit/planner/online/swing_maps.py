@@ -2,7 +2,7 @@
 
 From the snapshot's known heights: known cells lowered by ``swing_tolerance`` (map
 noise; obstacle cells not, :func:`~stairkit.planner.online.margin.obstacle_cells`, nor
-the top edges of risers, :func:`~stairkit.planner.online.margin.edge_cells`), at
+the top edges of risers, :func:`~stairkit.planner.online.edges.edge_mask`), at
 least at their trusted face bound (:mod:`~stairkit.planner.online.faces`), raised to the
 obstacles grown by the body margin (:func:`~stairkit.planner.online.margin.dilate_known`,
 docs/online.md, "Body cylinder"). *strict* (stances whose z is known) reads unseen cells
@@ -27,16 +27,17 @@ from typing import Any
 
 import numpy as np
 
+from stairkit.planner.online.edges import edge_mask
 from stairkit.planner.online.faces import trusted_faces
-from stairkit.planner.online.margin import dilate_known, edge_cells, obstacle_cells
+from stairkit.planner.online.margin import dilate_known, obstacle_cells
 
 __all__ = ["swing_maps"]
 
 
 def swing_maps(heights: np.ndarray, faces: Any, ceiling: Any, swing_tolerance: float,
                body_margin: float, resolution: float,
-               drops: np.ndarray | None = None, edge_rise: float | None = None
-               ) -> tuple[np.ndarray, np.ndarray]:
+               drops: np.ndarray | None = None, edge_rise: float | None = None,
+               edge_reach: int = 1) -> tuple[np.ndarray, np.ndarray]:
     """(strict, optimistic) maps of the swing and body tests.
 
     Args:
@@ -49,8 +50,12 @@ def swing_maps(heights: np.ndarray, faces: Any, ceiling: Any, swing_tolerance: f
         drops: (ny, nx) heights as the footstep rule reads them
             (:func:`~stairkit.planner.online.shadow.with_drops`: drop cells at the lower
             surface), or None (no drop cells).
-        edge_rise: Known cells more than this above a neighbour are not lowered [m]
-            (z-bar; None: every known cell is).
+        edge_rise: Known cells more than this above a known cell or hole within
+            ``edge_reach`` cells are not lowered [m] (z-bar; None: every known cell is).
+        edge_reach: That neighbourhood's Chebyshev radius [cells] (1: the eight
+            neighbours; the planner passes ``1 + online.edge_cells``, so that the cell
+            behind a smeared nosing is not lowered either: :mod:`~stairkit.planner.online.
+            edges`).
 
     Returns:
         Two (ny, nx) float32 arrays.
@@ -58,7 +63,7 @@ def swing_maps(heights: np.ndarray, faces: Any, ceiling: Any, swing_tolerance: f
     tol = np.float32(swing_tolerance)
     kept = obstacle_cells(heights, resolution)
     if edge_rise is not None:
-        kept |= edge_cells(heights, float(edge_rise))
+        kept |= edge_mask(heights, float(edge_rise), max(int(edge_reach), 1))
     lowered = np.where(kept, heights, heights - tol).astype(np.float32)
     # Cells seen only by their steep faces (walls, crates' sides) are obstacles at least
     # as high as their face points; on a known cell only a wall's or crate's bound counts.

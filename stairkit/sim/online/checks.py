@@ -12,7 +12,7 @@ the difference is reported as the footstep's height error.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -21,10 +21,9 @@ from stairkit.maps.elevation import ElevationMap
 from stairkit.planner.checker import check_plan
 from stairkit.planner.footsteps import FootstepPlan
 from stairkit.planner.kernels.known_cells import Z_KNOWN, Z_UNKNOWN, Z_VIOLATED, footstep_height
-from stairkit.planner.kernels.requirements import (
-    body_clear_reference,
-    height_at_point_reference,
-)
+from stairkit.planner.kernels.online_body import split_body_clear_reference
+from stairkit.planner.kernels.requirements import height_at_point_reference
+from stairkit.planner.online.edges import with_edges
 from stairkit.planner.online.faces import trusted_faces
 from stairkit.planner.online.gaps import with_gaps
 from stairkit.planner.online.margin import dilate_known
@@ -124,19 +123,21 @@ _UNSEEN = 100.0
 
 def step_ok_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarray,
                    first_foot: int, apex: float, tolerance: float,
-                   body_margin: float = 0.0, known_ratio: float | None = None) -> bool:
+                   body_margin: float = 0.0, known_ratio: float | None = None,
+                   edge_cells: int = 0) -> bool:
     """Whether the step ``poses[0] -> poses[2]`` satisfies R1-R3 on the robot's map.
 
     :func:`step_failure_on_map` is None (same arguments; it says which test fails).
     """
     return step_failure_on_map(problem, snapshot, poses, first_foot, apex, tolerance,
-                               body_margin, known_ratio) is None
+                               body_margin, known_ratio, edge_cells) is None
 
 
 def step_failure_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarray,
                         first_foot: int, apex: float, tolerance: float,
                         body_margin: float = 0.0,
-                        known_ratio: float | None = None) -> str | None:
+                        known_ratio: float | None = None,
+                        edge_cells: int = 0) -> str | None:
     """Which requirement the step ``poses[0] -> poses[2]`` fails on the robot's map, or None.
 
     For a step the walk adds itself (the step that stops the robot), on the planner's
@@ -147,15 +148,19 @@ def step_failure_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarr
     stands on (``poses[0]``, ``poses[1]``) count at their sole's z (it stands there).
     With ``known_ratio`` (n-bar) the landing's unknown cells count at its z when the
     planner's known-cell rule gives it a known z (at least that fraction of its cells known,
-    all within ``tolerance``). The new stance's body cylinder is also checked against known
-    cells grown by ``body_margin`` [m] as the on-line planner grows them
-    (:func:`~stairkit.planner.online.margin.dilate_known`). Cells with a face bound
-    (``snapshot.faces``: walls seen from the side) count at least at that bound.
+    all within ``tolerance``), and its footprint may not cover the edge cells of
+    ``edge_cells`` (:mod:`~stairkit.planner.online.edges`). R3's body is tested as the
+    planner tests it (:mod:`~stairkit.planner.kernels.online_body`): the cylinder B with
+    unknown cells as above, the body volume beyond B with unknown cells free. The new
+    stance's body is also checked against known cells grown by ``body_margin`` [m] as the
+    on-line planner grows them (:func:`~stairkit.planner.online.margin.dilate_known`).
+    Cells with a face bound (``snapshot.faces``: walls seen from the side) count at least
+    at that bound.
 
     Returns:
         None if the step passes; else one line naming the test it fails: ``known z``
-        (the landing's known-cell rule), the validator's ``R1``/``R2``/``R3`` line, or
-        ``body margin`` (the grown body cylinder).
+        (the landing's known-cell rule), the validator's ``R1``/``R2``/``R3`` line, the
+        body volume's ``R3`` line, or ``body margin`` (the grown body volume).
     """
     ceiling = getattr(snapshot, "ceiling", None)
     half = (0.5 * problem.foot_size[0] + problem.params.footprint_margin,
@@ -191,6 +196,8 @@ def step_failure_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarr
         land = poses[2]
         # Unknown cells between two levels support no known z (planner.online.gaps).
         support = with_gaps(heights, float(tolerance), 2.0 * math.hypot(*half), res)
+        # Nor the known cells at the top of a level change (planner.online.edges).
+        support = with_edges(support, heights, float(tolerance), int(edge_cells))
         zk, status = footstep_height(support, float(origin[0]), float(origin[1]), res,
                                      float(land[0]), float(land[1]), float(land[3]),
                                      0.5 * problem.foot_size[0] + margin,
@@ -209,20 +216,30 @@ def step_failure_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarr
     plan = build_plan(problem, list(np.asarray(poses, dtype=np.float64)), first_foot, [apex],
                       (1.0, 0.0), {}, {})
     land = plan.footsteps[-1]
-    report = check_plan(plan, emap, problem.params, (land.x, land.y), 1.0, problem.foot_size)
+    # R3's body as the on-line planner tests it (planner.kernels.online_body): the
+    # cylinder B with unknown cells as obstacles (the validator, body keys 0), the volume
+    # beyond B with unknown cells free.
+    params = problem.params
+    cylinder = replace(params, body_ahead=0.0, body_behind=0.0)
+    report = check_plan(plan, emap, cylinder, (land.x, land.y), 1.0, problem.foot_size)
     if not report.ok:
         return f"{report.requirement}: {report.message}"
+    seen = np.where(np.isnan(heights), np.float32(np.nan), known)
+    if faces is not None:
+        seen = np.fmax(seen, np.asarray(faces, dtype=np.float32))
+    free = np.where(np.isnan(seen), np.float32(-np.inf), seen).astype(np.float32)
+    body = (float(params.z_b), float(params.r_b), float(params.body_ahead),
+            float(params.body_behind))
+    x0, y0 = float(origin[0]), float(origin[1])
+    if not split_body_clear_reference(known, free, x0, y0, res, poses[1], poses[2], *body):
+        return ("R3: the body volume beyond the cylinder collides with a known cell of the "
+                "robot's map")
     if body_margin <= 0.0:
         return None
     # The new stance's body against known cells grown as the on-line planner grows them
     # (the stance the robot stands in now is where it is: not checked again).
-    seen = np.where(np.isnan(heights), np.float32(np.nan), known)
-    if faces is not None:
-        seen = np.fmax(seen, np.asarray(faces, dtype=np.float32))
     grown = dilate_known(seen.astype(np.float32), body_margin, res)
-    if body_clear_reference(np.maximum(known, grown), float(origin[0]), float(origin[1]),
-                            res, poses[1], poses[2], float(problem.params.z_b),
-                            float(problem.params.r_b), float(problem.params.body_ahead),
-                            float(problem.params.body_behind)):
+    if split_body_clear_reference(np.maximum(known, grown), np.maximum(free, grown), x0, y0,
+                                  res, poses[1], poses[2], *body):
         return None
     return f"body margin: the body volume grown by {body_margin:.3f} m hits a known cell"

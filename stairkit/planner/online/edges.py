@@ -1,0 +1,95 @@
+"""Edge cells: the known cells at the top of a level change, kept out of known footprints.
+
+The mapper fuses points into 2 cm cells; at a tread's nosing the points of the upper
+tread's edge (and of the riser's top) fall into the first cell of the lower tread as
+often as not, so that cell is known at the upper tread's height while the true map has
+it on the lower one: the *smear*. A footstep of known z on the upper tread whose enlarged
+footprint covers that cell satisfies R1 on the robot's map and breaks it on the true map.
+Measured on the bundled Corridor on-line (physics, 1500 iterations, seed 0, eighth
+session): all 3 R1 landings (footsteps 68, 70, 71 on the staircase, z 0.16 m) had 1-3
+cells of their footprint on the lower tread (0.08 m) in the true map, held at 0.157-0.161
+m in the robot's map.
+
+The rule (``online.edge_cells`` = N, 0: off): the known cells more than z-bar above a
+known cell or a hole within N cells (Chebyshev distance: N = 1 is the eight neighbours)
+are *edge cells*; in the footstep rule's map they are :data:`~stairkit.planner.online.
+gaps.GAP` (``+inf``), as gap cells are: a footstep whose z is known and whose footprint
+covers one breaks R1 (the on-line adjustment then slides it back), a footstep of
+unspecified z is unchanged. The footprint thus keeps N cells from every known drop: 2 cm
+of every tread with N = 1, the smeared cell when there is one. The cost: the 0.30 m
+treads of ``stairs_small`` leave a 1 cm window for the 0.27 m footprint instead of 3 cm.
+
+The swing test (:func:`~stairkit.planner.online.swing_maps.swing_maps`) does not lower
+the cells of :func:`edge_mask` within ``1 + edge_cells`` cells by ``swing_tolerance``
+either: lowered, the swings that pass a riser's top edge at the lowest apex the test
+accepts passed it 5 mm low on the true map (measured on ``stairs_small``, physics, 1500
+iterations, adjustment 0.06: 3 of 30 steps, R3 at landing, the heel's corner over the
+upper tread's edge as the foot came down onto the lower one, and the toe's at lift-off
+below the next riser's edge); with a smeared nosing the true edge is the cell behind the
+mapped one.
+
+:func:`with_edges` applies the footstep rule, :func:`edge_mask` is the mask alone.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from stairkit.planner.online.gaps import GAP
+
+__all__ = ["edge_mask", "low_within", "with_edges"]
+
+
+def low_within(heights: np.ndarray, cells: int) -> np.ndarray:
+    """The lowest known cell (holes included) within ``cells`` of each cell (Chebyshev) [m].
+
+    Unknown cells count as ``+inf``; cells off the grid do not count.
+    """
+    values = np.where(np.isnan(heights), np.inf, heights).astype(np.float32)
+    out = values.copy()
+    ny, nx = values.shape
+    for dy in range(-cells, cells + 1):
+        for dx in range(-cells, cells + 1):
+            ys, yd = slice(max(dy, 0), ny + min(dy, 0)), slice(max(-dy, 0), ny + min(-dy, 0))
+            xs, xd = slice(max(dx, 0), nx + min(dx, 0)), slice(max(-dx, 0), nx + min(-dx, 0))
+            np.minimum(out[yd, xd], values[ys, xs], out=out[yd, xd])
+    return out
+
+
+def edge_mask(heights: np.ndarray, rise: float, cells: int) -> np.ndarray:
+    """(ny, nx) mask of the known cells more than ``rise`` above a cell within ``cells``.
+
+    Args:
+        heights: (ny, nx) heights [m] (NaN unknown: ignored; -inf hole: low).
+        rise: z-bar [m].
+        cells: Chebyshev radius of the neighbourhood [cells] (0: no cell).
+
+    Returns:
+        (ny, nx) bool array.
+    """
+    if cells <= 0:
+        return np.zeros(np.shape(heights), dtype=bool)
+    low = low_within(heights, int(cells))
+    with np.errstate(invalid="ignore"):
+        return np.isfinite(heights) & (heights > low + np.float32(rise))
+
+
+def with_edges(support: np.ndarray, heights: np.ndarray, rise: float, cells: int
+               ) -> np.ndarray:
+    """``support`` (the footstep rule's map) with the edge cells of ``heights`` as GAP.
+
+    Args:
+        support: (ny, nx) map the footstep rule reads [m].
+        heights: (ny, nx) known heights the edges are found on [m].
+        rise: z-bar [m].
+        cells: ``online.edge_cells`` (0: ``support`` unchanged).
+
+    Returns:
+        A float32 array (``support`` itself when nothing is marked).
+    """
+    mask = edge_mask(heights, rise, cells)
+    if not mask.any():
+        return support
+    out = np.array(support, dtype=np.float32)
+    out[mask] = GAP
+    return out
