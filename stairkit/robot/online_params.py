@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-from stairkit.world.keytable import CHOICE, INTEGER, NUMBER, NUMBERS, SECTION, Key
+from stairkit.world.keytable import BOOL, CHOICE, INTEGER, NUMBER, NUMBERS, SECTION, Key
 
 __all__ = ["BACKENDS", "OnlineParams", "CameraParams", "MappingParams", "OnlineSection",
            "ONLINE_KEYS", "CAMERA_KEYS", "MAPPING_KEYS", "online_section"]
@@ -56,6 +56,10 @@ class OnlineParams:
             covers no known cell more than z-bar above a known cell or hole within this
             many cells (the top of a riser, where the mapper smears the upper tread one
             cell onto the lower one: :mod:`stairkit.planner.online.edges`); 0: none.
+        volume_unknown_free: R3's body volume beyond the cylinder B reads unknown cells
+            as free for the on-line swing and body tests (B keeps them as obstacles:
+            :mod:`stairkit.planner.kernels.online_body`); false: the whole volume reads
+            them as obstacles (docs/online.md, "Body volume on-line").
     """
 
     known_ratio: float = 0.9
@@ -71,7 +75,8 @@ class OnlineParams:
     frontier_views: int = 3
     view_radius: float = 1.0
     view_distance: float = 0.5
-    edge_cells: int = 1
+    edge_cells: int = 0
+    volume_unknown_free: bool = False
 
 
 @dataclass(frozen=True)
@@ -208,6 +213,8 @@ ONLINE_KEYS = (
         default=_ONL.view_distance, low=0.0, high=100.0),
     Key("edge_cells", INTEGER, "the edge margin of a known footstep [cells]",
         default=_ONL.edge_cells, low=0, high=10),
+    Key("volume_unknown_free", BOOL, "whether R3's volume beyond B reads unknown cells as "
+        "free", default=_ONL.volume_unknown_free),
     Key("known_radius", NUMBER, "the known radius around the start feet [m]",
         default=OnlineSection().known_radius, low=0.0, high=100.0),
     Key("camera", SECTION, "a mapping", default={}, table=CAMERA_KEYS),

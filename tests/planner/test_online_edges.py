@@ -61,12 +61,12 @@ def test_edge_mask_marks_cells_above_a_lower_one_within_the_reach() -> None:
 
 
 def test_edge_cells_is_a_validated_online_key(tmp_path: Path) -> None:
-    assert OnlineParams().edge_cells == 1
+    assert OnlineParams().edge_cells == 0
     text = (HRP4 / "robot.yaml").read_text(encoding="utf-8")
-    assert load_robot("hrp4").online.planner.edge_cells == 1 and "edge_cells: 1" in text
+    assert load_robot("hrp4").online.planner.edge_cells == 0 and "edge_cells: 0" in text
     folder = tmp_path / "robot"
     shutil.copytree(HRP4, folder)
-    (folder / "robot.yaml").write_text(text.replace("edge_cells: 1", "edge_cells: -1"),
+    (folder / "robot.yaml").write_text(text.replace("edge_cells: 0", "edge_cells: -1"),
                                        encoding="utf-8")
     with pytest.raises(RobotError, match="edge_cells"):
         load_robot(folder)

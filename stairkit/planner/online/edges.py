@@ -16,8 +16,12 @@ are *edge cells*; in the footstep rule's map they are :data:`~stairkit.planner.o
 gaps.GAP` (``+inf``), as gap cells are: a footstep whose z is known and whose footprint
 covers one breaks R1 (the on-line adjustment then slides it back), a footstep of
 unspecified z is unchanged. The footprint thus keeps N cells from every known drop: 2 cm
-of every tread with N = 1, the smeared cell when there is one. The cost: the 0.30 m
-treads of ``stairs_small`` leave a 1 cm window for the 0.27 m footprint instead of 3 cm.
+of every tread with N = 1, the smeared cell when there is one. The cost, measured: the
+0.30 m treads of ``stairs_small`` leave a 1 cm window for the 0.27 m footprint instead of
+3 cm, and the tree of ``tests/planner/test_online_faces.py`` (3 x 3000 iterations, seeds
+0 and 1) reaches the second tread with 110 and 3 vertices and the goal never (N = 0: the
+fourth tread, 977 and 2034 vertices, a goal plan). **Off by default** (N = 0); the
+Corridor's 0.40 m treads leave room for it (docs/online.md, "Edge cells").
 
 The swing test (:func:`~stairkit.planner.online.swing_maps.swing_maps`) does not lower
 the cells of :func:`edge_mask` within ``1 + edge_cells`` cells by ``swing_tolerance``

@@ -166,12 +166,11 @@ class OnlinePlanner:
         # Footstep adjustment as off-line (docs/planner.md) with online.adjust_shift and
         # the planner block's adjust_turn, on the known cells (adjust_known_footstep).
         shift, turn = float(online.adjust_shift), adjust_options(self.problem)[1]
-        # R3's body volume beyond B reads unknown cells as free, B as obstacles
-        # (planner.kernels.online_body: the camera's blind zone, docs/online.md).
         self.search = self.problem.search._replace(
             known_ratio=float(online.known_ratio),
             height_tolerance=float(online.height_tolerance),
-            adjust=adjust_offsets(shift, turn, resolution), volume_unknown_free=True)
+            adjust=adjust_offsets(shift, turn, resolution),
+            volume_unknown_free=bool(online.volume_unknown_free))  # kernels.online_body
         self.walkable = sampling_options(params)[1] == "walkable"
         self.online = online
         #: Growth of known obstacle cells for the swing and body tests [m]: how far the
@@ -250,19 +249,14 @@ class OnlinePlanner:
         self.field = (planner_field(p, float(self.online.height_tolerance), footsteps)
                       if cost_to_go.ON else None)
         self.views.refresh(np.isnan(footsteps))
+        tol, edges = float(self.online.height_tolerance), int(self.online.edge_cells)
         strict, optimistic = swing_maps(lifted, getattr(snapshot, "faces", None), ceiling,
                                         float(self.online.swing_tolerance), self.body_margin,
-                                        self.problem.resolution, footsteps,
-                                        float(self.online.height_tolerance),
-                                        1 + int(self.online.edge_cells))
-        # Unknown cells between known surfaces of different heights do not support a
-        # known z (planner.online.gaps): a footprint over such a sliver breaks R1.
-        support = with_gaps(footsteps, float(self.online.height_tolerance),
-                            self.footprint_reach, p.resolution)
-        # Nor the known cells at the top of a level change (the smear of a tread's
-        # nosing onto the lower tread: planner.online.edges).
-        support = with_edges(support, footsteps, float(self.online.height_tolerance),
-                             int(self.online.edge_cells))
+                                        p.resolution, footsteps, tol, 1 + edges)
+        # Unknown cells between known surfaces of different heights (planner.online.gaps)
+        # and edge cells (planner.online.edges) do not support a known z: R1 breaks.
+        support = with_edges(with_gaps(footsteps, tol, self.footprint_reach, p.resolution),
+                             footsteps, tol, edges)
         cells = (np.flatnonzero(~np.isneginf(heights).reshape(-1)).astype(np.int64)
                  if self.walkable else np.zeros(0, np.int64))
         maps = Terrain(support, strict, optimistic, self.clearance, cells, float(origin[0]),

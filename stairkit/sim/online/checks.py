@@ -124,20 +124,22 @@ _UNSEEN = 100.0
 def step_ok_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarray,
                    first_foot: int, apex: float, tolerance: float,
                    body_margin: float = 0.0, known_ratio: float | None = None,
-                   edge_cells: int = 0) -> bool:
+                   edge_cells: int = 0, volume_unknown_free: bool = False) -> bool:
     """Whether the step ``poses[0] -> poses[2]`` satisfies R1-R3 on the robot's map.
 
     :func:`step_failure_on_map` is None (same arguments; it says which test fails).
     """
     return step_failure_on_map(problem, snapshot, poses, first_foot, apex, tolerance,
-                               body_margin, known_ratio, edge_cells) is None
+                               body_margin, known_ratio, edge_cells,
+                               volume_unknown_free) is None
 
 
 def step_failure_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarray,
                         first_foot: int, apex: float, tolerance: float,
                         body_margin: float = 0.0,
                         known_ratio: float | None = None,
-                        edge_cells: int = 0) -> str | None:
+                        edge_cells: int = 0,
+                        volume_unknown_free: bool = False) -> str | None:
     """Which requirement the step ``poses[0] -> poses[2]`` fails on the robot's map, or None.
 
     For a step the walk adds itself (the step that stops the robot), on the planner's
@@ -150,8 +152,10 @@ def step_failure_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarr
     planner's known-cell rule gives it a known z (at least that fraction of its cells known,
     all within ``tolerance``), and its footprint may not cover the edge cells of
     ``edge_cells`` (:mod:`~stairkit.planner.online.edges`). R3's body is tested as the
-    planner tests it (:mod:`~stairkit.planner.kernels.online_body`): the cylinder B with
-    unknown cells as above, the body volume beyond B with unknown cells free. The new
+    planner tests it: with ``volume_unknown_free``
+    (:mod:`~stairkit.planner.kernels.online_body`) the cylinder B with unknown cells as
+    above and the body volume beyond B with unknown cells free, else the whole volume
+    with unknown cells as above. The new
     stance's body is also checked against known cells grown by ``body_margin`` [m] as the
     on-line planner grows them (:func:`~stairkit.planner.online.margin.dilate_known`).
     Cells with a face bound (``snapshot.faces``: walls seen from the side) count at least
@@ -221,13 +225,15 @@ def step_failure_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarr
     # beyond B with unknown cells free.
     params = problem.params
     cylinder = replace(params, body_ahead=0.0, body_behind=0.0)
-    report = check_plan(plan, emap, cylinder, (land.x, land.y), 1.0, problem.foot_size)
+    report = check_plan(plan, emap, cylinder if volume_unknown_free else params,
+                        (land.x, land.y), 1.0, problem.foot_size)
     if not report.ok:
         return f"{report.requirement}: {report.message}"
     seen = np.where(np.isnan(heights), np.float32(np.nan), known)
     if faces is not None:
         seen = np.fmax(seen, np.asarray(faces, dtype=np.float32))
-    free = np.where(np.isnan(seen), np.float32(-np.inf), seen).astype(np.float32)
+    free = (np.where(np.isnan(seen), np.float32(-np.inf), seen).astype(np.float32)
+            if volume_unknown_free else known)
     body = (float(params.z_b), float(params.r_b), float(params.body_ahead),
             float(params.body_behind))
     x0, y0 = float(origin[0]), float(origin[1])
