@@ -2,7 +2,7 @@
 
 Usage (from the repository root, ``PYTHONPATH=$PWD``):
     python benchmarks/bench_simulate.py [WORLD.yaml ...] [--iterations N] [--mode M]
-    python benchmarks/bench_simulate.py --suite hard [--loops open]
+    python benchmarks/bench_simulate.py --suite hard [--loops open] [--seeds 0,1,2]
     python benchmarks/bench_simulate.py --suite robust [--seeds 0,1] [--steps 30]
 
 ``--suite worlds`` (default): the staircase test world ``tests/sim/data/stairs_walk.yaml``
@@ -10,7 +10,9 @@ with its hand-written plan (18 steps), then every bundled world under ``worlds/`
 with ``--iterations`` RRT* iterations (seed 0), each walked with IS-MPC open loop and
 closed loop (``--loops``). ``--suite hard``: the same for every world of ``worlds/hard/``
 (the planner work's hard-world suite), planned by the optimal planner (the unsolvable
-world reports its exit). Stages: build, plan, gait (IS-MPC fast path), scene (MJCF,
+world reports its exit) or by RRT* (``--hard-planner rrtstar``: ``--iterations``, doubled
+twice when no plan is found, once per seed of ``--seeds``, default 0; rows carry their
+``seed``). Stages: build, plan, gait (IS-MPC fast path), scene (MJCF,
 compile, reference), simulate (controller 100 Hz, MuJoCo 500 Hz; split into control,
 physics, closed-loop IS-MPC and the rest).
 
@@ -114,9 +116,11 @@ def _row_metrics(result: Any) -> dict:
 
 # ------------------------------------------------------------------ worlds suite
 def timed_walk(world_path: Path, iterations: int, mode: str, loops: list[str],
-               planner: str = "rrtstar") -> list[dict]:
-    """One world planned once and walked with each IS-MPC loop, timed per stage."""
-    base: dict = {"world": world_path.stem, "mode": mode, "planner": planner}
+               planner: str = "rrtstar", seed: int = 0, plans_dir: Path | None = None
+               ) -> list[dict]:
+    """One world planned once (RRT*: with ``seed``) and walked with each IS-MPC loop,
+    timed per stage; the plan written to ``plans_dir/<world>-s<seed>.json`` if given."""
+    base: dict = {"world": world_path.stem, "mode": mode, "planner": planner, "seed": seed}
     t0 = time.perf_counter()
     prepared = prepare_world(world_path)
     base["build_s"] = time.perf_counter() - t0
@@ -131,13 +135,16 @@ def timed_walk(world_path: Path, iterations: int, mode: str, loops: list[str],
     else:
         for attempt in range(3):  # double the iterations when no plan was found
             base["plan_iterations"] = iterations * 2**attempt
-            outcome = plan_prepared(prepared, iterations=base["plan_iterations"], seed=0)
+            outcome = plan_prepared(prepared, iterations=base["plan_iterations"], seed=seed)
             if outcome.success and outcome.plan is not None:
                 break
         else:
             return [base | {"error": f"no plan in {base['plan_iterations']} iterations"}]
         plan = outcome.plan
     base["plan_s"] = time.perf_counter() - t0
+    if plans_dir is not None:
+        plans_dir.mkdir(parents=True, exist_ok=True)
+        (plans_dir / f"{world_path.stem}-s{seed}.json").write_text(plan.to_json() + "\n")
     rows = []
     for loop in loops:
         walk = run_walk(prepared, plan, options=SimOptions(mode=mode, mpc_loop=loop))
@@ -158,13 +165,15 @@ def _f(v: Any, fmt: str = ".3f") -> str:
     return "-" if v is None or (isinstance(v, float) and not np.isfinite(v)) else format(v, fmt)
 
 
-def _baseline_world_rows(baseline: Path, world: Path, planner: str,
+def _baseline_world_rows(baseline: Path, world: Path, planner: str, seed: int,
                          args: argparse.Namespace) -> list[dict]:
-    """One world planned and walked by the tree at ``baseline`` (this script, its stairkit)."""
+    """One world planned (with ``seed``) and walked by the tree at ``baseline`` (this
+    script, its stairkit; a tree without ``--seeds`` plans with seed 0 only)."""
     option = "--hard-planner" if args.suite == "hard" else "--planner"
+    extra = ["--seeds", str(seed)] if seed != 0 else []
     return _run_baseline(baseline, ["--suite", args.suite, str(world), option, planner,
                                     "--iterations", str(args.iterations), "--mode", args.mode,
-                                    "--loops", args.loops])
+                                    "--loops", args.loops, *extra])
 
 
 def _run_baseline(baseline: Path, arguments: list[str]) -> list[dict]:
@@ -190,40 +199,44 @@ def worlds_suite(args: argparse.Namespace) -> None:
         worlds = args.worlds or [STAIRS_WORLD, *sorted((ROOT / "worlds").glob("*.yaml"))]
     planner = args.hard_planner if args.suite == "hard" else args.planner
     loops = args.loops.split(",")
-    print(f"{'world':<12} {'loop':<6} {'steps':>7} {'sim s':>6} {'plan':>6} {'gait':>6} "
+    # The optimal planner is deterministic: one plan whatever the seeds.
+    seeds = [int(s) for s in (args.seeds or "0").split(",")] if planner != "optimal" else [0]
+    print(f"{'world':<12} {'sd':<2} {'loop':<6} {'steps':>7} {'sim s':>6} {'plan':>6} {'gait':>6} "
           f"{'sim':>6} {'ctrl':>6} {'phys':>6} {'mpc':>6} {'RTF sim':>8} {'RTF all':>8} "
           f"{'p99':>6} {'land':>6} {'yaw':>6}  result")
     rows = []
     baseline = Path(args.baseline).resolve() if args.baseline else None
-    for world in worlds:
+    for seed, world in ((s, w) for s in seeds for w in worlds):
         try:
-            got = timed_walk(world.resolve(), args.iterations, args.mode, loops, planner)
+            got = timed_walk(world.resolve(), args.iterations, args.mode, loops, planner,
+                             seed, Path(args.plans_dir) if args.plans_dir else None)
         except StairkitError as exc:
-            got = [{"world": world.stem, "error": str(exc)}]
+            got = [{"world": world.stem, "seed": seed, "error": str(exc)}]
         for row in got:
             row["tree"] = "this"
         if baseline is not None:
-            got += [row | {"tree": "base"} for row in _baseline_world_rows(
-                baseline, world.resolve(), planner, args)]
+            got += [row | {"tree": "base", "seed": seed} for row in _baseline_world_rows(
+                baseline, world.resolve(), planner, seed, args)]
         rows += got
         for row in got:
             if "error" in row:
-                print(f"{row['world']:<12} {row['tree']:<4} {row['error']}")
+                print(f"{row['world']:<12} s{seed} {row['tree']:<4} {row['error']}",
+                      flush=True)
                 continue
             status = "fell: " + row["fall"] if row["fall"] else (
                 "ok" if row["reached_goal"] else "goal missed")
             if baseline is not None:
                 status = f"[{row['tree']}] {status}"
-            print(f"{row['world']:<12} {row['mpc_loop']:<6} {row['steps_done']:>3}/"
+            print(f"{row['world'][:12]:<12} s{seed} {row['mpc_loop']:<6} {row['steps_done']:>3}/"
                   f"{row['steps']:<3} {row['sim_time_s']:>6.1f} {row['plan_s']:>6.2f} "
                   f"{row['gait_s']:>6.2f} {row['simulate_s']:>6.2f} {row['control_s']:>6.2f} "
                   f"{row['physics_s']:>6.2f} {row['mpc_s']:>6.2f} {row['rtf_simulate']:>8.1f} "
                   f"{row['rtf_total']:>8.1f} {_f(row['force_ratio_p99']):>6} "
                   f"{_f(row['landing_error_max_m']):>6} "
-                  f"{_f(row['landing_yaw_error_max_rad']):>6}  {status}")
+                  f"{_f(row['landing_yaw_error_max_rad']):>6}  {status}", flush=True)
     RESULTS.mkdir(parents=True, exist_ok=True)
     out = {"machine": _machine(), "iterations": args.iterations, "planner": planner,
-           "rows": rows}
+           "seeds": seeds, "rows": rows}
     if baseline is not None:
         out["baseline"] = str(baseline)
     path = RESULTS / (args.out or ("bench_simulate_hard.json" if args.suite == "hard"
@@ -323,7 +336,7 @@ def robust_suite(args: argparse.Namespace) -> None:
     rmodel = load_robot_model(robot)
     if args.warmup:
         _warm_up(robot, rmodel)
-    seeds = [int(s) for s in args.seeds.split(",")]
+    seeds = [int(s) for s in (args.seeds or "0,1").split(",")]
     kinds = args.kinds.split(",") if args.kinds else list(WALK_KINDS)
     settings = {name: SETTINGS[name] for name in args.controllers.split(",")}
     baseline = Path(args.baseline).resolve() if args.baseline else None
@@ -410,7 +423,9 @@ def main() -> None:
     parser.add_argument("--iterations", type=int, default=40000)
     parser.add_argument("--mode", choices=("physics", "kinematic"), default="physics")
     parser.add_argument("--loops", default="open,closed", help="IS-MPC loops (worlds suite)")
-    parser.add_argument("--seeds", default="0,1")
+    parser.add_argument("--seeds", default="",
+                        help="robust suite: walk seeds (default 0,1); worlds and hard "
+                        "suites: RRT* plan seeds (default 0)")
     parser.add_argument("--kinds", default="", help="walk kinds (default: all)")
     parser.add_argument("--steps", type=int, default=30)
     parser.add_argument("--controllers", default="open,closed",
@@ -419,6 +434,9 @@ def main() -> None:
     parser.add_argument("--directions", type=int, default=8, help="push directions")
     parser.add_argument("--no-perturb", action="store_true",
                         help="robust suite: walks only (no pushes, no noise)")
+    parser.add_argument("--plans-dir", default="",
+                        help="worlds and hard suites: write each plan there "
+                        "(<world>-s<seed>.json, footsteps.json format)")
     parser.add_argument("--out", default="", help="result file name under benchmarks/results")
     parser.add_argument("--baseline", default="",
                         help="robust suite: also walk every walk with the tree at this path")
