@@ -52,7 +52,7 @@ class Replay:
         time: (T,) [s].
         qpos: (T, nq).
         com: (T, 3) [m].
-        zmp: (T, 3) [m].
+        zmp: (T, 3) [m]; NaN rows at ticks without sole contact.
         com_ref: (T, 3) [m].
         zmp_ref: (T, 3) [m].
         extra: Every other array of the file (``soles``, ``force``, ``metrics`` ...).
@@ -112,7 +112,10 @@ REPLAY_ARRAYS = (
     ArraySpec("time", "float", ("T",)),
     ArraySpec("qpos", "float", ("T", "nq"), bound=1.0e5),
     *(ArraySpec(name, "float", ("T", 3), bound=1.0e5)
-      for name in ("com", "zmp", "com_ref", "zmp_ref")),
+      for name in ("com", "com_ref", "zmp_ref")),
+    # The measured ZMP is NaN at ticks without sole contact (a fall, a jump of the
+    # physics): such a walk's replay is read back and played like any other.
+    ArraySpec("zmp", "float", ("T", 3), bound=1.0e5, nan=True),
 )
 
 
