@@ -27,11 +27,18 @@ import math
 import numpy as np
 import pinocchio as pin
 
-from stairkit.control.compliance import SoleCompliance
+from stairkit.control.compliance_apply import (
+    add_offset_rates,
+    add_stance_rates,
+    make_compliance,
+    offset_target,
+    update_from_ground,
+)
 from stairkit.control.dls import dls_step
 from stairkit.control.leg_reach import LegReach
 from stairkit.control.options import ControllerOptions
 from stairkit.control.reference import SUPPORT_LEFT, SUPPORT_RIGHT, WalkReference
+from stairkit.control.rooted_solve import RootedSolver, contact_roots
 from stairkit.control.sole_targets import SoleTargets
 from stairkit.control.swing import toe_offset
 from stairkit.errors import ControlError
@@ -97,25 +104,17 @@ class KinematicController:
         nv = self.model.nv
         self._soles = (rmodel.left_sole, rmodel.right_sole)
         self._half_length = 0.5 * float(rmodel.robot.foot_size[0])
-        # Force-level compliance of the soles on the ground (closed loop only).
-        self._compliance = (SoleCompliance(self.options.compliance,
-                                           0.5 * np.asarray(rmodel.robot.foot_size, dtype=float),
-                                           self.dt)
-                            if self.options.feedback and self.options.compliance.active
-                            else None)
+        # Force-level compliance of the soles on the ground (closed loop only;
+        # control/compliance_apply.py).
+        self._compliance = make_compliance(self.options, rmodel.robot.foot_size, self.dt)
         self._rows = np.zeros((24, nv))
-        # Contact-consistent step (closed loop, :meth:`_rooted_solve`): the raw LOCAL_WORLD_
-        # ALIGNED Jacobian of each sole, the soles held as the kinematic root, and the
-        # reduced problem over the actuated joints.
+        # Contact-consistent step (closed loop, ``options.contact_root``;
+        # control/rooted_solve.py): the raw LOCAL_WORLD_ALIGNED Jacobian of each sole and
+        # the soles held as the kinematic root.
         self._sole_jac = np.zeros((2, 6, nv))
         self._roots: tuple[int, ...] = ()
         self._loaded: np.ndarray | None = None
-        nj = len(rmodel.v_index)
-        self._expand = np.zeros((nv, nj))  # dv = _expand @ dv_joints
-        self._expand[rmodel.v_index, np.arange(nj)] = 1.0
-        self._reduced_hessian = np.zeros((nj, nj))
-        self._reduced_index = np.arange(nj)
-        self._root_scale = np.array([1.0, 1.0, 1.0] + [self._half_length] * 3)
+        self._rooted = RootedSolver(nv, rmodel.v_index, self._half_length)
         self._rhs = np.zeros(24)
         self._hessian = np.zeros((nv, nv))
         self._shift = np.zeros(3)
@@ -212,14 +211,8 @@ class KinematicController:
             shift += self._measured_soles[foot] - data.oMf[self._soles[foot]].translation
         shift /= len(feet)
         if self.options.contact_root:
-            # The kinematic root: the anchoring soles that bear weight, except one whose
-            # heel lifts (it rolls about its toe edge by design, it does not stay put).
             k1 = min(k + 1, len(self.reference) - 1)
-            loaded = self._loaded
-            self._roots = tuple(f for f in feet
-                                if self._toe[k, f] == 0.0 and self._toe[k1, f] == 0.0
-                                and (loaded is None or loaded[f]))
-
+            self._roots = contact_roots(feet, self._toe[k], self._toe[k1], self._loaded)
 
     def frame_position(self, frame: int) -> np.ndarray:
         """World position of a frame at the tick's evaluation configuration [m]."""
@@ -295,22 +288,12 @@ class KinematicController:
                 target = target @ np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
             comply = self._compliance if self._closed_loop else None
             if comply is not None:
-                # Force control of the soles (control/compliance.py): the offsets to the
-                # targets, and this tick's change of them as feedforward.
-                if comply.tilting:
-                    roll, pitch = comply.tilt[foot]
-                    target = target @ pin.rpy.rpyToMatrix(float(roll), float(pitch), 0.0)
-                if comply.shifting:
-                    now[:2] += comply.shift[foot]
-                    nxt[:2] += comply.shift[foot]
-                lift = float(comply.height[foot])
-                now[2] += lift
-                nxt[2] += lift
+                # Force control of the soles (control/compliance_apply.py): the offsets to
+                # the targets, and this tick's change of them as feedforward.
+                target = offset_target(comply, foot, now, nxt, target)
             err[:3] = a * (now[:3] - (current.translation + shift)) + (nxt[:3] - now[:3])
             if comply is not None:
-                err[2] += comply.rate[foot, 2]
-                if comply.shifting:
-                    err[:2] += comply.rate[foot, :2]
+                add_offset_rates(comply, foot, err)
             err[3:] = a * (rot @ pin.log3(rot.T @ target))
             turn = float(nxt[3] - now[3])
             err[5] += math.atan2(math.sin(turn), math.cos(turn))
@@ -323,8 +306,8 @@ class KinematicController:
                 # (A heel lifting about the toe edge moves the centre forward: that
                 # change only, so the toe edge stays where it is.)
                 err[0:2] = nxt[:2] - now[:2] if toe != toe_next else 0.0
-                if comply is not None and comply.shifting:
-                    err[0:2] += self._stance_scale * comply.rate[foot, :2]
+                if comply is not None:
+                    add_stance_rates(comply, foot, err, self._stance_scale)
                 err[5] = 0.0
                 yaw_now = math.atan2(rot[1, 0], rot[0, 0])
                 if self._touchdown[foot]:
@@ -383,43 +366,14 @@ class KinematicController:
     def _solve(self) -> np.ndarray:
         """The weighted DLS step of the assembled rows (:func:`dls_step`).
 
-        With soles on the ground in closed loop (``options.contact_root``), the step of
-        :meth:`_rooted_solve` instead.
+        With soles on the ground in closed loop (``options.contact_root``), the rooted
+        step (:class:`~stairkit.control.rooted_solve.RootedSolver`) instead.
         """
         if self._roots:
-            return self._rooted_solve()
+            return self._rooted.solve(self._rows, self._rhs, self._sole_jac, self._roots,
+                                      self._damping, self._posture_w, self._posture_rhs)
         return dls_step(self._rows, self._rhs, self._hessian, self._damping,
                         self.rmodel.v_index, self._posture_w, self._posture_rhs)
-
-    def _rooted_solve(self) -> np.ndarray:
-        """The DLS step with the base motion implied by the soles on the ground.
-
-        In physics the base is re-measured every tick, so base motion that no joint
-        realizes is thrown away: a correction that the free-floating solve puts into the
-        base's roll (the cheapest way to re-tilt a rolled support sole) never happens and
-        leaves a steady error elsewhere (measured on building_stairs: the landing sole
-        2 cm above its tread for 0.45 s while the support sole rolled 0.145 rad). Here the
-        soles of :attr:`_roots` are the kinematic root: the base velocity is the one that
-        keeps them where they are, ``v_b = M v_j`` with ``M = -J_b^+ J_j`` (their stacked
-        Jacobians; exact for one sole, whose base block is invertible, least squares for
-        two; angular rows scaled by the half sole length [m] so that both rows are corner
-        displacements). Every task row is then a function of the joints alone; the rooted
-        soles' own rows vanish for one sole and become their relative motion for two. The
-        base is not damped (it is no longer a variable); the joints are, as before.
-
-        Returns:
-            (nv,) the step (base part ``M v_j``); NaN if not positive definite.
-        """
-        roots = self._roots
-        jac = self._sole_jac[list(roots)] * self._root_scale[None, :, None]
-        jac = jac.reshape(6 * len(roots), -1)
-        v_index = self.rmodel.v_index
-        base = jac[:, :6]
-        expand = self._expand
-        expand[:6] = -np.linalg.lstsq(base, jac[:, v_index], rcond=None)[0]
-        dq = dls_step(self._rows @ expand, self._rhs, self._reduced_hessian, self._damping,
-                      self._reduced_index, self._posture_w, self._posture_rhs)
-        return expand @ dq
 
     def _latch_swing_offsets(self, k: int) -> None:
         """At lift-off, store where each lifted sole really is (after :meth:`_measure`)."""
@@ -442,13 +396,9 @@ class KinematicController:
         comply, soles = self._compliance, self._measured_soles
         if comply is None or soles is None:
             return
-        k1 = min(k + 1, len(self.reference) - 1)
-        contact = self._in_contact[k] & self._landed
-        if loaded is not None:
-            contact = contact & loaded
-        heel = (self._toe[k] != 0.0) | (self._toe[k1] != 0.0)
-        comply.update(self.reference.zmp[k], soles, self._measured_yaws,
-                      self._measured_rotations, contact, heel, foot_force, foot_cop)
+        update_from_ground(comply, self.reference, k, self._in_contact, self._landed,
+                           self._toe, loaded, soles, self._measured_yaws,
+                           self._measured_rotations, foot_force, foot_cop)
 
     def step(self, k: int, q_measured: np.ndarray | None = None,
              zmp_measured: np.ndarray | None = None,

@@ -90,3 +90,54 @@ def test_push_during_a_swing_lands_badly_but_stands(rmodel):
     assert poor.yaw_error.max() > 0.03  # a poor landing by the walk's own bound ...
     assert poor.error.max() > good.error.max() + 0.005
     assert pushed.metrics.landing_yaw_error_max_rad == pytest.approx(poor.yaw_error.max())
+
+
+@pytest.mark.slow
+def test_a_fall_with_no_sole_on_the_ground_replays(tmp_path):
+    """A fall whose last ticks have no sole contact (measured ZMP NaN) is read back and
+    rendered by ``stairkit replay``.
+
+    building_stairs' optimal plan walked in closed loop with the contact-rooted IK step
+    (``ControllerOptions.contact_root``, off by default because it falls on the climbs:
+    docs/simulation.md) tips at 5.9 s with no sole bearing weight for 0.2 s.
+    """
+    from dataclasses import replace
+    from pathlib import Path
+
+    from stairkit.cli.pipeline import prepare_world
+    from stairkit.control.controller import KinematicController
+    from stairkit.control.swing_shape import shape_plan_swings
+    from stairkit.gait.ismpc import IsMpc
+    from stairkit.planner.footsteps import load_plan
+    from stairkit.sim import WalkSimulator
+    from stairkit.sim.mpc_loop import MAX_ITER
+    from stairkit.sim.scene_walk import prepare_walk
+
+    root = Path(__file__).parents[2]
+    prepared = prepare_world(root / "worlds" / "hard" / "building_stairs.yaml")
+    shaped = shape_plan_swings(load_plan(Path(__file__).parent / "data"
+                                         / "building_stairs_optimal.json"),
+                               prepared.emap, prepared.robot)
+    gait = generate_gait(shaped.plan, prepared.robot)
+    w = prepare_walk(prepared.emap, prepared.robot, prepared.world, gait, shaped.floors)
+
+    def factory(rm, reference, q0, options):
+        return KinematicController(rm, reference, q0, replace(options, contact_root=True))
+
+    sim = WalkSimulator(w.scene, w.rmodel, SimOptions(mpc_loop="closed"), controller=factory)
+    sim.feed(w.reference, mpc=IsMpc(shaped.plan, prepared.robot, max_iter=MAX_ITER))
+    with pytest.raises(WalkFall) as info:
+        sim.run()
+    result = info.value.result
+    assert "no sole bears weight" in str(info.value)
+    assert np.isnan(result.recording.zmp).any()  # the ticks without sole contact
+    replay = tmp_path / "fall.npz"
+    write_replay_npz(replay, w.mjcf, result, result.summary())
+    back = read_replay_npz(replay)
+    assert np.array_equal(back.zmp, result.recording.zmp, equal_nan=True)
+    if shutil.which("ffmpeg") is None:
+        pytest.skip("needs the ffmpeg executable")
+    video = tmp_path / "fall.mp4"
+    assert main(["replay", str(replay), "--video", str(video), "--size", "160", "120",
+                 "--fps", "5", "--fast"]) == 0
+    assert video.read_bytes()[4:8] == b"ftyp"
