@@ -124,6 +124,14 @@ control:                       # kinematic controller, actuators and simulation 
     # the closed-loop IS-MPC trusts the measured state with this time constant,
     # 0.01 / (0.01 + 0.05) = 0.17 per tick (sim.mpc_loop.estimate_gain).
     com_lag: 0.05              # [s]
+    # In closed-loop IS-MPC the stabilizer's CoM shift is re-planned from, not pulled back:
+    # at the full zmp_gain the descents drift sideways (building_stairs' RRT* seed-2 plan:
+    # CoM 4.7 cm rms off in a two-tread swing, tipped at 19.26 s at every dfz from 1e-4 to
+    # 4e-4). Closed loop, by this scale (docs/simulation.md, "Gain margin"): 0 three of four
+    # plans fall; 0.2 all walk; 0.4 all six walk at dfz 1e-4, 2e-4 and 4e-4; 0.5 1e-4
+    # falls on two; 0.6 1e-4 falls on one. Open loop keeps zmp_gain (at 2.5 the optimal
+    # plan tips at 8.5 s).
+    closed_zmp_scale: 0.4
   toe_off:                     # trailing heel lift after a long step down (docs/simulation.md)
     # Measured on worlds/hard/building_stairs.yaml, physics, open loop (docs/simulation.md,
     # "Building stairs: descents"): in the double support before a swing down two treads,
@@ -135,6 +143,10 @@ control:                       # kinematic controller, actuators and simulation 
     pitch: 0.4                 # heel lift about the toe edge over the double support [rad]; 0: off
     drop: 0.10                 # trailing footstep at least this much above the leading one [m]
     reach: 0.20                # ... and at least this far behind it along its sole [m]
+    # The trailing heel also lifts before a climbing swing when the ankle is out of the
+    # leg's reach (control/leg_reach.py); with the sole force control every building_stairs
+    # plan walks with it in both loops (docs/simulation.md, "Gain margin").
+    climb: true
   compliance:                  # sole force control in closed loop (stairkit/control/compliance.py)
     # Foot force difference control (Kajita et al. 2010; Caron et al. 2019, whose HRP-4
     # used 1e-4): in the double support the soles' commanded heights move apart at

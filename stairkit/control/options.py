@@ -59,10 +59,9 @@ class ControllerOptions:
         climb_heel_lift: Before a climbing swing, the trailing heel lifts by the least
             angle (at most ``toe_off_pitch``) that brings its ankle within the leg's reach
             of the hip under the CoM reference (:func:`~stairkit.control.leg_reach.
-            climb_heel_lift`). Off by default: it makes the references reachable
-            (``benchmarks/ik_reach.py --swings --climb-heel-lift``) but building_stairs'
-            22-step RRT* plan then falls or walks on its descent depending on 0.1 mm of
-            the leg's reach (``docs/simulation.md``).
+            climb_heel_lift`); the robot file's ``control.toe_off.climb`` (hrp4-long: on
+            since the sole force control, every building_stairs plan walks with it in both
+            IS-MPC loops; ``docs/simulation.md``).
         compliance: Force-level compliance of the soles on the ground in closed loop
             (foot damping, force difference, horizontal admittance:
             :mod:`stairkit.control.compliance`); the robot file's ``control.compliance``.
@@ -88,11 +87,21 @@ class ControllerOptions:
     compliance: ComplianceParams = ComplianceParams()
 
     @classmethod
-    def from_control(cls, control: ControlParams, feedback: bool = True) -> ControllerOptions:
-        """Options with the gains of the robot's ``control.feedback`` section."""
+    def from_control(cls, control: ControlParams, feedback: bool = True,
+                     closed_mpc: bool = False) -> ControllerOptions:
+        """Options with the gains of the robot's ``control.feedback`` section.
+
+        Args:
+            control: The robot's control parameters.
+            feedback: Closed loop on the measured robot (physics) or not.
+            closed_mpc: IS-MPC is re-solved from the measured state every tick: the
+                stabilizer's gain is ``zmp_gain * closed_zmp_scale``.
+        """
         f = control.feedback
+        zmp_gain = f.zmp_gain * (f.closed_zmp_scale if closed_mpc else 1.0)
         return cls(feedback=feedback, head_pitch=f.head_pitch, swing_feedback=f.swing_gain,
-                   com_feedback=f.com_gain, zmp_feedback=f.zmp_gain,
+                   com_feedback=f.com_gain, zmp_feedback=zmp_gain,
                    zmp_filter=f.zmp_filter, swing_clearance=f.swing_clearance,
                    toe_off_pitch=control.toe_off.pitch, toe_off_drop=control.toe_off.drop,
-                   toe_off_reach=control.toe_off.reach, compliance=control.compliance)
+                   toe_off_reach=control.toe_off.reach,
+                   climb_heel_lift=control.toe_off.climb, compliance=control.compliance)

@@ -16,7 +16,16 @@ from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
 from stairkit.errors import RobotError
-from stairkit.world.keytable import NUMBER, NUMBER_MAP, NUMBERS, SECTION, SECTION_LIST, TEXT, Key
+from stairkit.world.keytable import (
+    BOOL,
+    NUMBER,
+    NUMBER_MAP,
+    NUMBERS,
+    SECTION,
+    SECTION_LIST,
+    TEXT,
+    Key,
+)
 
 if TYPE_CHECKING:
     from stairkit.robot.params import Robot
@@ -106,6 +115,10 @@ class FeedbackParams:
             (the delay that best fits one to the other on an open-loop walk) [s]; the
             closed-loop IS-MPC trusts the measured state with this time constant
             (:func:`stairkit.sim.mpc_loop.estimate_gain`).
+        closed_zmp_scale: The stabilizer's gain when IS-MPC runs closed loop, as a
+            fraction of ``zmp_gain``: the re-solved plan starts from the measured CoM, so
+            the CoM the stabilizer moves is no longer pulled back to a fixed reference
+            (docs/simulation.md, "Gain margin").
     """
 
     zmp_gain: float
@@ -115,6 +128,7 @@ class FeedbackParams:
     head_pitch: float
     swing_clearance: float
     com_lag: float = 0.04
+    closed_zmp_scale: float = 1.0
 
 
 @dataclass(frozen=True)
@@ -130,11 +144,15 @@ class ToeOffParams:
         pitch: Heel lift [rad]; 0 turns it off.
         drop: Least height of the trailing footstep above the leading one [m].
         reach: Least distance of the trailing footstep behind the leading one [m].
+        climb: Before a climbing swing, the trailing heel also lifts, by the least angle
+            (at most ``pitch``) that brings its ankle within the leg's reach of the hip
+            (:func:`stairkit.control.leg_reach.climb_heel_lift`).
     """
 
     pitch: float
     drop: float
     reach: float
+    climb: bool = False
 
 
 @dataclass(frozen=True)
@@ -277,7 +295,7 @@ _WEIGHT_KEYS = _rows({"com": 10.0, "feet": 10.0, "torso": 1.0, "head": 0.1, "pos
 #: Defaults of ``control.feedback`` (also :class:`stairkit.control.options.ControllerOptions`').
 FEEDBACK_DEFAULTS = MappingProxyType({
     "zmp_gain": 5.0, "zmp_filter": 0.1, "com_gain": 0.0, "swing_gain": 1.0, "head_pitch": 0.35,
-    "swing_clearance": 0.03, "com_lag": 0.04})
+    "swing_clearance": 0.03, "com_lag": 0.04, "closed_zmp_scale": 1.0})
 #: Defaults of ``control.toe_off`` (idem).
 TOE_OFF_DEFAULTS = MappingProxyType({"pitch": 0.3, "drop": 0.10, "reach": 0.26})
 _FEEDBACK_KEYS = _rows(FEEDBACK_DEFAULTS, "a feedback gain", 0.0, False)
@@ -288,6 +306,9 @@ _TOE_OFF_KEYS = (
         default=TOE_OFF_DEFAULTS["drop"], low=0.0, high=1.0),
     Key("reach", NUMBER, "the least distance of the trailing footstep behind the leading one "
         "[m]", default=TOE_OFF_DEFAULTS["reach"], low=0.0, high=2.0),
+    Key("climb", BOOL, "true or false: the trailing heel also lifts before a climbing swing, "
+        "by the least angle (at most `pitch`) that brings its ankle within the leg's reach "
+        "(docs/simulation.md, \"The reach at the trailing lift-off\")", default=False),
 )
 #: Defaults of ``control.compliance`` (:class:`ComplianceParams`' own).
 COMPLIANCE_DEFAULTS = MappingProxyType({f.name: f.default for f in fields(ComplianceParams)})

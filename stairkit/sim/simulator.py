@@ -169,7 +169,8 @@ class WalkSimulator:
             copy = replace(reference, **{f: getattr(reference, f).copy() for f in (
                 "time", "com", "com_vel", "zmp", "left", "right", "support", "step")})
             self.ctl = self._factory(self.rmodel, copy, q0, ControllerOptions.from_control(
-                self.control, feedback=self.physics))
+                self.control, feedback=self.physics,
+                closed_mpc=self.physics and self.options.mpc_loop == "closed"))
             self.data.ctrl[self.jmap.actuator_index] = q0[self.rmodel.q_index]
         else:
             self.ctl.extend(reference)

@@ -164,3 +164,30 @@ def test_building_stairs_rrtstar_plans_walk_in_closed_loop(plan_file, steps):
     ground squeezed the soles (44 N mean, 89 N peak), the CoM left at 0.22 m/s outward
     against the reference's 0.07 (docs/simulation.md, "Sole force control")."""
     _closed_loop_walk(plan_file, steps)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("dfz", [1e-4, 2e-4, 4e-4])
+@pytest.mark.parametrize("plan_file, steps", [
+    ("building_stairs_rrtstar_s2.json", 23), ("building_stairs_rrtstar_s1.json", 25)])
+def test_building_stairs_closed_loop_walks_over_a_factor_4_of_force_gain(plan_file, steps,
+                                                                          dfz):
+    """RRT* plans of seeds 2 and 1 (``--iterations 20000``), closed loop, the force
+    difference gain from half to twice hrp4-long's 2e-4 m/(s N).
+
+    With the stabilizer at its full gain in closed loop (``control.feedback.
+    closed_zmp_scale`` 1) the seed-2 plan tipped at every gain from 1e-4 to 4e-4 (19.26 s
+    at 2e-4, after footstep 19: the CoM drifted 4.7 cm rms sideways in the two-tread swing)
+    and the seed-1 plan at 1e-4; with 0.4 both walk (docs/simulation.md, "Gain margin").
+    """
+    prepared = prepare_world(WORLD)
+    plan = load_plan(DATA / plan_file)
+    gains = prepared.robot.control.compliance
+    robot = replace(prepared.robot, control=replace(
+        prepared.robot.control, compliance=replace(gains, dfz_admittance=dfz)))
+    prepared = replace(prepared, robot=robot)
+    out = run_walk(prepared, plan, options=SimOptions(mode="physics", mpc_loop="closed"))
+    assert out.fall is None and out.reached_goal, out.fall
+    assert out.result.metrics.steps_done == plan.n_steps == steps
+    land = landings(out.result.recording)
+    assert np.all(land.error <= 0.015) and np.all(land.yaw_error <= 0.03)
