@@ -82,13 +82,17 @@ STAIRS_WORLD = ROOT / "tests" / "sim" / "data" / "stairs_walk.yaml"
 #: ``closed``: IS-MPC from the measured CoM with the robot's weight (``mpc_feedback``
 #: None: ``control.feedback.com_lag``, 0.2 per tick for hrp4; before 2026-12-24 1, which a
 #: baseline tree's ``closed`` still is); ``closed-1``, ``closed-0.2``, ``closed-0.05``: from
-#: IS-MPC's prediction corrected by that fraction of the measured error.
+#: IS-MPC's prediction corrected by that fraction of the measured error; ``open-heel``,
+#: ``closed-heel``: with the climb heel lift (``ControllerOptions.climb_heel_lift``).
 SETTINGS: dict[str, dict[str, Any]] = {
     "open": {"mpc_loop": "open", "controller": {}, "sim": {}},
     "closed": {"mpc_loop": "closed", "controller": {}, "sim": {}},
     "closed-1": {"mpc_loop": "closed", "controller": {}, "sim": {"mpc_feedback": 1.0}},
     "closed-0.2": {"mpc_loop": "closed", "controller": {}, "sim": {"mpc_feedback": 0.2}},
     "closed-0.05": {"mpc_loop": "closed", "controller": {}, "sim": {"mpc_feedback": 0.05}},
+    # The climb heel lift (robot key control.toe_off.climb) switched on for this robot.
+    "open-heel": {"mpc_loop": "open", "controller": {"climb_heel_lift": True}, "sim": {}},
+    "closed-heel": {"mpc_loop": "closed", "controller": {"climb_heel_lift": True}, "sim": {}},
 }
 
 
