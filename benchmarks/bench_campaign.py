@@ -47,7 +47,7 @@ def measure(run_campaign, parse_campaign, read_rows, world: Path, iterations: in
 def main() -> None:
     sys.path.insert(0, str(ROOT))
     from stairkit.campaign import parse_campaign, read_rows, run_campaign
-    from stairkit.campaign.engine import _init_ray
+    from stairkit.campaign.engine import connect_ray
 
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -59,7 +59,7 @@ def main() -> None:
     args = parser.parse_args()
     world = ROOT / "worlds" / f"{args.world}.yaml"
     t0 = time.perf_counter()
-    ray, _ = _init_ray(None, 2)
+    ray, _ = connect_ray(None, 2)
     start_s = time.perf_counter() - t0
     results = []
     try:

@@ -69,7 +69,22 @@ def _optimal(prepared: Any, budget: float, known: dict[str, Any]) -> dict[str, A
         row["source"] = "file"
         return row
     row = _run(prepared, "optimal", None, budget, 0)
-    row["source"] = "this run"
+    out = row["outcome"]
+    stats = out.search.stats if out.search is not None else {}
+    bound = stats.get("lower_bound")
+    status = ("found" if row["success"] else
+              "proof" if out.search is not None and out.search.infeasible else "stopped")
+    fields = {"steps": row["steps"], "status": status,
+              "lower_bound": row["steps"] if status == "found" else
+              (-1 if status == "proof" else bound)}
+    # the row's columns name the lattice it searched: the robot's (or world's) default
+    lattice = prepared.robot.planner.extra.get("optimal_lattice", "catalogue")
+    if lattice == "catalogue":
+        row.update({f"catalogue_{k}": v for k, v in fields.items()}, steps=None,
+                   status="", lower_bound=None)
+    else:
+        row.update(fields)
+    row.update(lattice=lattice, source="this run")
     return row
 
 

@@ -1,6 +1,12 @@
 """Join the JSON files of ``bench_planner.py --suite hard`` chunks into one Markdown table.
 
     python benchmarks/hard_table.py benchmarks/results/bench_planner_hard_planner14_c*.json
+    python benchmarks/hard_table.py --optimal-file OPT.json CHUNK.json ...
+
+``--optimal-file`` takes the optimal columns from a file of ``{world: {steps, status,
+lower_bound, time_s, catalogue_steps, catalogue_status, catalogue_lower_bound}}`` (a longer
+or later run of the optimal planner, e.g. from ``bench_optimal.py``) instead of the chunks'
+own rows, and recomputes the ratios against it.
 
 One row per world (file order, then world order): the optimal planner's dense and catalogue
 optimum (or lower bound, or proof) and its time, then per budget RRT*'s successes, best,
@@ -18,7 +24,7 @@ from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from bench_hard import _optimum_text  # noqa: E402
+from bench_hard import _bound, _optimum_text  # noqa: E402
 
 __all__ = ["table"]
 
@@ -33,9 +39,25 @@ def _ratio(main: dict[str, Any], name: str) -> str:
             f"<= {upper:.2f}" if upper is not None else "-")
 
 
-def table(paths: list[Path]) -> str:
-    """The Markdown table and its provenance lines."""
+def _rejoin(entry: dict[str, Any], opt: dict[str, Any], budgets: list[float]) -> None:
+    """Put ``opt`` in ``entry`` as its optimal row; recompute RRT*'s ratios against it."""
+    entry["optimal"] = opt
+    _, dense = _optimum_text(opt)
+    lb = _bound(opt)
+    for b in budgets:
+        main = entry[f"{b:g}s"]["rrtstar"]
+        for name in ("best", "median"):
+            main[f"{name}_over_optimal"] = main[name] / dense if dense and main[name] else None
+            main[f"{name}_over_lower_bound"] = main[name] / lb if lb and main[name] else None
+
+
+def table(paths: list[Path], optimal: dict[str, Any] | None = None) -> str:
+    """The Markdown table and its provenance lines (``optimal``: rows replacing the chunks')."""
     docs = [json.loads(p.read_text()) for p in paths]
+    for doc in docs:
+        for entry in doc["results"]:
+            if optimal and entry["world"] in optimal:
+                _rejoin(entry, optimal[entry["world"]], doc["budgets"])
     budgets = docs[0]["budgets"]
     cols = ["world", "optimal", "catalogue", "opt t [s]"]
     for b in budgets:
@@ -70,4 +92,8 @@ def table(paths: list[Path]) -> str:
 
 
 if __name__ == "__main__":
-    print(table([Path(p) for p in sys.argv[1:]]), end="")
+    args = sys.argv[1:]
+    known = None
+    if args[:1] == ["--optimal-file"]:
+        known, args = json.loads(Path(args[1]).read_text()), args[2:]
+    print(table([Path(p) for p in args], known), end="")

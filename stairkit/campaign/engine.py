@@ -35,7 +35,7 @@ from stairkit.campaign.spec import Campaign, CampaignError, CampaignRunError
 from stairkit.campaign.store import RunLog
 from stairkit.progress import current
 
-__all__ = ["CampaignSummary", "CampaignWorker", "run_campaign"]
+__all__ = ["CampaignSummary", "CampaignWorker", "connect_ray", "run_campaign"]
 
 #: Runs queued per worker beyond the one it executes (hides the driver round trip).
 _QUEUED_PER_WORKER = 1
@@ -81,12 +81,23 @@ class CampaignSummary:
     warm_s: tuple[float, ...]
 
 
-def _init_ray(address: str | None, workers: int | None, tries: int = 3
-              ) -> tuple[Any, bool]:
+def connect_ray(address: str | None, workers: int | None, tries: int = 3
+                ) -> tuple[Any, bool]:
     """Ray, connected; True when this call started the session (and must end it).
 
+    Used by :func:`run_campaign`, and by whoever runs Ray tasks beside a campaign (tests,
+    benchmarks): a session already initialized in this process is used as it is.
     Ray waits a fixed 30 s for a new node to register, which a loaded machine can miss:
     starting is tried ``tries`` times.
+
+    Args:
+        address: Ray cluster address (None: a new private local cluster).
+        workers: CPUs of the local cluster (None: one per CPU of this machine); ignored
+            with ``address``.
+        tries: Start attempts.
+
+    Returns:
+        The ``ray`` module and whether this call started the session.
 
     Raises:
         CampaignRunError: If Ray cannot be started or reached.
@@ -147,7 +158,7 @@ def run_campaign(campaign: Campaign, out_dir: Path, address: str | None = None,
         if not todo:
             return CampaignSummary(len(runs), skipped, 0, 0, 0.0, ())
         wanted = workers or campaign.workers
-        ray, owned = _init_ray(address, wanted)
+        ray, owned = connect_ray(address, wanted)
         actors: list[Any] = []
         try:
             count = max(1, min(wanted or int(ray.cluster_resources().get("CPU", 1)),

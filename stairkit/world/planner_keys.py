@@ -92,10 +92,12 @@ PLANNER_KEYS = (
     Key("r_b", NUMBER, "the body cylinder radius [m]", low=0.0, above=True, high=_M,
         world=True),
     Key("body_ahead", NUMBER, "how far R3's body volume reaches ahead of the stance "
-        "midpoint beyond r_b, along the stance heading [m] (0: the paper's cylinder)",
+        "midpoint beyond r_b, along the stance heading [m] (0: the paper's cylinder; "
+        "the bundled robots set 0.15, --preset paper 0)",
         default=0.0, low=0.0, high=_M, world=True),
     Key("body_behind", NUMBER, "how far R3's body volume reaches behind the stance "
-        "midpoint beyond r_b [m] (0: the paper's cylinder)", default=0.0, low=0.0, high=_M,
+        "midpoint beyond r_b [m] (0: the paper's cylinder; the bundled robots set 0.09, "
+        "--preset paper 0)", default=0.0, low=0.0, high=_M,
         world=True),
     Key("footprint_margin", NUMBER, "the R1 margin around the sole [m]", low=0.0, high=0.5,
         world=True),

@@ -18,7 +18,7 @@ import pytest
 
 import stairkit
 from stairkit.campaign import expand, parse_campaign, read_rows, run_campaign, write_report
-from stairkit.campaign.engine import _init_ray
+from stairkit.campaign.engine import connect_ray
 
 ROOT = Path(__file__).resolve().parents[2]
 WORLD = ROOT / "tests" / "data" / "flat_small.yaml"
@@ -35,7 +35,7 @@ def _campaign(runs: int, iterations: int = 300, presets: str = "[paper, default]
 
 @pytest.fixture(scope="module")
 def ray_session():
-    ray, owned = _init_ray(None, 2)
+    ray, owned = connect_ray(None, 2)
     yield ray
     if owned:
         ray.shutdown()
@@ -77,7 +77,8 @@ def test_a_killed_worker_loses_no_row(ray_session, tmp_path: Path) -> None:
     killed: list[int] = []
 
     def kill_first_worker() -> None:
-        deadline = time.monotonic() + 120
+        # a safety stop, not a budget: the workers compile their kernels on a cold cache first
+        deadline = time.monotonic() + 600
         while time.monotonic() < deadline and not killed:
             rows = read_rows(tmp_path / "runs.jsonl")
             if rows:

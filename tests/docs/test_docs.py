@@ -310,9 +310,9 @@ def _run(argv: list[str], cwd: Path) -> tuple[int, str]:
     from stairkit.cli.main import main
 
     if argv[:2] == ["campaign", "run"] and not _RAY["started"]:
-        from stairkit.campaign.engine import _init_ray
+        from stairkit.campaign.engine import connect_ray
 
-        _RAY["started"] = _init_ray(None, None)[1]
+        _RAY["started"] = connect_ray(None, None)[1]
 
     err = io.StringIO()
     here = Path.cwd()
