@@ -57,6 +57,7 @@ from stairkit.planner.offline.rrtstar import adjust_options
 from stairkit.planner.online import cost_to_go
 from stairkit.planner.online.clearance import with_apex_margin
 from stairkit.planner.online.cost_to_go import planner_field
+from stairkit.planner.online.edges import with_edges
 from stairkit.planner.online.gaps import with_gaps
 from stairkit.planner.online.kernel import preorder, rebuild_index, update_vertices
 from stairkit.planner.online.retrieval import Selection, select_vertex
@@ -168,7 +169,8 @@ class OnlinePlanner:
         self.search = self.problem.search._replace(
             known_ratio=float(online.known_ratio),
             height_tolerance=float(online.height_tolerance),
-            adjust=adjust_offsets(shift, turn, resolution))
+            adjust=adjust_offsets(shift, turn, resolution),
+            volume_unknown_free=bool(online.volume_unknown_free))  # kernels.online_body
         self.walkable = sampling_options(params)[1] == "walkable"
         self.online = online
         #: Growth of known obstacle cells for the swing and body tests [m]: how far the
@@ -247,14 +249,14 @@ class OnlinePlanner:
         self.field = (planner_field(p, float(self.online.height_tolerance), footsteps)
                       if cost_to_go.ON else None)
         self.views.refresh(np.isnan(footsteps))
+        tol, edges = float(self.online.height_tolerance), int(self.online.edge_cells)
         strict, optimistic = swing_maps(lifted, getattr(snapshot, "faces", None), ceiling,
                                         float(self.online.swing_tolerance), self.body_margin,
-                                        self.problem.resolution, footsteps,
-                                        float(self.online.height_tolerance))
-        # Unknown cells between known surfaces of different heights do not support a
-        # known z (planner.online.gaps): a footprint over such a sliver breaks R1.
-        support = with_gaps(footsteps, float(self.online.height_tolerance),
-                            self.footprint_reach, p.resolution)
+                                        p.resolution, footsteps, tol, 1 + edges)
+        # Unknown cells between known surfaces of different heights (planner.online.gaps)
+        # and edge cells (planner.online.edges) do not support a known z: R1 breaks.
+        support = with_edges(with_gaps(footsteps, tol, self.footprint_reach, p.resolution),
+                             footsteps, tol, edges)
         cells = (np.flatnonzero(~np.isneginf(heights).reshape(-1)).astype(np.int64)
                  if self.walkable else np.zeros(0, np.int64))
         maps = Terrain(support, strict, optimistic, self.clearance, cells, float(origin[0]),
