@@ -95,6 +95,26 @@ _SOME = 1  # some bins may fit: their boxes are computed on first use
 _NONE = 0  # no footing at all
 
 
+def _distinct_rows(rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The distinct rows of a (n, W) uint8 array and each row's index among them.
+
+    ``np.unique(axis=0)`` sorts rows as structured items (0.3 s for the maze's cells);
+    sorting the rows' 64-bit words with ``np.lexsort`` takes milliseconds.
+    """
+    n, width = rows.shape
+    words = -(-width // 8)
+    wide = np.zeros((n, 8 * words), dtype=np.uint8)
+    wide[:, :width] = rows
+    keys = wide.view(np.uint64)
+    order = np.lexsort(keys.T[::-1])
+    ordered = keys[order]
+    first = np.ones(n, dtype=np.bool_)
+    first[1:] = (ordered[1:] != ordered[:-1]).any(axis=1)
+    inverse = np.empty(n, dtype=np.int64)
+    inverse[order] = np.cumsum(first) - 1
+    return rows[order[first]], inverse
+
+
 def reach_search(heights: np.ndarray, geo: R2Geometry, goal: np.ndarray, start_iy: int,
                  start_ix: int, priority: np.ndarray, up: float, down: float,
                  max_pops: int) -> tuple[np.ndarray, bool, bool, int]:
@@ -158,9 +178,9 @@ def reach_search(heights: np.ndarray, geo: R2Geometry, goal: np.ndarray, start_i
     sig_id = np.zeros(big_y * big_x, dtype=np.int64)
     some_cells = np.flatnonzero(some.ravel())
     sigs = packed.reshape(packed.shape[0], -1).T[some_cells]
-    uniq, inverse = np.unique(sigs, axis=0, return_inverse=True)
+    uniq, inverse = _distinct_rows(sigs)
     iy, ix = np.divmod(some_cells, nx)
-    sig_id[(iy + pad) * big_x + ix + pad] = inverse.ravel()
+    sig_id[(iy + pad) * big_x + ix + pad] = inverse
     n_sig = uniq.shape[0]
     sig_id[state_flat == _FREE] = n_sig
     nb = geo.img_start.shape[0] - 1
