@@ -20,7 +20,8 @@ from stairkit.planner.kernels.r2_footing import EMPTY, box_code
 from stairkit.planner.kernels.r2_steps import sat_many
 from stairkit.planner.kernels.r2_tables import R2Geometry
 
-__all__ = ["Masks", "bin_masks", "footing_codes", "hop_ok_many", "tested_hops"]
+__all__ = ["Masks", "bin_masks", "distinct_rows", "footing_codes", "hop_ok_many",
+           "tested_hops"]
 
 
 class Masks(NamedTuple):
@@ -179,3 +180,23 @@ def tested_hops(geo: R2Geometry, codes: np.ndarray, tgt: np.ndarray, row: np.nda
     off = geo.all_off[row[pair_s]]
     ok = hop_ok_many(geo, off[:, 0], off[:, 1], code_a[step], code_c, b[step])
     return np.unique(tgt[pair_s[ok]])
+
+
+def distinct_rows(rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The distinct rows of a (n, W) uint8 array and each row's index among them.
+
+    ``np.unique(axis=0)`` sorts rows as structured items (0.3 s for the maze's cells);
+    sorting the rows' 64-bit words with ``np.lexsort`` takes milliseconds.
+    """
+    n, width = rows.shape
+    words = -(-width // 8)
+    wide = np.zeros((n, 8 * words), dtype=np.uint8)
+    wide[:, :width] = rows
+    keys = wide.view(np.uint64)
+    order = np.lexsort(keys.T[::-1])
+    ordered = keys[order]
+    first = np.ones(n, dtype=np.bool_)
+    first[1:] = (ordered[1:] != ordered[:-1]).any(axis=1)
+    inverse = np.empty(n, dtype=np.int64)
+    inverse[order] = np.cumsum(first) - 1
+    return rows[order[first]], inverse

@@ -43,7 +43,12 @@ from typing import NamedTuple
 
 import numpy as np
 
-from stairkit.planner.kernels.r2_batch import bin_masks, footing_codes, tested_hops
+from stairkit.planner.kernels.r2_batch import (
+    bin_masks,
+    distinct_rows,
+    footing_codes,
+    tested_hops,
+)
 from stairkit.planner.kernels.r2_footing import (
     HEIGHT_TOL,
     box_code,
@@ -93,26 +98,7 @@ def goal_cells(shape: tuple[int, int], origin: tuple[float, float], res: float,
 _FREE = 2  # cell states of the search: every bin anywhere in the cell
 _SOME = 1  # some bins may fit: their boxes are computed on first use
 _NONE = 0  # no footing at all
-
-
-def _distinct_rows(rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The distinct rows of a (n, W) uint8 array and each row's index among them.
-
-    ``np.unique(axis=0)`` sorts rows as structured items (0.3 s for the maze's cells);
-    sorting the rows' 64-bit words with ``np.lexsort`` takes milliseconds.
-    """
-    n, width = rows.shape
-    words = -(-width // 8)
-    wide = np.zeros((n, 8 * words), dtype=np.uint8)
-    wide[:, :width] = rows
-    keys = wide.view(np.uint64)
-    order = np.lexsort(keys.T[::-1])
-    ordered = keys[order]
-    first = np.ones(n, dtype=np.bool_)
-    first[1:] = (ordered[1:] != ordered[:-1]).any(axis=1)
-    inverse = np.empty(n, dtype=np.int64)
-    inverse[order] = np.cumsum(first) - 1
-    return rows[order[first]], inverse
+_TILE = 16  # cells per side of the tiles classified together, as the search reaches them
 
 
 def reach_search(heights: np.ndarray, geo: R2Geometry, goal: np.ndarray, start_iy: int,
@@ -120,23 +106,18 @@ def reach_search(heights: np.ndarray, geo: R2Geometry, goal: np.ndarray, start_i
                  max_pops: int) -> tuple[np.ndarray, bool, bool, int]:
     """Best-first reachability over cells from the start cell (module docstring), numpy.
 
-    The hops are those of :func:`reach_search_reference`; the cells are expanded in
-    batches of the best ``priority`` (one at a time while the batch brings cells nearer
-    the goal, twice as many each time it does not), every batch's hops at once:
-
-    * every cell gets a *signature*, the bits of the rows of ``geo.hull`` whose cell has
-      its height: free cells have them all, cells without ``geo.core`` no footing; the
-      footing boxes of the others are computed once per distinct signature
-      (:func:`footing_codes`), when first needed;
-    * a hop between two free cells is any offset of ``geo.all_off``; otherwise the bins
-      decide: with 128-bit masks of the bins holding the offset, the source's bins of a
-      full (and of any) box, and the bins whose images have a full (any) box in the
-      target, a hop is certain when full boxes meet, impossible when no boxes do, and
-      tested box by box (:func:`hop_ok_many`) in between.
-
-    When the search ends by itself the reached cells are those of the twin (the least set
-    closed under the hops, whatever the order); a search that meets the goal (or
-    ``max_pops``) stops at a batch, not at a cell.
+    The hops of :func:`reach_search_reference`; cells expanded in batches of the best
+    ``priority`` (one at a time while the batch brings cells nearer the goal, twice as many
+    each time it does not), a batch's hops at once. A cell's *signature* is the bits of
+    the rows of ``geo.hull`` whose cell has its height (free cells: all; no ``geo.core``:
+    no footing), computed by 16 x 16 tiles within a step of the batch; the footing boxes
+    of the others once per distinct signature (:func:`footing_codes`). Two free cells are
+    joined by any offset of ``geo.all_off``; otherwise 128-bit masks of the bins (holding
+    the offset; the source's with a full, any box; those whose images have a full, any
+    box in the target) make a hop certain or impossible, or it is tested box by box
+    (:func:`~stairkit.planner.kernels.r2_batch.tested_hops`). A search that ends by
+    itself reaches the twin's cells (the least set closed under the hops); one that
+    meets the goal or ``max_pops`` stops at a batch, not at a cell.
 
     Args:
         heights: Elevation map (ny, nx) [m].
@@ -159,37 +140,77 @@ def reach_search(heights: np.ndarray, geo: R2Geometry, goal: np.ndarray, start_i
     inside = (slice(pad, pad + ny), slice(pad, pad + nx))
     padded = np.full((big_y, big_x), np.nan)  # outside the map: no height, no footing
     padded[inside] = heights
-    same = np.empty((masks.n_hull, ny, nx), dtype=np.bool_)
-    with np.errstate(invalid="ignore"):  # inf - inf: not the same height
-        for k, (di, dj) in enumerate(geo.hull.tolist()):
-            shifted = padded[pad + di:pad + di + ny, pad + dj:pad + dj + nx]
-            np.less_equal(np.abs(shifted - heights), HEIGHT_TOL, out=same[k])
-    packed = np.packbits(same, axis=0)  # (W, ny, nx)
-    finite = np.isfinite(heights)
-    free = finite & (packed == masks.every[:, None, None]).all(axis=0)
-    core = masks.core[:, None, None]
-    some = finite & ~free & ((packed & core) == core).all(axis=0)
-    state = np.zeros((big_y, big_x), dtype=np.int8)
-    state[inside] = np.where(free, _FREE, np.where(some, _SOME, _NONE))
-    start = (start_iy + pad) * big_x + start_ix + pad
-    state_flat = state.ravel()
-    state_flat[start] = _FREE
-    # the SOME cells by distinct signature; one more row for the free cells
-    sig_id = np.zeros(big_y * big_x, dtype=np.int64)
-    some_cells = np.flatnonzero(some.ravel())
-    sigs = packed.reshape(packed.shape[0], -1).T[some_cells]
-    uniq, inverse = _distinct_rows(sigs)
-    iy, ix = np.divmod(some_cells, nx)
-    sig_id[(iy + pad) * big_x + ix + pad] = inverse
-    n_sig = uniq.shape[0]
-    sig_id[state_flat == _FREE] = n_sig
+    heights_flat = padded.ravel()
+    hull_steps = (geo.hull[:, 0] * big_x + geo.hull[:, 1]).astype(np.int64)
+    state_flat = np.zeros(big_y * big_x, dtype=np.int8)  # padding: no footing
+    live = np.pad(np.ones((ny, nx), dtype=np.bool_), pad).ravel()  # a hop may reach it
+    # signatures by distinct value, id 0 for the free cells (every bin, a full box)
     nb = geo.img_start.shape[0] - 1
-    codes = np.zeros((n_sig + 1, nb), dtype=np.int64)
-    codes[n_sig] = box_code(0, geo.m - 1, 0, geo.m - 1)
-    bits = np.zeros((n_sig + 1, 4, 2), dtype=np.uint64)  # full, any; images full, any
-    bits[n_sig] = np.uint64(0xFFFFFFFFFFFFFFFF)
-    known = np.zeros(n_sig + 1, dtype=np.bool_)
-    known[n_sig] = True
+    sig_id = np.zeros(big_y * big_x, dtype=np.int64)
+    index: dict[bytes, int] = {}
+    rows = np.zeros((64, masks.every.shape[0]), dtype=np.uint8)
+    codes = np.zeros((64, nb), dtype=np.int64)
+    bits = np.zeros((64, 4, 2), dtype=np.uint64)  # full, any; images full, any
+    known = np.zeros(64, dtype=np.bool_)
+    full_code = box_code(0, geo.m - 1, 0, geo.m - 1)
+    codes[0], bits[0], known[0] = full_code, np.uint64(0xFFFFFFFFFFFFFFFF), True
+    n_sig = 1
+    tiles = np.zeros((-(-ny // _TILE), -(-nx // _TILE)), dtype=np.bool_)  # classified
+    reach_tiles = -(-(pad - 1) // _TILE)
+    core = masks.core[:, None]
+
+    def classify(need: np.ndarray) -> None:
+        """Signatures and states of the cells of the tiles ``need`` (module docstring)."""
+        nonlocal rows, codes, bits, known, n_sig
+        ty, tx = np.nonzero(need)
+        iy = (ty[:, None, None] * _TILE + np.arange(_TILE)[None, :, None]).repeat(_TILE, 2)
+        ix = (tx[:, None, None] * _TILE + np.arange(_TILE)[None, None, :]).repeat(_TILE, 1)
+        valid = (iy < ny) & (ix < nx)
+        cells = (iy[valid] + pad) * big_x + ix[valid] + pad
+        z = heights_flat[cells]
+        with np.errstate(invalid="ignore"):  # inf - inf: not the same height
+            same = np.abs(heights_flat[cells[None, :] + hull_steps[:, None]] - z) <= HEIGHT_TOL
+        packed = np.packbits(same, axis=0)  # (W, n)
+        finite = np.isfinite(z)
+        free = finite & (packed == masks.every[:, None]).all(axis=0)
+        some = finite & ~free & ((packed & core) == core).all(axis=0)
+        state_flat[cells] = np.where(free, _FREE, np.where(some, _SOME, _NONE))
+        live[cells[~free & ~some]] = False
+        distinct, inverse = distinct_rows(packed[:, some].T)
+        ids = np.empty(distinct.shape[0], dtype=np.int64)
+        for k, row in enumerate(distinct):
+            key = row.tobytes()
+            if key not in index:
+                if n_sig == rows.shape[0]:
+                    rows = np.concatenate([rows, np.zeros_like(rows)])
+                    codes = np.concatenate([codes, np.zeros_like(codes)])
+                    bits = np.concatenate([bits, np.zeros_like(bits)])
+                    known = np.concatenate([known, np.zeros_like(known)])
+                index[key] = n_sig
+                rows[n_sig] = row
+                n_sig += 1
+            ids[k] = index[key]
+        sig_id[cells[some]] = ids[inverse]
+        sig_id[cells[free]] = 0
+        tiles[need] = True
+
+    def classify_around(cells: np.ndarray) -> None:
+        """Classify the tiles within a step of ``cells`` that are not yet."""
+        near = np.zeros_like(tiles)
+        near[((cells // big_x) - pad) // _TILE, ((cells % big_x) - pad) // _TILE] = True
+        grown = near.copy()
+        h, w = near.shape
+        for dy in range(-reach_tiles, reach_tiles + 1):
+            for dx in range(-reach_tiles, reach_tiles + 1):
+                grown[max(dy, 0):h + min(dy, 0), max(dx, 0):w + min(dx, 0)] |= \
+                    near[max(-dy, 0):h + min(-dy, 0), max(-dx, 0):w + min(-dx, 0)]
+        grown &= ~tiles
+        if grown.any():
+            classify(grown)
+
+    start = (start_iy + pad) * big_x + start_ix + pad
+    classify_around(np.array([start]))
+    state_flat[start], sig_id[start] = _FREE, 0  # the start counts as free
     img_starts = geo.img_start[:-1]
 
     def learn(ids: np.ndarray) -> None:
@@ -197,28 +218,25 @@ def reach_search(heights: np.ndarray, geo: R2Geometry, goal: np.ndarray, start_i
         need = np.unique(ids[~known[ids]])
         if need.size == 0:
             return
-        got = footing_codes(geo, uniq[need])
+        got = footing_codes(geo, rows[need])
         codes[need] = got
-        full_b, any_b = got == codes[n_sig], got >= 0
-        for k, rows in enumerate((full_b, any_b,
-                                  np.logical_or.reduceat(full_b[:, geo.img], img_starts, axis=1),
-                                  np.logical_or.reduceat(any_b[:, geo.img], img_starts, axis=1))):
-            wide = np.zeros((rows.shape[0], 128), dtype=np.bool_)
-            wide[:, :nb] = rows
+        full_b, any_b = got == full_code, got >= 0
+        for k, found in enumerate((full_b, any_b,
+                                   np.logical_or.reduceat(full_b[:, geo.img], img_starts,
+                                                          axis=1),
+                                   np.logical_or.reduceat(any_b[:, geo.img], img_starts,
+                                                          axis=1))):
+            wide = np.zeros((found.shape[0], 128), dtype=np.bool_)
+            wide[:, :nb] = found
             bits[need, k] = np.ascontiguousarray(np.packbits(wide, axis=1)).view(np.uint64)
         known[need] = True
 
-    heights_flat = padded.ravel()
-    goal_flat = np.zeros((big_y, big_x), dtype=np.bool_)
-    goal_flat[inside] = goal
-    goal_flat = goal_flat.ravel()
-    prio = np.zeros((big_y, big_x), dtype=np.int64)
-    prio[inside] = priority
-    prio = prio.ravel()
+    goal_flat = np.pad(goal.astype(np.bool_), pad).ravel()
+    prio = np.pad(priority.astype(np.int64), pad).ravel()
     steps = (geo.all_off[:, 0] * big_x + geo.all_off[:, 1]).astype(np.int32)
     reached = np.zeros(big_y * big_x, dtype=np.bool_)
     reached[start] = True
-    live = (state_flat != _NONE) & ~reached  # a cell a hop may still reach
+    live[start] = False
     hit = np.zeros(big_y * big_x, dtype=np.bool_)
     frontier = np.array([start], dtype=np.int32)
     pops, batch, best = 0, 1, None
@@ -241,6 +259,7 @@ def reach_search(heights: np.ndarray, geo: R2Geometry, goal: np.ndarray, start_i
         nearest = int(prio[take].min())
         batch = 1 if best is None or nearest < best else min(2 * batch, 1024)
         best = nearest if best is None else min(best, nearest)
+        classify_around(take)
         targets = take[:, None] + steps[None, :]
         pair, row = np.nonzero(live[targets])
         tgt, src = targets[pair, row], take[pair]
