@@ -34,11 +34,12 @@ from stairkit.planner.kernels.costs import edge_cost
 from stairkit.planner.kernels.expand import FLAG_UNKNOWN
 from stairkit.planner.kernels.known_cells import Z_UNKNOWN, Z_VIOLATED, footstep_height
 from stairkit.planner.kernels.params import SearchParams, Terrain
+from stairkit.planner.kernels.requirements import body_clear
 from stairkit.planner.kernels.spatial import grid_insert
 from stairkit.planner.kernels.tree import TreeView
 from stairkit.planner.kernels.tree_edit import attach, set_mid, step_apex
 
-__all__ = ["preorder", "rebuild_index", "update_vertices"]
+__all__ = ["preorder", "rebuild_index", "strict_first_steps", "update_vertices"]
 
 
 @njit(cache=True)
@@ -150,3 +151,43 @@ def rebuild_index(m: int, tree: TreeView) -> int:
             grid_insert(tree.mid_head, tree.mid_next, tree.mid_cell, tree.geo, v,
                         tree.mid[v, 0], tree.mid[v, 1])
     return count
+
+
+@njit(cache=True, nogil=True)
+def strict_first_steps(terrain: Terrain, params: SearchParams, tree: TreeView) -> int:
+    """Remove the root's children of known z whose whole body volume meets an unknown cell.
+
+    With ``params.volume_unknown_free`` the body volume beyond B reads unknown cells as
+    free (:mod:`~stairkit.planner.kernels.online_body`); the step the robot walks next is
+    a child of the root, and for it the whole volume reads ``terrain.strict`` (unknown
+    cells obstacles), as without the rule: the walked stance never has unseen ground in
+    its volume (measured: ``online_door``, a stance whose volume beyond B covered the
+    unseen door broke R3 at landing). The removed subtrees stay in the grids; call this
+    after the expansion, before the retrieval. Returns the number of vertices removed.
+    """
+    removed = 0
+    child = tree.first_child[0]
+    while child != -1:
+        v = child
+        child = tree.next_sibling[child]
+        if tree.alive[v] == 0 or (tree.flags[v] & FLAG_UNKNOWN) != 0:
+            continue
+        a, b = tree.swg[v], tree.sup[v]
+        if body_clear(terrain.strict, terrain.x0, terrain.y0, terrain.res, a[0], a[1], a[2],
+                      a[3], b[0], b[1], b[2], b[3], params.z_b, params.r_b,
+                      params.body_ahead, params.body_behind):
+            continue
+        tree.stack[0] = v
+        top = 1
+        while top > 0:
+            top -= 1
+            u = tree.stack[top]
+            if tree.alive[u] != 0:
+                tree.alive[u] = 0
+                removed += 1
+            c = tree.first_child[u]
+            while c != -1:
+                tree.stack[top] = c
+                top += 1
+                c = tree.next_sibling[c]
+    return removed

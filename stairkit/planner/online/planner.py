@@ -17,13 +17,10 @@ will reach at t_s^{j+1}, a map snapshot M_z^j and a time budget, it
    :mod:`~stairkit.planner.online.cost_to_go`, off by default), the previous subgoal kept
    unless beaten by a step; else (§4.5) the part of the previous plan still valid.
 
-Swing and body tests read the snapshot with known cells lowered by ``swing_tolerance``
-(map noise) and unknown cells at their free-space ceiling when the snapshot has one
-(:class:`~stairkit.maps.mapping.MapSnapshot`); other unknown cells are obstacles for
-stances whose z is known and free for those whose z is unspecified
-(:mod:`~stairkit.planner.online.kernel`). Footstep heights read the raw snapshot. With
-``sampling: walkable`` p_rand is drawn over the cells of the snapshot that are not known
-holes (unknown cells included: the map is partial by definition).
+Swing and body tests: :mod:`~stairkit.planner.online.swing_maps` and
+:mod:`~stairkit.planner.online.kernel` (``online.volume_unknown_free``: R3's volume beyond
+B reads unknown cells as free, except for the root's children, the next step walked).
+With ``sampling: walkable`` p_rand is drawn over the cells not known holes.
 """
 
 from __future__ import annotations
@@ -59,7 +56,12 @@ from stairkit.planner.online.clearance import with_apex_margin
 from stairkit.planner.online.cost_to_go import planner_field
 from stairkit.planner.online.edges import with_edges
 from stairkit.planner.online.gaps import with_gaps
-from stairkit.planner.online.kernel import preorder, rebuild_index, update_vertices
+from stairkit.planner.online.kernel import (
+    preorder,
+    rebuild_index,
+    strict_first_steps,
+    update_vertices,
+)
 from stairkit.planner.online.retrieval import Selection, select_vertex
 from stairkit.planner.online.shadow import with_drops
 from stairkit.planner.online.stance_ground import stance_ground
@@ -82,18 +84,13 @@ _CHUNK_FIRST = 32  # iterations of the first call of a budgeted expansion
 
 @njit(cache=True, nogil=True)
 def _expand_released(*args: Any) -> int:
-    """:func:`expand_online` with the interpreter lock released while it runs.
-
-    The on-line walk runs the planner in a worker thread while the simulation goes on
-    (:mod:`stairkit.sim.online.timing`).
-    """
+    """:func:`expand_online`, the interpreter lock released (the walk's worker thread)."""
     return expand_online(*args)
 
 
 #: Time kept from the budget for the retrieval after the expansion, at least [s].
 _RESERVE_S = 0.05
-#: The reserve is at least this multiple of the longest stop latency measured so far
-#: (:attr:`OnlinePlanner.stop_latency`), and at most this fraction of the budget.
+#: The reserve: at least this multiple of the longest stop latency, at most this share.
 _LATENCY_FACTOR, _RESERVE_MAX = 1.5, 0.2
 
 
@@ -272,6 +269,8 @@ class OnlinePlanner:
             reserve = max(_RESERVE_S, _LATENCY_FACTOR * self.stop_latency)
             limit -= min(reserve, _RESERVE_MAX * limit)
         done = self._expand(maps, limit, iterations, standstill, start)
+        if self.search.volume_unknown_free:  # the next step walked: its whole volume strict
+            strict_first_steps(maps, self.search, tree.view())
         selection = self._select(tree, previous[-1] if len(previous) > 1 else 0)
         kind, best, n_frontier = selection.kind, selection.vertex, selection.frontier
         if selection.looked is not None:

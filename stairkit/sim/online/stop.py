@@ -110,8 +110,7 @@ def stop_steps(planner: OnlinePlanner, snapshot: Any, stance: Stance) -> Iterato
 
     def ok(plan: OnlinePlan, apex: float) -> bool:
         return step_ok_on_map(planner.problem, snapshot, plan.poses, plan.first_foot, apex,
-                              tolerance, margin, ratio, int(planner.online.edge_cells),
-                              bool(planner.online.volume_unknown_free))
+                              tolerance, margin, ratio, int(planner.online.edge_cells))
 
     for plan in stop_candidates(planner, stance):
         if not ok(plan, float(apexes[0])):
@@ -172,7 +171,6 @@ def view_turn(planner: OnlinePlanner, snapshot: Any, stance: Stance,
             scored.append((-round(gain, 3), abs(dx) + abs(abs(dy) - float(params.ell)), i, plan))
     for *_, plan in sorted(scored, key=lambda item: item[:3]):
         if step_ok_on_map(problem, snapshot, plan.poses, plan.first_foot, apex, tolerance,
-                          float(planner.body_margin), ratio, int(planner.online.edge_cells),
-                          bool(planner.online.volume_unknown_free)):
+                          float(planner.body_margin), ratio, int(planner.online.edge_cells)):
             return plan
     return None
