@@ -106,6 +106,11 @@ def bench(path: Path, budget: float | None, seed: int, max_steps: int,
                paper_steps=PAPER_STEPS.get(prepared.world.name),
                real_time_factor=row["sim_time_s"] / wall if wall > 0 else 0.0,
                rests=int(getattr(walk, "rests", 0)),
+               # The validator's "footstep 2" is the landing in its 3-footstep check plan;
+               # here the walk's own footstep index and the landing time.
+               landing_failures_at=[{"footstep": c.index, "t": c.time,
+                                     "requirement": c.requirement}
+                                    for c in walk.landings if not c.ok],
                overrun_calls=[{"index": k, "wall_s": c.wall_s, "budget_s": c.budget,
                                "sim_submitted_s": c.sim_submitted,
                                "kind": c.plan.kind}

@@ -90,3 +90,27 @@ def test_a_known_wall_still_keeps_the_whole_volume_away() -> None:
     wall = with_band(flat(), EDGE, EDGE + 0.2, 1.2)  # a known wall across the map
     _, reach = _known_stances(wall, True)
     assert EDGE - 0.1 < reach.max() <= EDGE + 0.5 * RES
+
+
+def test_the_next_step_walked_keeps_the_whole_volume_strict() -> None:
+    """The root's children (the step walked next) may not have unknown cells anywhere in
+    their volume (planner.online.kernel.strict_first_steps); deeper stances may."""
+    partial = flat()
+    partial[:, round(0.75 / RES):] = np.nan  # unknown from 0.35 m ahead of the midpoint
+    p = OnlinePlanner(PARAMS, ROBOT.online.planner, FOOT, (0.0, 0.0), partial.shape, RES,
+                      GOAL[0], GOAL[1], seed=0)
+    p.search = p.search._replace(volume_unknown_free=True)
+    p.replan(START, None, ElevationMap(partial, np.zeros(2), RES), iterations=3000)
+    tree = p.tree
+    assert tree is not None
+    n = tree.n
+    alive = (tree.alive[:n] != 0) & ((tree.flags[:n] & FLAG_UNKNOWN) == 0)
+    children = np.flatnonzero(alive & (tree.parent[:n] == 0))
+    assert children.size > 0
+    strict = partial.astype(np.float32)
+    for v in children:
+        assert body_clear(strict, 0.0, 0.0, RES, *tree.swg[v], *tree.sup[v], PARAMS.z_b,
+                          PARAMS.r_b, AHEAD, float(PARAMS.body_behind))
+    deeper = np.flatnonzero(alive & (tree.parent[:n] > 0))
+    assert not all(body_clear(strict, 0.0, 0.0, RES, *tree.swg[v], *tree.sup[v], PARAMS.z_b,
+                              PARAMS.r_b, AHEAD, float(PARAMS.body_behind)) for v in deeper)
