@@ -37,11 +37,29 @@ mapped one.
 
 from __future__ import annotations
 
+import math
+from typing import Any
+
 import numpy as np
 
 from stairkit.planner.online.gaps import GAP
 
-__all__ = ["edge_mask", "low_within", "with_edges"]
+__all__ = ["deep_edges", "edge_mask", "low_within", "tread_depth", "with_edges"]
+
+
+def tread_depth(search: Any, resolution: float, cells: int) -> int:
+    """Shallowest tread that gets edge cells [cells].
+
+    The enlarged footprint's length, the margin and 2 cells of room: 0.34 m for HRP-4
+    with 1 cell (the 0.40 m treads of Corridor and the Maze, not the 0.30 m ones of
+    ``stairs_small``).
+
+    Args:
+        search: Has ``half_length``, the enlarged footprint's half length [m].
+        resolution: Cell side [m].
+        cells: ``online.edge_cells``.
+    """
+    return math.ceil(2.0 * float(search.half_length) / resolution - 1e-9) + int(cells) + 2
 
 
 def low_within(heights: np.ndarray, cells: int) -> np.ndarray:
@@ -78,8 +96,40 @@ def edge_mask(heights: np.ndarray, rise: float, cells: int) -> np.ndarray:
         return np.isfinite(heights) & (heights > low + np.float32(rise))
 
 
-def with_edges(support: np.ndarray, heights: np.ndarray, rise: float, cells: int
-               ) -> np.ndarray:
+def _shift(values: np.ndarray, dy: int, dx: int, fill: float) -> np.ndarray:
+    """``out[y, x] = values[y + dy, x + dx]`` (``fill`` off the grid)."""
+    out = np.full_like(values, fill)
+    ny, nx = values.shape
+    ys, yd = slice(max(dy, 0), ny + min(dy, 0)), slice(max(-dy, 0), ny + min(-dy, 0))
+    xs, xd = slice(max(dx, 0), nx + min(dx, 0)), slice(max(-dx, 0), nx + min(-dx, 0))
+    out[yd, xd] = values[ys, xs]
+    return out
+
+
+def deep_edges(heights: np.ndarray, rise: float, depth: int) -> np.ndarray:
+    """(ny, nx) mask of the edge cells whose level runs ``depth`` cells back from the drop.
+
+    An edge cell here has a neighbour along x or y more than ``rise`` lower (or a hole);
+    it counts when the ``depth`` cells from it in the opposite direction (itself included)
+    are all known within ``rise`` of it: a tread at least that deep. ``depth`` <= 1: every
+    such edge cell.
+    """
+    h = np.asarray(heights, dtype=np.float32)
+    known = np.isfinite(h)
+    out = np.zeros(h.shape, dtype=bool)
+    with np.errstate(invalid="ignore"):
+        for dy, dx in ((0, 1), (0, -1), (1, 0), (-1, 0)):
+            low = _shift(np.where(np.isnan(h), np.inf, h), dy, dx, np.inf)
+            run = known & (h > low + np.float32(rise))
+            for k in range(1, max(int(depth), 1)):
+                back = _shift(h, -dy * k, -dx * k, np.nan)
+                run &= np.abs(back - h) <= np.float32(rise)
+            out |= run
+    return out
+
+
+def with_edges(support: np.ndarray, heights: np.ndarray, rise: float, cells: int,
+               depth: int = 0) -> np.ndarray:
     """``support`` (the footstep rule's map) with the edge cells of ``heights`` as GAP.
 
     Args:
@@ -87,11 +137,21 @@ def with_edges(support: np.ndarray, heights: np.ndarray, rise: float, cells: int
         heights: (ny, nx) known heights the edges are found on [m].
         rise: z-bar [m].
         cells: ``online.edge_cells`` (0: ``support`` unchanged).
+        depth: Only the edges of treads at least this deep [cells] count
+            (:func:`deep_edges`, then grown to ``cells``); 0: every edge.
 
     Returns:
         A float32 array (``support`` itself when nothing is marked).
     """
     mask = edge_mask(heights, rise, cells)
+    if depth > 0 and mask.any():
+        deep = deep_edges(heights, rise, depth)
+        # The edge cells within ``cells`` of a deep edge cell, on its level.
+        near = np.zeros_like(deep)
+        for dy in range(-cells + 1, cells):
+            for dx in range(-cells + 1, cells):
+                near |= _shift(deep, dy, dx, False)
+        mask &= near
     if not mask.any():
         return support
     out = np.array(support, dtype=np.float32)

@@ -54,7 +54,7 @@ from stairkit.planner.offline.rrtstar import adjust_options
 from stairkit.planner.online import cost_to_go
 from stairkit.planner.online.clearance import with_apex_margin
 from stairkit.planner.online.cost_to_go import planner_field
-from stairkit.planner.online.edges import with_edges
+from stairkit.planner.online.edges import tread_depth, with_edges
 from stairkit.planner.online.gaps import with_gaps
 from stairkit.planner.online.kernel import (
     preorder,
@@ -253,7 +253,7 @@ class OnlinePlanner:
         # Unknown cells between known surfaces of different heights (planner.online.gaps)
         # and edge cells (planner.online.edges) do not support a known z: R1 breaks.
         support = with_edges(with_gaps(footsteps, tol, self.footprint_reach, p.resolution),
-                             footsteps, tol, edges)
+                             footsteps, tol, edges, tread_depth(p.search, p.resolution, edges))
         cells = (np.flatnonzero(~np.isneginf(heights).reshape(-1)).astype(np.int64)
                  if self.walkable else np.zeros(0, np.int64))
         maps = Terrain(support, strict, optimistic, self.clearance, cells, float(origin[0]),

@@ -23,7 +23,7 @@ from stairkit.planner.footsteps import FootstepPlan
 from stairkit.planner.kernels.known_cells import Z_KNOWN, Z_UNKNOWN, Z_VIOLATED, footstep_height
 from stairkit.planner.kernels.online_body import split_body_clear_reference
 from stairkit.planner.kernels.requirements import height_at_point_reference
-from stairkit.planner.online.edges import with_edges
+from stairkit.planner.online.edges import tread_depth, with_edges
 from stairkit.planner.online.faces import trusted_faces
 from stairkit.planner.online.gaps import with_gaps
 from stairkit.planner.online.margin import dilate_known
@@ -201,7 +201,8 @@ def step_failure_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarr
         # Unknown cells between two levels support no known z (planner.online.gaps).
         support = with_gaps(heights, float(tolerance), 2.0 * math.hypot(*half), res)
         # Nor the known cells at the top of a level change (planner.online.edges).
-        support = with_edges(support, heights, float(tolerance), int(edge_cells))
+        support = with_edges(support, heights, float(tolerance), int(edge_cells),
+                             tread_depth(problem.search, res, int(edge_cells)))
         zk, status = footstep_height(support, float(origin[0]), float(origin[1]), res,
                                      float(land[0]), float(land[1]), float(land[3]),
                                      0.5 * problem.foot_size[0] + margin,
