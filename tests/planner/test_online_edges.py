@@ -10,7 +10,7 @@ import pytest
 
 from stairkit.errors import RobotError
 from stairkit.planner.kernels.known_cells import Z_KNOWN, Z_VIOLATED, footstep_height
-from stairkit.planner.online.edges import edge_mask, low_within, with_edges
+from stairkit.planner.online.edges import deep_edges, edge_mask, low_within, with_edges
 from stairkit.robot import load_robot
 from stairkit.robot.online_params import OnlineParams
 from tests.planner.maps import HALF_LENGTH, HALF_WIDTH, RES, flat, with_band
@@ -70,3 +70,19 @@ def test_edge_cells_is_a_validated_online_key(tmp_path: Path) -> None:
                                        encoding="utf-8")
     with pytest.raises(RobotError, match="edge_cells"):
         load_robot(folder)
+
+
+def test_only_the_nosings_of_deep_treads_get_edge_cells() -> None:
+    """Treads shallower than the depth keep every cell (stairs_small's 0.30 m treads)."""
+    stairs = flat(2.0, 0.4)
+    for k, x in enumerate((0.4, 0.7, 1.1)):  # treads of 0.30 m, then 0.40 m, then the top
+        stairs = with_band(stairs, x, 2.0, 0.08 * (k + 1))
+    depth = 17  # cells: tread_depth for HRP-4 with one edge cell (0.34 m)
+    deep = deep_edges(stairs, 0.02, depth)
+    assert not deep[:, 20].any() and deep[:, 35].all() and deep[:, 55].all()
+    marked = with_edges(stairs, stairs, 0.02, 1, depth)
+    # Drops face -x at x = 0.4, 0.7, 1.1: the tread above 0.4 (0.30 m) keeps its cell,
+    # those above 0.7 (0.40 m) and 1.1 (the top) lose theirs.
+    assert np.isfinite(marked[:, 20]).all()
+    assert np.isposinf(marked[:, 35]).all() and np.isposinf(marked[:, 55]).all()
+    assert np.isposinf(with_edges(stairs, stairs, 0.02, 1)[:, 20]).all()  # depth 0: all

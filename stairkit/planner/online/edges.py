@@ -20,8 +20,11 @@ of every tread with N = 1, the smeared cell when there is one. The cost, measure
 0.30 m treads of ``stairs_small`` leave a 1 cm window for the 0.27 m footprint instead of
 3 cm, and the tree of ``tests/planner/test_online_faces.py`` (3 x 3000 iterations, seeds
 0 and 1) reaches the second tread with 110 and 3 vertices and the goal never (N = 0: the
-fourth tread, 977 and 2034 vertices, a goal plan). **Off by default** (N = 0); the
-Corridor's 0.40 m treads leave room for it (docs/online.md, "Edge cells").
+fourth tread, 977 and 2034 vertices, a goal plan). So only the nosings of treads at
+least :func:`tread_depth` deep get edge cells (:func:`deep_edges`); the same probe then
+keeps the 0.30 m treads but ends on the third (1052 and 1335 vertices there, no goal):
+the step onto the deep top tread needs the 2 cm taken from its nosing. **Off by default**
+(N = 0; docs/online.md, "Edge cells").
 
 The swing test (:func:`~stairkit.planner.online.swing_maps.swing_maps`) does not lower
 the cells of :func:`edge_mask` within ``1 + edge_cells`` cells by ``swing_tolerance``
