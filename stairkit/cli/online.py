@@ -46,6 +46,8 @@ def online_metrics(walk: Any) -> dict[str, Any]:
                                           default=0.0),
         "sim_time_s": walk.sim_time,
         "fall": walk.fall,
+        "events_held": [{"scheduled_s": a, "applied_s": b, "robot_geom": g}
+                        for a, b, g in getattr(walk, "events_held", ())],
     }
 
 

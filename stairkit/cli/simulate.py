@@ -208,6 +208,11 @@ def _summary(name: str, m: dict[str, Any], folder: Any) -> str:
     if m["world_events"]:
         applied = ", ".join(f"{t:.1f}" for t in m["events_applied_s"]) or "none reached"
         events = f"; world events applied to the scene at t = {applied} s"
+        for held in m.get("events_held", []):
+            until = ("to the end of the walk" if held["applied_s"] is None else
+                     f"until t = {held['applied_s']:.1f} s")
+            events += (f" (the event of t = {held['scheduled_s']:.1f} s held back {until}: "
+                       f"its terrain would have appeared inside {held['robot_geom']})")
     return (f"{name}: {m['steps_done']}/{m['steps']} steps, {m['distance_m']:.2f} m, "
             f"{m['sim_time_s']:.1f} s simulated in {m['wall_time_s']:.2f} s "
             f"({m['real_time_factor']:.1f}x real time, {m['mode']}, IS-MPC {m['mpc_loop']} "

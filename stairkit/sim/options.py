@@ -141,6 +141,8 @@ class WalkResult:
         mpc_fallbacks: Closed-loop ticks whose QP failed (the open-loop reference was
             used for them).
         events: Times of the world events applied to the scene [s].
+        events_held: ``(scheduled, applied (None: never), robot geom)`` of each event held
+            back because its terrain would have appeared inside the robot [s].
     """
 
     recording: WalkRecording
@@ -154,6 +156,7 @@ class WalkResult:
     mpc_loop: str = "open"
     mpc_fallbacks: int = 0
     events: tuple[float, ...] = field(default_factory=tuple)
+    events_held: tuple[tuple[float, float | None, str], ...] = field(default_factory=tuple)
 
     @property
     def real_time_factor(self) -> float:
@@ -168,6 +171,8 @@ class WalkResult:
             "control_time_s": self.control_time, "physics_time_s": self.physics_time,
             "mpc_time_s": self.mpc_time, "mpc_loop": self.mpc_loop,
             "mpc_fallbacks": self.mpc_fallbacks, "events_applied_s": list(self.events),
+            "events_held": [{"scheduled_s": a, "applied_s": b, "robot_geom": g}
+                            for a, b, g in self.events_held],
             "fall": self.fall, "fall_cause": self.fall_cause,
         }
 

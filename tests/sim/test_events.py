@@ -35,3 +35,29 @@ def test_offline_walk_meets_the_crate_of_an_event(prepared):
     assert met.fall is not None  # the crate stops the walk ...
     assert met.result.recording.time[-1] > 1.5  # ... after it appeared
     assert met.result.metrics.steps_done < plan.n_steps
+
+
+def test_an_event_inside_the_robot_is_held_back_until_the_robot_has_left():
+    """A crate scheduled onto the standing right foot (t = 3 s, the foot at x = 0.4 m)
+    appears only once no robot geom would be inside it; the walk goes on without a fall
+    and says so."""
+    import numpy as np
+
+    from stairkit.sim.event_clearance import terrain_inside_robot
+    from stairkit.sim.run import event_scenes
+
+    prepared = prepare_world(Path(__file__).parents[1] / "data" / "event_on_robot.yaml")
+    plan = straight_plan(8, stride=0.2, first="left")
+    out = run_walk(prepared, plan, options=SimOptions(mode="physics"))
+    assert out.fall is None and out.result.metrics.steps_done == plan.n_steps
+    assert out.result.events == (3.0,)
+    (scheduled, applied, geom), = out.result.events_held
+    assert scheduled == 3.0 and applied > 3.5 and geom
+    held = out.result.summary()["events_held"]
+    assert held == [{"scheduled_s": 3.0, "applied_s": applied, "robot_geom": geom}]
+    # the premise: at t = 3 s the crate's terrain is inside the robot (it would strike it)
+    rec = out.result.recording
+    (_, build), = event_scenes(prepared.world, prepared.robot, prepared.robot.control)
+    k = int(np.searchsorted(rec.time, 3.0))
+    assert terrain_inside_robot(build(), rec.qpos[k]) is not None
+    assert terrain_inside_robot(build(), rec.qpos[-1]) is None

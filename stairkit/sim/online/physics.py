@@ -106,7 +106,7 @@ class SimWalker:
         self.mapper.integrate_scan(self.camera.scan(self.sim.data))
 
     def _update_truth(self) -> None:
-        passed = [at for at in self.events if at <= self.t + 1e-9]
+        passed = self.sim.applied_events  # an event held back (robot inside) is not yet true
         if passed and passed[-1] != self.truth_at:
             self.truth_at = passed[-1]
             self.truth = rasterize(self.world, at=self.truth_at)

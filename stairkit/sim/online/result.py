@@ -68,6 +68,9 @@ class OnlineWalk:
             the preview of the next plan.
         rests: Stops with no valid stopping step: the robot came to rest in the double
             support of its stance (:func:`~stairkit.sim.online.gait.resting`).
+        events_held: ``(scheduled, applied (None: never), robot geom)`` of each world
+            event held back because its terrain would have appeared inside the robot [s]
+            (physics mode; :mod:`~stairkit.sim.event_clearance`).
 
     ``write_replay_npz`` and ``write_trajectory_ply`` of :mod:`stairkit.export.replay_files`
     take it as any walk result (they read ``recording``).
@@ -88,6 +91,7 @@ class OnlineWalk:
     gait_stops: int = 0
     fall: str | None = None
     rests: int = 0
+    events_held: tuple[tuple[float, float | None, str], ...] = ()
 
     @property
     def sim_time(self) -> float:
@@ -177,4 +181,4 @@ def assemble(world: Any, robot: Any, planner: OnlinePlanner, walker: Any,
         landings=tuple(checks), frames=tuple(frames), final_map=final,
         map_quality=map_quality(final.heights, walker.truth.heights), mjcf=walker.mjcf,
         mode=mode, recording=rec, landing_errors=np.array(landing), gait_stops=gait_stops,
-        fall=fall)
+        fall=fall, events_held=getattr(getattr(walker, "sim", None), "events_held", ()))
