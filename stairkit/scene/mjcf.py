@@ -204,7 +204,8 @@ def _add_tracking_camera(spec: mujoco.MjSpec, feet: StanceFeet) -> None:
 
 
 def build_scene_spec(
-    emap: HeightGrid, robot: Any | None = None, start: Any | None = None, name: str = "stairkit"
+    emap: HeightGrid, robot: Any | None = None, start: Any | None = None, name: str = "stairkit",
+    stance_map: HeightGrid | None = None,
 ) -> tuple[mujoco.MjSpec, TerrainCover, float, StanceFeet | None]:
     """Describe the scene as an :class:`mujoco.MjSpec` (nothing compiled yet).
 
@@ -213,6 +214,9 @@ def build_scene_spec(
         robot: A :class:`~stairkit.robot.Robot`, or ``None`` for the terrain alone.
         start: The world's ``start`` (``left``/``right`` = (x, y, yaw)), or ``None``.
         name: Model name.
+        stance_map: The map whose heights place the start feet (default ``emap``): a world
+            event's scene keeps the stance of the world's first terrain, whatever the
+            event put at the start since (the walk carries the robot's state over anyway).
 
     Returns:
         ``(spec, cover, floor_z, feet)``: the terrain's boxes are
@@ -229,7 +233,8 @@ def build_scene_spec(
     lowest = float(tops.min()) if len(cover) else 0.0
     top_z = float(tops.max()) if len(cover) else 0.0
     floor_z = min(0.0, lowest) - HOLE_DEPTH
-    feet = feet_on_map(emap, start) if start is not None else None
+    feet = feet_on_map(emap if stance_map is None else stance_map, start) \
+        if start is not None else None
     if robot is not None:
         spec = mount_robot_spec(robot, feet)
     else:
@@ -245,7 +250,8 @@ def build_scene_spec(
 
 
 def build_scene(
-    emap: HeightGrid, robot: Any | None = None, start: Any | None = None, name: str = "stairkit"
+    emap: HeightGrid, robot: Any | None = None, start: Any | None = None, name: str = "stairkit",
+    stance_map: HeightGrid | None = None,
 ) -> Scene:
     """Build the self-contained MJCF scene of a world.
 
@@ -254,6 +260,8 @@ def build_scene(
         robot: A :class:`~stairkit.robot.Robot` (placed at its start stance), or ``None``.
         start: The world's ``start``; required with a robot.
         name: Model name (the world's name).
+        stance_map: The map that places the start feet (default ``emap``;
+            :func:`build_scene_spec`).
 
     Returns:
         The :class:`Scene`.
@@ -263,7 +271,7 @@ def build_scene(
     """
     if robot is not None and start is None:
         raise SceneError("build_scene: a robot needs a start stance")
-    spec, cover, floor_z, feet = build_scene_spec(emap, robot, start, name)
+    spec, cover, floor_z, feet = build_scene_spec(emap, robot, start, name, stance_map)
     try:
         # The XML is a faithful dump of the compiled spec (no attached prefixes, builtin
         # textures only); tests reload it for every bundled world. Parsing it again here

@@ -87,7 +87,7 @@ class PhysicsScene:
 
     @classmethod
     def from_grid(cls, grid: Any, robot: Any, start: Any, control: ControlParams,
-                  name: str = "scene") -> PhysicsScene:
+                  name: str = "scene", stance_map: Any | None = None) -> PhysicsScene:
         """Build (:func:`stairkit.scene.build_scene`) and compile the scene of a height grid.
 
         Args:
@@ -96,13 +96,16 @@ class PhysicsScene:
             start: The world's start stance (``left``/``right`` = (x, y, yaw)).
             control: The robot's control parameters.
             name: Scene name.
+            stance_map: The map that places the start feet (default ``grid``: a world
+                event's scene passes the world's first terrain).
 
         Raises:
             SceneError: If the scene cannot be built.
         """
         from stairkit.scene import build_scene
 
-        return cls.from_scene(build_scene(grid, robot, start, name=name), control, name)
+        return cls.from_scene(build_scene(grid, robot, start, name=name, stance_map=stance_map),
+                              control, name)
 
     @classmethod
     def from_spec(cls, spec: mujoco.MjSpec, control: ControlParams, root_body: str,

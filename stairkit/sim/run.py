@@ -58,8 +58,10 @@ def event_scenes(world: Any, robot: Any, control: Any
     from stairkit.maps.rasterize import rasterize
 
     def builder(at: float) -> Callable[[], PhysicsScene]:
+        # the start stance of the first terrain: an event may cover the start since
         return lambda: PhysicsScene.from_grid(rasterize(world, at=at), robot, world.start,
-                                              control, name=world.name)
+                                              control, name=world.name,
+                                              stance_map=rasterize(world))
 
     times = sorted({float(e.at) for e in getattr(world, "events", ())})
     return tuple((at, builder(at)) for at in times)

@@ -61,3 +61,13 @@ def test_an_event_inside_the_robot_is_held_back_until_the_robot_has_left():
     k = int(np.searchsorted(rec.time, 3.0))
     assert terrain_inside_robot(build(), rec.qpos[k]) is not None
     assert terrain_inside_robot(build(), rec.qpos[-1]) is None
+
+
+def test_an_event_on_the_start_stance_after_the_robot_left_is_applied():
+    """A crate on the start's right foot at t = 6 s (the robot 0.8 m ahead): the event's
+    scene is built (its start key on the first terrain) and applied; the walk goes on."""
+    prepared = prepare_world(Path(__file__).parents[1] / "data" / "event_on_start.yaml")
+    plan = straight_plan(8, stride=0.2, first="left")
+    out = run_walk(prepared, plan, options=SimOptions(mode="physics"))
+    assert out.fall is None and out.result.metrics.steps_done == plan.n_steps
+    assert out.result.events == (6.0,) and out.result.events_held == ()
