@@ -18,7 +18,7 @@ import numpy as np
 from stairkit.errors import SimulationError
 
 __all__ = ["CONTACT_FIELDS", "KERNELS", "ContactModel", "GroundForces", "contact_arrays",
-           "ground_forces", "ground_forces_reference", "warm_up"]
+           "ground_forces", "ground_forces_reference", "robot_geom_mask", "warm_up"]
 
 #: numba options of the contact kernel: cached, no cfunc wrapper (no kernel takes it as a
 #: first-class function; building the wrapper is part of the cold compile).
@@ -38,6 +38,18 @@ def contact_arrays(contact: Any) -> tuple[np.ndarray, ...]:
     for PolynomialType".)
     """
     return tuple(np.ascontiguousarray(getattr(contact, name)) for name in CONTACT_FIELDS)
+
+
+def robot_geom_mask(model: mujoco.MjModel, root_body: str) -> np.ndarray:
+    """(ngeom,) bool: the geoms of the robot whose floating base is ``root_body``.
+
+    Raises:
+        SimulationError: If there is no such body.
+    """
+    root = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, root_body)
+    if root < 0:
+        raise SimulationError(f"MuJoCo model: no robot body named {root_body!r}")
+    return model.body_rootid[model.geom_bodyid] == root
 
 
 @dataclass(frozen=True)
@@ -65,10 +77,7 @@ class ContactModel:
         Raises:
             SimulationError: If a body or geom is missing.
         """
-        root = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, root_body)
-        if root < 0:
-            raise SimulationError(f"MuJoCo model: no robot body named {root_body!r}")
-        robot_geom = model.body_rootid[model.geom_bodyid] == root
+        robot_geom = robot_geom_mask(model, root_body)
         sole = np.full(model.ngeom, -1, dtype=np.int8)
         for i, name in enumerate(sole_geoms):
             g = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, name)

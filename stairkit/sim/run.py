@@ -8,6 +8,7 @@ new world.
 
 from __future__ import annotations
 
+import functools
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -57,11 +58,15 @@ def event_scenes(world: Any, robot: Any, control: Any
     """``(time, build scene)`` of every world event (terrain after the event)."""
     from stairkit.maps.rasterize import rasterize
 
-    def builder(at: float) -> Callable[[], PhysicsScene]:
+    @functools.cache
+    def first_terrain() -> Any:
         # the start stance of the first terrain: an event may cover the start since
+        return rasterize(world)
+
+    def builder(at: float) -> Callable[[], PhysicsScene]:
         return lambda: PhysicsScene.from_grid(rasterize(world, at=at), robot, world.start,
                                               control, name=world.name,
-                                              stance_map=rasterize(world))
+                                              stance_map=first_terrain())
 
     times = sorted({float(e.at) for e in getattr(world, "events", ())})
     return tuple((at, builder(at)) for at in times)

@@ -46,7 +46,7 @@ from stairkit.robot.joint_map import JointMap
 from stairkit.robot.model import RobotModel, sole_geom_name
 from stairkit.sim.camera import SceneCamera
 from stairkit.sim.contacts import ContactModel, GroundForces, ground_forces
-from stairkit.sim.event_clearance import EVENT_RETRY_S, terrain_inside_robot
+from stairkit.sim.event_clearance import WorldEvents
 from stairkit.sim.falls import TIP_MARGIN, FallCheck, check_fall, geom_pair, support_hull_distance
 from stairkit.sim.footsteps import FootstepTracker
 from stairkit.sim.metrics import walk_metrics
@@ -63,11 +63,6 @@ __all__ = ["ControllerFactory", "WalkSimulator"]
 ControllerFactory = Callable[[RobotModel, WalkReference, np.ndarray, ControllerOptions],
                              KinematicController]
 _LOADED = 0.1  # fraction of the weight on a sole for it to count as loaded
-
-
-def _built(scene: PhysicsScene) -> Callable[[], PhysicsScene]:
-    """A scene builder that returns ``scene`` (a held-back event's scene, built once)."""
-    return lambda: scene
 
 
 class WalkSimulator:
@@ -108,10 +103,7 @@ class WalkSimulator:
         control = rmodel.control
         self._mpc = MpcLoop(opts.mpc_feedback if opts.mpc_feedback is not None else
                             estimate_gain(control.feedback.com_lag, control.control_period))
-        # (time due, build the scene, scheduled time); a held-back event is due again later
-        self._events: list[tuple[float, Callable[[], PhysicsScene], float]] = []
-        self._applied: list[float] = []
-        self._held: dict[float, tuple[str, float | None]] = {}  # geom, applied at
+        self._events = WorldEvents()
         self._time = {"wall": 0.0, "control": 0.0, "physics": 0.0, "mpc": 0.0}
         self._fall: FallError | None = None
         self._camera = SceneCamera()
@@ -156,38 +148,21 @@ class WalkSimulator:
 
     def schedule_event(self, time: float, scene: Callable[[], PhysicsScene]) -> None:
         """Replace the scene by ``scene()`` at simulated ``time`` (a world event)."""
-        self._events.append((float(time), scene, float(time)))
-        self._events.sort(key=lambda e: e[0])
+        self._events.schedule(time, scene)
 
     @property
     def applied_events(self) -> tuple[float, ...]:
         """Scheduled times of the world events applied to the scene so far [s]."""
-        return tuple(self._applied)
+        return tuple(self._events.applied)
 
     @property
     def events_held(self) -> tuple[tuple[float, float | None, str], ...]:
-        """``(scheduled, applied, robot geom)`` of each held-back event [s] (None: not yet)."""
-        return tuple((at, self._held[at][1], self._held[at][0]) for at in sorted(self._held))
+        """``(scheduled, applied, robot geom)`` of each held-back event [s] (None: not yet).
 
-    def _apply_due_events(self, t: float) -> None:
-        """Apply the events due at ``t``; hold back one whose terrain would enter the robot.
-
-        A held-back event is tried again every :data:`EVENT_RETRY_S` of simulated time (its
-        scene built once) and applied as soon as no robot geom would be inside its terrain
-        (:func:`~stairkit.sim.event_clearance.terrain_inside_robot`).
+        In physics an event whose terrain would appear inside the robot is held back until
+        the robot has left its place (:class:`~stairkit.sim.event_clearance.WorldEvents`).
         """
-        while self._events and self._events[0][0] <= t + 1e-9:
-            _, build, at = self._events.pop(0)
-            scene = build()
-            inside = terrain_inside_robot(scene, self.data.qpos) if self.physics else None
-            if inside is not None:
-                self._held.setdefault(at, (inside, None))
-                self._events.insert(0, (t + EVENT_RETRY_S, _built(scene), at))
-                return
-            if at in self._held:
-                self._held[at] = (self._held[at][0], t)
-            self.replace_scene(scene)
-            self._applied.append(at)
+        return self._events.held
 
     # ---------------------------------------------------------------- feeding
     def feed(self, reference: WalkReference, mpc: object | None = None,
@@ -317,7 +292,8 @@ class WalkSimulator:
         ctl, k = self.ctl, self._k
         ref = ctl.reference
         t = float(ref.time[k])
-        self._apply_due_events(t)
+        for scene in self._events.due(t, self.data.qpos if self.physics else None):
+            self.replace_scene(scene)
         forces = ground_forces(self.model, self.data, self.contacts) if self.physics else None
         state = self._read(k, t, forces)
         self.state = state
@@ -415,7 +391,7 @@ class WalkSimulator:
             wall_time=self._time["wall"], control_time=self._time["control"],
             physics_time=self._time["physics"], mpc_time=self._time["mpc"],
             mpc_loop=self.options.mpc_loop if self.physics else "open",
-            mpc_fallbacks=self._mpc.fallbacks, events=tuple(self._applied),
+            mpc_fallbacks=self._mpc.fallbacks, events=self.applied_events,
             events_held=self.events_held)
 
     # ---------------------------------------------------------------- camera

@@ -73,7 +73,6 @@ class SimWalker:
                                  controller=_gaze(self._target))
         for at, build in event_scenes(world, robot, self.rmodel.control):
             self.sim.schedule_event(at, build)
-        self.events = sorted(float(e.at) for e in world.events)
         self.mjcf = scene.mjcf
         self.truth_at = 0.0
         self.truth = truth
