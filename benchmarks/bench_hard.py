@@ -118,6 +118,18 @@ def _bound(opt: dict[str, Any]) -> int | None:
     return int(bound) if bound and bound > 0 and opt.get("status") != "found" else None
 
 
+def set_ratios(main: dict[str, Any], opt: dict[str, Any]) -> None:
+    """Set ``main``'s best and median over the dense optimum of ``opt`` (or its lower bound).
+
+    Where the optimum is not settled, the ratio to its lower bound bounds it above.
+    """
+    _, dense = _optimum_text(opt)
+    lb = _bound(opt)
+    for name in ("best", "median"):
+        main[f"{name}_over_optimal"] = main[name] / dense if dense and main[name] else None
+        main[f"{name}_over_lower_bound"] = main[name] / lb if lb and main[name] else None
+
+
 def run_suite(budgets: list[float], runs: int, optimal_budget: float, worlds: list[str] | None,
               pictures: bool, output: Path, paper_runs: int | None = None,
               optimal_file: Path | None = None, markdown: Path | None = None) -> None:
@@ -144,7 +156,7 @@ def run_suite(budgets: list[float], runs: int, optimal_budget: float, worlds: li
     for path in paths:
         prepared = prepare_world(path)
         opt = _optimal(prepared, optimal_budget, known)
-        dense_text, dense = _optimum_text(opt)
+        dense_text, _ = _optimum_text(opt)
         cat_text, _ = _optimum_text(opt, "catalogue_") if "catalogue_steps" in opt else ("-", None)
         entry: dict[str, Any] = {"world": prepared.world.name,
                                  "optimal": {k: v for k, v in opt.items() if k != "outcome"}}
@@ -167,13 +179,7 @@ def run_suite(budgets: list[float], runs: int, optimal_budget: float, worlds: li
                 "rows": [{k: v for k, v in r.items() if k not in ("outcome", "reason")}
                          for r in rows]} for name, rows in runs_of.items()}
             main = summary["rrtstar"]
-            lb = _bound(opt)
-            for name in ("best", "median"):
-                main[f"{name}_over_optimal"] = (main[name] / dense if dense and main[name]
-                                                else None)
-                # the optimum was not settled: the ratio to its lower bound bounds it above
-                main[f"{name}_over_lower_bound"] = (main[name] / lb if lb and main[name]
-                                                    else None)
+            set_ratios(main, opt)
             entry[f"{b:g}s"] = summary
 
             def ratio(name: str) -> str:

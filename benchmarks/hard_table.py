@@ -24,7 +24,7 @@ from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from bench_hard import _bound, _optimum_text  # noqa: E402
+from bench_hard import _optimum_text, set_ratios  # noqa: E402
 
 __all__ = ["table"]
 
@@ -42,13 +42,8 @@ def _ratio(main: dict[str, Any], name: str) -> str:
 def _rejoin(entry: dict[str, Any], opt: dict[str, Any], budgets: list[float]) -> None:
     """Put ``opt`` in ``entry`` as its optimal row; recompute RRT*'s ratios against it."""
     entry["optimal"] = opt
-    _, dense = _optimum_text(opt)
-    lb = _bound(opt)
     for b in budgets:
-        main = entry[f"{b:g}s"]["rrtstar"]
-        for name in ("best", "median"):
-            main[f"{name}_over_optimal"] = main[name] / dense if dense and main[name] else None
-            main[f"{name}_over_lower_bound"] = main[name] / lb if lb and main[name] else None
+        set_ratios(entry[f"{b:g}s"]["rrtstar"], opt)
 
 
 def table(paths: list[Path], optimal: dict[str, Any] | None = None) -> str:
