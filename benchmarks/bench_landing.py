@@ -96,8 +96,8 @@ def world_walk(world_path: str, plan_path: str, mpc_loop: str, overrides: dict,
     gait = generate_gait(plan, robot)
     walk = prepare_walk(prepared.emap, robot, prepared.world, gait, floors)
     sim = _simulator(walk.scene, walk.rmodel, plan, robot, mpc_loop, overrides, walk.reference)
-    for at, build in event_scenes(prepared.world, robot, walk.rmodel.control):
-        sim.schedule_event(at, build)
+    for at, build, when in event_scenes(prepared.world, robot, walk.rmodel.control):
+        sim.schedule_event(at, build, when)
     return _split(sim, walk.rmodel, walk.reference, plan, prepared.world.name, mpc_loop,
                   verbose)
 

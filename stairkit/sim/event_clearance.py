@@ -7,17 +7,25 @@ struck by the event itself, not by what it planned. An experimenter places obsta
 around the robot, never inside it, so the walk holds such an event back until the robot
 has left the place (:class:`~stairkit.sim.simulator.WalkSimulator`). The test is MuJoCo's
 own collision detection on the new scene at the robot's current configuration.
+
+An event is due at its time (``at``) or, a progress event, when its
+:class:`~stairkit.world.events.Trigger` is met: footsteps landed, the robot near a point,
+a delay after the event before it, so that an obstacle lands on the robot's way whatever
+its pace.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
+from dataclasses import dataclass
 
 import mujoco
 import numpy as np
 
 from stairkit.sim.contacts import robot_geom_mask
 from stairkit.sim.physics import PhysicsScene
+from stairkit.world.events import Trigger
 
 __all__ = ["EVENT_DEPTH", "EVENT_RETRY_S", "WorldEvents", "terrain_inside_robot"]
 
@@ -59,53 +67,98 @@ def terrain_inside_robot(scene: PhysicsScene, qpos: np.ndarray, depth: float = E
     return name
 
 
+@dataclass
+class _Entry:
+    """One event of the queue (mutable: triggered, held back, built)."""
+
+    time: float  # scheduled time [s]; inf for a progress event
+    build: Callable[[], PhysicsScene]
+    when: Trigger | None = None
+    label: float | None = None  # scheduled time, or the time the trigger was met [s]
+    retry: float = -math.inf  # a held-back event is tried again from this time [s]
+    scene: PhysicsScene | None = None
+
+
 class WorldEvents:
     """The world events of one walk: when each is due, which were applied, which held back.
 
+    Events are applied in their order (timed ones by time, then the progress ones of
+    :class:`~stairkit.world.events.Trigger` in file order); a progress event is armed once
+    the event before it has been applied, and its scheduled time is the time its
+    condition was first met.
+
     Attributes:
-        applied: Scheduled times of the events applied so far [s].
+        applied: Scheduled times of the events applied so far [s] (a progress event's:
+            when its condition was met).
     """
 
     def __init__(self) -> None:
         """An empty queue."""
-        # (time due, build the scene, scheduled time); a held-back event is due again later
-        self._due: list[tuple[float, Callable[[], PhysicsScene], float]] = []
+        self._queue: list[_Entry] = []
         self.applied: list[float] = []
         self._held: dict[float, tuple[str, float | None]] = {}  # robot geom, applied at
+        self._last = 0.0  # when the last event was applied [s]
 
-    def schedule(self, time: float, scene: Callable[[], PhysicsScene]) -> None:
-        """The terrain becomes ``scene()`` at simulated ``time`` [s]."""
-        self._due.append((float(time), scene, float(time)))
-        self._due.sort(key=lambda e: e[0])
+    def schedule(self, time: float, scene: Callable[[], PhysicsScene],
+                 when: Trigger | None = None) -> None:
+        """The terrain becomes ``scene()`` at simulated ``time`` [s], or when ``when`` is met.
+
+        A progress event (``when`` given) is queued after every timed event.
+        """
+        at = math.inf if when is not None else float(time)
+        self._queue.append(_Entry(at, scene, when))
+        self._queue.sort(key=lambda e: e.time)  # stable: progress events in their order
 
     @property
     def held(self) -> tuple[tuple[float, float | None, str], ...]:
         """``(scheduled, applied, robot geom)`` of each held-back event [s] (None: not yet)."""
         return tuple((at, self._held[at][1], self._held[at][0]) for at in sorted(self._held))
 
-    def due(self, t: float, qpos: np.ndarray | None) -> list[PhysicsScene]:
+    @property
+    def pending(self) -> int:
+        """Events not applied yet (never triggered, not yet due, or held back)."""
+        return len(self._queue)
+
+    def due(self, t: float, qpos: np.ndarray | None, steps: int = 0,
+            xy: tuple[float, float] | None = None) -> list[PhysicsScene]:
         """The scenes to switch to at ``t`` [s], in order.
 
         An event whose terrain would enter the robot at ``qpos`` (None: no test) is held
         back, with the ones after it, and tried again :data:`EVENT_RETRY_S` later, its
         scene built once.
+
+        Args:
+            t: Simulated time [s].
+            qpos: The robot's MuJoCo configuration (None: no hold-back test).
+            steps: Footsteps landed so far (progress events).
+            xy: Midpoint of the soles (x, y) [m] (progress events; None: unknown).
         """
         scenes = []
-        while self._due and self._due[0][0] <= t + 1e-9:
-            _, build, at = self._due.pop(0)
-            scene = build()
-            inside = terrain_inside_robot(scene, qpos) if qpos is not None else None
+        while self._queue:
+            entry = self._queue[0]
+            if entry.label is None:
+                if entry.when is None:
+                    if entry.time > t + 1e-9:
+                        break
+                    entry.label = entry.time
+                elif entry.when.met(steps, xy, t, self._last):
+                    entry.label = float(t)
+                else:
+                    break
+            if entry.retry > t + 1e-9:
+                break
+            if entry.scene is None:
+                entry.scene = entry.build()
+            at = entry.label
+            inside = terrain_inside_robot(entry.scene, qpos) if qpos is not None else None
             if inside is not None:
                 self._held.setdefault(at, (inside, None))
-                self._due.insert(0, (t + EVENT_RETRY_S, _built(scene), at))
+                entry.retry = t + EVENT_RETRY_S
                 break
             if at in self._held:
                 self._held[at] = (self._held[at][0], t)
+            self._queue.pop(0)
             self.applied.append(at)
-            scenes.append(scene)
+            self._last = float(t)
+            scenes.append(entry.scene)
         return scenes
-
-
-def _built(scene: PhysicsScene) -> Callable[[], PhysicsScene]:
-    """A scene builder that returns ``scene`` (a held-back event's scene, built once)."""
-    return lambda: scene

@@ -54,22 +54,26 @@ class WalkOutcome:
 
 
 def event_scenes(world: Any, robot: Any, control: Any
-                 ) -> tuple[tuple[float, Callable[[], PhysicsScene]], ...]:
-    """``(time, build scene)`` of every world event (terrain after the event)."""
-    from stairkit.maps.rasterize import rasterize
+                 ) -> tuple[tuple[float, Callable[[], PhysicsScene], Any], ...]:
+    """``(time, build scene, trigger)`` of every world event, in the order they apply.
+
+    Scene i is the terrain after the first i + 1 events; ``trigger`` is a progress
+    event's :class:`~stairkit.world.events.Trigger` (its time inf), else None.
+    """
+    from stairkit.maps.rasterize import rasterize, rasterize_patches
 
     @functools.cache
     def first_terrain() -> Any:
         # the start stance of the first terrain: an event may cover the start since
         return rasterize(world)
 
-    def builder(at: float) -> Callable[[], PhysicsScene]:
-        return lambda: PhysicsScene.from_grid(rasterize(world, at=at), robot, world.start,
-                                              control, name=world.name,
-                                              stance_map=first_terrain())
+    def builder(count: int) -> Callable[[], PhysicsScene]:
+        return lambda: PhysicsScene.from_grid(
+            rasterize_patches(world.map, world.patches_after(count)), robot, world.start,
+            control, name=world.name, stance_map=first_terrain())
 
-    times = sorted({float(e.at) for e in getattr(world, "events", ())})
-    return tuple((at, builder(at)) for at in times)
+    events = tuple(getattr(world, "events", ()))
+    return tuple((float(e.at), builder(i + 1), e.when) for i, e in enumerate(events))
 
 
 def run_walk(prepared: Any, plan: Any, mode: str = "physics", base_noise: float = 0.0,

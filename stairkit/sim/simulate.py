@@ -13,6 +13,7 @@ from stairkit.robot.model import RobotModel
 from stairkit.sim.options import SimOptions, WalkResult
 from stairkit.sim.physics import PhysicsScene
 from stairkit.sim.simulator import WalkSimulator
+from stairkit.world.events import Trigger
 
 __all__ = ["simulate_walk"]
 
@@ -20,7 +21,7 @@ __all__ = ["simulate_walk"]
 def simulate_walk(scene: PhysicsScene, rmodel: RobotModel, reference: WalkReference,
                   options: SimOptions | None = None, mpc: object | None = None,
                   progress: Callable[[float, float], None] | None = None,
-                  events: tuple[tuple[float, Callable[[], PhysicsScene]], ...] = ()
+                  events: tuple[tuple[float, Callable[[], PhysicsScene], Trigger | None], ...] = ()
                   ) -> WalkResult:
     """Walk ``reference`` in ``scene`` from its start configuration.
 
@@ -33,7 +34,8 @@ def simulate_walk(scene: PhysicsScene, rmodel: RobotModel, reference: WalkRefere
             reference's sample k), re-solved every tick when ``options.mpc_loop`` is
             ``closed``.
         progress: Called as ``progress(t, duration)`` every simulated second.
-        events: ``(time, build scene)`` pairs: the terrain changes at those times.
+        events: ``(time, build scene, trigger)``: the terrain changes at those times (or
+            when a progress event's trigger is met; trigger None: a timed event).
 
     Returns:
         The recorded walk, its metrics and timing.
@@ -44,7 +46,7 @@ def simulate_walk(scene: PhysicsScene, rmodel: RobotModel, reference: WalkRefere
         SimulationError: The physics diverged or the model lacks the robot.
     """
     sim = WalkSimulator(scene, rmodel, options)
-    for at, build in events:
-        sim.schedule_event(at, build)
+    for at, build, when in events:
+        sim.schedule_event(at, build, when)
     sim.feed(reference, mpc=mpc)
     return sim.run(progress)

@@ -55,6 +55,7 @@ from stairkit.sim.options import SimOptions, SimState, WalkFall, WalkResult
 from stairkit.sim.perturb import apply_pushes, measured_configuration
 from stairkit.sim.physics import PhysicsScene
 from stairkit.sim.recording import Recorder
+from stairkit.world.events import Trigger
 
 __all__ = ["ControllerFactory", "WalkSimulator"]
 
@@ -146,14 +147,24 @@ class WalkSimulator:
         mujoco.mj_forward(self.model, self.data)
         self._camera.close()
 
-    def schedule_event(self, time: float, scene: Callable[[], PhysicsScene]) -> None:
-        """Replace the scene by ``scene()`` at simulated ``time`` (a world event)."""
-        self._events.schedule(time, scene)
+    def schedule_event(self, time: float, scene: Callable[[], PhysicsScene],
+                       when: Trigger | None = None) -> None:
+        """Replace the scene by ``scene()`` at simulated ``time`` (a world event).
+
+        ``when``: a progress event instead, applied once its trigger is met (footsteps
+        landed, the soles' midpoint near a point, a delay after the event before it).
+        """
+        self._events.schedule(time, scene, when)
 
     @property
     def applied_events(self) -> tuple[float, ...]:
         """Scheduled times of the world events applied to the scene so far [s]."""
         return tuple(self._events.applied)
+
+    @property
+    def pending_events(self) -> int:
+        """World events not applied yet (not due, trigger not met, or held back)."""
+        return self._events.pending
 
     @property
     def events_held(self) -> tuple[tuple[float, float | None, str], ...]:
@@ -292,7 +303,11 @@ class WalkSimulator:
         ctl, k = self.ctl, self._k
         ref = ctl.reference
         t = float(ref.time[k])
-        for scene in self._events.due(t, self.data.qpos if self.physics else None):
+        last = self.state  # the previous tick's read-out: progress of the events' triggers
+        mid = last.soles[:, :2].mean(axis=0)
+        for scene in self._events.due(t, self.data.qpos if self.physics else None,
+                                      max(int(last.footstep.max()) - 1, 0),
+                                      (float(mid[0]), float(mid[1]))):
             self.replace_scene(scene)
         forces = ground_forces(self.model, self.data, self.contacts) if self.physics else None
         state = self._read(k, t, forces)

@@ -8,7 +8,14 @@ Example:
 
 from stairkit.world.checker import HOLE_WORD, WorldValidationError
 from stairkit.world.criterion import CRITERIA, format_criterion, parse_criterion
-from stairkit.world.events import AddEvent, Event, MoveEvent, RemoveEvent, apply_events
+from stairkit.world.events import (
+    AddEvent,
+    Event,
+    MoveEvent,
+    RemoveEvent,
+    Trigger,
+    apply_events,
+)
 from stairkit.world.expectations import Expect, GoldenTolerance, PlanExpect, SimulateExpect
 from stairkit.world.geometry import (
     BOUNDARY_TOLERANCE,
@@ -68,6 +75,7 @@ __all__ = [
     "SimulateExpect",
     "StairsShape",
     "StartSpec",
+    "Trigger",
     "World",
     "WorldValidationError",
     "apply_events",

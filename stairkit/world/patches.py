@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 from stairkit.world.checker import Checker
-from stairkit.world.events import AddEvent, Event, MoveEvent, RemoveEvent
+from stairkit.world.events import AddEvent, Event, MoveEvent, RemoveEvent, Trigger
 from stairkit.world.geometry import (
     CircleShape,
     PolygonShape,
@@ -190,21 +191,66 @@ def read_patches(ck: Checker, path: KeyPath, value: Any) -> tuple[Patch, ...] | 
     return tuple(p for p in patches if p is not None)
 
 
+_WHEN = "a mapping with one of steps, near (with radius), after"
+
+
+def _read_trigger(ck: Checker, path: KeyPath, value: Any) -> Trigger | None:
+    """A progress event's ``when``: ``{steps: N}``, ``{near: [x, y], radius: r}``, ``{after: s}``."""
+    optional = {"steps": "footsteps landed (an integer >= 1)", "near": "[x, y] of the robot",
+                "radius": "a distance [m] > 0 (with near)",
+                "after": "seconds after the event before it (>= 0)"}
+    data = ck.mapping(path, value, {}, optional)
+    if data is None:
+        return None
+    kinds = [key for key in ("steps", "near", "after") if key in data]
+    if len(kinds) != 1:
+        ck.error(path, f"expected exactly one of steps, near, after, got {kinds or 'none'}",
+                 ck.doc.line(path))
+        return None
+    if ("radius" in data) != (kinds[0] == "near"):
+        ck.error(path + ("radius",), "expected 'radius' with 'near' (and only there)",
+                 ck.doc.line(path))
+        return None
+    if kinds[0] == "steps":
+        steps = ck.integer(path + ("steps",), data["steps"], 1)
+        return None if steps is None else Trigger(steps=steps)
+    if kinds[0] == "near":
+        near = ck.xy(path + ("near",), data["near"])
+        radius = ck.number(path + ("radius",), data["radius"], positive=True)
+        return None if near is None or radius is None else Trigger(near=near, radius=radius)
+    after = ck.number(path + ("after",), data["after"], non_negative=True)
+    return None if after is None else Trigger(after=after)
+
+
 def read_events(ck: Checker, path: KeyPath, value: Any,
                 patches: tuple[Patch, ...] | None) -> tuple[Event, ...] | None:
-    """Validate the events (sorted stably by time) against the patch names at each time."""
+    """Validate the events (sorted stably by time) against the patch names at each time.
+
+    A progress event (``when`` instead of ``at``) has ``at = inf``: it sorts after every
+    timed event, in file order, and the patch names are checked in that order.
+    """
     items = ck.sequence(path, value, "event mappings", MAX_EVENTS)
     if items is None:
         return None
     indexed: list[tuple[int, Event]] = []
     for i, item in enumerate(items):
         where = path + (i,)
-        optional = {"move": "a patch name", "by": "[dx, dy]", "add": "a patch",
-                    "remove": "a patch name"}
-        data = ck.mapping(where, item, {"at": "a time [s] >= 0"}, optional)
+        optional = {"at": "a time [s] >= 0", "when": _WHEN, "move": "a patch name",
+                    "by": "[dx, dy]", "add": "a patch", "remove": "a patch name"}
+        data = ck.mapping(where, item, {}, optional)
         if data is None:
             continue
-        at = ck.number(where + ("at",), data["at"], non_negative=True) if "at" in data else None
+        at: float | None = None
+        when: Trigger | None = None
+        if ("at" in data) == ("when" in data):
+            ck.error(where, "expected exactly one of at (a time [s]) or when "
+                     f"({_WHEN}), got {'both' if 'at' in data else 'neither'}",
+                     ck.doc.line(where))
+        elif "at" in data:
+            at = ck.number(where + ("at",), data["at"], non_negative=True)
+        else:
+            when = _read_trigger(ck, where + ("when",), data["when"])
+            at = math.inf if when is not None else None
         actions = [key for key in ("move", "add", "remove") if key in data]
         if len(actions) != 1:
             ck.error(where, f"expected exactly one of move, add, remove, got {actions or 'none'}")
@@ -217,7 +263,7 @@ def read_events(ck: Checker, path: KeyPath, value: Any,
         if action == "add":
             patch = read_patch(ck, where + ("add",), data["add"])
             if patch is not None and at is not None:
-                event = AddEvent(at, patch, line)
+                event = AddEvent(at, patch, line, when)
         else:
             target = ck.string(where + (action,), data[action], "the name of a patch")
             if action == "move":
@@ -225,15 +271,20 @@ def read_events(ck: Checker, path: KeyPath, value: Any,
                     ck.error(where + ("by",), "missing (expected [dx, dy])", line)
                 by = ck.field(data, where, "by", ck.numbers, 2, "[dx, dy]")
                 if target is not None and by is not None and at is not None:
-                    event = MoveEvent(at, target, (by[0], by[1]), line)
+                    event = MoveEvent(at, target, (by[0], by[1]), line, when)
             elif target is not None and at is not None:
-                event = RemoveEvent(at, target, line)
+                event = RemoveEvent(at, target, line, when)
         if event is not None:
             indexed.append((i, event))
     indexed.sort(key=lambda pair: pair[1].at)
     if patches is not None:
         _check_event_names(ck, path, indexed, patches)
     return tuple(event for _, event in indexed)
+
+
+def _moment(event: Event) -> str:
+    """'at t=1.5 s' of a timed event, 'when it fires' of a progress event."""
+    return f"at t={event.at:g} s" if event.when is None else "when it fires"
 
 
 def _check_event_names(ck: Checker, path: KeyPath, indexed: list[tuple[int, Event]],
@@ -245,15 +296,15 @@ def _check_event_names(ck: Checker, path: KeyPath, indexed: list[tuple[int, Even
         if isinstance(event, AddEvent):
             name = event.patch.name
             if name is not None and name in names:
-                ck.error(where + ("add", "name"), f"expected a new patch name at t={event.at:g}"
-                         f" s, {name!r} already exists")
+                ck.error(where + ("add", "name"), f"expected a new patch name {_moment(event)}"
+                         f", {name!r} already exists")
             elif name is not None:
                 names.add(name)
             continue
         key = "move" if isinstance(event, MoveEvent) else "remove"
         if event.patch not in names:
             known = ", ".join(sorted(names)) or "none"
-            ck.error(where + (key,), f"expected the name of a patch that exists at "
-                     f"t={event.at:g} s, got {event.patch!r} (existing: {known})")
+            ck.error(where + (key,), f"expected the name of a patch that exists "
+                     f"{_moment(event)}, got {event.patch!r} (existing: {known})")
         elif isinstance(event, RemoveEvent):
             names.discard(event.patch)

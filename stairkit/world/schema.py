@@ -233,7 +233,8 @@ class World:
         goal: Goal region.
         robot: Robot name or path, as written (resolve relative paths against base_dir).
         planner: Planner overrides.
-        events: Scheduled changes, sorted by time (stable).
+        events: Scheduled changes, sorted by time (stable; progress events, ``at = inf``,
+            last in file order).
         expect: Regression expectations, or None.
         base_dir: Folder the world's relative paths are resolved against.
     """
@@ -262,3 +263,7 @@ class World:
     def patches_at(self, time: float) -> tuple[Patch, ...]:
         """The patches after applying every event up to ``time`` [s] included."""
         return apply_events(self.patches, self.events, time)
+
+    def patches_after(self, count: int) -> tuple[Patch, ...]:
+        """The patches after the first ``count`` events (in order, timed or progress)."""
+        return apply_events(self.patches, self.events[:count], math.inf)

@@ -57,7 +57,7 @@ def test_an_event_inside_the_robot_is_held_back_until_the_robot_has_left():
     assert held == [{"scheduled_s": 3.0, "applied_s": applied, "robot_geom": geom}]
     # the premise: at t = 3 s the crate's terrain is inside the robot (it would strike it)
     rec = out.result.recording
-    (_, build), = event_scenes(prepared.world, prepared.robot, prepared.robot.control)
+    (_, build, _), = event_scenes(prepared.world, prepared.robot, prepared.robot.control)
     k = int(np.searchsorted(rec.time, 3.0))
     assert terrain_inside_robot(build(), rec.qpos[k]) is not None
     assert terrain_inside_robot(build(), rec.qpos[-1]) is None

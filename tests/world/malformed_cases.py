@@ -121,6 +121,22 @@ CASES: list[tuple[str, str, int, str]] = [
      "events[0].at"),
     ("event-remove-twice", insert_after(16, "events:\n  - {at: 1, remove: block}\n"
                                         "  - {at: 2, remove: block}"), 19, "events[1].remove"),
+    ("event-at-and-when", insert_after(16, "events:\n  - {at: 1, when: {steps: 2}, remove: block}"),
+     18, "events[0]"),
+    ("event-neither-at-nor-when", insert_after(16, "events:\n  - {remove: block}"), 18,
+     "events[0]"),
+    ("event-when-zero-steps", insert_after(16, "events:\n  - {when: {steps: 0}, remove: block}"),
+     18, "events[0].when.steps"),
+    ("event-when-near-no-radius", insert_after(16, "events:\n  - {when: {near: [1, 1]}, "
+                                               "remove: block}"), 18, "events[0].when.radius"),
+    ("event-when-two-triggers", insert_after(16, "events:\n  - {when: {steps: 2, after: 1}, "
+                                             "remove: block}"), 18, "events[0].when"),
+    ("event-when-unknown-key", insert_after(16, "events:\n  - {when: {step: 2}, remove: block}"),
+     18, "events[0].when.step"),
+    ("event-when-remove-before-add", insert_after(
+        16, "events:\n  - {when: {steps: 1}, remove: crate}\n"
+        "  - {when: {steps: 2}, add: {name: crate, rect: {min: [1, 1], max: [2, 2]}, height: 0.3}}"),
+     18, "events[0].remove"),
     ("expect-rate-above-one", insert_after(16, "expect:\n  plan:\n    success_rate: 1.5"), 19,
      "expect.plan.success_rate"),
     ("expect-falls-not-bool", insert_after(16, "expect:\n  simulate:\n    falls: maybe"), 19,

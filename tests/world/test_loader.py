@@ -71,6 +71,33 @@ def test_events_are_sorted_by_time_and_replayed() -> None:
     assert "crate" not in [p.name for p in world.patches_at(6.0)]
 
 
+def test_progress_events_sort_last_in_file_order_and_apply_only_when_fired() -> None:
+    from stairkit.world import Trigger
+
+    text = SMALL.read_text(encoding="utf-8")
+    world = load_world(SMALL)
+    extra = ("  - {when: {near: [1.0, 2.0], radius: 0.5}, add: {name: late, rect: "
+             "{min: [0.1, 0.1], max: [0.2, 0.2]}, height: 0.3}}\n"
+             "  - {when: {after: 4.5}, remove: late}\n"
+             "  - {at: 1.0, move: block, by: [0.0, 0.1]}\n")
+    body = text.replace("events:\n", "events:\n" + extra, 1)
+    assert body != text
+    changed = parse_world(body)
+    assert [e.at for e in changed.events][:4] == [1.0, 2.0, 4.0, 6.0]
+    late = changed.events[-2:]
+    assert [e.when for e in late] == [Trigger(near=(1.0, 2.0), radius=0.5), Trigger(after=4.5)]
+    assert all(e.at == float("inf") for e in late)
+    # by time, the progress events never count; after all events, both did
+    assert "late" not in [p.name for p in changed.patches_at(1e4)]
+    assert "late" in [p.name for p in changed.patches_after(len(changed.events) - 1)]
+    assert "late" not in [p.name for p in changed.patches_after(len(changed.events))]
+    assert len(world.events) == len(changed.events) - 3
+    trigger = late[0].when
+    assert trigger.met(0, (1.3, 2.3), 0.0, 0.0) and not trigger.met(9, (1.4, 2.4), 9.0, 0.0)
+    assert Trigger(steps=3).met(3, None, 0.0, 0.0) and not Trigger(steps=3).met(2, None, 9.0, 0.0)
+    assert Trigger(after=4.5).met(0, None, 7.5, 3.0) and not Trigger(after=4.5).met(0, None, 7.4, 3.0)
+
+
 def test_defaults_of_optional_keys() -> None:
     text = BASE.replace("  resolution: 0.1\n", "").replace("  base: 0.0\n", "")
     text = text.replace("[0, 0, 4, 3]", "[0, 0, 4, 3.02]").replace("    height: 0.2\n",

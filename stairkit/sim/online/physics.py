@@ -21,7 +21,7 @@ import pinocchio as pin
 
 from stairkit.control.reference import SUPPORT_DOUBLE, WalkReference
 from stairkit.maps.mapping import ElevationMapper
-from stairkit.maps.rasterize import rasterize
+from stairkit.maps.rasterize import rasterize, rasterize_patches
 from stairkit.robot.model import load_robot_model
 from stairkit.robot.online_params import OnlineSection
 from stairkit.sim.gaze import GazeController
@@ -71,10 +71,10 @@ class SimWalker:
         self._target: list[np.ndarray | None] = [None]
         self.sim = WalkSimulator(scene, self.rmodel, SimOptions(mode=mode, seed=seed),
                                  controller=_gaze(self._target))
-        for at, build in event_scenes(world, robot, self.rmodel.control):
-            self.sim.schedule_event(at, build)
+        for at, build, when in event_scenes(world, robot, self.rmodel.control):
+            self.sim.schedule_event(at, build, when)
         self.mjcf = scene.mjcf
-        self.truth_at = 0.0
+        self.truth_events = 0  # events applied to the true map
         self.truth = truth
         self.mapper = ElevationMapper(
             tuple(truth.origin), truth.shape, truth.resolution,
@@ -105,10 +105,10 @@ class SimWalker:
         self.mapper.integrate_scan(self.camera.scan(self.sim.data))
 
     def _update_truth(self) -> None:
-        passed = self.sim.applied_events  # an event held back (robot inside) is not yet true
-        if passed and passed[-1] != self.truth_at:
-            self.truth_at = passed[-1]
-            self.truth = rasterize(self.world, at=self.truth_at)
+        passed = len(self.sim.applied_events)  # an event held back (robot inside) is not yet
+        if passed != self.truth_events:
+            self.truth_events = passed
+            self.truth = rasterize_patches(self.world.map, self.world.patches_after(passed))
 
     def _run(self, ticks: int) -> None:
         for _ in range(ticks):

@@ -71,6 +71,10 @@ class OnlineWalk:
         events_held: ``(scheduled, applied (None: never), robot geom)`` of each world
             event held back because its terrain would have appeared inside the robot [s]
             (physics mode; :mod:`~stairkit.sim.event_clearance`).
+        events_applied: Scheduled time of each world event applied [s] (a progress
+            event's: when its trigger was met).
+        events_pending: World events never applied (trigger not met, time not reached,
+            or held back to the end).
 
     ``write_replay_npz`` and ``write_trajectory_ply`` of :mod:`stairkit.export.replay_files`
     take it as any walk result (they read ``recording``).
@@ -92,6 +96,8 @@ class OnlineWalk:
     fall: str | None = None
     rests: int = 0
     events_held: tuple[tuple[float, float | None, str], ...] = ()
+    events_applied: tuple[float, ...] = ()
+    events_pending: int = 0
 
     @property
     def sim_time(self) -> float:
@@ -176,9 +182,11 @@ def assemble(world: Any, robot: Any, planner: OnlinePlanner, walker: Any,
     executed = build_plan(planner.problem, walked, 1 - support, apexes, timing, meta, result)
     rec = walker.recording()
     final = walker.mapper.snapshot()
+    sim = walker.sim
     return OnlineWalk(
         executed=executed, reached_goal=reached, reason=reason, invocations=tuple(invs),
         landings=tuple(checks), frames=tuple(frames), final_map=final,
         map_quality=map_quality(final.heights, walker.truth.heights), mjcf=walker.mjcf,
         mode=mode, recording=rec, landing_errors=np.array(landing), gait_stops=gait_stops,
-        fall=fall, events_held=getattr(getattr(walker, "sim", None), "events_held", ()))
+        fall=fall, events_held=sim.events_held, events_applied=sim.applied_events,
+        events_pending=sim.pending_events)
