@@ -23,6 +23,7 @@ Usage:
     python benchmarks/bench_online.py --iterations 1500 --baseline /tmp/base  # side by side
     python benchmarks/bench_online.py --iterations 1500 --cylinder  # volume | cylinder
     python benchmarks/bench_online.py --edge-cells 0   # no edge margin (online.edge_cells)
+    python benchmarks/bench_online.py --cost-to-go field   # online.cost_to_go
 Prints a table and writes benchmarks/results/bench_online.json. ``--baseline DIR``: every
 world is also walked by the tree at DIR (a checkout of an earlier commit, e.g. ``git -C
 /work/main archive d0d0ad3 | tar -x -C /tmp/base``; this script run there as a
@@ -71,13 +72,13 @@ def optimal_steps(prepared: object) -> int | None:
 def bench(path: Path, budget: float | None, seed: int, max_steps: int,
           mode: str, optimal: bool = False, iterations: int | None = None,
           adjust_shift: float | None = None, edge_cells: int | None = None,
-          cylinder: bool = False) -> dict[str, object]:
+          cylinder: bool = False, cost_to_go: str | None = None) -> dict[str, object]:
     """One on-line walk of ``path``: its numbers (CPU seconds of the process included).
 
     ``adjust_shift``: the on-line footstep adjustment's largest shift [m] instead of the
     robot's ``online.adjust_shift``; ``edge_cells``: ``online.edge_cells`` instead of the
     robot's; ``cylinder``: R3's body the paper's cylinder (``planner.body_ahead`` and
-    ``body_behind`` 0).
+    ``body_behind`` 0); ``cost_to_go``: ``online.cost_to_go`` instead of the robot's.
     """
     prepared = prepare_world(path)
     robot = prepared.robot
@@ -89,6 +90,10 @@ def bench(path: Path, budget: float | None, seed: int, max_steps: int,
         section = robot.online
         robot = replace(robot, online=replace(section, planner=replace(
             section.planner, edge_cells=int(edge_cells))))
+    if cost_to_go is not None:
+        section = robot.online
+        robot = replace(robot, online=replace(section, planner=replace(
+            section.planner, cost_to_go=str(cost_to_go))))
     if cylinder:
         robot = replace(robot, planner=replace(robot.planner, body_ahead=0.0, body_behind=0.0))
         prepared = replace(prepared, robot=robot)
@@ -101,6 +106,9 @@ def bench(path: Path, budget: float | None, seed: int, max_steps: int,
     row.update(world=prepared.world.name, wall_s=wall, cpu_s=cpu, iterations=iterations,
                adjust_shift=float(robot.online.planner.adjust_shift),
                edge_cells=int(getattr(robot.online.planner, "edge_cells", 0)),
+               cost_to_go=str(getattr(robot.online.planner, "cost_to_go", "line")),
+               events_applied=list(getattr(walk, "events_applied", ())),
+               events_pending=int(getattr(walk, "events_pending", 0)),
                body_ahead=float(robot.planner.body_ahead),
                body_behind=float(robot.planner.body_behind),
                paper_steps=PAPER_STEPS.get(prepared.world.name),
@@ -182,6 +190,8 @@ def main() -> None:
                         help="[m] on-line footstep adjustment (default: robot.yaml's)")
     parser.add_argument("--edge-cells", type=int, default=None,
                         help="online.edge_cells (default: robot.yaml's)")
+    parser.add_argument("--cost-to-go", choices=("line", "field"), default=None,
+                        help="online.cost_to_go (default: robot.yaml's)")
     parser.add_argument("--cylinder", action="store_true",
                         help="also walk every world with R3's body the paper's cylinder "
                              "(planner.body_ahead, body_behind 0), side by side")
@@ -192,7 +202,8 @@ def main() -> None:
     rows: list[dict[str, object]] = []
     for path in args.worlds:
         row = bench(path, args.budget, args.seed, args.max_steps, args.mode, args.optimal,
-                    args.iterations, args.adjust_shift, args.edge_cells)
+                    args.iterations, args.adjust_shift, args.edge_cells,
+                    cost_to_go=args.cost_to_go)
         if args.cylinder:
             row["baseline"] = bench(path, args.budget, args.seed, args.max_steps, args.mode,
                                     False, args.iterations, args.adjust_shift,

@@ -12,11 +12,15 @@ from typing import Any
 
 from stairkit.world.keytable import BOOL, CHOICE, INTEGER, NUMBER, NUMBERS, SECTION, Key
 
-__all__ = ["BACKENDS", "OnlineParams", "CameraParams", "MappingParams", "OnlineSection",
+__all__ = ["BACKENDS", "COST_TO_GO", "OnlineParams", "CameraParams", "MappingParams",
+           "OnlineSection",
            "ONLINE_KEYS", "CAMERA_KEYS", "MAPPING_KEYS", "online_section"]
 
 #: Depth image backends.
 BACKENDS = ("auto", "renderer", "raycast")
+#: g of eq. (24) for V_fron (``online.cost_to_go``): the straight line to the goal (the
+#: paper's), or the map's cost-to-go field (:mod:`stairkit.planner.online.cost_to_go`).
+COST_TO_GO = ("line", "field")
 
 
 @dataclass(frozen=True)
@@ -60,6 +64,11 @@ class OnlineParams:
             as free for the on-line swing and body tests (B keeps them as obstacles:
             :mod:`stairkit.planner.kernels.online_body`); false: the whole volume reads
             them as obstacles (docs/online.md, "Body volume on-line").
+        cost_to_go: g of eq. (24) for the frontier vertices: ``line``, the straight line
+            to the goal disc over the longest step (the paper's), or ``field``, the steps
+            of the map's cost-to-go field with unseen ground free except cells with a
+            seen face (at their face bound) and cells viewed from close by without being
+            mapped (blocked) (:mod:`stairkit.planner.online.cost_to_go`).
     """
 
     known_ratio: float = 0.9
@@ -77,6 +86,7 @@ class OnlineParams:
     view_distance: float = 0.5
     edge_cells: int = 0
     volume_unknown_free: bool = False
+    cost_to_go: str = "line"
 
 
 @dataclass(frozen=True)
@@ -215,6 +225,8 @@ ONLINE_KEYS = (
         default=_ONL.edge_cells, low=0, high=10),
     Key("volume_unknown_free", BOOL, "whether R3's volume beyond B reads unknown cells as "
         "free", default=_ONL.volume_unknown_free),
+    Key("cost_to_go", CHOICE, " or ".join(COST_TO_GO), default=_ONL.cost_to_go,
+        choices=COST_TO_GO),
     Key("known_radius", NUMBER, "the known radius around the start feet [m]",
         default=OnlineSection().known_radius, low=0.0, high=100.0),
     Key("camera", SECTION, "a mapping", default={}, table=CAMERA_KEYS),

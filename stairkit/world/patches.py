@@ -195,7 +195,7 @@ _WHEN = "a mapping with one of steps, near (with radius), after"
 
 
 def _read_trigger(ck: Checker, path: KeyPath, value: Any) -> Trigger | None:
-    """A progress event's ``when``: ``{steps: N}``, ``{near: [x, y], radius: r}``, ``{after: s}``."""
+    """A progress event's ``when``: ``{steps: N}``, ``{near: [x, y], radius: r}`` or ``after``."""
     optional = {"steps": "footsteps landed (an integer >= 1)", "near": "[x, y] of the robot",
                 "radius": "a distance [m] > 0 (with near)",
                 "after": "seconds after the event before it (>= 0)"}

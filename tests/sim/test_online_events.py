@@ -19,8 +19,8 @@ def test_an_event_triggered_by_footsteps_fires_after_that_many_landings(tmp_path
     timed = "  - {at: 1.5, add: {name: crate,"
     assert timed in text
     text = text.replace(timed, "  - {when: {steps: 2}, add: {name: crate,")
-    text = text.replace("expect:\n", "  - {when: {near: [2.4, -0.75], radius: 0.05}, remove: crate}\n"
-                        "expect:\n")
+    never = "  - {when: {near: [2.4, -0.75], radius: 0.05}, remove: crate}\n"
+    text = text.replace("expect:\n", never + "expect:\n")
     world = tmp_path / "online_event_steps.yaml"
     world.write_text(text, encoding="utf-8")
     prepared = prepare_world(world)

@@ -135,7 +135,8 @@ CASES: list[tuple[str, str, int, str]] = [
      18, "events[0].when.step"),
     ("event-when-remove-before-add", insert_after(
         16, "events:\n  - {when: {steps: 1}, remove: crate}\n"
-        "  - {when: {steps: 2}, add: {name: crate, rect: {min: [1, 1], max: [2, 2]}, height: 0.3}}"),
+        "  - {when: {steps: 2}, add: {name: crate, rect: {min: [1, 1], max: [2, 2]}, "
+        "height: 0.3}}"),
      18, "events[0].remove"),
     ("expect-rate-above-one", insert_after(16, "expect:\n  plan:\n    success_rate: 1.5"), 19,
      "expect.plan.success_rate"),

@@ -94,8 +94,9 @@ def test_progress_events_sort_last_in_file_order_and_apply_only_when_fired() -> 
     assert len(world.events) == len(changed.events) - 3
     trigger = late[0].when
     assert trigger.met(0, (1.3, 2.3), 0.0, 0.0) and not trigger.met(9, (1.4, 2.4), 9.0, 0.0)
-    assert Trigger(steps=3).met(3, None, 0.0, 0.0) and not Trigger(steps=3).met(2, None, 9.0, 0.0)
-    assert Trigger(after=4.5).met(0, None, 7.5, 3.0) and not Trigger(after=4.5).met(0, None, 7.4, 3.0)
+    steps, after = Trigger(steps=3), Trigger(after=4.5)
+    assert steps.met(3, None, 0.0, 0.0) and not steps.met(2, None, 9.0, 0.0)
+    assert after.met(0, None, 7.5, 3.0) and not after.met(0, None, 7.4, 3.0)
 
 
 def test_defaults_of_optional_keys() -> None:

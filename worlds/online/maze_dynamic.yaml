@@ -2,9 +2,12 @@ stairkit: 1
 name: maze_dynamic
 description: >
   Paper Fig. 16, the dynamic Maze walked on-line (§4): obstacles are moved during the
-  walk. At t = 14 s a crate is put across the western way round the long wall (the
-  shorter route, the one taken first), forcing the eastern one; at t = 70 s another is
-  put on the way to the goal, in front of it. The scene is worlds/maze.yaml (paper
+  walk. When the robot leaves its starting room (its soles' midpoint within 0.5 m of the
+  room's opening; the paper: t = 14 s) a crate is put across the western way round the
+  long wall (the shorter route, the one taken first), forcing the eastern one; when it
+  comes within 2.2 m of the goal's centre (the paper: t = 70 s) another is put on the
+  way to the goal from the east, in front of it. The events follow the robot's progress,
+  not the clock, so that they land on its way whatever its pace. The scene is worlds/maze.yaml (paper
   Fig. 7, "Maze"): a walled square room. The robot leaves its starting room in the
   north into an east-west passage closed to the south by a long wall; it can go round
   either end of that wall. Both routes then cross a staircase (8 cm steps: up two
@@ -50,10 +53,14 @@ start:
 goal: {center: [3.6, 0.6], radius: 0.5}
 planner: {criterion: steps, budget: 1.0, seed: 0}
 events:
-  # the western way round the long wall (x 0.2 to 1.2 at the wall's end) is closed
-  - {at: 14.0, add: {name: block-west, rect: {min: [0.2, 5.4], max: [1.2, 6.0]}, height: 0.6}}
-  # an obstacle in front of the goal, on the way from the staircases
-  - {at: 70.0, add: {name: block-goal, rect: {min: [3.7, 1.0], max: [4.3, 1.4]}, height: 0.6}}
+  # the western way round the long wall (x 0.2 to 1.2 at the wall's end) is closed as the
+  # robot leaves its room (the opening: x 2.2 to 3.6 at y = 6.6)
+  - when: {near: [2.9, 6.5], radius: 0.5}
+    add: {name: block-west, rect: {min: [0.2, 5.4], max: [1.2, 6.0]}, height: 0.6}
+  # an obstacle in front of the goal, on the way from the eastern staircase, once the robot
+  # is near (armed after the first event)
+  - when: {near: [3.6, 0.6], radius: 2.2}
+    add: {name: block-goal, rect: {min: [3.7, 1.0], max: [4.3, 1.4]}, height: 0.6}
 expect:
   # the paper: 106 steps; goal reached with no fall
   simulate: {online: true, reaches_goal: true, falls: false, steps: [1, 140]}

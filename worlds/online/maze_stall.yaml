@@ -1,12 +1,13 @@
 stairkit: 1
 name: maze_stall
 description: >
-  Paper Fig. 17, the dynamic Maze in which the planner finds no subgoal (§4.5): at
-  t = 3 s, while the robot walks out of its starting room, a door closes the room's
-  opening; with the room mapped the tree has neither goal nor frontier vertices, so the
-  robot keeps the valid part of its plan, reaches that subgoal and stops; standing, it
-  searches without a step budget; the door opens again at t = 12 s, the search finds a
-  subgoal beyond it and the walk resumes. The scene is worlds/maze.yaml (paper Fig. 7,
+  Paper Fig. 17, the dynamic Maze in which the planner finds no subgoal (§4.5): when the
+  robot has landed its second footstep (the paper: t = 3 s), while it walks out of its
+  starting room, a door closes the room's opening; with the room mapped the tree has
+  neither goal nor frontier vertices, so the robot keeps the valid part of its plan,
+  reaches that subgoal and stops; standing, it searches without a step budget; the door
+  opens again 9 s after it closed (the paper: t = 12 s), the search finds a subgoal
+  beyond it and the walk resumes. The events follow the robot's progress, not the clock. The scene is worlds/maze.yaml (paper Fig. 7,
   "Maze"): a walled square room. The robot leaves its starting room in the
   north into an east-west passage closed to the south by a long wall; it can go round
   either end of that wall. Both routes then cross a staircase (8 cm steps: up two
@@ -52,8 +53,8 @@ start:
 goal: {center: [3.6, 0.6], radius: 0.5}
 planner: {criterion: steps, budget: 1.0, seed: 0}
 events:
-  - {at: 3.0, add: {name: door, rect: {min: [2.2, 6.4], max: [3.6, 6.6]}, height: 1.2}}
-  - {at: 12.0, remove: door}
+  - {when: {steps: 2}, add: {name: door, rect: {min: [2.2, 6.4], max: [3.6, 6.6]}, height: 1.2}}
+  - {when: {after: 9.0}, remove: door}
 expect:
   # the paper: 103 steps
   # the stall (§4.5 fallback) itself is checked by tests/sim/test_online.py

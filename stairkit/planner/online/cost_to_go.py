@@ -15,15 +15,23 @@ unknown cell counting as free ground at any height:
 * the body test reads unknown cells as free (-inf).
 
 Every relaxation only adds hops, so walls, crates and drops the map already holds are
-what lengthens g; the unseen part of the map is as optimistic as the straight line. A
+what lengthens g; the unseen part of the map is as optimistic as the straight line.
+Two kinds of unknown cells are not free (``faces``, ``blocked``, tenth session): an
+unknown cell with a seen face (a wall's or crate's side whose top the camera never
+imaged: the long wall of the Maze stalled the robot with the field, eighth session)
+counts at its face bound, a lower bound of its height; a cell viewed from close by
+``frontier_views`` times without being mapped
+(:meth:`~stairkit.planner.online.unobservable.FrontierViews.hidden`) is an obstacle:
+the camera cannot map it from the ground the field would send the robot to. A
 vertex in a block the field does not reach (the goal walled off on the known map, or the
 vertex on a crate's top) keeps the straight-line g plus the field's largest level, so
 that it ranks after every vertex the field reaches without leaving V_fron.
 
 :func:`cost_to_go_field` builds the field once per invocation; :func:`field_levels`
 reads it at the support footsteps of the tree's vertices (numpy). Off by default
-(:data:`ON`): measured shorter on the doorway and the bundled Corridor, but on both mazes
-the robot stalled or wandered with it (docs/online.md, "Measured", eighth session).
+(``online.cost_to_go: line``; ``field`` turns it on): measured shorter on the doorway and
+the bundled Corridor, but on both mazes the robot stalled or wandered with it
+(docs/online.md, "Measured", eighth and tenth sessions).
 """
 
 from __future__ import annotations
@@ -43,11 +51,7 @@ from stairkit.planner.kernels.distance_field import (
 from stairkit.planner.kernels.guide import FieldGuide, field_guide
 from stairkit.planner.kernels.guide_field import body_top, goal_blocks, guide_bfs
 
-__all__ = ["ON", "cost_to_go_field", "field_levels", "planner_field", "steps_to_go"]
-
-#: Whether the on-line planner scores V_fron with the field (False: the straight line of
-#: the paper's g). See docs/online.md, eighth session, for what each choice measured.
-ON = False
+__all__ = ["cost_to_go_field", "field_levels", "field_map", "planner_field", "steps_to_go"]
 
 _HEIGHT_TOL = 1e-6  # R2's tolerance on float32 map heights [m]
 
@@ -97,15 +101,44 @@ def cost_to_go_field(heights: np.ndarray, origin: tuple[float, float], res: floa
     return field_guide(hops, origin, side)
 
 
-def planner_field(problem: Any, tolerance: float, heights: np.ndarray) -> FieldGuide:
+def field_map(heights: np.ndarray, faces: np.ndarray | None,
+              blocked: np.ndarray | None) -> np.ndarray:
+    """The map the field reads: unknown cells with a face at its bound, blocked ones +inf.
+
+    Args:
+        heights: (ny, nx) snapshot [m] (NaN unknown).
+        faces: (ny, nx) face bounds [m] (NaN: none), or None.
+        blocked: (ny, nx) bool, cells that count as obstacles when unknown, or None.
+
+    Returns:
+        (ny, nx) float32 copy (known cells unchanged).
+    """
+    out = np.array(heights, dtype=np.float32)
+    unknown = np.isnan(out)
+    if faces is not None:
+        faces = np.asarray(faces, dtype=np.float32)
+        seen = unknown & np.isfinite(faces)
+        out[seen] = faces[seen]
+    if blocked is not None:
+        out[unknown & np.asarray(blocked, dtype=bool)] = np.inf
+    return out
+
+
+def planner_field(problem: Any, tolerance: float, heights: np.ndarray,
+                  faces: np.ndarray | None = None,
+                  blocked: np.ndarray | None = None) -> FieldGuide:
     """:func:`cost_to_go_field` of a :class:`~stairkit.planner.problem.PlanningProblem`.
 
     Args:
         problem: The on-line planner's problem (its grid, search numbers and goal).
         tolerance: R1's on-line height tolerance z-bar [m].
         heights: The snapshot as the footstep rule reads it (NaN unknown) [m].
+        faces: Face bounds of the snapshot [m] (NaN: none); unknown cells with one count
+            at it (:func:`field_map`).
+        blocked: Unknown cells that count as obstacles (the hidden ones).
     """
     params, search = problem.params, problem.search
+    heights = field_map(heights, faces, blocked)
     return cost_to_go_field(heights, tuple(problem.origin), float(problem.resolution),
                             float(search.half_width), tolerance, float(params.longest_step),
                             float(params.dz_plus), float(params.dz_minus), float(search.z_b),

@@ -51,7 +51,6 @@ from stairkit.planner.kernels.tree import (
 )
 from stairkit.planner.offline.budget import IterationChunks
 from stairkit.planner.offline.rrtstar import adjust_options
-from stairkit.planner.online import cost_to_go
 from stairkit.planner.online.clearance import with_apex_margin
 from stairkit.planner.online.cost_to_go import planner_field
 from stairkit.planner.online.edges import tread_depth, with_edges
@@ -243,9 +242,11 @@ class OnlinePlanner:
         footsteps = with_drops(heights, ceiling, float(self.online.height_tolerance),
                                float(p.params.clearance_threshold), self.footprint_reach,
                                p.resolution)
-        self.field = (planner_field(p, float(self.online.height_tolerance), footsteps)
-                      if cost_to_go.ON else None)
         self.views.refresh(np.isnan(footsteps))
+        self.field = (planner_field(p, float(self.online.height_tolerance), footsteps,
+                                    getattr(snapshot, "faces", None),
+                                    self.views.unobservable_mask())
+                      if self.online.cost_to_go == "field" else None)
         tol, edges = float(self.online.height_tolerance), int(self.online.edge_cells)
         strict, optimistic = swing_maps(lifted, getattr(snapshot, "faces", None), ceiling,
                                         float(self.online.swing_tolerance), self.body_margin,

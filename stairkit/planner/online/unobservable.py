@@ -132,6 +132,15 @@ class FrontierViews:
                 & (self.afar.reshape(-1)[cells] < self.views))
         return cells[keep].astype(np.int64)
 
+    def unobservable_mask(self) -> np.ndarray:
+        """(ny, nx) unknown cells viewed ``views`` times from close by; none if ``views`` is 0.
+
+        The cost-to-go field's obstacles (:mod:`~stairkit.planner.online.cost_to_go`).
+        """
+        if self.views <= 0 or self._unknown is None:
+            return np.zeros(self.shape, dtype=bool)
+        return self._unknown & (self.counts >= self.views)
+
     def record_afar(self, cells: np.ndarray) -> None:
         """One look at hidden ``cells`` (flat indices) from a viewing stance."""
         self.afar.reshape(-1)[np.asarray(cells, dtype=np.int64)] += 1
