@@ -132,10 +132,21 @@ def bench(path: Path, budget: float | None, seed: int, max_steps: int,
 
 
 def baseline_row(baseline: Path, path: Path, args: argparse.Namespace) -> dict[str, object]:
-    """The row of ``path`` walked by the tree at ``baseline`` (this script, its stairkit)."""
+    """The row of ``path`` walked by the tree at ``baseline`` (this script, its stairkit).
+
+    A world of this tree is walked in the baseline's own copy when it has one (the same
+    path under ``baseline``: a world file may use keys the baseline cannot read, e.g. the
+    progress events of the tenth session), else this tree's file.
+    """
+    world = path.resolve()
+    try:
+        own = baseline / world.relative_to(ROOT)
+    except ValueError:
+        own = world
+    world = own if own.is_file() else world
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "row.json"
-        command = [sys.executable, str(Path(__file__).resolve()), str(path.resolve()),
+        command = [sys.executable, str(Path(__file__).resolve()), str(world),
                    "--seed", str(args.seed), "--max-steps", str(args.max_steps), "--mode",
                    args.mode, "--out", str(out)]
         for flag, value in (("--budget", args.budget), ("--iterations", args.iterations),

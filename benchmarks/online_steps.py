@@ -140,9 +140,15 @@ class Geodesic:
         return out
 
 
-def classify(walk: Any, geo: Geodesic, tol: float, switch: float) -> dict[str, Any]:
-    """The steps, excursions and subgoal switches of one walk (module docstring)."""
-    poses = walk.executed.poses()
+def classify_poses(poses: np.ndarray, geo: Geodesic, tol: float) -> tuple[list[str], np.ndarray,
+                                                                          np.ndarray]:
+    """Each step's class, the stance midpoints and their geodesic distances [m].
+
+    Args:
+        poses: (n, 4) footsteps, the two start footsteps first [m, rad].
+        geo: The final map's geodesic distance.
+        tol: Forward / backward threshold [m].
+    """
     mids = 0.5 * (poses[1:, :2] + poses[:-1, :2])  # stance after each footstep from #1 on
     dist = geo.at(mids)
     kinds: list[str] = []
@@ -159,6 +165,27 @@ def classify(walk: Any, geo: Geodesic, tol: float, switch: float) -> dict[str, A
             kinds.append("backward")
         else:
             kinds.append("lateral")
+    return kinds, mids, dist
+
+
+def optimal_counts(prepared: Any, geo: Geodesic, tol: float) -> dict[str, Any]:
+    """The classes of the optimal plan's steps on the final true map (the reference)."""
+    from stairkit.planner import PlanOptions, plan_world
+
+    final = rasterize(prepared.world, at=math.inf)
+    outcome = plan_world(prepared.world, prepared.robot, final, None,
+                         PlanOptions(criterion="steps", planner="optimal"))
+    if not outcome.success or outcome.plan is None:
+        return {"steps": None}
+    kinds, _, _ = classify_poses(outcome.plan.poses(), geo, tol)
+    return {"steps": len(kinds), "counts": {k: kinds.count(k) for k in
+                                            ("forward", "lateral", "backward", "in place")}}
+
+
+def classify(walk: Any, geo: Geodesic, tol: float, switch: float) -> dict[str, Any]:
+    """The steps, excursions and subgoal switches of one walk (module docstring)."""
+    poses = walk.executed.poses()
+    kinds, mids, dist = classify_poses(poses, geo, tol)
     d = dist[1:]  # after each executed step (index 0: the start stance)
     excursions: list[dict[str, Any]] = []
     best, start, peak = (float(d[0]) if len(d) else np.inf), None, 0.0
@@ -208,12 +235,14 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("worlds", nargs="+", type=Path)
-    parser.add_argument("--seeds", type=int, nargs="+", default=[0])
+    parser.add_argument("--seeds", type=int, nargs="*", default=[0])
     parser.add_argument("--iterations", type=int, default=1500)
     parser.add_argument("--mode", choices=("kinematic", "physics"), default="kinematic")
     parser.add_argument("--max-steps", type=int, default=200)
     parser.add_argument("--tol", type=float, default=0.05, help="[m] forward / backward")
     parser.add_argument("--switch", type=float, default=0.5, help="[m] subgoal switch")
+    parser.add_argument("--optimal", action="store_true",
+                        help="also classify the optimal plan's steps on the final map")
     parser.add_argument("--online", action="append", default=[], metavar="KEY=VALUE",
                         help="an online.KEY of robot.yaml for these walks (e.g. "
                              "cost_to_go=field); repeatable")
@@ -232,6 +261,10 @@ def main() -> None:
                 robot.online.planner, **overrides)))
             prepared = replace(prepared, robot=robot)
         geo = Geodesic(prepared.world, prepared.robot)
+        if args.optimal:
+            best = optimal_counts(prepared, geo, args.tol)
+            rows.append({"world": prepared.world.name, "optimal": best})
+            print(f"{prepared.world.name} optimal: {best}")
         for seed in args.seeds:
             clock = time.process_time()
             walk = run_online_walk(prepared, prepared.robot, mode=args.mode,

@@ -69,6 +69,9 @@ class OnlineParams:
             of the map's cost-to-go field with unseen ground free except cells with a
             seen face (at their face bound) and cells viewed from close by without being
             mapped (blocked) (:mod:`stairkit.planner.online.cost_to_go`).
+        keep_margin: The previous plan's subgoal stays v* while it is a frontier vertex
+            unless another costs this many steps less by eq. (24)
+            (:func:`stairkit.planner.online.retrieval.select_vertex`); 0: no hysteresis.
     """
 
     known_ratio: float = 0.9
@@ -87,6 +90,7 @@ class OnlineParams:
     edge_cells: int = 0
     volume_unknown_free: bool = False
     cost_to_go: str = "line"
+    keep_margin: float = 1.0
 
 
 @dataclass(frozen=True)
@@ -227,6 +231,8 @@ ONLINE_KEYS = (
         "free", default=_ONL.volume_unknown_free),
     Key("cost_to_go", CHOICE, " or ".join(COST_TO_GO), default=_ONL.cost_to_go,
         choices=COST_TO_GO),
+    Key("keep_margin", NUMBER, "the steps by which a frontier vertex must beat the previous "
+        "subgoal", default=_ONL.keep_margin, low=0.0, high=1000.0),
     Key("known_radius", NUMBER, "the known radius around the start feet [m]",
         default=OnlineSection().known_radius, low=0.0, high=100.0),
     Key("camera", SECTION, "a mapping", default={}, table=CAMERA_KEYS),

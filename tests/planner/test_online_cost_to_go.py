@@ -8,7 +8,12 @@ import numpy as np
 from stairkit.planner.kernels.expand import FLAG_UNKNOWN
 from stairkit.planner.kernels.spatial import make_grid_geometry
 from stairkit.planner.kernels.tree import GRID_CELL, allocate_tree
-from stairkit.planner.online.cost_to_go import cost_to_go_field, field_levels, steps_to_go
+from stairkit.planner.online.cost_to_go import (
+    cost_to_go_field,
+    field_levels,
+    field_map,
+    steps_to_go,
+)
 from stairkit.planner.online.retrieval import KEEP_MARGIN, select_vertex
 from tests.planner.maps import HALF_WIDTH, PARAMS, RES, flat
 from tests.planner.test_online_unobservable import START, views
@@ -40,6 +45,30 @@ def test_a_known_wall_lengthens_the_cost_to_go_and_unknown_ground_does_not() -> 
     assert _level(_field(unseen), 1.0, 0.4) == _level(open_floor, 1.0, 0.4)
     # A step of 1.2 m onto the wall's top is no hop: the top is unreached.
     assert _level(behind, 1.5, 0.8) == -1
+
+
+def test_unseen_wall_with_seen_faces_or_viewed_cells_blocks_the_field() -> None:
+    """An unknown wall whose side was imaged (face bounds) or whose cells were viewed from
+    close by without being mapped is no free ground for the field (tenth session)."""
+    open_floor = _level(_field(flat()), 1.0, 0.4)
+    walled = flat()
+    walled[WALL] = 1.2
+    behind = _level(_field(walled), 1.0, 0.4)
+    unseen = walled.copy()
+    unseen[WALL] = np.nan
+    faces = np.full(unseen.shape, np.nan, dtype=np.float32)
+    faces[WALL] = 0.9  # the wall's side seen up to 0.9 m, its top never
+    with_faces = field_map(unseen, faces, None)
+    assert np.isnan(with_faces).sum() == 0 and np.all(with_faces[WALL] == np.float32(0.9))
+    assert _level(_field(with_faces), 1.0, 0.4) == behind
+    blocked = np.zeros(unseen.shape, dtype=bool)
+    blocked[WALL] = True
+    assert _level(_field(field_map(unseen, None, blocked)), 1.0, 0.4) >= open_floor + 3
+    # Known cells keep their height; a low face bound (a riser's) stays walkable ground.
+    low = faces.copy()
+    low[WALL] = 0.02
+    assert _level(_field(field_map(unseen, low, None)), 1.0, 0.4) <= open_floor + 1
+    assert np.array_equal(field_map(walled, faces, blocked), walled.astype(np.float32))
 
 
 def test_an_unreached_support_ranks_after_every_reached_one() -> None:

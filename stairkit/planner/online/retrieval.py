@@ -72,7 +72,8 @@ def _is_root_swapped(tree: TreeArrays, vertices: np.ndarray) -> np.ndarray:
 def select_vertex(tree: TreeArrays, goal: tuple[tuple[float, float], float],
                   longest_step: float, weight: float, views: FrontierViews,
                   view_distance: float = 0.0, turn_step: float = 0.4,
-                  field: FieldGuide | None = None, keep: int = 0) -> Selection:
+                  field: FieldGuide | None = None, keep: int = 0,
+                  keep_margin: float = KEEP_MARGIN) -> Selection:
     """v*: ``goal`` (eq. 8), else ``frontier`` (eq. 24), else ``view``, else ``stance``.
 
     ``stance``: no set has a vertex; v* is then the root. Nothing is recorded (the
@@ -93,7 +94,8 @@ def select_vertex(tree: TreeArrays, goal: tuple[tuple[float, float], float],
             ``longest_step``.
         keep: The previous plan's subgoal as a vertex of this tree (0: none): while it
             is still a frontier vertex, v* stays it unless another frontier vertex costs
-            at least :data:`KEEP_MARGIN` steps less by eq. (24).
+            at least ``keep_margin`` steps less by eq. (24).
+        keep_margin: That margin [steps] (``online.keep_margin``; 0: none).
     """
     n = tree.n
     alive = tree.alive[:n] != 0
@@ -115,7 +117,7 @@ def select_vertex(tree: TreeArrays, goal: tuple[tuple[float, float], float],
         total = tree.cost[frontier] + to_go[frontier]
         best = int(np.argmin(total))
         kept = np.flatnonzero(frontier == keep) if keep > 0 else np.zeros(0, np.int64)
-        if kept.size and total[kept[0]] < total[best] + KEEP_MARGIN * weight:
+        if kept.size and total[kept[0]] < total[best] + keep_margin * weight:
             best = int(kept[0])
         return Selection("frontier", int(frontier[best]), int(frontier.size))
     hidden = (views.hidden(tree.sup[every[~observable]]) if view_distance > 0
