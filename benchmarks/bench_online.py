@@ -111,6 +111,13 @@ def bench(path: Path, budget: float | None, seed: int, max_steps: int,
                landing_failures_at=[{"footstep": c.index, "t": c.time,
                                      "requirement": c.requirement}
                                     for c in walk.landings if not c.ok],
+               # Landings with a cell under the sole more than 2 cm from the planned z,
+               # and the robot's map under that sole at the landing (sim.online.checks).
+               sole_wrong_at=[{"footstep": c.index, "t": c.time, "ok": c.ok,
+                               "sole_error_m": c.sole_error,
+                               "cells_wrong": c.sole_cells_wrong, "cells": len(c.sole_errors),
+                               "map_wrong": c.map_wrong, "map_unknown": c.map_unknown}
+                              for c in walk.landings if c.sole_cells_wrong],
                overrun_calls=[{"index": k, "wall_s": c.wall_s, "budget_s": c.budget,
                                "sim_submitted_s": c.sim_submitted,
                                "kind": c.plan.kind}
@@ -156,14 +163,18 @@ def _print_baseline(rows: list[dict[str, object]], baseline: Path) -> None:
     """Both trees side by side: goal, steps, their ratio, violations, standstills, CPU s."""
     print(f"\nthis tree against the baseline {baseline}:")
     print(f"{'world':<17}{'goal':>6}{'base':>6}{'steps':>7}{'base':>6}{'ratio':>7}"
-          f"{'R1-R3 x':>8}{'base':>6}{'still':>6}{'base':>6}{'cpu s':>8}{'base':>8}")
+          f"{'R1-R3 x':>8}{'base':>6}{'still':>6}{'base':>6}{'known':>7}{'base':>6}"
+          f"{'wrong':>7}{'base':>6}{'sole>2':>7}{'base':>6}{'cpu s':>8}{'base':>8}")
     for r in rows:
         b: dict[str, object] = r["baseline"]  # type: ignore[assignment]
         ratio = r["steps"] / b["steps"] if b["steps"] else float("nan")  # type: ignore[operator]
         print(f"{r['world']:<17}{str(r['reached_goal']):>6}{str(b['reached_goal']):>6}"
               f"{r['steps']:>7}{b['steps']:>6}{ratio:>7.2f}{r['landings_failed']:>8}"
               f"{b['landings_failed']:>6}{r['standstill_replans']:>6}"
-              f"{b['standstill_replans']:>6}{r['cpu_s']:>8.1f}{b['cpu_s']:>8.1f}")
+              f"{b['standstill_replans']:>6}{r['map_known_fraction']:>7.2f}"
+              f"{b['map_known_fraction']:>6.2f}{r['map_wrong_cells']:>7}{b['map_wrong_cells']:>6}"
+              f"{r.get('landings_sole_wrong', '-')!s:>7}{b.get('landings_sole_wrong', '-')!s:>6}"
+              f"{r['cpu_s']:>8.1f}{b['cpu_s']:>8.1f}")
 
 
 def main() -> None:
@@ -203,7 +214,7 @@ def main() -> None:
         _write(args, rows)  # after every world: a long run keeps what it measured
     header = (f"{'world':<17}{'goal':>6}{'steps':>7}{'paper':>7}{'replans':>9}{'mean s':>8}"
               f"{'max s':>7}{'over':>6}{'still':>6}{'R1-R3 x':>8}{'known':>7}{'wrong':>7}"
-              f"{'edge':>6}"
+              f"{'edge':>6}{'sole>2':>7}{'under':>6}{'sole max':>9}"
               f"{'sim s':>7}{'wall s':>8}{'rtf':>6}{'opt':>5}{'ratio':>6}")
     print(header)
     for r in rows:
@@ -212,6 +223,8 @@ def main() -> None:
               f"{r['replans']:>9}{r['replan_time_mean_s']:>8.3f}{r['replan_time_max_s']:>7.3f}"
               f"{r['overruns']:>6}{r['standstill_replans']:>6}{r['landings_failed']:>8}"
               f"{r['map_known_fraction']:>7.2f}{r['map_wrong_cells']:>7}{r['map_wrong_at_edges']:>6}"
+              f"{r.get('landings_sole_wrong', ''):>7}{r.get('map_wrong_under_soles', ''):>6}"
+              f"{r.get('sole_error_max_m', float('nan')):>9.3f}"
               f"{r['sim_time_s']:>7.1f}"
               f"{r['wall_s']:>8.1f}{r['real_time_factor']:>6.2f}"
               f"{'' if r['optimal_steps'] is None else r['optimal_steps']:>5}"

@@ -16,7 +16,25 @@ from typing import Any
 from stairkit.cli.common import output_dir
 from stairkit.errors import InputError, SimulationError
 
-__all__ = ["online_metrics", "run_online"]
+__all__ = ["SOLE_BINS_CM", "online_metrics", "run_online", "sole_histogram"]
+
+#: Bin edges of the landings' height error under the sole [cm] (last bin open).
+SOLE_BINS_CM = (0.0, 0.5, 1.0, 2.0, 4.0, 8.0)
+
+
+def sole_histogram(landings: Any) -> dict[str, int]:
+    """Landings per bin of their largest height error under the sole (:data:`SOLE_BINS_CM`).
+
+    Keys ``"a-b"`` [cm] (``"8-"``: 8 cm and more, holes included).
+    """
+    edges = SOLE_BINS_CM
+    names = [f"{a:g}-{b:g}" for a, b in zip(edges, edges[1:])] + [f"{edges[-1]:g}-"]
+    counts = dict.fromkeys(names, 0)
+    for c in landings:
+        cm = 100.0 * c.sole_error
+        k = sum(cm >= e for e in edges[1:])
+        counts[names[k]] += 1
+    return counts
 
 
 def online_metrics(walk: Any) -> dict[str, Any]:
@@ -44,6 +62,12 @@ def online_metrics(walk: Any) -> dict[str, Any]:
         "landing_failures": [c.message for c in failed][:10],
         "landing_height_error_max_m": max((c.height_error for c in walk.landings),
                                           default=0.0),
+        # The height error under the landed soles, cell by cell (sim.online.checks).
+        "sole_error_max_m": max((c.sole_error for c in walk.landings), default=0.0),
+        "sole_error_hist": sole_histogram(walk.landings),
+        "landings_sole_wrong": sum(c.sole_cells_wrong > 0 for c in walk.landings),
+        "sole_cells_wrong": sum(c.sole_cells_wrong for c in walk.landings),
+        "map_wrong_under_soles": sum(max(c.map_wrong, 0) for c in walk.landings),
         "sim_time_s": walk.sim_time,
         "fall": walk.fall,
         "events_held": [{"scheduled_s": a, "applied_s": b, "robot_geom": g}

@@ -6,7 +6,10 @@ R1-R3 (the reference validator :func:`~stairkit.planner.checker.check_plan`) on 
 map of the world *at the landing time* (events applied): the footsteps' z are the true
 heights at their centres and the swing is resampled between them with the planned apex,
 so a footstep mapped a little off (within z-bar) is judged by where the foot really is;
-the difference is reported as the footstep's height error.
+the difference is reported as the footstep's height error. The height error under the
+whole sole is measured cell by cell (:func:`sole_errors`): the planned z against the true
+height of every cell the landed footprint covers, and, with the robot's map at the landing,
+how many of those cells it had known and wrong (more than 2 cm off) or unknown.
 """
 
 from __future__ import annotations
@@ -32,7 +35,12 @@ from stairkit.planner.online.stance_ground import sole_cells
 from stairkit.planner.outcome import build_plan
 from stairkit.planner.problem import PlanningProblem
 
-__all__ = ["LandingCheck", "check_landing", "step_failure_on_map", "step_ok_on_map"]
+__all__ = ["SOLE_TOLERANCE", "LandingCheck", "check_landing", "sole_errors",
+           "step_failure_on_map", "step_ok_on_map"]
+
+#: A cell under a landed sole is wrong when its height is this far from the footstep's
+#: planned z (true map) or from the true map (robot's map) [m]: the map error's tolerance.
+SOLE_TOLERANCE = 0.02
 
 
 @dataclass(frozen=True)
@@ -46,6 +54,12 @@ class LandingCheck:
         requirement: The violated requirement (``R1``, ``R2``, ``R3``) or None.
         message: The validator's line.
         height_error: |planned z - true height at the footstep centre| [m].
+        sole_errors: True height minus planned z of every cell under the landed sole
+            (R1's overlap rule, no margin), in row-major order [m] (``-inf``: a hole).
+        map_wrong: Cells under the landed sole that the robot's map had known and more
+            than :data:`SOLE_TOLERANCE` from the true map at the landing (-1: not given).
+        map_unknown: Cells under the landed sole unknown in the robot's map at the
+            landing (-1: not given).
     """
 
     index: int
@@ -54,6 +68,19 @@ class LandingCheck:
     requirement: str | None
     message: str
     height_error: float
+    sole_errors: tuple[float, ...] = ()
+    map_wrong: int = -1
+    map_unknown: int = -1
+
+    @property
+    def sole_error(self) -> float:
+        """Largest |true height - planned z| under the landed sole [m] (0 when none)."""
+        return max((abs(e) for e in self.sole_errors), default=0.0)
+
+    @property
+    def sole_cells_wrong(self) -> int:
+        """Cells under the landed sole more than :data:`SOLE_TOLERANCE` from planned z."""
+        return sum(not abs(e) <= SOLE_TOLERANCE for e in self.sole_errors)
 
 
 def _plan_on_truth(problem: PlanningProblem, poses: np.ndarray, first_foot: int,
@@ -73,8 +100,41 @@ def _plan_on_truth(problem: PlanningProblem, poses: np.ndarray, first_foot: int,
     return plan, error
 
 
+def sole_errors(truth: Any, pose: np.ndarray, foot_size: tuple[float, float],
+                robot_map: np.ndarray | None = None) -> tuple[tuple[float, ...], int, int]:
+    """The height error under a landed sole, cell by cell.
+
+    Args:
+        truth: True elevation map at the landing (``heights``, ``origin``, ``resolution``).
+        pose: The landed footstep as planned (x, y, z, yaw) [m, rad].
+        foot_size: Sole (length, width) [m].
+        robot_map: (ny, nx) the robot's map heights at the landing (NaN unknown), or None.
+
+    Returns:
+        (true height - planned z per cell under the sole [m], cells the robot's map had
+        known and wrong by more than :data:`SOLE_TOLERANCE`, cells it had unknown); the
+        two counts are -1 without ``robot_map``.
+    """
+    heights = np.asarray(truth.heights, dtype=np.float64)
+    under = sole_cells(heights.shape, np.asarray(truth.origin, dtype=np.float64),
+                       float(truth.resolution), np.asarray(pose, dtype=np.float64),
+                       foot_size, 0.0)
+    true = heights[under]
+    with np.errstate(invalid="ignore"):
+        errors = tuple(float(e) for e in true - float(pose[2]))
+    if robot_map is None:
+        return errors, -1, -1
+    mapped = np.asarray(robot_map, dtype=np.float64)[under]
+    known = ~np.isnan(mapped)
+    with np.errstate(invalid="ignore"):
+        off = np.abs(mapped - true)
+    wrong = known & ~(off <= SOLE_TOLERANCE) & ~(np.isinf(mapped) & np.isinf(true))
+    return errors, int(wrong.sum()), int((~known).sum())
+
+
 def check_landing(problem: PlanningProblem, truth: Any, poses: np.ndarray,
-                  first_foot: int, apex: float, index: int, time: float) -> LandingCheck:
+                  first_foot: int, apex: float, index: int, time: float,
+                  robot_map: np.ndarray | None = None) -> LandingCheck:
     """Check the step from ``poses[0]`` to ``poses[2]`` (support ``poses[1]``) on ``truth``.
 
     Each executed footstep is judged once, at its landing: R1 of ``poses[2]``, R2 of it
@@ -91,6 +151,8 @@ def check_landing(problem: PlanningProblem, truth: Any, poses: np.ndarray,
         apex: Swing apex height of the step [m].
         index: Index of the landed footstep among the executed ones.
         time: Landing time [s].
+        robot_map: The robot's map heights at the landing (NaN unknown): counts its
+            wrong and unknown cells under the landed sole (:func:`sole_errors`).
     """
     heights = np.asarray(truth.heights, dtype=np.float32)
     origin = np.asarray(truth.origin, dtype=np.float64)
@@ -111,9 +173,12 @@ def check_landing(problem: PlanningProblem, truth: Any, poses: np.ndarray,
     land = plan.footsteps[-1]
     report = check_plan(plan, (judged, origin, truth.resolution), problem.params,
                         (land.x, land.y), 1.0, problem.foot_size)
+    errors, wrong, unknown = sole_errors(truth, np.asarray(poses, dtype=np.float64)[-1],
+                                         problem.foot_size, robot_map)
     return LandingCheck(index=index, time=time, ok=report.ok,
                         requirement=report.requirement, message=report.message,
-                        height_error=error)
+                        height_error=error, sole_errors=errors, map_wrong=wrong,
+                        map_unknown=unknown)
 
 
 #: Height given to unknown cells when a step is checked on the robot's own map [m]:

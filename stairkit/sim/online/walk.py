@@ -349,7 +349,8 @@ def _execute(run: _Run, step: _Step | None, plan: OnlinePlan, walked: list[np.nd
     landed = walker.soles[plan.first_foot]
     landing.append(float(np.linalg.norm(landed[:3] - plan.poses[2, :3])))
     checks.append(check_landing(planner.problem, walker.truth, plan.poses[:3],
-                                plan.first_foot, float(plan.apexes[0]), len(walked), walker.t))
+                                plan.first_foot, float(plan.apexes[0]), len(walked), walker.t,
+                                walker.mapper.snapshot().heights))
     walked.append(plan.poses[2].copy())
     apexes.append(float(plan.apexes[0]))
     return state
