@@ -192,3 +192,5 @@ online:                        # sensor-based planner, mapping and camera of §4
     process_sigma: 0.0005      # added at each fusion: a cell never gets more certain [m]
     known_sigma: 0.01          # a cell is known to the planner when its sigma is at most this [m]
     forget_tolerance: 0.02     # a free ray this far below a stored height forgets it [m]
+    spill_sigmas: 2.5          # a point is its cell's own this many horizontal sigmas from its border
+    spill_tolerance: 0.02      # a cell without own points: its neighbours along the ray agree this well [m]

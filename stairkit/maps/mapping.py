@@ -47,7 +47,8 @@ from stairkit.maps.free_space import carve_rays
 from stairkit.maps.fusion import fuse_cells
 from stairkit.robot.online_params import MappingParams
 
-__all__ = ["MappingParams", "ElevationMapper", "MapSnapshot", "MapQuality", "map_quality"]
+__all__ = ["MappingParams", "ElevationMapper", "MapSnapshot", "MapQuality", "agrees_along_ray",
+           "map_quality", "own_points"]
 
 #: Efficiency of the median against the mean for Gaussian samples (variance ratio).
 MEDIAN_VARIANCE = math.pi / 2.0
@@ -124,6 +125,79 @@ def _at_edges(truth: np.ndarray, tolerance: float) -> np.ndarray:
     return edge
 
 
+def own_points(xy: np.ndarray, sigma_h: np.ndarray, camera_xy: np.ndarray,
+               origin: np.ndarray, resolution: float, sigmas: float) -> np.ndarray:
+    """(N,) mask of the points that are their cell's own, not spilled from a neighbour.
+
+    Depth noise moves a point along its ray, horizontally by ``sigma_h`` (one standard
+    deviation) towards or away from the camera. A point is its cell's own when it lies
+    at least ``sigmas`` of them from the cell's border both ways along the ray's
+    horizontal direction: otherwise it may come from the neighbour there (points of an
+    upper tread spilled over its edge into the occlusion shadow behind it, measured in
+    the ninth session as the upper height one cell onto the lower tread).
+
+    Args:
+        xy: (N, 2) points [m].
+        sigma_h: (N,) horizontal standard deviation of each point along its ray [m].
+        camera_xy: (2,) camera position [m].
+        origin: Grid corner (x, y) [m].
+        resolution: Cell side [m].
+        sigmas: The number of standard deviations.
+    """
+    xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
+    d = xy - np.asarray(camera_xy, dtype=np.float64).reshape(1, 2)
+    length = np.hypot(d[:, 0], d[:, 1])
+    with np.errstate(invalid="ignore", divide="ignore"):
+        u = d / length[:, None]
+        frac = (xy - np.asarray(origin, dtype=np.float64)) / resolution
+        frac -= np.floor(frac)  # position in the cell, [0, 1) per axis
+        # Distance along +u and -u to the cell's border, per axis (inf along no motion).
+        ahead = np.where(u > 0, (1.0 - frac) / u, np.where(u < 0, frac / -u, np.inf))
+        behind = np.where(u > 0, frac / u, np.where(u < 0, (1.0 - frac) / -u, np.inf))
+    room = resolution * np.minimum(ahead.min(axis=1), behind.min(axis=1))
+    return (length <= 1e-9) | (room >= sigmas * np.asarray(sigma_h, dtype=np.float64))
+
+
+def agrees_along_ray(image: np.ndarray, cells: np.ndarray, camera_xy: np.ndarray,
+                     origin: np.ndarray, resolution: float, tolerance: float) -> np.ndarray:
+    """(K,) whether each cell's image height agrees with its two neighbours along the ray.
+
+    The neighbours are the cells one step towards and one step away from the camera (of
+    the eight around the cell, the two nearest the horizontal direction from the camera
+    to its centre). A cell with no points of its own (:func:`own_points`) is measured
+    only on a surface that goes on both ways: behind a step down its far neighbour is in
+    the occlusion shadow (no measurement), in front of a riser one of them is at the
+    other level.
+
+    Args:
+        image: (ny, nx) this image's height of each cell [m] (NaN: not measured).
+        cells: (K,) flat indices of the cells to test.
+        camera_xy: (2,) camera position [m].
+        origin: Grid corner (x, y) [m].
+        resolution: Cell side [m].
+        tolerance: The largest height difference to a neighbour [m].
+    """
+    ny, nx = image.shape
+    iy, ix = np.divmod(np.asarray(cells, dtype=np.int64), nx)
+    cx = origin[0] + (ix + 0.5) * resolution - camera_xy[0]
+    cy = origin[1] + (iy + 0.5) * resolution - camera_xy[1]
+    angle = np.arctan2(cy, cx)
+    # The step of the eight-neighbourhood nearest the ray's direction (45 degree sectors).
+    sector = np.round(angle / (np.pi / 4)).astype(np.int64)
+    sx = np.round(np.cos(sector * np.pi / 4)).astype(np.int64)
+    sy = np.round(np.sin(sector * np.pi / 4)).astype(np.int64)
+    z = image[iy, ix]
+    ok = np.ones(len(iy), dtype=bool)
+    for sign in (1, -1):
+        jx, jy = ix + sign * sx, iy + sign * sy
+        inside = (jx >= 0) & (jy >= 0) & (jx < nx) & (jy < ny)
+        other = np.full(len(iy), np.nan)
+        other[inside] = image[jy[inside], jx[inside]]
+        with np.errstate(invalid="ignore"):
+            ok &= np.abs(other - z) <= tolerance
+    return ok
+
+
 class ElevationMapper:
     """Global elevation map with per-cell variance, built from point clouds.
 
@@ -155,6 +229,7 @@ class ElevationMapper:
         self.updates = 0
         self.forgotten = 0
         self.rejected = 0
+        self.spilled = 0
 
     @property
     def known(self) -> np.ndarray:
@@ -221,7 +296,8 @@ class ElevationMapper:
         faces = getattr(scan, "faces", None)
         if faces is not None:
             self.integrate_faces(faces)
-        return self.integrate(scan.points, getattr(scan, "variances", None))
+        return self.integrate(scan.points, getattr(scan, "variances", None),
+                              getattr(scan, "horizontal", None), getattr(scan, "origin", None))
 
     def integrate_faces(self, points_world: np.ndarray) -> int:
         """Raise the face bounds with points seen on steep faces (N, 3) [m].
@@ -255,19 +331,35 @@ class ElevationMapper:
         faces[present[raised]] = bound[raised]
         return int(raised.sum())
 
-    def measure(self, points_world: np.ndarray, variances: np.ndarray | None = None
+    def measure(self, points_world: np.ndarray, variances: np.ndarray | None = None,
+                horizontal: np.ndarray | None = None, camera: np.ndarray | None = None
                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Cell measurements of one cloud: (cells, z, variance, hole cells), flat indices.
+
+        With ``horizontal`` and ``camera`` a cell is measured from its *own* points only
+        (:func:`own_points`: the noise along a point's ray cannot have brought it from a
+        neighbouring cell), and a cell with fewer than ``min_points`` own points only when
+        its two neighbours along the ray from the camera are measured within
+        ``spill_tolerance`` of it (:func:`agrees_along_ray`): points spilled over a step
+        down into its occlusion shadow, or onto the cell in front of a riser, then make no
+        measurement (the cell stays as it was, unknown if never seen closer).
 
         Args:
             points_world: (N, 3) world-frame points [m].
             variances: (N,) vertical variance of each point [m^2]; None: ``default_sigma``.
+            horizontal: (N,) horizontal variance of each point along its ray [m^2]; None:
+                every point is its cell's own.
+            camera: (3,) camera position of the image [m] (with ``horizontal``).
         """
         pts = np.asarray(points_world, dtype=np.float64).reshape(-1, 3)
         var = (np.full(len(pts), self.params.default_sigma**2) if variances is None
                else np.asarray(variances, dtype=np.float64).reshape(-1))
-        ok = np.isfinite(pts).all(axis=1) & np.isfinite(var)
-        pts, var = pts[ok], var[ok]
+        spill = (horizontal is not None and camera is not None
+                 and self.params.spill_sigmas > 0)
+        hvar = (np.asarray(horizontal, dtype=np.float64).reshape(-1) if spill
+                else np.zeros(len(pts)))
+        ok = np.isfinite(pts).all(axis=1) & np.isfinite(var) & np.isfinite(hvar)
+        pts, var, hvar = pts[ok], var[ok], hvar[ok]
         ny, nx = self.heights.shape
         ix = np.floor((pts[:, 0] - self.origin[0]) / self.resolution).astype(np.int64)
         iy = np.floor((pts[:, 1] - self.origin[1]) / self.resolution).astype(np.int64)
@@ -276,28 +368,64 @@ class ElevationMapper:
         hole = z < self.params.hole_z
         hole_cells = np.unique(flat[hole])
         flat, z, var = flat[~hole], z[~hole], var[~hole]
+        size = ny * nx
+        present, n, median, r = self._medians(flat, z, var, size)
+        enough = n >= self.params.min_points
+        # Holes seen through: only where no surface was seen in this image.
+        number = np.zeros(size, dtype=np.int64)
+        number[present] = n
+        hole_cells = hole_cells[number[hole_cells] == 0]
+        if not spill:
+            return present[enough], median[enough], r[enough], hole_cells
+        xy = pts[inside][~hole, :2]
+        own = own_points(xy, np.sqrt(hvar[inside][~hole]), np.asarray(camera)[:2],
+                         self.origin, self.resolution, self.params.spill_sigmas)
+        o_present, o_n, o_median, o_r = self._medians(flat[own], z[own], var[own], size)
+        o_enough = o_n >= self.params.min_points
+        # The image's measurement of each cell: from its own points where it has enough,
+        # else from all its points (still to be checked against its neighbours).
+        image = np.full(size, np.nan)
+        image[present[enough]] = median[enough]
+        rimage = np.full(size, np.nan)
+        rimage[present[enough]] = r[enough]
+        image[o_present[o_enough]] = o_median[o_enough]
+        rimage[o_present[o_enough]] = o_r[o_enough]
+        owned = np.zeros(size, dtype=bool)
+        owned[o_present[o_enough]] = True
+        candidates = present[enough]
+        agree = agrees_along_ray(image.reshape(ny, nx), candidates, np.asarray(camera)[:2],
+                                 self.origin, self.resolution, self.params.spill_tolerance)
+        cells = candidates[owned[candidates] | agree]
+        self.spilled += int((~(owned[candidates] | agree)).sum())
+        return cells, image[cells], rimage[cells], hole_cells
+
+    def _medians(self, flat: np.ndarray, z: np.ndarray, var: np.ndarray, size: int
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(cells, points, median, median's variance) of the points binned in ``flat``."""
         order = np.lexsort((z, flat))
         flat, z, var = flat[order], z[order], var[order]
-        number = np.bincount(flat, minlength=ny * nx)
+        number = np.bincount(flat, minlength=size)
         present = np.flatnonzero(number)
         n = number[present]
         first = np.concatenate(([0], np.cumsum(n)[:-1])).astype(np.int64)
         median = 0.5 * (z[first + (n - 1) // 2] + z[first + n // 2])
-        mean_var = np.bincount(flat, weights=var, minlength=ny * nx)[present] / np.maximum(n, 1)
+        mean_var = np.bincount(flat, weights=var, minlength=size)[present] / np.maximum(n, 1)
         r = MEDIAN_VARIANCE * mean_var / np.maximum(n, 1) + self.params.measurement_sigma**2
-        enough = n >= self.params.min_points
-        # Holes seen through: only where no surface was seen in this image.
-        hole_cells = hole_cells[number[hole_cells] == 0]
-        return present[enough], median[enough], r[enough], hole_cells
+        return present, n, median, r
 
-    def integrate(self, points_world: np.ndarray, variances: np.ndarray | None = None) -> int:
+    def integrate(self, points_world: np.ndarray, variances: np.ndarray | None = None,
+                  horizontal: np.ndarray | None = None,
+                  camera: np.ndarray | None = None) -> int:
         """Fuse one cloud of world-frame points (N, 3) [m]; return the cells measured.
 
         Args:
             points_world: (N, 3) points [m].
             variances: (N,) vertical variance of each point [m^2] (None: ``default_sigma``).
+            horizontal: (N,) horizontal variance of each point along its ray [m^2] (None:
+                no spill test, :meth:`measure`).
+            camera: (3,) camera position [m] (with ``horizontal``).
         """
-        cells, z, r, hole_cells = self.measure(points_world, variances)
+        cells, z, r, hole_cells = self.measure(points_world, variances, horizontal, camera)
         p = self.params
         heights, variance = self.heights.reshape(-1), self.variance.reshape(-1)
         misses = self.misses.reshape(-1)

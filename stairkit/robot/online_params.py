@@ -116,6 +116,11 @@ class MappingParams:
         process_sigma: Standard deviation added to a cell at each fusion [m].
         known_sigma: A cell is known when its standard deviation is at most this [m].
         forget_tolerance: A stored height a free ray passed this far below is forgotten [m].
+        spill_sigmas: A point is a cell's own when the depth noise would have to move it
+            this many of its horizontal standard deviations along its ray to bring it
+            from a neighbouring cell (0: every point is its cell's own, the rule before).
+        spill_tolerance: A cell with too few points of its own is measured only when its
+            two neighbours along the ray are measured within this of it [m].
         hole_z: Points below this height mark their cell as a hole [m] (set from the
             scene by the simulator: its floor plus 1 m).
     """
@@ -128,6 +133,8 @@ class MappingParams:
     process_sigma: float = 0.0005
     known_sigma: float = 0.01
     forget_tolerance: float = 0.02
+    spill_sigmas: float = 2.5
+    spill_tolerance: float = 0.02
     hole_z: float = -1.0
 
 
@@ -183,6 +190,10 @@ MAPPING_KEYS = (
         default=_MAP.known_sigma, low=0.0, above=True, high=10.0),
     Key("forget_tolerance", NUMBER, "the free-ray tolerance that forgets a height [m]",
         default=_MAP.forget_tolerance, low=0.0, high=10.0),
+    Key("spill_sigmas", NUMBER, "the horizontal sigmas that make a point its cell's own",
+        default=_MAP.spill_sigmas, low=0.0, high=100.0),
+    Key("spill_tolerance", NUMBER, "the neighbours' agreement of a cell without own points [m]",
+        default=_MAP.spill_tolerance, low=0.0, high=10.0),
 )
 #: ``online``.
 ONLINE_KEYS = (

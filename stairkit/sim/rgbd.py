@@ -121,6 +121,10 @@ class Scan:
         faces: (K, 3) points on steep surfaces (walls, risers, crates' sides: ``|n_z|``
             of the normal below :data:`FACE_MAX_NZ`) [m]; each is a lower bound of its
             cell's height.
+        horizontal: (N,) horizontal variance of each point from the noise model [m^2]:
+            ``sigma(d)^2`` times the squared horizontal length of the pixel's unit-depth
+            ray (how far along its ray, horizontally, noise moves the point; None: not
+            given).
     """
 
     points: np.ndarray
@@ -129,6 +133,7 @@ class Scan:
     ray_ends: np.ndarray
     ray_lengths: np.ndarray
     faces: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    horizontal: np.ndarray | None = None
 
 
 class DepthCamera:
@@ -236,11 +241,13 @@ class DepthCamera:
         ends = np.where(np.isfinite(sub_depth)[..., None], grid[::s, ::s], far_points)
         margin = np.where(np.isfinite(sub_depth), 3.0 * self.sigma(reach) + RAY_MARGIN, 0.0)
         lengths = reach * norm - margin * norm
-        ray_z = self._rays @ np.asarray(cam_mat)[2]
-        variances = (self.sigma(depth) * ray_z) ** 2
+        world_rays = self._rays @ np.asarray(cam_mat).T
+        sigma = self.sigma(depth)
+        variances = (sigma * world_rays[..., 2]) ** 2
+        horizontal = sigma**2 * (world_rays[..., 0] ** 2 + world_rays[..., 1] ** 2)
         return Scan(points=grid[keep], variances=variances[keep], origin=cam_pos,
                     ray_ends=ends.reshape(-1, 3), ray_lengths=np.maximum(lengths, 0.0).reshape(-1),
-                    faces=grid[steep])
+                    faces=grid[steep], horizontal=horizontal[keep])
 
     def close(self) -> None:
         """Free the OpenGL context (renderer backend)."""
