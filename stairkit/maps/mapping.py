@@ -52,6 +52,12 @@ __all__ = ["MappingParams", "ElevationMapper", "MapSnapshot", "MapQuality", "agr
 
 #: Efficiency of the median against the mean for Gaussian samples (variance ratio).
 MEDIAN_VARIANCE = math.pi / 2.0
+#: Cells searched each way along the ray for the measured neighbours of a cell without
+#: own points (:func:`agrees_along_ray`): far away, rows of points are sparser than the
+#: cells. Behind an 8 cm step down the occlusion shadow is longer than this wherever the
+#: rays' depression is below 53 degrees; where it is shorter, the lower tread is within
+#: reach and disagrees.
+SPILL_REACH = 3
 
 
 @dataclass(frozen=True, eq=False)
@@ -159,15 +165,17 @@ def own_points(xy: np.ndarray, sigma_h: np.ndarray, camera_xy: np.ndarray,
 
 
 def agrees_along_ray(image: np.ndarray, cells: np.ndarray, camera_xy: np.ndarray,
-                     origin: np.ndarray, resolution: float, tolerance: float) -> np.ndarray:
+                     origin: np.ndarray, resolution: float, tolerance: float,
+                     reach: int = 3) -> np.ndarray:
     """(K,) whether each cell's image height agrees with its two neighbours along the ray.
 
-    The neighbours are the cells one step towards and one step away from the camera (of
-    the eight around the cell, the two nearest the horizontal direction from the camera
-    to its centre). A cell with no points of its own (:func:`own_points`) is measured
-    only on a surface that goes on both ways: behind a step down its far neighbour is in
-    the occlusion shadow (no measurement), in front of a riser one of them is at the
-    other level.
+    The neighbours are the first cells measured in this image within ``reach`` steps
+    towards and away from the camera (a step: of the eight around a cell, the one nearest
+    the horizontal direction from the camera to its centre; far away the image's rows of
+    points are sparser than the cells). A cell with no points of its own
+    (:func:`own_points`) is measured only on a surface that goes on both ways: behind a
+    step down its far neighbour is in the occlusion shadow (none measured within reach)
+    or on the lower tread, in front of a riser one of them is at the other level.
 
     Args:
         image: (ny, nx) this image's height of each cell [m] (NaN: not measured).
@@ -176,6 +184,7 @@ def agrees_along_ray(image: np.ndarray, cells: np.ndarray, camera_xy: np.ndarray
         origin: Grid corner (x, y) [m].
         resolution: Cell side [m].
         tolerance: The largest height difference to a neighbour [m].
+        reach: Cells searched each way for a measured neighbour.
     """
     ny, nx = image.shape
     iy, ix = np.divmod(np.asarray(cells, dtype=np.int64), nx)
@@ -189,10 +198,11 @@ def agrees_along_ray(image: np.ndarray, cells: np.ndarray, camera_xy: np.ndarray
     z = image[iy, ix]
     ok = np.ones(len(iy), dtype=bool)
     for sign in (1, -1):
-        jx, jy = ix + sign * sx, iy + sign * sy
-        inside = (jx >= 0) & (jy >= 0) & (jx < nx) & (jy < ny)
         other = np.full(len(iy), np.nan)
-        other[inside] = image[jy[inside], jx[inside]]
+        for k in range(1, reach + 1):  # the first measured cell within reach
+            jx, jy = ix + sign * k * sx, iy + sign * k * sy
+            todo = np.isnan(other) & (jx >= 0) & (jy >= 0) & (jx < nx) & (jy < ny)
+            other[todo] = image[jy[todo], jx[todo]]
         with np.errstate(invalid="ignore"):
             ok &= np.abs(other - z) <= tolerance
     return ok
@@ -394,7 +404,8 @@ class ElevationMapper:
         owned[o_present[o_enough]] = True
         candidates = present[enough]
         agree = agrees_along_ray(image.reshape(ny, nx), candidates, np.asarray(camera)[:2],
-                                 self.origin, self.resolution, self.params.spill_tolerance)
+                                 self.origin, self.resolution, self.params.spill_tolerance,
+                                 SPILL_REACH)
         cells = candidates[owned[candidates] | agree]
         self.spilled += int((~(owned[candidates] | agree)).sum())
         return cells, image[cells], rimage[cells], hole_cells
