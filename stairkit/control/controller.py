@@ -244,13 +244,22 @@ class KinematicController:
         yaw (it is on the ground where it landed; only its height and tilt are corrected).
         Requires :meth:`_kinematics` at ``q``.
         """
-        ref, model, data = self.reference, self.model, self.data
+        k1 = min(k + 1, len(self.reference) - 1)
+        self._com_rows(k)
+        for foot in range(2):
+            self._sole_rows(k, k1, foot)
+        self._upright_rows(k, k1)
+        # Posture (diagonal): pull toward the nominal posture, arms more.
+        idx = self.rmodel.q_index
+        self._posture_rhs[:] = self._posture_w * (self._alpha * (self.rmodel.q_nominal[idx]
+                                                                 - q[idx]))
+
+    def _com_rows(self, k: int) -> None:
+        """Rows 0..2: the CoM task, with the stabilizer's feedback in closed loop."""
+        ref, data = self.reference, self.data
         rows, rhs, sw = self._rows, self._rhs, self._sqrt_w
-        k1 = min(k + 1, len(ref) - 1)
         a = self._alpha
-        shift = self._shift
-        # CoM (rows 0..2).
-        com_now = data.com[0] + shift
+        com_now = data.com[0] + self._shift
         com_err = a * (ref.com[k] - com_now) + ref.com_vel[k] * self.dt
         if self._closed_loop and self._measured_com is not None:
             # Stabilizer (Kajita et al. 2010): track the measured CoM, and move the CoM
@@ -270,64 +279,74 @@ class KinematicController:
         if self._com_vertical != 1.0:
             rows[2] *= self._com_vertical
             rhs[2] *= self._com_vertical
-        # Soles (rows 3..14).
+
+    def _sole_rows(self, k: int, k1: int, foot: int) -> None:
+        """Rows 3 + 6 foot .. 8 + 6 foot: the sole pose task of ``foot`` at tick ``k``."""
+        model, data = self.model, self.data
+        a, shift = self._alpha, self._shift
         lwa = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
-        for foot, frame in enumerate(self._soles):
-            now, nxt = self._foot_target(k, foot)
-            r0 = 3 + 6 * foot
-            current = data.oMf[frame]
-            rot = current.rotation
-            err = rhs[r0:r0 + 6]
-            target = yaw_rotation(float(now[3]))
-            toe, toe_next = self._toe[k, foot], self._toe[k1, foot]
-            if toe != 0.0 or toe_next != 0.0:
-                # Heel lifted: the sole rolls about its toe edge (pitch about its y axis).
-                now[:3] += toe_offset(float(now[3]), toe, self._half_length)
-                nxt[:3] += toe_offset(float(nxt[3]), toe_next, self._half_length)
-                c, s = math.cos(toe), math.sin(toe)
-                target = target @ np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
-            comply = self._compliance if self._closed_loop else None
+        frame = self._soles[foot]
+        now, nxt = self._foot_target(k, foot)
+        r0 = 3 + 6 * foot
+        current = data.oMf[frame]
+        rot = current.rotation
+        err = self._rhs[r0:r0 + 6]
+        target = yaw_rotation(float(now[3]))
+        toe, toe_next = self._toe[k, foot], self._toe[k1, foot]
+        if toe != 0.0 or toe_next != 0.0:
+            # Heel lifted: the sole rolls about its toe edge (pitch about its y axis).
+            now[:3] += toe_offset(float(now[3]), toe, self._half_length)
+            nxt[:3] += toe_offset(float(nxt[3]), toe_next, self._half_length)
+            c, s = math.cos(toe), math.sin(toe)
+            target = target @ np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+        comply = self._compliance if self._closed_loop else None
+        if comply is not None:
+            # Force control of the soles (control/compliance_apply.py): the offsets to
+            # the targets, and this tick's change of them as feedforward.
+            target = offset_target(comply, foot, now, nxt, target)
+        err[:3] = a * (now[:3] - (current.translation + shift)) + (nxt[:3] - now[:3])
+        if comply is not None:
+            add_offset_rates(comply, foot, err)
+        err[3:] = a * (rot @ pin.log3(rot.T @ target))
+        turn = float(nxt[3] - now[3])
+        err[5] += math.atan2(math.sin(turn), math.cos(turn))
+        if toe != toe_next:
+            err[3:5] += (toe_next - toe) * target[:2, 1]
+        block = self._rows[r0:r0 + 6]
+        block[:] = pin.getFrameJacobian(model, data, frame, lwa)
+        self._sole_jac[foot] = block
+        if self._closed_loop and self._in_contact[k, foot] and self._landed[foot]:
+            # (A heel lifting about the toe edge moves the centre forward: that
+            # change only, so the toe edge stays where it is.)
+            err[0:2] = nxt[:2] - now[:2] if toe != toe_next else 0.0
             if comply is not None:
-                # Force control of the soles (control/compliance_apply.py): the offsets to
-                # the targets, and this tick's change of them as feedforward.
-                target = offset_target(comply, foot, now, nxt, target)
-            err[:3] = a * (now[:3] - (current.translation + shift)) + (nxt[:3] - now[:3])
-            if comply is not None:
-                add_offset_rates(comply, foot, err)
-            err[3:] = a * (rot @ pin.log3(rot.T @ target))
-            turn = float(nxt[3] - now[3])
-            err[5] += math.atan2(math.sin(turn), math.cos(turn))
-            if toe != toe_next:
-                err[3:5] += (toe_next - toe) * target[:2, 1]
-            block = rows[r0:r0 + 6]
-            block[:] = pin.getFrameJacobian(model, data, frame, lwa)
-            self._sole_jac[foot] = block
-            if self._closed_loop and self._in_contact[k, foot] and self._landed[foot]:
-                # (A heel lifting about the toe edge moves the centre forward: that
-                # change only, so the toe edge stays where it is.)
-                err[0:2] = nxt[:2] - now[:2] if toe != toe_next else 0.0
-                if comply is not None:
-                    add_stance_rates(comply, foot, err, self._stance_scale)
-                err[5] = 0.0
-                yaw_now = math.atan2(rot[1, 0], rot[0, 0])
-                if self._touchdown[foot]:
-                    self._held_yaw[foot] = yaw_now  # touchdown: latch the yaw
-                if self._toe[k, 1 - foot] != 0.0:
-                    # While the other heel lifts (toe-off after a long step down), back to
-                    # the yaw of the touchdown: the trailing leg on its limits otherwise
-                    # turned this loaded sole by up to 0.12 rad (building_stairs).
-                    turn = self._held_yaw[foot] - yaw_now
-                    err[5] = a * math.atan2(math.sin(turn), math.cos(turn))
-                # On the ground: no horizontal or yaw motion of the commanded sole, stiffly.
-                block[0:2] *= self._stance_scale
-                block[5] *= self._stance_scale
-            elif self._closed_loop and self._measured_soles is not None:
-                # Swing: the servos lag; correct the measured sole position as well.
-                err[:3] += self.options.swing_feedback * a * (now[:3]
-                                                              - self._measured_soles[foot])
-            block *= sw[1]
-            err *= sw[1]
-        # Torso, pelvis, head (rows 15..23).
+                add_stance_rates(comply, foot, err, self._stance_scale)
+            err[5] = 0.0
+            yaw_now = math.atan2(rot[1, 0], rot[0, 0])
+            if self._touchdown[foot]:
+                self._held_yaw[foot] = yaw_now  # touchdown: latch the yaw
+            if self._toe[k, 1 - foot] != 0.0:
+                # While the other heel lifts (toe-off after a long step down), back to
+                # the yaw of the touchdown: the trailing leg on its limits otherwise
+                # turned this loaded sole by up to 0.12 rad (building_stairs).
+                turn = self._held_yaw[foot] - yaw_now
+                err[5] = a * math.atan2(math.sin(turn), math.cos(turn))
+            # On the ground: no horizontal or yaw motion of the commanded sole, stiffly.
+            block[0:2] *= self._stance_scale
+            block[5] *= self._stance_scale
+        elif self._closed_loop and self._measured_soles is not None:
+            # Swing: the servos lag; correct the measured sole position as well.
+            err[:3] += self.options.swing_feedback * a * (now[:3]
+                                                          - self._measured_soles[foot])
+        block *= self._sqrt_w[1]
+        err *= self._sqrt_w[1]
+
+    def _upright_rows(self, k: int, k1: int) -> None:
+        """Rows 15..23: torso and pelvis upright with the feet's yaw, the head camera."""
+        ref, model, data = self.reference, self.model, self.data
+        rows, rhs, sw = self._rows, self._rhs, self._sqrt_w
+        a = self._alpha
+        lwa = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
         yaw = mean_yaw(float(ref.left[k1, 3]), float(ref.right[k1, 3]))
         upright = yaw_rotation(yaw)
         for r0, frame, target, weight in (
@@ -337,9 +356,6 @@ class KinematicController:
             rhs[r0:r0 + 3] = (weight * a) * (rot @ pin.log3(rot.T @ target))
             rows[r0:r0 + 3] = pin.getFrameJacobian(model, data, frame, lwa)[3:]
             rows[r0:r0 + 3] *= weight
-        # Posture (diagonal): pull toward the nominal posture, arms more.
-        idx = self.rmodel.q_index
-        self._posture_rhs[:] = self._posture_w * (a * (self.rmodel.q_nominal[idx] - q[idx]))
 
     def tasks(self, k: int, q: np.ndarray) -> list[Task]:
         """The tasks of tick ``k`` at configuration ``q`` (for inspection; kinematics here).
