@@ -18,6 +18,7 @@ from stairkit.planner.offline.optimal_dense import (
     dense_lattice,
     r2_double_reach,
     r2_reach,
+    root_bound,
     run_dense,
 )
 from stairkit.planner.offline.optimal_dense_kernel import POS_QUANTUM, YAW_QUANTUM
@@ -104,10 +105,11 @@ def exhaustive_steps(pb, lat, depth: int = 12) -> int:
     return min((nodes[k][3] for k in goal), default=-1)
 
 
+@pytest.mark.parametrize("points", [False, True], ids=["blocks", "points"])
 @pytest.mark.parametrize("name", sorted(CASES))
-def test_dense_search_matches_exhaustive_search_on_small_worlds(name) -> None:
+def test_dense_search_matches_exhaustive_search_on_small_worlds(name, points) -> None:
     pb = _problem(name)
-    lat = dense_lattice(pb, GRID)
+    lat = dense_lattice(pb, GRID, points=points)
     best = run_dense(pb, lattice=lat)
     expected = exhaustive_steps(pb, lat)
     assert best.steps == expected
@@ -129,13 +131,15 @@ def _overestimates(stances, bound) -> list[tuple[int, int]]:
     return bad
 
 
+@pytest.mark.parametrize("points", [False, True], ids=["blocks", "points"])
 @pytest.mark.parametrize("name", ["flat", "turn", "step"])
-def test_every_stance_near_the_plans_is_bounded_admissibly(name) -> None:
-    # The heuristic (the distance field with R2's reach and the dense stance field) never
-    # exceeds the exact steps left from any stance within the optimum + 1 steps of the start
-    # whose shortest plan lies in that part of the lattice; one step more would be seen.
+def test_every_stance_near_the_plans_is_bounded_admissibly(name, points) -> None:
+    # The heuristic (the distance field with R2's reach and the dense stance field, on 4 cm
+    # blocks or on the lattice's points) never exceeds the exact steps left from any stance
+    # within the optimum + 1 steps of the start whose shortest plan lies in that part of
+    # the lattice; one step more would be seen.
     pb = _problem(name)
-    lat = dense_lattice(pb, GRID)
+    lat = dense_lattice(pb, GRID, points=points)
     best = run_dense(pb, lattice=lat)
     assert best.status == "found"
     depth = best.steps + 1
@@ -151,6 +155,7 @@ def test_every_stance_near_the_plans_is_bounded_admissibly(name) -> None:
     known = [(None if k == ("start",) else nodes[k][0], nodes[k][1], nodes[k][2], n)
              for k, n in left.items() if nodes[k][3] + n <= depth]
     assert len(known) >= 20 and left[("start",)] == best.steps
+    assert 0 <= root_bound(lat, pb) <= best.steps == best.lower_bound
 
     def bound(swg, sup, foot):
         return dense_bound_reference(lat, sup, foot, swg)

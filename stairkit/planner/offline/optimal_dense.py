@@ -33,6 +33,11 @@ from stairkit.planner.kernels.dense_field import (
     build_dense_field,
     dense_field_hops_reference,
 )
+from stairkit.planner.kernels.dense_field_points import (
+    build_point_field,
+    first_step_hops,
+    on_points,
+)
 from stairkit.planner.kernels.distance_field import DistanceField, build_distance_field
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.requirements import BOUND_TOL
@@ -67,7 +72,7 @@ from stairkit.planner.problem import PlanningProblem
 
 __all__ = ["NEUTRAL_STANCE", "BYTES_PER_STATE", "DenseLattice", "r2_reach",
            "r2_double_reach", "dense_lattice", "dense_bound_reference", "allocate_dense",
-           "run_dense", "open_bound"]
+           "run_dense", "open_bound", "root_bound"]
 
 #: A stance field bounding nothing (0 everywhere): the catalogue's fields are not
 #: admissible for R2-dense steps.
@@ -90,8 +95,12 @@ class DenseLattice(NamedTuple):
         field: The distance field with R2's reach.
         bounds: The heuristic's fields (that distance field, the other terms neutral).
         cuts: The step-test shortcuts (only ``calm`` is read), with R2's reach.
-        dense: The dense stance field (:mod:`~stairkit.planner.kernels.dense_field`): the
-            foot, heading and body of R2's steps.
+        dense: The dense stance field: the foot, heading and body of R2's steps, on 4 cm
+            blocks (:mod:`~stairkit.planner.kernels.dense_field`) or, ``on_points``, on the
+            lattice's own points (:mod:`~stairkit.planner.kernels.dense_field_points`: no
+            block slack; it bounds lattice poses only, so the root's bound is
+            :func:`root_bound`).
+        on_points: Which of the two ``dense`` is.
     """
 
     terrain: Terrain
@@ -102,6 +111,7 @@ class DenseLattice(NamedTuple):
     bounds: Bounds
     cuts: Shortcuts
     dense: DenseField
+    on_points: bool = False
 
 
 def r2_reach(r2: np.ndarray) -> float:
@@ -136,13 +146,16 @@ def r2_double_reach(r2: np.ndarray, samples: int = 2001) -> float:
     return best + r2_reach(r2) * half
 
 
-def dense_lattice(problem: PlanningProblem, grid: tuple[int, int, int] = DENSE_GRID
-                  ) -> DenseLattice:
+def dense_lattice(problem: PlanningProblem, grid: tuple[int, int, int] = DENSE_GRID,
+                  points: bool = False) -> DenseLattice:
     """The step sets, fields and shortcuts of the dense lattice of a problem.
 
     Args:
         problem: The planning problem.
         grid: Points of the R2 grid in dx, lateral offset and turn (the stance search's).
+        points: The dense stance field on the lattice's points (the optimal planner's,
+            planner18) instead of 4 cm blocks (the plan refinement's, whose tube fields
+            must stay cheap and whose root is off the points).
     """
     from stairkit.planner.offline.rrtstar import adjust_options, search_inputs
     from stairkit.planner.offline.seeding import SEED_ADJUST_SHIFT
@@ -161,17 +174,25 @@ def dense_lattice(problem: PlanningProblem, grid: tuple[int, int, int] = DENSE_G
                            volume_radius(params.r_b, params.body_ahead,
                                          params.body_behind), reach,
                            np.zeros((0,) + problem.heights.shape, dtype=bool), np.zeros(1))
-    dense = build_dense_field(problem.heights, field.footable, problem.origin,
-                              problem.resolution, int(round(field.side / problem.resolution)),
-                              YAW_QUANTUM, r2, (float(hl), float(hw)), problem.goal_center,
-                              problem.goal_radius, body=(float(params.r_b), float(params.z_b)),
-                              start=(float(problem.start_support[0]),
-                                     float(problem.start_support[1])))
+    body = (float(params.r_b), float(params.z_b))
+    if points:
+        dense = build_point_field(problem.heights, field.footable, problem.origin,
+                                  problem.resolution, POS_QUANTUM, YAW_QUANTUM, r2,
+                                  (float(hl), float(hw)), problem.goal_center,
+                                  problem.goal_radius, body=body)
+    else:
+        dense = build_dense_field(problem.heights, field.footable, problem.origin,
+                                  problem.resolution,
+                                  int(round(field.side / problem.resolution)), YAW_QUANTUM,
+                                  r2, (float(hl), float(hw)), problem.goal_center,
+                                  problem.goal_radius, body=body,
+                                  start=(float(problem.start_support[0]),
+                                         float(problem.start_support[1])))
     return DenseLattice(terrain=terrain, search=search,
                         prim_right=dense_primitives(problem.prim_right, r2, True, grid),
                         prim_left=dense_primitives(problem.prim_left, r2, False, grid),
                         field=field, bounds=build_bounds(field, NEUTRAL_STANCE), cuts=cuts,
-                        dense=dense)
+                        dense=dense, on_points=points)
 
 
 def dense_bound_reference(lat: DenseLattice, sup: np.ndarray, foot: int,
@@ -184,11 +205,34 @@ def dense_bound_reference(lat: DenseLattice, sup: np.ndarray, foot: int,
     dense_field_hops_reference`); the twin of the kernel's ``dense_bound``.
     """
     h = lower_bound_reference(lat.field, NEUTRAL_STANCE, sup, foot, swg)
-    d = dense_field_hops_reference(lat.dense, float(sup[0]), float(sup[1]), float(sup[3]),
-                                   foot)
+    d = 0
+    if not lat.on_points or on_points(POS_QUANTUM, YAW_QUANTUM, float(sup[0]), float(sup[1]),
+                                      float(sup[3])):
+        d = dense_field_hops_reference(lat.dense, float(sup[0]), float(sup[1]),
+                                       float(sup[3]), foot)
     if h < 0 or d < 0:
         return -1
     return max(h, d)
+
+
+def root_bound(lat: DenseLattice, problem: PlanningProblem) -> int:
+    """The heuristic at the start stance; -1: a proof that the lattice holds no plan.
+
+    :func:`dense_bound_reference` at the root, and, where the dense stance field is on the
+    lattice's points (which the root is not, in general), one more than the field's least
+    value over the lattice poses one R2 step away (:func:`~stairkit.planner.kernels.
+    dense_field_points.first_step_hops`): a plan's first step reaches one of them. 0 when
+    the start is in the goal disc.
+    """
+    s = lat.search
+    sup = np.asarray(problem.start_support, dtype=np.float64)
+    h = dense_bound_reference(lat, sup, problem.support_foot, None)
+    if h < 0 or not lat.on_points or math.hypot(sup[0] - s.goal_x, sup[1] - s.goal_y) <= s.goal_r:
+        return h
+    first = first_step_hops(lat.dense, np.asarray(s.r2, dtype=np.float64), problem.heights,
+                            problem.origin, problem.resolution, POS_QUANTUM,
+                            int(problem.support_foot), sup)
+    return -1 if first < 0 else max(h, first)
 
 
 def allocate_dense(capacity: int, start_swing: np.ndarray, start_support: np.ndarray,
@@ -217,11 +261,11 @@ def run_dense(problem: PlanningProblem, budget: float | None = None,
     from stairkit.planner.offline.optimal import max_states, optimal_weight
 
     start = time.perf_counter()
-    lat = lattice if lattice is not None else dense_lattice(problem)
+    lat = lattice if lattice is not None else dense_lattice(problem, points=True)
     cap = max_states(problem)
     arr = allocate_dense(cap, problem.start_swing, problem.start_support,
                          problem.support_foot)
-    h0 = dense_bound_reference(lat, problem.start_support, problem.support_foot, None)
+    h0 = root_bound(lat, problem)
     w_num, w_den = optimal_weight(problem)
     weight = w_num / w_den
     cache = allocate_cache(max(lat.prim_right.shape[0], lat.prim_left.shape[0]), POS_QUANTUM,
@@ -277,6 +321,10 @@ def _dense_result(problem: PlanningProblem, lat: DenseLattice, arr: StanceArrays
         status = "unreachable"
         reason = ("proof: the distance field shows the goal unreachable from the start (no "
                   "chain of footable cells within one R2 step and the R2 rise of each other)")
+        if lat.on_points:
+            reason = ("proof: the distance field or the dense stance field shows the goal "
+                      "unreachable from the start (no chain of R2 steps between footable "
+                      "cells, with R2's headings, rises and the body cylinder)")
     elif code == FOUND:
         status = "found"
         chain = [int(arr.counts[3])]

@@ -20,7 +20,7 @@ from stairkit.planner.kernels.requirements import apply_primitive
 from stairkit.planner.offline.dense_cache import FREE_SLOTS
 from stairkit.planner.offline.dense_steps import step_test
 from stairkit.planner.offline.optimal_checks import is_calm
-from stairkit.planner.offline.optimal_dense import DenseLattice, dense_bound_reference
+from stairkit.planner.offline.optimal_dense import DenseLattice, dense_bound_reference, root_bound
 from stairkit.planner.offline.optimal_dense_kernel import (
     POS_QUANTUM,
     YAW_QUANTUM,
@@ -89,7 +89,7 @@ def dense_search_reference(problem: PlanningProblem, lat: DenseLattice,
     feet, parents, gs = [int(problem.support_foot)], [-1], [0]
     keys: list[tuple] = [("start",)]
     best = {keys[0]: 0}
-    h0 = dense_bound_reference(lat, sups[0], feet[0], None)
+    h0 = root_bound(lat, problem)
     if h0 < 0:
         return -1, 0, -1
     queue: list[tuple[float, int]] = [(weight * h0, 0)]

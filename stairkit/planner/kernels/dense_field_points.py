@@ -1,0 +1,274 @@
+"""Dense stance field on the lattice's own points: no block slack (planner18).
+
+The dense stance field of :mod:`~stairkit.planner.kernels.dense_field` keys its states by
+4 cm blocks, and an edge joins two blocks when some point of one plus some R2 offset lies in
+the other: every step may gain up to a block side in each axis. On stairs that is the
+difference between climbing and not: R2's longest forward step (0.24 m for HRP-4) plus the
+slack exceeds the enlarged sole's 0.27 m, so the field lets the feet climb 0.30 m treads
+facing forward, one tread a step, which the lattice cannot (start bound 10 on
+stairs_head_on, whose lattice plans have at least 18 steps).
+
+But every stance of the dense lattice other than the root stands **on the lattice's
+points**: its support footstep is snapped to the 2 cm grid (``x = i q``, ``y = j q``) and
+to the 0.1 rad yaw grid (:func:`~stairkit.planner.offline.optimal_dense_kernel.snap_pose`),
+and every step of a lattice plan passes R2 between two such poses (``step_test``). So this
+field keys its states by (support foot f, yaw point a, lattice point P) and joins
+(f, a, P) to (1 - f, b, Q) when
+
+1. the turn ``b - a`` lies in R2's yaw bounds (:func:`~stairkit.planner.kernels.
+   dense_field_edges.turn_sources`, as the block field);
+2. ``Q - P``, turned into the support's frame by a, lies in R2's rectangle
+   (:func:`point_offsets`: exact grid offsets, R2's tolerance and :data:`~stairkit.planner.
+   kernels.dense_field_edges.EPS` included; no slack);
+3. a sole of yaw a fits centred in the map cell holding P (the block field's footing test,
+   :mod:`~stairkit.planner.kernels.yaw_footing`, read at that one cell: the cell R1 reads,
+   found with the lattice's own arithmetic), the two points' map heights admit R2's rise or
+   fall, and the body rule of :mod:`~stairkit.planner.kernels.body_field` holds for the
+   squares of one grid step centred on the points (a superset of the exact midpoints).
+
+Every step of a lattice plan between non-root stances is an edge (the relaxation drops
+only the swing, R1's exact test and the exact body test), and every goal stance's point
+lies in the goal disc (the seeds), so the breadth-first distance from the seeds over the
+reversed edges bounds the steps left from every non-root stance, and is consistent along
+the lattice's edges. The search is :func:`~stairkit.planner.kernels.dense_field.dense_bfs`
+itself (the points as blocks of one grid step), its twin
+:func:`~stairkit.planner.kernels.dense_field.dense_bfs_reference`; the field is returned as
+a :class:`~stairkit.planner.kernels.dense_field.DenseField` (block side one grid step,
+corner half a step before the first point), so
+:func:`~stairkit.planner.kernels.dense_field.dense_field_hops` reads it unchanged. A pose
+off the points (the root's, in general) must not be looked up (:func:`on_points`).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from stairkit.planner.kernels.body_field import midpoint_floor
+from stairkit.planner.kernels.dense_field import DenseField, dense_bfs
+from stairkit.planner.kernels.dense_field_edges import (
+    EPS,
+    grid_yaws,
+    step_rectangle,
+    turn_sources,
+)
+from stairkit.planner.kernels.requirements import BOUND_TOL, HEIGHT_TOL, LEFT
+from stairkit.planner.kernels.yaw_bins import YawBins
+from stairkit.planner.kernels.yaw_footing import bin_cell_offsets, yaw_footable
+
+__all__ = ["point_offsets", "point_offsets_reference", "point_table", "on_points",
+           "point_grid", "build_point_field", "first_step_hops"]
+
+
+def point_offsets(rect: tuple[float, float, float, float], yaw: float, q: float
+                  ) -> np.ndarray:
+    """Grid offsets (di, dj) (rows, columns) whose displacement, turned by -yaw, lies in ``rect``.
+
+    Args:
+        rect: (xlo, xhi, ylo, yhi) R2's landing offsets in the support's frame [m]
+            (:func:`~stairkit.planner.kernels.dense_field_edges.step_rectangle`).
+        yaw: The support's yaw [rad].
+        q: The lattice's position quantum [m].
+
+    Returns:
+        (m, 2) int64 offsets, rows di then columns dj in increasing order; the bounds are
+        widened by :data:`~stairkit.planner.kernels.dense_field_edges.EPS`.
+    """
+    xlo, xhi, ylo, yhi = rect
+    c, s = math.cos(yaw), math.sin(yaw)
+    reach = max(abs(xlo), abs(xhi)) + max(abs(ylo), abs(yhi))
+    n = int(math.ceil(reach / q)) + 1
+    di, dj = (a.ravel() for a in np.meshgrid(np.arange(-n, n + 1), np.arange(-n, n + 1),
+                                             indexing="ij"))
+    ex, ey = dj * q, di * q
+    lx = c * ex + s * ey
+    ly = -s * ex + c * ey
+    keep = (lx >= xlo - EPS) & (lx <= xhi + EPS) & (ly >= ylo - EPS) & (ly <= yhi + EPS)
+    return np.stack([di[keep], dj[keep]], axis=1).astype(np.int64).reshape(-1, 2)
+
+
+def point_offsets_reference(rect: tuple[float, float, float, float], yaw: float,
+                            q: float) -> list[tuple[int, int]]:
+    """:func:`point_offsets` one offset at a time, over a wider square (the tests' twin)."""
+    xlo, xhi, ylo, yhi = rect
+    n = int(math.ceil(math.hypot(max(abs(xlo), abs(xhi)), max(abs(ylo), abs(yhi))) / q)) + 3
+    out = []
+    for di in range(-n, n + 1):
+        for dj in range(-n, n + 1):
+            lx = math.cos(yaw) * dj * q + math.sin(yaw) * di * q
+            ly = -math.sin(yaw) * dj * q + math.cos(yaw) * di * q
+            if xlo - EPS <= lx <= xhi + EPS and ylo - EPS <= ly <= yhi + EPS:
+                out.append((di, dj))
+    return out
+
+
+def point_table(points: np.ndarray, r2: np.ndarray, q: float
+                ) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`point_offsets` of every (support foot, yaw point): (rows, starts).
+
+    Those of (f, a) are ``rows[starts[f * npts + a] : starts[f * npts + a + 1]]``.
+    """
+    chunks = [point_offsets(step_rectangle(r2, f), float(a), q) for f in range(2)
+              for a in points]
+    starts = np.zeros(len(chunks) + 1, dtype=np.int64)
+    starts[1:] = np.cumsum([len(c) for c in chunks])
+    return np.ascontiguousarray(np.concatenate(chunks)), starts
+
+
+def on_points(q: float, quantum: float, x: float, y: float, yaw: float) -> bool:
+    """Is (x, y, yaw) exactly a lattice pose (position quantum ``q``, yaw quantum ``quantum``)?
+
+    Bit for bit the lattice's snapped values (a whole number times the quantum): a pose a
+    rounding error away may lie in another map cell than the point (the cell R1 reads).
+    """
+    return (x == round(x / q) * q and y == round(y / q) * q
+            and yaw == round(yaw / quantum) * quantum)
+
+
+def point_grid(origin: tuple[float, float], res: float, shape: tuple[int, int], q: float
+               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The lattice points over a map and the map cell holding each.
+
+    Args:
+        origin: Map corner (x0, y0) [m].
+        res: Map cell side [m].
+        shape: Map shape (ny, nx).
+        q: The lattice's position quantum [m].
+
+    Returns:
+        (px, py, cx, cy): the points' x (columns) and y (rows) [m], computed as the
+        lattice's ``snap_pose`` computes them (a whole number times ``q``), and their map
+        cell columns and rows (``floor((x - x0) / res)``, as R1 reads them; may lie off
+        the map).
+    """
+    ny, nx = shape
+    x0, y0 = origin
+    j0 = int(math.ceil(x0 / q - 1e-9))
+    j1 = int(math.floor((x0 + nx * res) / q + 1e-9))
+    i0 = int(math.ceil(y0 / q - 1e-9))
+    i1 = int(math.floor((y0 + ny * res) / q + 1e-9))
+    px = np.arange(j0, j1 + 1).astype(np.float64) * q
+    py = np.arange(i0, i1 + 1).astype(np.float64) * q
+    cx = np.floor((px - x0) / res).astype(np.int64)
+    cy = np.floor((py - y0) / res).astype(np.int64)
+    return px, py, cx, cy
+
+
+def build_point_field(heights: np.ndarray, footable: np.ndarray, origin: tuple[float, float],
+                      res: float, q: float, quantum: float, r2: np.ndarray,
+                      half_footprint: tuple[float, float], goal_center: tuple[float, float],
+                      goal_radius: float, body: tuple[float, float] | None = None
+                      ) -> DenseField:
+    """The dense stance field on the lattice points of a map (module docstring).
+
+    Args:
+        heights: Elevation map (ny, nx) [m].
+        footable: (ny, nx) bool cells passing the disc test of R1.
+        origin: Map corner (x0, y0) [m].
+        res: Cell side [m].
+        q: The dense lattice's position quantum [m].
+        quantum: Its yaw quantum [rad].
+        r2: R2 bounds (dx-, dx+, dy-, dy+, dz-, dz+, dtheta-, dtheta+, ell) [m, rad].
+        half_footprint: Half length and half width of the enlarged sole [m].
+        goal_center: Goal disc centre [m].
+        goal_radius: Goal disc radius [m] (at least the search's).
+        body: (r_b, z_b) of the body cylinder [m]; None: no body rule.
+
+    Returns:
+        A :class:`~stairkit.planner.kernels.dense_field.DenseField` whose blocks are the
+        points (``k`` 1, ``res`` q), read by ``dense_field_hops`` at lattice poses only.
+    """
+    ny, nx = heights.shape
+    px, py, cx, cy = point_grid(origin, res, heights.shape, q)
+    inside = ((cy >= 0) & (cy < ny))[:, None] & ((cx >= 0) & (cx < nx))[None, :]
+    cxc, cyc = np.clip(cx, 0, nx - 1), np.clip(cy, 0, ny - 1)
+    points = grid_yaws(quantum)
+    bins = YawBins(points=points, n_bins=2 * len(points))
+    offsets = bin_cell_offsets(bins, res, float(half_footprint[0]), float(half_footprint[1]))
+    cells = yaw_footable(heights, footable, offsets[0::2])
+    walk = np.ascontiguousarray(cells[:, cyc[:, None], cxc[None, :]] & inside[None])
+    z = heights[cyc[:, None], cxc[None, :]]
+    foot = footable[cyc[:, None], cxc[None, :]] & inside
+    zmin = np.where(foot, z, np.inf).astype(np.float64)
+    zmax = np.where(foot, z, -np.inf).astype(np.float64)
+    gx, gy = goal_center
+    seeds = np.hypot(py[:, None] - gy, px[None, :] - gx) <= goal_radius + EPS
+    rows, starts = point_table(points, r2, q)
+    bx0, by0 = float(px[0]) - 0.5 * q, float(py[0]) - 0.5 * q
+    shape = (2 * zmin.shape[0], 2 * zmin.shape[1])
+    if body is None:
+        mid_top, z_b = np.full(shape, -np.inf), 0.0
+    else:
+        mid_top = midpoint_floor(heights, origin, res, bx0, by0, q, shape, body[0])
+        z_b = float(body[1])
+    up = float(r2[5]) + HEIGHT_TOL
+    down = float(r2[4]) + HEIGHT_TOL
+    dist = dense_bfs(walk, zmin, zmax, seeds, turn_sources(points, r2), rows, starts, up,
+                     down, mid_top, z_b)
+    offset = int(round(-float(points[0]) / quantum))
+    return DenseField(dist=dist, quantum=float(quantum), offset=offset, ox=bx0, oy=by0,
+                      res=float(q), k=1, sx=0, sy=0)
+
+
+def first_step_hops(field: DenseField, r2: np.ndarray, heights: np.ndarray,
+                    origin: tuple[float, float], res: float, q: float, foot: int,
+                    sup: np.ndarray) -> int:
+    """Steps at least from a support footstep off the points (the root), by its first step.
+
+    A plan's first step from ``sup`` (support ``foot``) lands on a lattice pose (x, y, yaw)
+    passing R2 after ``sup`` (planar offset in R2's rectangle in the support's frame, the
+    turn in R2's yaw bounds, the map heights' rise or fall within R2's: each with R2's
+    tolerance and :data:`~stairkit.planner.kernels.dense_field_edges.EPS`): the bound is one
+    more than the field's least value over those poses; -1 when none can reach the goal
+    (a proof). The swing, R1 and the body are left out (only more poses count). Numpy only.
+
+    Args:
+        field: :func:`build_point_field` of the map.
+        r2: R2 bounds (dx-, dx+, dy-, dy+, dz-, dz+, dtheta-, dtheta+, ell) [m, rad].
+        heights: Elevation map (ny, nx) [m].
+        origin: Map corner (x0, y0) [m].
+        res: Cell side [m].
+        q: The lattice's position quantum [m].
+        foot: The support's foot (0 left, 1 right).
+        sup: The support footstep (x, y, z, yaw) [m, rad].
+    """
+    xlo, xhi, ylo, yhi = step_rectangle(r2, foot)
+    reach = max(abs(xlo), abs(xhi)) + max(abs(ylo), abs(yhi))
+    n = int(math.ceil(reach / q)) + 2
+    jx = np.arange(round(float(sup[0]) / q) - n, round(float(sup[0]) / q) + n + 1)
+    iy = np.arange(round(float(sup[1]) / q) - n, round(float(sup[1]) / q) + n + 1)
+    px = jx.astype(np.float64) * q
+    py = iy.astype(np.float64) * q
+    c, s = math.cos(float(sup[3])), math.sin(float(sup[3]))
+    ex, ey = px[None, :] - float(sup[0]), py[:, None] - float(sup[1])
+    lx = c * ex + s * ey
+    ly = -s * ex + c * ey
+    near = (lx >= xlo - EPS) & (lx <= xhi + EPS) & (ly >= ylo - EPS) & (ly <= yhi + EPS)
+    cx = np.floor((px - origin[0]) / res).astype(np.int64)
+    cy = np.floor((py - origin[1]) / res).astype(np.int64)
+    ny, nx = heights.shape
+    on_map = ((cy >= 0) & (cy < ny))[:, None] & ((cx >= 0) & (cx < nx))[None, :]
+    z = heights[np.clip(cy, 0, ny - 1)[:, None], np.clip(cx, 0, nx - 1)[None, :]]
+    with np.errstate(invalid="ignore"):
+        dz = z - float(sup[2])
+        near &= on_map & (dz >= -float(r2[4]) - HEIGHT_TOL) & (dz <= float(r2[5]) + HEIGHT_TOL)
+    bx = np.floor((px - field.ox) / field.res).astype(np.int64)
+    by = np.floor((py - field.oy) / field.res).astype(np.int64)
+    npts, bny, bnx = field.dist.shape[1:]
+    near &= ((by >= 0) & (by < bny))[:, None] & ((bx >= 0) & (bx < bnx))[None, :]
+    rows, cols = np.nonzero(near)
+    if rows.size == 0:
+        return -1
+    mirror = -1.0 if foot == LEFT else 1.0
+    least = -1
+    for b in range(npts):
+        yaw = (b - field.offset) * field.quantum
+        turn = mirror * ((yaw - float(sup[3]) + math.pi) % (2.0 * math.pi) - math.pi)
+        if not -float(r2[6]) - BOUND_TOL - EPS <= turn <= float(r2[7]) + BOUND_TOL + EPS:
+            continue
+        d = field.dist[1 - foot, b, by[rows], bx[cols]]
+        d = d[d >= 0]
+        if d.size and (least < 0 or int(d.min()) < least):
+            least = int(d.min())
+    return -1 if least < 0 else least + 1
