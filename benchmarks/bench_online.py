@@ -125,7 +125,7 @@ def bench(path: Path, budget: float | None, seed: int, max_steps: int,
                                "sole_error_m": c.sole_error,
                                "cells_wrong": c.sole_cells_wrong, "cells": len(c.sole_errors),
                                "map_wrong": c.map_wrong, "map_unknown": c.map_unknown}
-                              for c in walk.landings if c.sole_cells_wrong],
+                              for c in walk.landings if getattr(c, "sole_cells_wrong", 0)],
                overrun_calls=[{"index": k, "wall_s": c.wall_s, "budget_s": c.budget,
                                "sim_submitted_s": c.sim_submitted,
                                "kind": c.plan.kind}
