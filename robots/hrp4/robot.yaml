@@ -156,6 +156,7 @@ online:                        # sensor-based planner, mapping and camera of §4
   volume_unknown_free: false   # true: R3's volume beyond B reads unknown cells as free on-line, the next step's whole volume strict (the blind zone; measured mixed: docs/online.md)
   cost_to_go: line             # g of eq. (24) for V_fron: line (the straight line to the goal, the paper's) or field (the map's cost-to-go field, unseen ground free but seen faces and cells viewed without being mapped; docs/online.md)
   keep_margin: 1.0             # the previous subgoal stays unless another frontier vertex is this many steps cheaper by eq. (24) (0: none; docs/online.md, "Retrieval")
+  to_go_weight: 1.0            # factor on g(v) of eq. (24) for V_fron (1: the paper's; docs/online.md, "Retrieval")
   known_radius: 0.6            # exogenous knowledge: map known this far around the start feet [m]
   camera:
     width: 240                 # depth image [px]

@@ -72,6 +72,8 @@ class OnlineParams:
         keep_margin: The previous plan's subgoal stays v* while it is a frontier vertex
             unless another costs this many steps less by eq. (24)
             (:func:`stairkit.planner.online.retrieval.select_vertex`); 0: no hysteresis.
+        to_go_weight: Factor on g(v) of eq. (24) for the frontier vertices (1: the
+            paper's; above 1 the cost to go weighs more than the steps to the frontier).
     """
 
     known_ratio: float = 0.9
@@ -91,6 +93,7 @@ class OnlineParams:
     volume_unknown_free: bool = False
     cost_to_go: str = "line"
     keep_margin: float = 1.0
+    to_go_weight: float = 1.0
 
 
 @dataclass(frozen=True)
@@ -244,6 +247,8 @@ ONLINE_KEYS = (
         choices=COST_TO_GO),
     Key("keep_margin", NUMBER, "the steps by which a frontier vertex must beat the previous "
         "subgoal", default=_ONL.keep_margin, low=0.0, high=1000.0),
+    Key("to_go_weight", NUMBER, "the factor on the cost to go of eq. (24)",
+        default=_ONL.to_go_weight, low=0.0, high=100.0),
     Key("known_radius", NUMBER, "the known radius around the start feet [m]",
         default=OnlineSection().known_radius, low=0.0, high=100.0),
     Key("camera", SECTION, "a mapping", default={}, table=CAMERA_KEYS),

@@ -382,7 +382,8 @@ class OnlinePlanner:
         weight = float(self.problem.weights[0]) if self.problem.weights[0] > 0 else 1.0
         return select_vertex(tree, self.goal, float(self.problem.params.longest_step), weight,
                              self.views, float(self.online.view_distance), self.turn_step,
-                             self.field, keep, float(self.online.keep_margin))
+                             self.field, keep, float(self.online.keep_margin),
+                             float(self.online.to_go_weight))
 
     # ------------------------------------------------------------------ output
     def footstep_plan(self, plan: OnlinePlan, timing: tuple[float, float],

@@ -73,7 +73,7 @@ def select_vertex(tree: TreeArrays, goal: tuple[tuple[float, float], float],
                   longest_step: float, weight: float, views: FrontierViews,
                   view_distance: float = 0.0, turn_step: float = 0.4,
                   field: FieldGuide | None = None, keep: int = 0,
-                  keep_margin: float = KEEP_MARGIN) -> Selection:
+                  keep_margin: float = KEEP_MARGIN, to_go_weight: float = 1.0) -> Selection:
     """v*: ``goal`` (eq. 8), else ``frontier`` (eq. 24), else ``view``, else ``stance``.
 
     ``stance``: no set has a vertex; v* is then the root. Nothing is recorded (the
@@ -96,6 +96,9 @@ def select_vertex(tree: TreeArrays, goal: tuple[tuple[float, float], float],
             is still a frontier vertex, v* stays it unless another frontier vertex costs
             at least ``keep_margin`` steps less by eq. (24).
         keep_margin: That margin [steps] (``online.keep_margin``; 0: none).
+        to_go_weight: Factor on g(v) for the frontier and viewing stances
+            (``online.to_go_weight``; 1: eq. (24) as the paper's; above 1 an inflated
+            cost to go, as weighted A*: farther frontier vertices nearer the goal first).
     """
     n = tree.n
     alive = tree.alive[:n] != 0
@@ -112,7 +115,7 @@ def select_vertex(tree: TreeArrays, goal: tuple[tuple[float, float], float],
     frontier = frontier[frontier > 0]
     frontier = frontier[~_is_root_swapped(tree, frontier)]
     straight = np.maximum(dist - radius, 0.0) / max(longest_step, 1e-6)
-    to_go = weight * steps_to_go(field, tree.sup[:n, :2], straight)
+    to_go = weight * float(to_go_weight) * steps_to_go(field, tree.sup[:n, :2], straight)
     if frontier.size:
         total = tree.cost[frontier] + to_go[frontier]
         best = int(np.argmin(total))
