@@ -231,6 +231,12 @@ def classify(walk: Any, geo: Geodesic, tol: float, switch: float) -> dict[str, A
                                                                   for i in walking})}}
 
 
+def _write(out: Path, rows: list[dict[str, Any]]) -> None:
+    """Write the rows measured so far."""
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps({"rows": rows}, indent=1, default=str) + "\n")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -288,8 +294,8 @@ def main() -> None:
             for e in row["excursions"]:
                 print(f"    excursion steps {e['from_step']}-{e['to_step']} ({e['steps']}): "
                       f"+{e['excess_m']:.2f} m, farthest at ({e['at'][0]:.2f}, {e['at'][1]:.2f})")
-            args.out.parent.mkdir(parents=True, exist_ok=True)
-            args.out.write_text(json.dumps({"rows": rows}, indent=1, default=str) + "\n")
+            _write(args.out, rows)  # after every walk: a long run keeps what it measured
+    _write(args.out, rows)
     print(f"wrote {args.out}")
 
 
