@@ -72,13 +72,15 @@ def optimal_steps(prepared: object) -> int | None:
 def bench(path: Path, budget: float | None, seed: int, max_steps: int,
           mode: str, optimal: bool = False, iterations: int | None = None,
           adjust_shift: float | None = None, edge_cells: int | None = None,
-          cylinder: bool = False, cost_to_go: str | None = None) -> dict[str, object]:
+          cylinder: bool = False, cost_to_go: str | None = None,
+          online: dict[str, object] | None = None) -> dict[str, object]:
     """One on-line walk of ``path``: its numbers (CPU seconds of the process included).
 
     ``adjust_shift``: the on-line footstep adjustment's largest shift [m] instead of the
     robot's ``online.adjust_shift``; ``edge_cells``: ``online.edge_cells`` instead of the
     robot's; ``cylinder``: R3's body the paper's cylinder (``planner.body_ahead`` and
-    ``body_behind`` 0); ``cost_to_go``: ``online.cost_to_go`` instead of the robot's.
+    ``body_behind`` 0); ``cost_to_go``: ``online.cost_to_go`` instead of the robot's;
+    ``online``: other ``online`` keys of the robot's planner block (name: value).
     """
     prepared = prepare_world(path)
     robot = prepared.robot
@@ -94,6 +96,10 @@ def bench(path: Path, budget: float | None, seed: int, max_steps: int,
         section = robot.online
         robot = replace(robot, online=replace(section, planner=replace(
             section.planner, cost_to_go=str(cost_to_go))))
+    if online:
+        section = robot.online
+        robot = replace(robot, online=replace(section, planner=replace(section.planner,
+                                                                       **online)))
     if cylinder:
         robot = replace(robot, planner=replace(robot.planner, body_ahead=0.0, body_behind=0.0))
         prepared = replace(prepared, robot=robot)
@@ -107,6 +113,7 @@ def bench(path: Path, budget: float | None, seed: int, max_steps: int,
                adjust_shift=float(robot.online.planner.adjust_shift),
                edge_cells=int(getattr(robot.online.planner, "edge_cells", 0)),
                cost_to_go=str(getattr(robot.online.planner, "cost_to_go", "line")),
+               online_keys=dict(online or {}),
                events_applied=list(getattr(walk, "events_applied", ())),
                events_pending=int(getattr(walk, "events_pending", 0)),
                body_ahead=float(robot.planner.body_ahead),
@@ -214,6 +221,8 @@ def main() -> None:
                         help="online.edge_cells (default: robot.yaml's)")
     parser.add_argument("--cost-to-go", choices=("line", "field"), default=None,
                         help="online.cost_to_go (default: robot.yaml's)")
+    parser.add_argument("--online", action="append", default=[], metavar="KEY=VALUE",
+                        help="an online.KEY of robot.yaml (e.g. to_go_weight=2); repeatable")
     parser.add_argument("--cylinder", action="store_true",
                         help="also walk every world with R3's body the paper's cylinder "
                              "(planner.body_ahead, body_behind 0), side by side")
@@ -221,11 +230,14 @@ def main() -> None:
                         help="also walk every world with the tree at this directory")
     parser.add_argument("--out", type=Path, default=RESULTS, help="JSON results file")
     args = parser.parse_args()
+    import yaml
+
+    online = {k: yaml.safe_load(v) for k, _, v in (item.partition("=") for item in args.online)}
     rows: list[dict[str, object]] = []
     for path in args.worlds:
         row = bench(path, args.budget, args.seed, args.max_steps, args.mode, args.optimal,
                     args.iterations, args.adjust_shift, args.edge_cells,
-                    cost_to_go=args.cost_to_go)
+                    cost_to_go=args.cost_to_go, online=online)
         if args.cylinder:
             row["baseline"] = bench(path, args.budget, args.seed, args.max_steps, args.mode,
                                     False, args.iterations, args.adjust_shift,
