@@ -12,6 +12,7 @@ from stairkit.planner.kernels.dense_field_edges import grid_yaws, step_rectangle
 from stairkit.planner.kernels.dense_field_points import (
     build_point_field,
     on_points,
+    point_footing,
     point_grid,
     point_offsets,
     point_offsets_reference,
@@ -153,3 +154,56 @@ def test_the_points_bound_at_least_the_blocks_and_more_on_treads(name) -> None:
         higher += hp > hb
     if name == "treads":
         assert higher > 100
+
+
+@pytest.mark.parametrize("name", ["treads", "holes", "step"])
+def test_the_sole_footing_holds_wherever_r1_does_and_is_tighter_than_the_cells(name) -> None:
+    # point_footing is R1 at the point itself but for the tolerance: every lattice pose R1
+    # accepts passes it; and it rejects poses the per-cell footing (centre anywhere in the
+    # cell, yaw anywhere in its bin) lets through, next to the edges.
+    heights = MAPS[name]
+    px, py, cx, cy = point_grid((0.0, 0.0), RES, heights.shape, POS_QUANTUM)
+    yaws = grid_yaws(YAW_QUANTUM)
+    level = point_footing(heights, (0.0, 0.0), RES, POS_QUANTUM, yaws,
+                          (HALF_LENGTH, HALF_WIDTH), px, py)
+    assert level is not None and level.shape == (len(yaws), len(py), len(px))
+    rng = np.random.default_rng(9)
+    accepted = rejected = 0
+    for _ in range(6000):
+        r, p = int(rng.integers(len(px))), int(rng.integers(len(py)))
+        b = int(rng.integers(len(yaws)))
+        x, y, yaw = float(px[r]), float(py[p]), float(yaws[b])
+        if not (0 <= cx[r] < heights.shape[1] and 0 <= cy[p] < heights.shape[0]):
+            continue
+        z = heights[cy[p], cx[r]]
+        ok = r1_footstep_ok_reference(heights, 0.0, 0.0, RES, x, y, z, yaw, HALF_LENGTH,
+                                      HALF_WIDTH)
+        if ok:
+            assert level[b, p, r], (x, y, yaw)
+            accepted += 1
+        elif level[b, p, r]:
+            pass  # only the tolerance and the cells at the margin differ
+        else:
+            rejected += 1
+    assert accepted > 1000 and rejected > 200
+    # off the cell corners (a map corner off the grid) there is no such test
+    assert point_footing(heights, (0.01, 0.0), RES, POS_QUANTUM, yaws,
+                         (HALF_LENGTH, HALF_WIDTH), px, py) is None
+
+
+def test_the_sole_footing_raises_the_bound_on_treads() -> None:
+    heights = MAPS["treads"]
+    field = _points(heights)
+    footable = footable_cells(heights, RES, HALF_WIDTH)
+    import stairkit.planner.kernels.dense_field_points as module
+
+    keep = module.point_footing
+    try:
+        module.point_footing = lambda *a, **k: None  # the per-cell footing alone
+        cells = build_point_field(heights, footable, (0.0, 0.0), RES, POS_QUANTUM,
+                                  YAW_QUANTUM, BOUNDS, (HALF_LENGTH, HALF_WIDTH), GOAL[0],
+                                  GOAL[1], body=BODY)
+    finally:
+        module.point_footing = keep
+    start = (0.4, 0.68, 0.0, 1)
+    assert dense_field_hops_reference(field, *start) > dense_field_hops_reference(cells, *start)

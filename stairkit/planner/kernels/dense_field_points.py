@@ -20,14 +20,20 @@ field keys its states by (support foot f, yaw point a, lattice point P) and join
 2. ``Q - P``, turned into the support's frame by a, lies in R2's rectangle
    (:func:`point_offsets`: exact grid offsets, R2's tolerance and :data:`~stairkit.planner.
    kernels.dense_field_edges.EPS` included; no slack);
-3. a sole of yaw a fits centred in the map cell holding P (the block field's footing test,
-   :mod:`~stairkit.planner.kernels.yaw_footing`, read at that one cell: the cell R1 reads,
-   found with the lattice's own arithmetic), the two points' map heights admit R2's rise or
+3. **footing**: a sole of yaw a fits centred in the map cell holding P (the block field's
+   test, :mod:`~stairkit.planner.kernels.yaw_footing`, read at that one cell: the cell R1
+   reads, found with the lattice's own arithmetic) and, where the points are the map's
+   cell corners (2 cm cells, the map's corner on the grid: every hard world), the cells the
+   sole of yaw a centred **exactly at P** overlaps are level (:func:`point_footing`: R1
+   itself, but for R1's tolerance doubled); the per-cell test lets the centre move over
+   its cell and the yaw over its bin, a slack of 1-1.4 cm per side of the sole that on
+   0.30 m treads is a tread's whole margin; the two points' map heights admit R2's rise or
    fall, and the body rule of :mod:`~stairkit.planner.kernels.body_field` holds for the
    squares of one grid step centred on the points (a superset of the exact midpoints).
 
 Every step of a lattice plan between non-root stances is an edge (the relaxation drops
-only the swing, R1's exact test and the exact body test), and every goal stance's point
+only the swing, the footstep adjustment's origin and the exact body test: every lattice
+stance passes R1 at its own pose), and every goal stance's point
 lies in the goal disc (the seeds), so the breadth-first distance from the seeds over the
 reversed edges bounds the steps left from every non-root stance, and is consistent along
 the lattice's edges. The search is :func:`~stairkit.planner.kernels.dense_field.dense_bfs`
@@ -44,6 +50,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from scipy import ndimage
 
 from stairkit.planner.kernels.body_field import midpoint_floor
 from stairkit.planner.kernels.dense_field import DenseField, dense_bfs
@@ -53,12 +60,14 @@ from stairkit.planner.kernels.dense_field_edges import (
     step_rectangle,
     turn_sources,
 )
+from stairkit.planner.kernels.jit import entry_kernel
 from stairkit.planner.kernels.requirements import BOUND_TOL, HEIGHT_TOL, LEFT
 from stairkit.planner.kernels.yaw_bins import YawBins
 from stairkit.planner.kernels.yaw_footing import bin_cell_offsets, yaw_footable
 
 __all__ = ["point_offsets", "point_offsets_reference", "point_table", "on_points",
-           "point_grid", "build_point_field", "first_step_hops"]
+           "point_grid", "corner_sole_cells", "point_footing", "point_footing_kernel",
+           "build_point_field", "first_step_hops"]
 
 
 def point_offsets(rect: tuple[float, float, float, float], yaw: float, q: float
@@ -155,6 +164,118 @@ def point_grid(origin: tuple[float, float], res: float, shape: tuple[int, int], 
     return px, py, cx, cy
 
 
+#: The sole is shrunk by this much for :func:`corner_sole_cells` [m] (rounding of a point).
+SOLE_MARGIN = 1e-6
+
+
+def corner_sole_cells(yaw: float, res: float, half_length: float, half_width: float
+                      ) -> np.ndarray:
+    """Cells a sole of ``yaw`` centred on a cell corner overlaps with positive area.
+
+    Offsets (di, dj) from the cell whose lower-left corner is the sole's centre; the
+    overlap is R1's separating-axis test (:func:`~stairkit.planner.kernels.grid_cells.
+    rect_scan`) on the sole shrunk by :data:`SOLE_MARGIN`, so every cell listed is one
+    R1 reads for a centre within that margin of the corner.
+
+    Returns:
+        (m, 2) int64 offsets.
+    """
+    c, s = math.cos(yaw), math.sin(yaw)
+    hl, hw = half_length - SOLE_MARGIN, half_width - SOLE_MARGIN
+    half = 0.5 * res
+    ac, as_ = abs(c), abs(s)
+    n = int(math.ceil((half_length + half_width) / res)) + 2
+    di, dj = np.meshgrid(np.arange(-n, n + 1), np.arange(-n, n + 1), indexing="ij")
+    dx, dy = (dj + 0.5) * res, (di + 0.5) * res
+    keep = ((np.abs(dx) < hl * ac + hw * as_ + half) & (np.abs(dy) < hl * as_ + hw * ac + half)
+            & (np.abs(dx * c + dy * s) < hl + half * (ac + as_))
+            & (np.abs(-dx * s + dy * c) < hw + half * (ac + as_)))
+    return np.stack([di[keep], dj[keep]], axis=1).astype(np.int64).reshape(-1, 2)
+
+
+@entry_kernel
+def point_footing_kernel(heights: np.ndarray, rows: np.ndarray, cols: np.ndarray,
+                         offsets: np.ndarray, starts: np.ndarray, tol: float,
+                         flat: np.ndarray) -> np.ndarray:
+    """(npts, len(rows), len(cols)) bool: the cells of each yaw's sole have one height.
+
+    Point (p, r) has the lower-left cell (rows[p], cols[r]); yaw point b's cells are
+    ``offsets[starts[b]:starts[b + 1]]`` from it; they pass when all are on the map,
+    finite and within ``2 tol`` of each other. ``flat[p, r]``: every yaw passes (known).
+    """
+    nb = starts.shape[0] - 1
+    ny, nx = heights.shape
+    out = np.zeros((nb, rows.shape[0], cols.shape[0]), dtype=np.bool_)
+    for p in range(rows.shape[0]):
+        for r in range(cols.shape[0]):
+            if flat[p, r]:
+                out[:, p, r] = True
+                continue
+            iy, ix = rows[p], cols[r]
+            for b in range(nb):
+                lo, hi = np.inf, -np.inf
+                ok = True
+                for k in range(starts[b], starts[b + 1]):
+                    jy, jx = iy + offsets[k, 0], ix + offsets[k, 1]
+                    if jy < 0 or jx < 0 or jy >= ny or jx >= nx:
+                        ok = False
+                        break
+                    h = heights[jy, jx]
+                    if not math.isfinite(h):  # NaN too
+                        ok = False
+                        break
+                    lo = min(lo, h)
+                    hi = max(hi, h)
+                    if hi - lo > 2.0 * tol:
+                        ok = False
+                        break
+                out[b, p, r] = ok
+    return out
+
+
+def point_footing(heights: np.ndarray, origin: tuple[float, float], res: float, q: float,
+                  yaws: np.ndarray, half_footprint: tuple[float, float], px: np.ndarray,
+                  py: np.ndarray) -> np.ndarray | None:
+    """R1 relaxed to the points: the sole's cells at each (yaw point, lattice point) level.
+
+    R1 at a footstep asks every cell its enlarged sole overlaps to lie within
+    :data:`~stairkit.planner.kernels.requirements.HEIGHT_TOL` of the centre cell's height
+    (on the map, finite), so those of :func:`corner_sole_cells` lie within twice that of
+    each other: a necessary condition, exact to the sole's cells where the lattice's
+    points are the map's cell corners (map cells of one grid step, the map's corner on the
+    grid). A point whose whole neighbourhood (every yaw's cells) is level passes at once.
+
+    Returns:
+        (npts, len(py), len(px)) bool, or None where the points are not the cell corners.
+    """
+    x0, y0 = origin
+    if (abs(res - q) > 1e-12 or abs(x0 / q - round(x0 / q)) > 1e-9
+            or abs(y0 / q - round(y0 / q)) > 1e-9):
+        return None
+    rows = np.rint((py - y0) / res).astype(np.int64)
+    cols = np.rint((px - x0) / res).astype(np.int64)
+    cells = [corner_sole_cells(float(a), res, float(half_footprint[0]),
+                               float(half_footprint[1])) for a in yaws]
+    starts = np.zeros(len(cells) + 1, dtype=np.int64)
+    starts[1:] = np.cumsum([len(c) for c in cells])
+    offsets = np.ascontiguousarray(np.concatenate(cells))
+    union = np.unique(offsets, axis=0)
+    n = int(np.abs(union).max())
+    foot_print = np.zeros((2 * n + 1, 2 * n + 1), dtype=bool)
+    foot_print[union[:, 0] + n, union[:, 1] + n] = True
+    h = np.where(np.isfinite(heights), heights, np.nan)
+    top = ndimage.maximum_filter(np.nan_to_num(h, nan=1e9), footprint=foot_print,
+                                 mode="constant", cval=1e9)
+    low = ndimage.minimum_filter(np.nan_to_num(h, nan=-1e9), footprint=foot_print,
+                                 mode="constant", cval=-1e9)
+    ny, nx = heights.shape
+    inside = ((rows >= 0) & (rows < ny))[:, None] & ((cols >= 0) & (cols < nx))[None, :]
+    level = (top - low) <= 2.0 * HEIGHT_TOL
+    flat = inside & level[np.clip(rows, 0, ny - 1)[:, None], np.clip(cols, 0, nx - 1)[None, :]]
+    return point_footing_kernel(np.ascontiguousarray(heights, dtype=np.float64), rows, cols,
+                                offsets, starts, HEIGHT_TOL, np.ascontiguousarray(flat))
+
+
 def build_point_field(heights: np.ndarray, footable: np.ndarray, origin: tuple[float, float],
                       res: float, q: float, quantum: float, r2: np.ndarray,
                       half_footprint: tuple[float, float], goal_center: tuple[float, float],
@@ -187,7 +308,11 @@ def build_point_field(heights: np.ndarray, footable: np.ndarray, origin: tuple[f
     bins = YawBins(points=points, n_bins=2 * len(points))
     offsets = bin_cell_offsets(bins, res, float(half_footprint[0]), float(half_footprint[1]))
     cells = yaw_footable(heights, footable, offsets[0::2])
-    walk = np.ascontiguousarray(cells[:, cyc[:, None], cxc[None, :]] & inside[None])
+    walk = cells[:, cyc[:, None], cxc[None, :]] & inside[None]
+    level = point_footing(heights, origin, res, q, points, half_footprint, px, py)
+    if level is not None:
+        walk &= level
+    walk = np.ascontiguousarray(walk)
     z = heights[cyc[:, None], cxc[None, :]]
     foot = footable[cyc[:, None], cxc[None, :]] & inside
     zmin = np.where(foot, z, np.inf).astype(np.float64)
