@@ -6,7 +6,7 @@ the other: every step may gain up to a block side in each axis. On stairs that i
 difference between climbing and not: R2's longest forward step (0.24 m for HRP-4) plus the
 slack exceeds the enlarged sole's 0.27 m, so the field lets the feet climb 0.30 m treads
 facing forward, one tread a step, which the lattice cannot (start bound 10 on
-stairs_head_on, whose lattice plans have at least 18 steps).
+stairs_head_on, whose lattice optimum is 20 steps).
 
 But every stance of the dense lattice other than the root stands **on the lattice's
 points**: its support footstep is snapped to the 2 cm grid (``x = i q``, ``y = j q``) and
