@@ -12,11 +12,15 @@ from typing import Any
 
 from stairkit.world.keytable import BOOL, CHOICE, INTEGER, NUMBER, NUMBERS, SECTION, Key
 
-__all__ = ["BACKENDS", "OnlineParams", "CameraParams", "MappingParams", "OnlineSection",
+__all__ = ["BACKENDS", "COST_TO_GO", "OnlineParams", "CameraParams", "MappingParams",
+           "OnlineSection",
            "ONLINE_KEYS", "CAMERA_KEYS", "MAPPING_KEYS", "online_section"]
 
 #: Depth image backends.
 BACKENDS = ("auto", "renderer", "raycast")
+#: g of eq. (24) for V_fron (``online.cost_to_go``): the straight line to the goal (the
+#: paper's), or the map's cost-to-go field (:mod:`stairkit.planner.online.cost_to_go`).
+COST_TO_GO = ("line", "field")
 
 
 @dataclass(frozen=True)
@@ -60,6 +64,14 @@ class OnlineParams:
             as free for the on-line swing and body tests (B keeps them as obstacles:
             :mod:`stairkit.planner.kernels.online_body`); false: the whole volume reads
             them as obstacles (docs/online.md, "Body volume on-line").
+        cost_to_go: g of eq. (24) for the frontier vertices: ``line``, the straight line
+            to the goal disc over the longest step (the paper's), or ``field``, the steps
+            of the map's cost-to-go field with unseen ground free except cells with a
+            seen face (at their face bound) and cells viewed from close by without being
+            mapped (blocked) (:mod:`stairkit.planner.online.cost_to_go`).
+        keep_margin: The previous plan's subgoal stays v* while it is a frontier vertex
+            unless another costs this many steps less by eq. (24)
+            (:func:`stairkit.planner.online.retrieval.select_vertex`); 0: no hysteresis.
     """
 
     known_ratio: float = 0.9
@@ -77,6 +89,8 @@ class OnlineParams:
     view_distance: float = 0.5
     edge_cells: int = 0
     volume_unknown_free: bool = False
+    cost_to_go: str = "line"
+    keep_margin: float = 1.0
 
 
 @dataclass(frozen=True)
@@ -116,6 +130,11 @@ class MappingParams:
         process_sigma: Standard deviation added to a cell at each fusion [m].
         known_sigma: A cell is known when its standard deviation is at most this [m].
         forget_tolerance: A stored height a free ray passed this far below is forgotten [m].
+        spill_sigmas: A point is a cell's own when the depth noise would have to move it
+            this many of its horizontal standard deviations along its ray to bring it
+            from a neighbouring cell (0: every point is its cell's own, the rule before).
+        spill_tolerance: A cell with too few points of its own is measured only when its
+            two neighbours along the ray are measured within this of it [m].
         hole_z: Points below this height mark their cell as a hole [m] (set from the
             scene by the simulator: its floor plus 1 m).
     """
@@ -128,6 +147,8 @@ class MappingParams:
     process_sigma: float = 0.0005
     known_sigma: float = 0.01
     forget_tolerance: float = 0.02
+    spill_sigmas: float = 2.5
+    spill_tolerance: float = 0.02
     hole_z: float = -1.0
 
 
@@ -183,6 +204,10 @@ MAPPING_KEYS = (
         default=_MAP.known_sigma, low=0.0, above=True, high=10.0),
     Key("forget_tolerance", NUMBER, "the free-ray tolerance that forgets a height [m]",
         default=_MAP.forget_tolerance, low=0.0, high=10.0),
+    Key("spill_sigmas", NUMBER, "the horizontal sigmas that make a point its cell's own",
+        default=_MAP.spill_sigmas, low=0.0, high=100.0),
+    Key("spill_tolerance", NUMBER, "the neighbours' agreement of a cell without own points [m]",
+        default=_MAP.spill_tolerance, low=0.0, high=10.0),
 )
 #: ``online``.
 ONLINE_KEYS = (
@@ -215,6 +240,10 @@ ONLINE_KEYS = (
         default=_ONL.edge_cells, low=0, high=10),
     Key("volume_unknown_free", BOOL, "whether R3's volume beyond B reads unknown cells as "
         "free", default=_ONL.volume_unknown_free),
+    Key("cost_to_go", CHOICE, " or ".join(COST_TO_GO), default=_ONL.cost_to_go,
+        choices=COST_TO_GO),
+    Key("keep_margin", NUMBER, "the steps by which a frontier vertex must beat the previous "
+        "subgoal", default=_ONL.keep_margin, low=0.0, high=1000.0),
     Key("known_radius", NUMBER, "the known radius around the start feet [m]",
         default=OnlineSection().known_radius, low=0.0, high=100.0),
     Key("camera", SECTION, "a mapping", default={}, table=CAMERA_KEYS),
