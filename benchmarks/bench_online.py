@@ -111,11 +111,12 @@ def bench(path: Path, budget: float | None, seed: int, max_steps: int,
                landing_failures_at=[{"footstep": c.index, "t": c.time,
                                      "requirement": c.requirement}
                                     for c in walk.landings if not c.ok],
-               # Landings with a cell under the sole more than 2 cm from the planned z,
-               # and the robot's map under that sole at the landing (sim.online.checks).
+               # Landings with a cell of R1's footprint more than 2 cm from the planned z,
+               # and the robot's map under that footprint at the landing
+               # (sim.online.checks.footprint_errors).
                sole_wrong_at=[{"footstep": c.index, "t": c.time, "ok": c.ok,
                                "sole_error_m": c.sole_error,
-                               "cells_wrong": c.sole_cells_wrong, "cells": len(c.sole_errors),
+                               "cells_wrong": c.sole_cells_wrong, "cells": len(c.footprint_errors),
                                "map_wrong": c.map_wrong, "map_unknown": c.map_unknown}
                               for c in walk.landings if c.sole_cells_wrong],
                overrun_calls=[{"index": k, "wall_s": c.wall_s, "budget_s": c.budget,

@@ -18,12 +18,14 @@ from stairkit.errors import InputError, SimulationError
 
 __all__ = ["SOLE_BINS_CM", "online_metrics", "run_online", "sole_histogram"]
 
-#: Bin edges of the landings' height error under the sole [cm] (last bin open).
+#: Bin edges of the landings' height error under the footprint [cm] (last bin open).
 SOLE_BINS_CM = (0.0, 0.5, 1.0, 2.0, 4.0, 8.0)
 
 
 def sole_histogram(landings: Any) -> dict[str, int]:
-    """Landings per bin of their largest height error under the sole (:data:`SOLE_BINS_CM`).
+    """Landings per bin of their largest height error under R1's footprint [cm].
+
+    Bins :data:`SOLE_BINS_CM`.
 
     Keys ``"a-b"`` [cm] (``"8-"``: 8 cm and more, holes included).
     """
@@ -62,7 +64,8 @@ def online_metrics(walk: Any) -> dict[str, Any]:
         "landing_failures": [c.message for c in failed][:10],
         "landing_height_error_max_m": max((c.height_error for c in walk.landings),
                                           default=0.0),
-        # The height error under the landed soles, cell by cell (sim.online.checks).
+        # The height error under the landed footprints, cell by cell (R1's enlarged
+        # footprint; sim.online.checks.footprint_errors).
         "sole_error_max_m": max((c.sole_error for c in walk.landings), default=0.0),
         "sole_error_hist": sole_histogram(walk.landings),
         "landings_sole_wrong": sum(c.sole_cells_wrong > 0 for c in walk.landings),

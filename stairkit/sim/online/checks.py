@@ -7,9 +7,10 @@ map of the world *at the landing time* (events applied): the footsteps' z are th
 heights at their centres and the swing is resampled between them with the planned apex,
 so a footstep mapped a little off (within z-bar) is judged by where the foot really is;
 the difference is reported as the footstep's height error. The height error under the
-whole sole is measured cell by cell (:func:`sole_errors`): the planned z against the true
-height of every cell the landed footprint covers, and, with the robot's map at the landing,
-how many of those cells it had known and wrong (more than 2 cm off) or unknown.
+whole footprint is measured cell by cell (:func:`footprint_errors`): the planned z against
+the true height of every cell R1's enlarged footprint covers at the landing, and, with the
+robot's map at the landing, how many of those cells it had known and wrong (more than 2 cm
+off) or unknown.
 """
 
 from __future__ import annotations
@@ -35,10 +36,10 @@ from stairkit.planner.online.stance_ground import sole_cells
 from stairkit.planner.outcome import build_plan
 from stairkit.planner.problem import PlanningProblem
 
-__all__ = ["SOLE_TOLERANCE", "LandingCheck", "check_landing", "sole_errors",
+__all__ = ["SOLE_TOLERANCE", "LandingCheck", "check_landing", "footprint_errors",
            "step_failure_on_map", "step_ok_on_map"]
 
-#: A cell under a landed sole is wrong when its height is this far from the footstep's
+#: A cell under a landed footprint is wrong when its height is this far from the footstep's
 #: planned z (true map) or from the true map (robot's map) [m]: the map error's tolerance.
 SOLE_TOLERANCE = 0.02
 
@@ -54,12 +55,13 @@ class LandingCheck:
         requirement: The violated requirement (``R1``, ``R2``, ``R3``) or None.
         message: The validator's line.
         height_error: |planned z - true height at the footstep centre| [m].
-        sole_errors: True height minus planned z of every cell under the landed sole
-            (R1's overlap rule, no margin), in row-major order [m] (``-inf``: a hole).
-        map_wrong: Cells under the landed sole that the robot's map had known and more
-            than :data:`SOLE_TOLERANCE` from the true map at the landing (-1: not given).
-        map_unknown: Cells under the landed sole unknown in the robot's map at the
-            landing (-1: not given).
+        footprint_errors: True height minus planned z of every cell under R1's enlarged
+            footprint of the landed footstep (the sole and ``footprint_margin``), in
+            row-major order [m] (``-inf``: a hole).
+        map_wrong: Cells of that footprint the robot's map had known and more than
+            :data:`SOLE_TOLERANCE` from the true map at the landing (-1: not given).
+        map_unknown: Cells of that footprint unknown in the robot's map at the landing
+            (-1: not given).
     """
 
     index: int
@@ -68,19 +70,19 @@ class LandingCheck:
     requirement: str | None
     message: str
     height_error: float
-    sole_errors: tuple[float, ...] = ()
+    footprint_errors: tuple[float, ...] = ()
     map_wrong: int = -1
     map_unknown: int = -1
 
     @property
     def sole_error(self) -> float:
-        """Largest |true height - planned z| under the landed sole [m] (0 when none)."""
-        return max((abs(e) for e in self.sole_errors), default=0.0)
+        """Largest |true height - planned z| under the landed footprint [m] (0: none)."""
+        return max((abs(e) for e in self.footprint_errors), default=0.0)
 
     @property
     def sole_cells_wrong(self) -> int:
-        """Cells under the landed sole more than :data:`SOLE_TOLERANCE` from planned z."""
-        return sum(not abs(e) <= SOLE_TOLERANCE for e in self.sole_errors)
+        """Cells under the landed footprint more than :data:`SOLE_TOLERANCE` off z."""
+        return sum(not abs(e) <= SOLE_TOLERANCE for e in self.footprint_errors)
 
 
 def _plan_on_truth(problem: PlanningProblem, poses: np.ndarray, first_foot: int,
@@ -100,25 +102,27 @@ def _plan_on_truth(problem: PlanningProblem, poses: np.ndarray, first_foot: int,
     return plan, error
 
 
-def sole_errors(truth: Any, pose: np.ndarray, foot_size: tuple[float, float],
-                robot_map: np.ndarray | None = None) -> tuple[tuple[float, ...], int, int]:
-    """The height error under a landed sole, cell by cell.
+def footprint_errors(truth: Any, pose: np.ndarray, foot_size: tuple[float, float],
+                     margin: float, robot_map: np.ndarray | None = None
+                     ) -> tuple[tuple[float, ...], int, int]:
+    """The height error under a landed footprint, cell by cell.
 
     Args:
         truth: True elevation map at the landing (``heights``, ``origin``, ``resolution``).
         pose: The landed footstep as planned (x, y, z, yaw) [m, rad].
         foot_size: Sole (length, width) [m].
+        margin: R1's footprint margin [m] (0: the sole).
         robot_map: (ny, nx) the robot's map heights at the landing (NaN unknown), or None.
 
     Returns:
-        (true height - planned z per cell under the sole [m], cells the robot's map had
+        (true height - planned z per cell under the footprint [m], cells the robot's map had
         known and wrong by more than :data:`SOLE_TOLERANCE`, cells it had unknown); the
         two counts are -1 without ``robot_map``.
     """
     heights = np.asarray(truth.heights, dtype=np.float64)
     under = sole_cells(heights.shape, np.asarray(truth.origin, dtype=np.float64),
                        float(truth.resolution), np.asarray(pose, dtype=np.float64),
-                       foot_size, 0.0)
+                       foot_size, margin)
     true = heights[under]
     with np.errstate(invalid="ignore"):
         errors = tuple(float(e) for e in true - float(pose[2]))
@@ -152,7 +156,7 @@ def check_landing(problem: PlanningProblem, truth: Any, poses: np.ndarray,
         index: Index of the landed footstep among the executed ones.
         time: Landing time [s].
         robot_map: The robot's map heights at the landing (NaN unknown): counts its
-            wrong and unknown cells under the landed sole (:func:`sole_errors`).
+            wrong and unknown cells under the landed footprint (:func:`footprint_errors`).
     """
     heights = np.asarray(truth.heights, dtype=np.float32)
     origin = np.asarray(truth.origin, dtype=np.float64)
@@ -173,11 +177,11 @@ def check_landing(problem: PlanningProblem, truth: Any, poses: np.ndarray,
     land = plan.footsteps[-1]
     report = check_plan(plan, (judged, origin, truth.resolution), problem.params,
                         (land.x, land.y), 1.0, problem.foot_size)
-    errors, wrong, unknown = sole_errors(truth, np.asarray(poses, dtype=np.float64)[-1],
-                                         problem.foot_size, robot_map)
+    errors, wrong, unknown = footprint_errors(truth, np.asarray(poses, dtype=np.float64)[-1],
+                                              problem.foot_size, margin, robot_map)
     return LandingCheck(index=index, time=time, ok=report.ok,
                         requirement=report.requirement, message=report.message,
-                        height_error=error, sole_errors=errors, map_wrong=wrong,
+                        height_error=error, footprint_errors=errors, map_wrong=wrong,
                         map_unknown=unknown)
 
 
