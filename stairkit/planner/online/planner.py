@@ -53,8 +53,7 @@ from stairkit.planner.offline.budget import IterationChunks
 from stairkit.planner.offline.rrtstar import adjust_options
 from stairkit.planner.online.clearance import with_apex_margin
 from stairkit.planner.online.cost_to_go import planner_field
-from stairkit.planner.online.edges import tread_depth, with_edges
-from stairkit.planner.online.gaps import with_gaps
+from stairkit.planner.online.invocation_maps import invocation_maps
 from stairkit.planner.online.kernel import (
     preorder,
     rebuild_index,
@@ -62,9 +61,6 @@ from stairkit.planner.online.kernel import (
     update_vertices,
 )
 from stairkit.planner.online.retrieval import Selection, select_vertex
-from stairkit.planner.online.shadow import with_drops
-from stairkit.planner.online.stance_ground import stance_ground
-from stairkit.planner.online.swing_maps import swing_maps
 from stairkit.planner.online.types import PLAN_KINDS, OnlineParams, OnlinePlan, Stance
 from stairkit.planner.online.unobservable import FrontierViews
 from stairkit.planner.outcome import build_plan
@@ -231,34 +227,16 @@ class OnlinePlanner:
         if heights.shape != self.clearance.shape:
             raise PlannerError(f"map snapshot shape {heights.shape} differs from the planner's "
                                f"{self.clearance.shape}")
-        # Unseen cells under the soles stood on at their height (planner.online.stance_ground).
-        p, soles = self.problem, (stance.swing, stance.support)
-        origin, margin = np.asarray(p.origin, dtype=np.float64), float(p.params.footprint_margin)
-        lifted, heights = stance_ground(heights, origin, p.resolution, soles, p.foot_size, margin)
-        ceiling = getattr(snapshot, "ceiling", None)
-        # Footstep z and R1 read the unseen cells behind a step down at the lower surface
-        # beside them (planner.online.shadow): a footprint reaching over the edge fails R1
-        # (reach: the enlarged footprint's diagonal; the largest drop: R2's Delta_z bound).
-        footsteps = with_drops(heights, ceiling, float(self.online.height_tolerance),
-                               float(p.params.clearance_threshold), self.footprint_reach,
-                               p.resolution)
+        # The kernels' maps (planner.online.invocation_maps): the soles' ground, drop
+        # cells, the swing and body maps, R1's support.
+        prepared = invocation_maps(self.problem, self.online, snapshot, stance, self.clearance,
+                                   self.footprint_reach, self.body_margin, self.walkable)
+        maps, footsteps, p = prepared.terrain, prepared.footsteps, self.problem
         self.views.refresh(np.isnan(footsteps))
         self.field = (planner_field(p, float(self.online.height_tolerance), footsteps,
                                     getattr(snapshot, "faces", None),
                                     self.views.unobservable_mask())
                       if self.online.cost_to_go == "field" else None)
-        tol, edges = float(self.online.height_tolerance), int(self.online.edge_cells)
-        strict, optimistic = swing_maps(lifted, getattr(snapshot, "faces", None), ceiling,
-                                        float(self.online.swing_tolerance), self.body_margin,
-                                        p.resolution, footsteps, tol, 1 + edges)
-        # Unknown cells between known surfaces of different heights (planner.online.gaps)
-        # and edge cells (planner.online.edges) do not support a known z: R1 breaks.
-        support = with_edges(with_gaps(footsteps, tol, self.footprint_reach, p.resolution),
-                             footsteps, tol, edges, tread_depth(p.search, p.resolution, edges))
-        cells = (np.flatnonzero(~np.isneginf(heights).reshape(-1)).astype(np.int64)
-                 if self.walkable else np.zeros(0, np.int64))
-        maps = Terrain(support, strict, optimistic, self.clearance, cells, float(origin[0]),
-                       float(origin[1]), p.resolution)
         reused, removed, previous = self._initialize(stance, maps, self._plan)
         tree = self.tree
         assert tree is not None
