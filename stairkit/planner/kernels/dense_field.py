@@ -64,7 +64,7 @@ from stairkit.planner.kernels.stance_field import (
 from stairkit.planner.kernels.yaw_bins import YawBins
 from stairkit.planner.kernels.yaw_footing import bin_cell_offsets, block_walk, yaw_footable
 
-__all__ = ["DenseField", "NO_DENSE_FIELD", "dense_bfs", "dense_bfs_reference",
+__all__ = ["DenseField", "NO_DENSE_FIELD", "body_rule", "dense_bfs", "dense_bfs_reference",
            "dense_field_hops", "dense_field_hops_reference", "build_dense_field"]
 
 
@@ -241,6 +241,31 @@ def dense_field_hops_reference(field: DenseField, x: float, y: float, yaw: float
     return int(field.dist[foot, i + field.offset, iy, ix])
 
 
+def body_rule(heights: np.ndarray, origin: tuple[float, float], res: float,
+              corner: tuple[float, float], side: float, blocks: tuple[int, ...],
+              body: tuple[float, float] | None) -> tuple[np.ndarray, float]:
+    """The body rule's arrays of :func:`dense_bfs` over ``blocks`` (ny, nx) of ``side`` [m].
+
+    Args:
+        heights: (ny, nx) map [m].
+        origin: The map's corner (x, y) [m].
+        res: The map's cell side [m].
+        corner: The blocks' corner (x, y) [m].
+        side: A block's side [m].
+        blocks: The block grid's shape (ny, nx).
+        body: (r_b, z_b) of the body cylinder [m], or None (no body rule).
+
+    Returns:
+        ``mid_top`` (2 ny, 2 nx) (:func:`~stairkit.planner.kernels.body_field.
+        midpoint_floor`; -inf everywhere without a body) and ``z_b`` [m].
+    """
+    shape = (2 * blocks[0], 2 * blocks[1])
+    if body is None:
+        return np.full(shape, -np.inf), 0.0
+    return (midpoint_floor(heights, origin, res, corner[0], corner[1], side, shape, body[0]),
+            float(body[1]))
+
+
 def build_dense_field(heights: np.ndarray, footable: np.ndarray, origin: tuple[float, float],
                       res: float, k: int, quantum: float, r2: np.ndarray,
                       half_footprint: tuple[float, float], goal_center: tuple[float, float],
@@ -286,16 +311,9 @@ def build_dense_field(heights: np.ndarray, footable: np.ndarray, origin: tuple[f
     walk = block_walk(pad_c, k)
     seeds = goal_blocks(zmin.shape, x0, y0, side, goal_center, goal_radius)
     rows, starts = offset_table(points, r2, side)
-    shape = (2 * zmin.shape[0], 2 * zmin.shape[1])
-    if body is None:
-        mid_top, z_b = np.full(shape, -np.inf), 0.0
-    else:
-        mid_top = midpoint_floor(heights, origin, res, x0, y0, side, shape, body[0])
-        z_b = float(body[1])
-    up = float(r2[5]) + HEIGHT_TOL
-    down = float(r2[4]) + HEIGHT_TOL
-    dist = dense_bfs(walk, zmin, zmax, seeds, turn_sources(points, r2), rows, starts, up,
-                     down, mid_top, z_b)
+    mid_top, z_b = body_rule(heights, origin, res, (x0, y0), side, zmin.shape, body)
+    dist = dense_bfs(walk, zmin, zmax, seeds, turn_sources(points, r2), rows, starts,
+                     float(r2[5]) + HEIGHT_TOL, float(r2[4]) + HEIGHT_TOL, mid_top, z_b)
     offset = int(round(-float(points[0]) / quantum))
     return DenseField(dist=dist, quantum=float(quantum), offset=offset, ox=float(origin[0]),
                       oy=float(origin[1]), res=float(res), k=int(k), sx=int(sx), sy=int(sy))

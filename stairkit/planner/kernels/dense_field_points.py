@@ -52,8 +52,7 @@ import math
 import numpy as np
 from scipy import ndimage
 
-from stairkit.planner.kernels.body_field import midpoint_floor
-from stairkit.planner.kernels.dense_field import DenseField, dense_bfs
+from stairkit.planner.kernels.dense_field import DenseField, body_rule, dense_bfs
 from stairkit.planner.kernels.dense_field_edges import (
     EPS,
     grid_yaws,
@@ -321,16 +320,9 @@ def build_point_field(heights: np.ndarray, footable: np.ndarray, origin: tuple[f
     seeds = np.hypot(py[:, None] - gy, px[None, :] - gx) <= goal_radius + EPS
     rows, starts = point_table(points, r2, q)
     bx0, by0 = float(px[0]) - 0.5 * q, float(py[0]) - 0.5 * q
-    shape = (2 * zmin.shape[0], 2 * zmin.shape[1])
-    if body is None:
-        mid_top, z_b = np.full(shape, -np.inf), 0.0
-    else:
-        mid_top = midpoint_floor(heights, origin, res, bx0, by0, q, shape, body[0])
-        z_b = float(body[1])
-    up = float(r2[5]) + HEIGHT_TOL
-    down = float(r2[4]) + HEIGHT_TOL
-    dist = dense_bfs(walk, zmin, zmax, seeds, turn_sources(points, r2), rows, starts, up,
-                     down, mid_top, z_b)
+    mid_top, z_b = body_rule(heights, origin, res, (bx0, by0), q, zmin.shape, body)
+    dist = dense_bfs(walk, zmin, zmax, seeds, turn_sources(points, r2), rows, starts,
+                     float(r2[5]) + HEIGHT_TOL, float(r2[4]) + HEIGHT_TOL, mid_top, z_b)
     offset = int(round(-float(points[0]) / quantum))
     return DenseField(dist=dist, quantum=float(quantum), offset=offset, ox=bx0, oy=by0,
                       res=float(q), k=1, sx=0, sy=0)
