@@ -27,6 +27,7 @@ own dispatchers use). A module of kernels can therefore be imported without numb
 
 from __future__ import annotations
 
+import functools
 import types as pytypes
 from collections.abc import Callable
 from typing import Any
@@ -63,11 +64,7 @@ class EntryKernel:
         """Keep ``func`` (nothing is imported or compiled yet)."""
         self.py_func = func
         self.targetoptions = ENTRY_OPTIONS
-        self.__doc__ = func.__doc__
-        self.__name__ = func.__name__
-        self.__qualname__ = func.__qualname__
-        self.__module__ = func.__module__
-        self.__wrapped__ = func
+        functools.update_wrapper(self, func)  # name, qualname, module, doc, __wrapped__
         self._dispatcher: Any = None
 
     @property
@@ -115,11 +112,7 @@ class InnerKernel:
         """Keep ``func``: its dispatchers are made on first use (nothing is compiled yet)."""
         self._inner: Any = None
         self.py_func = func
-        self.__doc__ = func.__doc__
-        self.__name__ = func.__name__
-        self.__qualname__ = func.__qualname__
-        self.__module__ = func.__module__
-        self.__wrapped__ = func
+        functools.update_wrapper(self, func)  # name, qualname, module, doc, __wrapped__
         self._python: Any = None
 
     @property
