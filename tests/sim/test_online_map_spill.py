@@ -9,13 +9,8 @@ import numpy as np
 import pytest
 
 from stairkit.cli.pipeline import prepare_world
-from stairkit.maps.mapping import (
-    ElevationMapper,
-    MappingParams,
-    _at_edges,
-    agrees_along_ray,
-    own_points,
-)
+from stairkit.maps.mapping import ElevationMapper, MappingParams, _at_edges
+from stairkit.maps.spill import agrees_along_ray, own_points
 from stairkit.scene import build_scene
 from stairkit.sim.rgbd import CameraParams, DepthCamera
 
