@@ -303,12 +303,13 @@ class WalkSimulator:
         ctl, k = self.ctl, self._k
         ref = ctl.reference
         t = float(ref.time[k])
-        last = self.state  # the previous tick's read-out: progress of the events' triggers
-        mid = last.soles[:, :2].mean(axis=0)
-        for scene in self._events.due(t, self.data.qpos if self.physics else None,
-                                      max(int(last.footstep.max()) - 1, 0),
-                                      (float(mid[0]), float(mid[1]))):
-            self.replace_scene(scene)
+        if self._events.pending:
+            last = self.state  # the previous tick's read-out: progress of the triggers
+            mid = last.soles[:, :2].mean(axis=0)
+            for scene in self._events.due(t, self.data.qpos if self.physics else None,
+                                          max(int(last.footstep.max()) - 1, 0),
+                                          (float(mid[0]), float(mid[1]))):
+                self.replace_scene(scene)
         forces = ground_forces(self.model, self.data, self.contacts) if self.physics else None
         state = self._read(k, t, forces)
         self.state = state
