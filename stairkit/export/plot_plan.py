@@ -6,6 +6,13 @@ the height changes, and holes white with a hatch. Footsteps are drawn as oriente
 rectangles (left and right in two colours), swing apexes as dots coloured by apex height,
 the search tree as faint support-to-parent segments, the start stance and the goal disc on
 top. The legend strings are :data:`LEGEND` (docs/planner.md quotes them).
+
+A tree of more than :data:`MAX_TREE_EDGES` edges (the optimal planner's searches store
+millions of stances) is drawn as the map cells holding any of its supports, shaded, plus
+an evenly spaced subset of :data:`MAX_TREE_EDGES` of its edges in creation order: Agg
+spends about 8 us per segment, so 2.3 million segments took 19 s of the ``plan`` command's
+writing stage; the shading keeps every explored cell visible. The title then says how many
+edges are drawn.
 """
 
 from __future__ import annotations
@@ -15,6 +22,7 @@ from typing import Any
 
 import numpy as np
 from matplotlib.collections import LineCollection, PatchCollection
+from matplotlib.colors import ListedColormap
 from matplotlib.patches import Circle, Polygon
 from matplotlib.patches import Patch as LegendPatch
 from matplotlib.ticker import MaxNLocator
@@ -23,8 +31,8 @@ from stairkit.export.figure import new_figure, save_figure
 from stairkit.export.plot_map import downsample_for_plot
 from stairkit.scene.colors import HeightColors
 
-__all__ = ["LEGEND", "draw_plan", "draw_terrain", "draw_world_plan", "height_colorbar",
-           "sole_corners"]
+__all__ = ["LEGEND", "MAX_TREE_EDGES", "draw_plan", "draw_terrain", "draw_tree",
+           "draw_world_plan", "height_colorbar", "sole_corners"]
 
 _LEFT_COLOUR, _RIGHT_COLOUR = "#1f5fd6", "#d62728"
 #: Every legend and colour-bar label of ``plan.png``.
@@ -37,6 +45,9 @@ LEGEND = {
     "goal": "goal disc (gold)",
     "hole": "hole",
 }
+#: The most tree edges drawn as segments; a larger tree is shaded by cell (module docs).
+MAX_TREE_EDGES = 100_000
+_TREE_COLOUR = "#2ca02c"
 
 
 def sole_corners(x: float, y: float, yaw: float, length: float, width: float) -> np.ndarray:
@@ -104,6 +115,37 @@ def height_colorbar(ax: Any, image: Any, levels: HeightColors, label: str, **kwa
     return bar
 
 
+def draw_tree(ax: Any, tree: Any, extent: tuple[float, float, float, float],
+              resolution: float) -> str:
+    """Draw a search tree's support-to-parent edges; a large one shaded by cell.
+
+    Args:
+        ax: Matplotlib axes.
+        tree: A :class:`~stairkit.planner.TreeDrawing` with at least one vertex.
+        extent: Map extent (xmin, xmax, ymin, ymax) [m].
+        resolution: Cell side of the shading [m].
+
+    Returns:
+        A note for the title ("" when every edge is drawn).
+    """
+    n = len(tree.support)
+    pick = np.arange(n) if n <= MAX_TREE_EDGES else np.unique(
+        np.linspace(0, n - 1, MAX_TREE_EDGES).astype(np.int64))
+    segments = np.stack([tree.parent_support[pick, :2], tree.support[pick, :2]], axis=1)
+    ax.add_collection(LineCollection(list(segments), colors=_TREE_COLOUR, linewidths=0.3,
+                                     alpha=0.25, zorder=2))
+    if n <= MAX_TREE_EDGES:
+        return ""
+    nx = max(1, round((extent[1] - extent[0]) / resolution))
+    ny = max(1, round((extent[3] - extent[2]) / resolution))
+    counts, _, _ = np.histogram2d(tree.support[:, 1], tree.support[:, 0], bins=(ny, nx),
+                                  range=((extent[2], extent[3]), (extent[0], extent[1])))
+    shade = np.ma.masked_equal(np.minimum(counts, 1.0), 0.0)
+    ax.imshow(shade, extent=extent, origin="lower", cmap=ListedColormap([_TREE_COLOUR]),
+              alpha=0.3, interpolation="nearest", zorder=2)
+    return f"tree: {len(pick):,} of {n:,} edges drawn, every cell it reached shaded"
+
+
 def draw_plan(path: Path | str, heights: np.ndarray, origin: tuple[float, float],
               resolution: float, foot_size: tuple[float, float], plan: Any | None,
               tree: Any | None, goal_center: tuple[float, float], goal_radius: float,
@@ -136,10 +178,9 @@ def draw_plan(path: Path | str, heights: np.ndarray, origin: tuple[float, float]
     levels = HeightColors.from_heights(heights)
     shown = draw_terrain(ax, heights, extent, levels)
     height_colorbar(ax, shown, levels, LEGEND["height"], fraction=0.035, pad=0.02)
+    tree_note = ""
     if tree is not None and len(tree.support):
-        segments = np.stack([tree.parent_support[:, :2], tree.support[:, :2]], axis=1)
-        ax.add_collection(LineCollection(list(segments), colors="#2ca02c", linewidths=0.3,
-                                         alpha=0.25, zorder=2))
+        tree_note = draw_tree(ax, tree, extent, resolution)
     ax.add_patch(Circle(goal_center, goal_radius, facecolor="#ffd700", edgecolor="#8a7400",
                         alpha=0.55, zorder=3))
     for foot, x, y, yaw in start:
@@ -172,7 +213,7 @@ def draw_plan(path: Path | str, heights: np.ndarray, origin: tuple[float, float]
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
-    ax.set_title(title, fontsize=9)
+    ax.set_title("\n".join(t for t in (title, tree_note) if t), fontsize=9)
     save_figure(fig, path, "plan image", dpi=110, bbox_inches="tight")
 
 

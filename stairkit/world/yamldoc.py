@@ -43,12 +43,12 @@ class _AliasMarkingLoader(yaml.SafeLoader):
     nothing is ever constructed by this loader.
     """
 
-    def compose_node(self, parent: yaml.Node | None, index: Any) -> yaml.Node | None:
+    def compose_node(self, parent: yaml.Node | None, index: Any) -> yaml.Node:
         if self.check_event(yaml.AliasEvent):
             event = self.get_event()
             return yaml.ScalarNode(_ALIAS_TAG, str(event.anchor), event.start_mark,
                                    event.end_mark)
-        node: yaml.Node | None = super().compose_node(parent, index)  # type: ignore[no-untyped-call]
+        node: yaml.Node = super().compose_node(parent, index)  # type: ignore[no-untyped-call,unused-ignore]
         return node
 
 
