@@ -77,3 +77,32 @@ def test_a_riser_top_edge_is_not_lowered_and_swings_clear_it_on_the_true_map() -
         assert _swing(kept, start, land) >= exact
         grazed.append(_swing(lowered, start, land) < exact)
     assert any(grazed)
+
+
+def test_an_edge_above_an_unseen_shadow_is_not_lowered_and_swings_clear_it() -> None:
+    """The landing's last cells (x < 1.0 m, 0.24 m) above the unseen first cells of the
+    tread beyond (0.16 m; ceilings of rays grazing the edge 2.5 and 4 cm under it): an
+    edge although no known cell is lower within one cell. Lowered by the tolerance, the
+    lowest apex the test accepts passed the edge 5 mm low on the true map (stairs_small,
+    physics, seed 1, footsteps 52 and 53: swing samples at 0.235 m over the 0.24 m
+    landing, R3 at landing); kept, every swing clears the truth."""
+    truth = np.full((50, 150), 0.16, dtype=np.float32)
+    truth[:, :50] = 0.24
+    mapped = (truth + np.random.default_rng(0).normal(0.0, 0.0005, truth.shape)
+              ).astype(np.float32)
+    ceiling = np.full(truth.shape, np.inf, dtype=np.float32)
+    mapped[:, 50:52] = np.nan
+    ceiling[:, 50], ceiling[:, 51] = 0.215, 0.20
+    footsteps = with_drops(mapped, ceiling, TOL, MAX_DROP, REACH, RES)
+    strict, _ = swing_maps(mapped, None, ceiling, TOL, 0.0, RES, footsteps, edge_rise=0.02)
+    assert (strict[:, 49] == mapped[:, 49]).all()  # the edge: not lowered
+    assert strict[0, 40] == pytest.approx(mapped[0, 40] - TOL)  # the landing's middle is
+    lowered, _ = swing_maps(mapped, None, ceiling, TOL, 0.0, RES, footsteps)
+    start = (0.80, 0.5, 0.24, 0.0)
+    grazed = []
+    for heel in (0.002, 0.004, 0.006, 0.008):
+        land = (1.0 + HALF_LENGTH + heel, 0.5, 0.16, 0.0)
+        exact = _swing(truth, start, land)
+        assert _swing(strict, start, land) >= exact
+        grazed.append(_swing(lowered, start, land) < exact)
+    assert any(grazed)  # the edge lowered: some swing passes it below the truth

@@ -81,20 +81,26 @@ def low_within(heights: np.ndarray, cells: int) -> np.ndarray:
     return out
 
 
-def edge_mask(heights: np.ndarray, rise: float, cells: int) -> np.ndarray:
+def edge_mask(heights: np.ndarray, rise: float, cells: int,
+              below: np.ndarray | None = None) -> np.ndarray:
     """(ny, nx) mask of the known cells more than ``rise`` above a cell within ``cells``.
 
     Args:
         heights: (ny, nx) heights [m] (NaN unknown: ignored; -inf hole: low).
         rise: z-bar [m].
         cells: Chebyshev radius of the neighbourhood [cells] (0: no cell).
+        below: (ny, nx) upper bounds of unknown cells [m] (NaN: none), or None: an
+            unknown cell whose bound (its free-space ceiling, or its drop-cell fill) is
+            more than ``rise`` below a known cell makes that cell an edge too (the top of
+            a step down whose lower side is the unseen occlusion shadow).
 
     Returns:
         (ny, nx) bool array.
     """
     if cells <= 0:
         return np.zeros(np.shape(heights), dtype=bool)
-    low = low_within(heights, int(cells))
+    source = heights if below is None else np.where(np.isnan(heights), below, heights)
+    low = low_within(source, int(cells))
     with np.errstate(invalid="ignore"):
         return np.isfinite(heights) & (heights > low + np.float32(rise))
 

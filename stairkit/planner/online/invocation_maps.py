@@ -68,8 +68,10 @@ def invocation_maps(problem: PlanningProblem, online: OnlineParams, snapshot: An
                                     p.foot_size, margin)
     ceiling = getattr(snapshot, "ceiling", None)
     tol, edges = float(online.height_tolerance), int(online.edge_cells)
-    footsteps = with_drops(heights, ceiling, tol, float(p.params.clearance_threshold),
-                           footprint_reach, p.resolution)
+    # Drop cells: an unseen cell whose ceiling is below a known surface by more than the
+    # map's noise (swing_tolerance), read at the lower surface (planner.online.shadow).
+    footsteps = with_drops(heights, ceiling, float(online.swing_tolerance),
+                           float(p.params.clearance_threshold), footprint_reach, p.resolution)
     strict, optimistic = swing_maps(lifted, getattr(snapshot, "faces", None), ceiling,
                                     float(online.swing_tolerance), body_margin, p.resolution,
                                     footsteps, tol, 1 + edges)

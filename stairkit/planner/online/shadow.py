@@ -12,13 +12,30 @@ The free space says more than "unknown" there: a ray that grazed the edge went o
 over the shadow to the lower surface, so each shadow cell's free-space *ceiling* (an
 upper bound of its height, :mod:`stairkit.maps.free_space`) lies below the edge.
 :func:`drop_cells` marks the unknown cells whose ceiling lies more than ``tolerance``
-(z-bar) below a known surface within ``reach`` of them, at most ``max_drop`` below (a
-step, not a wall's top): such a cell is certainly lower than that surface. The on-line
-footstep rule reads it at the lower surface beside it, the highest known height within
-``reach`` not above its ceiling (:func:`with_drops`; the shadow lies between the edge
-and the first lower cells the camera saw): a footstep on the upper surface reaching over
-it fails R1 as it does on the true map, and one on the lower surface may cover it. A
-drop cell with no lower surface in reach stays unknown (a frontier to look at).
+below a known surface within ``reach`` of them, at most ``max_drop`` below (a step, not a
+wall's top): such a cell is certainly lower than that surface. The on-line footstep rule
+reads it at the lower surface beside it, the highest known height within ``reach`` not
+more than ``tolerance`` above its ceiling (:func:`with_drops`; the shadow lies between
+the edge and the first lower cells the camera saw): a footstep on the upper surface
+reaching over it fails R1 as it does on the true map, and one on the lower surface may
+cover it. A drop cell with no lower surface in reach stays unknown (a frontier to look
+at).
+
+The margin ``tolerance`` is the map's noise, not z-bar (the planner passes
+``swing_tolerance``, 5 mm; eleventh session). The ceiling itself has no noise: the camera
+pose is known and a ray is carved only up to 3 sigma + 4 cm short of its measured hit
+(:mod:`stairkit.maps.free_space`), so every cell lies below every ray that passed over it.
+What is uncertain is the known surface the ceiling is compared with (a fused cell's sigma
+is 1-3 mm). So a ceiling more than the noise below a known surface proves the cell is not
+on it, and a known height more than the noise above a drop cell's ceiling is not its
+lower surface. With z-bar (2 cm) as the margin, the first shadow cell behind an 8 cm step
+down seen from 1-3 m (its ceiling 0.4-2 cm under the edge: the grazing ray over 2 cm of
+cell) was no drop but a gap cell (:mod:`~stairkit.planner.online.gaps`), and each 0.30 m
+tread of ``stairs_small`` kept 0.26 m of support for the 0.24 m enlarged footprint: the
+robot stalled on the landing above the descent (physics, seed 0, 1500 iterations); and a
+drop cell whose ceiling lay 2.0-2.2 cm under the edge was read at the *upper* surface
+(the edge cell, 3 mm low, was within z-bar of its ceiling), so a footstep on the lower
+tread covering it broke R1.
 
 Measured (Corridor, physics, 1500 iterations): reading drop cells at their ceiling
 instead made every footstep near a step down fail, and the robot found no way over the
@@ -60,7 +77,7 @@ def drop_cells(heights: np.ndarray, ceiling: np.ndarray | None, tolerance: float
     Args:
         heights: (ny, nx) heights [m] (NaN unknown, -inf hole).
         ceiling: (ny, nx) free-space upper bounds [m] (inf: none), or None (no cell).
-        tolerance: z-bar [m].
+        tolerance: The map's noise [m] (module docstring).
         max_drop: Largest drop considered (a step, not a wall) [m].
         reach: Farthest known surface considered [m] (the footprint's diagonal).
         resolution: Cell side [m].
@@ -132,7 +149,7 @@ def lower_surface(heights: np.ndarray, ceiling: np.ndarray, cells: np.ndarray,
         heights: (ny, nx) heights [m] (NaN unknown, -inf hole).
         ceiling: (ny, nx) free-space upper bounds [m].
         cells: (ny, nx) mask of the cells to fill.
-        tolerance: z-bar [m].
+        tolerance: The map's noise [m].
         reach: Farthest known surface considered [m].
         resolution: Cell side [m].
     """
@@ -201,7 +218,7 @@ def shadow_fill(heights: np.ndarray, ceiling: np.ndarray, tolerance: float, max_
     Args:
         heights: (ny, nx) float32 heights [m] (NaN unknown, -inf hole).
         ceiling: (ny, nx) float32 free-space upper bounds [m] (inf: none).
-        tolerance: z-bar [m].
+        tolerance: The map's noise [m].
         max_drop: Largest drop considered [m].
         steps: Relaxation rounds (the reach in cells).
 

@@ -19,6 +19,13 @@ of the tree (its swings collide with its own footprint at the first sample): mea
 Corridor, the stance on the staircase's top tread whose tree found neither goal nor
 frontier (1500 iterations, three invocations) had 11-step plans on the true map, 4 of
 whose 11 steps failed the swing test on the robot's map that way.
+
+The top edge of a step down is found against the unseen cells beyond it too
+(:func:`_upper_bounds`: a drop cell's fill, else the free-space ceiling, both upper bounds
+of the cell's height): the shadow behind the edge holds no known cell, so the edge cells
+were lowered by ``swing_tolerance`` and the lowest apex the test accepts passed them 5 mm
+low on the true map (``stairs_small``, physics, seed 1, footsteps 52 and 53, R3 at their
+landing; eleventh session).
 """
 
 from __future__ import annotations
@@ -32,6 +39,28 @@ from stairkit.planner.online.faces import trusted_faces
 from stairkit.planner.online.margin import dilate_known, obstacle_cells
 
 __all__ = ["swing_maps"]
+
+
+def _upper_bounds(heights: np.ndarray, ceiling: Any, drops: np.ndarray | None
+                  ) -> np.ndarray | None:
+    """Each unseen cell's upper bound [m]: its drop fill, else its free-space ceiling.
+
+    A known cell more than z-bar above such a bound is the top of a step down even when
+    the cell beyond it was never seen (the occlusion shadow): the ray that grazed the
+    edge passed below it there. None when neither is given (no bound).
+    """
+    if ceiling is None and drops is None:
+        return None
+    bound = np.full(np.shape(heights), np.nan, dtype=np.float32)
+    unseen = np.isnan(heights)
+    if ceiling is not None:
+        c = np.asarray(ceiling, dtype=np.float32)
+        bound[unseen & np.isfinite(c)] = c[unseen & np.isfinite(c)]
+    if drops is not None:
+        d = np.asarray(drops, dtype=np.float32)
+        fill = unseen & np.isfinite(d)
+        bound[fill] = np.fmin(bound[fill], d[fill])
+    return bound
 
 
 def swing_maps(heights: np.ndarray, faces: Any, ceiling: Any, swing_tolerance: float,
@@ -63,7 +92,8 @@ def swing_maps(heights: np.ndarray, faces: Any, ceiling: Any, swing_tolerance: f
     tol = np.float32(swing_tolerance)
     kept = obstacle_cells(heights, resolution)
     if edge_rise is not None:
-        kept |= edge_mask(heights, float(edge_rise), max(int(edge_reach), 1))
+        kept |= edge_mask(heights, float(edge_rise), max(int(edge_reach), 1),
+                          below=_upper_bounds(heights, ceiling, drops))
     lowered = np.where(kept, heights, heights - tol).astype(np.float32)
     # Cells seen only by their steep faces (walls, crates' sides) are obstacles at least
     # as high as their face points; on a known cell only a wall's or crate's bound counts.

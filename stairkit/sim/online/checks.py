@@ -193,14 +193,15 @@ _UNSEEN = 100.0
 def step_ok_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarray,
                    first_foot: int, apex: float, tolerance: float,
                    body_margin: float = 0.0, known_ratio: float | None = None,
-                   edge_cells: int = 0, volume_unknown_free: bool = False) -> bool:
+                   edge_cells: int = 0, volume_unknown_free: bool = False,
+                   drop_noise: float | None = None) -> bool:
     """Whether the step ``poses[0] -> poses[2]`` satisfies R1-R3 on the robot's map.
 
     :func:`step_failure_on_map` is None (same arguments; it says which test fails).
     """
     return step_failure_on_map(problem, snapshot, poses, first_foot, apex, tolerance,
                                body_margin, known_ratio, edge_cells,
-                               volume_unknown_free) is None
+                               volume_unknown_free, drop_noise) is None
 
 
 def step_failure_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarray,
@@ -208,7 +209,8 @@ def step_failure_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarr
                         body_margin: float = 0.0,
                         known_ratio: float | None = None,
                         edge_cells: int = 0,
-                        volume_unknown_free: bool = False) -> str | None:
+                        volume_unknown_free: bool = False,
+                        drop_noise: float | None = None) -> str | None:
     """Which requirement the step ``poses[0] -> poses[2]`` fails on the robot's map, or None.
 
     For a step the walk adds itself (the step that stops the robot), on the planner's
@@ -228,7 +230,9 @@ def step_failure_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarr
     stance's body is also checked against known cells grown by ``body_margin`` [m] as the
     on-line planner grows them (:func:`~stairkit.planner.online.margin.dilate_known`).
     Cells with a face bound (``snapshot.faces``: walls seen from the side) count at least
-    at that bound.
+    at that bound. Drop cells (:mod:`~stairkit.planner.online.shadow`) are found with the
+    margin ``drop_noise`` (the map's noise, the planner's ``swing_tolerance`` [m]; None:
+    ``tolerance``), as the planner finds them.
 
     Returns:
         None if the step passes; else one line naming the test it fails: ``known z``
@@ -239,8 +243,9 @@ def step_failure_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarr
     half = (0.5 * problem.foot_size[0] + problem.params.footprint_margin,
             0.5 * problem.foot_size[1] + problem.params.footprint_margin)
     # Unseen cells behind a step down at their ceiling, as the planner reads them.
+    noise = float(tolerance if drop_noise is None else drop_noise)
     heights = with_drops(np.asarray(snapshot.heights, dtype=np.float32), ceiling,
-                         float(tolerance), float(problem.params.clearance_threshold),
+                         noise, float(problem.params.clearance_threshold),
                          2.0 * math.hypot(*half), float(snapshot.resolution))
     z = np.float32(poses[1][2])
     known = np.where(np.isnan(heights), np.float32(_UNSEEN), heights)

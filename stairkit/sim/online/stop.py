@@ -41,8 +41,8 @@ from stairkit.planner.online import OnlinePlan, OnlinePlanner, Stance
 from stairkit.sim.online.checks import step_ok_on_map
 from stairkit.sim.online.gait import closing_step, in_place
 
-__all__ = ["CLOSING_SHIFTS", "LOOK_AHEAD", "NECK_REACH", "look_ahead", "stop_candidates",
-           "stop_step", "stop_steps", "bearing", "view_turn"]
+__all__ = ["CLOSING_SHIFTS", "LOOK_AHEAD", "NECK_REACH", "displaced_step", "look_ahead",
+           "stop_candidates", "stop_step", "stop_steps", "bearing", "view_turn"]
 
 #: Shifts along the support foot of the step beside it [m].
 CLOSING_SHIFTS = (0.0, 0.05, -0.05, 0.1)
@@ -61,7 +61,8 @@ def look_ahead(support: np.ndarray, goal: np.ndarray) -> np.ndarray:
     return np.array([ahead[0], ahead[1], support[2]])
 
 
-def _displaced(stance: Stance, dx: float, dy: float, dtheta: float, apex: float) -> OnlinePlan:
+def displaced_step(stance: Stance, dx: float, dy: float, dtheta: float,
+                   apex: float) -> OnlinePlan:
     """The step of the swing foot to ``(dx, dy, dtheta)`` in the support sole's frame."""
     support = np.asarray(stance.support, dtype=np.float64)
     c, s = math.cos(float(support[3])), math.sin(float(support[3]))
@@ -85,7 +86,7 @@ def stop_candidates(planner: OnlinePlanner, stance: Stance) -> list[OnlinePlan]:
     order = sorted(range(len(catalogue)), key=lambda i: (
         abs(float(catalogue[i, 0])) + abs(abs(float(catalogue[i, 1])) - ell)
         + 0.25 * abs(float(catalogue[i, 2])), i))
-    plans += [_displaced(stance, float(catalogue[i, 0]), float(catalogue[i, 1]),
+    plans += [displaced_step(stance, float(catalogue[i, 0]), float(catalogue[i, 1]),
                           float(catalogue[i, 2]), apex) for i in order]
     return plans
 
@@ -110,7 +111,8 @@ def stop_steps(planner: OnlinePlanner, snapshot: Any, stance: Stance) -> Iterato
 
     def ok(plan: OnlinePlan, apex: float) -> bool:
         return step_ok_on_map(planner.problem, snapshot, plan.poses, plan.first_foot, apex,
-                              tolerance, margin, ratio, int(planner.online.edge_cells))
+                              tolerance, margin, ratio, int(planner.online.edge_cells),
+                              drop_noise=float(planner.online.swing_tolerance))
 
     for plan in stop_candidates(planner, stance):
         if not ok(plan, float(apexes[0])):
@@ -164,13 +166,14 @@ def view_turn(planner: OnlinePlanner, snapshot: Any, stance: Stance,
     scored = []
     for i in range(len(catalogue)):
         dx, dy, dtheta = (float(v) for v in catalogue[i, :3])
-        plan = _displaced(stance, dx, dy, dtheta, apex)
+        plan = displaced_step(stance, dx, dy, dtheta, apex)
         after = bearing(Stance(plan.poses[1], plan.poses[2], plan.first_foot), target)
         gain = abs(before) - abs(after)
         if gain > 1e-3:
             scored.append((-round(gain, 3), abs(dx) + abs(abs(dy) - float(params.ell)), i, plan))
     for *_, plan in sorted(scored, key=lambda item: item[:3]):
         if step_ok_on_map(problem, snapshot, plan.poses, plan.first_foot, apex, tolerance,
-                          float(planner.body_margin), ratio, int(planner.online.edge_cells)):
+                          float(planner.body_margin), ratio, int(planner.online.edge_cells),
+                          drop_noise=float(planner.online.swing_tolerance)):
             return plan
     return None

@@ -53,6 +53,7 @@ from stairkit.sim.online.gait import (
 from stairkit.sim.online.physics import SimWalker
 from stairkit.sim.online.result import MapFrame, OnlineWalk, assemble
 from stairkit.sim.online.scene import Walker
+from stairkit.sim.online.stall import stall_reason
 from stairkit.sim.online.stop import look_ahead, stop_steps, view_turn
 from stairkit.sim.online.timing import Invocation, PlannerWorker, measure_stop_latency
 from stairkit.sim.options import WalkFall
@@ -233,9 +234,12 @@ def _loop(run: _Run, online: OnlineParams, goal: tuple[np.ndarray, float],
                 stance, at_rest, state = stance_after(stop), True, None
             standstill = planner.fallbacks >= online.fallback_repeats
             if standstill and standing_s >= online.standstill_budget:
+                # Why (issue 10, item 4): the requirement and the cells blocking the
+                # tree's stance nearest the goal (sim.online.stall).
+                why = stall_reason(planner, walker.mapper.snapshot(), goal[0])
                 return False, (f"no subgoal: searched standing still for {standing_s:.0f} s; "
                                "the known map has neither a goal nor a frontier stance in "
-                               "reach")
+                               f"reach; {why}")
             if standstill and at_rest and plan.kind == "stance":
                 # Nothing from this stance: the next search lifts the other foot (the
                 # robot stands in double support). Measured on online_door (physics):
