@@ -9,14 +9,10 @@ import pytest
 
 from stairkit.planner.checker import check_plan
 from stairkit.planner.offline.optimal_dense import run_dense
-from stairkit.planner.offline.refine import (
-    TUBE_WALL,
-    refine_plan,
-    tube_mask,
-    tube_problem,
-)
+from stairkit.planner.offline.refine import refine_plan
 from stairkit.planner.offline.rrtstar import new_tree, search_inputs
 from stairkit.planner.offline.seeding import seed_tree
+from stairkit.planner.offline.tube import TUBE_WALL, tube_mask, tube_problem
 from stairkit.planner.outcome import build_plan
 from stairkit.planner.search import tree_branch
 from tests.planner.maps import FOOT, RES, flat, problem
@@ -99,9 +95,34 @@ def test_no_search_when_the_plan_is_already_the_shortest_or_the_bound_too_loose(
     best = run_dense(pb)
     short = refine_plan(pb, best.poses, None, 20000, radius=0.4, gap=20)
     assert short.poses is None and short.proved  # no plan with fewer steps in its tube
-    loose = refine_plan(pb, _detour(pb, 30), None, 20000, radius=0.4, gap=2)
+    # the gap rule holds the A* back (weight 1 alone: nothing expanded) ...
+    loose = refine_plan(pb, _detour(pb, 30), None, 20000, radius=0.4, gap=2, weights=(1.0,))
     assert loose.poses is None and not loose.proved and loose.expansions == 0
     assert loose.h0 > 0
+    # ... not the weighted searches: w = 2 finds a plan of at most twice the fewest steps
+    weighted = refine_plan(pb, _detour(pb, 30), None, 20000, radius=0.4, gap=2,
+                           weights=(2.0,))
+    assert weighted.poses is not None and weighted.weight == 2.0 and weighted.rounds == 1
+    assert best.steps <= weighted.steps <= 2 * best.steps
+
+
+def test_the_point_bound_is_at_least_the_block_bound_and_the_rounds_reach_the_optimum(
+) -> None:
+    pb = problem(flat(3.0, 2.4), GOAL, radius=0.15, start_x=1.0, start_y=1.2)
+    best = run_dense(pb)
+    detour = _detour(pb, 30)
+    blocks = refine_plan(pb, detour, None, 20000, radius=0.4, gap=40, points=False,
+                         weights=(1.0,))
+    points = refine_plan(pb, detour, None, 20000, radius=0.4, gap=20)
+    assert 0 < blocks.h0 <= points.h0 <= best.steps
+    # the A* alone, and the rounds (weighted, then the A* bounded by their plan, until a
+    # plan meets the bound): the tube's optimum, proved
+    assert blocks.proved and points.proved and points.steps == blocks.steps == best.steps
+    assert points.rounds >= 1 and points.weight in (2.0, 1.2, 1.0)
+    assert points.expansions < blocks.expansions
+    # the same searches in the same order: deterministic
+    again = refine_plan(pb, detour, None, 20000, radius=0.4, gap=20)
+    assert (again.expansions, again.steps) == (points.expansions, points.steps)
 
 
 def test_doorway_iterations_run_inserts_the_tube_plan_of_the_dense_optimum() -> None:

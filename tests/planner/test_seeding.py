@@ -66,10 +66,15 @@ def test_a_seeded_run_keeps_every_subtree_and_footnote_8_removes_them_without(
     # keep_subtrees (absent: on with field-guided sampling): a rewire that would fail a
     # child's swing is not made, so no vertex is ever removed and the seeded branch stays
     # (the goal disc itself, no goal margin, the first seed only: the runs this test was
-    # written against; with the refining search the 11-step seed leaves no subtree to cut)
+    # written against; with the refining search or the tube the 11-step seed leaves no
+    # subtree to cut)
+    import stairkit.planner.offline.refine as refine
+    import stairkit.planner.offline.rrtstar as rrtstar
     import stairkit.planner.offline.seeding as seeding
 
     monkeypatch.setattr(seeding, "SEED_REFINE_WEIGHT", 10.0)
+    monkeypatch.setattr(refine, "REFINE_SHARE", 0.0)
+    monkeypatch.setattr(rrtstar, "REFINE_SHARE", 0.0)
     disc = {"goal_margin": 0.0}
     kept = run_rrtstar(problem(STAIRS, GOAL, extra=disc), iterations=3000, seed=0)
     assert kept.success and search_inputs(problem(STAIRS, GOAL))[1].keep_subtrees

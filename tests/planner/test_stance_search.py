@@ -113,6 +113,11 @@ def test_a_full_search_grows_and_resumes_exactly_like_the_twin() -> None:
     np.testing.assert_array_equal(np.asarray(search_chain(arr)), np.asarray(twin))
 
 
+def _inserted_steps(stats: dict[str, float]) -> float:
+    """Steps of the plan a seeded run inserts: the tube's when shorter, else the seed's."""
+    return stats["tube_steps"] if stats.get("tube_steps", -1) >= 0 else stats["seed_steps"]
+
+
 def test_a_small_iterations_run_gets_its_seed() -> None:
     # 300 iterations: at most 210 expansions; on open ground an expansion adds about 90
     # states, more than the arrays first hold (before they grew, the search stopped full
@@ -121,15 +126,15 @@ def test_a_small_iterations_run_gets_its_seed() -> None:
     found = run_rrtstar(pb, iterations=300, seed=0)
     assert found.success and found.stats["seed_steps"] > 0
     assert 24 < found.stats["seed_expansions"] <= 210
-    assert found.stats["seed_inserted"] == found.stats["seed_steps"]
+    assert found.stats["seed_inserted"] == _inserted_steps(found.stats)
 
 
 def test_an_iterations_run_is_seeded_by_the_stance_search_and_the_lattice_on_request() -> None:
     pb = problem(TREADS, GOAL)
     found = run_rrtstar(pb, iterations=6000, seed=0)
     assert found.success and found.stats["seed_steps"] > 0
-    assert found.stats["seed_inserted"] == found.stats["seed_steps"]
-    assert len(found.apexes) <= found.stats["seed_steps"]
+    assert found.stats["seed_inserted"] == _inserted_steps(found.stats)
+    assert len(found.apexes) <= found.stats["seed_inserted"] <= found.stats["seed_steps"]
     _check(pb, found)
     lattice = run_rrtstar(problem(TREADS, GOAL, extra={"seed_search": "lattice"}),
                           iterations=600, seed=0)

@@ -1,33 +1,32 @@
-"""Plan refinement: an exact search of the dense lattice in a tube around RRT*'s plan.
+"""Plan refinement: searches of the dense lattice in a tube around a plan.
 
-Once an off-line RRT* run with field-guided sampling holds a plan, part of its effort goes
-to :func:`refine_plan`: the optimal planner's dense lattice
-(:mod:`~stairkit.planner.offline.optimal_dense`, R2-dense steps on a 2 cm / 0.1 rad grid
-with the loop's footstep adjustment, A* with the dense stance field) searched on a copy of
-the map cropped to the plan's surroundings, where every cell farther than ``radius`` from
-the plan's footsteps (the polyline through them) is made a wall (:func:`tube_heights`).
-A wall is stricter than any terrain for each test (R1 cannot stand on it, the body cylinder
-and the swing must clear it), so a tube plan is a plan of the world too; RRT* inserts it
-as a branch (:func:`~stairkit.planner.offline.seeding.seed_tree`: every step re-tested by
-its own kernels on the real map) and keeps the better one by its criterion.
+Once an off-line RRT* run with field-guided sampling holds a plan (the first seed
+search's, else the tree's), part of its effort goes to :func:`refine_plan`: the optimal
+planner's dense lattice (:mod:`~stairkit.planner.offline.optimal_dense`, R2-dense steps on
+a 2 cm / 0.1 rad grid with the loop's footstep adjustment, the dense stance field on the
+lattice's points as heuristic) searched on the tube around the plan
+(:mod:`~stairkit.planner.offline.tube`: the map walled outside ``radius`` of the polyline
+through its footsteps), so a tube plan is a plan of the world too; RRT* inserts it as a
+branch (:func:`~stairkit.planner.offline.seeding.seed_tree`: every step re-tested by its
+own kernels on the real map) and keeps the better one by its criterion.
 
-The search is bounded by the current plan: it stops as soon as the largest f it popped
-(a lower bound on the tube's plans) is at least the plan's steps (no shorter plan in the
-tube) or on a plan, which is then the tube's fewest steps (the heuristic is admissible).
-Where the plan's detours are local (a doorway approached at an angle, stones taken in a
-zig-zag) the tube holds the shorter route and the search is cheap: the tube's fields are
-built over a few thousand cells (docs/planner.md, "Plan refinement").
+The tube's lattice is built once and searched with decreasing weights w of the queue
+order g + w h (:data:`REFINE_WEIGHTS`), each search bounded by the shortest plan so far: a
+weighted A* finds a plan of at most w times the tube's fewest steps in few expansions; the
+A* (w = 1) stops as soon as the largest f it popped (a lower bound on the tube's plans) is
+at least the plan's steps (no shorter plan in the tube) or on a plan, which is then the
+tube's fewest steps (the heuristic is admissible). Docs: docs/planner.md, "Plan
+refinement".
 """
 
 from __future__ import annotations
 
-import math
 import time
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
-from stairkit.planner.kernels.body_volume import volume_radius
 from stairkit.planner.kernels.dense_field_edges import grid_yaws, offset_table
 from stairkit.planner.kernels.distance_field import BLOCK_SIDE
 from stairkit.planner.kernels.params import SearchParams, Terrain
@@ -35,9 +34,10 @@ from stairkit.planner.kernels.tree import TreeArrays
 from stairkit.planner.offline.budget import IterationChunks
 from stairkit.planner.offline.dense_cache import allocate_cache
 from stairkit.planner.offline.optimal_dense import (
+    DenseLattice,
     allocate_dense,
-    dense_bound_reference,
     dense_lattice,
+    root_bound,
 )
 from stairkit.planner.offline.optimal_dense_kernel import (
     D_FMAX,
@@ -46,12 +46,13 @@ from stairkit.planner.offline.optimal_dense_kernel import (
     dense_best_first,
 )
 from stairkit.planner.offline.stance_arrays import EXHAUSTED, FOUND, FULL, S_EXPANSIONS, S_STATUS
-from stairkit.planner.problem import PlanningProblem, build_problem
+from stairkit.planner.offline.tube import tube_problem
+from stairkit.planner.problem import PlanningProblem
 
 __all__ = ["REFINE_AT", "REFINE_SHARE", "REFINE_MIN_S", "REFINE_RADII", "REFINE_RADIUS",
-           "REFINE_GAP",
-           "REFINE_STATES", "TUBE_WALL", "Refinement", "prepare_refinement", "tube_mask",
-           "tube_heights", "tube_problem", "refine_plan", "refine_tree"]
+           "REFINE_GAP", "REFINE_POINTS", "REFINE_WEIGHTS", "REFINE_STATES", "Refinement",
+           "Tube", "prepare_refinement", "tube_lattice", "tube_search", "refine_plan",
+           "refine_stats", "refine_seed", "refine_tree"]
 
 #: Share of the budget (seconds, or an ``--iterations`` run's iterations) RRT* runs before
 #: the refinement, when its tree holds a plan by then (else as soon as it does).
@@ -72,18 +73,29 @@ REFINE_RADIUS = 0.6
 #: more on the bundled corridor, where a refinement at 1 s overran the budget by 0.65 s),
 #: so shorter budgets (1 s: 0.35 s) are not refined.
 REFINE_MIN_S = 1.0
-#: Largest gap between the plan's steps and the tube's bound at the start worth a search:
-#: where the bound is looser the search cannot end within the budget (measured on the 20
-#: solvable hard worlds at 20 000 iterations: the tube held a shorter plan, found in at
-#: most 4 300 expansions, on beam (gap 3), doorway (3) and stepping_stones (5); on the 17
-#: others (gaps 6-22) 7 000 expansions ended neither with a plan nor a proof).
+#: Largest gap between the shortest plan's steps and the tube's bound at the start worth the
+#: A* (weight 1): where the bound is looser it cannot end within the budget (planner15, the
+#: 4 cm block bound, 20 solvable hard worlds at 20 000 iterations: the tube held a shorter
+#: plan, found in at most 4 300 expansions, on beam (gap 3), doorway (3) and
+#: stepping_stones (5); on the 17 others (gaps 6-22) 7 000 expansions ended neither with a
+#: plan nor a proof). The weighted searches run whatever the gap.
 REFINE_GAP = 5
+#: The tube's dense stance field on the lattice's points (the optimal planner's bound),
+#: not on 4 cm blocks. Measured (rrt19, benchmarks/refine_diag.py, --iterations 20000,
+#: seed 0, the run's final plan, 0.6 m): the start bound corridor_yaw 12 -> 15 (its
+#: optimum), stairs_yaw_1p1 10 -> 16, three_flights 15 -> 25; the A* to the tube's optimum
+#: corridor_yaw 10 970 -> 1 523 expansions, stairs_yaw_1p1 none in 20 000 -> 19 (its
+#: optimum) in 8 470; the fields 0.3 -> 0.4-1.1 s.
+REFINE_POINTS = True
+#: Weights of the tube's searches, in turn (each bounded by the shortest plan so far; the
+#: last, 1, is the A*). Measured (rrt19, refine_diag.py --plan seed, the point bound,
+#: 0.6 m, the first seed's plan): w 2 / 1.2 / 1 corridor_yaw 23 -> 20 (28 expansions) /
+#: 16 (72) / 15 (1 523); stairs_yaw_1p1 23 -> 20 (110) / 19 (581); three_flights 41 -> 32
+#: (190) / none in 20 000; w 1.5 gave 20, 21 and 32 in 34-3 084.
+REFINE_WEIGHTS = (2.0, 1.2, 1.0)
 #: Most stances the tube search stores (its memory: about 110 bytes each).
 REFINE_STATES = 1_000_000
-#: Height given to the cells outside the tube [m]: a wall no step, body or swing clears.
-TUBE_WALL = 10.0
 _CHUNK_FIRST = 16
-_ALIGN = 4  # the crop starts at a multiple of this many cells (the fields' 4 cm blocks)
 
 
 @dataclass(frozen=True)
@@ -101,6 +113,8 @@ class Refinement:
         cells: Cells of the tube.
         h0: The dense lattice's bound at the start in the tube (-1: none).
         fields_s: Wall time of building the tube's problem and fields [s].
+        rounds: Searches run (one per weight tried).
+        weight: Weight of the search that found ``poses`` (0: none).
     """
 
     poses: list[np.ndarray] | None
@@ -111,6 +125,8 @@ class Refinement:
     cells: int
     h0: int = -1
     fields_s: float = 0.0
+    rounds: int = 0
+    weight: float = 0.0
 
 
 def prepare_refinement(problem: PlanningProblem) -> None:
@@ -125,91 +141,6 @@ def prepare_refinement(problem: PlanningProblem) -> None:
                  side)
 
 
-def _polyline(points: np.ndarray, spacing: float) -> np.ndarray:
-    """The points of the polyline through ``points`` (k, 2), at most ``spacing`` apart [m]."""
-    out = [points[:1]]
-    for a, b in zip(points[:-1], points[1:]):
-        n = max(1, int(math.ceil(float(np.hypot(*(b - a))) / spacing)))
-        t = np.arange(1, n + 1, dtype=np.float64)[:, None] / n
-        out.append(a + t * (b - a))
-    return np.concatenate(out)
-
-
-def tube_mask(heights: np.ndarray, origin: tuple[float, float], resolution: float,
-              poses: list[np.ndarray], radius: float) -> np.ndarray:
-    """Cells whose centre lies within ``radius`` [m] of the polyline through the footsteps.
-
-    Args:
-        heights: The map (ny, nx) (only its shape is read).
-        origin: Its corner (x, y) [m].
-        resolution: Its cell side [m].
-        poses: Footsteps (x, y, z, yaw), in plan order.
-        radius: Tube radius [m].
-
-    Returns:
-        (ny, nx) bool.
-    """
-    ny, nx = heights.shape
-    x0, y0 = origin
-    mask = np.zeros((ny, nx), dtype=bool)
-    pts = _polyline(np.asarray([p[:2] for p in poses], dtype=np.float64), 0.5 * resolution)
-    reach = int(math.ceil(radius / resolution)) + 1
-    di = np.arange(-reach, reach + 1)
-    for px, py in pts:
-        ci, cj = int((py - y0) / resolution), int((px - x0) / resolution)
-        rows, cols = ci + di, cj + di
-        rows, cols = rows[(rows >= 0) & (rows < ny)], cols[(cols >= 0) & (cols < nx)]
-        if rows.size == 0 or cols.size == 0:
-            continue
-        yc = y0 + (rows + 0.5) * resolution - py
-        xc = x0 + (cols + 0.5) * resolution - px
-        near = yc[:, None] ** 2 + xc[None, :] ** 2 <= radius * radius
-        mask[rows[0]:rows[-1] + 1, cols[0]:cols[-1] + 1] |= near
-    return mask
-
-
-def tube_heights(heights: np.ndarray, mask: np.ndarray) -> np.ndarray:
-    """The map with every cell outside ``mask`` raised to :data:`TUBE_WALL` (a copy)."""
-    out = np.array(heights, dtype=np.float32, copy=True)
-    out[~mask] = TUBE_WALL
-    return out
-
-
-def tube_problem(problem: PlanningProblem, poses: list[np.ndarray], radius: float
-                 ) -> tuple[PlanningProblem, int]:
-    """The problem on the tube around ``poses``, cropped to it (walls outside).
-
-    The crop keeps a ring of walls one body radius (R3's body volume: ``volume_radius``)
-    wide around the tube and starts at a multiple of :data:`_ALIGN` cells; the copy's
-    planner block has no field guide (the tube search reads none).
-
-    Returns:
-        (the tube's problem, its cell count).
-    """
-    res = problem.resolution
-    mask = tube_mask(problem.heights, problem.origin, res, poses, radius)
-    rows, cols = np.flatnonzero(mask.any(axis=1)), np.flatnonzero(mask.any(axis=0))
-    body = volume_radius(problem.params.r_b, problem.params.body_ahead,
-                         problem.params.body_behind)  # R3's body volume, B when 0 / 0
-    ring = int(math.ceil(body / res)) + 2
-    ny, nx = mask.shape
-    i0 = max(0, (int(rows[0]) - ring) // _ALIGN * _ALIGN)
-    j0 = max(0, (int(cols[0]) - ring) // _ALIGN * _ALIGN)
-    i1, j1 = min(ny, int(rows[-1]) + ring + 1), min(nx, int(cols[-1]) + ring + 1)
-    heights = tube_heights(problem.heights[i0:i1, j0:j1], mask[i0:i1, j0:j1])
-    clearance = problem.clearance[i0:i1, j0:j1]
-    origin = (problem.origin[0] + j0 * res, problem.origin[1] + i0 * res)
-    params = replace(problem.params, extra={**problem.params.extra, "field_bias": 0.0,
-                                            "max_states": REFINE_STATES})
-    swing, support = problem.start_swing, problem.start_support
-    tube = build_problem(heights, origin, res, clearance, tuple(swing), tuple(support),
-                         "right" if problem.support_foot == 1 else "left",
-                         problem.goal_center, problem.goal_radius + problem.goal_margin,
-                         params, problem.foot_size, problem.criterion,
-                         swing_samples=int(problem.search.swing_samples))
-    return tube, int(mask.sum())
-
-
 def _chain(arr) -> list[int]:
     chain = [int(arr.counts[3])]
     while arr.parent[chain[-1]] >= 0:
@@ -218,62 +149,169 @@ def _chain(arr) -> list[int]:
     return chain
 
 
-def refine_plan(problem: PlanningProblem, poses: list[np.ndarray], budget: float | None,
-                expansions: int, radius: float = REFINE_RADIUS, gap: int = REFINE_GAP
-                ) -> Refinement:
-    """The fewest-steps plan of the dense lattice in the tube around ``poses``, if shorter.
+class Tube(NamedTuple):
+    """The dense lattice of a tube around a plan, built once for its searches.
+
+    Attributes:
+        problem: The tube's problem (:func:`tube_problem`).
+        lattice: Its dense lattice (:func:`~stairkit.planner.offline.optimal_dense.
+            dense_lattice`).
+        cells: Cells of the tube.
+        h0: The lattice's bound at the start (-1: the tube holds no plan).
+        fields_s: Wall time of building the problem and the lattice [s].
+    """
+
+    problem: PlanningProblem
+    lattice: DenseLattice
+    cells: int
+    h0: int
+    fields_s: float
+
+
+def tube_lattice(problem: PlanningProblem, poses: list[np.ndarray], radius: float,
+                 points: bool = REFINE_POINTS) -> Tube:
+    """The tube around ``poses`` (:func:`tube_problem`), its dense lattice and start bound."""
+    start = time.perf_counter()
+    tube, cells = tube_problem(problem, poses, radius, REFINE_STATES)
+    lat = dense_lattice(tube, points=points)
+    return Tube(tube, lat, cells, root_bound(lat, tube), time.perf_counter() - start)
+
+
+def tube_search(tube: Tube, bound: int, budget: float | None, expansions: int,
+                weight: float = 1.0) -> tuple[list[np.ndarray] | None, int, str]:
+    """One search of a tube's lattice for a plan of fewer than ``bound`` steps.
 
     Args:
-        problem: The planning problem.
-        poses: The current plan's footsteps (initial swing and support first).
-        budget: Wall-time bound [s], the tube's fields included (None: ``expansions`` only,
-            deterministic).
+        tube: The tube (:func:`tube_lattice`).
+        bound: Steps of the plan to beat.
+        budget: Wall-time bound [s] (None: ``expansions`` only, deterministic).
         expansions: Expansion bound.
-        radius: Tube radius [m].
-        gap: No search when the plan's steps exceed the tube's bound at the start by more
-            (the fields are built, nothing is expanded).
+        weight: w of the queue order g + w h: 1, the A* (the tube's fewest steps; it also
+            stops once the lowest f reaches ``bound``: no shorter plan in the tube); above
+            1, the weighted A* (a plan of at most w times the tube's fewest steps, found in
+            fewer expansions).
+
+    Returns:
+        (the plan found, initial swing and support first, whatever its steps, or None;
+        the expansions; ``found``, ``proved`` (the tube holds no plan of fewer than
+        ``bound`` steps: the A*'s bound reached it, or the queue ran empty) or
+        ``stopped`` (the bounds or the memory were spent first)).
     """
-    start = time.perf_counter()
-    bound = len(poses) - 2  # a plan must have fewer steps than this to be kept
-    tube, cells = tube_problem(problem, poses, radius)
-    lat = dense_lattice(tube)
-    built = time.perf_counter() - start
-    arr = allocate_dense(REFINE_STATES, tube.start_swing, tube.start_support,
-                         tube.support_foot)
-    h0 = dense_bound_reference(lat, tube.start_support, tube.support_foot, None)
-    if h0 < 0 or h0 >= bound:
-        return Refinement(None, -1, 0, time.perf_counter() - start, True, cells, h0, built)
-    if bound - h0 > gap:
-        return Refinement(None, -1, 0, time.perf_counter() - start, False, cells, h0, built)
-    arr.heap_key[0] = float(h0)
+    t, lat = tube.problem, tube.lattice
+    arr = allocate_dense(REFINE_STATES, t.start_swing, t.start_support, t.support_foot)
+    arr.heap_key[0] = weight * float(tube.h0)
     cache = allocate_cache(max(lat.prim_right.shape[0], lat.prim_left.shape[0]), POS_QUANTUM,
                            YAW_QUANTUM)
-    left = None if budget is None else budget - (time.perf_counter() - start)
-    chunks = IterationChunks(left, None if left is not None else expansions,
+    chunks = IterationChunks(budget, None if budget is not None else expansions,
                              time.perf_counter(), _CHUNK_FIRST)
-    proved = False
     while arr.counts[S_STATUS] not in (FOUND, EXHAUSTED, FULL):
         todo = min(chunks.next_size(), expansions - int(arr.counts[S_EXPANSIONS]))
         if todo <= 0:
             break
         t0 = time.perf_counter()
         ran = dense_best_first(todo, lat.terrain, lat.search, lat.prim_right, lat.prim_left,
-                               lat.bounds, lat.dense, lat.cuts, 1.0, arr, cache)
+                               lat.bounds, lat.dense, lat.cuts, weight, arr, cache)
         chunks.record(ran, time.perf_counter() - t0)
-        if arr.counts[S_STATUS] != FOUND and arr.counts[D_FMAX] >= bound:
-            proved = True
+        if weight == 1.0 and arr.counts[S_STATUS] != FOUND and arr.counts[D_FMAX] >= bound:
+            return None, int(arr.counts[S_EXPANSIONS]), "proved"
+    done, status = int(arr.counts[S_EXPANSIONS]), int(arr.counts[S_STATUS])
+    if status == FOUND:
+        return [t.start_swing.copy()] + [arr.sup[v].copy() for v in _chain(arr)], done, "found"
+    return None, done, "proved" if status == EXHAUSTED else "stopped"
+
+
+def refine_plan(problem: PlanningProblem, poses: list[np.ndarray], budget: float | None,
+                expansions: int, radius: float = REFINE_RADIUS, gap: int = REFINE_GAP,
+                points: bool = REFINE_POINTS,
+                weights: tuple[float, ...] = REFINE_WEIGHTS) -> Refinement:
+    """The shortest plan the tube around ``poses`` gives within the bounds, if shorter.
+
+    The tube's lattice is built once; its searches (:func:`tube_search`) run in turn at
+    each of ``weights`` (decreasing), each bounded by the shortest plan so far, until one
+    proves it or the bounds are spent; a weighted search that finds nothing shorter ends
+    them (a lower weight would not end sooner); one whose plan is not shorter hands on to
+    the next weight.
+
+    Args:
+        problem: The planning problem.
+        poses: The current plan's footsteps (initial swing and support first).
+        budget: Wall-time bound [s], the tube's fields included (None: ``expansions`` only,
+            deterministic).
+        expansions: Expansion bound (of all the searches).
+        radius: Tube radius [m].
+        gap: The A* (weight 1) is not run when the shortest plan's steps exceed the
+            tube's bound at the start by more (it would not end within the bounds).
+        points: The dense stance field on the lattice's points (tighter: the optimal
+            planner's bound) instead of on 4 cm blocks.
+        weights: The searches' weights w, in turn.
+    """
+    start = time.perf_counter()
+    best: list[np.ndarray] | None = None
+    bound = len(poses) - 2  # a plan must have fewer steps than this to be kept
+    tube = tube_lattice(problem, poses, radius, points)
+    h0, done, rounds, proved, weight_found = tube.h0, 0, 0, False, 0.0
+    if h0 < 0 or h0 >= bound:
+        proved = True
+    for weight in weights:
+        if proved or (weight == 1.0 and bound - h0 > gap):
             break
-    done = int(arr.counts[S_EXPANSIONS])
-    status = int(arr.counts[S_STATUS])
-    proved = proved or status in (FOUND, EXHAUSTED)
-    if status != FOUND:
-        return Refinement(None, -1, done, time.perf_counter() - start, proved, cells, h0,
-                          built)
-    found = [tube.start_swing.copy()] + [arr.sup[v].copy() for v in _chain(arr)]
-    steps = len(found) - 2
-    if steps >= bound:
-        return Refinement(None, -1, done, time.perf_counter() - start, True, cells, h0, built)
-    return Refinement(found, steps, done, time.perf_counter() - start, True, cells, h0, built)
+        left = None if budget is None else budget - (time.perf_counter() - start)
+        if (left is not None and left <= 0.0) or expansions - done <= 0:
+            break
+        found, ran, status = tube_search(tube, bound, left, expansions - done, weight)
+        done, rounds = done + ran, rounds + 1
+        if status == "stopped":
+            break
+        if found is not None and len(found) - 2 < bound:
+            best, bound, weight_found = found, len(found) - 2, weight
+        # the A*'s plan is the tube's fewest steps; an empty queue holds none shorter
+        proved = weight == 1.0 or status == "proved" or bound <= h0
+    return Refinement(best, -1 if best is None else bound, done,
+                      time.perf_counter() - start, proved, tube.cells, h0, tube.fields_s,
+                      rounds, weight_found)
+
+
+def refine_stats(found: Refinement, from_steps: int, radius: float = REFINE_RADIUS
+                 ) -> dict[str, float]:
+    """The run statistics' ``tube_*`` numbers of one :func:`refine_plan`."""
+    return {"tube_h0": found.h0, "tube_cells": found.cells, "tube_proved": float(found.proved),
+            "tube_radius": radius, "tube_weight": found.weight, "tube_steps": found.steps,
+            "tube_from_steps": from_steps, "tube_time_s": found.time_s,
+            "tube_expansions": found.expansions, "tube_fields_s": found.fields_s,
+            "tube_rounds": found.rounds}
+
+
+def refine_seed(problem: PlanningProblem, poses: list[np.ndarray], budget: float | None,
+                 iterations: int | None, start: float, stats: dict[str, float]
+                 ) -> list[np.ndarray] | None:
+    """The plan refinement's plan when shorter than the seed's, else None (docs/planner.md).
+
+    The tube around the seed's plan (:func:`refine_plan`) gets :data:`REFINE_SHARE` of the
+    run (of the seconds, at most what the budget has left, and not run below
+    :data:`REFINE_MIN_S`; or of an ``--iterations`` run's iterations, one expansion each);
+    ``stats`` gets its ``tube_*`` numbers when it runs.
+
+    Args:
+        problem: The planning problem.
+        poses: The seed's plan (initial swing and support first).
+        budget: The run's wall-time budget [s] (used when ``iterations`` is None).
+        iterations: The run's exact iteration count, or None.
+        start: ``time.perf_counter()`` at the start of the budget [s].
+        stats: The run's statistics, updated.
+    """
+    if REFINE_SHARE <= 0.0:
+        return None
+    if iterations is not None:
+        seconds, allowed = None, int(REFINE_SHARE * iterations)
+    else:
+        seconds = min(REFINE_SHARE * float(budget or 0.0),
+                      float(budget or 0.0) - (time.perf_counter() - start))
+        allowed = 1 << 40
+        if seconds < REFINE_MIN_S:
+            return None
+    found = refine_plan(problem, poses, seconds, allowed)
+    stats.update(refine_stats(found, len(poses) - 2))
+    return found.poses
 
 
 def refine_tree(problem: PlanningProblem, inputs: tuple[Terrain, SearchParams],
@@ -318,9 +356,10 @@ def refine_tree(problem: PlanningProblem, inputs: tuple[Terrain, SearchParams],
         found = refine_plan(problem, poses, left, todo, radius)
         totals["tube_expansions"] += found.expansions
         totals["tube_fields_s"] += found.fields_s
-        totals["tube_rounds"] += 1
+        totals["tube_rounds"] += found.rounds
         stats.update({"tube_h0": found.h0, "tube_cells": found.cells,
-                      "tube_proved": float(found.proved), "tube_radius": radius})
+                      "tube_proved": float(found.proved), "tube_radius": radius,
+                      "tube_weight": found.weight})
         if found.poses is not None:
             stats["tube_steps"] = found.steps
             stats["tube_inserted"] = seed_tree(tree, inputs[0], inputs[1], found.poses)

@@ -31,6 +31,7 @@ from stairkit.planner.offline.refine import (
     REFINE_SHARE,
     prepare_refinement,
     refine_plan,
+    refine_seed,
     refine_tree,
 )
 from stairkit.planner.offline.seeding import (
@@ -210,14 +211,23 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
         cap = seed_expansions if iterations is None else min(
             seed_expansions, int(seed_share * iterations))
         lattice, refine = anytime_seed(problem, share, cap, seed_weight)
-        inserted = (seed_tree(tree, inputs[0], inputs[1], lattice.poses)
-                    if lattice.poses is not None else -1)
         stats = {"seed_steps": lattice.steps, "seed_expansions": lattice.expansions,
-                 "seed_time_s": lattice.time_s, "seed_inserted": inserted, **refine}
+                 "seed_time_s": lattice.time_s, **refine}
+        poses = lattice.poses
+        tube = (refine_seed(problem, poses, budget, iterations, start, stats)
+                if poses is not None else None)
+        inserted = -1
+        if tube is not None:  # the shorter plan; the seed's too if a step of it fails
+            inserted = stats["tube_inserted"] = seed_tree(tree, inputs[0], inputs[1], tube)
+        if poses is not None and (tube is None or inserted < len(tube) - 2):
+            inserted = seed_tree(tree, inputs[0], inputs[1], poses)
+        stats["seed_inserted"] = inserted
+        if "tube_h0" in stats:
+            stats.setdefault("tube_inserted", -1)
     chunks = IterationChunks(budget, iterations, start, _CHUNK_FIRST, budget_fraction=0.01)
-    # the plan refinement (docs/planner.md, "Plan refinement"): once, when the tree holds a
-    # plan at or after REFINE_AT of the run; draws no random number
-    pending = seeding
+    # else the plan refinement runs once, when the tree holds a plan at or after REFINE_AT
+    # of the run; draws no random number
+    pending = seeding and "tube_h0" not in stats
     refine_iter = int(REFINE_AT * iterations) if iterations is not None else 0
     while (todo := chunks.next_size()) > 0:
         if pending and (chunks.done >= refine_iter if iterations is not None else
