@@ -213,14 +213,14 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
         lattice, refine = anytime_seed(problem, share, cap, seed_weight)
         stats = {"seed_steps": lattice.steps, "seed_expansions": lattice.expansions,
                  "seed_time_s": lattice.time_s, **refine}
-        poses = lattice.poses
-        tube = (refine_seed(problem, poses, budget, iterations, start, stats)
-                if poses is not None else None)
+        seeded = lattice.poses
+        tube = (refine_seed(problem, seeded, budget, iterations, start, stats)
+                if seeded is not None else None)
         inserted = -1
         if tube is not None:  # the shorter plan; the seed's too if a step of it fails
             inserted = stats["tube_inserted"] = seed_tree(tree, inputs[0], inputs[1], tube)
-        if poses is not None and (tube is None or inserted < len(tube) - 2):
-            inserted = seed_tree(tree, inputs[0], inputs[1], poses)
+        if seeded is not None and (tube is None or inserted < len(tube) - 2):
+            inserted = seed_tree(tree, inputs[0], inputs[1], seeded)
         stats["seed_inserted"] = inserted
         if "tube_h0" in stats:
             stats.setdefault("tube_inserted", -1)
