@@ -45,7 +45,7 @@ from stairkit.errors import MapError
 from stairkit.maps.elevation import ElevationMap
 from stairkit.maps.free_space import carve_rays
 from stairkit.maps.fusion import fuse_cells
-from stairkit.maps.spill import SPILL_REACH, agrees_along_ray, own_points, past_near_border
+from stairkit.maps.spill import SPILL_REACH, agrees_along_ray, own_points
 from stairkit.robot.online_params import MappingParams
 
 __all__ = ["MappingParams", "ElevationMapper", "MapSnapshot", "MapQuality", "map_quality"]
@@ -224,8 +224,7 @@ class ElevationMapper:
         if faces is not None:
             self.integrate_faces(faces)
         return self.integrate(scan.points, getattr(scan, "variances", None),
-                              getattr(scan, "horizontal", None), getattr(scan, "origin", None),
-                              getattr(scan, "edge", None))
+                              getattr(scan, "horizontal", None), getattr(scan, "origin", None))
 
     def integrate_faces(self, points_world: np.ndarray) -> int:
         """Raise the face bounds with points seen on steep faces (N, 3) [m].
@@ -260,8 +259,7 @@ class ElevationMapper:
         return int(raised.sum())
 
     def measure(self, points_world: np.ndarray, variances: np.ndarray | None = None,
-                horizontal: np.ndarray | None = None, camera: np.ndarray | None = None,
-                edge: np.ndarray | None = None
+                horizontal: np.ndarray | None = None, camera: np.ndarray | None = None
                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Cell measurements of one cloud: (cells, z, variance, hole cells), flat indices.
 
@@ -280,24 +278,8 @@ class ElevationMapper:
             horizontal: (N,) horizontal variance of each point along its ray [m^2]; None:
                 every point is its cell's own.
             camera: (3,) camera position of the image [m] (with ``horizontal``).
-            edge: (N,) points kept at the near side of an occluding edge
-                (:mod:`stairkit.sim.edge_normals`), or None: such a point counts only
-                beyond :data:`~stairkit.maps.spill.EDGE_ROOM` of its cell, from the
-                cell's border towards the camera (:func:`~stairkit.maps.spill.
-                past_near_border`), and not at all without ``camera``.
         """
         pts = np.asarray(points_world, dtype=np.float64).reshape(-1, 3)
-        if edge is not None:
-            edge = np.asarray(edge, dtype=bool).reshape(-1)
-            if edge.any():
-                drop = (edge if camera is None else
-                        edge & ~past_near_border(pts[:, :2], np.asarray(camera)[:2],
-                                                 self.origin, self.resolution))
-                keep = ~drop
-                pts = pts[keep]
-                variances = None if variances is None else np.asarray(variances).reshape(-1)[keep]
-                horizontal = (None if horizontal is None
-                              else np.asarray(horizontal).reshape(-1)[keep])
         var = (np.full(len(pts), self.params.default_sigma**2) if variances is None
                else np.asarray(variances, dtype=np.float64).reshape(-1))
         spill = (horizontal is not None and camera is not None
@@ -362,7 +344,7 @@ class ElevationMapper:
 
     def integrate(self, points_world: np.ndarray, variances: np.ndarray | None = None,
                   horizontal: np.ndarray | None = None,
-                  camera: np.ndarray | None = None, edge: np.ndarray | None = None) -> int:
+                  camera: np.ndarray | None = None) -> int:
         """Fuse one cloud of world-frame points (N, 3) [m]; return the cells measured.
 
         Args:
@@ -371,10 +353,8 @@ class ElevationMapper:
             horizontal: (N,) horizontal variance of each point along its ray [m^2] (None:
                 no spill test, :meth:`measure`).
             camera: (3,) camera position [m] (with ``horizontal``).
-            edge: (N,) points kept at an occluding edge (:meth:`measure`), or None.
         """
-        cells, z, r, hole_cells = self.measure(points_world, variances, horizontal, camera,
-                                               edge)
+        cells, z, r, hole_cells = self.measure(points_world, variances, horizontal, camera)
         p = self.params
         heights, variance = self.heights.reshape(-1), self.variance.reshape(-1)
         misses = self.misses.reshape(-1)

@@ -12,23 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["AXIS_MIN", "EDGE_ROOM", "SPILL_REACH", "agrees_along_ray", "own_points",
-           "past_near_border"]
-
-#: A point kept at the near side of an occluding edge (:mod:`stairkit.sim.edge_normals`)
-#: measures its cell only this far (a fraction of the cell) beyond the cell's border
-#: towards the camera. The scene's terrain boxes may reach up to half a cell over a lower
-#: cell (:mod:`stairkit.scene.cover`: a box never holds a lower cell's *centre*; on
-#: ``worlds/ditch.yaml`` the platform's box reaches x 3.192 m over the ditch cell
-#: [3.18, 3.20) m): the last pixels before the physical edge then lie in the lower cell's
-#: near half, and measured it at the upper height (static scans from the platform: 36
-#: wrong cells; the on-line walk planned a footstep onto such a cell, R1 broken on the
-#: true map at its landing). The true edge is on a cell border, so the nosing cell keeps
-#: the points of its far half.
-EDGE_ROOM = 0.5
-#: Least component of the direction from the camera along an axis for that axis's
-#: camera-side border to count (:func:`past_near_border`): sin 10 degrees.
-AXIS_MIN = 0.17
+__all__ = ["SPILL_REACH", "agrees_along_ray", "own_points"]
 
 #: Cells searched each way along the ray for the measured neighbours of a cell without
 #: own points (:func:`agrees_along_ray`): far away, rows of points are sparser than the
@@ -69,33 +53,6 @@ def own_points(xy: np.ndarray, sigma_h: np.ndarray, camera_xy: np.ndarray,
         behind = np.where(u > 0, frac / u, np.where(u < 0, (1.0 - frac) / -u, np.inf))
     room = resolution * np.minimum(ahead.min(axis=1), behind.min(axis=1))
     return (length <= 1e-9) | (room >= sigmas * np.asarray(sigma_h, dtype=np.float64))
-
-
-def past_near_border(xy: np.ndarray, camera_xy: np.ndarray, origin: np.ndarray,
-                     resolution: float, room: float = EDGE_ROOM) -> np.ndarray:
-    """(N,) mask of the points at least ``room`` cells from their cell's borders towards the camera.
-
-    On each axis along which the horizontal direction from the camera to the point has a
-    component (more than :data:`AXIS_MIN` of it), the border on the camera's side: the
-    neighbour beyond it is the one nearer the camera, whose box may reach over this cell.
-
-    Args:
-        xy: (N, 2) points [m].
-        camera_xy: (2,) camera position [m].
-        origin: Grid corner (x, y) [m].
-        resolution: Cell side [m].
-        room: The least distance [cells].
-    """
-    xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
-    d = xy - np.asarray(camera_xy, dtype=np.float64).reshape(1, 2)
-    length = np.hypot(d[:, 0], d[:, 1])
-    with np.errstate(invalid="ignore", divide="ignore"):
-        u = d / length[:, None]
-        frac = (xy - np.asarray(origin, dtype=np.float64)) / resolution
-        frac -= np.floor(frac)
-        # Distance from the camera-side border on each axis [cells] (inf: no such border).
-        near = np.where(u > AXIS_MIN, frac, np.where(u < -AXIS_MIN, 1.0 - frac, np.inf))
-    return (length <= 1e-9) | (near.min(axis=1) >= room)
 
 
 def agrees_along_ray(image: np.ndarray, cells: np.ndarray, camera_xy: np.ndarray,

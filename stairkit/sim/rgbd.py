@@ -20,9 +20,7 @@ camera's ``fovy`` and placed in the world by the camera pose of ``MjData``
 ``sigma(d) = a + b (d - c)^2`` on the depth (Kinect-like, Nguyen et al. 2012).
 
 Points whose surface is not horizontal (risers, walls; normal from the image-space
-neighbours) are dropped by default: the world of stairs has horizontal patches only. A
-pixel at the near side of an occluding edge (the last of a tread before a step down) takes
-its normal from its near side (:mod:`stairkit.sim.edge_normals`).
+neighbours) are dropped by default: the world of stairs has horizontal patches only.
 Set ``MUJOCO_GL=egl`` (or ``osmesa``) on machines without a display.
 """
 
@@ -39,7 +37,6 @@ import numpy as np
 from stairkit.errors import SimulationError
 from stairkit.robot.online_params import BACKENDS, CameraParams
 from stairkit.scene import TERRAIN_GROUP
-from stairkit.sim.edge_normals import occluding_edge_normal_z
 
 __all__ = ["BACKENDS", "FACE_MAX_NZ", "CameraParams", "DepthCamera", "Scan",
            "depth_to_points", "pixel_rays", "to_open3d"]
@@ -128,9 +125,6 @@ class Scan:
             ``sigma(d)^2`` times the squared horizontal length of the pixel's unit-depth
             ray (how far along its ray, horizontally, noise moves the point; None: not
             given).
-        edge: (N,) whether each point was kept by the occluding-edge rule
-            (:mod:`stairkit.sim.edge_normals`: its central normal reached over a step down)
-            (None: none was).
     """
 
     points: np.ndarray
@@ -140,7 +134,6 @@ class Scan:
     ray_lengths: np.ndarray
     faces: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
     horizontal: np.ndarray | None = None
-    edge: np.ndarray | None = None
 
 
 class DepthCamera:
@@ -232,15 +225,9 @@ class DepthCamera:
         hit = np.isfinite(depth)
         keep = hit.copy()
         steep = np.zeros_like(hit)
-        rescued = np.zeros_like(hit)
         if self.params.normal_min_z > 0:
             nz = _normal_z(grid)
-            # The last pixels before a step down seen from above: their far neighbours lie
-            # beyond the occlusion shadow; their normal is that of their near side.
-            edge = occluding_edge_normal_z(grid, depth, self.sigma(depth))
             with np.errstate(invalid="ignore"):
-                rescued = ~(nz >= self.params.normal_min_z) & (edge >= self.params.normal_min_z)
-                nz = np.where(rescued, edge, nz)
                 keep &= nz >= self.params.normal_min_z
                 steep = hit & (nz < FACE_MAX_NZ)
         # Free-space rays on every other pixel: up to the hit less 3 sigma and 4 cm along
@@ -260,7 +247,7 @@ class DepthCamera:
         horizontal = sigma**2 * (world_rays[..., 0] ** 2 + world_rays[..., 1] ** 2)
         return Scan(points=grid[keep], variances=variances[keep], origin=cam_pos,
                     ray_ends=ends.reshape(-1, 3), ray_lengths=np.maximum(lengths, 0.0).reshape(-1),
-                    faces=grid[steep], horizontal=horizontal[keep], edge=rescued[keep])
+                    faces=grid[steep], horizontal=horizontal[keep])
 
     def close(self) -> None:
         """Free the OpenGL context (renderer backend)."""
