@@ -1,7 +1,7 @@
 """The optimal planner on the hard-world suite, this tree against a baseline tree, side by side.
 
 ``python benchmarks/bench_optimal.py [--baseline /work/main] [--budget 20] [--weights 1.5 2]
-[--lattice catalogue|dense] [worlds...]``
+[--lattice catalogue|dense] [--continuous E[,E]] [worlds...]``
 
 Per world of ``worlds/hard/`` (or those named), in one run and alternating so that both
 see the same machine load: the optimal planner of this tree and, with ``--baseline``, that
@@ -11,7 +11,10 @@ planning time (wall, and the process's CPU time, which a shared machine inflates
 expansions and stored stances, the heuristic's bound at the start (h0) and the bound on the
 fewest steps proven when the search stopped (``lb``). ``--weights``: also this tree's search
 with ``optimal_weight`` w (weighted A*: a plan of at most w times the fewest steps), kept
-apart from the optimal columns. Prints a table and writes ``benchmarks/results/optimal.json``.
+apart from the optimal columns. ``--continuous 0.05,0.005``: also this tree's lower bound
+of every checker-valid plan (the snapped-plan field of ``offline/optimal_snap.py``, for
+footstep yaws within each error of the 0.1 rad grid; 0.05: every plan), computed after the
+timed plan. Prints a table and writes ``benchmarks/results/optimal.json``.
 """
 
 from __future__ import annotations
@@ -78,7 +81,15 @@ if out.plan is not None:
 reason = out.reason or ""
 status = ("found" if out.success else "proof" if "proof" in reason else
           "memory" if "memory bound" in reason else "stopped")
-print(json.dumps({"status": status, "steps": out.n_steps if out.success else None,
+bounds = {}
+if len(sys.argv) > 6 and sys.argv[6] != "-":  # after the clock: the snapped-plan field
+    from stairkit.planner.api import world_problem
+    from stairkit.planner.offline.optimal_snap import continuous_bound
+    problem, _ = world_problem(p.world, p.robot, p.emap, p.clearance)
+    for err in sys.argv[6].split(","):
+        bounds[err] = continuous_bound(problem, float(err))
+print(json.dumps({"continuous_lb": bounds, "status": status,
+                  "steps": out.n_steps if out.success else None,
                   "plan_s": wall, "cpu_s": cpu, "expansions": out.iterations,
                   "states": out.tree_size, "checked": checked, "reason": reason[:300],
                   "h0": out.search.stats.get("h0"),
@@ -87,14 +98,16 @@ print(json.dumps({"status": status, "steps": out.n_steps if out.success else Non
 
 
 def run_one(tree: Path, world: Path, budget: float | str, weight: float = 1.0,
-            lattice: str | None = None) -> dict[str, Any]:
+            lattice: str | None = None, continuous: str | None = None) -> dict[str, Any]:
     """Plan ``world`` with the optimal planner of checkout ``tree`` in a fresh interpreter.
 
     ``budget``: seconds, or ``"eN"`` for exactly N expansions; ``lattice``: the
-    ``optimal_lattice`` key (None: the world's or the robot's).
+    ``optimal_lattice`` key (None: the world's or the robot's); ``continuous``: yaw
+    errors [rad] (comma-separated) of the snapped-plan bounds to compute after the plan
+    (``offline/optimal_snap.continuous_bound``, planner19; None: none).
     """
     env = {**os.environ, "PYTHONPATH": str(tree)}
-    extra = [str(weight), str(world.parent / "beam.yaml"), lattice or "-"]
+    extra = [str(weight), str(world.parent / "beam.yaml"), lattice or "-", continuous or "-"]
     done = subprocess.run([sys.executable, "-c", _CHILD, str(world), str(budget), *extra],
                           env=env,
                           cwd=tree, capture_output=True, text=True, check=False)
@@ -126,6 +139,9 @@ def main() -> None:
                         help="exactly this many expansions instead of --budget")
     parser.add_argument("--lattice", choices=("catalogue", "dense"), default=None,
                         help="the optimal_lattice key of every run (default: the worlds')")
+    parser.add_argument("--continuous", default=None, metavar="ERR[,ERR]",
+                        help="also this tree's lower bound of every checker-valid plan "
+                             "(snapped-plan field) for these yaw errors [rad], e.g. 0.05,0.005")
     parser.add_argument("--weights", type=float, nargs="*", default=[],
                         help="optimal_weight values > 1 of extra bounded-suboptimal runs")
     args = parser.parse_args()
@@ -142,12 +158,14 @@ def main() -> None:
     for path in paths:
         before = (run_one(args.baseline, path, bound, lattice=args.lattice) if args.baseline
                   else None)
-        after = run_one(ROOT, path, bound, lattice=args.lattice)
+        after = run_one(ROOT, path, bound, lattice=args.lattice, continuous=args.continuous)
         weighted = {str(w): run_one(ROOT, path, bound, w, args.lattice) for w in args.weights}
         rows.append({"world": path.stem, "after": after, "before": before,
                      "weighted": weighted})
         line = f"{path.stem:<18} {_cell(after):>40} h0 {after.get('h0')} lb " \
                f"{after.get('lower_bound')}"
+        if args.continuous:
+            line += f" continuous lb {after.get('continuous_lb')}"
         if args.baseline:
             line += f"   {_cell(before):>40} h0 {before.get('h0')} lb " \
                     f"{before.get('lower_bound')}"

@@ -88,7 +88,7 @@ def _explore(pb, lat, depth: int, first: bool = False):
                 continue
             if d == depth:
                 continue
-            for cand, _, _ in dense_edges(lat, swg, sup, foot):
+            for cand, _, _ in dense_edges(lat, swg, sup, foot, root=u == k0):
                 v = stance_key_reference(lat, cand, 1 - foot, sup, u == k0)
                 if v not in nodes:
                     nodes[v] = (sup, cand, 1 - foot, d + 1)

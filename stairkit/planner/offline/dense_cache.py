@@ -17,6 +17,16 @@ successors' keys hold the support, not the swing): a later stance of that suppor
 many steps or more is dominated and the A* skips it
 (:func:`~stairkit.planner.offline.optimal_dense_kernel.dense_best_first`). Open addressing
 over the same support key, at most half full (a support not recorded is only not pruned).
+
+With lazy edges (the body and the swing tested when a stance is popped) no expansion knows
+whether its steps' swings hold, so the same table **defers** instead (:func:`defer_stance`,
+planner19): a stance popped whose support was already expanded by another stance with as
+few steps or fewer waits in the support's list; when a swing from that support fails
+(:func:`wake_support`) the support is marked unsafe and its waiting stances go back to the
+queue. Exact: until then, every successor a waiting stance could have is stored (pending)
+with as few steps by the expanded stance (the body, R1, R2 and the bound do not depend on
+the swing foot), and it is only the failure of such a step's swing that can leave one of
+them unreached, at which point the stances that could supply it are expanded.
 """
 
 from __future__ import annotations
@@ -32,7 +42,7 @@ from stairkit.planner.kernels.params import Terrain
 
 __all__ = ["CACHE_SLOTS", "FREE_SLOTS", "SuccessorCache", "allocate_cache", "support_row",
            "store_landing", "stored_landing", "support_key", "free_steps", "record_free",
-           "UNKNOWN", "LANDS", "REJECTED"]
+           "defer_stance", "wake_support", "UNKNOWN", "LANDS", "REJECTED", "UNSAFE"]
 
 #: Supports held at once (about 13 bytes per step each: 20 MB for 95 steps).
 CACHE_SLOTS = 1 << 14
@@ -40,6 +50,8 @@ CACHE_SLOTS = 1 << 14
 FREE_SLOTS = 1 << 21
 #: Entry states.
 UNKNOWN, LANDS, REJECTED = 0, 1, 2
+#: ``free_head`` of a support a swing from which has failed: nothing is deferred on it.
+UNSAFE = -2
 
 
 class SuccessorCache(NamedTuple):
@@ -53,6 +65,10 @@ class SuccessorCache(NamedTuple):
         free_keys: (free slots,) support key plus one of each swing-free support (0: empty).
         free_g: (free slots,) the fewest steps at which it was expanded swing-free.
         free_count: (1,) supports recorded.
+        free_state: (free slots,) the stance that recorded it (lazy: the one expanded).
+        free_head: (free slots,) the first stance deferred on it (-1: none, or
+            :data:`UNSAFE`).
+        link: (capacity,) the next stance deferred on the same support (-1: the last).
     """
 
     keys: np.ndarray
@@ -62,18 +78,28 @@ class SuccessorCache(NamedTuple):
     free_keys: np.ndarray
     free_g: np.ndarray
     free_count: np.ndarray
+    free_state: np.ndarray
+    free_head: np.ndarray
+    link: np.ndarray
 
 
 def allocate_cache(steps: int, pos_quantum: float, yaw_quantum: float,
-                   slots: int = CACHE_SLOTS, free_slots: int = FREE_SLOTS) -> SuccessorCache:
-    """An empty cache for ``steps`` steps per support (``slots``, ``free_slots``: powers of two)."""
+                   slots: int = CACHE_SLOTS, free_slots: int = FREE_SLOTS,
+                   capacity: int = 1) -> SuccessorCache:
+    """An empty cache for ``steps`` steps per support (``slots``, ``free_slots``: powers of two).
+
+    ``capacity``: the search's states (the lazy search's deferred lists link them).
+    """
     return SuccessorCache(keys=np.zeros(slots, np.int64),
                           status=np.zeros((slots, steps), np.int8),
                           grid=np.zeros((slots, steps, 3), np.int32),
                           quantum=np.array([pos_quantum, yaw_quantum]),
                           free_keys=np.zeros(free_slots, np.int64),
                           free_g=np.zeros(free_slots, np.int32),
-                          free_count=np.zeros(1, np.int64))
+                          free_count=np.zeros(1, np.int64),
+                          free_state=np.zeros(free_slots, np.int32),
+                          free_head=np.full(free_slots, -1, np.int32),
+                          link=np.full(max(int(capacity), 1), -1, np.int32))
 
 
 @njit(cache=True)
@@ -117,6 +143,47 @@ def record_free(cache: SuccessorCache, sv: np.ndarray, foot: int, g: int) -> Non
         cache.free_keys[i] = key + 1
         cache.free_g[i] = g
         cache.free_count[0] += 1
+
+
+@njit(cache=True)
+def defer_stance(cache: SuccessorCache, sv: np.ndarray, foot: int, g: int, v: int) -> bool:
+    """Lazy dominance: is stance ``v`` (support ``sv`` of ``foot``, ``g`` steps) deferred?
+
+    True (``v`` joins the support's list) when another stance of that support was
+    expanded with at most ``g`` steps and the support is not unsafe; else ``v`` is
+    recorded as the support's expanded stance if it is the first or has fewer steps.
+    """
+    key = support_key(cache, sv, foot)
+    i = _free_slot(cache, key)
+    if cache.free_keys[i] != 0:
+        if cache.free_head[i] == UNSAFE:
+            return False
+        if cache.free_state[i] != v and cache.free_g[i] <= g:
+            cache.link[v] = cache.free_head[i]
+            cache.free_head[i] = v
+            return True
+        if g < cache.free_g[i]:
+            cache.free_g[i] = g
+            cache.free_state[i] = v
+        return False
+    if 2 * (cache.free_count[0] + 1) <= cache.free_keys.shape[0]:
+        cache.free_keys[i] = key + 1
+        cache.free_g[i] = g
+        cache.free_state[i] = v
+        cache.free_head[i] = -1
+        cache.free_count[0] += 1
+    return False
+
+
+@njit(cache=True)
+def wake_support(cache: SuccessorCache, sv: np.ndarray, foot: int) -> int:
+    """Mark support ``sv`` of ``foot`` unsafe; its first deferred stance (then ``link``), or -1."""
+    i = _free_slot(cache, support_key(cache, sv, foot))
+    if cache.free_keys[i] == 0:
+        return -1
+    head = cache.free_head[i]
+    cache.free_head[i] = UNSAFE
+    return int(head) if head >= 0 else -1
 
 
 @njit(cache=True)

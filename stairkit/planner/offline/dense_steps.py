@@ -16,16 +16,21 @@ footstep either search places passes the same tests.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numba import njit
 
 from stairkit.planner.kernels.adjust import adjust_footstep, sole_may_fit
+from stairkit.planner.kernels.dense_field_edges import EPS, grid_yaws, step_rectangle
+from stairkit.planner.kernels.dense_field_points import point_offsets
 from stairkit.planner.kernels.params import SearchParams, Terrain
-from stairkit.planner.kernels.requirements import apply_primitive, r1_footstep_ok
+from stairkit.planner.kernels.requirements import BOUND_TOL, LEFT, apply_primitive, r1_footstep_ok
 from stairkit.planner.kernels.tree_edit import step_apex
 
-__all__ = ["DENSE_GRID", "dense_primitives", "footstep_fits", "place_footstep",
-           "dense_candidate", "step_test"]
+__all__ = ["DENSE_GRID", "dense_primitives", "grid_steps", "root_steps", "r2_reach",
+           "r2_double_reach", "footstep_fits",
+           "place_footstep", "dense_candidate", "step_test"]
 
 #: Points of the R2 grid of :func:`dense_primitives`: dx, lateral offset, turn.
 DENSE_GRID = (5, 3, 5)
@@ -54,6 +59,112 @@ def dense_primitives(catalogue: np.ndarray, r2: np.ndarray, right: bool,
     if not right:
         rows = rows * np.array([1.0, -1.0, -1.0])
     return np.ascontiguousarray(np.vstack([np.asarray(catalogue, float).reshape(-1, 3), rows]))
+
+
+def _turns(r2: np.ndarray, foot: int, yaw: float, quantum: float) -> list[float]:
+    """The turns [rad] from ``yaw`` to the yaw points R2's turn bounds admit after ``foot``."""
+    lo, hi = -float(r2[6]) - BOUND_TOL - EPS, float(r2[7]) + BOUND_TOL + EPS
+    mirror = -1.0 if foot == LEFT else 1.0
+    turns = [_wrap(float(b) - yaw) for b in grid_yaws(quantum)]
+    return [t for t in turns if lo <= mirror * t <= hi]
+
+
+def _local(x: np.ndarray, y: np.ndarray, yaw: float, turns: list[float]) -> np.ndarray:
+    """Steps (dx, dy, dtheta) from a support of ``yaw`` to world offsets (x, y) [m].
+
+    Each offset with every turn of ``turns`` [rad], in that order.
+    """
+    c, s = math.cos(yaw), math.sin(yaw)
+    lx, ly = c * x + s * y, -s * x + c * y
+    rows = [(a, b, t) for a, b in zip(lx, ly, strict=True) for t in turns]
+    return np.array(rows, dtype=np.float64).reshape(-1, 3)
+
+
+def grid_steps(r2: np.ndarray, right: bool, q: float, quantum: float
+               ) -> tuple[np.ndarray, np.ndarray]:
+    """Every step R2 admits between two poses of the lattice, per support yaw point.
+
+    A support on the lattice (x, y multiples of ``q``, yaw point a of
+    :func:`~stairkit.planner.kernels.dense_field_edges.grid_yaws`) reaches every lattice
+    pose whose offset lies in R2's rectangle turned by a (:func:`~stairkit.planner.
+    kernels.dense_field_points.point_offsets`, R2's tolerance and ``EPS`` included: the
+    exact R2 test follows) at every yaw point whose turn from a lies in R2's bounds (the
+    dense stance field's edges, :mod:`~stairkit.planner.kernels.dense_field_points`).
+    Each is written as the step (dx, dy, dtheta) in the support's frame that
+    :func:`~stairkit.planner.kernels.requirements.apply_primitive` turns back into that
+    pose (the landing's snap is then exact), so the lattice's loop runs over them as over
+    the catalogue.
+
+    Returns:
+        (steps, starts): (m, 3) the steps of yaw point a are ``steps[starts[a]:starts[a +
+        1]]``.
+    """
+    foot = 1 if right else LEFT
+    rect = step_rectangle(r2, foot)
+    chunks = []
+    for a in grid_yaws(quantum):
+        offsets = point_offsets(rect, float(a), q)
+        chunks.append(_local(offsets[:, 1] * q, offsets[:, 0] * q, float(a),
+                             _turns(r2, foot, float(a), quantum)))
+    starts = np.zeros(len(chunks) + 1, dtype=np.int64)
+    starts[1:] = np.cumsum([len(c) for c in chunks])
+    return np.ascontiguousarray(np.vstack(chunks)), starts
+
+
+def root_steps(r2: np.ndarray, foot: int, sup: np.ndarray, q: float, quantum: float
+               ) -> np.ndarray:
+    """The steps from the root ``sup`` (off the lattice) to every lattice pose R2 admits.
+
+    As :func:`grid_steps` for one support: the lattice poses whose offset from ``sup``
+    lies in R2's rectangle (its tolerance and ``EPS`` included) turned by ``sup``'s yaw,
+    at every yaw point whose turn from ``sup``'s yaw lies in R2's bounds.
+    """
+    x, y, yaw = float(sup[0]), float(sup[1]), float(sup[3])
+    xlo, xhi, ylo, yhi = step_rectangle(r2, foot)
+    n = int(math.ceil((max(abs(xlo), abs(xhi)) + max(abs(ylo), abs(yhi))) / q)) + 2
+    di, dj = (a.ravel() for a in np.meshgrid(np.arange(-n, n + 1), np.arange(-n, n + 1),
+                                             indexing="ij"))
+    c, s = math.cos(yaw), math.sin(yaw)
+    wx, wy = (round(x / q) + dj) * q - x, (round(y / q) + di) * q - y  # world offsets
+    lx, ly = c * wx + s * wy, -s * wx + c * wy
+    keep = (lx >= xlo - EPS) & (lx <= xhi + EPS) & (ly >= ylo - EPS) & (ly <= yhi + EPS)
+    return _local(wx[keep], wy[keep], yaw, _turns(r2, foot, yaw, quantum))
+
+
+def _wrap(a: float) -> float:
+    return (a + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def r2_reach(r2: np.ndarray) -> float:
+    """Longest planar displacement of one step R2 admits (its tolerance included) [m]."""
+    return math.hypot(max(r2[0], r2[1]) + BOUND_TOL, r2[8] + r2[3] + BOUND_TOL)
+
+
+def r2_double_reach(r2: np.ndarray, samples: int = 2001) -> float:
+    """Longest planar displacement of one foot over two steps R2 admits, at least [m].
+
+    The other foot lands at (a, -l) in this foot's frame and this foot at (b, m) in the
+    other's, turned by t: the displacement (a, -l) + R(t) (b, m) is convex in (a, l, b, m)
+    for a fixed t, so its largest norm is at a corner of their box; over t, the samples'
+    largest plus the most any turn between two samples can add (|(b, m)| times half their
+    spacing).
+    """
+    tol = BOUND_TOL
+    xs = (-r2[0] - tol, r2[1] + tol)
+    ls = (r2[8] - r2[2] - tol, r2[8] + r2[3] + tol)
+    turn = max(r2[6], r2[7]) + tol
+    ts = np.linspace(-turn, turn, samples)
+    c, s = np.cos(ts), np.sin(ts)
+    best = 0.0
+    for a in xs:
+        for lat in ls:
+            for b in xs:
+                for m in ls:
+                    dx = a + c * b - s * m
+                    dy = -lat + s * b + c * m
+                    best = max(best, float(np.max(np.hypot(dx, dy))))
+    half = turn / (samples - 1)
+    return best + r2_reach(r2) * half
 
 
 @njit(cache=True)

@@ -40,16 +40,23 @@ from stairkit.planner.kernels.dense_field_points import (
 )
 from stairkit.planner.kernels.distance_field import DistanceField, build_distance_field
 from stairkit.planner.kernels.params import SearchParams, Terrain
-from stairkit.planner.kernels.requirements import BOUND_TOL
 from stairkit.planner.kernels.stance_field import StanceField
 from stairkit.planner.offline.budget import IterationChunks
-from stairkit.planner.offline.dense_cache import allocate_cache
-from stairkit.planner.offline.dense_steps import DENSE_GRID, dense_primitives
+from stairkit.planner.offline.dense_cache import SuccessorCache, allocate_cache
+from stairkit.planner.offline.dense_steps import (
+    DENSE_GRID,
+    dense_primitives,
+    grid_steps,
+    r2_double_reach,
+    r2_reach,
+    root_steps,
+)
 from stairkit.planner.offline.optimal_checks import Shortcuts, build_shortcuts
 from stairkit.planner.offline.optimal_dense_kernel import (
     D_CLOSEST,
     D_COUNTS,
     D_FMAX,
+    NO_STARTS,
     POS_QUANTUM,
     YAW_QUANTUM,
     dense_best_first,
@@ -72,7 +79,7 @@ from stairkit.planner.problem import PlanningProblem
 
 __all__ = ["NEUTRAL_STANCE", "BYTES_PER_STATE", "DenseLattice", "r2_reach",
            "r2_double_reach", "dense_lattice", "dense_bound_reference", "allocate_dense",
-           "run_dense", "open_bound", "root_bound"]
+           "run_dense", "open_bound", "root_bound", "lattice_cache", "GRID_CACHE_SLOTS"]
 
 #: A stance field bounding nothing (0 everywhere): the catalogue's fields are not
 #: admissible for R2-dense steps.
@@ -81,6 +88,8 @@ NEUTRAL_STANCE = StanceField(dist=np.zeros((2, 2, 1, 1), dtype=np.int16), x0=-1e
 #: Memory of one stored stance, its hash slots and heap entry included (about) [bytes].
 BYTES_PER_STATE = 110
 _CHUNK_FIRST = 16
+#: Supports the landing cache holds with the grid steps.
+GRID_CACHE_SLOTS = 1 << 10
 _ROOT_CODE = (1 << 16) + 2  # optimal_dense_kernel's swing code of the root itself
 
 
@@ -101,6 +110,13 @@ class DenseLattice(NamedTuple):
             block slack; it bounds lattice poses only, so the root's bound is
             :func:`root_bound`).
         on_points: Which of the two ``dense`` is.
+        starts_right: Empty: ``prim_right`` are the steps of every support (the catalogue
+            and the R2 grid); else the **grid steps** (:func:`~stairkit.planner.offline.
+            dense_steps.grid_steps`): those of a right support of yaw point a are the rows
+            ``starts_right[a]:starts_right[a + 1]``, the root's the last ones.
+        starts_left: The same for a left support.
+        lazy: Test the body and the swing of a step when its stance is popped
+            (:func:`~stairkit.planner.offline.optimal_dense_kernel.dense_best_first`).
     """
 
     terrain: Terrain
@@ -112,42 +128,14 @@ class DenseLattice(NamedTuple):
     cuts: Shortcuts
     dense: DenseField
     on_points: bool = False
-
-
-def r2_reach(r2: np.ndarray) -> float:
-    """Longest planar displacement of one step R2 admits (its tolerance included) [m]."""
-    return math.hypot(max(r2[0], r2[1]) + BOUND_TOL, r2[8] + r2[3] + BOUND_TOL)
-
-
-def r2_double_reach(r2: np.ndarray, samples: int = 2001) -> float:
-    """Longest planar displacement of one foot over two steps R2 admits, at least [m].
-
-    The other foot lands at (a, -l) in this foot's frame and this foot at (b, m) in the
-    other's, turned by t: the displacement (a, -l) + R(t) (b, m) is convex in (a, l, b, m)
-    for a fixed t, so its largest norm is at a corner of their box; over t, the samples'
-    largest plus the most any turn between two samples can add (|(b, m)| times half their
-    spacing).
-    """
-    tol = BOUND_TOL
-    xs = (-r2[0] - tol, r2[1] + tol)
-    ls = (r2[8] - r2[2] - tol, r2[8] + r2[3] + tol)
-    turn = max(r2[6], r2[7]) + tol
-    ts = np.linspace(-turn, turn, samples)
-    c, s = np.cos(ts), np.sin(ts)
-    best = 0.0
-    for a in xs:
-        for lat in ls:
-            for b in xs:
-                for m in ls:
-                    dx = a + c * b - s * m
-                    dy = -lat + s * b + c * m
-                    best = max(best, float(np.max(np.hypot(dx, dy))))
-    half = turn / (samples - 1)
-    return best + r2_reach(r2) * half
+    starts_right: np.ndarray = NO_STARTS
+    starts_left: np.ndarray = NO_STARTS
+    lazy: bool = False
 
 
 def dense_lattice(problem: PlanningProblem, grid: tuple[int, int, int] = DENSE_GRID,
-                  points: bool = False) -> DenseLattice:
+                  points: bool = False, all_steps: bool = False,
+                  lazy: bool = False) -> DenseLattice:
     """The step sets, fields and shortcuts of the dense lattice of a problem.
 
     Args:
@@ -156,6 +144,11 @@ def dense_lattice(problem: PlanningProblem, grid: tuple[int, int, int] = DENSE_G
         points: The dense stance field on the lattice's points (the optimal planner's,
             planner18) instead of 4 cm blocks (the plan refinement's, whose tube fields
             must stay cheap and whose root is off the points).
+        all_steps: Every step R2 admits between lattice poses (:func:`~stairkit.planner.
+            offline.dense_steps.grid_steps`, the optimal planner's since planner19) instead
+            of the catalogue and the R2 grid ``grid``; no footstep adjustment (its
+            landings are lattice poses within R2: steps of the set already).
+        lazy: The body and the swing tested when a stance is popped.
     """
     from stairkit.planner.offline.rrtstar import adjust_options, search_inputs
     from stairkit.planner.offline.seeding import SEED_ADJUST_SHIFT
@@ -188,11 +181,29 @@ def dense_lattice(problem: PlanningProblem, grid: tuple[int, int, int] = DENSE_G
                                   problem.goal_radius, body=body,
                                   start=(float(problem.start_support[0]),
                                          float(problem.start_support[1])))
-    return DenseLattice(terrain=terrain, search=search,
-                        prim_right=dense_primitives(problem.prim_right, r2, True, grid),
-                        prim_left=dense_primitives(problem.prim_left, r2, False, grid),
-                        field=field, bounds=build_bounds(field, NEUTRAL_STANCE), cuts=cuts,
-                        dense=dense, on_points=points)
+    prim_right = dense_primitives(problem.prim_right, r2, True, grid)
+    prim_left = dense_primitives(problem.prim_left, r2, False, grid)
+    starts_right, starts_left = NO_STARTS, NO_STARTS
+    if all_steps:
+        search = search._replace(adjust=np.zeros((0, 3)))
+        root = root_steps(r2, int(problem.support_foot), problem.start_support, POS_QUANTUM,
+                          YAW_QUANTUM)
+        prim_right, starts_right = _with_root(*grid_steps(r2, True, POS_QUANTUM, YAW_QUANTUM),
+                                              root)
+        prim_left, starts_left = _with_root(*grid_steps(r2, False, POS_QUANTUM, YAW_QUANTUM),
+                                            root)
+    return DenseLattice(terrain=terrain, search=search, prim_right=prim_right,
+                        prim_left=prim_left, field=field,
+                        bounds=build_bounds(field, NEUTRAL_STANCE), cuts=cuts, dense=dense,
+                        on_points=points, starts_right=starts_right, starts_left=starts_left,
+                        lazy=lazy)
+
+
+def _with_root(steps: np.ndarray, starts: np.ndarray, root: np.ndarray
+               ) -> tuple[np.ndarray, np.ndarray]:
+    """The grid steps with the root's appended as the last rows (for either foot)."""
+    return (np.ascontiguousarray(np.vstack([steps, root])),
+            np.append(starts, starts[-1] + root.shape[0]).astype(np.int64))
 
 
 def dense_bound_reference(lat: DenseLattice, sup: np.ndarray, foot: int,
@@ -261,15 +272,15 @@ def run_dense(problem: PlanningProblem, budget: float | None = None,
     from stairkit.planner.offline.optimal import max_states, optimal_weight
 
     start = time.perf_counter()
-    lat = lattice if lattice is not None else dense_lattice(problem, points=True)
+    lat = (lattice if lattice is not None
+           else dense_lattice(problem, points=True, all_steps=True, lazy=True))
     cap = max_states(problem)
     arr = allocate_dense(cap, problem.start_swing, problem.start_support,
                          problem.support_foot)
     h0 = root_bound(lat, problem)
     w_num, w_den = optimal_weight(problem)
     weight = w_num / w_den
-    cache = allocate_cache(max(lat.prim_right.shape[0], lat.prim_left.shape[0]), POS_QUANTUM,
-                           YAW_QUANTUM)
+    cache = lattice_cache(lat, cap)
     if h0 >= 0:
         arr.heap_key[0] = weight * h0
         chunks = IterationChunks(None if expansions is not None else budget, expansions,
@@ -282,9 +293,23 @@ def run_dense(problem: PlanningProblem, budget: float | None = None,
             t0 = time.perf_counter()
             ran = dense_best_first(todo, lat.terrain, lat.search, lat.prim_right,
                                    lat.prim_left, lat.bounds, lat.dense, lat.cuts, weight, arr,
-                                   cache)
+                                   cache, lat.starts_right, lat.starts_left, lat.lazy)
             chunks.record(ran, time.perf_counter() - t0)
     return _dense_result(problem, lat, arr, h0, cap, time.perf_counter() - start, weight)
+
+
+def lattice_cache(lat: DenseLattice, capacity: int) -> SuccessorCache:
+    """An empty landing cache for the steps of one support of ``lat``, ``capacity`` states.
+
+    Grid steps (about 1 000 per support): 1 024 supports held (16 MB) instead of 16 384.
+    """
+    links = capacity if lat.lazy else 1
+    if lat.starts_right.shape[0] == 0:
+        return allocate_cache(max(lat.prim_right.shape[0], lat.prim_left.shape[0]),
+                              POS_QUANTUM, YAW_QUANTUM, capacity=links)
+    widest = int(max(np.diff(lat.starts_right).max(), np.diff(lat.starts_left).max()))
+    return allocate_cache(widest, POS_QUANTUM, YAW_QUANTUM, slots=GRID_CACHE_SLOTS,
+                          capacity=links)
 
 
 def open_bound(arr: StanceArrays) -> int:

@@ -26,6 +26,25 @@ empty queue proves the lattice holds none. States live in a
 :class:`~stairkit.planner.offline.stance_arrays.StanceArrays` with :data:`D_COUNTS` counters
 (the stance search's heap and hash table), bounded: the search stops as full when fewer
 slots are left than one expansion may add.
+
+**Grid steps** (planner19, the optimal planner's): the steps of a support are every
+lattice pose R2 admits from it (:func:`~stairkit.planner.offline.dense_steps.grid_steps`,
+about 1 000), not the catalogue and the 5 x 3 x 5 R2 grid, so the lattice's fewest steps
+are those of every checker-valid plan whose footsteps after the root lie on the grid.
+
+**Lazy edges** (``lazy``, planner19). R1, R2 and the bound of a step are tested when it is
+generated, the body and the swing only when its stance is popped: a stance that fails
+then is dropped, and its key, which only tested stances hold, stays free for another
+parent. Exact: f = g + h of a stored stance is still a lower bound on every plan through
+its step, pending stances do not block others of the same key, and a key is held only by
+a tested stance. Three companions keep the queue small: **partial expansion** (with
+weight 1) stores only the children whose f is the popped f (at the first expansion, at
+most it) and queues the parent again at its children's next f; the lazy table of
+supports **defers** a stance whose support another stance expanded with as few steps
+(:func:`~stairkit.planner.offline.dense_cache.defer_stance`), and a swing failing from
+that support queues the deferred ones again
+(:func:`~stairkit.planner.offline.dense_cache.wake_support`); and the largest f popped
+remains a lower bound (the deferred stances' steps are in the queue while they wait).
 """
 
 from __future__ import annotations
@@ -35,22 +54,35 @@ import math
 import numpy as np
 from numba import njit
 
-from stairkit.planner.kernels.dense_field import DenseField, dense_field_hops
-from stairkit.planner.kernels.grid_cells import height_at_point, wrap_angle
+from stairkit.planner.kernels.dense_field import DenseField
+from stairkit.planner.kernels.grid_cells import wrap_angle
 from stairkit.planner.kernels.params import SearchParams, Terrain
-from stairkit.planner.kernels.requirements import apply_primitive
+from stairkit.planner.kernels.requirements import apply_primitive, r2_stance_ok
 from stairkit.planner.offline.dense_cache import (
     UNKNOWN,
     SuccessorCache,
+    defer_stance,
     free_steps,
     record_free,
     store_landing,
     stored_landing,
     support_row,
+    wake_support,
 )
-from stairkit.planner.offline.dense_steps import footstep_fits, place_footstep, step_test
-from stairkit.planner.offline.optimal_checks import Shortcuts, is_calm
-from stairkit.planner.offline.optimal_heuristic import Bounds, lower_bound
+from stairkit.planner.offline.dense_steps import step_test
+from stairkit.planner.offline.optimal_checks import Shortcuts
+from stairkit.planner.offline.optimal_dense_keys import (
+    POS_QUANTUM,
+    REJECT_R1,
+    YAW_QUANTUM,
+    dense_bound,
+    dense_key,
+    dense_successor,
+    snap_pose,
+    state_key,
+    swing_code,
+)
+from stairkit.planner.offline.optimal_heuristic import Bounds
 from stairkit.planner.offline.stance_arrays import (
     EXHAUSTED,
     FOUND,
@@ -68,13 +100,9 @@ from stairkit.planner.offline.stance_arrays import (
 )
 
 __all__ = ["POS_QUANTUM", "YAW_QUANTUM", "D_FMAX", "D_CLOSEST", "D_DOMINATED", "D_COUNTS",
-           "snap_pose",
+           "NO_STARTS", "PENDING", "snap_pose",
            "dense_key", "dense_successor", "dense_bound", "dense_best_first", "REJECT_R1"]
 
-#: Grid of the lattice's footsteps in x and y [m].
-POS_QUANTUM = 0.02
-#: ... and in yaw [rad].
-YAW_QUANTUM = 0.1
 #: Counter: the largest f popped so far (a lower bound on the lattice's plans).
 D_FMAX = S_REJECT + 4
 #: Counter: the stored state nearest the goal centre.
@@ -83,117 +111,18 @@ D_CLOSEST = D_FMAX + 1
 D_DOMINATED = D_CLOSEST + 1
 #: Length of the counters of a dense search.
 D_COUNTS = D_DOMINATED + 1
-#: :func:`dense_successor`'s code of an R1 rejection (R2, body, swing: -1, -2, -3).
-REJECT_R1 = -4.0
-_HALF = 1 << 17  # offset of the 18-bit grid coordinates
-# swing codes: calm support (0), the grid offset (1 .. 2^16), the swing is the start's
-# support, the root itself
-_CALM, _ROOT, _ROOT_SELF = 0, (1 << 16) + 1, (1 << 16) + 2
+#: No per-yaw step table: every step of the arrays from every support (the primitives).
+NO_STARTS = np.zeros(0, dtype=np.int64)
+#: :data:`StanceArrays.apex` of a stored stance whose step's body and swing are untested.
+PENDING = -1.0
 
 
-@njit(cache=True)
-def snap_pose(heights: np.ndarray, x0: float, y0: float, res: float, x: float, y: float,
-              yaw: float) -> tuple[float, float, float, float]:
-    """The grid pose nearest (x, y, yaw) and the map height at it: (x, y, z, yaw)."""
-    sx = round(x / POS_QUANTUM) * POS_QUANTUM
-    sy = round(y / POS_QUANTUM) * POS_QUANTUM
-    sa = round(wrap_angle(yaw) / YAW_QUANTUM) * YAW_QUANTUM
-    return sx, sy, height_at_point(heights, x0, y0, res, sx, sy), sa
-
-
-@njit(cache=True)
-def dense_key(sup_x: float, sup_y: float, sup_yaw: float, foot: int | np.int64, swg: np.ndarray,
-              swing_code: int) -> np.int64:
-    """Packed key of a stance: 18 bits each of grid x and y, 7 of yaw, the foot, 17 of swing.
-
-    Args:
-        sup_x: Support x on the grid [m].
-        sup_y: Support y [m].
-        sup_yaw: Support yaw [rad].
-        foot: Support foot (0 left, 1 right).
-        swg: The swing footstep (x, y, z, yaw).
-        swing_code: -1: the swing's grid offset; else that code (calm, root).
-    """
-    qx = np.int64(round(sup_x / POS_QUANTUM)) + _HALF
-    qy = np.int64(round(sup_y / POS_QUANTUM)) + _HALF
-    qa = np.int64(round(wrap_angle(sup_yaw) / YAW_QUANTUM)) + 64
-    code = np.int64(swing_code)
-    if swing_code < 0:
-        di = np.int64(round((swg[0] - sup_x) / POS_QUANTUM)) + 32
-        dj = np.int64(round((swg[1] - sup_y) / POS_QUANTUM)) + 32
-        da = np.int64(round(wrap_angle(swg[3] - sup_yaw) / YAW_QUANTUM)) + 8
-        code = (((di << 6) | dj) << 4 | da) + 1
-    return ((((qx << 18) | qy) << 7 | qa) << 1 | np.int64(foot)) << 17 | code
-
-
-@njit(cache=True)
-def _code(cuts: Shortcuts, terrain: Terrain, x: float, y: float, root: bool) -> int:
-    """The swing code of a stance of support (x, y) whose swing is its parent's support."""
-    if is_calm(cuts, terrain, x, y):
-        return _CALM
-    return _ROOT if root else -1
-
-
-@njit(cache=True)
-def dense_successor(terrain: Terrain, params: SearchParams, sv: np.ndarray, foot: int,
-                    prim: np.ndarray) -> tuple[bool, bool, float, float, float, float]:
-    """The support footstep a dense step places from support ``sv`` (R1 only).
-
-    Returns:
-        (ok, raw, x, y, z, yaw): ok False when R1 fails on the snapped landing and on its
-        snapped adjustment; raw True when the snapped landing itself holds (no adjustment).
-    """
-    heights, x0, y0, res = terrain.heights, terrain.x0, terrain.y0, terrain.res
-    ax, ay, _, ayaw = apply_primitive(heights, x0, y0, res, sv[0], sv[1], sv[3], prim[0],
-                                      prim[1], prim[2])
-    cx, cy, cz, cyaw = snap_pose(heights, x0, y0, res, ax, ay, ayaw)
-    if math.isfinite(cz) and footstep_fits(terrain, params, cx, cy, cz, cyaw):
-        return True, True, cx, cy, cz, cyaw
-    if params.adjust.shape[0] == 0 or not math.isfinite(cz):
-        return False, False, cx, cy, cz, cyaw
-    ok, bx, by, _, byaw = place_footstep(terrain, params, sv, foot, cx, cy, cz, cyaw)
-    if not ok:
-        return False, False, cx, cy, cz, cyaw
-    cx, cy, cz, cyaw = snap_pose(heights, x0, y0, res, bx, by, byaw)
-    ok = math.isfinite(cz) and footstep_fits(terrain, params, cx, cy, cz, cyaw)
-    return ok, False, cx, cy, cz, cyaw
-
-
-@njit(cache=True)
-def _state_key(arr: StanceArrays, cuts: Shortcuts, terrain: Terrain, v: int) -> np.int64:
-    """The key state ``v`` was stored under."""
-    sv = arr.sup[v]
-    p = arr.parent[v]
-    if p < 0:
-        return dense_key(sv[0], sv[1], sv[3], np.int64(arr.foot[v]), arr.start_swing,
-                         _ROOT_SELF)
-    return dense_key(sv[0], sv[1], sv[3], np.int64(arr.foot[v]), arr.sup[p],
-                     _code(cuts, terrain, sv[0], sv[1], p == 0))
-
-
-@njit(cache=True)
-def dense_bound(bounds: Bounds, dense: DenseField, x: float, y: float, yaw: float, foot: int,
-                sv: np.ndarray) -> int:
-    """Steps left from the stance (support (x, y, yaw) of ``foot``, swing ``sv``); -1: none.
-
-    The larger of the distance field's :func:`~stairkit.planner.offline.optimal_heuristic.
-    lower_bound` and the dense stance field's
-    :func:`~stairkit.planner.kernels.dense_field.dense_field_hops`.
-    """
-    h = lower_bound(bounds, x, y, yaw, foot, sv[0], sv[1], sv[3], True)
-    if h < 0:
-        return -1
-    d = dense_field_hops(dense, x, y, yaw, foot)
-    if d < 0:
-        return -1
-    return max(h, d)
-
-
-@njit(cache=True)
 def dense_best_first(n_expand: int, terrain: Terrain, params: SearchParams,
                      prim_right: np.ndarray, prim_left: np.ndarray, bounds: Bounds,
                      dense: DenseField, cuts: Shortcuts, weight: float,
-                     arr: StanceArrays, cache: SuccessorCache) -> int:
+                     arr: StanceArrays, cache: SuccessorCache,
+                     starts_right: np.ndarray = NO_STARTS, starts_left: np.ndarray = NO_STARTS,
+                     lazy: bool = False) -> int:
     """Run at most ``n_expand`` expansions of the A* (module docstring); return how many ran.
 
     ``weight`` w orders the queue by g + w h (1: A*, the fewest steps; w > 1: weighted A*,
@@ -205,13 +134,76 @@ def dense_best_first(n_expand: int, terrain: Terrain, params: SearchParams,
     before the support's expansion, it is skipped when popped); counted in
     ``counts[D_DOMINATED]``.
 
+    ``starts_right`` / ``starts_left`` (the grid steps, :func:`~stairkit.planner.offline.
+    dense_steps.grid_steps`): the steps of a support of yaw point a are the rows
+    ``starts[a]:starts[a + 1]``, the root's the last rows (``starts[-2]:starts[-1]``);
+    empty (:data:`NO_STARTS`): every row from every support. ``lazy``: the body and the
+    swing of a step are tested when its stance is popped, not when it is stored (module
+    docstring, "Lazy edges").
+
     Sets ``counts[S_STATUS]``: found (``counts[S_FOUND]`` the goal state), exhausted (the
     proof), full (the memory bound: checked before a state is popped) or still running.
     """
+    return _best_first(n_expand, terrain, params, prim_right, prim_left, starts_right,
+                       starts_left, bounds, dense, cuts, weight, arr, cache, lazy)
+
+
+@njit(cache=True)
+def _rows(starts: np.ndarray, n: int, sv: np.ndarray, root: bool) -> tuple[int, int]:
+    """The step rows of a support ``sv`` (:func:`dense_best_first`'s ``starts``)."""
+    if starts.shape[0] == 0:
+        return 0, n
+    if root:
+        return int(starts[-2]), int(starts[-1])
+    a = int(round(wrap_angle(sv[3]) / YAW_QUANTUM)) + (starts.shape[0] - 2) // 2
+    return int(starts[a]), int(starts[a + 1])
+
+
+@njit(cache=True)
+def _verify(arr: StanceArrays, terrain: Terrain, params: SearchParams, v: int) -> float:
+    """The body and swing of the step that stored ``v`` (its apex, or < 0: rejected)."""
+    p = arr.parent[v]
+    swg = arr.start_swing if arr.parent[p] < 0 else arr.sup[arr.parent[p]]
+    return step_test(terrain, params, swg, arr.sup[p], int(arr.foot[p]), arr.sup[v])
+
+
+@njit(cache=True)
+def _wake(arr: StanceArrays, cache: SuccessorCache, bounds: Bounds, dense: DenseField,
+          p: int) -> None:
+    """Queue again every stance deferred on the support of state ``p`` (now unsafe)."""
+    u = wake_support(cache, arr.sup[p], int(arr.foot[p]))
+    while u >= 0:
+        q = arr.parent[u]
+        swg = arr.start_swing if q < 0 else arr.sup[q]
+        su = arr.sup[u]
+        h = dense_bound(bounds, dense, su[0], su[1], su[3], int(arr.foot[u]), swg)
+        heap_push(arr, arr.g[u] + h - 1e-3 * arr.g[u], u)
+        u = cache.link[u]
+
+
+@njit(cache=True)
+def _closer(arr: StanceArrays, params: SearchParams, n: int) -> None:
+    """Make ``n`` the closest stance to the goal centre if it is closer."""
+    gx, gy = params.goal_x, params.goal_y
+    c = arr.counts[D_CLOSEST]
+    if (math.hypot(arr.sup[n, 0] - gx, arr.sup[n, 1] - gy)
+            < math.hypot(arr.sup[c, 0] - gx, arr.sup[c, 1] - gy)):
+        arr.counts[D_CLOSEST] = n
+
+
+@njit(cache=True)
+def _best_first(n_expand: int, terrain: Terrain, params: SearchParams,
+                prim_right: np.ndarray, prim_left: np.ndarray, starts_right: np.ndarray,
+                starts_left: np.ndarray, bounds: Bounds, dense: DenseField, cuts: Shortcuts,
+                weight: float, arr: StanceArrays, cache: SuccessorCache, lazy: bool) -> int:
+    """:func:`dense_best_first`'s loop."""
     gx, gy, gr = params.goal_x, params.goal_y, params.goal_r
     cap = arr.sup.shape[0]
     widest = max(prim_right.shape[0], prim_left.shape[0])
+    if starts_right.shape[0] > 0:
+        widest = int(max(np.max(np.diff(starts_right)), np.max(np.diff(starts_left))))
     cand = np.empty(4)
+    partial = lazy and weight == 1.0
     done = 0
     while done < n_expand:
         if arr.counts[S_HEAP] == 0:
@@ -222,9 +214,22 @@ def dense_best_first(n_expand: int, terrain: Terrain, params: SearchParams,
             return done
         f = arr.heap_key[0]
         v = heap_pop(arr)
-        if arr.slot_state[key_slot(arr.keys, _state_key(arr, cuts, terrain, v))] != v:
-            continue  # a shorter path to the same stance replaced it
+        vslot = key_slot(arr.keys, state_key(arr, cuts, terrain, v))
+        w = arr.slot_state[vslot]
+        if arr.keys[vslot] != 0 and w != v and (not lazy or arr.g[w] <= arr.g[v]):
+            continue  # a shorter path to the same stance replaced it (lazy: as short)
         arr.counts[D_FMAX] = max(arr.counts[D_FMAX], np.int64(round(f + 1e-3 * arr.g[v])))
+        if arr.apex[v] == PENDING:
+            apex = _verify(arr, terrain, params, v)
+            if apex < 0.0:
+                arr.counts[S_REJECT - int(apex)] += 1
+                if apex == -3.0:  # the stances deferred on the parent's support may hold
+                    _wake(arr, cache, bounds, dense, arr.parent[v])
+                continue  # its key stays free for another parent
+            arr.apex[v] = apex
+            arr.keys[vslot] = state_key(arr, cuts, terrain, v) + 1
+            arr.slot_state[vslot] = v
+            _closer(arr, params, v)
         sv = arr.sup[v]
         if math.hypot(sv[0] - gx, sv[1] - gy) <= gr:
             arr.counts[S_FOUND] = v
@@ -233,19 +238,32 @@ def dense_best_first(n_expand: int, terrain: Terrain, params: SearchParams,
         swg = arr.start_swing if arr.parent[v] < 0 else arr.sup[arr.parent[v]]
         foot = int(arr.foot[v])
         root = arr.parent[v] < 0
-        if not root:
+        if not root and lazy:
+            if defer_stance(cache, sv, foot, int(arr.g[v]), v):
+                arr.counts[D_DOMINATED] += 1
+                continue
+        elif not root:
             g_free = free_steps(cache, sv, foot)
             if 0 <= g_free <= arr.g[v]:
                 arr.counts[D_DOMINATED] += 1
                 continue
+        # partial expansion: the children of f at most the popped f (first) or equal to it
+        f_pop = np.int64(round(f + 1e-3 * arr.g[v]))
+        if root:
+            first = arr.counts[S_EXPANSIONS] == 0
+        else:
+            first = f_pop <= arr.g[v] + dense_bound(bounds, dense, sv[0], sv[1], sv[3], foot,
+                                                    swg)
+        f_next = np.int64(1 << 40)
         done += 1
         arr.counts[S_EXPANSIONS] += 1
         nfoot = 1 - foot
         prims = prim_right if foot == 1 else prim_left
+        lo, hi = _rows(starts_right if foot == 1 else starts_left, prims.shape[0], sv, root)
         g_new = arr.g[v] + 1
         swung_out = False
         row = -1 if root else support_row(cache, sv, foot)
-        for k in range(prims.shape[0]):
+        for k in range(lo, hi):
             ax, ay, _, ayaw = apply_primitive(terrain.heights, terrain.x0, terrain.y0,
                                               terrain.res, sv[0], sv[1], sv[3], prims[k, 0],
                                               prims[k, 1], prims[k, 2])
@@ -254,35 +272,46 @@ def dense_best_first(n_expand: int, terrain: Terrain, params: SearchParams,
             # a stored support at the snapped landing passed R1 there: no adjustment, the
             # successor is that stance; skip it before the costly tests if no shorter
             slot = key_slot(arr.keys, dense_key(qx, qy, qa, nfoot, sv,
-                                                _code(cuts, terrain, qx, qy, root)))
+                                                swing_code(cuts, terrain, qx, qy, root)))
             if arr.keys[slot] != 0 and arr.g[arr.slot_state[slot]] <= g_new:
                 continue
-            if row >= 0 and cache.status[row, k] != UNKNOWN:
-                ok, cx, cy, cz, cyaw = stored_landing(cache, row, k, terrain)
+            if row >= 0 and cache.status[row, k - lo] != UNKNOWN:
+                ok, cx, cy, cz, cyaw = stored_landing(cache, row, k - lo, terrain)
             else:
                 ok, _, cx, cy, cz, cyaw = dense_successor(terrain, params, sv, foot, prims[k])
                 if row >= 0:
-                    store_landing(cache, row, k, ok, cx, cy, cyaw)
+                    store_landing(cache, row, k - lo, ok, cx, cy, cyaw)
             if not ok:
                 arr.counts[S_REJECT] += 1
                 continue
             cand[0], cand[1], cand[2], cand[3] = cx, cy, cz, cyaw
-            g_free = free_steps(cache, cand, nfoot)
+            g_free = -1 if lazy else free_steps(cache, cand, nfoot)
             if 0 <= g_free <= g_new:
                 arr.counts[D_DOMINATED] += 1
                 continue  # dominated before it is stored
             h = dense_bound(bounds, dense, cx, cy, cyaw, nfoot, sv)
             if h < 0:
                 continue
-            slot = key_slot(arr.keys, dense_key(cx, cy, cyaw, nfoot, sv,
-                                                _code(cuts, terrain, cx, cy, root)))
+            if partial and (g_new + h > f_pop or (not first and g_new + h < f_pop)):
+                if g_new + h > f_pop:
+                    f_next = min(f_next, np.int64(g_new + h))
+                continue  # stored by another partial expansion of v
+            key = dense_key(cx, cy, cyaw, nfoot, sv, swing_code(cuts, terrain, cx, cy, root))
+            slot = key_slot(arr.keys, key)
             if arr.keys[slot] != 0 and arr.g[arr.slot_state[slot]] <= g_new:
                 continue
-            apex = step_test(terrain, params, swg, sv, foot, cand)
-            if apex < 0.0:
-                arr.counts[S_REJECT - int(apex)] += 1
-                swung_out = swung_out or apex == -3.0
-                continue
+            if lazy:
+                if not r2_stance_ok(foot, sv[0], sv[1], sv[2], sv[3], cx, cy, cz, cyaw,
+                                    params.r2):
+                    arr.counts[S_REJECT + 1] += 1
+                    continue
+                apex = PENDING
+            else:
+                apex = step_test(terrain, params, swg, sv, foot, cand)
+                if apex < 0.0:
+                    arr.counts[S_REJECT - int(apex)] += 1
+                    swung_out = swung_out or apex == -3.0
+                    continue
             n = arr.counts[S_STATES]
             for d in range(4):
                 arr.sup[n, d] = cand[d]
@@ -290,15 +319,14 @@ def dense_best_first(n_expand: int, terrain: Terrain, params: SearchParams,
             arr.parent[n] = v
             arr.g[n] = g_new
             arr.apex[n] = apex
-            arr.keys[slot] = dense_key(cx, cy, cyaw, nfoot, sv,
-                                       _code(cuts, terrain, cx, cy, root)) + 1
-            arr.slot_state[slot] = n
             arr.counts[S_STATES] = n + 1
-            c = arr.counts[D_CLOSEST]
-            if (math.hypot(cx - gx, cy - gy)
-                    < math.hypot(arr.sup[c, 0] - gx, arr.sup[c, 1] - gy)):
-                arr.counts[D_CLOSEST] = n
+            if not lazy:
+                arr.keys[slot] = key + 1
+                arr.slot_state[slot] = n
+                _closer(arr, params, n)
             heap_push(arr, g_new + weight * h - 1e-3 * g_new, n)
-        if not root and not swung_out:
+        if not root and not swung_out and not lazy:
             record_free(cache, sv, foot, int(arr.g[v]))
+        if partial and f_next < (1 << 40):
+            heap_push(arr, f_next - 1e-3 * arr.g[v], v)
     return done

@@ -6,7 +6,9 @@ A dictionary of stance keys (tuples: grid x, grid y, grid yaw, foot, swing code)
 :func:`dense_edges`, the lattice's definition, which the tests' exhaustive search walks
 too. Same order as the compiled loop, so the same expansions and the same plan, the
 swing-free supports included (a dictionary of support keys, recording at most
-``free_capacity`` supports as the compiled table does).
+``free_capacity`` supports as the compiled table does), the grid steps (:func:`step_rows`)
+and the lazy edges (a stance stored with its body and swing untested enters the
+dictionary of keys when popped and tested) with their partial expansions.
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ import math
 
 import numpy as np
 
-from stairkit.planner.kernels.requirements import apply_primitive
+from stairkit.planner.kernels.requirements import apply_primitive, r2_stance_ok
 from stairkit.planner.offline.dense_cache import FREE_SLOTS
 from stairkit.planner.offline.dense_steps import step_test
 from stairkit.planner.offline.optimal_checks import is_calm
@@ -29,7 +31,7 @@ from stairkit.planner.offline.optimal_dense_kernel import (
 )
 from stairkit.planner.problem import PlanningProblem
 
-__all__ = ["stance_key_reference", "dense_edges", "dense_search_reference"]
+__all__ = ["stance_key_reference", "step_rows", "dense_edges", "dense_search_reference"]
 
 
 def stance_key_reference(lat: DenseLattice, sup: np.ndarray, foot: int, swg: np.ndarray,
@@ -51,21 +53,43 @@ def stance_key_reference(lat: DenseLattice, sup: np.ndarray, foot: int, swg: np.
     return (ix, iy, ia, int(foot), code)
 
 
+def _support(sup: np.ndarray, foot: int) -> tuple[int, int, int, int]:
+    """The grid key of a support footstep of ``foot``."""
+    return (round(sup[0] / POS_QUANTUM), round(sup[1] / POS_QUANTUM),
+            round(_wrap(sup[3]) / YAW_QUANTUM), int(foot))
+
+
 def _wrap(a: float) -> float:
     return (a + math.pi) % (2.0 * math.pi) - math.pi
 
 
-def dense_edges(lat: DenseLattice, swg: np.ndarray, sup: np.ndarray, foot: int
-                ) -> list[tuple[np.ndarray, float, int]]:
+def step_rows(lat: DenseLattice, sup: np.ndarray, foot: int, root: bool) -> np.ndarray:
+    """The steps of support ``sup`` of ``foot`` (``root``: the start's): (m, 3).
+
+    Every row of the primitives, or with the grid steps the rows of ``sup``'s yaw point
+    (the root's: the last rows).
+    """
+    prims = lat.prim_right if foot == 1 else lat.prim_left
+    starts = lat.starts_right if foot == 1 else lat.starts_left
+    if starts.shape[0] == 0:
+        return prims
+    if root:
+        return prims[starts[-2]:starts[-1]]
+    a = round(_wrap(float(sup[3])) / YAW_QUANTUM) + (starts.shape[0] - 2) // 2
+    return prims[starts[a]:starts[a + 1]]
+
+
+def dense_edges(lat: DenseLattice, swg: np.ndarray, sup: np.ndarray, foot: int,
+                root: bool = False) -> list[tuple[np.ndarray, float, int]]:
     """Every edge of stance (swg, sup): (new support footstep, apex, index of the step).
 
     The step's landing snapped to the grid, adjusted (and snapped) if R1 fails there, then
     R2, the body cylinder and the swing: the lattice's definition (module docstring of
-    :mod:`~stairkit.planner.offline.optimal_dense_kernel`).
+    :mod:`~stairkit.planner.offline.optimal_dense_kernel`). ``root``: the start's stance
+    (its own grid steps).
     """
     out = []
-    prims = lat.prim_right if foot == 1 else lat.prim_left
-    for k, prim in enumerate(prims):
+    for k, prim in enumerate(step_rows(lat, sup, foot, root)):
         ok, _, cx, cy, cz, cyaw = dense_successor(lat.terrain, lat.search, sup, foot, prim)
         if not ok:
             continue
@@ -86,7 +110,7 @@ def dense_search_reference(problem: PlanningProblem, lat: DenseLattice,
     """
     t, s = lat.terrain, lat.search
     sups = [np.asarray(problem.start_support, dtype=np.float64).copy()]
-    feet, parents, gs = [int(problem.support_foot)], [-1], [0]
+    feet, parents, gs, pending = [int(problem.support_foot)], [-1], [0], [False]
     keys: list[tuple] = [("start",)]
     best = {keys[0]: 0}
     h0 = root_bound(lat, problem)
@@ -95,25 +119,58 @@ def dense_search_reference(problem: PlanningProblem, lat: DenseLattice,
     queue: list[tuple[float, int]] = [(weight * h0, 0)]
     done, fmax = 0, 0
     free: dict[tuple, int] = {}  # swing-free support -> fewest steps it was expanded at
+    rec: dict[tuple, list] = {}  # lazy: support -> [steps, expanded stance, deferred or None]
     gx, gy, gr = s.goal_x, s.goal_y, s.goal_r
+    partial = lat.lazy and weight == 1.0
     while queue and done < n_expand:
         f, v = heapq.heappop(queue)
-        if best[keys[v]] != v:
+        w = best.get(keys[v], v)
+        if w != v and (not lat.lazy or gs[w] <= gs[v]):
             continue
         fmax = max(fmax, round(f + 1e-3 * gs[v]))
+        if pending[v]:
+            p = parents[v]
+            grand = np.asarray(problem.start_swing, float) if parents[p] < 0 else sups[parents[p]]
+            apex = step_test(t, s, grand, sups[p], feet[p], sups[v])
+            if apex < 0.0:
+                if apex == -3.0:  # wake the stances deferred on the parent's support
+                    rk = _support(sups[p], feet[p])
+                    if rk in rec:
+                        for u in reversed(rec[rk][2] or []):
+                            su = sups[u]
+                            swu = (np.asarray(problem.start_swing, float) if parents[u] < 0
+                                   else sups[parents[u]])
+                            h = dense_bound_reference(lat, su, feet[u], swu)
+                            heapq.heappush(queue, (gs[u] + h - 1e-3 * gs[u], u))
+                        rec[rk][2] = None  # unsafe
+                continue
+            pending[v] = False
+            best[keys[v]] = v
         sv = sups[v]
         if math.hypot(sv[0] - gx, sv[1] - gy) <= gr:
             return gs[v], done, fmax
         root = parents[v] < 0
-        sk = (round(sv[0] / POS_QUANTUM), round(sv[1] / POS_QUANTUM),
-              round(_wrap(sv[3]) / YAW_QUANTUM), feet[v])
-        if not root and sk in free and free[sk] <= gs[v]:
+        sk = _support(sv, feet[v])
+        if not root and lat.lazy:
+            if sk not in rec:
+                if len(rec) < free_capacity:
+                    rec[sk] = [gs[v], v, []]
+            elif rec[sk][2] is not None and rec[sk][1] != v and rec[sk][0] <= gs[v]:
+                rec[sk][2].append(v)
+                continue  # deferred until a swing from that support fails
+            elif gs[v] < rec[sk][0]:
+                rec[sk][0], rec[sk][1] = gs[v], v
+        elif not root and sk in free and free[sk] <= gs[v]:
             continue  # dominated: that support's every successor is stored as short
-        done += 1
         swg = np.asarray(problem.start_swing, float) if root else sups[parents[v]]
+        f_pop = round(f + 1e-3 * gs[v])
+        first = done == 0 if root else f_pop <= gs[v] + dense_bound_reference(lat, sv, feet[v],
+                                                                              swg)
+        f_next = None
+        done += 1
         foot, g_new = feet[v], gs[v] + 1
         swung_out = False
-        for prim in (lat.prim_right if foot == 1 else lat.prim_left):
+        for prim in step_rows(lat, sv, foot, root):
             ax, ay, _, ayaw = apply_primitive(t.heights, t.x0, t.y0, t.res, sv[0], sv[1],
                                               sv[3], prim[0], prim[1], prim[2])
             raw = np.array(snap_pose(t.heights, t.x0, t.y0, t.res, ax, ay, ayaw))
@@ -126,28 +183,39 @@ def dense_search_reference(problem: PlanningProblem, lat: DenseLattice,
             cand = np.array([cx, cy, cz, cyaw])
             ck = (round(cx / POS_QUANTUM), round(cy / POS_QUANTUM),
                   round(_wrap(cyaw) / YAW_QUANTUM), 1 - foot)
-            if ck in free and free[ck] <= g_new:
+            if not lat.lazy and ck in free and free[ck] <= g_new:
                 continue  # dominated before it is stored
             h = dense_bound_reference(lat, cand, 1 - foot, sv)
             if h < 0:
                 continue
+            if partial and (g_new + h > f_pop or (not first and g_new + h < f_pop)):
+                if g_new + h > f_pop:
+                    f_next = g_new + h if f_next is None else min(f_next, g_new + h)
+                continue  # stored by another partial expansion of v
             key = stance_key_reference(lat, cand, 1 - foot, sv, root)
             if key in best and gs[best[key]] <= g_new:
                 continue
-            apex = step_test(t, s, swg, sv, foot, cand)
-            if apex < 0.0:
-                swung_out = swung_out or apex == -3.0
-                continue
+            if lat.lazy:
+                if not r2_stance_ok(foot, *sv, *cand, s.r2):
+                    continue
+            else:
+                apex = step_test(t, s, swg, sv, foot, cand)
+                if apex < 0.0:
+                    swung_out = swung_out or apex == -3.0
+                    continue
+                best[key] = len(sups)
             sups.append(cand)
             feet.append(1 - foot)
             parents.append(v)
             gs.append(g_new)
             keys.append(key)
-            best[key] = len(sups) - 1
+            pending.append(lat.lazy)
             heapq.heappush(queue, (g_new + weight * h - 1e-3 * g_new, len(sups) - 1))
-        if not root and not swung_out:
+        if not root and not swung_out and not lat.lazy:
             if sk in free:
                 free[sk] = min(free[sk], gs[v])
             elif len(free) < free_capacity:
                 free[sk] = gs[v]
+        if partial and f_next is not None:
+            heapq.heappush(queue, (f_next - 1e-3 * gs[v], v))
     return -1, done, fmax
