@@ -2,14 +2,17 @@
 
 Per world and seed, an ``--iterations`` run of the default planner (deterministic) and its
 statistics (the seed searches, the tube refinement), then the tube search
-(:func:`~stairkit.planner.offline.refine.refine_plan`) re-run on that run's final plan with
-each bound (the dense stance field on 4 cm blocks, or on the lattice's points) and tube
-radius, without the gap rule, for at most ``--expansions``: the tube's bound at the start,
-the expansions and time to a shorter plan or a proof. With ``--optimal-budget`` the optimal
+(:func:`~stairkit.planner.offline.refine.refine_plan`) re-run on that run's final plan
+(``--plan seed``: on the first seed search's plan) with each bound (the dense stance field
+on 4 cm blocks, or on the lattice's points), tube radius and weight (one search each; 1:
+the A*), without the gap rule, for at most ``--expansions``: the tube's bound at the
+start, the expansions and time to a shorter plan or a proof. With ``--optimal-budget`` the optimal
 planner's plan (dense lattice) is computed too and the farthest of its footsteps from the
 RRT* plan's polyline is printed (is the optimum's route inside the tube?).
 
     python benchmarks/refine_diag.py --worlds corridor_yaw --iterations 20000 --seeds 0 1 2
+    python benchmarks/refine_diag.py --worlds three_flights --plan seed --bounds points \
+        --weights 2 1.2 1 --radii 0.6 1.0
 
 Prints one line per measurement and writes ``benchmarks/results/refine_diag.json``
 (``--output`` elsewhere).
@@ -64,7 +67,8 @@ def main() -> None:
     ap.add_argument("--seeds", type=int, nargs="+", default=[0])
     ap.add_argument("--radii", type=float, nargs="+", default=[0.6])
     ap.add_argument("--bounds", nargs="+", default=["blocks", "points"])
-    ap.add_argument("--weights", type=float, nargs="+", default=[1.0])
+    ap.add_argument("--weights", type=float, nargs="+", default=[1.0],
+                    help="one tube search per weight (1: the A*, without the gap rule)")
     ap.add_argument("--expansions", type=int, default=20000)
     ap.add_argument("--optimal-budget", type=float, default=0.0)
     ap.add_argument("--plan", choices=("final", "seed"), default="final",
@@ -117,7 +121,7 @@ def main() -> None:
                     t1 = time.process_time()
                     ref = refine_plan(problem, poses, None, args.expansions, radius,
                                       gap=1 << 20, points=bound == "points",
-                                      weight=weight)
+                                      weights=(weight,))
                     tube = {"bound": bound, "radius": radius, "weight": weight,
                             "h0": ref.h0,
                             "steps": ref.steps, "proved": ref.proved,
