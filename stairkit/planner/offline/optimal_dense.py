@@ -346,10 +346,16 @@ def _dense_result(problem: PlanningProblem, lat: DenseLattice, arr: StanceArrays
         status = "unreachable"
         reason = ("proof: the distance field shows the goal unreachable from the start (no "
                   "chain of footable cells within one R2 step and the R2 rise of each other)")
-        if lat.on_points:
-            reason = ("proof: the distance field or the dense stance field shows the goal "
-                      "unreachable from the start (no chain of R2 steps between footable "
-                      "cells, with R2's headings, rises and the body cylinder)")
+        if lat.on_points and lower_bound_reference(
+                lat.field, NEUTRAL_STANCE, np.asarray(problem.start_support, dtype=np.float64),
+                problem.support_foot, None) >= 0:
+            # Only the field on the lattice's points rules the goal out: a statement about
+            # the lattice's poses, not the world's (a plan between them is not ruled out).
+            status = "no-plan"
+            reason = (f"proof: {where} holds no plan: its stance field on the lattice's "
+                      "points joins no chain of R2 steps from the start to the goal (footsteps "
+                      "between the points are not ruled out: --planner rrtstar places them "
+                      "anywhere)")
     elif code == FOUND:
         status = "found"
         chain = [int(arr.counts[3])]
