@@ -16,6 +16,7 @@ import numpy as np
 
 __all__ = [
     "BOUNDARY_TOLERANCE",
+    "TREAD_HEIGHT_DECIMALS",
     "RectShape",
     "PolygonShape",
     "CircleShape",
@@ -26,6 +27,12 @@ __all__ = [
 
 #: Points this close to a shape's boundary count as inside [m].
 BOUNDARY_TOLERANCE = 1e-9
+
+#: Decimal places (of a metre) that a tread's height ``from + k*rise`` is rounded to, so that
+#: a flight written in decimal metres lands on the decimal height: a flight of three 0.15 m
+#: steps down from 0.45 m ends at 0.0 m, not at 5.6e-17 m (a height of its own on the map,
+#: in the plots' colour scales and in R1's one-patch test).
+TREAD_HEIGHT_DECIMALS = 9
 
 Point = tuple[float, float]
 Bounds = tuple[float, float, float, float]
@@ -230,7 +237,8 @@ class StairsShape:
 
     def heights_at(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
         """Tread height under each point [m] (meaningful where ``contains``)."""
-        heights: np.ndarray = self.from_height + self.tread_index(x, y) * self.rise
+        heights: np.ndarray = np.round(self.from_height + self.tread_index(x, y) * self.rise,
+                                       TREAD_HEIGHT_DECIMALS)
         return heights
 
     @property
@@ -239,8 +247,8 @@ class StairsShape:
         return self.steps * self.tread
 
     def tread_height(self, k: int) -> float:
-        """Height of tread k (1-based) [m]."""
-        return self.from_height + k * self.rise
+        """Height of tread k (1-based) [m], rounded to ``TREAD_HEIGHT_DECIMALS``."""
+        return round(self.from_height + k * self.rise, TREAD_HEIGHT_DECIMALS)
 
     def treads(self) -> tuple[tuple[RectShape, float], ...]:
         """The treads as (rectangle, height) pairs, k = 1..steps, in painting order."""

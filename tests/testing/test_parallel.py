@@ -10,9 +10,10 @@ import pytest
 from stairkit.cli.main import main
 from tests.testing.worlds import WALL_ON_PATH, world_copy
 
-# The wall beside the path: 5 steps; across it: 9 steps with R3's body volume (seeds 0, 1;
-# 11 and 9 with the paper's cylinder), so max_cost 8 fails wall_on_path (exit 3).
-_EXPECT = "expect:\n  plan: {iterations: 800, seeds: [0, 1], success_rate: 1.0, max_cost: 8}\n"
+# The wall beside the path: 5 steps; across it: 8 steps at 800 iterations with R3's body
+# volume (seeds 0, 1; 9 before the plan refinement of 4721087), so max_cost 6 passes
+# wall_small and fails wall_on_path (exit 3).
+_EXPECT = "expect:\n  plan: {iterations: 800, seeds: [0, 1], success_rate: 1.0, max_cost: 6}\n"
 
 
 def test_ray_jobs_match_the_serial_run(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:

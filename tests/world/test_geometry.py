@@ -97,6 +97,19 @@ def test_stairs_treads_agree_with_heights_at() -> None:
     assert stairs.outline().contains(x, y).tolist() == inside.tolist()
 
 
+def test_a_flight_written_in_decimal_metres_ends_at_its_decimal_height() -> None:
+    # 0.45 + 3 * -0.15 is 5.6e-17 in floating point: a height of its own beside the floor's
+    # 0.0 on the map (R1's one-patch test, the plots' colour scales); 0.1 * 3 is
+    # 0.30000000000000004. Tread heights are rounded to TREAD_HEIGHT_DECIMALS.
+    down = StairsShape((0.0, 0.0), 0.0, width=1.0, tread=0.31, rise=-0.15, steps=3,
+                       from_height=0.45)
+    assert [down.tread_height(k) for k in (1, 2, 3)] == [0.3, 0.15, 0.0]
+    along = np.array([0.1, 0.4, 0.8])
+    assert down.heights_at(along, np.zeros(3)).tolist() == [0.3, 0.15, 0.0]
+    up = StairsShape((0.0, 0.0), 0.0, width=1.0, tread=0.3, rise=0.1, steps=3, from_height=0.0)
+    assert [r[1] for r in up.treads()] == [0.1, 0.2, 0.3]
+
+
 def test_translated_shapes() -> None:
     shapes: list[Shape] = [
         RectShape((0.0, 0.0), (1.0, 1.0), 0.3), PolygonShape(((0, 0), (1, 0), (0, 1))),
