@@ -140,3 +140,34 @@ def test_doorway_iterations_run_inserts_the_tube_plan_of_the_dense_optimum() -> 
     report = check_plan(out.plan, p.emap, p.robot.planner, tuple(p.world.goal.center),
                         float(p.world.goal.radius), p.robot.foot_size)
     assert report.ok, report.message
+
+
+def test_the_seed_tube_is_skipped_when_the_process_gets_too_little_cpu_for_its_fields() -> None:
+    # rrt20: a budgeted run's tube needs REFINE_MIN_S of CPU, not of wall time: at the CPU
+    # rate the process got since the budget started (here none: the clocks say 0.5 s of
+    # wall time and no CPU) its 1.75 s would give the fields too little
+    import time
+
+    import stairkit.planner.offline.refine as refine
+
+    pb = problem(flat(3.0, 2.4), GOAL, radius=0.15, start_x=1.0, start_y=1.2)
+    detour = _detour(pb)
+    cpu = time.process_time()
+    stats: dict[str, float] = {}
+    assert refine.refine_seed(pb, detour, 5.0, None, time.perf_counter() - 0.5, stats,
+                              cpu + 0.01) is None
+    assert stats["tube_skipped"] == 2.0 and stats["cpu_rate"] < 0.1 and "tube_h0" not in stats
+    # an --iterations run ignores the rate (it shortens the detour); at a whole core the
+    # tube runs (what it finds in its seconds depends on the machine: not asserted)
+    stats = {}
+    assert refine.refine_seed(pb, detour, None, 20000, time.perf_counter() - 0.5, stats,
+                              cpu + 0.01) is not None
+    assert "cpu_rate" not in stats and stats["tube_steps"] < len(detour) - 2
+    stats = {}
+    refine.refine_seed(pb, detour, 5.0, None, time.perf_counter(), stats, time.process_time())
+    assert stats["cpu_rate"] == 1.0 and "tube_skipped" not in stats and stats["tube_h0"] > 0
+    # the rate: 1 within RATE_MIN_WALL_S, CPU per wall second after, at most 1
+    now = time.perf_counter()
+    assert refine.cpu_rate(now, time.process_time()) == 1.0
+    assert refine.cpu_rate(now - 1.0, time.process_time() - 0.25) == pytest.approx(0.25, 0.1)
+    assert refine.cpu_rate(now - 1.0, time.process_time() - 3.0) == 1.0

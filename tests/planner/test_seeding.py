@@ -152,3 +152,27 @@ def test_the_refining_search_replaces_the_first_seed_only_by_a_shorter_plan() ->
     assert [p.tobytes() for p in again.poses] == [p.tobytes() for p in seed.poses]
     only, none = seeding.anytime_seed(pb, None, 2000, 2.0)  # w <= 2: one search
     assert none["refine_steps"] == -1 and none["refine_expansions"] == 0
+
+
+def test_the_first_search_may_go_on_past_the_share_while_it_holds_no_plan(monkeypatch) -> None:
+    # rrt20: the first search needs 61 expansions on STAIRS; an 80-iteration run's share
+    # (0.7) allows 56, SEED_FIRST_SHARE (0.9) 72: the first search gets its plan, and the
+    # second gets nothing (the share is spent); with the first bounded by the share, none
+    import stairkit.planner.offline.seeding as seeding
+
+    pb = problem(STAIRS, GOAL)
+    first = seeding.find_seed(pb, None, 5000, 6.0)
+    assert first.expansions == 61
+    assert seeding.seed_bounds(20000, 0.7, None, 80) == seeding.SeedBounds(None, 56, None, 72)
+    assert seeding.seed_bounds(20000, 0.7, 5.0, None) == seeding.SeedBounds(
+        pytest.approx(3.5), 20000, pytest.approx(4.5), 20000)
+    assert seeding.seed_bounds(100, 0.95, None, 1000).first_expansions == 100
+    found = run_rrtstar(pb, iterations=80, seed=0)
+    stats = found.stats
+    assert stats["seed_first_steps"] == first.steps and stats["seed_expansions"] == 61
+    assert stats["refine_expansions"] == 0 and stats["seed_inserted"] > 0
+    assert found.success
+    _checked(pb, found)
+    monkeypatch.setattr(seeding, "SEED_FIRST_SHARE", 0.0)
+    bounded = run_rrtstar(pb, iterations=80, seed=0)
+    assert bounded.stats["seed_first_steps"] == -1 and bounded.stats["seed_expansions"] == 56

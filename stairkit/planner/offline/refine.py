@@ -49,10 +49,11 @@ from stairkit.planner.offline.stance_arrays import EXHAUSTED, FOUND, FULL, S_EXP
 from stairkit.planner.offline.tube import tube_problem
 from stairkit.planner.problem import PlanningProblem
 
-__all__ = ["REFINE_AT", "REFINE_SHARE", "REFINE_MIN_S", "REFINE_RADII", "REFINE_RADIUS",
-           "REFINE_GAP", "REFINE_POINTS", "REFINE_WEIGHTS", "REFINE_STATES", "Refinement",
-           "Tube", "prepare_refinement", "tube_lattice", "tube_search", "refine_plan",
-           "refine_stats", "refine_seed", "refine_tree"]
+__all__ = ["REFINE_AT", "REFINE_SHARE", "REFINE_MIN_S", "RATE_MIN_WALL_S", "cpu_rate",
+           "REFINE_RADII", "REFINE_RADIUS",
+           "REFINE_GAP", "REFINE_POINTS", "REFINE_WEIGHTS", "REFINE_SHORTENED_SEED",
+           "REFINE_STATES", "Refinement", "Tube", "prepare_refinement", "tube_lattice",
+           "tube_search", "refine_plan", "refine_stats", "refine_seed", "refine_tree"]
 
 #: Share of the budget (seconds, or an ``--iterations`` run's iterations) RRT* runs before
 #: the refinement, when its tree holds a plan by then (else as soon as it does).
@@ -73,6 +74,9 @@ REFINE_RADIUS = 0.6
 #: more on the bundled corridor, where a refinement at 1 s overran the budget by 0.65 s),
 #: so shorter budgets (1 s: 0.35 s) are not refined.
 REFINE_MIN_S = 1.0
+#: Wall time below which :func:`cpu_rate` takes the process to get a whole core [s] (the
+#: clocks' resolution and the first chunk's start-up make shorter rates noise).
+RATE_MIN_WALL_S = 0.2
 #: Largest gap between the shortest plan's steps and the tube's bound at the start worth the
 #: A* (weight 1): where the bound is looser it cannot end within the budget (planner15, the
 #: 4 cm block bound, 20 solvable hard worlds at 20 000 iterations: the tube held a shorter
@@ -93,6 +97,15 @@ REFINE_POINTS = True
 #: 16 (72) / 15 (1 523); stairs_yaw_1p1 23 -> 20 (110) / 19 (581); three_flights 41 -> 32
 #: (190) / none in 20 000; w 1.5 gave 20, 21 and 32 in 34-3 084.
 REFINE_WEIGHTS = (2.0, 1.2, 1.0)
+#: Refine a seed plan that the second seed search (w = 2) already shortened (False: the
+#: tube is skipped then, its share left to RRT*'s rewiring, as rrt19 suggested). Measured
+#: (rrt20, 5 s, seeds 0-2, hi-prio, one core, load 2.5-4.5, /tmp/rrt20/phases.py): skipping
+#: gave stairs_head_on 18/17/17 (tube 19/19/19), platform_far_side 31/31/35 (33/33/35),
+#: but corridor_135 29/31/31 (28/28/28; optimum 26) and dead_end 45/45/45 (46/41/46):
+#: where the ground is flat the dense lattice holds the shorter plan the tube finds, on
+#: stairs it is the rewiring (the same steps on descent_first, stairs_from_walkway and
+#: three_flights). Kept on.
+REFINE_SHORTENED_SEED = True
 #: Most stances the tube search stores (its memory: about 110 bytes each).
 REFINE_STATES = 1_000_000
 _CHUNK_FIRST = 16
@@ -281,15 +294,31 @@ def refine_stats(found: Refinement, from_steps: int, radius: float = REFINE_RADI
             "tube_rounds": found.rounds}
 
 
+def cpu_rate(start: float, cpu_start: float) -> float:
+    """CPU seconds the process got per wall second since ``start`` (at most 1; 1 at once).
+
+    Args:
+        start: ``time.perf_counter()`` then [s].
+        cpu_start: ``time.process_time()`` then [s].
+    """
+    wall = time.perf_counter() - start
+    if wall < RATE_MIN_WALL_S:
+        return 1.0
+    return min(max((time.process_time() - cpu_start) / wall, 0.0), 1.0)
+
+
 def refine_seed(problem: PlanningProblem, poses: list[np.ndarray], budget: float | None,
-                 iterations: int | None, start: float, stats: dict[str, float]
-                 ) -> list[np.ndarray] | None:
+                iterations: int | None, start: float, stats: dict[str, float],
+                cpu_start: float | None = None) -> list[np.ndarray] | None:
     """The plan refinement's plan when shorter than the seed's, else None (docs/planner.md).
 
-    The tube around the seed's plan (:func:`refine_plan`) gets :data:`REFINE_SHARE` of the
-    run (of the seconds, at most what the budget has left, and not run below
-    :data:`REFINE_MIN_S`; or of an ``--iterations`` run's iterations, one expansion each);
-    ``stats`` gets its ``tube_*`` numbers when it runs.
+    Not run (``stats["tube_skipped"]`` 1) when the seed's plan is the second search's
+    and shorter than the first's, unless :data:`REFINE_SHORTENED_SEED`. Else the tube
+    around the seed's plan (:func:`refine_plan`) gets :data:`REFINE_SHARE` of the
+    run (of the seconds, at most what the budget has left, and not run when they would give
+    it less than :data:`REFINE_MIN_S` of CPU at the rate the process got so far,
+    :func:`cpu_rate`: ``stats["tube_skipped"]`` 2; or of an ``--iterations`` run's
+    iterations, one expansion each); ``stats`` gets its ``tube_*`` numbers when it runs.
 
     Args:
         problem: The planning problem.
@@ -297,9 +326,15 @@ def refine_seed(problem: PlanningProblem, poses: list[np.ndarray], budget: float
         budget: The run's wall-time budget [s] (used when ``iterations`` is None).
         iterations: The run's exact iteration count, or None.
         start: ``time.perf_counter()`` at the start of the budget [s].
-        stats: The run's statistics, updated.
+        stats: The run's statistics, updated (``cpu_rate`` of a budgeted run too).
+        cpu_start: ``time.process_time()`` at the start of the budget [s] (None: the
+            process is taken to get a whole core).
     """
     if REFINE_SHARE <= 0.0:
+        return None
+    if (not REFINE_SHORTENED_SEED
+            and 0 <= stats.get("refine_steps", -1) < stats.get("seed_first_steps", -1)):
+        stats["tube_skipped"] = 1.0  # the w = 2 search shortened it: the time is RRT*'s
         return None
     if iterations is not None:
         seconds, allowed = None, int(REFINE_SHARE * iterations)
@@ -308,6 +343,11 @@ def refine_seed(problem: PlanningProblem, poses: list[np.ndarray], budget: float
                       float(budget or 0.0) - (time.perf_counter() - start))
         allowed = 1 << 40
         if seconds < REFINE_MIN_S:
+            return None
+        rate = 1.0 if cpu_start is None else cpu_rate(start, cpu_start)
+        stats["cpu_rate"] = rate
+        if seconds * rate < REFINE_MIN_S:
+            stats["tube_skipped"] = 2.0  # the tube's fields alone would take its time
             return None
     found = refine_plan(problem, poses, seconds, allowed)
     stats.update(refine_stats(found, len(poses) - 2))

@@ -37,6 +37,7 @@ from stairkit.planner.offline.refine import (
 from stairkit.planner.offline.seeding import (
     anytime_seed,
     lattice_seed,
+    seed_bounds,
     seed_fields,
     seed_options,
     seed_tree,
@@ -198,23 +199,21 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
     if seeding:
         seed_fields(problem)  # map preprocessing too
         prepare_refinement(problem)
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()
     if inputs[0].guide.order.shape[0]:
         tree.counts[8] = tree_level(inputs[0].guide, tree.sup[:tree.n], tree.alive[:tree.n],
                                     (*problem.goal_center, problem.goal_radius))
     stats: dict[str, float] = {}
     if seeding:
         # A bounded part of the run on a seed search (docs/planner.md, "Seed search").
-        # the share bounds both budgets: seed_share of the seconds, or of the iterations
-        # (one lattice expansion per iteration), so ``--iterations 20`` stays a tiny run
-        share = None if iterations is not None else seed_share * float(budget or 0.0)
-        cap = seed_expansions if iterations is None else min(
-            seed_expansions, int(seed_share * iterations))
-        lattice, refine = anytime_seed(problem, share, cap, seed_weight)
+        bounds = seed_bounds(seed_expansions, seed_share, budget, iterations)
+        lattice, refine = anytime_seed(problem, bounds.seconds, bounds.expansions,
+                                       seed_weight, bounds.first_seconds,
+                                       bounds.first_expansions)
         stats = {"seed_steps": lattice.steps, "seed_expansions": lattice.expansions,
                  "seed_time_s": lattice.time_s, **refine}
         seeded = lattice.poses
-        tube = (refine_seed(problem, seeded, budget, iterations, start, stats)
+        tube = (refine_seed(problem, seeded, budget, iterations, start, stats, cpu_start)
                 if seeded is not None else None)
         inserted = -1
         if tube is not None:  # the shorter plan; the seed's too if a step of it fails
@@ -227,7 +226,7 @@ def run_rrtstar(problem: PlanningProblem, budget: float | None = None,
     chunks = IterationChunks(budget, iterations, start, _CHUNK_FIRST, budget_fraction=0.01)
     # else the plan refinement runs once, when the tree holds a plan at or after REFINE_AT
     # of the run; draws no random number
-    pending = seeding and "tube_h0" not in stats
+    pending = seeding and "tube_h0" not in stats and "tube_skipped" not in stats
     refine_iter = int(REFINE_AT * iterations) if iterations is not None else 0
     while (todo := chunks.next_size()) > 0:
         if pending and (chunks.done >= refine_iter if iterations is not None else

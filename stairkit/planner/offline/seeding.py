@@ -65,8 +65,9 @@ from stairkit.planner.offline.stance_search import (
 from stairkit.planner.problem import PlanningProblem
 
 __all__ = ["DEFAULT_SEED_EXPANSIONS", "DEFAULT_SEED_SHARE", "DEFAULT_SEED_WEIGHT",
-           "SEED_REFINE_WEIGHT", "SEED_SEARCHES", "SEED_ADJUST_SHIFT",
-           "Seed", "SeedFields", "anytime_seed", "find_seed", "lattice_seed", "seed_fields",
+           "SEED_FIRST_SHARE", "SEED_REFINE_WEIGHT", "SEED_SEARCHES", "SEED_ADJUST_SHIFT",
+           "Seed", "SeedBounds", "SeedFields", "anytime_seed", "seed_bounds", "find_seed",
+           "lattice_seed", "seed_fields",
            "seed_options", "seed_search", "seed_tree", "stance_seed"]
 
 #: Expansions of the lattice search of an ``--iterations`` run (absent ``seed_expansions``).
@@ -77,6 +78,15 @@ DEFAULT_SEED_WEIGHT = 6.0
 #: 0.3). The stance search needs 0.6-2.8 CPU s on the stair worlds (planner7) and ends in
 #: 0.01-0.2 s on the bundled ones, and once it holds a plan RRT* only shortens it.
 DEFAULT_SEED_SHARE = 0.7
+#: Share of the budget (of its seconds, or of an ``--iterations`` run's iterations) the
+#: first search may use while it holds no plan, when larger than ``seed_share`` (rrt20):
+#: without a plan the tree has nothing for choose-parent and rewire to shorten, and the
+#: worlds whose search needs most of the share (stairs_sideways 13 868 expansions, 1.7 CPU
+#: s; switchback) are ones the unseeded loop does not solve in the rest, so under load (a
+#: process given half a core: 3.5 s of wall time are 1.75 CPU s) the search's last
+#: seconds are worth more than the loop's. The second search and the tube get only what
+#: is left of ``seed_share`` and of the budget, so they do not run after such a search.
+SEED_FIRST_SHARE = 0.9
 #: Weight of the second, refining search that runs in what is left of the share once the
 #: first (``seed_weight``) holds a plan, when ``seed_weight`` is larger (planner11: on
 #: three_flights, 3 seeds at 25 000 iterations, w = 6 gave 39-41 steps, w = 2 26).
@@ -145,6 +155,38 @@ def seed_options(problem: PlanningProblem) -> tuple[int, float, float]:
     if not guided or float(problem.weights[0]) <= 0.0:
         return 0, weight, share
     return int(expansions), weight, share
+
+
+class SeedBounds(NamedTuple):
+    """The bounds of :func:`anytime_seed` in one run (:func:`seed_bounds`).
+
+    Attributes:
+        seconds: Wall time of both searches [s] (None: an ``--iterations`` run).
+        expansions: Expansions of both searches.
+        first_seconds: Wall time of the first search [s] (None: an ``--iterations`` run).
+        first_expansions: Expansions of the first search.
+    """
+
+    seconds: float | None
+    expansions: int
+    first_seconds: float | None
+    first_expansions: int
+
+
+def seed_bounds(expansions: int, share: float, budget: float | None,
+                iterations: int | None) -> SeedBounds:
+    """The seed searches' bounds: ``share`` of the run, the first's to :data:`SEED_FIRST_SHARE`.
+
+    Of a wall-time ``budget`` [s], the shares are of its seconds; of an ``--iterations``
+    run, of its iterations (one expansion counted as one iteration, so ``--iterations 20``
+    stays a tiny run); ``expansions`` bounds both.
+    """
+    first = max(share, SEED_FIRST_SHARE)
+    if iterations is not None:
+        return SeedBounds(None, min(expansions, int(share * iterations)), None,
+                          min(expansions, int(first * iterations)))
+    seconds = float(budget or 0.0)
+    return SeedBounds(share * seconds, expansions, first * seconds, expansions)
 
 
 def seed_search(problem: PlanningProblem) -> str:
@@ -347,30 +389,37 @@ def find_seed(problem: PlanningProblem, budget: float | None, expansions: int,
 
 
 def anytime_seed(problem: PlanningProblem, budget: float | None, expansions: int,
-                 weight: float) -> tuple[Seed, dict[str, float]]:
+                 weight: float, first_budget: float | None = None,
+                 first_expansions: int | None = None) -> tuple[Seed, dict[str, float]]:
     """:func:`find_seed` at ``weight``, then at :data:`SEED_REFINE_WEIGHT` in what is left.
 
-    The first search finds a plan fast (a large w); once it holds one and ``weight`` is
-    larger than :data:`SEED_REFINE_WEIGHT`, a second search with that weight gets the rest
-    of the same bounds (``budget`` [s] less the first's time, ``expansions`` less its
-    expansions) and its plan replaces the first's when it has fewer steps. Neither draws a
-    random number; with ``budget`` None both are deterministic.
+    The first search finds a plan fast (a large w), within ``first_budget`` [s] and
+    ``first_expansions`` (absent: ``budget`` and ``expansions``; :func:`first_bounds`:
+    while it holds no plan it may go on past the share); once it holds one and ``weight``
+    is larger than :data:`SEED_REFINE_WEIGHT`, a second search with that weight gets the
+    rest of the share's bounds (``budget`` [s] less the first's time, ``expansions`` less
+    its expansions; nothing when the first used them up) and its plan replaces the first's
+    when it has fewer steps. Neither draws a random number; with ``budget`` None both are
+    deterministic.
 
     Returns:
         The seed to insert (the shorter plan; the first when the second finds none), and
-        ``refine_steps`` (-1: none found or not run), ``refine_expansions``,
-        ``refine_time_s`` of the second search.
+        ``seed_first_steps`` (the first search's steps, -1: none), ``refine_steps`` (-1:
+        none found or not run), ``refine_expansions``, ``refine_time_s`` of the second
+        search.
     """
-    first = find_seed(problem, budget, expansions, weight)
-    stats = {"refine_steps": -1, "refine_expansions": 0, "refine_time_s": 0.0}
+    first = find_seed(problem, budget if first_budget is None else first_budget,
+                      expansions if first_expansions is None else first_expansions, weight)
+    stats = {"seed_first_steps": first.steps, "refine_steps": -1, "refine_expansions": 0,
+             "refine_time_s": 0.0}
     left = expansions - first.expansions
     time_left = None if budget is None else budget - first.time_s
     if (first.poses is None or weight <= SEED_REFINE_WEIGHT or left <= 0
             or (time_left is not None and time_left <= 0.0)):
         return first, stats
     second = find_seed(problem, time_left, left, SEED_REFINE_WEIGHT)
-    stats = {"refine_steps": second.steps, "refine_expansions": second.expansions,
-             "refine_time_s": second.time_s}
+    stats.update({"refine_steps": second.steps, "refine_expansions": second.expansions,
+                  "refine_time_s": second.time_s})
     if second.poses is not None and second.steps < first.steps:
         return Seed(second.poses, second.steps, first.expansions + second.expansions,
                     first.time_s + second.time_s), stats
