@@ -149,6 +149,7 @@ def test_the_seed_tube_is_skipped_when_the_process_gets_too_little_cpu_for_its_f
     import time
 
     import stairkit.planner.offline.refine as refine
+    from stairkit.planner.offline.budget import cpu_rate
 
     pb = problem(flat(3.0, 2.4), GOAL, radius=0.15, start_x=1.0, start_y=1.2)
     detour = _detour(pb)
@@ -168,6 +169,6 @@ def test_the_seed_tube_is_skipped_when_the_process_gets_too_little_cpu_for_its_f
     assert stats["cpu_rate"] == 1.0 and "tube_skipped" not in stats and stats["tube_h0"] > 0
     # the rate: 1 within RATE_MIN_WALL_S, CPU per wall second after, at most 1
     now = time.perf_counter()
-    assert refine.cpu_rate(now, time.process_time()) == 1.0
-    assert refine.cpu_rate(now - 1.0, time.process_time() - 0.25) == pytest.approx(0.25, 0.1)
-    assert refine.cpu_rate(now - 1.0, time.process_time() - 3.0) == 1.0
+    assert cpu_rate(now, time.process_time()) == 1.0
+    assert cpu_rate(now - 1.0, time.process_time() - 0.25) == pytest.approx(0.25, 0.1)
+    assert cpu_rate(now - 1.0, time.process_time() - 3.0) == 1.0

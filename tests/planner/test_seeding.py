@@ -173,6 +173,8 @@ def test_the_first_search_may_go_on_past_the_share_while_it_holds_no_plan(monkey
     assert stats["refine_expansions"] == 0 and stats["seed_inserted"] > 0
     assert found.success
     _checked(pb, found)
-    monkeypatch.setattr(seeding, "SEED_FIRST_SHARE", 0.0)
+    import stairkit.planner.offline.seed_bounds as seed_bounds
+
+    monkeypatch.setattr(seed_bounds, "SEED_FIRST_SHARE", 0.0)
     bounded = run_rrtstar(pb, iterations=80, seed=0)
     assert bounded.stats["seed_first_steps"] == -1 and bounded.stats["seed_expansions"] == 56

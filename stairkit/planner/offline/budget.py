@@ -4,6 +4,8 @@ The expansion kernels run a chunk of iterations per call. With ``iterations`` th
 add up to exactly that count (deterministic runs); with a budget each chunk is sized from
 the slowest iteration rate seen so far (iterations get dearer as the tree grows) to last
 at most 10 ms and half the time left, so the run ends close to its budget.
+:func:`cpu_rate` says how much CPU a budgeted run got per wall second (a shared machine
+may give it less than a core), for the phases whose need is in CPU seconds.
 """
 
 from __future__ import annotations
@@ -11,10 +13,13 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
-__all__ = ["CHUNK_MAX", "IterationChunks"]
+__all__ = ["CHUNK_MAX", "RATE_MIN_WALL_S", "IterationChunks", "cpu_rate"]
 
 #: Largest number of iterations in one kernel call.
 CHUNK_MAX = 65536
+#: Wall time below which :func:`cpu_rate` takes the process to get a whole core [s] (the
+#: clocks' resolution and the first chunk's start-up make shorter rates noise).
+RATE_MIN_WALL_S = 0.2
 
 
 @dataclass
@@ -59,3 +64,16 @@ class IterationChunks:
         if self.budget_fraction > 0.0:
             target = min(target, float(self.budget or 0.0) * self.budget_fraction)
         self.chunk = int(min(max(target / max(self._per_iter, 1e-9), 1), CHUNK_MAX))
+
+
+def cpu_rate(start: float, cpu_start: float) -> float:
+    """CPU seconds the process got per wall second since ``start`` (at most 1; 1 at once).
+
+    Args:
+        start: ``time.perf_counter()`` then [s].
+        cpu_start: ``time.process_time()`` then [s].
+    """
+    wall = time.perf_counter() - start
+    if wall < RATE_MIN_WALL_S:
+        return 1.0
+    return min(max((time.process_time() - cpu_start) / wall, 0.0), 1.0)

@@ -31,7 +31,7 @@ from stairkit.planner.kernels.dense_field_edges import grid_yaws, offset_table
 from stairkit.planner.kernels.distance_field import BLOCK_SIDE
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.tree import TreeArrays
-from stairkit.planner.offline.budget import IterationChunks
+from stairkit.planner.offline.budget import IterationChunks, cpu_rate
 from stairkit.planner.offline.dense_cache import allocate_cache
 from stairkit.planner.offline.optimal_dense import (
     DenseLattice,
@@ -49,8 +49,7 @@ from stairkit.planner.offline.stance_arrays import EXHAUSTED, FOUND, FULL, S_EXP
 from stairkit.planner.offline.tube import tube_problem
 from stairkit.planner.problem import PlanningProblem
 
-__all__ = ["REFINE_AT", "REFINE_SHARE", "REFINE_MIN_S", "RATE_MIN_WALL_S", "cpu_rate",
-           "REFINE_RADII", "REFINE_RADIUS",
+__all__ = ["REFINE_AT", "REFINE_SHARE", "REFINE_MIN_S", "REFINE_RADII", "REFINE_RADIUS",
            "REFINE_GAP", "REFINE_POINTS", "REFINE_WEIGHTS", "REFINE_SHORTENED_SEED",
            "REFINE_STATES", "Refinement", "Tube", "prepare_refinement", "tube_lattice",
            "tube_search", "refine_plan", "refine_stats", "refine_seed", "refine_tree"]
@@ -74,9 +73,6 @@ REFINE_RADIUS = 0.6
 #: more on the bundled corridor, where a refinement at 1 s overran the budget by 0.65 s),
 #: so shorter budgets (1 s: 0.35 s) are not refined.
 REFINE_MIN_S = 1.0
-#: Wall time below which :func:`cpu_rate` takes the process to get a whole core [s] (the
-#: clocks' resolution and the first chunk's start-up make shorter rates noise).
-RATE_MIN_WALL_S = 0.2
 #: Largest gap between the shortest plan's steps and the tube's bound at the start worth the
 #: A* (weight 1): where the bound is looser it cannot end within the budget (planner15, the
 #: 4 cm block bound, 20 solvable hard worlds at 20 000 iterations: the tube held a shorter
@@ -294,19 +290,6 @@ def refine_stats(found: Refinement, from_steps: int, radius: float = REFINE_RADI
             "tube_rounds": found.rounds}
 
 
-def cpu_rate(start: float, cpu_start: float) -> float:
-    """CPU seconds the process got per wall second since ``start`` (at most 1; 1 at once).
-
-    Args:
-        start: ``time.perf_counter()`` then [s].
-        cpu_start: ``time.process_time()`` then [s].
-    """
-    wall = time.perf_counter() - start
-    if wall < RATE_MIN_WALL_S:
-        return 1.0
-    return min(max((time.process_time() - cpu_start) / wall, 0.0), 1.0)
-
-
 def refine_seed(problem: PlanningProblem, poses: list[np.ndarray], budget: float | None,
                 iterations: int | None, start: float, stats: dict[str, float],
                 cpu_start: float | None = None) -> list[np.ndarray] | None:
@@ -317,8 +300,9 @@ def refine_seed(problem: PlanningProblem, poses: list[np.ndarray], budget: float
     around the seed's plan (:func:`refine_plan`) gets :data:`REFINE_SHARE` of the
     run (of the seconds, at most what the budget has left, and not run when they would give
     it less than :data:`REFINE_MIN_S` of CPU at the rate the process got so far,
-    :func:`cpu_rate`: ``stats["tube_skipped"]`` 2; or of an ``--iterations`` run's
-    iterations, one expansion each); ``stats`` gets its ``tube_*`` numbers when it runs.
+    :func:`~stairkit.planner.offline.budget.cpu_rate`: ``stats["tube_skipped"]`` 2; or of
+    an ``--iterations`` run's iterations, one expansion each); ``stats`` gets its ``tube_*``
+    numbers when it runs.
 
     Args:
         problem: The planning problem.
