@@ -12,11 +12,12 @@ follow the same :class:`~stairkit.planner.kernels.params.SearchParams` in both p
 Off-line (``online=False``, §3.2) the candidate's z is the height under its centre and R1
 is :func:`~stairkit.planner.kernels.requirements.r1_footstep_ok`. On-line (§4.3) z and R1
 come from the known cells (:func:`~stairkit.planner.kernels.known_cells.footstep_height`),
-a candidate violating R1 is slid, with ``params.adjust``, onto known cells of one height
-(:func:`~stairkit.planner.kernels.adjust.adjust_known_footstep`);
-a candidate whose z is unspecified is tested against ``terrain.optimistic`` and added as a
-leaf under v_near, marked :data:`FLAG_UNKNOWN` and kept out of both grids (never v_near,
-never a parent candidate, never rewired).
+a candidate violating R1 or covering a gap cell is slid, with ``params.adjust``, onto known
+cells of one height (:func:`~stairkit.planner.kernels.adjust.adjust_known_footstep`);
+one left over a gap cell (:data:`~stairkit.planner.kernels.known_cells.Z_GAP`) has its z
+unspecified, and a candidate whose z is unspecified is tested against
+``terrain.optimistic`` and added as a leaf under v_near, marked :data:`FLAG_UNKNOWN` and
+kept out of both grids (never v_near, never a parent candidate, never rewired).
 
 The mode is a constant of each compiled loop: :func:`expand_offline` and
 :func:`expand_online` are the same body compiled twice, and numba drops the other mode's
@@ -48,7 +49,13 @@ from stairkit.planner.kernels.guide import (
     scan_frontier,
 )
 from stairkit.planner.kernels.jit import entry_kernel
-from stairkit.planner.kernels.known_cells import Z_KNOWN, Z_UNKNOWN, Z_VIOLATED, footstep_height
+from stairkit.planner.kernels.known_cells import (
+    Z_GAP,
+    Z_KNOWN,
+    Z_UNKNOWN,
+    Z_VIOLATED,
+    footstep_height,
+)
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.requirements import apply_primitive, r1_footstep_ok
 from stairkit.planner.kernels.rng import random_unit
@@ -164,15 +171,18 @@ def _expansion_loop(online: bool) -> Any:
                                              cx, cy, cyaw, params.half_length, params.half_width,
                                              params.known_ratio, params.height_tolerance,
                                              sup[near, 2])
-                if status == Z_VIOLATED and params.adjust.shape[0] > 0:
+                if (status == Z_VIOLATED or status == Z_GAP) and params.adjust.shape[0] > 0:
                     # Slide the candidate onto known cells of one height, within R2.
-                    found, cx, cy, cz, cyaw = adjust_known_footstep(
+                    found, ax, ay, az, ayaw = adjust_known_footstep(
                         terrain.heights, terrain.x0, terrain.y0, terrain.res, params.adjust,
                         params.half_length, params.half_width, params.known_ratio,
                         params.height_tolerance, params.r2, foot, sup[near], cx, cy, cyaw)
-                    status = Z_KNOWN if found else Z_VIOLATED
+                    if found:
+                        cx, cy, cz, cyaw, status = ax, ay, az, ayaw, Z_KNOWN
                 feasible = status != Z_VIOLATED
-                unknown = status == Z_UNKNOWN
+                # Over a gap cell (not slid off it) the footstep's z is not known: a
+                # frontier child, so that the robot goes closer and looks.
+                unknown = status == Z_UNKNOWN or status == Z_GAP
             else:
                 feasible = (sole_may_fit(terrain.footable, terrain.heights, terrain.x0, terrain.y0,
                                          terrain.res, cx, cy, cz, cyaw, params.half_length,

@@ -7,8 +7,10 @@ known heights; otherwise z is *unspecified* and conjectured equal to the swing f
 R1 then holds when every known height lies within ``z_bar`` of z. Holes (``-inf``, and
 cells outside the grid) are known heights that can never satisfy R1. A ``+inf`` cell is a
 *gap* (:mod:`stairkit.planner.online.gaps`: unknown, between known surfaces of different
-heights): it counts as unknown, but a footstep whose z is known and whose footprint covers
-one breaks R1 (its unknown cell may lie at the other level).
+heights): it counts as unknown, and a footstep whose z would be known but whose footprint
+covers one is :data:`Z_GAP`: its unknown cell may lie at the other level, so its z is not
+known; the planner makes it a frontier child (unspecified z, never walked) once the footstep
+adjustment finds no pose off the gap, so that the robot goes closer and looks.
 
 :func:`footstep_height` is the numba kernel, :func:`footstep_height_reference` its numpy
 twin (built on :func:`~stairkit.planner.kernels.grid_cells.rect_height_range_reference`'s overlap
@@ -25,11 +27,14 @@ from stairkit.planner.kernels.grid_cells import rect_scan
 from stairkit.planner.kernels.jit import entry_kernel
 
 __all__ = [
-    "Z_KNOWN", "Z_UNKNOWN", "Z_VIOLATED", "footstep_height", "footstep_height_reference",
+    "Z_GAP", "Z_KNOWN", "Z_UNKNOWN", "Z_VIOLATED", "footstep_height",
+    "footstep_height_reference",
 ]
 
-#: Status codes returned with the footstep height.
-Z_KNOWN, Z_UNKNOWN, Z_VIOLATED = 0, 1, 2
+#: Status codes returned with the footstep height: :data:`Z_GAP` is a footstep whose known
+#: cells pass the n-bar ratio and lie within z-bar of their mean (the z returned) but whose
+#: footprint covers a gap cell, so its z is not known (not a violation of R1 on the map).
+Z_KNOWN, Z_UNKNOWN, Z_VIOLATED, Z_GAP = 0, 1, 2, 3
 
 
 @entry_kernel
@@ -54,9 +59,10 @@ def footstep_height(heights: np.ndarray, x0: float, y0: float, res: float, x: fl
 
     Returns:
         (z [m], status): :data:`Z_KNOWN` (R1 holds, z the mean of the known heights),
-        :data:`Z_UNKNOWN` (R1 holds with z = ``z_conjecture``) or :data:`Z_VIOLATED`
-        (a known height differs from z by more than ``z_bar``, a hole, or a gap cell
-        under a footprint whose z is known).
+        :data:`Z_UNKNOWN` (R1 holds with z = ``z_conjecture``), :data:`Z_GAP` (as
+        :data:`Z_KNOWN`, but a gap cell lies under the footprint: z, the known cells' mean,
+        is not known) or :data:`Z_VIOLATED` (a known height differs from z by more than
+        ``z_bar``, or a hole).
     """
     c, s, ext_x, ext_y, lim_u, lim_v, ix_lo, ix_hi, iy_lo, iy_hi = rect_scan(
         x, y, yaw, half_length, half_width, x0, y0, res)
@@ -98,9 +104,7 @@ def footstep_height(heights: np.ndarray, x0: float, y0: float, res: float, x: fl
     z = z_conjecture
     if n_known + n_unknown > 0 and n_known > n_bar * (n_known + n_unknown):
         z = total / n_known
-        status = Z_KNOWN
-        if n_gap > 0:
-            return z, Z_VIOLATED
+        status = Z_GAP if n_gap > 0 else Z_KNOWN
     if n_known > 0 and (highest - z > z_bar or z - lowest > z_bar):
         return z, Z_VIOLATED
     return z, status
@@ -134,9 +138,7 @@ def footstep_height_reference(heights: np.ndarray, x0: float, y0: float, res: fl
     if np.isinf(known).any():
         return -math.inf, Z_VIOLATED
     if values.size and known.size > n_bar * values.size:
-        z, status = float(known.mean()), Z_KNOWN
-        if gaps.any():
-            return z, Z_VIOLATED
+        z, status = float(known.mean()), (Z_GAP if gaps.any() else Z_KNOWN)
     else:
         z, status = float(z_conjecture), Z_UNKNOWN
     if known.size and (known.max() - z > z_bar or z - known.min() > z_bar):

@@ -15,11 +15,15 @@ A *gap cell* is an unknown cell from which, through unknown cells only, known he
 within ``reach`` (Chebyshev distance, one cell per 3 x 3 step): it lies between two
 levels, and might be at either. :func:`with_gaps` marks them ``+inf`` in the map the
 footstep rule reads (:func:`~stairkit.planner.kernels.known_cells.footstep_height`): such
-a cell counts as unknown for the ratio, but a footstep whose z is known and whose
-footprint covers one breaks R1 (the footstep adjustment then slides it off the gap). A
-footstep whose z is unspecified (a frontier child) is unchanged: the unknown ground is
-still explored. Unknown cells surrounded by one level only (a patch the camera missed on
-the floor) still count as support, as in the paper.
+a cell counts as unknown for the ratio, and a footstep whose z would be known but whose
+footprint covers one has no known z (``Z_GAP``): the footstep adjustment slides it off the
+gap, and one it cannot slide off is a frontier child (unspecified z, never walked), so that
+the robot goes closer and looks (until 2026-12-25, online14, it broke R1, and the one-cell
+strip of gap cells at a nosing the camera hardly ever measures blocked the steps down of
+``stairs_small`` without making a frontier). A footstep whose z is unspecified (a frontier
+child) is unchanged: the unknown ground is still explored. Unknown cells surrounded by one
+level only (a patch the camera missed on the floor) still count as support, as in the
+paper.
 
 :func:`gap_fill` is the compiled call (nogil: the planner's worker thread runs it beside
 the simulation), :func:`gap_cells_reference` its readable twin.

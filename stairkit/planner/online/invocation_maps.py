@@ -8,7 +8,8 @@ read, in the order each rule needs the previous one:
    (:mod:`~stairkit.planner.online.stance_ground`);
 2. the footstep rule's map (z and R1): unseen cells behind a step down at the lower
    surface beside them (:mod:`~stairkit.planner.online.shadow`; reach: the enlarged
-   footprint's diagonal, the largest drop: R2's Delta_z bound);
+   footprint's diagonal, the largest drop: R2's Delta_z bound), and the unseen last cell
+   before such a shadow at the surface beside it (:mod:`~stairkit.planner.online.nosing`);
 3. the swing and body tests' strict and optimistic maps
    (:mod:`~stairkit.planner.online.swing_maps`);
 4. R1's support: unknown cells between known surfaces of different heights
@@ -25,6 +26,7 @@ import numpy as np
 from stairkit.planner.kernels.params import Terrain
 from stairkit.planner.online.edges import tread_depth, with_edges
 from stairkit.planner.online.gaps import with_gaps
+from stairkit.planner.online.nosing import with_nosings
 from stairkit.planner.online.shadow import with_drops
 from stairkit.planner.online.stance_ground import stance_ground
 from stairkit.planner.online.swing_maps import swing_maps
@@ -39,7 +41,8 @@ class InvocationMaps(NamedTuple):
 
     Attributes:
         terrain: The kernels' maps (support, strict, optimistic, clearance, cells).
-        footsteps: (ny, nx) the footstep rule's map (drop cells filled; NaN unknown) [m].
+        footsteps: (ny, nx) the footstep rule's map (drop and nosing cells filled; NaN
+            unknown) [m].
     """
 
     terrain: Terrain
@@ -72,6 +75,9 @@ def invocation_maps(problem: PlanningProblem, online: OnlineParams, snapshot: An
     # map's noise (swing_tolerance), read at the lower surface (planner.online.shadow).
     footsteps = with_drops(heights, ceiling, float(online.swing_tolerance),
                            float(p.params.clearance_threshold), footprint_reach, p.resolution)
+    # Nosing cells: an unseen cell before such a shadow whose ceiling is at the known
+    # surface beside it, read at that surface (planner.online.nosing).
+    footsteps = with_nosings(heights, footsteps, ceiling, float(online.swing_tolerance), tol)
     strict, optimistic = swing_maps(lifted, getattr(snapshot, "faces", None), ceiling,
                                     float(online.swing_tolerance), body_margin, p.resolution,
                                     footsteps, tol, 1 + edges)

@@ -32,7 +32,7 @@ from numba import njit
 
 from stairkit.planner.kernels.costs import edge_cost
 from stairkit.planner.kernels.expand import FLAG_UNKNOWN
-from stairkit.planner.kernels.known_cells import Z_UNKNOWN, Z_VIOLATED, footstep_height
+from stairkit.planner.kernels.known_cells import Z_GAP, Z_UNKNOWN, Z_VIOLATED, footstep_height
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.requirements import body_clear
 from stairkit.planner.kernels.spatial import grid_insert
@@ -112,14 +112,16 @@ def update_vertices(m: int, terrain: Terrain, params: SearchParams, kappa: int,
                 removed += 1
                 continue
             sup[v, 2] = z
-            collision = terrain.optimistic if status == Z_UNKNOWN else terrain.strict
+            # Over a gap cell (planner.kernels.known_cells.Z_GAP) z is not known either.
+            unknown = status == Z_UNKNOWN or status == Z_GAP
+            collision = terrain.optimistic if unknown else terrain.strict
             h = step_apex(collision, terrain, params, swg[p], sup[p], tree.sup_foot[p], sup[v])
             if h < 0.0:
                 alive[v] = 0
                 removed += 1
                 continue
             tree.apex[v] = h
-            if status == Z_UNKNOWN:
+            if unknown:
                 flags[v] |= FLAG_UNKNOWN
             else:
                 flags[v] &= ~FLAG_UNKNOWN

@@ -232,7 +232,8 @@ class OnlinePlanner:
         prepared = invocation_maps(self.problem, self.online, snapshot, stance, self.clearance,
                                    self.footprint_reach, self.body_margin, self.walkable)
         maps, footsteps, p = prepared.terrain, prepared.footsteps, self.problem
-        self.views.refresh(np.isnan(footsteps))
+        # Gap cells (+inf: unknown, between two levels) are unknown frontier ground too.
+        self.views.refresh(np.isnan(footsteps) | np.isposinf(footsteps))
         self.field = (planner_field(p, float(self.online.height_tolerance), footsteps,
                                     getattr(snapshot, "faces", None),
                                     self.views.unobservable_mask())

@@ -24,13 +24,20 @@ import numpy as np
 from stairkit.maps.elevation import ElevationMap
 from stairkit.planner.checker import check_plan
 from stairkit.planner.footsteps import FootstepPlan
-from stairkit.planner.kernels.known_cells import Z_KNOWN, Z_UNKNOWN, Z_VIOLATED, footstep_height
+from stairkit.planner.kernels.known_cells import (
+    Z_GAP,
+    Z_KNOWN,
+    Z_UNKNOWN,
+    Z_VIOLATED,
+    footstep_height,
+)
 from stairkit.planner.kernels.online_body import split_body_clear_reference
 from stairkit.planner.kernels.requirements import height_at_point_reference
 from stairkit.planner.online.edges import tread_depth, with_edges
 from stairkit.planner.online.faces import trusted_faces
 from stairkit.planner.online.gaps import with_gaps
 from stairkit.planner.online.margin import dilate_known
+from stairkit.planner.online.nosing import with_nosings
 from stairkit.planner.online.shadow import with_drops
 from stairkit.planner.online.stance_ground import sole_cells
 from stairkit.planner.outcome import build_plan
@@ -232,7 +239,8 @@ def step_failure_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarr
     Cells with a face bound (``snapshot.faces``: walls seen from the side) count at least
     at that bound. Drop cells (:mod:`~stairkit.planner.online.shadow`) are found with the
     margin ``drop_noise`` (the map's noise, the planner's ``swing_tolerance`` [m]; None:
-    ``tolerance``), as the planner finds them.
+    ``tolerance``), as the planner finds them, and so are nosing cells
+    (:mod:`~stairkit.planner.online.nosing`, the shadow beyond deeper than ``tolerance``).
 
     Returns:
         None if the step passes; else one line naming the test it fails: ``known z``
@@ -244,9 +252,11 @@ def step_failure_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarr
             0.5 * problem.foot_size[1] + problem.params.footprint_margin)
     # Unseen cells behind a step down at their ceiling, as the planner reads them.
     noise = float(tolerance if drop_noise is None else drop_noise)
-    heights = with_drops(np.asarray(snapshot.heights, dtype=np.float32), ceiling,
-                         noise, float(problem.params.clearance_threshold),
+    raw = np.asarray(snapshot.heights, dtype=np.float32)
+    heights = with_drops(raw, ceiling, noise, float(problem.params.clearance_threshold),
                          2.0 * math.hypot(*half), float(snapshot.resolution))
+    # The unseen last cell before such a shadow at its surface (planner.online.nosing).
+    heights = with_nosings(raw, heights, ceiling, noise, float(tolerance))
     z = np.float32(poses[1][2])
     known = np.where(np.isnan(heights), np.float32(_UNSEEN), heights)
     if ceiling is not None:
@@ -284,7 +294,8 @@ def step_failure_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarr
                                      float(tolerance), float(z))
         if status != Z_KNOWN or abs(zk - land[2]) > tolerance:
             what = {Z_UNKNOWN: "unknown (fewer than n-bar of its cells known)",
-                    Z_VIOLATED: "violated (known cells differ by more than z-bar)"}
+                    Z_VIOLATED: "violated (known cells differ by more than z-bar)",
+                    Z_GAP: "unknown (its footprint covers a gap cell)"}
             return (f"known z: {what.get(int(status), f'{float(zk):.3f} m')} for a landing "
                     f"at {float(land[2]):.3f} m")
         under = sole_cells(known.shape, origin, res, land, problem.foot_size, margin)
