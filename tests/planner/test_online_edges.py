@@ -40,7 +40,7 @@ def test_a_footprint_over_a_smeared_nosing_breaks_r1_with_the_margin() -> None:
     assert footstep_height(heights, *args)[0:2] == (pytest.approx(0.16, abs=2e-3), Z_KNOWN)
     assert footstep_height(truth, *args)[1] == Z_VIOLATED  # the true map: R1 broken
     marked = with_edges(heights, heights, 0.02, 1)
-    assert np.isposinf(marked[:, 50]).all() and np.isfinite(marked[:, :50]).all()
+    assert np.isneginf(marked[:, 50]).all() and np.isfinite(marked[:, :50]).all()
     assert footstep_height(marked, *args)[1] == Z_VIOLATED
     # One cell back from the mapped edge the footstep keeps its known z.
     assert footstep_height(marked, *_args(0.995))[1] == Z_KNOWN
@@ -84,5 +84,5 @@ def test_only_the_nosings_of_deep_treads_get_edge_cells() -> None:
     # Drops face -x at x = 0.4, 0.7, 1.1: the tread above 0.4 (0.30 m) keeps its cell,
     # those above 0.7 (0.40 m) and 1.1 (the top) lose theirs.
     assert np.isfinite(marked[:, 20]).all()
-    assert np.isposinf(marked[:, 35]).all() and np.isposinf(marked[:, 55]).all()
-    assert np.isposinf(with_edges(stairs, stairs, 0.02, 1)[:, 20]).all()  # depth 0: all
+    assert np.isneginf(marked[:, 35]).all() and np.isneginf(marked[:, 55]).all()
+    assert np.isneginf(with_edges(stairs, stairs, 0.02, 1)[:, 20]).all()  # depth 0: all

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from stairkit.planner.kernels.known_cells import (
+    Z_GAP,
     Z_KNOWN,
     Z_UNKNOWN,
     Z_VIOLATED,
@@ -47,8 +48,9 @@ def test_a_footprint_over_an_unseen_tread_edge_has_no_known_z() -> None:
     assert footstep_height(truth, *args)[1] == Z_VIOLATED  # on the true map: R1 broken
     marked = with_gaps(heights, 0.02, REACH, RES)
     assert np.isposinf(marked[:, 50:54]).all()  # the unseen strip lies between two levels
-    assert footstep_height(marked, *args)[1] == Z_VIOLATED
-    assert footstep_height_reference(marked, *args)[1] == Z_VIOLATED
+    # not known: a frontier child if the adjustment finds no pose off the gap (Z_GAP)
+    assert footstep_height(marked, *args)[1] == Z_GAP
+    assert footstep_height_reference(marked, *args)[1] == Z_GAP
 
 
 def test_known_ground_beside_a_gap_and_frontier_footsteps_are_unchanged() -> None:

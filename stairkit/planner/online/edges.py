@@ -12,11 +12,13 @@ m in the robot's map.
 
 The rule (``online.edge_cells`` = N, 0: off): the known cells more than z-bar above a
 known cell or a hole within N cells (Chebyshev distance: N = 1 is the eight neighbours)
-are *edge cells*; in the footstep rule's map they are :data:`~stairkit.planner.online.
-gaps.GAP` (``+inf``), as gap cells are: a footstep whose z is known and whose footprint
-covers one breaks R1 (the on-line adjustment then slides it back), a footstep of
-unspecified z is unchanged. The footprint thus keeps N cells from every known drop: 2 cm
-of every tread with N = 1, the smeared cell when there is one. The cost, measured: the
+are *edge cells*; in the footstep rule's map they are :data:`EDGE` (``-inf``, as a hole):
+a footstep whose footprint covers one breaks R1 (the on-line adjustment then slides it
+back). Until 2026-12-25 (online14) they were gap cells (``+inf``), which broke R1 only
+under a footprint of known z; a footprint of known z over a gap cell is now a frontier
+child (:data:`~stairkit.planner.kernels.known_cells.Z_GAP`: the robot goes to look), and
+looking changes nothing at a known cell. The footprint thus keeps N cells from every known
+drop: 2 cm of every tread with N = 1, the smeared cell when there is one. The cost, measured: the
 0.30 m treads of ``stairs_small`` leave a 1 cm window for the 0.27 m footprint instead of
 3 cm, and the tree of ``tests/planner/test_online_faces.py`` (3 x 3000 iterations, seeds
 0 and 1) reaches the second tread with 110 and 3 vertices and the goal never (N = 0: the
@@ -45,9 +47,10 @@ from typing import Any
 
 import numpy as np
 
-from stairkit.planner.online.gaps import GAP
+__all__ = ["EDGE", "deep_edges", "edge_mask", "low_within", "tread_depth", "with_edges"]
 
-__all__ = ["deep_edges", "edge_mask", "low_within", "tread_depth", "with_edges"]
+#: Map value of an edge cell in the footstep rule's map (no footstep covers it).
+EDGE = np.float32(-np.inf)
 
 
 def tread_depth(search: Any, resolution: float, cells: int) -> int:
@@ -139,7 +142,7 @@ def deep_edges(heights: np.ndarray, rise: float, depth: int) -> np.ndarray:
 
 def with_edges(support: np.ndarray, heights: np.ndarray, rise: float, cells: int,
                depth: int = 0) -> np.ndarray:
-    """``support`` (the footstep rule's map) with the edge cells of ``heights`` as GAP.
+    """``support`` (the footstep rule's map) with the edge cells of ``heights`` as EDGE.
 
     Args:
         support: (ny, nx) map the footstep rule reads [m].
@@ -164,5 +167,5 @@ def with_edges(support: np.ndarray, heights: np.ndarray, rise: float, cells: int
     if not mask.any():
         return support
     out = np.array(support, dtype=np.float32)
-    out[mask] = GAP
+    out[mask] = EDGE
     return out
