@@ -42,7 +42,8 @@ from stairkit.planner.kernels.params import Terrain
 
 __all__ = ["CACHE_SLOTS", "FREE_SLOTS", "SuccessorCache", "allocate_cache", "support_row",
            "store_landing", "stored_landing", "support_key", "free_steps", "record_free",
-           "defer_stance", "wake_support", "UNKNOWN", "LANDS", "REJECTED", "UNSAFE"]
+           "defer_stance", "wake_support", "UNKNOWN", "LANDS", "REJECTED", "UNSAFE",
+           "H_UNKNOWN"]
 
 #: Supports held at once (about 13 bytes per step each: 20 MB for 95 steps).
 CACHE_SLOTS = 1 << 14
@@ -50,6 +51,8 @@ CACHE_SLOTS = 1 << 14
 FREE_SLOTS = 1 << 21
 #: Entry states.
 UNKNOWN, LANDS, REJECTED = 0, 1, 2
+#: ``hval`` of a step whose bound is not known yet.
+H_UNKNOWN = -2
 #: ``free_head`` of a support a swing from which has failed: nothing is deferred on it.
 UNSAFE = -2
 
@@ -61,6 +64,10 @@ class SuccessorCache(NamedTuple):
         keys: (slots,) packed grid key of the support held plus one (0: empty).
         status: (slots, steps) int8 :data:`UNKNOWN`, :data:`LANDS` or :data:`REJECTED`.
         grid: (slots, steps, 3) int32 the landing's grid x, y and yaw indices.
+        hval: (slots, steps) int16 the bound of the stance a step stores (its support the
+            step's snapped landing, its swing the support: a function of the support and
+            the step alone), :data:`H_UNKNOWN` until computed, -1: the goal unreachable
+            (planner20; read only where the landing is the snapped step itself).
         quantum: (2,) the lattice's position and yaw quanta [m, rad].
         free_keys: (free slots,) support key plus one of each swing-free support (0: empty).
         free_g: (free slots,) the fewest steps at which it was expanded swing-free.
@@ -74,6 +81,7 @@ class SuccessorCache(NamedTuple):
     keys: np.ndarray
     status: np.ndarray
     grid: np.ndarray
+    hval: np.ndarray
     quantum: np.ndarray
     free_keys: np.ndarray
     free_g: np.ndarray
@@ -93,6 +101,7 @@ def allocate_cache(steps: int, pos_quantum: float, yaw_quantum: float,
     return SuccessorCache(keys=np.zeros(slots, np.int64),
                           status=np.zeros((slots, steps), np.int8),
                           grid=np.zeros((slots, steps, 3), np.int32),
+                          hval=np.full((slots, steps), H_UNKNOWN, np.int16),
                           quantum=np.array([pos_quantum, yaw_quantum]),
                           free_keys=np.zeros(free_slots, np.int64),
                           free_g=np.zeros(free_slots, np.int32),
@@ -196,6 +205,7 @@ def support_row(cache: SuccessorCache, sv: np.ndarray, foot: int) -> int:
     if cache.keys[row] != key + 1:
         cache.keys[row] = key + 1
         cache.status[row, :] = UNKNOWN
+        cache.hval[row, :] = H_UNKNOWN
     return row
 
 

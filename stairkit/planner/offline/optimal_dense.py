@@ -1,12 +1,10 @@
 """The optimal planner over the dense lattice: fewest steps of R2-dense steps on a grid.
 
-The catalogue lattice (:mod:`~stairkit.planner.offline.optimal`) can hold no plan where
-the worlds' plans need steps off the catalogue (0.30 m treads at a yaw, a tread climbed
-sideways: docs/results.md, planner8), while the stance search's step set (the catalogue
-plus a grid over R2's admissible steps, with the loop's footstep adjustment) plans every
-solvable hard world. This module searches that step set exactly: the lattice of
-:mod:`~stairkit.planner.offline.optimal_dense_kernel` (footsteps on a 2 cm / 0.1 rad grid,
-the swing in the state), by A* with a heuristic admissible for **every** step R2 allows:
+The catalogue lattice (:mod:`~stairkit.planner.offline.optimal`) holds no plan where
+plans need steps off the catalogue (docs/results.md, planner8). This module searches R2's
+steps exactly: the lattice of :mod:`~stairkit.planner.offline.optimal_dense_kernel`
+(footsteps on a 2 cm / 0.1 rad grid, the swing in the state), by A* with a heuristic
+admissible for **every** step R2 allows:
 the distance field of :mod:`~stairkit.planner.kernels.distance_field` with R2's longest
 step (:func:`r2_reach`) and longest double step of one foot (:func:`r2_double_reach`) in
 place of the catalogue's, read by the optimal planner's own
@@ -62,6 +60,11 @@ from stairkit.planner.offline.optimal_dense_kernel import (
     dense_best_first,
     dense_key,
 )
+from stairkit.planner.offline.optimal_dense_keys import (
+    NO_POINT_BOUND,
+    PointBound,
+    point_bound_table,
+)
 from stairkit.planner.offline.optimal_heuristic import Bounds, build_bounds, lower_bound_reference
 from stairkit.planner.offline.stance_arrays import (
     EXHAUSTED,
@@ -104,11 +107,10 @@ class DenseLattice(NamedTuple):
         field: The distance field with R2's reach.
         bounds: The heuristic's fields (that distance field, the other terms neutral).
         cuts: The step-test shortcuts (only ``calm`` is read), with R2's reach.
-        dense: The dense stance field: the foot, heading and body of R2's steps, on 4 cm
-            blocks (:mod:`~stairkit.planner.kernels.dense_field`) or, ``on_points``, on the
-            lattice's own points (:mod:`~stairkit.planner.kernels.dense_field_points`: no
-            block slack; it bounds lattice poses only, so the root's bound is
-            :func:`root_bound`).
+        dense: The dense stance field (foot, heading and body of R2's steps) on 4 cm blocks
+            (:mod:`~stairkit.planner.kernels.dense_field`) or, ``on_points``, on the
+            lattice's points (:mod:`~stairkit.planner.kernels.dense_field_points`: lattice
+            poses only, so the root's bound is :func:`root_bound`).
         on_points: Which of the two ``dense`` is.
         starts_right: Empty: ``prim_right`` are the steps of every support (the catalogue
             and the R2 grid); else the **grid steps** (:func:`~stairkit.planner.offline.
@@ -117,6 +119,8 @@ class DenseLattice(NamedTuple):
         starts_left: The same for a left support.
         lazy: Test the body and the swing of a step when its stance is popped
             (:func:`~stairkit.planner.offline.optimal_dense_kernel.dense_best_first`).
+        point_table: :func:`~stairkit.planner.offline.optimal_dense_keys.point_bound_table`
+            (``on_points`` with the grid steps), else empty.
     """
 
     terrain: Terrain
@@ -131,6 +135,7 @@ class DenseLattice(NamedTuple):
     starts_right: np.ndarray = NO_STARTS
     starts_left: np.ndarray = NO_STARTS
     lazy: bool = False
+    point_table: PointBound = NO_POINT_BOUND
 
 
 def dense_lattice(problem: PlanningProblem, grid: tuple[int, int, int] = DENSE_GRID,
@@ -168,6 +173,7 @@ def dense_lattice(problem: PlanningProblem, grid: tuple[int, int, int] = DENSE_G
                                          params.body_behind), reach,
                            np.zeros((0,) + problem.heights.shape, dtype=bool), np.zeros(1))
     body = (float(params.r_b), float(params.z_b))
+    bounds = build_bounds(field, NEUTRAL_STANCE)
     if points:
         dense = build_point_field(problem.heights, field.footable, problem.origin,
                                   problem.resolution, POS_QUANTUM, YAW_QUANTUM, r2,
@@ -192,11 +198,14 @@ def dense_lattice(problem: PlanningProblem, grid: tuple[int, int, int] = DENSE_G
                                               root)
         prim_left, starts_left = _with_root(*grid_steps(r2, False, POS_QUANTUM, YAW_QUANTUM),
                                             root)
+    table = NO_POINT_BOUND
+    if points and all_steps:
+        table = point_bound_table(bounds, problem, terrain,
+                                  (prim_right, starts_right, prim_left, starts_left))
     return DenseLattice(terrain=terrain, search=search, prim_right=prim_right,
-                        prim_left=prim_left, field=field,
-                        bounds=build_bounds(field, NEUTRAL_STANCE), cuts=cuts, dense=dense,
-                        on_points=points, starts_right=starts_right, starts_left=starts_left,
-                        lazy=lazy)
+                        prim_left=prim_left, field=field, bounds=bounds, cuts=cuts,
+                        dense=dense, on_points=points, starts_right=starts_right,
+                        starts_left=starts_left, lazy=lazy, point_table=table)
 
 
 def _with_root(steps: np.ndarray, starts: np.ndarray, root: np.ndarray
@@ -293,7 +302,8 @@ def run_dense(problem: PlanningProblem, budget: float | None = None,
             t0 = time.perf_counter()
             ran = dense_best_first(todo, lat.terrain, lat.search, lat.prim_right,
                                    lat.prim_left, lat.bounds, lat.dense, lat.cuts, weight, arr,
-                                   cache, lat.starts_right, lat.starts_left, lat.lazy)
+                                   cache, lat.starts_right, lat.starts_left, lat.lazy,
+                                   lat.point_table)
             chunks.record(ran, time.perf_counter() - t0)
     return _dense_result(problem, lat, arr, h0, cap, time.perf_counter() - start, weight)
 
@@ -301,7 +311,7 @@ def run_dense(problem: PlanningProblem, budget: float | None = None,
 def lattice_cache(lat: DenseLattice, capacity: int) -> SuccessorCache:
     """An empty landing cache for the steps of one support of ``lat``, ``capacity`` states.
 
-    Grid steps (about 1 000 per support): 1 024 supports held (16 MB) instead of 16 384.
+    Grid steps (about 1 000 a support): 1 024 supports held (19 MB), not 16 384.
     """
     links = capacity if lat.lazy else 1
     if lat.starts_right.shape[0] == 0:

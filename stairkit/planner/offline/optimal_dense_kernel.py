@@ -59,6 +59,7 @@ from stairkit.planner.kernels.grid_cells import wrap_angle
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.requirements import apply_primitive, r2_stance_ok
 from stairkit.planner.offline.dense_cache import (
+    H_UNKNOWN,
     UNKNOWN,
     SuccessorCache,
     defer_stance,
@@ -72,15 +73,20 @@ from stairkit.planner.offline.dense_cache import (
 from stairkit.planner.offline.dense_steps import step_test
 from stairkit.planner.offline.optimal_checks import Shortcuts
 from stairkit.planner.offline.optimal_dense_keys import (
+    NO_POINT_BOUND,
+    OFF_POINTS,
     POS_QUANTUM,
     REJECT_R1,
     YAW_QUANTUM,
+    PointBound,
     dense_bound,
     dense_key,
     dense_successor,
+    grid_bound,
     snap_pose,
     state_key,
     swing_code,
+    swing_odd,
 )
 from stairkit.planner.offline.optimal_heuristic import Bounds
 from stairkit.planner.offline.stance_arrays import (
@@ -122,7 +128,7 @@ def dense_best_first(n_expand: int, terrain: Terrain, params: SearchParams,
                      dense: DenseField, cuts: Shortcuts, weight: float,
                      arr: StanceArrays, cache: SuccessorCache,
                      starts_right: np.ndarray = NO_STARTS, starts_left: np.ndarray = NO_STARTS,
-                     lazy: bool = False) -> int:
+                     lazy: bool = False, table: PointBound = NO_POINT_BOUND) -> int:
     """Run at most ``n_expand`` expansions of the A* (module docstring); return how many ran.
 
     ``weight`` w orders the queue by g + w h (1: A*, the fewest steps; w > 1: weighted A*,
@@ -139,13 +145,16 @@ def dense_best_first(n_expand: int, terrain: Terrain, params: SearchParams,
     ``starts[a]:starts[a + 1]``, the root's the last rows (``starts[-2]:starts[-1]``);
     empty (:data:`NO_STARTS`): every row from every support. ``lazy``: the body and the
     swing of a step are tested when its stance is popped, not when it is stored (module
-    docstring, "Lazy edges").
+    docstring, "Lazy edges"). ``table``: the distance field's terms at the lattice's points
+    and the grid steps' landings (:func:`~stairkit.planner.offline.optimal_dense_keys.
+    point_bound_table`), read in place of the block lookups where a step's bound is
+    computed before R1 (the same values).
 
     Sets ``counts[S_STATUS]``: found (``counts[S_FOUND]`` the goal state), exhausted (the
     proof), full (the memory bound: checked before a state is popped) or still running.
     """
     return _best_first(n_expand, terrain, params, prim_right, prim_left, starts_right,
-                       starts_left, bounds, dense, cuts, weight, arr, cache, lazy)
+                       starts_left, bounds, dense, cuts, weight, arr, cache, lazy, table)
 
 
 @njit(cache=True)
@@ -182,6 +191,24 @@ def _wake(arr: StanceArrays, cache: SuccessorCache, bounds: Bounds, dense: Dense
 
 
 @njit(cache=True)
+def _snapped_bound(terrain: Terrain, bounds: Bounds, dense: DenseField, sv: np.ndarray,
+                   nfoot: int, prim: np.ndarray) -> int:
+    """The bound of the stance step ``prim`` stores from support ``sv``, landing snapped.
+
+    :func:`dense_bound` at the step's snapped landing (the landing itself where the
+    lattice has no footstep adjustment), the swing the support: whether R1 holds there
+    or not (a step failing R1 stores nothing, whatever its bound). Where the table of
+    :func:`~stairkit.planner.offline.optimal_dense_keys.grid_bound` applies, that is
+    read instead (the same value).
+    """
+    ax, ay, _, ayaw = apply_primitive(terrain.heights, terrain.x0, terrain.y0, terrain.res,
+                                      sv[0], sv[1], sv[3], prim[0], prim[1], prim[2])
+    qx, qy, _, qa = snap_pose(terrain.heights, terrain.x0, terrain.y0, terrain.res, ax, ay,
+                              ayaw)
+    return dense_bound(bounds, dense, qx, qy, qa, nfoot, sv)
+
+
+@njit(cache=True)
 def _closer(arr: StanceArrays, params: SearchParams, n: int) -> None:
     """Make ``n`` the closest stance to the goal centre if it is closer."""
     gx, gy = params.goal_x, params.goal_y
@@ -195,7 +222,8 @@ def _closer(arr: StanceArrays, params: SearchParams, n: int) -> None:
 def _best_first(n_expand: int, terrain: Terrain, params: SearchParams,
                 prim_right: np.ndarray, prim_left: np.ndarray, starts_right: np.ndarray,
                 starts_left: np.ndarray, bounds: Bounds, dense: DenseField, cuts: Shortcuts,
-                weight: float, arr: StanceArrays, cache: SuccessorCache, lazy: bool) -> int:
+                weight: float, arr: StanceArrays, cache: SuccessorCache, lazy: bool,
+                table: PointBound) -> int:
     """:func:`dense_best_first`'s loop."""
     gx, gy, gr = params.goal_x, params.goal_y, params.goal_r
     cap = arr.sup.shape[0]
@@ -263,7 +291,34 @@ def _best_first(n_expand: int, terrain: Terrain, params: SearchParams,
         g_new = arr.g[v] + 1
         swung_out = False
         row = -1 if root else support_row(cache, sv, foot)
+        # the bound first (planner20): where a step's landing is its snapped pose (no
+        # adjustment), its child's h is known before R1 and kept per support, and a child
+        # the partial expansion would not store, nor lower f_next with, is skipped untested
+        early = partial and row >= 0 and params.adjust.shape[0] == 0
+        land = table.land_right if foot == 1 else table.land_left
+        by_grid = early and land.shape[0] == prims.shape[0]
+        odd = swing_odd(bounds, sv)
+        gx0 = int(round(sv[0] / POS_QUANTUM))
+        gy0 = int(round(sv[1] / POS_QUANTUM))
         for k in range(lo, hi):
+            hk = H_UNKNOWN
+            if early:
+                hk = cache.hval[row, k - lo]
+                if hk == H_UNKNOWN:
+                    hk = OFF_POINTS
+                    if by_grid:
+                        hk = grid_bound(table, dense, gx0 + land[k, 0], gy0 + land[k, 1],
+                                        land[k, 2], nfoot, odd)
+                    if hk == OFF_POINTS:
+                        hk = _snapped_bound(terrain, bounds, dense, sv, nfoot, prims[k])
+                    cache.hval[row, k - lo] = hk
+                if hk < 0:
+                    continue
+                if g_new + hk > f_pop:
+                    if g_new + hk >= f_next:
+                        continue
+                elif not first and g_new + hk < f_pop:
+                    continue
             ax, ay, _, ayaw = apply_primitive(terrain.heights, terrain.x0, terrain.y0,
                                               terrain.res, sv[0], sv[1], sv[3], prims[k, 0],
                                               prims[k, 1], prims[k, 2])
@@ -289,7 +344,7 @@ def _best_first(n_expand: int, terrain: Terrain, params: SearchParams,
             if 0 <= g_free <= g_new:
                 arr.counts[D_DOMINATED] += 1
                 continue  # dominated before it is stored
-            h = dense_bound(bounds, dense, cx, cy, cyaw, nfoot, sv)
+            h = hk if early else dense_bound(bounds, dense, cx, cy, cyaw, nfoot, sv)
             if h < 0:
                 continue
             if partial and (g_new + h > f_pop or (not first and g_new + h < f_pop)):

@@ -10,11 +10,13 @@ the footstep adjustment) and :func:`dense_bound` the heuristic.
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
 
 from stairkit.planner.kernels.dense_field import DenseField, dense_field_hops
+from stairkit.planner.kernels.dense_field_points import point_grid
 from stairkit.planner.kernels.grid_cells import height_at_point, wrap_angle
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.requirements import apply_primitive
@@ -22,9 +24,11 @@ from stairkit.planner.offline.dense_steps import footstep_fits, place_footstep
 from stairkit.planner.offline.optimal_checks import Shortcuts, is_calm
 from stairkit.planner.offline.optimal_heuristic import Bounds, lower_bound
 from stairkit.planner.offline.stance_arrays import StanceArrays
+from stairkit.planner.problem import PlanningProblem
 
 __all__ = ["POS_QUANTUM", "YAW_QUANTUM", "REJECT_R1", "snap_pose", "dense_key", "swing_code",
-           "dense_successor", "state_key", "dense_bound"]
+           "dense_successor", "state_key", "dense_bound", "PointBound", "NO_POINT_BOUND",
+           "point_bound_table", "landing_table", "swing_odd", "grid_bound", "OFF_POINTS"]
 
 #: Grid of the lattice's footsteps in x and y [m].
 POS_QUANTUM = 0.02
@@ -134,3 +138,137 @@ def dense_bound(bounds: Bounds, dense: DenseField, x: float, y: float, yaw: floa
     if d < 0:
         return -1
     return max(h, d)
+
+
+class PointBound(NamedTuple):
+    """:func:`dense_bound` on the lattice's points by integer indices (planner20).
+
+    On the dense stance field's points (:mod:`~stairkit.planner.kernels.dense_field_points`),
+    where the lattice's heuristic reads only the distance field's ``hops`` and ``hops2``
+    (its stance, fine and double-step terms neutral): the block value of each at each
+    point, and for the grid steps (:func:`~stairkit.planner.offline.dense_steps.
+    grid_steps`) each step's landing as integer grid offsets, so the bound of a step from a
+    lattice support is three array reads (:func:`grid_bound`), not the block lookups and
+    the trigonometry of :func:`dense_bound` after ``apply_primitive`` and :func:`snap_pose`
+    (about 0.4-2.5 us a step, most of the dense A*'s time with about 1 000 steps a support).
+
+    Attributes:
+        hops: (bny, bnx) int32 ``hops`` of the block holding each point (the dense field's
+            ``dist[f, a]`` grid).
+        hops2: (bny, bnx) int32 ``hops2`` there.
+        i0: Grid index (``round(y / q)``) of the points' first row.
+        j0: Grid index of their first column.
+        land_right: (m, 3) int32 per step row of the right support's grid steps: the
+            landing's grid x and y offsets from the support and its grid yaw index
+            (``round(yaw / YAW_QUANTUM)``), as ``apply_primitive`` then :func:`snap_pose`
+            give them from a support of the row's yaw point (:func:`landing_table`).
+        land_left: The same for the left support's steps.
+    """
+
+    hops: np.ndarray
+    hops2: np.ndarray
+    i0: int
+    j0: int
+    land_right: np.ndarray
+    land_left: np.ndarray
+
+
+#: No table: :func:`grid_bound` always answers :data:`OFF_POINTS`.
+NO_POINT_BOUND = PointBound(hops=np.zeros((0, 0), np.int32), hops2=np.zeros((0, 0), np.int32),
+                            i0=0, j0=0, land_right=np.zeros((0, 3), np.int32),
+                            land_left=np.zeros((0, 3), np.int32))
+#: :func:`grid_bound`'s answer where it does not apply (use :func:`dense_bound`).
+OFF_POINTS = -2
+
+
+@njit(cache=True)
+def landing_table(terrain: Terrain, prims: np.ndarray, starts: np.ndarray) -> np.ndarray:
+    """The grid landing of every grid step row (:class:`PointBound`'s ``land_right``).
+
+    Row k of yaw point a (``starts[a] <= k < starts[a + 1]``; the root's last rows are left
+    0): ``apply_primitive`` from the support (0, 0) of yaw ``(a - offset) * YAW_QUANTUM``,
+    then :func:`snap_pose`, as grid indices. A grid step's landing lies on the lattice
+    (an integer offset, :func:`~stairkit.planner.offline.dense_steps.grid_steps`), so the
+    offsets are those from any lattice support of that yaw point.
+    """
+    out = np.zeros((prims.shape[0], 3), dtype=np.int32)
+    off = (starts.shape[0] - 2) // 2
+    for a in range(starts.shape[0] - 2):
+        yaw = float(a - off) * YAW_QUANTUM
+        for k in range(starts[a], starts[a + 1]):
+            ax, ay, _, ayaw = apply_primitive(terrain.heights, terrain.x0, terrain.y0,
+                                              terrain.res, 0.0, 0.0, yaw, prims[k, 0],
+                                              prims[k, 1], prims[k, 2])
+            out[k, 0] = round(ax / POS_QUANTUM)
+            out[k, 1] = round(ay / POS_QUANTUM)
+            out[k, 2] = round(wrap_angle(ayaw) / YAW_QUANTUM)
+    return out
+
+
+def point_bound_table(bounds: Bounds, problem: PlanningProblem, terrain: Terrain,
+                      steps: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]
+                      ) -> PointBound:
+    """:class:`PointBound` of ``bounds`` at the lattice points of a problem's map.
+
+    The points are the dense stance field's (:func:`~stairkit.planner.kernels.
+    dense_field_points.point_grid`); the block of a point is the compiled lookup's
+    (``floor((x - x0) / side)``, clamped to the grid), on the same float64 values, so each
+    entry is the value that lookup reads. ``steps``: (prim_right, starts_right, prim_left,
+    starts_left) of the grid steps.
+    """
+    px, py, _, _ = point_grid(problem.origin, problem.resolution, problem.heights.shape,
+                              POS_QUANTUM)
+    bny, bnx = bounds.hops.shape
+    ix = np.clip(np.floor((px - bounds.x0) / bounds.side).astype(np.int64), 0, bnx - 1)
+    iy = np.clip(np.floor((py - bounds.y0) / bounds.side).astype(np.int64), 0, bny - 1)
+    prim_right, starts_right, prim_left, starts_left = steps
+    return PointBound(hops=np.ascontiguousarray(bounds.hops[iy[:, None], ix[None, :]],
+                                                dtype=np.int32),
+                      hops2=np.ascontiguousarray(bounds.hops2[iy[:, None], ix[None, :]],
+                                                 dtype=np.int32),
+                      i0=int(round(float(py[0]) / POS_QUANTUM)),
+                      j0=int(round(float(px[0]) / POS_QUANTUM)),
+                      land_right=landing_table(terrain, prim_right, starts_right),
+                      land_left=landing_table(terrain, prim_left, starts_left))
+
+
+@njit(cache=True, inline="always")
+def swing_odd(bounds: Bounds, sv: np.ndarray) -> int:
+    """The odd-count term of ``lower_bound``'s double steps with swing ``sv`` (-1: none)."""
+    bny, bnx = bounds.hops2.shape
+    bx = min(max(int(math.floor((sv[0] - bounds.x0) / bounds.side)), 0), bnx - 1)
+    by = min(max(int(math.floor((sv[1] - bounds.y0) / bounds.side)), 0), bny - 1)
+    b2 = int(bounds.hops2[by, bx])
+    return max(2 * b2 - 1, 1) if b2 >= 0 else -1
+
+
+@njit(cache=True, inline="always")
+def grid_bound(table: PointBound, dense: DenseField, lx: int, ly: int, la: int, foot: int,
+               odd: int) -> int:
+    """:func:`dense_bound` at lattice pose (lx q, ly q, la YAW_QUANTUM) of ``foot``.
+
+    ``odd``: :func:`swing_odd` of the stance's swing. Exact where ``bounds``' stance, fine
+    and double-step terms are neutral (the dense lattice's, :func:`~stairkit.planner.
+    offline.optimal_dense.dense_lattice`) and ``dense`` is the field on the points that
+    ``table`` was built on: -1 off the points' grid (as the field's lookup),
+    :data:`OFF_POINTS` for a yaw off the field's points.
+    """
+    a = la + dense.offset
+    npts, bny, bnx = dense.dist.shape[1], dense.dist.shape[2], dense.dist.shape[3]
+    if a < 0 or a >= npts:
+        return OFF_POINTS
+    cx = lx - table.j0
+    cy = ly - table.i0
+    if cx < 0 or cy < 0 or cx >= bnx or cy >= bny:
+        return -1
+    d = int(dense.dist[foot, a, cy, cx])
+    h1 = int(table.hops[cy, cx])
+    if d < 0 or h1 < 0:
+        return -1
+    a2 = int(table.hops2[cy, cx])
+    h2 = 2 * a2 if a2 >= 0 else -1
+    if odd >= 0 and (h2 < 0 or odd < h2):
+        h2 = odd
+    if h2 < 0:
+        return -1
+    return max(h1, h2, d)
