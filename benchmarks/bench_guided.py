@@ -19,6 +19,8 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
+import _checkout  # noqa: F401  (this checkout's stairkit first on sys.path)
+
 ROOT = Path(__file__).resolve().parents[1]
 UNGUIDED = {"field_bias": 0.0, "adjust_shift": 0.0}
 

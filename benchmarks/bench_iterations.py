@@ -30,6 +30,7 @@ ROOT = Path(__file__).resolve().parents[1]
 _CHILD = r"""
 import json, sys, time
 from dataclasses import replace
+import _checkout  # noqa: F401  (this checkout's stairkit first on sys.path)
 from stairkit.cli.pipeline import prepare_world
 from stairkit.planner import PlanOptions, check_plan, plan_world
 from stairkit.planner.api import world_params

@@ -30,6 +30,7 @@ import time
 from dataclasses import replace
 from pathlib import Path
 
+import _checkout  # noqa: F401  (this checkout's stairkit first on sys.path)
 import numpy as np
 import pinocchio as pin
 

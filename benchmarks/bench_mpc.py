@@ -25,6 +25,7 @@ import platform
 import time
 from pathlib import Path
 
+import _checkout  # noqa: F401  (this checkout's stairkit first on sys.path)
 import numpy as np
 
 from stairkit.gait import MpcSchedule, generate_gait

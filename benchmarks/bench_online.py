@@ -46,6 +46,8 @@ import time
 from dataclasses import replace
 from pathlib import Path
 
+import _checkout  # noqa: F401  (this checkout's stairkit first on sys.path)
+
 from stairkit.cli.online import online_metrics
 from stairkit.cli.pipeline import prepare_world
 from stairkit.sim.online import run_online_walk

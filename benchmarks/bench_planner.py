@@ -35,6 +35,7 @@ import time
 from pathlib import Path
 from typing import Any
 
+import _checkout  # noqa: F401  (this checkout's stairkit first on sys.path)
 import numpy as np
 import yaml
 

@@ -31,6 +31,7 @@ ROOT = Path(__file__).resolve().parents[1]
 #: Run inside the child interpreter: argv = world path, expansions; prints one JSON line.
 _CHILD = r"""
 import json, sys, time
+import _checkout  # noqa: F401  (this checkout's stairkit first on sys.path)
 from stairkit.cli.pipeline import prepare_world
 from stairkit.planner import PlanOptions, plan_world
 import stairkit.planner.offline.rrtstar as rrtstar

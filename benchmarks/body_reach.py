@@ -38,6 +38,7 @@ import time
 from pathlib import Path
 from typing import Any
 
+import _checkout  # noqa: F401  (this checkout's stairkit first on sys.path)
 import mujoco
 import numpy as np
 

@@ -24,6 +24,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
+import _checkout  # noqa: E402, F401  (this checkout's stairkit first on sys.path)
 from bench_simulate import SETTINGS, _Walk  # noqa: E402
 
 from stairkit.robot import load_robot  # noqa: E402

@@ -39,6 +39,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
+import _checkout  # noqa: F401  (this checkout's stairkit first on sys.path)
 import numpy as np
 import yaml
 from scipy.sparse import coo_matrix

@@ -7,6 +7,7 @@ they are written into the CSC data in place (``update(q=, l=, u=, Ax=)``).
 
 from __future__ import annotations
 
+import _checkout  # noqa: F401  (this checkout's stairkit first on sys.path)
 import numpy as np
 import osqp
 import scipy.sparse as sp

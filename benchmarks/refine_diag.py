@@ -29,6 +29,7 @@ import time
 from pathlib import Path
 from typing import Any
 
+import _checkout  # noqa: F401  (this checkout's stairkit first on sys.path)
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]

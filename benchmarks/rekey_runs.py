@@ -21,6 +21,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
+import _checkout  # noqa: F401  (this checkout's stairkit first on sys.path)
+
 from stairkit.campaign.grid import config_hash, robot_key, world_key
 from stairkit.export.atomic import atomic_write_text
 from stairkit.robot import load_robot

@@ -19,6 +19,7 @@ import argparse
 import json
 from pathlib import Path
 
+import _checkout  # noqa: F401  (this checkout's stairkit first on sys.path)
 import mujoco
 import numpy as np
 

@@ -18,7 +18,7 @@ import math
 
 import numpy as np
 
-from stairkit.planner.kernels.requirements import apply_primitive, r2_stance_ok
+from stairkit.planner.kernels.requirements import apply_primitive, r2_stance_ok_reference
 from stairkit.planner.offline.dense_cache import FREE_SLOTS
 from stairkit.planner.offline.dense_steps import step_test
 from stairkit.planner.offline.optimal_checks import is_calm
@@ -196,7 +196,7 @@ def dense_search_reference(problem: PlanningProblem, lat: DenseLattice,
             if key in best and gs[best[key]] <= g_new:
                 continue
             if lat.lazy:
-                if not r2_stance_ok(foot, *sv, *cand, s.r2):
+                if not r2_stance_ok_reference(foot, np.asarray(sv), np.asarray(cand), s.r2):
                     continue
             else:
                 apex = step_test(t, s, swg, sv, foot, cand)
