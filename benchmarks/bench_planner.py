@@ -40,9 +40,6 @@ import numpy as np
 import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
-# the package of this checkout (a worktree's), not the installed one (an editable install
-# points to /work/main): run from a worktree, the benchmark measures that worktree's code
-sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from planner_tables import PAPER_MIN_STEPS, PAPER_RRTSTAR  # noqa: E402
