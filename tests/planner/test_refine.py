@@ -172,3 +172,40 @@ def test_the_seed_tube_is_skipped_when_the_process_gets_too_little_cpu_for_its_f
     assert cpu_rate(now, time.process_time()) == 1.0
     assert cpu_rate(now - 1.0, time.process_time() - 0.25) == pytest.approx(0.25, 0.1)
     assert cpu_rate(now - 1.0, time.process_time() - 3.0) == 1.0
+
+
+def test_the_seed_tube_rules_measured_by_rrt21_skip_or_bound_it_only_when_switched_on(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    # rrt21: the tube after a w = 2 search that ran and found none is run by default
+    # (REFINE_UNREFINED_SEED), skipped when the constant is off; REFINE_SEED_EXPANSIONS
+    # bounds all its rounds together (default: no bound). Deterministic: --iterations runs.
+    import time
+
+    import stairkit.planner.offline.refine as refine
+
+    pb = problem(flat(3.0, 2.4), GOAL, radius=0.15, start_x=1.0, start_y=1.2)
+    detour = _detour(pb)
+    failed_w2 = {"seed_first_steps": 14.0, "refine_steps": -1.0, "refine_expansions": 500.0}
+    stats = dict(failed_w2)
+    full = refine.refine_seed(pb, detour, None, 20000, time.perf_counter(), stats)
+    assert full is not None and "tube_skipped" not in stats
+    assert stats["tube_steps"] < len(detour) - 2
+    spent = stats["tube_expansions"]
+    monkeypatch.setattr(refine, "REFINE_UNREFINED_SEED", False)
+    stats = dict(failed_w2)
+    assert refine.refine_seed(pb, detour, None, 20000, time.perf_counter(), stats) is None
+    assert stats["tube_skipped"] == 3.0 and "tube_h0" not in stats
+    # a w = 2 search that did not run (no expansions), or found a plan, keeps the tube
+    for w2 in ({"refine_steps": -1.0, "refine_expansions": 0.0},
+               {"refine_steps": 14.0, "refine_expansions": 500.0}):
+        stats = {"seed_first_steps": 14.0, **w2}
+        assert refine.refine_seed(pb, detour, None, 20000, time.perf_counter(),
+                                  stats) is not None
+        assert "tube_skipped" not in stats
+    # the bound: fewer expansions than the unbounded tube spent, and no more than it
+    monkeypatch.setattr(refine, "REFINE_UNREFINED_SEED", True)
+    cap = max(1, int(spent) // 2)
+    monkeypatch.setattr(refine, "REFINE_SEED_EXPANSIONS", cap)
+    stats = dict(failed_w2)
+    refine.refine_seed(pb, detour, None, 20000, time.perf_counter(), stats)
+    assert stats["tube_expansions"] <= cap < spent

@@ -51,6 +51,7 @@ from stairkit.planner.problem import PlanningProblem
 
 __all__ = ["REFINE_AT", "REFINE_SHARE", "REFINE_MIN_S", "REFINE_RADII", "REFINE_RADIUS",
            "REFINE_GAP", "REFINE_POINTS", "REFINE_WEIGHTS", "REFINE_SHORTENED_SEED",
+           "REFINE_UNREFINED_SEED", "REFINE_SEED_EXPANSIONS",
            "REFINE_STATES", "Refinement", "Tube", "prepare_refinement", "tube_lattice",
            "tube_search", "refine_plan", "refine_stats", "refine_seed", "refine_tree"]
 
@@ -81,11 +82,9 @@ REFINE_MIN_S = 1.0
 #: plan nor a proof). The weighted searches run whatever the gap.
 REFINE_GAP = 5
 #: The tube's dense stance field on the lattice's points (the optimal planner's bound),
-#: not on 4 cm blocks. Measured (rrt19, benchmarks/refine_diag.py, --iterations 20000,
-#: seed 0, the run's final plan, 0.6 m): the start bound corridor_yaw 12 -> 15 (its
-#: optimum), stairs_yaw_1p1 10 -> 16, three_flights 15 -> 25; the A* to the tube's optimum
-#: corridor_yaw 10 970 -> 1 523 expansions, stairs_yaw_1p1 none in 20 000 -> 19 (its
-#: optimum) in 8 470; the fields 0.3 -> 0.4-1.1 s.
+#: not on 4 cm blocks. Measured (rrt19, benchmarks/refine_diag.py, docs/planner.md): the
+#: start bound corridor_yaw 12 -> 15 (its optimum), stairs_yaw_1p1 10 -> 16; the fields
+#: 0.3 -> 0.4-1.1 s.
 REFINE_POINTS = True
 #: Weights of the tube's searches, in turn (each bounded by the shortest plan so far; the
 #: last, 1, is the A*). Measured (rrt19, refine_diag.py --plan seed, the point bound,
@@ -94,14 +93,14 @@ REFINE_POINTS = True
 #: (190) / none in 20 000; w 1.5 gave 20, 21 and 32 in 34-3 084.
 REFINE_WEIGHTS = (2.0, 1.2, 1.0)
 #: Refine a seed plan that the second seed search (w = 2) already shortened (False: the
-#: tube is skipped then, its share left to RRT*'s rewiring, as rrt19 suggested). Measured
-#: (rrt20, 5 s, seeds 0-2, hi-prio, one core, load 2.5-4.5, /tmp/rrt20/phases.py): skipping
-#: gave stairs_head_on 18/17/17 (tube 19/19/19), platform_far_side 31/31/35 (33/33/35),
-#: but corridor_135 29/31/31 (28/28/28; optimum 26) and dead_end 45/45/45 (46/41/46):
-#: where the ground is flat the dense lattice holds the shorter plan the tube finds, on
-#: stairs it is the rewiring (the same steps on descent_first, stairs_from_walkway and
-#: three_flights). Kept on.
+#: tube is skipped then, ``stats["tube_skipped"]`` 1, its share left to RRT*'s rewiring).
+#: Measured and kept on (rrt20: corridor_135 28 -> 29-31; docs/planner.md).
 REFINE_SHORTENED_SEED = True
+#: Refine a seed plan after a second seed search that ran and found none (False: skipped,
+#: ``stats["tube_skipped"]`` 3). Measured and kept on (rrt21: stairs_yaw_1p1 19 -> 21-23).
+REFINE_UNREFINED_SEED = True
+#: Most expansions of the tube's rounds after the seeds, all together (rrt21; planner.md).
+REFINE_SEED_EXPANSIONS = 1 << 40
 #: Most stances the tube search stores (its memory: about 110 bytes each).
 REFINE_STATES = 1_000_000
 _CHUNK_FIRST = 16
@@ -296,8 +295,10 @@ def refine_seed(problem: PlanningProblem, poses: list[np.ndarray], budget: float
     """The plan refinement's plan when shorter than the seed's, else None (docs/planner.md).
 
     Not run (``stats["tube_skipped"]`` 1) when the seed's plan is the second search's
-    and shorter than the first's, unless :data:`REFINE_SHORTENED_SEED`. Else the tube
-    around the seed's plan (:func:`refine_plan`) gets :data:`REFINE_SHARE` of the
+    and shorter than the first's, unless :data:`REFINE_SHORTENED_SEED`, nor (3) after a
+    second search that ran and found none, unless :data:`REFINE_UNREFINED_SEED`. Else the
+    tube around the seed's plan (:func:`refine_plan`, at most
+    :data:`REFINE_SEED_EXPANSIONS` expansions) gets :data:`REFINE_SHARE` of the
     run (of the seconds, at most what the budget has left, and not run when they would give
     it less than :data:`REFINE_MIN_S` of CPU at the rate the process got so far,
     :func:`~stairkit.planner.offline.budget.cpu_rate`: ``stats["tube_skipped"]`` 2; or of
@@ -316,9 +317,12 @@ def refine_seed(problem: PlanningProblem, poses: list[np.ndarray], budget: float
     """
     if REFINE_SHARE <= 0.0:
         return None
-    if (not REFINE_SHORTENED_SEED
-            and 0 <= stats.get("refine_steps", -1) < stats.get("seed_first_steps", -1)):
-        stats["tube_skipped"] = 1.0  # the w = 2 search shortened it: the time is RRT*'s
+    w2 = stats.get("refine_steps", -1)  # the w = 2 search's plan (-1: none or not run)
+    skip = (1.0 if not REFINE_SHORTENED_SEED and 0 <= w2 < stats.get("seed_first_steps", -1)
+            else 3.0 if not REFINE_UNREFINED_SEED and w2 < 0 < stats.get("refine_expansions", 0)
+            else 0.0)
+    if skip:  # the w = 2 search shortened the plan (1) or ran and found none (3): RRT*'s time
+        stats["tube_skipped"] = skip
         return None
     if iterations is not None:
         seconds, allowed = None, int(REFINE_SHARE * iterations)
@@ -333,7 +337,7 @@ def refine_seed(problem: PlanningProblem, poses: list[np.ndarray], budget: float
         if seconds * rate < REFINE_MIN_S:
             stats["tube_skipped"] = 2.0  # the tube's fields alone would take its time
             return None
-    found = refine_plan(problem, poses, seconds, allowed)
+    found = refine_plan(problem, poses, seconds, min(allowed, REFINE_SEED_EXPANSIONS))
     stats.update(refine_stats(found, len(poses) - 2))
     return found.poses
 
