@@ -27,7 +27,7 @@ from stairkit.planner.kernels.params import Terrain
 from stairkit.planner.online.edges import tread_depth, with_edges
 from stairkit.planner.online.gaps import with_gaps
 from stairkit.planner.online.nosing import with_nosings
-from stairkit.planner.online.shadow import with_drops
+from stairkit.planner.online.shadow import with_deep_drops, with_drops
 from stairkit.planner.online.stance_ground import stance_ground
 from stairkit.planner.online.swing_maps import swing_maps
 from stairkit.planner.online.types import OnlineParams, Stance
@@ -83,6 +83,11 @@ def invocation_maps(problem: PlanningProblem, online: OnlineParams, snapshot: An
                                     footsteps, tol, 1 + edges)
     support = with_edges(with_gaps(footsteps, tol, footprint_reach, p.resolution),
                          footsteps, tol, edges, tread_depth(p.search, p.resolution, edges))
+    # Deep drop cells: drop cells no lower surface explains, their ceiling more than z-bar
+    # under the edge (a pit's side), are gap cells (planner.online.shadow).
+    support = with_deep_drops(support, footsteps, ceiling, tol,
+                              float(p.params.clearance_threshold), footprint_reach,
+                              p.resolution)
     cells = (np.flatnonzero(~np.isneginf(heights).reshape(-1)).astype(np.int64)
              if walkable else np.zeros(0, np.int64))
     terrain = Terrain(support, strict, optimistic, clearance, cells, float(origin[0]),

@@ -49,7 +49,8 @@ import math
 import numpy as np
 from numba import njit
 
-__all__ = ["drop_cells", "drop_cells_reference", "lower_surface", "shadow_fill", "with_drops",
+__all__ = ["deep_drop_fill", "deep_drops_reference", "drop_cells", "drop_cells_reference",
+           "lower_surface", "shadow_fill", "with_deep_drops", "with_drops",
            "with_drops_reference"]
 
 
@@ -211,6 +212,30 @@ def _relax_max(values: np.ndarray, cells: np.ndarray, ceiling: np.ndarray, limit
 
 
 @njit(cache=True, nogil=True)
+def _drop_mask(heights: np.ndarray, ceiling: np.ndarray, tolerance: float, max_drop: float,
+               steps: int) -> np.ndarray:
+    """Compiled :func:`drop_cells` (float32 maps, reach in cells)."""
+    ny, nx = heights.shape
+    ref = np.empty((ny, nx), dtype=np.float64)
+    cell = np.empty((ny, nx), dtype=np.float64)
+    candidate = np.zeros((ny, nx), dtype=np.bool_)
+    for y in range(ny):
+        for x in range(nx):
+            h = heights[y, x]
+            ref[y, x] = h if np.isfinite(h) else -np.inf
+            cell[y, x] = ceiling[y, x]
+            candidate[y, x] = np.isnan(h) and np.isfinite(ceiling[y, x])
+    for _ in range(steps):
+        if not _relax_max(ref, candidate, cell, max_drop, False):
+            break
+    drops = np.zeros((ny, nx), dtype=np.bool_)
+    for y in range(ny):
+        for x in range(nx):
+            drops[y, x] = candidate[y, x] and cell[y, x] < ref[y, x] - tolerance
+    return drops
+
+
+@njit(cache=True, nogil=True)
 def shadow_fill(heights: np.ndarray, ceiling: np.ndarray, tolerance: float, max_drop: float,
                 steps: int) -> np.ndarray:
     """:func:`with_drops` in one compiled call (no interpreter lock held while it runs).
@@ -227,24 +252,14 @@ def shadow_fill(heights: np.ndarray, ceiling: np.ndarray, tolerance: float, max_
     """
     ny, nx = heights.shape
     out = heights.copy()
-    ref = np.empty((ny, nx), dtype=np.float64)
     low = np.empty((ny, nx), dtype=np.float64)
     cell = np.empty((ny, nx), dtype=np.float64)
-    candidate = np.zeros((ny, nx), dtype=np.bool_)
     for y in range(ny):
         for x in range(nx):
             h = heights[y, x]
-            ref[y, x] = h if np.isfinite(h) else -np.inf
-            low[y, x] = ref[y, x]
+            low[y, x] = h if np.isfinite(h) else -np.inf
             cell[y, x] = ceiling[y, x]
-            candidate[y, x] = np.isnan(h) and np.isfinite(ceiling[y, x])
-    for _ in range(steps):
-        if not _relax_max(ref, candidate, cell, max_drop, False):
-            break
-    drops = np.zeros((ny, nx), dtype=np.bool_)
-    for y in range(ny):
-        for x in range(nx):
-            drops[y, x] = candidate[y, x] and cell[y, x] < ref[y, x] - tolerance
+    drops = _drop_mask(heights, ceiling, tolerance, max_drop, steps)
     for _ in range(steps):
         if not _relax_max(low, drops, cell, tolerance, True):
             break
@@ -271,3 +286,77 @@ def with_drops(heights: np.ndarray, ceiling: np.ndarray | None, tolerance: float
         return out.copy()
     return shadow_fill(out, np.ascontiguousarray(ceiling, dtype=np.float32), float(tolerance),
                        float(max_drop), max(1, math.ceil(reach / resolution)))
+
+
+#: A deep drop cell in the footstep rule's map: a gap cell (``+inf``, planner.online.gaps).
+_GAP = np.float32(np.inf)
+
+
+@njit(cache=True, nogil=True)
+def deep_drop_fill(support: np.ndarray, footsteps: np.ndarray, ceiling: np.ndarray,
+                   depth: float, max_drop: float, steps: int) -> np.ndarray:
+    """:func:`with_deep_drops` in one compiled call (nogil).
+
+    Args:
+        support: (ny, nx) float32 footstep-rule map (gap and edge cells applied) [m].
+        footsteps: (ny, nx) float32 heights after :func:`with_drops` (NaN unknown) [m].
+        ceiling: (ny, nx) float32 free-space upper bounds [m] (inf: none).
+        depth: z-bar [m]: how far under the known surface the ceiling must lie.
+        max_drop: Largest drop considered [m].
+        steps: Relaxation rounds (the reach in cells).
+
+    Returns:
+        (ny, nx) float32 copy of ``support``, deep drop cells ``+inf``.
+    """
+    deep = _drop_mask(footsteps, ceiling, depth, max_drop, steps)
+    out = support.copy()
+    ny, nx = support.shape
+    for y in range(ny):
+        for x in range(nx):
+            if deep[y, x] and np.isnan(support[y, x]):
+                out[y, x] = _GAP
+    return out
+
+
+def deep_drops_reference(support: np.ndarray, footsteps: np.ndarray,
+                         ceiling: np.ndarray | None, depth: float, max_drop: float,
+                         reach: float, resolution: float) -> np.ndarray:
+    """Readable numpy twin of :func:`with_deep_drops` (:func:`drop_cells` at z-bar)."""
+    out = np.array(support, dtype=np.float32)
+    deep = drop_cells(footsteps, ceiling, depth, max_drop, reach, resolution)
+    out[deep & np.isnan(out)] = _GAP
+    return out
+
+
+def with_deep_drops(support: np.ndarray, footsteps: np.ndarray, ceiling: np.ndarray | None,
+                    depth: float, max_drop: float, reach: float,
+                    resolution: float) -> np.ndarray:
+    """``support`` with the drop cells no lower surface explains at ``+inf`` (gap cells).
+
+    A drop cell with no known surface below it in reach (the far side of a pit, a lower
+    floor the camera has not seen) stays unknown after :func:`with_drops`, and the
+    known-cell rule lets a footprint of known z on the edge cover a tenth of unknown
+    cells: at a terrace's edge over a pit that footprint breaks R1 on the true map.
+    Measured (``descend_bridge``, physics, seed 0, 1500 iterations, main 16eac7b): 24 of
+    the first 83 landings broke R1 so, with 2-25 unknown cells of their footprint
+    over the pit, whose ceilings lay 4 cm and more under the 0.45 m terrace. When the
+    ceiling lies more than ``depth`` (z-bar) under the surface, the cell is certainly not
+    within z-bar of it: it is read as a gap cell, so a footstep of known z covering it
+    has no known z (``Z_GAP``: slid off by the adjustment, or a frontier child, never
+    walked). Frontier children (unspecified z) are unchanged.
+
+    Args:
+        support: The footstep rule's map (gap and edge cells applied) [m].
+        footsteps: Heights after :func:`with_drops` and the nosing cells (NaN unknown) [m].
+        ceiling: Free-space upper bounds [m] (inf: none), or None (no change).
+        depth: z-bar [m].
+        max_drop: Largest drop considered [m].
+        reach: Farthest known surface considered [m] (the footprint's diagonal).
+        resolution: Cell side [m].
+    """
+    out = np.ascontiguousarray(support, dtype=np.float32)
+    if ceiling is None:
+        return out.copy()
+    return deep_drop_fill(out, np.ascontiguousarray(footsteps, dtype=np.float32),
+                          np.ascontiguousarray(ceiling, dtype=np.float32), float(depth),
+                          float(max_drop), max(1, math.ceil(reach / resolution)))

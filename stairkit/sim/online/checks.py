@@ -38,7 +38,7 @@ from stairkit.planner.online.faces import trusted_faces
 from stairkit.planner.online.gaps import with_gaps
 from stairkit.planner.online.margin import dilate_known
 from stairkit.planner.online.nosing import with_nosings
-from stairkit.planner.online.shadow import with_drops
+from stairkit.planner.online.shadow import with_deep_drops, with_drops
 from stairkit.planner.online.stance_ground import sole_cells
 from stairkit.planner.outcome import build_plan
 from stairkit.planner.problem import PlanningProblem
@@ -287,6 +287,10 @@ def step_failure_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarr
         # Nor the known cells at the top of a level change (planner.online.edges).
         support = with_edges(support, heights, float(tolerance), int(edge_cells),
                              tread_depth(problem.search, res, int(edge_cells)))
+        # Nor drop cells no lower surface explains (planner.online.shadow).
+        support = with_deep_drops(support, heights, ceiling, float(tolerance),
+                                  float(problem.params.clearance_threshold),
+                                  2.0 * math.hypot(*half), res)
         zk, status = footstep_height(support, float(origin[0]), float(origin[1]), res,
                                      float(land[0]), float(land[1]), float(land[3]),
                                      0.5 * problem.foot_size[0] + margin,
