@@ -337,9 +337,9 @@ def with_deep_drops(support: np.ndarray, footsteps: np.ndarray, ceiling: np.ndar
     floor the camera has not seen) stays unknown after :func:`with_drops`, and the
     known-cell rule lets a footprint of known z on the edge cover a tenth of unknown
     cells: at a terrace's edge over a pit that footprint breaks R1 on the true map.
-    Measured (``descend_bridge``, physics, seed 0, 1500 iterations, main 16eac7b): 24 of
-    the first 83 landings broke R1 so, with 2-25 unknown cells of their footprint
-    over the pit, whose ceilings lay 4 cm and more under the 0.45 m terrace. When the
+    Measured (``descend_bridge``, physics, seed 0, 1500 iterations, main 16eac7b): 22 of
+    100 landings broke R1 so, with 2-25 unknown cells of their footprint over the pit,
+    whose ceilings lay 3 cm and more under the 0.45 m terrace (0 of 115 with the rule). When the
     ceiling lies more than ``depth`` (z-bar) under the surface, the cell is certainly not
     within z-bar of it: it is read as a gap cell, so a footstep of known z covering it
     has no known z (``Z_GAP``: slid off by the adjustment, or a frontier child, never
