@@ -122,7 +122,9 @@ def test_building_stairs_plans_of_both_planners_are_the_walked_ones():
     from stairkit.planner import PlanOptions, plan_world
 
     prepared = prepare_world(WORLD)
-    for options, name in ((PlanOptions(iterations=20_000, seed=0), "building_stairs_rrtstar_22"),
+    # RRT* at 20 000 iterations gave 22 steps (building_stairs_rrtstar_22.json) until the
+    # plan refinement of 4721087; it gives 20 since (building_stairs_rrtstar_20.json).
+    for options, name in ((PlanOptions(iterations=20_000, seed=0), "building_stairs_rrtstar_20"),
                           (PlanOptions(planner="optimal", iterations=200_000),
                            "building_stairs_optimal")):
         out = plan_world(prepared.world, prepared.robot, prepared.emap, prepared.clearance,
@@ -155,7 +157,8 @@ def test_building_stairs_optimal_plan_walks_in_closed_loop():
 
 @pytest.mark.slow
 @pytest.mark.parametrize("plan_file, steps", [
-    ("building_stairs_rrtstar_22.json", 22), ("building_stairs_rrtstar_24.json", 24)])
+    ("building_stairs_rrtstar_20.json", 20), ("building_stairs_rrtstar_22.json", 22),
+    ("building_stairs_rrtstar_24.json", 24)])
 def test_building_stairs_rrtstar_plans_walk_in_closed_loop(plan_file, steps):
     """With the soles' force difference control (``control.compliance.dfz_admittance``,
     2e-4 m/(s N) for hrp4-long). Without it both tipped (22 at 17.32 s after footstep 17,
