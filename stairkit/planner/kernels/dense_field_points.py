@@ -60,13 +60,13 @@ from stairkit.planner.kernels.dense_field_edges import (
     turn_sources,
 )
 from stairkit.planner.kernels.jit import entry_kernel
-from stairkit.planner.kernels.requirements import BOUND_TOL, HEIGHT_TOL, LEFT
+from stairkit.planner.kernels.requirements import HEIGHT_TOL
 from stairkit.planner.kernels.yaw_bins import YawBins
 from stairkit.planner.kernels.yaw_footing import bin_cell_offsets, yaw_footable
 
 __all__ = ["point_offsets", "point_offsets_reference", "point_table", "on_points",
            "point_grid", "corner_sole_cells", "point_footing", "point_footing_kernel",
-           "build_point_field", "first_step_hops"]
+           "build_point_field", "search_points"]
 
 
 def point_offsets(rect: tuple[float, float, float, float], yaw: float, q: float
@@ -316,8 +316,25 @@ def build_point_field(heights: np.ndarray, footable: np.ndarray, origin: tuple[f
     foot = footable[cyc[:, None], cxc[None, :]] & inside
     zmin = np.where(foot, z, np.inf).astype(np.float64)
     zmax = np.where(foot, z, -np.inf).astype(np.float64)
+    return search_points(walk, zmin, zmax, heights, origin, res, q, quantum, points, (px, py),
+                         r2, goal_center, goal_radius, body)
+
+
+def search_points(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, heights: np.ndarray,
+                  origin: tuple[float, float], res: float, q: float, quantum: float,
+                  points: np.ndarray, grid: tuple[np.ndarray, np.ndarray], r2: np.ndarray,
+                  goal_center: tuple[float, float], seed_radius: float,
+                  body: tuple[float, float] | None) -> DenseField:
+    """The breadth-first search of a stance field on the lattice's points, from the goal.
+
+    Shared by :func:`build_point_field` and the snapped field (``dense_field_snap``), which
+    give it their own walk table ``walk`` (n_yaw, ny_q, nx_q), height windows ``zmin`` /
+    ``zmax`` at the points [m], R2 bounds ``r2`` and seed radius around the goal centre
+    [m]; ``grid`` is ``point_grid``'s (px, py) [m]; the other arguments as there.
+    """
+    px, py = grid
     gx, gy = goal_center
-    seeds = np.hypot(py[:, None] - gy, px[None, :] - gx) <= goal_radius + EPS
+    seeds = np.hypot(py[:, None] - gy, px[None, :] - gx) <= seed_radius + EPS
     rows, starts = point_table(points, r2, q)
     bx0, by0 = float(px[0]) - 0.5 * q, float(py[0]) - 0.5 * q
     mid_top, z_b = body_rule(heights, origin, res, (bx0, by0), q, zmin.shape, body)
@@ -327,65 +344,3 @@ def build_point_field(heights: np.ndarray, footable: np.ndarray, origin: tuple[f
     return DenseField(dist=dist, quantum=float(quantum), offset=offset, ox=bx0, oy=by0,
                       res=float(q), k=1, sx=0, sy=0)
 
-
-def first_step_hops(field: DenseField, r2: np.ndarray, heights: np.ndarray,
-                    origin: tuple[float, float], res: float, q: float, foot: int,
-                    sup: np.ndarray) -> int:
-    """Steps at least from a support footstep off the points (the root), by its first step.
-
-    A plan's first step from ``sup`` (support ``foot``) lands on a lattice pose (x, y, yaw)
-    passing R2 after ``sup`` (planar offset in R2's rectangle in the support's frame, the
-    turn in R2's yaw bounds, the map heights' rise or fall within R2's: each with R2's
-    tolerance and :data:`~stairkit.planner.kernels.dense_field_edges.EPS`): the bound is one
-    more than the field's least value over those poses; -1 when none can reach the goal
-    (a proof). The swing, R1 and the body are left out (only more poses count). Numpy only.
-
-    Args:
-        field: :func:`build_point_field` of the map.
-        r2: R2 bounds (dx-, dx+, dy-, dy+, dz-, dz+, dtheta-, dtheta+, ell) [m, rad].
-        heights: Elevation map (ny, nx) [m].
-        origin: Map corner (x0, y0) [m].
-        res: Cell side [m].
-        q: The lattice's position quantum [m].
-        foot: The support's foot (0 left, 1 right).
-        sup: The support footstep (x, y, z, yaw) [m, rad].
-    """
-    xlo, xhi, ylo, yhi = step_rectangle(r2, foot)
-    reach = max(abs(xlo), abs(xhi)) + max(abs(ylo), abs(yhi))
-    n = int(math.ceil(reach / q)) + 2
-    jx = np.arange(round(float(sup[0]) / q) - n, round(float(sup[0]) / q) + n + 1)
-    iy = np.arange(round(float(sup[1]) / q) - n, round(float(sup[1]) / q) + n + 1)
-    px = jx.astype(np.float64) * q
-    py = iy.astype(np.float64) * q
-    c, s = math.cos(float(sup[3])), math.sin(float(sup[3]))
-    ex, ey = px[None, :] - float(sup[0]), py[:, None] - float(sup[1])
-    lx = c * ex + s * ey
-    ly = -s * ex + c * ey
-    near = (lx >= xlo - EPS) & (lx <= xhi + EPS) & (ly >= ylo - EPS) & (ly <= yhi + EPS)
-    cx = np.floor((px - origin[0]) / res).astype(np.int64)
-    cy = np.floor((py - origin[1]) / res).astype(np.int64)
-    ny, nx = heights.shape
-    on_map = ((cy >= 0) & (cy < ny))[:, None] & ((cx >= 0) & (cx < nx))[None, :]
-    z = heights[np.clip(cy, 0, ny - 1)[:, None], np.clip(cx, 0, nx - 1)[None, :]]
-    with np.errstate(invalid="ignore"):
-        dz = z - float(sup[2])
-        near &= on_map & (dz >= -float(r2[4]) - HEIGHT_TOL) & (dz <= float(r2[5]) + HEIGHT_TOL)
-    bx = np.floor((px - field.ox) / field.res).astype(np.int64)
-    by = np.floor((py - field.oy) / field.res).astype(np.int64)
-    npts, bny, bnx = field.dist.shape[1:]
-    near &= ((by >= 0) & (by < bny))[:, None] & ((bx >= 0) & (bx < bnx))[None, :]
-    rows, cols = np.nonzero(near)
-    if rows.size == 0:
-        return -1
-    mirror = -1.0 if foot == LEFT else 1.0
-    least = -1
-    for b in range(npts):
-        yaw = (b - field.offset) * field.quantum
-        turn = mirror * ((yaw - float(sup[3]) + math.pi) % (2.0 * math.pi) - math.pi)
-        if not -float(r2[6]) - BOUND_TOL - EPS <= turn <= float(r2[7]) + BOUND_TOL + EPS:
-            continue
-        d = field.dist[1 - foot, b, by[rows], bx[cols]]
-        d = d[d >= 0]
-        if d.size and (least < 0 or int(d.min()) < least):
-            least = int(d.min())
-    return -1 if least < 0 else least + 1

@@ -39,17 +39,13 @@ from typing import NamedTuple
 
 import numpy as np
 
-from stairkit.planner.kernels.dense_field import DenseField, body_rule, dense_bfs
-from stairkit.planner.kernels.dense_field_edges import EPS, grid_yaws, turn_sources
-from stairkit.planner.kernels.dense_field_points import (
-    first_step_hops,
-    point_footing,
-    point_grid,
-    point_table,
-)
-from stairkit.planner.kernels.requirements import BOUND_TOL, HEIGHT_TOL
+from stairkit.planner.kernels.dense_field import DenseField
+from stairkit.planner.kernels.dense_field_edges import EPS, grid_yaws, step_rectangle
+from stairkit.planner.kernels.dense_field_points import point_footing, point_grid, search_points
+from stairkit.planner.kernels.requirements import BOUND_TOL, HEIGHT_TOL, LEFT
 
-__all__ = ["SnapSlack", "snap_slack", "widened_r2", "build_snap_field", "snap_root_bound"]
+__all__ = ["SnapSlack", "snap_slack", "widened_r2", "build_snap_field", "first_step_hops",
+           "snap_root_bound"]
 
 
 class SnapSlack(NamedTuple):
@@ -141,17 +137,9 @@ def build_snap_field(heights: np.ndarray, origin: tuple[float, float], res: floa
     walk = np.ascontiguousarray(level & here[None])
     zmin = np.where(here, z - HEIGHT_TOL, np.inf).astype(np.float64)
     zmax = np.where(here, z + HEIGHT_TOL, -np.inf).astype(np.float64)
-    gx, gy = goal_center
-    seeds = np.hypot(py[:, None] - gy, px[None, :] - gx) <= goal_radius + slack.goal + EPS
-    wide = widened_r2(r2, slack.position, slack.turn, 0.0)
-    rows, starts = point_table(points, wide, q)
-    bx0, by0 = float(px[0]) - 0.5 * q, float(py[0]) - 0.5 * q
-    mid_top, z_b = body_rule(heights, origin, res, (bx0, by0), q, zmin.shape, body)
-    dist = dense_bfs(walk, zmin, zmax, seeds, turn_sources(points, wide), rows, starts,
-                     float(r2[5]) + HEIGHT_TOL, float(r2[4]) + HEIGHT_TOL, mid_top, z_b)
-    offset = int(round(-float(points[0]) / quantum))
-    return DenseField(dist=dist, quantum=float(quantum), offset=offset, ox=bx0, oy=by0,
-                      res=float(q), k=1, sx=0, sy=0)
+    wide = widened_r2(r2, slack.position, slack.turn, 0.0)  # rises unchanged: dz as R2's
+    return search_points(walk, zmin, zmax, heights, origin, res, q, quantum, points, (px, py),
+                         wide, goal_center, goal_radius + slack.goal, body)
 
 
 def snap_root_bound(field: DenseField, r2: np.ndarray, heights: np.ndarray,
@@ -160,10 +148,72 @@ def snap_root_bound(field: DenseField, r2: np.ndarray, heights: np.ndarray,
     """Steps at least of every plan from the root ``sup`` (support ``foot``); -1: none.
 
     One more than :func:`build_snap_field`'s least value over the lattice poses the
-    root's first step can snap to (:func:`~stairkit.planner.kernels.dense_field_points.
-    first_step_hops` with R2 widened by the first step's slack and the rise by R1's
+    root's first step can snap to (:func:`first_step_hops` with R2 widened by the first step's slack and the rise by R1's
     tolerance).
     """
     slack = snap_slack(q, yaw_error, r2, half_footprint)
     first = widened_r2(r2, slack.first_position, slack.first_turn, HEIGHT_TOL)
     return first_step_hops(field, first, heights, origin, res, q, foot, sup)
+
+
+def first_step_hops(field: DenseField, r2: np.ndarray, heights: np.ndarray,
+                    origin: tuple[float, float], res: float, q: float, foot: int,
+                    sup: np.ndarray) -> int:
+    """Steps at least from a support footstep off the points (the root), by its first step.
+
+    A plan's first step from ``sup`` (support ``foot``) lands on a lattice pose (x, y, yaw)
+    passing R2 after ``sup`` (planar offset in R2's rectangle in the support's frame, the
+    turn in R2's yaw bounds, the map heights' rise or fall within R2's: each with R2's
+    tolerance and :data:`~stairkit.planner.kernels.dense_field_edges.EPS`): the bound is one
+    more than the field's least value over those poses; -1 when none can reach the goal
+    (a proof). The swing, R1 and the body are left out (only more poses count). Numpy only.
+
+    Args:
+        field: :func:`build_point_field` of the map.
+        r2: R2 bounds (dx-, dx+, dy-, dy+, dz-, dz+, dtheta-, dtheta+, ell) [m, rad].
+        heights: Elevation map (ny, nx) [m].
+        origin: Map corner (x0, y0) [m].
+        res: Cell side [m].
+        q: The lattice's position quantum [m].
+        foot: The support's foot (0 left, 1 right).
+        sup: The support footstep (x, y, z, yaw) [m, rad].
+    """
+    xlo, xhi, ylo, yhi = step_rectangle(r2, foot)
+    reach = max(abs(xlo), abs(xhi)) + max(abs(ylo), abs(yhi))
+    n = int(math.ceil(reach / q)) + 2
+    jx = np.arange(round(float(sup[0]) / q) - n, round(float(sup[0]) / q) + n + 1)
+    iy = np.arange(round(float(sup[1]) / q) - n, round(float(sup[1]) / q) + n + 1)
+    px = jx.astype(np.float64) * q
+    py = iy.astype(np.float64) * q
+    c, s = math.cos(float(sup[3])), math.sin(float(sup[3]))
+    ex, ey = px[None, :] - float(sup[0]), py[:, None] - float(sup[1])
+    lx = c * ex + s * ey
+    ly = -s * ex + c * ey
+    near = (lx >= xlo - EPS) & (lx <= xhi + EPS) & (ly >= ylo - EPS) & (ly <= yhi + EPS)
+    cx = np.floor((px - origin[0]) / res).astype(np.int64)
+    cy = np.floor((py - origin[1]) / res).astype(np.int64)
+    ny, nx = heights.shape
+    on_map = ((cy >= 0) & (cy < ny))[:, None] & ((cx >= 0) & (cx < nx))[None, :]
+    z = heights[np.clip(cy, 0, ny - 1)[:, None], np.clip(cx, 0, nx - 1)[None, :]]
+    with np.errstate(invalid="ignore"):
+        dz = z - float(sup[2])
+        near &= on_map & (dz >= -float(r2[4]) - HEIGHT_TOL) & (dz <= float(r2[5]) + HEIGHT_TOL)
+    bx = np.floor((px - field.ox) / field.res).astype(np.int64)
+    by = np.floor((py - field.oy) / field.res).astype(np.int64)
+    npts, bny, bnx = field.dist.shape[1:]
+    near &= ((by >= 0) & (by < bny))[:, None] & ((bx >= 0) & (bx < bnx))[None, :]
+    rows, cols = np.nonzero(near)
+    if rows.size == 0:
+        return -1
+    mirror = -1.0 if foot == LEFT else 1.0
+    least = -1
+    for b in range(npts):
+        yaw = (b - field.offset) * field.quantum
+        turn = mirror * ((yaw - float(sup[3]) + math.pi) % (2.0 * math.pi) - math.pi)
+        if not -float(r2[6]) - BOUND_TOL - EPS <= turn <= float(r2[7]) + BOUND_TOL + EPS:
+            continue
+        d = field.dist[1 - foot, b, by[rows], bx[cols]]
+        d = d[d >= 0]
+        if d.size and (least < 0 or int(d.min()) < least):
+            least = int(d.min())
+    return -1 if least < 0 else least + 1

@@ -31,11 +31,8 @@ from stairkit.planner.kernels.dense_field import (
     build_dense_field,
     dense_field_hops_reference,
 )
-from stairkit.planner.kernels.dense_field_points import (
-    build_point_field,
-    first_step_hops,
-    on_points,
-)
+from stairkit.planner.kernels.dense_field_points import build_point_field, on_points
+from stairkit.planner.kernels.dense_field_snap import first_step_hops
 from stairkit.planner.kernels.distance_field import DistanceField, build_distance_field
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.stance_field import StanceField
@@ -241,7 +238,7 @@ def root_bound(lat: DenseLattice, problem: PlanningProblem) -> int:
     :func:`dense_bound_reference` at the root, and, where the dense stance field is on the
     lattice's points (which the root is not, in general), one more than the field's least
     value over the lattice poses one R2 step away (:func:`~stairkit.planner.kernels.
-    dense_field_points.first_step_hops`): a plan's first step reaches one of them. 0 when
+    dense_field_snap.first_step_hops`): a plan's first step reaches one of them. 0 when
     the start is in the goal disc.
     """
     s = lat.search
