@@ -148,8 +148,8 @@ def snap_root_bound(field: DenseField, r2: np.ndarray, heights: np.ndarray,
     """Steps at least of every plan from the root ``sup`` (support ``foot``); -1: none.
 
     One more than :func:`build_snap_field`'s least value over the lattice poses the
-    root's first step can snap to (:func:`first_step_hops` with R2 widened by the first step's slack and the rise by R1's
-    tolerance).
+    root's first step can snap to (:func:`first_step_hops` with R2 widened by the first
+    step's slack and the rise by R1's tolerance).
     """
     slack = snap_slack(q, yaw_error, r2, half_footprint)
     first = widened_r2(r2, slack.first_position, slack.first_turn, HEIGHT_TOL)
