@@ -212,19 +212,27 @@ def _relax_max(values: np.ndarray, cells: np.ndarray, ceiling: np.ndarray, limit
 
 
 @njit(cache=True, nogil=True)
+def _surface_and_ceiling(heights: np.ndarray, ceiling: np.ndarray
+                         ) -> tuple[np.ndarray, np.ndarray]:
+    """float64 copies: the known surface (-inf where unknown or a hole) and the ceiling."""
+    ny, nx = heights.shape
+    surface = np.empty((ny, nx), dtype=np.float64)
+    cell = np.empty((ny, nx), dtype=np.float64)
+    for y in range(ny):
+        for x in range(nx):
+            h = heights[y, x]
+            surface[y, x] = h if np.isfinite(h) else -np.inf
+            cell[y, x] = ceiling[y, x]
+    return surface, cell
+
+
+@njit(cache=True, nogil=True)
 def _drop_mask(heights: np.ndarray, ceiling: np.ndarray, tolerance: float, max_drop: float,
                steps: int) -> np.ndarray:
     """Compiled :func:`drop_cells` (float32 maps, reach in cells)."""
     ny, nx = heights.shape
-    ref = np.empty((ny, nx), dtype=np.float64)
-    cell = np.empty((ny, nx), dtype=np.float64)
-    candidate = np.zeros((ny, nx), dtype=np.bool_)
-    for y in range(ny):
-        for x in range(nx):
-            h = heights[y, x]
-            ref[y, x] = h if np.isfinite(h) else -np.inf
-            cell[y, x] = ceiling[y, x]
-            candidate[y, x] = np.isnan(h) and np.isfinite(ceiling[y, x])
+    ref, cell = _surface_and_ceiling(heights, ceiling)
+    candidate = np.isnan(heights) & np.isfinite(ceiling)
     for _ in range(steps):
         if not _relax_max(ref, candidate, cell, max_drop, False):
             break
@@ -252,13 +260,7 @@ def shadow_fill(heights: np.ndarray, ceiling: np.ndarray, tolerance: float, max_
     """
     ny, nx = heights.shape
     out = heights.copy()
-    low = np.empty((ny, nx), dtype=np.float64)
-    cell = np.empty((ny, nx), dtype=np.float64)
-    for y in range(ny):
-        for x in range(nx):
-            h = heights[y, x]
-            low[y, x] = h if np.isfinite(h) else -np.inf
-            cell[y, x] = ceiling[y, x]
+    low, cell = _surface_and_ceiling(heights, ceiling)
     drops = _drop_mask(heights, ceiling, tolerance, max_drop, steps)
     for _ in range(steps):
         if not _relax_max(low, drops, cell, tolerance, True):
