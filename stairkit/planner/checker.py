@@ -135,7 +135,8 @@ def check_plan(plan: FootstepPlan, emap: Any, params: PlannerParams,
         x, y, z, yaw = pose
         ground = height_at_point_reference(heights, x0, y0, res, x, y)
         if not abs(ground - z) <= HEIGHT_TOL:
-            return fail(j, "R1", f"height {z:.3f} differs from the map height {ground:.3f}")
+            return fail(j, "R1", f"height {z:.6f} m differs from the map height {ground:.6f} m "
+                                 f"by {abs(ground - z):.2g} m (tolerance {HEIGHT_TOL:g} m)")
         if not r1_footstep_ok_reference(heights, x0, y0, res, x, y, z, yaw, half_length,
                                         half_width):
             return fail(j, "R1", "the enlarged footprint does not lie on one patch")

@@ -42,6 +42,10 @@ def test_planner_output_passes(plan) -> None:
 def test_r1_wrong_height_and_foot_over_the_edge(plan) -> None:
     report = check(replace_footstep(plan, 3, z=plan.footsteps[3].z + 0.05))
     assert (report.ok, report.index, report.requirement) == (False, 3, "R1")
+    # A height off by less than a millimetre is named with the digits that show it.
+    report = check(replace_footstep(plan, 3, z=plan.footsteps[3].z + 4e-5))
+    assert (report.index, report.requirement) == (3, "R1")
+    assert "by 4e-05 m (tolerance 1e-06 m)" in report.message, report.message
     on_edge = replace_footstep(plan, 1, x=1.6, z=0.08)
     report = check(on_edge)
     assert (report.index, report.requirement) == (1, "R1")
