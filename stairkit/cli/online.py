@@ -11,12 +11,16 @@ and ``online.png`` (true and reconstructed maps, replan times).
 from __future__ import annotations
 
 import argparse
-from typing import Any
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any
 
 from stairkit.cli.common import output_dir
 from stairkit.errors import InputError, SimulationError
 
-__all__ = ["SOLE_BINS_CM", "online_metrics", "run_online", "sole_histogram"]
+if TYPE_CHECKING:
+    from stairkit.sim.online.checks import LandingCheck
+
+__all__ = ["SOLE_BINS_CM", "landing_summary", "online_metrics", "run_online", "sole_histogram"]
 
 #: Bin edges of the landings' height error under the footprint [cm] (last bin open).
 SOLE_BINS_CM = (0.0, 0.5, 1.0, 2.0, 4.0, 8.0)
@@ -134,9 +138,26 @@ def run_online(args: argparse.Namespace, prepared: Any) -> int:
           f"(mean {metrics['replan_time_mean_s']:.3f} s, max {metrics['replan_time_max_s']:.3f}"
           f" s, {walk.overruns} overruns, {metrics['standstill_replans']} standing still), "
           f"map {100 * q.known_fraction:.0f}% known, {q.wrong} cells wrong ({q.wrong_at_edges} "
-          f"at edges); R1-R3 at landing "
-          f"{'ok' if walk.landings_ok else 'VIOLATED'}; {status} -> {folder}/")
+          f"at edges); R1-R3 at landing {landing_summary(walk.landings)}; {status} -> {folder}/")
     if not walk.reached_goal:
         raise SimulationError(f"{world.name}: the on-line walk ended without a support foot "
                               f"in the goal after {walk.replans} replans: {walk.reason}")
     return 0
+
+
+def landing_summary(landings: Sequence[LandingCheck]) -> str:
+    """``ok``, or how many landings broke R1-R3 on the true map and why the first did.
+
+    Args:
+        landings: R1-R3 of every executed step at its landing.
+    """
+    bad = [c for c in landings if not c.ok]
+    if not bad:
+        return "ok"
+    first = bad[0]
+    where = ""
+    if first.map_unknown >= 0 and first.map_wrong >= 0:
+        where = (f"; under it {first.map_unknown} cells unknown, {first.map_wrong} wrong on "
+                 f"the robot's map")
+    return (f"VIOLATED at {len(bad)} of {len(landings)} (first: step {first.index} at "
+            f"t = {first.time:.1f} s: {first.message}{where})")

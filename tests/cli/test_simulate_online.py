@@ -36,3 +36,18 @@ def test_online_footsteps_are_rejected(tmp_path: Path) -> None:
     assert main(["simulate", world, "--online", "--footsteps", "x.json",
                  "-o", str(tmp_path)]) == 2
     assert not any(tmp_path.iterdir())
+
+
+def test_a_violated_landing_is_named_with_its_cells() -> None:
+    from stairkit.cli.online import landing_summary
+    from stairkit.sim.online.checks import LandingCheck
+
+    good = LandingCheck(index=3, time=4.0, ok=True, requirement=None, message="ok",
+                        height_error=0.0)
+    bad = LandingCheck(index=7, time=9.25, ok=False, requirement="R1",
+                       message="footstep 2 (left): R1: the enlarged footprint does not lie "
+                               "on one patch", height_error=0.01, map_wrong=0, map_unknown=5)
+    assert landing_summary([good, good]) == "ok"
+    line = landing_summary([good, bad, bad])
+    assert line.startswith("VIOLATED at 2 of 3 (first: step 7 at t = 9.2 s: footstep 2")
+    assert line.endswith("; under it 5 cells unknown, 0 wrong on the robot's map)")
