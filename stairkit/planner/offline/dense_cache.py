@@ -26,7 +26,10 @@ few steps or fewer waits in the support's list; when a swing from that support f
 queue. Exact: until then, every successor a waiting stance could have is stored (pending)
 with as few steps by the expanded stance (the body, R1, R2 and the bound do not depend on
 the swing foot), and it is only the failure of such a step's swing that can leave one of
-them unreached, at which point the stances that could supply it are expanded.
+them unreached, at which point the stances that could supply it are expanded. Since
+planner21 a stance is deferred as soon as that holds (:func:`defer_dominated`): when it is
+stored, or when popped before its own step's body and swing are tested (a stance whose
+step fails would only have been dropped; woken, it is tested when popped again).
 """
 
 from __future__ import annotations
@@ -42,8 +45,8 @@ from stairkit.planner.kernels.params import Terrain
 
 __all__ = ["CACHE_SLOTS", "FREE_SLOTS", "SuccessorCache", "allocate_cache", "support_row",
            "store_landing", "stored_landing", "support_key", "free_steps", "record_free",
-           "defer_stance", "wake_support", "UNKNOWN", "LANDS", "REJECTED", "UNSAFE",
-           "H_UNKNOWN"]
+           "defer_dominated", "defer_stance", "wake_support", "UNKNOWN", "LANDS", "REJECTED",
+           "UNSAFE", "H_UNKNOWN"]
 
 #: Supports held at once (about 13 bytes per step each: 20 MB for 95 steps).
 CACHE_SLOTS = 1 << 14
@@ -155,22 +158,38 @@ def record_free(cache: SuccessorCache, sv: np.ndarray, foot: int, g: int) -> Non
 
 
 @njit(cache=True)
+def defer_dominated(cache: SuccessorCache, sv: np.ndarray, foot: int, g: int, v: int) -> bool:
+    """Defer stance ``v`` (support ``sv`` of ``foot``, ``g`` steps) if it is dominated.
+
+    True (``v`` joins the support's list) when another stance of that support was
+    expanded with at most ``g`` steps and the support is not unsafe; nothing is recorded
+    otherwise. Whether ``v``'s own step holds (body, swing) does not matter (planner21):
+    until it is woken, a deferred stance's successors are stored by the expanded one; when
+    woken it is queued again and its step tested when popped.
+    """
+    i = _free_slot(cache, support_key(cache, sv, foot))
+    if (cache.free_keys[i] != 0 and cache.free_head[i] != UNSAFE and cache.free_state[i] != v
+            and cache.free_g[i] <= g):
+        cache.link[v] = cache.free_head[i]
+        cache.free_head[i] = v
+        return True
+    return False
+
+
+@njit(cache=True)
 def defer_stance(cache: SuccessorCache, sv: np.ndarray, foot: int, g: int, v: int) -> bool:
     """Lazy dominance: is stance ``v`` (support ``sv`` of ``foot``, ``g`` steps) deferred?
 
-    True (``v`` joins the support's list) when another stance of that support was
-    expanded with at most ``g`` steps and the support is not unsafe; else ``v`` is
-    recorded as the support's expanded stance if it is the first or has fewer steps.
+    True as :func:`defer_dominated`; else ``v`` is recorded as the support's expanded
+    stance if it is the first or has fewer steps.
     """
+    if defer_dominated(cache, sv, foot, g, v):
+        return True
     key = support_key(cache, sv, foot)
     i = _free_slot(cache, key)
     if cache.free_keys[i] != 0:
         if cache.free_head[i] == UNSAFE:
             return False
-        if cache.free_state[i] != v and cache.free_g[i] <= g:
-            cache.link[v] = cache.free_head[i]
-            cache.free_head[i] = v
-            return True
         if g < cache.free_g[i]:
             cache.free_g[i] = g
             cache.free_state[i] = v

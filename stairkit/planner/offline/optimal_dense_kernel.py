@@ -45,6 +45,12 @@ supports **defers** a stance whose support another stance expanded with as few s
 that support queues the deferred ones again
 (:func:`~stairkit.planner.offline.dense_cache.wake_support`); and the largest f popped
 remains a lower bound (the deferred stances' steps are in the queue while they wait).
+**Deferred first** (planner21): a stance is deferred as soon as its support is known
+expanded with as few steps, when it is stored (it is then not queued) or when it is
+popped *before* its own body and swing are tested (a woken stance is tested when popped
+again). On the plateaus of the stairs worlds most stored stances are such duplicates of
+an expanded support by another swing (724 000 of the 725 000 stored at depth 5 of
+stairs_sideways): each used to cost a heap push, a pop and a swing test.
 """
 
 from __future__ import annotations
@@ -62,6 +68,7 @@ from stairkit.planner.offline.dense_cache import (
     H_UNKNOWN,
     UNKNOWN,
     SuccessorCache,
+    defer_dominated,
     defer_stance,
     free_steps,
     record_free,
@@ -248,6 +255,10 @@ def _best_first(n_expand: int, terrain: Terrain, params: SearchParams,
             continue  # a shorter path to the same stance replaced it (lazy: as short)
         arr.counts[D_FMAX] = max(arr.counts[D_FMAX], np.int64(round(f + 1e-3 * arr.g[v])))
         if arr.apex[v] == PENDING:
+            # dominated: deferred before its own step is tested (planner21)
+            if defer_dominated(cache, arr.sup[v], int(arr.foot[v]), int(arr.g[v]), v):
+                arr.counts[D_DOMINATED] += 1
+                continue
             apex = _verify(arr, terrain, params, v)
             if apex < 0.0:
                 arr.counts[S_REJECT - int(apex)] += 1
@@ -379,6 +390,9 @@ def _best_first(n_expand: int, terrain: Terrain, params: SearchParams,
                 arr.keys[slot] = key + 1
                 arr.slot_state[slot] = n
                 _closer(arr, params, n)
+            elif defer_dominated(cache, cand, nfoot, int(g_new), n):
+                arr.counts[D_DOMINATED] += 1
+                continue  # dominated already: deferred, not queued (planner21)
             heap_push(arr, g_new + weight * h - 1e-3 * g_new, n)
         if not root and not swung_out and not lazy:
             record_free(cache, sv, foot, int(arr.g[v]))

@@ -8,7 +8,8 @@ too. Same order as the compiled loop, so the same expansions and the same plan, 
 swing-free supports included (a dictionary of support keys, recording at most
 ``free_capacity`` supports as the compiled table does), the grid steps (:func:`step_rows`)
 and the lazy edges (a stance stored with its body and swing untested enters the
-dictionary of keys when popped and tested) with their partial expansions.
+dictionary of keys when popped and tested) with their partial expansions and the
+deferral of a dominated stance when stored or before its step is tested (planner21).
 """
 
 from __future__ import annotations
@@ -61,6 +62,15 @@ def _support(sup: np.ndarray, foot: int) -> tuple[int, int, int, int]:
 
 def _wrap(a: float) -> float:
     return (a + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def _defer(rec: dict[tuple, list], sk: tuple, g: int, v: int) -> bool:
+    """Defer stance ``v`` on support ``sk`` if another stance expanded it in <= ``g`` steps."""
+    r = rec.get(sk)
+    if r is None or r[2] is None or r[1] == v or r[0] > g:
+        return False
+    r[2].append(v)
+    return True
 
 
 def step_rows(lat: DenseLattice, sup: np.ndarray, foot: int, root: bool) -> np.ndarray:
@@ -129,6 +139,8 @@ def dense_search_reference(problem: PlanningProblem, lat: DenseLattice,
             continue
         fmax = max(fmax, round(f + 1e-3 * gs[v]))
         if pending[v]:
+            if _defer(rec, _support(sups[v], feet[v]), gs[v], v):
+                continue  # dominated: deferred before its own step is tested
             p = parents[v]
             grand = np.asarray(problem.start_swing, float) if parents[p] < 0 else sups[parents[p]]
             apex = step_test(t, s, grand, sups[p], feet[p], sups[v])
@@ -155,8 +167,7 @@ def dense_search_reference(problem: PlanningProblem, lat: DenseLattice,
             if sk not in rec:
                 if len(rec) < free_capacity:
                     rec[sk] = [gs[v], v, []]
-            elif rec[sk][2] is not None and rec[sk][1] != v and rec[sk][0] <= gs[v]:
-                rec[sk][2].append(v)
+            elif _defer(rec, sk, gs[v], v):
                 continue  # deferred until a swing from that support fails
             elif gs[v] < rec[sk][0]:
                 rec[sk][0], rec[sk][1] = gs[v], v
@@ -210,6 +221,8 @@ def dense_search_reference(problem: PlanningProblem, lat: DenseLattice,
             gs.append(g_new)
             keys.append(key)
             pending.append(lat.lazy)
+            if lat.lazy and _defer(rec, ck, g_new, len(sups) - 1):
+                continue  # dominated already: deferred, not queued
             heapq.heappush(queue, (g_new + weight * h - 1e-3 * g_new, len(sups) - 1))
         if not root and not swung_out and not lat.lazy:
             if sk in free:
