@@ -53,6 +53,7 @@ from stairkit.planner.offline.budget import IterationChunks
 from stairkit.planner.offline.rrtstar import adjust_options
 from stairkit.planner.online.clearance import with_apex_margin
 from stairkit.planner.online.cost_to_go import planner_field
+from stairkit.planner.online.footholds import FootholdMaps
 from stairkit.planner.online.invocation_maps import invocation_maps
 from stairkit.planner.online.kernel import (
     preorder,
@@ -177,6 +178,7 @@ class OnlinePlanner:
         self.stop_latency = 0.0
         self._plan: list[int] = []
         self.field: FieldGuide | None = None  # of the last invocation (cost_to_go)
+        self._footholds: FootholdMaps | None = None  # of the invocation (footholds)
         search = self.search
         #: The enlarged footprint's diagonal [m]: the reach of drop and gap cells.
         self.footprint_reach = 2.0 * math.hypot(search.half_length, search.half_width)
@@ -234,6 +236,12 @@ class OnlinePlanner:
         maps, footsteps, p = prepared.terrain, prepared.footsteps, self.problem
         # Gap cells (+inf: unknown, between two levels) are unknown frontier ground too.
         self.views.refresh(np.isnan(footsteps) | np.isposinf(footsteps))
+        # Unknown children no measurement can make a foothold (planner.online.footholds).
+        r2 = self.search.r2
+        self._footholds = FootholdMaps.build(maps.heights, getattr(snapshot, "ceiling", None),
+                                             (float(r2[4]), float(r2[5])),
+                                             float(self.online.height_tolerance),
+                                             float(self.online.known_ratio))
         self.field = (planner_field(p, float(self.online.height_tolerance), footsteps,
                                     getattr(snapshot, "faces", None),
                                     self.views.unobservable_mask())
@@ -362,7 +370,7 @@ class OnlinePlanner:
         return select_vertex(tree, self.goal, float(self.problem.params.longest_step), weight,
                              self.views, float(self.online.view_distance), self.turn_step,
                              self.field, keep, float(self.online.keep_margin),
-                             float(self.online.to_go_weight))
+                             float(self.online.to_go_weight), self._footholds)
 
     # ------------------------------------------------------------------ output
     def footstep_plan(self, plan: OnlinePlan, timing: tuple[float, float],

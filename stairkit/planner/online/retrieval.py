@@ -13,7 +13,9 @@ explores nothing), the root's own stance with its feet swapped (the root's child
 re-landing the swing foot where it stands: a one-step plan that moves nothing and sees
 nothing new), and a vertex whose unknown children lie only on
 ground viewed from close by often enough without being mapped
-(:class:`~stairkit.planner.online.unobservable.FrontierViews`).
+(:class:`~stairkit.planner.online.unobservable.FrontierViews`). Unknown children that can
+never be a foothold (their cells' free-space ceilings too low for R1 and R2 after their
+parent: :mod:`~stairkit.planner.online.footholds`) count as no unknown children at all.
 
 When neither set has a vertex but such *hidden* ground remains, v* is a viewing stance
 (:mod:`~stairkit.planner.online.viewing`, kind ``view``), the plan's gaze on the hidden
@@ -30,6 +32,7 @@ from stairkit.planner.kernels.expand import FLAG_UNKNOWN
 from stairkit.planner.kernels.guide import FieldGuide
 from stairkit.planner.kernels.tree import TreeArrays
 from stairkit.planner.online.cost_to_go import steps_to_go
+from stairkit.planner.online.footholds import FootholdMaps
 from stairkit.planner.online.unobservable import FrontierViews
 from stairkit.planner.online.viewing import view_vertex, viewing_stances
 
@@ -73,7 +76,8 @@ def select_vertex(tree: TreeArrays, goal: tuple[tuple[float, float], float],
                   longest_step: float, weight: float, views: FrontierViews,
                   view_distance: float = 0.0, turn_step: float = 0.4,
                   field: FieldGuide | None = None, keep: int = 0,
-                  keep_margin: float = KEEP_MARGIN, to_go_weight: float = 1.0) -> Selection:
+                  keep_margin: float = KEEP_MARGIN, to_go_weight: float = 1.0,
+                  footholds: FootholdMaps | None = None) -> Selection:
     """v*: ``goal`` (eq. 8), else ``frontier`` (eq. 24), else ``view``, else ``stance``.
 
     ``stance``: no set has a vertex; v* is then the root. Nothing is recorded (the
@@ -99,6 +103,10 @@ def select_vertex(tree: TreeArrays, goal: tuple[tuple[float, float], float],
         to_go_weight: Factor on g(v) for the frontier and viewing stances
             (``online.to_go_weight``; 1: eq. (24) as the paper's; above 1 an inflated
             cost to go, as weighted A*: farther frontier vertices nearer the goal first).
+        footholds: The invocation's maps for
+            :func:`~stairkit.planner.online.footholds.possible_footholds`: unknown children
+            that can never be a foothold make no frontier (and no hidden ground); None:
+            every unknown child counts.
     """
     n = tree.n
     alive = tree.alive[:n] != 0
@@ -109,6 +117,9 @@ def select_vertex(tree: TreeArrays, goal: tuple[tuple[float, float], float],
     if in_goal.size:
         return Selection("goal", int(in_goal[np.argmin(tree.cost[in_goal])]), 0)
     every = np.flatnonzero(alive & unknown)
+    if footholds is not None and every.size:
+        every = every[footholds.possible(views.cells(tree.sup[every]),
+                                         tree.sup[tree.parent[every], 2])]
     observable = views.observable(tree.sup[every])
     children = every[observable]
     frontier = np.unique(tree.parent[children])
