@@ -20,15 +20,27 @@ from stairkit.planner import load_plan
 from stairkit.planner.api import solve_problem
 from stairkit.planner.checker import check_plan
 from stairkit.planner.kernels.requirements import r2_stance_ok
+from stairkit.planner.offline.dense_cache import allocate_cache
 from stairkit.planner.offline.dense_steps import grid_steps, root_steps
-from stairkit.planner.offline.optimal_dense import dense_lattice, run_dense
-from stairkit.planner.offline.optimal_dense_kernel import POS_QUANTUM, YAW_QUANTUM, snap_pose
+from stairkit.planner.offline.optimal_dense import (
+    allocate_dense,
+    dense_lattice,
+    root_bound,
+    run_dense,
+)
+from stairkit.planner.offline.optimal_dense_kernel import (
+    POS_QUANTUM,
+    YAW_QUANTUM,
+    dense_best_first,
+    snap_pose,
+)
 from stairkit.planner.offline.optimal_dense_reference import (
     dense_edges,
     dense_search_reference,
     stance_key_reference,
 )
 from stairkit.planner.offline.presets import apply_catalogue
+from stairkit.planner.offline.stance_arrays import FOUND, S_FOUND, S_STATES, S_STATUS
 from tests.planner.maps import BOUNDS, FOOT, PARAMS, flat, problem
 from tests.planner.test_optimal_dense import exhaustive_steps
 
@@ -153,3 +165,30 @@ def test_the_lattice_accepts_every_step_of_a_checker_valid_plan() -> None:
         edges = dense_edges(lat, poses[j - 2], poses[j - 1], feet[j - 1], root=j == 2)
         assert any(np.abs(cand - poses[j]).max() < 1e-9 for cand, _, _ in edges), j
         key = stance_key_reference(lat, poses[j], feet[j], poses[j - 1], key == ("start",))
+
+
+def _lazy_kernel(pb, lat, deferred: int) -> tuple[int, int, int]:
+    """(steps or -1, stances stored, deferred steps kept) of the compiled lazy A*."""
+    arr = allocate_dense(400_000, pb.start_swing, pb.start_support, pb.support_foot)
+    arr.heap_key[0] = float(root_bound(lat, pb))
+    widest = int(max(np.diff(lat.starts_right).max(), np.diff(lat.starts_left).max()))
+    cache = allocate_cache(widest, POS_QUANTUM, YAW_QUANTUM, slots=64, capacity=400_000,
+                           deferred=deferred)
+    dense_best_first(1 << 30, lat.terrain, lat.search, lat.prim_right, lat.prim_left,
+                     lat.bounds, lat.dense, lat.cuts, 1.0, arr, cache, lat.starts_right,
+                     lat.starts_left, True, lat.point_table)
+    steps = int(arr.g[arr.counts[S_FOUND]]) if arr.counts[S_STATUS] == FOUND else -1
+    return steps, int(arr.counts[S_STATES]), int(cache.step_count[0])
+
+
+def test_deferred_steps_keep_the_fewest_steps_and_store_fewer_stances() -> None:
+    # planner21: a step to a support already expanded with as few steps is kept as a
+    # deferred step (parent and landing), a stance only if the support is woken; with no
+    # room for deferred steps the same steps are deferred as stored stances
+    pb = _tiny("bar")
+    lat = dense_lattice(pb, points=True, all_steps=True, lazy=True)
+    kept = _lazy_kernel(pb, lat, deferred=400_000)
+    plain = _lazy_kernel(pb, lat, deferred=0)
+    assert kept[0] == plain[0] == run_dense(pb, lattice=lat).steps > 0
+    assert kept[2] > 0 and plain[2] == 0
+    assert kept[1] + kept[2] >= plain[1] > kept[1]

@@ -45,8 +45,8 @@ from stairkit.planner.kernels.params import Terrain
 
 __all__ = ["CACHE_SLOTS", "FREE_SLOTS", "SuccessorCache", "allocate_cache", "support_row",
            "store_landing", "stored_landing", "support_key", "free_steps", "record_free",
-           "defer_dominated", "defer_stance", "wake_support", "UNKNOWN", "LANDS", "REJECTED",
-           "UNSAFE", "H_UNKNOWN"]
+           "defer_dominated", "defer_step", "next_deferred", "defer_stance", "wake_support",
+           "UNKNOWN", "LANDS", "REJECTED", "UNSAFE", "H_UNKNOWN"]
 
 #: Supports held at once (about 13 bytes per step each: 20 MB for 95 steps).
 CACHE_SLOTS = 1 << 14
@@ -79,6 +79,12 @@ class SuccessorCache(NamedTuple):
         free_head: (free slots,) the first stance deferred on it (-1: none, or
             :data:`UNSAFE`).
         link: (capacity,) the next stance deferred on the same support (-1: the last).
+            A list entry is a stance (>= 0) or a deferred step (:func:`defer_step`: entry
+            ``j`` as ``-3 - j``; :func:`next_deferred` walks both).
+        step_parent: (deferred,) the stance whose expansion gave deferred step ``j``.
+        step_grid: (deferred, 3) int32 its landing's grid x, y and yaw indices.
+        step_link: (deferred,) the next entry of the same support's list.
+        step_count: (1,) deferred steps stored.
     """
 
     keys: np.ndarray
@@ -92,14 +98,19 @@ class SuccessorCache(NamedTuple):
     free_state: np.ndarray
     free_head: np.ndarray
     link: np.ndarray
+    step_parent: np.ndarray
+    step_grid: np.ndarray
+    step_link: np.ndarray
+    step_count: np.ndarray
 
 
 def allocate_cache(steps: int, pos_quantum: float, yaw_quantum: float,
                    slots: int = CACHE_SLOTS, free_slots: int = FREE_SLOTS,
-                   capacity: int = 1) -> SuccessorCache:
+                   capacity: int = 1, deferred: int = 0) -> SuccessorCache:
     """An empty cache for ``steps`` steps per support (``slots``, ``free_slots``: powers of two).
 
-    ``capacity``: the search's states (the lazy search's deferred lists link them).
+    ``capacity``: the search's states (the lazy search's deferred lists link them);
+    ``deferred``: the deferred steps it can hold (:func:`defer_step`, 20 bytes each).
     """
     return SuccessorCache(keys=np.zeros(slots, np.int64),
                           status=np.zeros((slots, steps), np.int8),
@@ -111,7 +122,11 @@ def allocate_cache(steps: int, pos_quantum: float, yaw_quantum: float,
                           free_count=np.zeros(1, np.int64),
                           free_state=np.zeros(free_slots, np.int32),
                           free_head=np.full(free_slots, -1, np.int32),
-                          link=np.full(max(int(capacity), 1), -1, np.int32))
+                          link=np.full(max(int(capacity), 1), -1, np.int32),
+                          step_parent=np.zeros(deferred, np.int32),
+                          step_grid=np.zeros((deferred, 3), np.int32),
+                          step_link=np.zeros(deferred, np.int32),
+                          step_count=np.zeros(1, np.int64))
 
 
 @njit(cache=True)
@@ -177,6 +192,38 @@ def defer_dominated(cache: SuccessorCache, sv: np.ndarray, foot: int, g: int, v:
 
 
 @njit(cache=True)
+def defer_step(cache: SuccessorCache, sv: np.ndarray, foot: int, g: int, parent: int) -> bool:
+    """Defer the step to support ``sv`` of ``foot`` (``g`` steps) without storing a stance.
+
+    As :func:`defer_dominated` for a stance not stored yet (planner21): when another
+    stance expanded that support with at most ``g`` steps and it is not unsafe, only the
+    stance ``parent`` the step was taken from and the landing's grid indices are kept (20
+    bytes, against about 110 for a stored stance and its queue entry); the stance is made
+    when the support is woken. False (nothing kept) otherwise or when the table is full.
+    """
+    i = _free_slot(cache, support_key(cache, sv, foot))
+    j = cache.step_count[0]
+    if (cache.free_keys[i] == 0 or cache.free_head[i] == UNSAFE or cache.free_g[i] > g
+            or j >= cache.step_parent.shape[0]):
+        return False
+    q, qa = cache.quantum[0], cache.quantum[1]
+    cache.step_parent[j] = parent
+    cache.step_grid[j, 0] = round(sv[0] / q)
+    cache.step_grid[j, 1] = round(sv[1] / q)
+    cache.step_grid[j, 2] = round(wrap_angle(sv[3]) / qa)
+    cache.step_link[j] = cache.free_head[i]
+    cache.free_head[i] = -3 - j
+    cache.step_count[0] = j + 1
+    return True
+
+
+@njit(cache=True)
+def next_deferred(cache: SuccessorCache, u: int) -> int:
+    """The entry after ``u`` in its support's deferred list (-1: none)."""
+    return int(cache.link[u]) if u >= 0 else int(cache.step_link[-3 - u])
+
+
+@njit(cache=True)
 def defer_stance(cache: SuccessorCache, sv: np.ndarray, foot: int, g: int, v: int) -> bool:
     """Lazy dominance: is stance ``v`` (support ``sv`` of ``foot``, ``g`` steps) deferred?
 
@@ -205,13 +252,16 @@ def defer_stance(cache: SuccessorCache, sv: np.ndarray, foot: int, g: int, v: in
 
 @njit(cache=True)
 def wake_support(cache: SuccessorCache, sv: np.ndarray, foot: int) -> int:
-    """Mark support ``sv`` of ``foot`` unsafe; its first deferred stance (then ``link``), or -1."""
+    """Mark support ``sv`` of ``foot`` unsafe; its first deferred entry, or -1.
+
+    The list goes on by :func:`next_deferred`.
+    """
     i = _free_slot(cache, support_key(cache, sv, foot))
     if cache.free_keys[i] == 0:
         return -1
     head = cache.free_head[i]
     cache.free_head[i] = UNSAFE
-    return int(head) if head >= 0 else -1
+    return int(head) if head != UNSAFE else -1
 
 
 @njit(cache=True)

@@ -51,6 +51,7 @@ from stairkit.planner.offline.optimal_dense_kernel import (
     D_CLOSEST,
     D_COUNTS,
     D_FMAX,
+    D_LOST,
     NO_STARTS,
     POS_QUANTUM,
     YAW_QUANTUM,
@@ -87,6 +88,9 @@ NEUTRAL_STANCE = StanceField(dist=np.zeros((2, 2, 1, 1), dtype=np.int16), x0=-1e
                              side=4e6, points=np.zeros(1))
 #: Memory of one stored stance, its hash slots and heap entry included (about) [bytes].
 BYTES_PER_STATE = 110
+#: Deferred steps (:func:`~stairkit.planner.offline.dense_cache.defer_step`, 20 bytes
+#: each) the lazy search holds per stance of ``max_states`` (planner21).
+DEFERRED_PER_STATE = 4
 _CHUNK_FIRST = 16
 #: Supports the landing cache holds with the grid steps.
 GRID_CACHE_SLOTS = 1 << 10
@@ -302,35 +306,44 @@ def run_dense(problem: PlanningProblem, budget: float | None = None,
                                    cache, lat.starts_right, lat.starts_left, lat.lazy,
                                    lat.point_table)
             chunks.record(ran, time.perf_counter() - t0)
-    return _dense_result(problem, lat, arr, h0, cap, time.perf_counter() - start, weight)
+    return _dense_result(problem, lat, arr, h0, cap, time.perf_counter() - start, weight,
+                         cache)
 
 
 def lattice_cache(lat: DenseLattice, capacity: int) -> SuccessorCache:
     """An empty landing cache for the steps of one support of ``lat``, ``capacity`` states.
 
-    Grid steps (about 1 000 a support): 1 024 supports held (19 MB), not 16 384.
+    Grid steps (about 1 000 a support): 1 024 supports held (19 MB), not 16 384. Lazy:
+    :data:`DEFERRED_PER_STATE` deferred steps per state (20 bytes each).
     """
     links = capacity if lat.lazy else 1
+    deferred = DEFERRED_PER_STATE * capacity if lat.lazy else 0
     if lat.starts_right.shape[0] == 0:
         return allocate_cache(max(lat.prim_right.shape[0], lat.prim_left.shape[0]),
-                              POS_QUANTUM, YAW_QUANTUM, capacity=links)
+                              POS_QUANTUM, YAW_QUANTUM, capacity=links, deferred=deferred)
     widest = int(max(np.diff(lat.starts_right).max(), np.diff(lat.starts_left).max()))
     return allocate_cache(widest, POS_QUANTUM, YAW_QUANTUM, slots=GRID_CACHE_SLOTS,
-                          capacity=links)
+                          capacity=links, deferred=deferred)
 
 
 def open_bound(arr: StanceArrays) -> int:
-    """Lowest f of the queue, at least the largest f popped (-1: empty queue)."""
+    """Lowest f of the queue, at least the largest f popped (-1: empty queue).
+
+    At most the least f of the deferred steps a wake could not store (``D_LOST``).
+    """
     n = int(arr.counts[S_HEAP])
+    lost = int(arr.counts[D_LOST]) - 1
     if n == 0:
-        return -1
+        return lost
     states = arr.heap_state[:n]
     f = np.rint(arr.heap_key[:n] + 1e-3 * arr.g[states]).astype(np.int64)
-    return max(int(f.min()), int(arr.counts[D_FMAX]))
+    bound = max(int(f.min()), int(arr.counts[D_FMAX]))
+    return bound if lost < 0 else min(bound, lost)
 
 
 def _dense_result(problem: PlanningProblem, lat: DenseLattice, arr: StanceArrays, h0: int,
-                  cap: int, elapsed: float, weight: float = 1.0):
+                  cap: int, elapsed: float, weight: float = 1.0,
+                  cache: SuccessorCache | None = None):
     from stairkit.planner.offline.optimal import REQUIREMENTS, OptimalResult
     from stairkit.planner.search import TreeDrawing
 
@@ -381,8 +394,11 @@ def _dense_result(problem: PlanningProblem, lat: DenseLattice, arr: StanceArrays
         lower = -1
     elif code == FULL:
         status = "memory"
-        reason = (f"memory bound: {n} stances stored (about {n * BYTES_PER_STATE / 1e6:.0f} MB,"
-                  f" planner.max_states = {cap}) before the search ended; raise max_states in "
+        n_def = int(cache.step_count[0]) if cache is not None else 0
+        mb = (n * BYTES_PER_STATE + 20 * n_def) / 1e6
+        reason = (f"memory bound: {n} stances stored and {n_def} deferred steps (about "
+                  f"{mb:.0f} MB, planner.max_states = {cap}) before the search ended; raise "
+                  f"max_states in "
                   f"the world's or the robot's planner block; plans of {where} have at least "
                   f"{lower} steps (bound at the start: {h0})")
     else:

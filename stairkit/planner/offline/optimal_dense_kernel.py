@@ -46,11 +46,14 @@ that support queues the deferred ones again
 (:func:`~stairkit.planner.offline.dense_cache.wake_support`); and the largest f popped
 remains a lower bound (the deferred stances' steps are in the queue while they wait).
 **Deferred first** (planner21): a stance is deferred as soon as its support is known
-expanded with as few steps, when it is stored (it is then not queued) or when it is
-popped *before* its own body and swing are tested (a woken stance is tested when popped
-again). On the plateaus of the stairs worlds most stored stances are such duplicates of
-an expanded support by another swing (724 000 of the 725 000 stored at depth 5 of
-stairs_sideways): each used to cost a heap push, a pop and a swing test.
+expanded with as few steps: when popped *before* its own body and swing are tested (a
+woken stance is tested when popped again), and when its step is generated, where it is
+not even stored: the step is kept as a deferred step (its parent and its landing's grid
+indices, :func:`~stairkit.planner.offline.dense_cache.defer_step`, 20 bytes), made a
+stance if its support is woken. On the plateaus of the stairs worlds most stances were
+such duplicates of an expanded support by another swing (724 000 of the 725 000 stored
+at depth 5 of stairs_sideways): each cost a heap push, a pop and a swing test, and the
+memory of a stance.
 """
 
 from __future__ import annotations
@@ -61,7 +64,7 @@ import numpy as np
 from numba import njit
 
 from stairkit.planner.kernels.dense_field import DenseField
-from stairkit.planner.kernels.grid_cells import wrap_angle
+from stairkit.planner.kernels.grid_cells import height_at_point, wrap_angle
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.requirements import apply_primitive, r2_stance_ok
 from stairkit.planner.offline.dense_cache import (
@@ -70,7 +73,9 @@ from stairkit.planner.offline.dense_cache import (
     SuccessorCache,
     defer_dominated,
     defer_stance,
+    defer_step,
     free_steps,
+    next_deferred,
     record_free,
     store_landing,
     stored_landing,
@@ -112,7 +117,8 @@ from stairkit.planner.offline.stance_arrays import (
     key_slot,
 )
 
-__all__ = ["POS_QUANTUM", "YAW_QUANTUM", "D_FMAX", "D_CLOSEST", "D_DOMINATED", "D_COUNTS",
+__all__ = ["POS_QUANTUM", "YAW_QUANTUM", "D_FMAX", "D_CLOSEST", "D_DOMINATED", "D_LOST",
+           "D_COUNTS",
            "NO_STARTS", "PENDING", "snap_pose",
            "dense_key", "dense_successor", "dense_bound", "dense_best_first", "REJECT_R1"]
 
@@ -122,8 +128,10 @@ D_FMAX = S_REJECT + 4
 D_CLOSEST = D_FMAX + 1
 #: Counter: states popped and skipped as dominated (their support expanded swing-free).
 D_DOMINATED = D_CLOSEST + 1
+#: Counter: one more than the least f of the deferred steps a wake could not store (0: none).
+D_LOST = D_DOMINATED + 1
 #: Length of the counters of a dense search.
-D_COUNTS = D_DOMINATED + 1
+D_COUNTS = D_LOST + 1
 #: No per-yaw step table: every step of the arrays from every support (the primitives).
 NO_STARTS = np.zeros(0, dtype=np.int64)
 #: :data:`StanceArrays.apex` of a stored stance whose step's body and swing are untested.
@@ -184,17 +192,52 @@ def _verify(arr: StanceArrays, terrain: Terrain, params: SearchParams, v: int) -
 
 
 @njit(cache=True)
-def _wake(arr: StanceArrays, cache: SuccessorCache, bounds: Bounds, dense: DenseField,
-          p: int) -> None:
-    """Queue again every stance deferred on the support of state ``p`` (now unsafe)."""
+def _wake(arr: StanceArrays, cache: SuccessorCache, terrain: Terrain, bounds: Bounds,
+          dense: DenseField, p: int) -> bool:
+    """Queue again every entry deferred on the support of state ``p`` (now unsafe).
+
+    A deferred step (:func:`~stairkit.planner.offline.dense_cache.defer_step`) is made a
+    stance first, pending, in the order of the list. False when the arrays could not hold
+    them all: the least f of those left out is kept in ``counts[D_LOST]`` (plus one), a
+    bound the search's may not exceed.
+    """
     u = wake_support(cache, arr.sup[p], int(arr.foot[p]))
-    while u >= 0:
-        q = arr.parent[u]
-        swg = arr.start_swing if q < 0 else arr.sup[q]
-        su = arr.sup[u]
-        h = dense_bound(bounds, dense, su[0], su[1], su[3], int(arr.foot[u]), swg)
-        heap_push(arr, arr.g[u] + h - 1e-3 * arr.g[u], u)
-        u = cache.link[u]
+    fits = True
+    while u != -1:
+        nxt = next_deferred(cache, u)
+        if u < 0:  # a deferred step: its stance is made now
+            j = -3 - u
+            q = int(cache.step_parent[j])
+            x = cache.step_grid[j, 0] * cache.quantum[0]
+            y = cache.step_grid[j, 1] * cache.quantum[0]
+            yaw = cache.step_grid[j, 2] * cache.quantum[1]
+            foot = 1 - int(arr.foot[q])
+            g = arr.g[q] + 1
+            h = dense_bound(bounds, dense, x, y, yaw, foot, arr.sup[q])
+            n = arr.counts[S_STATES]
+            if n >= arr.sup.shape[0]:
+                lost = arr.counts[D_LOST]
+                arr.counts[D_LOST] = g + h + 1 if lost == 0 else min(lost, g + h + 1)
+                fits = False
+                u = nxt
+                continue
+            arr.sup[n, 0], arr.sup[n, 1], arr.sup[n, 3] = x, y, yaw
+            arr.sup[n, 2] = height_at_point(terrain.heights, terrain.x0, terrain.y0,
+                                            terrain.res, x, y)
+            arr.foot[n] = foot
+            arr.parent[n] = q
+            arr.g[n] = g
+            arr.apex[n] = PENDING
+            arr.counts[S_STATES] = n + 1
+            heap_push(arr, g + h - 1e-3 * g, n)
+        else:
+            q = arr.parent[u]
+            swg = arr.start_swing if q < 0 else arr.sup[q]
+            su = arr.sup[u]
+            h = dense_bound(bounds, dense, su[0], su[1], su[3], int(arr.foot[u]), swg)
+            heap_push(arr, arr.g[u] + h - 1e-3 * arr.g[u], u)
+        u = nxt
+    return fits
 
 
 @njit(cache=True)
@@ -263,7 +306,9 @@ def _best_first(n_expand: int, terrain: Terrain, params: SearchParams,
             if apex < 0.0:
                 arr.counts[S_REJECT - int(apex)] += 1
                 if apex == -3.0:  # the stances deferred on the parent's support may hold
-                    _wake(arr, cache, bounds, dense, arr.parent[v])
+                    if not _wake(arr, cache, terrain, bounds, dense, arr.parent[v]):
+                        arr.counts[S_STATUS] = FULL
+                        return done
                 continue  # its key stays free for another parent
             arr.apex[v] = apex
             arr.keys[vslot] = state_key(arr, cuts, terrain, v) + 1
@@ -378,6 +423,9 @@ def _best_first(n_expand: int, terrain: Terrain, params: SearchParams,
                     arr.counts[S_REJECT - int(apex)] += 1
                     swung_out = swung_out or apex == -3.0
                     continue
+            if lazy and defer_step(cache, cand, nfoot, int(g_new), v):
+                arr.counts[D_DOMINATED] += 1
+                continue  # dominated already: kept as a deferred step (planner21)
             n = arr.counts[S_STATES]
             for d in range(4):
                 arr.sup[n, d] = cand[d]
@@ -392,7 +440,7 @@ def _best_first(n_expand: int, terrain: Terrain, params: SearchParams,
                 _closer(arr, params, n)
             elif defer_dominated(cache, cand, nfoot, int(g_new), n):
                 arr.counts[D_DOMINATED] += 1
-                continue  # dominated already: deferred, not queued (planner21)
+                continue  # the deferred steps' table full: deferred as a stance
             heap_push(arr, g_new + weight * h - 1e-3 * g_new, n)
         if not root and not swung_out and not lazy:
             record_free(cache, sv, foot, int(arr.g[v]))

@@ -9,7 +9,8 @@ swing-free supports included (a dictionary of support keys, recording at most
 ``free_capacity`` supports as the compiled table does), the grid steps (:func:`step_rows`)
 and the lazy edges (a stance stored with its body and swing untested enters the
 dictionary of keys when popped and tested) with their partial expansions and the
-deferral of a dominated stance when stored or before its step is tested (planner21).
+deferral of a dominated stance before its step is tested, or of its step, not stored
+as a stance, when generated (planner21).
 """
 
 from __future__ import annotations
@@ -64,8 +65,11 @@ def _wrap(a: float) -> float:
     return (a + math.pi) % (2.0 * math.pi) - math.pi
 
 
-def _defer(rec: dict[tuple, list], sk: tuple, g: int, v: int) -> bool:
-    """Defer stance ``v`` on support ``sk`` if another stance expanded it in <= ``g`` steps."""
+def _defer(rec: dict[tuple, list], sk: tuple, g: int, v: int | tuple) -> bool:
+    """Defer ``v`` on support ``sk`` if another stance expanded it in <= ``g`` steps.
+
+    ``v``: a stance, or a deferred step (parent, support, key) not stored as a stance.
+    """
     r = rec.get(sk)
     if r is None or r[2] is None or r[1] == v or r[0] > g:
         return False
@@ -149,6 +153,15 @@ def dense_search_reference(problem: PlanningProblem, lat: DenseLattice,
                     rk = _support(sups[p], feet[p])
                     if rk in rec:
                         for u in reversed(rec[rk][2] or []):
+                            if isinstance(u, tuple):  # a deferred step: made a stance now
+                                q, cand, key = u
+                                sups.append(cand)
+                                feet.append(1 - feet[q])
+                                parents.append(q)
+                                gs.append(gs[q] + 1)
+                                keys.append(key)
+                                pending.append(True)
+                                u = len(sups) - 1
                             su = sups[u]
                             swu = (np.asarray(problem.start_swing, float) if parents[u] < 0
                                    else sups[parents[u]])
@@ -209,6 +222,8 @@ def dense_search_reference(problem: PlanningProblem, lat: DenseLattice,
             if lat.lazy:
                 if not r2_stance_ok_reference(foot, np.asarray(sv), np.asarray(cand), s.r2):
                     continue
+                if _defer(rec, ck, g_new, (v, cand, key)):
+                    continue  # dominated already: a deferred step, no stance stored
             else:
                 apex = step_test(t, s, swg, sv, foot, cand)
                 if apex < 0.0:
@@ -221,8 +236,6 @@ def dense_search_reference(problem: PlanningProblem, lat: DenseLattice,
             gs.append(g_new)
             keys.append(key)
             pending.append(lat.lazy)
-            if lat.lazy and _defer(rec, ck, g_new, len(sups) - 1):
-                continue  # dominated already: deferred, not queued
             heapq.heappush(queue, (g_new + weight * h - 1e-3 * g_new, len(sups) - 1))
         if not root and not swung_out and not lat.lazy:
             if sk in free:
