@@ -183,6 +183,12 @@ class Timeline:
         if self.n_steps < 0 or plan.n_steps != self.n_steps:
             raise GaitError(f"plan has {len(self.poses)} footsteps and {plan.n_steps} swings: "
                             "expected n footsteps and n - 2 swings, n >= 2")
+        again = [sw.to_index for j, sw in enumerate(plan.swings) if sw.from_index != j]
+        if again:
+            raise GaitError(f"footstep {again[0]} is the second step of the "
+                            f"{plan.footsteps[again[0]].foot} foot in a row (the footsteps "
+                            "of an on-line walk, the robot at rest between): a gait walks "
+                            "footsteps whose feet alternate")
         self._segments = self._build_segments()
         self._starts = np.array([s.t_start for s in self._segments])
         self._box_from = np.array([s.box_from for s in self._segments])

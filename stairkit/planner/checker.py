@@ -6,7 +6,10 @@ the requirement it violates:
 
 * R1: the footstep's height equals the map height at its centre and every cell
   overlapping its enlarged footprint has that height;
-* R2: feet alternate and eqs. (1)-(3) hold with respect to the previous footstep;
+* R2: feet alternate and eqs. (1)-(3) hold with respect to the previous footstep (the
+  support foot's footstep; in the footsteps an on-line walk executed a foot may step twice
+  in a row, its swing declaring so, and R2 is then judged against the other foot's last
+  footstep, the one the robot stood on: :func:`~stairkit.planner.footsteps.step_origins`);
 * R3: the swing that lands on it starts and ends on its footsteps, every interior sample
   is strictly above every cell under the enlarged sole (yaw interpolated by the sample's
   horizontal progress), and the body of the stance it closes is free: the paper's
@@ -23,7 +26,7 @@ from typing import Any
 
 import numpy as np
 
-from stairkit.planner.footsteps import FootstepPlan
+from stairkit.planner.footsteps import FootstepPlan, step_origins
 from stairkit.planner.kernels.grid_cells import rect_height_range_reference
 from stairkit.planner.kernels.requirements import (
     HEIGHT_TOL,
@@ -121,6 +124,8 @@ def check_plan(plan: FootstepPlan, emap: Any, params: PlannerParams,
     heights, x0, y0, res = map_arrays(emap)
     poses = plan.poses()
     feet = [0 if f == "left" else 1 for f in plan.feet()]
+    # The footsteps each step leaves and stands on (the first two: the initial stance).
+    origins = step_origins(feet) if len(feet) < 2 or feet[0] != feet[1] else []
     half_length = 0.5 * foot_size[0] + params.footprint_margin
     half_width = 0.5 * foot_size[1] + params.footprint_margin
     bounds = np.array([params.dx_minus, params.dx_plus, params.dy_minus, params.dy_plus,
@@ -142,20 +147,25 @@ def check_plan(plan: FootstepPlan, emap: Any, params: PlannerParams,
             return fail(j, "R1", "the enlarged footprint does not lie on one patch")
         if j == 0:
             continue
-        if feet[j] == feet[j - 1]:
-            return fail(j, "R2", f"same foot as footstep {j - 1}: feet must alternate")
         if j == 1:
+            if feet[1] == feet[0]:
+                return fail(1, "R2", "same foot as footstep 0: feet must alternate")
             continue
-        why = r2_violation_reference(feet[j - 1], poses[j - 1], pose, bounds)
+        left, support = origins[j - 2]
+        if plan.swings[j - 2].from_index != left:
+            return fail(j, "R2", f"same foot as footstep {j - 1}: feet must alternate "
+                        f"(or its swing leave footstep {j - 1})")
+        why = r2_violation_reference(feet[support], poses[support], pose, bounds)
         if why is not None:
-            return fail(j, "R2", f"{why} with respect to footstep {j - 1}")
-        why = _swing_violation(heights, x0, y0, res, plan.swings[j - 2].points, poses[j - 2],
+            return fail(j, "R2", f"{why} with respect to footstep {support}")
+        why = _swing_violation(heights, x0, y0, res, plan.swings[j - 2].points, poses[left],
                                pose, half_length, half_width)
         if why is not None:
             return fail(j, "R3", why)
-        if not body_clear_reference(heights, x0, y0, res, poses[j - 1], pose, params.z_b,
+        if not body_clear_reference(heights, x0, y0, res, poses[support], pose, params.z_b,
                                     params.r_b, params.body_ahead, params.body_behind):
-            return fail(j, "R3", f"the {_body_name(params)} of stance ({j - 1}, {j}) collides")
+            return fail(j, "R3", f"the {_body_name(params)} of stance ({support}, {j}) "
+                        "collides")
     dist = np.hypot(poses[1:, 0] - goal_center[0], poses[1:, 1] - goal_center[1])
     inside = np.flatnonzero(dist <= goal_radius)
     if inside.size == 0:

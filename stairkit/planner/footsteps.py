@@ -4,12 +4,21 @@
 step ``j`` moves the foot from ``footsteps[j]`` to ``footsteps[j + 2]`` along ``swings[j]``.
 ``swings[j].points`` are the swing foot's sole-centre positions sampled at equally spaced
 times over the single support phase of step ``j``, both end points included.
+
+Feet alternate in every plan a planner writes. The footsteps an on-line walk executed may
+have the same foot step twice in a row (the robot came to rest in double support, then
+stepped with the foot that had just stepped: docs/online.md, "Timing"). Every swing leaves
+its foot's last footstep and the robot stands on the other foot's last one
+(:func:`step_origins`): ``swings[j].from_index`` is ``j`` where feet alternate (the
+contract's ``from = j``), ``j + 1`` for the second step of a foot in a row and ``j - 1``
+for the other foot's step after it.
 """
 
 from __future__ import annotations
 
 import json
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -31,7 +40,7 @@ from stairkit.world.keytable import (
 from stairkit.world.yamldoc import Doc, KeyPath
 
 __all__ = ["FORMAT", "MAX_FOOTSTEPS", "MAX_SWING_POINTS", "MAX_PLAN_BYTES", "Footstep",
-           "Swing", "FootstepPlan", "load_plan"]
+           "Swing", "FootstepPlan", "load_plan", "step_origins"]
 
 FORMAT = "stairkit.footsteps/1"
 #: Most footsteps in a plan (a plan of 1,000 footsteps is 1,000 s of walk).
@@ -40,6 +49,31 @@ MAX_FOOTSTEPS = 1000
 MAX_SWING_POINTS = 1000
 #: Largest footsteps.json accepted [bytes].
 MAX_PLAN_BYTES = 64_000_000
+
+
+def step_origins(feet: Sequence[str] | Sequence[int]) -> list[tuple[int, int]]:
+    """``(left, support)`` of every step: the footsteps its swing foot leaves and stands on.
+
+    Step ``j`` lands footstep ``j + 2``; its swing foot leaves that foot's last footstep
+    before it and the robot stands on the other foot's last footstep: ``(j, j + 1)`` when
+    feet alternate, ``(j + 1, j)`` when footstep ``j + 2`` is the second of the same foot
+    in a row. ``feet[0]`` and ``feet[1]`` (the initial stance) must differ.
+
+    Args:
+        feet: The foot of every footstep (``left``/``right`` or 0/1).
+
+    Raises:
+        ValueError: If the first two footsteps are of the same foot.
+    """
+    if len(feet) >= 2 and feet[0] == feet[1]:
+        raise ValueError("footsteps 0 and 1 (the initial stance) are of the same foot")
+    last = {feet[0]: 0, feet[1]: 1} if len(feet) >= 2 else {}
+    origins = []
+    for k in range(2, len(feet)):
+        other = next(i for f, i in last.items() if f != feet[k])
+        origins.append((last[feet[k]], other))
+        last[feet[k]] = k
+    return origins
 
 
 @dataclass(frozen=True)
@@ -73,8 +107,9 @@ class Swing:
     """Swing foot trajectory of one step.
 
     Attributes:
-        from_index: Index of the footstep the foot leaves.
-        to_index: Index of the footstep it lands on (``from_index + 2``).
+        from_index: Index of the footstep the foot leaves: its foot's last before
+            ``to_index`` (``to_index - 2`` where feet alternate; :func:`step_origins`).
+        to_index: Index of the footstep it lands on.
         apex: Apex height h of the deformable trajectory above the higher end [m].
         points: (K, 3) sole-centre positions, equally spaced in time [m].
     """
@@ -158,8 +193,10 @@ def load_plan(path: Path | str) -> FootstepPlan:
 
     The file must be a regular file of at most :data:`MAX_PLAN_BYTES` bytes, UTF-8 JSON
     (no NaN, integers within int64, nesting at most 32 deep), with the schema of contract
-    §3: at most :data:`MAX_FOOTSTEPS` footsteps whose feet alternate, finite coordinates
-    within ±1e4 m, one swing per step with 2 to :data:`MAX_SWING_POINTS` points.
+    §3: at most :data:`MAX_FOOTSTEPS` footsteps, finite coordinates within ±1e4 m, one swing
+    per step with 2 to :data:`MAX_SWING_POINTS` points; swing ``j`` goes from its foot's
+    last footstep to ``j + 2`` (``from = j`` where feet alternate; a foot steps twice in a
+    row only in the footsteps of an on-line walk: :func:`step_origins`).
 
     Raises:
         DataFileError: With every error, ``FILE:LINE: key.path: expected ...`` (exit 2).
@@ -251,7 +288,7 @@ def _read_plan(ck: Checker, data: Any) -> FootstepPlan:
         if key not in data:
             ck.error((key,), "missing (expected a list)", 1)
     steps = _footsteps(ck, data.get("footsteps", []))
-    swings = _swings(ck, data.get("swings", []), len(steps) if steps is not None else None)
+    swings = _swings(ck, data.get("swings", []), steps)
     plan = FootstepPlan(
         world=_text(ck, data, "world", ""), world_sha256=_text(ck, data, "world_sha256", ""),
         robot=_text(ck, data, "robot", "hrp4"),
@@ -279,32 +316,37 @@ def _footsteps(ck: Checker, value: Any) -> list[Footstep] | None:
         row = read_table(ck, ("footsteps", i), item, FOOTSTEP_KEYS)
         if row is None:
             return None
-        if steps and row["foot"] == steps[-1].foot:
-            ck.error(("footsteps", i, "foot"), f"expected feet that alternate, footsteps "
-                     f"{i - 1} and {i} are both {row['foot']!r}")
+        if i == 1 and row["foot"] == steps[0].foot:
+            ck.error(("footsteps", i, "foot"), "expected the other foot than footstep 0 "
+                     f"(the initial stance), both are {row['foot']!r}")
             return None
         steps.append(Footstep(row["foot"], row["x"], row["y"], row["z"], row["yaw"], row["t"]))
     return steps
 
 
-def _swings(ck: Checker, value: Any, n_steps: int | None) -> list[Swing] | None:
+def _swings(ck: Checker, value: Any, steps: list[Footstep] | None) -> list[Swing] | None:
     if not isinstance(value, list) or len(value) > MAX_FOOTSTEPS:
         ck.error(("swings",), f"expected a list of at most {MAX_FOOTSTEPS} swings, got "
                  f"{_show(value)[:40]}")
         return None
+    n_steps = None if steps is None else len(steps)
     if n_steps is not None and len(value) != n_steps - 2:
         ck.error(("swings",), f"expected {n_steps - 2} swings for {n_steps} footsteps, got "
                  f"{len(value)}")
         return None
+    origins = step_origins([f.foot for f in steps]) if steps is not None else None
     swings: list[Swing] = []
     for j, item in enumerate(value):
         path: KeyPath = ("swings", j)
         row = read_table(ck, path, item, SWING_KEYS)
         if row is None:
             return None
-        if row["from"] != j or row["to"] != j + 2:
-            ck.error(path, f"expected from = {j} and to = {j + 2}, got {row['from']} and "
-                     f"{row['to']}")
+        left = j if origins is None else origins[j][0]
+        if row["from"] != left or row["to"] != j + 2:
+            again = "" if left == j or steps is None else (
+                f" (the {steps[j + 2].foot} foot's last footstep before {j + 2})")
+            ck.error(path, f"expected from = {left} and to = {j + 2}{again}, got "
+                     f"{row['from']} and {row['to']}")
             return None
         points = _points(ck, path + ("points",), row["points"])
         if points is None:

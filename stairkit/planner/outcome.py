@@ -9,12 +9,13 @@ edge.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
-from stairkit.planner.footsteps import Footstep, FootstepPlan, Swing
+from stairkit.planner.footsteps import Footstep, FootstepPlan, Swing, step_origins
 from stairkit.planner.kernels.swing import SWING_SAMPLES, swing_points
 from stairkit.planner.kernels.tree import TreeArrays
 from stairkit.planner.problem import FOOT_NAMES, PlanningProblem
@@ -84,31 +85,38 @@ class PlanOutcome:
 
 def build_plan(problem: PlanningProblem, poses: list[np.ndarray], first_foot: int,
                apexes: list[float], timing: tuple[float, ...], meta: dict[str, Any],
-               result: dict[str, Any]) -> FootstepPlan:
+               result: dict[str, Any], feet: Sequence[int] | None = None) -> FootstepPlan:
     """Assemble a footstep plan.
 
     Args:
         problem: The problem that was solved.
         poses: Footsteps (x, y, z, yaw) in order, the initial swing and support first.
         first_foot: Foot of ``poses[0]`` (0 left, 1 right); feet alternate.
-        apexes: Apex of swing j (from ``poses[j]`` to ``poses[j + 2]``).
+        apexes: Apex of swing j (from the footstep its foot leaves to ``poses[j + 2]``).
         timing: (T_ss, T_ds, T_first) [s]: single and double support durations and the
             time the first swing foot lifts (the gait's initial rest plus one double
             support; 0 if omitted). Footstep ``k`` is lifted at ``T_first + k (T_ss + T_ds)``.
         meta: ``world``, ``world_sha256``, ``robot`` and ``planner`` entries.
         result: The ``result`` block (success, cost, iterations, ...).
+        feet: The foot of every footstep instead, where a foot may step twice in a row
+            (the footsteps an on-line walk executed); swing j leaves its foot's last
+            footstep (:func:`~stairkit.planner.footsteps.step_origins`).
     """
     t_ss, t_ds = float(timing[0]), float(timing[1])
     t_first = float(timing[2]) if len(timing) > 2 else 0.0
+    if feet is None:
+        feet = [(first_foot + k) % 2 for k in range(len(poses))]
     steps = tuple(
-        Footstep(FOOT_NAMES[(first_foot + k) % 2], float(p[0]), float(p[1]), float(p[2]),
+        Footstep(FOOT_NAMES[feet[k]], float(p[0]), float(p[1]), float(p[2]),
                  float(p[3]), t_first + k * (t_ss + t_ds))
         for k, p in enumerate(poses)
     )
+    origins = step_origins(feet)
     swings = []
     for j, h in enumerate(apexes):
-        points, _ = swing_points(poses[j], poses[j + 2], h, SWING_SAMPLES)
-        swings.append(Swing(j, j + 2, float(h), points))
+        left = origins[j][0]
+        points, _ = swing_points(poses[left], poses[j + 2], h, SWING_SAMPLES)
+        swings.append(Swing(left, j + 2, float(h), points))
     return FootstepPlan(
         world=str(meta.get("world", "")), world_sha256=str(meta.get("world_sha256", "")),
         robot=str(meta.get("robot", "")), planner=dict(meta.get("planner", {})),

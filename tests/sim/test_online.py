@@ -13,10 +13,11 @@ from stairkit.cli.main import main
 from stairkit.cli.pipeline import prepare_world
 from stairkit.errors import InputError
 from stairkit.export.online_files import read_map_sequence
+from stairkit.export.plan_files import write_footsteps_json
 from stairkit.export.replay_files import read_replay_npz, write_replay_npz
 from stairkit.maps import rasterize
 from stairkit.planner.checker import check_plan
-from stairkit.planner.footsteps import FootstepPlan, Swing
+from stairkit.planner.footsteps import FootstepPlan, Swing, load_plan
 from stairkit.planner.kernels.swing import swing_points
 from stairkit.scene import build_scene
 from stairkit.sim.metrics import landings
@@ -208,19 +209,29 @@ def test_planning_runs_during_the_step_and_time_does_not_stop() -> None:
     starts = np.array([i.sim_submitted for i in walking[1:]])
     np.testing.assert_allclose(np.diff(starts), step, atol=0.02)
     # The plan of invocation j is the one walked from step j on: its first footstep is
-    # the j-th executed one (0: the initial invocation, the robot standing).
+    # the j-th executed one (0: the initial invocation, the robot standing); the executed
+    # footstep's z is the true ground's (0 here), the plan's the robot's map's.
     landed = walk.executed.poses()[2:]
     assert len(walk.invocations) == len(landed)
+    np.testing.assert_array_equal(landed[:, 2], 0.0)
     for j, inv in enumerate(walk.invocations):
-        np.testing.assert_allclose(inv.plan.poses[2], landed[j], atol=1e-9)
+        np.testing.assert_allclose(inv.plan.poses[2, [0, 1, 3]], landed[j, [0, 1, 3]],
+                                   atol=1e-9)
+        assert abs(inv.plan.poses[2, 2]) < 0.005
 
 
-def test_no_subgoal_fallback_recovers_when_the_door_opens() -> None:
+@pytest.fixture(scope="module")
+def door_walk() -> tuple[object, object]:
+    """online_door (kinematic, 2000 iterations): stopped by the door, searched standing."""
+    prepared = prepare_world(DATA / "online_door.yaml")
+    return prepared, run_online_walk(prepared, prepared.robot, mode="kinematic",
+                                     iterations=ITERATIONS, max_steps=60)
+
+
+def test_no_subgoal_fallback_recovers_when_the_door_opens(door_walk) -> None:
     """§4.5 to the end: stopped by the closed door, the robot searches standing still
     until the door opens at t = 8 s, then walks on to the goal."""
-    prepared = prepare_world(DATA / "online_door.yaml")
-    walk = run_online_walk(prepared, prepared.robot, mode="kinematic", iterations=ITERATIONS,
-                           max_steps=60)
+    prepared, walk = door_walk
     assert walk.stalled, walk.plan_kinds
     assert walk.reached_goal, walk.reason
     assert walk.landings_ok, [c.message for c in walk.landings if not c.ok]
@@ -231,6 +242,38 @@ def test_no_subgoal_fallback_recovers_when_the_door_opens() -> None:
     assert not [c for c in walk.landings if first + 1e-6 < c.time < last - 1e-6]
     assert last > 8.0
     assert walk.executed.poses()[:, 0].max() > 0.85
+
+
+def test_executed_footsteps_keep_the_foot_that_stepped(door_walk, tmp_path: Path) -> None:
+    """At rest, either foot may step: after the search standing still in online_door the
+    right foot steps again. footsteps.json gives each executed footstep the foot that
+    stepped there (as the recording has it), validates, and R2 is judged against the foot
+    the robot stood on."""
+    jsonschema = pytest.importorskip("jsonschema")
+    import json
+
+    prepared, walk = door_walk
+    world, robot = prepared.world, prepared.robot
+    feet = walk.executed.feet()
+    assert [k for k in range(2, len(feet)) if feet[k] == feet[k - 1]], feet  # a foot again
+    # The recording's footstep of each sole: the same foot for every landed footstep.
+    stood = walk.recording.footstep
+    for k in range(2, len(feet)):
+        assert [f for f in range(2) if (stood[:, f] == k).any()] == [
+            ("left", "right").index(feet[k])], k
+    path = tmp_path / "footsteps.json"
+    write_footsteps_json(path, walk.executed)
+    schema = json.loads((ROOT / "docs" / "footsteps.schema.json").read_text())
+    jsonschema.validate(json.loads(path.read_text()), schema)
+    plan = load_plan(path)
+    assert plan.feet() == feet
+    # Its z is the true ground's: the reference checker passes it on the final map (the
+    # door open) as the landing checks did, each R2 against the other foot's last footstep.
+    assert walk.landings_ok
+    after = rasterize(world, at=1e9)
+    report = check_plan(plan, after, robot.planner, tuple(world.goal.center),
+                        world.goal.radius, robot.foot_size)
+    assert report.ok, report.message
 
 
 def test_online_cli_writes_valid_footsteps_and_the_map_sequence(tmp_path: Path) -> None:

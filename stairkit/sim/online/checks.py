@@ -44,7 +44,7 @@ from stairkit.planner.outcome import build_plan
 from stairkit.planner.problem import PlanningProblem
 
 __all__ = ["SOLE_TOLERANCE", "LandingCheck", "check_landing", "footprint_errors",
-           "step_failure_on_map", "step_ok_on_map"]
+           "step_failure_on_map", "step_ok_on_map", "true_heights"]
 
 #: A cell under a landed footprint is wrong when its height is this far from the footstep's
 #: planned z (true map) or from the true map (robot's map) [m]: the map error's tolerance.
@@ -92,15 +92,28 @@ class LandingCheck:
         return sum(not abs(e) <= SOLE_TOLERANCE for e in self.footprint_errors)
 
 
+def true_heights(truth: Any, poses: np.ndarray) -> np.ndarray:
+    """(n,) the true map's height at the centre of each footstep (x, y, z, yaw) [m].
+
+    Non-finite where a centre is over a hole (``-inf``) or off the map.
+
+    Args:
+        truth: True elevation map (``heights``, ``origin``, ``resolution``).
+        poses: (n, 4) footsteps [m, rad].
+    """
+    heights = np.asarray(truth.heights, dtype=np.float32)
+    origin = np.asarray(truth.origin, dtype=np.float64)
+    poses = np.asarray(poses, dtype=np.float64).reshape(-1, 4)
+    return np.array([height_at_point_reference(heights, float(origin[0]), float(origin[1]),
+                                               float(truth.resolution), float(x), float(y))
+                     for x, y in poses[:, :2]], dtype=np.float64)
+
+
 def _plan_on_truth(problem: PlanningProblem, poses: np.ndarray, first_foot: int,
-                   apex: float, heights: np.ndarray, origin: np.ndarray,
-                   resolution: float) -> tuple[FootstepPlan, float]:
+                   apex: float, truth: Any) -> tuple[FootstepPlan, float]:
     """The three footsteps with true z, and the landed footstep's height error [m]."""
     true = poses.copy()
-    for i in range(len(true)):
-        true[i, 2] = height_at_point_reference(heights, float(origin[0]), float(origin[1]),
-                                               resolution, float(true[i, 0]),
-                                               float(true[i, 1]))
+    true[:, 2] = true_heights(truth, poses)
     error = float(abs(poses[-1, 2] - true[-1, 2]))
     if not np.isfinite(true).all():
         true[~np.isfinite(true[:, 2]), 2] = poses[~np.isfinite(true[:, 2]), 2]
@@ -168,7 +181,7 @@ def check_landing(problem: PlanningProblem, truth: Any, poses: np.ndarray,
     heights = np.asarray(truth.heights, dtype=np.float32)
     origin = np.asarray(truth.origin, dtype=np.float64)
     plan, error = _plan_on_truth(problem, np.asarray(poses, dtype=np.float64), first_foot,
-                                 apex, heights, origin, truth.resolution)
+                                 apex, truth)
     # The two footsteps the robot stood on were judged at their own landings: here their
     # ground is where their soles are, so a violation is reported once, by the landing
     # that made it (the landed footstep's R1, its R2 and the step's R3 are judged here).

@@ -49,7 +49,11 @@ class OnlineWalk:
     """Result of an on-line walk.
 
     Attributes:
-        executed: The footsteps actually walked, as a plan (footsteps.json).
+        executed: The footsteps actually walked, as a plan (footsteps.json), each with the
+            foot that stepped there (a foot may step twice in a row: ``Swing.from_index``)
+            and z the true map's height at its landing (the ground it stood on; the
+            plan's z was the robot's map), the swings resampled between them with their
+            apexes: the footsteps and swings each landing check judged.
         reached_goal: A support footstep ended in the goal disc.
         reason: Why the walk ended (one line).
         invocations: Every planner invocation (timing, kind, simulated times).
@@ -142,7 +146,7 @@ class OnlineWalk:
 
 def assemble(world: Any, robot: Any, planner: OnlinePlanner, walker: Any,
              invocations: list[Invocation], frames: list[MapFrame], gait_stops: int,
-             walked: list[np.ndarray], support: int, apexes: list[float],
+             walked: list[tuple[int, np.ndarray]], apexes: list[float],
              timing: tuple[float, float], reached: bool, reason: str,
              checks: list[LandingCheck], landing: list[float], mode: str, budget: float,
              seed: int, fall: str | None) -> OnlineWalk:
@@ -157,8 +161,10 @@ def assemble(world: Any, robot: Any, planner: OnlinePlanner, walker: Any,
         frames: The map and plan of every invocation.
         gait_stops: Steps after which the robot stopped because IS-MPC could not
             realize the next plan.
-        walked: Executed footsteps, the two start footsteps first [m, rad].
-        support: Start support foot (0 left, 1 right).
+        walked: Executed footsteps (foot 0 left / 1 right, pose [m, rad], z on the true
+            map at the landing), the two start
+            footsteps first; a foot may step twice in a row (after a rest in double
+            support): ``footsteps.json`` gives each footstep its own foot.
         apexes: Swing apex of each executed step [m].
         timing: (T_ss, T_ds) [s].
         reached: Whether the goal was reached.
@@ -179,7 +185,9 @@ def assemble(world: Any, robot: Any, planner: OnlinePlanner, walker: Any,
               "tree_size": int(max((i.plan.tree_size for i in invs), default=0)),
               "time_s": float(sum(i.wall_s for i in invs)), "replans": len(invs),
               "gait_stops": gait_stops, "reason": reason}
-    executed = build_plan(planner.problem, walked, 1 - support, apexes, timing, meta, result)
+    feet = [foot for foot, _ in walked]
+    executed = build_plan(planner.problem, [pose for _, pose in walked], feet[0], apexes,
+                          timing, meta, result, feet=feet)
     rec = walker.recording()
     final = walker.mapper.snapshot()
     sim = walker.sim

@@ -40,7 +40,7 @@ import numpy as np
 
 from stairkit.errors import GaitError, InputError
 from stairkit.planner.online.planner import OnlineParams, OnlinePlan, OnlinePlanner, Stance
-from stairkit.sim.online.checks import LandingCheck, check_landing
+from stairkit.sim.online.checks import LandingCheck, check_landing, true_heights
 from stairkit.sim.online.gait import (
     is_in_place,
     own_plan,
@@ -151,7 +151,9 @@ def run_online_walk(prepared: Any, robot: Any, mode: str = "physics",
     support = 0 if world.start.support == "left" else 1
     poses = {0: feet[0].copy(), 1: feet[1].copy()}
     stance = Stance(poses[1 - support], poses[support], support)
-    walked = [stance.swing, stance.support]
+    # The executed footsteps (foot, pose), the start stance first: a foot may step twice
+    # in a row (after a rest in double support, either foot may step).
+    walked = [(1 - support, stance.swing), (support, stance.support)]
     apexes: list[float] = []
     landing: list[Any] = []
     checks: list[Any] = []
@@ -176,17 +178,17 @@ def run_online_walk(prepared: Any, robot: Any, mode: str = "physics",
     if worker.busy:
         worker.collect(walker.t)
     if not reached:
-        closest = min(float(np.hypot(*(w[:2] - goal[0]))) for w in walked)
+        closest = min(float(np.hypot(*(w[:2] - goal[0]))) for _, w in walked)
         reason += f"; closest support footstep {closest:.2f} m from the goal centre"
     walk = assemble(world, robot, run.planner, run.walker, run.invocations, run.frames,
-                    run.gait_stops, walked, support, apexes, timing, reached, reason, checks,
+                    run.gait_stops, walked, apexes, timing, reached, reason, checks,
                     landing, mode, budget, seed, fall)
     return replace(walk, rests=run.rests)
 
 
 def _loop(run: _Run, online: OnlineParams, goal: tuple[np.ndarray, float],
           timing: tuple[float, float], robot: Any, max_steps: int, stance: Stance,
-          plan: OnlinePlan, walked: list[np.ndarray], apexes: list[float],
+          plan: OnlinePlan, walked: list[tuple[int, np.ndarray]], apexes: list[float],
           landing: list[float], checks: list[LandingCheck]) -> tuple[bool, str]:
     """The walk loop (fills ``walked``, ``apexes``, ``landing``, ``checks``).
 
@@ -247,6 +249,9 @@ def _loop(run: _Run, online: OnlineParams, goal: tuple[np.ndarray, float],
                 # foot landed on unseen ground in front of the other (blind zone).
                 stance = Stance(stance.support.copy(), stance.swing.copy(),
                                 1 - int(stance.support_foot))
+                if len(walked) == 2:
+                    # No step yet: the first swing foot is the other one (footsteps[0]).
+                    walked.reverse()
             t0 = walker.t
             # No subgoal to look at: the camera looks at the ground LOOK_AHEAD metres
             # from the support foot towards the goal (the nearer ground is seen too).
@@ -322,7 +327,8 @@ def _switch(run: _Run, robot: Any, timing: tuple[float, float], state: Any,
     return None, plan
 
 
-def _execute(run: _Run, step: _Step | None, plan: OnlinePlan, walked: list[np.ndarray],
+def _execute(run: _Run, step: _Step | None, plan: OnlinePlan,
+             walked: list[tuple[int, np.ndarray]],
              apexes: list[float], landing: list[float], checks: list[LandingCheck],
              invoke: Stance | None = None, gaze: np.ndarray | None = None,
              rest: bool = False) -> Any:
@@ -355,7 +361,12 @@ def _execute(run: _Run, step: _Step | None, plan: OnlinePlan, walked: list[np.nd
     checks.append(check_landing(planner.problem, walker.truth, plan.poses[:3],
                                 plan.first_foot, float(plan.apexes[0]), len(walked), walker.t,
                                 walker.mapper.snapshot().heights))
-    walked.append(plan.poses[2].copy())
+    # The footstep as walked: its z is the ground it landed on, the true map's (the plan's
+    # is the robot's map), as its landing check judged it (kept over a hole).
+    pose = plan.poses[2].copy()
+    ground = true_heights(walker.truth, pose)[0]
+    pose[2] = ground if np.isfinite(ground) else pose[2]
+    walked.append((plan.first_foot, pose))
     apexes.append(float(plan.apexes[0]))
     return state
 
