@@ -2,15 +2,22 @@
 
 from __future__ import annotations
 
+import math
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 from stairkit.errors import PlannerError
 from stairkit.planner.checker import check_plan
+from stairkit.planner.kernels.dense_field import NO_DENSE_FIELD, dense_field_hops
 from stairkit.planner.kernels.requirements import r2_stance_ok
 from stairkit.planner.offline.rrtstar import new_tree, run_rrtstar, search_inputs
+from stairkit.planner.offline.seed_dense import seed_dense
 from stairkit.planner.offline.seeding import (
+    SEED_REFINE_WEIGHT,
     _stance_inputs,
+    anytime_seed,
     lattice_seed,
     seed_fields,
     seed_search,
@@ -24,6 +31,7 @@ from stairkit.planner.offline.stance_search import (
     S_STATUS,
     allocate_stances,
     dense_primitives,
+    dense_steps,
     grow_stances,
     search_chain,
     stance_search,
@@ -77,17 +85,19 @@ def test_the_stance_search_climbs_treads_the_lattice_misses_and_its_plan_passes_
     np.testing.assert_array_equal(np.asarray(found.poses), np.asarray(again.poses))
 
 
-def test_the_compiled_search_and_its_twin_find_the_same_plan() -> None:
+@pytest.mark.parametrize("with_dense", [False, True], ids=["stance_field", "dense_field"])
+def test_the_compiled_search_and_its_twin_find_the_same_plan(with_dense: bool) -> None:
     pb = problem(TREADS, GOAL)
     fields = seed_fields(pb)
+    dense = seed_dense(pb) if with_dense else NO_DENSE_FIELD
     terrain, search, right, left = _stance_inputs(pb)
     arr = allocate_stances(40000, pb.start_swing, pb.start_support, pb.support_foot)
     ran = 0
     while arr.counts[S_STATUS] == 0 and ran < 3000:  # in chunks: the search resumes
-        ran += stance_search(7, terrain, search, right, left, fields.bounds, 3.0, arr)
+        ran += stance_search(7, terrain, search, right, left, fields.bounds, dense, 3.0, arr)
     assert arr.counts[S_STATUS] == FOUND
     twin, done = stance_search_reference(3000, terrain, search, right, left, fields.bounds,
-                                         3.0, pb.start_swing, pb.start_support,
+                                         dense, 3.0, pb.start_swing, pb.start_support,
                                          pb.support_foot)
     assert twin is not None and done == ran
     np.testing.assert_array_equal(np.asarray(search_chain(arr)), np.asarray(twin))
@@ -96,6 +106,7 @@ def test_the_compiled_search_and_its_twin_find_the_same_plan() -> None:
 def test_a_full_search_grows_and_resumes_exactly_like_the_twin() -> None:
     pb = problem(TREADS, GOAL)
     fields = seed_fields(pb)
+    dense = seed_dense(pb)
     terrain, search, right, left = _stance_inputs(pb)
     arr = allocate_stances(right.shape[0] + 8, pb.start_swing, pb.start_support,
                            pb.support_foot)
@@ -104,10 +115,11 @@ def test_a_full_search_grows_and_resumes_exactly_like_the_twin() -> None:
         if arr.counts[S_STATUS] == FULL:  # checked before a pop: nothing half-expanded
             assert arr.counts[S_STATES] + right.shape[0] > arr.sup.shape[0]
             arr, grown = grow_stances(arr, 2 * arr.sup.shape[0]), grown + 1
-        ran += stance_search(50, terrain, search, right, left, fields.bounds, 3.0, arr)
+        ran += stance_search(50, terrain, search, right, left, fields.bounds, dense, 3.0,
+                             arr)
     assert grown >= 4 and arr.counts[S_STATUS] == FOUND
     twin, done = stance_search_reference(3000, terrain, search, right, left, fields.bounds,
-                                         3.0, pb.start_swing, pb.start_support,
+                                         dense, 3.0, pb.start_swing, pb.start_support,
                                          pb.support_foot)
     assert twin is not None and done == ran
     np.testing.assert_array_equal(np.asarray(search_chain(arr)), np.asarray(twin))
@@ -141,3 +153,93 @@ def test_an_iterations_run_is_seeded_by_the_stance_search_and_the_lattice_on_req
     assert lattice.stats["seed_steps"] == -1  # the lattice holds no plan within its share
     with pytest.raises(PlannerError, match="seed_search"):
         seed_search(problem(TREADS, GOAL, extra={"seed_search": "grid"}))
+
+
+def _around(dense, x: float, y: float, yaw: float, foot: int) -> int:
+    """Twin of ``dense_steps``: the least bound reached of the 8 lattice poses around."""
+    q, a, n = 0.02, 0.1, dense.dist.shape[1]  # the yaw points -3.1 .. 3.1 (0.1 rad)
+    ka = math.floor(yaw / a) + dense.offset
+    found = [dense_field_hops(dense, px, py, ((k % n) - dense.offset) * a, foot)
+             for px in (math.floor(x / q) * q, (math.floor(x / q) + 1) * q)
+             for py in (math.floor(y / q) * q, (math.floor(y / q) + 1) * q)
+             for k in (ka, ka + 1)]
+    return min([v for v in found if v >= 0], default=0)
+
+
+def test_the_dense_bound_reads_the_lattice_poses_around_a_stance() -> None:
+    # the dense field is kept at the lattice's points (2 cm, 0.1 rad); a stance of the
+    # search has any pose: it takes the least bound of the 8 lattice poses around it
+    pb = problem(TREADS, GOAL)
+    dense = seed_dense(pb)
+    rng = np.random.default_rng(0)
+    reached = 0
+    for _ in range(400):
+        x, y = rng.uniform(0.3, 3.3), rng.uniform(0.3, 1.7)
+        yaw, foot = rng.uniform(-0.6, 0.6), int(rng.integers(2))
+        v = dense_steps(dense, x, y, yaw, foot)
+        assert v == _around(dense, x, y, yaw, foot)
+        reached += v > 0
+    assert reached > 200
+    # the first tread, turned by 1 rad: footing at 2 of its 15 points (none facing ahead)
+    on_tread = [dense_field_hops(dense, 1.2 + 0.02 * j, 0.9, 1.0, 0) for j in range(15)]
+    assert sum(v > 0 for v in on_tread) == 2 and on_tread.count(-1) == 13
+    j = on_tread.index(max(on_tread))
+    assert dense_steps(dense, 1.2 + 0.02 * j - 0.015, 0.9, 1.0, 0) == on_tread[j]
+    # 3.13 rad lies between the points 3.1 and -3.1 (the grid wraps)
+    assert dense_steps(dense, 0.81, 0.91, np.pi - 0.01, 0) == _around(dense, 0.81, 0.91,
+                                                                       np.pi - 0.01, 0) > 0
+    assert dense_steps(NO_DENSE_FIELD, 0.8, 0.9, 0.0, 0) == 0  # no field: no bound
+    assert dense_steps(dense, -1.0, 0.9, 0.0, 0) == 0  # off the map: no bound, no pruning
+
+
+def test_a_slow_search_builds_the_dense_field_and_starts_again_with_it(monkeypatch) -> None:
+    from stairkit.planner.offline import seed_dense as rules
+
+    pb = problem(TREADS, GOAL)
+    fast = stance_seed(pb, None, 3000, 6.0)  # 949 expansions: below SEED_DENSE_AFTER
+    assert fast.poses is not None and fast.expansions < rules.SEED_DENSE_AFTER
+    assert rules.held_dense(pb) is None
+    monkeypatch.setattr(rules, "SEED_DENSE_AFTER", 20)
+    pb = problem(TREADS, GOAL)
+    slow = stance_seed(pb, None, 3000, 6.0)
+    assert rules.held_dense(pb) is not None  # built after 20 expansions without a plan
+    assert slow.poses is not None and slow.steps < fast.steps  # 19 steps against 24
+    assert 20 < slow.expansions <= 3000
+    pb = problem(TREADS, GOAL)
+    again = stance_seed(pb, None, 3000, 6.0)
+    np.testing.assert_array_equal(np.asarray(slow.poses), np.asarray(again.poses))
+    assert again.expansions == slow.expansions  # deterministic, the restart included
+    # a search of the held field's problem (the w = 2 search's) reads it from its start
+    held = stance_seed(pb, None, 3000, 6.0)
+    assert held.steps == slow.steps and held.expansions == slow.expansions - 20
+    plain = stance_seed(pb, None, 3000, 6.0, dense=False)  # held, but not read
+    assert plain.steps == fast.steps and plain.expansions == fast.expansions
+    # the refining (w = 2) search of anytime_seed reads the stance field only
+    seed, stats = anytime_seed(pb, None, 3000, 6.0)
+    second = stance_seed(pb, None, 3000 - held.expansions, SEED_REFINE_WEIGHT, dense=False)
+    assert stats["seed_first_steps"] == held.steps
+    assert (stats["refine_steps"], stats["refine_expansions"]) == (second.steps,
+                                                                    second.expansions)
+    assert seed.steps == min(held.steps, second.steps if second.steps > 0 else held.steps)
+    monkeypatch.setattr(rules, "SEED_DENSE_FIELD", False)
+    off = stance_seed(problem(TREADS, GOAL), None, 3000, 6.0)
+    assert off.steps == fast.steps and off.expansions == fast.expansions
+    found = run_rrtstar(problem(TREADS, GOAL), iterations=3000, seed=0)
+    assert found.success
+    _check(problem(TREADS, GOAL), found)
+
+
+def test_the_dense_bound_lets_the_first_search_climb_stairs_to_its_side_at_once() -> None:
+    # rrt22: stairs_sideways' first search (w = 6) spent 13 000 of its 13 868 expansions on
+    # stances facing up the flight, which the catalogue's stance field rates closer; with
+    # the dense field, built after 1 000 expansions, it ends in 1 661 with 18 (optimum 17)
+    from stairkit.cli.pipeline import prepare_world
+    from stairkit.planner import PlanOptions
+    from stairkit.planner.api import world_problem
+
+    prepared = prepare_world(Path(__file__).resolve().parents[2] / "worlds" / "hard"
+                             / "stairs_sideways.yaml")
+    pb, _ = world_problem(prepared.world, prepared.robot, prepared.emap, prepared.clearance,
+                          PlanOptions(criterion="steps", iterations=20000, seed=0))
+    found = stance_seed(pb, None, 20000, 6.0)
+    assert found.steps <= 18 and found.expansions < 2000

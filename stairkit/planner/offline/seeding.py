@@ -32,9 +32,11 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from stairkit.planner.kernels.adjust import adjust_offsets
+from stairkit.planner.kernels.dense_field import NO_DENSE_FIELD, DenseField
 from stairkit.planner.kernels.expand import insert_branch
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.tree import TreeArrays, grow_tree
+from stairkit.planner.offline import seed_dense as dense_rules
 from stairkit.planner.offline.budget import IterationChunks
 from stairkit.planner.offline.optimal_checks import Shortcuts
 from stairkit.planner.offline.optimal_heuristic import Bounds, build_bounds, problem_guides
@@ -66,6 +68,7 @@ from stairkit.planner.offline.stance_search import (
     RUNNING,
     S_EXPANSIONS,
     S_STATUS,
+    StanceArrays,
     allocate_stances,
     dense_primitives,
     grow_stances,
@@ -253,30 +256,58 @@ def _stance_inputs(problem: PlanningProblem) -> tuple[Any, Any, np.ndarray, np.n
 
 
 def stance_seed(problem: PlanningProblem, budget: float | None, expansions: int,
-                weight: float) -> Seed:
+                weight: float, dense: bool = True) -> Seed:
     """Best-first search over stances with R2-dense steps, for ``budget`` [s] or ``expansions``.
 
     :mod:`~stairkit.planner.offline.stance_search`.
 
     The catalogue plus a grid over R2's admissible steps, a candidate failing R1 adjusted by
     shifts of at most :data:`SEED_ADJUST_SHIFT` (none with ``adjust_shift: 0``), every step
-    tested by RRT*'s kernels; queue order g + w h over :func:`seed_fields`.
+    tested by RRT*'s kernels; queue order g + w h over :func:`seed_fields`, and, with
+    ``dense``, the dense stance field where it is held or once the search has run
+    :data:`~stairkit.planner.offline.seed_dense.SEED_DENSE_AFTER` expansions without a plan
+    (:mod:`~stairkit.planner.offline.seed_dense`: built within the search's budget, then the
+    search starts again with it in what is left).
 
     Args:
         problem: The planning problem.
         budget: Wall-time bound of the search [s] (None: ``expansions`` only, deterministic).
         expansions: Expansion bound.
         weight: The weight w of the queue order g + w h.
+        dense: Whether the bound may read the dense stance field (False: the distance and
+            stance fields only, main's search before rrt22).
     """
-    terrain, search, dense_right, dense_left = _stance_inputs(problem)
+    inputs = _stance_inputs(problem)
     fields, start, nothing = _prologue(problem, expansions)
     if nothing is not None:
         return nothing
+    chunks = IterationChunks(budget, None if budget is not None else expansions, start,
+                             _CHUNK_FIRST)
+    held = dense_rules.held_dense(problem) if dense else None
+    slow = dense and dense_rules.SEED_DENSE_FIELD and held is None  # read at the call
+    first = min(expansions, dense_rules.SEED_DENSE_AFTER) if slow else expansions
+    arr = _stances(problem, inputs, fields.bounds, held or NO_DENSE_FIELD, weight, first,
+                   chunks)
+    done = int(arr.counts[S_EXPANSIONS])
+    left = None if budget is None else budget - (time.perf_counter() - start)
+    if (slow and arr.counts[S_STATUS] != FOUND and done < expansions
+            and (left is None or left > 0.0) and dense_rules.dense_fits(left, fields.time_s)):
+        arr = _stances(problem, inputs, fields.bounds, dense_rules.seed_dense(problem), weight,
+                       expansions - done, chunks)
+        done += int(arr.counts[S_EXPANSIONS])
+    poses = search_chain(arr) if arr.counts[S_STATUS] == FOUND else None
+    steps = len(poses) - 2 if poses is not None else -1
+    return Seed(poses, steps, done, time.perf_counter() - start)
+
+
+def _stances(problem: PlanningProblem, inputs: tuple[Any, Any, np.ndarray, np.ndarray],
+             bounds: Bounds, dense: DenseField, weight: float, expansions: int,
+             chunks: IterationChunks) -> StanceArrays:
+    """One stance search from the root, of at most ``expansions``, in ``chunks``' budget."""
+    terrain, search, dense_right, dense_left = inputs
     widest = max(dense_right.shape[0], dense_left.shape[0])
     arr = allocate_stances(min(10 * expansions, _STANCES_FIRST) + 2 * widest,
                            problem.start_swing, problem.start_support, problem.support_foot)
-    chunks = IterationChunks(budget, None if budget is not None else expansions, start,
-                             _CHUNK_FIRST)
     while arr.counts[S_STATUS] in (RUNNING, FULL) and arr.counts[S_EXPANSIONS] < expansions:
         if arr.counts[S_STATUS] == FULL:  # room for every state an expansion may add
             arr = grow_stances(arr, 2 * arr.sup.shape[0])
@@ -284,21 +315,21 @@ def stance_seed(problem: PlanningProblem, budget: float | None, expansions: int,
         if todo <= 0:
             break
         t0 = time.perf_counter()
-        ran = stance_search(todo, terrain, search, dense_right, dense_left, fields.bounds,
+        ran = stance_search(todo, terrain, search, dense_right, dense_left, bounds, dense,
                             float(weight), arr)
         chunks.record(ran, time.perf_counter() - t0)
-    done = int(arr.counts[S_EXPANSIONS])
-    poses = search_chain(arr) if arr.counts[S_STATUS] == FOUND else None
-    steps = len(poses) - 2 if poses is not None else -1
-    return Seed(poses, steps, done, time.perf_counter() - start)
+    return arr
 
 
 def find_seed(problem: PlanningProblem, budget: float | None, expansions: int,
-              weight: float) -> Seed:
-    """The seed search ``seed_search`` names: :func:`stance_seed` or :func:`lattice_seed`."""
+              weight: float, dense: bool = True) -> Seed:
+    """The seed search ``seed_search`` names: :func:`stance_seed` or :func:`lattice_seed`.
+
+    ``dense`` is passed on to :func:`stance_seed`.
+    """
     if seed_search(problem) == "lattice":
         return lattice_seed(problem, budget, expansions, weight)
-    return stance_seed(problem, budget, expansions, weight)
+    return stance_seed(problem, budget, expansions, weight, dense)
 
 
 def anytime_seed(problem: PlanningProblem, budget: float | None, expansions: int,
@@ -330,7 +361,9 @@ def anytime_seed(problem: PlanningProblem, budget: float | None, expansions: int
     if (first.poses is None or weight <= SEED_REFINE_WEIGHT or left <= 0
             or (time_left is not None and time_left <= 0.0)):
         return first, stats
-    second = find_seed(problem, time_left, left, SEED_REFINE_WEIGHT)
+    # the stance field only (rrt22): the dense field bounds lattice plans, and shorter
+    # off-lattice plans lie where it rates stances farther (docs/planner.md, "Seed search")
+    second = find_seed(problem, time_left, left, SEED_REFINE_WEIGHT, dense=False)
     stats.update({"refine_steps": second.steps, "refine_expansions": second.expansions,
                   "refine_time_s": second.time_s})
     if second.poses is not None and second.steps < first.steps:

@@ -35,6 +35,8 @@ import math
 import numpy as np
 from numba import njit
 
+from stairkit.planner.kernels.dense_field import DenseField
+from stairkit.planner.kernels.grid_cells import wrap_angle
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.requirements import apply_primitive
 from stairkit.planner.kernels.stance_field import stance_hops
@@ -71,14 +73,48 @@ from stairkit.planner.offline.stance_arrays import (
 __all__ = ["POS_QUANTUM", "YAW_QUANTUM", "OFF_FIELD_PENALTY", "DENSE_GRID", "S_STATES",
            "S_HEAP", "S_EXPANSIONS", "S_FOUND", "S_STATUS", "S_REJECT", "RUNNING", "FOUND",
            "EXHAUSTED", "FULL", "StanceArrays", "allocate_stances", "grow_stances",
-           "dense_primitives", "stance_key", "stance_search", "stance_search_reference",
-           "search_chain"]
+           "dense_primitives", "dense_steps", "stance_key", "stance_search",
+           "stance_search_reference", "search_chain"]
 
 #: Added to the hops where the stance field gives no bound (an off-lattice heading).
 OFF_FIELD_PENALTY = 4
+
+
 @njit(cache=True)
-def _steps_left(bounds: Bounds, x: float, y: float, yaw: float, foot: int) -> int:
-    """Hops, or the stance field's bound where larger; -1: the goal is unreachable."""
+def dense_steps(dense: DenseField, x: float, y: float, yaw: float, foot: int) -> int:
+    """The dense stance field's bound around a support of any pose; 0: none.
+
+    The field on the dense lattice's points (:func:`~stairkit.planner.kernels.
+    dense_field_points.build_point_field`: 2 cm, 0.1 rad; read at lattice poses only) is read
+    at the 8 lattice poses around the support (the two points on either side of it in x, in
+    y and in yaw), and the smallest bound of those that reach the goal kept: a stance off
+    the points lies between them, and on 0.30 m treads its nearest point may have no footing
+    where the stance has. 0 (no bound, no pruning) where none reaches the goal, or off the
+    field.
+    """
+    q = dense.quantum
+    if q <= 0.0:
+        return 0
+    npts, bny, bnx = dense.dist.shape[1], dense.dist.shape[2], dense.dist.shape[3]
+    ix = int(math.floor((x - dense.ox) / dense.res - 0.5))  # the point at or below x
+    iy = int(math.floor((y - dense.oy) / dense.res - 0.5))
+    ia = int(math.floor(wrap_angle(yaw) / q)) + dense.offset
+    best = -1
+    for jy in (iy, iy + 1):
+        for jx in (ix, ix + 1):
+            if jx < 0 or jy < 0 or jx >= bnx or jy >= bny:
+                continue
+            for ja in (ia, ia + 1):
+                d = int(dense.dist[foot, ja % npts, jy, jx])
+                if d >= 0 and (best < 0 or d < best):
+                    best = d
+    return max(best, 0)
+
+
+@njit(cache=True)
+def _steps_left(bounds: Bounds, dense: DenseField, x: float, y: float, yaw: float,
+                foot: int) -> int:
+    """Hops, or the stance field's or the dense field's bound where larger; -1: unreachable."""
     hops = bounds.hops
     bny, bnx = hops.shape
     ix = min(max(int(math.floor((x - bounds.x0) / bounds.side)), 0), bnx - 1)
@@ -88,9 +124,10 @@ def _steps_left(bounds: Bounds, x: float, y: float, yaw: float, foot: int) -> in
         return -1
     h3 = stance_hops(bounds.stance, bounds.sx0, bounds.sy0, bounds.sside, bounds.points, x, y,
                      yaw, foot)
+    h2 = dense_steps(dense, x, y, yaw, foot)
     if h3 < 0:
-        return h1 + OFF_FIELD_PENALTY
-    return max(h1, h3)
+        return max(h1 + OFF_FIELD_PENALTY, h2)
+    return max(h1, h3, h2)
 
 
 @njit(cache=True)
@@ -110,7 +147,7 @@ def _known(arr: StanceArrays, terrain: Terrain, sup: np.ndarray, foot: int, prim
 @njit(cache=True)
 def stance_search(n_expand: int, terrain: Terrain, params: SearchParams,
                   prim_right: np.ndarray, prim_left: np.ndarray, bounds: Bounds,
-                  weight: float, arr: StanceArrays) -> int:
+                  dense: DenseField, weight: float, arr: StanceArrays) -> int:
     """Run at most ``n_expand`` expansions; return how many ran.
 
     Sets ``counts[S_STATUS]``: found (``counts[S_FOUND]`` the goal state), exhausted (no
@@ -154,7 +191,7 @@ def stance_search(n_expand: int, terrain: Terrain, params: SearchParams,
             if not ok:
                 arr.counts[S_REJECT] += 1
                 continue
-            h = _steps_left(bounds, cx, cy, cyaw, 1 - foot)
+            h = _steps_left(bounds, dense, cx, cy, cyaw, 1 - foot)
             if h < 0:
                 continue
             key = stance_key(cx, cy, cyaw, 1 - foot)
@@ -182,8 +219,9 @@ def stance_search(n_expand: int, terrain: Terrain, params: SearchParams,
 
 def stance_search_reference(n_expand: int, terrain: Terrain, params: SearchParams,
                             prim_right: np.ndarray, prim_left: np.ndarray, bounds: Bounds,
-                            weight: float, start_swing: np.ndarray, start_support: np.ndarray,
-                            support_foot: int) -> tuple[list[np.ndarray] | None, int]:
+                            dense: DenseField, weight: float, start_swing: np.ndarray,
+                            start_support: np.ndarray, support_foot: int
+                            ) -> tuple[list[np.ndarray] | None, int]:
     """Twin of :func:`stance_search` from the root: (footsteps of the plan or None, expansions).
 
     A dictionary of keys and :mod:`heapq` of (priority, state) replace the hash table and
@@ -218,7 +256,7 @@ def stance_search_reference(n_expand: int, terrain: Terrain, params: SearchParam
             ok, cx, cy, cz, cyaw = dense_candidate(terrain, params, sv, foot, prim)
             if not ok:
                 continue
-            h = int(_steps_left(bounds, cx, cy, cyaw, 1 - foot))
+            h = int(_steps_left(bounds, dense, cx, cy, cyaw, 1 - foot))
             key = int(stance_key(cx, cy, cyaw, 1 - foot))
             g_new = gs[v] + 1
             if h < 0 or (key in best and gs[best[key]] <= g_new):
