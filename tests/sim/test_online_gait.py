@@ -10,7 +10,7 @@ import pytest
 from stairkit.control.reference import SUPPORT_DOUBLE
 from stairkit.errors import GaitError
 from stairkit.gait.ismpc import IsMpc, MpcState
-from stairkit.planner.online import OnlinePlan, OnlinePlanner
+from stairkit.planner.online import OnlinePlan, OnlinePlanner, Stance
 from stairkit.sim.online.gait import (
     closing_step,
     in_place,
@@ -19,6 +19,7 @@ from stairkit.sim.online.gait import (
     reference,
     resting,
     stance_after,
+    stance_where_the_soles_are,
     step_gait,
 )
 from tests.planner.maps import FOOT, PARAMS, RES, ROBOT, flat
@@ -105,3 +106,37 @@ def test_with_no_valid_stop_the_walking_robot_comes_to_rest_in_double_support() 
     # At rest between the feet, the ZMP within the support polygon of the two soles.
     assert np.linalg.norm(after.com_vel) < 0.05
     assert 0.4 <= after.zmp[0] <= 0.62
+
+
+def _zmp_off_sole(stance: Stance, sole: np.ndarray) -> float:
+    """Largest distance of the ZMP reference outside ``sole`` while the right foot swings
+    (a step of the right foot from ``stance`` at rest, the left foot its support) [m]."""
+    p = planner()
+    step = plan([stance.swing, stance.support, [0.75, 0.9, 0.0, 0.0]], 1)
+    fplan, mpc, k0, k1, states, _ = step_gait(own_plan(p, step, TIMING), ROBOT, True, None,
+                                              True)
+    ref = reference(mpc, fplan, range(k0, k1), states, mpc.schedule.delta)
+    single = ref.right[:, 2] > 0.01  # the right foot in the air
+    assert single.sum() > 10
+    c, s = np.cos(sole[3]), np.sin(sole[3])
+    d = ref.zmp[single, :2] - sole[:2]
+    along, across = np.abs(d @ [c, s]), np.abs(d @ [-s, c])
+    return float(max((along - FOOT[0] / 2).max(), (across - FOOT[1] / 2).max(), 0.0))
+
+
+def test_the_standing_robot_plans_from_a_sole_that_slipped() -> None:
+    """descend_bridge (physics) fell as the right foot swung with the left sole 8.5 cm
+    from its footstep (it slid at rest, held down but unloaded): the ZMP reference stayed at
+    the footstep, beside the real sole. Planned from where the soles are, the ZMP of the
+    next step's single support lies on the real sole."""
+    right, left = np.array([0.4, 0.9, 0.0, 0.0]), np.array([0.4, 1.1, 0.0, 0.0])
+    stance = Stance(right, left, 0)
+    # Measured: the left sole slid 8.7 cm, mostly inwards (and turned), the right landed 5 mm off.
+    slid = np.array([0.42, 1.015, 0.002, 0.05])
+    soles = np.array([slid, right + [0.005, 0.0, 0.0, 0.0]])
+    moved = stance_where_the_soles_are(stance, soles)
+    np.testing.assert_allclose(moved.support, [0.42, 1.015, 0.0, 0.05])  # z: the footstep's
+    np.testing.assert_array_equal(moved.swing, right)  # within SLIP_DISTANCE: kept
+    assert moved.support_foot == 0
+    assert _zmp_off_sole(stance, slid) > 0.01  # before: the ZMP beside the real sole
+    assert _zmp_off_sole(moved, slid) == 0.0

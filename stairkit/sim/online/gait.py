@@ -24,8 +24,13 @@ from stairkit.planner.footsteps import FootstepPlan
 from stairkit.planner.online import OnlinePlan, OnlinePlanner, Stance
 from stairkit.planner.outcome import build_plan
 
-__all__ = ["closing_step", "in_place", "is_in_place", "own_plan", "reference", "remainder",
-           "resting", "stance_after", "step_gait"]
+__all__ = ["SLIP_DISTANCE", "closing_step", "in_place", "is_in_place", "own_plan", "reference",
+           "remainder", "resting", "stance_after", "stance_where_the_soles_are", "step_gait"]
+
+#: A sole whose centre is farther than this from its footstep while the robot stands has
+#: slipped [m]: the largest landing error measured on ``descend_bridge`` (physics, 115
+#: landings) was 1.4 cm, a held foot unloaded at rest slid up to 8 cm.
+SLIP_DISTANCE = 0.02
 
 
 def reference(mpc: IsMpc, plan: FootstepPlan, ticks: range, states: list[MpcState],
@@ -54,6 +59,33 @@ def reference(mpc: IsMpc, plan: FootstepPlan, ticks: range, states: list[MpcStat
 def stance_after(plan: OnlinePlan) -> Stance:
     """The stance after the plan's first step: (poses[1], poses[2])."""
     return Stance(plan.poses[1].copy(), plan.poses[2].copy(), plan.first_foot)
+
+
+def stance_where_the_soles_are(stance: Stance, soles: np.ndarray,
+                               slip: float = SLIP_DISTANCE) -> Stance:
+    """``stance`` with each footstep whose sole slipped moved to where the sole is.
+
+    How the standing robot plans from the feet it stands on: a sole more than ``slip``
+    [m] from its footstep (x, y) takes the measured sole's x, y and yaw (its z stays the
+    footstep's), so that the next plan's R2, IS-MPC's box and initial CoM and the swing's
+    start are at the real feet. A foot held down but unloaded (the ZMP on the other foot
+    in :func:`resting`) can slide on its tread: ``descend_bridge`` (physics) fell when the
+    left sole, 8.5 cm from its footstep after four rests, was the support of the next step
+    and the ZMP reference stayed at the footstep, beside the real sole.
+
+    Args:
+        stance: The stance the robot stands in (planned footsteps).
+        soles: (2, 4) measured left and right sole (x, y, z, yaw) [m, rad].
+        slip: Distance beyond which a sole has slipped [m].
+    """
+    poses = {1 - int(stance.support_foot): np.array(stance.swing, dtype=np.float64),
+             int(stance.support_foot): np.array(stance.support, dtype=np.float64)}
+    for foot, pose in poses.items():
+        sole = np.asarray(soles[foot], dtype=np.float64)
+        if np.hypot(*(sole[:2] - pose[:2])) > slip:
+            pose[0], pose[1], pose[3] = sole[0], sole[1], sole[3]
+    return Stance(poses[1 - int(stance.support_foot)], poses[int(stance.support_foot)],
+                  int(stance.support_foot))
 
 
 def own_plan(planner: OnlinePlanner, plan: OnlinePlan, timing: tuple[float, float],

@@ -48,6 +48,7 @@ from stairkit.sim.online.gait import (
     remainder,
     resting,
     stance_after,
+    stance_where_the_soles_are,
     step_gait,
 )
 from stairkit.sim.online.physics import SimWalker
@@ -252,6 +253,8 @@ def _loop(run: _Run, online: OnlineParams, goal: tuple[np.ndarray, float],
                 if len(walked) == 2:
                     # No step yet: the first swing foot is the other one (footsteps[0]).
                     walked.reverse()
+            # It plans from the feet it stands on: a sole that slipped counts where it is.
+            stance = stance_where_the_soles_are(stance, walker.soles)
             t0 = walker.t
             # No subgoal to look at: the camera looks at the ground LOOK_AHEAD metres
             # from the support foot towards the goal (the nearer ground is seen too).
