@@ -145,8 +145,9 @@ def test_default_robot_cannot_plan_building_stairs_and_says_why(tmp_path, capsys
 #: robot file's refinements) that solves it: (world, seed, iterations). Measured by
 #: ``python -m stairkit plan worlds/hard/WORLD.yaml --iterations N --seed S``. 25 000
 #: iterations allow the seed search 17 500 expansions (the slowest world, stairs_sideways,
-#: needs 14 085). Until keep_subtrees (planner9) ``causeway_yaw`` seed 0 reached the goal
-#: and then lost every goal stance to a rewiring's subtree removal (footnote 8).
+#: needed 14 085 until its first search read the dense field: 1 661 since rrt22). Until
+#: keep_subtrees (planner9) ``causeway_yaw`` seed 0 reached the goal and then lost every
+#: goal stance to a rewiring's subtree removal (footnote 8).
 SOLVED_BY_DEFAULT = [
     ("beam", 0, 20000),
     ("building_stairs", 0, 20000),
