@@ -49,6 +49,8 @@ import math
 import numpy as np
 from numba import njit
 
+from stairkit.planner.online.sunk import sunk_cells, sunk_cells_reference
+
 __all__ = ["deep_drop_fill", "deep_drops_reference", "drop_cells", "drop_cells_reference",
            "lower_surface", "shadow_fill", "with_deep_drops", "with_drops",
            "with_drops_reference"]
@@ -326,6 +328,8 @@ def deep_drops_reference(support: np.ndarray, footsteps: np.ndarray,
     """Readable numpy twin of :func:`with_deep_drops` (:func:`drop_cells` at z-bar)."""
     out = np.array(support, dtype=np.float32)
     deep = drop_cells(footsteps, ceiling, depth, max_drop, reach, resolution)
+    if ceiling is not None:
+        deep |= sunk_cells_reference(footsteps, ceiling, depth, reach, resolution)
     out[deep & np.isnan(out)] = _GAP
     return out
 
@@ -345,7 +349,9 @@ def with_deep_drops(support: np.ndarray, footsteps: np.ndarray, ceiling: np.ndar
     ceiling lies more than ``depth`` (z-bar) under the surface, the cell is certainly not
     within z-bar of it: it is read as a gap cell, so a footstep of known z covering it
     has no known z (``Z_GAP``: slid off by the adjustment, or a frontier child, never
-    walked). Frontier children (unspecified z) are unchanged.
+    walked). Frontier children (unspecified z) are unchanged. So are the sunk cells of
+    :mod:`~stairkit.planner.online.sunk` (more than z-bar under every known height within
+    ``reach``, at any depth: the far side of a pit, beyond Delta_z).
 
     Args:
         support: The footstep rule's map (gap and edge cells applied) [m].
@@ -359,6 +365,9 @@ def with_deep_drops(support: np.ndarray, footsteps: np.ndarray, ceiling: np.ndar
     out = np.ascontiguousarray(support, dtype=np.float32)
     if ceiling is None:
         return out.copy()
-    return deep_drop_fill(out, np.ascontiguousarray(footsteps, dtype=np.float32),
-                          np.ascontiguousarray(ceiling, dtype=np.float32), float(depth),
-                          float(max_drop), max(1, math.ceil(reach / resolution)))
+    out = deep_drop_fill(out, np.ascontiguousarray(footsteps, dtype=np.float32),
+                         np.ascontiguousarray(ceiling, dtype=np.float32), float(depth),
+                         float(max_drop), max(1, math.ceil(reach / resolution)))
+    # Sunk cells: more than z-bar under every known height within reach (online17).
+    out[sunk_cells(footsteps, ceiling, depth, reach, resolution) & np.isnan(out)] = _GAP
+    return out
