@@ -107,7 +107,8 @@ def run_one(tree: Path, world: Path, budget: float | str, weight: float = 1.0,
     errors [rad] (comma-separated) of the snapped-plan bounds to compute after the plan
     (``offline/optimal_snap.continuous_bound``, planner19; None: none).
     """
-    env = {**os.environ, "PYTHONPATH": str(tree)}
+    # the tree first (what _checkout measures), then benchmarks/ for the child's import
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join((str(tree), str(ROOT / "benchmarks")))}
     extra = [str(weight), str(world.parent / "beam.yaml"), lattice or "-", continuous or "-"]
     done = subprocess.run([sys.executable, "-c", _CHILD, str(world), str(budget), *extra],
                           env=env,
