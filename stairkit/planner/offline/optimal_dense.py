@@ -1,16 +1,13 @@
 """The optimal planner over the dense lattice: fewest steps of R2-dense steps on a grid.
 
-The catalogue lattice (:mod:`~stairkit.planner.offline.optimal`) holds no plan where
-plans need steps off the catalogue (docs/results.md, planner8). This module searches R2's
-steps exactly: the lattice of :mod:`~stairkit.planner.offline.optimal_dense_kernel`
-(footsteps on a 2 cm / 0.1 rad grid, the swing in the state), by A* with a heuristic
-admissible for **every** step R2 allows:
-the distance field of :mod:`~stairkit.planner.kernels.distance_field` with R2's longest
-step (:func:`r2_reach`) and longest double step of one foot (:func:`r2_double_reach`) in
-place of the catalogue's, read by the optimal planner's own
-:func:`~stairkit.planner.offline.optimal_heuristic.lower_bound` (the catalogue's stance and
-fine fields bound catalogue steps only, so they are left neutral). Memory is bounded by
-``max_states`` as for the catalogue lattice (about :data:`BYTES_PER_STATE` bytes each).
+The catalogue lattice (:mod:`~stairkit.planner.offline.optimal`) holds no plan where plans
+need steps off the catalogue (docs/results.md, planner8). This searches R2's steps exactly:
+the lattice of :mod:`~stairkit.planner.offline.optimal_dense_kernel` (footsteps on a 2 cm /
+0.1 rad grid, the swing in the state), by A* with a heuristic admissible for **every** step
+R2 allows: the distance field (:mod:`~stairkit.planner.kernels.distance_field`) with R2's
+longest step (:func:`r2_reach`) and double step of one foot (:func:`r2_double_reach`), read
+by :func:`~stairkit.planner.offline.optimal_heuristic.lower_bound` (the catalogue's stance
+and fine fields left neutral). Memory: ``max_states`` (about :data:`BYTES_PER_STATE` bytes).
 
 :func:`~stairkit.planner.offline.optimal_dense_reference.dense_search_reference` is the
 readable twin of the compiled loop (same order, same result).
@@ -88,8 +85,7 @@ NEUTRAL_STANCE = StanceField(dist=np.zeros((2, 2, 1, 1), dtype=np.int16), x0=-1e
                              side=4e6, points=np.zeros(1))
 #: Memory of one stored stance, its hash slots and heap entry included (about) [bytes].
 BYTES_PER_STATE = 110
-#: Deferred steps (:func:`~stairkit.planner.offline.dense_cache.defer_step`, 20 bytes
-#: each) the lazy search holds per stance of ``max_states`` (planner21).
+#: Deferred steps (``dense_cache.defer_step``, 20 bytes) held per stance of max_states.
 DEFERRED_PER_STATE = 4
 _CHUNK_FIRST = 16
 #: Supports the landing cache holds with the grid steps.
@@ -306,18 +302,15 @@ def run_dense(problem: PlanningProblem, budget: float | None = None,
                                    cache, lat.starts_right, lat.starts_left, lat.lazy,
                                    lat.point_table)
             chunks.record(ran, time.perf_counter() - t0)
-    return _dense_result(problem, lat, arr, h0, cap, time.perf_counter() - start, weight,
-                         cache)
+    return _dense_result(problem, lat, arr, h0, cap, time.perf_counter() - start, weight, cache)
 
 
 def lattice_cache(lat: DenseLattice, capacity: int) -> SuccessorCache:
     """An empty landing cache for the steps of one support of ``lat``, ``capacity`` states.
 
-    Grid steps (about 1 000 a support): 1 024 supports held (19 MB), not 16 384. Lazy:
-    :data:`DEFERRED_PER_STATE` deferred steps per state (20 bytes each).
+    Grid steps (about 1 000 a support): 1 024 supports held (19 MB), not 16 384.
     """
-    links = capacity if lat.lazy else 1
-    deferred = DEFERRED_PER_STATE * capacity if lat.lazy else 0
+    links, deferred = (capacity, DEFERRED_PER_STATE * capacity) if lat.lazy else (1, 0)
     if lat.starts_right.shape[0] == 0:
         return allocate_cache(max(lat.prim_right.shape[0], lat.prim_left.shape[0]),
                               POS_QUANTUM, YAW_QUANTUM, capacity=links, deferred=deferred)
@@ -327,16 +320,11 @@ def lattice_cache(lat: DenseLattice, capacity: int) -> SuccessorCache:
 
 
 def open_bound(arr: StanceArrays) -> int:
-    """Lowest f of the queue, at least the largest f popped (-1: empty queue).
-
-    At most the least f of the deferred steps a wake could not store (``D_LOST``).
-    """
-    n = int(arr.counts[S_HEAP])
-    lost = int(arr.counts[D_LOST]) - 1
+    """Lowest f of the queue, at least the largest f popped, at most ``D_LOST``'s (-1: none)."""
+    n, lost = int(arr.counts[S_HEAP]), int(arr.counts[D_LOST]) - 1
     if n == 0:
         return lost
-    states = arr.heap_state[:n]
-    f = np.rint(arr.heap_key[:n] + 1e-3 * arr.g[states]).astype(np.int64)
+    f = np.rint(arr.heap_key[:n] + 1e-3 * arr.g[arr.heap_state[:n]]).astype(np.int64)
     bound = max(int(f.min()), int(arr.counts[D_FMAX]))
     return bound if lost < 0 else min(bound, lost)
 
@@ -395,11 +383,10 @@ def _dense_result(problem: PlanningProblem, lat: DenseLattice, arr: StanceArrays
     elif code == FULL:
         status = "memory"
         n_def = int(cache.step_count[0]) if cache is not None else 0
-        mb = (n * BYTES_PER_STATE + 20 * n_def) / 1e6
         reason = (f"memory bound: {n} stances stored and {n_def} deferred steps (about "
-                  f"{mb:.0f} MB, planner.max_states = {cap}) before the search ended; raise "
-                  f"max_states in "
-                  f"the world's or the robot's planner block; plans of {where} have at least "
+                  f"{(n * BYTES_PER_STATE + 20 * n_def) / 1e6:.0f} MB, planner.max_states = "
+                  f"{cap}) before the search ended; raise max_states in the world's or the "
+                  f"robot's planner block; plans of {where} have at least "
                   f"{lower} steps (bound at the start: {h0})")
     else:
         status = "stopped"

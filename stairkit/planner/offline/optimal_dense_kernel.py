@@ -64,7 +64,7 @@ import numpy as np
 from numba import njit
 
 from stairkit.planner.kernels.dense_field import DenseField
-from stairkit.planner.kernels.grid_cells import height_at_point, wrap_angle
+from stairkit.planner.kernels.grid_cells import wrap_angle
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.requirements import apply_primitive, r2_stance_ok
 from stairkit.planner.offline.dense_cache import (
@@ -75,14 +75,13 @@ from stairkit.planner.offline.dense_cache import (
     defer_stance,
     defer_step,
     free_steps,
-    next_deferred,
     record_free,
     store_landing,
     stored_landing,
     support_row,
-    wake_support,
 )
 from stairkit.planner.offline.dense_steps import step_test
+from stairkit.planner.offline.dense_wake import PENDING, wake_deferred
 from stairkit.planner.offline.optimal_checks import Shortcuts
 from stairkit.planner.offline.optimal_dense_keys import (
     NO_POINT_BOUND,
@@ -134,8 +133,6 @@ D_LOST = D_DOMINATED + 1
 D_COUNTS = D_LOST + 1
 #: No per-yaw step table: every step of the arrays from every support (the primitives).
 NO_STARTS = np.zeros(0, dtype=np.int64)
-#: :data:`StanceArrays.apex` of a stored stance whose step's body and swing are untested.
-PENDING = -1.0
 
 
 def dense_best_first(n_expand: int, terrain: Terrain, params: SearchParams,
@@ -189,55 +186,6 @@ def _verify(arr: StanceArrays, terrain: Terrain, params: SearchParams, v: int) -
     p = arr.parent[v]
     swg = arr.start_swing if arr.parent[p] < 0 else arr.sup[arr.parent[p]]
     return step_test(terrain, params, swg, arr.sup[p], int(arr.foot[p]), arr.sup[v])
-
-
-@njit(cache=True)
-def _wake(arr: StanceArrays, cache: SuccessorCache, terrain: Terrain, bounds: Bounds,
-          dense: DenseField, p: int) -> bool:
-    """Queue again every entry deferred on the support of state ``p`` (now unsafe).
-
-    A deferred step (:func:`~stairkit.planner.offline.dense_cache.defer_step`) is made a
-    stance first, pending, in the order of the list. False when the arrays could not hold
-    them all: the least f of those left out is kept in ``counts[D_LOST]`` (plus one), a
-    bound the search's may not exceed.
-    """
-    u = wake_support(cache, arr.sup[p], int(arr.foot[p]))
-    fits = True
-    while u != -1:
-        nxt = next_deferred(cache, u)
-        if u < 0:  # a deferred step: its stance is made now
-            j = -3 - u
-            q = int(cache.step_parent[j])
-            x = cache.step_grid[j, 0] * cache.quantum[0]
-            y = cache.step_grid[j, 1] * cache.quantum[0]
-            yaw = cache.step_grid[j, 2] * cache.quantum[1]
-            foot = 1 - int(arr.foot[q])
-            g = arr.g[q] + 1
-            h = dense_bound(bounds, dense, x, y, yaw, foot, arr.sup[q])
-            n = arr.counts[S_STATES]
-            if n >= arr.sup.shape[0]:
-                lost = arr.counts[D_LOST]
-                arr.counts[D_LOST] = g + h + 1 if lost == 0 else min(lost, g + h + 1)
-                fits = False
-                u = nxt
-                continue
-            arr.sup[n, 0], arr.sup[n, 1], arr.sup[n, 3] = x, y, yaw
-            arr.sup[n, 2] = height_at_point(terrain.heights, terrain.x0, terrain.y0,
-                                            terrain.res, x, y)
-            arr.foot[n] = foot
-            arr.parent[n] = q
-            arr.g[n] = g
-            arr.apex[n] = PENDING
-            arr.counts[S_STATES] = n + 1
-            heap_push(arr, g + h - 1e-3 * g, n)
-        else:
-            q = arr.parent[u]
-            swg = arr.start_swing if q < 0 else arr.sup[q]
-            su = arr.sup[u]
-            h = dense_bound(bounds, dense, su[0], su[1], su[3], int(arr.foot[u]), swg)
-            heap_push(arr, arr.g[u] + h - 1e-3 * arr.g[u], u)
-        u = nxt
-    return fits
 
 
 @njit(cache=True)
@@ -306,7 +254,8 @@ def _best_first(n_expand: int, terrain: Terrain, params: SearchParams,
             if apex < 0.0:
                 arr.counts[S_REJECT - int(apex)] += 1
                 if apex == -3.0:  # the stances deferred on the parent's support may hold
-                    if not _wake(arr, cache, terrain, bounds, dense, arr.parent[v]):
+                    if not wake_deferred(arr, cache, terrain, bounds, dense, arr.parent[v],
+                                         D_LOST):
                         arr.counts[S_STATUS] = FULL
                         return done
                 continue  # its key stays free for another parent
