@@ -129,16 +129,29 @@ def test_long_step_catalogue_climbs_a_building_tread_per_step_facing_forward() -
     assert counts["hrp4"]["R1"] == len(_tread_stance("hrp4")[0].prim_right) - 2
 
 
-def test_default_robot_cannot_plan_building_stairs_and_says_why(tmp_path, capsys) -> None:
+def test_default_robot_climbs_building_stairs_only_turned_and_longer(tmp_path,
+                                                                     capsys) -> None:
+    # hrp4's catalogue cannot step from tread to tread facing up (the test above), and
+    # until rrt22 (8218fee) RRT* found no plan at 3000 iterations (exit 3). Its first seed
+    # search now reads the dense stance field after 1 000 expansions and climbs turned:
+    # a plan the checker accepts, longer than hrp4-long's 20 steps facing forward.
     import yaml
 
     doc = yaml.safe_load((ROOT / "worlds/hard/building_stairs.yaml").read_text())
     doc["robot"] = "hrp4"
+    doc.pop("expect", None)
     path = tmp_path / "short.yaml"
     path.write_text(yaml.safe_dump(doc))
     code, out = _in_process(capsys, "plan", str(path), "--iterations", "3000", "-o",
                             str(tmp_path / "o"))
-    assert code == 3 and "closest stance" in out, out
+    assert code == 0, out
+    plan = json.loads((tmp_path / "o" / "footsteps.json").read_text())
+    steps = plan["result"]["steps"]
+    assert steps > 20, steps
+    code, out = _in_process(capsys, "check", str(path), str(tmp_path / "o" / "footsteps.json"))
+    assert code == 0 and "plan ok" in out, out
+    on_flights = [f for f in plan["footsteps"] if 0.01 < f["z"] < 0.95]
+    assert on_flights and all(abs(f["yaw"]) > 0.2 for f in on_flights), on_flights
 
 
 #: Every solvable hard world with the deterministic run of the default planner (RRT*, the
