@@ -7,55 +7,22 @@ import pytest
 
 from stairkit.maps.mapping import MapSnapshot
 from stairkit.planner.kernels.known_cells import Z_GAP, Z_KNOWN, footstep_height
-from stairkit.planner.online.invocation_maps import invocation_maps
 from stairkit.planner.online.shadow import deep_drops_reference, with_deep_drops, with_drops
-from stairkit.planner.online.types import Stance
-from tests.planner.maps import HALF_LENGTH, HALF_WIDTH, PARAMS, RES, ROBOT, flat, problem
+from tests.planner.maps import HALF_LENGTH, HALF_WIDTH, PARAMS, RES
+from tests.planner.pit import REACH, corner_over_the_edge, terrace_over_a_pit, terrace_support
 
-REACH = 2.0 * float(np.hypot(HALF_LENGTH, HALF_WIDTH))
 MAX_DROP = float(PARAMS.clearance_threshold)
 
 
 def _terrace_over_a_pit() -> tuple[MapSnapshot, np.ndarray]:
-    """A 0.45 m terrace for y < 0.6 m, a pit beyond (a hole, never imaged).
-
-    The pit's cells are unknown with the ceilings the rays over it left, 4 cm under the
-    terrace at its first cell and 3 cm lower per cell (measured at the terrace of
-    descend_bridge, physics, the first invocations). Returns (snapshot, true heights).
-    """
-    truth = flat(1.2, 1.0, 0.45)
-    ys = (np.arange(truth.shape[0]) + 0.5) * RES
-    pit = ys >= 0.6
-    truth[pit, :] = -np.inf
-    heights = truth.copy()
-    heights[pit, :] = np.nan
-    ceiling = np.full(truth.shape, np.inf, dtype=np.float32)
-    ceiling[pit, :] = (0.41 - (ys[pit] - 0.6) / RES * 0.03)[:, None]
-    return MapSnapshot(heights=heights, origin=np.zeros(2), resolution=RES,
-                       ceiling=ceiling), truth
-
-
-def _corner_over_the_edge() -> tuple[float, ...]:
-    """footstep_height's arguments for a footstep on the terrace, a corner over the edge."""
-    yaw = 0.85
-    y = 0.62 - HALF_LENGTH * np.sin(yaw) - HALF_WIDTH * np.cos(yaw)
-    return (0.0, 0.0, RES, 0.5, float(y), yaw, HALF_LENGTH, HALF_WIDTH, 0.9, 0.02, 0.45)
-
-
-def _footstep_rule(snapshot: MapSnapshot) -> np.ndarray:
-    """R1's support map of the on-line planner on ``snapshot``, standing on the terrace."""
-    online = ROBOT.online.planner
-    prob = problem(snapshot.heights, (0.9, 0.3), start_x=0.3, start_y=0.3)
-    stance = Stance(np.array([0.3, 0.425, 0.45, 0.0]), np.array([0.3, 0.175, 0.45, 0.0]), 1)
-    maps = invocation_maps(prob, online, snapshot, stance,
-                           np.full(snapshot.heights.shape, np.inf, np.float32), REACH, 0.0,
-                           False)
-    return maps.terrain.heights
+    """The pit's ceilings 4 cm under the terrace at its first cell and 3 cm lower per cell
+    (measured at the terrace of descend_bridge, physics, the first invocations)."""
+    return terrace_over_a_pit(0.41, 0.03)
 
 
 def test_a_footstep_over_a_pit_side_had_a_known_z_and_breaks_r1_on_the_true_map() -> None:
     snapshot, truth = _terrace_over_a_pit()
-    args = _corner_over_the_edge()
+    args = corner_over_the_edge()
     heights = np.asarray(snapshot.heights)
     z, status = footstep_height(heights, *args)
     assert status == Z_KNOWN and z == pytest.approx(0.45)  # the paper's rule accepts it
@@ -68,10 +35,10 @@ def test_a_footstep_over_a_pit_side_had_a_known_z_and_breaks_r1_on_the_true_map(
 
 def test_the_planner_reads_the_pit_side_as_gap_cells() -> None:
     snapshot, _ = _terrace_over_a_pit()
-    support = _footstep_rule(snapshot)
+    support = terrace_support(snapshot)
     ys = (np.arange(support.shape[0]) + 0.5) * RES
     assert np.isposinf(support[(ys > 0.6) & (ys < 0.64)]).all()
-    assert footstep_height(support, *_corner_over_the_edge())[1] == Z_GAP
+    assert footstep_height(support, *corner_over_the_edge())[1] == Z_GAP
     # a footstep wholly on the terrace keeps its known z
     z, status = footstep_height(support, 0.0, 0.0, RES, 0.5, 0.3, 0.0, HALF_LENGTH,
                                 HALF_WIDTH, 0.9, 0.02, 0.45)

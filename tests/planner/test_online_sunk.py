@@ -7,56 +7,29 @@ import pytest
 
 from stairkit.maps.mapping import MapSnapshot
 from stairkit.planner.kernels.known_cells import Z_GAP, Z_KNOWN, footstep_height
-from stairkit.planner.online.invocation_maps import invocation_maps
 from stairkit.planner.online.shadow import deep_drops_reference, with_deep_drops
 from stairkit.planner.online.sunk import sunk_cells, sunk_cells_reference
-from stairkit.planner.online.types import Stance
-from tests.planner.maps import HALF_LENGTH, HALF_WIDTH, PARAMS, RES, ROBOT, flat, problem
+from tests.planner.maps import HALF_LENGTH, HALF_WIDTH, PARAMS, RES, flat
+from tests.planner.pit import (
+    REACH,
+    Z_BAR,
+    corner_over_the_edge,
+    terrace_over_a_pit,
+    terrace_support,
+)
 
-REACH = 2.0 * float(np.hypot(HALF_LENGTH, HALF_WIDTH))
 MAX_DROP = float(PARAMS.clearance_threshold)
-Z_BAR = float(ROBOT.online.planner.height_tolerance)
 
 
 def _steep_pit() -> tuple[MapSnapshot, np.ndarray]:
-    """A 0.45 m terrace for y < 0.6 m, a pit beyond seen steeply from its edge.
-
-    The rays over the pit fell steeply: the first cell's ceiling 0.25 m, 5 cm lower per
-    cell, all more than R2's Delta_z (0.16 m) under the terrace (no drop cells).
-    Returns (snapshot, true heights).
-    """
-    truth = flat(1.2, 1.0, 0.45)
-    ys = (np.arange(truth.shape[0]) + 0.5) * RES
-    pit = ys >= 0.6
-    truth[pit, :] = -np.inf
-    heights = truth.copy()
-    heights[pit, :] = np.nan
-    ceiling = np.full(truth.shape, np.inf, dtype=np.float32)
-    ceiling[pit, :] = (0.25 - (ys[pit] - 0.6) / RES * 0.05)[:, None]
-    return MapSnapshot(heights=heights, origin=np.zeros(2), resolution=RES,
-                       ceiling=ceiling), truth
-
-
-def _corner_over_the_edge() -> tuple[float, ...]:
-    """footstep_height's arguments: a footstep on the terrace, one corner 2 cm over the edge."""
-    yaw = 0.85
-    y = 0.62 - HALF_LENGTH * np.sin(yaw) - HALF_WIDTH * np.cos(yaw)
-    return (0.0, 0.0, RES, 0.5, float(y), yaw, HALF_LENGTH, HALF_WIDTH, 0.9, Z_BAR, 0.45)
-
-
-def _support(snapshot: MapSnapshot) -> np.ndarray:
-    """R1's support map of the on-line planner on ``snapshot``, standing on the terrace."""
-    prob = problem(snapshot.heights, (0.9, 0.3), start_x=0.3, start_y=0.3)
-    stance = Stance(np.array([0.3, 0.425, 0.45, 0.0]), np.array([0.3, 0.175, 0.45, 0.0]), 1)
-    maps = invocation_maps(prob, ROBOT.online.planner, snapshot, stance,
-                           np.full(snapshot.heights.shape, np.inf, np.float32), REACH, 0.0,
-                           False)
-    return maps.terrain.heights
+    """The rays over the pit fell steeply: the first cell's ceiling 0.25 m, 5 cm lower per
+    cell, all more than R2's Delta_z (0.16 m) under the terrace (no drop cells)."""
+    return terrace_over_a_pit(0.25, 0.05)
 
 
 def test_a_steep_pit_side_is_no_drop_but_sunk_and_a_footstep_over_it_has_no_known_z() -> None:
     snapshot, truth = _steep_pit()
-    args = _corner_over_the_edge()
+    args = corner_over_the_edge()
     heights = np.asarray(snapshot.heights)
     assert footstep_height(heights, *args)[1] == Z_KNOWN  # the paper's rule accepts it
     assert footstep_height(truth, *args)[1] != Z_KNOWN  # on the true map: over the pit
@@ -65,7 +38,7 @@ def test_a_steep_pit_side_is_no_drop_but_sunk_and_a_footstep_over_it_has_no_know
     assert sunk[(ys > 0.6) & (ys < 0.6 + REACH)].all()
     # no known height within reach: stays unknown; known cells are never sunk
     assert not sunk[ys > 0.6 + REACH + 2 * RES].any() and not sunk[ys < 0.6].any()
-    support = _support(snapshot)
+    support = terrace_support(snapshot)
     assert np.isposinf(support[(ys > 0.6) & (ys < 0.64)]).all()
     assert footstep_height(support, *args)[1] == Z_GAP
     # a footstep wholly on the terrace keeps its known z
