@@ -19,11 +19,11 @@ on the machine's load; the CPU seconds do a little.
 from __future__ import annotations
 
 import argparse
-import ast
-import importlib
 import sys
 import time
 from pathlib import Path
+
+from seed_phases import override_constants
 
 
 def main() -> None:
@@ -42,13 +42,7 @@ def main() -> None:
     ap.add_argument("--weight", type=float, default=seeding.DEFAULT_SEED_WEIGHT)
     ap.add_argument("--set", nargs="*", default=[], metavar="MODULE.NAME=VALUE")
     args = ap.parse_args()
-    for item in args.set:
-        target, value = item.split("=", 1)
-        name, const = target.rsplit(".", 1)
-        module = importlib.import_module(f"stairkit.planner.offline.{name}")
-        if not hasattr(module, const):
-            raise SystemExit(f"--set {item}: stairkit.planner.offline.{name} has no {const}")
-        setattr(module, const, ast.literal_eval(value))
+    override_constants(args.set)
     for name in args.worlds:
         path = root / "worlds" / "hard" / f"{name}.yaml"
         prepared = prepare_world(path if path.exists() else root / "worlds" / f"{name}.yaml")

@@ -36,7 +36,7 @@ KEYS = ("seed_first_steps", "seed_steps", "refine_steps", "tube_steps", "tube_h0
         "refine_expansions", "tube_expansions")
 
 
-def _override(items: list[str]) -> None:
+def override_constants(items: list[str]) -> None:
     """Apply the ``--set`` overrides (to the module and to rrtstar's imported copy)."""
     rrtstar = importlib.import_module("stairkit.planner.offline.rrtstar")
     for item in items:
@@ -68,7 +68,7 @@ def main() -> None:
     args = ap.parse_args()
     if (args.iterations is None) == (args.budget is None):
         ap.error("give one of --budget and --iterations")
-    _override(args.set)
+    override_constants(args.set)
     rows: list[dict[str, Any]] = []
     for name in args.worlds:
         path = root / "worlds" / "hard" / f"{name}.yaml"
