@@ -35,6 +35,8 @@ def __getattr__(name: str) -> Any:
 #: The marker, among a command's groups, of the R2 field's early proof (no kernel: it is
 #: not a group of :mod:`stairkit.cli.prewarm`; the others are looked at after it).
 PROOF = "r2"
+#: Seams of a world's map (:mod:`stairkit.maps.seams`) noted when it is loaded, the longest.
+MAX_SEAM_NOTES = 3
 
 
 def kernel_groups(planner: str | None, gait: bool, physics: bool = False) -> tuple[str, ...]:
@@ -105,7 +107,20 @@ def prepare_world(path: str | Path, kernels: Sequence[str] = ()) -> Prepared:
         reporter.detail(f"{prepared.world.name}: {emap.heights.shape[1]} x "
                         f"{emap.heights.shape[0]} cells of {float(emap.resolution):g} m, "
                         f"{len(prepared.world.patches)} patches")
+    _note_seams(path, prepared)
     return prepared
+
+
+def _note_seams(path: str | Path, prepared: Prepared) -> None:
+    """A note for each of the first :data:`MAX_SEAM_NOTES` seams of the world's map."""
+    from stairkit.maps.seams import describe_seam, find_seams
+    from stairkit.progress import current
+
+    seams = find_seams(prepared.emap)
+    for seam in seams[:MAX_SEAM_NOTES]:
+        current().note(f"{path}: {describe_seam(seam, prepared.world.patches)}")
+    if len(seams) > MAX_SEAM_NOTES:
+        current().note(f"{path}: {len(seams) - MAX_SEAM_NOTES} more seams")
 
 
 def prove_prepared(

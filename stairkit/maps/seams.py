@@ -1,0 +1,207 @@
+"""Seams: one-cell slots left between patches whose edges were meant to meet.
+
+A world author who writes two patches that should touch, say the last tread of a staircase
+turned by 2.2 rad and the terrace above it, rounds their coordinates. When the rounded
+edges leave a few millimetres between them, the rasterization rule (the last patch that
+contains a cell's centre, else ``map.base``) gives every cell whose centre falls in that
+sliver the base height: a line of single cells, often dotted along a turned edge, as deep
+as the surfaces are high (or a hole under ``base: hole``). R1 then refuses every sole that
+overlaps one of them, which can cut a staircase in two without anything saying so.
+
+:func:`find_seams` finds such slots in an elevation map: cells lower than both of their
+neighbours along a grid axis or diagonal by more than :data:`SEAM_MIN_DEPTH`, one cell
+wide, with no 2 x 2 block as low as they are within :data:`SEAM_WIDE_CELLS` (so that the
+narrow tip of a wedge of low ground is not a seam). Nearby seam cells (within
+:data:`SEAM_JOIN_CELLS`) are joined into one seam, so a dotted line along a turned edge is
+one seam. The commands that load a world print each seam as a note; nothing is changed: a
+slot may be meant.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import ndimage
+
+from stairkit.maps.elevation import ElevationMap
+from stairkit.world import Patch
+
+__all__ = ["SEAM_MIN_DEPTH", "SEAM_WIDE_CELLS", "SEAM_JOIN_CELLS", "SEAM_MIN_CELLS",
+           "SEAM_MAX_CELLS", "Seam", "seam_cells",
+           "find_seams", "describe_seam"]
+
+#: A cell is a seam cell when it lies more than this below both of its neighbours [m].
+SEAM_MIN_DEPTH = 1e-3
+#: A low cell with a 2 x 2 block of cells as low within this many cells (Chebyshev) belongs
+#: to wider low ground (a wedge's tip, a seam's end at a cliff), not to a seam.
+SEAM_WIDE_CELLS = 2
+#: Seam cells at most this many cells apart (Chebyshev) belong to one seam.
+SEAM_JOIN_CELLS = 2
+#: Maps of more cells are not searched (the search is numpy over the whole grid: about
+#: 0.1 s per million cells).
+SEAM_MAX_CELLS = 16_000_000
+#: Seams of fewer cells are not reported (a lone low cell is more often meant).
+SEAM_MIN_CELLS = 3
+
+# Opposite neighbour pairs: along x, along y and along both diagonals (row, column steps).
+_DIRECTIONS = ((0, 1), (1, 0), (1, 1), (1, -1))
+
+
+@dataclass(frozen=True)
+class Seam:
+    """One seam: a connected line of one-cell slots.
+
+    Attributes:
+        cells: Number of seam cells.
+        length: Extent of the seam's cells along its longer side [m].
+        level: Height of the lower of the two surfaces beside the slot, at ``at`` [m].
+        depth: How far the slot lies below ``level`` [m] (``inf``: a hole).
+        at: World (x, y) [m] of the seam cell nearest the seam's centroid.
+        beside: World (x, y) [m] of the two neighbour cells of ``at`` across the slot.
+    """
+
+    cells: int
+    length: float
+    level: float
+    depth: float
+    at: tuple[float, float]
+    beside: tuple[tuple[float, float], tuple[float, float]]
+
+
+def seam_cells(heights: np.ndarray, min_depth: float = SEAM_MIN_DEPTH
+               ) -> tuple[np.ndarray, np.ndarray]:
+    """Seam cells of a height grid and the lower side beside each.
+
+    Args:
+        heights: Heights (ny, nx) [m], holes ``-inf``.
+        min_depth: Least depth of a slot below both neighbours [m].
+
+    Returns:
+        ``(mask, level)``: the boolean seam mask (ny, nx), and for each seam cell the
+        height of the lower neighbour of the deepest slot through it [m] (``nan`` elsewhere).
+    """
+    h = np.asarray(heights)
+    ny, nx = h.shape
+    mask = np.zeros(h.shape, dtype=bool)
+    level = np.full(h.shape, np.nan, dtype=h.dtype)
+    best_depth = np.zeros(h.shape, dtype=h.dtype)
+    inner = (slice(1, ny - 1), slice(1, nx - 1))  # a cell on the map's edge has no pair
+    centre = h[inner]
+    for dr, dc in _DIRECTIONS:
+        ahead = h[1 + dr:ny - 1 + dr, 1 + dc:nx - 1 + dc]
+        behind = h[1 - dr:ny - 1 - dr, 1 - dc:nx - 1 - dc]
+        sides = np.minimum(ahead, behind)
+        with np.errstate(invalid="ignore"):
+            depth = sides - centre  # inf: a hole between two surfaces; nan: hole by hole
+            slot = np.isfinite(sides) & (depth > min_depth)
+        deeper = slot & (depth > best_depth[inner])
+        level[inner][deeper] = sides[deeper]
+        best_depth[inner][deeper] = depth[deeper]
+        mask[inner] |= slot
+    if not mask.any():
+        return mask, level
+    block_top = ndimage.maximum_filter(h, size=2, origin=(-1, -1), mode="nearest")
+    lowest_block = ndimage.minimum_filter(block_top, size=2 * SEAM_WIDE_CELLS + 1,
+                                          mode="nearest")
+    with np.errstate(invalid="ignore"):
+        mask &= ~(lowest_block <= h + min_depth)
+    level[~mask] = np.nan
+    return mask, level
+
+
+def find_seams(emap: ElevationMap, min_depth: float = SEAM_MIN_DEPTH) -> list[Seam]:
+    """The seams of an elevation map, the longest first.
+
+    Args:
+        emap: Elevation map.
+        min_depth: Least depth of a slot below both neighbours [m].
+
+    Returns:
+        Seams of at least :data:`SEAM_MIN_CELLS` cells; none for a map of more than
+        :data:`SEAM_MAX_CELLS` cells.
+    """
+    h = np.asarray(emap.heights)
+    if h.size > SEAM_MAX_CELLS:
+        return []
+    mask, level = seam_cells(h, min_depth)
+    if not mask.any():
+        return []
+    join = np.ones((2 * SEAM_JOIN_CELLS + 1,) * 2, dtype=bool)
+    labels, count = ndimage.label(ndimage.binary_dilation(mask, structure=join))
+    labels = np.where(mask, labels, 0)
+    r = float(emap.resolution)
+    x0, y0 = (float(v) for v in np.asarray(emap.origin)[:2])
+    seams: list[Seam] = []
+    for index, rows_cols in enumerate(ndimage.find_objects(labels), start=1):
+        if rows_cols is None:
+            continue
+        rows, cols = np.nonzero(labels[rows_cols] == index)
+        if rows.size < SEAM_MIN_CELLS:
+            continue
+        rows, cols = rows + rows_cols[0].start, cols + rows_cols[1].start
+        nearest = int(np.argmin((rows - rows.mean()) ** 2 + (cols - cols.mean()) ** 2))
+        row, col = int(rows[nearest]), int(cols[nearest])
+        beside = _across(h, row, col)
+
+        def centre(rc: tuple[int, int]) -> tuple[float, float]:
+            return (x0 + (rc[1] + 0.5) * r, y0 + (rc[0] + 0.5) * r)
+
+        span = max(rows.max() - rows.min(), cols.max() - cols.min()) + 1
+        seams.append(Seam(cells=int(rows.size), length=float(span) * r,
+                          level=float(level[row, col]),
+                          depth=float(level[row, col] - h[row, col]),
+                          at=centre((row, col)),
+                          beside=(centre(beside[0]), centre(beside[1]))))
+    seams.sort(key=lambda s: -s.cells)
+    return seams
+
+
+def _across(h: np.ndarray, row: int, col: int) -> tuple[tuple[int, int], tuple[int, int]]:
+    """The two neighbours of a seam cell across its deepest slot (row, column each)."""
+    ny, nx = h.shape
+    best: tuple[float, tuple[tuple[int, int], tuple[int, int]]] | None = None
+    for dr, dc in _DIRECTIONS:
+        a, b = (row + dr, col + dc), (row - dr, col - dc)
+        if not all(0 <= p[0] < ny and 0 <= p[1] < nx for p in (a, b)):
+            continue
+        sides = min(h[a], h[b])
+        if math.isfinite(sides) and (best is None or sides > best[0]):
+            best = (sides, (a, b))
+    assert best is not None, "a seam cell has two finite neighbours across it"
+    return best[1]
+
+
+def _painter(patches: tuple[Patch, ...], xy: tuple[float, float]) -> Patch | None:
+    """The last patch whose shape contains the point (the rasterization rule)."""
+    x, y = np.array([xy[0]]), np.array([xy[1]])
+    for patch in reversed(patches):
+        if bool(np.asarray(patch.shape.contains(x, y)).any()):
+            return patch
+    return None
+
+
+def _patch_name(patch: Patch | None, index: int | None) -> str:
+    if patch is None:
+        return "map.base"
+    name = f"'{patch.name}'" if patch.name else f"patches[{index}]"
+    return f"{name} (line {patch.line})" if patch.line else name
+
+
+def describe_seam(seam: Seam, patches: tuple[Patch, ...]) -> str:
+    """One line naming a seam, the patches either side and what to do.
+
+    Args:
+        seam: A seam of the map rasterized from ``patches``.
+        patches: The world's patches in painting order.
+    """
+    sides = [_painter(patches, xy) for xy in seam.beside]
+    names = [_patch_name(p, patches.index(p) if p is not None else None) for p in sides]
+    pair = (f"inside {names[0]}" if sides[0] is sides[1]
+            else f"between {names[0]} and {names[1]}")
+    deep = "a hole" if math.isinf(seam.depth) else f"{seam.depth:.2f} m deep"
+    return (f"a seam one cell wide, {deep}, below a surface at {seam.level:.2f} m, "
+            f"{seam.cells} cells over {seam.length:.2f} m near ({seam.at[0]:.2f}, "
+            f"{seam.at[1]:.2f}), {pair}: their edges do not meet, and R1 refuses a sole "
+            f"over any of its cells (make the patches overlap if they should touch)")
