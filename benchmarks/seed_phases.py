@@ -30,7 +30,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-KEYS = ("seed_first_steps", "seed_steps", "refine_steps", "tube_steps", "tube_h0",
+KEYS = ("seed_first_steps", "seed_field_s", "seed_steps", "refine_steps", "tube_steps", "tube_h0",
         "tube_rounds", "tube_weight", "tube_skipped", "cpu_rate", "seed_time_s",
         "refine_time_s", "tube_time_s", "tube_fields_s", "seed_expansions",
         "refine_expansions", "tube_expansions")

@@ -198,13 +198,21 @@ def test_a_slow_search_builds_the_dense_field_and_starts_again_with_it(monkeypat
     pb = problem(TREADS, GOAL)
     fast = stance_seed(pb, None, 3000, 6.0)  # 949 expansions: below SEED_DENSE_AFTER
     assert fast.poses is not None and fast.expansions < rules.SEED_DENSE_AFTER
-    assert rules.held_dense(pb) is None
+    assert rules.held_dense(pb) is None and fast.field_s == 0.0
     monkeypatch.setattr(rules, "SEED_DENSE_AFTER", 20)
     pb = problem(TREADS, GOAL)
     slow = stance_seed(pb, None, 3000, 6.0)
-    assert rules.held_dense(pb) is not None  # built after 20 expansions without a plan
+    dense = rules.held_dense(pb)
+    assert dense is not None and slow.field_s > 0.0  # built after 20 expansions, timed
     assert slow.poses is not None and slow.steps < fast.steps  # 19 steps against 24
-    assert 20 < slow.expansions <= 3000
+    # from the root again with the field: the twin's search with it, after the 20
+    terrain, search, right, left = _stance_inputs(pb)
+    bounds = seed_fields(pb).bounds
+    restarted, done = stance_search_reference(3000, terrain, search, right, left, bounds,
+                                              dense, 6.0, pb.start_swing, pb.start_support,
+                                              pb.support_foot)
+    assert slow.expansions == 20 + done
+    np.testing.assert_array_equal(np.asarray(slow.poses), np.asarray(restarted))
     pb = problem(TREADS, GOAL)
     again = stance_seed(pb, None, 3000, 6.0)
     np.testing.assert_array_equal(np.asarray(slow.poses), np.asarray(again.poses))
@@ -212,6 +220,7 @@ def test_a_slow_search_builds_the_dense_field_and_starts_again_with_it(monkeypat
     # a search of the held field's problem (the w = 2 search's) reads it from its start
     held = stance_seed(pb, None, 3000, 6.0)
     assert held.steps == slow.steps and held.expansions == slow.expansions - 20
+    assert held.field_s == 0.0
     plain = stance_seed(pb, None, 3000, 6.0, dense=False)  # held, but not read
     assert plain.steps == fast.steps and plain.expansions == fast.expansions
     # the refining (w = 2) search of anytime_seed reads the stance field only
@@ -221,6 +230,22 @@ def test_a_slow_search_builds_the_dense_field_and_starts_again_with_it(monkeypat
     assert (stats["refine_steps"], stats["refine_expansions"]) == (second.steps,
                                                                     second.expansions)
     assert seed.steps == min(held.steps, second.steps if second.steps > 0 else held.steps)
+    # rrt23's re-keyed queue (off): the 20 expansions kept, twin re-keyed by heapq at 20
+    monkeypatch.setattr(rules, "SEED_DENSE_REQUEUE", True)
+    kept = stance_seed(problem(TREADS, GOAL), None, 3000, 6.0)
+    twin, done = stance_search_reference(3000, terrain, search, right, left, bounds,
+                                         NO_DENSE_FIELD, 6.0, pb.start_swing,
+                                         pb.start_support, pb.support_foot,
+                                         switch=(20, dense))
+    assert twin is not None and kept.expansions == done > 20
+    np.testing.assert_array_equal(np.asarray(kept.poses), np.asarray(twin))
+    monkeypatch.setattr(rules, "SEED_DENSE_REQUEUE", False)
+    # a field expected not to fit in the time left: the search goes on without it
+    monkeypatch.setattr(rules, "dense_fits", lambda left, fields_s: False)
+    unfit_pb = problem(TREADS, GOAL)
+    unfit = stance_seed(unfit_pb, None, 3000, 6.0)
+    assert (unfit.steps, unfit.expansions) == (fast.steps, fast.expansions)
+    assert rules.held_dense(unfit_pb) is None
     monkeypatch.setattr(rules, "SEED_DENSE_FIELD", False)
     off = stance_seed(problem(TREADS, GOAL), None, 3000, 6.0)
     assert off.steps == fast.steps and off.expansions == fast.expansions

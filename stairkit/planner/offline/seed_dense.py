@@ -12,8 +12,8 @@ rule) knows which headings climb. It costs 0.3-4 CPU s over a whole map (the mor
 larger the map), 1-3 times the other seed fields, so it is built only once the search
 without it has run :data:`SEED_DENSE_AFTER` expansions without a plan (the bundled worlds'
 searches end in 16-181, the stair worlds' take 1 100-14 000), inside the search's budget,
-and when it is expected to fit in what is left (:func:`dense_fits`). Docs: docs/planner.md,
-"Seed search".
+and when it is expected to fit in what is left (:func:`dense_fits`; else the search goes
+on without it). Docs: docs/planner.md, "Seed search".
 """
 
 from __future__ import annotations
@@ -26,16 +26,24 @@ from stairkit.planner.offline.optimal import problem_field
 from stairkit.planner.offline.optimal_dense_keys import POS_QUANTUM, YAW_QUANTUM
 from stairkit.planner.problem import PlanningProblem
 
-__all__ = ["SEED_DENSE_FIELD", "SEED_DENSE_AFTER", "SEED_DENSE_COST", "dense_fits",
-           "held_dense", "seed_dense"]
+__all__ = ["SEED_DENSE_FIELD", "SEED_DENSE_AFTER", "SEED_DENSE_REQUEUE", "SEED_DENSE_COST",
+           "dense_fits", "held_dense", "seed_dense"]
 
 #: Whether the stance search builds the dense field when it is slow (False: main's search
 #: before rrt22, its bound the distance and stance fields only).
 SEED_DENSE_FIELD = True
-#: Expansions of the search without the dense field after which it is built and the search
-#: restarted with it (rrt22: the first searches of the hard worlds took 13-8 765 expansions
-#: with it, 11-13 868 without; the bundled worlds' 16-181 never reach it).
+#: Expansions of the search without the dense field after which it is built and the
+#: search restarted with it (rrt22: the first searches of the hard worlds took 13-8 765
+#: expansions with it, 11-13 868 without; the bundled worlds' 16-181 never reach it).
 SEED_DENSE_AFTER = 1000
+#: Whether the search, once the field is built, goes on with its open states re-keyed by
+#: it (:func:`~stairkit.planner.offline.stance_search.requeue`; closed states and keys
+#: kept) instead of starting again from the root. rrt23, first search, w = 6,
+#: ``benchmarks/seed_first.py``: longer plans on 10 of the 11 slow worlds (three_flights
+#: 31 -> 41, stairs_sideways 18 -> 22, winder 28 -> 38; stairs_yaw_1p1 21 both), no fewer
+#: expansions (three_flights 1 577 -> 1 723): the states the weaker bound reached deep on
+#: the wrong headings stay first in the queue. Off.
+SEED_DENSE_REQUEUE = False
 #: The dense field's build is expected to take at most this many times the seed fields'
 #: (:attr:`~stairkit.planner.offline.seeding.SeedFields.time_s`; rrt22, 20 hard worlds:
 #: 1.1-3.3 times).

@@ -72,6 +72,7 @@ from stairkit.planner.offline.stance_search import (
     allocate_stances,
     dense_primitives,
     grow_stances,
+    requeue,
     search_chain,
     stance_search,
 )
@@ -109,6 +110,7 @@ class Seed:
         expansions: Lattice stances expanded.
         time_s: Wall time of the search, fields included [s].
         inserted: Footsteps added to the tree (:func:`seed_tree`; -1: not inserted).
+        field_s: Wall time of building the dense stance field in the search (0: none) [s].
     """
 
     poses: list[np.ndarray] | None
@@ -116,6 +118,7 @@ class Seed:
     expansions: int
     time_s: float
     inserted: int = -1
+    field_s: float = 0.0
 
 
 class SeedFields(NamedTuple):
@@ -266,8 +269,9 @@ def stance_seed(problem: PlanningProblem, budget: float | None, expansions: int,
     tested by RRT*'s kernels; queue order g + w h over :func:`seed_fields`, and, with
     ``dense``, the dense stance field where it is held or once the search has run
     :data:`~stairkit.planner.offline.seed_dense.SEED_DENSE_AFTER` expansions without a plan
-    (:mod:`~stairkit.planner.offline.seed_dense`: built within the search's budget, then the
-    search starts again with it in what is left).
+    (:mod:`~stairkit.planner.offline.seed_dense`: built within the search's budget when it
+    fits, the search then starting again from the root with it, or going on re-keyed with
+    ``SEED_DENSE_REQUEUE``; when it does not fit, the search goes on without it).
 
     Args:
         problem: The planning problem.
@@ -285,29 +289,49 @@ def stance_seed(problem: PlanningProblem, budget: float | None, expansions: int,
                              _CHUNK_FIRST)
     held = dense_rules.held_dense(problem) if dense else None
     slow = dense and dense_rules.SEED_DENSE_FIELD and held is None  # read at the call
-    first = min(expansions, dense_rules.SEED_DENSE_AFTER) if slow else expansions
-    arr = _stances(problem, inputs, fields.bounds, held or NO_DENSE_FIELD, weight, first,
-                   chunks)
-    done = int(arr.counts[S_EXPANSIONS])
-    left = None if budget is None else budget - (time.perf_counter() - start)
-    if (slow and arr.counts[S_STATUS] != FOUND and done < expansions
-            and (left is None or left > 0.0) and dense_rules.dense_fits(left, fields.time_s)):
-        arr = _stances(problem, inputs, fields.bounds, dense_rules.seed_dense(problem), weight,
-                       expansions - done, chunks)
-        done += int(arr.counts[S_EXPANSIONS])
+    bound = held or NO_DENSE_FIELD
+    arr = _stances(inputs, fields.bounds, bound, weight,
+                   min(expansions, dense_rules.SEED_DENSE_AFTER) if slow else expansions,
+                   chunks, _root_stances(problem, inputs, expansions))
+    before, field_s = 0, 0.0
+    if (slow and arr.counts[S_STATUS] in (RUNNING, FULL)
+            and int(arr.counts[S_EXPANSIONS]) < expansions):
+        left = None if budget is None else budget - (time.perf_counter() - start)
+        if left is None or left > 0.0:
+            if dense_rules.dense_fits(left, fields.time_s):
+                t0 = time.perf_counter()
+                bound = dense_rules.seed_dense(problem)
+                field_s = time.perf_counter() - t0
+                if dense_rules.SEED_DENSE_REQUEUE:  # the open states re-keyed (rrt23)
+                    requeue(fields.bounds, bound, float(weight), arr)
+                else:  # from the root again with the field (rrt22)
+                    before = int(arr.counts[S_EXPANSIONS])
+                    arr = _root_stances(problem, inputs, expansions - before)
+            # a field that does not fit: the search goes on with the bound it had
+            arr = _stances(inputs, fields.bounds, bound, weight, expansions - before, chunks,
+                           arr)
     poses = search_chain(arr) if arr.counts[S_STATUS] == FOUND else None
     steps = len(poses) - 2 if poses is not None else -1
-    return Seed(poses, steps, done, time.perf_counter() - start)
+    return Seed(poses, steps, before + int(arr.counts[S_EXPANSIONS]),
+                time.perf_counter() - start, field_s=field_s)
 
 
-def _stances(problem: PlanningProblem, inputs: tuple[Any, Any, np.ndarray, np.ndarray],
-             bounds: Bounds, dense: DenseField, weight: float, expansions: int,
-             chunks: IterationChunks) -> StanceArrays:
-    """One stance search from the root, of at most ``expansions``, in ``chunks``' budget."""
+def _root_stances(problem: PlanningProblem, inputs: tuple[Any, Any, np.ndarray, np.ndarray],
+                  expansions: int) -> StanceArrays:
+    """A stance search's arrays for ``expansions`` (they grow), the root queued."""
+    return allocate_stances(min(10 * expansions, _STANCES_FIRST)
+                            + 2 * max(inputs[2].shape[0], inputs[3].shape[0]),
+                            problem.start_swing, problem.start_support, problem.support_foot)
+
+
+def _stances(inputs: tuple[Any, Any, np.ndarray, np.ndarray], bounds: Bounds,
+             dense: DenseField, weight: float, expansions: int, chunks: IterationChunks,
+             arr: StanceArrays) -> StanceArrays:
+    """Run the stance search ``arr`` on to ``expansions`` in all, in ``chunks``' budget.
+
+    Returns the search's arrays (new ones when they grew).
+    """
     terrain, search, dense_right, dense_left = inputs
-    widest = max(dense_right.shape[0], dense_left.shape[0])
-    arr = allocate_stances(min(10 * expansions, _STANCES_FIRST) + 2 * widest,
-                           problem.start_swing, problem.start_support, problem.support_foot)
     while arr.counts[S_STATUS] in (RUNNING, FULL) and arr.counts[S_EXPANSIONS] < expansions:
         if arr.counts[S_STATUS] == FULL:  # room for every state an expansion may add
             arr = grow_stances(arr, 2 * arr.sup.shape[0])
@@ -341,23 +365,26 @@ def anytime_seed(problem: PlanningProblem, budget: float | None, expansions: int
     ``first_expansions`` (absent: ``budget`` and ``expansions``; :func:`first_bounds`:
     while it holds no plan it may go on past the share); once it holds one and ``weight``
     is larger than :data:`SEED_REFINE_WEIGHT`, a second search with that weight gets the
-    rest of the share's bounds (``budget`` [s] less the first's time, ``expansions`` less
-    its expansions; nothing when the first used them up) and its plan replaces the first's
+    rest of the share's bounds (``budget`` [s] less the first's time, the dense field's
+    build not counted, :attr:`Seed.field_s`; ``expansions`` less its expansions; nothing
+    when the first used them up) and its plan replaces the first's
     when it has fewer steps. Neither draws a random number; with ``budget`` None both are
     deterministic.
 
     Returns:
         The seed to insert (the shorter plan; the first when the second finds none), and
-        ``seed_first_steps`` (the first search's steps, -1: none), ``refine_steps`` (-1:
+        ``seed_first_steps`` (the first search's steps, -1: none), ``seed_field_s`` (its
+        dense field's build [s], 0: not built), ``refine_steps`` (-1:
         none found or not run), ``refine_expansions``, ``refine_time_s`` of the second
         search.
     """
     first = find_seed(problem, budget if first_budget is None else first_budget,
                       expansions if first_expansions is None else first_expansions, weight)
-    stats = {"seed_first_steps": first.steps, "refine_steps": -1, "refine_expansions": 0,
-             "refine_time_s": 0.0}
+    stats = {"seed_first_steps": first.steps, "seed_field_s": first.field_s,
+             "refine_steps": -1, "refine_expansions": 0, "refine_time_s": 0.0}
     left = expansions - first.expansions
-    time_left = None if budget is None else budget - first.time_s
+    # rrt23: the dense field's build (map preprocessing) is not charged to this search
+    time_left = None if budget is None else budget - (first.time_s - first.field_s)
     if (first.poses is None or weight <= SEED_REFINE_WEIGHT or left <= 0
             or (time_left is not None and time_left <= 0.0)):
         return first, stats

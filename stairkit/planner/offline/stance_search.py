@@ -73,7 +73,7 @@ from stairkit.planner.offline.stance_arrays import (
 __all__ = ["POS_QUANTUM", "YAW_QUANTUM", "OFF_FIELD_PENALTY", "DENSE_GRID", "S_STATES",
            "S_HEAP", "S_EXPANSIONS", "S_FOUND", "S_STATUS", "S_REJECT", "RUNNING", "FOUND",
            "EXHAUSTED", "FULL", "StanceArrays", "allocate_stances", "grow_stances",
-           "dense_primitives", "dense_steps", "stance_key", "stance_search",
+           "dense_primitives", "dense_steps", "stance_key", "stance_search", "requeue",
            "stance_search_reference", "search_chain"]
 
 #: Added to the hops where the stance field gives no bound (an off-lattice heading).
@@ -217,15 +217,44 @@ def stance_search(n_expand: int, terrain: Terrain, params: SearchParams,
     return done
 
 
+@njit(cache=True)
+def requeue(bounds: Bounds, dense: DenseField, weight: float, arr: StanceArrays) -> None:
+    """Re-key every queued state by g + w h with h read through ``dense``.
+
+    The search goes on with a new bound (rrt23, measured and off by default:
+    :data:`~stairkit.planner.offline.seed_dense.SEED_DENSE_REQUEUE`) without losing what it
+    expanded: the closed states and the key table stay, only the open states' order
+    changes. Their hops are the ones they were queued with, so none becomes unreachable.
+    The queue is pushed again entry by entry (its pop order, by priority and then state, is
+    a total order, so it does not depend on the heap's layout).
+    """
+    n = arr.counts[S_HEAP]
+    keys = np.empty(n)
+    states = arr.heap_state[:n].astype(np.int64)  # int64, as the search pushes them
+    for i in range(n):
+        v = states[i]
+        g = arr.g[v]
+        sv = arr.sup[v]
+        foot = int(np.int64(arr.foot[v]))  # int64, as the search passes it: one signature
+        h = max(_steps_left(bounds, dense, sv[0], sv[1], sv[3], foot), 0)
+        keys[i] = g + weight * h - 1e-3 * g
+    arr.counts[S_HEAP] = 0
+    for i in range(n):
+        heap_push(arr, keys[i], states[i])
+
+
 def stance_search_reference(n_expand: int, terrain: Terrain, params: SearchParams,
                             prim_right: np.ndarray, prim_left: np.ndarray, bounds: Bounds,
                             dense: DenseField, weight: float, start_swing: np.ndarray,
-                            start_support: np.ndarray, support_foot: int
+                            start_support: np.ndarray, support_foot: int,
+                            switch: tuple[int, DenseField] | None = None
                             ) -> tuple[list[np.ndarray] | None, int]:
     """Twin of :func:`stance_search` from the root: (footsteps of the plan or None, expansions).
 
     A dictionary of keys and :mod:`heapq` of (priority, state) replace the hash table and
     the compiled heap; the per-candidate tests are the same compiled requirement kernels.
+    ``switch`` (expansions, field): after that many expansions without a plan the bound
+    reads that dense field and the queue is re-keyed by it (twin of :func:`requeue`).
     """
     sups = [np.asarray(start_support, dtype=np.float64).copy()]
     feet, parents, gs = [int(support_foot)], [-1], [0]
@@ -233,6 +262,12 @@ def stance_search_reference(n_expand: int, terrain: Terrain, params: SearchParam
     queue: list[tuple[float, int]] = [(0.0, 0)]
     done = 0
     while queue and done < n_expand:
+        if switch is not None and done == switch[0]:
+            dense, switch = switch[1], None
+            queue = [(gs[s] + weight * max(int(_steps_left(bounds, dense, sups[s][0],
+                                                           sups[s][1], sups[s][3], feet[s])),
+                                           0) - 1e-3 * gs[s], s) for _, s in queue]
+            heapq.heapify(queue)
         _, v = heapq.heappop(queue)
         sv = sups[v]
         if best[int(stance_key(sv[0], sv[1], sv[3], feet[v]))] != v:
