@@ -79,6 +79,8 @@ class IsMpc:
         lift_z: Box height at the first lift-off [m] (a walk that goes on from a step of
             another plan: :class:`~stairkit.gait.timeline.Timeline`); default the support
             footstep's.
+        touch_z: Box height at the first touchdown [m] (:class:`Timeline`); default from
+            the footsteps.
 
     Raises:
         InputError: On an unknown method.
@@ -86,11 +88,12 @@ class IsMpc:
     """
 
     def __init__(self, plan: FootstepPlan, robot: Robot, method: str = "fast",
-                 max_iter: int = 2000, lift_z: float | None = None) -> None:
+                 max_iter: int = 2000, lift_z: float | None = None,
+                 touch_z: float | None = None) -> None:
         if method not in METHODS:
             raise InputError(f"gait method {method!r}: expected one of {', '.join(METHODS)}")
         self.method = method
-        self.schedule = MpcSchedule.from_plan(plan, robot, lift_z)
+        self.schedule = MpcSchedule.from_plan(plan, robot, lift_z, touch_z)
         self._fast = FastMpc(self.schedule, max_iter) if method == "fast" else None
         self._cvxpy = build_mpc(self.schedule) if method == "cvxpy" else None
         self.tick = 0

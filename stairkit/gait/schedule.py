@@ -79,17 +79,19 @@ class MpcSchedule:
 
     @classmethod
     def from_plan(cls, plan: FootstepPlan, robot: Robot,
-                  lift_z: float | None = None) -> MpcSchedule:
+                  lift_z: float | None = None,
+                  touch_z: float | None = None) -> MpcSchedule:
         """Sample ``plan`` with the robot's gait parameters.
 
-        ``lift_z``: the box height at the first lift-off [m] (:class:`Timeline`).
+        ``lift_z``, ``touch_z``: the box height at the first lift-off and touchdown [m]
+        (:class:`Timeline`).
 
         Raises:
             GaitError: On durations that are not multiples of delta, or on a step whose
                 moving box moves faster than v_max (the step index and time are named).
         """
         gait: GaitParams = robot.gait
-        timeline = Timeline.from_plan(plan, gait, lift_z)
+        timeline = Timeline.from_plan(plan, gait, lift_z, touch_z)
         model = LipModel.from_params(gait)
         delta, c = gait.delta, gait.horizon
         for name, value in (("single_support", timeline.single_support),

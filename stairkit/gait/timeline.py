@@ -99,8 +99,8 @@ def _midpoint(pose_a: np.ndarray, pose_b: np.ndarray) -> np.ndarray:
     return mid
 
 
-def _vertical_box(poses: np.ndarray, final_z: float,
-                  lift_z: float | None = None) -> list[tuple[float, float, float]]:
+def _vertical_box(poses: np.ndarray, final_z: float, lift_z: float | None = None,
+                  touch_z: float | None = None) -> list[tuple[float, float, float]]:
     """Box heights of every step: at lift-off, at touchdown and at the end of its double support.
 
     The box (and with it the CoM, ``g / eta^2`` above it) follows the footstep heights,
@@ -122,6 +122,9 @@ def _vertical_box(poses: np.ndarray, final_z: float,
             (after a step up, at the mean height when the previewed next footstep did not
             climb; a new plan starting at its upper footstep's height is a jump of half
             the riser, more than the box's vertical size: the QP is infeasible).
+        touch_z: Box height at the first touchdown [m] (default as above): a walk that
+            goes on from a state whose CoM already moves vertically for another plan
+            (:mod:`~stairkit.gait.vertical`).
 
     Returns:
         ``(z_lift, z_touch, z_end)`` per step [m].
@@ -133,6 +136,8 @@ def _vertical_box(poses: np.ndarray, final_z: float,
         high, low = float(poses[j + 1, 2]), float(poses[j + 2, 2])
         mean = 0.5 * (high + low)
         z_touch = mean if low < high else high
+        if j == 0 and touch_z is not None:
+            z_touch = float(touch_z)
         after = float(poses[j + 3, 2]) if j + 3 < len(poses) else low
         if j == n - 1:
             z_end = final_z
@@ -159,10 +164,14 @@ class Timeline:
             step ended in, whose box height the previous plan's next footstep decided,
             :func:`_vertical_box`); default: ``footsteps[1].z``, as from rest. The initial
             double support slides the box to that height.
+        touch_z: Box height at the first touchdown [m] (default from the footsteps,
+            :func:`_vertical_box`): the height that catches the CoM's vertical motion of
+            a walk that goes on (:func:`~stairkit.gait.vertical.catching_touch_z`).
     """
 
     def __init__(self, plan: FootstepPlan, single_support: float, double_support: float,
-                 initial_rest: float, rest: float, lift_z: float | None = None) -> None:
+                 initial_rest: float, rest: float, lift_z: float | None = None,
+                 touch_z: float | None = None) -> None:
         for name, value in (("single_support", single_support),
                             ("double_support", double_support)):
             if not (math.isfinite(value) and value > 0.0):
@@ -178,6 +187,9 @@ class Timeline:
         if lift_z is not None and not math.isfinite(lift_z):
             raise GaitError(f"lift_z: expected a finite height, got {lift_z!r}")
         self.lift_z = None if lift_z is None else float(lift_z)
+        if touch_z is not None and not math.isfinite(touch_z):
+            raise GaitError(f"touch_z: expected a finite height, got {touch_z!r}")
+        self.touch_z = None if touch_z is None else float(touch_z)
         self.poses = plan.poses()
         self.n_steps = len(self.poses) - 2
         if self.n_steps < 0 or plan.n_steps != self.n_steps:
@@ -197,18 +209,18 @@ class Timeline:
         self._swing_points = [np.asarray(sw.points, dtype=np.float64) for sw in plan.swings]
 
     @classmethod
-    def from_plan(cls, plan: FootstepPlan, gait: GaitParams,
-                  lift_z: float | None = None) -> Timeline:
+    def from_plan(cls, plan: FootstepPlan, gait: GaitParams, lift_z: float | None = None,
+                  touch_z: float | None = None) -> Timeline:
         """Timeline of ``plan`` with the durations of ``gait``.
 
         The rests before the first and after the last step are ``gait.initial_rest`` and
-        ``gait.rest`` [s]; ``lift_z`` as in the class.
+        ``gait.rest`` [s]; ``lift_z`` and ``touch_z`` as in the class.
 
         Raises:
             GaitError: On a non-positive duration or a plan whose swings do not match.
         """
         return cls(plan, gait.single_support, gait.double_support, gait.initial_rest, gait.rest,
-                   lift_z)
+                   lift_z, touch_z)
 
     # ------------------------------------------------------------------ phases
     def _build_segments(self) -> list[_Segment]:
@@ -226,7 +238,7 @@ class Timeline:
             t = self.initial_rest
         segs.append(_Segment(_DOUBLE, -1, t, t + t_ds, start.copy(), first_to.copy()))
         t += t_ds
-        heights = _vertical_box(poses, float(final[2]), self.lift_z)
+        heights = _vertical_box(poses, float(final[2]), self.lift_z, self.touch_z)
         for j in range(n):
             support = poses[j + 1]
             target = (poses[j + 2] if j < n - 1 else final).copy()

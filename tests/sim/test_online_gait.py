@@ -140,3 +140,34 @@ def test_the_standing_robot_plans_from_a_sole_that_slipped() -> None:
     assert moved.support_foot == 0
     assert _zmp_off_sole(stance, slid) > 0.01  # before: the ZMP beside the real sole
     assert _zmp_off_sole(moved, slid) == 0.0
+
+
+def test_a_stop_on_the_tread_after_a_previewed_step_down_holds_the_descending_com() -> None:
+    """Step j walks the right foot onto a tread at 0.16 m previewing P^j's next footstep,
+    the left foot down to the floor: IS-MPC lowers the box in that step's single support, so
+    at the lift-off the CoM already moves down. A stop on the tread (no next plan: the
+    step in place) then holds the box at the tread; its QP was infeasible at the first
+    tick (descend_bridge, physics: the walk ended, no stop realizable). The first
+    touchdown's box now dips as far as that motion needs (gait.vertical) and the robot
+    comes to rest on the tread at its standing height."""
+    p = planner()
+    left_top, right_top = [0.75, 1.1, 0.16, 0.0], [0.75, 0.9, 0.16, 0.0]
+    right_ahead, left_down = [0.97, 0.9, 0.16, 0.0], [1.19, 1.1, 0.0, 0.0]
+    first = plan([right_top, left_top, right_ahead, left_down, right_ahead], 1)
+    *_, state = step_gait(own_plan(p, first, TIMING, walking_on=True), ROBOT, True, None,
+                          False)
+    held = state.com[2] + state.com_vel[2] / ROBOT.gait.eta - ROBOT.gait.com_height
+    assert state.com_vel[2] < -0.02 and held < 0.16 - 0.5 * ROBOT.gait.box_size[2]
+    stop = in_place(stance_after(first), float(PARAMS.h_min))
+    fplan, mpc, k0, k1, states, after = step_gait(own_plan(p, stop, TIMING), ROBOT, False,
+                                                  state, True)
+    # The box dips below the tread in the single support, then comes back to it.
+    assert mpc.schedule.box_center[k0:k1, 2].min() < 0.16 - 0.02
+    assert after.zmp[2] == pytest.approx(0.16, abs=0.005)
+    assert after.com[2] - 0.16 == pytest.approx(ROBOT.gait.com_height, abs=0.005)
+    assert np.linalg.norm(after.com_vel) < 0.05
+    # With the footsteps' own box (the tread's height) the first QP is infeasible.
+    walking = replace(ROBOT, gait=replace(ROBOT.gait, initial_rest=0.0))
+    mpc = IsMpc(own_plan(p, stop, TIMING), walking, lift_z=float(state.zmp[2]))
+    with pytest.raises(GaitError, match="infeasible"):
+        mpc.step(state, k0)

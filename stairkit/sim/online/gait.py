@@ -20,6 +20,7 @@ import numpy as np
 
 from stairkit.control.reference import SUPPORT_DOUBLE, SUPPORT_LEFT, SUPPORT_RIGHT, WalkReference
 from stairkit.gait.ismpc import IsMpc, MpcState
+from stairkit.gait.vertical import catching_touch_z
 from stairkit.planner.footsteps import FootstepPlan
 from stairkit.planner.online import OnlinePlan, OnlinePlanner, Stance
 from stairkit.planner.outcome import build_plan
@@ -194,7 +195,10 @@ def step_gait(fplan: FootstepPlan, robot: Any, at_rest: bool, state: MpcState | 
     moving box at ``state``'s ZMP height there (where the previous plan's step left it:
     after a step up, at the mean of the two treads when that plan's next footstep did not
     climb; from the new support footstep's height the box jumps by half the riser, beyond
-    its vertical size, and the QP is infeasible: every staircase's first tread on-line).
+    its vertical size, and the QP is infeasible: every staircase's first tread on-line),
+    and its first touchdown height the one that holds the CoM's vertical motion where the
+    footsteps' own does not (:func:`~stairkit.gait.vertical.catching_touch_z`: the previous
+    plan previewed a step down, this one stays on the tread).
 
     Returns:
         (plan, mpc, first tick, end tick, states of the ticks, state after the last).
@@ -203,8 +207,16 @@ def step_gait(fplan: FootstepPlan, robot: Any, at_rest: bool, state: MpcState | 
         GaitError: If a QP is infeasible.
     """
     going_on = not at_rest and state is not None
-    mpc = IsMpc(fplan, robot if at_rest else replace(robot, gait=_no_initial_rest(robot.gait)),
-                lift_z=float(state.zmp[2]) if going_on and state is not None else None)
+    gait = robot.gait if at_rest else _no_initial_rest(robot.gait)
+    lift_z = touch_z = None
+    if going_on and state is not None:
+        # The box goes on from the state's ZMP height and, where the CoM already moves
+        # vertically for the previous plan's next footstep, first holds that motion.
+        lift_z = float(state.zmp[2])
+        touch_z = catching_touch_z(fplan, gait, lift_z, float(state.com[2]),
+                                   float(state.com_vel[2]))
+    mpc = IsMpc(fplan, robot if at_rest else replace(robot, gait=gait), lift_z=lift_z,
+                touch_z=touch_z)
     delta = mpc.schedule.delta
     k0 = 0 if at_rest else round(robot.gait.double_support / delta)
     k1 = mpc.n_ticks + 1 if stopping else round(mpc.timeline.step_start(1) / delta)
