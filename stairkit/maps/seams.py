@@ -23,7 +23,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import ndimage
 
 from stairkit.maps.elevation import ElevationMap
 from stairkit.world import Patch
@@ -102,13 +101,30 @@ def seam_cells(heights: np.ndarray, min_depth: float = SEAM_MIN_DEPTH
         mask[inner] |= slot
     if not mask.any():
         return mask, level
-    block_top = ndimage.maximum_filter(h, size=2, origin=(-1, -1), mode="nearest")
-    lowest_block = ndimage.minimum_filter(block_top, size=2 * SEAM_WIDE_CELLS + 1,
-                                          mode="nearest")
+    lowest_block = _lowest_block(h, SEAM_WIDE_CELLS)
     with np.errstate(invalid="ignore"):
         mask &= ~(lowest_block <= h + min_depth)
     level[~mask] = np.nan
     return mask, level
+
+
+def _lowest_block(h: np.ndarray, w: int) -> np.ndarray:
+    """Per cell, the least top of the 2 x 2 blocks whose corner lies within ``w`` cells.
+
+    Numpy (separable shifted minima), not scipy.ndimage: the exit 3 of a proof loads no
+    scipy. Edges repeat the nearest cell.
+    """
+    p = np.pad(h, ((0, 1), (0, 1)), mode="edge")
+    top = np.maximum(np.maximum(p[:-1, :-1], p[1:, :-1]), np.maximum(p[:-1, 1:], p[1:, 1:]))
+    p = np.pad(top, w, mode="edge")
+    ny, nx = h.shape
+    rows = p[0:ny, :].copy()
+    for k in range(1, 2 * w + 1):
+        np.minimum(rows, p[k:k + ny, :], out=rows)
+    out = rows[:, 0:nx].copy()
+    for k in range(1, 2 * w + 1):
+        np.minimum(out, rows[:, k:k + nx], out=out)
+    return out
 
 
 def find_seams(emap: ElevationMap, min_depth: float = SEAM_MIN_DEPTH) -> list[Seam]:
@@ -128,6 +144,8 @@ def find_seams(emap: ElevationMap, min_depth: float = SEAM_MIN_DEPTH) -> list[Se
     mask, level = seam_cells(h, min_depth)
     if not mask.any():
         return []
+    from scipy import ndimage  # only for a map with seams
+
     join = np.ones((2 * SEAM_JOIN_CELLS + 1,) * 2, dtype=bool)
     labels, count = ndimage.label(ndimage.binary_dilation(mask, structure=join))
     labels = np.where(mask, labels, 0)

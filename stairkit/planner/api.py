@@ -170,18 +170,23 @@ def prove_problem(problem: PlanningProblem, planner: str = "rrtstar", seed: int 
     if not reach.proved:
         return None
     found = _unreachable(problem, planner, unreachable_reason(problem, reach))
-    return Proof(_outcome(problem, found, planner, seed, 0.0, (0.6, 0.4, 1.0), {}), reach)
+    return Proof(_outcome(problem, found, planner, seed, 0.0, (0.6, 0.4, 1.0), {},
+                          across=False), reach)
 
 
 def _outcome(problem: PlanningProblem, found: SearchResult, planner: str, seed: int,
-             compile_s: float, timing: tuple[float, ...], meta: dict[str, Any]
-             ) -> PlanOutcome:
-    """The outcome of a search: the plan (footstep times from ``timing``) or the reason."""
+             compile_s: float, timing: tuple[float, ...], meta: dict[str, Any],
+             across: bool = True) -> PlanOutcome:
+    """The outcome of a search: the plan (footstep times from ``timing``) or the reason.
+
+    ``across``: the reason names the ground across a hole from the closest stance
+    (:func:`~stairkit.planner.offline.explain.stance_reason`).
+    """
     if not found.success:
         found = replace(found, reason="; ".join(
             r for r in (found.reason, stance_reason(problem, found.closest_stance[0],
                                                     found.closest_stance[1],
-                                                    _stance_foot(found))) if r))
+                                                    _stance_foot(found), across)) if r))
     result: dict[str, Any] = {
         "success": found.success, "cost": found.cost if found.success else None,
         "iterations": int(found.iterations), "tree_size": int(found.tree_size),

@@ -35,9 +35,11 @@ from stairkit.planner.problem import PlanningProblem, build_problem
 from stairkit.robot.params import PlannerParams
 
 __all__ = ["r2_proof", "unreachable_reason", "widest_crossing", "stance_reason",
-           "primitive_verdicts", "obstacle_ahead", "warm_up"]
+           "primitive_verdicts", "obstacle_ahead", "ground_across", "warm_up"]
 
 _FOOT = ("left", "right")
+#: :func:`ground_across` looks this far from the support footstep [m].
+ACROSS_RADIUS = 1.0
 #: The last field of :func:`r2_proof`: [(key of its inputs, field)].
 _LAST: list[tuple[Any, R2Reach]] = []
 
@@ -178,6 +180,61 @@ def obstacle_ahead(problem: PlanningProblem, support: np.ndarray, limit: float =
     return f"no change of height within {min(d, limit):.2f} m toward the goal"
 
 
+def ground_across(problem: PlanningProblem, support: np.ndarray,
+                  radius: float = ACROSS_RADIUS) -> str:
+    """The nearest ground across a hole from the support footstep's, if the goal lies off it.
+
+    The support footstep stands on one piece of ground: the finite cells joined to its cell
+    (8-neighbours, any height). When the goal centre is not on that piece, the way to it
+    crosses a hole, and the straight line to the goal (:func:`obstacle_ahead`) may cross
+    the widest part of it. This names instead the cell of another piece, within ``radius``
+    of the support and within the R2 rise and drop of it, that is nearest that piece's
+    edge, with the gap: so that a gap a step could cross by width is told apart from one
+    it cannot.
+
+    Returns:
+        ``"; across the hole, ..."`` or ``""`` (the goal is on the support's ground, or
+        no other ground lies within ``radius``).
+    """
+    from scipy import ndimage  # here: the exit 3 of a proof loads no scipy
+
+    heights, (x0, y0), res = problem.heights, problem.origin, problem.resolution
+    params = problem.params
+    sx, sy, sz = float(support[0]), float(support[1]), float(support[2])
+    gx, gy = problem.goal_center
+    ny, nx = heights.shape
+
+    def cell(x: float, y: float) -> tuple[int, int]:
+        return math.floor((y - y0) / res), math.floor((x - x0) / res)
+
+    labels, _ = ndimage.label(np.isfinite(heights), structure=np.ones((3, 3), dtype=bool))
+    (iy, ix), (jy, jx) = cell(sx, sy), cell(gx, gy)
+    if not (0 <= iy < ny and 0 <= ix < nx) or labels[iy, ix] == 0:
+        return ""
+    own = labels[iy, ix]
+    if 0 <= jy < ny and 0 <= jx < nx and labels[jy, jx] == own:
+        return ""
+    k = math.ceil(radius / res)
+    rows, cols = slice(max(iy - k, 0), min(iy + k + 1, ny)), slice(max(ix - k, 0),
+                                                                  min(ix + k + 1, nx))
+    window, z = labels[rows, cols], heights[rows, cols]
+    with np.errstate(invalid="ignore"):
+        other = ((window > 0) & (window != own) & (z - sz >= -params.dz_minus)
+                 & (z - sz <= params.dz_plus))
+    if not other.any():
+        return ""
+    apart = ndimage.distance_transform_edt(window != own) * res  # to the nearest own cell
+    cy, cx = np.nonzero(other)
+    px = x0 + (cx + cols.start + 0.5) * res
+    py = y0 + (cy + rows.start + 0.5) * res
+    best = int(np.lexsort((np.hypot(px - sx, py - sy), apart[cy, cx]))[0])
+    gap = max(float(apart[cy[best], cx[best]]) - res, 0.0)
+    return (f"; across the hole, the nearest other ground within {radius:.1f} m is at "
+            f"({px[best]:.2f}, {py[best]:.2f}), height {float(z[cy[best], cx[best]]):.2f} m, "
+            f"about {gap:.2f} m from this ground's edge (one step crosses "
+            f"{widest_crossing(problem.r2_bounds, problem.half_footprint):.2f} m at best)")
+
+
 def _gap_text(problem: PlanningProblem, sx: float, sy: float, sz: float, ux: float,
               uy: float, t0: float, d: float) -> str:
     """The width of a hole along the way to the goal against the widest gap a step crosses.
@@ -252,8 +309,17 @@ _WHAT = {"R1": "R1 (the enlarged sole overlaps cells of another height)",
 
 
 def stance_reason(problem: PlanningProblem, swing: np.ndarray, support: np.ndarray,
-                  foot: int) -> str:
-    """Closest stance, the obstacle in front of it, the requirement that stops it most."""
+                  foot: int, across: bool = True) -> str:
+    """Closest stance, the obstacle in front of it, the requirement that stops it most.
+
+    Args:
+        problem: The planning problem.
+        swing: The stance's swing footstep (x, y, z, yaw).
+        support: Its support footstep.
+        foot: The support foot (0 left, 1 right).
+        across: Also name the ground across a hole (:func:`ground_across`; it loads scipy,
+            which the exit 3 of a proof does without).
+    """
     gx, gy = problem.goal_center
     verdicts = primitive_verdicts(problem, swing, support, foot)
     total = sum(verdicts.values())
@@ -261,7 +327,8 @@ def stance_reason(problem: PlanningProblem, swing: np.ndarray, support: np.ndarr
     return (f"closest stance: {_FOOT[foot]} support at ({support[0]:.2f}, {support[1]:.2f}, "
             f"{support[2]:.2f}) yaw {support[3]:.2f} rad, "
             f"{math.hypot(support[0] - gx, support[1] - gy):.2f} m from the goal centre; in "
-            f"front of it: {obstacle_ahead(problem, support)}; from it {verdicts[worst]} of "
+            f"front of it: {obstacle_ahead(problem, support)}"
+            f"{ground_across(problem, support) if across else ''}; from it {verdicts[worst]} of "
             f"{total} catalogue candidates fail {_what(worst, problem.params)}, "
             f"{verdicts['ok']} pass R1-R3")
 
