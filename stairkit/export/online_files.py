@@ -4,7 +4,12 @@
   planner invocation with its time and returned plan (``time`` (K,), ``heights``
   (K, ny, nx) float32 NaN unknown, ``plan`` (P, 4) all plans' footsteps one after the
   other, ``plan_start`` (K + 1,) offsets into it, ``kind`` (K,), ``origin``,
-  ``resolution``).
+  ``resolution``) and, where the walk recorded them, what else the planner read: the
+  snapshots' free-space ``ceiling`` (K, ny, nx) (NaN: none) and ``faces`` (K, ny, nx)
+  (NaN: none), the ``stance`` (K, 2, 4) planned from (swing, support), its
+  ``support_foot`` (K,) and ``standstill`` (K,) (a §4.5 search): an invocation can be
+  replayed offline from the file (:meth:`MapSequence.frame`,
+  :func:`stairkit.sim.online.replay.replay_frame`).
 * :func:`read_map_sequence` reads it back; :meth:`MapSequence.at` is the frame in force
   at a time.
 * :func:`draw_map_panel`: one frame drawn on a matplotlib axes (the growing map, the plan
@@ -27,6 +32,7 @@ from matplotlib.patches import Circle, Polygon
 from stairkit.errors import DataFileError
 from stairkit.export.figure import new_figure, save_figure
 from stairkit.maps.npzfile import ArraySpec, read_arrays
+from stairkit.sim.online.result import MapFrame
 
 __all__ = ["MapOverlay", "MapSequence", "draw_map_panel", "draw_online_summary",
            "read_map_sequence", "write_map_sequence_npz"]
@@ -49,6 +55,11 @@ class MapSequence:
         resolution: Cell side [m].
         goal: (x, y, radius) of the goal disc [m].
         foot_size: Sole (length, width) [m].
+        ceiling: (K, ny, nx) free-space ceilings [m] (inf: none), or None (not recorded).
+        faces: (K, ny, nx) face bounds [m] (NaN: none), or None.
+        stances: (K, 2, 4) stance of each invocation (swing, support) [m, rad], or None.
+        support_feet: (K,) foot of each stance's support (0 left, 1 right), or None.
+        standstill: (K,) whether each invocation searched standing still, or None.
     """
 
     time: np.ndarray
@@ -59,6 +70,21 @@ class MapSequence:
     resolution: float
     goal: np.ndarray
     foot_size: tuple[float, float]
+    ceiling: np.ndarray | None = None
+    faces: np.ndarray | None = None
+    stances: np.ndarray | None = None
+    support_feet: np.ndarray | None = None
+    standstill: np.ndarray | None = None
+
+    def frame(self, i: int) -> MapFrame:
+        """Invocation ``i`` as the walk recorded it (its ceiling, faces, stance if kept)."""
+        return MapFrame(
+            float(self.time[i]), self.heights[i], self.plans[i], self.kinds[i],
+            None if self.ceiling is None else self.ceiling[i],
+            None if self.faces is None else self.faces[i],
+            None if self.stances is None else self.stances[i],
+            -1 if self.support_feet is None else int(self.support_feet[i]),
+            False if self.standstill is None else bool(self.standstill[i]))
 
     def at(self, t: float) -> int:
         """Index of the last invocation made at or before ``t`` [s] (0 before the first)."""
@@ -87,8 +113,19 @@ def write_map_sequence_npz(path: str | Path, walk: Any, goal: tuple[Any, float],
     plans = [np.asarray(f.plan, dtype=np.float64).reshape(-1, 4) for f in frames]
     starts = np.concatenate(([0], np.cumsum([len(p) for p in plans]))).astype(np.int64)
     ny, nx = final.heights.shape
-    np.savez_compressed(
-        path, time=np.array([f.time for f in frames], dtype=np.float64),
+    # What else the planner read, where every frame has it (for an offline replay).
+    extra: dict[str, np.ndarray] = {}
+    if frames and all(f.ceiling is not None and f.stance is not None for f in frames):
+        ceiling = np.stack([np.asarray(f.ceiling, dtype=np.float32) for f in frames])
+        extra["ceiling"] = np.where(np.isinf(ceiling), np.float32(np.nan), ceiling)
+        extra["faces"] = np.stack([np.full((ny, nx), np.nan, dtype=np.float32)
+                                   if f.faces is None else np.asarray(f.faces, np.float32)
+                                   for f in frames])
+        extra["stance"] = np.stack([np.asarray(f.stance, dtype=np.float64) for f in frames])
+        extra["support_foot"] = np.array([f.support_foot for f in frames], dtype=np.int64)
+        extra["standstill"] = np.array([f.standstill for f in frames], dtype=bool)
+    arrays: dict[str, np.ndarray] = dict(
+        time=np.array([f.time for f in frames], dtype=np.float64),
         heights=(np.stack([f.heights for f in frames]).astype(np.float32) if frames
                  else np.zeros((0, ny, nx), dtype=np.float32)),
         plan=np.concatenate(plans) if plans else np.zeros((0, 4)), plan_start=starts,
@@ -97,6 +134,7 @@ def write_map_sequence_npz(path: str | Path, walk: Any, goal: tuple[Any, float],
         resolution=np.array(final.resolution),
         goal=np.array([goal[0][0], goal[0][1], goal[1]], dtype=np.float64),
         foot_size=np.asarray(foot_size, dtype=np.float64))
+    np.savez_compressed(path, allow_pickle=False, **arrays, **extra)
 
 
 #: The arrays of ``map_sequence.npz`` (K invocations; ``kind`` is checked apart: K words).
@@ -109,6 +147,13 @@ MAP_SEQUENCE_ARRAYS = (
     ArraySpec("resolution", "float", ()),
     ArraySpec("goal", "float", (3,)),
     ArraySpec("foot_size", "float", (2,)),
+    ArraySpec("ceiling", "float", ("K", "*", "*"), min_len=0, nan=True, neg_inf=True,
+              required=False),
+    ArraySpec("faces", "float", ("K", "*", "*"), min_len=0, nan=True, neg_inf=True,
+              required=False),
+    ArraySpec("stance", "float", ("K", 2, 4), min_len=0, required=False),
+    ArraySpec("support_foot", "int", ("K",), min_len=0, required=False),
+    ArraySpec("standstill", "bool", ("K",), min_len=0, required=False),
 )
 
 
@@ -130,14 +175,21 @@ def read_map_sequence(path: str | Path) -> MapSequence:
                         f"{len(plan)}")
     if not data["resolution"] > 0:
         problems.append(f"{path}: resolution: expected a positive cell size")
+    grids = [name for name in ("ceiling", "faces")
+             if name in data and data[name].shape != data["heights"].shape]
+    problems += [f"{path}: {name}: expected the shape of heights" for name in grids]
     if problems:
         raise DataFileError(problems)
+    ceiling = data.get("ceiling")
     return MapSequence(
         time=data["time"], heights=data["heights"],
         plans=tuple(plan[a:b] for a, b in zip(starts[:-1], starts[1:])),
         kinds=tuple(str(k) for k in kind), origin=data["origin"],  # type: ignore[union-attr]
         resolution=float(data["resolution"]), goal=data["goal"],
-        foot_size=(float(data["foot_size"][0]), float(data["foot_size"][1])))
+        foot_size=(float(data["foot_size"][0]), float(data["foot_size"][1])),
+        ceiling=None if ceiling is None else np.where(np.isnan(ceiling), np.inf, ceiling),
+        faces=data.get("faces"), stances=data.get("stance"),
+        support_feet=data.get("support_foot"), standstill=data.get("standstill"))
 
 
 def _sole(ax: Any, pose: np.ndarray, size: tuple[float, float], colour: str,

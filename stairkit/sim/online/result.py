@@ -31,17 +31,34 @@ __all__ = ["MapFrame", "OnlineWalk", "assemble"]
 class MapFrame:
     """The map given to one planner invocation, and what it returned (map_sequence.npz).
 
+    With ``ceiling``, ``faces`` and the stance the frame holds everything the planner
+    read from the walk (the snapshot's arrays and the stance it planned from): an
+    invocation can be replayed offline from it
+    (:func:`~stairkit.sim.online.replay.replay_frame`).
+
     Attributes:
         time: Simulated time of the invocation [s].
         heights: (ny, nx) float32 snapshot M_z (NaN unknown).
         plan: (n, 4) footsteps of the returned plan [m, rad].
         kind: The plan's kind.
+        ceiling: (ny, nx) float32 free-space ceilings of the snapshot [m] (inf: none), or
+            None (not recorded).
+        faces: (ny, nx) float32 face bounds of the snapshot [m] (NaN: none), or None.
+        stance: (2, 4) the stance planned from: swing then support footstep [m, rad], or
+            None.
+        support_foot: Foot of the stance's support footstep (0 left, 1 right; -1: none).
+        standstill: The invocation was a search standing still (§4.5).
     """
 
     time: float
     heights: np.ndarray
     plan: np.ndarray
     kind: str
+    ceiling: np.ndarray | None = None
+    faces: np.ndarray | None = None
+    stance: np.ndarray | None = None
+    support_foot: int = -1
+    standstill: bool = False
 
 
 @dataclass(frozen=True)

@@ -85,7 +85,7 @@ class _Run:
         snapshot = self.walker.mapper.snapshot()
         if self.iterations is not None:
             budget = None
-        self._frame = (self.walker.t, snapshot.heights)
+        self._frame = (self.walker.t, snapshot, stance, standstill)
         self.worker.submit(stance, budget, snapshot, self.iterations, self.walker.t,
                            standstill)
 
@@ -93,8 +93,12 @@ class _Run:
         """Collect the running invocation (waiting for it) and record it."""
         inv = self.worker.collect(self.walker.t)
         self.invocations.append(inv)
-        t, heights = self._frame
-        self.frames.append(MapFrame(t, heights, inv.plan.poses.copy(), inv.plan.kind))
+        t, snapshot, stance, standstill = self._frame
+        self.frames.append(MapFrame(
+            t, snapshot.heights, inv.plan.poses.copy(), inv.plan.kind,
+            getattr(snapshot, "ceiling", None), getattr(snapshot, "faces", None),
+            np.array([stance.swing, stance.support], dtype=np.float64),
+            int(stance.support_foot), bool(standstill)))
         return inv.plan
 
     def plan_standing(self, stance: Stance, standstill: bool,
