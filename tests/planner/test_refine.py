@@ -209,3 +209,29 @@ def test_the_seed_tube_rules_measured_by_rrt21_skip_or_bound_it_only_when_switch
     stats = dict(failed_w2)
     refine.refine_seed(pb, detour, None, 20000, time.perf_counter(), stats)
     assert stats["tube_expansions"] <= cap < spent
+
+
+def test_with_a_cap_the_tube_searches_get_their_seconds_after_the_fields(monkeypatch) -> None:
+    # rrt23 (REFINE_FIELDS_FREE): a refinement whose fields take longer than its budget
+    # searches nothing when they count in it, and searches with ``cap`` (the budget then
+    # bounds the searches from the end of the build, the cap the whole refinement)
+    import time
+
+    from stairkit.planner.offline import refine
+
+    build = refine.tube_lattice
+
+    def slow_build(*args, **kwargs):  # the fields, 0.3 s slower than the budget below
+        t0 = time.perf_counter()
+        tube = build(*args, **kwargs)
+        time.sleep(0.3)
+        return tube._replace(fields_s=time.perf_counter() - t0)
+
+    monkeypatch.setattr(refine, "tube_lattice", slow_build)
+    pb = problem(flat(3.0, 2.4), GOAL, radius=0.15, start_x=1.0, start_y=1.2)
+    counted = refine_plan(pb, _detour(pb), 0.2, 20000, radius=0.4, gap=20)
+    assert counted.rounds == 0 and counted.expansions == 0 and counted.poses is None
+    free = refine_plan(pb, _detour(pb), 0.2, 20000, radius=0.4, gap=20, cap=30.0)
+    assert free.rounds >= 1 and free.expansions > 0
+    capped = refine_plan(pb, _detour(pb), 30.0, 20000, radius=0.4, gap=20, cap=0.2)
+    assert capped.rounds == 0  # the cap counts the fields

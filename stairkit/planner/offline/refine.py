@@ -51,7 +51,7 @@ from stairkit.planner.problem import PlanningProblem
 
 __all__ = ["REFINE_AT", "REFINE_SHARE", "REFINE_MIN_S", "REFINE_RADII", "REFINE_RADIUS",
            "REFINE_GAP", "REFINE_POINTS", "REFINE_WEIGHTS", "REFINE_SHORTENED_SEED",
-           "REFINE_UNREFINED_SEED", "REFINE_SEED_EXPANSIONS",
+           "REFINE_UNREFINED_SEED", "REFINE_SEED_EXPANSIONS", "REFINE_FIELDS_FREE",
            "REFINE_STATES", "Refinement", "Tube", "prepare_refinement", "tube_lattice",
            "tube_search", "refine_plan", "refine_stats", "refine_seed", "refine_tree"]
 
@@ -62,10 +62,7 @@ REFINE_AT = 0.3
 #: iteration of an ``--iterations`` run), at most half the time left.
 REFINE_SHARE = 0.35
 #: Radii of the tubes around the plan's footsteps, searched in turn while each search
-#: ends within the share [m]. Measured and not kept (5 s, hi-prio, load 6.5): 0.3 m
-#: first, then 0.6 m: building_stairs 21/25/20 steps (seeds 0-2) but doorway 10/11/11
-#: (0.3 m alone needs 1 550 expansions there, not done within the share; 0.6 m alone:
-#: 9 on 17 of 20 seeds).
+#: ends within the share [m] (0.3 m then 0.6 m measured, not kept: docs/planner.md).
 REFINE_RADII = (0.6,)
 #: Default radius of :func:`refine_plan` [m].
 REFINE_RADIUS = 0.6
@@ -75,22 +72,14 @@ REFINE_RADIUS = 0.6
 #: so shorter budgets (1 s: 0.35 s) are not refined.
 REFINE_MIN_S = 1.0
 #: Largest gap between the shortest plan's steps and the tube's bound at the start worth the
-#: A* (weight 1): where the bound is looser it cannot end within the budget (planner15, the
-#: 4 cm block bound, 20 solvable hard worlds at 20 000 iterations: the tube held a shorter
-#: plan, found in at most 4 300 expansions, on beam (gap 3), doorway (3) and
-#: stepping_stones (5); on the 17 others (gaps 6-22) 7 000 expansions ended neither with a
-#: plan nor a proof). The weighted searches run whatever the gap.
+#: A* (weight 1): where the bound is looser it cannot end within the budget (planner15,
+#: docs/planner.md). The weighted searches run whatever the gap.
 REFINE_GAP = 5
 #: The tube's dense stance field on the lattice's points (the optimal planner's bound),
-#: not on 4 cm blocks. Measured (rrt19, benchmarks/refine_diag.py, docs/planner.md): the
-#: start bound corridor_yaw 12 -> 15 (its optimum), stairs_yaw_1p1 10 -> 16; the fields
-#: 0.3 -> 0.4-1.1 s.
+#: not on 4 cm blocks (rrt19, benchmarks/refine_diag.py, docs/planner.md).
 REFINE_POINTS = True
 #: Weights of the tube's searches, in turn (each bounded by the shortest plan so far; the
-#: last, 1, is the A*). Measured (rrt19, refine_diag.py --plan seed, the point bound,
-#: 0.6 m, the first seed's plan): w 2 / 1.2 / 1 corridor_yaw 23 -> 20 (28 expansions) /
-#: 16 (72) / 15 (1 523); stairs_yaw_1p1 23 -> 20 (110) / 19 (581); three_flights 41 -> 32
-#: (190) / none in 20 000; w 1.5 gave 20, 21 and 32 in 34-3 084.
+#: last, 1, is the A*; rrt19, refine_diag.py, docs/planner.md "Plan refinement").
 REFINE_WEIGHTS = (2.0, 1.2, 1.0)
 #: Refine a seed plan that the second seed search (w = 2) already shortened (False: the
 #: tube is skipped then, ``stats["tube_skipped"]`` 1, its share left to RRT*'s rewiring).
@@ -101,6 +90,9 @@ REFINE_SHORTENED_SEED = True
 REFINE_UNREFINED_SEED = True
 #: Most expansions of the tube's rounds after the seeds, all together (rrt21; planner.md).
 REFINE_SEED_EXPANSIONS = 1 << 40
+#: Whether the tube's searches after the seeds get their seconds once its fields are built
+#: (in what the budget has left; rrt23: dead_end's fields took 1.1-1.8 s of its 1.75 s).
+REFINE_FIELDS_FREE = True
 #: Most stances the tube search stores (its memory: about 110 bytes each).
 REFINE_STATES = 1_000_000
 _CHUNK_FIRST = 16
@@ -231,7 +223,8 @@ def tube_search(tube: Tube, bound: int, budget: float | None, expansions: int,
 def refine_plan(problem: PlanningProblem, poses: list[np.ndarray], budget: float | None,
                 expansions: int, radius: float = REFINE_RADIUS, gap: int = REFINE_GAP,
                 points: bool = REFINE_POINTS,
-                weights: tuple[float, ...] = REFINE_WEIGHTS) -> Refinement:
+                weights: tuple[float, ...] = REFINE_WEIGHTS,
+                cap: float | None = None) -> Refinement:
     """The shortest plan the tube around ``poses`` gives within the bounds, if shorter.
 
     The tube's lattice is built once; its searches (:func:`tube_search`) run in turn at
@@ -243,8 +236,8 @@ def refine_plan(problem: PlanningProblem, poses: list[np.ndarray], budget: float
     Args:
         problem: The planning problem.
         poses: The current plan's footsteps (initial swing and support first).
-        budget: Wall-time bound [s], the tube's fields included (None: ``expansions`` only,
-            deterministic).
+        budget: Wall-time bound [s], the tube's fields included unless ``cap`` is given
+            (None: ``expansions`` only, deterministic).
         expansions: Expansion bound (of all the searches).
         radius: Tube radius [m].
         gap: The A* (weight 1) is not run when the shortest plan's steps exceed the
@@ -252,6 +245,8 @@ def refine_plan(problem: PlanningProblem, poses: list[np.ndarray], budget: float
         points: The dense stance field on the lattice's points (tighter: the optimal
             planner's bound) instead of on 4 cm blocks.
         weights: The searches' weights w, in turn.
+        cap: Wall-time bound of it all, the fields included [s]; ``budget`` then bounds
+            the searches from the end of the fields' build.
     """
     start = time.perf_counter()
     best: list[np.ndarray] | None = None
@@ -263,7 +258,9 @@ def refine_plan(problem: PlanningProblem, poses: list[np.ndarray], budget: float
     for weight in weights:
         if proved or (weight == 1.0 and bound - h0 > gap):
             break
-        left = None if budget is None else budget - (time.perf_counter() - start)
+        spent = time.perf_counter() - start
+        left = (None if budget is None else budget - spent if cap is None
+                else min(budget - (spent - tube.fields_s), cap - spent))
         if (left is not None and left <= 0.0) or expansions - done <= 0:
             break
         found, ran, status = tube_search(tube, bound, left, expansions - done, weight)
@@ -299,7 +296,8 @@ def refine_seed(problem: PlanningProblem, poses: list[np.ndarray], budget: float
     second search that ran and found none, unless :data:`REFINE_UNREFINED_SEED`. Else the
     tube around the seed's plan (:func:`refine_plan`, at most
     :data:`REFINE_SEED_EXPANSIONS` expansions) gets :data:`REFINE_SHARE` of the
-    run (of the seconds, at most what the budget has left, and not run when they would give
+    run (of the seconds, at most what the budget has left, from the end of its fields'
+    build with :data:`REFINE_FIELDS_FREE`, and not run when they would give
     it less than :data:`REFINE_MIN_S` of CPU at the rate the process got so far,
     :func:`~stairkit.planner.offline.budget.cpu_rate`: ``stats["tube_skipped"]`` 2; or of
     an ``--iterations`` run's iterations, one expansion each); ``stats`` gets its ``tube_*``
@@ -337,7 +335,9 @@ def refine_seed(problem: PlanningProblem, poses: list[np.ndarray], budget: float
         if seconds * rate < REFINE_MIN_S:
             stats["tube_skipped"] = 2.0  # the tube's fields alone would take its time
             return None
-    found = refine_plan(problem, poses, seconds, min(allowed, REFINE_SEED_EXPANSIONS))
+    cap = (float(budget or 0.0) - (time.perf_counter() - start)
+           if seconds is not None and REFINE_FIELDS_FREE else None)
+    found = refine_plan(problem, poses, seconds, min(allowed, REFINE_SEED_EXPANSIONS), cap=cap)
     stats.update(refine_stats(found, len(poses) - 2))
     return found.poses
 
