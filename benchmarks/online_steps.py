@@ -16,6 +16,14 @@ blocks that hold a footable cell (the enlarged footprint flat within 2 z-bar), w
 disc is clear (the guide field's test: no cell of the disc above the block's
 height plus ``z_b``) and whose heights differ by at most the catalogue's rise and descent.
 
+The *pace*: the stance midpoint's advance along the geodesic per step outside the
+excursions (below), ``(d_start - d_end) / steps outside``, against the optimum's
+``d_start / steps``; ``pace_steps`` is the walk at that pace with no excursion. The
+*step lengths*: each landed footstep's forward offset in its support's frame, binned
+(``step_x``: back, in place, 0.08, 0.16, 0.20 m, the catalogue's x), and the stance
+midpoint's path length. The *goal phase*: the steps walked from the first invocation
+that returned a goal plan, from which geodesic distance.
+
 Besides the steps: the *excursions* (maximal runs of steps after which the distance is
 above the smallest reached so far, until it gets below it again: ground walked into and
 then abandoned; each with its steps, its largest excess [m] and where it went), and the
@@ -60,6 +68,9 @@ from stairkit.sim.online import run_online_walk
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "benchmarks" / "results" / "online_steps.json"
 MOVED = 0.02  # [m] a landed foot that moved less is a step in place
+#: Bin edges [m] of a landed footstep's forward offset in its support's frame (``step_x``).
+STEP_X_EDGES = (-np.inf, -0.04, 0.04, 0.12, 0.18, np.inf)
+STEP_X_NAMES = ("back", "in place", "0.08", "0.16", "0.20")
 #: Block moves of the graph (half of them; edges are undirected): up to 3 blocks (0.12 m),
 #: so that the unfootable blocks astride a tread's edge are stepped over as a foot does.
 HOPS = tuple((di, dj) for di in range(0, 4) for dj in range(-3, 4)
@@ -169,6 +180,38 @@ def classify_poses(poses: np.ndarray, geo: Geodesic, tol: float) -> tuple[list[s
     return kinds, mids, dist
 
 
+def step_lengths(poses: np.ndarray) -> dict[str, Any]:
+    """Forward offsets of the footsteps in their support's frame, binned, and the path [m].
+
+    Args:
+        poses: (n, 4) footsteps, the two start footsteps first [m, rad].
+    """
+    support, landed = poses[1:-1], poses[2:]
+    c, s = np.cos(support[:, 3]), np.sin(support[:, 3])
+    forward = c * (landed[:, 0] - support[:, 0]) + s * (landed[:, 1] - support[:, 1])
+    counts = np.histogram(forward, bins=np.asarray(STEP_X_EDGES))[0]
+    mids = 0.5 * (poses[1:, :2] + poses[:-1, :2])
+    return {"step_x": dict(zip(STEP_X_NAMES, (int(n) for n in counts), strict=True)),
+            "path_m": float(np.hypot(*np.diff(mids, axis=0).T).sum())}
+
+
+def pace(dist: np.ndarray, tol: float) -> dict[str, Any]:
+    """Advance per step outside the excursions (module docstring) [m].
+
+    Args:
+        dist: (n + 1,) geodesic distance after each executed step, the start first [m].
+        tol: The excursion threshold [m].
+    """
+    best, outside = float(dist[0]), 0
+    for j in range(1, len(dist)):
+        if dist[j] < best - 1e-9:
+            best = float(dist[j])
+        if dist[j] <= best + tol:
+            outside += 1
+    advance = float(dist[0] - dist[-1]) if np.isfinite(dist[[0, -1]]).all() else float("nan")
+    return {"steps_outside": outside, "pace_m": advance / max(outside, 1)}
+
+
 def optimal_counts(prepared: Any, geo: Geodesic, tol: float) -> dict[str, Any]:
     """The classes of the optimal plan's steps on the final true map (the reference)."""
     from stairkit.planner import PlanOptions, plan_world
@@ -178,9 +221,11 @@ def optimal_counts(prepared: Any, geo: Geodesic, tol: float) -> dict[str, Any]:
                          PlanOptions(criterion="steps", planner="optimal"))
     if not outcome.success or outcome.plan is None:
         return {"steps": None}
-    kinds, _, _ = classify_poses(outcome.plan.poses(), geo, tol)
+    poses = outcome.plan.poses()
+    kinds, _, dist = classify_poses(poses, geo, tol)
     return {"steps": len(kinds), "counts": {k: kinds.count(k) for k in
-                                            ("forward", "lateral", "backward", "in place")}}
+                                            ("forward", "lateral", "backward", "in place")},
+            "pace_m": float(dist[1] / max(len(kinds), 1)), **step_lengths(poses)}
 
 
 def classify(walk: Any, geo: Geodesic, tol: float, switch: float) -> dict[str, Any]:
@@ -220,6 +265,15 @@ def classify(walk: Any, geo: Geodesic, tol: float, switch: float) -> dict[str, A
                              "subgoal": [float(v) for v in sub]})
         previous = sub
     counts = {k: kinds.count(k) for k in ("forward", "lateral", "backward", "in place")}
+    goal_at = next((n for n, inv in enumerate(walk.invocations) if inv.plan.kind == "goal"),
+                   None)
+    goal_phase = None
+    if goal_at is not None:  # about one step walked per invocation made while walking
+        first = walk.invocations[goal_at].plan.poses
+        start = geo.at((0.5 * (first[0, :2] + first[1, :2]))[None])[0]
+        walked = sum(not inv.standstill for inv in walk.invocations[:goal_at])
+        goal_phase = {"invocation": goal_at, "distance_m": float(start),
+                      "steps": len(kinds) - walked, "planned": int(len(first) - 2)}
     steps_d = np.diff(d)
     return {"steps": len(kinds), "counts": counts, "kinds": kinds,
             "forward_m": float(-steps_d[steps_d < 0].sum()),
@@ -227,6 +281,7 @@ def classify(walk: Any, geo: Geodesic, tol: float, switch: float) -> dict[str, A
             "start_distance_m": float(d[0]) if len(d) else None,
             "excursions": excursions,
             "excursion_steps": int(sum(e["steps"] for e in excursions)),
+            "goal_phase": goal_phase, **pace(d, tol), **step_lengths(poses),
             "switches": switches, "plan_kinds": {k: sum(i.plan.kind == k for i in walking)
                                                  for k in sorted({i.plan.kind
                                                                   for i in walking})}}
@@ -292,6 +347,12 @@ def main() -> None:
                   f"{len(row['excursions'])} excursions, {row['excursion_steps']} steps; "
                   f"{len(row['switches'])} subgoal switches; kinds {row['plan_kinds']}; "
                   f"cpu {row['cpu_s']:.0f} s")
+            paced = (row["start_distance_m"] / row["pace_m"] if row["pace_m"] > 0
+                     else float("nan"))
+            print(f"    pace {row['pace_m']:.3f} m/step over {row['steps_outside']} steps "
+                  f"outside excursions ({paced:.0f} steps at that pace); step x "
+                  f"{row['step_x']}; path {row['path_m']:.2f} m; goal phase "
+                  f"{row['goal_phase']}")
             for e in row["excursions"]:
                 print(f"    excursion steps {e['from_step']}-{e['to_step']} ({e['steps']}): "
                       f"+{e['excess_m']:.2f} m, farthest at ({e['at'][0]:.2f}, {e['at'][1]:.2f})")
