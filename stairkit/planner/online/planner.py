@@ -11,7 +11,8 @@ will reach at t_s^{j+1}, a map snapshot M_z^j and a time budget, it
    R2 and R3 with the reused kernels, removing violating subtrees;
 3. *expands* it with the remaining budget: the RRT* loop of the off-line planner
    (``expand_tree`` with ``online=True``), the same sampling parameters (``goal_bias``,
-   ``sampling``, ``retire_after``; field-guided sampling is off: docs/online.md);
+   ``sampling``, ``retire_after``; field-guided sampling is off: docs/online.md), p_rand
+   drawn over the informed set while a goal plan exists (:mod:`~.informed`);
 4. *retrieves* the plan: the cheapest goal vertex, eq. (8); else the frontier vertex
    minimizing c(v) + g(v), eq. (24) (g: the straight line, or the map's cost-to-go field,
    :mod:`~stairkit.planner.online.cost_to_go`, off by default), the previous subgoal kept
@@ -51,6 +52,7 @@ from stairkit.planner.kernels.tree import (
 )
 from stairkit.planner.offline.budget import IterationChunks
 from stairkit.planner.offline.rrtstar import adjust_options
+from stairkit.planner.online import informed
 from stairkit.planner.online.clearance import with_apex_margin
 from stairkit.planner.online.cost_to_go import planner_field
 from stairkit.planner.online.footholds import FootholdMaps
@@ -256,6 +258,8 @@ class OnlinePlanner:
             # Retrieval after the expansion, and the stop's own latency.
             reserve = max(_RESERVE_S, _LATENCY_FACTOR * self.stop_latency)
             limit -= min(reserve, _RESERVE_MAX * limit)
+        if informed.INFORMED_SAMPLING:  # a goal plan: p_rand over the informed set
+            maps = informed.goal_phase_terrain(maps, tree, self.problem, self.clearance.shape)
         done = self._expand(maps, limit, iterations, standstill, start)
         if self.search.volume_unknown_free:  # the next step walked: its whole volume strict
             strict_first_steps(maps, self.search, tree.view())

@@ -36,7 +36,7 @@ from stairkit.planner.online.footholds import FootholdMaps
 from stairkit.planner.online.unobservable import FrontierViews
 from stairkit.planner.online.viewing import view_vertex, viewing_stances
 
-__all__ = ["KEEP_MARGIN", "SAME_POSE", "Selection", "select_vertex"]
+__all__ = ["KEEP_MARGIN", "SAME_POSE", "Selection", "goal_vertex", "select_vertex"]
 
 
 class Selection(NamedTuple):
@@ -70,6 +70,21 @@ def _is_root_swapped(tree: TreeArrays, vertices: np.ndarray) -> np.ndarray:
         yaw = np.abs(np.remainder(a[:, 3] - b[3] + np.pi, 2.0 * np.pi) - np.pi)
         return (np.hypot(a[:, 0] - b[0], a[:, 1] - b[1]) <= SAME_POSE[0]) & (yaw <= SAME_POSE[1])
     return same(tree.sup[vertices], tree.swg[0]) & same(tree.swg[vertices], tree.sup[0])
+
+
+def goal_vertex(tree: TreeArrays, goal: tuple[tuple[float, float], float]) -> int:
+    """The cheapest goal vertex, eq. (8): alive, z known, support in the goal disc (-1: none).
+
+    Args:
+        tree: The tree.
+        goal: Goal disc ((x, y), radius) [m].
+    """
+    n = tree.n
+    (gx, gy), radius = goal
+    ok = ((tree.alive[:n] != 0) & ((tree.flags[:n] & FLAG_UNKNOWN) == 0)
+          & (np.hypot(tree.sup[:n, 0] - gx, tree.sup[:n, 1] - gy) <= radius))
+    in_goal = np.flatnonzero(ok)
+    return int(in_goal[np.argmin(tree.cost[in_goal])]) if in_goal.size else -1
 
 
 def select_vertex(tree: TreeArrays, goal: tuple[tuple[float, float], float],
@@ -113,9 +128,9 @@ def select_vertex(tree: TreeArrays, goal: tuple[tuple[float, float], float],
     unknown = (tree.flags[:n] & FLAG_UNKNOWN) != 0
     (gx, gy), radius = goal
     dist = np.hypot(tree.sup[:n, 0] - gx, tree.sup[:n, 1] - gy)
-    in_goal = np.flatnonzero(alive & ~unknown & (dist <= radius))
-    if in_goal.size:
-        return Selection("goal", int(in_goal[np.argmin(tree.cost[in_goal])]), 0)
+    best_goal = goal_vertex(tree, goal)
+    if best_goal >= 0:
+        return Selection("goal", best_goal, 0)
     every = np.flatnonzero(alive & unknown)
     if footholds is not None and every.size:
         every = every[footholds.possible(views.cells(tree.sup[every]),
