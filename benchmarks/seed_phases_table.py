@@ -7,8 +7,9 @@
 
 One row per world (in file order): the runs that planned out of all, the best and median
 steps, the best of 3 (seeds 0-2) and its ratio to the optimum (``<=`` over a lower bound
-when the optimum is not settled), the same best of 3 of the ``--baseline`` files, and the
-load range of the rows. Rows of a world found in several files are pooled.
+when the optimum is not settled), the same best of 3 of the ``--baseline`` files (a world's
+rows from the first ``--baseline`` glob that has it), and the load range of the rows. Rows
+of a world found in several files are pooled.
 """
 
 from __future__ import annotations
@@ -23,13 +24,20 @@ from typing import Any
 __all__ = ["rows_by_world", "main"]
 
 
-def rows_by_world(patterns: list[str]) -> dict[str, list[dict[str, Any]]]:
-    """The rows of the files matching ``patterns``, by world, in file order."""
+def rows_by_world(patterns: list[str], first: bool = False) -> dict[str, list[dict[str, Any]]]:
+    """The rows of the files matching ``patterns``, by world, in file order.
+
+    With ``first``, a world's rows are those of the first pattern that has it.
+    """
     out: dict[str, list[dict[str, Any]]] = {}
     for pattern in patterns:
+        found: dict[str, list[dict[str, Any]]] = {}
         for name in sorted(glob.glob(pattern)) or [pattern]:
             for row in json.loads(Path(name).read_text())["rows"]:
-                out.setdefault(row["world"], []).append(row)
+                found.setdefault(row["world"], []).append(row)
+        for world, rows in found.items():
+            if not (first and world in out):
+                out.setdefault(world, []).extend(rows)
     return out
 
 
@@ -55,7 +63,7 @@ def main() -> None:
     ap.add_argument("--optimal", type=Path, default=None)
     args = ap.parse_args()
     optimal = json.loads(args.optimal.read_text()) if args.optimal else {}
-    runs, base = rows_by_world(args.files), rows_by_world(args.baseline)
+    runs, base = rows_by_world(args.files), rows_by_world(args.baseline, first=True)
     print("| world | success | best | median | best of 3 | / optimum | baseline best of 3 "
           "| optimum | load |")
     print("|---|---|---|---|---|---|---|---|---|")

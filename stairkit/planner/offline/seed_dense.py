@@ -40,9 +40,9 @@ SEED_DENSE_AFTER = 1000
 #: it (:func:`~stairkit.planner.offline.stance_search.requeue`; closed states and keys
 #: kept) instead of starting again from the root. rrt23, first search, w = 6,
 #: ``benchmarks/seed_first.py``: longer plans on 10 of the 11 slow worlds (three_flights
-#: 31 -> 41, stairs_sideways 18 -> 22, winder 28 -> 38; stairs_yaw_1p1 21 both), no fewer
-#: expansions (three_flights 1 577 -> 1 723): the states the weaker bound reached deep on
-#: the wrong headings stay first in the queue. Off.
+#: 31 -> 41, stairs_sideways 18 -> 22, winder 28 -> 38; stairs_yaw_1p1 21 both), more
+#: expansions on 8 of them (three_flights 1 577 -> 1 723): the states the weaker bound
+#: reached deep along the wrong headings stay first in the queue. Off.
 SEED_DENSE_REQUEUE = False
 #: The dense field's build is expected to take at most this many times the seed fields'
 #: (:attr:`~stairkit.planner.offline.seeding.SeedFields.time_s`; rrt22, 20 hard worlds:
