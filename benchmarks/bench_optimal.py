@@ -3,10 +3,11 @@
 ``python benchmarks/bench_optimal.py [--baseline /work/main] [--budget 20] [--weights 1.5 2]
 [--lattice catalogue|dense] [--continuous E[,E]] [worlds...]``
 
-Per world of ``worlds/hard/`` (or those named), in one run and alternating so that both
-see the same machine load: the optimal planner of this tree and, with ``--baseline``, that
-of another checkout (its ``PYTHONPATH``), each in a fresh interpreter whose numba kernels
-are compiled before the clock starts (a one-expansion run). Reported: status, steps,
+Per world of ``worlds/hard/`` (``--suite bundled``: ``worlds/*.yaml``; or those named), in one
+run and alternating so that both see the same machine load: the optimal planner of this
+tree and, with ``--baseline``, that of another checkout (its ``PYTHONPATH``), each in a
+fresh interpreter whose numba kernels are compiled before the clock starts (a
+one-expansion run). Reported: status, steps,
 planning time (wall, and the process's CPU time, which a shared machine inflates less),
 expansions and stored stances, the heuristic's bound at the start (h0) and the bound on the
 fewest steps proven when the search stopped (``lb``). ``--weights``: also this tree's search
@@ -131,7 +132,9 @@ def _cell(r: dict[str, Any] | None) -> str:
 def main() -> None:
     """Parse the arguments, run the suite, print the table and write the JSON."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("worlds", nargs="*", help="world names of worlds/hard (default: all)")
+    parser.add_argument("worlds", nargs="*", help="world names of the suite (default: all)")
+    parser.add_argument("--suite", choices=("hard", "bundled"), default="hard",
+                        help="worlds/hard (default) or the bundled worlds/*.yaml")
     parser.add_argument("--budget", type=float, default=20.0, help="planning budget [s]")
     parser.add_argument("--baseline", type=Path, default=None,
                         help="another checkout to run side by side (e.g. /work/main)")
@@ -148,7 +151,7 @@ def main() -> None:
                         help="optimal_weight values > 1 of extra bounded-suboptimal runs")
     args = parser.parse_args()
     bound: float | str = f"e{args.expansions}" if args.expansions else args.budget
-    paths = sorted((ROOT / "worlds" / "hard").glob("*.yaml"))
+    paths = sorted((ROOT / "worlds" / ("hard" if args.suite == "hard" else "")).glob("*.yaml"))
     if args.worlds:
         paths = [p for p in paths if p.stem in args.worlds]
     head = f"{'world':<18} {'after: steps/status  plan s  cpu s  expansions':>40}"

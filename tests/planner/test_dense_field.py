@@ -81,6 +81,7 @@ def test_compiled_search_matches_its_twin(name) -> None:
     points = grid_yaws(YAW_QUANTUM)
     rows, starts = offset_table(points, BOUNDS, 3 * RES)
     sources = turn_sources(points, BOUNDS)
+    from stairkit.planner.kernels.body_axis import no_axis_rule
     from stairkit.planner.kernels.body_field import midpoint_floor
     from stairkit.planner.kernels.distance_field import coarse_blocks, goal_blocks
     from stairkit.planner.kernels.yaw_bins import YawBins
@@ -104,7 +105,7 @@ def test_compiled_search_matches_its_twin(name) -> None:
     mid = midpoint_floor(heights, (0.0, 0.0), RES, x0, y0, 3 * RES,
                          (2 * zmin.shape[0], 2 * zmin.shape[1]), BODY[0])
     args = (walk, zmin, zmax, seeds, sources, rows, starts, 0.16 + 1e-6, 0.16 + 1e-6, mid,
-            BODY[1])
+            BODY[1], no_axis_rule(len(points)))
     twin = dense_bfs_reference(*args)
     assert np.array_equal(dense_bfs(*args), twin)
     assert np.array_equal(field.dist, twin)

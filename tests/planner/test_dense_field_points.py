@@ -85,18 +85,15 @@ def test_the_points_are_the_snapped_poses_and_their_cells_are_r1s() -> None:
     assert len(py) == heights.shape[0] + 1
 
 
-@pytest.mark.parametrize("name", sorted(MAPS))
-def test_every_random_lattice_step_that_passes_r1_r2_and_the_body_is_an_edge(name) -> None:
-    # A step between two lattice poses (the landing snapped to the 2 cm / 0.1 rad grid, as
-    # the dense lattice snaps it) passing R1 at both, R2 on the snapped poses and the body
-    # cylinder keeps the field consistent: h(s) <= h(t) + 1, h(s) >= 0 when h(t) >= 0.
-    heights = MAPS[name]
-    field = _points(heights)
+def random_lattice_steps(heights: np.ndarray, body: tuple[float, ...], n: int, seed: int):
+    """Random steps between lattice poses passing R1 at both, R2 and R3's body ``body``.
+
+    ``body``: (r_b, z_b, ahead, behind); yields (support, landing, support foot).
+    """
     points = grid_yaws(YAW_QUANTUM)
-    rng = np.random.default_rng(11)
+    rng = np.random.default_rng(seed)
     ny, nx = heights.shape
-    checked = 0
-    for _ in range(15000):
+    for _ in range(n):
         foot = int(rng.integers(2))
         s = np.array([_snap(rng.uniform(0.1, nx * RES - 0.1), POS_QUANTUM),
                       _snap(rng.uniform(0.1, ny * RES - 0.1), POS_QUANTUM), 0.0,
@@ -116,12 +113,18 @@ def test_every_random_lattice_step_that_passes_r1_r2_and_the_body_is_an_edge(nam
         if not (0 < t[0] < nx * RES and 0 < t[1] < ny * RES):
             continue
         t[2] = heights[math.floor(t[1] / RES), math.floor(t[0] / RES)]
-        if not (r1_footstep_ok_reference(heights, 0.0, 0.0, RES, t[0], t[1], t[2], t[3],
-                                         HALF_LENGTH, HALF_WIDTH)
+        if (r1_footstep_ok_reference(heights, 0.0, 0.0, RES, t[0], t[1], t[2], t[3],
+                                     HALF_LENGTH, HALF_WIDTH)
                 and r2_stance_ok_reference(foot, s, t, BOUNDS)
-                and body_clear_reference(heights, 0.0, 0.0, RES, s, t, BODY[1], BODY[0], 0.0,
-                                         0.0)):
-            continue
+                and body_clear_reference(heights, 0.0, 0.0, RES, s, t, body[1], body[0],
+                                         body[2], body[3])):
+            yield s, t, foot
+
+
+def assert_consistent(field, heights: np.ndarray, body: tuple[float, ...], seed: int) -> int:
+    """h(s) <= h(t) + 1 and h(s) >= 0 when h(t) >= 0 on random steps; returns their number."""
+    checked = 0
+    for s, t, foot in random_lattice_steps(heights, body, 15000, seed):
         hs = dense_field_hops_reference(field, s[0], s[1], s[3], foot)
         ht = dense_field_hops_reference(field, t[0], t[1], t[3], 1 - foot)
         if ht >= 0:
@@ -129,7 +132,16 @@ def test_every_random_lattice_step_that_passes_r1_r2_and_the_body_is_an_edge(nam
         elif math.hypot(t[0] - GOAL[0][0], t[1] - GOAL[0][1]) <= GOAL[1]:
             raise AssertionError(f"a goal pose {t} is not a seed")
         checked += 1
-    assert checked > 600
+    return checked
+
+
+@pytest.mark.parametrize("name", sorted(MAPS))
+def test_every_random_lattice_step_that_passes_r1_r2_and_the_body_is_an_edge(name) -> None:
+    # A step between two lattice poses (the landing snapped to the 2 cm / 0.1 rad grid, as
+    # the dense lattice snaps it) passing R1 at both, R2 on the snapped poses and the body
+    # cylinder keeps the field consistent: h(s) <= h(t) + 1, h(s) >= 0 when h(t) >= 0.
+    heights = MAPS[name]
+    assert assert_consistent(_points(heights), heights, BODY + (0.0, 0.0), 11) > 600
 
 
 @pytest.mark.parametrize("name", sorted(MAPS))

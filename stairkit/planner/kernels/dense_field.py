@@ -51,6 +51,12 @@ from typing import NamedTuple
 
 import numpy as np
 
+from stairkit.planner.kernels.body_axis import (
+    AxisRule,
+    axis_clear,
+    axis_clear_reference,
+    no_axis_rule,
+)
 from stairkit.planner.kernels.body_field import midpoint_floor
 from stairkit.planner.kernels.dense_field_edges import grid_yaws, offset_table, turn_sources
 from stairkit.planner.kernels.distance_field import coarse_blocks, goal_blocks
@@ -95,6 +101,9 @@ class DenseField(NamedTuple):
     sy: int
 
 
+#: Margin of the axis rule of an edge [m] (as the midpoint rule's: it only drops fewer).
+AXIS_TOL = 1e-9
+
 #: A field bounding nothing (every lookup 0).
 NO_DENSE_FIELD = DenseField(dist=np.zeros((2, 1, 1, 1), dtype=np.int16), quantum=0.0,
                             offset=0, ox=0.0, oy=0.0, res=1.0, k=1, sx=0, sy=0)
@@ -103,7 +112,7 @@ NO_DENSE_FIELD = DenseField(dist=np.zeros((2, 1, 1, 1), dtype=np.int16), quantum
 @entry_kernel
 def dense_bfs(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, seeds: np.ndarray,
               sources: np.ndarray, rows: np.ndarray, starts: np.ndarray, up: float,
-              down: float, mid_top: np.ndarray, z_b: float) -> np.ndarray:
+              down: float, mid_top: np.ndarray, z_b: float, axis: AxisRule) -> np.ndarray:
     """Breadth-first steps to the seed blocks over the reversed edges (module docstring).
 
     The edges' yaw and position rules come from
@@ -123,6 +132,8 @@ def dense_bfs(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, seeds: np.nd
         mid_top: (2 bny, 2 bnx) heights no body disc of a step between blocks j and i
             clears, at index i + j (all -inf: no body test) [m].
         z_b: Height of the body cylinder's base above the footsteps' mean [m].
+        axis: The body volume's axis discs per support yaw point
+            (:mod:`~stairkit.planner.kernels.body_axis`; no samples: none).
 
     Returns:
         (2, npts, bny, bnx) int16 distances, -1 where unreached.
@@ -160,6 +171,9 @@ def dense_bfs(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, seeds: np.nd
                     continue
                 if not block_step_ok(zmin, zmax, mid_top, iy, ix, jy, jx, up, down, z_b):
                     continue
+                if not axis_clear(axis, a, iy + jy, ix + jx,
+                                  0.5 * (zmax[iy, ix] + zmax[jy, jx]) + z_b + AXIS_TOL):
+                    continue
                 dist[f, a, jy, jx] = d
                 queue[tail] = ((f * npts + a) * bny + jy) * bnx + jx
                 tail += 1
@@ -169,7 +183,7 @@ def dense_bfs(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, seeds: np.nd
 def dense_bfs_reference(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray,
                         seeds: np.ndarray, sources: np.ndarray, rows: np.ndarray,
                         starts: np.ndarray, up: float, down: float, mid_top: np.ndarray,
-                        z_b: float) -> np.ndarray:
+                        z_b: float, axis: AxisRule) -> np.ndarray:
     """Python twin of :func:`dense_bfs`: a deque over the reversed edges themselves."""
     npts, bny, bnx = walk.shape
     dist = np.full((2, npts, bny, bnx), -1, dtype=np.int32)
@@ -193,6 +207,9 @@ def dense_bfs_reference(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray,
                     continue
                 if not block_step_ok_reference(zmin, zmax, mid_top, iy, ix, jy, jx, up, down,
                                                z_b):
+                    continue
+                if not axis_clear_reference(axis, int(a), iy + jy, ix + jx, 0.5 * (
+                        zmax[iy, ix] + zmax[jy, jx]) + z_b + AXIS_TOL):
                     continue
                 dist[f, a, jy, jx] = dist[f2, b2, iy, ix] + 1
                 todo.append((f, int(a), jy, jx))
@@ -313,7 +330,8 @@ def build_dense_field(heights: np.ndarray, footable: np.ndarray, origin: tuple[f
     rows, starts = offset_table(points, r2, side)
     mid_top, z_b = body_rule(heights, origin, res, (x0, y0), side, zmin.shape, body)
     dist = dense_bfs(walk, zmin, zmax, seeds, turn_sources(points, r2), rows, starts,
-                     float(r2[5]) + HEIGHT_TOL, float(r2[4]) + HEIGHT_TOL, mid_top, z_b)
+                     float(r2[5]) + HEIGHT_TOL, float(r2[4]) + HEIGHT_TOL, mid_top, z_b,
+                     no_axis_rule(len(points)))
     offset = int(round(-float(points[0]) / quantum))
     return DenseField(dist=dist, quantum=float(quantum), offset=offset, ox=float(origin[0]),
                       oy=float(origin[1]), res=float(res), k=int(k), sx=int(sx), sy=int(sy))

@@ -52,6 +52,7 @@ import math
 import numpy as np
 from scipy import ndimage
 
+from stairkit.planner.kernels.body_axis import no_axis_rule, point_body_rule
 from stairkit.planner.kernels.dense_field import DenseField, body_rule, dense_bfs
 from stairkit.planner.kernels.dense_field_edges import (
     EPS,
@@ -60,7 +61,7 @@ from stairkit.planner.kernels.dense_field_edges import (
     turn_sources,
 )
 from stairkit.planner.kernels.jit import entry_kernel
-from stairkit.planner.kernels.requirements import HEIGHT_TOL
+from stairkit.planner.kernels.requirements import BOUND_TOL, HEIGHT_TOL
 from stairkit.planner.kernels.yaw_bins import YawBins
 from stairkit.planner.kernels.yaw_footing import bin_cell_offsets, yaw_footable
 
@@ -278,7 +279,7 @@ def point_footing(heights: np.ndarray, origin: tuple[float, float], res: float, 
 def build_point_field(heights: np.ndarray, footable: np.ndarray, origin: tuple[float, float],
                       res: float, q: float, quantum: float, r2: np.ndarray,
                       half_footprint: tuple[float, float], goal_center: tuple[float, float],
-                      goal_radius: float, body: tuple[float, float] | None = None
+                      goal_radius: float, body: tuple[float, ...] | None = None
                       ) -> DenseField:
     """The dense stance field on the lattice points of a map (module docstring).
 
@@ -293,7 +294,10 @@ def build_point_field(heights: np.ndarray, footable: np.ndarray, origin: tuple[f
         half_footprint: Half length and half width of the enlarged sole [m].
         goal_center: Goal disc centre [m].
         goal_radius: Goal disc radius [m] (at least the search's).
-        body: (r_b, z_b) of the body cylinder [m]; None: no body rule.
+        body: (r_b, z_b) of the body cylinder [m]: the block fields' midpoint rule; (r_b,
+            z_b, ahead, behind): R3's volume, by the exact midpoints and the axis discs of
+            :mod:`~stairkit.planner.kernels.body_axis` where the points are the map's cell
+            corners (planner22); None: no body rule.
 
     Returns:
         A :class:`~stairkit.planner.kernels.dense_field.DenseField` whose blocks are the
@@ -317,29 +321,40 @@ def build_point_field(heights: np.ndarray, footable: np.ndarray, origin: tuple[f
     zmin = np.where(foot, z, np.inf).astype(np.float64)
     zmax = np.where(foot, z, -np.inf).astype(np.float64)
     return search_points(walk, zmin, zmax, heights, origin, res, q, quantum, points, (px, py),
-                         r2, goal_center, goal_radius, body)
+                         r2, goal_center, goal_radius, body, volume=True)
 
 
 def search_points(walk: np.ndarray, zmin: np.ndarray, zmax: np.ndarray, heights: np.ndarray,
                   origin: tuple[float, float], res: float, q: float, quantum: float,
                   points: np.ndarray, grid: tuple[np.ndarray, np.ndarray], r2: np.ndarray,
                   goal_center: tuple[float, float], seed_radius: float,
-                  body: tuple[float, float] | None) -> DenseField:
+                  body: tuple[float, ...] | None, volume: bool = False) -> DenseField:
     """The breadth-first search of a stance field on the lattice's points, from the goal.
 
     Shared by :func:`build_point_field` and the snapped field (``dense_field_snap``), which
     give it their own walk table ``walk`` (n_yaw, ny_q, nx_q), height windows ``zmin`` /
     ``zmax`` at the points [m], R2 bounds ``r2`` and seed radius around the goal centre
-    [m]; ``grid`` is ``point_grid``'s (px, py) [m]; the other arguments as there.
+    [m]; ``grid`` is ``point_grid``'s (px, py) [m]; ``volume``: a ``body`` of four numbers
+    is read as R3's volume (:mod:`~stairkit.planner.kernels.body_axis`; the snapped field's
+    midpoints are not the exact ones); the other arguments as there.
     """
     px, py = grid
     gx, gy = goal_center
     seeds = np.hypot(py[:, None] - gy, px[None, :] - gx) <= seed_radius + EPS
     rows, starts = point_table(points, r2, q)
     bx0, by0 = float(px[0]) - 0.5 * q, float(py[0]) - 0.5 * q
-    mid_top, z_b = body_rule(heights, origin, res, (bx0, by0), q, zmin.shape, body)
+    disc = None if body is None else (float(body[0]), float(body[1]))
+    mid_top, z_b = body_rule(heights, origin, res, (bx0, by0), q, zmin.shape, disc)
+    axis = no_axis_rule(len(points))
+    if volume and body is not None and len(body) == 4:
+        turn = 0.5 * (max(float(r2[6]), float(r2[7])) + BOUND_TOL) + EPS
+        exact = point_body_rule(heights, origin, res, q, (float(px[0]), float(py[0])),
+                                mid_top.shape, points, float(body[0]), float(body[2]),
+                                float(body[3]), turn)
+        if exact is not None:
+            mid_top, axis = exact
     dist = dense_bfs(walk, zmin, zmax, seeds, turn_sources(points, r2), rows, starts,
-                     float(r2[5]) + HEIGHT_TOL, float(r2[4]) + HEIGHT_TOL, mid_top, z_b)
+                     float(r2[5]) + HEIGHT_TOL, float(r2[4]) + HEIGHT_TOL, mid_top, z_b, axis)
     offset = int(round(-float(points[0]) / quantum))
     return DenseField(dist=dist, quantum=float(quantum), offset=offset, ox=bx0, oy=by0,
                       res=float(q), k=1, sx=0, sy=0)

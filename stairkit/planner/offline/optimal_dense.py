@@ -169,7 +169,7 @@ def dense_lattice(problem: PlanningProblem, grid: tuple[int, int, int] = DENSE_G
                            volume_radius(params.r_b, params.body_ahead,
                                          params.body_behind), reach,
                            np.zeros((0,) + problem.heights.shape, dtype=bool), np.zeros(1))
-    body = (float(params.r_b), float(params.z_b))
+    body = (params.r_b, params.z_b, params.body_ahead, params.body_behind)
     bounds = build_bounds(field, NEUTRAL_STANCE)
     if points:
         dense = build_point_field(problem.heights, field.footable, problem.origin,
@@ -181,7 +181,7 @@ def dense_lattice(problem: PlanningProblem, grid: tuple[int, int, int] = DENSE_G
                                   problem.resolution,
                                   int(round(field.side / problem.resolution)), YAW_QUANTUM,
                                   r2, (float(hl), float(hw)), problem.goal_center,
-                                  problem.goal_radius, body=body,
+                                  problem.goal_radius, body=body[:2],
                                   start=(float(problem.start_support[0]),
                                          float(problem.start_support[1])))
     prim_right = dense_primitives(problem.prim_right, r2, True, grid)
