@@ -110,7 +110,8 @@ def run_one(tree: Path, world: Path, budget: float | str, weight: float = 1.0,
     """
     # the tree first (what _checkout measures), then benchmarks/ for the child's import
     env = {**os.environ, "PYTHONPATH": os.pathsep.join((str(tree), str(ROOT / "benchmarks")))}
-    extra = [str(weight), str(world.parent / "beam.yaml"), lattice or "-", continuous or "-"]
+    warm = ROOT / "worlds" / "hard" / "beam.yaml"  # the kernels compiled on it, any suite
+    extra = [str(weight), str(warm), lattice or "-", continuous or "-"]
     done = subprocess.run([sys.executable, "-c", _CHILD, str(world), str(budget), *extra],
                           env=env,
                           cwd=tree, capture_output=True, text=True, check=False)
