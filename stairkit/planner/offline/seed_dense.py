@@ -26,8 +26,8 @@ from stairkit.planner.offline.optimal import problem_field
 from stairkit.planner.offline.optimal_dense_keys import POS_QUANTUM, YAW_QUANTUM
 from stairkit.planner.problem import PlanningProblem
 
-__all__ = ["SEED_DENSE_FIELD", "SEED_DENSE_AFTER", "SEED_DENSE_REQUEUE", "SEED_DENSE_COST",
-           "dense_fits", "held_dense", "seed_dense"]
+__all__ = ["SEED_DENSE_FIELD", "SEED_DENSE_AFTER", "SEED_DENSE_REQUEUE", "SEED_DENSE_CREDIT",
+           "SEED_DENSE_COST", "dense_fits", "held_dense", "seed_dense"]
 
 #: Whether the stance search builds the dense field when it is slow (False: main's search
 #: before rrt22, its bound the distance and stance fields only).
@@ -44,6 +44,12 @@ SEED_DENSE_AFTER = 1000
 #: expansions on 8 of them (three_flights 1 577 -> 1 723): the states the weaker bound
 #: reached deep along the wrong headings stay first in the queue. Off.
 SEED_DENSE_REQUEUE = False
+#: Whether the w = 2 search's seconds leave out the first search's build of the field
+#: (:attr:`~stairkit.planner.offline.seeding.Seed.field_s`). rrt23, 5 s, 20 seeds: on
+#: three_flights 31 steps on 6 -> 0-3 seeds, but on stairs_yaw_1p1, whose w = 2 search
+#: finds nothing, the tube then lost its time: 19, 19, 19 (main, seeds 0-2) -> 19-21
+#: (best of 3 20: 1.11 of the optimum). Off.
+SEED_DENSE_CREDIT = False
 #: The dense field's build is expected to take at most this many times the seed fields'
 #: (:attr:`~stairkit.planner.offline.seeding.SeedFields.time_s`; rrt22, 20 hard worlds:
 #: 1.1-3.3 times).

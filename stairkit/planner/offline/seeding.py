@@ -365,8 +365,8 @@ def anytime_seed(problem: PlanningProblem, budget: float | None, expansions: int
     ``first_expansions`` (absent: ``budget`` and ``expansions``; :func:`first_bounds`:
     while it holds no plan it may go on past the share); once it holds one and ``weight``
     is larger than :data:`SEED_REFINE_WEIGHT`, a second search with that weight gets the
-    rest of the share's bounds (``budget`` [s] less the first's time, the dense field's
-    build not counted, :attr:`Seed.field_s`; ``expansions`` less its expansions; nothing
+    rest of the share's bounds (``budget`` [s] less the first's time, less its dense
+    field's build with ``SEED_DENSE_CREDIT``; ``expansions`` less its expansions; nothing
     when the first used them up) and its plan replaces the first's
     when it has fewer steps. Neither draws a random number; with ``budget`` None both are
     deterministic.
@@ -383,8 +383,8 @@ def anytime_seed(problem: PlanningProblem, budget: float | None, expansions: int
     stats = {"seed_first_steps": first.steps, "seed_field_s": first.field_s,
              "refine_steps": -1, "refine_expansions": 0, "refine_time_s": 0.0}
     left = expansions - first.expansions
-    # rrt23: the dense field's build (map preprocessing) is not charged to this search
-    time_left = None if budget is None else budget - (first.time_s - first.field_s)
+    credit = first.field_s if dense_rules.SEED_DENSE_CREDIT else 0.0  # rrt23: off
+    time_left = None if budget is None else budget - (first.time_s - credit)
     if (first.poses is None or weight <= SEED_REFINE_WEIGHT or left <= 0
             or (time_left is not None and time_left <= 0.0)):
         return first, stats
