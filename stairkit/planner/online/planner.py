@@ -63,6 +63,7 @@ from stairkit.planner.online.kernel import (
     strict_first_steps,
     update_vertices,
 )
+from stairkit.planner.online.r2_noise import noisy_r2
 from stairkit.planner.online.retrieval import Selection, select_vertex
 from stairkit.planner.online.types import PLAN_KINDS, OnlineParams, OnlinePlan, Stance
 from stairkit.planner.online.unobservable import FrontierViews
@@ -165,7 +166,8 @@ class OnlinePlanner:
             known_ratio=float(online.known_ratio),
             height_tolerance=float(online.height_tolerance),
             adjust=adjust_offsets(shift, turn, resolution),
-            volume_unknown_free=bool(online.volume_unknown_free))  # kernels.online_body
+            volume_unknown_free=bool(online.volume_unknown_free),  # kernels.online_body
+            r2=noisy_r2(self.problem.search.r2))  # planner.online.r2_noise
         self.walkable = sampling_options(params)[1] == "walkable"
         self.online = online
         #: Growth of known obstacle cells for the swing and body tests [m]: how far the
