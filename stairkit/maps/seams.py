@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -28,8 +29,8 @@ from stairkit.maps.elevation import ElevationMap
 from stairkit.world import Patch
 
 __all__ = ["SEAM_MIN_DEPTH", "SEAM_WIDE_CELLS", "SEAM_JOIN_CELLS", "SEAM_MIN_CELLS",
-           "SEAM_MAX_CELLS", "Seam", "seam_cells",
-           "find_seams", "describe_seam"]
+           "SEAM_MAX_CELLS", "Seam", "SeamCells",
+           "seam_cells", "find_seams", "describe_seam"]
 
 #: A cell is a seam cell when it lies more than this below both of its neighbours [m].
 SEAM_MIN_DEPTH = 1e-3
@@ -69,26 +70,38 @@ class Seam:
     beside: tuple[tuple[float, float], tuple[float, float]]
 
 
-def seam_cells(heights: np.ndarray, min_depth: float = SEAM_MIN_DEPTH
-               ) -> tuple[np.ndarray, np.ndarray]:
-    """Seam cells of a height grid and the lower side beside each.
+class SeamCells(NamedTuple):
+    """The seam cells of a height grid (:func:`seam_cells`).
+
+    Attributes:
+        mask: (ny, nx) bool, the seam cells.
+        level: (ny, nx) per seam cell, the height of the lower neighbour across its deepest
+            slot [m] (``nan`` elsewhere).
+        across: (ny, nx) int8 per seam cell, the index in ``_DIRECTIONS`` of that slot's
+            neighbour pair (row, column step; -1 elsewhere).
+    """
+
+    mask: np.ndarray
+    level: np.ndarray
+    across: np.ndarray
+
+
+def seam_cells(heights: np.ndarray, min_depth: float = SEAM_MIN_DEPTH) -> SeamCells:
+    """Seam cells of a height grid, the lower side beside each and the pair across it.
 
     Args:
         heights: Heights (ny, nx) [m], holes ``-inf``.
         min_depth: Least depth of a slot below both neighbours [m].
-
-    Returns:
-        ``(mask, level)``: the boolean seam mask (ny, nx), and for each seam cell the
-        height of the lower neighbour of the deepest slot through it [m] (``nan`` elsewhere).
     """
     h = np.asarray(heights)
     ny, nx = h.shape
     mask = np.zeros(h.shape, dtype=bool)
     level = np.full(h.shape, np.nan, dtype=h.dtype)
     best_depth = np.zeros(h.shape, dtype=h.dtype)
+    across = np.full(h.shape, -1, dtype=np.int8)
     inner = (slice(1, ny - 1), slice(1, nx - 1))  # a cell on the map's edge has no pair
     centre = h[inner]
-    for dr, dc in _DIRECTIONS:
+    for direction, (dr, dc) in enumerate(_DIRECTIONS):
         ahead = h[1 + dr:ny - 1 + dr, 1 + dc:nx - 1 + dc]
         behind = h[1 - dr:ny - 1 - dr, 1 - dc:nx - 1 - dc]
         sides = np.minimum(ahead, behind)
@@ -98,14 +111,16 @@ def seam_cells(heights: np.ndarray, min_depth: float = SEAM_MIN_DEPTH
         deeper = slot & (depth > best_depth[inner])
         level[inner][deeper] = sides[deeper]
         best_depth[inner][deeper] = depth[deeper]
+        across[inner][deeper] = direction
         mask[inner] |= slot
     if not mask.any():
-        return mask, level
+        return SeamCells(mask, level, across)
     lowest_block = _lowest_block(h, SEAM_WIDE_CELLS)
     with np.errstate(invalid="ignore"):
         mask &= ~(lowest_block <= h + min_depth)
     level[~mask] = np.nan
-    return mask, level
+    across[~mask] = -1
+    return SeamCells(mask, level, across)
 
 
 def _lowest_block(h: np.ndarray, w: int) -> np.ndarray:
@@ -141,16 +156,19 @@ def find_seams(emap: ElevationMap, min_depth: float = SEAM_MIN_DEPTH) -> list[Se
     h = np.asarray(emap.heights)
     if h.size > SEAM_MAX_CELLS:
         return []
-    mask, level = seam_cells(h, min_depth)
+    mask, level, across = seam_cells(h, min_depth)
     if not mask.any():
         return []
     from scipy import ndimage  # only for a map with seams
 
     join = np.ones((2 * SEAM_JOIN_CELLS + 1,) * 2, dtype=bool)
-    labels, count = ndimage.label(ndimage.binary_dilation(mask, structure=join))
-    labels = np.where(mask, labels, 0)
+    labels = np.where(mask, ndimage.label(ndimage.binary_dilation(mask, structure=join))[0], 0)
     r = float(emap.resolution)
     x0, y0 = (float(v) for v in np.asarray(emap.origin)[:2])
+
+    def centre(row: int, col: int) -> tuple[float, float]:
+        return (x0 + (col + 0.5) * r, y0 + (row + 0.5) * r)
+
     seams: list[Seam] = []
     for index, rows_cols in enumerate(ndimage.find_objects(labels), start=1):
         if rows_cols is None:
@@ -161,48 +179,30 @@ def find_seams(emap: ElevationMap, min_depth: float = SEAM_MIN_DEPTH) -> list[Se
         rows, cols = rows + rows_cols[0].start, cols + rows_cols[1].start
         nearest = int(np.argmin((rows - rows.mean()) ** 2 + (cols - cols.mean()) ** 2))
         row, col = int(rows[nearest]), int(cols[nearest])
-        beside = _across(h, row, col)
-
-        def centre(rc: tuple[int, int]) -> tuple[float, float]:
-            return (x0 + (rc[1] + 0.5) * r, y0 + (rc[0] + 0.5) * r)
-
+        dr, dc = _DIRECTIONS[int(across[row, col])]
         span = max(rows.max() - rows.min(), cols.max() - cols.min()) + 1
         seams.append(Seam(cells=int(rows.size), length=float(span) * r,
                           level=float(level[row, col]),
                           depth=float(level[row, col] - h[row, col]),
-                          at=centre((row, col)),
-                          beside=(centre(beside[0]), centre(beside[1]))))
+                          at=centre(row, col),
+                          beside=(centre(row + dr, col + dc), centre(row - dr, col - dc))))
     seams.sort(key=lambda s: -s.cells)
     return seams
 
 
-def _across(h: np.ndarray, row: int, col: int) -> tuple[tuple[int, int], tuple[int, int]]:
-    """The two neighbours of a seam cell across its deepest slot (row, column each)."""
-    ny, nx = h.shape
-    best: tuple[float, tuple[tuple[int, int], tuple[int, int]]] | None = None
-    for dr, dc in _DIRECTIONS:
-        a, b = (row + dr, col + dc), (row - dr, col - dc)
-        if not all(0 <= p[0] < ny and 0 <= p[1] < nx for p in (a, b)):
-            continue
-        sides = min(h[a], h[b])
-        if math.isfinite(sides) and (best is None or sides > best[0]):
-            best = (sides, (a, b))
-    assert best is not None, "a seam cell has two finite neighbours across it"
-    return best[1]
-
-
-def _painter(patches: tuple[Patch, ...], xy: tuple[float, float]) -> Patch | None:
-    """The last patch whose shape contains the point (the rasterization rule)."""
+def _painter(patches: tuple[Patch, ...], xy: tuple[float, float]) -> int | None:
+    """Index of the last patch whose shape contains the point (the rasterization rule)."""
     x, y = np.array([xy[0]]), np.array([xy[1]])
-    for patch in reversed(patches):
-        if bool(np.asarray(patch.shape.contains(x, y)).any()):
-            return patch
+    for index in range(len(patches) - 1, -1, -1):
+        if bool(np.asarray(patches[index].shape.contains(x, y)).any()):
+            return index
     return None
 
 
-def _patch_name(patch: Patch | None, index: int | None) -> str:
-    if patch is None:
+def _patch_name(patches: tuple[Patch, ...], index: int | None) -> str:
+    if index is None:
         return "map.base"
+    patch = patches[index]
     name = f"'{patch.name}'" if patch.name else f"patches[{index}]"
     return f"{name} (line {patch.line})" if patch.line else name
 
@@ -215,8 +215,8 @@ def describe_seam(seam: Seam, patches: tuple[Patch, ...]) -> str:
         patches: The world's patches in painting order.
     """
     sides = [_painter(patches, xy) for xy in seam.beside]
-    names = [_patch_name(p, patches.index(p) if p is not None else None) for p in sides]
-    pair = (f"inside {names[0]}" if sides[0] is sides[1]
+    names = [_patch_name(patches, index) for index in sides]
+    pair = (f"inside {names[0]}" if sides[0] == sides[1]
             else f"between {names[0]} and {names[1]}")
     deep = "a hole" if math.isinf(seam.depth) else f"{seam.depth:.2f} m deep"
     return (f"a seam one cell wide, {deep}, below a surface at {seam.level:.2f} m, "

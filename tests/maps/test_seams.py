@@ -79,7 +79,7 @@ def test_a_one_cell_slot_along_x_y_or_a_diagonal_is_found() -> None:
         h = np.full((30, 30), 0.3)
         for rc in cells:
             h[rc] = 0.0
-        mask, level = seam_cells(h)
+        mask, level, _ = seam_cells(h)
         assert {tuple(map(int, rc)) for rc in np.argwhere(mask)} >= set(cells[2:-2])
         assert np.all(level[mask] == pytest.approx(0.3))
 
@@ -100,7 +100,7 @@ def test_gaps_two_cells_wide_ledges_and_wedge_tips_are_not_seams() -> None:
 def test_a_lone_low_cell_is_not_reported() -> None:
     h = np.full((20, 20), 0.3)
     h[10, 10] = 0.0
-    assert seam_cells(h)[0].sum() < SEAM_MIN_CELLS and find_seams(_emap(h)) == []
+    assert seam_cells(h).mask.sum() < SEAM_MIN_CELLS and find_seams(_emap(h)) == []
 
 
 @pytest.mark.parametrize("path", sorted((REPO / "worlds").rglob("*.yaml")),
