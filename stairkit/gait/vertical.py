@@ -3,7 +3,7 @@
 A walk that goes on from a step of another plan (the on-line walk: each step previews the
 plan of its own invocation) starts from the CoM state that step ended in. That state was
 planned for the other plan's next footstep: before a step down IS-MPC lowers the box during
-the single support (:func:`~stairkit.gait.timeline._vertical_box`), so at the lift-off the
+the single support (:func:`~stairkit.gait.box_heights.vertical_box`), so at the lift-off the
 CoM already moves down. If the new plan's first step stays on the tread, its box holds the
 tread's height and the vertical divergent component of the CoM,
 ``xi_z = c_z + c_z' / eta``, lies below what any ZMP in that box can hold: the stability
