@@ -10,6 +10,7 @@ from stairkit.maps.mapping import MapSnapshot
 from stairkit.planner.online.faces import trusted_faces
 from stairkit.planner.online.margin import RISE
 from stairkit.planner.online.planner import OnlinePlanner, Stance
+from stairkit.robot import load_robot
 from tests.planner.maps import FOOT, PARAMS, RES, ROBOT, flat, with_band
 
 #: stairs_small's first treads: 0.30 m treads of 0.08 m rise from x = 0.8, the start at 0.3.
@@ -59,3 +60,50 @@ def test_riser_faces_spilled_onto_the_treads_do_not_stop_the_climb() -> None:
     levels = np.round(tree.sup[:tree.n, 2][alive] / RISER).astype(int)
     assert set(levels.tolist()) == {0, 1, 2, 3, 4}
     assert int(np.count_nonzero(levels >= 2)) > 400
+
+
+def test_a_riser_a_step_high_is_a_risers_face_not_a_walls() -> None:
+    """Building stairs' 0.16 m risers (more than RISE): the face points spilled onto the
+    tread cell in front (0.156 m above it) are the riser's when a known neighbour stands
+    at the bound a step (R2's dz) above; a wall whose top was not seen, or is higher than
+    a step, keeps its bound."""
+    heights = np.array([[0.32, 0.32, 0.48, 0.48, 0.0, 0.0, np.nan, 0.0, 0.0, 1.0]],
+                       dtype=np.float32)
+    faces = np.array([[np.nan, 0.476, 0.48, np.nan, np.nan, 0.17, 0.5, np.nan, 0.98,
+                       np.nan]], dtype=np.float32)
+    before = trusted_faces(faces, heights)
+    assert before[0, 1] == np.float32(0.476)  # without the step bound: a wall
+    out = trusted_faces(faces, heights, step_rise=0.16, slack=0.02)
+    assert np.isnan(out[0, 1])  # the riser's spill: the neighbour at 0.48 explains it
+    assert out[0, 5] == np.float32(0.17)  # no known neighbour at 0.17: the top unseen
+    assert out[0, 6] == np.float32(0.5)  # an unknown cell's bound always counts
+    assert out[0, 8] == np.float32(0.98)  # 0.98 above the floor: more than a step
+    # one step higher than the robot's step bound: a wall again
+    assert trusted_faces(faces, heights, step_rise=0.12, slack=0.02)[0, 1] == np.float32(0.476)
+
+
+def test_building_stairs_risers_spilled_onto_the_treads_do_not_stop_the_climb() -> None:
+    """hrp4-long on 0.30 m treads of 0.16 m rise with each riser's face spilled onto the
+    tread in front (4 mm under its top). Counted as walls (no step bound), the tree stayed
+    on the first two levels at seeds 0-2 (the walk on building_stairs stalled at the foot
+    of the flight); read as risers, seed 0 plans to the goal on the fourth tread."""
+    long = load_robot("hrp4-long")
+    heights = flat(3.2, 2.0)
+    faces = np.full_like(heights, np.nan)
+    for k in range(4):
+        heights = with_band(heights, 0.8 + TREAD * k, 3.2, 0.16 * (k + 1))
+        edge = round((0.8 + TREAD * k) / RES)
+        faces[:, edge - 1:edge + 1] = 0.16 * (k + 1) - 0.004
+    snap = MapSnapshot(heights=heights, origin=np.zeros(2), resolution=RES,
+                       ceiling=heights + np.float32(0.1), faces=faces)
+    start = Stance(np.array([0.5, 1.125, 0.0, 0.0]), np.array([0.5, 0.875, 0.0, 0.0]), 1)
+    planner = OnlinePlanner(long.planner, long.online.planner, long.foot_size, (0.0, 0.0),
+                            heights.shape, RES, (2.8, 1.0), 0.3, seed=0)
+    for _ in range(2):
+        plan = planner.replan(start, None, snap, iterations=1500)
+    assert plan.kind == "goal"
+    tree = planner.tree
+    assert tree is not None
+    alive = tree.alive[:tree.n] != 0
+    levels = np.round(tree.sup[:tree.n, 2][alive] / 0.16).astype(int)
+    assert set(levels.tolist()) == {0, 1, 2, 3, 4}

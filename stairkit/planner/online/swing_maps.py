@@ -66,7 +66,8 @@ def _upper_bounds(heights: np.ndarray, ceiling: Any, drops: np.ndarray | None
 def swing_maps(heights: np.ndarray, faces: Any, ceiling: Any, swing_tolerance: float,
                body_margin: float, resolution: float,
                drops: np.ndarray | None = None, edge_rise: float | None = None,
-               edge_reach: int = 1) -> tuple[np.ndarray, np.ndarray]:
+               edge_reach: int = 1, step_rise: float | None = None
+               ) -> tuple[np.ndarray, np.ndarray]:
     """(strict, optimistic) maps of the swing and body tests.
 
     Args:
@@ -85,6 +86,10 @@ def swing_maps(heights: np.ndarray, faces: Any, ceiling: Any, swing_tolerance: f
             neighbours; the planner passes ``1 + online.edge_cells``, so that the cell
             behind a smeared nosing is not lowered either: :mod:`~stairkit.planner.online.
             edges`).
+        step_rise: The robot's largest R2 step [m]: a face bound on a known cell that a
+            known neighbour a step higher explains is a riser's, not a wall's
+            (:func:`~stairkit.planner.online.faces.trusted_faces`, slack ``edge_rise``);
+            None: every bound more than an obstacle's rise above its cell counts.
 
     Returns:
         Two (ny, nx) float32 arrays.
@@ -98,7 +103,9 @@ def swing_maps(heights: np.ndarray, faces: Any, ceiling: Any, swing_tolerance: f
     # Cells seen only by their steep faces (walls, crates' sides) are obstacles at least
     # as high as their face points; on a known cell only a wall's or crate's bound counts.
     bounds = (np.full_like(lowered, np.nan) if faces is None
-              else (trusted_faces(faces, heights) - tol).astype(np.float32))
+              else (trusted_faces(faces, heights, step_rise,
+                                  0.0 if edge_rise is None else float(edge_rise))
+                    - tol).astype(np.float32))
     seen = np.fmax(lowered, bounds)
     grown = dilate_known(seen, body_margin, resolution)
     optimistic = np.maximum(np.where(np.isnan(seen), np.float32(-np.inf), seen), grown)

@@ -17,6 +17,13 @@ known-cell rule. Each step is counted by the first requirement it fails:
 * ``R2``, ``R3``, ``body margin``: the step's own line
   (:func:`~stairkit.sim.online.checks.step_failure_on_map`);
 * ``valid``: a step that passes (the tree had it; what follows it is blocked).
+
+A step whose footprint breaks R1 or covers gap cells is first slid as the planner slides it
+(:func:`~stairkit.planner.kernels.adjust.adjust_known_footstep`, the planner's offsets and
+R2 bounds): when that finds a pose of known z, the step is counted by what the *slid* step
+fails, and the line says how many were slid and at which heights they land (which tread).
+Counted by the catalogue pose alone, building_stairs' stall read "24 break R1" while every
+slid landing on the next tread lay in R1's window and failed R3's swing (online20).
 """
 
 from __future__ import annotations
@@ -27,6 +34,7 @@ from typing import Any
 
 import numpy as np
 
+from stairkit.planner.kernels.adjust import adjust_known_footstep
 from stairkit.planner.kernels.expand import FLAG_UNKNOWN
 from stairkit.planner.kernels.known_cells import Z_KNOWN, Z_UNKNOWN, footstep_height
 from stairkit.planner.online.invocation_maps import invocation_maps
@@ -50,12 +58,17 @@ class StallSteps:
             ``R3``, ``body margin``, ``valid``).
         gap_box: (x_min, x_max, y_min, y_max) of the gap cells under the ``gap`` steps'
             footprints [m], or None.
+        slid: Of ``counts``, the steps counted at their slid pose (footstep adjustment).
+        landing_z: Per requirement, (lowest, highest) z of the landings of known z it
+            counted [m] (the treads they land on).
     """
 
     stance: Stance
     distance: float
     counts: Counter[str]
     gap_box: tuple[float, float, float, float] | None
+    slid: Counter[str]
+    landing_z: dict[str, tuple[float, float]]
 
 
 def _nearest_stance(planner: OnlinePlanner, goal: np.ndarray) -> tuple[Stance, float] | None:
@@ -102,7 +115,10 @@ def stall_steps(planner: OnlinePlanner, snapshot: Any, goal: np.ndarray) -> Stal
     ratio, tol = float(online.known_ratio), float(online.height_tolerance)
     catalogue = problem.prim_right if stance.support_foot == 1 else problem.prim_left
     counts: Counter[str] = Counter()
+    slid: Counter[str] = Counter()
+    landing_z: dict[str, tuple[float, float]] = {}
     gaps = np.zeros(support.shape, dtype=bool)
+    search = planner.search
     for i in range(len(catalogue)):
         plan = displaced_step(stance, float(catalogue[i, 0]), float(catalogue[i, 1]),
                           float(catalogue[i, 2]), float(problem.params.h_max))
@@ -113,23 +129,38 @@ def stall_steps(planner: OnlinePlanner, snapshot: Any, goal: np.ndarray) -> Stal
         if status == Z_UNKNOWN:
             counts["unseen"] += 1
             continue
+        moved = False
         if status != Z_KNOWN:
-            cells = sole_cells(support.shape, origin, res, land, problem.foot_size, margin)
-            covered = cells & np.isposinf(support)
-            gaps |= covered
-            counts["gap" if covered.any() else "R1"] += 1
-            continue
+            # Slid as the planner slides it (adjust_known_footstep) before it is judged.
+            found_pose, ax, ay, az, ayaw = adjust_known_footstep(
+                support, float(origin[0]), float(origin[1]), res, search.adjust, half_l,
+                half_w, ratio, tol, search.r2, int(stance.support_foot),
+                np.asarray(stance.support, dtype=np.float64), float(land[0]),
+                float(land[1]), float(land[3]))
+            if not found_pose:
+                cells = sole_cells(support.shape, origin, res, land, problem.foot_size,
+                                   margin)
+                covered = cells & np.isposinf(support)
+                gaps |= covered
+                counts["gap" if covered.any() else "R1"] += 1
+                continue
+            plan.poses[2, :] = (ax, ay, az, ayaw)
+            z, moved = az, True
         plan.poses[2, 2] = float(z)
         why = step_failure_on_map(problem, snapshot, plan.poses, plan.first_foot,
                                   float(problem.params.h_max), tol, planner.body_margin, ratio,
                                   int(online.edge_cells), drop_noise=float(online.swing_tolerance))
-        counts["valid" if why is None else why.split(":")[0]] += 1
+        key = "valid" if why is None else why.split(":")[0]
+        counts[key] += 1
+        slid[key] += int(moved)
+        low, high = landing_z.get(key, (float(z), float(z)))
+        landing_z[key] = (min(low, float(z)), max(high, float(z)))
     box = None
     if gaps.any():
         iy, ix = np.nonzero(gaps)
         box = (float(origin[0] + ix.min() * res), float(origin[0] + (ix.max() + 1) * res),
                float(origin[1] + iy.min() * res), float(origin[1] + (iy.max() + 1) * res))
-    return StallSteps(stance, distance, counts, box)
+    return StallSteps(stance, distance, counts, box, slid, landing_z)
 
 
 def stall_reason(planner: OnlinePlanner, snapshot: Any, goal: np.ndarray) -> str:
@@ -150,7 +181,16 @@ def stall_reason(planner: OnlinePlanner, snapshot: Any, goal: np.ndarray) -> str
             "R2": "break R2", "R3": "break R3 (swing or body)",
             "known z": "take another z", "body margin": "break the body margin",
             "valid": "are valid (what follows them is blocked)"}
-    parts = [f"{n} {what.get(k, k)}" for k, n in found.counts.most_common()]
+    parts = []
+    for k, n in found.counts.most_common():
+        part = f"{n} {what.get(k, k)}"
+        if found.slid[k]:
+            part += f" ({found.slid[k]} of them slid into R1's window first)"
+        if k in found.landing_z:
+            low, high = found.landing_z[k]
+            part += (f" landing at z {low:.2f} m" if abs(high - low) < 0.005
+                     else f" landing at z {low:.2f}-{high:.2f} m")
+        parts.append(part)
     line = (f"the tree's stance nearest the goal, support ({s[0]:.2f}, {s[1]:.2f}) m at "
             f"z {s[2]:.2f} m, {found.distance:.2f} m from the goal centre: of its "
             f"{sum(found.counts.values())} catalogue steps " + ", ".join(parts))
