@@ -23,8 +23,9 @@ Check each world's `expect` block (docs/testing.md):
                    success_rate, max_cost
   expect.simulate  the walk of the first seed's plan (physics; `online: true` the on-line
                    walk): reaches_goal, falls, max_landing_error, min_zmp_margin,
-                   max_force_ratio, steps, duration; on-line max_replan_s, map_known,
-                   map_wrong_cells. Not run for a world whose plan check failed.
+                   max_force_ratio, steps, duration; on-line (kinematic unless
+                   `mode: physics`) max_replan_s, map_known, map_wrong_cells,
+                   landings_valid. Not run for a world whose plan check failed.
   golden file      <world stem>.golden.json next to the world: the plan (bit for bit) and
                    the walk summary (within expect.golden tolerances); --update-golden
                    writes it.
@@ -35,6 +36,7 @@ or expectation (before anything runs).
 
 example:
   stairkit test                                  # every worlds/*.yaml
+  stairkit test worlds/online                    # every *.yaml in a folder and below
   stairkit test worlds/rod.yaml --junit build/junit.xml --html build/test-html
   stairkit test worlds/rod.yaml --update-golden   # writes worlds/rod.golden.json
   stairkit test -j 2 --report build/test.json
@@ -46,7 +48,8 @@ def add_parser(sub: Any) -> None:
     parser = sub.add_parser("test", help="check the worlds' expect blocks (regression tests)",
                             description=DESCRIPTION, formatter_class=RawFormatter)
     parser.add_argument("worlds", nargs="*", type=Path, metavar="WORLD.yaml",
-                        help="world files (default: every worlds/*.yaml)")
+                        help="world files, or folders: every *.yaml in them and below "
+                        "(default: every worlds/*.yaml)")
     parser.add_argument("--no-simulate", action="store_true",
                         help="check only the plan expectations")
     parser.add_argument("--update-golden", action="store_true",
@@ -73,13 +76,27 @@ def _default_worlds() -> list[Path]:
     raise InputError("no world files given and no worlds/*.yaml found")
 
 
+def _world_files(given: list[Path]) -> list[Path]:
+    """The world files of the command line: a folder stands for its ``*.yaml`` files."""
+    paths: list[Path] = []
+    for path in given:
+        if not path.is_dir():
+            paths.append(path)
+            continue
+        found = sorted(path.rglob("*.yaml"))
+        if not found:
+            raise InputError(f"{path}: a folder with no *.yaml world file in it or below")
+        paths += found
+    return paths
+
+
 def run(args: argparse.Namespace) -> int:
     """Run ``stairkit test``; return 0 (all hold) or 3 (an expectation failed)."""
     from stairkit.progress import current
 
     if args.jobs < 1:
         raise InputError(f"-j: expected a positive number of jobs, got {args.jobs}")
-    paths = list(args.worlds) or _default_worlds()
+    paths = _world_files(list(args.worlds)) or _default_worlds()
     reporter = current()
     # The stage line first, then the imports; the bar counts the worlds checked.
     reporter.begin("check", what=f"({len(paths)} world{'s' * (len(paths) != 1)})")

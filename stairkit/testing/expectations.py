@@ -92,6 +92,8 @@ SIMULATE_CHECKS = (
                   "known fraction of the map"),
     SimulateCheck("map_wrong_cells", "map_wrong_cells", _le, lambda b: f"<= {b}",
                   "wrong map cells"),
+    SimulateCheck("landings_valid", "landings_valid", _same, lambda b: f"== {_text(b)}",
+                  "every footstep satisfied R1-R3 on the true map at its landing"),
 )
 
 
@@ -183,6 +185,10 @@ def simulate_checks(expect: Any, metrics: WalkMetrics, seconds: float) -> list[C
         text = f"{spec.what}: {_text(measured)}{unit}"
         if spec.key in ("falls", "reaches_goal") and metrics.fall:
             text += f" ({metrics.fall})"
+        if spec.key == "landings_valid" and metrics.landing_failures:
+            more = len(metrics.landing_failures) - 1
+            text += f" (first: {metrics.landing_failures[0]}" + (
+                f"; {more} more)" if more else ")")
         checks.append(CheckResult(
             f"simulate.{spec.key}", PASSED if ok else FAILED, _plain(measured),
             spec.bound(bound), f"{text} (expected {spec.bound(bound)})", seconds,

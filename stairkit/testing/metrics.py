@@ -57,6 +57,9 @@ class WalkMetrics:
         replans: On-line planner invocations.
         map_known: Known fraction of the reconstructed map.
         map_wrong_cells: Wrong known cells of the reconstructed map.
+        landings_valid: On-line, every executed footstep satisfied R1-R3 on the true map at
+            its landing (off-line: True; ``stairkit check`` checks the plan).
+        landing_failures: On-line, the validator's line of each footstep that did not.
         wall_s: Wall time of the walk [s].
     """
 
@@ -80,6 +83,8 @@ class WalkMetrics:
     replans: int = 0
     map_known: float = math.nan
     map_wrong_cells: int = -1
+    landings_valid: bool = True
+    landing_failures: tuple[str, ...] = ()
     wall_s: float = 0.0
     extra: dict[str, Any] = field(default_factory=dict)
 
@@ -133,14 +138,17 @@ def walk_metrics(walk: Any, world: Any, robot: Any, wall_s: float = 0.0) -> Walk
         known, wrong = _map_errors(walk, world)
         replan = np.asarray(walk.replan_time_s, dtype=np.float64)
         return WalkMetrics(
-            mode=walk.mode, online=True, reaches_goal=bool(walk.reached_goal), falls=False,
-            fall=None, steps=int(walk.executed.n_steps), steps_planned=int(walk.executed.n_steps),
+            mode=walk.mode, online=True, reaches_goal=bool(walk.reached_goal),
+            falls=walk.fall is not None, fall=walk.fall, steps=int(walk.executed.n_steps),
+            steps_planned=int(walk.executed.n_steps),
             duration_s=walk.sim_time,
             landing_errors=tuple(float(v) for v in landing),
             landing_error_max=_max_landing(landing), com_error_max=com_err,
             zmp_error_max=zmp_max, zmp_error_rms=zmp_rms,
             replan_max_s=float(replan.max()) if replan.size else 0.0, replans=int(walk.replans),
             map_known=known, map_wrong_cells=wrong, wall_s=wall_s,
+            landings_valid=all(c.ok for c in walk.landings),
+            landing_failures=tuple(c.message for c in walk.landings if not c.ok),
             extra={"plan_kinds": list(walk.plan_kinds)})
     from stairkit.gait.balance import check_balance
     from stairkit.sim.metrics import landings

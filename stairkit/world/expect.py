@@ -3,9 +3,10 @@
 Every key is optional; unknown keys are refused with a did-you-mean like every world key.
 ``plan.iterations`` (deterministic, the recommended form for regression tests) and
 ``plan.budget`` (wall time: a performance check) exclude each other. The on-line metrics
-(``max_replan_s``, ``map_known``, ``map_wrong_cells``, ``iterations``) need
-``simulate.online: true``; the off-line ones that an on-line walk does not measure
-(``min_zmp_margin``, ``max_force_ratio``) are refused there.
+(``max_replan_s``, ``map_known``, ``map_wrong_cells``, ``landings_valid``, ``iterations``)
+need ``simulate.online: true``; the off-line ones that an on-line walk does not measure
+(``min_zmp_margin``, ``max_force_ratio``) are refused there. The on-line walk runs in
+kinematic mode unless ``mode: physics``.
 """
 
 from __future__ import annotations
@@ -34,10 +35,11 @@ SIMULATE_EXPECT_KEYS = {
     "min_zmp_margin": "a number", "max_force_ratio": "a number",
     "steps": "an integer or [min, max]", "duration": "seconds or [min, max]",
     "max_replan_s": "seconds (a performance check)", "map_known": "a fraction in [0, 1]",
-    "map_wrong_cells": "an integer >= 0",
+    "map_wrong_cells": "an integer >= 0", "landings_valid": "true or false",
 }
 #: ``expect.simulate`` keys that need ``online: true``.
-ONLINE_ONLY_KEYS = ("iterations", "max_replan_s", "map_known", "map_wrong_cells")
+ONLINE_ONLY_KEYS = ("iterations", "max_replan_s", "map_known", "map_wrong_cells",
+                    "landings_valid")
 #: ``expect.simulate`` keys an on-line walk does not measure.
 OFFLINE_ONLY_KEYS = ("min_zmp_margin", "max_force_ratio")
 _GOLDEN_KEYS = {"landing_error": "metres", "tracking": "metres", "duration": "seconds"}
@@ -111,9 +113,6 @@ def _simulate_expect(ck: Checker, path: KeyPath, value: Any) -> SimulateExpect |
 
     online = bool(get("online", ck.boolean))
     mode = get("mode", ck.choice, ("physics", "kinematic"))
-    if online and mode == "physics":
-        ck.error(path + ("mode",), "expected kinematic (the on-line walk runs in kinematic "
-                 "mode only, docs/online.md)")
     for key in ONLINE_ONLY_KEYS if not online else OFFLINE_ONLY_KEYS:
         if key in data:
             need = "online: true (an on-line walk metric)" if not online else \
@@ -132,6 +131,7 @@ def _simulate_expect(ck: Checker, path: KeyPath, value: Any) -> SimulateExpect |
         max_replan_s=get("max_replan_s", ck.number, positive=True),
         map_known=get("map_known", ck.number, non_negative=True, at_most=1.0),
         map_wrong_cells=get("map_wrong_cells", ck.integer, 0),
+        landings_valid=get("landings_valid", ck.boolean),
     )
     return None if ck.count > errors_before else found
 

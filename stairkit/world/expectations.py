@@ -42,7 +42,7 @@ class SimulateExpect:
     """Simulation expectations of ``stairkit test`` (None: not checked).
 
     Attributes:
-        online: Check the on-line walk of paper §4 (kinematic) instead of the off-line one.
+        online: Check the on-line walk of paper §4 instead of the off-line one.
         mode: ``physics`` or ``kinematic`` (None: physics off-line, kinematic on-line).
         iterations: On-line planner iterations per invocation (deterministic walk).
         reaches_goal: The walk ends with a support foot in the goal.
@@ -57,6 +57,8 @@ class SimulateExpect:
         map_known: Minimum known fraction of the reconstructed map (on-line).
         map_wrong_cells: Maximum number of known cells of the reconstructed map more than
             :data:`stairkit.testing.metrics.MAP_WRONG_TOLERANCE` off the truth (on-line).
+        landings_valid: Every executed footstep satisfies R1-R3 on the true map at the time
+            of its landing (on-line, §4).
     """
 
     reaches_goal: bool | None = None
@@ -72,6 +74,7 @@ class SimulateExpect:
     max_replan_s: float | None = None
     map_known: float | None = None
     map_wrong_cells: int | None = None
+    landings_valid: bool | None = None
 
 
 @dataclass(frozen=True)

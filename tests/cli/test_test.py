@@ -91,6 +91,41 @@ def test_online_expectations(tmp_path: Path, capsys: pytest.CaptureFixture) -> N
     assert 0.5 <= known <= 1.0 and checks["simulate.map_wrong_cells"]["measured"] >= 0
 
 
+def test_online_physics_expectations(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    """`mode: physics` runs the on-line walk on the simulated robot (online_event.yaml: a
+    crate appears at t = 1.5 s), and its falls, landings and R1-R3 at landing are checked."""
+    text = (DATA / "online_event.yaml").read_text(encoding="utf-8").split("expect:")[0]
+    world = tmp_path / "online_physics.yaml"
+    world.write_text(text + "expect:\n  simulate: {online: true, mode: physics, iterations: "
+                     "2000, reaches_goal: true, falls: false, landings_valid: true, "
+                     "max_landing_error: 0.05}\n", encoding="utf-8")
+    report = tmp_path / "report.json"
+    assert main(["test", str(world), "--report", str(report)]) == 0, capsys.readouterr().out
+    checks = {c["name"]: c for c in json.loads(report.read_text())["worlds"][0]["checks"]}
+    assert set(checks) == {"simulate.reaches_goal", "simulate.falls",
+                           "simulate.landings_valid", "simulate.max_landing_error"}
+    details = checks["simulate.falls"]["details"]
+    assert details["mode"] == "physics" and details["online"] is True
+    assert details["fall"] is None and details["landing_failures"] == []
+    # the simulated soles land near, not exactly on, their footsteps
+    assert 0.0 < checks["simulate.max_landing_error"]["measured"] <= 0.05
+
+
+def test_a_folder_stands_for_its_worlds(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    folder = tmp_path / "suite"
+    (folder / "deeper").mkdir(parents=True)
+    _world(folder, "expect:\n  plan: {iterations: 300, success_rate: 1.0}\n", "a.yaml")
+    _world(folder / "deeper", "expect:\n  plan: {iterations: 300, max_cost: 0}\n", "b.yaml")
+    report = tmp_path / "report.json"
+    assert main(["test", str(folder), "--report", str(report)]) == 3
+    assert "1 of 2 worlds passed" in capsys.readouterr().out
+    files = [w["path"] for w in json.loads(report.read_text())["worlds"]]
+    assert [Path(f).name for f in files] == ["a.yaml", "b.yaml"]
+    (tmp_path / "empty").mkdir()
+    assert main(["test", str(tmp_path / "empty")]) == 2
+    assert "a folder with no *.yaml world file" in capsys.readouterr().err
+
+
 def test_world_without_expectations_passes(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
     world = _world(tmp_path, "")
     assert main(["test", str(world)]) == 0

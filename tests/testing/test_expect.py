@@ -48,6 +48,9 @@ def test_exact_step_count_and_online_keys() -> None:
                  " map_wrong_cells: 3, max_replan_s: 1.0}\n").expect.simulate
     assert sim.online and sim.steps == (7, 7) and sim.map_wrong_cells == 3
     assert sim.iterations == 500 and sim.max_replan_s == 1.0
+    physics = _parse("expect:\n  simulate: {online: true, mode: physics, landings_valid: true}"
+                     "\n").expect.simulate
+    assert physics.online and physics.mode == "physics" and physics.landings_valid is True
 
 
 def test_budgeted_plan_is_a_performance_check() -> None:
@@ -64,7 +67,10 @@ def test_budgeted_plan_is_a_performance_check() -> None:
      "expect.simulate.map_known: expected only with online: true"),
     ("  simulate: {online: true, max_force_ratio: 0.2}\n",
      "expect.simulate.max_force_ratio: expected only with an off-line walk"),
-    ("  simulate: {online: true, mode: physics}\n", "expect.simulate.mode: expected kinematic"),
+    ("  simulate: {landings_valid: true}\n",
+     "expect.simulate.landings_valid: expected only with online: true"),
+    ("  simulate: {online: true, mode: walk}\n",
+     "expect.simulate.mode: expected one of physics, kinematic"),
     ("  simulate: {steps: [9, 3]}\n", "expect.simulate.steps: expected min <= max"),
     ("  simulate: {duration: [1, 2, 3]}\n", "expect.simulate.duration: expected [min, max]"),
     ("  golden: {tracking: -1}\n", "expect.golden.tracking: expected a non-negative number"),
