@@ -321,6 +321,14 @@ def step_failure_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarr
         known[under & np.isnan(heights)] = np.float32(land[2])
     level = np.abs(poses[:, 2] - z) <= tolerance
     poses[level, 2] = float(z)
+    # Known cells within z-bar of a footstep on another level count at its z, as those of
+    # the support's level count at the support's: the footstep's z is its cells' estimate
+    # (the known-cell rule above), not each noisy cell's (R1 at 1e-6 m failed every step
+    # between levels: descend_bridge's step down from the second tread, online18's branch
+    # 2478640; building_stairs' stall read "R1" for every step between treads, online20).
+    for other in poses[~level, 2]:
+        near = (np.abs(known - np.float32(other)) <= tolerance) & (known != z)
+        known = np.where(near, np.float32(other), known).astype(np.float32)
     emap = ElevationMap(known, np.asarray(snapshot.origin), float(snapshot.resolution))
     plan = build_plan(problem, list(np.asarray(poses, dtype=np.float64)), first_foot, [apex],
                       (1.0, 0.0), {}, {})
