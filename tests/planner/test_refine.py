@@ -174,6 +174,28 @@ def test_the_seed_tube_is_skipped_when_the_process_gets_too_little_cpu_for_its_f
     assert cpu_rate(now - 1.0, time.process_time() - 3.0) == 1.0
 
 
+def test_the_seed_tube_leaves_rrtstars_loop_its_share_of_the_budget(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    # rrt24 (budget.LOOP_SHARE): the tube after the seeds ends by 1 - LOOP_SHARE of the
+    # budget; 3.2 s into a 5 s budget that leaves it 0.8 s, under REFINE_MIN_S: not run,
+    # and the rest is the loop's; without the share it gets its 1.75 s and runs (what its
+    # rounds find then depends on the machine: not asserted)
+    import time
+
+    import stairkit.planner.offline.refine as refine
+    from stairkit.planner.offline.budget import LOOP_SHARE
+
+    assert 0.0 < LOOP_SHARE and (1.0 - LOOP_SHARE) * 5.0 - 3.2 < refine.REFINE_MIN_S
+    pb = problem(flat(3.0, 2.4), GOAL, radius=0.15, start_x=1.0, start_y=1.2)
+    detour = _detour(pb)
+    stats: dict[str, float] = {}
+    assert refine.refine_seed(pb, detour, 5.0, None, time.perf_counter() - 3.2, stats) is None
+    assert "tube_h0" not in stats
+    monkeypatch.setattr(refine, "LOOP_SHARE", 0.0)
+    refine.refine_seed(pb, detour, 5.0, None, time.perf_counter() - 3.2, stats)
+    assert stats["tube_h0"] > 0 and stats["cpu_rate"] == 1.0
+
+
 def test_the_seed_tube_rules_measured_by_rrt21_skip_or_bound_it_only_when_switched_on(
         monkeypatch: pytest.MonkeyPatch) -> None:
     # rrt21: the tube after a w = 2 search that ran and found none is run by default

@@ -154,6 +154,26 @@ def test_the_refining_search_replaces_the_first_seed_only_by_a_shorter_plan() ->
     assert none["refine_steps"] == -1 and none["refine_expansions"] == 0
 
 
+def test_the_refining_search_stops_at_a_multiple_of_the_first_searchs_expansions(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    # rrt24: the w = 2 search gets at most SEED_REFINE_RATIO times the first's expansions
+    # (deterministic, no budget): at the default it runs as before to its 11-step plan;
+    # bounded by 1 times the first's, it stops without one and the first's plan is kept
+    import stairkit.planner.offline.seeding as seeding
+
+    pb = problem(STAIRS, GOAL, extra={"goal_margin": 0.0})
+    first = seeding.find_seed(pb, None, 2000, 6.0)
+    seed, stats = seeding.anytime_seed(pb, None, 2000, 6.0)
+    assert stats["refine_steps"] == 11 and seed.steps == 11
+    needed = int(stats["refine_expansions"])
+    assert first.expansions < needed <= seeding.SEED_REFINE_RATIO * first.expansions
+    monkeypatch.setattr(seeding, "SEED_REFINE_RATIO", 1.0)
+    seed, stats = seeding.anytime_seed(pb, None, 2000, 6.0)
+    assert stats["refine_steps"] == -1 and stats["refine_expansions"] == first.expansions
+    assert seed.steps == first.steps == 15
+    assert [p.tobytes() for p in seed.poses] == [p.tobytes() for p in first.poses]
+
+
 def test_the_first_search_may_go_on_past_the_share_while_it_holds_no_plan(monkeypatch) -> None:
     # rrt20: the first search needs 61 expansions on STAIRS; an 80-iteration run's share
     # (0.7) allows 56, SEED_FIRST_SHARE (0.9) 72: the first search gets its plan, and the

@@ -6,6 +6,8 @@ the slowest iteration rate seen so far (iterations get dearer as the tree grows)
 at most 10 ms and half the time left, so the run ends close to its budget.
 :func:`cpu_rate` says how much CPU a budgeted run got per wall second (a shared machine
 may give it less than a core), for the phases whose need is in CPU seconds.
+:data:`LOOP_SHARE` is the part of a wall-time budget kept for RRT*'s own iterations
+(docs/planner.md, "Budgets and determinism": the split of a run's budget).
 """
 
 from __future__ import annotations
@@ -13,13 +15,19 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
-__all__ = ["CHUNK_MAX", "RATE_MIN_WALL_S", "IterationChunks", "cpu_rate"]
+__all__ = ["CHUNK_MAX", "LOOP_SHARE", "RATE_MIN_WALL_S", "IterationChunks", "cpu_rate"]
 
 #: Largest number of iterations in one kernel call.
 CHUNK_MAX = 65536
 #: Wall time below which :func:`cpu_rate` takes the process to get a whole core [s] (the
 #: clocks' resolution and the first chunk's start-up make shorter rates noise).
 RATE_MIN_WALL_S = 0.2
+#: Share of a wall-time budget kept for RRT*'s loop (choose-parent and rewire on the seeded
+#: tree, §3.2): the plan refinement after the seed searches ends by ``1 - LOOP_SHARE`` of
+#: the budget (rrt24). Until then the w = 2 seed search and the tube could take the whole
+#: budget, and the loop ran 0 iterations on most seeds of the stair worlds at 5 s (rrt23's
+#: table), though where it ran it shortened their plans (docs/planner.md).
+LOOP_SHARE = 0.2
 
 
 @dataclass

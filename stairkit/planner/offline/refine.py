@@ -31,7 +31,7 @@ from stairkit.planner.kernels.dense_field_edges import grid_yaws, offset_table
 from stairkit.planner.kernels.distance_field import BLOCK_SIDE
 from stairkit.planner.kernels.params import SearchParams, Terrain
 from stairkit.planner.kernels.tree import TreeArrays
-from stairkit.planner.offline.budget import IterationChunks, cpu_rate
+from stairkit.planner.offline.budget import LOOP_SHARE, IterationChunks, cpu_rate
 from stairkit.planner.offline.dense_cache import allocate_cache
 from stairkit.planner.offline.optimal_dense import (
     DenseLattice,
@@ -296,8 +296,8 @@ def refine_seed(problem: PlanningProblem, poses: list[np.ndarray], budget: float
     second search that ran and found none, unless :data:`REFINE_UNREFINED_SEED`. Else the
     tube around the seed's plan (:func:`refine_plan`, at most
     :data:`REFINE_SEED_EXPANSIONS` expansions) gets :data:`REFINE_SHARE` of the
-    run (of the seconds, at most what the budget has left, from the end of its fields'
-    build with :data:`REFINE_FIELDS_FREE`, and not run when they would give
+    run (of the seconds, ending by 1 - :data:`~.budget.LOOP_SHARE` of the budget, from the
+    end of its fields' build with :data:`REFINE_FIELDS_FREE`, and not run when they would give
     it less than :data:`REFINE_MIN_S` of CPU at the rate the process got so far,
     :func:`~stairkit.planner.offline.budget.cpu_rate`: ``stats["tube_skipped"]`` 2; or of
     an ``--iterations`` run's iterations, one expansion each); ``stats`` gets its ``tube_*``
@@ -322,11 +322,11 @@ def refine_seed(problem: PlanningProblem, poses: list[np.ndarray], budget: float
     if skip:  # the w = 2 search shortened the plan (1) or ran and found none (3): RRT*'s time
         stats["tube_skipped"] = skip
         return None
+    end = (1.0 - LOOP_SHARE) * float(budget or 0.0)  # the rest of a budget is RRT*'s loop's
     if iterations is not None:
         seconds, allowed = None, int(REFINE_SHARE * iterations)
     else:
-        seconds = min(REFINE_SHARE * float(budget or 0.0),
-                      float(budget or 0.0) - (time.perf_counter() - start))
+        seconds = min(REFINE_SHARE * float(budget or 0.0), end - (time.perf_counter() - start))
         allowed = 1 << 40
         if seconds < REFINE_MIN_S:
             return None
@@ -335,7 +335,7 @@ def refine_seed(problem: PlanningProblem, poses: list[np.ndarray], budget: float
         if seconds * rate < REFINE_MIN_S:
             stats["tube_skipped"] = 2.0  # the tube's fields alone would take its time
             return None
-    cap = (float(budget or 0.0) - (time.perf_counter() - start)
+    cap = (end - (time.perf_counter() - start)
            if seconds is not None and REFINE_FIELDS_FREE else None)
     found = refine_plan(problem, poses, seconds, min(allowed, REFINE_SEED_EXPANSIONS), cap=cap)
     stats.update(refine_stats(found, len(poses) - 2))

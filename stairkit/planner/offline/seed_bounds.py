@@ -15,8 +15,8 @@ from stairkit.errors import PlannerError
 from stairkit.planner.problem import PlanningProblem
 
 __all__ = ["DEFAULT_SEED_EXPANSIONS", "DEFAULT_SEED_SHARE", "DEFAULT_SEED_WEIGHT",
-           "SEED_FIRST_SHARE", "SEED_SEARCHES", "SeedBounds", "seed_bounds", "seed_options",
-           "seed_search"]
+           "SEED_FIRST_SHARE", "SEED_REFINE_RATIO", "SEED_SEARCHES", "SeedBounds",
+           "seed_bounds", "seed_options", "seed_search"]
 
 #: Expansions of the lattice search of an ``--iterations`` run (absent ``seed_expansions``).
 DEFAULT_SEED_EXPANSIONS = 20000
@@ -35,6 +35,12 @@ DEFAULT_SEED_SHARE = 0.7
 #: seconds are worth more than the loop's. The second search and the tube get only what
 #: is left of ``seed_share`` and of the budget, so they do not run after such a search.
 SEED_FIRST_SHARE = 0.9
+#: Most expansions of the second (w = 2) search, as a multiple of the first's (rrt24). On
+#: the hard worlds whose w = 2 search found a plan at 5 s it needed 2.5-8.2 times the
+#: first's expansions (three_flights 6.1, switchback 8.1, l_stairs 8.2); on stairs_yaw_1p1,
+#: stairs_sideways and causeway_yaw it ran to the expansion bound (11-18 times) and found
+#: none, leaving the tube and RRT*'s loop nothing (docs/planner.md, "Seed search").
+SEED_REFINE_RATIO = 10.0
 #: The searches of ``seed_search``: ``stances`` (R2-dense steps with adjustment,
 #: :mod:`~stairkit.planner.offline.stance_search`, the default) or ``lattice`` (the
 #: optimal planner's catalogue lattice).

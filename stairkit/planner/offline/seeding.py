@@ -56,6 +56,7 @@ from stairkit.planner.offline.seed_bounds import (
     DEFAULT_SEED_SHARE,
     DEFAULT_SEED_WEIGHT,
     SEED_FIRST_SHARE,
+    SEED_REFINE_RATIO,
     SEED_SEARCHES,
     SeedBounds,
     seed_bounds,
@@ -366,23 +367,22 @@ def anytime_seed(problem: PlanningProblem, budget: float | None, expansions: int
     while it holds no plan it may go on past the share); once it holds one and ``weight``
     is larger than :data:`SEED_REFINE_WEIGHT`, a second search with that weight gets the
     rest of the share's bounds (``budget`` [s] less the first's time, less its dense
-    field's build with ``SEED_DENSE_CREDIT``; ``expansions`` less its expansions; nothing
-    when the first used them up) and its plan replaces the first's
-    when it has fewer steps. Neither draws a random number; with ``budget`` None both are
-    deterministic.
+    field's build with ``SEED_DENSE_CREDIT``; ``expansions`` less its expansions, at most
+    ``SEED_REFINE_RATIO`` times them; nothing when the first used them up) and its plan
+    replaces the first's when it has fewer steps. Neither draws a random number; with
+    ``budget`` None both are deterministic.
 
     Returns:
         The seed to insert (the shorter plan; the first when the second finds none), and
         ``seed_first_steps`` (the first search's steps, -1: none), ``seed_field_s`` (its
-        dense field's build [s], 0: not built), ``refine_steps`` (-1:
-        none found or not run), ``refine_expansions``, ``refine_time_s`` of the second
-        search.
+        dense field's build [s], 0: not built), ``refine_steps`` (-1: none found or not
+        run), ``refine_expansions``, ``refine_time_s`` of the second search.
     """
     first = find_seed(problem, budget if first_budget is None else first_budget,
                       expansions if first_expansions is None else first_expansions, weight)
     stats = {"seed_first_steps": first.steps, "seed_field_s": first.field_s,
              "refine_steps": -1, "refine_expansions": 0, "refine_time_s": 0.0}
-    left = expansions - first.expansions
+    left = min(expansions - first.expansions, int(SEED_REFINE_RATIO * first.expansions))
     credit = first.field_s if dense_rules.SEED_DENSE_CREDIT else 0.0  # rrt23: off
     time_left = None if budget is None else budget - (first.time_s - credit)
     if (first.poses is None or weight <= SEED_REFINE_WEIGHT or left <= 0
