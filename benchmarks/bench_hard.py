@@ -80,7 +80,9 @@ def _optimal(prepared: Any, budget: float, known: dict[str, Any]) -> dict[str, A
               "lower_bound": row["steps"] if status == "found" else
               (-1 if status == "proof" else bound)}
     # the row's columns name the lattice it searched: the robot's (or world's) default
-    lattice = prepared.robot.planner.extra.get("optimal_lattice", "catalogue")
+    from stairkit.planner.offline.optimal import LATTICES  # LATTICES[0]: the default
+
+    lattice = prepared.robot.planner.extra.get("optimal_lattice", LATTICES[0])
     if lattice == "catalogue":
         row.update({f"catalogue_{k}": v for k, v in fields.items()}, steps=None,
                    status="", lower_bound=None)

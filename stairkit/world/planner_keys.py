@@ -140,9 +140,9 @@ WORLD_PLANNER_KEYS = (
     Key("optimal_weight", NUMBER, "the optimal planner's suboptimality bound w (1: the fewest "
         "steps; w > 1: weighted A*, at most w times them)", low=1.0, high=10.0),
     # The optimal planner's lattice (stairkit/planner/offline/optimal.py): absent means
-    # catalogue.
-    Key("optimal_lattice", CHOICE, "catalogue or dense (the optimal planner's lattice)",
-        choices=("catalogue", "dense")),
+    # dense (planner23; catalogue before).
+    Key("optimal_lattice", CHOICE, "dense or catalogue (the optimal planner's lattice)",
+        choices=("dense", "catalogue")),
     # The seed of RRT* (stairkit/planner/offline/seeding.py): world-only for the same
     # reason; absent means the defaults there (20 000, 6, 0.7, stances).
     Key("seed_expansions", INTEGER, "the seed search's most expansions (0: no seed)", low=0,

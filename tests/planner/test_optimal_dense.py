@@ -204,10 +204,15 @@ def test_optimal_lattice_key_picks_the_search() -> None:
     def full(**extra):
         return problem(heights, goal, radius=0.15, start_x=1.0, start_y=1.2, extra=extra)
 
-    pb = full(optimal_lattice="dense")
-    dense = solve_problem(pb, planner="optimal")
-    catalogue = solve_problem(full(), planner="optimal")  # the default
+    pb = full()
+    dense = solve_problem(pb, planner="optimal")  # the default (planner23)
+    named = solve_problem(full(optimal_lattice="dense"), planner="optimal")
+    catalogue = solve_problem(full(optimal_lattice="catalogue"), planner="optimal")
     assert dense.success and catalogue.success and dense.n_steps <= catalogue.n_steps
+    poses = np.asarray(dense.plan.poses())
+    assert np.array_equal(poses, np.asarray(named.plan.poses()))
+    assert poses.shape != np.asarray(catalogue.plan.poses()).shape or not np.allclose(
+        poses, np.asarray(catalogue.plan.poses()))
     report = check_plan(dense.plan, (pb.heights, pb.origin, pb.resolution), PARAMS,
                         pb.goal_center, pb.goal_radius, FOOT)
     assert report.ok, report.message

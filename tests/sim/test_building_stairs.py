@@ -1,10 +1,18 @@
 """hrp4-long walks building_stairs' plans: feet within 1.5 cm and 0.03 rad, descent too.
 
-The optimal plan (``data/building_stairs_optimal.json``: ``stairkit plan
-worlds/hard/building_stairs.yaml --planner optimal``, 20 steps, one 0.30 m x 0.16 m tread
-per step, 0.6 m and 0.32 m between a foot's footsteps) is walked in physics, open loop,
-at toe-off pitches of 0.3 rad and 0.4 rad (the robot file's, since the RRT* plan of 24
-steps needed it: ``robots/hrp4-long/robot.yaml``)."""
+The catalogue lattice's optimal plan (``data/building_stairs_catalogue.json``: ``stairkit
+plan worlds/hard/building_stairs.yaml --planner optimal`` with ``planner:
+{optimal_lattice: catalogue}``, the default lattice until planner23; 20 steps, one 0.30 m
+x 0.16 m tread per step, 0.6 m and 0.32 m between a foot's footsteps, the feet 0.30 m
+apart) is walked in physics, open loop, at toe-off pitches of 0.3 rad and 0.4 rad (the
+robot file's, since the RRT* plan of 24 steps needed it: ``robots/hrp4-long/robot.yaml``).
+
+The dense lattice's (the default's) plan of 20 steps (``data/building_stairs_optimal.json``)
+also climbs one tread per step, with the feet 0.18-0.32 m apart and a 0.3 rad turn on the
+landing: it walks in closed loop (below), not open loop (planner23, measured: at a pitch of
+0.3 rad it tips at 19.95 s, in the last swing, after footstep 20; at 0.4 rad it lands every
+footstep within 1.32 cm but footstep 18, the last tread down, 0.088 rad off; docs/planner.md,
+"Default lattice: dense")."""
 
 from __future__ import annotations
 
@@ -23,7 +31,7 @@ from stairkit.sim.scene_walk import prepare_walk
 
 ROOT = Path(__file__).parents[2]
 WORLD = ROOT / "worlds" / "hard" / "building_stairs.yaml"
-PLAN = Path(__file__).parent / "data" / "building_stairs_optimal.json"
+PLAN = Path(__file__).parent / "data" / "building_stairs_catalogue.json"
 
 
 @pytest.fixture(scope="module")
@@ -117,18 +125,23 @@ def test_building_stairs_rrtstar_plans_walk_down_two_treads_per_swing(plan_file,
 
 @pytest.mark.slow
 def test_building_stairs_plans_of_both_planners_are_the_walked_ones():
-    """The stored plans are today's: ``stairkit plan`` (RRT*, 20 000 iterations, seed 0, and
-    ``--planner optimal``) gives the same footsteps."""
+    """The stored plans are today's: ``stairkit plan`` (RRT*, 20 000 iterations, seed 0;
+    ``--planner optimal`` on either lattice) gives the same footsteps."""
     from stairkit.planner import PlanOptions, plan_world
+    from stairkit.planner.api import world_params
 
     prepared = prepare_world(WORLD)
+    catalogue = replace(prepared.robot, planner=world_params(
+        prepared.robot.planner, {"optimal_lattice": "catalogue"}))
+    optimal = PlanOptions(planner="optimal", iterations=200_000)
     # RRT* at 20 000 iterations gave 22 steps (building_stairs_rrtstar_22.json) until the
     # plan refinement of 4721087; it gives 20 since (building_stairs_rrtstar_20.json).
-    for options, name in ((PlanOptions(iterations=20_000, seed=0), "building_stairs_rrtstar_20"),
-                          (PlanOptions(planner="optimal", iterations=200_000),
-                           "building_stairs_optimal")):
-        out = plan_world(prepared.world, prepared.robot, prepared.emap, prepared.clearance,
-                         options)
+    for options, robot, name in (
+            (PlanOptions(iterations=20_000, seed=0), prepared.robot,
+             "building_stairs_rrtstar_20"),
+            (optimal, prepared.robot, "building_stairs_optimal"),  # the dense lattice
+            (optimal, catalogue, "building_stairs_catalogue")):
+        out = plan_world(prepared.world, robot, prepared.emap, prepared.clearance, options)
         assert out.success, out.reason
         stored = np.asarray(load_plan(DATA / f"{name}.json").poses())
         assert np.allclose(np.asarray(out.plan.poses()), stored, atol=1e-6), name
@@ -146,13 +159,16 @@ def _closed_loop_walk(plan_file: str, steps: int) -> None:
 
 
 @pytest.mark.slow
-def test_building_stairs_optimal_plan_walks_in_closed_loop():
+@pytest.mark.parametrize("plan_file", ["building_stairs_catalogue.json",
+                                       "building_stairs_optimal.json"])
+def test_building_stairs_optimal_plan_walks_in_closed_loop(plan_file):
     """IS-MPC re-solved every tick from the measured CoM, with the robot's weight of the
     measurement (``sim.mpc_loop.estimate_gain``: 0.17 per tick for the 50 ms lag of the
     measured CoM). With the measurement taken as is (weight 1) the re-solved reference ran
     1.5-4 cm behind the open-loop one and the robot 6-8 cm behind it on the descent; it
-    tipped at 16.16 s, after footstep 16 (``docs/simulation.md``)."""
-    _closed_loop_walk("building_stairs_optimal.json", 20)
+    tipped at 16.16 s, after footstep 16 (``docs/simulation.md``; the catalogue lattice's
+    plan). The dense lattice's plan (the default's since planner23) walks too."""
+    _closed_loop_walk(plan_file, 20)
 
 
 @pytest.mark.slow

@@ -97,7 +97,8 @@ def test_a_fall_with_no_sole_on_the_ground_replays(tmp_path):
     """A fall whose last ticks have no sole contact (measured ZMP NaN) is read back and
     rendered by ``stairkit replay``.
 
-    building_stairs' optimal plan walked in closed loop with the contact-rooted IK step
+    building_stairs' optimal plan of the catalogue lattice (``data/building_stairs_catalogue.
+    json``) walked in closed loop with the contact-rooted IK step
     (``ControllerOptions.contact_root``, off by default because it falls on the climbs:
     docs/simulation.md) tips at 5.9 s with no sole bearing weight for 0.2 s.
     """
@@ -116,7 +117,7 @@ def test_a_fall_with_no_sole_on_the_ground_replays(tmp_path):
     root = Path(__file__).parents[2]
     prepared = prepare_world(root / "worlds" / "hard" / "building_stairs.yaml")
     shaped = shape_plan_swings(load_plan(Path(__file__).parent / "data"
-                                         / "building_stairs_optimal.json"),
+                                         / "building_stairs_catalogue.json"),
                                prepared.emap, prepared.robot)
     gait = generate_gait(shaped.plan, prepared.robot)
     w = prepare_walk(prepared.emap, prepared.robot, prepared.world, gait, shaped.floors)

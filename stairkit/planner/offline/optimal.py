@@ -1,9 +1,10 @@
 """Optimal reference planner (``--planner optimal``): fewest steps of a lattice, or a proof.
 
-Two lattices (the ``optimal_lattice`` planner key): ``catalogue`` (the default, this
-module's search, below) and ``dense`` (:mod:`~stairkit.planner.offline.optimal_dense`: the
-stance search's R2-dense steps on a 2 cm / 0.1 rad grid, which holds plans where the
-catalogue's does not, but whose admissible bound is weaker: docs/planner.md).
+Two lattices (the ``optimal_lattice`` planner key): ``dense`` (the default since
+planner23, :mod:`~stairkit.planner.offline.optimal_dense`: every R2 step between the poses
+of a 2 cm / 0.1 rad grid, which holds plans where the catalogue's does not, with as few or
+fewer steps on every hard and bundled world measured: docs/planner.md) and ``catalogue``
+(this module's search, below).
 
 Best-first search (A*) over stances reached by the robot's catalogue from the start, every
 candidate tested by R1-R3 with the RRT* kernels, stances merged on quantized poses
@@ -74,7 +75,7 @@ __all__ = ["optimal_search", "LATTICES", "optimal_lattice", "DEFAULT_MAX_STATES"
            "FINE_COST_RATIO", "fine_fits", "DOUBLE_EXPANSIONS"]
 
 #: Values of the ``optimal_lattice`` planner key (the first: the default).
-LATTICES = ("catalogue", "dense")
+LATTICES = ("dense", "catalogue")
 #: Memory of one stored stance, its hash slots included (about) [bytes].
 BYTES_PER_STATE = 75
 #: Names of the rejection counters, in the order of the kernel's ``C_REJECT`` entries.
@@ -168,7 +169,7 @@ def optimal_weight(problem: PlanningProblem) -> tuple[int, int]:
 
 
 def optimal_lattice(problem: PlanningProblem) -> str:
-    """The ``optimal_lattice`` planner key: ``catalogue`` (default) or ``dense``.
+    """The ``optimal_lattice`` planner key: ``dense`` (default) or ``catalogue``.
 
     Raises:
         PlannerError: If it is neither.
