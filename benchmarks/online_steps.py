@@ -34,6 +34,7 @@ Usage:
     python benchmarks/online_steps.py worlds/online/corridor.yaml --seeds 0 1
     python benchmarks/online_steps.py worlds/online/maze_stall.yaml --mode physics
     python benchmarks/online_steps.py --iterations 1500 --out benchmarks/results/x.json W.yaml
+    python benchmarks/online_steps.py worlds/online/doorway.yaml --refine  # branch refinement
 Prints a table per walk and writes benchmarks/results/online_steps.json (``--out``).
 """
 
@@ -62,6 +63,7 @@ from stairkit.planner.kernels.distance_field import (
     footable_kernel,
 )
 from stairkit.planner.kernels.guide_field import body_top
+from stairkit.planner.online import refine
 from stairkit.planner.problem import build_problem
 from stairkit.sim.online import run_online_walk
 
@@ -308,8 +310,11 @@ def main() -> None:
     parser.add_argument("--online", action="append", default=[], metavar="KEY=VALUE",
                         help="an online.KEY of robot.yaml for these walks (e.g. "
                              "cost_to_go=field); repeatable")
+    parser.add_argument("--refine", action="store_true",
+                        help="refine the branch to v* (planner.online.refine.REFINE_BRANCH)")
     parser.add_argument("--out", type=Path, default=RESULTS)
     args = parser.parse_args()
+    refine.REFINE_BRANCH = bool(args.refine)
     overrides: dict[str, Any] = {}
     for item in args.online:
         key, _, value = item.partition("=")
@@ -334,6 +339,7 @@ def main() -> None:
                                    max_steps=args.max_steps)
             row = classify(walk, geo, args.tol, args.switch)
             row.update(world=prepared.world.name, seed=seed, mode=args.mode, online=overrides,
+                       refine=refine.REFINE_BRANCH,
                        iterations=args.iterations, reached_goal=walk.reached_goal,
                        reason=walk.reason, cpu_s=time.process_time() - clock,
                        events_applied=list(getattr(walk, "events_applied", ())),

@@ -16,7 +16,8 @@ will reach at t_s^{j+1}, a map snapshot M_z^j and a time budget, it
 4. *retrieves* the plan: the cheapest goal vertex, eq. (8); else the frontier vertex
    minimizing c(v) + g(v), eq. (24) (g: the straight line, or the map's cost-to-go field,
    :mod:`~stairkit.planner.online.cost_to_go`, off by default), the previous subgoal kept
-   unless beaten by a step; else (§4.5) the part of the previous plan still valid.
+   unless beaten by a step; else (§4.5) the part of the previous plan still valid. The
+   branch to v* is refined on the known map (:mod:`~stairkit.planner.online.refine`).
 
 Swing and body tests: :mod:`~stairkit.planner.online.swing_maps` and
 :mod:`~stairkit.planner.online.kernel` (``online.volume_unknown_free``: R3's volume beyond
@@ -64,6 +65,7 @@ from stairkit.planner.online.kernel import (
     update_vertices,
 )
 from stairkit.planner.online.r2_noise import noisy_r2
+from stairkit.planner.online.refine import BranchRefiner
 from stairkit.planner.online.retrieval import Selection, select_vertex
 from stairkit.planner.online.types import PLAN_KINDS, OnlineParams, OnlinePlan, Stance
 from stairkit.planner.online.unobservable import FrontierViews
@@ -169,6 +171,7 @@ class OnlinePlanner:
             volume_unknown_free=bool(online.volume_unknown_free),  # kernels.online_body
             r2=noisy_r2(self.problem.search.r2))  # planner.online.r2_noise
         self.walkable = sampling_options(params)[1] == "walkable"
+        self.refiner = BranchRefiner(self.problem, self.search)  # planner.online.refine
         self.online = online
         #: Growth of known obstacle cells for the swing and body tests [m]: how far the
         #: walking robot reaches beyond B (``online.body_reach - r_b``, docs/online.md).
@@ -259,13 +262,16 @@ class OnlinePlanner:
         if limit is not None:
             # Retrieval after the expansion, and the stop's own latency.
             reserve = max(_RESERVE_S, _LATENCY_FACTOR * self.stop_latency)
-            limit -= min(reserve, _RESERVE_MAX * limit)
+            limit -= min(reserve, _RESERVE_MAX * limit) + self.refiner.reserve(budget)
         if informed.INFORMED_SAMPLING:  # a goal plan: p_rand over the informed set
             maps = informed.goal_phase_terrain(maps, tree, self.problem, self.clearance.shape)
         done = self._expand(maps, limit, iterations, standstill, start)
         if self.search.volume_unknown_free:  # the next step walked: its whole volume strict
             strict_first_steps(maps, self.search, tree.view())
-        selection = self._select(tree, previous[-1] if len(previous) > 1 else 0)
+        keep = previous[-1] if len(previous) > 1 else 0
+        selection = self.refiner.refine(tree, maps, self._select(tree, keep),
+                                        budget if iterations is None else None,
+                                        lambda: self._select(tree, keep), keep)
         kind, best, n_frontier = selection.kind, selection.vertex, selection.frontier
         if selection.looked is not None:
             self.views.record_afar(selection.looked)
@@ -277,11 +283,11 @@ class OnlinePlanner:
             best = previous[-1] if previous else 0
             kind = "fallback" if best != 0 else "stance"
         self.fallbacks = self.fallbacks + 1 if kind in ("fallback", "stance") else 0
-        branch = branch_to_root(tree.parent, best)
-        self._plan = branch
+        self._plan = branch = branch_to_root(tree.parent, best)
         poses = np.array([tree.swg[0]] + [tree.sup[v] for v in branch])
         if budget is not None and iterations is None and limit is not None:
-            self.stop_latency = max(self.stop_latency, time.perf_counter() - start - limit)
+            self.stop_latency = max(self.stop_latency, time.perf_counter() - start - limit
+                                    - self.refiner.spent)  # the refinement: its own share
         return OnlinePlan(
             poses=poses, first_foot=1 - int(tree.sup_foot[0]),
             apexes=with_apex_margin(poses, [float(tree.apex[v]) for v in branch[1:]],
