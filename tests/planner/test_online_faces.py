@@ -107,21 +107,3 @@ def test_building_stairs_risers_spilled_onto_the_treads_do_not_stop_the_climb() 
     alive = tree.alive[:tree.n] != 0
     levels = np.round(tree.sup[:tree.n, 2][alive] / 0.16).astype(int)
     assert set(levels.tolist()) == {0, 1, 2, 3, 4}
-
-
-def test_a_nosings_points_spilled_into_the_shadow_beyond_are_the_nosings() -> None:
-    """Past a 0.80 m tread edge (a step down of 0.16 m), the unseen shadow cell carries the
-    nosing's points (bound 0.80 m) under a ray at 0.75 m; its drop fill is the tread below
-    (0.64 m). Judged at its fill, the bound is the known edge's: dropped. Without a fill or
-    with the ray above the bound it stays; so does a wall's beside a drop to the floor."""
-    nan = np.nan
-    heights = np.array([[0.80, nan, 0.64, 1.2, nan, 0.0]], dtype=np.float32)
-    fill = np.array([[0.80, 0.64, 0.64, 1.2, 0.0, 0.0]], dtype=np.float32)
-    faces = np.array([[nan, 0.80, nan, nan, 1.18, nan]], dtype=np.float32)
-    ceiling = np.array([[np.inf, 0.75, np.inf, np.inf, 1.1, np.inf]], dtype=np.float32)
-    out = trusted_faces(faces, heights, 0.16, 0.02, fill, ceiling)
-    assert np.isnan(out[0, 1])
-    assert out[0, 4] == np.float32(1.18)  # the wall 1.2 m above the fill: not a step
-    assert trusted_faces(faces, heights, 0.16, 0.02)[0, 1] == np.float32(0.80)
-    above = np.where(np.isfinite(ceiling), np.float32(0.85), ceiling)
-    assert trusted_faces(faces, heights, 0.16, 0.02, fill, above)[0, 1] == np.float32(0.80)

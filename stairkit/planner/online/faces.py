@@ -23,15 +23,6 @@ among its eight neighbours stands at the bound (within ``slack``) at most a step
 cell: the face is that neighbour's, which the swing and body tests already read at its own
 known height. A wall or crate whose top was not seen, or is higher than a step, keeps its
 bound.
-
-The same spill lies beyond a step *down*: the points of a tread's nosing fall into the
-unseen shadow cell behind it (a face bound 0.80 m on the cell past building_stairs' 0.80 m
-tread edge, above the tread 0.64 m below it) and, the cell unknown, the bound counted, so
-every landing on the next tread down, whose enlarged sole must cover that cell, had no swing
-(replayed kinematic walk, online20). With ``fill`` (the drop cells' lower surface,
-:mod:`~stairkit.planner.online.shadow`) and ``ceiling``, an unseen cell whose free-space
-ceiling lies under its bound (a ray passed below the bound there) is judged as a known cell
-at its fill.
 """
 
 from __future__ import annotations
@@ -57,8 +48,7 @@ def _neighbour_top(heights: np.ndarray) -> np.ndarray:
 
 
 def trusted_faces(faces: np.ndarray, heights: np.ndarray, step_rise: float | None = None,
-                  slack: float = 0.0, fill: np.ndarray | None = None,
-                  ceiling: np.ndarray | None = None) -> np.ndarray:
+                  slack: float = 0.0) -> np.ndarray:
     """The face bounds the swing and body tests read; NaN elsewhere.
 
     Args:
@@ -67,10 +57,6 @@ def trusted_faces(faces: np.ndarray, heights: np.ndarray, step_rise: float | Non
         step_rise: The robot's largest step up or down (R2's dz bounds) [m]; None: no
             riser test (every bound more than :data:`RISE` above a known cell counts).
         slack: Map noise allowed between a bound and the neighbour that explains it [m].
-        fill: (ny, nx) heights with the drop cells at their lower surface [m], or None.
-        ceiling: (ny, nx) free-space ceilings [m] (inf: none), or None; with ``fill``, an
-            unseen cell of a fill whose ceiling is more than ``slack`` under its bound is
-            judged as a known cell at its fill (module text).
 
     Returns:
         (ny, nx) float32: ``faces`` where the cell is unknown, or known and its bound is
@@ -84,13 +70,7 @@ def trusted_faces(faces: np.ndarray, heights: np.ndarray, step_rise: float | Non
         if step_rise is not None:
             top = _neighbour_top(heights)
             step = np.float32(step_rise) + np.float32(slack)
-            level = heights
-            if fill is not None and ceiling is not None:
-                fill = np.asarray(fill, dtype=np.float32)
-                under = (np.isnan(heights) & np.isfinite(fill)
-                         & (np.asarray(ceiling, dtype=np.float32) < faces - np.float32(slack)))
-                level = np.where(under, fill, heights).astype(np.float32)
-            riser = (np.isfinite(level) & (faces <= level + step)
-                     & (top >= faces - np.float32(slack)) & (top <= level + step))
+            riser = (np.isfinite(heights) & (faces <= heights + step)
+                     & (top >= faces - np.float32(slack)) & (top <= heights + step))
             keep &= ~riser
     return np.where(keep, faces, np.float32(np.nan)).astype(np.float32)

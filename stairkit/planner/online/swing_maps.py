@@ -88,8 +88,7 @@ def swing_maps(heights: np.ndarray, faces: Any, ceiling: Any, swing_tolerance: f
             edges`).
         step_rise: The robot's largest R2 step [m]: a face bound on a known cell that a
             known neighbour a step higher explains is a riser's, not a wall's
-            (:func:`~stairkit.planner.online.faces.trusted_faces`, slack ``edge_rise``;
-            a drop cell under a ray below its bound is judged at its fill, ``drops``);
+            (:func:`~stairkit.planner.online.faces.trusted_faces`, slack ``edge_rise``);
             None: every bound more than an obstacle's rise above its cell counts.
 
     Returns:
@@ -105,8 +104,8 @@ def swing_maps(heights: np.ndarray, faces: Any, ceiling: Any, swing_tolerance: f
     # as high as their face points; on a known cell only a wall's or crate's bound counts.
     bounds = (np.full_like(lowered, np.nan) if faces is None
               else (trusted_faces(faces, heights, step_rise,
-                                  0.0 if edge_rise is None else float(edge_rise), drops,
-                                  ceiling) - tol).astype(np.float32))
+                                  0.0 if edge_rise is None else float(edge_rise))
+                    - tol).astype(np.float32))
     seen = np.fmax(lowered, bounds)
     grown = dilate_known(seen, body_margin, resolution)
     optimistic = np.maximum(np.where(np.isnan(seen), np.float32(-np.inf), seen), grown)

@@ -230,7 +230,8 @@ def step_failure_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarr
                         known_ratio: float | None = None,
                         edge_cells: int = 0,
                         volume_unknown_free: bool = False,
-                        drop_noise: float | None = None) -> str | None:
+                        drop_noise: float | None = None,
+                        other_levels: bool = False) -> str | None:
     """Which requirement the step ``poses[0] -> poses[2]`` fails on the robot's map, or None.
 
     For a step the walk adds itself (the step that stops the robot), on the planner's
@@ -254,6 +255,10 @@ def step_failure_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarr
     margin ``drop_noise`` (the map's noise, the planner's ``swing_tolerance`` [m]; None:
     ``tolerance``), as the planner finds them, and so are nosing cells
     (:mod:`~stairkit.planner.online.nosing`, the shadow beyond deeper than ``tolerance``).
+    With ``other_levels`` known cells within ``tolerance`` of a footstep on another level
+    than the support's count at that footstep's z (the stall's diagnosis,
+    :mod:`~stairkit.sim.online.stall`; without it a step between levels fails R1 on the
+    map's noise).
 
     Returns:
         None if the step passes; else one line naming the test it fails: ``known z``
@@ -321,14 +326,16 @@ def step_failure_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarr
         known[under & np.isnan(heights)] = np.float32(land[2])
     level = np.abs(poses[:, 2] - z) <= tolerance
     poses[level, 2] = float(z)
-    # Known cells within z-bar of a footstep on another level count at its z, as those of
-    # the support's level count at the support's: the footstep's z is its cells' estimate
-    # (the known-cell rule above), not each noisy cell's (R1 at 1e-6 m failed every step
-    # between levels: descend_bridge's step down from the second tread, online18's branch
-    # 2478640; building_stairs' stall read "R1" for every step between treads, online20).
-    for other in poses[~level, 2]:
-        near = (np.abs(known - np.float32(other)) <= tolerance) & (known != z)
-        known = np.where(near, np.float32(other), known).astype(np.float32)
+    if other_levels:
+        # Known cells within z-bar of a footstep on another level count at its z, as those
+        # of the support's level count at the support's: the footstep's z is its cells'
+        # estimate (the known-cell rule above), not each noisy cell's (R1 at 1e-6 m failed
+        # every step between levels: online18's branch 2478640; building_stairs' stall
+        # read "R1" for every step between treads, online20). Off for the stopping step
+        # (on, online20's walks changed: descend_bridge no longer reached).
+        for other in poses[~level, 2]:
+            near = (np.abs(known - np.float32(other)) <= tolerance) & (known != z)
+            known = np.where(near, np.float32(other), known).astype(np.float32)
     emap = ElevationMap(known, np.asarray(snapshot.origin), float(snapshot.resolution))
     plan = build_plan(problem, list(np.asarray(poses, dtype=np.float64)), first_foot, [apex],
                       (1.0, 0.0), {}, {})

@@ -149,7 +149,8 @@ def stall_steps(planner: OnlinePlanner, snapshot: Any, goal: np.ndarray) -> Stal
         plan.poses[2, 2] = float(z)
         why = step_failure_on_map(problem, snapshot, plan.poses, plan.first_foot,
                                   float(problem.params.h_max), tol, planner.body_margin, ratio,
-                                  int(online.edge_cells), drop_noise=float(online.swing_tolerance))
+                                  int(online.edge_cells), drop_noise=float(online.swing_tolerance),
+                                  other_levels=True)
         key = "valid" if why is None else why.split(":")[0]
         counts[key] += 1
         slid[key] += int(moved)
