@@ -8,8 +8,9 @@
 One row per world (in file order): the runs that planned out of all, the best and median
 steps, the best of 3 (seeds 0-2) and its ratio to the optimum (``<=`` over a lower bound
 when the optimum is not settled), the same best of 3 of the ``--baseline`` files (a world's
-rows from the first ``--baseline`` glob that has it), and the load range of the rows. Rows
-of a world found in several files are pooled.
+rows from the first ``--baseline`` glob that has it), RRT*'s loop iterations (the mean over
+the world's runs, and over the baseline's), and the load range of the rows. Rows of a world
+found in several files are pooled.
 """
 
 from __future__ import annotations
@@ -46,6 +47,10 @@ def _best3(rows: list[dict[str, Any]]) -> int | None:
     return min(steps) if steps else None
 
 
+def _iterations(rows: list[dict[str, Any]]) -> str:
+    return f"{statistics.mean(r['iterations'] for r in rows):.0f}" if rows else "-"
+
+
 def _ratio(best: int | None, optimum: dict[str, Any] | None) -> str:
     if best is None or optimum is None:
         return "-"
@@ -65,8 +70,8 @@ def main() -> None:
     optimal = json.loads(args.optimal.read_text()) if args.optimal else {}
     runs, base = rows_by_world(args.files), rows_by_world(args.baseline, first=True)
     print("| world | success | best | median | best of 3 | / optimum | baseline best of 3 "
-          "| optimum | load |")
-    print("|---|---|---|---|---|---|---|---|---|")
+          "| optimum | loop iterations | baseline's | load |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for world, rows in runs.items():
         steps = [r["steps"] for r in rows if r["steps"] is not None]
         opt = optimal.get(world)
@@ -77,7 +82,8 @@ def main() -> None:
         print(f"| {world} | {len(steps)}/{len(rows)} | {min(steps) if steps else '-'} | "
               f"{statistics.median(steps) if steps else '-'} | {b3 if b3 is not None else '-'}"
               f" | {_ratio(b3, opt)} | {_best3(base[world]) if world in base else '-'} | "
-              f"{opt_text} | {min(loads):.1f}-{max(loads):.1f} |")
+              f"{opt_text} | {_iterations(rows)} | {_iterations(base.get(world, []))} | "
+              f"{min(loads):.1f}-{max(loads):.1f} |")
 
 
 if __name__ == "__main__":
