@@ -66,10 +66,23 @@ def _plan(prepared: PreparedWorld, criterion: str, budget_s: float | None,
                           options_type(**values))
 
 
-def warm_up(prepared: PreparedWorld) -> float:
-    """Compile or load the planner kernels once (a one-iteration plan); returns seconds."""
+def warm_up(prepared: PreparedWorld, planner: str = "rrtstar") -> float:
+    """Compile or load ``planner``'s kernels before a timed run; returns seconds.
+
+    RRT*: a one-iteration plan. Weighted A* and the optimal planner:
+    :func:`~stairkit.planner.offline.warm_searches.warm_up_search` with the world's planner
+    parameters (the optimal planner's lattice among them), once per process and lattice.
+    """
     t0 = time.perf_counter()
-    _plan(prepared, "steps", None, 1, 0, "rrtstar", "default")
+    if planner == "rrtstar":
+        _plan(prepared, "steps", None, 1, 0, "rrtstar", "default")
+    else:
+        from stairkit.planner.api import world_params
+        from stairkit.planner.offline.warm_searches import warm_up_search
+
+        warm_up_search(planner, world_params(prepared.robot.planner,
+                                             prepared.world.planner.extra),
+                       prepared.robot.foot_size)
     return time.perf_counter() - t0
 
 

@@ -49,22 +49,31 @@ class CampaignWorker:
         self._machine = machine()
         self._code = code_version()
         self._warm_s: float | None = None
+        self._rrtstar_warm = False
 
     def _world(self, path: str) -> PreparedWorld:
         if path not in self._worlds:
             self._worlds[path] = prepare(path)
         return self._worlds[path]
 
-    def warm(self, world_path: str) -> dict[str, Any]:
-        """Prepare a world and compile or load the kernels (once per worker process)."""
+    def warm(self, world_path: str, planners: tuple[str, ...] = ("rrtstar",)) -> dict[str, Any]:
+        """Prepare a world and compile or load its planners' kernels before any clock.
+
+        RRT*'s warm-up runs once per worker process; the others' once per process and
+        lattice (:func:`~stairkit.campaign.adapter.warm_up`), so each run's budget is
+        planning time only, whichever planner and world come first.
+        """
         prepared = self._world(world_path)
-        if self._warm_s is None:
-            self._warm_s = warm_up(prepared)
-        return {"pid": os.getpid(), "warm_s": self._warm_s, **self._machine}
+        for planner in planners:
+            if planner == "rrtstar" and self._rrtstar_warm:
+                continue
+            self._warm_s = (self._warm_s or 0.0) + warm_up(prepared, planner)
+            self._rrtstar_warm |= planner == "rrtstar"
+        return {"pid": os.getpid(), "warm_s": self._warm_s or 0.0, **self._machine}
 
     def run(self, run: RunSpec) -> dict[str, Any]:
         """Plan one run; its result fields plus where it ran."""
-        self.warm(run.world_path)
+        self.warm(run.world_path, (run.planner,))
         result = plan_run(self._world(run.world_path), run)
         return {**result, "machine": self._machine, "pid": os.getpid(), "code": self._code}
 
@@ -166,7 +175,8 @@ def run_campaign(campaign: Campaign, out_dir: Path, address: str | None = None,
             remote = ray.remote(num_cpus=1, max_restarts=-1, max_task_retries=3)(
                 CampaignWorker)
             actors += [remote.remote() for _ in range(count)]
-            warm = ray.get([a.warm.remote(todo[0].world_path) for a in actors])
+            planners = tuple(sorted({r.planner for r in todo}))
+            warm = ray.get([a.warm.remote(todo[0].world_path, planners) for a in actors])
             current().end()  # the command's start stage (Ray, workers); this bar follows
             progress = Progress(campaign.name, len(runs), skipped, every_s=progress_every_s)
             finished = _drain(ray, actors, todo, log, campaign.name, progress)

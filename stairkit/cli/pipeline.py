@@ -190,6 +190,12 @@ def plan_prepared(
             # the world's planner block may name the seed search (its kernels only)
             warm_up(world_params(robot.planner, prepared.world.planner.extra),
                     robot.foot_size)
+    elif planner in ("astar", "optimal"):  # compiled before the budget starts, as RRT*'s
+        from stairkit.planner.offline.warm_searches import search_kernels, warm_up_search
+
+        params = world_params(robot.planner, prepared.world.planner.extra)
+        with compiling("planner", search_kernels(planner, params)):
+            warm_up_search(planner, params, robot.foot_size)
     expected = None
     if iterations is None:
         expected = budget or prepared.world.planner.budget or robot.planner.budget
