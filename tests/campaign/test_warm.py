@@ -7,8 +7,9 @@ from pathlib import Path
 import pytest
 
 from stairkit.campaign.engine import CampaignWorker
-from stairkit.planner.offline.astar import successors
-from stairkit.planner.offline.optimal_kernel import best_first, requeue
+from stairkit.maps.prepared import prepare_world
+from stairkit.planner.api import world_params
+from stairkit.planner.offline.warm_searches import search_kernels
 
 WORLD = Path(__file__).resolve().parents[1] / "data" / "flat_small.yaml"
 
@@ -18,7 +19,11 @@ def test_a_worker_warms_each_planner_once_before_any_run() -> None:
     planners = ("astar", "optimal", "rrtstar")
     first = worker.warm(str(WORLD), planners)["warm_s"]
     assert first > 0.0
-    # the A* and optimal searches' kernels, fine field's re-queue included, are loaded
-    assert successors.signatures and best_first.signatures and requeue.signatures
+    # the A* and optimal searches' kernels (the world's lattice's) are loaded
+    prepared = prepare_world(WORLD)
+    params = world_params(prepared.robot.planner, prepared.world.planner.extra)
+    for planner in ("astar", "optimal"):
+        kernels = search_kernels(planner, params)
+        assert kernels and all(k.signatures for k in kernels), planner
     # warmed once per process: a second call (a later run's) adds next to nothing
     assert worker.warm(str(WORLD), planners)["warm_s"] == pytest.approx(first, abs=0.05)
