@@ -144,7 +144,7 @@ class BranchRefiner:
         """
         clock = time.perf_counter()
         self.spent = 0.0
-        if not _COMPILED:  # both kernels, on the planner's warm-up (planner._warm_up)
+        if REFINE_BRANCH and not _COMPILED:  # both kernels, at the planner's warm-up
             self._compile(tree, maps)
         vertex = int(selection.vertex)
         before = float(tree.cost[vertex]) if vertex > 0 else 0.0
