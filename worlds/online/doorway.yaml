@@ -25,4 +25,6 @@ planner: {criterion: steps, budget: 1.0, seed: 0}
 events:
   - {at: 3.0, add: {name: crate, rect: {min: [3.8, 1.7], max: [4.2, 2.3]}, height: 0.5}}
 expect:
-  simulate: {online: true, reaches_goal: true, falls: false}
+  # Physics, seed 0, 1500 iterations per invocation (deterministic): 26 steps on main 6f48b96.
+  simulate: {online: true, mode: physics, iterations: 1500, reaches_goal: true, falls: false,
+             landings_valid: true, steps: [1, 35]}

@@ -62,5 +62,7 @@ events:
   - when: {near: [3.6, 0.6], radius: 2.2}
     add: {name: block-goal, rect: {min: [3.7, 1.0], max: [4.3, 1.4]}, height: 0.6}
 expect:
-  # the paper: 106 steps; goal reached with no fall
-  simulate: {online: true, reaches_goal: true, falls: false, steps: [1, 140]}
+  # the paper: 106 steps (Fig. 16). Physics, seed 0, 1500 iterations per invocation
+  # (deterministic): 100 steps on main 6f48b96; goal reached with no fall.
+  simulate: {online: true, mode: physics, iterations: 1500, reaches_goal: true, falls: false,
+             landings_valid: true, steps: [1, 130]}

@@ -56,6 +56,8 @@ events:
   - {when: {steps: 2}, add: {name: door, rect: {min: [2.2, 6.4], max: [3.6, 6.6]}, height: 1.2}}
   - {when: {after: 9.0}, remove: door}
 expect:
-  # the paper: 103 steps
+  # the paper: 103 steps (Fig. 17). Physics, seed 0, 1500 iterations per invocation
+  # (deterministic): 115 steps on main 6f48b96.
   # the stall (§4.5 fallback) itself is checked by tests/sim/test_online.py
-  simulate: {online: true, reaches_goal: true, falls: false, steps: [1, 140]}
+  simulate: {online: true, mode: physics, iterations: 1500, reaches_goal: true, falls: false,
+             landings_valid: true, steps: [1, 140]}
