@@ -10,7 +10,6 @@ from stairkit.maps.mapping import MapSnapshot
 from stairkit.planner.online.faces import trusted_faces
 from stairkit.planner.online.margin import RISE
 from stairkit.planner.online.planner import OnlinePlanner, Stance
-from stairkit.robot import load_robot
 from tests.planner.maps import FOOT, PARAMS, RES, ROBOT, flat, with_band
 
 #: stairs_small's first treads: 0.30 m treads of 0.08 m rise from x = 0.8, the start at 0.3.
@@ -81,29 +80,3 @@ def test_a_riser_a_step_high_is_a_risers_face_not_a_walls() -> None:
     # one step higher than the robot's step bound: a wall again
     assert trusted_faces(faces, heights, step_rise=0.12, slack=0.02)[0, 1] == np.float32(0.476)
 
-
-def test_building_stairs_risers_spilled_onto_the_treads_do_not_stop_the_climb() -> None:
-    """hrp4-long on 0.30 m treads of 0.16 m rise with each riser's face spilled onto the
-    tread in front (4 mm under its top). Counted as walls (no step bound), the tree stayed
-    on the first two levels at seeds 0-2 (the walk on building_stairs stalled at the foot
-    of the flight); read as risers, seed 0 plans to the goal on the fourth tread."""
-    long = load_robot("hrp4-long")
-    heights = flat(3.2, 2.0)
-    faces = np.full_like(heights, np.nan)
-    for k in range(4):
-        heights = with_band(heights, 0.8 + TREAD * k, 3.2, 0.16 * (k + 1))
-        edge = round((0.8 + TREAD * k) / RES)
-        faces[:, edge - 1:edge + 1] = 0.16 * (k + 1) - 0.004
-    snap = MapSnapshot(heights=heights, origin=np.zeros(2), resolution=RES,
-                       ceiling=heights + np.float32(0.1), faces=faces)
-    start = Stance(np.array([0.5, 1.125, 0.0, 0.0]), np.array([0.5, 0.875, 0.0, 0.0]), 1)
-    planner = OnlinePlanner(long.planner, long.online.planner, long.foot_size, (0.0, 0.0),
-                            heights.shape, RES, (2.8, 1.0), 0.3, seed=0)
-    for _ in range(2):
-        plan = planner.replan(start, None, snap, iterations=1500)
-    assert plan.kind == "goal"
-    tree = planner.tree
-    assert tree is not None
-    alive = tree.alive[:tree.n] != 0
-    levels = np.round(tree.sup[:tree.n, 2][alive] / 0.16).astype(int)
-    assert set(levels.tolist()) == {0, 1, 2, 3, 4}

@@ -22,7 +22,9 @@ largest R2 step), a bound on a known cell is a *riser's*, not a wall's, when a k
 among its eight neighbours stands at the bound (within ``slack``) at most a step above the
 cell: the face is that neighbour's, which the swing and body tests already read at its own
 known height. A wall or crate whose top was not seen, or is higher than a step, keeps its
-bound.
+bound. The on-line planner does not pass ``step_rise`` (off): with it, descend_bridge's walk
+(physics, seed 0, 1500 iterations) landed 5 footsteps breaking R1 on the true map, main 1
+(docs/online.md, 2026-12-25 (online20)).
 """
 
 from __future__ import annotations

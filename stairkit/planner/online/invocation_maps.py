@@ -80,8 +80,7 @@ def invocation_maps(problem: PlanningProblem, online: OnlineParams, snapshot: An
     footsteps = with_nosings(heights, footsteps, ceiling, float(online.swing_tolerance), tol)
     strict, optimistic = swing_maps(lifted, getattr(snapshot, "faces", None), ceiling,
                                     float(online.swing_tolerance), body_margin, p.resolution,
-                                    footsteps, tol, 1 + edges,
-                                    max(float(p.params.dz_minus), float(p.params.dz_plus)))
+                                    footsteps, tol, 1 + edges)
     support = with_edges(with_gaps(footsteps, tol, footprint_reach, p.resolution),
                          footsteps, tol, edges, tread_depth(p.search, p.resolution, edges))
     # Deep drop cells: drop cells no lower surface explains, their ceiling more than z-bar

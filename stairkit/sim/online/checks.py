@@ -284,10 +284,8 @@ def step_failure_on_map(problem: PlanningProblem, snapshot: Any, poses: np.ndarr
     faces = getattr(snapshot, "faces", None)
     if faces is not None:
         # Cells seen by their steep faces are at least as high as their face points
-        # (on a known cell only a wall's or crate's, not a riser's: planner.online.faces).
-        faces = trusted_faces(faces, heights, max(float(problem.params.dz_minus),
-                                                  float(problem.params.dz_plus)),
-                              float(tolerance))
+        # (on a known cell only a wall's or crate's: planner.online.faces).
+        faces = trusted_faces(faces, heights)
         known = np.fmax(known, faces)
     known = np.where(np.abs(known - z) <= tolerance, z, known).astype(np.float32)
     poses = np.array(poses, dtype=np.float64)
