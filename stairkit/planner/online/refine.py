@@ -25,8 +25,8 @@ Budget (§4.1): with ``--iterations`` (and standing still) the search pops
 :data:`REFINE_EXPANSIONS` footsteps at most, so runs stay deterministic; with a wall-time
 budget, as many as fit :data:`REFINE_SHARE` of it at the seconds per footstep measured so
 far, and the expansion stops that much earlier. :data:`REFINE_BRANCH` turns it on; it is
-off by default (measured, docs/online.md "Measured", online21: longer steps, but no better
-pace over the five on-line worlds, and longer excursions on two).
+off by default (docs/online.md "Measured", online21: physics seed 0 shorter on the three
+worlds measured, kinematic seed 0 longer on two of five, the mazes not measured in physics).
 """
 
 from __future__ import annotations
@@ -52,7 +52,7 @@ __all__ = ["EPSILON", "REFINE_BRANCH", "REFINE_EXPANSIONS", "REFINE_SHARE", "Bra
            "Refinement", "branch_guide"]
 
 #: Whether the on-line planner refines the branch to v* (False, the default: the tree's
-#: branch, as before; docs/online.md, "Measured", online21: no clear gain over the worlds).
+#: branch, as before; docs/online.md, "Measured", online21: not yet a gain on every world).
 REFINE_BRANCH = False
 #: Footsteps the search pops and tests at most per invocation.
 REFINE_EXPANSIONS = 2000
