@@ -34,7 +34,7 @@ from typing import Any
 
 import numpy as np
 
-from stairkit.planner.kernels.adjust import adjust_known_footstep
+from stairkit.planner.kernels.adjust import adjust_known_footstep_reference
 from stairkit.planner.kernels.expand import FLAG_UNKNOWN
 from stairkit.planner.kernels.known_cells import Z_KNOWN, Z_UNKNOWN, footstep_height
 from stairkit.planner.online.invocation_maps import invocation_maps
@@ -132,20 +132,22 @@ def stall_steps(planner: OnlinePlanner, snapshot: Any, goal: np.ndarray) -> Stal
         moved = False
         if status != Z_KNOWN:
             # Slid as the planner slides it (adjust_known_footstep) before it is judged.
-            found_pose, ax, ay, az, ayaw = adjust_known_footstep(
-                support, float(origin[0]), float(origin[1]), res, search.adjust, half_l,
-                half_w, ratio, tol, search.r2, int(stance.support_foot),
-                np.asarray(stance.support, dtype=np.float64), float(land[0]),
-                float(land[1]), float(land[3]))
-            if not found_pose:
+            # (its Python twin: an inner kernel is not called from Python, and this
+            # diagnosis runs once, after a stall)
+            slid_pose = adjust_known_footstep_reference(
+                support, (float(origin[0]), float(origin[1])), res, search.adjust,
+                (half_l, half_w), (ratio, tol), search.r2, int(stance.support_foot),
+                np.asarray(stance.support, dtype=np.float64),
+                (float(land[0]), float(land[1]), float(land[3])))
+            if slid_pose is None:
                 cells = sole_cells(support.shape, origin, res, land, problem.foot_size,
                                    margin)
                 covered = cells & np.isposinf(support)
                 gaps |= covered
                 counts["gap" if covered.any() else "R1"] += 1
                 continue
-            plan.poses[2, :] = (ax, ay, az, ayaw)
-            z, moved = az, True
+            plan.poses[2, :] = slid_pose
+            z, moved = slid_pose[2], True
         plan.poses[2, 2] = float(z)
         why = step_failure_on_map(problem, snapshot, plan.poses, plan.first_foot,
                                   float(problem.params.h_max), tol, planner.body_margin, ratio,
