@@ -57,9 +57,9 @@ class WalkMetrics:
         replans: On-line planner invocations.
         map_known: Known fraction of the reconstructed map.
         map_wrong_cells: Wrong known cells of the reconstructed map.
-        landings_valid: On-line, every executed footstep satisfied R1-R3 on the true map at
-            its landing (off-line: True; ``stairkit check`` checks the plan).
-        landing_failures: On-line, the validator's line of each footstep that did not.
+        landing_failures: On-line, the validator's line of each executed footstep that broke
+            R1-R3 on the true map at its landing (off-line: none; ``stairkit check`` checks
+            the plan).
         wall_s: Wall time of the walk [s].
     """
 
@@ -83,10 +83,14 @@ class WalkMetrics:
     replans: int = 0
     map_known: float = math.nan
     map_wrong_cells: int = -1
-    landings_valid: bool = True
     landing_failures: tuple[str, ...] = ()
     wall_s: float = 0.0
     extra: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def landings_valid(self) -> bool:
+        """Every executed footstep satisfied R1-R3 on the true map at its landing."""
+        return not self.landing_failures
 
     def to_dict(self) -> dict[str, Any]:
         """JSON form (NaN and inf as None)."""
@@ -147,7 +151,6 @@ def walk_metrics(walk: Any, world: Any, robot: Any, wall_s: float = 0.0) -> Walk
             zmp_error_max=zmp_max, zmp_error_rms=zmp_rms,
             replan_max_s=float(replan.max()) if replan.size else 0.0, replans=int(walk.replans),
             map_known=known, map_wrong_cells=wrong, wall_s=wall_s,
-            landings_valid=all(c.ok for c in walk.landings),
             landing_failures=tuple(c.message for c in walk.landings if not c.ok),
             extra={"plan_kinds": list(walk.plan_kinds)})
     from stairkit.gait.balance import check_balance

@@ -23,7 +23,7 @@ def _checks(walk: WalkMetrics, **expect: object) -> dict:
 def test_landings_valid_names_the_first_failure_and_counts_the_rest() -> None:
     expect = {"landings_valid": True}
     assert _checks(WALK, **expect)["simulate.landings_valid"].status == PASSED
-    bad = dataclasses.replace(WALK, landings_valid=False, landing_failures=(
+    bad = dataclasses.replace(WALK, landing_failures=(
         "footstep 7: R1: 3 cells of the enlarged sole 0.031 m below it", "footstep 9: R3"))
     check = _checks(bad, **expect)["simulate.landings_valid"]
     assert check.status == FAILED and check.measured is False

@@ -66,6 +66,7 @@ from stairkit.planner.offline.optimal_kernel import (
 )
 from stairkit.planner.problem import PlanningProblem
 from stairkit.planner.search import SearchResult, TreeDrawing
+from stairkit.robot.params import PlannerParams
 from stairkit.world.planner_keys import DEFAULT_MAX_STATES
 
 __all__ = ["optimal_search", "LATTICES", "optimal_lattice", "DEFAULT_MAX_STATES",
@@ -168,13 +169,13 @@ def optimal_weight(problem: PlanningProblem) -> tuple[int, int]:
     return weight_fraction(float(value))
 
 
-def optimal_lattice(problem: PlanningProblem) -> str:
-    """The ``optimal_lattice`` planner key: ``dense`` (default) or ``catalogue``.
+def optimal_lattice(params: PlannerParams) -> str:
+    """The ``optimal_lattice`` planner key of ``params``: ``dense`` (default) or ``catalogue``.
 
     Raises:
         PlannerError: If it is neither.
     """
-    value = problem.params.extra.get("optimal_lattice", LATTICES[0])
+    value = params.extra.get("optimal_lattice", LATTICES[0])
     if value not in LATTICES:
         raise PlannerError(f"planner.optimal_lattice: expected one of {', '.join(LATTICES)}, "
                            f"got {value!r}")
@@ -374,7 +375,7 @@ def optimal_search(problem: PlanningProblem, budget: float | None = None,
     :func:`~stairkit.planner.offline.optimal_dense.run_dense` (``dense``) or
     :func:`run_optimal` (``catalogue``), as a :class:`~stairkit.planner.search.SearchResult`.
     """
-    if optimal_lattice(problem) == "dense":
+    if optimal_lattice(problem.params) == "dense":
         from stairkit.planner.offline.optimal_dense import run_dense
 
         best = run_dense(problem, budget=budget, expansions=expansions)

@@ -33,13 +33,6 @@ WARM_EXPANSIONS = 40
 _WARM: set[tuple[str, str]] = set()
 
 
-def _lattice(params: PlannerParams) -> str:
-    """The optimal planner's lattice (:func:`~stairkit.planner.offline.optimal.optimal_lattice`)."""
-    from stairkit.planner.offline.optimal import LATTICES
-
-    return str(params.extra.get("optimal_lattice", LATTICES[0]))
-
-
 def warm_problem(params: PlannerParams, foot_size: tuple[float, float]) -> PlanningProblem:
     """A 2.0 x 0.8 m flat map with the goal 1.3 m ahead of the start (several steps).
 
@@ -67,12 +60,13 @@ def search_kernels(planner: str, params: PlannerParams) -> list[Any]:
     if planner != "optimal":
         return []
     from stairkit.planner.kernels.fine_field import fine_bfs
+    from stairkit.planner.offline.optimal import optimal_lattice
     from stairkit.planner.offline.optimal_kernel import best_first, requeue
 
-    if _lattice(params) == "dense":
+    if optimal_lattice(params) == "dense":
         from stairkit.planner.offline import optimal_dense_kernel
 
-        return [getattr(optimal_dense_kernel, "_best_first")]
+        return [optimal_dense_kernel._best_first]  # its loop (dense_best_first wraps it)
     return [best_first, requeue, fine_bfs]
 
 
@@ -88,8 +82,12 @@ def warm_up_search(planner: str, params: PlannerParams,
     Returns:
         The time it took [s] (0 when already warm in this process, or nothing to warm).
     """
-    key = (planner, _lattice(params) if planner == "optimal" else "")
-    if planner not in ("astar", "optimal") or key in _WARM:
+    if planner not in ("astar", "optimal"):
+        return 0.0
+    from stairkit.planner.offline.optimal import optimal_lattice
+
+    key = (planner, optimal_lattice(params) if planner == "optimal" else "")
+    if key in _WARM:
         return 0.0
     start = time.perf_counter()
     problem = warm_problem(params, foot_size)
